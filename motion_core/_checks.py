@@ -1,0 +1,73 @@
+"""Shared checks of user input; messages name the parameter, the allowed values and what
+was given. Never use ``assert`` for user input: it disappears under ``python -O``."""
+from __future__ import annotations
+
+from collections.abc import Iterable
+from numbers import Real
+
+import numpy as np
+
+from .errors import ParameterError
+
+
+def check_option(name: str, value, allowed: Iterable):
+    """Return ``value`` if it is one of ``allowed``.
+
+    >>> check_option("method", "hip", ("hip", "foot"))
+    'hip'
+    >>> check_option("method", "knee", ("hip", "foot"))
+    Traceback (most recent call last):
+    ...
+    motion_core.errors.ParameterError: method must be one of 'hip', 'foot'; got 'knee'
+    """
+    allowed = tuple(allowed)
+    if value not in allowed:
+        choices = ", ".join(repr(a) for a in allowed)
+        raise ParameterError(f"{name} must be one of {choices}; got {value!r}")
+    return value
+
+
+def check_positive(name: str, value, *, allow_zero: bool = False) -> float:
+    """Return ``value`` as float if it is a finite number > 0 (or >= 0)."""
+    if isinstance(value, bool) or not isinstance(value, (Real, np.number)):
+        raise ParameterError(f"{name} must be a number; got {value!r}")
+    value = float(value)
+    ok = value >= 0 if allow_zero else value > 0
+    if not np.isfinite(value) or not ok:
+        bound = ">= 0" if allow_zero else "> 0"
+        raise ParameterError(f"{name} must be a finite number {bound}; got {value!r}")
+    return value
+
+
+def check_int(name: str, value, *, minimum: int | None = None, maximum: int | None = None) -> int:
+    """Return ``value`` as int if it is an integer within ``[minimum, maximum]``."""
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
+        raise ParameterError(f"{name} must be an integer; got {value!r}")
+    value = int(value)
+    if minimum is not None and value < minimum:
+        raise ParameterError(f"{name} must be >= {minimum}; got {value}")
+    if maximum is not None and value > maximum:
+        raise ParameterError(f"{name} must be <= {maximum}; got {value}")
+    return value
+
+
+def check_array(name: str, value, *, ndim: int | None = None, shape: tuple | None = None,
+                finite: bool = True) -> np.ndarray:
+    """Return ``value`` as a float64 array after checking its dimensions and values.
+
+    ``shape`` may hold ``None`` for any size along an axis.
+    """
+    try:
+        arr = np.asarray(value, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise ParameterError(f"{name} must be numeric; {exc}") from None
+    if ndim is not None and arr.ndim != ndim:
+        raise ParameterError(f"{name} must have {ndim} dimensions; got shape {arr.shape}")
+    if shape is not None:
+        if arr.ndim != len(shape) or any(s is not None and s != a for s, a in zip(shape, arr.shape)):
+            want = "(" + ", ".join("any" if s is None else str(s) for s in shape) + ")"
+            raise ParameterError(f"{name} must have shape {want}; got {arr.shape}")
+    if finite and not np.all(np.isfinite(arr)):
+        bad = np.argwhere(~np.isfinite(arr))[0]
+        raise ParameterError(f"{name} must be finite; found {arr[tuple(bad)]} at index {tuple(int(i) for i in bad)}")
+    return arr

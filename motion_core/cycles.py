@@ -1,0 +1,295 @@
+"""Gait-cycle segmentation: split a walk into loopable cycles.
+
+A cycle here is one step of each foot (heel strike to the next heel strike of the same
+foot), which the thesis calls a "two-step" or "two-stride" cycle (Etemad 2014, 5.2.2;
+METHODS section 3). A good cycle starts and ends in nearly the same pose so it loops
+seamlessly; its closure error says how nearly.
+
+Automatic segmentation works on positions, so it is the same for every skeleton family:
+
+* ``"hip"``: hip flexion, the forward component of the thigh (hip to knee) relative to the
+  body's facing direction; its maxima (leg furthest forward) fall near heel strike.
+* ``"foot"``: the height of one ankle; its maxima fall in mid-swing.
+
+The period comes from the signal's autocorrelation, events from ``scipy.signal.find_peaks``,
+and each cycle's end is moved by a few frames to where the pose best matches its start.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import signal as sps
+
+from ._checks import check_int, check_option, check_positive
+from .clip import MotionClip
+from .errors import SegmentationError
+from .families import JointMap, joint_map
+from .preparation import horizontal_axes
+
+_AXES = {"x": 0, "y": 1, "z": 2}
+
+
+@dataclass(frozen=True)
+class GaitCycle:
+    """One cycle of a walk.
+
+    Attributes
+    ----------
+    start, stop : int
+        First frame and closing frame; ``pose(stop)`` nearly equals ``pose(start)``, so a
+        loop plays frames ``start .. stop - 1`` and starts again.
+    fps : float
+    closure_error : float
+        Root-relative RMS distance over joints between the start and closing poses,
+        skeleton units.
+    closure_relative : float
+        ``closure_error`` divided by the body height.
+    accepted : bool
+        False for cycles whose length is far from the median or that do not close.
+    reason : str
+        Why a cycle was not accepted ("" when it was).
+    """
+
+    start: int
+    stop: int
+    fps: float
+    closure_error: float
+    closure_relative: float
+    accepted: bool = True
+    reason: str = ""
+
+    @property
+    def n_frames(self) -> int:
+        return self.stop - self.start
+
+    @property
+    def duration(self) -> float:
+        return self.n_frames / self.fps
+
+
+def _root_relative(clip: MotionClip, jmap: JointMap) -> np.ndarray:
+    """Positions of the pelvis and every joint below it, minus the pelvis's horizontal
+    position (joints above the pelvis, such as a static dummy root, are left out)."""
+    p = clip.positions()
+    horiz = list(horizontal_axes(clip.up_axis))
+    body = clip.skeleton.descendants(jmap["pelvis"])
+    rel = p[:, body].copy()
+    rel[:, :, horiz] -= p[:, jmap["pelvis"], None][:, :, horiz]
+    return rel
+
+
+def body_height(positions: np.ndarray, up_axis: str = "y") -> float:
+    """Median over frames of the vertical extent of the joints (skeleton units)."""
+    up = _AXES[up_axis]
+    return float(np.median(np.ptp(positions[:, :, up], axis=1)))
+
+
+def closure_error(clip: MotionClip, start: int, stop: int, *, jmap: JointMap | None = None,
+                  _rel: np.ndarray | None = None) -> tuple[float, float]:
+    """Absolute and height-relative closure error between frames ``start`` and ``stop``."""
+    jmap = jmap or joint_map(clip.skeleton, family=clip.metadata.get("family"))
+    rel = _root_relative(clip, jmap) if _rel is None else _rel
+    err = float(np.sqrt(np.mean(np.sum((rel[stop] - rel[start]) ** 2, axis=1))))
+    return err, err / max(body_height(rel, clip.up_axis), 1e-12)
+
+
+def gait_signal(clip: MotionClip, method: str = "hip", side: str = "left", *,
+                jmap: JointMap | None = None) -> np.ndarray:
+    """The 1-D signal segmentation uses, shape (n_frames,).
+
+    ``"hip"``: sine of the hip flexion angle of ``side`` (dimensionless, + = forward);
+    ``"foot"``: height of that side's ankle (skeleton units).
+    """
+    check_option("method", method, ("hip", "foot"))
+    check_option("side", side, ("left", "right"))
+    jmap = jmap or joint_map(clip.skeleton, family=clip.metadata.get("family"))
+    p = clip.positions()
+    up = np.zeros(3)
+    up[_AXES[clip.up_axis]] = 1.0
+    if method == "foot":
+        return p[:, jmap[f"{side}_ankle"], _AXES[clip.up_axis]].copy()
+    hip = p[:, jmap[f"{side}_hip"]]
+    knee = p[:, jmap[f"{side}_knee"]]
+    across = p[:, jmap["right_hip"]] - p[:, jmap["left_hip"]]
+    forward = np.cross(up, across)
+    forward /= np.maximum(np.linalg.norm(forward, axis=1, keepdims=True), 1e-12)
+    thigh = knee - hip
+    thigh /= np.maximum(np.linalg.norm(thigh, axis=1, keepdims=True), 1e-12)
+    return np.einsum("ni,ni->n", thigh, forward)
+
+
+def estimate_period(sig: np.ndarray, fps: float, *, min_period: float = 0.6,
+                    max_period: float = 2.0) -> float:
+    """Gait-cycle period (seconds) from the autocorrelation of ``sig``."""
+    x = np.asarray(sig, float) - np.mean(sig)
+    n = len(x)
+    lo, hi = int(np.floor(min_period * fps)), int(np.ceil(max_period * fps))
+    hi = min(hi, n - 2)
+    if hi <= lo + 1 or not np.any(x):
+        raise SegmentationError(
+            f"clip too short or too still to find a gait period between {min_period:g} and "
+            f"{max_period:g} s ({n} frames at {fps:g} fps)")
+    ac = sps.correlate(x, x, mode="full")[n - 1:]
+    ac /= ac[0]
+    lags = np.arange(lo, hi + 1)
+    peaks, _ = sps.find_peaks(ac[lo - 1:hi + 2])
+    peaks = peaks + lo - 1
+    peaks = peaks[(peaks >= lo) & (peaks <= hi)]
+    if len(peaks):
+        # the first peak nearly as high as the highest: multiples of the period also peak
+        strong = peaks[ac[peaks] >= 0.8 * ac[peaks].max()]
+        best = int(strong[0])
+    else:
+        best = int(lags[np.argmax(ac[lags])])
+    if 0 < best < n - 1:  # parabolic refinement to sub-frame precision
+        a, b, c = ac[best - 1], ac[best], ac[best + 1]
+        denom = a - 2 * b + c
+        shift = 0.5 * (a - c) / denom if denom != 0 else 0.0
+        return (best + float(np.clip(shift, -0.5, 0.5))) / fps
+    return best / fps
+
+
+def segment_cycles(clip: MotionClip, *, method: str = "auto", side: str = "left",
+                   min_period: float = 0.6, max_period: float = 2.0, refine: float = 0.1,
+                   duration_tolerance: float = 0.2, closure_tolerance: float = 0.05,
+                   jmap: JointMap | None = None, accepted_only: bool = False) -> list[GaitCycle]:
+    """Find gait cycles automatically.
+
+    Parameters
+    ----------
+    method : {"auto", "hip", "foot"}
+        ``"auto"`` uses hip flexion when hips and knees are known, else foot height.
+    side : {"left", "right"}
+        Which leg's events delimit the cycles.
+    min_period, max_period : float
+        Plausible gait-cycle durations, seconds.
+    refine : float
+        Each cycle's closing frame may move by up to this fraction of the period to
+        where its pose best matches the start pose.
+    duration_tolerance : float
+        A cycle whose duration differs from the median by more than this fraction is
+        not accepted (the first and last, transitional cycles of a take usually).
+    closure_tolerance : float
+        A cycle whose ``closure_relative`` exceeds this is not accepted.
+    accepted_only : bool
+        Return only accepted cycles.
+
+    Returns
+    -------
+    list of GaitCycle, in time order.
+    """
+    check_option("method", method, ("auto", "hip", "foot"))
+    check_positive("min_period", min_period)
+    check_positive("max_period", max_period)
+    if max_period <= min_period:
+        raise SegmentationError(f"max_period ({max_period:g}) must exceed min_period ({min_period:g})")
+    jmap = jmap or joint_map(clip.skeleton, family=clip.metadata.get("family"))
+    if method == "auto":
+        method = "hip" if all(s in jmap for s in ("left_hip", "right_hip", "left_knee", "right_knee")) else "foot"
+    sig = gait_signal(clip, method, side, jmap=jmap)
+    period = estimate_period(sig, clip.fps, min_period=min_period, max_period=max_period)
+    period_frames = period * clip.fps
+    prominence = 0.25 * float(np.ptp(sig))
+    events, _ = sps.find_peaks(sig, distance=max(1, int(0.7 * period_frames)), prominence=prominence)
+    if len(events) < 2:
+        raise SegmentationError(
+            f"clip {clip.name!r}: found {len(events)} gait event(s) with method {method!r}; "
+            f"a cycle needs two (is it a walk of at least one full cycle?)")
+    rel = _root_relative(clip, jmap)
+    height = max(body_height(rel, clip.up_axis), 1e-12)
+    reach = int(round(refine * period_frames))
+    # The signal's peaks fix the period and phase, but at a peak of hip flexion the
+    # swinging foot is fast and one frame moves it by centimetres. All starts therefore
+    # move by one common phase offset, the one with the smallest median closure error.
+    best_raw, best_median = None, np.inf
+    for offset in range(0, max(1, int(round(period_frames)))):
+        raw = _refined_cycles(rel, events + offset, reach)
+        if raw:
+            med = float(np.median([err for _, _, err in raw]))
+            if med < best_median - 1e-12:
+                best_raw, best_median = raw, med
+    raw = best_raw
+    if not raw:
+        raise SegmentationError(f"clip {clip.name!r}: no complete cycle fits in {clip.n_frames} frames")
+    median = float(np.median([b - s for s, b, _ in raw]))
+    cycles = []
+    for s, e, err in raw:
+        reasons = []
+        if abs((e - s) - median) > duration_tolerance * median:
+            reasons.append(f"duration {(e - s) / clip.fps:.2f} s vs median {median / clip.fps:.2f} s")
+        if err / height > closure_tolerance:
+            reasons.append(f"closure error {100 * err / height:.1f}% of body height")
+        cycles.append(GaitCycle(s, e, clip.fps, err, err / height, not reasons, "; ".join(reasons)))
+    return [c for c in cycles if c.accepted] if accepted_only else cycles
+
+
+def _refined_cycles(rel, starts, reach):
+    """(start, closing frame, closure error) for consecutive starts; the closing frame may
+    move by ``reach`` frames to where the pose matches the start best."""
+    n = rel.shape[0]
+    out = []
+    for s, e in zip(starts[:-1], starts[1:]):
+        if e >= n:
+            break
+        lo, hi = max(s + 1, e - reach), min(n - 1, e + reach)
+        cands = np.arange(lo, hi + 1)
+        errs = np.sqrt(np.mean(np.sum((rel[cands] - rel[s]) ** 2, axis=2), axis=1))
+        out.append((int(s), int(cands[np.argmin(errs)]), float(errs.min())))
+    return out
+
+
+def cycles_from_ranges(clip: MotionClip, ranges, *, jmap: JointMap | None = None) -> list[GaitCycle]:
+    """Cycles from manual ``(start, stop)`` frame pairs (``stop`` is the closing frame)."""
+    jmap = jmap or joint_map(clip.skeleton, family=clip.metadata.get("family"))
+    rel = _root_relative(clip, jmap)
+    height = max(body_height(rel, clip.up_axis), 1e-12)
+    out = []
+    for k, pair in enumerate(ranges):
+        try:
+            start, stop = pair
+        except (TypeError, ValueError):
+            raise SegmentationError(f"range {k}: expected (start, stop), got {pair!r}") from None
+        start = check_int(f"range {k} start", start, minimum=0, maximum=clip.n_frames - 2)
+        stop = check_int(f"range {k} stop", stop, minimum=start + 1, maximum=clip.n_frames - 1)
+        err = float(np.sqrt(np.mean(np.sum((rel[stop] - rel[start]) ** 2, axis=1))))
+        out.append(GaitCycle(start, stop, clip.fps, err, err / height))
+    return out
+
+
+def extract_cycle(clip: MotionClip, cycle: GaitCycle, *, include_closing_frame: bool = False) -> MotionClip:
+    """The frames of one cycle as a clip (without the closing frame, so it loops)."""
+    stop = cycle.stop + 1 if include_closing_frame else cycle.stop
+    sub = clip.subclip(cycle.start, stop)
+    sub.name = f"{clip.name}_cycle{cycle.start:05d}-{cycle.stop:05d}"
+    sub.metadata["closure_error"] = cycle.closure_error
+    return sub
+
+
+def write_cycles(clip: MotionClip, cycles, folder, *, include_rejected: bool = False):
+    """Write one BVH per cycle and ``cycles.csv`` (frame ranges, durations, closure errors).
+
+    Returns the path of the CSV. Existing files of the same names are replaced; nothing
+    else in the folder is touched.
+    """
+    import csv
+    from pathlib import Path
+
+    from .bvh import write_bvh
+
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    table = folder / "cycles.csv"
+    with open(table, "w", newline="", encoding="utf-8") as fh:
+        out = csv.writer(fh)
+        out.writerow(["clip", "cycle", "start", "stop", "frames", "duration_s", "closure_error",
+                      "closure_percent_height", "accepted", "reason", "file"])
+        for k, c in enumerate(cycles):
+            name = ""
+            if c.accepted or include_rejected:
+                name = f"{clip.name}_cycle{k:02d}.bvh"
+                write_bvh(extract_cycle(clip, c), folder / name)
+            out.writerow([clip.name, k, c.start, c.stop, c.n_frames, f"{c.duration:.4f}",
+                          f"{c.closure_error:.4f}", f"{100 * c.closure_relative:.3f}", int(c.accepted),
+                          c.reason, name])
+    return table

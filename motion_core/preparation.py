@@ -1,0 +1,215 @@
+"""Preparing clips for study: treadmill walks, frame rates, angles, filtering, trimming.
+
+Etemad (2014, section 5.2.2) removes the global displacement to get an in-place,
+treadmill-like walk (after Troje 2002) and drops minor joints; METHODS section 0 asks
+that angles be unwrapped before any averaging, warping or subtraction.
+"""
+from __future__ import annotations
+
+import numpy as np
+from scipy import interpolate, signal
+
+from ._checks import check_int, check_option, check_positive
+from .clip import MotionClip
+from .errors import ParameterError
+from .families import joint_map
+
+_AXES = {"x": 0, "y": 1, "z": 2}
+
+
+def horizontal_axes(up_axis: str) -> tuple[int, int]:
+    """Indices of the two horizontal axes for a clip whose vertical axis is ``up_axis``."""
+    up = _AXES[check_option("up_axis", up_axis, ("x", "y", "z"))]
+    return tuple(a for a in range(3) if a != up)
+
+
+def unwrap_angles(clip: MotionClip) -> MotionClip:
+    """Unwrap every rotation channel so that no frame-to-frame step exceeds 180 degrees.
+
+    >>> import numpy as np
+    >>> from motion_core.skeleton import Skeleton
+    >>> sk = Skeleton(names=("r",), parents=(-1,), offsets=[[0, 0, 0]], channels=(("Yrotation",),))
+    >>> unwrap_angles(MotionClip(sk, [[179.0], [-179.0]], fps=30)).values.ravel()
+    array([179., 181.])
+    """
+    values = clip.values.copy()
+    rot = clip.skeleton.rotation_mask
+    values[:, rot] = np.unwrap(values[:, rot], period=360.0, axis=0)
+    return clip.with_values(values)
+
+
+def translating_joint(clip: MotionClip) -> int:
+    """The top-most joint whose position channels move: it carries the global displacement."""
+    sk = clip.skeleton
+    for j in range(sk.n_joints):
+        cols = [c for c in sk.position_columns(j) if c >= 0]
+        if cols and np.ptp(clip.values[:, cols], axis=0).max() > 1e-9:
+            return j
+    raise ParameterError(f"clip {clip.name!r} has no moving position channel: nothing to remove")
+
+
+def remove_global_displacement(clip: MotionClip, *, method: str = "linear", up_axis: str | None = None,
+                               joint: int | None = None) -> MotionClip:
+    """Make a walk walk in place, like on a treadmill.
+
+    Parameters
+    ----------
+    method : {"linear", "all"}
+        ``"linear"`` subtracts the straight-line progression (a least-squares line per
+        horizontal axis) and keeps the sway around it; ``"all"`` holds the horizontal
+        position of the translating joint fixed at its mean.
+    up_axis : {"x", "y", "z"}, optional
+        Vertical axis; the clip's ``metadata["up_axis"]`` (default "y").
+    joint : int, optional
+        Joint whose position channels carry the displacement (see
+        :func:`translating_joint`).
+
+    The vertical axis is left alone (the bounce of the walk stays). When the translating
+    joint has a rotated parent (a dummy root above the hips), the displacement is mapped
+    into that parent's frame before it is subtracted.
+    """
+    check_option("method", method, ("linear", "all"))
+    up_axis = up_axis or clip.up_axis
+    horiz = horizontal_axes(up_axis)
+    sk = clip.skeleton
+    j = translating_joint(clip) if joint is None else check_int("joint", joint, minimum=0, maximum=sk.n_joints - 1)
+    world_r, world_p = clip.global_transforms()
+    p = world_p[:, j]
+    t = np.arange(clip.n_frames)
+    shift = np.zeros_like(p)
+    for axis in horiz:
+        if method == "linear" and clip.n_frames > 1:
+            slope, intercept = np.polyfit(t, p[:, axis], 1)
+            shift[:, axis] = slope * t + intercept - p[0, axis]
+        else:
+            shift[:, axis] = p[:, axis] - p[:, axis].mean()
+    parent = sk.parents[j]
+    if parent >= 0:  # express the world-space shift in the parent's frame
+        shift = np.einsum("nji,nj->ni", world_r[:, parent], shift)
+    values = clip.values.copy()
+    cols = sk.position_columns(j)
+    for axis in range(3):
+        if np.any(np.abs(shift[:, axis]) > 0):
+            if cols[axis] < 0:
+                raise ParameterError(f"joint {sk.names[j]!r} has no {'XYZ'[axis]}position channel to "
+                                     f"remove the displacement from")
+            values[:, cols[axis]] -= shift[:, axis]
+    meta = dict(clip.metadata, displacement_removed=method)
+    return clip.with_values(values, metadata=meta)
+
+
+def resample(clip: MotionClip, fps: float, *, kind: str = "linear") -> MotionClip:
+    """Resample to another frame rate over the same time span.
+
+    Rotation channels are unwrapped first, so interpolation never crosses the +-180
+    seam the long way round. ``kind`` is ``"linear"`` (no overshoot) or ``"cubic"``.
+    The first frame stays at time 0; the new clip has ``round(duration * fps)`` frames,
+    at least one.
+    """
+    fps = check_positive("fps", fps)
+    check_option("kind", kind, ("linear", "cubic"))
+    src = unwrap_angles(clip).values
+    t_old = np.arange(clip.n_frames) / clip.fps
+    n_new = max(1, int(round((clip.n_frames - 1) / clip.fps * fps)) + 1)
+    t_new = np.arange(n_new) / fps
+    t_new = np.clip(t_new, 0.0, t_old[-1])
+    if clip.n_frames == 1:
+        values = np.repeat(src, n_new, axis=0)
+    elif kind == "linear" or clip.n_frames < 4:
+        values = interpolate.interp1d(t_old, src, axis=0, kind="linear")(t_new)
+    else:
+        values = interpolate.CubicSpline(t_old, src, axis=0)(t_new)
+    return clip.with_values(values, fps=fps)
+
+
+def lowpass(clip: MotionClip, cutoff_hz: float, *, order: int = 4, channels: str = "all") -> MotionClip:
+    """Zero-phase Butterworth low-pass filter (``scipy.signal.butter`` + ``sosfiltfilt``).
+
+    Parameters
+    ----------
+    cutoff_hz : float
+        -3 dB frequency of each pass; must be below the Nyquist frequency ``fps / 2``.
+    order : int
+        Filter order (the forward-backward pass doubles the effective order).
+    channels : {"all", "rotations", "positions"}
+    """
+    cutoff_hz = check_positive("cutoff_hz", cutoff_hz)
+    order = check_int("order", order, minimum=1, maximum=10)
+    check_option("channels", channels, ("all", "rotations", "positions"))
+    nyquist = clip.fps / 2
+    if cutoff_hz >= nyquist:
+        raise ParameterError(f"cutoff_hz must be below the Nyquist frequency {nyquist:g} Hz "
+                             f"(fps {clip.fps:g}); got {cutoff_hz:g}")
+    sos = signal.butter(order, cutoff_hz, btype="low", fs=clip.fps, output="sos")
+    padlen = min(clip.n_frames - 1, 3 * (2 * len(sos) + 1))
+    if clip.n_frames < 2:
+        return clip.copy()
+    mask = {"all": np.ones(clip.n_dofs, bool), "rotations": clip.skeleton.rotation_mask,
+            "positions": clip.skeleton.position_mask}[channels]
+    values = unwrap_angles(clip).values
+    values[:, mask] = signal.sosfiltfilt(sos, values[:, mask], axis=0, padlen=padlen)
+    return clip.with_values(values)
+
+
+def joint_speed(clip: MotionClip) -> np.ndarray:
+    """Mean speed of all joints per frame, shape (n_frames,), skeleton units per second."""
+    p = clip.positions()
+    if clip.n_frames < 2:
+        return np.zeros(clip.n_frames)
+    v = np.linalg.norm(np.diff(p, axis=0), axis=2).mean(axis=1) * clip.fps
+    return np.concatenate([v[:1], v])
+
+
+def trim_idle(clip: MotionClip, *, threshold: float = 0.2, min_idle: float = 0.25,
+              return_range: bool = False):
+    """Cut the still frames at the start and the end of a clip.
+
+    A frame is idle when the mean joint speed, smoothed over 0.2 s, is below
+    ``threshold`` times the clip's median moving speed (the median over frames faster
+    than a tenth of the maximum). Only idle runs of at least ``min_idle`` seconds that
+    touch the start or the end are cut; the middle is never touched.
+
+    Returns the trimmed clip, and with ``return_range`` also ``(start, stop)``.
+    """
+    threshold = check_positive("threshold", threshold)
+    min_idle = check_positive("min_idle", min_idle, allow_zero=True)
+    speed = joint_speed(clip)
+    width = max(1, int(round(0.2 * clip.fps)))
+    smooth = np.convolve(speed, np.ones(width) / width, mode="same")
+    moving = smooth[smooth > 0.1 * smooth.max()] if smooth.max() > 0 else smooth
+    if smooth.max() <= 0:
+        start, stop = 0, clip.n_frames
+    else:
+        idle = smooth < threshold * np.median(moving)
+        start = 0
+        while start < clip.n_frames and idle[start]:
+            start += 1
+        stop = clip.n_frames
+        while stop > start and idle[stop - 1]:
+            stop -= 1
+        min_frames = int(round(min_idle * clip.fps))
+        if start < min_frames:
+            start = 0
+        if clip.n_frames - stop < min_frames:
+            stop = clip.n_frames
+        if stop - start < 2:
+            start, stop = 0, clip.n_frames
+    out = clip.subclip(start, stop) if (start, stop) != (0, clip.n_frames) else clip.copy()
+    return (out, (start, stop)) if return_range else out
+
+
+def drop_joints(clip: MotionClip, semantic=("left_fingers", "right_fingers", "left_toe", "right_toe")) -> MotionClip:
+    """Zero the rotations of minor joints (fingers and toes by default) and all below them.
+
+    Etemad (2014, 5.2.2) removes fingers and toes before building point-light stimuli;
+    zeroing keeps the skeleton (and files) compatible while the joints stop moving.
+    """
+    jmap = joint_map(clip.skeleton, family=clip.metadata.get("family"))
+    values = clip.values.copy()
+    rot = clip.skeleton.rotation_mask
+    for s in semantic:
+        if s in jmap:
+            for j in clip.skeleton.descendants(jmap[s]):
+                cols = [c for c in clip.skeleton.joint_columns(j) if rot[c]]
+                values[:, cols] = 0.0
+    return clip.with_values(values)

@@ -1,0 +1,19 @@
+"""``affectlab demo [-o DIR]``: the main job on the embedded, synthetic default data."""
+
+
+def add_parser(sub):
+    p = sub.add_parser("demo", help="run the main job on the built-in SYNTHETIC walker (no data needed)")
+    p.add_argument("-o", "--output", default="demo_output", help="output folder; default demo_output")
+    p.add_argument("--actors", type=int, default=3)
+    p.add_argument("--trials", type=int, default=2)
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(run=run)
+
+
+def run(args):
+    from studies.demo import run_demo
+
+    summary = run_demo(args.output, actors=args.actors, trials=args.trials, progress=not args.quiet)
+    print(f"demo: {summary['walks']} synthetic walks, {summary['accepted_cycles']} accepted cycles")
+    print(f"demo: output in {summary['output']}  (summary.md, cycles.csv, cycles.png, walks/, cycles/)")
+    return 0
