@@ -57,6 +57,7 @@ def read_bvh(path: str | os.PathLike, *, name: str | None = None) -> MotionClip:
 
 def parse_bvh(text: str, *, source: str | os.PathLike = "<string>", name: str = "clip") -> MotionClip:
     """Parse BVH text; ``source`` is only used in error messages and metadata."""
+    text = text[1:] if text.startswith("\ufeff") else text
     lines = text.replace("\r\n", "\n").replace("\r", "\n").split("\n")
     parser = _HierarchyParser(lines, source)
     skeleton, motion_line = parser.parse()
@@ -305,6 +306,56 @@ def _explain_bad_frames(body, n_dofs, skeleton, source):
     raise MotionFormatError("frame data could not be read", source, body[0][0])
 
 
+def depth_first(clip: MotionClip) -> MotionClip:
+    """The same clip with joints (and their DOF columns) in depth-first order, the order
+    BVH files list them in. Returns ``clip`` itself when it is already in that order."""
+    sk = clip.skeleton
+    order = []
+
+    def visit(j):
+        order.append(j)
+        for c in sk.children(j):
+            visit(c)
+
+    for j, p in enumerate(sk.parents):
+        if p < 0:
+            visit(j)
+    if order == list(range(sk.n_joints)):
+        return clip
+    new_index = {old: new for new, old in enumerate(order)}
+    skeleton = Skeleton(names=tuple(sk.names[j] for j in order),
+                        parents=tuple(-1 if sk.parents[j] < 0 else new_index[sk.parents[j]] for j in order),
+                        offsets=sk.offsets[order], channels=tuple(sk.channels[j] for j in order),
+                        rotation_orders=tuple(sk.rotation_orders[j] for j in order),
+                        end_sites=tuple(sk.end_sites[j] for j in order),
+                        axes=None if sk.axes is None else sk.axes[order])
+    columns = [c for j in order for c in sk.joint_columns(j)]
+    return clip.with_values(clip.values[:, columns], skeleton=skeleton)
+
+
+def _channels_in_rotation_order(clip: MotionClip) -> MotionClip:
+    """BVH has no field for the Euler order: it is the order the rotation channels are
+    listed in. Reorder a joint's channels (and columns) where the two disagree."""
+    sk = clip.skeleton
+    channels, columns, changed = [], [], False
+    for j in range(sk.n_joints):
+        chans = sk.channels[j]
+        rot = [c for c in chans if c.endswith("rotation")]
+        wanted = [f"{a}rotation" for a in sk.rotation_orders[j] if f"{a}rotation" in rot]
+        new = list(chans)
+        if rot != wanted:
+            changed = True
+            new = [c for c in chans if c.endswith("position")] + wanted
+        channels.append(tuple(new))
+        start = sk.joint_columns(j).start
+        columns += [start + chans.index(c) for c in new]
+    if not changed:
+        return clip
+    skeleton = Skeleton(names=sk.names, parents=sk.parents, offsets=sk.offsets, channels=tuple(channels),
+                        end_sites=sk.end_sites)
+    return clip.with_values(clip.values[:, columns], skeleton=skeleton)
+
+
 def write_bvh(clip: MotionClip, path: str | os.PathLike, *, precision: int = 10) -> Path:
     """Write a clip as BVH (LF line ends, two-space indent, ``precision`` significant digits).
 
@@ -319,6 +370,7 @@ def write_bvh(clip: MotionClip, path: str | os.PathLike, *, precision: int = 10)
         clip = bake_axes(clip)
     if clip.n_dofs == 0:
         raise ParameterError(f"clip {clip.name!r} has no channels; BVH needs at least one")
+    clip = _channels_in_rotation_order(depth_first(clip))
     path = Path(path)
     sk = clip.skeleton
     fmt = f"%.{int(precision)}g"

@@ -1,0 +1,49 @@
+"""Shared test fixtures.
+
+Real data lives in ``../shared/data`` beside the checkout (or where
+``AFFECTLAB_SHARED_DATA`` points). Tests that need it skip with the reason when it is
+absent; CI always has it. Real files are read once per session and each test gets a copy.
+"""
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+SHARED_DATA = Path(os.environ.get("AFFECTLAB_SHARED_DATA", ROOT.parent / "shared" / "data"))
+BANDAI = SHARED_DATA / "bandai"
+TEST_DATA = Path(__file__).resolve().parent / "data"
+
+
+def bandai_files():
+    return sorted(BANDAI.glob("dataset-*/*.bvh")) if BANDAI.is_dir() else []
+
+
+requires_bandai = pytest.mark.skipif(
+    not bandai_files(), reason=f"shared Bandai data not found at {BANDAI} (set AFFECTLAB_SHARED_DATA)")
+
+
+_CACHE = {}
+
+
+@pytest.fixture
+def load_bandai():
+    """Function returning a fresh copy of a Bandai clip; each file is parsed once per session."""
+    from motion_core import read_bvh
+
+    def load(path):
+        path = Path(path)
+        if path not in _CACHE:
+            _CACHE[path] = read_bvh(path)
+        return _CACHE[path].copy()
+
+    return load
+
+
+@pytest.fixture
+def bandai_normal(load_bandai):
+    if not bandai_files():
+        pytest.skip(f"shared Bandai data not found at {BANDAI}")
+    return load_bandai(BANDAI / "dataset-1" / "dataset-1_walk_normal_001.bvh")
