@@ -42,7 +42,8 @@ def read_c3d(path: str | os.PathLike, *, name: str | None = None) -> MotionClip:
     params = c3d["parameters"]["POINT"]
     labels = [str(s).strip() for s in params["LABELS"]["value"]]
     rate = float(params["RATE"]["value"][0])
-    units = str(params["UNITS"]["value"][0]) if "UNITS" in params else "mm"
+    unit_values = params["UNITS"]["value"] if "UNITS" in params else []
+    units = str(unit_values[0]).strip() if len(unit_values) else "mm"  # C3D's default unit
     if points.shape[1] == 0 or points.shape[2] == 0:
         raise MotionFormatError(f"no point data ({points.shape[1]} markers, {points.shape[2]} frames)", path)
     xyz = np.transpose(points[:3], (2, 1, 0)).copy()  # (n_frames, n_markers, 3)

@@ -126,7 +126,7 @@ def estimate_period(sig: np.ndarray, fps: float, *, min_period: float = 0.6,
     n = len(x)
     lo, hi = int(np.floor(min_period * fps)), int(np.ceil(max_period * fps))
     hi = min(hi, n - 2)
-    if hi <= lo + 1 or not np.any(x):
+    if hi <= lo + 1 or np.std(x) < 1e-9 * max(1.0, float(np.abs(sig).max())):
         raise SegmentationError(
             f"clip too short or too still to find a gait period between {min_period:g} and "
             f"{max_period:g} s ({n} frames at {fps:g} fps)")

@@ -100,7 +100,7 @@ FAMILIES = {
                              "knee": ("LeftLeg", "LeftLowLeg", "LeftShin", "LeftLowerLeg", "LeftKnee"),
                              "ankle": ("LeftFoot", "LeftAnkle"),
                              "toe": ("LeftToeBase", "LeftToe", "LeftToes")}, _lr)},
-    "anatomical_bvh": {"pelvis": ("Hips", "Pelvis", "Root"), "spine": ("Spine", "Abdomen", "Chest"),
+    "anatomical_bvh": {"pelvis": ("Hips", "Pelvis", "Root"), "spine": ("Spine", "Abdomen"),
                        "chest": ("Chest", "Chest2", "Thorax", "Spine1"), "neck": ("Neck",), "head": ("Head",),
                        **_sided({"clavicle": ("LeftCollar", "LeftClavicle"), "shoulder": ("LeftShoulder",),
                                  "elbow": ("LeftElbow",), "wrist": ("LeftWrist",),

@@ -48,16 +48,18 @@ def translating_joint(clip: MotionClip) -> int:
     raise ParameterError(f"clip {clip.name!r} has no moving position channel: nothing to remove")
 
 
-def remove_global_displacement(clip: MotionClip, *, method: str = "linear", up_axis: str | None = None,
-                               joint: int | None = None) -> MotionClip:
+def remove_global_displacement(clip: MotionClip, *, method: str = "trend", up_axis: str | None = None,
+                               joint: int | None = None, trend_hz: float = 0.5) -> MotionClip:
     """Make a walk walk in place, like on a treadmill.
 
     Parameters
     ----------
-    method : {"linear", "all"}
-        ``"linear"`` subtracts the straight-line progression (a least-squares line per
-        horizontal axis) and keeps the sway around it; ``"all"`` holds the horizontal
-        position of the translating joint fixed at its mean.
+    method : {"trend", "linear", "all"}
+        ``"trend"`` subtracts the progression found by a zero-phase low-pass filter at
+        ``trend_hz`` (it follows starts, stops and speed changes and keeps the sway of
+        each step, which is at the step rate and above); ``"linear"`` subtracts a
+        least-squares line per horizontal axis; ``"all"`` holds the horizontal position
+        of the translating joint fixed at its mean.
     up_axis : {"x", "y", "z"}, optional
         Vertical axis; the clip's ``metadata["up_axis"]`` (default "y").
     joint : int, optional
@@ -68,7 +70,8 @@ def remove_global_displacement(clip: MotionClip, *, method: str = "linear", up_a
     joint has a rotated parent (a dummy root above the hips), the displacement is mapped
     into that parent's frame before it is subtracted.
     """
-    check_option("method", method, ("linear", "all"))
+    check_option("method", method, ("trend", "linear", "all"))
+    trend_hz = check_positive("trend_hz", trend_hz)
     up_axis = up_axis or clip.up_axis
     horiz = horizontal_axes(up_axis)
     sk = clip.skeleton
@@ -77,8 +80,22 @@ def remove_global_displacement(clip: MotionClip, *, method: str = "linear", up_a
     p = world_p[:, j]
     t = np.arange(clip.n_frames)
     shift = np.zeros_like(p)
+    sos = None
+    if method == "trend":
+        if trend_hz >= clip.fps / 2:
+            raise ParameterError(f"trend_hz must be below the Nyquist frequency {clip.fps / 2:g} Hz; got {trend_hz:g}")
+        sos = signal.butter(4, trend_hz, btype="low", fs=clip.fps, output="sos")
+        if clip.n_frames <= 3 * (2 * len(sos) + 1):
+            method = "linear"  # too short for the filter's padding
     for axis in horiz:
-        if method == "linear" and clip.n_frames > 1:
+        if method == "trend":
+            # odd padding over two time constants continues a steady walk without an end
+            # transient (the default pad of 3 * order frames is far shorter than a 0.5 Hz
+            # filter's response)
+            padlen = min(clip.n_frames - 1, int(2 * clip.fps / trend_hz))
+            trend = signal.sosfiltfilt(sos, p[:, axis], padtype="odd", padlen=padlen)
+            shift[:, axis] = trend - trend[0]
+        elif method == "linear" and clip.n_frames > 1:
             slope, intercept = np.polyfit(t, p[:, axis], 1)
             shift[:, axis] = slope * t + intercept - p[0, axis]
         else:
