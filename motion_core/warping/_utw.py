@@ -1,0 +1,72 @@
+"""Uniform time warping (Etemad 2014, section 4.2.1; METHODS section 1) and the row
+interpolation every warp in this package shares."""
+from __future__ import annotations
+
+import numpy as np
+from scipy import interpolate
+
+from .._checks import check_int, check_option
+from ._validate import as_frames
+
+
+def interp_rows(x: np.ndarray, positions: np.ndarray) -> np.ndarray:
+    """Linear interpolation of the rows of ``x`` (n_frames, n_dofs) at fractional frame
+    positions (clipped to the ends): two rows per output frame, as in a UTW matrix."""
+    m = x.shape[0]
+    if m == 1:
+        return np.repeat(x, len(positions), axis=0)
+    pos = np.clip(np.asarray(positions, dtype=np.float64), 0.0, m - 1.0)
+    i0 = np.minimum(np.floor(pos).astype(np.intp), m - 2)
+    alpha = (pos - i0)[:, None]
+    return x[i0] * (1.0 - alpha) + x[i0 + 1] * alpha
+
+
+def utw_matrix(m: int, n_frames: int) -> np.ndarray:
+    """The ``m x n_frames`` linear warping matrix ``W`` of Etemad (2014, 4.2.1): column
+    ``j`` holds the two interpolation weights of output frame ``j``; ``x.T @ W`` warps.
+
+    >>> utw_matrix(3, 5).round(2)
+    array([[1. , 0.5, 0. , 0. , 0. ],
+           [0. , 0.5, 1. , 0.5, 0. ],
+           [0. , 0. , 0. , 0.5, 1. ]])
+    """
+    m = check_int("m", m, minimum=1)
+    n_frames = check_int("n_frames", n_frames, minimum=1)
+    return interp_rows(np.eye(m), _positions(m, n_frames)).T
+
+
+def _positions(m: int, n_frames: int) -> np.ndarray:
+    if n_frames == 1:
+        return np.zeros(1)
+    return np.arange(n_frames) * ((m - 1) / (n_frames - 1))
+
+
+def utw(x, n_frames: int, *, kind: str = "linear") -> np.ndarray:
+    """Uniform time warping: resample ``x`` to ``n_frames`` frames, first and last kept.
+
+    Parameters
+    ----------
+    x : array_like, shape (m, n_dofs) or (m,)
+    n_frames : int
+        Frames of the output (``m'`` in the thesis).
+    kind : {"linear", "cubic"}
+        Linear interpolation (the thesis's default; never overshoots) or a cubic spline.
+
+    Returns
+    -------
+    ndarray, shape (n_frames, n_dofs) (or (n_frames,) for 1-D input)
+
+    Examples
+    --------
+    >>> utw([0.0, 10.0, 20.0], 5)
+    array([ 0.,  5., 10., 15., 20.])
+    """
+    arr, was_1d = as_frames("x", x)
+    n_frames = check_int("n_frames", n_frames, minimum=1)
+    check_option("kind", kind, ("linear", "cubic"))
+    pos = _positions(arr.shape[0], n_frames)
+    if kind == "cubic" and arr.shape[0] >= 4:
+        out = interpolate.CubicSpline(np.arange(arr.shape[0]), arr, axis=0)(pos)
+    else:
+        out = interp_rows(arr, pos)
+    return out[:, 0] if was_1d else out
