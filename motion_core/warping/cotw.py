@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .._checks import check_int
+from .._checks import check_int, check_positive
 from ..errors import ParameterError
 from . import _cotw_kernel as kernel
 from ._utw import interp_rows, utw
@@ -83,7 +83,7 @@ def check_parameters(m: int, segment_length, slack) -> tuple[int, int]:
     return lam, delta
 
 
-def cotw(x, reference, segment_length: int, slack: int, weights=None, *, zero_tol: float = 1e-8,
+def cotw(x, reference, segment_length: int, slack: int, weights=None, *, zero_tol: float = 1e-6,
          dof_names=None) -> CoTWResult:
     """Warp ``x`` onto ``reference`` by correlation-optimized time warping.
 
@@ -100,10 +100,11 @@ def cotw(x, reference, segment_length: int, slack: int, weights=None, *, zero_to
     weights : array_like, shape (n_dofs,), optional
         DOF weights ``u_i >= 0`` (Eq. 4.5); all ones by default.
     zero_tol : float
-        A DOF whose standard deviation in a window is below ``zero_tol`` times its
-        standard deviation over the whole reference is constant there: it is left out of
-        that segment's sum and the other weights are rescaled to the same total
-        (METHODS 2.7). A :class:`ZeroVarianceWarning` names those DOFs.
+        A DOF whose standard deviation is below ``zero_tol`` times its largest absolute
+        value is constant. Constant over the whole input or reference, it is dropped
+        (``constant_dofs``); constant within a segment's window, it is left out of that
+        segment's sum and the other weights are rescaled to the same total (METHODS 2.7),
+        and a :class:`ZeroVarianceWarning` names it.
     dof_names : list of str, optional
         Names for the warning.
 
@@ -127,18 +128,20 @@ def cotw(x, reference, segment_length: int, slack: int, weights=None, *, zero_to
     lam, delta = check_parameters(m, segment_length, slack)
     u = as_weights(weights, n)
     x_lm = utw(xa, m)
+    zero_tol = check_positive("zero_tol", zero_tol)
+    # a DOF is constant where its standard deviation is below zero_tol times its magnitude
+    # (exported files carry rounding noise of about 1e-6 relative on constant channels)
+    magnitude = np.maximum(np.abs(ref).max(axis=0), np.abs(x_lm).max(axis=0))
+    tol_all = zero_tol * np.maximum(magnitude, 1e-300)
+    constant = np.flatnonzero((ref.std(axis=0) <= tol_all) | (x_lm.std(axis=0) <= tol_all))
     # DOFs that never move carry no timing; they leave the objective altogether
-    ref_sd = ref.std(axis=0)
-    x_sd = x_lm.std(axis=0)
-    scale = np.maximum(np.maximum(ref_sd, x_sd), 1e-300)
-    constant = np.flatnonzero((ref_sd <= zero_tol * scale + 1e-300) | (x_sd <= zero_tol * scale + 1e-300))
     u_eff = u.copy()
     u_eff[constant] = 0.0
     if not np.any(u_eff > 0):
         raise ParameterError("every DOF with a non-zero weight is constant in x or the reference: "
                              "there is nothing to align")
     keep = np.flatnonzero(u_eff > 0)
-    tol = zero_tol * np.maximum(ref_sd[keep], x_sd[keep])
+    tol = tol_all[keep]
     Y, score, seg_scores, excluded = kernel.solve(x_lm[:, keep], ref[:, keep], lam, delta, u_eff[keep], tol)
     excluded = [keep[e] for e in excluded]
     _warn_excluded(excluded, dof_names)
@@ -165,7 +168,7 @@ def _warn_excluded(excluded, dof_names):
                   "other weights rescaled: " + "; ".join(parts), ZeroVarianceWarning, stacklevel=3)
 
 
-def weighted_correlation(a, b, weights=None, *, zero_tol: float = 1e-8) -> float:
+def weighted_correlation(a, b, weights=None, *, zero_tol: float = 1e-6) -> float:
     """Weighted mean over DOFs of Pearson's correlation of whole trajectories (Eq. 4.3),
     constant DOFs left out: the ``rho`` of Eq. 4.8."""
     a, b = matching_pair(a, b)
@@ -174,8 +177,8 @@ def weighted_correlation(a, b, weights=None, *, zero_tol: float = 1e-8) -> float
     u = as_weights(weights, a.shape[1])
     ac, bc = a - a.mean(axis=0), b - b.mean(axis=0)
     na, nb = np.sqrt((ac ** 2).sum(axis=0)), np.sqrt((bc ** 2).sum(axis=0))
-    scale = np.maximum(na, nb)
-    ok = (na > zero_tol * scale) & (nb > zero_tol * scale) & (u > 0)
+    small = zero_tol * np.maximum(np.abs(a).max(axis=0), np.abs(b).max(axis=0)) * np.sqrt(a.shape[0])
+    ok = (na > small) & (nb > small) & (u > 0)
     if not ok.any():
         return float("nan")
     rho = (ac[:, ok] * bc[:, ok]).sum(axis=0) / (na[ok] * nb[ok])

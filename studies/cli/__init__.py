@@ -7,9 +7,9 @@ from __future__ import annotations
 import argparse
 import sys
 
-from . import convert, cycles, demo, info, walker
+from . import convert, cycles, demo, info, walker, warp
 
-SUBCOMMANDS = (info, convert, walker, cycles, demo)
+SUBCOMMANDS = (info, convert, walker, cycles, warp, demo)
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -1,0 +1,78 @@
+"""Median milliseconds of UTW, DTW (dtw-python), CTW and CoTW (lambda 40, delta 20) on
+the six lengths of Etemad (2014) Table 4.3, and the seconds of a full (lambda, delta)
+search on a 300-frame pair. The last line printed is one JSON object.
+
+    .venv/bin/python benchmarks/warp_speed.py [--repeats 7]
+
+Thesis anchor (MATLAB, Table 4.3): UTW 0.02 s, DTW 0.08 s, CTW 1.25 s, CoTW 10.01 s.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import time
+
+import numpy as np
+from _walk_pairs import length_pairs
+
+from motion_core.warping import choose_parameters, cotw, ctw_warp, dtw_warp, utw
+
+LENGTHS = (310, 166, 155, 328, 228, 102)
+THESIS_S = {"utw": 0.02, "dtw": 0.08, "ctw": 1.25, "cotw": 10.01}
+
+
+def median_ms(fn, repeats):
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    return 1e3 * statistics.median(times)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeats", type=int, default=7)
+    args = ap.parse_args()
+    pairs, source = length_pairs(LENGTHS)
+    t0 = time.perf_counter()
+    cotw(pairs[-1][0], pairs[-1][1], 40, 20)  # compiles the numba kernel (cached on disk)
+    warmup = time.perf_counter() - t0
+    methods = {
+        "utw": lambda x, r: utw(x, r.shape[0]),
+        "dtw": lambda x, r: dtw_warp(x, r),
+        "ctw": lambda x, r: ctw_warp(x, r),
+        "cotw": lambda x, r: cotw(x, r, 40, 20),
+    }
+    per_pair = {name: [] for name in methods}
+    print(f"pairs from {source}: {pairs[0][1].shape[1]} DOFs; first CoTW call {warmup:.2f} s (compile or cache load)")
+    print(f"{'frames':>7} " + " ".join(f"{n:>9}" for n in methods))
+    for x, r in pairs:
+        row = []
+        for name, fn in methods.items():
+            ms = median_ms(lambda: fn(x, r), args.repeats)
+            per_pair[name].append(ms)
+            row.append(ms)
+        print(f"{r.shape[0]:>7} " + " ".join(f"{ms:8.2f}ms" for ms in row))
+    med = {name: statistics.median(v) for name, v in per_pair.items()}
+    [(x3, r3)], _ = length_pairs((300,), seed=1)
+    t0 = time.perf_counter()
+    search = choose_parameters(x3, r3)
+    search_s = time.perf_counter() - t0
+    n_pairs = int((~np.isnan(search.rho)).sum())
+    print(f"median over pairs: " + ", ".join(f"{k} {v:.2f} ms" for k, v in med.items()))
+    print(f"CoTW / DTW (same run): {med['cotw'] / med['dtw']:.2f}; CoTW vs thesis MATLAB: "
+          f"{THESIS_S['cotw'] * 1e3 / med['cotw']:.0f}x faster")
+    print(f"full (lambda, delta) search on a 300-frame pair: {search_s:.2f} s over {n_pairs} pairs "
+          f"(chose lambda {search.segment_length}, delta {search.slack})")
+    print(json.dumps({"source": source, "dofs": int(pairs[0][1].shape[1]),
+                      "median_ms": {k: round(v, 3) for k, v in med.items()},
+                      "cotw_over_dtw": round(med["cotw"] / med["dtw"], 3),
+                      "cotw_speedup_vs_thesis": round(THESIS_S["cotw"] * 1e3 / med["cotw"], 1),
+                      "search_300_frames_s": round(search_s, 3), "search_grid_pairs": n_pairs,
+                      "targets": {"cotw_ms": 20, "cotw_over_dtw": 10, "search_s": 10}}))
+
+
+if __name__ == "__main__":
+    main()

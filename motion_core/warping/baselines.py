@@ -1,0 +1,196 @@
+"""Baselines for comparison with CoTW (Etemad 2014, 4.5): UTW, DTW, derivative DTW and
+canonical time warping, all returning the input on the reference's time axis.
+
+DTW comes from dtw-python (its C dynamic programme); the warp of the input onto the
+reference's frames from the path is ours. CTW (Zhou & De la Torre 2009, "Canonical time
+warping for alignment of human behavior", NIPS) is our own: tslearn's ``ctw`` returns
+after its first DTW and so is plain DTW (tslearn issue #728; METHODS section 2).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy import linalg
+
+from .._checks import check_int, check_positive
+from ._utw import interp_rows, utw
+from ._validate import as_weights, matching_pair
+
+
+@dataclass(frozen=True)
+class WarpResult:
+    """``warped`` (m, n_dofs) on the reference's axis, ``frame_map`` (m,) output frame ->
+    input frame, the alignment ``path`` (pairs of input and reference frames) if any."""
+
+    method: str
+    warped: np.ndarray
+    frame_map: np.ndarray
+    path: np.ndarray | None = None
+    info: dict = field(default_factory=dict)
+
+    @property
+    def repeated_frames(self) -> int:
+        """Output frames that show the same input time as the frame before ("still" frames)."""
+        return int(np.sum(np.abs(np.diff(self.frame_map)) < 1e-9))
+
+
+def utw_warp(x, reference) -> WarpResult:
+    """UTW as a baseline: length-match only."""
+    xa, ref = matching_pair(x, reference)
+    m = ref.shape[0]
+    fmap = np.arange(m) * ((xa.shape[0] - 1) / (m - 1))
+    return WarpResult("UTW", utw(xa, m), fmap)
+
+
+def _path_to_map(ix, iy, m):
+    """For each reference frame, the mean input frame the path matches to it."""
+    sums = np.bincount(iy, weights=ix, minlength=m)
+    counts = np.bincount(iy, minlength=m)
+    return sums / np.maximum(counts, 1)
+
+
+def _derivative(q):
+    """Keogh & Pazzani (2001) derivative estimate, rows are frames."""
+    d = np.empty_like(q)
+    d[1:-1] = ((q[1:-1] - q[:-2]) + (q[2:] - q[:-2]) / 2) / 2
+    d[0], d[-1] = d[1], d[-2]
+    return d
+
+
+def _dtw_path(a, b, step_pattern="symmetric2"):
+    from dtw import dtw  # dtw-python
+
+    al = dtw(a, b, dist_method="euclidean", step_pattern=step_pattern, keep_internals=False)
+    return np.asarray(al.index1), np.asarray(al.index2), float(al.distance)
+
+
+def dtw_warp(x, reference, weights=None, *, derivative: bool = False, step_pattern: str = "symmetric2") -> WarpResult:
+    """Dynamic time warping (derivative DTW with ``derivative=True``), Euclidean local
+    distance over DOFs scaled by ``sqrt(weights)``; each reference frame shows the mean of
+    the input frames the path matches to it, so several may show the same one."""
+    xa, ref = matching_pair(x, reference)
+    u = np.sqrt(as_weights(weights, ref.shape[1]))
+    a, b = xa * u, ref * u
+    if derivative:
+        a, b = _derivative(a), _derivative(b)
+    ix, iy, dist = _dtw_path(a, b, step_pattern)
+    fmap = _path_to_map(ix, iy, ref.shape[0])
+    return WarpResult("DDTW" if derivative else "DTW", interp_rows(xa, fmap), fmap,
+                      np.column_stack([ix, iy]), {"distance": dist})
+
+
+def _inv_sqrt(c):
+    w, v = linalg.eigh(c)
+    return (v / np.sqrt(np.maximum(w, 1e-12))) @ v.T
+
+
+def _pca(a, energy, max_dims):
+    """Principal components of ``a`` (centred) holding ``energy`` of its variance."""
+    a = a - a.mean(axis=0)
+    _, S, Vt = linalg.svd(a, full_matrices=False)
+    share = np.cumsum(S ** 2) / max((S ** 2).sum(), 1e-300)
+    k = min(int(np.searchsorted(share, energy) + 1), max_dims, len(S))
+    return a @ Vt[:k].T
+
+
+def _ctw_run(X, Y, ix, iy, n_components, energy, max_iter, tol, regularization):
+    """Alternate CCA and DTW from the alignment (ix, iy); return the path, the relative
+    misfit of the last alignment (0 = the canonical projections coincide) and a log."""
+    history, prev_path, b = [], None, 0
+    for it in range(1, max_iter + 1):
+        Xa, Ya = X[ix], Y[iy]
+        cxx, cyy = Xa.T @ Xa / len(ix), Ya.T @ Ya / len(iy)
+        cxx += regularization * np.trace(cxx) / len(cxx) * np.eye(len(cxx))
+        cyy += regularization * np.trace(cyy) / len(cyy) * np.eye(len(cyy))
+        kx, ky = _inv_sqrt(cxx), _inv_sqrt(cyy)
+        U, S, Vt = linalg.svd(kx @ (Xa.T @ Ya / len(ix)) @ ky, full_matrices=False)
+        if n_components is None:
+            energy_share = np.cumsum(S ** 2) / max((S ** 2).sum(), 1e-300)
+            b = int(np.searchsorted(energy_share, energy) + 1)
+        else:
+            b = n_components
+        b = min(b, len(S))
+        # each canonical dimension counts by its canonical correlation: after whitening,
+        # a dimension the current alignment cannot match (low correlation) would weigh as
+        # much as a matched one and pull DTW away from a good start
+        px, py = (X @ (kx @ U[:, :b])) * S[:b], (Y @ (ky @ Vt.T[:, :b])) * S[:b]
+        ix, iy, _ = _dtw_path(px, py)
+        history.append(float(np.sum((px[ix] - py[iy]) ** 2) / len(ix) / max((S[:b] ** 2).sum(), 1e-300)))
+        path = (ix.tobytes(), iy.tobytes())
+        if path == prev_path or (len(history) > 1 and abs(history[-2] - history[-1]) <= tol * max(history[-2], 1e-300)):
+            break
+        prev_path = path
+    return ix, iy, history[-1], {"iterations": it, "history": history, "components": b}
+
+
+def _canonical_fit(X, Y, ix, iy, regularization):
+    """Sum of the canonical correlations of the sequences aligned by (ix, iy)."""
+    Xa, Ya = X[ix] - X[ix].mean(axis=0), Y[iy] - Y[iy].mean(axis=0)
+    cxx, cyy = Xa.T @ Xa / len(ix), Ya.T @ Ya / len(iy)
+    cxx += regularization * np.trace(cxx) / len(cxx) * np.eye(len(cxx))
+    cyy += regularization * np.trace(cyy) / len(cyy) * np.eye(len(cyy))
+    return float(linalg.svdvals(_inv_sqrt(cxx) @ (Xa.T @ Ya / len(ix)) @ _inv_sqrt(cyy)).sum())
+
+
+def ctw_warp(x, reference, weights=None, *, n_components: int | None = None, energy: float = 0.99,
+             pca_energy: float = 0.95, max_pca: int = 12, init: str = "uniform", max_iter: int = 30,
+             tol: float = 1e-6, regularization: float = 1e-3) -> WarpResult:
+    """Canonical time warping: alternate canonical correlation analysis (a linear map of
+    each sequence to a shared space) and DTW in that space until the alignment stops
+    changing (Zhou & De la Torre 2009).
+
+    As in the paper, each sequence is first reduced by PCA (``pca_energy`` of its
+    variance, at most ``max_pca`` dimensions), since CCA on tens of DOFs and a few hundred
+    frames overfits. It starts, as published, from the uniform alignment; CTW has local
+    optima, and on walks with different numbers of steps a start from the DTW path
+    (``init="dtw"``) does better (``benchmarks/warp_quality.py`` shows both). ``"both"``
+    runs the two and keeps the larger sum of canonical correlations (CTW's objective).
+    One choice is ours: canonical dimensions are scaled by their canonical correlations
+    before DTW (see the comment in the loop).
+
+    Parameters
+    ----------
+    n_components : int, optional
+        Canonical dimensions kept; by default enough to hold ``energy`` of the squared
+        canonical correlations.
+    init : {"both", "uniform", "dtw"}
+    max_iter, tol : int, float
+        Stop after ``max_iter`` rounds or when the objective changes by less than ``tol``
+        (relative) or the path repeats.
+    regularization : float
+        Ridge added to the covariances, relative to their trace.
+
+    ``info`` holds ``init``, ``iterations``, the objective ``history`` and ``components``.
+    """
+    from .._checks import check_option
+
+    xa, ref = matching_pair(x, reference)
+    max_iter = check_int("max_iter", max_iter, minimum=1)
+    check_positive("tol", tol)
+    check_option("init", init, ("both", "uniform", "dtw"))
+    if n_components is not None:
+        n_components = check_int("n_components", n_components, minimum=1)
+    u = np.sqrt(as_weights(weights, ref.shape[1]))
+    X, Y = xa * u, ref * u
+    raw_x, raw_y = X, Y
+    X, Y = X[:, X.std(axis=0) > 1e-12], Y[:, Y.std(axis=0) > 1e-12]
+    X, Y = _pca(X, pca_energy, max_pca), _pca(Y, pca_energy, max_pca)
+    starts = []
+    if init in ("both", "uniform"):
+        length = max(len(X), len(Y))
+        starts.append(("uniform", np.round(np.linspace(0, len(X) - 1, length)).astype(int),
+                       np.round(np.linspace(0, len(Y) - 1, length)).astype(int)))
+    if init in ("both", "dtw"):
+        scale = np.maximum(raw_y.std(axis=0), 1e-12)  # the DTW start runs on the shared DOFs
+        ix0, iy0, _ = _dtw_path((raw_x - raw_x.mean(axis=0)) / scale, (raw_y - raw_y.mean(axis=0)) / scale)
+        starts.append(("dtw", ix0, iy0))
+    best = None
+    for name, ix0, iy0 in starts:
+        ix, iy, misfit, info = _ctw_run(X, Y, ix0, iy0, n_components, energy, max_iter, tol, regularization)
+        fit = _canonical_fit(X, Y, ix, iy, regularization)  # CTW's objective, same for every run
+        if best is None or fit > best[2]:
+            best = (ix, iy, fit, dict(info, init=name, canonical_fit=fit))
+    ix, iy, _, info = best
+    fmap = _path_to_map(ix, iy, ref.shape[0])
+    return WarpResult("CTW", interp_rows(xa, fmap), fmap, np.column_stack([ix, iy]), info)

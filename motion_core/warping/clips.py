@@ -1,0 +1,53 @@
+"""CoTW on motion clips: angles unwrapped, weights from semantic joints, a clip out."""
+from __future__ import annotations
+
+import numpy as np
+
+from ..errors import ParameterError
+from ..preparation import unwrap_angles
+
+
+def cotw_clip(clip, reference, segment_length: int | None = None, slack: int | None = None, *,
+              weights="full", v: float = 0.0, progress: bool = False):
+    """Warp ``clip`` onto ``reference`` (both :class:`~motion_core.clip.MotionClip`).
+
+    Parameters
+    ----------
+    segment_length, slack : int, optional
+        CoTW's ``lambda`` and ``delta``; both omitted means search them (Eq. 4.8).
+    weights : {"full", "legs", "arms"} or array_like
+        A Table 4.2 preset or one weight per DOF.
+    v : float
+        Distortion weight of the parameter search.
+
+    Returns
+    -------
+    warped : MotionClip
+        The input's skeleton, the reference's frame count and frame rate.
+    result : CoTWResult
+    """
+    from .cotw import cotw
+    from .search import choose_parameters
+    from .weights import weight_preset
+
+    if list(clip.dof_names) != list(reference.dof_names):
+        mine, theirs = clip.dof_names, reference.dof_names
+        if len(mine) != len(theirs):
+            raise ParameterError(f"clip has {len(mine)} DOFs, reference {len(theirs)}: they need the same skeleton")
+        k = next(i for i, (a, b) in enumerate(zip(mine, theirs)) if a != b)
+        raise ParameterError(f"clip and reference DOFs differ at column {k}: {mine[k]!r} vs {theirs[k]!r}")
+    u = weight_preset(clip.skeleton, weights) if isinstance(weights, str) else np.asarray(weights, float)
+    x = unwrap_angles(clip).values
+    r = unwrap_angles(reference).values
+    if (segment_length is None) != (slack is None):
+        raise ParameterError("give both segment_length and slack, or neither to search them")
+    if segment_length is None:
+        search = choose_parameters(x, r, u, v, progress=progress, dof_names=clip.dof_names)
+        result = search.result
+    else:
+        result = cotw(x, r, segment_length, slack, u, dof_names=clip.dof_names)
+    meta = dict(clip.metadata, warped_to=reference.name, cotw={
+        "segment_length": result.segment_length, "slack": result.slack,
+        "boundaries": result.boundaries.tolist(), "score": result.score})
+    warped = clip.with_values(result.warped, fps=reference.fps, name=f"{clip.name}_cotw", metadata=meta)
+    return warped, result

@@ -1,0 +1,48 @@
+"""Figures of a warp: reference, length-matched input and output of the main DOFs, with
+the segment boundaries (like Etemad 2014, Figs. 4.8-4.9)."""
+from __future__ import annotations
+
+import numpy as np
+
+
+def main_dofs(reference, weights, count: int = 4) -> list[int]:
+    """The ``count`` DOFs with the largest weighted variance in the reference."""
+    from ..preparation import unwrap_angles
+
+    values = unwrap_angles(reference).values
+    score = values.var(axis=0) * weights
+    return [int(i) for i in np.argsort(score)[::-1][:count] if score[i] > 0]
+
+
+def plot_warp(clip, reference, warped, result, path, *, weights="full", count: int = 4):
+    """Save a figure with one panel per main DOF."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from ..preparation import unwrap_angles
+    from ._utw import utw
+    from .weights import weight_preset
+
+    u = weight_preset(clip.skeleton, weights) if isinstance(weights, str) else np.asarray(weights, float)
+    dofs = main_dofs(reference, u, count)
+    ref = unwrap_angles(reference).values
+    x_lm = utw(unwrap_angles(clip).values, reference.n_frames)
+    fig, axes = plt.subplots(len(dofs), 1, figsize=(10, 2.2 * len(dofs)), sharex=True, constrained_layout=True)
+    axes = np.atleast_1d(axes)
+    t = np.arange(reference.n_frames)
+    for ax, d in zip(axes, dofs):
+        ax.plot(t, ref[:, d], color="black", lw=1.6, label="reference")
+        ax.plot(t, x_lm[:, d], color="tab:blue", lw=1.0, ls="--", label="input (length-matched)")
+        ax.plot(t, warped.values[:, d], color="tab:red", lw=1.2, label="CoTW output")
+        for b in result.boundaries:
+            ax.axvline(b, color="0.6", lw=0.6)
+        ax.set_ylabel(clip.dof_names[d], fontsize=8)
+    axes[0].legend(fontsize=8, loc="upper right")
+    axes[0].set_title(f"CoTW {clip.name} -> {reference.name}, lambda {result.segment_length}, "
+                      f"delta {result.slack} (grey: segment boundaries)", fontsize=9)
+    axes[-1].set_xlabel("reference frame")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path

@@ -1,0 +1,42 @@
+"""``affectlab warp INPUT REFERENCE -o OUT.bvh [--segment N --slack N | --auto]``: CoTW."""
+
+
+def add_parser(sub):
+    p = sub.add_parser("warp", help="align a clip to a reference by correlation-optimized time warping")
+    p.add_argument("input", help="the clip to warp (.bvh or .amc)")
+    p.add_argument("reference", help="the clip to align to (same skeleton)")
+    p.add_argument("-o", "--output", required=True, help="the warped .bvh to write")
+    p.add_argument("--segment", type=int, help="segment length lambda, frames")
+    p.add_argument("--slack", type=int, help="slack delta, frames (at most segment - 4)")
+    p.add_argument("--auto", action="store_true", help="search lambda and delta (Etemad 2014, Eq. 4.8)")
+    p.add_argument("--distortion-weight", type=float, default=0.0, metavar="V",
+                   help="weight v of the distortion in the search; default 0")
+    p.add_argument("--weights", default="full", choices=("full", "legs", "arms"),
+                   help="DOF weights of Table 4.2; default full")
+    p.add_argument("--plot", metavar="FILE.png", help="draw reference, input and output of the main DOFs")
+    p.set_defaults(run=run)
+
+
+def run(args):
+    from motion_core.bvh import write_bvh
+    from motion_core.errors import ParameterError
+    from motion_core.io import load_motion
+    from motion_core.warping.plots import plot_warp
+
+    if args.auto and (args.segment is not None or args.slack is not None):
+        raise ParameterError("give either --auto or --segment and --slack, not both")
+    if not args.auto and (args.segment is None or args.slack is None):
+        raise ParameterError("give --segment and --slack, or --auto to search them")
+    if not args.output.lower().endswith(".bvh"):
+        raise ParameterError(f"output must be a .bvh file; got {args.output!r}")
+    clip = load_motion(args.input)
+    reference = load_motion(args.reference)
+    warped, result = clip.cotw(reference, args.segment, args.slack, weights=args.weights,
+                               v=args.distortion_weight, progress=args.auto)
+    write_bvh(warped, args.output)
+    print(f"wrote {args.output}: {warped.n_frames} frames (lambda {result.segment_length}, delta {result.slack}, "
+          f"{len(result.eta)} segments, score {result.score:.3f})")
+    if args.plot:
+        plot_warp(clip, reference, warped, result, args.plot, weights=args.weights)
+        print(f"wrote {args.plot}")
+    return 0
