@@ -9,13 +9,12 @@ The clip is a Bandai walk from ../shared/data tiled to the length asked (22 join
 from __future__ import annotations
 
 import argparse
-import statistics
 import sys
 import tempfile
-import time
 from pathlib import Path
 
 import numpy as np
+from _timing import median_seconds
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
@@ -23,15 +22,6 @@ sys.path.insert(0, str(ROOT))
 from motion_core import generate_walk, read_bvh, write_bvh  # noqa: E402
 
 BANDAI = ROOT.parent / "shared" / "data" / "bandai" / "dataset-1" / "dataset-1_walk_normal_001.bvh"
-
-
-def median_time(fn, repeats):
-    times = []
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return statistics.median(times)
 
 
 def main():
@@ -51,8 +41,8 @@ def main():
     print(f"clip: {source} tiled to {clip.n_frames} frames, {clip.skeleton.n_joints} joints, "
           f"{clip.n_dofs} channels ({tmp.stat().st_size / 1e6:.1f} MB)")
 
-    t_load = median_time(lambda: read_bvh(tmp), args.repeats)
-    t_fk = median_time(lambda: clip.positions(), args.repeats)
+    t_load = median_seconds(lambda: read_bvh(tmp), args.repeats)
+    t_fk = median_seconds(lambda: clip.positions(), args.repeats)
     print(f"affectlab  load {clip.n_frames / t_load:12,.0f} frames/s   ({t_load * 1e3:8.1f} ms)")
     print(f"affectlab  FK   {clip.n_frames / t_fk:12,.0f} frames/s   ({t_fk * 1e3:8.1f} ms)")
     try:
@@ -60,7 +50,7 @@ def main():
     except ImportError:
         print("bvhio not installed: no baseline (pip install bvhio)")
         return
-    t_load_b = median_time(lambda: bvhio.readAsBvh(str(tmp)), max(1, args.repeats // 2))
+    t_load_b = median_seconds(lambda: bvhio.readAsBvh(str(tmp)), max(1, args.repeats // 2))
     root = bvhio.readAsHierarchy(str(tmp))
     layout = root.layout()
     n = min(args.bvhio_fk_frames, clip.n_frames)
@@ -70,7 +60,7 @@ def main():
             root.loadPose(f)
             [j.PositionWorld for j, _, _ in layout]
 
-    t_fk_b = median_time(bvhio_fk, max(1, args.repeats // 2)) * clip.n_frames / n
+    t_fk_b = median_seconds(bvhio_fk, max(1, args.repeats // 2)) * clip.n_frames / n
     print(f"bvhio      load {clip.n_frames / t_load_b:12,.0f} frames/s   ({t_load_b * 1e3:8.1f} ms)")
     print(f"bvhio      FK   {clip.n_frames / t_fk_b:12,.0f} frames/s   ({t_fk_b * 1e3:8.1f} ms, "
           f"timed on {n} frames)")

@@ -14,6 +14,7 @@ import statistics
 import time
 
 import numpy as np
+from _timing import median_seconds
 from _walk_pairs import length_pairs
 
 from motion_core.warping import choose_parameters, cotw, ctw_warp, dtw_warp, utw
@@ -23,12 +24,7 @@ THESIS_S = {"utw": 0.02, "dtw": 0.08, "ctw": 1.25, "cotw": 10.01}
 
 
 def median_ms(fn, repeats):
-    times = []
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return 1e3 * statistics.median(times)
+    return 1e3 * median_seconds(fn, repeats)
 
 
 def main():

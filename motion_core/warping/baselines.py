@@ -99,12 +99,7 @@ def _ctw_run(X, Y, ix, iy, n_components, energy, max_iter, tol, regularization):
     misfit of the last alignment (0 = the canonical projections coincide) and a log."""
     history, prev_path, b = [], None, 0
     for it in range(1, max_iter + 1):
-        Xa, Ya = X[ix], Y[iy]
-        cxx, cyy = Xa.T @ Xa / len(ix), Ya.T @ Ya / len(iy)
-        cxx += regularization * np.trace(cxx) / len(cxx) * np.eye(len(cxx))
-        cyy += regularization * np.trace(cyy) / len(cyy) * np.eye(len(cyy))
-        kx, ky = _inv_sqrt(cxx), _inv_sqrt(cyy)
-        U, S, Vt = linalg.svd(kx @ (Xa.T @ Ya / len(ix)) @ ky, full_matrices=False)
+        kx, ky, U, S, Vt = _cca(X[ix], Y[iy], regularization)
         if n_components is None:
             energy_share = np.cumsum(S ** 2) / max((S ** 2).sum(), 1e-300)
             b = int(np.searchsorted(energy_share, energy) + 1)
@@ -124,13 +119,19 @@ def _ctw_run(X, Y, ix, iy, n_components, energy, max_iter, tol, regularization):
     return ix, iy, history[-1], {"iterations": it, "history": history, "components": b}
 
 
-def _canonical_fit(X, Y, ix, iy, regularization):
-    """Sum of the canonical correlations of the sequences aligned by (ix, iy)."""
-    Xa, Ya = X[ix] - X[ix].mean(axis=0), Y[iy] - Y[iy].mean(axis=0)
-    cxx, cyy = Xa.T @ Xa / len(ix), Ya.T @ Ya / len(iy)
+def _cca(Xa, Ya, regularization):
+    """Whitening maps and the SVD of the whitened cross-covariance of aligned samples."""
+    cxx, cyy = Xa.T @ Xa / len(Xa), Ya.T @ Ya / len(Ya)
     cxx += regularization * np.trace(cxx) / len(cxx) * np.eye(len(cxx))
     cyy += regularization * np.trace(cyy) / len(cyy) * np.eye(len(cyy))
-    return float(linalg.svdvals(_inv_sqrt(cxx) @ (Xa.T @ Ya / len(ix)) @ _inv_sqrt(cyy)).sum())
+    kx, ky = _inv_sqrt(cxx), _inv_sqrt(cyy)
+    U, S, Vt = linalg.svd(kx @ (Xa.T @ Ya / len(Xa)) @ ky, full_matrices=False)
+    return kx, ky, U, S, Vt
+
+
+def _canonical_fit(X, Y, ix, iy, regularization):
+    """Sum of the canonical correlations of the sequences aligned by (ix, iy)."""
+    return float(_cca(X[ix] - X[ix].mean(axis=0), Y[iy] - Y[iy].mean(axis=0), regularization)[3].sum())
 
 
 def ctw_warp(x, reference, weights=None, *, n_components: int | None = None, energy: float = 0.99,
