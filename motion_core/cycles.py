@@ -11,8 +11,10 @@ Automatic segmentation works on positions, so it is the same for every skeleton 
   body's facing direction; its maxima (leg furthest forward) fall near heel strike.
 * ``"foot"``: the height of one ankle; its maxima fall in mid-swing.
 
-The period comes from the signal's autocorrelation, events from ``scipy.signal.find_peaks``,
-and each cycle's end is moved by a few frames to where the pose best matches its start.
+The period comes from the signal's autocorrelation, events from ``scipy.signal.find_peaks``;
+every cycle starts at the same phase after its event (so cycles of different clips
+correspond), and its closing frame is moved by a few frames to where the pose best
+matches its start.
 """
 from __future__ import annotations
 
@@ -152,7 +154,7 @@ def estimate_period(sig: np.ndarray, fps: float, *, min_period: float = 0.6,
 
 def segment_cycles(clip: MotionClip, *, method: str = "auto", side: str = "left",
                    min_period: float = 0.6, max_period: float = 2.0, refine: float = 0.1,
-                   duration_tolerance: float = 0.2, closure_tolerance: float = 0.05,
+                   duration_tolerance: float = 0.2, closure_tolerance: float = 0.05, phase: float = 0.0,
                    jmap: JointMap | None = None, accepted_only: bool = False) -> list[GaitCycle]:
     """Find gait cycles automatically.
 
@@ -172,6 +174,11 @@ def segment_cycles(clip: MotionClip, *, method: str = "auto", side: str = "left"
         not accepted (the first and last, transitional cycles of a take usually).
     closure_tolerance : float
         A cycle whose ``closure_relative`` exceeds this is not accepted.
+    phase : float
+        Where cycles start, as a fraction of the period after the event (0 to 1). The
+        same for every cycle and clip, so cycles correspond and can be averaged; on the
+        Bandai walks every phase closes about equally well (median 1.3-1.7% of body
+        height), and 0 (the hip-flexion peak, near heel strike) is as good as any.
     accepted_only : bool
         Return only accepted cycles.
 
@@ -180,6 +187,9 @@ def segment_cycles(clip: MotionClip, *, method: str = "auto", side: str = "left"
     list of GaitCycle, in time order.
     """
     check_option("method", method, ("auto", "hip", "foot"))
+    phase = check_positive("phase", phase, allow_zero=True)
+    if phase >= 1:
+        raise SegmentationError(f"phase is a fraction of the cycle, 0 <= phase < 1; got {phase:g}")
     check_positive("min_period", min_period)
     check_positive("max_period", max_period)
     if max_period <= min_period:
@@ -199,17 +209,10 @@ def segment_cycles(clip: MotionClip, *, method: str = "auto", side: str = "left"
     rel = _root_relative(clip, jmap)
     height = max(body_height(rel, clip.up_axis), 1e-12)
     reach = int(round(refine * period_frames))
-    # The signal's peaks fix the period and phase, but at a peak of hip flexion the
-    # swinging foot is fast and one frame moves it by centimetres. All starts therefore
-    # move by one common phase offset, the one with the smallest median closure error.
-    best_raw, best_median = None, np.inf
-    for offset in range(0, max(1, int(round(period_frames)))):
-        raw = _refined_cycles(rel, events + offset, reach)
-        if raw:
-            med = float(np.median([err for _, _, err in raw]))
-            if med < best_median - 1e-12:
-                best_raw, best_median = raw, med
-    raw = best_raw
+    # Every cycle starts at the same gait phase (the event plus `phase` of a period), so
+    # cycles of different clips correspond frame by frame and can be averaged; the closing
+    # frame alone is refined to where the pose matches the start best.
+    raw = _refined_cycles(rel, events + int(round(phase * period_frames)), reach)
     if not raw:
         raise SegmentationError(f"clip {clip.name!r}: no complete cycle fits in {clip.n_frames} frames")
     median = float(np.median([b - s for s, b, _ in raw]))

@@ -28,7 +28,8 @@ the magnitudes are our own choices, set to be clearly visible:
   Johnson & Tassinary 2005, Psychol. Sci. 16:890-897).
 
 Actors differ in height, proportions and habits (cadence, arm swing, head carriage,
-toe-out, a small left-right asymmetry); each trial varies its parameters a little. All
+toe-out, a small left-right asymmetry); each trial varies its parameters a little and
+the timing within the cycle (a monotone warp of the gait phase), as real trials do. All
 randomness comes from ``numpy.random.default_rng`` seeded by (actor, style, trial).
 """
 from __future__ import annotations
@@ -238,7 +239,11 @@ def generate_walk(style: str = "neutral", *, actor_index: int = 1, trial: int = 
     n = n_walk + 2 * n_idle
     t = np.arange(n) / fps
     tw = np.clip(t - n_idle / fps, 0.0, n_walk / fps)
-    phase = (tw / period) % 1.0
+    # within-cycle timing differs between trials (real walkers vary their stance and swing
+    # proportions): a monotone warp of the gait phase, a different one per trial
+    timing = float(np.clip(0.5 * variation * rng.standard_normal(), -0.6, 0.6))
+    u_raw = tw / period
+    phase = (u_raw + timing / (2 * np.pi) * np.sin(2 * np.pi * u_raw)) % 1.0
     # amplitude envelope: 0 while standing, ramps over the first and last cycle
     u = tw / period
     env = np.clip(np.minimum(u, total_cycles - u), 0.0, 1.0)

@@ -1,9 +1,10 @@
 """The demo job: what ``make demo`` runs on the embedded default data.
 
 Today it generates SYNTHETIC walks (every style, several actors and trials), trims the
-standing frames, segments gait cycles, writes each cycle as BVH, and summarises cycles
-per style in a table and a figure. Later issues add stimuli, a simulated session and the
-analysis to the same job.
+standing frames, makes them treadmill walks, segments gait cycles, writes each cycle as
+BVH, aligns each style's cycles with CoTW to the reference the similarity index picks
+(Etemad 2014, ch. 4) and writes their average, and summarises it all in tables and
+figures. Later issues add stimuli, a simulated session and the analysis to the same job.
 """
 from __future__ import annotations
 
@@ -18,22 +19,25 @@ def run_demo(output, *, actors: int = 3, trials: int = 2, cycles: int = 6, progr
     """Run the demo into ``output``; return a summary dict (also written as summary.json)."""
     from tqdm import tqdm
 
-    from motion_core import STYLES, generate_walk, segment_cycles, trim_idle, write_walk
+    from motion_core import STYLES, generate_walk, remove_global_displacement, segment_cycles, trim_idle, write_walk
     from motion_core._checks import check_int
-    from motion_core.cycles import write_cycles
+    from motion_core.cycles import extract_cycle, write_cycles
 
     actors = check_int("actors", actors, minimum=1, maximum=50)
     trials = check_int("trials", trials, minimum=1, maximum=50)
     out = Path(output)
     (out / "walks").mkdir(parents=True, exist_ok=True)
     rows = []
+    cycle_clips = {style: [] for style in STYLES}
     jobs = [(s, a, t) for s in STYLES for a in range(1, actors + 1) for t in range(1, trials + 1)]
     example = None
     for style, a, t in tqdm(jobs, desc="synthetic walks", unit="walk", disable=not progress):
         walk = generate_walk(style, actor_index=a, trial=t, cycles=cycles)
         write_walk(walk, out / "walks" / f"{walk.name}.bvh")
         walking, (start, stop) = trim_idle(walk, return_range=True)
+        walking = remove_global_displacement(walking)
         found = segment_cycles(walking)
+        cycle_clips[style] += [extract_cycle(walking, c) for c in found if c.accepted]
         write_cycles(walking, found, out / "cycles" / walk.name)
         if example is None and style == "neutral":
             example = (walking, found)
@@ -55,23 +59,80 @@ def run_demo(output, *, actors: int = 3, trials: int = 2, cycles: int = 6, progr
             "median_true_period_s": float(np.median([r["true_period_s"] for r in acc])) if acc else None,
             "median_closure_percent": float(np.median([r["closure_percent_height"] for r in acc])) if acc else None,
         }
+    alignment = _align_styles(cycle_clips, out / "averages", progress)
+    for style, a in alignment.items():
+        per_style[style].update(a)
     summary = {"output": str(out.resolve()), "synthetic": True, "walks": len(jobs),
                "accepted_cycles": sum(r["accepted"] for r in rows), "per_style": per_style}
     (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n", encoding="utf-8")
     _write_markdown(out / "summary.md", summary)
     _plot(out / "cycles.png", rows, example)
+    _plot_alignment(out / "alignment.png", per_style)
     return summary
+
+
+def _align_styles(cycle_clips, folder, progress):
+    """CoTW-align each style's cycles to the similarity-index reference and average them."""
+    from tqdm import tqdm
+
+    from motion_core import write_walk
+    from motion_core.preparation import unwrap_angles
+    from motion_core.warping import align_all, select_reference, utw, weight_preset, weighted_correlation
+
+    folder.mkdir(parents=True, exist_ok=True)
+    out = {}
+    for style, clips in tqdm(cycle_clips.items(), desc="CoTW alignment", unit="style", disable=not progress):
+        if len(clips) < 2:
+            continue
+        u = weight_preset(clips[0].skeleton, "full")
+        arrays = [unwrap_angles(c).values for c in clips]
+        choice = select_reference(arrays, u)
+        m = choice.reference.shape[0]
+        lam = max(5, m // 4)            # four segments per cycle: about one per half step
+        aligned = align_all(arrays, lam, max(0, lam - 4), u, reference=choice.index)
+        before = [weighted_correlation(utw(a, m), choice.reference, u) for a in arrays]
+        after = [weighted_correlation(w, choice.reference, u) for w in aligned.warped]
+        ref_clip = clips[choice.index]
+        average = ref_clip.with_values(aligned.mean(), name=f"synthetic_average_{style}",
+                                       metadata=dict(ref_clip.metadata, averaged_cycles=len(clips)))
+        write_walk(average, folder / f"{average.name}.bvh")
+        out[style] = {"reference_cycle": ref_clip.name, "segment_length": lam, "slack": max(0, lam - 4),
+                      "correlation_utw": float(np.mean(before)), "correlation_cotw": float(np.mean(after))}
+    return out
+
+
+def _plot_alignment(path, per_style):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    styles = [s for s, v in per_style.items() if "correlation_cotw" in v]
+    x = np.arange(len(styles))
+    fig, ax = plt.subplots(figsize=(8, 3.6), constrained_layout=True)
+    ax.bar(x - 0.2, [per_style[s]["correlation_utw"] for s in styles], 0.4, label="UTW (length-matched)", color="0.6")
+    ax.bar(x + 0.2, [per_style[s]["correlation_cotw"] for s in styles], 0.4, label="CoTW", color="tab:red")
+    ax.set_xticks(x, styles, rotation=20)
+    ax.set(ylabel="mean correlation with the reference cycle", ylim=(0, 1),
+           title="Cycles of each style aligned to their reference (SYNTHETIC walker)")
+    ax.legend(loc="lower right")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
 
 
 def _write_markdown(path, summary):
     lines = ["# affectlab demo: SYNTHETIC walks (procedural walker, not motion capture)", "",
              f"{summary['walks']} walks, {summary['accepted_cycles']} accepted gait cycles.", "",
-             "| style | cycles | accepted | median duration (s) | true period (s) | median closure (% height) |",
-             "|---|---|---|---|---|---|"]
+             "| style | cycles | accepted | median duration (s) | true period (s) | median closure (% height) "
+             "| correlation UTW | correlation CoTW |",
+             "|---|---|---|---|---|---|---|---|"]
     for style, s in summary["per_style"].items():
         fmt = (lambda v: "-" if v is None else f"{v:.3f}")
         lines.append(f"| {style} | {s['cycles']} | {s['accepted']} | {fmt(s['median_duration_s'])} | "
-                     f"{fmt(s['median_true_period_s'])} | {fmt(s['median_closure_percent'])} |")
+                     f"{fmt(s['median_true_period_s'])} | {fmt(s['median_closure_percent'])} | "
+                     f"{fmt(s.get('correlation_utw'))} | {fmt(s.get('correlation_cotw'))} |")
+    lines += ["", "Averages of the CoTW-aligned cycles: `averages/` (BVH, SYNTHETIC). Figures: `cycles.png`, "
+              "`alignment.png`."]
     path.write_text("\n".join(lines) + "\n", encoding="utf-8")
 
 

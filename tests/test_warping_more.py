@@ -164,8 +164,10 @@ def test_cli_warp_writes_clip_and_plot(tmp_path):
     proc = run_cli("warp", a, b, "-o", out, "--segment", "15", "--slack", "10", "--weights", "legs", "--plot", png)
     assert proc.returncode == 0, proc.stderr
     assert read_bvh(out).n_frames == read_bvh(b).n_frames and png.stat().st_size > 20_000
-    proc = run_cli("warp", a, b, "-o", out, "--auto")
+    search_png = tmp_path / "search.png"
+    proc = run_cli("warp", a, b, "-o", out, "--auto", "--search-plot", search_png)
     assert proc.returncode == 0, proc.stderr
+    assert search_png.stat().st_size > 20_000
     proc = run_cli("warp", a, b, "-o", out, "--segment", "15")
     assert proc.returncode == 2 and "give --segment and --slack, or --auto" in proc.stderr
     proc = run_cli("warp", a, b, "-o", out, "--segment", "15", "--slack", "14")

@@ -27,7 +27,31 @@ def cotw_clip(clip, reference, segment_length: int | None = None, slack: int | N
     result : CoTWResult
     """
     from .cotw import cotw
+
+    x, r, u = _prepare(clip, reference, weights)
+    if (segment_length is None) != (slack is None):
+        raise ParameterError("give both segment_length and slack, or neither to search them")
+    if segment_length is None:
+        result = search_clip(clip, reference, weights=weights, v=v, progress=progress).result
+    else:
+        result = cotw(x, r, segment_length, slack, u, dof_names=clip.dof_names)
+    meta = dict(clip.metadata, warped_to=reference.name, cotw={
+        "segment_length": result.segment_length, "slack": result.slack,
+        "boundaries": result.boundaries.tolist(), "score": result.score})
+    warped = clip.with_values(result.warped, fps=reference.fps, name=f"{clip.name}_cotw", metadata=meta)
+    return warped, result
+
+
+def search_clip(clip, reference, *, weights="full", v: float = 0.0, progress: bool = False):
+    """The (lambda, delta) search of Eq. 4.8 on two clips; see :func:`choose_parameters`."""
     from .search import choose_parameters
+
+    x, r, u = _prepare(clip, reference, weights)
+    return choose_parameters(x, r, u, v, progress=progress, dof_names=clip.dof_names)
+
+
+def _prepare(clip, reference, weights):
+    """Unwrapped values of both clips and the DOF weights, after checking the skeletons."""
     from .weights import weight_preset
 
     if list(clip.dof_names) != list(reference.dof_names):
@@ -37,17 +61,4 @@ def cotw_clip(clip, reference, segment_length: int | None = None, slack: int | N
         k = next(i for i, (a, b) in enumerate(zip(mine, theirs)) if a != b)
         raise ParameterError(f"clip and reference DOFs differ at column {k}: {mine[k]!r} vs {theirs[k]!r}")
     u = weight_preset(clip.skeleton, weights) if isinstance(weights, str) else np.asarray(weights, float)
-    x = unwrap_angles(clip).values
-    r = unwrap_angles(reference).values
-    if (segment_length is None) != (slack is None):
-        raise ParameterError("give both segment_length and slack, or neither to search them")
-    if segment_length is None:
-        search = choose_parameters(x, r, u, v, progress=progress, dof_names=clip.dof_names)
-        result = search.result
-    else:
-        result = cotw(x, r, segment_length, slack, u, dof_names=clip.dof_names)
-    meta = dict(clip.metadata, warped_to=reference.name, cotw={
-        "segment_length": result.segment_length, "slack": result.slack,
-        "boundaries": result.boundaries.tolist(), "score": result.score})
-    warped = clip.with_values(result.warped, fps=reference.fps, name=f"{clip.name}_cotw", metadata=meta)
-    return warped, result
+    return unwrap_angles(clip).values, unwrap_angles(reference).values, u

@@ -46,3 +46,28 @@ def plot_warp(clip, reference, warped, result, path, *, weights="full", count: i
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path
+
+
+def plot_search(search, path):
+    """The rho, h and rho - v|h| matrices over (lambda, delta), like Etemad (2014)
+    Figs. 4.10 and 4.12; the chosen pair is marked."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    panels = (("rho (correlation)", search.rho, "viridis"), ("h (distortion)", search.h, "magma"),
+              (f"rho - {search.v:g}|h|", search.objective, "viridis"))
+    fig, axes = plt.subplots(1, 3, figsize=(13, 3.8), constrained_layout=True)
+    for ax, (title, data, cmap) in zip(axes, panels):
+        im = ax.imshow(np.ma.masked_invalid(data), origin="lower", aspect="auto", cmap=cmap)
+        ax.set_xticks(range(len(search.slacks)), search.slacks, fontsize=7)
+        ax.set_yticks(range(len(search.segment_lengths)), search.segment_lengths, fontsize=7)
+        ax.set(xlabel="slack delta", ylabel="segment length lambda", title=title)
+        i = list(search.segment_lengths).index(search.segment_length)
+        j = list(search.slacks).index(search.slack)
+        ax.plot(j, i, marker="o", mfc="none", mec="red", ms=10, mew=2)
+        fig.colorbar(im, ax=ax, shrink=0.85)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path

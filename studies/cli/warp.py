@@ -14,6 +14,8 @@ def add_parser(sub):
     p.add_argument("--weights", default="full", choices=("full", "legs", "arms"),
                    help="DOF weights of Table 4.2; default full")
     p.add_argument("--plot", metavar="FILE.png", help="draw reference, input and output of the main DOFs")
+    p.add_argument("--search-plot", metavar="FILE.png",
+                   help="with --auto: draw the rho, h and rho - v|h| matrices of the search")
     p.set_defaults(run=run)
 
 
@@ -21,7 +23,8 @@ def run(args):
     from motion_core.bvh import write_bvh
     from motion_core.errors import ParameterError
     from motion_core.io import load_motion
-    from motion_core.warping.plots import plot_warp
+    from motion_core.warping.clips import search_clip
+    from motion_core.warping.plots import plot_search, plot_warp
 
     if args.auto and (args.segment is not None or args.slack is not None):
         raise ParameterError("give either --auto or --segment and --slack, not both")
@@ -29,10 +32,18 @@ def run(args):
         raise ParameterError("give --segment and --slack, or --auto to search them")
     if not args.output.lower().endswith(".bvh"):
         raise ParameterError(f"output must be a .bvh file; got {args.output!r}")
+    if args.search_plot and not args.auto:
+        raise ParameterError("--search-plot needs --auto")
     clip = load_motion(args.input)
     reference = load_motion(args.reference)
-    warped, result = clip.cotw(reference, args.segment, args.slack, weights=args.weights,
-                               v=args.distortion_weight, progress=args.auto)
+    if args.auto:
+        search = search_clip(clip, reference, weights=args.weights, v=args.distortion_weight, progress=True)
+        warped, result = clip.cotw(reference, search.segment_length, search.slack, weights=args.weights)
+        if args.search_plot:
+            plot_search(search, args.search_plot)
+            print(f"wrote {args.search_plot}")
+    else:
+        warped, result = clip.cotw(reference, args.segment, args.slack, weights=args.weights)
     write_bvh(warped, args.output)
     print(f"wrote {args.output}: {warped.n_frames} frames (lambda {result.segment_length}, delta {result.slack}, "
           f"{len(result.eta)} segments, score {result.score:.3f})")
