@@ -7,9 +7,9 @@ from __future__ import annotations
 import argparse
 import sys
 
-from . import convert, cycles, demo, info, walker, warp
+from . import convert, cycles, demo, info, stimuli, walker, warp
 
-SUBCOMMANDS = (info, convert, walker, cycles, warp, demo)
+SUBCOMMANDS = (info, convert, walker, cycles, warp, stimuli, demo)
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -1,0 +1,141 @@
+"""Writing stimuli: MP4 (H.264 through imageio-ffmpeg, at the exact frame rate), GIF,
+PNG frames; a contact sheet of key frames (like Etemad 2014, Fig. 5.4) and a trajectory
+plot of chosen markers over a cycle (like Fig. 5.3)."""
+from __future__ import annotations
+
+import hashlib
+from fractions import Fraction
+from pathlib import Path
+
+import numpy as np
+
+from motion_core._checks import check_int, check_positive
+from motion_core.errors import ParameterError
+
+
+def sha256(path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def write_mp4(frames: np.ndarray, path, fps: float, *, crf: int = 18) -> Path:
+    """H.264 (yuv420p) MP4 at exactly ``fps`` (passed to ffmpeg as a fraction).
+
+    Width and height must be even (yuv420p). ``crf`` is x264's quality, 0-51.
+    """
+    import imageio_ffmpeg
+
+    fps = check_positive("fps", fps)
+    crf = check_int("crf", crf, minimum=0, maximum=51)
+    n, h, w, _ = frames.shape
+    if w % 2 or h % 2:
+        raise ParameterError(f"MP4 (H.264, yuv420p) needs an even width and height; got {w}x{h}")
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    rate = Fraction(fps).limit_denominator(1001)
+    writer = imageio_ffmpeg.write_frames(str(path), (w, h), fps=float(rate), codec="libx264",
+                                         pix_fmt_in="rgb24", pix_fmt_out="yuv420p", macro_block_size=2,
+                                         quality=None, ffmpeg_log_level="error",
+                                         output_params=["-crf", str(crf), "-r", f"{rate.numerator}/{rate.denominator}"])
+    writer.send(None)
+    for frame in frames:
+        writer.send(np.ascontiguousarray(frame))
+    writer.close()
+    return path
+
+
+def read_video_info(path) -> dict:
+    """Frame count, size and frame rate of a video, by decoding it (imageio-ffmpeg)."""
+    import imageio_ffmpeg
+
+    gen = imageio_ffmpeg.read_frames(str(path))
+    meta = next(gen)
+    count = sum(1 for _ in gen)
+    return {"frames": count, "size": tuple(meta["size"]), "fps": float(meta["fps"])}
+
+
+def write_gif(frames: np.ndarray, path, fps: float) -> Path:
+    """Animated GIF, looping forever. GIF stores delays in 10 ms steps, so the frame rate
+    is the nearest those allow (say 30 fps plays at 1000/30 ms rounded to 30 ms)."""
+    from PIL import Image
+
+    fps = check_positive("fps", fps)
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    images = [Image.fromarray(f) for f in frames]
+    images[0].save(path, save_all=True, append_images=images[1:], duration=int(round(1000 / fps)), loop=0,
+                   optimize=False, disposal=1)
+    return path
+
+
+def write_pngs(frames: np.ndarray, folder, prefix: str = "frame") -> list[Path]:
+    """One PNG per frame, ``prefix_00000.png`` ...; deterministic (fixed zlib level)."""
+    from PIL import Image
+
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    paths = []
+    for k, frame in enumerate(frames):
+        p = folder / f"{prefix}_{k:05d}.png"
+        Image.fromarray(frame).save(p, format="PNG", optimize=False, compress_level=6)
+        paths.append(p)
+    return paths
+
+
+def contact_sheet(rows, path, *, n_frames: int = 6, titles=None) -> Path:
+    """Key frames side by side, one row per stimulus (like Fig. 5.4).
+
+    ``rows`` is a list of frame arrays (n_frames, h, w, 3).
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    n_frames = check_int("n_frames", n_frames, minimum=1)
+    fig, axes = plt.subplots(len(rows), n_frames, figsize=(1.8 * n_frames, 1.6 * len(rows)), squeeze=False)
+    for r, frames in enumerate(rows):
+        picks = np.linspace(0, len(frames) - 1, n_frames).round().astype(int)
+        for c, k in enumerate(picks):
+            ax = axes[r, c]
+            ax.imshow(frames[k])
+            ax.set_xticks([])
+            ax.set_yticks([])
+            if r == 0:
+                ax.set_title(f"{100 * k / max(len(frames) - 1, 1):.0f}% of cycle", fontsize=7)
+        if titles:
+            axes[r, 0].set_ylabel(titles[r], fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return Path(path)
+
+
+def trajectory_plot(points: np.ndarray, names, path, *, markers=("left_ankle", "right_wrist", "head"),
+                    title: str = "") -> Path:
+    """Screen trajectories of chosen markers over one cycle, closed back to the start
+    (a well-segmented cycle draws smooth closed loops, Fig. 5.3)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(4.5, 6))
+    for m in markers:
+        if m not in names:
+            raise ParameterError(f"unknown marker {m!r}; allowed: {', '.join(names)}")
+        xy = points[:, list(names).index(m)]
+        closed = np.vstack([xy, xy[:1]])
+        ax.plot(closed[:, 0], closed[:, 1], label=m)
+        ax.plot(*xy[0], "o", color=ax.lines[-1].get_color())
+    ax.invert_yaxis()  # pixel rows grow downwards
+    ax.set_aspect("equal")
+    ax.legend(fontsize=8)
+    ax.set(title=title or "marker trajectories over a cycle", xlabel="x (px)", ylabel="y (px)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return Path(path)
