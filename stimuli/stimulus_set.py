@@ -192,7 +192,8 @@ def render_set(spec: dict, folder, *, progress: bool = True, overwrite: bool = F
 
             files.append(trajectory_plot(stim.points[:, :17], MARKERS, folder / f"{sid}_trajectories.png",
                                          title=sid))
-        sheet_rows.append(stim.frames)
+        # key frames of one cycle, not of all the loops
+        sheet_rows.append(stim.frames[: stim.frames.shape[0] // entry["manipulations"].loops])
         record = {"id": sid, "sources": [entry.get("clip") or {"walker": entry["walker"]}],
                   "synthetic": "walker" in entry, "cycle": entry["cycle"], **stim.record,
                   "files": [{"name": str(p.relative_to(folder)), "sha256": sha256(p)} for p in files]}

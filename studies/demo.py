@@ -68,7 +68,32 @@ def run_demo(output, *, actors: int = 3, trials: int = 2, cycles: int = 6, progr
     _write_markdown(out / "summary.md", summary)
     _plot(out / "cycles.png", rows, example)
     _plot_alignment(out / "alignment.png", per_style)
+    summary["stimuli"] = _render_averages(out, progress)
+    (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n", encoding="utf-8")
     return summary
+
+
+def _render_averages(out, progress):
+    """Render each style's average cycle as a looping point-light + stick-figure MP4,
+    through a stimulus-set spec like any user's (stimuli/spec.yaml, manifest)."""
+    import yaml
+
+    from stimuli.stimulus_set import load_spec, render_set
+
+    folder = out / "stimuli"
+    folder.mkdir(parents=True, exist_ok=True)
+    averages = sorted((out / "averages").glob("*.bvh"))
+    spec = {"name": "demo-averages (SYNTHETIC)", "seed": 1, "scale": "shared",
+            "outputs": ["mp4", "contact_sheet", "trajectories"],
+            "defaults": {"cycle": "whole", "style": {"width": 400, "height": 300, "dot_radius": 3,
+                                                     "line_width": 2},
+                         "manipulations": {"loops": 3}},
+            "stimuli": [{"id": p.stem.replace("synthetic_average_", ""), "clip": f"../averages/{p.name}"}
+                        for p in averages]}
+    spec_path = folder / "spec.yaml"
+    spec_path.write_text("# written by affectlab demo\n" + yaml.safe_dump(spec, sort_keys=False), encoding="utf-8")
+    manifest = render_set(load_spec(spec_path), folder, progress=progress, overwrite=True)
+    return {"folder": str(folder), "count": len(manifest["stimuli"])}
 
 
 def _align_styles(cycle_clips, folder, progress):
@@ -131,8 +156,9 @@ def _write_markdown(path, summary):
         lines.append(f"| {style} | {s['cycles']} | {s['accepted']} | {fmt(s['median_duration_s'])} | "
                      f"{fmt(s['median_true_period_s'])} | {fmt(s['median_closure_percent'])} | "
                      f"{fmt(s.get('correlation_utw'))} | {fmt(s.get('correlation_cotw'))} |")
-    lines += ["", "Averages of the CoTW-aligned cycles: `averages/` (BVH, SYNTHETIC). Figures: `cycles.png`, "
-              "`alignment.png`."]
+    lines += ["", "Averages of the CoTW-aligned cycles: `averages/` (BVH, SYNTHETIC); rendered as looping "
+              "point-light + stick-figure videos in `stimuli/` (with `manifest.json`, `contact_sheet.png`). "
+              "Figures: `cycles.png`, `alignment.png`."]
     path.write_text("\n".join(lines) + "\n", encoding="utf-8")
 
 

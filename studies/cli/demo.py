@@ -15,5 +15,5 @@ def run(args):
 
     summary = run_demo(args.output, actors=args.actors, trials=args.trials, progress=not args.quiet)
     print(f"demo: {summary['walks']} synthetic walks, {summary['accepted_cycles']} accepted cycles")
-    print(f"demo: output in {summary['output']}  (summary.md, cycles.csv, cycles.png, alignment.png, walks/, cycles/, averages/)")
+    print(f"demo: output in {summary['output']}  (summary.md, cycles.png, alignment.png, stimuli/contact_sheet.png, walks/, cycles/, averages/, stimuli/)")
     return 0
