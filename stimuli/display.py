@@ -146,15 +146,14 @@ def build_stimulus(clip, *, camera: Camera = Camera(), style: DisplayStyle = Dis
         noise, source = mp.noise_dots(figure, rng, n_dots=manipulations.noise_dots, area=manipulations.noise_area)
         xy = np.concatenate([xy, noise], axis=1)
         facts["noise_sources"] = source.tolist()
+    closure = None
     if manipulations.loops > 1 or manipulations.loop_blend:
-        xy, err = mp.loop(xy, manipulations.loops, blend=manipulations.loop_blend)
-        facts["closure_error_px"] = None  # filled after the fit below
-        facts["_closure_units"] = err
+        xy, closure = mp.loop(xy, manipulations.loops, blend=manipulations.loop_blend)
     # the figure alone sets the size: noise dots must not shrink it
     fit = fit_to_canvas(figure, style.width, style.height, figure_height=style.figure_height, scale=scale)
     px = fit.to_pixels(xy)
-    if "_closure_units" in facts:
-        facts["closure_error_px"] = float(facts.pop("_closure_units") * fit.scale)
+    if closure is not None:
+        facts["closure_error_px"] = float(closure * fit.scale)
     visible = np.ones(px.shape[:2], dtype=bool)
     edges = EDGE_INDEX if style.mode in ("stick", "both") else np.zeros((0, 2), dtype=int)
     dot_radius = style.dot_radius if style.mode in ("points", "both") else 0.0

@@ -16,7 +16,7 @@ import numpy as np
 
 from motion_core.errors import AffectlabError
 
-from .display import EDGE_INDEX, figure_points  # noqa: F401  (figure_points: 2-D counterpart)
+from .display import EDGE_INDEX
 
 
 class RendererUnavailable(AffectlabError, RuntimeError):
