@@ -293,17 +293,10 @@ def load_joint_map(path: str | os.PathLike) -> dict:
           chest: Spine3
           left_toe: null
     """
-    import yaml
+    from ._yaml import read_yaml
 
     path = Path(path)
-    try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except OSError as exc:
-        raise MotionFormatError(f"cannot read joint map: {exc.strerror}", path) from None
-    except yaml.YAMLError as exc:
-        line = getattr(getattr(exc, "problem_mark", None), "line", None)
-        raise MotionFormatError(f"not valid YAML: {getattr(exc, 'problem', exc)}", path,
-                                None if line is None else line + 1) from None
+    data = read_yaml(path, "joint map")
     if not isinstance(data, dict):
         raise MotionFormatError("a joint map must be a mapping with the key 'joints'", path)
     unknown = set(data) - {"family", "joints"}

@@ -32,7 +32,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from motion_core._checks import check_int
-from motion_core.errors import AffectlabError, MotionFormatError
+from motion_core.errors import AffectlabError
 
 from ._config import SpecError, from_mapping
 from .display import DisplayStyle, Manipulations, build_stimulus, figure_points
@@ -47,17 +47,10 @@ WALKER_KEYS = ("style", "actor", "trial", "cycles", "fps")
 
 def load_spec(path) -> dict:
     """Read and validate a set's YAML; every error names the key."""
-    import yaml
+    from motion_core._yaml import read_yaml
 
     path = Path(path)
-    try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except OSError as exc:
-        raise MotionFormatError(f"cannot read stimulus spec: {exc.strerror}", path) from None
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        raise MotionFormatError(f"not valid YAML: {getattr(exc, 'problem', exc)}", path,
-                                None if mark is None else mark.line + 1) from None
+    data = read_yaml(path, "stimulus spec")
     return validate_spec(data, base=path.parent, source=path)
 
 
