@@ -7,9 +7,9 @@ from __future__ import annotations
 import argparse
 import sys
 
-from . import convert, cycles, demo, info, stimuli, walker, warp
+from . import consent, convert, cycles, demo, info, participant, session, stimuli, walker, warp
 
-SUBCOMMANDS = (info, convert, walker, cycles, warp, stimuli, demo)
+SUBCOMMANDS = (info, convert, walker, cycles, warp, stimuli, consent, session, participant, demo)
 
 
 def build_parser() -> argparse.ArgumentParser:

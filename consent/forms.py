@@ -1,0 +1,145 @@
+"""Consent forms: versioned Markdown templates with a YAML header.
+
+A form has the sections of Etemad (2014), Appendix B.1, as level-2 headings (see
+``REQUIRED_SECTIONS``), a YAML header with its title, researchers and ethics approval,
+and ``{{placeholders}}`` that a study fills in. Its version is the SHA-256 of the file
+(the template), so any edit makes a new version and every consent record says exactly
+which text was agreed to.
+"""
+from __future__ import annotations
+
+import hashlib
+import re
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+
+from motion_core.errors import MotionFormatError, ParameterError
+
+REQUIRED_SECTIONS = ("Researchers and contacts", "Purpose", "Task requirements", "Dissemination",
+                     "Anonymity and confidentiality", "Risks", "Right to withdraw", "Compensation",
+                     "Ethics approval")
+_PLACEHOLDER = re.compile(r"\{\{\s*([A-Za-z_][A-Za-z0-9_]*)\s*\}\}")
+
+
+class ConsentFormError(MotionFormatError):
+    """A consent form is malformed; the message names the file and what is missing."""
+
+
+@dataclass(frozen=True)
+class ConsentForm:
+    """A parsed consent form.
+
+    Attributes
+    ----------
+    path : Path
+    version : str
+        SHA-256 of the template file.
+    header : dict
+        The YAML header.
+    body : str
+        The Markdown text after the header (HTML comments removed).
+    values : dict
+        Placeholder values filled in (see :meth:`fill`).
+    """
+
+    path: Path
+    version: str
+    header: dict
+    body: str
+    values: dict = field(default_factory=dict)
+
+    @property
+    def title(self) -> str:
+        return str(self.header.get("title", ""))
+
+    def placeholders(self) -> list[str]:
+        """Names of the ``{{placeholders}}`` not yet filled."""
+        text = self.body + " " + str(self.header)
+        return sorted({m for m in _PLACEHOLDER.findall(text) if m not in self.values})
+
+    def fill(self, **values) -> "ConsentForm":
+        """A copy with placeholder values (the version stays that of the template)."""
+        return ConsentForm(self.path, self.version, self.header, self.body, {**self.values, **values})
+
+    def text(self, *, strict: bool = True) -> str:
+        """The Markdown with placeholders replaced; with ``strict`` an unfilled one is an error."""
+        missing = self.placeholders()
+        if strict and missing:
+            raise ParameterError(f"consent form {self.path.name}: placeholders not filled: {', '.join(missing)}")
+        return _PLACEHOLDER.sub(lambda m: str(self.values.get(m.group(1), m.group(0))), self.body)
+
+    def html(self, *, strict: bool = True) -> str:
+        """A printable HTML page (for paper sessions), with signature and date lines."""
+        import html as html_lib
+
+        import markdown
+
+        body = markdown.markdown(self.text(strict=strict))
+        title = html_lib.escape(self.title)
+        return (f"<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{title}</title>"
+                "<style>body{font-family:sans-serif;max-width:42em;margin:2em auto;line-height:1.45}"
+                "h1{font-size:1.5em}h2{font-size:1.1em;margin-top:1.4em}.sign{margin-top:3em}"
+                ".line{display:inline-block;border-bottom:1px solid #000;width:18em;margin-right:2em}</style>"
+                f"</head><body>\n{body}\n<p class=\"sign\"><span class=\"line\">&nbsp;</span>"
+                "<span class=\"line\">&nbsp;</span><br>Signature of participant &emsp;&emsp;&emsp;&emsp;&emsp;"
+                "&emsp;&emsp;&emsp;&emsp; Date</p>\n"
+                f"<p><small>Form version (SHA-256): {self.version}</small></p></body></html>\n")
+
+    def pdf(self, path, *, strict: bool = True) -> Path:
+        """Write the form as PDF (fpdf2), for paper sessions."""
+        from fpdf import FPDF
+
+        doc = FPDF(format="A4")
+        doc.set_auto_page_break(True, margin=18)
+        doc.add_page()
+        doc.set_font("helvetica", size=11)
+        import markdown
+
+        body = markdown.markdown(self.text(strict=strict))
+        doc.write_html(body + "<p><br><br>______________________________ &nbsp;&nbsp; "
+                       "____________________<br>Signature of participant &nbsp;&nbsp; Date</p>"
+                       f"<p><font size=\"8\">Form version (SHA-256): {self.version}</font></p>")
+        path = Path(path)
+        doc.output(str(path))
+        return path
+
+
+def example_form_path() -> Path:
+    """The example form shipped with affectlab."""
+    return Path(str(resources.files("consent") / "forms" / "example.md"))
+
+
+def load_form(path) -> ConsentForm:
+    """Read and check a consent form (``"example"`` gives the shipped example)."""
+    import yaml
+
+    path = example_form_path() if str(path) == "example" else Path(path)
+    try:
+        raw = path.read_bytes()
+    except OSError as exc:
+        raise ConsentFormError(f"cannot read consent form: {exc.strerror}", path) from None
+    text = raw.decode("utf-8-sig").replace("\r\n", "\n")
+    if not text.startswith("---\n"):
+        raise ConsentFormError("a consent form starts with a YAML header between '---' lines", path, 1)
+    end = text.find("\n---\n", 4)
+    if end < 0:
+        raise ConsentFormError("the YAML header is not closed by a '---' line", path)
+    try:
+        header = yaml.safe_load(text[4:end]) or {}
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        raise ConsentFormError(f"header is not valid YAML: {getattr(exc, 'problem', exc)}", path,
+                               None if mark is None else mark.line + 2) from None
+    if not isinstance(header, dict) or not header.get("title"):
+        raise ConsentFormError("the header needs a 'title'", path, 2)
+    for key in ("researchers", "ethics"):
+        if not header.get(key):
+            raise ConsentFormError(f"the header needs '{key}'", path, 2)
+    body = re.sub(r"<!--.*?-->", "", text[end + 5:], flags=re.S).strip() + "\n"
+    headings = [h.strip().rstrip("#").strip() for h in re.findall(r"^##\s+(.+)$", body, flags=re.M)]
+    lower = {h.lower() for h in headings}
+    missing = [s for s in REQUIRED_SECTIONS if s.lower() not in lower]
+    if missing:
+        raise ConsentFormError(f"missing sections (as '## ' headings): {', '.join(missing)}", path)
+    return ConsentForm(path=path, version=hashlib.sha256(raw).hexdigest(), header=header, body=body)

@@ -1,0 +1,33 @@
+"""``affectlab consent print FORM -o OUT.html|OUT.pdf [--values VALUES.yaml]``."""
+
+
+def add_parser(sub):
+    p = sub.add_parser("consent", help="consent forms")
+    actions = p.add_subparsers(dest="action", metavar="ACTION", required=True)
+    r = actions.add_parser("print", help="write a consent form as HTML or PDF for paper sessions")
+    r.add_argument("form", help="a form (.md) or 'example'")
+    r.add_argument("-o", "--output", required=True, help="OUT.html or OUT.pdf")
+    r.add_argument("--values", help="YAML of placeholder values (e.g. a study's consent_values)")
+    r.add_argument("--draft", action="store_true", help="allow unfilled placeholders")
+    r.set_defaults(run=run)
+
+
+def run(args):
+    from pathlib import Path
+
+    from consent.forms import load_form
+    from motion_core._yaml import read_yaml
+    from motion_core.errors import ParameterError
+
+    form = load_form(args.form)
+    if args.values:
+        form = form.fill(**(read_yaml(args.values, "placeholder values") or {}))
+    out = Path(args.output)
+    if out.suffix.lower() == ".html":
+        out.write_text(form.html(strict=not args.draft), encoding="utf-8")
+    elif out.suffix.lower() == ".pdf":
+        form.pdf(out, strict=not args.draft)
+    else:
+        raise ParameterError(f"output must end in .html or .pdf; got {args.output!r}")
+    print(f"wrote {out} (form version {form.version[:12]}...)")
+    return 0

@@ -1,0 +1,38 @@
+"""A small real study (three synthetic point-light videos, a choice and a rating block)
+for the session tests."""
+from pathlib import Path
+
+import yaml
+
+from motion_core import extract_cycle, generate_walk, segment_cycles
+from stimuli.display import DisplayStyle, build_stimulus
+from stimuli.output import write_mp4
+
+STYLES = ("neutral", "happy", "sad")
+CONSENT_VALUES = dict(study="t", researcher_name="Dr R", researcher_role="PI", researcher_email="r@lab.org",
+                      ethics_board="REB", ethics_protocol="42", ethics_contact="reb@u.org", n_stimuli=6,
+                      duration_minutes=5, withdrawal_deadline="2027-01-01", compensation="None.")
+
+
+def study_spec():
+    return {"study": "rating", "version": "1", "seed": 5, "consent_form": "example",
+            "consent_values": CONSENT_VALUES, "classes": list(STYLES),
+            "display": {"size": [640, 480], "stimulus_size": [160, 120]},
+            "blocks": [
+                {"name": "validation", "type": "choice", "question": "Which style?", "choices": list(STYLES),
+                 "stimuli": [{"id": s, "file": f"stim/{s}.mp4", "class": s} for s in STYLES]},
+                {"name": "ratings", "type": "rating", "question": "How {class} is it?",
+                 "scale": {"min": 1, "max": 7, "low": "not", "high": "very"}, "order": "shuffle_within_class",
+                 "stimuli": [{"id": f"{s}_r", "file": f"stim/{s}.mp4", "class": s} for s in STYLES]}]}
+
+
+def make_study(folder: Path) -> Path:
+    (folder / "stim").mkdir(parents=True, exist_ok=True)
+    for style in STYLES:
+        walk = generate_walk(style, cycles=2, fps=30)
+        cycle = extract_cycle(walk, segment_cycles(walk, accepted_only=True)[0])
+        stim = build_stimulus(cycle, style=DisplayStyle(width=160, height=120, dot_radius=2, line_width=1))
+        write_mp4(stim.frames, folder / "stim" / f"{style}.mp4", 30)
+    path = folder / "study.yaml"
+    path.write_text(yaml.safe_dump(study_spec()))
+    return path

@@ -1,0 +1,121 @@
+"""Real PsychoPy sessions under Xvfb, answered by injected key presses: nothing typed
+that identifies a participant reaches the data, a killed session loses no confirmed
+answer, and resuming finishes it with every trial exactly once."""
+import json
+import os
+import random
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+from studies.datafiles import read_rows
+
+from .study_fixture import make_study
+
+IDENTITY = {"name": "Ada Lovelace", "email": "ada@example.org", "phone": "5551234", "programme": "Maths",
+            "nationality": "British"}
+ANSWERS = {"0": 1, "1": 2, "2": 3, "3": 4, "4": 5, "5": 6}  # by trial index: choices 1-3, ratings
+
+
+@pytest.fixture(scope="module")
+def study(tmp_path_factory):
+    if not os.environ.get("DISPLAY"):
+        pytest.skip("no X display: install Xvfb (pytest-xvfb starts it) to run PsychoPy sessions")
+    return make_study(tmp_path_factory.mktemp("study"))
+
+
+def session_cmd(study, data, plan_path, *extra):
+    return [sys.executable, "-m", "studies", "session", "run", str(study), "--data", str(data),
+            "--autopilot", str(plan_path), "--experimenter", "RA", *map(str, extra)]
+
+
+def write_plan(tmp_path, name="plan.json", **changes):
+    plan = {"consent": "agree", "fields": {"gender": "female", "age": "34", **IDENTITY},
+            "responses": ANSWERS, "change_first": True, "delay_s": 0.04, **changes}
+    path = tmp_path / name
+    path.write_text(json.dumps(plan))
+    return path
+
+
+def env(tmp_path):
+    return {**os.environ, "AFFECTLAB_KEY_FILE": str(tmp_path / "identity.key")}
+
+
+def run(cmd, tmp_path):
+    return subprocess.run(cmd, capture_output=True, text=True, timeout=240, env=env(tmp_path))
+
+
+def test_complete_session_and_no_identity_in_data(study, tmp_path):
+    data = tmp_path / "data"
+    proc = run(session_cmd(study, data, write_plan(tmp_path), "--participant", "new"), tmp_path)
+    assert proc.returncode == 0, proc.stderr
+    tsv = next(data.glob("sub-P001/ses-1/beh/sub-P001_ses-1_task-rating_beh.tsv"))
+    rows = read_rows(tsv)
+    assert [int(r["trial_index"]) for r in rows] == list(range(6))
+    for r in rows:
+        expected = ANSWERS[r["trial_index"]]
+        assert r["response_key"] == str(expected) and r["changes"] == "1"  # changed once, then confirmed
+        assert float(r["rt_s"]) > float(r["first_rt_s"]) > 0
+    sidecar = json.loads(tsv.with_suffix(".json").read_text())
+    assert sidecar["SessionInfo"]["participant_id"] == "P001" and "rt_s" in sidecar
+    for path in data.rglob("*"):  # every data file the session wrote
+        if path.is_file():
+            text = path.read_text(encoding="utf-8")
+            for value in IDENTITY.values():
+                assert value not in text, f"{value!r} found in {path}"
+    assert "P001\t34\tfemale" in (data / "participants.tsv").read_text()
+    # a second session of the same participant gets a new number; nothing is overwritten
+    before = tsv.read_bytes()
+    proc = run(session_cmd(study, data, write_plan(tmp_path), "--participant", "P001"), tmp_path)
+    assert proc.returncode == 0, proc.stderr
+    assert (data / "sub-P001" / "ses-2" / "beh").is_dir() and tsv.read_bytes() == before
+
+
+def test_killed_session_loses_nothing_and_resumes(study, tmp_path):
+    data = tmp_path / "data"
+    kill_after = random.Random().randint(1, 4)
+    proc = subprocess.Popen(session_cmd(study, data, write_plan(tmp_path, delay_s=0.08), "--participant", "P007"),
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env(tmp_path))
+    tsv = data / "sub-P007" / "ses-1" / "beh" / "sub-P007_ses-1_task-rating_beh.tsv"
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline:
+        if tsv.exists() and len(read_rows(tsv)) >= kill_after:
+            break
+        time.sleep(0.005)
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.wait(timeout=30)
+    assert proc.returncode == -signal.SIGKILL
+    rows = read_rows(tsv)  # parses
+    assert len(rows) >= kill_after
+    for r in rows:  # every confirmed answer is on disk, as given
+        assert r["response_key"] == str(ANSWERS[r["trial_index"]])
+    resumed = run(session_cmd(study, data, write_plan(tmp_path), "--participant", "P007", "--resume"), tmp_path)
+    assert resumed.returncode == 0, resumed.stderr
+    final = read_rows(tsv)
+    assert sorted(int(r["trial_index"]) for r in final) == list(range(6))  # each trial exactly once
+    assert {r["attempt"] for r in final[len(rows):]} == {"2"}
+    assert all(r["response_key"] == str(ANSWERS[r["trial_index"]]) for r in final)
+
+
+def test_refusal_stores_nothing_but_its_time(study, tmp_path):
+    data = tmp_path / "data"
+    proc = run(session_cmd(study, data, write_plan(tmp_path, consent="refuse"), "--participant", "new"), tmp_path)
+    assert proc.returncode == 3, proc.stderr
+    assert not any(p.is_file() for p in data.rglob("*")) if data.exists() else True
+    records = (tmp_path / "data.private" / "consent_records.jsonl").read_text().splitlines()
+    assert len(records) == 1 and set(json.loads(records[0])) == {"decision", "time"}
+
+
+def test_withdraw_from_the_command_line(study, tmp_path):
+    data = tmp_path / "data"
+    assert run(session_cmd(study, data, write_plan(tmp_path), "--participant", "new"), tmp_path).returncode == 0
+    base = [sys.executable, "-m", "studies", "participant"]
+    listing = run(base + ["list", "--data", str(data)], tmp_path)
+    assert "P001\tactive\t1" in listing.stdout and "Ada" not in listing.stdout
+    out = run(base + ["withdraw", "P001", "--data", str(data)], tmp_path)
+    assert out.returncode == 0 and "deleted 2 data files, 1 consent records, identity entry deleted" in out.stdout
+    again = run(session_cmd(study, data, write_plan(tmp_path), "--participant", "P001"), tmp_path)
+    assert again.returncode == 2 and "participant P001 withdrew on" in again.stderr
