@@ -54,6 +54,7 @@ class Stimulus:
     file: Path
     cls: str
     condition: str = ""
+    regions: str = ""
 
 
 @dataclass(frozen=True)
@@ -191,7 +192,7 @@ def validate_study(data, *, base=".", source=Path("<study>")) -> Study:
         stimuli = []
         for s, item in enumerate(block.get("stimuli") or []):
             swhere = f"{where}.stimuli[{s}]"
-            _mapping(swhere, item, ("id", "file", "class", "condition"))
+            _mapping(swhere, item, ("id", "file", "class", "condition", "regions"))
             sid = item.get("id")
             if not isinstance(sid, str) or not sid:
                 _err(f"{swhere}.id", f"is required; got {sid!r}")
@@ -204,7 +205,7 @@ def validate_study(data, *, base=".", source=Path("<study>")) -> Study:
             if (block.get("name"), sid) in stim_ids:
                 _err(f"{swhere}.id", f"duplicate stimulus id {sid!r} in block {block.get('name')!r}")
             stim_ids.add((block.get("name"), sid))
-            stimuli.append(Stimulus(sid, file, cls, str(item.get("condition", ""))))
+            stimuli.append(Stimulus(sid, file, cls, str(item.get("condition", "")), str(item.get("regions", ""))))
         if not stimuli:
             _err(f"{where}.stimuli", "must list at least one stimulus")
         blocks.append(Block(name=str(block.get("name", f"block{b + 1}")), type=btype,

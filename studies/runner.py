@@ -220,7 +220,8 @@ def run_trial(screen, trial, block, frames, fps, study):
                 intervals = [1000 * i for i in win.frameIntervals] or [0.0]
                 response = block.choices[int(chosen) - 1] if block.type == "choice" else int(chosen)
                 return {"block": block.name, "trial_index": trial["trial_index"], "stimulus_id": stim.id,
-                        "class": stim.cls, "condition": stim.condition or "n/a", "question_type": block.type,
+                        "class": stim.cls, "condition": stim.condition or "n/a", "regions": stim.regions or "n/a",
+                        "question_type": block.type,
                         "response": response, "response_key": chosen, "rt_s": f"{rt:.4f}",
                         "first_rt_s": f"{first_rt:.4f}", "changes": changes,
                         "loops_seen": int(rt * fps // len(frames)), "onset_utc": onset_utc,

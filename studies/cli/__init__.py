@@ -7,9 +7,9 @@ from __future__ import annotations
 import argparse
 import sys
 
-from . import consent, convert, cycles, demo, info, participant, session, stimuli, walker, warp
+from . import additivity, consent, convert, cycles, demo, info, participant, session, stimuli, walker, warp
 
-SUBCOMMANDS = (info, convert, walker, cycles, warp, stimuli, consent, session, participant, demo)
+SUBCOMMANDS = (info, convert, walker, cycles, warp, stimuli, consent, session, participant, additivity, demo)
 
 
 def build_parser() -> argparse.ArgumentParser:

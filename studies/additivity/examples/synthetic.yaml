@@ -1,0 +1,25 @@
+# The additivity study on the built-in SYNTHETIC walker: neutral, happy and sad.
+study: additivity
+seed: 3
+cycles_per_class: 16
+neutral: neutral
+classes:
+  neutral: {walker: {style: neutral, actors: 3, trials: 2, cycles: 4}}
+  happy: {walker: {style: happy, actors: 3, trials: 2, cycles: 4}}
+  sad: {walker: {style: sad, actors: 3, trials: 2, cycles: 4}}
+combinations: table_5_1
+scale: {min: 1, max: 7, low: "not at all", high: "very"}
+display: {width: 640, height: 480, mode: both}
+consent_form: example
+consent_values:
+  study: "Perception of affect from limb motion (SYNTHETIC demonstration)"
+  researcher_name: "A. Researcher"
+  researcher_role: "principal investigator"
+  researcher_email: "researcher@example.org"
+  ethics_board: "the Research Ethics Board"
+  ethics_protocol: "000-0000"
+  ethics_contact: "ethics@example.org"
+  n_stimuli: 35
+  duration_minutes: 20
+  withdrawal_deadline: "the end of the study"
+  compensation: "There is no compensation."

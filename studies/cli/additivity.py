@@ -1,0 +1,73 @@
+"""``affectlab additivity build|run|simulate|analyze``: the additivity study, end to end."""
+
+
+def add_parser(sub):
+    p = sub.add_parser("additivity", help="the additivity study of Etemad (2014), chapter 5")
+    actions = p.add_subparsers(dest="action", metavar="ACTION", required=True)
+    b = actions.add_parser("build", help="average walks, substitute limbs, render the stimuli")
+    b.add_argument("study", help="the additivity YAML (e.g. studies/additivity/examples/synthetic.yaml)")
+    b.add_argument("-o", "--output", required=True, help="the study folder to create")
+    b.add_argument("--quiet", action="store_true")
+    b.set_defaults(run=run_build)
+    r = actions.add_parser("run", help="a real PsychoPy session on a built study folder")
+    r.add_argument("study_dir")
+    r.add_argument("--participant", required=True)
+    r.add_argument("--data", help="BIDS data folder (default: STUDY_DIR/data)")
+    r.add_argument("--fullscreen", action="store_true")
+    r.add_argument("--resume", action="store_true")
+    r.add_argument("--experimenter", default="")
+    r.add_argument("--autopilot", metavar="PLAN.json")
+    r.set_defaults(run=run_session)
+    s = actions.add_parser("simulate", help="simulated participants (no window), same file format")
+    s.add_argument("study_dir")
+    s.add_argument("--participants", type=int, default=25)
+    s.add_argument("-o", "--output", required=True, help="BIDS data folder to write")
+    s.add_argument("--seed", type=int, default=0)
+    s.set_defaults(run=run_simulate)
+    a = actions.add_parser("analyze", help="tables, figures 5.5-5.9 and an HTML report")
+    a.add_argument("data", help="a BIDS data folder, or a tidy CSV with --csv")
+    a.add_argument("-o", "--output", required=True, help="report folder")
+    a.add_argument("--csv", action="store_true", help="DATA is a tidy CSV of ratings (see analysis.additivity.from_csv)")
+    a.set_defaults(run=run_analyze)
+
+
+def run_build(args):
+    from studies.additivity.build import build_study
+    from studies.additivity.config import load_additivity
+
+    report = build_study(load_additivity(args.study), args.output, progress=not args.quiet)
+    print(f"built {report['stimuli']} stimuli in {args.output} (study.yaml, manifest.json, build_report.md, "
+          f"contact_sheet.png)")
+    return 0
+
+
+def run_session(args):
+    from pathlib import Path
+
+    from studies.cli.session import run as run_generic
+
+    args.study = str(Path(args.study_dir) / "study.yaml")
+    args.data = args.data or str(Path(args.study_dir) / "data")
+    args.private, args.key_file = None, None
+    return run_generic(args)
+
+
+def run_simulate(args):
+    from pathlib import Path
+
+    from studies.additivity.simulate import simulate_sessions
+
+    ids = simulate_sessions(Path(args.study_dir) / "study.yaml", args.participants, args.output, seed=args.seed,
+                            progress=True)
+    print(f"simulated {len(ids)} participants into {args.output} (SYNTHETIC)")
+    return 0
+
+
+def run_analyze(args):
+    from analysis.additivity_report import analyze
+
+    facts = analyze(args.data, args.output, csv=args.csv)
+    print(f"analysed {facts['included']} of {facts['participants']} participants "
+          f"(excluded by validation: {', '.join(facts['excluded_validation']) or 'none'}); report: "
+          f"{args.output}/report.html")
+    return 0

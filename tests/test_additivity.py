@@ -1,0 +1,183 @@
+"""The additivity study: definition, build, simulated participants and the analysis,
+checked against direct computations."""
+import copy
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+from scipy import stats
+
+from analysis import additivity as A
+from analysis.additivity_report import analyze
+from analysis.sessions import load_sessions
+from studies.additivity.build import build_study, same_turn, substitute
+from studies.additivity.config import AdditivityConfigError, load_additivity, table_5_1, validate_additivity
+from studies.additivity.simulate import ObserverModel, autopilot_plan, simulate_sessions
+from studies.config import load_study
+
+from .conftest import ROOT, requires_bandai
+
+SMALL = {"study": "add", "seed": 1, "cycles_per_class": 4, "neutral": "neutral",
+         "classes": {"neutral": {"walker": {"style": "neutral", "actors": 1, "trials": 2, "cycles": 3}},
+                     "happy": {"walker": {"style": "happy", "actors": 1, "trials": 2, "cycles": 3}},
+                     "sad": {"walker": {"style": "sad", "actors": 1, "trials": 2, "cycles": 3}}},
+         "display": {"width": 160, "height": 120, "dot_radius": 2, "line_width": 1},
+         "consent_values": json.loads((ROOT / "tests" / "consent_values.json").read_text())}
+
+
+@pytest.fixture(scope="module")
+def built(tmp_path_factory):
+    out = tmp_path_factory.mktemp("additivity")
+    report = build_study(validate_additivity(SMALL), out, progress=False)
+    return out, report
+
+
+def test_table_5_1_has_4_6_4():
+    combos = table_5_1()
+    assert [len([c for c in combos if len(c) == k]) for k in (1, 2, 3)] == [4, 6, 4]
+    assert combos[:4] == ["H", "T", "A", "L"] and "HTL" in combos
+
+
+@pytest.mark.parametrize("change, message", [
+    (lambda s: s["classes"]["happy"].update(walker={"style": "joyful"}), r"classes.happy.walker.style: unknown style 'joyful'"),
+    (lambda s: s["classes"].update(angry={"clips": ["nope.bvh"]}), r"classes.angry.clips\[0\]: no such file"),
+    (lambda s: s.update(combinations=["H", "HX"]), r"combinations\[1\]: must be a string of distinct regions from HTAL"),
+    (lambda s: s.update(validation_choices=["neutral", "happy"]), r"validation_choices: must include every class; 'sad'"),
+    (lambda s: s.update(neutral="calm"), r"neutral: names no class: 'calm'"),
+    (lambda s: s.update(scale={"min": 1, "max": 11}), r"scale: min and max must be whole numbers"),
+])
+def test_bad_definitions_name_the_key(change, message):
+    spec = copy.deepcopy(SMALL)
+    change(spec)
+    with pytest.raises(AdditivityConfigError, match=message):
+        validate_additivity(spec)
+
+
+def test_averaging_on_unwrapped_angles_ignores_whole_turns():
+    mask = np.array([True, False])
+    ref = np.column_stack([np.linspace(170, 190, 10), np.linspace(0, 1, 10)])
+    other = ref.copy()
+    other[:, 0] -= 360  # the same angles, unwrapped one turn lower
+    fixed = same_turn([ref, other], ref, mask)
+    np.testing.assert_allclose(np.mean(fixed, axis=0), ref)
+
+
+def test_substitution_takes_exactly_the_regions():
+    neutral, affective = np.zeros((5, 4)), np.ones((5, 4))
+    masks = {"H": np.array([1, 0, 0, 0], bool), "A": np.array([0, 0, 1, 1], bool)}
+    np.testing.assert_array_equal(substitute(neutral, affective, masks, "HA")[0], [1, 0, 1, 1])
+    np.testing.assert_array_equal(substitute(neutral, affective, masks, "H")[0], [1, 0, 0, 0])
+
+
+def test_build_writes_stimuli_manifest_report_and_a_runnable_study(built):
+    out, report = built
+    assert report["stimuli"] == 1 + 2 * (1 + 14)
+    manifest = json.loads((out / "manifest.json").read_text())
+    assert {s["condition"] for s in manifest["stimuli"]} == {"neutral", "full", *table_5_1()}
+    assert all((out / s["file"]).is_file() for s in manifest["stimuli"])
+    for cls in ("neutral", "happy", "sad"):
+        assert report["classes"][cls]["cycles"] >= 2 and report["classes"][cls]["reference"]
+    assert report["classes"]["sad"]["speed_ratio"] > 1 > report["classes"]["happy"]["speed_ratio"]  # sad is slower
+    study = load_study(out / "study.yaml")
+    trials = study.trials("P001", 1)
+    assert len(trials) == 3 + 2 * 16
+    ratings = [t for t in trials if t["block"] == "ratings"]
+    classes = [t["stimulus"].cls for t in ratings]
+    assert classes == sorted(classes, key=classes.index)  # each class's stimuli come together
+    assert (out / "contact_sheet.png").stat().st_size > 10_000 and (out / "build_report.md").exists()
+
+
+def test_simulated_analysis_matches_a_direct_computation(built, tmp_path):
+    out, _ = built
+    model = ObserverModel(p_fail_validation=0.0)
+    simulate_sessions(out / "study.yaml", 22, tmp_path / "data", model=model, seed=4)
+    facts = analyze(tmp_path / "data", tmp_path / "report")
+    assert facts["included"] == 22 and (tmp_path / "report" / "report.html").exists()
+    thesis = facts["thesis_anova"]
+    one_way = thesis[thesis["test"] == "one-way over limb conditions"]
+    assert set(zip(one_way["df1"], one_way["df2"])) == {(13, 294)}  # as in the thesis
+    # independent computation from the raw files
+    df = load_sessions(tmp_path / "data")
+    r = df[df["question_type"] == "rating"].copy()
+    r["rating"] = r["response"].astype(float)
+    g = r.groupby(["participant_id", "class"])["rating"]
+    r["norm"] = (r["rating"] - g.transform("min")) / (g.transform("max") - g.transform("min"))
+    happy = r[(r["class"] == "happy") & ~r["condition"].isin(["neutral", "full"])]
+    f_direct = stats.f_oneway(*[d["norm"].values for _, d in happy.groupby("condition")])
+    row = one_way[one_way["class"] == "happy"].iloc[0]
+    assert row["F"] == pytest.approx(f_direct.statistic) and row["p"] == pytest.approx(f_direct.pvalue, abs=1e-12)
+    means = happy.groupby("condition")["norm"].mean()
+    multi = [c for c in means.index if len(c) > 1]
+    C_direct = np.mean([sum(means[ch] for ch in c) - means[c] for c in multi])
+    summary = facts["summary"]
+    s = summary[(summary["class"] == "happy") & (~summary["capped"])].iloc[0]
+    assert s["C"] == pytest.approx(C_direct)
+    pred = [sum(means[ch] for ch in c) for c in multi]
+    assert s["rho"] == pytest.approx(stats.pearsonr(pred, [means[c] for c in multi]).statistic)
+    assert s["slope"] == pytest.approx(np.polyfit(pred, [means[c] for c in multi], 1)[0])
+    # the known offsets are recovered roughly (sad 0.35, happy 0.02)
+    sad = summary[(summary["class"] == "sad") & (~summary["capped"])].iloc[0]
+    assert 0.2 < sad["C"] < 0.5 and abs(s["C"]) < 0.15
+
+
+def test_repeated_measures_agree_with_statsmodels(built, tmp_path):
+    from statsmodels.stats.anova import AnovaRM
+
+    out, _ = built
+    simulate_sessions(out / "study.yaml", 12, tmp_path / "data", model=ObserverModel(p_fail_validation=0.0), seed=9)
+    val, rat = A.from_sessions(load_sessions(tmp_path / "data"))
+    norm = A.normalise(rat)
+    rm = A.repeated_measures(norm)
+    limbs = A.limb_conditions(norm)
+    d = limbs[limbs["class"] == "sad"]
+    ref = AnovaRM(d, "normalized", "participant_id", within=["condition"]).fit().anova_table
+    row = rm[(rm["class"] == "sad") & rm["test"].str.startswith("repeated")].iloc[0]
+    assert row["F"] == pytest.approx(ref["F Value"].iloc[0]) and row["df2"] == ref["Den DF"].iloc[0]
+
+
+def test_tidy_csv_gives_the_same_answer(built, tmp_path):
+    out, _ = built
+    simulate_sessions(out / "study.yaml", 10, tmp_path / "data", model=ObserverModel(p_fail_validation=0.0), seed=2)
+    df = load_sessions(tmp_path / "data")
+    rat = df[df["question_type"] == "rating"]
+    tidy = pd.DataFrame({"participant_id": rat["participant_id"], "class": rat["class"],
+                         "regions": rat["regions"].replace("none", "neutral"), "rating": rat["response"]})
+    tidy["regions"] = np.where(rat["condition"].isin(["neutral", "full"]), rat["condition"], tidy["regions"])
+    tidy.to_csv(tmp_path / "ratings.csv", index=False)
+    a = analyze(tmp_path / "data", tmp_path / "r1")["summary"]
+    b = analyze(tmp_path / "ratings.csv", tmp_path / "r2", csv=True)["summary"]
+    np.testing.assert_allclose(a["C"], b["C"])
+    np.testing.assert_allclose(a["rho"], b["rho"])
+
+
+def test_observer_answers_the_real_psychopy_session(built, tmp_path):
+    if not os.environ.get("DISPLAY"):
+        pytest.skip("no X display: install Xvfb (pytest-xvfb starts it) to run PsychoPy sessions")
+    out, _ = built
+    data = tmp_path / "data"
+    envv = {**os.environ, "AFFECTLAB_KEY_FILE": str(tmp_path / "key")}
+    for k in range(1, 4):  # three simulated participants through the real window
+        plan = autopilot_plan(ObserverModel(p_fail_validation=0.0), out / "study.yaml", f"P00{k}", seed=k)
+        (tmp_path / f"plan{k}.json").write_text(json.dumps(plan))
+        proc = subprocess.run([sys.executable, "-m", "studies", "additivity", "run", str(out), "--participant",
+                               f"P00{k}", "--data", str(data), "--autopilot", str(tmp_path / f"plan{k}.json")],
+                              capture_output=True, text=True, timeout=300, env=envv)
+        assert proc.returncode == 0, proc.stderr
+        rows = load_sessions(data)
+        mine = rows[rows["participant_id"] == f"P00{k}"]
+        assert len(mine) == 35
+        assert all(str(r.response_key) == plan["responses"][str(r.trial_index)] for r in mine.itertuples())
+    facts = analyze(data, tmp_path / "report")
+    assert facts["included"] == 3 and (tmp_path / "report" / "fig5_8_regression.png").exists()
+
+
+@requires_bandai
+def test_bandai_study_builds():
+    study = load_additivity(ROOT / "studies" / "additivity" / "examples" / "bandai.yaml")
+    assert [c.name for c in study.classes] == ["neutral", "happy", "sad"]
+    assert len(study.classes[1].files) == 2
