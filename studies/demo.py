@@ -1,10 +1,11 @@
 """The demo job: what ``make demo`` runs on the embedded default data.
 
-Today it generates SYNTHETIC walks (every style, several actors and trials), trims the
+It generates SYNTHETIC walks (every style, several actors and trials), trims the
 standing frames, makes them treadmill walks, segments gait cycles, writes each cycle as
 BVH, aligns each style's cycles with CoTW to the reference the similarity index picks
 (Etemad 2014, ch. 4) and writes their average, and summarises it all in tables and
-figures. Later issues add stimuli, a simulated session and the analysis to the same job.
+figures; renders the averages as point-light stimuli; and runs the additivity study end
+to end (build, simulated participants, analysis and report), opening no window.
 """
 from __future__ import annotations
 
@@ -64,13 +65,37 @@ def run_demo(output, *, actors: int = 3, trials: int = 2, cycles: int = 6, progr
         per_style[style].update(a)
     summary = {"output": str(out.resolve()), "synthetic": True, "walks": len(jobs),
                "accepted_cycles": sum(r["accepted"] for r in rows), "per_style": per_style}
-    (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n", encoding="utf-8")
-    _write_markdown(out / "summary.md", summary)
     _plot(out / "cycles.png", rows, example)
     _plot_alignment(out / "alignment.png", per_style)
     summary["stimuli"] = _render_averages(out, progress)
+    summary["additivity"] = _additivity_chain(out, progress)
     (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n", encoding="utf-8")
+    _write_markdown(out / "summary.md", summary)
     return summary
+
+
+def _additivity_chain(out, progress):
+    """The additivity study end to end on the SYNTHETIC walker: build the stimuli,
+    simulate 22 participants (no window), analyse them into a report."""
+    from analysis.additivity_report import analyze
+    from studies.additivity.build import build_study
+    from studies.additivity.config import load_additivity
+    from studies.additivity.simulate import simulate_sessions
+
+    folder = out / "additivity"
+    spec = Path(__file__).resolve().parent / "additivity" / "examples" / "synthetic.yaml"
+    build_study(load_additivity(spec), folder, progress=progress)
+    data = folder / "simulated_data"
+    if data.exists():  # the demo's own earlier output: start afresh
+        import shutil
+
+        shutil.rmtree(data)
+    simulate_sessions(folder / "study.yaml", 22, data, seed=1, progress=progress)
+    facts = analyze(data, folder / "report")
+    s = facts["summary"]
+    offsets = {r["class"]: round(float(r["C"]), 4) for _, r in s[~s["capped"]].iterrows()}
+    return {"folder": str(folder), "report": str(folder / "report" / "report.html"),
+            "included_participants": facts["included"], "offsets_C": offsets}
 
 
 def _render_averages(out, progress):
@@ -156,6 +181,10 @@ def _write_markdown(path, summary):
         lines.append(f"| {style} | {s['cycles']} | {s['accepted']} | {fmt(s['median_duration_s'])} | "
                      f"{fmt(s['median_true_period_s'])} | {fmt(s['median_closure_percent'])} | "
                      f"{fmt(s.get('correlation_utw'))} | {fmt(s.get('correlation_cotw'))} |")
+    add = summary.get("additivity")
+    if add:
+        lines += ["", f"Additivity study (SYNTHETIC walker, {add['included_participants']} simulated participants "
+                      f"included): offsets C {add['offsets_C']}; report `additivity/report/report.html`."]
     lines += ["", "Averages of the CoTW-aligned cycles: `averages/` (BVH, SYNTHETIC); rendered as looping "
               "point-light + stick-figure videos in `stimuli/` (with `manifest.json`, `contact_sheet.png`). "
               "Figures: `cycles.png`, `alignment.png`."]

@@ -135,3 +135,24 @@ def simulate_sessions(study_path, n_participants: int, data_dir, *, model: Obser
         writer.close()
         ids.append(pid)
     return ids
+
+
+def simulate_ratings(model: ObserverModel, classes, combinations, n_participants: int, rng, *,
+                     scale=(1, 7)):
+    """The same observer, straight to a tidy ratings table (no files): one row per
+    participant, class and condition (neutral, full and every combination), as
+    :func:`analysis.additivity.from_sessions` returns. For fast planning and recovery
+    studies."""
+    import pandas as pd
+
+    lo, hi = scale
+    rows = []
+    for k in range(n_participants):
+        pid = f"S{k:04d}"
+        weights = _participant_weights(model, classes, rng)
+        for cls in classes:
+            for cond in ("neutral", "full", *combinations):
+                level = model.intensity(cls, cond, weights[cls])
+                rating = int(np.clip(np.round(lo + (hi - lo) * level + model.noise * rng.standard_normal()), lo, hi))
+                rows.append({"participant_id": pid, "class": cls, "condition": cond, "rating": rating})
+    return pd.DataFrame(rows)

@@ -15,5 +15,8 @@ def run(args):
 
     summary = run_demo(args.output, actors=args.actors, trials=args.trials, progress=not args.quiet)
     print(f"demo: {summary['walks']} synthetic walks, {summary['accepted_cycles']} accepted cycles")
-    print(f"demo: output in {summary['output']}  (summary.md, cycles.png, alignment.png, stimuli/contact_sheet.png, walks/, cycles/, averages/, stimuli/)")
+    print(f"demo: additivity study: {summary['additivity']['included_participants']} simulated participants, "
+          f"offsets C {summary['additivity']['offsets_C']}")
+    print(f"demo: output in {summary['output']}  (summary.md, cycles.png, alignment.png, stimuli/contact_sheet.png, "
+          f"additivity/report/report.html, walks/, cycles/, averages/, stimuli/)")
     return 0
