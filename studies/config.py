@@ -162,7 +162,13 @@ def validate_study(data, *, base=".", source=Path("<study>")) -> Study:
             _err(f"participants[{k}]", f"duplicate participant id {pid!r}")
         seen.add(pid)
     display = data.get("display") or {}
-    _mapping("display", display, ("size", "background", "stimulus_size", "monitor", "fullscreen"))
+    _mapping("display", display, ("size", "background", "stimulus_size", "stimulus_height_deg", "monitor",
+                                  "fullscreen"))
+    monitor = display.get("monitor") or {}
+    _mapping("display.monitor", monitor, ("width_cm", "distance_cm", "name"))
+    for key in ("width_cm", "distance_cm"):
+        if key in monitor and not (isinstance(monitor[key], (int, float)) and monitor[key] > 0):
+            _err(f"display.monitor.{key}", f"must be a positive number of centimetres; got {monitor[key]!r}")
     blocks = []
     if not isinstance(data["blocks"], list) or not data["blocks"]:
         _err("blocks", "must list at least one block")

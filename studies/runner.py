@@ -238,6 +238,28 @@ def run_trial(screen, trial, block, frames, fps, study):
         screen.flip()
 
 
+def pixels_per_degree(display: dict, screen_size) -> float | None:
+    """Pixels per degree of visual angle at the screen centre, from the monitor profile
+    (``monitor: {width_cm, distance_cm}``) and ``screen_size``, the whole screen in pixels."""
+    monitor = display.get("monitor") or {}
+    if not monitor.get("width_cm") or not monitor.get("distance_cm"):
+        return None
+    px_per_cm = screen_size[0] / float(monitor["width_cm"])
+    return float(px_per_cm * 2 * float(monitor["distance_cm"]) * np.tan(np.radians(0.5)))
+
+
+def stimulus_pixels(display: dict, screen_size) -> tuple:
+    """Stimulus size in pixels: ``stimulus_height_deg`` through the monitor profile when
+    both are given (keeping the stimulus's aspect), else ``stimulus_size``."""
+    w, h = display.get("stimulus_size", (640, 480))
+    deg = display.get("stimulus_height_deg")
+    ppd = pixels_per_degree(display, screen_size)
+    if deg and ppd:
+        height = int(round(float(deg) * ppd))
+        return (int(round(height * w / h)), height)
+    return (int(w), int(h))
+
+
 def run_session(study_path, *, participant: str, data_dir, private_dir=None, key_file=None,
                 experimenter: str = "", fullscreen: bool = False, resume: bool = False,
                 autopilot=None) -> SessionOutcome:
@@ -277,6 +299,9 @@ def run_session(study_path, *, participant: str, data_dir, private_dir=None, key
                         color=[c / 127.5 - 1 for c in study.display.get("background", (0, 0, 0))],
                         allowGUI=False, winType="pyglet")
     screen = _Screen(win, pilot)
+    # the monitor profile's width is the whole screen's, whatever the window's size
+    pyglet_screen = getattr(win.winHandle, "screen", None)
+    screen_px = (pyglet_screen.width, pyglet_screen.height) if pyglet_screen else tuple(win.size)
     writer, written = None, 0
     try:
         if not resume:
@@ -293,6 +318,9 @@ def run_session(study_path, *, participant: str, data_dir, private_dir=None, key
                                    "psychopy": __import__("psychopy").__version__, "numpy": np.__version__},
                       "screen": {"size": list(size), "fullscreen": bool(win._isFullScr),
                                  "monitor": study.display.get("monitor", {}),
+                                 "screen_px": list(screen_px),
+                                 "pixels_per_degree": pixels_per_degree(study.display, screen_px),
+                                 "stimulus_size_px": list(stimulus_pixels(study.display, screen_px)),
                                  "measured_frame_rate": win.getActualFrameRate(nMaxFrames=30) or None,
                                  "nominal_frame_rate": REFRESH_HZ}}
             writer = SessionWriter.create(tsv, sidecar, header)
@@ -303,7 +331,7 @@ def run_session(study_path, *, participant: str, data_dir, private_dir=None, key
             attempt = 1 + max([int(r["attempt"]) for r in rows] or [0])
             writer = SessionWriter.reopen(tsv)
         current_block = None
-        stim_size = tuple(study.display.get("stimulus_size", (640, 480)))
+        stim_size = stimulus_pixels(study.display, screen_px)
         for trial in trials:
             if trial["trial_index"] in done:
                 continue

@@ -181,3 +181,60 @@ def test_bandai_study_builds():
     study = load_additivity(ROOT / "studies" / "additivity" / "examples" / "bandai.yaml")
     assert [c.name for c in study.classes] == ["neutral", "happy", "sad"]
     assert len(study.classes[1].files) == 2
+
+
+def direct_check(data_dir, facts):
+    """The report's one-way F and offset C against a computation straight from the files."""
+    df = load_sessions(data_dir)
+    r = df[df["question_type"] == "rating"].copy()
+    r["rating"] = r["response"].astype(float)
+    g = r.groupby(["participant_id", "class"])["rating"]
+    r["norm"] = (r["rating"] - g.transform("min")) / (g.transform("max") - g.transform("min"))
+    thesis, summary = facts["thesis_anova"], facts["summary"]
+    for cls in r["class"].unique():
+        limbs = r[(r["class"] == cls) & ~r["condition"].isin(["neutral", "full"])].dropna(subset=["norm"])
+        f = stats.f_oneway(*[d["norm"].values for _, d in limbs.groupby("condition")]).statistic
+        row = thesis[(thesis["test"] == "one-way over limb conditions") & (thesis["class"] == cls)].iloc[0]
+        assert row["F"] == pytest.approx(f)
+        means = limbs.groupby("condition")["norm"].mean()
+        multi = [c for c in means.index if len(c) > 1]
+        c_direct = np.mean([sum(means[ch] for ch in c) - means[c] for c in multi])
+        assert summary[(summary["class"] == cls) & (~summary["capped"])].iloc[0]["C"] == pytest.approx(c_direct)
+
+
+@requires_bandai
+def test_bandai_end_to_end_through_the_real_window(tmp_path):
+    if not os.environ.get("DISPLAY"):
+        pytest.skip("no X display: install Xvfb (pytest-xvfb starts it) to run PsychoPy sessions")
+    study = load_additivity(ROOT / "studies" / "additivity" / "examples" / "bandai.yaml")
+    study = type(study)(**{**study.__dict__, "display": {"width": 320, "height": 240, "dot_radius": 2,
+                                                          "line_width": 1}})
+    out = tmp_path / "study"
+    report = build_study(study, out, progress=False)
+    assert report["stimuli"] == 31 and all(c["cycles"] >= 2 for c in report["classes"].values())
+    data = tmp_path / "data"
+    envv = {**os.environ, "AFFECTLAB_KEY_FILE": str(tmp_path / "key")}
+    for k in range(1, 4):
+        plan = autopilot_plan(ObserverModel(p_fail_validation=0.0), out / "study.yaml", f"P00{k}", seed=k)
+        (tmp_path / "plan.json").write_text(json.dumps(plan))
+        proc = subprocess.run([sys.executable, "-m", "studies", "additivity", "run", str(out), "--participant",
+                               f"P00{k}", "--data", str(data), "--autopilot", str(tmp_path / "plan.json")],
+                              capture_output=True, text=True, timeout=300, env=envv)
+        assert proc.returncode == 0, proc.stderr
+    facts = analyze(data, tmp_path / "report")
+    assert facts["included"] == 3 and (tmp_path / "report" / "report.html").stat().st_size > 5000
+    direct_check(data, facts)
+
+
+@requires_bandai
+def test_adding_a_class_is_one_entry(tmp_path):
+    import yaml
+
+    path = ROOT / "studies" / "additivity" / "examples" / "bandai.yaml"
+    spec = yaml.safe_load(path.read_text())
+    spec["classes"]["angry"] = {"folder": "../../../../shared/data/bandai/dataset-1",
+                                "pattern": "dataset-1_walk_angry_*.bvh"}
+    study = validate_additivity(spec, base=path.parent)
+    assert study.affective == ["happy", "sad", "angry"] and len(study.classes[-1].files) == 2
+    more = load_additivity(ROOT / "studies" / "additivity" / "examples" / "bandai_more.yaml")
+    assert more.affective == ["tired", "energetic"] and all(len(c.files) == 4 for c in more.classes)

@@ -43,3 +43,23 @@ def test_bad_study_definitions(base, change, message):
     change(spec)
     with pytest.raises(StudyConfigError, match=message):
         validate_study(spec, base=base)
+
+
+def test_visual_angle_from_the_monitor_profile():
+    from studies.runner import pixels_per_degree, stimulus_pixels
+
+    display = {"monitor": {"width_cm": 52.0, "distance_cm": 60.0}, "stimulus_size": [640, 480],
+               "stimulus_height_deg": 10}
+    # 1920 px over 52 cm at 60 cm: 2 * 60 * tan(0.5 deg) cm per degree
+    ppd = pixels_per_degree(display, (1920, 1080))
+    assert ppd == pytest.approx(1920 / 52.0 * 2 * 60.0 * 0.0087268677, rel=1e-6)
+    w, h = stimulus_pixels(display, (1920, 1080))
+    assert h == round(10 * ppd) and w == round(h * 640 / 480)
+    assert stimulus_pixels({"stimulus_size": [320, 240]}, (1920, 1080)) == (320, 240)
+
+
+def test_monitor_profile_is_validated(base):
+    spec = copy.deepcopy(study_spec())
+    spec["display"]["monitor"] = {"width_cm": -3, "distance_cm": 60}
+    with pytest.raises(StudyConfigError, match=r"display.monitor.width_cm: must be a positive number of centimetres; got -3"):
+        validate_study(spec, base=base)

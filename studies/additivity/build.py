@@ -199,7 +199,9 @@ def _write_session_study(path, study, stimuli):
             "consent_values": study.consent_values, "classes": [c.name for c in study.classes],
             "display": {"size": [study.display.get("window_width", 1024), study.display.get("window_height", 768)],
                         "stimulus_size": [study.display.get("width", 640), study.display.get("height", 480)],
-                        "monitor": study.display.get("monitor", {})},
+                        "monitor": study.display.get("monitor", {}),
+                        **({"stimulus_height_deg": study.display["stimulus_height_deg"]}
+                           if "stimulus_height_deg" in study.display else {})},
             "blocks": [
                 {"name": "validation", "type": "choice", "question": "Which emotion does this walk show?",
                  "choices": list(study.validation_choices), "order": "shuffle", "stimuli": validation},

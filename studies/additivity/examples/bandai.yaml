@@ -11,7 +11,8 @@ classes:
   happy: {folder: ../../../../shared/data/bandai/dataset-1, pattern: "dataset-1_walk_happy_*.bvh"}
   sad: {folder: ../../../../shared/data/bandai/dataset-1, pattern: "dataset-1_walk_sad_*.bvh"}
 combinations: table_5_1
-display: {width: 640, height: 480, mode: both}
+display: {width: 640, height: 480, mode: both, stimulus_height_deg: 10,
+          monitor: {width_cm: 52.0, distance_cm: 60.0}}
 consent_form: example
 consent_values:
   study: "Perception of affect from limb motion"

@@ -9,7 +9,8 @@ classes:
   tired: {folder: ../../../../shared/data/bandai/dataset-2, pattern: "dataset-2_walk_exhausted_00[1-4].bvh"}
   energetic: {folder: ../../../../shared/data/bandai/dataset-2, pattern: "dataset-2_walk_active_00[1-4].bvh"}
 combinations: table_5_1
-display: {width: 640, height: 480, mode: both}
+display: {width: 640, height: 480, mode: both, stimulus_height_deg: 10,
+          monitor: {width_cm: 52.0, distance_cm: 60.0}}
 consent_form: example
 consent_values:
   study: "Perception of style from limb motion"

@@ -9,7 +9,8 @@ classes:
   sad: {walker: {style: sad, actors: 3, trials: 2, cycles: 4}}
 combinations: table_5_1
 scale: {min: 1, max: 7, low: "not at all", high: "very"}
-display: {width: 640, height: 480, mode: both}
+display: {width: 640, height: 480, mode: both, stimulus_height_deg: 10,
+          monitor: {width_cm: 52.0, distance_cm: 60.0}}
 consent_form: example
 consent_values:
   study: "Perception of affect from limb motion (SYNTHETIC demonstration)"
