@@ -7,6 +7,7 @@ A plan (JSON or dict)::
      "fields": {"gender": "female", "age": "34", "name": "Ada", "email": "a@b.c"},
      "responses": {"default": "random", "seed": 3},   # or {"0": 5, "1": 2, ...} by trial
      "change_first": true,                      # press another answer first, then correct it
+     "input": "keys",                           # or "mouse": ratings by clicking the slider
      "delay_s": 0.05}                           # pause before each key
 """
 from __future__ import annotations
@@ -47,9 +48,15 @@ class Autopilot:
             keys = ["space"]
         elif screen == "trial":
             keys = self._trial_keys(info)
+            slider = info.get("slider")
+            if self.plan.get("input") == "mouse" and slider is not None:
+                # click the slider's tick for each answer instead of pressing its key
+                keys = [("click", slider, int(k)) if k != "return" else k for k in keys]
         t = time.monotonic()
+        # the slider reads the mouse once per frame: clicks need a few frames each
+        step = max(self.delay, 0.15) if any(isinstance(k, tuple) for k in keys) else self.delay
         for k, key in enumerate(keys, start=1):
-            self.queue.append((t + k * self.delay, key))
+            self.queue.append((t + k * step, key))
 
     def _trial_keys(self, info):
         allowed = info["keys"]
@@ -63,6 +70,17 @@ class Autopilot:
         return keys + ["return"]
 
     # -- pressing -------------------------------------------------------------------
+    def _click(self, win, slider, rating):
+        """Press the left button on the slider's tick for ``rating``; the release comes
+        at the next tick, as a real click takes a moment."""
+        from pyglet.window import mouse
+
+        x, y = np.ravel(slider._ratingToPos(rating))[:2]
+        handle = win.winHandle
+        handle._mouse_x, handle._mouse_y = int(x + win.size[0] / 2), int(y + win.size[1] / 2)
+        handle.dispatch_event("on_mouse_press", handle._mouse_x, handle._mouse_y, mouse.LEFT, 0)
+        self.queue.insert(0, (time.monotonic() + 0.06, ("release",)))
+
     def tick(self, win) -> None:
         """Dispatch the keys that are due to the window, as the keyboard would."""
         from pyglet.window import key as K
@@ -70,6 +88,15 @@ class Autopilot:
         now = time.monotonic()
         while self.queue and self.queue[0][0] <= now:
             _, name = self.queue.pop(0)
+            if isinstance(name, tuple):
+                if name[0] == "release":
+                    from pyglet.window import mouse
+
+                    h = win.winHandle
+                    h.dispatch_event("on_mouse_release", h._mouse_x, h._mouse_y, mouse.LEFT, 0)
+                else:
+                    self._click(win, *name[1:])
+                continue
             shift = name in _SHIFTED
             base = _SHIFTED.get(name, _NAMES.get(name, name))
             symbol = getattr(K, {"return": "RETURN", "space": "SPACE", "period": "PERIOD", "minus": "MINUS",

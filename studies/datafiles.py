@@ -28,6 +28,7 @@ COLUMNS = {
     "regions": "the body regions whose motion is affective (H head/neck, T torso, A arms, L legs)",
     "question_type": "choice (forced choice) or rating (Likert)",
     "response": "the confirmed answer: a choice label or a rating",
+    "response_source": "keyboard or mouse (the rating slider)",
     "response_key": "the key of the confirmed answer",
     "rt_s": "seconds from stimulus onset to the confirmed answer",
     "first_rt_s": "seconds from stimulus onset to the first answer key",

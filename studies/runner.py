@@ -198,22 +198,38 @@ def run_trial(screen, trial, block, frames, fps, study):
     else:
         labels = f"{block.scale[0]} = {block.scale[2]}  ...  {block.scale[1]} = {block.scale[3]}"
     q_stim, l_stim = _text(win, question, pos=(0, -240)), _text(win, labels, pos=(0, -280), height=18)
+    slider = None
+    if block.type == "rating":  # a mouse slider beside the number keys; either sets the answer
+        slider = visual.Slider(win, ticks=list(range(block.scale[0], block.scale[1] + 1)),
+                               labels=[str(k) for k in range(block.scale[0], block.scale[1] + 1)], granularity=1,
+                               style="rating", size=(420, 22), pos=(0, -330), units="pix", labelHeight=14)
     if screen.pilot:
-        screen.pilot.begin("trial", trial_index=trial["trial_index"], keys=keys_allowed)
+        screen.pilot.begin("trial", trial_index=trial["trial_index"], keys=keys_allowed, slider=slider)
     win.frameIntervals = []
     win.recordFrameIntervals = True
     onset, onset_utc = time.perf_counter(), now_iso()
-    chosen, first_rt, changes = None, None, 0
+    chosen, first_rt, changes, source = None, None, 0, ""
+
+    def choose(key, how):
+        nonlocal chosen, first_rt, changes, source
+        if chosen is not None and key != chosen:
+            changes += 1
+        chosen, source = key, how
+        first_rt = first_rt if first_rt is not None else time.perf_counter() - onset
+
     while True:
         elapsed = time.perf_counter() - onset
         image.image = frames[int(elapsed * fps) % len(frames)]
+        if slider is not None:
+            rated = slider.getRating()
+            if rated is not None and str(int(rated)) != chosen:
+                choose(str(int(rated)), "mouse")
         for key, mods in screen.keys():
             _check_escape([(key, mods)])
             if key in keys_allowed:
-                if chosen is not None and key != chosen:
-                    changes += 1
-                chosen = key
-                first_rt = first_rt if first_rt is not None else time.perf_counter() - onset
+                choose(key, "keyboard")
+                if slider is not None:
+                    slider.rating = int(key)  # the marker follows the keys
             elif key == "return" and chosen is not None:
                 rt = time.perf_counter() - onset
                 win.recordFrameIntervals = False
@@ -221,7 +237,7 @@ def run_trial(screen, trial, block, frames, fps, study):
                 response = block.choices[int(chosen) - 1] if block.type == "choice" else int(chosen)
                 return {"block": block.name, "trial_index": trial["trial_index"], "stimulus_id": stim.id,
                         "class": stim.cls, "condition": stim.condition or "n/a", "regions": stim.regions or "n/a",
-                        "question_type": block.type,
+                        "question_type": block.type, "response_source": source,
                         "response": response, "response_key": chosen, "rt_s": f"{rt:.4f}",
                         "first_rt_s": f"{first_rt:.4f}", "changes": changes,
                         "loops_seen": int(rt * fps // len(frames)), "onset_utc": onset_utc,
@@ -232,6 +248,8 @@ def run_trial(screen, trial, block, frames, fps, study):
         image.draw()
         q_stim.draw()
         l_stim.draw()
+        if slider is not None:
+            slider.draw()
         if chosen is not None:
             _text(win, f"your answer: {chosen}   (Return to confirm)", pos=(0, -320), height=18,
                   colour="yellow").draw()

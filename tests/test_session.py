@@ -119,3 +119,17 @@ def test_withdraw_from_the_command_line(study, tmp_path):
     assert out.returncode == 0 and "deleted 2 data files, 1 consent records, identity entry deleted" in out.stdout
     again = run(session_cmd(study, data, write_plan(tmp_path), "--participant", "P001"), tmp_path)
     assert again.returncode == 2 and "participant P001 withdrew on" in again.stderr
+
+
+def test_ratings_by_clicking_the_slider(study, tmp_path):
+    data = tmp_path / "data"
+    proc = run(session_cmd(study, data, write_plan(tmp_path, input="mouse", delay_s=0.05), "--participant", "new"),
+               tmp_path)
+    assert proc.returncode == 0, proc.stderr
+    rows = read_rows(next(data.glob("sub-P001/ses-1/beh/*_beh.tsv")))
+    ratings = [r for r in rows if r["question_type"] == "rating"]
+    assert len(ratings) == 3
+    for r in ratings:  # a first click on another tick, then the intended one
+        assert r["response_source"] == "mouse" and r["changes"] == "1"
+        assert r["response_key"] == str(ANSWERS[r["trial_index"]])
+    assert all(r["response_source"] == "keyboard" for r in rows if r["question_type"] == "choice")
