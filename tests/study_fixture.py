@@ -1,5 +1,6 @@
 """A small real study (three synthetic point-light videos, a choice and a rating block)
 for the session tests."""
+import json
 from pathlib import Path
 
 import yaml
@@ -9,9 +10,7 @@ from stimuli.display import DisplayStyle, build_stimulus
 from stimuli.output import write_mp4
 
 STYLES = ("neutral", "happy", "sad")
-CONSENT_VALUES = dict(study="t", researcher_name="Dr R", researcher_role="PI", researcher_email="r@lab.org",
-                      ethics_board="REB", ethics_protocol="42", ethics_contact="reb@u.org", n_stimuli=6,
-                      duration_minutes=5, withdrawal_deadline="2027-01-01", compensation="None.")
+CONSENT_VALUES = json.loads((Path(__file__).with_name("consent_values.json")).read_text())
 
 
 def study_spec():

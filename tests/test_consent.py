@@ -9,9 +9,7 @@ from consent.identity import IdentityStore, IdentityStoreError
 from consent.registry import StudyRegistry, WithdrawnError
 from motion_core.errors import ParameterError
 
-VALUES = dict(study="t", researcher_name="Dr R", researcher_role="PI", researcher_email="r@lab.org",
-              ethics_board="REB", ethics_protocol="42", ethics_contact="reb@u.org", n_stimuli=6,
-              duration_minutes=5, withdrawal_deadline="2027-01-01", compensation="None.")
+from .study_fixture import CONSENT_VALUES as VALUES
 
 
 def test_example_form_has_every_section_and_a_version():
