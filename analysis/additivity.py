@@ -38,14 +38,19 @@ def from_csv(path):
     ``condition`` (or ``regions`` such as "H+T"; "neutral" and "full" for the anchors) and
     ``rating``; validation answers as rows with ``validation_sequence`` and
     ``validation_perceived`` (other columns empty)."""
-    df = pd.read_csv(path, dtype={"participant_id": str})
+    from motion_core.errors import MotionFormatError
+
+    try:
+        df = pd.read_csv(path, dtype={"participant_id": str})
+    except (OSError, pd.errors.ParserError, pd.errors.EmptyDataError) as exc:
+        raise MotionFormatError(f"cannot read ratings CSV: {exc}", path) from None
     missing = {"participant_id", "class", "rating"} - set(df.columns)
     if missing:
-        raise ValueError(f"{path}: missing column(s) {', '.join(sorted(missing))}; need participant_id, class, "
-                         f"condition (or regions), rating")
+        raise MotionFormatError(f"missing column(s) {', '.join(sorted(missing))}; need participant_id, class, "
+                                f"condition (or regions), rating", path)
     if "condition" not in df.columns:
         if "regions" not in df.columns:
-            raise ValueError(f"{path}: need a 'condition' or a 'regions' column")
+            raise MotionFormatError("need a 'condition' or a 'regions' column", path)
         df["condition"] = df["regions"].astype(str).str.replace("+", "", regex=False)
     val = pd.DataFrame(columns=["participant_id", "sequence", "perceived"])
     if {"validation_sequence", "validation_perceived"} <= set(df.columns):
@@ -53,6 +58,10 @@ def from_csv(path):
         val = v[["participant_id", "validation_sequence", "validation_perceived"]].rename(
             columns={"validation_sequence": "sequence", "validation_perceived": "perceived"})
     rat = df.dropna(subset=["rating"])[["participant_id", "class", "condition", "rating"]].copy()
+    bad = pd.to_numeric(rat["rating"], errors="coerce").isna()
+    if bad.any():
+        row = int(rat.index[bad][0]) + 2  # header is line 1
+        raise MotionFormatError(f"rating must be a number; got {rat['rating'][bad].iloc[0]!r}", path, row)
     rat["rating"] = pd.to_numeric(rat["rating"])
     return val.reset_index(drop=True), rat.reset_index(drop=True)
 

@@ -123,7 +123,9 @@ def analyze(source, out, *, csv: bool = False) -> dict:
     else:
         trials = load_sessions(source)  # refuses withdrawn participants' data
         if trials.empty:
-            raise ValueError(f"no session files in {source}")
+            from motion_core.errors import ParameterError
+
+            raise ParameterError(f"no session files (sub-*/ses-*/beh/*_beh.tsv) in {source}")
         val, rat = A.from_sessions(trials)
         gone = withdrawn_ids(source)
     val_table = A.validation_table(val)

@@ -238,3 +238,17 @@ def test_adding_a_class_is_one_entry(tmp_path):
     assert study.affective == ["happy", "sad", "angry"] and len(study.classes[-1].files) == 2
     more = load_additivity(ROOT / "studies" / "additivity" / "examples" / "bandai_more.yaml")
     assert more.affective == ["tired", "energetic"] and all(len(c.files) == 4 for c in more.classes)
+
+
+def test_analysis_input_errors_are_one_line(tmp_path):
+    (tmp_path / "empty").mkdir()
+    proc = subprocess.run([sys.executable, "-m", "studies", "additivity", "analyze", str(tmp_path / "empty"), "-o",
+                           str(tmp_path / "r")], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2 and "no session files (sub-*/ses-*/beh/*_beh.tsv) in" in proc.stderr
+    (tmp_path / "r.csv").write_text("participant_id,class,condition,rating\nP1,happy,H,3\nP1,happy,T,lots\n")
+    proc = subprocess.run([sys.executable, "-m", "studies", "additivity", "analyze", str(tmp_path / "r.csv"), "--csv",
+                           "-o", str(tmp_path / "r")], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2 and "r.csv line 3: rating must be a number; got 'lots'" in proc.stderr
+    (tmp_path / "c.csv").write_text("participant_id,rating\nP1,3\n")
+    with pytest.raises(Exception, match=r"c.csv: missing column\(s\) class"):
+        A.from_csv(tmp_path / "c.csv")
