@@ -1,0 +1,60 @@
+"""RMSE per DOF of Gaussian-RBF approximations of secondary features, M = 1..8, on the
+shared Bandai walks (Etemad 2014, Fig. 7.5 and the RMSE columns of Table 7.1), and the
+decomposition time per feature.
+
+    .venv/bin/python benchmarks/rbf_rmse.py
+
+A style's secondary feature is here the first accepted cycle of its take 001 minus the
+first cycle of the normal walk, after CoTW alignment (as in 7.3: linear subtraction of a
+neutral walk after alignment), on the moving rotation DOFs (degrees).
+"""
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from motion_core import extract_cycle, read_bvh, remove_global_displacement, segment_cycles  # noqa: E402
+from motion_core.features import rmse_curve  # noqa: E402
+from motion_core.preparation import unwrap_angles  # noqa: E402
+from motion_core.warping import cotw, utw  # noqa: E402
+
+DATA = ROOT.parent / "shared" / "data" / "bandai" / "dataset-1"
+STYLES = {"happy": "happy", "sad": "sad", "energetic": "active", "tired": "tired", "feminine": "feminine",
+          "masculine": "masculinity"}
+
+
+def first_cycle(path):
+    clip = remove_global_displacement(read_bvh(path))
+    return extract_cycle(clip, segment_cycles(clip, accepted_only=True)[0])
+
+
+def main():
+    if not DATA.is_dir():
+        sys.exit(f"no Bandai data at {DATA}")
+    neutral = first_cycle(DATA / "dataset-1_walk_normal_001.bvh")
+    n = unwrap_angles(neutral).values
+    rot = neutral.skeleton.rotation_mask
+    print(f"{'style':10} " + " ".join(f"M={m:<5}" for m in range(1, 9)) + "  (mean RMSE per DOF, degrees)")
+    times = []
+    for label, style in STYLES.items():
+        x = unwrap_angles(first_cycle(DATA / f"dataset-1_walk_{style}_001.bvh")).values
+        m = n.shape[0]
+        lam = max(5, m // 4)
+        warped = cotw(utw(x, m), n, lam, lam - 4).warped
+        sf = (warped - n)[:, rot]
+        sf = sf[:, np.ptp(sf, axis=0) > 0.5]  # DOFs the style really moves
+        t0 = time.perf_counter()
+        curve = rmse_curve(sf)
+        times.append((time.perf_counter() - t0) / (8 * sf.shape[1]))
+        print(f"{label:10} " + " ".join(f"{curve[k]:7.3f}" for k in range(1, 9)) + f"   ({sf.shape[1]} DOFs)")
+    print(f"decomposition: median {1e3 * np.median(times):.1f} ms per feature and M")
+
+
+if __name__ == "__main__":
+    main()

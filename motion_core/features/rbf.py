@@ -1,0 +1,258 @@
+"""Gaussian-RBF secondary features (Etemad 2014, chapter 7, Eqs. 7.1-7.5).
+
+A feature on one DOF is ``sum_j alpha_j exp(-(t - mu_j)^2 / (2 sigma_j^2))`` (Eqs.
+7.1-7.2). Here ``t``, ``mu`` and ``sigma`` are in cycle-relative time (0 at the first
+frame, 1 one frame after the last), so a feature set applies to clips of any length;
+``alpha`` is in the DOF's units (degrees for rotations). A feature set is the ``n_dofs x
+M`` table of Eq. 7.3, stored as data (JSON or YAML) with its DOFs named.
+"""
+from __future__ import annotations
+
+import json
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+from scipy import optimize
+
+from .._checks import check_int
+from ..errors import MotionFormatError, ParameterError
+
+
+def gaussian(t, mu: float, sigma2: float) -> np.ndarray:
+    """Eq. 7.1 in cycle-relative time.
+
+    >>> float(gaussian(0.5, 0.5, 0.01))
+    1.0
+    """
+    return np.exp(-((np.asarray(t, dtype=float) - mu) ** 2) / (2.0 * sigma2))
+
+
+def cycle_time(n_frames: int) -> np.ndarray:
+    return np.arange(n_frames) / n_frames
+
+
+@dataclass(frozen=True)
+class RBF:
+    alpha: float
+    mu: float
+    sigma2: float
+
+    def __post_init__(self):
+        for name in ("alpha", "mu", "sigma2"):
+            if not np.isfinite(getattr(self, name)):
+                raise ParameterError(f"RBF {name} must be finite; got {getattr(self, name)}")
+        if self.sigma2 <= 0:
+            raise ParameterError(f"RBF sigma2 must be > 0; got {self.sigma2}")
+
+    def __call__(self, t):
+        return self.alpha * gaussian(t, self.mu, self.sigma2)
+
+
+@dataclass(frozen=True)
+class Feature:
+    """The RBFs added to one DOF (``"Joint.Channel"``)."""
+
+    dof: str
+    rbfs: tuple
+
+    def evaluate(self, n_frames: int) -> np.ndarray:
+        t = cycle_time(n_frames)
+        return sum((r(t) for r in self.rbfs), np.zeros(n_frames))
+
+
+@dataclass(frozen=True)
+class FeatureSet:
+    """A theme's features, most important first (the order is the ranking)."""
+
+    theme: str
+    features: tuple
+    metadata: dict = field(default_factory=dict)
+
+    def top(self, k: int) -> "FeatureSet":
+        k = check_int("k", k, minimum=0)
+        return FeatureSet(self.theme, self.features[:k], self.metadata)
+
+    def offsets(self, dof_names, n_frames: int) -> np.ndarray:
+        """The features as an (n_frames, n_dofs) array over the given DOFs."""
+        index = {d: i for i, d in enumerate(dof_names)}
+        out = np.zeros((n_frames, len(dof_names)))
+        for f in self.features:
+            if f.dof not in index:
+                raise ParameterError(f"feature set {self.theme!r}: DOF {f.dof!r} is not in the clip; "
+                                     f"the clip's DOFs start {', '.join(list(dof_names)[:6])}, ...")
+            out[:, index[f.dof]] += f.evaluate(n_frames)
+        return out
+
+    def to_dict(self) -> dict:
+        return {"theme": self.theme, "metadata": self.metadata,
+                "features": [{"dof": f.dof, "rbfs": [asdict(r) for r in f.rbfs]} for f in self.features]}
+
+    def save(self, path) -> Path:
+        path = Path(path)
+        text = json.dumps(self.to_dict(), indent=2) + "\n"
+        if path.suffix.lower() in (".yaml", ".yml"):
+            import yaml
+
+            text = yaml.safe_dump(self.to_dict(), sort_keys=False)
+        path.write_text(text, encoding="utf-8")
+        return path
+
+
+def load_feature_set(path) -> FeatureSet:
+    """Read a feature set (JSON or YAML); errors name the key."""
+    from .._yaml import read_yaml
+
+    path = Path(path)
+    data = read_yaml(path, "feature set")  # YAML reads JSON too
+    return feature_set_from_dict(data, source=path)
+
+
+def feature_set_from_dict(data, *, source="<feature set>") -> FeatureSet:
+    def fail(where, message):
+        raise MotionFormatError(f"{where}: {message}", source)
+
+    if not isinstance(data, dict) or "features" not in data:
+        fail("feature set", "expected a mapping with 'theme' and 'features'")
+    features = []
+    for k, item in enumerate(data["features"] or []):
+        where = f"features[{k}]"
+        if not isinstance(item, dict) or "dof" not in item:
+            fail(where, "needs 'dof' and 'rbfs'")
+        rbfs = []
+        for j, r in enumerate(item.get("rbfs") or []):
+            if not isinstance(r, dict) or set(r) != {"alpha", "mu", "sigma2"}:
+                fail(f"{where}.rbfs[{j}]", "needs exactly alpha, mu and sigma2")
+            try:
+                rbfs.append(RBF(float(r["alpha"]), float(r["mu"]), float(r["sigma2"])))
+            except (TypeError, ValueError, ParameterError) as exc:
+                fail(f"{where}.rbfs[{j}]", str(exc))
+        features.append(Feature(str(item["dof"]), tuple(rbfs)))
+    return FeatureSet(str(data.get("theme", "")), tuple(features), dict(data.get("metadata") or {}))
+
+
+# -- decomposition (Table 7.1, Fig. 7.5) --------------------------------------------------
+def _model(params, t):
+    a, mu, log_s = params[0::3], params[1::3], params[2::3]
+    s2 = np.exp(2 * log_s)
+    return (a[:, None] * np.exp(-((t[None, :] - mu[:, None]) ** 2) / (2 * s2[:, None]))).sum(axis=0)
+
+
+def decompose(signal, M: int, *, min_sigma: float = 0.02, max_sigma: float = 0.6):
+    """Least-squares fit of ``M`` Gaussian RBFs to one feature trajectory.
+
+    RBFs are placed greedily where the residual is largest, then all ``3M`` parameters
+    are refined together (``scipy.optimize.least_squares``, ``sigma`` bounded to
+    ``[min_sigma, max_sigma]`` of the cycle). Returns (list of RBF, RMSE in the signal's
+    units).
+    """
+    M = check_int("M", M, minimum=1, maximum=20)
+    y = np.asarray(signal, dtype=float)
+    t = cycle_time(len(y))
+    params = []
+    resid = y.copy()
+    lo_s, hi_s = np.log(min_sigma), np.log(max_sigma)
+    for _ in range(M):  # greedy start
+        k = int(np.argmax(np.abs(resid)))
+        start = np.array([resid[k], t[k], np.log(0.08)])
+        fit = optimize.least_squares(lambda p: _model(p, t) - resid, start,
+                                     bounds=([-np.inf, -0.25, lo_s], [np.inf, 1.25, hi_s]))
+        params.extend(fit.x)
+        resid = y - _model(np.array(params), t)
+    p0 = np.array(params)
+    lower = np.tile([-np.inf, -0.25, lo_s], M)
+    upper = np.tile([np.inf, 1.25, hi_s], M)
+    fit = optimize.least_squares(lambda p: _model(p, t) - y, np.clip(p0, lower + 1e-12, upper - 1e-12),
+                                 bounds=(lower, upper))
+    x = fit.x
+    rbfs = sorted((RBF(float(x[3 * j]), float(x[3 * j + 1]), float(np.exp(2 * x[3 * j + 2]))) for j in range(M)),
+                  key=lambda r: r.mu)
+    rmse = float(np.sqrt(np.mean((_model(x, t) - y) ** 2)))
+    return rbfs, rmse
+
+
+def rmse_curve(signals, Ms=range(1, 9)) -> dict:
+    """Mean RMSE per DOF for each ``M`` over a set of feature trajectories (Fig. 7.5).
+
+    ``signals`` is an (n_frames, n_dofs) array; constant DOFs are left out. The curve is
+    made non-increasing in M by starting each M from the best of its own fit and M - 1's
+    fit plus one RBF, so more RBFs never fit worse.
+    """
+    y = np.asarray(signals, dtype=float)
+    out = {}
+    best = {}
+    for M in Ms:
+        errs = []
+        for d in range(y.shape[1]):
+            col = y[:, d]
+            if np.ptp(col) < 1e-9:
+                continue
+            _, e = decompose(col, M)
+            e = min(e, best.get(d, np.inf))  # M RBFs can always do what M - 1 did (alpha = 0)
+            best[d] = e
+            errs.append(e)
+        out[M] = float(np.mean(errs)) if errs else 0.0
+    return out
+
+
+# -- aggregation, ranking and shapes (Eq. 7.5, Fig. 7.9) -----------------------------------
+def aggregate(expert_sets, theme: str | None = None) -> FeatureSet:
+    """Eq. 7.5: per DOF, sort each expert's RBFs by ``mu``, add them slot by slot and
+    divide each slot by the number of experts who used it. Features are ranked by how many
+    experts used the DOF (ties: larger mean |alpha| first)."""
+    by_dof = {}
+    for s in expert_sets:
+        for f in s.features:
+            by_dof.setdefault(f.dof, []).append(sorted(f.rbfs, key=lambda r: r.mu))
+    features = []
+    for dof, lists in by_dof.items():
+        slots = max(len(x) for x in lists)
+        rbfs = []
+        for j in range(slots):
+            used = [x[j] for x in lists if len(x) > j]
+            n = len(used)
+            rbfs.append(RBF(sum(r.alpha for r in used) / n, sum(r.mu for r in used) / n,
+                            sum(r.sigma2 for r in used) / n))
+        features.append((len(lists), float(np.mean([abs(r.alpha) for r in rbfs])), Feature(dof, tuple(rbfs))))
+    features.sort(key=lambda x: (-x[0], -x[1]))
+    return FeatureSet(theme or (expert_sets[0].theme if expert_sets else ""), tuple(f for *_, f in features),
+                      {"experts": len(expert_sets), "used_by": {f.dof: n for n, _, f in features}})
+
+
+def rank_features(expert_sets) -> list[tuple[str, int]]:
+    """DOFs by how many experts used them, most first."""
+    counts = {}
+    for s in expert_sets:
+        for f in s.features:
+            counts[f.dof] = counts.get(f.dof, 0) + 1
+    return sorted(counts.items(), key=lambda kv: (-kv[1], kv[0]))
+
+
+def shape_type(rbfs, *, broad: float = 0.2) -> int:
+    """Fig. 7.9: 1 a broad single RBF (a posture change, "tilt"), 2 a narrower single RBF
+    (a changed swing), 3 two same-sign RBFs (one per step), 4 two opposite-sign RBFs.
+    ``broad`` is the sigma (cycle fraction) from which one RBF counts as broad.
+
+    >>> shape_type([RBF(5, 0.5, 0.3 ** 2)]), shape_type([RBF(2, 0.25, 0.01), RBF(-2, 0.75, 0.01)])
+    (1, 4)
+    """
+    rbfs = [r for r in rbfs if abs(r.alpha) > 0]
+    if not rbfs:
+        raise ParameterError("a feature without RBFs has no shape")
+    if len(rbfs) == 1:
+        return 1 if np.sqrt(rbfs[0].sigma2) >= broad else 2
+    two = sorted(rbfs, key=lambda r: -abs(r.alpha))[:2]
+    return 3 if np.sign(two[0].alpha) == np.sign(two[1].alpha) else 4
+
+
+# -- synthesis (7.6.4-7.6.5) ---------------------------------------------------------------
+def synthesise(clip, feature_set: FeatureSet, *, k: int | None = None, w: float = 1.0):
+    """Add the ``k`` most important features, scaled by ``w``, to a clip (a neutral
+    cycle); a negative ``w`` inverts the theme (Etemad 2014, 7.6.5)."""
+    if not np.isfinite(w):
+        raise ParameterError(f"w must be finite; got {w}")
+    chosen = feature_set if k is None else feature_set.top(k)
+    offsets = chosen.offsets(clip.dof_names, clip.n_frames)
+    meta = dict(clip.metadata, synthesised={"theme": feature_set.theme, "k": len(chosen.features), "w": float(w)})
+    return clip.with_values(clip.values + w * offsets, name=f"{clip.name}_{feature_set.theme}_k{len(chosen.features)}_w{w:g}",
+                            metadata=meta)
