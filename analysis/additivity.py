@@ -135,12 +135,12 @@ def repeated_measures(norm: pd.DataFrame) -> pd.DataFrame:
     partial eta squared; pingouin), and a mixed model with a participant random intercept
     per class (statsmodels; likelihood-ratio test of the condition effect)."""
     import pingouin as pg
-    import statsmodels.formula.api as smf
 
     limbs = limb_conditions(norm)
     rows = []
     for cls, d in limbs.groupby("class"):
-        complete = d.groupby("participant_id").filter(lambda g: g["condition"].nunique() == d["condition"].nunique())
+        n_conditions = d["condition"].nunique()
+        complete = d.groupby("participant_id").filter(lambda g, n=n_conditions: g["condition"].nunique() == n)
         aov = pg.rm_anova(data=complete, dv="normalized", within="condition", subject="participant_id",
                           correction=True, detailed=True, effsize="np2")
         r = aov.iloc[0]

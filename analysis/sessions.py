@@ -13,6 +13,7 @@ from pathlib import Path
 import pandas as pd
 
 from consent.registry import WithdrawnError
+from consent.storage import complete_lines
 
 
 def withdrawn_ids(data_dir) -> set:
@@ -37,9 +38,7 @@ def load_sessions(data_dir, *, task: str | None = None) -> pd.DataFrame:
         if pid in gone:
             raise WithdrawnError(f"{tsv}: participant {pid} has withdrawn; their data must not be analysed "
                                  f"(run 'affectlab participant withdraw {pid}' again to delete it)")
-        text = tsv.read_text(encoding="utf-8")
-        if not text.endswith("\n"):
-            text = text[: text.rfind("\n") + 1]
+        text = complete_lines(tsv.read_text(encoding="utf-8"))
         frames.append(pd.read_csv(io.StringIO(text), sep="\t", dtype={"participant_id": str}))
     if not frames:
         return pd.DataFrame()

@@ -22,7 +22,7 @@ from _timing import median_seconds
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from motion_core import generate_walk, joint_map, marker_positions, remove_global_displacement  # noqa: E402
+from motion_core import generate_walk  # noqa: E402
 from stimuli.display import EDGE_INDEX, DisplayStyle, build_stimulus  # noqa: E402
 from stimuli.raster import rasterise  # noqa: E402
 

@@ -47,7 +47,7 @@ def main():
     for x, r in pairs:
         row = []
         for name, fn in methods.items():
-            ms = median_ms(lambda: fn(x, r), args.repeats)
+            ms = median_ms(lambda fn=fn, x=x, r=r: fn(x, r), args.repeats)
             per_pair[name].append(ms)
             row.append(ms)
         print(f"{r.shape[0]:>7} " + " ".join(f"{ms:8.2f}ms" for ms in row))
@@ -57,7 +57,7 @@ def main():
     search = choose_parameters(x3, r3)
     search_s = time.perf_counter() - t0
     n_pairs = int((~np.isnan(search.rho)).sum())
-    print(f"median over pairs: " + ", ".join(f"{k} {v:.2f} ms" for k, v in med.items()))
+    print("median over pairs: " + ", ".join(f"{k} {v:.2f} ms" for k, v in med.items()))
     print(f"CoTW / DTW (same run): {med['cotw'] / med['dtw']:.2f}; CoTW vs thesis MATLAB: "
           f"{THESIS_S['cotw'] * 1e3 / med['cotw']:.0f}x faster")
     print(f"full (lambda, delta) search on a 300-frame pair: {search_s:.2f} s over {n_pairs} pairs "

@@ -33,6 +33,12 @@ def replace_file(path, data: bytes | str, *, mode: int | None = None) -> None:
     os.replace(tmp, path)
 
 
+def complete_lines(text: str) -> str:
+    """``text`` without a torn (unterminated) last line: a crash mid-write leaves at most
+    that, and it was never a confirmed record."""
+    return text if text.endswith("\n") or not text else text[: text.rfind("\n") + 1]
+
+
 def read_jsonl(path) -> list[dict]:
     """Records of a JSON-lines file; a torn last line (a crash mid-write) is skipped."""
     path = Path(path)

@@ -77,10 +77,6 @@ def read_asf(path: str | os.PathLike) -> dict:
         head = tokens[0].lower()
         if head.startswith(":"):
             section = head
-            if section == ":units":
-                continue
-            if section in (":name", ":version", ":documentation", ":root", ":bonedata", ":hierarchy"):
-                continue
             continue
         if section == ":units":
             if head == "length":
@@ -216,9 +212,8 @@ def read_amc(amc_path: str | os.PathLike, asf: str | os.PathLike | dict, *, fps:
     skeleton = asf["skeleton"]
     amc_path, lines = _read_lines(amc_path)
     col_of = {}
-    for j, dofs in enumerate(asf["dof_order"]):
-        cols = list(skeleton.joint_columns(j))
-        col_of[skeleton.names[j]] = cols
+    for j in range(skeleton.n_joints):
+        col_of[skeleton.names[j]] = list(skeleton.joint_columns(j))
     frames, current, current_line = [], None, None
     in_degrees = asf["angle_in_degrees"]
     for number, raw in enumerate(lines, start=1):

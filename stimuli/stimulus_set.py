@@ -28,7 +28,6 @@ from __future__ import annotations
 import csv
 import json
 import os
-from dataclasses import replace
 from pathlib import Path
 
 from motion_core._checks import check_int

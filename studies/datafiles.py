@@ -63,9 +63,9 @@ def sessions_of(data_dir, pid: str) -> list[int]:
 
 def read_rows(tsv) -> list[dict]:
     """Rows of a session file; a torn (unterminated) last line is skipped."""
-    text = Path(tsv).read_text(encoding="utf-8")
-    if not text.endswith("\n"):
-        text = text[: text.rfind("\n") + 1]
+    from consent.storage import complete_lines
+
+    text = complete_lines(Path(tsv).read_text(encoding="utf-8"))
     return list(csv.DictReader(io.StringIO(text), delimiter="\t"))
 
 

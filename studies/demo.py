@@ -84,7 +84,7 @@ def _additivity_chain(out, progress):
 
     folder = out / "additivity"
     spec = Path(__file__).resolve().parent / "additivity" / "examples" / "synthetic.yaml"
-    build_study(load_additivity(spec), folder, progress=progress)
+    build_study(load_additivity(spec), folder, progress=progress, overwrite=True)  # the demo's own folder
     data = folder / "simulated_data"
     if data.exists():  # the demo's own earlier output: start afresh
         import shutil
@@ -127,27 +127,27 @@ def _align_styles(cycle_clips, folder, progress):
 
     from motion_core import write_walk
     from motion_core.preparation import unwrap_angles
-    from motion_core.warping import align_all, select_reference, utw, weight_preset, weighted_correlation
+    from motion_core.warping import utw, weight_preset, weighted_correlation
+    from studies.additivity.build import average_cycles
 
     folder.mkdir(parents=True, exist_ok=True)
     out = {}
     for style, clips in tqdm(cycle_clips.items(), desc="CoTW alignment", unit="style", disable=not progress):
         if len(clips) < 2:
             continue
+        values, ref_clip, aligned = average_cycles(clips)
         u = weight_preset(clips[0].skeleton, "full")
-        arrays = [unwrap_angles(c).values for c in clips]
-        choice = select_reference(arrays, u)
-        m = choice.reference.shape[0]
-        lam = max(5, m // 4)            # four segments per cycle: about one per half step
-        aligned = align_all(arrays, lam, max(0, lam - 4), u, reference=choice.index)
-        before = [weighted_correlation(utw(a, m), choice.reference, u) for a in arrays]
-        after = [weighted_correlation(w, choice.reference, u) for w in aligned.warped]
-        ref_clip = clips[choice.index]
-        average = ref_clip.with_values(aligned.mean(), name=f"synthetic_average_{style}",
+        reference = aligned.reference.reference
+        m = reference.shape[0]
+        before = [weighted_correlation(utw(unwrap_angles(c).values, m), reference, u) for c in clips]
+        after = [weighted_correlation(w, reference, u) for w in aligned.warped]
+        average = ref_clip.with_values(values, name=f"synthetic_average_{style}",
                                        metadata=dict(ref_clip.metadata, averaged_cycles=len(clips)))
         write_walk(average, folder / f"{average.name}.bvh")
-        out[style] = {"reference_cycle": ref_clip.name, "segment_length": lam, "slack": max(0, lam - 4),
-                      "correlation_utw": float(np.mean(before)), "correlation_cotw": float(np.mean(after))}
+        result = aligned.results[aligned.reference.index]
+        out[style] = {"reference_cycle": ref_clip.name, "segment_length": result.segment_length,
+                      "slack": result.slack, "correlation_utw": float(np.mean(before)),
+                      "correlation_cotw": float(np.mean(after))}
     return out
 
 

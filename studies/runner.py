@@ -10,7 +10,6 @@ import platform
 import statistics
 import time
 from dataclasses import dataclass
-from datetime import datetime, timezone
 
 import numpy as np
 

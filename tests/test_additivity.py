@@ -5,7 +5,6 @@ import json
 import os
 import subprocess
 import sys
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -252,3 +251,13 @@ def test_analysis_input_errors_are_one_line(tmp_path):
     (tmp_path / "c.csv").write_text("participant_id,rating\nP1,3\n")
     with pytest.raises(Exception, match=r"c.csv: missing column\(s\) class"):
         A.from_csv(tmp_path / "c.csv")
+
+
+def test_a_built_folder_is_not_rebuilt_by_accident(built):
+    from studies.additivity.build import BuildError
+
+    out, _ = built
+    with pytest.raises(BuildError, match=r"already holds a built study \(manifest.json\).*--overwrite"):
+        build_study(validate_additivity(SMALL), out, progress=False)
+    with pytest.raises(Exception, match=r"participants must be >= 1; got 0"):
+        simulate_sessions(out / "study.yaml", 0, out / "nodata")

@@ -1,5 +1,4 @@
 """Consent forms, the encrypted identity store, the registry and withdrawal."""
-import json
 
 import pytest
 

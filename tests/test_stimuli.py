@@ -11,7 +11,7 @@ from motion_core.families import MARKERS
 from stimuli._config import SpecError
 from stimuli.display import DisplayStyle, Manipulations, build_stimulus
 from stimuli.output import read_video_info, write_gif, write_mp4
-from stimuli.projection import Camera, body_frame, project
+from stimuli.projection import Camera, body_frame
 from stimuli.raster import rasterise
 from stimuli.stimulus_set import load_spec, render_set, validate_spec
 

@@ -155,7 +155,7 @@ def decompose(signal, M: int, *, min_sigma: float = 0.02, max_sigma: float = 0.6
     for _ in range(M):  # greedy start
         k = int(np.argmax(np.abs(resid)))
         start = np.array([resid[k], t[k], np.log(0.08)])
-        fit = optimize.least_squares(lambda p: _model(p, t) - resid, start,
+        fit = optimize.least_squares(lambda p, target=resid: _model(p, t) - target, start,
                                      bounds=([-np.inf, -0.25, lo_s], [np.inf, 1.25, hi_s]))
         params.extend(fit.x)
         resid = y - _model(np.array(params), t)

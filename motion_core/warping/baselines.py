@@ -98,7 +98,7 @@ def _ctw_run(X, Y, ix, iy, n_components, energy, max_iter, tol, regularization):
     """Alternate CCA and DTW from the alignment (ix, iy); return the path, the relative
     misfit of the last alignment (0 = the canonical projections coincide) and a log."""
     history, prev_path, b = [], None, 0
-    for it in range(1, max_iter + 1):
+    for iteration in range(1, max_iter + 1):
         kx, ky, U, S, Vt = _cca(X[ix], Y[iy], regularization)
         if n_components is None:
             energy_share = np.cumsum(S ** 2) / max((S ** 2).sum(), 1e-300)
@@ -116,7 +116,7 @@ def _ctw_run(X, Y, ix, iy, n_components, energy, max_iter, tol, regularization):
         if path == prev_path or (len(history) > 1 and abs(history[-2] - history[-1]) <= tol * max(history[-2], 1e-300)):
             break
         prev_path = path
-    return ix, iy, history[-1], {"iterations": it, "history": history, "components": b}
+    return ix, iy, history[-1], {"iterations": iteration, "history": history, "components": b}
 
 
 def _cca(Xa, Ya, regularization):

@@ -91,9 +91,12 @@ def substitute(neutral: np.ndarray, affective: np.ndarray, region_masks: dict, c
     return values
 
 
-def build_study(study: AdditivityStudy, out, *, progress: bool = True) -> dict:
+def build_study(study: AdditivityStudy, out, *, progress: bool = True, overwrite: bool = False) -> dict:
     """Build averages, substituted stimuli, videos, the manifest, a report and the study
-    YAML for the session runner, in ``out``. Returns the build report."""
+    YAML for the session runner, in ``out``. Returns the build report.
+
+    A folder that already holds a build is refused unless ``overwrite``: sessions recorded
+    against its stimuli must not see them change underneath."""
     from tqdm import tqdm
 
     from stimuli.display import DisplayStyle, Manipulations, build_stimulus, figure_points
@@ -101,6 +104,9 @@ def build_study(study: AdditivityStudy, out, *, progress: bool = True) -> dict:
     from stimuli.projection import Camera, fit_to_canvas
 
     out = Path(out)
+    if (out / "manifest.json").exists() and not overwrite:
+        raise BuildError(f"{out} already holds a built study (manifest.json); build into a new folder, "
+                         f"or pass --overwrite if no session has used it")
     (out / "averages").mkdir(parents=True, exist_ok=True)
     (out / "stimuli").mkdir(parents=True, exist_ok=True)
     report = {"study": study.name, "classes": {}, "synthetic": any(c.walker for c in study.classes)}

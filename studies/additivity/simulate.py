@@ -71,8 +71,7 @@ def observer_answers(model: ObserverModel, study, pid: str, session: int, rng) -
         block = next(b for b in study.blocks if b.name == trial["block"])
         stim = trial["stimulus"]
         if block.type == "choice":
-            truth = stim.cls if stim.condition != "neutral" else stim.cls
-            choice = truth
+            truth = choice = stim.cls
             if fail and not failed:
                 choice = next(c for c in block.choices if c != truth)
                 failed = True
@@ -101,6 +100,9 @@ def simulate_sessions(study_path, n_participants: int, data_dir, *, model: Obser
     ``data_dir``; returns their ids. The dataset says it is SYNTHETIC."""
     from tqdm import tqdm
 
+    from motion_core._checks import check_int
+
+    n_participants = check_int("participants", n_participants, minimum=1)
     study = load_study(study_path)
     registry = StudyRegistry(data_dir, study=f"{study.name} (SYNTHETIC simulated participants)")
     registry.ensure_dataset()

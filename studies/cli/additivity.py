@@ -7,6 +7,7 @@ def add_parser(sub):
     b = actions.add_parser("build", help="average walks, substitute limbs, render the stimuli")
     b.add_argument("study", help="the additivity YAML (e.g. studies/additivity/examples/synthetic.yaml)")
     b.add_argument("-o", "--output", required=True, help="the study folder to create")
+    b.add_argument("--overwrite", action="store_true", help="replace a build already in that folder")
     b.add_argument("--quiet", action="store_true")
     b.set_defaults(run=run_build)
     r = actions.add_parser("run", help="a real PsychoPy session on a built study folder")
@@ -35,7 +36,8 @@ def run_build(args):
     from studies.additivity.build import build_study
     from studies.additivity.config import load_additivity
 
-    report = build_study(load_additivity(args.study), args.output, progress=not args.quiet)
+    report = build_study(load_additivity(args.study), args.output, progress=not args.quiet,
+                         overwrite=args.overwrite)
     print(f"built {report['stimuli']} stimuli in {args.output} (study.yaml, manifest.json, build_report.md, "
           f"contact_sheet.png)")
     return 0
