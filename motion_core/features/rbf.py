@@ -51,10 +51,12 @@ class RBF:
 
 @dataclass(frozen=True)
 class Feature:
-    """The RBFs added to one DOF (``"Joint.Channel"``)."""
+    """The RBFs added to one DOF (``"Joint.Channel"``). Features sharing a ``label``
+    (a left and a right joint, say) form one entry of the ranking, as in Table 7.4."""
 
     dof: str
     rbfs: tuple
+    label: str = ""
 
     def evaluate(self, n_frames: int) -> np.ndarray:
         t = cycle_time(n_frames)
@@ -69,9 +71,20 @@ class FeatureSet:
     features: tuple
     metadata: dict = field(default_factory=dict)
 
+    def entries(self) -> list[str]:
+        """The ranked entries: each label once, in order (an unlabelled feature is its own)."""
+        out = []
+        for f in self.features:
+            key = f.label or f.dof
+            if key not in out:
+                out.append(key)
+        return out
+
     def top(self, k: int) -> "FeatureSet":
+        """The ``k`` most important entries (both sides of a paired entry come together)."""
         k = check_int("k", k, minimum=0)
-        return FeatureSet(self.theme, self.features[:k], self.metadata)
+        keep = set(self.entries()[:k])
+        return FeatureSet(self.theme, tuple(f for f in self.features if (f.label or f.dof) in keep), self.metadata)
 
     def offsets(self, dof_names, n_frames: int) -> np.ndarray:
         """The features as an (n_frames, n_dofs) array over the given DOFs."""
@@ -86,7 +99,8 @@ class FeatureSet:
 
     def to_dict(self) -> dict:
         return {"theme": self.theme, "metadata": self.metadata,
-                "features": [{"dof": f.dof, "rbfs": [asdict(r) for r in f.rbfs]} for f in self.features]}
+                "features": [{"dof": f.dof, **({"label": f.label} if f.label else {}),
+                              "rbfs": [asdict(r) for r in f.rbfs]} for f in self.features]}
 
     def save(self, path) -> Path:
         path = Path(path)
@@ -127,7 +141,7 @@ def feature_set_from_dict(data, *, source="<feature set>") -> FeatureSet:
                 rbfs.append(RBF(float(r["alpha"]), float(r["mu"]), float(r["sigma2"])))
             except (TypeError, ValueError, ParameterError) as exc:
                 fail(f"{where}.rbfs[{j}]", str(exc))
-        features.append(Feature(str(item["dof"]), tuple(rbfs)))
+        features.append(Feature(str(item["dof"]), tuple(rbfs), str(item.get("label", ""))))
     return FeatureSet(str(data.get("theme", "")), tuple(features), dict(data.get("metadata") or {}))
 
 
@@ -253,6 +267,7 @@ def synthesise(clip, feature_set: FeatureSet, *, k: int | None = None, w: float 
         raise ParameterError(f"w must be finite; got {w}")
     chosen = feature_set if k is None else feature_set.top(k)
     offsets = chosen.offsets(clip.dof_names, clip.n_frames)
-    meta = dict(clip.metadata, synthesised={"theme": feature_set.theme, "k": len(chosen.features), "w": float(w)})
-    return clip.with_values(clip.values + w * offsets, name=f"{clip.name}_{feature_set.theme}_k{len(chosen.features)}_w{w:g}",
+    k_used = len(chosen.entries())
+    meta = dict(clip.metadata, synthesised={"theme": feature_set.theme, "k": k_used, "w": float(w)})
+    return clip.with_values(clip.values + w * offsets, name=f"{clip.name}_{feature_set.theme}_k{k_used}_w{w:g}",
                             metadata=meta)

@@ -1,0 +1,407 @@
+"""Style feature extraction and translation (Etemad 2014, chapter 6; METHODS section 4).
+
+A stylistic action is its neutral action plus three secondary-feature parts (Eq. 6.6):
+
+* **movement** ``input - approx`` (Eq. 6.25), where ``approx`` is a clamped cubic spline
+  through the input at evenly spaced temporal cues whose rate ``omega = f_s r / m``
+  (Eq. 6.23) is chosen per DOF to make ``approx`` most like the CoTW-warped neutral
+  (Eq. 6.24, per DOF as the thesis does in 6.4.2);
+* **posture**: the mean of ``approx - warped neutral`` over each inter-cue segment
+  (Eq. 6.27), smoothed by a ``csaps`` smoothing spline with ``p = 0.01`` (Eq. 6.28);
+* **time**: ``m_input / m_neutral`` (Eq. 6.29), for clips of the same number of actions.
+
+:func:`select_neutral` picks the neutral clip that maximises Eq. 6.14;
+:func:`extract_style` returns a :class:`StyleFeatures` (saved as JSON) and
+:func:`translate_style` adds it to another neutral clip (time by UTW).
+
+Choices made here (the thesis does not say): among cue counts whose correlation is within
+``tolerance`` of the best, the fewest win, following 6.3.2's "stop increasing omega as
+soon as the modelled signal resembles the neutral signal"; a DOF that the neutral hardly
+moves (under 1 degree) has no shape for its correlation to follow, so it takes the common
+rate that maximises ``G`` over all DOFs, which is Eq. 6.24 as written.
+"""
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from .._checks import check_int, check_positive
+from ..errors import MotionFormatError, ParameterError
+from ..preparation import unwrap_angles
+from .splines import cue_frames, cue_spline, smoothing_spline
+
+#: Eq. 6.14's weights by Table 4.2 row: shoulders and thighs twice hands and feet,
+#: fingers and toes zero (6.3.1).
+EXTRACTION_ROW_WEIGHTS = {"global": 1.0, "hips": 1.0, "thighs": 2.0, "legs": 1.0, "feet": 1.0, "toes": 0.0,
+                          "spine": 1.0, "neck": 1.0, "head": 1.0, "shoulders": 2.0, "arms": 2.0, "hands": 1.0,
+                          "fingers": 0.0}
+
+
+def extraction_weights(skeleton, jmap=None) -> np.ndarray:
+    """Per-DOF weights ``u`` of Eq. 6.14 (also CoTW's weights, as in 6.3.1)."""
+    from ..warping.weights import joint_rows
+
+    rows = joint_rows(skeleton, jmap)
+    out = np.zeros(skeleton.n_dofs)
+    for j, row in enumerate(rows):
+        out[list(skeleton.joint_columns(j))] = EXTRACTION_ROW_WEIGHTS.get(row, 1.0)
+    return out
+
+
+def _pearson(a, b) -> float:
+    a = a - a.mean()
+    b = b - b.mean()
+    den = np.sqrt((a @ a) * (b @ b))
+    return float(a @ b / den) if den > 1e-12 else 0.0
+
+
+def weighted_similarity(x, y, u) -> float:
+    """``sum_i u_i rho(x_i, y_i) / sum_i u_i`` over DOFs that vary in both (Eq. 6.14,
+    normalised by the weights so scores of different skeletons compare)."""
+    num = den = 0.0
+    for i in range(x.shape[1]):
+        if u[i] > 0 and np.ptp(x[:, i]) > 1e-9 and np.ptp(y[:, i]) > 1e-9:
+            num += u[i] * _pearson(x[:, i], y[:, i])
+            den += u[i]
+    return num / den if den else 0.0
+
+
+def _warp_to(neutral, stylistic, u, segment_length, slack):
+    """The neutral clip CoTW-warped onto the stylistic one (Eq. 6.14's tilde)."""
+    from ..warping.cotw import cotw
+
+    m = stylistic.n_frames
+    lam = segment_length or max(5, m // 6)
+    delta = slack if slack is not None else max(0, min(lam - 4, lam // 2))
+    x = unwrap_angles(neutral).values
+    r = unwrap_angles(stylistic).values
+    import warnings
+
+    from ..warping.cotw import ZeroVarianceWarning
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", ZeroVarianceWarning)
+        res = cotw(x, r, lam, delta, np.where(u > 0, u, 0.0), dof_names=neutral.dof_names)
+    return res.warped
+
+
+@dataclass(frozen=True)
+class NeutralChoice:
+    index: int
+    scores: tuple            # Eq. 6.14 for every candidate
+    warped: np.ndarray       # the chosen neutral warped onto the input, (m_input, n_dofs)
+
+
+def select_neutral(stylistic, neutrals, *, weights=None, segment_length=None, slack=None) -> NeutralChoice:
+    """The neutral clip most like ``stylistic`` after CoTW (Eq. 6.14)."""
+    if not neutrals:
+        raise ParameterError("select_neutral needs at least one neutral clip")
+    u = extraction_weights(stylistic.skeleton) if weights is None else np.asarray(weights, float)
+    target = unwrap_angles(stylistic).values
+    scores, warped = [], []
+    for k, n in enumerate(neutrals):
+        if n.dof_names != stylistic.dof_names:
+            raise ParameterError(f"neutral clip {k} ({n.name!r}) has other DOFs than {stylistic.name!r}; "
+                                 f"extraction needs one skeleton")
+        w = _warp_to(n, stylistic, u, segment_length, slack)
+        warped.append(w)
+        scores.append(weighted_similarity(target, w, u))
+    best = int(np.argmax(scores))
+    return NeutralChoice(best, tuple(float(s) for s in scores), warped[best])
+
+
+def omega_curve(signal, target, *, fs: float, r_values) -> np.ndarray:
+    """Correlation of the cue spline with ``target`` for each cue count (Fig. 6.2)."""
+    return np.array([_pearson(cue_spline(signal, r), target) for r in r_values])
+
+
+def default_r_values(n_frames: int, fs: float, min_omega: float = 2.0, max_omega: float = 12.0) -> np.ndarray:
+    """Cue counts for rates from ``min_omega`` to ``max_omega`` Hz, at least 2 cues apart.
+
+    The thesis finds the optima between about 2 and 8 Hz (Fig. 6.2, 6.4.2); below 2 Hz a
+    gait cycle gets two or three cues, and posture (one mean per segment, Eq. 6.27) is
+    then too coarse to carry a change of swing.
+
+    >>> default_r_values(33, 30.0).tolist()   # a 1.1 s cycle: 2.7 .. 12 Hz
+    [3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13]
+    """
+    lo = max(2, int(np.ceil(min_omega * n_frames / fs)))
+    top = max(lo, min(n_frames - 1, int(np.floor(max_omega * n_frames / fs))))
+    return np.arange(lo, top + 1)
+
+
+@dataclass(frozen=True)
+class StyleFeatures:
+    """The secondary features of one stylistic clip.
+
+    Attributes
+    ----------
+    dof_names : tuple of str
+    movement, posture : ndarray, shape (n_frames, n_dofs)
+        In the input's time and the DOFs' units (degrees, skeleton units).
+    time_ratio : float
+        ``m_input / m_neutral`` (Eq. 6.29).
+    omega : ndarray, shape (n_dofs,)
+        Chosen cue rate per DOF in Hz; NaN where the DOF is constant.
+    rho : ndarray, shape (n_dofs,)
+        Correlation of the cue spline with the warped neutral at that rate.
+    fs : float
+        Sampling rate used in Eq. 6.23 (the input's frame rate).
+    """
+
+    dof_names: tuple
+    movement: np.ndarray
+    posture: np.ndarray
+    time_ratio: float
+    omega: np.ndarray
+    rho: np.ndarray
+    fs: float
+    metadata: dict = field(default_factory=dict)
+    reference: np.ndarray | None = None   # the neutral warped onto the input, (n_frames, n_dofs)
+
+    @property
+    def n_frames(self) -> int:
+        return self.movement.shape[0]
+
+    def total(self) -> np.ndarray:
+        return self.movement + self.posture
+
+    def to_dict(self) -> dict:
+        return {"format": "affectlab-style-features", "version": 1, "dof_names": list(self.dof_names),
+                "time_ratio": self.time_ratio, "fs": self.fs, "omega_hz": _nan_list(self.omega),
+                "rho": _nan_list(self.rho), "movement": np.round(self.movement, 6).tolist(),
+                "posture": np.round(self.posture, 6).tolist(), "metadata": self.metadata,
+                "reference": None if self.reference is None else np.round(self.reference, 6).tolist()}
+
+    def save(self, path) -> Path:
+        path = Path(path)
+        path.write_text(json.dumps(self.to_dict()) + "\n", encoding="utf-8")
+        return path
+
+
+def _nan_list(a):
+    return [None if not np.isfinite(v) else float(v) for v in a]
+
+
+def load_style_features(path) -> StyleFeatures:
+    """Read a features file written by :meth:`StyleFeatures.save`; errors name the key."""
+    path = Path(path)
+    try:
+        data = json.loads(Path(path).read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError) as exc:
+        raise MotionFormatError(f"cannot read style features: {exc}", path) from None
+    except json.JSONDecodeError as exc:
+        raise MotionFormatError(f"not JSON: {exc.msg}", path, exc.lineno) from None
+    if not isinstance(data, dict) or data.get("format") != "affectlab-style-features":
+        raise MotionFormatError("not an affectlab style-features file (key 'format' must be "
+                                "'affectlab-style-features')", path)
+    for key in ("dof_names", "time_ratio", "movement", "posture"):
+        if key not in data:
+            raise MotionFormatError(f"missing key {key!r}", path)
+    names = tuple(data["dof_names"])
+    try:
+        movement = np.asarray(data["movement"], dtype=float)
+        posture = np.asarray(data["posture"], dtype=float)
+        ratio = float(data["time_ratio"])
+    except (TypeError, ValueError) as exc:
+        raise MotionFormatError(f"movement, posture and time_ratio must be numbers: {exc}", path) from None
+    for key, arr in (("movement", movement), ("posture", posture)):
+        if arr.ndim != 2 or arr.shape[1] != len(names):
+            raise MotionFormatError(f"{key!r} must be n_frames rows of {len(names)} values (one per DOF); "
+                                    f"got shape {arr.shape}", path)
+    if movement.shape != posture.shape:
+        raise MotionFormatError(f"'movement' {movement.shape} and 'posture' {posture.shape} differ in shape", path)
+    if not ratio > 0:
+        raise MotionFormatError(f"'time_ratio' must be > 0; got {ratio}", path)
+    omega = np.array([np.nan if v is None else v for v in data.get("omega_hz", [None] * len(names))], float)
+    rho = np.array([np.nan if v is None else v for v in data.get("rho", [None] * len(names))], float)
+    reference = None
+    if data.get("reference") is not None:
+        reference = np.asarray(data["reference"], dtype=float)
+        if reference.shape != movement.shape:
+            raise MotionFormatError(f"'reference' must have the shape of 'movement' {movement.shape}; "
+                                    f"got {reference.shape}", path)
+    return StyleFeatures(names, movement, posture, ratio, omega, rho, float(data.get("fs", 60.0)),
+                         dict(data.get("metadata") or {}), reference)
+
+
+def extract_features(stylistic_values, warped_neutral, *, fs: float, m_neutral: int, r_values=None,
+                     tolerance: float = 0.002, p: float = 0.01, dof_names=None, weights=None, rotation_mask=None,
+                     min_range_deg: float = 1.0, return_curves: bool = False):
+    """Eqs. 6.23-6.29 on plain arrays.
+
+    Parameters
+    ----------
+    stylistic_values, warped_neutral : ndarray, shape (m, n_dofs)
+        The input and the neutral already warped onto it.
+    fs : float
+        Frame rate of the input, Hz (Eq. 6.23's ``f_s``).
+    m_neutral : int
+        Frames of the neutral clip before warping (Eq. 6.29).
+    r_values : sequence of int, optional
+        Cue counts to try (default :func:`default_r_values`).
+    tolerance : float
+        Cue counts within this correlation of the best count as equal; the fewest win.
+    p : float
+        The posture smoothing spline's MATLAB ``csaps`` weight (Eq. 6.28).
+    weights : ndarray, shape (n_dofs,), optional
+        Eq. 6.14's ``u``, for the common rate.
+    rotation_mask : ndarray of bool, shape (n_dofs,), optional
+        Which DOFs are angles (degrees); the others are positions.
+    min_range_deg : float
+        A rotation DOF whose warped neutral moves less than this (and a position DOF
+        moving less than 1% of the largest position range) takes the common rate that
+        maximises ``G`` over the other DOFs (Eq. 6.24 as written) instead of its own.
+    """
+    x = np.asarray(stylistic_values, dtype=float)
+    y = np.asarray(warped_neutral, dtype=float)
+    if x.shape != y.shape:
+        raise ParameterError(f"stylistic {x.shape} and warped neutral {y.shape} must have the same shape")
+    m, n = x.shape
+    check_int("stylistic frames", m, minimum=8)
+    fs = check_positive("fs", fs)
+    tolerance = check_positive("tolerance", tolerance, allow_zero=True)
+    r_values = default_r_values(m, fs) if r_values is None else np.asarray(list(r_values), dtype=int)
+    if r_values.size == 0 or r_values.min() < 1 or r_values.max() > m - 1:
+        raise ParameterError(f"r_values must lie in 1..{m - 1} (cue intervals in {m} frames); got {r_values}")
+    movement = np.zeros_like(x)
+    posture = np.zeros_like(x)
+    omega = np.full(n, np.nan)
+    rho = np.full(n, np.nan)
+    curves = {}
+    u = np.ones(n) if weights is None else np.asarray(weights, dtype=float)
+    rotation = np.ones(n, bool) if rotation_mask is None else np.asarray(rotation_mask, bool)
+    moving = np.array([np.ptp(x[:, d]) > 1e-9 and np.ptp(y[:, d]) > 1e-9 for d in range(n)])
+    # a DOF the neutral hardly moves gives its correlation no shape to follow: it takes the
+    # sequence's common rate (Eq. 6.24 as written, maximising G over all DOFs)
+    pos_range = np.ptp(y[:, ~rotation], axis=0).max() if (~rotation).any() else 0.0
+    threshold = np.where(rotation, min_range_deg, 0.01 * pos_range)
+    shaped = moving & (np.ptp(y, axis=0) >= threshold)
+    table = {d: omega_curve(x[:, d], y[:, d], fs=fs, r_values=r_values) for d in np.flatnonzero(shaped)}
+    if table:
+        wts = np.array([u[d] for d in table]) + 1e-12
+        g_curve = np.average(np.array(list(table.values())), axis=0, weights=wts)
+    else:
+        g_curve = np.ones(len(r_values))
+    common = int(np.flatnonzero(g_curve >= g_curve.max() - tolerance)[0])
+    for d in range(n):
+        if not moving[d]:
+            posture[:, d] = (x[:, d] - y[:, d]).mean()  # nothing moves: only an offset is left
+            continue
+        if d in table:
+            curve = table[d]
+            best = int(np.flatnonzero(curve >= curve.max() - tolerance)[0])
+        else:
+            curve, best = None, common
+        r = int(r_values[best])
+        approx = cue_spline(x[:, d], r)
+        movement[:, d] = x[:, d] - approx                      # Eq. 6.25
+        diff = approx - y[:, d]
+        cues = cue_frames(m, r)
+        seg = np.empty(m)
+        for a, b in zip(cues[:-1], cues[1:]):                 # Eq. 6.27, segments [a, b)
+            seg[a:b] = diff[a:b].mean()
+        seg[cues[-1]:] = seg[cues[-1] - 1]
+        posture[:, d] = smoothing_spline(seg, p)               # Eq. 6.28
+        omega[d] = fs * r / m                                  # Eq. 6.23
+        rho[d] = curve[best] if curve is not None else _pearson(approx, y[:, d])
+        if return_curves and curve is not None:
+            curves[dof_names[d] if dof_names else d] = (fs * r_values / m, curve)
+    if return_curves:
+        curves["G (common rate)"] = (fs * r_values / m, g_curve)
+    features = StyleFeatures(tuple(dof_names or range(n)), movement, posture, float(m / m_neutral), omega, rho,
+                             float(fs))
+    return (features, curves) if return_curves else features
+
+
+def extract_style(stylistic, neutrals, *, segment_length=None, slack=None, weights=None, r_values=None,
+                  tolerance: float = 0.002, p: float = 0.01, fs: float | None = None, return_curves: bool = False):
+    """Extract the three feature parts of ``stylistic`` against the best of ``neutrals``.
+
+    Parameters
+    ----------
+    stylistic : MotionClip
+        One action (for walks: the same number of gait cycles as each neutral clip).
+    neutrals : list of MotionClip
+        Candidate neutral clips of the same skeleton; Eq. 6.14 picks one.
+    segment_length, slack : int, optional
+        CoTW's ``lambda`` and ``delta`` (default: a sixth of the input and half of that).
+    fs : float, optional
+        Eq. 6.23's sampling rate; default the input's frame rate.
+    """
+    if not isinstance(neutrals, (list, tuple)):
+        neutrals = [neutrals]
+    u = extraction_weights(stylistic.skeleton) if weights is None else np.asarray(weights, float)
+    choice = select_neutral(stylistic, neutrals, weights=u, segment_length=segment_length, slack=slack)
+    neutral = neutrals[choice.index]
+    x = unwrap_angles(stylistic).values
+    # the warped neutral to the input's turn, so an angle unwrapped one turn apart is no offset
+    mask = stylistic.skeleton.rotation_mask
+    y = choice.warped.copy()
+    y[:, mask] += 360.0 * np.round((x[:, mask].mean(0) - y[:, mask].mean(0)) / 360.0)
+    out = extract_features(x, y, fs=fs or stylistic.fps, m_neutral=neutral.n_frames, r_values=r_values,
+                           tolerance=tolerance, p=p, dof_names=stylistic.dof_names, weights=u,
+                           rotation_mask=mask, return_curves=return_curves)
+    features, curves = out if return_curves else (out, None)
+    meta = {"stylistic": stylistic.name, "neutral": neutral.name, "neutral_scores": dict(
+        zip([n.name for n in neutrals], choice.scores)), "frames": stylistic.n_frames,
+        "neutral_frames": neutral.n_frames, "fps": stylistic.fps, "tolerance": tolerance, "p": p,
+        "synthetic": bool(stylistic.metadata.get("synthetic") or neutral.metadata.get("synthetic"))}
+    features = StyleFeatures(features.dof_names, features.movement, features.posture, features.time_ratio,
+                             features.omega, features.rho, features.fs, meta, y)
+    return (features, curves, y) if return_curves else features
+
+
+def translate_style(features: StyleFeatures, neutral, *, time: bool = True, movement: bool = True,
+                    posture: bool = True, align: str = "utw", skate_cleanup: bool = False):
+    """Add extracted features to another neutral clip (style translation, 6.4.2).
+
+    ``align="utw"`` (the thesis): the neutral clip is stretched by the time ratio with
+    UTW, and both feature parts are resampled (UTW) to the result's length; they are
+    defined over the action, not over frames. ``align="cotw"``: the neutral clip is first
+    CoTW-warped onto the features' reference (the extraction's neutral, warped onto the
+    stylistic input), so each feature meets the phase of the step it was taken from;
+    the result then has the input's timing (the time part comes with it). Needs features
+    that carry their reference. ``skate_cleanup`` pins the stance foot afterwards
+    (:func:`~motion_core.features.footskate.pin_stance_foot`).
+    """
+    from .._checks import check_option
+
+    check_option("align", align, ("utw", "cotw"))
+    from ..warping import utw
+
+    if tuple(neutral.dof_names) != tuple(features.dof_names):
+        missing = sorted(set(features.dof_names) - set(neutral.dof_names))[:5]
+        raise ParameterError(f"neutral clip {neutral.name!r} has other DOFs than the features "
+                             f"({features.metadata.get('stylistic', '?')}); e.g. missing: {', '.join(missing)}")
+    base = unwrap_angles(neutral).values
+    m_out = max(2, int(round(neutral.n_frames * (features.time_ratio if time else 1.0))))
+    if align == "cotw":
+        if features.reference is None:
+            raise ParameterError("align='cotw' needs features with a 'reference' (extracted by this version)")
+        ref = neutral.with_values(features.reference, name="reference")
+        warped = _warp_to(neutral, ref, extraction_weights(neutral.skeleton), None, None)
+        mask = neutral.skeleton.rotation_mask
+        warped[:, mask] += 360.0 * np.round((features.reference[:, mask].mean(0) - warped[:, mask].mean(0)) / 360.0)
+        m_out = features.n_frames if time else neutral.n_frames
+        values = utw(warped, m_out)
+    else:
+        values = utw(base, m_out)
+    if movement:
+        values = values + utw(features.movement, m_out)
+    if posture:
+        values = values + utw(features.posture, m_out)
+    parts = [p for p, on in (("time", time), ("movement", movement), ("posture", posture)) if on]
+    meta = dict(neutral.metadata, translated={"features_from": features.metadata.get("stylistic"),
+                                              "parts": parts, "time_ratio": features.time_ratio,
+                                              "align": align})
+    style = features.metadata.get("stylistic", "style")
+    out = neutral.with_values(values, name=f"{neutral.name}_as_{style}", metadata=meta)
+    if skate_cleanup:
+        from .footskate import pin_stance_foot
+
+        out = pin_stance_foot(out)
+    return out

@@ -1,0 +1,210 @@
+"""Default RBF feature sets for six themes, from Etemad (2014), Table 7.4.
+
+**A starting point for experts, not the thesis's values.** The thesis publishes which
+joint, axis and direction its animators edited most (Table 7.4) and the feature shapes
+(Fig. 7.9), but not the RBF parameters. Each entry below keeps the table's wording and
+adds our reading of it in anatomical terms, because the thesis's X/Y/Z axes belong to its
+own skeleton:
+
+* thesis ``Y`` tilts of the head, neck, torso and shoulders are forward/back bends
+  ("tilted along -Y": looks down, slumps, shoulders drop); ``Z`` tilts of midline joints
+  are sideways; ``X`` tilts of paired leg joints are in the frontal plane (inward or
+  outward, mirrored left and right, as the table's "R along +X, L along -X");
+* "increased/decreased swing" scales the joint's own oscillation in the plane named.
+
+Amplitude rule (documented so experts can change it):
+
+* **tilt** (shape type 1): one broad RBF, ``mu = 0.5``, ``sigma = 0.5`` cycle, amplitude
+  ``TILT_DEG`` (8 degrees for head, neck, torso, pelvis and clavicles, 5 for limb joints);
+  its sign comes from the skeleton: the channel is turned until the joint's child moves
+  the named way (forward, down, inward...) in the walker's frame;
+* **swing** (shape type 4): two RBFs of ``sigma = 0.1`` cycle at the times of the neutral
+  DOF's maximum and minimum, of amplitude ``SWING_FRACTION`` (40%) of half its range
+  (at least 3 degrees), with the signs that widen (increased) or narrow (decreased) the
+  swing.
+
+With ``w = 1`` a set thus tilts by 5-8 degrees and changes swings by 40%; the study's
+weights ``w`` scale that.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .._checks import check_option
+from ..errors import ParameterError
+from ..families import joint_map
+from .rbf import RBF, Feature, FeatureSet
+
+THEMES = ("happy", "sad", "energetic", "tired", "feminine", "masculine")
+TILT_DEG = {"midline": 8.0, "limb": 5.0}
+SWING_FRACTION = 0.4
+TILT_SIGMA, SWING_SIGMA = 0.5, 0.1
+
+# (thesis text, joint, kind, plane, direction)
+#   joint: a semantic joint, or a limb part applied to both sides ("shoulder", "knee"...)
+#   kind: tilt | more | less;  plane: flex (sagittal) | abd (frontal) | twist (transverse)
+#   direction (tilts): forward, backward, up, down, left, right, inward, outward
+TABLE_7_4 = {
+    "happy": [
+        ("Shoulders: increased swing along Z", "shoulder", "more", "flex", None),
+        ("Wrists: increased swing along Z", "wrist", "more", "flex", None),
+        ("Knees: increased swing along Y", "knee", "more", "flex", None),
+        ("Head: increased swing along X", "head", "more", "abd", None),
+        ("Wrists: increased swing along X", "wrist", "more", "abd", None),
+        ("Hip: increased swing along X", "pelvis", "more", "abd", None),
+        ("Knees: increased swing along X", "knee", "more", "abd", None),
+        ("Neck: tilted along +Y", "neck", "tilt", "flex", "backward"),
+        ("Head: tilted along +Y", "head", "tilt", "flex", "backward"),
+        ("Head: tilted along -Z", "head", "tilt", "abd", "right"),
+    ],
+    "sad": [
+        ("Shoulders: tilted along -Y", "clavicle", "tilt", "abd", "down"),
+        ("Head: tilted along -Y", "head", "tilt", "flex", "forward"),
+        ("Neck: tilted along -Y", "neck", "tilt", "flex", "forward"),
+        ("Shoulders: decreased swing along Z", "shoulder", "less", "flex", None),
+        ("Wrists: decreased swing along Y", "wrist", "less", "flex", None),
+        ("Torso U: tilted along -Y", "chest", "tilt", "flex", "forward"),
+        ("Head: tilted along +Z", "head", "tilt", "abd", "left"),
+        ("Neck: tilted along +Z", "neck", "tilt", "abd", "left"),
+        ("Elbows: tilted along -Y", "elbow", "tilt", "flex", "down"),
+        ("Hip: tilted along -Y", "pelvis", "tilt", "flex", "forward"),
+    ],
+    "energetic": [
+        ("Knees: increased swing along Y", "knee", "more", "flex", None),
+        ("Head: tilted along +Y", "head", "tilt", "flex", "backward"),
+        ("Elbows: increased swing along X", "elbow", "more", "flex", None),
+        ("Elbows: increased swing along Z", "elbow", "more", "abd", None),
+        ("Shoulders: increased swing along Y", "shoulder", "more", "abd", None),
+        ("Shoulders: increased swing along Z", "shoulder", "more", "flex", None),
+        ("Wrists: increased swing along Z", "wrist", "more", "flex", None),
+        ("Wrists: increased swing along X", "wrist", "more", "abd", None),
+        ("Thighs: increased swing along Z", "hip", "more", "flex", None),
+        ("Thighs: increased swing along Y", "hip", "more", "abd", None),
+    ],
+    "tired": [
+        ("Shoulders: tilted along -Y", "clavicle", "tilt", "abd", "down"),
+        ("Head: tilted along -Y", "head", "tilt", "flex", "forward"),
+        ("Ankles: decreased swing along Z", "ankle", "less", "flex", None),
+        ("Head: tilted along +Z", "head", "tilt", "abd", "left"),
+        ("Wrists: tilted along -Y", "wrist", "tilt", "flex", "down"),
+        ("Ankles: decreased swing along Y", "ankle", "less", "abd", None),
+        ("Neck: tilted along -Y", "neck", "tilt", "flex", "forward"),
+        ("Neck: tilted along +Z", "neck", "tilt", "abd", "left"),
+        ("Torso L: tilted along +Z", "spine", "tilt", "abd", "left"),
+        ("Torso U: tilted along +Z", "chest", "tilt", "abd", "left"),
+    ],
+    "feminine": [
+        ("Hip: increased swing along X", "pelvis", "more", "abd", None),
+        ("Ankles: tilted, R along +X, L along -X", "ankle", "tilt", "abd", "inward"),
+        ("Knees: tilted, R along +X, L along -X", "knee", "tilt", "abd", "inward"),
+        ("Torso L: increased swing along X", "spine", "more", "abd", None),
+        ("Thighs: tilted, R along +X, L along -X", "hip", "tilt", "abd", "inward"),
+        ("Torso U: increased swing along X", "chest", "more", "abd", None),
+        ("Thighs: increased swing along Y", "hip", "more", "flex", None),
+        ("Shoulders: tilted along -Y", "clavicle", "tilt", "abd", "down"),
+        ("Elbows: increased swing along X", "elbow", "more", "flex", None),
+        ("Wrists: increased swing along X", "wrist", "more", "abd", None),
+    ],
+    "masculine": [
+        ("Shoulders: increased swing along Z", "shoulder", "more", "flex", None),
+        ("Knees: tilted, R along -X, L along +X", "knee", "tilt", "abd", "outward"),
+        ("Ankles: tilted, R along -X, L along +X", "ankle", "tilt", "abd", "outward"),
+        ("Elbows: tilted, R along -X, L along +X", "elbow", "tilt", "abd", "outward"),
+        ("Ankles: increased swing along Y", "ankle", "more", "flex", None),
+        ("Knees: increased swing along Y", "knee", "more", "flex", None),
+        ("Head: increased swing along Z", "head", "more", "twist", None),
+        ("Neck: increased swing along Z", "neck", "more", "twist", None),
+        ("Shoulders: increased swing along Z (second edit)", "shoulder", "more", "twist", None),
+        ("Elbows: increased swing along Z", "elbow", "more", "twist", None),
+    ],
+}
+_MIDLINE = ("pelvis", "spine", "chest", "neck", "head")
+
+
+def _axes(up_axis: str) -> dict:
+    """Rotation channel letter per anatomical plane, for skeletons in the usual rest pose
+    (standing along ``up_axis``, facing a horizontal axis)."""
+    return {"y": {"flex": "X", "abd": "Z", "twist": "Y"},
+            "z": {"flex": "X", "abd": "Y", "twist": "Z"}}.get(up_axis, {"flex": "X", "abd": "Z", "twist": "Y"})
+
+
+def _body_frame(pos, jm, up):
+    lateral = (pos[:, jm["left_hip"]] - pos[:, jm["right_hip"]]).mean(axis=0)
+    lateral -= (lateral @ up) * up
+    lateral /= np.linalg.norm(lateral) or 1.0
+    forward = np.cross(lateral, up)
+    return forward, lateral  # lateral points to the walker's left
+
+
+def _tip(skeleton, j):
+    kids = skeleton.children(j)
+    return kids[0] if kids else None
+
+
+def _tilt_sign(clip, jm, semantic, dof, direction, up, forward, lateral):
+    """+1 or -1: the channel sign that moves the joint's child the named way."""
+    sk = clip.skeleton
+    j = jm[semantic]
+    tip = _tip(sk, j)
+    if tip is None:
+        return 1.0
+    base = clip.values.mean(axis=0, keepdims=True)
+    probe = base.copy()
+    probe[0, sk.dof_index(dof)] += 5.0
+    from ..kinematics import forward_kinematics
+
+    move = (forward_kinematics(sk, probe) - forward_kinematics(sk, base))[0, tip]
+    side = 1.0 if semantic.startswith("left_") else -1.0 if semantic.startswith("right_") else 1.0
+    axis = {"forward": forward, "backward": -forward, "up": up, "down": -up, "left": lateral,
+            "right": -lateral, "outward": side * lateral, "inward": -side * lateral}[direction]
+    along = float(move @ axis)
+    if abs(along) < 1e-9:
+        return 1.0
+    return 1.0 if along > 0 else -1.0
+
+
+def default_feature_set(theme: str, neutral, *, family: str | None = None) -> FeatureSet:
+    """The default :class:`FeatureSet` of ``theme`` for the skeleton and timing of
+    ``neutral`` (best a neutral average cycle), ranked as Table 7.4.
+
+    >>> from motion_core import generate_walk
+    >>> fs = default_feature_set("sad", generate_walk("neutral", cycles=1))
+    >>> fs.entries()[:2], fs.metadata["starting_point"]
+    (['Shoulders: tilted along -Y', 'Head: tilted along -Y'], True)
+    """
+    check_option("theme", theme, THEMES)
+    sk = neutral.skeleton
+    jm = joint_map(sk, family=family or neutral.metadata.get("family"))
+    up = np.zeros(3)
+    up["xyz".index(neutral.up_axis)] = 1.0
+    forward, lateral = _body_frame(neutral.positions(), jm, up)
+    axes = _axes(neutral.up_axis)
+    t = np.arange(neutral.n_frames) / neutral.n_frames
+    features, skipped = [], []
+    for text, joint, kind, plane, direction in TABLE_7_4[theme]:
+        semantics = [joint] if joint in _MIDLINE else [f"left_{joint}", f"right_{joint}"]
+        for semantic in semantics:
+            if semantic not in jm:
+                skipped.append(f"{text} ({semantic}: no such joint)")
+                continue
+            dof = f"{jm.name(semantic)}.{axes[plane]}rotation"
+            if dof not in neutral.dof_names:
+                skipped.append(f"{text} ({dof}: no such channel)")
+                continue
+            if kind == "tilt":
+                amp = TILT_DEG["midline" if joint in _MIDLINE or joint == "clavicle" else "limb"]
+                sign = _tilt_sign(neutral, jm, semantic, dof, direction, up, forward, lateral)
+                rbfs = (RBF(sign * amp, 0.5, TILT_SIGMA ** 2),)
+            else:
+                y = neutral.values[:, neutral.dof_names.index(dof)]
+                half = max(3.0, 0.5 * float(np.ptp(y)))
+                a = SWING_FRACTION * half * (1.0 if kind == "more" else -1.0)
+                rbfs = tuple(sorted((RBF(a, float(t[int(np.argmax(y))]), SWING_SIGMA ** 2),
+                                     RBF(-a, float(t[int(np.argmin(y))]), SWING_SIGMA ** 2)), key=lambda r: r.mu))
+            features.append(Feature(dof, rbfs, text))
+    if not features:
+        raise ParameterError(f"theme {theme!r}: none of Table 7.4's joints was found in the skeleton "
+                             f"({', '.join(skipped[:3])}, ...)")
+    return FeatureSet(theme, tuple(features), {
+        "source": "Etemad (2014) Table 7.4 joints and directions; amplitudes by affectlab's documented rule",
+        "starting_point": True, "skipped": skipped, "neutral": neutral.name})

@@ -1,0 +1,110 @@
+"""``affectlab style extract|translate|synthesise``: style features (Etemad 2014, ch. 6-7)."""
+
+
+def add_parser(sub):
+    p = sub.add_parser("style", help="extract, translate and synthesise style features")
+    actions = p.add_subparsers(dest="action", metavar="ACTION", required=True)
+    e = actions.add_parser("extract", help="movement, posture and time parts of a stylistic clip")
+    e.add_argument("stylistic", help="the stylistic clip (.bvh/.amc)")
+    e.add_argument("neutral", nargs="+", help="candidate neutral clips of the same skeleton")
+    e.add_argument("-o", "--output", required=True, help="FEATURES.json to write")
+    e.add_argument("--cycle", default="auto", choices=("auto", "whole"),
+                   help="auto: treadmill each walk and use its first accepted gait cycle (default); "
+                        "whole: the clips as given (same number of actions each)")
+    e.add_argument("--plot", metavar="PREFIX", help="write PREFIX_omega.png (Fig. 6.2) and PREFIX_parts.png")
+    e.set_defaults(run=run_extract)
+    t = actions.add_parser("translate", help="add extracted features to another neutral clip")
+    t.add_argument("features", help="FEATURES.json from 'style extract'")
+    t.add_argument("neutral", help="the neutral clip to restyle")
+    t.add_argument("-o", "--output", required=True, help="the .bvh to write")
+    t.add_argument("--cycle", default="auto", choices=("auto", "whole"))
+    t.add_argument("--align", default="utw", choices=("utw", "cotw"),
+                   help="utw: stretch by the time ratio (the thesis); cotw: warp onto the features' reference")
+    t.add_argument("--parts", default="time,movement,posture",
+                   help="comma-separated parts to add; default all three")
+    t.add_argument("--skate-cleanup", action="store_true", help="pin the stance foot afterwards")
+    t.set_defaults(run=run_translate)
+    s = actions.add_parser("synthesise", help="add a theme's top-k RBF features, scaled by w")
+    s.add_argument("neutral", help="the neutral clip (best an average cycle)")
+    s.add_argument("-o", "--output", required=True, help="the .bvh to write")
+    s.add_argument("--theme", help="a default theme (happy, sad, energetic, tired, feminine, masculine)")
+    s.add_argument("--features", help="or a feature-set file (JSON/YAML)")
+    s.add_argument("-k", type=int, default=None, help="number of top features; default all")
+    s.add_argument("-w", type=float, default=1.0, help="weight; negative inverts the theme")
+    s.set_defaults(run=run_synthesise)
+
+
+def _clip(path, cycle):
+    from motion_core import extract_cycle, load_motion, remove_global_displacement, segment_cycles, trim_idle
+    from motion_core.errors import SegmentationError
+
+    clip = load_motion(path)
+    if cycle == "whole":
+        return clip
+    walking = remove_global_displacement(trim_idle(clip))
+    cycles = segment_cycles(walking, accepted_only=True)
+    if not cycles:
+        raise SegmentationError(f"{path}: no accepted gait cycle; pass --cycle whole to use the clip as it is")
+    return extract_cycle(walking, cycles[0])
+
+
+def run_extract(args):
+    import time
+
+    from motion_core.features.extraction import extract_style
+
+    stylistic = _clip(args.stylistic, args.cycle)
+    neutrals = [_clip(n, args.cycle) for n in args.neutral]
+    t0 = time.perf_counter()
+    features, curves, _ = extract_style(stylistic, neutrals, return_curves=True)
+    features.save(args.output)
+    import numpy as np
+
+    print(f"wrote {args.output} in {time.perf_counter() - t0:.2f} s: neutral {features.metadata['neutral']} "
+          f"(Eq. 6.14 score {max(features.metadata['neutral_scores'].values()):.3f}), time ratio "
+          f"{features.time_ratio:.3f}, omega median {np.nanmedian(features.omega):.2f} Hz")
+    if args.plot:
+        from motion_core.features.plots import plot_omega, plot_parts
+        from motion_core.preparation import unwrap_angles
+
+        plot_omega(curves, f"{args.plot}_omega.png")
+        plot_parts(features, unwrap_angles(stylistic).values, f"{args.plot}_parts.png")
+        print(f"wrote {args.plot}_omega.png and {args.plot}_parts.png")
+    return 0
+
+
+def run_translate(args):
+    from motion_core.bvh import write_bvh
+    from motion_core.errors import ParameterError
+    from motion_core.features.extraction import load_style_features, translate_style
+
+    parts = {p.strip() for p in args.parts.split(",") if p.strip()}
+    unknown = parts - {"time", "movement", "posture"}
+    if unknown or not parts:
+        raise ParameterError(f"--parts: allowed time, movement, posture; got {args.parts!r}")
+    if not args.output.lower().endswith(".bvh"):
+        raise ParameterError(f"output must be a .bvh file; got {args.output!r}")
+    features = load_style_features(args.features)
+    out = translate_style(features, _clip(args.neutral, args.cycle), time="time" in parts,
+                          movement="movement" in parts, posture="posture" in parts, align=args.align,
+                          skate_cleanup=args.skate_cleanup)
+    write_bvh(out, args.output)
+    print(f"wrote {args.output}: {out.n_frames} frames ({', '.join(sorted(parts))})")
+    return 0
+
+
+def run_synthesise(args):
+    from motion_core.bvh import write_bvh
+    from motion_core.errors import ParameterError
+    from motion_core.features import load_feature_set, synthesise
+    from motion_core.features.themes import default_feature_set
+    from motion_core.io import load_motion
+
+    if (args.theme is None) == (args.features is None):
+        raise ParameterError("give either --theme or --features")
+    neutral = load_motion(args.neutral)
+    fset = default_feature_set(args.theme, neutral) if args.theme else load_feature_set(args.features)
+    out = synthesise(neutral, fset, k=args.k, w=args.w)
+    write_bvh(out, args.output)
+    print(f"wrote {args.output}: theme {fset.theme}, k {out.metadata['synthesised']['k']}, w {args.w:g}")
+    return 0
