@@ -51,7 +51,7 @@ class Autopilot:
             slider = info.get("slider")
             if self.plan.get("input") == "mouse" and slider is not None:
                 # click the slider's tick for each answer instead of pressing its key
-                keys = [("click", slider, int(k)) if k != "return" else k for k in keys]
+                keys = [("click", slider, int(k)) if k not in ("return", "left", "right") else k for k in keys]
         t = time.monotonic()
         # the slider reads the mouse once per frame: clicks need a few frames each
         step = max(self.delay, 0.15) if any(isinstance(k, tuple) for k in keys) else self.delay
@@ -59,10 +59,17 @@ class Autopilot:
             self.queue.append((t + k * step, key))
 
     def _trial_keys(self, info):
-        allowed = info["keys"]
+        allowed = info.get("values") or info["keys"]
         responses = self.plan.get("responses", {})
         value = responses.get(str(info["trial_index"]), responses.get("default", "random"))
         key = str(self.rng.choice(allowed)) if value == "random" else str(value)
+        if info.get("arrows"):  # a wide scale: first arrow sets the midpoint, then one step each
+            target, mid = int(key), int(info["midpoint"])
+            step = "right" if target >= mid else "left"
+            keys = [step] + [step] * abs(target - mid)
+            if self.plan.get("input") == "mouse":
+                keys = [key]  # turned into a slider click by begin()
+            return keys + ["return"]
         keys = [key]
         if self.plan.get("change_first") and len(allowed) > 1:
             other = next(k for k in allowed if k != key)
@@ -100,7 +107,8 @@ class Autopilot:
             shift = name in _SHIFTED
             base = _SHIFTED.get(name, _NAMES.get(name, name))
             symbol = getattr(K, {"return": "RETURN", "space": "SPACE", "period": "PERIOD", "minus": "MINUS",
-                                 "comma": "COMMA", "equal": "EQUAL"}.get(base, base.upper() if base.isalpha()
+                                 "comma": "COMMA", "equal": "EQUAL", "left": "LEFT",
+                                 "right": "RIGHT"}.get(base, base.upper() if base.isalpha()
                                                                           else f"_{base}"))
             mods = K.MOD_SHIFT if (shift or (len(name) == 1 and name.isupper())) else 0
             win.winHandle.dispatch_event("on_key_press", symbol, mods)

@@ -20,7 +20,7 @@ A study::
         stimuli:
           - {id: neutral, file: stimuli/neutral.mp4, class: neutral}
       - name: ratings
-        type: rating                 # keys min..max (at most 1..9)
+        type: rating                 # keys min..max within 0..9; wider (-7..7): slider or arrows
         question: "How {class} is this walk?"
         scale: {min: 1, max: 7, low: "not at all", high: "very"}
         order: shuffle_within_class  # classes in random order, stimuli shuffled within each
@@ -68,10 +68,25 @@ class Block:
     stimuli: tuple
     instructions: str
 
-    def keys(self) -> list[str]:
+    @property
+    def number_keys(self) -> bool:
+        """True when every answer has its own number key (choices, or a scale within 0-9);
+        a wider scale such as -7..+7 is answered with the mouse slider or the arrow keys."""
+        return self.type == "choice" or (self.scale[0] >= 0 and self.scale[1] <= 9)
+
+    def values(self) -> list[str]:
+        """Every possible answer, as the key (or slider value) that gives it."""
         if self.type == "choice":
             return [str(k) for k in range(1, len(self.choices) + 1)]
         return [str(k) for k in range(self.scale[0], self.scale[1] + 1)]
+
+    def keys(self) -> list[str]:
+        """The keys that set an answer: number keys, or left/right arrows on wide scales."""
+        return self.values() if self.number_keys else ["left", "right"]
+
+    @property
+    def midpoint(self) -> int:
+        return (self.scale[0] + self.scale[1]) // 2 if self.scale else 0
 
 
 @dataclass(frozen=True)
@@ -188,9 +203,10 @@ def validate_study(data, *, base=".", source=Path("<study>")) -> Study:
             sc = block.get("scale") or {}
             _mapping(f"{where}.scale", sc, ("min", "max", "low", "high"))
             lo, hi = sc.get("min", 1), sc.get("max", 7)
-            if not all(isinstance(v, int) and not isinstance(v, bool) for v in (lo, hi)) or not (0 <= lo < hi <= 9):
-                _err(f"{where}.scale", f"min and max must be whole numbers with 0 <= min < max <= 9 "
-                                       f"(one number key each); got min {lo!r}, max {hi!r}")
+            if not all(isinstance(v, int) and not isinstance(v, bool) for v in (lo, hi)) or not (-10 <= lo < hi <= 10):
+                _err(f"{where}.scale", f"min and max must be whole numbers with -10 <= min < max <= 10 "
+                                       f"(0..9 are answered with number keys, wider scales such as -7..7 "
+                                       f"with the slider or arrow keys); got min {lo!r}, max {hi!r}")
             scale = (lo, hi, str(sc.get("low", "")), str(sc.get("high", "")))
         order = block.get("order", "shuffle")
         if order not in ORDERS:

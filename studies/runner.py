@@ -196,6 +196,8 @@ def run_trial(screen, trial, block, frames, fps, study):
         labels = "   ".join(f"{k}: {c}" for k, c in zip(keys_allowed, block.choices))
     else:
         labels = f"{block.scale[0]} = {block.scale[2]}  ...  {block.scale[1]} = {block.scale[3]}"
+        if not block.number_keys:
+            labels += "   (mouse, or Left/Right arrows)"
     q_stim, l_stim = _text(win, question, pos=(0, -240)), _text(win, labels, pos=(0, -280), height=18)
     slider = None
     if block.type == "rating":  # a mouse slider beside the number keys; either sets the answer
@@ -203,7 +205,8 @@ def run_trial(screen, trial, block, frames, fps, study):
                                labels=[str(k) for k in range(block.scale[0], block.scale[1] + 1)], granularity=1,
                                style="rating", size=(420, 22), pos=(0, -330), units="pix", labelHeight=14)
     if screen.pilot:
-        screen.pilot.begin("trial", trial_index=trial["trial_index"], keys=keys_allowed, slider=slider)
+        screen.pilot.begin("trial", trial_index=trial["trial_index"], keys=keys_allowed, slider=slider,
+                           values=block.values(), arrows=not block.number_keys, midpoint=block.midpoint)
     win.frameIntervals = []
     win.recordFrameIntervals = True
     onset, onset_utc = time.perf_counter(), now_iso()
@@ -225,7 +228,13 @@ def run_trial(screen, trial, block, frames, fps, study):
                 choose(str(int(rated)), "mouse")
         for key, mods in screen.keys():
             _check_escape([(key, mods)])
-            if key in keys_allowed:
+            if key in keys_allowed and not block.number_keys:
+                # arrows: the first press sets the scale's midpoint, later ones step by one
+                value = block.midpoint if chosen is None else int(chosen) + (1 if key == "right" else -1)
+                value = min(max(value, block.scale[0]), block.scale[1])
+                choose(str(value), "keyboard")
+                slider.rating = value
+            elif key in keys_allowed:
                 choose(key, "keyboard")
                 if slider is not None:
                     slider.rating = int(key)  # the marker follows the keys

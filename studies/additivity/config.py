@@ -80,6 +80,40 @@ def _fail(where, message):
     raise AdditivityConfigError(f"{where}: {message}")
 
 
+def parse_class_source(where, cname, spec, base, fail) -> ClassSource:
+    """One class's motion: ``clips`` (files), ``folder`` (+ ``pattern``) or ``walker``;
+    ``fail(where, message)`` raises the caller's error type."""
+    if not str(cname).isalnum():
+        fail(where, "class names must be letters and digits only")
+    if not isinstance(spec, dict) or sum(k in spec for k in ("clips", "folder", "walker")) != 1:
+        fail(where, "give exactly one of 'clips' (files), 'folder' (with 'pattern') or 'walker'")
+    for key in spec:
+        if key not in ("clips", "folder", "pattern", "walker"):
+            fail(where, f"unknown key {key!r}; allowed: clips, folder, pattern, walker")
+    files, walker = (), None
+    if "clips" in spec:
+        files = tuple(base / str(f) for f in spec["clips"] or [])
+        for k, f in enumerate(files):
+            if not f.is_file():
+                fail(f"{where}.clips[{k}]", f"no such file {str(f)!r}")
+    elif "folder" in spec:
+        folder = base / str(spec["folder"])
+        if not folder.is_dir():
+            fail(f"{where}.folder", f"no such folder {str(folder)!r}")
+        files = tuple(sorted(folder.glob(str(spec.get("pattern", "*.bvh")))))
+    else:
+        walker = dict(spec["walker"] or {})
+        for key in walker:
+            if key not in WALKER_KEYS:
+                fail(f"{where}.walker", f"unknown key {key!r}; allowed: {', '.join(WALKER_KEYS)}")
+        if walker.get("style", cname) not in STYLES:
+            fail(f"{where}.walker.style", f"unknown style {walker.get('style', cname)!r}; "
+                                          f"allowed: {', '.join(STYLES)}")
+    if walker is None and not files:
+        fail(where, "no motion files found")
+    return ClassSource(str(cname), files, walker)
+
+
 def load_additivity(path) -> AdditivityStudy:
     path = Path(path)
     try:
@@ -104,38 +138,8 @@ def validate_additivity(data, *, base=".", source=Path("<additivity>")) -> Addit
     neutral = data.get("neutral", "neutral")
     if neutral not in classes_spec:
         _fail("neutral", f"names no class: {neutral!r}; classes are: {', '.join(classes_spec)}")
-    classes = []
-    for cname, spec in classes_spec.items():
-        where = f"classes.{cname}"
-        if not str(cname).isalnum():
-            _fail(where, "class names must be letters and digits only")
-        if not isinstance(spec, dict) or sum(k in spec for k in ("clips", "folder", "walker")) != 1:
-            _fail(where, "give exactly one of 'clips' (files), 'folder' (with 'pattern') or 'walker'")
-        for key in spec:
-            if key not in ("clips", "folder", "pattern", "walker"):
-                _fail(where, f"unknown key {key!r}; allowed: clips, folder, pattern, walker")
-        files, walker = (), None
-        if "clips" in spec:
-            files = tuple(base / str(f) for f in spec["clips"] or [])
-            for k, f in enumerate(files):
-                if not f.is_file():
-                    _fail(f"{where}.clips[{k}]", f"no such file {str(f)!r}")
-        elif "folder" in spec:
-            folder = base / str(spec["folder"])
-            if not folder.is_dir():
-                _fail(f"{where}.folder", f"no such folder {str(folder)!r}")
-            files = tuple(sorted(folder.glob(str(spec.get("pattern", "*.bvh")))))
-        else:
-            walker = dict(spec["walker"] or {})
-            for key in walker:
-                if key not in WALKER_KEYS:
-                    _fail(f"{where}.walker", f"unknown key {key!r}; allowed: {', '.join(WALKER_KEYS)}")
-            if walker.get("style", cname) not in STYLES:
-                _fail(f"{where}.walker.style", f"unknown style {walker.get('style', cname)!r}; "
-                                               f"allowed: {', '.join(STYLES)}")
-        if walker is None and not files:
-            _fail(where, "no motion files found")
-        classes.append(ClassSource(str(cname), files, walker))
+    classes = [parse_class_source(f"classes.{cname}", cname, spec, base, _fail)
+               for cname, spec in classes_spec.items()]
     classes.sort(key=lambda c: c.name != neutral)  # neutral first, the rest as written
     regions = tuple(data.get("regions", ("H", "T", "A", "L")))
     for r in regions:

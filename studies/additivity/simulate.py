@@ -94,10 +94,14 @@ def autopilot_plan(model: ObserverModel, study_path, pid: str, session: int = 1,
             "responses": {str(k): v for k, v in answers.items()}, "delay_s": 0.02}
 
 
-def simulate_sessions(study_path, n_participants: int, data_dir, *, model: ObserverModel = ObserverModel(),
-                      seed: int = 0, progress: bool = False) -> list[str]:
+def simulate_sessions(study_path, n_participants: int, data_dir, *, model=ObserverModel(),
+                      seed: int = 0, progress: bool = False, answers=None) -> list[str]:
     """Write ``n_participants`` simulated sessions (files in the runner's format) to
-    ``data_dir``; returns their ids. The dataset says it is SYNTHETIC."""
+    ``data_dir``; returns their ids. The dataset says it is SYNTHETIC.
+
+    ``answers(model, study, pid, session, rng)`` gives each trial's answer key; the default
+    is this module's additivity observer (:func:`observer_answers`)."""
+    answers_of = answers or observer_answers
     from tqdm import tqdm
 
     from motion_core._checks import check_int
@@ -113,7 +117,7 @@ def simulate_sessions(study_path, n_participants: int, data_dir, *, model: Obser
         pid = registry.next_id()
         append_line(Path(data_dir) / "participants.tsv",
                     f"{pid}\t{int(rng.integers(18, 60))}\t{rng.choice(['female', 'male'])}")
-        answers = observer_answers(model, study, pid, 1, rng)
+        answers = answers_of(model, study, pid, 1, rng)
         tsv, sidecar = session_paths(data_dir, pid, 1, study.name)
         writer = SessionWriter.create(tsv, sidecar, {"study": study.name, "participant_id": pid, "session": 1,
                                                      "seed": study.seed, "synthetic": True,

@@ -1,4 +1,5 @@
-"""``affectlab style extract|translate|synthesise``: style features (Etemad 2014, ch. 6-7)."""
+"""``affectlab style extract|translate|synthesise|build|run|simulate|analyze``: style features and
+their studies (Etemad 2014, chapters 6-7)."""
 
 
 def add_parser(sub):
@@ -32,6 +33,31 @@ def add_parser(sub):
     s.add_argument("-k", type=int, default=None, help="number of top features; default all")
     s.add_argument("-w", type=float, default=1.0, help="weight; negative inverts the theme")
     s.set_defaults(run=run_synthesise)
+    b = actions.add_parser("build", help="build a style study (synthesis or translation) from its YAML")
+    b.add_argument("study", help="e.g. studies/style/examples/synthesis.yaml")
+    b.add_argument("-o", "--output", required=True, help="the study folder to create")
+    b.add_argument("--overwrite", action="store_true")
+    b.add_argument("--quiet", action="store_true")
+    b.set_defaults(run=run_build)
+    r = actions.add_parser("run", help="a real PsychoPy session on a built style study")
+    r.add_argument("study_dir")
+    r.add_argument("--participant", required=True)
+    r.add_argument("--data", help="BIDS data folder (default: STUDY_DIR/data)")
+    r.add_argument("--fullscreen", action="store_true")
+    r.add_argument("--resume", action="store_true")
+    r.add_argument("--experimenter", default="")
+    r.add_argument("--autopilot", metavar="PLAN.json")
+    r.set_defaults(run=run_session)
+    m = actions.add_parser("simulate", help="simulated participants (no window), same file format")
+    m.add_argument("study_dir")
+    m.add_argument("--participants", type=int, default=16)
+    m.add_argument("-o", "--output", required=True)
+    m.add_argument("--seed", type=int, default=0)
+    m.set_defaults(run=run_simulate)
+    a = actions.add_parser("analyze", help="ANOVA (Table 7.5), Figs. 7.12/7.14, recognition matrices, report")
+    a.add_argument("data", help="a BIDS data folder")
+    a.add_argument("-o", "--output", required=True, help="report folder")
+    a.set_defaults(run=run_analyze)
 
 
 def _clip(path, cycle):
@@ -107,4 +133,41 @@ def run_synthesise(args):
     out = synthesise(neutral, fset, k=args.k, w=args.w)
     write_bvh(out, args.output)
     print(f"wrote {args.output}: theme {fset.theme}, k {out.metadata['synthesised']['k']}, w {args.w:g}")
+    return 0
+
+
+def run_build(args):
+    from studies.style.build import build_style_study
+    from studies.style.config import load_style_study
+
+    report = build_style_study(load_style_study(args.study), args.output, progress=not args.quiet,
+                               overwrite=args.overwrite)
+    print(f"built {report['stimuli']} stimuli ({report['design']}) in {args.output} (study.yaml, manifest.json, "
+          f"build_report.md, contact_sheet.png)")
+    return 0
+
+
+def run_session(args):
+    from studies.cli.additivity import run_session as run_built
+
+    return run_built(args)
+
+
+def run_simulate(args):
+    from pathlib import Path
+
+    from studies.style.simulate import simulate_style_sessions
+
+    ids = simulate_style_sessions(Path(args.study_dir) / "study.yaml", args.participants, args.output,
+                                  seed=args.seed, progress=True)
+    print(f"simulated {len(ids)} participants into {args.output} (SYNTHETIC)")
+    return 0
+
+
+def run_analyze(args):
+    from analysis.style_report import analyze_style
+
+    facts = analyze_style(args.data, args.output)
+    print(f"analysed {facts['participants']} participants ({', '.join(facts['blocks'])}); report: "
+          f"{args.output}/report.html")
     return 0

@@ -1,0 +1,261 @@
+"""Building the style studies' stimuli and session definitions.
+
+* synthesis (Etemad 2014, 7.6.4-7.6.5): the neutral average cycle (CoTW-aligned, as in the
+  additivity study) plus each theme's ``k`` top features scaled by ``w``, every pair of the
+  ``k x w`` design, and the inversion (all features at ``inversion_w``);
+* translation (6.4.2): features extracted from stylistic cycles against a pool of neutral
+  cycles (Eq. 6.14 picks one), translated onto other neutral cycles; the originals and the
+  neutral targets are shown too, so recognition of translations can be read against both.
+
+Every stimulus is rendered at one shared scale; the manifest lists each file's SHA-256.
+"""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from motion_core import write_bvh
+from motion_core.features import (default_feature_set, extract_style, gait_measures, load_feature_set, synthesise,
+                                  translate_style)
+from motion_core.preparation import unwrap_angles
+
+from ..additivity.build import BuildError, average_cycles, class_cycles, class_walks
+from .config import StyleStudy
+
+
+class _Renderer:
+    """Point-light videos of clips at one shared scale, recorded for the manifest."""
+
+    def __init__(self, out: Path, display: dict, scale_clip):
+        from stimuli.display import DisplayStyle, figure_points
+        from stimuli.projection import Camera, fit_to_canvas
+
+        self.out = out
+        self.style = DisplayStyle(width=display.get("width", 640), height=display.get("height", 480),
+                                  mode=display.get("mode", "both"), dot_radius=display.get("dot_radius", 4),
+                                  line_width=display.get("line_width", 2))
+        self.camera = Camera(azimuth=display.get("azimuth", 15), elevation=display.get("elevation", 15))
+        # a margin: styled clips reach further than the neutral one they came from
+        self.scale = 0.85 * fit_to_canvas(figure_points(scale_clip, self.camera), self.style.width,
+                                          self.style.height, figure_height=self.style.figure_height).scale
+        self.stimuli, self.sheet = [], []
+
+    def __call__(self, clip, sid, cls, condition, **facts):
+        from stimuli.display import Manipulations, build_stimulus
+        from stimuli.output import sha256, write_mp4
+
+        stim = build_stimulus(clip, camera=self.camera, style=self.style, manipulations=Manipulations(),
+                              scale=self.scale, treadmill=False)
+        path = write_mp4(stim.frames, self.out / "stimuli" / f"{sid}.mp4", clip.fps)
+        self.stimuli.append({"id": sid, "class": cls, "condition": condition, "file": f"stimuli/{path.name}",
+                             "sha256": sha256(path), "frames": int(stim.frames.shape[0]), "fps": float(clip.fps),
+                             "scale_px_per_unit": self.scale, **facts})
+        return stim
+
+
+def _prepare(out: Path, overwrite: bool):
+    if (out / "manifest.json").exists() and not overwrite:
+        raise BuildError(f"{out} already holds a built study (manifest.json); build into a new folder, "
+                         f"or pass --overwrite if no session has used it")
+    for sub in ("stimuli", "motion", "features"):
+        (out / sub).mkdir(parents=True, exist_ok=True)
+
+
+def build_style_study(study: StyleStudy, out, *, progress: bool = True, overwrite: bool = False) -> dict:
+    """Build the stimuli, manifest, report and session ``study.yaml`` in ``out``."""
+    out = Path(out)
+    _prepare(out, overwrite)
+    if study.design == "synthesis":
+        report = _build_synthesis(study, out, progress)
+    else:
+        report = _build_translation(study, out, progress)
+    (out / "build_report.json").write_text(json.dumps(report, indent=2, default=float) + "\n")
+    return report
+
+
+# -- synthesis -----------------------------------------------------------------------------
+def _build_synthesis(study: StyleStudy, out: Path, progress: bool) -> dict:
+    from tqdm import tqdm
+
+    from stimuli.output import contact_sheet
+
+    cycles = class_cycles(class_walks(study.neutral, study.seed), study.cycles_per_class)
+    if len(cycles) < 2:
+        raise BuildError(f"neutral: found {len(cycles)} accepted cycle(s); need at least 2 to average")
+    values, ref, _ = average_cycles(cycles)
+    neutral = ref.with_values(values, name="average_neutral", metadata={**ref.metadata,
+                                                                         "averaged_cycles": len(cycles)})
+    write_bvh(neutral, out / "motion" / "neutral.bvh")
+    render = _Renderer(out, study.display, neutral)
+    kmax = max(study.k)
+    total = 1 + len(study.themes) * (len(study.k) * len(study.w) + (study.inversion_w is not None))
+    bar = tqdm(total=total, desc="style synthesis build", unit="stimulus", disable=not progress)
+    sheet, titles = [render(neutral, "neutral", "neutral", "neutral", k=0, w=0.0).frames], ["neutral"]
+    bar.update()
+    report = {"study": study.name, "design": "synthesis", "synthetic": bool(study.neutral.walker),
+              "neutral_cycles": len(cycles), "themes": {}}
+    for theme in study.themes:
+        fset = (load_feature_set(study.feature_sets[theme]) if theme in study.feature_sets
+                else default_feature_set(theme, neutral))
+        fset.save(out / "features" / f"{theme}.json")
+        report["themes"][theme] = {"entries": fset.entries(), "default_set": theme not in study.feature_sets,
+                                   "skipped": fset.metadata.get("skipped", [])}
+        for k in study.k:
+            for w in study.w:
+                clip = synthesise(neutral, fset, k=k, w=w)
+                stim = render(clip, f"{theme}_k{k}_w{w:g}", theme, f"k{k}_w{w:g}", k=k, w=w)
+                if k == kmax and w == max(study.w):
+                    sheet.append(stim.frames)
+                    titles.append(f"{theme} k{k} w{w:g}")
+                bar.update()
+        if study.inversion_w is not None:
+            clip = synthesise(neutral, fset, k=kmax, w=study.inversion_w)
+            stim = render(clip, f"{theme}_inverted", theme, f"k{kmax}_w{study.inversion_w:g}", k=kmax,
+                          w=study.inversion_w)
+            sheet.append(stim.frames)
+            titles.append(f"{theme} w{study.inversion_w:g}")
+            bar.update()
+    bar.close()
+    contact_sheet(sheet, out / "contact_sheet.png", titles=titles)
+    (out / "manifest.json").write_text(json.dumps({"study": study.name, "design": "synthesis",
+                                                   "stimuli": render.stimuli}, indent=2) + "\n")
+    report["stimuli"] = len(render.stimuli)
+    st = render.stimuli
+    classes = list(study.themes) + ["neutral"]
+    blocks = [{"name": "validation", "type": "choice", "question": "Which style does this walk show?",
+               "choices": list(classes), "order": "fixed",
+               "stimuli": [{"id": "neutral", "file": st[0]["file"], "class": "neutral", "condition": "neutral"}]},
+              {"name": "ratings", "type": "rating", "question": "How {class} is this walk?",
+               "scale": dict(study.scale), "order": "shuffle_within_class",
+               "stimuli": [_entry(s) for s in st if s["class"] != "neutral" and s["w"] > 0]}]
+    if study.inversion_w is not None:
+        blocks.append({"name": "inversion", "type": "rating",
+                       "question": "{class} (+) or its opposite (-)? 0 is neutral.",
+                       "scale": dict(study.inversion_scale), "order": "shuffle",
+                       "stimuli": [_entry(s) for s in st if s["w"] < 0]})
+    _write_session_study(out / "study.yaml", study, classes, blocks)
+    lines = [f"# Build report: {study.name} (synthesis)" + ("  (SYNTHETIC walker)" if report["synthetic"] else ""),
+             "", f"Neutral average of {len(cycles)} cycles; {len(st)} stimuli; k = {list(study.k)}, "
+             f"w = {list(study.w)}, inversion w = {study.inversion_w}.", "",
+             "| theme | set | entries (ranked) |", "|---|---|---|"]
+    for theme, r in report["themes"].items():
+        lines.append(f"| {theme} | {'default (Table 7.4, starting point)' if r['default_set'] else 'file'} | "
+                     f"{'; '.join(r['entries'])} |")
+    (out / "build_report.md").write_text("\n".join(lines) + "\n")
+    return report
+
+
+def _entry(s):
+    return {"id": s["id"], "file": s["file"], "class": s["class"], "condition": s["condition"]}
+
+
+def _write_session_study(path, study, classes, blocks):
+    spec = {"study": study.name, "version": "1", "seed": study.seed, "consent_form": study.consent_form,
+            "consent_values": study.consent_values, "classes": list(classes),
+            "display": {"size": [study.display.get("window_width", 1024), study.display.get("window_height", 768)],
+                        "stimulus_size": [study.display.get("width", 640), study.display.get("height", 480)],
+                        "monitor": study.display.get("monitor", {}),
+                        **({"stimulus_height_deg": study.display["stimulus_height_deg"]}
+                           if "stimulus_height_deg" in study.display else {})},
+            "blocks": blocks}
+    path.write_text(f"# written by 'affectlab style build' ({study.design})\n" + yaml.safe_dump(spec, sort_keys=False))
+
+
+# -- translation ---------------------------------------------------------------------------
+def _build_translation(study: StyleStudy, out: Path, progress: bool) -> dict:
+    from tqdm import tqdm
+
+    from stimuli.output import contact_sheet
+
+    need = study.neutral_pool + study.targets
+    neutral_cycles = class_cycles(class_walks(study.neutral, study.seed), max(need, study.cycles_per_class))
+    if len(neutral_cycles) < need:
+        raise BuildError(f"neutral: found {len(neutral_cycles)} accepted cycle(s); need neutral_pool "
+                         f"{study.neutral_pool} + targets {study.targets} = {need}")
+    pool, targets = neutral_cycles[:study.neutral_pool], neutral_cycles[study.neutral_pool:need]
+    render = _Renderer(out, study.display, targets[0])
+    report = {"study": study.name, "design": "translation", "align": study.align,
+              "synthetic": bool(study.neutral.walker) or any(s.walker for s in study.styles),
+              "pool": [c.name for c in pool], "targets": [c.name for c in targets], "styles": {}, "measures": []}
+    total = len(targets) + len(study.styles) * study.per_style * (1 + len(targets))
+    bar = tqdm(total=total, desc="style translation build", unit="stimulus", disable=not progress)
+    sheet, titles = [], []
+    for j, tgt in enumerate(targets):
+        stim = render(tgt, f"neutral_{j}", "neutral", "neutral", source=tgt.name)
+        if j == 0:
+            sheet.append(stim.frames)
+            titles.append("neutral target")
+        report["measures"].append({"style": "neutral", "kind": "neutral", "clip": tgt.name, **gait_measures(tgt)})
+        bar.update()
+    for style in study.styles:
+        cycles = class_cycles(class_walks(style, study.seed), study.per_style)
+        if not cycles:
+            raise BuildError(f"style {style.name!r}: no accepted gait cycle in its walks")
+        facts = []
+        for i, cyc in enumerate(cycles):
+            features = extract_style(cyc, pool)
+            features.save(out / "features" / f"{style.name}_{i}.json")
+            facts.append({"source": cyc.name, "neutral": features.metadata["neutral"],
+                          "time_ratio": features.time_ratio, "omega_mean_hz": float(np.nanmean(features.omega)),
+                          "omega_se_hz": float(np.nanstd(features.omega) / np.sqrt(np.isfinite(features.omega).sum()))})
+            stim = render(unwrap_angles(cyc), f"{style.name}_{i}_original", style.name, "original", source=cyc.name)
+            if i == 0:
+                sheet.append(stim.frames)
+                titles.append(f"{style.name} original")
+            report["measures"].append({"style": style.name, "kind": "original", "clip": cyc.name,
+                                       **gait_measures(cyc)})
+            bar.update()
+            for j, tgt in enumerate(targets):
+                clip = translate_style(features, tgt, align=study.align)
+                write_bvh(clip, out / "motion" / f"{style.name}_{i}_on{j}.bvh")
+                stim = render(clip, f"{style.name}_{i}_on{j}", style.name, "translated", source=cyc.name,
+                              target=tgt.name)
+                if i == 0 and j == 0:
+                    sheet.append(stim.frames)
+                    titles.append(f"{style.name} translated")
+                report["measures"].append({"style": style.name, "kind": "translated", "clip": clip.name,
+                                           **gait_measures(clip)})
+                bar.update()
+        report["styles"][style.name] = facts
+    bar.close()
+    contact_sheet(sheet, out / "contact_sheet.png", titles=titles)
+    (out / "manifest.json").write_text(json.dumps({"study": study.name, "design": "translation",
+                                                   "stimuli": render.stimuli}, indent=2) + "\n")
+    report["stimuli"] = len(render.stimuli)
+    classes = [s.name for s in study.styles] + ["neutral"]
+    blocks = [{"name": "recognition", "type": "choice", "question": "Which style does this walk show?",
+               "choices": list(study.choices), "order": "shuffle", "stimuli": [_entry(s) for s in render.stimuli]}]
+    _write_session_study(out / "study.yaml", study, classes, blocks)
+    _write_translation_report(out / "build_report.md", report)
+    return report
+
+
+def measures_table(measures: list) -> "object":
+    """Mean gait measure per style and kind (neutral, original, translated)."""
+    import pandas as pd
+
+    df = pd.DataFrame(measures)
+    return df.drop(columns=["clip"]).groupby(["style", "kind"]).mean().reset_index()
+
+
+def _write_translation_report(path, report):
+    from motion_core.features.measures import MEASURES
+
+    lines = [f"# Build report: {report['study']} (translation, align {report['align']})"
+             + ("  (SYNTHETIC walker)" if report["synthetic"] else ""), "",
+             "| style | source cycle | neutral chosen (Eq. 6.14) | time ratio (Eq. 6.29) | omega mean ± SE (Hz) |",
+             "|---|---|---|---|---|"]
+    for style, facts in report["styles"].items():
+        for f in facts:
+            lines.append(f"| {style} | {f['source']} | {f['neutral']} | {f['time_ratio']:.2f} | "
+                         f"{f['omega_mean_hz']:.2f} ± {f['omega_se_hz']:.2f} |")
+    table = measures_table(report["measures"])
+    keys = list(MEASURES)
+    lines += ["", "Gait measures (means): neutral targets, stylistic originals, translations.", "",
+              "| style | kind | " + " | ".join(keys) + " |", "|---|---|" + "---|" * len(keys)]
+    for _, row in table.iterrows():
+        lines.append(f"| {row['style']} | {row['kind']} | " + " | ".join(f"{row[k]:.2f}" for k in keys) + " |")
+    path.write_text("\n".join(lines) + "\n")

@@ -1,0 +1,94 @@
+"""Simulated participants for the style studies (tests and planning).
+
+* Choice trials (validation, recognition): the true class with probability
+  ``p_correct`` (``p_correct_neutral`` for neutral walks), otherwise a uniformly chosen
+  other class.
+* Synthesis ratings: the perceived intensity is additive in weight and number of
+  features, with no interaction (the thesis's finding, Table 7.5):
+  ``base + slope_w * w + slope_k * k / k_max + person + noise``, on 0..1, mapped to the
+  scale and rounded.
+* Inversion ratings on -7..+7: ``-inversion[theme]`` of the scale's half range plus noise
+  (the theme's opposite is seen, more strongly for some themes, Fig. 7.14).
+
+The same answers drive the real PsychoPy session through :func:`autopilot_plan`.
+"""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from studies.additivity.simulate import simulate_sessions
+from studies.config import load_study
+
+_CONDITION = re.compile(r"^k(\d+)_w(-?[0-9.]+)$")
+
+
+def parse_condition(condition: str) -> tuple[int, float]:
+    """``"k4_w0.7"`` -> (4, 0.7).
+
+    >>> parse_condition("k10_w-0.7")
+    (10, -0.7)
+    """
+    m = _CONDITION.match(condition)
+    if not m:
+        raise ValueError(f"not a synthesis condition (k<N>_w<weight>): {condition!r}")
+    return int(m.group(1)), float(m.group(2))
+
+
+@dataclass(frozen=True, kw_only=True)
+class StyleObserver:
+    p_correct: float = 0.8
+    p_correct_neutral: float = 0.7
+    base: float = 0.1
+    slope_w: float = 0.35
+    slope_k: float = 0.3
+    person_sd: float = 0.05
+    noise: float = 0.6                   # rating-scale units
+    inversion: dict = field(default_factory=lambda: {"happy": 0.5, "sad": 0.4, "energetic": 0.25,
+                                                     "tired": 0.25, "feminine": 0.45, "masculine": 0.55})
+
+    def level(self, k: int, w: float, k_max: int, person: float = 0.0) -> float:
+        return self.base + self.slope_w * w + self.slope_k * k / k_max + person
+
+
+def style_answers(model: StyleObserver, study, pid: str, session: int, rng) -> dict:
+    person = model.person_sd * rng.standard_normal()
+    ks = [parse_condition(s.condition)[0] for b in study.blocks for s in b.stimuli if _CONDITION.match(s.condition)]
+    k_max = max(ks) if ks else 1
+    answers = {}
+    for trial in study.trials(pid, session):
+        block = next(b for b in study.blocks if b.name == trial["block"])
+        stim = trial["stimulus"]
+        if block.type == "choice":
+            p = model.p_correct_neutral if stim.cls == "neutral" else model.p_correct
+            choice = stim.cls
+            if rng.random() >= p:
+                choice = str(rng.choice([c for c in block.choices if c != stim.cls]))
+            answers[trial["trial_index"]] = str(block.choices.index(choice) + 1)
+            continue
+        lo, hi = block.scale[0], block.scale[1]
+        k, w = parse_condition(stim.condition)
+        if w < 0:   # the bipolar inversion scale: 0 is neutral
+            value = -model.inversion.get(stim.cls, 0.4) * max(abs(lo), hi) + model.noise * rng.standard_normal()
+        else:
+            level = np.clip(model.level(k, w, k_max, person), 0.0, 1.0)
+            value = lo + (hi - lo) * level + model.noise * rng.standard_normal()
+        answers[trial["trial_index"]] = str(int(np.clip(np.round(value), lo, hi)))
+    return answers
+
+
+def simulate_style_sessions(study_path, n_participants: int, data_dir, *, model: StyleObserver = StyleObserver(),
+                            seed: int = 0, progress: bool = False) -> list[str]:
+    """Simulated sessions of a built style study, in the runner's file format (SYNTHETIC)."""
+    return simulate_sessions(study_path, n_participants, data_dir, model=model, seed=seed, progress=progress,
+                             answers=style_answers)
+
+
+def autopilot_plan(model: StyleObserver, study_path, pid: str, session: int = 1, *, seed: int = 0) -> dict:
+    study = load_study(study_path)
+    rng = np.random.default_rng([seed, int.from_bytes(pid.encode(), "little") % (2 ** 32)])
+    answers = style_answers(model, study, pid, session, rng)
+    return {"consent": "agree", "fields": {"gender": "female", "age": "30"},
+            "responses": {str(k): v for k, v in answers.items()}, "delay_s": 0.02}

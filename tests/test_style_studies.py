@@ -1,0 +1,170 @@
+"""The style studies: build from YAML, simulated participants, analysis that recovers the
+known effects, and a real PsychoPy session with the bipolar -7..+7 scale."""
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+from scipy import stats
+
+from analysis.sessions import load_sessions
+from analysis.style import confusion, inversion_summary, synthesis_ratings, weight_feature_anova
+from analysis.style_report import analyze_style
+from motion_core.features import load_feature_set
+from studies.additivity.build import BuildError
+from studies.config import load_study
+from studies.style.build import build_style_study
+from studies.style.config import StyleConfigError, load_style_study, validate_style_study
+from studies.style.simulate import StyleObserver, autopilot_plan, parse_condition, simulate_style_sessions
+
+from .conftest import ROOT
+
+CONSENT = json.loads((ROOT / "tests" / "consent_values.json").read_text())
+WALKER = {"walker": {"style": "neutral", "actors": 2, "trials": 1, "cycles": 4}}
+
+
+def synthesis_spec(**changes):
+    return {"study": "stylesynth", "design": "synthesis", "seed": 2, "cycles_per_class": 4, "neutral": WALKER,
+            "themes": ["happy", "sad"], "k": [1, 4], "w": [0.7, 1.3], "inversion_w": -0.7,
+            "display": {"width": 160, "height": 120}, "consent_values": CONSENT, **changes}
+
+
+@pytest.fixture(scope="module")
+def synthesis(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("synth")
+    (folder / "s.yaml").write_text(yaml.safe_dump(synthesis_spec()))
+    report = build_style_study(load_style_study(folder / "s.yaml"), folder / "built", progress=False)
+    return folder / "built", report
+
+
+@pytest.fixture(scope="module")
+def translation(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("trans")
+    spec = {"study": "styletrans", "design": "translation", "seed": 1, "neutral": WALKER,
+            "styles": {"sad": {"walker": {"style": "sad", "actors": 1, "trials": 1, "cycles": 4}},
+                       "happy": {"walker": {"style": "happy", "actors": 1, "trials": 1, "cycles": 4}}},
+            "per_style": 1, "targets": 1, "neutral_pool": 2, "display": {"width": 160, "height": 120},
+            "consent_values": CONSENT}
+    (folder / "t.yaml").write_text(yaml.safe_dump(spec))
+    report = build_style_study(load_style_study(folder / "t.yaml"), folder / "built", progress=False)
+    return folder / "built", report
+
+
+def test_synthesis_build_is_the_k_by_w_design(synthesis):
+    out, report = synthesis
+    manifest = json.loads((out / "manifest.json").read_text())["stimuli"]
+    assert report["stimuli"] == len(manifest) == 1 + 2 * (2 * 2 + 1)
+    conds = {(s["class"], s["condition"]) for s in manifest}
+    assert ("happy", "k4_w1.3") in conds and ("sad", "k4_w-0.7") in conds
+    for s in manifest:
+        assert (out / s["file"]).stat().st_size > 0 and len(s["sha256"]) == 64
+    study = load_study(out / "study.yaml")
+    blocks = {b.name: b for b in study.blocks}
+    assert blocks["inversion"].scale[:2] == (-7, 7) and not blocks["inversion"].number_keys
+    assert len(blocks["ratings"].stimuli) == 8
+    fset = load_feature_set(out / "features" / "sad.json")
+    assert fset.metadata["starting_point"] is True and fset.entries()[1] == "Head: tilted along -Y"
+    with pytest.raises(BuildError, match="already holds a built study"):
+        build_style_study(load_style_study(out.parent / "s.yaml"), out, progress=False)
+
+
+def test_translation_build_and_measures(translation):
+    out, report = translation
+    kinds = {(m["style"], m["kind"]) for m in report["measures"]}
+    assert ("sad", "translated") in kinds and ("neutral", "neutral") in kinds
+    df = pd.DataFrame(report["measures"])
+    mean = df.groupby(["style", "kind"])["head_pitch_deg"].mean()
+    assert mean["sad", "translated"] > mean["neutral", "neutral"] + 3          # sad looks down
+    assert report["styles"]["sad"][0]["time_ratio"] > 1.1                      # and walks slower
+    study = load_study(out / "study.yaml")
+    assert study.blocks[0].type == "choice" and set(study.blocks[0].choices) == {"sad", "happy", "neutral"}
+    assert (out / "features" / "sad_0.json").exists() and "Gait measures" in (out / "build_report.md").read_text()
+
+
+def test_config_errors_name_the_key(tmp_path):
+    with pytest.raises(StyleConfigError, match="design: must be 'synthesis' or 'translation'; got 'both'"):
+        validate_style_study(synthesis_spec(design="both"))
+    with pytest.raises(StyleConfigError, match=r"w\[1\]: must be a positive number"):
+        validate_style_study(synthesis_spec(w=[0.4, -1]))
+    with pytest.raises(StyleConfigError, match=r"themes\[1\]: 'proud' has no default set"):
+        validate_style_study(synthesis_spec(themes=["happy", "proud"]))
+    with pytest.raises(StyleConfigError, match="unknown key 'styles' for design 'synthesis'"):
+        validate_style_study(synthesis_spec(styles={}))
+    with pytest.raises(StyleConfigError, match="inversion_w: must be a negative number"):
+        validate_style_study(synthesis_spec(inversion_w=0.7))
+
+
+def test_simulated_effects_are_recovered(synthesis, tmp_path):
+    out, _ = synthesis
+    simulate_style_sessions(out / "study.yaml", 16, tmp_path / "data", seed=4)
+    df = load_sessions(tmp_path / "data")
+    ratings = synthesis_ratings(df)
+    assert len(ratings) == 16 * 8
+    anova = weight_feature_anova(ratings)
+    between = anova[anova["design"] == "between"].set_index(["theme", "effect"])
+    for theme in ("happy", "sad"):
+        assert between.loc[(theme, "weight"), "p"] < 1e-3 and between.loc[(theme, "features"), "p"] < 1e-3
+        assert between.loc[(theme, "interaction"), "p"] > 0.01
+        # error df as in the thesis (F(3, 240) there): ratings minus cells, 16 x 4 - 4
+        assert between.loc[(theme, "weight"), "df2"] == 16 * 4 - 4
+    # independent check of one F: the weight main effect in a balanced design by hand
+    d = ratings[ratings["theme"] == "happy"]
+    grand = d["rating"].mean()
+    ss_w = sum(len(g) * (g["rating"].mean() - grand) ** 2 for _, g in d.groupby("w"))
+    cell = d.groupby(["w", "k"])["rating"].transform("mean")
+    ss_e = ((d["rating"] - cell) ** 2).sum()
+    f_hand = (ss_w / 1) / (ss_e / (len(d) - 4))
+    assert between.loc[("happy", "weight"), "F"] == pytest.approx(f_hand)
+    inv = inversion_summary(df).set_index("theme")
+    assert (inv["mean"] < 0).all() and (inv["p"] < 1e-3).all()
+    facts = analyze_style(tmp_path / "data", tmp_path / "report")
+    assert (tmp_path / "report" / "figure_7_12.png").exists() and (tmp_path / "report" / "figure_7_14.png").exists()
+    assert "SYNTHETIC" in (tmp_path / "report" / "report.html").read_text()
+    assert facts["participants"] == 16
+
+
+def test_recognition_confusion_recovers_the_observer(translation, tmp_path):
+    out, _ = translation
+    simulate_style_sessions(out / "study.yaml", 40, tmp_path / "data", model=StyleObserver(p_correct=0.8), seed=2)
+    df = load_sessions(tmp_path / "data")
+    table = confusion(df, block="recognition", condition="translated")
+    assert set(table.index) == {"happy", "sad"}
+    assert np.allclose(table.drop(columns=["n"]).sum(axis=1), 1.0)
+    for cls in table.index:   # 80% correct, binomial spread with n = 40
+        assert stats.binomtest(int(round(table.loc[cls, cls] * 40)), 40, 0.8).pvalue > 0.001
+    facts = analyze_style(tmp_path / "data", tmp_path / "report")
+    assert "recognition_translated" in facts and (tmp_path / "report" / "recognition_translated.png").exists()
+
+
+def test_parse_condition_rejects_other_text():
+    with pytest.raises(ValueError, match="k<N>_w<weight>"):
+        parse_condition("neutral")
+
+
+def test_bipolar_scale_in_the_real_psychopy_window(synthesis, tmp_path):
+    """Keys for the 1..7 block, Left/Right arrows for -7..+7; then the mouse slider."""
+    if not os.environ.get("DISPLAY"):
+        pytest.skip("no X display: install Xvfb (pytest-xvfb starts it) to run PsychoPy sessions")
+    out, _ = synthesis
+    data = tmp_path / "data"
+    envv = {**os.environ, "AFFECTLAB_KEY_FILE": str(tmp_path / "key")}
+    for k, mode in ((1, "keys"), (2, "mouse")):
+        plan = autopilot_plan(StyleObserver(), out / "study.yaml", f"P00{k}", seed=k)
+        plan["input"] = mode
+        (tmp_path / f"plan{k}.json").write_text(json.dumps(plan))
+        proc = subprocess.run([sys.executable, "-m", "studies", "style", "run", str(out), "--participant",
+                               f"P00{k}", "--data", str(data), "--autopilot", str(tmp_path / f"plan{k}.json")],
+                              capture_output=True, text=True, timeout=300, env=envv)
+        assert proc.returncode == 0, proc.stderr
+        rows = load_sessions(data)
+        mine = rows[rows["participant_id"] == f"P00{k}"]
+        assert len(mine) == 1 + 8 + 2
+        inversion = mine[mine["block"] == "inversion"]
+        assert all(int(r.response) == int(plan["responses"][str(r.trial_index)]) for r in inversion.itertuples())
+        assert (pd.to_numeric(inversion["response"]) < 0).any()
