@@ -198,3 +198,27 @@ def test_bandai_sad_translation(load_bandai):
     m_n, m_s, m_t = gait_measures(normal[3]), gait_measures(sad), gait_measures(out)
     for key in ("head_pitch_deg", "arm_swing_pct", "cycle_s"):
         assert np.sign(m_t[key] - m_n[key]) == np.sign(m_s[key] - m_n[key]), key
+
+
+def test_style_cli_extract_translate_synthesise(tmp_path):
+    from motion_core import read_bvh, write_walk
+    from studies.cli import main
+
+    paths = {}
+    for style, actor in (("sad", 1), ("neutral", 1), ("neutral", 2)):
+        paths[(style, actor)] = write_walk(generate_walk(style, actor_index=actor, cycles=3),
+                                           tmp_path / f"{style}{actor}.bvh")
+    feats = tmp_path / "sad.json"
+    assert main(["style", "extract", str(paths[("sad", 1)]), str(paths[("neutral", 1)]), "-o", str(feats),
+                 "--plot", str(tmp_path / "sad")]) == 0
+    assert (tmp_path / "sad_omega.png").stat().st_size > 0 and (tmp_path / "sad_parts.png").stat().st_size > 0
+    out = tmp_path / "translated.bvh"
+    assert main(["style", "translate", str(feats), str(paths[("neutral", 2)]), "-o", str(out),
+                 "--skate-cleanup"]) == 0
+    assert read_bvh(out).n_frames > 10
+    assert main(["style", "translate", str(feats), str(paths[("neutral", 2)]), "-o", str(out),
+                 "--parts", "time,colour"]) == 2
+    syn = tmp_path / "happy.bvh"
+    assert main(["style", "synthesise", str(paths[("neutral", 2)]), "-o", str(syn), "--theme", "happy",
+                 "-k", "4", "-w", "-0.7"]) == 0
+    assert main(["style", "synthesise", str(paths[("neutral", 2)]), "-o", str(syn), "--theme", "proud"]) == 2

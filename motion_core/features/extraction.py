@@ -113,6 +113,19 @@ def select_neutral(stylistic, neutrals, *, weights=None, segment_length=None, sl
     return NeutralChoice(best, tuple(float(s) for s in scores), warped[best])
 
 
+def _column_pearson(a, b):
+    a = a - a.mean(axis=0)
+    b = b - b.mean(axis=0)
+    den = np.sqrt((a * a).sum(axis=0) * (b * b).sum(axis=0))
+    return np.where(den > 1e-12, (a * b).sum(axis=0) / np.where(den > 1e-12, den, 1.0), 0.0)
+
+
+def _curves(x, y, r_values) -> np.ndarray:
+    """Correlation with ``y`` of the cue spline of every column of ``x``, per cue count:
+    shape (len(r_values), n_columns). One spline solve per count covers all columns."""
+    return np.array([_column_pearson(cue_spline(x, r), y) for r in r_values])
+
+
 def omega_curve(signal, target, *, fs: float, r_values) -> np.ndarray:
     """Correlation of the cue spline with ``target`` for each cue count (Fig. 6.2)."""
     return np.array([_pearson(cue_spline(signal, r), target) for r in r_values])
@@ -280,7 +293,8 @@ def extract_features(stylistic_values, warped_neutral, *, fs: float, m_neutral: 
     pos_range = np.ptp(y[:, ~rotation], axis=0).max() if (~rotation).any() else 0.0
     threshold = np.where(rotation, min_range_deg, 0.01 * pos_range)
     shaped = moving & (np.ptp(y, axis=0) >= threshold)
-    table = {d: omega_curve(x[:, d], y[:, d], fs=fs, r_values=r_values) for d in np.flatnonzero(shaped)}
+    cols = np.flatnonzero(shaped)
+    table = dict(zip(cols, _curves(x[:, cols], y[:, cols], r_values).T)) if cols.size else {}
     if table:
         wts = np.array([u[d] for d in table]) + 1e-12
         g_curve = np.average(np.array(list(table.values())), axis=0, weights=wts)
