@@ -4,8 +4,10 @@ It generates SYNTHETIC walks (every style, several actors and trials), trims the
 standing frames, makes them treadmill walks, segments gait cycles, writes each cycle as
 BVH, aligns each style's cycles with CoTW to the reference the similarity index picks
 (Etemad 2014, ch. 4) and writes their average, and summarises it all in tables and
-figures; renders the averages as point-light stimuli; and runs the additivity study end
-to end (build, simulated participants, analysis and report), opening no window.
+figures; renders the averages as point-light stimuli; runs the additivity study end
+to end (build, simulated participants, analysis and report); and extracts, translates
+and synthesises style features, with a small synthesis study built, simulated and
+analysed, opening no window.
 """
 from __future__ import annotations
 
@@ -69,6 +71,7 @@ def run_demo(output, *, actors: int = 3, trials: int = 2, cycles: int = 6, progr
     _plot_alignment(out / "alignment.png", per_style)
     summary["stimuli"] = _render_averages(out, progress)
     summary["additivity"] = _additivity_chain(out, progress)
+    summary["style"] = _style_chain(out, cycle_clips, progress)
     (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n", encoding="utf-8")
     _write_markdown(out / "summary.md", summary)
     return summary
@@ -96,6 +99,62 @@ def _additivity_chain(out, progress):
     offsets = {r["class"]: round(float(r["C"]), 4) for _, r in s[~s["capped"]].iterrows()}
     return {"folder": str(folder), "report": str(folder / "report" / "report.html"),
             "included_participants": facts["included"], "offsets_C": offsets}
+
+
+def _style_chain(out, cycle_clips, progress):
+    """Chapters 6-7 on the SYNTHETIC walker: extract sad and happy features against three
+    neutral cycles and translate them onto a fourth (features, BVH, figures, measures);
+    then a small synthesis study (6 themes, k in {1, 10}, w in {0.7, 1.3}, inversion)
+    built, answered by 16 simulated participants and analysed."""
+    import shutil
+
+    import yaml
+
+    from analysis.style_report import analyze_style
+    from motion_core import write_walk
+    from motion_core.features import extract_style, gait_measures, translate_style
+    from motion_core.features.plots import plot_omega, plot_parts
+    from motion_core.preparation import unwrap_angles
+    from studies.style.build import build_style_study
+    from studies.style.config import validate_style_study
+    from studies.style.simulate import simulate_style_sessions
+
+    folder = out / "style"
+    folder.mkdir(parents=True, exist_ok=True)
+    pool, target = cycle_clips["neutral"][:3], cycle_clips["neutral"][3]
+    measures = {"neutral target": gait_measures(target)}
+    facts = {}
+    for style in ("sad", "happy"):
+        source = cycle_clips[style][1]
+        features, curves, _ = extract_style(source, pool, return_curves=True)
+        features.save(folder / f"{style}_features.json")
+        plot_omega(curves, folder / f"{style}_omega.png")
+        plot_parts(features, unwrap_angles(source).values, folder / f"{style}_parts.png")
+        translated = translate_style(features, target)
+        write_walk(translated, folder / f"synthetic_{style}_translated.bvh")
+        measures[f"{style} original"] = gait_measures(source)
+        measures[f"{style} translated"] = gait_measures(translated)
+        facts[style] = {"time_ratio": features.time_ratio, "omega_median_hz": float(np.nanmedian(features.omega))}
+    spec = {"study": "stylesynthesis", "design": "synthesis", "seed": 5, "cycles_per_class": 8,
+            "neutral": {"walker": {"style": "neutral", "actors": 2, "trials": 2, "cycles": 4}},
+            "k": [1, 10], "w": [0.7, 1.3], "inversion_w": -0.7, "display": {"width": 320, "height": 240},
+            "consent_values": yaml.safe_load((Path(__file__).resolve().parent / "style" / "examples" /
+                                              "synthesis.yaml").read_text())["consent_values"]}
+    study_dir = folder / "synthesis"
+    build_style_study(validate_style_study(spec), study_dir, progress=progress, overwrite=True)
+    data = study_dir / "simulated_data"
+    if data.exists():  # the demo's own earlier output
+        shutil.rmtree(data)
+    simulate_style_sessions(study_dir / "study.yaml", 16, data, seed=2, progress=progress)
+    report = analyze_style(data, study_dir / "report")
+    lines = ["| clip | " + " | ".join(measures["neutral target"]) + " |",
+             "|---|" + "---|" * len(measures["neutral target"])]
+    lines += [f"| {name} | " + " | ".join(f"{v:.2f}" for v in m.values()) + " |" for name, m in measures.items()]
+    (folder / "measures.md").write_text("\n".join(lines) + "\n", encoding="utf-8")
+    between = [r for r in report["anova"] if r["design"] == "between"]
+    return {"folder": str(folder), "extraction": facts, "report": str(study_dir / "report" / "report.html"),
+            "anova_p_max_main": max(r["p"] for r in between if r["effect"] != "interaction"),
+            "inversion_means": {r["theme"]: round(r["mean"], 2) for r in report["inversion"]}}
 
 
 def _render_averages(out, progress):
@@ -185,6 +244,13 @@ def _write_markdown(path, summary):
     if add:
         lines += ["", f"Additivity study (SYNTHETIC walker, {add['included_participants']} simulated participants "
                       f"included): offsets C {add['offsets_C']}; report `additivity/report/report.html`."]
+    sty = summary.get("style")
+    if sty:
+        lines += ["", f"Style features (SYNTHETIC walker): extraction {sty['extraction']}; translated clips and "
+                      f"their gait measures in `style/` (`measures.md`, figures `*_omega.png`, `*_parts.png`). "
+                      f"Synthesis study with 16 simulated participants: largest main-effect p "
+                      f"{sty['anova_p_max_main']:.2g}; inversion means {sty['inversion_means']}; report "
+                      f"`style/synthesis/report/report.html`."]
     lines += ["", "Averages of the CoTW-aligned cycles: `averages/` (BVH, SYNTHETIC); rendered as looping "
               "point-light + stick-figure videos in `stimuli/` (with `manifest.json`, `contact_sheet.png`). "
               "Figures: `cycles.png`, `alignment.png`."]

@@ -33,7 +33,7 @@ def test_valid_study_and_its_deterministic_order(base):
     (lambda s: s.update(participants=["P001", "P002", "P001"]),
      r"participants\[2\]: duplicate participant id 'P001'"),
     (lambda s: s["blocks"][1]["scale"].update(max=12),
-     r"blocks\[1\].scale: min and max must be whole numbers with 0 <= min < max <= 9 .*got min 1, max 12"),
+     r"blocks\[1\].scale: min and max must be whole numbers with -10 <= min < max <= 10 .*got min 1, max 12"),
     (lambda s: s.update(colour="red"), r"study: unknown key 'colour'; allowed: study, version"),
     (lambda s: s["blocks"][0].update(type="slider"), r"blocks\[0\].type: must be one of 'choice', 'rating'"),
     (lambda s: s.update(study="my study"), r"study: must be letters and digits only"),

@@ -23,7 +23,7 @@ from studies.style.build import build_style_study
 from studies.style.config import StyleConfigError, load_style_study, validate_style_study
 from studies.style.simulate import StyleObserver, autopilot_plan, parse_condition, simulate_style_sessions
 
-from .conftest import ROOT
+from .conftest import ROOT, requires_bandai
 
 CONSENT = json.loads((ROOT / "tests" / "consent_values.json").read_text())
 WALKER = {"walker": {"style": "neutral", "actors": 2, "trials": 1, "cycles": 4}}
@@ -168,3 +168,21 @@ def test_bipolar_scale_in_the_real_psychopy_window(synthesis, tmp_path):
         inversion = mine[mine["block"] == "inversion"]
         assert all(int(r.response) == int(plan["responses"][str(r.trial_index)]) for r in inversion.itertuples())
         assert (pd.to_numeric(inversion["response"]) < 0).any()
+
+
+@requires_bandai
+def test_bandai_examples(tmp_path):
+    from motion_core._yaml import read_yaml
+
+    examples = ROOT / "studies" / "style" / "examples"
+    synth = load_style_study(examples / "bandai_synthesis.yaml")
+    assert len(synth.neutral.files) == 6 and synth.k == (1, 4, 7, 10)
+    spec = read_yaml(examples / "bandai_translation.yaml", "style study")
+    spec["styles"] = {k: spec["styles"][k] for k in ("elderly", "feminine")}
+    spec.update(per_style=1, targets=1, choices=None)
+    study = validate_style_study(spec, base=examples)
+    report = build_style_study(study, tmp_path / "built", progress=False)
+    assert report["stimuli"] == 1 + 2 * 2
+    for facts in report["styles"].values():
+        assert 0.7 < facts[0]["time_ratio"] < 1.5 and 2.0 <= facts[0]["omega_mean_hz"] <= 8.0
+    assert len(load_study(tmp_path / "built" / "study.yaml").blocks[0].stimuli) == 5

@@ -4,11 +4,11 @@ aggregation over experts, ranking, shape types, default theme sets and synthesis
 (chapter 7); gait measures and foot-skate clean-up."""
 from .extraction import StyleFeatures, extract_style, load_style_features, select_neutral, translate_style
 from .measures import MEASURES, gait_measures
-from .rbf import (RBF, Feature, FeatureSet, aggregate, decompose, gaussian, load_feature_set, rank_features,
-                  rmse_curve, shape_type, synthesise)
+from .rbf import (RBF, Feature, FeatureSet, aggregate, decompose, gaussian, load_feature_set,
+                  posture_movement_share, rank_features, rmse_curve, shape_type, synthesise)
 from .themes import THEMES, default_feature_set
 
 __all__ = ["MEASURES", "RBF", "THEMES", "Feature", "FeatureSet", "StyleFeatures", "aggregate", "decompose",
            "default_feature_set", "extract_style", "gait_measures", "gaussian", "load_feature_set",
-           "load_style_features", "rank_features", "rmse_curve", "select_neutral", "shape_type", "synthesise",
+           "load_style_features", "posture_movement_share", "rank_features", "rmse_curve", "select_neutral", "shape_type", "synthesise",
            "translate_style"]

@@ -41,10 +41,16 @@ EXTRACTION_ROW_WEIGHTS = {"global": 1.0, "hips": 1.0, "thighs": 2.0, "legs": 1.0
 
 
 def extraction_weights(skeleton, jmap=None) -> np.ndarray:
-    """Per-DOF weights ``u`` of Eq. 6.14 (also CoTW's weights, as in 6.3.1)."""
+    """Per-DOF weights ``u`` of Eq. 6.14 (also CoTW's weights, as in 6.3.1). A skeleton
+    whose joints no family names (no semantic map) gets equal weights: the thesis's
+    weighting needs to know which joint is a shoulder."""
+    from ..errors import SkeletonError
     from ..warping.weights import joint_rows
 
-    rows = joint_rows(skeleton, jmap)
+    try:
+        rows = joint_rows(skeleton, jmap)
+    except SkeletonError:
+        return np.ones(skeleton.n_dofs)
     out = np.zeros(skeleton.n_dofs)
     for j, row in enumerate(rows):
         out[list(skeleton.joint_columns(j))] = EXTRACTION_ROW_WEIGHTS.get(row, 1.0)

@@ -259,6 +259,22 @@ def shape_type(rbfs, *, broad: float = 0.2) -> int:
     return 3 if np.sign(two[0].alpha) == np.sign(two[1].alpha) else 4
 
 
+def posture_movement_share(feature_set: FeatureSet, **shape_options) -> dict:
+    """Table 7.3: percentage of a set's features that are posture (shape type 1) and
+    movement (types 2-4).
+
+    >>> fs = FeatureSet("t", (Feature("a", (RBF(5, 0.5, 0.25),)), Feature("b", (RBF(2, 0.3, 0.01),)),
+    ...                       Feature("c", (RBF(2, 0.25, 0.01), RBF(-2, 0.75, 0.01)))))
+    >>> {k: round(v, 1) for k, v in posture_movement_share(fs).items()}
+    {'posture_pct': 33.3, 'movement_pct': 66.7, 'features': 3}
+    """
+    types = [shape_type(f.rbfs, **shape_options) for f in feature_set.features if any(r.alpha for r in f.rbfs)]
+    if not types:
+        raise ParameterError(f"feature set {feature_set.theme!r} has no feature with a non-zero RBF")
+    posture = 100.0 * sum(t == 1 for t in types) / len(types)
+    return {"posture_pct": posture, "movement_pct": 100.0 - posture, "features": len(types)}
+
+
 # -- synthesis (7.6.4-7.6.5) ---------------------------------------------------------------
 def synthesise(clip, feature_set: FeatureSet, *, k: int | None = None, w: float = 1.0):
     """Add the ``k`` most important features, scaled by ``w``, to a clip (a neutral

@@ -17,6 +17,11 @@ def run(args):
     print(f"demo: {summary['walks']} synthetic walks, {summary['accepted_cycles']} accepted cycles")
     print(f"demo: additivity study: {summary['additivity']['included_participants']} simulated participants, "
           f"offsets C {summary['additivity']['offsets_C']}")
+    style = summary["style"]
+    print(f"demo: style features: time ratio sad {style['extraction']['sad']['time_ratio']:.2f}, happy "
+          f"{style['extraction']['happy']['time_ratio']:.2f}; synthesis study inversion means "
+          f"{style['inversion_means']}")
     print(f"demo: output in {summary['output']}  (summary.md, cycles.png, alignment.png, stimuli/contact_sheet.png, "
-          f"additivity/report/report.html, walks/, cycles/, averages/, stimuli/)")
+          f"additivity/report/report.html, style/synthesis/report/report.html, walks/, cycles/, averages/, "
+          f"stimuli/, style/)")
     return 0

@@ -92,3 +92,26 @@ def autopilot_plan(model: StyleObserver, study_path, pid: str, session: int = 1,
     answers = style_answers(model, study, pid, session, rng)
     return {"consent": "agree", "fields": {"gender": "female", "age": "30"},
             "responses": {str(k): v for k, v in answers.items()}, "delay_s": 0.02}
+
+
+def simulate_style_ratings(model: StyleObserver, themes, ks, ws, n_participants: int, rng, *, scale=(1, 7),
+                           interaction: float = 0.0):
+    """The same observer straight to a tidy ratings table (``participant_id, theme, k, w,
+    rating``, as :func:`analysis.style.synthesis_ratings` returns), one rating per cell.
+    ``interaction`` adds ``interaction * (w - mean w) * (k - mean k) / k_max`` to the level,
+    to check that the ANOVA finds an interaction when there is one."""
+    import pandas as pd
+
+    lo, hi = scale
+    k_max, w_bar, k_bar = max(ks), float(np.mean(ws)), float(np.mean(ks))
+    rows = []
+    for p in range(n_participants):
+        person = model.person_sd * rng.standard_normal()
+        for theme in themes:
+            for k in ks:
+                for w in ws:
+                    level = model.level(k, w, k_max, person) + interaction * (w - w_bar) * (k - k_bar) / k_max
+                    value = lo + (hi - lo) * np.clip(level, 0, 1) + model.noise * rng.standard_normal()
+                    rows.append({"participant_id": f"S{p:03d}", "theme": theme, "k": k, "w": w,
+                                 "rating": int(np.clip(np.round(value), lo, hi))})
+    return pd.DataFrame(rows)
