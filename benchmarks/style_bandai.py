@@ -1,6 +1,6 @@
 """Style extraction and translation on the shared Bandai walks (Etemad 2014, 6.4).
 
-    .venv/bin/python benchmarks/style_bandai.py [--markdown]
+    .venv/bin/python benchmarks/style_bandai.py [--align utw|cotw]
 
 Per dataset, the first accepted cycles of the normal walks form the neutral pool (Eq.
 6.14 picks one per input) and a later normal cycle is the translation target. For every
@@ -39,7 +39,7 @@ def main(argv=None):
     from tqdm import tqdm
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--markdown", action="store_true")
+    ap.add_argument("--align", default="utw", choices=("utw", "cotw"), help="translation alignment")
     args = ap.parse_args(argv)
     rows, measures = [], []
     for ds in ("dataset-1", "dataset-2"):
@@ -54,7 +54,7 @@ def main(argv=None):
             if len(cyc) < 2:
                 continue
             f = extract_style(cyc[1], pool)
-            out = translate_style(f, target)
+            out = translate_style(f, target, align=args.align)
             omega = f.omega[np.isfinite(f.omega)]
             rows.append({"dataset": ds, "class": cls, "take": path.stem, "omega": omega, "time": f.time_ratio})
             m_s, m_o = gait_measures(cyc[1]), gait_measures(out)
@@ -79,7 +79,7 @@ def main(argv=None):
     all_t = [r["time"] for r in rows]
     print(f"\nTime ratios span {min(all_t):.2f}-{max(all_t):.2f} (Table 6.3: 0.75-1.65); omega over all "
           f"DOFs and takes: median {np.median(np.concatenate([r['omega'] for r in rows])):.2f} Hz.")
-    print("\n## gait measures: target, stylistic original, translation (means over takes)\n")
+    print(f"\n## gait measures: target, stylistic original, translation (align {args.align}; means over takes)\n")
     keys = [k for k in MEASURES]
     print("| dataset | class | measure | target | style | translated | same direction | share of change |\n"
           "|---|---|---|---|---|---|---|---|")

@@ -264,6 +264,30 @@ def run_trial(screen, trial, block, frames, fps, study):
         screen.flip()
 
 
+def check_window_fits(size, source) -> None:
+    """Refuse to start without a screen, or with a window (``size``, or None for full
+    screen) larger than the screen, before PsychoPy opens anything: a cut-off stimulus is
+    no stimulus. (Under Xvfb, give the server 24-bit colour: pyglet waits forever for a
+    window to map on a 16-bit screen, which pytest-xvfb's default is.)"""
+    try:  # pyglet 1.5 (PsychoPy's pin) keeps displays in pyglet.canvas, 2.x in pyglet.display
+        from pyglet.canvas import get_display
+    except ImportError:  # pragma: no cover - pyglet 2
+        from pyglet.display import get_display
+    try:
+        from pyglet.canvas.xlib import NoSuchDisplayException
+    except ImportError:  # not an X11 system: nothing of this kind to catch
+        NoSuchDisplayException = ()
+    try:
+        screen = get_display().get_default_screen()
+    except NoSuchDisplayException as exc:
+        raise ParameterError(f"no screen to open the session window on ({exc}); set DISPLAY, or run "
+                             f"under Xvfb") from None
+    if size is not None and (size[0] > screen.width or size[1] > screen.height):
+        raise ParameterError(f"{getattr(source, 'name', source)}: display.size {size[0]}x{size[1]} is larger than "
+                             f"the screen ({screen.width}x{screen.height}); give a smaller size or "
+                             f"display.fullscreen: true")
+
+
 def pixels_per_degree(display: dict, screen_size) -> float | None:
     """Pixels per degree of visual angle at the screen centre, from the monitor profile
     (``monitor: {width_cm, distance_cm}``) and ``screen_size``, the whole screen in pixels."""
@@ -317,11 +341,13 @@ def run_session(study_path, *, participant: str, data_dir, private_dir=None, key
     blocks = {b.name: b for b in study.blocks}
     pilot = Autopilot(autopilot) if autopilot is not None else None
 
+    size = tuple(study.display.get("size", (1024, 768)))
+    fullscr = fullscreen or bool(study.display.get("fullscreen", False))
+    check_window_fits(None if fullscr else size, study.source)   # before PsychoPy opens anything
     from psychopy import logging, visual
 
     logging.console.setLevel(logging.ERROR)
-    size = tuple(study.display.get("size", (1024, 768)))
-    win = visual.Window(size, fullscr=fullscreen or bool(study.display.get("fullscreen", False)), units="pix",
+    win = visual.Window(size, fullscr=fullscr, units="pix",
                         color=[c / 127.5 - 1 for c in study.display.get("background", (0, 0, 0))],
                         allowGUI=False, winType="pyglet")
     screen = _Screen(win, pilot)

@@ -57,7 +57,6 @@ def test_smoothing_spline_equals_matlab_csaps():
 def test_smoothing_spline_solves_the_penalised_problem():
     """Independent check: the p = 0.01 spline's value vector beats nearby candidates on
     p*sum(err^2) + (1-p)*int(f''^2) computed by the natural-spline penalty matrix."""
-    rng = np.random.default_rng(3)
     y = np.repeat([0.0, 2.0, -1.0, 1.0], 8)
     n, p = len(y), 0.01
     # Reinsch: int f''^2 = g' Q R^-1 Q' g for a natural cubic spline through values g (h = 1)
@@ -222,3 +221,14 @@ def test_style_cli_extract_translate_synthesise(tmp_path):
     assert main(["style", "synthesise", str(paths[("neutral", 2)]), "-o", str(syn), "--theme", "happy",
                  "-k", "4", "-w", "-0.7"]) == 0
     assert main(["style", "synthesise", str(paths[("neutral", 2)]), "-o", str(syn), "--theme", "proud"]) == 2
+
+
+def test_neutral_at_another_frame_rate_is_resampled():
+    from motion_core.preparation import resample
+
+    neutral = walker_cycle()
+    styled, _, _ = _styled(neutral, ratio=1.1)
+    f = extract_style(styled, [resample(neutral, 120.0)])
+    assert f.time_ratio == pytest.approx(1.1, rel=0.03)
+    with pytest.raises(ParameterError, match="has 5 frames; extraction needs at least 8"):
+        extract_features(np.zeros((5, 2)), np.zeros((5, 2)), fs=30, m_neutral=5)

@@ -133,3 +133,22 @@ def test_ratings_by_clicking_the_slider(study, tmp_path):
         assert r["response_source"] == "mouse" and r["changes"] == "1"
         assert r["response_key"] == str(ANSWERS[r["trial_index"]])
     assert all(r["response_source"] == "keyboard" for r in rows if r["question_type"] == "choice")
+
+
+def test_no_screen_or_oversized_window_is_refused_before_anything_opens(study, tmp_path):
+    import yaml
+
+    data = tmp_path / "data"
+    plan = write_plan(tmp_path)
+    no_display = {k: v for k, v in env(tmp_path).items() if k != "DISPLAY"}
+    proc = subprocess.run(session_cmd(study, data, plan, "--participant", "new"), capture_output=True, text=True,
+                          timeout=120, env=no_display)
+    assert proc.returncode == 2 and "no screen to open the session window on" in proc.stderr
+    spec = yaml.safe_load(study.read_text())
+    spec["display"]["size"] = [5000, 4000]
+    big = study.parent / "big.yaml"
+    big.write_text(yaml.safe_dump(spec))
+    proc = run(session_cmd(big, data, plan, "--participant", "new"), tmp_path)
+    assert proc.returncode == 2
+    assert "big.yaml: display.size 5000x4000 is larger than the screen (1280x1024)" in proc.stderr
+    assert not list(data.glob("sub-*"))   # nothing recorded

@@ -28,7 +28,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .._checks import check_int, check_positive
+from .._checks import check_positive
 from ..errors import MotionFormatError, ParameterError
 from ..preparation import unwrap_angles
 from .splines import cue_frames, cue_spline, smoothing_spline
@@ -280,7 +280,9 @@ def extract_features(stylistic_values, warped_neutral, *, fs: float, m_neutral: 
     if x.shape != y.shape:
         raise ParameterError(f"stylistic {x.shape} and warped neutral {y.shape} must have the same shape")
     m, n = x.shape
-    check_int("stylistic frames", m, minimum=8)
+    if m < 8:
+        raise ParameterError(f"the stylistic clip has {m} frames; extraction needs at least 8 (one action, "
+                             f"e.g. a gait cycle)")
     fs = check_positive("fs", fs)
     tolerance = check_positive("tolerance", tolerance, allow_zero=True)
     r_values = default_r_values(m, fs) if r_values is None else np.asarray(list(r_values), dtype=int)
@@ -354,6 +356,12 @@ def extract_style(stylistic, neutrals, *, segment_length=None, slack=None, weigh
     """
     if not isinstance(neutrals, (list, tuple)):
         neutrals = [neutrals]
+    # neutrals recorded at another rate are resampled to the input's, so frames and the
+    # time ratio (Eq. 6.29) compare like with like
+    from ..preparation import resample
+
+    neutrals = [n if abs(n.fps - stylistic.fps) < 1e-6 * stylistic.fps else resample(n, stylistic.fps)
+                for n in neutrals]
     u = extraction_weights(stylistic.skeleton) if weights is None else np.asarray(weights, float)
     choice = select_neutral(stylistic, neutrals, weights=u, segment_length=segment_length, slack=slack)
     neutral = neutrals[choice.index]
