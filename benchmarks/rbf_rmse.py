@@ -41,7 +41,7 @@ def main():
     n = unwrap_angles(neutral).values
     rot = neutral.skeleton.rotation_mask
     print(f"{'style':10} " + " ".join(f"M={m:<5}" for m in range(1, 9)) + "  (mean RMSE per DOF, degrees)")
-    times = []
+    times, curves = [], {}
     for label, style in STYLES.items():
         x = unwrap_angles(first_cycle(DATA / f"dataset-1_walk_{style}_001.bvh")).values
         m = n.shape[0]
@@ -51,9 +51,28 @@ def main():
         sf = sf[:, np.ptp(sf, axis=0) > 0.5]  # DOFs the style really moves
         t0 = time.perf_counter()
         curve = rmse_curve(sf)
+        curves[label] = curve
         times.append((time.perf_counter() - t0) / (8 * sf.shape[1]))
         print(f"{label:10} " + " ".join(f"{curve[k]:7.3f}" for k in range(1, 9)) + f"   ({sf.shape[1]} DOFs)")
     print(f"decomposition: median {1e3 * np.median(times):.1f} ms per feature and M")
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    out = ROOT / "benchmarks" / "output"
+    out.mkdir(parents=True, exist_ok=True)
+    fig, ax = plt.subplots(figsize=(6, 3.8), constrained_layout=True)
+    for label, curve in curves.items():
+        ax.plot(list(curve), list(curve.values()), marker="o", ms=3, label=label)
+    mean = np.mean([list(c.values()) for c in curves.values()], axis=0)
+    ax.plot(range(1, 9), mean, color="black", lw=2, label="average")
+    ax.set(xlabel="number of RBFs M", ylabel="RMSE per DOF (degrees)",
+           title="RBF approximation of Bandai style features (cf. Etemad 2014, Fig. 7.5)")
+    ax.legend(fontsize=7)
+    fig.savefig(out / "figure_7_5_rmse.png", dpi=120)
+    print("average RMSE per DOF: " + ", ".join(f"M={m} {v:.2f}" for m, v in zip(range(1, 9), mean))
+          + f"; figure {out / 'figure_7_5_rmse.png'}")
 
 
 if __name__ == "__main__":

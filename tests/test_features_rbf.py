@@ -72,3 +72,14 @@ def test_feature_sets_round_trip_and_validate(tmp_path):
     (tmp_path / "bad.json").write_text('{"theme": "x", "features": [{"dof": "A.Xrotation", "rbfs": [{"alpha": 1, "mu": 0.5, "sigma2": -1}]}]}')
     with pytest.raises(MotionFormatError, match=r"bad.json: features\[0\].rbfs\[0\]: RBF sigma2 must be > 0; got -1.0"):
         load_feature_set(tmp_path / "bad.json")
+
+
+def test_analytic_jacobian_matches_finite_differences():
+    from scipy.optimize import approx_fprime
+
+    from motion_core.features.rbf import _jacobian, _model
+
+    t = np.arange(40) / 40
+    p = np.array([3.0, 0.3, np.log(0.1), -2.0, 0.7, np.log(0.05)])
+    numeric = np.array([approx_fprime(p, lambda q, i=i: _model(q, t)[i], 1e-7) for i in range(t.size)])
+    assert np.allclose(_jacobian(p, t), numeric, atol=1e-4)

@@ -152,6 +152,20 @@ def _model(params, t):
     return (a[:, None] * np.exp(-((t[None, :] - mu[:, None]) ** 2) / (2 * s2[:, None]))).sum(axis=0)
 
 
+def _jacobian(params, t):
+    """d model / d (alpha, mu, log sigma) per RBF, shape (n_t, 3M), analytic: the fit then
+    needs no finite differences (3M + 1 model evaluations fewer per step)."""
+    a, mu, log_s = params[0::3], params[1::3], params[2::3]
+    s2 = np.exp(2 * log_s)
+    d = t[:, None] - mu[None, :]
+    g = np.exp(-(d ** 2) / (2 * s2[None, :]))
+    jac = np.empty((t.size, params.size))
+    jac[:, 0::3] = g
+    jac[:, 1::3] = a * g * d / s2
+    jac[:, 2::3] = a * g * d ** 2 / s2
+    return jac
+
+
 def decompose(signal, M: int, *, min_sigma: float = 0.02, max_sigma: float = 0.6):
     """Least-squares fit of ``M`` Gaussian RBFs to one feature trajectory.
 
@@ -170,6 +184,7 @@ def decompose(signal, M: int, *, min_sigma: float = 0.02, max_sigma: float = 0.6
         k = int(np.argmax(np.abs(resid)))
         start = np.array([resid[k], t[k], np.log(0.08)])
         fit = optimize.least_squares(lambda p, target=resid: _model(p, t) - target, start,
+                                     jac=lambda p: _jacobian(p, t),
                                      bounds=([-np.inf, -0.25, lo_s], [np.inf, 1.25, hi_s]))
         params.extend(fit.x)
         resid = y - _model(np.array(params), t)
@@ -177,6 +192,7 @@ def decompose(signal, M: int, *, min_sigma: float = 0.02, max_sigma: float = 0.6
     lower = np.tile([-np.inf, -0.25, lo_s], M)
     upper = np.tile([np.inf, 1.25, hi_s], M)
     fit = optimize.least_squares(lambda p: _model(p, t) - y, np.clip(p0, lower + 1e-12, upper - 1e-12),
+                                 jac=lambda p: _jacobian(p, t),
                                  bounds=(lower, upper))
     x = fit.x
     rbfs = sorted((RBF(float(x[3 * j]), float(x[3 * j + 1]), float(np.exp(2 * x[3 * j + 2]))) for j in range(M)),
