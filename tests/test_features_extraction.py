@@ -232,3 +232,21 @@ def test_neutral_at_another_frame_rate_is_resampled():
     assert f.time_ratio == pytest.approx(1.1, rel=0.03)
     with pytest.raises(ParameterError, match="has 5 frames; extraction needs at least 8"):
         extract_features(np.zeros((5, 2)), np.zeros((5, 2)), fs=30, m_neutral=5)
+
+
+def test_opposite_headings_are_turned_before_comparing():
+    """A take walking the other way gives the same features (root lean included) and its
+    translation keeps its own heading."""
+    from motion_core.heading import heading, turn
+
+    neutral, other = walker_cycle(), walker_cycle(actor=2)
+    sad = walker_cycle("sad")
+    f = extract_style(sad, [neutral])
+    g = extract_style(sad, [turn(neutral, 180.0)])
+    assert np.allclose(f.total(), g.total(), atol=1e-6)
+    back = turn(other, 180.0)
+    out = translate_style(f, back)
+    assert abs((heading(out) - heading(back) + 180) % 360 - 180) < 3.0
+    m_fwd, m_back = gait_measures(translate_style(f, other)), gait_measures(out)
+    for key in ("head_pitch_deg", "trunk_lean_deg", "arm_swing_pct"):
+        assert m_back[key] == pytest.approx(m_fwd[key], abs=0.01), key

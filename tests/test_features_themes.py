@@ -75,3 +75,7 @@ def test_bandai_skeleton(load_bandai):
         assert not default_feature_set(theme, n).metadata["skipped"], theme
     sad = gait_measures(synthesise(n, default_feature_set("sad", n), k=10, w=1.0))
     assert sad["head_pitch_deg"] > base["head_pitch_deg"] + 5
+    assert sad["arm_swing_pct"] < base["arm_swing_pct"] - 2
+    # Bandai's limbs have other local axes than the walker's: the channels come from geometry
+    happy = gait_measures(synthesise(n, default_feature_set("happy", n), k=10, w=1.0))
+    assert happy["arm_swing_pct"] > base["arm_swing_pct"] + 3 and happy["stride_pct"] > base["stride_pct"] + 3

@@ -106,3 +106,17 @@ def test_drop_joints_zeroes_toes(bandai_normal):
     clip = drop_joints(bandai_normal)
     col = clip.skeleton.dof_index("Toes_L.Xrotation")
     assert np.all(clip.values[:, col] == 0) and np.any(bandai_normal.values[:, col] != 0)
+
+
+def test_turning_keeps_the_shape_and_sets_the_heading():
+    from motion_core import generate_walk
+    from motion_core.heading import face, heading, turn
+
+    walk = generate_walk("happy", cycles=2)
+    turned = turn(walk, 123.0)
+    a, b = walk.positions(), turned.positions()
+    # distances between joints and heights are unchanged; only the direction changes
+    assert np.allclose(np.linalg.norm(a[:, 5] - a[:, 12], axis=1), np.linalg.norm(b[:, 5] - b[:, 12], axis=1))
+    assert np.allclose(a[..., 1], b[..., 1])
+    assert (heading(turned) - heading(walk)) % 360 == pytest.approx(123.0, abs=0.5)
+    assert abs((heading(face(turned, -40.0)) + 40.0 + 180) % 360 - 180) < 0.5

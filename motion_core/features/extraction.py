@@ -40,6 +40,24 @@ EXTRACTION_ROW_WEIGHTS = {"global": 1.0, "hips": 1.0, "thighs": 2.0, "legs": 1.0
                           "fingers": 0.0}
 
 
+def _heading_or_none(clip):
+    """The clip's heading, or None for a skeleton without hips to tell it by (such clips
+    are compared as they are)."""
+    from ..errors import SkeletonError
+    from ..heading import heading
+
+    try:
+        return heading(clip)
+    except (SkeletonError, ParameterError):
+        return None
+
+
+def face(clip, degrees):
+    from ..heading import face as _face
+
+    return _face(clip, degrees)
+
+
 def extraction_weights(skeleton, jmap=None) -> np.ndarray:
     """Per-DOF weights ``u`` of Eq. 6.14 (also CoTW's weights, as in 6.3.1). A skeleton
     whose joints no family names (no semantic map) gets equal weights: the thesis's
@@ -362,6 +380,10 @@ def extract_style(stylistic, neutrals, *, segment_length=None, slack=None, weigh
 
     neutrals = [n if abs(n.fps - stylistic.fps) < 1e-6 * stylistic.fps else resample(n, stylistic.fps)
                 for n in neutrals]
+    # and turned to the input's heading: a root angle is the same lean only in the same direction
+    direction = _heading_or_none(stylistic)
+    if direction is not None:
+        neutrals = [face(n, direction) for n in neutrals]
     u = extraction_weights(stylistic.skeleton) if weights is None else np.asarray(weights, float)
     choice = select_neutral(stylistic, neutrals, weights=u, segment_length=segment_length, slack=slack)
     neutral = neutrals[choice.index]
@@ -377,6 +399,7 @@ def extract_style(stylistic, neutrals, *, segment_length=None, slack=None, weigh
     meta = {"stylistic": stylistic.name, "neutral": neutral.name, "neutral_scores": dict(
         zip([n.name for n in neutrals], choice.scores)), "frames": stylistic.n_frames,
         "neutral_frames": neutral.n_frames, "fps": stylistic.fps, "tolerance": tolerance, "p": p,
+        "heading_deg": direction,
         "synthetic": bool(stylistic.metadata.get("synthetic") or neutral.metadata.get("synthetic"))}
     features = StyleFeatures(features.dof_names, features.movement, features.posture, features.time_ratio,
                              features.omega, features.rho, features.fs, meta, y)
@@ -405,6 +428,15 @@ def translate_style(features: StyleFeatures, neutral, *, time: bool = True, move
         missing = sorted(set(features.dof_names) - set(neutral.dof_names))[:5]
         raise ParameterError(f"neutral clip {neutral.name!r} has other DOFs than the features "
                              f"({features.metadata.get('stylistic', '?')}); e.g. missing: {', '.join(missing)}")
+    # the features were taken in the input's heading: apply them there, then turn back
+    from ..heading import turn
+
+    own = _heading_or_none(neutral)
+    direction = features.metadata.get("heading_deg")
+    delta = 0.0 if own is None or direction is None else (direction - own + 180.0) % 360.0 - 180.0
+    turned = abs(delta) >= 1.0
+    if turned:
+        neutral = turn(neutral, delta)
     base = unwrap_angles(neutral).values
     m_out = max(2, int(round(neutral.n_frames * (features.time_ratio if time else 1.0))))
     if align == "cotw":
@@ -428,6 +460,8 @@ def translate_style(features: StyleFeatures, neutral, *, time: bool = True, move
                                               "align": align})
     style = features.metadata.get("stylistic", "style")
     out = neutral.with_values(values, name=f"{neutral.name}_as_{style}", metadata=meta)
+    if turned:
+        out = turn(out, -delta)
     if skate_cleanup:
         from .footskate import pin_stance_foot
 

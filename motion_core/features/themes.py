@@ -10,7 +10,10 @@ own skeleton:
   ("tilted along -Y": looks down, slumps, shoulders drop); ``Z`` tilts of midline joints
   are sideways; ``X`` tilts of paired leg joints are in the frontal plane (inward or
   outward, mirrored left and right, as the table's "R along +X, L along -X");
-* "increased/decreased swing" scales the joint's own oscillation in the plane named.
+* "increased/decreased swing" scales the joint's own oscillation in the plane named;
+* the channel for a plane is found from the skeleton's geometry (the one whose rotation
+  axis lies closest to the plane's normal at the neutral's mean pose), since exporters
+  give joints different local axes.
 
 Amplitude rule (documented so experts can change it):
 
@@ -121,11 +124,32 @@ TABLE_7_4 = {
 _MIDLINE = ("pelvis", "spine", "chest", "neck", "head")
 
 
-def _axes(up_axis: str) -> dict:
-    """Rotation channel letter per anatomical plane, for skeletons in the usual rest pose
-    (standing along ``up_axis``, facing a horizontal axis)."""
-    return {"y": {"flex": "X", "abd": "Z", "twist": "Y"},
-            "z": {"flex": "X", "abd": "Y", "twist": "Z"}}.get(up_axis, {"flex": "X", "abd": "Z", "twist": "Y"})
+def _channel_for(clip, j, plane, up, forward, lateral):
+    """The rotation channel of joint ``j`` that turns it in ``plane`` at the clip's mean
+    pose: the one whose world rotation axis lies closest to the plane's normal (lateral
+    for flexion, forward for abduction, vertical for twist). Skeletons differ in their
+    local axes (Bandai's hips lie rolled by 90 degrees), so the channel letters cannot be
+    assumed; the geometry decides."""
+    from scipy.spatial.transform import Rotation
+
+    from ..kinematics import global_transforms
+
+    sk = clip.skeleton
+    normal = {"flex": lateral, "abd": forward, "twist": up}[plane]
+    base = clip.values.mean(axis=0, keepdims=True)
+    r0 = global_transforms(sk, base)[0][0, j]
+    best, score = None, -1.0
+    for col in sk.rotation_columns(j):
+        if col < 0:
+            continue
+        probe = base.copy()
+        probe[0, col] += 1.0
+        r1 = global_transforms(sk, probe)[0][0, j]
+        axis = Rotation.from_matrix(r1 @ r0.T).as_rotvec()
+        axis /= np.linalg.norm(axis) or 1.0
+        if abs(axis @ normal) > score:
+            best, score = sk.dof_names[col], abs(axis @ normal)
+    return best
 
 
 def _body_frame(pos, jm, up):
@@ -178,7 +202,6 @@ def default_feature_set(theme: str, neutral, *, family: str | None = None) -> Fe
     up = np.zeros(3)
     up["xyz".index(neutral.up_axis)] = 1.0
     forward, lateral = _body_frame(neutral.positions(), jm, up)
-    axes = _axes(neutral.up_axis)
     t = np.arange(neutral.n_frames) / neutral.n_frames
     features, skipped = [], []
     for text, joint, kind, plane, direction in TABLE_7_4[theme]:
@@ -187,9 +210,9 @@ def default_feature_set(theme: str, neutral, *, family: str | None = None) -> Fe
             if semantic not in jm:
                 skipped.append(f"{text} ({semantic}: no such joint)")
                 continue
-            dof = f"{jm.name(semantic)}.{axes[plane]}rotation"
-            if dof not in neutral.dof_names:
-                skipped.append(f"{text} ({dof}: no such channel)")
+            dof = _channel_for(neutral, jm[semantic], plane, up, forward, lateral)
+            if dof is None:
+                skipped.append(f"{text} ({jm.name(semantic)}: no rotation channel)")
                 continue
             if kind == "tilt":
                 amp = TILT_DEG["midline" if joint in _MIDLINE or joint == "clavicle" else "limb"]

@@ -1,7 +1,7 @@
 """Building the additivity study's stimuli (Etemad 2014, 5.2.2-5.2.3; METHODS section 3).
 
-Per class: gait cycles of every walk, CoTW-aligned to the reference the similarity index
-picks (Eq. 4.9), averaged on unwrapped angles (each cycle's angles first moved by whole
+Per class: gait cycles of every walk, turned to one heading, CoTW-aligned to the
+reference the similarity index picks (Eq. 4.9), averaged on unwrapped angles (each cycle's angles first moved by whole
 turns to the reference's turn, so a cycle unwrapped one turn higher cannot spoil the
 mean). Each affective average is speed-matched to the neutral one by UTW; each
 combination of regions takes those regions' DOFs from the affective average and the rest
@@ -19,6 +19,7 @@ from motion_core import (extract_cycle, generate_walk, joint_map, load_motion, r
                          segment_cycles, trim_idle, write_bvh)
 from motion_core.cycles import closure_error
 from motion_core.errors import AffectlabError
+from motion_core.heading import face, heading
 from motion_core.preparation import unwrap_angles
 from motion_core.warping import align_all, select_reference, utw, weight_preset
 
@@ -74,6 +75,10 @@ def average_cycles(cycles):
         if c.dof_names != cycles[0].dof_names:
             raise BuildError(f"cycle {c.name!r} has another skeleton than {cycles[0].name!r}")
     u = weight_preset(sk, "full")
+    # takes that walk back and forth are turned to one heading first: a root angle means
+    # the same lean only in the same direction
+    target = heading(cycles[0])
+    cycles = [face(c, target) for c in cycles]
     arrays = [unwrap_angles(c).values for c in cycles]
     choice = select_reference(arrays, u)
     arrays = same_turn(arrays, arrays[choice.index], sk.rotation_mask)
