@@ -261,3 +261,27 @@ def test_a_built_folder_is_not_rebuilt_by_accident(built):
         build_study(validate_additivity(SMALL), out, progress=False)
     with pytest.raises(Exception, match=r"participants must be >= 1; got 0"):
         simulate_sessions(out / "study.yaml", 0, out / "nodata")
+
+
+@requires_bandai
+def test_average_of_takes_walking_opposite_ways_stays_upright(load_bandai):
+    """dataset-2 walks back and forth (headings about 0 and 180 degrees): the cycles are
+    turned to one heading before their angles are averaged."""
+    from motion_core import extract_cycle, joint_map, remove_global_displacement, segment_cycles
+    from motion_core.heading import heading
+    from studies.additivity.build import average_cycles
+
+    from .conftest import BANDAI
+
+    cycles = []
+    for take in ("001", "002"):
+        walk = remove_global_displacement(load_bandai(BANDAI / "dataset-2" / f"dataset-2_walk_normal_{take}.bvh"))
+        cycles += [extract_cycle(walk, c) for c in segment_cycles(walk, accepted_only=True)[:3]]
+    assert abs(abs(heading(cycles[0]) - heading(cycles[-1])) - 180) < 20      # they do face opposite ways
+    values, ref, _ = average_cycles(cycles)
+    avg = ref.with_values(values)
+    jm = joint_map(avg.skeleton)
+    pos = avg.positions()
+    up = pos[:, jm["head"], 1] - pos[:, jm["pelvis"], 1]
+    assert up.min() > 30                                  # the head stays well above the pelvis (cm)
+    assert pos[:, [jm["left_ankle"], jm["right_ankle"]], 1].max() < 40
