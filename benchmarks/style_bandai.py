@@ -2,8 +2,10 @@
 
     .venv/bin/python benchmarks/style_bandai.py [--align utw|cotw]
 
-Per dataset, the first accepted cycles of the normal walks form the neutral pool (Eq.
-6.14 picks one per input) and a later normal cycle is the translation target. For every
+Per dataset, three early accepted cycles of the first normal walk form the neutral pool
+(Eq. 6.14 picks one per input) and a middle cycle of the last normal walk is the
+translation target (dataset-1 has one normal take of four cycles: the first three form
+the pool and the fourth is the target). For every
 stylistic take, its second accepted cycle is extracted and translated. Prints:
 
 1. omega (mean ± SE over DOFs, Fig. 6.6) and the time part (Table 6.3) per class, with a
@@ -44,8 +46,15 @@ def main(argv=None):
     rows, measures = [], []
     for ds in ("dataset-1", "dataset-2"):
         normals = sorted((DATA / ds).glob("*_walk_normal_*.bvh"))
-        ncyc = [c for p in normals for c in cycles_of(p)]
-        pool, target = ncyc[:3], ncyc[-1]
+        first = cycles_of(normals[0])
+        if len(normals) > 1:
+            # the target: a middle cycle (not the start-up or the slowing at the end of the
+            # walkway) of another take
+            pool = first[1:4] if len(first) >= 5 else first[:3]
+            last = cycles_of(normals[-1])
+            target = last[len(last) // 2]
+        else:  # one normal take (dataset-1, 4 cycles): three for the pool, the last as target
+            pool, target = first[:3], first[3]
         m_t = gait_measures(target)
         takes = sorted(p for p in (DATA / ds).glob("*.bvh") if "_normal_" not in p.name)
         for path in tqdm(takes, desc=f"{ds} extract + translate", unit="take"):

@@ -40,12 +40,20 @@ def class_walks(source, seed: int):
             for a in range(1, w.get("actors", 3) + 1) for t in range(1, w.get("trials", 2) + 1)]
 
 
-def class_cycles(walks, limit: int) -> list:
-    """Accepted cycles of treadmill walks, taken round-robin over the walks up to ``limit``."""
+def class_cycles(walks, limit: int, *, order: str = "start") -> list:
+    """Accepted cycles of treadmill walks, taken round-robin over the walks up to ``limit``.
+
+    ``order="middle"`` takes each walk's cycles from its middle outwards: the first and
+    last cycles of a take are often the start-up and the slowing at the end of the
+    walkway, poor stand-ins for a steady walk when only a few are used."""
     per_walk = []
     for walk in walks:
         walking = remove_global_displacement(trim_idle(walk))
-        per_walk.append([extract_cycle(walking, c) for c in segment_cycles(walking, accepted_only=True)])
+        found = [extract_cycle(walking, c) for c in segment_cycles(walking, accepted_only=True)]
+        if order == "middle":
+            mid = (len(found) - 1) / 2
+            found = [found[k] for k in sorted(range(len(found)), key=lambda k: (abs(k - mid), k))]
+        per_walk.append(found)
     out = []
     while len(out) < limit and any(per_walk):
         for cycles in per_walk:

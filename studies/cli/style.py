@@ -10,7 +10,7 @@ def add_parser(sub):
     e.add_argument("neutral", nargs="+", help="candidate neutral clips of the same skeleton")
     e.add_argument("-o", "--output", required=True, help="FEATURES.json to write")
     e.add_argument("--cycle", default="auto", choices=("auto", "whole"),
-                   help="auto: treadmill each walk and use its first accepted gait cycle (default); "
+                   help="auto: treadmill each walk and use its middle accepted gait cycle (default); "
                         "whole: the clips as given (same number of actions each)")
     e.add_argument("--plot", metavar="PREFIX", help="write PREFIX_omega.png (Fig. 6.2) and PREFIX_parts.png")
     e.set_defaults(run=run_extract)
@@ -71,7 +71,7 @@ def _clip(path, cycle):
     cycles = segment_cycles(walking, accepted_only=True)
     if not cycles:
         raise SegmentationError(f"{path}: no accepted gait cycle; pass --cycle whole to use the clip as it is")
-    return extract_cycle(walking, cycles[0])
+    return extract_cycle(walking, cycles[len(cycles) // 2])  # a middle cycle: steady walking
 
 
 def run_extract(args):

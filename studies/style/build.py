@@ -171,7 +171,8 @@ def _build_translation(study: StyleStudy, out: Path, progress: bool) -> dict:
     from stimuli.output import contact_sheet
 
     need = study.neutral_pool + study.targets
-    neutral_cycles = class_cycles(class_walks(study.neutral, study.seed), max(need, study.cycles_per_class))
+    neutral_cycles = class_cycles(class_walks(study.neutral, study.seed), max(need, study.cycles_per_class),
+                                  order="middle")
     if len(neutral_cycles) < need:
         raise BuildError(f"neutral: found {len(neutral_cycles)} accepted cycle(s); need neutral_pool "
                          f"{study.neutral_pool} + targets {study.targets} = {need}")
@@ -191,7 +192,7 @@ def _build_translation(study: StyleStudy, out: Path, progress: bool) -> dict:
         report["measures"].append({"style": "neutral", "kind": "neutral", "clip": tgt.name, **gait_measures(tgt)})
         bar.update()
     for style in study.styles:
-        cycles = class_cycles(class_walks(style, study.seed), study.per_style)
+        cycles = class_cycles(class_walks(style, study.seed), study.per_style, order="middle")
         if not cycles:
             raise BuildError(f"style {style.name!r}: no accepted gait cycle in its walks")
         facts = []
