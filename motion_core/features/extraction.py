@@ -94,22 +94,20 @@ def weighted_similarity(x, y, u) -> float:
 
 
 def _warp_to(neutral, stylistic, u, segment_length, slack):
-    """The neutral clip CoTW-warped onto the stylistic one (Eq. 6.14's tilde)."""
-    from ..warping.cotw import cotw
-
-    m = stylistic.n_frames
-    lam = segment_length or max(5, m // 6)
-    delta = slack if slack is not None else max(0, min(lam - 4, lam // 2))
-    x = unwrap_angles(neutral).values
-    r = unwrap_angles(stylistic).values
+    """The neutral clip CoTW-warped onto the stylistic one (Eq. 6.14's tilde), as an
+    array. Default lambda: a sixth of the input; delta: half of lambda. DOFs constant in a
+    window are expected here (still fingers, say), so CoTW's warning about them is quiet."""
     import warnings
 
+    from ..warping.clips import cotw_clip
     from ..warping.cotw import ZeroVarianceWarning
 
+    lam = segment_length or max(5, stylistic.n_frames // 6)
+    delta = slack if slack is not None else max(0, min(lam - 4, lam // 2))
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", ZeroVarianceWarning)
-        res = cotw(x, r, lam, delta, np.where(u > 0, u, 0.0), dof_names=neutral.dof_names)
-    return res.warped
+        warped, _ = cotw_clip(neutral, stylistic, lam, delta, weights=u)
+    return warped.values
 
 
 @dataclass(frozen=True)

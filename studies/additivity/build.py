@@ -112,9 +112,9 @@ def build_study(study: AdditivityStudy, out, *, progress: bool = True, overwrite
     against its stimuli must not see them change underneath."""
     from tqdm import tqdm
 
-    from stimuli.display import DisplayStyle, Manipulations, build_stimulus, figure_points
-    from stimuli.output import contact_sheet, sha256, write_mp4
-    from stimuli.projection import Camera, fit_to_canvas
+    from stimuli.output import contact_sheet
+
+    from ..rendering import StimulusRenderer
 
     out = Path(out)
     if (out / "manifest.json").exists() and not overwrite:
@@ -148,24 +148,13 @@ def build_study(study: AdditivityStudy, out, *, progress: bool = True, overwrite
     jmap = joint_map(neutral.skeleton, family=neutral.metadata.get("family"))
     masks = {r: jmap.region_dofs(r) for r in study.regions}
     n_frames = neutral.n_frames
-    disp = study.display
-    style = DisplayStyle(width=disp.get("width", 640), height=disp.get("height", 480), mode=disp.get("mode", "both"),
-                         dot_radius=disp.get("dot_radius", 4), line_width=disp.get("line_width", 2))
-    camera = Camera(azimuth=disp.get("azimuth", 15), elevation=disp.get("elevation", 15))
-    scale = fit_to_canvas(figure_points(neutral, camera), style.width, style.height,
-                          figure_height=style.figure_height).scale
-    stimuli, sheet_rows, sheet_titles = [], [], []
+    renderer = StimulusRenderer(out, study.display, neutral)
+    sheet_rows, sheet_titles = [], []
+    stimuli = renderer.stimuli
 
     def render(sid, cls, condition, values, rated_class):
-        clip = neutral.with_values(values, name=sid)
-        stim = build_stimulus(clip, camera=camera, style=style, manipulations=Manipulations(), scale=scale,
-                              treadmill=False)
-        path = write_mp4(stim.frames, out / "stimuli" / f"{sid}.mp4", clip.fps)
-        stimuli.append({"id": sid, "class": cls, "rated_class": rated_class, "condition": condition,
-                        "regions": "+".join(condition) if condition not in ("neutral", "full") else condition,
-                        "file": f"stimuli/{path.name}", "sha256": sha256(path), "frames": int(stim.frames.shape[0]),
-                        "fps": float(clip.fps), "scale_px_per_unit": scale})
-        return stim
+        return renderer(neutral.with_values(values, name=sid), sid, cls, condition, rated_class=rated_class,
+                        regions="+".join(condition) if condition not in ("neutral", "full") else condition)
 
     sheet_rows.append(render("neutral", study.neutral, "neutral", neutral.values, None).frames)
     sheet_titles.append(study.neutral)

@@ -23,37 +23,8 @@ from motion_core.features import (default_feature_set, extract_style, gait_measu
 from motion_core.preparation import unwrap_angles
 
 from ..additivity.build import BuildError, average_cycles, class_cycles, class_walks
+from ..rendering import StimulusRenderer
 from .config import StyleStudy
-
-
-class _Renderer:
-    """Point-light videos of clips at one shared scale, recorded for the manifest."""
-
-    def __init__(self, out: Path, display: dict, scale_clip):
-        from stimuli.display import DisplayStyle, figure_points
-        from stimuli.projection import Camera, fit_to_canvas
-
-        self.out = out
-        self.style = DisplayStyle(width=display.get("width", 640), height=display.get("height", 480),
-                                  mode=display.get("mode", "both"), dot_radius=display.get("dot_radius", 4),
-                                  line_width=display.get("line_width", 2))
-        self.camera = Camera(azimuth=display.get("azimuth", 15), elevation=display.get("elevation", 15))
-        # a margin: styled clips reach further than the neutral one they came from
-        self.scale = 0.85 * fit_to_canvas(figure_points(scale_clip, self.camera), self.style.width,
-                                          self.style.height, figure_height=self.style.figure_height).scale
-        self.stimuli, self.sheet = [], []
-
-    def __call__(self, clip, sid, cls, condition, **facts):
-        from stimuli.display import Manipulations, build_stimulus
-        from stimuli.output import sha256, write_mp4
-
-        stim = build_stimulus(clip, camera=self.camera, style=self.style, manipulations=Manipulations(),
-                              scale=self.scale, treadmill=False)
-        path = write_mp4(stim.frames, self.out / "stimuli" / f"{sid}.mp4", clip.fps)
-        self.stimuli.append({"id": sid, "class": cls, "condition": condition, "file": f"stimuli/{path.name}",
-                             "sha256": sha256(path), "frames": int(stim.frames.shape[0]), "fps": float(clip.fps),
-                             "scale_px_per_unit": self.scale, **facts})
-        return stim
 
 
 def _prepare(out: Path, overwrite: bool):
@@ -89,7 +60,8 @@ def _build_synthesis(study: StyleStudy, out: Path, progress: bool) -> dict:
     neutral = ref.with_values(values, name="average_neutral", metadata={**ref.metadata,
                                                                          "averaged_cycles": len(cycles)})
     write_bvh(neutral, out / "motion" / "neutral.bvh")
-    render = _Renderer(out, study.display, neutral)
+    # a margin: styled clips reach further than the neutral one they came from
+    render = StimulusRenderer(out, study.display, neutral, margin=0.85)
     kmax = max(study.k)
     total = 1 + len(study.themes) * (len(study.k) * len(study.w) + (study.inversion_w is not None))
     bar = tqdm(total=total, desc="style synthesis build", unit="stimulus", disable=not progress)
@@ -177,7 +149,7 @@ def _build_translation(study: StyleStudy, out: Path, progress: bool) -> dict:
         raise BuildError(f"neutral: found {len(neutral_cycles)} accepted cycle(s); need neutral_pool "
                          f"{study.neutral_pool} + targets {study.targets} = {need}")
     pool, targets = neutral_cycles[:study.neutral_pool], neutral_cycles[study.neutral_pool:need]
-    render = _Renderer(out, study.display, targets[0])
+    render = StimulusRenderer(out, study.display, targets[0], margin=0.85)
     report = {"study": study.name, "design": "translation", "align": study.align,
               "synthetic": bool(study.neutral.walker) or any(s.walker for s in study.styles),
               "pool": [c.name for c in pool], "targets": [c.name for c in targets], "styles": {}, "measures": []}
