@@ -10,15 +10,7 @@ def add_parser(sub):
     b.add_argument("--overwrite", action="store_true", help="replace a build already in that folder")
     b.add_argument("--quiet", action="store_true")
     b.set_defaults(run=run_build)
-    r = actions.add_parser("run", help="a real PsychoPy session on a built study folder")
-    r.add_argument("study_dir")
-    r.add_argument("--participant", required=True)
-    r.add_argument("--data", help="BIDS data folder (default: STUDY_DIR/data)")
-    r.add_argument("--fullscreen", action="store_true")
-    r.add_argument("--resume", action="store_true")
-    r.add_argument("--experimenter", default="")
-    r.add_argument("--autopilot", metavar="PLAN.json")
-    r.set_defaults(run=run_session)
+    add_run_parser(actions, "a real PsychoPy session on a built study folder")
     s = actions.add_parser("simulate", help="simulated participants (no window), same file format")
     s.add_argument("study_dir")
     s.add_argument("--participants", type=int, default=25)
@@ -30,6 +22,21 @@ def add_parser(sub):
     a.add_argument("-o", "--output", required=True, help="report folder")
     a.add_argument("--csv", action="store_true", help="DATA is a tidy CSV of ratings (see analysis.additivity.from_csv)")
     a.set_defaults(run=run_analyze)
+
+
+def add_run_parser(actions, help_text):
+    """The ``run`` action of a built study folder (its ``study.yaml`` and ``data/``),
+    shared by the additivity and style studies."""
+    r = actions.add_parser("run", help=help_text)
+    r.add_argument("study_dir")
+    r.add_argument("--participant", required=True, help="an id such as P007, or 'new'")
+    r.add_argument("--data", help="BIDS data folder (default: STUDY_DIR/data)")
+    r.add_argument("--fullscreen", action="store_true")
+    r.add_argument("--resume", action="store_true")
+    r.add_argument("--experimenter", default="")
+    r.add_argument("--autopilot", metavar="PLAN.json")
+    r.set_defaults(run=run_session)
+    return r
 
 
 def run_build(args):

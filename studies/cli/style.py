@@ -39,15 +39,9 @@ def add_parser(sub):
     b.add_argument("--overwrite", action="store_true")
     b.add_argument("--quiet", action="store_true")
     b.set_defaults(run=run_build)
-    r = actions.add_parser("run", help="a real PsychoPy session on a built style study")
-    r.add_argument("study_dir")
-    r.add_argument("--participant", required=True)
-    r.add_argument("--data", help="BIDS data folder (default: STUDY_DIR/data)")
-    r.add_argument("--fullscreen", action="store_true")
-    r.add_argument("--resume", action="store_true")
-    r.add_argument("--experimenter", default="")
-    r.add_argument("--autopilot", metavar="PLAN.json")
-    r.set_defaults(run=run_session)
+    from .additivity import add_run_parser
+
+    add_run_parser(actions, "a real PsychoPy session on a built style study")
     m = actions.add_parser("simulate", help="simulated participants (no window), same file format")
     m.add_argument("study_dir")
     m.add_argument("--participants", type=int, default=16)
@@ -145,12 +139,6 @@ def run_build(args):
     print(f"built {report['stimuli']} stimuli ({report['design']}) in {args.output} (study.yaml, manifest.json, "
           f"build_report.md, contact_sheet.png)")
     return 0
-
-
-def run_session(args):
-    from studies.cli.additivity import run_session as run_built
-
-    return run_built(args)
 
 
 def run_simulate(args):
