@@ -18,6 +18,8 @@ import re
 import numpy as np
 import pandas as pd
 
+from motion_core.errors import ParameterError
+
 _CONDITION = re.compile(r"^k(\d+)_w(-?[0-9.]+)$")
 
 
@@ -28,7 +30,7 @@ def confusion(df: pd.DataFrame, *, block: str | None = None, condition: str | No
     if condition is not None:
         d = d[d["condition"] == condition]
     if d.empty:
-        raise ValueError(f"no choice trials for block {block!r} and condition {condition!r}")
+        raise ParameterError(f"no choice trials for block {block!r} and condition {condition!r}")
     counts = pd.crosstab(d[truth], d[chosen])
     table = counts.div(counts.sum(axis=1), axis=0)
     table["n"] = counts.sum(axis=1)
@@ -41,7 +43,7 @@ def synthesis_ratings(df: pd.DataFrame, *, block: str = "ratings") -> pd.DataFra
     parsed = d["condition"].str.extract(_CONDITION)
     if parsed.isna().any().any():
         bad = d.loc[parsed.isna().any(axis=1), "condition"].iloc[0]
-        raise ValueError(f"block {block!r}: condition {bad!r} is not of the form k<N>_w<weight>")
+        raise ParameterError(f"block {block!r}: condition {bad!r} is not of the form k<N>_w<weight>")
     return pd.DataFrame({"participant_id": d["participant_id"].astype(str), "theme": d["class"],
                          "k": parsed[0].astype(int).to_numpy(), "w": parsed[1].astype(float).to_numpy(),
                          "rating": pd.to_numeric(d["response"]).to_numpy()}).reset_index(drop=True)

@@ -12,6 +12,8 @@ from pathlib import Path
 
 import pandas as pd
 
+from motion_core.errors import ParameterError
+
 from . import style as S
 from .sessions import load_sessions
 
@@ -90,7 +92,7 @@ def analyze_style(source, out) -> dict:
     out.mkdir(parents=True, exist_ok=True)
     df = load_sessions(source)
     if df.empty:
-        raise ValueError(f"{source}: no session files (sub-*/ses-*/beh/*_beh.tsv)")
+        raise ParameterError(f"{source}: no session files (sub-*/ses-*/beh/*_beh.tsv)")
     blocks = set(df["block"])
     facts = {"participants": int(df["participant_id"].nunique()), "blocks": sorted(blocks)}
     sections, figs = [], []

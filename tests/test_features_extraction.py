@@ -107,7 +107,7 @@ def test_extraction_recovers_known_parts():
     assert np.abs(f.total()[:, k]).max() < 0.35 * np.abs(mov).max()
 
 
-def test_extraction_of_a_neutral_against_itself_is_empty():
+def test_extraction_of_a_neutral_against_itself_leaves_only_spline_error():
     n = walker_cycle()
     f = extract_style(n, [n])
     assert f.time_ratio == 1.0

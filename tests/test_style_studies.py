@@ -16,6 +16,7 @@ from scipy import stats
 from analysis.sessions import load_sessions
 from analysis.style import confusion, inversion_summary, synthesis_ratings, weight_feature_anova
 from analysis.style_report import analyze_style
+from motion_core.errors import ParameterError
 from motion_core.features import load_feature_set
 from studies.additivity.build import BuildError
 from studies.config import load_study
@@ -143,7 +144,7 @@ def test_recognition_confusion_recovers_the_observer(translation, tmp_path):
 
 
 def test_parse_condition_rejects_other_text():
-    with pytest.raises(ValueError, match="k<N>_w<weight>"):
+    with pytest.raises(ParameterError, match="k<N>_w<weight>"):
         parse_condition("neutral")
 
 
@@ -186,3 +187,12 @@ def test_bandai_examples(tmp_path):
     for facts in report["styles"].values():
         assert 0.7 < facts[0]["time_ratio"] < 1.5 and 2.0 <= facts[0]["omega_mean_hz"] <= 8.0
     assert len(load_study(tmp_path / "built" / "study.yaml").blocks[0].stimuli) == 5
+
+
+def test_analyze_an_empty_folder_is_a_clear_error(tmp_path):
+    from studies.cli import main
+
+    (tmp_path / "empty").mkdir()
+    assert main(["style", "analyze", str(tmp_path / "empty"), "-o", str(tmp_path / "r")]) == 2
+    with pytest.raises(ParameterError, match="empty: no session files"):
+        analyze_style(tmp_path / "empty", tmp_path / "r")

@@ -30,6 +30,7 @@ import numpy as np
 
 from .._checks import check_positive
 from ..errors import MotionFormatError, ParameterError
+from ..heading import face, turn
 from ..preparation import unwrap_angles
 from .splines import cue_frames, cue_spline, smoothing_spline
 
@@ -50,12 +51,6 @@ def _heading_or_none(clip):
         return heading(clip)
     except (SkeletonError, ParameterError):
         return None
-
-
-def face(clip, degrees):
-    from ..heading import face as _face
-
-    return _face(clip, degrees)
 
 
 def extraction_weights(skeleton, jmap=None) -> np.ndarray:
@@ -146,11 +141,6 @@ def _curves(x, y, r_values) -> np.ndarray:
     """Correlation with ``y`` of the cue spline of every column of ``x``, per cue count:
     shape (len(r_values), n_columns). One spline solve per count covers all columns."""
     return np.array([_column_pearson(cue_spline(x, r), y) for r in r_values])
-
-
-def omega_curve(signal, target, *, fs: float, r_values) -> np.ndarray:
-    """Correlation of the cue spline with ``target`` for each cue count (Fig. 6.2)."""
-    return np.array([_pearson(cue_spline(signal, r), target) for r in r_values])
 
 
 def default_r_values(n_frames: int, fs: float, min_omega: float = 2.0, max_omega: float = 12.0) -> np.ndarray:
@@ -427,8 +417,6 @@ def translate_style(features: StyleFeatures, neutral, *, time: bool = True, move
         raise ParameterError(f"neutral clip {neutral.name!r} has other DOFs than the features "
                              f"({features.metadata.get('stylistic', '?')}); e.g. missing: {', '.join(missing)}")
     # the features were taken in the input's heading: apply them there, then turn back
-    from ..heading import turn
-
     own = _heading_or_none(neutral)
     direction = features.metadata.get("heading_deg")
     delta = 0.0 if own is None or direction is None else (direction - own + 180.0) % 360.0 - 180.0

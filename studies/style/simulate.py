@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from motion_core.errors import ParameterError
 from studies.additivity.simulate import simulate_sessions
 from studies.config import load_study
 
@@ -33,7 +34,7 @@ def parse_condition(condition: str) -> tuple[int, float]:
     """
     m = _CONDITION.match(condition)
     if not m:
-        raise ValueError(f"not a synthesis condition (k<N>_w<weight>): {condition!r}")
+        raise ParameterError(f"not a synthesis condition (k<N>_w<weight>): {condition!r}")
     return int(m.group(1)), float(m.group(2))
 
 
