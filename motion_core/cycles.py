@@ -296,3 +296,27 @@ def write_cycles(clip: MotionClip, cycles, folder, *, include_rejected: bool = F
                           f"{c.closure_error:.4f}", f"{100 * c.closure_relative:.3f}", int(c.accepted),
                           c.reason, name])
     return table
+
+
+def walk_cycles(walk: MotionClip, *, order: str = "start") -> list[MotionClip]:
+    """The accepted gait cycles of a walk, as clips of its treadmill version (still frames
+    at the ends trimmed, global displacement removed).
+
+    ``order="middle"`` lists them from the middle of the take outwards: the first and the
+    last cycles of a take are often the start-up and the slowing at the end of the
+    walkway, poor stand-ins for steady walking when only a few are used.
+
+    >>> from motion_core import generate_walk
+    >>> cycles = walk_cycles(generate_walk("neutral", cycles=5, fps=30), order="middle")
+    >>> len(cycles) >= 3 and cycles[0].n_frames > 10
+    True
+    """
+    from .preparation import remove_global_displacement, trim_idle
+
+    check_option("order", order, ("start", "middle"))
+    walking = remove_global_displacement(trim_idle(walk))
+    found = [extract_cycle(walking, c) for c in segment_cycles(walking, accepted_only=True)]
+    if order == "middle":
+        mid = (len(found) - 1) / 2
+        found = [found[k] for k in sorted(range(len(found)), key=lambda k: (abs(k - mid), k))]
+    return found

@@ -187,25 +187,23 @@ def _align_styles(cycle_clips, folder, progress):
     from motion_core import write_walk
     from motion_core.preparation import unwrap_angles
     from motion_core.warping import utw, weight_preset, weighted_correlation
-    from studies.additivity.build import average_cycles
+    from motion_core.alignment import align_cycles
 
     folder.mkdir(parents=True, exist_ok=True)
     out = {}
     for style, clips in tqdm(cycle_clips.items(), desc="CoTW alignment", unit="style", disable=not progress):
         if len(clips) < 2:
             continue
-        values, ref_clip, aligned = average_cycles(clips)
+        alignment = align_cycles(clips)
         u = weight_preset(clips[0].skeleton, "full")
-        reference = aligned.reference.reference
+        reference = alignment.aligned.reference.reference
         m = reference.shape[0]
-        before = [weighted_correlation(utw(unwrap_angles(c).values, m), reference, u) for c in clips]
-        after = [weighted_correlation(w, reference, u) for w in aligned.warped]
-        average = ref_clip.with_values(values, name=f"synthetic_average_{style}",
-                                       metadata=dict(ref_clip.metadata, averaged_cycles=len(clips)))
+        before = [weighted_correlation(utw(unwrap_angles(c).values, m), reference, u) for c in alignment.clips]
+        after = [weighted_correlation(w, reference, u) for w in alignment.arrays]
+        average = alignment.average(f"synthetic_average_{style}")
         write_walk(average, folder / f"{average.name}.bvh")
-        result = aligned.results[aligned.reference.index]
-        out[style] = {"reference_cycle": ref_clip.name, "segment_length": result.segment_length,
-                      "slack": result.slack, "correlation_utw": float(np.mean(before)),
+        out[style] = {"reference_cycle": alignment.reference.name, "segment_length": alignment.segment_length,
+                      "slack": alignment.slack, "correlation_utw": float(np.mean(before)),
                       "correlation_cotw": float(np.mean(after))}
     return out
 

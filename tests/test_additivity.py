@@ -14,7 +14,8 @@ from scipy import stats
 from analysis import additivity as A
 from analysis.additivity_report import analyze
 from analysis.sessions import load_sessions
-from studies.additivity.build import build_study, same_turn, substitute
+from motion_core.alignment import match_turns
+from studies.additivity.build import build_study, substitute
 from studies.additivity.config import AdditivityConfigError, load_additivity, table_5_1, validate_additivity
 from studies.additivity.simulate import ObserverModel, autopilot_plan, simulate_sessions
 from studies.config import load_study
@@ -62,7 +63,7 @@ def test_averaging_on_unwrapped_angles_ignores_whole_turns():
     ref = np.column_stack([np.linspace(170, 190, 10), np.linspace(0, 1, 10)])
     other = ref.copy()
     other[:, 0] -= 360  # the same angles, unwrapped one turn lower
-    fixed = same_turn([ref, other], ref, mask)
+    fixed = [match_turns(a, ref, mask) for a in (ref, other)]
     np.testing.assert_allclose(np.mean(fixed, axis=0), ref)
 
 
@@ -254,7 +255,7 @@ def test_analysis_input_errors_are_one_line(tmp_path):
 
 
 def test_a_built_folder_is_not_rebuilt_by_accident(built):
-    from studies.additivity.build import BuildError
+    from studies.building import BuildError
 
     out, _ = built
     with pytest.raises(BuildError, match=r"already holds a built study \(manifest.json\).*--overwrite"):
@@ -269,7 +270,7 @@ def test_average_of_takes_walking_opposite_ways_stays_upright(load_bandai):
     turned to one heading before their angles are averaged."""
     from motion_core import extract_cycle, joint_map, remove_global_displacement, segment_cycles
     from motion_core.heading import heading
-    from studies.additivity.build import average_cycles
+    from motion_core.alignment import average_cycles
 
     from .conftest import BANDAI
 
@@ -278,8 +279,7 @@ def test_average_of_takes_walking_opposite_ways_stays_upright(load_bandai):
         walk = remove_global_displacement(load_bandai(BANDAI / "dataset-2" / f"dataset-2_walk_normal_{take}.bvh"))
         cycles += [extract_cycle(walk, c) for c in segment_cycles(walk, accepted_only=True)[:3]]
     assert abs(abs(heading(cycles[0]) - heading(cycles[-1])) - 180) < 20      # they do face opposite ways
-    values, ref, _ = average_cycles(cycles)
-    avg = ref.with_values(values)
+    avg = average_cycles(cycles)
     jm = joint_map(avg.skeleton)
     pos = avg.positions()
     up = pos[:, jm["head"], 1] - pos[:, jm["pelvis"], 1]

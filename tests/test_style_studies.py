@@ -18,7 +18,7 @@ from analysis.style import confusion, inversion_summary, synthesis_ratings, weig
 from analysis.style_report import analyze_style
 from motion_core.errors import ParameterError
 from motion_core.features import load_feature_set
-from studies.additivity.build import BuildError
+from studies.building import BuildError
 from studies.config import load_study
 from studies.style.build import build_style_study
 from studies.style.config import StyleConfigError, load_style_study, validate_style_study

@@ -30,6 +30,7 @@ import numpy as np
 
 from .._checks import check_positive
 from ..errors import MotionFormatError, ParameterError
+from ..alignment import default_cotw_parameters, heading_or_none, match_turns
 from ..heading import face, turn
 from ..preparation import unwrap_angles
 from .splines import cue_frames, cue_spline, smoothing_spline
@@ -39,18 +40,6 @@ from .splines import cue_frames, cue_spline, smoothing_spline
 EXTRACTION_ROW_WEIGHTS = {"global": 1.0, "hips": 1.0, "thighs": 2.0, "legs": 1.0, "feet": 1.0, "toes": 0.0,
                           "spine": 1.0, "neck": 1.0, "head": 1.0, "shoulders": 2.0, "arms": 2.0, "hands": 1.0,
                           "fingers": 0.0}
-
-
-def _heading_or_none(clip):
-    """The clip's heading, or None for a skeleton without hips to tell it by (such clips
-    are compared as they are)."""
-    from ..errors import SkeletonError
-    from ..heading import heading
-
-    try:
-        return heading(clip)
-    except (SkeletonError, ParameterError):
-        return None
 
 
 def extraction_weights(skeleton, jmap=None) -> np.ndarray:
@@ -90,15 +79,17 @@ def weighted_similarity(x, y, u) -> float:
 
 def _warp_to(neutral, stylistic, u, segment_length, slack):
     """The neutral clip CoTW-warped onto the stylistic one (Eq. 6.14's tilde), as an
-    array. Default lambda: a sixth of the input; delta: half of lambda. DOFs constant in a
-    window are expected here (still fingers, say), so CoTW's warning about them is quiet."""
+    array. Default CoTW parameters: :func:`motion_core.alignment.default_cotw_parameters`
+    of the input. DOFs constant in a window are expected here (still fingers, say), so
+    CoTW's warning about them is quiet."""
     import warnings
 
     from ..warping.clips import cotw_clip
     from ..warping.cotw import ZeroVarianceWarning
 
-    lam = segment_length or max(5, stylistic.n_frames // 6)
-    delta = slack if slack is not None else max(0, min(lam - 4, lam // 2))
+    lam, delta = default_cotw_parameters(stylistic.n_frames)
+    lam = segment_length or lam
+    delta = delta if slack is None else slack
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", ZeroVarianceWarning)
         warped, _ = cotw_clip(neutral, stylistic, lam, delta, weights=u)
@@ -356,7 +347,7 @@ def extract_style(stylistic, neutrals, *, segment_length=None, slack=None, weigh
     neutrals : list of MotionClip
         Candidate neutral clips of the same skeleton; Eq. 6.14 picks one.
     segment_length, slack : int, optional
-        CoTW's ``lambda`` and ``delta`` (default: a sixth of the input and half of that).
+        CoTW's ``lambda`` and ``delta`` (default: :func:`motion_core.alignment.default_cotw_parameters`).
     fs : float, optional
         Eq. 6.23's sampling rate; default the input's frame rate.
     """
@@ -369,7 +360,7 @@ def extract_style(stylistic, neutrals, *, segment_length=None, slack=None, weigh
     neutrals = [n if abs(n.fps - stylistic.fps) < 1e-6 * stylistic.fps else resample(n, stylistic.fps)
                 for n in neutrals]
     # and turned to the input's heading: a root angle is the same lean only in the same direction
-    direction = _heading_or_none(stylistic)
+    direction = heading_or_none(stylistic)
     if direction is not None:
         neutrals = [face(n, direction) for n in neutrals]
     u = extraction_weights(stylistic.skeleton) if weights is None else np.asarray(weights, float)
@@ -378,8 +369,7 @@ def extract_style(stylistic, neutrals, *, segment_length=None, slack=None, weigh
     x = unwrap_angles(stylistic).values
     # the warped neutral to the input's turn, so an angle unwrapped one turn apart is no offset
     mask = stylistic.skeleton.rotation_mask
-    y = choice.warped.copy()
-    y[:, mask] += 360.0 * np.round((x[:, mask].mean(0) - y[:, mask].mean(0)) / 360.0)
+    y = match_turns(choice.warped, x, mask)
     out = extract_features(x, y, fs=fs or stylistic.fps, m_neutral=neutral.n_frames, r_values=r_values,
                            tolerance=tolerance, p=p, dof_names=stylistic.dof_names, weights=u,
                            rotation_mask=mask, return_curves=return_curves)
@@ -417,7 +407,7 @@ def translate_style(features: StyleFeatures, neutral, *, time: bool = True, move
         raise ParameterError(f"neutral clip {neutral.name!r} has other DOFs than the features "
                              f"({features.metadata.get('stylistic', '?')}); e.g. missing: {', '.join(missing)}")
     # the features were taken in the input's heading: apply them there, then turn back
-    own = _heading_or_none(neutral)
+    own = heading_or_none(neutral)
     direction = features.metadata.get("heading_deg")
     delta = 0.0 if own is None or direction is None else (direction - own + 180.0) % 360.0 - 180.0
     turned = abs(delta) >= 1.0
@@ -430,8 +420,7 @@ def translate_style(features: StyleFeatures, neutral, *, time: bool = True, move
             raise ParameterError("align='cotw' needs features with a 'reference' (extracted by this version)")
         ref = neutral.with_values(features.reference, name="reference")
         warped = _warp_to(neutral, ref, extraction_weights(neutral.skeleton), None, None)
-        mask = neutral.skeleton.rotation_mask
-        warped[:, mask] += 360.0 * np.round((features.reference[:, mask].mean(0) - warped[:, mask].mean(0)) / 360.0)
+        warped = match_turns(warped, features.reference, neutral.skeleton.rotation_mask)
         m_out = features.n_frames if time else neutral.n_frames
         values = utw(warped, m_out)
     else:

@@ -29,11 +29,11 @@ from pathlib import Path
 from motion_core._yaml import read_yaml
 from motion_core.errors import AffectlabError
 from motion_core.families import REGIONS
-from motion_core.walker import STYLES
+
+from ..building import ClassSource, parse_class_source
 
 TOP_KEYS = ("study", "seed", "cycles_per_class", "classes", "neutral", "regions", "combinations", "scale",
             "validation_choices", "display", "consent_form", "consent_values")
-WALKER_KEYS = ("style", "actors", "trials", "cycles", "fps")
 
 
 class AdditivityConfigError(AffectlabError, ValueError):
@@ -46,13 +46,6 @@ def table_5_1(regions=("H", "T", "A", "L")) -> list[str]:
     for k in (1, 2, 3):
         out += ["".join(c) for c in itertools.combinations(regions, k)]
     return out
-
-
-@dataclass(frozen=True)
-class ClassSource:
-    name: str
-    files: tuple            # motion files, or () for the walker
-    walker: dict | None
 
 
 @dataclass(frozen=True)
@@ -78,40 +71,6 @@ class AdditivityStudy:
 
 def _fail(where, message):
     raise AdditivityConfigError(f"{where}: {message}")
-
-
-def parse_class_source(where, cname, spec, base, fail) -> ClassSource:
-    """One class's motion: ``clips`` (files), ``folder`` (+ ``pattern``) or ``walker``;
-    ``fail(where, message)`` raises the caller's error type."""
-    if not str(cname).isalnum():
-        fail(where, "class names must be letters and digits only")
-    if not isinstance(spec, dict) or sum(k in spec for k in ("clips", "folder", "walker")) != 1:
-        fail(where, "give exactly one of 'clips' (files), 'folder' (with 'pattern') or 'walker'")
-    for key in spec:
-        if key not in ("clips", "folder", "pattern", "walker"):
-            fail(where, f"unknown key {key!r}; allowed: clips, folder, pattern, walker")
-    files, walker = (), None
-    if "clips" in spec:
-        files = tuple(base / str(f) for f in spec["clips"] or [])
-        for k, f in enumerate(files):
-            if not f.is_file():
-                fail(f"{where}.clips[{k}]", f"no such file {str(f)!r}")
-    elif "folder" in spec:
-        folder = base / str(spec["folder"])
-        if not folder.is_dir():
-            fail(f"{where}.folder", f"no such folder {str(folder)!r}")
-        files = tuple(sorted(folder.glob(str(spec.get("pattern", "*.bvh")))))
-    else:
-        walker = dict(spec["walker"] or {})
-        for key in walker:
-            if key not in WALKER_KEYS:
-                fail(f"{where}.walker", f"unknown key {key!r}; allowed: {', '.join(WALKER_KEYS)}")
-        if walker.get("style", cname) not in STYLES:
-            fail(f"{where}.walker.style", f"unknown style {walker.get('style', cname)!r}; "
-                                          f"allowed: {', '.join(STYLES)}")
-    if walker is None and not files:
-        fail(where, "no motion files found")
-    return ClassSource(str(cname), files, walker)
 
 
 def load_additivity(path) -> AdditivityStudy:

@@ -55,17 +55,17 @@ def add_parser(sub):
 
 
 def _clip(path, cycle):
-    from motion_core import extract_cycle, load_motion, remove_global_displacement, segment_cycles, trim_idle
+    from motion_core import load_motion
+    from motion_core.cycles import walk_cycles
     from motion_core.errors import SegmentationError
 
     clip = load_motion(path)
     if cycle == "whole":
         return clip
-    walking = remove_global_displacement(trim_idle(clip))
-    cycles = segment_cycles(walking, accepted_only=True)
+    cycles = walk_cycles(clip, order="middle")  # a middle cycle: steady walking
     if not cycles:
         raise SegmentationError(f"{path}: no accepted gait cycle; pass --cycle whole to use the clip as it is")
-    return extract_cycle(walking, cycles[len(cycles) // 2])  # a middle cycle: steady walking
+    return cycles[0]
 
 
 def run_extract(args):

@@ -15,30 +15,21 @@ import json
 from pathlib import Path
 
 import numpy as np
-import yaml
 
 from motion_core import write_bvh
+from motion_core.alignment import average_cycles
 from motion_core.features import (default_feature_set, extract_style, gait_measures, load_feature_set, synthesise,
                                   translate_style)
 from motion_core.preparation import unwrap_angles
 
-from ..additivity.build import BuildError, average_cycles, class_cycles, class_walks
-from ..rendering import StimulusRenderer
+from ..building import (BuildError, StimulusRenderer, class_cycles, class_walks, prepare_build_folder,
+                        write_session_study)
 from .config import StyleStudy
-
-
-def _prepare(out: Path, overwrite: bool):
-    if (out / "manifest.json").exists() and not overwrite:
-        raise BuildError(f"{out} already holds a built study (manifest.json); build into a new folder, "
-                         f"or pass --overwrite if no session has used it")
-    for sub in ("stimuli", "motion", "features"):
-        (out / sub).mkdir(parents=True, exist_ok=True)
 
 
 def build_style_study(study: StyleStudy, out, *, progress: bool = True, overwrite: bool = False) -> dict:
     """Build the stimuli, manifest, report and session ``study.yaml`` in ``out``."""
-    out = Path(out)
-    _prepare(out, overwrite)
+    out = prepare_build_folder(out, overwrite, ("stimuli", "motion", "features"))
     if study.design == "synthesis":
         report = _build_synthesis(study, out, progress)
     else:
@@ -53,12 +44,10 @@ def _build_synthesis(study: StyleStudy, out: Path, progress: bool) -> dict:
 
     from stimuli.output import contact_sheet
 
-    cycles = class_cycles(class_walks(study.neutral, study.seed), study.cycles_per_class)
+    cycles = class_cycles(class_walks(study.neutral), study.cycles_per_class)
     if len(cycles) < 2:
         raise BuildError(f"neutral: found {len(cycles)} accepted cycle(s); need at least 2 to average")
-    values, ref, _ = average_cycles(cycles)
-    neutral = ref.with_values(values, name="average_neutral", metadata={**ref.metadata,
-                                                                         "averaged_cycles": len(cycles)})
+    neutral = average_cycles(cycles, name="average_neutral")
     write_bvh(neutral, out / "motion" / "neutral.bvh")
     # a margin: styled clips reach further than the neutral one they came from
     render = StimulusRenderer(out, study.display, neutral, margin=0.85)
@@ -108,7 +97,8 @@ def _build_synthesis(study: StyleStudy, out: Path, progress: bool) -> dict:
                        "question": "{class} (+) or its opposite (-)? 0 is neutral.",
                        "scale": dict(study.inversion_scale), "order": "shuffle",
                        "stimuli": [_entry(s) for s in st if s["w"] < 0]})
-    _write_session_study(out / "study.yaml", study, classes, blocks)
+    write_session_study(out / "study.yaml", study, classes, blocks,
+                        written_by=f"'affectlab style build' ({study.design})")
     lines = [f"# Build report: {study.name} (synthesis)" + ("  (SYNTHETIC walker)" if report["synthetic"] else ""),
              "", f"Neutral average of {len(cycles)} cycles; {len(st)} stimuli; k = {list(study.k)}, "
              f"w = {list(study.w)}, inversion w = {study.inversion_w}.", "",
@@ -124,18 +114,6 @@ def _entry(s):
     return {"id": s["id"], "file": s["file"], "class": s["class"], "condition": s["condition"]}
 
 
-def _write_session_study(path, study, classes, blocks):
-    spec = {"study": study.name, "version": "1", "seed": study.seed, "consent_form": study.consent_form,
-            "consent_values": study.consent_values, "classes": list(classes),
-            "display": {"size": [study.display.get("window_width", 1024), study.display.get("window_height", 768)],
-                        "stimulus_size": [study.display.get("width", 640), study.display.get("height", 480)],
-                        "monitor": study.display.get("monitor", {}),
-                        **({"stimulus_height_deg": study.display["stimulus_height_deg"]}
-                           if "stimulus_height_deg" in study.display else {})},
-            "blocks": blocks}
-    path.write_text(f"# written by 'affectlab style build' ({study.design})\n" + yaml.safe_dump(spec, sort_keys=False))
-
-
 # -- translation ---------------------------------------------------------------------------
 def _build_translation(study: StyleStudy, out: Path, progress: bool) -> dict:
     from tqdm import tqdm
@@ -143,7 +121,7 @@ def _build_translation(study: StyleStudy, out: Path, progress: bool) -> dict:
     from stimuli.output import contact_sheet
 
     need = study.neutral_pool + study.targets
-    neutral_cycles = class_cycles(class_walks(study.neutral, study.seed), max(need, study.cycles_per_class),
+    neutral_cycles = class_cycles(class_walks(study.neutral), max(need, study.cycles_per_class),
                                   order="middle")
     if len(neutral_cycles) < need:
         raise BuildError(f"neutral: found {len(neutral_cycles)} accepted cycle(s); need neutral_pool "
@@ -164,7 +142,7 @@ def _build_translation(study: StyleStudy, out: Path, progress: bool) -> dict:
         report["measures"].append({"style": "neutral", "kind": "neutral", "clip": tgt.name, **gait_measures(tgt)})
         bar.update()
     for style in study.styles:
-        cycles = class_cycles(class_walks(style, study.seed), study.per_style, order="middle")
+        cycles = class_cycles(class_walks(style), study.per_style, order="middle")
         if not cycles:
             raise BuildError(f"style {style.name!r}: no accepted gait cycle in its walks")
         facts = []
@@ -201,7 +179,8 @@ def _build_translation(study: StyleStudy, out: Path, progress: bool) -> dict:
     classes = [s.name for s in study.styles] + ["neutral"]
     blocks = [{"name": "recognition", "type": "choice", "question": "Which style does this walk show?",
                "choices": list(study.choices), "order": "shuffle", "stimuli": [_entry(s) for s in render.stimuli]}]
-    _write_session_study(out / "study.yaml", study, classes, blocks)
+    write_session_study(out / "study.yaml", study, classes, blocks,
+                        written_by=f"'affectlab style build' ({study.design})")
     _write_translation_report(out / "build_report.md", report)
     return report
 

@@ -37,7 +37,7 @@ from motion_core._yaml import read_yaml
 from motion_core.errors import AffectlabError
 from motion_core.features.themes import THEMES
 
-from ..additivity.config import ClassSource, parse_class_source
+from ..building import ClassSource, parse_class_source
 
 COMMON_KEYS = ("study", "design", "seed", "neutral", "display", "consent_form", "consent_values", "cycles_per_class")
 SYNTHESIS_KEYS = COMMON_KEYS + ("themes", "feature_sets", "k", "w", "inversion_w", "scale", "inversion_scale")
