@@ -20,7 +20,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from motion_core import extract_cycle, read_bvh, remove_global_displacement, segment_cycles  # noqa: E402
-from motion_core.features import rmse_curve  # noqa: E402
+from motion_core.style import rmse_curve  # noqa: E402
 from motion_core.preparation import unwrap_angles  # noqa: E402
 from motion_core.warping import cotw, utw  # noqa: E402
 

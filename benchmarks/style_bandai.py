@@ -26,7 +26,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from motion_core import extract_cycle, read_bvh, remove_global_displacement, segment_cycles, trim_idle  # noqa: E402
-from motion_core.features import MEASURES, extract_style, gait_measures, translate_style  # noqa: E402
+from motion_core.style import MEASURES, extract_style, gait_measures, translate_style  # noqa: E402
 
 DATA = ROOT.parent / "shared" / "data" / "bandai"
 

@@ -29,8 +29,8 @@ from _timing import median_seconds  # noqa: E402
 
 from motion_core import (extract_cycle, generate_walk, read_bvh, remove_global_displacement,  # noqa: E402
                          segment_cycles, trim_idle)
-from motion_core.features import default_feature_set, extract_style, synthesise  # noqa: E402
-from motion_core.features.extraction import _warp_to, extraction_weights, weighted_similarity  # noqa: E402
+from motion_core.style import default_feature_set, extract_style, synthesise  # noqa: E402
+from motion_core.style.extraction import _warp_to, extraction_weights, weighted_similarity  # noqa: E402
 
 DATA = ROOT.parent / "shared" / "data" / "bandai" / "dataset-1"
 

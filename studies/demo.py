@@ -112,8 +112,8 @@ def _style_chain(out, cycle_clips, progress):
 
     from analysis.style_report import analyze_style
     from motion_core import write_walk
-    from motion_core.features import extract_style, gait_measures, translate_style
-    from motion_core.features.plots import plot_omega, plot_parts
+    from motion_core.style import extract_style, gait_measures, translate_style
+    from motion_core.style.plots import plot_omega, plot_parts
     from motion_core.preparation import unwrap_angles
     from studies.style.build import build_style_study
     from studies.style.config import validate_style_study

@@ -17,7 +17,7 @@ from analysis.sessions import load_sessions
 from analysis.style import confusion, inversion_summary, synthesis_ratings, weight_feature_anova
 from analysis.style_report import analyze_style
 from motion_core.errors import ParameterError
-from motion_core.features import load_feature_set
+from motion_core.style import load_feature_set
 from studies.building import BuildError
 from studies.config import load_study
 from studies.style.build import build_style_study

@@ -71,7 +71,7 @@ def _clip(path, cycle):
 def run_extract(args):
     import time
 
-    from motion_core.features.extraction import extract_style
+    from motion_core.style.extraction import extract_style
 
     stylistic = _clip(args.stylistic, args.cycle)
     neutrals = [_clip(n, args.cycle) for n in args.neutral]
@@ -84,7 +84,7 @@ def run_extract(args):
           f"(Eq. 6.14 score {max(features.metadata['neutral_scores'].values()):.3f}), time ratio "
           f"{features.time_ratio:.3f}, omega median {np.nanmedian(features.omega):.2f} Hz")
     if args.plot:
-        from motion_core.features.plots import plot_omega, plot_parts
+        from motion_core.style.plots import plot_omega, plot_parts
         from motion_core.preparation import unwrap_angles
 
         plot_omega(curves, f"{args.plot}_omega.png")
@@ -96,7 +96,7 @@ def run_extract(args):
 def run_translate(args):
     from motion_core.bvh import write_bvh
     from motion_core.errors import ParameterError
-    from motion_core.features.extraction import load_style_features, translate_style
+    from motion_core.style.extraction import load_style_features, translate_style
 
     parts = {p.strip() for p in args.parts.split(",") if p.strip()}
     unknown = parts - {"time", "movement", "posture"}
@@ -116,8 +116,8 @@ def run_translate(args):
 def run_synthesise(args):
     from motion_core.bvh import write_bvh
     from motion_core.errors import ParameterError
-    from motion_core.features import load_feature_set, synthesise
-    from motion_core.features.themes import default_feature_set
+    from motion_core.style import load_feature_set, synthesise
+    from motion_core.style.themes import default_feature_set
     from motion_core.io import load_motion
 
     if (args.theme is None) == (args.features is None):

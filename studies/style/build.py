@@ -18,7 +18,7 @@ import numpy as np
 
 from motion_core import write_bvh
 from motion_core.alignment import average_cycles
-from motion_core.features import (default_feature_set, extract_style, gait_measures, load_feature_set, synthesise,
+from motion_core.style import (default_feature_set, extract_style, gait_measures, load_feature_set, synthesise,
                                   translate_style)
 from motion_core.preparation import unwrap_angles
 
@@ -194,7 +194,7 @@ def measures_table(measures: list) -> "object":
 
 
 def _write_translation_report(path, report):
-    from motion_core.features.measures import MEASURES
+    from motion_core.style.measures import MEASURES
 
     lines = [f"# Build report: {report['study']} (translation, align {report['align']})"
              + ("  (SYNTHETIC walker)" if report["synthetic"] else ""), "",

@@ -35,7 +35,7 @@ from pathlib import Path
 
 from motion_core._yaml import read_yaml
 from motion_core.errors import AffectlabError
-from motion_core.features.themes import THEMES
+from motion_core.style.themes import THEMES
 
 from ..building import ClassSource, parse_class_source
 

@@ -6,12 +6,12 @@ import pytest
 
 from motion_core import extract_cycle, generate_walk, remove_global_displacement, segment_cycles
 from motion_core.errors import MotionFormatError, ParameterError
-from motion_core.features.extraction import (extract_features, extract_style, load_style_features,
+from motion_core.style.extraction import (extract_features, extract_style, load_style_features,
                                              select_neutral, translate_style)
-from motion_core.features.footskate import pin_stance_foot, skate
-from motion_core.features.measures import gait_measures
-from motion_core.features.rbf import cycle_time, gaussian
-from motion_core.features.splines import cue_frames, cue_spline, smoothing_spline
+from motion_core.style.footskate import pin_stance_foot, skate
+from motion_core.style.measures import gait_measures
+from motion_core.style.rbf import cycle_time, gaussian
+from motion_core.style.splines import cue_frames, cue_spline, smoothing_spline
 from motion_core.warping import utw
 
 from .conftest import BANDAI, requires_bandai
@@ -164,7 +164,7 @@ def test_translation_moves_measures_like_the_style():
 
 
 def test_translation_refuses_another_skeleton():
-    from motion_core.features.extraction import StyleFeatures
+    from motion_core.style.extraction import StyleFeatures
 
     f = StyleFeatures(("a.Xrotation",), np.zeros((5, 1)), np.zeros((5, 1)), 1.0, np.zeros(1), np.zeros(1), 30.0)
     with pytest.raises(ParameterError, match="other DOFs than the features"):

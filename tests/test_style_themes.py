@@ -6,7 +6,7 @@ import pytest
 
 from motion_core import extract_cycle, generate_walk, remove_global_displacement, segment_cycles
 from motion_core.errors import ParameterError
-from motion_core.features import THEMES, default_feature_set, gait_measures, posture_movement_share, synthesise
+from motion_core.style import THEMES, default_feature_set, gait_measures, posture_movement_share, synthesise
 
 from .conftest import BANDAI, requires_bandai
 

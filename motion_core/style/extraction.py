@@ -395,7 +395,7 @@ def translate_style(features: StyleFeatures, neutral, *, time: bool = True, move
     stylistic input), so each feature meets the phase of the step it was taken from;
     the result then has the input's timing (the time part comes with it). Needs features
     that carry their reference. ``skate_cleanup`` pins the stance foot afterwards
-    (:func:`~motion_core.features.footskate.pin_stance_foot`).
+    (:func:`~motion_core.style.footskate.pin_stance_foot`).
     """
     from .._checks import check_option
 

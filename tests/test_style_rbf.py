@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 
 from motion_core import MotionFormatError, ParameterError, generate_walk
-from motion_core.features import (RBF, Feature, FeatureSet, aggregate, decompose, gaussian, load_feature_set,
+from motion_core.style import (RBF, Feature, FeatureSet, aggregate, decompose, gaussian, load_feature_set,
                                   rank_features, rmse_curve, shape_type, synthesise)
-from motion_core.features.rbf import cycle_time
+from motion_core.style.rbf import cycle_time
 
 
 def test_decomposition_recovers_known_rbfs():
@@ -77,7 +77,7 @@ def test_feature_sets_round_trip_and_validate(tmp_path):
 def test_analytic_jacobian_matches_finite_differences():
     from scipy.optimize import approx_fprime
 
-    from motion_core.features.rbf import _jacobian, _model
+    from motion_core.style.rbf import _jacobian, _model
 
     t = np.arange(40) / 40
     p = np.array([3.0, 0.3, np.log(0.1), -2.0, 0.7, np.log(0.05)])
