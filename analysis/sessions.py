@@ -6,21 +6,15 @@ stops with an error rather than quietly analysing or skipping it.
 """
 from __future__ import annotations
 
-import csv
 import io
 from pathlib import Path
 
 import pandas as pd
 
-from consent.registry import WithdrawnError
-from consent.storage import complete_lines
+from consent.registry import WithdrawnError, withdrawn_ids
+from motion_core.storage import complete_lines
 
 
-def withdrawn_ids(data_dir) -> set:
-    path = Path(data_dir) / "withdrawn.tsv"
-    if not path.exists():
-        return set()
-    return {r["participant_id"] for r in csv.DictReader(io.StringIO(path.read_text(encoding="utf-8")), delimiter="\t")}
 
 
 def load_sessions(data_dir, *, task: str | None = None) -> pd.DataFrame:

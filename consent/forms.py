@@ -14,7 +14,13 @@ from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
 
-from motion_core.errors import MotionFormatError, ParameterError
+from typing import Annotated
+
+from pydantic import Field, RootModel
+
+from motion_core._yaml import parse_yaml
+from motion_core.errors import ConfigError, ConsentError, ParameterError
+from motion_core.schema import Float, Int, Str
 
 REQUIRED_SECTIONS = ("Researchers and contacts", "Purpose", "Task requirements", "Dissemination",
                      "Anonymity and confidentiality", "Risks", "Right to withdraw", "Compensation",
@@ -22,8 +28,24 @@ REQUIRED_SECTIONS = ("Researchers and contacts", "Purpose", "Task requirements",
 _PLACEHOLDER = re.compile(r"\{\{\s*([A-Za-z_][A-Za-z0-9_]*)\s*\}\}")
 
 
-class ConsentFormError(MotionFormatError):
+class ConsentFormError(ConsentError):
     """A consent form is malformed; the message names the file and what is missing."""
+
+    def __init__(self, reason: str, path=None, line: int | None = None):
+        where = " ".join(p for p in (Path(path).name if path else "", f"line {line}" if line else "") if p)
+        super().__init__(f"{where}: {reason}" if where else reason)
+
+
+class ConsentValues(RootModel[dict[Annotated[str, Field(pattern=r"^[A-Za-z_][A-Za-z0-9_]*$")], Str | Int | Float]]):
+    """A form's placeholder values: ``name: value`` (text or numbers); every value is
+    HTML-escaped where the form is written as HTML or PDF."""
+
+
+def load_values(path) -> dict:
+    """Placeholder values from a YAML file, validated."""
+    from motion_core.schema import load_config
+
+    return load_config(ConsentValues, path, "placeholder values").root
 
 
 @dataclass(frozen=True)
@@ -62,12 +84,21 @@ class ConsentForm:
         """A copy with placeholder values (the version stays that of the template)."""
         return ConsentForm(self.path, self.version, self.header, self.body, {**self.values, **values})
 
-    def text(self, *, strict: bool = True) -> str:
-        """The Markdown with placeholders replaced; with ``strict`` an unfilled one is an error."""
+    def text(self, *, strict: bool = True, escape: bool = False) -> str:
+        """The Markdown with placeholders replaced; with ``strict`` an unfilled one is an
+        error; with ``escape`` each value is HTML-escaped (for the HTML and PDF forms: a
+        value is text, never markup)."""
+        import html as html_lib
+
         missing = self.placeholders()
         if strict and missing:
             raise ParameterError(f"consent form {self.path.name}: placeholders not filled: {', '.join(missing)}")
-        return _PLACEHOLDER.sub(lambda m: str(self.values.get(m.group(1), m.group(0))), self.body)
+
+        def value(m):
+            v = str(self.values.get(m.group(1), m.group(0)))
+            return html_lib.escape(v) if escape else v
+
+        return _PLACEHOLDER.sub(value, self.body)
 
     def html(self, *, strict: bool = True) -> str:
         """A printable HTML page (for paper sessions), with signature and date lines."""
@@ -75,7 +106,7 @@ class ConsentForm:
 
         import markdown
 
-        body = markdown.markdown(self.text(strict=strict))
+        body = markdown.markdown(self.text(strict=strict, escape=True))
         title = html_lib.escape(self.title)
         return (f"<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{title}</title>"
                 "<style>body{font-family:sans-serif;max-width:42em;margin:2em auto;line-height:1.45}"
@@ -96,7 +127,7 @@ class ConsentForm:
         doc.set_font("helvetica", size=11)
         import markdown
 
-        body = markdown.markdown(self.text(strict=strict))
+        body = markdown.markdown(self.text(strict=strict, escape=True))
         doc.write_html(body + "<p><br><br>______________________________ &nbsp;&nbsp; "
                        "____________________<br>Signature of participant &nbsp;&nbsp; Date</p>"
                        f"<p><font size=\"8\">Form version (SHA-256): {self.version}</font></p>")
@@ -112,25 +143,25 @@ def example_form_path() -> Path:
 
 def load_form(path) -> ConsentForm:
     """Read and check a consent form (``"example"`` gives the shipped example)."""
-    import yaml
-
     path = example_form_path() if str(path) == "example" else Path(path)
     try:
         raw = path.read_bytes()
     except OSError as exc:
         raise ConsentFormError(f"cannot read consent form: {exc.strerror}", path) from None
-    text = raw.decode("utf-8-sig").replace("\r\n", "\n")
+    try:
+        text = raw.decode("utf-8-sig").replace("\r\n", "\n")
+    except UnicodeDecodeError as exc:
+        raise ConsentFormError(f"not UTF-8 text (byte {exc.start})", path) from None
     if not text.startswith("---\n"):
         raise ConsentFormError("a consent form starts with a YAML header between '---' lines", path, 1)
     end = text.find("\n---\n", 4)
     if end < 0:
         raise ConsentFormError("the YAML header is not closed by a '---' line", path)
     try:
-        header = yaml.safe_load(text[4:end]) or {}
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        raise ConsentFormError(f"header is not valid YAML: {getattr(exc, 'problem', exc)}", path,
-                               None if mark is None else mark.line + 2) from None
+        header, _ = parse_yaml(text[4:end], path, "consent form header", first_line=2)
+    except ConfigError as exc:
+        raise ConsentFormError(f"header: {exc.reason}", path, exc.line) from None
+    header = header or {}
     if not isinstance(header, dict) or not header.get("title"):
         raise ConsentFormError("the header needs a 'title'", path, 2)
     for key in ("researchers", "ethics"):

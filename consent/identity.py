@@ -5,6 +5,13 @@ One Fernet-encrypted JSON file (``cryptography``'s authenticated AES) maps pseud
 participant ids to their identifying fields. The key lives in its own file, by default
 ``~/.config/affectlab/identity.key`` (or ``AFFECTLAB_KEY_FILE``): keep it off shared
 drives and back it up apart from the store; without it the store cannot be read.
+
+Every save is checked before it counts: the new content is encrypted, written to a
+unique temporary file, fsync'ed and renamed into place (:func:`consent.storage.replace_file`),
+then read back from disk and decrypted; only a store that decrypts to exactly what was
+meant is kept. The generation before it stays beside it (``identities.enc.previous``), so
+a store damaged outside affectlab can be recovered (:meth:`IdentityStore.recover`).
+Load-modify-save runs under a file lock, so concurrent writers never lose an entry.
 """
 from __future__ import annotations
 
@@ -12,14 +19,15 @@ import json
 import os
 from pathlib import Path
 
-from motion_core.errors import AffectlabError
+from motion_core.errors import ConsentError, StorageError
 
-from .storage import replace_file
+from motion_core.storage import replace_file
 
 IDENTIFYING_FIELDS = ("name", "phone", "email", "programme", "year", "nationality")
+MAX_FIELD_LENGTH = 200
 
 
-class IdentityStoreError(AffectlabError, RuntimeError):
+class IdentityStoreError(ConsentError):
     """The identity store or its key cannot be used; the message says which file."""
 
 
@@ -45,6 +53,17 @@ class IdentityStore:
         self.path = Path(path)
         self.key_file = Path(key_file) if key_file else default_key_file()
 
+    @property
+    def previous(self) -> Path:
+        """The generation before the current one."""
+        return self.path.with_name(self.path.name + ".previous")
+
+    def _lock(self):
+        from filelock import FileLock
+
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        return FileLock(str(self.path.with_name(self.path.name + ".lock")), timeout=60, mode=0o600)
+
     def _fernet(self, create: bool):
         from cryptography.fernet import Fernet
 
@@ -52,38 +71,77 @@ class IdentityStore:
             if self.path.exists():
                 raise IdentityStoreError(
                     f"identity store {self.path} is encrypted with a key that is not at {self.key_file}; "
-                    f"restore that key file (or set AFFECTLAB_KEY_FILE)")
+                    f"restore that key file (or set AFFECTLAB_KEY_FILE / pass --key-file)")
             if not create:
                 return None
             replace_file(self.key_file, Fernet.generate_key(), mode=0o600)
-        return Fernet(self.key_file.read_bytes().strip())
+        try:
+            return Fernet(self.key_file.read_bytes().strip())
+        except (ValueError, TypeError):
+            raise IdentityStoreError(f"key file {self.key_file} does not hold a Fernet key") from None
+        except OSError as exc:
+            raise IdentityStoreError(f"cannot read key file {self.key_file}: {exc.strerror}") from None
 
-    def load(self) -> dict:
-        """All entries (decrypted)."""
+    def _decrypt(self, fernet, path) -> dict:
         from cryptography.fernet import InvalidToken
 
+        try:
+            data = json.loads(fernet.decrypt(path.read_bytes()).decode("utf-8"))
+        except (InvalidToken, ValueError):
+            raise IdentityStoreError(f"identity store {path} cannot be decrypted with the key {self.key_file}: "
+                                     f"wrong key or damaged file") from None
+        except OSError as exc:
+            raise IdentityStoreError(f"cannot read identity store {path}: {exc.strerror}") from None
+        if not isinstance(data, dict):
+            raise IdentityStoreError(f"identity store {path} does not hold a mapping of ids")
+        return data
+
+    def check_key(self) -> None:
+        """Raise :class:`IdentityStoreError` unless the store (if any) decrypts with the key."""
+        self.load()
+
+    def load(self) -> dict:
+        """All entries (decrypted); an error, never a guess, when the store is damaged."""
         if not self.path.exists():
             return {}
         fernet = self._fernet(create=False)
         try:
-            return json.loads(fernet.decrypt(self.path.read_bytes()).decode("utf-8"))
-        except InvalidToken:
-            raise IdentityStoreError(f"identity store {self.path} cannot be decrypted with the key "
-                                     f"{self.key_file}: wrong key or damaged file") from None
+            return self._decrypt(fernet, self.path)
+        except IdentityStoreError as exc:
+            if self.previous.exists():
+                raise IdentityStoreError(f"{exc}; the previous generation {self.previous.name} is kept: "
+                                         f"'affectlab participant recover' restores it") from None
+            raise
 
     def _save(self, entries: dict) -> None:
-        token = self._fernet(create=True).encrypt(json.dumps(entries, sort_keys=True).encode("utf-8"))
-        replace_file(self.path, token, mode=0o600)
+        fernet = self._fernet(create=True)
+        plain = json.dumps(entries, sort_keys=True).encode("utf-8")
+        current = self.path.read_bytes() if self.path.exists() else None
+        if current is not None:
+            self._decrypt(fernet, self.path)          # only a good generation becomes the previous one
+            replace_file(self.previous, current, mode=0o600)
+        replace_file(self.path, fernet.encrypt(plain), mode=0o600)
+        if json.dumps(self._decrypt(fernet, self.path), sort_keys=True).encode("utf-8") != plain:
+            if current is not None:
+                replace_file(self.path, current, mode=0o600)
+            raise StorageError(f"identity store {self.path}: what was written does not read back; "
+                               f"the previous store was put back")
 
-    def add(self, participant_id: str, fields: dict) -> None:
-        """Store the non-empty identifying fields of a participant."""
+    def add(self, participant_id: str, fields: dict, *, keep_empty: bool = False) -> None:
+        """Store the non-empty identifying fields of a participant (with ``keep_empty``, an
+        entry even when there are none, so every consenting participant has one)."""
         kept = {k: str(v) for k, v in fields.items() if v not in (None, "")}
         unknown = set(kept) - set(IDENTIFYING_FIELDS)
         if unknown:
             raise IdentityStoreError(f"unknown identity field {sorted(unknown)[0]!r}; allowed: "
                                      f"{', '.join(IDENTIFYING_FIELDS)}")
-        entries = self.load()
-        if kept:
+        long = [k for k, v in kept.items() if len(v) > MAX_FIELD_LENGTH]
+        if long:
+            raise IdentityStoreError(f"identity field {long[0]!r} is longer than {MAX_FIELD_LENGTH} characters")
+        if not kept and not keep_empty:
+            return
+        with self._lock():
+            entries = self.load()
             entries[participant_id] = kept
             self._save(entries)
 
@@ -91,9 +149,44 @@ class IdentityStore:
         return self.load().get(participant_id, {})
 
     def remove(self, participant_id: str) -> bool:
-        entries = self.load()
-        if participant_id not in entries:
+        """Delete one entry (also from the previous generation, so nothing of it remains)."""
+        with self._lock():
+            entries = self.load()
+            if participant_id not in entries:
+                self._scrub_previous(participant_id)
+                return False
+            del entries[participant_id]
+            self._save(entries)
+            self._scrub_previous(participant_id)
+        return True
+
+    def _scrub_previous(self, participant_id: str) -> None:
+        if not self.previous.exists():
+            return
+        fernet = self._fernet(create=False)
+        old = self._decrypt(fernet, self.previous)
+        if participant_id in old:
+            del old[participant_id]
+            replace_file(self.previous, fernet.encrypt(json.dumps(old, sort_keys=True).encode("utf-8")), mode=0o600)
+
+    def recover(self) -> int:
+        """Put the previous generation back when the current store does not decrypt;
+        returns how many entries the restored store holds."""
+        with self._lock():
+            fernet = self._fernet(create=False)
+            if fernet is None:
+                raise IdentityStoreError(f"no key at {self.key_file}: nothing can be recovered without it")
+            if self.path.exists() and self._decrypts(fernet, self.path):
+                raise IdentityStoreError(f"identity store {self.path} decrypts: nothing to recover")
+            if not self.previous.exists():
+                raise IdentityStoreError(f"no previous generation {self.previous} to recover from")
+            entries = self._decrypt(fernet, self.previous)
+            replace_file(self.path, self.previous.read_bytes(), mode=0o600)
+            return len(entries)
+
+    def _decrypts(self, fernet, path) -> bool:
+        try:
+            self._decrypt(fernet, path)
+        except IdentityStoreError:
             return False
-        del entries[participant_id]
-        self._save(entries)
         return True

@@ -1,52 +1,96 @@
 """Participants of one study: pseudonymous ids, consent records, withdrawal.
 
-Layout (BIDS for the data; METHODS' privacy rules for the rest)::
+Layout (a valid BIDS dataset for the data; names and contacts only in the private folder)::
 
     DATA/                           the study's BIDS dataset: only pseudonymous ids
-        dataset_description.json
-        participants.tsv, participants.json     participant_id, age, gender
-        withdrawn.tsv                           tombstones: participant_id, time
+        dataset_description.json, README, .bidsignore
+        participants.tsv, participants.json     participant_id (sub-<id>), age, gender
+        withdrawn.tsv                           tombstones: participant_id, time, status
+                                                (listed in .bidsignore: not a BIDS file)
         sub-P001/ses-1/beh/sub-P001_ses-1_task-<study>_beh.tsv (+ .json)
-    PRIVATE/                        outside DATA (default: DATA + ".private")
+    PRIVATE/                        outside DATA (default: DATA + ".private"), mode 0700
         consent_records.jsonl       participant id, form version, time, experimenter
-        identities.enc              names, e-mails, phones: encrypted (see identity)
+        identities.enc(.previous)   names, e-mails, phones: encrypted (see identity)
+        active/<id>.json            sessions starting or running now (process, host)
+        access_log.jsonl            who looked up which participant's identity, when
+        study.lock                  the study lock
+
+Every change of who is in the study happens under one lock per study
+(:meth:`StudyRegistry.lock`): choosing an id, recording a consent (identity, consent
+record, ``participants.tsv`` row) and withdrawing. Two sessions started together get
+different ids; the same participant cannot run two sessions at once.
 """
 from __future__ import annotations
 
 import csv
 import io
 import json
-import re
+import os
 import shutil
+import socket
+from contextlib import contextmanager
 from datetime import datetime, timezone
 from pathlib import Path
 
-from motion_core.errors import AffectlabError, ParameterError
+from motion_core._checks import check_label
+from motion_core.errors import ConsentError, ParameterError
 
 from .identity import IdentityStore
-from .storage import append_line, read_jsonl, replace_file
+from motion_core.storage import append_line, read_jsonl, replace_file
 
-ID_PATTERN = re.compile(r"^[A-Za-z0-9]+$")  # BIDS labels: alphanumeric only
 GENDERS = ("female", "male", "non-binary", "other", "prefer not to say")
 PARTICIPANTS_SIDECAR = {
     "participant_id": {"Description": "pseudonymous participant id (no names are stored in this dataset)"},
     "age": {"Description": "age at the session", "Units": "years"},
     "gender": {"Description": "gender as given by the participant", "Levels": {g: g for g in GENDERS}},
 }
+PARTICIPANTS_HEADER = "participant_id\tage\tgender"
+TOMBSTONE_HEADER = "participant_id\ttime\tstatus"
+LOCK_TIMEOUT_S = 20.0
 
 
-class WithdrawnError(AffectlabError, PermissionError):
+class WithdrawnError(ConsentError, PermissionError):
     """The participant has withdrawn: no new data may be recorded or analysed."""
+
+
+class BusyError(ConsentError):
+    """Another session or command holds the study or the participant right now."""
 
 
 def now_iso() -> str:
     return datetime.now(timezone.utc).isoformat(timespec="milliseconds")
 
 
-def check_participant_id(pid: str) -> str:
-    if not isinstance(pid, str) or not ID_PATTERN.match(pid):
-        raise ParameterError(f"participant id must be letters and digits only (a BIDS label); got {pid!r}")
-    return pid
+def check_participant_id(pid) -> str:
+    """A participant id: 1 to 32 letters and digits (a BIDS label), checked before any
+    file is touched."""
+    return check_label("participant id", pid)
+
+
+def _tsv_rows(path: Path) -> list[dict]:
+    from motion_core.storage import complete_lines
+
+    if not path.exists():
+        return []
+    return list(csv.DictReader(io.StringIO(complete_lines(path.read_text(encoding="utf-8"))), delimiter="\t"))
+
+
+def read_tombstones(path) -> dict:
+    """Withdrawn id -> (time, status) from a ``withdrawn.tsv`` (latest line per id)."""
+    out = {}
+    for r in _tsv_rows(Path(path)):
+        out[bare_id(r.get("participant_id") or "")] = (r.get("time", ""), r.get("status") or "complete")
+    return out
+
+
+def withdrawn_ids(data_dir) -> set:
+    """Ids withdrawn from the dataset in ``data_dir`` (finished or pending: neither may be analysed)."""
+    return set(read_tombstones(Path(data_dir) / "withdrawn.tsv"))
+
+
+def bare_id(value: str) -> str:
+    """``sub-P001`` -> ``P001`` (``participants.tsv`` writes BIDS's form; older files the bare id)."""
+    return value[4:] if value.startswith("sub-") else value
 
 
 class StudyRegistry:
@@ -55,10 +99,13 @@ class StudyRegistry:
     def __init__(self, data_dir, private_dir=None, key_file=None, *, study: str = "study"):
         self.data_dir = Path(data_dir)
         self.private_dir = Path(private_dir) if private_dir else self.data_dir.with_name(self.data_dir.name + ".private")
-        if self.private_dir.resolve().is_relative_to(self.data_dir.resolve()):
-            raise ParameterError(f"the private folder {self.private_dir} must be outside the data folder {self.data_dir}")
+        data, private = self.data_dir.resolve(), self.private_dir.resolve()
+        if private.is_relative_to(data) or data.is_relative_to(private):
+            raise ParameterError(f"the private folder {self.private_dir} and the data folder {self.data_dir} "
+                                 f"must not contain each other")
         self.study = study
         self.identities = IdentityStore(self.private_dir / "identities.enc", key_file)
+        self._lock = None
 
     # -- files ---------------------------------------------------------------------
     @property
@@ -73,63 +120,136 @@ class StudyRegistry:
     def consent_log(self) -> Path:
         return self.private_dir / "consent_records.jsonl"
 
+    @property
+    def access_log(self) -> Path:
+        return self.private_dir / "access_log.jsonl"
+
+    def ensure_private(self) -> None:
+        """Create the private folder, mode 0700 whatever the umask."""
+        self.private_dir.mkdir(parents=True, exist_ok=True)
+        os.chmod(self.private_dir, 0o700)
+
     def ensure_dataset(self) -> None:
         """Create the dataset's description files if missing (never rewrites them)."""
-        self.data_dir.mkdir(parents=True, exist_ok=True)
-        desc = self.data_dir / "dataset_description.json"
-        if not desc.exists():
-            import motion_core
+        from .bids import ensure_dataset_files
 
-            replace_file(desc, json.dumps({"Name": self.study, "BIDSVersion": "1.9.0", "DatasetType": "raw",
-                                           "GeneratedBy": [{"Name": "affectlab",
-                                                            "Version": motion_core.__version__}]}, indent=2) + "\n",
-                         mode=0o644)
-        side = self.data_dir / "participants.json"
-        if not side.exists():
-            replace_file(side, json.dumps(PARTICIPANTS_SIDECAR, indent=2) + "\n", mode=0o644)
-        if not self.participants_tsv.exists():
-            append_line(self.participants_tsv, "participant_id\tage\tgender")
+        ensure_dataset_files(self.data_dir, self.study, PARTICIPANTS_SIDECAR, PARTICIPANTS_HEADER)
 
+    @contextmanager
+    def lock(self, timeout: float = LOCK_TIMEOUT_S):
+        """The study lock: held while ids are chosen, consents recorded and withdrawals run."""
+        from filelock import FileLock, Timeout
+
+        self.ensure_private()
+        if self._lock is None:   # one lock object per registry: nested holds are re-entrant
+            self._lock = FileLock(str(self.private_dir / "study.lock"), mode=0o600)
+        try:
+            with self._lock.acquire(timeout=timeout):
+                yield
+        except Timeout:
+            raise BusyError(f"the study in {self.data_dir} is locked by another session or command "
+                            f"(waited {timeout:g} s); try again when it has finished") from None
+
+    # -- who is here ---------------------------------------------------------------
     def participants(self) -> list[dict]:
-        if not self.participants_tsv.exists():
-            return []
-        return list(csv.DictReader(io.StringIO(self.participants_tsv.read_text(encoding="utf-8")), delimiter="\t"))
+        """Rows of ``participants.tsv`` with bare ids."""
+        return [{**r, "participant_id": bare_id(r.get("participant_id") or "")} for r in _tsv_rows(self.participants_tsv)]
+
+    def withdrawals(self) -> dict:
+        """Withdrawn id -> (time, status), status ``pending`` until every file is gone."""
+        return read_tombstones(self.tombstones)
 
     def withdrawn(self) -> dict:
-        """Withdrawn id -> time of withdrawal."""
-        if not self.tombstones.exists():
-            return {}
-        rows = csv.DictReader(io.StringIO(self.tombstones.read_text(encoding="utf-8")), delimiter="\t")
-        return {r["participant_id"]: r["time"] for r in rows}
+        """Withdrawn id (complete or pending) -> time of withdrawal."""
+        return {pid: t for pid, (t, _) in self.withdrawals().items()}
 
     def check_active(self, pid: str) -> None:
-        if pid in self.withdrawn():
-            raise WithdrawnError(f"participant {pid} withdrew on {self.withdrawn()[pid]}; "
-                                 f"their id is not used again")
+        gone = self.withdrawals()
+        if pid in gone:
+            time, status = gone[pid]
+            detail = "" if status == "complete" else " (the withdrawal is not finished: run 'participant withdraw' again)"
+            raise WithdrawnError(f"participant {pid} withdrew on {time}{detail}; their id is not used again")
+
+    def known_ids(self) -> set:
+        """Every id this study has used: participants, consent records, session folders,
+        tombstones and sessions starting now. None of them is handed out again."""
+        return ({r["participant_id"] for r in self.participants()}
+                | {r.get("participant_id") for r in self.consent_records() if r.get("participant_id")}
+                | {p.name[4:] for p in self.data_dir.glob("sub-*")} | set(self.withdrawals())
+                | {p.stem for p in (self.private_dir / "active").glob("*.json")})
 
     def next_id(self) -> str:
-        """The next free ``P###`` id (withdrawn ids are never reused)."""
-        used = {r["participant_id"] for r in self.participants()} | set(self.withdrawn())
+        """The next free ``P###`` id (used, withdrawn or reserved ids are never reused)."""
+        used = self.known_ids()
         k = 1
         while f"P{k:03d}" in used:
             k += 1
         return f"P{k:03d}"
 
+    # -- sessions in progress -----------------------------------------------------------
+    def _active(self, pid: str) -> Path:
+        return self.private_dir / "active" / f"{pid}.json"
+
+    def claim(self, participant: str) -> str:
+        """Choose (``"new"``) or check an id and mark it as in a session now, under the study
+        lock; returns the id. The claim ends with :meth:`release`. A claim left by a
+        process that is no longer running on this host is taken over."""
+        with self.lock():
+            pid = self.next_id() if participant == "new" else check_participant_id(participant)
+            self.check_active(pid)
+            path = self._active(pid)
+            if path.exists() and self._claim_alive(path):
+                raise BusyError(f"participant {pid} is in a session that is still running "
+                                f"({path.read_text(encoding='utf-8').strip()}); finish or stop it first")
+            replace_file(path, json.dumps({"process": os.getpid(), "host": socket.gethostname(),
+                                           "since": now_iso()}) + "\n")
+            return pid
+
+    def release(self, pid: str) -> None:
+        try:
+            self._active(pid).unlink()
+        except FileNotFoundError:
+            pass
+
+    @staticmethod
+    def _claim_alive(path: Path) -> bool:
+        try:
+            info = json.loads(path.read_text(encoding="utf-8"))
+            if info.get("host") != socket.gethostname():
+                return True   # another machine's session: cannot tell, assume it runs
+            os.kill(int(info["process"]), 0)
+        except ProcessLookupError:
+            return False
+        except (ValueError, KeyError, OSError):
+            return True
+        return True
+
     # -- consent -------------------------------------------------------------------
     def record_consent(self, pid: str, form, *, experimenter: str, age: int, gender: str, identity: dict) -> None:
-        """Store an agreement: consent record (private), identity (encrypted), and age
-        and gender in participants.tsv (the only personal facts in the data)."""
+        """Store an agreement under the study lock: identity (encrypted, an entry even when
+        every field is empty, so identities and consents agree in count), the
+        ``participants.tsv`` row (age and gender, the only personal facts in the data) and
+        the consent record. A failure part-way undoes what was done."""
         check_participant_id(pid)
-        self.check_active(pid)
-        check_age(age)
-        check_gender(gender)
-        self.ensure_dataset()
-        append_line(self.consent_log, json.dumps({"participant_id": pid, "decision": "agreed",
-                                                  "form": form.path.name, "form_version": form.version,
-                                                  "time": now_iso(), "experimenter": experimenter}))
-        self.identities.add(pid, identity)
-        if pid not in {r["participant_id"] for r in self.participants()}:
-            append_line(self.participants_tsv, f"{pid}\t{int(age)}\t{gender}")
+        age, gender = check_age(age), check_gender(gender)
+        with self.lock():
+            self.check_active(pid)
+            self.ensure_dataset()
+            new_participant = pid not in {r["participant_id"] for r in self.participants()}
+            had_identity = pid in self.identities.load()
+            self.identities.add(pid, identity, keep_empty=True)
+            try:
+                if new_participant:
+                    append_line(self.participants_tsv, f"sub-{pid}\t{age}\t{gender}", mode=0o644)
+                append_line(self.consent_log, json.dumps({
+                    "participant_id": pid, "decision": "agreed", "form": form.path.name,
+                    "form_version": form.version, "time": now_iso(), "experimenter": experimenter}))
+            except Exception:
+                if not had_identity:
+                    self.identities.remove(pid)
+                if new_participant:
+                    self._drop_participant_row(pid)
+                raise
 
     def record_refusal(self) -> None:
         """A refusal keeps nothing but its time."""
@@ -141,38 +261,77 @@ class StudyRegistry:
     def has_consented(self, pid: str) -> bool:
         return any(r.get("participant_id") == pid and r.get("decision") == "agreed" for r in self.consent_records())
 
+    def _drop_participant_row(self, pid: str) -> None:
+        rows = self.participants()
+        kept = [r for r in rows if r["participant_id"] != pid]
+        if len(kept) != len(rows):
+            replace_file(self.participants_tsv, PARTICIPANTS_HEADER + "\n" + "".join(
+                f"sub-{r['participant_id']}\t{r.get('age', 'n/a')}\t{r.get('gender', 'n/a')}\n" for r in kept),
+                mode=0o644)
+
     # -- withdrawal ----------------------------------------------------------------
     def withdraw(self, pid: str) -> dict:
-        """Delete every data file, consent record and identity entry of ``pid``; leave a
-        tombstone with the id and time only. Returns what was removed."""
+        """Withdraw ``pid`` completely, or change nothing.
+
+        The key is checked and the identity store decrypted before anything is deleted;
+        a ``pending`` tombstone is written first, so the id is never handed out again and
+        its data never analysed even if this is interrupted; a retry finishes the job.
+        Deletes the data files, the ``participants.tsv`` row, the consent records and the
+        identity entry; the tombstone keeps only the id and the time. Returns what was
+        removed."""
         check_participant_id(pid)
-        if pid in self.withdrawn():
-            raise WithdrawnError(f"participant {pid} has already withdrawn ({self.withdrawn()[pid]})")
-        known = ({r["participant_id"] for r in self.participants()}
-                 | {r.get("participant_id") for r in self.consent_records()}
-                 | {p.name[4:] for p in self.data_dir.glob("sub-*")})
-        if pid not in known:
-            raise ParameterError(f"no participant {pid} in {self.data_dir}")
+        with self.lock():
+            self.identities.check_key()       # a missing or wrong key stops here, before any deletion
+            state = self.withdrawals().get(pid)
+            if state and state[1] == "complete":
+                raise WithdrawnError(f"participant {pid} has already withdrawn ({state[0]})")
+            if state is None:
+                if pid not in self.known_ids() - {p.stem for p in (self.private_dir / "active").glob("*.json")}:
+                    raise ParameterError(f"no participant {pid} in {self.data_dir}")
+                if self._active(pid).exists() and self._claim_alive(self._active(pid)):
+                    raise BusyError(f"participant {pid} is in a session now; stop it before withdrawing")
+                self._tombstone(pid, "pending")
+            removed = self._delete_everything_of(pid)
+            self._tombstone(pid, "complete")
+            self.release(pid)
+        from .bids import reports_including
+
+        removed["reports_to_regenerate"] = reports_including(self.data_dir, pid)
+        return removed
+
+    def _tombstone(self, pid: str, status: str) -> None:
+        self.ensure_dataset()
+        if not self.tombstones.exists():
+            append_line(self.tombstones, TOMBSTONE_HEADER, mode=0o644)
+        append_line(self.tombstones, f"sub-{pid}\t{now_iso()}\t{status}", mode=0o644)
+
+    def _delete_everything_of(self, pid: str) -> dict:
         removed = {"files": 0, "consent_records": 0, "identity": False}
         folder = self.data_dir / f"sub-{pid}"
         if folder.exists():
             removed["files"] = sum(1 for p in folder.rglob("*") if p.is_file())
             shutil.rmtree(folder)
-        rows = self.participants()
-        kept = [r for r in rows if r["participant_id"] != pid]
-        if len(kept) != len(rows):
-            replace_file(self.participants_tsv, "participant_id\tage\tgender\n" + "".join(
-                f"{r['participant_id']}\t{r['age']}\t{r['gender']}\n" for r in kept), mode=0o644)
+        self._drop_participant_row(pid)
         records = self.consent_records()
         others = [r for r in records if r.get("participant_id") != pid]
         removed["consent_records"] = len(records) - len(others)
         if removed["consent_records"]:
             replace_file(self.consent_log, "".join(json.dumps(r) + "\n" for r in others))
         removed["identity"] = self.identities.remove(pid)
-        if not self.tombstones.exists():
-            append_line(self.tombstones, "participant_id\ttime")
-        append_line(self.tombstones, f"{pid}\t{now_iso()}")
         return removed
+
+    # -- reading ----------------------------------------------------------------------
+    def contact(self, pid: str, *, who: str) -> dict:
+        """One participant's identity for the researcher (compensation, follow-up); the
+        access (id, time, who; no identity) is appended to the access log first."""
+        check_participant_id(pid)
+        self.check_active(pid)
+        if pid not in {r["participant_id"] for r in self.participants()}:
+            raise ParameterError(f"no participant {pid} in {self.data_dir}")
+        self.identities.check_key()
+        append_line(self.access_log, json.dumps({"participant_id": pid, "time": now_iso(), "who": who,
+                                                 "action": "contact"}))
+        return self.identities.get(pid)
 
     def status(self) -> list[dict]:
         """Ids with their status and sessions; never names."""
@@ -181,8 +340,9 @@ class StudyRegistry:
             pid = r["participant_id"]
             sessions = sorted(p.name for p in (self.data_dir / f"sub-{pid}").glob("ses-*"))
             out.append({"participant_id": pid, "status": "active", "sessions": len(sessions)})
-        for pid, time in self.withdrawn().items():
-            out.append({"participant_id": pid, "status": f"withdrawn {time}", "sessions": 0})
+        for pid, (time, status) in self.withdrawals().items():
+            label = f"withdrawn {time}" if status == "complete" else f"withdrawal pending since {time}"
+            out.append({"participant_id": pid, "status": label, "sessions": 0})
         return out
 
 
@@ -192,7 +352,7 @@ def check_age(age) -> int:
     try:
         value = int(str(age).strip())
     except ValueError:
-        raise ParameterError(f"age must be a whole number of years from 5 to 120; got {age!r}") from None
+        raise ParameterError(f"age must be a whole number of years from 5 to 120; got {str(age)[:40]!r}") from None
     if not 5 <= value <= 120:
         raise ParameterError(f"age must be a whole number of years from 5 to 120; got {age!r}")
     return value
@@ -200,5 +360,5 @@ def check_age(age) -> int:
 
 def check_gender(gender) -> str:
     if gender not in GENDERS:
-        raise ParameterError(f"gender must be one of {', '.join(map(repr, GENDERS))}; got {gender!r}")
+        raise ParameterError(f"gender must be one of {', '.join(map(repr, GENDERS))}; got {str(gender)[:40]!r}")
     return gender

@@ -2,6 +2,7 @@
 was given. Never use ``assert`` for user input: it disappears under ``python -O``."""
 from __future__ import annotations
 
+import re
 from collections.abc import Iterable
 from numbers import Real
 
@@ -71,3 +72,34 @@ def check_array(name: str, value, *, ndim: int | None = None, shape: tuple | Non
         bad = np.argwhere(~np.isfinite(arr))[0]
         raise ParameterError(f"{name} must be finite; found {arr[tuple(bad)]} at index {tuple(int(i) for i in bad)}")
     return arr
+
+
+LABEL_PATTERN = "[A-Za-z0-9]{1,32}"
+_LABEL = re.compile(LABEL_PATTERN)
+
+
+def short_repr(value, limit: int = 60) -> str:
+    """``repr(value)`` cut to ``limit`` characters, so hostile input cannot flood a message.
+
+    >>> short_repr("x" * 100, 12)
+    "'xxxxxxx...(102 chars)"
+    """
+    text = repr(value)
+    return text if len(text) <= limit else f"{text[:limit - 4]}...({len(text)} chars)"
+
+
+def check_label(name: str, value) -> str:
+    """Return ``value`` if it is an identifier: 1 to 32 ASCII letters and digits, nothing
+    else (no space, newline, dot or slash). Participant ids, study and class labels use it:
+    they become folder and file names (BIDS labels) and table cells.
+
+    >>> check_label("participant id", "P007")
+    'P007'
+    >>> check_label("participant id", "P009\\n")
+    Traceback (most recent call last):
+    ...
+    motion_core.errors.ParameterError: participant id must be 1 to 32 letters and digits ([A-Za-z0-9]{1,32}); got 'P009\\n'
+    """
+    if not isinstance(value, str) or not _LABEL.fullmatch(value):
+        raise ParameterError(f"{name} must be 1 to 32 letters and digits ({LABEL_PATTERN}); got {short_repr(value)}")
+    return value

@@ -16,10 +16,12 @@ import os
 import re
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Literal
 
 import numpy as np
 
 from .errors import MotionFormatError, SkeletonError
+from .schema import ConfigModel, Str
 from .skeleton import Skeleton
 
 SIDES = ("left", "right")
@@ -282,6 +284,14 @@ def joint_map(skeleton: Skeleton, *, family: str | None = None,
     return JointMap(base.family if not overrides or base.joints else "custom", joints, skeleton)
 
 
+class JointMapFile(ConfigModel):
+    """A joint map in YAML: the family it starts from and joint names per semantic joint
+    (``null`` for a joint the skeleton lacks)."""
+
+    family: Literal[(*FAMILIES, "custom")] | None = None
+    joints: dict[Literal[SEMANTIC_JOINTS], Str | None]
+
+
 def load_joint_map(path: str | os.PathLike) -> dict:
     """Read a joint-map YAML file.
 
@@ -293,27 +303,10 @@ def load_joint_map(path: str | os.PathLike) -> dict:
           chest: Spine3
           left_toe: null
     """
-    from ._yaml import read_yaml
+    from .schema import load_config
 
-    path = Path(path)
-    data = read_yaml(path, "joint map")
-    if not isinstance(data, dict):
-        raise MotionFormatError("a joint map must be a mapping with the key 'joints'", path)
-    unknown = set(data) - {"family", "joints"}
-    if unknown:
-        raise MotionFormatError(f"unknown key {sorted(unknown)[0]!r}; allowed: family, joints", path)
-    joints = data.get("joints")
-    if not isinstance(joints, dict):
-        raise MotionFormatError("'joints' must map semantic joints to joint names", path)
-    for key in joints:
-        if key not in SEMANTIC_JOINTS:
-            raise MotionFormatError(f"joints: unknown semantic joint {key!r}; allowed: "
-                                    f"{', '.join(SEMANTIC_JOINTS)}", path)
-    family = data.get("family")
-    if family is not None and family not in FAMILIES and family != "custom":
-        raise MotionFormatError(f"family: unknown family {family!r}; allowed: "
-                                f"{', '.join(FAMILIES)}, custom", path)
-    return {"family": family, "joints": joints}
+    spec = load_config(JointMapFile, path, "joint map")
+    return {"family": spec.family, "joints": dict(spec.joints)}
 
 
 def marker_positions(positions: np.ndarray, jmap: JointMap, *, end_site_positions: dict | None = None):

@@ -11,11 +11,12 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 
 from motion_core._checks import check_int, check_option, check_positive
+from motion_core.schema import Bool, Float, Int, Str
 from motion_core.families import MARKERS, STICK_EDGES, joint_map, marker_positions
 from motion_core.preparation import remove_global_displacement
 
 from . import manipulations as mp
-from ._config import SpecError, colour
+from ._config import CONFIG, Colour, SpecError, colour
 from .projection import Camera, body_frame, fit_to_canvas, project
 from .raster import rasterise
 
@@ -27,17 +28,19 @@ MODES = ("points", "stick", "both")
 class DisplayStyle:
     """How a figure is drawn (pixels and 0-255 colours)."""
 
-    width: int = 800
-    height: int = 600
-    mode: str = "both"
-    dot_radius: float = 5.0
-    line_width: float = 3.0
-    dot_colour: tuple = (255, 255, 255)
-    line_colour: tuple = (170, 170, 170)
-    background: tuple = (0, 0, 0)
-    figure_height: float = 0.8
-    highlight: str | None = None
-    highlight_colour: tuple = (255, 60, 60)
+    __pydantic_config__ = CONFIG
+
+    width: Int = 800
+    height: Int = 600
+    mode: Str = "both"
+    dot_radius: Float = 5.0
+    line_width: Float = 3.0
+    dot_colour: Colour = (255, 255, 255)
+    line_colour: Colour = (170, 170, 170)
+    background: Colour = (0, 0, 0)
+    figure_height: Float = 0.8
+    highlight: Str | None = None
+    highlight_colour: Colour = (255, 60, 60)
 
     def __post_init__(self):
         check_int("width", self.width, minimum=16, maximum=8192)
@@ -58,17 +61,19 @@ class DisplayStyle:
 class Manipulations:
     """What is done to the display; all random choices come from the stimulus seed."""
 
-    invert: bool = False
-    mirror: bool = False
-    spatial_scramble: bool = False
-    phase_scramble: bool = False
-    lifetime_dots: int = 0          # > 0: limited-lifetime dots replace the 17 markers
-    lifetime_frames: int = 6
-    noise_dots: int = 0
-    noise_area: float = 1.5
-    speed: float = 1.0
-    loops: int = 1
-    loop_blend: int = 0
+    __pydantic_config__ = CONFIG
+
+    invert: Bool = False
+    mirror: Bool = False
+    spatial_scramble: Bool = False
+    phase_scramble: Bool = False
+    lifetime_dots: Int = 0          # > 0: limited-lifetime dots replace the 17 markers
+    lifetime_frames: Int = 6
+    noise_dots: Int = 0
+    noise_area: Float = 1.5
+    speed: Float = 1.0
+    loops: Int = 1
+    loop_blend: Int = 0
 
     def __post_init__(self):
         for name in ("invert", "mirror", "spatial_scramble", "phase_scramble"):

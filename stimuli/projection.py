@@ -19,6 +19,9 @@ import numpy as np
 
 from motion_core._checks import check_option, check_positive
 from motion_core.errors import ParameterError
+from motion_core.schema import Float, Str
+
+from ._config import CONFIG
 
 _AXES = {"x": 0, "y": 1, "z": 2}
 
@@ -27,10 +30,12 @@ _AXES = {"x": 0, "y": 1, "z": 2}
 class Camera:
     """Where the viewer stands relative to the figure."""
 
-    azimuth: float = 15.0
-    elevation: float = 15.0
-    distance: float = 4.0          # figure heights from the figure's centre
-    projection: str = "orthographic"
+    __pydantic_config__ = CONFIG
+
+    azimuth: Float = 15.0
+    elevation: Float = 15.0
+    distance: Float = 4.0          # figure heights from the figure's centre
+    projection: Str = "orthographic"
 
     def __post_init__(self):
         check_option("projection", self.projection, ("orthographic", "perspective"))

@@ -27,97 +27,128 @@ from __future__ import annotations
 
 import csv
 import json
-import os
 from pathlib import Path
 
-from motion_core._checks import check_int
-from motion_core.errors import AffectlabError
+from typing import Annotated, Literal, Union
 
-from ._config import SpecError, from_mapping
+from pydantic import Field, field_validator, model_validator
+
+from motion_core.errors import AffectlabError, ConfigError
+from motion_core.schema import Bool, ConfigModel, RelativeFile, Str, validate_config
+from motion_core.walker import STYLES
+
+from ._config import SpecError
 from .display import DisplayStyle, Manipulations, build_stimulus, figure_points
 from .output import contact_sheet, sha256, trajectory_plot, write_gif, write_mp4, write_pngs
 from .projection import Camera, fit_to_canvas
 
 OUTPUTS = ("mp4", "gif", "png", "contact_sheet", "trajectories")
-TOP_KEYS = ("name", "seed", "scale", "outputs", "defaults", "stimuli")
-STIMULUS_KEYS = ("id", "clip", "walker", "seed", "cycle", "treadmill", "camera", "style", "manipulations")
-WALKER_KEYS = ("style", "actor", "trial", "cycles", "fps")
+_SETTINGS = ("seed", "cycle", "treadmill", "camera", "style", "manipulations")
+
+
+class WalkerClip(ConfigModel):
+    """A SYNTHETIC walk from the procedural walker."""
+
+    style: Literal[STYLES] = "neutral"
+    actor: Annotated[int, Field(strict=True, ge=1, le=50)] = 1
+    trial: Annotated[int, Field(strict=True, ge=1, le=100)] = 1
+    cycles: Annotated[int, Field(strict=True, ge=1, le=60)] = 3
+    fps: Annotated[float, Field(strict=True, gt=1, le=1000)] = 60.0
+
+
+Cycle = Union[Literal["auto", "whole"], tuple[Annotated[int, Field(strict=True, ge=0)],
+                                               Annotated[int, Field(strict=True, ge=1)]]]
+
+
+class StimulusSettings(ConfigModel):
+    """Settings a stimulus takes from ``defaults`` unless it gives its own."""
+
+    seed: Annotated[int, Field(strict=True, ge=0)] | None = None
+    cycle: Cycle | None = None
+    treadmill: Bool | None = None
+    camera: dict | None = None
+    style: dict | None = None
+    manipulations: dict | None = None
+
+
+class StimulusEntry(StimulusSettings):
+    """One stimulus: its id and exactly one of ``clip`` (a motion file) or ``walker``."""
+
+    id: Annotated[str, Field(strict=True, min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.+-]+$")]
+    clip: RelativeFile | None = None
+    walker: WalkerClip | None = None
+
+    @model_validator(mode="after")
+    def _one_source(self):
+        if (self.clip is None) == (self.walker is None):
+            raise ValueError("give exactly one of 'clip' (a motion file) or 'walker' (synthetic)")
+        return self
+
+
+class StimulusSetSpec(ConfigModel):
+    """A stimulus set (see the module docstring)."""
+
+    name: Str | None = None
+    seed: Annotated[int, Field(strict=True, ge=0)] = 0
+    scale: Literal["shared", "per_clip"] = "shared"
+    outputs: list[Literal[OUTPUTS]] = ["mp4", "contact_sheet"]
+    defaults: StimulusSettings = StimulusSettings()
+    stimuli: Annotated[list[StimulusEntry], Field(min_length=1)]
+
+    @field_validator("stimuli")
+    @classmethod
+    def _unique(cls, stimuli):
+        seen = set()
+        for k, s in enumerate(stimuli):
+            if s.id in seen:
+                raise ValueError(f"[{k}].id: duplicate id {s.id!r}")
+            seen.add(s.id)
+        return stimuli
 
 
 def load_spec(path) -> dict:
-    """Read and validate a set's YAML; every error names the key."""
-    from motion_core._yaml import read_yaml
+    """Read and validate a set's YAML; every error names the file, line and key."""
+    from motion_core._yaml import read_yaml_with_lines
 
     path = Path(path)
-    data = read_yaml(path, "stimulus spec")
-    return validate_spec(data, base=path.parent, source=path)
+    data, lines = read_yaml_with_lines(path, "stimulus spec")
+    return validate_spec(data, base=path.parent, source=path, lines=lines)
 
 
-def _check_keys(where, data, allowed):
-    if not isinstance(data, dict):
-        raise SpecError(f"{where}: expected a mapping; got {type(data).__name__}")
-    for key in data:
-        if key not in allowed:
-            raise SpecError(f"{where}: unknown key {key!r}; allowed: {', '.join(allowed)}")
-
-
-def validate_spec(data, *, base=".", source="<spec>") -> dict:
+def validate_spec(data, *, base=".", source="<spec>", lines=None) -> dict:
     """Check a spec mapping and resolve it into concrete settings per stimulus."""
-    base = Path(base)
-    _check_keys("spec", data, TOP_KEYS)
-    if not data.get("stimuli"):
-        raise SpecError("spec: 'stimuli' must list at least one stimulus")
-    seed = data.get("seed", 0)
-    check_int("seed", seed, minimum=0)
-    scale = data.get("scale", "shared")
-    if scale not in ("shared", "per_clip"):
-        raise SpecError(f"scale: must be one of 'shared', 'per_clip'; got {scale!r}")
-    outputs = data.get("outputs", ["mp4", "contact_sheet"])
-    if not isinstance(outputs, list):
-        raise SpecError(f"outputs: expected a list of {', '.join(OUTPUTS)}; got {outputs!r}")
-    for o in outputs:
-        if o not in OUTPUTS:
-            raise SpecError(f"outputs: unknown output {o!r}; allowed: {', '.join(OUTPUTS)}")
-    defaults = data.get("defaults") or {}
-    _check_keys("defaults", defaults, STIMULUS_KEYS[3:])
-    resolved, seen = [], set()
-    for k, item in enumerate(data["stimuli"]):
-        where = f"stimuli[{k}]"
-        _check_keys(where, item, STIMULUS_KEYS)
-        sid = item.get("id")
-        if not isinstance(sid, str) or not sid or any(c in sid for c in "/\\: "):
-            raise SpecError(f"{where}.id: must be a name without spaces, slashes or colons; got {sid!r}")
-        if sid in seen:
-            raise SpecError(f"{where}.id: duplicate id {sid!r}")
-        seen.add(sid)
-        if ("clip" in item) == ("walker" in item):
-            raise SpecError(f"{where}: give exactly one of 'clip' (a motion file) or 'walker' (synthetic)")
-        if "clip" in item:
-            clip_path = base / str(item["clip"])
-            if not clip_path.is_file():
-                raise SpecError(f"{where}.clip: no such file {str(clip_path)!r}")
-            src = {"clip": str(clip_path)}
-        else:
-            _check_keys(f"{where}.walker", item["walker"], WALKER_KEYS)
-            src = {"walker": dict(item["walker"])}
-        merged = {key: item.get(key, defaults.get(key)) for key in STIMULUS_KEYS[3:]}
-        for key in ("camera", "style", "manipulations"):
-            merged[key] = {**(defaults.get(key) or {}), **(item.get(key) or {})}
-        cycle = merged["cycle"] if merged["cycle"] is not None else "auto"
-        if not (cycle in ("auto", "whole") or (isinstance(cycle, list) and len(cycle) == 2
-                                              and all(isinstance(v, int) for v in cycle))):
-            raise SpecError(f"{where}.cycle: must be 'auto', 'whole' or [start, stop]; got {cycle!r}")
-        stim_seed = merged["seed"] if merged["seed"] is not None else seed + k
-        check_int(f"{where}.seed", stim_seed, minimum=0)
-        resolved.append({
-            "id": sid, **src, "seed": int(stim_seed), "cycle": cycle,
-            "treadmill": True if merged["treadmill"] is None else bool(merged["treadmill"]),
-            "camera": from_mapping(Camera, merged["camera"], f"{where}.camera"),
-            "style": from_mapping(DisplayStyle, merged["style"], f"{where}.style"),
-            "manipulations": from_mapping(Manipulations, merged["manipulations"], f"{where}.manipulations"),
-        })
-    return {"name": str(data.get("name", Path(str(source)).stem)), "seed": seed, "scale": scale,
-            "outputs": outputs, "stimuli": resolved, "source": str(source)}
+    spec = validate_config(StimulusSetSpec, data, source=source, base=base, lines=lines)
+    resolved = [_resolve(k, item, spec, source, lines) for k, item in enumerate(spec.stimuli)]
+    return {"name": spec.name or Path(str(source)).stem, "seed": spec.seed, "scale": spec.scale,
+            "outputs": list(spec.outputs), "stimuli": resolved, "source": str(source)}
+
+
+class _Settings(ConfigModel):
+    """The merged settings of one stimulus, with the renderer's own types."""
+
+    camera: Camera
+    style: DisplayStyle
+    manipulations: Manipulations
+
+
+def _resolve(k, item, spec, source, lines):
+    """One stimulus's settings: its own, else the defaults', else the renderer's."""
+    d = spec.defaults
+    merged = {key: {**(getattr(d, key) or {}), **(getattr(item, key) or {})}
+              for key in ("camera", "style", "manipulations")}
+    try:
+        settings = validate_config(_Settings, merged, source=source)
+    except ConfigError as exc:  # the merged settings belong to this stimulus (with the defaults)
+        reason = exc.reason.split(":", 1)
+        line = (lines or {}).get(("stimuli", k, reason[0].split(".")[0]), (lines or {}).get(("stimuli", k)))
+        raise ConfigError(f"stimuli[{k}].{exc.reason}", source, line) from None
+    seed = item.seed if item.seed is not None else (d.seed if d.seed is not None else spec.seed + k)
+    cycle = item.cycle if item.cycle is not None else (d.cycle or "auto")
+    treadmill = item.treadmill if item.treadmill is not None else (True if d.treadmill is None else d.treadmill)
+    src = {"clip": item.clip} if item.clip else {"walker": item.walker.model_dump()}
+    return {"id": item.id, **src, "seed": int(seed), "cycle": list(cycle) if isinstance(cycle, tuple) else cycle,
+            "treadmill": treadmill, "camera": settings.camera, "style": settings.style,
+            "manipulations": settings.manipulations}
 
 
 def _load_clip(entry):
@@ -128,8 +159,8 @@ def _load_clip(entry):
     else:
         w = entry["walker"]
         try:
-            clip = generate_walk(w.get("style", "neutral"), actor_index=w.get("actor", 1), trial=w.get("trial", 1),
-                                 cycles=w.get("cycles", 3), fps=w.get("fps", 60.0))
+            clip = generate_walk(w["style"], actor_index=w["actor"], trial=w["trial"], cycles=w["cycles"],
+                                 fps=w["fps"])
         except AffectlabError as exc:
             raise SpecError(f"stimuli[{entry['id']}].walker: {exc}") from None
     cycle = entry["cycle"]
@@ -203,9 +234,9 @@ def render_set(spec: dict, folder, *, progress: bool = True, overwrite: bool = F
 
 
 def _write_manifests(folder, manifest):
-    tmp = folder / "manifest.json.tmp"
-    tmp.write_text(json.dumps(manifest, indent=2, default=str) + "\n", encoding="utf-8")
-    os.replace(tmp, folder / "manifest.json")
+    from motion_core.storage import replace_file
+
+    replace_file(folder / "manifest.json", json.dumps(manifest, indent=2, default=str) + "\n", mode=0o644)
     columns = ["id", "source", "synthetic", "seed", "frames", "fps", "duration_s", "dots", "scale_px_per_unit",
                "camera", "style", "manipulations", "files", "sha256"]
     with open(folder / "manifest.csv", "w", newline="", encoding="utf-8") as fh:

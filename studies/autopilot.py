@@ -3,8 +3,8 @@ window (pyglet's own event dispatch, the path real keys take), for tests and pla
 
 A plan (JSON or dict)::
 
-    {"consent": "agree",                       # or "refuse"
-     "fields": {"gender": "female", "age": "34", "name": "Ada", "email": "a@b.c"},
+    {"consent": "agree",                       # or "refuse"; pages are turned with Space
+     "fields": {"gender": "female", "age": "34", "name": "Ada", "email": "a@b.c"},  # typed, then Return
      "responses": {"default": "random", "seed": 3},   # or {"0": 5, "1": 2, ...} by trial
      "change_first": true,                      # press another answer first, then correct it
      "input": "keys",                           # or "mouse": ratings by clicking the slider
@@ -12,51 +12,76 @@ A plan (JSON or dict)::
 """
 from __future__ import annotations
 
-import json
 import time
 from pathlib import Path
+from typing import Annotated, Literal
 
 import numpy as np
+from pydantic import Field
+
+from motion_core.schema import Bool, ConfigModel, Int, Str, load_config, validate_config
 
 _SHIFTED = {"@": "2", "_": "minus", "+": "equal"}
 _NAMES = {".": "period", "-": "minus", " ": "space", ",": "comma"}
 
 
+class AutopilotPlan(ConfigModel):
+    """What the autopilot answers (see the module docstring)."""
+
+    consent: Literal["agree", "refuse"] = "agree"
+    fields: dict[Str, Str | Int] = {}
+    responses: dict[Str, Str | Int] = {}
+    change_first: Bool = False
+    input: Literal["keys", "mouse"] = "keys"
+    delay_s: Annotated[float, Field(strict=True, ge=0, le=5)] = 0.05
+
+
+def load_plan(plan) -> dict:
+    """A validated plan (a file, or a mapping) as a plain dict."""
+    if isinstance(plan, dict):
+        return validate_config(AutopilotPlan, plan, source="<autopilot plan>").model_dump()
+    return load_config(AutopilotPlan, Path(plan), "autopilot plan").model_dump()
+
+
 class Autopilot:
     def __init__(self, plan):
-        if not isinstance(plan, dict):
-            plan = json.loads(Path(plan).read_text(encoding="utf-8"))
-        self.plan = plan
-        self.delay = float(plan.get("delay_s", 0.05))
-        self.rng = np.random.default_rng(int(plan.get("responses", {}).get("seed", 0)))
+        self.plan = load_plan(plan)
+        self.delay = float(self.plan["delay_s"])
+        self.rng = np.random.default_rng(int(self.plan["responses"].get("seed", 0)))
         self.queue = []  # (due time, key name, shift)
 
     # -- what to press on each screen ---------------------------------------------------
     def begin(self, screen: str, **info) -> None:
-        keys = []
+        """Queue the presses that answer ``screen`` (its name and what it shows)."""
         if screen == "consent":
-            keys = ["a" if self.plan.get("consent", "agree") == "agree" else "d"]
+            keys = self._consent_keys(info)
         elif screen.startswith("field:"):
-            name = screen[6:]
-            value = str(self.plan.get("fields", {}).get(name, ""))
-            if name == "gender":
-                keys = [str(info["choices"].index(value) + 1)] if value else []
-            else:
-                keys = list(value)
-            keys.append("return")
-        elif screen in ("instructions", "end"):
-            keys = ["space"]
+            keys = self._field_keys(screen[6:], info)
         elif screen == "trial":
             keys = self._trial_keys(info)
             slider = info.get("slider")
             if self.plan.get("input") == "mouse" and slider is not None:
                 # click the slider's tick for each answer instead of pressing its key
                 keys = [("click", slider, int(k)) if k not in ("return", "left", "right") else k for k in keys]
+        else:  # instructions, break, practice_end, debriefing, end
+            keys = ["space"]
         t = time.monotonic()
         # the slider reads the mouse once per frame: clicks need a few frames each
-        step = max(self.delay, 0.15) if any(isinstance(k, tuple) for k in keys) else self.delay
+        step = max(self.delay, 0.15) if any(isinstance(k, tuple) and k[0] == "click" for k in keys) else self.delay
         for k, key in enumerate(keys, start=1):
             self.queue.append((t + k * step, key))
+
+    def _consent_keys(self, info):
+        if self.plan.get("consent", "agree") != "agree":
+            return ["d"]
+        return ["a"] if info.get("page", 1) == info.get("pages", 1) else ["space"]
+
+    def _field_keys(self, name, info):
+        """A choice field: its number, then Return; a typed field: its text, then Return."""
+        value = str(self.plan.get("fields", {}).get(name, ""))
+        if "choices" in info:
+            return ([str(info["choices"].index(value) + 1)] if value else []) + ["return"]
+        return [("text", ch) for ch in value] + ["return"]
 
     def _trial_keys(self, info):
         allowed = info.get("values") or info["keys"]
@@ -95,6 +120,9 @@ class Autopilot:
         now = time.monotonic()
         while self.queue and self.queue[0][0] <= now:
             _, name = self.queue.pop(0)
+            if isinstance(name, tuple) and name[0] == "text":
+                win.winHandle.dispatch_event("on_text", name[1])   # typed text, any letters
+                continue
             if isinstance(name, tuple):
                 if name[0] == "release":
                     from pyglet.window import mouse

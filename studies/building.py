@@ -10,14 +10,18 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Annotated, Literal
 
 import yaml
+from pydantic import Field, PrivateAttr, field_validator, model_validator
 
-from motion_core.errors import AffectlabError
+from motion_core.errors import AffectlabError, ConfigError
+from motion_core.schema import ConfigModel, Float, Int, Label, RelativeFile, Str, load_config, validate_config
+from motion_core.walker import STYLES
 
-WALKER_KEYS = ("style", "actors", "trials", "cycles", "fps")
+from .config import Monitor
 
-__all__ = ["BuildError", "ClassSource", "StimulusRenderer", "class_cycles", "class_walks", "parse_class_source", "prepare_build_folder",
+__all__ = ["BuildError", "ClassSource", "StimulusRenderer", "class_cycles", "BuildDisplay", "BuilderStudy", "ClassSourceSpec", "WalkerSource", "class_walks", "prepare_build_folder",
            "session_display", "write_session_study"]
 
 
@@ -39,40 +43,112 @@ class ClassSource:
         return self.walker is not None
 
 
-def parse_class_source(where, cname, spec, base, fail) -> ClassSource:
-    """One class's motion: ``clips`` (files), ``folder`` (+ ``pattern``) or ``walker``;
-    ``fail(where, message)`` raises the caller's error type."""
-    if not str(cname).isalnum():
-        fail(where, "class names must be letters and digits only")
-    if not isinstance(spec, dict) or sum(k in spec for k in ("clips", "folder", "walker")) != 1:
-        fail(where, "give exactly one of 'clips' (files), 'folder' (with 'pattern') or 'walker'")
-    for key in spec:
-        if key not in ("clips", "folder", "pattern", "walker"):
-            fail(where, f"unknown key {key!r}; allowed: clips, folder, pattern, walker")
-    from motion_core.walker import STYLES
+class WalkerSource(ConfigModel):
+    """The SYNTHETIC procedural walker as a class's motion."""
 
-    files, walker = (), None
-    if "clips" in spec:
-        files = tuple(base / str(f) for f in spec["clips"] or [])
-        for k, f in enumerate(files):
-            if not f.is_file():
-                fail(f"{where}.clips[{k}]", f"no such file {str(f)!r}")
-    elif "folder" in spec:
-        folder = base / str(spec["folder"])
+    style: Literal[STYLES] | None = None
+    actors: Annotated[int, Field(strict=True, ge=1, le=12)] = 3
+    trials: Annotated[int, Field(strict=True, ge=1, le=20)] = 2
+    cycles: Annotated[int, Field(strict=True, ge=2, le=60)] = 6
+    fps: Annotated[float, Field(strict=True, gt=1, le=1000)] = 30.0
+
+
+class ClassSourceSpec(ConfigModel):
+    """Where one class's motion comes from: exactly one of ``clips`` (motion files),
+    ``folder`` (with ``pattern``, default ``*.bvh``) or ``walker``. Relative paths are
+    read from the YAML's folder."""
+
+    clips: Annotated[list[RelativeFile], Field(min_length=1)] | None = None
+    folder: Str | None = None
+    pattern: Str = "*.bvh"
+    walker: WalkerSource | None = None
+
+    @model_validator(mode="after")
+    def _exactly_one(self):
+        given = [k for k in ("clips", "folder", "walker") if getattr(self, k) is not None]
+        if len(given) != 1:
+            raise ValueError(f"give exactly one of 'clips' (files), 'folder' (with 'pattern') or 'walker'; "
+                             f"got {', '.join(given) or 'none'}")
+        return self
+
+    def resolve(self, name: str, base) -> ClassSource:
+        """The class's files (a folder globbed) as a :class:`ClassSource`."""
+        if self.walker is not None:
+            return ClassSource(name, (), {k: v for k, v in self.walker.model_dump().items() if v is not None})
+        if self.clips is not None:
+            return ClassSource(name, tuple(Path(f) for f in self.clips))
+        folder = Path(base) / self.folder
         if not folder.is_dir():
-            fail(f"{where}.folder", f"no such folder {str(folder)!r}")
-        files = tuple(sorted(folder.glob(str(spec.get("pattern", "*.bvh")))))
-    else:
-        walker = dict(spec["walker"] or {})
-        for key in walker:
-            if key not in WALKER_KEYS:
-                fail(f"{where}.walker", f"unknown key {key!r}; allowed: {', '.join(WALKER_KEYS)}")
-        if walker.get("style", cname) not in STYLES:
-            fail(f"{where}.walker.style", f"unknown style {walker.get('style', cname)!r}; "
-                                          f"allowed: {', '.join(STYLES)}")
-    if walker is None and not files:
-        fail(where, "no motion files found")
-    return ClassSource(str(cname), files, walker)
+            raise ConfigError(f"classes.{name}.folder: no such folder {self.folder!r} (relative paths are read "
+                              f"from the YAML's folder {base})")
+        files = tuple(sorted(folder.glob(self.pattern)))
+        if not files:
+            raise ConfigError(f"classes.{name}: no file in {self.folder!r} matches {self.pattern!r}")
+        return ClassSource(name, files)
+
+
+class BuildDisplay(ConfigModel):
+    """How a builder renders stimuli (canvas size in pixels, figure, camera) and the
+    session window it writes into ``study.yaml``."""
+
+    width: Annotated[int, Field(strict=True, ge=16, le=8192)] = 640
+    height: Annotated[int, Field(strict=True, ge=16, le=8192)] = 480
+    mode: Literal["points", "stick", "both"] = "both"
+    dot_radius: Annotated[float, Field(strict=True, ge=0, le=100)] = 4.0
+    line_width: Annotated[float, Field(strict=True, ge=0, le=100)] = 2.0
+    azimuth: Annotated[float, Field(strict=True, ge=-360, le=360)] = 15.0
+    elevation: Annotated[float, Field(strict=True, gt=-90, lt=90)] = 15.0
+    fps: Annotated[float, Field(strict=True, gt=1, le=1000)] | None = None
+    window_width: Annotated[int, Field(strict=True, ge=16, le=16384)] = 1024
+    window_height: Annotated[int, Field(strict=True, ge=16, le=16384)] = 768
+    stimulus_height_deg: Annotated[float, Field(strict=True, gt=0, le=90)] | None = None
+    monitor: Monitor = Monitor()
+
+
+class BuilderStudy(ConfigModel):
+    """What every built study's YAML has: its label, seed, display, consent form and the
+    number of cycles that feed an average."""
+
+    study: Label
+    seed: Annotated[int, Field(strict=True, ge=0)] = 0
+    cycles_per_class: Annotated[int, Field(strict=True, ge=2, le=1000)] = 16
+    display: BuildDisplay = BuildDisplay()
+    consent_form: Str = "example"
+    consent_values: dict[Str, Str | Int | Float] = {}
+    _source: Path = PrivateAttr(default=Path("<study>"))
+    _base: Path = PrivateAttr(default=Path("."))
+
+    @property
+    def name(self) -> str:
+        return self.study
+
+    @property
+    def source(self) -> Path:
+        return self._source
+
+    @field_validator("consent_form")
+    @classmethod
+    def _form_exists(cls, value, info):
+        if value == "example":
+            return value
+        base = Path((info.context or {}).get("base", "."))
+        if not (base / value).is_file():
+            raise ValueError(f"no such file {value!r} (relative paths are read from the YAML's folder {base})")
+        return str(base / value)
+
+    @classmethod
+    def load(cls, path, what: str):
+        """Read and validate ``path``; relative paths are taken from its folder."""
+        study = load_config(cls, path, what)
+        study._source, study._base = Path(path), Path(path).parent
+        return study
+
+    @classmethod
+    def from_mapping(cls, data, *, base=".", source="<study>"):
+        """Validate an already parsed mapping (relative paths from ``base``)."""
+        study = validate_config(cls, data, source=source, base=base)
+        study._source, study._base = Path(source), Path(base)
+        return study
 
 
 def class_walks(source: ClassSource) -> list:
@@ -114,20 +190,21 @@ def prepare_build_folder(out, overwrite: bool, subfolders=("stimuli",)) -> Path:
     return out
 
 
-def session_display(display: dict) -> dict:
+def session_display(display: BuildDisplay) -> dict:
     """The session window's ``display`` block from a builder's ``display`` settings
     (window size, stimulus size in pixels or degrees, monitor profile)."""
-    return {"size": [display.get("window_width", 1024), display.get("window_height", 768)],
-            "stimulus_size": [display.get("width", 640), display.get("height", 480)],
-            "monitor": display.get("monitor", {}),
-            **({"stimulus_height_deg": display["stimulus_height_deg"]} if "stimulus_height_deg" in display else {})}
+    out = {"size": [display.window_width, display.window_height], "stimulus_size": [display.width, display.height],
+           "monitor": display.monitor.model_dump(exclude_none=True)}
+    if display.stimulus_height_deg is not None:
+        out["stimulus_height_deg"] = display.stimulus_height_deg
+    return out
 
 
 def write_session_study(path, study, classes, blocks, *, written_by: str) -> None:
     """Write the ``study.yaml`` the session runner reads: the builder's study label, seed,
     consent form and display, the given classes and blocks."""
     spec = {"study": study.name, "version": "1", "seed": study.seed, "consent_form": study.consent_form,
-            "consent_values": study.consent_values, "classes": list(classes),
+            "consent_values": dict(study.consent_values), "classes": list(classes),
             "display": session_display(study.display), "blocks": blocks}
     Path(path).write_text(f"# written by {written_by}\n" + yaml.safe_dump(spec, sort_keys=False))
 
@@ -140,16 +217,15 @@ class StimulusRenderer:
     The scale (pixels per skeleton unit) is fitted once to ``scale_clip`` and shrunk by
     ``margin`` (below 1 when styled clips may reach further than the one fitted)."""
 
-    def __init__(self, out, display: dict, scale_clip, *, margin: float = 1.0):
+    def __init__(self, out, display: BuildDisplay, scale_clip, *, margin: float = 1.0):
         from stimuli.display import DisplayStyle, figure_points
         from stimuli.projection import Camera, fit_to_canvas
 
         self.out = Path(out)
         (self.out / "stimuli").mkdir(parents=True, exist_ok=True)
-        self.style = DisplayStyle(width=display.get("width", 640), height=display.get("height", 480),
-                                  mode=display.get("mode", "both"), dot_radius=display.get("dot_radius", 4),
-                                  line_width=display.get("line_width", 2))
-        self.camera = Camera(azimuth=display.get("azimuth", 15), elevation=display.get("elevation", 15))
+        self.style = DisplayStyle(width=display.width, height=display.height, mode=display.mode,
+                                  dot_radius=display.dot_radius, line_width=display.line_width)
+        self.camera = Camera(azimuth=display.azimuth, elevation=display.elevation)
         self.scale = margin * fit_to_canvas(figure_points(scale_clip, self.camera), self.style.width,
                                             self.style.height, figure_height=self.style.figure_height).scale
         self.stimuli = []

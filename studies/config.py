@@ -1,8 +1,8 @@
-"""Study definitions (YAML), validated before any window opens.
+"""Study definitions (YAML) for the session runner, validated before any window opens.
 
 A study::
 
-    study: motionrating              # the BIDS task label (letters and digits)
+    study: motionrating              # the BIDS task label (1-32 letters and digits)
     version: "1"
     seed: 11
     consent_form: example            # the shipped example, or a path to your form
@@ -10,7 +10,7 @@ A study::
     classes: [neutral, happy, sad]
     participants: [P001, P002]       # optional: the ids this study may use
     display: {size: [1024, 768], background: [0, 0, 0], stimulus_size: [640, 480],
-              monitor: {width_cm: 52.0, distance_cm: 60.0}}
+              monitor: {width_cm: 52.0, distance_cm: 60.0, refresh_hz: 60}}
     blocks:
       - name: validation
         type: choice                 # forced choice, keys 1..n
@@ -27,58 +27,161 @@ A study::
         stimuli: [...]
 
 Stimulus files are videos (MP4, GIF) relative to the YAML; they loop until answered.
+Every key is described by the JSON Schema ``affectlab schema study`` prints.
 """
 from __future__ import annotations
 
-import re
-from dataclasses import dataclass
+import hashlib
 from pathlib import Path
+from typing import Annotated, Literal, Union
 
-from motion_core._yaml import read_yaml
-from motion_core.errors import AffectlabError, ParameterError
+from pydantic import Field, PrivateAttr, field_validator, model_validator
 
-TOP_KEYS = ("study", "version", "seed", "consent_form", "consent_values", "classes", "participants", "display",
-            "blocks")
-BLOCK_KEYS = ("name", "type", "question", "choices", "scale", "order", "stimuli", "instructions")
+from motion_core.errors import ConfigError, ParameterError
+from motion_core.schema import Bool, ConfigModel, Float, Int, Label, PositiveFloat, RelativeFile, Str, load_config
+
+__all__ = ["Block", "ChoiceBlock", "Display", "Monitor", "RatingBlock", "Scale", "Stimulus", "Study",
+           "StudyConfigError", "check_participant_allowed", "load_study", "validate_study"]
+
 ORDERS = ("shuffle", "fixed", "shuffle_within_class")
-_LABEL = re.compile(r"^[A-Za-z0-9]+$")
+StudyConfigError = ConfigError  # the name earlier versions raised
 
 
-class StudyConfigError(AffectlabError, ValueError):
-    """A study definition is wrong; the message names the key."""
+class Monitor(ConfigModel):
+    """The monitor profile: its physical width and the viewing distance give degrees of
+    visual angle; ``refresh_hz`` is the nominal refresh the measured frame rate is
+    compared with."""
+
+    name: Str | None = None
+    width_cm: PositiveFloat | None = None
+    distance_cm: PositiveFloat | None = None
+    refresh_hz: PositiveFloat = 60.0
 
 
-@dataclass(frozen=True)
-class Stimulus:
-    id: str
-    file: Path
-    cls: str
-    condition: str = ""
-    regions: str = ""
+Pixels = Annotated[int, Field(strict=True, ge=16, le=16384)]
+Channel = Annotated[int, Field(strict=True, ge=0, le=255)]
 
 
-@dataclass(frozen=True)
-class Block:
-    name: str
-    type: str
-    question: str
-    choices: tuple
-    scale: tuple          # (min, max, low label, high label) for ratings
-    order: str
-    stimuli: tuple
-    instructions: str
+class Display(ConfigModel):
+    """The session window and the stimulus size on it."""
+
+    size: tuple[Pixels, Pixels] = (1024, 768)
+    background: tuple[Channel, Channel, Channel] = (0, 0, 0)
+    stimulus_size: tuple[Pixels, Pixels] = (640, 480)
+    stimulus_height_deg: PositiveFloat | None = None
+    monitor: Monitor = Monitor()
+    fullscreen: Bool = False
+    screen: Annotated[int, Field(strict=True, ge=0, le=16)] = 0
+
+
+class Stimulus(ConfigModel):
+    """One stimulus video: its id (unique in the block), file and class."""
+
+    id: Annotated[str, Field(strict=True, min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.+-]+$")]
+    file: RelativeFile
+    cls: Label = Field(alias="class")
+    condition: Str = ""
+    regions: Str = ""
+
+    model_config = {**ConfigModel.model_config, "populate_by_name": True}
+
+
+class Scale(ConfigModel):
+    """A rating scale: whole numbers from ``min`` to ``max`` with labelled ends."""
+
+    min: Annotated[int, Field(strict=True, ge=-10, le=10)] = 1
+    max: Annotated[int, Field(strict=True, ge=-10, le=10)] = 7
+    low: Str = ""
+    high: Str = ""
+
+    @model_validator(mode="after")
+    def _ordered(self):
+        if self.min >= self.max:
+            raise ValueError(f"min must be below max (0..9 are answered with number keys, wider scales such as "
+                             f"-7..7 with the slider or arrow keys); got min {self.min}, max {self.max}")
+        return self
+
+    @property
+    def midpoint(self) -> int:
+        return (self.min + self.max) // 2
+
+
+class _BlockBase(ConfigModel):
+    name: Label
+    """The block's name (letters and digits): recorded with every trial."""
+    question: Str = ""
+    """The question under each stimulus; ``{class}`` is replaced by the stimulus's class."""
+    order: Literal["shuffle", "fixed", "shuffle_within_class"] = "shuffle"
+    """Trial order: shuffled, as listed, or classes in random order with stimuli shuffled within each."""
+    stimuli: Annotated[list[Stimulus], Field(min_length=1)]
+    instructions: Str = ""
+    """Text shown before the block (default: what to do and which keys to use)."""
+    instructions_file: RelativeFile | None = None
+    """A Markdown file with the block's instructions (instead of ``instructions``)."""
+    practice: Annotated[int, Field(strict=True, ge=0, le=20)] = 0
+    """Practice trials before the block (stimuli drawn from the block's), flagged ``practice`` in the data
+    and never analysed."""
+
+    def instruction_text(self) -> str:
+        """The instructions shown before the block: the file's, the text, or the default."""
+        if self.instructions_file:
+            from .session.screens import markdown_as_text
+
+            return markdown_as_text(Path(self.instructions_file).read_text(encoding="utf-8"))
+        return self.instructions or default_instructions(self)
+
+    @field_validator("stimuli")
+    @classmethod
+    def _unique_ids(cls, stimuli):
+        seen = set()
+        for k, s in enumerate(stimuli):
+            if s.id in seen:
+                raise ValueError(f"[{k}].id: duplicate stimulus id {s.id!r}")
+            seen.add(s.id)
+        return stimuli
+
+
+class ChoiceBlock(_BlockBase):
+    """Forced choice (Appendix B, type I): keys 1..n name the choices."""
+
+    type: Literal["choice"]
+    choices: Annotated[list[Str], Field(min_length=2, max_length=9)]
+
+    @field_validator("choices")
+    @classmethod
+    def _distinct(cls, choices):
+        if len(set(choices)) != len(choices):
+            raise ValueError("choices must be distinct")
+        return choices
 
     @property
     def number_keys(self) -> bool:
-        """True when every answer has its own number key (choices, or a scale within 0-9);
-        a wider scale such as -7..+7 is answered with the mouse slider or the arrow keys."""
-        return self.type == "choice" or (self.scale[0] >= 0 and self.scale[1] <= 9)
+        """Always True: every choice has its number key."""
+        return True
+
+    def values(self) -> list[str]:
+        """Every possible answer, as the key that gives it."""
+        return [str(k) for k in range(1, len(self.choices) + 1)]
+
+    def keys(self) -> list[str]:
+        return self.values()
+
+
+class RatingBlock(_BlockBase):
+    """A rating (Appendix B, types II and III): number keys on scales within 0..9, the
+    mouse slider or the arrow keys on wider ones such as -7..+7."""
+
+    type: Literal["rating"]
+    scale: Scale = Scale(low="not at all", high="very")
+
+    @property
+    def number_keys(self) -> bool:
+        """True when every answer has its own number key (a scale within 0-9)."""
+        return self.scale.min >= 0 and self.scale.max <= 9
 
     def values(self) -> list[str]:
         """Every possible answer, as the key (or slider value) that gives it."""
-        if self.type == "choice":
-            return [str(k) for k in range(1, len(self.choices) + 1)]
-        return [str(k) for k in range(self.scale[0], self.scale[1] + 1)]
+        return [str(k) for k in range(self.scale.min, self.scale.max + 1)]
 
     def keys(self) -> list[str]:
         """The keys that set an answer: number keys, or left/right arrows on wide scales."""
@@ -86,33 +189,116 @@ class Block:
 
     @property
     def midpoint(self) -> int:
-        return (self.scale[0] + self.scale[1]) // 2 if self.scale else 0
+        return self.scale.midpoint
 
 
-@dataclass(frozen=True)
-class Study:
-    name: str
-    version: str
-    seed: int
-    consent_form: str
-    consent_values: dict
-    classes: tuple
-    participants: tuple
-    display: dict
-    blocks: tuple
-    source: Path
+Block = Annotated[Union[ChoiceBlock, RatingBlock], Field(discriminator="type")]
+
+
+def default_instructions(block) -> str:
+    """What to do in a block and which keys to use, for a block without instructions."""
+    question = block.question.replace("{class}", "...") if block.question else "a question"
+    if block.type == "choice":
+        how = (f"choose your answer with the number keys 1 to {len(block.choices)} "
+               f"({', '.join(f'{k} {c}' for k, c in enumerate(block.choices, start=1))})")
+    elif block.number_keys:
+        how = (f"rate it from {block.scale.min} ({block.scale.low or 'lowest'}) to {block.scale.max} "
+               f"({block.scale.high or 'highest'}) with the number keys or by clicking the scale")
+    else:
+        how = (f"rate it from {block.scale.min} ({block.scale.low or 'lowest'}) to {block.scale.max} "
+               f"({block.scale.high or 'highest'}) with the Left and Right arrow keys or by clicking the scale; "
+               f"the first arrow press starts in the middle, at {block.midpoint}")
+    practice = (f" The first {block.practice} trial{'s are' if block.practice > 1 else ' is'} practice."
+                if block.practice else "")
+    return (f"You will see short animations of a moving figure, one at a time; each repeats until you answer. "
+            f"Under each one you are asked: {question} For each animation, {how}. Then press Return to confirm. "
+            f"You can change your answer until you confirm it. There are no right or wrong answers: give your "
+            f"first impression.{practice}")
+
+
+class Study(ConfigModel):
+    """A validated study definition (see the module docstring)."""
+
+    study: Label
+    version: Str = "1"
+    seed: Annotated[int, Field(strict=True, ge=0)] = 0
+    consent_form: Str = "example"
+    consent_values: dict[Str, Str | Int | Float] = {}
+    classes: Annotated[list[Label], Field(min_length=1)]
+    participants: list[Label] = []
+    display: Display = Display()
+    blocks: Annotated[list[Block], Field(min_length=1)]
+    break_every: Annotated[int, Field(strict=True, ge=0, le=1000)] = 0
+    """A break screen after every this many trials (0: no breaks)."""
+    progress: Bool = True
+    """Show "Trial 20 of 52" above each stimulus."""
+    debriefing: Str = ""
+    """Text shown after the last trial (what the study was about, whom to contact)."""
+    debriefing_file: RelativeFile | None = None
+    """A Markdown file with the debriefing (instead of ``debriefing``)."""
+    _source: Path = PrivateAttr(default=Path("<study>"))
+
+    @field_validator("classes", "participants")
+    @classmethod
+    def _no_duplicates(cls, values, info):
+        seen = set()
+        what = {"classes": "class", "participants": "participant id"}[info.field_name]
+        for k, v in enumerate(values):
+            if v in seen:
+                raise ValueError(f"[{k}]: duplicate {what} {v!r}")
+            seen.add(v)
+        return values
+
+    @field_validator("consent_form")
+    @classmethod
+    def _form(cls, value, info):
+        if value == "example":
+            return value
+        base = Path((info.context or {}).get("base", "."))
+        path = base / value
+        if not path.is_file():
+            raise ValueError(f"no such file {value!r} (relative paths are read from the YAML's folder {base})")
+        return str(path)
+
+    @model_validator(mode="after")
+    def _consistent(self):
+        names = set()
+        for k, block in enumerate(self.blocks):
+            if block.name in names:
+                raise ValueError(f"blocks[{k}].name: two blocks are named {block.name!r}; block names must differ")
+            names.add(block.name)
+            for s, stim in enumerate(block.stimuli):
+                if stim.cls not in self.classes:
+                    raise ValueError(f"blocks[{k}].stimuli[{s}].class: unknown class {stim.cls!r}; classes are: "
+                                     f"{', '.join(self.classes)}")
+        return self
+
+    # -- what the runner needs -----------------------------------------------------------
+    @property
+    def name(self) -> str:
+        return self.study
+
+    @property
+    def source(self) -> Path:
+        return self._source
+
+    def block(self, name: str):
+        return next(b for b in self.blocks if b.name == name)
 
     def trials(self, participant: str, session: int) -> list[dict]:
         """The session's trials in their randomised order, the same every time for the
         same participant and session (so a resumed session continues the same order)."""
-        import hashlib
-
         import numpy as np
 
         key = int.from_bytes(hashlib.sha256(f"{participant}/{session}".encode()).digest()[:8], "little")
         rng = np.random.default_rng([self.seed, key])
         out = []
         for b, block in enumerate(self.blocks):
+            if block.practice:
+                picks = rng.choice(len(block.stimuli), block.practice, replace=block.practice > len(block.stimuli))
+                for i in picks:
+                    out.append({"trial_index": len(out), "block": block.name, "block_index": b,
+                                "stimulus": block.stimuli[int(i)], "practice": True})
             stims = list(block.stimuli)
             if block.order == "shuffle":
                 stims = [stims[i] for i in rng.permutation(len(stims))]
@@ -125,121 +311,34 @@ class Study:
                     ordered += [group[i] for i in rng.permutation(len(group))]
                 stims = ordered
             for s in stims:
-                out.append({"trial_index": len(out), "block": block.name, "block_index": b, "stimulus": s})
+                out.append({"trial_index": len(out), "block": block.name, "block_index": b, "stimulus": s,
+                            "practice": False})
         return out
 
+    def debriefing_text(self) -> str:
+        if self.debriefing_file:
+            from .session.screens import markdown_as_text
 
-def _err(where, message):
-    raise StudyConfigError(f"{where}: {message}")
-
-
-def _mapping(where, data, allowed):
-    if not isinstance(data, dict):
-        _err(where, f"expected a mapping; got {type(data).__name__}")
-    for key in data:
-        if key not in allowed:
-            _err(where, f"unknown key {key!r}; allowed: {', '.join(allowed)}")
+            return markdown_as_text(Path(self.debriefing_file).read_text(encoding="utf-8"))
+        return self.debriefing or ("Thank you for taking part. The study looks at how people perceive style and "
+                                   "emotion in the way others move. If you have questions, please ask the "
+                                   "researcher now or write to the contact on your consent form.")
 
 
 def load_study(path) -> Study:
-    """Read and validate a study YAML; every error names the key."""
-    path = Path(path)
-    data = read_yaml(path, "study definition")
-    try:
-        return validate_study(data, base=path.parent, source=path)
-    except StudyConfigError as exc:
-        raise StudyConfigError(f"{path.name}: {exc}") from None
+    """Read and validate a study YAML; every error names the file, line and key."""
+    study = load_config(Study, path, "study definition")
+    study._source = Path(path)
+    return study
 
 
 def validate_study(data, *, base=".", source=Path("<study>")) -> Study:
-    base = Path(base)
-    _mapping("study", data, TOP_KEYS)
-    for key in ("study", "classes", "blocks"):
-        if key not in data:
-            _err(key, "is required")
-    name = data["study"]
-    if not isinstance(name, str) or not _LABEL.match(name):
-        _err("study", f"must be letters and digits only (it is the BIDS task label); got {name!r}")
-    seed = data.get("seed", 0)
-    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
-        _err("seed", f"must be a whole number >= 0; got {seed!r}")
-    classes = data["classes"]
-    if not isinstance(classes, list) or not classes or not all(isinstance(c, str) and c for c in classes):
-        _err("classes", f"must be a list of class names; got {classes!r}")
-    if len(set(classes)) != len(classes):
-        _err("classes", f"duplicate class in {classes}")
-    participants = data.get("participants") or []
-    seen = set()
-    for k, pid in enumerate(participants):
-        if not isinstance(pid, str) or not _LABEL.match(pid):
-            _err(f"participants[{k}]", f"must be letters and digits only; got {pid!r}")
-        if pid in seen:
-            _err(f"participants[{k}]", f"duplicate participant id {pid!r}")
-        seen.add(pid)
-    display = data.get("display") or {}
-    _mapping("display", display, ("size", "background", "stimulus_size", "stimulus_height_deg", "monitor",
-                                  "fullscreen"))
-    monitor = display.get("monitor") or {}
-    _mapping("display.monitor", monitor, ("width_cm", "distance_cm", "name"))
-    for key in ("width_cm", "distance_cm"):
-        if key in monitor and not (isinstance(monitor[key], (int, float)) and monitor[key] > 0):
-            _err(f"display.monitor.{key}", f"must be a positive number of centimetres; got {monitor[key]!r}")
-    blocks = []
-    if not isinstance(data["blocks"], list) or not data["blocks"]:
-        _err("blocks", "must list at least one block")
-    stim_ids = set()
-    for b, block in enumerate(data["blocks"]):
-        where = f"blocks[{b}]"
-        _mapping(where, block, BLOCK_KEYS)
-        btype = block.get("type")
-        if btype not in ("choice", "rating"):
-            _err(f"{where}.type", f"must be one of 'choice', 'rating'; got {btype!r}")
-        choices, scale = (), ()
-        if btype == "choice":
-            choices = tuple(block.get("choices") or ())
-            if not 2 <= len(choices) <= 9:
-                _err(f"{where}.choices", f"need 2 to 9 choices (keys 1-9); got {len(choices)}")
-        else:
-            sc = block.get("scale") or {}
-            _mapping(f"{where}.scale", sc, ("min", "max", "low", "high"))
-            lo, hi = sc.get("min", 1), sc.get("max", 7)
-            if not all(isinstance(v, int) and not isinstance(v, bool) for v in (lo, hi)) or not (-10 <= lo < hi <= 10):
-                _err(f"{where}.scale", f"min and max must be whole numbers with -10 <= min < max <= 10 "
-                                       f"(0..9 are answered with number keys, wider scales such as -7..7 "
-                                       f"with the slider or arrow keys); got min {lo!r}, max {hi!r}")
-            scale = (lo, hi, str(sc.get("low", "")), str(sc.get("high", "")))
-        order = block.get("order", "shuffle")
-        if order not in ORDERS:
-            _err(f"{where}.order", f"must be one of {', '.join(map(repr, ORDERS))}; got {order!r}")
-        stimuli = []
-        for s, item in enumerate(block.get("stimuli") or []):
-            swhere = f"{where}.stimuli[{s}]"
-            _mapping(swhere, item, ("id", "file", "class", "condition", "regions"))
-            sid = item.get("id")
-            if not isinstance(sid, str) or not sid:
-                _err(f"{swhere}.id", f"is required; got {sid!r}")
-            cls = item.get("class")
-            if cls not in classes:
-                _err(f"{swhere}.class", f"unknown class {cls!r}; classes are: {', '.join(classes)}")
-            file = base / str(item.get("file", ""))
-            if not item.get("file") or not file.is_file():
-                _err(f"{swhere}.file", f"no such file {str(file)!r}")
-            if (block.get("name"), sid) in stim_ids:
-                _err(f"{swhere}.id", f"duplicate stimulus id {sid!r} in block {block.get('name')!r}")
-            stim_ids.add((block.get("name"), sid))
-            stimuli.append(Stimulus(sid, file, cls, str(item.get("condition", "")), str(item.get("regions", ""))))
-        if not stimuli:
-            _err(f"{where}.stimuli", "must list at least one stimulus")
-        blocks.append(Block(name=str(block.get("name", f"block{b + 1}")), type=btype,
-                            question=str(block.get("question", "")), choices=choices, scale=scale, order=order,
-                            stimuli=tuple(stimuli), instructions=str(block.get("instructions", ""))))
-    form = str(data.get("consent_form", "example"))
-    if form != "example" and not (base / form).is_file():
-        _err("consent_form", f"no such file {str(base / form)!r}")
-    return Study(name=name, version=str(data.get("version", "1")), seed=seed,
-                 consent_form=form if form == "example" else str(base / form),
-                 consent_values=dict(data.get("consent_values") or {}), classes=tuple(classes),
-                 participants=tuple(participants), display=display, blocks=tuple(blocks), source=Path(source))
+    """Validate a parsed study mapping (relative paths from ``base``)."""
+    from motion_core.schema import validate_config
+
+    study = validate_config(Study, data, source=source, base=base)
+    study._source = Path(source)
+    return study
 
 
 def check_participant_allowed(study: Study, pid: str) -> None:

@@ -16,12 +16,16 @@ import json
 import os
 from pathlib import Path
 
+from motion_core.errors import DataFileError, StorageError
+from motion_core.storage import describe_os_error, fsync_folder, write_all
+
 COLUMNS = {
     "participant_id": "pseudonymous participant id",
     "session": "session number",
     "attempt": "1 for the first run of the session, 2 after the first resume, ...",
     "block": "block name",
     "trial_index": "trial number within the session, from 0, in presentation order",
+    "practice": "true for a practice trial (never analysed), false otherwise",
     "stimulus_id": "stimulus id from the study definition",
     "class": "the stimulus's class (affect or style)",
     "condition": "the stimulus's condition (e.g. the limbs substituted: HT, or neutral, full)",
@@ -61,11 +65,19 @@ def sessions_of(data_dir, pid: str) -> list[int]:
     return sorted(out)
 
 
+HEADER = "\t".join(COLUMNS)
+
+
 def read_rows(tsv) -> list[dict]:
-    """Rows of a session file; a torn (unterminated) last line is skipped."""
-    from consent.storage import complete_lines
+    """Rows of a session file; a torn (unterminated) last line is skipped. A file whose
+    first line is not the header is refused: a data row must never be read as one."""
+    from motion_core.storage import complete_lines
 
     text = complete_lines(Path(tsv).read_text(encoding="utf-8"))
+    fields = text.split("\n", 1)[0].split("\t")
+    if fields[0] != "participant_id" or not set(fields) <= set(COLUMNS):
+        raise DataFileError("the first line is not the session header (the file was cut or edited); it is not "
+                            "read", tsv, 1)
     return list(csv.DictReader(io.StringIO(text), delimiter="\t"))
 
 
@@ -77,50 +89,89 @@ class SessionWriter:
     """Append-only writer of one session's rows.
 
     ``create`` makes new files (and fails if they exist); ``reopen`` continues a session
-    after a crash, removing a torn last line first.
+    after a crash: a torn last row is removed, an empty or torn header is written again,
+    a file without its header is refused. A write that fails (disk full, read-only) raises
+    :class:`~motion_core.errors.StorageError`; every row confirmed before it is on disk.
     """
 
-    def __init__(self, tsv: Path, fh):
-        self.tsv, self._fh = tsv, fh
+    def __init__(self, tsv: Path, fd: int):
+        self.tsv, self._fd = tsv, fd
+        self.rows = 0   # rows written by this writer
 
     @classmethod
     def create(cls, tsv: Path, sidecar: Path, header: dict) -> "SessionWriter":
-        tsv.parent.mkdir(parents=True, exist_ok=True)
         def describe(name, text):
             units = {"_s": "s", "_ms": "ms"}.get(name[name.rfind("_"):]) if "_" in name else None
             return {"Description": text, **({"Units": units} if units else {})}
 
         sidecar_doc = {**{k: describe(k, v) for k, v in COLUMNS.items()}, "SessionInfo": header}
-        with open(sidecar, "x", encoding="utf-8") as fh:  # "x": never overwrite
-            fh.write(json.dumps(sidecar_doc, indent=2) + "\n")
-            fh.flush()
-            os.fsync(fh.fileno())
-        fh = open(tsv, "x", encoding="utf-8", newline="\n")
-        writer = cls(tsv, fh)
-        writer._write("\t".join(COLUMNS))
+        try:
+            tsv.parent.mkdir(parents=True, exist_ok=True)
+            _write_new(sidecar, json.dumps(sidecar_doc, indent=2) + "\n")
+            fd = os.open(tsv, os.O_WRONLY | os.O_CREAT | os.O_EXCL | os.O_APPEND, 0o644)  # never overwrite
+        except FileExistsError as exc:
+            raise StorageError(f"{exc.filename} exists already; a session file is never overwritten") from None
+        except OSError as exc:
+            raise StorageError(f"cannot create the session file {tsv}: {describe_os_error(exc)}") from None
+        writer = cls(tsv, fd)
+        writer._write(HEADER)
+        fsync_folder(tsv.parent)
         return writer
 
     @classmethod
     def reopen(cls, tsv: Path) -> "SessionWriter":
         raw = tsv.read_bytes()
-        if raw and not raw.endswith(b"\n"):  # a torn row: never confirmed, never fsync'ed whole
+        header = HEADER.encode("utf-8")
+        if raw.startswith(header + b"\n"):
+            keep = raw.rfind(b"\n") + 1        # a torn row was never confirmed: it goes
+        elif header.startswith(raw.split(b"\n", 1)[0]) and b"\n" not in raw:
+            keep = 0                             # an empty or torn header: written again below
+        else:
+            raise DataFileError("the session file does not start with its header (cut or edited); it is not "
+                                "resumed. Restore it from a backup, or start a new session", tsv, 1)
+        try:
             with open(tsv, "r+b") as fh:
-                fh.truncate(raw.rfind(b"\n") + 1)
+                fh.truncate(keep)
                 fh.flush()
                 os.fsync(fh.fileno())
-        return cls(tsv, open(tsv, "a", encoding="utf-8", newline="\n"))
+            writer = cls(tsv, os.open(tsv, os.O_WRONLY | os.O_APPEND))
+        except OSError as exc:
+            raise StorageError(f"cannot reopen the session file {tsv}: {describe_os_error(exc)}") from None
+        if keep == 0:
+            writer._write(HEADER)
+        return writer
 
     def _write(self, line: str) -> None:
-        self._fh.write(line + "\n")
-        self._fh.flush()
-        os.fsync(self._fh.fileno())
+        try:
+            write_all(self._fd, (line + "\n").encode("utf-8"), self.tsv)
+            os.fsync(self._fd)
+        except OSError as exc:
+            raise StorageError(f"cannot save to {self.tsv}: {describe_os_error(exc)}; every answer confirmed "
+                               f"before this one is saved, and the session can be resumed with --resume") from None
 
     def write_row(self, row: dict) -> None:
         """Append one trial and make it durable before returning."""
         unknown = set(row) - set(COLUMNS)
         if unknown:
             raise KeyError(f"unknown column(s) {sorted(unknown)}")
-        self._write("\t".join(_clean(row.get(c, "n/a")) for c in COLUMNS))
+        self._write("\t".join(_clean(_cell(row.get(c, "n/a"))) for c in COLUMNS))
+        self.rows += 1
 
     def close(self) -> None:
-        self._fh.close()
+        if self._fd is not None:
+            os.close(self._fd)
+            self._fd = None
+
+
+def _cell(value) -> str:
+    return ("true" if value else "false") if isinstance(value, bool) else str(value)
+
+
+def _write_new(path: Path, text: str) -> None:
+    """Create ``path`` exclusively and make it durable."""
+    fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o644)
+    try:
+        write_all(fd, text.encode("utf-8"), path)
+        os.fsync(fd)
+    finally:
+        os.close(fd)

@@ -16,6 +16,7 @@ from analysis.additivity_report import analyze
 from analysis.sessions import load_sessions
 from motion_core.alignment import match_turns
 from studies.additivity.build import build_study, substitute
+from studies.building import BuildDisplay
 from studies.additivity.config import AdditivityConfigError, load_additivity, table_5_1, validate_additivity
 from studies.additivity.simulate import ObserverModel, autopilot_plan, simulate_sessions
 from studies.config import load_study
@@ -44,12 +45,12 @@ def test_table_5_1_has_4_6_4():
 
 
 @pytest.mark.parametrize("change, message", [
-    (lambda s: s["classes"]["happy"].update(walker={"style": "joyful"}), r"classes.happy.walker.style: unknown style 'joyful'"),
+    (lambda s: s["classes"]["happy"].update(walker={"style": "joyful"}), r"classes.happy.walker.style: must be one of 'neutral', 'happy', .*; got 'joyful'"),
     (lambda s: s["classes"].update(angry={"clips": ["nope.bvh"]}), r"classes.angry.clips\[0\]: no such file"),
     (lambda s: s.update(combinations=["H", "HX"]), r"combinations\[1\]: must be a string of distinct regions from HTAL"),
     (lambda s: s.update(validation_choices=["neutral", "happy"]), r"validation_choices: must include every class; 'sad'"),
     (lambda s: s.update(neutral="calm"), r"neutral: names no class: 'calm'"),
-    (lambda s: s.update(scale={"min": 1, "max": 11}), r"scale: min and max must be whole numbers"),
+    (lambda s: s.update(scale={"min": 1, "max": 11}), r"scale.max: Input should be less than or equal to 10; got 11"),
 ])
 def test_bad_definitions_name_the_key(change, message):
     spec = copy.deepcopy(SMALL)
@@ -179,8 +180,8 @@ def test_observer_answers_the_real_psychopy_session(built, tmp_path):
 @requires_bandai
 def test_bandai_study_builds():
     study = load_additivity(ROOT / "studies" / "additivity" / "examples" / "bandai.yaml")
-    assert [c.name for c in study.classes] == ["neutral", "happy", "sad"]
-    assert len(study.classes[1].files) == 2
+    assert [c.name for c in study.sources] == ["neutral", "happy", "sad"]
+    assert len(study.sources[1].files) == 2
 
 
 def direct_check(data_dir, facts):
@@ -207,8 +208,7 @@ def test_bandai_end_to_end_through_the_real_window(tmp_path):
     if not os.environ.get("DISPLAY"):
         pytest.skip("no X display: install Xvfb (pytest-xvfb starts it) to run PsychoPy sessions")
     study = load_additivity(ROOT / "studies" / "additivity" / "examples" / "bandai.yaml")
-    study = type(study)(**{**study.__dict__, "display": {"width": 320, "height": 240, "dot_radius": 2,
-                                                          "line_width": 1}})
+    study = study.model_copy(update={"display": BuildDisplay(width=320, height=240, dot_radius=2, line_width=1)})
     out = tmp_path / "study"
     report = build_study(study, out, progress=False)
     assert report["stimuli"] == 31 and all(c["cycles"] >= 2 for c in report["classes"].values())
@@ -235,9 +235,9 @@ def test_adding_a_class_is_one_entry(tmp_path):
     spec["classes"]["angry"] = {"folder": "../../../../shared/data/bandai/dataset-1",
                                 "pattern": "dataset-1_walk_angry_*.bvh"}
     study = validate_additivity(spec, base=path.parent)
-    assert study.affective == ["happy", "sad", "angry"] and len(study.classes[-1].files) == 2
+    assert study.affective == ["happy", "sad", "angry"] and len(study.sources[-1].files) == 2
     more = load_additivity(ROOT / "studies" / "additivity" / "examples" / "bandai_more.yaml")
-    assert more.affective == ["tired", "energetic"] and all(len(c.files) == 4 for c in more.classes)
+    assert more.affective == ["tired", "energetic"] and all(len(c.files) == 4 for c in more.sources)
 
 
 def test_analysis_input_errors_are_one_line(tmp_path):

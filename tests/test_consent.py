@@ -74,12 +74,13 @@ def test_registry_keeps_identity_out_of_the_data_and_withdraws(tmp_path):
     assert reg.next_id() == "P003"
     assert len(load_sessions(tmp_path / "data")) == 1
     removed = reg.withdraw("P001")
-    assert removed == {"files": 1, "consent_records": 1, "identity": True}
+    assert removed == {"files": 1, "consent_records": 1, "identity": True, "reports_to_regenerate": []}
     assert not (tmp_path / "data" / "sub-P001").exists()
     assert [r["participant_id"] for r in reg.participants()] == ["P002"]
     assert all(r.get("participant_id") != "P001" for r in reg.consent_records())
     tomb = (tmp_path / "data" / "withdrawn.tsv").read_text().splitlines()
-    assert tomb[0] == "participant_id\ttime" and tomb[1].split("\t")[0] == "P001" and len(tomb[1].split("\t")) == 2
+    assert tomb[0] == "participant_id\ttime\tstatus"
+    assert [line.split("\t")[::2] for line in tomb[1:]] == [["sub-P001", "pending"], ["sub-P001", "complete"]]
     assert reg.next_id() == "P003"  # a withdrawn id is never reused
     with pytest.raises(WithdrawnError, match=r"participant P001 withdrew on"):
         reg.record_consent("P001", form, experimenter="RA", age=30, gender="male", identity={})
@@ -111,7 +112,7 @@ def test_participant_fields_are_validated(tmp_path, age, gender, message):
 
 
 def test_private_folder_must_be_outside_the_data(tmp_path):
-    with pytest.raises(ParameterError, match=r"must be outside the data folder"):
+    with pytest.raises(ParameterError, match=r"must not contain each other"):
         StudyRegistry(tmp_path / "data", tmp_path / "data" / "private")
 
 

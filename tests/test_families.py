@@ -3,6 +3,7 @@ import numpy as np
 import pytest
 
 from motion_core import MARKERS, STICK_EDGES, MotionFormatError, SkeletonError, generate_walk, joint_map
+from motion_core.errors import ConfigError
 from motion_core.families import load_joint_map, marker_positions
 from motion_core.skeleton import Skeleton
 
@@ -107,15 +108,15 @@ def test_yaml_map_overrides_and_validates(tmp_path):
     assert jmap.family == "custom" and jmap.name("left_knee") == "lk"
     bad = tmp_path / "bad.yaml"
     bad.write_text("joints:\n  left_kneee: lk\n")
-    with pytest.raises(MotionFormatError, match=r"^bad.yaml: joints: unknown semantic joint 'left_kneee'; allowed: pelvis"):
+    with pytest.raises(ConfigError, match=r"^bad.yaml line 2: joints.left_kneee: must be one of 'pelvis', 'spine'"):
         load_joint_map(bad)
     bad.write_text("joint:\n  left_knee: lk\n")
-    with pytest.raises(MotionFormatError, match=r"unknown key 'joint'; allowed: family, joints"):
+    with pytest.raises(ConfigError, match=r"\(top level\): unknown key 'joint'; allowed: family, joints"):
         load_joint_map(bad)
     with pytest.raises(SkeletonError, match=r"no joint named 'nope'; joints are: pelvis_j"):
         joint_map(sk, family="custom", overrides={"head": "nope"})
     bad.write_text("joints: [unclosed\n")
-    with pytest.raises(MotionFormatError, match=r"^bad.yaml line \d+: not valid YAML"):
+    with pytest.raises(ConfigError, match=r"^bad.yaml line \d+: not valid YAML"):
         load_joint_map(bad)
 
 

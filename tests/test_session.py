@@ -150,5 +150,5 @@ def test_no_screen_or_oversized_window_is_refused_before_anything_opens(study, t
     big.write_text(yaml.safe_dump(spec))
     proc = run(session_cmd(big, data, plan, "--participant", "new"), tmp_path)
     assert proc.returncode == 2
-    assert "big.yaml: display.size 5000x4000 is larger than the screen (1280x1024)" in proc.stderr
+    assert "big.yaml: display.size 5000x4000 is larger than screen 0 (1280x1024)" in proc.stderr
     assert not list(data.glob("sub-*"))   # nothing recorded

@@ -8,6 +8,7 @@ import pytest
 
 from motion_core import MotionFormatError, extract_cycle, generate_walk, segment_cycles, write_bvh
 from motion_core.families import MARKERS
+from motion_core.errors import ConfigError
 from stimuli._config import SpecError
 from stimuli.display import DisplayStyle, Manipulations, build_stimulus
 from stimuli.output import read_video_info, write_gif, write_mp4
@@ -171,12 +172,13 @@ def test_set_renders_deterministically_with_manifests(tmp_path):
 
 @pytest.mark.parametrize("change, message", [
     (lambda s: s["stimuli"][0].update(manipulations={"inverted": True}),
-     r"stimuli\[0\].manipulations: unknown key 'inverted'; allowed: invert, mirror"),
+     r"stimuli\[0\].manipulations: unknown key 'inverted'; allowed: invert, lifetime_dots"),
     (lambda s: s["defaults"]["style"].update(dot_radius=-2),
      r"stimuli\[0\].style: dot_radius must be a finite number >= 0; got -2"),
+    (lambda s: s["defaults"]["style"].update(width="abc"), r"stimuli\[0\].style.width: Input should be a valid integer"),
     (lambda s: s["stimuli"][1].update(walker=None, clip="missing.bvh") or s["stimuli"][1].pop("walker"),
      r"stimuli\[1\].clip: no such file"),
-    (lambda s: s.update(outputs=["mp4", "avi"]), r"outputs: unknown output 'avi'; allowed: mp4, gif"),
+    (lambda s: s.update(outputs=["mp4", "avi"]), r"outputs\[1\]: must be one of 'mp4', 'gif', .*; got 'avi'"),
     (lambda s: s["stimuli"][0].update(camera={"elevation": 95}),
      r"stimuli\[0\].camera: elevation must be between -90 and 90 degrees; got 95"),
     (lambda s: s["stimuli"][1].update(id="a"), r"stimuli\[1\].id: duplicate id 'a'"),
@@ -187,7 +189,7 @@ def test_bad_specs_name_the_key(change, message):
     import copy
     spec = copy.deepcopy(SPEC)
     change(spec)
-    with pytest.raises(SpecError, match=message):
+    with pytest.raises(ConfigError, match=message):
         validate_spec(spec)
 
 
@@ -203,5 +205,5 @@ def test_spec_file_and_cli(tmp_path):
     assert proc.returncode == 0, proc.stderr
     assert read_video_info(tmp_path / "out" / "happy.mp4")["size"] == (160, 120)
     (tmp_path / "bad.yaml").write_text("stimuli: [unclosed\n")
-    with pytest.raises(MotionFormatError, match=r"^bad.yaml line \d+: not valid YAML"):
+    with pytest.raises(ConfigError, match=r"^bad.yaml line \d+: not valid YAML"):
         load_spec(tmp_path / "bad.yaml")

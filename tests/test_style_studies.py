@@ -67,7 +67,8 @@ def test_synthesis_build_is_the_k_by_w_design(synthesis):
         assert (out / s["file"]).stat().st_size > 0 and len(s["sha256"]) == 64
     study = load_study(out / "study.yaml")
     blocks = {b.name: b for b in study.blocks}
-    assert blocks["inversion"].scale[:2] == (-7, 7) and not blocks["inversion"].number_keys
+    assert (blocks["inversion"].scale.min, blocks["inversion"].scale.max) == (-7, 7)
+    assert not blocks["inversion"].number_keys
     assert len(blocks["ratings"].stimuli) == 8
     fset = load_feature_set(out / "features" / "sad.json")
     assert fset.metadata["starting_point"] is True and fset.entries()[1] == "Head: tilted along -Y"
@@ -91,13 +92,13 @@ def test_translation_build_and_measures(translation):
 def test_config_errors_name_the_key(tmp_path):
     with pytest.raises(StyleConfigError, match="design: must be 'synthesis' or 'translation'; got 'both'"):
         validate_style_study(synthesis_spec(design="both"))
-    with pytest.raises(StyleConfigError, match=r"w\[1\]: must be a positive number"):
+    with pytest.raises(StyleConfigError, match=r"w\[1\]: Input should be greater than 0; got -1"):
         validate_style_study(synthesis_spec(w=[0.4, -1]))
     with pytest.raises(StyleConfigError, match=r"themes\[1\]: 'proud' has no default set"):
         validate_style_study(synthesis_spec(themes=["happy", "proud"]))
-    with pytest.raises(StyleConfigError, match="unknown key 'styles' for design 'synthesis'"):
+    with pytest.raises(StyleConfigError, match=r"\(top level\): unknown key 'styles'; allowed: consent_form"):
         validate_style_study(synthesis_spec(styles={}))
-    with pytest.raises(StyleConfigError, match="inversion_w: must be a negative number"):
+    with pytest.raises(StyleConfigError, match="inversion_w: Input should be less than 0; got 0.7"):
         validate_style_study(synthesis_spec(inversion_w=0.7))
 
 
@@ -177,7 +178,7 @@ def test_bandai_examples(tmp_path):
 
     examples = ROOT / "studies" / "style" / "examples"
     synth = load_style_study(examples / "bandai_synthesis.yaml")
-    assert len(synth.neutral.files) == 6 and synth.k == (1, 4, 7, 10)
+    assert len(synth.neutral_source.files) == 6 and synth.k == [1, 4, 7, 10]
     spec = read_yaml(examples / "bandai_translation.yaml", "style study")
     spec["styles"] = {k: spec["styles"][k] for k in ("elderly", "feminine")}
     spec.update(per_style=1, targets=1, choices=None)

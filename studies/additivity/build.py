@@ -8,7 +8,6 @@ from the neutral one. All stimuli are rendered at one shared scale.
 from __future__ import annotations
 
 import json
-from pathlib import Path
 
 import numpy as np
 
@@ -18,7 +17,7 @@ from motion_core.cycles import closure_error
 from motion_core.warping import utw
 
 from ..building import (BuildError, StimulusRenderer, class_cycles, class_walks, prepare_build_folder,
-                        session_display, write_session_study)
+                        write_session_study)
 
 from .config import AdditivityStudy
 
@@ -43,10 +42,10 @@ def build_study(study: AdditivityStudy, out, *, progress: bool = True, overwrite
 
 
     out = prepare_build_folder(out, overwrite, ("averages", "stimuli"))
-    report = {"study": study.name, "classes": {}, "synthetic": any(c.walker for c in study.classes)}
+    report = {"study": study.name, "classes": {}, "synthetic": any(c.synthetic for c in study.sources)}
     averages = {}
-    bar = tqdm(total=len(study.classes) * 2 + 1, desc="additivity build", unit="step", disable=not progress)
-    for source in study.classes:
+    bar = tqdm(total=len(study.sources) * 2 + 1, desc="additivity build", unit="step", disable=not progress)
+    for source in study.sources:
         cycles = class_cycles(class_walks(source), study.cycles_per_class)
         bar.update()
         if len(cycles) < 2:
@@ -84,7 +83,7 @@ def build_study(study: AdditivityStudy, out, *, progress: bool = True, overwrite
         full = render(f"{cls}_full", cls, "full", affective, cls)
         sheet_rows.append(full.frames)
         sheet_titles.append(cls)
-        for combo in study.combinations:
+        for combo in study.combination_list:
             render(f"{cls}_{combo}", cls, combo, substitute(neutral.values, affective, masks, combo), cls)
     bar.update()
     bar.close()
@@ -124,8 +123,8 @@ def _write_session_study(path, study, stimuli):
         ratings += [{"id": s["id"], "file": s["file"], "class": cls, "condition": s["condition"],
                      "regions": s["regions"]} for s in stimuli if s["class"] == cls]
     blocks = [{"name": "validation", "type": "choice", "question": "Which emotion does this walk show?",
-               "choices": list(study.validation_choices), "order": "shuffle", "stimuli": validation},
+               "choices": study.choices, "order": "shuffle", "stimuli": validation},
               {"name": "ratings", "type": "rating", "question": "How {class} is this walk?",
-               "scale": dict(study.scale), "order": "shuffle_within_class", "stimuli": ratings}]
-    write_session_study(path, study, [c.name for c in study.classes], blocks,
+               "scale": study.scale.model_dump(), "order": "shuffle_within_class", "stimuli": ratings}]
+    write_session_study(path, study, [c.name for c in study.sources], blocks,
                         written_by="'affectlab additivity build'")

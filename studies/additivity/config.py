@@ -1,4 +1,5 @@
-"""The additivity study's definition (YAML), validated with errors that name the key.
+"""The additivity study's definition (YAML), validated by one schema (``affectlab schema
+additivity``) with errors that name the file, line and key.
 
 ::
 
@@ -14,7 +15,7 @@
     combinations: table_5_1           # or a list such as [H, T, HT, AL, HTA]
     scale: {min: 1, max: 7, low: "not at all", high: "very"}
     validation_choices: [neutral, happy, sad]   # default: the class names
-    display: {width: 640, height: 480, mode: both, fps: 30}
+    display: {width: 640, height: 480, mode: both}
     consent_form: example
     consent_values: {...}
 
@@ -23,21 +24,19 @@ Adding a class is one more entry under ``classes``.
 from __future__ import annotations
 
 import itertools
-from dataclasses import dataclass
-from pathlib import Path
+from functools import cached_property
+from typing import Annotated, Literal
 
-from motion_core._yaml import read_yaml
-from motion_core.errors import AffectlabError
+from pydantic import Field, model_validator
+
+from motion_core.errors import ConfigError
 from motion_core.families import REGIONS
+from motion_core.schema import Label, Str
 
-from ..building import ClassSource, parse_class_source
+from ..building import BuilderStudy, ClassSource, ClassSourceSpec
+from ..config import Scale
 
-TOP_KEYS = ("study", "seed", "cycles_per_class", "classes", "neutral", "regions", "combinations", "scale",
-            "validation_choices", "display", "consent_form", "consent_values")
-
-
-class AdditivityConfigError(AffectlabError, ValueError):
-    """The additivity study definition is wrong; the message names the key."""
+AdditivityConfigError = ConfigError  # the name earlier versions raised
 
 
 def table_5_1(regions=("H", "T", "A", "L")) -> list[str]:
@@ -48,87 +47,64 @@ def table_5_1(regions=("H", "T", "A", "L")) -> list[str]:
     return out
 
 
-@dataclass(frozen=True)
-class AdditivityStudy:
-    name: str
-    seed: int
-    cycles_per_class: int
-    classes: tuple          # ClassSource, neutral first
-    neutral: str
-    regions: tuple
-    combinations: tuple     # region strings such as "HT"
-    scale: dict
-    validation_choices: tuple
-    display: dict
-    consent_form: str
-    consent_values: dict
-    source: Path
+class AdditivityStudy(BuilderStudy):
+    """The additivity study (Etemad 2014, chapter 5): classes of walks, the neutral class
+    the others are substituted into, the region combinations and the rating scale."""
+
+    study: Label = "additivity"
+    classes: Annotated[dict[Label, ClassSourceSpec], Field(min_length=2)]
+    neutral: Label = "neutral"
+    regions: Annotated[list[Literal[tuple(REGIONS)]], Field(min_length=2)] = list(REGIONS)
+    combinations: Literal["table_5_1"] | list[Annotated[str, Field(strict=True, min_length=1)]] = "table_5_1"
+    scale: Scale = Scale(min=1, max=7, low="not at all", high="very")
+    validation_choices: list[Str] | None = None
+
+    @model_validator(mode="after")
+    def _consistent(self):
+        if self.neutral not in self.classes:
+            raise ValueError(f"neutral: names no class: {self.neutral!r}; classes are: {', '.join(self.classes)}")
+        if len(set(self.regions)) != len(self.regions):
+            raise ValueError(f"regions: each region once; got {self.regions}")
+        for k, c in enumerate(self.combination_list):
+            if any(ch not in self.regions for ch in c) or len(set(c)) != len(c):
+                raise ValueError(f"combinations[{k}]: must be a string of distinct regions from "
+                                 f"{''.join(self.regions)}; got {c!r}")
+            if set(c) == set(self.regions):
+                raise ValueError(f"combinations[{k}]: all regions is the full affective walk, which is always shown")
+        if not (0 <= self.scale.min and self.scale.max <= 9):
+            raise ValueError(f"scale: min and max must lie within 0..9 (number keys); got {self.scale.min}.."
+                             f"{self.scale.max}")
+        for c in self.classes:
+            if c not in self.choices:
+                raise ValueError(f"validation_choices: must include every class; {c!r} is missing")
+        return self
+
+    @property
+    def combination_list(self) -> list[str]:
+        """The region combinations shown (Table 5.1 unless listed)."""
+        return table_5_1(self.regions) if self.combinations == "table_5_1" else list(self.combinations)
+
+    @property
+    def choices(self) -> list[str]:
+        """The validation block's choices (default: the class names)."""
+        return list(self.validation_choices or self.classes)
+
+    @cached_property
+    def sources(self) -> tuple[ClassSource, ...]:
+        """Each class's motion, the neutral class first, the rest as written."""
+        names = sorted(self.classes, key=lambda c: c != self.neutral)
+        return tuple(self.classes[c].resolve(c, self._base) for c in names)
 
     @property
     def affective(self) -> list[str]:
-        return [c.name for c in self.classes if c.name != self.neutral]
-
-
-def _fail(where, message):
-    raise AdditivityConfigError(f"{where}: {message}")
+        return [c for c in self.classes if c != self.neutral]
 
 
 def load_additivity(path) -> AdditivityStudy:
-    path = Path(path)
-    try:
-        return validate_additivity(read_yaml(path, "additivity study"), base=path.parent, source=path)
-    except AdditivityConfigError as exc:
-        raise AdditivityConfigError(f"{path.name}: {exc}") from None
+    """Read and validate an additivity YAML."""
+    return AdditivityStudy.load(path, "additivity study")
 
 
-def validate_additivity(data, *, base=".", source=Path("<additivity>")) -> AdditivityStudy:
-    base = Path(base)
-    if not isinstance(data, dict):
-        _fail("study", "expected a mapping")
-    for key in data:
-        if key not in TOP_KEYS:
-            _fail("study", f"unknown key {key!r}; allowed: {', '.join(TOP_KEYS)}")
-    name = data.get("study", "additivity")
-    if not isinstance(name, str) or not name.isalnum():
-        _fail("study", f"must be letters and digits only (the BIDS task label); got {name!r}")
-    classes_spec = data.get("classes")
-    if not isinstance(classes_spec, dict) or len(classes_spec) < 2:
-        _fail("classes", "needs the neutral class and at least one affective class")
-    neutral = data.get("neutral", "neutral")
-    if neutral not in classes_spec:
-        _fail("neutral", f"names no class: {neutral!r}; classes are: {', '.join(classes_spec)}")
-    classes = [parse_class_source(f"classes.{cname}", cname, spec, base, _fail)
-               for cname, spec in classes_spec.items()]
-    classes.sort(key=lambda c: c.name != neutral)  # neutral first, the rest as written
-    regions = tuple(data.get("regions", ("H", "T", "A", "L")))
-    for r in regions:
-        if r not in REGIONS:
-            _fail("regions", f"unknown region {r!r}; allowed: {', '.join(REGIONS)}")
-    combos = data.get("combinations", "table_5_1")
-    combos = table_5_1(regions) if combos == "table_5_1" else list(combos or [])
-    for k, c in enumerate(combos):
-        if not isinstance(c, str) or not c or any(ch not in regions for ch in c) or len(set(c)) != len(c):
-            _fail(f"combinations[{k}]", f"must be a string of distinct regions from {''.join(regions)}; got {c!r}")
-        if set(c) == set(regions):
-            _fail(f"combinations[{k}]", "all regions is the full affective walk, which is always shown")
-    scale = dict(data.get("scale") or {"min": 1, "max": 7, "low": "not at all", "high": "very"})
-    lo, hi = scale.get("min", 1), scale.get("max", 7)
-    if not all(isinstance(v, int) and not isinstance(v, bool) for v in (lo, hi)) or not 0 <= lo < hi <= 9:
-        _fail("scale", f"min and max must be whole numbers with 0 <= min < max <= 9; got min {lo!r}, max {hi!r}")
-    choices = tuple(data.get("validation_choices") or [c.name for c in classes])
-    for c in classes:
-        if c.name not in choices:
-            _fail("validation_choices", f"must include every class; {c.name!r} is missing")
-    cycles = data.get("cycles_per_class", 16)
-    if isinstance(cycles, bool) or not isinstance(cycles, int) or cycles < 2:
-        _fail("cycles_per_class", f"must be a whole number >= 2; got {cycles!r}")
-    seed = data.get("seed", 0)
-    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
-        _fail("seed", f"must be a whole number >= 0; got {seed!r}")
-    return AdditivityStudy(name=name, seed=seed, cycles_per_class=cycles, classes=tuple(classes), neutral=neutral,
-                           regions=regions, combinations=tuple(combos),
-                           scale={"min": lo, "max": hi, "low": str(scale.get("low", "")),
-                                  "high": str(scale.get("high", ""))},
-                           validation_choices=choices, display=dict(data.get("display") or {}),
-                           consent_form=str(data.get("consent_form", "example")),
-                           consent_values=dict(data.get("consent_values") or {}), source=Path(source))
+def validate_additivity(data, *, base=".", source="<additivity>") -> AdditivityStudy:
+    """Validate a parsed additivity mapping (relative paths from ``base``)."""
+    return AdditivityStudy.from_mapping(data, base=base, source=source)

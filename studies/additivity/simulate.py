@@ -21,7 +21,7 @@ import numpy as np
 
 import motion_core
 from consent.registry import StudyRegistry
-from consent.storage import append_line
+from motion_core.storage import append_line
 from studies.config import load_study
 from studies.datafiles import SessionWriter, session_paths
 
@@ -77,7 +77,7 @@ def observer_answers(model: ObserverModel, study, pid: str, session: int, rng) -
                 failed = True
             answers[trial["trial_index"]] = str(block.choices.index(choice) + 1)
         else:
-            lo, hi = block.scale[0], block.scale[1]
+            lo, hi = block.scale.min, block.scale.max
             level = model.intensity(stim.cls, stim.condition, weights[stim.cls])
             rating = int(np.clip(np.round(lo + (hi - lo) * level + model.noise * rng.standard_normal()), lo, hi))
             answers[trial["trial_index"]] = str(rating)

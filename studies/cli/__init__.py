@@ -1,15 +1,19 @@
 """The ``affectlab`` command. Each subcommand lives in its own small module with two
 functions: ``add_parser(subparsers)`` declares its options and ``run(args)`` calls library
-code. Errors of the :class:`~motion_core.errors.AffectlabError` family print one line and
-exit with status 2; nothing else is caught."""
+code. Errors of the :class:`~motion_core.errors.AffectlabError` family, and what the
+operating system or hostile input can throw at any command (``OSError`` such as a full
+disk, ``UnicodeDecodeError``, ``RecursionError``, ``MemoryError``), print one line and
+exit with status 2; a programming error still shows its traceback."""
 from __future__ import annotations
 
 import argparse
 import sys
 
-from . import additivity, consent, convert, cycles, demo, info, participant, session, stimuli, style, walker, warp
+from . import (additivity, consent, convert, cycles, demo, info, participant, schema, session, stimuli, style, walker,
+               warp)
 
-SUBCOMMANDS = (info, convert, walker, cycles, warp, stimuli, consent, session, participant, additivity, style, demo)
+SUBCOMMANDS = (info, convert, walker, cycles, warp, stimuli, consent, session, participant, additivity, style, demo,
+               schema)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -32,8 +36,24 @@ def main(argv=None) -> int:
     try:
         return int(args.run(args) or 0)
     except AffectlabError as exc:
-        print(f"affectlab {args.command}: error: {type(exc).__name__}: {exc}", file=sys.stderr)
-        return 2
+        return _fail(args, type(exc).__name__, str(exc))
+    except OSError as exc:
+        from motion_core.storage import describe_os_error
+
+        where = f"{exc.filename}: " if getattr(exc, "filename", None) else ""
+        return _fail(args, "OSError", f"{where}{describe_os_error(exc)}")
+    except UnicodeDecodeError as exc:
+        return _fail(args, "UnicodeDecodeError", f"a file is not UTF-8 text (byte {exc.start}): {exc.reason}")
+    except RecursionError:
+        return _fail(args, "RecursionError", "the input is nested too deeply to read")
+    except MemoryError:
+        return _fail(args, "MemoryError", "the input is too large to hold in memory")
+
+
+def _fail(args, kind: str, message: str) -> int:
+    text = " ".join(message.split())  # one line, whatever the message held
+    print(f"affectlab {args.command}: error: {kind}: {text[:2000]}", file=sys.stderr)
+    return 2
 
 
 if __name__ == "__main__":  # pragma: no cover

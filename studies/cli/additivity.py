@@ -27,14 +27,11 @@ def add_parser(sub):
 def add_run_parser(actions, help_text):
     """The ``run`` action of a built study folder (its ``study.yaml`` and ``data/``),
     shared by the additivity and style studies."""
+    from .session import add_run_options
+
     r = actions.add_parser("run", help=help_text)
-    r.add_argument("study_dir")
-    r.add_argument("--participant", required=True, help="an id such as P007, or 'new'")
-    r.add_argument("--data", help="BIDS data folder (default: STUDY_DIR/data)")
-    r.add_argument("--fullscreen", action="store_true")
-    r.add_argument("--resume", action="store_true")
-    r.add_argument("--experimenter", default="")
-    r.add_argument("--autopilot", metavar="PLAN.json")
+    r.add_argument("study_dir", help="a built study folder (its study.yaml; data in STUDY_DIR/data by default)")
+    add_run_options(r, data_required=False)
     r.set_defaults(run=run_session)
     return r
 
@@ -57,7 +54,6 @@ def run_session(args):
 
     args.study = str(Path(args.study_dir) / "study.yaml")
     args.data = args.data or str(Path(args.study_dir) / "data")
-    args.private, args.key_file = None, None
     return run_generic(args)
 
 

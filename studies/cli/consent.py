@@ -15,16 +15,17 @@ def add_parser(sub):
 def run(args):
     from pathlib import Path
 
-    from consent.forms import load_form
-    from motion_core._yaml import read_yaml
+    from consent.forms import load_form, load_values
     from motion_core.errors import ParameterError
 
     form = load_form(args.form)
     if args.values:
-        form = form.fill(**(read_yaml(args.values, "placeholder values") or {}))
+        form = form.fill(**load_values(args.values))
     out = Path(args.output)
     if out.suffix.lower() == ".html":
-        out.write_text(form.html(strict=not args.draft), encoding="utf-8")
+        from motion_core.storage import replace_file
+
+        replace_file(out, form.html(strict=not args.draft), mode=0o644)
     elif out.suffix.lower() == ".pdf":
         form.pdf(out, strict=not args.draft)
     else:

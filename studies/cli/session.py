@@ -2,28 +2,34 @@
 import sys
 
 
+def add_run_options(p, *, data_required: bool = True):
+    """The options every ``run`` command takes (this one and each study type's)."""
+    p.add_argument("--participant", required=True, help="pseudonymous id such as P007, or 'new' for the next free one")
+    p.add_argument("--data", required=data_required, help="the study's BIDS data folder")
+    p.add_argument("--private", help="consent records and identity store (default: DATA.private)")
+    p.add_argument("--key-file", help="identity-store key (default: ~/.config/affectlab/identity.key)")
+    p.add_argument("--experimenter", default="", help="who runs the session (kept in the consent record)")
+    p.add_argument("--screen", type=int, help="which screen to open the window on: 0, 1, ... (default: the study's)")
+    p.add_argument("--fullscreen", action="store_true")
+    p.add_argument("--resume", action="store_true", help="continue the participant's last session")
+    p.add_argument("--autopilot", metavar="PLAN.json", help="answer automatically (tests, planning)")
+
+
 def add_parser(sub):
     p = sub.add_parser("session", help="run a study session in PsychoPy")
     actions = p.add_subparsers(dest="action", metavar="ACTION", required=True)
     r = actions.add_parser("run", help="consent, participant fields, then the study's blocks")
     r.add_argument("study", help="the study YAML")
-    r.add_argument("--participant", required=True, help="pseudonymous id such as P007, or 'new' for the next free one")
-    r.add_argument("--data", required=True, help="the study's BIDS data folder")
-    r.add_argument("--private", help="consent records and identity store (default: DATA.private)")
-    r.add_argument("--key-file", help="identity-store key (default: ~/.config/affectlab/identity.key)")
-    r.add_argument("--experimenter", default="", help="who runs the session (kept in the consent record)")
-    r.add_argument("--fullscreen", action="store_true")
-    r.add_argument("--resume", action="store_true", help="continue the participant's last session")
-    r.add_argument("--autopilot", metavar="PLAN.json", help="answer automatically (tests, planning)")
+    add_run_options(r)
     r.set_defaults(run=run)
 
 
 def run(args):
-    from studies.runner import run_session
+    from studies.session import run_session
 
     outcome = run_session(args.study, participant=args.participant, data_dir=args.data, private_dir=args.private,
                           key_file=args.key_file, experimenter=args.experimenter, fullscreen=args.fullscreen,
-                          resume=args.resume, autopilot=args.autopilot)
+                          screen=args.screen, resume=args.resume, autopilot=args.autopilot)
     print(f"session {outcome.status}: participant {outcome.participant_id or '-'}, session "
           f"{outcome.session or '-'}, {outcome.trials_written} trials written"
           + (f" to {outcome.data_file}" if outcome.data_file else ""))

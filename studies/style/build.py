@@ -44,7 +44,7 @@ def _build_synthesis(study: StyleStudy, out: Path, progress: bool) -> dict:
 
     from stimuli.output import contact_sheet
 
-    cycles = class_cycles(class_walks(study.neutral), study.cycles_per_class)
+    cycles = class_cycles(class_walks(study.neutral_source), study.cycles_per_class)
     if len(cycles) < 2:
         raise BuildError(f"neutral: found {len(cycles)} accepted cycle(s); need at least 2 to average")
     neutral = average_cycles(cycles, name="average_neutral")
@@ -56,7 +56,7 @@ def _build_synthesis(study: StyleStudy, out: Path, progress: bool) -> dict:
     bar = tqdm(total=total, desc="style synthesis build", unit="stimulus", disable=not progress)
     sheet, titles = [render(neutral, "neutral", "neutral", "neutral", k=0, w=0.0).frames], ["neutral"]
     bar.update()
-    report = {"study": study.name, "design": "synthesis", "synthetic": bool(study.neutral.walker),
+    report = {"study": study.name, "design": "synthesis", "synthetic": study.neutral_source.synthetic,
               "neutral_cycles": len(cycles), "themes": {}}
     for theme in study.themes:
         fset = (load_feature_set(study.feature_sets[theme]) if theme in study.feature_sets
@@ -90,12 +90,12 @@ def _build_synthesis(study: StyleStudy, out: Path, progress: bool) -> dict:
                "choices": list(classes), "order": "fixed",
                "stimuli": [{"id": "neutral", "file": st[0]["file"], "class": "neutral", "condition": "neutral"}]},
               {"name": "ratings", "type": "rating", "question": "How {class} is this walk?",
-               "scale": dict(study.scale), "order": "shuffle_within_class",
+               "scale": study.scale.model_dump(), "order": "shuffle_within_class",
                "stimuli": [_entry(s) for s in st if s["class"] != "neutral" and s["w"] > 0]}]
     if study.inversion_w is not None:
         blocks.append({"name": "inversion", "type": "rating",
                        "question": "{class} (+) or its opposite (-)? 0 is neutral.",
-                       "scale": dict(study.inversion_scale), "order": "shuffle",
+                       "scale": study.inversion_scale.model_dump(), "order": "shuffle",
                        "stimuli": [_entry(s) for s in st if s["w"] < 0]})
     write_session_study(out / "study.yaml", study, classes, blocks,
                         written_by=f"'affectlab style build' ({study.design})")
@@ -121,7 +121,7 @@ def _build_translation(study: StyleStudy, out: Path, progress: bool) -> dict:
     from stimuli.output import contact_sheet
 
     need = study.neutral_pool + study.targets
-    neutral_cycles = class_cycles(class_walks(study.neutral), max(need, study.cycles_per_class),
+    neutral_cycles = class_cycles(class_walks(study.neutral_source), max(need, study.cycles_per_class),
                                   order="middle")
     if len(neutral_cycles) < need:
         raise BuildError(f"neutral: found {len(neutral_cycles)} accepted cycle(s); need neutral_pool "
@@ -129,9 +129,9 @@ def _build_translation(study: StyleStudy, out: Path, progress: bool) -> dict:
     pool, targets = neutral_cycles[:study.neutral_pool], neutral_cycles[study.neutral_pool:need]
     render = StimulusRenderer(out, study.display, targets[0], margin=0.85)
     report = {"study": study.name, "design": "translation", "align": study.align,
-              "synthetic": bool(study.neutral.walker) or any(s.walker for s in study.styles),
+              "synthetic": study.neutral_source.synthetic or any(s.synthetic for s in study.style_sources),
               "pool": [c.name for c in pool], "targets": [c.name for c in targets], "styles": {}, "measures": []}
-    total = len(targets) + len(study.styles) * study.per_style * (1 + len(targets))
+    total = len(targets) + len(study.style_sources) * study.per_style * (1 + len(targets))
     bar = tqdm(total=total, desc="style translation build", unit="stimulus", disable=not progress)
     sheet, titles = [], []
     for j, tgt in enumerate(targets):
@@ -141,7 +141,7 @@ def _build_translation(study: StyleStudy, out: Path, progress: bool) -> dict:
             titles.append("neutral target")
         report["measures"].append({"style": "neutral", "kind": "neutral", "clip": tgt.name, **gait_measures(tgt)})
         bar.update()
-    for style in study.styles:
+    for style in study.style_sources:
         cycles = class_cycles(class_walks(style), study.per_style, order="middle")
         if not cycles:
             raise BuildError(f"style {style.name!r}: no accepted gait cycle in its walks")
@@ -176,9 +176,9 @@ def _build_translation(study: StyleStudy, out: Path, progress: bool) -> dict:
     (out / "manifest.json").write_text(json.dumps({"study": study.name, "design": "translation",
                                                    "stimuli": render.stimuli}, indent=2) + "\n")
     report["stimuli"] = len(render.stimuli)
-    classes = [s.name for s in study.styles] + ["neutral"]
+    classes = [s.name for s in study.style_sources] + ["neutral"]
     blocks = [{"name": "recognition", "type": "choice", "question": "Which style does this walk show?",
-               "choices": list(study.choices), "order": "shuffle", "stimuli": [_entry(s) for s in render.stimuli]}]
+               "choices": study.choice_list, "order": "shuffle", "stimuli": [_entry(s) for s in render.stimuli]}]
     write_session_study(out / "study.yaml", study, classes, blocks,
                         written_by=f"'affectlab style build' ({study.design})")
     _write_translation_report(out / "build_report.md", report)

@@ -30,148 +30,122 @@ additivity study does.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from functools import cached_property
 from pathlib import Path
+from typing import Annotated, Literal, Union
 
-from motion_core._yaml import read_yaml
-from motion_core.errors import AffectlabError
+from pydantic import Field, field_validator, model_validator
+
+from motion_core.errors import ConfigError
+from motion_core.schema import Label, validate_config
 from motion_core.style.themes import THEMES
 
-from ..building import ClassSource, parse_class_source
+from ..building import BuilderStudy, ClassSource, ClassSourceSpec
+from ..config import Scale
 
-COMMON_KEYS = ("study", "design", "seed", "neutral", "display", "consent_form", "consent_values", "cycles_per_class")
-SYNTHESIS_KEYS = COMMON_KEYS + ("themes", "feature_sets", "k", "w", "inversion_w", "scale", "inversion_scale")
-TRANSLATION_KEYS = COMMON_KEYS + ("styles", "per_style", "targets", "neutral_pool", "align", "choices")
-
-
-class StyleConfigError(AffectlabError, ValueError):
-    """A style study definition is wrong; the message names the key."""
+StyleConfigError = ConfigError  # the name earlier versions raised
+Count = Annotated[int, Field(strict=True, ge=1, le=1000)]
 
 
-def _fail(where, message):
-    raise StyleConfigError(f"{where}: {message}")
+class SynthesisStudy(BuilderStudy):
+    """Synthesis and inversion (Etemad 2014, 7.6.4-7.6.5): the neutral average plus each
+    theme's ``k`` top features scaled by ``w``."""
+
+    design: Literal["synthesis"]
+    neutral: ClassSourceSpec
+    themes: Annotated[list[Label], Field(min_length=1)] = list(THEMES)
+    feature_sets: dict[Label, Annotated[str, Field(strict=True)]] = {}
+    k: Annotated[list[Count], Field(min_length=1)] = [1, 4, 7, 10]
+    w: Annotated[list[Annotated[float, Field(strict=True, gt=0, le=10)]], Field(min_length=1)] = [0.4, 0.7, 1.0, 1.3]
+    inversion_w: Annotated[float, Field(strict=True, lt=0, ge=-10)] | None = -0.7
+    scale: Scale = Scale(min=1, max=7, low="not at all", high="very")
+    inversion_scale: Scale = Scale(min=-7, max=7, low="the opposite", high="the theme")
+
+    @field_validator("feature_sets")
+    @classmethod
+    def _files(cls, sets, info):
+        base = Path((info.context or {}).get("base", "."))
+        for theme, f in sets.items():
+            if not (base / f).is_file():
+                raise ValueError(f"feature_sets.{theme}: no such file {f!r} (relative paths are read from the "
+                                 f"YAML's folder {base})")
+        return {t: str(base / f) for t, f in sets.items()}
+
+    @model_validator(mode="after")
+    def _themes(self):
+        for k, t in enumerate(self.themes):
+            if t not in THEMES and t not in self.feature_sets:
+                raise ValueError(f"themes[{k}]: {t!r} has no default set (defaults: {', '.join(THEMES)}); give its "
+                                 f"file under feature_sets")
+        for t in self.feature_sets:
+            if t not in self.themes:
+                raise ValueError(f"feature_sets.{t}: is not one of the study's themes ({', '.join(self.themes)})")
+        return self
+
+    @cached_property
+    def neutral_source(self) -> ClassSource:
+        return self.neutral.resolve("neutral", self._base)
 
 
-@dataclass(frozen=True)
-class StyleStudy:
-    name: str
-    design: str               # "synthesis" | "translation"
-    seed: int
-    neutral: ClassSource
-    cycles_per_class: int
-    display: dict
-    consent_form: str
-    consent_values: dict
-    source: Path
-    # synthesis
-    themes: tuple = ()
-    feature_sets: dict = None
-    k: tuple = ()
-    w: tuple = ()
-    inversion_w: float | None = None
-    scale: dict = None
-    inversion_scale: dict = None
-    # translation
-    styles: tuple = ()        # ClassSource
-    per_style: int = 2
-    targets: int = 2
-    neutral_pool: int = 3
-    align: str = "utw"
-    choices: tuple = ()
+class TranslationStudy(BuilderStudy):
+    """Translation and recognition (6.4.2, Tables 6.4-6.5): features extracted from
+    stylistic cycles against a pool of neutral cycles, translated onto other neutral
+    cycles."""
+
+    design: Literal["translation"]
+    neutral: ClassSourceSpec
+    styles: Annotated[dict[Label, ClassSourceSpec], Field(min_length=1)]
+    per_style: Count = 2
+    targets: Count = 2
+    neutral_pool: Count = 3
+    align: Literal["utw", "cotw"] = "utw"
+    choices: Annotated[list[Label], Field(min_length=2, max_length=9)] | None = None
+
+    @model_validator(mode="after")
+    def _names(self):
+        if "neutral" in self.styles:
+            raise ValueError("styles: 'neutral' is the neutral class; name the styles otherwise")
+        for name in [*self.styles, "neutral"]:
+            if name not in self.choice_list:
+                raise ValueError(f"choices: must include every style and 'neutral'; {name!r} is missing")
+        if not 2 <= len(self.choice_list) <= 9:
+            raise ValueError(f"choices: need 2 to 9 choices (keys 1-9); got {len(self.choice_list)}")
+        return self
+
+    @property
+    def choice_list(self) -> list[str]:
+        return list(self.choices or [*self.styles, "neutral"])
+
+    @cached_property
+    def neutral_source(self) -> ClassSource:
+        return self.neutral.resolve("neutral", self._base)
+
+    @cached_property
+    def style_sources(self) -> tuple[ClassSource, ...]:
+        return tuple(spec.resolve(name, self._base) for name, spec in self.styles.items())
 
 
-def load_style_study(path) -> StyleStudy:
-    path = Path(path)
-    try:
-        return validate_style_study(read_yaml(path, "style study"), base=path.parent, source=path)
-    except StyleConfigError as exc:
-        raise StyleConfigError(f"{path.name}: {exc}") from None
+StyleStudy = Annotated[Union[SynthesisStudy, TranslationStudy], Field(discriminator="design")]
 
 
-def _whole(where, value, minimum):
-    if isinstance(value, bool) or not isinstance(value, int) or value < minimum:
-        _fail(where, f"must be a whole number >= {minimum}; got {value!r}")
-    return value
+def load_style_study(path):
+    """Read and validate a style study YAML (either design)."""
+    from motion_core._yaml import read_yaml_with_lines
+
+    data, lines = read_yaml_with_lines(path, "style study")
+    return _validate(data, base=Path(path).parent, source=Path(path), lines=lines)
 
 
-def _scale(where, data, default):
-    sc = dict(data or default)
-    for key in sc:
-        if key not in ("min", "max", "low", "high"):
-            _fail(where, f"unknown key {key!r}; allowed: min, max, low, high")
-    lo, hi = sc.get("min", default["min"]), sc.get("max", default["max"])
-    if not all(isinstance(v, int) and not isinstance(v, bool) for v in (lo, hi)) or not -10 <= lo < hi <= 10:
-        _fail(where, f"min and max must be whole numbers with -10 <= min < max <= 10; got min {lo!r}, max {hi!r}")
-    return {"min": lo, "max": hi, "low": str(sc.get("low", default["low"])), "high": str(sc.get("high", default["high"]))}
+def validate_style_study(data, *, base=".", source="<style study>"):
+    """Validate a parsed style mapping (relative paths from ``base``)."""
+    return _validate(data, base=Path(base), source=Path(source), lines={})
 
 
-def validate_style_study(data, *, base=".", source=Path("<style study>")) -> StyleStudy:
-    base = Path(base)
-    if not isinstance(data, dict):
-        _fail("study", "expected a mapping")
-    design = data.get("design")
-    if design not in ("synthesis", "translation"):
-        _fail("design", f"must be 'synthesis' or 'translation'; got {design!r}")
-    allowed = SYNTHESIS_KEYS if design == "synthesis" else TRANSLATION_KEYS
-    for key in data:
-        if key not in allowed:
-            _fail("study", f"unknown key {key!r} for design {design!r}; allowed: {', '.join(allowed)}")
-    name = data.get("study", f"style{design}")
-    if not isinstance(name, str) or not name.isalnum():
-        _fail("study", f"must be letters and digits only (the BIDS task label); got {name!r}")
-    if "neutral" not in data:
-        _fail("neutral", "is required: the neutral walks (clips, folder or walker)")
-    neutral = parse_class_source("neutral", "neutral", data["neutral"], base, _fail)
-    common = dict(name=name, design=design, seed=_whole("seed", data.get("seed", 0), 0), neutral=neutral,
-                  cycles_per_class=_whole("cycles_per_class", data.get("cycles_per_class", 16), 2),
-                  display=dict(data.get("display") or {}), consent_form=str(data.get("consent_form", "example")),
-                  consent_values=dict(data.get("consent_values") or {}), source=Path(source))
-    if design == "synthesis":
-        themes = tuple(data.get("themes") or THEMES)
-        sets = dict(data.get("feature_sets") or {})
-        for k, t in enumerate(themes):
-            if t not in THEMES and t not in sets:
-                _fail(f"themes[{k}]", f"{t!r} has no default set (defaults: {', '.join(THEMES)}); "
-                                      f"give its file under feature_sets")
-        for t, f in sets.items():
-            if t not in themes:
-                _fail(f"feature_sets.{t}", f"is not one of the study's themes ({', '.join(themes)})")
-            if not (base / str(f)).is_file():
-                _fail(f"feature_sets.{t}", f"no such file {str(base / str(f))!r}")
-            sets[t] = base / str(f)
-        ks = tuple(data.get("k", (1, 4, 7, 10)))
-        for j, k in enumerate(ks):
-            _whole(f"k[{j}]", k, 1)
-        ws = tuple(data.get("w", (0.4, 0.7, 1.0, 1.3)))
-        for j, w in enumerate(ws):
-            if isinstance(w, bool) or not isinstance(w, (int, float)) or not w > 0:
-                _fail(f"w[{j}]", f"must be a positive number (negative weights go in inversion_w); got {w!r}")
-        inv = data.get("inversion_w", -0.7)
-        if inv is not None and (isinstance(inv, bool) or not isinstance(inv, (int, float)) or not inv < 0):
-            _fail("inversion_w", f"must be a negative number, or null for no inversion block; got {inv!r}")
-        return StyleStudy(**common, themes=themes, feature_sets=sets, k=ks, w=tuple(float(w) for w in ws),
-                          inversion_w=None if inv is None else float(inv),
-                          scale=_scale("scale", data.get("scale"), {"min": 1, "max": 7, "low": "not at all",
-                                                                    "high": "very"}),
-                          inversion_scale=_scale("inversion_scale", data.get("inversion_scale"),
-                                                 {"min": -7, "max": 7, "low": "the opposite",
-                                                  "high": "the theme"}))
-    styles_spec = data.get("styles")
-    if not isinstance(styles_spec, dict) or not styles_spec:
-        _fail("styles", "needs at least one stylistic class, e.g. {sad: {folder: walks, pattern: '*sad*'}}")
-    styles = tuple(parse_class_source(f"styles.{n}", n, s, base, _fail) for n, s in styles_spec.items())
-    if any(s.name == "neutral" for s in styles):
-        _fail("styles", "'neutral' is the neutral class; name the styles otherwise")
-    choices = tuple(data.get("choices") or [s.name for s in styles] + ["neutral"])
-    for s in [*styles, neutral]:
-        if s.name not in choices:
-            _fail("choices", f"must include every style and 'neutral'; {s.name!r} is missing")
-    if not 2 <= len(choices) <= 9:
-        _fail("choices", f"need 2 to 9 choices (keys 1-9); got {len(choices)}")
-    align = data.get("align", "utw")
-    if align not in ("utw", "cotw"):
-        _fail("align", f"must be 'utw' or 'cotw'; got {align!r}")
-    return StyleStudy(**common, styles=styles, per_style=_whole("per_style", data.get("per_style", 2), 1),
-                      targets=_whole("targets", data.get("targets", 2), 1),
-                      neutral_pool=_whole("neutral_pool", data.get("neutral_pool", 3), 1), align=align,
-                      choices=choices)
+def _validate(data, *, base, source, lines):
+    design = data.get("design") if isinstance(data, dict) else None
+    models = {"synthesis": SynthesisStudy, "translation": TranslationStudy}
+    if design not in models:
+        raise ConfigError(f"design: must be 'synthesis' or 'translation'; got {design!r}", source)
+    study = validate_config(models[design], data, source=source, base=base, lines=lines)
+    study._source, study._base = Path(source), Path(base)
+    return study

@@ -69,7 +69,7 @@ def style_answers(model: StyleObserver, study, pid: str, session: int, rng) -> d
                 choice = str(rng.choice([c for c in block.choices if c != stim.cls]))
             answers[trial["trial_index"]] = str(block.choices.index(choice) + 1)
             continue
-        lo, hi = block.scale[0], block.scale[1]
+        lo, hi = block.scale.min, block.scale.max
         k, w = parse_condition(stim.condition)
         if w < 0:   # the bipolar inversion scale: 0 is neutral
             value = -model.inversion.get(stim.cls, 0.4) * max(abs(lo), hi) + model.noise * rng.standard_normal()

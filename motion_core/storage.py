@@ -1,0 +1,144 @@
+"""Files that must survive crashes, full disks and hostile folders.
+
+* :func:`append_line` appends one line and makes it durable (flush + fsync) before it
+  returns; a short write raises.
+* :func:`replace_file` rewrites a whole file atomically and durably: the bytes go to a
+  new temporary file of a unique name in the same folder (``mkstemp``: created
+  exclusively, so a planted symlink at a guessable name cannot redirect it), every byte is
+  written (a short write raises), the file and then the folder are fsync'ed, and only
+  then does ``os.replace`` put it in place. A reader sees the old or the new file, never
+  half of one; a failure leaves the old file as it was and removes the temporary one.
+* :class:`StorageError` is the one error for all of this, with the file and the reason
+  (disk full, read-only, permission) in one line.
+"""
+from __future__ import annotations
+
+import errno
+import json
+import os
+import tempfile
+from pathlib import Path
+
+from .errors import StorageError
+
+__all__ = ["StorageError", "append_line", "complete_lines", "fsync_folder", "read_jsonl", "replace_file",
+           "write_all"]
+
+_REASONS = {errno.ENOSPC: "the disk is full", errno.EROFS: "the file system is read-only",
+            errno.EACCES: "permission denied", errno.EPERM: "operation not permitted",
+            errno.EDQUOT: "the disk quota is exceeded", errno.ENAMETOOLONG: "the file name is too long"}
+
+
+def describe_os_error(exc: OSError) -> str:
+    """A short reason for an ``OSError`` (``"the disk is full"``, ...)."""
+    return _REASONS.get(exc.errno, exc.strerror or type(exc).__name__)
+
+
+def write_all(fd: int, data: bytes, path) -> None:
+    """Write every byte of ``data`` to ``fd``; ``os.write`` may write fewer bytes than it
+    is given (a nearly full disk does that), so loop and refuse a write that stalls."""
+    view = memoryview(data)
+    while view:
+        written = os.write(fd, view)
+        if written <= 0:
+            raise StorageError(f"{path}: short write ({len(view)} of {len(data)} bytes not written)")
+        view = view[written:]
+
+
+def fsync_folder(folder) -> None:
+    """Make a rename or a new file in ``folder`` durable (POSIX: fsync the directory)."""
+    try:
+        fd = os.open(folder, os.O_RDONLY | getattr(os, "O_DIRECTORY", 0))
+    except OSError:
+        return  # some platforms cannot open folders; the rename itself is still atomic
+    try:
+        os.fsync(fd)
+    except OSError:
+        pass  # e.g. a file system that does not support fsync on folders
+    finally:
+        os.close(fd)
+
+
+def append_line(path, line: str, *, mode: int = 0o600) -> None:
+    """Append one line and make it durable (fsync) before returning; a new file gets
+    ``mode`` (private by default)."""
+    path = Path(path)
+    raw = (line.rstrip("\n") + "\n").encode("utf-8")
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        new = not path.exists()
+        fd = os.open(path, os.O_WRONLY | os.O_APPEND | os.O_CREAT | getattr(os, "O_NOFOLLOW", 0), mode)
+        try:
+            if new:
+                os.fchmod(fd, mode)  # whatever the umask
+            write_all(fd, raw, path)
+            os.fsync(fd)
+        finally:
+            os.close(fd)
+        if new:
+            fsync_folder(path.parent)
+    except StorageError:
+        raise
+    except OSError as exc:
+        raise StorageError(f"cannot append to {path}: {describe_os_error(exc)}") from None
+
+
+def replace_file(path, data: bytes | str, *, mode: int = 0o600) -> None:
+    """Replace ``path`` with ``data`` atomically and durably (see the module docstring).
+
+    ``mode`` is set explicitly (whatever the umask); the default 0600 suits private files.
+    """
+    path = Path(path)
+    raw = data.encode("utf-8") if isinstance(data, str) else bytes(data)
+    tmp = None
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+        try:
+            os.fchmod(fd, mode)
+            write_all(fd, raw, path)
+            os.fsync(fd)
+        finally:
+            os.close(fd)
+        os.replace(tmp, path)
+        tmp = None
+        fsync_folder(path.parent)
+    except StorageError:
+        raise
+    except OSError as exc:
+        raise StorageError(f"cannot write {path}: {describe_os_error(exc)}; the previous version is "
+                           f"unchanged") from None
+    finally:
+        if tmp is not None:
+            try:
+                os.unlink(tmp)
+            except OSError:
+                pass  # the folder may have turned read-only; the old file is intact either way
+
+
+def complete_lines(text: str) -> str:
+    """``text`` without a torn (unterminated) last line: a crash mid-write leaves at most
+    that, and it was never a confirmed record."""
+    return text if text.endswith("\n") or not text else text[: text.rfind("\n") + 1]
+
+
+def read_jsonl(path) -> list[dict]:
+    """Records of a JSON-lines file; a torn last line (a crash mid-write) is skipped, any
+    other unreadable line is an error naming the file and line."""
+    from .errors import DataFileError
+
+    path = Path(path)
+    if not path.exists():
+        return []
+    out = []
+    lines = path.read_text(encoding="utf-8").split("\n")
+    for k, line in enumerate(lines):
+        if not line.strip():
+            continue
+        try:
+            out.append(json.loads(line))
+        except json.JSONDecodeError:
+            if k == len(lines) - 1:  # only the unterminated last line may be torn
+                continue
+            raise DataFileError("not a JSON record (the file was edited or damaged)", path, k + 1) from None
+    return out

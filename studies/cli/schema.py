@@ -1,0 +1,23 @@
+"""``affectlab schema NAME``: the JSON Schema of a configuration format."""
+
+
+def add_parser(sub):
+    from studies.schemas import SCHEMAS
+
+    p = sub.add_parser("schema", help="print the JSON Schema of a configuration format")
+    p.add_argument("name", nargs="?", choices=sorted(SCHEMAS), help="the format")
+    p.add_argument("--markdown", action="store_true", help="print the Markdown reference of every format")
+    p.set_defaults(run=run)
+
+
+def run(args):
+    from motion_core.errors import ParameterError
+    from studies.schemas import SCHEMAS, json_schema, reference_markdown
+
+    if args.markdown:
+        print(reference_markdown(), end="")
+    elif args.name:
+        print(json_schema(args.name))
+    else:
+        raise ParameterError(f"give a format ({', '.join(SCHEMAS)}) or --markdown")
+    return 0

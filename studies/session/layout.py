@@ -1,0 +1,145 @@
+"""One layout rule for every session screen: elements stacked from the top, text wrapped
+to the window, a footer at the bottom, and nothing overlapping.
+
+A :class:`Page` places PsychoPy elements top to bottom with a gap between them; each
+element's measured box (PsychoPy's ``boundingBox``) decides where the next one goes, so
+text of any length pushes what follows down instead of running over it. The footer (the
+keys to press) is anchored at the bottom margin. :meth:`Page.check` refuses a page whose
+elements overlap each other or leave the window; the runner builds every screen type
+before the first participant sees one, so a layout that does not fit stops the session
+with one line instead of showing a broken screen.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from motion_core.errors import ParameterError
+
+FONT = "DejaVu Sans"         # Debian's fonts-dejavu-core: one font for every screen
+MARGIN = 24                  # pixels from the window's edges
+GAP = 14                     # pixels between stacked elements
+MAX_TEXT_WIDTH = 1100        # lines longer than this are hard to read
+
+
+class LayoutError(ParameterError):
+    """A screen does not fit the window; the message names the screen and the element."""
+
+
+@dataclass(frozen=True)
+class Box:
+    """An element's rectangle in window pixels, origin at the centre, y up."""
+
+    left: float
+    bottom: float
+    right: float
+    top: float
+
+    def overlaps(self, other: "Box") -> bool:
+        return (self.left < other.right and other.left < self.right
+                and self.bottom < other.top and other.bottom < self.top)
+
+    def inside(self, width: float, height: float) -> bool:
+        return (self.left >= -width / 2 - 0.5 and self.right <= width / 2 + 0.5
+                and self.bottom >= -height / 2 - 0.5 and self.top <= height / 2 + 0.5)
+
+
+def text_height(window_height: int, scale: float = 1.0) -> int:
+    """Letter height in pixels for a window: readable on 800x600, not huge on 1920x1080."""
+    return int(round(max(16, min(30, window_height / 36)) * scale))
+
+
+class Page:
+    """Elements of one screen, stacked from the top; see the module docstring."""
+
+    def __init__(self, win, name: str):
+        self.win, self.name = win, name
+        self.width, self.height = (int(v) for v in win.size)
+        self.cursor = self.height / 2 - MARGIN          # the top of the next element
+        self.items: list[tuple[str, object, Box]] = []
+        self.footer_top = -self.height / 2 + MARGIN     # the top of the footer, once there is one
+
+    @property
+    def text_width(self) -> int:
+        return int(min(self.width - 2 * MARGIN, MAX_TEXT_WIDTH))
+
+    def _place(self, name, stim, width, height):
+        box = Box(stim.pos[0] - width / 2, stim.pos[1] - height / 2, stim.pos[0] + width / 2, stim.pos[1] + height / 2)
+        self.items.append((name, stim, box))
+        return stim
+
+    def text(self, name: str, text: str, *, scale: float = 1.0, colour="white", bold=False, align="center"):
+        """A wrapped text block below the previous element."""
+        from psychopy import visual
+
+        stim = visual.TextStim(self.win, text=text, height=text_height(self.height, scale), wrapWidth=self.text_width,
+                               color=colour, bold=bold, units="pix", font=FONT, alignText=align)
+        w, h = (float(v) for v in stim.boundingBox)
+        stim.pos = (0, self.cursor - h / 2)
+        self.cursor -= h + GAP
+        return self._place(name, stim, w, h)
+
+    def image(self, name: str, size, image=None):
+        """An image (a stimulus frame) of ``size`` pixels below the previous element."""
+        from psychopy import visual
+
+        w, h = size
+        stim = visual.ImageStim(self.win, image=image, size=(w, h), units="pix", pos=(0, self.cursor - h / 2))
+        self.cursor -= h + GAP
+        return self._place(name, stim, w, h)
+
+    def slider(self, name: str, ticks, *, width=None):
+        """A rating slider (mouse or keys) with its tick labels below the previous element."""
+        from psychopy import visual
+
+        width = width or min(self.text_width, 640)
+        label_h = text_height(self.height, 0.7)
+        line_h = max(14, label_h)
+        # the marker reaches above the line and the labels hang below it
+        total = line_h + 2.4 * label_h
+        y = self.cursor - 0.6 * label_h - line_h / 2
+        stim = visual.Slider(self.win, ticks=list(ticks), labels=[str(k) for k in ticks], granularity=1,
+                             style="rating", size=(width, line_h), pos=(0, y), units="pix", labelHeight=label_h,
+                             font=FONT)
+        self.cursor -= total + GAP
+        box = Box(-width / 2 - label_h, y - line_h / 2 - 1.8 * label_h, width / 2 + label_h, y + line_h / 2 + 0.6 * label_h)
+        self.items.append((name, stim, box))
+        return stim
+
+    def footer(self, name: str, text: str, *, colour="lightgrey"):
+        """The keys to press, anchored at the bottom of the window."""
+        from psychopy import visual
+
+        stim = visual.TextStim(self.win, text=text, height=text_height(self.height, 0.8), wrapWidth=self.text_width,
+                               color=colour, units="pix", font=FONT)
+        w, h = (float(v) for v in stim.boundingBox)
+        stim.pos = (0, -self.height / 2 + MARGIN + h / 2)
+        self.footer_top = -self.height / 2 + MARGIN + h
+        return self._place(name, stim, w, h)
+
+    def room(self) -> float:
+        """Pixels left between the last element and the footer."""
+        return self.cursor - self.footer_top
+
+    def boxes(self) -> dict:
+        return {name: box for name, _, box in self.items}
+
+    def check(self) -> "Page":
+        """Raise :class:`LayoutError` if two elements overlap or one leaves the window."""
+        for k, (name, _, box) in enumerate(self.items):
+            if not box.inside(self.width, self.height):
+                raise LayoutError(f"the {self.name} screen does not fit a {self.width}x{self.height} window: "
+                                  f"'{name}' reaches outside it; use a larger window or a smaller stimulus_size")
+            for other, _, obox in self.items[k + 1:]:
+                if box.overlaps(obox):
+                    raise LayoutError(f"the {self.name} screen does not fit a {self.width}x{self.height} window: "
+                                      f"'{name}' overlaps '{other}'; use a larger window, a smaller stimulus_size "
+                                      f"or shorter text")
+        return self
+
+    def draw(self, *skip) -> None:
+        for name, stim, _ in self.items:
+            if name not in skip:
+                stim.draw()
+
+    def get(self, name: str):
+        return next(stim for n, stim, _ in self.items if n == name)

@@ -1,0 +1,327 @@
+"""One PsychoPy session, from consent to the end, the same for every study type.
+
+Order: everything that can be checked is checked before a window opens (the study file,
+the folders, the key, the screen); the participant's id is claimed under the study lock;
+the window opens and every screen type is laid out once (a screen that does not fit
+stops here); the frame rate is measured. Then consent (paged; "I agree" on the last page
+only), the participant fields, and, under the study lock, the consent record, the
+identity and the session file's exclusive creation. Then each block: its instructions,
+practice trials, trials with progress and breaks, and at the end the debriefing. Every
+confirmed answer is written and fsync'ed before the next trial starts; ``resume``
+continues an interrupted session at its next unanswered trial, in the same order.
+
+PsychoPy is imported only inside :func:`run_session`.
+"""
+from __future__ import annotations
+
+import platform
+import sys
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from consent.forms import load_form
+from consent.identity import IDENTIFYING_FIELDS
+from consent.registry import GENDERS, StudyRegistry, check_age, now_iso
+from motion_core.errors import ParameterError
+
+from ..config import check_participant_allowed, load_study
+from ..datafiles import SessionWriter, read_rows, session_paths, sessions_of
+from . import preflight, screens, timing
+from .screens import SessionAborted
+from .trial import run_trial
+
+
+@dataclass
+class SessionOutcome:
+    status: str               # completed | refused | aborted
+    participant_id: str | None
+    session: int | None
+    trials_written: int
+    data_file: str | None
+    warnings: list = field(default_factory=list)
+
+
+def load_frames(path, size):
+    """Decode a stimulus video into PIL images of ``size``."""
+    import imageio_ffmpeg
+    from PIL import Image
+
+    gen = imageio_ffmpeg.read_frames(str(path))
+    meta = next(gen)
+    w, h = meta["size"]
+    frames = [Image.frombytes("RGB", (w, h), bytes(f)).resize(tuple(size)) for f in gen]
+    if not frames:
+        raise ParameterError(f"stimulus {path} has no frames")
+    return frames, float(meta["fps"])
+
+
+def video_facts(path) -> dict:
+    """Frame rate and duration of a video from its header (nothing decoded)."""
+    import imageio_ffmpeg
+
+    gen = imageio_ffmpeg.read_frames(str(path))
+    try:
+        meta = next(gen)
+    finally:
+        gen.close()
+    return {"fps": float(meta["fps"]), "duration_s": float(meta.get("duration") or 0.0)}
+
+
+def pixels_per_degree(display, screen_size) -> float | None:
+    """Pixels per degree of visual angle at the screen centre, from the monitor profile
+    and ``screen_size``, the whole screen in pixels."""
+    monitor = display.monitor
+    if not monitor.width_cm or not monitor.distance_cm:
+        return None
+    px_per_cm = screen_size[0] / float(monitor.width_cm)
+    return float(px_per_cm * 2 * float(monitor.distance_cm) * np.tan(np.radians(0.5)))
+
+
+def stimulus_pixels(display, screen_size) -> tuple:
+    """Stimulus size in pixels: ``stimulus_height_deg`` through the monitor profile when
+    both are given (keeping the stimulus's aspect), else ``stimulus_size``."""
+    w, h = display.stimulus_size
+    ppd = pixels_per_degree(display, screen_size)
+    if display.stimulus_height_deg and ppd:
+        height = int(round(float(display.stimulus_height_deg) * ppd))
+        return (int(round(height * w / h)), height)
+    return (int(w), int(h))
+
+
+def estimated_minutes(study, trials, facts: dict) -> int:
+    """A session's length for the consent form: each trial about three loops of its
+    stimulus (at least 4 s) plus 3 s to answer, half a minute per block's instructions,
+    three minutes for consent and fields, a minute per break; rounded up to 5 minutes."""
+    seconds = 180 + 30 * len(study.blocks)
+    for t in trials:
+        seconds += max(4.0, 3 * facts[str(t["stimulus"].file)]["duration_s"]) + 3.0
+    if study.break_every:
+        seconds += 60 * (len(trials) // study.break_every)
+    return int(5 * np.ceil(seconds / 300))
+
+
+def consent_text(study, trials, facts: dict) -> str:
+    """The consent form filled with the study's values and with the counts the study
+    itself gives: ``n_stimuli`` (the trials of a session) and ``duration_minutes``."""
+    form = load_form(study.consent_form).fill(**{k: str(v) for k, v in study.consent_values.items()})
+    form = form.fill(n_stimuli=str(len(trials)), duration_minutes=str(estimated_minutes(study, trials, facts)))
+    return form, form.text()
+
+
+@dataclass
+class _Plan:
+    """What this session will do, settled before the window opens."""
+
+    pid: str
+    session: int
+    tsv: Path
+    sidecar: Path
+    trials: list
+    done: set
+    attempt: int
+
+
+def _plan(study, registry, pid: str, resume: bool) -> _Plan:
+    if resume:
+        done_sessions = sessions_of(registry.data_dir, pid)
+        if not done_sessions:
+            raise ParameterError(f"participant {pid} has no session to resume in {registry.data_dir}")
+        if not registry.has_consented(pid):
+            raise ParameterError(f"participant {pid} has no consent record: cannot resume")
+        session = done_sessions[-1]
+    else:
+        session = (sessions_of(registry.data_dir, pid) or [0])[-1] + 1
+    tsv, sidecar = session_paths(registry.data_dir, pid, session, study.name)
+    done, attempt = set(), 1
+    if resume:
+        if not tsv.exists():
+            raise ParameterError(f"no session file to resume at {tsv}")
+        rows = read_rows(tsv) if tsv.stat().st_size else []
+        done = {int(r["trial_index"]) for r in rows}
+        attempt = 1 + max([int(r["attempt"]) for r in rows] or [0])
+    return _Plan(pid, session, tsv, sidecar, study.trials(pid, session), done, attempt)
+
+
+def run_session(study_path, *, participant: str, data_dir, private_dir=None, key_file=None,
+                experimenter: str = "", fullscreen: bool = False, screen: int | None = None, resume: bool = False,
+                autopilot=None) -> SessionOutcome:
+    """Run one session (see the module docstring); returns how it ended."""
+    from ..autopilot import Autopilot
+
+    study = load_study(study_path)
+    registry = StudyRegistry(data_dir, private_dir, key_file, study=study.name)
+    preflight.check_storage(registry)
+    where = _Where(study.display.screen if screen is None else screen, fullscreen or study.display.fullscreen)
+    where.screen_px = preflight.check_screen(where.index, None if where.fullscreen else study.display.size,
+                                             study.source)
+    facts = {f: video_facts(f) for f in sorted({str(s.file) for b in study.blocks for s in b.stimuli})}
+    pilot = Autopilot(autopilot) if autopilot is not None else None
+    if participant != "new":
+        check_participant_allowed(study, participant)
+    pid = registry.claim(participant)
+    try:
+        check_participant_allowed(study, pid)
+        plan = _plan(study, registry, pid, resume)
+        return _Session(study, registry, plan, facts, where, pilot, experimenter).run()
+    finally:
+        registry.release(pid)
+
+
+@dataclass
+class _Where:
+    """Which screen, whether full screen, and that screen's size in pixels."""
+
+    index: int
+    fullscreen: bool
+    screen_px: tuple = (0, 0)
+
+
+class _Session:
+    """One session's window and what happens in it, in order."""
+
+    def __init__(self, study, registry, plan, facts, where, pilot, experimenter):
+        self.study, self.registry, self.plan, self.facts = study, registry, plan, facts
+        self.where, self.pilot, self.experimenter = where, pilot, experimenter
+        self.form, self.consent = consent_text(study, plan.trials, facts)
+        self.stimulus_size = stimulus_pixels(study.display, where.screen_px)
+        self.writer, self.warnings = None, []
+
+    def run(self) -> SessionOutcome:
+        from psychopy import logging, visual
+
+        logging.console.setLevel(logging.ERROR)
+        display = self.study.display
+        win = visual.Window(tuple(display.size), fullscr=self.where.fullscreen, screen=self.where.index, units="pix",
+                            color=[c / 127.5 - 1 for c in display.background], allowGUI=False, winType="pyglet")
+        try:
+            check_layouts(win, self.study, self.stimulus_size, self.consent)
+            measured = timing.measure_refresh(win, display.monitor.refresh_hz)
+            self.warnings = measured["warnings"] + timing.whole_frame_warnings(
+                [f["fps"] for f in self.facts.values()], display.monitor.refresh_hz)
+            for w in self.warnings:
+                print(f"affectlab session: warning: {w}", file=sys.stderr)
+            screen = screens.Screen(win, self.pilot, display.monitor.refresh_hz)
+            if self.plan.tsv.exists():
+                self.writer = SessionWriter.reopen(self.plan.tsv)
+            elif not self._consent_and_create(screen, self._header(win, measured)):
+                return SessionOutcome("refused", None, None, 0, None, self.warnings)
+            self._blocks(screen)
+            return self._outcome("completed")
+        except SessionAborted:
+            return self._outcome("aborted")
+        finally:
+            if self.writer:
+                self.writer.close()
+            win.close()
+
+    def _outcome(self, status: str) -> SessionOutcome:
+        tsv = self.plan.tsv
+        return SessionOutcome(status, self.plan.pid, self.plan.session, self.writer.rows if self.writer else 0,
+                              str(tsv) if tsv.exists() else None, self.warnings)
+
+    def _consent_and_create(self, screen, header) -> bool:
+        """Consent and fields; then, under the study lock, the consent record, identity and
+        the session file (created exclusively). False when the participant does not agree."""
+        if not screens.consent_screen(screen, self.consent):
+            self.registry.record_refusal()
+            return False
+        fields = participant_fields(screen)
+        with self.registry.lock():
+            self.registry.record_consent(self.plan.pid, self.form, experimenter=self.experimenter,
+                                         age=fields["age"], gender=fields["gender"], identity=fields["identity"])
+            self.writer = SessionWriter.create(self.plan.tsv, self.plan.sidecar, header)
+        return True
+
+    def _header(self, win, measured) -> dict:
+        import motion_core
+
+        study, plan, display = self.study, self.plan, self.study.display
+        return {"study": study.name, "study_version": study.version, "study_file": study.source.name,
+                "seed": study.seed, "participant_id": plan.pid, "session": plan.session, "started_utc": now_iso(),
+                "consent_form_version": self.form.version, "trials": len(plan.trials),
+                "practice_trials": sum(t["practice"] for t in plan.trials),
+                "software": {"affectlab": motion_core.__version__, "python": platform.python_version(),
+                             "psychopy": __import__("psychopy").__version__, "numpy": np.__version__},
+                "screen": {"index": self.where.index, "size": list(display.size), "fullscreen": bool(win._isFullScr),
+                           "monitor": display.monitor.model_dump(), "screen_px": list(self.where.screen_px),
+                           "pixels_per_degree": pixels_per_degree(display, self.where.screen_px),
+                           "stimulus_size_px": list(self.stimulus_size), **measured},
+                "timing_warnings": list(self.warnings)}
+
+    def _blocks(self, screen) -> None:
+        """Instructions, practice, trials (with progress and breaks) and the debriefing."""
+        import motion_core
+
+        study, plan = self.study, self.plan
+        main = [t for t in plan.trials if not t["practice"]]
+        current, since_break = None, 0
+        for trial in plan.trials:
+            if trial["trial_index"] in plan.done:
+                continue
+            block = study.block(trial["block"])
+            if block.name != current:
+                screens.message(screen, "instructions", f"Part {trial['block_index'] + 1} of {len(study.blocks)}",
+                                block.instruction_text())
+                current = block.name
+            if study.break_every and since_break and since_break % study.break_every == 0 and not trial["practice"]:
+                screens.message(screen, "break", "A short break",
+                                "Rest your eyes for a moment. Press Space when you are ready to go on.")
+            frames, fps = load_frames(trial["stimulus"].file, self.stimulus_size)
+            row = run_trial(screen, trial, block, frames, fps, stimulus_size=self.stimulus_size,
+                            progress=_progress(study, trial, plan.trials, main))
+            self.writer.write_row({**row, "participant_id": plan.pid, "session": plan.session,
+                                   "attempt": plan.attempt, "seed": study.seed,
+                                   "software_version": motion_core.__version__})
+            since_break += 0 if trial["practice"] else 1
+            if trial["practice"] and _last_practice(trial, plan.trials):
+                screens.message(screen, "practice_end", "Practice done",
+                                "The practice is over; the study proper starts now. Press Space to begin.")
+        drops = timing.dropped_frames_summary(read_rows(plan.tsv))
+        if drops["dropped_total"]:
+            print(f"affectlab session: {drops['dropped_total']} dropped frames in {drops['trials_with_drops']} of "
+                  f"{drops['trials']} trials (at most {drops['dropped_max']} in one)", file=sys.stderr)
+        screens.message(screen, "debriefing", "Thank you", study.debriefing_text())
+        screens.message(screen, "end", "The session is complete", "Please tell the researcher that you have finished.")
+
+
+def participant_fields(screen) -> dict:
+    """Gender and age (mandatory, validated), then the optional fields of Appendix B.1,
+    each typed into its own screen and confirmed with Return."""
+    gender = screens.choose_field(screen, "gender", "Your gender:", GENDERS)
+    age = screens.type_field(screen, "age", "Your age in years (required):", validate=check_age, max_length=3)
+    identity = {name: screens.type_field(screen, name, f"Your {name} (optional):",
+                                         hint="Return: confirm (leave it empty to skip)")
+                for name in IDENTIFYING_FIELDS}
+    return {"gender": gender, "age": age, "identity": identity}
+
+
+def _progress(study, trial, trials, main) -> str:
+    if not study.progress:
+        return ""
+    if trial["practice"]:
+        block_practice = [t for t in trials if t["practice"] and t["block"] == trial["block"]]
+        return f"Practice trial {block_practice.index(trial) + 1} of {len(block_practice)}"
+    return f"Trial {main.index(trial) + 1} of {len(main)}"
+
+
+def _last_practice(trial, trials) -> bool:
+    following = trials[trial["trial_index"] + 1:]
+    return not following or not following[0]["practice"]
+
+
+def check_layouts(win, study, stimulus_size, consent) -> None:
+    """Lay out every screen type of this study once, before a participant sees any;
+    raises :class:`~studies.session.layout.LayoutError` for one that does not fit."""
+    from .trial import trial_page
+
+    pages = [screens.consent_page(win, p, k + 1, 2) for k, p in enumerate(screens.consent_pages(win, consent))]
+    pages += [screens.choice_field_page(win, "Your gender:", GENDERS, 0, "Press the number of your answer first."),
+              screens.text_field_page(win, "Your age in years (required):", "34", "age must be a whole number")]
+    pages += [screens.message_page(win, "instructions", "Part 1 of 2", b.instruction_text()) for b in study.blocks]
+    pages += [screens.message_page(win, "debriefing", "Thank you", study.debriefing_text())]
+    pages += [trial_page(win, b, b.question.replace("{class}", b.stimuli[0].cls), stimulus_size, "Trial 20 of 52")
+              for b in study.blocks]
+    for page in pages:
+        page.check()

@@ -1,0 +1,236 @@
+"""The session's screens other than trials: consent, participant fields, instructions,
+breaks, debriefing and the end. Each screen is a :class:`~studies.session.layout.Page`
+built by a ``*_page`` function (which the layout tests call at every window size) and
+shown by a loop that reads keys until the screen's answer is given.
+
+Keys are read through :class:`Screen`, which also lets the autopilot inject presses and
+typed text (tests, planning) along the path real keys take, and throttles flips to the
+display rate (Xvfb has no vertical sync).
+"""
+from __future__ import annotations
+
+import time
+
+from motion_core.errors import AffectlabError, ParameterError
+
+from .layout import Page
+
+MAX_TYPED = 200
+
+
+class SessionAborted(AffectlabError):
+    """The experimenter pressed Escape; the session can be resumed."""
+
+
+class Screen:
+    """The window, key and text input (through the autopilot when there is one) and a
+    flip throttled to ``refresh_hz``."""
+
+    def __init__(self, win, pilot, refresh_hz: float = 60.0):
+        self.win, self.pilot, self.refresh_hz = win, pilot, refresh_hz
+        self._last = time.perf_counter()
+        self._typed = []
+        win.winHandle.push_handlers(on_text=self._on_text)
+
+    def _on_text(self, text):
+        self._typed.append(text)
+
+    def begin(self, name: str, **info) -> None:
+        """Tell the autopilot which screen is up (no-op without one)."""
+        if self.pilot:
+            self.pilot.begin(name, **info)
+
+    def keys(self):
+        """Key presses since the last call, as ``(name, modifiers)``; Escape aborts."""
+        from psychopy import event
+
+        if self.pilot:
+            self.pilot.tick(self.win)
+        keys = event.getKeys(modifiers=True)
+        if any(k == "escape" for k, _ in keys):
+            raise SessionAborted("session aborted with Escape")
+        return keys
+
+    def typed(self) -> str:
+        """Characters typed since the last call (any language; control characters dropped)."""
+        text = "".join(self._typed)
+        self._typed.clear()
+        return "".join(ch for ch in text if ch.isprintable())
+
+    def flip(self):
+        wait = 1.0 / self.refresh_hz - (time.perf_counter() - self._last)
+        if wait > 0:
+            time.sleep(wait)
+        self.win.flip()
+        self._last = time.perf_counter()
+
+
+# -- consent -----------------------------------------------------------------------------
+def consent_pages(win, form_text: str) -> list[str]:
+    """The consent text split into pages that each fit the window above its footer."""
+    paragraphs = [piece for para in markdown_as_text(form_text).split("\n\n") for piece in _fitting(win, para)]
+    pages, current = [], ""
+    for para in paragraphs:
+        candidate = (current + "\n\n" + para).strip()
+        if current and _overflows(win, candidate):
+            pages.append(current)
+            current = para
+        else:
+            current = candidate
+    pages.append(current)
+    return [p for p in pages if p.strip()]
+
+
+def _fitting(win, paragraph: str) -> list[str]:
+    """A paragraph, split at line ends (then words) into pieces that each fit a page."""
+    if not _overflows(win, paragraph):
+        return [paragraph]
+    parts = paragraph.split("\n") if "\n" in paragraph.strip() else paragraph.split(" ")
+    if len(parts) < 2:
+        return [paragraph]  # one unbreakable word: the page check will say so
+    half = len(parts) // 2
+    sep = "\n" if "\n" in paragraph.strip() else " "
+    return _fitting(win, sep.join(parts[:half])) + _fitting(win, sep.join(parts[half:]))
+
+
+def markdown_as_text(markdown_text: str) -> str:
+    """Markdown headings and emphasis as plain text (PsychoPy draws plain text)."""
+    lines = []
+    for line in markdown_text.splitlines():
+        stripped = line.lstrip("#").strip() if line.startswith("#") else line
+        lines.append(stripped.replace("**", "").replace("__", ""))
+    return "\n".join(lines)
+
+
+def _overflows(win, text: str) -> bool:
+    page = consent_page(win, text, 1, 2)
+    return page.room() < 0
+
+
+def consent_page(win, text: str, number: int, total: int) -> Page:
+    last = number == total
+    keys = ("A: I agree     D: I do not agree" if last else
+            "Space or Right: next page     D: I do not agree")
+    back = "     Left: previous page" if number > 1 else ""
+    page = Page(win, "consent")
+    page.footer("keys", f"Page {number} of {total}.   {keys}{back}")
+    page.text("form", text, scale=0.8, align="left")
+    return page
+
+
+def consent_screen(screen: Screen, form_text: str) -> bool:
+    """The consent form, page by page; 'I agree' (A) is taken only on the last page, after
+    every page has been shown. 'I do not agree' (D) is taken on any page."""
+    pages = consent_pages(screen.win, form_text)
+    last, k, shown, built = len(pages) - 1, 0, set(), {}
+    while True:
+        if k not in built:
+            built[k] = consent_page(screen.win, pages[k], k + 1, len(pages))
+        for key, _ in screen.keys():
+            if key == "d":
+                return False
+            if key == "a" and k == last and last in shown:
+                return True
+            if key in ("space", "right") and k < last:
+                k += 1
+                break   # show the next page before any further key counts
+            if key == "left" and k > 0:
+                k -= 1
+                break
+        if k not in built:
+            continue
+        built[k].draw()
+        screen.flip()
+        if k not in shown:
+            shown.add(k)
+            screen.begin("consent", page=k + 1, pages=len(pages))
+
+
+# -- participant fields ------------------------------------------------------------------
+def choice_field_page(win, prompt: str, options, selected: int | None, error: str = "") -> Page:
+    page = Page(win, "fields")
+    page.footer("keys", "Number key: choose     Return: confirm")
+    page.text("prompt", prompt)
+    page.text("options", "\n".join(f"{k}: {o}" for k, o in enumerate(options, start=1)), scale=0.9)
+    page.text("value", f"Your answer: {options[selected]}" if selected is not None else " ", colour="yellow")
+    if error:
+        page.text("error", error, scale=0.8, colour="orange")
+    return page
+
+
+def choose_field(screen: Screen, name: str, prompt: str, options) -> str:
+    """One of ``options`` by its number key, confirmed with Return (so a Return typed
+    after the number cannot land on the next screen)."""
+    screen.begin(f"field:{name}", choices=list(options))
+    selected, error = None, ""
+    page = choice_field_page(screen.win, prompt, options, selected)
+    while True:
+        for key, _ in screen.keys():
+            if key.isdigit() and 1 <= int(key) <= len(options):
+                selected, error = int(key) - 1, ""
+                page = choice_field_page(screen.win, prompt, options, selected)
+            elif key == "return":
+                if selected is not None:
+                    return options[selected]
+                error = "Press the number of your answer first."
+                page = choice_field_page(screen.win, prompt, options, selected, error)
+        page.draw()
+        screen.flip()
+
+
+def text_field_page(win, prompt: str, value: str, error: str = "", *, hint="Return: confirm") -> Page:
+    page = Page(win, "fields")
+    page.footer("keys", f"Type your answer     Backspace: delete     {hint}")
+    page.text("prompt", prompt)
+    page.text("value", value + "_", scale=1.2, colour="yellow")
+    if error:
+        page.text("error", error, scale=0.8, colour="orange")
+    return page
+
+
+def type_field(screen: Screen, name: str, prompt: str, *, validate=None, max_length: int = MAX_TYPED,
+               hint: str = "Return: confirm") -> str:
+    """Typed text (any letters) ended by Return; ``validate`` may raise ParameterError to
+    ask again with its message."""
+    screen.begin(f"field:{name}")
+    value, error = "", ""
+    page = text_field_page(screen.win, prompt, value, hint=hint)
+    while True:
+        changed = False
+        for key, _ in screen.keys():
+            if key == "return":
+                try:
+                    return validate(value) if validate else value
+                except ParameterError as exc:
+                    value, error, changed = "", str(exc), True
+                    screen.begin(f"field:{name}")
+            elif key == "backspace":
+                value, changed = value[:-1], True
+        typed = screen.typed()
+        if typed:
+            value, changed = (value + typed)[:max_length], True
+        if changed:
+            page = text_field_page(screen.win, prompt, value, error, hint=hint)
+        page.draw()
+        screen.flip()
+
+
+# -- messages ------------------------------------------------------------------------------
+def message_page(win, name: str, title: str, text: str, keys: str = "Space: continue") -> Page:
+    page = Page(win, name)
+    page.footer("keys", keys)
+    if title:
+        page.text("title", title, scale=1.2, bold=True)
+    page.text("text", text, scale=0.95)
+    return page
+
+
+def message(screen: Screen, name: str, title: str, text: str) -> None:
+    """A screen of text (instructions, a break, the debriefing, the end) left with Space."""
+    page = message_page(screen.win, name, title, text)
+    screen.begin(name)
+    while True:
+        if any(k == "space" for k, _ in screen.keys()):
+            return
+        page.draw()
+        screen.flip()

@@ -1,0 +1,127 @@
+"""One trial: the stimulus loops until an answer is confirmed with Return.
+
+The answer can be set and changed with number keys, the arrow keys (wide scales: the
+first press sets the midpoint) or the mouse slider; :class:`Answer` keeps what was chosen,
+how and when, and :func:`run_trial` returns the row the session file records.
+"""
+from __future__ import annotations
+
+import statistics
+import time
+
+from consent.registry import now_iso
+
+from .layout import Page
+
+DROPPED_FRAME = 1.5   # an interval over 1.5 frame periods counts as a dropped frame
+
+
+class Answer:
+    """The participant's current answer in one trial."""
+
+    def __init__(self, onset: float):
+        self.onset = onset
+        self.key: str | None = None
+        self.source = ""
+        self.first_rt: float | None = None
+        self.changes = 0
+
+    def set(self, key: str, source: str) -> None:
+        if self.key is not None and key != self.key:
+            self.changes += 1
+        self.key, self.source = key, source
+        if self.first_rt is None:
+            self.first_rt = time.perf_counter() - self.onset
+
+
+def answer_labels(block) -> str:
+    if block.type == "choice":
+        return "     ".join(f"{k}: {c}" for k, c in zip(block.keys(), block.choices))
+    return f"{block.scale.min} = {block.scale.low}   ...   {block.scale.max} = {block.scale.high}"
+
+
+def answer_keys(block) -> str:
+    if block.type == "choice":
+        how = f"Keys 1-{len(block.choices)}: choose"
+    elif block.number_keys:
+        how = f"Keys {block.scale.min}-{block.scale.max} or the mouse: rate"
+    else:
+        how = "Left/Right arrows or the mouse: rate"
+    return f"{how}     Return: confirm (you can change your answer first)"
+
+
+def trial_page(win, block, question: str, stimulus_size, progress: str) -> Page:
+    """The trial screen: progress, stimulus, question, answer labels, slider (ratings),
+    the current answer and the keys."""
+    page = Page(win, f"{block.type} trial")
+    page.footer("keys", answer_keys(block))
+    page.text("progress", progress or " ", scale=0.7, colour="grey")
+    page.image("stimulus", stimulus_size)
+    page.text("question", question)
+    page.text("labels", answer_labels(block), scale=0.8)
+    if block.type == "rating":
+        page.slider("slider", range(block.scale.min, block.scale.max + 1))
+    page.text("answer", "Your answer: 10 (not yet confirmed)", scale=0.8, colour="yellow")
+    return page
+
+
+def _value(block, key: str):
+    return block.choices[int(key) - 1] if block.type == "choice" else int(key)
+
+
+def _step(block, answer: Answer, key: str) -> str:
+    """The answer after an arrow key on a wide scale: the first press sets the midpoint."""
+    if answer.key is None:
+        return str(block.midpoint)
+    value = int(answer.key) + (1 if key == "right" else -1)
+    return str(min(max(value, block.scale.min), block.scale.max))
+
+
+def run_trial(screen, trial: dict, block, frames, fps: float, *, stimulus_size, progress: str = "") -> dict:
+    """Show one trial until its answer is confirmed; returns the session file's row."""
+    stim = trial["stimulus"]
+    page = trial_page(screen.win, block, block.question.replace("{class}", stim.cls), stimulus_size, progress)
+    image, answer_text = page.get("stimulus"), page.get("answer")
+    slider = page.get("slider") if block.type == "rating" else None
+    allowed = block.keys()
+    screen.begin("trial", trial_index=trial["trial_index"], keys=allowed, slider=slider, values=block.values(),
+                 arrows=not block.number_keys, midpoint=getattr(block, "midpoint", 0))
+    win = screen.win
+    win.frameIntervals = []
+    win.recordFrameIntervals = True
+    onset, onset_utc = time.perf_counter(), now_iso()
+    answer = Answer(onset)
+    while True:
+        image.image = frames[int((time.perf_counter() - onset) * fps) % len(frames)]
+        if slider is not None:
+            rated = slider.getRating()
+            if rated is not None and str(int(rated)) != answer.key:
+                answer.set(str(int(rated)), "mouse")
+        for key, _ in screen.keys():
+            if key in allowed:
+                answer.set(_step(block, answer, key) if not block.number_keys else key, "keyboard")
+                if slider is not None:
+                    slider.rating = int(answer.key)  # the marker follows the keys
+            elif key == "return" and answer.key is not None:
+                win.recordFrameIntervals = False
+                return _row(trial, block, answer, onset_utc, fps, len(frames), screen.refresh_hz,
+                            [1000 * i for i in win.frameIntervals])
+        answer_text.text = (f"Your answer: {_value(block, answer.key)} (Return to confirm)"
+                            if answer.key is not None else " ")
+        page.draw()
+        screen.flip()
+
+
+def _row(trial, block, answer: Answer, onset_utc, fps, n_frames, refresh_hz, intervals) -> dict:
+    rt = time.perf_counter() - answer.onset
+    stim = trial["stimulus"]
+    intervals = intervals or [0.0]
+    return {"block": block.name, "trial_index": trial["trial_index"], "practice": trial.get("practice", False),
+            "stimulus_id": stim.id, "class": stim.cls, "condition": stim.condition or "n/a",
+            "regions": stim.regions or "n/a", "question_type": block.type, "response_source": answer.source,
+            "response": _value(block, answer.key), "response_key": answer.key, "rt_s": f"{rt:.4f}",
+            "first_rt_s": f"{answer.first_rt:.4f}", "changes": answer.changes,
+            "loops_seen": int(rt * fps // n_frames), "onset_utc": onset_utc, "confirmed_utc": now_iso(),
+            "frame_interval_mean_ms": f"{statistics.fmean(intervals):.3f}",
+            "frame_interval_sd_ms": f"{statistics.pstdev(intervals):.3f}",
+            "dropped_frames": sum(i > DROPPED_FRAME * 1000 / refresh_hz for i in intervals)}
