@@ -18,6 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ._checks import short_repr
 from .clip import MotionClip
 from .errors import MotionFormatError, ParameterError
 from .skeleton import ALL_CHANNELS, Skeleton, canonical_channel
@@ -107,7 +108,7 @@ class _HierarchyParser:
             self.error("empty file: expected HIERARCHY", 1)
         tok, line = self.take("HIERARCHY")
         if tok.upper() != "HIERARCHY":
-            self.error(f"expected HIERARCHY, got {tok!r}", line)
+            self.error(f"expected HIERARCHY, got {short_repr(tok)}", line)
         if self.peek()[0] is None:
             self.error("no ROOT joint after HIERARCHY", line)
         while self.peek()[0] is not None:
@@ -115,7 +116,7 @@ class _HierarchyParser:
             if tok.upper() == "}":
                 self.error("'}' without a matching '{'", line)
             if tok.upper() != "ROOT":
-                self.error(f"expected ROOT, got {tok!r}", line)
+                self.error(f"expected ROOT, got {short_repr(tok)}", line)
             self.joint(parent=-1, line=line)
         if self.motion_line is None:
             self.error("no MOTION section: the file is truncated", len(self.lines))
@@ -132,11 +133,43 @@ class _HierarchyParser:
         return " ".join(parts)
 
     def joint(self, parent, line):
+        """A joint and everything below it, read with an explicit stack (no recursion: a
+        hierarchy of any depth is read, or refused with a message)."""
+        stack = [self.open_joint(parent, line)]
+        while stack:
+            index, name, opened = stack[-1]
+            tok, tline = self.take(f"'}}' closing joint {short_repr(name)} (opened at line {opened})")
+            key = tok.upper()
+            if key == "}":
+                if self.offsets[index] is None:
+                    self.error(f"joint {short_repr(name)} has no OFFSET", opened)
+                stack.pop()
+            elif key == "OFFSET":
+                self.offsets[index] = self.numbers(3, "OFFSET", tline)
+            elif key == "CHANNELS":
+                self.channels[index] = self.channel_list(name, tline)
+            elif key == "JOINT":
+                stack.append(self.open_joint(index, tline))
+            elif key == "END":
+                site, sline = self.take("Site")
+                if site.upper() != "SITE":
+                    self.error(f"expected 'End Site', got 'End {short_repr(site)}'", sline)
+                if self.end_sites[index] is not None:
+                    self.error(f"joint {short_repr(name)} has two End Site blocks", tline)
+                self.end_sites[index] = self.end_site(tline)
+            elif key == "{":
+                self.error("unexpected '{' (unbalanced braces)", tline)
+            else:
+                self.error(f"unexpected {short_repr(tok)} in joint {short_repr(name)}; expected OFFSET, CHANNELS, "
+                           f"JOINT, End Site or '}}'", tline)
+
+    def open_joint(self, parent, line):
+        """Read a joint's name and its '{'; returns (index, name, line)."""
         name = self.name_tokens(line)
         if not name:
             self.error("joint without a name", line)
         if name in self.first_line:
-            self.error(f"duplicate joint name {name!r} (first defined at line {self.first_line[name]})", line)
+            self.error(f"duplicate joint name {short_repr(name)} (first defined at line {self.first_line[name]})", line)
         self.first_line[name] = line
         index = len(self.names)
         self.names.append(name)
@@ -145,36 +178,12 @@ class _HierarchyParser:
         self.channels.append(())
         self.end_sites.append(None)
         self.expect_open(name)
-        while True:
-            tok, tline = self.take(f"'}}' closing joint {name!r} (opened at line {line})")
-            key = tok.upper()
-            if key == "}":
-                break
-            if key == "OFFSET":
-                self.offsets[index] = self.numbers(3, "OFFSET", tline)
-            elif key == "CHANNELS":
-                self.channels[index] = self.channel_list(name, tline)
-            elif key == "JOINT":
-                self.joint(parent=index, line=tline)
-            elif key == "END":
-                site, sline = self.take("Site")
-                if site.upper() != "SITE":
-                    self.error(f"expected 'End Site', got 'End {site}'", sline)
-                if self.end_sites[index] is not None:
-                    self.error(f"joint {name!r} has two End Site blocks", tline)
-                self.end_sites[index] = self.end_site(tline)
-            elif key == "{":
-                self.error("unexpected '{' (unbalanced braces)", tline)
-            else:
-                self.error(f"unexpected {tok!r} in joint {name!r}; expected OFFSET, CHANNELS, "
-                           f"JOINT, End Site or '}}'", tline)
-        if self.offsets[index] is None:
-            self.error(f"joint {name!r} has no OFFSET", line)
+        return index, name, line
 
     def expect_open(self, what):
-        tok, line = self.take(f"'{{' after {what!r}")
+        tok, line = self.take(f"'{{' after {short_repr(what)}")
         if tok != "{":
-            self.error(f"expected '{{' after {what!r}, got {tok!r}", line)
+            self.error(f"expected '{{' after {short_repr(what)}, got {short_repr(tok)}", line)
 
     def end_site(self, line):
         self.expect_open("End Site")
@@ -186,7 +195,7 @@ class _HierarchyParser:
             if tok.upper() == "OFFSET":
                 offset = self.numbers(3, "OFFSET", tline)
             else:
-                self.error(f"unexpected {tok!r} in End Site; expected OFFSET or '}}'", tline)
+                self.error(f"unexpected {short_repr(tok)} in End Site; expected OFFSET or '}}'", tline)
 
     def numbers(self, count, field, line):
         out = []
@@ -197,12 +206,12 @@ class _HierarchyParser:
             try:
                 value = float(tok)
             except ValueError:
-                self.error(f"{field} value {k + 1} is not a number: {tok!r}", line)
+                self.error(f"{field} value {k + 1} is not a number: {short_repr(tok)}", line)
             if not np.isfinite(value):
                 self.error(f"{field} value {k + 1} is {tok}; values must be finite", line)
             out.append(value)
         if self.peek()[1] == line and self.peek()[0] not in ("{", "}"):
-            self.error(f"{field} needs {count} numbers, got more: {self.peek()[0]!r}", line)
+            self.error(f"{field} needs {count} numbers, got more: {short_repr(self.peek()[0])}", line)
         return out
 
     def channel_list(self, joint, line):
@@ -210,7 +219,7 @@ class _HierarchyParser:
         try:
             count = int(tok)
         except ValueError:
-            self.error(f"CHANNELS must start with a count, got {tok!r}", line)
+            self.error(f"CHANNELS must start with a count, got {short_repr(tok)}", line)
         if count < 0 or count > 6:
             self.error(f"CHANNELS count must be 0 to 6, got {count}", line)
         chans = []
@@ -218,12 +227,12 @@ class _HierarchyParser:
             raw, _ = self.take("a channel name")
             canon = canonical_channel(raw)
             if canon is None:
-                self.error(f"unknown channel {raw!r} for joint {joint!r}; allowed: {', '.join(ALL_CHANNELS)}", line)
+                self.error(f"unknown channel {short_repr(raw)} for joint {short_repr(joint)}; allowed: {', '.join(ALL_CHANNELS)}", line)
             if canon in chans:
-                self.error(f"channel {canon} listed twice for joint {joint!r}", line)
+                self.error(f"channel {canon} listed twice for joint {short_repr(joint)}", line)
             chans.append(canon)
         if len(chans) != count:
-            self.error(f"CHANNELS says {count} channels for joint {joint!r}, lists {len(chans)}", line)
+            self.error(f"CHANNELS says {count} channels for joint {short_repr(joint)}, lists {len(chans)}", line)
         return tuple(chans)
 
 
@@ -245,7 +254,7 @@ def _parse_motion(lines, motion_line, skeleton, source):
     try:
         n_frames = int(frames_text)
     except ValueError:
-        raise MotionFormatError(f"Frames: must be a whole number, got {frames_text!r}", source, frames_line) from None
+        raise MotionFormatError(f"Frames: must be a whole number, got {short_repr(frames_text)}", source, frames_line) from None
     if n_frames <= 0:
         raise MotionFormatError(f"Frames: {n_frames}: a clip needs at least one frame", source, frames_line)
     time_text, time_line = header["time"]
@@ -254,7 +263,7 @@ def _parse_motion(lines, motion_line, skeleton, source):
     try:
         frame_time = float(time_text)
     except ValueError:
-        raise MotionFormatError(f"Frame Time: must be a number, got {time_text!r}", source, time_line) from None
+        raise MotionFormatError(f"Frame Time: must be a number, got {short_repr(time_text)}", source, time_line) from None
     if not np.isfinite(frame_time) or frame_time <= 0:
         raise MotionFormatError(f"Frame Time: must be a positive number of seconds, got {time_text}", source, time_line)
 

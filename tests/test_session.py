@@ -115,7 +115,7 @@ def test_withdraw_from_the_command_line(study, tmp_path):
     base = [sys.executable, "-m", "studies", "participant"]
     listing = run(base + ["list", "--data", str(data)], tmp_path)
     assert "P001\tactive\t1" in listing.stdout and "Ada" not in listing.stdout
-    out = run(base + ["withdraw", "P001", "--data", str(data)], tmp_path)
+    out = run(base + ["withdraw", "P001", "--data", str(data), "--yes"], tmp_path)
     assert out.returncode == 0 and "deleted 2 data files, 1 consent records, identity entry deleted" in out.stdout
     again = run(session_cmd(study, data, write_plan(tmp_path), "--participant", "P001"), tmp_path)
     assert again.returncode == 2 and "participant P001 withdrew on" in again.stderr
