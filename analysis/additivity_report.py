@@ -1,178 +1,309 @@
-"""Figures 5.5-5.9, Table 5.2, CSV tables and one HTML report for the additivity study."""
+"""The additivity study's analysis as one result object, and its report.
+
+:func:`analyse` runs every analysis on :class:`~analysis.additivity.AdditivityData` and
+returns an :class:`AdditivityAnalysis` (tables as tidy DataFrames, ``summary()``);
+:func:`write_report` writes its CSV tables (with JSON sidecars), Figs. 5.5-5.9, Table
+5.2 and ``report.html``; :func:`analyze` does both for a BIDS data folder or a tidy CSV.
+A pilot with few participants gives a report that says what cannot be estimated; with
+no participant left there is nothing to analyse and :class:`ParameterError` says why.
+"""
 from __future__ import annotations
 
-import html
+from dataclasses import dataclass, field
 from pathlib import Path
+from typing import NamedTuple
 
-import numpy as np
 import pandas as pd
 
+from motion_core.errors import ParameterError
+
 from . import additivity as A
-from .sessions import load_sessions, withdrawn_ids
+from . import additivity_figures as F
+from . import additivity_stats as S
+from .htmlreport import HtmlReport
+from .sample import MIN_PARTICIPANTS, Sample
+from .sessions import is_synthetic, load_sessions, read_participants, withdrawn_ids
+from .tables import Table, choice_columns, write_table
 
 
-def _save(fig, folder, name):
-    for ext in ("png", "svg"):
-        fig.savefig(folder / f"{name}.{ext}", dpi=120)
-    import matplotlib.pyplot as plt
+@dataclass(frozen=True)
+class AdditivityAnalysis:
+    """Everything the additivity analysis found.
 
-    plt.close(fig)
-    return f"{name}.png"
+    Attributes
+    ----------
+    sample : Sample
+        Participants with data, excluded (and why), withdrawn, age and gender.
+    validation : DataFrame
+        Table 5.2 (:func:`analysis.additivity.validation_table`).
+    condition_means : DataFrame
+        Fig. 5.5 (:func:`analysis.additivity.condition_means`).
+    thesis_anova : DataFrame
+        :func:`analysis.additivity_stats.thesis_anovas`.
+    repeated_measures : DataFrame
+        :func:`analysis.additivity_stats.repeated_measures`.
+    assumptions : DataFrame
+        :func:`analysis.additivity_stats.assumption_checks`.
+    fit, fit_capped : AdditivityFit
+        The additivity model without and with the cap at 1.
+    normalized : DataFrame
+        The included participants' ratings with ``normalized`` (Eq. 5.1).
+    synthetic : bool
+        The data are simulated.
+    notes : tuple of str
+        Warnings for the reader: a small sample, what cannot be estimated, models that
+        did not converge.
+    """
+
+    sample: Sample
+    validation: pd.DataFrame
+    condition_means: pd.DataFrame
+    thesis_anova: pd.DataFrame
+    repeated_measures: pd.DataFrame
+    assumptions: pd.DataFrame
+    fit: A.AdditivityFit
+    fit_capped: A.AdditivityFit
+    normalized: pd.DataFrame
+    synthetic: bool = False
+    notes: tuple = field(default=())
+
+    @property
+    def additivity_summary(self) -> pd.DataFrame:
+        """The per-class rows of both fits (``capped`` False, then True)."""
+        return pd.concat([self.fit.classes, self.fit_capped.classes], ignore_index=True)
+
+    def summary(self) -> str:
+        """The main results as text."""
+        lines = [f"Additivity analysis{' (SIMULATED data)' if self.synthetic else ''}: "
+                 f"{self.sample.n_included} of {len(self.sample.participants)} participants included"]
+        for r in self.thesis_anova.itertuples():
+            lines.append(f"  {r.test}, {r[2]}: F({r.df1}, {r.df2}) = {r.F:.2f}, p = {r.p:.3g}, "
+                         f"{r.effect_size_measure} {r.effect_size:.3f}")
+        lines += [self.fit.summary(), self.fit_capped.summary()]
+        lines += [f"  note: {n}" for n in self.notes]
+        return "\n".join(lines)
 
 
-def _order(conditions):
-    """Neutral, then by number of regions, each group in Table 5.1's H, T, A, L order."""
-    def key(c):
-        if c in A.SPECIAL:
-            return (0 if c == "neutral" else 99, ())
-        return (len(c), tuple("HTAL".find(ch) for ch in c))
-    return sorted(conditions, key=key)
+def analyse(data: A.AdditivityData, *, demographics: pd.DataFrame | None = None, withdrawn: int = 0,
+            synthetic: bool = False) -> AdditivityAnalysis:
+    """Run every analysis of the additivity study.
+
+    Parameters
+    ----------
+    data : AdditivityData
+        Validation answers and ratings (:func:`analysis.additivity.from_sessions`).
+    demographics : DataFrame, optional
+        ``participant_id``, ``age``, ``gender`` (:func:`analysis.sessions.read_participants`).
+    withdrawn : int
+        Participants who withdrew (for the sample's description).
+    synthetic : bool
+        The data are simulated (labels every table, figure and the report).
+
+    Returns
+    -------
+    AdditivityAnalysis
+
+    Raises
+    ------
+    ParameterError
+        When no participant is left to analyse, or no included participant's ratings
+        vary within a class (Eq. 5.1 is then undefined).
+    """
+    sample = Sample(tuple(sorted(data.ratings["participant_id"].astype(str).unique())),
+                    A.validation_failures(data.validation), withdrawn,
+                    demographics if demographics is not None else Sample(()).demographics)
+    if sample.n_included == 0:
+        raise ParameterError(f"no participant left to analyse: {len(sample.participants)} with ratings, "
+                             f"{len(sample.excluded)} excluded by validation; nothing can be estimated")
+    norm = A.normalise(data.ratings[data.ratings["participant_id"].isin(sample.included)])
+    if norm["normalized"].notna().sum() == 0:
+        raise ParameterError("no included participant's ratings vary within a class: the normalization "
+                             "(Etemad 2014, Eq. 5.1) is undefined, nothing can be estimated")
+    fit, capped = A.additivity(norm), A.additivity(norm, cap=True)
+    thesis, rm = S.thesis_anovas(norm), S.repeated_measures(norm)
+    return AdditivityAnalysis(sample, A.validation_table(data.validation), A.condition_means(norm), thesis, rm,
+                              S.assumption_checks(norm, [fit, capped]), fit, capped, norm, synthetic,
+                              _notes(sample, norm, thesis, rm, fit))
 
 
-def figures(norm, means, table, table_capped, summary, val_table, folder):
-    import matplotlib
+def _notes(sample: Sample, norm, thesis, rm, fit) -> tuple:
+    notes = []
+    if sample.is_pilot:
+        notes.append(f"Only {sample.n_included} participant(s) included (fewer than {MIN_PARTICIPANTS}): a pilot. "
+                     f"Estimates are imprecise and the tests have little power; do not report them as findings.")
+    flat = norm[norm["normalized"].isna()][["participant_id", "class"]].drop_duplicates()
+    for r in flat.itertuples():
+        notes.append(f"{r.participant_id} gave one rating to every {r[2]} stimulus: normalization undefined, "
+                     f"left out for {r[2]}.")
+    for table in (thesis, rm):
+        for r in table[table["note"].fillna("") != ""].itertuples():
+            notes.append(f"{r.test}, {r[2]}: {r.note}.")
+    if fit.classes.empty:
+        notes.append("No multi-region condition has all its single regions rated: the additivity model cannot "
+                     "be estimated.")
+    return tuple(notes)
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    import seaborn as sns
 
-    sns.set_theme(style="whitegrid", context="paper")
-    out = {}
-    classes = sorted(means["class"].unique())
-    limb = means[~means["condition"].isin(A.SPECIAL)]
-    order = _order(limb["condition"].unique())
-    # 5.5: mean normalized rating per condition with SE
-    fig, ax = plt.subplots(figsize=(10, 3.8), constrained_layout=True)
-    width = 0.8 / len(classes)
-    for k, cls in enumerate(classes):
-        m = limb[limb["class"] == cls].set_index("condition").reindex(order)
-        ax.bar(np.arange(len(order)) + (k - (len(classes) - 1) / 2) * width, m["mean"], width, yerr=m["se"],
-               capsize=2, label=cls)
-    ax.set_xticks(range(len(order)), order)
-    ax.set(ylabel="normalized rating (mean ± SE)", xlabel="regions with affective motion", ylim=(0, 1.1),
-           title="Fig. 5.5: perceived affect per limb combination")
-    ax.legend()
-    out["fig5_5"] = _save(fig, folder, "fig5_5_conditions")
-    # 5.6: by number of limbs
-    by_n = A.limb_conditions(norm).groupby(["class", "participant_id", "n_limbs"], as_index=False)["normalized"].mean()
-    fig, ax = plt.subplots(figsize=(4.5, 3.5), constrained_layout=True)
-    for cls, d in by_n.groupby("class"):
-        g = d.groupby("n_limbs")["normalized"]
-        ax.errorbar(g.mean().index, g.mean(), yerr=g.std() / np.sqrt(g.count()), marker="o", capsize=3, label=cls)
-    ax.set(xlabel="number of affective regions", ylabel="normalized rating", xticks=[1, 2, 3], ylim=(0, 1),
-           title="Fig. 5.6")
-    ax.legend()
-    out["fig5_6"] = _save(fig, folder, "fig5_6_number_of_limbs")
-    if table.empty:
-        return out
-    # 5.7: perceived vs calculated per multi-limb condition
-    fig, axes = plt.subplots(1, len(classes), figsize=(5 * len(classes), 3.5), constrained_layout=True, squeeze=False)
-    for ax, cls in zip(axes[0], classes):
-        t = table[table["class"] == cls].set_index("condition")
-        t = t.reindex(_order(t.index))
-        x = np.arange(len(t))
-        ax.errorbar(x, t["perceived"], yerr=t["perceived_se"], marker="o", capsize=2, label="perceived")
-        ax.errorbar(x, t["predicted"], yerr=t["predicted_se"], marker="s", capsize=2, label="calculated (sum)")
-        tc = table_capped[table_capped["class"] == cls].set_index("condition").reindex(t.index)
-        ax.plot(x, tc["predicted"], "k:", label="calculated, capped at 1")
-        ax.set_xticks(x, t.index)
-        ax.set(title=f"Fig. 5.7: {cls}", ylabel="normalized rating")
-        ax.legend(fontsize=7)
-    out["fig5_7"] = _save(fig, folder, "fig5_7_perceived_vs_calculated")
-    # 5.8: scatter with regression lines
-    fig, ax = plt.subplots(figsize=(4.8, 4.2), constrained_layout=True)
-    for cls, t in table.groupby("class"):
-        s = summary[(summary["class"] == cls) & (~summary["capped"])].iloc[0]
-        ax.scatter(t["predicted"], t["perceived"], label=f"{cls}: {s['slope']:.2f}x {s['intercept']:+.2f}, "
-                                                         f"rho {s['rho']:.2f}")
-        xs = np.linspace(t["predicted"].min(), t["predicted"].max(), 10)
-        ax.plot(xs, s["slope"] * xs + s["intercept"])
-    lim = [0, max(1.0, float(table["predicted"].max()) + 0.05)]
-    ax.plot(lim, lim, color="0.7", lw=0.8, ls="--")
-    ax.set(xlabel="calculated (sum of single limbs)", ylabel="perceived", title="Fig. 5.8")
-    ax.legend(fontsize=7)
-    out["fig5_8"] = _save(fig, folder, "fig5_8_regression")
-    # 5.9: differences and the average offset
-    fig, ax = plt.subplots(figsize=(8, 3.5), constrained_layout=True)
-    for cls, t in table.groupby("class"):
-        t = t.set_index("condition")
-        t = t.reindex(_order(t.index))
-        line = ax.plot(t.index, t["difference"], marker="o", label=cls)[0]
-        C = summary[(summary["class"] == cls) & (~summary["capped"])].iloc[0]["C"]
-        ax.axhline(C, color=line.get_color(), ls="--", lw=1)
-    ax.axhline(0, color="0.5", lw=0.8)
-    ax.set(ylabel="calculated − perceived", title="Fig. 5.9: differences and average offset C (dashed)")
-    ax.legend()
-    out["fig5_9"] = _save(fig, folder, "fig5_9_offsets")
-    if not val_table.empty:
-        fig, ax = plt.subplots(figsize=(4.2, 3.2), constrained_layout=True)
-        sns.heatmap(val_table, annot=True, fmt=".1f", cmap="Blues", vmin=0, vmax=100, cbar=False, ax=ax)
-        ax.set(title="Table 5.2: validation (% of participants)", xlabel="perceived", ylabel="sequence")
-        out["table5_2"] = _save(fig, folder, "table5_2_validation")
+class Loaded(NamedTuple):
+    """What :func:`load` read: the answers, ``participants.tsv`` (None for a CSV), the
+    number withdrawn and whether the dataset says it is simulated."""
+
+    data: A.AdditivityData
+    demographics: pd.DataFrame | None
+    withdrawn: int
+    synthetic: bool
+
+
+def load(source, *, csv: bool = False) -> Loaded:
+    """Read a BIDS data folder, or a tidy ratings CSV with ``csv=True`` (no
+    demographics; not known to be simulated)."""
+    if csv:
+        return Loaded(A.from_csv(source), None, 0, False)
+    trials = load_sessions(source)  # refuses withdrawn participants' data
+    if trials.empty:
+        raise ParameterError(f"no session files (sub-*/ses-*/beh/*_beh.tsv) in {source}")
+    return Loaded(A.from_sessions(trials), read_participants(source), len(withdrawn_ids(source)),
+                  is_synthetic(source))
+
+
+def analyze(source, out, *, csv: bool = False) -> AdditivityAnalysis:
+    """Analyse a BIDS data folder (or a tidy CSV with ``csv=True``) and write figures,
+    CSV tables and ``report.html`` into ``out``."""
+    loaded = load(source, csv=csv)
+    result = analyse(loaded.data, demographics=loaded.demographics, withdrawn=loaded.withdrawn,
+                     synthetic=loaded.synthetic)
+    write_report(result, out)
+    return result
+
+
+# -- the report ----------------------------------------------------------------------------
+RM_SHOWN = ("class", "F", "df1", "df2", "correction", "epsilon", "p", "p_uncorrected", "effect_size",
+            "effect_size_measure", "note")
+MIXED_SHOWN = ("class", "chi2", "df1", "p", "effect_size", "effect_size_measure", "icc", "converged", "note")
+FIT_SHOWN = ("class", "capped", "n_conditions", "rho", "rho_ci_low", "rho_ci_high", "rho_p", "r_squared", "slope",
+             "slope_ci_low", "slope_ci_high", "intercept", "intercept_ci_low", "intercept_ci_high")
+OFFSET_SHOWN = ("class", "capped", "C", "C_ci_low", "C_ci_high", "C_se", "C_participants", "C_participants_ci_low",
+                "C_participants_ci_high", "C_participants_se", "d_z", "n_participants")
+
+
+def tables(result: AdditivityAnalysis) -> dict:
+    """The tables written as CSV files, by file name."""
+    val = result.validation
+    return {t.name: t for t in (
+        Table("validation_table", "Validation (cf. Table 5.2): percent of answers naming each class", val,
+              choice_columns([c for c in val.columns if c != "sequence"], "percent of answers naming the walk",
+                             percent=True)),
+        Table("condition_means", "Normalized ratings per class and condition (Fig. 5.5)", result.condition_means),
+        Table("anova_thesis_layout", "ANOVA in the thesis's layout (ratings treated as independent)",
+              result.thesis_anova),
+        Table("anova_repeated_measures", "Analyses that respect the repeated design", result.repeated_measures),
+        Table("additivity_summary", "Additivity: correlation, regression and offset C per class",
+              result.additivity_summary),
+        Table("additivity_conditions", "Calculated and perceived ratings per condition (uncapped)",
+              result.fit.conditions),
+        Table("additivity_conditions_capped", "Calculated (capped at 1) and perceived ratings per condition",
+              result.fit_capped.conditions),
+        Table("assumption_checks", "Assumption checks", result.assumptions))}
+
+
+def report_tables(result: AdditivityAnalysis, named: dict) -> list:
+    """``(section heading, tables)`` as the report shows them: the wide tables split
+    into readable parts."""
+    rm = result.repeated_measures
+    is_rm = rm["test"].str.startswith("repeated")
+    summary = named["additivity_summary"]
+    return [
+        ("Validation", [named["validation_table"]]),
+        ("Significance tests", [
+            named["anova_thesis_layout"],
+            Table("rm", "Repeated-measures ANOVA over the limb conditions", rm[is_rm], shown=RM_SHOWN),
+            Table("mixed", "Mixed model with a random intercept per participant (likelihood-ratio test of "
+                           "condition)", rm[~is_rm], shown=MIXED_SHOWN,
+                  notes=("A model that did not converge is marked and its test is not reported.",))]),
+        ("Additivity", [
+            Table("fit", "Calculated against perceived ratings: correlation and regression", summary.data,
+                  shown=FIT_SHOWN),
+            Table("offset", "The additivity offset C (calculated − perceived)", summary.data, shown=OFFSET_SHOWN,
+                  notes=("C over conditions is the thesis's estimate; C (participants) averages each "
+                         "participant's own offset, the inference that respects the repeated design.",)),
+            Table("conditions", "Calculated and perceived ratings per multi-region condition",
+                  _conditions_side_by_side(result))]),
+        ("Assumption checks", [named["assumption_checks"]]),
+    ]
+
+
+def _conditions_side_by_side(result: AdditivityAnalysis) -> pd.DataFrame:
+    capped = result.fit_capped.conditions[["class", "condition", "predicted", "difference"]].rename(
+        columns={"predicted": "predicted_capped", "difference": "difference_capped"})
+    return result.fit.conditions.drop(columns="capped").merge(capped, on=["class", "condition"], how="left")
+
+
+def figures(result: AdditivityAnalysis, folder) -> list:
+    """Write every figure; ``(file name, caption)`` in report order."""
+    syn = {"synthetic": result.synthetic}
+    out = [(F.figure_5_5(result.condition_means, folder, **syn),
+            "Mean normalized rating (± SE) for each combination of regions with affective motion."),
+           (F.figure_5_6(result.normalized, folder, **syn),
+            "Mean normalized rating (± SE over participants) by number of affective regions.")]
+    if not result.fit.conditions.empty:
+        out += [(F.figure_5_7(result.fit, result.fit_capped, folder, **syn),
+                 "Perceived and calculated (sum of single-region means) ratings of the multi-region stimuli."),
+                (F.figure_5_8(result.fit, result.fit_capped, folder, **syn),
+                 "Perceived against calculated ratings with least-squares lines; hollow markers and dashed "
+                 "lines: calculated ratings capped at 1."),
+                (F.figure_5_9(result.fit, result.fit_capped, folder, **syn),
+                 "Calculated minus perceived rating per condition; dashed lines: the average offset C.")]
+    if not result.validation.empty:
+        out.append((F.validation_figure(result.validation, folder, **syn),
+                    "Validation answers: percent naming each class for each average walk shown."))
     return out
 
 
-def analyze(source, out, *, csv: bool = False) -> dict:
-    """Run the whole analysis on a BIDS data folder (or a tidy CSV with ``csv=True``)
-    and write figures, CSV tables and ``report.html`` into ``out``."""
+def write_report(result: AdditivityAnalysis, out) -> Path:
+    """Write the tables (CSV + JSON sidecar), figures and ``report.html`` into ``out``;
+    returns the report's path."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    if csv:
-        val, rat = A.from_csv(source)
-        gone = set()
-    else:
-        trials = load_sessions(source)  # refuses withdrawn participants' data
-        if trials.empty:
-            from motion_core.errors import ParameterError
-
-            raise ParameterError(f"no session files (sub-*/ses-*/beh/*_beh.tsv) in {source}")
-        val, rat = A.from_sessions(trials)
-        gone = withdrawn_ids(source)
-    val_table = A.validation_table(val)
-    excluded = A.failed_validation(val) if not val.empty else []
-    included = rat[~rat["participant_id"].isin(excluded)]
-    norm = A.normalise(included)
-    means = A.condition_means(norm)
-    thesis = A.thesis_anovas(norm)
-    rm = A.repeated_measures(norm)
-    table, summary = A.additivity(norm)
-    table_c, summary_c = A.additivity(norm, cap=True)
-    summaries = pd.concat([summary, summary_c], ignore_index=True)
-    for name, df in (("validation_table", val_table), ("condition_means", means), ("anova_thesis_layout", thesis),
-                     ("anova_repeated_measures", rm), ("additivity_conditions", table),
-                     ("additivity_conditions_capped", table_c), ("additivity_summary", summaries)):
-        df.to_csv(out / f"{name}.csv", index=name == "validation_table")
-    figs = figures(norm, means, table, table_c, summaries, val_table, out)
-    n_in = int(norm["participant_id"].nunique())
-    facts = {"participants": int(rat["participant_id"].nunique()), "excluded_validation": excluded,
-             "included": n_in, "withdrawn": sorted(gone), "figures": figs}
-    _html(out / "report.html", facts, val_table, thesis, rm, summaries, table, figs)
-    return {**facts, "thesis_anova": thesis, "summary": summaries}
+    named = tables(result)
+    for table in named.values():
+        write_table(table, out, synthetic=result.synthetic)
+    report = HtmlReport("Additivity of perceived affect from limb motion", synthetic=result.synthetic)
+    for note in result.notes:
+        report.warning(note)
+    report.heading("Sample")
+    report.paragraph(result.sample.describe())
+    report.paragraph("Participants analysed: " + ", ".join(result.sample.included) + ".")
+    report.methods(methods_paragraph(result))
+    for heading, shown in report_tables(result, named):
+        report.heading(heading)
+        for table in shown:
+            report.table(table)
+    report.heading("Figures")
+    for filename, caption in figures(result, out):
+        report.figure(filename, caption)
+    report.software()
+    return report.write(out / "report.html")
 
 
-def _html(path, facts, val_table, thesis, rm, summaries, table, figs):
-    fmt = lambda df: df.to_html(float_format=lambda v: f"{v:.4g}", border=0, classes="t")
-    methods = (
-        f"Ratings of {facts['participants']} participants were read from the session files; "
-        f"{len(facts['excluded_validation'])} who named an average walk as another class in the validation block "
-        f"were excluded (Etemad 2014, 5.3), leaving {facts['included']}. Withdrawn participants are never read. "
-        "Each participant's ratings were normalized within each class to (R − R_min)/(R_max − R_min) (Eq. 5.1). "
-        "The thesis's one-way ANOVAs over the limb conditions and over the number of limbs, and the two-way "
-        "class × condition ANOVA, treat ratings as independent (statsmodels OLS); the repeated-measures ANOVA "
-        "(pingouin, Greenhouse-Geisser corrected) and a linear mixed model with a participant random intercept "
-        "(statsmodels, likelihood-ratio test) respect the repeated design. The calculated rating of a multi-limb "
-        "stimulus is the sum of the mean single-limb ratings (SE: Pythagorean sum), optionally capped at 1; ρ is "
-        "Pearson's correlation of calculated and perceived, the regression is perceived on calculated, and the "
-        "offset C is the mean of calculated − perceived (SE over conditions; CI over participants' own offsets). "
-        "The model is R(Σ limbs) = min(Σ R(limb), 1) − C (Eq. 5.2).")
-    imgs = "".join(f'<figure><img src="{html.escape(f)}" style="max-width:100%"></figure>' for f in figs.values())
-    doc = (f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>Additivity analysis</title><style>"
-           "body{font-family:sans-serif;max-width:70em;margin:2em auto}table.t{border-collapse:collapse;font-size:.85em}"
-           "table.t td,table.t th{padding:2px 8px;border-bottom:1px solid #ddd}</style></head><body>"
-           f"<h1>Additivity of perceived affect from limb motion</h1><h2>Methods</h2><p>{html.escape(methods)}</p>"
-           f"<h2>Validation (Table 5.2)</h2>{fmt(val_table)}"
-           f"<p>Excluded: {', '.join(facts['excluded_validation']) or 'none'}.</p>"
-           f"<h2>ANOVA, the thesis's layout</h2>{fmt(thesis)}<h2>Repeated-measures analyses</h2>{fmt(rm)}"
-           f"<h2>Additivity</h2>{fmt(summaries)}<h3>Per condition</h3>{fmt(table)}<h2>Figures</h2>{imgs}"
-           "</body></html>\n")
-    Path(path).write_text(doc, encoding="utf-8")
+def methods_paragraph(result: AdditivityAnalysis) -> str:
+    """The methods in words, with this analysis's numbers, to paste into a paper."""
+    s = result.sample
+    return (
+        f"{'Simulated ratings' if result.synthetic else 'Ratings'} of {len(s.participants)} participants were "
+        f"analysed; {len(s.excluded)} participant(s) who named an average walk as another class in the validation block were "
+        f"excluded (Etemad 2014, section 5.3), leaving {s.n_included} ({s.age_gender()}). Each participant's "
+        "ratings were normalized within each class to (R − R_min)/(R_max − R_min) (Etemad 2014, Eq. 5.1). "
+        "As in the thesis, one-way ANOVAs over the limb conditions and over the number of affective regions, "
+        "and a two-way class × condition ANOVA, treated ratings as independent (eta squared and partial eta "
+        "squared as effect sizes). Because every participant rated every condition, we also report a "
+        "repeated-measures ANOVA (partial eta squared; Mauchly's test of sphericity, with the "
+        "Greenhouse-Geisser correction where sphericity was rejected or could not be tested) and a linear mixed "
+        "model with a random intercept per participant (likelihood-ratio test of condition, marginal R²; models "
+        "that did not converge were not used). The calculated rating of a multi-region stimulus was the sum of "
+        "its regions' mean single-region ratings (SE: Pythagorean sum), also capped at 1. We report Pearson's "
+        "correlation of calculated and perceived ratings (95% CI by Fisher's z), the least-squares regression "
+        "of perceived on calculated ratings (slope and intercept with t-based 95% CIs), and the offset C, the "
+        "mean of calculated − perceived over conditions (t-based 95% CI), with the mean of each participant's "
+        "own offset as the estimate that respects the repeated design (95% CI, Cohen's d_z); the model is "
+        "R = min(Σ R(region), 1) − C (Etemad 2014, Eq. 5.2). Residual normality was checked with "
+        "Shapiro-Wilk tests. Analyses used affectlab with statsmodels, pingouin and SciPy (versions below).")

@@ -14,6 +14,7 @@ import pandas as pd
 
 from consent.registry import WithdrawnError
 from consent.storage import complete_lines
+from motion_core.errors import DataFileError
 
 
 def withdrawn_ids(data_dir) -> set:
@@ -43,3 +44,48 @@ def load_sessions(data_dir, *, task: str | None = None) -> pd.DataFrame:
     if not frames:
         return pd.DataFrame()
     return pd.concat(frames, ignore_index=True)
+
+
+def read_participants(data_dir) -> pd.DataFrame:
+    """``participants.tsv`` of a data folder as ``participant_id`` (without a ``sub-``
+    prefix), ``age`` (years, float; NaN where not given) and ``gender`` (text); an empty
+    table when the file is missing."""
+    path = Path(data_dir) / "participants.tsv"
+    if not path.exists():
+        return pd.DataFrame({"participant_id": [], "age": [], "gender": []})
+    try:
+        df = pd.read_csv(path, sep="\t", dtype=str, keep_default_na=False)
+    except (pd.errors.ParserError, UnicodeDecodeError) as exc:
+        raise DataFileError(f"cannot read participants table: {exc}", path) from None
+    if "participant_id" not in df.columns:
+        raise DataFileError("missing column participant_id", path)
+    out = pd.DataFrame({"participant_id": df["participant_id"].str.removeprefix("sub-")})
+    out["age"] = pd.to_numeric(df.get("age", pd.Series([""] * len(df))).replace("n/a", ""), errors="coerce")
+    out["gender"] = df.get("gender", pd.Series(["n/a"] * len(df))).replace("", "n/a")
+    return out
+
+
+def is_synthetic(data_dir) -> bool:
+    """True when the dataset says it is simulated: its ``dataset_description.json``
+    names it SYNTHETIC, or a session sidecar has ``"synthetic": true`` (in its
+    ``SessionInfo`` or at the top)."""
+    data_dir = Path(data_dir)
+    desc = data_dir / "dataset_description.json"
+    if desc.exists() and "SYNTHETIC" in str(_json(desc).get("Name", "")).upper():
+        return True
+    for sidecar in data_dir.glob("sub-*/ses-*/beh/*_beh.json"):
+        data = _json(sidecar)
+        info = data.get("SessionInfo") if isinstance(data.get("SessionInfo"), dict) else {}
+        if data.get("synthetic") is True or info.get("synthetic") is True:
+            return True
+    return False
+
+
+def _json(path) -> dict:
+    import json
+
+    try:
+        data = json.loads(Path(path).read_text(encoding="utf-8"))
+    except (ValueError, UnicodeDecodeError) as exc:
+        raise DataFileError(f"not valid JSON: {exc}", path) from None
+    return data if isinstance(data, dict) else {}

@@ -14,6 +14,7 @@ __all__ = [
     "SkeletonError",
     "SegmentationError",
     "ParameterError",
+    "DataFileError",
 ]
 
 
@@ -21,7 +22,17 @@ class AffectlabError(Exception):
     """Base class of every error affectlab raises on purpose."""
 
 
-class MotionFormatError(AffectlabError, ValueError):
+class _FileError(AffectlabError, ValueError):
+    """An error in a file: the message starts with the file's name and the line."""
+
+    def __init__(self, reason: str, path: str | Path | None = None, line: int | None = None):
+        self.reason = reason
+        self.path = None if path is None else Path(path)
+        self.line = line
+        super().__init__(_located(reason, self.path, line))
+
+
+class MotionFormatError(_FileError):
     """A motion file (BVH, ASF/AMC, C3D, YAML map) cannot be read as written.
 
     Parameters
@@ -39,17 +50,16 @@ class MotionFormatError(AffectlabError, ValueError):
     'walk.bvh line 57: expected 132 channel values, got 131'
     """
 
-    def __init__(self, reason: str, path: str | Path | None = None, line: int | None = None):
-        self.reason = reason
-        self.path = None if path is None else Path(path)
-        self.line = line
-        where = []
-        if self.path is not None:
-            where.append(self.path.name or str(self.path))
-        if line is not None:
-            where.append(f"line {line}")
-        prefix = " ".join(where)
-        super().__init__(f"{prefix}: {reason}" if prefix else reason)
+
+def _located(reason: str, path: Path | None, line: int | None) -> str:
+    """``"<file name> line <n>: <reason>"``, leaving out what is not known."""
+    where = []
+    if path is not None:
+        where.append(path.name or str(path))
+    if line is not None:
+        where.append(f"line {line}")
+    prefix = " ".join(where)
+    return f"{prefix}: {reason}" if prefix else reason
 
 
 class SkeletonError(AffectlabError, ValueError):
@@ -62,3 +72,16 @@ class SegmentationError(AffectlabError, ValueError):
 
 class ParameterError(AffectlabError, ValueError):
     """A function or command was given a value outside what it accepts."""
+
+
+class DataFileError(_FileError):
+    """A data file (a ratings CSV, a session or participants TSV) cannot be read as written.
+
+    Takes the same arguments as :class:`MotionFormatError`; the message names the file
+    and the line.
+
+    Examples
+    --------
+    >>> str(DataFileError("rating must be a number; got 'lots'", "ratings.csv", 3))
+    "ratings.csv line 3: rating must be a number; got 'lots'"
+    """

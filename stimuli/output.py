@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 
 from motion_core._checks import check_int, check_positive
+from motion_core._plotting import agg_backend
 from motion_core.errors import ParameterError
 
 
@@ -85,14 +86,12 @@ def write_pngs(frames: np.ndarray, folder, prefix: str = "frame") -> list[Path]:
     return paths
 
 
+@agg_backend()
 def contact_sheet(rows, path, *, n_frames: int = 6, titles=None) -> Path:
     """Key frames side by side, one row per stimulus (like Fig. 5.4).
 
     ``rows`` is a list of frame arrays (n_frames, h, w, 3).
     """
-    import matplotlib
-
-    matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     n_frames = check_int("n_frames", n_frames, minimum=1)
@@ -114,13 +113,11 @@ def contact_sheet(rows, path, *, n_frames: int = 6, titles=None) -> Path:
     return Path(path)
 
 
+@agg_backend()
 def trajectory_plot(points: np.ndarray, names, path, *, markers=("left_ankle", "right_wrist", "head"),
                     title: str = "") -> Path:
     """Screen trajectories of chosen markers over one cycle, closed back to the start
     (a well-segmented cycle draws smooth closed loops, Fig. 5.3)."""
-    import matplotlib
-
-    matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(4.5, 6))

@@ -17,6 +17,8 @@ from pathlib import Path
 
 import numpy as np
 
+from motion_core._plotting import agg_backend
+
 
 def run_demo(output, *, actors: int = 3, trials: int = 2, cycles: int = 6, progress: bool = True) -> dict:
     """Run the demo into ``output``; return a summary dict (also written as summary.json)."""
@@ -210,10 +212,8 @@ def _align_styles(cycle_clips, folder, progress):
     return out
 
 
+@agg_backend()
 def _plot_alignment(path, per_style):
-    import matplotlib
-
-    matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     styles = [s for s, v in per_style.items() if "correlation_cotw" in v]
@@ -257,10 +257,8 @@ def _write_markdown(path, summary):
     path.write_text("\n".join(lines) + "\n", encoding="utf-8")
 
 
+@agg_backend()
 def _plot(path, rows, example):
-    import matplotlib
-
-    matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     from motion_core.cycles import gait_signal

@@ -12,11 +12,13 @@ import pytest
 from scipy import stats
 
 from analysis import additivity as A
+from analysis import additivity_stats as S
 from analysis.additivity_report import analyze
 from analysis.sessions import load_sessions
 from studies.additivity.build import build_study, same_turn, substitute
 from studies.additivity.config import AdditivityConfigError, load_additivity, table_5_1, validate_additivity
 from studies.additivity.simulate import ObserverModel, autopilot_plan, simulate_sessions
+from motion_core.errors import DataFileError, ParameterError
 from studies.config import load_study
 
 from .conftest import ROOT, requires_bandai
@@ -95,9 +97,9 @@ def test_simulated_analysis_matches_a_direct_computation(built, tmp_path):
     out, _ = built
     model = ObserverModel(p_fail_validation=0.0)
     simulate_sessions(out / "study.yaml", 22, tmp_path / "data", model=model, seed=4)
-    facts = analyze(tmp_path / "data", tmp_path / "report")
-    assert facts["included"] == 22 and (tmp_path / "report" / "report.html").exists()
-    thesis = facts["thesis_anova"]
+    result = analyze(tmp_path / "data", tmp_path / "report")
+    assert result.sample.n_included == 22 and (tmp_path / "report" / "report.html").exists()
+    thesis = result.thesis_anova
     one_way = thesis[thesis["test"] == "one-way over limb conditions"]
     assert set(zip(one_way["df1"], one_way["df2"])) == {(13, 294)}  # as in the thesis
     # independent computation from the raw files
@@ -113,7 +115,7 @@ def test_simulated_analysis_matches_a_direct_computation(built, tmp_path):
     means = happy.groupby("condition")["norm"].mean()
     multi = [c for c in means.index if len(c) > 1]
     C_direct = np.mean([sum(means[ch] for ch in c) - means[c] for c in multi])
-    summary = facts["summary"]
+    summary = result.additivity_summary
     s = summary[(summary["class"] == "happy") & (~summary["capped"])].iloc[0]
     assert s["C"] == pytest.approx(C_direct)
     pred = [sum(means[ch] for ch in c) for c in multi]
@@ -131,7 +133,7 @@ def test_repeated_measures_agree_with_statsmodels(built, tmp_path):
     simulate_sessions(out / "study.yaml", 12, tmp_path / "data", model=ObserverModel(p_fail_validation=0.0), seed=9)
     val, rat = A.from_sessions(load_sessions(tmp_path / "data"))
     norm = A.normalise(rat)
-    rm = A.repeated_measures(norm)
+    rm = S.repeated_measures(norm)
     limbs = A.limb_conditions(norm)
     d = limbs[limbs["class"] == "sad"]
     ref = AnovaRM(d, "normalized", "participant_id", within=["condition"]).fit().anova_table
@@ -148,8 +150,8 @@ def test_tidy_csv_gives_the_same_answer(built, tmp_path):
                          "regions": rat["regions"].replace("none", "neutral"), "rating": rat["response"]})
     tidy["regions"] = np.where(rat["condition"].isin(["neutral", "full"]), rat["condition"], tidy["regions"])
     tidy.to_csv(tmp_path / "ratings.csv", index=False)
-    a = analyze(tmp_path / "data", tmp_path / "r1")["summary"]
-    b = analyze(tmp_path / "ratings.csv", tmp_path / "r2", csv=True)["summary"]
+    a = analyze(tmp_path / "data", tmp_path / "r1").additivity_summary
+    b = analyze(tmp_path / "ratings.csv", tmp_path / "r2", csv=True).additivity_summary
     np.testing.assert_allclose(a["C"], b["C"])
     np.testing.assert_allclose(a["rho"], b["rho"])
 
@@ -171,8 +173,8 @@ def test_observer_answers_the_real_psychopy_session(built, tmp_path):
         mine = rows[rows["participant_id"] == f"P00{k}"]
         assert len(mine) == 35
         assert all(str(r.response_key) == plan["responses"][str(r.trial_index)] for r in mine.itertuples())
-    facts = analyze(data, tmp_path / "report")
-    assert facts["included"] == 3 and (tmp_path / "report" / "fig5_8_regression.png").exists()
+    result = analyze(data, tmp_path / "report")
+    assert result.sample.n_included == 3 and (tmp_path / "report" / "fig5_8_regression.png").exists()
 
 
 @requires_bandai
@@ -182,14 +184,14 @@ def test_bandai_study_builds():
     assert len(study.classes[1].files) == 2
 
 
-def direct_check(data_dir, facts):
+def direct_check(data_dir, result):
     """The report's one-way F and offset C against a computation straight from the files."""
     df = load_sessions(data_dir)
     r = df[df["question_type"] == "rating"].copy()
     r["rating"] = r["response"].astype(float)
     g = r.groupby(["participant_id", "class"])["rating"]
     r["norm"] = (r["rating"] - g.transform("min")) / (g.transform("max") - g.transform("min"))
-    thesis, summary = facts["thesis_anova"], facts["summary"]
+    thesis, summary = result.thesis_anova, result.additivity_summary
     for cls in r["class"].unique():
         limbs = r[(r["class"] == cls) & ~r["condition"].isin(["neutral", "full"])].dropna(subset=["norm"])
         f = stats.f_oneway(*[d["norm"].values for _, d in limbs.groupby("condition")]).statistic
@@ -220,9 +222,9 @@ def test_bandai_end_to_end_through_the_real_window(tmp_path):
                                f"P00{k}", "--data", str(data), "--autopilot", str(tmp_path / "plan.json")],
                               capture_output=True, text=True, timeout=300, env=envv)
         assert proc.returncode == 0, proc.stderr
-    facts = analyze(data, tmp_path / "report")
-    assert facts["included"] == 3 and (tmp_path / "report" / "report.html").stat().st_size > 5000
-    direct_check(data, facts)
+    result = analyze(data, tmp_path / "report")
+    assert result.sample.n_included == 3 and (tmp_path / "report" / "report.html").stat().st_size > 5000
+    direct_check(data, result)
 
 
 @requires_bandai
@@ -249,7 +251,7 @@ def test_analysis_input_errors_are_one_line(tmp_path):
                            "-o", str(tmp_path / "r")], capture_output=True, text=True, timeout=120)
     assert proc.returncode == 2 and "r.csv line 3: rating must be a number; got 'lots'" in proc.stderr
     (tmp_path / "c.csv").write_text("participant_id,rating\nP1,3\n")
-    with pytest.raises(Exception, match=r"c.csv: missing column\(s\) class"):
+    with pytest.raises(DataFileError, match=r"c.csv: missing column\(s\) class"):
         A.from_csv(tmp_path / "c.csv")
 
 
@@ -259,7 +261,7 @@ def test_a_built_folder_is_not_rebuilt_by_accident(built):
     out, _ = built
     with pytest.raises(BuildError, match=r"already holds a built study \(manifest.json\).*--overwrite"):
         build_study(validate_additivity(SMALL), out, progress=False)
-    with pytest.raises(Exception, match=r"participants must be >= 1; got 0"):
+    with pytest.raises(ParameterError, match=r"participants must be >= 1; got 0"):
         simulate_sessions(out / "study.yaml", 0, out / "nodata")
 
 

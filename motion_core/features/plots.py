@@ -4,14 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-
-def _plt():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
+from .._plotting import agg_backend
 
 
 def main_feature_dofs(features, count: int = 4) -> list[int]:
@@ -21,11 +14,13 @@ def main_feature_dofs(features, count: int = 4) -> list[int]:
     return [int(i) for i in np.argsort(score)[::-1][:count] if score[i] > 0]
 
 
+@agg_backend()
 def plot_omega(curves: dict, path, *, count: int = 8):
     """``rho`` against ``omega`` for the DOFs in ``curves`` (the extraction's
     ``return_curves``), the common rate curve ``G`` in black, each curve's chosen rate
     marked."""
-    plt = _plt()
+    import matplotlib.pyplot as plt
+
     fig, ax = plt.subplots(figsize=(7, 4.2), constrained_layout=True)
     items = [(k, v) for k, v in curves.items() if k != "G (common rate)"]
     items.sort(key=lambda kv: -np.ptp(kv[1][1]))
@@ -45,9 +40,11 @@ def plot_omega(curves: dict, path, *, count: int = 8):
     return path
 
 
+@agg_backend()
 def plot_parts(features, stylistic_values, path, *, count: int = 4):
     """Per main DOF: the input, the warped neutral, the movement and posture parts."""
-    plt = _plt()
+    import matplotlib.pyplot as plt
+
     dofs = main_feature_dofs(features, count)
     fig, axes = plt.subplots(len(dofs), 2, figsize=(11, 2.3 * len(dofs)), sharex=True, constrained_layout=True,
                              squeeze=False)

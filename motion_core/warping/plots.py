@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .._plotting import agg_backend
+
 
 def main_dofs(reference, weights, count: int = 4) -> list[int]:
     """The ``count`` DOFs with the largest weighted variance in the reference."""
@@ -14,11 +16,9 @@ def main_dofs(reference, weights, count: int = 4) -> list[int]:
     return [int(i) for i in np.argsort(score)[::-1][:count] if score[i] > 0]
 
 
+@agg_backend()
 def plot_warp(clip, reference, warped, result, path, *, weights="full", count: int = 4):
     """Save a figure with one panel per main DOF."""
-    import matplotlib
-
-    matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     from ..preparation import unwrap_angles
@@ -48,12 +48,10 @@ def plot_warp(clip, reference, warped, result, path, *, weights="full", count: i
     return path
 
 
+@agg_backend()
 def plot_search(search, path):
     """The rho, h and rho - v|h| matrices over (lambda, delta), like Etemad (2014)
     Figs. 4.10 and 4.12; the chosen pair is marked."""
-    import matplotlib
-
-    matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     panels = (("rho (correlation)", search.rho, "viridis"), ("h (distortion)", search.h, "magma"),

@@ -75,8 +75,10 @@ def run_simulate(args):
 def run_analyze(args):
     from analysis.additivity_report import analyze
 
-    facts = analyze(args.data, args.output, csv=args.csv)
-    print(f"analysed {facts['included']} of {facts['participants']} participants "
-          f"(excluded by validation: {', '.join(facts['excluded_validation']) or 'none'}); report: "
-          f"{args.output}/report.html")
+    result = analyze(args.data, args.output, csv=args.csv)
+    s = result.sample
+    print(f"analysed {s.n_included} of {len(s.participants)} participants "
+          f"(excluded by validation: {', '.join(sorted(s.excluded)) or 'none'}); report: {args.output}/report.html")
+    for note in result.notes:
+        print(f"warning: {note}")
     return 0

@@ -1,0 +1,222 @@
+"""Significance tests and assumption checks of the additivity study (Etemad 2014, 5.3).
+
+The thesis's tests are kept in the thesis's layout (ratings treated as independent:
+one-way ANOVA over the limb conditions, F(13, 294) with 22 participants), beside the
+analyses that respect the repeated design: a repeated-measures ANOVA with Mauchly's test
+and the Greenhouse-Geisser correction when sphericity is rejected or cannot be tested
+(pingouin), and a mixed model with a participant random intercept (statsmodels), used
+for inference only when it converged. Every test has an effect size beside it; every
+row that cannot be estimated from the data says why in ``note``.
+"""
+from __future__ import annotations
+
+import warnings
+
+import numpy as np
+import pandas as pd
+from scipy import stats
+
+from .additivity import AdditivityFit, limb_conditions
+
+ANOVA_COLUMNS = ["test", "class", "F", "df1", "df2", "p", "effect_size", "effect_size_measure", "note"]
+RM_COLUMNS = ["test", "class", "F", "chi2", "df1", "df2", "p", "p_uncorrected", "correction", "epsilon",
+              "effect_size", "effect_size_measure", "icc", "converged", "note"]
+CHECK_COLUMNS = ["analysis", "class", "check", "statistic", "p", "conclusion"]
+ALPHA = 0.05
+
+
+# -- the thesis's layout -------------------------------------------------------------------
+def _oneway(df: pd.DataFrame, dv: str, factor: str) -> dict:
+    """One-way ANOVA (statsmodels OLS, type I) with eta squared; NaN and a note when the
+    error term has no degrees of freedom."""
+    import statsmodels.api as sm
+    import statsmodels.formula.api as smf
+
+    df1, df2 = df[factor].nunique() - 1, len(df) - df[factor].nunique()
+    if df1 < 1 or df2 < 1:
+        return {"F": np.nan, "df1": df1, "df2": df2, "p": np.nan, "effect_size": np.nan,
+                "effect_size_measure": "eta squared",
+                "note": "not estimable: needs two or more levels and more than one rating per level"}
+    table = sm.stats.anova_lm(smf.ols(f"{dv} ~ C({factor})", data=df).fit(), typ=1)
+    ss_effect, ss_resid = table["sum_sq"].iloc[0], table["sum_sq"].iloc[1]
+    return {"F": table["F"].iloc[0], "df1": int(table["df"].iloc[0]), "df2": int(table["df"].iloc[1]),
+            "p": table["PR(>F)"].iloc[0], "effect_size": ss_effect / (ss_effect + ss_resid),
+            "effect_size_measure": "eta squared", "note": ""}
+
+
+def _two_way(limbs: pd.DataFrame) -> list:
+    """Class x condition ANOVA (type II) with partial eta squared."""
+    import statsmodels.api as sm
+    import statsmodels.formula.api as smf
+
+    table = sm.stats.anova_lm(smf.ols("normalized ~ C(Q('class')) * C(condition)", data=limbs).fit(), typ=2)
+    resid = table.loc["Residual"]
+    rows = []
+    for term, label in zip(table.index[:3], ("class", "condition", "class x condition")):
+        r = table.loc[term]
+        rows.append({"test": f"two-way: {label}", "class": "all", "F": r["F"], "df1": int(r["df"]),
+                     "df2": int(resid["df"]), "p": r["PR(>F)"], "effect_size": r["sum_sq"] / (r["sum_sq"] + resid["sum_sq"]),
+                     "effect_size_measure": "partial eta squared", "note": ""})
+    return rows
+
+
+def thesis_anovas(norm: pd.DataFrame) -> pd.DataFrame:
+    """The thesis's layout: per class a one-way ANOVA over the limb conditions and over
+    the number of limbs (participant means per number), and the two-way class x
+    condition ANOVA. Columns: ``test``, ``class``, ``F``, ``df1``, ``df2``, ``p``,
+    ``effect_size``, ``effect_size_measure``, ``note``."""
+    limbs = limb_conditions(norm)
+    rows = []
+    for cls, d in limbs.groupby("class"):
+        rows.append({"test": "one-way over limb conditions", "class": cls, **_oneway(d, "normalized", "condition")})
+        by_n = d.groupby(["participant_id", "n_limbs"], as_index=False)["normalized"].mean()
+        rows.append({"test": "one-way over number of limbs", "class": cls, **_oneway(by_n, "normalized", "n_limbs")})
+    if limbs["class"].nunique() > 1 and len(limbs) > limbs.groupby(["class", "condition"]).ngroups:
+        rows += _two_way(limbs)
+    return pd.DataFrame(rows, columns=ANOVA_COLUMNS)
+
+
+# -- the repeated design -------------------------------------------------------------------
+def complete_cases(d: pd.DataFrame) -> pd.DataFrame:
+    """The rows of participants who have a normalized rating in every condition of ``d``."""
+    n = d["condition"].nunique()
+    return d.groupby("participant_id").filter(lambda g: g["condition"].nunique() == n)
+
+
+def sphericity(norm: pd.DataFrame) -> pd.DataFrame:
+    """Mauchly's test of sphericity over the limb conditions, per class (pingouin), and
+    the correction that :func:`repeated_measures` applies because of it. Columns as
+    :func:`assumption_checks`."""
+    import pingouin as pg
+
+    rows = []
+    for cls, d in limb_conditions(norm).groupby("class"):
+        d = complete_cases(d)
+        n, k = d["participant_id"].nunique(), d["condition"].nunique()
+        row = {"analysis": "repeated-measures ANOVA", "class": cls, "check": "sphericity (Mauchly's W)",
+               "statistic": np.nan, "p": np.nan}
+        if n - 1 < k - 1 or n < 3:
+            row["conclusion"] = (f"not testable with {n} complete participant(s) and {k} conditions (needs at "
+                                 f"least {k}); Greenhouse-Geisser correction applied")
+        else:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", RuntimeWarning)
+                res = pg.sphericity(d, dv="normalized", within="condition", subject="participant_id")
+            row.update(statistic=float(res.W), p=float(res.pval))
+            row["conclusion"] = ("rejected: Greenhouse-Geisser correction applied" if not res.pval >= ALPHA
+                                 else "not rejected: uncorrected p used")
+        rows.append(row)
+    return pd.DataFrame(rows, columns=CHECK_COLUMNS)
+
+
+def repeated_measures(norm: pd.DataFrame) -> pd.DataFrame:
+    """Per class: the repeated-measures ANOVA over the limb conditions (pingouin;
+    partial eta squared; Greenhouse-Geisser-corrected p where :func:`sphericity` says
+    so) and the mixed model with a participant random intercept (statsmodels;
+    likelihood-ratio test of condition; marginal R² as effect size; ICC). Columns:
+    ``test``, ``class``, ``F``, ``chi2``, ``df1``, ``df2``, ``p``, ``p_uncorrected``,
+    ``correction``, ``epsilon``, ``effect_size``, ``effect_size_measure``, ``icc``,
+    ``converged``, ``note``."""
+    spher = sphericity(norm).set_index("class")
+    rows = []
+    for cls, d in limb_conditions(norm).groupby("class"):
+        complete = complete_cases(d)
+        corrected = not spher.loc[cls, "conclusion"].startswith("not rejected")
+        rows.append({"class": cls, **_rm_anova(complete, corrected)})
+        rows.append({"class": cls, **_mixed_row(complete)})
+    return pd.DataFrame(rows, columns=RM_COLUMNS)
+
+
+def _rm_anova(complete: pd.DataFrame, corrected: bool) -> dict:
+    import pingouin as pg
+
+    row = {"test": "repeated-measures ANOVA (condition)", "effect_size_measure": "partial eta squared",
+           "correction": "Greenhouse-Geisser" if corrected else "none", "note": ""}
+    n = complete["participant_id"].nunique()
+    if n < 2:
+        return {**row, "correction": "", "note": f"not estimable: {n} participant(s) rated every condition "
+                                                 f"(needs 2 or more)"}
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        aov = pg.rm_anova(data=complete, dv="normalized", within="condition", subject="participant_id",
+                          detailed=True, effsize="np2")
+        eps = float(pg.epsilon(complete, dv="normalized", within="condition", subject="participant_id"))
+    r = aov.iloc[0]
+    df1, df2 = int(r["DF"]), int(aov.iloc[1]["DF"])
+    p_gg = float(stats.f.sf(r["F"], df1 * eps, df2 * eps))
+    return {**row, "F": r["F"], "df1": df1, "df2": df2, "p_uncorrected": r["p_unc"], "epsilon": eps,
+            "p": p_gg if corrected else r["p_unc"], "effect_size": r["np2"]}
+
+
+def _mixed_row(complete: pd.DataFrame) -> dict:
+    row = {"test": "mixed model, participant intercept (LR test of condition)",
+           "effect_size_measure": "marginal R²", "converged": False}
+    n = complete["participant_id"].nunique()
+    if n < 3:
+        return {**row, "note": f"not estimable: {n} participant(s) (needs 3 or more)"}
+    full, null, converged = _fit_mixed(complete)
+    if full is None:
+        return {**row, "note": "not estimable: the random-intercept covariance is singular"}
+    if not converged:
+        return {**row, "note": "did not converge: not used for inference"}
+    lr = 2 * (full.llf - null.llf)
+    df = len(full.fe_params) - 1
+    var_fixed = float(np.var(full.model.exog @ full.fe_params.to_numpy()))
+    var_person, var_resid = float(full.cov_re.iloc[0, 0]), float(full.scale)
+    return {**row, "chi2": lr, "df1": df, "p": stats.chi2.sf(lr, df), "converged": True, "note": "",
+            "effect_size": var_fixed / (var_fixed + var_person + var_resid),
+            "icc": var_person / (var_person + var_resid)}
+
+
+def _fit_mixed(data):
+    """Fit the condition and the intercept-only mixed models by maximum likelihood; try
+    statsmodels' default optimiser, then L-BFGS. Returns (full, null, converged) or
+    (None, None, False) when neither fits (a singular random-effect covariance).
+    Normalisation pins each participant's range, so the intercept variance is often
+    near zero (the boundary): convergence is reported rather than warned about."""
+    import statsmodels.formula.api as smf
+
+    for method in (None, ["lbfgs"]):
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            try:
+                kw = {} if method is None else {"method": method}
+                full = smf.mixedlm("normalized ~ C(condition)", data, groups=data["participant_id"]).fit(reml=False, **kw)
+                null = smf.mixedlm("normalized ~ 1", data, groups=data["participant_id"]).fit(reml=False, **kw)
+            except (np.linalg.LinAlgError, ValueError):
+                continue
+        converged = bool(full.converged and null.converged) and not any(
+            "failed" in str(w.message).lower() for w in caught)
+        return full, null, converged
+    return None, None, False
+
+
+# -- assumption checks ---------------------------------------------------------------------
+def _shapiro(analysis: str, cls, residuals) -> dict:
+    residuals = np.asarray(residuals, float)
+    row = {"analysis": analysis, "class": cls, "check": "normality of residuals (Shapiro-Wilk W)",
+           "statistic": np.nan, "p": np.nan}
+    if len(residuals) < 3 or np.ptp(residuals) == 0:
+        return {**row, "conclusion": "not testable (fewer than 3 residuals, or all equal)"}
+    res = stats.shapiro(residuals)
+    verdict = ("rejected at .05: interpret p-values with care (the F test is robust with equal group sizes)"
+               if res.pvalue < ALPHA else "not rejected")
+    return {**row, "statistic": float(res.statistic), "p": float(res.pvalue), "conclusion": verdict}
+
+
+def assumption_checks(norm: pd.DataFrame, fits: list[AdditivityFit]) -> pd.DataFrame:
+    """Normality of the one-way ANOVAs' and the additivity regressions' residuals
+    (Shapiro-Wilk) and sphericity of the repeated-measures ANOVA (Mauchly). Columns:
+    ``analysis``, ``class``, ``check``, ``statistic``, ``p``, ``conclusion``."""
+    rows = []
+    for cls, d in limb_conditions(norm).groupby("class"):
+        resid = d["normalized"] - d.groupby("condition")["normalized"].transform("mean")
+        rows.append(_shapiro("one-way ANOVA over limb conditions", cls, resid))
+    for fit in fits:
+        for cls, t in fit.conditions.groupby("class"):
+            x, y = t["predicted"].to_numpy(), t["perceived"].to_numpy()
+            resid = y - np.polyval(np.polyfit(x, y, 1), x) if len(x) > 2 and np.ptp(x) > 0 else []
+            rows.append(_shapiro(f"regression of perceived on calculated{', capped' if fit.capped else ''}",
+                                 cls, resid))
+    checks = pd.DataFrame(rows, columns=CHECK_COLUMNS)
+    return pd.concat([checks, sphericity(norm)], ignore_index=True)

@@ -1,0 +1,100 @@
+"""One HTML report layout for every analysis: banner for simulated data, warnings,
+sample, methods paragraph, tables, figures, software versions and date.
+
+Every text that reaches the page goes through :func:`analysis.escaping.html_text`;
+tables through :func:`analysis.tables.html_table`. The page is self-contained (figures
+beside it as PNG files).
+"""
+from __future__ import annotations
+
+import platform
+import sys
+from datetime import datetime, timezone
+from importlib import metadata
+from pathlib import Path
+
+from .escaping import html_text
+from .tables import Table, write_text_atomic, html_table
+
+SIMULATED_BANNER = ("SIMULATED DATA. The participants of this report are simulated by affectlab's observer "
+                    "model: no person took part. Do not cite these numbers as findings.")
+
+#: the packages whose versions every report names
+PACKAGES = ("affectlab", "numpy", "scipy", "pandas", "statsmodels", "pingouin", "matplotlib", "seaborn")
+
+_CSS = ("body{font-family:sans-serif;max-width:72em;margin:2em auto;padding:0 1em;line-height:1.4}"
+        "table.t{border-collapse:collapse;font-size:.85em;margin:.5em 0}"
+        "table.t caption{text-align:left;font-weight:bold;padding:.3em 0}"
+        "table.t td,table.t th{padding:2px 8px;border-bottom:1px solid #ddd;text-align:left}"
+        "table.t th{border-bottom:2px solid #888}"
+        ".banner{background:#b00020;color:#fff;padding:.8em 1em;font-weight:bold;font-size:1.1em}"
+        ".warning{background:#fff3cd;border:1px solid #e0c060;padding:.6em 1em;margin:.4em 0}"
+        ".methods{background:#f4f4f8;border-left:4px solid #557;padding:.6em 1em}"
+        ".note{font-size:.8em;color:#444;margin:.1em 0 .8em}figure{margin:1em 0}"
+        "figcaption{font-size:.9em;color:#333}")
+
+
+def software_versions() -> dict:
+    """Package -> installed version (``"not installed"`` if missing), Python and the
+    platform."""
+    versions = {"python": platform.python_version(), "platform": f"{sys.platform} {platform.machine()}"}
+    for name in PACKAGES:
+        try:
+            versions[name] = metadata.version(name)
+        except metadata.PackageNotFoundError:
+            versions[name] = "not installed"
+    return versions
+
+
+class HtmlReport:
+    """A report page built top to bottom, then written with :meth:`write`.
+
+    Parameters
+    ----------
+    title : str
+        The page's heading.
+    synthetic : bool
+        Show the simulated-data banner at the top.
+    """
+
+    def __init__(self, title: str, *, synthetic: bool):
+        self.title = title
+        self.synthetic = synthetic
+        self.created = datetime.now(timezone.utc)
+        self._parts = [f"<p class='banner'>{html_text(SIMULATED_BANNER)}</p>"] if synthetic else []
+
+    def heading(self, text: str, level: int = 2) -> None:
+        self._parts.append(f"<h{level}>{html_text(text)}</h{level}>")
+
+    def paragraph(self, text: str, *, css: str = "") -> None:
+        cls = f" class='{css}'" if css else ""
+        self._parts.append(f"<p{cls}>{html_text(text)}</p>")
+
+    def warning(self, text: str) -> None:
+        self.paragraph(text, css="warning")
+
+    def methods(self, text: str) -> None:
+        """The methods paragraph, set apart so it can be copied as it is."""
+        self.heading("Methods (paragraph to paste)")
+        self.paragraph(text, css="methods")
+
+    def table(self, table: Table) -> None:
+        self._parts.append(html_table(table))
+
+    def figure(self, filename: str, caption: str) -> None:
+        self._parts.append(f"<figure><img src='{html_text(filename)}' alt='{html_text(caption)}' "
+                           f"style='max-width:100%'><figcaption>{html_text(caption)}</figcaption></figure>")
+
+    def software(self) -> None:
+        """Software versions and the date of the analysis."""
+        self.heading("Software and date")
+        versions = "; ".join(f"{k} {v}" for k, v in software_versions().items())
+        self.paragraph(f"Analysed {self.created.strftime('%Y-%m-%d %H:%M UTC')} with {versions}.")
+
+    def write(self, path) -> Path:
+        doc = ("<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'>"
+               f"<title>{html_text(self.title)}</title><style>{_CSS}</style></head><body>"
+               f"<h1>{html_text(self.title)}</h1>{''.join(self._parts)}</body></html>\n")
+        path = Path(path)
+        write_text_atomic(path, doc)
+        return path

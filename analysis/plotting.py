@@ -1,0 +1,41 @@
+"""Shared figure handling for the analysis reports.
+
+:func:`report_style` wraps the drawing of report figures: the Agg backend for the
+duration (:func:`motion_core._plotting.agg_backend`) and seaborn's paper theme inside an
+``rc_context``, so neither the caller's backend nor its rcParams change.
+:func:`save_figure` writes PNG and SVG with a ``SIMULATED data`` footer on figures of
+simulated data.
+"""
+from __future__ import annotations
+
+from contextlib import contextmanager
+from pathlib import Path
+
+from motion_core._plotting import agg_backend
+
+SIMULATED_FOOTER = "SIMULATED data (affectlab observer model): no person took part"
+
+
+@contextmanager
+def report_style():
+    """Agg backend and the report theme for the block; yields ``pyplot``."""
+    import matplotlib
+    import seaborn as sns
+
+    with agg_backend() as plt, matplotlib.rc_context():
+        sns.set_theme(style="whitegrid", context="paper")
+        yield plt
+
+
+def save_figure(fig, folder, name: str, *, synthetic: bool) -> str:
+    """Save ``fig`` as ``<name>.png`` and ``<name>.svg`` in ``folder``, close it and
+    return the PNG's file name. Simulated data get a red footer below the axes."""
+    import matplotlib.pyplot as plt
+
+    if synthetic:
+        fig.text(0.5, -0.01, SIMULATED_FOOTER, ha="center", va="top", fontsize=8, color="#b00020",
+                 fontweight="bold")
+    for ext in ("png", "svg"):
+        fig.savefig(Path(folder) / f"{name}.{ext}", dpi=120, bbox_inches="tight", pad_inches=0.1)
+    plt.close(fig)
+    return f"{name}.png"

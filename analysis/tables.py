@@ -1,0 +1,245 @@
+"""The analysis's tables: documented columns, CSV files with JSON sidecars, HTML.
+
+Every column an analysis table may hold is described once in :data:`COLUMNS` (header
+shown in reports, description, unit, kind). :func:`write_table` writes a tidy CSV (code
+names as headers, spreadsheet-safe cells) and beside it a JSON sidecar that documents
+each column and says whether the data are simulated; :func:`html_table` renders the
+same table for a report with the human headers, ``–`` for missing values (explained
+below the table), confidence intervals beside their estimate, and every value escaped.
+"""
+from __future__ import annotations
+
+import json
+import math
+import os
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import pandas as pd
+
+from motion_core.errors import ParameterError
+
+from .escaping import html_text, spreadsheet_safe
+
+MISSING = "–"
+MISSING_NOTE = f"{MISSING}: not estimable from these data or not applicable to this row."
+
+
+@dataclass(frozen=True)
+class Column:
+    """One documented column.
+
+    ``kind`` decides how a report prints it: ``text``, ``int``, ``number`` (3
+    decimals), ``percent`` (1 decimal), ``p`` (``< 0.001`` below that), ``bool``
+    (yes/no)."""
+
+    header: str
+    description: str
+    unit: str = ""
+    kind: str = "number"
+
+
+def _c(header, description, unit="", kind="number"):
+    return Column(header, description, unit, kind)
+
+
+COLUMNS: dict[str, Column] = {
+    # identifiers and design
+    "participant_id": _c("Participant", "pseudonymous participant id", kind="text"),
+    "class": _c("Class", "affect or style class rated (or 'all' for a two-way test)", kind="text"),
+    "theme": _c("Theme", "style theme of the synthesised stimuli", kind="text"),
+    "condition": _c("Condition", "limb regions with affective motion (H head, T torso, A arms, L legs), "
+                                 "or neutral / full", kind="text"),
+    "sequence": _c("Sequence shown", "the average walk shown in the validation block", kind="text"),
+    "n_limbs": _c("Regions", "number of regions with affective motion", "regions", "int"),
+    "k": _c("Features k", "number of top-ranked features added", "features", "int"),
+    "w": _c("Weight w", "weight of the added features (negative: inverted)"),
+    "test": _c("Test", "the statistical test", kind="text"),
+    "design": _c("Design", "between: ratings treated as independent (the thesis); within: repeated measures",
+                 kind="text"),
+    "effect": _c("Effect", "the tested term of the model", kind="text"),
+    "capped": _c("Capped at 1", "calculated ratings capped at 1 (Etemad 2014, Eq. 5.2)", kind="bool"),
+    # descriptive
+    "mean": _c("Mean", "mean rating (normalized ratings are on 0..1)"),
+    "sd": _c("SD", "standard deviation"),
+    "se": _c("SE", "standard error of the mean (SD / sqrt(n))"),
+    "n": _c("n", "number of ratings or participants averaged", kind="int"),
+    "ci_low": _c("95% CI low", "lower bound of the 95% confidence interval of the mean (t)"),
+    "ci_high": _c("95% CI high", "upper bound of the 95% confidence interval of the mean (t)"),
+    "perceived": _c("Perceived", "mean normalized rating of the multi-region stimulus"),
+    "perceived_se": _c("Perceived SE", "its standard error"),
+    "predicted": _c("Calculated", "sum of the single-region mean ratings (capped at 1 when 'capped')"),
+    "predicted_se": _c("Calculated SE", "Pythagorean sum of the single-region SEs"),
+    "difference": _c("Calculated − perceived", "calculated minus perceived rating"),
+    "predicted_capped": _c("Calculated, capped", "the calculated rating capped at 1"),
+    "difference_capped": _c("Capped − perceived", "calculated rating capped at 1 minus perceived rating"),
+    # tests
+    "F": _c("F", "F statistic"),
+    "chi2": _c("χ²", "likelihood-ratio statistic (2 Δ log-likelihood)"),
+    "t": _c("t", "t statistic"),
+    "df": _c("df", "degrees of freedom", kind="int"),
+    "df1": _c("df (effect)", "degrees of freedom of the effect", kind="int"),
+    "df2": _c("df (error)", "degrees of freedom of the error term", kind="int"),
+    "p": _c("p", "p-value used for inference (corrected where a correction is named)", kind="p"),
+    "p_uncorrected": _c("p (uncorrected)", "p-value without a sphericity correction", kind="p"),
+    "correction": _c("Correction", "sphericity correction applied to p", kind="text"),
+    "epsilon": _c("ε (GG)", "Greenhouse-Geisser epsilon"),
+    "effect_size": _c("Effect size", "effect size of the test; the measure is named beside it"),
+    "effect_size_measure": _c("Measure", "which effect size", kind="text"),
+    "icc": _c("ICC", "intraclass correlation of the participant intercept"),
+    "converged": _c("Converged", "the mixed model's optimiser converged; a model that did not is not used "
+                                 "for inference", kind="bool"),
+    "note": _c("Note", "what limits this row", kind="text"),
+    # additivity
+    "n_conditions": _c("Conditions", "number of multi-region conditions", kind="int"),
+    "n_participants": _c("Participants", "number of participants", kind="int"),
+    "rho": _c("ρ", "Pearson correlation of calculated and perceived ratings"),
+    "rho_ci_low": _c("ρ 95% CI low", "Fisher-z 95% confidence interval of rho, lower bound"),
+    "rho_ci_high": _c("ρ 95% CI high", "Fisher-z 95% confidence interval of rho, upper bound"),
+    "rho_p": _c("p (ρ)", "p-value of rho (t test, n_conditions − 2 df)", kind="p"),
+    "r_squared": _c("R²", "coefficient of determination of the regression"),
+    "slope": _c("Slope", "regression of perceived on calculated: slope"),
+    "slope_ci_low": _c("Slope 95% CI low", "95% CI of the slope (t), lower bound"),
+    "slope_ci_high": _c("Slope 95% CI high", "95% CI of the slope (t), upper bound"),
+    "intercept": _c("Intercept", "regression of perceived on calculated: intercept"),
+    "intercept_ci_low": _c("Intercept 95% CI low", "95% CI of the intercept (t), lower bound"),
+    "intercept_ci_high": _c("Intercept 95% CI high", "95% CI of the intercept (t), upper bound"),
+    "C": _c("C", "additivity offset: mean over conditions of calculated − perceived (Eq. 5.2)"),
+    "C_se": _c("SE (C)", "standard error of C over conditions (the thesis's)"),
+    "C_ci_low": _c("C 95% CI low", "95% CI of C over conditions (t, n_conditions − 1 df), lower bound"),
+    "C_ci_high": _c("C 95% CI high", "95% CI of C over conditions (t, n_conditions − 1 df), upper bound"),
+    "C_participants": _c("C (participants)", "mean of the participants' own offsets (repeated design)"),
+    "C_participants_se": _c("SE (C, participants)", "standard error of C over participants"),
+    "C_participants_ci_low": _c("C (participants) 95% CI low", "95% CI over participants (t), lower bound"),
+    "C_participants_ci_high": _c("C (participants) 95% CI high", "95% CI over participants (t), upper bound"),
+    "d_z": _c("d_z", "Cohen's d_z of the participants' offsets against 0 (mean / SD)"),
+    # assumption checks
+    "analysis": _c("Analysis", "the analysis whose assumption is checked", kind="text"),
+    "check": _c("Check", "the assumption and its test", kind="text"),
+    "statistic": _c("Statistic", "the test statistic (Shapiro-Wilk W, Mauchly's W)"),
+    "conclusion": _c("Conclusion", "what follows for the analysis", kind="text"),
+}
+
+
+@dataclass(frozen=True)
+class Table:
+    """A named, titled, tidy table and the documentation of its columns.
+
+    ``extra`` documents columns that depend on the data (e.g. one column per class of
+    a confusion matrix); every other column must be in :data:`COLUMNS`. ``shown``
+    names the columns a report shows (default: all; the CSV always has all)."""
+
+    name: str
+    title: str
+    data: pd.DataFrame
+    extra: dict = field(default_factory=dict)
+    notes: tuple = ()
+    shown: tuple = ()
+
+    def column(self, name) -> Column:
+        if name in self.extra:
+            return self.extra[name]
+        if name not in COLUMNS:
+            raise ParameterError(f"table {self.name!r}: column {name!r} is not documented in analysis.tables")
+        return COLUMNS[name]
+
+
+def choice_columns(classes, what: str, *, percent: bool = False) -> dict:
+    """Documentation of one column per chosen class (confusion and validation tables):
+    proportions, or percentages with ``percent``."""
+    return {str(c): Column(str(c), f"{what} {c}", "%" if percent else "", "percent" if percent else "number")
+            for c in classes}
+
+
+def write_table(table: Table, folder, *, synthetic: bool) -> Path:
+    """Write ``<name>.csv`` (spreadsheet-safe, no index) and ``<name>.json`` (title,
+    ``synthetic``, and per column its description, unit and report header) into
+    ``folder``, each atomically. Returns the CSV's path."""
+    folder = Path(folder)
+    sidecar = {"table": table.name, "title": table.title, "synthetic": bool(synthetic),
+               "columns": {str(c): {"header": table.column(c).header, "description": table.column(c).description,
+                                    "unit": table.column(c).unit} for c in table.data.columns},
+               "missing": "empty cell", "notes": list(table.notes)}
+    csv_path = folder / f"{table.name}.csv"
+    write_text_atomic(csv_path, spreadsheet_safe(table.data).to_csv(index=False))
+    write_text_atomic(folder / f"{table.name}.json", json.dumps(sidecar, indent=2, ensure_ascii=False) + "\n")
+    return csv_path
+
+
+def write_text_atomic(path: Path, text: str) -> None:
+    """Write through a unique temporary file in the same folder, then rename: a reader
+    never sees half a table."""
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8", newline="") as fh:
+            fh.write(text)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def format_value(value, kind: str) -> str:
+    """A cell's text in a report (not yet escaped).
+
+    >>> format_value(0.00001, "p"), format_value(0.0432, "p"), format_value(float("nan"), "number")
+    ('< 0.001', '0.043', '–')
+    >>> format_value(104.123, "number"), format_value(True, "bool"), format_value(13.0, "int")
+    ('104.12', 'yes', '13')
+    """
+    if value is None or (isinstance(value, float) and math.isnan(value)) or value is pd.NA:
+        return MISSING
+    if kind == "text":
+        return str(value)
+    if kind == "bool":
+        return "yes" if bool(value) else "no"
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        return str(value)
+    if kind == "int" and v.is_integer():
+        return str(int(v))
+    if kind == "p":
+        return "< 0.001" if v < 0.001 else f"{v:.3f}"
+    if kind == "percent":
+        return f"{v:.1f}"
+    return f"{v:.3f}" if abs(v) < 100 else f"{v:.2f}"
+
+
+def _cells(table: Table):
+    """Header and cell texts of the shown columns, each ``x``, ``x_ci_low``,
+    ``x_ci_high`` triple in one column ``x [95% CI]``; a text column empty in every
+    row (e.g. ``note`` when nothing limits any row) is left out."""
+    data = table.data
+    names = [str(c) for c in (table.shown or data.columns)]
+    merged = {n for n in names if f"{n}_ci_low" in names and f"{n}_ci_high" in names}
+    shown = [n for n in names if not any(n in (f"{m}_ci_low", f"{m}_ci_high") for m in merged)
+             and not (table.column(n).kind == "text" and data[n].fillna("").astype(str).eq("").all())]
+    headers = [table.column(n).header + (" [95% CI]" if n in merged else "") for n in shown]
+    rows, missing = [], False
+    for _, r in data.iterrows():
+        row = []
+        for n in shown:
+            col = table.column(n)
+            text = format_value(r[n], col.kind)
+            missing |= text == MISSING
+            if n in merged and text != MISSING:
+                text += f" [{format_value(r[f'{n}_ci_low'], col.kind)}, {format_value(r[f'{n}_ci_high'], col.kind)}]"
+            row.append(text)
+        rows.append(row)
+    return headers, rows, missing
+
+
+def html_table(table: Table) -> str:
+    """The table as an HTML ``<table>`` with its title as caption; notes (and the
+    meaning of ``–`` where a value is missing) below it. Every text is escaped."""
+    headers, rows, missing = _cells(table)
+    head = "".join(f"<th>{html_text(h)}</th>" for h in headers)
+    body = "".join("<tr>" + "".join(f"<td>{html_text(c)}</td>" for c in row) + "</tr>" for row in rows)
+    notes = list(table.notes) + ([MISSING_NOTE] if missing else [])
+    foot = "".join(f"<p class='note'>{html_text(n)}</p>" for n in notes)
+    return (f"<table class='t'><caption>{html_text(table.title)}</caption><thead><tr>{head}</tr></thead>"
+            f"<tbody>{body}</tbody></table>{foot}")
