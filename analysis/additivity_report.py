@@ -122,7 +122,7 @@ def analyse(data: A.AdditivityData, *, demographics: pd.DataFrame | None = None,
     fit, capped = A.additivity(norm), A.additivity(norm, cap=True)
     thesis, rm = S.thesis_anovas(norm), S.repeated_measures(norm)
     return AdditivityAnalysis(sample, A.validation_table(data.validation), A.condition_means(norm), thesis, rm,
-                              S.assumption_checks(norm, [fit, capped]), fit, capped, norm, synthetic,
+                              S.assumption_checks(norm, [fit, capped], rm), fit, capped, norm, synthetic,
                               _notes(sample, norm, thesis, rm, fit))
 
 

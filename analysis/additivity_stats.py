@@ -17,12 +17,14 @@ import pandas as pd
 from scipy import stats
 
 from .additivity import AdditivityFit, limb_conditions
+from .repeated import rm_anova
 
 ANOVA_COLUMNS = ["test", "class", "F", "df1", "df2", "p", "effect_size", "effect_size_measure", "note"]
 RM_COLUMNS = ["test", "class", "F", "chi2", "df1", "df2", "p", "p_uncorrected", "correction", "epsilon",
-              "effect_size", "effect_size_measure", "icc", "converged", "note"]
+              "effect_size", "effect_size_measure", "icc", "converged", "sphericity_W", "sphericity_p", "sphericity",
+              "note"]
 CHECK_COLUMNS = ["analysis", "class", "check", "statistic", "p", "conclusion"]
-ALPHA = 0.05
+ALPHA = 0.05  # for the assumption checks' conclusions
 
 
 # -- the thesis's layout -------------------------------------------------------------------
@@ -83,69 +85,30 @@ def complete_cases(d: pd.DataFrame) -> pd.DataFrame:
     return d.groupby("participant_id").filter(lambda g: g["condition"].nunique() == n)
 
 
-def sphericity(norm: pd.DataFrame) -> pd.DataFrame:
-    """Mauchly's test of sphericity over the limb conditions, per class (pingouin), and
-    the correction that :func:`repeated_measures` applies because of it. Columns as
-    :func:`assumption_checks`."""
-    import pingouin as pg
-
-    rows = []
-    for cls, d in limb_conditions(norm).groupby("class"):
-        d = complete_cases(d)
-        n, k = d["participant_id"].nunique(), d["condition"].nunique()
-        row = {"analysis": "repeated-measures ANOVA", "class": cls, "check": "sphericity (Mauchly's W)",
-               "statistic": np.nan, "p": np.nan}
-        if n - 1 < k - 1 or n < 3:
-            row["conclusion"] = (f"not testable with {n} complete participant(s) and {k} conditions (needs at "
-                                 f"least {k}); Greenhouse-Geisser correction applied")
-        else:
-            with warnings.catch_warnings():
-                warnings.simplefilter("ignore", RuntimeWarning)
-                res = pg.sphericity(d, dv="normalized", within="condition", subject="participant_id")
-            row.update(statistic=float(res.W), p=float(res.pval))
-            row["conclusion"] = ("rejected: Greenhouse-Geisser correction applied" if not res.pval >= ALPHA
-                                 else "not rejected: uncorrected p used")
-        rows.append(row)
-    return pd.DataFrame(rows, columns=CHECK_COLUMNS)
-
-
 def repeated_measures(norm: pd.DataFrame) -> pd.DataFrame:
-    """Per class: the repeated-measures ANOVA over the limb conditions (pingouin;
-    partial eta squared; Greenhouse-Geisser-corrected p where :func:`sphericity` says
-    so) and the mixed model with a participant random intercept (statsmodels;
-    likelihood-ratio test of condition; marginal R² as effect size; ICC). Columns:
-    ``test``, ``class``, ``F``, ``chi2``, ``df1``, ``df2``, ``p``, ``p_uncorrected``,
-    ``correction``, ``epsilon``, ``effect_size``, ``effect_size_measure``, ``icc``,
-    ``converged``, ``note``."""
-    spher = sphericity(norm).set_index("class")
+    """Per class: the repeated-measures ANOVA over the limb conditions
+    (:func:`analysis.repeated.rm_anova`: partial eta squared, Mauchly's test, the
+    Greenhouse-Geisser-corrected p where sphericity is rejected or cannot be tested) and
+    the mixed model with a participant random intercept (statsmodels; likelihood-ratio
+    test of condition; marginal R² as effect size; ICC). Columns: ``test``, ``class``,
+    ``F``, ``chi2``, ``df1``, ``df2``, ``p``, ``p_uncorrected``, ``correction``,
+    ``epsilon``, ``effect_size``, ``effect_size_measure``, ``icc``, ``converged``,
+    ``sphericity_W``, ``sphericity_p``, ``sphericity``, ``note``."""
     rows = []
     for cls, d in limb_conditions(norm).groupby("class"):
         complete = complete_cases(d)
-        corrected = not spher.loc[cls, "conclusion"].startswith("not rejected")
-        rows.append({"class": cls, **_rm_anova(complete, corrected)})
+        rows.append({"class": cls, **_rm_row(complete)})
         rows.append({"class": cls, **_mixed_row(complete)})
     return pd.DataFrame(rows, columns=RM_COLUMNS)
 
 
-def _rm_anova(complete: pd.DataFrame, corrected: bool) -> dict:
-    import pingouin as pg
-
-    row = {"test": "repeated-measures ANOVA (condition)", "effect_size_measure": "partial eta squared",
-           "correction": "Greenhouse-Geisser" if corrected else "none", "note": ""}
+def _rm_row(complete: pd.DataFrame) -> dict:
+    row = {"test": "repeated-measures ANOVA (condition)", "effect_size_measure": "partial eta squared", "note": ""}
     n = complete["participant_id"].nunique()
     if n < 2:
-        return {**row, "correction": "", "note": f"not estimable: {n} participant(s) rated every condition "
-                                                 f"(needs 2 or more)"}
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", RuntimeWarning)
-        aov = pg.rm_anova(data=complete, dv="normalized", within="condition", subject="participant_id",
-                          detailed=True, effsize="np2")
-        eps = float(pg.epsilon(complete, dv="normalized", within="condition", subject="participant_id"))
-    r = aov.iloc[0]
-    df1, df2 = int(r["DF"]), int(aov.iloc[1]["DF"])
-    p_gg = float(stats.f.sf(r["F"], df1 * eps, df2 * eps))
-    return {**row, "F": r["F"], "df1": df1, "df2": df2, "p_uncorrected": r["p_unc"], "epsilon": eps,
-            "p": p_gg if corrected else r["p_unc"], "effect_size": r["np2"]}
+        return {**row, "note": f"not estimable: {n} participant(s) rated every condition (needs 2 or more)"}
+    r = rm_anova(complete, "normalized", "condition", "participant_id").iloc[0].to_dict()
+    return {**row, **{k: v for k, v in r.items() if k != "effect"}}
 
 
 def _mixed_row(complete: pd.DataFrame) -> dict:
@@ -192,7 +155,8 @@ def _fit_mixed(data):
 
 
 # -- assumption checks ---------------------------------------------------------------------
-def _shapiro(analysis: str, cls, residuals) -> dict:
+def shapiro_check(analysis: str, cls, residuals) -> dict:
+    """One row of an assumption-check table: Shapiro-Wilk on ``residuals``."""
     residuals = np.asarray(residuals, float)
     row = {"analysis": analysis, "class": cls, "check": "normality of residuals (Shapiro-Wilk W)",
            "statistic": np.nan, "p": np.nan}
@@ -204,19 +168,22 @@ def _shapiro(analysis: str, cls, residuals) -> dict:
     return {**row, "statistic": float(res.statistic), "p": float(res.pvalue), "conclusion": verdict}
 
 
-def assumption_checks(norm: pd.DataFrame, fits: list[AdditivityFit]) -> pd.DataFrame:
+def assumption_checks(norm: pd.DataFrame, fits: list[AdditivityFit], repeated: pd.DataFrame) -> pd.DataFrame:
     """Normality of the one-way ANOVAs' and the additivity regressions' residuals
-    (Shapiro-Wilk) and sphericity of the repeated-measures ANOVA (Mauchly). Columns:
-    ``analysis``, ``class``, ``check``, ``statistic``, ``p``, ``conclusion``."""
+    (Shapiro-Wilk) and sphericity of the repeated-measures ANOVA (Mauchly, from the
+    :func:`repeated_measures` table ``repeated``). Columns: ``analysis``, ``class``,
+    ``check``, ``statistic``, ``p``, ``conclusion``."""
     rows = []
     for cls, d in limb_conditions(norm).groupby("class"):
         resid = d["normalized"] - d.groupby("condition")["normalized"].transform("mean")
-        rows.append(_shapiro("one-way ANOVA over limb conditions", cls, resid))
+        rows.append(shapiro_check("one-way ANOVA over limb conditions", cls, resid))
     for fit in fits:
         for cls, t in fit.conditions.groupby("class"):
             x, y = t["predicted"].to_numpy(), t["perceived"].to_numpy()
             resid = y - np.polyval(np.polyfit(x, y, 1), x) if len(x) > 2 and np.ptp(x) > 0 else []
-            rows.append(_shapiro(f"regression of perceived on calculated{', capped' if fit.capped else ''}",
+            rows.append(shapiro_check(f"regression of perceived on calculated{', capped' if fit.capped else ''}",
                                  cls, resid))
-    checks = pd.DataFrame(rows, columns=CHECK_COLUMNS)
-    return pd.concat([checks, sphericity(norm)], ignore_index=True)
+    for r in repeated[repeated["test"].str.startswith("repeated") & (repeated["note"] == "")].itertuples():
+        rows.append({"analysis": "repeated-measures ANOVA", "class": r[2], "check": "sphericity (Mauchly's W)",
+                     "statistic": r.sphericity_W, "p": r.sphericity_p, "conclusion": r.sphericity})
+    return pd.DataFrame(rows, columns=CHECK_COLUMNS)

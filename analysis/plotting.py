@@ -24,6 +24,7 @@ def report_style():
 
     with agg_backend() as plt, matplotlib.rc_context():
         sns.set_theme(style="whitegrid", context="paper")
+        matplotlib.rcParams["svg.fonttype"] = "none"  # SVG text stays text: searchable and editable
         yield plt
 
 

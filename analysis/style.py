@@ -6,10 +6,12 @@ Long-format tables in, tidy tables out:
 * :func:`synthesis_ratings` - the ratings block with ``k`` and ``w`` parsed;
 * :func:`weight_feature_anova` - per theme, the two-way ANOVA weight x number of
   features with interaction, as the thesis ran it (between-subjects cells, Table 7.5:
-  statsmodels OLS, checked against pingouin), and the repeated-measures version that the
-  within-subject design calls for (pingouin ``rm_anova``);
+  statsmodels OLS, partial eta squared), and the repeated-measures version that the
+  within-subject design calls for (:func:`analysis.repeated.rm_anova`);
 * :func:`inversion_summary` - the -7..+7 inversion ratings per theme with a one-sample
-  t-test against 0 (Fig. 7.14).
+  t-test against 0, its 95% CI and Cohen's d (Fig. 7.14);
+* :func:`cell_means` - Fig. 7.12;
+* :func:`style_assumption_checks` - normality of residuals and sphericity.
 """
 from __future__ import annotations
 
@@ -17,15 +19,24 @@ import re
 
 import numpy as np
 import pandas as pd
+from scipy import stats
 
 from motion_core.errors import ParameterError
 
+from .repeated import rm_anova
+
 _CONDITION = re.compile(r"^k(\d+)_w(-?[0-9.]+)$")
+ANOVA_COLUMNS = ["theme", "design", "effect", "F", "df1", "df2", "p", "p_uncorrected", "correction", "epsilon",
+                 "effect_size", "effect_size_measure", "sphericity_W", "sphericity_p", "sphericity", "note"]
+EFFECTS = {"C(w)": "weight", "C(k)": "features", "C(w):C(k)": "interaction", "w": "weight", "k": "features",
+           "w * k": "interaction"}
+MIN_WITHIN = 3  # participants with every cell needed for the repeated-measures ANOVA
 
 
 def confusion(df: pd.DataFrame, *, block: str | None = None, condition: str | None = None,
               truth: str = "class", chosen: str = "response") -> pd.DataFrame:
-    """Proportion of each chosen class per true class (rows sum to 1), with ``n``."""
+    """Recognition rates: ``class`` (shown), one column per chosen class (proportion of
+    the answers; rows sum to 1) and ``n`` (answers)."""
     d = df if block is None else df[df["block"] == block]
     if condition is not None:
         d = d[d["condition"] == condition]
@@ -33,12 +44,13 @@ def confusion(df: pd.DataFrame, *, block: str | None = None, condition: str | No
         raise ParameterError(f"no choice trials for block {block!r} and condition {condition!r}")
     counts = pd.crosstab(d[truth], d[chosen])
     table = counts.div(counts.sum(axis=1), axis=0)
-    table["n"] = counts.sum(axis=1)
-    return table
+    table.columns = [str(c) for c in table.columns]
+    table["n"] = counts.sum(axis=1).to_numpy()
+    return table.rename_axis("class").reset_index()
 
 
 def synthesis_ratings(df: pd.DataFrame, *, block: str = "ratings") -> pd.DataFrame:
-    """participant_id, theme, k, w, rating for the synthesised stimuli."""
+    """``participant_id``, ``theme``, ``k``, ``w``, ``rating`` for the synthesised stimuli."""
     d = df[df["block"] == block].copy()
     parsed = d["condition"].str.extract(_CONDITION)
     if parsed.isna().any().any():
@@ -49,59 +61,101 @@ def synthesis_ratings(df: pd.DataFrame, *, block: str = "ratings") -> pd.DataFra
                          "rating": pd.to_numeric(d["response"]).to_numpy()}).reset_index(drop=True)
 
 
-def weight_feature_anova(ratings: pd.DataFrame) -> pd.DataFrame:
-    """Per theme: F, df and p of weight, number of features and their interaction.
-
-    ``design="between"`` treats every rating as independent (the thesis's F(3, 240) with 16
-    raters and 16 cells); ``design="within"`` is the repeated-measures ANOVA with
-    Greenhouse-Geisser-free p (pingouin; sphericity corrections are in its table)."""
-    import pingouin as pg
+def _between(theme, d: pd.DataFrame) -> list:
+    """The thesis's two-way ANOVA (type II), every rating independent; partial eta squared."""
     import statsmodels.api as sm
     import statsmodels.formula.api as smf
 
+    base = {"theme": theme, "design": "between", "effect_size_measure": "partial eta squared"}
+    cells = d.groupby(["w", "k"]).ngroups
+    if len(d) <= cells or d["w"].nunique() < 2 or d["k"].nunique() < 2:
+        return [{**base, "effect": label, "note": "not estimable: needs two levels of w and of k and more than "
+                                                  "one rating per cell"} for label in ("weight", "features", "interaction")]
+    table = sm.stats.anova_lm(smf.ols("rating ~ C(w) * C(k)", data=d).fit(), typ=2)
+    resid = table.loc["Residual"]
+    return [{**base, "effect": EFFECTS[term], "F": table.loc[term, "F"], "df1": int(table.loc[term, "df"]),
+             "df2": int(resid["df"]), "p": table.loc[term, "PR(>F)"], "correction": "none", "note": "",
+             "effect_size": table.loc[term, "sum_sq"] / (table.loc[term, "sum_sq"] + resid["sum_sq"])}
+            for term in ("C(w)", "C(k)", "C(w):C(k)")]
+
+
+def _within(theme, d: pd.DataFrame) -> list:
+    """The repeated-measures ANOVA on each participant's cell means (complete cases)."""
+    cells = d.groupby(["participant_id", "w", "k"], as_index=False)["rating"].mean()
+    n_cells = cells[["w", "k"]].drop_duplicates().shape[0]
+    complete = cells.groupby("participant_id").filter(lambda g: len(g) == n_cells)
+    n = complete["participant_id"].nunique()
+    if n < MIN_WITHIN or d["w"].nunique() < 2 or d["k"].nunique() < 2:
+        return [{"theme": theme, "design": "within", "effect": "all", "effect_size_measure": "partial eta squared",
+                 "note": f"not estimable: {n} participant(s) rated every cell (needs {MIN_WITHIN}), or fewer than "
+                         f"two levels of w or k"}]
+    rows = rm_anova(complete, "rating", ["w", "k"], "participant_id")
+    rows["effect"] = rows["effect"].map(EFFECTS)
+    return [{"theme": theme, "design": "within", "note": "", **r} for r in rows.to_dict("records")]
+
+
+def weight_feature_anova(ratings: pd.DataFrame) -> pd.DataFrame:
+    """Per theme the effects of weight, number of features and their interaction.
+
+    ``design="between"`` treats every rating as independent (the thesis's F(3, 240) with
+    16 raters and 16 cells); ``design="within"`` is the repeated-measures ANOVA on the
+    participants' cell means (sphericity handled by :func:`analysis.repeated.rm_anova`).
+    Columns: ``theme``, ``design``, ``effect``, ``F``, ``df1``, ``df2``, ``p``,
+    ``p_uncorrected``, ``correction``, ``epsilon``, ``effect_size``,
+    ``effect_size_measure``, ``sphericity_W``, ``sphericity_p``, ``sphericity``,
+    ``note``."""
     rows = []
     for theme, d in ratings.groupby("theme", sort=False):
-        fit = smf.ols("rating ~ C(w) * C(k)", data=d).fit()
-        table = sm.stats.anova_lm(fit, typ=2)
-        check = pg.anova(data=d, dv="rating", between=["w", "k"], ss_type=2)
-        names = {"C(w)": "weight", "C(k)": "features", "C(w):C(k)": "interaction"}
-        for term, label in names.items():
-            row = table.loc[term]
-            pg_row = check[check["Source"] == {"weight": "w", "features": "k", "interaction": "w * k"}[label]].iloc[0]
-            if not np.isclose(row["F"], pg_row["F"], rtol=1e-6):
-                raise RuntimeError(f"statsmodels and pingouin disagree on {theme} {label}: "
-                                   f"{row['F']} vs {pg_row['F']}")
-            rows.append({"theme": theme, "design": "between", "effect": label, "F": row["F"],
-                         "df1": int(row["df"]), "df2": int(table.loc["Residual", "df"]), "p": row["PR(>F)"]})
-        cells = d.groupby(["participant_id", "w", "k"], as_index=False)["rating"].mean()
-        complete = cells.groupby("participant_id")["rating"].count() == cells[["w", "k"]].drop_duplicates().shape[0]
-        cells = cells[cells["participant_id"].isin(complete[complete].index)]
-        if cells["participant_id"].nunique() >= 3:
-            rm = pg.rm_anova(data=cells, dv="rating", within=["w", "k"], subject="participant_id")
-            for source, label in (("w", "weight"), ("k", "features"), ("w * k", "interaction")):
-                r = rm[rm["Source"] == source].iloc[0]
-                rows.append({"theme": theme, "design": "within", "effect": label, "F": r["F"],
-                             "df1": int(r["ddof1"]), "df2": int(r["ddof2"]), "p": r["p_unc"]
-                             if "p_unc" in r else r["p-unc"]})
-    return pd.DataFrame(rows)
+        rows += _between(theme, d) + _within(theme, d)
+    return pd.DataFrame(rows, columns=ANOVA_COLUMNS)
 
 
 def inversion_summary(df: pd.DataFrame, *, block: str = "inversion") -> pd.DataFrame:
-    """Mean, SE and a one-sample t-test against 0 of the inversion ratings per theme."""
-    from scipy import stats
-
-    d = df[df["block"] == block]
+    """Per theme the participants' mean inversion rating: ``theme``, ``mean``, ``se``,
+    ``mean_ci_low``, ``mean_ci_high`` (t, 95%), ``n``, and the one-sample t-test against 0: ``t``,
+    ``df``, ``p``, ``effect_size`` (Cohen's d = mean / SD), ``effect_size_measure``."""
     rows = []
-    for theme, g in d.groupby("class", sort=False):
+    for theme, g in df[df["block"] == block].groupby("class", sort=False):
         per_person = pd.to_numeric(g["response"]).groupby(g["participant_id"]).mean()
-        t = stats.ttest_1samp(per_person, 0.0)
-        rows.append({"theme": theme, "mean": per_person.mean(), "se": per_person.std(ddof=1) / np.sqrt(len(per_person)),
-                     "n": len(per_person), "t": t.statistic, "p": t.pvalue})
-    return pd.DataFrame(rows)
+        n = len(per_person)
+        row = {"theme": theme, "mean": per_person.mean(), "n": n, "effect_size_measure": "Cohen's d"}
+        if n > 1 and per_person.std(ddof=1) > 0:
+            sd = per_person.std(ddof=1)
+            res = stats.ttest_1samp(per_person, 0.0)
+            ci = res.confidence_interval()
+            row.update(se=sd / np.sqrt(n), mean_ci_low=ci.low, mean_ci_high=ci.high, t=res.statistic, df=n - 1, p=res.pvalue,
+                       effect_size=per_person.mean() / sd)
+        rows.append(row)
+    return pd.DataFrame(rows, columns=["theme", "mean", "se", "mean_ci_low", "mean_ci_high", "n", "t", "df", "p", "effect_size",
+                                       "effect_size_measure"])
 
 
 def cell_means(ratings: pd.DataFrame) -> pd.DataFrame:
-    """Mean and SE (over participants' cell means) per theme, k and w (Fig. 7.12)."""
+    """Mean and SE (over participants' cell means) per ``theme``, ``k`` and ``w``
+    (Fig. 7.12): ``theme``, ``k``, ``w``, ``mean``, ``se``, ``n``."""
     cells = ratings.groupby(["theme", "k", "w", "participant_id"], as_index=False)["rating"].mean()
     g = cells.groupby(["theme", "k", "w"])["rating"]
     return pd.DataFrame({"mean": g.mean(), "se": g.std(ddof=1) / np.sqrt(g.count()), "n": g.count()}).reset_index()
+
+
+def style_assumption_checks(ratings: pd.DataFrame | None, anova: pd.DataFrame | None,
+                            df: pd.DataFrame, *, block: str = "inversion") -> pd.DataFrame:
+    """Shapiro-Wilk on the between-design ANOVA's residuals per theme and on the
+    participants' mean inversion ratings; Mauchly's test from the within-design rows of
+    ``anova``. Columns as :func:`analysis.additivity_stats.assumption_checks`."""
+    from .additivity_stats import CHECK_COLUMNS, shapiro_check
+
+    rows = []
+    if ratings is not None:
+        for theme, d in ratings.groupby("theme", sort=False):
+            resid = d["rating"] - d.groupby(["w", "k"])["rating"].transform("mean")
+            rows.append(shapiro_check("two-way ANOVA (between design)", theme, resid))
+        within = anova[(anova["design"] == "within") & (anova["note"] == "")]
+        for r in within.itertuples():
+            rows.append({"analysis": f"repeated-measures ANOVA ({r.effect})", "class": r.theme,
+                         "check": "sphericity (Mauchly's W)", "statistic": r.sphericity_W, "p": r.sphericity_p,
+                         "conclusion": r.sphericity})
+    for theme, g in df[df["block"] == block].groupby("class", sort=False):
+        per_person = pd.to_numeric(g["response"]).groupby(g["participant_id"]).mean()
+        rows.append(shapiro_check("one-sample t-test of inversion ratings", theme, per_person))
+    return pd.DataFrame(rows, columns=CHECK_COLUMNS)

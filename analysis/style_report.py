@@ -1,13 +1,16 @@
-"""Figures, CSV tables and one HTML report for the style studies.
+"""The style studies' analysis as one result object, and its report.
 
-Synthesis data: Table 7.5 (two-way ANOVA per theme), Fig. 7.12 (ratings by weight and by
-number of features), Fig. 7.14 (inversion ratings), Table 7.2 (validation of the neutral
-walk). Translation data: Tables 6.4-6.5 (recognition of translations), with the
-originals' and neutral targets' confusion beside them.
+Synthesis data: Table 7.5 (two-way ANOVA per theme), Fig. 7.12 (ratings by weight and
+by number of features), Fig. 7.14 (inversion ratings), Table 7.2 (validation of the
+neutral walk). Translation data: Tables 6.4-6.5 (recognition of translations), with the
+originals' and neutral targets' confusion beside them. Which analyses run follows the
+blocks present. :func:`analyse_style` returns a :class:`StyleAnalysis`;
+:func:`write_style_report` writes its tables, figures and ``report.html``;
+:func:`analyze_style` does both for a BIDS data folder.
 """
 from __future__ import annotations
 
-import html
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import pandas as pd
@@ -15,140 +18,202 @@ import pandas as pd
 from motion_core.errors import ParameterError
 
 from . import style as S
-from .sessions import load_sessions
+from . import style_figures as F
+from .htmlreport import HtmlReport
+from .sample import MIN_PARTICIPANTS, Sample
+from .sessions import is_synthetic, load_sessions, read_participants, withdrawn_ids
+from .tables import Table, choice_columns, write_table
+
+RECOGNITION_CONDITIONS = ("translated", "original", "neutral")
+ANOVA_SHOWN = ("theme", "effect", "F", "df1", "df2", "p", "effect_size", "effect_size_measure", "note")
+WITHIN_SHOWN = ("theme", "effect", "F", "df1", "df2", "correction", "epsilon", "p", "p_uncorrected", "effect_size",
+                "effect_size_measure", "note")
 
 
-def _plt():
-    import matplotlib
+@dataclass(frozen=True)
+class StyleAnalysis:
+    """Everything the style analysis found; a table is None when its block is absent.
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    import seaborn as sns
+    Attributes
+    ----------
+    sample : Sample
+    blocks : tuple of str
+        The blocks in the data.
+    anova : DataFrame or None
+        :func:`analysis.style.weight_feature_anova` (Table 7.5 and the within design).
+    cell_means : DataFrame or None
+        :func:`analysis.style.cell_means` (Fig. 7.12).
+    inversion : DataFrame or None
+        :func:`analysis.style.inversion_summary` (Fig. 7.14).
+    validation : DataFrame or None
+        :func:`analysis.style.confusion` of the validation block (Table 7.2).
+    recognition : dict
+        Condition (translated, original, neutral) -> confusion table (Tables 6.4-6.5).
+    assumptions : DataFrame
+        :func:`analysis.style.style_assumption_checks`.
+    synthetic : bool
+    notes : tuple of str
+    """
 
-    sns.set_theme(style="whitegrid", context="paper")
-    return plt
+    sample: Sample
+    blocks: tuple
+    anova: pd.DataFrame | None
+    cell_means: pd.DataFrame | None
+    inversion: pd.DataFrame | None
+    validation: pd.DataFrame | None
+    recognition: dict
+    assumptions: pd.DataFrame
+    synthetic: bool = False
+    notes: tuple = field(default=())
 
-
-def _save(fig, folder, name):
-    import matplotlib.pyplot as plt
-
-    for ext in ("png", "svg"):
-        fig.savefig(folder / f"{name}.{ext}", dpi=120)
-    plt.close(fig)
-    return f"{name}.png"
-
-
-def figure_7_12(means: pd.DataFrame, folder) -> str:
-    """Per theme: mean rating against w (one line per k) and against k (one line per w)."""
-    plt = _plt()
-    themes = list(dict.fromkeys(means["theme"]))
-    fig, axes = plt.subplots(2, len(themes), figsize=(2.6 * len(themes), 5.2), sharey=True, squeeze=False,
-                             constrained_layout=True)
-    for col, theme in enumerate(themes):
-        d = means[means["theme"] == theme]
-        for k, g in d.groupby("k"):
-            axes[0][col].errorbar(g["w"], g["mean"], yerr=g["se"], marker="o", ms=3, capsize=2, label=f"k={k}")
-        for w, g in d.groupby("w"):
-            axes[1][col].errorbar(g["k"], g["mean"], yerr=g["se"], marker="s", ms=3, capsize=2, label=f"w={w:g}")
-        axes[0][col].set_title(theme)
-        axes[0][col].set_xlabel("weight w")
-        axes[1][col].set_xlabel("number of features k")
-    axes[0][0].set_ylabel("mean rating (± SE)")
-    axes[1][0].set_ylabel("mean rating (± SE)")
-    axes[0][-1].legend(fontsize=7)
-    axes[1][-1].legend(fontsize=7)
-    fig.suptitle("Perceived intensity by weight and number of features (cf. Etemad 2014, Fig. 7.12)")
-    return _save(fig, folder, "figure_7_12")
-
-
-def figure_7_14(inv: pd.DataFrame, folder, lo=-7, hi=7) -> str:
-    plt = _plt()
-    fig, ax = plt.subplots(figsize=(6, 3.4), constrained_layout=True)
-    ax.bar(inv["theme"], inv["mean"], yerr=inv["se"], capsize=3, color="tab:purple")
-    ax.axhline(0, color="black", lw=0.8)
-    ax.set_ylim(lo, hi)
-    ax.set_ylabel("rating (+ theme, - opposite)")
-    ax.set_title("Inverted features (negative w) (cf. Etemad 2014, Fig. 7.14)")
-    return _save(fig, folder, "figure_7_14")
-
-
-def confusion_figure(table: pd.DataFrame, folder, name, title) -> str:
-    import seaborn as sns
-
-    plt = _plt()
-    data = table.drop(columns=["n"])
-    fig, ax = plt.subplots(figsize=(1.0 + 0.8 * data.shape[1], 0.9 + 0.6 * data.shape[0]), constrained_layout=True)
-    sns.heatmap(data, annot=True, fmt=".2f", vmin=0, vmax=1, cmap="Blues", cbar=False, ax=ax)
-    ax.set_xlabel("perceived")
-    ax.set_ylabel("shown")
-    ax.set_title(title, fontsize=9)
-    return _save(fig, folder, name)
+    def summary(self) -> str:
+        """The main results as text."""
+        lines = [f"Style analysis{' (SIMULATED data)' if self.synthetic else ''}: {self.sample.n_included} "
+                 f"participants; blocks {', '.join(self.blocks)}"]
+        if self.anova is not None:
+            for r in self.anova[self.anova["note"] == ""].itertuples():
+                lines.append(f"  {r.theme} {r.design} {r.effect}: F({r.df1}, {r.df2}) = {r.F:.2f}, p = {r.p:.3g}, "
+                             f"{r.effect_size_measure} {r.effect_size:.3f}")
+        if self.inversion is not None:
+            for r in self.inversion.itertuples():
+                lines.append(f"  inversion {r.theme}: mean {r.mean:.2f} [{r.mean_ci_low:.2f}, {r.mean_ci_high:.2f}], "
+                             f"t({r.df}) = {r.t:.2f}, p = {r.p:.3g}, d = {r.effect_size:.2f}")
+        for condition, table in self.recognition.items():
+            correct = {r["class"]: r.get(r["class"], 0.0) for r in table.to_dict("records")}
+            lines.append(f"  recognition of {condition} walks: " + ", ".join(f"{c} {v:.2f}" for c, v in correct.items()))
+        return "\n".join(lines + [f"  note: {n}" for n in self.notes])
 
 
-def analyze_style(source, out) -> dict:
+def analyse_style(trials: pd.DataFrame, *, demographics: pd.DataFrame | None = None, withdrawn: int = 0,
+                  synthetic: bool = False) -> StyleAnalysis:
+    """Run the analyses of the blocks present in ``trials`` (session rows,
+    :func:`analysis.sessions.load_sessions`). Raises :class:`ParameterError` when
+    there are no trials."""
+    if trials.empty:
+        raise ParameterError("no trials to analyse")
+    blocks = tuple(sorted(set(trials["block"])))
+    sample = Sample(tuple(sorted(trials["participant_id"].astype(str).unique())), {}, withdrawn,
+                    demographics if demographics is not None else Sample(()).demographics)
+    ratings = S.synthesis_ratings(trials) if "ratings" in blocks else None
+    anova = S.weight_feature_anova(ratings) if ratings is not None else None
+    inversion = S.inversion_summary(trials) if "inversion" in blocks else None
+    recognition = {}
+    for condition in RECOGNITION_CONDITIONS if "recognition" in blocks else ():
+        d = trials[(trials["block"] == "recognition") & (trials["condition"] == condition)]
+        if not d.empty:
+            recognition[condition] = S.confusion(d)
+    notes = [f"Only {sample.n_included} participant(s) (fewer than {MIN_PARTICIPANTS}): a pilot. Estimates are "
+             f"imprecise and the tests have little power; do not report them as findings."] if sample.is_pilot else []
+    if anova is not None:
+        notes += [f"{'repeated-measures' if r.design == 'within' else 'between-subjects'} ANOVA, {r.theme}: {r.note}."
+                  for r in anova[anova["note"] != ""].itertuples()]
+    if inversion is not None:
+        notes += [f"inversion t-test, {r.theme}: not estimable with {r.n} participant(s) or no spread."
+                  for r in inversion[inversion["t"].isna()].itertuples()]
+    return StyleAnalysis(sample, blocks, anova, S.cell_means(ratings) if ratings is not None else None, inversion,
+                         S.confusion(trials, block="validation") if "validation" in blocks else None, recognition,
+                         S.style_assumption_checks(ratings, anova, trials), synthetic, tuple(notes))
+
+
+def analyze_style(source, out) -> StyleAnalysis:
     """Read a BIDS data folder of a style study and write tables, figures and
-    ``report.html`` into ``out``. Which analyses run follows the blocks present."""
+    ``report.html`` into ``out``."""
+    trials = load_sessions(source)
+    if trials.empty:
+        raise ParameterError(f"{source}: no session files (sub-*/ses-*/beh/*_beh.tsv)")
+    result = analyse_style(trials, demographics=read_participants(source), withdrawn=len(withdrawn_ids(source)),
+                           synthetic=is_synthetic(source))
+    write_style_report(result, out)
+    return result
+
+
+def _confusion_table(name: str, title: str, table: pd.DataFrame) -> Table:
+    return Table(name, title, table, choice_columns([c for c in table.columns if c not in ("class", "n")],
+                                                    "proportion of answers naming"))
+
+
+@dataclass(frozen=True)
+class Section:
+    """One part of the report: the tables written as CSV, the tables shown (the wide
+    ones split into readable parts) and the figures, ``(draw, data, caption)``."""
+
+    heading: str
+    written: list
+    shown: list
+    figures: list = field(default_factory=list)
+
+
+def sections(result: StyleAnalysis) -> list:
+    """The report's sections for the blocks present."""
+    out = []
+    if result.anova is not None:
+        between, within = (result.anova[result.anova["design"] == d] for d in ("between", "within"))
+        means = Table("figure_7_12_means", "Mean rating per theme, k and w (Fig. 7.12)", result.cell_means)
+        out.append(Section(
+            "Synthesis ratings: weight x number of features",
+            [Table("table_7_5_anova", "Weight x number of features ANOVA, both designs", result.anova), means],
+            [Table("between", "Between-subjects cells, as the thesis (cf. Table 7.5)", between, shown=ANOVA_SHOWN),
+             Table("within", "Repeated-measures ANOVA (the within-subject design)", within, shown=WITHIN_SHOWN),
+             means],
+            [(F.figure_7_12, result.cell_means, "Mean rating (± SE over participants) by weight and by number of "
+                                                 "features.")]))
+    if result.inversion is not None:
+        inv = Table("figure_7_14_inversion", "Inversion ratings: one-sample t-test against 0", result.inversion)
+        out.append(Section("Inversion ratings (Fig. 7.14)", [inv], [inv],
+                           [(F.figure_7_14, result.inversion, "Mean inversion rating (± SE) per theme.")]))
+    if result.validation is not None:
+        val = _confusion_table("table_7_2_validation", "Validation: proportion naming each style", result.validation)
+        out.append(Section("Validation of the neutral walk (Table 7.2)", [val], [val]))
+    for condition, table in result.recognition.items():
+        title = f"Recognition of {condition} walks (rows: shown, columns: named; cf. Tables 6.4-6.5)"
+        rec = _confusion_table(f"recognition_{condition}", title, table)
+        draw = (lambda t, folder, synthetic, name=rec.name, title=title:
+                F.confusion_figure(t, folder, name, title, synthetic=synthetic))
+        out.append(Section(f"Recognition: {condition} walks", [rec], [rec], [(draw, table, title)]))
+    return out
+
+
+def write_style_report(result: StyleAnalysis, out) -> Path:
+    """Write the tables (CSV + JSON sidecar), figures and ``report.html``; returns the
+    report's path."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    df = load_sessions(source)
-    if df.empty:
-        raise ParameterError(f"{source}: no session files (sub-*/ses-*/beh/*_beh.tsv)")
-    blocks = set(df["block"])
-    facts = {"participants": int(df["participant_id"].nunique()), "blocks": sorted(blocks)}
-    sections, figs = [], []
-    if "ratings" in blocks:
-        ratings = S.synthesis_ratings(df)
-        anova = S.weight_feature_anova(ratings)
-        means = S.cell_means(ratings)
-        anova.to_csv(out / "table_7_5_anova.csv", index=False)
-        means.to_csv(out / "figure_7_12_means.csv", index=False)
-        figs.append(figure_7_12(means, out))
-        wide = anova[anova["design"] == "between"].pivot(index="theme", columns="effect", values=["F", "p"])
-        sections.append(("Table 7.5: two-way ANOVA, weight x number of features (between-subjects cells, as the "
-                         "thesis)", wide))
-        sections.append(("Repeated-measures ANOVA (within-subject design)",
-                         anova[anova["design"] == "within"].set_index(["theme", "effect"])))
-        facts["anova"] = anova.to_dict("records")
-    if "inversion" in blocks:
-        inv = S.inversion_summary(df)
-        inv.to_csv(out / "figure_7_14_inversion.csv", index=False)
-        figs.append(figure_7_14(inv, out))
-        sections.append(("Inversion ratings (Fig. 7.14): one-sample t-test against 0", inv.set_index("theme")))
-        facts["inversion"] = inv.to_dict("records")
-    if "validation" in blocks:
-        val = S.confusion(df, block="validation")
-        val.to_csv(out / "table_7_2_validation.csv")
-        sections.append(("Table 7.2: validation of the neutral walk", val))
-    if "recognition" in blocks:
-        for condition in ("translated", "original", "neutral"):
-            d = df[(df["block"] == "recognition") & (df["condition"] == condition)]
-            if d.empty:
-                continue
-            table = S.confusion(d)
-            table.to_csv(out / f"recognition_{condition}.csv")
-            figs.append(confusion_figure(table, out, f"recognition_{condition}",
-                                         f"Recognition of {condition} walks (cf. Tables 6.4-6.5)"))
-            sections.append((f"Recognition rates: {condition} walks (rows: shown, columns: perceived)", table))
-            facts[f"recognition_{condition}"] = table.drop(columns=["n"]).to_dict()
-    _html(out / "report.html", facts, sections, figs, synthetic=_synthetic(source))
-    return facts
+    report = HtmlReport("Style study analysis", synthetic=result.synthetic)
+    for note in result.notes:
+        report.warning(note)
+    report.heading("Sample")
+    report.paragraph(result.sample.describe())
+    report.methods(methods_paragraph(result))
+    assumptions = Table("assumption_checks", "Assumption checks", result.assumptions)
+    for section in sections(result) + [Section("Assumption checks", [assumptions], [assumptions])]:
+        report.heading(section.heading)
+        for table in section.written:
+            write_table(table, out, synthetic=result.synthetic)
+        for table in section.shown:
+            report.table(table)
+        for draw, data, caption in section.figures:
+            report.figure(draw(data, out, synthetic=result.synthetic), caption)
+    report.software()
+    return report.write(out / "report.html")
 
 
-def _synthetic(source) -> bool:
-    import json
-
-    p = Path(source) / "dataset_description.json"
-    return p.exists() and "SYNTHETIC" in json.loads(p.read_text(encoding="utf-8")).get("Name", "")
-
-
-def _html(path, facts, sections, figs, *, synthetic):
-    fmt = lambda df: df.to_html(float_format=lambda v: f"{v:.4g}", border=0, classes="t")  # noqa: E731
-    body = "".join(f"<h2>{html.escape(title)}</h2>{fmt(table)}" for title, table in sections)
-    imgs = "".join(f'<figure><img src="{html.escape(f)}" style="max-width:100%"></figure>' for f in figs)
-    banner = "<p><b>SYNTHETIC data (simulated participants).</b></p>" if synthetic else ""
-    doc = ("<!DOCTYPE html><html><head><meta charset='utf-8'><title>Style study analysis</title><style>"
-           "body{font-family:sans-serif;max-width:70em;margin:auto} table.t{border-collapse:collapse}"
-           "table.t td,table.t th{padding:2px 8px;border-bottom:1px solid #ddd}</style></head><body>"
-           f"<h1>Style study analysis</h1>{banner}<p>{facts['participants']} participants; blocks: "
-           f"{html.escape(', '.join(facts['blocks']))}.</p>{body}{imgs}</body></html>\n")
-    path.write_text(doc, encoding="utf-8")
+def methods_paragraph(result: StyleAnalysis) -> str:
+    """The methods in words, for the blocks present, to paste into a paper."""
+    s = result.sample
+    parts = [f"{'Simulated answers' if result.synthetic else 'Answers'} of {s.n_included} participants "
+             f"({s.age_gender()}) were analysed."]
+    if result.anova is not None:
+        parts.append("Ratings of the synthesised walks were analysed per theme with a two-way ANOVA of weight w and "
+                     "number of features k with their interaction, treating ratings as independent as the thesis "
+                     "did (Etemad 2014, Table 7.5; partial eta squared), and with a repeated-measures ANOVA on each "
+                     "participant's cell means (partial eta squared; Mauchly's test of sphericity, with the "
+                     "Greenhouse-Geisser correction where sphericity was rejected or could not be tested).")
+    if result.inversion is not None:
+        parts.append("Ratings of walks with inverted features (-7 the opposite theme, +7 the theme) were averaged "
+                     "per participant and tested against 0 with one-sample t-tests (95% CI, Cohen's d).")
+    if result.recognition or result.validation is not None:
+        parts.append("Recognition is reported as the proportion of answers naming each style for each style "
+                     "shown (cf. Etemad 2014, Tables 6.4-6.5).")
+    parts.append("Normality was checked with Shapiro-Wilk tests. Analyses used affectlab with statsmodels, "
+                 "pingouin and SciPy (versions below).")
+    return " ".join(parts)

@@ -65,8 +65,8 @@ COLUMNS: dict[str, Column] = {
     "sd": _c("SD", "standard deviation"),
     "se": _c("SE", "standard error of the mean (SD / sqrt(n))"),
     "n": _c("n", "number of ratings or participants averaged", kind="int"),
-    "ci_low": _c("95% CI low", "lower bound of the 95% confidence interval of the mean (t)"),
-    "ci_high": _c("95% CI high", "upper bound of the 95% confidence interval of the mean (t)"),
+    "mean_ci_low": _c("Mean 95% CI low", "lower bound of the 95% confidence interval of the mean (t)"),
+    "mean_ci_high": _c("Mean 95% CI high", "upper bound of the 95% confidence interval of the mean (t)"),
     "perceived": _c("Perceived", "mean normalized rating of the multi-region stimulus"),
     "perceived_se": _c("Perceived SE", "its standard error"),
     "predicted": _c("Calculated", "sum of the single-region mean ratings (capped at 1 when 'capped')"),
@@ -90,6 +90,9 @@ COLUMNS: dict[str, Column] = {
     "icc": _c("ICC", "intraclass correlation of the participant intercept"),
     "converged": _c("Converged", "the mixed model's optimiser converged; a model that did not is not used "
                                  "for inference", kind="bool"),
+    "sphericity_W": _c("Mauchly's W", "Mauchly's test of sphericity: W"),
+    "sphericity_p": _c("p (Mauchly)", "Mauchly's test of sphericity: p", kind="p"),
+    "sphericity": _c("Sphericity", "Mauchly's test's conclusion and the correction it led to", kind="text"),
     "note": _c("Note", "what limits this row", kind="text"),
     # additivity
     "n_conditions": _c("Conditions", "number of multi-region conditions", kind="int"),
@@ -161,8 +164,14 @@ def write_table(table: Table, folder, *, synthetic: bool) -> Path:
                "columns": {str(c): {"header": table.column(c).header, "description": table.column(c).description,
                                     "unit": table.column(c).unit} for c in table.data.columns},
                "missing": "empty cell", "notes": list(table.notes)}
+    data = table.data.copy()
+    for c in data.columns:  # counts and degrees of freedom stay whole numbers beside missing values
+        if table.column(c).kind == "int" and pd.api.types.is_float_dtype(data[c]):
+            finite = data[c].dropna()
+            if (finite == finite.round()).all():
+                data[c] = data[c].astype("Int64")
     csv_path = folder / f"{table.name}.csv"
-    write_text_atomic(csv_path, spreadsheet_safe(table.data).to_csv(index=False))
+    write_text_atomic(csv_path, spreadsheet_safe(data).to_csv(index=False))
     write_text_atomic(folder / f"{table.name}.json", json.dumps(sidecar, indent=2, ensure_ascii=False) + "\n")
     return csv_path
 

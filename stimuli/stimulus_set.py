@@ -144,6 +144,19 @@ def _load_clip(entry):
     return clip
 
 
+def _is_synthetic(entry, clip) -> bool:
+    """A walker entry, a clip whose metadata say so, or a clip file with the walker's
+    JSON sidecar beside it (:func:`motion_core.walker.write_walk`, e.g. the demo's averages
+    of walker cycles) is synthetic."""
+    if "walker" in entry or clip.metadata.get("synthetic"):
+        return True
+    try:
+        sidecar = json.loads(Path(entry["clip"]).with_suffix(".json").read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return False
+    return isinstance(sidecar, dict) and sidecar.get("synthetic") is True
+
+
 def render_set(spec: dict, folder, *, progress: bool = True, overwrite: bool = False) -> dict:
     """Render every stimulus of a validated spec into ``folder``; return the manifest."""
     from tqdm import tqdm
@@ -187,7 +200,7 @@ def render_set(spec: dict, folder, *, progress: bool = True, overwrite: bool = F
         # key frames of one cycle, not of all the loops
         sheet_rows.append(stim.frames[: stim.frames.shape[0] // entry["manipulations"].loops])
         record = {"id": sid, "sources": [entry.get("clip") or {"walker": entry["walker"]}],
-                  "synthetic": "walker" in entry, "cycle": entry["cycle"], **stim.record,
+                  "synthetic": _is_synthetic(entry, clip), "cycle": entry["cycle"], **stim.record,
                   "files": [{"name": str(p.relative_to(folder)), "sha256": sha256(p)} for p in files]}
         records.append(record)
     if "contact_sheet" in spec["outputs"]:

@@ -96,11 +96,10 @@ def _additivity_chain(out, progress):
 
         shutil.rmtree(data)
     simulate_sessions(folder / "study.yaml", 22, data, seed=1, progress=progress)
-    facts = analyze(data, folder / "report")
-    s = facts["summary"]
-    offsets = {r["class"]: round(float(r["C"]), 4) for _, r in s[~s["capped"]].iterrows()}
+    result = analyze(data, folder / "report")
+    offsets = {r["class"]: round(float(r["C"]), 4) for _, r in result.fit.classes.iterrows()}
     return {"folder": str(folder), "report": str(folder / "report" / "report.html"),
-            "included_participants": facts["included"], "offsets_C": offsets}
+            "included_participants": result.sample.n_included, "offsets_C": offsets}
 
 
 def _style_chain(out, cycle_clips, progress):
@@ -153,10 +152,11 @@ def _style_chain(out, cycle_clips, progress):
              "|---|" + "---|" * len(measures["neutral target"])]
     lines += [f"| {name} | " + " | ".join(f"{v:.2f}" for v in m.values()) + " |" for name, m in measures.items()]
     (folder / "measures.md").write_text("\n".join(lines) + "\n", encoding="utf-8")
-    between = [r for r in report["anova"] if r["design"] == "between"]
+    anova = report.anova
+    main = anova[(anova["design"] == "between") & (anova["effect"] != "interaction")]
     return {"folder": str(folder), "extraction": facts, "report": str(study_dir / "report" / "report.html"),
-            "anova_p_max_main": max(r["p"] for r in between if r["effect"] != "interaction"),
-            "inversion_means": {r["theme"]: round(r["mean"], 2) for r in report["inversion"]}}
+            "anova_p_max_main": float(main["p"].max()),
+            "inversion_means": {r.theme: round(float(r.mean), 2) for r in report.inversion.itertuples()}}
 
 
 def _render_averages(out, progress):

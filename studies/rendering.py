@@ -10,9 +10,11 @@ class StimulusRenderer:
     """Render clips into ``out/stimuli`` with the study's ``display`` settings.
 
     The scale (pixels per skeleton unit) is fitted once to ``scale_clip`` and shrunk by
-    ``margin`` (below 1 when styled clips may reach further than the one fitted)."""
+    ``margin`` (below 1 when styled clips may reach further than the one fitted).
+    ``synthetic`` (the study's walks come from the procedural walker) is recorded with
+    every stimulus."""
 
-    def __init__(self, out, display: dict, scale_clip, *, margin: float = 1.0):
+    def __init__(self, out, display: dict, scale_clip, *, margin: float = 1.0, synthetic: bool = False):
         from stimuli.display import DisplayStyle, figure_points
         from stimuli.projection import Camera, fit_to_canvas
 
@@ -24,6 +26,7 @@ class StimulusRenderer:
         self.camera = Camera(azimuth=display.get("azimuth", 15), elevation=display.get("elevation", 15))
         self.scale = margin * fit_to_canvas(figure_points(scale_clip, self.camera), self.style.width,
                                             self.style.height, figure_height=self.style.figure_height).scale
+        self.synthetic = bool(synthetic)
         self.stimuli = []
 
     def __call__(self, clip, sid, cls, condition, **facts):
@@ -36,5 +39,5 @@ class StimulusRenderer:
         path = write_mp4(stim.frames, self.out / "stimuli" / f"{sid}.mp4", clip.fps)
         self.stimuli.append({"id": sid, "class": cls, "condition": condition, "file": f"stimuli/{path.name}",
                              "sha256": sha256(path), "frames": int(stim.frames.shape[0]), "fps": float(clip.fps),
-                             "scale_px_per_unit": self.scale, **facts})
+                             "scale_px_per_unit": self.scale, "synthetic": self.synthetic, **facts})
         return stim

@@ -80,6 +80,7 @@ def test_build_writes_stimuli_manifest_report_and_a_runnable_study(built):
     assert report["stimuli"] == 1 + 2 * (1 + 14)
     manifest = json.loads((out / "manifest.json").read_text())
     assert {s["condition"] for s in manifest["stimuli"]} == {"neutral", "full", *table_5_1()}
+    assert manifest["synthetic"] is True and all(s["synthetic"] is True for s in manifest["stimuli"])
     assert all((out / s["file"]).is_file() for s in manifest["stimuli"])
     for cls in ("neutral", "happy", "sad"):
         assert report["classes"][cls]["cycles"] >= 2 and report["classes"][cls]["reference"]

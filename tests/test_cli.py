@@ -101,3 +101,8 @@ def test_demo_runs_and_says_where_its_output_went(tmp_path):
         assert s["median_duration_s"] == pytest.approx(s["median_true_period_s"], rel=0.05)
     assert (out / "cycles.png").stat().st_size > 10_000
     assert "SYNTHETIC" in (out / "summary.md").read_text()
+    averages = json.loads((out / "stimuli" / "manifest.json").read_text())["stimuli"]
+    assert averages and all(s["synthetic"] is True for s in averages)     # the walker's averages are labelled
+    additivity = json.loads((out / "additivity" / "manifest.json").read_text())
+    assert additivity["synthetic"] is True and all(s["synthetic"] is True for s in additivity["stimuli"])
+    assert "SIMULATED DATA" in (out / "additivity" / "report" / "report.html").read_text()

@@ -59,7 +59,9 @@ def translation(tmp_path_factory):
 
 def test_synthesis_build_is_the_k_by_w_design(synthesis):
     out, report = synthesis
-    manifest = json.loads((out / "manifest.json").read_text())["stimuli"]
+    labelled = json.loads((out / "manifest.json").read_text())
+    manifest = labelled["stimuli"]
+    assert labelled["synthetic"] is True and all(s["synthetic"] is True for s in manifest)   # walker source
     assert report["stimuli"] == len(manifest) == 1 + 2 * (2 * 2 + 1)
     conds = {(s["class"], s["condition"]) for s in manifest}
     assert ("happy", "k4_w1.3") in conds and ("sad", "k4_w-0.7") in conds
@@ -124,23 +126,23 @@ def test_simulated_effects_are_recovered(synthesis, tmp_path):
     assert between.loc[("happy", "weight"), "F"] == pytest.approx(f_hand)
     inv = inversion_summary(df).set_index("theme")
     assert (inv["mean"] < 0).all() and (inv["p"] < 1e-3).all()
-    facts = analyze_style(tmp_path / "data", tmp_path / "report")
+    result = analyze_style(tmp_path / "data", tmp_path / "report")
     assert (tmp_path / "report" / "figure_7_12.png").exists() and (tmp_path / "report" / "figure_7_14.png").exists()
-    assert "SYNTHETIC" in (tmp_path / "report" / "report.html").read_text()
-    assert facts["participants"] == 16
+    assert "SIMULATED DATA" in (tmp_path / "report" / "report.html").read_text()
+    assert result.sample.n_included == 16
 
 
 def test_recognition_confusion_recovers_the_observer(translation, tmp_path):
     out, _ = translation
     simulate_style_sessions(out / "study.yaml", 40, tmp_path / "data", model=StyleObserver(p_correct=0.8), seed=2)
     df = load_sessions(tmp_path / "data")
-    table = confusion(df, block="recognition", condition="translated")
+    table = confusion(df, block="recognition", condition="translated").set_index("class")
     assert set(table.index) == {"happy", "sad"}
     assert np.allclose(table.drop(columns=["n"]).sum(axis=1), 1.0)
     for cls in table.index:   # 80% correct, binomial spread with n = 40
         assert stats.binomtest(int(round(table.loc[cls, cls] * 40)), 40, 0.8).pvalue > 0.001
-    facts = analyze_style(tmp_path / "data", tmp_path / "report")
-    assert "recognition_translated" in facts and (tmp_path / "report" / "recognition_translated.png").exists()
+    result = analyze_style(tmp_path / "data", tmp_path / "report")
+    assert "translated" in result.recognition and (tmp_path / "report" / "recognition_translated.png").exists()
 
 
 def test_parse_condition_rejects_other_text():

@@ -148,7 +148,7 @@ def build_study(study: AdditivityStudy, out, *, progress: bool = True, overwrite
     jmap = joint_map(neutral.skeleton, family=neutral.metadata.get("family"))
     masks = {r: jmap.region_dofs(r) for r in study.regions}
     n_frames = neutral.n_frames
-    renderer = StimulusRenderer(out, study.display, neutral)
+    renderer = StimulusRenderer(out, study.display, neutral, synthetic=report["synthetic"])
     sheet_rows, sheet_titles = [], []
     stimuli = renderer.stimuli
 
@@ -169,7 +169,8 @@ def build_study(study: AdditivityStudy, out, *, progress: bool = True, overwrite
     bar.update()
     bar.close()
     contact_sheet(sheet_rows, out / "contact_sheet.png", titles=sheet_titles)
-    (out / "manifest.json").write_text(json.dumps({"study": study.name, "stimuli": stimuli}, indent=2) + "\n")
+    (out / "manifest.json").write_text(json.dumps({"study": study.name, "synthetic": report["synthetic"],
+                                                   "stimuli": stimuli}, indent=2) + "\n")
     report["stimuli"] = len(stimuli)
     report["region_joints"] = jmap.regions()
     (out / "build_report.json").write_text(json.dumps(report, indent=2) + "\n")

@@ -22,6 +22,22 @@ def add_parser(sub):
     a.add_argument("-o", "--output", required=True, help="report folder")
     a.add_argument("--csv", action="store_true", help="DATA is a tidy CSV of ratings (see analysis.additivity.from_csv)")
     a.set_defaults(run=run_analyze)
+    x = add_export_parser(actions, "the ratings as a long or wide table, or an SPSS file with labels")
+    x.add_argument("--csv", action="store_true", help="DATA is a tidy CSV of ratings")
+    x.add_argument("--value", default="normalized", choices=("normalized", "rating"),
+                   help="what the wide table and the SPSS file hold per class x condition (default normalized)")
+    x.set_defaults(run=run_export)
+
+
+def add_export_parser(actions, help_text):
+    """The ``export`` action, shared by the additivity and style studies."""
+    x = actions.add_parser("export", help=help_text)
+    x.add_argument("data", help="a BIDS data folder")
+    x.add_argument("-o", "--output", required=True, help="the file to write (.csv, or .sav for --format sav)")
+    x.add_argument("--format", default="long", choices=("long", "wide", "sav"),
+                   help="long: one row per answer; wide: one row per participant; sav: SPSS (the wide table)")
+    x.add_argument("--overwrite", action="store_true", help="replace an existing file")
+    return x
 
 
 def add_run_parser(actions, help_text):
@@ -81,4 +97,17 @@ def run_analyze(args):
           f"(excluded by validation: {', '.join(sorted(s.excluded)) or 'none'}); report: {args.output}/report.html")
     for note in result.notes:
         print(f"warning: {note}")
+    return 0
+
+
+def run_export(args):
+    from analysis.additivity import validation_failures
+    from analysis.additivity_report import load
+    from analysis.export import additivity_export, write_export
+
+    loaded = load(args.data, csv=args.csv)
+    export = additivity_export(loaded.data, excluded=validation_failures(loaded.data.validation),
+                               demographics=loaded.demographics, value=args.value)
+    path = write_export(export, args.output, args.format, overwrite=args.overwrite)
+    print(f"wrote {path} ({args.format}: {len(export.long)} ratings of {len(export.wide)} participants)")
     return 0

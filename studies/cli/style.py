@@ -52,6 +52,10 @@ def add_parser(sub):
     a.add_argument("data", help="a BIDS data folder")
     a.add_argument("-o", "--output", required=True, help="report folder")
     a.set_defaults(run=run_analyze)
+    from .additivity import add_export_parser
+
+    add_export_parser(actions, "the answers as a long or wide table, or an SPSS file with labels").set_defaults(
+        run=run_export)
 
 
 def _clip(path, cycle):
@@ -155,7 +159,23 @@ def run_simulate(args):
 def run_analyze(args):
     from analysis.style_report import analyze_style
 
-    facts = analyze_style(args.data, args.output)
-    print(f"analysed {facts['participants']} participants ({', '.join(facts['blocks'])}); report: "
+    result = analyze_style(args.data, args.output)
+    print(f"analysed {result.sample.n_included} participants ({', '.join(result.blocks)}); report: "
           f"{args.output}/report.html")
+    for note in result.notes:
+        print(f"warning: {note}")
+    return 0
+
+
+def run_export(args):
+    from analysis.export import style_export, write_export
+    from analysis.sessions import load_sessions, read_participants
+    from motion_core.errors import ParameterError
+
+    trials = load_sessions(args.data)
+    if trials.empty:
+        raise ParameterError(f"{args.data}: no session files (sub-*/ses-*/beh/*_beh.tsv)")
+    export = style_export(trials, demographics=read_participants(args.data))
+    path = write_export(export, args.output, args.format, overwrite=args.overwrite)
+    print(f"wrote {path} ({args.format}: {len(export.long)} answers of {len(export.wide)} participants)")
     return 0

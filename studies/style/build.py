@@ -61,13 +61,14 @@ def _build_synthesis(study: StyleStudy, out: Path, progress: bool) -> dict:
                                                                          "averaged_cycles": len(cycles)})
     write_bvh(neutral, out / "motion" / "neutral.bvh")
     # a margin: styled clips reach further than the neutral one they came from
-    render = StimulusRenderer(out, study.display, neutral, margin=0.85)
+    synthetic = bool(study.neutral.walker)
+    render = StimulusRenderer(out, study.display, neutral, margin=0.85, synthetic=synthetic)
     kmax = max(study.k)
     total = 1 + len(study.themes) * (len(study.k) * len(study.w) + (study.inversion_w is not None))
     bar = tqdm(total=total, desc="style synthesis build", unit="stimulus", disable=not progress)
     sheet, titles = [render(neutral, "neutral", "neutral", "neutral", k=0, w=0.0).frames], ["neutral"]
     bar.update()
-    report = {"study": study.name, "design": "synthesis", "synthetic": bool(study.neutral.walker),
+    report = {"study": study.name, "design": "synthesis", "synthetic": synthetic,
               "neutral_cycles": len(cycles), "themes": {}}
     for theme in study.themes:
         fset = (load_feature_set(study.feature_sets[theme]) if theme in study.feature_sets
@@ -92,7 +93,7 @@ def _build_synthesis(study: StyleStudy, out: Path, progress: bool) -> dict:
             bar.update()
     bar.close()
     contact_sheet(sheet, out / "contact_sheet.png", titles=titles)
-    (out / "manifest.json").write_text(json.dumps({"study": study.name, "design": "synthesis",
+    (out / "manifest.json").write_text(json.dumps({"study": study.name, "design": "synthesis", "synthetic": synthetic,
                                                    "stimuli": render.stimuli}, indent=2) + "\n")
     report["stimuli"] = len(render.stimuli)
     st = render.stimuli
@@ -149,9 +150,9 @@ def _build_translation(study: StyleStudy, out: Path, progress: bool) -> dict:
         raise BuildError(f"neutral: found {len(neutral_cycles)} accepted cycle(s); need neutral_pool "
                          f"{study.neutral_pool} + targets {study.targets} = {need}")
     pool, targets = neutral_cycles[:study.neutral_pool], neutral_cycles[study.neutral_pool:need]
-    render = StimulusRenderer(out, study.display, targets[0], margin=0.85)
-    report = {"study": study.name, "design": "translation", "align": study.align,
-              "synthetic": bool(study.neutral.walker) or any(s.walker for s in study.styles),
+    synthetic = bool(study.neutral.walker) or any(s.walker for s in study.styles)
+    render = StimulusRenderer(out, study.display, targets[0], margin=0.85, synthetic=synthetic)
+    report = {"study": study.name, "design": "translation", "align": study.align, "synthetic": synthetic,
               "pool": [c.name for c in pool], "targets": [c.name for c in targets], "styles": {}, "measures": []}
     total = len(targets) + len(study.styles) * study.per_style * (1 + len(targets))
     bar = tqdm(total=total, desc="style translation build", unit="stimulus", disable=not progress)
@@ -196,7 +197,8 @@ def _build_translation(study: StyleStudy, out: Path, progress: bool) -> dict:
     bar.close()
     contact_sheet(sheet, out / "contact_sheet.png", titles=titles)
     (out / "manifest.json").write_text(json.dumps({"study": study.name, "design": "translation",
-                                                   "stimuli": render.stimuli}, indent=2) + "\n")
+                                                   "synthetic": synthetic, "stimuli": render.stimuli},
+                                                  indent=2) + "\n")
     report["stimuli"] = len(render.stimuli)
     classes = [s.name for s in study.styles] + ["neutral"]
     blocks = [{"name": "recognition", "type": "choice", "question": "Which style does this walk show?",

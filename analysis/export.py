@@ -1,0 +1,185 @@
+"""Export of study data for SPSS, jamovi and R users.
+
+Three formats of the same data:
+
+* ``long`` - the tidy table, one row per answer (CSV);
+* ``wide`` - one row per participant, one column per cell of the design (CSV);
+* ``sav`` - the wide table as an SPSS file (pyreadstat) with variable labels (what
+  each column holds, in words) and value labels (coded columns such as ``included``
+  and ``gender``).
+
+:func:`additivity_export` and :func:`style_export` build an :class:`Export` from a
+study's data; :func:`write_export` writes it in one of the formats. CSV cells are made
+spreadsheet-safe (:mod:`analysis.escaping`); no existing file is overwritten unless
+asked.
+"""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import pandas as pd
+
+from motion_core._checks import check_option
+from motion_core.errors import ParameterError
+
+from .escaping import spreadsheet_safe
+from .tables import write_text_atomic
+
+FORMATS = ("long", "wide", "sav")
+
+
+@dataclass(frozen=True)
+class Export:
+    """The long and wide tables of a study and the labels of the wide table's columns.
+
+    Attributes
+    ----------
+    long : DataFrame
+        One row per answer.
+    wide : DataFrame
+        One row per participant; column names are valid SPSS variable names.
+    labels : dict
+        Wide column -> its label in words.
+    value_labels : dict
+        Wide column -> {code: label} for coded columns.
+    """
+
+    long: pd.DataFrame
+    wide: pd.DataFrame
+    labels: dict
+    value_labels: dict = field(default_factory=dict)
+
+
+def variable_name(text: str, taken=()) -> str:
+    """A valid, unique SPSS variable name for ``text``: letters, digits and ``_``,
+    starting with a letter, at most 64 characters.
+
+    >>> variable_name("happy HT"), variable_name("ratings k4 w0.7"), variable_name("1st")
+    ('happy_HT', 'ratings_k4_w0_7', 'v_1st')
+    """
+    name = re.sub(r"[^A-Za-z0-9_]", "_", str(text)).strip("_") or "v"
+    if not name[0].isalpha():
+        name = "v_" + name
+    name, base, k = name[:64], name[:60], 1
+    while name.lower() in {t.lower() for t in taken}:
+        k += 1
+        name = f"{base}_{k}"
+    return name
+
+
+def _wide(long: pd.DataFrame, cells: list, value: str, describe) -> tuple:
+    """Pivot ``long`` to one row per participant and one column per combination of
+    ``cells`` (mean of ``value``); returns the table and the column labels."""
+    pivot = long.pivot_table(index="participant_id", columns=cells, values=value, aggfunc="mean", sort=True)
+    names, labels = [], {}
+    for key in pivot.columns:
+        key = key if isinstance(key, tuple) else (key,)
+        name = variable_name(" ".join(str(k) for k in key), names)
+        names.append(name)
+        labels[name] = describe(*key)
+    pivot.columns = names
+    return pivot.reset_index(), labels
+
+
+def _with_participants(wide: pd.DataFrame, labels: dict, values: dict, demographics) -> tuple:
+    """Add ``included`` (1/0, when ``values`` has it) and, when known, ``age`` and
+    ``gender`` (coded) beside the participant id; returns the table, its column labels
+    and its value labels."""
+    front = pd.DataFrame({"participant_id": wide["participant_id"]})
+    value_labels = {}
+    if "included" in values:
+        front["included"] = wide["participant_id"].map(values["included"]).astype(int)
+        value_labels["included"] = {1: "included", 0: "excluded (failed validation)"}
+    meta = {"participant_id": "participant id", "included": "included in the analysis"}
+    if demographics is not None and not demographics.empty:
+        d = demographics.drop_duplicates("participant_id").set_index("participant_id")
+        front["age"] = wide["participant_id"].map(d["age"]).astype(float)
+        genders = sorted(d["gender"].dropna().unique())
+        codes = {g: k + 1 for k, g in enumerate(genders)}
+        front["gender"] = wide["participant_id"].map(d["gender"]).map(codes).astype(float)
+        value_labels["gender"] = {float(v): str(g) for g, v in codes.items()}
+        meta.update(age="age (years)", gender="gender")
+    out = pd.concat([front, wide.drop(columns="participant_id")], axis=1)
+    return out, {**{k: v for k, v in meta.items() if k in out.columns}, **labels}, value_labels
+
+
+def additivity_export(data, *, excluded: dict, demographics=None, value: str = "normalized") -> Export:
+    """The additivity study's ratings for export.
+
+    Parameters
+    ----------
+    data : AdditivityData
+        :func:`analysis.additivity.from_sessions` or ``from_csv``.
+    excluded : dict
+        Participant id -> reason (:func:`analysis.additivity.validation_failures`).
+    demographics : DataFrame, optional
+        ``participants.tsv`` (:func:`analysis.sessions.read_participants`).
+    value : {"normalized", "rating"}
+        What the wide table holds per class x condition.
+
+    Returns
+    -------
+    Export
+        ``long``: ``participant_id``, ``class``, ``condition``, ``n_limbs``, ``rating``
+        (scale units), ``normalized`` (Eq. 5.1, 0..1), ``included``, ``exclusion``;
+        ``wide``: ``participant_id``, ``included``, ``age``, ``gender``, then one
+        column per class and condition.
+    """
+    from .additivity import normalise
+
+    check_option("value", value, ("normalized", "rating"))
+    long = normalise(data.ratings.astype({"participant_id": str}))
+    long["included"] = ~long["participant_id"].isin(excluded)
+    long["exclusion"] = long["participant_id"].map(excluded).fillna("")
+    what = "normalized rating (Etemad 2014, Eq. 5.1)" if value == "normalized" else "rating"
+    wide, labels = _wide(long, ["class", "condition"], value, lambda cls, cond: f"{cls}, {cond}: {what}")
+    included = dict(zip(long["participant_id"], long["included"]))
+    wide, labels, value_labels = _with_participants(wide, labels, {"included": included}, demographics)
+    return Export(long.reset_index(drop=True), wide, labels, value_labels)
+
+
+def style_export(trials: pd.DataFrame, *, demographics=None) -> Export:
+    """A style study's answers for export.
+
+    Returns
+    -------
+    Export
+        ``long``: ``participant_id``, ``block``, ``question_type``, ``stimulus_id``,
+        ``class``, ``condition``, ``response`` (text), ``value`` (the rating, or 1/0
+        for a choice naming the class shown); ``wide``: ``participant_id``, ``age``,
+        ``gender``, then per block, class and condition the mean rating (rating
+        blocks) or the proportion correct (choice blocks).
+    """
+    cols = ["participant_id", "block", "question_type", "stimulus_id", "class", "condition", "response"]
+    long = trials[cols].astype({"participant_id": str, "response": str}).reset_index(drop=True)
+    choice = long["question_type"] == "choice"
+    long["value"] = pd.to_numeric(long["response"], errors="coerce")
+    long.loc[choice, "value"] = (long.loc[choice, "response"] == long.loc[choice, "class"]).astype(float)
+    kind = dict(zip(long["block"], long["question_type"]))
+    wide, labels = _wide(long, ["block", "class", "condition"], "value",
+                         lambda b, c, d: f"{b}, {c}, {d}: " + ("proportion correct" if kind[b] == "choice"
+                                                               else "mean rating"))
+    wide, labels, value_labels = _with_participants(wide, labels, {}, demographics)
+    return Export(long, wide, labels, value_labels)
+
+
+def write_export(export: Export, path, fmt: str = "long", *, overwrite: bool = False) -> Path:
+    """Write ``export`` as ``fmt`` (``long``, ``wide`` or ``sav``) to ``path``; refuses
+    an existing file unless ``overwrite``."""
+    import pyreadstat
+
+    check_option("format", fmt, FORMATS)
+    path = Path(path)
+    if path.exists() and not overwrite:
+        raise ParameterError(f"{path} exists; choose another file or pass --overwrite")
+    if fmt == "sav":
+        tmp = path.with_name(f".{path.name}.tmp")
+        pyreadstat.write_sav(export.wide, tmp, column_labels=export.labels,
+                             variable_value_labels=export.value_labels)
+        tmp.replace(path)
+    else:
+        table = export.long if fmt == "long" else export.wide
+        write_text_atomic(path, spreadsheet_safe(table).to_csv(index=False))
+    return path
