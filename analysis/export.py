@@ -132,7 +132,7 @@ def additivity_export(data, *, excluded: dict, demographics=None, value: str = "
     check_option("value", value, ("normalized", "rating"))
     long = normalise(data.ratings.astype({"participant_id": str}))
     long["included"] = ~long["participant_id"].isin(excluded)
-    long["exclusion"] = long["participant_id"].map(excluded).fillna("")
+    long["exclusion"] = long["participant_id"].map(lambda pid: excluded.get(pid, ""))
     what = "normalized rating (Etemad 2014, Eq. 5.1)" if value == "normalized" else "rating"
     wide, labels = _wide(long, ["class", "condition"], value, lambda cls, cond: f"{cls}, {cond}: {what}")
     included = dict(zip(long["participant_id"], long["included"]))

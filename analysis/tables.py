@@ -226,7 +226,7 @@ def _cells(table: Table):
     names = [str(c) for c in (table.shown or data.columns)]
     merged = {n for n in names if f"{n}_ci_low" in names and f"{n}_ci_high" in names}
     shown = [n for n in names if not any(n in (f"{m}_ci_low", f"{m}_ci_high") for m in merged)
-             and not (table.column(n).kind == "text" and data[n].fillna("").astype(str).eq("").all())]
+             and not (table.column(n).kind == "text" and (data[n].isna() | data[n].astype(str).eq("")).all())]
     headers = [table.column(n).header + (" [95% CI]" if n in merged else "") for n in shown]
     rows, missing = [], False
     for _, r in data.iterrows():

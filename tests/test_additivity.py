@@ -125,6 +125,14 @@ def test_simulated_analysis_matches_a_direct_computation(built, tmp_path):
     # the known offsets are recovered roughly (sad 0.35, happy 0.02)
     sad = summary[(summary["class"] == "sad") & (~summary["capped"])].iloc[0]
     assert 0.2 < sad["C"] < 0.5 and abs(s["C"]) < 0.15
+    # simulated data are labelled: report banner, every figure's footer, every table's sidecar
+    report = tmp_path / "report"
+    assert "SIMULATED DATA" in (report / "report.html").read_text()
+    figures = sorted(report.glob("*.svg"))
+    assert len(figures) == 6 and all("SIMULATED data" in f.read_text() for f in figures)
+    tables = sorted(report.glob("*.csv"))
+    assert len(tables) == 8 and all(json.loads(t.with_suffix(".json").read_text())["synthetic"] is True
+                                    for t in tables)
 
 
 def test_repeated_measures_agree_with_statsmodels(built, tmp_path):
@@ -288,3 +296,27 @@ def test_average_of_takes_walking_opposite_ways_stays_upright(load_bandai):
     up = pos[:, jm["head"], 1] - pos[:, jm["pelvis"], 1]
     assert up.min() > 30                                  # the head stays well above the pelvis (cm)
     assert pos[:, [jm["left_ankle"], jm["right_ankle"]], 1].max() < 40
+
+
+def test_pilot_where_everyone_failed_validation_is_one_line(built, tmp_path, capsys):
+    from studies.cli import main
+
+    out, _ = built
+    simulate_sessions(out / "study.yaml", 3, tmp_path / "data", model=ObserverModel(p_fail_validation=1.0), seed=1)
+    assert main(["additivity", "analyze", str(tmp_path / "data"), "-o", str(tmp_path / "report")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err == ("affectlab additivity: error: ParameterError: no participant left to analyse: 3 with ratings, "
+                   "3 excluded by validation; nothing can be estimated")
+
+
+def test_pilot_with_two_participants_says_what_cannot_be_estimated(built, tmp_path):
+    out, _ = built
+    simulate_sessions(out / "study.yaml", 2, tmp_path / "data", model=ObserverModel(p_fail_validation=0.0), seed=3)
+    result = analyze(tmp_path / "data", tmp_path / "report")
+    html = (tmp_path / "report" / "report.html").read_text()
+    assert "Only 2 participant(s) included (fewer than 10): a pilot." in html
+    assert "not estimable: 2 participant(s) (needs 3 or more)" in html        # the mixed model
+    rm = result.repeated_measures.set_index(["test", "class"]).loc[("repeated-measures ANOVA (condition)", "happy")]
+    assert rm["correction"] == "Greenhouse-Geisser" and rm["sphericity"].startswith(
+        "Mauchly's test not computable with 2 participants for 14 levels")
+    assert rm["p"] > rm["p_uncorrected"]

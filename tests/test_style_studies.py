@@ -198,3 +198,23 @@ def test_analyze_an_empty_folder_is_a_clear_error(tmp_path):
     assert main(["style", "analyze", str(tmp_path / "empty"), "-o", str(tmp_path / "r")]) == 2
     with pytest.raises(ParameterError, match="empty: no session files"):
         analyze_style(tmp_path / "empty", tmp_path / "r")
+
+
+def test_between_anova_agrees_with_pingouin():
+    """statsmodels (what the analysis uses) against pingouin: F and partial eta squared
+    of the thesis's two-way ANOVA (this check was an analysis-time RuntimeError before)."""
+    import pingouin as pg
+
+    from studies.style.simulate import simulate_style_ratings
+
+    ratings = simulate_style_ratings(StyleObserver(), ["happy", "sad"], (1, 4, 7), (0.4, 1.0), 6,
+                                     np.random.default_rng(3), interaction=0.5)
+    anova = weight_feature_anova(ratings)
+    between = anova[anova["design"] == "between"].set_index(["theme", "effect"])
+    for theme, d in ratings.groupby("theme"):
+        ref = pg.anova(data=d, dv="rating", between=["w", "k"], ss_type=2, effsize="np2").set_index("Source")
+        for source, effect in (("w", "weight"), ("k", "features"), ("w * k", "interaction")):
+            assert between.loc[(theme, effect), "F"] == pytest.approx(ref.loc[source, "F"], rel=1e-9)
+            assert between.loc[(theme, effect), "effect_size"] == pytest.approx(ref.loc[source, "np2"], rel=1e-9)
+    within = anova[anova["design"] == "within"].set_index(["theme", "effect"])
+    assert within.loc[("sad", "features"), "df1"] == 2 and within.loc[("sad", "weight"), "correction"] == "none"
