@@ -24,7 +24,7 @@ PACKAGES = ("affectlab", "numpy", "scipy", "pandas", "statsmodels", "pingouin", 
 
 _CSS = ("body{font-family:sans-serif;max-width:72em;margin:2em auto;padding:0 1em;line-height:1.4}"
         "table.t{border-collapse:collapse;font-size:.85em;margin:.5em 0}"
-        "table.t caption{text-align:left;font-weight:bold;padding:.3em 0}"
+        "table.t caption{text-align:left;font-weight:bold;padding:.3em 0;white-space:nowrap}"
         "table.t td,table.t th{padding:2px 8px;border-bottom:1px solid #ddd;text-align:left}"
         "table.t th{border-bottom:2px solid #888}"
         ".banner{background:#b00020;color:#fff;padding:.8em 1em;font-weight:bold;font-size:1.1em}"

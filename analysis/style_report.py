@@ -115,12 +115,19 @@ def analyse_style(trials: pd.DataFrame, *, demographics: pd.DataFrame | None = N
                          S.style_assumption_checks(ratings, anova, trials), synthetic, tuple(notes))
 
 
-def analyze_style(source, out) -> StyleAnalysis:
-    """Read a BIDS data folder of a style study and write tables, figures and
-    ``report.html`` into ``out``."""
+def load_trials(source) -> pd.DataFrame:
+    """The session rows of a style study's BIDS data folder; :class:`ParameterError`
+    when it has none."""
     trials = load_sessions(source)
     if trials.empty:
         raise ParameterError(f"{source}: no session files (sub-*/ses-*/beh/*_beh.tsv)")
+    return trials
+
+
+def analyze_style(source, out) -> StyleAnalysis:
+    """Read a BIDS data folder of a style study and write tables, figures and
+    ``report.html`` into ``out``."""
+    trials = load_trials(source)
     result = analyse_style(trials, demographics=read_participants(source), withdrawn=len(withdrawn_ids(source)),
                            synthetic=is_synthetic(source))
     write_style_report(result, out)
@@ -185,7 +192,8 @@ def write_style_report(result: StyleAnalysis, out) -> Path:
     report.paragraph(result.sample.describe())
     report.methods(methods_paragraph(result))
     assumptions = Table("assumption_checks", "Assumption checks", result.assumptions)
-    for section in sections(result) + [Section("Assumption checks", [assumptions], [assumptions])]:
+    checks = [Section("Assumption checks", [assumptions], [assumptions])] if not result.assumptions.empty else []
+    for section in sections(result) + checks:
         report.heading(section.heading)
         for table in section.written:
             write_table(table, out, synthetic=result.synthetic)
@@ -214,6 +222,7 @@ def methods_paragraph(result: StyleAnalysis) -> str:
     if result.recognition or result.validation is not None:
         parts.append("Recognition is reported as the proportion of answers naming each style for each style "
                      "shown (cf. Etemad 2014, Tables 6.4-6.5).")
-    parts.append("Normality was checked with Shapiro-Wilk tests. Analyses used affectlab with statsmodels, "
-                 "pingouin and SciPy (versions below).")
+    if not result.assumptions.empty:
+        parts.append("Normality was checked with Shapiro-Wilk tests.")
+    parts.append("Analyses used affectlab with statsmodels, pingouin and SciPy (versions below).")
     return " ".join(parts)

@@ -169,13 +169,10 @@ def run_analyze(args):
 
 def run_export(args):
     from analysis.export import style_export, write_export
-    from analysis.sessions import load_sessions, read_participants
-    from motion_core.errors import ParameterError
+    from analysis.sessions import read_participants
+    from analysis.style_report import load_trials
 
-    trials = load_sessions(args.data)
-    if trials.empty:
-        raise ParameterError(f"{args.data}: no session files (sub-*/ses-*/beh/*_beh.tsv)")
-    export = style_export(trials, demographics=read_participants(args.data))
+    export = style_export(load_trials(args.data), demographics=read_participants(args.data))
     path = write_export(export, args.output, args.format, overwrite=args.overwrite)
     print(f"wrote {path} ({args.format}: {len(export.long)} answers of {len(export.wide)} participants)")
     return 0
