@@ -14,30 +14,40 @@ from contextlib import contextmanager
 def agg_backend():
     """Use matplotlib's Agg backend inside the block; give back ``pyplot``.
 
-    The backend in force before (resolved first if matplotlib had not chosen one yet)
-    is restored on leaving, also after an error; so is interactive mode.
+    A backend the program had chosen is restored on leaving, also after an error; so is
+    interactive mode. A program that had not chosen one yet keeps Agg: resolving the
+    automatic choice only to restore it would open an interactive backend's connection
+    to the display (Tk, Qt) in a process that only writes files.
+
+    It also decorates a function (``@agg_backend()``), as any
+    :func:`contextlib.contextmanager` does.
 
     Yields
     ------
     module
         ``matplotlib.pyplot``.
-
-    It also decorates a function (``@agg_backend()``), as any
-    :func:`contextlib.contextmanager` does.
     """
     import matplotlib
     import matplotlib.pyplot as plt
 
-    previous = matplotlib.get_backend()
+    previous = _chosen_backend(matplotlib)
     interactive = matplotlib.is_interactive()
-    switch = previous.lower() != "agg"
+    switch = previous is None or previous.lower() != "agg"
     if switch:
         plt.switch_backend("agg")
         plt.ioff()
     try:
         yield plt
     finally:
-        if switch:
+        if switch and previous is not None:
             plt.switch_backend(previous)
             if interactive:
                 plt.ion()
+
+
+def _chosen_backend(matplotlib):
+    """The backend in force, or None while matplotlib has not chosen one."""
+    try:
+        return matplotlib.get_backend(auto_select=False)   # matplotlib >= 3.10
+    except TypeError:
+        return matplotlib.rcParams._get_backend_or_none()  # older: the same query, private
