@@ -15,12 +15,11 @@ from __future__ import annotations
 import os
 import re
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Literal
 
 import numpy as np
 
-from .errors import MotionFormatError, SkeletonError
+from .errors import SkeletonError
 from .schema import ConfigModel, Str
 from .skeleton import Skeleton
 

@@ -215,9 +215,11 @@ class StimulusRenderer:
     scale and the caller's facts) for the manifest.
 
     The scale (pixels per skeleton unit) is fitted once to ``scale_clip`` and shrunk by
-    ``margin`` (below 1 when styled clips may reach further than the one fitted)."""
+    ``margin`` (below 1 when styled clips may reach further than the one fitted).
+    ``synthetic`` (the study's walks come from the procedural walker) is recorded with
+    every stimulus."""
 
-    def __init__(self, out, display: BuildDisplay, scale_clip, *, margin: float = 1.0):
+    def __init__(self, out, display: BuildDisplay, scale_clip, *, margin: float = 1.0, synthetic: bool = False):
         from stimuli.display import DisplayStyle, figure_points
         from stimuli.projection import Camera, fit_to_canvas
 
@@ -228,6 +230,7 @@ class StimulusRenderer:
         self.camera = Camera(azimuth=display.azimuth, elevation=display.elevation)
         self.scale = margin * fit_to_canvas(figure_points(scale_clip, self.camera), self.style.width,
                                             self.style.height, figure_height=self.style.figure_height).scale
+        self.synthetic = bool(synthetic)
         self.stimuli = []
 
     def __call__(self, clip, sid, cls, condition, **facts):
@@ -240,6 +243,5 @@ class StimulusRenderer:
         path = write_mp4(stim.frames, self.out / "stimuli" / f"{sid}.mp4", clip.fps)
         self.stimuli.append({"id": sid, "class": cls, "condition": condition, "file": f"stimuli/{path.name}",
                              "sha256": sha256(path), "frames": int(stim.frames.shape[0]), "fps": float(clip.fps),
-                             "scale_px_per_unit": self.scale,
-                             **facts})
+                             "scale_px_per_unit": self.scale, "synthetic": self.synthetic, **facts})
         return stim

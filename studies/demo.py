@@ -17,6 +17,8 @@ from pathlib import Path
 
 import numpy as np
 
+from motion_core._plotting import agg_backend
+
 
 def run_demo(output, *, actors: int = 3, trials: int = 2, cycles: int = 6, progress: bool = True) -> dict:
     """Run the demo into ``output``; return a summary dict (also written as summary.json)."""
@@ -94,11 +96,10 @@ def _additivity_chain(out, progress):
 
         shutil.rmtree(data)
     simulate_sessions(folder / "study.yaml", 22, data, seed=1, progress=progress)
-    facts = analyze(data, folder / "report")
-    s = facts["summary"]
-    offsets = {r["class"]: round(float(r["C"]), 4) for _, r in s[~s["capped"]].iterrows()}
+    result = analyze(data, folder / "report")
+    offsets = {r["class"]: round(float(r["C"]), 4) for _, r in result.fit.classes.iterrows()}
     return {"folder": str(folder), "report": str(folder / "report" / "report.html"),
-            "included_participants": facts["included"], "offsets_C": offsets}
+            "included_participants": result.sample.n_included, "offsets_C": offsets}
 
 
 def _style_chain(out, cycle_clips, progress):
@@ -151,10 +152,11 @@ def _style_chain(out, cycle_clips, progress):
              "|---|" + "---|" * len(measures["neutral target"])]
     lines += [f"| {name} | " + " | ".join(f"{v:.2f}" for v in m.values()) + " |" for name, m in measures.items()]
     (folder / "measures.md").write_text("\n".join(lines) + "\n", encoding="utf-8")
-    between = [r for r in report["anova"] if r["design"] == "between"]
+    anova = report.anova
+    main = anova[(anova["design"] == "between") & (anova["effect"] != "interaction")]
     return {"folder": str(folder), "extraction": facts, "report": str(study_dir / "report" / "report.html"),
-            "anova_p_max_main": max(r["p"] for r in between if r["effect"] != "interaction"),
-            "inversion_means": {r["theme"]: round(r["mean"], 2) for r in report["inversion"]}}
+            "anova_p_max_main": float(main["p"].max()),
+            "inversion_means": {r.theme: round(float(r.mean), 2) for r in report.inversion.itertuples()}}
 
 
 def _render_averages(out, progress):
@@ -208,10 +210,8 @@ def _align_styles(cycle_clips, folder, progress):
     return out
 
 
+@agg_backend()
 def _plot_alignment(path, per_style):
-    import matplotlib
-
-    matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     styles = [s for s, v in per_style.items() if "correlation_cotw" in v]
@@ -255,10 +255,8 @@ def _write_markdown(path, summary):
     path.write_text("\n".join(lines) + "\n", encoding="utf-8")
 
 
+@agg_backend()
 def _plot(path, rows, example):
-    import matplotlib
-
-    matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     from motion_core.cycles import gait_signal

@@ -12,6 +12,7 @@ import pytest
 from scipy import stats
 
 from analysis import additivity as A
+from analysis import additivity_stats as S
 from analysis.additivity_report import analyze
 from analysis.sessions import load_sessions
 from motion_core.alignment import match_turns
@@ -19,6 +20,7 @@ from studies.additivity.build import build_study, substitute
 from studies.building import BuildDisplay
 from studies.additivity.config import AdditivityConfigError, load_additivity, table_5_1, validate_additivity
 from studies.additivity.simulate import ObserverModel, autopilot_plan, simulate_sessions
+from motion_core.errors import DataFileError, ParameterError
 from studies.config import load_study
 
 from .conftest import ROOT, requires_bandai
@@ -80,6 +82,7 @@ def test_build_writes_stimuli_manifest_report_and_a_runnable_study(built):
     assert report["stimuli"] == 1 + 2 * (1 + 14)
     manifest = json.loads((out / "manifest.json").read_text())
     assert {s["condition"] for s in manifest["stimuli"]} == {"neutral", "full", *table_5_1()}
+    assert manifest["synthetic"] is True and all(s["synthetic"] is True for s in manifest["stimuli"])
     assert all((out / s["file"]).is_file() for s in manifest["stimuli"])
     for cls in ("neutral", "happy", "sad"):
         assert report["classes"][cls]["cycles"] >= 2 and report["classes"][cls]["reference"]
@@ -97,9 +100,9 @@ def test_simulated_analysis_matches_a_direct_computation(built, tmp_path):
     out, _ = built
     model = ObserverModel(p_fail_validation=0.0)
     simulate_sessions(out / "study.yaml", 22, tmp_path / "data", model=model, seed=4)
-    facts = analyze(tmp_path / "data", tmp_path / "report")
-    assert facts["included"] == 22 and (tmp_path / "report" / "report.html").exists()
-    thesis = facts["thesis_anova"]
+    result = analyze(tmp_path / "data", tmp_path / "report")
+    assert result.sample.n_included == 22 and (tmp_path / "report" / "report.html").exists()
+    thesis = result.thesis_anova
     one_way = thesis[thesis["test"] == "one-way over limb conditions"]
     assert set(zip(one_way["df1"], one_way["df2"])) == {(13, 294)}  # as in the thesis
     # independent computation from the raw files
@@ -115,7 +118,7 @@ def test_simulated_analysis_matches_a_direct_computation(built, tmp_path):
     means = happy.groupby("condition")["norm"].mean()
     multi = [c for c in means.index if len(c) > 1]
     C_direct = np.mean([sum(means[ch] for ch in c) - means[c] for c in multi])
-    summary = facts["summary"]
+    summary = result.additivity_summary
     s = summary[(summary["class"] == "happy") & (~summary["capped"])].iloc[0]
     assert s["C"] == pytest.approx(C_direct)
     pred = [sum(means[ch] for ch in c) for c in multi]
@@ -124,6 +127,14 @@ def test_simulated_analysis_matches_a_direct_computation(built, tmp_path):
     # the known offsets are recovered roughly (sad 0.35, happy 0.02)
     sad = summary[(summary["class"] == "sad") & (~summary["capped"])].iloc[0]
     assert 0.2 < sad["C"] < 0.5 and abs(s["C"]) < 0.15
+    # simulated data are labelled: report banner, every figure's footer, every table's sidecar
+    report = tmp_path / "report"
+    assert "SIMULATED DATA" in (report / "report.html").read_text()
+    figures = sorted(report.glob("*.svg"))
+    assert len(figures) == 6 and all("SIMULATED data" in f.read_text() for f in figures)
+    tables = sorted(report.glob("*.csv"))
+    assert len(tables) == 8 and all(json.loads(t.with_suffix(".json").read_text())["synthetic"] is True
+                                    for t in tables)
 
 
 def test_repeated_measures_agree_with_statsmodels(built, tmp_path):
@@ -133,7 +144,7 @@ def test_repeated_measures_agree_with_statsmodels(built, tmp_path):
     simulate_sessions(out / "study.yaml", 12, tmp_path / "data", model=ObserverModel(p_fail_validation=0.0), seed=9)
     val, rat = A.from_sessions(load_sessions(tmp_path / "data"))
     norm = A.normalise(rat)
-    rm = A.repeated_measures(norm)
+    rm = S.repeated_measures(norm)
     limbs = A.limb_conditions(norm)
     d = limbs[limbs["class"] == "sad"]
     ref = AnovaRM(d, "normalized", "participant_id", within=["condition"]).fit().anova_table
@@ -150,8 +161,8 @@ def test_tidy_csv_gives_the_same_answer(built, tmp_path):
                          "regions": rat["regions"].replace("none", "neutral"), "rating": rat["response"]})
     tidy["regions"] = np.where(rat["condition"].isin(["neutral", "full"]), rat["condition"], tidy["regions"])
     tidy.to_csv(tmp_path / "ratings.csv", index=False)
-    a = analyze(tmp_path / "data", tmp_path / "r1")["summary"]
-    b = analyze(tmp_path / "ratings.csv", tmp_path / "r2", csv=True)["summary"]
+    a = analyze(tmp_path / "data", tmp_path / "r1").additivity_summary
+    b = analyze(tmp_path / "ratings.csv", tmp_path / "r2", csv=True).additivity_summary
     np.testing.assert_allclose(a["C"], b["C"])
     np.testing.assert_allclose(a["rho"], b["rho"])
 
@@ -173,8 +184,8 @@ def test_observer_answers_the_real_psychopy_session(built, tmp_path):
         mine = rows[rows["participant_id"] == f"P00{k}"]
         assert len(mine) == 35
         assert all(str(r.response_key) == plan["responses"][str(r.trial_index)] for r in mine.itertuples())
-    facts = analyze(data, tmp_path / "report")
-    assert facts["included"] == 3 and (tmp_path / "report" / "fig5_8_regression.png").exists()
+    result = analyze(data, tmp_path / "report")
+    assert result.sample.n_included == 3 and (tmp_path / "report" / "fig5_8_regression.png").exists()
 
 
 @requires_bandai
@@ -184,14 +195,14 @@ def test_bandai_study_builds():
     assert len(study.sources[1].files) == 2
 
 
-def direct_check(data_dir, facts):
+def direct_check(data_dir, result):
     """The report's one-way F and offset C against a computation straight from the files."""
     df = load_sessions(data_dir)
     r = df[df["question_type"] == "rating"].copy()
     r["rating"] = r["response"].astype(float)
     g = r.groupby(["participant_id", "class"])["rating"]
     r["norm"] = (r["rating"] - g.transform("min")) / (g.transform("max") - g.transform("min"))
-    thesis, summary = facts["thesis_anova"], facts["summary"]
+    thesis, summary = result.thesis_anova, result.additivity_summary
     for cls in r["class"].unique():
         limbs = r[(r["class"] == cls) & ~r["condition"].isin(["neutral", "full"])].dropna(subset=["norm"])
         f = stats.f_oneway(*[d["norm"].values for _, d in limbs.groupby("condition")]).statistic
@@ -221,9 +232,9 @@ def test_bandai_end_to_end_through_the_real_window(tmp_path):
                                f"P00{k}", "--data", str(data), "--autopilot", str(tmp_path / "plan.json")],
                               capture_output=True, text=True, timeout=300, env=envv)
         assert proc.returncode == 0, proc.stderr
-    facts = analyze(data, tmp_path / "report")
-    assert facts["included"] == 3 and (tmp_path / "report" / "report.html").stat().st_size > 5000
-    direct_check(data, facts)
+    result = analyze(data, tmp_path / "report")
+    assert result.sample.n_included == 3 and (tmp_path / "report" / "report.html").stat().st_size > 5000
+    direct_check(data, result)
 
 
 @requires_bandai
@@ -250,7 +261,7 @@ def test_analysis_input_errors_are_one_line(tmp_path):
                            "-o", str(tmp_path / "r")], capture_output=True, text=True, timeout=120)
     assert proc.returncode == 2 and "r.csv line 3: rating must be a number; got 'lots'" in proc.stderr
     (tmp_path / "c.csv").write_text("participant_id,rating\nP1,3\n")
-    with pytest.raises(Exception, match=r"c.csv: missing column\(s\) class"):
+    with pytest.raises(DataFileError, match=r"c.csv: missing column\(s\) class"):
         A.from_csv(tmp_path / "c.csv")
 
 
@@ -260,7 +271,7 @@ def test_a_built_folder_is_not_rebuilt_by_accident(built):
     out, _ = built
     with pytest.raises(BuildError, match=r"already holds a built study \(manifest.json\).*--overwrite"):
         build_study(validate_additivity(SMALL), out, progress=False)
-    with pytest.raises(Exception, match=r"participants must be >= 1; got 0"):
+    with pytest.raises(ParameterError, match=r"participants must be >= 1; got 0"):
         simulate_sessions(out / "study.yaml", 0, out / "nodata")
 
 
@@ -285,3 +296,27 @@ def test_average_of_takes_walking_opposite_ways_stays_upright(load_bandai):
     up = pos[:, jm["head"], 1] - pos[:, jm["pelvis"], 1]
     assert up.min() > 30                                  # the head stays well above the pelvis (cm)
     assert pos[:, [jm["left_ankle"], jm["right_ankle"]], 1].max() < 40
+
+
+def test_pilot_where_everyone_failed_validation_is_one_line(built, tmp_path, capsys):
+    from studies.cli import main
+
+    out, _ = built
+    simulate_sessions(out / "study.yaml", 3, tmp_path / "data", model=ObserverModel(p_fail_validation=1.0), seed=1)
+    assert main(["additivity", "analyze", str(tmp_path / "data"), "-o", str(tmp_path / "report")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err == ("affectlab additivity: error: ParameterError: no participant left to analyse: 3 with ratings, "
+                   "3 excluded by validation; nothing can be estimated")
+
+
+def test_pilot_with_two_participants_says_what_cannot_be_estimated(built, tmp_path):
+    out, _ = built
+    simulate_sessions(out / "study.yaml", 2, tmp_path / "data", model=ObserverModel(p_fail_validation=0.0), seed=3)
+    result = analyze(tmp_path / "data", tmp_path / "report")
+    html = (tmp_path / "report" / "report.html").read_text()
+    assert "Only 2 participant(s) included (fewer than 10): a pilot." in html
+    assert "not estimable: 2 participant(s) (needs 3 or more)" in html        # the mixed model
+    rm = result.repeated_measures.set_index(["test", "class"]).loc[("repeated-measures ANOVA (condition)", "happy")]
+    assert rm["correction"] == "Greenhouse-Geisser" and rm["sphericity"].startswith(
+        "Mauchly's test not computable with 2 participants for 14 levels")
+    assert rm["p"] > rm["p_uncorrected"]

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from motion_core import MARKERS, STICK_EDGES, MotionFormatError, SkeletonError, generate_walk, joint_map
+from motion_core import MARKERS, STICK_EDGES, SkeletonError, generate_walk, joint_map
 from motion_core.errors import ConfigError
 from motion_core.families import load_joint_map, marker_positions
 from motion_core.skeleton import Skeleton

@@ -6,7 +6,7 @@ import sys
 import numpy as np
 import pytest
 
-from motion_core import MotionFormatError, extract_cycle, generate_walk, segment_cycles, write_bvh
+from motion_core import extract_cycle, generate_walk, segment_cycles, write_bvh
 from motion_core.families import MARKERS
 from motion_core.errors import ConfigError
 from stimuli._config import SpecError
