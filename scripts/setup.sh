@@ -18,6 +18,7 @@ DEBIAN_PACKAGES=(
     libxkbcommon-x11-0 libxcb-cursor0 libxcb-icccm4 libxcb-keysyms1 libxcb-shape0  # Qt under X
     libportaudio2 libasound2 libsndfile1  # PsychoPy's sound modules import these
     fonts-dejavu-core   # text in figures and stimuli
+    chromium            # the browser Playwright drives in the editor tests (never 'playwright install')
 )
 
 missing=()

@@ -6,9 +6,9 @@ from .extraction import StyleFeatures, extract_style, load_style_features, selec
 from .measures import MEASURES, gait_measures
 from .rbf import (RBF, Feature, FeatureSet, aggregate, decompose, gaussian, load_feature_set,
                   posture_movement_share, rank_features, rmse_curve, shape_type, synthesise)
-from .themes import THEMES, default_feature_set
+from .themes import PLANES, THEMES, anatomical_channels, default_feature_set
 
-__all__ = ["MEASURES", "RBF", "THEMES", "Feature", "FeatureSet", "StyleFeatures", "aggregate", "decompose",
+__all__ = ["MEASURES", "PLANES", "RBF", "THEMES", "anatomical_channels", "Feature", "FeatureSet", "StyleFeatures", "aggregate", "decompose",
            "default_feature_set", "extract_style", "gait_measures", "gaussian", "load_feature_set",
            "load_style_features", "posture_movement_share", "rank_features", "rmse_curve", "select_neutral", "shape_type", "synthesise",
            "translate_style"]

@@ -31,6 +31,8 @@ weights ``w`` scale that.
 """
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from .._checks import check_option
@@ -124,18 +126,50 @@ TABLE_7_4 = {
 _MIDLINE = ("pelvis", "spine", "chest", "neck", "head")
 
 
-def _channel_for(clip, j, plane, up, forward, lateral):
-    """The rotation channel of joint ``j`` that turns it in ``plane`` at the clip's mean
-    pose: the one whose world rotation axis lies closest to the plane's normal (lateral
-    for flexion, forward for abduction, vertical for twist). Skeletons differ in their
-    local axes (Bandai's hips lie rolled by 90 degrees), so the channel letters cannot be
-    assumed; the geometry decides."""
+PLANES = {"flex": "flexion", "abd": "abduction", "twist": "twist"}
+"""Anatomical names of the three rotation planes: flexion turns a joint in the sagittal
+plane (about the body's left-right axis), abduction in the frontal plane (about the
+forward axis), twist in the transverse plane (about the vertical)."""
+
+
+@dataclass(frozen=True)
+class BodyAxes:
+    """Unit vectors of the walker's frame (world coordinates): ``lateral`` points to the
+    walker's left, ``forward`` the way it faces."""
+
+    up: np.ndarray
+    forward: np.ndarray
+    lateral: np.ndarray
+
+    def normal(self, plane: str) -> np.ndarray:
+        """The rotation axis that turns a joint in ``plane`` (flex, abd or twist)."""
+        return {"flex": self.lateral, "abd": self.forward, "twist": self.up}[check_option("plane", plane, PLANES)]
+
+
+def body_axes(clip, jm=None) -> BodyAxes:
+    """The walker's frame of ``clip``: up from the clip, left from the hips' mean line."""
+    jm = jm or joint_map(clip.skeleton, family=clip.metadata.get("family"))
+    up = np.zeros(3)
+    up["xyz".index(clip.up_axis)] = 1.0
+    pos = clip.positions()
+    lateral = (pos[:, jm["left_hip"]] - pos[:, jm["right_hip"]]).mean(axis=0)
+    lateral -= (lateral @ up) * up
+    lateral /= np.linalg.norm(lateral) or 1.0
+    return BodyAxes(up, np.cross(lateral, up), lateral)
+
+
+def anatomical_channel(clip, j: int, plane: str, axes: BodyAxes | None = None) -> str | None:
+    """The rotation channel (DOF name) of joint ``j`` that turns it in ``plane`` at the
+    clip's mean pose: the one whose world rotation axis lies closest to the plane's
+    normal; None for a joint without rotation channels. Skeletons differ in their local
+    axes (Bandai's hips lie rolled by 90 degrees), so the channel letters cannot be
+    assumed; the geometry decides. Near gimbal lock two planes may name one channel."""
     from scipy.spatial.transform import Rotation
 
     from ..kinematics import global_transforms
 
     sk = clip.skeleton
-    normal = {"flex": lateral, "abd": forward, "twist": up}[plane]
+    normal = (axes or body_axes(clip)).normal(plane)
     base = clip.values.mean(axis=0, keepdims=True)
     r0 = global_transforms(sk, base)[0][0, j]
     best, score = None, -1.0
@@ -152,12 +186,18 @@ def _channel_for(clip, j, plane, up, forward, lateral):
     return best
 
 
-def _body_frame(pos, jm, up):
-    lateral = (pos[:, jm["left_hip"]] - pos[:, jm["right_hip"]]).mean(axis=0)
-    lateral -= (lateral @ up) * up
-    lateral /= np.linalg.norm(lateral) or 1.0
-    forward = np.cross(lateral, up)
-    return forward, lateral  # lateral points to the walker's left
+def anatomical_channels(clip, *, family: str | None = None) -> dict:
+    """Joint name -> {plane: DOF name} for every joint with rotation channels (the
+    mapping the default sets and the expert editor share).
+
+    >>> from motion_core import generate_walk
+    >>> anatomical_channels(generate_walk("neutral", cycles=1))["LeftArm"]
+    {'flex': 'LeftArm.Xrotation', 'abd': 'LeftArm.Zrotation', 'twist': 'LeftArm.Yrotation'}
+    """
+    sk = clip.skeleton
+    axes = body_axes(clip, joint_map(sk, family=family or clip.metadata.get("family")))
+    return {sk.names[j]: {plane: anatomical_channel(clip, j, plane, axes) for plane in PLANES}
+            for j in range(sk.n_joints) if any(c >= 0 for c in sk.rotation_columns(j))}
 
 
 def _tip(skeleton, j):
@@ -165,7 +205,7 @@ def _tip(skeleton, j):
     return kids[0] if kids else None
 
 
-def _tilt_sign(clip, jm, semantic, dof, direction, up, forward, lateral):
+def _tilt_sign(clip, jm, semantic, dof, direction, axes: BodyAxes):
     """+1 or -1: the channel sign that moves the joint's child the named way."""
     sk = clip.skeleton
     j = jm[semantic]
@@ -179,6 +219,7 @@ def _tilt_sign(clip, jm, semantic, dof, direction, up, forward, lateral):
 
     move = (forward_kinematics(sk, probe) - forward_kinematics(sk, base))[0, tip]
     side = 1.0 if semantic.startswith("left_") else -1.0 if semantic.startswith("right_") else 1.0
+    up, forward, lateral = axes.up, axes.forward, axes.lateral
     axis = {"forward": forward, "backward": -forward, "up": up, "down": -up, "left": lateral,
             "right": -lateral, "outward": side * lateral, "inward": -side * lateral}[direction]
     along = float(move @ axis)
@@ -199,9 +240,7 @@ def default_feature_set(theme: str, neutral, *, family: str | None = None) -> Fe
     check_option("theme", theme, THEMES)
     sk = neutral.skeleton
     jm = joint_map(sk, family=family or neutral.metadata.get("family"))
-    up = np.zeros(3)
-    up["xyz".index(neutral.up_axis)] = 1.0
-    forward, lateral = _body_frame(neutral.positions(), jm, up)
+    axes = body_axes(neutral, jm)
     t = np.arange(neutral.n_frames) / neutral.n_frames
     features, skipped = [], []
     for text, joint, kind, plane, direction in TABLE_7_4[theme]:
@@ -210,13 +249,13 @@ def default_feature_set(theme: str, neutral, *, family: str | None = None) -> Fe
             if semantic not in jm:
                 skipped.append(f"{text} ({semantic}: no such joint)")
                 continue
-            dof = _channel_for(neutral, jm[semantic], plane, up, forward, lateral)
+            dof = anatomical_channel(neutral, jm[semantic], plane, axes)
             if dof is None:
                 skipped.append(f"{text} ({jm.name(semantic)}: no rotation channel)")
                 continue
             if kind == "tilt":
                 amp = TILT_DEG["midline" if joint in _MIDLINE or joint == "clavicle" else "limb"]
-                sign = _tilt_sign(neutral, jm, semantic, dof, direction, up, forward, lateral)
+                sign = _tilt_sign(neutral, jm, semantic, dof, direction, axes)
                 rbfs = (RBF(sign * amp, 0.5, TILT_SIGMA ** 2),)
             else:
                 y = neutral.values[:, neutral.dof_names.index(dof)]
