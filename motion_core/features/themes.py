@@ -205,27 +205,54 @@ def _tip(skeleton, j):
     return kids[0] if kids else None
 
 
-def _tilt_sign(clip, jm, semantic, dof, direction, axes: BodyAxes):
-    """+1 or -1: the channel sign that moves the joint's child the named way."""
-    sk = clip.skeleton
-    j = jm[semantic]
-    tip = _tip(sk, j)
-    if tip is None:
-        return 1.0
-    base = clip.values.mean(axis=0, keepdims=True)
-    probe = base.copy()
-    probe[0, sk.dof_index(dof)] += 5.0
+def _directions(axes: BodyAxes, semantic: str) -> dict:
+    side = -1.0 if semantic.startswith("right_") else 1.0
+    return {"forward": axes.forward, "backward": -axes.forward, "up": axes.up, "down": -axes.up,
+            "left": axes.lateral, "right": -axes.lateral, "outward": side * axes.lateral,
+            "inward": -side * axes.lateral}
+
+
+def _child_move(clip, j: int, dof: str, degrees: float):
+    """World displacement of joint ``j``'s first child (or, for a leaf, its end site)
+    when ``dof`` turns by ``degrees`` at the clip's mean pose; None if it has neither."""
     from ..kinematics import forward_kinematics
 
-    move = (forward_kinematics(sk, probe) - forward_kinematics(sk, base))[0, tip]
-    side = 1.0 if semantic.startswith("left_") else -1.0 if semantic.startswith("right_") else 1.0
-    up, forward, lateral = axes.up, axes.forward, axes.lateral
-    axis = {"forward": forward, "backward": -forward, "up": up, "down": -up, "left": lateral,
-            "right": -lateral, "outward": side * lateral, "inward": -side * lateral}[direction]
-    along = float(move @ axis)
+    sk = clip.skeleton
+    tip = _tip(sk, j)
+    if tip is None:
+        if sk.end_sites[j] is None:
+            return None
+        tip = sk.n_joints + sum(e is not None for e in sk.end_sites[:j])
+    base = clip.values.mean(axis=0, keepdims=True)
+    probe = base.copy()
+    probe[0, sk.dof_index(dof)] += degrees
+    return (forward_kinematics(sk, probe, end_sites=True) - forward_kinematics(sk, base, end_sites=True))[0, tip]
+
+
+def _tilt_sign(clip, jm, semantic, dof, direction, axes: BodyAxes):
+    """+1 or -1: the channel sign that moves the joint's child the named way."""
+    move = _child_move(clip, jm[semantic], dof, 5.0)
+    if move is None:
+        return 1.0
+    along = float(move @ _directions(axes, semantic)[direction])
     if abs(along) < 1e-9:
         return 1.0
     return 1.0 if along > 0 else -1.0
+
+
+def tilt_direction(clip, j: int, dof: str, degrees: float, *, semantic: str = "", axes: BodyAxes | None = None) -> str:
+    """The way (forward, backward, up, down, and left/right or, for a sided joint,
+    inward/outward) that turning ``dof`` by ``degrees`` moves joint ``j``'s child most:
+    the words of Table 7.4's "tilted" entries; "" for a leaf joint."""
+    move = _child_move(clip, j, dof, degrees)
+    if move is None or not np.any(move):
+        return ""
+    ways = _directions(axes or body_axes(clip), semantic)
+    if semantic.startswith(("left_", "right_")):
+        ways = {k: v for k, v in ways.items() if k not in ("left", "right")}
+    else:
+        ways = {k: v for k, v in ways.items() if k not in ("inward", "outward")}
+    return max(ways, key=lambda k: float(move @ ways[k]))
 
 
 def default_feature_set(theme: str, neutral, *, family: str | None = None) -> FeatureSet:
