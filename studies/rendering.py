@@ -6,6 +6,25 @@ from __future__ import annotations
 from pathlib import Path
 
 
+def display_setup(display: dict, scale_clip, *, margin: float = 1.0):
+    """The drawing style, camera and scale (pixels per skeleton unit) of a study's
+    ``display`` settings, the scale fitted to ``scale_clip`` and shrunk by ``margin``."""
+    from stimuli.display import DisplayStyle, figure_points
+    from stimuli.projection import Camera, fit_to_canvas
+
+    style = DisplayStyle(width=display.get("width", 640), height=display.get("height", 480),
+                         mode=display.get("mode", "both"), dot_radius=display.get("dot_radius", 4),
+                         line_width=display.get("line_width", 2))
+    camera = Camera(azimuth=display.get("azimuth", 15), elevation=display.get("elevation", 15))
+    scale = margin * fit_to_canvas(figure_points(scale_clip, camera), style.width, style.height,
+                                   figure_height=style.figure_height).scale
+    return style, camera, scale
+
+
+STYLED_MARGIN = 0.85
+"""Scale margin for styled clips: they reach further than the neutral the scale is fitted to."""
+
+
 class StimulusRenderer:
     """Render clips into ``out/stimuli`` with the study's ``display`` settings.
 
@@ -13,17 +32,9 @@ class StimulusRenderer:
     ``margin`` (below 1 when styled clips may reach further than the one fitted)."""
 
     def __init__(self, out, display: dict, scale_clip, *, margin: float = 1.0):
-        from stimuli.display import DisplayStyle, figure_points
-        from stimuli.projection import Camera, fit_to_canvas
-
         self.out = Path(out)
         (self.out / "stimuli").mkdir(parents=True, exist_ok=True)
-        self.style = DisplayStyle(width=display.get("width", 640), height=display.get("height", 480),
-                                  mode=display.get("mode", "both"), dot_radius=display.get("dot_radius", 4),
-                                  line_width=display.get("line_width", 2))
-        self.camera = Camera(azimuth=display.get("azimuth", 15), elevation=display.get("elevation", 15))
-        self.scale = margin * fit_to_canvas(figure_points(scale_clip, self.camera), self.style.width,
-                                            self.style.height, figure_height=self.style.figure_height).scale
+        self.style, self.camera, self.scale = display_setup(display, scale_clip, margin=margin)
         self.stimuli = []
 
     def __call__(self, clip, sid, cls, condition, **facts):

@@ -21,9 +21,10 @@ from motion_core import write_bvh
 from motion_core.features import (default_feature_set, extract_style, gait_measures, load_feature_set, synthesise,
                                   translate_style)
 from motion_core.preparation import unwrap_angles
+from stimuli.visibility import displacement_visibility
 
 from ..additivity.build import BuildError, average_cycles, class_cycles, class_walks
-from ..rendering import StimulusRenderer
+from ..rendering import STYLED_MARGIN, StimulusRenderer
 from .config import StyleStudy
 
 
@@ -61,14 +62,21 @@ def _build_synthesis(study: StyleStudy, out: Path, progress: bool) -> dict:
                                                                          "averaged_cycles": len(cycles)})
     write_bvh(neutral, out / "motion" / "neutral.bvh")
     # a margin: styled clips reach further than the neutral one they came from
-    render = StimulusRenderer(out, study.display, neutral, margin=0.85)
+    render = StimulusRenderer(out, study.display, neutral, margin=STYLED_MARGIN)
     kmax = max(study.k)
     total = 1 + len(study.themes) * (len(study.k) * len(study.w) + (study.inversion_w is not None))
     bar = tqdm(total=total, desc="style synthesis build", unit="stimulus", disable=not progress)
     sheet, titles = [render(neutral, "neutral", "neutral", "neutral", k=0, w=0.0).frames], ["neutral"]
     bar.update()
     report = {"study": study.name, "design": "synthesis", "synthetic": bool(study.neutral.walker),
-              "neutral_cycles": len(cycles), "themes": {}}
+              "neutral_cycles": len(cycles), "themes": {}, "visibility": [],
+              "display": {"width": render.style.width, "height": render.style.height,
+                          "azimuth": render.camera.azimuth, "elevation": render.camera.elevation,
+                          "scale_px_per_unit": render.scale}}
+
+    def visible(clip, **facts):
+        v = displacement_visibility(neutral, clip, camera=render.camera, scale=render.scale)
+        report["visibility"].append({**facts, **v.to_dict()})
     for theme in study.themes:
         fset = (load_feature_set(study.feature_sets[theme]) if theme in study.feature_sets
                 else default_feature_set(theme, neutral))
@@ -79,6 +87,7 @@ def _build_synthesis(study: StyleStudy, out: Path, progress: bool) -> dict:
             for w in study.w:
                 clip = synthesise(neutral, fset, k=k, w=w)
                 stim = render(clip, f"{theme}_k{k}_w{w:g}", theme, f"k{k}_w{w:g}", k=k, w=w)
+                visible(clip, stim_id=f"{theme}_k{k}_w{w:g}", theme=theme, k=k, w=w)
                 if k == kmax and w == max(study.w):
                     sheet.append(stim.frames)
                     titles.append(f"{theme} k{k} w{w:g}")
@@ -87,6 +96,7 @@ def _build_synthesis(study: StyleStudy, out: Path, progress: bool) -> dict:
             clip = synthesise(neutral, fset, k=kmax, w=study.inversion_w)
             stim = render(clip, f"{theme}_inverted", theme, f"k{kmax}_w{study.inversion_w:g}", k=kmax,
                           w=study.inversion_w)
+            visible(clip, stim_id=f"{theme}_inverted", theme=theme, k=kmax, w=study.inversion_w)
             sheet.append(stim.frames)
             titles.append(f"{theme} w{study.inversion_w:g}")
             bar.update()
@@ -116,8 +126,38 @@ def _build_synthesis(study: StyleStudy, out: Path, progress: bool) -> dict:
     for theme, r in report["themes"].items():
         lines.append(f"| {theme} | {'default (Table 7.4, starting point)' if r['default_set'] else 'file'} | "
                      f"{'; '.join(r['entries'])} |")
+    lines += visibility_lines(report["visibility"], report["display"])
     (out / "build_report.md").write_text("\n".join(lines) + "\n")
     return report
+
+
+def visibility_lines(rows: list, display: dict) -> list:
+    """The build report's section on how far each stimulus moves the markers from the
+    neutral, with the smallest weight's range up front (the stimuli a lab should pilot)."""
+    if not rows:
+        return []
+    w_min = min(r["w"] for r in rows if r["w"] > 0)
+    low = [r for r in rows if r["w"] == w_min]
+
+    def num(v, digits=2):
+        return "n/a" if v is None else f"{v:.{digits}f}"
+
+    def spread(key, digits):
+        values = [r[key] for r in low]
+        return "n/a" if None in values else f"{min(values):.{digits}f}-{max(values):.{digits}f}"
+
+    lines = ["", f"## How visible each stimulus is (markers' displacement from the neutral, "
+                 f"{display['width']} x {display['height']} px display)", "",
+             f"At the smallest weight w = {w_min:g} the markers move {spread('mean_cm', 2)} cm "
+             f"({spread('mean_px', 1)} px) on average and {spread('max_cm', 2)} cm ({spread('max_px', 1)} px) at "
+             f"most. Changes of a pixel or two may not be seen: pilot the weakest stimuli before running the study.",
+             "",
+             "| stimulus | mean cm | mean % height | mean px | largest cm | largest % height | largest px |",
+             "|---|---|---|---|---|---|---|"]
+    for r in rows:
+        lines.append(f"| {r['stim_id']} | {num(r['mean_cm'])} | {r['mean_pct_height']:.2f} | {num(r['mean_px'], 1)} | "
+                     f"{num(r['max_cm'])} | {r['max_pct_height']:.2f} | {num(r['max_px'], 1)} |")
+    return lines
 
 
 def _entry(s):
@@ -149,7 +189,7 @@ def _build_translation(study: StyleStudy, out: Path, progress: bool) -> dict:
         raise BuildError(f"neutral: found {len(neutral_cycles)} accepted cycle(s); need neutral_pool "
                          f"{study.neutral_pool} + targets {study.targets} = {need}")
     pool, targets = neutral_cycles[:study.neutral_pool], neutral_cycles[study.neutral_pool:need]
-    render = StimulusRenderer(out, study.display, targets[0], margin=0.85)
+    render = StimulusRenderer(out, study.display, targets[0], margin=STYLED_MARGIN)
     report = {"study": study.name, "design": "translation", "align": study.align,
               "synthetic": bool(study.neutral.walker) or any(s.walker for s in study.styles),
               "pool": [c.name for c in pool], "targets": [c.name for c in targets], "styles": {}, "measures": []}
