@@ -1,0 +1,67 @@
+"""``affectlab editor``: the expert feature editor (Etemad 2014, 7.4-7.5).
+
+Two forms, told apart by their number of positionals (a study folder literally named
+``aggregate`` is written ``./aggregate``)::
+
+    affectlab editor NEUTRAL.bvh|STUDY_DIR --out SESSIONS_DIR [--expert ID] [--port N]
+    affectlab editor aggregate SESSIONS_DIR -o FEATURES_DIR
+"""
+
+USAGE = ("affectlab editor NEUTRAL.bvh|STUDY_DIR --out SESSIONS_DIR [--expert ID] [--port N]\n"
+         "       affectlab editor aggregate SESSIONS_DIR -o FEATURES_DIR")
+
+
+def add_parser(sub):
+    p = sub.add_parser("editor", usage=USAGE, help="the expert feature editor (a local web page) and aggregation",
+                       description="Serve the expert feature editor on 127.0.0.1 (prints the address to open, "
+                                   "with its token), or aggregate the experts' saved sets (Eq. 7.5).")
+    p.add_argument("target", nargs="+", metavar="NEUTRAL.bvh|STUDY_DIR | aggregate SESSIONS_DIR",
+                   help="a neutral BVH (best an average cycle) or a built synthesis study folder; "
+                        "or 'aggregate' and a sessions folder")
+    p.add_argument("-o", "--out", required=True,
+                   help="serving: the sessions folder (created); aggregating: the features folder to write")
+    p.add_argument("--expert", help="open this expert's session directly (letters and digits, 1-32; no names)")
+    p.add_argument("--port", type=int, default=0, help="port on 127.0.0.1 (default: a free one)")
+    p.set_defaults(run=run)
+
+
+def run(args):
+    from motion_core._checks import check_int
+    from motion_core.errors import ParameterError
+
+    if len(args.target) == 2 and args.target[0] == "aggregate":
+        if args.expert is not None or args.port != 0:
+            raise ParameterError("--expert and --port belong to serving; 'editor aggregate' takes SESSIONS_DIR -o DIR")
+        return run_aggregate(args.target[1], args.out)
+    if len(args.target) != 1:
+        raise ParameterError(f"expected NEUTRAL.bvh|STUDY_DIR, or 'aggregate SESSIONS_DIR'; got "
+                             f"{' '.join(args.target)!r}")
+    check_int("--port", args.port, minimum=0, maximum=65535)
+    return run_serve(args.target[0], args.out, args.expert, args.port)
+
+
+def run_serve(source_path, out, expert, port):
+    from studies.editor.server import serve
+    from studies.editor.source import load_source
+
+    source = load_source(source_path)
+
+    def announce(url):
+        print(f"affectlab editor: {source.file} ({source.neutral.n_frames} frames at {source.neutral.fps:g} fps), "
+              f"sessions in {out}", flush=True)
+        print(f"open {url}", flush=True)
+        print("stop with Ctrl+C; every saved step stays in the sessions folder", flush=True)
+
+    try:
+        serve(source, out, expert=expert, port=port, announce=announce)
+    except KeyboardInterrupt:  # pragma: no cover - interactive stop
+        pass
+    return 0
+
+
+def run_aggregate(sessions, out):
+    from studies.editor.aggregate import aggregate_sessions
+
+    result = aggregate_sessions(sessions, out)
+    print(result.summary())
+    return 0

@@ -1,0 +1,205 @@
+"""The editor's web server: Starlette routes served by uvicorn on 127.0.0.1 only.
+
+Safe by default, as Jupyter is: a random token in the printed address; a request without
+it (query ``token``, header ``X-Affectlab-Token``, or the cookie the first visit sets) is
+refused with 403, and a request that changes anything must carry the header (a cookie
+alone never does, so another site cannot post into a session); only the Host names
+127.0.0.1 and localhost are served (no DNS rebinding); bodies are limited to 1 MiB and
+parsed by the pydantic models of :mod:`studies.editor.schemas`; no path comes from the
+page (see :mod:`studies.editor.sessions`).
+"""
+from __future__ import annotations
+
+import hmac
+import json
+import secrets
+import socket
+from http.cookies import SimpleCookie
+from pathlib import Path
+from urllib.parse import parse_qs
+
+from pydantic import ValidationError
+from starlette.applications import Starlette
+from starlette.concurrency import run_in_threadpool
+from starlette.middleware import Middleware
+from starlette.middleware.trustedhost import TrustedHostMiddleware
+from starlette.responses import FileResponse, JSONResponse, PlainTextResponse
+from starlette.routing import Mount, Route
+from starlette.staticfiles import StaticFiles
+
+from motion_core.errors import AffectlabError
+
+from .schemas import SetRequest, StartRequest, StepRequest, WorkRequest, one_line
+from .sessions import EditorError, PathRefused, SessionStore, check_expert
+from .source import EditorSource, clip_payload
+
+STATIC = Path(__file__).resolve().parent / "static"
+COOKIE = "affectlab_editor_token"
+MAX_BODY = 1 << 20
+SECURITY_HEADERS = [
+    (b"content-security-policy", b"default-src 'self'; img-src 'self' data: blob:; object-src 'none'; "
+                                 b"base-uri 'none'; frame-ancestors 'none'"),
+    (b"x-content-type-options", b"nosniff"), (b"referrer-policy", b"no-referrer"),
+    (b"cache-control", b"no-store")]
+
+
+class TokenGate:
+    """ASGI middleware: refuse (403) any request without the token; set the cookie on a
+    visit with the token in the address; add security headers to every response."""
+
+    def __init__(self, app, token: str):
+        self.app, self.token = app, token
+
+    def _matches(self, value) -> bool:
+        return bool(value) and hmac.compare_digest(str(value), self.token)
+
+    async def __call__(self, scope, receive, send):
+        if scope["type"] != "http":
+            return await self.app(scope, receive, send)
+        headers = {k.decode("latin-1").lower(): v.decode("latin-1") for k, v in scope["headers"]}
+        query = parse_qs(scope.get("query_string", b"").decode("latin-1")).get("token", [""])[0]
+        cookie = SimpleCookie(headers.get("cookie", ""))
+        by_cookie = COOKIE in cookie and self._matches(cookie[COOKIE].value)
+        by_header, by_query = self._matches(headers.get("x-affectlab-token")), self._matches(query)
+        changes = scope["method"] not in ("GET", "HEAD")
+        if not (by_header or by_query or by_cookie) or (changes and not by_header):
+            return await PlainTextResponse("403: this editor needs its token; open the address it printed "
+                                           "when it started", status_code=403)(scope, receive, send)
+        if int(headers.get("content-length", "0") or 0) > MAX_BODY:
+            return await PlainTextResponse("413: request body over 1 MiB", status_code=413)(scope, receive, send)
+
+        async def send_secured(message):
+            if message["type"] == "http.response.start":
+                message.setdefault("headers", [])
+                message["headers"] = list(message["headers"]) + SECURITY_HEADERS
+                if by_query:
+                    message["headers"].append((b"set-cookie", f"{COOKIE}={self.token}; HttpOnly; SameSite=Strict; "
+                                                              f"Path=/".encode("latin-1")))
+            await send(message)
+
+        await self.app(scope, receive, send_secured)
+
+
+def _api(handler, model=None):
+    """An endpoint that parses the body with ``model``, runs ``handler(request, body)`` in
+    a worker thread and answers JSON; errors answer one line under "error"."""
+    async def endpoint(request):
+        try:
+            body = None
+            if model is not None:
+                raw = await request.body()
+                try:
+                    body = model.model_validate_json(raw)
+                except ValidationError as exc:
+                    return JSONResponse({"error": one_line(exc)}, status_code=422)
+            return JSONResponse(await run_in_threadpool(handler, request, body))
+        except PathRefused as exc:
+            return JSONResponse({"error": str(exc)}, status_code=403)
+        except (EditorError, AffectlabError) as exc:
+            return JSONResponse({"error": str(exc)}, status_code=400)
+    return endpoint
+
+
+def create_app(source: EditorSource, store: SessionStore, token: str, *, expert: str | None = None) -> Starlette:
+    """The editor's ASGI app for ``source`` with sessions in ``store``."""
+    payload = json.loads(json.dumps(clip_payload(source)))
+
+    def session_view(expert_id, session):
+        current = None
+        if session.current is not None and store.path(expert_id, f"{session.current}.json").exists():
+            current = store.load_set(expert_id, session.current)
+        return {"session": json.loads(session.model_dump_json()), "saved": store.saved_sets(expert_id),
+                "current_set": current}
+
+    def start(request, body: StartRequest):
+        return session_view(body.expert, store.open(body.expert))
+
+    def get_session(request, _):
+        expert_id = check_expert(request.path_params["expert"])
+        session = store.read(expert_id)
+        if session is None:
+            raise EditorError(f"expert {expert_id!r} has no session")
+        return session_view(expert_id, session)
+
+    def heartbeat(request, body: StepRequest):
+        store.heartbeat(request.path_params["expert"], body.step)
+        return {"ok": True}
+
+    def save(request, body: WorkRequest):
+        expert_id = request.path_params["expert"]
+        return session_view(expert_id, store.save(expert_id, body.step, body.set))
+
+    def finish(request, body: WorkRequest):
+        expert_id = request.path_params["expert"]
+        return session_view(expert_id, store.save(expert_id, body.step, body.set, finish=True))
+
+    def load_set(request, _):
+        return store.load_set(request.path_params["expert"], request.path_params["step"])
+
+    def validate(request, body: SetRequest):
+        store.check_dofs(body.set)
+        body.set.to_feature_set()
+        return {"set": body.set.model_dump()}
+
+    def visibility(request, body: SetRequest):
+        store.check_dofs(body.set)
+        return source.visibility(body.set.to_feature_set())
+
+    routes = [
+        Route("/", lambda request: FileResponse(STATIC / "index.html")),
+        Route("/api/clip", lambda request: JSONResponse(payload)),
+        Route("/api/config", lambda request: JSONResponse({"expert": expert, "source": source.file.name,
+                                                           "study": source.study})),
+        Route("/api/session", _api(start, StartRequest), methods=["POST"]),
+        Route("/api/session/{expert}", _api(get_session)),
+        Route("/api/session/{expert}/heartbeat", _api(heartbeat, StepRequest), methods=["POST"]),
+        Route("/api/session/{expert}/save", _api(save, WorkRequest), methods=["POST"]),
+        Route("/api/session/{expert}/finish", _api(finish, WorkRequest), methods=["POST"]),
+        Route("/api/session/{expert}/sets/{step}", _api(load_set)),
+        Route("/api/validate", _api(validate, SetRequest), methods=["POST"]),
+        Route("/api/visibility", _api(visibility, SetRequest), methods=["POST"]),
+        Mount("/static", StaticFiles(directory=STATIC), name="static"),
+    ]
+    middleware = [Middleware(TrustedHostMiddleware, allowed_hosts=["127.0.0.1", "localhost"]),
+                  Middleware(TokenGate, token=token)]
+    return Starlette(routes=routes, middleware=middleware)
+
+
+def bind(port: int) -> socket.socket:
+    """A listening socket on 127.0.0.1 (``port`` 0: a free one)."""
+    sock = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
+    sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+    try:
+        sock.bind(("127.0.0.1", port))
+    except OSError as exc:
+        sock.close()
+        raise EditorError(f"--port {port}: cannot listen on 127.0.0.1:{port} ({exc.strerror}); "
+                          f"pick another port or 0 for a free one") from None
+    sock.listen(64)
+    return sock
+
+
+def serve(source: EditorSource, sessions_dir, *, expert: str | None = None, port: int = 0,
+          announce=print) -> None:
+    """Run the editor until interrupted; ``announce`` gets the address to open."""
+    import uvicorn
+    from filelock import FileLock, Timeout
+
+    if expert is not None:
+        check_expert(expert)
+    store = SessionStore(sessions_dir, source.file, [d for d in source.neutral.dof_names if d.endswith("rotation")])
+    lock = FileLock(str(store.root / ".editor.lock"))
+    try:
+        lock.acquire(timeout=0)
+    except Timeout:
+        raise EditorError(f"{store.root} is in use by another editor server; stop it first") from None
+    try:
+        token = secrets.token_urlsafe(24)
+        sock = bind(port)
+        app = create_app(source, store, token, expert=expert)
+        url = f"http://127.0.0.1:{sock.getsockname()[1]}/?token={token}" + (f"&expert={expert}" if expert else "")
+        announce(url)
+        config = uvicorn.Config(app, log_level="warning", access_log=False, lifespan="off", timeout_graceful_shutdown=2)
+        uvicorn.Server(config).run(sockets=[sock])
+    finally:
+        lock.release()

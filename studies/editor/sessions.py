@@ -1,0 +1,215 @@
+"""Expert sessions on disk (Etemad 2014, 7.5.1): one folder per expert id, the practice
+task and the six themes in a random order drawn once per expert, each step's feature set
+saved as a draft while it is edited and as final when the expert finishes it, and the
+time spent per step. Everything is written atomically (``consent.storage.replace_file``),
+so a stopped browser or server loses at most the edit not yet saved.
+
+Layout of a sessions folder::
+
+    editor.json                   which neutral the sessions edit (SHA-256 of its file)
+    neutral.bvh                   a copy of that neutral
+    experts/<ID>/session.json     progress (:class:`~studies.editor.schemas.SessionFile`)
+    experts/<ID>/<step>.json      the step's feature set (project format)
+
+No path comes from the page: an expert id and a step name are checked against strict
+patterns, and every path is resolved and refused unless it lies inside the folder.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import re
+import secrets
+import threading
+import time
+from datetime import datetime, timezone
+from pathlib import Path
+
+from pydantic import ValidationError
+
+from consent.storage import replace_file
+from motion_core.errors import AffectlabError
+
+from .schemas import EXPERT_PATTERN, STEPS, FeatureSetModel, SessionFile, StepState, one_line
+
+HEARTBEAT_GAP_S = 45.0
+"""Longest gap between two heartbeats still counted as time on a step (the page beats every
+15 s; a longer gap means the browser was closed or the machine slept)."""
+FOLDER_FORMAT = "affectlab-editor-folder"
+
+
+class EditorError(AffectlabError, ValueError):
+    """A request the editor cannot carry out (a bad id, a step out of turn...)."""
+
+
+class PathRefused(EditorError):
+    """A path that would lie outside the sessions folder."""
+
+
+def _now() -> str:
+    return datetime.now(timezone.utc).isoformat(timespec="seconds")
+
+
+def file_sha256(path) -> str:
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def check_expert(expert: str) -> str:
+    if not isinstance(expert, str) or not re.fullmatch(EXPERT_PATTERN, expert):
+        raise EditorError(f"expert id must be 1-32 letters or digits (no names); got {expert!r}")
+    return expert
+
+
+def check_step(step: str) -> str:
+    if step not in STEPS:
+        raise EditorError(f"step must be one of {', '.join(STEPS)}; got {step!r}")
+    return step
+
+
+class SessionStore:
+    """The sessions folder ``root`` for one neutral clip.
+
+    Parameters
+    ----------
+    root : path
+        The sessions folder (created if missing).
+    neutral_file : path
+        The neutral BVH the experts edit; copied to ``root/neutral.bvh`` the first time.
+        A folder started on another neutral is refused: Eq. 7.5 averages edits of one clip.
+    dofs : iterable of str
+        The DOFs a feature may name (the neutral's rotation channels).
+    """
+
+    def __init__(self, root, neutral_file, dofs):
+        self.root = Path(root).resolve()
+        self.dofs = frozenset(dofs)
+        self._lock = threading.Lock()
+        self.neutral_sha256 = file_sha256(neutral_file)
+        (self.root / "experts").mkdir(parents=True, exist_ok=True)
+        info = self.root / "editor.json"
+        if info.exists():
+            held = json.loads(info.read_text(encoding="utf-8")).get("neutral_sha256")
+            if held != self.neutral_sha256:
+                raise EditorError(f"{self.root} holds sessions on another neutral (SHA-256 {str(held)[:12]}...; "
+                                  f"{Path(neutral_file).name} is {self.neutral_sha256[:12]}...); "
+                                  f"use a new sessions folder for a new neutral")
+        else:
+            replace_file(self.root / "neutral.bvh", Path(neutral_file).read_bytes(), mode=0o644)
+            replace_file(info, json.dumps({"format": FOLDER_FORMAT, "neutral_sha256": self.neutral_sha256,
+                                           "neutral_source": str(neutral_file), "created": _now()}, indent=2) + "\n",
+                         mode=0o644)
+
+    # -- paths ---------------------------------------------------------------------------
+    def path(self, expert: str, name: str) -> Path:
+        """``experts/<expert>/<name>``, resolved, refused if it leaves the folder (a
+        symbolic link pointing out, say)."""
+        path = (self.root / "experts" / check_expert(expert) / name).resolve()
+        if not path.is_relative_to(self.root):
+            raise PathRefused(f"refused: {name!r} of expert {expert!r} resolves outside the sessions folder")
+        return path
+
+    def experts(self) -> list[str]:
+        return sorted(p.name for p in (self.root / "experts").iterdir()
+                      if p.is_dir() and re.fullmatch(EXPERT_PATTERN, p.name))
+
+    # -- sessions ------------------------------------------------------------------------
+    def read(self, expert: str) -> SessionFile | None:
+        path = self.path(expert, "session.json")
+        if not path.exists():
+            return None
+        try:
+            return SessionFile.model_validate_json(path.read_text(encoding="utf-8"))
+        except ValidationError as exc:
+            raise EditorError(f"{path}: {one_line(exc)}") from None
+
+    def _write(self, session: SessionFile) -> SessionFile:
+        replace_file(self.path(session.expert, "session.json"), session.model_dump_json(indent=2) + "\n", mode=0o644)
+        return session
+
+    def open(self, expert: str) -> SessionFile:
+        """The expert's session, created with a fresh random theme order if new."""
+        with self._lock:
+            session = self.read(expert)
+            if session is not None:
+                return session
+            order = list(STEPS[1:])
+            secrets.SystemRandom().shuffle(order)  # per expert, against order effects (7.5.1)
+            steps = {s: StepState() for s in STEPS}
+            steps["practice"] = StepState(status="active", started=_now(), last_seen=time.time())
+            return self._write(SessionFile(expert=expert, created=_now(), neutral_sha256=self.neutral_sha256,
+                                           order=order, steps=steps, current="practice"))
+
+    def _current(self, expert: str, step: str) -> SessionFile:
+        session = self.read(expert)
+        if session is None:
+            raise EditorError(f"expert {expert!r} has no session; start one first")
+        if session.current != check_step(step):
+            now = session.current or "none (all steps finished)"
+            raise EditorError(f"step {step!r} is not the current step of expert {expert!r}: {now}")
+        return session
+
+    def _count_time(self, state: StepState) -> None:
+        now = time.time()
+        if state.last_seen is not None and 0 < now - state.last_seen <= HEARTBEAT_GAP_S:
+            state.seconds += now - state.last_seen
+        state.last_seen = now
+
+    def heartbeat(self, expert: str, step: str) -> SessionFile:
+        """Count the time since the last beat on the current step (gaps over
+        :data:`HEARTBEAT_GAP_S` are not counted)."""
+        with self._lock:
+            session = self._current(expert, step)
+            self._count_time(session.steps[step])
+            return self._write(session)
+
+    def save(self, expert: str, step: str, fset: FeatureSetModel, *, finish: bool = False) -> SessionFile:
+        """Save the current step's set (a draft, or final with ``finish``, which moves the
+        expert to the next step)."""
+        with self._lock:
+            session = self._current(expert, step)
+            state = session.steps[step]
+            self._count_time(state)
+            self.check_dofs(fset)
+            state.saves += 1
+            status = "finished" if finish else "draft"
+            data = fset.model_dump()
+            data["theme"] = step
+            data["metadata"] = {"expert": expert, "step": step, "status": status, "seconds": round(state.seconds, 1),
+                                "neutral_sha256": self.neutral_sha256, "saved": _now(),
+                                "source": "affectlab editor (Etemad 2014, 7.4-7.5)"}
+            fset.to_feature_set()  # the CLI's reader accepts it
+            replace_file(self.path(expert, f"{step}.json"), json.dumps(data, indent=2) + "\n", mode=0o644)
+            if finish:
+                state.status, state.finished = "finished", _now()
+                sequence = ["practice", *session.order]
+                nxt = sequence.index(step) + 1
+                session.current = sequence[nxt] if nxt < len(sequence) else None
+                if session.current is not None:
+                    session.steps[session.current] = StepState(status="active", started=_now(), last_seen=time.time())
+            return self._write(session)
+
+    def check_dofs(self, fset: FeatureSetModel) -> None:
+        """Refuse a feature on a DOF that is not a rotation channel of the neutral."""
+        for k, f in enumerate(fset.features):
+            if f.dof not in self.dofs:
+                raise EditorError(f"features[{k}].dof: {f.dof!r} is not a rotation channel of the neutral")
+
+    def load_set(self, expert: str, step: str) -> dict:
+        """A saved set of this expert (``step`` is practice or a theme)."""
+        path = self.path(expert, f"{check_step(step)}.json")
+        if not path.exists():
+            raise EditorError(f"expert {expert!r} has no saved set {step!r}")
+        try:
+            return FeatureSetModel.model_validate_json(path.read_text(encoding="utf-8")).model_dump()
+        except ValidationError as exc:
+            raise EditorError(f"{path.name}: {one_line(exc)}") from None
+
+    def saved_sets(self, expert: str) -> list[dict]:
+        """Which steps have a saved set, with their status."""
+        out = []
+        for step in STEPS:
+            path = self.path(expert, f"{step}.json")
+            if path.exists():
+                meta = json.loads(path.read_text(encoding="utf-8")).get("metadata", {})
+                out.append({"step": step, "status": meta.get("status", "draft"), "saved": meta.get("saved")})
+        return out
