@@ -17,7 +17,7 @@ from analysis.sessions import load_sessions
 from analysis.style import confusion, inversion_summary, synthesis_ratings, weight_feature_anova
 from analysis.style_report import analyze_style
 from motion_core.errors import ParameterError
-from motion_core.features import load_feature_set
+from motion_core.features import RBF, Feature, FeatureSet, load_feature_set
 from studies.additivity.build import BuildError
 from studies.config import load_study
 from studies.style.build import build_style_study
@@ -73,6 +73,31 @@ def test_synthesis_build_is_the_k_by_w_design(synthesis):
     assert fset.metadata["starting_point"] is True and fset.entries()[1] == "Head: tilted along -Y"
     with pytest.raises(BuildError, match="already holds a built study"):
         build_style_study(load_style_study(out.parent / "s.yaml"), out, progress=False)
+
+
+def test_synthesis_report_says_how_visible_each_stimulus_is(synthesis, translation):
+    from studies.editor.sessions import EditorError
+    from studies.editor.source import load_source
+
+    out, report = synthesis
+    rows = {r["stim_id"]: r for r in report["visibility"]}
+    assert len(rows) == report["stimuli"] - 1          # every stimulus but the neutral
+    for theme in ("happy", "sad"):                     # a larger weight moves the markers further
+        assert rows[f"{theme}_k4_w0.7"]["mean_px"] < rows[f"{theme}_k4_w1.3"]["mean_px"]
+        assert rows[f"{theme}_k1_w0.7"]["max_cm"] <= rows[f"{theme}_k4_w0.7"]["max_cm"] + 1e-9
+    text = (out / "build_report.md").read_text()
+    assert "How visible each stimulus is" in text and "pilot the weakest stimuli" in text
+    # the editor judges edits at the study's display: same scale, same numbers
+    source = load_source(out)
+    assert source.display == report["display"] and source.study == "stylesynth"
+    top = load_feature_set(out / "features" / "sad.json").top(4)
+    scaled = FeatureSet("sad", tuple(Feature(f.dof, tuple(RBF(1.3 * r.alpha, r.mu, r.sigma2) for r in f.rbfs), f.label)
+                                     for f in top.features))
+    seen = source.visibility(scaled)
+    assert seen["mean_px"] == pytest.approx(rows["sad_k4_w1.3"]["mean_px"], rel=1e-9)
+    assert seen["max_cm"] == pytest.approx(rows["sad_k4_w1.3"]["max_cm"], rel=1e-9)
+    with pytest.raises(EditorError, match="not a built synthesis study"):
+        load_source(translation[0])
 
 
 def test_translation_build_and_measures(translation):
