@@ -18,7 +18,7 @@ const S = {
   slots: [null, null, null],           // the sliders: {on, alpha, mu, sigma} per slot
   preview: true, playing: true, t0: performance.now(), frame: 0,
   shown: new Map(),                    // DOF column -> per-frame offset, what is drawn
-  stats: { frameTimes: [], latencies: [], pendingInput: null },
+  stats: { frameTimes: [], latencies: [], pendingInput: null, pendingPointer: null },
 };
 
 // -- server ---------------------------------------------------------------------------
@@ -88,8 +88,13 @@ function slider(k, name, label, min, max, step, unit) {
   const input = Object.assign(document.createElement('input'), { type: 'range', id, min, max, step });
   const out = document.createElement('output');
   out.id = `${id}-value`;
+  // latency is timed from the pointer event (its platform time) that moved the slider, or
+  // from the input event when a key moved it: the oldest such event not yet drawn
+  input.addEventListener('pointermove', (e) => {
+    if (e.buttons && S.stats.pendingPointer === null) S.stats.pendingPointer = e.timeStamp;
+  });
   input.addEventListener('input', (e) => {
-    S.stats.pendingInput = e.timeStamp;
+    if (S.stats.pendingInput === null) S.stats.pendingInput = Math.min(e.timeStamp, S.stats.pendingPointer ?? Infinity);
     S.slots[k][name] = parseFloat(input.value);
     out.textContent = `${input.value} ${unit}`;
     slotsChanged();
@@ -404,10 +409,8 @@ function loop(now) {
   const st = S.stats;
   st.frameTimes.push(now);
   if (st.frameTimes.length > 2000) st.frameTimes.shift();
-  if (st.pendingInput !== null) {
-    st.latencies.push(performance.now() - st.pendingInput);
-    st.pendingInput = null;
-  }
+  if (st.pendingInput !== null) st.latencies.push(performance.now() - st.pendingInput);
+  st.pendingInput = st.pendingPointer = null;
   $('frame-label').textContent = `frame ${S.frame + 1} of ${S.clip.n_frames} (${S.clip.fps.toFixed(0)} fps)`;
   if (S.step) {
     const s = Math.floor(S.stepSeconds + (performance.now() - S.stepClock) / 1000);
