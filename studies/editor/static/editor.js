@@ -381,7 +381,7 @@ async function start(expert) {
   $('expert-label').textContent = `expert ${expert}`;
   $('start-screen').hidden = true;
   $('editor-screen').hidden = false;
-  S.view.resize();
+  if (!S.plots) S.view.frame(framePositions(S.clip.joints, S.clip.values[0]));  // once the canvas has its size
   if (!S.plots) S.plots = new DofPlots($('rbf-plot'), $('curve-plot'), Math.floor(($('plots').clientWidth - 10) / 2));
   showSession(view, true);
   if (S.session.current === 'practice' && !view.saved.length) $('instructions').hidden = false;
@@ -438,7 +438,6 @@ async function main() {
   S.clip = await api('GET', '/api/clip');
   S.times = cycleTimes(S.clip.n_frames);
   S.view = new FigureView($('figure'), S.clip, selectJoint);
-  S.view.frame(framePositions(S.clip.joints, S.clip.values[0]));
   buildSlots();
   buildJointList();
   slotsFromSet(null);

@@ -22,7 +22,7 @@ export class DofPlots {
       ...common, axes: axes('added angle (deg)'),
       series: [{ label: 't' },
         ...RBF_COLOURS.map((c, k) => ({ label: `RBF ${k + 1}`, stroke: c, width: 2 })),
-        { label: 'sum', stroke: '#111111', width: 3 }],
+        { label: 'sum', stroke: '#111111', width: 2.5, dash: [7, 4] }],
     }, [FINE, [], [], [], []], rbfBox);
     this.curvePlot = new uPlot({
       ...common, axes: axes('angle (deg)'),

@@ -51,6 +51,7 @@ export class FigureView {
 
   // Centre the camera on the figure (first frame), seen from the front-right and a little above.
   frame(positions) {
+    this.resize();
     const c = new Vector3();
     positions.joints.forEach((p) => c.add(new Vector3(...p)));
     c.divideScalar(positions.joints.length);
@@ -60,8 +61,8 @@ export class FigureView {
     dir.y = 0;
     dir.normalize();
     const side = new Vector3(dir.z, 0, -dir.x);
-    this.camera.position.copy(c).addScaledVector(dir, h * 1.9).addScaledVector(side, h * 0.6)
-      .add(new Vector3(0, h * 0.25, 0));
+    this.camera.position.copy(c).addScaledVector(dir, h * 2.1).addScaledVector(side, h * 0.7)
+      .add(new Vector3(0, h * 0.3, 0));
     this.controls.target.copy(c);
     this.controls.update();
     const grid = new GridHelper(h * 4, 16, 0xb8bcc4, 0xd6d9de);

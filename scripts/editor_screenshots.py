@@ -1,0 +1,104 @@
+"""Screenshots of the expert editor for docs/images (Debian's Chromium via Playwright).
+
+    .venv/bin/python scripts/editor_screenshots.py
+
+On the shared Bandai neutral average (the SYNTHETIC walker's cycle when the data are
+absent): the instructions, and the editor during a theme with a few edits applied and
+the left shoulder's two RBFs on the sliders. Also runs the aggregation of three
+constructed expert sessions and keeps its Fig. 7.8.
+"""
+from __future__ import annotations
+
+import shutil
+import sys
+import tempfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "benchmarks"))
+
+from editor_speed import neutral_file  # noqa: E402
+
+from studies.editor.testing import EditorProcess, launch_chromium, open_editor, wait_until  # noqa: E402
+
+IMAGES = ROOT / "docs" / "images"
+
+
+def edit(page, joint_label, plane, rbfs):
+    page.select_option("#joint-select", label=joint_label)
+    page.check(f"#axis-options input[data-plane='{plane}']")
+    for k, (alpha, mu, sigma) in enumerate(rbfs):
+        page.check(f"#rbf{k}-on")
+        page.fill(f"#rbf{k}-alpha", str(alpha))
+        page.fill(f"#rbf{k}-mu", str(mu))
+        page.fill(f"#rbf{k}-sigma", str(sigma))
+    page.click("#apply")
+
+
+def main():
+    from playwright.sync_api import sync_playwright
+
+    IMAGES.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory() as tmp, sync_playwright() as p:
+        neutral, _ = neutral_file(Path(tmp))
+        browser = launch_chromium(p)
+        with EditorProcess(neutral, Path(tmp) / "sessions", expert="A07") as server:
+            page = open_editor(browser, server.url)
+            page.wait_for_timeout(400)
+            page.screenshot(path=str(IMAGES / "editor_instructions.png"))
+            page.click("#close-instructions")
+            page.click("#finish")
+            page.click("#finish-yes")
+            wait_until(page, "() => window.affectlab.state().step !== 'practice'")
+            labels = page.eval_on_selector_all("#joint-select option", "os => os.map(o => o.textContent)")
+            pick = lambda start: next(t for t in labels if t.startswith(start))  # noqa: E731
+            edit(page, pick("Neck"), "flex", [(-9, 0.5, 0.5)])
+            edit(page, pick("Head"), "flex", [(-8, 0.5, 0.5)])
+            edit(page, pick("UpperArm_R") if any(t.startswith("UpperArm_R") for t in labels) else pick("RightArm"),
+                 "flex", [(-6, 0.3, 0.1)])
+            edit(page, pick("UpperArm_L") if any(t.startswith("UpperArm_L") for t in labels) else pick("LeftArm"),
+                 "flex", [(12, 0.25, 0.09), (-8, 0.7, 0.12)])
+            wait_until(page, "() => document.getElementById('visibility').dataset.maxPx")
+            page.wait_for_timeout(600)
+            page.click("#play")
+            page.screenshot(path=str(IMAGES / "editor.png"))
+            page.close()
+        browser.close()
+        aggregate_demo(neutral, Path(tmp))
+    print(f"wrote {IMAGES / 'editor.png'}, {IMAGES / 'editor_instructions.png'} and {IMAGES / 'fig_7_8_example.png'}")
+
+
+def aggregate_demo(neutral, tmp: Path):
+    """Three constructed experts (random edits of random body parts, seeded), aggregated."""
+    import numpy as np
+
+    from motion_core import read_bvh
+    from motion_core.families import joint_map
+    from motion_core.features.themes import anatomical_channels
+    from studies.editor.aggregate import aggregate_sessions
+    from studies.editor.schemas import FeatureSetModel
+    from studies.editor.sessions import SessionStore
+
+    clip = read_bvh(neutral)
+    jm, axes = joint_map(clip.skeleton), anatomical_channels(clip)
+    joints = [clip.skeleton.names[j] for j in jm.joints.values() if clip.skeleton.names[j] in axes]
+    store = SessionStore(tmp / "demo_sessions", neutral, [d for d in clip.dof_names if d.endswith("rotation")])
+    rng = np.random.default_rng(7)
+    for expert in ("A01", "A02", "A03"):
+        session = store.open(expert)
+        store.save(expert, "practice", FeatureSetModel(), finish=True)
+        for theme in session.order:
+            picked = rng.choice(joints, size=int(rng.integers(3, 8)), replace=False)
+            features = [{"dof": axes[j][str(rng.choice(["flex", "abd"]))],
+                         "rbfs": [{"alpha": float(rng.normal(0, 8)), "mu": float(rng.uniform(0, 1)),
+                                   "sigma2": float(rng.uniform(0.05, 0.5)) ** 2}]} for j in picked]
+            unique = list({f["dof"]: f for f in features}.values())
+            store.save(expert, theme, FeatureSetModel(features=unique), finish=True)
+    result = aggregate_sessions(tmp / "demo_sessions", tmp / "demo_features")
+    shutil.copy(tmp / "demo_features" / "fig_7_8_body_parts.png", IMAGES / "fig_7_8_example.png")
+    return result
+
+
+if __name__ == "__main__":
+    main()
