@@ -20,20 +20,9 @@ sys.path.insert(0, str(ROOT / "benchmarks"))
 
 from editor_speed import neutral_file  # noqa: E402
 
-from studies.editor.testing import EditorProcess, launch_chromium, open_editor, wait_until  # noqa: E402
+from studies.editor.testing import EditorProcess, apply_edit, launch_chromium, open_editor, wait_until  # noqa: E402
 
 IMAGES = ROOT / "docs" / "images"
-
-
-def edit(page, joint_label, plane, rbfs):
-    page.select_option("#joint-select", label=joint_label)
-    page.check(f"#axis-options input[data-plane='{plane}']")
-    for k, (alpha, mu, sigma) in enumerate(rbfs):
-        page.check(f"#rbf{k}-on")
-        page.fill(f"#rbf{k}-alpha", str(alpha))
-        page.fill(f"#rbf{k}-mu", str(mu))
-        page.fill(f"#rbf{k}-sigma", str(sigma))
-    page.click("#apply")
 
 
 def main():
@@ -53,11 +42,11 @@ def main():
             wait_until(page, "() => window.affectlab.state().step !== 'practice'")
             labels = page.eval_on_selector_all("#joint-select option", "os => os.map(o => o.textContent)")
             pick = lambda start: next(t for t in labels if t.startswith(start))  # noqa: E731
-            edit(page, pick("Neck"), "flex", [(-9, 0.5, 0.5)])
-            edit(page, pick("Head"), "flex", [(-8, 0.5, 0.5)])
-            edit(page, pick("UpperArm_R") if any(t.startswith("UpperArm_R") for t in labels) else pick("RightArm"),
+            apply_edit(page, pick("Neck"), "flex", [(-9, 0.5, 0.5)])
+            apply_edit(page, pick("Head"), "flex", [(-8, 0.5, 0.5)])
+            apply_edit(page, pick("UpperArm_R") if any(t.startswith("UpperArm_R") for t in labels) else pick("RightArm"),
                  "flex", [(-6, 0.3, 0.1)])
-            edit(page, pick("UpperArm_L") if any(t.startswith("UpperArm_L") for t in labels) else pick("LeftArm"),
+            apply_edit(page, pick("UpperArm_L") if any(t.startswith("UpperArm_L") for t in labels) else pick("LeftArm"),
                  "flex", [(12, 0.25, 0.09), (-8, 0.7, 0.12)])
             wait_until(page, "() => document.getElementById('visibility').dataset.maxPx")
             page.wait_for_timeout(600)

@@ -12,7 +12,8 @@ import pytest
 
 from motion_core import extract_cycle, generate_walk, read_bvh, remove_global_displacement, segment_cycles, write_bvh
 from motion_core.features import load_feature_set, synthesise
-from studies.editor.testing import CHROMIUM, EditorProcess, launch_chromium, open_editor, wait_until
+from studies.editor.testing import (CHROMIUM, EditorProcess, apply_edit, launch_chromium, open_editor, save_draft,
+                                   wait_until)
 
 pytestmark = pytest.mark.skipif(not CHROMIUM.exists(), reason=f"Debian's chromium is not installed at {CHROMIUM} "
                                                                f"(scripts/setup.sh installs it)")
@@ -156,22 +157,9 @@ def test_pick_joint_drag_slider_apply_changes_the_arm_and_undo_restores(server, 
 def test_saved_json_synthesises_the_same_clip_as_the_library(server, browser, neutral_bvh, tmp_path):
     page = open_editor(browser, server.page_url("E2"))
     begin(page)
-    page.select_option("#joint-select", label="LeftArm (left shoulder)")
-    page.check("#rbf0-on")
-    page.check("#rbf1-on")
-    for slot, alpha, mu, sigma in ((0, "12.5", "0.2", "0.08"), (1, "-7.3", "0.7", "0.15")):
-        page.fill(f"#rbf{slot}-alpha", alpha)
-        page.fill(f"#rbf{slot}-mu", mu)
-        page.fill(f"#rbf{slot}-sigma", sigma)
-    page.click("#apply")
-    page.select_option("#joint-select", label="Neck (neck)")
-    page.check("#axis-options input[data-plane='abd']")
-    page.check("#rbf0-on")
-    page.fill("#rbf0-alpha", "9")
-    page.fill("#rbf0-sigma", "0.5")
-    page.click("#apply")
-    page.click("#save")
-    wait_until(page, "() => document.getElementById('status').textContent.startsWith('saved practice')")
+    apply_edit(page, "LeftArm (left shoulder)", "flex", [(12.5, 0.2, 0.08), (-7.3, 0.7, 0.15)])
+    apply_edit(page, "Neck (neck)", "abd", [(9, 0.5, 0.5)])
+    save_draft(page, "practice")
     saved = server.sessions / "experts" / "E2" / "practice.json"
     fset = load_feature_set(saved)                       # the CLI's reader
     assert [f.dof for f in fset.features] == ["LeftArm.Xrotation", "Neck.Zrotation"]
@@ -201,13 +189,8 @@ def test_save_reload_finish_load_and_resume_after_the_server_stops(neutral_bvh, 
     with EditorProcess(neutral_bvh, sessions, expert="E3") as first:
         page = open_editor(browser, first.url)
         begin(page)
-        page.select_option("#joint-select", label="Head (head)")
-        page.check("#rbf0-on")
-        page.fill("#rbf0-alpha", "-15")
-        page.fill("#rbf0-sigma", "0.5")
-        page.click("#apply")
-        page.click("#save")
-        wait_until(page, "() => document.getElementById('status').textContent.startsWith('saved practice')")
+        apply_edit(page, "Head (head)", "flex", [(-15, 0.5, 0.5)])
+        save_draft(page, "practice")
         practice = state(page)["set"]
         page.reload()                                   # the browser stops and comes back
         wait_until(page, "() => window.affectlab.ready && window.affectlab.state().step === 'practice'")

@@ -19,6 +19,7 @@ Written to the features folder (nothing is overwritten):
 """
 from __future__ import annotations
 
+import io
 import json
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -234,6 +235,8 @@ def plot_body_parts(parts, path) -> Path:
         ax.set_visible(False)
     fig.suptitle("Fig. 7.8: number of experts who modified each body part", fontsize=13)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    png = io.BytesIO()
+    fig.savefig(png, format="png", dpi=110)
     plt.close(fig)
+    replace_file(path, png.getvalue(), mode=0o644)
     return Path(path)

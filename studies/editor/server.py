@@ -100,64 +100,71 @@ def _api(handler, model=None):
     return endpoint
 
 
-def create_app(source: EditorSource, store: SessionStore, token: str, *, expert: str | None = None) -> Starlette:
-    """The editor's ASGI app for ``source`` with sessions in ``store``."""
-    payload = json.loads(json.dumps(clip_payload(source)))
+class _Handlers:
+    """The API's actions on one source and sessions store; each takes the request and its
+    parsed body and returns what is sent back as JSON."""
 
-    def session_view(expert_id, session):
+    def __init__(self, source: EditorSource, store: SessionStore):
+        self.source, self.store = source, store
+
+    def _view(self, expert_id, session):
         current = None
-        if session.current is not None and store.path(expert_id, f"{session.current}.json").exists():
-            current = store.load_set(expert_id, session.current)
-        return {"session": json.loads(session.model_dump_json()), "saved": store.saved_sets(expert_id),
+        if session.current is not None and self.store.path(expert_id, f"{session.current}.json").exists():
+            current = self.store.load_set(expert_id, session.current)
+        return {"session": json.loads(session.model_dump_json()), "saved": self.store.saved_sets(expert_id),
                 "current_set": current}
 
-    def start(request, body: StartRequest):
-        return session_view(body.expert, store.open(body.expert))
+    def start(self, request, body: StartRequest):
+        return self._view(body.expert, self.store.open(body.expert))
 
-    def get_session(request, _):
+    def session(self, request, _):
         expert_id = check_expert(request.path_params["expert"])
-        session = store.read(expert_id)
+        session = self.store.read(expert_id)
         if session is None:
             raise EditorError(f"expert {expert_id!r} has no session")
-        return session_view(expert_id, session)
+        return self._view(expert_id, session)
 
-    def heartbeat(request, body: StepRequest):
-        store.heartbeat(request.path_params["expert"], body.step)
+    def heartbeat(self, request, body: StepRequest):
+        self.store.heartbeat(request.path_params["expert"], body.step)
         return {"ok": True}
 
-    def save(request, body: WorkRequest):
+    def save(self, request, body: WorkRequest, *, finish=False):
         expert_id = request.path_params["expert"]
-        return session_view(expert_id, store.save(expert_id, body.step, body.set))
+        return self._view(expert_id, self.store.save(expert_id, body.step, body.set, finish=finish))
 
-    def finish(request, body: WorkRequest):
-        expert_id = request.path_params["expert"]
-        return session_view(expert_id, store.save(expert_id, body.step, body.set, finish=True))
+    def finish(self, request, body: WorkRequest):
+        return self.save(request, body, finish=True)
 
-    def load_set(request, _):
-        return store.load_set(request.path_params["expert"], request.path_params["step"])
+    def load_set(self, request, _):
+        return self.store.load_set(request.path_params["expert"], request.path_params["step"])
 
-    def validate(request, body: SetRequest):
-        store.check_dofs(body.set)
+    def validate(self, request, body: SetRequest):
+        self.store.check_dofs(body.set)
         body.set.to_feature_set()
         return {"set": body.set.model_dump()}
 
-    def visibility(request, body: SetRequest):
-        store.check_dofs(body.set)
-        return source.visibility(body.set.to_feature_set())
+    def visibility(self, request, body: SetRequest):
+        self.store.check_dofs(body.set)
+        return self.source.visibility(body.set.to_feature_set())
 
+
+def create_app(source: EditorSource, store: SessionStore, token: str, *, expert: str | None = None) -> Starlette:
+    """The editor's ASGI app for ``source`` with sessions in ``store``."""
+    payload = json.loads(json.dumps(clip_payload(source)))
+    config = {"expert": expert, "source": source.file.name, "study": source.study}
+    h = _Handlers(source, store)
     routes = [
         Route("/", lambda request: FileResponse(STATIC / "index.html")),
         Route("/api/clip", lambda request: JSONResponse(payload)),
-        Route("/api/config", lambda request: JSONResponse({"expert": expert, "source": source.file.name,
-                                                           "study": source.study})),
-        Route("/api/session", _api(start, StartRequest), methods=["POST"]),
-        Route("/api/session/{expert}", _api(get_session)),
-        Route("/api/session/{expert}/heartbeat", _api(heartbeat, StepRequest), methods=["POST"]),
-        Route("/api/session/{expert}/save", _api(save, WorkRequest), methods=["POST"]),
-        Route("/api/session/{expert}/finish", _api(finish, WorkRequest), methods=["POST"]),
-        Route("/api/session/{expert}/sets/{step}", _api(load_set)),
-        Route("/api/validate", _api(validate, SetRequest), methods=["POST"]),
-        Route("/api/visibility", _api(visibility, SetRequest), methods=["POST"]),
+        Route("/api/config", lambda request: JSONResponse(config)),
+        Route("/api/session", _api(h.start, StartRequest), methods=["POST"]),
+        Route("/api/session/{expert}", _api(h.session)),
+        Route("/api/session/{expert}/heartbeat", _api(h.heartbeat, StepRequest), methods=["POST"]),
+        Route("/api/session/{expert}/save", _api(h.save, WorkRequest), methods=["POST"]),
+        Route("/api/session/{expert}/finish", _api(h.finish, WorkRequest), methods=["POST"]),
+        Route("/api/session/{expert}/sets/{step}", _api(h.load_set)),
+        Route("/api/validate", _api(h.validate, SetRequest), methods=["POST"]),
+        Route("/api/visibility", _api(h.visibility, SetRequest), methods=["POST"]),
         Mount("/static", StaticFiles(directory=STATIC), name="static"),
     ]
     middleware = [Middleware(TrustedHostMiddleware, allowed_hosts=["127.0.0.1", "localhost"]),

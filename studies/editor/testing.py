@@ -84,3 +84,22 @@ def open_editor(browser, url: str):
     page.goto(url)
     wait_until(page, "() => !!(window.affectlab && window.affectlab.ready)")
     return page
+
+
+def apply_edit(page, joint_label: str, plane: str, rbfs) -> None:
+    """Through the page's controls: select the joint (its label in the list) and the axis
+    (flex, abd or twist), set up to three RBFs ``(alpha, mu, sigma)`` and press Apply."""
+    page.select_option("#joint-select", label=joint_label)
+    page.check(f"#axis-options input[data-plane='{plane}']")
+    for k, (alpha, mu, sigma) in enumerate(rbfs):
+        page.check(f"#rbf{k}-on")
+        page.fill(f"#rbf{k}-alpha", str(alpha))
+        page.fill(f"#rbf{k}-mu", str(mu))
+        page.fill(f"#rbf{k}-sigma", str(sigma))
+    page.click("#apply")
+
+
+def save_draft(page, step: str) -> None:
+    """Press Save and wait for the page to report it."""
+    page.click("#save")
+    wait_until(page, f"() => document.getElementById('status').textContent.startsWith('saved {step}')")
