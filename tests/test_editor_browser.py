@@ -220,6 +220,13 @@ def test_save_reload_finish_load_and_resume_after_the_server_stops(neutral_bvh, 
         wait_until(page, "() => window.affectlab.state().step !== null")
         assert state(page)["step"] == second_theme and "Theme 2 of 6" in page.text_content("#step-banner")
         assert not page.is_visible("#instructions")
+        auth = {"X-Affectlab-Token": second.token}
+        for theme in session["order"][1:]:              # the other themes, straight through the API
+            body = {"step": theme, "set": {"theme": theme, "features": []}}
+            assert http(f"{second.base}/api/session/E3/finish", body=body, headers=auth)[0] == 200
+        page.reload()
+        wait_until(page, "() => window.affectlab.ready")
+        assert page.is_visible("#done-screen") and not page.is_visible("#editor-screen")
         page.close()
 
 
@@ -241,3 +248,4 @@ def test_paths_outside_the_session_folder_are_refused(server, tmp_path):
         {"alpha": 1, "mu": 0.5, "sigma2": 0.1}]}]}}
     status, text = http(f"{server.base}/api/session/E4/save", body=body, headers=auth)
     assert status == 400 and "not a rotation channel" in text
+    assert http(f"{server.base}/api/validate", body={"pad": "x" * (2 << 20)}, headers=auth)[0] == 413

@@ -88,6 +88,8 @@ def _api(handler, model=None):
             body = None
             if model is not None:
                 raw = await request.body()
+                if len(raw) > MAX_BODY:  # a chunked body has no content-length to check first
+                    return JSONResponse({"error": "request body over 1 MiB"}, status_code=413)
                 try:
                     body = model.model_validate_json(raw)
                 except ValidationError as exc:
