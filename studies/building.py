@@ -21,8 +21,9 @@ from motion_core.walker import STYLES
 
 from .config import Monitor
 
-__all__ = ["BuildError", "ClassSource", "StimulusRenderer", "class_cycles", "BuildDisplay", "BuilderStudy", "ClassSourceSpec", "WalkerSource", "class_walks", "prepare_build_folder",
-           "session_display", "write_session_study"]
+__all__ = ["BuildDisplay", "BuildError", "BuilderStudy", "ClassSource", "ClassSourceSpec", "STYLED_MARGIN",
+           "StimulusRenderer", "WalkerSource", "class_cycles", "class_walks", "display_setup",
+           "prepare_build_folder", "session_display", "write_session_study"]
 
 
 class BuildError(AffectlabError, RuntimeError):
@@ -209,6 +210,24 @@ def write_session_study(path, study, classes, blocks, *, written_by: str) -> Non
     Path(path).write_text(f"# written by {written_by}\n" + yaml.safe_dump(spec, sort_keys=False))
 
 
+STYLED_MARGIN = 0.85
+"""Scale margin for styled clips: they reach further than the neutral the scale is fitted to."""
+
+
+def display_setup(display: BuildDisplay, scale_clip, *, margin: float = 1.0):
+    """The drawing style, camera and scale (pixels per skeleton unit) of a study's
+    ``display`` settings, the scale fitted to ``scale_clip`` and shrunk by ``margin``."""
+    from stimuli.display import DisplayStyle, figure_points
+    from stimuli.projection import Camera, fit_to_canvas
+
+    style = DisplayStyle(width=display.width, height=display.height, mode=display.mode,
+                         dot_radius=display.dot_radius, line_width=display.line_width)
+    camera = Camera(azimuth=display.azimuth, elevation=display.elevation)
+    scale = margin * fit_to_canvas(figure_points(scale_clip, camera), style.width, style.height,
+                                   figure_height=style.figure_height).scale
+    return style, camera, scale
+
+
 class StimulusRenderer:
     """Render clips into ``out/stimuli`` as point-light + stick-figure MP4s with the study's
     ``display`` settings, at one shared scale, recording each file (SHA-256, frames, fps,
@@ -220,16 +239,9 @@ class StimulusRenderer:
     every stimulus."""
 
     def __init__(self, out, display: BuildDisplay, scale_clip, *, margin: float = 1.0, synthetic: bool = False):
-        from stimuli.display import DisplayStyle, figure_points
-        from stimuli.projection import Camera, fit_to_canvas
-
         self.out = Path(out)
         (self.out / "stimuli").mkdir(parents=True, exist_ok=True)
-        self.style = DisplayStyle(width=display.width, height=display.height, mode=display.mode,
-                                  dot_radius=display.dot_radius, line_width=display.line_width)
-        self.camera = Camera(azimuth=display.azimuth, elevation=display.elevation)
-        self.scale = margin * fit_to_canvas(figure_points(scale_clip, self.camera), self.style.width,
-                                            self.style.height, figure_height=self.style.figure_height).scale
+        self.style, self.camera, self.scale = display_setup(display, scale_clip, margin=margin)
         self.synthetic = bool(synthetic)
         self.stimuli = []
 
