@@ -23,7 +23,7 @@ import numpy as np
 
 from .errors import ParameterError, SkeletonError
 
-__all__ = ["AlignedCycles", "align_cycles", "average_cycles", "default_cotw_parameters", "heading_or_none",
+__all__ = ["AlignedCycles", "align_cycles", "align_onto", "average_cycles", "default_cotw_parameters", "heading_or_none",
            "match_turns"]
 
 
@@ -130,6 +130,32 @@ def _check_same_skeleton(clips) -> None:
                                  f"aligning needs one skeleton")
 
 
+def _turned_arrays(clips, weights, heading_deg):
+    """The clips turned to ``heading_deg`` (None: left as they are), their unwrapped
+    arrays and the per-DOF weights."""
+    from .heading import face
+    from .preparation import unwrap_angles
+    from .warping import weight_preset
+
+    sk = clips[0].skeleton
+    u = weight_preset(sk, weights) if isinstance(weights, str) else np.asarray(weights, float)
+    if heading_deg is not None:
+        clips = [face(c, heading_deg) for c in clips]
+    return clips, [unwrap_angles(c).values for c in clips], u
+
+
+def _warp_onto(arrays, reference, rotation_mask, u, segment_length, slack, index):
+    """Whole turns matched to ``reference``, then CoTW onto it: ``(aligned, lam, delta)``."""
+    from .warping import align_all
+
+    # the reference's own turn for everyone, before warping: a mean of angles a turn apart means nothing
+    arrays = [match_turns(a, reference, rotation_mask) for a in arrays]
+    lam, delta = default_cotw_parameters(reference.shape[0])
+    lam = segment_length or lam
+    delta = delta if slack is None else slack
+    return align_all(arrays, lam, delta, u, reference=reference if index is None else index), lam, delta
+
+
 def align_cycles(clips, *, weights="full", reference="similarity", segment_length: int | None = None,
                  slack: int | None = None, heading_deg: float | None = None) -> AlignedCycles:
     """Turn ``clips`` to one heading and CoTW-align them to one reference.
@@ -148,31 +174,54 @@ def align_cycles(clips, *, weights="full", reference="similarity", segment_lengt
     heading_deg : float, optional
         The heading to turn to; default that of the first clip.
     """
-    from .heading import face
-    from .preparation import unwrap_angles
-    from .warping import align_all, select_reference, weight_preset
+    from .warping import select_reference
 
     clips = list(clips)
     _check_same_skeleton(clips)
-    sk = clips[0].skeleton
-    u = weight_preset(sk, weights) if isinstance(weights, str) else np.asarray(weights, float)
     target = heading_or_none(clips[0]) if heading_deg is None else float(heading_deg)
-    if target is not None:
-        clips = [face(c, target) for c in clips]
-    arrays = [unwrap_angles(c).values for c in clips]
+    clips, arrays, u = _turned_arrays(clips, weights, target)
     if isinstance(reference, (int, np.integer)) and not isinstance(reference, bool):
         if not 0 <= reference < len(clips):
             raise ParameterError(f"reference must be an index from 0 to {len(clips) - 1}; got {reference}")
         index = int(reference)
     else:
         index = select_reference(arrays, u, method=reference).index
-    # the reference's own turn for everyone, before warping: a mean of angles a turn apart means nothing
-    arrays = [match_turns(a, arrays[index], sk.rotation_mask) for a in arrays]
-    lam, delta = default_cotw_parameters(arrays[index].shape[0])
-    lam = segment_length or lam
-    delta = delta if slack is None else slack
-    aligned = align_all(arrays, lam, delta, u, reference=index)
+    aligned, lam, delta = _warp_onto(arrays, arrays[index], clips[0].skeleton.rotation_mask, u, segment_length,
+                                     slack, index)
     return AlignedCycles(tuple(clips), index, aligned, target, lam, delta)
+
+
+def align_onto(clips, reference, *, weights="full", segment_length: int | None = None, slack: int | None = None,
+               heading_deg: float | None = None):
+    """CoTW-align ``clips`` onto a reference found before (say by :func:`align_cycles`
+    on training data), after the same heading turn and whole-turn matching.
+
+    Parameters
+    ----------
+    clips : sequence of MotionClip
+        One skeleton, the reference's.
+    reference : ndarray, shape (n_frames_ref, n_dofs)
+        The reference's unwrapped values, turned to ``heading_deg``
+        (``AlignedCycles.reference.values`` after unwrapping).
+    weights, segment_length, slack
+        As for :func:`align_cycles`; pass the values used there.
+    heading_deg : float or None
+        The reference's heading (``AlignedCycles.heading_deg``); None leaves the clips'
+        headings as they are.
+
+    Returns
+    -------
+    AlignedSet
+        ``warped`` of shape (n_clips, n_frames_ref, n_dofs); ``results[k].frame_map``
+        says which time of clip ``k`` each reference frame shows.
+    """
+    clips = list(clips)
+    _check_same_skeleton(clips)
+    reference = np.asarray(reference, float)
+    if reference.ndim != 2 or reference.shape[1] != clips[0].n_dofs:
+        raise ParameterError(f"reference must have shape (n_frames, {clips[0].n_dofs}); got {reference.shape}")
+    clips, arrays, u = _turned_arrays(clips, weights, heading_deg)
+    return _warp_onto(arrays, reference, clips[0].skeleton.rotation_mask, u, segment_length, slack, None)[0]
 
 
 def average_cycles(clips, *, name: str = "average", **options):

@@ -320,3 +320,20 @@ def walk_cycles(walk: MotionClip, *, order: str = "start") -> list[MotionClip]:
         mid = (len(found) - 1) / 2
         found = [found[k] for k in sorted(range(len(found)), key=lambda k: (abs(k - mid), k))]
     return found
+
+
+def round_robin(per_walk, limit: int | None = None) -> list:
+    """``(walk index, item)`` pairs taken in turn from each walk's list (first items of
+    every walk, then second items, ...), up to ``limit`` (None: all), so that every
+    take contributes before any gives a second.
+
+    >>> round_robin([["a1", "a2", "a3"], ["b1"]], 3)
+    [(0, 'a1'), (1, 'b1'), (0, 'a2')]
+    """
+    queues = [list(items) for items in per_walk]
+    out = []
+    while (limit is None or len(out) < limit) and any(queues):
+        for k, items in enumerate(queues):
+            if items and (limit is None or len(out) < limit):
+                out.append((k, items.pop(0)))
+    return out

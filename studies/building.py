@@ -91,15 +91,9 @@ def class_cycles(walks, limit: int, *, order: str = "start") -> list:
     """Accepted cycles of the walks' treadmill versions, taken round-robin over the walks
     (so every take contributes) up to ``limit``; ``order`` as in
     :func:`motion_core.cycles.walk_cycles`."""
-    from motion_core.cycles import walk_cycles
+    from motion_core.cycles import round_robin, walk_cycles
 
-    per_walk = [walk_cycles(walk, order=order) for walk in walks]
-    out = []
-    while len(out) < limit and any(per_walk):
-        for cycles in per_walk:
-            if cycles and len(out) < limit:
-                out.append(cycles.pop(0))
-    return out
+    return [c for _, c in round_robin([walk_cycles(walk, order=order) for walk in walks], limit)]
 
 
 def prepare_build_folder(out, overwrite: bool, subfolders=("stimuli",)) -> Path:

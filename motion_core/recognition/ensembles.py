@@ -1,0 +1,183 @@
+"""Ensembles of Gaussian RBF networks for recognition and translation of styles
+(Etemad 2014, 8.3-8.4, Eqs. 8.5-8.10).
+
+* :class:`RBFEnsembleClassifier`: one ensemble per class (theme or neutral); in it one
+  network per principal component ``i = 2..n_pcs`` maps a cycle's PC-1 coefficient
+  trajectory to its PC-i trajectory (Eqs. 8.7-8.8). An unknown cycle goes to every
+  ensemble; :func:`vote` picks the class (Eqs. 8.5-8.6).
+* :class:`RBFTranslator`: one network per DOF maps a neutral trajectory to the stylistic
+  one (Eqs. 8.9-8.10).
+
+Inputs are cycles on one time axis (CoTW-aligned to one reference), so every
+trajectory has the same ``n_frames``: a network's input and output are whole
+trajectories, and its training samples are cycles, as in the thesis's MATLAB layout
+(``newrb(P, T)`` with one column of ``P`` per sequence).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from sklearn.base import BaseEstimator, ClassifierMixin
+from sklearn.utils.validation import check_is_fitted
+
+from .._checks import check_array, check_int
+from ..errors import ParameterError
+from .network import RBFNetwork
+
+
+@dataclass(frozen=True)
+class Vote:
+    """The decision of Eqs. 8.5-8.6 for each sample.
+
+    Attributes
+    ----------
+    winner : ndarray of int, shape (n_samples,)
+        Index of the chosen class.
+    votes : ndarray of int, shape (n_samples, n_classes)
+        For how many targets (PCs) each class's ensemble predicted best (Eq. 8.5).
+    summed_error : ndarray, shape (n_samples, n_classes)
+        Each ensemble's error summed over the targets (Eq. 8.6).
+    tied : ndarray of bool, shape (n_samples,)
+        Whether the tie-break decided.
+    """
+
+    winner: np.ndarray
+    votes: np.ndarray
+    summed_error: np.ndarray
+    tied: np.ndarray
+
+
+def vote(errors) -> Vote:
+    """Majority vote over targets, ties broken by the summed error (Eqs. 8.5-8.6).
+
+    Parameters
+    ----------
+    errors : array_like, shape (n_samples, n_classes, n_targets)
+        ``||Q_x^(i) - Q_y^(i)||_2`` of every class's ensemble ``y`` for every target PC
+        ``i``. Where two ensembles predict one target equally well, the first class
+        gets that target's vote.
+
+    >>> v = vote([[[1.0, 5.0, 1.0], [2.0, 1.0, 2.0]]])    # class 0 wins PCs 1 and 3
+    >>> v.winner.tolist(), v.votes.tolist(), v.tied.tolist()
+    ([0], [[2, 1]], [False])
+    """
+    errors = check_array("errors", errors, ndim=3)
+    n_samples, n_classes, _ = errors.shape
+    best = np.argmin(errors, axis=1)                                   # (n_samples, n_targets)
+    votes = np.stack([(best == c).sum(axis=1) for c in range(n_classes)], axis=1)
+    summed = errors.sum(axis=2)
+    leaders = votes == votes.max(axis=1, keepdims=True)
+    winner = np.argmin(np.where(leaders, summed, np.inf), axis=1)
+    return Vote(winner, votes, summed, leaders.sum(axis=1) > 1)
+
+
+def _network(params) -> RBFNetwork:
+    return RBFNetwork(goal=params.goal, spread=params.spread, max_neurons=params.max_neurons,
+                      selection=params.selection)
+
+
+def _trajectories(name, X, n_columns_min=1) -> np.ndarray:
+    X = check_array(name, X, ndim=3)
+    if X.shape[2] < n_columns_min:
+        raise ParameterError(f"{name} needs at least {n_columns_min} columns on its last axis; got {X.shape}")
+    return X
+
+
+class RBFEnsembleClassifier(ClassifierMixin, BaseEstimator):
+    """Per class, networks from the PC-1 trajectory to PC-2 .. PC-``n_pcs``.
+
+    Parameters
+    ----------
+    n_pcs : int, default 10
+        PC 1 is the input; PCs 2 to ``n_pcs`` the targets (the thesis's 9 networks).
+    goal, spread, max_neurons, selection
+        Passed to each :class:`~motion_core.recognition.network.RBFNetwork`. The thesis
+        gives no values for classification; the defaults here (MSE goal 0, spread the
+        median distance between a class's PC-1 trajectories, at most 10 neurons) follow
+        its translation finding that 5-10 neurons generalise.
+
+    ``fit`` and ``predict`` take ``X`` of shape (n_samples, n_frames, n_components):
+    each cycle's PC coefficient trajectories, PC 1 first.
+
+    Attributes
+    ----------
+    classes_ : ndarray
+    networks_ : list of list of RBFNetwork
+        ``networks_[c][i - 2]`` maps PC 1 to PC ``i`` for class ``classes_[c]``.
+    """
+
+    def __init__(self, n_pcs=10, goal=0.0, spread="median", max_neurons=10, selection="newrb"):
+        self.n_pcs = n_pcs
+        self.goal = goal
+        self.spread = spread
+        self.max_neurons = max_neurons
+        self.selection = selection
+
+    def fit(self, X, y):
+        n_pcs = check_int("n_pcs", self.n_pcs, minimum=2)
+        X = _trajectories("X", X, n_pcs)
+        y = np.asarray(y)
+        if y.shape != (X.shape[0],):
+            raise ParameterError(f"y must have one label per sample ({X.shape[0]}); got shape {y.shape}")
+        self.classes_ = np.unique(y)
+        self.networks_ = [[_network(self).fit(X[y == c, :, 0], X[y == c, :, i]) for i in range(1, n_pcs)]
+                          for c in self.classes_]
+        return self
+
+    def errors(self, X) -> np.ndarray:
+        """``||Q_x^(i) - Q_y^(i)||_2`` per sample, class and target PC: (n_samples,
+        n_classes, n_pcs - 1), in PC coefficient units."""
+        check_is_fitted(self)
+        X = _trajectories("X", X, len(self.networks_[0]) + 1)
+        out = np.empty((X.shape[0], len(self.classes_), len(self.networks_[0])))
+        for c, nets in enumerate(self.networks_):
+            for i, net in enumerate(nets):
+                out[:, c, i] = np.linalg.norm(X[:, :, i + 1] - net.predict(X[:, :, 0]), axis=1)
+        return out
+
+    def vote(self, X) -> Vote:
+        """Eqs. 8.5-8.6 for every sample of ``X``."""
+        return vote(self.errors(X))
+
+    def predict(self, X) -> np.ndarray:
+        return self.classes_[self.vote(X).winner]
+
+
+class RBFTranslator(BaseEstimator):
+    """Per DOF, a network from the neutral trajectory to the stylistic one (Eqs.
+    8.9-8.10).
+
+    Parameters
+    ----------
+    goal, spread, max_neurons, selection
+        Passed to each network; at most 10 neurons by default (the thesis: 5 to 10
+        generalise to unseen walks, more than 15 overfit).
+
+    ``fit(neutral, stylistic)`` takes paired arrays (n_pairs, n_frames, n_dofs);
+    ``predict(neutral)`` returns the stylistic version, same shape as its input.
+    """
+
+    def __init__(self, goal=0.0, spread="median", max_neurons=10, selection="newrb"):
+        self.goal = goal
+        self.spread = spread
+        self.max_neurons = max_neurons
+        self.selection = selection
+
+    def fit(self, neutral, stylistic):
+        neutral = _trajectories("neutral", neutral)
+        stylistic = _trajectories("stylistic", stylistic)
+        if neutral.shape != stylistic.shape:
+            raise ParameterError(f"neutral and stylistic must pair up with one shape; got {neutral.shape} "
+                                 f"and {stylistic.shape}")
+        self.networks_ = [_network(self).fit(neutral[:, :, d], stylistic[:, :, d]) for d in range(neutral.shape[2])]
+        self.n_frames_ = neutral.shape[1]
+        return self
+
+    def predict(self, neutral) -> np.ndarray:
+        check_is_fitted(self)
+        neutral = _trajectories("neutral", neutral)
+        if neutral.shape[1:] != (self.n_frames_, len(self.networks_)):
+            raise ParameterError(f"neutral must have shape (n, {self.n_frames_}, {len(self.networks_)}); "
+                                 f"got {neutral.shape}")
+        return np.stack([net.predict(neutral[:, :, d]) for d, net in enumerate(self.networks_)], axis=2)

@@ -1,0 +1,120 @@
+"""Saving and loading a :class:`~motion_core.recognition.model.RecognitionModel` without
+pickle: ``model.json`` (format, version, facts, parameters) beside ``arrays.npz``
+(every array, read back with ``allow_pickle=False``).
+
+Layout of ``arrays.npz``: the feature space's arrays under their own names
+(``reference``, ``weights``, ``rotation_mask``, ``pca_mean``, ``components``,
+``explained_variance_ratio``); network ``k`` of class ``c``'s ensemble under
+``classifier/<c>/<k>/<field>``; the translator of theme ``t`` for rotation DOF ``d``
+under ``translator/<t>/<d>/<field>``, with the fields of
+:meth:`~motion_core.recognition.network.RBFNetwork.to_arrays`.
+
+Both files are written to temporary names, flushed to disk and renamed into place; a
+folder that already holds a model is refused, so nothing is overwritten.
+"""
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import MotionFormatError, ParameterError
+
+FORMAT = "affectlab-recognition-model"
+VERSION = 1
+NETWORK_FIELDS = ("centers", "coef", "intercept", "selected", "learning_curve", "spread", "single_output")
+
+
+def _durable_replace(tmp: Path, final: Path) -> None:
+    with open(tmp, "rb+") as fh:
+        os.fsync(fh.fileno())
+    os.replace(tmp, final)
+
+
+def save_model(model, folder) -> Path:
+    """Write ``folder/model.json`` and ``folder/arrays.npz``; returns the JSON's path."""
+    folder = Path(folder)
+    if (folder / "model.json").exists():
+        raise ParameterError(f"{folder} already holds a model (model.json); save into a new folder")
+    folder.mkdir(parents=True, exist_ok=True)
+    arrays = dict(model.space.to_arrays())
+    for c, nets in enumerate(model.classifier.networks_):
+        for k, net in enumerate(nets):
+            arrays.update({f"classifier/{c}/{k}/{f}": v for f, v in net.to_arrays().items()})
+    for theme, tr in model.translators.items():
+        for d, net in enumerate(tr.networks_):
+            arrays.update({f"translator/{theme}/{d}/{f}": v for f, v in net.to_arrays().items()})
+    facts = {"format": FORMAT, "version": VERSION, "neutral": model.neutral, "classes": list(model.classes),
+             "themes": list(model.translators), "space": model.space.to_json(),
+             "classifier": model.classifier.get_params(), "n_classifier_networks": len(model.classifier.networks_[0]),
+             "translator": {t: tr.get_params() for t, tr in model.translators.items()},
+             "translator_frames": {t: tr.n_frames_ for t, tr in model.translators.items()}, "facts": model.facts}
+    tmp_npz = folder / "arrays.tmp.npz"
+    np.savez(tmp_npz, **arrays)
+    _durable_replace(tmp_npz, folder / "arrays.npz")
+    tmp_json = folder / "model.json.tmp"
+    tmp_json.write_text(json.dumps(facts, indent=1, default=_plain) + "\n", encoding="utf-8")
+    _durable_replace(tmp_json, folder / "model.json")
+    return folder / "model.json"
+
+
+def _plain(value):
+    if isinstance(value, np.generic):
+        return value.item()
+    raise TypeError(f"cannot store {type(value).__name__} in model.json")
+
+
+def _read_facts(folder: Path) -> dict:
+    path = folder / "model.json"
+    if not path.is_file():
+        raise MotionFormatError("no model.json: not a model folder (make one with 'affectlab recognition train')",
+                                folder)
+    try:
+        facts = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError) as exc:
+        raise MotionFormatError(f"cannot read the model: {exc}", path) from None
+    if not isinstance(facts, dict) or facts.get("format") != FORMAT:
+        raise MotionFormatError(f"not an affectlab recognition model (format {facts.get('format')!r})"
+                                if isinstance(facts, dict) else "not an affectlab recognition model", path)
+    if facts.get("version") != VERSION:
+        raise MotionFormatError(f"model format version {facts.get('version')!r}; this affectlab reads version "
+                                f"{VERSION}", path)
+    return facts
+
+
+def _network(arrays, prefix, params):
+    from .network import RBFNetwork
+
+    return RBFNetwork.from_arrays({f: arrays[f"{prefix}/{f}"] for f in NETWORK_FIELDS}, **params)
+
+
+def load_model(folder):
+    """The model saved in ``folder`` by :func:`save_model`."""
+    from .ensembles import RBFEnsembleClassifier, RBFTranslator
+    from .features import FeatureSpace
+    from .model import RecognitionModel
+
+    folder = Path(folder)
+    facts = _read_facts(folder)
+    try:
+        with np.load(folder / "arrays.npz", allow_pickle=False) as npz:
+            arrays = {k: npz[k] for k in npz.files}
+        space = FeatureSpace.from_saved(facts["space"], arrays)
+        net_params = {k: facts["classifier"][k] for k in ("goal", "spread", "max_neurons", "selection")}
+        clf = RBFEnsembleClassifier(**facts["classifier"])
+        clf.classes_ = np.array(facts["classes"])
+        clf.networks_ = [[_network(arrays, f"classifier/{c}/{k}", net_params)
+                          for k in range(facts["n_classifier_networks"])] for c in range(len(facts["classes"]))]
+        translators = {}
+        n_rot = int(space.rotation_mask.sum())
+        for theme in facts["themes"]:
+            params = facts["translator"][theme]
+            tr = RBFTranslator(**params)
+            tr.networks_ = [_network(arrays, f"translator/{theme}/{d}", params) for d in range(n_rot)]
+            tr.n_frames_ = int(facts["translator_frames"][theme])
+            translators[theme] = tr
+    except (OSError, KeyError, ValueError) as exc:
+        raise MotionFormatError(f"model files incomplete or damaged ({type(exc).__name__}: {exc})", folder) from None
+    return RecognitionModel(space, clf, translators, facts["neutral"], facts["facts"])
