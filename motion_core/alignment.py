@@ -146,14 +146,18 @@ def _turned_arrays(clips, weights, heading_deg):
 
 def _warp_onto(arrays, reference, rotation_mask, u, segment_length, slack, index):
     """Whole turns matched to ``reference``, then CoTW onto it: ``(aligned, lam, delta)``."""
-    from .warping import align_all
+    from .warping import AlignedSet, ReferenceChoice, align_all, cotw
 
     # the reference's own turn for everyone, before warping: a mean of angles a turn apart means nothing
     arrays = [match_turns(a, reference, rotation_mask) for a in arrays]
     lam, delta = default_cotw_parameters(reference.shape[0])
     lam = segment_length or lam
     delta = delta if slack is None else slack
-    return align_all(arrays, lam, delta, u, reference=reference if index is None else index), lam, delta
+    if index is not None:
+        return align_all(arrays, lam, delta, u, reference=index), lam, delta
+    results = [cotw(a, reference, lam, delta, u) for a in arrays]   # one clip is enough onto a given reference
+    choice = ReferenceChoice("given", None, reference, None)
+    return AlignedSet(choice, np.stack([r.warped for r in results]), results), lam, delta
 
 
 def align_cycles(clips, *, weights="full", reference="similarity", segment_length: int | None = None,

@@ -7,6 +7,7 @@ keep the cycles of one recording on one side of a split (:mod:`.evaluation`).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
@@ -104,7 +105,8 @@ def cycle_set_from_walks(walks_by_class, *, neutral: str = "neutral", cycles_per
         if not picked:
             raise ParameterError(f"class {cls!r}: no accepted gait cycle in its {len(walks)} walk(s)")
         for k, cycle in picked:
-            source = str(walks[k].metadata.get("source", walks[k].name))
+            path = walks[k].metadata.get("source")
+            source = str(Path(path).resolve()) if path else walks[k].name
             clips.append(cycle)
             labels.append(str(cls))
             takes.append(f"{cls}:{source}")
