@@ -7,9 +7,11 @@ from __future__ import annotations
 import argparse
 import sys
 
-from . import additivity, consent, convert, cycles, demo, info, participant, session, stimuli, style, walker, warp
+from . import (additivity, consent, convert, cycles, demo, info, participant, recognition, session, stimuli, style, walker,
+               warp)
 
-SUBCOMMANDS = (info, convert, walker, cycles, warp, stimuli, consent, session, participant, additivity, style, demo)
+SUBCOMMANDS = (info, convert, walker, cycles, warp, stimuli, consent, session, participant, additivity, style, recognition,
+               demo)
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -1,0 +1,108 @@
+"""``affectlab recognition evaluate|train|predict|translate``: recognition and
+translation of styles with RBF network ensembles (Etemad 2014, chapter 8)."""
+
+
+def add_parser(sub):
+    p = sub.add_parser("recognition", help="recognise and translate styles with RBF network ensembles")
+    actions = p.add_subparsers(dest="action", metavar="ACTION", required=True)
+    e = actions.add_parser("evaluate", help="Table 8.1 (KNN, SVM, RBFNN), ANOVAs, confusion, Figs. 8.1-8.8, report")
+    e.add_argument("config", help="a recognition YAML (e.g. studies/recognition/examples/synthetic.yaml)")
+    e.add_argument("-o", "--output", required=True, help="report folder to create")
+    e.add_argument("--protocol", default="both", choices=("thesis", "grouped", "both"),
+                   help="thesis: folds of one cycle per class, one reference and PCA for all (as the thesis); "
+                        "grouped: folds of whole takes, reference and PCA from the training takes; both (default)")
+    e.add_argument("--quiet", action="store_true", help="no progress bars")
+    e.set_defaults(run=run_evaluate)
+    t = actions.add_parser("train", help="train the classifier and translation ensembles on every cycle")
+    t.add_argument("config", help="a recognition YAML")
+    t.add_argument("-o", "--output", required=True, help="model folder to create (model.json, arrays.npz)")
+    t.set_defaults(run=run_train)
+    r = actions.add_parser("predict", help="the theme of every gait cycle of walks, and each walk's majority")
+    r.add_argument("model", help="a model folder from 'recognition train'")
+    r.add_argument("files", nargs="+", help="walks of the training skeleton (.bvh, .amc, .c3d)")
+    r.add_argument("--json", action="store_true",
+                   help="print one JSON document: a list of {file, theme, cycles}")
+    r.set_defaults(run=run_predict)
+    s = actions.add_parser("translate", help="restyle a neutral walk with a theme's translation ensemble")
+    s.add_argument("model", help="a model folder from 'recognition train'")
+    s.add_argument("neutral", help="the neutral walk")
+    s.add_argument("--theme", required=True, help="one of the model's styles")
+    s.add_argument("-o", "--output", required=True, help="the .bvh to write (must not exist)")
+    s.set_defaults(run=run_translate)
+
+
+def _cycles(config_path):
+    from studies.recognition import load_cycle_set
+    from studies.recognition.config import load_recognition_config
+
+    config = load_recognition_config(config_path)
+    return config, load_cycle_set(config)
+
+
+def run_evaluate(args):
+    from analysis.recognition_report import recognition_report
+
+    config, cycles = _cycles(args.config)
+    protocols = ("thesis", "grouped") if args.protocol == "both" else (args.protocol,)
+    facts = recognition_report(cycles, args.output, protocols=protocols, skip_unavailable=args.protocol == "both",
+                               n_pcs=config.n_pcs, classifier=config.classifier, translator=config.translator,
+                               figures=config.figures, name=config.name, progress=not args.quiet)
+    for note in facts["notes"]:
+        print(f"note: {note}")
+    for row in facts["summary"]:
+        print(f"{row['protocol']:>8} {row['classifier']:<6} {row['mean']:5.1f} ± {row['sd']:4.1f} % "
+              f"(thesis {row['thesis_mean']:.1f} ± {row['thesis_sd']:.1f})")
+    print(f"wrote {args.output}/report.html, table_8_1_*.csv and figures")
+    return 0
+
+
+def run_train(args):
+    from motion_core.recognition import save_model, train_model
+
+    config, cycles = _cycles(args.config)
+    model = train_model(cycles, n_pcs=config.n_pcs, classifier=config.classifier, translator=config.translator,
+                        name=config.name)
+    path = save_model(model, args.output)
+    counts = ", ".join(f"{c} {n['cycles']}" for c, n in cycles.counts().items())
+    print(f"trained on {len(cycles.clips)} cycles ({counts}); wrote {path} and arrays.npz")
+    return 0
+
+
+def run_predict(args):
+    import json
+
+    from motion_core import load_motion
+    from motion_core.recognition import load_model
+
+    model = load_model(args.model)
+    results = [{"file": f, **model.recognise(load_motion(f)).to_dict()} for f in args.files]
+    if args.json:
+        print(json.dumps(results, indent=1))
+        return 0
+    for r in results:
+        n = sum(c["theme"] == r["theme"] for c in r["cycles"])
+        print(f"{r['file']}: {r['theme']} ({n} of {len(r['cycles'])} cycles)")
+        for c in r["cycles"]:
+            votes = ", ".join(f"{k} {v['votes']} ({v['error']:.3g})" for k, v in c["scores"].items())
+            print(f"  cycle {c['cycle']} frames {c['frames'][0]}-{c['frames'][1]}: {c['theme']}; "
+                  f"PCs won (summed error): {votes}")
+    return 0
+
+
+def run_translate(args):
+    from pathlib import Path
+
+    from motion_core import load_motion, write_bvh
+    from motion_core.errors import ParameterError
+    from motion_core.recognition import load_model
+
+    out = Path(args.output)
+    if out.suffix.lower() != ".bvh":
+        raise ParameterError(f"output must be a .bvh file; got {args.output!r}")
+    if out.exists():
+        raise ParameterError(f"{args.output} exists; choose a new file name")
+    model = load_model(args.model)
+    clip = model.translate_walk(load_motion(args.neutral), args.theme)
+    write_bvh(clip, out)
+    print(f"wrote {out}: {clip.n_frames} frames, {clip.metadata['translated']['cycles']} cycles as {args.theme}")
+    return 0
