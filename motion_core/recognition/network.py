@@ -27,7 +27,8 @@ Which input step 2 takes (``selection``):
 
 Two details follow ``newrb`` too: the goal is first tested after the second neuron
 (``designrb`` checks it only inside its loop ``for k = 2:mn``), and ``goal`` is a mean
-squared error (versions before 2006 used a sum-squared error). Where this differs from
+squared error, as in the 2010 code and its documentation (some older copies, such as the
+SURROGATES toolbox's ``srgtsnewrb``, compare a sum of squares with it). Where this differs from
 MATLAB: least squares uses ``numpy.linalg.lstsq`` (minimum-norm) where MATLAB's ``/``
 returns a basic solution; both fit the training data equally, they differ only for
 rank-deficient designs (repeated inputs). A candidate whose orthogonal remainder is
