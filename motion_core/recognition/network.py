@@ -15,7 +15,8 @@ Which input step 2 takes (``selection``):
 
 * ``"newrb"`` (default): what ``newrb`` really does. Its documentation says it adds the
   input "with the greatest error", but its code (``designrb`` in ``newrb.m``, The
-  MathWorks 1992-2010, revision 1.1.6.9, kept verbatim in PRTools as ``pr_newrb.m``)
+  MathWorks 1992-2010, revision 1.1.6.9, kept verbatim in PRTools as ``pr_newrb.m``,
+  github.com/bobduin/PRTools)
   is orthogonal least squares (Chen, Cowan & Grant 1991): each candidate neuron's
   output column over the training inputs is made orthogonal (Gram-Schmidt) to the
   columns already chosen, and the candidate with the largest error-reduction ratio
