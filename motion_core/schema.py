@@ -118,12 +118,21 @@ def _tags(model) -> set:
     return out
 
 
+_TYPE_LABELS = {"int", "float", "str", "bool", "list", "dict", "tuple", "none", "null"}
+
+
+def _is_branch_label(part) -> bool:
+    """True for the union-branch names pydantic puts in error paths (``constrained-float``,
+    ``literal['median']``, ``list[str]``), which are not the user's keys."""
+    return isinstance(part, str) and (any(c in part for c in "-[]()'") or part in _TYPE_LABELS)
+
+
 def _walk(model, loc):
     """The user's key path in ``loc`` (pydantic adds union branch names and tags) and the
     model at its end."""
     parts, node = [], model
     for p in loc:
-        if p == "[key]":   # pydantic's mark for a mapping's key (the key itself is the part before)
+        if p == "[key]" or _is_branch_label(p):   # pydantic's marks for a mapping's key and union branches
             continue
         if isinstance(p, int):
             parts.append(p)
@@ -158,6 +167,10 @@ def _message(model, error: dict) -> tuple[str, tuple]:
         loc = loc + (ctx.get("discriminator", "").strip("'"),)
         return (f"{_loc_text(loc)}: must be one of {ctx.get('expected_tags')}; got {short_repr(ctx.get('tag'))}",
                 loc)
+    if kind in ("too_short", "too_long"):
+        bound = ctx.get("min_length") if kind == "too_short" else ctx.get("max_length")
+        what = "at least" if kind == "too_short" else "at most"
+        return f"{_loc_text(loc)}: needs {what} {bound} item{'s' if bound != 1 else ''}; got {ctx.get('actual_length')}", loc
     if kind == "literal_error":
         return f"{_loc_text(loc)}: must be one of {ctx.get('expected')}; got {short_repr(given)}", loc
     reason = error["msg"].removeprefix("Value error, ").removeprefix("Assertion failed, ")

@@ -64,6 +64,14 @@ class ClassSourceSpec(ConfigModel):
     pattern: Str = "*.bvh"
     walker: WalkerSource | None = None
 
+    @field_validator("folder")
+    @classmethod
+    def _folder_exists(cls, folder, info):
+        base = Path((info.context or {}).get("base", "."))
+        if folder is not None and not (base / folder).is_dir():
+            raise ValueError(f"no such folder {folder!r} (relative paths are read from the YAML's folder {base})")
+        return folder
+
     @model_validator(mode="after")
     def _exactly_one(self):
         given = [k for k in ("clips", "folder", "walker") if getattr(self, k) is not None]
@@ -168,15 +176,9 @@ def class_cycles(walks, limit: int, *, order: str = "start") -> list:
     """Accepted cycles of the walks' treadmill versions, taken round-robin over the walks
     (so every take contributes) up to ``limit``; ``order`` as in
     :func:`motion_core.cycles.walk_cycles`."""
-    from motion_core.cycles import walk_cycles
+    from motion_core.cycles import round_robin, walk_cycles
 
-    per_walk = [walk_cycles(walk, order=order) for walk in walks]
-    out = []
-    while len(out) < limit and any(per_walk):
-        for cycles in per_walk:
-            if cycles and len(out) < limit:
-                out.append(cycles.pop(0))
-    return out
+    return [c for _, c in round_robin([walk_cycles(walk, order=order) for walk in walks], limit)]
 
 
 def prepare_build_folder(out, overwrite: bool, subfolders=("stimuli",)) -> Path:

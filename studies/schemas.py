@@ -11,11 +11,13 @@ SCHEMAS = {
     "additivity": ("studies.additivity.config", "AdditivityStudy", "the additivity study (chapter 5)"),
     "style-synthesis": ("studies.style.config", "SynthesisStudy", "the style synthesis study (chapter 7)"),
     "style-translation": ("studies.style.config", "TranslationStudy", "the style translation study (chapter 6)"),
+    "recognition": ("studies.recognition.config", "RecognitionConfig", "a recognition data set (chapter 8)"),
     "stimulus-set": ("stimuli.stimulus_set", "StimulusSetSpec", "a stimulus set for 'affectlab stimuli render'"),
     "display": ("studies.config", "Display", "the session window (a study's 'display' key)"),
     "monitor": ("studies.config", "Monitor", "the monitor profile (a display's 'monitor' key)"),
     "consent-values": ("consent.forms", "ConsentValues", "a consent form's placeholder values"),
     "autopilot-plan": ("studies.autopilot", "AutopilotPlan", "what the autopilot answers in a session"),
+    "joint-map": ("motion_core.families", "JointMapFile", "a skeleton's joint map (semantic joints to names)"),
 }
 
 

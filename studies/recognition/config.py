@@ -1,0 +1,133 @@
+"""The recognition data set's definition (YAML), validated by one schema (``affectlab
+schema recognition``) with errors that name the file, line and key.
+
+::
+
+    name: bandai                        # letters and digits; labels reports and models
+    neutral: {folder: walks, pattern: "*normal*.bvh"}     # or clips: [...], or walker: {...}
+    styles:                             # any number of stylistic classes
+      active: {folder: walks, pattern: "*active*.bvh"}
+      elderly: {clips: [walks/elderly_001.bvh, walks/elderly_002.bvh]}
+    cycles_per_class: 18                # middle cycles, taken in turn from each take
+    pcs: 10                             # PC 1 predicts PCs 2..10 (Etemad 2014, 8.3)
+    classifier: {goal: 0.0, spread: median, max_neurons: 10, selection: newrb}
+    translator: {goal: 0.0, spread: median, max_neurons: 10, selection: newrb}
+    figures: {subspace: [active, elderly], translation: {theme: active, dof: LeftUpLeg.Xrotation}}
+
+Class sources mean what they mean in every study definition
+(:class:`studies.building.ClassSourceSpec`); paths are relative to the YAML file.
+``spread`` is a distance between whole trajectories (degrees for translation, PC
+coefficients for classification) or ``median`` (the median distance between a
+network's training inputs).
+"""
+from __future__ import annotations
+
+from functools import cached_property
+from pathlib import Path
+from typing import Annotated, Literal
+
+from pydantic import Field, PrivateAttr, model_validator
+
+from motion_core.errors import ConfigError
+from motion_core.schema import ConfigModel, Label, Str, load_config, validate_config
+
+from ..building import ClassSource, ClassSourceSpec
+
+RecognitionConfigError = ConfigError  # the name earlier versions raised
+
+
+class NetworkSettings(ConfigModel):
+    """How the Gaussian RBF networks are trained (Etemad 2014, Eq. 8.11; MATLAB's ``newrb``)."""
+
+    goal: Annotated[float, Field(strict=True, ge=0)] = 0.0
+    """Stop adding neurons when the mean squared error falls to this."""
+    spread: Annotated[float, Field(strict=True, gt=0)] | Literal["median"] = "median"
+    """The distance at which a neuron's output falls to 0.5, or ``median`` (of the training inputs' distances)."""
+    max_neurons: Annotated[int, Field(strict=True, ge=1, le=10000)] | None = 10
+    """At most this many neurons (None: as many as training inputs)."""
+    selection: Literal["newrb", "residual"] = "newrb"
+    """Which input becomes the next neuron: newrb's orthogonal least squares, or the largest residual."""
+
+
+class TranslationFigure(ConfigModel):
+    theme: Label | None = None
+    dof: Str | None = None
+
+
+class Figures(ConfigModel):
+    subspace: Annotated[list[Label], Field(min_length=2, max_length=2)] | None = None
+    """The two classes whose PC subspaces Fig. 8.2 draws."""
+    translation: TranslationFigure = TranslationFigure()
+    """The theme and DOF Fig. 8.8 draws."""
+
+
+class RecognitionConfig(ConfigModel):
+    """A recognition data set (see the module docstring)."""
+
+    name: Label = "recognition"
+    neutral: ClassSourceSpec
+    styles: Annotated[dict[Label, ClassSourceSpec], Field(min_length=1)]
+    cycles_per_class: Annotated[int, Field(strict=True, ge=2, le=10000)] = 18
+    pcs: Annotated[int, Field(strict=True, ge=2, le=100)] = 10
+    classifier: NetworkSettings = NetworkSettings()
+    translator: NetworkSettings = NetworkSettings()
+    figures: Figures = Figures()
+    _source: Path = PrivateAttr(default=Path("<recognition config>"))
+    _base: Path = PrivateAttr(default=Path("."))
+
+    @model_validator(mode="after")
+    def _classes(self):
+        if "neutral" in self.styles:
+            raise ValueError("styles: 'neutral' is the neutral class; name the styles otherwise")
+        classes = ["neutral", *self.styles]
+        pair = self.figures.subspace
+        if pair is not None and any(p not in classes for p in pair):
+            raise ValueError(f"figures.subspace: must name two classes of {', '.join(classes)}; got {pair}")
+        theme = self.figures.translation.theme
+        if theme is not None and theme not in self.styles:
+            raise ValueError(f"figures.translation.theme: must be one of the styles ({', '.join(self.styles)}); "
+                             f"got {theme!r}")
+        return self
+
+    @property
+    def n_pcs(self) -> int:
+        return self.pcs
+
+    @property
+    def source(self) -> Path:
+        return self._source
+
+    @cached_property
+    def sources(self) -> tuple[ClassSource, ...]:
+        """The neutral class first, then the styles."""
+        return (self.neutral.resolve("neutral", self._base),
+                *(spec.resolve(name, self._base) for name, spec in self.styles.items()))
+
+    @property
+    def style_sources(self) -> tuple[ClassSource, ...]:
+        return self.sources[1:]
+
+    def network(self, which: str) -> dict:
+        """The training settings of the classifier or the translator networks, as keywords."""
+        return getattr(self, which).model_dump()
+
+    def figure_settings(self) -> dict:
+        """The figures' choices with their defaults filled in."""
+        classes = ["neutral", *self.styles]
+        pair = self.figures.subspace or (classes[1:3] if len(classes) > 2 else classes[:2])
+        return {"subspace": tuple(pair), "translation_theme": self.figures.translation.theme or classes[1],
+                "translation_dof": self.figures.translation.dof}
+
+
+def load_recognition_config(path) -> RecognitionConfig:
+    """Read and validate a recognition YAML; errors name the file, line and key."""
+    config = load_config(RecognitionConfig, path, "recognition data set")
+    config._source, config._base = Path(path), Path(path).parent
+    return config
+
+
+def validate_recognition_config(data, *, base=".", source=Path("<recognition config>")) -> RecognitionConfig:
+    """Check a parsed YAML mapping; ``base`` is the folder paths are relative to."""
+    config = validate_config(RecognitionConfig, data, source=source, base=base)
+    config._source, config._base = Path(source), Path(base)
+    return config
