@@ -113,6 +113,43 @@ def contact_sheet(rows, path, *, n_frames: int = 6, titles=None) -> Path:
     return Path(path)
 
 
+def read_frames(path, n_frames: int = 6) -> np.ndarray:
+    """``n_frames`` evenly spaced frames of a video, ``(n, h, w, 3)`` uint8 (imageio-ffmpeg)."""
+    import imageio_ffmpeg
+
+    gen = imageio_ffmpeg.read_frames(str(path))
+    meta = next(gen)
+    w, h = meta["size"]
+    frames = np.stack([np.frombuffer(f, np.uint8).reshape(h, w, 3) for f in gen])
+    picks = np.linspace(0, len(frames) - 1, min(n_frames, len(frames))).round().astype(int)
+    return frames[picks]
+
+
+def build_sheet(folder, path, *, per_page: int = 40) -> list[Path]:
+    """Every stimulus of a built study (its ``manifest.json``), six key frames each with
+    its id, class and condition: every region combination, not only the averages. Long
+    builds are split into pages of ``per_page`` rows (``path``, then ``path_2.png``, ...)."""
+    import json
+
+    from motion_core.errors import ParameterError
+
+    folder, path = Path(folder), Path(path)
+    manifest = folder / "manifest.json"
+    if not manifest.is_file():
+        raise ParameterError(f"{folder} holds no built study (manifest.json); build one first")
+    stimuli = json.loads(manifest.read_text(encoding="utf-8")).get("stimuli", [])
+    if not stimuli:
+        raise ParameterError(f"{manifest}: lists no stimuli")
+    pages = []
+    for start in range(0, len(stimuli), per_page):
+        chunk = stimuli[start:start + per_page]
+        rows = [read_frames(folder / s["file"]) for s in chunk]
+        titles = [f"{s['id']}\n{s.get('class', '')} {s.get('condition', '')}".strip() for s in chunk]
+        out = path if start == 0 else path.with_name(f"{path.stem}_{start // per_page + 1}{path.suffix}")
+        pages.append(contact_sheet(rows, out, titles=titles))
+    return pages
+
+
 @agg_backend()
 def trajectory_plot(points: np.ndarray, names, path, *, markers=("left_ankle", "right_wrist", "head"),
                     title: str = "") -> Path:

@@ -22,7 +22,7 @@ from motion_core.walker import STYLES
 from .config import Monitor
 
 __all__ = ["BuildDisplay", "BuildError", "BuilderStudy", "ClassSource", "ClassSourceSpec", "STYLED_MARGIN",
-           "StimulusRenderer", "WalkerSource", "class_cycles", "class_walks", "display_setup",
+           "StimulusRenderer", "WalkerSource", "build_quietly", "class_cycles", "class_walks", "display_setup",
            "prepare_build_folder", "session_display", "write_session_study"]
 
 
@@ -191,6 +191,30 @@ def prepare_build_folder(out, overwrite: bool, subfolders=("stimuli",)) -> Path:
     for sub in subfolders:
         (out / sub).mkdir(parents=True, exist_ok=True)
     return out
+
+
+def build_quietly(build, out, *, quiet: bool):
+    """Run ``build()`` (which writes ``out/build_report.md``) with its warnings collected:
+    they go into the report's "Warnings while building" section, once per kind with a
+    count, and the terminal gets one line saying how many (nothing with ``quiet``).
+    Returns what ``build`` returns."""
+    import sys
+    import warnings
+    from collections import Counter
+
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        result = build()
+    kinds = Counter(f"{w.category.__name__}: {' '.join(str(w.message).split())}" for w in caught)
+    if kinds:
+        report = Path(out) / "build_report.md"
+        lines = ["", "## Warnings while building", "", "| count | warning |", "|---|---|"]
+        lines += [f"| {n} | {text.replace('|', '/')} |" for text, n in kinds.most_common()]
+        with open(report, "a", encoding="utf-8") as fh:
+            fh.write("\n".join(lines) + "\n")
+        if not quiet:
+            print(f"{sum(kinds.values())} warnings ({len(kinds)} kinds) while building; see {report}", file=sys.stderr)
+    return result
 
 
 def session_display(display: BuildDisplay) -> dict:

@@ -9,10 +9,10 @@ from __future__ import annotations
 import argparse
 import sys
 
-from . import (additivity, consent, convert, cycles, demo, editor, info, participant, recognition, schema, session,
-               stimuli, style, walker, warp)
+from . import (additivity, consent, convert, cycles, demo, editor, info, participant, preview, recognition, schema,
+               session, stimuli, style, walker, warp)
 
-SUBCOMMANDS = (info, convert, walker, cycles, warp, stimuli, consent, session, participant, additivity, style,
+SUBCOMMANDS = (info, convert, walker, cycles, warp, stimuli, consent, session, preview, participant, additivity, style,
                recognition, editor, demo, schema)
 
 

@@ -10,6 +10,10 @@ def add_parser(sub):
     r.add_argument("--overwrite", action="store_true", help="replace a set already in that folder")
     r.add_argument("--quiet", action="store_true", help="no progress bar")
     r.set_defaults(run=run_render)
+    s = actions.add_parser("sheet", help="key frames of every stimulus of a built study (all region combinations)")
+    s.add_argument("study_dir", help="a built study folder (with manifest.json)")
+    s.add_argument("-o", "--output", required=True, help="FILE.png (long builds add FILE_2.png, ...)")
+    s.set_defaults(run=run_sheet)
 
 
 def run_render(args):
@@ -17,4 +21,12 @@ def run_render(args):
 
     manifest = render_set(load_spec(args.spec), args.output, progress=not args.quiet, overwrite=args.overwrite)
     print(f"rendered {len(manifest['stimuli'])} stimuli into {args.output} (manifest.json, manifest.csv)")
+    return 0
+
+
+def run_sheet(args):
+    from stimuli.output import build_sheet
+
+    pages = build_sheet(args.study_dir, args.output)
+    print(f"wrote {', '.join(str(p) for p in pages)}")
     return 0

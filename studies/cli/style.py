@@ -33,29 +33,14 @@ def add_parser(sub):
     s.add_argument("-k", type=int, default=None, help="number of top features; default all")
     s.add_argument("-w", type=float, default=1.0, help="weight; negative inverts the theme")
     s.set_defaults(run=run_synthesise)
-    b = actions.add_parser("build", help="build a style study (synthesis or translation) from its YAML")
-    b.add_argument("study", help="e.g. studies/style/examples/synthesis.yaml")
-    b.add_argument("-o", "--output", required=True, help="the study folder to create")
-    b.add_argument("--overwrite", action="store_true")
-    b.add_argument("--quiet", action="store_true")
-    b.set_defaults(run=run_build)
-    from .additivity import add_run_parser
+    from . import _study
 
-    add_run_parser(actions, "a real PsychoPy session on a built style study")
-    m = actions.add_parser("simulate", help="simulated participants (no window), same file format")
-    m.add_argument("study_dir")
-    m.add_argument("--participants", type=int, default=16)
-    m.add_argument("-o", "--output", required=True)
-    m.add_argument("--seed", type=int, default=0)
-    m.set_defaults(run=run_simulate)
-    a = actions.add_parser("analyze", help="ANOVA (Table 7.5), Figs. 7.12/7.14, recognition matrices, report")
-    a.add_argument("data", help="a BIDS data folder")
-    a.add_argument("-o", "--output", required=True, help="report folder")
-    a.set_defaults(run=run_analyze)
-    from .additivity import add_export_parser
-
-    add_export_parser(actions, "the answers as a long or wide table, or an SPSS file with labels").set_defaults(
-        run=run_export)
+    _study.add_build(actions, "build a style study (synthesis or translation) from its YAML",
+                     "studies/style/examples/synthesis.yaml", run_build)
+    _study.add_run(actions, "a real PsychoPy session on a built style study")
+    _study.add_simulate(actions, run_simulate, participants=16)
+    _study.add_analyze(actions, "ANOVA (Table 7.5), Figs. 7.12/7.14, recognition matrices, report", run_analyze)
+    _study.add_export(actions, "the answers as a long or wide table, or an SPSS file with labels", run_export)
 
 
 def _clip(path, cycle):
@@ -135,13 +120,16 @@ def run_synthesise(args):
 
 
 def run_build(args):
+    from studies.building import build_quietly
     from studies.style.build import build_style_study
     from studies.style.config import load_style_study
 
-    report = build_style_study(load_style_study(args.study), args.output, progress=not args.quiet,
-                               overwrite=args.overwrite)
-    print(f"built {report['stimuli']} stimuli ({report['design']}) in {args.output} (study.yaml, manifest.json, "
-          f"build_report.md, contact_sheet.png)")
+    study = load_style_study(args.study)
+    report = build_quietly(lambda: build_style_study(study, args.output, progress=not args.quiet,
+                                                     overwrite=args.overwrite), args.output, quiet=args.quiet)
+    if not args.quiet:
+        print(f"built {report['stimuli']} stimuli ({report['design']}) in {args.output} (study.yaml, manifest.json, "
+              f"build_report.md, contact_sheet.png)")
     return 0
 
 

@@ -20,8 +20,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from motion_core.errors import ParameterError
-from studies.additivity.simulate import simulate_sessions
-from studies.config import load_study
+
+from .. import simulation as shared
 
 _CONDITION = re.compile(r"^k(\d+)_w(-?[0-9.]+)$")
 
@@ -60,7 +60,7 @@ def style_answers(model: StyleObserver, study, pid: str, session: int, rng) -> d
     k_max = max(ks) if ks else 1
     answers = {}
     for trial in study.trials(pid, session):
-        block = next(b for b in study.blocks if b.name == trial["block"])
+        block = study.block(trial["block"])
         stim = trial["stimulus"]
         if block.type == "choice":
             p = model.p_correct_neutral if stim.cls == "neutral" else model.p_correct
@@ -83,16 +83,13 @@ def style_answers(model: StyleObserver, study, pid: str, session: int, rng) -> d
 def simulate_style_sessions(study_path, n_participants: int, data_dir, *, model: StyleObserver = StyleObserver(),
                             seed: int = 0, progress: bool = False) -> list[str]:
     """Simulated sessions of a built style study, in the runner's file format (SYNTHETIC)."""
-    return simulate_sessions(study_path, n_participants, data_dir, model=model, seed=seed, progress=progress,
-                             answers=style_answers)
+    return shared.simulate_sessions(study_path, n_participants, data_dir, answers=style_answers, model=model,
+                                    seed=seed, progress=progress)
 
 
 def autopilot_plan(model: StyleObserver, study_path, pid: str, session: int = 1, *, seed: int = 0) -> dict:
-    study = load_study(study_path)
-    rng = np.random.default_rng([seed, int.from_bytes(pid.encode(), "little") % (2 ** 32)])
-    answers = style_answers(model, study, pid, session, rng)
-    return {"consent": "agree", "fields": {"gender": "female", "age": "30"},
-            "responses": {str(k): v for k, v in answers.items()}, "delay_s": 0.02}
+    """An autopilot plan that answers the real session as the observer would."""
+    return shared.autopilot_plan(style_answers, model, study_path, pid, session, seed=seed)
 
 
 def simulate_style_ratings(model: StyleObserver, themes, ks, ws, n_participants: int, rng, *, scale=(1, 7),

@@ -1,0 +1,66 @@
+"""The actions every study type has, declared once: ``build`` (stimuli and a runnable
+study folder from a YAML), ``run`` (a PsychoPy session on the built folder),
+``simulate`` (simulated participants in the runner's file format), ``analyze`` (tables,
+figures, report) and ``export`` (long, wide or SPSS tables). Each study type's CLI module
+adds these with its own ``run_*`` functions and help texts, and its own extra actions."""
+from __future__ import annotations
+
+from pathlib import Path
+
+
+def add_build(actions, help_text: str, example: str, run):
+    b = actions.add_parser("build", help=help_text)
+    b.add_argument("study", help=f"the study YAML (e.g. {example})")
+    b.add_argument("-o", "--output", required=True, help="the study folder to create")
+    b.add_argument("--overwrite", action="store_true", help="replace a build already in that folder")
+    b.add_argument("--quiet", action="store_true", help="print only errors (warnings go to build_report.md)")
+    b.set_defaults(run=run)
+    return b
+
+
+def add_run(actions, help_text: str):
+    """The ``run`` action of a built study folder (its ``study.yaml``; data in ``data/``)."""
+    from .session import add_run_options
+
+    r = actions.add_parser("run", help=help_text)
+    r.add_argument("study_dir", help="a built study folder (its study.yaml; data in STUDY_DIR/data by default)")
+    add_run_options(r, data_required=False)
+    r.set_defaults(run=run_built_session)
+    return r
+
+
+def run_built_session(args):
+    from .session import run as run_session
+
+    args.study = str(Path(args.study_dir) / "study.yaml")
+    args.data = args.data or str(Path(args.study_dir) / "data")
+    return run_session(args)
+
+
+def add_simulate(actions, run, *, participants: int):
+    s = actions.add_parser("simulate", help="simulated participants (no window), the runner's file format")
+    s.add_argument("study_dir", help="a built study folder")
+    s.add_argument("--participants", type=int, default=participants, help=f"how many (default {participants})")
+    s.add_argument("-o", "--output", required=True, help="the BIDS data folder to write")
+    s.add_argument("--seed", type=int, default=0)
+    s.set_defaults(run=run)
+    return s
+
+
+def add_analyze(actions, help_text: str, run):
+    a = actions.add_parser("analyze", help=help_text)
+    a.add_argument("data", help="a BIDS data folder")
+    a.add_argument("-o", "--output", required=True, help="the report folder")
+    a.set_defaults(run=run)
+    return a
+
+
+def add_export(actions, help_text: str, run):
+    x = actions.add_parser("export", help=help_text)
+    x.add_argument("data", help="a BIDS data folder")
+    x.add_argument("-o", "--output", required=True, help="the file to write (.csv, or .sav for --format sav)")
+    x.add_argument("--format", default="long", choices=("long", "wide", "sav"),
+                   help="long: one row per answer; wide: one row per participant; sav: SPSS (the wide table)")
+    x.add_argument("--overwrite", action="store_true", help="replace an existing file")
+    x.set_defaults(run=run)
+    return x

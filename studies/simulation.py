@@ -1,0 +1,97 @@
+"""Simulated participants, the same for every study type: an *answers* function gives each
+trial's answer key, and this module turns it into session files in exactly the runner's
+format (without a window) or into an autopilot plan that answers the real window.
+
+An answers function is ``answers(model, study, pid, session, rng) -> {trial_index: key}``
+(a choice's number key, a rating's value). Each study type defines its observer model
+and answers function (:mod:`studies.additivity.simulate`, :mod:`studies.style.simulate`);
+practice trials are answered like the others and flagged ``practice`` in the data.
+"""
+from __future__ import annotations
+
+import json
+from dataclasses import asdict, is_dataclass
+from datetime import datetime, timedelta, timezone
+from pathlib import Path
+
+import numpy as np
+
+import motion_core
+from consent.registry import StudyRegistry
+from motion_core.storage import append_line
+
+from .config import load_study
+from .datafiles import SessionWriter, session_paths
+
+START = datetime(2026, 1, 1, tzinfo=timezone.utc)   # simulated sessions happen at a fixed, made-up time
+
+
+def participant_rng(seed: int, pid: str):
+    """The random stream of one simulated participant (the same in files and autopilot)."""
+    return np.random.default_rng([seed, int.from_bytes(pid.encode(), "little") % (2 ** 32)])
+
+
+def _model_facts(model) -> dict:
+    facts = asdict(model) if is_dataclass(model) else dict(getattr(model, "__dict__", {}))
+    return json.loads(json.dumps(facts, default=str))
+
+
+def _row(study, trial, key, pid, t, rng) -> tuple[dict, float]:
+    block = study.block(trial["block"])
+    stim = trial["stimulus"]
+    rt = float(rng.lognormal(np.log(2.5), 0.4))
+    response = block.choices[int(key) - 1] if block.type == "choice" else int(key)
+    row = {"participant_id": pid, "session": 1, "attempt": 1, "block": block.name,
+           "trial_index": trial["trial_index"], "practice": trial["practice"], "stimulus_id": stim.id,
+           "class": stim.cls, "condition": stim.condition or "n/a", "regions": stim.regions or "n/a",
+           "question_type": block.type, "response": response, "response_key": key, "rt_s": f"{rt:.4f}",
+           "first_rt_s": f"{rt * 0.8:.4f}", "changes": 0, "loops_seen": int(rt), "onset_utc": t.isoformat(),
+           "confirmed_utc": (t + timedelta(seconds=rt)).isoformat(), "frame_interval_mean_ms": "n/a",
+           "frame_interval_sd_ms": "n/a", "dropped_frames": "n/a", "seed": study.seed,
+           "software_version": motion_core.__version__}
+    return row, rt
+
+
+def simulate_sessions(study_path, n_participants: int, data_dir, *, answers, model, seed: int = 0,
+                      progress: bool = False) -> list[str]:
+    """Write ``n_participants`` simulated sessions of ``study_path`` into ``data_dir`` in the
+    runner's file format; the dataset and every session header say SYNTHETIC. Returns
+    the participants' ids."""
+    from tqdm import tqdm
+
+    from motion_core._checks import check_int
+
+    n_participants = check_int("participants", n_participants, minimum=1)
+    study = load_study(study_path)
+    registry = StudyRegistry(data_dir, study=f"{study.name} (SYNTHETIC simulated participants)")
+    registry.ensure_dataset()
+    people = np.random.default_rng(seed)
+    ids = []
+    for _ in tqdm(range(n_participants), desc="simulated participants", unit="participant", disable=not progress):
+        pid = registry.next_id()
+        append_line(Path(data_dir) / "participants.tsv",
+                    f"sub-{pid}\t{int(people.integers(18, 60))}\t{people.choice(['female', 'male'])}", mode=0o644)
+        keys = answers(model, study, pid, 1, people)
+        tsv, sidecar = session_paths(data_dir, pid, 1, study.name)
+        writer = SessionWriter.create(tsv, sidecar, {"study": study.name, "participant_id": pid, "session": 1,
+                                                     "seed": study.seed, "synthetic": True,
+                                                     "observer_model": _model_facts(model)})
+        t = START
+        try:
+            for trial in study.trials(pid, 1):
+                row, rt = _row(study, trial, keys[trial["trial_index"]], pid, t, people)
+                writer.write_row(row)
+                t += timedelta(seconds=rt + 1)
+        finally:
+            writer.close()
+        ids.append(pid)
+    return ids
+
+
+def autopilot_plan(answers, model, study_path, pid: str, session: int = 1, *, seed: int = 0, age: int = 30,
+                   gender: str = "female") -> dict:
+    """An autopilot plan that answers the real session as ``answers`` would."""
+    study = load_study(study_path)
+    keys = answers(model, study, pid, session, participant_rng(seed, pid))
+    return {"consent": "agree", "fields": {"gender": gender, "age": str(age)},
+            "responses": {str(k): v for k, v in keys.items()}, "delay_s": 0.02}
