@@ -15,6 +15,8 @@ from typing import NamedTuple
 
 import pandas as pd
 
+from consent.bids import register_report
+from consent.registry import WithdrawnError
 from motion_core.errors import ParameterError
 
 from . import additivity as A
@@ -154,11 +156,19 @@ class Loaded(NamedTuple):
     synthetic: bool
 
 
-def load(source, *, csv: bool = False) -> Loaded:
+def load(source, *, csv: bool = False, withdrawn_from=None) -> Loaded:
     """Read a BIDS data folder, or a tidy ratings CSV with ``csv=True`` (no
-    demographics; not known to be simulated)."""
+    demographics; not known to be simulated). A CSV's participants are checked against
+    the tombstones of ``withdrawn_from`` (a study's data folder; default: the CSV's own
+    folder): ratings of a withdrawn participant are refused, as in a data folder."""
     if csv:
-        return Loaded(A.from_csv(source), None, 0, False)
+        data = A.from_csv(source)
+        folder = Path(withdrawn_from) if withdrawn_from else Path(source).parent
+        gone = withdrawn_ids(folder) & set(data.ratings["participant_id"].astype(str))
+        if gone:
+            raise WithdrawnError(f"{Path(source).name}: participant(s) {', '.join(sorted(gone))} withdrew "
+                                 f"(tombstones in {folder / 'withdrawn.tsv'}); their ratings must not be analysed")
+        return Loaded(data, None, len(withdrawn_ids(folder)), False)
     trials = load_sessions(source)  # refuses withdrawn participants' data
     if trials.empty:
         raise ParameterError(f"no session files (sub-*/ses-*/beh/*_beh.tsv) in {source}")
@@ -166,13 +176,16 @@ def load(source, *, csv: bool = False) -> Loaded:
                   is_synthetic(source))
 
 
-def analyze(source, out, *, csv: bool = False) -> AdditivityAnalysis:
-    """Analyse a BIDS data folder (or a tidy CSV with ``csv=True``) and write figures,
-    CSV tables and ``report.html`` into ``out``."""
-    loaded = load(source, csv=csv)
+def analyze(source, out, *, csv: bool = False, withdrawn_from=None) -> AdditivityAnalysis:
+    """Analyse a BIDS data folder (or a tidy CSV with ``csv=True``, checked against the
+    tombstones of ``withdrawn_from``) and write figures, CSV tables and ``report.html``
+    into ``out``."""
+    loaded = load(source, csv=csv, withdrawn_from=withdrawn_from)
     result = analyse(loaded.data, demographics=loaded.demographics, withdrawn=loaded.withdrawn,
                      synthetic=loaded.synthetic)
     write_report(result, out)
+    if not csv:  # a later withdrawal names this report as one to make again
+        register_report(source, out, result.sample.participants)
     return result
 
 

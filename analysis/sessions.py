@@ -18,11 +18,12 @@ from motion_core.storage import complete_lines
 
 
 
-def load_sessions(data_dir, *, task: str | None = None) -> pd.DataFrame:
+def load_sessions(data_dir, *, task: str | None = None, practice: bool = False) -> pd.DataFrame:
     """All trials of all sessions, one row per trial (long format).
 
-    A torn last line (a crash mid-write) is skipped. Raises :class:`WithdrawnError` if
-    data of a withdrawn participant is present.
+    A torn last line (a crash mid-write) is skipped; practice trials are left out unless
+    ``practice``. Raises :class:`WithdrawnError` if data of a withdrawn participant is
+    present, :class:`DataFileError` for a file without its header.
     """
     data_dir = Path(data_dir)
     gone = withdrawn_ids(data_dir)
@@ -33,11 +34,22 @@ def load_sessions(data_dir, *, task: str | None = None) -> pd.DataFrame:
         if pid in gone:
             raise WithdrawnError(f"{tsv}: participant {pid} has withdrawn; their data must not be analysed "
                                  f"(run 'affectlab participant withdraw {pid}' again to delete it)")
-        text = complete_lines(tsv.read_text(encoding="utf-8"))
-        frames.append(pd.read_csv(io.StringIO(text), sep="\t", dtype={"participant_id": str}))
+        frames.append(_session_table(tsv))
     if not frames:
         return pd.DataFrame()
-    return pd.concat(frames, ignore_index=True)
+    trials = pd.concat(frames, ignore_index=True)
+    if not practice and "practice" in trials.columns:   # practice trials are never analysed
+        trials = trials[trials["practice"].astype(str).str.lower() != "true"].reset_index(drop=True)
+    return trials
+
+
+def _session_table(tsv) -> pd.DataFrame:
+    """One session file; a torn last line is skipped, a file without its header refused."""
+    text = complete_lines(tsv.read_text(encoding="utf-8"))
+    fields = text.split("\n", 1)[0].split("\t")
+    if fields[0] != "participant_id":
+        raise DataFileError("the first line is not the session header (the file was cut or edited)", tsv, 1)
+    return pd.read_csv(io.StringIO(text), sep="\t", dtype={"participant_id": str})
 
 
 def read_participants(data_dir) -> pd.DataFrame:

@@ -15,6 +15,7 @@ from pathlib import Path
 
 import pandas as pd
 
+from consent.bids import register_report
 from motion_core.errors import ParameterError
 
 from . import style as S
@@ -131,6 +132,7 @@ def analyze_style(source, out) -> StyleAnalysis:
     result = analyse_style(trials, demographics=read_participants(source), withdrawn=len(withdrawn_ids(source)),
                            synthetic=is_synthetic(source))
     write_style_report(result, out)
+    register_report(source, out, result.sample.participants)  # a later withdrawal names this report
     return result
 
 

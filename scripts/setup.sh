@@ -41,6 +41,22 @@ if [ "${#missing[@]}" -gt 0 ]; then
     fi
 fi
 
+# The official BIDS validator (npm, 1.x) checks real session folders in the tests.
+BIDS_VALIDATOR="bids-validator@1.15.0"
+if ! command -v bids-validator >/dev/null 2>&1; then
+    if [ "$(id -u)" -eq 0 ]; then
+        if ! command -v npm >/dev/null 2>&1 && command -v apt-get >/dev/null 2>&1; then
+            echo "setup: installing Debian packages: nodejs npm"
+            DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends nodejs npm >/dev/null
+        fi
+        echo "setup: installing $BIDS_VALIDATOR (npm)"
+        npm install -g --silent --no-fund --no-audit "$BIDS_VALIDATOR" >/dev/null 2>&1 ||
+            echo "setup: warning: could not install $BIDS_VALIDATOR; the BIDS test will be skipped" >&2
+    else
+        echo "setup: warning: bids-validator missing (run as root, or: npm install -g $BIDS_VALIDATOR)" >&2
+    fi
+fi
+
 pick_python() {
     for candidate in python3.11 python3.12 python3.10 python3; do
         if command -v "$candidate" >/dev/null 2>&1 &&

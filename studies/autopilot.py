@@ -49,10 +49,12 @@ class Autopilot:
         self.delay = float(self.plan["delay_s"])
         self.rng = np.random.default_rng(int(self.plan["responses"].get("seed", 0)))
         self.queue = []  # (due time, key name, shift)
+        self.seen = []   # (screen name, info) in the order the screens came up
 
     # -- what to press on each screen ---------------------------------------------------
     def begin(self, screen: str, **info) -> None:
         """Queue the presses that answer ``screen`` (its name and what it shows)."""
+        self.seen.append((screen, {k: v for k, v in info.items() if k != "slider"}))
         if screen == "consent":
             keys = self._consent_keys(info)
         elif screen.startswith("field:"):

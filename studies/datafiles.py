@@ -66,6 +66,15 @@ def sessions_of(data_dir, pid: str) -> list[int]:
 
 
 HEADER = "\t".join(COLUMNS)
+NO_HEADER = ("the session file does not start with its header (it was cut or edited), so it is not read or "
+             "resumed; restore it from a backup, or start a new session")
+
+
+def header_torn(tsv) -> bool:
+    """True when a session file holds nothing but (part of) its header line: a crash while
+    it was created. Such a file is written again on resume."""
+    raw = Path(tsv).read_bytes()
+    return b"\n" not in raw and HEADER.encode("utf-8").startswith(raw)
 
 
 def read_rows(tsv) -> list[dict]:
@@ -76,8 +85,7 @@ def read_rows(tsv) -> list[dict]:
     text = complete_lines(Path(tsv).read_text(encoding="utf-8"))
     fields = text.split("\n", 1)[0].split("\t")
     if fields[0] != "participant_id" or not set(fields) <= set(COLUMNS):
-        raise DataFileError("the first line is not the session header (the file was cut or edited); it is not "
-                            "read", tsv, 1)
+        raise DataFileError(NO_HEADER, tsv, 1)
     return list(csv.DictReader(io.StringIO(text), delimiter="\t"))
 
 
@@ -127,8 +135,7 @@ class SessionWriter:
         elif header.startswith(raw.split(b"\n", 1)[0]) and b"\n" not in raw:
             keep = 0                             # an empty or torn header: written again below
         else:
-            raise DataFileError("the session file does not start with its header (cut or edited); it is not "
-                                "resumed. Restore it from a backup, or start a new session", tsv, 1)
+            raise DataFileError(NO_HEADER, tsv, 1)
         try:
             with open(tsv, "r+b") as fh:
                 fh.truncate(keep)

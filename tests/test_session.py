@@ -1,9 +1,11 @@
 """Real PsychoPy sessions under Xvfb, answered by injected key presses: nothing typed
 that identifies a participant reaches the data, a killed session loses no confirmed
 answer, and resuming finishes it with every trial exactly once."""
+import errno
 import json
 import os
 import random
+import shutil
 import signal
 import subprocess
 import sys
@@ -11,6 +13,8 @@ import time
 
 import pytest
 
+from consent.identity import IdentityStore
+from consent.registry import StudyRegistry
 from studies.datafiles import read_rows
 
 from .study_fixture import make_study
@@ -98,6 +102,9 @@ def test_killed_session_loses_nothing_and_resumes(study, tmp_path):
     assert sorted(int(r["trial_index"]) for r in final) == list(range(6))  # each trial exactly once
     assert {r["attempt"] for r in final[len(rows):]} == {"2"}
     assert all(r["response_key"] == str(ANSWERS[r["trial_index"]]) for r in final)
+    # each typed field went into its own field of the identity store
+    store = IdentityStore(tmp_path / "data.private" / "identities.enc", tmp_path / "identity.key")
+    assert store.load() == {"P007": IDENTITY}
 
 
 def test_refusal_stores_nothing_but_its_time(study, tmp_path):
@@ -150,5 +157,98 @@ def test_no_screen_or_oversized_window_is_refused_before_anything_opens(study, t
     big.write_text(yaml.safe_dump(spec))
     proc = run(session_cmd(big, data, plan, "--participant", "new"), tmp_path)
     assert proc.returncode == 2
-    assert "big.yaml: display.size 5000x4000 is larger than screen 0 (1280x1024)" in proc.stderr
+    assert "big.yaml: display.size 5000x4000 is larger than screen 0 (1920x1200)" in proc.stderr
     assert not list(data.glob("sub-*"))   # nothing recorded
+
+
+def _wait_rows(tsv, count, proc, timeout=120):
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline and proc.poll() is None:
+        if tsv.exists() and len(read_rows(tsv)) >= count:
+            return
+        time.sleep(0.01)
+    raise AssertionError(f"{tsv} never reached {count} rows")
+
+
+def test_two_sessions_started_together_get_different_ids(study, tmp_path):
+    data = tmp_path / "data"
+    plans = [write_plan(tmp_path, f"plan{k}.json", fields={"gender": "male", "age": str(30 + k), "name": f"N{k}"})
+             for k in range(2)]
+    procs = [subprocess.Popen(session_cmd(study, data, plan, "--participant", "new"), stdout=subprocess.PIPE,
+                              stderr=subprocess.PIPE, text=True, env=env(tmp_path)) for plan in plans]
+    outs = [p.communicate(timeout=240) for p in procs]
+    assert [p.returncode for p in procs] == [0, 0], outs
+    ids = sorted(r["participant_id"] for r in StudyRegistry(data, key_file=tmp_path / "identity.key").participants())
+    assert ids == ["P001", "P002"]
+    store = IdentityStore(tmp_path / "data.private" / "identities.enc", tmp_path / "identity.key").load()
+    consents = [json.loads(line) for line in (tmp_path / "data.private" / "consent_records.jsonl").read_text()
+                .splitlines()]
+    assert sorted(store) == ids == sorted(c["participant_id"] for c in consents)   # one of each per person
+    assert {v["name"] for v in store.values()} == {"N0", "N1"}
+    assert all(len(read_rows(t)) == 6 for t in data.glob("sub-*/ses-1/beh/*_beh.tsv"))
+
+
+@pytest.mark.parametrize("fault, reason", [(errno.EROFS, "read-only"), (errno.ENOSPC, "the disk is full")])
+def test_a_disk_that_fails_mid_session_keeps_every_answer_and_resumes(study, tmp_path, monkeypatch, capsys, fault,
+                                                                       reason):
+    """The data folder turns read-only or fills up after the third answer: one line, exit
+    2, the confirmed answers on disk, and --resume finishes the session."""
+    import studies.datafiles as datafiles
+    from studies.cli import main
+
+    monkeypatch.setenv("AFFECTLAB_KEY_FILE", str(tmp_path / "identity.key"))
+    real, calls = datafiles.write_all, []
+
+    def failing(fd, data, path):
+        calls.append(path)
+        if len(calls) > 5:   # the sidecar, the header, three answers; then the disk fails
+            raise OSError(fault, os.strerror(fault))
+        return real(fd, data, path)
+
+    monkeypatch.setattr(datafiles, "write_all", failing)
+    args = ["session", "run", str(study), "--data", str(tmp_path / "data"), "--autopilot",
+            str(write_plan(tmp_path, delay_s=0.02)), "--participant", "P003"]
+    assert main(args) == 2
+    err = [line for line in capsys.readouterr().err.splitlines() if "error" in line]
+    assert len(err) == 1 and "StorageError" in err[0] and reason in err[0] and "--resume" in err[0], err
+    tsv = tmp_path / "data" / "sub-P003" / "ses-1" / "beh" / "sub-P003_ses-1_task-rating_beh.tsv"
+    kept = read_rows(tsv)
+    assert len(kept) == 3 and all(r["response_key"] == str(ANSWERS[r["trial_index"]]) for r in kept)
+    monkeypatch.setattr(datafiles, "write_all", real)
+    assert main(args + ["--resume"]) == 0
+    assert sorted(int(r["trial_index"]) for r in read_rows(tsv)) == list(range(6))
+
+
+@pytest.mark.parametrize("damage, repaired", [("", True), ("participant_id\tsess", True), ("P001\t1\t1\n", False)])
+def test_a_session_file_with_a_missing_or_torn_header_is_repaired_or_refused(study, tmp_path, damage, repaired):
+    data = tmp_path / "data"
+    killed = subprocess.Popen(session_cmd(study, data, write_plan(tmp_path, delay_s=0.3), "--participant", "P004"),
+                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env(tmp_path))
+    tsv = data / "sub-P004" / "ses-1" / "beh" / "sub-P004_ses-1_task-rating_beh.tsv"
+    _wait_rows(tsv, 0, killed)
+    killed.kill()
+    killed.wait(timeout=30)
+    tsv.write_text(damage)
+    resumed = run(session_cmd(study, data, write_plan(tmp_path), "--participant", "P004", "--resume"), tmp_path)
+    if repaired:
+        assert resumed.returncode == 0, resumed.stderr
+        assert sorted(int(r["trial_index"]) for r in read_rows(tsv)) == list(range(6))
+    else:
+        assert resumed.returncode == 2 and "does not start with its header" in resumed.stderr, resumed.stderr
+        assert len(resumed.stderr.strip().splitlines()) == 1 and tsv.read_text() == damage
+
+
+@pytest.mark.skipif(not shutil.which("bids-validator"), reason="bids-validator (npm, 1.x) not installed: "
+                                                               "scripts/setup.sh installs it as root")
+def test_the_data_folder_is_valid_bids_after_sessions_and_a_withdrawal(study, tmp_path):
+    data = tmp_path / "data"
+    for pid in ("P001", "P002"):
+        assert run(session_cmd(study, data, write_plan(tmp_path), "--participant", pid), tmp_path).returncode == 0
+    withdrawn = run([sys.executable, "-m", "studies", "participant", "withdraw", "P002", "--data", str(data),
+                     "--yes"], tmp_path)
+    assert withdrawn.returncode == 0, withdrawn.stderr
+    proc = subprocess.run(["bids-validator", str(data), "--json", "--ignoreNiftiHeaders"], capture_output=True,
+                          text=True, timeout=300)
+    report = json.loads(proc.stdout)
+    errors = report["issues"]["errors"]
+    assert errors == [], [(e["key"], e.get("reason")) for e in errors]

@@ -12,6 +12,9 @@ def add_parser(sub):
     _study.add_simulate(actions, run_simulate, participants=25)
     a = _study.add_analyze(actions, "tables, figures 5.5-5.9 and an HTML report", run_analyze)
     a.add_argument("--csv", action="store_true", help="DATA is a tidy CSV of ratings (see analysis.additivity.from_csv)")
+    a.add_argument("--withdrawn-from", metavar="DATA_DIR",
+                   help="with --csv: refuse ratings of participants withdrawn from this study's data folder "
+                        "(default: the CSV's folder)")
     x = _study.add_export(actions, "the ratings as a long or wide table, or an SPSS file with labels", run_export)
     x.add_argument("--csv", action="store_true", help="DATA is a tidy CSV of ratings")
     x.add_argument("--value", default="normalized", choices=("normalized", "rating"),
@@ -46,7 +49,7 @@ def run_simulate(args):
 def run_analyze(args):
     from analysis.additivity_report import analyze
 
-    result = analyze(args.data, args.output, csv=args.csv)
+    result = analyze(args.data, args.output, csv=args.csv, withdrawn_from=args.withdrawn_from)
     s = result.sample
     print(f"analysed {s.n_included} of {len(s.participants)} participants "
           f"(excluded by validation: {', '.join(sorted(s.excluded)) or 'none'}); report: {args.output}/report.html")

@@ -62,8 +62,9 @@ class Page:
     def text_width(self) -> int:
         return int(min(self.width - 2 * MARGIN, MAX_TEXT_WIDTH))
 
-    def _place(self, name, stim, width, height):
-        box = Box(stim.pos[0] - width / 2, stim.pos[1] - height / 2, stim.pos[0] + width / 2, stim.pos[1] + height / 2)
+    def _place(self, name, stim, width, height, centre_x=None):
+        cx = stim.pos[0] if centre_x is None else centre_x
+        box = Box(cx - width / 2, stim.pos[1] - height / 2, cx + width / 2, stim.pos[1] + height / 2)
         self.items.append((name, stim, box))
         return stim
 
@@ -71,12 +72,15 @@ class Page:
         """A wrapped text block below the previous element."""
         from psychopy import visual
 
+        left = align == "left"   # left-aligned blocks share one left edge: the text column's
         stim = visual.TextStim(self.win, text=text, height=text_height(self.height, scale), wrapWidth=self.text_width,
-                               color=colour, bold=bold, units="pix", font=FONT, alignText=align)
+                               color=colour, bold=bold, units="pix", font=FONT, alignText=align,
+                               anchorHoriz="left" if left else "center")
         w, h = (float(v) for v in stim.boundingBox)
-        stim.pos = (0, self.cursor - h / 2)
-        self.cursor -= h + GAP
-        return self._place(name, stim, w, h)
+        x = -self.text_width / 2 if left else 0
+        stim.pos = (x, self.cursor - h / 2)
+        self.cursor -= h + (GAP / 2 if left else GAP)
+        return self._place(name, stim, w, h, x + w / 2 if left else 0)
 
     def image(self, name: str, size, image=None):
         """An image (a stimulus frame) of ``size`` pixels below the previous element."""

@@ -27,7 +27,7 @@ from consent.registry import GENDERS, StudyRegistry, check_age, now_iso
 from motion_core.errors import ParameterError
 
 from ..config import check_participant_allowed, load_study
-from ..datafiles import SessionWriter, read_rows, session_paths, sessions_of
+from ..datafiles import SessionWriter, header_torn, read_rows, session_paths, sessions_of
 from . import preflight, screens, timing
 from .screens import SessionAborted
 from .trial import run_trial
@@ -138,7 +138,7 @@ def _plan(study, registry, pid: str, resume: bool) -> _Plan:
     if resume:
         if not tsv.exists():
             raise ParameterError(f"no session file to resume at {tsv}")
-        rows = read_rows(tsv) if tsv.stat().st_size else []
+        rows = [] if header_torn(tsv) else read_rows(tsv)
         done = {int(r["trial_index"]) for r in rows}
         attempt = 1 + max([int(r["attempt"]) for r in rows] or [0])
     return _Plan(pid, session, tsv, sidecar, study.trials(pid, session), done, attempt)
@@ -147,7 +147,8 @@ def _plan(study, registry, pid: str, resume: bool) -> _Plan:
 def run_session(study_path, *, participant: str, data_dir, private_dir=None, key_file=None,
                 experimenter: str = "", fullscreen: bool = False, screen: int | None = None, resume: bool = False,
                 autopilot=None) -> SessionOutcome:
-    """Run one session (see the module docstring); returns how it ended."""
+    """Run one session (see the module docstring); returns how it ended. ``autopilot`` is
+    a plan (file or mapping) or an :class:`~studies.autopilot.Autopilot` that answers."""
     from ..autopilot import Autopilot
 
     study = load_study(study_path)
@@ -157,7 +158,7 @@ def run_session(study_path, *, participant: str, data_dir, private_dir=None, key
     where.screen_px = preflight.check_screen(where.index, None if where.fullscreen else study.display.size,
                                              study.source)
     facts = {f: video_facts(f) for f in sorted({str(s.file) for b in study.blocks for s in b.stimuli})}
-    pilot = Autopilot(autopilot) if autopilot is not None else None
+    pilot = autopilot if isinstance(autopilot, Autopilot) or autopilot is None else Autopilot(autopilot)
     if participant != "new":
         check_participant_allowed(study, participant)
     pid = registry.claim(participant)

@@ -67,23 +67,37 @@ class Screen:
 
 # -- consent -----------------------------------------------------------------------------
 def consent_pages(win, form_text: str) -> list[str]:
-    """The consent text split into pages that each fit the window above its footer."""
-    paragraphs = [piece for para in markdown_as_text(form_text).split("\n\n") for piece in _fitting(win, para)]
-    pages, current = [], ""
-    for para in paragraphs:
-        candidate = (current + "\n\n" + para).strip()
-        if current and _overflows(win, candidate):
+    """The consent form split into pages that each fit the window above its footer; a
+    heading always starts a page's block with its text, never ends a page alone. A page
+    is its blocks joined by blank lines; headings keep a leading ``# ``."""
+    pieces = [piece for block in _blocks(form_text) for piece in _fitting(win, block)]
+    pages, current = [], []
+    for piece in pieces:
+        if current and _overflows(win, current + [piece]):
+            carry = [current.pop()] if len(current) > 1 and current[-1].startswith("# ") else []
             pages.append(current)
-            current = para
+            current = carry + [piece]
         else:
-            current = candidate
+            current.append(piece)
     pages.append(current)
-    return [p for p in pages if p.strip()]
+    return ["\n\n".join(p) for p in pages if p]
+
+
+def _blocks(markdown_text: str) -> list[str]:
+    """Paragraphs and headings (``# Title``) of a Markdown text, emphasis removed."""
+    out = []
+    for para in markdown_text.replace("\r\n", "\n").split("\n\n"):
+        lines = [line for line in para.strip().splitlines()]
+        while lines and lines[0].startswith("#"):      # a heading directly above its text
+            out.append("# " + markdown_as_text(lines.pop(0)).strip())
+        if lines:   # Markdown's soft line breaks join into one flowing paragraph
+            out.append(" ".join(markdown_as_text("\n".join(lines)).split()))
+    return [b for b in out if b.strip("# ")]
 
 
 def _fitting(win, paragraph: str) -> list[str]:
     """A paragraph, split at line ends (then words) into pieces that each fit a page."""
-    if not _overflows(win, paragraph):
+    if not _overflows(win, [paragraph]):
         return [paragraph]
     parts = paragraph.split("\n") if "\n" in paragraph.strip() else paragraph.split(" ")
     if len(parts) < 2:
@@ -102,19 +116,23 @@ def markdown_as_text(markdown_text: str) -> str:
     return "\n".join(lines)
 
 
-def _overflows(win, text: str) -> bool:
-    page = consent_page(win, text, 1, 2)
-    return page.room() < 0
+def _overflows(win, blocks: list[str]) -> bool:
+    return consent_page(win, "\n\n".join(blocks), 1, 2).room() < 0
 
 
 def consent_page(win, text: str, number: int, total: int) -> Page:
+    """One page of the form: headings in bold, paragraphs left-aligned, the keys below."""
     last = number == total
     keys = ("A: I agree     D: I do not agree" if last else
             "Space or Right: next page     D: I do not agree")
     back = "     Left: previous page" if number > 1 else ""
     page = Page(win, "consent")
     page.footer("keys", f"Page {number} of {total}.   {keys}{back}")
-    page.text("form", text, scale=0.8, align="left")
+    for k, block in enumerate(text.split("\n\n")):
+        if block.startswith("# "):
+            page.text(f"heading {k}", block[2:], scale=0.85, bold=True, align="left")
+        else:
+            page.text(f"text {k}", block, scale=0.75, align="left")
     return page
 
 
