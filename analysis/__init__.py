@@ -1,7 +1,23 @@
 """Analysis: from session data files to tables, figures and reports.
 
-Will hold readers of the BIDS-style behavioural files that sessions write, the
-normalisation, ANOVA, regression and additivity-offset models of Etemad (2014,
-chapter 5), and the figures that reproduce the thesis's results. It reads files only and
-never imports the study runner or PsychoPy.
+Readers of the BIDS behavioural files sessions write (:func:`load_sessions`: withdrawn
+participants refused, practice trials left out), the additivity analysis of Etemad
+(2014, chapter 5: :func:`analyze`, :class:`AdditivityAnalysis`), the style studies'
+(chapters 6-7: :func:`analyze_style`, :class:`StyleAnalysis`), the recognition
+evaluation (chapter 8: :func:`recognition_report`), exports for SPSS, jamovi and R
+(:func:`additivity_export`, :func:`style_export`, :func:`write_export`), and the shared
+report pieces (:class:`HtmlReport`, :class:`Table`). It reads files only and never
+imports the study runner or PsychoPy.
 """
+from motion_core._lazy import lazy_exports
+
+_EXPORTS = {
+    "load_sessions": ".sessions", "read_participants": ".sessions", "display_timing": ".sessions",
+    "analyze": ".additivity_report", "AdditivityAnalysis": ".additivity_report",
+    "analyze_style": ".style_report", "StyleAnalysis": ".style_report",
+    "recognition_report": ".recognition_report",
+    "additivity_export": ".export", "style_export": ".export", "write_export": ".export",
+    "HtmlReport": ".htmlreport", "Table": ".tables",
+}
+__all__ = sorted(_EXPORTS)
+__getattr__, __dir__ = lazy_exports(__name__, _EXPORTS)

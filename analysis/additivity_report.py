@@ -22,9 +22,9 @@ from motion_core.errors import ParameterError
 from . import additivity as A
 from . import additivity_figures as F
 from . import additivity_stats as S
-from .htmlreport import HtmlReport
+from .htmlreport import HtmlReport, add_timing
 from .sample import MIN_PARTICIPANTS, Sample
-from .sessions import is_synthetic, load_sessions, read_participants, withdrawn_ids
+from .sessions import display_timing, is_synthetic, load_sessions, read_participants, withdrawn_ids
 from .tables import Table, choice_columns, write_table
 
 
@@ -183,7 +183,7 @@ def analyze(source, out, *, csv: bool = False, withdrawn_from=None) -> Additivit
     loaded = load(source, csv=csv, withdrawn_from=withdrawn_from)
     result = analyse(loaded.data, demographics=loaded.demographics, withdrawn=loaded.withdrawn,
                      synthetic=loaded.synthetic)
-    write_report(result, out)
+    write_report(result, out, timing=None if csv else display_timing(source))
     if not csv:  # a later withdrawal names this report as one to make again
         register_report(source, out, result.sample.participants)
     return result
@@ -272,9 +272,9 @@ def figures(result: AdditivityAnalysis, folder) -> list:
     return out
 
 
-def write_report(result: AdditivityAnalysis, out) -> Path:
-    """Write the tables (CSV + JSON sidecar), figures and ``report.html`` into ``out``;
-    returns the report's path."""
+def write_report(result: AdditivityAnalysis, out, *, timing=None) -> Path:
+    """Write the tables (CSV + JSON sidecar), figures and ``report.html`` into ``out``
+    (with the sessions' display timing when given); returns the report's path."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     named = tables(result)
@@ -294,6 +294,7 @@ def write_report(result: AdditivityAnalysis, out) -> Path:
     report.heading("Figures")
     for filename, caption in figures(result, out):
         report.figure(filename, caption)
+    add_timing(report, timing, out, synthetic=result.synthetic)
     report.software()
     return report.write(out / "report.html")
 

@@ -95,3 +95,30 @@ def _json(path) -> dict:
     except (ValueError, UnicodeDecodeError) as exc:
         raise DataFileError(f"not valid JSON: {exc}", path) from None
     return data if isinstance(data, dict) else {}
+
+
+def display_timing(data_dir) -> pd.DataFrame:
+    """Display timing per session, from the session headers and files: ``participant_id``,
+    ``session``, ``measured_hz`` and ``nominal_hz`` (the frame rate measured at the start
+    and the monitor's refresh), ``timing_warnings`` (how many the runner gave before the
+    first trial), ``trials``, ``dropped_frames`` (over the session) and
+    ``dropped_frames_max`` (in one trial). Simulated sessions have no timing and are
+    left out."""
+
+    rows = []
+    gone = withdrawn_ids(data_dir)
+    for sidecar in sorted(Path(data_dir).glob("sub-*/ses-*/beh/*_beh.json")):
+        pid = sidecar.parts[-4][4:]
+        info = _json(sidecar).get("SessionInfo", {})
+        screen = info.get("screen") if isinstance(info.get("screen"), dict) else None
+        tsv = sidecar.with_suffix(".tsv")
+        if pid in gone or screen is None or not tsv.exists():
+            continue
+        dropped = pd.to_numeric(_session_table(tsv).get("dropped_frames", pd.Series(dtype=float)), errors="coerce")
+        rows.append({"participant_id": pid, "session": info.get("session"),
+                     "measured_hz": screen.get("measured_frame_rate_hz"), "nominal_hz": screen.get("nominal_frame_rate_hz"),
+                     "timing_warnings": len(info.get("timing_warnings", [])), "trials": int(dropped.notna().sum()),
+                     "dropped_frames": float(dropped.sum()), "dropped_frames_max": float(dropped.max())
+                     if dropped.notna().any() else float("nan")})
+    return pd.DataFrame(rows, columns=["participant_id", "session", "measured_hz", "nominal_hz", "timing_warnings",
+                                       "trials", "dropped_frames", "dropped_frames_max"])

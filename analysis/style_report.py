@@ -20,9 +20,9 @@ from motion_core.errors import ParameterError
 
 from . import style as S
 from . import style_figures as F
-from .htmlreport import HtmlReport
+from .htmlreport import HtmlReport, add_timing
 from .sample import MIN_PARTICIPANTS, Sample
-from .sessions import is_synthetic, load_sessions, read_participants, withdrawn_ids
+from .sessions import display_timing, is_synthetic, load_sessions, read_participants, withdrawn_ids
 from .tables import Table, choice_columns, write_table
 
 RECOGNITION_CONDITIONS = ("translated", "original", "neutral")
@@ -131,7 +131,7 @@ def analyze_style(source, out) -> StyleAnalysis:
     trials = load_trials(source)
     result = analyse_style(trials, demographics=read_participants(source), withdrawn=len(withdrawn_ids(source)),
                            synthetic=is_synthetic(source))
-    write_style_report(result, out)
+    write_style_report(result, out, timing=display_timing(source))
     register_report(source, out, result.sample.participants)  # a later withdrawal names this report
     return result
 
@@ -182,9 +182,9 @@ def sections(result: StyleAnalysis) -> list:
     return out
 
 
-def write_style_report(result: StyleAnalysis, out) -> Path:
-    """Write the tables (CSV + JSON sidecar), figures and ``report.html``; returns the
-    report's path."""
+def write_style_report(result: StyleAnalysis, out, *, timing=None) -> Path:
+    """Write the tables (CSV + JSON sidecar), figures and ``report.html`` (with the
+    sessions' display timing when given); returns the report's path."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     report = HtmlReport("Style study analysis", synthetic=result.synthetic)
@@ -203,6 +203,7 @@ def write_style_report(result: StyleAnalysis, out) -> Path:
             report.table(table)
         for draw, data, caption in section.figures:
             report.figure(draw(data, out, synthetic=result.synthetic), caption)
+    add_timing(report, timing, out, synthetic=result.synthetic)
     report.software()
     return report.write(out / "report.html")
 

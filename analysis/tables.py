@@ -117,6 +117,15 @@ COLUMNS: dict[str, Column] = {
     "C_participants_ci_low": _c("C (participants) 95% CI low", "95% CI over participants (t), lower bound"),
     "C_participants_ci_high": _c("C (participants) 95% CI high", "95% CI over participants (t), upper bound"),
     "d_z": _c("d_z", "Cohen's d_z of the participants' offsets against 0 (mean / SD)"),
+    # display timing
+    "session": _c("Session", "session number", kind="int"),
+    "measured_hz": _c("Measured rate", "frame rate measured at the start of the session", "Hz"),
+    "nominal_hz": _c("Nominal rate", "the monitor's nominal refresh (display.monitor.refresh_hz)", "Hz"),
+    "timing_warnings": _c("Timing warnings", "warnings the runner gave before the first trial", kind="int"),
+    "trials": _c("Trials", "trials with timing recorded", kind="int"),
+    "dropped_frames": _c("Dropped frames", "flip intervals over 1.5 refresh periods, over the session",
+                         "frames", "int"),
+    "dropped_frames_max": _c("Most in one trial", "the most dropped frames in one trial", "frames", "int"),
     # assumption checks
     "analysis": _c("Analysis", "the analysis whose assumption is checked", kind="text"),
     "check": _c("Check", "the assumption and its test", kind="text"),

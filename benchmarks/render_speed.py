@@ -80,9 +80,7 @@ def main():
     stim = build_stimulus(walk, style=style, render=False)
     pts = np.tile(stim.points, (-(-args.frames // len(stim.points)), 1, 1))[: args.frames]
     vis = np.ones(pts.shape[:2], bool)
-    draw = lambda: rasterise(pts, vis, EDGE_INDEX, width=W, height=H, dot_radius=style.dot_radius,
-                             line_width=style.line_width, background=style.background, dot_colour=style.dot_colour,
-                             line_colour=style.line_colour)
+    draw = lambda: rasterise(pts, vis, EDGE_INDEX, style)
     draw()  # compile (or load the numba cache)
     fps_2d = args.frames / median_seconds(draw, args.repeats)
     n_mpl = min(60, args.frames)

@@ -82,7 +82,7 @@ def main():
             warped = search.result.warped if m == "CoTW" else outs[m].warped
             dist[m].append(d[m] / top)
             corr[m].append(weighted_correlation(warped, ref))
-            still[m].append(0 if m == "CoTW" else outs[m].repeated_frames)
+            still[m].append(outs[m].repeated_frames)
     print(f"{len(todo)} pairs of Bandai walks")
     print(f"{'method':6} {'norm. distance':>16} {'correlation':>14} {'still frames':>13}")
     for m in METHODS:

@@ -53,13 +53,14 @@ def ensure_dataset_files(data_dir, name: str, participants_sidecar: dict, partic
 
 def register_report(data_dir, report_dir, participant_ids) -> None:
     """Note that ``report_dir`` was made from ``data_dir`` with these participants."""
-    from .registry import now_iso
+    from datetime import datetime, timezone
 
     path = Path(data_dir) / REPORTS
     if not path.exists():
         append_line(path, "report\ttime\tparticipants", mode=0o644)
     ids = ",".join(sorted(str(p) for p in participant_ids))
-    append_line(path, f"{Path(report_dir).resolve()}\t{now_iso()}\t{ids}", mode=0o644)
+    now = datetime.now(timezone.utc).isoformat(timespec="milliseconds")
+    append_line(path, f"{Path(report_dir).resolve()}\t{now}\t{ids}", mode=0o644)
 
 
 def reports_including(data_dir, pid: str) -> list[str]:

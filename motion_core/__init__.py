@@ -17,17 +17,29 @@ from .errors import AffectlabError, MotionFormatError, ParameterError, Segmentat
 from .families import MARKERS, REGIONS, STICK_EDGES, JointMap, joint_map, marker_positions
 from .io import describe, load_motion
 from .kinematics import forward_kinematics
-from .preparation import lowpass, remove_global_displacement, resample, trim_idle, unwrap_angles
+from .preparation import idle_range, lowpass, remove_global_displacement, resample, trim_idle, unwrap_angles
 from .skeleton import Skeleton
 from .walker import STYLES, generate_walk, write_walk
 
-__version__ = "0.1.0"
+
+
+def _version() -> str:
+    """The installed distribution's version (pyproject.toml is its only source)."""
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version("affectlab")
+    except PackageNotFoundError:   # run from a source tree that was never installed
+        return "0+unknown"
+
+
+__version__ = _version()
 
 __all__ = [
     "AffectlabError", "GaitCycle", "JointMap", "MARKERS", "MotionClip", "MotionFormatError",
     "ParameterError", "REGIONS", "STICK_EDGES", "STYLES", "SegmentationError", "Skeleton",
     "SkeletonError", "cycles_from_ranges", "describe", "extract_cycle", "forward_kinematics",
-    "generate_walk", "joint_map", "load_motion", "lowpass", "marker_positions", "parse_bvh",
+    "generate_walk", "idle_range", "joint_map", "load_motion", "lowpass", "marker_positions", "parse_bvh",
     "read_amc", "read_asf", "read_bvh", "read_c3d", "remove_global_displacement", "resample",
     "segment_cycles", "trim_idle", "unwrap_angles", "write_bvh", "write_walk",
 ]

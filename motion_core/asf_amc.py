@@ -62,80 +62,97 @@ def read_asf(path: str | os.PathLike) -> dict:
     AMC DOF tokens in file order), ``length_unit`` and ``angle_unit``.
     """
     path, lines = _read_lines(path)
-    section = None
-    units = {"length": 1.0, "angle": "deg", "mass": 1.0}
-    root = {"order": ["tx", "ty", "tz", "rx", "ry", "rz"], "axis": "XYZ",
-            "position": [0.0, 0.0, 0.0], "orientation": [0.0, 0.0, 0.0]}
-    bones = {}
-    bone = None
-    hierarchy = []
+    reader = _AsfReader(path)
     for number, raw in enumerate(lines, start=1):
         text = raw.split("#", 1)[0].strip()
-        if not text:
-            continue
-        tokens = text.split()
+        if text:
+            reader.line(text.split(), number)
+    if not reader.bones and not reader.hierarchy:
+        raise MotionFormatError("no :bonedata or :hierarchy section; not an ASF file", path)
+    return _asf_skeleton(path, reader.units, reader.root, reader.bones, reader.hierarchy)
+
+
+class _AsfReader:
+    """The sections of an ASF file, read line by line (``:units``, ``:root``,
+    ``:bonedata``, ``:hierarchy``; other sections are skipped)."""
+
+    def __init__(self, path):
+        self.path, self.section, self.bone = path, None, None
+        self.units = {"length": 1.0, "angle": "deg", "mass": 1.0}
+        self.root = {"order": ["tx", "ty", "tz", "rx", "ry", "rz"], "axis": "XYZ",
+                     "position": [0.0, 0.0, 0.0], "orientation": [0.0, 0.0, 0.0]}
+        self.bones, self.hierarchy = {}, []
+
+    def line(self, tokens, number):
         head = tokens[0].lower()
         if head.startswith(":"):
-            section = head
-            continue
-        if section == ":units":
-            if head == "length":
-                units["length"] = _floats(tokens[1:], 1, "units length", path, number)[0]
-            elif head == "angle":
-                units["angle"] = tokens[1].lower() if len(tokens) > 1 else "deg"
-        elif section == ":root":
-            if head == "order":
-                root["order"] = [t.lower() for t in tokens[1:]]
-                bad = [t for t in root["order"] if t not in _DOF_CHANNEL]
-                if bad:
-                    raise MotionFormatError(f"root order has unknown DOF {bad[0]!r}; allowed: "
-                                            f"{', '.join(_DOF_CHANNEL)}", path, number)
-            elif head == "axis":
-                root["axis"] = tokens[1].upper() if len(tokens) > 1 else "XYZ"
-            elif head == "position":
-                root["position"] = _floats(tokens[1:], 3, "root position", path, number)
-            elif head == "orientation":
-                root["orientation"] = _floats(tokens[1:], 3, "root orientation", path, number)
-        elif section == ":bonedata":
-            if head == "begin":
-                bone = {"line": number, "dof": [], "axis": [0.0, 0.0, 0.0], "axis_order": "XYZ",
-                        "direction": None, "length": None}
-            elif head == "end":
-                if bone is None or "name" not in bone:
-                    raise MotionFormatError("bone 'end' without 'begin' and 'name'", path, number)
-                for key in ("direction", "length"):
-                    if bone[key] is None:
-                        raise MotionFormatError(f"bone {bone['name']!r} has no {key}", path, bone["line"])
-                bones[bone["name"]] = bone
-                bone = None
-            elif bone is None:
-                raise MotionFormatError(f"{tokens[0]!r} outside a bone's begin/end", path, number)
-            elif head == "name":
-                if len(tokens) < 2:
-                    raise MotionFormatError("bone name is missing", path, number)
-                if tokens[1] in bones or tokens[1] == "root":
-                    raise MotionFormatError(f"duplicate joint name {tokens[1]!r}", path, number)
-                bone["name"] = tokens[1]
-            elif head == "direction":
-                bone["direction"] = _floats(tokens[1:], 3, "direction", path, number)
-            elif head == "length":
-                bone["length"] = _floats(tokens[1:], 1, "length", path, number)[0]
-            elif head == "axis":
-                bone["axis"] = _floats(tokens[1:4], 3, "axis", path, number)
-                bone["axis_order"] = tokens[4].upper() if len(tokens) > 4 else "XYZ"
-            elif head == "dof":
-                bone["dof"] = [t.lower() for t in tokens[1:]]
-                bad = [t for t in bone["dof"] if t not in _DOF_CHANNEL]
-                if bad:
-                    raise MotionFormatError(f"bone {bone.get('name')!r}: unknown DOF {bad[0]!r}; "
-                                            f"allowed: {', '.join(_DOF_CHANNEL)}", path, number)
-        elif section == ":hierarchy":
-            if head in ("begin", "end"):
-                continue
-            hierarchy.append((tokens[0], tokens[1:], number))
-    if not bones and not hierarchy:
-        raise MotionFormatError("no :bonedata or :hierarchy section; not an ASF file", path)
-    return _asf_skeleton(path, units, root, bones, hierarchy)
+            self.section = head
+            return
+        handler = {":units": self.units_line, ":root": self.root_line, ":bonedata": self.bone_line,
+                   ":hierarchy": self.hierarchy_line}.get(self.section)
+        if handler:
+            handler(head, tokens, number)
+
+    def _dofs(self, tokens, what, number):
+        """DOF tokens; ``what`` starts the message about an unknown one."""
+        dofs = [t.lower() for t in tokens]
+        bad = [t for t in dofs if t not in _DOF_CHANNEL]
+        if bad:
+            raise MotionFormatError(f"{what} unknown DOF {bad[0]!r}; allowed: {', '.join(_DOF_CHANNEL)}",
+                                    self.path, number)
+        return dofs
+
+    def units_line(self, head, tokens, number):
+        if head == "length":
+            self.units["length"] = _floats(tokens[1:], 1, "units length", self.path, number)[0]
+        elif head == "angle":
+            self.units["angle"] = tokens[1].lower() if len(tokens) > 1 else "deg"
+
+    def root_line(self, head, tokens, number):
+        if head == "order":
+            self.root["order"] = self._dofs(tokens[1:], "root order has", number)
+        elif head == "axis":
+            self.root["axis"] = tokens[1].upper() if len(tokens) > 1 else "XYZ"
+        elif head in ("position", "orientation"):
+            self.root[head] = _floats(tokens[1:], 3, f"root {head}", self.path, number)
+
+    def bone_line(self, head, tokens, number):
+        if head == "begin":
+            self.bone = {"line": number, "dof": [], "axis": [0.0, 0.0, 0.0], "axis_order": "XYZ",
+                         "direction": None, "length": None}
+        elif head == "end":
+            self.end_bone(number)
+        elif self.bone is None:
+            raise MotionFormatError(f"{tokens[0]!r} outside a bone's begin/end", self.path, number)
+        elif head == "name":
+            if len(tokens) < 2:
+                raise MotionFormatError("bone name is missing", self.path, number)
+            if tokens[1] in self.bones or tokens[1] == "root":
+                raise MotionFormatError(f"duplicate joint name {tokens[1]!r}", self.path, number)
+            self.bone["name"] = tokens[1]
+        elif head == "direction":
+            self.bone["direction"] = _floats(tokens[1:], 3, "direction", self.path, number)
+        elif head == "length":
+            self.bone["length"] = _floats(tokens[1:], 1, "length", self.path, number)[0]
+        elif head == "axis":
+            self.bone["axis"] = _floats(tokens[1:4], 3, "axis", self.path, number)
+            self.bone["axis_order"] = tokens[4].upper() if len(tokens) > 4 else "XYZ"
+        elif head == "dof":
+            self.bone["dof"] = self._dofs(tokens[1:], f"bone {self.bone.get('name')!r}:", number)
+
+    def end_bone(self, number):
+        bone = self.bone
+        if bone is None or "name" not in bone:
+            raise MotionFormatError("bone 'end' without 'begin' and 'name'", self.path, number)
+        for key in ("direction", "length"):
+            if bone[key] is None:
+                raise MotionFormatError(f"bone {bone['name']!r} has no {key}", self.path, bone["line"])
+        self.bones[bone["name"]] = bone
+        self.bone = None
+
+    def hierarchy_line(self, head, tokens, number):
+        if head not in ("begin", "end"):
+            self.hierarchy.append((tokens[0], tokens[1:], number))
 
 
 def _asf_skeleton(path, units, root, bones, hierarchy):

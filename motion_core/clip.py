@@ -85,17 +85,6 @@ class MotionClip:
         """World rotations (n_frames, n_joints, 3, 3) and positions (n_frames, n_joints, 3)."""
         return global_transforms(self.skeleton, self.values)
 
-    # -- warping -----------------------------------------------------------------------
-    def cotw(self, reference: "MotionClip", segment_length: int | None = None, slack: int | None = None,
-             **options):
-        """Warp this clip onto ``reference`` by CoTW; see :func:`motion_core.warping.cotw_clip`.
-
-        Returns the warped clip and the :class:`~motion_core.warping.CoTWResult`.
-        """
-        from .warping.clips import cotw_clip
-
-        return cotw_clip(self, reference, segment_length, slack, **options)
-
     # -- copies ------------------------------------------------------------------------
     def with_values(self, values, **changes) -> "MotionClip":
         """A new clip with other frame data (same skeleton unless given)."""

@@ -177,42 +177,39 @@ def joint_speed(clip: MotionClip) -> np.ndarray:
     return np.concatenate([v[:1], v])
 
 
-def trim_idle(clip: MotionClip, *, threshold: float = 0.2, min_idle: float = 0.25,
-              return_range: bool = False):
-    """Cut the still frames at the start and the end of a clip.
+def idle_range(clip: MotionClip, *, threshold: float = 0.2, min_idle: float = 0.25) -> tuple[int, int]:
+    """The frames ``(start, stop)`` between the still frames at the start and the end of a
+    clip (the whole clip when nothing is still).
 
     A frame is idle when the mean joint speed, smoothed over 0.2 s, is below
     ``threshold`` times the clip's median moving speed (the median over frames faster
     than a tenth of the maximum). Only idle runs of at least ``min_idle`` seconds that
-    touch the start or the end are cut; the middle is never touched.
-
-    Returns the trimmed clip, and with ``return_range`` also ``(start, stop)``.
+    touch the start or the end count; the middle is never touched.
     """
     threshold = check_positive("threshold", threshold)
     min_idle = check_positive("min_idle", min_idle, allow_zero=True)
     speed = joint_speed(clip)
     width = max(1, int(round(0.2 * clip.fps)))
     smooth = np.convolve(speed, np.ones(width) / width, mode="same")
-    moving = smooth[smooth > 0.1 * smooth.max()] if smooth.max() > 0 else smooth
     if smooth.max() <= 0:
-        start, stop = 0, clip.n_frames
-    else:
-        idle = smooth < threshold * np.median(moving)
-        start = 0
-        while start < clip.n_frames and idle[start]:
-            start += 1
-        stop = clip.n_frames
-        while stop > start and idle[stop - 1]:
-            stop -= 1
-        min_frames = int(round(min_idle * clip.fps))
-        if start < min_frames:
-            start = 0
-        if clip.n_frames - stop < min_frames:
-            stop = clip.n_frames
-        if stop - start < 2:
-            start, stop = 0, clip.n_frames
-    out = clip.subclip(start, stop) if (start, stop) != (0, clip.n_frames) else clip.copy()
-    return (out, (start, stop)) if return_range else out
+        return 0, clip.n_frames
+    idle = smooth < threshold * np.median(smooth[smooth > 0.1 * smooth.max()])
+    start = 0
+    while start < clip.n_frames and idle[start]:
+        start += 1
+    stop = clip.n_frames
+    while stop > start and idle[stop - 1]:
+        stop -= 1
+    min_frames = int(round(min_idle * clip.fps))
+    start = 0 if start < min_frames else start
+    stop = clip.n_frames if clip.n_frames - stop < min_frames else stop
+    return (0, clip.n_frames) if stop - start < 2 else (start, stop)
+
+
+def trim_idle(clip: MotionClip, *, threshold: float = 0.2, min_idle: float = 0.25) -> MotionClip:
+    """The clip without the still frames at its start and end (:func:`idle_range`)."""
+    start, stop = idle_range(clip, threshold=threshold, min_idle=min_idle)
+    return clip.subclip(start, stop) if (start, stop) != (0, clip.n_frames) else clip.copy()
 
 
 def drop_joints(clip: MotionClip, semantic=("left_fingers", "right_fingers", "left_toe", "right_toe")) -> MotionClip:

@@ -226,90 +226,131 @@ def generate_walk(style: str = "neutral", *, actor_index: int = 1, trial: int = 
     variation = check_positive("variation", variation, allow_zero=True)
     who = actor(actor_index)
     rng = np.random.default_rng([actor_index, STYLES.index(style), trial])
-    p = params or style_parameters(style, who)
-    if variation > 0:
-        jitter = {k: v * (1 + 0.03 * variation * rng.standard_normal())
-                  for k, v in asdict(p).items() if k not in ("head_pitch", "step_width", "asymmetry")}
-        jitter["head_pitch"] = p.head_pitch + 1.5 * variation * rng.standard_normal()
-        p = replace(p, **jitter)
-    period = 1.0 / p.cadence
-    total_cycles = cycles + 2
-    n_walk = int(round(total_cycles * period * fps))
-    n_idle = int(round(idle * fps))
-    n = n_walk + 2 * n_idle
-    t = np.arange(n) / fps
-    tw = np.clip(t - n_idle / fps, 0.0, n_walk / fps)
-    # within-cycle timing differs between trials (real walkers vary their stance and swing
-    # proportions): a monotone warp of the gait phase, a different one per trial
-    timing = float(np.clip(0.5 * variation * rng.standard_normal(), -0.6, 0.6))
-    u_raw = tw / period
-    phase = (u_raw + timing / (2 * np.pi) * np.sin(2 * np.pi * u_raw)) % 1.0
-    # amplitude envelope: 0 while standing, ramps over the first and last cycle
-    u = tw / period
-    env = np.clip(np.minimum(u, total_cycles - u), 0.0, 1.0)
-    env = 0.5 - 0.5 * np.cos(np.pi * env)
+    p = _trial_parameters(params or style_parameters(style, who), rng, variation)
+    clock = _Clock.of(p, cycles, fps, idle, rng, variation)
     sk = walker_skeleton(who)
-    values = np.zeros((n, sk.n_dofs))
+    angles = _Angles(sk, clock.t, rng, variation)
+    _limbs(angles, p, clock)
+    _pelvis_and_trunk(angles, p, clock, who)
+    _stand_on_floor(angles.values, sk, fps)
+    meta = {"synthetic": True, "generator": "affectlab procedural walker", "style": style,
+            "actor": actor_index, "trial": trial, "cycle_period": clock.period,
+            "walk_frames": (clock.n_idle, clock.n_idle + clock.n_walk), "parameters": asdict(p), "up_axis": "y",
+            "units": "cm", "family": "common_bvh"}
+    name = f"synthetic_walker_{style}_actor{actor_index}_trial{trial:02d}"
+    return MotionClip(skeleton=sk, values=angles.values, fps=fps, name=name, metadata=meta)
 
-    def setdof(joint, chan, value):
-        values[:, sk.dof_index(f"{joint}.{chan}")] = value
 
-    def noise(scale=1.0):  # slow, smooth angle noise, different per DOF and trial
-        if variation == 0:
+def _trial_parameters(p: GaitParameters, rng, variation: float) -> GaitParameters:
+    """This trial's parameters: each a few percent off the style's (head pitch in degrees)."""
+    if variation <= 0:
+        return p
+    jitter = {k: v * (1 + 0.03 * variation * rng.standard_normal())
+              for k, v in asdict(p).items() if k not in ("head_pitch", "step_width", "asymmetry")}
+    jitter["head_pitch"] = p.head_pitch + 1.5 * variation * rng.standard_normal()
+    return replace(p, **jitter)
+
+
+@dataclass(frozen=True)
+class _Clock:
+    """Time, gait phase and amplitude envelope of every frame of a walk."""
+
+    t: np.ndarray            # seconds
+    phase: np.ndarray        # 0..1 within each gait cycle
+    env: np.ndarray          # 0 while standing, ramping up over the first and down over the last cycle
+    period: float
+    n_idle: int
+    n_walk: int
+    fps: float
+
+    @classmethod
+    def of(cls, p, cycles, fps, idle, rng, variation):
+        period = 1.0 / p.cadence
+        total_cycles = cycles + 2
+        n_walk, n_idle = int(round(total_cycles * period * fps)), int(round(idle * fps))
+        t = np.arange(n_walk + 2 * n_idle) / fps
+        tw = np.clip(t - n_idle / fps, 0.0, n_walk / fps)
+        # within-cycle timing differs between trials (real walkers vary their stance and swing
+        # proportions): a monotone warp of the gait phase, a different one per trial
+        timing = float(np.clip(0.5 * variation * rng.standard_normal(), -0.6, 0.6))
+        u = tw / period
+        phase = (u + timing / (2 * np.pi) * np.sin(2 * np.pi * u)) % 1.0
+        env = np.clip(np.minimum(u, total_cycles - u), 0.0, 1.0)
+        return cls(t, phase, 0.5 - 0.5 * np.cos(np.pi * env), period, n_idle, n_walk, fps)
+
+
+class _Angles:
+    """The walk's channel values, set DOF by DOF, with slow angle noise per DOF and trial."""
+
+    def __init__(self, skeleton, t, rng, variation):
+        self.sk, self.t, self.rng, self.variation = skeleton, t, rng, variation
+        self.values = np.zeros((len(t), skeleton.n_dofs))
+
+    def set(self, joint, chan, value):
+        self.values[:, self.sk.dof_index(f"{joint}.{chan}")] = value
+
+    def noise(self, scale=1.0):
+        if self.variation == 0:
             return 0.0
-        f = rng.uniform(0.1, 0.5, 3)
-        ph = rng.uniform(0, 2 * np.pi, 3)
-        return variation * scale * sum(np.sin(2 * np.pi * fk * t + pk) for fk, pk in zip(f, ph)) / 3
+        f = self.rng.uniform(0.1, 0.5, 3)
+        ph = self.rng.uniform(0, 2 * np.pi, 3)
+        return self.variation * scale * sum(np.sin(2 * np.pi * fk * self.t + pk) for fk, pk in zip(f, ph)) / 3
 
-    two_pi = 2 * np.pi
-    leg_len = sk.offsets[sk.index("LeftLeg")][1] * -1 + sk.offsets[sk.index("LeftFoot")][1] * -1
-    hip_height = leg_len + abs(sk.offsets[sk.index("LeftToeBase")][1]) + 0.03 * who.height - 2.0
+
+def _limbs(a: _Angles, p: GaitParameters, clock: _Clock) -> None:
+    """Legs and arms of both sides; the right side half a cycle after the left."""
+    two_pi, env = 2 * np.pi, clock.env
     for side, shift, sign in (("Left", 0.0, 1.0), ("Right", 0.5, -1.0)):
-        ph = (phase + shift) % 1.0
+        ph = (clock.phase + shift) % 1.0
         amp = p.hip_amplitude * (1 + sign * p.asymmetry / 2)
         hip = p.hip_mean + amp * np.cos(two_pi * ph)
         knee = 3 + p.knee_stance * _bump(ph, 0.15, 0.06) + p.knee_swing * _bump(ph, 0.72, 0.10)
         ankle = 8 * _bump(ph, 0.42, 0.12) - p.ankle_push * _bump(ph, 0.62, 0.05) - 4 * _bump(ph, 0.05, 0.04)
-        setdof(f"{side}UpLeg", "Xrotation", -env * hip + noise())
-        setdof(f"{side}UpLeg", "Zrotation", sign * (p.step_width + 1.0) * 0.5 + noise(0.5))
-        setdof(f"{side}UpLeg", "Yrotation", sign * p.toe_out * 0.5)
-        setdof(f"{side}Leg", "Xrotation", env * knee + (1 - env) * 2.0 + noise())
-        setdof(f"{side}Foot", "Xrotation", -env * ankle + noise(0.5))
-        setdof(f"{side}Foot", "Yrotation", sign * p.toe_out * 0.5)
+        a.set(f"{side}UpLeg", "Xrotation", -env * hip + a.noise())
+        a.set(f"{side}UpLeg", "Zrotation", sign * (p.step_width + 1.0) * 0.5 + a.noise(0.5))
+        a.set(f"{side}UpLeg", "Yrotation", sign * p.toe_out * 0.5)
+        a.set(f"{side}Leg", "Xrotation", env * knee + (1 - env) * 2.0 + a.noise())
+        a.set(f"{side}Foot", "Xrotation", -env * ankle + a.noise(0.5))
+        a.set(f"{side}Foot", "Yrotation", sign * p.toe_out * 0.5)
         # arms swing against the leg of their side: left arm back when left leg forward
         arm = -p.arm_swing * np.cos(two_pi * ph)
-        setdof(f"{side}Arm", "Xrotation", -env * arm + noise())
-        setdof(f"{side}Arm", "Zrotation", sign * p.arm_abduction + noise(0.5))
+        a.set(f"{side}Arm", "Xrotation", -env * arm + a.noise())
+        a.set(f"{side}Arm", "Zrotation", sign * p.arm_abduction + a.noise(0.5))
         elbow = p.elbow_mean + 0.4 * p.arm_swing * (0.5 + 0.5 * np.cos(two_pi * (ph + 0.5)))
-        setdof(f"{side}ForeArm", "Xrotation", -(elbow * env + p.elbow_mean * 0.6 * (1 - env)) + noise())
-    setdof("Hips", "Xposition", env * p.lateral_sway * np.sin(two_pi * phase) + noise(0.3))
-    setdof("Hips", "Yposition", hip_height - env * p.bounce * np.cos(2 * two_pi * phase) - env * 1.0)
+        a.set(f"{side}ForeArm", "Xrotation", -(elbow * env + p.elbow_mean * 0.6 * (1 - env)) + a.noise())
+
+
+def _pelvis_and_trunk(a: _Angles, p: GaitParameters, clock: _Clock, who) -> None:
+    """The root's path (sway, bounce, forward speed from the step length), pelvis, spine,
+    chest, neck and head."""
+    sk, two_pi, env, phase = a.sk, 2 * np.pi, clock.env, clock.phase
+    leg_len = sk.offsets[sk.index("LeftLeg")][1] * -1 + sk.offsets[sk.index("LeftFoot")][1] * -1
+    hip_height = leg_len + abs(sk.offsets[sk.index("LeftToeBase")][1]) + 0.03 * who.height - 2.0
+    a.set("Hips", "Xposition", env * p.lateral_sway * np.sin(two_pi * phase) + a.noise(0.3))
+    a.set("Hips", "Yposition", hip_height - env * p.bounce * np.cos(2 * two_pi * phase) - env * 1.0)
     step = 2 * leg_len * (np.sin(np.radians(p.hip_mean + p.hip_amplitude)) +
                           np.sin(np.radians(p.hip_amplitude - p.hip_mean))) / 2
     speed = step * 2 * p.cadence  # cm/s: a stride of two steps per cycle
-    setdof("Hips", "Zposition", np.cumsum(env) * speed / fps)
-    setdof("Hips", "Yrotation", -env * p.pelvis_yaw * np.cos(two_pi * phase) + noise())
-    setdof("Hips", "Zrotation", env * p.pelvis_roll * np.sin(two_pi * phase) + noise(0.5))
-    setdof("Hips", "Xrotation", 2.0 + noise(0.5))
-    setdof("Spine", "Xrotation", p.trunk_lean * 0.5 + noise(0.5))
-    setdof("Spine", "Yrotation", env * 0.6 * p.pelvis_yaw * np.cos(two_pi * phase))
-    setdof("Chest", "Xrotation", p.trunk_lean * 0.5 + noise(0.5))
-    setdof("Chest", "Zrotation", -env * p.chest_sway * np.sin(two_pi * phase) + noise(0.5))
-    setdof("Chest", "Yrotation", env * 0.6 * p.pelvis_yaw * np.cos(two_pi * phase))
-    setdof("Neck", "Xrotation", 0.4 * p.head_pitch - 0.5 * p.trunk_lean + noise())
-    setdof("Head", "Xrotation", 0.6 * p.head_pitch - 0.3 * p.trunk_lean + noise())
-    # stand on the floor: the lowest foot point over the walk is at height 0
-    clip_tmp = MotionClip(skeleton=sk, values=values, fps=fps)
-    pos = clip_tmp.positions(end_sites=True)
+    a.set("Hips", "Zposition", np.cumsum(env) * speed / clock.fps)
+    a.set("Hips", "Yrotation", -env * p.pelvis_yaw * np.cos(two_pi * phase) + a.noise())
+    a.set("Hips", "Zrotation", env * p.pelvis_roll * np.sin(two_pi * phase) + a.noise(0.5))
+    a.set("Hips", "Xrotation", 2.0 + a.noise(0.5))
+    a.set("Spine", "Xrotation", p.trunk_lean * 0.5 + a.noise(0.5))
+    a.set("Spine", "Yrotation", env * 0.6 * p.pelvis_yaw * np.cos(two_pi * phase))
+    a.set("Chest", "Xrotation", p.trunk_lean * 0.5 + a.noise(0.5))
+    a.set("Chest", "Zrotation", -env * p.chest_sway * np.sin(two_pi * phase) + a.noise(0.5))
+    a.set("Chest", "Yrotation", env * 0.6 * p.pelvis_yaw * np.cos(two_pi * phase))
+    a.set("Neck", "Xrotation", 0.4 * p.head_pitch - 0.5 * p.trunk_lean + a.noise())
+    a.set("Head", "Xrotation", 0.6 * p.head_pitch - 0.3 * p.trunk_lean + a.noise())
+
+
+def _stand_on_floor(values: np.ndarray, sk, fps: float) -> None:
+    """Move the root so that the lowest foot point over the walk is at height 0."""
+    pos = MotionClip(skeleton=sk, values=values, fps=fps).positions(end_sites=True)
     feet = [sk.index(n) for n in ("LeftFoot", "RightFoot", "LeftToeBase", "RightToeBase")]
     feet += [sk.n_joints + k for k, j in enumerate(j for j, e in enumerate(sk.end_sites) if e is not None)
              if sk.names[j].endswith("ToeBase")]
     values[:, sk.dof_index("Hips.Yposition")] -= pos[:, feet, 1].min()
-    meta = {"synthetic": True, "generator": "affectlab procedural walker", "style": style,
-            "actor": actor_index, "trial": trial, "cycle_period": period, "walk_frames": (n_idle, n_idle + n_walk),
-            "parameters": asdict(p), "up_axis": "y", "units": "cm", "family": "common_bvh"}
-    name = f"synthetic_walker_{style}_actor{actor_index}_trial{trial:02d}"
-    return MotionClip(skeleton=sk, values=values, fps=fps, name=name, metadata=meta)
 
 
 def write_walk(clip: MotionClip, path) -> Path:

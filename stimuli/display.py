@@ -161,14 +161,10 @@ def build_stimulus(clip, *, camera: Camera = Camera(), style: DisplayStyle = Dis
         facts["closure_error_px"] = float(closure * fit.scale)
     visible = np.ones(px.shape[:2], dtype=bool)
     edges = EDGE_INDEX if style.mode in ("stick", "both") else np.zeros((0, 2), dtype=int)
-    dot_radius = style.dot_radius if style.mode in ("points", "both") else 0.0
     highlight = MARKERS.index(style.highlight) if style.highlight and not manipulations.breaks_figure else -1
     frames = None
     if render:
-        frames = rasterise(px, visible, edges, width=style.width, height=style.height, dot_radius=dot_radius,
-                           line_width=style.line_width if len(edges) else 0.0, background=style.background,
-                           dot_colour=style.dot_colour, line_colour=style.line_colour, highlight=highlight,
-                           highlight_colour=style.highlight_colour)
+        frames = rasterise(px, visible, edges, style, dots=style.mode in ("points", "both"), highlight=highlight)
     record = {"source": clip.name, "seed": int(seed), "treadmill": bool(treadmill), "camera": asdict(camera),
               "style": asdict(style), "manipulations": asdict(manipulations),
               "order": ["invert", "mirror", "speed", "phase_scramble", "spatial_scramble", "lifetime",

@@ -88,8 +88,7 @@ def _draw_frames(out, pts, visible, edges, dot_radius, half_width, background, d
                     line_colour, highlight, highlight_colour, highlight_radius)
 
 
-def rasterise(points, visible, edges, *, width: int, height: int, dot_radius: float, line_width: float,
-              background, dot_colour, line_colour, highlight: int = -1, highlight_colour=(255, 60, 60),
+def rasterise(points, visible, edges, style, *, dots: bool = True, highlight: int = -1,
               highlight_radius: float | None = None) -> np.ndarray:
     """Draw frames.
 
@@ -100,9 +99,16 @@ def rasterise(points, visible, edges, *, width: int, height: int, dot_radius: fl
     visible : ndarray of bool, shape (n_frames, n_points)
     edges : ndarray of int, shape (n_edges, 2)
         Lines between points (drawn under the dots); empty for dots only.
-    dot_radius, line_width : float
-        Pixels; 0 leaves dots (or lines) out.
-    background, dot_colour, line_colour, highlight_colour : 3 ints, 0-255
+    style : DisplayStyle
+        Canvas ``width`` and ``height``, ``dot_radius`` and ``line_width`` (pixels; 0
+        leaves them out) and the colours (``background``, ``dot_colour``,
+        ``line_colour``, ``highlight_colour``: 3 ints, 0-255).
+    dots : bool
+        Draw the dots (False: lines only).
+    highlight : int
+        Index of a point drawn larger in ``style.highlight_colour`` (-1: none).
+    highlight_radius : float, optional
+        Its radius in pixels (default 1.6 dot radii).
 
     Returns
     -------
@@ -111,9 +117,12 @@ def rasterise(points, visible, edges, *, width: int, height: int, dot_radius: fl
     pts = np.ascontiguousarray(points, dtype=np.float64)
     vis = np.ascontiguousarray(visible, dtype=np.bool_)
     e = np.ascontiguousarray(np.asarray(edges, dtype=np.int64).reshape(-1, 2))
-    out = np.empty((pts.shape[0], int(height), int(width), 3), dtype=np.uint8)
+    out = np.empty((pts.shape[0], int(style.height), int(style.width), 3), dtype=np.uint8)
     col = lambda c: np.asarray(c, dtype=np.float64).reshape(3)
+    dot_radius = float(style.dot_radius) if dots else 0.0
+    line_width = float(style.line_width) if len(e) else 0.0
     hr = float(dot_radius * 1.6 if highlight_radius is None else highlight_radius)
-    _draw_frames(out, pts, vis, e, float(dot_radius), float(line_width) / 2.0 if line_width > 0 else -1.0,
-                 col(background), col(dot_colour), col(line_colour), int(highlight), col(highlight_colour), hr)
+    _draw_frames(out, pts, vis, e, dot_radius, line_width / 2.0 if line_width > 0 else -1.0,
+                 col(style.background), col(style.dot_colour), col(style.line_colour), int(highlight),
+                 col(style.highlight_colour), hr)
     return out

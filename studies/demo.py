@@ -27,6 +27,7 @@ def run_demo(output, *, actors: int = 3, trials: int = 2, cycles: int = 6, progr
     from motion_core import STYLES, generate_walk, remove_global_displacement, segment_cycles, trim_idle, write_walk
     from motion_core._checks import check_int
     from motion_core.cycles import extract_cycle, write_cycles
+    from motion_core.preparation import idle_range
 
     actors = check_int("actors", actors, minimum=1, maximum=50)
     trials = check_int("trials", trials, minimum=1, maximum=50)
@@ -39,7 +40,8 @@ def run_demo(output, *, actors: int = 3, trials: int = 2, cycles: int = 6, progr
     for style, a, t in tqdm(jobs, desc="synthetic walks", unit="walk", disable=not progress):
         walk = generate_walk(style, actor_index=a, trial=t, cycles=cycles)
         write_walk(walk, out / "walks" / f"{walk.name}.bvh")
-        walking, (start, stop) = trim_idle(walk, return_range=True)
+        start, stop = idle_range(walk)
+        walking = trim_idle(walk)
         walking = remove_global_displacement(walking)
         found = segment_cycles(walking)
         cycle_clips[style] += [extract_cycle(walking, c) for c in found if c.accepted]
@@ -127,7 +129,8 @@ def _style_chain(out, cycle_clips, progress):
     facts = {}
     for style in ("sad", "happy"):
         source = cycle_clips[style][1]
-        features, curves, _ = extract_style(source, pool, return_curves=True)
+        features = extract_style(source, pool)
+        curves = features.curves
         features.save(folder / f"{style}_features.json")
         plot_omega(curves, folder / f"{style}_omega.png")
         plot_parts(features, unwrap_angles(source).values, folder / f"{style}_parts.png")

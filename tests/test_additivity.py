@@ -186,6 +186,9 @@ def test_observer_answers_the_real_psychopy_session(built, tmp_path):
         assert all(str(r.response_key) == plan["responses"][str(r.trial_index)] for r in mine.itertuples())
     result = analyze(data, tmp_path / "report")
     assert result.sample.n_included == 3 and (tmp_path / "report" / "fig5_8_regression.png").exists()
+    page = (tmp_path / "report" / "report.html").read_text()
+    timing = pd.read_csv(tmp_path / "report" / "display_timing.csv")
+    assert "Display timing" in page and len(timing) == 3 and (timing["trials"] > 0).all()
 
 
 @requires_bandai

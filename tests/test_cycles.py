@@ -2,6 +2,8 @@
 import numpy as np
 import pytest
 
+from motion_core.errors import ParameterError
+
 from motion_core import SegmentationError, cycles_from_ranges, extract_cycle, generate_walk, read_bvh, segment_cycles, trim_idle
 from motion_core.cycles import estimate_period
 
@@ -37,7 +39,7 @@ def test_manual_ranges_and_their_errors():
     walk = generate_walk("neutral", cycles=3)
     (c,) = cycles_from_ranges(walk, [(10, 70)])
     assert (c.start, c.stop) == (10, 70) and c.closure_error > 0
-    with pytest.raises(Exception, match=r"range 0 stop must be <= "):
+    with pytest.raises(ParameterError, match=r"range 0 stop must be <= "):
         cycles_from_ranges(walk, [(10, walk.n_frames + 5)])
     with pytest.raises(SegmentationError, match=r"range 0: expected \(start, stop\), got 5"):
         cycles_from_ranges(walk, [5])

@@ -60,8 +60,8 @@ def test_rotation_order_matters_and_follows_channel_order():
     np.testing.assert_allclose(p_xz, [-1, 0, 0], atol=1e-12)
 
 
-def test_fk_is_vectorised_over_frames_not_looped():
-    # 20,000 frames of a 3-joint chain must agree frame by frame with single-frame calls
+def test_fk_of_many_frames_agrees_with_single_frame_calls():
+    # 20,000 frames of a 3-joint chain in one call agree frame by frame with single-frame calls
     rng = np.random.default_rng(0)
     sk = Skeleton(names=("a", "b", "c"), parents=(-1, 0, 1), offsets=rng.normal(size=(3, 3)),
                   channels=(("Xposition", "Yposition", "Zposition", "Yrotation", "Xrotation", "Zrotation"),

@@ -4,6 +4,7 @@ import pytest
 from scipy import interpolate
 
 from motion_core import MotionClip, ParameterError, generate_walk, lowpass, remove_global_displacement, resample, trim_idle
+from motion_core.preparation import idle_range
 from motion_core.preparation import drop_joints, unwrap_angles
 from motion_core.skeleton import Skeleton
 
@@ -86,7 +87,7 @@ def test_lowpass_rejects_cutoff_above_nyquist():
 
 def test_trim_idle_finds_the_walk():
     walk = generate_walk("neutral", cycles=3, idle=1.0)
-    trimmed, (start, stop) = trim_idle(walk, return_range=True)
+    trimmed, (start, stop) = trim_idle(walk), idle_range(walk)
     walk_start, walk_stop = walk.metadata["walk_frames"]
     fps = walk.fps
     assert walk_start <= start <= walk_start + 0.6 * fps  # the first cycle ramps up
@@ -98,7 +99,7 @@ def test_trim_idle_leaves_a_steady_walk_alone():
     walk = generate_walk("neutral", cycles=4, idle=0.0)
     steady = walk.subclip(int(1.2 * walk.metadata["cycle_period"] * walk.fps),
                           int(4.8 * walk.metadata["cycle_period"] * walk.fps))
-    _, (start, stop) = trim_idle(steady, return_range=True)
+    start, stop = idle_range(steady)
     assert (start, stop) == (0, steady.n_frames)
 
 

@@ -8,7 +8,7 @@ import pytest
 
 from motion_core import extract_cycle, generate_walk, segment_cycles, write_bvh
 from motion_core.families import MARKERS
-from motion_core.errors import ConfigError
+from motion_core.errors import ConfigError, ParameterError
 from stimuli._config import SpecError
 from stimuli.display import DisplayStyle, Manipulations, build_stimulus
 from stimuli.output import read_video_info, write_gif, write_mp4
@@ -30,8 +30,9 @@ def points_only(**kw):
 
 
 def test_dot_lands_where_it_is_projected():
-    img = rasterise(np.array([[[100.5, 50.5]]]), np.ones((1, 1), bool), [], width=200, height=100,
-                    dot_radius=3, line_width=0, background=BLACK, dot_colour=WHITE, line_colour=WHITE)[0]
+    style = DisplayStyle(width=200, height=100, mode="points", dot_radius=3, line_width=0, background=BLACK,
+                         dot_colour=WHITE, line_colour=WHITE)
+    img = rasterise(np.array([[[100.5, 50.5]]]), np.ones((1, 1), bool), [], style)[0]
     assert tuple(img[50, 100]) == WHITE            # full coverage at the centre
     assert tuple(img[50, 106]) == BLACK and tuple(img[45, 100]) == BLACK
     assert 0 < img[50, 103, 0] < 255               # an antialiased edge pixel
@@ -138,7 +139,7 @@ def test_mp4_decodes_with_the_expected_frames_size_and_rate(cycle, tmp_path):
     gif = write_gif(stim.frames[:5], tmp_path / "s.gif", 30)
     from PIL import Image
     assert Image.open(gif).n_frames == 5
-    with pytest.raises(Exception, match=r"needs an even width and height; got 321x240"):
+    with pytest.raises(ParameterError, match=r"needs an even width and height; got 321x240"):
         write_mp4(np.zeros((2, 240, 321, 3), np.uint8), tmp_path / "odd.mp4", 30)
 
 

@@ -6,9 +6,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from motion_core.warping.clips import cotw_clip
+
 from motion_core import ParameterError, generate_walk, read_bvh, write_bvh
 from motion_core.preparation import unwrap_angles
-from motion_core.warping import (align_all, choose_parameters, cotw, ctw_warp, distortion, dtw_warp,
+from motion_core.warping import (align_all, choose_parameters, cotw, ctw_warp, dtw_warp,
                                  select_reference, similarity_index, utw, utw_warp, weight_preset,
                                  weighted_correlation)
 
@@ -92,10 +94,22 @@ def test_parameter_search_matrices_and_choice():
     assert np.isnan(search.rho[0, 3]) and np.isnan(search.rho[1, 3])  # slack > lambda - 4
     i, j = np.unravel_index(np.nanargmax(search.objective), search.objective.shape)
     assert (search.segment_length, search.slack) == (search.segment_lengths[i], search.slacks[j])
-    # recompute one cell independently
-    res = cotw(x, ref, 16, 8)
-    assert search.rho[1, 2] == pytest.approx(weighted_correlation(res.warped, ref))
-    assert search.h[1, 2] == pytest.approx(distortion(res.warped, utw(x, len(ref))))
+    # every cell by brute force: warp, then rho as the mean of np.corrcoef per DOF and h
+    # from the frame-to-frame path lengths, written out here
+    xm = np.stack([np.interp(np.linspace(0, len(x) - 1, len(ref)), np.arange(len(x)), x[:, d])
+                   for d in range(x.shape[1])], axis=1)            # UTW by hand
+    for i, lam in enumerate(search.segment_lengths):
+        for j, delta in enumerate(search.slacks):
+            if delta > lam - 4:
+                continue
+            w = cotw(x, ref, lam, delta).warped
+            live = [d for d in range(ref.shape[1]) if np.ptp(ref[:, d]) > 1e-6 and np.ptp(w[:, d]) > 1e-6]
+            rho = np.mean([np.corrcoef(w[:, d], ref[:, d])[0, 1] for d in live])
+            moving = [d for d in range(x.shape[1]) if np.abs(np.diff(xm[:, d])).sum() > 1e-9]
+            h = np.mean([(np.linalg.norm(np.diff(w[:, d])) - np.linalg.norm(np.diff(xm[:, d])))
+                         / np.linalg.norm(np.diff(xm[:, d])) for d in moving])
+            assert search.rho[i, j] == pytest.approx(rho, abs=1e-9), (lam, delta)
+            assert search.h[i, j] == pytest.approx(h, abs=1e-9), (lam, delta)
     # zero slack is uniform warping: no distortion
     assert search.h[0, 0] == pytest.approx(0.0, abs=1e-12)
     strict = choose_parameters(x, ref, v=100.0, segment_lengths=[10, 16, 24], slacks=[0, 4, 8, 14])
@@ -140,16 +154,16 @@ def test_dtw_identity_and_still_frames():
 
 def test_clip_method_and_skeleton_mismatch():
     a, b = steady_walk("neutral", 1), steady_walk("tired", 2)
-    warped, res = a.cotw(b, 15, 10, weights="legs")
+    warped, res = cotw_clip(a, b, 15, 10, weights="legs")
     assert warped.n_frames == b.n_frames and warped.fps == b.fps
     assert warped.metadata["cotw"]["segment_length"] == 15
     other = read_bvh(write_bvh(a, Path(__import__("tempfile").mkdtemp()) / "a.bvh"))
     other = other.with_values(other.values[:, :-3], skeleton=other.skeleton.subset_channels(
         [c if j < other.skeleton.n_joints - 1 else () for j, c in enumerate(other.skeleton.channels)]))
     with pytest.raises(ParameterError, match=r"clip has \d+ DOFs, reference \d+"):
-        other.cotw(b, 15, 10)
+        cotw_clip(other, b, 15, 10)
     with pytest.raises(ParameterError, match=r"give both segment_length and slack, or neither"):
-        a.cotw(b, 15)
+        cotw_clip(a, b, 15)
 
 
 def run_cli(*args):
@@ -179,6 +193,6 @@ def test_bandai_walks_align_better_than_uniform(load_bandai):
     a = load_bandai(BANDAI / "dataset-1" / "dataset-1_walk_happy_001.bvh")
     b = load_bandai(BANDAI / "dataset-1" / "dataset-1_walk_happy_002.bvh")
     w = weight_preset(a.skeleton, "full")
-    warped, res = a.cotw(b, 30, 20)
+    warped, res = cotw_clip(a, b, 30, 20)
     ref = unwrap_angles(b).values
     assert weighted_correlation(warped.values, ref, w) > weighted_correlation(utw(unwrap_angles(a).values, b.n_frames), ref, w)

@@ -23,7 +23,7 @@ rate that maximises ``G`` over all DOFs, which is Eq. 6.24 as written.
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -166,6 +166,13 @@ class StyleFeatures:
         Correlation of the cue spline with the warped neutral at that rate.
     fs : float
         Sampling rate used in Eq. 6.23 (the input's frame rate).
+    metadata : dict
+        Where the features came from (inputs, the neutral chosen, its scores, settings).
+    reference : ndarray, shape (n_frames, n_dofs), optional
+        The chosen neutral warped onto the input (translation with ``align="cotw"``).
+    curves : dict
+        After extraction: name -> (cue rates in Hz, correlations) for Fig. 6.2 (the DOFs
+        with their own rate, and ``G``); not saved.
     """
 
     dof_names: tuple
@@ -177,6 +184,7 @@ class StyleFeatures:
     fs: float
     metadata: dict = field(default_factory=dict)
     reference: np.ndarray | None = None   # the neutral warped onto the input, (n_frames, n_dofs)
+    curves: dict = field(default_factory=dict, compare=False)   # Fig. 6.2's curves; not saved
 
     @property
     def n_frames(self) -> int:
@@ -246,7 +254,7 @@ def load_style_features(path) -> StyleFeatures:
 
 def extract_features(stylistic_values, warped_neutral, *, fs: float, m_neutral: int, r_values=None,
                      tolerance: float = 0.002, p: float = 0.01, dof_names=None, weights=None, rotation_mask=None,
-                     min_range_deg: float = 1.0, return_curves: bool = False):
+                     min_range_deg: float = 1.0) -> StyleFeatures:
     """Eqs. 6.23-6.29 on plain arrays.
 
     Parameters
@@ -263,6 +271,8 @@ def extract_features(stylistic_values, warped_neutral, *, fs: float, m_neutral: 
         Cue counts within this correlation of the best count as equal; the fewest win.
     p : float
         The posture smoothing spline's MATLAB ``csaps`` weight (Eq. 6.28).
+    dof_names : sequence of str, optional
+        Names of the DOFs (the features' and the curves' keys).
     weights : ndarray, shape (n_dofs,), optional
         Eq. 6.14's ``u``, for the common rate.
     rotation_mask : ndarray of bool, shape (n_dofs,), optional
@@ -271,73 +281,92 @@ def extract_features(stylistic_values, warped_neutral, *, fs: float, m_neutral: 
         A rotation DOF whose warped neutral moves less than this (and a position DOF
         moving less than 1% of the largest position range) takes the common rate that
         maximises ``G`` over the other DOFs (Eq. 6.24 as written) instead of its own.
+
+    Returns
+    -------
+    StyleFeatures
+        With ``curves``: per DOF that has its own rate, and for ``G``, the cue rates (Hz)
+        and the correlations of Fig. 6.2.
     """
-    x = np.asarray(stylistic_values, dtype=float)
-    y = np.asarray(warped_neutral, dtype=float)
-    if x.shape != y.shape:
-        raise ParameterError(f"stylistic {x.shape} and warped neutral {y.shape} must have the same shape")
+    x, y = _checked_pair(stylistic_values, warped_neutral)
     m, n = x.shape
-    if m < 8:
-        raise ParameterError(f"the stylistic clip has {m} frames; extraction needs at least 8 (one action, "
-                             f"e.g. a gait cycle)")
     fs = check_positive("fs", fs)
     tolerance = check_positive("tolerance", tolerance, allow_zero=True)
-    r_values = default_r_values(m, fs) if r_values is None else np.asarray(list(r_values), dtype=int)
-    if r_values.size == 0 or r_values.min() < 1 or r_values.max() > m - 1:
-        raise ParameterError(f"r_values must lie in 1..{m - 1} (cue intervals in {m} frames); got {r_values}")
-    movement = np.zeros_like(x)
-    posture = np.zeros_like(x)
-    omega = np.full(n, np.nan)
-    rho = np.full(n, np.nan)
-    curves = {}
+    r_values = _checked_r_values(r_values, m, fs)
     u = np.ones(n) if weights is None else np.asarray(weights, dtype=float)
     rotation = np.ones(n, bool) if rotation_mask is None else np.asarray(rotation_mask, bool)
-    moving = np.array([np.ptp(x[:, d]) > 1e-9 and np.ptp(y[:, d]) > 1e-9 for d in range(n)])
-    # a DOF the neutral hardly moves gives its correlation no shape to follow: it takes the
-    # sequence's common rate (Eq. 6.24 as written, maximising G over all DOFs)
-    pos_range = np.ptp(y[:, ~rotation], axis=0).max() if (~rotation).any() else 0.0
-    threshold = np.where(rotation, min_range_deg, 0.01 * pos_range)
-    shaped = moving & (np.ptp(y, axis=0) >= threshold)
-    cols = np.flatnonzero(shaped)
-    table = dict(zip(cols, _curves(x[:, cols], y[:, cols], r_values).T)) if cols.size else {}
-    if table:
-        wts = np.array([u[d] for d in table]) + 1e-12
-        g_curve = np.average(np.array(list(table.values())), axis=0, weights=wts)
-    else:
-        g_curve = np.ones(len(r_values))
+    names = tuple(dof_names or range(n))
+    moving, table, g_curve = _rate_curves(x, y, r_values, u, rotation, min_range_deg)
     common = int(np.flatnonzero(g_curve >= g_curve.max() - tolerance)[0])
+    movement, posture = np.zeros_like(x), np.zeros_like(x)
+    omega, rho = np.full(n, np.nan), np.full(n, np.nan)
+    hz = fs * r_values / m
+    curves = {"G (common rate)": (hz, g_curve)}
     for d in range(n):
         if not moving[d]:
             posture[:, d] = (x[:, d] - y[:, d]).mean()  # nothing moves: only an offset is left
             continue
-        if d in table:
-            curve = table[d]
-            best = int(np.flatnonzero(curve >= curve.max() - tolerance)[0])
-        else:
-            curve, best = None, common
+        curve = table.get(d)
+        best = common if curve is None else int(np.flatnonzero(curve >= curve.max() - tolerance)[0])
         r = int(r_values[best])
-        approx = cue_spline(x[:, d], r)
-        movement[:, d] = x[:, d] - approx                      # Eq. 6.25
-        diff = approx - y[:, d]
-        cues = cue_frames(m, r)
-        seg = np.empty(m)
-        for a, b in zip(cues[:-1], cues[1:]):                 # Eq. 6.27, segments [a, b)
-            seg[a:b] = diff[a:b].mean()
-        seg[cues[-1]:] = seg[cues[-1] - 1]
-        posture[:, d] = smoothing_spline(seg, p)               # Eq. 6.28
+        movement[:, d], posture[:, d], approx = _dof_parts(x[:, d], y[:, d], r, p)
         omega[d] = fs * r / m                                  # Eq. 6.23
         rho[d] = curve[best] if curve is not None else _pearson(approx, y[:, d])
-        if return_curves and curve is not None:
-            curves[dof_names[d] if dof_names else d] = (fs * r_values / m, curve)
-    if return_curves:
-        curves["G (common rate)"] = (fs * r_values / m, g_curve)
-    features = StyleFeatures(tuple(dof_names or range(n)), movement, posture, float(m / m_neutral), omega, rho,
-                             float(fs))
-    return (features, curves) if return_curves else features
+        if curve is not None:
+            curves[names[d]] = (hz, curve)
+    return StyleFeatures(names, movement, posture, float(m / m_neutral), omega, rho, float(fs), curves=curves)
+
+
+def _checked_pair(stylistic_values, warped_neutral):
+    x = np.asarray(stylistic_values, dtype=float)
+    y = np.asarray(warped_neutral, dtype=float)
+    if x.shape != y.shape:
+        raise ParameterError(f"stylistic {x.shape} and warped neutral {y.shape} must have the same shape")
+    if x.shape[0] < 8:
+        raise ParameterError(f"the stylistic clip has {x.shape[0]} frames; extraction needs at least 8 (one "
+                             f"action, e.g. a gait cycle)")
+    return x, y
+
+
+def _checked_r_values(r_values, m, fs):
+    r_values = default_r_values(m, fs) if r_values is None else np.asarray(list(r_values), dtype=int)
+    if r_values.size == 0 or r_values.min() < 1 or r_values.max() > m - 1:
+        raise ParameterError(f"r_values must lie in 1..{m - 1} (cue intervals in {m} frames); got {r_values}")
+    return r_values
+
+
+def _rate_curves(x, y, r_values, u, rotation, min_range_deg):
+    """Which DOFs move; the correlation curve over cue counts of each DOF with a shape to
+    follow; and ``G``, their weighted mean (Eq. 6.24)."""
+    moving = (np.ptp(x, axis=0) > 1e-9) & (np.ptp(y, axis=0) > 1e-9)
+    # a DOF the neutral hardly moves gives its correlation no shape to follow: it takes the
+    # sequence's common rate (Eq. 6.24 as written, maximising G over all DOFs)
+    pos_range = np.ptp(y[:, ~rotation], axis=0).max() if (~rotation).any() else 0.0
+    threshold = np.where(rotation, min_range_deg, 0.01 * pos_range)
+    cols = np.flatnonzero(moving & (np.ptp(y, axis=0) >= threshold))
+    table = dict(zip(cols, _curves(x[:, cols], y[:, cols], r_values).T)) if cols.size else {}
+    if not table:
+        return moving, table, np.ones(len(r_values))
+    wts = np.array([u[d] for d in table]) + 1e-12
+    return moving, table, np.average(np.array(list(table.values())), axis=0, weights=wts)
+
+
+def _dof_parts(x, y, r: int, p: float):
+    """One DOF's movement (Eq. 6.25) and posture (Eqs. 6.27-6.28) at ``r`` cue intervals,
+    and the cue spline."""
+    m = len(x)
+    approx = cue_spline(x, r)
+    diff = approx - y
+    cues = cue_frames(m, r)
+    seg = np.empty(m)
+    for a, b in zip(cues[:-1], cues[1:]):                     # Eq. 6.27, segments [a, b)
+        seg[a:b] = diff[a:b].mean()
+    seg[cues[-1]:] = seg[cues[-1] - 1]
+    return x - approx, smoothing_spline(seg, p), approx      # Eqs. 6.25, 6.28
 
 
 def extract_style(stylistic, neutrals, *, segment_length=None, slack=None, weights=None, r_values=None,
-                  tolerance: float = 0.002, p: float = 0.01, fs: float | None = None, return_curves: bool = False):
+                  tolerance: float = 0.002, p: float = 0.01, fs: float | None = None) -> StyleFeatures:
     """Extract the three feature parts of ``stylistic`` against the best of ``neutrals``.
 
     Parameters
@@ -348,21 +377,22 @@ def extract_style(stylistic, neutrals, *, segment_length=None, slack=None, weigh
         Candidate neutral clips of the same skeleton; Eq. 6.14 picks one.
     segment_length, slack : int, optional
         CoTW's ``lambda`` and ``delta`` (default: :func:`motion_core.alignment.default_cotw_parameters`).
+    weights : ndarray, shape (n_dofs,), optional
+        Eq. 6.14's ``u`` (default :func:`extraction_weights`).
+    r_values, tolerance, p
+        As in :func:`extract_features`.
     fs : float, optional
         Eq. 6.23's sampling rate; default the input's frame rate.
+
+    Returns
+    -------
+    StyleFeatures
+        With the chosen neutral warped onto the input as ``reference``, and Fig. 6.2's
+        ``curves``.
     """
     if not isinstance(neutrals, (list, tuple)):
         neutrals = [neutrals]
-    # neutrals recorded at another rate are resampled to the input's, so frames and the
-    # time ratio (Eq. 6.29) compare like with like
-    from ..preparation import resample
-
-    neutrals = [n if abs(n.fps - stylistic.fps) < 1e-6 * stylistic.fps else resample(n, stylistic.fps)
-                for n in neutrals]
-    # and turned to the input's heading: a root angle is the same lean only in the same direction
-    direction = heading_or_none(stylistic)
-    if direction is not None:
-        neutrals = [face(n, direction) for n in neutrals]
+    neutrals, direction = _comparable_neutrals(stylistic, neutrals)
     u = extraction_weights(stylistic.skeleton) if weights is None else np.asarray(weights, float)
     choice = select_neutral(stylistic, neutrals, weights=u, segment_length=segment_length, slack=slack)
     neutral = neutrals[choice.index]
@@ -370,18 +400,29 @@ def extract_style(stylistic, neutrals, *, segment_length=None, slack=None, weigh
     # the warped neutral to the input's turn, so an angle unwrapped one turn apart is no offset
     mask = stylistic.skeleton.rotation_mask
     y = match_turns(choice.warped, x, mask)
-    out = extract_features(x, y, fs=fs or stylistic.fps, m_neutral=neutral.n_frames, r_values=r_values,
-                           tolerance=tolerance, p=p, dof_names=stylistic.dof_names, weights=u,
-                           rotation_mask=mask, return_curves=return_curves)
-    features, curves = out if return_curves else (out, None)
+    features = extract_features(x, y, fs=fs or stylistic.fps, m_neutral=neutral.n_frames, r_values=r_values,
+                                tolerance=tolerance, p=p, dof_names=stylistic.dof_names, weights=u,
+                                rotation_mask=mask)
     meta = {"stylistic": stylistic.name, "neutral": neutral.name, "neutral_scores": dict(
         zip([n.name for n in neutrals], choice.scores)), "frames": stylistic.n_frames,
         "neutral_frames": neutral.n_frames, "fps": stylistic.fps, "tolerance": tolerance, "p": p,
         "heading_deg": direction,
         "synthetic": bool(stylistic.metadata.get("synthetic") or neutral.metadata.get("synthetic"))}
-    features = StyleFeatures(features.dof_names, features.movement, features.posture, features.time_ratio,
-                             features.omega, features.rho, features.fs, meta, y)
-    return (features, curves, y) if return_curves else features
+    return replace(features, metadata=meta, reference=y)
+
+
+def _comparable_neutrals(stylistic, neutrals):
+    """The neutrals at the input's frame rate (so frames and the time ratio of Eq. 6.29
+    compare like with like) and heading (a root angle is the same lean only in the same
+    direction); and that heading (None for a skeleton without hips)."""
+    from ..preparation import resample
+
+    neutrals = [n if abs(n.fps - stylistic.fps) < 1e-6 * stylistic.fps else resample(n, stylistic.fps)
+                for n in neutrals]
+    direction = heading_or_none(stylistic)
+    if direction is not None:
+        neutrals = [face(n, direction) for n in neutrals]
+    return neutrals, direction
 
 
 def translate_style(features: StyleFeatures, neutral, *, time: bool = True, movement: bool = True,

@@ -16,9 +16,9 @@ def main_feature_dofs(features, count: int = 4) -> list[int]:
 
 @agg_backend()
 def plot_omega(curves: dict, path, *, count: int = 8):
-    """``rho`` against ``omega`` for the DOFs in ``curves`` (the extraction's
-    ``return_curves``), the common rate curve ``G`` in black, each curve's chosen rate
-    marked."""
+    """``rho`` against ``omega`` for the DOFs in ``curves`` (an extraction's
+    :attr:`~motion_core.style.StyleFeatures.curves`), the common rate curve ``G`` in
+    black, each curve's chosen rate marked."""
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(7, 4.2), constrained_layout=True)

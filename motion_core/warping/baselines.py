@@ -15,11 +15,12 @@ from scipy import linalg
 
 from .._checks import check_int, check_positive
 from ._utw import interp_rows, utw
+from ._result import Warp
 from ._validate import as_weights, matching_pair
 
 
 @dataclass(frozen=True)
-class WarpResult:
+class WarpResult(Warp):
     """``warped`` (m, n_dofs) on the reference's axis, ``frame_map`` (m,) output frame ->
     input frame, the alignment ``path`` (pairs of input and reference frames) if any."""
 
@@ -28,11 +29,6 @@ class WarpResult:
     frame_map: np.ndarray
     path: np.ndarray | None = None
     info: dict = field(default_factory=dict)
-
-    @property
-    def repeated_frames(self) -> int:
-        """Output frames that show the same input time as the frame before ("still" frames)."""
-        return int(np.sum(np.abs(np.diff(self.frame_map)) < 1e-9))
 
 
 def utw_warp(x, reference) -> WarpResult:

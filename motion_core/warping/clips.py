@@ -35,11 +35,16 @@ def cotw_clip(clip, reference, segment_length: int | None = None, slack: int | N
         result = search_clip(clip, reference, weights=weights, v=v, progress=progress).result
     else:
         result = cotw(x, r, segment_length, slack, u, dof_names=clip.dof_names)
+    return warped_clip(clip, reference, result), result
+
+
+def warped_clip(clip, reference, result):
+    """``clip``'s CoTW result as a clip: the input's skeleton, the reference's frame count
+    and rate, and the warp's parameters in the metadata."""
     meta = dict(clip.metadata, warped_to=reference.name, cotw={
         "segment_length": result.segment_length, "slack": result.slack,
         "boundaries": result.boundaries.tolist(), "score": result.score})
-    warped = clip.with_values(result.warped, fps=reference.fps, name=f"{clip.name}_cotw", metadata=meta)
-    return warped, result
+    return clip.with_values(result.warped, fps=reference.fps, name=f"{clip.name}_cotw", metadata=meta)
 
 
 def search_clip(clip, reference, *, weights="full", v: float = 0.0, progress: bool = False):

@@ -17,6 +17,7 @@ from .._checks import check_int, check_positive
 from ..errors import ParameterError
 from . import _cotw_kernel as kernel
 from ._utw import interp_rows, utw
+from ._result import Warp
 from ._validate import as_weights, matching_pair
 
 
@@ -25,7 +26,7 @@ class ZeroVarianceWarning(UserWarning):
 
 
 @dataclass(frozen=True)
-class CoTWResult:
+class CoTWResult(Warp):
     """What :func:`cotw` found.
 
     Attributes
@@ -66,13 +67,15 @@ class CoTWResult:
     constant_dofs: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
     excluded: list = field(default_factory=list)
 
+    method = "CoTW"
+
     @property
     def n_segments(self) -> int:
         return len(self.eta)
 
 
 def check_parameters(m: int, segment_length, slack) -> tuple[int, int]:
-    """Validate ``(lambda, delta)`` for a reference of ``m`` frames (METHODS 2.6)."""
+    """Validate ``(lambda, delta)`` for a reference of ``m`` frames (Etemad 2014, 4.3: ``delta <= lambda - 4``)."""
     lam = check_int("segment_length", segment_length, minimum=4)
     delta = check_int("slack", slack, minimum=0)
     if lam > m // 2:
@@ -185,7 +188,7 @@ def weighted_correlation(a, b, weights=None, *, zero_tol: float = 1e-6) -> float
     return float((u[ok] * rho).sum() / u[ok].sum())
 
 
-def distortion(warped, x_length_matched, weights=None, *, per_dof: bool = False):
+def distortion(warped, x_length_matched, weights=None) -> float:
     """Distortion ``h`` of Etemad (2014, Eq. 4.7).
 
     ``h_i = (||diff(warped_i)|| - ||diff(x_i)||) / ||diff(x_i)||`` for each DOF, both on
@@ -206,7 +209,5 @@ def distortion(warped, x_length_matched, weights=None, *, per_dof: bool = False)
     nx = np.linalg.norm(np.diff(x, axis=0), axis=0)
     ok = nx > 1e-12 * max(1.0, float(nx.max()))
     h = np.where(ok, (nw - nx) / np.where(ok, nx, 1.0), 0.0)
-    if per_dof:
-        return h
     uo = u * ok
     return float((uo * h).sum() / uo.sum()) if uo.sum() > 0 else 0.0

@@ -65,7 +65,8 @@ def run_extract(args):
     stylistic = _clip(args.stylistic, args.cycle)
     neutrals = [_clip(n, args.cycle) for n in args.neutral]
     t0 = time.perf_counter()
-    features, curves, _ = extract_style(stylistic, neutrals, return_curves=True)
+    features = extract_style(stylistic, neutrals)
+    curves = features.curves
     features.save(args.output)
     import numpy as np
 

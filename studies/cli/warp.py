@@ -23,7 +23,7 @@ def run(args):
     from motion_core.bvh import write_bvh
     from motion_core.errors import ParameterError
     from motion_core.io import load_motion
-    from motion_core.warping.clips import search_clip
+    from motion_core.warping.clips import cotw_clip, search_clip, warped_clip
     from motion_core.warping.plots import plot_search, plot_warp
 
     if args.auto and (args.segment is not None or args.slack is not None):
@@ -38,12 +38,13 @@ def run(args):
     reference = load_motion(args.reference)
     if args.auto:
         search = search_clip(clip, reference, weights=args.weights, v=args.distortion_weight, progress=True)
-        warped, result = clip.cotw(reference, search.segment_length, search.slack, weights=args.weights)
+        result = search.result                       # the search already warped with the chosen parameters
+        warped = warped_clip(clip, reference, result)
         if args.search_plot:
             plot_search(search, args.search_plot)
             print(f"wrote {args.search_plot}")
     else:
-        warped, result = clip.cotw(reference, args.segment, args.slack, weights=args.weights)
+        warped, result = cotw_clip(clip, reference, args.segment, args.slack, weights=args.weights)
     write_bvh(warped, args.output)
     print(f"wrote {args.output}: {warped.n_frames} frames (lambda {result.segment_length}, delta {result.slack}, "
           f"{len(result.eta)} segments, score {result.score:.3f})")

@@ -1,0 +1,119 @@
+"""Structure figures of the code base, for before/after comparisons of refactorings.
+
+    .venv/bin/python scripts/code_metrics.py [ROOT]
+
+Prints: lines of Python per package, the longest functions, import circles between the
+project's modules (every import counts, also those inside functions: an import that a
+function hides is still a circle), and how many public functions and methods have a
+numpydoc ``Parameters`` section (of those that take parameters). ``ROOT`` defaults to
+this checkout; give another (e.g. a ``git worktree`` of an older commit) to compare.
+"""
+from __future__ import annotations
+
+import ast
+import sys
+from pathlib import Path
+
+PACKAGES = ("motion_core", "stimuli", "studies", "consent", "analysis")
+
+
+def modules(root: Path) -> dict:
+    out = {}
+    for pkg in PACKAGES:
+        for path in sorted((root / pkg).rglob("*.py")):
+            rel = path.relative_to(root).with_suffix("")
+            name = ".".join(rel.parts[:-1] if rel.name == "__init__" else rel.parts)
+            out[name] = path
+    return out
+
+
+def _imports(name: str, tree, known: set) -> set:
+    found = set()
+    package = name if name in known and (name + ".__init__") else name
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            found |= {a.name for a in node.names}
+        elif isinstance(node, ast.ImportFrom):
+            base = node.module or ""
+            if node.level:
+                parts = name.split(".")
+                anchor = parts[: len(parts) - node.level + (1 if _is_package(package, known) else 0)]
+                base = ".".join(anchor + ([base] if base else []))
+            found.add(base)
+            found |= {f"{base}.{a.name}" for a in node.names}
+    return {m for m in found if m in known}
+
+
+def _is_package(name, known) -> bool:
+    return any(k.startswith(name + ".") for k in known)
+
+
+def import_circles(mods: dict) -> list:
+    """Strongly connected groups of two or more modules (Tarjan)."""
+    known = set(mods)
+    graph = {m: _imports(m, ast.parse(p.read_text(encoding="utf-8")), known) - {m} for m, p in mods.items()}
+    # a package's __init__ re-exporting its modules is not a circle with them
+    graph = {m: {d for d in deps if not d.startswith(m + ".")} for m, deps in graph.items()}
+    index, low, stack, on, out, counter = {}, {}, [], set(), [], [0]
+
+    def visit(v):
+        index[v] = low[v] = counter[0]
+        counter[0] += 1
+        stack.append(v)
+        on.add(v)
+        for w in graph[v]:
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            group = []
+            while True:
+                w = stack.pop()
+                on.discard(w)
+                group.append(w)
+                if w == v:
+                    break
+            if len(group) > 1:
+                out.append(sorted(group))
+
+    sys.setrecursionlimit(10000)
+    for v in graph:
+        if v not in index:
+            visit(v)
+    return out
+
+
+def functions(mods: dict):
+    for name, path in mods.items():
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        for node in ast.walk(tree):
+            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                yield name, node
+
+
+def main(argv=None) -> int:
+    root = Path(argv[0] if argv else Path(__file__).resolve().parents[1])
+    mods = modules(root)
+    print(f"code metrics of {root}")
+    for pkg in PACKAGES:
+        lines = sum(len(p.read_text(encoding="utf-8").splitlines()) for m, p in mods.items()
+                    if m == pkg or m.startswith(pkg + "."))
+        print(f"  {pkg:12s} {lines:6d} lines")
+    funcs = list(functions(mods))
+    longest = sorted(((n.end_lineno - n.lineno + 1, f"{m}.{n.name}") for m, n in funcs), reverse=True)[:8]
+    print("longest functions: " + ", ".join(f"{name} {length}" for length, name in longest))
+    print(f"functions over 80 lines: {sum(1 for m, n in funcs if n.end_lineno - n.lineno + 1 > 80)}")
+    circles = import_circles(mods)
+    print(f"import circles: {len(circles)}" + "".join(f"\n  {' -> '.join(c)}" for c in circles))
+    public = [(m, n) for m, n in funcs if not n.name.startswith("_") and
+              [a for a in n.args.args if a.arg not in ("self", "cls")] + n.args.kwonlyargs]
+    documented = [1 for m, n in public if "Parameters\n" in (ast.get_docstring(n) or "")]
+    print(f"public functions with parameters: {len(public)}; with a numpydoc Parameters section: "
+          f"{len(documented)} ({100 * len(documented) / max(len(public), 1):.0f}%)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
