@@ -50,6 +50,7 @@ class Autopilot:
         self.rng = np.random.default_rng(int(self.plan["responses"].get("seed", 0)))
         self.queue = []  # (due time, key name, shift)
         self.seen = []   # (screen name, info) in the order the screens came up
+        self._held = 0   # frames left while a mouse click is held
 
     # -- what to press on each screen ---------------------------------------------------
     def begin(self, screen: str, **info) -> None:
@@ -104,21 +105,40 @@ class Autopilot:
         return keys + ["return"]
 
     # -- pressing -------------------------------------------------------------------
+    HOLD_FRAMES = 3   # a click is held this many frames, and nothing else is pressed meanwhile
+
     def _click(self, win, slider, rating):
-        """Press the left button on the slider's tick for ``rating``; the release comes
-        at the next tick, as a real click takes a moment."""
+        """Press the left button on the slider's tick for ``rating``. The slider reads the
+        mouse once per drawn frame, so the button is held for :attr:`HOLD_FRAMES` frames
+        (not a time: a loaded machine draws frames slowly) and released before anything
+        else is pressed."""
         from pyglet.window import mouse
 
         x, y = np.ravel(slider._ratingToPos(rating))[:2]
         handle = win.winHandle
         handle._mouse_x, handle._mouse_y = int(x + win.size[0] / 2), int(y + win.size[1] / 2)
         handle.dispatch_event("on_mouse_press", handle._mouse_x, handle._mouse_y, mouse.LEFT, 0)
-        self.queue.insert(0, (time.monotonic() + 0.06, ("release",)))
+        self._held = self.HOLD_FRAMES
+
+    def _hold(self, win) -> bool:
+        """While a click is held: count the frame, release at the end; True while held."""
+        if not self._held:
+            return False
+        self._held -= 1
+        if self._held == 0:
+            from pyglet.window import mouse
+
+            h = win.winHandle
+            h.dispatch_event("on_mouse_release", h._mouse_x, h._mouse_y, mouse.LEFT, 0)
+        return True
 
     def tick(self, win) -> None:
-        """Dispatch the keys that are due to the window, as the keyboard would."""
+        """Dispatch the keys that are due to the window, as the keyboard would (one call
+        per drawn frame)."""
         from pyglet.window import key as K
 
+        if self._hold(win):
+            return
         now = time.monotonic()
         while self.queue and self.queue[0][0] <= now:
             _, name = self.queue.pop(0)
@@ -126,14 +146,8 @@ class Autopilot:
                 win.winHandle.dispatch_event("on_text", name[1])   # typed text, any letters
                 continue
             if isinstance(name, tuple):
-                if name[0] == "release":
-                    from pyglet.window import mouse
-
-                    h = win.winHandle
-                    h.dispatch_event("on_mouse_release", h._mouse_x, h._mouse_y, mouse.LEFT, 0)
-                else:
-                    self._click(win, *name[1:])
-                continue
+                self._click(win, *name[1:])
+                return   # the click is held for a few frames before the next press
             shift = name in _SHIFTED
             base = _SHIFTED.get(name, _NAMES.get(name, name))
             symbol = getattr(K, {"return": "RETURN", "space": "SPACE", "period": "PERIOD", "minus": "MINUS",

@@ -17,6 +17,7 @@ SCHEMAS = {
     "monitor": ("studies.config", "Monitor", "the monitor profile (a display's 'monitor' key)"),
     "consent-values": ("consent.forms", "ConsentValues", "a consent form's placeholder values"),
     "autopilot-plan": ("studies.autopilot", "AutopilotPlan", "what the autopilot answers in a session"),
+    "feature-set": ("motion_core.style.rbf", "FeatureSetFile", "a style feature set (RBFs per DOF, chapter 7)"),
     "joint-map": ("motion_core.families", "JointMapFile", "a skeleton's joint map (semantic joints to names)"),
 }
 

@@ -250,4 +250,23 @@ def test_paths_outside_the_session_folder_are_refused(server, tmp_path):
         {"alpha": 1, "mu": 0.5, "sigma2": 0.1}]}]}}
     status, text = http(f"{server.base}/api/session/E4/save", body=body, headers=auth)
     assert status == 400 and "not a rotation channel" in text
-    assert http(f"{server.base}/api/validate", body={"pad": "x" * (2 << 20)}, headers=auth)[0] == 413
+    assert oversized_status(server, "/api/validate", 2 << 20) == 413
+
+
+def oversized_status(server, path, size):
+    """The status a request announcing a ``size``-byte body gets, from the headers alone
+    (the server answers before the body; sending it all would race the server's close)."""
+    import http.client
+    from urllib.parse import urlparse
+
+    url = urlparse(server.base)
+    conn = http.client.HTTPConnection(url.hostname, url.port, timeout=10)
+    try:
+        conn.putrequest("POST", path)
+        for key, value in (("Content-Type", "application/json"), ("Content-Length", str(size)),
+                           ("X-Affectlab-Token", server.token)):
+            conn.putheader(key, value)
+        conn.endheaders()
+        return conn.getresponse().status
+    finally:
+        conn.close()

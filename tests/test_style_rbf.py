@@ -3,7 +3,8 @@ shapes (Fig. 7.9), synthesis and inversion, feature sets as data."""
 import numpy as np
 import pytest
 
-from motion_core import MotionFormatError, ParameterError, generate_walk
+from motion_core import ParameterError, generate_walk
+from motion_core.errors import ConfigError
 from motion_core.style import (RBF, Feature, FeatureSet, aggregate, decompose, gaussian, load_feature_set,
                                   rank_features, rmse_curve, shape_type, synthesise)
 from motion_core.style.rbf import cycle_time
@@ -70,8 +71,12 @@ def test_feature_sets_round_trip_and_validate(tmp_path):
         again = load_feature_set(fs.save(tmp_path / name))
         assert again == fs
     (tmp_path / "bad.json").write_text('{"theme": "x", "features": [{"dof": "A.Xrotation", "rbfs": [{"alpha": 1, "mu": 0.5, "sigma2": -1}]}]}')
-    with pytest.raises(MotionFormatError, match=r"bad.json: features\[0\].rbfs\[0\]: RBF sigma2 must be > 0; got -1.0"):
+    with pytest.raises(ConfigError, match=r"bad.json line 1: features\[0\].rbfs\[0\].sigma2: Input should be greater "
+                                          r"than 0; got -1"):
         load_feature_set(tmp_path / "bad.json")
+    (tmp_path / "bad.yaml").write_text("theme: x\nfeatures:\n  - dof: A.Xrotation\n    rbf: []\n")
+    with pytest.raises(ConfigError, match=r"bad.yaml line 4: features\[0\]: unknown key 'rbf'; allowed: dof, label, rbfs"):
+        load_feature_set(tmp_path / "bad.yaml")
 
 
 def test_analytic_jacobian_matches_finite_differences():

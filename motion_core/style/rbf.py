@@ -11,12 +11,15 @@ from __future__ import annotations
 import json
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
+from typing import Annotated
 
 import numpy as np
+from pydantic import Field
 from scipy import optimize
 
 from .._checks import check_int
-from ..errors import MotionFormatError, ParameterError
+from ..errors import ParameterError
+from ..schema import ConfigModel
 
 
 def gaussian(t, mu: float, sigma2: float) -> np.ndarray:
@@ -113,36 +116,50 @@ class FeatureSet:
         return path
 
 
-def load_feature_set(path) -> FeatureSet:
-    """Read a feature set (JSON or YAML); errors name the key."""
-    from .._yaml import read_yaml
+class RBFSpec(ConfigModel):
+    """One Gaussian RBF of a feature (Etemad 2014, Eq. 7.1) in cycle-relative time: the
+    amplitude ``alpha`` (degrees, or skeleton units on position channels), the centre
+    ``mu`` (0 to 1 over the cycle) and the variance ``sigma2``."""
 
-    path = Path(path)
-    data = read_yaml(path, "feature set")  # YAML reads JSON too
-    return feature_set_from_dict(data, source=path)
+    alpha: Annotated[float, Field(strict=True, allow_inf_nan=False)]
+    mu: Annotated[float, Field(strict=True, allow_inf_nan=False)]
+    sigma2: Annotated[float, Field(strict=True, gt=0, allow_inf_nan=False)]
+
+
+class FeatureSpec(ConfigModel):
+    """The RBFs added to one DOF (``"Joint.Channel"``); features sharing a ``label`` are
+    one entry of the ranking."""
+
+    dof: Annotated[str, Field(strict=True, min_length=1, max_length=128)]
+    rbfs: Annotated[list[RBFSpec], Field(min_length=1)]
+    label: Annotated[str, Field(strict=True, max_length=200)] = ""
+
+
+class FeatureSetFile(ConfigModel):
+    """A feature set file (JSON or YAML): a theme's features, most important first (the
+    order is the ranking), and free-form metadata (who made it, from what)."""
+
+    theme: Annotated[str, Field(strict=True, max_length=64)] = ""
+    features: list[FeatureSpec]
+    metadata: dict = {}
+
+    def feature_set(self) -> FeatureSet:
+        return FeatureSet(self.theme, tuple(Feature(f.dof, tuple(RBF(r.alpha, r.mu, r.sigma2) for r in f.rbfs),
+                                                    f.label) for f in self.features), dict(self.metadata))
+
+
+def load_feature_set(path) -> FeatureSet:
+    """Read a feature set (JSON or YAML); errors name the file, line and key."""
+    from ..schema import load_config
+
+    return load_config(FeatureSetFile, Path(path), "feature set").feature_set()
 
 
 def feature_set_from_dict(data, *, source="<feature set>") -> FeatureSet:
-    def fail(where, message):
-        raise MotionFormatError(f"{where}: {message}", source)
+    """A feature set from a parsed mapping (the format :meth:`FeatureSet.to_dict` writes)."""
+    from ..schema import validate_config
 
-    if not isinstance(data, dict) or "features" not in data:
-        fail("feature set", "expected a mapping with 'theme' and 'features'")
-    features = []
-    for k, item in enumerate(data["features"] or []):
-        where = f"features[{k}]"
-        if not isinstance(item, dict) or "dof" not in item:
-            fail(where, "needs 'dof' and 'rbfs'")
-        rbfs = []
-        for j, r in enumerate(item.get("rbfs") or []):
-            if not isinstance(r, dict) or set(r) != {"alpha", "mu", "sigma2"}:
-                fail(f"{where}.rbfs[{j}]", "needs exactly alpha, mu and sigma2")
-            try:
-                rbfs.append(RBF(float(r["alpha"]), float(r["mu"]), float(r["sigma2"])))
-            except (TypeError, ValueError, ParameterError) as exc:
-                fail(f"{where}.rbfs[{j}]", str(exc))
-        features.append(Feature(str(item["dof"]), tuple(rbfs), str(item.get("label", ""))))
-    return FeatureSet(str(data.get("theme", "")), tuple(features), dict(data.get("metadata") or {}))
+    return validate_config(FeatureSetFile, data, source=source).feature_set()
 
 
 # -- decomposition (Table 7.1, Fig. 7.5) --------------------------------------------------
