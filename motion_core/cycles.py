@@ -2,7 +2,7 @@
 
 A cycle here is one step of each foot (heel strike to the next heel strike of the same
 foot), which the thesis calls a "two-step" or "two-stride" cycle (Etemad 2014, 5.2.2;
-METHODS section 3). A good cycle starts and ends in nearly the same pose so it loops
+its chapter 7 features sway once per step). A good cycle starts and ends in nearly the same pose so it loops
 seamlessly; its closure error says how nearly.
 
 Automatic segmentation works on positions, so it is the same for every skeleton family:

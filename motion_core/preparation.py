@@ -1,8 +1,8 @@
 """Preparing clips for study: treadmill walks, frame rates, angles, filtering, trimming.
 
 Etemad (2014, section 5.2.2) removes the global displacement to get an in-place,
-treadmill-like walk (after Troje 2002) and drops minor joints; METHODS section 0 asks
-that angles be unwrapped before any averaging, warping or subtraction.
+treadmill-like walk (after Troje 2002) and drops minor joints; angles are unwrapped
+before any averaging, warping or subtraction (a step from 179 to -179 degrees is 2 degrees).
 """
 from __future__ import annotations
 

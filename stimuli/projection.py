@@ -5,7 +5,7 @@ over the clip of the direction the hips face) and the body's left. A camera at
 ``azimuth`` (degrees, positive towards the figure's left), ``elevation`` (degrees,
 camera raised, looking down) and ``distance`` (in figure heights) looks at the figure's
 centre. The thesis's default view is frontal with a 15 degree incline (Etemad 2014,
-5.2.5; METHODS section 0): ``Camera()`` is azimuth 15, elevation 15.
+5.2.5): ``Camera()`` is azimuth 15, elevation 15.
 
 Screen coordinates come out in skeleton units (orthographic) or scaled to them
 (perspective), x to the viewer's right and y up; :func:`fit_to_canvas` then scales and

@@ -60,5 +60,5 @@ def test_bandai_walks_segment_into_loopable_cycles():
         rows.append((np.median([c.duration for c in accepted]), np.median([c.closure_relative for c in accepted])))
     durations, closures = np.array(rows).T
     assert 0.6 < durations.min() and durations.max() < 2.0
-    assert np.median(durations) == pytest.approx(1.1, abs=0.15)  # METHODS: 1.0-1.3 s
+    assert np.median(durations) == pytest.approx(1.1, abs=0.15)  # Bandai cycles last 1.0-1.3 s
     assert np.median(closures) < 0.02 and closures.max() < 0.05

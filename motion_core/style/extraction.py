@@ -1,4 +1,4 @@
-"""Style feature extraction and translation (Etemad 2014, chapter 6; METHODS section 4).
+"""Style feature extraction and translation (Etemad 2014, chapter 6).
 
 A stylistic action is its neutral action plus three secondary-feature parts (Eq. 6.6):
 

@@ -1,4 +1,4 @@
-"""Time warping (Etemad 2014, chapter 4; METHODS sections 1-2).
+"""Time warping (Etemad 2014, chapter 4: UTW 4.2.1, CoTW 4.2-4.4).
 
 * :func:`utw`, :func:`utw_matrix`: uniform time warping.
 * :func:`cotw`: correlation-optimized time warping, with :func:`distortion` (Eq. 4.7),

@@ -1,6 +1,6 @@
 """The dynamic programme of correlation-optimized time warping (private kernel).
 
-Formulation (Etemad 2014, 4.2-4.3, with the bounds of METHODS section 2.5 corrected):
+Formulation (Etemad 2014, 4.2-4.3, with the bounds of Table 4.1 corrected, docs/errata.md):
 the length-matched input of ``m`` frames has knots ``X_0 = 0, X_k = k*lam, X_c = m - 1``
 (the remainder joins the last segment). Output knots ``Y_k = X_k + sum(eta[:k])`` with
 ``|eta_k| <= delta`` and ``Y_c = m - 1``; hence ``|Y_k - X_k| <= min(k, c - k) * delta``.
@@ -92,7 +92,7 @@ def _warped_segments(x, x0, seg_len, delta, zero_tol):
 def _combine(num, cs1, cs2, lo, p0, u, zero_tol, w_ok):
     """Weighted correlation score per (start, stretch) from the numerators ``num``
     (n_dofs, n_a, n_eta) and the reference's cumulative sums; DOFs constant in a window
-    leave it and the remaining weights are rescaled to the same total (METHODS 2.7)."""
+    leave it and the remaining weights are rescaled to the same total (docs/methods/ch4_cotw.md)."""
     n, n_a, n_eta = num.shape
     J = np.zeros((n_a, n_eta))
     u_total = u.sum()

@@ -1,4 +1,4 @@
-"""Uniform time warping (Etemad 2014, section 4.2.1; METHODS section 1) and the row
+"""Uniform time warping (Etemad 2014, section 4.2.1) and the row
 interpolation every warp in this package shares."""
 from __future__ import annotations
 

@@ -4,7 +4,7 @@ canonical time warping, all returning the input on the reference's time axis.
 DTW comes from dtw-python (its C dynamic programme); the warp of the input onto the
 reference's frames from the path is ours. CTW (Zhou & De la Torre 2009, "Canonical time
 warping for alignment of human behavior", NIPS) is our own: tslearn's ``ctw`` returns
-after its first DTW and so is plain DTW (tslearn issue #728; METHODS section 2).
+after its first DTW and so is plain DTW (tslearn issue #728).
 """
 from __future__ import annotations
 

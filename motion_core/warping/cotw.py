@@ -4,7 +4,7 @@ Public functions tidy and check their input, then call the private kernel
 (:mod:`._cotw_kernel`). CoTW adapts correlation optimized warping for chromatograms
 (Nielsen, Carstensen & Smedsgaard 1998) to multi-DOF motion: one warp shared by all
 DOFs, a weighted correlation objective (Eq. 4.5), and a dynamic programme over segment
-boundaries (Table 4.1, whose bounds are corrected here; see METHODS section 2.5).
+boundaries (Table 4.1, whose bounds are corrected here; see docs/errata.md).
 """
 from __future__ import annotations
 
@@ -72,7 +72,7 @@ class CoTWResult:
 
 
 def check_parameters(m: int, segment_length, slack) -> tuple[int, int]:
-    """Validate ``(lambda, delta)`` for a reference of ``m`` frames (METHODS 2.6)."""
+    """Validate ``(lambda, delta)`` for a reference of ``m`` frames (Etemad 2014, 4.3)."""
     lam = check_int("segment_length", segment_length, minimum=4)
     delta = check_int("slack", slack, minimum=0)
     if lam > m // 2:
@@ -103,7 +103,7 @@ def cotw(x, reference, segment_length: int, slack: int, weights=None, *, zero_to
         A DOF whose standard deviation is below ``zero_tol`` times its largest absolute
         value is constant. Constant over the whole input or reference, it is dropped
         (``constant_dofs``); constant within a segment's window, it is left out of that
-        segment's sum and the other weights are rescaled to the same total (METHODS 2.7),
+        segment's sum and the other weights are rescaled to the same total (docs/methods/ch4_cotw.md),
         and a :class:`ZeroVarianceWarning` names it.
     dof_names : list of str, optional
         Names for the warning.
