@@ -2,7 +2,7 @@
 # Set up everything affectlab needs on a Debian machine:
 #   1. Debian packages used by rendering and the tests (only when missing, only as root),
 #   2. a virtual environment (default .venv) with a Python 3.10-3.12,
-#   3. the package itself with its dependencies and test extras.
+#   3. the package itself with its dependencies, test and docs extras.
 # Safe to run again: each step checks before it acts.
 set -euo pipefail
 VENV="${1:-.venv}"
@@ -59,6 +59,6 @@ fi
 
 echo "setup: installing affectlab and its dependencies into $VENV"
 "$VENV/bin/python" -m pip install -q --upgrade pip >/dev/null
-"$VENV/bin/python" -m pip install -q -e ".[test]"
+"$VENV/bin/python" -m pip install -q -e ".[test,docs]"
 touch "$VENV/.affectlab-installed"
 echo "setup: done"

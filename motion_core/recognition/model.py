@@ -4,7 +4,7 @@ space, one classifier ensemble per class and one translation ensemble per theme.
 :func:`train_model` fits it on a :class:`~motion_core.recognition.dataset.CycleSet`;
 :meth:`RecognitionModel.recognise` scores the gait cycles of a walk;
 :meth:`RecognitionModel.translate_walk` restyles a neutral walk. Models are saved
-without pickle (:mod:`.storage`).
+without pickle (:mod:`~motion_core.recognition.storage`).
 """
 from __future__ import annotations
 

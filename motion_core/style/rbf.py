@@ -229,7 +229,7 @@ def rmse_curve(signals, Ms=range(1, 9)) -> dict:
 def aggregate(expert_sets, theme: str | None = None) -> FeatureSet:
     """Eq. 7.5: per DOF, sort each expert's RBFs by ``mu``, add them slot by slot and
     divide each slot by the number of experts who used it. Features are ranked by how many
-    experts used the DOF (ties: larger mean |alpha| first)."""
+    experts used the DOF (ties: larger mean ``|alpha|`` first)."""
     by_dof = {}
     for s in expert_sets:
         for f in s.features:
