@@ -4,6 +4,7 @@ from __future__ import annotations
 import os
 import re
 import sys
+import types
 from importlib.metadata import version as _version
 
 # The packages are installed (editable) by scripts/setup.sh; the path makes a plain
@@ -11,6 +12,9 @@ from importlib.metadata import version as _version
 sys.path.insert(0, os.path.abspath(".."))
 # Plotting modules pick a backend only when they draw; never open a window while importing.
 os.environ.setdefault("MPLBACKEND", "Agg")
+# autosummary imports every submodule to list it; ``studies/__main__.py`` would run the
+# command line on Sphinx's own arguments. It documents nothing, so it is stood in for.
+sys.modules.setdefault("studies.__main__", types.ModuleType("studies.__main__"))
 
 project = "affectlab"
 author = "affectlab developers"
@@ -22,7 +26,6 @@ extensions = [
     "sphinx.ext.autodoc",
     "sphinx.ext.autosummary",
     "sphinx.ext.mathjax",
-    "sphinx.ext.viewcode",
     "numpydoc",
     "myst_parser",
 ]

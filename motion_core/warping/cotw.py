@@ -103,8 +103,8 @@ def cotw(x, reference, segment_length: int, slack: int, weights=None, *, zero_to
         A DOF whose standard deviation is below ``zero_tol`` times its largest absolute
         value is constant. Constant over the whole input or reference, it is dropped
         (``constant_dofs``); constant within a segment's window, it is left out of that
-        segment's sum and the other weights are rescaled to the same total (docs/methods/ch4_cotw.md),
-        and a :class:`ZeroVarianceWarning` names it.
+        segment's sum and the other weights are rescaled to the same total
+        (docs/methods/ch4_cotw.md), and a :class:`ZeroVarianceWarning` names it.
     dof_names : list of str, optional
         Names for the warning.
 
