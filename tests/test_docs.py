@@ -40,9 +40,11 @@ def test_docs_build_without_warnings_and_hold_every_page(built_site):
 
 
 def test_api_reference_documents_functions_from_their_docstrings(built_site):
+    package = (built_site / "api" / "generated" / "motion_core.warping.html").read_text(encoding="utf-8")
+    assert 'id="motion_core.warping.choose_parameters"' in package and "Parameters" in package
+    # the function cotw shadows its module's name in the package: it gets that page
     page = (built_site / "api" / "generated" / "motion_core.warping.cotw.html").read_text(encoding="utf-8")
-    assert 'id="motion_core.warping.cotw.cotw"' in page
-    assert "Parameters" in page
+    assert 'id="motion_core.warping.cotw"' in page and "segment_length" in page
 
 
 def test_errata_page_gives_the_corrected_degrees_of_freedom(built_site):
