@@ -13,7 +13,7 @@ so that ``import studies`` and the command line stay fast and work without a dis
 from motion_core._lazy import lazy_exports
 
 _EXPORTS = {
-    "Study": ".config", "load_study": ".config", "run_session": ".session", "SessionOutcome": ".session",
+    "Study": ".config", "load_study": ".config", "run_session": ".session",
     "build_study": ".additivity.build", "load_additivity": ".additivity.config",
     "build_style_study": ".style.build", "load_style_study": ".style.config",
     "simulate_sessions": ".simulation", "autopilot_plan": ".simulation",

@@ -69,7 +69,7 @@ class Screen:
 def consent_pages(win, form_text: str) -> list[str]:
     """The consent form split into pages that each fit the window above its footer; a
     heading always starts a page's block with its text, never ends a page alone. A page
-    is its blocks joined by blank lines; headings keep a leading ``# ``."""
+    is its blocks joined by blank lines; a heading block starts with "# "."""
     pieces = [piece for block in _blocks(form_text) for piece in _fitting(win, block)]
     pages, current = [], []
     for piece in pieces:
