@@ -175,3 +175,39 @@ def test_preview_plays_the_stimuli_and_writes_nothing(stimuli):
     assert shown == ["neutral", "happy", "sad", "neutral_r", "happy_r", "sad_r", "sad_i"]
     assert sorted(p.name for p in stimuli.rglob("*")) == sorted(before + ["preview.yaml"])
     assert preview(stimuli / "preview.yaml", stimulus="sad_i", autopilot={"delay_s": 0.02}) == ["sad_i"]
+
+
+def test_typing_is_taken_in_the_order_it_was_typed(stimuli):
+    """A fast typist: characters, Return and the next field's characters arrive in one
+    frame; each field gets exactly what was typed before its Return."""
+    from psychopy import visual
+    from pyglet.window import key
+
+    from studies.session import screens
+
+    class Burst:       # everything at the first frame, as a loaded machine delivers it
+        def __init__(self):
+            self.sent = False
+
+        def begin(self, name, **info):
+            pass
+
+        def tick(self, win):
+            if self.sent:
+                return
+            self.sent = True
+            h = win.winHandle
+            for item in ["5", "5", "5", key.RETURN, "a", "d", "a", key.BACKSPACE, "é", key.RETURN]:
+                if isinstance(item, str):
+                    h.dispatch_event("on_text", item)
+                else:
+                    h.dispatch_event("on_key_press", item, 0)
+                    h.dispatch_event("on_key_release", item, 0)
+
+    win = visual.Window((800, 600), units="pix", allowGUI=False, winType="pyglet")
+    try:
+        scr = screens.Screen(win, Burst())
+        assert screens.type_field(scr, "phone", "Phone:") == "555"
+        assert screens.type_field(scr, "name", "Name:") == "adé"
+    finally:
+        win.close()

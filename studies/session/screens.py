@@ -29,14 +29,28 @@ class Screen:
     def __init__(self, win, pilot, refresh_hz: float = 60.0):
         self.win, self.pilot, self.refresh_hz = win, pilot, refresh_hz
         self._last = time.perf_counter()
-        self._typed = []
-        win.winHandle.push_handlers(on_text=self._on_text)
+        self._typed = []   # ("text", characters) and ("key", "return" | "backspace"), in the order typed
+        self._carry = False   # typing given back by a text field, for the next text field
+        win.winHandle.push_handlers(on_text=self._on_text, on_key_press=self._on_key)
 
     def _on_text(self, text):
-        self._typed.append(text)
+        self._typed.append(("text", text))
+
+    def _on_key(self, symbol, modifiers):
+        from pyglet.window import key
+
+        name = {key.RETURN: "return", key.ENTER: "return", key.BACKSPACE: "backspace"}.get(symbol)
+        if name:
+            self._typed.append(("key", name))
+        # not handled here: PsychoPy's own handler sees every key too
 
     def begin(self, name: str, **info) -> None:
-        """Tell the autopilot which screen is up (no-op without one)."""
+        """A new screen is up: what was typed for the one before is dropped (a Return that
+        confirmed it must not land here), unless a text field gave typing back for this
+        one; and the autopilot is told (no-op without one)."""
+        if not (self._carry and name.startswith("field:")):
+            self._typed.clear()
+        self._carry = False
         if self.pilot:
             self.pilot.begin(name, **info)
 
@@ -51,11 +65,17 @@ class Screen:
             raise SessionAborted("session aborted with Escape")
         return keys
 
-    def typed(self) -> str:
-        """Characters typed since the last call (any language; control characters dropped)."""
-        text = "".join(self._typed)
+    def typing(self) -> list:
+        """What was typed since the last call, in order: ``("text", characters)`` (any
+        language; control characters dropped) and ``("key", "return" | "backspace")``."""
+        events = [(k, "".join(c for c in v if c.isprintable()) if k == "text" else v) for k, v in self._typed]
         self._typed.clear()
-        return "".join(ch for ch in text if ch.isprintable())
+        return events
+
+    def unread(self, events) -> None:
+        """Give typing back: what came after a field's Return belongs to the next field."""
+        self._typed[:0] = events
+        self._carry = True
 
     def flip(self):
         wait = 1.0 / self.refresh_hz - (time.perf_counter() - self._last)
@@ -209,24 +229,29 @@ def text_field_page(win, prompt: str, value: str, error: str = "", *, hint="Retu
 def type_field(screen: Screen, name: str, prompt: str, *, validate=None, max_length: int = MAX_TYPED,
                hint: str = "Return: confirm") -> str:
     """Typed text (any letters) ended by Return; ``validate`` may raise ParameterError to
-    ask again with its message."""
+    ask again with its message. Characters and keys are taken in the order they were
+    typed, so a fast typist's Return ends the field exactly where it was pressed."""
     screen.begin(f"field:{name}")
     value, error = "", ""
     page = text_field_page(screen.win, prompt, value, hint=hint)
     while True:
-        changed = False
-        for key, _ in screen.keys():
-            if key == "return":
+        screen.keys()   # Escape aborts; other keys come through typing()
+        events, changed = screen.typing(), False
+        for k, (kind, text) in enumerate(events):
+            if kind == "text":
+                value, changed = (value + text)[:max_length], True
+            elif text == "backspace":
+                value, changed = value[:-1], True
+            else:  # Return
                 try:
-                    return validate(value) if validate else value
+                    result = validate(value) if validate else value
                 except ParameterError as exc:
                     value, error, changed = "", str(exc), True
-                    screen.begin(f"field:{name}")
-            elif key == "backspace":
-                value, changed = value[:-1], True
-        typed = screen.typed()
-        if typed:
-            value, changed = (value + typed)[:max_length], True
+                    screen.unread(events[k + 1:])
+                    screen.begin(f"field:{name}")   # the autopilot types the field again
+                    break
+                screen.unread(events[k + 1:])
+                return result
         if changed:
             page = text_field_page(screen.win, prompt, value, error, hint=hint)
         page.draw()
