@@ -331,3 +331,12 @@ def test_two_studies_cannot_hold_one_lock_at_once(tmp_path):
         with pytest.raises(BusyError, match=r"locked by another session or command"):
             with other.lock(timeout=0.2):
                 pass
+
+
+def test_consent_form_values_are_escaped_in_the_html_form(tmp_path):
+    from tests.study_fixture import CONSENT_VALUES
+
+    values = {**CONSENT_VALUES, "researcher_name": "<script>alert('x')</script>", "compensation": "<b>$10</b>"}
+    page = load_form("example").fill(**{k: str(v) for k, v in values.items()}).html()
+    assert "<script>" not in page and "&lt;script&gt;alert(&#x27;x&#x27;)&lt;/script&gt;" in page
+    assert "<b>$10</b>" not in page and "&lt;b&gt;$10&lt;/b&gt;" in page
