@@ -8,7 +8,23 @@ from importlib import import_module
 
 def lazy_exports(package: str, exports: dict):
     """``__getattr__`` and ``__dir__`` for a package whose names live in submodules:
-    ``exports`` maps each exported name to the module (relative to ``package``) holding it."""
+    ``exports`` maps each exported name to the module (relative to ``package``) holding it.
+
+    Parameters
+    ----------
+    package : str
+        The package's ``__name__``.
+    exports : dict of str to str
+        Exported name -> relative module name (``".tables"``).
+
+    Returns
+    -------
+    getattr : callable
+        The module-level ``__getattr__``: imports the holding module on first use; an
+        unknown name raises :class:`AttributeError`.
+    dir : callable
+        The module-level ``__dir__``: the exported names, sorted.
+    """
 
     def __getattr__(name):
         if name not in exports:

@@ -91,13 +91,66 @@ def _text(path: Path, what: str) -> str:
 
 
 def read_yaml_with_lines(path, what: str):
-    """``(data, lines)``: the parsed YAML of ``path`` and a map from key paths to lines."""
+    """``(data, lines)``: the parsed YAML of ``path`` and a map from key paths to lines.
+
+    Parameters
+    ----------
+    path : str or Path
+        The YAML (or JSON) file; at most :data:`MAX_BYTES` bytes of UTF-8 text.
+    what : str
+        The file's role in error messages (``"study file"``).
+
+    Returns
+    -------
+    data : object
+        The parsed document (``None`` for an empty one).
+    lines : dict
+        Key path (a tuple of keys and list indices, as pydantic writes locations) ->
+        1-based line number in the file.
+
+    Raises
+    ------
+    ConfigError
+        If the file cannot be read, is too large, binary or not UTF-8, is not valid YAML,
+        nests deeper than :data:`MAX_DEPTH` or expands beyond :data:`MAX_NODES` values.
+    """
     path = Path(path)
     return parse_yaml(_text(path, what), path, what)
 
 
 def parse_yaml(text: str, path, what: str, *, first_line: int = 1):
-    """``(data, lines)`` of YAML ``text`` (from ``path``, starting at ``first_line``)."""
+    r"""``(data, lines)`` of YAML ``text`` (from ``path``, starting at ``first_line``).
+
+    Parameters
+    ----------
+    text : str
+        The YAML text; at most :data:`MAX_BYTES` characters.
+    path : str or Path
+        Where the text comes from, for messages.
+    what : str
+        The text's role in error messages.
+    first_line : int
+        The line of ``path`` on which ``text`` starts (a YAML block inside a larger file);
+        line numbers in ``lines`` and in syntax errors are counted in ``path``.
+
+    Returns
+    -------
+    data : object
+        The parsed document (``None`` for an empty one).
+    lines : dict
+        Key path (tuple of keys and list indices) -> 1-based line number in ``path``.
+
+    Raises
+    ------
+    ConfigError
+        If the text is too long, is not valid YAML, nests too deeply or expands beyond
+        :data:`MAX_NODES` values.
+
+    Examples
+    --------
+    >>> parse_yaml("study: demo\nblocks:\n  - type: rating\n", "study.yaml", "study file")
+    ({'study': 'demo', 'blocks': [{'type': 'rating'}]}, {('study',): 1, ('blocks',): 2, ('blocks', 0): 3, ('blocks', 0, 'type'): 3})
+    """
     import yaml
 
     if len(text) > MAX_BYTES:
@@ -123,5 +176,23 @@ def parse_yaml(text: str, path, what: str, *, first_line: int = 1):
 
 
 def read_yaml(path, what: str):
-    """Parsed YAML of ``path``; ``what`` names the file's role in error messages."""
+    """Parsed YAML of ``path``; ``what`` names the file's role in error messages.
+
+    Parameters
+    ----------
+    path : str or Path
+        The YAML (or JSON) file.
+    what : str
+        The file's role in error messages (``"monitor file"``).
+
+    Returns
+    -------
+    object
+        The parsed document (``None`` for an empty file).
+
+    Raises
+    ------
+    ConfigError
+        As :func:`read_yaml_with_lines`.
+    """
     return read_yaml_with_lines(path, what)[0]

@@ -32,6 +32,23 @@ def default_cotw_parameters(n_frames: int) -> tuple[int, int]:
 
     ``lambda = max(5, n_frames // 4)``, ``delta = min(lambda - 4, lambda // 2)``.
 
+    Parameters
+    ----------
+    n_frames : int
+        Frames of the reference, >= 2.
+
+    Returns
+    -------
+    segment_length, slack : int
+        Frames.
+
+    Raises
+    ------
+    ParameterError
+        If ``n_frames`` is not a whole number >= 2.
+
+    Examples
+    --------
     >>> default_cotw_parameters(40)
     (10, 5)
     >>> default_cotw_parameters(12)
@@ -52,7 +69,15 @@ def match_turns(values: np.ndarray, reference: np.ndarray, rotation_mask) -> np.
     values, reference : ndarray, shape (n_frames, n_dofs) and (n_frames_ref, n_dofs)
         Unwrapped angles in degrees (frame counts may differ).
     rotation_mask : ndarray of bool, shape (n_dofs,)
+        True for the DOFs that are angles; the others are returned unchanged.
 
+    Returns
+    -------
+    ndarray, shape (n_frames, n_dofs)
+        A copy of ``values``.
+
+    Examples
+    --------
     >>> import numpy as np
     >>> match_turns(np.array([[361.0, 5.0]]), np.array([[0.0, 5.0]]), np.array([True, False]))
     array([[1., 5.]])
@@ -66,7 +91,17 @@ def match_turns(values: np.ndarray, reference: np.ndarray, rotation_mask) -> np.
 
 def heading_or_none(clip):
     """The clip's heading in degrees (:func:`motion_core.heading.heading`), or None for a
-    skeleton without hips to tell it by (such clips are compared as they are)."""
+    skeleton without hips to tell it by (such clips are compared as they are).
+
+    Parameters
+    ----------
+    clip : MotionClip
+
+    Returns
+    -------
+    float or None
+        Degrees.
+    """
     from .heading import heading
 
     try:
@@ -115,7 +150,19 @@ class AlignedCycles:
 
     def average(self, name: str = "average"):
         """The mean as a clip on the reference's skeleton, frame count and rate; its
-        metadata says how many clips it averages and which was the reference."""
+        metadata says how many clips it averages and which was the reference.
+
+        Parameters
+        ----------
+        name : str
+            The new clip's name.
+
+        Returns
+        -------
+        MotionClip
+            ``metadata`` is the reference's plus ``averaged_cycles`` (the number of clips) and
+            ``reference`` (the reference clip's name).
+        """
         ref = self.reference
         return ref.with_values(self.mean(), name=name, metadata={
             **ref.metadata, "averaged_cycles": len(self.clips), "reference": ref.name})
@@ -174,9 +221,22 @@ def align_cycles(clips, *, weights="full", reference="similarity", segment_lengt
         How the reference is chosen (Eq. 4.9 by default; see
         :func:`motion_core.warping.select_reference`) or its index.
     segment_length, slack : int, optional
-        CoTW parameters; default :func:`default_cotw_parameters` of the reference.
+        CoTW parameters in frames; default :func:`default_cotw_parameters` of the
+        reference.
     heading_deg : float, optional
-        The heading to turn to; default that of the first clip.
+        The heading to turn to, degrees; default that of the first clip (clips whose
+        heading cannot be told are not turned).
+
+    Returns
+    -------
+    AlignedCycles
+
+    Raises
+    ------
+    ParameterError
+        If there is no clip, the clips' skeletons differ, ``reference`` is an index out of
+        range or an unknown method, or the CoTW parameters do not fit the reference (see
+        :func:`motion_core.warping.cotw`).
     """
     from .warping import select_reference
 
@@ -218,6 +278,12 @@ def align_onto(clips, reference, *, weights="full", segment_length: int | None =
     AlignedSet
         ``warped`` of shape (n_clips, n_frames_ref, n_dofs); ``results[k].frame_map``
         says which time of clip ``k`` each reference frame shows.
+
+    Raises
+    ------
+    ParameterError
+        If there is no clip, the skeletons differ, ``reference`` has another shape, or the
+        CoTW parameters do not fit it.
     """
     clips = list(clips)
     _check_same_skeleton(clips)
@@ -232,6 +298,28 @@ def average_cycles(clips, *, name: str = "average", **options):
     """The CoTW-aligned average of ``clips`` (at least two): ``align_cycles(clips,
     **options).average(name)``.
 
+    Parameters
+    ----------
+    clips : sequence of MotionClip
+        Two or more clips of one skeleton (gait cycles, say).
+    name : str
+        The average's name.
+    **options
+        Passed to :func:`align_cycles` (``weights``, ``reference``, ``segment_length``,
+        ``slack``, ``heading_deg``).
+
+    Returns
+    -------
+    MotionClip
+        See :meth:`AlignedCycles.average`.
+
+    Raises
+    ------
+    ParameterError
+        If fewer than two clips are given, or as :func:`align_cycles`.
+
+    Examples
+    --------
     >>> from motion_core import extract_cycle, generate_walk, segment_cycles
     >>> walk = generate_walk("neutral", cycles=4, fps=30)
     >>> cycles = [extract_cycle(walk, c) for c in segment_cycles(walk, accepted_only=True)]

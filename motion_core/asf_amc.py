@@ -59,7 +59,28 @@ def read_asf(path: str | os.PathLike) -> dict:
     """Parse an ASF file into a description used by :func:`read_amc`.
 
     Returns a dict with ``skeleton`` (:class:`Skeleton`), ``dof_order`` (per joint, the
-    AMC DOF tokens in file order), ``length_unit`` and ``angle_unit``.
+    AMC DOF tokens in file order), ``length_unit``, ``angle_in_degrees`` and ``source``.
+
+    Parameters
+    ----------
+    path : str or path-like
+        The ASF file. Only the ``:units``, ``:root``, ``:bonedata`` and ``:hierarchy``
+        sections are read; ``#`` starts a comment.
+
+    Returns
+    -------
+    dict
+        ``skeleton`` : Skeleton with ``axes`` (joints in breadth-first order from
+        ``root``, offsets in ASF length units); ``dof_order`` : list of list of str;
+        ``length_unit`` : float (the ``:units length`` value); ``angle_in_degrees`` : bool
+        (from ``:units angle``); ``source`` : str, the path.
+
+    Raises
+    ------
+    MotionFormatError
+        If the file cannot be read, has neither ``:bonedata`` nor ``:hierarchy``, or a
+        bone or the hierarchy is malformed (unknown DOF, missing direction or length,
+        duplicate name, unknown bone, a bone with two parents or none).
     """
     path, lines = _read_lines(path)
     reader = _AsfReader(path)
@@ -223,6 +244,24 @@ def read_amc(amc_path: str | os.PathLike, asf: str | os.PathLike | dict, *, fps:
         The ASF file, or what :func:`read_asf` returned for it (to read many AMCs fast).
     fps : float
         AMC files carry no frame rate; CMU captures are 120 fps, HDM05 120 fps.
+    name : str, optional
+        Clip name; the AMC file's stem by default.
+
+    Returns
+    -------
+    MotionClip
+        Columns are the AMC values (rotations in degrees, also when the file says
+        ``:RADIANS``; positions in ASF length units); a bone missing from a frame is 0.
+        ``metadata`` holds ``source``, ``asf``, ``up_axis`` ("y") and ``length_unit``.
+
+    Raises
+    ------
+    MotionFormatError
+        If either file cannot be read or is malformed: values before the first frame
+        number, an unknown bone, a wrong number of values, values that are not finite
+        numbers, or no frame at all.
+    ParameterError
+        If ``fps`` is not a finite number > 0.
     """
     if not isinstance(asf, dict):
         asf = read_asf(asf)
@@ -283,6 +322,16 @@ def bake_axes(clip: MotionClip) -> MotionClip:
 
     Joint positions are unchanged (tested); rotation channels become
     ``Zrotation Xrotation Yrotation`` on every joint that had any, unwrapped over time.
+
+    Parameters
+    ----------
+    clip : MotionClip
+
+    Returns
+    -------
+    MotionClip
+        ``clip`` itself when its skeleton has no ``axes``; else a clip whose skeleton has
+        none, position channels kept as they were.
     """
     sk = clip.skeleton
     if sk.axes is None:

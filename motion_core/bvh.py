@@ -41,8 +41,15 @@ def read_bvh(path: str | os.PathLike, *, name: str | None = None) -> MotionClip:
     Returns
     -------
     MotionClip
-        ``values`` has shape (n_frames, n_dofs) in file column order; ``metadata`` holds
-        ``source`` and ``up_axis`` ("y", the BVH convention).
+        ``values`` has shape (n_frames, n_dofs) in file column order (degrees and file
+        units); ``fps`` is ``1 / Frame Time``; ``metadata`` holds ``source`` and
+        ``up_axis`` ("y", the BVH convention).
+
+    Raises
+    ------
+    MotionFormatError
+        If the file cannot be read or is not valid BVH; the message names the line and
+        what was expected there. Text that is not UTF-8 is read as Latin-1.
     """
     path = Path(path)
     try:
@@ -57,7 +64,52 @@ def read_bvh(path: str | os.PathLike, *, name: str | None = None) -> MotionClip:
 
 
 def parse_bvh(text: str, *, source: str | os.PathLike = "<string>", name: str = "clip") -> MotionClip:
-    """Parse BVH text; ``source`` is only used in error messages and metadata."""
+    """Parse BVH text; ``source`` is only used in error messages and metadata.
+
+    Parameters
+    ----------
+    text : str
+        The whole file; any line ends, a leading byte-order mark is dropped.
+    source : str or path-like
+        Where the text comes from.
+    name : str
+        Clip name.
+
+    Returns
+    -------
+    MotionClip
+        As :func:`read_bvh`.
+
+    Raises
+    ------
+    MotionFormatError
+        If the hierarchy or the frame block is malformed (unbalanced braces, unknown or
+        repeated channels, duplicate joint names, a frame count that does not match, values
+        that are not finite numbers, ...).
+
+    Examples
+    --------
+    >>> clip = parse_bvh('''HIERARCHY
+    ... ROOT Hips
+    ... {
+    ...   OFFSET 0 0 0
+    ...   CHANNELS 4 Xposition Yposition Zposition Yrotation
+    ...   End Site
+    ...   {
+    ...     OFFSET 0 10 0
+    ...   }
+    ... }
+    ... MOTION
+    ... Frames: 2
+    ... Frame Time: 0.04
+    ... 0 90 0 0
+    ... 1 90 0 45
+    ... ''', name="tiny")
+    >>> clip
+    MotionClip('tiny', 2 frames at 25 fps, 1 joints, 4 DOFs)
+    >>> clip.dof_names[-1]
+    'Hips.Yrotation'
+    """
     text = text[1:] if text.startswith("\ufeff") else text
     lines = text.replace("\r\n", "\n").replace("\r", "\n").split("\n")
     parser = _HierarchyParser(lines, source)
@@ -317,7 +369,16 @@ def _explain_bad_frames(body, n_dofs, skeleton, source):
 
 def depth_first(clip: MotionClip) -> MotionClip:
     """The same clip with joints (and their DOF columns) in depth-first order, the order
-    BVH files list them in. Returns ``clip`` itself when it is already in that order."""
+    BVH files list them in. Returns ``clip`` itself when it is already in that order.
+
+    Parameters
+    ----------
+    clip : MotionClip
+
+    Returns
+    -------
+    MotionClip
+    """
     sk = clip.skeleton
     order = []
 
@@ -372,6 +433,30 @@ def write_bvh(clip: MotionClip, path: str | os.PathLike, *, precision: int = 10)
     channels, because BVH has no place for a fixed pre-rotation.
 
     Returns the path written.
+
+    Parameters
+    ----------
+    clip : MotionClip
+    path : str or path-like
+        The file; its folders are created. An existing file is overwritten in place.
+    precision : int
+        Significant digits of every number.
+
+    Returns
+    -------
+    Path
+
+    Raises
+    ------
+    ParameterError
+        If the clip has no channels.
+    OSError
+        If the file cannot be written.
+
+    Notes
+    -----
+    Joints are written depth-first and each joint's rotation channels in its Euler order
+    (BVH has no other field for it); a leaf without an end site gets a zero ``End Site``.
     """
     from .asf_amc import bake_axes  # local import: asf_amc imports this module's siblings
 

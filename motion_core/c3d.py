@@ -23,11 +23,26 @@ __all__ = ["read_c3d"]
 def read_c3d(path: str | os.PathLike, *, name: str | None = None) -> MotionClip:
     """Read the 3-D points of a C3D file.
 
+    Parameters
+    ----------
+    path : str or path-like
+        The C3D file.
+    name : str, optional
+        The clip's name; the file stem by default.
+
     Returns
     -------
     MotionClip
         One joint per marker label; values are ``(n_frames, 3 * n_markers)`` in the
         file's units (``metadata["units"]``, usually mm); ``metadata["up_axis"]`` is "z".
+        Samples that were missing are interpolated; ``metadata["gaps"]`` counts them per
+        marker. Empty or repeated labels get their index appended (``"marker_3"``).
+
+    Raises
+    ------
+    MotionFormatError
+        If the file does not exist, ezc3d cannot read it, it holds no points, or a marker
+        has no valid sample.
     """
     import ezc3d  # imported here: a C extension only needed for this format
 

@@ -32,6 +32,24 @@ class MotionClip:
     metadata : dict
         Free-form facts: ``source`` (path), ``units``, ``up_axis`` ("y" or "z"),
         ``synthetic`` (True for the procedural walker), ``family``.
+
+    Raises
+    ------
+    ParameterError
+        If ``values`` is not a finite 2-D array with one column per DOF of the skeleton and
+        at least one frame, or ``fps`` is not a finite number > 0.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from motion_core.skeleton import Skeleton
+    >>> sk = Skeleton(names=("a", "b"), parents=(-1, 0), offsets=[[0, 0, 0], [1, 0, 0]],
+    ...               channels=(("Zrotation",), ()))
+    >>> clip = MotionClip(sk, np.linspace(0, 90, 31)[:, None], fps=30, name="turn")
+    >>> clip
+    MotionClip('turn', 31 frames at 30 fps, 2 joints, 1 DOFs)
+    >>> clip.positions()[-1, 1].round(6)
+    array([0., 1., 0.])
     """
 
     skeleton: Skeleton
@@ -73,12 +91,39 @@ class MotionClip:
         return self.metadata.get("up_axis", "y")
 
     def column(self, dof_name: str) -> np.ndarray:
-        """One DOF's trajectory, shape (n_frames,)."""
+        """One DOF's trajectory, shape (n_frames,).
+
+        Parameters
+        ----------
+        dof_name : str
+            ``"Joint.Channel"``, e.g. ``"Hips.Yposition"``.
+
+        Returns
+        -------
+        ndarray, shape (n_frames,)
+            A view of that column of ``values`` (degrees or skeleton units).
+
+        Raises
+        ------
+        SkeletonError
+            If the skeleton has no such joint or channel.
+        """
         return self.values[:, self.skeleton.dof_index(dof_name)]
 
     # -- kinematics --------------------------------------------------------------------
     def positions(self, *, end_sites: bool = False) -> np.ndarray:
-        """Joint positions, shape (n_frames, n_joints, 3), skeleton units."""
+        """Joint positions, shape (n_frames, n_joints, 3), skeleton units.
+
+        Parameters
+        ----------
+        end_sites : bool
+            Also give the tips of ``End Site`` blocks, after the joints (see
+            :func:`~motion_core.kinematics.forward_kinematics`).
+
+        Returns
+        -------
+        ndarray, shape (n_frames, n_joints [+ n_end_sites], 3)
+        """
         return forward_kinematics(self.skeleton, self.values, end_sites=end_sites)
 
     def global_transforms(self):
@@ -87,7 +132,25 @@ class MotionClip:
 
     # -- copies ------------------------------------------------------------------------
     def with_values(self, values, **changes) -> "MotionClip":
-        """A new clip with other frame data (same skeleton unless given)."""
+        """A new clip with other frame data (same skeleton unless given).
+
+        Parameters
+        ----------
+        values : array_like, shape (n_frames', n_dofs)
+            The new frame data (copied as float64).
+        **changes
+            Other fields to replace (``skeleton``, ``fps``, ``name``, ``metadata``); the
+            metadata is copied, so the new clip never shares it.
+
+        Returns
+        -------
+        MotionClip
+
+        Raises
+        ------
+        ParameterError
+            As the constructor, for values that do not fit the skeleton.
+        """
         return replace(self, values=np.array(values, dtype=np.float64),
                        metadata=dict(changes.pop("metadata", self.metadata)), **changes)
 
@@ -95,7 +158,26 @@ class MotionClip:
         return self.with_values(self.values.copy())
 
     def subclip(self, start: int, stop: int) -> "MotionClip":
-        """Frames ``start`` to ``stop - 1``."""
+        """Frames ``start`` to ``stop - 1``.
+
+        Parameters
+        ----------
+        start : int
+            First frame, ``0 <= start < n_frames``.
+        stop : int
+            One past the last frame, ``start < stop <= n_frames``.
+
+        Returns
+        -------
+        MotionClip
+            ``metadata["frame_range"]`` gives the range in frames of the clip this one was
+            cut from first (ranges of nested subclips add up).
+
+        Raises
+        ------
+        ParameterError
+            If ``start`` or ``stop`` is not an integer in its range.
+        """
         start = check_int("start", start, minimum=0, maximum=self.n_frames - 1)
         stop = check_int("stop", stop, minimum=start + 1, maximum=self.n_frames)
         meta = dict(self.metadata)

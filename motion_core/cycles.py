@@ -82,14 +82,51 @@ def _root_relative(clip: MotionClip, jmap: JointMap) -> np.ndarray:
 
 
 def body_height(positions: np.ndarray, up_axis: str = "y") -> float:
-    """Median over frames of the vertical extent of the joints (skeleton units)."""
+    """Median over frames of the vertical extent of the joints (skeleton units).
+
+    Parameters
+    ----------
+    positions : ndarray, shape (n_frames, n_joints, 3)
+        Joint positions, skeleton units.
+    up_axis : {"x", "y", "z"}
+        The vertical axis.
+
+    Returns
+    -------
+    float
+        Skeleton units.
+    """
     up = _AXES[up_axis]
     return float(np.median(np.ptp(positions[:, :, up], axis=1)))
 
 
 def closure_error(clip: MotionClip, start: int, stop: int, *, jmap: JointMap | None = None,
                   _rel: np.ndarray | None = None) -> tuple[float, float]:
-    """Absolute and height-relative closure error between frames ``start`` and ``stop``."""
+    """Absolute and height-relative closure error between frames ``start`` and ``stop``.
+
+    The error is the RMS over joints of the distance between the two poses, with each
+    pose's pelvis moved to the same horizontal place (joints above the pelvis left out).
+
+    Parameters
+    ----------
+    clip : MotionClip
+    start, stop : int
+        The two frames compared.
+    jmap : JointMap, optional
+        The skeleton's semantic joints; detected when omitted.
+
+    Returns
+    -------
+    error : float
+        Skeleton units.
+    relative : float
+        ``error`` divided by the body height (:func:`body_height`).
+
+    Raises
+    ------
+    SkeletonError
+        If the skeleton's family (its pelvis) cannot be found.
+    """
     jmap = jmap or joint_map(clip.skeleton, family=clip.metadata.get("family"))
     rel = _root_relative(clip, jmap) if _rel is None else _rel
     err = float(np.sqrt(np.mean(np.sum((rel[stop] - rel[start]) ** 2, axis=1))))
@@ -102,6 +139,25 @@ def gait_signal(clip: MotionClip, method: str = "hip", side: str = "left", *,
 
     ``"hip"``: sine of the hip flexion angle of ``side`` (dimensionless, + = forward);
     ``"foot"``: height of that side's ankle (skeleton units).
+
+    Parameters
+    ----------
+    clip : MotionClip
+    method : {"hip", "foot"}
+    side : {"left", "right"}
+    jmap : JointMap, optional
+        The skeleton's semantic joints; detected when omitted.
+
+    Returns
+    -------
+    ndarray, shape (n_frames,)
+
+    Raises
+    ------
+    ParameterError
+        If ``method`` or ``side`` is not allowed.
+    SkeletonError
+        If the map lacks a joint the signal needs.
     """
     check_option("method", method, ("hip", "foot"))
     check_option("side", side, ("left", "right"))
@@ -123,7 +179,38 @@ def gait_signal(clip: MotionClip, method: str = "hip", side: str = "left", *,
 
 def estimate_period(sig: np.ndarray, fps: float, *, min_period: float = 0.6,
                     max_period: float = 2.0) -> float:
-    """Gait-cycle period (seconds) from the autocorrelation of ``sig``."""
+    """Gait-cycle period (seconds) from the autocorrelation of ``sig``.
+
+    The period is the first autocorrelation peak between ``min_period`` and
+    ``max_period`` that reaches 80% of the highest one there (multiples of the period
+    peak too), refined to a fraction of a frame by a parabola through its neighbours.
+
+    Parameters
+    ----------
+    sig : array_like, shape (n_frames,)
+        A gait signal (:func:`gait_signal`).
+    fps : float
+        Frame rate of ``sig``, Hz.
+    min_period, max_period : float
+        The range searched, seconds.
+
+    Returns
+    -------
+    float
+        Seconds.
+
+    Raises
+    ------
+    SegmentationError
+        If the signal is too short for the range or does not vary.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> t = np.arange(600) / 120
+    >>> round(estimate_period(np.sin(2 * np.pi * t / 1.1), 120), 2)
+    1.1
+    """
     x = np.asarray(sig, float) - np.mean(sig)
     n = len(x)
     lo, hi = int(np.floor(min_period * fps)), int(np.ceil(max_period * fps))
@@ -160,6 +247,8 @@ def segment_cycles(clip: MotionClip, *, method: str = "auto", side: str = "left"
 
     Parameters
     ----------
+    clip : MotionClip
+        A walk of at least one full cycle.
     method : {"auto", "hip", "foot"}
         ``"auto"`` uses hip flexion when hips and knees are known, else foot height.
     side : {"left", "right"}
@@ -179,12 +268,32 @@ def segment_cycles(clip: MotionClip, *, method: str = "auto", side: str = "left"
         same for every cycle and clip, so cycles correspond and can be averaged; on the
         Bandai walks every phase closes about equally well (median 1.3-1.7% of body
         height), and 0 (the hip-flexion peak, near heel strike) is as good as any.
+    jmap : JointMap, optional
+        The skeleton's semantic joints; detected when omitted.
     accepted_only : bool
         Return only accepted cycles.
 
     Returns
     -------
     list of GaitCycle, in time order.
+
+    Raises
+    ------
+    ParameterError
+        If ``method`` or ``side`` is not allowed, ``min_period`` or ``max_period`` is not
+        positive, or ``phase`` is negative.
+    SegmentationError
+        If ``phase >= 1``, ``max_period <= min_period``, no period can be found, fewer than
+        two gait events are found, or no complete cycle fits in the clip.
+    SkeletonError
+        If the skeleton's family cannot be detected.
+
+    Examples
+    --------
+    >>> from motion_core import generate_walk
+    >>> cycles = segment_cycles(generate_walk("neutral", cycles=4, fps=30), accepted_only=True)
+    >>> len(cycles) >= 3, all(c.closure_relative < 0.05 for c in cycles)
+    (True, True)
     """
     check_option("method", method, ("auto", "hip", "foot"))
     phase = check_positive("phase", phase, allow_zero=True)
@@ -243,7 +352,30 @@ def _refined_cycles(rel, starts, reach):
 
 
 def cycles_from_ranges(clip: MotionClip, ranges, *, jmap: JointMap | None = None) -> list[GaitCycle]:
-    """Cycles from manual ``(start, stop)`` frame pairs (``stop`` is the closing frame)."""
+    """Cycles from manual ``(start, stop)`` frame pairs (``stop`` is the closing frame).
+
+    Parameters
+    ----------
+    clip : MotionClip
+    ranges : iterable of (int, int)
+        Frame pairs with ``0 <= start < stop <= n_frames - 1``.
+    jmap : JointMap, optional
+        The skeleton's semantic joints; detected when omitted.
+
+    Returns
+    -------
+    list of GaitCycle
+        One per pair, all accepted, with their closure errors.
+
+    Raises
+    ------
+    SegmentationError
+        If an item is not a pair.
+    ParameterError
+        If a frame is not an integer in range.
+    SkeletonError
+        If the skeleton's family cannot be detected.
+    """
     jmap = jmap or joint_map(clip.skeleton, family=clip.metadata.get("family"))
     rel = _root_relative(clip, jmap)
     height = max(body_height(rel, clip.up_axis), 1e-12)
@@ -261,7 +393,22 @@ def cycles_from_ranges(clip: MotionClip, ranges, *, jmap: JointMap | None = None
 
 
 def extract_cycle(clip: MotionClip, cycle: GaitCycle, *, include_closing_frame: bool = False) -> MotionClip:
-    """The frames of one cycle as a clip (without the closing frame, so it loops)."""
+    """The frames of one cycle as a clip (without the closing frame, so it loops).
+
+    Parameters
+    ----------
+    clip : MotionClip
+        The clip the cycle was found in.
+    cycle : GaitCycle
+    include_closing_frame : bool
+        Keep the closing frame too (``n_frames + 1`` frames).
+
+    Returns
+    -------
+    MotionClip
+        Named ``<clip>_cycle<start>-<stop>``; ``metadata["closure_error"]`` holds the
+        cycle's error (skeleton units).
+    """
     stop = cycle.stop + 1 if include_closing_frame else cycle.stop
     sub = clip.subclip(cycle.start, stop)
     sub.name = f"{clip.name}_cycle{cycle.start:05d}-{cycle.stop:05d}"
@@ -274,6 +421,24 @@ def write_cycles(clip: MotionClip, cycles, folder, *, include_rejected: bool = F
 
     Returns the path of the CSV. Existing files of the same names are replaced; nothing
     else in the folder is touched.
+
+    Parameters
+    ----------
+    clip : MotionClip
+        The clip the cycles were found in.
+    cycles : sequence of GaitCycle
+    folder : str or Path
+        Created if missing.
+    include_rejected : bool
+        Also write the BVH files of cycles that were not accepted (the CSV lists every
+        cycle either way).
+
+    Returns
+    -------
+    Path
+        ``folder / "cycles.csv"``; its columns are ``clip``, ``cycle``, ``start``,
+        ``stop``, ``frames``, ``duration_s``, ``closure_error``, ``closure_percent_height``,
+        ``accepted``, ``reason`` and ``file`` (empty for a cycle not written).
     """
     import csv
     from pathlib import Path
@@ -306,6 +471,26 @@ def walk_cycles(walk: MotionClip, *, order: str = "start") -> list[MotionClip]:
     last cycles of a take are often the start-up and the slowing at the end of the
     walkway, poor stand-ins for steady walking when only a few are used.
 
+    Parameters
+    ----------
+    walk : MotionClip
+    order : {"start", "middle"}
+        Time order, or from the middle outwards (ties: the earlier first).
+
+    Returns
+    -------
+    list of MotionClip
+        Each cycle without its closing frame, so it loops.
+
+    Raises
+    ------
+    ParameterError
+        If ``order`` is not allowed.
+    SegmentationError
+        If no cycle can be found.
+
+    Examples
+    --------
     >>> from motion_core import generate_walk
     >>> cycles = walk_cycles(generate_walk("neutral", cycles=5, fps=30), order="middle")
     >>> len(cycles) >= 3 and cycles[0].n_frames > 10
@@ -327,6 +512,19 @@ def round_robin(per_walk, limit: int | None = None) -> list:
     every walk, then second items, ...), up to ``limit`` (None: all), so that every
     take contributes before any gives a second.
 
+    Parameters
+    ----------
+    per_walk : sequence of sequence
+        Per walk, its items in order of preference.
+    limit : int, optional
+        The most pairs returned.
+
+    Returns
+    -------
+    list of (int, object)
+
+    Examples
+    --------
     >>> round_robin([["a1", "a2", "a3"], ["b1"]], 3)
     [(0, 'a1'), (1, 'b1'), (0, 'a2')]
     """

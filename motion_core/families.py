@@ -152,6 +152,22 @@ class JointMap:
         return semantic in self.joints
 
     def name(self, semantic: str) -> str:
+        """The skeleton's name of a semantic joint.
+
+        Parameters
+        ----------
+        semantic : str
+            One of ``SEMANTIC_JOINTS`` (``"left_knee"``).
+
+        Returns
+        -------
+        str
+
+        Raises
+        ------
+        SkeletonError
+            If ``semantic`` is not a semantic joint or this map has no joint for it.
+        """
         return self.skeleton.names[self[semantic]]
 
     def joint_regions(self) -> dict:
@@ -189,7 +205,23 @@ class JointMap:
         return out
 
     def region_dofs(self, region: str) -> np.ndarray:
-        """Boolean mask over the skeleton's DOFs for one region's joints."""
+        """Boolean mask over the skeleton's DOFs for one region's joints.
+
+        Parameters
+        ----------
+        region : {"H", "T", "A", "L"}
+            Head/neck, torso, arms/hands or legs/feet (Etemad 2014, section 5.2.1); joints
+            are assigned as :meth:`joint_regions` says.
+
+        Returns
+        -------
+        ndarray of bool, shape (n_dofs,)
+
+        Raises
+        ------
+        SkeletonError
+            If ``region`` is not one of the four letters.
+        """
         if region not in REGIONS:
             raise SkeletonError(f"unknown region {region!r}; allowed: {', '.join(REGIONS)}")
         regions = self.joint_regions()
@@ -217,11 +249,30 @@ def _resolve(skeleton: Skeleton, table: dict) -> dict:
 def detect_family(skeleton: Skeleton) -> JointMap:
     """Find the family whose names fit the skeleton best.
 
+    Joint names are compared without letter case and without namespaces such as
+    ``mixamorig:`` or ``Bip01``. The family that finds most of the required joints wins,
+    then the one that finds most joints in all.
+
+    Parameters
+    ----------
+    skeleton : Skeleton
+
+    Returns
+    -------
+    JointMap
+
     Raises
     ------
     SkeletonError
         If no family finds the joints every later step needs (pelvis, head, hips, knees,
         shoulders); the message lists them and says how to give a YAML map.
+
+    Examples
+    --------
+    >>> from motion_core.walker import walker_skeleton
+    >>> jmap = detect_family(walker_skeleton())
+    >>> jmap.family, jmap.name("left_knee")
+    ('common_bvh', 'LeftLeg')
     """
     best = None
     for family, table in FAMILIES.items():
@@ -248,10 +299,26 @@ def joint_map(skeleton: Skeleton, *, family: str | None = None,
 
     Parameters
     ----------
+    skeleton : Skeleton
     family : str, optional
-        One of ``FAMILIES``; detected from the names when omitted.
+        One of ``FAMILIES``, or ``"custom"`` (only the overrides); detected from the names
+        when omitted.
     overrides : dict or path, optional
-        Semantic joint -> joint name, or a YAML file (see :func:`load_joint_map`).
+        Semantic joint -> joint name (None removes the joint), or a YAML file (see
+        :func:`load_joint_map`) whose ``family`` is used when ``family`` is not given. When
+        detection fails, overrides alone make a ``"custom"`` map.
+
+    Returns
+    -------
+    JointMap
+
+    Raises
+    ------
+    SkeletonError
+        If the family is unknown, detection fails without overrides, an override names an
+        unknown semantic joint or a joint the skeleton lacks.
+    ConfigError
+        If an overrides file is not a valid joint map.
     """
     if isinstance(overrides, (str, os.PathLike)):
         spec = load_joint_map(overrides)
@@ -301,6 +368,21 @@ def load_joint_map(path: str | os.PathLike) -> dict:
         joints:
           chest: Spine3
           left_toe: null
+
+    Parameters
+    ----------
+    path : str or path-like
+
+    Returns
+    -------
+    dict
+        ``{"family": str or None, "joints": dict}``.
+
+    Raises
+    ------
+    ConfigError
+        If the file cannot be read or breaks the format (unknown family or semantic joint,
+        unknown key); the message names the file, line and key.
     """
     from .schema import load_config
 
@@ -314,6 +396,7 @@ def marker_positions(positions: np.ndarray, jmap: JointMap, *, end_site_position
     Parameters
     ----------
     positions : ndarray, shape (n_frames, n_joints, 3)
+        Joint positions, skeleton units.
     jmap : JointMap
     end_site_positions : dict, optional
         Joint index -> (n_frames, 3) tip positions; a head tip, when given and away from
@@ -324,6 +407,11 @@ def marker_positions(positions: np.ndarray, jmap: JointMap, *, end_site_position
     markers : ndarray, shape (n_frames, 17, 3), in the order of ``MARKERS``
         A missing ``spine`` is the midpoint of pelvis and chest, a missing ``chest`` the
         midpoint of spine (or pelvis) and neck.
+
+    Raises
+    ------
+    SkeletonError
+        If the map lacks a joint a marker needs.
     """
     def joint(s):
         return positions[:, jmap[s]]

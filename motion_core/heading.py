@@ -21,6 +21,25 @@ def heading(clip) -> float:
     after up in right-handed order, e.g. +Z for a Y-up clip), from the hips' left-right
     line over all frames.
 
+    Parameters
+    ----------
+    clip : MotionClip
+        A clip of a skeleton whose family is known (it needs the two hip joints).
+
+    Returns
+    -------
+    float
+        Degrees in ``[-180, 180]``, from the median left-right hip vector.
+
+    Raises
+    ------
+    SkeletonError
+        If the skeleton's family, or its hips, cannot be found.
+    ParameterError
+        If the hips coincide or lie on a vertical line, so the facing is undefined.
+
+    Examples
+    --------
     >>> from motion_core import generate_walk
     >>> walk = generate_walk("neutral", cycles=2)
     >>> round(abs(heading(face(walk, 90.0)) - 90.0), 6)
@@ -68,7 +87,27 @@ def _turning_joint(clip) -> int:
 def turn(clip, degrees: float):
     """The clip turned by ``degrees`` about the vertical axis through the turning joint's
     mean horizontal position (:func:`_turning_joint`; it needs all three rotation
-    channels)."""
+    channels).
+
+    Parameters
+    ----------
+    clip : MotionClip
+    degrees : float
+        Angle of the turn about the up axis (right-handed), degrees.
+
+    Returns
+    -------
+    MotionClip
+        Rotation channels unwrapped; ``metadata["turned_deg"]`` adds ``degrees`` to any
+        earlier turn.
+
+    Raises
+    ------
+    ParameterError
+        If the turning joint lacks one of its three rotation channels, the skeleton has
+        more than one root (and no usable pelvis), or the joint would have to move along an
+        axis for which it has no position channel.
+    """
     sk = clip.skeleton
     j = _turning_joint(clip)
     rcols = sk.rotation_columns(j)
@@ -112,6 +151,24 @@ def turn(clip, degrees: float):
 
 def face(clip, target_degrees: float, *, tolerance: float = 1.0):
     """The clip turned to face ``target_degrees`` (unchanged if already within
-    ``tolerance`` degrees)."""
+    ``tolerance`` degrees).
+
+    Parameters
+    ----------
+    clip : MotionClip
+    target_degrees : float
+        The heading wanted, degrees, as :func:`heading` measures it.
+    tolerance : float
+        Degrees within which the clip is returned as it is (the same object).
+
+    Returns
+    -------
+    MotionClip
+
+    Raises
+    ------
+    SkeletonError, ParameterError
+        As :func:`heading` and :func:`turn`.
+    """
     delta = (target_degrees - heading(clip) + 180.0) % 360.0 - 180.0
     return clip if abs(delta) < tolerance else turn(clip, delta)

@@ -18,6 +18,28 @@ def load_motion(path: str | os.PathLike, *, asf: str | os.PathLike | None = None
     For AMC the skeleton comes from ``asf``, or else from the only ``.asf`` file in the
     same folder (or the one with the AMC's subject prefix, CMU style ``07_01.amc`` ->
     ``07.asf``). ``fps`` is needed for AMC only (default 120).
+
+    Parameters
+    ----------
+    path : str or path-like
+        The motion file; its extension (``.bvh``, ``.amc``, ``.c3d``, any letter case)
+        picks the reader.
+    asf : str or path-like, optional
+        The ASF skeleton of an AMC file. An ASF of the same stem is tried first, then the
+        subject's ASF, then the only ``.asf`` in the folder.
+    fps : float, optional
+        Frame rate of an AMC file in Hz (AMC does not store it); 120 when omitted. BVH and
+        C3D files carry their own rate and ignore it.
+
+    Returns
+    -------
+    MotionClip
+
+    Raises
+    ------
+    MotionFormatError
+        If the extension is not supported, the file does not exist, no ASF can be found
+        for an AMC file, or the reader cannot parse the file.
     """
     from .asf_amc import read_amc
     from .bvh import read_bvh
@@ -54,9 +76,20 @@ def _find_asf(amc: Path) -> Path:
 def describe(clip: MotionClip) -> dict:
     """Facts about a clip as plain data (what ``affectlab info`` prints).
 
-    Keys: ``name``, ``source``, ``frames``, ``fps``, ``duration``, ``n_joints``,
+    Keys: ``name``, ``source``, ``format``, ``frames``, ``fps``, ``duration``, ``n_joints``,
     ``n_dofs``, ``joints``, ``family`` (None when not detected), ``regions``
-    (region letter -> joint names), ``synthetic``.
+    (region letter -> joint names), ``semantic_joints``, ``synthetic``.
+
+    Parameters
+    ----------
+    clip : MotionClip
+
+    Returns
+    -------
+    dict
+        ``duration`` in seconds, ``fps`` in Hz; ``semantic_joints`` maps semantic joint
+        names (``"left_knee"``, ...) to the skeleton's names. A skeleton of no known family
+        gives ``family`` None, empty regions and no semantic joints.
     """
     try:
         jmap = joint_map(clip.skeleton, family=clip.metadata.get("family"))

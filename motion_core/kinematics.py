@@ -28,6 +28,11 @@ def local_transforms(skeleton: Skeleton, values: np.ndarray):
     rotations : ndarray, shape (n_frames, n_joints, 3, 3)
     translations : ndarray, shape (n_frames, n_joints, 3)
         The rest offset, replaced on each axis that has a position channel.
+
+    Raises
+    ------
+    ParameterError
+        If ``values`` is not a finite 2-D array with one column per DOF.
     """
     values = _check_values(skeleton, values)
     n = values.shape[0]
@@ -57,10 +62,21 @@ def local_transforms(skeleton: Skeleton, values: np.ndarray):
 def global_transforms(skeleton: Skeleton, values: np.ndarray):
     """World rotation and position of every joint.
 
+    Parameters
+    ----------
+    skeleton : Skeleton
+    values : ndarray, shape (n_frames, n_dofs)
+        Channel values: degrees for rotations, skeleton units for positions.
+
     Returns
     -------
     rotations : ndarray, shape (n_frames, n_joints, 3, 3)
     positions : ndarray, shape (n_frames, n_joints, 3), skeleton units
+
+    Raises
+    ------
+    ParameterError
+        If ``values`` is not a finite 2-D array with one column per DOF.
     """
     local_r, local_t = local_transforms(skeleton, values)
     world_r = np.empty_like(local_r)
@@ -82,12 +98,18 @@ def forward_kinematics(skeleton: Skeleton, values: np.ndarray, *, end_sites: boo
     ----------
     skeleton : Skeleton
     values : ndarray, shape (n_frames, n_dofs)
+        Channel values: degrees for rotations, skeleton units for positions.
     end_sites : bool
         Also return the tips of ``End Site`` blocks, after the joints, in joint order.
 
     Returns
     -------
     positions : ndarray, shape (n_frames, n_joints [+ n_end_sites], 3), skeleton units
+
+    Raises
+    ------
+    ParameterError
+        If ``values`` is not a finite 2-D array with one column per DOF.
 
     Examples
     --------
@@ -109,7 +131,17 @@ def forward_kinematics(skeleton: Skeleton, values: np.ndarray, *, end_sites: boo
 
 
 def end_site_names(skeleton: Skeleton) -> list[str]:
-    """Names for the end-site rows that ``forward_kinematics(..., end_sites=True)`` adds."""
+    """Names for the end-site rows that ``forward_kinematics(..., end_sites=True)`` adds.
+
+    Parameters
+    ----------
+    skeleton : Skeleton
+
+    Returns
+    -------
+    list of str
+        ``"<joint>_End"`` for each joint with an end site, in joint order.
+    """
     return [f"{skeleton.names[j]}_End" for j, e in enumerate(skeleton.end_sites) if e is not None]
 
 

@@ -18,7 +18,27 @@ _AXES = {"x": 0, "y": 1, "z": 2}
 
 
 def horizontal_axes(up_axis: str) -> tuple[int, int]:
-    """Indices of the two horizontal axes for a clip whose vertical axis is ``up_axis``."""
+    """Indices of the two horizontal axes for a clip whose vertical axis is ``up_axis``.
+
+    Parameters
+    ----------
+    up_axis : {"x", "y", "z"}
+
+    Returns
+    -------
+    tuple of int
+        The other two axis indices, in increasing order.
+
+    Raises
+    ------
+    ParameterError
+        If ``up_axis`` is not one of the three.
+
+    Examples
+    --------
+    >>> horizontal_axes("y")
+    (0, 2)
+    """
     up = _AXES[check_option("up_axis", up_axis, ("x", "y", "z"))]
     return tuple(a for a in range(3) if a != up)
 
@@ -26,6 +46,17 @@ def horizontal_axes(up_axis: str) -> tuple[int, int]:
 def unwrap_angles(clip: MotionClip) -> MotionClip:
     """Unwrap every rotation channel so that no frame-to-frame step exceeds 180 degrees.
 
+    Parameters
+    ----------
+    clip : MotionClip
+
+    Returns
+    -------
+    MotionClip
+        A new clip; position channels are unchanged.
+
+    Examples
+    --------
     >>> import numpy as np
     >>> from motion_core.skeleton import Skeleton
     >>> sk = Skeleton(names=("r",), parents=(-1,), offsets=[[0, 0, 0]], channels=(("Yrotation",),))
@@ -39,7 +70,23 @@ def unwrap_angles(clip: MotionClip) -> MotionClip:
 
 
 def translating_joint(clip: MotionClip) -> int:
-    """The top-most joint whose position channels move: it carries the global displacement."""
+    """The top-most joint whose position channels move: it carries the global displacement.
+
+    Parameters
+    ----------
+    clip : MotionClip
+
+    Returns
+    -------
+    int
+        The first joint, in joint order, with a position channel whose range exceeds
+        ``1e-9`` skeleton units.
+
+    Raises
+    ------
+    ParameterError
+        If no position channel moves.
+    """
     sk = clip.skeleton
     for j in range(sk.n_joints):
         cols = [c for c in sk.position_columns(j) if c >= 0]
@@ -54,6 +101,7 @@ def remove_global_displacement(clip: MotionClip, *, method: str = "trend", up_ax
 
     Parameters
     ----------
+    clip : MotionClip
     method : {"trend", "linear", "all"}
         ``"trend"`` subtracts the progression found by a zero-phase low-pass filter at
         ``trend_hz`` (it follows starts, stops and speed changes and keeps the sway of
@@ -65,10 +113,28 @@ def remove_global_displacement(clip: MotionClip, *, method: str = "trend", up_ax
     joint : int, optional
         Joint whose position channels carry the displacement (see
         :func:`translating_joint`).
+    trend_hz : float
+        Cut-off of the ``"trend"`` filter (4th-order Butterworth), Hz; below the Nyquist
+        frequency ``fps / 2``.
 
+    Returns
+    -------
+    MotionClip
+        ``metadata["displacement_removed"]`` names the method used: a clip too short for
+        the trend filter's padding gets ``"linear"``.
+
+    Raises
+    ------
+    ParameterError
+        If ``method`` or ``up_axis`` is not allowed, ``trend_hz`` is not positive or not
+        below the Nyquist frequency, ``joint`` is out of range, no position channel moves,
+        or the joint lacks a position channel the shift needs.
+
+    Notes
+    -----
     The vertical axis is left alone (the bounce of the walk stays). When the translating
     joint has a rotated parent (a dummy root above the hips), the displacement is mapped
-    into that parent's frame before it is subtracted.
+    into that parent's frame before it is subtracted. Etemad 2014, section 5.2.2.
     """
     check_option("method", method, ("trend", "linear", "all"))
     trend_hz = check_positive("trend_hz", trend_hz)
@@ -120,8 +186,36 @@ def resample(clip: MotionClip, fps: float, *, kind: str = "linear") -> MotionCli
 
     Rotation channels are unwrapped first, so interpolation never crosses the +-180
     seam the long way round. ``kind`` is ``"linear"`` (no overshoot) or ``"cubic"``.
-    The first frame stays at time 0; the new clip has ``round(duration * fps)`` frames,
-    at least one.
+    The first frame stays at time 0; the new clip has
+    ``round((n_frames - 1) / clip.fps * fps) + 1`` frames (at least one), and times past the
+    last old frame are held at it.
+
+    Parameters
+    ----------
+    clip : MotionClip
+    fps : float
+        The new frame rate, Hz.
+    kind : {"linear", "cubic"}
+        Interpolation; ``"cubic"`` (a cubic spline) needs at least 4 frames and falls back
+        to linear on shorter clips.
+
+    Returns
+    -------
+    MotionClip
+        Rotation channels come back unwrapped.
+
+    Raises
+    ------
+    ParameterError
+        If ``fps`` is not a finite number > 0 or ``kind`` is not allowed.
+
+    Examples
+    --------
+    >>> from motion_core import generate_walk
+    >>> walk = generate_walk("neutral", cycles=1)
+    >>> half = resample(walk, walk.fps / 2)
+    >>> half.n_frames == round((walk.n_frames - 1) / 2) + 1
+    True
     """
     fps = check_positive("fps", fps)
     check_option("kind", kind, ("linear", "cubic"))
@@ -144,11 +238,25 @@ def lowpass(clip: MotionClip, cutoff_hz: float, *, order: int = 4, channels: str
 
     Parameters
     ----------
+    clip : MotionClip
     cutoff_hz : float
         -3 dB frequency of each pass; must be below the Nyquist frequency ``fps / 2``.
     order : int
-        Filter order (the forward-backward pass doubles the effective order).
+        Filter order, 1 to 10 (the forward-backward pass doubles the effective order).
     channels : {"all", "rotations", "positions"}
+        The channels filtered; the others keep their values.
+
+    Returns
+    -------
+    MotionClip
+        Rotation channels come back unwrapped (filtered or not); a one-frame clip is
+        returned as a copy.
+
+    Raises
+    ------
+    ParameterError
+        If ``cutoff_hz`` is not positive or not below the Nyquist frequency, ``order`` is
+        out of range, or ``channels`` is not allowed.
     """
     cutoff_hz = check_positive("cutoff_hz", cutoff_hz)
     order = check_int("order", order, minimum=1, maximum=10)
@@ -169,7 +277,18 @@ def lowpass(clip: MotionClip, cutoff_hz: float, *, order: int = 4, channels: str
 
 
 def joint_speed(clip: MotionClip) -> np.ndarray:
-    """Mean speed of all joints per frame, shape (n_frames,), skeleton units per second."""
+    """Mean speed of all joints per frame, shape (n_frames,), skeleton units per second.
+
+    Parameters
+    ----------
+    clip : MotionClip
+
+    Returns
+    -------
+    ndarray, shape (n_frames,)
+        Mean over joints of the frame-to-frame displacement times ``fps``; the first
+        frame repeats the second's value (zeros for a one-frame clip).
+    """
     p = clip.positions()
     if clip.n_frames < 2:
         return np.zeros(clip.n_frames)
@@ -185,6 +304,25 @@ def idle_range(clip: MotionClip, *, threshold: float = 0.2, min_idle: float = 0.
     ``threshold`` times the clip's median moving speed (the median over frames faster
     than a tenth of the maximum). Only idle runs of at least ``min_idle`` seconds that
     touch the start or the end count; the middle is never touched.
+
+    Parameters
+    ----------
+    clip : MotionClip
+    threshold : float
+        Fraction (> 0) of the median moving speed below which a frame is still.
+    min_idle : float
+        Shortest still run, seconds (>= 0), that is cut.
+
+    Returns
+    -------
+    start, stop : int
+        Frames ``start`` to ``stop - 1`` are kept; ``(0, n_frames)`` when nothing is cut
+        or fewer than two frames would be left.
+
+    Raises
+    ------
+    ParameterError
+        If ``threshold`` is not > 0 or ``min_idle`` is negative.
     """
     threshold = check_positive("threshold", threshold)
     min_idle = check_positive("min_idle", min_idle, allow_zero=True)
@@ -207,7 +345,27 @@ def idle_range(clip: MotionClip, *, threshold: float = 0.2, min_idle: float = 0.
 
 
 def trim_idle(clip: MotionClip, *, threshold: float = 0.2, min_idle: float = 0.25) -> MotionClip:
-    """The clip without the still frames at its start and end (:func:`idle_range`)."""
+    """The clip without the still frames at its start and end (:func:`idle_range`).
+
+    Parameters
+    ----------
+    clip : MotionClip
+    threshold : float
+        Fraction of the median moving speed below which a frame is still.
+    min_idle : float
+        Shortest still run, seconds, that is cut.
+
+    Returns
+    -------
+    MotionClip
+        A subclip (``metadata["frame_range"]`` says which frames), or a copy when nothing
+        is cut.
+
+    Raises
+    ------
+    ParameterError
+        As :func:`idle_range`.
+    """
     start, stop = idle_range(clip, threshold=threshold, min_idle=min_idle)
     return clip.subclip(start, stop) if (start, stop) != (0, clip.n_frames) else clip.copy()
 
@@ -217,6 +375,23 @@ def drop_joints(clip: MotionClip, semantic=("left_fingers", "right_fingers", "le
 
     Etemad (2014, 5.2.2) removes fingers and toes before building point-light stimuli;
     zeroing keeps the skeleton (and files) compatible while the joints stop moving.
+
+    Parameters
+    ----------
+    clip : MotionClip
+    semantic : sequence of str
+        Semantic joints (see :data:`motion_core.families.SEMANTIC_JOINTS`) whose rotation
+        channels, and those of every joint below them, are set to 0 degrees; joints the
+        skeleton's map lacks are skipped.
+
+    Returns
+    -------
+    MotionClip
+
+    Raises
+    ------
+    SkeletonError
+        If the skeleton's family cannot be detected.
     """
     jmap = joint_map(clip.skeleton, family=clip.metadata.get("family"))
     values = clip.values.copy()

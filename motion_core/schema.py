@@ -196,7 +196,45 @@ def _parse_path(text: str) -> tuple:
 
 def validate_config(model, data, *, source=None, base=None, lines: dict | None = None):
     """Validate ``data`` (parsed YAML) against ``model``; raise :class:`ConfigError` naming
-    the file, the line and the key path of the first problem (and how many more)."""
+    the file, the line and the key path of the first problem (and how many more).
+
+    Parameters
+    ----------
+    model : type[ConfigModel]
+        The model to validate against.
+    data : dict or None
+        The parsed document; ``None`` (an empty file) is validated as ``{}``.
+    source : str or Path, optional
+        The file ``data`` came from, for messages.
+    base : str or Path, optional
+        Folder that relative :data:`RelativeFile` paths are resolved against; the folder of
+        ``source`` (or the working folder) by default.
+    lines : dict, optional
+        Key path -> line, as :func:`motion_core._yaml.read_yaml_with_lines` gives it; the
+        message then names the line of the offending key.
+
+    Returns
+    -------
+    ConfigModel
+        An instance of ``model``.
+
+    Raises
+    ------
+    ConfigError
+        If ``data`` breaks the model. An unknown key is reported before the other problems
+        (a misspelt key explains the missing one).
+
+    Examples
+    --------
+    >>> class Display(ConfigModel):
+    ...     size: Int = 800
+    >>> validate_config(Display, {"size": 1024}).size
+    1024
+    >>> validate_config(Display, {"sise": 1024}, source="display.yaml", lines={("sise",): 3})
+    Traceback (most recent call last):
+    ...
+    motion_core.errors.ConfigError: display.yaml line 3: (top level): unknown key 'sise'; allowed: size
+    """
     context = {"base": str(base if base is not None else (Path(source).parent if source else "."))}
     try:
         return model.model_validate(data if data is not None else {}, context=context)
@@ -225,8 +263,20 @@ def load_config(model, path, what: str):
     ----------
     model : type[ConfigModel]
     path : path-like
+        The file; relative file paths inside it are read from its folder.
     what : str
         The file's role in error messages, e.g. ``"study definition"``.
+
+    Returns
+    -------
+    ConfigModel
+        An instance of ``model``.
+
+    Raises
+    ------
+    ConfigError
+        If the file cannot be read, is not valid (capped) YAML, or breaks the model; the
+        message names the file, the line and the key path.
     """
     from ._yaml import read_yaml_with_lines
 

@@ -33,6 +33,18 @@ _CANONICAL = {c.lower(): c for c in ALL_CHANNELS}
 def canonical_channel(name: str) -> str | None:
     """Return the canonical spelling of a channel name, or None if it is not one.
 
+    Parameters
+    ----------
+    name : str
+        A channel name in any letter case (``"zROTATION"``).
+
+    Returns
+    -------
+    str or None
+        One of :data:`ALL_CHANNELS`, or None.
+
+    Examples
+    --------
     >>> canonical_channel("zROTATION")
     'Zrotation'
     >>> canonical_channel("Xrot") is None
@@ -62,6 +74,23 @@ class Skeleton:
         Per joint, the offset of its ``End Site`` (a leaf's tip) or None.
     axes : ndarray, shape (n_joints, 3, 3), optional
         Fixed pre-rotation of each joint (ASF ``axis``); None means identity.
+
+    Raises
+    ------
+    SkeletonError
+        If names, parents and channels differ in length, a name is repeated, a parent is
+        not an earlier joint, a channel is unknown or listed twice for a joint, or a
+        rotation order is not a permutation of ``XYZ``.
+
+    Examples
+    --------
+    >>> sk = Skeleton(names=("hips", "knee"), parents=(-1, 0), offsets=[[0, 0, 0], [0, -40, 0]],
+    ...               channels=(("Xposition", "Yposition", "Zposition", "Zrotation", "Xrotation",
+    ...                          "Yrotation"), ("Xrotation",)))
+    >>> sk.n_dofs, sk.rotation_orders
+    (7, ('ZXY', 'XZY'))
+    >>> sk.dof_names[-1]
+    'knee.Xrotation'
     """
 
     names: tuple
@@ -144,7 +173,22 @@ class Skeleton:
         return [f"{name}.{c}" for name, chans in zip(self.names, self.channels) for c in chans]
 
     def index(self, name: str) -> int:
-        """Index of the joint called ``name``; the error lists the joints."""
+        """Index of the joint called ``name``; the error lists the joints.
+
+        Parameters
+        ----------
+        name : str
+            A joint name (exact spelling).
+
+        Returns
+        -------
+        int
+
+        Raises
+        ------
+        SkeletonError
+            If there is no joint of that name.
+        """
         try:
             return self.names.index(name)
         except ValueError:
@@ -152,7 +196,24 @@ class Skeleton:
                 f"no joint named {name!r}; joints are: {', '.join(self.names)}") from None
 
     def dof_index(self, dof_name: str) -> int:
-        """Column of ``"Joint.Channel"`` in the frame data."""
+        """Column of ``"Joint.Channel"`` in the frame data.
+
+        Parameters
+        ----------
+        dof_name : str
+            ``"Joint.Channel"``; the channel's letter case does not matter
+            (``"LeftKnee.xrotation"``).
+
+        Returns
+        -------
+        int
+            The column in ``values`` of shape (n_frames, n_dofs).
+
+        Raises
+        ------
+        SkeletonError
+            If the joint does not exist or has no such channel.
+        """
         joint, _, chan = dof_name.rpartition(".")
         j = self.index(joint)
         canon = canonical_channel(chan)
@@ -162,14 +223,48 @@ class Skeleton:
         return self._dof_start[j] + self.channels[j].index(canon)
 
     def joint_columns(self, j: int) -> range:
-        """Columns of the frame data that belong to joint ``j``."""
+        """Columns of the frame data that belong to joint ``j``.
+
+        Parameters
+        ----------
+        j : int
+            Joint index.
+
+        Returns
+        -------
+        range
+            Consecutive columns of ``values`` (empty for a joint without channels).
+        """
         return range(self._dof_start[j], self._dof_start[j] + len(self.channels[j]))
 
     def children(self, j: int) -> list[int]:
+        """The joints whose parent is ``j``.
+
+        Parameters
+        ----------
+        j : int
+            Joint index.
+
+        Returns
+        -------
+        list of int
+            Their indices, in joint order.
+        """
         return [i for i, p in enumerate(self.parents) if p == j]
 
     def descendants(self, j: int) -> list[int]:
-        """Joint ``j`` and every joint below it."""
+        """Joint ``j`` and every joint below it.
+
+        Parameters
+        ----------
+        j : int
+            Joint index.
+
+        Returns
+        -------
+        list of int
+            ``j`` first, then the joints below it in joint order.
+        """
         out = [j]
         for i in range(j + 1, self.n_joints):
             if self.parents[i] in out:
@@ -177,7 +272,18 @@ class Skeleton:
         return out
 
     def ancestors(self, j: int) -> list[int]:
-        """Parents of ``j`` from its parent up to the root."""
+        """Parents of ``j`` from its parent up to the root.
+
+        Parameters
+        ----------
+        j : int
+            Joint index.
+
+        Returns
+        -------
+        list of int
+            Empty for a root.
+        """
         out, p = [], self.parents[j]
         while p >= 0:
             out.append(p)
@@ -195,20 +301,59 @@ class Skeleton:
         return ~self.rotation_mask
 
     def rotation_columns(self, j: int) -> list[int]:
-        """For each axis of ``rotation_orders[j]``, its column, or -1 if the joint has none."""
+        """For each axis of ``rotation_orders[j]``, its column, or -1 if the joint has none.
+
+        Parameters
+        ----------
+        j : int
+            Joint index.
+
+        Returns
+        -------
+        list of int, length 3
+            Columns of ``values`` in the order of the joint's rotation order.
+        """
         start = self._dof_start[j]
         chans = self.channels[j]
         return [start + chans.index(f"{a}rotation") if f"{a}rotation" in chans else -1
                 for a in self.rotation_orders[j]]
 
     def position_columns(self, j: int) -> list[int]:
-        """For x, y, z, the joint's position column, or -1 if it has none on that axis."""
+        """For x, y, z, the joint's position column, or -1 if it has none on that axis.
+
+        Parameters
+        ----------
+        j : int
+            Joint index.
+
+        Returns
+        -------
+        list of int, length 3
+        """
         start = self._dof_start[j]
         chans = self.channels[j]
         return [start + chans.index(c) if c in chans else -1 for c in POSITION_CHANNELS]
 
     def subset_channels(self, channels_per_joint) -> "Skeleton":
-        """A copy with other channel lists (same joints); used when re-expressing data."""
+        """A copy with other channel lists (same joints); used when re-expressing data.
+
+        The copy keeps names, parents, offsets and end sites; rotation orders are derived again
+        from the new channel lists and the fixed pre-rotations (``axes``) are not kept.
+
+        Parameters
+        ----------
+        channels_per_joint : sequence of sequence of str
+            Per joint, its new channels.
+
+        Returns
+        -------
+        Skeleton
+
+        Raises
+        ------
+        SkeletonError
+            As the constructor, for channel lists that do not fit the joints.
+        """
         return Skeleton(names=self.names, parents=self.parents, offsets=self.offsets,
                         channels=tuple(tuple(c) for c in channels_per_joint),
                         end_sites=self.end_sites, axes=None)

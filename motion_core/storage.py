@@ -30,13 +30,40 @@ _REASONS = {errno.ENOSPC: "the disk is full", errno.EROFS: "the file system is r
 
 
 def describe_os_error(exc: OSError) -> str:
-    """A short reason for an ``OSError`` (``"the disk is full"``, ...)."""
+    """A short reason for an ``OSError`` (``"the disk is full"``, ...).
+
+    Parameters
+    ----------
+    exc : OSError
+
+    Returns
+    -------
+    str
+        A phrase for the common ``errno`` values (disk full, read-only, permission, quota,
+        name too long), else the error's ``strerror`` or its class name.
+    """
     return _REASONS.get(exc.errno, exc.strerror or type(exc).__name__)
 
 
 def write_all(fd: int, data: bytes, path) -> None:
     """Write every byte of ``data`` to ``fd``; ``os.write`` may write fewer bytes than it
-    is given (a nearly full disk does that), so loop and refuse a write that stalls."""
+    is given (a nearly full disk does that), so loop and refuse a write that stalls.
+
+    Parameters
+    ----------
+    fd : int
+        An open file descriptor.
+    data : bytes
+    path : str or Path
+        The file behind ``fd``, for the message.
+
+    Raises
+    ------
+    StorageError
+        If a write makes no progress.
+    OSError
+        As ``os.write`` raises it (the callers turn it into :class:`StorageError`).
+    """
     view = memoryview(data)
     while view:
         written = os.write(fd, view)
@@ -46,7 +73,14 @@ def write_all(fd: int, data: bytes, path) -> None:
 
 
 def fsync_folder(folder) -> None:
-    """Make a rename or a new file in ``folder`` durable (POSIX: fsync the directory)."""
+    """Make a rename or a new file in ``folder`` durable (POSIX: fsync the directory).
+
+    Parameters
+    ----------
+    folder : str or Path
+        The folder; a platform or file system that cannot open or fsync folders is
+        silently accepted.
+    """
     try:
         fd = os.open(folder, os.O_RDONLY | getattr(os, "O_DIRECTORY", 0))
     except OSError:
@@ -61,7 +95,23 @@ def fsync_folder(folder) -> None:
 
 def append_line(path, line: str, *, mode: int = 0o600) -> None:
     """Append one line and make it durable (fsync) before returning; a new file gets
-    ``mode`` (private by default)."""
+    ``mode`` (private by default).
+
+    Parameters
+    ----------
+    path : str or Path
+        The file; it and its folders are created if missing. A symbolic link is not
+        followed (``O_NOFOLLOW`` where the platform has it).
+    line : str
+        The line; trailing newlines are replaced by exactly one.
+    mode : int
+        Permission bits of a new file, set whatever the umask.
+
+    Raises
+    ------
+    StorageError
+        If the line cannot be written durably; the message names the file and why.
+    """
     path = Path(path)
     raw = (line.rstrip("\n") + "\n").encode("utf-8")
     try:
@@ -84,9 +134,32 @@ def append_line(path, line: str, *, mode: int = 0o600) -> None:
 
 
 def replace_file(path, data: bytes | str, *, mode: int = 0o600) -> None:
-    """Replace ``path`` with ``data`` atomically and durably (see the module docstring).
+    r"""Replace ``path`` with ``data`` atomically and durably (see the module docstring).
 
     ``mode`` is set explicitly (whatever the umask); the default 0600 suits private files.
+
+    Parameters
+    ----------
+    path : str or Path
+        The file; its folders are created if missing.
+    data : bytes or str
+        The new content; a string is written as UTF-8.
+    mode : int
+        Permission bits of the new file.
+
+    Raises
+    ------
+    StorageError
+        If the file cannot be written; the previous version is then unchanged.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> target = pathlib.Path(tempfile.mkdtemp()) / "notes.txt"
+    >>> replace_file(target, "first\n")
+    >>> replace_file(target, "second\n")
+    >>> target.read_text(), oct(target.stat().st_mode & 0o777)
+    ('second\n', '0o600')
     """
     path = Path(path)
     raw = data.encode("utf-8") if isinstance(data, str) else bytes(data)
@@ -117,14 +190,45 @@ def replace_file(path, data: bytes | str, *, mode: int = 0o600) -> None:
 
 
 def complete_lines(text: str) -> str:
-    """``text`` without a torn (unterminated) last line: a crash mid-write leaves at most
-    that, and it was never a confirmed record."""
+    r"""``text`` without a torn (unterminated) last line: a crash mid-write leaves at most
+    that, and it was never a confirmed record.
+
+    Parameters
+    ----------
+    text : str
+
+    Returns
+    -------
+    str
+        ``text`` up to and including its last newline (all of it if it ends with one).
+
+    Examples
+    --------
+    >>> complete_lines("a\tb\nc\td\nc\t")
+    'a\tb\nc\td\n'
+    """
     return text if text.endswith("\n") or not text else text[: text.rfind("\n") + 1]
 
 
 def read_jsonl(path) -> list[dict]:
     """Records of a JSON-lines file; a torn last line (a crash mid-write) is skipped, any
-    other unreadable line is an error naming the file and line."""
+    other unreadable line is an error naming the file and line.
+
+    Parameters
+    ----------
+    path : str or Path
+        The file; a missing file has no records.
+
+    Returns
+    -------
+    list of dict
+        The records in file order; blank lines are skipped.
+
+    Raises
+    ------
+    DataFileError
+        If a line other than an unterminated last one is not JSON.
+    """
     from .errors import DataFileError
 
     path = Path(path)

@@ -49,7 +49,48 @@ STYLES = ("neutral", "happy", "sad", "tired", "energetic", "feminine", "masculin
 
 @dataclass(frozen=True, kw_only=True)
 class GaitParameters:
-    """Parameters of one walk (angles in degrees, lengths in cm, cadence in cycles/s)."""
+    """Parameters of one walk (angles in degrees, lengths in cm, cadence in cycles/s).
+
+    Amplitudes are of the full-amplitude cycles; the first and the last cycle ramp up from
+    and down to standing.
+
+    Parameters
+    ----------
+    cadence : float
+        Gait cycles per second, Hz.
+    hip_mean, hip_amplitude : float
+        Hip flexion is ``hip_mean + hip_amplitude * cos(2 pi phase)``, degrees (+30/-10 at
+        neutral).
+    knee_swing, knee_stance : float
+        Knee flexion peaks in swing (near 72% of the cycle) and at loading response (near
+        15%), degrees.
+    ankle_push : float
+        Push-off plantarflexion (near 62% of the cycle), degrees.
+    arm_swing : float
+        Shoulder flexion amplitude, degrees; the arm swings against the leg of its side.
+    elbow_mean : float
+        Mean elbow flexion, degrees.
+    arm_abduction : float
+        Shoulder abduction, degrees.
+    bounce : float
+        Vertical pelvis amplitude (twice per cycle), cm.
+    lateral_sway : float
+        Pelvis side-to-side amplitude, cm.
+    pelvis_yaw, pelvis_roll : float
+        Pelvis rotation and tilt amplitudes, degrees.
+    chest_sway : float
+        Upper-body roll amplitude (shoulder sway), degrees.
+    trunk_lean : float
+        Forward lean, degrees, shared by spine and chest.
+    head_pitch : float
+        Degrees; + is head down.
+    step_width : float
+        Hip abduction offset, degrees; + wider steps.
+    toe_out : float
+        Outward turn of the feet, degrees.
+    asymmetry : float
+        Left-right difference in hip amplitude, as a fraction.
+    """
 
     cadence: float = 0.95          # gait cycles per second
     hip_mean: float = 10.0         # hip flexion mean
@@ -91,7 +132,25 @@ _STYLE_CHANGES = {
 
 @dataclass(frozen=True, kw_only=True)
 class Actor:
-    """Body proportions (cm) and personal gait habits of one walker."""
+    """Body proportions (cm) and personal gait habits of one walker.
+
+    Parameters
+    ----------
+    height : float
+        Body height, cm.
+    leg_ratio : float
+        Hip height / height.
+    shoulder_width, hip_width : float
+        cm.
+    cadence_factor, arm_swing_factor : float
+        Multiply the neutral cadence (0.95 Hz) and arm swing (18 degrees).
+    head_pitch : float
+        Habitual head pitch, degrees; + is head down.
+    toe_out : float
+        Degrees.
+    asymmetry : float
+        Left-right difference in hip amplitude, as a fraction.
+    """
 
     height: float = 172.0
     leg_ratio: float = 0.53        # hip height / height
@@ -114,7 +173,30 @@ ACTORS = (
 
 
 def actor(index: int) -> Actor:
-    """Actor ``index`` (1-based): the three built-in ones, then seeded random bodies."""
+    """Actor ``index`` (1-based): the three built-in ones, then seeded random bodies.
+
+    Parameters
+    ----------
+    index : int
+        1 to 3 for :data:`ACTORS`; any larger index gives a random body drawn with seed
+        ``[7, index]`` (the same body every time).
+
+    Returns
+    -------
+    Actor
+
+    Raises
+    ------
+    ParameterError
+        If ``index`` is not an integer >= 1.
+
+    Examples
+    --------
+    >>> actor(2).height
+    184.0
+    >>> actor(4) == actor(4)
+    True
+    """
     index = check_int("actor", index, minimum=1)
     if index <= len(ACTORS):
         return ACTORS[index - 1]
@@ -127,7 +209,30 @@ def actor(index: int) -> Actor:
 
 
 def style_parameters(style: str, who: Actor = Actor()) -> GaitParameters:
-    """Gait parameters of ``style`` for actor ``who`` (before trial-to-trial variation)."""
+    """Gait parameters of ``style`` for actor ``who`` (before trial-to-trial variation).
+
+    Parameters
+    ----------
+    style : str
+        One of :data:`STYLES`.
+    who : Actor
+        Whose cadence, arm swing, head pitch, toe-out and asymmetry the style starts from.
+
+    Returns
+    -------
+    GaitParameters
+
+    Raises
+    ------
+    ParameterError
+        If ``style`` is not one of :data:`STYLES`.
+
+    Examples
+    --------
+    >>> p = style_parameters("sad")
+    >>> round(p.cadence, 3), p.head_pitch
+    (0.76, 22.0)
+    """
     check_option("style", style, STYLES)
     p = GaitParameters(cadence=0.95 * who.cadence_factor, arm_swing=18.0 * who.arm_swing_factor,
                        head_pitch=who.head_pitch, toe_out=who.toe_out, asymmetry=who.asymmetry)
@@ -139,7 +244,26 @@ def style_parameters(style: str, who: Actor = Actor()) -> GaitParameters:
 
 
 def walker_skeleton(who: Actor = Actor()) -> Skeleton:
-    """The walker's skeleton (common BVH names, rest pose upright, arms hanging)."""
+    """The walker's skeleton (common BVH names, rest pose upright, arms hanging).
+
+    Parameters
+    ----------
+    who : Actor
+        Whose height and proportions set the offsets.
+
+    Returns
+    -------
+    Skeleton
+        21 joints, cm, y up, facing +z; the root ``Hips`` has three position and three
+        rotation channels, every other joint three rotation channels (``ZXY``); head, hands
+        and toes have end sites.
+
+    Examples
+    --------
+    >>> sk = walker_skeleton()
+    >>> sk.n_joints, sk.n_dofs, sk.names[0]
+    (21, 66, 'Hips')
+    """
     h = who.height
     leg = h * who.leg_ratio
     thigh, shank = 0.49 * leg, 0.45 * leg
@@ -200,11 +324,12 @@ def generate_walk(style: str = "neutral", *, actor_index: int = 1, trial: int = 
     actor_index : int
         1-based actor (see :func:`actor`).
     trial : int
-        Trial number; each trial varies parameters and adds slow angle noise.
+        Trial number (>= 1); each trial varies parameters and adds slow angle noise.
     cycles : int
-        Gait cycles at full amplitude, plus one ramping up at the start and one ramping
-        down at the end (like the transitional cycles of real takes).
+        Gait cycles at full amplitude (1 to 1000), plus one ramping up at the start and
+        one ramping down at the end (like the transitional cycles of real takes).
     fps : float
+        Frame rate, Hz.
     idle : float
         Seconds of standing before and after the walk.
     variation : float
@@ -215,8 +340,23 @@ def generate_walk(style: str = "neutral", *, actor_index: int = 1, trial: int = 
     Returns
     -------
     MotionClip
-        ``metadata`` has ``synthetic=True``, the style, actor, trial, the cycle period and
-        the parameters used.
+        ``metadata`` has ``synthetic=True``, the style, actor, trial, the cycle period
+        (``cycle_period``, seconds), the frames of the walk between the standing parts
+        (``walk_frames``) and the parameters used. The same arguments give the same walk.
+
+    Raises
+    ------
+    ParameterError
+        If ``style`` is unknown, or ``cycles``, ``trial``, ``actor_index``, ``fps``,
+        ``idle`` or ``variation`` is out of range.
+
+    Examples
+    --------
+    >>> walk = generate_walk("happy", cycles=2, fps=30)
+    >>> walk
+    MotionClip('synthetic_walker_happy_actor1_trial01', 141 frames at 30 fps, 21 joints, 66 DOFs)
+    >>> walk.metadata["synthetic"], walk.metadata["walk_frames"]
+    (True, (15, 126))
     """
     check_option("style", style, STYLES)
     cycles = check_int("cycles", cycles, minimum=1, maximum=1000)
@@ -354,7 +494,27 @@ def _stand_on_floor(values: np.ndarray, sk, fps: float) -> None:
 
 
 def write_walk(clip: MotionClip, path) -> Path:
-    """Write a walker clip as BVH plus a JSON sidecar that says it is synthetic."""
+    """Write a walker clip as BVH plus a JSON sidecar that says it is synthetic.
+
+    Parameters
+    ----------
+    clip : MotionClip
+        A clip of :func:`generate_walk`.
+    path : str or Path
+        The BVH file; the sidecar goes beside it with the suffix ``.json``.
+
+    Returns
+    -------
+    Path
+        The BVH file written.
+
+    Raises
+    ------
+    ParameterError
+        As :func:`motion_core.bvh.write_bvh`.
+    OSError
+        If a file cannot be written (both are written in place, not atomically).
+    """
     from .bvh import write_bvh
 
     path = write_bvh(clip, path)
