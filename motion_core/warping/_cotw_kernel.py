@@ -23,7 +23,29 @@ from ._utw import interp_rows
 
 
 def layout(m: int, lam: int):
-    """Input knots ``X`` (c + 1,) and segment lengths ``L`` (c,) in frame intervals."""
+    """Input knots ``X`` (c + 1,) and segment lengths ``L`` (c,) in frame intervals.
+
+    Parameters
+    ----------
+    m : int
+        Frames of the length-matched input (and of the reference).
+    lam : int
+        Segment length ``lambda``, frames; ``c = m // lam`` segments, the remainder joining
+        the last.
+
+    Returns
+    -------
+    X : ndarray of int64, shape (c + 1,)
+        ``0, lam, 2 lam, ..., m - 1``.
+    L : ndarray of int64, shape (c,)
+        ``diff(X)``.
+
+    Examples
+    --------
+    >>> X, L = layout(23, 5)
+    >>> X.tolist(), L.tolist()
+    ([0, 5, 10, 15, 22], [5, 5, 5, 7])
+    """
     c = m // lam
     X = np.arange(c + 1, dtype=np.int64) * lam
     X[-1] = m - 1
@@ -31,7 +53,20 @@ def layout(m: int, lam: int):
 
 
 def reachable(X: np.ndarray, delta: int):
-    """Lowest and highest output position of every knot."""
+    """Lowest and highest output position of every knot.
+
+    Parameters
+    ----------
+    X : ndarray of int, shape (c + 1,)
+        Input knots (:func:`layout`).
+    delta : int
+        Slack, frames.
+
+    Returns
+    -------
+    lo, hi : ndarray of int, shape (c + 1,)
+        ``X -/+ min(k, c - k) * delta``: the ends cannot move.
+    """
     c = len(X) - 1
     k = np.arange(c + 1)
     spread = np.minimum(k, c - k) * delta
@@ -40,7 +75,20 @@ def reachable(X: np.ndarray, delta: int):
 
 def prefix_sums(ref, p_max):
     """Reference padded with ``p_max`` zero rows, and the transposed cumulative sums of it
-    and of its square (DOF-major, so window sums are contiguous slices)."""
+    and of its square (DOF-major, so window sums are contiguous slices).
+
+    Parameters
+    ----------
+    ref : ndarray, shape (m, n_dofs)
+    p_max : int
+        The longest window, frames.
+
+    Returns
+    -------
+    pad : ndarray, shape (m + p_max, n_dofs)
+    cs1, cs2 : ndarray, shape (n_dofs, m + p_max + 1)
+        Cumulative sums of ``pad`` and ``pad ** 2`` along time, with a leading zero.
+    """
     n = ref.shape[1]
     pad = np.vstack([ref, np.zeros((p_max, n))])
     cs1 = np.hstack([np.zeros((n, 1)), np.cumsum(pad, axis=0).T])
@@ -118,7 +166,33 @@ def _combine(num, cs1, cs2, lo, p0, u, zero_tol, w_ok):
 
 def segment_scores(x, sums, X, L, k, lo, hi, delta, u, zero_tol):
     """Score of segment ``k`` for every start ``a`` in ``[lo, hi]`` and stretch ``eta``,
-    shape (hi - lo + 1, 2 * delta + 1)."""
+    shape (hi - lo + 1, 2 * delta + 1).
+
+    Parameters
+    ----------
+    x : ndarray, shape (m, n_dofs)
+        Length-matched input.
+    sums : tuple
+        :func:`prefix_sums` of the reference.
+    X, L : ndarray of int
+        Input knots and segment lengths (:func:`layout`).
+    k : int
+        The segment.
+    lo, hi : int
+        Lowest and highest output start of the segment.
+    delta : int
+        Slack, frames.
+    u : ndarray, shape (n_dofs,)
+        DOF weights.
+    zero_tol : ndarray, shape (n_dofs,)
+        Per DOF, the standard deviation below which a window counts as constant.
+
+    Returns
+    -------
+    ndarray, shape (hi - lo + 1, 2 * delta + 1)
+        Column ``e`` is stretch ``eta = e - delta``; the weighted sum of per-DOF
+        correlations, constant DOFs left out and the other weights rescaled.
+    """
     pad, cs1, cs2 = sums
     W, w_ok = _warped_segments(x, float(X[k]), int(L[k]), int(delta), zero_tol)
     p_max = W.shape[1]
@@ -130,7 +204,27 @@ def segment_scores(x, sums, X, L, k, lo, hi, delta, u, zero_tol):
 
 
 def excluded_dofs(x, ref, X, L, k, a, eta, zero_tol):
-    """DOFs constant in the chosen window of segment ``k`` (input or reference)."""
+    """DOFs constant in the chosen window of segment ``k`` (input or reference).
+
+    Parameters
+    ----------
+    x, ref : ndarray, shape (m, n_dofs)
+        Length-matched input and reference.
+    X, L : ndarray of int
+        Input knots and segment lengths.
+    k : int
+        The segment.
+    a : int
+        Its output start.
+    eta : int
+        Its stretch, frames.
+    zero_tol : ndarray, shape (n_dofs,)
+
+    Returns
+    -------
+    ndarray of int
+        DOF indices.
+    """
     p = L[k] + eta + 1
     pos = X[k] + np.arange(p) * (L[k] / (p - 1))
     w = interp_rows(x, pos)
@@ -146,6 +240,32 @@ def solve(x, ref, lam, delta, u, zero_tol):
 
     Returns ``(Y, score, segment_scores, excluded)`` with ``excluded`` a list, per
     segment, of the DOF indices left out in the chosen window.
+
+    Parameters
+    ----------
+    x : ndarray, shape (m, n_dofs)
+        Length-matched input (same frames as ``ref``).
+    ref : ndarray, shape (m, n_dofs)
+    lam, delta : int
+        Segment length and slack, frames (checked by the caller).
+    u : ndarray, shape (n_dofs,)
+        DOF weights, > 0 for the DOFs passed.
+    zero_tol : ndarray, shape (n_dofs,)
+        Per DOF, the standard deviation below which a window counts as constant.
+
+    Returns
+    -------
+    Y : ndarray of int64, shape (c + 1,)
+        Output knots, ``Y[0] = 0``, ``Y[c] = m - 1``.
+    score : float
+        The summed segment scores.
+    segment_scores : ndarray, shape (c,)
+    excluded : list of ndarray of int
+        Per segment, the DOFs left out in the chosen window.
+
+    Notes
+    -----
+    Ties between stretches go to the smaller ``|eta|``.
     """
     m = ref.shape[0]
     X, L = layout(m, lam)

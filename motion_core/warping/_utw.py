@@ -11,7 +11,26 @@ from ._validate import as_frames
 
 def interp_rows(x: np.ndarray, positions: np.ndarray) -> np.ndarray:
     """Linear interpolation of the rows of ``x`` (n_frames, n_dofs) at fractional frame
-    positions (clipped to the ends): two rows per output frame, as in a UTW matrix."""
+    positions (clipped to the ends): two rows per output frame, as in a UTW matrix.
+
+    Parameters
+    ----------
+    x : ndarray, shape (n_frames, n_dofs)
+    positions : array_like, shape (k,)
+        Fractional frame indices into ``x``.
+
+    Returns
+    -------
+    ndarray, shape (k, n_dofs)
+        A one-frame ``x`` is repeated.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> interp_rows(np.array([[0.0], [10.0]]), [0.25, 5.0])
+    array([[ 2.5],
+           [10. ]])
+    """
     m = x.shape[0]
     if m == 1:
         return np.repeat(x, len(positions), axis=0)
@@ -25,6 +44,24 @@ def utw_matrix(m: int, n_frames: int) -> np.ndarray:
     """The ``m x n_frames`` linear warping matrix ``W`` of Etemad (2014, 4.2.1): column
     ``j`` holds the two interpolation weights of output frame ``j``; ``x.T @ W`` warps.
 
+    Parameters
+    ----------
+    m : int
+        Frames of the input, >= 1.
+    n_frames : int
+        Frames of the output, >= 1.
+
+    Returns
+    -------
+    ndarray, shape (m, n_frames)
+
+    Raises
+    ------
+    ParameterError
+        If ``m`` or ``n_frames`` is not an integer >= 1.
+
+    Examples
+    --------
     >>> utw_matrix(3, 5).round(2)
     array([[1. , 0.5, 0. , 0. , 0. ],
            [0. , 0.5, 1. , 0.5, 0. ],
@@ -50,11 +87,18 @@ def utw(x, n_frames: int, *, kind: str = "linear") -> np.ndarray:
     n_frames : int
         Frames of the output (``m'`` in the thesis).
     kind : {"linear", "cubic"}
-        Linear interpolation (the thesis's default; never overshoots) or a cubic spline.
+        Linear interpolation (the thesis's default; never overshoots) or a cubic spline
+        (inputs of fewer than 4 frames are interpolated linearly).
 
     Returns
     -------
     ndarray, shape (n_frames, n_dofs) (or (n_frames,) for 1-D input)
+
+    Raises
+    ------
+    ParameterError
+        If ``x`` is not a finite 1-D or 2-D array, ``n_frames`` is not an integer >= 1, or
+        ``kind`` is not allowed.
 
     Examples
     --------

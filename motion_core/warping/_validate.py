@@ -10,6 +10,25 @@ def as_frames(name: str, x, *, min_frames: int = 1):
     """``x`` as a float64 (n_frames, n_dofs) array; 1-D input is one DOF.
 
     Returns the array and whether the input was 1-D.
+
+    Parameters
+    ----------
+    name : str
+        The parameter's name, for messages.
+    x : array_like, shape (n_frames, n_dofs) or (n_frames,)
+    min_frames : int
+        Fewest frames accepted.
+
+    Returns
+    -------
+    arr : ndarray, shape (n_frames, n_dofs)
+    was_1d : bool
+
+    Raises
+    ------
+    ParameterError
+        If ``x`` is not numeric, not 1-D or 2-D, has too few frames, no DOF, or a value
+        that is not finite (the message gives its frame and DOF).
     """
     try:
         arr = np.asarray(x, dtype=np.float64)
@@ -32,7 +51,23 @@ def as_frames(name: str, x, *, min_frames: int = 1):
 
 
 def as_weights(weights, n_dofs: int) -> np.ndarray:
-    """DOF weights ``u`` (Etemad 2014, Eq. 4.5): length n_dofs, >= 0, not all zero."""
+    """DOF weights ``u`` (Etemad 2014, Eq. 4.5): length n_dofs, >= 0, not all zero.
+
+    Parameters
+    ----------
+    weights : array_like or None
+        One weight per DOF; None gives all ones.
+    n_dofs : int
+
+    Returns
+    -------
+    ndarray, shape (n_dofs,)
+
+    Raises
+    ------
+    ParameterError
+        If the weights are not finite numbers, one per DOF, all >= 0 and not all zero.
+    """
     if weights is None:
         return np.ones(n_dofs)
     try:
@@ -52,7 +87,23 @@ def as_weights(weights, n_dofs: int) -> np.ndarray:
 
 
 def matching_pair(x, reference):
-    """Check an input and a reference that must have the same DOFs."""
+    """Check an input and a reference that must have the same DOFs.
+
+    Parameters
+    ----------
+    x, reference : array_like, shape (m_x, n_dofs) and (m, n_dofs)
+        1-D input is one DOF; each needs at least two frames.
+
+    Returns
+    -------
+    x, reference : ndarray, shape (m_x, n_dofs) and (m, n_dofs)
+        Float64 copies.
+
+    Raises
+    ------
+    ParameterError
+        As :func:`as_frames`, or if the two have different numbers of DOFs.
+    """
     xa, _ = as_frames("x", x, min_frames=2)
     ra, _ = as_frames("reference", reference, min_frames=2)
     if xa.shape[1] != ra.shape[1]:

@@ -22,7 +22,21 @@ from ._validate import as_weights, matching_pair
 @dataclass(frozen=True)
 class WarpResult(Warp):
     """``warped`` (m, n_dofs) on the reference's axis, ``frame_map`` (m,) output frame ->
-    input frame, the alignment ``path`` (pairs of input and reference frames) if any."""
+    input frame, the alignment ``path`` (pairs of input and reference frames) if any.
+
+    Attributes
+    ----------
+    method : str
+        ``"UTW"``, ``"DTW"``, ``"DDTW"`` or ``"CTW"``.
+    warped : ndarray, shape (m, n_dofs)
+        The input on the reference's time axis (``m`` = reference frames).
+    frame_map : ndarray, shape (m,)
+        For each output frame, the (fractional) input frame it shows.
+    path : ndarray of int, shape (n_steps, 2), optional
+        The alignment path as (input frame, reference frame) pairs; None for UTW.
+    info : dict
+        Method-specific facts (DTW: ``distance``; CTW: see :func:`ctw_warp`).
+    """
 
     method: str
     warped: np.ndarray
@@ -32,7 +46,24 @@ class WarpResult(Warp):
 
 
 def utw_warp(x, reference) -> WarpResult:
-    """UTW as a baseline: length-match only."""
+    """UTW as a baseline: length-match only.
+
+    Parameters
+    ----------
+    x : array_like, shape (m_x, n_dofs) or (m_x,)
+        Input trajectories, at least two frames.
+    reference : array_like, shape (m, n_dofs) or (m,)
+        Reference trajectories; only their frame count is used.
+
+    Returns
+    -------
+    WarpResult
+
+    Raises
+    ------
+    ParameterError
+        If the arrays are not finite, have fewer than two frames or different DOFs.
+    """
     xa, ref = matching_pair(x, reference)
     m = ref.shape[0]
     fmap = np.arange(m) * ((xa.shape[0] - 1) / (m - 1))
@@ -64,7 +95,31 @@ def _dtw_path(a, b, step_pattern="symmetric2"):
 def dtw_warp(x, reference, weights=None, *, derivative: bool = False, step_pattern: str = "symmetric2") -> WarpResult:
     """Dynamic time warping (derivative DTW with ``derivative=True``), Euclidean local
     distance over DOFs scaled by ``sqrt(weights)``; each reference frame shows the mean of
-    the input frames the path matches to it, so several may show the same one."""
+    the input frames the path matches to it, so several may show the same one.
+
+    Parameters
+    ----------
+    x : array_like, shape (m_x, n_dofs)
+        Input trajectories.
+    reference : array_like, shape (m, n_dofs)
+    weights : array_like, shape (n_dofs,), optional
+        DOF weights ``>= 0``; all ones by default.
+    derivative : bool
+        Align the Keogh & Pazzani (2001) derivative estimates instead of the values
+        (DDTW); the warped output is still of the values.
+    step_pattern : str
+        A dtw-python step pattern name.
+
+    Returns
+    -------
+    WarpResult
+        ``info["distance"]`` is dtw-python's alignment distance.
+
+    Raises
+    ------
+    ParameterError
+        If the arrays or weights are invalid (see :func:`~motion_core.warping.cotw`).
+    """
     xa, ref = matching_pair(x, reference)
     u = np.sqrt(as_weights(weights, ref.shape[1]))
     a, b = xa * u, ref * u
@@ -148,9 +203,22 @@ def ctw_warp(x, reference, weights=None, *, n_components: int | None = None, ene
 
     Parameters
     ----------
+    x : array_like, shape (m_x, n_dofs)
+        Input trajectories.
+    reference : array_like, shape (m, n_dofs)
+    weights : array_like, shape (n_dofs,), optional
+        DOF weights ``>= 0``, applied as ``sqrt(weights)`` before everything else;
+        constant DOFs are dropped.
     n_components : int, optional
         Canonical dimensions kept; by default enough to hold ``energy`` of the squared
         canonical correlations.
+    energy : float
+        Share of the squared canonical correlations kept when ``n_components`` is
+        omitted.
+    pca_energy : float
+        Share of each sequence's variance its PCA keeps.
+    max_pca : int
+        Most PCA dimensions per sequence.
     init : {"both", "uniform", "dtw"}
     max_iter, tol : int, float
         Stop after ``max_iter`` rounds or when the objective changes by less than ``tol``
@@ -158,7 +226,18 @@ def ctw_warp(x, reference, weights=None, *, n_components: int | None = None, ene
     regularization : float
         Ridge added to the covariances, relative to their trace.
 
-    ``info`` holds ``init``, ``iterations``, the objective ``history`` and ``components``.
+    Returns
+    -------
+    WarpResult
+        ``info`` holds ``init``, ``iterations``, the objective ``history``,
+        ``components`` and ``canonical_fit`` (the sum of canonical correlations of the
+        result).
+
+    Raises
+    ------
+    ParameterError
+        If the arrays or weights are invalid, ``max_iter`` or ``n_components`` is not an
+        integer >= 1, ``tol`` is not positive, or ``init`` is not allowed.
     """
     from .._checks import check_option
 

@@ -13,18 +13,33 @@ def cotw_clip(clip, reference, segment_length: int | None = None, slack: int | N
 
     Parameters
     ----------
+    clip : MotionClip
+        The input.
+    reference : MotionClip
+        The reference, of the same skeleton (same DOF names in the same order).
     segment_length, slack : int, optional
-        CoTW's ``lambda`` and ``delta``; both omitted means search them (Eq. 4.8).
+        CoTW's ``lambda`` and ``delta`` in frames; both omitted means search them
+        (Eq. 4.8).
     weights : {"full", "legs", "arms"} or array_like
         A Table 4.2 preset or one weight per DOF.
     v : float
         Distortion weight of the parameter search.
+    progress : bool
+        Show the search's progress bar.
 
     Returns
     -------
     warped : MotionClip
         The input's skeleton, the reference's frame count and frame rate.
     result : CoTWResult
+
+    Raises
+    ------
+    ParameterError
+        If the skeletons differ, only one of ``segment_length`` and ``slack`` is given, or
+        the parameters or weights are invalid (see :func:`~motion_core.warping.cotw`).
+    SkeletonError
+        If a weight preset needs semantic joints the skeleton's family lacks.
     """
     from .cotw import cotw
 
@@ -40,7 +55,23 @@ def cotw_clip(clip, reference, segment_length: int | None = None, slack: int | N
 
 def warped_clip(clip, reference, result):
     """``clip``'s CoTW result as a clip: the input's skeleton, the reference's frame count
-    and rate, and the warp's parameters in the metadata."""
+    and rate, and the warp's parameters in the metadata.
+
+    Parameters
+    ----------
+    clip : MotionClip
+        The input that was warped.
+    reference : MotionClip
+    result : CoTWResult
+        The warp of ``clip``'s values onto ``reference``'s.
+
+    Returns
+    -------
+    MotionClip
+        Named ``<clip>_cotw``; ``metadata["warped_to"]`` names the reference and
+        ``metadata["cotw"]`` holds ``segment_length``, ``slack``, ``boundaries`` and
+        ``score``.
+    """
     meta = dict(clip.metadata, warped_to=reference.name, cotw={
         "segment_length": result.segment_length, "slack": result.slack,
         "boundaries": result.boundaries.tolist(), "score": result.score})
@@ -48,7 +79,28 @@ def warped_clip(clip, reference, result):
 
 
 def search_clip(clip, reference, *, weights="full", v: float = 0.0, progress: bool = False):
-    """The (lambda, delta) search of Eq. 4.8 on two clips; see :func:`choose_parameters`."""
+    """The (lambda, delta) search of Eq. 4.8 on two clips; see :func:`choose_parameters`.
+
+    Parameters
+    ----------
+    clip, reference : MotionClip
+        Of the same skeleton; angles are unwrapped first.
+    weights : {"full", "legs", "arms"} or array_like
+        A Table 4.2 preset or one weight per DOF.
+    v : float
+        Weight of the distortion ``h`` (Eq. 4.7).
+    progress : bool
+        Show a progress bar.
+
+    Returns
+    -------
+    ParameterSearch
+
+    Raises
+    ------
+    ParameterError
+        If the skeletons differ or the reference is too short for a search.
+    """
     from .search import choose_parameters
 
     x, r, u = _prepare(clip, reference, weights)

@@ -75,7 +75,35 @@ class CoTWResult(Warp):
 
 
 def check_parameters(m: int, segment_length, slack) -> tuple[int, int]:
-    """Validate ``(lambda, delta)`` for a reference of ``m`` frames (Etemad 2014, 4.3: ``delta <= lambda - 4``)."""
+    """Validate ``(lambda, delta)`` for a reference of ``m`` frames (Etemad 2014, 4.3: ``delta <= lambda - 4``).
+
+    Parameters
+    ----------
+    m : int
+        Frames of the reference.
+    segment_length : int
+        ``lambda``, ``4 <= lambda <= m // 2``.
+    slack : int
+        ``delta``, ``0 <= delta <= lambda - 4``.
+
+    Returns
+    -------
+    segment_length, slack : int
+
+    Raises
+    ------
+    ParameterError
+        If either is not an integer or is out of its range.
+
+    Examples
+    --------
+    >>> check_parameters(120, 20, 8)
+    (20, 8)
+    >>> check_parameters(120, 20, 17)
+    Traceback (most recent call last):
+    ...
+    motion_core.errors.ParameterError: slack must be <= segment_length - 4 = 16 (Etemad 2014, 4.3); got 17
+    """
     lam = check_int("segment_length", segment_length, minimum=4)
     delta = check_int("slack", slack, minimum=0)
     if lam > m // 2:
@@ -173,7 +201,35 @@ def _warn_excluded(excluded, dof_names):
 
 def weighted_correlation(a, b, weights=None, *, zero_tol: float = 1e-6) -> float:
     """Weighted mean over DOFs of Pearson's correlation of whole trajectories (Eq. 4.3),
-    constant DOFs left out: the ``rho`` of Eq. 4.8."""
+    constant DOFs left out: the ``rho`` of Eq. 4.8.
+
+    Parameters
+    ----------
+    a, b : array_like, shape (m, n_dofs)
+        Two sequences of the same frames and DOFs (1-D: one DOF).
+    weights : array_like, shape (n_dofs,), optional
+        DOF weights ``>= 0``; all ones by default.
+    zero_tol : float
+        A DOF whose centred norm is below ``zero_tol`` times its largest absolute value
+        (times ``sqrt(m)``) in either sequence is constant.
+
+    Returns
+    -------
+    float
+        NaN when every weighted DOF is constant.
+
+    Raises
+    ------
+    ParameterError
+        If the arrays or weights are invalid or the frame counts differ.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> t = np.linspace(0, 2 * np.pi, 40)
+    >>> round(weighted_correlation(np.sin(t), -np.sin(t)), 6)
+    -1.0
+    """
     a, b = matching_pair(a, b)
     if a.shape[0] != b.shape[0]:
         raise ParameterError(f"a and b must have the same number of frames; got {a.shape[0]} and {b.shape[0]}")
@@ -195,6 +251,27 @@ def distortion(warped, x_length_matched, weights=None) -> float:
     the length-matched input (so the uniform part of the warp does not count), combined
     as a weighted mean. DOFs that do not move are left out.
 
+    Parameters
+    ----------
+    warped : array_like, shape (m, n_dofs)
+        The warp's output.
+    x_length_matched : array_like, shape (m, n_dofs)
+        The input after UTW to ``m`` frames.
+    weights : array_like, shape (n_dofs,), optional
+        DOF weights ``>= 0``; all ones by default.
+
+    Returns
+    -------
+    float
+        0 for no distortion (or when no weighted DOF moves).
+
+    Raises
+    ------
+    ParameterError
+        If the arrays or weights are invalid or the frame counts differ.
+
+    Examples
+    --------
     >>> import numpy as np
     >>> x = np.linspace(0, 1, 11)[:, None]
     >>> float(distortion(x, x))

@@ -8,7 +8,21 @@ from .._plotting import agg_backend
 
 
 def main_dofs(reference, weights, count: int = 4) -> list[int]:
-    """The ``count`` DOFs with the largest weighted variance in the reference."""
+    """The ``count`` DOFs with the largest weighted variance in the reference.
+
+    Parameters
+    ----------
+    reference : MotionClip
+        Its angles are unwrapped first.
+    weights : ndarray, shape (n_dofs,)
+    count : int
+        The most DOFs returned.
+
+    Returns
+    -------
+    list of int
+        Column indices, largest weighted variance first; DOFs of zero score are left out.
+    """
     from ..preparation import unwrap_angles
 
     values = unwrap_angles(reference).values
@@ -18,7 +32,32 @@ def main_dofs(reference, weights, count: int = 4) -> list[int]:
 
 @agg_backend()
 def plot_warp(clip, reference, warped, result, path, *, weights="full", count: int = 4):
-    """Save a figure with one panel per main DOF."""
+    """Save a figure with one panel per main DOF.
+
+    Each panel shows the reference, the length-matched input and the CoTW output of one
+    DOF over the reference's frames, with the segment boundaries in grey.
+
+    Parameters
+    ----------
+    clip : MotionClip
+        The input.
+    reference : MotionClip
+    warped : MotionClip
+        The input warped onto the reference (:func:`~motion_core.warping.cotw_clip`).
+    result : CoTWResult
+        The warp (boundaries and parameters for the title).
+    path : str or Path
+        The image file; its suffix picks the format.
+    weights : {"full", "legs", "arms"} or array_like
+        Weights that choose the main DOFs (:func:`main_dofs`).
+    count : int
+        The most panels.
+
+    Returns
+    -------
+    str or Path
+        ``path``.
+    """
     import matplotlib.pyplot as plt
 
     from ..preparation import unwrap_angles
@@ -51,7 +90,19 @@ def plot_warp(clip, reference, warped, result, path, *, weights="full", count: i
 @agg_backend()
 def plot_search(search, path):
     """The rho, h and rho - v|h| matrices over (lambda, delta), like Etemad (2014)
-    Figs. 4.10 and 4.12; the chosen pair is marked."""
+    Figs. 4.10 and 4.12; the chosen pair is marked.
+
+    Parameters
+    ----------
+    search : ParameterSearch
+    path : str or Path
+        The image file.
+
+    Returns
+    -------
+    str or Path
+        ``path``.
+    """
     import matplotlib.pyplot as plt
 
     panels = (("rho (correlation)", search.rho, "viridis"), ("h (distortion)", search.h, "magma"),

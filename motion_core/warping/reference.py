@@ -56,7 +56,28 @@ def _arrays(sequences):
 def similarity_index(sequences, weights=None, *, n_frames: int | None = None) -> np.ndarray:
     """``P_r = sum_i u_i prod_{j != r} |rho(D_ir, D_ij)|`` for every sequence ``r`` (Eq. 4.9),
     on sequences length-matched to ``n_frames`` (default: the median length). DOFs that
-    are constant in any sequence are left out."""
+    are constant in any sequence are left out.
+
+    Parameters
+    ----------
+    sequences : sequence of array_like or MotionClip
+        Two or more sequences of shape (m_k, n_dofs), each at least two frames; clips are
+        unwrapped and their values used.
+    weights : array_like, shape (n_dofs,), optional
+        DOF weights ``u_i >= 0``; all ones by default.
+    n_frames : int, optional
+        The common length (UTW), frames.
+
+    Returns
+    -------
+    ndarray, shape (n_sequences,)
+
+    Raises
+    ------
+    ParameterError
+        If fewer than two sequences are given, they differ in DOFs, or an array or the
+        weights are invalid.
+    """
     arrays = _arrays(sequences)
     u = as_weights(weights, arrays[0].shape[1])
     m = int(n_frames or np.median([a.shape[0] for a in arrays]))
@@ -80,6 +101,34 @@ def select_reference(sequences, weights=None, method: str = "similarity", *,
     original trajectory, which the thesis prefers; ``"mean"``, ``"median"``, ``"max"`` and
     ``"min"`` compute one frame by frame over the length-matched set (the alternatives
     compared in Fig. 4.13).
+
+    Parameters
+    ----------
+    sequences : sequence of array_like or MotionClip
+        Two or more sequences of shape (m_k, n_dofs); clips are unwrapped first.
+    weights : array_like, shape (n_dofs,), optional
+        DOF weights of the similarity index (the computed references do not use them).
+    method : {"similarity", "mean", "median", "max", "min"}
+    n_frames : int, optional
+        The common length, frames; the median length by default.
+
+    Returns
+    -------
+    ReferenceChoice
+
+    Raises
+    ------
+    ParameterError
+        If ``method`` is unknown, fewer than two sequences are given, or the sequences or
+        weights are invalid.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> t = np.linspace(0, 2 * np.pi, 50)
+    >>> seqs = [np.sin(t), np.sin(t + 0.1), np.sin(t + 0.2)]
+    >>> select_reference(seqs).index
+    1
     """
     check_option("method", method, METHODS)
     arrays = _arrays(sequences)
@@ -99,6 +148,12 @@ class AlignedSet:
 
     ``warped`` has shape (n_sequences, m, n_dofs); ``results`` holds each sequence's
     :class:`CoTWResult` (the reference's own is the identity).
+
+    Attributes
+    ----------
+    reference : ReferenceChoice
+    warped : ndarray, shape (n_sequences, m, n_dofs)
+    results : list of CoTWResult
     """
 
     reference: ReferenceChoice
@@ -115,6 +170,28 @@ def align_all(sequences, segment_length: int, slack: int, weights=None, *, refer
 
     ``reference`` is a method of :func:`select_reference`, the index of one of the
     sequences, or an array.
+
+    Parameters
+    ----------
+    sequences : sequence of array_like or MotionClip
+        Two or more sequences of shape (m_k, n_dofs); clips are unwrapped first.
+    segment_length, slack : int
+        CoTW's ``lambda`` and ``delta``, frames (for the reference's length).
+    weights : array_like, shape (n_dofs,), optional
+        DOF weights for the reference choice and CoTW.
+    reference : str, int or array_like
+        A method of :func:`select_reference`, an index into ``sequences``, or a
+        reference of shape (m, n_dofs).
+
+    Returns
+    -------
+    AlignedSet
+
+    Raises
+    ------
+    ParameterError
+        If an index is out of range, the sequences or weights are invalid, or the CoTW
+        parameters do not fit the reference.
     """
     arrays = _arrays(sequences)
     if isinstance(reference, str):

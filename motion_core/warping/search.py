@@ -19,6 +19,22 @@ class ParameterSearch:
 
     ``rho``, ``h`` and ``objective`` have shape (len(segment_lengths), len(slacks)); a
     pair with ``delta > lambda - 4`` is NaN. ``objective = rho - v * |h|``.
+
+    Attributes
+    ----------
+    segment_length, slack : int
+        The chosen pair, frames.
+    segment_lengths, slacks : ndarray of int
+        The grid's axes.
+    rho : ndarray
+        Weighted correlation (Eq. 4.3) of each pair's output with the reference.
+    h : ndarray
+        Distortion (Eq. 4.7) of each pair's output.
+    objective : ndarray
+        ``rho - v * |h|`` (Eq. 4.8).
+    v : float
+    result : CoTWResult
+        CoTW with the chosen pair.
     """
 
     segment_length: int
@@ -33,7 +49,29 @@ class ParameterSearch:
 
 
 def default_grid(m: int):
-    """About 16 segment lengths from 8 to m/2 and 12 slacks from 0 to the largest allowed."""
+    """About 16 segment lengths from 8 to m/2 and 12 slacks from 0 to the largest allowed.
+
+    Parameters
+    ----------
+    m : int
+        Frames of the reference, >= 16.
+
+    Returns
+    -------
+    segment_lengths, slacks : ndarray of int
+        Sorted, without repeats.
+
+    Raises
+    ------
+    ParameterError
+        If ``m < 16``.
+
+    Examples
+    --------
+    >>> lambdas, slacks = default_grid(60)
+    >>> lambdas.tolist()[:4], int(lambdas[-1]), int(slacks[-1])
+    ([8, 9, 11, 12], 30, 26)
+    """
     top = m // 2
     if top < 8:
         raise ParameterError(f"the reference has {m} frames; a parameter search needs at least 16")
@@ -49,6 +87,7 @@ def choose_parameters(x, reference, weights=None, v: float = 0.0, *, segment_len
     Parameters
     ----------
     x, reference : array_like, shape (m_x, n_dofs) and (m, n_dofs)
+        Input and reference trajectories (unwrap angles first).
     weights : array_like, optional
         DOF weights for both ``rho`` and ``h`` (and for CoTW itself).
     v : float
@@ -57,6 +96,19 @@ def choose_parameters(x, reference, weights=None, v: float = 0.0, *, segment_len
         The grid; :func:`default_grid` when omitted.
     progress : bool
         Show a progress bar.
+    dof_names : list of str, optional
+        Names for the :class:`ZeroVarianceWarning` of the chosen pair.
+
+    Returns
+    -------
+    ParameterSearch
+
+    Raises
+    ------
+    ParameterError
+        If the arrays or weights are invalid, ``v`` is negative, the reference is too
+        short for the default grid, a segment length does not fit the reference, a slack
+        is negative, or no pair of the grid is allowed.
     """
     xa, ref = matching_pair(x, reference)
     u = as_weights(weights, ref.shape[1])

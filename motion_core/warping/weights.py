@@ -42,7 +42,25 @@ for _side in ("left", "right"):
 
 
 def joint_rows(skeleton: Skeleton, jmap: JointMap | None = None) -> list[str]:
-    """The Table 4.2 row of every joint; the pelvis and joints above it are "global"."""
+    """The Table 4.2 row of every joint; the pelvis and joints above it are "global".
+
+    Parameters
+    ----------
+    skeleton : Skeleton
+    jmap : JointMap, optional
+        Its semantic joints; detected from the names when omitted.
+
+    Returns
+    -------
+    list of str, length n_joints
+        A key of :data:`TABLE_4_2` (without "displacement"/"orientation"), or
+        ``"global"``.
+
+    Raises
+    ------
+    SkeletonError
+        If the family cannot be detected or has no pelvis.
+    """
     jmap = jmap or joint_map(skeleton)
     by_index = {j: _SEMANTIC_ROW.get(s) for s, j in jmap.joints.items()}
     pelvis = jmap["pelvis"]
@@ -67,6 +85,33 @@ def weight_preset(skeleton: Skeleton, preset: str = "full", *, jmap: JointMap | 
 
     Position channels of the global joints are "global displacement", their rotations
     "global orientation"; every other channel takes its joint's row.
+
+    Parameters
+    ----------
+    skeleton : Skeleton
+    preset : {"full", "legs", "arms"}
+        A column of Etemad 2014, Table 4.2.
+    jmap : JointMap, optional
+        Its semantic joints; detected from the names when omitted.
+
+    Returns
+    -------
+    ndarray, shape (n_dofs,)
+
+    Raises
+    ------
+    ParameterError
+        If ``preset`` is not one of the three.
+    SkeletonError
+        If the skeleton's family cannot be detected.
+
+    Examples
+    --------
+    >>> from motion_core.walker import walker_skeleton
+    >>> sk = walker_skeleton()
+    >>> u = weight_preset(sk, "legs")
+    >>> float(u[sk.dof_index("LeftLeg.Xrotation")]), float(u[sk.dof_index("Head.Xrotation")])
+    (1.0, 0.0)
     """
     column = PRESETS.index(check_option("preset", preset, PRESETS))
     rows = joint_rows(skeleton, jmap)
