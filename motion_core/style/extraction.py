@@ -45,7 +45,20 @@ EXTRACTION_ROW_WEIGHTS = {"global": 1.0, "hips": 1.0, "thighs": 2.0, "legs": 1.0
 def extraction_weights(skeleton, jmap=None) -> np.ndarray:
     """Per-DOF weights ``u`` of Eq. 6.14 (also CoTW's weights, as in 6.3.1). A skeleton
     whose joints no family names (no semantic map) gets equal weights: the thesis's
-    weighting needs to know which joint is a shoulder."""
+    weighting needs to know which joint is a shoulder.
+
+    Parameters
+    ----------
+    skeleton : Skeleton
+    jmap : JointMap, optional
+        Its semantic joints; detected from the names when omitted.
+
+    Returns
+    -------
+    ndarray, shape (n_dofs,)
+        Every DOF of a joint takes its Table 4.2 row's weight in
+        :data:`EXTRACTION_ROW_WEIGHTS`.
+    """
     from ..errors import SkeletonError
     from ..warping.weights import joint_rows
 
@@ -68,7 +81,28 @@ def _pearson(a, b) -> float:
 
 def weighted_similarity(x, y, u) -> float:
     """``sum_i u_i rho(x_i, y_i) / sum_i u_i`` over DOFs that vary in both (Eq. 6.14,
-    normalised by the weights so scores of different skeletons compare)."""
+    normalised by the weights so scores of different skeletons compare).
+
+    Parameters
+    ----------
+    x, y : ndarray, shape (m, n_dofs)
+        Two sequences of the same frames.
+    u : ndarray, shape (n_dofs,)
+        DOF weights; DOFs of weight 0 do not count.
+
+    Returns
+    -------
+    float
+        In ``[-1, 1]``; 0 when no weighted DOF varies in both.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> t = np.linspace(0, 2 * np.pi, 30)
+    >>> x = np.column_stack([np.sin(t), np.cos(t)])
+    >>> round(float(weighted_similarity(x, x * [1, -1], np.array([3.0, 1.0]))), 6)
+    0.5
+    """
     num = den = 0.0
     for i in range(x.shape[1]):
         if u[i] > 0 and np.ptp(x[:, i]) > 1e-9 and np.ptp(y[:, i]) > 1e-9:
@@ -98,13 +132,47 @@ def _warp_to(neutral, stylistic, u, segment_length, slack):
 
 @dataclass(frozen=True)
 class NeutralChoice:
+    """The neutral clip :func:`select_neutral` chose.
+
+    Attributes
+    ----------
+    index : int
+        Which of the candidates.
+    scores : tuple of float
+        Eq. 6.14 for every candidate, in their order.
+    warped : ndarray, shape (m_input, n_dofs)
+        The chosen neutral CoTW-warped onto the input.
+    """
     index: int
     scores: tuple            # Eq. 6.14 for every candidate
     warped: np.ndarray       # the chosen neutral warped onto the input, (m_input, n_dofs)
 
 
 def select_neutral(stylistic, neutrals, *, weights=None, segment_length=None, slack=None) -> NeutralChoice:
-    """The neutral clip most like ``stylistic`` after CoTW (Eq. 6.14)."""
+    """The neutral clip most like ``stylistic`` after CoTW (Eq. 6.14).
+
+    Parameters
+    ----------
+    stylistic : MotionClip
+        The input.
+    neutrals : sequence of MotionClip
+        Candidates of the same skeleton (same DOFs in the same order).
+    weights : array_like, shape (n_dofs,), optional
+        Eq. 6.14's ``u`` and CoTW's weights (default :func:`extraction_weights`).
+    segment_length, slack : int, optional
+        CoTW's ``lambda`` and ``delta`` in frames (default
+        :func:`motion_core.alignment.default_cotw_parameters` of the input).
+
+    Returns
+    -------
+    NeutralChoice
+
+    Raises
+    ------
+    ParameterError
+        If no neutral is given, a neutral has other DOFs, or the CoTW parameters do not fit
+        the input.
+    """
     if not neutrals:
         raise ParameterError("select_neutral needs at least one neutral clip")
     u = extraction_weights(stylistic.skeleton) if weights is None else np.asarray(weights, float)
@@ -141,6 +209,22 @@ def default_r_values(n_frames: int, fs: float, min_omega: float = 2.0, max_omega
     gait cycle gets two or three cues, and posture (one mean per segment, Eq. 6.27) is
     then too coarse to carry a change of swing.
 
+    Parameters
+    ----------
+    n_frames : int
+        Frames of the input, ``m``.
+    fs : float
+        Its frame rate, Hz.
+    min_omega, max_omega : float
+        The range of cue rates ``omega = fs * r / m`` (Eq. 6.23), Hz.
+
+    Returns
+    -------
+    ndarray of int
+        Consecutive cue counts ``r``, from at least 2 to at most ``n_frames - 1``.
+
+    Examples
+    --------
     >>> default_r_values(33, 30.0).tolist()   # a 1.1 s cycle: 2.7 .. 12 Hz
     [3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13]
     """
@@ -201,6 +285,17 @@ class StyleFeatures:
                 "reference": None if self.reference is None else np.round(self.reference, 6).tolist()}
 
     def save(self, path) -> Path:
+        """Write the features as JSON (:meth:`to_dict`; the ``curves`` are not saved).
+
+        Parameters
+        ----------
+        path : str or Path
+            The file; an existing file is overwritten.
+
+        Returns
+        -------
+        Path
+        """
         path = Path(path)
         path.write_text(json.dumps(self.to_dict()) + "\n", encoding="utf-8")
         return path
@@ -211,7 +306,23 @@ def _nan_list(a):
 
 
 def load_style_features(path) -> StyleFeatures:
-    """Read a features file written by :meth:`StyleFeatures.save`; errors name the key."""
+    """Read a features file written by :meth:`StyleFeatures.save`; errors name the key.
+
+    Parameters
+    ----------
+    path : str or Path
+
+    Returns
+    -------
+    StyleFeatures
+        Without ``curves``; ``fs`` is 60 if the file does not give it.
+
+    Raises
+    ------
+    MotionFormatError
+        If the file cannot be read, is not JSON, is not a style-features file, lacks a key,
+        or its arrays do not fit the DOF names or each other, or ``time_ratio`` is not > 0.
+    """
     path = Path(path)
     try:
         data = json.loads(Path(path).read_text(encoding="utf-8"))
@@ -260,7 +371,7 @@ def extract_features(stylistic_values, warped_neutral, *, fs: float, m_neutral: 
     Parameters
     ----------
     stylistic_values, warped_neutral : ndarray, shape (m, n_dofs)
-        The input and the neutral already warped onto it.
+        The input and the neutral already warped onto it (``m >= 8``).
     fs : float
         Frame rate of the input, Hz (Eq. 6.23's ``f_s``).
     m_neutral : int
@@ -286,7 +397,15 @@ def extract_features(stylistic_values, warped_neutral, *, fs: float, m_neutral: 
     -------
     StyleFeatures
         With ``curves``: per DOF that has its own rate, and for ``G``, the cue rates (Hz)
-        and the correlations of Fig. 6.2.
+        and the correlations of Fig. 6.2. A DOF constant in either array has no movement
+        part, a constant posture (the mean difference) and NaN ``omega`` and ``rho``.
+
+    Raises
+    ------
+    ParameterError
+        If the arrays differ in shape or have fewer than 8 frames, ``fs`` is not positive,
+        ``tolerance`` is negative, a cue count is outside ``1 .. m - 1``, or ``p`` is not in
+        ``(0, 1]``.
     """
     x, y = _checked_pair(stylistic_values, warped_neutral)
     m, n = x.shape
@@ -374,7 +493,9 @@ def extract_style(stylistic, neutrals, *, segment_length=None, slack=None, weigh
     stylistic : MotionClip
         One action (for walks: the same number of gait cycles as each neutral clip).
     neutrals : list of MotionClip
-        Candidate neutral clips of the same skeleton; Eq. 6.14 picks one.
+        Candidate neutral clips of the same skeleton; Eq. 6.14 picks one. A single clip is
+        accepted. They are resampled to the input's frame rate and turned to its heading
+        first.
     segment_length, slack : int, optional
         CoTW's ``lambda`` and ``delta`` (default: :func:`motion_core.alignment.default_cotw_parameters`).
     weights : ndarray, shape (n_dofs,), optional
@@ -388,7 +509,23 @@ def extract_style(stylistic, neutrals, *, segment_length=None, slack=None, weigh
     -------
     StyleFeatures
         With the chosen neutral warped onto the input as ``reference``, and Fig. 6.2's
-        ``curves``.
+        ``curves``; ``metadata`` names the input and the neutral, the neutrals' scores,
+        the frame counts, ``heading_deg`` and whether any input was synthetic.
+
+    Raises
+    ------
+    ParameterError
+        As :func:`select_neutral` and :func:`extract_features`.
+
+    Examples
+    --------
+    >>> from motion_core import generate_walk
+    >>> from motion_core.cycles import walk_cycles
+    >>> sad = walk_cycles(generate_walk("sad", cycles=3, fps=30))[0]
+    >>> neutral = walk_cycles(generate_walk("neutral", cycles=3, fps=30))[:2]
+    >>> features = extract_style(sad, neutral)
+    >>> features.movement.shape == (sad.n_frames, sad.n_dofs), features.time_ratio > 1
+    (True, True)
     """
     if not isinstance(neutrals, (list, tuple)):
         neutrals = [neutrals]
@@ -437,6 +574,30 @@ def translate_style(features: StyleFeatures, neutral, *, time: bool = True, move
     the result then has the input's timing (the time part comes with it). Needs features
     that carry their reference. ``skate_cleanup`` pins the stance foot afterwards
     (:func:`~motion_core.style.footskate.pin_stance_foot`).
+
+    Parameters
+    ----------
+    features : StyleFeatures
+    neutral : MotionClip
+        A neutral clip of the features' skeleton (same DOF names in the same order).
+    time, movement, posture : bool
+        Which parts to add.
+    align : {"utw", "cotw"}
+    skate_cleanup : bool
+        Pin the stance foot afterwards.
+
+    Returns
+    -------
+    MotionClip
+        Named ``<neutral>_as_<stylistic>``, at the neutral's frame rate; it is turned to
+        the features' heading for the addition and back afterwards;
+        ``metadata["translated"]`` records the parts, the time ratio and ``align``.
+
+    Raises
+    ------
+    ParameterError
+        If ``align`` is not allowed, the DOFs differ, or ``align="cotw"`` is asked of
+        features without a reference.
     """
     from .._checks import check_option
 

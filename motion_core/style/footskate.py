@@ -20,6 +20,19 @@ def stance_foot(heights: np.ndarray, *, hysteresis: float = 0.0) -> np.ndarray:
     """0 (left) or 1 (right) per frame: the lower foot, switching only when the other is
     lower by more than ``hysteresis``.
 
+    Parameters
+    ----------
+    heights : array_like, shape (n_frames, 2)
+        Heights of the left and the right foot, skeleton units.
+    hysteresis : float
+        How much lower the other foot must be to take over, skeleton units.
+
+    Returns
+    -------
+    ndarray of int, shape (n_frames,)
+
+    Examples
+    --------
     >>> stance_foot(np.array([[0, 1], [0.5, 0.45], [0.6, 0.0], [0.0, 0.01]]), hysteresis=0.1).tolist()
     [0, 0, 1, 1]
     """
@@ -50,13 +63,47 @@ def _stance_motion(clip):
 
 def skate(clip) -> np.ndarray:
     """Horizontal speed of the stance foot per frame step (skeleton units per frame),
-    shape ``(n_frames - 1,)``; a planted foot gives 0."""
+    shape ``(n_frames - 1,)``; a planted foot gives 0.
+
+    Parameters
+    ----------
+    clip : MotionClip
+        A walk of a skeleton whose family is known (the ankles are the feet).
+
+    Returns
+    -------
+    ndarray, shape (n_frames - 1,)
+
+    Raises
+    ------
+    SkeletonError
+        If the family cannot be detected or lacks the ankles.
+    """
     return np.linalg.norm(_stance_motion(clip)[1], axis=1)
 
 
 def pin_stance_foot(clip):
     """The clip with its stance-foot skate removed through the root's horizontal
-    position channels. Needs a root joint (no parent) with position channels."""
+    position channels. Needs a root joint (no parent) with position channels.
+
+    Parameters
+    ----------
+    clip : MotionClip
+        A walk of a skeleton whose family is known.
+
+    Returns
+    -------
+    MotionClip
+        ``metadata["skate_cleanup"]`` says it was cleaned.
+
+    Raises
+    ------
+    ParameterError
+        If no root joint has position channels or the first such root lacks a horizontal
+        one.
+    SkeletonError
+        If the family cannot be detected or lacks the ankles.
+    """
     sk = clip.skeleton
     roots = [j for j in range(sk.n_joints) if sk.parents[j] < 0 and any(c >= 0 for c in sk.position_columns(j))]
     if not roots:

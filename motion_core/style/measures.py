@@ -31,6 +31,25 @@ def _unit(v):
 def gait_measures(clip) -> dict:
     """The :data:`MEASURES` of one clip (best one gait cycle or a few).
 
+    Parameters
+    ----------
+    clip : MotionClip
+        A walk of a skeleton whose family is known (pelvis, neck, head, hips, wrists and
+        ankles are used).
+
+    Returns
+    -------
+    dict of str to float
+        One value per key of :data:`MEASURES`: seconds, degrees, or percent of the body
+        height (the median vertical extent of the joints).
+
+    Raises
+    ------
+    SkeletonError
+        If the family cannot be detected or lacks a joint a measure needs.
+
+    Examples
+    --------
     >>> from motion_core import generate_walk
     >>> happy, sad = gait_measures(generate_walk("happy")), gait_measures(generate_walk("sad"))
     >>> happy["arm_swing_pct"] > sad["arm_swing_pct"], sad["head_pitch_deg"] > happy["head_pitch_deg"]

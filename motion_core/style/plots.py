@@ -8,7 +8,20 @@ from .._plotting import agg_backend
 
 
 def main_feature_dofs(features, count: int = 4) -> list[int]:
-    """The ``count`` DOFs with the largest feature (movement + posture) range."""
+    """The ``count`` DOFs with the largest feature (movement + posture) range.
+
+    Parameters
+    ----------
+    features : StyleFeatures
+    count : int
+        The most DOFs returned.
+
+    Returns
+    -------
+    list of int
+        Column indices, largest range first; constant DOFs (NaN ``omega``) and DOFs without
+        a feature are left out.
+    """
     score = np.ptp(features.total(), axis=0)
     score[~np.isfinite(features.omega)] = 0
     return [int(i) for i in np.argsort(score)[::-1][:count] if score[i] > 0]
@@ -18,7 +31,22 @@ def main_feature_dofs(features, count: int = 4) -> list[int]:
 def plot_omega(curves: dict, path, *, count: int = 8):
     """``rho`` against ``omega`` for the DOFs in ``curves`` (an extraction's
     :attr:`~motion_core.style.StyleFeatures.curves`), the common rate curve ``G`` in
-    black, each curve's chosen rate marked."""
+    black, each curve's chosen rate marked.
+
+    Parameters
+    ----------
+    curves : dict
+        Name -> (cue rates in Hz, correlations).
+    path : str or Path
+        The image file.
+    count : int
+        The most DOF curves drawn (those whose correlation varies most).
+
+    Returns
+    -------
+    str or Path
+        ``path``.
+    """
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(7, 4.2), constrained_layout=True)
@@ -42,7 +70,23 @@ def plot_omega(curves: dict, path, *, count: int = 8):
 
 @agg_backend()
 def plot_parts(features, stylistic_values, path, *, count: int = 4):
-    """Per main DOF: the input, the warped neutral, the movement and posture parts."""
+    """Per main DOF: the input, the warped neutral, the movement and posture parts.
+
+    Parameters
+    ----------
+    features : StyleFeatures
+    stylistic_values : ndarray, shape (n_frames, n_dofs)
+        The input's (unwrapped) values the features were taken from.
+    path : str or Path
+        The image file.
+    count : int
+        The most DOFs (rows) drawn (:func:`main_feature_dofs`).
+
+    Returns
+    -------
+    str or Path
+        ``path``.
+    """
     import matplotlib.pyplot as plt
 
     dofs = main_feature_dofs(features, count)

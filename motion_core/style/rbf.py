@@ -25,6 +25,22 @@ from ..schema import ConfigModel
 def gaussian(t, mu: float, sigma2: float) -> np.ndarray:
     """Eq. 7.1 in cycle-relative time.
 
+    Parameters
+    ----------
+    t : float or array_like
+        Cycle-relative time (0 at the first frame, 1 one frame after the last).
+    mu : float
+        Centre, cycle-relative.
+    sigma2 : float
+        Variance, in squared cycle fractions.
+
+    Returns
+    -------
+    ndarray
+        ``exp(-(t - mu)^2 / (2 sigma2))``, the shape of ``t``; the peak is 1.
+
+    Examples
+    --------
     >>> float(gaussian(0.5, 0.5, 0.01))
     1.0
     """
@@ -32,11 +48,43 @@ def gaussian(t, mu: float, sigma2: float) -> np.ndarray:
 
 
 def cycle_time(n_frames: int) -> np.ndarray:
+    """Cycle-relative time of each frame: ``k / n_frames`` for ``k = 0 .. n_frames - 1``.
+
+    Parameters
+    ----------
+    n_frames : int
+
+    Returns
+    -------
+    ndarray, shape (n_frames,)
+
+    Examples
+    --------
+    >>> cycle_time(4).tolist()
+    [0.0, 0.25, 0.5, 0.75]
+    """
     return np.arange(n_frames) / n_frames
 
 
 @dataclass(frozen=True)
 class RBF:
+    """One Gaussian RBF of a feature (Etemad 2014, Eq. 7.1); calling it at times ``t`` gives
+    ``alpha * gaussian(t, mu, sigma2)``.
+
+    Parameters
+    ----------
+    alpha : float
+        Amplitude in the DOF's units (degrees, or skeleton units on position channels).
+    mu : float
+        Centre, cycle-relative (0 to 1 over the cycle).
+    sigma2 : float
+        Variance, squared cycle fractions, > 0.
+
+    Raises
+    ------
+    ParameterError
+        If a value is not finite or ``sigma2 <= 0``.
+    """
     alpha: float
     mu: float
     sigma2: float
@@ -55,20 +103,62 @@ class RBF:
 @dataclass(frozen=True)
 class Feature:
     """The RBFs added to one DOF (``"Joint.Channel"``). Features sharing a ``label``
-    (a left and a right joint, say) form one entry of the ranking, as in Table 7.4."""
+    (a left and a right joint, say) form one entry of the ranking, as in Table 7.4.
+
+    Parameters
+    ----------
+    dof : str
+        ``"Joint.Channel"``.
+    rbfs : tuple of RBF
+    label : str
+        The ranking entry it belongs to; empty for a feature that is its own entry.
+    """
 
     dof: str
     rbfs: tuple
     label: str = ""
 
     def evaluate(self, n_frames: int) -> np.ndarray:
+        """The feature's offset at every frame of a clip of ``n_frames`` frames.
+
+        Parameters
+        ----------
+        n_frames : int
+
+        Returns
+        -------
+        ndarray, shape (n_frames,)
+            The sum of the RBFs at :func:`cycle_time` (DOF units).
+
+        Examples
+        --------
+        >>> Feature("Head.Xrotation", (RBF(2.0, 0.5, 0.01),)).evaluate(4).round(3).tolist()
+        [0.0, 0.088, 2.0, 0.088]
+        """
         t = cycle_time(n_frames)
         return sum((r(t) for r in self.rbfs), np.zeros(n_frames))
 
 
 @dataclass(frozen=True)
 class FeatureSet:
-    """A theme's features, most important first (the order is the ranking)."""
+    """A theme's features, most important first (the order is the ranking).
+
+    Parameters
+    ----------
+    theme : str
+        The theme's name (``"sad"``).
+    features : tuple of Feature
+        Most important first.
+    metadata : dict
+        Free-form facts (who made it, from what).
+
+    Examples
+    --------
+    >>> fs = FeatureSet("sad", (Feature("Hips.Xrotation", (RBF(2.0, 0.5, 0.01),), "hips"),
+    ...                         Feature("Head.Xrotation", (RBF(5.0, 0.5, 0.2),))))
+    >>> fs.entries(), fs.top(1).entries()
+    (['hips', 'Head.Xrotation'], ['hips'])
+    """
 
     theme: str
     features: tuple
@@ -84,13 +174,45 @@ class FeatureSet:
         return out
 
     def top(self, k: int) -> "FeatureSet":
-        """The ``k`` most important entries (both sides of a paired entry come together)."""
+        """The ``k`` most important entries (both sides of a paired entry come together).
+
+        Parameters
+        ----------
+        k : int
+            Entries kept, >= 0 (more than there are keeps all).
+
+        Returns
+        -------
+        FeatureSet
+
+        Raises
+        ------
+        ParameterError
+            If ``k`` is not an integer >= 0.
+        """
         k = check_int("k", k, minimum=0)
         keep = set(self.entries()[:k])
         return FeatureSet(self.theme, tuple(f for f in self.features if (f.label or f.dof) in keep), self.metadata)
 
     def offsets(self, dof_names, n_frames: int) -> np.ndarray:
-        """The features as an (n_frames, n_dofs) array over the given DOFs."""
+        """The features as an (n_frames, n_dofs) array over the given DOFs.
+
+        Parameters
+        ----------
+        dof_names : sequence of str
+            The clip's DOFs, in column order.
+        n_frames : int
+
+        Returns
+        -------
+        ndarray, shape (n_frames, n_dofs)
+            Zero on DOFs without a feature; several features on one DOF add up.
+
+        Raises
+        ------
+        ParameterError
+            If a feature's DOF is not among ``dof_names``.
+        """
         index = {d: i for i, d in enumerate(dof_names)}
         out = np.zeros((n_frames, len(dof_names)))
         for f in self.features:
@@ -106,6 +228,17 @@ class FeatureSet:
                               "rbfs": [asdict(r) for r in f.rbfs]} for f in self.features]}
 
     def save(self, path) -> Path:
+        """Write the set as JSON, or YAML when the suffix is ``.yaml`` or ``.yml``.
+
+        Parameters
+        ----------
+        path : str or Path
+            The file; an existing one is overwritten.
+
+        Returns
+        -------
+        Path
+        """
         path = Path(path)
         text = json.dumps(self.to_dict(), indent=2) + "\n"
         if path.suffix.lower() in (".yaml", ".yml"):
@@ -149,14 +282,46 @@ class FeatureSetFile(ConfigModel):
 
 
 def load_feature_set(path) -> FeatureSet:
-    """Read a feature set (JSON or YAML); errors name the file, line and key."""
+    """Read a feature set (JSON or YAML); errors name the file, line and key.
+
+    Parameters
+    ----------
+    path : str or Path
+        A file in the format of :class:`FeatureSetFile`.
+
+    Returns
+    -------
+    FeatureSet
+
+    Raises
+    ------
+    ConfigError
+        If the file cannot be read or breaks the format (unknown keys, an RBF without a
+        positive ``sigma2``, values that are not finite numbers, ...).
+    """
     from ..schema import load_config
 
     return load_config(FeatureSetFile, Path(path), "feature set").feature_set()
 
 
 def feature_set_from_dict(data, *, source="<feature set>") -> FeatureSet:
-    """A feature set from a parsed mapping (the format :meth:`FeatureSet.to_dict` writes)."""
+    """A feature set from a parsed mapping (the format :meth:`FeatureSet.to_dict` writes).
+
+    Parameters
+    ----------
+    data : dict
+    source : str
+        Where the data come from, for messages.
+
+    Returns
+    -------
+    FeatureSet
+
+    Raises
+    ------
+    ConfigError
+        If ``data`` breaks the format of :class:`FeatureSetFile`.
+    """
     from ..schema import validate_config
 
     return validate_config(FeatureSetFile, data, source=source).feature_set()
@@ -190,6 +355,35 @@ def decompose(signal, M: int, *, min_sigma: float = 0.02, max_sigma: float = 0.6
     are refined together (``scipy.optimize.least_squares``, ``sigma`` bounded to
     ``[min_sigma, max_sigma]`` of the cycle). Returns (list of RBF, RMSE in the signal's
     units).
+
+    Parameters
+    ----------
+    signal : array_like, shape (n_frames,)
+        One DOF's feature over a cycle (DOF units).
+    M : int
+        Number of RBFs, 1 to 20.
+    min_sigma, max_sigma : float
+        Bounds of each RBF's standard deviation, cycle fractions; centres are bounded to
+        ``[-0.25, 1.25]``.
+
+    Returns
+    -------
+    rbfs : list of RBF
+        Sorted by ``mu``.
+    rmse : float
+        Root mean square residual, DOF units.
+
+    Raises
+    ------
+    ParameterError
+        If ``M`` is not an integer from 1 to 20.
+
+    Examples
+    --------
+    >>> y = 4 * gaussian(cycle_time(60), 0.3, 0.05 ** 2)
+    >>> rbfs, rmse = decompose(y, 1)
+    >>> [round(v, 3) for v in (rbfs[0].alpha, rbfs[0].mu, rbfs[0].sigma2 ** 0.5)], rmse < 1e-6
+    ([4.0, 0.3, 0.05], True)
     """
     M = check_int("M", M, minimum=1, maximum=20)
     y = np.asarray(signal, dtype=float)
@@ -222,8 +416,25 @@ def rmse_curve(signals, Ms=range(1, 9)) -> dict:
     """Mean RMSE per DOF for each ``M`` over a set of feature trajectories (Fig. 7.5).
 
     ``signals`` is an (n_frames, n_dofs) array; constant DOFs are left out. The curve is
-    made non-increasing in M by starting each M from the best of its own fit and M - 1's
-    fit plus one RBF, so more RBFs never fit worse.
+    made non-increasing in M: each DOF's error at M is the smaller of its own fit's and
+    its error at the M before (M RBFs can always do what M - 1 did, with one ``alpha = 0``).
+
+    Parameters
+    ----------
+    signals : array_like, shape (n_frames, n_dofs)
+        Feature trajectories, DOF units.
+    Ms : iterable of int
+        The RBF counts, increasing.
+
+    Returns
+    -------
+    dict of int to float
+        ``M`` -> mean RMSE over the DOFs that move (0 when none does).
+
+    Raises
+    ------
+    ParameterError
+        If an ``M`` is outside 1 to 20.
     """
     y = np.asarray(signals, dtype=float)
     out = {}
@@ -246,7 +457,30 @@ def rmse_curve(signals, Ms=range(1, 9)) -> dict:
 def aggregate(expert_sets, theme: str | None = None) -> FeatureSet:
     """Eq. 7.5: per DOF, sort each expert's RBFs by ``mu``, add them slot by slot and
     divide each slot by the number of experts who used it. Features are ranked by how many
-    experts used the DOF (ties: larger mean ``|alpha|`` first)."""
+    experts used the DOF (ties: larger mean ``|alpha|`` first).
+
+    Parameters
+    ----------
+    expert_sets : sequence of FeatureSet
+        One set per expert.
+    theme : str, optional
+        The result's theme; the first set's by default.
+
+    Returns
+    -------
+    FeatureSet
+        Its features carry no labels; ``metadata`` holds ``experts`` (how many sets) and
+        ``used_by`` (DOF -> number of experts).
+
+    Examples
+    --------
+    >>> a = FeatureSet("sad", (Feature("Head.Xrotation", (RBF(5.0, 0.5, 0.2),)),
+    ...                        Feature("Hips.Xrotation", (RBF(2.0, 0.5, 0.01),))))
+    >>> b = FeatureSet("sad", (Feature("Head.Xrotation", (RBF(3.0, 0.4, 0.1),)),))
+    >>> mean = aggregate([a, b])
+    >>> mean.features[0].rbfs[0].alpha, mean.metadata["used_by"]
+    (4.0, {'Head.Xrotation': 2, 'Hips.Xrotation': 1})
+    """
     by_dof = {}
     for s in expert_sets:
         for f in s.features:
@@ -267,7 +501,17 @@ def aggregate(expert_sets, theme: str | None = None) -> FeatureSet:
 
 
 def rank_features(expert_sets) -> list[tuple[str, int]]:
-    """DOFs by how many experts used them, most first."""
+    """DOFs by how many experts used them, most first.
+
+    Parameters
+    ----------
+    expert_sets : sequence of FeatureSet
+
+    Returns
+    -------
+    list of (str, int)
+        ``(dof, experts)``; ties in DOF-name order.
+    """
     counts = {}
     for s in expert_sets:
         for f in s.features:
@@ -280,6 +524,26 @@ def shape_type(rbfs, *, broad: float = 0.2) -> int:
     (a changed swing), 3 two same-sign RBFs (one per step), 4 two opposite-sign RBFs.
     ``broad`` is the sigma (cycle fraction) from which one RBF counts as broad.
 
+    Parameters
+    ----------
+    rbfs : sequence of RBF
+        A feature's RBFs; those with ``alpha = 0`` are ignored, and of more than two the
+        two largest ``|alpha|`` decide.
+    broad : float
+        Cycle fraction.
+
+    Returns
+    -------
+    int
+        1 to 4.
+
+    Raises
+    ------
+    ParameterError
+        If no RBF has a non-zero ``alpha``.
+
+    Examples
+    --------
     >>> shape_type([RBF(5, 0.5, 0.3 ** 2)]), shape_type([RBF(2, 0.25, 0.01), RBF(-2, 0.75, 0.01)])
     (1, 4)
     """
@@ -296,6 +560,25 @@ def posture_movement_share(feature_set: FeatureSet, **shape_options) -> dict:
     """Table 7.3: percentage of a set's features that are posture (shape type 1) and
     movement (types 2-4).
 
+    Parameters
+    ----------
+    feature_set : FeatureSet
+    **shape_options
+        Passed to :func:`shape_type` (``broad``).
+
+    Returns
+    -------
+    dict
+        ``posture_pct``, ``movement_pct`` (percent) and ``features`` (how many features
+        with a non-zero RBF were counted).
+
+    Raises
+    ------
+    ParameterError
+        If no feature has a non-zero RBF.
+
+    Examples
+    --------
     >>> fs = FeatureSet("t", (Feature("a", (RBF(5, 0.5, 0.25),)), Feature("b", (RBF(2, 0.3, 0.01),)),
     ...                       Feature("c", (RBF(2, 0.25, 0.01), RBF(-2, 0.75, 0.01)))))
     >>> {k: round(v, 1) for k, v in posture_movement_share(fs).items()}
@@ -311,7 +594,29 @@ def posture_movement_share(feature_set: FeatureSet, **shape_options) -> dict:
 # -- synthesis (7.6.4-7.6.5) ---------------------------------------------------------------
 def synthesise(clip, feature_set: FeatureSet, *, k: int | None = None, w: float = 1.0):
     """Add the ``k`` most important features, scaled by ``w``, to a clip (a neutral
-    cycle); a negative ``w`` inverts the theme (Etemad 2014, 7.6.5)."""
+    cycle); a negative ``w`` inverts the theme (Etemad 2014, 7.6.5).
+
+    Parameters
+    ----------
+    clip : MotionClip
+        A neutral cycle; the features stretch over its frames.
+    feature_set : FeatureSet
+    k : int, optional
+        Entries used (:meth:`FeatureSet.top`); all by default.
+    w : float
+        Scale of the offsets.
+
+    Returns
+    -------
+    MotionClip
+        Named ``<clip>_<theme>_k<k>_w<w>``; ``metadata["synthesised"]`` holds the theme,
+        the entries used and ``w``.
+
+    Raises
+    ------
+    ParameterError
+        If ``w`` is not finite, ``k`` is negative, or a feature's DOF is not in the clip.
+    """
     if not np.isfinite(w):
         raise ParameterError(f"w must be finite; got {w}")
     chosen = feature_set if k is None else feature_set.top(k)

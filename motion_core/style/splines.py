@@ -23,6 +23,24 @@ def cue_frames(n_frames: int, r: int) -> np.ndarray:
     """The ``r + 1`` evenly spaced cue frames over ``0 .. n_frames - 1`` (first and last
     included), rounded to whole frames.
 
+    Parameters
+    ----------
+    n_frames : int
+        Frames of the trajectory, >= 2.
+    r : int
+        Intervals between cues, ``1 <= r <= n_frames - 1``.
+
+    Returns
+    -------
+    ndarray of int, shape (r + 1,)
+
+    Raises
+    ------
+    ParameterError
+        If ``n_frames`` or ``r`` is not an integer in its range.
+
+    Examples
+    --------
     >>> cue_frames(11, 5).tolist()
     [0, 2, 4, 6, 8, 10]
     """
@@ -47,6 +65,14 @@ def cue_spline(signal, r: int) -> np.ndarray:
         It equals ``signal`` at the cues; its end slopes are the signal's (one-sided
         finite differences).
 
+    Raises
+    ------
+    ParameterError
+        If ``signal`` has fewer than two frames or ``r`` is out of range
+        (:func:`cue_frames`).
+
+    Examples
+    --------
     >>> y = np.sin(np.linspace(0, 2 * np.pi, 40))
     >>> bool(np.allclose(cue_spline(y, 39), y))
     True
@@ -62,6 +88,28 @@ def cue_spline(signal, r: int) -> np.ndarray:
 def smoothing_spline(y, p: float = 0.01, x=None) -> np.ndarray:
     """MATLAB ``csaps(x, y, p)`` evaluated at ``x`` (default: frame indices 0, 1, ...).
 
+    Parameters
+    ----------
+    y : array_like, shape (n,) or (n, n_dofs)
+        Values; each column is smoothed on its own.
+    p : float
+        Smoothing parameter in ``(0, 1]``: 1 interpolates (a natural cubic spline), values
+        towards 0 approach the least-squares line. Fewer than 5 points always give that
+        line.
+    x : array_like, shape (n,), optional
+        Sites of ``y``, increasing.
+
+    Returns
+    -------
+    ndarray, same shape as ``y``
+
+    Raises
+    ------
+    ParameterError
+        If ``p`` is not in ``(0, 1]``.
+
+    Examples
+    --------
     >>> y = np.r_[np.zeros(10), np.ones(10)]
     >>> s = smoothing_spline(y, 0.01)
     >>> bool(0.0 < s[9] < s[10] < 1.0)     # the step is smoothed, not kept

@@ -135,19 +135,56 @@ forward axis), twist in the transverse plane (about the vertical)."""
 @dataclass(frozen=True)
 class BodyAxes:
     """Unit vectors of the walker's frame (world coordinates): ``lateral`` points to the
-    walker's left, ``forward`` the way it faces."""
+    walker's left, ``forward`` the way it faces.
+
+    Parameters
+    ----------
+    up, forward, lateral : ndarray, shape (3,)
+    """
 
     up: np.ndarray
     forward: np.ndarray
     lateral: np.ndarray
 
     def normal(self, plane: str) -> np.ndarray:
-        """The rotation axis that turns a joint in ``plane`` (flex, abd or twist)."""
+        """The rotation axis that turns a joint in ``plane`` (flex, abd or twist).
+
+        Parameters
+        ----------
+        plane : {"flex", "abd", "twist"}
+
+        Returns
+        -------
+        ndarray, shape (3,)
+            ``lateral``, ``forward`` or ``up``.
+
+        Raises
+        ------
+        ParameterError
+            If ``plane`` is not one of the three.
+        """
         return {"flex": self.lateral, "abd": self.forward, "twist": self.up}[check_option("plane", plane, PLANES)]
 
 
 def body_axes(clip, jm=None) -> BodyAxes:
-    """The walker's frame of ``clip``: up from the clip, left from the hips' mean line."""
+    """The walker's frame of ``clip``: up from the clip, left from the hips' mean line.
+
+    Parameters
+    ----------
+    clip : MotionClip
+    jm : JointMap, optional
+        The skeleton's semantic joints; detected when omitted.
+
+    Returns
+    -------
+    BodyAxes
+        ``forward = lateral x up``.
+
+    Raises
+    ------
+    SkeletonError
+        If the family cannot be detected or lacks the hips.
+    """
     jm = jm or joint_map(clip.skeleton, family=clip.metadata.get("family"))
     up = np.zeros(3)
     up["xyz".index(clip.up_axis)] = 1.0
@@ -163,7 +200,27 @@ def anatomical_channel(clip, j: int, plane: str, axes: BodyAxes | None = None) -
     clip's mean pose: the one whose world rotation axis lies closest to the plane's
     normal; None for a joint without rotation channels. Skeletons differ in their local
     axes (Bandai's hips lie rolled by 90 degrees), so the channel letters cannot be
-    assumed; the geometry decides. Near gimbal lock two planes may name one channel."""
+    assumed; the geometry decides. Near gimbal lock two planes may name one channel.
+
+    Parameters
+    ----------
+    clip : MotionClip
+    j : int
+        Joint index.
+    plane : {"flex", "abd", "twist"}
+    axes : BodyAxes, optional
+        The walker's frame; :func:`body_axes` of the clip when omitted.
+
+    Returns
+    -------
+    str or None
+        ``"Joint.Channel"``.
+
+    Raises
+    ------
+    ParameterError
+        If ``plane`` is not allowed.
+    """
     from scipy.spatial.transform import Rotation
 
     from ..kinematics import global_transforms
@@ -190,6 +247,25 @@ def anatomical_channels(clip, *, family: str | None = None) -> dict:
     """Joint name -> {plane: DOF name} for every joint with rotation channels (the
     mapping the default sets and the expert editor share).
 
+    Parameters
+    ----------
+    clip : MotionClip
+        A clip whose mean pose is used (best a neutral walk or cycle).
+    family : str, optional
+        The skeleton family; the clip's ``metadata["family"]`` or detection when omitted.
+
+    Returns
+    -------
+    dict of str to dict
+        Joint name -> ``{"flex": dof, "abd": dof, "twist": dof}``.
+
+    Raises
+    ------
+    SkeletonError
+        If the family cannot be found or lacks the hips.
+
+    Examples
+    --------
     >>> from motion_core import generate_walk
     >>> anatomical_channels(generate_walk("neutral", cycles=1))["LeftArm"]
     {'flex': 'LeftArm.Xrotation', 'abd': 'LeftArm.Zrotation', 'twist': 'LeftArm.Yrotation'}
@@ -243,7 +319,29 @@ def _tilt_sign(clip, jm, semantic, dof, direction, axes: BodyAxes):
 def tilt_direction(clip, j: int, dof: str, degrees: float, *, semantic: str = "", axes: BodyAxes | None = None) -> str:
     """The way (forward, backward, up, down, and left/right or, for a sided joint,
     inward/outward) that turning ``dof`` by ``degrees`` moves joint ``j``'s child most:
-    the words of Table 7.4's "tilted" entries; "" for a leaf joint."""
+    the words of Table 7.4's "tilted" entries; "" for a leaf joint.
+
+    Parameters
+    ----------
+    clip : MotionClip
+        Its mean pose is turned.
+    j : int
+        Joint index.
+    dof : str
+        One of the joint's rotation DOFs, ``"Joint.Channel"``.
+    degrees : float
+        The turn, degrees (its sign decides the answer).
+    semantic : str
+        The joint's semantic name; ``"left_..."`` and ``"right_..."`` ask for inward and
+        outward instead of left and right.
+    axes : BodyAxes, optional
+        The walker's frame; :func:`body_axes` of the clip when omitted.
+
+    Returns
+    -------
+    str
+        A leaf without an end site, or a turn that moves nothing, gives "".
+    """
     move = _child_move(clip, j, dof, degrees)
     if move is None or not np.any(move):
         return ""
@@ -259,6 +357,30 @@ def default_feature_set(theme: str, neutral, *, family: str | None = None) -> Fe
     """The default :class:`FeatureSet` of ``theme`` for the skeleton and timing of
     ``neutral`` (best a neutral average cycle), ranked as Table 7.4.
 
+    Parameters
+    ----------
+    theme : {"happy", "sad", "energetic", "tired", "feminine", "masculine"}
+    neutral : MotionClip
+        Sets the channels (:func:`anatomical_channel`), the tilt signs and the times and
+        amplitudes of the swings.
+    family : str, optional
+        The skeleton family; the clip's ``metadata["family"]`` or detection when omitted.
+
+    Returns
+    -------
+    FeatureSet
+        One feature per table entry and side found, labelled with the table's words;
+        ``metadata["skipped"]`` lists entries the skeleton has no joint or channel for.
+
+    Raises
+    ------
+    ParameterError
+        If ``theme`` is unknown or no entry's joint is in the skeleton.
+    SkeletonError
+        If the family cannot be found or lacks the hips.
+
+    Examples
+    --------
     >>> from motion_core import generate_walk
     >>> fs = default_feature_set("sad", generate_walk("neutral", cycles=1))
     >>> fs.entries()[:2], fs.metadata["starting_point"]
