@@ -30,6 +30,26 @@ BASELINES = {
 def make_baseline(family: str, parameter: str):
     """A fresh scikit-learn classifier for one row of Table 8.1.
 
+    Parameters
+    ----------
+    family : {"KNN", "SVM"}
+    parameter : str
+        For KNN the distance (``"Euclidean"``, ``"City block"``, ``"Cosine"``,
+        ``"Correlation"``), for SVM the kernel (``"Linear"``, ``"Quadratic"``,
+        ``"Cubic"``, ``"GRBF"``).
+
+    Returns
+    -------
+    sklearn.neighbors.KNeighborsClassifier or sklearn.svm.SVC
+        Unfitted, configured as :data:`BASELINES` says.
+
+    Raises
+    ------
+    ParameterError
+        If ``family`` or ``parameter`` is not one of the table's.
+
+    Examples
+    --------
     >>> make_baseline("KNN", "Cosine")
     KNeighborsClassifier(algorithm='brute', metric='cosine', n_neighbors=1)
     """
@@ -44,5 +64,15 @@ def make_baseline(family: str, parameter: str):
 
 def flat_features(pcs):
     """A cycle's PC trajectories as one vector: (n_samples, n_frames, n_pcs) ->
-    (n_samples, n_frames * n_pcs)."""
+    (n_samples, n_frames * n_pcs).
+
+    Parameters
+    ----------
+    pcs : ndarray, shape (n_samples, n_frames, n_pcs)
+
+    Returns
+    -------
+    ndarray, shape (n_samples, n_frames * n_pcs)
+        Frame-major: the PCs of frame 0, then of frame 1, ...
+    """
     return pcs.reshape(pcs.shape[0], -1)

@@ -18,7 +18,7 @@ from ..errors import ParameterError
 class CycleSet:
     """Gait cycles with their class, take and source.
 
-    Attributes
+    Parameters
     ----------
     clips : tuple of MotionClip
         Gait cycles (treadmill, one skeleton).
@@ -30,6 +30,12 @@ class CycleSet:
         Where the recording came from (a file path, or the walker's description).
     neutral : str
         The neutral class.
+
+    Raises
+    ------
+    ParameterError
+        If the tuples differ in length, the neutral class has no cycle, the cycles have
+        different skeletons, or a take belongs to two classes.
     """
 
     clips: tuple
@@ -68,11 +74,36 @@ class CycleSet:
         return np.array(self.labels)
 
     def indices(self, classes) -> np.ndarray:
-        """Positions of the cycles of ``classes``, in set order."""
+        """Positions of the cycles of ``classes``, in set order.
+
+        Parameters
+        ----------
+        classes : iterable of str
+
+        Returns
+        -------
+        ndarray of int
+        """
         wanted = set(classes)
         return np.array([k for k, lab in enumerate(self.labels) if lab in wanted], dtype=int)
 
     def subset(self, indices) -> "CycleSet":
+        """The cycles at ``indices``, as a new set with the same neutral class.
+
+        Parameters
+        ----------
+        indices : iterable of int
+            Positions in this set, in the order wanted.
+
+        Returns
+        -------
+        CycleSet
+
+        Raises
+        ------
+        ParameterError
+            If the subset has no neutral cycle.
+        """
         idx = [int(i) for i in indices]
         return CycleSet(tuple(self.clips[i] for i in idx), tuple(self.labels[i] for i in idx),
                         tuple(self.takes[i] for i in idx), tuple(self.sources[i] for i in idx), self.neutral)
@@ -93,8 +124,25 @@ def cycle_set_from_walks(walks_by_class, *, neutral: str = "neutral", cycles_per
     walks_by_class : mapping of str to sequence of MotionClip
         One entry per class; each walk is one take, named by its ``metadata["source"]``
         (file) or else its ``name``.
+    neutral : str
+        The neutral class; it must be one of the keys.
+    cycles_per_class : int, optional
+        The most cycles per class; all accepted cycles when omitted.
     order : {"middle", "start"}
         Which cycles of a take come first (:func:`motion_core.cycles.walk_cycles`).
+
+    Returns
+    -------
+    CycleSet
+        Takes are ``"<class>:<source>"``; sources are resolved file paths or walk names.
+
+    Raises
+    ------
+    ParameterError
+        If a class has no accepted cycle, ``order`` is not allowed, or the set is invalid
+        (see :class:`CycleSet`).
+    SegmentationError
+        If a walk's cycles cannot be found.
     """
     from ..cycles import round_robin, walk_cycles
 

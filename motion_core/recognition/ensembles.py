@@ -58,6 +58,17 @@ def vote(errors) -> Vote:
         ``i``. Where two ensembles predict one target equally well, the first class
         gets that target's vote.
 
+    Returns
+    -------
+    Vote
+
+    Raises
+    ------
+    ParameterError
+        If ``errors`` is not a finite 3-D array.
+
+    Examples
+    --------
     >>> v = vote([[[1.0, 5.0, 1.0], [2.0, 1.0, 2.0]]])    # class 0 wins PCs 1 and 3
     >>> v.winner.tolist(), v.votes.tolist(), v.tied.tolist()
     ([0], [[2, 1]], [False])
@@ -97,14 +108,16 @@ class RBFEnsembleClassifier(ClassifierMixin, BaseEstimator):
         median distance between a class's PC-1 trajectories, at most 10 neurons) follow
         its translation finding that 5-10 neurons generalise.
 
-    ``fit`` and ``predict`` take ``X`` of shape (n_samples, n_frames, n_components):
-    each cycle's PC coefficient trajectories, PC 1 first.
-
     Attributes
     ----------
     classes_ : ndarray
     networks_ : list of list of RBFNetwork
         ``networks_[c][i - 2]`` maps PC 1 to PC ``i`` for class ``classes_[c]``.
+
+    Notes
+    -----
+    ``fit`` and ``predict`` take ``X`` of shape (n_samples, n_frames, n_components):
+    each cycle's PC coefficient trajectories, PC 1 first.
     """
 
     def __init__(self, n_pcs=10, goal=0.0, spread="median", max_neurons=10, selection="newrb"):
@@ -115,6 +128,27 @@ class RBFEnsembleClassifier(ClassifierMixin, BaseEstimator):
         self.selection = selection
 
     def fit(self, X, y):
+        """Train one ensemble per class on that class's cycles.
+
+        Parameters
+        ----------
+        X : array_like, shape (n_samples, n_frames, n_components)
+            PC coefficient trajectories, PC 1 first; at least ``n_pcs`` components.
+        y : array_like, shape (n_samples,)
+            Class labels.
+
+        Returns
+        -------
+        RBFEnsembleClassifier
+            ``self``, fitted.
+
+        Raises
+        ------
+        ParameterError
+            If ``n_pcs`` is not an integer >= 2, ``X`` is not a finite 3-D array with enough
+            components, ``y`` has not one label per sample, or a network's parameters are
+            invalid.
+        """
         n_pcs = check_int("n_pcs", self.n_pcs, minimum=2)
         X = _trajectories("X", X, n_pcs)
         y = np.asarray(y)
@@ -127,7 +161,24 @@ class RBFEnsembleClassifier(ClassifierMixin, BaseEstimator):
 
     def errors(self, X) -> np.ndarray:
         """``||Q_x^(i) - Q_y^(i)||_2`` per sample, class and target PC: (n_samples,
-        n_classes, n_pcs - 1), in PC coefficient units."""
+        n_classes, n_pcs - 1), in PC coefficient units.
+
+        Parameters
+        ----------
+        X : array_like, shape (n_samples, n_frames, n_components)
+            As for :meth:`fit`, with the training's ``n_frames``.
+
+        Returns
+        -------
+        ndarray, shape (n_samples, n_classes, n_pcs - 1)
+
+        Raises
+        ------
+        ParameterError
+            If ``X`` is not a finite 3-D array with enough components.
+        sklearn.exceptions.NotFittedError
+            If the classifier is not fitted.
+        """
         check_is_fitted(self)
         X = _trajectories("X", X, len(self.networks_[0]) + 1)
         out = np.empty((X.shape[0], len(self.classes_), len(self.networks_[0])))
@@ -137,10 +188,30 @@ class RBFEnsembleClassifier(ClassifierMixin, BaseEstimator):
         return out
 
     def vote(self, X) -> Vote:
-        """Eqs. 8.5-8.6 for every sample of ``X``."""
+        """Eqs. 8.5-8.6 for every sample of ``X``.
+
+        Parameters
+        ----------
+        X : array_like, shape (n_samples, n_frames, n_components)
+
+        Returns
+        -------
+        Vote
+        """
         return vote(self.errors(X))
 
     def predict(self, X) -> np.ndarray:
+        """The class of every sample (Eqs. 8.5-8.6).
+
+        Parameters
+        ----------
+        X : array_like, shape (n_samples, n_frames, n_components)
+
+        Returns
+        -------
+        ndarray, shape (n_samples,)
+            Labels from ``classes_``.
+        """
         return self.classes_[self.vote(X).winner]
 
 
@@ -154,6 +225,15 @@ class RBFTranslator(BaseEstimator):
         Passed to each network; at most 10 neurons by default (the thesis: 5 to 10
         generalise to unseen walks, more than 15 overfit).
 
+    Attributes
+    ----------
+    networks_ : list of RBFNetwork
+        One per DOF, in column order.
+    n_frames_ : int
+        Frames of the trajectories it was fitted on.
+
+    Notes
+    -----
     ``fit(neutral, stylistic)`` takes paired arrays (n_pairs, n_frames, n_dofs);
     ``predict(neutral)`` returns the stylistic version, same shape as its input.
     """
@@ -165,6 +245,24 @@ class RBFTranslator(BaseEstimator):
         self.selection = selection
 
     def fit(self, neutral, stylistic):
+        """Train one network per DOF on paired neutral and stylistic cycles.
+
+        Parameters
+        ----------
+        neutral, stylistic : array_like, shape (n_pairs, n_frames, n_dofs)
+            Paired trajectories on one time axis (degrees for rotations).
+
+        Returns
+        -------
+        RBFTranslator
+            ``self``, fitted.
+
+        Raises
+        ------
+        ParameterError
+            If the arrays are not finite, not 3-D, or of different shapes, or a network's
+            parameters are invalid.
+        """
         neutral = _trajectories("neutral", neutral)
         stylistic = _trajectories("stylistic", stylistic)
         if neutral.shape != stylistic.shape:
@@ -175,6 +273,24 @@ class RBFTranslator(BaseEstimator):
         return self
 
     def predict(self, neutral) -> np.ndarray:
+        """The stylistic version of neutral trajectories.
+
+        Parameters
+        ----------
+        neutral : array_like, shape (n, n_frames, n_dofs)
+            With the training's ``n_frames`` and ``n_dofs``.
+
+        Returns
+        -------
+        ndarray, shape (n, n_frames, n_dofs)
+
+        Raises
+        ------
+        ParameterError
+            If ``neutral`` has another shape.
+        sklearn.exceptions.NotFittedError
+            If the translator is not fitted.
+        """
         check_is_fitted(self)
         neutral = _trajectories("neutral", neutral)
         if neutral.shape[1:] != (self.n_frames_, len(self.networks_)):

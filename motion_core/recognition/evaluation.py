@@ -32,7 +32,23 @@ CLASSIFIERS = tuple(BASELINES) + (("RBFNN", "Gaussian"),)
 
 def thesis_folds(cycle_set) -> list:
     """Test indices per fold: fold ``f`` holds the ``f``-th cycle of each class; as many
-    folds as the smallest class has cycles."""
+    folds as the smallest class has cycles.
+
+    Parameters
+    ----------
+    cycle_set : CycleSet
+
+    Returns
+    -------
+    list of ndarray of int
+        Sorted positions in ``cycle_set``; cycles of larger classes beyond that count are
+        never tested.
+
+    Raises
+    ------
+    ParameterError
+        If a class has fewer than two cycles.
+    """
     per_class = [cycle_set.indices([c]) for c in cycle_set.classes]
     n = min(len(p) for p in per_class)
     if n < 2:
@@ -44,7 +60,22 @@ def grouped_folds(cycle_set) -> list:
     """Test indices per fold: fold ``f`` holds all cycles of the ``f``-th take of each
     class (takes in order of first appearance); as many folds as the class with the
     fewest takes has takes, the takes beyond that dealt round (take ``k`` in fold
-    ``k mod n_folds``)."""
+    ``k mod n_folds``).
+
+    Parameters
+    ----------
+    cycle_set : CycleSet
+
+    Returns
+    -------
+    list of ndarray of int
+        Positions in ``cycle_set``.
+
+    Raises
+    ------
+    ParameterError
+        If a class has fewer than two takes.
+    """
     takes = {c: list(dict.fromkeys(t for lab, t in zip(cycle_set.labels, cycle_set.takes) if lab == c))
              for c in cycle_set.classes}
     n = min(len(t) for t in takes.values())
@@ -82,7 +113,18 @@ def _features_for(family, pcs):
 
 def problem_classes(cycle_set, problems) -> list:
     """``(problem name, classes)``: one binary problem per theme (named by the theme),
-    and ``"multiclass"`` with every class."""
+    and ``"multiclass"`` with every class.
+
+    Parameters
+    ----------
+    cycle_set : CycleSet
+    problems : iterable of {"binary", "multiclass"}
+
+    Returns
+    -------
+    list of (str, tuple of str)
+        Binary problems pair the neutral class with each theme.
+    """
     out = []
     if "binary" in problems:
         out += [(theme, (cycle_set.neutral, theme)) for theme in cycle_set.themes]
@@ -108,6 +150,21 @@ def evaluate(cycle_set, *, protocol: str = "thesis", problems=PROBLEMS, n_pcs: i
         selection).
     classifiers : iterable of (family, parameter)
         Rows of Table 8.1 (:data:`CLASSIFIERS`).
+    progress : bool
+        Show a progress bar over the folds.
+
+    Returns
+    -------
+    list of dict
+        One per test prediction, with the keys ``protocol``, ``problem``,
+        ``classifier``, ``parameter``, ``fold``, ``cycle``, ``take``, ``true`` and
+        ``predicted``.
+
+    Raises
+    ------
+    ParameterError
+        If ``protocol``, a problem or a classifier is unknown, the set has too few cycles
+        or takes per class for the protocol, or the features cannot be fitted.
     """
     from .features import fit_features
 

@@ -76,7 +76,24 @@ class FeatureSpace:
         return self.components.shape[0]
 
     def align(self, clips):
-        """The clips CoTW-aligned onto the reference (an :class:`AlignedSet`)."""
+        """The clips CoTW-aligned onto the reference (an :class:`AlignedSet`).
+
+        Parameters
+        ----------
+        clips : iterable of MotionClip
+            Cycles of the skeleton the space was fitted on; they are turned to
+            ``heading_deg`` and matched to the reference's whole turns first.
+
+        Returns
+        -------
+        AlignedSet
+            ``warped`` of shape (n_clips, n_frames, n_dofs).
+
+        Raises
+        ------
+        ParameterError
+            If a clip has other DOFs than the space.
+        """
         from ..alignment import align_onto
 
         clips = list(clips)
@@ -88,17 +105,56 @@ class FeatureSpace:
                             segment_length=self.segment_length, slack=self.slack, heading_deg=self.heading_deg)
 
     def angles(self, clips) -> np.ndarray:
-        """Aligned values of ``clips``, shape (n_clips, n_frames, n_dofs)."""
+        """Aligned values of ``clips``, shape (n_clips, n_frames, n_dofs).
+
+        Parameters
+        ----------
+        clips : iterable of MotionClip
+
+        Returns
+        -------
+        ndarray, shape (n_clips, n_frames, n_dofs)
+            Degrees and skeleton units.
+
+        Raises
+        ------
+        ParameterError
+            As :meth:`align`.
+        """
         return self.align(clips).warped
 
     def project(self, angles) -> np.ndarray:
         """PC coefficient trajectories of aligned values: (n, n_frames, n_dofs) ->
-        (n, n_frames, n_pcs)."""
+        (n, n_frames, n_pcs).
+
+        Parameters
+        ----------
+        angles : array_like, shape (n, n_frames, n_dofs)
+            Aligned values (:meth:`angles`); only the rotation DOFs are used.
+
+        Returns
+        -------
+        ndarray, shape (n, n_frames, n_pcs)
+        """
         angles = np.asarray(angles, float)
         return (angles[..., self.rotation_mask] - self.pca_mean) @ self.components.T
 
     def transform(self, clips) -> np.ndarray:
-        """``project(angles(clips))``."""
+        """``project(angles(clips))``.
+
+        Parameters
+        ----------
+        clips : iterable of MotionClip
+
+        Returns
+        -------
+        ndarray, shape (n_clips, n_frames, n_pcs)
+
+        Raises
+        ------
+        ParameterError
+            As :meth:`align`.
+        """
         return self.project(self.angles(clips))
 
     def to_arrays(self) -> dict:
@@ -112,6 +168,24 @@ class FeatureSpace:
 
     @classmethod
     def from_saved(cls, facts: dict, arrays) -> "FeatureSpace":
+        """A space from what :meth:`to_json` and :meth:`to_arrays` gave.
+
+        Parameters
+        ----------
+        facts : dict
+            :meth:`to_json`'s mapping.
+        arrays : mapping of str to ndarray
+            :meth:`to_arrays`'s arrays (an open ``.npz``, say).
+
+        Returns
+        -------
+        FeatureSpace
+
+        Raises
+        ------
+        KeyError
+            If an entry is missing.
+        """
         return cls(tuple(facts["dof_names"]), np.asarray(arrays["reference"], float),
                    None if facts["heading_deg"] is None else float(facts["heading_deg"]),
                    np.asarray(arrays["weights"], float), int(facts["segment_length"]), int(facts["slack"]),
@@ -123,7 +197,16 @@ class FeatureSpace:
 class FittedFeatures:
     """A feature space and the features of the cycles it was fitted on.
 
-    ``angles``: (n_cycles, n_frames, n_dofs); ``pcs``: (n_cycles, n_frames, n_pcs)."""
+    ``angles``: (n_cycles, n_frames, n_dofs); ``pcs``: (n_cycles, n_frames, n_pcs).
+
+    Attributes
+    ----------
+    space : FeatureSpace
+    angles : ndarray, shape (n_cycles, n_frames, n_dofs)
+        The cycles aligned onto the reference.
+    pcs : ndarray, shape (n_cycles, n_frames, n_pcs)
+        Their PC coefficient trajectories.
+    """
 
     space: FeatureSpace
     angles: np.ndarray
@@ -139,9 +222,22 @@ def fit_features(clips, *, n_pcs: int = 10, weights="full") -> FittedFeatures:
     clips : sequence of MotionClip
         Gait cycles of one skeleton (at least two).
     n_pcs : int
-        Components kept (the thesis uses PC 1 to PC 10).
+        Components kept (the thesis uses PC 1 to PC 10); at most the number of rotation
+        DOFs and of frames in all.
     weights : str or array_like
         CoTW weights (:func:`motion_core.alignment.align_cycles`).
+
+    Returns
+    -------
+    FittedFeatures
+
+    Raises
+    ------
+    ParameterError
+        If fewer than two clips are given, ``n_pcs`` is out of range, or the clips cannot
+        be aligned (other skeletons, CoTW parameters that do not fit).
+    SkeletonError
+        If a weight preset is asked for a skeleton whose family is unknown.
     """
     from sklearn.decomposition import PCA
 

@@ -22,7 +22,21 @@ from .features import FeatureSpace, fit_features
 @dataclass(frozen=True)
 class CycleScore:
     """One cycle's recognition: the winning class, and per class its ensemble's votes
-    (PCs predicted best, Eq. 8.5) and summed error (Eq. 8.6)."""
+    (PCs predicted best, Eq. 8.5) and summed error (Eq. 8.6).
+
+    Attributes
+    ----------
+    index : int
+        The cycle's position among the cycles scored.
+    frames : tuple of int
+        ``(start, stop)`` frames of the cycle in the clip it was cut from.
+    theme : str
+        The winning class.
+    votes : dict of str to int
+        Per class, the target PCs its ensemble predicted best.
+    errors : dict of str to float
+        Per class, its ensemble's error summed over the targets (PC coefficient units).
+    """
 
     index: int
     frames: tuple
@@ -38,7 +52,13 @@ class CycleScore:
 @dataclass(frozen=True)
 class WalkRecognition:
     """A walk's cycles and its majority theme (ties broken by the error summed over
-    the cycles)."""
+    the cycles).
+
+    Attributes
+    ----------
+    theme : str
+    cycles : tuple of CycleScore
+    """
 
     theme: str
     cycles: tuple
@@ -51,6 +71,17 @@ def majority(scores) -> str:
     """The most frequent cycle theme; among equally frequent ones the lowest summed
     error over all cycles.
 
+    Parameters
+    ----------
+    scores : sequence of CycleScore
+        At least one.
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
     >>> a = CycleScore(0, (0, 30), "sad", {"sad": 5, "happy": 4}, {"sad": 2.0, "happy": 3.0})
     >>> b = CycleScore(1, (30, 60), "happy", {"sad": 4, "happy": 5}, {"sad": 2.5, "happy": 2.0})
     >>> majority([a, b])
@@ -93,7 +124,24 @@ class RecognitionModel:
         return tuple(self.translators)
 
     def score_cycles(self, cycles) -> list:
-        """:class:`CycleScore` of each gait cycle (clips of the training skeleton)."""
+        """:class:`CycleScore` of each gait cycle (clips of the training skeleton).
+
+        Parameters
+        ----------
+        cycles : iterable of MotionClip
+            Gait cycles; ``metadata["frame_range"]`` (from :meth:`MotionClip.subclip`) gives
+            their frames.
+
+        Returns
+        -------
+        list of CycleScore
+            Empty for no cycles.
+
+        Raises
+        ------
+        ParameterError
+            If a cycle has another skeleton than the model's.
+        """
         cycles = list(cycles)
         if not cycles:
             return []
@@ -104,7 +152,25 @@ class RecognitionModel:
                 for k, c in enumerate(cycles)]
 
     def recognise(self, walk) -> WalkRecognition:
-        """Every accepted gait cycle of ``walk`` scored, and the walk's majority theme."""
+        """Every accepted gait cycle of ``walk`` scored, and the walk's majority theme.
+
+        Parameters
+        ----------
+        walk : MotionClip
+            A walk of the training skeleton; its cycles are found as
+            :func:`motion_core.cycles.walk_cycles` finds them.
+
+        Returns
+        -------
+        WalkRecognition
+
+        Raises
+        ------
+        SegmentationError
+            If the walk has no accepted gait cycle.
+        ParameterError
+            If the walk has another skeleton than the model's.
+        """
         from ..cycles import walk_cycles
 
         cycles = walk_cycles(walk, order="start")
@@ -115,7 +181,24 @@ class RecognitionModel:
 
     def translate_angles(self, angles, theme: str) -> np.ndarray:
         """Aligned neutral values (n, n_frames, n_dofs) -> the theme's version; only the
-        rotation DOFs change (the position channels are returned as given)."""
+        rotation DOFs change (the position channels are returned as given).
+
+        Parameters
+        ----------
+        angles : array_like, shape (n, n_frames, n_dofs)
+            Neutral cycles aligned onto the model's reference.
+        theme : str
+            One of :attr:`themes`.
+
+        Returns
+        -------
+        ndarray, shape (n, n_frames, n_dofs)
+
+        Raises
+        ------
+        ParameterError
+            If ``theme`` is not one of the model's or ``angles`` has another shape.
+        """
         check_option("theme", theme, self.themes)
         out = np.array(angles, float, copy=True)
         mask = self.space.rotation_mask
@@ -126,7 +209,29 @@ class RecognitionModel:
         """The walk restyled as ``theme``: every gait cycle from the first to the last
         accepted one aligned onto the reference, its rotations replaced by the
         translation ensemble's output (Eqs. 8.9-8.10), mapped back onto the cycle's own
-        frames and heading; the position channels (the root path) stay the walk's."""
+        frames and heading; the position channels (the root path) stay the walk's.
+
+        Parameters
+        ----------
+        walk : MotionClip
+            A neutral walk of the training skeleton.
+        theme : str
+            One of :attr:`themes`.
+
+        Returns
+        -------
+        MotionClip
+            The frames from the first accepted cycle's start to the last one's closing frame
+            (after trimming still ends), named ``<walk>_as_<theme>``;
+            ``metadata["translated"]`` names the theme, the cycles and the model.
+
+        Raises
+        ------
+        ParameterError
+            If ``theme`` is not one of the model's or the walk has another skeleton.
+        SegmentationError
+            If the walk has no accepted gait cycle.
+        """
         check_option("theme", theme, self.themes)
         return _translate_walk(self, walk, theme)
 
@@ -184,6 +289,28 @@ def train_model(cycle_set, *, n_pcs: int = 10, classifier: dict | None = None, t
     Translation pairs: the ``j``-th neutral cycle with the ``j``-th cycle of the theme
     (cycles in set order, taken in turn from the takes), as many pairs as the smaller
     class has cycles; the thesis does not say how it paired its sequences.
+
+    Parameters
+    ----------
+    cycle_set : CycleSet
+    n_pcs : int
+        PCs of the feature space (PC 1 the ensembles' input).
+    classifier : dict, optional
+        Parameters of :class:`RBFEnsembleClassifier` other than ``n_pcs``.
+    translator : dict, optional
+        Parameters of :class:`RBFTranslator`.
+    name : str
+        The model's name, kept in ``facts``.
+
+    Returns
+    -------
+    RecognitionModel
+
+    Raises
+    ------
+    ParameterError
+        If the features cannot be fitted (too few cycles, ``n_pcs`` out of range) or a
+        parameter of the ensembles is invalid.
     """
     fitted = fit_features(cycle_set.clips, n_pcs=n_pcs)
     labels = cycle_set.label_array

@@ -62,7 +62,22 @@ _NEGLIGIBLE = 1e-12
 
 def median_spread(X) -> float:
     """The median distance between distinct rows of ``X`` (1.0 when all coincide): a
-    data-scaled spread, so that a neuron reaches about half of the other inputs."""
+    data-scaled spread, so that a neuron reaches about half of the other inputs.
+
+    Parameters
+    ----------
+    X : array_like, shape (n_samples, n_features)
+
+    Returns
+    -------
+    float
+        In input units.
+
+    Examples
+    --------
+    >>> median_spread([[0.0], [1.0], [3.0]])
+    2.0
+    """
     d = pdist(np.asarray(X, float))
     d = d[d > 0]
     return float(np.median(d)) if d.size else 1.0
@@ -95,6 +110,25 @@ def design_network(X, Y, *, spread: float, goal: float, max_neurons: int, select
 
     Returns ``(chosen, coef, intercept, curve)``: indices of the training inputs used as
     centres in the order added, output weights, bias and the MSE after 0, 1, ... neurons.
+
+    Parameters
+    ----------
+    X : ndarray, shape (n_samples, n_features)
+    Y : ndarray, shape (n_samples, n_outputs)
+    spread : float
+        Distance at which a neuron's output falls to 0.5, input units.
+    goal : float
+        Mean squared error at which to stop (tested from the second neuron on).
+    max_neurons : int
+        The most neurons (never more than ``n_samples``).
+    selection : {"newrb", "residual"}
+
+    Returns
+    -------
+    chosen : ndarray of int, shape (n_neurons,)
+    coef : ndarray, shape (n_neurons, n_outputs)
+    intercept : ndarray, shape (n_outputs,)
+    curve : ndarray, shape (n_neurons + 1,)
     """
     b = HALF_WIDTH / spread
     A = _activations(X, X, b)                    # column j: neuron at input j, over all inputs
@@ -175,7 +209,27 @@ class RBFNetwork(RegressorMixin, BaseEstimator):
 
     def fit(self, X, y):
         """Design the network on inputs ``X`` (n_samples, n_features) and targets ``y``
-        (n_samples,) or (n_samples, n_outputs)."""
+        (n_samples,) or (n_samples, n_outputs).
+
+        Parameters
+        ----------
+        X : array_like, shape (n_samples, n_features)
+        y : array_like, shape (n_samples,) or (n_samples, n_outputs)
+            Numeric targets.
+
+        Returns
+        -------
+        RBFNetwork
+            ``self``, fitted.
+
+        Raises
+        ------
+        ParameterError
+            If ``goal`` is negative, ``spread`` is neither ``"median"`` nor a number > 0,
+            ``max_neurons`` is not an integer >= 1, or ``selection`` is unknown.
+        ValueError
+            If scikit-learn's input validation refuses ``X`` or ``y``.
+        """
         X, y = validate_data(self, X, y, multi_output=True, y_numeric=True, dtype=np.float64)
         goal, spread, limit, selection = self._checked_parameters(X)
         Y = y.reshape(len(y), -1)
@@ -200,13 +254,42 @@ class RBFNetwork(RegressorMixin, BaseEstimator):
         return len(self.centers_)
 
     def hidden(self, X) -> np.ndarray:
-        """The radial layer's outputs, shape (n_samples, n_neurons)."""
+        """The radial layer's outputs, shape (n_samples, n_neurons).
+
+        Parameters
+        ----------
+        X : array_like, shape (n_samples, n_features)
+
+        Returns
+        -------
+        ndarray, shape (n_samples, n_neurons)
+            In ``(0, 1]``.
+
+        Raises
+        ------
+        sklearn.exceptions.NotFittedError
+            If the network is not fitted.
+        """
         check_is_fitted(self)
         X = validate_data(self, X, reset=False, dtype=np.float64)
         return _activations(X, self.centers_, HALF_WIDTH / self.spread_)
 
     def predict(self, X) -> np.ndarray:
-        """Network outputs, shape (n_samples,) or (n_samples, n_outputs) as ``y`` was."""
+        """Network outputs, shape (n_samples,) or (n_samples, n_outputs) as ``y`` was.
+
+        Parameters
+        ----------
+        X : array_like, shape (n_samples, n_features)
+
+        Returns
+        -------
+        ndarray, shape (n_samples,) or (n_samples, n_outputs)
+
+        Raises
+        ------
+        sklearn.exceptions.NotFittedError
+            If the network is not fitted.
+        """
         out = self.hidden(X) @ self.coef_ + self.intercept_
         return out[:, 0] if self._single_output else out
 
@@ -220,7 +303,25 @@ class RBFNetwork(RegressorMixin, BaseEstimator):
 
     @classmethod
     def from_arrays(cls, arrays: dict, **params) -> "RBFNetwork":
-        """A fitted network from :meth:`to_arrays` output and its parameters."""
+        """A fitted network from :meth:`to_arrays` output and its parameters.
+
+        Parameters
+        ----------
+        arrays : dict of str to ndarray
+            The fields of :meth:`to_arrays`.
+        **params
+            The constructor's parameters (``goal``, ``spread``, ``max_neurons``,
+            ``selection``).
+
+        Returns
+        -------
+        RBFNetwork
+
+        Raises
+        ------
+        KeyError
+            If a field is missing.
+        """
         net = cls(**params)
         net._set_fitted(arrays["centers"], arrays["coef"], arrays["intercept"], float(arrays["spread"]),
                         arrays["selected"], arrays["learning_curve"], bool(arrays["single_output"]))

@@ -34,7 +34,27 @@ def _durable_replace(tmp: Path, final: Path) -> None:
 
 
 def save_model(model, folder) -> Path:
-    """Write ``folder/model.json`` and ``folder/arrays.npz``; returns the JSON's path."""
+    """Write ``folder/model.json`` and ``folder/arrays.npz``; returns the JSON's path.
+
+    Parameters
+    ----------
+    model : RecognitionModel
+        A trained model (:func:`~motion_core.recognition.train_model`).
+    folder : str or Path
+        A new folder, or one without a ``model.json``; created if missing.
+
+    Returns
+    -------
+    Path
+        ``folder / "model.json"``.
+
+    Raises
+    ------
+    ParameterError
+        If ``folder`` already holds a model.
+    OSError
+        If a file cannot be written.
+    """
     folder = Path(folder)
     if (folder / "model.json").exists():
         raise ParameterError(f"{folder} already holds a model (model.json); save into a new folder")
@@ -91,7 +111,22 @@ def _network(arrays, prefix, params):
 
 
 def load_model(folder):
-    """The model saved in ``folder`` by :func:`save_model`."""
+    """The model saved in ``folder`` by :func:`save_model`.
+
+    Parameters
+    ----------
+    folder : str or Path
+
+    Returns
+    -------
+    RecognitionModel
+
+    Raises
+    ------
+    MotionFormatError
+        If the folder has no ``model.json``, the JSON is unreadable, of another format or
+        version, or the arrays are missing or damaged.
+    """
     from .ensembles import RBFEnsembleClassifier, RBFTranslator
     from .features import FeatureSpace
     from .model import RecognitionModel
