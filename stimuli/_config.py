@@ -16,7 +16,30 @@ class SpecError(ParameterError):
 
 
 def colour(name: str, value):
-    """An RGB colour from 3 ints 0-255 or '#rrggbb'."""
+    """An RGB colour from 3 ints 0-255 or '#rrggbb'.
+
+    Parameters
+    ----------
+    name : str
+        The setting's name, for the message.
+    value : str or sequence of 3 numbers
+        ``"#rrggbb"`` (hexadecimal) or ``[r, g, b]`` with each value in 0-255 (floats are
+        truncated).
+
+    Returns
+    -------
+    tuple of 3 int
+
+    Raises
+    ------
+    SpecError
+        If ``value`` is neither.
+
+    Examples
+    --------
+    >>> colour("dot_colour", "#ff8000"), colour("dot_colour", [0, 128, 255])
+    ((255, 128, 0), (0, 128, 255))
+    """
     if isinstance(value, str) and value.startswith("#") and len(value) == 7:
         try:
             return tuple(int(value[i:i + 2], 16) for i in (1, 3, 5))

@@ -26,7 +26,33 @@ MODES = ("points", "stick", "both")
 
 @dataclass(frozen=True, kw_only=True)
 class DisplayStyle:
-    """How a figure is drawn (pixels and 0-255 colours)."""
+    """How a figure is drawn (pixels and 0-255 colours).
+
+    Parameters
+    ----------
+    width, height : int
+        The canvas, 16 to 8192 pixels.
+    mode : {"points", "stick", "both"}
+        Dots, lines between them, or lines under dots (the thesis's stimuli).
+    dot_radius, line_width : float
+        Pixels, >= 0 (0 leaves them out).
+    dot_colour, line_colour, background : [r, g, b] or "#rrggbb"
+        Colours, 0-255 per channel.
+    figure_height : float
+        Fraction of the canvas height the figure spans, in ``(0, 1]``.
+    highlight : str, optional
+        One of :data:`motion_core.families.MARKERS` drawn larger (1.6 dot radii) in
+        ``highlight_colour``.
+    highlight_colour : [r, g, b] or "#rrggbb"
+
+    Raises
+    ------
+    ParameterError
+        If a size is out of range or not an integer, ``mode`` or ``highlight`` is unknown,
+        a radius or width is negative, or ``figure_height`` is not > 0.
+    SpecError
+        If ``figure_height`` exceeds 1 or a colour is malformed.
+    """
 
     __pydantic_config__ = CONFIG
 
@@ -59,7 +85,40 @@ class DisplayStyle:
 
 @dataclass(frozen=True, kw_only=True)
 class Manipulations:
-    """What is done to the display; all random choices come from the stimulus seed."""
+    """What is done to the display; all random choices come from the stimulus seed.
+
+    Parameters
+    ----------
+    invert, mirror : bool
+        Upside down, left-right mirrored (about the figure's centre).
+    spatial_scramble : bool
+        Each dot's mean position moves to a random place in the figure's bounding box.
+    phase_scramble : bool
+        Each dot's trajectory is shifted in time by a random number of frames (the clip
+        should be one cycle).
+    lifetime_dots : int
+        > 0: that many limited-lifetime dots on the stick segments replace the 17
+        markers.
+    lifetime_frames : int
+        Frames each such dot lives, >= 1.
+    noise_dots : int
+        Mask dots added, >= 0.
+    noise_area : float
+        Scale (> 0) of the box the mask dots are placed in.
+    speed : float
+        Playback speed factor (> 0); > 1 is faster (fewer frames).
+    loops : int
+        Times the clip is repeated, >= 1.
+    loop_blend : int
+        Frames at the end of each repeat eased into the start (>= 0).
+
+    Raises
+    ------
+    SpecError
+        If a switch is not a bool.
+    ParameterError
+        If a count or a factor is out of range.
+    """
 
     __pydantic_config__ = CONFIG
 
@@ -95,7 +154,20 @@ class Manipulations:
 
 @dataclass
 class Stimulus:
-    """A rendered stimulus: frames, the dots drawn, and the record for the manifest."""
+    """A rendered stimulus: frames, the dots drawn, and the record for the manifest.
+
+    Attributes
+    ----------
+    frames : ndarray of uint8, shape (n_frames, height, width, 3), or None
+        None when built with ``render=False``.
+    points : ndarray, shape (n_frames, n_dots, 2)
+        Dot positions, pixels (x right, y down).
+    visible : ndarray of bool, shape (n_frames, n_dots)
+    fps : float
+        Frames per second.
+    record : dict
+        Every parameter and random choice, for the manifest.
+    """
 
     frames: np.ndarray            # (n_frames, height, width, 3) uint8
     points: np.ndarray            # (n_frames, n_dots, 2) pixels
@@ -105,7 +177,30 @@ class Stimulus:
 
 
 def figure_points(clip, camera: Camera, *, treadmill: bool = True, jmap=None):
-    """The 17 markers of a clip on screen (skeleton units), before any manipulation."""
+    """The 17 markers of a clip on screen (skeleton units), before any manipulation.
+
+    Parameters
+    ----------
+    clip : MotionClip
+    camera : Camera
+    treadmill : bool
+        Remove the global displacement first (the figure walks in place).
+    jmap : JointMap, optional
+        The skeleton's semantic joints; detected when omitted.
+
+    Returns
+    -------
+    ndarray, shape (n_frames, 17, 2)
+        In the order of :data:`motion_core.families.MARKERS`; x to the viewer's right, y up.
+
+    Raises
+    ------
+    SkeletonError
+        If the family cannot be found or lacks a marker's joint.
+    ParameterError
+        If the hips cannot tell the facing, or (with ``treadmill``) no position channel
+        moves.
+    """
     if treadmill:
         clip = remove_global_displacement(clip)
     jmap = jmap or joint_map(clip.skeleton, family=clip.metadata.get("family"))
@@ -123,6 +218,35 @@ def build_stimulus(clip, *, camera: Camera = Camera(), style: DisplayStyle = Dis
     spatial scrambling, limited lifetime, noise dots, looping. ``scale`` (pixels per
     skeleton unit) overrides the fit to ``style.figure_height`` so several clips can
     share one size.
+
+    Parameters
+    ----------
+    clip : MotionClip
+    camera : Camera
+    style : DisplayStyle
+    manipulations : Manipulations
+    seed : int
+        Seed of every random choice (``numpy.random.default_rng``).
+    treadmill : bool
+        Remove the global displacement first.
+    scale : float, optional
+        Pixels per skeleton unit.
+    render : bool
+        Draw the frames; False computes points and record only (``frames`` is None).
+
+    Returns
+    -------
+    Stimulus
+        ``record`` holds the source, seed, camera, style, manipulations, their order, the
+        scale, frames, fps, duration (s), number of dots and the random choices made.
+
+    Raises
+    ------
+    SpecError
+        If a manipulation that breaks up the figure (scrambling, limited lifetime) is asked
+        with a mode that draws lines.
+    SkeletonError, ParameterError
+        As :func:`figure_points`, or if the figure has no height on screen.
     """
     if manipulations.breaks_figure and style.mode != "points":
         raise SpecError(f"mode {style.mode!r} draws the stick figure, which scrambling and limited "

@@ -31,7 +31,22 @@ def _bbox(xy):
 
 
 def invert(xy: np.ndarray) -> np.ndarray:
-    """Upside down about the figure's centre (the centre of its bounding box)."""
+    """Upside down about the figure's centre (the centre of its bounding box).
+
+    Parameters
+    ----------
+    xy : ndarray, shape (n_frames, n_points, 2)
+        Screen coordinates.
+
+    Returns
+    -------
+    ndarray, shape (n_frames, n_points, 2)
+
+    Examples
+    --------
+    >>> invert(np.array([[[0.0, 0.0], [0.0, 2.0], [1.0, 1.5]]]))[0].tolist()
+    [[0.0, 2.0], [0.0, 0.0], [1.0, 0.5]]
+    """
     lo, hi = _bbox(xy)
     out = xy.copy()
     out[..., 1] = (lo[1] + hi[1]) - xy[..., 1]
@@ -39,7 +54,17 @@ def invert(xy: np.ndarray) -> np.ndarray:
 
 
 def mirror(xy: np.ndarray) -> np.ndarray:
-    """Left-right mirror about the figure's centre."""
+    """Left-right mirror about the figure's centre.
+
+    Parameters
+    ----------
+    xy : ndarray, shape (n_frames, n_points, 2)
+        Screen coordinates.
+
+    Returns
+    -------
+    ndarray, shape (n_frames, n_points, 2)
+    """
     lo, hi = _bbox(xy)
     out = xy.copy()
     out[..., 0] = (lo[0] + hi[0]) - xy[..., 0]
@@ -51,6 +76,24 @@ def spatial_scramble(xy: np.ndarray, rng: np.random.Generator, *, area: float = 
     (scaled by ``area`` about its centre); each trajectory keeps its shape.
 
     Returns the new points and the offsets added, shape (n_points, 2).
+
+    Parameters
+    ----------
+    xy : ndarray, shape (n_frames, n_points, 2)
+        Screen coordinates.
+    rng : numpy.random.Generator
+    area : float
+        Scale (> 0) of the bounding box about its centre.
+
+    Returns
+    -------
+    points : ndarray, shape (n_frames, n_points, 2)
+    offsets : ndarray, shape (n_points, 2)
+
+    Raises
+    ------
+    ParameterError
+        If ``area`` is not > 0.
     """
     check_positive("area", area)
     lo, hi = _bbox(xy)
@@ -65,6 +108,20 @@ def phase_scramble(xy: np.ndarray, rng: np.random.Generator):
     """Shift each dot's trajectory cyclically by a random number of frames.
 
     Returns the new points and the shifts (frames), shape (n_points,).
+
+    Parameters
+    ----------
+    xy : ndarray, shape (n_frames, n_points, 2)
+        One cycle's screen coordinates.
+    rng : numpy.random.Generator
+
+    Returns
+    -------
+    points : ndarray, shape (n_frames, n_points, 2)
+        Dot ``i`` at frame ``f`` is the input's dot ``i`` at frame ``(f + shift_i) mod
+        n_frames``.
+    shifts : ndarray of int, shape (n_points,)
+        Frames, from 0 to ``n_frames - 1``.
     """
     n = xy.shape[0]
     shifts = rng.integers(0, n, size=xy.shape[1])
@@ -79,11 +136,28 @@ def limited_lifetime(xy: np.ndarray, edges, rng: np.random.Generator, *, n_dots:
 
     Ages are staggered so that about ``n_dots / lifetime`` dots are replaced each frame.
 
+    Parameters
+    ----------
+    xy : ndarray, shape (n_frames, n_points, 2)
+        Screen coordinates of the figure's points.
+    edges : array_like of int, shape (n_edges, 2)
+        The stick segments, as pairs of point indices.
+    rng : numpy.random.Generator
+    n_dots : int
+        Dots shown, >= 1.
+    lifetime : int
+        Frames a dot stays on its place, >= 1.
+
     Returns
     -------
     dots : ndarray, shape (n_frames, n_dots, 2)
     placements : ndarray, shape (n_frames, n_dots, 2)
         The segment index and the position along it (0 to 1) of every dot in every frame.
+
+    Raises
+    ------
+    ParameterError
+        If ``n_dots`` or ``lifetime`` is not an integer >= 1, or there is no segment.
     """
     n_dots = check_int("n_dots", n_dots, minimum=1)
     lifetime = check_int("lifetime", lifetime, minimum=1)
@@ -115,6 +189,28 @@ def noise_dots(xy: np.ndarray, rng: np.random.Generator, *, n_dots: int = 20, ar
     position in the figure's bounding box scaled by ``area``.
 
     Returns the noise dots, shape (n_frames, n_dots, 2), and which dot each copies.
+
+    Parameters
+    ----------
+    xy : ndarray, shape (n_frames, n_points, 2)
+        Screen coordinates of the figure.
+    rng : numpy.random.Generator
+    n_dots : int
+        Mask dots, >= 0.
+    area : float
+        Scale (> 0) of the placement box; the box is the bounding box of the copied
+        trajectories (:func:`spatial_scramble` on them).
+
+    Returns
+    -------
+    dots : ndarray, shape (n_frames, n_dots, 2)
+    source : ndarray of int, shape (n_dots,)
+        The figure dot each copies.
+
+    Raises
+    ------
+    ParameterError
+        If ``n_dots`` is negative or ``area`` is not > 0.
     """
     n_dots = check_int("n_dots", n_dots, minimum=0)
     if n_dots == 0:
@@ -126,7 +222,30 @@ def noise_dots(xy: np.ndarray, rng: np.random.Generator, *, n_dots: int = 20, ar
 
 def change_speed(xy: np.ndarray, factor: float) -> np.ndarray:
     """Play ``factor`` times faster (fewer frames; > 1) or slower (< 1), by linear
-    interpolation in time; the first and last frames stay."""
+    interpolation in time; the first and last frames stay.
+
+    Parameters
+    ----------
+    xy : ndarray, shape (n_frames, n_points, 2)
+    factor : float
+        Speed factor, > 0.
+
+    Returns
+    -------
+    ndarray, shape (m, n_points, 2)
+        ``m = max(2, round((n_frames - 1) / factor) + 1)`` frames.
+
+    Raises
+    ------
+    ParameterError
+        If ``factor`` is not a finite number > 0.
+
+    Examples
+    --------
+    >>> xy = np.arange(5.0).reshape(5, 1, 1) * [1.0, 0.0]
+    >>> change_speed(xy, 2.0)[:, 0, 0].tolist()
+    [0.0, 2.0, 4.0]
+    """
     factor = check_positive("speed", factor)
     n = xy.shape[0]
     m = max(2, int(round((n - 1) / factor)) + 1)
@@ -138,7 +257,18 @@ def change_speed(xy: np.ndarray, factor: float) -> np.ndarray:
 
 def closure_error(xy: np.ndarray) -> float:
     """How far the last frame is from a step before the first, in screen units: the RMS
-    over dots of ``|xy[-1] + (xy[-1] - xy[-2]) - xy[0]|`` (0 for a perfect loop)."""
+    over dots of ``|xy[-1] + (xy[-1] - xy[-2]) - xy[0]|`` (0 for a perfect loop).
+
+    Parameters
+    ----------
+    xy : ndarray, shape (n_frames, n_points, 2)
+        At least two frames.
+
+    Returns
+    -------
+    float
+        In the units of ``xy``.
+    """
     predicted = 2 * xy[-1] - xy[-2]
     return float(np.sqrt(np.mean(np.sum((predicted - xy[0]) ** 2, axis=-1))))
 
@@ -148,6 +278,27 @@ def loop(xy: np.ndarray, repeats: int, *, blend: int = 0):
     repeat are eased into the start so the seam does not jump.
 
     Returns the looped points and the closure error before blending.
+
+    Parameters
+    ----------
+    xy : ndarray, shape (n_frames, n_points, 2)
+        One cycle, without its closing frame.
+    repeats : int
+        >= 1.
+    blend : int
+        Frames eased, 0 to ``n_frames // 2``; the seam's mismatch is spread over them
+        with a raised-cosine weight.
+
+    Returns
+    -------
+    points : ndarray, shape (repeats * n_frames, n_points, 2)
+    closure_error : float
+        :func:`closure_error` of the input, in the units of ``xy``.
+
+    Raises
+    ------
+    ParameterError
+        If ``repeats`` or ``blend`` is not an integer in range.
     """
     repeats = check_int("repeats", repeats, minimum=1)
     blend = check_int("blend", blend, minimum=0, maximum=xy.shape[0] // 2)

@@ -15,6 +15,17 @@ from motion_core.errors import ParameterError
 
 
 def sha256(path) -> str:
+    """The SHA-256 of a file's bytes, read in 1 MiB blocks.
+
+    Parameters
+    ----------
+    path : str or Path
+
+    Returns
+    -------
+    str
+        64 hexadecimal digits.
+    """
     h = hashlib.sha256()
     with open(path, "rb") as fh:
         for block in iter(lambda: fh.read(1 << 20), b""):
@@ -26,6 +37,27 @@ def write_mp4(frames: np.ndarray, path, fps: float, *, crf: int = 18) -> Path:
     """H.264 (yuv420p) MP4 at exactly ``fps`` (passed to ffmpeg as a fraction).
 
     Width and height must be even (yuv420p). ``crf`` is x264's quality, 0-51.
+
+    Parameters
+    ----------
+    frames : ndarray of uint8, shape (n_frames, height, width, 3)
+        RGB frames.
+    path : str or Path
+        The file; its folders are created, an existing file is overwritten.
+    fps : float
+        Frames per second (> 0), given to ffmpeg as the nearest fraction with a
+        denominator of at most 1001.
+    crf : int
+        x264's constant rate factor: 0 is lossless, 51 the worst.
+
+    Returns
+    -------
+    Path
+
+    Raises
+    ------
+    ParameterError
+        If ``fps`` is not > 0, ``crf`` is out of range, or the width or height is odd.
     """
     import imageio_ffmpeg
 
@@ -49,7 +81,17 @@ def write_mp4(frames: np.ndarray, path, fps: float, *, crf: int = 18) -> Path:
 
 
 def read_video_info(path) -> dict:
-    """Frame count, size and frame rate of a video, by decoding it (imageio-ffmpeg)."""
+    """Frame count, size and frame rate of a video, by decoding it (imageio-ffmpeg).
+
+    Parameters
+    ----------
+    path : str or Path
+
+    Returns
+    -------
+    dict
+        ``frames`` (int), ``size`` ((width, height) in pixels) and ``fps`` (float).
+    """
     import imageio_ffmpeg
 
     gen = imageio_ffmpeg.read_frames(str(path))
@@ -60,7 +102,25 @@ def read_video_info(path) -> dict:
 
 def write_gif(frames: np.ndarray, path, fps: float) -> Path:
     """Animated GIF, looping forever. GIF stores delays in 10 ms steps, so the frame rate
-    is the nearest those allow (say 30 fps plays at 1000/30 ms rounded to 30 ms)."""
+    is the nearest those allow (say 30 fps plays at 1000/30 ms rounded to 30 ms).
+
+    Parameters
+    ----------
+    frames : ndarray of uint8, shape (n_frames, height, width, 3)
+    path : str or Path
+        The file; its folders are created, an existing file is overwritten.
+    fps : float
+        Frames per second, > 0.
+
+    Returns
+    -------
+    Path
+
+    Raises
+    ------
+    ParameterError
+        If ``fps`` is not a finite number > 0.
+    """
     from PIL import Image
 
     fps = check_positive("fps", fps)
@@ -73,7 +133,21 @@ def write_gif(frames: np.ndarray, path, fps: float) -> Path:
 
 
 def write_pngs(frames: np.ndarray, folder, prefix: str = "frame") -> list[Path]:
-    """One PNG per frame, ``prefix_00000.png`` ...; deterministic (fixed zlib level)."""
+    """One PNG per frame, ``prefix_00000.png`` ...; deterministic (fixed zlib level).
+
+    Parameters
+    ----------
+    frames : ndarray of uint8, shape (n_frames, height, width, 3)
+    folder : str or Path
+        Created if missing; files of the same names are overwritten.
+    prefix : str
+        Start of every file name.
+
+    Returns
+    -------
+    list of Path
+        In frame order.
+    """
     from PIL import Image
 
     folder = Path(folder)
@@ -91,6 +165,27 @@ def contact_sheet(rows, path, *, n_frames: int = 6, titles=None) -> Path:
     """Key frames side by side, one row per stimulus (like Fig. 5.4).
 
     ``rows`` is a list of frame arrays (n_frames, h, w, 3).
+
+    Parameters
+    ----------
+    rows : sequence of ndarray, each of shape (n, h, w, 3)
+        One stimulus per row.
+    path : str or Path
+        The image file.
+    n_frames : int
+        Key frames per row (>= 1), evenly spaced from the first to the last frame and
+        titled with their percentage of the cycle.
+    titles : sequence of str, optional
+        One label per row.
+
+    Returns
+    -------
+    Path
+
+    Raises
+    ------
+    ParameterError
+        If ``n_frames`` is not an integer >= 1.
     """
     import matplotlib.pyplot as plt
 
@@ -114,7 +209,19 @@ def contact_sheet(rows, path, *, n_frames: int = 6, titles=None) -> Path:
 
 
 def read_frames(path, n_frames: int = 6) -> np.ndarray:
-    """``n_frames`` evenly spaced frames of a video, ``(n, h, w, 3)`` uint8 (imageio-ffmpeg)."""
+    """``n_frames`` evenly spaced frames of a video, ``(n, h, w, 3)`` uint8 (imageio-ffmpeg).
+
+    Parameters
+    ----------
+    path : str or Path
+    n_frames : int
+        Frames wanted; fewer if the video is shorter.
+
+    Returns
+    -------
+    ndarray of uint8, shape (n, height, width, 3)
+        The first and the last frame included.
+    """
     import imageio_ffmpeg
 
     gen = imageio_ffmpeg.read_frames(str(path))
@@ -128,7 +235,28 @@ def read_frames(path, n_frames: int = 6) -> np.ndarray:
 def build_sheet(folder, path, *, per_page: int = 40) -> list[Path]:
     """Every stimulus of a built study (its ``manifest.json``), six key frames each with
     its id, class and condition: every region combination, not only the averages. Long
-    builds are split into pages of ``per_page`` rows (``path``, then ``path_2.png``, ...)."""
+    builds are split into pages of ``per_page`` rows (``path``, then ``path_2.png``, ...).
+
+    Parameters
+    ----------
+    folder : str or Path
+        A built study folder with ``manifest.json``.
+    path : str or Path
+        The first page's image file; later pages get ``_2``, ``_3``, ... before the
+        suffix.
+    per_page : int
+        Rows per page.
+
+    Returns
+    -------
+    list of Path
+        The pages written.
+
+    Raises
+    ------
+    ParameterError
+        If the folder has no manifest or the manifest lists no stimuli.
+    """
     import json
 
     from motion_core.errors import ParameterError
@@ -154,7 +282,30 @@ def build_sheet(folder, path, *, per_page: int = 40) -> list[Path]:
 def trajectory_plot(points: np.ndarray, names, path, *, markers=("left_ankle", "right_wrist", "head"),
                     title: str = "") -> Path:
     """Screen trajectories of chosen markers over one cycle, closed back to the start
-    (a well-segmented cycle draws smooth closed loops, Fig. 5.3)."""
+    (a well-segmented cycle draws smooth closed loops, Fig. 5.3).
+
+    Parameters
+    ----------
+    points : ndarray, shape (n_frames, n_points, 2)
+        Pixel coordinates (y down).
+    names : sequence of str
+        The points' names (:data:`motion_core.families.MARKERS`).
+    path : str or Path
+        The image file.
+    markers : sequence of str
+        The points drawn; the first frame is marked with a dot.
+    title : str
+        The figure's title; a default one when empty.
+
+    Returns
+    -------
+    Path
+
+    Raises
+    ------
+    ParameterError
+        If a marker is not among ``names``.
+    """
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(4.5, 6))

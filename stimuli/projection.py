@@ -28,7 +28,25 @@ _AXES = {"x": 0, "y": 1, "z": 2}
 
 @dataclass(frozen=True, kw_only=True)
 class Camera:
-    """Where the viewer stands relative to the figure."""
+    """Where the viewer stands relative to the figure.
+
+    Parameters
+    ----------
+    azimuth : float
+        Degrees about the vertical, positive towards the figure's left; 0 is in front.
+    elevation : float
+        Degrees, strictly between -90 and 90; positive raises the camera to look down.
+    distance : float
+        From the figure's centre, in figure heights (> 0); used by the perspective
+        projection only.
+    projection : {"orthographic", "perspective"}
+
+    Raises
+    ------
+    ParameterError
+        If ``projection`` is unknown, ``distance`` is not > 0, or ``elevation`` is out of
+        range.
+    """
 
     __pydantic_config__ = CONFIG
 
@@ -52,6 +70,18 @@ def body_frame(positions: np.ndarray, left_hip: int, right_hip: int, up_axis: st
     positions : ndarray, shape (n_frames, n_points, 3)
     left_hip, right_hip : int
         Indices of the hip points in ``positions``.
+    up_axis : {"x", "y", "z"}
+        The vertical axis of ``positions``.
+
+    Returns
+    -------
+    left, up, facing : ndarray, shape (3,)
+        ``facing`` is perpendicular to the median right-minus-left hip vector and to up.
+
+    Raises
+    ------
+    ParameterError
+        If ``up_axis`` is unknown, or the hips coincide or lie on a vertical line.
     """
     up = np.zeros(3)
     up[_AXES[check_option("up_axis", up_axis, tuple(_AXES))]] = 1.0
@@ -67,7 +97,21 @@ def body_frame(positions: np.ndarray, left_hip: int, right_hip: int, up_axis: st
 
 def view_coordinates(positions: np.ndarray, camera: Camera, frame, centre=None) -> np.ndarray:
     """Points in the camera's frame: x to the viewer's right, y up, z towards the viewer
-    (skeleton units, the figure's centre at the origin), shape (..., 3)."""
+    (skeleton units, the figure's centre at the origin), shape (..., 3).
+
+    Parameters
+    ----------
+    positions : ndarray, shape (..., 3)
+    camera : Camera
+    frame : tuple of 3 ndarray
+        (left, up, facing) from :func:`body_frame`.
+    centre : ndarray, shape (3,), optional
+        The point the camera looks at; the centre of the points' bounding box by default.
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+    """
     left, up, facing = frame
     pts = np.asarray(positions, dtype=np.float64)
     if centre is None:
@@ -98,6 +142,8 @@ def project(positions: np.ndarray, camera: Camera, frame, centre=None) -> np.nda
     Returns
     -------
     ndarray, shape (n_frames, n_points, 2): x (viewer's right) and y (up), skeleton units.
+        With a perspective camera the points are scaled by their depth, the camera
+        ``distance`` times the clip's on-screen height away.
 
     Examples
     --------
@@ -122,7 +168,17 @@ def project(positions: np.ndarray, camera: Camera, frame, centre=None) -> np.nda
 
 @dataclass(frozen=True)
 class CanvasFit:
-    """Pixels per skeleton unit and the offset that places a clip on the canvas."""
+    """Pixels per skeleton unit and the offset that places a clip on the canvas.
+
+    Attributes
+    ----------
+    scale : float
+        Pixels per skeleton unit.
+    offset_x, offset_y : float
+        Pixel position of the screen origin.
+    width, height : int
+        The canvas, pixels.
+    """
 
     scale: float
     offset_x: float
@@ -131,7 +187,18 @@ class CanvasFit:
     height: int
 
     def to_pixels(self, xy: np.ndarray) -> np.ndarray:
-        """Screen coordinates (y up) to pixel coordinates (y down, origin top-left)."""
+        """Screen coordinates (y up) to pixel coordinates (y down, origin top-left).
+
+        Parameters
+        ----------
+        xy : ndarray, shape (..., 2)
+            Screen coordinates, skeleton units.
+
+        Returns
+        -------
+        ndarray, shape (..., 2)
+            Pixels.
+        """
         out = np.empty_like(xy, dtype=np.float64)
         out[..., 0] = self.offset_x + self.scale * xy[..., 0]
         out[..., 1] = self.offset_y - self.scale * xy[..., 1]
@@ -141,7 +208,35 @@ class CanvasFit:
 def fit_to_canvas(xy: np.ndarray, width: int, height: int, *, figure_height: float = 0.8,
                   scale: float | None = None) -> CanvasFit:
     """Scale so the clip's full vertical extent (over all frames) is ``figure_height`` of
-    the canvas, and centre its bounding box; or use a given ``scale`` (to match clips)."""
+    the canvas, and centre its bounding box; or use a given ``scale`` (to match clips).
+
+    Parameters
+    ----------
+    xy : ndarray, shape (n_frames, n_points, 2)
+        Screen coordinates (:func:`project`), skeleton units.
+    width, height : int
+        The canvas, pixels.
+    figure_height : float
+        Fraction (> 0) of the canvas height the figure spans.
+    scale : float, optional
+        Pixels per skeleton unit, instead of the one ``figure_height`` gives.
+
+    Returns
+    -------
+    CanvasFit
+
+    Raises
+    ------
+    ParameterError
+        If ``figure_height`` is not > 0, or (without ``scale``) the figure has no height.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> fit = fit_to_canvas(np.array([[[0.0, 0.0], [0.0, 100.0]]]), 640, 480)
+    >>> fit.scale, fit.to_pixels(np.array([0.0, 100.0])).tolist()
+    (3.84, [320.0, 48.0])
+    """
     check_positive("figure_height", figure_height)
     if scale is None:
         extent = float(np.ptp(xy[..., 1]))

@@ -97,6 +97,7 @@ def rasterise(points, visible, edges, style, *, dots: bool = True, highlight: in
     points : ndarray, shape (n_frames, n_points, 2)
         Pixel coordinates (x right, y down; pixel centres at +0.5).
     visible : ndarray of bool, shape (n_frames, n_points)
+        A line is drawn only when both its points are visible.
     edges : ndarray of int, shape (n_edges, 2)
         Lines between points (drawn under the dots); empty for dots only.
     style : DisplayStyle
@@ -113,6 +114,16 @@ def rasterise(points, visible, edges, style, *, dots: bool = True, highlight: in
     Returns
     -------
     ndarray of uint8, shape (n_frames, height, width, 3)
+        The same input always gives the same bytes.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from stimuli.display import DisplayStyle
+    >>> style = DisplayStyle(width=32, height=16, dot_radius=2.0)
+    >>> img = rasterise(np.array([[[8.0, 8.0]]]), np.ones((1, 1), bool), np.zeros((0, 2), int), style)
+    >>> img.shape, img[0, 7, 7].tolist(), img[0, 0, 0].tolist()
+    ((1, 16, 32, 3), [255, 255, 255], [0, 0, 0])
     """
     pts = np.ascontiguousarray(points, dtype=np.float64)
     vis = np.ascontiguousarray(visible, dtype=np.bool_)

@@ -68,6 +68,18 @@ class StickFigureRenderer:
         Image size, pixels.
     joint_radius, bone_radius : float
         Sizes as fractions of the figure's height.
+    colour : tuple of 3 float
+        The figure's base colour, RGB in 0-1.
+    background : tuple of 3 float
+        RGB in 0-1.
+    yfov_degrees : float
+        The perspective camera's vertical field of view, degrees.
+
+    Raises
+    ------
+    RendererUnavailable
+        If ``PYOPENGL_PLATFORM`` is set to something other than ``egl``, Mesa's EGL or GL
+        library, pyrender or PyOpenGL is missing, or EGL cannot create a context.
     """
 
     def __init__(self, width: int = 800, height: int = 600, *, joint_radius: float = 0.012,
@@ -99,7 +111,29 @@ class StickFigureRenderer:
     def render_clip(self, positions: np.ndarray, camera=None, frame=None) -> np.ndarray:
         """Frames of a clip's markers (n_frames, 17, 3), seen by a
         :class:`~stimuli.projection.Camera` in the body's frame (as the 2-D display);
-        returns (n_frames, height, width, 3) uint8."""
+        returns (n_frames, height, width, 3) uint8.
+
+        Parameters
+        ----------
+        positions : ndarray, shape (n_frames, 17, 3)
+            Marker positions (:func:`motion_core.families.marker_positions`), skeleton units,
+            in the order of :data:`~motion_core.families.MARKERS`.
+        camera : Camera, optional
+            Azimuth and elevation of the view; ``Camera()`` by default.
+        frame : tuple of 3 ndarray, optional
+            (left, up, facing) from :func:`~stimuli.projection.body_frame`; by default from
+            the hips with y up.
+
+        Returns
+        -------
+        ndarray of uint8, shape (n_frames, height, width, 3)
+            The camera stands far enough for the whole clip to fit the field of view.
+
+        Raises
+        ------
+        ParameterError
+            If the body frame cannot be found from the hips.
+        """
         from motion_core.families import MARKERS
 
         from .projection import Camera, body_frame, view_coordinates

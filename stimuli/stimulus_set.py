@@ -107,7 +107,24 @@ class StimulusSetSpec(ConfigModel):
 
 
 def load_spec(path) -> dict:
-    """Read and validate a set's YAML; every error names the file, line and key."""
+    """Read and validate a set's YAML; every error names the file, line and key.
+
+    Parameters
+    ----------
+    path : str or Path
+        The set's YAML; clip paths in it are read relative to its folder.
+
+    Returns
+    -------
+    dict
+        As :func:`validate_spec`.
+
+    Raises
+    ------
+    ConfigError
+        If the file cannot be read, is not valid YAML, or breaks the format (unknown keys,
+        a missing clip file, duplicate ids, settings the renderer refuses, ...).
+    """
     from motion_core._yaml import read_yaml_with_lines
 
     path = Path(path)
@@ -116,7 +133,34 @@ def load_spec(path) -> dict:
 
 
 def validate_spec(data, *, base=".", source="<spec>", lines=None) -> dict:
-    """Check a spec mapping and resolve it into concrete settings per stimulus."""
+    """Check a spec mapping and resolve it into concrete settings per stimulus.
+
+    Parameters
+    ----------
+    data : dict
+        The parsed YAML (the format in the module docstring).
+    base : str or Path
+        Folder that relative clip paths are read from.
+    source : str or Path
+        Where the data come from, for messages; its stem names an unnamed set.
+    lines : dict, optional
+        Key path -> line of the YAML, for messages.
+
+    Returns
+    -------
+    dict
+        ``name``, ``seed``, ``scale``, ``outputs``, ``source`` and ``stimuli``: per
+        stimulus its ``id``, ``clip`` (resolved path) or ``walker`` (settings), ``seed``
+        (its own, the defaults', else the set's seed plus its index), ``cycle``,
+        ``treadmill`` and a :class:`Camera`, :class:`DisplayStyle` and
+        :class:`Manipulations` merged from the defaults and its own settings.
+
+    Raises
+    ------
+    ConfigError
+        If the data break the format; a stimulus's merged settings are reported at that
+        stimulus.
+    """
     spec = validate_config(StimulusSetSpec, data, source=source, base=base, lines=lines)
     resolved = [_resolve(k, item, spec, source, lines) for k, item in enumerate(spec.stimuli)]
     return {"name": spec.name or Path(str(source)).stem, "seed": spec.seed, "scale": spec.scale,
@@ -189,7 +233,42 @@ def _is_synthetic(entry, clip) -> bool:
 
 
 def render_set(spec: dict, folder, *, progress: bool = True, overwrite: bool = False) -> dict:
-    """Render every stimulus of a validated spec into ``folder``; return the manifest."""
+    """Render every stimulus of a validated spec into ``folder``; return the manifest.
+
+    Parameters
+    ----------
+    spec : dict
+        From :func:`load_spec` or :func:`validate_spec`.
+    folder : str or Path
+        Created if missing.
+    progress : bool
+        Show a progress bar.
+    overwrite : bool
+        Render into a folder that already holds a set (its files of the same names are
+        replaced).
+
+    Returns
+    -------
+    dict
+        The manifest also written as ``manifest.json`` (and, one row per stimulus, as
+        ``manifest.csv``): the set, its spec, seed, scale, the software version, the
+        contact sheet and per stimulus its sources, whether it is synthetic, its cycle,
+        the record of :func:`~stimuli.display.build_stimulus` and its files with their
+        SHA-256.
+
+    Raises
+    ------
+    SpecError
+        If the folder already holds a set (without ``overwrite``), a walker's settings
+        are refused, or a clip has no accepted gait cycle for ``cycle: auto``.
+    MotionFormatError
+        If a clip file cannot be read.
+    SegmentationError, SkeletonError, ParameterError
+        If a clip cannot be segmented, has no known family, or its frames or settings do
+        not fit.
+    StorageError
+        If the manifest cannot be written.
+    """
     from tqdm import tqdm
 
     import motion_core

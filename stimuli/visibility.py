@@ -28,7 +28,24 @@ _HEIGHT_RANGE = {"cm": (80.0, 250.0), "m": (0.8, 2.5), "mm": (800.0, 2500.0)}
 def cm_per_unit(clip) -> float | None:
     """Centimetres per skeleton unit: from ``metadata["units"]`` when the file says
     (C3D does), otherwise the unit in which the body's height is a person's height (BVH
-    files do not say; Bandai and the walker are in cm); None when neither tells."""
+    files do not say; Bandai and the walker are in cm); None when neither tells.
+
+    Parameters
+    ----------
+    clip : MotionClip
+
+    Returns
+    -------
+    float or None
+        0.1 (mm), 1 (cm), 100 (m) or 2.54 (in); from the body's height only cm (80-250),
+        m (0.8-2.5) or mm (800-2500) are recognised.
+
+    Examples
+    --------
+    >>> from motion_core import generate_walk
+    >>> cm_per_unit(generate_walk("neutral", cycles=1))
+    1.0
+    """
     units = str(clip.metadata.get("units", "")).lower()
     if units in _UNIT_CM:
         return _UNIT_CM[units]
@@ -44,7 +61,20 @@ class Visibility:
     """Displacement of the markers of a styled clip from its neutral.
 
     ``*_cm`` are None when the clip's length unit is unknown, ``*_px`` when no scale was
-    given."""
+    given.
+
+    Attributes
+    ----------
+    mean_cm, max_cm : float or None
+        Mean over markers and frames, and largest, distance between styled and neutral
+        marker positions, cm.
+    mean_pct_height, max_pct_height : float
+        The same in percent of the body's height.
+    mean_px, max_px : float or None
+        The same on screen, pixels.
+    height_cm : float or None
+        The body's height (:func:`motion_core.cycles.body_height`), cm.
+    """
 
     mean_cm: float | None
     max_cm: float | None
@@ -79,6 +109,18 @@ def displacement_visibility(neutral, styled, *, camera: Camera | None = None,
     scale : float, optional
         Pixels per skeleton unit at the study's display size (a stimulus renderer's
         ``scale``); no pixel figures without it.
+
+    Returns
+    -------
+    Visibility
+
+    Raises
+    ------
+    ParameterError
+        If the clips differ in DOFs or frame count, or (with ``scale``) the hips cannot
+        tell the facing.
+    SkeletonError
+        If the skeleton's family cannot be found.
 
     Examples
     --------
