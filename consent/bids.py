@@ -30,7 +30,28 @@ REPORTS = "derivatives/affectlab_reports.tsv"
 
 
 def ensure_dataset_files(data_dir, name: str, participants_sidecar: dict, participants_header: str) -> None:
-    """Create the dataset's description files if missing (never rewrites them)."""
+    """Create the dataset's description files if missing (never rewrites them).
+
+    Writes ``dataset_description.json``, ``README``, ``.bidsignore`` (listing
+    ``withdrawn.tsv``), ``participants.json`` and the header line of
+    ``participants.tsv``, each atomically and durably.
+
+    Parameters
+    ----------
+    data_dir : str or Path
+        The data folder; created if missing.
+    name : str
+        The dataset's name (description and README title).
+    participants_sidecar : dict
+        The column descriptions of ``participants.tsv`` (its JSON sidecar).
+    participants_header : str
+        The tab-separated header line of ``participants.tsv``.
+
+    Raises
+    ------
+    StorageError
+        If a file cannot be written.
+    """
     import motion_core
 
     data_dir = Path(data_dir)
@@ -52,7 +73,22 @@ def ensure_dataset_files(data_dir, name: str, participants_sidecar: dict, partic
 
 
 def register_report(data_dir, report_dir, participant_ids) -> None:
-    """Note that ``report_dir`` was made from ``data_dir`` with these participants."""
+    """Note that ``report_dir`` was made from ``data_dir`` with these participants.
+
+    Parameters
+    ----------
+    data_dir : str or Path
+        The data folder; the record is ``derivatives/affectlab_reports.tsv`` in it.
+    report_dir : str or Path
+        The report's folder (stored resolved).
+    participant_ids : iterable of str
+        The ids the report included.
+
+    Raises
+    ------
+    StorageError
+        If the record cannot be appended.
+    """
     from datetime import datetime, timezone
 
     path = Path(data_dir) / REPORTS
@@ -64,7 +100,19 @@ def register_report(data_dir, report_dir, participant_ids) -> None:
 
 
 def reports_including(data_dir, pid: str) -> list[str]:
-    """Report folders made from ``data_dir`` that included ``pid`` (latest entry per folder)."""
+    """Report folders made from ``data_dir`` that included ``pid`` (latest entry per folder).
+
+    Parameters
+    ----------
+    data_dir : str or Path
+    pid : str
+        A participant id.
+
+    Returns
+    -------
+    list of str
+        Report folders, sorted; empty when no report was recorded.
+    """
     import csv
     import io
 

@@ -42,7 +42,22 @@ class ConsentValues(RootModel[dict[Annotated[str, Field(pattern=r"^[A-Za-z_][A-Z
 
 
 def load_values(path) -> dict:
-    """Placeholder values from a YAML file, validated."""
+    """Placeholder values from a YAML file, validated.
+
+    Parameters
+    ----------
+    path : str or Path
+        A YAML mapping of placeholder names (identifiers) to text or numbers.
+
+    Returns
+    -------
+    dict of str to str, int or float
+
+    Raises
+    ------
+    ConfigError
+        If the file cannot be read, is not valid YAML, or a name or value is not allowed.
+    """
     from motion_core.schema import load_config
 
     return load_config(ConsentValues, path, "placeholder values").root
@@ -76,18 +91,52 @@ class ConsentForm:
         return str(self.header.get("title", ""))
 
     def placeholders(self) -> list[str]:
-        """Names of the ``{{placeholders}}`` not yet filled."""
+        """Names of the ``{{placeholders}}`` not yet filled.
+
+        Returns
+        -------
+        list of str
+            Sorted; placeholders in the header count as well as those in the body.
+        """
         text = self.body + " " + str(self.header)
         return sorted({m for m in _PLACEHOLDER.findall(text) if m not in self.values})
 
     def fill(self, **values) -> "ConsentForm":
-        """A copy with placeholder values (the version stays that of the template)."""
+        """A copy with placeholder values (the version stays that of the template).
+
+        Parameters
+        ----------
+        **values
+            Placeholder name -> value; they add to (and override) the values already filled.
+
+        Returns
+        -------
+        ConsentForm
+        """
         return ConsentForm(self.path, self.version, self.header, self.body, {**self.values, **values})
 
     def text(self, *, strict: bool = True, escape: bool = False) -> str:
         """The Markdown with placeholders replaced; with ``strict`` an unfilled one is an
         error; with ``escape`` each value is HTML-escaped (for the HTML and PDF forms: a
-        value is text, never markup)."""
+        value is text, never markup).
+
+        Parameters
+        ----------
+        strict : bool
+            Refuse unfilled placeholders; otherwise they stay as written.
+        escape : bool
+            HTML-escape every value.
+
+        Returns
+        -------
+        str
+            The body with its placeholders replaced (the header is not part of it).
+
+        Raises
+        ------
+        ParameterError
+            With ``strict``, if a placeholder is not filled.
+        """
         import html as html_lib
 
         missing = self.placeholders()
@@ -101,7 +150,24 @@ class ConsentForm:
         return _PLACEHOLDER.sub(value, self.body)
 
     def html(self, *, strict: bool = True) -> str:
-        """A printable HTML page (for paper sessions), with signature and date lines."""
+        """A printable HTML page (for paper sessions), with signature and date lines.
+
+        Parameters
+        ----------
+        strict : bool
+            Refuse unfilled placeholders.
+
+        Returns
+        -------
+        str
+            A whole HTML document; values and the title are escaped, and the form's version
+            is printed at the foot.
+
+        Raises
+        ------
+        ParameterError
+            With ``strict``, if a placeholder is not filled.
+        """
         import html as html_lib
 
         import markdown
@@ -118,7 +184,24 @@ class ConsentForm:
                 f"<p><small>Form version (SHA-256): {self.version}</small></p></body></html>\n")
 
     def pdf(self, path, *, strict: bool = True) -> Path:
-        """Write the form as PDF (fpdf2), for paper sessions."""
+        """Write the form as PDF (fpdf2), for paper sessions.
+
+        Parameters
+        ----------
+        path : str or Path
+            The PDF file; an existing one is overwritten.
+        strict : bool
+            Refuse unfilled placeholders.
+
+        Returns
+        -------
+        Path
+
+        Raises
+        ------
+        ParameterError
+            With ``strict``, if a placeholder is not filled.
+        """
         from fpdf import FPDF
 
         doc = FPDF(format="A4")
@@ -142,7 +225,33 @@ def example_form_path() -> Path:
 
 
 def load_form(path) -> ConsentForm:
-    """Read and check a consent form (``"example"`` gives the shipped example)."""
+    """Read and check a consent form (``"example"`` gives the shipped example).
+
+    Parameters
+    ----------
+    path : str or Path
+        A Markdown file with a YAML header between ``---`` lines (``title``,
+        ``researchers`` and ``ethics`` required) and every section of
+        :data:`REQUIRED_SECTIONS` as a ``## `` heading; or ``"example"``.
+
+    Returns
+    -------
+    ConsentForm
+        Its ``version`` is the SHA-256 of the file's bytes; HTML comments are removed from
+        the body.
+
+    Raises
+    ------
+    ConsentFormError
+        If the file cannot be read, is not UTF-8, its header is missing, unclosed, not
+        valid YAML or lacks a required key, or a required section is missing.
+
+    Examples
+    --------
+    >>> form = load_form("example")
+    >>> len(form.version), "Purpose" in form.body
+    (64, True)
+    """
     path = example_form_path() if str(path) == "example" else Path(path)
     try:
         raw = path.read_bytes()

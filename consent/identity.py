@@ -46,7 +46,18 @@ class IdentityStore:
     path : path-like
         The encrypted store (outside the data folder).
     key_file : path-like, optional
-        The Fernet key; created (mode 0600) when neither it nor the store exists.
+        The Fernet key; created (mode 0600) when neither it nor the store exists. By
+        default ``AFFECTLAB_KEY_FILE``, else ``identity.key`` in the user's
+        ``$XDG_CONFIG_HOME/affectlab`` (``~/.config/affectlab``).
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> store = IdentityStore(folder / "identities.enc", key_file=folder / "identity.key")
+    >>> store.add("P001", {"name": "Ada Lovelace", "email": ""})
+    >>> store.get("P001"), store.remove("P001"), store.load()
+    ({'name': 'Ada Lovelace'}, True, {})
     """
 
     def __init__(self, path, key_file=None):
@@ -129,7 +140,29 @@ class IdentityStore:
 
     def add(self, participant_id: str, fields: dict, *, keep_empty: bool = False) -> None:
         """Store the non-empty identifying fields of a participant (with ``keep_empty``, an
-        entry even when there are none, so every consenting participant has one)."""
+        entry even when there are none, so every consenting participant has one).
+
+        An entry already held under that id is replaced. The key is created if neither it
+        nor the store exists yet.
+
+        Parameters
+        ----------
+        participant_id : str
+            The pseudonymous id.
+        fields : dict
+            Some of :data:`IDENTIFYING_FIELDS`; empty and None values are left out, the others
+            stored as text of at most :data:`MAX_FIELD_LENGTH` characters.
+        keep_empty : bool
+            Store an entry even when no field is left.
+
+        Raises
+        ------
+        IdentityStoreError
+            If a field is unknown or too long, or the store or key cannot be used.
+        StorageError
+            If the store cannot be written or does not read back as written (the previous
+            store is then put back).
+        """
         kept = {k: str(v) for k, v in fields.items() if v not in (None, "")}
         unknown = set(kept) - set(IDENTIFYING_FIELDS)
         if unknown:
@@ -146,10 +179,43 @@ class IdentityStore:
             self._save(entries)
 
     def get(self, participant_id: str) -> dict:
+        """The identifying fields of one participant.
+
+        Parameters
+        ----------
+        participant_id : str
+
+        Returns
+        -------
+        dict
+            Empty when the store has no entry for the id.
+
+        Raises
+        ------
+        IdentityStoreError
+            If the store cannot be read or decrypted.
+        """
         return self.load().get(participant_id, {})
 
     def remove(self, participant_id: str) -> bool:
-        """Delete one entry (also from the previous generation, so nothing of it remains)."""
+        """Delete one entry (also from the previous generation, so nothing of it remains).
+
+        Parameters
+        ----------
+        participant_id : str
+
+        Returns
+        -------
+        bool
+            Whether the current store held the entry.
+
+        Raises
+        ------
+        IdentityStoreError
+            If the store or its previous generation cannot be decrypted.
+        StorageError
+            If the store cannot be written.
+        """
         with self._lock():
             entries = self.load()
             if participant_id not in entries:

@@ -63,7 +63,28 @@ def now_iso() -> str:
 
 def check_participant_id(pid) -> str:
     """A participant id: 1 to 32 letters and digits (a BIDS label), checked before any
-    file is touched."""
+    file is touched.
+
+    Parameters
+    ----------
+    pid : object
+        The id given.
+
+    Returns
+    -------
+    str
+        ``pid`` itself.
+
+    Raises
+    ------
+    ParameterError
+        If ``pid`` is not 1 to 32 ASCII letters and digits.
+
+    Examples
+    --------
+    >>> check_participant_id("P012")
+    'P012'
+    """
     return check_label("participant id", pid)
 
 
@@ -76,7 +97,19 @@ def _tsv_rows(path: Path) -> list[dict]:
 
 
 def read_tombstones(path) -> dict:
-    """Withdrawn id -> (time, status) from a ``withdrawn.tsv`` (latest line per id)."""
+    """Withdrawn id -> (time, status) from a ``withdrawn.tsv`` (latest line per id).
+
+    Parameters
+    ----------
+    path : str or Path
+        The file; a missing file has no tombstones, a torn last line is ignored.
+
+    Returns
+    -------
+    dict of str to (str, str)
+        Bare id -> (ISO time, ``"pending"`` or ``"complete"``); a line without a status
+        counts as complete.
+    """
     out = {}
     for r in _tsv_rows(Path(path)):
         out[bare_id(r.get("participant_id") or "")] = (r.get("time", ""), r.get("status") or "complete")
@@ -84,17 +117,60 @@ def read_tombstones(path) -> dict:
 
 
 def withdrawn_ids(data_dir) -> set:
-    """Ids withdrawn from the dataset in ``data_dir`` (finished or pending: neither may be analysed)."""
+    """Ids withdrawn from the dataset in ``data_dir`` (finished or pending: neither may be analysed).
+
+    Parameters
+    ----------
+    data_dir : str or Path
+        The study's BIDS dataset.
+
+    Returns
+    -------
+    set of str
+        Bare ids.
+    """
     return set(read_tombstones(Path(data_dir) / "withdrawn.tsv"))
 
 
 def bare_id(value: str) -> str:
-    """``sub-P001`` -> ``P001`` (``participants.tsv`` writes BIDS's form; older files the bare id)."""
+    """``sub-P001`` -> ``P001`` (``participants.tsv`` writes BIDS's form; older files the bare id).
+
+    Parameters
+    ----------
+    value : str
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    >>> bare_id("sub-P001"), bare_id("P001")
+    ('P001', 'P001')
+    """
     return value[4:] if value.startswith("sub-") else value
 
 
 class StudyRegistry:
-    """The participants of the study whose BIDS dataset is ``data_dir``."""
+    """The participants of the study whose BIDS dataset is ``data_dir``.
+
+    Parameters
+    ----------
+    data_dir : str or Path
+        The study's BIDS dataset (pseudonymous data only).
+    private_dir : str or Path, optional
+        The private folder (consent records, identities, claims, access log, lock);
+        ``data_dir`` + ``".private"`` beside it by default.
+    key_file : str or Path, optional
+        The identity store's key (see :class:`~consent.identity.IdentityStore`).
+    study : str
+        The dataset's name in its description files.
+
+    Raises
+    ------
+    ParameterError
+        If one of the two folders contains the other.
+    """
 
     def __init__(self, data_dir, private_dir=None, key_file=None, *, study: str = "study"):
         self.data_dir = Path(data_dir)
@@ -137,7 +213,20 @@ class StudyRegistry:
 
     @contextmanager
     def lock(self, timeout: float = LOCK_TIMEOUT_S):
-        """The study lock: held while ids are chosen, consents recorded and withdrawals run."""
+        """The study lock: held while ids are chosen, consents recorded and withdrawals run.
+
+        A context manager; nested holds by one registry are re-entrant.
+
+        Parameters
+        ----------
+        timeout : float
+            Seconds to wait for another holder.
+
+        Raises
+        ------
+        BusyError
+            If the lock is not free within ``timeout``.
+        """
         from filelock import FileLock, Timeout
 
         self.ensure_private()
@@ -164,6 +253,17 @@ class StudyRegistry:
         return {pid: t for pid, (t, _) in self.withdrawals().items()}
 
     def check_active(self, pid: str) -> None:
+        """Raise unless ``pid`` may still take part (has not withdrawn).
+
+        Parameters
+        ----------
+        pid : str
+
+        Raises
+        ------
+        WithdrawnError
+            If ``pid`` withdrew (also while the withdrawal is pending).
+        """
         gone = self.withdrawals()
         if pid in gone:
             time, status = gone[pid]
@@ -193,7 +293,28 @@ class StudyRegistry:
     def claim(self, participant: str) -> str:
         """Choose (``"new"``) or check an id and mark it as in a session now, under the study
         lock; returns the id. The claim ends with :meth:`release`. A claim left by a
-        process that is no longer running on this host is taken over."""
+        process that is no longer running on this host is taken over.
+
+        Parameters
+        ----------
+        participant : str
+            ``"new"`` for the next free id (:meth:`next_id`), or an id.
+
+        Returns
+        -------
+        str
+            The id claimed.
+
+        Raises
+        ------
+        ParameterError
+            If the id is not a valid label.
+        WithdrawnError
+            If the participant has withdrawn.
+        BusyError
+            If the study lock is held too long, or the participant is in a session that is
+            still running (or runs on another host).
+        """
         with self.lock():
             pid = self.next_id() if participant == "new" else check_participant_id(participant)
             self.check_active(pid)
@@ -206,6 +327,12 @@ class StudyRegistry:
             return pid
 
     def release(self, pid: str) -> None:
+        """End a session's claim on ``pid`` (nothing happens if there is none).
+
+        Parameters
+        ----------
+        pid : str
+        """
         try:
             self._active(pid).unlink()
         except FileNotFoundError:
@@ -229,7 +356,36 @@ class StudyRegistry:
         """Store an agreement under the study lock: identity (encrypted, an entry even when
         every field is empty, so identities and consents agree in count), the
         ``participants.tsv`` row (age and gender, the only personal facts in the data) and
-        the consent record. A failure part-way undoes what was done."""
+        the consent record. A failure part-way undoes what was done.
+
+        Parameters
+        ----------
+        pid : str
+            The participant id.
+        form : ConsentForm
+            The form agreed to; its file name and version are recorded.
+        experimenter : str
+            Who took the consent.
+        age : int or str
+            Years, 5 to 120.
+        gender : str
+            One of :data:`GENDERS`.
+        identity : dict
+            Identifying fields (see :meth:`consent.identity.IdentityStore.add`).
+
+        Raises
+        ------
+        ParameterError
+            If the id, age or gender is not allowed.
+        WithdrawnError
+            If the participant has withdrawn.
+        BusyError
+            If the study lock is not free.
+        IdentityStoreError
+            If an identity field is not allowed or the store cannot be used.
+        StorageError
+            If a file cannot be written.
+        """
         check_participant_id(pid)
         age, gender = check_age(age), check_gender(gender)
         with self.lock():
@@ -259,6 +415,16 @@ class StudyRegistry:
         return read_jsonl(self.consent_log)
 
     def has_consented(self, pid: str) -> bool:
+        """Whether the consent records hold an agreement of ``pid``.
+
+        Parameters
+        ----------
+        pid : str
+
+        Returns
+        -------
+        bool
+        """
         return any(r.get("participant_id") == pid and r.get("decision") == "agreed" for r in self.consent_records())
 
     def _drop_participant_row(self, pid: str) -> None:
@@ -278,7 +444,30 @@ class StudyRegistry:
         its data never analysed even if this is interrupted; a retry finishes the job.
         Deletes the data files, the ``participants.tsv`` row, the consent records and the
         identity entry; the tombstone keeps only the id and the time. Returns what was
-        removed."""
+        removed.
+
+        Parameters
+        ----------
+        pid : str
+
+        Returns
+        -------
+        dict
+            ``files`` (data files deleted), ``consent_records`` (records deleted),
+            ``identity`` (whether an identity entry was deleted) and
+            ``reports_to_regenerate`` (report folders that included the participant).
+
+        Raises
+        ------
+        ParameterError
+            If the id is not valid or no such participant is in the study.
+        WithdrawnError
+            If the withdrawal is already complete.
+        BusyError
+            If the study lock is not free or the participant is in a running session.
+        IdentityStoreError
+            If the key is missing or the store does not decrypt (before anything is deleted).
+        """
         check_participant_id(pid)
         with self.lock():
             self.identities.check_key()       # a missing or wrong key stops here, before any deletion
@@ -323,7 +512,28 @@ class StudyRegistry:
     # -- reading ----------------------------------------------------------------------
     def contact(self, pid: str, *, who: str) -> dict:
         """One participant's identity for the researcher (compensation, follow-up); the
-        access (id, time, who; no identity) is appended to the access log first."""
+        access (id, time, who; no identity) is appended to the access log first.
+
+        Parameters
+        ----------
+        pid : str
+        who : str
+            The person looking, for the access log.
+
+        Returns
+        -------
+        dict
+            The identifying fields held.
+
+        Raises
+        ------
+        ParameterError
+            If the id is not valid or not a participant of the study.
+        WithdrawnError
+            If the participant has withdrawn.
+        IdentityStoreError
+            If the store or its key cannot be used.
+        """
         check_participant_id(pid)
         self.check_active(pid)
         if pid not in {r["participant_id"] for r in self.participants()}:
@@ -347,6 +557,27 @@ class StudyRegistry:
 
 
 def check_age(age) -> int:
+    """Age in whole years, 5 to 120.
+
+    Parameters
+    ----------
+    age : int or str
+        A whole number, or text holding one.
+
+    Returns
+    -------
+    int
+
+    Raises
+    ------
+    ParameterError
+        If ``age`` is a bool, not a whole number, or out of range.
+
+    Examples
+    --------
+    >>> check_age(" 27 ")
+    27
+    """
     if isinstance(age, bool):
         raise ParameterError(f"age must be a whole number of years from 5 to 120; got {age!r}")
     try:
@@ -359,6 +590,21 @@ def check_age(age) -> int:
 
 
 def check_gender(gender) -> str:
+    """``gender`` if it is one of :data:`GENDERS`.
+
+    Parameters
+    ----------
+    gender : str
+
+    Returns
+    -------
+    str
+
+    Raises
+    ------
+    ParameterError
+        If it is not one of them.
+    """
     if gender not in GENDERS:
         raise ParameterError(f"gender must be one of {', '.join(map(repr, GENDERS))}; got {str(gender)[:40]!r}")
     return gender
