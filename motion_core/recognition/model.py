@@ -130,6 +130,25 @@ class RecognitionModel:
         check_option("theme", theme, self.themes)
         return _translate_walk(self, walk, theme)
 
+    def translate_cycle(self, cycle, theme: str):
+        """One gait cycle (a treadmill cycle of the training skeleton, such as
+        :func:`motion_core.cycles.walk_cycles` gives) restyled as ``theme`` on its own
+        frames and heading, as :meth:`translate_walk` does for each cycle of a walk; its
+        position channels stay the cycle's, so a looping cycle keeps looping."""
+        check_option("theme", theme, self.themes)
+        own = _styled_frames(self, [cycle], theme)[0]
+        values = np.where(self.space.rotation_mask, own, cycle.values)
+        meta = dict(cycle.metadata, translated={"theme": theme, "cycles": 1, "model": self.facts.get("name")})
+        return cycle.with_values(values, name=f"{cycle.name}_as_{theme}", metadata=meta)
+
+
+def _styled_frames(model, clips, theme) -> list:
+    """Each cycle's values with its rotations translated towards ``theme``: aligned onto
+    the reference, translated (Eqs. 8.9-8.10), brought back onto the cycle's frames."""
+    aligned = model.space.align(clips)
+    styled = model.translate_angles(aligned.warped, theme)
+    return [_own_frames(model, clip, styled[k], aligned.results[k].frame_map) for k, clip in enumerate(clips)]
+
 
 def _translate_walk(model, walk, theme):
     from ..cycles import extract_cycle, segment_cycles
@@ -143,13 +162,10 @@ def _translate_walk(model, walk, theme):
         raise SegmentationError(f"{walk.name}: no accepted gait cycle to translate")
     span = found[accepted[0]:accepted[-1] + 1]
     clips = [extract_cycle(treadmill, c) for c in span]
-    aligned = model.space.align(clips)
-    styled = model.translate_angles(aligned.warped, theme)
     first, end = span[0].start, span[-1].stop
     values = trimmed.values[first:end].copy()
     mask = model.space.rotation_mask
-    for k, (cycle, clip) in enumerate(zip(span, clips)):
-        own = _own_frames(model, clip, styled[k], aligned.results[k].frame_map)
+    for k, (cycle, clip, own) in enumerate(zip(span, clips, _styled_frames(model, clips, theme))):
         stop = span[k + 1].start if k + 1 < len(span) else end
         phase = (np.arange(cycle.start, stop) - cycle.start) % clip.n_frames
         values[cycle.start - first:stop - first, mask] = own[phase][:, mask]
