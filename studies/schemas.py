@@ -12,6 +12,8 @@ SCHEMAS = {
     "style-synthesis": ("studies.style.config", "SynthesisStudy", "the style synthesis study (chapter 7)"),
     "style-translation": ("studies.style.config", "TranslationStudy", "the style translation study (chapter 6)"),
     "recognition": ("studies.recognition.config", "RecognitionConfig", "a recognition data set (chapter 8)"),
+    "recognition-study": ("studies.recognition.config", "RecognitionStudy",
+                          "the perception study of translated walks (chapter 8, Table 8.2)"),
     "stimulus-set": ("stimuli.stimulus_set", "StimulusSetSpec", "a stimulus set for 'affectlab stimuli render'"),
     "display": ("studies.config", "Display", "the session window (a study's 'display' key)"),
     "monitor": ("studies.config", "Monitor", "the monitor profile (a display's 'monitor' key)"),

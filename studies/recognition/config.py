@@ -19,6 +19,19 @@ Class sources mean what they mean in every study definition
 ``spread`` is a distance between whole trajectories (degrees for translation, PC
 coefficients for classification) or ``median`` (the median distance between a
 network's training inputs).
+
+The perception study of translated walks (Etemad 2014, 8.6, Table 8.2; ``affectlab
+recognition build``, ``affectlab schema recognition-study``) adds to the same data keys
+what every built study has (:class:`studies.building.BuilderStudy`) and its design::
+
+    study: translationrecognition       # labels the session files
+    seed: 3
+    neutral: {walker: {style: neutral, actors: 3, trials: 2, cycles: 4}}
+    styles: {happy: {walker: {...}}, sad: {walker: {...}}}
+    translator: {max_neurons: 5}        # the thesis: 5 to 10 neurons generalise
+    targets: 2                          # neutral walks held out of training and translated
+    originals: 1                        # recorded cycles of each style shown beside them
+    opposites: {happy: sad}             # the third choice; defaults in OPPOSITES
 """
 from __future__ import annotations
 
@@ -31,7 +44,7 @@ from pydantic import Field, PrivateAttr, model_validator
 from motion_core.errors import ConfigError
 from motion_core.schema import ConfigModel, Label, Str, load_config, validate_config
 
-from ..building import ClassSource, ClassSourceSpec
+from ..building import BuilderStudy, ClassSource, ClassSourceSpec
 
 RecognitionConfigError = ConfigError  # the name earlier versions raised
 
@@ -61,41 +74,26 @@ class Figures(ConfigModel):
     """The theme and DOF Fig. 8.8 draws."""
 
 
-class RecognitionConfig(ConfigModel):
-    """A recognition data set (see the module docstring)."""
+class RecognitionData(ConfigModel):
+    """The classes and networks of a recognition system: what the data set and the
+    Table 8.2 study share."""
 
-    name: Label = "recognition"
     neutral: ClassSourceSpec
     styles: Annotated[dict[Label, ClassSourceSpec], Field(min_length=1)]
-    cycles_per_class: Annotated[int, Field(strict=True, ge=2, le=10000)] = 18
     pcs: Annotated[int, Field(strict=True, ge=2, le=100)] = 10
     classifier: NetworkSettings = NetworkSettings()
     translator: NetworkSettings = NetworkSettings()
-    figures: Figures = Figures()
-    _source: Path = PrivateAttr(default=Path("<recognition config>"))
     _base: Path = PrivateAttr(default=Path("."))
 
     @model_validator(mode="after")
-    def _classes(self):
+    def _no_neutral_style(self):
         if "neutral" in self.styles:
             raise ValueError("styles: 'neutral' is the neutral class; name the styles otherwise")
-        classes = ["neutral", *self.styles]
-        pair = self.figures.subspace
-        if pair is not None and any(p not in classes for p in pair):
-            raise ValueError(f"figures.subspace: must name two classes of {', '.join(classes)}; got {pair}")
-        theme = self.figures.translation.theme
-        if theme is not None and theme not in self.styles:
-            raise ValueError(f"figures.translation.theme: must be one of the styles ({', '.join(self.styles)}); "
-                             f"got {theme!r}")
         return self
 
     @property
     def n_pcs(self) -> int:
         return self.pcs
-
-    @property
-    def source(self) -> Path:
-        return self._source
 
     @cached_property
     def sources(self) -> tuple[ClassSource, ...]:
@@ -111,12 +109,104 @@ class RecognitionConfig(ConfigModel):
         """The training settings of the classifier or the translator networks, as keywords."""
         return getattr(self, which).model_dump()
 
+
+class RecognitionConfig(RecognitionData):
+    """A recognition data set (see the module docstring)."""
+
+    name: Label = "recognition"
+    cycles_per_class: Annotated[int, Field(strict=True, ge=2, le=10000)] = 18
+    figures: Figures = Figures()
+    _source: Path = PrivateAttr(default=Path("<recognition config>"))
+
+    @model_validator(mode="after")
+    def _figure_classes(self):
+        classes = ["neutral", *self.styles]
+        pair = self.figures.subspace
+        if pair is not None and any(p not in classes for p in pair):
+            raise ValueError(f"figures.subspace: must name two classes of {', '.join(classes)}; got {pair}")
+        theme = self.figures.translation.theme
+        if theme is not None and theme not in self.styles:
+            raise ValueError(f"figures.translation.theme: must be one of the styles ({', '.join(self.styles)}); "
+                             f"got {theme!r}")
+        return self
+
+    @property
+    def source(self) -> Path:
+        return self._source
+
     def figure_settings(self) -> dict:
         """The figures' choices with their defaults filled in."""
         classes = ["neutral", *self.styles]
         pair = self.figures.subspace or (classes[1:3] if len(classes) > 2 else classes[:2])
         return {"subspace": tuple(pair), "translation_theme": self.figures.translation.theme or classes[1],
                 "translation_dof": self.figures.translation.dof}
+
+
+#: Opposite themes offered as the third choice of Table 8.2 (Etemad 2014, 8.6: happy and
+#: sad, young and old, energetic and tired), with the walker's and the Bandai styles'
+#: counterparts (feminine and masculine; active and exhausted; youthful and elderly).
+OPPOSITE_PAIRS = (("happy", "sad"), ("young", "old"), ("energetic", "tired"), ("feminine", "masculine"),
+                  ("active", "exhausted"), ("youthful", "elderly"))
+OPPOSITES = {**{a: b for a, b in OPPOSITE_PAIRS}, **{b: a for a, b in OPPOSITE_PAIRS}}
+
+
+class RecognitionStudy(RecognitionData, BuilderStudy):
+    """The perception study of translated walks (Etemad 2014, 8.6, Table 8.2): translation
+    ensembles trained on the data, held-out neutral walks translated towards each style
+    and shown with the neutral walks and recorded cycles of each style; participants
+    choose among the style, its opposite and neutral."""
+
+    translator: NetworkSettings = NetworkSettings(max_neurons=5)
+    """The translation networks; at most 5 neurons by default (the thesis: 5 to 10 generalise to unseen walks;
+    with 10 the walker's held-out walks already show extrapolated joints)."""
+    targets: Annotated[int, Field(strict=True, ge=1, le=100)] = 2
+    """Neutral walks (the last ones of the neutral class) held out of training; the middle cycle of each is
+    translated towards every style and shown as it is."""
+    originals: Annotated[int, Field(strict=True, ge=0, le=100)] = 1
+    """Recorded cycles of each style shown beside its translations (0: none)."""
+    opposites: dict[Label, Label] = {}
+    """Style -> the opposite theme offered as a choice; styles not listed take OPPOSITES (happy-sad,
+    young-old, energetic-tired, feminine-masculine, active-exhausted, youthful-elderly)."""
+    question: Str = "Which style does this walk show?"
+
+    @model_validator(mode="after")
+    def _opposites(self):
+        for theme in self.opposites:
+            if theme not in self.styles:
+                raise ValueError(f"opposites.{theme}: is not one of the styles ({', '.join(self.styles)})")
+        for theme in self.styles:
+            opposite = self.opposites.get(theme, OPPOSITES.get(theme))
+            if opposite is None:
+                raise ValueError(f"opposites: give the opposite of {theme!r} (no default; defaults: "
+                                 f"{', '.join(f'{a}-{b}' for a, b in OPPOSITE_PAIRS)})")
+            if opposite in (theme, "neutral"):
+                raise ValueError(f"opposites.{theme}: must be another theme than {theme!r} and 'neutral'; got "
+                                 f"{opposite!r}")
+        for theme, opposite in self.opposite_of.items():
+            if opposite in self.styles and self.opposite_of[opposite] != theme:
+                raise ValueError(f"opposites: {theme!r} has the opposite {opposite!r}, whose opposite is "
+                                 f"{self.opposite_of[opposite]!r}; opposite styles must name each other")
+        return self
+
+    @property
+    def opposite_of(self) -> dict:
+        """Every style's opposite."""
+        return {t: self.opposites.get(t, OPPOSITES.get(t)) for t in self.styles}
+
+    @property
+    def pairs(self) -> list:
+        """The styles grouped with their opposites, in the order of ``styles``: one
+        forced-choice block each, as the column groups of Table 8.2. Each entry is
+        ``(themes shown, choices)``, the choices being the pair and ``neutral``."""
+        out, seen = [], set()
+        for theme in self.styles:
+            if theme in seen:
+                continue
+            opposite = self.opposite_of[theme]
+            shown = [t for t in (theme, opposite) if t in self.styles]
+            seen.update(shown)
+            out.append((shown, [theme, opposite, "neutral"]))
+        return out
 
 
 def load_recognition_config(path) -> RecognitionConfig:
@@ -131,3 +221,8 @@ def validate_recognition_config(data, *, base=".", source=Path("<recognition con
     config = validate_config(RecognitionConfig, data, source=source, base=base)
     config._source, config._base = Path(source), Path(base)
     return config
+
+
+def load_recognition_study(path) -> RecognitionStudy:
+    """Read and validate the YAML of a Table 8.2 study; errors name the file, line and key."""
+    return RecognitionStudy.load(path, "recognition study")

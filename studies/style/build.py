@@ -236,8 +236,6 @@ def measures_table(measures: list) -> "object":
 
 
 def _write_translation_report(path, report):
-    from motion_core.style.measures import MEASURES
-
     lines = [f"# Build report: {report['study']} (translation, align {report['align']})"
              + ("  (SYNTHETIC walker)" if report["synthetic"] else ""), "",
              "| style | source cycle | neutral chosen (Eq. 6.14) | time ratio (Eq. 6.29) | omega mean ± SE (Hz) |",
@@ -246,10 +244,18 @@ def _write_translation_report(path, report):
         for f in facts:
             lines.append(f"| {style} | {f['source']} | {f['neutral']} | {f['time_ratio']:.2f} | "
                          f"{f['omega_mean_hz']:.2f} ± {f['omega_se_hz']:.2f} |")
-    table = measures_table(report["measures"])
+    lines += measures_lines(report["measures"])
+    path.write_text("\n".join(lines) + "\n")
+
+
+def measures_lines(measures: list) -> list:
+    """The build report's table of mean gait measures per style and kind."""
+    from motion_core.style.measures import MEASURES
+
+    table = measures_table(measures)
     keys = list(MEASURES)
-    lines += ["", "Gait measures (means): neutral targets, stylistic originals, translations.", "",
-              "| style | kind | " + " | ".join(keys) + " |", "|---|---|" + "---|" * len(keys)]
+    lines = ["", "Gait measures (means): neutral targets, stylistic originals, translations.", "",
+             "| style | kind | " + " | ".join(keys) + " |", "|---|---|" + "---|" * len(keys)]
     for _, row in table.iterrows():
         lines.append(f"| {row['style']} | {row['kind']} | " + " | ".join(f"{row[k]:.2f}" for k in keys) + " |")
-    path.write_text("\n".join(lines) + "\n")
+    return lines
