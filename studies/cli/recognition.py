@@ -1,5 +1,6 @@
-"""``affectlab recognition evaluate|train|predict|translate``: recognition and
-translation of styles with RBF network ensembles (Etemad 2014, chapter 8)."""
+"""``affectlab recognition evaluate|train|predict|translate|build|run|simulate|analyze|export``:
+recognition and translation of styles with RBF network ensembles (Etemad 2014, chapter 8),
+and the perception study of translated walks (Table 8.2)."""
 
 
 def add_parser(sub):
@@ -29,6 +30,15 @@ def add_parser(sub):
     s.add_argument("--theme", required=True, help="one of the model's styles")
     s.add_argument("-o", "--output", required=True, help="the .bvh to write (must not exist)")
     s.set_defaults(run=run_translate)
+    from . import _study
+
+    _study.add_build(actions, "the Table 8.2 study: train, translate held-out neutral walks, render, study.yaml",
+                     "studies/recognition/examples/translation_study.yaml", run_build)
+    _study.add_run(actions, "a real PsychoPy session on a built Table 8.2 study")
+    _study.add_simulate(actions, run_simulate, participants=20)
+    _study.add_analyze(actions, "Table 8.2: percent naming the style, neutral, the opposite; tests; report",
+                       run_analyze)
+    _study.add_export(actions, "the answers as a long or wide table, or an SPSS file with labels", run_export)
 
 
 def _cycles(config_path):
@@ -106,4 +116,53 @@ def run_translate(args):
     clip = model.translate_walk(load_motion(args.neutral), args.theme)
     write_bvh(clip, out)
     print(f"wrote {out}: {clip.n_frames} frames, {clip.metadata['translated']['cycles']} cycles as {args.theme}")
+    return 0
+
+
+def run_build(args):
+    from studies.building import build_quietly
+    from studies.recognition.build import build_recognition_study
+    from studies.recognition.config import load_recognition_study
+
+    study = load_recognition_study(args.study)
+    report = build_quietly(lambda: build_recognition_study(study, args.output, progress=not args.quiet,
+                                                           overwrite=args.overwrite), args.output, quiet=args.quiet)
+    if not args.quiet:
+        translated = [c for c in report["checks"] if c["condition"] == "translated"]
+        agree = sum(c["classified_as"] == c["class"] for c in translated)
+        print(f"built {report['stimuli']} stimuli in {args.output} (study.yaml, manifest.json, model/, "
+              f"build_report.md, contact_sheet.png); the classifier names {agree} of {len(translated)} "
+              f"translations as their style")
+    return 0
+
+
+def run_simulate(args):
+    from pathlib import Path
+
+    from studies.recognition.simulate import simulate_translation_sessions
+
+    ids = simulate_translation_sessions(Path(args.study_dir) / "study.yaml", args.participants, args.output,
+                                        seed=args.seed, progress=True)
+    print(f"simulated {len(ids)} participants into {args.output} (SYNTHETIC)")
+    return 0
+
+
+def run_analyze(args):
+    from analysis.recognition_study_report import analyze_translation_perception
+
+    result = analyze_translation_perception(args.data, args.output)
+    print(result.summary())
+    print(f"report: {args.output}/report.html")
+    return 0
+
+
+def run_export(args):
+    from analysis.export import write_export
+    from analysis.recognition_study_report import translation_perception_export
+    from analysis.sessions import read_participants
+    from analysis.style_report import load_trials
+
+    export = translation_perception_export(load_trials(args.data), demographics=read_participants(args.data))
+    path = write_export(export, args.output, args.format, overwrite=args.overwrite)
+    print(f"wrote {path} ({args.format}: {len(export.long)} answers of {len(export.wide)} participants)")
     return 0
