@@ -78,6 +78,14 @@ class HtmlReport:
         self.heading("Methods (paragraph to paste)")
         self.paragraph(text, css="methods")
 
+    def front(self, notes, sample: str, methods: str) -> None:
+        """What every report starts with: its warnings, the sample and the methods."""
+        for note in notes:
+            self.warning(note)
+        self.heading("Sample")
+        self.paragraph(sample)
+        self.methods(methods)
+
     def table(self, table: Table) -> None:
         self._parts.append(html_table(table))
 

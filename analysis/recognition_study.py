@@ -1,7 +1,8 @@
 """Analysis of the perception study of translated walks (Etemad 2014, 8.6, Table 8.2).
 
-Each block offers a style, its opposite and neutral. Long session rows in (practice
-trials dropped), tidy tables out:
+Each block offers a style, its opposite and neutral. Long session rows in
+(:func:`analysis.sessions.load_sessions`, which leaves out practice trials), tidy tables
+out:
 
 * :func:`answer_kinds` - each answer as ``theme`` (the style shown), ``neutral`` or
   ``opposite`` (neither), with the opposite's name read from the block;
@@ -30,14 +31,6 @@ RATE_COLUMNS = ["theme", "opposite", "condition", "n_participants", "n", "recogn
                 "effect_size_measure"]
 
 
-def main_trials(trials: pd.DataFrame) -> pd.DataFrame:
-    """The trials without practice ones (flagged ``practice`` true; never analysed)."""
-    if "practice" not in trials:
-        return trials
-    practice = trials["practice"].astype(str).str.strip().str.lower() == "true"
-    return trials[~practice]
-
-
 def block_choices(block_rows: pd.DataFrame) -> list:
     """The choices of one block as far as its answers show them, in key order (an
     answer's ``response_key`` is its choice's number), then any class shown that was
@@ -63,10 +56,9 @@ def answer_kinds(trials: pd.DataFrame) -> pd.DataFrame:
     """The choice trials with ``answer`` (for a style's walk ``theme``, ``neutral`` or
     ``opposite``; for a neutral walk ``neutral`` or ``style``) and ``opposite`` (the
     name of the style's opposite, None where the data do not show it)."""
-    d = main_trials(trials)
-    d = d[d["question_type"] == "choice"].sort_values("trial_index", kind="stable").copy()
+    d = trials[trials["question_type"] == "choice"].sort_values("trial_index", kind="stable").copy()
     if d.empty:
-        raise ParameterError("no choice trials to analyse (practice trials are never analysed)")
+        raise ParameterError("no choice trials to analyse")
     d["response"] = d["response"].astype(str)
     d["participant_id"] = d["participant_id"].astype(str)
     opposite = {}

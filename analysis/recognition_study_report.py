@@ -14,6 +14,8 @@ from pathlib import Path
 
 import pandas as pd
 
+from consent.bids import register_report
+
 from . import recognition_study as R
 from .htmlreport import HtmlReport
 from .plotting import report_style, save_figure
@@ -92,8 +94,8 @@ class TranslationPerceptionAnalysis:
 
 def analyse_translation_perception(trials: pd.DataFrame, *, demographics: pd.DataFrame | None = None,
                                    withdrawn: int = 0, synthetic: bool = False) -> TranslationPerceptionAnalysis:
-    """Table 8.2 from session rows (:func:`analysis.sessions.load_sessions`); practice
-    trials are dropped. Raises :class:`ParameterError` when no choice trial is left."""
+    """Table 8.2 from session rows (:func:`analysis.sessions.load_sessions`, without
+    practice trials). Raises :class:`ParameterError` when there is no choice trial."""
     kinds = R.answer_kinds(trials)
     sample = Sample(tuple(sorted(kinds["participant_id"].unique())), {}, withdrawn,
                     demographics if demographics is not None else Sample(()).demographics)
@@ -114,6 +116,7 @@ def analyze_translation_perception(source, out) -> TranslationPerceptionAnalysis
     result = analyse_translation_perception(load_trials(source), demographics=read_participants(source),
                                             withdrawn=len(withdrawn_ids(source)), synthetic=is_synthetic(source))
     write_translation_perception_report(result, out)
+    register_report(source, out, result.sample.participants)  # a later withdrawal names this report
     return result
 
 
@@ -176,11 +179,7 @@ def write_translation_perception_report(result: TranslationPerceptionAnalysis, o
     for table in written:
         write_table(table, out, synthetic=result.synthetic)
     report = HtmlReport("Recognition of translated walking styles (Table 8.2)", synthetic=result.synthetic)
-    for note in result.notes:
-        report.warning(note)
-    report.heading("Sample")
-    report.paragraph(result.sample.describe())
-    report.methods(methods_paragraph(result))
+    report.front(result.notes, result.sample.describe(), methods_paragraph(result))
     report.heading("Table 8.2: what the walks were named")
     report.table(Table("rates", written[0].title, result.rates, COLUMNS, shown=RATES_SHOWN))
     report.table(Table("tests", "Participants' own rates against chance (the test that respects repeated answers)",

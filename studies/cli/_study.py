@@ -47,6 +47,15 @@ def add_simulate(actions, run, *, participants: int):
     return s
 
 
+def simulate_into(args, simulate) -> int:
+    """Run a study type's ``simulate(study_yaml, n, data_dir, seed=, progress=)`` for the
+    ``simulate`` action's arguments and say what it wrote."""
+    ids = simulate(Path(args.study_dir) / "study.yaml", args.participants, args.output, seed=args.seed,
+                   progress=True)
+    print(f"simulated {len(ids)} participants into {args.output} (SYNTHETIC)")
+    return 0
+
+
 def add_analyze(actions, help_text: str, run):
     a = actions.add_parser("analyze", help=help_text)
     a.add_argument("data", help="a BIDS data folder")
@@ -64,3 +73,13 @@ def add_export(actions, help_text: str, run):
     x.add_argument("--overwrite", action="store_true", help="replace an existing file")
     x.set_defaults(run=run)
     return x
+
+
+def export_to(args, export, what: str = "answers") -> int:
+    """Write an :class:`analysis.export.Export` as the ``export`` action's arguments ask
+    and say what it wrote (``what``: the rows of the long table)."""
+    from analysis.export import write_export
+
+    path = write_export(export, args.output, args.format, overwrite=args.overwrite)
+    print(f"wrote {path} ({args.format}: {len(export.long)} {what} of {len(export.wide)} participants)")
+    return 0

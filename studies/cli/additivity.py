@@ -36,14 +36,11 @@ def run_build(args):
 
 
 def run_simulate(args):
-    from pathlib import Path
-
     from studies.additivity.simulate import simulate_sessions
 
-    ids = simulate_sessions(Path(args.study_dir) / "study.yaml", args.participants, args.output, seed=args.seed,
-                            progress=True)
-    print(f"simulated {len(ids)} participants into {args.output} (SYNTHETIC)")
-    return 0
+    from ._study import simulate_into
+
+    return simulate_into(args, simulate_sessions)
 
 
 def run_analyze(args):
@@ -59,13 +56,12 @@ def run_analyze(args):
 
 
 def run_export(args):
+    from ._study import export_to
     from analysis.additivity import validation_failures
     from analysis.additivity_report import load
-    from analysis.export import additivity_export, write_export
+    from analysis.export import additivity_export
 
     loaded = load(args.data, csv=args.csv)
     export = additivity_export(loaded.data, excluded=validation_failures(loaded.data.validation),
                                demographics=loaded.demographics, value=args.value)
-    path = write_export(export, args.output, args.format, overwrite=args.overwrite)
-    print(f"wrote {path} ({args.format}: {len(export.long)} ratings of {len(export.wide)} participants)")
-    return 0
+    return export_to(args, export, "ratings")

@@ -137,14 +137,11 @@ def run_build(args):
 
 
 def run_simulate(args):
-    from pathlib import Path
-
     from studies.recognition.simulate import simulate_translation_sessions
 
-    ids = simulate_translation_sessions(Path(args.study_dir) / "study.yaml", args.participants, args.output,
-                                        seed=args.seed, progress=True)
-    print(f"simulated {len(ids)} participants into {args.output} (SYNTHETIC)")
-    return 0
+    from ._study import simulate_into
+
+    return simulate_into(args, simulate_translation_sessions)
 
 
 def run_analyze(args):
@@ -157,12 +154,10 @@ def run_analyze(args):
 
 
 def run_export(args):
-    from analysis.export import write_export
+    from ._study import export_to
     from analysis.recognition_study_report import translation_perception_export
     from analysis.sessions import read_participants
     from analysis.style_report import load_trials
 
     export = translation_perception_export(load_trials(args.data), demographics=read_participants(args.data))
-    path = write_export(export, args.output, args.format, overwrite=args.overwrite)
-    print(f"wrote {path} ({args.format}: {len(export.long)} answers of {len(export.wide)} participants)")
-    return 0
+    return export_to(args, export, "answers")
