@@ -18,9 +18,13 @@ from .tables import Table, write_text_atomic, html_table
 
 SIMULATED_BANNER = ("SIMULATED DATA. The participants of this report are simulated by affectlab's observer "
                     "model: no person took part. Do not cite these numbers as findings.")
+SYNTHETIC_MOTION_BANNER = ("SYNTHETIC MOTION. The walks of this report come from affectlab's procedural walker, not "
+                           "from motion capture: the numbers describe the walker, not how people walk. Do not cite "
+                           "them as findings.")
 
 #: the packages whose versions every report names
-PACKAGES = ("affectlab", "numpy", "scipy", "pandas", "statsmodels", "pingouin", "matplotlib", "seaborn")
+PACKAGES = ("affectlab", "numpy", "scipy", "pandas", "statsmodels", "pingouin", "scikit-learn", "matplotlib",
+            "seaborn")
 
 _CSS = ("body{font-family:sans-serif;max-width:72em;margin:2em auto;padding:0 1em;line-height:1.4}"
         "table.t{border-collapse:collapse;font-size:.85em;margin:.5em 0}"
@@ -55,13 +59,16 @@ class HtmlReport:
         The page's heading.
     synthetic : bool
         Show the simulated-data banner at the top.
+    banner : str
+        Its text (:data:`SYNTHETIC_MOTION_BANNER` for reports on walker motion rather
+        than on simulated participants).
     """
 
-    def __init__(self, title: str, *, synthetic: bool):
+    def __init__(self, title: str, *, synthetic: bool, banner: str = SIMULATED_BANNER):
         self.title = title
         self.synthetic = synthetic
         self.created = datetime.now(timezone.utc)
-        self._parts = [f"<p class='banner'>{html_text(SIMULATED_BANNER)}</p>"] if synthetic else []
+        self._parts = [f"<p class='banner'>{html_text(banner)}</p>"] if synthetic else []
 
     def heading(self, text: str, level: int = 2) -> None:
         self._parts.append(f"<h{level}>{html_text(text)}</h{level}>")

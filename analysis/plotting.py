@@ -14,6 +14,7 @@ from pathlib import Path
 from motion_core._plotting import agg_backend
 
 SIMULATED_FOOTER = "SIMULATED data (affectlab observer model): no person took part"
+SYNTHETIC_MOTION_FOOTER = "SYNTHETIC motion (affectlab's procedural walker): not motion capture"
 
 
 @contextmanager
@@ -28,13 +29,15 @@ def report_style():
         yield plt
 
 
-def save_figure(fig, folder, name: str, *, synthetic: bool) -> str:
+def save_figure(fig, folder, name: str, *, synthetic: bool, footer: str = SIMULATED_FOOTER) -> str:
     """Save ``fig`` as ``<name>.png`` and ``<name>.svg`` in ``folder``, close it and
-    return the PNG's file name. Simulated data get a red footer below the axes."""
+    return the PNG's file name. Simulated data get a red ``footer`` below the axes
+    (:data:`SYNTHETIC_MOTION_FOOTER` for figures of walker motion rather than of
+    simulated participants)."""
     import matplotlib.pyplot as plt
 
     if synthetic:
-        fig.text(0.5, -0.01, SIMULATED_FOOTER, ha="center", va="top", fontsize=8, color="#b00020",
+        fig.text(0.5, -0.01, footer, ha="center", va="top", fontsize=8, color="#b00020",
                  fontweight="bold")
     for ext in ("png", "svg"):
         fig.savefig(Path(folder) / f"{name}.{ext}", dpi=120, bbox_inches="tight", pad_inches=0.1)

@@ -150,7 +150,7 @@ def tables(result: TranslationPerceptionAnalysis) -> list:
     return [rates] + [_confusion_table(b, t) for b, t in result.confusions.items()]
 
 
-def figure_8_2_rates(rates: pd.DataFrame, folder, *, synthetic: bool) -> str:
+def table_8_2_figure(rates: pd.DataFrame, folder, *, synthetic: bool) -> str:
     """Per style, stacked bars of the answers to its translated and recorded walks."""
     rows = [(f"{r.theme} ({r.condition})", r) for r in rates.itertuples()]
     parts = (("recognised", "named the style", "tab:green"), ("neutral_named", "named neutral", "0.7"),
@@ -184,7 +184,7 @@ def write_translation_perception_report(result: TranslationPerceptionAnalysis, o
     report.table(Table("rates", written[0].title, result.rates, COLUMNS, shown=RATES_SHOWN))
     report.table(Table("tests", "Participants' own rates against chance (the test that respects repeated answers)",
                        result.rates, COLUMNS, shown=TESTS_SHOWN))
-    report.figure(figure_8_2_rates(result.rates, out, synthetic=result.synthetic),
+    report.figure(table_8_2_figure(result.rates, out, synthetic=result.synthetic),
                   "Percent of answers naming the style, neutral and the opposite; dashed: chance.")
     report.heading("Answers per block")
     for table in written[1:]:

@@ -2,6 +2,7 @@
 and one bad input per action (exit status 2, one line)."""
 import json
 
+import pandas as pd
 import pytest
 import yaml
 
@@ -55,6 +56,13 @@ def test_evaluate_writes_tables_figures_and_an_escaped_report(config, tmp_path, 
     page = (out / "report.html").read_text()
     assert "<img src=x" not in page and "&lt;img src=x onerror=&quot;alert(1)&quot;&gt; &amp; co" in page
     assert "Table 8.1, grouped protocol" in page
+    # the shared layout: methods, software, human headers; CSVs without an index column, with sidecars
+    assert "Methods (paragraph to paste)" in page and "scikit-learn" in page and "<th>Percent correct</th>" not in page
+    assert "<th>Thesis mean</th>" in page and "SYNTHETIC MOTION" not in page     # files, not walker clips
+    table = pd.read_csv(out / "table_8_1_thesis.csv")
+    assert table.columns[:2].tolist() == ["classifier", "parameter"] and "Average" in set(table["parameter"])
+    sidecar = json.loads((out / "table_8_1_thesis.json").read_text())
+    assert sidecar["synthetic"] is False and sidecar["columns"]["happy"]["header"] == "happy"
     _one_line_error(capsys, ["recognition", "evaluate", str(config), "-o", str(out)], "already holds a report")
 
 
