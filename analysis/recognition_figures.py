@@ -48,7 +48,8 @@ def figure_8_2(pcs, labels, pair, folder, *, synthetic: bool) -> str:
         for ax, j in zip(axes, (2, high)):
             for cls, colour in zip(pair, ("tab:red", "tab:blue")):
                 frames = pcs[labels == cls].reshape(-1, pcs.shape[2])
-                ax.scatter(frames[:, 0], frames[:, j - 1], s=4, alpha=0.5, color=colour, label=cls)
+                ax.scatter(frames[:, 0], frames[:, j - 1], s=4, alpha=0.5, color=colour, label=cls,
+                           rasterized=True)  # thousands of dots: raster in the SVG, axes and text stay vector
             ax.set(xlabel="PC 1 coefficient", ylabel=f"PC {j} coefficient", title=f"PC 1 against PC {j}")
             ax.legend(markerscale=3)
         fig.suptitle(f"Gait-cycle frames of {pair[0]} and {pair[1]} in PC subspaces (cf. Fig. 8.2)")

@@ -63,13 +63,14 @@ PROTOCOL_TEXT = ("Thesis protocol: as Etemad (2014) did, one CoTW reference and 
                  "on the training takes only. The grouped rates are the honest estimate for a new recording.")
 
 
-def _run_protocols(cycle_set, protocols, skip_unavailable, n_pcs, classifier, progress):
+def _run_protocols(cycle_set, protocols, skip_unavailable, n_pcs, classifier, fitted, progress):
     from motion_core.recognition import evaluate
 
     records, notes = [], []
     for protocol in protocols:
         try:
-            records += evaluate(cycle_set, protocol=protocol, n_pcs=n_pcs, rbf=classifier, progress=progress)
+            records += evaluate(cycle_set, protocol=protocol, n_pcs=n_pcs, rbf=classifier, features=fitted,
+                                progress=progress)
         except ParameterError as exc:
             if not skip_unavailable or "protocol needs" not in str(exc):
                 raise
@@ -96,11 +97,11 @@ def recognition_report(cycle_set, out, *, protocols=("thesis", "grouped"), skip_
     figures = {"subspace": cycle_set.themes[:2], "translation_theme": cycle_set.themes[0], "translation_dof": None,
                **(figures or {})}
     translator = {"goal": 0.0, "spread": "median", "max_neurons": 10, "selection": "newrb", **(translator or {})}
-    records, notes = _run_protocols(cycle_set, protocols, skip_unavailable, n_pcs, classifier, progress)
+    fitted = fit_features(cycle_set.clips, n_pcs=n_pcs)   # the thesis protocol's, and the figures'
+    records, notes = _run_protocols(cycle_set, protocols, skip_unavailable, n_pcs, classifier, fitted, progress)
     pred = R.predictions_frame(records)
     acc = R.accuracy(pred)
     themes = list(cycle_set.themes)
-    fitted = fit_features(cycle_set.clips, n_pcs=n_pcs)
     synthetic = any(bool(c.metadata.get("synthetic")) for c in cycle_set.clips)
     facts = {"name": name, "n_pcs": n_pcs, "counts": cycle_set.counts(), "notes": notes, "synthetic": synthetic,
              "protocols": list(dict.fromkeys(pred["protocol"])), "classifier": classifier or {},

@@ -5,9 +5,10 @@ standing frames, makes them treadmill walks, segments gait cycles, writes each c
 BVH, aligns each style's cycles with CoTW to the reference the similarity index picks
 (Etemad 2014, ch. 4) and writes their average, and summarises it all in tables and
 figures; renders the averages as point-light stimuli; runs the additivity study end
-to end (build, simulated participants, analysis and report); and extracts, translates
+to end (build, simulated participants, analysis and report); extracts, translates
 and synthesises style features, with a small synthesis study built, simulated and
-analysed, opening no window.
+analysed; and recognises the walker's styles with RBF network ensembles against KNN and
+SVM (Table 8.1, a small run of both protocols), opening no window.
 """
 from __future__ import annotations
 
@@ -74,6 +75,7 @@ def run_demo(output, *, actors: int = 3, trials: int = 2, cycles: int = 6, progr
     summary["stimuli"] = _render_averages(out, progress)
     summary["additivity"] = _additivity_chain(out, progress)
     summary["style"] = _style_chain(out, cycle_clips, progress)
+    summary["recognition"] = _recognition_chain(out, progress)
     (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n", encoding="utf-8")
     _write_markdown(out / "summary.md", summary)
     return summary
@@ -157,6 +159,28 @@ def _style_chain(out, cycle_clips, progress):
     return {"folder": str(folder), "extraction": facts, "report": str(study_dir / "report" / "report.html"),
             "anova_p_max_main": float(main["p"].max()),
             "inversion_means": {r.theme: round(float(r.mean), 2) for r in report.inversion.itertuples()}}
+
+
+def _recognition_chain(out, progress):
+    """Chapter 8 on the SYNTHETIC walker: Table 8.1 (RBF ensembles, KNN, SVM) for neutral,
+    happy and sad under both protocols, from the shipped small data set
+    (``studies/recognition/examples/synthetic_small.yaml``), into ``recognition/``."""
+    import shutil
+
+    from analysis.recognition_report import recognition_report
+    from studies.recognition import load_cycle_set
+    from studies.recognition.config import load_recognition_config
+
+    folder = out / "recognition"
+    if folder.exists():  # the demo's own earlier output
+        shutil.rmtree(folder)
+    config = load_recognition_config(Path(__file__).resolve().parent / "recognition" / "examples" /
+                                     "synthetic_small.yaml")
+    facts = recognition_report(load_cycle_set(config), folder, n_pcs=config.n_pcs,
+                               classifier=config.network("classifier"), translator=config.network("translator"),
+                               figures=config.figure_settings(), name=config.name, progress=progress)
+    rates = {f"{r['protocol']} {r['classifier']}": round(float(r["mean"]), 1) for r in facts["summary"]}
+    return {"folder": str(folder), "report": str(folder / "report.html"), "percent_correct": rates}
 
 
 def _render_averages(out, progress):
@@ -249,6 +273,11 @@ def _write_markdown(path, summary):
                       f"Synthesis study with 16 simulated participants: largest main-effect p "
                       f"{sty['anova_p_max_main']:.2g}; inversion means {sty['inversion_means']}; report "
                       f"`style/synthesis/report/report.html`."]
+    rec = summary.get("recognition")
+    if rec:
+        lines += ["", f"Recognition of the walker's styles (Table 8.1, neutral against happy and sad, percent "
+                      f"correct averaged over parameters and themes): {rec['percent_correct']}; report "
+                      f"`recognition/report.html`."]
     lines += ["", "Averages of the CoTW-aligned cycles: `averages/` (BVH, SYNTHETIC); rendered as looping "
               "point-light + stick-figure videos in `stimuli/` (with `manifest.json`, `contact_sheet.png`). "
               "Figures: `cycles.png`, `alignment.png`."]

@@ -106,3 +106,10 @@ def test_demo_runs_and_says_where_its_output_went(tmp_path):
     additivity = json.loads((out / "additivity" / "manifest.json").read_text())
     assert additivity["synthetic"] is True and all(s["synthetic"] is True for s in additivity["stimuli"])
     assert "SIMULATED DATA" in (out / "additivity" / "report" / "report.html").read_text()
+    # the short recognition run: Table 8.1 of both protocols on the walker, labelled as such
+    assert "recognition/report.html" in proc.stdout and "recognition (Table 8.1, grouped protocol)" in proc.stdout
+    assert "SYNTHETIC MOTION" in (out / "recognition" / "report.html").read_text()
+    rates = summary["recognition"]["percent_correct"]
+    assert set(rates) == {f"{p} {f}" for p in ("thesis", "grouped") for f in ("KNN", "SVM", "RBFNN")}
+    assert all(50 < v <= 100 for v in rates.values())
+    assert json.loads((out / "recognition" / "table_8_1_grouped.json").read_text())["synthetic"] is True

@@ -124,6 +124,16 @@ def test_grouped_protocol_fits_reference_and_pca_on_training_folds_only(walker_s
     assert evaluation_module.PROTOCOLS == ("thesis", "grouped")
 
 
+def test_thesis_protocol_reuses_given_features(walker_set):
+    from motion_core.recognition import fit_features
+
+    fitted = fit_features(walker_set.clips, n_pcs=6)
+    kw = {"protocol": "thesis", "problems": ("multiclass",), "n_pcs": 6, "classifiers": [("KNN", "Euclidean")]}
+    assert evaluate(walker_set, features=fitted, **kw) == evaluate(walker_set, **kw)
+    with pytest.raises(ParameterError, match="features must hold 10 PCs of each of the 18 cycles"):
+        evaluate(walker_set, protocol="thesis", features=fitted)
+
+
 def test_translation_moves_gait_measures_the_styles_way(walker_model):
     neutral = generate_walk("neutral", actor_index=4, trial=2, cycles=4, fps=30)
     before = gait_measures(neutral)
@@ -140,6 +150,13 @@ def test_translation_moves_gait_measures_the_styles_way(walker_model):
     start = happy.metadata["frame_range"][0]
     assert np.allclose(happy.values[:, root], neutral.values[start:start + happy.n_frames, root])
     assert walker_model.recognise(happy).theme == "happy"
+    # one looping cycle restyled on its own frames: the same direction, positions kept
+    from motion_core.cycles import walk_cycles
+
+    cycle = walk_cycles(neutral, order="middle")[0]
+    sad_cycle = walker_model.translate_cycle(cycle, "sad")
+    assert sad_cycle.n_frames == cycle.n_frames and np.allclose(sad_cycle.values[:, root], cycle.values[:, root])
+    assert gait_measures(sad_cycle)["head_pitch_deg"] > gait_measures(cycle)["head_pitch_deg"] + 3
 
 
 def test_model_save_load_gives_the_same_predictions(walker_model, tmp_path):

@@ -92,7 +92,7 @@ def problem_classes(cycle_set, problems) -> list:
 
 
 def evaluate(cycle_set, *, protocol: str = "thesis", problems=PROBLEMS, n_pcs: int = 10, rbf: dict | None = None,
-             classifiers=CLASSIFIERS, progress: bool = False) -> list:
+             classifiers=CLASSIFIERS, features=None, progress: bool = False) -> list:
     """Cross-validate every classifier on every problem; one record per test prediction.
 
     Parameters
@@ -108,6 +108,10 @@ def evaluate(cycle_set, *, protocol: str = "thesis", problems=PROBLEMS, n_pcs: i
         selection).
     classifiers : iterable of (family, parameter)
         Rows of Table 8.1 (:data:`CLASSIFIERS`).
+    features : FittedFeatures, optional
+        :func:`~motion_core.recognition.features.fit_features` of every cycle with
+        ``n_pcs``, when the caller has it: the thesis protocol uses it instead of
+        fitting the same reference and PCA again (the grouped one fits per fold).
     """
     from .features import fit_features
 
@@ -117,7 +121,12 @@ def evaluate(cycle_set, *, protocol: str = "thesis", problems=PROBLEMS, n_pcs: i
     for c in classifiers:
         check_option("classifiers", tuple(c), CLASSIFIERS)
     folds = thesis_folds(cycle_set) if protocol == "thesis" else grouped_folds(cycle_set)
-    shared = fit_features(cycle_set.clips, n_pcs=n_pcs).pcs if protocol == "thesis" else None
+    shared = None
+    if protocol == "thesis":
+        shared = (features if features is not None else fit_features(cycle_set.clips, n_pcs=n_pcs)).pcs
+        if shared.shape[0] != len(cycle_set.clips) or shared.shape[2] != n_pcs:
+            raise ParameterError(f"features must hold {n_pcs} PCs of each of the {len(cycle_set.clips)} cycles; got "
+                                 f"shape {shared.shape}")
     labels = cycle_set.label_array
     records = []
     for f, test in enumerate(_progress(folds, progress, f"{protocol} folds")):
