@@ -4,7 +4,8 @@ Readers of the BIDS behavioural files sessions write (:func:`load_sessions`: wit
 participants refused, practice trials left out), the additivity analysis of Etemad
 (2014, chapter 5: :func:`analyze`, :class:`AdditivityAnalysis`), the style studies'
 (chapters 6-7: :func:`analyze_style`, :class:`StyleAnalysis`), the recognition
-evaluation (chapter 8: :func:`recognition_report`), exports for SPSS, jamovi and R
+evaluation (chapter 8: :func:`recognition_report`) and the perception study of translated
+walks (Table 8.2: :func:`analyze_translation_perception`), exports for SPSS, jamovi and R
 (:func:`additivity_export`, :func:`style_export`, :func:`write_export`), and the shared
 report pieces (:class:`HtmlReport`, :class:`Table`). It reads files only and never
 imports the study runner or PsychoPy.
@@ -16,6 +17,8 @@ _EXPORTS = {
     "analyze": ".additivity_report", "AdditivityAnalysis": ".additivity_report",
     "analyze_style": ".style_report", "StyleAnalysis": ".style_report",
     "recognition_report": ".recognition_report",
+    "analyze_translation_perception": ".recognition_study_report",
+    "TranslationPerceptionAnalysis": ".recognition_study_report",
     "additivity_export": ".export", "style_export": ".export", "write_export": ".export",
     "HtmlReport": ".htmlreport", "Table": ".tables",
 }

@@ -17,10 +17,10 @@ import pandas as pd
 from consent.bids import register_report
 
 from . import recognition_study as R
-from .htmlreport import HtmlReport
+from .htmlreport import HtmlReport, add_timing
 from .plotting import report_style, save_figure
 from .sample import MIN_PARTICIPANTS, Sample
-from .sessions import is_synthetic, read_participants, withdrawn_ids
+from .sessions import display_timing, is_synthetic, read_participants, withdrawn_ids
 from .style_figures import confusion_figure
 from .style_report import load_trials
 from .tables import Column, Table, choice_columns, write_table
@@ -115,7 +115,7 @@ def analyze_translation_perception(source, out) -> TranslationPerceptionAnalysis
     ``report.html`` into ``out``."""
     result = analyse_translation_perception(load_trials(source), demographics=read_participants(source),
                                             withdrawn=len(withdrawn_ids(source)), synthetic=is_synthetic(source))
-    write_translation_perception_report(result, out)
+    write_translation_perception_report(result, out, timing=display_timing(source))
     register_report(source, out, result.sample.participants)  # a later withdrawal names this report
     return result
 
@@ -170,9 +170,9 @@ def table_8_2_figure(rates: pd.DataFrame, folder, *, synthetic: bool) -> str:
         return save_figure(fig, folder, "figure_table_8_2", synthetic=synthetic)
 
 
-def write_translation_perception_report(result: TranslationPerceptionAnalysis, out) -> Path:
-    """Write the tables (CSV + JSON sidecar), figures and ``report.html``; returns the
-    report's path."""
+def write_translation_perception_report(result: TranslationPerceptionAnalysis, out, *, timing=None) -> Path:
+    """Write the tables (CSV + JSON sidecar), figures and ``report.html`` (with the
+    sessions' display timing when given); returns the report's path."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     written = tables(result)
@@ -192,6 +192,7 @@ def write_translation_perception_report(result: TranslationPerceptionAnalysis, o
         title = f"Block {table.name.removeprefix('table_8_2_')}: proportion naming each choice"
         report.figure(confusion_figure(table.data, out, table.name, title, synthetic=result.synthetic),
                       "The same proportions as a heat map: rows the walk shown, columns the choice named.")
+    add_timing(report, timing, out, synthetic=result.synthetic)
     report.software()
     return report.write(out / "report.html")
 

@@ -2,7 +2,8 @@
 
 Study definitions are YAML validated by pydantic models (:class:`Study` for a session;
 the additivity, style and recognition builders' own models); builders turn them into
-stimuli and a runnable study folder (:func:`build_study`, :func:`build_style_study`);
+stimuli and a runnable study folder (:func:`build_study`, :func:`build_style_study`,
+:func:`build_recognition_study`);
 :func:`run_session` runs a lab session (consent, fields, blocks) in PsychoPy;
 simulated participants write the same files (:mod:`studies.simulation`); the
 ``affectlab`` command is :mod:`studies.cli`.
@@ -16,6 +17,7 @@ _EXPORTS = {
     "Study": ".config", "load_study": ".config", "run_session": ".session", "SessionOutcome": ".session",
     "build_study": ".additivity.build", "load_additivity": ".additivity.config",
     "build_style_study": ".style.build", "load_style_study": ".style.config",
+    "build_recognition_study": ".recognition.build", "load_recognition_study": ".recognition.config",
     "simulate_sessions": ".simulation", "autopilot_plan": ".simulation",
 }
 __all__ = sorted(_EXPORTS)

@@ -209,3 +209,6 @@ def test_recognition_blocks_in_the_real_psychopy_window(built, tmp_path):
         assert r.response == study.block(r.block).choices[int(key) - 1]
     kinds = answer_kinds(rows)
     assert set(kinds["opposite"].dropna()) <= {"happy", "sad", "energetic"}
+    analyze_translation_perception(tmp_path / "data", tmp_path / "report")   # a real session's report
+    page = (tmp_path / "report" / "report.html").read_text()
+    assert "Display timing" in page and "SIMULATED DATA" not in page
