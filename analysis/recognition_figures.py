@@ -131,8 +131,10 @@ def table_figure(acc, themes, folder, *, synthetic: bool) -> str:
 
     protocols = list(dict.fromkeys(acc["protocol"]))
     with report_style() as plt:
+        # the layout engine joins after the heat maps: seaborn draws the whole figure once per heat map
+        # (to check its tick labels), and with constrained layout every such draw lays the figure out
         fig, axes = plt.subplots(1, len(protocols), figsize=(1.2 + 1.1 * len(themes) * len(protocols), 4.2),
-                                 constrained_layout=True, squeeze=False)
+                                 squeeze=False)
         for ax, protocol in zip(axes[0], protocols):
             d = acc[(acc["protocol"] == protocol) & acc["problem"].isin(themes)]
             wide = d.pivot_table(index=["classifier", "parameter"], columns="problem", values="accuracy", sort=False)
@@ -142,6 +144,7 @@ def table_figure(acc, themes, folder, *, synthetic: bool) -> str:
             ax.set(xlabel="theme (against neutral)", ylabel="classifier and parameter",
                    title=f"{protocol} protocol: percent correct")
         fig.suptitle("Binary recognition rates, theme against neutral (cf. Table 8.1)")
+        fig.set_layout_engine("constrained")
         return _save(fig, folder, "table_8_1", synthetic)
 
 
@@ -156,7 +159,7 @@ def confusion_figure(pred, classes, folder, *, synthetic: bool) -> str:
     with report_style() as plt:
         fig, axes = plt.subplots(len(protocols), len(families), figsize=(size * len(families),
                                                                          size * len(protocols)),
-                                 constrained_layout=True, squeeze=False)
+                                 squeeze=False)   # constrained layout after the heat maps, as in table_figure
         for r, protocol in enumerate(protocols):
             for c, family in enumerate(families):
                 d = multi[(multi["protocol"] == protocol) & (multi["classifier"] == family)]
@@ -167,6 +170,7 @@ def confusion_figure(pred, classes, folder, *, synthetic: bool) -> str:
                 axes[r][c].set(xlabel="predicted class", ylabel="true class", title=f"{protocol}: {family} {best}")
                 axes[r][c].tick_params(axis="y", labelrotation=0)
         fig.suptitle("Multi-class confusion (rows sum to 1): each family's best parameter")
+        fig.set_layout_engine("constrained")
         return _save(fig, folder, "confusion_multiclass", synthetic)
 
 
