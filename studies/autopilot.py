@@ -6,8 +6,11 @@ A plan (JSON or dict)::
     {"consent": "agree",                       # or "refuse"; pages are turned with Space
      "fields": {"gender": "female", "age": "34", "name": "Ada", "email": "a@b.c"},  # typed, then Return
      "responses": {"default": "random", "seed": 3},   # or {"0": 5, "1": 2, ...} by trial
+                                                # (questionnaire items: the answer itself, e.g.
+                                                #  "yes", 7, "30" or typed text in any letters)
      "change_first": true,                      # press another answer first, then correct it
-     "input": "keys",                           # or "mouse": ratings by clicking the slider
+     "input": "keys",                           # or "mouse": ratings by clicking the slider,
+                                                #  item choices by clicking the option
      "delay_s": 0.05}                           # pause before each key
 """
 from __future__ import annotations
@@ -57,6 +60,8 @@ class Autopilot:
             keys = self._consent_keys(info)
         elif screen.startswith("field:"):
             keys = self._field_keys(screen[6:], info)
+        elif screen == "item":
+            keys = self._item_keys(info)
         elif screen == "trial":
             keys = self._trial_keys(info)
             slider = info.get("slider")
@@ -67,7 +72,8 @@ class Autopilot:
             keys = ["space"]
         t = time.monotonic()
         # the slider reads the mouse once per frame: clicks need a few frames each
-        step = max(self.delay, 0.15) if any(isinstance(k, tuple) and k[0] == "click" for k in keys) else self.delay
+        step = max(self.delay, 0.15) if any(isinstance(k, tuple) and k[0] in ("click", "click_at") for k in keys) \
+            else self.delay
         for k, key in enumerate(keys, start=1):
             self.queue.append((t + k * step, key))
 
@@ -101,6 +107,38 @@ class Autopilot:
             keys = [other, key]
         return keys + ["return"]
 
+    def _item_keys(self, info):
+        """A questionnaire item: its answer value (a choice label, a rating, a number or
+        text; by trial index) as the number key, arrows, a click or typed text, then Return.
+        With ``change_first`` another answer is given first, then corrected."""
+        kind, mouse = info["item_type"], self.plan.get("input") == "mouse"
+        responses = self.plan.get("responses", {})
+        value = responses.get(str(info["trial_index"]), responses.get("default", "random"))
+        if kind in ("choice", "yes_no", "rating", "agreement"):
+            options = info["choices"] if kind in ("choice", "yes_no") else info["values"]
+            value = str(self.rng.choice(options)) if value == "random" else str(value)
+            jumps = mouse or kind in ("choice", "yes_no") or bool(info["key_of"])   # arrows walk, never jump
+            answers = ([o for o in options if o != value][:1] if self.plan.get("change_first") and jumps
+                       else []) + [value]
+            return [self._choose(info, kind, a, mouse) for a in answers[:-1]] + self._choose_all(info, kind,
+                                                                                               value, mouse)
+        text = ("ok" if kind != "number" else "30") if value == "random" else str(value)
+        return [("text", ch) for ch in text] + ["return"]
+
+    def _choose(self, info, kind, value, mouse):
+        """One press or click that gives ``value`` on a choice, or a rating with number keys."""
+        if kind in ("choice", "yes_no"):
+            return ("click_at", *info["targets"][value]) if mouse else info["keys"][info["choices"].index(value)]
+        return ("click", info["slider"], int(value)) if mouse or not info["key_of"] else info["key_of"][value]
+
+    def _choose_all(self, info, kind, value, mouse):
+        """The presses that give ``value`` and confirm it (arrows from the midpoint on wide scales)."""
+        if kind in ("rating", "agreement") and not info["key_of"] and not mouse:
+            target, mid = int(value), int(info["midpoint"])
+            step = "right" if target >= mid else "left"
+            return [step] * (1 + abs(target - mid)) + ["return"]
+        return [self._choose(info, kind, value, mouse), "return"]
+
     # -- pressing -------------------------------------------------------------------
     def _click(self, win, slider, rating):
         """Press the left button on the slider's tick for ``rating``; the release comes
@@ -108,6 +146,13 @@ class Autopilot:
         from pyglet.window import mouse
 
         x, y = np.ravel(slider._ratingToPos(rating))[:2]
+        self._press_at(win, x, y)
+
+    def _press_at(self, win, x, y):
+        """Press the left button at ``(x, y)`` (window pixels, origin at the centre); the
+        release follows at a later tick."""
+        from pyglet.window import mouse
+
         handle = win.winHandle
         handle._mouse_x, handle._mouse_y = int(x + win.size[0] / 2), int(y + win.size[1] / 2)
         handle.dispatch_event("on_mouse_press", handle._mouse_x, handle._mouse_y, mouse.LEFT, 0)
@@ -122,6 +167,9 @@ class Autopilot:
             _, name = self.queue.pop(0)
             if isinstance(name, tuple) and name[0] == "text":
                 win.winHandle.dispatch_event("on_text", name[1])   # typed text, any letters
+                continue
+            if isinstance(name, tuple) and name[0] == "click_at":
+                self._press_at(win, name[1], name[2])
                 continue
             if isinstance(name, tuple):
                 if name[0] == "release":

@@ -25,6 +25,11 @@ A study::
         scale: {min: 1, max: 7, low: "not at all", high: "very"}
         order: shuffle_within_class  # classes in random order, stimuli shuffled within each
         stimuli: [...]
+      - name: background
+        type: questionnaire          # typed items, one per screen (studies.questionnaire.items)
+        items:
+          - {id: animation, type: choice, question: "Experience in animation?", choices: ["yes", "no"],
+             sets_group: {"yes": experienced, "no": naive}}
 
 Stimulus files are videos (MP4, GIF) relative to the YAML; they loop until answered.
 Every key is described by the JSON Schema ``affectlab schema study`` prints.
@@ -39,6 +44,8 @@ from pydantic import Field, PrivateAttr, field_validator, model_validator
 
 from motion_core.errors import ConfigError, ParameterError
 from motion_core.schema import Bool, ConfigModel, Float, Int, Label, PositiveFloat, RelativeFile, Str, load_config
+
+from .questionnaire.items import QuestionnaireBlock, check_ask_if, media_kind
 
 __all__ = ["Block", "ChoiceBlock", "Display", "Monitor", "RatingBlock", "Scale", "Stimulus", "Study",
            "StudyConfigError", "check_participant_allowed", "load_study", "validate_study"]
@@ -192,7 +199,7 @@ class RatingBlock(_BlockBase):
         return self.scale.midpoint
 
 
-Block = Annotated[Union[ChoiceBlock, RatingBlock], Field(discriminator="type")]
+Block = Annotated[Union[ChoiceBlock, RatingBlock, QuestionnaireBlock], Field(discriminator="type")]
 
 
 def default_instructions(block) -> str:
@@ -224,7 +231,8 @@ class Study(ConfigModel):
     seed: Annotated[int, Field(strict=True, ge=0)] = 0
     consent_form: Str = "example"
     consent_values: dict[Str, Str | Int | Float] = {}
-    classes: Annotated[list[Label], Field(min_length=1)]
+    classes: list[Label] = []
+    """The stimuli's classes (needed when a block shows stimuli)."""
     participants: list[Label] = []
     display: Display = Display()
     blocks: Annotated[list[Block], Field(min_length=1)]
@@ -262,15 +270,24 @@ class Study(ConfigModel):
 
     @model_validator(mode="after")
     def _consistent(self):
-        names = set()
+        names, items = set(), set()
         for k, block in enumerate(self.blocks):
             if block.name in names:
                 raise ValueError(f"blocks[{k}].name: two blocks are named {block.name!r}; block names must differ")
             names.add(block.name)
+            if block.type == "questionnaire":
+                for item in block.expanded():
+                    if item.id in items:
+                        raise ValueError(f"blocks[{k}]: item id {item.id!r} is used twice; item ids must differ")
+                    items.add(item.id)
+                continue
+            if not self.classes:
+                raise ValueError(f"classes: is required when a block shows stimuli (blocks[{k}])")
             for s, stim in enumerate(block.stimuli):
                 if stim.cls not in self.classes:
                     raise ValueError(f"blocks[{k}].stimuli[{s}].class: unknown class {stim.cls!r}; classes are: "
                                      f"{', '.join(self.classes)}")
+        check_ask_if(self.blocks)
         return self
 
     # -- what the runner needs -----------------------------------------------------------
@@ -294,6 +311,10 @@ class Study(ConfigModel):
         rng = np.random.default_rng([self.seed, key])
         out = []
         for b, block in enumerate(self.blocks):
+            if block.type == "questionnaire":
+                out += [{"trial_index": len(out) + k, "block": block.name, "block_index": b, "item": item,
+                         "stimulus": None, "practice": False} for k, item in enumerate(block.ordered(rng))]
+                continue
             if block.practice:
                 picks = rng.choice(len(block.stimuli), block.practice, replace=block.practice > len(block.stimuli))
                 for i in picks:
@@ -314,6 +335,18 @@ class Study(ConfigModel):
                 out.append({"trial_index": len(out), "block": block.name, "block_index": b, "stimulus": s,
                             "practice": False})
         return out
+
+    def video_files(self) -> list[str]:
+        """Every video a session may show: the stimuli and the questionnaire items' videos."""
+        files = set()
+        for block in self.blocks:
+            if block.type != "questionnaire":
+                files |= {str(s.file) for s in block.stimuli}
+                continue
+            for item in block.expanded():
+                files |= {str(f) for f in (item.media, item.example and item.example.media)
+                          if f and media_kind(f) == "video"}
+        return sorted(files)
 
     def debriefing_text(self) -> str:
         if self.debriefing_file:

@@ -1,9 +1,9 @@
 """Session data files in the BIDS layout for behavioural data, append-only.
 
-``sub-<id>/ses-<n>/beh/sub-<id>_ses-<n>_task-<study>_beh.tsv`` holds one row per trial,
-written and fsync'ed as soon as the answer is confirmed; the ``_beh.json`` sidecar
-describes every column and carries the session header (study, version, seed, software,
-screen, frame rate). Files are created exclusively: an existing file is never
+``sub-<id>/ses-<n>/beh/sub-<id>_ses-<n>_task-<study>_beh.tsv`` holds one row per trial
+and per questionnaire answer, written and fsync'ed as soon as the answer is confirmed;
+the ``_beh.json`` sidecar describes every column and carries the session header (study,
+version, seed, software, screen, frame rate). Files are created exclusively: an existing file is never
 overwritten, and a new session of the same participant gets the next number. A crash can
 at worst leave a torn last line, which readers skip and a resumed session removes (it
 was never a confirmed answer).
@@ -30,8 +30,15 @@ COLUMNS = {
     "class": "the stimulus's class (affect or style)",
     "condition": "the stimulus's condition (e.g. the limbs substituted: HT, or neutral, full)",
     "regions": "the body regions whose motion is affective (H head/neck, T torso, A arms, L legs)",
-    "question_type": "choice (forced choice) or rating (Likert)",
-    "response": "the confirmed answer: a choice label or a rating",
+    "question_type": "choice (forced choice) or rating (Likert) for a stimulus; item_ and the item's type for a "
+                     "questionnaire answer (item_choice, item_rating, item_agreement, item_yes_no, item_number, "
+                     "item_text, item_free_text)",
+    "item_id": "the questionnaire item answered (n/a for a stimulus trial)",
+    "item_group": "the item's group in the questionnaire, e.g. the component of a paradigm element (n/a: none)",
+    "group": "the participant's group, once a background item has set it (e.g. experienced, naive; n/a: not set)",
+    "response": "the confirmed answer: a choice label, a rating or a number (n/a for typed text)",
+    "text_answer": "typed text of a text or free-text item, any letters (n/a otherwise); reports leave it out "
+                   "unless asked",
     "response_source": "keyboard or mouse (the rating slider)",
     "response_key": "the key of the confirmed answer",
     "rt_s": "seconds from stimulus onset to the confirmed answer",

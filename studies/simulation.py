@@ -3,9 +3,14 @@ trial's answer key, and this module turns it into session files in exactly the r
 format (without a window) or into an autopilot plan that answers the real window.
 
 An answers function is ``answers(model, study, pid, session, rng) -> {trial_index: key}``
-(a choice's number key, a rating's value). Each study type defines its observer model
-and answers function (:mod:`studies.additivity.simulate`, :mod:`studies.style.simulate`);
-practice trials are answered like the others and flagged ``practice`` in the data.
+(a choice's number key, a rating's value; for a questionnaire item the answer itself: a
+choice's label, a rating, a number or text). Each study type defines its observer model
+and answers function (:mod:`studies.additivity.simulate`, :mod:`studies.style.simulate`,
+:mod:`studies.questionnaire.simulate`); practice trials are answered like the others and
+flagged ``practice`` in the data. Questionnaire items an answers function leaves out
+(e.g. a post-session block of an additivity study) get a plausible answer
+(:func:`~studies.questionnaire.items.typical_answer`); items whose ``ask_if`` is not met
+get no row, as in a real session.
 """
 from __future__ import annotations
 
@@ -22,6 +27,7 @@ from motion_core.storage import append_line
 
 from .config import load_study
 from .datafiles import SessionWriter, session_paths
+from .questionnaire.items import ItemState, item_row, typical_answer
 
 START = datetime(2026, 1, 1, tzinfo=timezone.utc)   # simulated sessions happen at a fixed, made-up time
 
@@ -36,15 +42,18 @@ def _model_facts(model) -> dict:
     return json.loads(json.dumps(facts, default=str))
 
 
-def _row(study, trial, key, pid, t, rng) -> tuple[dict, float]:
-    block = study.block(trial["block"])
-    stim = trial["stimulus"]
+def _row(study, trial, key, pid, t, rng, state) -> tuple[dict, float]:
     rt = float(rng.lognormal(np.log(2.5), 0.4))
-    response = block.choices[int(key) - 1] if block.type == "choice" else int(key)
-    row = {"participant_id": pid, "session": 1, "attempt": 1, "block": block.name,
-           "trial_index": trial["trial_index"], "practice": trial["practice"], "stimulus_id": stim.id,
-           "class": stim.cls, "condition": stim.condition or "n/a", "regions": stim.regions or "n/a",
-           "question_type": block.type, "response": response, "response_key": key, "rt_s": f"{rt:.4f}",
+    if "item" in trial:   # a questionnaire answer: ``key`` is the answer itself
+        fields = item_row(trial, trial["item"], key, state)
+        fields["response_key"] = "n/a" if trial["item"].typed or trial["item"].type == "number" else str(key)
+    else:
+        block, stim = study.block(trial["block"]), trial["stimulus"]
+        fields = {"block": block.name, "trial_index": trial["trial_index"], "practice": trial["practice"],
+                  "stimulus_id": stim.id, "class": stim.cls, "condition": stim.condition or "n/a",
+                  "regions": stim.regions or "n/a", "question_type": block.type, "response_key": key,
+                  "response": block.choices[int(key) - 1] if block.type == "choice" else int(key)}
+    row = {"participant_id": pid, "session": 1, "attempt": 1, **fields, "rt_s": f"{rt:.4f}",
            "first_rt_s": f"{rt * 0.8:.4f}", "changes": 0, "loops_seen": int(rt), "onset_utc": t.isoformat(),
            "confirmed_utc": (t + timedelta(seconds=rt)).isoformat(), "frame_interval_mean_ms": "n/a",
            "frame_interval_sd_ms": "n/a", "dropped_frames": "n/a", "seed": study.seed,
@@ -76,10 +85,14 @@ def simulate_sessions(study_path, n_participants: int, data_dir, *, answers, mod
         writer = SessionWriter.create(tsv, sidecar, {"study": study.name, "participant_id": pid, "session": 1,
                                                      "seed": study.seed, "synthetic": True,
                                                      "observer_model": _model_facts(model)})
-        t = START
+        t, state = START, ItemState()
         try:
             for trial in study.trials(pid, 1):
-                row, rt = _row(study, trial, keys[trial["trial_index"]], pid, t, people)
+                if "item" in trial and not state.asked(trial["item"]):
+                    continue   # its ask_if is not met: not asked, no row
+                key = keys[trial["trial_index"]] if trial["trial_index"] in keys else typical_answer(trial["item"],
+                                                                                                     people)
+                row, rt = _row(study, trial, key, pid, t, people, state)
                 writer.write_row(row)
                 t += timedelta(seconds=rt + 1)
         finally:

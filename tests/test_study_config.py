@@ -39,8 +39,8 @@ def test_valid_study_and_its_deterministic_order(base):
                                                           r"low, max, min"),
     (lambda s: s.update(colour="red"), r"\(top level\): unknown key 'colour'; allowed: blocks, break_every, "
                                        r"classes"),
-    (lambda s: s["blocks"][0].update(type="slider"), r"blocks\[0\].type: must be one of 'choice', 'rating'; got "
-                                                     r"'slider'"),
+    (lambda s: s["blocks"][0].update(type="slider"), r"blocks\[0\].type: must be one of 'choice', 'rating', "
+                                                     r"'questionnaire'; got 'slider'"),
     (lambda s: s.update(study="my study"), r"study: must be 1 to 32 letters and digits"),
     (lambda s: s.update(study="P009\n"), r"study: must be 1 to 32 letters and digits"),
     (lambda s: s["blocks"][0].update(choices=5), r"blocks\[0\].choices: Input should be a valid list; got 5"),

@@ -61,6 +61,8 @@ def observer_answers(model: ObserverModel, study, pid: str, session: int, rng) -
     fail = rng.random() < model.p_fail_validation
     answers, failed = {}, False
     for trial in study.trials(pid, session):
+        if "item" in trial:
+            continue   # questionnaire items (a post-session block): studies.simulation answers them
         block = study.block(trial["block"])
         stim = trial["stimulus"]
         if block.type == "choice":

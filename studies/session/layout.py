@@ -87,8 +87,9 @@ class Page:
         self.cursor -= h + GAP
         return self._place(name, stim, w, h)
 
-    def slider(self, name: str, ticks, *, width=None):
-        """A rating slider (mouse or keys) with its tick labels below the previous element."""
+    def slider(self, name: str, ticks, *, width=None, labels=None):
+        """A rating slider (mouse or keys) with its tick labels below the previous element
+        (``labels``: one per tick, blank ones left out; default: every tick's value)."""
         from psychopy import visual
 
         width = width or min(self.text_width, 640)
@@ -97,13 +98,40 @@ class Page:
         # the marker reaches above the line and the labels hang below it
         total = line_h + 2.4 * label_h
         y = self.cursor - 0.6 * label_h - line_h / 2
-        stim = visual.Slider(self.win, ticks=list(ticks), labels=[str(k) for k in ticks], granularity=1,
+        stim = visual.Slider(self.win, ticks=list(ticks), labels=labels or [str(k) for k in ticks], granularity=1,
                              style="rating", size=(width, line_h), pos=(0, y), units="pix", labelHeight=label_h,
                              font=FONT)
         self.cursor -= total + GAP
         box = Box(-width / 2 - label_h, y - line_h / 2 - 1.8 * label_h, width / 2 + label_h, y + line_h / 2 + 0.6 * label_h)
         self.items.append((name, stim, box))
         return stim
+
+    def row(self, names, texts, *, scale: float = 1.0, colour="white", gap: int = 3 * GAP) -> list:
+        """Texts side by side (e.g. the options of a choice, each its own box so a click
+        can be told apart), in as many centred rows as the text width needs; returns the
+        text stimuli in order."""
+        from psychopy import visual
+
+        stims = [visual.TextStim(self.win, text=t, height=text_height(self.height, scale), color=colour,
+                                 units="pix", font=FONT, wrapWidth=self.text_width) for t in texts]
+        sizes = [tuple(float(v) for v in s.boundingBox) for s in stims]
+        lines, current = [], []
+        for k, (w, _) in enumerate(sizes):
+            if current and sum(sizes[j][0] + gap for j in current) + w > self.text_width:
+                lines.append(current)
+                current = []
+            current.append(k)
+        lines.append(current)
+        for line in lines:
+            height = max(sizes[k][1] for k in line)
+            x = -(sum(sizes[k][0] for k in line) + gap * (len(line) - 1)) / 2
+            for k in line:
+                w, h = sizes[k]
+                stims[k].pos = (x + w / 2, self.cursor - height / 2)
+                self._place(names[k], stims[k], w, h)
+                x += w + gap
+            self.cursor -= height + GAP
+        return stims
 
     def footer(self, name: str, text: str, *, colour="lightgrey"):
         """The keys to press, anchored at the bottom of the window."""

@@ -29,6 +29,8 @@ from motion_core.errors import ParameterError
 from ..config import check_participant_allowed, load_study
 from ..datafiles import SessionWriter, read_rows, session_paths, sessions_of
 from . import preflight, screens, timing
+from ..questionnaire.items import ItemState
+from .questionnaire import ask_item, item_progress, layout_pages
 from .screens import SessionAborted
 from .trial import run_trial
 
@@ -96,6 +98,9 @@ def estimated_minutes(study, trials, facts: dict) -> int:
     three minutes for consent and fields, a minute per break; rounded up to 5 minutes."""
     seconds = 180 + 30 * len(study.blocks)
     for t in trials:
+        if t["stimulus"] is None:    # a questionnaire item
+            seconds += 60.0 if t["item"].type == "free_text" else 10.0
+            continue
         seconds += max(4.0, 3 * facts[str(t["stimulus"].file)]["duration_s"]) + 3.0
     if study.break_every:
         seconds += 60 * (len(trials) // study.break_every)
@@ -156,7 +161,7 @@ def run_session(study_path, *, participant: str, data_dir, private_dir=None, key
     where = _Where(study.display.screen if screen is None else screen, fullscreen or study.display.fullscreen)
     where.screen_px = preflight.check_screen(where.index, None if where.fullscreen else study.display.size,
                                              study.source)
-    facts = {f: video_facts(f) for f in sorted({str(s.file) for b in study.blocks for s in b.stimuli})}
+    facts = {f: video_facts(f) for f in study.video_files()}
     pilot = Autopilot(autopilot) if autopilot is not None else None
     if participant != "new":
         check_participant_allowed(study, participant)
@@ -186,7 +191,7 @@ class _Session:
         self.where, self.pilot, self.experimenter = where, pilot, experimenter
         self.form, self.consent = consent_text(study, plan.trials, facts)
         self.stimulus_size = stimulus_pixels(study.display, where.screen_px)
-        self.writer, self.warnings = None, []
+        self.writer, self.warnings, self.items = None, [], None
 
     def run(self) -> SessionOutcome:
         from psychopy import logging, visual
@@ -250,12 +255,29 @@ class _Session:
                            "stimulus_size_px": list(self.stimulus_size), **measured},
                 "timing_warnings": list(self.warnings)}
 
-    def _blocks(self, screen) -> None:
-        """Instructions, practice, trials (with progress and breaks) and the debriefing."""
+    def _write(self, row: dict) -> None:
+        """Append one answer with the session's fields; durable before it returns."""
         import motion_core
 
+        self.writer.write_row({**row, "participant_id": self.plan.pid, "session": self.plan.session,
+                               "attempt": self.plan.attempt, "seed": self.study.seed,
+                               "software_version": motion_core.__version__})
+
+    def _item(self, screen, trial) -> None:
+        """One questionnaire item (skipped, with no row, when its ``ask_if`` is not met)."""
+        if self.items is None:   # what a resumed session had answered decides its ask_if and group
+            self.items = ItemState.from_rows(read_rows(self.plan.tsv))
+        row = ask_item(screen, trial, trial["item"], self.items, stimulus_size=self.stimulus_size,
+                       progress=item_progress(trial, [t for t in self.plan.trials if "item" in t])
+                       if self.study.progress else "")
+        if row is not None:
+            self._write(row)
+
+    def _blocks(self, screen) -> None:
+        """Instructions, practice, trials (with progress and breaks), questionnaire items
+        and the debriefing."""
         study, plan = self.study, self.plan
-        main = [t for t in plan.trials if not t["practice"]]
+        main = [t for t in plan.trials if not t["practice"] and "item" not in t]
         current, since_break = None, 0
         for trial in plan.trials:
             if trial["trial_index"] in plan.done:
@@ -265,15 +287,16 @@ class _Session:
                 screens.message(screen, "instructions", f"Part {trial['block_index'] + 1} of {len(study.blocks)}",
                                 block.instruction_text())
                 current = block.name
+            if "item" in trial:
+                self._item(screen, trial)
+                continue
             if study.break_every and since_break and since_break % study.break_every == 0 and not trial["practice"]:
                 screens.message(screen, "break", "A short break",
                                 "Rest your eyes for a moment. Press Space when you are ready to go on.")
             frames, fps = load_frames(trial["stimulus"].file, self.stimulus_size)
             row = run_trial(screen, trial, block, frames, fps, stimulus_size=self.stimulus_size,
                             progress=_progress(study, trial, plan.trials, main))
-            self.writer.write_row({**row, "participant_id": plan.pid, "session": plan.session,
-                                   "attempt": plan.attempt, "seed": study.seed,
-                                   "software_version": motion_core.__version__})
+            self._write(row)
             since_break += 0 if trial["practice"] else 1
             if trial["practice"] and _last_practice(trial, plan.trials):
                 screens.message(screen, "practice_end", "Practice done",
@@ -322,6 +345,7 @@ def check_layouts(win, study, stimulus_size, consent) -> None:
     pages += [screens.message_page(win, "instructions", "Part 1 of 2", b.instruction_text()) for b in study.blocks]
     pages += [screens.message_page(win, "debriefing", "Thank you", study.debriefing_text())]
     pages += [trial_page(win, b, b.question.replace("{class}", b.stimuli[0].cls), stimulus_size, "Trial 20 of 52")
-              for b in study.blocks]
+              for b in study.blocks if b.type != "questionnaire"]
+    pages += layout_pages(win, study, stimulus_size)
     for page in pages:
         page.check()

@@ -113,15 +113,22 @@ def run_trial(screen, trial: dict, block, frames, fps: float, *, stimulus_size, 
 
 
 def _row(trial, block, answer: Answer, onset_utc, fps, n_frames, refresh_hz, intervals) -> dict:
-    rt = time.perf_counter() - answer.onset
     stim = trial["stimulus"]
-    intervals = intervals or [0.0]
     return {"block": block.name, "trial_index": trial["trial_index"], "practice": trial.get("practice", False),
             "stimulus_id": stim.id, "class": stim.cls, "condition": stim.condition or "n/a",
-            "regions": stim.regions or "n/a", "question_type": block.type, "response_source": answer.source,
-            "response": _value(block, answer.key), "response_key": answer.key, "rt_s": f"{rt:.4f}",
-            "first_rt_s": f"{answer.first_rt:.4f}", "changes": answer.changes,
-            "loops_seen": int(rt * fps // n_frames), "onset_utc": onset_utc, "confirmed_utc": now_iso(),
+            "regions": stim.regions or "n/a", "question_type": block.type, "response": _value(block, answer.key),
+            **answer_timing(answer, onset_utc, fps, n_frames, refresh_hz, intervals)}
+
+
+def answer_timing(answer: Answer, onset_utc, fps, n_frames, refresh_hz, intervals) -> dict:
+    """How an answer was given and the timing of its screen, as the session file records
+    them (``n_frames`` 0: nothing looped, ``loops_seen`` is n/a)."""
+    rt = time.perf_counter() - answer.onset
+    intervals = intervals or [0.0]
+    return {"response_source": answer.source, "response_key": answer.key, "rt_s": f"{rt:.4f}",
+            "first_rt_s": f"{answer.first_rt:.4f}" if answer.first_rt is not None else "n/a",
+            "changes": answer.changes, "loops_seen": int(rt * fps // n_frames) if n_frames else "n/a",
+            "onset_utc": onset_utc, "confirmed_utc": now_iso(),
             "frame_interval_mean_ms": f"{statistics.fmean(intervals):.3f}",
             "frame_interval_sd_ms": f"{statistics.pstdev(intervals):.3f}",
             "dropped_frames": sum(i > DROPPED_FRAME * 1000 / refresh_hz for i in intervals)}

@@ -60,6 +60,8 @@ def style_answers(model: StyleObserver, study, pid: str, session: int, rng) -> d
     k_max = max(ks) if ks else 1
     answers = {}
     for trial in study.trials(pid, session):
+        if "item" in trial:
+            continue   # questionnaire items (a post-session block): studies.simulation answers them
         block = study.block(trial["block"])
         stim = trial["stimulus"]
         if block.type == "choice":
