@@ -28,7 +28,7 @@ ALPHA = 0.05  # for the assumption checks' conclusions
 
 
 # -- the thesis's layout -------------------------------------------------------------------
-def _oneway(df: pd.DataFrame, dv: str, factor: str) -> dict:
+def oneway_anova(df: pd.DataFrame, dv: str, factor: str) -> dict:
     """One-way ANOVA (statsmodels OLS, type I) with eta squared; NaN and a note when the
     error term has no degrees of freedom."""
     import statsmodels.api as sm
@@ -70,9 +70,11 @@ def thesis_anovas(norm: pd.DataFrame) -> pd.DataFrame:
     limbs = limb_conditions(norm)
     rows = []
     for cls, d in limbs.groupby("class"):
-        rows.append({"test": "one-way over limb conditions", "class": cls, **_oneway(d, "normalized", "condition")})
+        rows.append({"test": "one-way over limb conditions", "class": cls,
+                     **oneway_anova(d, "normalized", "condition")})
         by_n = d.groupby(["participant_id", "n_limbs"], as_index=False)["normalized"].mean()
-        rows.append({"test": "one-way over number of limbs", "class": cls, **_oneway(by_n, "normalized", "n_limbs")})
+        rows.append({"test": "one-way over number of limbs", "class": cls,
+                     **oneway_anova(by_n, "normalized", "n_limbs")})
     if limbs["class"].nunique() > 1 and len(limbs) > limbs.groupby(["class", "condition"]).ngroups:
         rows += _two_way(limbs)
     return pd.DataFrame(rows, columns=ANOVA_COLUMNS)

@@ -18,11 +18,13 @@ from motion_core.storage import complete_lines
 
 
 
-def load_sessions(data_dir, *, task: str | None = None) -> pd.DataFrame:
+def load_sessions(data_dir, *, task: str | None = None, keep_text: bool = False) -> pd.DataFrame:
     """All trials of all sessions, one row per trial (long format).
 
     A torn last line (a crash mid-write) is skipped. Raises :class:`WithdrawnError` if
-    data of a withdrawn participant is present.
+    data of a withdrawn participant is present. With ``keep_text`` only ``n/a`` marks a
+    missing value, so answers such as "None" or "NA" (a choice, a typed comment) stay
+    text; otherwise pandas' usual missing-value words apply.
     """
     data_dir = Path(data_dir)
     gone = withdrawn_ids(data_dir)
@@ -34,7 +36,8 @@ def load_sessions(data_dir, *, task: str | None = None) -> pd.DataFrame:
             raise WithdrawnError(f"{tsv}: participant {pid} has withdrawn; their data must not be analysed "
                                  f"(run 'affectlab participant withdraw {pid}' again to delete it)")
         text = complete_lines(tsv.read_text(encoding="utf-8"))
-        frames.append(pd.read_csv(io.StringIO(text), sep="\t", dtype={"participant_id": str}))
+        frames.append(pd.read_csv(io.StringIO(text), sep="\t", dtype={"participant_id": str},
+                                  **({"keep_default_na": False, "na_values": ["n/a"]} if keep_text else {})))
     if not frames:
         return pd.DataFrame()
     return pd.concat(frames, ignore_index=True)

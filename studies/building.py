@@ -20,6 +20,7 @@ from motion_core.schema import ConfigModel, Float, Int, Label, RelativeFile, Str
 from motion_core.walker import STYLES
 
 from .config import Monitor
+from .questionnaire.items import QuestionnaireBlock
 
 __all__ = ["BuildDisplay", "BuildError", "BuilderStudy", "ClassSource", "ClassSourceSpec", "STYLED_MARGIN",
            "StimulusRenderer", "WalkerSource", "build_quietly", "class_cycles", "class_walks", "display_setup",
@@ -124,6 +125,9 @@ class BuilderStudy(ConfigModel):
     display: BuildDisplay = BuildDisplay()
     consent_form: Str = "example"
     consent_values: dict[Str, Str | Int | Float] = {}
+    post_session: list[QuestionnaireBlock] = []
+    """Questionnaire blocks that end the session (background questions, comments; see
+    ``affectlab schema study``); their media files are copied into the build."""
     _source: Path = PrivateAttr(default=Path("<study>"))
     _base: Path = PrivateAttr(default=Path("."))
 
@@ -227,13 +231,26 @@ def session_display(display: BuildDisplay) -> dict:
     return out
 
 
-def write_session_study(path, study, classes, blocks, *, written_by: str) -> None:
+def write_session_study(path, study, classes, blocks, *, written_by: str, media: dict | None = None,
+                        **extra) -> None:
     """Write the ``study.yaml`` the session runner reads: the builder's study label, seed,
-    consent form and display, the given classes and blocks."""
+    consent form and display, the given classes and blocks, then the study's
+    ``post_session`` blocks (their media copied beside, recorded in ``media``); ``extra``
+    keys (e.g. ``debriefing``) are added as they are. The file is validated as the
+    runner will read it; a problem raises :class:`BuildError`."""
+    from .config import validate_study
+    from .questionnaire.media import session_block
+
+    media = {} if media is None else media
+    blocks = list(blocks) + [session_block(b, Path(path).parent, media) for b in study.post_session]
     spec = {"study": study.name, "version": "1", "seed": study.seed, "consent_form": study.consent_form,
             "consent_values": dict(study.consent_values), "classes": list(classes),
-            "display": session_display(study.display), "blocks": blocks}
-    Path(path).write_text(f"# written by {written_by}\n" + yaml.safe_dump(spec, sort_keys=False))
+            "display": session_display(study.display), "blocks": blocks, **extra}
+    try:
+        validate_study(spec, base=Path(path).parent, source=Path(path))
+    except ConfigError as exc:
+        raise BuildError(f"the study the build would write is not valid: {exc}") from None
+    Path(path).write_text(f"# written by {written_by}\n" + yaml.safe_dump(spec, sort_keys=False, allow_unicode=True))
 
 
 STYLED_MARGIN = 0.85

@@ -27,7 +27,7 @@ from motion_core.storage import append_line
 
 from .config import load_study
 from .datafiles import SessionWriter, session_paths
-from .questionnaire.items import ItemState, item_row, typical_answer
+from .questionnaire.items import ItemState, item_descriptions, item_row, typical_answer
 
 START = datetime(2026, 1, 1, tzinfo=timezone.utc)   # simulated sessions happen at a fixed, made-up time
 
@@ -75,7 +75,7 @@ def simulate_sessions(study_path, n_participants: int, data_dir, *, answers, mod
     registry = StudyRegistry(data_dir, study=f"{study.name} (SYNTHETIC simulated participants)")
     registry.ensure_dataset()
     people = np.random.default_rng(seed)
-    ids = []
+    ids, items = [], item_descriptions(study.blocks)
     for _ in tqdm(range(n_participants), desc="simulated participants", unit="participant", disable=not progress):
         pid = registry.next_id()
         append_line(Path(data_dir) / "participants.tsv",
@@ -84,7 +84,8 @@ def simulate_sessions(study_path, n_participants: int, data_dir, *, answers, mod
         tsv, sidecar = session_paths(data_dir, pid, 1, study.name)
         writer = SessionWriter.create(tsv, sidecar, {"study": study.name, "participant_id": pid, "session": 1,
                                                      "seed": study.seed, "synthetic": True,
-                                                     "observer_model": _model_facts(model)})
+                                                     "observer_model": _model_facts(model),
+                                                     **({"items": items} if items else {})})
         t, state = START, ItemState()
         try:
             for trial in study.trials(pid, 1):

@@ -46,7 +46,8 @@ from motion_core.errors import ParameterError
 from motion_core.schema import Bool, ConfigModel, Float, Int, Label, RelativeFile, Str
 
 __all__ = ["AgreementItem", "ChoiceItem", "FreeTextItem", "Item", "ItemScale", "ItemState", "NumberItem",
-           "QuestionnaireBlock", "RatingItem", "TextItem", "YesNoItem", "item_row", "media_kind", "typical_answer"]
+           "QuestionnaireBlock", "RatingItem", "TextItem", "YesNoItem", "item_descriptions", "item_row", "media_kind",
+           "typical_answer"]
 
 ItemId = Annotated[str, Field(strict=True, min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.+-]+$")]
 GroupName = Annotated[str, Field(strict=True, min_length=1, max_length=64, pattern=r"^[A-Za-z0-9][A-Za-z0-9 _.+-]*$")]
@@ -407,6 +408,20 @@ class ItemState:
         self.answers[item.id] = str(response)
         if isinstance(item, ChoiceItem) and item.sets_group and str(response) in item.sets_group:
             self.group = item.sets_group[str(response)]
+
+
+def item_descriptions(blocks) -> dict:
+    """Item id -> its block, type, question, group and (ratings) scale, for the session
+    file's header, so an analysis can label items in words."""
+    out = {}
+    for block in blocks:
+        if block.type != "questionnaire":
+            continue
+        for item in block.expanded():
+            out[item.id] = {"block": block.name, "type": item.type, "question": item.question,
+                            "group": item.group, **({"scale": item.scale.model_dump()} if hasattr(item, "scale")
+                                                    else {})}
+    return out
 
 
 def typical_answer(item, rng):

@@ -181,8 +181,8 @@ class _Choosing:
         pressed = bool(self.mouse.getPressed()[0])
         if pressed and not self.was_pressed:
             x, y = (float(v) for v in self.mouse.getPos())
-            for k, box in enumerate(_options(self.page, self.item).values()):
-                if box.left - CLICK_PAD <= x <= box.right + CLICK_PAD and box.bottom - CLICK_PAD <= y <= box.top + CLICK_PAD:
+            for k, b in enumerate(_options(self.page, self.item).values()):
+                if b.left - CLICK_PAD <= x <= b.right + CLICK_PAD and b.bottom - CLICK_PAD <= y <= b.top + CLICK_PAD:
                     self._set(str(k + 1), "mouse")
         self.was_pressed = pressed
 

@@ -29,7 +29,7 @@ from motion_core.errors import ParameterError
 from ..config import check_participant_allowed, load_study
 from ..datafiles import SessionWriter, read_rows, session_paths, sessions_of
 from . import preflight, screens, timing
-from ..questionnaire.items import ItemState
+from ..questionnaire.items import ItemState, item_descriptions
 from .questionnaire import ask_item, item_progress, layout_pages
 from .screens import SessionAborted
 from .trial import run_trial
@@ -253,7 +253,7 @@ class _Session:
                            "monitor": display.monitor.model_dump(), "screen_px": list(self.where.screen_px),
                            "pixels_per_degree": pixels_per_degree(display, self.where.screen_px),
                            "stimulus_size_px": list(self.stimulus_size), **measured},
-                "timing_warnings": list(self.warnings)}
+                "timing_warnings": list(self.warnings), **_items_header(study)}
 
     def _write(self, row: dict) -> None:
         """Append one answer with the session's fields; durable before it returns."""
@@ -307,6 +307,12 @@ class _Session:
                   f"{drops['trials']} trials (at most {drops['dropped_max']} in one)", file=sys.stderr)
         screens.message(screen, "debriefing", "Thank you", study.debriefing_text())
         screens.message(screen, "end", "The session is complete", "Please tell the researcher that you have finished.")
+
+
+def _items_header(study) -> dict:
+    """``{"items": {...}}`` describing the questionnaire items (none: empty)."""
+    items = item_descriptions(study.blocks)
+    return {"items": items} if items else {}
 
 
 def participant_fields(screen) -> dict:

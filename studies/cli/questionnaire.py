@@ -1,0 +1,66 @@
+"""``affectlab questionnaire build|run|simulate|analyze|export``: questionnaires and the
+perceptual-validity studies (Etemad 2014, chapter 9 and appendix B), end to end."""
+
+
+def add_parser(sub):
+    from . import _study
+
+    p = sub.add_parser("questionnaire", help="questionnaires and the perceptual-validity studies (chapter 9)")
+    actions = p.add_subparsers(dest="action", metavar="ACTION", required=True)
+    _study.add_build(actions, "copy the items' media, render the motion cases, write the runnable study",
+                     "studies/questionnaire/examples/perceptual_validity.yaml", run_build)
+    _study.add_run(actions, "a real PsychoPy session on a built questionnaire study")
+    s = _study.add_simulate(actions, run_simulate, participants=22)
+    s.add_argument("--model", help="a respondent model YAML (see 'affectlab schema questionnaire-respondents')")
+    a = _study.add_analyze(actions, "means and SE per item, group and component, ANOVAs, Figs. 9.2, 9.3, 9.6, "
+                                    "report", run_analyze)
+    a.add_argument("--free-text", action="store_true",
+                   help="show typed answers (comments, short texts) in the report; left out by default")
+    x = _study.add_export(actions, "the answers as a long or wide table, or an SPSS file with labels", run_export)
+    x.add_argument("--free-text", action="store_true", help="include typed answers; left out by default")
+
+
+def run_build(args):
+    from studies.building import build_quietly
+    from studies.questionnaire.build import build_questionnaire
+    from studies.questionnaire.config import load_questionnaire
+
+    study = load_questionnaire(args.study)
+    report = build_quietly(lambda: build_questionnaire(study, args.output, progress=not args.quiet,
+                                                       overwrite=args.overwrite), args.output, quiet=args.quiet)
+    if not args.quiet:
+        print(f"built {len(report['blocks'])} blocks, {len(report['stimuli'])} rendered cases and "
+              f"{len(report['media'])} media files in {args.output} (study.yaml, manifest.json, build_report.md)")
+    return 0
+
+
+def run_simulate(args):
+    from pathlib import Path
+
+    from studies.questionnaire.simulate import RespondentModel, load_respondents, simulate_sessions
+
+    model = load_respondents(args.model) if args.model else RespondentModel()
+    ids = simulate_sessions(Path(args.study_dir) / "study.yaml", args.participants, args.output, model=model,
+                            seed=args.seed, progress=True)
+    print(f"simulated {len(ids)} respondents into {args.output} (SYNTHETIC)")
+    return 0
+
+
+def run_analyze(args):
+    from analysis.questionnaire_report import analyze_questionnaire
+
+    result = analyze_questionnaire(args.data, args.output, free_text=args.free_text)
+    print(result.summary())
+    print(f"report: {args.output}/report.html")
+    return 0
+
+
+def run_export(args):
+    from analysis.export import questionnaire_export, write_export
+    from analysis.questionnaire_report import load_answers
+
+    loaded = load_answers(args.data)
+    export = questionnaire_export(loaded.answers, demographics=loaded.demographics, free_text=args.free_text)
+    path = write_export(export, args.output, args.format, overwrite=args.overwrite)
+    print(f"wrote {path} ({args.format}: {len(export.long)} answers of {len(export.wide)} participants)")
+    return 0
