@@ -8,8 +8,8 @@ Three formats of the same data:
   each column holds, in words) and value labels (coded columns such as ``included``
   and ``gender``).
 
-:func:`additivity_export` and :func:`style_export` build an :class:`Export` from a
-study's data; :func:`write_export` writes it in one of the formats. CSV cells are made
+:func:`additivity_export`, :func:`style_export` and :func:`questionnaire_export` build an
+:class:`Export` from a study's data; :func:`write_export` writes it in one of the formats. CSV cells are made
 spreadsheet-safe (:mod:`analysis.escaping`); no existing file is overwritten unless
 asked.
 """
@@ -163,6 +163,55 @@ def style_export(trials: pd.DataFrame, *, demographics=None) -> Export:
                                                                else "mean rating"))
     wide, labels, value_labels = _with_participants(wide, labels, {}, demographics)
     return Export(long, wide, labels, value_labels)
+
+
+def questionnaire_export(data, *, demographics=None, free_text: bool = False) -> Export:
+    """Questionnaire answers for export (typed text only with ``free_text``).
+
+    Parameters
+    ----------
+    data : QuestionnaireData
+        :func:`analysis.questionnaire.from_sessions`.
+
+    Returns
+    -------
+    Export
+        ``long``: ``participant_id``, ``group``, ``block``, ``item_id``, ``item_group``,
+        ``question_type``, ``response``, ``value`` (and ``text_answer``); ``wide``:
+        ``participant_id``, ``age``, ``gender``, ``group`` (coded), then one column per
+        item: the rating or number, a choice coded 1..k (value labels name the answers),
+        typed text only with ``free_text``.
+    """
+    cols = ["participant_id", "group", "block", "item_id", "item_group", "question_type", "response", "value"]
+    answers = data.answers
+    typed = answers["question_type"].isin(("item_text", "item_free_text"))
+    if not free_text:
+        answers = answers[~typed]
+    long = answers[cols + (["text_answer"] if free_text else [])].reset_index(drop=True)
+    long["cell"] = long["value"].astype(object)
+    codes, value_labels = {}, {}
+    for item, d in long[long["question_type"].isin(("item_choice", "item_yes_no"))].groupby("item_id", sort=False):
+        codes[item] = {a: k + 1 for k, a in enumerate(dict.fromkeys(d["response"]))}
+        long.loc[d.index, "cell"] = d["response"].map(codes[item]).astype(float)
+    if free_text:
+        long.loc[long["question_type"].isin(("item_text", "item_free_text")), "cell"] = long["text_answer"]
+    wide = long.pivot_table(index="participant_id", columns="item_id", values="cell", aggfunc="first", sort=False)
+    names, labels = [], {}
+    for item in wide.columns:
+        names.append(variable_name(item, names))
+        labels[names[-1]] = data.question(item)
+        if item in codes:
+            value_labels[names[-1]] = {float(v): str(a) for a, v in codes[item].items()}
+    wide.columns = names
+    wide = wide.reset_index()
+    wide, labels, more = _with_participants(wide, labels, {}, demographics)
+    groups = answers.drop_duplicates("participant_id").set_index("participant_id")["group"]
+    group_codes = {g: k + 1 for k, g in enumerate(sorted(groups.unique()))}
+    wide.insert(1, "group", wide["participant_id"].map(groups).map(group_codes).astype(float))
+    labels = {"participant_id": labels.pop("participant_id"), "group": "participant group (set by a background item)",
+              **labels}
+    value_labels.update(more, group={float(v): str(g) for g, v in group_codes.items()})
+    return Export(long.drop(columns="cell"), wide, labels, value_labels)
 
 
 def write_export(export: Export, path, fmt: str = "long", *, overwrite: bool = False) -> Path:

@@ -58,6 +58,15 @@ class QuestionnaireData:
     def question(self, item_id: str) -> str:
         return str(self.items.get(item_id, {}).get("question", item_id))
 
+    def order(self, item_id: str) -> int:
+        """The item's place in the study definition (items without a description last)."""
+        return list(self.items).index(item_id) if item_id in self.items else len(self.items)
+
+    def order_of_blocks(self, block: str) -> int:
+        """The block's place: in the study definition, else first seen in the answers."""
+        blocks = list(dict.fromkeys([i.get("block") for i in self.items.values()] + list(self.answers["block"])))
+        return blocks.index(block)
+
     @property
     def groups(self) -> list:
         """The participants' groups (``all`` alone when no background item set one)."""
@@ -120,6 +129,7 @@ def item_means(data: QuestionnaireData, blocks=None) -> pd.DataFrame:
         rated = rated[rated["block"].isin(blocks)]
     out = _describe(_with_pooled(rated).fillna({"item_group": "", "stimulus_id": ""}),
                     ["block", "item_id", "item_group", "stimulus_id", "group"], "value")
+    out = _in_order(data, out)
     out.insert(2, "question", out["item_id"].map(data.question))
     return out.replace({"item_group": {"": np.nan}, "stimulus_id": {"": np.nan, "n/a": np.nan}})
 
@@ -204,7 +214,13 @@ def choice_counts(data: QuestionnaireData) -> pd.DataFrame:
     out = _with_pooled(d).groupby(["block", "item_id", "group", "response"], sort=False).size().reset_index(name="n")
     out["percent"] = 100 * out["n"] / out.groupby(["item_id", "group"])["n"].transform("sum")
     out.insert(2, "question", out["item_id"].map(data.question))
-    return out.rename(columns={"response": "answer"})
+    return _in_order(data, out).rename(columns={"response": "answer"})
+
+
+def _in_order(data: QuestionnaireData, table: pd.DataFrame) -> pd.DataFrame:
+    """Rows by block and item as defined, each item's groups together (``all`` last)."""
+    keys = (table["group"].eq(ALL), table["item_id"].map(data.order), table["block"].map(data.order_of_blocks))
+    return table.iloc[np.lexsort(keys)].reset_index(drop=True)
 
 
 def number_summary(data: QuestionnaireData) -> pd.DataFrame:
@@ -214,7 +230,7 @@ def number_summary(data: QuestionnaireData) -> pd.DataFrame:
         return pd.DataFrame(columns=["block", "item_id", "question", "group", "n", "mean", "sd", "se", "min", "max"])
     out = _describe(_with_pooled(d), ["block", "item_id", "group"], "value")
     spread = _with_pooled(d).groupby(["block", "item_id", "group"], sort=False)["value"].agg(["min", "max"])
-    out = out.merge(spread.reset_index(), on=["block", "item_id", "group"])
+    out = _in_order(data, out.merge(spread.reset_index(), on=["block", "item_id", "group"]))
     out.insert(2, "question", out["item_id"].map(data.question))
     return out
 

@@ -73,7 +73,7 @@ def items_figure(means: pd.DataFrame, folder, name: str, *, title: str, scale=No
         ax.set_ylabel("item")
         if len(groups) > 1:
             ax.legend(title="participants", fontsize=8, loc="lower right")
-        ax.set_title(title, fontsize=10)
+        ax.set_title(textwrap.fill(title, 80), fontsize=10)
         return save_figure(fig, folder, name, synthetic=synthetic)
 
 
@@ -95,7 +95,7 @@ def groups_figure(means: pd.DataFrame, folder, name: str, *, title: str, scale=N
         ax.set_ylabel(_scale_label(scale, "mean score (± SE over participants)"))
         if len(groups) > 1:
             ax.legend(title="participants", fontsize=8)
-        ax.set_title(title, fontsize=10)
+        ax.set_title(textwrap.fill(title, 80), fontsize=10)
         return save_figure(fig, folder, name, synthetic=synthetic)
 
 
@@ -120,5 +120,5 @@ def cases_figure(means: pd.DataFrame, folder, name: str, *, title: str, scale=No
         ax.set_xlabel("case (in the order of the study definition)")
         ax.set_ylabel(_scale_label(scale))
         ax.legend(title="block", fontsize=8)
-        ax.set_title(title, fontsize=10)
+        ax.set_title(textwrap.fill(title, 80), fontsize=10)
         return save_figure(fig, folder, name, synthetic=synthetic)

@@ -29,7 +29,7 @@ from .items import ChoiceItem, FreeTextItem, ItemState, RatingItem, typical_answ
 PV_MEANS = {"e01": 6.4, "e02": 7.0, "e03": 7.6, "e04": 8.2, "e05": 7.0, "e06": 6.8, "e07": 7.4, "e08": 7.6,
             "e09": 7.9, "e10": 8.3, "e11": 7.8, "e12": 8.4, "e13": 5.2, "e14": 7.9, "e15": 6.9, "e16": 6.6,
             "e17": 6.3, "e18": 6.4, "usefulness": 8.3,
-            "case1": 8.4, "case2": 3.4, "case3": 4.9, "face1": 7.6, "face2": 4.1, "face3": 3.9}
+            "case1": 8.3, "case2": 4.0, "case3": 4.6, "face1": 7.6, "face2": 4.3, "face3": 4.2}
 #: naive raters: internal consistency of bodily actions most important, of facial actions less so
 PV_SHIFTS = {"naive": {"e09": 0.8, "e10": -1.2, "e04": -0.3, "e13": -0.4}}
 COMMENTS = ("The punches made no sense in that scene.", "She looked tired, maybe after a long day.",
@@ -51,9 +51,9 @@ class RespondentModel(ConfigModel):
     """The listed choices' answers go round in turn over the participants (P001 the first,
     P002 the second, ...), so the groups they set have equal sizes; the probabilities are
     then not used."""
-    noise: Annotated[float, Field(strict=True, ge=0, le=20)] = 1.0
+    noise: Annotated[float, Field(strict=True, ge=0, le=20)] = 1.5
     """SD of one rating about the respondent's mean, scale units."""
-    person_sd: Annotated[float, Field(strict=True, ge=0, le=20)] = 0.5
+    person_sd: Annotated[float, Field(strict=True, ge=0, le=20)] = 0.6
     """SD of a respondent's own offset, shared by all their ratings."""
     p_comment: Annotated[float, Field(strict=True, ge=0, le=1)] = 0.3
     """Probability of a free-text comment (else it stays empty)."""

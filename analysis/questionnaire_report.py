@@ -1,0 +1,303 @@
+"""The questionnaire analysis as one result object, and its report.
+
+For every block with two or more rating items: the mean (± SE) of each item per group
+and pooled, the one-way ANOVA over the items in the thesis's layout with the correct
+degrees of freedom, and the repeated-measures ANOVA (Etemad 2014, 9.4.1 Fig. 9.2; 9.4.2
+Fig. 9.6); where the items carry groups (the paradigm's components), the participants'
+component scores and their ANOVAs (Fig. 9.3). Rating blocks whose items show media are
+drawn together, one bar group per block (body and face, Fig. 9.6). Choices are counted,
+numbers summarised; typed answers are counted, and shown only with ``free_text``.
+:func:`analyse_questionnaire` returns a :class:`QuestionnaireAnalysis`;
+:func:`write_questionnaire_report` writes its tables, figures and ``report.html``;
+:func:`analyze_questionnaire` does both for a BIDS data folder.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import NamedTuple
+
+import pandas as pd
+
+from motion_core.errors import ParameterError
+
+from . import questionnaire as Q
+from . import questionnaire_figures as F
+from .htmlreport import HtmlReport
+from .sample import MIN_PARTICIPANTS, Sample
+from .sessions import is_synthetic, load_sessions, read_participants, withdrawn_ids
+from .tables import Column, Table, write_table
+
+DF_NOTE = ("df2 is the within-groups df, N − k for N ratings of k levels; df (total) is N − 1, which Etemad "
+           "(2014, 9.4.1) printed as the second df (F(17,197) for 11 raters × 18 elements, whose within-groups df "
+           "is 180; F(3,43) for 11 raters × 4 components, within 40). The repeated-measures rows respect that each "
+           "rater rated every level.")
+ONEWAY_SHOWN = ("group", "F", "df1", "df2", "df_total", "p", "effect_size", "effect_size_measure", "n", "note")
+RM_SHOWN = ("group", "F", "df1", "df2", "correction", "epsilon", "p", "p_uncorrected", "effect_size",
+            "effect_size_measure", "n_participants", "note")
+
+#: the columns these tables add to :data:`analysis.tables.COLUMNS`
+EXTRA = {
+    "block": Column("Block", "the questionnaire block", kind="text"),
+    "item_id": Column("Item", "the item's id in the study definition", kind="text"),
+    "question": Column("Question", "the item's question as shown", kind="text"),
+    "item_group": Column("Component", "the item's group (e.g. the paradigm's component)", kind="text"),
+    "stimulus_id": Column("Stimulus", "the media file the item showed", kind="text"),
+    "group": Column("Participants", "the participants' group (set by a background item), or all", kind="text"),
+    "factor": Column("Compared", "what the ANOVA compares: items or components", kind="text"),
+    "df_total": Column("df (total)", "N − 1: the total degrees of freedom, as Etemad 2014 (9.4.1) printed the "
+                                     "second df", kind="int"),
+    "answer": Column("Answer", "the answer given", kind="text"),
+    "percent": Column("%", "percent of the group's answers to the item", "%", "percent"),
+    "score": Column("Score", "a participant's mean rating of a component's items"),
+    "min": Column("Min", "smallest value"),
+    "max": Column("Max", "largest value"),
+    "text_answer": Column("Typed answer", "the typed text, as given", kind="text"),
+}
+
+
+def group_sizes(data: Q.QuestionnaireData) -> str:
+    """``11 experienced, 11 naive`` (set by a background item), or that there are none."""
+    groups = data.answers.drop_duplicates("participant_id")["group"].value_counts().sort_index()
+    if set(groups.index) == {Q.ALL}:
+        return "none set (no background item sets a group)"
+    return ", ".join(f"{n} {g}" for g, n in groups.items())
+
+
+def _table(name, title, data, **kw) -> Table:
+    return Table(name, title, data, extra=EXTRA, **kw)
+
+
+@dataclass(frozen=True)
+class QuestionnaireAnalysis:
+    """Everything the questionnaire analysis found.
+
+    Attributes
+    ----------
+    sample : Sample
+    data : QuestionnaireData
+    item_means : DataFrame
+        :func:`analysis.questionnaire.item_means` of every rated item.
+    anovas : DataFrame
+        Item ANOVAs of every rating block, then component ANOVAs
+        (:func:`analysis.questionnaire.compare`).
+    components : dict
+        Block -> :func:`analysis.questionnaire.component_means` (blocks with groups).
+    choices, numbers, typed : DataFrame
+        :func:`~analysis.questionnaire.choice_counts`, :func:`~analysis.questionnaire.number_summary`,
+        :func:`~analysis.questionnaire.typed_answers`.
+    free_text : bool
+        Typed answers are shown in the report.
+    synthetic : bool
+    notes : tuple of str
+    """
+
+    sample: Sample
+    data: Q.QuestionnaireData
+    item_means: pd.DataFrame
+    anovas: pd.DataFrame
+    components: dict
+    choices: pd.DataFrame
+    numbers: pd.DataFrame
+    typed: pd.DataFrame
+    free_text: bool = False
+    synthetic: bool = False
+    notes: tuple = field(default=())
+
+    @property
+    def rating_blocks(self) -> list:
+        return list(dict.fromkeys(self.anovas["block"])) if not self.anovas.empty else []
+
+    def summary(self) -> str:
+        """The main results as text."""
+        lines = [f"Questionnaire analysis{' (SIMULATED data)' if self.synthetic else ''}: "
+                 f"{self.sample.n_included} participants ({group_sizes(self.data)})"]
+        for r in self.anovas.itertuples():
+            if r.note:
+                continue
+            df_total = f", total df {int(r.df_total)}" if pd.notna(r.df_total) else ""
+            lines.append(f"  {r.block} {r.factor}s, {r.group}, {r.test}: F({r.df1:g}, {r.df2:g}) = {r.F:.2f}, "
+                         f"p = {r.p:.3g}{df_total}")
+        return "\n".join(lines + [f"  note: {n}" for n in self.notes])
+
+
+def analyse_questionnaire(data: Q.QuestionnaireData, *, demographics: pd.DataFrame | None = None,
+                          withdrawn: int = 0, synthetic: bool = False, free_text: bool = False) -> QuestionnaireAnalysis:
+    """Run every analysis of the questionnaire answers in ``data``."""
+    answers = data.answers
+    sample = Sample(tuple(sorted(answers["participant_id"].unique())), {}, withdrawn,
+                    demographics if demographics is not None else Sample(()).demographics)
+    anovas, components = [], {}
+    for block in Q.rating_blocks(data):
+        anovas.append(Q.item_anovas(data, block))
+        scores = Q.component_scores(data, block)
+        if scores["item_group"].nunique() >= 2:
+            components[block] = Q.component_means(scores, block)
+            anovas.append(Q.component_anovas(scores, block))
+    anovas = pd.concat(anovas, ignore_index=True) if anovas else pd.DataFrame(columns=Q.ANOVA_COLUMNS)
+    anovas["note"] = anovas["note"].fillna("")
+    notes = [f"Only {sample.n_included} participant(s) (fewer than {MIN_PARTICIPANTS}): a pilot. Estimates are "
+             f"imprecise and the tests have little power; do not report them as findings."] if sample.is_pilot else []
+    notes += [f"{r.test}, {r.block} ({r.factor}s, {r.group}): {r.note}." for r in anovas[anovas["note"] != ""]
+              .itertuples()]
+    return QuestionnaireAnalysis(sample, data, Q.item_means(data), anovas, components, Q.choice_counts(data),
+                                 Q.number_summary(data), Q.typed_answers(data), free_text, synthetic, tuple(notes))
+
+
+class Loaded(NamedTuple):
+    """What :func:`load_answers` read."""
+
+    answers: Q.QuestionnaireData
+    demographics: pd.DataFrame
+    withdrawn: int
+    synthetic: bool
+
+
+def load_answers(source) -> Loaded:
+    """The questionnaire answers of a BIDS data folder (typed text kept as typed)."""
+    trials = load_sessions(source, keep_text=True)
+    if trials.empty:
+        raise ParameterError(f"{source}: no session files (sub-*/ses-*/beh/*_beh.tsv)")
+    return Loaded(Q.from_sessions(trials, Q.item_labels(source)), read_participants(source),
+                  len(withdrawn_ids(source)), is_synthetic(source))
+
+
+def analyze_questionnaire(source, out, *, free_text: bool = False) -> QuestionnaireAnalysis:
+    """Analyse a BIDS data folder and write tables, figures and ``report.html`` into ``out``."""
+    loaded = load_answers(source)
+    result = analyse_questionnaire(loaded.answers, demographics=loaded.demographics, withdrawn=loaded.withdrawn,
+                                   synthetic=loaded.synthetic, free_text=free_text)
+    write_questionnaire_report(result, out)
+    return result
+
+
+# -- the report ----------------------------------------------------------------------------------
+def _scale(result, block):
+    items = [i for i in result.data.items.values() if i.get("block") == block and i.get("scale")]
+    return items[0]["scale"] if items else None
+
+
+def _wide_means(means: pd.DataFrame, title: str, keys=("item_id", "question", "item_group")) -> Table:
+    """Means as the report shows them: one row per item (or component), a mean and an
+    SE column per group (the CSV keeps one row per item and group)."""
+    keys = [k for k in keys if means[k].notna().any()]
+    groups = list(dict.fromkeys(means["group"]))
+    wide = means.pivot_table(index=keys, columns="group", values=["mean", "se"], sort=False)
+    wide = wide.reindex(columns=[(v, g) for g in groups for v in ("mean", "se")])
+    wide.columns = [f"{v}_{g}" for v, g in wide.columns]
+    extra = {f"{v}_{g}": Column(f"{'Mean' if v == 'mean' else 'SE'} ({g})",
+                                f"{'mean' if v == 'mean' else 'standard error of the mean'}, {g} participants")
+             for g in groups for v in ("mean", "se")}
+    order = means.drop_duplicates(keys[0])[keys[0]].tolist()
+    wide = wide.reset_index().set_index(keys[0]).loc[order].reset_index()
+    return Table("means", title, wide, extra={**EXTRA, **extra})
+
+
+def _block_section(result: QuestionnaireAnalysis, block: str, out) -> list:
+    """``(heading, tables written, tables shown, figures)`` of one rating block."""
+    syn, scale = result.synthetic, _scale(result, block)
+    means = result.item_means[result.item_means["block"] == block]
+    a = result.anovas[result.anovas["block"] == block]
+    items, comps = a[a["factor"] == "item"], a[a["factor"] == "component"]
+    oneway = items["test"].str.startswith("one-way")
+    written = [_table(f"item_means_{block}", f"Mean rating per item and group: {block}", means.drop(columns="sd")),
+               _table(f"anova_{block}", f"ANOVAs over the items and components of {block}", a, notes=(DF_NOTE,))]
+    shown = [_wide_means(means, f"Mean rating (± SE) per item: {block}"),
+             _table("oneway", f"One-way ANOVA over the items of {block}, ratings independent (the thesis's layout)",
+                    items[oneway], shown=ONEWAY_SHOWN, notes=(DF_NOTE,)),
+             _table("rm", f"Repeated-measures ANOVA over the items of {block}", items[~oneway], shown=RM_SHOWN)]
+    figures = [] if block in Q.media_blocks(result.data) else [  # cases are drawn side by side (Fig. 9.6)
+        (F.items_figure(means, out, f"items_{block}", scale=scale, synthetic=syn,
+                        title=f"Mean rating (± SE) of each item of '{block}' by group (cf. Etemad 2014, Fig. 9.2)"),
+         f"Mean rating (± SE over participants) of each item of {block}, per group.")]
+    if block in result.components:
+        cm = result.components[block]
+        c_one = comps["test"].str.startswith("one-way")
+        written.append(_table(f"component_means_{block}", f"Mean component score per group: {block}", cm))
+        shown += [_wide_means(cm, f"Mean component score (± SE over participants): {block}", ("item_group",)),
+                  _table("c_oneway", f"One-way ANOVA over the components of {block} (the thesis's layout)",
+                         comps[c_one], shown=ONEWAY_SHOWN, notes=(DF_NOTE,)),
+                  _table("c_rm", f"Repeated-measures ANOVA over the components of {block}", comps[~c_one],
+                         shown=RM_SHOWN)]
+        figures.append((F.groups_figure(cm, out, f"components_{block}", scale=scale, synthetic=syn,
+                                        title=f"Mean component score (± SE) of '{block}' by group "
+                                              f"(cf. Etemad 2014, Fig. 9.3)"),
+                        f"Each participant's mean rating of a component's items, averaged (± SE) per group."))
+    return [(f"Ratings: {block}", written, shown, figures)]
+
+
+def _other_sections(result: QuestionnaireAnalysis, out) -> list:
+    sections = []
+    media = Q.media_blocks(result.data)
+    if media:
+        cases = result.item_means[result.item_means["block"].isin(media) & (result.item_means["group"] == Q.ALL)]
+        name = F.cases_figure(cases, out, "figure_9_6", scale=_scale(result, media[0]), synthetic=result.synthetic,
+                              title="Mean validity rating (± SE) of each case (cf. Etemad 2014, Fig. 9.6)")
+        sections.append(("Case study: the cases side by side", [], [],
+                         [(name, "Mean rating (± SE over participants) of each case, one bar group per block.")]))
+    rest = result.item_means[~result.item_means["block"].isin(result.rating_blocks)]
+    if not rest.empty:
+        t = _table("other_ratings", "Other rated items (single ratings and agreement)", rest.drop(columns="sd"))
+        sections.append(("Other ratings", [t], [t], []))
+    for name, title, table in (("choices", "Answers to choice and yes/no items", result.choices),
+                               ("numbers", "Typed numbers", result.numbers)):
+        if not table.empty:
+            t = _table(name, title, table)
+            sections.append((title, [t], [t], []))
+    counts = result.typed.groupby(["block", "item_id"]).size().reset_index(name="n")
+    if result.free_text and not result.typed.empty:
+        t = _table("typed_answers", "Typed answers (shown because the analysis was asked to)", result.typed)
+        sections.append(("Typed answers", [t], [t], []))
+    elif not counts.empty:
+        t = _table("typed_counts", "Typed answers given (their text is left out; analyse with --free-text to "
+                                   "show it)", counts)
+        sections.append(("Typed answers", [t], [t], []))
+    return sections
+
+
+def write_questionnaire_report(result: QuestionnaireAnalysis, out) -> Path:
+    """Write the tables (CSV + JSON sidecar), figures and ``report.html``; returns the
+    report's path."""
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    report = HtmlReport("Questionnaire analysis", synthetic=result.synthetic)
+    for note in result.notes:
+        report.warning(note)
+    report.heading("Sample")
+    report.paragraph(result.sample.describe())
+    report.paragraph(f"Groups: {group_sizes(result.data)}.")
+    report.methods(methods_paragraph(result))
+    sections = [s for b in result.rating_blocks for s in _block_section(result, b, out)]
+    for heading, written, shown, figures in sections + _other_sections(result, out):
+        report.heading(heading)
+        for table in written:
+            write_table(table, out, synthetic=result.synthetic)
+        for table in shown:
+            report.table(table)
+        for filename, caption in figures:
+            report.figure(filename, caption)
+    report.software()
+    return report.write(out / "report.html")
+
+
+def methods_paragraph(result: QuestionnaireAnalysis) -> str:
+    """The methods in words, to paste into a paper."""
+    s = result.sample
+    parts = [f"{'Simulated answers' if result.synthetic else 'Answers'} of {s.n_included} participants "
+             f"({s.age_gender()}) were analysed; a background question set each participant's group where the "
+             f"study had one."]
+    if result.rating_blocks:
+        parts.append("For each block of rating items we report the mean rating and its standard error per item, "
+                     "per group and pooled (cf. Etemad 2014, Figs. 9.2 and 9.6). Items were compared by one-way "
+                     "ANOVA treating every rating as independent, as the thesis did (eta squared), with the "
+                     "within-groups degrees of freedom N − k (the thesis printed the total N − 1 for 9.4.1), and by "
+                     "a repeated-measures ANOVA since each participant rated every item (partial eta squared; "
+                     "Mauchly's test, with the Greenhouse-Geisser correction where sphericity was rejected or "
+                     "could not be tested).")
+    if result.components:
+        parts.append("Each participant's ratings of a component's elements were averaged into a component score "
+                     "(cf. Etemad 2014, Fig. 9.3), and the components compared in the same two ways.")
+    parts.append("Choices are given as counts and percentages; typed answers are counted"
+                 + (" and listed." if result.free_text else " but not shown."))
+    parts.append("Analyses used affectlab with pingouin, statsmodels and SciPy (versions below).")
+    return " ".join(parts)
