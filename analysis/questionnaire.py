@@ -82,7 +82,7 @@ def from_sessions(trials: pd.DataFrame, items: dict | None = None) -> Questionna
         raise ParameterError("the session files hold no questionnaire answers")
     rows["participant_id"] = rows["participant_id"].astype(str)
     set_groups = rows.dropna(subset=["group"]).groupby("participant_id")["group"].last()
-    rows["group"] = rows["participant_id"].map(set_groups).fillna(ALL)
+    rows["group"] = [set_groups.get(pid, ALL) for pid in rows["participant_id"]]
     rows["value"] = np.where(rows["question_type"].isin(RATED + ("item_number",)),
                              pd.to_numeric(rows["response"], errors="coerce"), np.nan)
     for column in ("item_group", "stimulus_id", "text_answer"):
@@ -127,7 +127,8 @@ def item_means(data: QuestionnaireData, blocks=None) -> pd.DataFrame:
     rated = data.answers[data.answers["question_type"].isin(RATED)]
     if blocks is not None:
         rated = rated[rated["block"].isin(blocks)]
-    out = _describe(_with_pooled(rated).fillna({"item_group": "", "stimulus_id": ""}),
+    out = _describe(_with_pooled(rated).astype({"item_group": object, "stimulus_id": object}).fillna(
+        {"item_group": "", "stimulus_id": ""}),
                     ["block", "item_id", "item_group", "stimulus_id", "group"], "value")
     out = _in_order(data, out)
     out.insert(2, "question", out["item_id"].map(data.question))

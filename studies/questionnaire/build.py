@@ -36,7 +36,8 @@ def walk_stretch(walk, n_cycles: int):
     from motion_core.cycles import segment_cycles
     from motion_core.preparation import remove_global_displacement, trim_idle
 
-    walking = remove_global_displacement(trim_idle(walk))
+    moving, (offset, _) = trim_idle(walk, return_range=True)
+    walking = remove_global_displacement(moving)
     cycles = segment_cycles(walking, accepted_only=True)
     if not cycles:
         raise BuildError(f"{walk.name}: no accepted gait cycle; a motion case needs a walk")
@@ -45,8 +46,10 @@ def walk_stretch(walk, n_cycles: int):
                       f"not {n_cycles}", stacklevel=2)
         n_cycles = len(cycles)
     first = (len(cycles) - n_cycles) // 2
-    stretch = walking.subclip(cycles[first].start, cycles[first + n_cycles - 1].stop)
+    start, stop = cycles[first].start, cycles[first + n_cycles - 1].stop
+    stretch = walking.subclip(start, stop)
     stretch.name = f"{walk.name}_cycles{first}-{first + n_cycles - 1}"
+    stretch.metadata["source_frames"] = [int(offset + start), int(offset + stop)]   # of the file as read
     return stretch
 
 
@@ -57,21 +60,24 @@ def aligned_action(action, n_frames: int):
     from motion_core.preparation import trim_idle, unwrap_angles
     from motion_core.warping import utw
 
-    moving = unwrap_angles(trim_idle(action))
-    return utw(moving.values, n_frames), n_frames / moving.n_frames
+    moving, frames = trim_idle(action, return_range=True)
+    moving = unwrap_angles(moving)
+    return utw(moving.values, n_frames), n_frames / moving.n_frames, [int(f) for f in frames]
 
 
 def joined_case(walk, action, regions: str):
     """``walk`` with the DOFs of ``regions`` from ``action``, time-aligned by UTW
-    (Etemad 2014, 5.2.3 and 9.4.2). Returns the clip and the stretch ratio."""
+    (Etemad 2014, 5.2.3 and 9.4.2). Returns the clip, the stretch ratio and the frames
+    of the action used (``[start, stop)`` of the file as read)."""
     from ..additivity.build import substitute
 
     if action.skeleton.names != walk.skeleton.names or action.n_dofs != walk.n_dofs:
         raise BuildError(f"{action.name} and {walk.name} have different skeletons; limb substitution needs one")
     jmap = joint_map(walk.skeleton, family=walk.metadata.get("family"))
     masks = {r: jmap.region_dofs(r) for r in regions}
-    values, ratio = aligned_action(action, walk.n_frames)
-    return walk.with_values(substitute(walk.values, values, masks, regions), name=f"{walk.name}+{action.name}"), ratio
+    values, ratio, frames = aligned_action(action, walk.n_frames)
+    joined = walk.with_values(substitute(walk.values, values, masks, regions), name=f"{walk.name}+{action.name}")
+    return joined, ratio, frames
 
 
 def _first_clip(spec, name: str, base):
@@ -94,12 +100,12 @@ def case_clips(study: QuestionnaireStudy, block) -> list:
         walk = walk_stretch(_first_clip(case.walk, case.id, study._base), block.cycles)
         heading = heading_or_none(walk) if heading is None else heading
         walk = face(walk, heading) if heading is not None else walk
-        facts = {"walk": walk.name, "cycles": block.cycles}
+        facts = {"walk": walk.name, "cycles": block.cycles, "walk_frames": walk.metadata["source_frames"]}
         if case.substitute:
             action = _first_clip(case.substitute.source, case.id, study._base)
-            walk, ratio = joined_case(walk, action, case.substitute.regions)
-            facts.update(action=action.name, regions=case.substitute.regions, time_alignment="UTW",
-                         stretch_ratio=round(float(ratio), 4))
+            walk, ratio, frames = joined_case(walk, action, case.substitute.regions)
+            facts.update(action=action.name, action_frames=frames, regions=case.substitute.regions,
+                         time_alignment="UTW", stretch_ratio=round(float(ratio), 4))
             if not STRETCH_WARNING[0] <= ratio <= STRETCH_WARNING[1]:
                 warnings.warn(f"case {case.id}: the action is stretched by {ratio:.2f} to the walk's length; "
                               f"choose 'cycles' so the walk lasts about as long as the action", stacklevel=2)
@@ -118,7 +124,8 @@ def build_questionnaire(study: QuestionnaireStudy, out, *, progress: bool = True
     report = {"study": study.name, "synthetic": study.synthetic, "blocks": {}, "stimuli": []}
     media, blocks, sheet = {}, [], ([], [])
     cases = [b for b in study.blocks if b.type == "motion_cases"]
-    bar = tqdm(total=sum(len(b.cases) for b in cases), desc="case stimuli", unit="case", disable=not progress)
+    bar = tqdm(total=sum(len(b.cases) for b in cases), desc="case stimuli", unit="case",
+               disable=not progress or not cases)
     for block in study.blocks:
         if block.type == "questionnaire":
             blocks.append(session_block(block, out, media))

@@ -360,24 +360,23 @@ class QuestionnaireBlock(ConfigModel):
 
 def check_ask_if(blocks) -> None:
     """Every ``ask_if`` names an earlier item and answers it can have (ValueError naming
-    the block and item)."""
+    the key, e.g. ``blocks[1].items[2].ask_if``)."""
     earlier = {}
     for b, block in enumerate(blocks):
         if getattr(block, "type", None) != "questionnaire":
             continue
-        for item in block.expanded():
-            cond = item.ask_if
+        for k, item in enumerate(block.items):
+            cond, where = item.ask_if, f"blocks[{b}].items[{k}].ask_if"
             if cond is not None:
-                parent = earlier.get(cond.item) or next((i for i in block.expanded() if i.id == cond.item), None)
-                where = f"blocks[{b}] item {item.id!r}: ask_if"
-                if parent is None or parent is item:
-                    raise ValueError(f"{where} names no earlier item: {cond.item!r}")
+                parent = earlier.get(cond.item)
+                if parent is None:
+                    raise ValueError(f"{where}: names no earlier item: {cond.item!r}")
                 for answer in cond.answer:
                     try:
                         parent.response(answer)
                     except ParameterError as exc:
-                        raise ValueError(f"{where}: {exc}") from None
-            earlier[item.id] = item
+                        raise ValueError(f"{where}: {cond.item} cannot be answered {answer!r} ({exc})") from None
+            earlier.update({i.id: i for i in block.expanded() if i.id in (item.id, f"{item.id}.follow_up")})
 
 
 class ItemState:

@@ -47,10 +47,10 @@ class RespondentModel(ConfigModel):
     choice_probabilities: dict[Str, dict[Str, Annotated[float, Field(strict=True, ge=0)]]] = {
         "animation": {"yes": 0.5, "no": 0.5}}
     """Choice item id -> {answer: probability} (normalised); other choices are random."""
-    balanced: Bool = False
+    balanced: Bool = True
     """The listed choices' answers go round in turn over the participants (P001 the first,
-    P002 the second, ...), so the groups they set have equal sizes; the probabilities are
-    then not used."""
+    P002 the second, ...), so the groups they set have equal sizes, as the thesis recruited
+    half experienced and half naive raters (9.4); the probabilities are used when false."""
     noise: Annotated[float, Field(strict=True, ge=0, le=20)] = 1.5
     """SD of one rating about the respondent's mean, scale units."""
     person_sd: Annotated[float, Field(strict=True, ge=0, le=20)] = 0.6

@@ -24,3 +24,14 @@ consent_values:
   duration_minutes: 20
   withdrawal_deadline: "the end of the study"
   compensation: "There is no compensation."
+# Questions after the last rating (any study can end with questionnaire blocks; the
+# answers go into the same session files: 'affectlab questionnaire analyze DATA').
+post_session:
+  - name: debrief
+    type: questionnaire
+    instructions: "Three short questions to finish."
+    items:
+      - {id: looked_at, type: choice, question: "What did you mostly look at to judge the emotion?",
+         choices: [head, torso, arms, legs, the whole body]}
+      - {id: easy, type: agreement, question: "Rating the walks was easy."}
+      - {id: comments, type: free_text, question: "Any comments? (optional)", max_length: 300}
