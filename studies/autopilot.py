@@ -52,6 +52,7 @@ class Autopilot:
         self.delay = float(self.plan["delay_s"])
         self.rng = np.random.default_rng(int(self.plan["responses"].get("seed", 0)))
         self.queue = []  # (due time, key name, shift)
+        self._hold = 0   # frames to wait after a mouse event
         self.seen = []   # (screen name, info) in the order the screens came up
 
     # -- what to press on each screen ---------------------------------------------------
@@ -157,6 +158,10 @@ class Autopilot:
 
         handle = win.winHandle
         handle._mouse_x, handle._mouse_y = int(x + win.size[0] / 2), int(y + win.size[1] / 2)
+        try:   # the X pointer goes there too, so a motion event from the display cannot move the click
+            handle.set_mouse_position(handle._mouse_x, handle._mouse_y)
+        except Exception:  # noqa: BLE001 - a backend without pointer warping: the injected position stands
+            pass
         handle.dispatch_event("on_mouse_press", handle._mouse_x, handle._mouse_y, mouse.LEFT, 0)
         self.queue.insert(0, (time.monotonic() + 0.06, ("release",)))
 
@@ -165,13 +170,13 @@ class Autopilot:
         from pyglet.window import key as K
 
         now = time.monotonic()
+        if self._hold:   # frames still to draw since the last mouse event
+            self._hold -= 1
+            return
         while self.queue and self.queue[0][0] <= now:
             _, name = self.queue.pop(0)
             if isinstance(name, tuple) and name[0] == "text":
                 win.winHandle.dispatch_event("on_text", name[1])   # typed text, any letters
-                continue
-            if isinstance(name, tuple) and name[0] == "click_at":
-                self._press_at(win, name[1], name[2])
                 continue
             if isinstance(name, tuple):
                 if name[0] == "release":
@@ -179,9 +184,14 @@ class Autopilot:
 
                     h = win.winHandle
                     h.dispatch_event("on_mouse_release", h._mouse_x, h._mouse_y, mouse.LEFT, 0)
+                elif name[0] == "click_at":
+                    self._press_at(win, name[1], name[2])
                 else:
                     self._click(win, *name[1:])
-                continue
+                # a screen reads the mouse as it draws: two frames pass before anything else happens, so
+                # a press and its release are never seen in one frame, and a rating is taken before Return
+                self._hold = 2
+                return
             shift = name in _SHIFTED
             base = _SHIFTED.get(name, _NAMES.get(name, name))
             symbol = getattr(K, {"return": "RETURN", "space": "SPACE", "period": "PERIOD", "minus": "MINUS",

@@ -270,8 +270,13 @@ def _typed(screen, trial, item, media, progress, answer):
     limit = item.max_length if item.typed else 32
     answer.source = "keyboard"
     while True:
-        changed = False
-        for key, _ in screen.keys():
+        changed, keys = False, screen.keys()
+        typed = screen.typed()   # text typed before a Return in the same frame belongs to the answer
+        if typed:
+            value, changed = (value + typed)[:limit], True
+            if answer.first_rt is None:
+                answer.first_rt = time.perf_counter() - answer.onset
+        for key, _ in keys:
             if key == "return":
                 try:
                     item.response(value)
@@ -281,11 +286,6 @@ def _typed(screen, trial, item, media, progress, answer):
             elif key == "backspace" and value:
                 value, changed = value[:-1], True
                 answer.changes += 1          # a correction
-        typed = screen.typed()
-        if typed:
-            value, changed = (value + typed)[:limit], True
-            if answer.first_rt is None:
-                answer.first_rt = time.perf_counter() - answer.onset
         if changed:
             page = item_page(screen.win, item, media_size=media.size, progress=progress, value=value, error=error)
         media.show(page)
