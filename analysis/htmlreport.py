@@ -73,6 +73,15 @@ class HtmlReport:
     def warning(self, text: str) -> None:
         self.paragraph(text, css="warning")
 
+    def sample(self, sample, notes=(), *more: str) -> None:
+        """The warnings (``notes``), then the sample section: who took part, who was
+        analysed, and ``more`` paragraphs."""
+        for note in notes:
+            self.warning(note)
+        self.heading("Sample")
+        for text in (sample.describe(), *more):
+            self.paragraph(text)
+
     def methods(self, text: str) -> None:
         """The methods paragraph, set apart so it can be copied as it is."""
         self.heading("Methods (paragraph to paste)")

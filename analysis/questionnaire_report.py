@@ -261,11 +261,7 @@ def write_questionnaire_report(result: QuestionnaireAnalysis, out) -> Path:
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     report = HtmlReport("Questionnaire analysis", synthetic=result.synthetic)
-    for note in result.notes:
-        report.warning(note)
-    report.heading("Sample")
-    report.paragraph(result.sample.describe())
-    report.paragraph(f"Groups: {group_sizes(result.data)}.")
+    report.sample(result.sample, result.notes, f"Groups: {group_sizes(result.data)}.")
     report.methods(methods_paragraph(result))
     sections = [s for b in result.rating_blocks for s in _block_section(result, b, out)]
     for heading, written, shown, figures in sections + _other_sections(result, out):

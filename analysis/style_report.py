@@ -188,10 +188,7 @@ def write_style_report(result: StyleAnalysis, out) -> Path:
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     report = HtmlReport("Style study analysis", synthetic=result.synthetic)
-    for note in result.notes:
-        report.warning(note)
-    report.heading("Sample")
-    report.paragraph(result.sample.describe())
+    report.sample(result.sample, result.notes)
     report.methods(methods_paragraph(result))
     assumptions = Table("assumption_checks", "Assumption checks", result.assumptions)
     checks = [Section("Assumption checks", [assumptions], [assumptions])] if not result.assumptions.empty else []

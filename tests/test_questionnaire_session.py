@@ -15,12 +15,12 @@ import yaml
 
 from studies.datafiles import read_rows
 
-from .study_fixture import CONSENT_VALUES, make_study
+from .study_fixture import CONSENT_VALUES
+from .test_session_flow import SIZES, stimuli  # noqa: F401 (a fixture: the videos, or a skip without a display)
 
 TYPED = "Zoë Ångström: ça va, Ελληνικά и кириллица"
 KEYS = {"0": "yes", "1": "beginner", "2": 5, "3": 11, "4": 10, "5": "12", "6": "Informatik", "7": 6, "8": "yes",
         "9": 4, "10": TYPED}
-SIZES = [((800, 600), (320, 240)), ((1280, 1024), (640, 480)), ((1920, 1080), (640, 480))]
 
 
 def item_spec(size=(800, 600), stimulus_size=(320, 240)):
@@ -51,13 +51,11 @@ def item_spec(size=(800, 600), stimulus_size=(320, 240)):
 
 
 @pytest.fixture(scope="module")
-def folder(tmp_path_factory):
-    if not os.environ.get("DISPLAY"):
-        pytest.skip("no X display: install Xvfb (pytest-xvfb starts it) to run PsychoPy sessions")
+def folder(stimuli):
+    """The session-flow tests' videos, an image and the study of every item type."""
     from PIL import Image
 
-    folder = tmp_path_factory.mktemp("items")
-    make_study(folder)
+    folder = stimuli
     Image.new("RGB", (200, 150), (40, 90, 160)).save(folder / "example.png")
     (folder / "items.yaml").write_text(yaml.safe_dump(item_spec(), allow_unicode=True))
     return folder

@@ -8,6 +8,26 @@ from __future__ import annotations
 from pathlib import Path
 
 
+def add_study_type(sub, name: str, help_text: str):
+    """The ``affectlab NAME ACTION`` parser of a study type; returns its actions."""
+    p = sub.add_parser(name, help=help_text)
+    return p.add_subparsers(dest="action", metavar="ACTION", required=True)
+
+
+def build_with(args, load, build, summary) -> int:
+    """The ``build`` action: read ``args.study`` with ``load``, ``build(study, out,
+    progress=, overwrite=)`` with its warnings into ``build_report.md``, and print
+    ``summary(report)`` unless ``--quiet``."""
+    from studies.building import build_quietly
+
+    study = load(args.study)
+    report = build_quietly(lambda: build(study, args.output, progress=not args.quiet, overwrite=args.overwrite),
+                           args.output, quiet=args.quiet)
+    if not args.quiet:
+        print(summary(report))
+    return 0
+
+
 def add_build(actions, help_text: str, example: str, run):
     b = actions.add_parser("build", help=help_text)
     b.add_argument("study", help=f"the study YAML (e.g. {example})")

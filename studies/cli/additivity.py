@@ -4,8 +4,7 @@
 def add_parser(sub):
     from . import _study
 
-    p = sub.add_parser("additivity", help="the additivity study of Etemad (2014), chapter 5")
-    actions = p.add_subparsers(dest="action", metavar="ACTION", required=True)
+    actions = _study.add_study_type(sub, "additivity", "the additivity study of Etemad (2014), chapter 5")
     _study.add_build(actions, "average walks, substitute limbs, render the stimuli",
                      "studies/additivity/examples/synthetic.yaml", run_build)
     _study.add_run(actions, "a real PsychoPy session on a built study folder")
@@ -24,15 +23,12 @@ def add_parser(sub):
 def run_build(args):
     from studies.additivity.build import build_study
     from studies.additivity.config import load_additivity
-    from studies.building import build_quietly
 
-    study = load_additivity(args.study)
-    report = build_quietly(lambda: build_study(study, args.output, progress=not args.quiet, overwrite=args.overwrite),
-                           args.output, quiet=args.quiet)
-    if not args.quiet:
-        print(f"built {report['stimuli']} stimuli in {args.output} (study.yaml, manifest.json, build_report.md, "
-              f"contact_sheet.png)")
-    return 0
+    from ._study import build_with
+
+    return build_with(args, load_additivity, build_study, lambda r: (
+        f"built {r['stimuli']} stimuli in {args.output} (study.yaml, manifest.json, build_report.md, "
+        f"contact_sheet.png)"))
 
 
 def run_simulate(args):

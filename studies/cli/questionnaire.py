@@ -5,8 +5,8 @@ perceptual-validity studies (Etemad 2014, chapter 9 and appendix B), end to end.
 def add_parser(sub):
     from . import _study
 
-    p = sub.add_parser("questionnaire", help="questionnaires and the perceptual-validity studies (chapter 9)")
-    actions = p.add_subparsers(dest="action", metavar="ACTION", required=True)
+    actions = _study.add_study_type(sub, "questionnaire", "questionnaires and the perceptual-validity studies "
+                                                          "(chapter 9)")
     _study.add_build(actions, "copy the items' media, render the motion cases, write the runnable study",
                      "studies/questionnaire/examples/perceptual_validity.yaml", run_build)
     _study.add_run(actions, "a real PsychoPy session on a built questionnaire study")
@@ -21,17 +21,14 @@ def add_parser(sub):
 
 
 def run_build(args):
-    from studies.building import build_quietly
     from studies.questionnaire.build import build_questionnaire
     from studies.questionnaire.config import load_questionnaire
 
-    study = load_questionnaire(args.study)
-    report = build_quietly(lambda: build_questionnaire(study, args.output, progress=not args.quiet,
-                                                       overwrite=args.overwrite), args.output, quiet=args.quiet)
-    if not args.quiet:
-        print(f"built {len(report['blocks'])} blocks, {len(report['stimuli'])} rendered cases and "
-              f"{len(report['media'])} media files in {args.output} (study.yaml, manifest.json, build_report.md)")
-    return 0
+    from ._study import build_with
+
+    return build_with(args, load_questionnaire, build_questionnaire, lambda r: (
+        f"built {len(r['blocks'])} blocks, {len(r['stimuli'])} rendered cases and {len(r['media'])} media files in "
+        f"{args.output} (study.yaml, manifest.json, build_report.md)"))
 
 
 def run_simulate(args):

@@ -120,17 +120,14 @@ def run_synthesise(args):
 
 
 def run_build(args):
-    from studies.building import build_quietly
     from studies.style.build import build_style_study
     from studies.style.config import load_style_study
 
-    study = load_style_study(args.study)
-    report = build_quietly(lambda: build_style_study(study, args.output, progress=not args.quiet,
-                                                     overwrite=args.overwrite), args.output, quiet=args.quiet)
-    if not args.quiet:
-        print(f"built {report['stimuli']} stimuli ({report['design']}) in {args.output} (study.yaml, manifest.json, "
-              f"build_report.md, contact_sheet.png)")
-    return 0
+    from ._study import build_with
+
+    return build_with(args, load_style_study, build_style_study, lambda r: (
+        f"built {r['stimuli']} stimuli ({r['design']}) in {args.output} (study.yaml, manifest.json, build_report.md, "
+        f"contact_sheet.png)"))
 
 
 def run_simulate(args):
