@@ -52,8 +52,8 @@ class Autopilot:
         self.delay = float(self.plan["delay_s"])
         self.rng = np.random.default_rng(int(self.plan["responses"].get("seed", 0)))
         self.queue = []  # (due time, key name, shift)
-        self._hold = 0   # frames to wait after a mouse event
         self.seen = []   # (screen name, info) in the order the screens came up
+        self._held = 0   # frames left while a mouse click is held
 
     # -- what to press on each screen ---------------------------------------------------
     def begin(self, screen: str, **info) -> None:
@@ -143,17 +143,19 @@ class Autopilot:
         return [self._choose(info, kind, value, mouse), "return"]
 
     # -- pressing -------------------------------------------------------------------
-    def _click(self, win, slider, rating):
-        """Press the left button on the slider's tick for ``rating``; the release comes
-        at the next tick, as a real click takes a moment."""
-        from pyglet.window import mouse
+    HOLD_FRAMES = 3   # a click is held this many frames, and nothing else is pressed meanwhile
 
+    def _click(self, win, slider, rating):
+        """Press the left button on the slider's tick for ``rating``. The slider reads the
+        mouse once per drawn frame, so the button is held for :attr:`HOLD_FRAMES` frames
+        (not a time: a loaded machine draws frames slowly) and released before anything
+        else is pressed."""
         x, y = np.ravel(slider._ratingToPos(rating))[:2]
         self._press_at(win, x, y)
 
     def _press_at(self, win, x, y):
-        """Press the left button at ``(x, y)`` (window pixels, origin at the centre); the
-        release follows at a later tick."""
+        """Press the left button at ``(x, y)`` (window pixels, origin at the centre), held
+        for :attr:`HOLD_FRAMES` frames (an option of a questionnaire item, a slider's tick)."""
         from pyglet.window import mouse
 
         handle = win.winHandle
@@ -163,35 +165,39 @@ class Autopilot:
         except Exception:  # noqa: BLE001 - a backend without pointer warping: the injected position stands
             pass
         handle.dispatch_event("on_mouse_press", handle._mouse_x, handle._mouse_y, mouse.LEFT, 0)
-        self.queue.insert(0, (time.monotonic() + 0.06, ("release",)))
+        self._held = self.HOLD_FRAMES
+
+    def _hold(self, win) -> bool:
+        """While a click is held: count the frame, release at the end; True while held."""
+        if not self._held:
+            return False
+        self._held -= 1
+        if self._held == 0:
+            from pyglet.window import mouse
+
+            h = win.winHandle
+            h.dispatch_event("on_mouse_release", h._mouse_x, h._mouse_y, mouse.LEFT, 0)
+        return True
 
     def tick(self, win) -> None:
-        """Dispatch the keys that are due to the window, as the keyboard would."""
+        """Dispatch the keys that are due to the window, as the keyboard would (one call
+        per drawn frame)."""
         from pyglet.window import key as K
 
-        now = time.monotonic()
-        if self._hold:   # frames still to draw since the last mouse event
-            self._hold -= 1
+        if self._hold(win):
             return
+        now = time.monotonic()
         while self.queue and self.queue[0][0] <= now:
             _, name = self.queue.pop(0)
             if isinstance(name, tuple) and name[0] == "text":
                 win.winHandle.dispatch_event("on_text", name[1])   # typed text, any letters
                 continue
             if isinstance(name, tuple):
-                if name[0] == "release":
-                    from pyglet.window import mouse
-
-                    h = win.winHandle
-                    h.dispatch_event("on_mouse_release", h._mouse_x, h._mouse_y, mouse.LEFT, 0)
-                elif name[0] == "click_at":
-                    self._press_at(win, name[1], name[2])
+                if name[0] == "click_at":
+                    self._press_at(win, *name[1:])
                 else:
                     self._click(win, *name[1:])
-                # a screen reads the mouse as it draws: two frames pass before anything else happens, so
-                # a press and its release are never seen in one frame, and a rating is taken before Return
-                self._hold = 2
-                return
+                return   # the click is held for a few frames before the next press
             shift = name in _SHIFTED
             base = _SHIFTED.get(name, _NAMES.get(name, name))
             symbol = getattr(K, {"return": "RETURN", "space": "SPACE", "period": "PERIOD", "minus": "MINUS",

@@ -2,6 +2,8 @@
 import numpy as np
 import pytest
 
+from motion_core.errors import ParameterError
+
 from motion_core import SegmentationError, cycles_from_ranges, extract_cycle, generate_walk, read_bvh, segment_cycles, trim_idle
 from motion_core.cycles import estimate_period
 
@@ -37,7 +39,7 @@ def test_manual_ranges_and_their_errors():
     walk = generate_walk("neutral", cycles=3)
     (c,) = cycles_from_ranges(walk, [(10, 70)])
     assert (c.start, c.stop) == (10, 70) and c.closure_error > 0
-    with pytest.raises(Exception, match=r"range 0 stop must be <= "):
+    with pytest.raises(ParameterError, match=r"range 0 stop must be <= "):
         cycles_from_ranges(walk, [(10, walk.n_frames + 5)])
     with pytest.raises(SegmentationError, match=r"range 0: expected \(start, stop\), got 5"):
         cycles_from_ranges(walk, [5])
@@ -60,5 +62,5 @@ def test_bandai_walks_segment_into_loopable_cycles():
         rows.append((np.median([c.duration for c in accepted]), np.median([c.closure_relative for c in accepted])))
     durations, closures = np.array(rows).T
     assert 0.6 < durations.min() and durations.max() < 2.0
-    assert np.median(durations) == pytest.approx(1.1, abs=0.15)  # METHODS: 1.0-1.3 s
+    assert np.median(durations) == pytest.approx(1.1, abs=0.15)  # Bandai cycles last 1.0-1.3 s
     assert np.median(closures) < 0.02 and closures.max() < 0.05

@@ -4,7 +4,7 @@ canonical time warping, all returning the input on the reference's time axis.
 DTW comes from dtw-python (its C dynamic programme); the warp of the input onto the
 reference's frames from the path is ours. CTW (Zhou & De la Torre 2009, "Canonical time
 warping for alignment of human behavior", NIPS) is our own: tslearn's ``ctw`` returns
-after its first DTW and so is plain DTW (tslearn issue #728; METHODS section 2).
+after its first DTW and so is plain DTW (tslearn issue #728).
 """
 from __future__ import annotations
 
@@ -15,11 +15,12 @@ from scipy import linalg
 
 from .._checks import check_int, check_positive
 from ._utw import interp_rows, utw
+from ._result import Warp
 from ._validate import as_weights, matching_pair
 
 
 @dataclass(frozen=True)
-class WarpResult:
+class WarpResult(Warp):
     """``warped`` (m, n_dofs) on the reference's axis, ``frame_map`` (m,) output frame ->
     input frame, the alignment ``path`` (pairs of input and reference frames) if any."""
 
@@ -28,11 +29,6 @@ class WarpResult:
     frame_map: np.ndarray
     path: np.ndarray | None = None
     info: dict = field(default_factory=dict)
-
-    @property
-    def repeated_frames(self) -> int:
-        """Output frames that show the same input time as the frame before ("still" frames)."""
-        return int(np.sum(np.abs(np.diff(self.frame_map)) < 1e-9))
 
 
 def utw_warp(x, reference) -> WarpResult:

@@ -216,7 +216,6 @@ def ask_item(screen, trial: dict, item, state: ItemState, *, stimulus_size, prog
     if item.description or item.example:
         _describe(screen, item, stimulus_size)
     media = Media(item.media, stimulus_size)
-    screen.typed()   # letters typed on earlier screens are not this item's answer
     win = screen.win
     win.frameIntervals, win.recordFrameIntervals = [], True
     onset_utc, answer = now_iso(), Answer(time.perf_counter())
@@ -249,13 +248,13 @@ def _chosen(screen, trial, item, media, progress, answer):
     screen.begin("item", **_autopilot_info(item, page, trial))
     text, error = page.get("answer"), page.get("error")
     while True:
+        choosing.poll()   # the mouse first: a click the last frame drew is in before a Return
         for key, _ in screen.keys():
             if key == "return" and answer.key is not None:
                 return choosing.value()
             if key == "return":
                 error.text = "Choose an answer first."
             choosing.handle(key)
-        choosing.poll()
         shown = choosing.value()
         text.text = f"Your answer: {shown} (Return to confirm)" if shown is not None else " "
         media.show(page)
@@ -264,28 +263,30 @@ def _chosen(screen, trial, item, media, progress, answer):
 
 
 def _typed(screen, trial, item, media, progress, answer):
+    """A typed answer; characters and keys are taken in the order typed (as
+    :func:`studies.session.screens.type_field` does), so a Return ends the answer exactly
+    where it was pressed."""
     value, error = "", ""
     page = item_page(screen.win, item, media_size=media.size, progress=progress)
     screen.begin("item", **_autopilot_info(item, page, trial))
     limit = item.max_length if item.typed else 32
     answer.source = "keyboard"
     while True:
-        changed, keys = False, screen.keys()
-        typed = screen.typed()   # text typed before a Return in the same frame belongs to the answer
-        if typed:
-            value, changed = (value + typed)[:limit], True
-            if answer.first_rt is None:
-                answer.first_rt = time.perf_counter() - answer.onset
-        for key, _ in keys:
-            if key == "return":
+        screen.keys()   # Escape aborts; the rest comes through typing()
+        changed = False
+        for kind, text in screen.typing():
+            if kind == "text":
+                value, changed = (value + text)[:limit], True
+                answer.first_rt = answer.first_rt or time.perf_counter() - answer.onset
+            elif text == "backspace" and value:
+                value, changed = value[:-1], True
+                answer.changes += 1          # a correction
+            elif text == "return":
                 try:
                     item.response(value)
                     return value
                 except ParameterError as exc:
                     error, changed = str(exc), True
-            elif key == "backspace" and value:
-                value, changed = value[:-1], True
-                answer.changes += 1          # a correction
         if changed:
             page = item_page(screen.win, item, media_size=media.size, progress=progress, value=value, error=error)
         media.show(page)
