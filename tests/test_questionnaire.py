@@ -80,6 +80,24 @@ def test_media_must_be_a_video_or_an_image(tmp_path):
         validate_study(spec, base=tmp_path)
 
 
+def test_item_media_are_fitted_into_the_stimulus_box_keeping_their_aspect(tmp_path):
+    import imageio
+    from PIL import Image
+
+    from studies.session.questionnaire import load_media, media_size
+
+    Image.new("RGB", (300, 100), (10, 20, 30)).save(tmp_path / "wide.png")
+    frames = [np.full((60, 80, 3), 30 * k, np.uint8) for k in range(4)]
+    imageio.mimsave(tmp_path / "anim.gif", frames, duration=0.1)
+    assert media_size(tmp_path / "wide.png", (320, 240)) == (320, 107)
+    assert media_size(tmp_path / "anim.gif", (320, 240)) == (320, 240)
+    still, fps = load_media(tmp_path / "wide.png", (320, 240))
+    assert fps == 0 and len(still) == 1 and still[0].size == (320, 107)
+    moving, fps = load_media(tmp_path / "anim.gif", (160, 160))
+    assert fps > 0 and len(moving) == 4 and moving[0].size == (160, 120)
+    assert moving[0].getpixel((5, 5)) != moving[3].getpixel((5, 5))
+
+
 def test_item_order_is_fixed_per_participant_and_a_follow_up_stays_after_its_question(tmp_path):
     study = validate_study(small_spec(), base=tmp_path)
     orders = set()

@@ -80,7 +80,8 @@ def description_page(win, item, example_size) -> Page:
     """The screen before an item with a description or an example."""
     page = Page(win, "item description")
     page.footer("keys", "Space: continue to the question")
-    page.text("title", "Before the next question", scale=1.1, bold=True)
+    page.text("heading", "Before the next question:", scale=0.7, colour="grey")
+    page.text("title", item.question, scale=1.1, bold=True)
     if item.description:
         page.text("description", item.description, scale=0.9)
     if item.example and item.example.text:
