@@ -34,10 +34,10 @@ def walk_stretch(walk, n_cycles: int):
     """``n_cycles`` consecutive accepted gait cycles from the middle of ``walk``'s
     treadmill version, as one clip (fewer, with a warning, when the take has fewer)."""
     from motion_core.cycles import segment_cycles
-    from motion_core.preparation import remove_global_displacement, trim_idle
+    from motion_core.preparation import idle_range, remove_global_displacement
 
-    moving, (offset, _) = trim_idle(walk, return_range=True)
-    walking = remove_global_displacement(moving)
+    offset, end = idle_range(walk)
+    walking = remove_global_displacement(walk.subclip(offset, end))
     cycles = segment_cycles(walking, accepted_only=True)
     if not cycles:
         raise BuildError(f"{walk.name}: no accepted gait cycle; a motion case needs a walk")
@@ -57,11 +57,11 @@ def aligned_action(action, n_frames: int):
     """The action clip's values with its still ends cut and angles unwrapped, stretched
     by UTW to ``n_frames``; returns the values and the stretch ratio (output / input
     frames)."""
-    from motion_core.preparation import trim_idle, unwrap_angles
+    from motion_core.preparation import idle_range, unwrap_angles
     from motion_core.warping import utw
 
-    moving, frames = trim_idle(action, return_range=True)
-    moving = unwrap_angles(moving)
+    frames = idle_range(action)
+    moving = unwrap_angles(action.subclip(*frames))
     return utw(moving.values, n_frames), n_frames / moving.n_frames, [int(f) for f in frames]
 
 
