@@ -18,12 +18,15 @@ from motion_core.storage import complete_lines
 
 
 
-def load_sessions(data_dir, *, task: str | None = None, practice: bool = False) -> pd.DataFrame:
+def load_sessions(data_dir, *, task: str | None = None, practice: bool = False,
+                  keep_text: bool = False) -> pd.DataFrame:
     """All trials of all sessions, one row per trial (long format).
 
     A torn last line (a crash mid-write) is skipped; practice trials are left out unless
     ``practice``. Raises :class:`WithdrawnError` if data of a withdrawn participant is
-    present, :class:`DataFileError` for a file without its header.
+    present, :class:`DataFileError` for a file without its header. With ``keep_text``
+    only ``n/a`` marks a missing value, so answers such as "None" or "NA" (a choice, a
+    typed comment) stay text; otherwise pandas' usual missing-value words apply.
     """
     data_dir = Path(data_dir)
     gone = withdrawn_ids(data_dir)
@@ -34,7 +37,7 @@ def load_sessions(data_dir, *, task: str | None = None, practice: bool = False) 
         if pid in gone:
             raise WithdrawnError(f"{tsv}: participant {pid} has withdrawn; their data must not be analysed "
                                  f"(run 'affectlab participant withdraw {pid}' again to delete it)")
-        frames.append(_session_table(tsv))
+        frames.append(_session_table(tsv, keep_text))
     if not frames:
         return pd.DataFrame()
     trials = pd.concat(frames, ignore_index=True)
@@ -43,13 +46,14 @@ def load_sessions(data_dir, *, task: str | None = None, practice: bool = False) 
     return trials
 
 
-def _session_table(tsv) -> pd.DataFrame:
+def _session_table(tsv, keep_text: bool = False) -> pd.DataFrame:
     """One session file; a torn last line is skipped, a file without its header refused."""
     text = complete_lines(tsv.read_text(encoding="utf-8"))
     fields = text.split("\n", 1)[0].split("\t")
     if fields[0] != "participant_id":
         raise DataFileError("the first line is not the session header (the file was cut or edited)", tsv, 1)
-    return pd.read_csv(io.StringIO(text), sep="\t", dtype={"participant_id": str})
+    return pd.read_csv(io.StringIO(text), sep="\t", dtype={"participant_id": str},
+                       **({"keep_default_na": False, "na_values": ["n/a"]} if keep_text else {}))
 
 
 def read_participants(data_dir) -> pd.DataFrame:

@@ -6,8 +6,11 @@ A plan (JSON or dict)::
     {"consent": "agree",                       # or "refuse"; pages are turned with Space
      "fields": {"gender": "female", "age": "34", "name": "Ada", "email": "a@b.c"},  # typed, then Return
      "responses": {"default": "random", "seed": 3},   # or {"0": 5, "1": 2, ...} by trial
+                                                # (questionnaire items: the answer itself, e.g.
+                                                #  "yes", 7, "30" or typed text in any letters)
      "change_first": true,                      # press another answer first, then correct it
-     "input": "keys",                           # or "mouse": ratings by clicking the slider
+     "input": "keys",                           # or "mouse": ratings by clicking the slider,
+                                                #  item choices by clicking the option
      "delay_s": 0.05}                           # pause before each key
 """
 from __future__ import annotations
@@ -60,6 +63,8 @@ class Autopilot:
             keys = self._consent_keys(info)
         elif screen.startswith("field:"):
             keys = self._field_keys(screen[6:], info)
+        elif screen == "item":
+            keys = self._item_keys(info)
         elif screen == "trial":
             keys = self._trial_keys(info)
             slider = info.get("slider")
@@ -70,7 +75,8 @@ class Autopilot:
             keys = ["space"]
         t = time.monotonic()
         # the slider reads the mouse once per frame: clicks need a few frames each
-        step = max(self.delay, 0.15) if any(isinstance(k, tuple) and k[0] == "click" for k in keys) else self.delay
+        step = max(self.delay, 0.15) if any(isinstance(k, tuple) and k[0] in ("click", "click_at") for k in keys) \
+            else self.delay
         for k, key in enumerate(keys, start=1):
             self.queue.append((t + k * step, key))
 
@@ -104,6 +110,38 @@ class Autopilot:
             keys = [other, key]
         return keys + ["return"]
 
+    def _item_keys(self, info):
+        """A questionnaire item: its answer value (a choice label, a rating, a number or
+        text; by trial index) as the number key, arrows, a click or typed text, then Return.
+        With ``change_first`` another answer is given first, then corrected."""
+        kind, mouse = info["item_type"], self.plan.get("input") == "mouse"
+        responses = self.plan.get("responses", {})
+        value = responses.get(str(info["trial_index"]), responses.get("default", "random"))
+        if kind in ("choice", "yes_no", "rating", "agreement"):
+            options = info["choices"] if kind in ("choice", "yes_no") else info["values"]
+            value = str(self.rng.choice(options)) if value == "random" else str(value)
+            jumps = mouse or kind in ("choice", "yes_no") or bool(info["key_of"])   # arrows walk, never jump
+            answers = ([o for o in options if o != value][:1] if self.plan.get("change_first") and jumps
+                       else []) + [value]
+            return [self._choose(info, kind, a, mouse) for a in answers[:-1]] + self._choose_all(info, kind,
+                                                                                               value, mouse)
+        text = ("ok" if kind != "number" else "30") if value == "random" else str(value)
+        return [("text", ch) for ch in text] + ["return"]
+
+    def _choose(self, info, kind, value, mouse):
+        """One press or click that gives ``value`` on a choice, or a rating with number keys."""
+        if kind in ("choice", "yes_no"):
+            return ("click_at", *info["targets"][value]) if mouse else info["keys"][info["choices"].index(value)]
+        return ("click", info["slider"], int(value)) if mouse or not info["key_of"] else info["key_of"][value]
+
+    def _choose_all(self, info, kind, value, mouse):
+        """The presses that give ``value`` and confirm it (arrows from the midpoint on wide scales)."""
+        if kind in ("rating", "agreement") and not info["key_of"] and not mouse:
+            target, mid = int(value), int(info["midpoint"])
+            step = "right" if target >= mid else "left"
+            return [step] * (1 + abs(target - mid)) + ["return"]
+        return [self._choose(info, kind, value, mouse), "return"]
+
     # -- pressing -------------------------------------------------------------------
     HOLD_FRAMES = 3   # a click is held this many frames, and nothing else is pressed meanwhile
 
@@ -112,11 +150,20 @@ class Autopilot:
         mouse once per drawn frame, so the button is held for :attr:`HOLD_FRAMES` frames
         (not a time: a loaded machine draws frames slowly) and released before anything
         else is pressed."""
+        x, y = np.ravel(slider._ratingToPos(rating))[:2]
+        self._press_at(win, x, y)
+
+    def _press_at(self, win, x, y):
+        """Press the left button at ``(x, y)`` (window pixels, origin at the centre), held
+        for :attr:`HOLD_FRAMES` frames (an option of a questionnaire item, a slider's tick)."""
         from pyglet.window import mouse
 
-        x, y = np.ravel(slider._ratingToPos(rating))[:2]
         handle = win.winHandle
         handle._mouse_x, handle._mouse_y = int(x + win.size[0] / 2), int(y + win.size[1] / 2)
+        try:   # the X pointer goes there too, so a motion event from the display cannot move the click
+            handle.set_mouse_position(handle._mouse_x, handle._mouse_y)
+        except Exception:  # noqa: BLE001 - a backend without pointer warping: the injected position stands
+            pass
         handle.dispatch_event("on_mouse_press", handle._mouse_x, handle._mouse_y, mouse.LEFT, 0)
         self._held = self.HOLD_FRAMES
 
@@ -146,7 +193,10 @@ class Autopilot:
                 win.winHandle.dispatch_event("on_text", name[1])   # typed text, any letters
                 continue
             if isinstance(name, tuple):
-                self._click(win, *name[1:])
+                if name[0] == "click_at":
+                    self._press_at(win, *name[1:])
+                else:
+                    self._click(win, *name[1:])
                 return   # the click is held for a few frames before the next press
             shift = name in _SHIFTED
             base = _SHIFTED.get(name, _NAMES.get(name, name))
