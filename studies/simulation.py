@@ -18,6 +18,7 @@ import numpy as np
 
 import motion_core
 from consent.registry import StudyRegistry
+from motion_core.errors import ParameterError
 from motion_core.storage import append_line
 
 from .config import load_study
@@ -95,3 +96,56 @@ def autopilot_plan(answers, model, study_path, pid: str, session: int = 1, *, se
     keys = answers(model, study, pid, session, participant_rng(seed, pid))
     return {"consent": "agree", "fields": {"gender": gender, "age": str(age)},
             "responses": {str(k): v for k, v in keys.items()}, "delay_s": 0.02}
+
+
+def confusion_choices(confusion: dict, n_participants: int, rng, *, exact: bool = True) -> list[dict]:
+    """Forced-choice answers of simulated raters whose answers follow a confusion table.
+
+    Parameters
+    ----------
+    confusion : dict
+        Shown class -> {named class: share of raters naming it} (each row sums to 1),
+        e.g. a published validation table.
+    n_participants : int
+    rng : numpy.random.Generator
+    exact : bool
+        Each share becomes ``round(share * n)`` raters (largest remainders keep the row's
+        total at ``n``), so a table of a study with ``n`` raters comes back exactly; the
+        minority answers go to different raters where they can (as a few raters who each
+        missed one item). Otherwise every rater draws each answer from the row.
+
+    Returns
+    -------
+    list of dict
+        Per rater, shown class -> named class.
+
+    >>> rng = np.random.default_rng(0)
+    >>> out = confusion_choices({"happy": {"happy": 0.96, "neutral": 0.04}, "sad": {"sad": 1.0}}, 25, rng)
+    >>> sum(a["happy"] == "neutral" for a in out), all(a["sad"] == "sad" for a in out)
+    (1, True)
+    """
+    from motion_core._checks import check_int
+
+    n = check_int("participants", n_participants, minimum=1)
+    answers = [{} for _ in range(n)]
+    missed = np.zeros(n)
+    for shown, row in confusion.items():
+        names, shares = list(row), np.asarray(list(row.values()), float)
+        if np.any(shares < 0) or not np.isclose(shares.sum(), 1.0, atol=1e-6):
+            raise ParameterError(f"confusion[{shown!r}]: shares must be >= 0 and sum to 1; got {row}")
+        if not exact:
+            for a in answers:
+                a[shown] = names[int(rng.choice(len(names), p=shares / shares.sum()))]
+            continue
+        counts = np.floor(shares * n).astype(int)
+        for k in np.argsort(-(shares * n - counts), kind="stable")[: n - counts.sum()]:
+            counts[k] += 1
+        main = int(np.argmax(counts))
+        minority = [names[k] for k in range(len(names)) if k != main for _ in range(counts[k])]
+        order = sorted(range(n), key=lambda i: (missed[i], rng.random()))   # raters with fewest misses first
+        for i in range(n):
+            answers[i][shown] = names[main]
+        for i, name in zip(order, minority):
+            answers[i][shown] = name
+            missed[i] += 1
+    return answers

@@ -3,7 +3,10 @@
 An observer perceives a stimulus's affect as ``min(sum of its regions' weights, ceiling)
 - C`` for multi-region stimuli (the thesis's model, Eq. 5.2, with a known offset C), 0 for
 the neutral walk and 1 for the full one; the rating is that intensity on the scale plus
-Gaussian noise, rounded and clipped. With probability ``p_fail_validation`` the observer
+Gaussian noise, rounded and clipped. With ``combination_sd`` each multi-region stimulus
+also departs from the model by an amount drawn once per study and shared by all its
+participants (some combinations add up to more than others, as the spread of the
+thesis's differences in Fig. 5.9 shows). With probability ``p_fail_validation`` the observer
 names a wrong class in one validation trial (and so is excluded by the analysis).
 
 :func:`simulate_sessions` writes session files in exactly the runner's format without a
@@ -34,12 +37,13 @@ class ObserverModel:
     noise: float = 0.5                  # rating-scale units
     p_fail_validation: float = 0.05
     participant_sd: float = 0.03        # person-to-person spread of the weights
+    combination_sd: float = 0.0         # spread of the combinations' departures from the model (per study)
 
     def class_model(self, cls: str):
         spec = self.classes.get(cls, {"weights": {r: 0.3 for r in "HTAL"}, "offset": 0.1})
         return spec["weights"], float(spec["offset"])
 
-    def intensity(self, cls: str, condition: str, weights=None) -> float:
+    def intensity(self, cls: str, condition: str, weights=None, departures=None) -> float:
         w, offset = self.class_model(cls)
         w = weights or w
         if condition == "neutral":
@@ -47,7 +51,17 @@ class ObserverModel:
         if condition == "full":
             return 1.0
         total = min(sum(w[r] for r in condition), self.ceiling)
-        return total - (offset if len(condition) > 1 else 0.0)
+        if len(condition) < 2:
+            return total
+        return total - offset + (departures or {}).get((cls, condition), 0.0)
+
+    def departures(self, classes, combinations, rng) -> dict:
+        """One study's departures of each multi-region combination from the model:
+        ``(class, combination) -> N(0, combination_sd)`` (empty when the SD is 0)."""
+        if self.combination_sd <= 0:
+            return {}
+        return {(c, k): float(self.combination_sd * rng.standard_normal())
+                for c in classes for k in combinations if len(k) > 1}
 
 
 def _participant_weights(model, classes, rng):
@@ -56,8 +70,11 @@ def _participant_weights(model, classes, rng):
 
 
 def observer_answers(model: ObserverModel, study, pid: str, session: int, rng) -> dict:
-    """Trial index -> answer key, for every trial of the session."""
+    """Trial index -> answer key, for every trial of the session (the combinations'
+    departures come from the study's seed, so every participant shares them)."""
     weights = _participant_weights(model, study.classes, rng)
+    conditions = sorted({t["stimulus"].condition for t in study.trials(pid, session) if t["stimulus"].condition})
+    departures = model.departures(study.classes, conditions, np.random.default_rng([study.seed, 55]))
     fail = rng.random() < model.p_fail_validation
     answers, failed = {}, False
     for trial in study.trials(pid, session):
@@ -71,7 +88,7 @@ def observer_answers(model: ObserverModel, study, pid: str, session: int, rng) -
             answers[trial["trial_index"]] = str(block.choices.index(choice) + 1)
         else:
             lo, hi = block.scale.min, block.scale.max
-            level = model.intensity(stim.cls, stim.condition, weights[stim.cls])
+            level = model.intensity(stim.cls, stim.condition, weights[stim.cls], departures)
             rating = int(np.clip(np.round(lo + (hi - lo) * level + model.noise * rng.standard_normal()), lo, hi))
             answers[trial["trial_index"]] = str(rating)
     return answers
@@ -102,12 +119,13 @@ def simulate_ratings(model: ObserverModel, classes, combinations, n_participants
 
     lo, hi = scale
     rows = []
+    departures = model.departures(classes, combinations, rng)
     for k in range(n_participants):
         pid = f"S{k:04d}"
         weights = _participant_weights(model, classes, rng)
         for cls in classes:
             for cond in ("neutral", "full", *combinations):
-                level = model.intensity(cls, cond, weights[cls])
+                level = model.intensity(cls, cond, weights[cls], departures)
                 rating = int(np.clip(np.round(lo + (hi - lo) * level + model.noise * rng.standard_normal()), lo, hi))
                 rows.append({"participant_id": pid, "class": cls, "condition": cond, "rating": rating})
     return pd.DataFrame(rows)

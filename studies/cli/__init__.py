@@ -9,11 +9,11 @@ from __future__ import annotations
 import argparse
 import sys
 
-from . import (additivity, consent, convert, cycles, demo, editor, info, participant, preview, recognition, schema,
-               session, stimuli, style, walker, warp)
+from . import (additivity, consent, convert, cycles, demo, editor, info, participant, preview, recognition, reproduce,
+               schema, session, stimuli, style, walker, warp)
 
 SUBCOMMANDS = (info, convert, walker, cycles, warp, stimuli, consent, session, preview, participant, additivity, style,
-               recognition, editor, demo, schema)
+               recognition, editor, demo, reproduce, schema)
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -1,0 +1,206 @@
+"""The reproduction's page: every figure beside its caption and every published number
+beside its reproduction, per chapter (``affectlab reproduce``, :mod:`studies.reproduce`).
+
+:func:`comparison_table` turns the comparisons into one tidy table (also written as a
+spreadsheet-safe CSV with a JSON sidecar); :func:`counts` and :func:`largest_differences`
+summarise it; :func:`write_page` writes ``index.html``. Every text on the page (file and
+joint names, notes, reasons) goes through :func:`analysis.escaping.html_text`.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import pandas as pd
+
+from .escaping import html_text
+from .htmlreport import software_versions
+from .tables import Column, Table, write_table, write_text_atomic
+
+STATUS_TEXT = {"agrees": "agrees", "differs": "differs", "cannot": "cannot be reproduced", "pending": "pending"}
+_COLUMNS = {
+    "chapter": Column("Chapter", "thesis chapter", kind="int"),
+    "id": Column("Id", "id of the value in studies/reproduce/published.yaml", kind="text"),
+    "quantity": Column("Quantity", "what the number is", kind="text"),
+    "where": Column("Where", "table or figure, section and page of the thesis", kind="text"),
+    "published": Column("Published", "the value as the thesis prints it", kind="text"),
+    "reproduced": Column("Reproduced", "the value this run found (simulated: median and central 95% of the studies)",
+                         kind="text"),
+    "data": Column("Data", "what the reproduction comes from: real motion, the SYNTHETIC walker, simulated "
+                           "participants or experts, or a computation", kind="text"),
+    "status": Column("Agreement", "agrees (within the tolerance), differs, cannot be reproduced, or pending",
+                     kind="text"),
+    "reason": Column("Reason", "the tolerance met, or why it differs or cannot be reproduced", kind="text"),
+    "published_value": Column("Published value", "the published number", kind="number"),
+    "reproduced_value": Column("Reproduced value", "the reproduced number", kind="number"),
+    "tolerances_off": Column("Off by (tolerances)", "distance from the published value in units of its tolerance",
+                             kind="number"),
+}
+_CSS = ("body{font-family:sans-serif;max-width:84em;margin:2em auto;padding:0 1em;line-height:1.4}"
+        "table.t{border-collapse:collapse;font-size:.82em;margin:.5em 0;width:100%}"
+        "table.t caption{text-align:left;font-weight:bold;padding:.3em 0}"
+        "table.t td,table.t th{padding:2px 6px;border-bottom:1px solid #ddd;text-align:left;vertical-align:top}"
+        "table.t th{border-bottom:2px solid #888}"
+        "td.agrees{color:#176b2c;font-weight:bold}td.differs{color:#9a5b00;font-weight:bold}"
+        "td.cannot{color:#555}td.pending{color:#1d4f91;font-weight:bold}"
+        ".fig{display:grid;grid-template-columns:minmax(0,3fr) minmax(0,2fr);gap:1em;margin:1.2em 0;"
+        "border-top:1px solid #ccc;padding-top:.8em}.fig img{max-width:100%;border:1px solid #eee}"
+        ".badge{display:inline-block;padding:1px 6px;margin:2px 4px 2px 0;border-radius:3px;font-size:.8em;"
+        "font-weight:bold;color:#fff}.sim{background:#b00020}.syn{background:#7a4e00}.real{background:#176b2c}"
+        ".note{background:#fff3cd;border:1px solid #e0c060;padding:.5em 1em;margin:.4em 0}"
+        ".info{background:#f4f4f8;border-left:4px solid #557;padding:.6em 1em}")
+
+
+def comparison_table(comparisons) -> pd.DataFrame:
+    """One row per published value (columns documented in this module's ``_COLUMNS``)."""
+    rows = []
+    for chapter, c in comparisons:
+        v, r = c.value, c.reproduced
+        rows.append({"chapter": chapter, "id": v.id, "quantity": v.quantity,
+                     "where": f"{v.where.item if v.where.item != 'text' else 'text'}, section {v.where.section}, "
+                              f"p. {v.where.page}",
+                     "published": v.printed(), "reproduced": r.text(v.units) if r is not None else "–",
+                     "data": c.data, "status": c.status, "reason": c.reason, "published_value": v.value,
+                     "reproduced_value": r.value if r is not None else None, "tolerances_off": c.difference})
+    return pd.DataFrame(rows, columns=list(_COLUMNS))
+
+
+def counts(table: pd.DataFrame) -> pd.DataFrame:
+    """Per chapter (and in all) how many values agree, differ, cannot be reproduced or
+    are pending."""
+    wide = pd.crosstab(table["chapter"], table["status"]).reindex(columns=list(STATUS_TEXT), fill_value=0)
+    wide.loc["all"] = wide.sum()
+    return wide
+
+
+def largest_differences(table: pd.DataFrame, n: int = 5) -> pd.DataFrame:
+    """The ``n`` values that differ most, in units of their tolerance."""
+    d = table[table["status"] == "differs"].copy()
+    return d.sort_values("tolerances_off", ascending=False).head(n)
+
+
+def _badges(fig) -> str:
+    out = []
+    if fig.simulated:
+        out.append("<span class='badge sim'>SIMULATED participants</span>")
+    if fig.synthetic_motion:
+        out.append("<span class='badge syn'>SYNTHETIC walker</span>")
+    if not fig.simulated and not fig.synthetic_motion:
+        out.append("<span class='badge real'>from the data</span>")
+    return "".join(out)
+
+
+def _rows_html(headers, rows, caption="", cls_of=None) -> str:
+    head = "".join(f"<th>{html_text(h)}</th>" for h in headers)
+    body = []
+    for row in rows:
+        cells = []
+        for k, cell in enumerate(row):
+            css = cls_of(k, row) if cls_of else ""
+            cells.append(f"<td{f' class={css!r}' if css else ''}>{html_text(cell)}</td>")
+        body.append("<tr>" + "".join(cells) + "</tr>")
+    cap = f"<caption>{html_text(caption)}</caption>" if caption else ""
+    return f"<table class='t'>{cap}<thead><tr>{head}</tr></thead><tbody>{''.join(body)}</tbody></table>"
+
+
+def _values_html(table: pd.DataFrame) -> str:
+    rows = [[r.quantity, r.where, r.published, r.reproduced, r.data, STATUS_TEXT[r.status], r.reason]
+            for r in table.itertuples()]
+    status_col = 5
+    return _rows_html(["Quantity", "Where (Etemad 2014)", "Published", "Reproduced", "Data", "Agreement", "Reason"],
+                      rows, cls_of=lambda k, row: next(s for s, t in STATUS_TEXT.items() if t == row[k])
+                      if k == status_col else "")
+
+
+def _figures_html(chapter, result, pending: dict) -> str:
+    parts, missing = [], []
+    by_item = {}
+    for f in result.figures:
+        by_item.setdefault(f.item, []).append(f)
+    for item in chapter.items:
+        cite = item.where.cite()
+        if not item.reproduced:
+            missing.append([item.label, cite, item.caption, f"not reproduced: {item.reason}"])
+            continue
+        figs = by_item.get(item.id, [])
+        if not figs:
+            why = pending.get(item.id) or ("a table: its numbers are in the table below"
+                                           if item.label.startswith("Table") else "not produced in this run")
+            if item.label.startswith("Table") and item.id not in pending:
+                continue
+            missing.append([item.label, cite, item.caption, why])
+            continue
+        for f in figs:
+            parts.append(f"<div class='fig'><div><img src='{html_text(f.file)}' alt='{html_text(item.label)}'></div>"
+                         f"<div><p><b>{html_text(item.label)}</b> ({html_text(cite)}): {html_text(item.caption)}</p>"
+                         f"<p>{_badges(f)}</p><p>{html_text(f.caption)}</p></div></div>")
+    if missing:
+        parts.append(_rows_html(["Item", "Where", "What it shows", "Why it is not here"], missing,
+                                caption="Figures and tables not drawn here"))
+    return "".join(parts)
+
+
+def write_page(out, published, chapter_results, comparisons, *, data_label: str, quick: bool, seconds: float,
+               parts: list, notes=()) -> Path:
+    """Write ``index.html`` (and ``comparison.csv`` with its sidecar) into ``out``.
+
+    Parameters
+    ----------
+    published : studies.reproduce.published.Published
+    chapter_results : dict
+        Chapter number -> merged PartResult of its parts.
+    comparisons : list of (chapter, Comparison)
+    data_label : str
+        Where the motion came from, in words.
+    parts : list of dict
+        Per part: name, status (computed, reused, failed), seconds.
+    """
+    out = Path(out)
+    table = comparison_table(comparisons)
+    write_table(Table("comparison", "Published and reproduced values", table, extra=_COLUMNS), out,
+                synthetic=False)
+    n = counts(table)
+    numbers = list(chapter_results)
+    which = f"chapter {numbers[0]}" if len(numbers) == 1 else "chapters " + ", ".join(map(str, numbers))
+    html = [f"<h1>{html_text('Reproduction of Etemad (2014), ' + which)}</h1>",
+            f"<p class='info'>{html_text(_run_text(data_label, quick, seconds, parts))}</p>"]
+    html += [f"<p class='note'>{html_text(t)}</p>" for t in notes]
+    html.append("<h2>Summary</h2>")
+    html.append(_rows_html(["Chapter", *STATUS_TEXT.values(), "values"],
+                           [[str(k), *[str(int(r[s])) for s in STATUS_TEXT], str(int(r.sum()))] for k, r in n.iterrows()],
+                           caption="Published numbers by agreement"))
+    top = largest_differences(table)
+    if not top.empty:
+        html.append(_rows_html(["Quantity", "Published", "Reproduced", "Off by (tolerances)", "Reason"],
+                               [[r.quantity, r.published, r.reproduced, f"{r.tolerances_off:.1f}", r.reason]
+                                for r in top.itertuples()], caption="The five largest differences"))
+    html.append("<p><a href='#errata'>Errata of the thesis corrected or read around</a> (after the chapters)</p>")
+    for number, result in chapter_results.items():
+        ch = published.chapter(number)
+        html.append(f"<h2>{html_text(f'Chapter {number}: {ch.title}')}</h2>")
+        html += [f"<p class='note'>{html_text(t)}</p>" for t in result.notes]
+        html.append(_figures_html(ch, result, result.pending))
+        for name, rows in result.tables.items():
+            if rows:
+                headers = list(rows[0])
+                html.append(_rows_html(headers, [[r.get(h, "") for h in headers] for r in rows], caption=name))
+        html.append(_values_html(table[table["chapter"] == number]))
+    html.append("<h2 id='errata'>Errata corrected or read around</h2>")
+    html.append(_rows_html(["Where", "Printed", "Corrected", "What it changes"],
+                           [[e.where.cite(), e.printed, e.corrected, e.changes] for e in published.errata]))
+    html.append("<h2>Parts of this run</h2>")
+    html.append(_rows_html(["Part", "Status", "Seconds", "Finished"],
+                           [[p["name"], p["status"], f"{p['seconds']:.1f}", p.get("finished", "")] for p in parts]))
+    html.append(f"<p>{html_text('Software: ' + '; '.join(f'{k} {v}' for k, v in software_versions().items()))}</p>")
+    doc = ("<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>Reproduction of Etemad (2014)</title>"
+           f"<style>{_CSS}</style></head><body>{''.join(html)}</body></html>\n")
+    write_text_atomic(out / "index.html", doc)
+    return out / "index.html"
+
+
+def _run_text(data_label, quick, seconds, parts) -> str:
+    reused = sum(p["status"] == "reused" for p in parts)
+    return (f"Motion data: {data_label}. {'Quick run (fewer simulated studies, smaller grids)' if quick else 'Full run'}"
+            f" in {seconds:.0f} s; {len(parts)} parts, {reused} reused from an earlier run with the same inputs. "
+            "Where the thesis had people, the participants are simulated with parameters set to the thesis's "
+            "reported effects: such figures carry a SIMULATED label and such numbers show the pipeline can "
+            "regenerate the published pattern, not new findings.")

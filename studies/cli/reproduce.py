@@ -1,0 +1,34 @@
+"""``affectlab reproduce -o DIR``: regenerate the thesis's figures and tables (Etemad 2014,
+chapters 4-9) beside the published values, into ``DIR/index.html``."""
+
+
+def add_parser(sub):
+    p = sub.add_parser("reproduce", help="regenerate the thesis's figures and tables beside the published values")
+    p.add_argument("-o", "--output", required=True, help="output folder (index.html, figures, manifest.json)")
+    p.add_argument("--chapter", type=int, nargs="+", choices=(4, 5, 6, 7, 8, 9), default=[4, 5, 6, 7, 8, 9],
+                   metavar="N", help="chapters to reproduce (4 to 9; default all)")
+    p.add_argument("--data", default=None, metavar="BANDAI_DIR",
+                   help="the Bandai folder (with dataset-1, dataset-2), e.g. ../shared/data/bandai; "
+                        "without it the SYNTHETIC walker stands in")
+    p.add_argument("--quick", action="store_true",
+                   help="fewer simulated studies, smaller grids, fewer walks (about 2 minutes)")
+    p.add_argument("--force", action="store_true", help="recompute every part, even one whose inputs are unchanged")
+    p.add_argument("--quiet", action="store_true", help="no progress bars")
+    p.set_defaults(run=run)
+
+
+def run(args):
+    from studies.reproduce import run_reproduction
+
+    summary = run_reproduction(args.output, chapters=args.chapter, data=args.data, quick=args.quick, force=args.force,
+                               progress=not args.quiet)
+    c = summary["counts"]
+    reused = sum(p["status"] == "reused" for p in summary["parts"])
+    failed = [p["name"] for p in summary["parts"] if p["status"] == "failed"]
+    print(f"reproduce: {summary['data']}; {len(summary['parts'])} parts ({reused} reused) in {summary['seconds']:.0f} s")
+    print(f"reproduce: {c['agrees']} agree, {c['differs']} differ (with the reason), {c['cannot']} cannot be "
+          f"reproduced, {c['pending']} pending")
+    if failed:
+        print(f"reproduce: parts that could not run: {', '.join(failed)} (see the page)")
+    print(f"reproduce: wrote {summary['page']}")
+    return 0

@@ -1,0 +1,54 @@
+"""Reproduce the thesis (Etemad 2014, chapters 4-9) with one command: every figure and
+table the methods can make, beside the published values.
+
+* :mod:`.published` - the published numbers, figures and errata (``published.yaml``);
+* :mod:`.registry` - chapters, parts, the manifest that lets reruns reuse finished parts;
+* :mod:`.data` - the motion (Bandai walks or the SYNTHETIC walker);
+* :mod:`.results` - reproduced values and their comparison with the published ones;
+* ``ch4`` ... ``ch9`` - one module per chapter;
+* :func:`run_reproduction` - all of it, then ``index.html``
+  (:mod:`analysis.reproduction_report`).
+"""
+from __future__ import annotations
+
+import json
+import time
+from pathlib import Path
+
+
+def run_reproduction(out, *, chapters=(4, 5, 6, 7, 8, 9), data=None, quick: bool = False, force: bool = False,
+                     progress: bool = True) -> dict:
+    """Run (or reuse) the chapters' parts into ``out`` and write ``index.html``.
+
+    Returns a summary: the page's path, the counts per agreement, the five largest
+    differences, the seconds taken and per part whether it was computed or reused.
+    """
+    from analysis.reproduction_report import comparison_table, counts, largest_differences, write_page
+    from motion_core.storage import replace_file
+
+    from .published import load_published
+    from .registry import RunContext, run_chapters
+    from .results import compare
+
+    t0 = time.perf_counter()
+    ctx = RunContext(Path(out), quick=quick, data=data, progress=progress)
+    published = load_published()
+    runs = run_chapters(ctx, sorted(set(chapters)), force=force)
+    results = {run.number: run.result for run in runs}
+    comparisons = []
+    for number, result in results.items():
+        for v in published.chapter(number).values:
+            comparisons.append((number, compare(v, result.values.get(v.id), missing=result.missing.get(v.id, ""),
+                                                pending=result.pending.get(v.id, ""))))
+    parts = [p for run in runs for p in run.parts]
+    seconds = time.perf_counter() - t0
+    page = write_page(ctx.out, published, results, comparisons, data_label=ctx.source.label(), quick=quick,
+                      seconds=seconds, parts=parts)
+    table = comparison_table(comparisons)
+    n = counts(table)
+    summary = {"page": str(page), "data": ctx.source.label(), "quick": quick, "seconds": round(seconds, 1),
+               "counts": {s: int(n.loc["all", s]) for s in n.columns}, "parts": parts,
+               "largest_differences": largest_differences(table)[["id", "quantity", "published", "reproduced",
+                                                                  "tolerances_off", "reason"]].to_dict("records")}
+    replace_file(ctx.out / "summary.json", json.dumps(summary, indent=1, ensure_ascii=False) + "\n", mode=0o644)
+    return summary

@@ -1,0 +1,198 @@
+"""The chapters of the reproduction, their parts, and the run that reuses finished parts.
+
+Each chapter module (``studies.reproduce.ch4`` ... ``ch9``) defines ``CHAPTER``, a
+:class:`Chapter` of :class:`Part` objects. A part is one step with its own output folder
+(``DIR/ch<N>/<part>/``) and its own entry in ``DIR/manifest.json``: the SHA-256 of its
+inputs (the part's name, the run's settings, the content of every data file it reads,
+the source of the reproduction package and of the library packages it calls) and where
+its result lies. A rerun with the same inputs reads the saved result instead of
+computing it again; ``force`` recomputes.
+
+>>> sorted(CHAPTER_MODULES)
+[4, 5, 6, 7, 8, 9]
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import time
+from dataclasses import dataclass, field
+from datetime import datetime, timezone
+from importlib import import_module
+from pathlib import Path
+from typing import Callable
+
+from motion_core.errors import AffectlabError, ParameterError
+from motion_core.storage import replace_file
+
+from .data import MotionSource
+from .results import PartResult
+
+CHAPTER_MODULES = {n: f"studies.reproduce.ch{n}" for n in (4, 5, 6, 7, 8, 9)}
+MANIFEST = "manifest.json"
+#: packages whose source is part of every part's inputs (a change there recomputes)
+CODE_PACKAGES = ("studies/reproduce", "motion_core", "analysis", "studies/additivity", "studies/style",
+                 "studies/recognition", "studies/editor")
+
+
+@dataclass
+class RunContext:
+    """The settings of one reproduction run, shared by every part.
+
+    ``quick`` trades precision for time (fewer simulated studies, smaller grids, fewer
+    walker walks); :meth:`pick` chooses a setting by it.
+    """
+
+    out: Path
+    quick: bool = False
+    data: Path | None = None
+    progress: bool = True
+    seed: int = 2014
+    source: MotionSource = field(init=False)
+
+    def __post_init__(self):
+        self.out = Path(self.out)
+        self.data = None if self.data is None else Path(self.data)
+        self.source = MotionSource(self.data, quick=self.quick)
+
+    def pick(self, quick, full):
+        """``quick`` in a quick run, else ``full``."""
+        return quick if self.quick else full
+
+    def settings(self) -> dict:
+        return {"quick": self.quick, "data": str(self.data) if self.data else None, "seed": self.seed}
+
+
+@dataclass(frozen=True)
+class Part:
+    """One step of a chapter: ``run(ctx, folder)`` returns a :class:`PartResult`;
+    ``inputs(ctx)`` names the data files it reads (hashed into the manifest)."""
+
+    name: str
+    run: Callable
+    inputs: Callable = field(default=lambda ctx: [])
+    title: str = ""
+
+
+@dataclass(frozen=True)
+class Chapter:
+    number: int
+    parts: tuple
+
+    def folder(self, out: Path, part: Part) -> Path:
+        return Path(out) / f"ch{self.number}" / part.name
+
+
+def chapter(number: int) -> Chapter:
+    """The :class:`Chapter` of ``number`` (4-9)."""
+    if number not in CHAPTER_MODULES:
+        raise ParameterError(f"chapter must be one of {', '.join(map(str, CHAPTER_MODULES))}; got {number!r}")
+    return import_module(CHAPTER_MODULES[number]).CHAPTER
+
+
+# -- inputs' hashes -----------------------------------------------------------------------
+_ROOT = Path(__file__).resolve().parents[2]
+
+
+def _sha256_file(path: Path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def code_hash() -> str:
+    """SHA-256 over the source of :data:`CODE_PACKAGES` (file names and contents)."""
+    h = hashlib.sha256()
+    for package in CODE_PACKAGES:
+        for path in sorted((_ROOT / package).rglob("*")):
+            if path.suffix in (".py", ".yaml") and "__pycache__" not in path.parts:
+                h.update(str(path.relative_to(_ROOT)).encode())
+                h.update(path.read_bytes())
+    return h.hexdigest()
+
+
+def inputs_hash(ctx: RunContext, ch: Chapter, part: Part, code: str) -> tuple[str, dict]:
+    """The part's inputs (for the manifest) and their SHA-256."""
+    files = sorted({Path(f) for f in part.inputs(ctx)})
+    inputs = {"part": f"ch{ch.number}.{part.name}", "settings": ctx.settings(), "code": code,
+              "files": {str(f): _sha256_file(f) for f in files}}
+    return hashlib.sha256(json.dumps(inputs, sort_keys=True).encode()).hexdigest(), inputs
+
+
+# -- the run ------------------------------------------------------------------------------
+@dataclass
+class ChapterRun:
+    """What a chapter's parts produced in this run (merged), and per part whether it
+    was computed or reused and how long it took."""
+
+    number: int
+    result: PartResult
+    parts: list          # dicts: name, status (computed/reused/failed), seconds, error
+
+
+def _read_manifest(out: Path) -> dict:
+    path = out / MANIFEST
+    if not path.is_file():
+        return {"version": 1, "parts": {}}
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return {"version": 1, "parts": {}}   # an unreadable manifest: recompute everything
+    return data if isinstance(data.get("parts"), dict) else {"version": 1, "parts": {}}
+
+
+def _write_json(path: Path, data) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    replace_file(path, json.dumps(data, indent=1, ensure_ascii=False) + "\n", mode=0o644)
+
+
+def run_part(ctx: RunContext, ch: Chapter, part: Part, manifest: dict, code: str, *, force: bool) -> tuple:
+    """Run or reuse one part; returns ``(PartResult, record)``."""
+    key = f"ch{ch.number}.{part.name}"
+    digest, inputs = inputs_hash(ctx, ch, part, code)
+    folder = ch.folder(ctx.out, part)
+    saved = folder / "result.json"
+    entry = manifest["parts"].get(key, {})
+    if not force and entry.get("hash") == digest and saved.is_file():
+        result = PartResult.from_dict(json.loads(saved.read_text(encoding="utf-8")))
+        return result, {"name": key, "status": "reused", "seconds": entry.get("seconds", 0.0),
+                        "finished": entry.get("finished", "")}
+    folder.mkdir(parents=True, exist_ok=True)
+    t0 = time.perf_counter()
+    try:
+        result = part.run(ctx, folder)
+    except AffectlabError as exc:   # a part that cannot run on these data says why; the others go on
+        result = PartResult(notes=[f"{key} could not run: {type(exc).__name__}: {' '.join(str(exc).split())}"])
+        return result, {"name": key, "status": "failed", "seconds": time.perf_counter() - t0, "error": str(exc)}
+    seconds = time.perf_counter() - t0
+    _write_json(saved, result.to_dict())
+    finished = datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
+    manifest["parts"][key] = {"hash": digest, "seconds": round(seconds, 2), "finished": finished,
+                              "result": str(saved.relative_to(ctx.out)), "inputs": {
+                                  "settings": inputs["settings"], "files": inputs["files"]}}
+    _write_json(ctx.out / MANIFEST, manifest)
+    return result, {"name": key, "status": "computed", "seconds": seconds, "finished": finished}
+
+
+def run_chapters(ctx: RunContext, numbers, *, force: bool = False) -> list[ChapterRun]:
+    """Run (or reuse) every part of the given chapters, one progress bar per chapter."""
+    from tqdm import tqdm
+
+    ctx.out.mkdir(parents=True, exist_ok=True)
+    manifest = _read_manifest(ctx.out)
+    code = code_hash()
+    runs = []
+    for number in numbers:
+        ch = chapter(number)
+        merged, records = PartResult(), []
+        bar = tqdm(ch.parts, desc=f"chapter {number}", unit="part", disable=not ctx.progress)
+        for part in bar:
+            bar.set_postfix_str(part.name)
+            result, record = run_part(ctx, ch, part, manifest, code, force=force)
+            merged.merge(result)
+            records.append(record)
+        bar.close()
+        runs.append(ChapterRun(number, merged, records))
+    return runs
