@@ -11,17 +11,9 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from motion_core import generate_walk, read_bvh  # noqa: E402
-from motion_core.preparation import unwrap_angles  # noqa: E402
+from motion_core.warping.evaluation import cut_pairs, moving_joint_angles as joint_angles  # noqa: E402
 
 BANDAI = ROOT.parent / "shared" / "data" / "bandai"
-
-
-def joint_angles(clip) -> np.ndarray:
-    """Unwrapped rotation channels without the constant ones: the thesis's joint-angle
-    trajectories (about 60 DOFs for Bandai)."""
-    values = unwrap_angles(clip).values[:, clip.skeleton.rotation_mask]
-    moving = values.std(axis=0) > 1e-6 * np.maximum(np.abs(values).max(axis=0), 1e-300)
-    return values[:, moving]
 
 
 def source_clips():
@@ -36,13 +28,4 @@ def length_pairs(lengths, *, seed: int = 0):
     """For each length L: a reference of L frames and an input of about 1.1 L frames,
     cut from two different walks that are long enough."""
     clips, source = source_clips()
-    rng = np.random.default_rng(seed)
-    angles = [joint_angles(c) for c in clips]
-    n = min(a.shape[1] for a in angles)
-    pairs = []
-    for L in lengths:
-        L_in = int(round(1.1 * L))
-        ok = [k for k, a in enumerate(angles) if a.shape[0] >= L_in]
-        i, j = rng.choice(ok, 2, replace=False)
-        pairs.append((angles[i][:L_in, :n], angles[j][:L, :n]))
-    return pairs, source
+    return cut_pairs([joint_angles(c) for c in clips], lengths, np.random.default_rng(seed)), source

@@ -16,12 +16,12 @@ import sys
 from pathlib import Path
 
 import numpy as np
-from _walk_pairs import BANDAI, ROOT, joint_angles
+from _walk_pairs import BANDAI, ROOT
 
 sys.path.insert(0, str(ROOT))
 
 from motion_core import read_bvh  # noqa: E402
-from motion_core.warping import choose_parameters, ctw_warp, dtw_warp, utw_warp, weighted_correlation  # noqa: E402
+from motion_core.warping.evaluation import joint_angle_pair, warp_quality  # noqa: E402
 
 METHODS = ("UTW", "DTW", "CTW", "CTW-d", "CoTW")
 
@@ -69,20 +69,13 @@ def main():
     from tqdm import tqdm
 
     for a, b in tqdm(todo, desc="walk pairs", unit="pair"):
-        x, ref = joint_angles(read_bvh(a)), joint_angles(read_bvh(b))
-        n = min(x.shape[1], ref.shape[1])
-        x, ref = x[:, :n], ref[:, :n]
-        search = choose_parameters(x, ref)
-        outs = {"UTW": utw_warp(x, ref), "DTW": dtw_warp(x, ref), "CTW": ctw_warp(x, ref),
-                "CTW-d": ctw_warp(x, ref, init="dtw")}
-        d = {m: np.mean(np.abs(o.warped - ref)) for m, o in outs.items()}
-        d["CoTW"] = np.mean(np.abs(search.result.warped - ref))
-        top = max(d.values())
+        x, ref = joint_angle_pair(read_bvh(a), read_bvh(b))
+        quality = warp_quality(x, ref, methods=METHODS)
+        top = max(q["distance"] for q in quality.values())
         for m in METHODS:
-            warped = search.result.warped if m == "CoTW" else outs[m].warped
-            dist[m].append(d[m] / top)
-            corr[m].append(weighted_correlation(warped, ref))
-            still[m].append(outs[m].repeated_frames)
+            dist[m].append(quality[m]["distance"] / top)
+            corr[m].append(quality[m]["correlation"])
+            still[m].append(quality[m]["still_frames"])
     print(f"{len(todo)} pairs of Bandai walks")
     print(f"{'method':6} {'norm. distance':>16} {'correlation':>14} {'still frames':>13}")
     for m in METHODS:

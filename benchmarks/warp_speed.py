@@ -14,17 +14,13 @@ import statistics
 import time
 
 import numpy as np
-from _timing import median_seconds
 from _walk_pairs import length_pairs
 
 from motion_core.warping import choose_parameters, cotw, ctw_warp, dtw_warp, utw
+from motion_core.warping.evaluation import time_warps
 
 LENGTHS = (310, 166, 155, 328, 228, 102)
 THESIS_S = {"utw": 0.02, "dtw": 0.08, "ctw": 1.25, "cotw": 10.01}
-
-
-def median_ms(fn, repeats):
-    return 1e3 * median_seconds(fn, repeats)
 
 
 def main():
@@ -41,16 +37,11 @@ def main():
         "ctw": lambda x, r: ctw_warp(x, r),
         "cotw": lambda x, r: cotw(x, r, 40, 20),
     }
-    per_pair = {name: [] for name in methods}
     print(f"pairs from {source}: {pairs[0][1].shape[1]} DOFs; first CoTW call {warmup:.2f} s (compile or cache load)")
+    per_pair = {name: [1e3 * s for s in secs] for name, secs in time_warps(pairs, methods, args.repeats).items()}
     print(f"{'frames':>7} " + " ".join(f"{n:>9}" for n in methods))
-    for x, r in pairs:
-        row = []
-        for name, fn in methods.items():
-            ms = median_ms(lambda fn=fn, x=x, r=r: fn(x, r), args.repeats)
-            per_pair[name].append(ms)
-            row.append(ms)
-        print(f"{r.shape[0]:>7} " + " ".join(f"{ms:8.2f}ms" for ms in row))
+    for k, (_, r) in enumerate(pairs):
+        print(f"{r.shape[0]:>7} " + " ".join(f"{per_pair[name][k]:8.2f}ms" for name in methods))
     med = {name: statistics.median(v) for name, v in per_pair.items()}
     [(x3, r3)], _ = length_pairs((300,), seed=1)
     t0 = time.perf_counter()
