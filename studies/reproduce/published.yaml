@@ -799,98 +799,98 @@ chapters:
     where: {section: 6.4.2, page: 140, item: text}
     tolerance: {abs: 0.0}
     differs: simulated raters set to the thesis's rates; the translated stimuli come from {data}
-  - id: table_6_4_sad_sad
+  - id: t6_4_sad_sad
     quantity: translated sad named sad
     kind: proportion
     value: 0.8
     where: {section: 6.4.2, page: 140, item: Table 6.4}
     tolerance: {abs: 0.1}
     differs: simulated raters set to the thesis's rates; the translated stimuli come from {data}
-  - id: table_6_4_sad_neutral
+  - id: t6_4_sad_neutral
     quantity: translated sad named neutral
     kind: proportion
     value: 0.2
     where: {section: 6.4.2, page: 140, item: Table 6.4}
     tolerance: {abs: 0.1}
     differs: simulated raters set to the thesis's rates; the translated stimuli come from {data}
-  - id: table_6_4_macho_macho
+  - id: t6_4_macho_macho
     quantity: translated macho named macho
     kind: proportion
     value: 1.0
     where: {section: 6.4.2, page: 140, item: Table 6.4}
     tolerance: {abs: 0.1}
     differs: simulated raters set to the thesis's rates; the translated stimuli come from {data}
-  - id: table_6_4_drunk_drunk
+  - id: t6_4_drunk_drunk
     quantity: translated drunk named drunk
     kind: proportion
     value: 1.0
     where: {section: 6.4.2, page: 140, item: Table 6.4}
     cannot: the shared Bandai data (and the walker) have no drunk walks to translate
-  - id: table_6_4_lavish_lavish
+  - id: t6_4_lavish_lavish
     quantity: translated lavish named lavish
     kind: proportion
     value: 1.0
     where: {section: 6.4.2, page: 140, item: Table 6.4}
     cannot: the shared Bandai data (and the walker) have no lavish walks to translate
-  - id: table_6_5_wtired_wtired
+  - id: t6_5_wtired_wtired
     quantity: translated tired walk named tired walk
     kind: proportion
     value: 0.8
     where: {section: 6.4.2, page: 140, item: Table 6.5}
     tolerance: {abs: 0.1}
     differs: simulated raters set to the thesis's rates; the translated stimuli come from {data}
-  - id: table_6_5_wtired_wneutral
+  - id: t6_5_wtired_wneutral
     quantity: translated tired walk named neutral walk
     kind: proportion
     value: 0.2
     where: {section: 6.4.2, page: 140, item: Table 6.5}
     tolerance: {abs: 0.1}
     differs: simulated raters set to the thesis's rates; the translated stimuli come from {data}
-  - id: table_6_5_wenergetic_wenergetic
+  - id: t6_5_wenergetic_wenergetic
     quantity: translated energetic walk named energetic walk
     kind: proportion
     value: 0.9
     where: {section: 6.4.2, page: 140, item: Table 6.5}
     tolerance: {abs: 0.1}
     differs: simulated raters set to the thesis's rates; the translated stimuli come from {data}
-  - id: table_6_5_wenergetic_wneutral
+  - id: t6_5_wenergetic_wneutral
     quantity: translated energetic walk named neutral walk
     kind: proportion
     value: 0.1
     where: {section: 6.4.2, page: 140, item: Table 6.5}
     tolerance: {abs: 0.1}
     differs: simulated raters set to the thesis's rates; the translated stimuli come from {data}
-  - id: table_6_5_jtired_jtired
+  - id: t6_5_jtired_jtired
     quantity: translated tired jump named tired jump
     kind: proportion
     value: 1.0
     where: {section: 6.4.2, page: 140, item: Table 6.5}
     cannot: the shared Bandai data (and the walker) have no jumps to translate
-  - id: table_6_5_jenergetic_jenergetic
+  - id: t6_5_jenergetic_jenergetic
     quantity: translated energetic jump named energetic jump
     kind: proportion
     value: 0.9
     where: {section: 6.4.2, page: 140, item: Table 6.5}
     cannot: the shared Bandai data (and the walker) have no jumps to translate
-  - id: table_6_5_jenergetic_jneutral
+  - id: t6_5_jenergetic_jneutral
     quantity: translated energetic jump named neutral jump
     kind: proportion
     value: 0.1
     where: {section: 6.4.2, page: 140, item: Table 6.5}
     cannot: the shared Bandai data (and the walker) have no jumps to translate
-  - id: table_6_5_rtired_rtired
+  - id: t6_5_rtired_rtired
     quantity: translated tired run named tired run
     kind: proportion
     value: 1.0
     where: {section: 6.4.2, page: 140, item: Table 6.5}
     cannot: the shared Bandai data (and the walker) have no runs to translate
-  - id: table_6_5_renergetic_renergetic
+  - id: t6_5_renergetic_renergetic
     quantity: translated energetic run named energetic run
     kind: proportion
     value: 0.7
     where: {section: 6.4.2, page: 140, item: Table 6.5}
     cannot: the shared Bandai data (and the walker) have no runs to translate
-  - id: table_6_5_renergetic_rneutral
+  - id: t6_5_renergetic_rneutral
     quantity: translated energetic run named neutral run
     kind: proportion
     value: 0.3
