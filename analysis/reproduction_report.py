@@ -84,8 +84,10 @@ def _badges(fig) -> str:
         out.append("<span class='badge sim'>SIMULATED participants</span>")
     if fig.synthetic_motion:
         out.append("<span class='badge syn'>SYNTHETIC walker</span>")
-    if not fig.simulated and not fig.synthetic_motion:
-        out.append("<span class='badge real'>from the data</span>")
+    if getattr(fig, "computed", False):
+        out.append("<span class='badge syn'>computed signals, no motion data</span>")
+    elif not fig.simulated and not fig.synthetic_motion:
+        out.append("<span class='badge real'>from the motion data</span>")
     return "".join(out)
 
 

@@ -94,7 +94,7 @@ def _within(theme, d: pd.DataFrame) -> list:
     return [{"theme": theme, "design": "within", "note": "", **r} for r in rows.to_dict("records")]
 
 
-def weight_feature_anova(ratings: pd.DataFrame) -> pd.DataFrame:
+def weight_feature_anova(ratings: pd.DataFrame, *, designs=("between", "within")) -> pd.DataFrame:
     """Per theme the effects of weight, number of features and their interaction.
 
     ``design="between"`` treats every rating as independent (the thesis's F(3, 240) with
@@ -106,7 +106,10 @@ def weight_feature_anova(ratings: pd.DataFrame) -> pd.DataFrame:
     ``note``."""
     rows = []
     for theme, d in ratings.groupby("theme", sort=False):
-        rows += _between(theme, d) + _within(theme, d)
+        if "between" in designs:
+            rows += _between(theme, d)
+        if "within" in designs:
+            rows += _within(theme, d)
     return pd.DataFrame(rows, columns=ANOVA_COLUMNS)
 
 

@@ -21,8 +21,7 @@ sys.path.insert(0, str(ROOT))
 
 from motion_core import extract_cycle, read_bvh, remove_global_displacement, segment_cycles  # noqa: E402
 from motion_core.style import rmse_curve  # noqa: E402
-from motion_core.preparation import unwrap_angles  # noqa: E402
-from motion_core.warping import cotw, utw  # noqa: E402
+from motion_core.style.rbf import aligned_difference  # noqa: E402
 
 DATA = ROOT.parent / "shared" / "data" / "bandai" / "dataset-1"
 STYLES = {"happy": "happy", "sad": "sad", "energetic": "active", "tired": "tired", "feminine": "feminine",
@@ -38,17 +37,10 @@ def main():
     if not DATA.is_dir():
         sys.exit(f"no Bandai data at {DATA}")
     neutral = first_cycle(DATA / "dataset-1_walk_normal_001.bvh")
-    n = unwrap_angles(neutral).values
-    rot = neutral.skeleton.rotation_mask
     print(f"{'style':10} " + " ".join(f"M={m:<5}" for m in range(1, 9)) + "  (mean RMSE per DOF, degrees)")
     times, curves = [], {}
     for label, style in STYLES.items():
-        x = unwrap_angles(first_cycle(DATA / f"dataset-1_walk_{style}_001.bvh")).values
-        m = n.shape[0]
-        lam = max(5, m // 4)
-        warped = cotw(utw(x, m), n, lam, lam - 4).warped
-        sf = (warped - n)[:, rot]
-        sf = sf[:, np.ptp(sf, axis=0) > 0.5]  # DOFs the style really moves
+        sf, _ = aligned_difference(first_cycle(DATA / f"dataset-1_walk_{style}_001.bvh"), neutral)  # DOFs it moves
         t0 = time.perf_counter()
         curve = rmse_curve(sf)
         curves[label] = curve

@@ -166,13 +166,15 @@ def _jacobian(params, t):
     return jac
 
 
-def decompose(signal, M: int, *, min_sigma: float = 0.02, max_sigma: float = 0.6):
+def decompose(signal, M: int, *, min_sigma: float = 0.02, max_sigma: float = 0.6, max_nfev: int | None = None):
     """Least-squares fit of ``M`` Gaussian RBFs to one feature trajectory.
 
     RBFs are placed greedily where the residual is largest, then all ``3M`` parameters
     are refined together (``scipy.optimize.least_squares``, ``sigma`` bounded to
-    ``[min_sigma, max_sigma]`` of the cycle). Returns (list of RBF, RMSE in the signal's
-    units).
+    ``[min_sigma, max_sigma]`` of the cycle). ``max_nfev`` caps the joint refinement's
+    evaluations (None: SciPy's default; with many RBFs on a short cycle the problem is
+    nearly degenerate and the refinement can take a thousand steps for a small gain).
+    Returns (list of RBF, RMSE in the signal's units).
     """
     M = check_int("M", M, minimum=1, maximum=20)
     y = np.asarray(signal, dtype=float)
@@ -193,7 +195,7 @@ def decompose(signal, M: int, *, min_sigma: float = 0.02, max_sigma: float = 0.6
     upper = np.tile([np.inf, 1.25, hi_s], M)
     fit = optimize.least_squares(lambda p: _model(p, t) - y, np.clip(p0, lower + 1e-12, upper - 1e-12),
                                  jac=lambda p: _jacobian(p, t),
-                                 bounds=(lower, upper))
+                                 bounds=(lower, upper), max_nfev=max_nfev)
     x = fit.x
     rbfs = sorted((RBF(float(x[3 * j]), float(x[3 * j + 1]), float(np.exp(2 * x[3 * j + 2]))) for j in range(M)),
                   key=lambda r: r.mu)
@@ -201,12 +203,12 @@ def decompose(signal, M: int, *, min_sigma: float = 0.02, max_sigma: float = 0.6
     return rbfs, rmse
 
 
-def rmse_curve(signals, Ms=range(1, 9)) -> dict:
+def rmse_curve(signals, Ms=range(1, 9), *, max_nfev: int | None = None) -> dict:
     """Mean RMSE per DOF for each ``M`` over a set of feature trajectories (Fig. 7.5).
 
     ``signals`` is an (n_frames, n_dofs) array; constant DOFs are left out. The curve is
     made non-increasing in M by starting each M from the best of its own fit and M - 1's
-    fit plus one RBF, so more RBFs never fit worse.
+    fit plus one RBF, so more RBFs never fit worse. ``max_nfev`` as in :func:`decompose`.
     """
     y = np.asarray(signals, dtype=float)
     out = {}
@@ -217,12 +219,32 @@ def rmse_curve(signals, Ms=range(1, 9)) -> dict:
             col = y[:, d]
             if np.ptp(col) < 1e-9:
                 continue
-            _, e = decompose(col, M)
+            _, e = decompose(col, M, max_nfev=max_nfev)
             e = min(e, best.get(d, np.inf))  # M RBFs can always do what M - 1 did (alpha = 0)
             best[d] = e
             errs.append(e)
         out[M] = float(np.mean(errs)) if errs else 0.0
     return out
+
+
+def aligned_difference(stylistic, neutral, *, min_range: float = 0.5):
+    """A style's secondary features as Etemad (2014, 7.3) takes them to test RBFs: the
+    stylistic clip CoTW-aligned onto the neutral one (segment a quarter of the neutral,
+    slack segment - 4) minus the neutral, on the rotation DOFs that move by more than
+    ``min_range`` degrees. Returns ``(features, dof_names)``, features of shape
+    (n_frames_neutral, n_kept)."""
+    from ..preparation import unwrap_angles
+    from ..warping import cotw, utw
+
+    if tuple(stylistic.dof_names) != tuple(neutral.dof_names):
+        raise ParameterError(f"clips {stylistic.name!r} and {neutral.name!r} have different skeletons")
+    x, n = unwrap_angles(stylistic).values, unwrap_angles(neutral).values
+    m = n.shape[0]
+    lam = max(5, m // 4)
+    sf = (cotw(utw(x, m), n, lam, lam - 4).warped - n)[:, neutral.skeleton.rotation_mask]
+    names = [d for d, r in zip(neutral.dof_names, neutral.skeleton.rotation_mask) if r]
+    keep = np.ptp(sf, axis=0) > min_range
+    return sf[:, keep], [d for d, k in zip(names, keep) if k]
 
 
 # -- aggregation, ranking and shapes (Eq. 7.5, Fig. 7.9) -----------------------------------

@@ -124,7 +124,7 @@ def _warp_curve(x, ref, settings):
 def run_signals(ctx, folder) -> PartResult:
     x, ref = signals()
     result = PartResult()
-    slacks = _warp_curve(x, ref, [(23, d) for d in range(0, 20)])
+    slacks = _warp_curve(x, ref, [(23, d) for d in range(0, 20)])   # every slack: the plateau is a number
     best = max(c for _, c, _ in slacks)
     plateau = next(s[1] for s, c, _ in slacks if c >= best - 1e-3)
     result.values["f4_8_delta"] = Reproduced(plateau, data="computed: our sinusoids (m = 80)",
@@ -136,10 +136,10 @@ def run_signals(ctx, folder) -> PartResult:
     shown_l = [r for r in _warp_curve(x, ref, [(lam, lam - 4) for lam in (5, 8, 10, 15, 23, 30, 45)])]
     result.figures.append(FigureOut("fig_4_8", _rel(ctx, folder, _panels(x, ref, shown_d, "slack", folder, "fig_4_8")),
                                     f"Segment length 23, slack 1 to 19: the warp stops changing from slack "
-                                    f"{plateau} on (correlation within 0.001 of its best, {best:.3f})."))
+                                    f"{plateau} on (correlation within 0.001 of its best, {best:.3f}).", computed=True))
     result.figures.append(FigureOut("fig_4_9", _rel(ctx, folder, _panels(x, ref, shown_l, "segment", folder, "fig_4_9")),
                                     f"Segment lengths 5 to 45 with the largest slack (segment - 4); 45 is more than "
-                                    f"half of the 80 frames, so nothing warps; the best is {best_lam}."))
+                                    f"half of the 80 frames, so nothing warps; the best is {best_lam}.", computed=True))
     walk = ctx.source.walks("neutral")[0]
     from motion_core.warping.evaluation import moving_joint_angles
 
@@ -374,6 +374,19 @@ def _quality_pairs(ctx) -> list:
     return [(c, src.walks(c)[0], src.walks(c)[2]) for c in WALKER_QUALITY]
 
 
+def quality_grid(m: int, n: int):
+    """Segment lengths from 10 frames to a third of the reference and slacks from 2
+    frames to the largest segment's bound (``delta <= lambda - 4``), ``n`` of each,
+    spaced geometrically: short segments with small slack and long ones with large.
+
+    >>> [a.tolist() for a in quality_grid(300, 3)]
+    [[10, 32, 100], [2, 9, 45]]
+    """
+    lambdas = np.unique(np.geomspace(10, max(10, m // 3), n).round().astype(int))
+    slacks = np.unique(np.geomspace(2, max(2, 0.45 * lambdas.max()), n).round().astype(int))
+    return lambdas, slacks
+
+
 def run_quality(ctx, folder) -> PartResult:
     from scipy import stats
 
@@ -383,8 +396,7 @@ def run_quality(ctx, folder) -> PartResult:
     for cls, a, b in _quality_pairs(ctx):
         names.append(cls)
         x, ref = joint_angle_pair(_treadmill(a), _treadmill(b))
-        lambdas = np.unique(np.linspace(8, ref.shape[0] // 2, ctx.pick(3, 6)).astype(int))
-        slacks = np.unique(np.linspace(0, lambdas.max() - 4, ctx.pick(3, 5)).astype(int))
+        lambdas, slacks = quality_grid(ref.shape[0], ctx.pick(3, 5))
         q = warp_quality(x, ref, segment_lengths=lambdas, slacks=slacks)
         top = max(v["distance"] for v in q.values())
         for m in METHODS:

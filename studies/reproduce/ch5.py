@@ -205,7 +205,7 @@ def run_perception(ctx, folder) -> PartResult:
     published = load_published()
     model, confusion = observer(published), validation_confusion(published)
     n = int(published.value("ch5_participants").value)
-    studies = ctx.pick(20, 200)
+    studies = ctx.pick(10, 200)
     rng = np.random.default_rng([ctx.seed, 5])
     collected, first = {}, None
     for k in range(studies):

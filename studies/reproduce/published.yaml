@@ -760,8 +760,8 @@ chapters:
     p: '0.158'
     where: {section: 6.4.1, page: 135, item: Fig. 6.6}
     tolerance: {rel: 0.5}
-    differs: 'other data: {data} instead of the thesis''s recordings (Bandai dataset-1 walks for the CMU ones, dataset-2 walks
-      for the Carleton ones; another skeleton, so other DOF counts)'
+    differs: 'other data: {data} instead of the thesis''s recordings (stand-ins for the CMU walks and for the Carleton inputs;
+      another skeleton, so other DOF counts)'
   - id: f6_6_anova_dof_carleton
     quantity: one-way ANOVA of the chosen omega over DOFs, Carleton inputs
     kind: F
@@ -770,8 +770,8 @@ chapters:
     p: '0.091'
     where: {section: 6.4.1, page: 135, item: Fig. 6.6}
     tolerance: {rel: 0.5}
-    differs: 'other data: {data} instead of the thesis''s recordings (Bandai dataset-1 walks for the CMU ones, dataset-2 walks
-      for the Carleton ones; another skeleton, so other DOF counts)'
+    differs: 'other data: {data} instead of the thesis''s recordings (stand-ins for the CMU walks and for the Carleton inputs;
+      another skeleton, so other DOF counts)'
   - id: f6_6_anova_input_cmu
     quantity: one-way ANOVA of the chosen omega over inputs, CMU
     kind: F
@@ -780,8 +780,8 @@ chapters:
     p: < 0.0001
     where: {section: 6.4.1, page: 135, item: Fig. 6.6}
     tolerance: {rel: 0.5}
-    differs: 'other data: {data} instead of the thesis''s recordings (Bandai dataset-1 walks for the CMU ones, dataset-2 walks
-      for the Carleton ones; another skeleton, so other DOF counts)'
+    differs: 'other data: {data} instead of the thesis''s recordings (stand-ins for the CMU walks and for the Carleton inputs;
+      another skeleton, so other DOF counts)'
   - id: f6_6_anova_input_carleton
     quantity: one-way ANOVA of the chosen omega over inputs, Carleton
     kind: F
@@ -790,8 +790,8 @@ chapters:
     p: < 0.0001
     where: {section: 6.4.1, page: 135, item: Fig. 6.6}
     tolerance: {rel: 0.5}
-    differs: 'other data: {data} instead of the thesis''s recordings (Bandai dataset-1 walks for the CMU ones, dataset-2 walks
-      for the Carleton ones; another skeleton, so other DOF counts)'
+    differs: 'other data: {data} instead of the thesis''s recordings (stand-ins for the CMU walks and for the Carleton inputs;
+      another skeleton, so other DOF counts)'
   - id: ch6_raters
     quantity: raters of the translations
     kind: count
@@ -2001,8 +2001,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_knn_euclidean_sad
     quantity: KNN Euclidean, sad against neutral
     kind: accuracy
@@ -2010,8 +2010,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_knn_euclidean_young
     quantity: KNN Euclidean, young against neutral
     kind: accuracy
@@ -2019,8 +2019,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_knn_euclidean_old
     quantity: KNN Euclidean, old against neutral
     kind: accuracy
@@ -2028,8 +2028,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_knn_euclidean_energetic
     quantity: KNN Euclidean, energetic against neutral
     kind: accuracy
@@ -2037,8 +2037,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_knn_euclidean_tired
     quantity: KNN Euclidean, tired against neutral
     kind: accuracy
@@ -2046,8 +2046,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_knn_euclidean_avg
     quantity: KNN Euclidean, mean ± SD over the six themes
     kind: accuracy
@@ -2056,8 +2056,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_knn_cityblock_happy
     quantity: KNN City block, happy against neutral
     kind: accuracy
@@ -2065,8 +2065,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_knn_cityblock_sad
     quantity: KNN City block, sad against neutral
     kind: accuracy
@@ -2074,8 +2074,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_knn_cityblock_young
     quantity: KNN City block, young against neutral
     kind: accuracy
@@ -2083,8 +2083,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_knn_cityblock_old
     quantity: KNN City block, old against neutral
     kind: accuracy
@@ -2092,8 +2092,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
     erratum: table_8_1_rounding
   - id: t8_1_knn_cityblock_energetic
     quantity: KNN City block, energetic against neutral
@@ -2102,8 +2102,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_knn_cityblock_tired
     quantity: KNN City block, tired against neutral
     kind: accuracy
@@ -2111,8 +2111,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_knn_cityblock_avg
     quantity: KNN City block, mean ± SD over the six themes
     kind: accuracy
@@ -2121,8 +2121,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_knn_cosine_happy
     quantity: KNN Cosine, happy against neutral
     kind: accuracy
@@ -2130,8 +2130,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_knn_cosine_sad
     quantity: KNN Cosine, sad against neutral
     kind: accuracy
@@ -2139,8 +2139,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_knn_cosine_young
     quantity: KNN Cosine, young against neutral
     kind: accuracy
@@ -2148,8 +2148,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_knn_cosine_old
     quantity: KNN Cosine, old against neutral
     kind: accuracy
@@ -2157,8 +2157,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_knn_cosine_energetic
     quantity: KNN Cosine, energetic against neutral
     kind: accuracy
@@ -2166,8 +2166,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_knn_cosine_tired
     quantity: KNN Cosine, tired against neutral
     kind: accuracy
@@ -2175,8 +2175,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_knn_cosine_avg
     quantity: KNN Cosine, mean ± SD over the six themes
     kind: accuracy
@@ -2185,8 +2185,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_knn_correlation_happy
     quantity: KNN Correlation, happy against neutral
     kind: accuracy
@@ -2194,8 +2194,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_knn_correlation_sad
     quantity: KNN Correlation, sad against neutral
     kind: accuracy
@@ -2203,8 +2203,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_knn_correlation_young
     quantity: KNN Correlation, young against neutral
     kind: accuracy
@@ -2212,8 +2212,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_knn_correlation_old
     quantity: KNN Correlation, old against neutral
     kind: accuracy
@@ -2221,8 +2221,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_knn_correlation_energetic
     quantity: KNN Correlation, energetic against neutral
     kind: accuracy
@@ -2230,8 +2230,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_knn_correlation_tired
     quantity: KNN Correlation, tired against neutral
     kind: accuracy
@@ -2239,8 +2239,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_knn_correlation_avg
     quantity: KNN Correlation, mean ± SD over the six themes
     kind: accuracy
@@ -2249,8 +2249,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_svm_linear_happy
     quantity: SVM Linear, happy against neutral
     kind: accuracy
@@ -2258,8 +2258,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_svm_linear_sad
     quantity: SVM Linear, sad against neutral
     kind: accuracy
@@ -2267,8 +2267,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_svm_linear_young
     quantity: SVM Linear, young against neutral
     kind: accuracy
@@ -2276,8 +2276,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_svm_linear_old
     quantity: SVM Linear, old against neutral
     kind: accuracy
@@ -2285,8 +2285,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_svm_linear_energetic
     quantity: SVM Linear, energetic against neutral
     kind: accuracy
@@ -2294,8 +2294,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_svm_linear_tired
     quantity: SVM Linear, tired against neutral
     kind: accuracy
@@ -2303,8 +2303,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_svm_linear_avg
     quantity: SVM Linear, mean ± SD over the six themes
     kind: accuracy
@@ -2313,8 +2313,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_svm_quadratic_happy
     quantity: SVM Quadratic, happy against neutral
     kind: accuracy
@@ -2322,8 +2322,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_svm_quadratic_sad
     quantity: SVM Quadratic, sad against neutral
     kind: accuracy
@@ -2331,8 +2331,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_svm_quadratic_young
     quantity: SVM Quadratic, young against neutral
     kind: accuracy
@@ -2340,8 +2340,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_svm_quadratic_old
     quantity: SVM Quadratic, old against neutral
     kind: accuracy
@@ -2349,8 +2349,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_svm_quadratic_energetic
     quantity: SVM Quadratic, energetic against neutral
     kind: accuracy
@@ -2358,8 +2358,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_svm_quadratic_tired
     quantity: SVM Quadratic, tired against neutral
     kind: accuracy
@@ -2367,8 +2367,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_svm_quadratic_avg
     quantity: SVM Quadratic, mean ± SD over the six themes
     kind: accuracy
@@ -2377,8 +2377,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_svm_cubic_happy
     quantity: SVM Cubic, happy against neutral
     kind: accuracy
@@ -2386,8 +2386,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_svm_cubic_sad
     quantity: SVM Cubic, sad against neutral
     kind: accuracy
@@ -2395,8 +2395,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_svm_cubic_young
     quantity: SVM Cubic, young against neutral
     kind: accuracy
@@ -2404,8 +2404,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_svm_cubic_old
     quantity: SVM Cubic, old against neutral
     kind: accuracy
@@ -2413,8 +2413,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_svm_cubic_energetic
     quantity: SVM Cubic, energetic against neutral
     kind: accuracy
@@ -2422,8 +2422,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_svm_cubic_tired
     quantity: SVM Cubic, tired against neutral
     kind: accuracy
@@ -2431,8 +2431,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_svm_cubic_avg
     quantity: SVM Cubic, mean ± SD over the six themes
     kind: accuracy
@@ -2441,8 +2441,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_svm_grbf_happy
     quantity: SVM GRBF, happy against neutral
     kind: accuracy
@@ -2450,8 +2450,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_svm_grbf_sad
     quantity: SVM GRBF, sad against neutral
     kind: accuracy
@@ -2459,8 +2459,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_svm_grbf_young
     quantity: SVM GRBF, young against neutral
     kind: accuracy
@@ -2468,8 +2468,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_svm_grbf_old
     quantity: SVM GRBF, old against neutral
     kind: accuracy
@@ -2477,8 +2477,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_svm_grbf_energetic
     quantity: SVM GRBF, energetic against neutral
     kind: accuracy
@@ -2486,8 +2486,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_svm_grbf_tired
     quantity: SVM GRBF, tired against neutral
     kind: accuracy
@@ -2495,8 +2495,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_svm_grbf_avg
     quantity: SVM GRBF, mean ± SD over the six themes
     kind: accuracy
@@ -2505,8 +2505,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_rbfnn_gaussian_happy
     quantity: RBFNN Gaussian, happy against neutral
     kind: accuracy
@@ -2514,8 +2514,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_rbfnn_gaussian_sad
     quantity: RBFNN Gaussian, sad against neutral
     kind: accuracy
@@ -2523,8 +2523,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_rbfnn_gaussian_young
     quantity: RBFNN Gaussian, young against neutral
     kind: accuracy
@@ -2532,8 +2532,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_rbfnn_gaussian_old
     quantity: RBFNN Gaussian, old against neutral
     kind: accuracy
@@ -2541,8 +2541,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_rbfnn_gaussian_energetic
     quantity: RBFNN Gaussian, energetic against neutral
     kind: accuracy
@@ -2550,8 +2550,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_rbfnn_gaussian_tired
     quantity: RBFNN Gaussian, tired against neutral
     kind: accuracy
@@ -2559,8 +2559,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_rbfnn_gaussian_avg
     quantity: RBFNN Gaussian, mean ± SD over the six themes
     kind: accuracy
@@ -2569,8 +2569,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_knn_family_happy
     quantity: KNN average, happy, mean ± SD over its parameters
     kind: accuracy
@@ -2579,8 +2579,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_knn_family_sad
     quantity: KNN average, sad, mean ± SD over its parameters
     kind: accuracy
@@ -2589,8 +2589,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_knn_family_young
     quantity: KNN average, young, mean ± SD over its parameters
     kind: accuracy
@@ -2599,8 +2599,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_knn_family_old
     quantity: KNN average, old, mean ± SD over its parameters
     kind: accuracy
@@ -2609,8 +2609,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_knn_family_energetic
     quantity: KNN average, energetic, mean ± SD over its parameters
     kind: accuracy
@@ -2619,8 +2619,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_knn_family_tired
     quantity: KNN average, tired, mean ± SD over its parameters
     kind: accuracy
@@ -2629,8 +2629,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_knn_family_all
     quantity: KNN average, over its parameters and themes
     kind: accuracy
@@ -2639,8 +2639,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_svm_family_happy
     quantity: SVM average, happy, mean ± SD over its parameters
     kind: accuracy
@@ -2649,8 +2649,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_svm_family_sad
     quantity: SVM average, sad, mean ± SD over its parameters
     kind: accuracy
@@ -2659,8 +2659,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_svm_family_young
     quantity: SVM average, young, mean ± SD over its parameters
     kind: accuracy
@@ -2669,8 +2669,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_svm_family_old
     quantity: SVM average, old, mean ± SD over its parameters
     kind: accuracy
@@ -2679,8 +2679,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_svm_family_energetic
     quantity: SVM average, energetic, mean ± SD over its parameters
     kind: accuracy
@@ -2689,8 +2689,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_svm_family_tired
     quantity: SVM average, tired, mean ± SD over its parameters
     kind: accuracy
@@ -2699,8 +2699,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_svm_family_all
     quantity: SVM average, over its parameters and themes
     kind: accuracy
@@ -2709,8 +2709,8 @@ chapters:
     units: '%'
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 10.0}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_anova_knn_objective
     quantity: one-way ANOVA of KNN accuracy over the four distances
     kind: F
@@ -2719,8 +2719,8 @@ chapters:
     p: n.s.
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 1.0, rel: 0.5}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_anova_svm_kernel
     quantity: one-way ANOVA of SVM accuracy over the four kernels
     kind: F
@@ -2729,8 +2729,8 @@ chapters:
     p: < 0.05
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 1.0, rel: 0.5}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_anova_knn_theme
     quantity: one-way ANOVA of KNN accuracy over the six themes
     kind: F
@@ -2739,8 +2739,8 @@ chapters:
     p: < 0.0001
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 1.0, rel: 0.5}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: t8_1_anova_svm_theme
     quantity: one-way ANOVA of SVM accuracy over the six themes
     kind: F
@@ -2749,8 +2749,8 @@ chapters:
     p: n.s.
     where: {section: '8.6', page: 194, item: Table 8.1}
     tolerance: {abs: 1.0, rel: 0.5}
-    differs: 'other data: {data} instead of the thesis''s recordings (one actor set, dataset-2 for young/old/energetic/tired,
-      dataset-1 for happy/sad); thesis protocol (one cycle per class per fold)'
+    differs: 'other data: {data} instead of the thesis''s recordings (other actors and takes); thesis protocol (one cycle
+      per class per fold)'
   - id: ch8_raters
     quantity: raters of the translations
     kind: count

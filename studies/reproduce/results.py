@@ -91,13 +91,15 @@ def _number(v: float) -> str:
 class FigureOut:
     """A figure a part wrote: ``file`` relative to the output folder, the published
     item's id, our caption of what this one shows, and whether it shows simulated
-    participants (``simulated``) or the SYNTHETIC walker (``synthetic_motion``)."""
+    participants (``simulated``), the SYNTHETIC walker (``synthetic_motion``) or made-up
+    signals rather than motion (``computed``)."""
 
     item: str
     file: str
     caption: str
     simulated: bool = False
     synthetic_motion: bool = False
+    computed: bool = False
 
 
 @dataclass

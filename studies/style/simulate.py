@@ -6,7 +6,7 @@
 * Synthesis ratings: the perceived intensity is additive in weight and number of
   features, with no interaction (the thesis's finding, Table 7.5):
   ``base + slope_w * w + slope_k * k / k_max + person + noise``, on 0..1, mapped to the
-  scale and rounded.
+  scale and rounded; ``themes`` may give a theme its own ``slope_w`` and ``slope_k``.
 * Inversion ratings on -7..+7: ``-inversion[theme]`` of the scale's half range plus noise
   (the theme's opposite is seen, more strongly for some themes, Fig. 7.14).
 
@@ -49,9 +49,18 @@ class StyleObserver:
     noise: float = 0.6                   # rating-scale units
     inversion: dict = field(default_factory=lambda: {"happy": 0.5, "sad": 0.4, "energetic": 0.25,
                                                      "tired": 0.25, "feminine": 0.45, "masculine": 0.55})
+    themes: dict = field(default_factory=dict)   # theme -> {"slope_w": ..., "slope_k": ...} overrides
 
-    def level(self, k: int, w: float, k_max: int, person: float = 0.0) -> float:
-        return self.base + self.slope_w * w + self.slope_k * k / k_max + person
+    def level(self, k: int, w: float, k_max: int, person: float = 0.0, theme: str | None = None) -> float:
+        own = self.themes.get(theme, {})
+        return (self.base + own.get("slope_w", self.slope_w) * w + own.get("slope_k", self.slope_k) * k / k_max
+                + person)
+
+    def inversion_rating(self, theme: str, lo: int, hi: int, rng) -> int:
+        """A rating on the bipolar inversion scale (0 neutral): the theme's opposite, seen
+        with the strength ``inversion[theme]`` of the half range, plus noise."""
+        value = -self.inversion.get(theme, 0.4) * max(abs(lo), hi) + self.noise * rng.standard_normal()
+        return int(np.clip(np.round(value), lo, hi))
 
 
 def style_answers(model: StyleObserver, study, pid: str, session: int, rng) -> dict:
@@ -72,10 +81,10 @@ def style_answers(model: StyleObserver, study, pid: str, session: int, rng) -> d
         lo, hi = block.scale.min, block.scale.max
         k, w = parse_condition(stim.condition)
         if w < 0:   # the bipolar inversion scale: 0 is neutral
-            value = -model.inversion.get(stim.cls, 0.4) * max(abs(lo), hi) + model.noise * rng.standard_normal()
-        else:
-            level = np.clip(model.level(k, w, k_max, person), 0.0, 1.0)
-            value = lo + (hi - lo) * level + model.noise * rng.standard_normal()
+            answers[trial["trial_index"]] = str(model.inversion_rating(stim.cls, lo, hi, rng))
+            continue
+        level = np.clip(model.level(k, w, k_max, person, stim.cls), 0.0, 1.0)
+        value = lo + (hi - lo) * level + model.noise * rng.standard_normal()
         answers[trial["trial_index"]] = str(int(np.clip(np.round(value), lo, hi)))
     return answers
 
@@ -108,8 +117,21 @@ def simulate_style_ratings(model: StyleObserver, themes, ks, ws, n_participants:
         for theme in themes:
             for k in ks:
                 for w in ws:
-                    level = model.level(k, w, k_max, person) + interaction * (w - w_bar) * (k - k_bar) / k_max
+                    level = (model.level(k, w, k_max, person, theme)
+                             + interaction * (w - w_bar) * (k - k_bar) / k_max)
                     value = lo + (hi - lo) * np.clip(level, 0, 1) + model.noise * rng.standard_normal()
                     rows.append({"participant_id": f"S{p:03d}", "theme": theme, "k": k, "w": w,
                                  "rating": int(np.clip(np.round(value), lo, hi))})
     return pd.DataFrame(rows)
+
+
+def simulate_inversion_ratings(model: StyleObserver, themes, n_participants: int, rng, *, scale=(-7, 7)):
+    """Inversion ratings (Etemad 2014, 7.6.5) straight to a table in the session format
+    the analysis reads: ``participant_id, block ("inversion"), class, response``, one
+    rating per participant and theme."""
+    import pandas as pd
+
+    lo, hi = scale
+    return pd.DataFrame([{"participant_id": f"S{p:03d}", "block": "inversion", "class": theme,
+                          "response": model.inversion_rating(theme, lo, hi, rng)}
+                         for p in range(n_participants) for theme in themes])
