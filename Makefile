@@ -13,6 +13,7 @@ setup: $(STAMP)
 
 demo: $(STAMP)
 	$(VENV)/bin/affectlab demo -o $(DEMO_OUT)
+	$(VENV)/bin/affectlab reproduce --quick -o $(DEMO_OUT)/reproduce
 
 test: $(STAMP)
 	$(VENV)/bin/python -m pytest

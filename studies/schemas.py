@@ -18,6 +18,8 @@ SCHEMAS = {
     "consent-values": ("consent.forms", "ConsentValues", "a consent form's placeholder values"),
     "autopilot-plan": ("studies.autopilot", "AutopilotPlan", "what the autopilot answers in a session"),
     "joint-map": ("motion_core.families", "JointMapFile", "a skeleton's joint map (semantic joints to names)"),
+    "published-values": ("studies.reproduce.published", "Published",
+                         "the thesis's published numbers, figures and errata ('affectlab reproduce')"),
 }
 
 

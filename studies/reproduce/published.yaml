@@ -3040,6 +3040,12 @@ errata:
   changes: As printed the interval is empty for most boundaries (both bounds count from the start), so the dynamic programme
     would visit no warp; affectlab's CoTW searches the corrected interval and its tests check it against brute-force enumeration
     of every warp.
+- id: table_4_1_terminal
+  where: {section: 4.2.3, page: 75, item: Table 4.1}
+  printed: line 2 starts the programme with F(c+1, 1) = 0
+  corrected: 'F(c+1, m''+1) = 0: after the last segment the path is at the end of the signal, since segments are added at
+    growing positions and the trace runs forward from position 1'
+  changes: 'None beyond the intent: as printed no path reaches the terminal state.'
 - id: eq_4_1_segments
   where: {section: 4.2.1, page: 68, item: text}
   printed: segments θ(1:λ), θ(λ:1+2λ), …, θ(cλ+1:m)
@@ -3051,6 +3057,11 @@ errata:
   printed: η_i < δ (4.2.1, 4.3) but −δ ≤ η ≤ δ in Table 4.1
   corrected: '|η_i| ≤ δ, as the dynamic programme loops'
   changes: A segment may stretch by the full slack; with a strict bound a slack of 1 would not warp at all.
+- id: weights_equation
+  where: {section: 4.5.5, page: 95, item: text}
+  printed: “the introduced weight parameter (in Eq. 4.8)”
+  corrected: the DOF weights are those of Eq. 4.5 (Eq. 4.8 weighs the distortion with v)
+  changes: None (a cross-reference).
 - id: table_3_reference
   where: {section: 4.5.5, page: 95, item: text}
   printed: “Table 3 presents the average and standard deviations of runtimes”
@@ -3071,6 +3082,17 @@ errata:
     mean perceived rating'
   changes: The reproduction compares the thesis's slopes and intercepts with the regression of calculated on perceived; the
     report of the additivity analysis keeps perceived on calculated.
+- id: eq_6_24_one_rate
+  where: {section: 6.3.2, page: 127, item: text}
+  printed: Eq. 6.24 maximises G, a weighted sum over all DOFs, giving one cue rate for the sequence
+  corrected: 6.4.2 computes the rate for each joint separately (one common rate puts cues on extremes that belong to the style)
+  changes: The cue rate is chosen per DOF by its own correlation; the common rate of Eq. 6.24 serves DOFs the neutral hardly
+    moves.
+- id: cue_count
+  where: {section: 6.3.2, page: 125, item: text}
+  printed: r + 1 control points t_0 … t_r (Eq. 6.15), r called the number of cues (Eq. 6.23), r posture segments (Eq. 6.27)
+  corrected: 'r counts the intervals between cues: r + 1 cues, r segments, omega = f_s r / m'
+  changes: The reported cue rates use r as the number of intervals.
 - id: fig_6_2_range
   where: {section: 6.3.2, page: 128, item: Fig. 6.2}
   printed: optima “usually between 3 to 8 Hz” (Fig. 6.2) but “ω = 2 to 8 Hz” (6.4.2)
@@ -3084,9 +3106,10 @@ errata:
 - id: table_7_3_tired
   where: {section: 7.6.3, page: 160, item: Table 7.3}
   printed: 'tired: 22.9% movement and 87.1% posture (110% in all)'
-  corrected: one of the two is 10 points off; the text (tired has the largest posture share) fits 12.9% movement and 87.1%
-    posture
-  changes: Both printed values are compared as they are; the reproduced shares add up to 100%.
+  corrected: one of the two is 10 points off (12.9% movement or 77.1% posture); both readings keep tired the theme with the
+    largest posture share, so the text does not tell which
+  changes: Both printed values are compared as they are; the reproduced shares add up to 100%, so at most one of the two can
+    agree.
 - id: shape_types_text
   where: {section: 7.6.3, page: 159, item: text}
   printed: movement features “(type 2, type 3, and type 3)”
@@ -3113,11 +3136,24 @@ errata:
   printed: 'Fig. 7.5''s caption: “15 happy, sad, young, old, energetic, and tired walking sequences”'
   corrected: the text and Table 7.1 use happy, sad, energetic, tired, feminine and masculine
   changes: Fig. 7.5 is reproduced for Table 7.1's six themes.
+- id: eq_8_2_8_4_transposed
+  where: {section: '8.2', page: 181, item: text}
+  printed: covariance Γ = D̂ D̂ᵀ (Eq. 8.2) and projection X = Qᵀ D (Eq. 8.4) for D of m frames by n DOFs
+  corrected: the DOF covariance is D̂ᵀ D̂ / (m − 1), an n × n matrix, and the projection X = D̂ Q; as printed the product
+    is m × m and the projection does not conform
+  changes: One PCA is fitted on the stacked frames of all cycles, so every cycle lies in one PC space (Fig. 8.2).
+- id: eq_8_11_least_squares
+  where: {section: '8.4', page: 188, item: text}
+  printed: min ‖Ψ_target − α Ψ_input‖ with α = (Ψ_inputᵀ Ψ_input)⁻¹ Ψ_inputᵀ Ψ_target
+  corrected: the output weights (and a bias) solve least squares on the neurons' outputs for the inputs, not on the raw inputs,
+    as MATLAB's newrb does; the printed solution also belongs to Ψ_input α, not α Ψ_input
+  changes: motion_core.recognition.RBFNetwork solves for the weights on its neurons' outputs.
 - id: eq_8_14_cosine
   where: {section: 8.5.1, page: 189, item: text}
   printed: d_cosine = θ_tr·θ_te / (Σθ_tr Σθ_te), called a distance
   corrected: '1 − θ_tr·θ_te / (‖θ_tr‖ ‖θ_te‖): the denominator takes norms, and a distance grows as vectors differ'
-  changes: The cosine 1-NN baseline uses scikit-learn's cosine distance.
+  changes: The cosine 1-NN baseline uses scikit-learn's cosine distance, and the correlation one 1 − rho (Eq. 8.15 prints
+    the correlation, also a similarity).
 - id: table_8_1_rounding
   where: {section: '8.6', page: 194, item: Table 8.1}
   printed: 'KNN city block, old: 86.6% (elsewhere 13 of 15 prints 86.7%)'

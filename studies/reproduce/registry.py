@@ -148,6 +148,22 @@ def _write_json(path: Path, data) -> None:
     replace_file(path, json.dumps(data, indent=1, ensure_ascii=False) + "\n", mode=0o644)
 
 
+def _run_collecting_warnings(part: Part, ctx: RunContext, folder: Path):
+    """Run the part with its warnings collected (not printed among the progress bars):
+    ``(result, one note counting them by kind, or "")``."""
+    import warnings
+    from collections import Counter
+
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        result = part.run(ctx, folder)
+    kinds = Counter(f"{w.category.__name__}: {' '.join(str(w.message).split())[:160]}" for w in caught)
+    if not kinds:
+        return result, ""
+    top = "; ".join(f"{n} x {text}" for text, n in kinds.most_common(3))
+    return result, f"{sum(kinds.values())} warning(s) of {len(kinds)} kind(s) while computing, e.g. {top}"
+
+
 def run_part(ctx: RunContext, ch: Chapter, part: Part, manifest: dict, code: str, *, force: bool) -> tuple:
     """Run or reuse one part; returns ``(PartResult, record)``."""
     key = f"ch{ch.number}.{part.name}"
@@ -162,11 +178,13 @@ def run_part(ctx: RunContext, ch: Chapter, part: Part, manifest: dict, code: str
     folder.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
     try:
-        result = part.run(ctx, folder)
+        result, caught = _run_collecting_warnings(part, ctx, folder)
     except AffectlabError as exc:   # a part that cannot run on these data says why; the others go on
         result = PartResult(notes=[f"{key} could not run: {type(exc).__name__}: {' '.join(str(exc).split())}"])
         return result, {"name": key, "status": "failed", "seconds": time.perf_counter() - t0, "error": str(exc)}
     seconds = time.perf_counter() - t0
+    if caught:
+        result.notes.append(caught)
     _write_json(saved, result.to_dict())
     finished = datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
     manifest["parts"][key] = {"hash": digest, "seconds": round(seconds, 2), "finished": finished,

@@ -72,7 +72,7 @@ class Reproduced:
             text += ", p < 0.0001" if self.p < 1e-4 else f", p = {self.p:.3g}"
         if units:
             text += "%" if units == "%" else f" {units}"
-        if self.low is not None and self.high is not None:
+        if self.low is not None and self.high is not None and self.high - self.low > 1e-9 * max(1.0, abs(self.value)):
             text += f" [95% of studies: {_number(self.low)} to {_number(self.high)}]"
         return text
 

@@ -1,0 +1,169 @@
+"""affectlab reproduce: the page promises every figure and number of the published-values
+file, labels simulated figures, escapes what comes from data, reuses finished parts;
+the comparison rules; the simulated raters and experts it relies on."""
+from __future__ import annotations
+
+import html
+import json
+import re
+
+import numpy as np
+import pytest
+
+from motion_core.errors import ConfigError
+from studies.cli import main
+from studies.reproduce.published import Published, load_published
+from studies.reproduce.results import Reproduced, compare
+
+HOSTILE = "<script>alert('x')</script>"
+
+
+@pytest.fixture
+def hostile_walker(monkeypatch):
+    """The walker's walks named with markup, so their names reach the page as data."""
+    import motion_core
+
+    from studies.reproduce import data
+
+    original = motion_core.generate_walk
+
+    def generate(style="neutral", **kw):
+        walk = original(style, **kw)
+        return walk.with_values(walk.values, name=HOSTILE + walk.name)
+
+    data._cached_walks.cache_clear()
+    monkeypatch.setattr(motion_core, "generate_walk", generate)
+    yield
+    data._cached_walks.cache_clear()
+
+
+def test_quick_chapter_5_lists_every_promise_labels_and_escapes(tmp_path, hostile_walker, capsys):
+    out = tmp_path / "repro"
+    assert main(["reproduce", "--quick", "--chapter", "5", "-o", str(out), "--quiet"]) == 0
+    page = (out / "index.html").read_text(encoding="utf-8")
+    chapter = load_published().chapter(5)
+    # every figure and table of the chapter is on the page: drawn, or listed with the reason
+    for item in chapter.items:
+        assert html.escape(item.label) in page, item.id
+        if not item.reproduced:
+            assert html.escape(item.reason, quote=True) in page, item.id
+    drawn = re.findall(r"<div class='fig'><div><img src='([^']+)' alt='([^']+)'>", page)
+    labels = {alt for _, alt in drawn}
+    assert {i.label for i in chapter.items if i.reproduced} <= labels
+    for src, _ in drawn:
+        assert (out / src).is_file(), src
+    # every number: one row each, none left unreproduced
+    rows = {r["id"]: r for r in _csv_rows(out / "comparison.csv")}
+    assert set(rows) == {v.id for v in chapter.values}
+    assert all(r["status"] in ("agrees", "differs") for r in rows.values()), rows
+    assert all(r["reason"] for r in rows.values())
+    for v in chapter.values:
+        assert html.escape(v.quantity, quote=True) in page
+    # simulated figures say so, in the page and in the saved result
+    result = json.loads((out / "ch5" / "perception" / "result.json").read_text())
+    assert {f["item"] for f in result["figures"] if f["simulated"]} >= {"fig_5_5", "fig_5_6", "fig_5_7", "fig_5_8",
+                                                                         "fig_5_9", "table_5_2"}
+    for block in re.findall(r"<div class='fig'>.*?</div></div>", page):
+        if any(f"Fig. 5.{k}" in block for k in (5, 6, 7, 8, 9)):
+            assert "SIMULATED participants" in block
+    # names from the data are escaped, never markup
+    assert HOSTILE not in page
+    assert html.escape(HOSTILE, quote=True) in page
+    # a rerun with the same inputs reuses both parts
+    assert main(["reproduce", "--quick", "--chapter", "5", "-o", str(out), "--quiet"]) == 0
+    assert "2 parts (2 reused)" in capsys.readouterr().out
+    parts = json.loads((out / "summary.json").read_text())["parts"]
+    assert [p["status"] for p in parts] == ["reused", "reused"]
+
+
+def _csv_rows(path):
+    import csv
+
+    with open(path, newline="", encoding="utf-8") as fh:
+        return list(csv.DictReader(fh))
+
+
+def test_comparison_rules():
+    p = load_published()
+    anova = p.value("f5_5_anova_happy")                       # F(13, 294) = 20.07, within 30%
+    assert compare(anova, Reproduced(22.0, df=(13, 294), data="d")).status == "agrees"
+    far = compare(anova, Reproduced(40.0, df=(13, 294), data="Bandai"))
+    assert far.status == "differs" and "simulated participants: Bandai" in far.reason
+    assert far.difference == pytest.approx((40.0 - 20.07) / (0.3 * 20.07))
+    wrong_df = compare(anova, Reproduced(20.07, df=(13, 300), data="d"))
+    assert wrong_df.status == "differs" and wrong_df.reason.startswith("degrees of freedom differ")
+    assert compare(p.value("t6_3_4"), Reproduced(1.6)).status == "cannot"         # no drunk walks
+    assert compare(anova, None, pending="pending: not merged").status == "pending"
+    assert compare(anova, Reproduced(float("nan"))).reason == "not reproduced in this run"
+
+
+def test_published_values_refuse_a_value_without_tolerance_or_reason():
+    from motion_core.schema import validate_config
+
+    value = {"id": "x1", "quantity": "q", "kind": "F", "value": 1.0, "df": [1, 2],
+             "where": {"section": "4.5", "page": 86, "item": "text"}}
+    data = {"thesis": "t", "errata": [], "chapters": [{"number": 4, "title": "t", "items": [], "values": [value]}]}
+    with pytest.raises(ConfigError, match="needs a 'tolerance'"):
+        validate_config(Published, data)
+    value["tolerance"] = {"rel": 0.1}
+    value["erratum"] = "nosuch"
+    with pytest.raises(ConfigError, match="unknown erratum 'nosuch'"):
+        validate_config(Published, data)
+
+
+def test_pending_hooks_list_chapter_9_and_table_8_2_until_their_study_types_merge(tmp_path):
+    from studies.reproduce.ch8 import _pending_8_2
+    from studies.reproduce.ch9 import run_questionnaires
+    from studies.reproduce.registry import RunContext
+
+    pub = load_published()
+    ch9 = run_questionnaires(RunContext(tmp_path), tmp_path)
+    assert {v.id for v in pub.chapter(9).values if v.cannot is None} <= set(ch9.pending)
+    assert {"fig_9_2", "fig_9_3", "fig_9_6"} <= set(ch9.pending)
+    assert all(t.startswith("pending: study type not merged yet") for t in ch9.pending.values())
+    t82 = _pending_8_2()
+    assert {v.id for v in pub.chapter(8).values if v.id.startswith("t8_2_")} | {"table_8_2"} <= set(t82)
+    row = compare(pub.value("f9_2_anova_all"), None, pending=ch9.pending["f9_2_anova_all"])
+    assert row.status == "pending"
+
+
+def test_confusion_choices_reproduce_table_5_2_with_three_different_raters():
+    from studies.simulation import confusion_choices
+
+    table = {"happy": {"happy": 0.96, "neutral": 0.04, "sad": 0.0}, "neutral": {"happy": 0.0, "neutral": 0.92, "sad": 0.08},
+             "sad": {"happy": 0.0, "neutral": 0.0, "sad": 1.0}}
+    answers = confusion_choices(table, 25, np.random.default_rng(3))
+    wrong = [i for i, a in enumerate(answers) if any(a[s] != s for s in a)]
+    assert len(wrong) == 3                                    # 1 + 2 misses on three different raters
+    assert sum(a["neutral"] == "sad" for a in answers) == 2
+
+
+def test_bad_data_folder_is_one_line(tmp_path, capsys):
+    assert main(["reproduce", "-o", str(tmp_path / "o"), "--data", str(tmp_path), "--chapter", "5"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "holds neither dataset-1 nor dataset-2" in err[0]
+
+
+def test_simulated_experts_go_through_the_editor_store_and_eq_7_5(tmp_path):
+    from motion_core import generate_walk, write_bvh
+    from motion_core.cycles import walk_cycles
+    from studies.editor.aggregate import aggregate_sessions
+    from studies.editor.simulate import ExpertModel, simulate_expert_sessions
+
+    neutral = walk_cycles(generate_walk("neutral", cycles=3, fps=30))[0]
+    write_bvh(neutral, tmp_path / "neutral.bvh")
+    model = ExpertModel(p_first=1.0, p_last=1.0, extra_features=0.0)   # every expert uses every entry
+    ids = simulate_expert_sessions(tmp_path / "neutral.bvh", tmp_path / "sessions", 3, model=model, seed=1)
+    agg = aggregate_sessions(tmp_path / "sessions", tmp_path / "agg")
+    assert ids == ["SIM001", "SIM002", "SIM003"] and agg.experts["sad"] == ids
+    sad = agg.table[agg.table["theme"] == "sad"]
+    assert (sad["experts"] == 3).all()                          # each entry by all three
+    assert {"shoulders", "head", "neck", "wrists", "elbows"} <= set(sad["body_part"])   # Table 7.4's sad parts
+
+
+def test_style_observer_themes_take_their_own_slopes():
+    from studies.style.simulate import StyleObserver
+
+    model = StyleObserver(base=0.1, slope_w=0.3, themes={"sad": {"slope_w": 0.6}})
+    assert model.level(4, 1.0, 10, theme="sad") == pytest.approx(0.1 + 0.6 + 0.3 * 0.4)
+    assert model.level(4, 1.0, 10, theme="happy") == pytest.approx(0.1 + 0.3 + 0.3 * 0.4)
