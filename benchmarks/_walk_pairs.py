@@ -11,7 +11,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from motion_core import generate_walk, read_bvh  # noqa: E402
-from motion_core.warping.evaluation import cut_pairs, moving_joint_angles as joint_angles  # noqa: E402
+from motion_core.warping.comparison import cut_pairs, moving_joint_angles as joint_angles  # noqa: E402
 
 BANDAI = ROOT.parent / "shared" / "data" / "bandai"
 

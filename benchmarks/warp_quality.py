@@ -21,7 +21,7 @@ from _walk_pairs import BANDAI, ROOT
 sys.path.insert(0, str(ROOT))
 
 from motion_core import read_bvh  # noqa: E402
-from motion_core.warping.evaluation import joint_angle_pair, warp_quality  # noqa: E402
+from motion_core.warping.comparison import joint_angle_pair, warp_quality  # noqa: E402
 
 METHODS = ("UTW", "DTW", "CTW", "CTW-d", "CoTW")
 

@@ -17,7 +17,7 @@ import numpy as np
 from _walk_pairs import length_pairs
 
 from motion_core.warping import choose_parameters, cotw, ctw_warp, dtw_warp, utw
-from motion_core.warping.evaluation import time_warps
+from motion_core.warping.comparison import time_warps
 
 LENGTHS = (310, 166, 155, 328, 228, 102)
 THESIS_S = {"utw": 0.02, "dtw": 0.08, "ctw": 1.25, "cotw": 10.01}

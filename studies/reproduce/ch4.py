@@ -50,7 +50,7 @@ def _timing_walks(ctx) -> list:
 
 def run_timings(ctx, folder) -> PartResult:
     from motion_core.warping import cotw, ctw_warp, dtw_warp, utw
-    from motion_core.warping.evaluation import cut_pairs, moving_joint_angles, time_warps
+    from motion_core.warping.comparison import cut_pairs, moving_joint_angles, time_warps
 
     pairs = cut_pairs([moving_joint_angles(w) for w in _timing_walks(ctx)], LENGTHS,
                       np.random.default_rng([ctx.seed, 43]))
@@ -141,7 +141,7 @@ def run_signals(ctx, folder) -> PartResult:
                                     f"Segment lengths 5 to 45 with the largest slack (segment - 4); 45 is more than "
                                     f"half of the 80 frames, so nothing warps; the best is {best_lam}.", computed=True))
     walk = ctx.source.walks("neutral")[0]
-    from motion_core.warping.evaluation import moving_joint_angles
+    from motion_core.warping.comparison import moving_joint_angles
 
     a = moving_joint_angles(_treadmill(walk))
     d = int(np.argmax(a.var(axis=0)))
@@ -283,7 +283,7 @@ def _posture_matrices(ctx, folder, a_clip, b_clip) -> FigureOut:
     from analysis.plotting import report_style, save_figure
     from motion_core.alignment import default_cotw_parameters
     from motion_core.warping import cotw, utw
-    from motion_core.warping.evaluation import joint_angle_pair
+    from motion_core.warping.comparison import joint_angle_pair
 
     a, b = joint_angle_pair(a_clip, b_clip)
     m = min(b.shape[0], ctx.pick(120, 200))
@@ -390,7 +390,7 @@ def quality_grid(m: int, n: int):
 def run_quality(ctx, folder) -> PartResult:
     from scipy import stats
 
-    from motion_core.warping.evaluation import METHODS, joint_angle_pair, warp_quality
+    from motion_core.warping.comparison import METHODS, joint_angle_pair, warp_quality
 
     rows, dist, corr, names = [], {m: [] for m in METHODS}, {m: [] for m in METHODS}, []
     for cls, a, b in _quality_pairs(ctx):
@@ -423,7 +423,7 @@ def run_quality(ctx, folder) -> PartResult:
 
 def _quality_figure(dist, corr, names, folder, data) -> str:
     from analysis.plotting import report_style, save_figure
-    from motion_core.warping.evaluation import METHODS
+    from motion_core.warping.comparison import METHODS
 
     n = len(dist["UTW"])
     x = np.arange(n)
