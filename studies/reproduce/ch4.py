@@ -318,12 +318,10 @@ def _foot_trajectories(ctx):
     src = ctx.source
     dataset = "dataset-2" if src.real else "dataset-1"
     walks = [w for c in ALL_CLASSES if src.has(c, dataset) for w in src.walks(c, dataset)][:15]
-    out = []
-    for w in walks:
-        cycle = walk_cycles(w)[0]
-        jm = joint_map(cycle.skeleton, family=cycle.metadata.get("family"))
-        d = cycle.dof_names.index(anatomical_channel(cycle, jm["right_ankle"], "flex"))
-        out.append((cycle.name, unwrap_angles(cycle).values[:, d:d + 1]))
+    cycles = [walk_cycles(w)[0] for w in walks]
+    jm = joint_map(cycles[0].skeleton, family=cycles[0].metadata.get("family"))
+    dof = anatomical_channel(cycles[0], jm["right_ankle"], "flex")    # one channel for all (one skeleton)
+    out = [(c.name, unwrap_angles(c).values[:, [c.dof_names.index(dof)]]) for c in cycles]
     b, a = butter(2, 0.12)
     out += [(f"{name} smoothed", filtfilt(b, a, arr, axis=0, padlen=min(len(arr) - 1, 9))) for name, arr in out[:3]]
     return out
@@ -355,7 +353,8 @@ def run_reference(ctx, folder) -> PartResult:
             ax.set_ylabel("right ankle flexion (deg)")
         for ax in axes[1]:
             ax.set_xlabel("frame (length-matched)")
-        fig.suptitle(f"References for {len(arrays)} trajectories (red), {ctx.source.label()} (cf. Fig. 4.13)")
+        fig.suptitle(f"References for {len(arrays)} trajectories (red), "
+                     f"{ctx.source.label('dataset-2' if ctx.source.real else None)} (cf. Fig. 4.13)")
         name = save_figure(fig, folder, "fig_4_13", synthetic=False)
     picked = named[choices["similarity"].index][0]
     result = PartResult()

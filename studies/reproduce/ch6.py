@@ -164,7 +164,7 @@ def _omega_figure(extracted, folder) -> str:
     labels, means, ses, colours = [], [], [], []
     for (group, cls), feats in extracted.items():
         om = feats[0].omega[np.isfinite(feats[0].omega)]
-        labels.append(f"{cls}\n({'CMU set' if group == 'cmu' else 'Carleton set'})")
+        labels.append(f"{cls}\n({'CMU' if group == 'cmu' else 'Carleton'})")
         means.append(om.mean())
         ses.append(om.std(ddof=1) / np.sqrt(len(om)))
         colours.append("tab:blue" if group == "cmu" else "tab:orange")
