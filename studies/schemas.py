@@ -25,6 +25,8 @@ SCHEMAS = {
     "autopilot-plan": ("studies.autopilot", "AutopilotPlan", "what the autopilot answers in a session"),
     "feature-set": ("motion_core.style.rbf", "FeatureSetFile", "a style feature set (RBFs per DOF, chapter 7)"),
     "joint-map": ("motion_core.families", "JointMapFile", "a skeleton's joint map (semantic joints to names)"),
+    "published-values": ("studies.reproduce.published", "Published",
+                         "the thesis's published numbers, figures and errata ('affectlab reproduce')"),
 }
 
 

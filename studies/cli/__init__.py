@@ -10,10 +10,10 @@ import argparse
 import sys
 
 from . import (additivity, consent, convert, cycles, demo, editor, info, participant, preview, questionnaire,
-               recognition, schema, session, stimuli, style, walker, warp)
+               recognition, reproduce, schema, session, stimuli, style, walker, warp)
 
 SUBCOMMANDS = (info, convert, walker, cycles, warp, stimuli, consent, session, preview, participant, additivity, style,
-               recognition, questionnaire, editor, demo, schema)
+               recognition, questionnaire, editor, demo, reproduce, schema)
 
 
 def build_parser() -> argparse.ArgumentParser:
