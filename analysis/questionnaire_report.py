@@ -222,7 +222,7 @@ def _block_section(result: QuestionnaireAnalysis, block: str, out) -> list:
         figures.append((F.groups_figure(cm, out, f"components_{block}", scale=scale, synthetic=syn,
                                         title=f"Mean component score (± SE) of '{block}' by group "
                                               f"(cf. Etemad 2014, Fig. 9.3)"),
-                        f"Each participant's mean rating of a component's items, averaged (± SE) per group."))
+                        "Each participant's mean rating of a component's items, averaged (± SE) per group."))
     return [(f"Ratings: {block}", written, shown, figures)]
 
 

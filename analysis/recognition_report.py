@@ -20,7 +20,7 @@ from motion_core.errors import ParameterError
 from . import recognition as R
 from . import recognition_figures as F
 from .htmlreport import SYNTHETIC_MOTION_BANNER, HtmlReport
-from .tables import Column, Table, choice_columns, write_table
+from .tables import Column, Table, write_table
 
 
 def _text(header, description):

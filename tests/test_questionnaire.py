@@ -2,7 +2,6 @@
 item definitions, builds (media copied, the case-study stimuli joined from real walks and
 a real punch), simulated respondents, the group split, the ANOVAs against direct SciPy
 and statsmodels computations, the report and the command line."""
-import copy
 import json
 
 import numpy as np

@@ -51,7 +51,7 @@ def item_spec(size=(800, 600), stimulus_size=(320, 240)):
 
 
 @pytest.fixture(scope="module")
-def folder(stimuli):
+def folder(stimuli):  # noqa: F811 (the fixture imported above)
     """The session-flow tests' videos, an image and the study of every item type."""
     from PIL import Image
 

@@ -17,7 +17,7 @@ from scipy import stats
 from analysis.recognition_study import answer_kinds, block_choices, block_confusion, perception_rates
 from analysis.recognition_study_report import analyze_translation_perception
 from analysis.sessions import load_sessions
-from motion_core.errors import ConfigError, ParameterError
+from motion_core.errors import ConfigError
 from motion_core.recognition import load_model
 from studies.building import BuildError
 from studies.cli import main

@@ -22,7 +22,7 @@ def run(args):
           f"{style['extraction']['happy']['time_ratio']:.2f}; synthesis study inversion means "
           f"{style['inversion_means']}")
     rates = summary["recognition"]["percent_correct"]
-    print(f"demo: recognition (Table 8.1, grouped protocol): " + ", ".join(
+    print("demo: recognition (Table 8.1, grouped protocol): " + ", ".join(
         f"{k.split()[1]} {v:.1f}%" for k, v in rates.items() if k.startswith("grouped")))
     print(f"demo: output in {summary['output']}  (summary.md, cycles.png, alignment.png, stimuli/contact_sheet.png, "
           f"additivity/report/report.html, style/synthesis/report/report.html, recognition/report.html, walks/, "

@@ -18,8 +18,6 @@ import json
 import warnings
 from pathlib import Path
 
-import numpy as np
-
 from motion_core import joint_map, write_bvh
 
 from ..building import BuildError, STYLED_MARGIN, StimulusRenderer, class_walks, prepare_build_folder, \

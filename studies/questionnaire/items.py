@@ -40,7 +40,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Annotated, ClassVar, Literal, Union
 
-from pydantic import AfterValidator, Field, field_validator, model_validator
+from pydantic import AfterValidator, Field, model_validator
 
 from motion_core.errors import ParameterError
 from motion_core.schema import Bool, ConfigModel, Float, Int, Label, RelativeFile, Str

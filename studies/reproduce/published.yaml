@@ -3008,6 +3008,14 @@ chapters:
     where: {section: 9.4.2, page: 215, item: Fig. 9.6}
     tolerance: {rel: 0.4}
     differs: simulated raters; the element means are set from Fig. 9.2's shape (the thesis prints no element means)
+  - id: f9_6_body_case3_rise
+    quantity: rise of the body's mean validity rating from case 2 to case 3
+    kind: percent
+    value: 16.0
+    units: '%'
+    where: {section: 9.5.2, page: 217, item: Fig. 9.6}
+    tolerance: {abs: 8.0}
+    differs: simulated raters; the element means are set from Fig. 9.2's shape (the thesis prints no element means)
   - id: ch9_approval
     quantity: experienced raters' approval of the paradigm (of 10)
     kind: mean
