@@ -12,6 +12,9 @@ def add_parser(sub):
                         "without it the SYNTHETIC walker stands in")
     p.add_argument("--quick", action="store_true",
                    help="fewer simulated studies, smaller grids, fewer walks (about 2 minutes)")
+    p.add_argument("--part", nargs="+", default=None, metavar="NAME",
+                   help="run only these parts of the chapters (e.g. perception, or ch8.perception); the others' "
+                        "saved results are reused when current")
     p.add_argument("--force", action="store_true", help="recompute every part, even one whose inputs are unchanged")
     p.add_argument("--quiet", action="store_true", help="no progress bars")
     p.set_defaults(run=run)
@@ -21,13 +24,16 @@ def run(args):
     from studies.reproduce import run_reproduction
 
     summary = run_reproduction(args.output, chapters=args.chapter, data=args.data, quick=args.quick, force=args.force,
-                               progress=not args.quiet)
+                               progress=not args.quiet, parts=args.part)
     c = summary["counts"]
     reused = sum(p["status"] == "reused" for p in summary["parts"])
+    skipped = [p["name"] for p in summary["parts"] if p["status"] == "skipped"]
     failed = [p["name"] for p in summary["parts"] if p["status"] == "failed"]
     print(f"reproduce: {summary['data']}; {len(summary['parts'])} parts ({reused} reused) in {summary['seconds']:.0f} s")
     print(f"reproduce: {c['agrees']} agree, {c['differs']} differ (with the reason), {c['cannot']} cannot be "
           f"reproduced, {c['pending']} pending")
+    if skipped:
+        print(f"reproduce: parts not run (not chosen by --part, no current saved result): {', '.join(skipped)}")
     if failed:
         print(f"reproduce: parts that could not run: {', '.join(failed)} (see the page)")
     print(f"reproduce: wrote {summary['page']}")

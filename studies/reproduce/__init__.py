@@ -17,8 +17,10 @@ from pathlib import Path
 
 
 def run_reproduction(out, *, chapters=(4, 5, 6, 7, 8, 9), data=None, quick: bool = False, force: bool = False,
-                     progress: bool = True) -> dict:
-    """Run (or reuse) the chapters' parts into ``out`` and write ``index.html``.
+                     progress: bool = True, parts=None) -> dict:
+    """Run (or reuse) the chapters' parts into ``out`` and write ``index.html``; with
+    ``parts`` (part names) only those parts run, the others' saved results are reused
+    when current.
 
     Returns a summary: the page's path, the counts per agreement, the five largest
     differences, the seconds taken and per part whether it was computed or reused.
@@ -33,7 +35,7 @@ def run_reproduction(out, *, chapters=(4, 5, 6, 7, 8, 9), data=None, quick: bool
     t0 = time.perf_counter()
     ctx = RunContext(Path(out), quick=quick, data=data, progress=progress)
     published = load_published()
-    runs = run_chapters(ctx, sorted(set(chapters)), force=force)
+    runs = run_chapters(ctx, sorted(set(chapters)), force=force, parts=parts)
     results = {run.number: run.result for run in runs}
     comparisons = []
     for number, result in results.items():

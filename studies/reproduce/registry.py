@@ -129,7 +129,7 @@ class ChapterRun:
 
     number: int
     result: PartResult
-    parts: list          # dicts: name, status (computed/reused/failed), seconds, error
+    parts: list          # dicts: name, status (computed/reused/skipped/failed), seconds, error
 
 
 def _read_manifest(out: Path) -> dict:
@@ -164,17 +164,21 @@ def _run_collecting_warnings(part: Part, ctx: RunContext, folder: Path):
     return result, f"{sum(kinds.values())} warning(s) of {len(kinds)} kind(s) while computing, e.g. {top}"
 
 
-def run_part(ctx: RunContext, ch: Chapter, part: Part, manifest: dict, code: str, *, force: bool) -> tuple:
-    """Run or reuse one part; returns ``(PartResult, record)``."""
+def run_part(ctx: RunContext, ch: Chapter, part: Part, manifest: dict, code: str, *, force: bool,
+             reuse_only: bool = False) -> tuple:
+    """Run or reuse one part; returns ``(PartResult, record)``. With ``reuse_only`` a part
+    whose saved result is not current is skipped (an empty result) rather than computed."""
     key = f"ch{ch.number}.{part.name}"
     digest, inputs = inputs_hash(ctx, ch, part, code)
     folder = ch.folder(ctx.out, part)
     saved = folder / "result.json"
     entry = manifest["parts"].get(key, {})
-    if not force and entry.get("hash") == digest and saved.is_file():
+    if (reuse_only or not force) and entry.get("hash") == digest and saved.is_file():
         result = PartResult.from_dict(json.loads(saved.read_text(encoding="utf-8")))
         return result, {"name": key, "status": "reused", "seconds": entry.get("seconds", 0.0),
                         "finished": entry.get("finished", "")}
+    if reuse_only:
+        return PartResult(), {"name": key, "status": "skipped", "seconds": 0.0, "finished": ""}
     folder.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
     try:
@@ -194,10 +198,27 @@ def run_part(ctx: RunContext, ch: Chapter, part: Part, manifest: dict, code: str
     return result, {"name": key, "status": "computed", "seconds": seconds, "finished": finished}
 
 
-def run_chapters(ctx: RunContext, numbers, *, force: bool = False) -> list[ChapterRun]:
-    """Run (or reuse) every part of the given chapters, one progress bar per chapter."""
+def select_parts(numbers, parts) -> set | None:
+    """The ``ch<N>.<part>`` keys that ``parts`` (part names, bare or as ``ch<N>.<part>``)
+    choose among the chapters' parts; None (all) when ``parts`` is empty."""
+    if not parts:
+        return None
+    keys = {f"ch{n}.{p.name}": p.name for n in numbers for p in chapter(n).parts}
+    chosen = {k for k, name in keys.items() if k in parts or name in parts}
+    unknown = [p for p in parts if p not in keys and p not in keys.values()]
+    if unknown:
+        raise ParameterError(f"--part: no part {unknown[0]!r} in chapter(s) {', '.join(map(str, numbers))}; "
+                             f"the parts are {', '.join(keys)}")
+    return chosen
+
+
+def run_chapters(ctx: RunContext, numbers, *, force: bool = False, parts=None) -> list[ChapterRun]:
+    """Run (or reuse) every part of the given chapters, one progress bar per chapter.
+    With ``parts`` (see :func:`select_parts`) only those are run; the others are reused
+    when their saved results are current and skipped otherwise."""
     from tqdm import tqdm
 
+    chosen = select_parts(numbers, parts)
     ctx.out.mkdir(parents=True, exist_ok=True)
     manifest = _read_manifest(ctx.out)
     code = code_hash()
@@ -208,7 +229,8 @@ def run_chapters(ctx: RunContext, numbers, *, force: bool = False) -> list[Chapt
         bar = tqdm(ch.parts, desc=f"chapter {number}", unit="part", disable=not ctx.progress)
         for part in bar:
             bar.set_postfix_str(part.name)
-            result, record = run_part(ctx, ch, part, manifest, code, force=force)
+            result, record = run_part(ctx, ch, part, manifest, code, force=force, reuse_only=chosen is not None
+                                      and f"ch{number}.{part.name}" not in chosen)
             merged.merge(result)
             records.append(record)
         bar.close()
