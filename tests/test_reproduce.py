@@ -111,8 +111,7 @@ def test_published_values_refuse_a_value_without_tolerance_or_reason():
         validate_config(Published, data)
 
 
-def test_pending_hooks_list_chapter_9_and_table_8_2_until_their_study_types_merge(tmp_path):
-    from studies.reproduce.ch8 import _pending_8_2
+def test_pending_hooks_list_chapter_9_until_its_study_type_merges(tmp_path):
     from studies.reproduce.ch9 import run_questionnaires
     from studies.reproduce.registry import RunContext
 
@@ -121,8 +120,6 @@ def test_pending_hooks_list_chapter_9_and_table_8_2_until_their_study_types_merg
     assert {v.id for v in pub.chapter(9).values if v.cannot is None} <= set(ch9.pending)
     assert {"fig_9_2", "fig_9_3", "fig_9_6"} <= set(ch9.pending)
     assert all(t.startswith("pending: study type not merged yet") for t in ch9.pending.values())
-    t82 = _pending_8_2()
-    assert {v.id for v in pub.chapter(8).values if v.id.startswith("t8_2_")} | {"table_8_2"} <= set(t82)
     row = compare(pub.value("f9_2_anova_all"), None, pending=ch9.pending["f9_2_anova_all"])
     assert row.status == "pending"
 

@@ -6,8 +6,13 @@
   young, old, energetic and tired walks (its own recordings) are Bandai dataset-2's
   youthful, elderly, active and exhausted walks; its HDM05 happy and sad walks are
   dataset-1's. The walker has happy, sad, energetic and tired (no young or old).
-* ``perception`` - Table 8.2 (raters naming the translations) needs the perception study
-  of translations, a study type not merged yet: listed as pending.
+* ``perception`` - Table 8.2 by the perception study of translated walks
+  (:mod:`studies.recognition`): the study is built on the run's motion (translation
+  ensembles trained, held-out neutral walks translated towards each style and rendered),
+  answered by simulated raters (:class:`studies.recognition.simulate.TranslationObserver`
+  with the rates of translated walks set from Table 8.2) in the session file format, and
+  analysed by :mod:`analysis.recognition_study_report`; every number is the median (and
+  central 95%) over the simulated studies (:mod:`.ch8_perception`).
 """
 from __future__ import annotations
 
@@ -16,6 +21,7 @@ import shutil
 import numpy as np
 import pandas as pd
 
+from .ch8_perception import perception_files, run_perception
 from .registry import Chapter, Part
 from .results import FigureOut, PartResult, Reproduced
 
@@ -26,7 +32,6 @@ THEMES = ("happy", "sad", "young", "old", "energetic", "tired")
 SETS = {"carleton": ("dataset-2", ("young", "old", "energetic", "tired"), 15),
         "hdm05": ("dataset-1", ("happy", "sad"), 16)}
 NETWORK = {"goal": 0.0, "spread": "median", "max_neurons": 10, "selection": "newrb"}
-PENDING_8_2 = "pending: study type not merged yet (the perception study of translations, Table 8.2)"
 
 
 def _rel(ctx, path) -> str:
@@ -84,7 +89,6 @@ def run_recognition(ctx, folder) -> PartResult:
     for v in load_published().chapter(8).values:
         if v.id.startswith("t8_1_") and any(v.id.endswith(f"_{t}") for t in absent):
             result.missing[v.id] = f"{ctx.source.label()} has no {v.id.rsplit('_', 1)[1]} walks"
-    result.pending.update(_pending_8_2())
     return result
 
 
@@ -144,15 +148,9 @@ def _figures(ctx, out, name, label, result) -> None:
                                             f"report: ch8/recognition/{report}).", synthetic_motion=syn))
 
 
-def _pending_8_2() -> dict:
-    from .published import load_published
-
-    ids = [v.id for v in load_published().chapter(8).values if v.id.startswith("t8_2_") or v.id == "ch8_raters"]
-    return {**{i: PENDING_8_2 for i in ids}, "table_8_2": PENDING_8_2}
-
-
 CHAPTER = Chapter(8, (
     Part("recognition", run_recognition,
          lambda ctx: ctx.source.data_files(("neutral", "young", "old", "energetic", "tired", "happy", "sad")),
          "Table 8.1, Figs. 8.1, 8.2, 8.7, 8.8"),
+    Part("perception", run_perception, perception_files, "Table 8.2 (simulated raters)"),
 ))
