@@ -93,6 +93,16 @@ def functions(mods: dict):
                 yield name, node
 
 
+def code_lines(node) -> int:
+    """Lines of a function from its ``def`` to its end, its docstring left out (a function
+    does not grow long by being documented)."""
+    lines = node.end_lineno - node.lineno + 1
+    first = node.body[0]
+    if isinstance(first, ast.Expr) and isinstance(first.value, ast.Constant) and isinstance(first.value.value, str):
+        lines -= first.end_lineno - first.lineno + 1
+    return lines
+
+
 def main(argv=None) -> int:
     root = Path(argv[0] if argv else Path(__file__).resolve().parents[1])
     mods = modules(root)
@@ -102,9 +112,9 @@ def main(argv=None) -> int:
                     if m == pkg or m.startswith(pkg + "."))
         print(f"  {pkg:12s} {lines:6d} lines")
     funcs = list(functions(mods))
-    longest = sorted(((n.end_lineno - n.lineno + 1, f"{m}.{n.name}") for m, n in funcs), reverse=True)[:8]
+    longest = sorted(((code_lines(n), f"{m}.{n.name}") for m, n in funcs), reverse=True)[:8]
     print("longest functions: " + ", ".join(f"{name} {length}" for length, name in longest))
-    print(f"functions over 80 lines: {sum(1 for m, n in funcs if n.end_lineno - n.lineno + 1 > 80)}")
+    print(f"functions over 80 lines (docstrings left out): {sum(1 for m, n in funcs if code_lines(n) > 80)}")
     circles = import_circles(mods)
     print(f"import circles: {len(circles)}" + "".join(f"\n  {' -> '.join(c)}" for c in circles))
     public = [(m, n) for m, n in funcs if not n.name.startswith("_") and

@@ -49,7 +49,8 @@ def main(argv=None) -> int:
     from psychopy import visual
 
     from studies.config import load_study
-    from studies.session.runner import consent_text, load_frames, video_facts
+    from studies.session.media import load_frames, video_facts
+    from studies.session.runner import consent_text
     from tests.study_fixture import make_study
     from tests.test_session_flow import flow_spec, write_spec
 

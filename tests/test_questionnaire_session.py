@@ -138,7 +138,8 @@ def test_every_item_screen_fits_without_overlap(folder, size, stimulus_size):
     from studies.questionnaire.build import build_questionnaire
     from studies.questionnaire.config import load_questionnaire
     from studies.session.questionnaire import layout_pages
-    from studies.session.runner import check_layouts, consent_text, video_facts
+    from studies.session.media import video_facts
+    from studies.session.runner import check_layouts, consent_text
 
     from .conftest import ROOT
 

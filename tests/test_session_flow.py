@@ -47,7 +47,8 @@ def test_every_screen_type_fits_without_overlap(stimuli, size, stimulus_size):
     from consent.registry import GENDERS
     from studies.config import load_study
     from studies.session import screens
-    from studies.session.runner import check_layouts, consent_text, video_facts
+    from studies.session.media import video_facts
+    from studies.session.runner import check_layouts, consent_text
     from studies.session.trial import trial_page
 
     study = load_study(write_spec(stimuli, flow_spec(size, stimulus_size)))

@@ -11,7 +11,8 @@ from motion_core.errors import ParameterError
 from ..config import load_study
 from . import preflight, screens
 from .layout import Page
-from .runner import load_frames, stimulus_pixels
+from .media import load_frames
+from .runner import stimulus_pixels
 
 
 def preview_page(win, stimulus, number: int, total: int, size) -> Page:

@@ -15,43 +15,12 @@ import time
 from consent.registry import now_iso
 from motion_core.errors import ParameterError
 
-from ..questionnaire.items import ItemState, item_row, media_kind
+from ..questionnaire.items import ItemState, item_row
 from .layout import Page
+from .media import load_media, media_size
 from .trial import Answer, answer_timing
 
 CLICK_PAD = 6    # pixels around an option that still count as a click on it
-
-
-def media_size(path, box) -> tuple:
-    """The size that fits ``path`` (image or video) into ``box`` keeping its aspect."""
-    if media_kind(path) == "image":
-        from PIL import Image
-
-        with Image.open(path) as im:
-            w, h = im.size
-    else:
-        import imageio_ffmpeg
-
-        gen = imageio_ffmpeg.read_frames(str(path))
-        try:
-            w, h = next(gen)["size"]
-        finally:
-            gen.close()
-    scale = min(box[0] / w, box[1] / h)
-    return (max(1, int(round(w * scale))), max(1, int(round(h * scale))))
-
-
-def load_media(path, box):
-    """``(frames, fps)`` of an image (one frame, fps 0) or a video, fitted into ``box``."""
-    size = media_size(path, box)
-    if media_kind(path) == "image":
-        from PIL import Image
-
-        with Image.open(path) as im:
-            return [im.convert("RGB").resize(size)], 0.0
-    from .runner import load_frames
-
-    return load_frames(path, size)
 
 
 class Media:

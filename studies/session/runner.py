@@ -30,6 +30,7 @@ from ..config import check_participant_allowed, load_study
 from ..datafiles import SessionWriter, header_torn, read_rows, session_paths, sessions_of
 from ..questionnaire.items import ItemState, item_descriptions
 from . import preflight, screens, timing
+from .media import load_frames, video_facts
 from .questionnaire import ask_item, item_progress, layout_pages
 from .screens import SessionAborted
 from .trial import run_trial
@@ -43,32 +44,6 @@ class SessionOutcome:
     trials_written: int
     data_file: str | None
     warnings: list = field(default_factory=list)
-
-
-def load_frames(path, size):
-    """Decode a stimulus video into PIL images of ``size``."""
-    import imageio_ffmpeg
-    from PIL import Image
-
-    gen = imageio_ffmpeg.read_frames(str(path))
-    meta = next(gen)
-    w, h = meta["size"]
-    frames = [Image.frombytes("RGB", (w, h), bytes(f)).resize(tuple(size)) for f in gen]
-    if not frames:
-        raise ParameterError(f"stimulus {path} has no frames")
-    return frames, float(meta["fps"])
-
-
-def video_facts(path) -> dict:
-    """Frame rate and duration of a video from its header (nothing decoded)."""
-    import imageio_ffmpeg
-
-    gen = imageio_ffmpeg.read_frames(str(path))
-    try:
-        meta = next(gen)
-    finally:
-        gen.close()
-    return {"fps": float(meta["fps"]), "duration_s": float(meta.get("duration") or 0.0)}
 
 
 def pixels_per_degree(display, screen_size) -> float | None:
