@@ -45,6 +45,10 @@ class Reproduced:
     p : float, optional
     simulated : bool
         Comes from simulated participants or experts.
+    printed_df : tuple of int, optional
+        The degrees of freedom as the thesis's own (mistaken) rule gives them, when they
+        differ from ``df`` (e.g. its total df, erratum ``ch9_total_df``): a published df
+        equal to them is read as that erratum, not as another design.
     note : str
         Anything the reader needs (which walks, which DOF).
     """
@@ -58,6 +62,7 @@ class Reproduced:
     p: float | None = None
     simulated: bool = False
     note: str = ""
+    printed_df: tuple | None = None
 
     def text(self, units: str = "") -> str:
         """The reproduction as the page prints it."""
@@ -126,8 +131,7 @@ class PartResult:
     def from_dict(cls, data: dict) -> "PartResult":
         values = {}
         for k, v in data.get("values", {}).items():
-            if v.get("df") is not None:
-                v = {**v, "df": tuple(v["df"])}
+            v = {**v, **{k: tuple(v[k]) for k in ("df", "printed_df") if v.get(k) is not None}}
             values[k] = Reproduced(**v)
         return cls(values, [FigureOut(**f) for f in data.get("figures", [])], list(data.get("notes", [])),
                    dict(data.get("missing", {})), dict(data.get("pending", {})), dict(data.get("tables", {})))
@@ -165,12 +169,16 @@ def compare(value, reproduced: Reproduced | None, *, missing: str = "", pending:
     if reproduced is None or reproduced.value is None or not math.isfinite(reproduced.value):
         return Comparison(value, reproduced, "cannot", missing or "not reproduced in this run", None)
     reason = value.differs.replace("{data}", reproduced.data or "the data used")
+    df_note = ""
     if value.df is not None and reproduced.df is not None and tuple(value.df) != tuple(reproduced.df):
-        return Comparison(value, reproduced, "differs", f"degrees of freedom differ: {reason}",
-                          _scaled(value, reproduced))
+        if reproduced.printed_df is None or tuple(reproduced.printed_df) != tuple(value.df):
+            return Comparison(value, reproduced, "differs", f"degrees of freedom differ: {reason}",
+                              _scaled(value, reproduced))
+        df_note = (f"; df {tuple(reproduced.df)} are the correct ones, the thesis printed {tuple(value.df)}"
+                   + (f" (erratum {value.erratum})" if value.erratum else ""))
     if value.tolerance.allows(value.value, reproduced.value):
-        return Comparison(value, reproduced, "agrees", f"within {value.tolerance.describe(value.units)}", 0.0)
-    return Comparison(value, reproduced, "differs", reason or "no reason known", _scaled(value, reproduced))
+        return Comparison(value, reproduced, "agrees", f"within {value.tolerance.describe(value.units)}{df_note}", 0.0)
+    return Comparison(value, reproduced, "differs", (reason or "no reason known") + df_note, _scaled(value, reproduced))
 
 
 def _scaled(value, reproduced) -> float:
