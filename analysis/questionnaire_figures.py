@@ -101,7 +101,7 @@ def groups_figure(means: pd.DataFrame, folder, name: str, *, title: str, scale=N
 
 def cases_figure(means: pd.DataFrame, folder, name: str, *, title: str, scale=None, synthetic: bool) -> str:
     """Mean rating (± SE) of each case, one bar per block (e.g. body and face), cases in
-    their order within each block (Fig. 9.6)."""
+    their order within each block (Fig. 9.6); with one block the ticks name its items."""
     blocks = list(dict.fromkeys(means["block"]))
     n_cases = means.groupby("block")["item_id"].nunique().max()
     width = 0.8 / len(blocks)
@@ -115,9 +115,10 @@ def cases_figure(means: pd.DataFrame, folder, name: str, *, title: str, scale=No
             for bar, item in zip(bars, d["item_id"]):   # which item each bar is, at its foot
                 ax.text(bar.get_x() + bar.get_width() / 2, 0.02, item, transform=ax.get_xaxis_transform(),
                         ha="center", va="bottom", fontsize=7, color="white")
-        ax.set_xticks(np.arange(n_cases), [f"case {k + 1}" for k in range(n_cases)])
+        one = len(blocks) == 1      # one block: its item ids, not positions that could rename a case
+        ax.set_xticks(np.arange(n_cases), list(means["item_id"]) if one else [f"case {k + 1}" for k in range(n_cases)])
         ax.set_ylim(*_limits(scale, means["mean"] + means["se"].fillna(0)))
-        ax.set_xlabel("case (in the order of the study definition)")
+        ax.set_xlabel("case" if one else "case (in the order of the study definition)")
         ax.set_ylabel(_scale_label(scale))
         ax.legend(title="block", fontsize=8)
         ax.set_title(textwrap.fill(title, 80), fontsize=10)
