@@ -111,19 +111,13 @@ def test_published_values_refuse_a_value_without_tolerance_or_reason():
         validate_config(Published, data)
 
 
-def test_pending_hooks_list_chapter_9_and_table_8_2_until_their_study_types_merge(tmp_path):
+def test_pending_hook_lists_table_8_2_until_its_study_type_merges():
     from studies.reproduce.ch8 import _pending_8_2
-    from studies.reproduce.ch9 import run_questionnaires
-    from studies.reproduce.registry import RunContext
 
     pub = load_published()
-    ch9 = run_questionnaires(RunContext(tmp_path), tmp_path)
-    assert {v.id for v in pub.chapter(9).values if v.cannot is None} <= set(ch9.pending)
-    assert {"fig_9_2", "fig_9_3", "fig_9_6"} <= set(ch9.pending)
-    assert all(t.startswith("pending: study type not merged yet") for t in ch9.pending.values())
     t82 = _pending_8_2()
     assert {v.id for v in pub.chapter(8).values if v.id.startswith("t8_2_")} | {"table_8_2"} <= set(t82)
-    row = compare(pub.value("f9_2_anova_all"), None, pending=ch9.pending["f9_2_anova_all"])
+    row = compare(pub.value("t8_2_tired_neutral"), None, pending=t82["t8_2_tired_neutral"])
     assert row.status == "pending"
 
 

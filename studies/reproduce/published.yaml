@@ -2968,7 +2968,7 @@ chapters:
     p: '0.183'
     where: {section: 9.4.1, page: 211, item: Fig. 9.3}
     tolerance: {abs: 1.0, rel: 0.5}
-    differs: simulated raters; the element means are set from Fig. 9.2's shape (the thesis prints no element means)
+    differs: simulated raters; the element means are set from Fig. 9.2's shape and the components' spread from this F (the thesis prints no means)
     erratum: ch9_total_df
   - id: f9_3_anova_naive
     quantity: one-way ANOVA over the 4 components, naive raters
@@ -2978,7 +2978,7 @@ chapters:
     p: '0.077'
     where: {section: 9.4.1, page: 211, item: Fig. 9.3}
     tolerance: {abs: 1.0, rel: 0.5}
-    differs: simulated raters; the element means are set from Fig. 9.2's shape (the thesis prints no element means)
+    differs: simulated raters; the element means are set from Fig. 9.2's shape and the components' spread from this F (the thesis prints no means)
     erratum: ch9_total_df
   - id: f9_3_anova_all
     quantity: one-way ANOVA over the 4 components, all raters
@@ -2988,7 +2988,7 @@ chapters:
     p: < 0.05
     where: {section: 9.4.1, page: 211, item: Fig. 9.3}
     tolerance: {abs: 1.0, rel: 0.5}
-    differs: simulated raters; the element means are set from Fig. 9.2's shape (the thesis prints no element means)
+    differs: simulated raters; the element means are set from Fig. 9.2's shape and the components' spread from this F (the thesis prints no means)
     erratum: ch9_total_df
   - id: f9_6_anova_face
     quantity: one-way ANOVA over the three cases, face
@@ -2998,7 +2998,7 @@ chapters:
     p: < 0.001
     where: {section: 9.4.2, page: 215, item: Fig. 9.6}
     tolerance: {rel: 0.4}
-    differs: simulated raters; the element means are set from Fig. 9.2's shape (the thesis prints no element means)
+    differs: simulated raters; the case means are set from Fig. 9.6's shape, the published rise and the body's F (the thesis prints no case means); {data}
   - id: f9_6_anova_body
     quantity: one-way ANOVA over the three cases, body
     kind: F
@@ -3007,7 +3007,7 @@ chapters:
     p: < 0.001
     where: {section: 9.4.2, page: 215, item: Fig. 9.6}
     tolerance: {rel: 0.4}
-    differs: simulated raters; the element means are set from Fig. 9.2's shape (the thesis prints no element means)
+    differs: simulated raters; the case means are set from Fig. 9.6's shape, the published rise and the body's F (the thesis prints no case means); {data}
   - id: f9_6_body_case3_rise
     quantity: rise of the body's mean validity rating from case 2 to case 3
     kind: percent
@@ -3015,7 +3015,7 @@ chapters:
     units: '%'
     where: {section: 9.5.2, page: 217, item: Fig. 9.6}
     tolerance: {abs: 8.0}
-    differs: simulated raters; the element means are set from Fig. 9.2's shape (the thesis prints no element means)
+    differs: simulated raters; the case means are set from Fig. 9.6's shape, the published rise and the body's F (the thesis prints no case means); {data}
   - id: ch9_approval
     quantity: experienced raters' approval of the paradigm (of 10)
     kind: mean
@@ -3023,7 +3023,7 @@ chapters:
     sd: 1.5
     where: {section: 9.5.1, page: 216, item: text}
     tolerance: {abs: 0.5}
-    differs: simulated raters; the element means are set from Fig. 9.2's shape (the thesis prints no element means)
+    differs: simulated raters; the mean is set to the published one, the SD comes out of the rating noise
     erratum: ch9_se_for_sd
   - id: ch9_raters
     quantity: raters of the elements (11 experienced, 11 naive)
@@ -3031,7 +3031,7 @@ chapters:
     value: 22
     where: {section: 9.4.1, page: 209, item: text}
     tolerance: {abs: 0.0}
-    differs: simulated raters; the element means are set from Fig. 9.2's shape (the thesis prints no element means)
+    differs: simulated raters
   - id: ch9_case_raters
     quantity: raters of the case study
     kind: count

@@ -32,7 +32,7 @@ CHAPTER_MODULES = {n: f"studies.reproduce.ch{n}" for n in (4, 5, 6, 7, 8, 9)}
 MANIFEST = "manifest.json"
 #: packages whose source is part of every part's inputs (a change there recomputes)
 CODE_PACKAGES = ("studies/reproduce", "motion_core", "analysis", "studies/additivity", "studies/style",
-                 "studies/recognition", "studies/editor")
+                 "studies/recognition", "studies/editor", "studies/questionnaire")
 
 
 @dataclass
