@@ -80,6 +80,10 @@ def test_the_reported_f_is_the_median_over_the_saved_session_files(walker_run):
         naive.append(stats.f_oneway(*[g["value"] for _, g in d.groupby("item_id")]).statistic)
         scores = rated[rated["group"] == "experienced"].groupby(["participant_id", "item_group"])["value"].mean()
         components.append(stats.f_oneway(*[g for _, g in scores.groupby(level="item_group")]).statistic)
+    per_study = pd.read_csv(walker_run / "ch9" / "significance" / "studies_anovas.csv")
+    oneway = per_study[per_study["test"].str.startswith("one-way") & (per_study["group"] == "naive")
+                       & (per_study["factor"] == "item")]
+    assert oneway["F"].to_numpy() == pytest.approx(naive, rel=1e-9)
     got = result.values["f9_2_anova_naive"]
     assert got.value == pytest.approx(np.median(naive), rel=1e-9)
     assert got.df == (17, 180) and got.printed_df == (17, 197)

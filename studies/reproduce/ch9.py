@@ -14,7 +14,8 @@
 
 The respondents' means are set from the figures' shapes and the published F values
 (:mod:`studies.reproduce.ch9_model`); every number is the median (and central 95%) over
-the simulated studies, whose session files stay in ``sessions/study-NNN``.
+the simulated studies, whose session files (of the first ten) stay in
+``sessions/study-NNN``.
 """
 from __future__ import annotations
 
@@ -35,6 +36,8 @@ FACE_MISSING = ("the face cases were iFACE animations (Fig. 9.4), which affectla
 NO_PUNCH_ON_WALKER = ("case 2 joins a walk with the arms of a punching clip, and the SYNTHETIC walker has no actions: "
                       "run with --data (the Bandai folder with actions/)")
 ONEWAY = "one-way"
+#: simulated studies whose session files are kept (the others' ANOVAs are in studies_anovas.csv)
+KEEP_SESSIONS = 10
 
 
 def _rel(ctx, folder, name) -> str:
@@ -60,7 +63,11 @@ def respondents(published):
 
 def simulate_studies(ctx, folder, study_dir, n: int, model, key: int) -> list:
     """``ctx.pick(8, 100)`` simulated studies of ``n`` respondents, each written to
-    ``folder/sessions/study-NNN`` and analysed; returns the analyses."""
+    ``folder/sessions/study-NNN`` and analysed; returns the analyses. The session files
+    of the first :data:`KEEP_SESSIONS` studies stay (those of a study take about 0.6 MB);
+    every study's ANOVAs are written to ``folder/studies_anovas.csv``."""
+    import pandas as pd
+
     from analysis.questionnaire_report import analyse_questionnaire, load_answers
     from studies.questionnaire.simulate import simulate_sessions
 
@@ -71,6 +78,10 @@ def simulate_studies(ctx, folder, study_dir, n: int, model, key: int) -> list:
         data = folder / "sessions" / f"study-{k:03d}"
         simulate_sessions(study_dir / "study.yaml", n, data, model=model, seed=int(seed))
         out.append(analyse_questionnaire(load_answers(data).answers, synthetic=True))
+        if k > KEEP_SESSIONS:
+            shutil.rmtree(data)
+    pd.concat([a.anovas.assign(study=k) for k, a in enumerate(out, 1)], ignore_index=True).to_csv(
+        folder / "studies_anovas.csv", index=False)
     return out
 
 
@@ -146,7 +157,8 @@ def run_significance(ctx, folder) -> PartResult:
     result.notes.append(
         f"Simulated respondents (chapter 9, significance): the questionnaire example perceptual_validity.yaml, "
         f"built in ch9/significance/study, answered by {n} respondents per study (half experienced, set by the "
-        f"background item) in the runner's session format (ch9/significance/sessions). Element means keep the "
+        f"background item) in the runner's session format (ch9/significance/sessions, the first "
+        f"{KEEP_SESSIONS} studies; every study's ANOVAs in studies_anovas.csv). Element means keep the "
         f"shape the text gives Fig. 9.2 (e13 least important, e10 the experienced and e09 the naive raters' most "
         f"important); their spread within and between components is set so the expected F over the elements and "
         f"over the components of each group is the published one; the pooled F values come out. Usefulness "
@@ -244,9 +256,10 @@ def run_case_study(ctx, folder) -> PartResult:
                                                    if s.get("action") else "") for s in report["stimuli"])
     result.notes.append(
         f"Simulated respondents (chapter 9, case study): the example case_study.yaml's body cases, built in "
-        f"ch9/case_study/study ({facts}), rated by {n} respondents per study (ch9/case_study/sessions). Case 1 "
-        f"keeps its shape (latent mean 8.3); case 3's expected rating is 16% above case 2's as published (9.5.2), "
-        f"and case 2 is placed so the expected F over the three cases is the published body F. "
+        f"ch9/case_study/study ({facts}), rated by {n} respondents per study (ch9/case_study/sessions, the "
+        f"first {KEEP_SESSIONS} studies; every study's ANOVAs in studies_anovas.csv). Case 1 keeps its shape "
+        f"(latent mean 8.3); case 3's expected rating is 16% above case 2's as published (9.5.2), and case 2 is "
+        f"placed so the expected F over the three cases is the published body F. "
         + (f"Left out: {case2_missing}. " if case2_missing else "") + f"Face: {FACE_MISSING}.")
     return result
 
