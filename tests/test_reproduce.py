@@ -111,17 +111,10 @@ def test_published_values_refuse_a_value_without_tolerance_or_reason():
         validate_config(Published, data)
 
 
-def test_pending_hooks_list_chapter_9_until_its_study_type_merges(tmp_path):
-    from studies.reproduce.ch9 import run_questionnaires
-    from studies.reproduce.registry import RunContext
-
+def test_a_pending_value_is_listed_with_its_reason_not_compared():
     pub = load_published()
-    ch9 = run_questionnaires(RunContext(tmp_path), tmp_path)
-    assert {v.id for v in pub.chapter(9).values if v.cannot is None} <= set(ch9.pending)
-    assert {"fig_9_2", "fig_9_3", "fig_9_6"} <= set(ch9.pending)
-    assert all(t.startswith("pending: study type not merged yet") for t in ch9.pending.values())
-    row = compare(pub.value("f9_2_anova_all"), None, pending=ch9.pending["f9_2_anova_all"])
-    assert row.status == "pending"
+    row = compare(pub.value("f9_2_anova_all"), None, pending="pending: waiting for a data set")
+    assert row.status == "pending" and row.reason == "pending: waiting for a data set"
 
 
 def test_confusion_choices_reproduce_table_5_2_with_three_different_raters():

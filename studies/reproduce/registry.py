@@ -30,9 +30,11 @@ from .results import PartResult
 
 CHAPTER_MODULES = {n: f"studies.reproduce.ch{n}" for n in (4, 5, 6, 7, 8, 9)}
 MANIFEST = "manifest.json"
-#: packages whose source is part of every part's inputs (a change there recomputes)
-CODE_PACKAGES = ("studies/reproduce", "motion_core", "analysis", "studies/additivity", "studies/style",
-                 "studies/recognition", "studies/editor")
+#: packages whose source is part of every part's inputs (a change there recomputes). All of
+#: ``studies`` is hashed, not its study-type folders: the builders share modules beside them
+#: (``studies/building.py``, ``studies/simulation.py``), and a reuse of a stale part would
+#: be worse than a recomputation.
+CODE_PACKAGES = ("motion_core", "stimuli", "studies", "analysis", "consent")
 
 
 @dataclass
