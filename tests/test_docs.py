@@ -5,6 +5,7 @@ would run it; it takes well under a minute.
 """
 from __future__ import annotations
 
+import importlib.util
 import re
 import subprocess
 import sys
@@ -16,7 +17,11 @@ ROOT = Path(__file__).resolve().parents[1]
 DOCS = ROOT / "docs"
 CODE_PACKAGES = ("motion_core", "stimuli", "studies", "consent", "analysis")
 
-pytest.importorskip("sphinx", reason="the docs extra is not installed (pip install -e .[docs])")
+# Looked up, not imported: pyglet, imported later by the in-process PsychoPy tests, takes
+# ``sphinx`` in sys.modules for a documentation build of pyglet itself and gives a display
+# without screens (pyglet/__init__.py sets sys.is_pyglet_doc_run), then PsychoPy crashes.
+pytestmark = pytest.mark.skipif(importlib.util.find_spec("sphinx") is None,
+                                reason="the docs extra is not installed (pip install -e .[docs])")
 
 
 @pytest.fixture(scope="module")
