@@ -26,6 +26,7 @@ from pathlib import Path
 
 import numpy as np
 
+from motion_core._plotting import agg_backend
 from motion_core.storage import replace_file
 from motion_core import read_bvh
 from motion_core.families import joint_map
@@ -212,11 +213,11 @@ def table_markdown(table, n_experts: dict) -> str:
 
 def plot_body_parts(parts, path) -> Path:
     """Fig. 7.8: one panel per theme, bars of the experts who modified each body part."""
-    import matplotlib
+    with agg_backend() as plt:
+        return _plot_body_parts(plt, parts, path)
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
 
+def _plot_body_parts(plt, parts, path) -> Path:
     themes = [t for t in THEMES if t in set(parts["theme"]) and parts[parts["theme"] == t]["of"].max() > 0]
     cols = 3
     rows = int(np.ceil(len(themes) / cols))
