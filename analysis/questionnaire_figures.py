@@ -105,6 +105,7 @@ def cases_figure(means: pd.DataFrame, folder, name: str, *, title: str, scale=No
     blocks = list(dict.fromkeys(means["block"]))
     n_cases = means.groupby("block")["item_id"].nunique().max()
     width = 0.8 / len(blocks)
+    one = len(blocks) == 1      # one block: its item ids as ticks, not positions that could rename a case
     with report_style() as plt:
         fig, ax = plt.subplots(figsize=(2.2 + 1.4 * n_cases, 4.0), constrained_layout=True)
         for b, block in enumerate(blocks):
@@ -112,14 +113,14 @@ def cases_figure(means: pd.DataFrame, folder, name: str, *, title: str, scale=No
             x = np.arange(len(d)) - 0.4 + width * (b + 0.5)
             bars = ax.bar(x, d["mean"], width, yerr=d["se"].fillna(0), capsize=3, color=PALETTE[b % len(PALETTE)],
                           label=block)
-            for bar, item in zip(bars, d["item_id"]):   # which item each bar is, at its foot
+            for bar, item in zip(bars if not one else [], d["item_id"]):   # several blocks: each bar's item
                 ax.text(bar.get_x() + bar.get_width() / 2, 0.02, item, transform=ax.get_xaxis_transform(),
                         ha="center", va="bottom", fontsize=7, color="white")
-        one = len(blocks) == 1      # one block: its item ids, not positions that could rename a case
         ax.set_xticks(np.arange(n_cases), list(means["item_id"]) if one else [f"case {k + 1}" for k in range(n_cases)])
         ax.set_ylim(*_limits(scale, means["mean"] + means["se"].fillna(0)))
-        ax.set_xlabel("case" if one else "case (in the order of the study definition)")
+        ax.set_xlabel(f"case ({blocks[0]} block)" if one else "case (in the order of the study definition)")
         ax.set_ylabel(_scale_label(scale))
-        ax.legend(title="block", fontsize=8)
+        if not one:
+            ax.legend(title="block", fontsize=8)
         ax.set_title(textwrap.fill(title, 80), fontsize=10)
         return save_figure(fig, folder, name, synthetic=synthetic)
