@@ -73,7 +73,8 @@ def observer_answers(model: ObserverModel, study, pid: str, session: int, rng) -
     """Trial index -> answer key, for every trial of the session (the combinations'
     departures come from the study's seed, so every participant shares them)."""
     weights = _participant_weights(model, study.classes, rng)
-    conditions = sorted({t["stimulus"].condition for t in study.trials(pid, session) if t["stimulus"].condition})
+    stimuli = [t["stimulus"] for t in study.trials(pid, session) if "item" not in t]   # items have no stimulus
+    conditions = sorted({s.condition for s in stimuli if s.condition})
     departures = model.departures(study.classes, conditions, np.random.default_rng([study.seed, 55]))
     fail = rng.random() < model.p_fail_validation
     answers, failed = {}, False
