@@ -30,7 +30,5 @@ consent_values:
   ethics_board: "the Research Ethics Board"
   ethics_protocol: "000-0000"
   ethics_contact: "ethics@example.org"
-  n_stimuli: 38
-  duration_minutes: 20
   withdrawal_deadline: "the end of the study"
   compensation: "There is no compensation."

@@ -21,7 +21,5 @@ consent_values:
   ethics_board: "the Research Ethics Board"
   ethics_protocol: "000-0000"
   ethics_contact: "ethics@example.org"
-  n_stimuli: 103
-  duration_minutes: 30
   withdrawal_deadline: "the end of the study"
   compensation: "There is no compensation."
