@@ -299,9 +299,11 @@ def _posture_matrices(ctx, folder, a_clip, b_clip) -> FigureOut:
             ax.set(title=title, xlabel=f"frame of {b_clip.name}", ylabel=f"frame of {a_clip.name}")
         fig.colorbar(im, ax=axes, shrink=0.8, label="posture correlation")
         name = save_figure(fig, folder, "fig_4_7", synthetic=False)
+    change = "rises" if diag[1] > diag[0] + 0.005 else "falls" if diag[1] < diag[0] - 0.005 else "hardly changes"
     return FigureOut("fig_4_7", _rel(ctx, folder, name),
                      f"Whole-body postures (every moving joint angle, each standardised); the mean of the diagonal "
-                     f"rises from {diag[0]:.2f} to {diag[1]:.2f} with CoTW.", synthetic_motion=not ctx.source.real)
+                     f"{change} with CoTW ({diag[0]:.3f} after UTW alone, {diag[1]:.3f} after CoTW).",
+                     synthetic_motion=not ctx.source.real)
 
 
 # -- Fig. 4.13 -------------------------------------------------------------------------------
