@@ -155,7 +155,7 @@ class Loaded(NamedTuple):
 
 def load_answers(source) -> Loaded:
     """The questionnaire answers of a BIDS data folder (typed text kept as typed)."""
-    trials = load_sessions(source, keep_text=True)
+    trials = load_sessions(source)
     if trials.empty:
         raise ParameterError(f"{source}: no session files (sub-*/ses-*/beh/*_beh.tsv)")
     return Loaded(Q.from_sessions(trials, Q.item_labels(source)), read_participants(source),

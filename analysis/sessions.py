@@ -6,6 +6,7 @@ stops with an error rather than quietly analysing or skipping it.
 """
 from __future__ import annotations
 
+import csv
 import io
 from pathlib import Path
 
@@ -18,15 +19,19 @@ from motion_core.storage import complete_lines
 
 
 
-def load_sessions(data_dir, *, task: str | None = None, practice: bool = False,
-                  keep_text: bool = False) -> pd.DataFrame:
+#: columns holding answers and the labels they set, read as text exactly as written
+ANSWER_COLUMNS = ("response", "response_key", "text_answer", "group")
+
+
+def load_sessions(data_dir, *, task: str | None = None, practice: bool = False) -> pd.DataFrame:
     """All trials of all sessions, one row per trial (long format).
 
     A torn last line (a crash mid-write) is skipped; practice trials are left out unless
     ``practice``. Raises :class:`WithdrawnError` if data of a withdrawn participant is
-    present, :class:`DataFileError` for a file without its header. With ``keep_text``
-    only ``n/a`` marks a missing value, so answers such as "None" or "NA" (a choice, a
-    typed comment) stay text; otherwise pandas' usual missing-value words apply.
+    present, :class:`DataFileError` for a file without its header. The answer columns
+    (:data:`ANSWER_COLUMNS`) are text as written: only BIDS's ``n/a`` marks a missing
+    value, so choices such as "None", "NA", "01" or "-2" stay what they were (readers
+    convert ratings and numbers explicitly); the other columns are read as pandas does.
     """
     data_dir = Path(data_dir)
     gone = withdrawn_ids(data_dir)
@@ -37,7 +42,7 @@ def load_sessions(data_dir, *, task: str | None = None, practice: bool = False,
         if pid in gone:
             raise WithdrawnError(f"{tsv}: participant {pid} has withdrawn; their data must not be analysed "
                                  f"(run 'affectlab participant withdraw {pid}' again to delete it)")
-        frames.append(_session_table(tsv, keep_text))
+        frames.append(_session_table(tsv))
     if not frames:
         return pd.DataFrame()
     trials = pd.concat(frames, ignore_index=True)
@@ -46,14 +51,22 @@ def load_sessions(data_dir, *, task: str | None = None, practice: bool = False,
     return trials
 
 
-def _session_table(tsv, keep_text: bool = False) -> pd.DataFrame:
-    """One session file; a torn last line is skipped, a file without its header refused."""
+def _session_table(tsv) -> pd.DataFrame:
+    """One session file; a torn last line is skipped, a file without its header refused.
+    The answer columns are text, only ``n/a`` missing."""
     text = complete_lines(tsv.read_text(encoding="utf-8"))
     fields = text.split("\n", 1)[0].split("\t")
     if fields[0] != "participant_id":
         raise DataFileError("the first line is not the session header (the file was cut or edited)", tsv, 1)
-    return pd.read_csv(io.StringIO(text), sep="\t", dtype={"participant_id": str},
-                       **({"keep_default_na": False, "na_values": ["n/a"]} if keep_text else {}))
+    # the runner writes cells unquoted (tabs and line breaks become spaces): a quote is a letter
+    table = pd.read_csv(io.StringIO(text), sep="\t", dtype={"participant_id": str}, quoting=csv.QUOTE_NONE)
+    answers = [c for c in ANSWER_COLUMNS if c in fields]
+    if answers:
+        raw = pd.read_csv(io.StringIO(text), sep="\t", usecols=answers, dtype=str, keep_default_na=False,
+                          quoting=csv.QUOTE_NONE)
+        for column in answers:
+            table[column] = raw[column].mask(raw[column] == "n/a").astype(object)
+    return table
 
 
 def read_participants(data_dir) -> pd.DataFrame:

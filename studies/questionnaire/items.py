@@ -79,6 +79,22 @@ MediaFile = Annotated[RelativeFile, AfterValidator(_media_suffix)]
 """An MP4, GIF or image file, relative to the YAML's folder."""
 
 
+def _choice_label(label: str) -> str:
+    if label == "n/a":
+        raise ValueError("'n/a' cannot be a choice: it is the missing-value marker of the BIDS session files, so "
+                         "an answer 'n/a' would read as no answer; name it otherwise (e.g. 'not applicable')")
+    if not label.strip():
+        raise ValueError("a choice needs a label (letters, digits or other characters, not only spaces)")
+    if any(c in label for c in "\t\n\r"):
+        raise ValueError("a choice cannot hold a tab or a line break (the session files are tab-separated)")
+    return label
+
+
+ChoiceLabel = Annotated[Str, AfterValidator(_choice_label)]
+"""A choice as shown and recorded: any text but ``n/a`` (BIDS's missing value), an empty
+label, a tab or a line break."""
+
+
 class ItemScale(ConfigModel):
     """A rating scale of whole numbers with labelled ends and, for a bipolar scale
     (appendix B, type III), a labelled middle. Number keys answer scales within 0..9,
@@ -178,7 +194,7 @@ class ChoiceItem(_Item):
     """Forced choice (appendix B type I; type IV background choices): number keys 1..n or a click."""
 
     type: Literal["choice"]
-    choices: Annotated[list[Str], Field(min_length=2, max_length=9)]
+    choices: Annotated[list[ChoiceLabel], Field(min_length=2, max_length=9)]
     sets_group: dict[Str, Label] | None = None
     """Answer -> the participant's group (e.g. ``{"yes": experienced, "no": naive}``)."""
 
@@ -208,7 +224,7 @@ class YesNoItem(ChoiceItem):
     """Yes or no (appendix B type VI), optionally followed by a rating asked after "yes"."""
 
     type: Literal["yes_no"]
-    choices: Annotated[list[Str], Field(min_length=2, max_length=2)] = ["yes", "no"]
+    choices: Annotated[list[ChoiceLabel], Field(min_length=2, max_length=2)] = ["yes", "no"]
     follow_up: FollowUp | None = None
 
 
