@@ -5,8 +5,13 @@ Three formats of the same data:
 * ``long`` - the tidy table, one row per answer (CSV);
 * ``wide`` - one row per participant, one column per cell of the design (CSV);
 * ``sav`` - the wide table as an SPSS file (pyreadstat) with variable labels (what
-  each column holds, in words) and value labels (coded columns such as ``included``
-  and ``gender``).
+  each column holds, in words), value labels (coded columns such as ``included``,
+  ``gender`` and a questionnaire's choices) and measures (nominal, ordinal, scale).
+
+A wide CSV gets its codebook beside it (``NAME.codebook.csv``: variable, question,
+code, label), since a CSV cannot carry the labels of its coded columns. The format
+follows the file's extension (``.sav``: SPSS, else the long CSV) unless given; a format
+that contradicts the extension (SPSS into ``.csv``, a CSV into ``.sav``) is refused.
 
 :func:`additivity_export`, :func:`style_export` and :func:`questionnaire_export` build an
 :class:`Export` from a study's data; :func:`write_export` writes it in one of the formats. CSV cells are made
@@ -22,7 +27,8 @@ from pathlib import Path
 import pandas as pd
 
 from motion_core._checks import check_option
-from motion_core.errors import ParameterError
+from motion_core.errors import ParameterError, StorageError
+from motion_core.storage import describe_os_error
 
 from .escaping import spreadsheet_safe
 from .tables import write_text_atomic
@@ -44,12 +50,34 @@ class Export:
         Wide column -> its label in words.
     value_labels : dict
         Wide column -> {code: label} for coded columns.
+    measures : dict
+        Wide column -> SPSS measure (``nominal``, ``ordinal`` or ``scale``); columns not
+        listed are nominal when coded or text, else scale.
     """
 
     long: pd.DataFrame
     wide: pd.DataFrame
     labels: dict
     value_labels: dict = field(default_factory=dict)
+    measures: dict = field(default_factory=dict)
+
+    def measure(self, column: str) -> str:
+        if column in self.measures:
+            return self.measures[column]
+        numeric = pd.api.types.is_numeric_dtype(self.wide[column])
+        return "nominal" if column in self.value_labels or not numeric else "scale"
+
+    def codebook(self) -> pd.DataFrame:
+        """Every wide column with its label (``question``) and, for a coded column, one
+        row per code: ``variable``, ``question``, ``code``, ``label``, ``measure``."""
+        rows = []
+        for column in self.wide.columns:
+            base = {"variable": column, "question": self.labels.get(column, "")}
+            codes = self.value_labels.get(column, {})
+            rows += [{**base, "code": f"{code:g}" if isinstance(code, float) else str(code), "label": label,
+                      "measure": self.measure(column)} for code, label in codes.items()] or [
+                {**base, "code": "", "label": "", "measure": self.measure(column)}]
+        return pd.DataFrame(rows, columns=["variable", "question", "code", "label", "measure"])
 
 
 def variable_name(text: str, taken=()) -> str:
@@ -191,15 +219,17 @@ def questionnaire_export(data, *, demographics=None, free_text: bool = False) ->
     long["cell"] = long["value"].astype(object)
     codes, value_labels = {}, {}
     for item, d in long[long["question_type"].isin(("item_choice", "item_yes_no"))].groupby("item_id", sort=False):
-        codes[item] = {a: k + 1 for k, a in enumerate(dict.fromkeys(d["response"]))}
+        codes[item] = {a: k + 1 for k, a in enumerate(choice_order(data.items.get(item, {}), d["response"]))}
         long.loc[d.index, "cell"] = d["response"].map(codes[item]).astype(float)
     if free_text:
         long.loc[long["question_type"].isin(("item_text", "item_free_text")), "cell"] = long["text_answer"]
     wide = long.pivot_table(index="participant_id", columns="item_id", values="cell", aggfunc="first", sort=False)
-    names, labels = [], {}
+    names, labels, measures = [], {}, {}
+    kinds = long.drop_duplicates("item_id").set_index("item_id")["question_type"]
     for item in wide.columns:
         names.append(variable_name(item, names))
         labels[names[-1]] = data.question(item)
+        measures[names[-1]] = ITEM_MEASURES.get(kinds.get(item), "nominal")
         if item in codes:
             value_labels[names[-1]] = {float(v): str(a) for a, v in codes[item].items()}
     wide.columns = names
@@ -211,24 +241,91 @@ def questionnaire_export(data, *, demographics=None, free_text: bool = False) ->
     labels = {"participant_id": labels.pop("participant_id"), "group": "participant group (set by a background item)",
               **labels}
     value_labels.update(more, group={float(v): str(g) for g, v in group_codes.items()})
-    return Export(long.drop(columns="cell"), wide, labels, value_labels)
+    return Export(long.drop(columns="cell"), wide, labels, value_labels, measures)
 
 
-def write_export(export: Export, path, fmt: str = "long", *, overwrite: bool = False) -> Path:
-    """Write ``export`` as ``fmt`` (``long``, ``wide`` or ``sav``) to ``path``; refuses
-    an existing file unless ``overwrite``."""
-    import pyreadstat
+#: the SPSS measure of a questionnaire item's column, by its question type
+ITEM_MEASURES = {"item_choice": "nominal", "item_yes_no": "nominal", "item_rating": "ordinal",
+                 "item_agreement": "ordinal", "item_number": "scale", "item_text": "nominal",
+                 "item_free_text": "nominal"}
 
+
+def choice_order(item: dict, answers) -> list:
+    """A choice item's answers in the order the study defines them (its description in
+    the session header), so every choice gets the same code in every export, given or
+    not; answers the description does not list (or every answer, for files written
+    before the header listed choices) follow in sorted order."""
+    defined = [str(c) for c in item.get("choices") or []]
+    return defined + sorted(set(answers.dropna().astype(str)) - set(defined))
+
+
+def export_format(path, fmt: str | None = None) -> str:
+    """The format to write ``path`` in: ``fmt`` when given (``long``, ``wide`` or
+    ``sav``), else from the extension (``.sav``: ``sav``, otherwise ``long``). A format
+    that contradicts the extension is refused (ParameterError).
+
+    >>> export_format("x.sav"), export_format("x.csv"), export_format("x.csv", "wide")
+    ('sav', 'long', 'wide')
+    """
+    suffix = Path(path).suffix.lower()
+    if fmt is None:
+        return "sav" if suffix == ".sav" else "long"
     check_option("format", fmt, FORMATS)
+    if (fmt == "sav") != (suffix == ".sav"):
+        want = "a .sav file" if fmt == "sav" else "a .csv file"
+        raise ParameterError(f"{path}: --format {fmt} writes {'an SPSS file' if fmt == 'sav' else 'a CSV table'}, "
+                             f"but the file is named {suffix or 'without an extension'}; name {want}, or leave "
+                             f"--format out to follow the extension")
+    return fmt
+
+
+def codebook_path(path) -> Path:
+    """``NAME.codebook.csv`` beside the wide CSV ``NAME.csv``."""
     path = Path(path)
-    if path.exists() and not overwrite:
-        raise ParameterError(f"{path} exists; choose another file or pass --overwrite")
+    return path.with_name(f"{path.stem}.codebook.csv")
+
+
+def write_export(export: Export, path, fmt: str | None = None, *, overwrite: bool = False) -> list[Path]:
+    """Write ``export`` as ``fmt`` (``long``, ``wide`` or ``sav``; default: from the
+    extension, :func:`export_format`) to ``path``, a wide CSV with its codebook beside it
+    (:func:`codebook_path`); refuses an existing file unless ``overwrite``. Returns the
+    files written (the table first)."""
+    fmt = export_format(path, fmt)
+    path = Path(path)
+    paths = [path] + ([codebook_path(path)] if fmt == "wide" else [])
+    for p in paths:
+        if p.exists() and not overwrite:
+            raise ParameterError(f"{p} exists; choose another file or pass --overwrite")
     if fmt == "sav":
-        tmp = path.with_name(f".{path.name}.tmp")
-        pyreadstat.write_sav(export.wide, tmp, column_labels=export.labels,
-                             variable_value_labels=export.value_labels)
-        tmp.replace(path)
+        _write_sav(export, path)
     else:
         table = export.long if fmt == "long" else export.wide
         write_text_atomic(path, spreadsheet_safe(table).to_csv(index=False))
-    return path
+        if fmt == "wide":
+            write_text_atomic(paths[1], spreadsheet_safe(export.codebook()).to_csv(index=False))
+    return paths
+
+
+def _write_sav(export: Export, path: Path) -> None:
+    """The wide table as an SPSS file, through a temporary file beside it; a failed write
+    is one :class:`StorageError` naming the file and why."""
+    import os
+    import tempfile
+
+    import pyreadstat
+
+    try:
+        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+        os.close(fd)
+    except OSError as exc:
+        raise StorageError(f"{path}: cannot write the SPSS file: {describe_os_error(exc)}") from None
+    try:
+        pyreadstat.write_sav(export.wide, tmp, column_labels=export.labels,
+                             variable_value_labels=export.value_labels,
+                             variable_measure={c: export.measure(c) for c in export.wide.columns})
+        os.replace(tmp, path)
+    except (OSError, pyreadstat.PyreadstatError) as exc:
+        reason = describe_os_error(exc) if isinstance(exc, OSError) else str(exc)
+        raise StorageError(f"{path}: cannot write the SPSS file: {reason}") from None
+    finally:
+        Path(tmp).unlink(missing_ok=True)

@@ -57,6 +57,50 @@ def test_every_choice_label_survives_reading_and_analysis(answered, tmp_path):
     assert numbers.notna().all() and pd.api.types.is_float_dtype(numbers)
 
 
+def test_labels_round_trip_through_every_export_and_codes_follow_the_definition(answered, tmp_path, capsys):
+    import pyreadstat
+
+    data = answered / "data"
+    assert main(["questionnaire", "export", str(data), "-o", str(tmp_path / "long.csv")]) == 0
+    long = pd.read_csv(tmp_path / "long.csv", dtype=str, keep_default_na=False)
+    given = load_sessions(data).query("item_id == 'odd'").set_index("participant_id")["response"]
+    assert long.query("item_id == 'odd'").set_index("participant_id")["response"].to_dict() == given.to_dict()
+
+    assert main(["questionnaire", "export", str(data), "-o", str(tmp_path / "wide.csv"), "--format", "wide"]) == 0
+    out = capsys.readouterr().out
+    assert "codebook" in out and "wide.codebook.csv" in out
+    wide = pd.read_csv(tmp_path / "wide.csv", dtype={"participant_id": str}).set_index("participant_id")
+    book = pd.read_csv(tmp_path / "wide.codebook.csv", dtype=str, keep_default_na=False)
+    odd = book[book["variable"] == "odd"]
+    assert odd["label"].tolist() == LABELS and odd["code"].tolist() == ["1", "2", "3", "4", "5", "6"]
+    assert set(odd["measure"]) == {"nominal"} and set(odd["question"]) == {"Pick one"}
+    decode = dict(zip(odd["code"].astype(float), odd["label"]))
+    assert wide["odd"].map(decode).to_dict() == given.to_dict()
+    assert book[book["variable"] == "r"]["measure"].tolist() == ["ordinal"]
+
+    assert main(["questionnaire", "export", str(data), "-o", str(tmp_path / "x.sav")]) == 0   # sav by extension
+    sav, meta = pyreadstat.read_sav(tmp_path / "x.sav")
+    assert meta.variable_value_labels["odd"] == {float(k + 1): label for k, label in enumerate(LABELS)}
+    assert sav.set_index("participant_id")["odd"].map(meta.variable_value_labels["odd"]).to_dict() == given.to_dict()
+    level = meta.variable_value_labels["level"]
+    assert level == {1.0: "professional", 2.0: "experienced", 3.0: "working knowledge", 4.0: "beginner"}
+    assert meta.variable_measure["odd"] == "nominal" and meta.variable_measure["level"] == "nominal"
+    assert meta.variable_measure["r"] == "ordinal" and meta.variable_measure["years"] == "scale"
+
+
+def test_codes_do_not_depend_on_which_answers_were_given(tmp_path):
+    """Two datasets whose respondents picked different levels code them alike."""
+    import pyreadstat
+
+    (tmp_path / "study.yaml").write_text(yaml.safe_dump(spec()))
+    maps = []
+    for seed in (1, 2):
+        simulate_sessions(tmp_path / "study.yaml", 2, tmp_path / f"d{seed}", seed=seed)
+        assert main(["questionnaire", "export", str(tmp_path / f"d{seed}"), "-o", str(tmp_path / f"{seed}.sav")]) == 0
+        maps.append(pyreadstat.read_sav(tmp_path / f"{seed}.sav")[1].variable_value_labels["level"])
+    assert maps[0] == maps[1] and len(maps[0]) == 4
+
+
 @pytest.mark.parametrize("label, message", [
     ("n/a", r"choices\[2\]: 'n/a' cannot be a choice: it is the missing-value marker"),
     ("", r"choices\[2\]: a choice needs a label"),
@@ -65,3 +109,32 @@ def test_every_choice_label_survives_reading_and_analysis(answered, tmp_path):
 def test_a_choice_that_cannot_be_recorded_as_written_is_refused(tmp_path, label, message):
     with pytest.raises(ConfigError, match=message):
         validate_study(spec(["NA", "None", label]), base=tmp_path)
+
+
+def test_the_format_follows_the_extension_and_a_conflict_is_refused(answered, tmp_path, capsys):
+    import pyreadstat
+
+    data = str(answered / "data")
+    assert main(["questionnaire", "export", data, "-o", str(tmp_path / "a.csv"), "--format", "sav"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "--format sav writes an SPSS file" in err and "a.csv" in err
+    assert main(["questionnaire", "export", data, "-o", str(tmp_path / "b.sav"), "--format", "wide"]) == 2
+    assert "name a .csv file" in capsys.readouterr().err
+    assert not list(tmp_path.iterdir())                                    # nothing written
+    assert main(["questionnaire", "export", data, "-o", str(tmp_path / "c.sav")]) == 0
+    pyreadstat.read_sav(tmp_path / "c.sav")                               # a real SPSS file
+    assert main(["questionnaire", "export", data, "-o", str(tmp_path / "d.csv")]) == 0
+    assert "item_id" in (tmp_path / "d.csv").read_text().splitlines()[0]  # the long table
+
+
+def test_a_failed_sav_write_is_one_storage_error(answered, tmp_path, capsys, monkeypatch):
+    import pyreadstat
+
+    def fail(*args, **kwargs):
+        raise pyreadstat.PyreadstatError("File cannot be written: Read-only file system")
+
+    monkeypatch.setattr(pyreadstat, "write_sav", fail)
+    assert main(["questionnaire", "export", str(answered / "data"), "-o", str(tmp_path / "x.sav")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "StorageError" in err and "x.sav" in err and "Read-only" in err
+    assert not list(tmp_path.iterdir())                                    # no temporary file left

@@ -8,6 +8,11 @@ from __future__ import annotations
 from pathlib import Path
 
 
+def plural(n: int, noun: str) -> str:
+    """``1 block``, ``2 blocks``, ``0 media files``."""
+    return f"{n} {noun}{'' if n == 1 else 's'}"
+
+
 def add_study_type(sub, name: str, help_text: str):
     """The ``affectlab NAME ACTION`` parser of a study type; returns its actions."""
     p = sub.add_parser(name, help=help_text)
@@ -87,9 +92,11 @@ def add_analyze(actions, help_text: str, run):
 def add_export(actions, help_text: str, run):
     x = actions.add_parser("export", help=help_text)
     x.add_argument("data", help="a BIDS data folder")
-    x.add_argument("-o", "--output", required=True, help="the file to write (.csv, or .sav for --format sav)")
-    x.add_argument("--format", default="long", choices=("long", "wide", "sav"),
-                   help="long: one row per answer; wide: one row per participant; sav: SPSS (the wide table)")
+    x.add_argument("-o", "--output", required=True, help="the file to write (.csv, or .sav for SPSS)")
+    x.add_argument("--format", default=None, choices=("long", "wide", "sav"),
+                   help="long: one row per answer; wide: one row per participant (with NAME.codebook.csv beside "
+                        "it); sav: SPSS (the wide table, labelled); default: from the extension (.sav: sav, "
+                        "else long)")
     x.add_argument("--overwrite", action="store_true", help="replace an existing file")
     x.set_defaults(run=run)
     return x
@@ -98,8 +105,14 @@ def add_export(actions, help_text: str, run):
 def export_to(args, export, what: str = "answers") -> int:
     """Write an :class:`analysis.export.Export` as the ``export`` action's arguments ask
     and say what it wrote (``what``: the rows of the long table)."""
-    from analysis.export import write_export
+    from analysis.export import export_format, write_export
 
-    path = write_export(export, args.output, args.format, overwrite=args.overwrite)
-    print(f"wrote {path} ({args.format}: {len(export.long)} {what} of {len(export.wide)} participants)")
+    fmt = export_format(args.output, args.format)
+    paths = write_export(export, args.output, fmt, overwrite=args.overwrite)
+    rows = f"{len(export.long)} {what} of {plural(len(export.wide), 'participant')}"
+    if fmt == "wide":
+        print(f"wrote {paths[0]} (wide: {rows}; choices and other coded columns as codes, their labels in the "
+              f"codebook {paths[1]})")
+    else:
+        print(f"wrote {paths[0]} ({fmt}: {rows}{'; labels, value labels and measures inside' if fmt == 'sav' else ''})")
     return 0

@@ -53,11 +53,11 @@ def run_analyze(args):
 
 
 def run_export(args):
-    from analysis.export import questionnaire_export, write_export
+    from analysis.export import questionnaire_export
     from analysis.questionnaire_report import load_answers
+
+    from ._study import export_to
 
     loaded = load_answers(args.data)
     export = questionnaire_export(loaded.answers, demographics=loaded.demographics, free_text=args.free_text)
-    path = write_export(export, args.output, args.format, overwrite=args.overwrite)
-    print(f"wrote {path} ({args.format}: {len(export.long)} answers of {len(export.wide)} participants)")
-    return 0
+    return export_to(args, export, "answers")

@@ -426,8 +426,9 @@ class ItemState:
 
 
 def item_descriptions(blocks) -> dict:
-    """Item id -> its block, type, question, group and (ratings) scale, for the session
-    file's header, so an analysis can label items in words."""
+    """Item id -> its block, type, question, group, (ratings) scale and (choices) choices
+    in the defined order, for the session file's header, so an analysis can label items
+    in words and code choices as the study defines them."""
     out = {}
     for block in blocks:
         if block.type != "questionnaire":
@@ -435,7 +436,8 @@ def item_descriptions(blocks) -> dict:
         for item in block.expanded():
             out[item.id] = {"block": block.name, "type": item.type, "question": item.question,
                             "group": item.group, **({"scale": item.scale.model_dump()} if hasattr(item, "scale")
-                                                    else {})}
+                                                    else {}),
+                            **({"choices": list(item.choices)} if isinstance(item, ChoiceItem) else {})}
     return out
 
 
