@@ -15,6 +15,7 @@ get no row, as in a real session.
 from __future__ import annotations
 
 import json
+import re
 from dataclasses import asdict, is_dataclass
 from datetime import datetime, timedelta, timezone
 from pathlib import Path
@@ -60,6 +61,27 @@ def _row(study, trial, key, pid, t, rng, state) -> tuple[dict, float]:
            "frame_interval_sd_ms": "n/a", "dropped_frames": "n/a", "seed": study.seed,
            "software_version": motion_core.__version__}
     return row, rt
+
+
+def built_type(study_path) -> str | None:
+    """The study type whose builder wrote the built ``study.yaml`` (its first line,
+    ``# written by 'affectlab TYPE build'``), or None for a study written by hand."""
+    try:
+        with open(study_path, encoding="utf-8") as fh:
+            first = fh.readline()
+    except (OSError, UnicodeDecodeError):
+        return None
+    match = re.match(r"# written by 'affectlab ([a-z]+) build'", first)
+    return match.group(1) if match else None
+
+
+def check_study_type(study_path, kind: str) -> None:
+    """Refuse (ParameterError) to simulate ``kind`` participants for a study another
+    type's builder wrote, before anything is written."""
+    built = built_type(study_path)
+    if built is not None and built != kind:
+        raise ParameterError(f"{Path(study_path).parent} is a {built} study; use 'affectlab {built} simulate' "
+                             f"(not 'affectlab {kind} simulate')")
 
 
 def simulate_sessions(study_path, n_participants: int, data_dir, *, answers, model, seed: int = 0,

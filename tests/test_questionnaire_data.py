@@ -138,3 +138,20 @@ def test_a_failed_sav_write_is_one_storage_error(answered, tmp_path, capsys, mon
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and "StorageError" in err and "x.sav" in err and "Read-only" in err
     assert not list(tmp_path.iterdir())                                    # no temporary file left
+
+
+def test_simulate_refuses_a_study_of_another_type_before_writing(tmp_path, capsys):
+    study = tmp_path / "q.yaml"
+    study.write_text(yaml.safe_dump(spec()))
+    assert main(["questionnaire", "build", str(study), "-o", str(tmp_path / "built"), "--quiet"]) == 0
+    assert main(["recognition", "simulate", str(tmp_path / "built"), "-o", str(tmp_path / "x")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1
+    assert "is a questionnaire study; use 'affectlab questionnaire simulate'" in err
+    assert not (tmp_path / "x").exists()
+    text = (tmp_path / "built" / "study.yaml").read_text()
+    (tmp_path / "built" / "study.yaml").write_text(text.replace("'affectlab questionnaire build'",
+                                                                "'affectlab recognition build' (Table 8.2)", 1))
+    assert main(["questionnaire", "simulate", str(tmp_path / "built"), "-o", str(tmp_path / "y")]) == 2
+    assert "is a recognition study; use 'affectlab recognition simulate'" in capsys.readouterr().err
+    assert not (tmp_path / "y").exists()

@@ -72,12 +72,17 @@ def add_simulate(actions, run, *, participants: int):
     return s
 
 
-def simulate_into(args, simulate) -> int:
+def simulate_into(args, simulate, who: str = "participant") -> int:
     """Run a study type's ``simulate(study_yaml, n, data_dir, seed=, progress=)`` for the
-    ``simulate`` action's arguments and say what it wrote."""
-    ids = simulate(Path(args.study_dir) / "study.yaml", args.participants, args.output, seed=args.seed,
-                   progress=True)
-    print(f"simulated {len(ids)} participants into {args.output} (SYNTHETIC)")
+    ``simulate`` action's arguments and say what it wrote (``who``: one of them, e.g.
+    ``respondent``). A study built by another type's builder is refused before anything
+    is written."""
+    from studies.simulation import check_study_type
+
+    study = Path(args.study_dir) / "study.yaml"
+    check_study_type(study, args.command)
+    ids = simulate(study, args.participants, args.output, seed=args.seed, progress=True)
+    print(f"simulated {plural(len(ids), who)} into {args.output} (SYNTHETIC)")
     return 0
 
 

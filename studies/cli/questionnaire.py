@@ -24,23 +24,23 @@ def run_build(args):
     from studies.questionnaire.build import build_questionnaire
     from studies.questionnaire.config import load_questionnaire
 
-    from ._study import build_with
+    from ._study import build_with, plural
 
     return build_with(args, load_questionnaire, build_questionnaire, lambda r: (
-        f"built {len(r['blocks'])} blocks, {len(r['stimuli'])} rendered cases and {len(r['media'])} media files in "
+        f"built {plural(len(r['blocks']), 'block')}, {plural(len(r['stimuli']), 'rendered case')} and "
+        f"{plural(len(r['media']), 'media file')} in "
         f"{args.output} (study.yaml, manifest.json, build_report.md)"))
 
 
 def run_simulate(args):
-    from pathlib import Path
+    from functools import partial
 
     from studies.questionnaire.simulate import RespondentModel, load_respondents, simulate_sessions
 
+    from ._study import simulate_into
+
     model = load_respondents(args.model) if args.model else RespondentModel()
-    ids = simulate_sessions(Path(args.study_dir) / "study.yaml", args.participants, args.output, model=model,
-                            seed=args.seed, progress=True)
-    print(f"simulated {len(ids)} respondents into {args.output} (SYNTHETIC)")
-    return 0
+    return simulate_into(args, partial(simulate_sessions, model=model), "respondent")
 
 
 def run_analyze(args):
