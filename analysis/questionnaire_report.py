@@ -116,8 +116,11 @@ class QuestionnaireAnalysis:
             if r.note:
                 continue
             df_total = f", total df {int(r.df_total)}" if pd.notna(r.df_total) else ""
+            corrected = isinstance(r.correction, str) and r.correction not in ("", "none")
+            correction = (f" ({r.correction}, ε = {r.epsilon:.2f}; uncorrected p = {r.p_uncorrected:.3g})"
+                          if corrected else "")
             lines.append(f"  {r.block} {r.factor}s, {r.group}, {r.test}: F({r.df1:g}, {r.df2:g}) = {r.F:.2f}, "
-                         f"p = {r.p:.3g}{df_total}")
+                         f"p = {r.p:.3g}{correction}{df_total}")
         return "\n".join(lines + [f"  note: {n}" for n in self.notes])
 
 

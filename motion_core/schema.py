@@ -196,7 +196,8 @@ def _parse_path(text: str) -> tuple:
 
 def validate_config(model, data, *, source=None, base=None, lines: dict | None = None):
     """Validate ``data`` (parsed YAML) against ``model``; raise :class:`ConfigError` naming
-    the file, the line and the key path of the first problem (and how many more).
+    the file, the line and the key path of the first problem, then the others (up to
+    :data:`MORE_LISTED`, each with its line and key path).
 
     Parameters
     ----------
@@ -243,8 +244,25 @@ def validate_config(model, data, *, source=None, base=None, lines: dict | None =
         errors = sorted(exc.errors(include_url=False), key=lambda e: e["type"] != "extra_forbidden")
         message, loc = _message(model, errors[0])
         line = _line_of(lines or {}, loc)
-        more = f" (and {len(errors) - 1} more problem{'s' if len(errors) > 2 else ''})" if len(errors) > 1 else ""
-        raise ConfigError(message + more, source, line) from None
+        raise ConfigError(message + _more(model, errors[1:], lines or {}), source, line) from None
+
+
+MORE_LISTED = 5
+"""How many further problems a configuration error lists after the first."""
+
+
+def _more(model, errors: list, lines: dict) -> str:
+    """`` (and 2 more problems: line 7: a.b: ...; line 9: c: ...)``, listing up to
+    :data:`MORE_LISTED` of them with their lines (one line of text, as every error)."""
+    if not errors:
+        return ""
+    listed = []
+    for error in errors[:MORE_LISTED]:
+        text, loc = _message(model, error)
+        line = _line_of(lines, loc)
+        listed.append(f"line {line}: {text}" if line else text)
+    rest = f"; and {len(errors) - MORE_LISTED} more" if len(errors) > MORE_LISTED else ""
+    return f" (and {len(errors)} more problem{'s' if len(errors) > 1 else ''}: {'; '.join(listed)}{rest})"
 
 
 def _line_of(lines: dict, loc: tuple):

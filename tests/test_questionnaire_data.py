@@ -155,3 +155,36 @@ def test_simulate_refuses_a_study_of_another_type_before_writing(tmp_path, capsy
     assert main(["questionnaire", "simulate", str(tmp_path / "built"), "-o", str(tmp_path / "y")]) == 2
     assert "is a recognition study; use 'affectlab recognition simulate'" in capsys.readouterr().err
     assert not (tmp_path / "y").exists()
+
+
+def test_the_console_says_when_p_is_greenhouse_geisser_corrected_and_counts_read_as_words(tmp_path, capsys):
+    study = tmp_path / "q.yaml"
+    study.write_text(yaml.safe_dump(spec(ratings=5)))
+    assert main(["questionnaire", "build", str(study), "-o", str(tmp_path / "built")]) == 0
+    assert "built 1 block, 0 rendered cases and 0 media files" in capsys.readouterr().out
+    assert main(["questionnaire", "simulate", str(tmp_path / "built"), "--participants", "1", "-o",
+                 str(tmp_path / "one")]) == 0
+    assert "simulated 1 respondent into" in capsys.readouterr().out
+    assert main(["questionnaire", "simulate", str(tmp_path / "built"), "--participants", "3", "-o",
+                 str(tmp_path / "d")]) == 0
+    assert main(["questionnaire", "analyze", str(tmp_path / "d"), "-o", str(tmp_path / "r")]) == 0
+    out = capsys.readouterr().out
+    line = next(x for x in out.splitlines() if "repeated-measures" in x and ", all," in x)
+    assert "(Greenhouse-Geisser, ε = " in line and "; uncorrected p = " in line
+
+
+def test_simulated_comments_are_generic():
+    assert all(c.startswith("(") and "simul" in c for c in COMMENTS)
+
+
+def test_schema_errors_say_in_words_what_is_allowed_and_list_every_problem(tmp_path):
+    s = spec()
+    s["blocks"][0]["items"][2]["group"] = "bad/group!"
+    s["blocks"][0]["items"][0]["choices"][0] = 5
+    s["blocks"][0]["items"][4]["max_length"] = -1
+    with pytest.raises(ConfigError) as info:
+        validate_study(s, base=tmp_path)
+    text = str(info.value)
+    assert "choices[0]" in text and "(and 2 more problems: " in text
+    assert "items[2].group: must be 1 to 64 letters, digits, spaces" in text and "pattern" not in text
+    assert "items[4].max_length" in text

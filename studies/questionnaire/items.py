@@ -49,8 +49,26 @@ __all__ = ["AgreementItem", "ChoiceItem", "FreeTextItem", "Item", "ItemScale", "
            "QuestionnaireBlock", "RatingItem", "TextItem", "YesNoItem", "item_descriptions", "item_row", "media_kind",
            "typical_answer"]
 
-ItemId = Annotated[str, Field(strict=True, min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.+-]+$")]
-GroupName = Annotated[str, Field(strict=True, min_length=1, max_length=64, pattern=r"^[A-Za-z0-9][A-Za-z0-9 _.+-]*$")]
+def _worded(pattern: str, allowed: str) -> tuple:
+    """Up to 64 characters matching ``pattern`` (also in the JSON schema), with an error
+    that says in words what is allowed rather than the pattern."""
+    import re
+
+    compiled = re.compile(pattern)
+
+    def check(text: str) -> str:
+        if not compiled.fullmatch(text):
+            raise ValueError(f"must be {allowed}")
+        return text
+    return Field(strict=True, min_length=1, max_length=64, json_schema_extra={"pattern": f"^{pattern}$"}), \
+        AfterValidator(check)
+
+
+_ID = _worded(r"[A-Za-z0-9_.+-]+", "1 to 64 letters, digits, '_', '.', '+' or '-' (no spaces)")
+_GROUP = _worded(r"[A-Za-z0-9][A-Za-z0-9 _.+-]*", "1 to 64 letters, digits, spaces, '_', '.', '+' or '-', starting "
+                                                  "with a letter or a digit")
+ItemId = Annotated[str, _ID[0], _ID[1]]
+GroupName = Annotated[str, _GROUP[0], _GROUP[1]]
 
 IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp")
 VIDEO_SUFFIXES = (".mp4", ".gif", ".mov", ".m4v", ".webm")

@@ -6,8 +6,9 @@ they have animation experience, which sets their group), and rates an item at it
 (``group_shifts``), their own offset (``person_sd``, the same on every item) and noise
 (``noise``), rounded and clipped to the scale. Other items get a plausible answer
 (:func:`studies.questionnaire.items.typical_answer`); free-text comments are left empty
-or, with ``p_comment``, a short comment. The defaults follow the shapes of Etemad
-(2014), Figs. 9.2 and 9.6 (not their values, which the thesis does not tabulate).
+or, with ``p_comment``, a short generic comment that says it is simulated. The
+defaults follow the shapes of Etemad (2014), Figs. 9.2 and 9.6 (not their values, which
+the thesis does not tabulate).
 
 :func:`simulate_sessions` writes session files in exactly the runner's format without
 a window, :func:`autopilot_plan` answers the real PsychoPy session the same way (both
@@ -32,8 +33,10 @@ PV_MEANS = {"e01": 6.4, "e02": 7.0, "e03": 7.6, "e04": 8.2, "e05": 7.0, "e06": 6
             "case1": 8.3, "case2": 4.0, "case3": 4.6, "face1": 7.6, "face2": 4.3, "face3": 4.2}
 #: naive raters: internal consistency of bodily actions most important, of facial actions less so
 PV_SHIFTS = {"naive": {"e09": 0.8, "e10": -1.2, "e04": -0.3, "e13": -0.4}}
-COMMENTS = ("The punches made no sense in that scene.", "She looked tired, maybe after a long day.",
-            "Natürlich wirkt der erste Gang am besten.", "Plutôt réaliste, à part les coups de poing.")
+#: simulated comments say they are simulated and nothing about any scene (a study's media are unknown here);
+#: accented letters keep the typed-text paths honest
+COMMENTS = ("(simulated comment)", "(simulated comment: no further remarks)", "(kommentar simuliert: gut)",
+            "(commentaire simulé)")
 
 
 class RespondentModel(ConfigModel):
