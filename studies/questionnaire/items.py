@@ -49,8 +49,26 @@ __all__ = ["AgreementItem", "ChoiceItem", "FreeTextItem", "Item", "ItemScale", "
            "QuestionnaireBlock", "RatingItem", "TextItem", "YesNoItem", "item_descriptions", "item_row", "media_kind",
            "typical_answer"]
 
-ItemId = Annotated[str, Field(strict=True, min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.+-]+$")]
-GroupName = Annotated[str, Field(strict=True, min_length=1, max_length=64, pattern=r"^[A-Za-z0-9][A-Za-z0-9 _.+-]*$")]
+def _worded(pattern: str, allowed: str) -> tuple:
+    """Up to 64 characters matching ``pattern`` (also in the JSON schema), with an error
+    that says in words what is allowed rather than the pattern."""
+    import re
+
+    compiled = re.compile(pattern)
+
+    def check(text: str) -> str:
+        if not compiled.fullmatch(text):
+            raise ValueError(f"must be {allowed}")
+        return text
+    return Field(strict=True, min_length=1, max_length=64, json_schema_extra={"pattern": f"^{pattern}$"}), \
+        AfterValidator(check)
+
+
+_ID = _worded(r"[A-Za-z0-9_.+-]+", "1 to 64 letters, digits, '_', '.', '+' or '-' (no spaces)")
+_GROUP = _worded(r"[A-Za-z0-9][A-Za-z0-9 _.+-]*", "1 to 64 letters, digits, spaces, '_', '.', '+' or '-', starting "
+                                                  "with a letter or a digit")
+ItemId = Annotated[str, _ID[0], _ID[1]]
+GroupName = Annotated[str, _GROUP[0], _GROUP[1]]
 
 IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp")
 VIDEO_SUFFIXES = (".mp4", ".gif", ".mov", ".m4v", ".webm")
@@ -77,6 +95,22 @@ def _media_suffix(path: str) -> str:
 
 MediaFile = Annotated[RelativeFile, AfterValidator(_media_suffix)]
 """An MP4, GIF or image file, relative to the YAML's folder."""
+
+
+def _choice_label(label: str) -> str:
+    if label == "n/a":
+        raise ValueError("'n/a' cannot be a choice: it is the missing-value marker of the BIDS session files, so "
+                         "an answer 'n/a' would read as no answer; name it otherwise (e.g. 'not applicable')")
+    if not label.strip():
+        raise ValueError("a choice needs a label (letters, digits or other characters, not only spaces)")
+    if any(c in label for c in "\t\n\r"):
+        raise ValueError("a choice cannot hold a tab or a line break (the session files are tab-separated)")
+    return label
+
+
+ChoiceLabel = Annotated[Str, AfterValidator(_choice_label)]
+"""A choice as shown and recorded: any text but ``n/a`` (BIDS's missing value), an empty
+label, a tab or a line break."""
 
 
 class ItemScale(ConfigModel):
@@ -178,7 +212,7 @@ class ChoiceItem(_Item):
     """Forced choice (appendix B type I; type IV background choices): number keys 1..n or a click."""
 
     type: Literal["choice"]
-    choices: Annotated[list[Str], Field(min_length=2, max_length=9)]
+    choices: Annotated[list[ChoiceLabel], Field(min_length=2, max_length=9)]
     sets_group: dict[Str, Label] | None = None
     """Answer -> the participant's group (e.g. ``{"yes": experienced, "no": naive}``)."""
 
@@ -208,7 +242,7 @@ class YesNoItem(ChoiceItem):
     """Yes or no (appendix B type VI), optionally followed by a rating asked after "yes"."""
 
     type: Literal["yes_no"]
-    choices: Annotated[list[Str], Field(min_length=2, max_length=2)] = ["yes", "no"]
+    choices: Annotated[list[ChoiceLabel], Field(min_length=2, max_length=2)] = ["yes", "no"]
     follow_up: FollowUp | None = None
 
 
@@ -410,8 +444,9 @@ class ItemState:
 
 
 def item_descriptions(blocks) -> dict:
-    """Item id -> its block, type, question, group and (ratings) scale, for the session
-    file's header, so an analysis can label items in words."""
+    """Item id -> its block, type, question, group, (ratings) scale and (choices) choices
+    in the defined order, for the session file's header, so an analysis can label items
+    in words and code choices as the study defines them."""
     out = {}
     for block in blocks:
         if block.type != "questionnaire":
@@ -419,7 +454,8 @@ def item_descriptions(blocks) -> dict:
         for item in block.expanded():
             out[item.id] = {"block": block.name, "type": item.type, "question": item.question,
                             "group": item.group, **({"scale": item.scale.model_dump()} if hasattr(item, "scale")
-                                                    else {})}
+                                                    else {}),
+                            **({"choices": list(item.choices)} if isinstance(item, ChoiceItem) else {})}
     return out
 
 
