@@ -17,12 +17,13 @@ import errno
 import json
 import os
 import tempfile
+from contextlib import contextmanager
 from pathlib import Path
 
 from .errors import StorageError
 
-__all__ = ["StorageError", "append_line", "complete_lines", "fsync_folder", "read_jsonl", "replace_file",
-           "write_all"]
+__all__ = ["StorageError", "append_line", "complete_lines", "fsync_folder", "read_jsonl", "removed_on_failure",
+           "replace_file", "write_all"]
 
 _REASONS = {errno.ENOSPC: "the disk is full", errno.EROFS: "the file system is read-only",
             errno.EACCES: "permission denied", errno.EPERM: "operation not permitted",
@@ -246,3 +247,44 @@ def read_jsonl(path) -> list[dict]:
                 continue
             raise DataFileError("not a JSON record (the file was edited or damaged)", path, k + 1) from None
     return out
+
+
+@contextmanager
+def removed_on_failure(folder):
+    """On an exception inside the block, remove what it created under ``folder``: the
+    files and folders that were not there when it began (files first, then the folders
+    left empty), and the folders of ``folder``'s path it made if nothing is left in them.
+    What was there before stays (a file the block rewrote stays rewritten).
+
+    >>> import tempfile, pathlib
+    >>> base = pathlib.Path(tempfile.mkdtemp())
+    >>> (base / "mine.txt").write_text("kept")
+    4
+    >>> try:
+    ...     with removed_on_failure(base / "out"):
+    ...         (base / "out" / "sub").mkdir(parents=True)
+    ...         raise ValueError("failed")
+    ... except ValueError:
+    ...     pass
+    >>> sorted(p.name for p in base.iterdir())
+    ['mine.txt']
+    """
+    import shutil
+
+    folder = Path(folder)
+    top = next((p for p in reversed((folder, *folder.parents)) if not p.exists()), None)
+    before = set(folder.rglob("*")) if folder.is_dir() else set()
+    try:
+        yield folder
+    except BaseException:
+        if folder.is_dir():
+            created = [p for p in folder.rglob("*") if p not in before]
+            for path in created:
+                if path.is_symlink() or path.is_file():
+                    path.unlink(missing_ok=True)
+            for path in sorted((p for p in created if p.is_dir()), key=lambda p: len(p.parts), reverse=True):
+                if not any(path.iterdir()):
+                    path.rmdir()
+        if top is not None and top.is_dir() and not any(not p.is_dir() for p in top.rglob("*")):
+            shutil.rmtree(top)
+        raise

@@ -22,7 +22,7 @@ from motion_core.walker import STYLES
 from .config import Monitor
 from .questionnaire.items import QuestionnaireBlock
 
-__all__ = ["BuildDisplay", "BuildError", "BuilderStudy", "ClassSource", "ClassSourceSpec", "STYLED_MARGIN",
+__all__ = ["BUILDERS", "BuildDisplay", "BuildError", "BuilderStudy", "ClassSource", "ClassSourceSpec", "STYLED_MARGIN",
            "StimulusRenderer", "WalkerSource", "build_quietly", "class_cycles", "class_walks", "display_setup",
            "prepare_build_folder", "session_display", "write_session_study"]
 
@@ -185,13 +185,68 @@ def class_cycles(walks, limit: int, *, order: str = "start") -> list:
     return [c for _, c in round_robin([walk_cycles(walk, order=order) for walk in walks], limit)]
 
 
-def prepare_build_folder(out, overwrite: bool, subfolders=("stimuli",)) -> Path:
-    """Create a build folder, refusing one that already holds a build (``manifest.json``)
-    unless ``overwrite``: sessions recorded against its stimuli must not see them change."""
+#: what each builder's ``manifest.json`` says it is (its ``builder`` key)
+BUILDERS = ("additivity", "style", "recognition", "questionnaire")
+
+
+def _earlier_build(out: Path) -> dict | None:
+    """The ``manifest.json`` of an earlier build in ``out`` (a JSON object with the
+    builders' ``study`` and ``stimuli`` keys), or None if ``out`` holds none."""
+    import json
+
+    try:
+        manifest = json.loads((out / "manifest.json").read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return None
+    if not isinstance(manifest, dict) or not {"study", "stimuli"} <= set(manifest):
+        return None
+    return manifest
+
+
+def _build_kind(manifest: dict) -> str:
+    """Which builder wrote ``manifest`` (its ``builder`` key; told from its keys for
+    builds made before the key was written)."""
+    if manifest.get("builder") in BUILDERS:
+        return manifest["builder"]
+    design = manifest.get("design")
+    if design == "recognition":
+        return "recognition"
+    if design in ("synthesis", "translation"):
+        return "style"
+    return "questionnaire" if "media" in manifest else "additivity"
+
+
+def _session_files(data: Path) -> list:
+    """The files under a study's data folder (sessions recorded against its stimuli)."""
+    return sorted(p for p in data.rglob("*") if p.is_file()) if data.is_dir() else []
+
+
+def prepare_build_folder(out, overwrite: bool, subfolders=("stimuli",), *, kind: str | None = None) -> Path:
+    """Create a build folder. Refused: a file; a non-empty folder that holds no earlier
+    build (``manifest.json``) or one of another study type than ``kind`` (one of
+    :data:`BUILDERS`); an earlier build unless ``overwrite`` (sessions recorded against
+    its stimuli must not see them change); and even with ``overwrite`` one whose
+    ``data`` folder holds session files. Nothing is created or changed when refused."""
     out = Path(out)
-    if (out / "manifest.json").exists() and not overwrite:
-        raise BuildError(f"{out} already holds a built study (manifest.json); build into a new folder, "
-                         f"or pass --overwrite if no session has used it")
+    if out.exists() and not out.is_dir():
+        raise BuildError(f"-o {out}: is a file, not a folder; give a new (or empty) folder to build into")
+    if out.is_dir() and any(out.iterdir()):
+        manifest = _earlier_build(out)
+        if manifest is None:
+            raise BuildError(f"-o {out}: the folder is not empty and holds no earlier build (no build manifest.json); "
+                             f"build into a new or empty folder (nothing in {out} was changed)")
+        built = _build_kind(manifest)
+        if kind is not None and built != kind:
+            raise BuildError(f"-o {out}: holds a built {built} study, not a {kind} one; build into a new folder "
+                             f"(nothing in {out} was changed)")
+        if not overwrite:
+            raise BuildError(f"{out} already holds a built study (manifest.json); build into a new folder, "
+                             f"or pass --overwrite if no session has used it")
+        sessions = _session_files(out / "data")
+        if sessions:
+            raise BuildError(f"--overwrite: {out / 'data'} holds {len(sessions)} session file(s) (e.g. "
+                             f"{sessions[0].relative_to(out)}) recorded against this build's stimuli; build into a "
+                             f"new folder (nothing in {out} was changed)")
     for sub in subfolders:
         (out / sub).mkdir(parents=True, exist_ok=True)
     return out
@@ -201,12 +256,18 @@ def build_quietly(build, out, *, quiet: bool):
     """Run ``build()`` (which writes ``out/build_report.md``) with its warnings collected:
     they go into the report's "Warnings while building" section, once per kind with a
     count, and the terminal gets one line saying how many (nothing with ``quiet``).
-    Returns what ``build`` returns."""
+    Returns what ``build`` returns.
+
+    A build that fails leaves no trace: what it created under ``out`` (and the folders of
+    ``out``'s path it made) is removed; what was there before stays (files an
+    ``--overwrite`` build had already replaced stay replaced)."""
     import sys
     import warnings
     from collections import Counter
 
-    with warnings.catch_warnings(record=True) as caught:
+    from motion_core.storage import removed_on_failure
+
+    with removed_on_failure(out), warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         result = build()
     kinds = Counter(f"{w.category.__name__}: {' '.join(str(w.message).split())}" for w in caught)

@@ -41,7 +41,7 @@ def build_study(study: AdditivityStudy, out, *, progress: bool = True, overwrite
     from stimuli.output import contact_sheet
 
 
-    out = prepare_build_folder(out, overwrite, ("averages", "stimuli"))
+    out = prepare_build_folder(out, overwrite, ("averages", "stimuli"), kind="additivity")
     report = {"study": study.name, "classes": {}, "synthetic": any(c.synthetic for c in study.sources)}
     averages = {}
     bar = tqdm(total=len(study.sources) * 2 + 1, desc="additivity build", unit="step", disable=not progress)
@@ -88,7 +88,8 @@ def build_study(study: AdditivityStudy, out, *, progress: bool = True, overwrite
     bar.update()
     bar.close()
     contact_sheet(sheet_rows, out / "contact_sheet.png", titles=sheet_titles)
-    (out / "manifest.json").write_text(json.dumps({"study": study.name, "synthetic": report["synthetic"],
+    (out / "manifest.json").write_text(json.dumps({"study": study.name, "builder": "additivity",
+                                                   "synthetic": report["synthetic"],
                                                    "stimuli": stimuli}, indent=2) + "\n")
     report["stimuli"] = len(stimuli)
     report["region_joints"] = jmap.regions()

@@ -118,7 +118,7 @@ def build_questionnaire(study: QuestionnaireStudy, out, *, progress: bool = True
 
     from stimuli.output import contact_sheet
 
-    out = prepare_build_folder(out, overwrite, ("stimuli", "media"))
+    out = prepare_build_folder(out, overwrite, ("stimuli", "media"), kind="questionnaire")
     report = {"study": study.name, "synthetic": study.synthetic, "blocks": {}, "stimuli": []}
     media, blocks, sheet = {}, [], ([], [])
     cases = [b for b in study.blocks if b.type == "motion_cases"]
@@ -148,7 +148,8 @@ def build_questionnaire(study: QuestionnaireStudy, out, *, progress: bool = True
     write_session_study(out / "study.yaml", study, [], blocks, written_by="'affectlab questionnaire build'",
                         media=media, **extra)
     report["media"] = list(media.values())
-    (out / "manifest.json").write_text(json.dumps({"study": study.name, "synthetic": study.synthetic,
+    (out / "manifest.json").write_text(json.dumps({"study": study.name, "builder": "questionnaire",
+                                                   "synthetic": study.synthetic,
                                                    "stimuli": report["stimuli"], "media": report["media"]},
                                                   indent=2) + "\n")
     (out / "build_report.json").write_text(json.dumps(report, indent=2) + "\n")

@@ -45,9 +45,9 @@ def build_recognition_study(study: RecognitionStudy, out, *, progress: bool = Tr
     :func:`motion_core.recognition.load_model`), ``manifest.json``, ``contact_sheet.png``,
     ``build_report.md`` and ``.json``, and the session ``study.yaml``. Returns the build
     report."""
-    out = prepare_build_folder(out, overwrite, ("stimuli", "motion"))
     walks = {source.name: class_walks(source) for source in study.sources}
-    targets, walks["neutral"] = _held_out(walks["neutral"], study.targets)
+    targets, walks["neutral"] = _held_out(walks["neutral"], study.targets)   # checked before any folder is made
+    out = prepare_build_folder(out, overwrite, ("stimuli", "motion"), kind="recognition")
     model = _train(study, walks, out)
     synthetic = any(s.synthetic for s in study.sources)
     render = StimulusRenderer(out, study.display, targets[0], margin=STYLED_MARGIN, synthetic=synthetic)
@@ -55,7 +55,8 @@ def build_recognition_study(study: RecognitionStudy, out, *, progress: bool = Tr
               "targets": [c.name for c in targets], "translator": study.network("translator"), "measures": [],
               "checks": []}
     stimuli = _render_all(study, walks, targets, model, render, report, out, progress)
-    (out / "manifest.json").write_text(json.dumps({"study": study.name, "design": "recognition",
+    (out / "manifest.json").write_text(json.dumps({"study": study.name, "builder": "recognition",
+                                                   "design": "recognition",
                                                    "synthetic": synthetic, "stimuli": render.stimuli},
                                                   indent=2) + "\n")
     report["stimuli"] = len(render.stimuli)

@@ -30,7 +30,7 @@ from .config import StyleStudy
 
 def build_style_study(study: StyleStudy, out, *, progress: bool = True, overwrite: bool = False) -> dict:
     """Build the stimuli, manifest, report and session ``study.yaml`` in ``out``."""
-    out = prepare_build_folder(out, overwrite, ("stimuli", "motion", "features"))
+    out = prepare_build_folder(out, overwrite, ("stimuli", "motion", "features"), kind="style")
     if study.design == "synthesis":
         report = _build_synthesis(study, out, progress)
     else:
@@ -92,7 +92,8 @@ def _build_synthesis(study: StyleStudy, out: Path, progress: bool) -> dict:
             bar.update()
     bar.close()
     contact_sheet(sheet, out / "contact_sheet.png", titles=titles)
-    (out / "manifest.json").write_text(json.dumps({"study": study.name, "design": "synthesis", "synthetic": synthetic,
+    (out / "manifest.json").write_text(json.dumps({"study": study.name, "builder": "style", "design": "synthesis",
+                                                   "synthetic": synthetic,
                                                    "stimuli": render.stimuli}, indent=2) + "\n")
     report["stimuli"] = len(render.stimuli)
     st = render.stimuli
@@ -214,7 +215,7 @@ def _build_translation(study: StyleStudy, out: Path, progress: bool) -> dict:
         report["styles"][style.name] = facts
     bar.close()
     contact_sheet(sheet, out / "contact_sheet.png", titles=titles)
-    (out / "manifest.json").write_text(json.dumps({"study": study.name, "design": "translation",
+    (out / "manifest.json").write_text(json.dumps({"study": study.name, "builder": "style", "design": "translation",
                                                    "synthetic": synthetic, "stimuli": render.stimuli},
                                                   indent=2) + "\n")
     report["stimuli"] = len(render.stimuli)

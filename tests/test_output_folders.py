@@ -1,0 +1,134 @@
+"""Output folders: a command writes only into a new or empty folder, or into its own
+earlier output of the same kind; anything else is refused with one line (status 2) and
+left as it was. A failed build leaves nothing behind."""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from studies.building import BuildError, build_quietly, prepare_build_folder
+from studies.cli import main
+
+QUESTIONNAIRE = Path(__file__).resolve().parents[1] / "studies" / "questionnaire" / "examples" / \
+    "perceptual_validity.yaml"
+RECOGNITION = Path(__file__).resolve().parents[1] / "studies" / "recognition" / "examples" / \
+    "translation_study.yaml"
+
+
+def _one_line(capsys, argv, *expected):
+    assert main(argv) == 2
+    captured = capsys.readouterr()
+    err = captured.err.strip().splitlines()
+    assert len(err) == 1, captured.err
+    for text in expected:
+        assert text in err[0], err[0]
+    assert "Traceback" not in captured.err
+    return err[0]
+
+
+def _snapshot(folder: Path) -> dict:
+    return {str(p.relative_to(folder)): p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()}
+
+
+def _earlier_build(folder: Path, builder="questionnaire") -> Path:
+    folder.mkdir(parents=True)
+    (folder / "manifest.json").write_text(json.dumps({"study": "s", "builder": builder, "stimuli": []}))
+    (folder / "study.yaml").write_text("study: s\n")
+    return folder
+
+
+# -- builds ------------------------------------------------------------------------------
+def test_a_build_refuses_a_users_folder_and_leaves_it_as_it_was(tmp_path, capsys):
+    mine = tmp_path / "mine"
+    mine.mkdir()
+    (mine / "study.yaml").write_text("my own study\n")
+    (mine / "build_report.md").write_text("my own notes\n")
+    before = _snapshot(mine)
+    for extra in ([], ["--overwrite"]):
+        _one_line(capsys, ["questionnaire", "build", str(QUESTIONNAIRE), "-o", str(mine), *extra],
+                  "BuildError", str(mine), "not empty", "no earlier build")
+        assert _snapshot(mine) == before and sorted(p.name for p in mine.iterdir()) == ["build_report.md",
+                                                                                        "study.yaml"]
+
+
+def test_the_shared_guard_accepts_new_empty_and_own_folders_only(tmp_path):
+    assert prepare_build_folder(tmp_path / "new", False, ("stimuli",), kind="style") == tmp_path / "new"
+    assert (tmp_path / "new" / "stimuli").is_dir()
+    (tmp_path / "empty").mkdir()
+    prepare_build_folder(tmp_path / "empty", False, kind="additivity")
+    own = _earlier_build(tmp_path / "own")
+    with pytest.raises(BuildError, match="already holds a built study.*--overwrite"):
+        prepare_build_folder(own, False, kind="questionnaire")
+    prepare_build_folder(own, True, kind="questionnaire")         # an earlier build of the same type, --overwrite
+    with pytest.raises(BuildError, match="holds a built questionnaire study, not a recognition one"):
+        prepare_build_folder(own, True, kind="recognition")
+    # a manifest that is not a build's (not an object, or without the builders' keys) is the user's
+    for text in ("[1, 2]", '{"name": "mine"}', "not json"):
+        (own / "manifest.json").write_text(text)
+        with pytest.raises(BuildError, match="holds no earlier build"):
+            prepare_build_folder(own, True, kind="questionnaire")
+        assert (own / "manifest.json").read_text() == text
+
+
+def test_old_manifests_without_builder_key_are_told_by_their_keys(tmp_path):
+    old = tmp_path / "old"
+    old.mkdir()
+    (old / "manifest.json").write_text(json.dumps({"study": "s", "design": "translation", "stimuli": []}))
+    prepare_build_folder(old, True, kind="style")
+    with pytest.raises(BuildError, match="built style study, not a additivity one|built style study"):
+        prepare_build_folder(old, True, kind="additivity")
+
+
+def test_overwrite_refuses_a_study_whose_data_folder_holds_sessions(tmp_path, capsys):
+    study = _earlier_build(tmp_path / "study")
+    session = study / "data" / "sub-01" / "ses-01" / "beh" / "sub-01_ses-01_task-q_beh.tsv"
+    session.parent.mkdir(parents=True)
+    session.write_text("a\tb\n")
+    before = _snapshot(study)
+    _one_line(capsys, ["questionnaire", "build", str(QUESTIONNAIRE), "-o", str(study), "--overwrite"],
+              "BuildError", "--overwrite", str(study / "data"), "1 session file", "sub-01")
+    assert _snapshot(study) == before
+
+
+def test_a_build_into_a_file_names_it(tmp_path, capsys):
+    afile = tmp_path / "afile"
+    afile.write_text("mine\n")
+    _one_line(capsys, ["questionnaire", "build", str(QUESTIONNAIRE), "-o", str(afile)],
+              f"-o {afile}: is a file, not a folder")
+    assert afile.read_text() == "mine\n"
+
+
+def test_a_failed_build_removes_only_what_it_created(tmp_path):
+    def failing(out):
+        def build():
+            prepare_build_folder(out, True, ("stimuli", "motion"), kind="questionnaire")
+            (out / "stimuli" / "a.mp4").write_bytes(b"x")
+            (out / "motion" / "deep").mkdir()
+            raise BuildError("late failure")
+        return build
+
+    new = tmp_path / "a" / "b" / "new"
+    with pytest.raises(BuildError, match="late failure"):
+        build_quietly(failing(new), new, quiet=True)
+    assert not (tmp_path / "a").exists()                         # the folders of its path it made, too
+    own = _earlier_build(tmp_path / "own")
+    (own / "stimuli").mkdir()
+    (own / "stimuli" / "old.mp4").write_bytes(b"old")
+    before = _snapshot(own)
+    with pytest.raises(BuildError, match="late failure"):
+        build_quietly(failing(own), own, quiet=True)
+    assert _snapshot(own) == before and sorted(p.name for p in own.iterdir()) == ["manifest.json", "stimuli",
+                                                                                   "study.yaml"]
+
+
+def test_an_impossible_recognition_build_creates_no_folder(tmp_path, capsys):
+    spec = tmp_path / "r.yaml"
+    text = RECOGNITION.read_text().replace("targets: 2", "targets: 50")
+    spec.write_text(text)
+    for line in text.splitlines():                   # relative paths of the example stay readable
+        assert "../" not in line
+    out = tmp_path / "r4"
+    _one_line(capsys, ["recognition", "build", str(spec), "-o", str(out)], "targets = 50")
+    assert not out.exists()
