@@ -132,3 +132,34 @@ def test_an_impossible_recognition_build_creates_no_folder(tmp_path, capsys):
     out = tmp_path / "r4"
     _one_line(capsys, ["recognition", "build", str(spec), "-o", str(out)], "targets = 50")
     assert not out.exists()
+
+
+# -- reproduce ---------------------------------------------------------------------------
+@pytest.mark.parametrize("manifest", [None, "[1, 2]", '{"study": "q", "stimuli": []}', "{broken"])
+def test_reproduce_refuses_a_folder_that_is_not_its_own(tmp_path, capsys, manifest):
+    folder = tmp_path / "q"
+    folder.mkdir()
+    (folder / "keep.txt").write_text("mine\n")
+    if manifest is not None:
+        (folder / "manifest.json").write_text(manifest)
+    before = _snapshot(folder)
+    _one_line(capsys, ["reproduce", "-o", str(folder), "--chapter", "5", "--quick", "--quiet"],
+              "ParameterError", f"-o {folder}", "not an earlier reproduce output")
+    assert _snapshot(folder) == before
+
+
+def test_reproduce_refuses_a_file(tmp_path, capsys):
+    (tmp_path / "f").write_text("x")
+    _one_line(capsys, ["reproduce", "-o", str(tmp_path / "f"), "--chapter", "5", "--quick", "--quiet"],
+              "is a file, not a folder")
+
+
+def test_reproduce_accepts_its_own_earlier_output(tmp_path):
+    from studies.reproduce.registry import _read_manifest
+
+    out = tmp_path / "r"
+    out.mkdir()
+    (out / "manifest.json").write_text(json.dumps({"version": 1, "parts": {"ch5.x": {"hash": "h"}}}))
+    (out / "index.html").write_text("<html>")
+    assert _read_manifest(out)["parts"] == {"ch5.x": {"hash": "h"}}
+    assert _read_manifest(tmp_path / "new") == {"version": 1, "parts": {}}

@@ -135,14 +135,26 @@ class ChapterRun:
 
 
 def _read_manifest(out: Path) -> dict:
-    path = out / MANIFEST
-    if not path.is_file():
+    """The manifest of an earlier reproduction in ``out`` (empty for a new or empty
+    folder). Refused with one line: ``out`` a file, or a non-empty folder that is not an
+    earlier reproduction's output (its ``manifest.json`` a JSON object with reproduce's
+    ``version`` and ``parts``): the run would write over what is there."""
+    if out.exists() and not out.is_dir():
+        raise ParameterError(f"-o {out}: is a file, not a folder; give a new (or empty) folder, or an earlier "
+                             f"reproduce output")
+    if not out.is_dir() or not any(out.iterdir()):
         return {"version": 1, "parts": {}}
+    path = out / MANIFEST
     try:
         data = json.loads(path.read_text(encoding="utf-8"))
     except (OSError, ValueError):
-        return {"version": 1, "parts": {}}   # an unreadable manifest: recompute everything
-    return data if isinstance(data.get("parts"), dict) else {"version": 1, "parts": {}}
+        data = None
+    if not isinstance(data, dict) or "version" not in data or not isinstance(data.get("parts"), dict):
+        found = "no manifest.json" if not path.is_file() else "its manifest.json is not reproduce's"
+        raise ParameterError(f"-o {out}: the folder is not empty and is not an earlier reproduce output ({found}: "
+                             f"a JSON object with 'version' and 'parts'); give a new or empty folder (nothing in "
+                             f"{out} was changed)")
+    return data
 
 
 def _write_json(path: Path, data) -> None:
@@ -221,8 +233,9 @@ def run_chapters(ctx: RunContext, numbers, *, force: bool = False, parts=None) -
     from tqdm import tqdm
 
     chosen = select_parts(numbers, parts)
+    manifest = _read_manifest(ctx.out)     # refuses a folder that is not an earlier reproduction's
     ctx.out.mkdir(parents=True, exist_ok=True)
-    manifest = _read_manifest(ctx.out)
+    _write_json(ctx.out / MANIFEST, manifest)   # the folder is a reproduction's from now on, even if no part ends
     code = code_hash()
     runs = []
     for number in numbers:
