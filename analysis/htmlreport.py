@@ -116,12 +116,58 @@ class HtmlReport:
         self.paragraph(f"Analysed {self.created.strftime('%Y-%m-%d %H:%M UTC')} with {versions}.")
 
     def write(self, path) -> Path:
+        """Write the page to ``path`` and the report marker (:data:`REPORT_MARKER`) beside it."""
         doc = ("<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'>"
                f"<title>{html_text(self.title)}</title><style>{_CSS}</style></head><body>"
                f"<h1>{html_text(self.title)}</h1>{''.join(self._parts)}</body></html>\n")
         path = Path(path)
+        mark_report_folder(path.parent, self.title)
         write_text_atomic(path, doc)
         return path
+
+
+REPORT_MARKER = "report.json"
+"""The small file every report folder holds (``{"written_by": "affectlab", "report": ...}``):
+what tells an earlier report, which a new analysis may replace, from a user's folder."""
+
+
+def mark_report_folder(folder, title: str = "") -> None:
+    """Leave the report marker in ``folder`` (created if missing)."""
+    import json
+
+    from motion_core.storage import replace_file
+
+    replace_file(Path(folder) / REPORT_MARKER, json.dumps({"written_by": "affectlab", "report": title}) + "\n",
+                 mode=0o644)
+
+
+def is_report_folder(folder) -> bool:
+    """Whether ``folder`` holds an earlier report (the marker, a JSON object written by affectlab)."""
+    import json
+
+    try:
+        marker = json.loads((Path(folder) / REPORT_MARKER).read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return False
+    return isinstance(marker, dict) and marker.get("written_by") == "affectlab"
+
+
+def prepare_report_folder(out, *, overwrite: bool = False) -> Path:
+    """Make ``out`` a report folder: a new or empty folder, or an earlier report (its
+    marker); a non-empty folder of anything else only with ``overwrite``. A file is
+    refused, and so is a folder of other things without ``overwrite``: the report's files
+    (``report.html``, tables, figures) would replace the user's. Leaves the marker."""
+    from motion_core.errors import ParameterError
+
+    out = Path(out)
+    if out.exists() and not out.is_dir():
+        raise ParameterError(f"-o {out}: is a file, not a folder; give a new (or empty) report folder")
+    if out.is_dir() and any(out.iterdir()) and not is_report_folder(out) and not overwrite:
+        raise ParameterError(f"-o {out}: the folder is not empty and holds no earlier report ({REPORT_MARKER}); "
+                             f"give a new or empty folder, or pass --overwrite to write the report's files over "
+                             f"what is there (nothing in {out} was changed)")
+    mark_report_folder(out)
+    return out
 
 
 def add_timing(report: HtmlReport, timing, out, *, synthetic: bool) -> None:

@@ -19,7 +19,7 @@ from motion_core.errors import ParameterError
 
 from . import recognition as R
 from . import recognition_figures as F
-from .htmlreport import SYNTHETIC_MOTION_BANNER, HtmlReport
+from .htmlreport import SYNTHETIC_MOTION_BANNER, HtmlReport, prepare_report_folder
 from .tables import Column, Table, write_table
 
 
@@ -93,7 +93,7 @@ def recognition_report(cycle_set, out, *, protocols=("thesis", "grouped"), skip_
     out = Path(out)
     if (out / "report.html").exists():
         raise ParameterError(f"{out} already holds a report (report.html); write into a new folder")
-    out.mkdir(parents=True, exist_ok=True)
+    prepare_report_folder(out)        # nor a folder of the user's files
     figures = {"subspace": cycle_set.themes[:2], "translation_theme": cycle_set.themes[0], "translation_dof": None,
                **(figures or {})}
     translator = {"goal": 0.0, "spread": "median", "max_neurons": 10, "selection": "newrb", **(translator or {})}

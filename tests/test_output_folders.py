@@ -163,3 +163,79 @@ def test_reproduce_accepts_its_own_earlier_output(tmp_path):
     (out / "index.html").write_text("<html>")
     assert _read_manifest(out)["parts"] == {"ch5.x": {"hash": "h"}}
     assert _read_manifest(tmp_path / "new") == {"version": 1, "parts": {}}
+
+
+# -- reports -----------------------------------------------------------------------------
+@pytest.fixture
+def answers(tmp_path):
+    """Two simulated respondents of a one-item questionnaire (analysed in a second)."""
+    import yaml
+
+    from studies.questionnaire.simulate import RespondentModel
+    from studies.simulation import simulate_sessions
+
+    from .test_questionnaire import CONSENT
+
+    spec = {"study": "tiny", "consent_values": CONSENT, "blocks": [{"name": "q", "type": "questionnaire", "items": [
+        {"id": "pick", "type": "choice", "question": "Which?", "choices": ["a", "b"]}]}]}
+    (tmp_path / "study.yaml").write_text(yaml.safe_dump(spec))
+    simulate_sessions(tmp_path / "study.yaml", 2, tmp_path / "data", answers=lambda *a: {0: "a"},
+                      model=RespondentModel())
+    return tmp_path / "data"
+
+
+def test_analyze_refuses_a_users_folder_unless_overwrite(tmp_path, answers, capsys):
+    myrep = tmp_path / "myrep"
+    myrep.mkdir()
+    (myrep / "report.html").write_text("my page")
+    (myrep / "choices.csv").write_text("my,table\n")
+    before = _snapshot(myrep)
+    for study_type in ("questionnaire", "recognition", "additivity", "style"):
+        _one_line(capsys, [study_type, "analyze", str(answers), "-o", str(myrep)],
+                  "ParameterError", f"-o {myrep}", "holds no earlier report", "--overwrite")
+        assert _snapshot(myrep) == before
+    assert main(["questionnaire", "analyze", str(answers), "-o", str(myrep), "--overwrite"]) == 0
+    assert (myrep / "report.html").read_text() != "my page"
+
+
+def test_analyze_again_into_an_earlier_report(tmp_path, answers, capsys):
+    rep = tmp_path / "rep"
+    assert main(["questionnaire", "analyze", str(answers), "-o", str(rep)]) == 0
+    assert json.loads((rep / "report.json").read_text())["written_by"] == "affectlab"
+    assert main(["questionnaire", "analyze", str(answers), "-o", str(rep)]) == 0
+    (tmp_path / "afile").write_text("x")
+    _one_line(capsys, ["questionnaire", "analyze", str(answers), "-o", str(tmp_path / "afile")],
+              "is a file, not a folder")
+
+
+def test_a_failed_analysis_leaves_no_report_folder(tmp_path, capsys):
+    (tmp_path / "empty").mkdir()
+    _one_line(capsys, ["questionnaire", "analyze", str(tmp_path / "empty"), "-o", str(tmp_path / "r")],
+              "no session files")
+    assert not (tmp_path / "r").exists()
+
+
+# -- error lines name the path -----------------------------------------------------------
+def test_missing_inputs_are_named(tmp_path, capsys):
+    missing = tmp_path / "nosuchdir"
+    _one_line(capsys, ["questionnaire", "simulate", str(missing), "-o", str(tmp_path / "s5")],
+              f"{missing}: no such folder")
+    (tmp_path / "plain").mkdir()
+    _one_line(capsys, ["additivity", "simulate", str(tmp_path / "plain"), "-o", str(tmp_path / "s5")],
+              f"{tmp_path / 'plain'}: not a built study folder (no study.yaml)")
+    _one_line(capsys, ["questionnaire", "run", str(missing), "--participant", "P01"], f"{missing}: no such folder")
+    for study_type in ("questionnaire", "style"):
+        _one_line(capsys, [study_type, "analyze", str(missing), "-o", str(tmp_path / "r")],
+                  f"{missing}: no such file or folder")
+        _one_line(capsys, [study_type, "export", str(missing), "-o", str(tmp_path / "x.csv")],
+                  f"{missing}: no such file or folder")
+    assert not (tmp_path / "s5").exists() and not (tmp_path / "r").exists()
+
+
+def test_export_never_replaces_a_folder(tmp_path, answers, capsys):
+    dcopy = tmp_path / "dcopy"
+    dcopy.mkdir()
+    (dcopy / "mine.txt").write_text("mine")
+    _one_line(capsys, ["questionnaire", "export", str(answers), "-o", str(dcopy), "--overwrite"],
+              f"-o {dcopy}: is a folder")
+    assert (dcopy / "mine.txt").read_text() == "mine"

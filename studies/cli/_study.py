@@ -52,7 +52,7 @@ def add_run(actions, help_text: str):
 def run_built_session(args):
     from .session import run as run_session
 
-    args.study = str(Path(args.study_dir) / "study.yaml")
+    args.study = str(built_study(args.study_dir))
     args.data = args.data or str(Path(args.study_dir) / "data")
     return run_session(args)
 
@@ -63,8 +63,36 @@ def add_simulate(actions, run, *, participants: int):
     s.add_argument("--participants", type=int, default=participants, help=f"how many (default {participants})")
     s.add_argument("-o", "--output", required=True, help="the BIDS data folder to write")
     s.add_argument("--seed", type=int, default=0)
-    s.set_defaults(run=run)
+    s.set_defaults(run=lambda args: simulate_checked(args, run))
     return s
+
+
+def simulate_checked(args, run) -> int:
+    """The ``simulate`` action: ``study_dir`` must be a built study folder."""
+    built_study(args.study_dir)
+    return run(args)
+
+
+def built_study(study_dir) -> Path:
+    """The ``study.yaml`` of a built study folder; a missing folder or one without it
+    is refused with one line naming the folder."""
+    from motion_core.errors import ParameterError
+
+    folder = Path(study_dir)
+    if not folder.is_dir():
+        raise ParameterError(f"{study_dir}: no such folder (give a built study folder, the -o of a build)")
+    if not (folder / "study.yaml").is_file():
+        raise ParameterError(f"{study_dir}: not a built study folder (no study.yaml)")
+    return folder / "study.yaml"
+
+
+def existing_data(data, what: str = "a BIDS data folder") -> Path:
+    """``data`` if it exists; else one line saying it does not."""
+    from motion_core.errors import ParameterError
+
+    if not Path(data).exists():
+        raise ParameterError(f"{data}: no such file or folder (give {what})")
+    return Path(data)
 
 
 def simulate_into(args, simulate) -> int:
@@ -79,9 +107,25 @@ def simulate_into(args, simulate) -> int:
 def add_analyze(actions, help_text: str, run):
     a = actions.add_parser("analyze", help=help_text)
     a.add_argument("data", help="a BIDS data folder")
-    a.add_argument("-o", "--output", required=True, help="the report folder")
-    a.set_defaults(run=run)
+    a.add_argument("-o", "--output", required=True, help="the report folder (new, empty, or an earlier report)")
+    a.add_argument("--overwrite", action="store_true",
+                   help="write the report into a folder that holds other files (those of the same names are replaced)")
+    a.set_defaults(run=lambda args: analyze_into(args, run))
     return a
+
+
+def analyze_into(args, run) -> int:
+    """The ``analyze`` action of every study type: the data must exist, the report folder
+    be new, empty or an earlier report (see :func:`analysis.htmlreport.prepare_report_folder`;
+    any folder with ``--overwrite``); an analysis that fails removes what it created."""
+    from analysis.htmlreport import prepare_report_folder
+    from motion_core.storage import removed_on_failure
+
+    existing_data(args.data, "a BIDS data folder, or a CSV with --csv" if hasattr(args, "csv") else
+                  "a BIDS data folder")
+    with removed_on_failure(args.output):
+        prepare_report_folder(args.output, overwrite=args.overwrite)
+        return run(args)
 
 
 def add_export(actions, help_text: str, run):
@@ -91,8 +135,21 @@ def add_export(actions, help_text: str, run):
     x.add_argument("--format", default="long", choices=("long", "wide", "sav"),
                    help="long: one row per answer; wide: one row per participant; sav: SPSS (the wide table)")
     x.add_argument("--overwrite", action="store_true", help="replace an existing file")
-    x.set_defaults(run=run)
+    x.set_defaults(run=lambda args: export_checked(args, run))
     return x
+
+
+def export_checked(args, run) -> int:
+    """The ``export`` action: the data must exist and ``-o`` not be a folder (even with
+    ``--overwrite``: a folder is never replaced by a file)."""
+    from motion_core.errors import ParameterError
+
+    existing_data(args.data, "a BIDS data folder, or a CSV with --csv" if hasattr(args, "csv") else
+                  "a BIDS data folder")
+    if Path(args.output).is_dir():
+        raise ParameterError(f"-o {args.output}: is a folder; export writes a file (e.g. "
+                             f"{Path(args.output).name}.csv), and a folder is never replaced")
+    return run(args)
 
 
 def export_to(args, export, what: str = "answers") -> int:
