@@ -157,3 +157,31 @@ def test_style_observer_themes_take_their_own_slopes():
     model = StyleObserver(base=0.1, slope_w=0.3, themes={"sad": {"slope_w": 0.6}})
     assert model.level(4, 1.0, 10, theme="sad") == pytest.approx(0.1 + 0.6 + 0.3 * 0.4)
     assert model.level(4, 1.0, 10, theme="happy") == pytest.approx(0.1 + 0.3 + 0.3 * 0.4)
+
+
+def test_part_warnings_keep_ours_and_leave_out_third_party_deprecations(tmp_path):
+    """The chapter 9 page listed "48 x Pandas4Warning: The inplace keyword in
+    DataFrame.dropna is deprecated" (pandas, about a call inside pingouin)."""
+    import warnings
+
+    import pandas as pd
+
+    from studies.reproduce import registry
+    from studies.reproduce.results import PartResult
+
+    def run(ctx, folder):
+        pd.DataFrame({"a": [1.0, None]}).dropna(inplace=True)       # pandas may warn here (filename: this test)
+        exec(compile("import warnings\nwarnings.warn('old keyword', DeprecationWarning)\n"
+                     "warnings.warn('will change', FutureWarning)\n", "/site-packages/pingouin/x.py", "exec"))
+        warnings.warn("CoTW: constant within a segment", UserWarning)
+        exec(compile("import warnings\nwarnings.warn('fit did not converge', RuntimeWarning)\n",
+                     "/site-packages/statsmodels/y.py", "exec"))
+        exec(compile("import warnings\nwarnings.warn('our own deprecation', DeprecationWarning)\n",
+                     str(registry._ROOT / "studies" / "reproduce" / "z.py"), "exec"))
+        return PartResult()
+
+    ctx = registry.RunContext(tmp_path, quick=True, progress=False)
+    _, note = registry._run_collecting_warnings(registry.Part("p", run=run), ctx, tmp_path)
+    assert "UserWarning: CoTW" in note and "RuntimeWarning: fit did not converge" in note
+    assert "DeprecationWarning: our own deprecation" in note
+    assert "old keyword" not in note and "will change" not in note

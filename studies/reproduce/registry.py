@@ -162,16 +162,31 @@ def _write_json(path: Path, data) -> None:
     replace_file(path, json.dumps(data, indent=1, ensure_ascii=False) + "\n", mode=0o644)
 
 
+def _ours(warning) -> bool:
+    """Whether a caught warning is one the reader of the page needs: any warning raised
+    from affectlab's own packages (:data:`CODE_PACKAGES`), and any other that is not a
+    deprecation (``DeprecationWarning``, ``FutureWarning`` and their subclasses, e.g.
+    pandas' about a keyword pingouin passes), which concern the libraries' authors."""
+    if not issubclass(warning.category, (DeprecationWarning, FutureWarning)):
+        return True
+    try:
+        where = Path(warning.filename).resolve()
+    except (OSError, TypeError, ValueError):
+        return False
+    return any(where.is_relative_to(_ROOT / package) for package in CODE_PACKAGES)
+
+
 def _run_collecting_warnings(part: Part, ctx: RunContext, folder: Path):
     """Run the part with its warnings collected (not printed among the progress bars):
-    ``(result, one note counting them by kind, or "")``."""
+    ``(result, one note counting them by kind, or "")``; third-party deprecations are
+    left out (see :func:`_ours`)."""
     import warnings
     from collections import Counter
 
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         result = part.run(ctx, folder)
-    kinds = Counter(f"{w.category.__name__}: {' '.join(str(w.message).split())[:160]}" for w in caught)
+    kinds = Counter(f"{w.category.__name__}: {' '.join(str(w.message).split())[:160]}" for w in caught if _ours(w))
     if not kinds:
         return result, ""
     top = "; ".join(f"{n} x {text}" for text, n in kinds.most_common(3))
