@@ -16,7 +16,9 @@ from .escaping import html_text
 from .htmlreport import software_versions
 from .tables import Column, Table, write_table, write_text_atomic
 
-STATUS_TEXT = {"agrees": "agrees", "differs": "differs", "cannot": "cannot be reproduced", "pending": "pending"}
+STATUS_TEXT = {"agrees": "agrees", "differs": "differs", "cannot": "cannot be reproduced", "notrun": "not run",
+               "pending": "pending"}
+PART_STATUSES = ("computed", "reused", "skipped", "failed")
 _COLUMNS = {
     "chapter": Column("Chapter", "thesis chapter", kind="int"),
     "id": Column("Id", "id of the value in studies/reproduce/published.yaml", kind="text"),
@@ -27,7 +29,8 @@ _COLUMNS = {
                          kind="text"),
     "data": Column("Data", "what the reproduction comes from: real motion, the SYNTHETIC walker, simulated "
                            "participants or experts, or a computation", kind="text"),
-    "status": Column("Agreement", "agrees (within the tolerance), differs, cannot be reproduced, or pending",
+    "status": Column("Agreement", "agrees (within the tolerance), differs, cannot be reproduced, not run (its part "
+                                  "was not run in this run), or pending",
                      kind="text"),
     "reason": Column("Reason", "the tolerance met, or why it differs or cannot be reproduced", kind="text"),
     "published_value": Column("Published value", "the published number", kind="number"),
@@ -41,7 +44,7 @@ _CSS = ("body{font-family:sans-serif;max-width:84em;margin:2em auto;padding:0 1e
         "table.t td,table.t th{padding:2px 6px;border-bottom:1px solid #ddd;text-align:left;vertical-align:top}"
         "table.t th{border-bottom:2px solid #888}"
         "td.agrees{color:#176b2c;font-weight:bold}td.differs{color:#9a5b00;font-weight:bold}"
-        "td.cannot{color:#555}td.pending{color:#1d4f91;font-weight:bold}"
+        "td.cannot{color:#555}td.notrun{color:#888;font-style:italic}td.pending{color:#1d4f91;font-weight:bold}"
         ".fig{display:grid;grid-template-columns:minmax(0,3fr) minmax(0,2fr);gap:1em;margin:1.2em 0;"
         "border-top:1px solid #ccc;padding-top:.8em}.fig img{max-width:100%;border:1px solid #eee}"
         ".badge{display:inline-block;padding:1px 6px;margin:2px 4px 2px 0;border-radius:3px;font-size:.8em;"
@@ -65,8 +68,8 @@ def comparison_table(comparisons) -> pd.DataFrame:
 
 
 def counts(table: pd.DataFrame) -> pd.DataFrame:
-    """Per chapter (and in all) how many values agree, differ, cannot be reproduced or
-    are pending."""
+    """Per chapter (and in all) how many values agree, differ, cannot be reproduced, were
+    not run or are pending."""
     wide = pd.crosstab(table["chapter"], table["status"]).reindex(columns=list(STATUS_TEXT), fill_value=0)
     wide.loc["all"] = wide.sum()
     return wide
@@ -154,7 +157,7 @@ def write_page(out, published, chapter_results, comparisons, *, data_label: str,
     data_label : str
         Where the motion came from, in words.
     parts : list of dict
-        Per part: name, status (computed, reused, failed), seconds.
+        Per part: name, status (computed, reused, skipped, failed), seconds.
     """
     out = Path(out)
     table = comparison_table(comparisons)
@@ -191,7 +194,8 @@ def write_page(out, published, chapter_results, comparisons, *, data_label: str,
                            [[e.where.cite(), e.printed, e.corrected, e.changes] for e in published.errata]))
     html.append("<h2>Parts of this run</h2>")
     html.append(_rows_html(["Part", "Status", "Seconds", "Finished"],
-                           [[p["name"], p["status"], f"{p['seconds']:.1f}", p.get("finished", "")] for p in parts]))
+                           [[p["name"], "not run" if p["status"] == "skipped" else p["status"],
+                             f"{p['seconds']:.1f}", p.get("finished", "")] for p in parts]))
     html.append(f"<p>{html_text('Software: ' + '; '.join(f'{k} {v}' for k, v in software_versions().items()))}</p>")
     doc = ("<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>Reproduction of Etemad (2014)</title>"
            f"<style>{_CSS}</style></head><body>{''.join(html)}</body></html>\n")
@@ -199,10 +203,23 @@ def write_page(out, published, chapter_results, comparisons, *, data_label: str,
     return out / "index.html"
 
 
+def part_counts(parts) -> dict:
+    """How many parts were computed, reused, skipped (not run) and failed."""
+    return {s: sum(p["status"] == s for p in parts) for s in PART_STATUSES}
+
+
+def parts_text(parts) -> str:
+    """``"3 parts: 1 computed, 1 reused, 1 not run"`` (failed ones too, when there are)."""
+    n = part_counts(parts)
+    text = f"{len(parts)} part{'s' if len(parts) != 1 else ''}: {n['computed']} computed, {n['reused']} reused"
+    text += f", {n['skipped']} not run" if n["skipped"] else ""
+    return text + (f", {n['failed']} failed" if n["failed"] else "")
+
+
 def _run_text(data_label, quick, seconds, parts) -> str:
-    reused = sum(p["status"] == "reused" for p in parts)
     return (f"Motion data: {data_label}. {'Quick run (fewer simulated studies, smaller grids)' if quick else 'Full run'}"
-            f" in {seconds:.0f} s; {len(parts)} parts, {reused} reused from an earlier run with the same inputs. "
+            f" in {seconds:.0f} s; {parts_text(parts)} (reused: from an earlier run with the same inputs; not run: "
+            "not chosen by --part and without a current saved result). "
             "Where the thesis had people, the participants are simulated with parameters set to the thesis's "
             "reported effects: such figures carry a SIMULATED label and such numbers show the pipeline can "
             "regenerate the published pattern, not new findings.")

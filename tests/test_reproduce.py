@@ -71,7 +71,7 @@ def test_quick_chapter_5_lists_every_promise_labels_and_escapes(tmp_path, hostil
     assert html.escape(HOSTILE, quote=True) in page
     # a rerun with the same inputs reuses both parts
     assert main(["reproduce", "--quick", "--chapter", "5", "-o", str(out), "--quiet"]) == 0
-    assert "2 parts (2 reused)" in capsys.readouterr().out
+    assert "2 parts: 0 computed, 2 reused in" in capsys.readouterr().out
     parts = json.loads((out / "summary.json").read_text())["parts"]
     assert [p["status"] for p in parts] == ["reused", "reused"]
 
@@ -95,6 +95,30 @@ def test_comparison_rules():
     assert compare(p.value("t6_3_4"), Reproduced(1.6)).status == "cannot"         # no drunk walks
     assert compare(anova, None, pending="pending: not merged").status == "pending"
     assert compare(anova, Reproduced(float("nan"))).reason == "not reproduced in this run"
+
+
+def test_values_of_parts_not_run_are_not_run_not_cannot(tmp_path, monkeypatch, capsys):
+    """--part runs one part; the values the other would give are "not run", and the parts
+    are counted as they went (the tour's "2 parts (0 reused)" for one run, one skipped)."""
+    from studies.reproduce import registry
+    from studies.reproduce.results import PartResult
+
+    fake = registry.Chapter(4, (registry.Part("first", run=lambda ctx, folder: PartResult()),
+                                registry.Part("second", run=lambda ctx, folder: PartResult())))
+    monkeypatch.setattr(registry, "chapter", lambda n: fake)
+    assert main(["reproduce", "-o", str(tmp_path / "r"), "--chapter", "4", "--part", "first", "--quiet"]) == 0
+    out = capsys.readouterr().out
+    assert "2 parts: 1 computed, 0 reused, 1 not run in" in out
+    summary = json.loads((tmp_path / "r" / "summary.json").read_text())
+    values = load_published().chapter(4).values
+    assert summary["part_counts"] == {"computed": 1, "reused": 0, "skipped": 1, "failed": 0}
+    assert summary["counts"]["notrun"] == sum(v.cannot is None for v in values) > 0
+    assert summary["counts"]["cannot"] == sum(v.cannot is not None for v in values)
+    assert f"{summary['counts']['notrun']} not run (their parts were not run)" in out
+    rows = [r for r in _csv_rows(tmp_path / "r" / "comparison.csv") if r["status"] == "notrun"]
+    assert rows and all("ch4.second" in r["reason"] for r in rows)
+    page = (tmp_path / "r" / "index.html").read_text(encoding="utf-8")
+    assert "<th>not run</th>" in page and "1 computed, 0 reused, 1 not run" in page
 
 
 def test_published_values_refuse_a_value_without_tolerance_or_reason():

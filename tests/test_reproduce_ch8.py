@@ -62,7 +62,7 @@ def test_rerun_reuses_the_part(run, capsys):
     capsys.readouterr()
     assert main(args) == 0
     printed = capsys.readouterr().out
-    assert "(1 reused)" in printed
+    assert "2 parts: 0 computed, 1 reused, 1 not run in" in printed and "not run (their parts were not run)" in printed
     summary = json.loads((out / "summary.json").read_text(encoding="utf-8"))
     status = {p["name"]: p["status"] for p in summary["parts"]}
     assert status == {"ch8.recognition": "skipped", "ch8.perception": "reused"}

@@ -97,7 +97,7 @@ def test_a_rerun_reuses_both_parts(walker_run, capsys):
     assert {"ch9.significance", "ch9.case_study"} <= set(manifest["parts"])
     capsys.readouterr()
     assert _run(walker_run) == 0
-    assert "2 parts (2 reused)" in capsys.readouterr().out
+    assert "2 parts: 0 computed, 2 reused in" in capsys.readouterr().out
     summary = json.loads((walker_run / "summary.json").read_text())
     assert {p["name"]: p["status"] for p in summary["parts"]} == {"ch9.significance": "reused",
                                                                    "ch9.case_study": "reused"}

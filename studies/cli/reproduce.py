@@ -21,17 +21,17 @@ def add_parser(sub):
 
 
 def run(args):
+    from analysis.reproduction_report import parts_text
     from studies.reproduce import run_reproduction
 
     summary = run_reproduction(args.output, chapters=args.chapter, data=args.data, quick=args.quick, force=args.force,
                                progress=not args.quiet, parts=args.part)
     c = summary["counts"]
-    reused = sum(p["status"] == "reused" for p in summary["parts"])
     skipped = [p["name"] for p in summary["parts"] if p["status"] == "skipped"]
     failed = [p["name"] for p in summary["parts"] if p["status"] == "failed"]
-    print(f"reproduce: {summary['data']}; {len(summary['parts'])} parts ({reused} reused) in {summary['seconds']:.0f} s")
+    print(f"reproduce: {summary['data']}; {parts_text(summary['parts'])} in {summary['seconds']:.0f} s")
     print(f"reproduce: {c['agrees']} agree, {c['differs']} differ (with the reason), {c['cannot']} cannot be "
-          f"reproduced, {c['pending']} pending")
+          f"reproduced, {c['notrun']} not run (their parts were not run), {c['pending']} pending")
     if skipped:
         print(f"reproduce: parts not run (not chosen by --part, no current saved result): {', '.join(skipped)}")
     if failed:

@@ -22,10 +22,11 @@ def run_reproduction(out, *, chapters=(4, 5, 6, 7, 8, 9), data=None, quick: bool
     ``parts`` (part names) only those parts run, the others' saved results are reused
     when current.
 
-    Returns a summary: the page's path, the counts per agreement, the five largest
-    differences, the seconds taken and per part whether it was computed or reused.
+    Returns a summary: the page's path, the counts per agreement (``notrun``: values of
+    parts not run), the five largest differences, the seconds taken and per part whether
+    it was computed, reused, skipped or failed (``part_counts``).
     """
-    from analysis.reproduction_report import comparison_table, counts, largest_differences, write_page
+    from analysis.reproduction_report import comparison_table, counts, largest_differences, part_counts, write_page
     from motion_core.storage import replace_file
 
     from .published import load_published
@@ -38,10 +39,14 @@ def run_reproduction(out, *, chapters=(4, 5, 6, 7, 8, 9), data=None, quick: bool
     runs = run_chapters(ctx, sorted(set(chapters)), force=force, parts=parts)
     results = {run.number: run.result for run in runs}
     comparisons = []
-    for number, result in results.items():
-        for v in published.chapter(number).values:
-            comparisons.append((number, compare(v, result.values.get(v.id), missing=result.missing.get(v.id, ""),
-                                                pending=result.pending.get(v.id, ""))))
+    for run in runs:
+        skipped = [p["name"] for p in run.parts if p["status"] == "skipped"]
+        not_run = (f"not run: part(s) {', '.join(skipped)} not chosen by --part and without a current saved result"
+                   if skipped else "")
+        for v in published.chapter(run.number).values:
+            r = run.result
+            comparisons.append((run.number, compare(v, r.values.get(v.id), missing=r.missing.get(v.id, ""),
+                                                    pending=r.pending.get(v.id, ""), not_run=not_run)))
     parts = [p for run in runs for p in run.parts]
     seconds = time.perf_counter() - t0
     page = write_page(ctx.out, published, results, comparisons, data_label=ctx.source.label(), quick=quick,
@@ -50,6 +55,7 @@ def run_reproduction(out, *, chapters=(4, 5, 6, 7, 8, 9), data=None, quick: bool
     n = counts(table)
     summary = {"page": str(page), "data": ctx.source.label(), "quick": quick, "seconds": round(seconds, 1),
                "counts": {s: int(n.loc["all", s]) for s in n.columns}, "parts": parts,
+               "part_counts": part_counts(parts),
                "largest_differences": largest_differences(table)[["id", "quantity", "published", "reproduced",
                                                                   "tolerances_off", "reason"]].to_dict("records")}
     replace_file(ctx.out / "summary.json", json.dumps(summary, indent=1, ensure_ascii=False) + "\n", mode=0o644)

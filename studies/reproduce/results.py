@@ -7,22 +7,25 @@ figures it wrote (:class:`FigureOut`) and notes. Results are saved as JSON so a 
 reuses them. :func:`compare` turns a published value and its reproduction (or none) into
 a :class:`Comparison`: *agrees* (within the value's tolerance, degrees of freedom equal),
 *differs* (with the reason: other data, simulated participants, an erratum), *cannot*
-(the thesis's data or method is not available) or *pending* (the study type is not
-merged yet).
+(the thesis's data or method is not available), *notrun* (its part was not run in this
+run: ``--part`` chose others and it had no current saved result) or *pending* (the study
+type is not merged yet).
 
 >>> from studies.reproduce.published import load_published
 >>> v = load_published().value("f4_6_c")
 >>> compare(v, Reproduced(1.0, data="computed")).status
 'agrees'
->>> compare(v, None, missing="not run").status
+>>> compare(v, None, missing="no such walks").status
 'cannot'
+>>> compare(v, None, not_run="part ch4.x not run").status
+'notrun'
 """
 from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass, field
 
-STATUSES = ("agrees", "differs", "cannot", "pending")
+STATUSES = ("agrees", "differs", "cannot", "notrun", "pending")
 
 
 @dataclass(frozen=True)
@@ -160,13 +163,18 @@ class Comparison:
         return self.reproduced.data if self.reproduced is not None else ""
 
 
-def compare(value, reproduced: Reproduced | None, *, missing: str = "", pending: str = "") -> Comparison:
-    """Hold ``reproduced`` against the published ``value`` (see the module)."""
+def compare(value, reproduced: Reproduced | None, *, missing: str = "", pending: str = "",
+            not_run: str = "") -> Comparison:
+    """Hold ``reproduced`` against the published ``value`` (see the module); ``not_run``
+    (why, e.g. the parts skipped) makes a value without reproduction or reason *notrun*
+    rather than *cannot*."""
     if pending:
         return Comparison(value, reproduced, "pending", pending, None)
     if value.cannot is not None:
         return Comparison(value, reproduced, "cannot", value.cannot, None)
     if reproduced is None or reproduced.value is None or not math.isfinite(reproduced.value):
+        if not_run and not missing:
+            return Comparison(value, reproduced, "notrun", not_run, None)
         return Comparison(value, reproduced, "cannot", missing or "not reproduced in this run", None)
     reason = value.differs.replace("{data}", reproduced.data or "the data used")
     df_note = ""
