@@ -11,7 +11,8 @@ def add_parser(sub):
                    help="the Bandai folder (with dataset-1, dataset-2), e.g. ../shared/data/bandai; "
                         "without it the SYNTHETIC walker stands in")
     p.add_argument("--quick", action="store_true",
-                   help="fewer simulated studies, smaller grids, fewer walks (about 2 minutes)")
+                   help="fewer simulated studies, smaller grids, fewer walks (about a minute; under 2 minutes on "
+                        "two cores)")
     p.add_argument("--part", nargs="+", default=None, metavar="NAME",
                    help="run only these parts of the chapters (e.g. perception, or ch8.perception); the others' "
                         "saved results are reused when current")
