@@ -11,7 +11,8 @@ def add_parser(sub):
                    help="the Bandai folder (with dataset-1, dataset-2), e.g. ../shared/data/bandai; "
                         "without it the SYNTHETIC walker stands in")
     p.add_argument("--quick", action="store_true",
-                   help="fewer simulated studies, smaller grids, fewer walks (about 2 minutes)")
+                   help="fewer simulated studies, smaller grids, fewer walks (about a minute; under 2 minutes on "
+                        "two cores)")
     p.add_argument("--part", nargs="+", default=None, metavar="NAME",
                    help="run only these parts of the chapters (e.g. perception, or ch8.perception); the others' "
                         "saved results are reused when current")
@@ -21,17 +22,17 @@ def add_parser(sub):
 
 
 def run(args):
+    from analysis.reproduction_report import parts_text
     from studies.reproduce import run_reproduction
 
     summary = run_reproduction(args.output, chapters=args.chapter, data=args.data, quick=args.quick, force=args.force,
                                progress=not args.quiet, parts=args.part)
     c = summary["counts"]
-    reused = sum(p["status"] == "reused" for p in summary["parts"])
     skipped = [p["name"] for p in summary["parts"] if p["status"] == "skipped"]
     failed = [p["name"] for p in summary["parts"] if p["status"] == "failed"]
-    print(f"reproduce: {summary['data']}; {len(summary['parts'])} parts ({reused} reused) in {summary['seconds']:.0f} s")
+    print(f"reproduce: {summary['data']}; {parts_text(summary['parts'])} in {summary['seconds']:.0f} s")
     print(f"reproduce: {c['agrees']} agree, {c['differs']} differ (with the reason), {c['cannot']} cannot be "
-          f"reproduced, {c['pending']} pending")
+          f"reproduced, {c['notrun']} not run (their parts were not run), {c['pending']} pending")
     if skipped:
         print(f"reproduce: parts not run (not chosen by --part, no current saved result): {', '.join(skipped)}")
     if failed:

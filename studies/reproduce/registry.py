@@ -135,14 +135,26 @@ class ChapterRun:
 
 
 def _read_manifest(out: Path) -> dict:
-    path = out / MANIFEST
-    if not path.is_file():
+    """The manifest of an earlier reproduction in ``out`` (empty for a new or empty
+    folder). Refused with one line: ``out`` a file, or a non-empty folder that is not an
+    earlier reproduction's output (its ``manifest.json`` a JSON object with reproduce's
+    ``version`` and ``parts``): the run would write over what is there."""
+    if out.exists() and not out.is_dir():
+        raise ParameterError(f"-o {out}: is a file, not a folder; give a new (or empty) folder, or an earlier "
+                             f"reproduce output")
+    if not out.is_dir() or not any(out.iterdir()):
         return {"version": 1, "parts": {}}
+    path = out / MANIFEST
     try:
         data = json.loads(path.read_text(encoding="utf-8"))
     except (OSError, ValueError):
-        return {"version": 1, "parts": {}}   # an unreadable manifest: recompute everything
-    return data if isinstance(data.get("parts"), dict) else {"version": 1, "parts": {}}
+        data = None
+    if not isinstance(data, dict) or "version" not in data or not isinstance(data.get("parts"), dict):
+        found = "no manifest.json" if not path.is_file() else "its manifest.json is not reproduce's"
+        raise ParameterError(f"-o {out}: the folder is not empty and is not an earlier reproduce output ({found}: "
+                             f"a JSON object with 'version' and 'parts'); give a new or empty folder (nothing in "
+                             f"{out} was changed)")
+    return data
 
 
 def _write_json(path: Path, data) -> None:
@@ -150,16 +162,31 @@ def _write_json(path: Path, data) -> None:
     replace_file(path, json.dumps(data, indent=1, ensure_ascii=False) + "\n", mode=0o644)
 
 
+def _ours(warning) -> bool:
+    """Whether a caught warning is one the reader of the page needs: any warning raised
+    from affectlab's own packages (:data:`CODE_PACKAGES`), and any other that is not a
+    deprecation (``DeprecationWarning``, ``FutureWarning`` and their subclasses, e.g.
+    pandas' about a keyword pingouin passes), which concern the libraries' authors."""
+    if not issubclass(warning.category, (DeprecationWarning, FutureWarning)):
+        return True
+    try:
+        where = Path(warning.filename).resolve()
+    except (OSError, TypeError, ValueError):
+        return False
+    return any(where.is_relative_to(_ROOT / package) for package in CODE_PACKAGES)
+
+
 def _run_collecting_warnings(part: Part, ctx: RunContext, folder: Path):
     """Run the part with its warnings collected (not printed among the progress bars):
-    ``(result, one note counting them by kind, or "")``."""
+    ``(result, one note counting them by kind, or "")``; third-party deprecations are
+    left out (see :func:`_ours`)."""
     import warnings
     from collections import Counter
 
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         result = part.run(ctx, folder)
-    kinds = Counter(f"{w.category.__name__}: {' '.join(str(w.message).split())[:160]}" for w in caught)
+    kinds = Counter(f"{w.category.__name__}: {' '.join(str(w.message).split())[:160]}" for w in caught if _ours(w))
     if not kinds:
         return result, ""
     top = "; ".join(f"{n} x {text}" for text, n in kinds.most_common(3))
@@ -221,8 +248,9 @@ def run_chapters(ctx: RunContext, numbers, *, force: bool = False, parts=None) -
     from tqdm import tqdm
 
     chosen = select_parts(numbers, parts)
+    manifest = _read_manifest(ctx.out)     # refuses a folder that is not an earlier reproduction's
     ctx.out.mkdir(parents=True, exist_ok=True)
-    manifest = _read_manifest(ctx.out)
+    _write_json(ctx.out / MANIFEST, manifest)   # the folder is a reproduction's from now on, even if no part ends
     code = code_hash()
     runs = []
     for number in numbers:
