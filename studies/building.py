@@ -21,6 +21,7 @@ from motion_core.walker import STYLES
 
 from .config import Monitor
 from .questionnaire.items import QuestionnaireBlock
+from motion_core.storage import replace_file
 
 __all__ = ["BUILDERS", "BuildDisplay", "BuildError", "BuilderStudy", "ClassSource", "ClassSourceSpec", "STYLED_MARGIN",
            "StimulusRenderer", "WalkerSource", "build_quietly", "class_cycles", "class_walks", "display_setup",
@@ -311,7 +312,8 @@ def write_session_study(path, study, classes, blocks, *, written_by: str, media:
         validate_study(spec, base=Path(path).parent, source=Path(path))
     except ConfigError as exc:
         raise BuildError(f"the study the build would write is not valid: {exc}") from None
-    Path(path).write_text(f"# written by {written_by}\n" + yaml.safe_dump(spec, sort_keys=False, allow_unicode=True))
+    text = f"# written by {written_by}\n" + yaml.safe_dump(spec, sort_keys=False, allow_unicode=True)
+    replace_file(Path(path), text, mode=0o644)
 
 
 STYLED_MARGIN = 0.85

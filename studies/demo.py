@@ -19,6 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from motion_core._plotting import agg_backend
+from motion_core.storage import replace_file
 
 
 def run_demo(output, *, actors: int = 3, trials: int = 2, cycles: int = 6, progress: bool = True) -> dict:
@@ -78,7 +79,7 @@ def run_demo(output, *, actors: int = 3, trials: int = 2, cycles: int = 6, progr
     summary["additivity"] = _additivity_chain(out, progress)
     summary["style"] = _style_chain(out, cycle_clips, progress)
     summary["recognition"] = _recognition_chain(out, progress)
-    (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n", encoding="utf-8")
+    replace_file(out / "summary.json", json.dumps(summary, indent=2) + "\n", mode=0o644)
     _write_markdown(out / "summary.md", summary)
     return summary
 

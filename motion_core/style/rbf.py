@@ -20,6 +20,7 @@ from scipy import optimize
 from .._checks import check_int
 from ..errors import ParameterError
 from ..schema import ConfigModel
+from ..storage import replace_file
 
 
 def gaussian(t, mu: float, sigma2: float) -> np.ndarray:
@@ -245,7 +246,7 @@ class FeatureSet:
             import yaml
 
             text = yaml.safe_dump(self.to_dict(), sort_keys=False)
-        path.write_text(text, encoding="utf-8")
+        replace_file(path, text, mode=0o644)
         return path
 
 

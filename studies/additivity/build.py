@@ -20,6 +20,7 @@ from ..building import (BuildError, StimulusRenderer, class_cycles, class_walks,
                         write_session_study)
 
 from .config import AdditivityStudy
+from motion_core.storage import replace_file
 
 
 def substitute(neutral: np.ndarray, affective: np.ndarray, region_masks: dict, combination: str) -> np.ndarray:
@@ -88,12 +89,12 @@ def build_study(study: AdditivityStudy, out, *, progress: bool = True, overwrite
     bar.update()
     bar.close()
     contact_sheet(sheet_rows, out / "contact_sheet.png", titles=sheet_titles)
-    (out / "manifest.json").write_text(json.dumps({"study": study.name, "builder": "additivity",
+    replace_file(out / "manifest.json", json.dumps({"study": study.name, "builder": "additivity",
                                                    "synthetic": report["synthetic"],
-                                                   "stimuli": stimuli}, indent=2) + "\n")
+                                                   "stimuli": stimuli}, indent=2) + "\n", mode=0o644)
     report["stimuli"] = len(stimuli)
     report["region_joints"] = jmap.regions()
-    (out / "build_report.json").write_text(json.dumps(report, indent=2) + "\n")
+    replace_file(out / "build_report.json", json.dumps(report, indent=2) + "\n", mode=0o644)
     _write_report_md(out / "build_report.md", report)
     _write_session_study(out / "study.yaml", study, stimuli)
     return report

@@ -24,6 +24,7 @@ from ..building import BuildError, STYLED_MARGIN, StimulusRenderer, class_walks,
     write_session_study
 from .config import QuestionnaireStudy
 from .media import session_block
+from motion_core.storage import replace_file
 
 STRETCH_WARNING = (0.67, 1.5)   # a UTW ratio outside this visibly changes the action's speed
 
@@ -148,11 +149,11 @@ def build_questionnaire(study: QuestionnaireStudy, out, *, progress: bool = True
     write_session_study(out / "study.yaml", study, [], blocks, written_by="'affectlab questionnaire build'",
                         media=media, **extra)
     report["media"] = list(media.values())
-    (out / "manifest.json").write_text(json.dumps({"study": study.name, "builder": "questionnaire",
+    replace_file(out / "manifest.json", json.dumps({"study": study.name, "builder": "questionnaire",
                                                    "synthetic": study.synthetic,
                                                    "stimuli": report["stimuli"], "media": report["media"]},
-                                                  indent=2) + "\n")
-    (out / "build_report.json").write_text(json.dumps(report, indent=2) + "\n")
+                                                  indent=2) + "\n", mode=0o644)
+    replace_file(out / "build_report.json", json.dumps(report, indent=2) + "\n", mode=0o644)
     _write_report_md(out / "build_report.md", report)
     return report
 

@@ -30,6 +30,7 @@ from ..building import (STYLED_MARGIN, BuildError, StimulusRenderer, class_cycle
                         prepare_build_folder, write_session_study)
 from ..style.build import measures_lines
 from .config import RecognitionStudy
+from motion_core.storage import replace_file
 
 #: a translation that turns a joint further than this from its neutral input is flagged
 LARGE_CHANGE_DEG = 90.0
@@ -55,14 +56,14 @@ def build_recognition_study(study: RecognitionStudy, out, *, progress: bool = Tr
               "targets": [c.name for c in targets], "translator": study.network("translator"), "measures": [],
               "checks": []}
     stimuli = _render_all(study, walks, targets, model, render, report, out, progress)
-    (out / "manifest.json").write_text(json.dumps({"study": study.name, "builder": "recognition",
+    replace_file(out / "manifest.json", json.dumps({"study": study.name, "builder": "recognition",
                                                    "design": "recognition",
                                                    "synthetic": synthetic, "stimuli": render.stimuli},
-                                                  indent=2) + "\n")
+                                                  indent=2) + "\n", mode=0o644)
     report["stimuli"] = len(render.stimuli)
     write_session_study(out / "study.yaml", study, ["neutral", *study.styles], _blocks(study, stimuli),
                         written_by="'affectlab recognition build' (Table 8.2)")
-    (out / "build_report.json").write_text(json.dumps(report, indent=2, default=float) + "\n")
+    replace_file(out / "build_report.json", json.dumps(report, indent=2, default=float) + "\n", mode=0o644)
     _write_report(out / "build_report.md", report)
     return report
 

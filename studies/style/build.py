@@ -26,6 +26,7 @@ from stimuli.visibility import displacement_visibility
 from ..building import (STYLED_MARGIN, BuildError, StimulusRenderer, class_cycles, class_walks,
                         prepare_build_folder, write_session_study)
 from .config import StyleStudy
+from motion_core.storage import replace_file
 
 
 def build_style_study(study: StyleStudy, out, *, progress: bool = True, overwrite: bool = False) -> dict:
@@ -35,7 +36,7 @@ def build_style_study(study: StyleStudy, out, *, progress: bool = True, overwrit
         report = _build_synthesis(study, out, progress)
     else:
         report = _build_translation(study, out, progress)
-    (out / "build_report.json").write_text(json.dumps(report, indent=2, default=float) + "\n")
+    replace_file(out / "build_report.json", json.dumps(report, indent=2, default=float) + "\n", mode=0o644)
     return report
 
 
@@ -92,9 +93,9 @@ def _build_synthesis(study: StyleStudy, out: Path, progress: bool) -> dict:
             bar.update()
     bar.close()
     contact_sheet(sheet, out / "contact_sheet.png", titles=titles)
-    (out / "manifest.json").write_text(json.dumps({"study": study.name, "builder": "style", "design": "synthesis",
+    replace_file(out / "manifest.json", json.dumps({"study": study.name, "builder": "style", "design": "synthesis",
                                                    "synthetic": synthetic,
-                                                   "stimuli": render.stimuli}, indent=2) + "\n")
+                                                   "stimuli": render.stimuli}, indent=2) + "\n", mode=0o644)
     report["stimuli"] = len(render.stimuli)
     st = render.stimuli
     classes = list(study.themes) + ["neutral"]
@@ -119,7 +120,7 @@ def _build_synthesis(study: StyleStudy, out: Path, progress: bool) -> dict:
         lines.append(f"| {theme} | {'default (Table 7.4, starting point)' if r['default_set'] else 'file'} | "
                      f"{'; '.join(r['entries'])} |")
     lines += visibility_lines(report["visibility"], report["display"])
-    (out / "build_report.md").write_text("\n".join(lines) + "\n")
+    replace_file(out / "build_report.md", "\n".join(lines) + "\n", mode=0o644)
     return report
 
 
@@ -215,9 +216,9 @@ def _build_translation(study: StyleStudy, out: Path, progress: bool) -> dict:
         report["styles"][style.name] = facts
     bar.close()
     contact_sheet(sheet, out / "contact_sheet.png", titles=titles)
-    (out / "manifest.json").write_text(json.dumps({"study": study.name, "builder": "style", "design": "translation",
+    replace_file(out / "manifest.json", json.dumps({"study": study.name, "builder": "style", "design": "translation",
                                                    "synthetic": synthetic, "stimuli": render.stimuli},
-                                                  indent=2) + "\n")
+                                                  indent=2) + "\n", mode=0o644)
     report["stimuli"] = len(render.stimuli)
     classes = [s.name for s in study.style_sources] + ["neutral"]
     blocks = [{"name": "recognition", "type": "choice", "question": "Which style does this walk show?",
