@@ -21,13 +21,13 @@ import re
 from pathlib import Path
 from typing import Annotated
 
-from pydantic import (AfterValidator, BaseModel, ConfigDict, Field, Strict, ValidationError, ValidationInfo,
+from pydantic import (AfterValidator, BaseModel, ConfigDict, Field, PrivateAttr, Strict, ValidationError, ValidationInfo,
                       WrapValidator)
 
 from ._checks import LABEL_PATTERN, check_label, short_repr
 from .errors import ConfigError, ParameterError
 
-__all__ = ["Bool", "ConfigModel", "Float", "Int", "Label", "PositiveFloat", "RelativeFile", "Str", "load_config",
+__all__ = ["Bool", "ConfigModel", "FileConfig", "Float", "Int", "Label", "PositiveFloat", "RelativeFile", "Str", "load_config",
            "validate_config"]
 
 Int = Annotated[int, Strict()]
@@ -301,3 +301,33 @@ def load_config(model, path, what: str):
     path = Path(path)
     data, lines = read_yaml_with_lines(path, what)
     return validate_config(model, data, source=path, base=path.parent, lines=lines)
+
+
+class FileConfig(ConfigModel):
+    """A configuration read from a file: :attr:`source` is the file (or the label given
+    for a mapping built in code) and ``_base`` the folder its relative paths are read
+    from. Every study and data-set model derives from it, so each is loaded one way."""
+
+    _source: Path = PrivateAttr(default=Path("<config>"))
+    _base: Path = PrivateAttr(default=Path("."))
+
+    @property
+    def source(self) -> Path:
+        """The file the configuration was read from."""
+        return self._source
+
+    @classmethod
+    def load(cls, path, what: str):
+        """Read and validate ``path`` (see :func:`load_config`); relative paths inside it
+        are read from its folder."""
+        config = load_config(cls, path, what)
+        config._source, config._base = Path(path), Path(path).parent
+        return config
+
+    @classmethod
+    def from_mapping(cls, data, *, base=".", source="<config>"):
+        """Validate an already parsed mapping (see :func:`validate_config`); relative
+        paths are read from ``base``."""
+        config = validate_config(cls, data, source=source, base=base)
+        config._source, config._base = Path(source), Path(base)
+        return config

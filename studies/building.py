@@ -13,15 +13,15 @@ from pathlib import Path
 from typing import Annotated, Literal
 
 import yaml
-from pydantic import Field, PrivateAttr, field_validator, model_validator
+from pydantic import Field, field_validator, model_validator
 
 from motion_core.errors import AffectlabError, ConfigError
-from motion_core.schema import ConfigModel, Float, Int, Label, RelativeFile, Str, load_config, validate_config
+from motion_core.schema import ConfigModel, FileConfig, Float, Int, Label, RelativeFile, Str
+from motion_core.storage import replace_file
 from motion_core.walker import STYLES
 
-from .config import Monitor
+from .config import Monitor, consent_form_file
 from .questionnaire.items import QuestionnaireBlock
-from motion_core.storage import replace_file
 
 __all__ = ["BUILDERS", "BuildDisplay", "BuildError", "BuilderStudy", "ClassSource", "ClassSourceSpec", "STYLED_MARGIN",
            "StimulusRenderer", "WalkerSource", "build_quietly", "class_cycles", "class_walks", "display_setup",
@@ -116,7 +116,7 @@ class BuildDisplay(ConfigModel):
     monitor: Monitor = Monitor()
 
 
-class BuilderStudy(ConfigModel):
+class BuilderStudy(FileConfig):
     """What every built study's YAML has: its label, seed, display, consent form and the
     number of cycles that feed an average."""
 
@@ -129,40 +129,14 @@ class BuilderStudy(ConfigModel):
     post_session: list[QuestionnaireBlock] = []
     """Questionnaire blocks that end the session (background questions, comments; see
     ``affectlab schema study``); their media files are copied into the build."""
-    _source: Path = PrivateAttr(default=Path("<study>"))
-    _base: Path = PrivateAttr(default=Path("."))
-
     @property
     def name(self) -> str:
         return self.study
 
-    @property
-    def source(self) -> Path:
-        return self._source
-
     @field_validator("consent_form")
     @classmethod
     def _form_exists(cls, value, info):
-        if value == "example":
-            return value
-        base = Path((info.context or {}).get("base", "."))
-        if not (base / value).is_file():
-            raise ValueError(f"no such file {value!r} (relative paths are read from the YAML's folder {base})")
-        return str(base / value)
-
-    @classmethod
-    def load(cls, path, what: str):
-        """Read and validate ``path``; relative paths are taken from its folder."""
-        study = load_config(cls, path, what)
-        study._source, study._base = Path(path), Path(path).parent
-        return study
-
-    @classmethod
-    def from_mapping(cls, data, *, base=".", source="<study>"):
-        """Validate an already parsed mapping (relative paths from ``base``)."""
-        study = validate_config(cls, data, source=source, base=base)
-        study._source, study._base = Path(source), Path(base)
-        return study
+        return consent_form_file(value, info)
 
 
 def class_walks(source: ClassSource) -> list:

@@ -40,10 +40,10 @@ import hashlib
 from pathlib import Path
 from typing import Annotated, Literal, Union
 
-from pydantic import Field, PrivateAttr, field_validator, model_validator
+from pydantic import Field, field_validator, model_validator
 
 from motion_core.errors import ConfigError, ParameterError
-from motion_core.schema import Bool, ConfigModel, Float, Int, Label, PositiveFloat, RelativeFile, Str, load_config
+from motion_core.schema import Bool, ConfigModel, FileConfig, Float, Int, Label, PositiveFloat, RelativeFile, Str
 
 from .questionnaire.items import QuestionnaireBlock, check_ask_if, media_kind
 
@@ -223,7 +223,19 @@ def default_instructions(block) -> str:
             f"first impression.{practice}")
 
 
-class Study(ConfigModel):
+def consent_form_file(value: str, info) -> str:
+    """A study's ``consent_form``: ``example`` (the shipped form) or a Markdown file,
+    relative paths read from the YAML's folder (the validation context's ``base``)."""
+    if value == "example":
+        return value
+    base = Path((info.context or {}).get("base", "."))
+    path = base / value
+    if not path.is_file():
+        raise ValueError(f"no such file {value!r} (relative paths are read from the YAML's folder {base})")
+    return str(path)
+
+
+class Study(FileConfig):
     """A validated study definition (see the module docstring)."""
 
     study: Label
@@ -244,8 +256,6 @@ class Study(ConfigModel):
     """Text shown after the last trial (what the study was about, whom to contact)."""
     debriefing_file: RelativeFile | None = None
     """A Markdown file with the debriefing (instead of ``debriefing``)."""
-    _source: Path = PrivateAttr(default=Path("<study>"))
-
     @field_validator("classes", "participants")
     @classmethod
     def _no_duplicates(cls, values, info):
@@ -260,13 +270,7 @@ class Study(ConfigModel):
     @field_validator("consent_form")
     @classmethod
     def _form(cls, value, info):
-        if value == "example":
-            return value
-        base = Path((info.context or {}).get("base", "."))
-        path = base / value
-        if not path.is_file():
-            raise ValueError(f"no such file {value!r} (relative paths are read from the YAML's folder {base})")
-        return str(path)
+        return consent_form_file(value, info)
 
     @model_validator(mode="after")
     def _consistent(self):
@@ -294,10 +298,6 @@ class Study(ConfigModel):
     @property
     def name(self) -> str:
         return self.study
-
-    @property
-    def source(self) -> Path:
-        return self._source
 
     def block(self, name: str):
         return next(b for b in self.blocks if b.name == name)
@@ -360,18 +360,12 @@ class Study(ConfigModel):
 
 def load_study(path) -> Study:
     """Read and validate a study YAML; every error names the file, line and key."""
-    study = load_config(Study, path, "study definition")
-    study._source = Path(path)
-    return study
+    return Study.load(path, "study definition")
 
 
 def validate_study(data, *, base=".", source=Path("<study>")) -> Study:
     """Validate a parsed study mapping (relative paths from ``base``)."""
-    from motion_core.schema import validate_config
-
-    study = validate_config(Study, data, source=source, base=base)
-    study._source = Path(source)
-    return study
+    return Study.from_mapping(data, base=base, source=source)
 
 
 def check_participant_allowed(study: Study, pid: str) -> None:

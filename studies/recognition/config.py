@@ -39,10 +39,10 @@ from functools import cached_property
 from pathlib import Path
 from typing import Annotated, Literal
 
-from pydantic import Field, PrivateAttr, model_validator
+from pydantic import Field, model_validator
 
 from motion_core.errors import ConfigError
-from motion_core.schema import ConfigModel, Label, Str, load_config, validate_config
+from motion_core.schema import ConfigModel, FileConfig, Label, Str
 
 from ..building import BuilderStudy, ClassSource, ClassSourceSpec
 
@@ -74,7 +74,7 @@ class Figures(ConfigModel):
     """The theme and DOF Fig. 8.8 draws."""
 
 
-class RecognitionData(ConfigModel):
+class RecognitionData(FileConfig):
     """The classes and networks of a recognition system: what the data set and the
     Table 8.2 study share."""
 
@@ -83,7 +83,6 @@ class RecognitionData(ConfigModel):
     pcs: Annotated[int, Field(strict=True, ge=2, le=100)] = 10
     classifier: NetworkSettings = NetworkSettings()
     translator: NetworkSettings = NetworkSettings()
-    _base: Path = PrivateAttr(default=Path("."))
 
     @model_validator(mode="after")
     def _no_neutral_style(self):
@@ -116,7 +115,6 @@ class RecognitionConfig(RecognitionData):
     name: Label = "recognition"
     cycles_per_class: Annotated[int, Field(strict=True, ge=2, le=10000)] = 18
     figures: Figures = Figures()
-    _source: Path = PrivateAttr(default=Path("<recognition config>"))
 
     @model_validator(mode="after")
     def _figure_classes(self):
@@ -129,10 +127,6 @@ class RecognitionConfig(RecognitionData):
             raise ValueError(f"figures.translation.theme: must be one of the styles ({', '.join(self.styles)}); "
                              f"got {theme!r}")
         return self
-
-    @property
-    def source(self) -> Path:
-        return self._source
 
     def figure_settings(self) -> dict:
         """The figures' choices with their defaults filled in."""
@@ -211,16 +205,12 @@ class RecognitionStudy(RecognitionData, BuilderStudy):
 
 def load_recognition_config(path) -> RecognitionConfig:
     """Read and validate a recognition YAML; errors name the file, line and key."""
-    config = load_config(RecognitionConfig, path, "recognition data set")
-    config._source, config._base = Path(path), Path(path).parent
-    return config
+    return RecognitionConfig.load(path, "recognition data set")
 
 
 def validate_recognition_config(data, *, base=".", source=Path("<recognition config>")) -> RecognitionConfig:
     """Check a parsed YAML mapping; ``base`` is the folder paths are relative to."""
-    config = validate_config(RecognitionConfig, data, source=source, base=base)
-    config._source, config._base = Path(source), Path(base)
-    return config
+    return RecognitionConfig.from_mapping(data, base=base, source=source)
 
 
 def load_recognition_study(path) -> RecognitionStudy:
