@@ -323,6 +323,7 @@ def _write_sav(export: Export, path: Path) -> None:
         pyreadstat.write_sav(export.wide, tmp, column_labels=export.labels,
                              variable_value_labels=export.value_labels,
                              variable_measure={c: export.measure(c) for c in export.wide.columns})
+        os.chmod(tmp, 0o644)         # an export is shared as any report is (mkstemp makes it 0600)
         os.replace(tmp, path)
     except (OSError, pyreadstat.PyreadstatError) as exc:
         reason = describe_os_error(exc) if isinstance(exc, OSError) else str(exc)

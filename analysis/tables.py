@@ -11,14 +11,13 @@ from __future__ import annotations
 
 import json
 import math
-import os
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import pandas as pd
 
 from motion_core.errors import ParameterError
+from motion_core.storage import replace_file
 
 from .escaping import html_text, spreadsheet_safe
 
@@ -186,18 +185,10 @@ def write_table(table: Table, folder, *, synthetic: bool) -> Path:
 
 
 def write_text_atomic(path: Path, text: str) -> None:
-    """Write through a unique temporary file in the same folder, then rename: a reader
-    never sees half a table."""
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="") as fh:
-            fh.write(text)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    """Replace ``path`` with ``text`` atomically and durably (a reader never sees half a
+    table), readable by everyone as a report is: :func:`motion_core.storage.replace_file`
+    with mode 0644."""
+    replace_file(path, text, mode=0o644)
 
 
 def format_value(value, kind: str) -> str:

@@ -251,10 +251,12 @@ def read_jsonl(path) -> list[dict]:
 
 @contextmanager
 def removed_on_failure(folder):
-    """On an exception inside the block, remove what it created under ``folder``: the
-    files and folders that were not there when it began (files first, then the folders
-    left empty), and the folders of ``folder``'s path it made if nothing is left in them.
-    What was there before stays (a file the block rewrote stays rewritten).
+    """On an exception inside the block, remove what it created under ``folder``, if the
+    folder was new or empty when the block began: everything in it then, and the folders
+    of ``folder``'s path the block made. A folder that already held files (an earlier
+    build or report, or a folder given with ``--overwrite``) is left as the failure left
+    it: other programs may be writing there, and nothing not created by this block may be
+    removed. Only the top of the folder is looked at before the block.
 
     >>> import tempfile, pathlib
     >>> base = pathlib.Path(tempfile.mkdtemp())
@@ -273,18 +275,16 @@ def removed_on_failure(folder):
 
     folder = Path(folder)
     top = next((p for p in reversed((folder, *folder.parents)) if not p.exists()), None)
-    before = set(folder.rglob("*")) if folder.is_dir() else set()
+    fresh = top is not None or (folder.is_dir() and not any(folder.iterdir()))
     try:
         yield folder
     except BaseException:
-        if folder.is_dir():
-            created = [p for p in folder.rglob("*") if p not in before]
-            for path in created:
-                if path.is_symlink() or path.is_file():
+        if fresh and folder.is_dir() and not folder.is_symlink():
+            for path in folder.iterdir():
+                if path.is_dir() and not path.is_symlink():
+                    shutil.rmtree(path)
+                else:
                     path.unlink(missing_ok=True)
-            for path in sorted((p for p in created if p.is_dir()), key=lambda p: len(p.parts), reverse=True):
-                if not any(path.iterdir()):
-                    path.rmdir()
-        if top is not None and top.is_dir() and not any(not p.is_dir() for p in top.rglob("*")):
-            shutil.rmtree(top)
+            if top is not None and top.is_dir() and not top.is_symlink():
+                shutil.rmtree(top)
         raise

@@ -192,8 +192,10 @@ def _build_kind(manifest: dict) -> str:
 
 
 def _session_files(data: Path) -> list:
-    """The files under a study's data folder (sessions recorded against its stimuli)."""
-    return sorted(p for p in data.rglob("*") if p.is_file()) if data.is_dir() else []
+    """The files under a study's data folder (sessions recorded against its stimuli),
+    the session files (``*_beh.tsv``) first."""
+    files = [p for p in data.rglob("*") if p.is_file()] if data.is_dir() else []
+    return sorted(files, key=lambda p: (not p.name.endswith("_beh.tsv"), str(p)))
 
 
 def prepare_build_folder(out, overwrite: bool, subfolders=("stimuli",), *, kind: str | None = None) -> Path:
@@ -212,16 +214,20 @@ def prepare_build_folder(out, overwrite: bool, subfolders=("stimuli",), *, kind:
                              f"build into a new or empty folder (nothing in {out} was changed)")
         built = _build_kind(manifest)
         if kind is not None and built != kind:
-            raise BuildError(f"-o {out}: holds a built {built} study, not a {kind} one; build into a new folder "
-                             f"(nothing in {out} was changed)")
+            an = "an" if kind[0] in "aeiou" else "a"
+            raise BuildError(f"-o {out}: holds a built {built} study, not {an} {kind} study; build into a new "
+                             f"folder (nothing in {out} was changed)")
         if not overwrite:
             raise BuildError(f"{out} already holds a built study (manifest.json); build into a new folder, "
                              f"or pass --overwrite if no session has used it")
         sessions = _session_files(out / "data")
         if sessions:
-            raise BuildError(f"--overwrite: {out / 'data'} holds {len(sessions)} session file(s) (e.g. "
+            raise BuildError(f"--overwrite: {out / 'data'} holds {len(sessions)} file(s) of recorded data (e.g. "
                              f"{sessions[0].relative_to(out)}) recorded against this build's stimuli; build into a "
                              f"new folder (nothing in {out} was changed)")
+        # the session file goes first: a rebuild that fails half-way leaves a folder the
+        # runner refuses (no study.yaml), never old sessions' file over new stimuli
+        (out / "study.yaml").unlink(missing_ok=True)
     for sub in subfolders:
         (out / sub).mkdir(parents=True, exist_ok=True)
     return out
@@ -233,9 +239,10 @@ def build_quietly(build, out, *, quiet: bool):
     count, and the terminal gets one line saying how many (nothing with ``quiet``).
     Returns what ``build`` returns.
 
-    A build that fails leaves no trace: what it created under ``out`` (and the folders of
-    ``out``'s path it made) is removed; what was there before stays (files an
-    ``--overwrite`` build had already replaced stay replaced)."""
+    A build into a new or empty folder that fails leaves no trace (the folder, and the
+    folders of its path the build made, are removed). A failed ``--overwrite`` rebuild
+    leaves the folder without its ``study.yaml``: no session can run on half-replaced
+    stimuli, and the build can be run again."""
     import sys
     import warnings
     from collections import Counter

@@ -62,7 +62,7 @@ def test_the_shared_guard_accepts_new_empty_and_own_folders_only(tmp_path):
     with pytest.raises(BuildError, match="already holds a built study.*--overwrite"):
         prepare_build_folder(own, False, kind="questionnaire")
     prepare_build_folder(own, True, kind="questionnaire")         # an earlier build of the same type, --overwrite
-    with pytest.raises(BuildError, match="holds a built questionnaire study, not a recognition one"):
+    with pytest.raises(BuildError, match="holds a built questionnaire study, not a recognition study"):
         prepare_build_folder(own, True, kind="recognition")
     # a manifest that is not a build's (not an object, or without the builders' keys) is the user's
     for text in ("[1, 2]", '{"name": "mine"}', "not json"):
@@ -77,7 +77,7 @@ def test_old_manifests_without_builder_key_are_told_by_their_keys(tmp_path):
     old.mkdir()
     (old / "manifest.json").write_text(json.dumps({"study": "s", "design": "translation", "stimuli": []}))
     prepare_build_folder(old, True, kind="style")
-    with pytest.raises(BuildError, match="built style study, not a additivity one|built style study"):
+    with pytest.raises(BuildError, match="built style study, not an additivity study"):
         prepare_build_folder(old, True, kind="additivity")
 
 
@@ -88,7 +88,7 @@ def test_overwrite_refuses_a_study_whose_data_folder_holds_sessions(tmp_path, ca
     session.write_text("a\tb\n")
     before = _snapshot(study)
     _one_line(capsys, ["questionnaire", "build", str(QUESTIONNAIRE), "-o", str(study), "--overwrite"],
-              "BuildError", "--overwrite", str(study / "data"), "1 session file", "sub-01")
+              "BuildError", "--overwrite", str(study / "data"), "1 file(s) of recorded data", "sub-01")
     assert _snapshot(study) == before
 
 
@@ -116,11 +116,13 @@ def test_a_failed_build_removes_only_what_it_created(tmp_path):
     own = _earlier_build(tmp_path / "own")
     (own / "stimuli").mkdir()
     (own / "stimuli" / "old.mp4").write_bytes(b"old")
-    before = _snapshot(own)
     with pytest.raises(BuildError, match="late failure"):
         build_quietly(failing(own), own, quiet=True)
-    assert _snapshot(own) == before and sorted(p.name for p in own.iterdir()) == ["manifest.json", "stimuli",
-                                                                                   "study.yaml"]
+    # a failed rebuild removes nothing (the folder held files before) but its study.yaml, so
+    # that no session runs on half-replaced stimuli; the build can be run again
+    assert (own / "stimuli" / "old.mp4").read_bytes() == b"old" and (own / "manifest.json").is_file()
+    assert not (own / "study.yaml").exists()
+    prepare_build_folder(own, True, ("stimuli",), kind="questionnaire")
 
 
 def test_an_impossible_recognition_build_creates_no_folder(tmp_path, capsys):
@@ -239,3 +241,16 @@ def test_export_never_replaces_a_folder(tmp_path, answers, capsys):
     _one_line(capsys, ["questionnaire", "export", str(answers), "-o", str(dcopy), "--overwrite"],
               f"-o {dcopy}: is a folder")
     assert (dcopy / "mine.txt").read_text() == "mine"
+
+
+def test_exports_and_reports_are_readable_by_the_lab_whatever_the_temporary_files(tmp_path, answers):
+    """Exports and reports are written through private temporary files (mkstemp: 0600)
+    but land readable by others (0644), as any shared report; no temporary file stays."""
+    import stat
+
+    for name in ("x.csv", "x.sav"):
+        assert main(["questionnaire", "export", str(answers), "-o", str(tmp_path / name)]) == 0
+        assert stat.S_IMODE((tmp_path / name).stat().st_mode) == 0o644, name
+    assert main(["questionnaire", "analyze", str(answers), "-o", str(tmp_path / "rep")]) == 0
+    assert stat.S_IMODE((tmp_path / "rep" / "report.html").stat().st_mode) == 0o644
+    assert not list(tmp_path.rglob("*.tmp"))
