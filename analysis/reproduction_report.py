@@ -16,8 +16,7 @@ from .escaping import html_text
 from .htmlreport import software_versions
 from .tables import Column, Table, write_table, write_text_atomic
 
-STATUS_TEXT = {"agrees": "agrees", "differs": "differs", "cannot": "cannot be reproduced", "notrun": "not run",
-               "pending": "pending"}
+STATUS_TEXT = {"agrees": "agrees", "differs": "differs", "cannot": "cannot be reproduced", "notrun": "not run"}
 PART_STATUSES = ("computed", "reused", "skipped", "failed")
 _COLUMNS = {
     "chapter": Column("Chapter", "thesis chapter", kind="int"),
@@ -29,8 +28,8 @@ _COLUMNS = {
                          kind="text"),
     "data": Column("Data", "what the reproduction comes from: real motion, the SYNTHETIC walker, simulated "
                            "participants or experts, or a computation", kind="text"),
-    "status": Column("Agreement", "agrees (within the tolerance), differs, cannot be reproduced, not run (its part "
-                                  "was not run in this run), or pending",
+    "status": Column("Agreement", "agrees (within the tolerance), differs, cannot be reproduced, or not run (its "
+                                  "part was not run in this run)",
                      kind="text"),
     "reason": Column("Reason", "the tolerance met, or why it differs or cannot be reproduced", kind="text"),
     "published_value": Column("Published value", "the published number", kind="number"),
@@ -44,7 +43,7 @@ _CSS = ("body{font-family:sans-serif;max-width:84em;margin:2em auto;padding:0 1e
         "table.t td,table.t th{padding:2px 6px;border-bottom:1px solid #ddd;text-align:left;vertical-align:top}"
         "table.t th{border-bottom:2px solid #888}"
         "td.agrees{color:#176b2c;font-weight:bold}td.differs{color:#9a5b00;font-weight:bold}"
-        "td.cannot{color:#555}td.notrun{color:#888;font-style:italic}td.pending{color:#1d4f91;font-weight:bold}"
+        "td.cannot{color:#555}td.notrun{color:#888;font-style:italic}"
         ".fig{display:grid;grid-template-columns:minmax(0,3fr) minmax(0,2fr);gap:1em;margin:1.2em 0;"
         "border-top:1px solid #ccc;padding-top:.8em}.fig img{max-width:100%;border:1px solid #eee}"
         ".badge{display:inline-block;padding:1px 6px;margin:2px 4px 2px 0;border-radius:3px;font-size:.8em;"
@@ -69,7 +68,7 @@ def comparison_table(comparisons) -> pd.DataFrame:
 
 def counts(table: pd.DataFrame) -> pd.DataFrame:
     """Per chapter (and in all) how many values agree, differ, cannot be reproduced, were
-    not run or are pending."""
+    or were not run."""
     wide = pd.crosstab(table["chapter"], table["status"]).reindex(columns=list(STATUS_TEXT), fill_value=0)
     wide.loc["all"] = wide.sum()
     return wide
@@ -116,7 +115,7 @@ def _values_html(table: pd.DataFrame) -> str:
                       if k == status_col else "")
 
 
-def _figures_html(chapter, result, pending: dict) -> str:
+def _figures_html(chapter, result) -> str:
     parts, missing = [], []
     by_item = {}
     for f in result.figures:
@@ -128,11 +127,9 @@ def _figures_html(chapter, result, pending: dict) -> str:
             continue
         figs = by_item.get(item.id, [])
         if not figs:
-            why = pending.get(item.id) or ("a table: its numbers are in the table below"
-                                           if item.label.startswith("Table") else "not produced in this run")
-            if item.label.startswith("Table") and item.id not in pending:
+            if item.label.startswith("Table"):      # a table: its numbers are in the table below
                 continue
-            missing.append([item.label, cite, item.caption, why])
+            missing.append([item.label, cite, item.caption, "not produced in this run"])
             continue
         for f in figs:
             parts.append(f"<div class='fig'><div><img src='{html_text(f.file)}' alt='{html_text(item.label)}'></div>"
@@ -183,7 +180,7 @@ def write_page(out, published, chapter_results, comparisons, *, data_label: str,
         ch = published.chapter(number)
         html.append(f"<h2>{html_text(f'Chapter {number}: {ch.title}')}</h2>")
         html += [f"<p class='note'>{html_text(t)}</p>" for t in result.notes]
-        html.append(_figures_html(ch, result, result.pending))
+        html.append(_figures_html(ch, result))
         for name, rows in result.tables.items():
             if rows:
                 headers = list(rows[0])

@@ -93,7 +93,6 @@ def test_comparison_rules():
     wrong_df = compare(anova, Reproduced(20.07, df=(13, 300), data="d"))
     assert wrong_df.status == "differs" and wrong_df.reason.startswith("degrees of freedom differ")
     assert compare(p.value("t6_3_4"), Reproduced(1.6)).status == "cannot"         # no drunk walks
-    assert compare(anova, None, pending="pending: not merged").status == "pending"
     assert compare(anova, Reproduced(float("nan"))).reason == "not reproduced in this run"
 
 
@@ -133,12 +132,6 @@ def test_published_values_refuse_a_value_without_tolerance_or_reason():
     value["erratum"] = "nosuch"
     with pytest.raises(ConfigError, match="unknown erratum 'nosuch'"):
         validate_config(Published, data)
-
-
-def test_a_pending_value_is_listed_with_its_reason_not_compared():
-    pub = load_published()
-    row = compare(pub.value("f9_2_anova_all"), None, pending="pending: waiting for a data set")
-    assert row.status == "pending" and row.reason == "pending: waiting for a data set"
 
 
 def test_confusion_choices_reproduce_table_5_2_with_three_different_raters():

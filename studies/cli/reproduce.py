@@ -32,7 +32,7 @@ def run(args):
     failed = [p["name"] for p in summary["parts"] if p["status"] == "failed"]
     print(f"reproduce: {summary['data']}; {parts_text(summary['parts'])} in {summary['seconds']:.0f} s")
     print(f"reproduce: {c['agrees']} agree, {c['differs']} differ (with the reason), {c['cannot']} cannot be "
-          f"reproduced, {c['notrun']} not run (their parts were not run), {c['pending']} pending")
+          f"reproduced, {c['notrun']} not run (their parts were not run)")
     if skipped:
         print(f"reproduce: parts not run (not chosen by --part, no current saved result): {', '.join(skipped)}")
     if failed:

@@ -46,7 +46,7 @@ def run_reproduction(out, *, chapters=(4, 5, 6, 7, 8, 9), data=None, quick: bool
         for v in published.chapter(run.number).values:
             r = run.result
             comparisons.append((run.number, compare(v, r.values.get(v.id), missing=r.missing.get(v.id, ""),
-                                                    pending=r.pending.get(v.id, ""), not_run=not_run)))
+                                                    not_run=not_run)))
     parts = [p for run in runs for p in run.parts]
     seconds = time.perf_counter() - t0
     page = write_page(ctx.out, published, results, comparisons, data_label=ctx.source.label(), quick=quick,

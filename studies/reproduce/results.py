@@ -7,9 +7,8 @@ figures it wrote (:class:`FigureOut`) and notes. Results are saved as JSON so a 
 reuses them. :func:`compare` turns a published value and its reproduction (or none) into
 a :class:`Comparison`: *agrees* (within the value's tolerance, degrees of freedom equal),
 *differs* (with the reason: other data, simulated participants, an erratum), *cannot*
-(the thesis's data or method is not available), *notrun* (its part was not run in this
-run: ``--part`` chose others and it had no current saved result) or *pending* (the study
-type is not merged yet).
+(the thesis's data or method is not available), or *notrun* (its part was not run in this
+run: ``--part`` chose others and it had no current saved result).
 
 >>> from studies.reproduce.published import load_published
 >>> v = load_published().value("f4_6_c")
@@ -25,7 +24,7 @@ from __future__ import annotations
 import math
 from dataclasses import asdict, dataclass, field
 
-STATUSES = ("agrees", "differs", "cannot", "notrun", "pending")
+STATUSES = ("agrees", "differs", "cannot", "notrun")
 
 
 @dataclass(frozen=True)
@@ -118,7 +117,6 @@ class PartResult:
     figures: list = field(default_factory=list)     # FigureOut
     notes: list = field(default_factory=list)       # str
     missing: dict = field(default_factory=dict)     # published-value id -> why it was not reproduced
-    pending: dict = field(default_factory=dict)     # published-value or item id -> why it is pending
     tables: dict = field(default_factory=dict)      # name -> list of row dicts (shown on the page)
 
     def add(self, value_id: str, value, **kw) -> None:
@@ -128,7 +126,7 @@ class PartResult:
     def to_dict(self) -> dict:
         return {"values": {k: asdict(v) for k, v in self.values.items()},
                 "figures": [asdict(f) for f in self.figures], "notes": list(self.notes),
-                "missing": dict(self.missing), "pending": dict(self.pending), "tables": self.tables}
+                "missing": dict(self.missing), "tables": self.tables}
 
     @classmethod
     def from_dict(cls, data: dict) -> "PartResult":
@@ -137,14 +135,13 @@ class PartResult:
             v = {**v, **{k: tuple(v[k]) for k in ("df", "printed_df") if v.get(k) is not None}}
             values[k] = Reproduced(**v)
         return cls(values, [FigureOut(**f) for f in data.get("figures", [])], list(data.get("notes", [])),
-                   dict(data.get("missing", {})), dict(data.get("pending", {})), dict(data.get("tables", {})))
+                   dict(data.get("missing", {})), dict(data.get("tables", {})))
 
     def merge(self, other: "PartResult") -> None:
         self.values.update(other.values)
         self.figures += other.figures
         self.notes += other.notes
         self.missing.update(other.missing)
-        self.pending.update(other.pending)
         self.tables.update(other.tables)
 
 
@@ -163,13 +160,10 @@ class Comparison:
         return self.reproduced.data if self.reproduced is not None else ""
 
 
-def compare(value, reproduced: Reproduced | None, *, missing: str = "", pending: str = "",
-            not_run: str = "") -> Comparison:
+def compare(value, reproduced: Reproduced | None, *, missing: str = "", not_run: str = "") -> Comparison:
     """Hold ``reproduced`` against the published ``value`` (see the module); ``not_run``
     (why, e.g. the parts skipped) makes a value without reproduction or reason *notrun*
     rather than *cannot*."""
-    if pending:
-        return Comparison(value, reproduced, "pending", pending, None)
     if value.cannot is not None:
         return Comparison(value, reproduced, "cannot", value.cannot, None)
     if reproduced is None or reproduced.value is None or not math.isfinite(reproduced.value):
