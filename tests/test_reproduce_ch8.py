@@ -96,3 +96,11 @@ def test_unknown_part_is_one_line(tmp_path, capsys):
     err = capsys.readouterr().err.strip()
     assert "--part: no part 'nosuch'" in err and "ch8.perception" in err
     assert len(err.splitlines()) == 1 and "Traceback" not in err
+
+
+def test_a_part_name_of_two_chosen_chapters_is_refused(tmp_path, capsys):
+    assert main(["reproduce", "--quick", "--chapter", "5", "8", "--part", "perception", "-o", str(tmp_path / "o")]) != 0
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "Traceback" not in err, err
+    assert "'perception'" in err and "ch5.perception, ch8.perception" in err
+    assert not (tmp_path / "o").exists()                     # refused before anything is written

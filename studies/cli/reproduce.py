@@ -14,8 +14,8 @@ def add_parser(sub):
                    help="fewer simulated studies, smaller grids, fewer walks (about a minute; under 2 minutes on "
                         "two cores)")
     p.add_argument("--part", nargs="+", default=None, metavar="NAME",
-                   help="run only these parts of the chapters (e.g. perception, or ch8.perception); the others' "
-                        "saved results are reused when current")
+                   help="run only these parts of the chapters (e.g. ch8.perception, or perception when one chosen "
+                        "chapter has it); the others' saved results are reused when current")
     p.add_argument("--force", action="store_true", help="recompute every part, even one whose inputs are unchanged")
     p.add_argument("--quiet", action="store_true", help="no progress bars")
     p.set_defaults(run=run)

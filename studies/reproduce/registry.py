@@ -229,16 +229,25 @@ def run_part(ctx: RunContext, ch: Chapter, part: Part, manifest: dict, code: str
 
 def select_parts(numbers, parts) -> set | None:
     """The ``ch<N>.<part>`` keys that ``parts`` (part names, bare or as ``ch<N>.<part>``)
-    choose among the chapters' parts; None (all) when ``parts`` is empty."""
+    choose among the chapters' parts; None (all) when ``parts`` is empty. A bare name that
+    more than one of the chapters has (``perception``: chapters 5 and 8) is refused.
+
+    >>> sorted(select_parts([5, 8], ["ch8.perception"]))
+    ['ch8.perception']
+    """
     if not parts:
         return None
     keys = {f"ch{n}.{p.name}": p.name for n in numbers for p in chapter(n).parts}
-    chosen = {k for k, name in keys.items() if k in parts or name in parts}
     unknown = [p for p in parts if p not in keys and p not in keys.values()]
     if unknown:
         raise ParameterError(f"--part: no part {unknown[0]!r} in chapter(s) {', '.join(map(str, numbers))}; "
                              f"the parts are {', '.join(keys)}")
-    return chosen
+    for p in parts:
+        matches = [k for k, name in keys.items() if name == p]
+        if p not in keys and len(matches) > 1:
+            raise ParameterError(f"--part: {p!r} is a part of more than one chosen chapter; name one of "
+                                 f"{', '.join(matches)}")
+    return {k for k, name in keys.items() if k in parts or name in parts}
 
 
 def run_chapters(ctx: RunContext, numbers, *, force: bool = False, parts=None) -> list[ChapterRun]:
