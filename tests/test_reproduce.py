@@ -6,6 +6,7 @@ from __future__ import annotations
 import html
 import json
 import re
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -202,3 +203,34 @@ def test_part_warnings_keep_ours_and_leave_out_third_party_deprecations(tmp_path
     assert "UserWarning: CoTW" in note and "RuntimeWarning: fit did not converge" in note
     assert "DeprecationWarning: our own deprecation" in note
     assert "old keyword" not in note and "will change" not in note
+
+
+def test_every_parts_inputs_can_be_named_on_partial_data(tmp_path):
+    """Every part's ``inputs`` on a data folder with only an empty dataset-2 lists files
+    (maybe none) rather than failing: the manifest's hash comes before the part runs."""
+    from studies.reproduce.registry import CHAPTER_MODULES, RunContext, chapter
+
+    (tmp_path / "dataset-2").mkdir()
+    ctx = RunContext(tmp_path / "out", quick=True, data=tmp_path, progress=False)
+    for n in CHAPTER_MODULES:
+        for part in chapter(n).parts:
+            assert all(Path(p).is_file() for p in part.inputs(ctx)), part.name
+
+
+def test_a_part_whose_inputs_fail_is_one_failed_part_not_a_traceback(tmp_path, monkeypatch, capsys):
+    from studies.reproduce import registry
+    from studies.reproduce.results import PartResult
+
+    def broken(ctx):
+        return [][0]
+
+    fake = registry.Chapter(4, (registry.Part("broken", run=lambda ctx, folder: PartResult(), inputs=broken),
+                                registry.Part("fine", run=lambda ctx, folder: PartResult())))
+    monkeypatch.setattr(registry, "chapter", lambda n: fake)
+    assert main(["reproduce", "-o", str(tmp_path / "r"), "--chapter", "4", "--quiet"]) == 0
+    out = capsys.readouterr().out
+    assert "parts that could not run: ch4.broken" in out
+    summary = json.loads((tmp_path / "r" / "summary.json").read_text())
+    assert summary["part_counts"] == {"computed": 1, "reused": 0, "skipped": 0, "failed": 1}
+    failed = next(p for p in summary["parts"] if p["name"] == "ch4.broken")
+    assert failed["error"].startswith("IndexError: list index out of range (at test_reproduce.py:")

@@ -165,3 +165,16 @@ def test_on_bandai_case_2_joins_the_punch_and_the_body_f_matches_the_sessions(tm
         fs.append(stats.f_oneway(*[g["response"].astype(float) for _, g in rated.groupby("item_id")]).statistic)
     assert body.value == pytest.approx(np.median(fs), rel=1e-9)
     assert compare(load_published().value("f9_6_anova_body"), body).status in ("agrees", "differs")
+
+
+def test_partial_bandai_data_leaves_the_case_study_out_with_a_reason(tmp_path):
+    """A data folder with only an empty dataset-2: no data set has feminine and tired
+    walks, so the case study has no body cases and says why, and the run ends."""
+    (tmp_path / "bandai" / "dataset-2").mkdir(parents=True)
+    out = tmp_path / "out"
+    assert _run(out, "--data", str(tmp_path / "bandai"), "--part", "case_study") == 0
+    summary = json.loads((out / "summary.json").read_text())
+    assert {p["name"]: p["status"] for p in summary["parts"]}["ch9.case_study"] == "computed"
+    rows = pd.read_csv(out / "comparison.csv").set_index("id")
+    for key in ("f9_6_anova_body", "f9_6_body_case3_rise", "ch9_case_raters"):
+        assert rows.loc[key, "status"] == "cannot" and "feminine and tired" in rows.loc[key, "reason"], key

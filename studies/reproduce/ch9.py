@@ -172,12 +172,15 @@ def run_significance(ctx, folder) -> PartResult:
 def case_sources(ctx) -> tuple[dict, str, str]:
     """The case study's clips on the run's motion: case id -> (walk spec, substitution
     source spec or None), why case 2 is left out ("" when it is not) and the motion in
-    words."""
+    words. No cases (and why) when no data set has both feminine and tired walks."""
     if not ctx.source.real:
         return ({"case1": ({"walker": {"style": "feminine", "cycles": 10}}, None),
                  "case3": ({"walker": {"style": "tired", "cycles": 10}}, None)}, NO_PUNCH_ON_WALKER, ctx.source.label())
-    dataset = "dataset-2" if ctx.source.has("feminine", "dataset-2") and ctx.source.has("tired", "dataset-2") \
-        else "dataset-1"
+    found = [d for d in ("dataset-2", "dataset-1") if ctx.source.has("feminine", d) and ctx.source.has("tired", d)]
+    if not found:
+        return {}, (f"the body cases need feminine and tired walks of one data set, and neither dataset-1 nor "
+                    f"dataset-2 of {ctx.source.bandai} has both"), ctx.source.label()
+    dataset = found[0]
     feminine, tired = ctx.source.files("feminine", dataset)[0], ctx.source.files("tired", dataset)[0]
     cases = {"case1": ({"clips": [str(feminine)]}, None), "case3": ({"clips": [str(tired)]}, None)}
     punch = ctx.source.bandai / "actions" / PUNCH
@@ -222,6 +225,11 @@ def run_case_study(ctx, folder) -> PartResult:
     from .published import load_published
 
     published = load_published()
+    cases, why, _ = case_sources(ctx)
+    if not cases:
+        ids = ("f9_6_anova_body", "f9_6_body_case3_rise", "ch9_case_raters")
+        return PartResult(missing={"f9_6_anova_face": FACE_MISSING, **dict.fromkeys(ids, why)},
+                          notes=[f"Chapter 9, case study: not built: {why}."])
     study_dir, report, case2_missing, motion = build_case_study(ctx, folder)
     n = int(published.value("ch9_case_raters").value)
     analyses = simulate_studies(ctx, folder, study_dir, n, respondents(published), 2)

@@ -16,6 +16,7 @@ from __future__ import annotations
 import hashlib
 import json
 import time
+import traceback
 from dataclasses import dataclass, field
 from datetime import datetime, timezone
 from importlib import import_module
@@ -198,23 +199,27 @@ def run_part(ctx: RunContext, ch: Chapter, part: Part, manifest: dict, code: str
     """Run or reuse one part; returns ``(PartResult, record)``. With ``reuse_only`` a part
     whose saved result is not current is skipped (an empty result) rather than computed."""
     key = f"ch{ch.number}.{part.name}"
-    digest, inputs = inputs_hash(ctx, ch, part, code)
     folder = ch.folder(ctx.out, part)
     saved = folder / "result.json"
     entry = manifest["parts"].get(key, {})
-    if (reuse_only or not force) and entry.get("hash") == digest and saved.is_file():
-        result = PartResult.from_dict(json.loads(saved.read_text(encoding="utf-8")))
-        return result, {"name": key, "status": "reused", "seconds": entry.get("seconds", 0.0),
-                        "finished": entry.get("finished", "")}
-    if reuse_only:
-        return PartResult(), {"name": key, "status": "skipped", "seconds": 0.0, "finished": ""}
-    folder.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
-    try:
+    try:     # the inputs too: a part whose inputs cannot be named on these data fails alone
+        digest, inputs = inputs_hash(ctx, ch, part, code)
+        if (reuse_only or not force) and entry.get("hash") == digest and saved.is_file():
+            result = PartResult.from_dict(json.loads(saved.read_text(encoding="utf-8")))
+            return result, {"name": key, "status": "reused", "seconds": entry.get("seconds", 0.0),
+                            "finished": entry.get("finished", "")}
+        if reuse_only:
+            return PartResult(), {"name": key, "status": "skipped", "seconds": 0.0, "finished": ""}
+        folder.mkdir(parents=True, exist_ok=True)
         result, caught = _run_collecting_warnings(part, ctx, folder)
-    except AffectlabError as exc:   # a part that cannot run on these data says why; the others go on
-        result = PartResult(notes=[f"{key} could not run: {type(exc).__name__}: {' '.join(str(exc).split())}"])
-        return result, {"name": key, "status": "failed", "seconds": time.perf_counter() - t0, "error": str(exc)}
+    except Exception as exc:   # a part that cannot run on these data says why; the others go on
+        why = f"{type(exc).__name__}: {' '.join(str(exc).split())}"
+        if not isinstance(exc, AffectlabError):      # a bug, not the data: say where
+            where = traceback.extract_tb(exc.__traceback__)[-1]
+            why += f" (at {Path(where.filename).name}:{where.lineno})"
+        result = PartResult(notes=[f"{key} could not run: {why}"])
+        return result, {"name": key, "status": "failed", "seconds": time.perf_counter() - t0, "error": why}
     seconds = time.perf_counter() - t0
     if caught:
         result.notes.append(caught)
