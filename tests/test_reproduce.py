@@ -234,3 +234,43 @@ def test_a_part_whose_inputs_fail_is_one_failed_part_not_a_traceback(tmp_path, m
     assert summary["part_counts"] == {"computed": 1, "reused": 0, "skipped": 0, "failed": 1}
     failed = next(p for p in summary["parts"] if p["name"] == "ch4.broken")
     assert failed["error"].startswith("IndexError: list index out of range (at test_reproduce.py:")
+
+
+def test_a_failed_or_skipped_part_marks_only_its_own_values(tmp_path, monkeypatch, capsys):
+    """Values are tied to the part that gives them (its last saved result): of a chosen
+    part that failed, "part ch4.first failed: <why>"; of a skipped one, "not run"; the
+    values of a part that ran are compared as usual."""
+    from motion_core.errors import ParameterError
+    from studies.reproduce import registry
+    from studies.reproduce.results import PartResult
+
+    free = [v.id for v in load_published().chapter(4).values if v.cannot is None]
+    a, b = free[:2]
+    broken = {"first": False}
+
+    def first(ctx, folder):
+        if broken["first"]:
+            raise ParameterError("no walks here")
+        return PartResult(values={a: Reproduced(1.0)})
+
+    fake = registry.Chapter(4, (registry.Part("first", run=first),
+                                registry.Part("second", run=lambda ctx, folder: PartResult(values={b: Reproduced(2.0)}))))
+    monkeypatch.setattr(registry, "chapter", lambda n: fake)
+    out = tmp_path / "r"
+    assert main(["reproduce", "-o", str(out), "--chapter", "4", "--quiet"]) == 0
+    manifest = json.loads((out / "manifest.json").read_text())
+    manifest["parts"]["ch4.second"]["hash"] = "stale"        # second has no current saved result
+    (out / "manifest.json").write_text(json.dumps(manifest))
+    broken["first"] = True
+    assert main(["reproduce", "-o", str(out), "--chapter", "4", "--quiet", "--part", "first", "--force"]) == 0
+    rows = {r["id"]: r for r in _csv_rows(out / "comparison.csv")}
+    assert rows[a]["status"] == "cannot" and rows[a]["reason"] == "part ch4.first failed: ParameterError: no walks here", rows[a]
+    assert rows[b]["status"] == "notrun" and "ch4.second" in rows[b]["reason"], rows[b]
+    assert all(rows[i]["reason"] == "not reproduced in this run" for i in free[2:])
+
+    fresh = tmp_path / "fresh"          # without --part and no saved result: the failure is the reason
+    assert main(["reproduce", "-o", str(fresh), "--chapter", "4", "--quiet"]) == 0
+    rows = {r["id"]: r for r in _csv_rows(fresh / "comparison.csv")}
+    assert rows[b]["status"] != "cannot"
+    assert all(rows[i]["reason"] == "part ch4.first failed: ParameterError: no walks here" for i in [a, *free[2:]])
+    assert "0 not run" in capsys.readouterr().out

@@ -23,7 +23,7 @@ def run_reproduction(out, *, chapters=(4, 5, 6, 7, 8, 9), data=None, quick: bool
     when current.
 
     Returns a summary: the page's path, the counts per agreement (``notrun``: values of
-    parts not run), the five largest differences, the seconds taken and per part whether
+    parts not run; a failed part's values cannot be reproduced, the failure their reason), the five largest differences, the seconds taken and per part whether
     it was computed, reused, skipped or failed (``part_counts``).
     """
     from analysis.reproduction_report import comparison_table, counts, largest_differences, part_counts, write_page
@@ -40,12 +40,10 @@ def run_reproduction(out, *, chapters=(4, 5, 6, 7, 8, 9), data=None, quick: bool
     results = {run.number: run.result for run in runs}
     comparisons = []
     for run in runs:
-        skipped = [p["name"] for p in run.parts if p["status"] == "skipped"]
-        not_run = (f"not run: part(s) {', '.join(skipped)} not chosen by --part and without a current saved result"
-                   if skipped else "")
+        r = run.result
         for v in published.chapter(run.number).values:
-            r = run.result
-            comparisons.append((run.number, compare(v, r.values.get(v.id), missing=r.missing.get(v.id, ""),
+            not_run, failed = ("", "") if v.id in r.values or v.id in r.missing else run.not_reproduced(v.id)
+            comparisons.append((run.number, compare(v, r.values.get(v.id), missing=r.missing.get(v.id, failed),
                                                     not_run=not_run)))
     parts = [p for run in runs for p in run.parts]
     seconds = time.perf_counter() - t0

@@ -133,6 +133,23 @@ class ChapterRun:
     number: int
     result: PartResult
     parts: list          # dicts: name, status (computed/reused/skipped/failed), seconds, error
+    #: part key -> the published-value ids it gave (reproduced or said why not) in this run,
+    #: or, for a skipped or failed part, in its last saved result (None: never saved)
+    value_ids: dict = field(default_factory=dict)
+
+    def not_reproduced(self, value_id: str) -> tuple[str, str]:
+        """For a value no part of this run gave: ``(not_run, missing)`` reasons for
+        :func:`~studies.reproduce.results.compare`, from the skipped or failed part it
+        belongs to (its last saved result names it; else every such part that never saved
+        one); ``("", "")`` when no part was skipped or failed."""
+        records = {p["name"]: p for p in self.parts if p["status"] in ("skipped", "failed")}
+        owners = [k for k in records if value_id in (self.value_ids.get(k) or ())] or \
+            [k for k in records if self.value_ids.get(k) is None]
+        failed = [f"part {k} failed: {records[k].get('error', '')}" for k in owners if records[k]["status"] == "failed"]
+        skipped = [k for k in owners if records[k]["status"] == "skipped"]
+        not_run = (f"not run: part(s) {', '.join(skipped)} not chosen by --part and without a current saved result"
+                   if skipped else "")
+        return ("", "; ".join(failed + ([not_run] if not_run else []))) if failed else (not_run, "")
 
 
 def _read_manifest(out: Path) -> dict:
@@ -232,6 +249,16 @@ def run_part(ctx: RunContext, ch: Chapter, part: Part, manifest: dict, code: str
     return result, {"name": key, "status": "computed", "seconds": seconds, "finished": finished}
 
 
+def _saved_ids(folder: Path) -> set | None:
+    """The published-value ids a part's last saved ``result.json`` gave (None: none saved
+    or unreadable)."""
+    try:
+        data = json.loads((folder / "result.json").read_text(encoding="utf-8"))
+        return set(data.get("values", {})) | set(data.get("missing", {}))
+    except (OSError, ValueError, AttributeError):
+        return None
+
+
 def select_parts(numbers, parts) -> set | None:
     """The ``ch<N>.<part>`` keys that ``parts`` (part names, bare or as ``ch<N>.<part>``)
     choose among the chapters' parts; None (all) when ``parts`` is empty. A bare name that
@@ -269,7 +296,7 @@ def run_chapters(ctx: RunContext, numbers, *, force: bool = False, parts=None) -
     runs = []
     for number in numbers:
         ch = chapter(number)
-        merged, records = PartResult(), []
+        merged, records, ids = PartResult(), [], {}
         bar = tqdm(ch.parts, desc=f"chapter {number}", unit="part", disable=not ctx.progress)
         for part in bar:
             bar.set_postfix_str(part.name)
@@ -277,6 +304,8 @@ def run_chapters(ctx: RunContext, numbers, *, force: bool = False, parts=None) -
                                       and f"ch{number}.{part.name}" not in chosen)
             merged.merge(result)
             records.append(record)
+            ids[record["name"]] = (_saved_ids(ch.folder(ctx.out, part)) if record["status"] in ("skipped", "failed")
+                                   else set(result.values) | set(result.missing))
         bar.close()
-        runs.append(ChapterRun(number, merged, records))
+        runs.append(ChapterRun(number, merged, records, ids))
     return runs
