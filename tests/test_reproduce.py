@@ -274,3 +274,20 @@ def test_a_failed_or_skipped_part_marks_only_its_own_values(tmp_path, monkeypatc
     assert rows[b]["status"] != "cannot"
     assert all(rows[i]["reason"] == "part ch4.first failed: ParameterError: no walks here" for i in [a, *free[2:]])
     assert "0 not run" in capsys.readouterr().out
+
+
+def test_a_library_upgrade_recomputes_a_part(tmp_path, monkeypatch, capsys):
+    from studies.reproduce import registry
+    from studies.reproduce.results import PartResult
+
+    fake = registry.Chapter(4, (registry.Part("only", run=lambda ctx, folder: PartResult()),))
+    monkeypatch.setattr(registry, "chapter", lambda n: fake)
+    args = ["reproduce", "-o", str(tmp_path / "r"), "--chapter", "4", "--quiet"]
+    assert main(args) == 0 and main(args) == 0
+    assert "1 part: 0 computed, 1 reused" in capsys.readouterr().out
+    versions = registry.library_versions()
+    assert {"numpy", "scipy", "pandas", "statsmodels", "pingouin", "scikit-learn", "matplotlib",
+            "seaborn"} <= set(versions)
+    monkeypatch.setattr(registry, "library_versions", lambda: {**versions, "numpy": "0.0.1"})
+    assert main(args) == 0
+    assert "1 part: 1 computed, 0 reused" in capsys.readouterr().out

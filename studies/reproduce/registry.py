@@ -4,7 +4,7 @@ Each chapter module (``studies.reproduce.ch4`` ... ``ch9``) defines ``CHAPTER``,
 :class:`Chapter` of :class:`Part` objects. A part is one step with its own output folder
 (``DIR/ch<N>/<part>/``) and its own entry in ``DIR/manifest.json``: the SHA-256 of its
 inputs (the part's name, the run's settings, the content of every data file it reads,
-the source of the reproduction package and of the library packages it calls) and where
+the source of affectlab's packages and the versions of the libraries it calls) and where
 its result lies. A rerun with the same inputs reads the saved result instead of
 computing it again; ``force`` recomputes.
 
@@ -116,11 +116,20 @@ def code_hash() -> str:
     return h.hexdigest()
 
 
+def library_versions() -> dict:
+    """Python's and the installed versions of the libraries the parts call (numpy, scipy,
+    pandas, statsmodels, pingouin, scikit-learn, matplotlib, seaborn): an upgrade
+    recomputes."""
+    from analysis.htmlreport import software_versions
+
+    return {k: v for k, v in software_versions().items() if k not in ("affectlab", "platform")}
+
+
 def inputs_hash(ctx: RunContext, ch: Chapter, part: Part, code: str) -> tuple[str, dict]:
     """The part's inputs (for the manifest) and their SHA-256."""
     files = sorted({Path(f) for f in part.inputs(ctx)})
     inputs = {"part": f"ch{ch.number}.{part.name}", "settings": ctx.settings(), "code": code,
-              "files": {str(f): _sha256_file(f) for f in files}}
+              "libraries": library_versions(), "files": {str(f): _sha256_file(f) for f in files}}
     return hashlib.sha256(json.dumps(inputs, sort_keys=True).encode()).hexdigest(), inputs
 
 
@@ -244,7 +253,8 @@ def run_part(ctx: RunContext, ch: Chapter, part: Part, manifest: dict, code: str
     finished = datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
     manifest["parts"][key] = {"hash": digest, "seconds": round(seconds, 2), "finished": finished,
                               "result": str(saved.relative_to(ctx.out)), "inputs": {
-                                  "settings": inputs["settings"], "files": inputs["files"]}}
+                                  "settings": inputs["settings"], "libraries": inputs["libraries"],
+                                  "files": inputs["files"]}}
     _write_json(ctx.out / MANIFEST, manifest)
     return result, {"name": key, "status": "computed", "seconds": seconds, "finished": finished}
 
