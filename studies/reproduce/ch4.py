@@ -26,9 +26,6 @@ WALKER_QUALITY = ("happy", "sad", "tired", "energetic", "feminine", "masculine")
 ALL_CLASSES = ("neutral", "energetic", "tired", "feminine", "masculine", "old", "young", "happy", "sad")
 
 
-def _rel(ctx, folder, name) -> str:
-    return str((folder / name).relative_to(ctx.out))
-
 
 def _treadmill(clip):
     from motion_core import remove_global_displacement, trim_idle
@@ -71,7 +68,7 @@ def run_timings(ctx, folder) -> PartResult:
                   f"{repeats} run(s), {pairs[0][1].shape[1]} DOFs"] = [
         {"reference frames": str(r.shape[0]), "input frames": str(x.shape[0]),
          **{m: f"{1e3 * times[m][k]:.2f}" for m in TIMED}} for k, (x, r) in enumerate(pairs)]
-    result.figures.append(FigureOut("table_4_3", _rel(ctx, folder, _timing_figure(mean, times, folder)),
+    result.figures.append(FigureOut("table_4_3", ctx.rel(folder / _timing_figure(mean, times, folder)),
                                     "Mean run time (± SD over the six pairs) in this run beside the thesis's MATLAB "
                                     "times, on a log scale.", synthetic_motion=not ctx.source.real))
     return result
@@ -134,10 +131,10 @@ def run_signals(ctx, folder) -> PartResult:
     result.values["f4_9_lambda"] = Reproduced(best_lam, data="computed: our sinusoids (m = 80)")
     shown_d = [r for r in slacks if r[0][1] in (1, 3, 5, 7, 9, 13, 19)]
     shown_l = [r for r in _warp_curve(x, ref, [(lam, lam - 4) for lam in (5, 8, 10, 15, 23, 30, 45)])]
-    result.figures.append(FigureOut("fig_4_8", _rel(ctx, folder, _panels(x, ref, shown_d, "slack", folder, "fig_4_8")),
+    result.figures.append(FigureOut("fig_4_8", ctx.rel(folder / _panels(x, ref, shown_d, "slack", folder, "fig_4_8")),
                                     f"Segment length 23, slack 1 to 19: the warp stops changing from slack "
                                     f"{plateau} on (correlation within 0.001 of its best, {best:.3f}).", computed=True))
-    result.figures.append(FigureOut("fig_4_9", _rel(ctx, folder, _panels(x, ref, shown_l, "segment", folder, "fig_4_9")),
+    result.figures.append(FigureOut("fig_4_9", ctx.rel(folder / _panels(x, ref, shown_l, "segment", folder, "fig_4_9")),
                                     f"Segment lengths 5 to 45 with the largest slack (segment - 4); 45 is more than "
                                     f"half of the 80 frames, so nothing warps; the best is {best_lam}.", computed=True))
     walk = ctx.source.walks("neutral")[0]
@@ -203,15 +200,15 @@ def run_search(ctx, folder) -> PartResult:
     with_h = replace(search, segment_length=int(lambdas[i]), slack=int(slacks[j]), objective=objective,
                      v=DISTORTION_V, result=cotw(x, ref, int(lambdas[i]), int(slacks[j])))
     syn = not ctx.source.real
-    result.figures.append(FigureOut("fig_4_10", _rel(ctx, folder, _grid_figure(search, with_h, folder, "fig_4_10", 1)),
+    result.figures.append(FigureOut("fig_4_10", ctx.rel(folder / _grid_figure(search, with_h, folder, "fig_4_10", 1)),
                                     f"Correlation of the output with the reference over the grid, {data}, "
                                     f"{n_cycles} gait cycles each; the best cell (circled) is segment "
                                     f"{search.segment_length}, slack {search.slack}.", synthetic_motion=syn))
-    result.figures.append(FigureOut("fig_4_12", _rel(ctx, folder, _grid_figure(search, with_h, folder, "fig_4_12", 2)),
+    result.figures.append(FigureOut("fig_4_12", ctx.rel(folder / _grid_figure(search, with_h, folder, "fig_4_12", 2)),
                                     f"The distortion h (Eq. 4.7) and rho - {DISTORTION_V:g}|h| over the same grid; "
                                     f"with the distortion the best cell (circled) moves to segment "
                                     f"{with_h.segment_length}, slack {with_h.slack}.", synthetic_motion=syn))
-    result.figures.append(FigureOut("fig_4_11", _rel(ctx, folder, _distortion_figure(x, ref, search, with_h, folder)),
+    result.figures.append(FigureOut("fig_4_11", ctx.rel(folder / _distortion_figure(x, ref, search, with_h, folder)),
                                     f"Top: warped with the best correlation alone (v = 0); bottom: with v = "
                                     f"{DISTORTION_V:g}, which trades some alignment for less distortion.",
                                     synthetic_motion=syn))
@@ -300,7 +297,7 @@ def _posture_matrices(ctx, folder, a_clip, b_clip) -> FigureOut:
         fig.colorbar(im, ax=axes, shrink=0.8, label="posture correlation")
         name = save_figure(fig, folder, "fig_4_7", synthetic=False)
     change = "rises" if diag[1] > diag[0] + 0.005 else "falls" if diag[1] < diag[0] - 0.005 else "hardly changes"
-    return FigureOut("fig_4_7", _rel(ctx, folder, name),
+    return FigureOut("fig_4_7", ctx.rel(folder / name),
                      f"Whole-body postures (every moving joint angle, each standardised); the mean of the diagonal "
                      f"{change} with CoTW ({diag[0]:.3f} after UTW alone, {diag[1]:.3f} after CoTW).",
                      synthetic_motion=not ctx.source.real)
@@ -360,7 +357,7 @@ def run_reference(ctx, folder) -> PartResult:
         name = save_figure(fig, folder, "fig_4_13", synthetic=False)
     picked = named[choices["similarity"].index][0]
     result = PartResult()
-    result.figures.append(FigureOut("fig_4_13", _rel(ctx, folder, name),
+    result.figures.append(FigureOut("fig_4_13", ctx.rel(folder / name),
                                     f"15 first cycles of different walks and 3 low-passed copies; the similarity index "
                                     f"picks {picked}, an original trajectory, while the mean and median are computed "
                                     f"ones and the maximum and minimum zig-zag.", synthetic_motion=not ctx.source.real))
@@ -415,7 +412,7 @@ def run_quality(ctx, folder) -> PartResult:
         df = (len(groups) - 1, sum(map(len, groups)) - len(groups))
         result.values[f"f4_14_{key}"] = Reproduced(float(f.statistic), data=data, df=df, p=float(f.pvalue))
     result.tables["Fig. 4.14 per pair and method"] = rows
-    result.figures.append(FigureOut("fig_4_14", _rel(ctx, folder, _quality_figure(dist, corr, names, folder, data)),
+    result.figures.append(FigureOut("fig_4_14", ctx.rel(folder / _quality_figure(dist, corr, names, folder, data)),
                                     "Per pair of walks, each method's distance per frame per DOF to the reference "
                                     "(divided by the pair's largest) and correlation with it.",
                                     synthetic_motion=not ctx.source.real))

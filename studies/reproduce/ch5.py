@@ -112,7 +112,7 @@ def _trajectories(clips, folder, ctx) -> str:
                    title="average cycle")
         fig.suptitle(f"Marker paths over one average cycle, closed to the first frame (dot) "
                      f"({ctx.source.label('dataset-1')}; cf. Fig. 5.3)")
-        return _rel(ctx, save_figure(fig, folder, "fig_5_3", synthetic=False), folder)
+        return ctx.rel(folder / save_figure(fig, folder, "fig_5_3", synthetic=False))
 
 
 def _frames(clips, folder, ctx) -> str:
@@ -122,11 +122,8 @@ def _frames(clips, folder, ctx) -> str:
     style = DisplayStyle(width=200, height=240, mode="both", dot_radius=3, line_width=2)
     rows = [build_stimulus(c, style=style).frames for c in clips.values()]
     path = contact_sheet(rows, folder / "fig_5_4.png", titles=list(clips))
-    return _rel(ctx, path.name, folder)
+    return ctx.rel(folder / path.name)
 
-
-def _rel(ctx, name, folder) -> str:
-    return str((folder / name).relative_to(ctx.out))
 
 
 # -- perception ------------------------------------------------------------------------------
@@ -247,7 +244,7 @@ def _perception_figures(data, folder, ctx) -> list:
               f"Calculated minus perceived and the offset C, {what}."),
              ("table_5_2", F.validation_figure(A.validation_table(data.validation), folder, synthetic=True),
               f"Validation answers of {what} (Table 5.2 as a figure).")]
-    return [FigureOut(item, _rel(ctx, name, folder), caption, simulated=True) for item, name, caption in files]
+    return [FigureOut(item, ctx.rel(folder / name), caption, simulated=True) for item, name, caption in files]
 
 
 CHAPTER = Chapter(5, (

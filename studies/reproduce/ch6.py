@@ -29,9 +29,6 @@ TABLE_6_3 = {2: ("sad", "dataset-1"), 3: ("masculine", "dataset-1"), 7: ("tired"
              8: ("energetic", "dataset-2")}
 
 
-def _rel(ctx, folder, name) -> str:
-    return str((folder / name).relative_to(ctx.out))
-
 
 def _dataset(ctx, dataset):
     """The dataset to read (the walker has one set of classes)."""
@@ -79,7 +76,7 @@ def run_extraction(ctx, folder) -> PartResult:
     _omega_anovas(ctx, extracted, groups, result)
     example = extracted[("cmu", "sad")][0]
     _example_figures(ctx, folder, example, result)
-    result.figures.append(FigureOut("fig_6_6", _rel(ctx, folder, _omega_figure(extracted, folder)),
+    result.figures.append(FigureOut("fig_6_6", ctx.rel(folder / _omega_figure(extracted, folder)),
                                     "Mean cue rate (± SE over DOFs) of the first take of each input, dataset-1 "
                                     "(stand-ins for the CMU walks) and dataset-2 (for the Carleton inputs).",
                                     synthetic_motion=not ctx.source.real))
@@ -136,14 +133,14 @@ def _example_figures(ctx, folder, features, result) -> None:
     name = features.metadata["stylistic"]
     syn = not ctx.source.real
     plot_omega(features.curves, folder / "fig_6_2.png")
-    result.figures.append(FigureOut("fig_6_2", _rel(ctx, folder, "fig_6_2.png"),
+    result.figures.append(FigureOut("fig_6_2", ctx.rel(folder / "fig_6_2.png"),
                                     f"Correlation with the warped neutral against the cue rate for the DOFs of "
                                     f"{name} that vary most; dots mark each DOF's chosen rate.", synthetic_motion=syn))
     # the stylistic input's own values (the features were extracted on its unwrapped angles)
     plot_parts(features, unwrap_angles(_input_clip(ctx)).values, folder / "fig_6_3_6_4.png")
     d = main_feature_dofs(features, 1)[0]
     result.values["f6_3_omega"] = Reproduced(float(features.omega[d]), data=f"{name}, {features.dof_names[d]}")
-    parts = _rel(ctx, folder, "fig_6_3_6_4.png")
+    parts = ctx.rel(folder / "fig_6_3_6_4.png")
     result.figures.append(FigureOut("fig_6_3", parts, f"Left column: the input, the warped neutral and the cue spline "
                                     f"(the rate in the legend; {features.dof_names[d]} at "
                                     f"{features.omega[d]:.1f} Hz on top); right: the movement part, input minus "
@@ -201,7 +198,7 @@ def run_speeds(ctx, folder) -> PartResult:
         ax.legend(fontsize=8)
         name = save_figure(fig, folder, "fig_6_5", synthetic=False)
     result = PartResult()
-    result.figures.append(FigureOut("fig_6_5", _rel(ctx, folder, name), "Stretched by UTW to 0.75-1.5 times its "
+    result.figures.append(FigureOut("fig_6_5", ctx.rel(folder / name), "Stretched by UTW to 0.75-1.5 times its "
                                     "length, the cycle's extracted time part (Eq. 6.29) is the stretch itself.",
                                     synthetic_motion=not ctx.source.real))
     return result

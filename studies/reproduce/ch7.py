@@ -31,9 +31,6 @@ SCALE = (1, 7)
 MAX_NFEV = 200
 
 
-def _rel(ctx, folder, name) -> str:
-    return str((folder / name).relative_to(ctx.out))
-
 
 # -- Table 7.1, Figs. 7.4-7.5 ----------------------------------------------------------------
 def run_rbf(ctx, folder) -> PartResult:
@@ -62,10 +59,10 @@ def run_rbf(ctx, folder) -> PartResult:
         result.values[f"t7_1_rmse_average_m{M}"] = Reproduced(float(np.mean([curves[t][M] for t in THEMES])), data=data)
     _recognition_of_refits(load_published(), ctx, result)
     syn = not ctx.source.real
-    result.figures.append(FigureOut("fig_7_4", _rel(ctx, folder, _example_figure(*example, folder)),
+    result.figures.append(FigureOut("fig_7_4", ctx.rel(folder / _example_figure(*example, folder)),
                                     "The two energetic (active) feature trajectories with the largest range and "
                                     "their least-squares fits by 5 Gaussian RBFs.", synthetic_motion=syn))
-    result.figures.append(FigureOut("fig_7_5", _rel(ctx, folder, _rmse_figure(curves, folder)),
+    result.figures.append(FigureOut("fig_7_5", ctx.rel(folder / _rmse_figure(curves, folder)),
                                     "Mean RMSE per DOF against the number of RBFs per style, the average in black, "
                                     "the thesis's averages (Table 7.1) as crosses.", synthetic_motion=syn))
     return result
@@ -151,7 +148,7 @@ def run_experts(ctx, folder) -> PartResult:
     _table_7_3(agg, data, result)
     _table_7_4(agg, neutral, published, data, result)
     _figure_7_8(ctx, folder, agg, data, result)
-    result.figures.append(FigureOut("fig_7_10", _rel(ctx, folder, _figure_7_10(agg.table, folder)),
+    result.figures.append(FigureOut("fig_7_10", ctx.rel(folder / _figure_7_10(agg.table, folder)),
                                     "Peak of each top-ten averaged feature (degrees, divided by the largest), the "
                                     "number its shape type (Fig. 7.9: 1 tilt, 2-4 swings).", simulated=True,
                                     synthetic_motion=not ctx.source.real))
@@ -217,7 +214,7 @@ def _figure_7_8(ctx, folder, agg, data, result) -> None:
             ax.set_ylabel("experts who modified it")
         fig.suptitle("Experts who modified each body part (cf. Fig. 7.8)")
         name = save_figure(fig, folder, "fig_7_8", synthetic=True)
-    result.figures.append(FigureOut("fig_7_8", _rel(ctx, folder, name), f"Per theme, how many of the {data} "
+    result.figures.append(FigureOut("fig_7_8", ctx.rel(folder / name), f"Per theme, how many of the {data} "
                                     "edited each body part.", simulated=True, synthetic_motion=not ctx.source.real))
 
 
@@ -292,10 +289,10 @@ def run_synthesis(ctx, folder) -> PartResult:
         result.values[key] = summarise(vals, data, df=df)
     result.values["ch7_raters"] = Reproduced(n, data=data, simulated=True)
     inversion = inversion_summary(simulate_inversion_ratings(model, THEMES, n, rng))
-    result.figures.append(FigureOut("fig_7_12", _rel(ctx, folder, figure_7_12(cell_means(first), folder, synthetic=True)),
+    result.figures.append(FigureOut("fig_7_12", ctx.rel(folder / figure_7_12(cell_means(first), folder, synthetic=True)),
                                     "Mean rating (± SE) by weight (top) and by number of features (bottom) per "
                                     "theme, one simulated study.", simulated=True))
-    result.figures.append(FigureOut("fig_7_14", _rel(ctx, folder, figure_7_14(inversion, folder, synthetic=True)),
+    result.figures.append(FigureOut("fig_7_14", ctx.rel(folder / figure_7_14(inversion, folder, synthetic=True)),
                                     "Mean rating of walks synthesised with w = -0.7 on the -7..+7 scale, one "
                                     "simulated study (strengths of the opposite theme are the observer's: the "
                                     "thesis prints no means).", simulated=True))

@@ -34,9 +34,6 @@ SETS = {"carleton": ("dataset-2", ("young", "old", "energetic", "tired"), 15),
 NETWORK = {"goal": 0.0, "spread": "median", "max_neurons": 10, "selection": "newrb"}
 
 
-def _rel(ctx, path) -> str:
-    return str(path.relative_to(ctx.out))
-
 
 def cycle_sets(ctx) -> dict:
     """Name -> (CycleSet, dataset label) of the data the recognition runs on."""
@@ -144,7 +141,7 @@ def _figures(ctx, out, name, label, result) -> None:
     for item, (pattern, caption) in shown.items():
         files = sorted(out.glob(pattern))
         if files:
-            result.figures.append(FigureOut(item, _rel(ctx, files[0]), f"{caption}, {label} (full recognition "
+            result.figures.append(FigureOut(item, ctx.rel(files[0]), f"{caption}, {label} (full recognition "
                                             f"report: ch8/recognition/{report}).", synthetic_motion=syn))
 
 

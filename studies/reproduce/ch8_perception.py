@@ -135,7 +135,7 @@ def run_perception(ctx, folder) -> PartResult:
                     collected.setdefault(vid, (data, []))[1].append(getattr(r, column) / 100)
         built.append((name, label, len(themes)))
         checks += _machine_checks(name, report)
-        result.figures.append(FigureOut("table_8_2", str((out / "report" / "figure_table_8_2.png").relative_to(ctx.out)),
+        result.figures.append(FigureOut("table_8_2", ctx.rel(out / "report" / "figure_table_8_2.png"),
                                         f"What simulated raters named the translated and the recorded walks of "
                                         f"{label}, one simulated study of {n} (the first; its full report: "
                                         f"ch8/perception/{name}/report/report.html).", simulated=True,

@@ -40,9 +40,6 @@ ONEWAY = "one-way"
 KEEP_SESSIONS = 10
 
 
-def _rel(ctx, folder, name) -> str:
-    return str((folder / name).relative_to(ctx.out))
-
 
 def components(study) -> dict:
     """Component -> element ids of the significance block (the items' groups)."""
@@ -150,9 +147,9 @@ def run_significance(ctx, folder) -> PartResult:
     fig3 = groups_figure(first.components["significance"], folder, "fig_9_3", scale=scale, synthetic=True,
                          title="Mean component score (± SE) by group, one simulated study (cf. Fig. 9.3)")
     result.figures += [
-        FigureOut("fig_9_2", _rel(ctx, folder, fig2), "Mean importance (± SE) of each element of Table 9.1 for "
+        FigureOut("fig_9_2", ctx.rel(folder / fig2), "Mean importance (± SE) of each element of Table 9.1 for "
                   "the experienced and naive raters of the first simulated study.", simulated=True),
-        FigureOut("fig_9_3", _rel(ctx, folder, fig3), "Each rater's mean rating of a component's elements, averaged "
+        FigureOut("fig_9_3", ctx.rel(folder / fig3), "Each rater's mean rating of a component's elements, averaged "
                   "(± SE over raters) per group, first simulated study.", simulated=True)]
     result.notes.append(
         f"Simulated respondents (chapter 9, significance): the questionnaire example perceptual_validity.yaml, "
@@ -256,7 +253,7 @@ def run_case_study(ctx, folder) -> PartResult:
     name = cases_figure(means, folder, "fig_9_6", scale=scale, synthetic=True,
                         title="Mean validity rating (± SE) of the body cases, one simulated study (cf. Fig. 9.6)")
     shown = ", ".join(means["item_id"])
-    result.figures.append(FigureOut("fig_9_6", _rel(ctx, folder, name), f"Mean validity rating (± SE) of the body "
+    result.figures.append(FigureOut("fig_9_6", ctx.rel(folder / name), f"Mean validity rating (± SE) of the body "
                                     f"cases ({shown}) built from {motion}, first simulated study. Not drawn: the "
                                     f"face cases ({FACE_MISSING})" + (f"; {case2_missing}." if case2_missing else "."),
                                     simulated=True, synthetic_motion=not ctx.source.real))

@@ -62,6 +62,11 @@ class RunContext:
         """``quick`` in a quick run, else ``full``."""
         return quick if self.quick else full
 
+    def rel(self, path) -> str:
+        """``path`` (a file the run wrote) relative to the output folder, as the page and
+        the saved results name it."""
+        return str(Path(path).relative_to(self.out))
+
     def settings(self) -> dict:
         return {"quick": self.quick, "data": str(self.data) if self.data else None, "seed": self.seed}
 
@@ -252,7 +257,7 @@ def run_part(ctx: RunContext, ch: Chapter, part: Part, manifest: dict, code: str
     _write_json(saved, result.to_dict())
     finished = datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
     manifest["parts"][key] = {"hash": digest, "seconds": round(seconds, 2), "finished": finished,
-                              "result": str(saved.relative_to(ctx.out)), "inputs": {
+                              "result": ctx.rel(saved), "inputs": {
                                   "settings": inputs["settings"], "libraries": inputs["libraries"],
                                   "files": inputs["files"]}}
     _write_json(ctx.out / MANIFEST, manifest)
