@@ -291,3 +291,12 @@ def test_a_library_upgrade_recomputes_a_part(tmp_path, monkeypatch, capsys):
     monkeypatch.setattr(registry, "library_versions", lambda: {**versions, "numpy": "0.0.1"})
     assert main(args) == 0
     assert "1 part: 1 computed, 0 reused" in capsys.readouterr().out
+
+
+def test_session_files_past_the_kept_studies_are_pruned(tmp_path):
+    from studies.reproduce.registry import KEEP_SESSIONS, prune_sessions
+
+    for k in (1, KEEP_SESSIONS, KEEP_SESSIONS + 1):
+        (tmp_path / f"study_{k:03d}" / "sub-P001").mkdir(parents=True)
+        prune_sessions(tmp_path / f"study_{k:03d}", k)
+    assert sorted(p.name for p in tmp_path.iterdir()) == [f"study_{1:03d}", f"study_{KEEP_SESSIONS:03d}"]

@@ -42,7 +42,7 @@ def test_every_table_8_2_value_is_reproduced_or_says_why(run):
         else:
             assert rows[i]["status"] in ("agrees", "differs") and rows[i]["reproduced"] not in ("", "–"), rows[i]
             assert "simulated raters" in rows[i]["data"], rows[i]
-    assert rows["ch8_raters"]["reproduced"] == "10"
+    assert "counted in the session files" in rows["ch8_raters"]["data"]
 
 
 def test_page_draws_table_8_2_labelled_simulated(run):
@@ -75,12 +75,14 @@ def test_reproduced_rates_recount_from_the_session_files(run):
     result = json.loads((out / "ch8" / "perception" / "result.json").read_text(encoding="utf-8"))
     studies = sorted((out / "ch8" / "perception" / "walker" / "sessions").glob("study_*"))
     assert len(studies) == 10
+    raters = []
     shares = {"happy": [], "sad": [], "energetic": [], "tired": []}
     neutral = {"happy": [], "sad": [], "energetic": [], "tired": []}
     for study in studies:
         files = sorted(study.glob("sub-*/ses-*/beh/*_beh.tsv"))
         assert len(files) == 10
         d = pd.concat([pd.read_csv(f, sep="\t") for f in files])
+        raters.append(d["participant_id"].nunique())
         d = d[(d["condition"] == "translated") & ~d["practice"].astype(bool)]
         for theme in shares:
             mine = d[d["class"] == theme]
@@ -89,6 +91,7 @@ def test_reproduced_rates_recount_from_the_session_files(run):
     for theme in shares:
         assert result["values"][f"t8_2_{theme}_{theme}"]["value"] == pytest.approx(np.median(shares[theme]))
         assert result["values"][f"t8_2_{theme}_neutral"]["value"] == pytest.approx(np.median(neutral[theme]))
+    assert result["values"]["ch8_raters"]["value"] == pytest.approx(np.median(raters))   # counted, not copied
 
 
 def test_unknown_part_is_one_line(tmp_path, capsys):

@@ -10,7 +10,8 @@ answered by simulated raters in the session file format
 study's own analysis (:mod:`analysis.recognition_study_report`). The raters' rates for
 translated walks are Table 8.2's (:func:`observer`), so the reproduced table shows that the
 pipeline returns the published pattern, not a new finding; every number is the median (and
-central 95%) over the simulated studies, the first study's full report is kept.
+central 95%) over the simulated studies (the raters too, counted in the session files), the
+first study's full report and the first ten studies' session files are kept.
 
 The sets: the walker's happy, sad, energetic and tired (no young or old); on the Bandai
 data the thesis's HDM05 happy and sad walks are dataset-1's and its own young, old,
@@ -22,7 +23,8 @@ import shutil
 
 import numpy as np
 
-from .results import FigureOut, PartResult, Reproduced, summarise
+from .registry import KEEP_SESSIONS, prune_sessions
+from .results import FigureOut, PartResult, summarise
 
 THEMES = ("happy", "sad", "young", "old", "energetic", "tired")
 #: Bandai set -> (dataset, the thesis's themes it holds), as in the recognition part
@@ -107,7 +109,7 @@ def run_perception(ctx, folder) -> PartResult:
     n = int(published.value("ch8_raters").value)
     studies = ctx.pick(10, 100)
     model = observer(published)
-    result, collected, checks, built = PartResult(), {}, [], []
+    result, collected, checks, built, raters = PartResult(), {}, [], [], []
     for name, (dataset, themes) in study_sets(ctx).items():
         out = folder / name
         shutil.rmtree(out, ignore_errors=True)        # a recomputed part builds and simulates afresh
@@ -130,9 +132,11 @@ def run_perception(ctx, folder) -> PartResult:
                                           seed=_seed(ctx, name, k))
             analysis = (analyze_translation_perception(sessions, out / "report") if k == 0 else
                         analyse_translation_perception(load_trials(sessions), synthetic=True))
+            raters.append(analysis.sample.n_included)     # counted from the session files
             for r in analysis.rates[analysis.rates["condition"] == "translated"].itertuples():
                 for column, vid in _value_ids(r.theme).items():
                     collected.setdefault(vid, (data, []))[1].append(getattr(r, column) / 100)
+            prune_sessions(sessions, k + 1)
         built.append((name, label, len(themes)))
         checks += _machine_checks(name, report)
         result.figures.append(FigureOut("table_8_2", ctx.rel(out / "report" / "figure_table_8_2.png"),
@@ -143,7 +147,8 @@ def run_perception(ctx, folder) -> PartResult:
     for vid, (data, values) in collected.items():
         result.values[vid] = summarise(values, data)
     if built:
-        result.values["ch8_raters"] = Reproduced(n, data=f"simulated raters, {studies} studies per set", simulated=True)
+        result.values["ch8_raters"] = summarise(raters, f"simulated raters counted in the session files, {studies} "
+                                                        f"studies per set")
     _missing_themes(ctx, result)
     if checks:
         result.tables["Table 8.2's translations checked by machine: the trained classifier ensembles' verdict "
@@ -179,8 +184,8 @@ def _note(model, n, studies, built) -> str:
     sets = "; ".join(f"{name}: {k} styles from {label}" for name, label, k in built) or "none could be built"
     rates = ", ".join(f"{t} {a:.1f}/{b:.1f}" for t, (a, b) in model.rates.items())
     return (f"Simulated raters (Table 8.2): each study of {n} raters answers every stimulus of the built Table 8.2 "
-            f"study in the session file format (ch8/perception/<set>/sessions/study_NNN), {studies} studies per "
-            f"set ({sets}). A translated walk is named as its style / as neutral at Table 8.2's rates ({rates}), "
+            f"study in the session file format (ch8/perception/<set>/sessions/study_NNN; the first {KEEP_SESSIONS} "
+            f"studies' files are kept), {studies} studies per set ({sets}). A translated walk is named as its style / as neutral at Table 8.2's rates ({rates}), "
             f"the opposite otherwise; recorded walks of a style are named correctly at {model.p_original} and "
             f"neutral walks at {model.p_neutral} (the thesis does not report them). The reproduced rates therefore "
             f"return the published ones up to the sampling of {n} raters; the motion only shapes the stimuli "

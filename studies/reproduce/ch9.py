@@ -24,7 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .registry import Chapter, Part
+from .registry import KEEP_SESSIONS, Chapter, Part, prune_sessions
 from .results import FigureOut, PartResult, Reproduced, summarise
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "questionnaire" / "examples"
@@ -36,8 +36,6 @@ FACE_MISSING = ("the face cases were iFACE animations (Fig. 9.4), which affectla
 NO_PUNCH_ON_WALKER = ("case 2 joins a walk with the arms of a punching clip, and the SYNTHETIC walker has no actions: "
                       "run with --data (the Bandai folder with actions/)")
 ONEWAY = "one-way"
-#: simulated studies whose session files are kept (the others' ANOVAs are in studies_anovas.csv)
-KEEP_SESSIONS = 10
 
 
 
@@ -75,8 +73,7 @@ def simulate_studies(ctx, folder, study_dir, n: int, model, key: int) -> list:
         data = folder / "sessions" / f"study-{k:03d}"
         simulate_sessions(study_dir / "study.yaml", n, data, model=model, seed=int(seed))
         out.append(analyse_questionnaire(load_answers(data).answers, synthetic=True))
-        if k > KEEP_SESSIONS:
-            shutil.rmtree(data)
+        prune_sessions(data, k)
     pd.concat([a.anovas.assign(study=k) for k, a in enumerate(out, 1)], ignore_index=True).to_csv(
         folder / "studies_anovas.csv", index=False)
     return out

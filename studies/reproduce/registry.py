@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import shutil
 import time
 import traceback
 from dataclasses import dataclass, field
@@ -96,6 +97,18 @@ def chapter(number: int) -> Chapter:
     if number not in CHAPTER_MODULES:
         raise ParameterError(f"chapter must be one of {', '.join(map(str, CHAPTER_MODULES))}; got {number!r}")
     return import_module(CHAPTER_MODULES[number]).CHAPTER
+
+
+#: simulated studies whose session files a part keeps (the others' are removed once analysed)
+KEEP_SESSIONS = 10
+
+
+def prune_sessions(folder: Path, k: int) -> None:
+    """Remove ``folder``, the session files of a part's ``k``-th simulated study (from 1),
+    once analysed, when ``k`` is past :data:`KEEP_SESSIONS` (a full run simulates 100
+    studies per set; the first ones stay for the reader to recount)."""
+    if k > KEEP_SESSIONS:
+        shutil.rmtree(folder, ignore_errors=True)
 
 
 # -- inputs' hashes -----------------------------------------------------------------------
