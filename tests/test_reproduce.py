@@ -6,6 +6,7 @@ from __future__ import annotations
 import html
 import json
 import re
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -93,7 +94,6 @@ def test_comparison_rules():
     wrong_df = compare(anova, Reproduced(20.07, df=(13, 300), data="d"))
     assert wrong_df.status == "differs" and wrong_df.reason.startswith("degrees of freedom differ")
     assert compare(p.value("t6_3_4"), Reproduced(1.6)).status == "cannot"         # no drunk walks
-    assert compare(anova, None, pending="pending: not merged").status == "pending"
     assert compare(anova, Reproduced(float("nan"))).reason == "not reproduced in this run"
 
 
@@ -133,12 +133,6 @@ def test_published_values_refuse_a_value_without_tolerance_or_reason():
     value["erratum"] = "nosuch"
     with pytest.raises(ConfigError, match="unknown erratum 'nosuch'"):
         validate_config(Published, data)
-
-
-def test_a_pending_value_is_listed_with_its_reason_not_compared():
-    pub = load_published()
-    row = compare(pub.value("f9_2_anova_all"), None, pending="pending: waiting for a data set")
-    assert row.status == "pending" and row.reason == "pending: waiting for a data set"
 
 
 def test_confusion_choices_reproduce_table_5_2_with_three_different_raters():
@@ -220,7 +214,7 @@ def test_every_parts_inputs_can_be_named_on_partial_data(tmp_path):
     ctx = RunContext(tmp_path / "out", quick=True, data=tmp_path, progress=False)
     for n in CHAPTER_MODULES:
         for part in chapter(n).parts:
-            assert all(p.is_file() for p in map(__import__("pathlib").Path, part.inputs(ctx))), part.name
+            assert all(Path(p).is_file() for p in part.inputs(ctx)), part.name
 
 
 def test_a_part_whose_inputs_fail_is_one_failed_part_not_a_traceback(tmp_path, monkeypatch, capsys):
@@ -240,3 +234,69 @@ def test_a_part_whose_inputs_fail_is_one_failed_part_not_a_traceback(tmp_path, m
     assert summary["part_counts"] == {"computed": 1, "reused": 0, "skipped": 0, "failed": 1}
     failed = next(p for p in summary["parts"] if p["name"] == "ch4.broken")
     assert failed["error"].startswith("IndexError: list index out of range (at test_reproduce.py:")
+
+
+def test_a_failed_or_skipped_part_marks_only_its_own_values(tmp_path, monkeypatch, capsys):
+    """Values are tied to the part that gives them (its last saved result): of a chosen
+    part that failed, "part ch4.first failed: <why>"; of a skipped one, "not run"; the
+    values of a part that ran are compared as usual."""
+    from motion_core.errors import ParameterError
+    from studies.reproduce import registry
+    from studies.reproduce.results import PartResult
+
+    free = [v.id for v in load_published().chapter(4).values if v.cannot is None]
+    a, b = free[:2]
+    broken = {"first": False}
+
+    def first(ctx, folder):
+        if broken["first"]:
+            raise ParameterError("no walks here")
+        return PartResult(values={a: Reproduced(1.0)})
+
+    fake = registry.Chapter(4, (registry.Part("first", run=first),
+                                registry.Part("second", run=lambda ctx, folder: PartResult(values={b: Reproduced(2.0)}))))
+    monkeypatch.setattr(registry, "chapter", lambda n: fake)
+    out = tmp_path / "r"
+    assert main(["reproduce", "-o", str(out), "--chapter", "4", "--quiet"]) == 0
+    manifest = json.loads((out / "manifest.json").read_text())
+    manifest["parts"]["ch4.second"]["hash"] = "stale"        # second has no current saved result
+    (out / "manifest.json").write_text(json.dumps(manifest))
+    broken["first"] = True
+    assert main(["reproduce", "-o", str(out), "--chapter", "4", "--quiet", "--part", "first", "--force"]) == 0
+    rows = {r["id"]: r for r in _csv_rows(out / "comparison.csv")}
+    assert rows[a]["status"] == "cannot" and rows[a]["reason"] == "part ch4.first failed: ParameterError: no walks here", rows[a]
+    assert rows[b]["status"] == "notrun" and "ch4.second" in rows[b]["reason"], rows[b]
+    assert all(rows[i]["reason"] == "not reproduced in this run" for i in free[2:])
+
+    fresh = tmp_path / "fresh"          # without --part and no saved result: the failure is the reason
+    assert main(["reproduce", "-o", str(fresh), "--chapter", "4", "--quiet"]) == 0
+    rows = {r["id"]: r for r in _csv_rows(fresh / "comparison.csv")}
+    assert rows[b]["status"] != "cannot"
+    assert all(rows[i]["reason"] == "part ch4.first failed: ParameterError: no walks here" for i in [a, *free[2:]])
+    assert "0 not run" in capsys.readouterr().out
+
+
+def test_a_library_upgrade_recomputes_a_part(tmp_path, monkeypatch, capsys):
+    from studies.reproduce import registry
+    from studies.reproduce.results import PartResult
+
+    fake = registry.Chapter(4, (registry.Part("only", run=lambda ctx, folder: PartResult()),))
+    monkeypatch.setattr(registry, "chapter", lambda n: fake)
+    args = ["reproduce", "-o", str(tmp_path / "r"), "--chapter", "4", "--quiet"]
+    assert main(args) == 0 and main(args) == 0
+    assert "1 part: 0 computed, 1 reused" in capsys.readouterr().out
+    versions = registry.library_versions()
+    assert {"numpy", "scipy", "pandas", "statsmodels", "pingouin", "scikit-learn", "matplotlib",
+            "seaborn"} <= set(versions)
+    monkeypatch.setattr(registry, "library_versions", lambda: {**versions, "numpy": "0.0.1"})
+    assert main(args) == 0
+    assert "1 part: 1 computed, 0 reused" in capsys.readouterr().out
+
+
+def test_session_files_past_the_kept_studies_are_pruned(tmp_path):
+    from studies.reproduce.registry import KEEP_SESSIONS, prune_sessions
+
+    for k in (1, KEEP_SESSIONS, KEEP_SESSIONS + 1):
+        (tmp_path / f"study_{k:03d}" / "sub-P001").mkdir(parents=True)
+        prune_sessions(tmp_path / f"study_{k:03d}", k)
+    assert sorted(p.name for p in tmp_path.iterdir()) == [f"study_{1:03d}", f"study_{KEEP_SESSIONS:03d}"]

@@ -34,7 +34,6 @@ def test_every_table_8_2_value_is_reproduced_or_says_why(run):
     ids = [v.id for v in load_published().chapter(8).values if v.id.startswith("t8_2_") or v.id == "ch8_raters"]
     assert len(ids) == 19
     assert all(rows[i]["status"] in ("agrees", "differs", "cannot") for i in ids), {i: rows[i]["status"] for i in ids}
-    assert not any(r["status"] == "pending" for r in rows.values())
     # the walker has happy, sad, energetic and tired, not young or old
     for i in ids:
         theme = i.split("_")[2] if i.startswith("t8_2_") else None
@@ -43,14 +42,13 @@ def test_every_table_8_2_value_is_reproduced_or_says_why(run):
         else:
             assert rows[i]["status"] in ("agrees", "differs") and rows[i]["reproduced"] not in ("", "–"), rows[i]
             assert "simulated raters" in rows[i]["data"], rows[i]
-    assert rows["ch8_raters"]["reproduced"] == "10"
+    assert "counted in the session files" in rows["ch8_raters"]["data"]
 
 
 def test_page_draws_table_8_2_labelled_simulated(run):
     out, _ = run
     page = (out / "index.html").read_text(encoding="utf-8")
     assert "alt='Table 8.2'" in page and "SIMULATED participants" in page
-    assert "pending" not in (out / "comparison.csv").read_text(encoding="utf-8").split("\n", 1)[1]
     result = json.loads((out / "ch8" / "perception" / "result.json").read_text(encoding="utf-8"))
     fig = next(f for f in result["figures"] if f["item"] == "table_8_2")
     assert fig["simulated"] and fig["synthetic_motion"] and (out / fig["file"]).is_file()
@@ -77,12 +75,14 @@ def test_reproduced_rates_recount_from_the_session_files(run):
     result = json.loads((out / "ch8" / "perception" / "result.json").read_text(encoding="utf-8"))
     studies = sorted((out / "ch8" / "perception" / "walker" / "sessions").glob("study_*"))
     assert len(studies) == 10
+    raters = []
     shares = {"happy": [], "sad": [], "energetic": [], "tired": []}
     neutral = {"happy": [], "sad": [], "energetic": [], "tired": []}
     for study in studies:
         files = sorted(study.glob("sub-*/ses-*/beh/*_beh.tsv"))
         assert len(files) == 10
         d = pd.concat([pd.read_csv(f, sep="\t") for f in files])
+        raters.append(d["participant_id"].nunique())
         d = d[(d["condition"] == "translated") & ~d["practice"].astype(bool)]
         for theme in shares:
             mine = d[d["class"] == theme]
@@ -91,6 +91,7 @@ def test_reproduced_rates_recount_from_the_session_files(run):
     for theme in shares:
         assert result["values"][f"t8_2_{theme}_{theme}"]["value"] == pytest.approx(np.median(shares[theme]))
         assert result["values"][f"t8_2_{theme}_neutral"]["value"] == pytest.approx(np.median(neutral[theme]))
+    assert result["values"]["ch8_raters"]["value"] == pytest.approx(np.median(raters))   # counted, not copied
 
 
 def test_unknown_part_is_one_line(tmp_path, capsys):
@@ -98,3 +99,11 @@ def test_unknown_part_is_one_line(tmp_path, capsys):
     err = capsys.readouterr().err.strip()
     assert "--part: no part 'nosuch'" in err and "ch8.perception" in err
     assert len(err.splitlines()) == 1 and "Traceback" not in err
+
+
+def test_a_part_name_of_two_chosen_chapters_is_refused(tmp_path, capsys):
+    assert main(["reproduce", "--quick", "--chapter", "5", "8", "--part", "perception", "-o", str(tmp_path / "o")]) != 0
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "Traceback" not in err, err
+    assert "'perception'" in err and "ch5.perception, ch8.perception" in err
+    assert not (tmp_path / "o").exists()                     # refused before anything is written

@@ -24,7 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .registry import Chapter, Part
+from .registry import KEEP_SESSIONS, Chapter, Part, prune_sessions
 from .results import FigureOut, PartResult, Reproduced, summarise
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "questionnaire" / "examples"
@@ -36,12 +36,7 @@ FACE_MISSING = ("the face cases were iFACE animations (Fig. 9.4), which affectla
 NO_PUNCH_ON_WALKER = ("case 2 joins a walk with the arms of a punching clip, and the SYNTHETIC walker has no actions: "
                       "run with --data (the Bandai folder with actions/)")
 ONEWAY = "one-way"
-#: simulated studies whose session files are kept (the others' ANOVAs are in studies_anovas.csv)
-KEEP_SESSIONS = 10
 
-
-def _rel(ctx, folder, name) -> str:
-    return str((folder / name).relative_to(ctx.out))
 
 
 def components(study) -> dict:
@@ -78,8 +73,7 @@ def simulate_studies(ctx, folder, study_dir, n: int, model, key: int) -> list:
         data = folder / "sessions" / f"study-{k:03d}"
         simulate_sessions(study_dir / "study.yaml", n, data, model=model, seed=int(seed))
         out.append(analyse_questionnaire(load_answers(data).answers, synthetic=True))
-        if k > KEEP_SESSIONS:
-            shutil.rmtree(data)
+        prune_sessions(data, k)
     pd.concat([a.anovas.assign(study=k) for k, a in enumerate(out, 1)], ignore_index=True).to_csv(
         folder / "studies_anovas.csv", index=False)
     return out
@@ -150,9 +144,9 @@ def run_significance(ctx, folder) -> PartResult:
     fig3 = groups_figure(first.components["significance"], folder, "fig_9_3", scale=scale, synthetic=True,
                          title="Mean component score (± SE) by group, one simulated study (cf. Fig. 9.3)")
     result.figures += [
-        FigureOut("fig_9_2", _rel(ctx, folder, fig2), "Mean importance (± SE) of each element of Table 9.1 for "
+        FigureOut("fig_9_2", ctx.rel(folder / fig2), "Mean importance (± SE) of each element of Table 9.1 for "
                   "the experienced and naive raters of the first simulated study.", simulated=True),
-        FigureOut("fig_9_3", _rel(ctx, folder, fig3), "Each rater's mean rating of a component's elements, averaged "
+        FigureOut("fig_9_3", ctx.rel(folder / fig3), "Each rater's mean rating of a component's elements, averaged "
                   "(± SE over raters) per group, first simulated study.", simulated=True)]
     result.notes.append(
         f"Simulated respondents (chapter 9, significance): the questionnaire example perceptual_validity.yaml, "
@@ -172,12 +166,15 @@ def run_significance(ctx, folder) -> PartResult:
 def case_sources(ctx) -> tuple[dict, str, str]:
     """The case study's clips on the run's motion: case id -> (walk spec, substitution
     source spec or None), why case 2 is left out ("" when it is not) and the motion in
-    words."""
+    words. No cases (and why) when no data set has both feminine and tired walks."""
     if not ctx.source.real:
         return ({"case1": ({"walker": {"style": "feminine", "cycles": 10}}, None),
                  "case3": ({"walker": {"style": "tired", "cycles": 10}}, None)}, NO_PUNCH_ON_WALKER, ctx.source.label())
-    dataset = "dataset-2" if ctx.source.has("feminine", "dataset-2") and ctx.source.has("tired", "dataset-2") \
-        else "dataset-1"
+    found = [d for d in ("dataset-2", "dataset-1") if ctx.source.has("feminine", d) and ctx.source.has("tired", d)]
+    if not found:
+        return {}, (f"the body cases need feminine and tired walks of one data set, and neither dataset-1 nor "
+                    f"dataset-2 of {ctx.source.bandai} has both"), ctx.source.label()
+    dataset = found[0]
     feminine, tired = ctx.source.files("feminine", dataset)[0], ctx.source.files("tired", dataset)[0]
     cases = {"case1": ({"clips": [str(feminine)]}, None), "case3": ({"clips": [str(tired)]}, None)}
     punch = ctx.source.bandai / "actions" / PUNCH
@@ -222,6 +219,11 @@ def run_case_study(ctx, folder) -> PartResult:
     from .published import load_published
 
     published = load_published()
+    cases, why, _ = case_sources(ctx)
+    if not cases:
+        ids = ("f9_6_anova_body", "f9_6_body_case3_rise", "ch9_case_raters")
+        return PartResult(missing={"f9_6_anova_face": FACE_MISSING, **dict.fromkeys(ids, why)},
+                          notes=[f"Chapter 9, case study: not built: {why}."])
     study_dir, report, case2_missing, motion = build_case_study(ctx, folder)
     n = int(published.value("ch9_case_raters").value)
     analyses = simulate_studies(ctx, folder, study_dir, n, respondents(published), 2)
@@ -248,7 +250,7 @@ def run_case_study(ctx, folder) -> PartResult:
     name = cases_figure(means, folder, "fig_9_6", scale=scale, synthetic=True,
                         title="Mean validity rating (± SE) of the body cases, one simulated study (cf. Fig. 9.6)")
     shown = ", ".join(means["item_id"])
-    result.figures.append(FigureOut("fig_9_6", _rel(ctx, folder, name), f"Mean validity rating (± SE) of the body "
+    result.figures.append(FigureOut("fig_9_6", ctx.rel(folder / name), f"Mean validity rating (± SE) of the body "
                                     f"cases ({shown}) built from {motion}, first simulated study. Not drawn: the "
                                     f"face cases ({FACE_MISSING})" + (f"; {case2_missing}." if case2_missing else "."),
                                     simulated=True, synthetic_motion=not ctx.source.real))

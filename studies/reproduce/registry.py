@@ -4,7 +4,7 @@ Each chapter module (``studies.reproduce.ch4`` ... ``ch9``) defines ``CHAPTER``,
 :class:`Chapter` of :class:`Part` objects. A part is one step with its own output folder
 (``DIR/ch<N>/<part>/``) and its own entry in ``DIR/manifest.json``: the SHA-256 of its
 inputs (the part's name, the run's settings, the content of every data file it reads,
-the source of the reproduction package and of the library packages it calls) and where
+the source of affectlab's packages and the versions of the libraries it calls) and where
 its result lies. A rerun with the same inputs reads the saved result instead of
 computing it again; ``force`` recomputes.
 
@@ -15,7 +15,9 @@ from __future__ import annotations
 
 import hashlib
 import json
+import shutil
 import time
+import traceback
 from dataclasses import dataclass, field
 from datetime import datetime, timezone
 from importlib import import_module
@@ -61,6 +63,11 @@ class RunContext:
         """``quick`` in a quick run, else ``full``."""
         return quick if self.quick else full
 
+    def rel(self, path) -> str:
+        """``path`` (a file the run wrote) relative to the output folder, as the page and
+        the saved results name it."""
+        return str(Path(path).relative_to(self.out))
+
     def settings(self) -> dict:
         return {"quick": self.quick, "data": str(self.data) if self.data else None, "seed": self.seed}
 
@@ -92,6 +99,18 @@ def chapter(number: int) -> Chapter:
     return import_module(CHAPTER_MODULES[number]).CHAPTER
 
 
+#: simulated studies whose session files a part keeps (the others' are removed once analysed)
+KEEP_SESSIONS = 10
+
+
+def prune_sessions(folder: Path, k: int) -> None:
+    """Remove ``folder``, the session files of a part's ``k``-th simulated study (from 1),
+    once analysed, when ``k`` is past :data:`KEEP_SESSIONS` (a full run simulates 100
+    studies per set; the first ones stay for the reader to recount)."""
+    if k > KEEP_SESSIONS:
+        shutil.rmtree(folder, ignore_errors=True)
+
+
 # -- inputs' hashes -----------------------------------------------------------------------
 _ROOT = Path(__file__).resolve().parents[2]
 
@@ -115,11 +134,20 @@ def code_hash() -> str:
     return h.hexdigest()
 
 
+def library_versions() -> dict:
+    """Python's and the installed versions of the libraries the parts call (numpy, scipy,
+    pandas, statsmodels, pingouin, scikit-learn, matplotlib, seaborn): an upgrade
+    recomputes."""
+    from analysis.htmlreport import software_versions
+
+    return {k: v for k, v in software_versions().items() if k not in ("affectlab", "platform")}
+
+
 def inputs_hash(ctx: RunContext, ch: Chapter, part: Part, code: str) -> tuple[str, dict]:
     """The part's inputs (for the manifest) and their SHA-256."""
     files = sorted({Path(f) for f in part.inputs(ctx)})
     inputs = {"part": f"ch{ch.number}.{part.name}", "settings": ctx.settings(), "code": code,
-              "files": {str(f): _sha256_file(f) for f in files}}
+              "libraries": library_versions(), "files": {str(f): _sha256_file(f) for f in files}}
     return hashlib.sha256(json.dumps(inputs, sort_keys=True).encode()).hexdigest(), inputs
 
 
@@ -132,6 +160,23 @@ class ChapterRun:
     number: int
     result: PartResult
     parts: list          # dicts: name, status (computed/reused/skipped/failed), seconds, error
+    #: part key -> the published-value ids it gave (reproduced or said why not) in this run,
+    #: or, for a skipped or failed part, in its last saved result (None: never saved)
+    value_ids: dict = field(default_factory=dict)
+
+    def not_reproduced(self, value_id: str) -> tuple[str, str]:
+        """For a value no part of this run gave: ``(not_run, missing)`` reasons for
+        :func:`~studies.reproduce.results.compare`, from the skipped or failed part it
+        belongs to (its last saved result names it; else every such part that never saved
+        one); ``("", "")`` when no part was skipped or failed."""
+        records = {p["name"]: p for p in self.parts if p["status"] in ("skipped", "failed")}
+        owners = [k for k in records if value_id in (self.value_ids.get(k) or ())] or \
+            [k for k in records if self.value_ids.get(k) is None]
+        failed = [f"part {k} failed: {records[k].get('error', '')}" for k in owners if records[k]["status"] == "failed"]
+        skipped = [k for k in owners if records[k]["status"] == "skipped"]
+        not_run = (f"not run: part(s) {', '.join(skipped)} not chosen by --part and without a current saved result"
+                   if skipped else "")
+        return ("", "; ".join(failed + ([not_run] if not_run else []))) if failed else (not_run, "")
 
 
 def _read_manifest(out: Path) -> dict:
@@ -198,47 +243,71 @@ def run_part(ctx: RunContext, ch: Chapter, part: Part, manifest: dict, code: str
     """Run or reuse one part; returns ``(PartResult, record)``. With ``reuse_only`` a part
     whose saved result is not current is skipped (an empty result) rather than computed."""
     key = f"ch{ch.number}.{part.name}"
-    digest, inputs = inputs_hash(ctx, ch, part, code)
     folder = ch.folder(ctx.out, part)
     saved = folder / "result.json"
     entry = manifest["parts"].get(key, {})
-    if (reuse_only or not force) and entry.get("hash") == digest and saved.is_file():
-        result = PartResult.from_dict(json.loads(saved.read_text(encoding="utf-8")))
-        return result, {"name": key, "status": "reused", "seconds": entry.get("seconds", 0.0),
-                        "finished": entry.get("finished", "")}
-    if reuse_only:
-        return PartResult(), {"name": key, "status": "skipped", "seconds": 0.0, "finished": ""}
-    folder.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
-    try:
+    try:     # the inputs too: a part whose inputs cannot be named on these data fails alone
+        digest, inputs = inputs_hash(ctx, ch, part, code)
+        if (reuse_only or not force) and entry.get("hash") == digest and saved.is_file():
+            result = PartResult.from_dict(json.loads(saved.read_text(encoding="utf-8")))
+            return result, {"name": key, "status": "reused", "seconds": entry.get("seconds", 0.0),
+                            "finished": entry.get("finished", "")}
+        if reuse_only:
+            return PartResult(), {"name": key, "status": "skipped", "seconds": 0.0, "finished": ""}
+        folder.mkdir(parents=True, exist_ok=True)
         result, caught = _run_collecting_warnings(part, ctx, folder)
-    except AffectlabError as exc:   # a part that cannot run on these data says why; the others go on
-        result = PartResult(notes=[f"{key} could not run: {type(exc).__name__}: {' '.join(str(exc).split())}"])
-        return result, {"name": key, "status": "failed", "seconds": time.perf_counter() - t0, "error": str(exc)}
+    except Exception as exc:   # a part that cannot run on these data says why; the others go on
+        why = f"{type(exc).__name__}: {' '.join(str(exc).split())}"
+        if not isinstance(exc, AffectlabError):      # a bug, not the data: say where
+            where = traceback.extract_tb(exc.__traceback__)[-1]
+            why += f" (at {Path(where.filename).name}:{where.lineno})"
+        result = PartResult(notes=[f"{key} could not run: {why}"])
+        return result, {"name": key, "status": "failed", "seconds": time.perf_counter() - t0, "error": why}
     seconds = time.perf_counter() - t0
     if caught:
         result.notes.append(caught)
     _write_json(saved, result.to_dict())
     finished = datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
     manifest["parts"][key] = {"hash": digest, "seconds": round(seconds, 2), "finished": finished,
-                              "result": str(saved.relative_to(ctx.out)), "inputs": {
-                                  "settings": inputs["settings"], "files": inputs["files"]}}
+                              "result": ctx.rel(saved), "inputs": {
+                                  "settings": inputs["settings"], "libraries": inputs["libraries"],
+                                  "files": inputs["files"]}}
     _write_json(ctx.out / MANIFEST, manifest)
     return result, {"name": key, "status": "computed", "seconds": seconds, "finished": finished}
 
 
+def _saved_ids(folder: Path) -> set | None:
+    """The published-value ids a part's last saved ``result.json`` gave (None: none saved
+    or unreadable)."""
+    try:
+        data = json.loads((folder / "result.json").read_text(encoding="utf-8"))
+        return set(data.get("values", {})) | set(data.get("missing", {}))
+    except (OSError, ValueError, AttributeError):
+        return None
+
+
 def select_parts(numbers, parts) -> set | None:
     """The ``ch<N>.<part>`` keys that ``parts`` (part names, bare or as ``ch<N>.<part>``)
-    choose among the chapters' parts; None (all) when ``parts`` is empty."""
+    choose among the chapters' parts; None (all) when ``parts`` is empty. A bare name that
+    more than one of the chapters has (``perception``: chapters 5 and 8) is refused.
+
+    >>> sorted(select_parts([5, 8], ["ch8.perception"]))
+    ['ch8.perception']
+    """
     if not parts:
         return None
     keys = {f"ch{n}.{p.name}": p.name for n in numbers for p in chapter(n).parts}
-    chosen = {k for k, name in keys.items() if k in parts or name in parts}
     unknown = [p for p in parts if p not in keys and p not in keys.values()]
     if unknown:
         raise ParameterError(f"--part: no part {unknown[0]!r} in chapter(s) {', '.join(map(str, numbers))}; "
                              f"the parts are {', '.join(keys)}")
-    return chosen
+    for p in parts:
+        matches = [k for k, name in keys.items() if name == p]
+        if p not in keys and len(matches) > 1:
+            raise ParameterError(f"--part: {p!r} is a part of more than one chosen chapter; name one of "
+                                 f"{', '.join(matches)}")
+    return {k for k, name in keys.items() if k in parts or name in parts}
 
 
 def run_chapters(ctx: RunContext, numbers, *, force: bool = False, parts=None) -> list[ChapterRun]:
@@ -255,7 +324,7 @@ def run_chapters(ctx: RunContext, numbers, *, force: bool = False, parts=None) -
     runs = []
     for number in numbers:
         ch = chapter(number)
-        merged, records = PartResult(), []
+        merged, records, ids = PartResult(), [], {}
         bar = tqdm(ch.parts, desc=f"chapter {number}", unit="part", disable=not ctx.progress)
         for part in bar:
             bar.set_postfix_str(part.name)
@@ -263,6 +332,8 @@ def run_chapters(ctx: RunContext, numbers, *, force: bool = False, parts=None) -
                                       and f"ch{number}.{part.name}" not in chosen)
             merged.merge(result)
             records.append(record)
+            ids[record["name"]] = (_saved_ids(ch.folder(ctx.out, part)) if record["status"] in ("skipped", "failed")
+                                   else set(result.values) | set(result.missing))
         bar.close()
-        runs.append(ChapterRun(number, merged, records))
+        runs.append(ChapterRun(number, merged, records, ids))
     return runs
