@@ -93,9 +93,9 @@ def _build_synthesis(study: StyleStudy, out: Path, progress: bool) -> dict:
             bar.update()
     bar.close()
     contact_sheet(sheet, out / "contact_sheet.png", titles=titles)
-    replace_file(out / "manifest.json", json.dumps({"study": study.name, "builder": "style", "design": "synthesis",
-                                                   "synthetic": synthetic,
-                                                   "stimuli": render.stimuli}, indent=2) + "\n", mode=0o644)
+    manifest = {"study": study.name, "builder": "style", "design": "synthesis", "synthetic": synthetic,
+                "stimuli": render.stimuli}
+    replace_file(out / "manifest.json", json.dumps(manifest, indent=2) + "\n", mode=0o644)
     report["stimuli"] = len(render.stimuli)
     st = render.stimuli
     classes = list(study.themes) + ["neutral"]
@@ -112,16 +112,21 @@ def _build_synthesis(study: StyleStudy, out: Path, progress: bool) -> dict:
                        "stimuli": [_entry(s) for s in st if s["w"] < 0]})
     write_session_study(out / "study.yaml", study, classes, blocks,
                         written_by=f"'affectlab style build' ({study.design})")
+    _write_synthesis_report(out / "build_report.md", study, report, len(cycles))
+    return report
+
+
+def _write_synthesis_report(path, study, report: dict, n_cycles: int) -> None:
+    """``build_report.md`` of a synthesis build: the sets per theme and the visibility."""
     lines = [f"# Build report: {study.name} (synthesis)" + ("  (SYNTHETIC walker)" if report["synthetic"] else ""),
-             "", f"Neutral average of {len(cycles)} cycles; {len(st)} stimuli; k = {list(study.k)}, "
+             "", f"Neutral average of {n_cycles} cycles; {report['stimuli']} stimuli; k = {list(study.k)}, "
              f"w = {list(study.w)}, inversion w = {study.inversion_w}.", "",
              "| theme | set | entries (ranked) |", "|---|---|---|"]
     for theme, r in report["themes"].items():
         lines.append(f"| {theme} | {'default (Table 7.4, starting point)' if r['default_set'] else 'file'} | "
                      f"{'; '.join(r['entries'])} |")
     lines += visibility_lines(report["visibility"], report["display"])
-    replace_file(out / "build_report.md", "\n".join(lines) + "\n", mode=0o644)
-    return report
+    replace_file(path, "\n".join(lines) + "\n", mode=0o644)
 
 
 def visibility_lines(rows: list, display: dict) -> list:
