@@ -12,8 +12,8 @@ import pytest
 
 from motion_core import extract_cycle, generate_walk, read_bvh, remove_global_displacement, segment_cycles, write_bvh
 from motion_core.style import load_feature_set, synthesise
-from studies.editor.testing import (CHROMIUM, EditorProcess, apply_edit, launch_chromium, open_editor, save_draft,
-                                   wait_until)
+from studies.editor.testing import (CHROMIUM, VIEWPORT, EditorProcess, apply_edit, launch_chromium, open_editor,
+                                   save_draft, wait_until)
 
 pytestmark = pytest.mark.skipif(not CHROMIUM.exists(), reason=f"Debian's chromium is not installed at {CHROMIUM} "
                                                                f"(scripts/setup.sh installs it)")
@@ -87,27 +87,33 @@ def state(page):
 
 
 def test_token_is_needed_and_the_page_opens_with_it(server, browser):
-    assert http(server.base + "/")[0] == 403
-    assert http(server.base + "/api/clip?token=wrong")[0] == 403
-    assert http(server.base + "/static/editor.js")[0] == 403
-    status, _ = http(server.page_url())
-    assert status == 200
-    # a change needs the header: the token in the address alone does not do
-    assert http(f"{server.base}/api/session?token={server.token}", body={"expert": "E9"})[0] == 403
-    assert http(server.base + "/api/session", body={"expert": "E9"}, headers={"X-Affectlab-Token": server.token})[0] == 200
+    # the page and its scripts hold nothing private: served to anyone; the API needs the header
+    assert http(server.base + "/")[0] == 200 and http(server.base + "/static/editor.js")[0] == 200
+    assert http(server.base + "/api/clip")[0] == 403
+    assert http(f"{server.base}/api/clip?token={server.token}")[0] == 403     # not in the address
+    assert http(server.base + "/api/clip", headers=server.auth)[0] == 200
+    assert http(server.base + "/api/session", body={"expert": "E9"}, headers=server.auth)[0] == 200
     # a foreign Host (DNS rebinding) is refused
-    assert http(server.page_url(), headers={"Host": "attacker.example"})[0] == 400
+    assert http(server.base + "/api/clip", headers={"Host": "attacker.example", **server.auth})[0] == 400
     page = browser.new_page()
     page.goto(server.base + "/")
-    assert "needs its token" in page.text_content("body")
+    wait_until(page, "() => document.getElementById('status').textContent.includes('has no token')")
     page.close()
-    page = open_editor(browser, server.page_url())
+    context = browser.new_context(viewport=VIEWPORT)
+    page = context.new_page()
+    page.goto(server.page_url())                         # the token in the fragment
+    wait_until(page, "() => !!(window.affectlab && window.affectlab.ready)")
+    assert "token" not in page.url and page.url == server.base + "/"   # gone from the address bar
     assert page.is_visible("#start-screen") and not page.is_visible("#editor-screen")
     page.fill("#expert-id", "E8")
     page.click("#start-form button")
     wait_until(page, "() => window.affectlab.state().step === 'practice'")
     assert page.is_visible("#instructions")  # a new expert sees the instructions first
-    page.close()
+    assert page.url == server.base + "/?expert=E8"       # a reload comes back to this session
+    page.reload()                                        # the tab kept the token (sessionStorage)
+    wait_until(page, "() => window.affectlab.ready && window.affectlab.state().step === 'practice'")
+    assert context.cookies() == []                       # nothing for other servers on 127.0.0.1
+    context.close()
 
 
 def test_pick_joint_drag_slider_apply_changes_the_arm_and_undo_restores(server, browser):
@@ -222,10 +228,12 @@ def test_save_reload_finish_load_and_resume_after_the_server_stops(neutral_bvh, 
         wait_until(page, "() => window.affectlab.state().step !== null")
         assert state(page)["step"] == second_theme and "Theme 2 of 6" in page.text_content("#step-banner")
         assert not page.is_visible("#instructions")
-        auth = {"X-Affectlab-Token": second.token}
+        revision = state(page)["session"]["revision"]
         for theme in session["order"][1:]:              # the other themes, straight through the API
-            body = {"step": theme, "set": {"theme": theme, "features": []}}
-            assert http(f"{second.base}/api/session/E3/finish", body=body, headers=auth)[0] == 200
+            body = {"step": theme, "set": {"theme": theme, "features": []}, "revision": revision}
+            status, text = http(f"{second.base}/api/session/E3/finish", body=body, headers=second.auth)
+            assert status == 200, text
+            revision = json.loads(text)["session"]["revision"]
         page.reload()
         wait_until(page, "() => window.affectlab.ready")
         assert page.is_visible("#done-screen") and not page.is_visible("#editor-screen")
@@ -233,7 +241,7 @@ def test_save_reload_finish_load_and_resume_after_the_server_stops(neutral_bvh, 
 
 
 def test_paths_outside_the_session_folder_are_refused(server, tmp_path):
-    auth = {"X-Affectlab-Token": server.token}
+    auth = server.auth
     assert http(server.base + "/api/session", body={"expert": "E4"}, headers=auth)[0] == 200
     status, text = http(server.base + "/api/session", body={"expert": "../../etc"}, headers=auth)
     assert status == 422 and "expert" in text
@@ -247,7 +255,7 @@ def test_paths_outside_the_session_folder_are_refused(server, tmp_path):
     status, text = http(f"{server.base}/api/session/E4/sets/happy", headers=auth)
     assert status == 403 and "outside the sessions folder" in text
     body = {"step": "practice", "set": {"theme": "p", "features": [{"dof": "../etc.Xrotation", "rbfs": [
-        {"alpha": 1, "mu": 0.5, "sigma2": 0.1}]}]}}
+        {"alpha": 1, "mu": 0.5, "sigma2": 0.1}]}]}, "revision": 0}
     status, text = http(f"{server.base}/api/session/E4/save", body=body, headers=auth)
     assert status == 400 and "not a rotation channel" in text
     assert oversized_status(server, "/api/validate", 2 << 20) == 413

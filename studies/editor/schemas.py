@@ -76,6 +76,7 @@ class StepRequest(_Strict):
 class WorkRequest(_Strict):
     step: Step
     set: FeatureSetModel
+    revision: int = Field(ge=0, description="the session's revision the page last received")
 
 
 class SetRequest(_Strict):
@@ -102,6 +103,7 @@ class SessionFile(_Strict):
     order: list[Theme]
     steps: dict[Step, StepState]
     current: Step | None
+    revision: int = Field(default=0, ge=0)   # one more on every save: a page that is behind is refused
 
     @field_validator("order")
     @classmethod

@@ -1,12 +1,16 @@
 """The editor's web server: Starlette routes served by uvicorn on 127.0.0.1 only.
 
-Safe by default, as Jupyter is: a random token in the printed address; a request without
-it (query ``token``, header ``X-Affectlab-Token``, or the cookie the first visit sets) is
-refused with 403, and a request that changes anything must carry the header (a cookie
-alone never does, so another site cannot post into a session); only the Host names
-127.0.0.1 and localhost are served (no DNS rebinding); bodies are limited to 1 MiB and
-parsed by the pydantic models of :mod:`studies.editor.schemas`; no path comes from the
-page (see :mod:`studies.editor.sessions`).
+Safe by default: a random token, printed in the address's fragment (``#token=``, which a
+browser never sends to a server); the page keeps it (in the tab's sessionStorage, which
+only this origin, port included, can read), removes it from the address bar and sends it
+in the ``X-Affectlab-Token`` header of every API call. No cookie is ever set: a browser
+sends every cookie of 127.0.0.1 to every server there, whatever its port, so any local
+page would receive it. Without the header every ``/api/`` route answers 403; only the page
+and its static files (code and styles, nothing about the clip, the study or any expert)
+are served without it. Only the Host names 127.0.0.1 and localhost are served (no DNS
+rebinding); bodies are limited to 1 MiB while they stream (:class:`BodyLimit`) and parsed
+by the pydantic models of :mod:`studies.editor.schemas`; no path comes from the page (see
+:mod:`studies.editor.sessions`); a save from a tab that is behind answers 409.
 """
 from __future__ import annotations
 
@@ -14,9 +18,7 @@ import hmac
 import json
 import secrets
 import socket
-from http.cookies import SimpleCookie
 from pathlib import Path
-from urllib.parse import parse_qs
 
 from pydantic import ValidationError
 from starlette.applications import Starlette
@@ -30,11 +32,15 @@ from starlette.staticfiles import StaticFiles
 from motion_core.errors import AffectlabError
 
 from .schemas import SetRequest, StartRequest, StepRequest, WorkRequest, one_line
-from .sessions import EditorError, PathRefused, SessionStore, check_expert
+from .sessions import EditorError, PathRefused, SessionStore, StaleRevision, check_expert
 from .source import EditorSource, clip_payload
 
 STATIC = Path(__file__).resolve().parent / "static"
-COOKIE = "affectlab_editor_token"
+TOKEN_HEADER = "x-affectlab-token"
+PUBLIC = ("/", "/static/")
+"""What is served without the token: the page (``index.html``) and ``static/`` (its
+scripts, styles and the vendored libraries), files of the package that hold nothing of a
+session. Everything under ``/api/`` (the clip, the study's name, the experts' sets) needs it."""
 MAX_BODY = 1 << 20
 SECURITY_HEADERS = [
     (b"content-security-policy", b"default-src 'self'; img-src 'self' data: blob:; object-src 'none'; "
@@ -43,41 +49,82 @@ SECURITY_HEADERS = [
     (b"cache-control", b"no-store")]
 
 
+def _plain(status: int, text: str, **headers) -> PlainTextResponse:
+    return PlainTextResponse(f"{status}: {text}", status_code=status, headers=headers)
+
+
 class TokenGate:
-    """ASGI middleware: refuse (403) any request without the token; set the cookie on a
-    visit with the token in the address; add security headers to every response."""
+    """ASGI middleware: refuse (403) a request for anything but :data:`PUBLIC` without the
+    token in its header, and add the security headers to every response."""
 
     def __init__(self, app, token: str):
         self.app, self.token = app, token
 
-    def _matches(self, value) -> bool:
-        return bool(value) and hmac.compare_digest(str(value), self.token)
+    def _public(self, path: str) -> bool:
+        return path == PUBLIC[0] or path.startswith(PUBLIC[1])
 
     async def __call__(self, scope, receive, send):
         if scope["type"] != "http":
             return await self.app(scope, receive, send)
-        headers = {k.decode("latin-1").lower(): v.decode("latin-1") for k, v in scope["headers"]}
-        query = parse_qs(scope.get("query_string", b"").decode("latin-1")).get("token", [""])[0]
-        cookie = SimpleCookie(headers.get("cookie", ""))
-        by_cookie = COOKIE in cookie and self._matches(cookie[COOKIE].value)
-        by_header, by_query = self._matches(headers.get("x-affectlab-token")), self._matches(query)
-        changes = scope["method"] not in ("GET", "HEAD")
-        if not (by_header or by_query or by_cookie) or (changes and not by_header):
-            return await PlainTextResponse("403: this editor needs its token; open the address it printed "
-                                           "when it started", status_code=403)(scope, receive, send)
-        if int(headers.get("content-length", "0") or 0) > MAX_BODY:
-            return await PlainTextResponse("413: request body over 1 MiB", status_code=413)(scope, receive, send)
 
         async def send_secured(message):
             if message["type"] == "http.response.start":
-                message.setdefault("headers", [])
-                message["headers"] = list(message["headers"]) + SECURITY_HEADERS
-                if by_query:
-                    message["headers"].append((b"set-cookie", f"{COOKIE}={self.token}; HttpOnly; SameSite=Strict; "
-                                                              f"Path=/".encode("latin-1")))
+                message["headers"] = list(message.get("headers", [])) + SECURITY_HEADERS
             await send(message)
 
+        given = dict(scope["headers"]).get(TOKEN_HEADER.encode(), b"")
+        if not (hmac.compare_digest(given, self.token.encode()) or
+                (scope["method"] in ("GET", "HEAD") and self._public(scope["path"]))):
+            return await _plain(403, "this editor needs its token; open the address it printed when it "
+                                     "started")(scope, receive, send_secured)
         await self.app(scope, receive, send_secured)
+
+
+class BodyTooLarge(Exception):
+    """Raised from the counted ``receive`` once a body passes :data:`MAX_BODY`."""
+
+
+class BodyLimit:
+    """ASGI middleware: a body over ``limit`` bytes answers 413 as soon as it is known,
+    from its Content-Length, or for a chunked body as the bytes that have arrived pass
+    the limit; the rest is never read (uvicorn then closes the connection)."""
+
+    def __init__(self, app, limit: int = MAX_BODY):
+        self.app, self.limit = app, limit
+
+    async def __call__(self, scope, receive, send):
+        if scope["type"] != "http":
+            return await self.app(scope, receive, send)
+        # "connection: close" makes uvicorn drop the connection rather than read on to the end
+        too_large = _plain(413, f"request body over {self.limit} bytes", connection="close")
+        declared = dict(scope["headers"]).get(b"content-length")
+        if declared is not None:
+            if not declared.isdigit():
+                return await _plain(400, "Content-Length is not a number")(scope, receive, send)
+            if int(declared) > self.limit:
+                return await too_large(scope, receive, send)
+        received, started = 0, False
+
+        async def counted():
+            nonlocal received
+            message = await receive()
+            if message["type"] == "http.request":
+                received += len(message.get("body", b""))
+                if received > self.limit:
+                    raise BodyTooLarge
+            return message
+
+        async def watched(message):
+            nonlocal started
+            started = started or message["type"] == "http.response.start"
+            await send(message)
+
+        try:
+            await self.app(scope, counted, watched)
+        except BodyTooLarge:
+            if started:  # pragma: no cover - every endpoint reads its body before answering
+                raise
+            await too_large(scope, receive, send)
 
 
 def _api(handler, model=None):
@@ -87,9 +134,7 @@ def _api(handler, model=None):
         try:
             body = None
             if model is not None:
-                raw = await request.body()
-                if len(raw) > MAX_BODY:  # a chunked body has no content-length to check first
-                    return JSONResponse({"error": "request body over 1 MiB"}, status_code=413)
+                raw = await request.body()   # at most MAX_BODY: BodyLimit stops a longer one
                 try:
                     body = model.model_validate_json(raw)
                 except ValidationError as exc:
@@ -97,6 +142,8 @@ def _api(handler, model=None):
             return JSONResponse(await run_in_threadpool(handler, request, body))
         except PathRefused as exc:
             return JSONResponse({"error": str(exc)}, status_code=403)
+        except StaleRevision as exc:
+            return JSONResponse({"error": str(exc), "stale": True}, status_code=409)
         except (EditorError, AffectlabError) as exc:
             return JSONResponse({"error": str(exc)}, status_code=400)
     return endpoint
@@ -132,7 +179,8 @@ class _Handlers:
 
     def save(self, request, body: WorkRequest, *, finish=False):
         expert_id = request.path_params["expert"]
-        return self._view(expert_id, self.store.save(expert_id, body.step, body.set, finish=finish))
+        return self._view(expert_id, self.store.save(expert_id, body.step, body.set, finish=finish,
+                                                     revision=body.revision))
 
     def finish(self, request, body: WorkRequest):
         return self.save(request, body, finish=True)
@@ -170,7 +218,7 @@ def create_app(source: EditorSource, store: SessionStore, token: str, *, expert:
         Mount("/static", StaticFiles(directory=STATIC), name="static"),
     ]
     middleware = [Middleware(TrustedHostMiddleware, allowed_hosts=["127.0.0.1", "localhost"]),
-                  Middleware(TokenGate, token=token)]
+                  Middleware(TokenGate, token=token), Middleware(BodyLimit)]
     return Starlette(routes=routes, middleware=middleware)
 
 
@@ -206,7 +254,7 @@ def serve(source: EditorSource, sessions_dir, *, expert: str | None = None, port
         token = secrets.token_urlsafe(24)
         sock = bind(port)
         app = create_app(source, store, token, expert=expert)
-        url = f"http://127.0.0.1:{sock.getsockname()[1]}/?token={token}" + (f"&expert={expert}" if expert else "")
+        url = f"http://127.0.0.1:{sock.getsockname()[1]}/" + (f"?expert={expert}" if expert else "") + f"#token={token}"
         announce(url)
         config = uvicorn.Config(app, log_level="warning", access_log=False, lifespan="off", timeout_graceful_shutdown=2)
         uvicorn.Server(config).run(sockets=[sock])

@@ -6,13 +6,19 @@ so a stopped browser or server loses at most the edit not yet saved.
 
 Layout of a sessions folder::
 
-    editor.json                   which neutral the sessions edit (SHA-256 of its file)
+    editor.json                   the folder's marker: which neutral the sessions edit (SHA-256)
     neutral.bvh                   a copy of that neutral
     experts/<ID>/session.json     progress (:class:`~studies.editor.schemas.SessionFile`)
     experts/<ID>/<step>.json      the step's feature set (project format)
 
+A sessions folder is new, empty, or one this module made (its ``editor.json`` marker):
+anything else is refused untouched, so a user's own ``neutral.bvh`` is never replaced.
 No path comes from the page: an expert id and a step name are checked against strict
 patterns, and every path is resolved and refused unless it lies inside the folder.
+
+Every save carries the session's revision as the page last saw it; a save from a page
+that is behind (a second tab on the same expert) is refused with :class:`StaleRevision`,
+so a stale tab never finishes a theme over a draft saved since.
 """
 from __future__ import annotations
 
@@ -44,6 +50,51 @@ class EditorError(AffectlabError, ValueError):
 
 class PathRefused(EditorError):
     """A path that would lie outside the sessions folder."""
+
+
+class StaleRevision(EditorError):
+    """A save from a page that has not seen the session's latest save (another tab)."""
+
+
+def _marker(root: Path) -> dict | None:
+    """The ``editor.json`` of an earlier sessions folder, or None if ``root`` holds none;
+    a file of that name that is not ours is refused rather than taken for one."""
+    info = root / "editor.json"
+    if not info.exists() and not info.is_symlink():
+        return None
+    try:
+        if info.is_symlink() or not info.is_file():
+            raise ValueError("not a plain file")
+        held = json.loads(info.read_text(encoding="utf-8"))
+        if not isinstance(held, dict) or held.get("format") != FOLDER_FORMAT:
+            raise ValueError(f"its format is not {FOLDER_FORMAT!r}")
+    except (OSError, ValueError) as exc:
+        raise EditorError(f"{root}: editor.json is not the marker an editor sessions folder holds ({exc}); give a "
+                          f"new or empty folder (nothing in {root} was changed)") from None
+    return held
+
+
+def check_sessions_folder(root) -> dict | None:
+    """The output-folder rule for a sessions folder: ``root`` is new, empty or an earlier
+    sessions folder (returns its marker); anything else is refused and left as it was.
+    ``root`` itself may be a link the user made; the files the editor writes must not be
+    links (the lock file is opened with truncation, a link would empty its target)."""
+    root = Path(root)
+    if root.exists() and not root.is_dir():
+        raise EditorError(f"{root}: is a file, not a folder; give a new or empty folder for the sessions")
+    if not root.exists():
+        return None
+    entries = sorted(p.name for p in root.iterdir())
+    held = _marker(root)
+    if held is None and entries:
+        shown = ", ".join(entries[:3]) + (f" and {len(entries) - 3} more" if len(entries) > 3 else "")
+        raise EditorError(f"{root}: the folder holds {shown} and is not an editor sessions folder (no editor.json); "
+                          f"give a new or empty folder (nothing in {root} was changed)")
+    for name in ("neutral.bvh", "experts", ".editor.lock"):
+        if (root / name).is_symlink():
+            raise PathRefused(f"{root}: {name} is a symbolic link (to {(root / name).resolve()}); the editor writes "
+                              f"only its own files in a sessions folder (nothing was changed)")
+    return held
 
 
 def _now() -> str:
@@ -81,23 +132,23 @@ class SessionStore:
     """
 
     def __init__(self, root, neutral_file, dofs):
+        held = check_sessions_folder(root)
         self.root = Path(root).resolve()
         self.dofs = frozenset(dofs)
         self._lock = threading.Lock()
         self.neutral_sha256 = file_sha256(neutral_file)
-        (self.root / "experts").mkdir(parents=True, exist_ok=True)
-        info = self.root / "editor.json"
-        if info.exists():
-            held = json.loads(info.read_text(encoding="utf-8")).get("neutral_sha256")
-            if held != self.neutral_sha256:
-                raise EditorError(f"{self.root} holds sessions on another neutral (SHA-256 {str(held)[:12]}...; "
-                                  f"{Path(neutral_file).name} is {self.neutral_sha256[:12]}...); "
-                                  f"use a new sessions folder for a new neutral")
-        else:
+        self.resumed = held is not None
+        if held is not None and held.get("neutral_sha256") != self.neutral_sha256:
+            raise EditorError(f"{self.root} holds sessions on another neutral (SHA-256 "
+                              f"{str(held.get('neutral_sha256'))[:12]}...; {Path(neutral_file).name} is "
+                              f"{self.neutral_sha256[:12]}...); use a new sessions folder for a new neutral")
+        if held is None:  # the marker first: a start stopped half-way leaves a folder that is ours
+            replace_file(self.root / "editor.json", json.dumps(
+                {"format": FOLDER_FORMAT, "neutral_sha256": self.neutral_sha256,
+                 "neutral_source": str(neutral_file), "created": _now()}, indent=2) + "\n", mode=0o644)
+        if not (self.root / "neutral.bvh").exists():
             replace_file(self.root / "neutral.bvh", Path(neutral_file).read_bytes(), mode=0o644)
-            replace_file(info, json.dumps({"format": FOLDER_FORMAT, "neutral_sha256": self.neutral_sha256,
-                                           "neutral_source": str(neutral_file), "created": _now()}, indent=2) + "\n",
-                         mode=0o644)
+        (self.root / "experts").mkdir(exist_ok=True)
 
     # -- paths ---------------------------------------------------------------------------
     def path(self, expert: str, name: str) -> Path:
@@ -162,11 +213,19 @@ class SessionStore:
             self._count_time(session.steps[step])
             return self._write(session)
 
-    def save(self, expert: str, step: str, fset: FeatureSetModel, *, finish: bool = False) -> SessionFile:
+    def save(self, expert: str, step: str, fset: FeatureSetModel, *, finish: bool = False,
+             revision: int | None = None) -> SessionFile:
         """Save the current step's set (a draft, or final with ``finish``, which moves the
-        expert to the next step)."""
+        expert to the next step). ``revision``: the session's revision the caller last saw
+        (the page always sends it); behind the file's, the save is refused untouched."""
         with self._lock:
+            session = self.read(expert)
+            if revision is not None and session is not None and session.revision != revision:
+                raise StaleRevision(f"expert {expert!r}: this page is behind: the session was saved from another tab "
+                                    f"or window (revision {session.revision}, this page has {revision}); reload the "
+                                    f"page to continue from what was saved there (nothing was saved from this page)")
             session = self._current(expert, step)
+            session.revision += 1
             state = session.steps[step]
             self._count_time(state)
             self.check_dofs(fset)

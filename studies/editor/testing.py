@@ -42,10 +42,15 @@ class EditorProcess:
             raise RuntimeError(f"the editor did not start: {self.proc.stderr.read()[-2000:]}")
         parts = urlsplit(self.url)
         self.base = f"{parts.scheme}://{parts.netloc}"
-        self.token = parse_qs(parts.query)["token"][0]
+        self.token = parse_qs(parts.fragment)["token"][0]   # the fragment: never sent to the server
 
     def page_url(self, expert: str | None = None) -> str:
-        return f"{self.base}/?token={self.token}" + (f"&expert={expert}" if expert else "")
+        return f"{self.base}/" + (f"?expert={expert}" if expert else "") + f"#token={self.token}"
+
+    @property
+    def auth(self) -> dict:
+        """The header every API call carries."""
+        return {"X-Affectlab-Token": self.token}
 
     def stop(self) -> None:
         if self.proc.poll() is None:

@@ -6,13 +6,14 @@ import { FigureView } from './view3d.js';
 
 const $ = (id) => document.getElementById(id);
 const params = new URLSearchParams(location.search);
-const TOKEN = params.get('token') || '';
+const TOKEN_KEY = 'affectlab-editor-token';
+const TOKEN = takeToken();
 const SLOT_DEFAULTS = [0.25, 0.5, 0.75];
 const HEARTBEAT_MS = 15000;
 
 const S = {
   clip: null, view: null, plots: null, times: [],
-  expert: null, session: null, step: null, stepSeconds: 0, stepClock: 0,
+  expert: null, session: null, step: null, stepSeconds: 0, stepClock: 0, stale: false,
   set: new Map(), undo: [],            // committed features: DOF -> [{alpha, mu, sigma2}]
   joint: -1, dof: null,
   slots: [null, null, null],           // the sliders: {on, alpha, mu, sigma} per slot
@@ -22,12 +23,58 @@ const S = {
 };
 
 // -- server ---------------------------------------------------------------------------
+// The token never travels in a cookie (a browser sends the cookies of 127.0.0.1 to every
+// server there, whatever its port). It comes in the address's fragment (never sent to a
+// server), is kept in this tab's sessionStorage (readable by this origin, port included,
+// only; it lets a reload work) and leaves the address bar at once.
+function takeToken() {
+  const fragment = new URLSearchParams(location.hash.slice(1));
+  const given = fragment.get('token') || params.get('token');
+  if (given) sessionStorage.setItem(TOKEN_KEY, given);
+  params.delete('token');
+  showAddress();
+  return given || sessionStorage.getItem(TOKEN_KEY) || '';
+}
+
+function showAddress() {
+  const query = params.toString();
+  history.replaceState(null, '', location.pathname + (query ? `?${query}` : ''));
+}
+
+class ApiError extends Error {
+  constructor(message, status) { super(message); this.status = status; }
+}
+
 async function api(method, path, body) {
   const r = await fetch(path, { method, headers: { 'X-Affectlab-Token': TOKEN, 'Content-Type': 'application/json' },
                                 body: body === undefined ? undefined : JSON.stringify(body) });
-  const data = await r.json().catch(() => ({ error: `HTTP ${r.status}` }));
-  if (!r.ok) throw new Error(data.error || `HTTP ${r.status}`);
+  const data = await r.json().catch(() => null);
+  if (data === null && r.status === 403) {  // the token gate's answer (not JSON)
+    throw new ApiError('this page does not hold the running editor\'s token: open the address the editor printed', 403);
+  }
+  if (!r.ok || data === null) throw new ApiError((data && data.error) || `HTTP ${r.status}`, r.status);
   return data;
+}
+
+// Saves go one after the other, each with the revision the one before returned (two at
+// once would carry the same revision and the second be refused as stale).
+let saving = Promise.resolve();
+function oneAtATime(action) {
+  const run = saving.then(action);
+  saving = run.catch(() => {});
+  return run;
+}
+
+// Another tab or window saved this expert's session since this page did: the server kept
+// that work and refused ours (409). Nothing more is sent from this page until it reloads.
+function showStale(message) {
+  S.stale = true;
+  clearTimeout(saveTimer);
+  $('save').disabled = $('finish').disabled = $('apply').disabled = true;
+  $('finish-confirm').hidden = true;
+  $('stale-detail').textContent = message;
+  $('stale').hidden = false;
+  say('not saved: this page is behind another tab; reload it', true);
 }
 
 function say(text, isError = false) {
@@ -37,7 +84,12 @@ function say(text, isError = false) {
 }
 
 async function guarded(action) {
-  try { return await action(); } catch (err) { say(err.message, true); return null; }
+  try {
+    return await action();
+  } catch (err) {
+    if (err.status === 409) showStale(err.message); else say(err.message, true);
+    return null;
+  }
 }
 
 // -- the feature set ------------------------------------------------------------------
@@ -279,12 +331,15 @@ function autosave() {
   saveTimer = setTimeout(() => guarded(save), 400);
 }
 
-async function save() {
-  if (!S.step) return;
+function save() {
   clearTimeout(saveTimer);
-  const view = await api('POST', `/api/session/${S.expert}/save`, { step: S.step, set: setJSON() });
-  showSession(view, false);
-  say(`saved ${S.step} (${S.set.size} axes edited) at ${new Date().toLocaleTimeString()}`);
+  return oneAtATime(async () => {
+    if (!S.step || S.stale) return;
+    const view = await api('POST', `/api/session/${S.expert}/save`,
+                           { step: S.step, set: setJSON(), revision: S.session.revision });
+    showSession(view, false);
+    say(`saved ${S.step} (${S.set.size} axes edited) at ${new Date().toLocaleTimeString()}`);
+  });
 }
 
 async function loadSaved() {
@@ -378,6 +433,8 @@ function afterEditQuiet() {
 async function start(expert) {
   const view = await api('POST', '/api/session', { expert });
   S.expert = expert;
+  params.set('expert', expert);   // a reload (after a stale save, say) comes back to this session
+  showAddress();
   $('expert-label').textContent = `expert ${expert}`;
   $('start-screen').hidden = true;
   $('editor-screen').hidden = false;
@@ -393,12 +450,17 @@ function askFinish() {
   $('finish-confirm').hidden = false;
 }
 
-async function finish() {
+function finish() {
   $('finish-confirm').hidden = true;
-  const done = S.step;
-  const view = await api('POST', `/api/session/${S.expert}/finish`, { step: S.step, set: setJSON() });
-  showSession(view, true);
-  say(`finished ${done}; its set is saved`);
+  clearTimeout(saveTimer);
+  return oneAtATime(async () => {
+    if (S.stale) return;
+    const done = S.step;
+    const view = await api('POST', `/api/session/${S.expert}/finish`,
+                           { step: S.step, set: setJSON(), revision: S.session.revision });
+    showSession(view, true);
+    say(`finished ${done}; its set is saved`);
+  });
 }
 
 // -- animation ------------------------------------------------------------------------
@@ -423,7 +485,7 @@ function loop(now) {
 window.affectlab = {
   ready: false,
   state: () => ({ expert: S.expert, step: S.step, joint: S.joint >= 0 ? S.clip.joints[S.joint].name : null,
-                  dof: S.dof, set: setJSON(), undo: S.undo.length, session: S.session }),
+                  dof: S.dof, set: setJSON(), undo: S.undo.length, session: S.session, stale: S.stale }),
   jointScreen: (name) => S.view.screenPosition(S.clip.joints.findIndex((jt) => jt.name === name)),
   committedPositions: () => {
     const committed = new Map([...S.set].map(([dof, rbfs]) => [S.clip.dof_names.indexOf(dof), featureCurve(rbfs, S.times)]));
@@ -455,6 +517,7 @@ async function main() {
   $('finish').addEventListener('click', askFinish);
   $('finish-yes').addEventListener('click', () => guarded(finish));
   $('finish-no').addEventListener('click', () => { $('finish-confirm').hidden = true; });
+  $('stale-reload').addEventListener('click', () => location.reload());
   $('show-instructions').addEventListener('click', () => { $('instructions').hidden = false; });
   $('close-instructions').addEventListener('click', () => { $('instructions').hidden = true; });
   $('play').addEventListener('click', () => {
@@ -465,7 +528,7 @@ async function main() {
   $('preview').addEventListener('change', (e) => { S.preview = e.target.checked; refreshFigure(); });
   $('start-form').addEventListener('submit', (e) => { e.preventDefault(); guarded(() => start($('expert-id').value.trim())); });
   setInterval(() => {
-    if (S.step && document.visibilityState === 'visible') {
+    if (S.step && !S.stale && document.visibilityState === 'visible') {
       guarded(() => api('POST', `/api/session/${S.expert}/heartbeat`, { step: S.step }));
     }
   }, HEARTBEAT_MS);
