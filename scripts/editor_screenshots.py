@@ -4,8 +4,9 @@
 
 On the shared Bandai neutral average (the SYNTHETIC walker's cycle when the data are
 absent): the instructions, and the editor during a theme with a few edits applied and
-the left shoulder's two RBFs on the sliders. Also runs the aggregation of three
-constructed expert sessions and keeps its Fig. 7.8.
+the left shoulder's two RBFs on the sliders; a stale second tab on the same expert, refused
+with its message to reload. Also runs the aggregation of three constructed expert
+sessions and keeps its Fig. 7.8.
 """
 from __future__ import annotations
 
@@ -20,7 +21,8 @@ sys.path.insert(0, str(ROOT / "benchmarks"))
 
 from editor_speed import neutral_file  # noqa: E402
 
-from studies.editor.testing import EditorProcess, apply_edit, launch_chromium, open_editor, wait_until  # noqa: E402
+from studies.editor.testing import (VIEWPORT, EditorProcess, apply_edit, launch_chromium, open_editor,  # noqa: E402
+                                   save_draft, wait_until)
 
 IMAGES = ROOT / "docs" / "images"
 
@@ -53,9 +55,39 @@ def main():
             page.click("#play")
             page.screenshot(path=str(IMAGES / "editor.png"))
             page.close()
+        stale_tab_demo(browser, neutral, Path(tmp))
         browser.close()
         aggregate_demo(neutral, Path(tmp))
-    print(f"wrote {IMAGES / 'editor.png'}, {IMAGES / 'editor_instructions.png'} and {IMAGES / 'fig_7_8_example.png'}")
+    print(f"wrote {IMAGES / 'editor.png'}, {IMAGES / 'editor_instructions.png'}, {IMAGES / 'editor_stale_tab.png'} "
+          f"and {IMAGES / 'fig_7_8_example.png'}")
+
+
+def joint_label(page, *starts) -> str:
+    """The joint list's label of the first joint whose name starts with one of ``starts``."""
+    labels = page.eval_on_selector_all("#joint-select option", "os => os.map(o => o.textContent)")
+    return next(t for start in starts for t in labels if t.startswith(start))
+
+
+def stale_tab_demo(browser, neutral, tmp: Path):
+    """Two tabs on expert A07: the second saves, the first (behind) is refused and says so."""
+    context = browser.new_context(viewport=VIEWPORT)
+    with EditorProcess(neutral, tmp / "stale_sessions", expert="A07") as server:
+        tabs = []
+        for _ in range(2):
+            tab = context.new_page()
+            tab.goto(server.url)
+            wait_until(tab, "() => !!(window.affectlab && window.affectlab.ready) && window.affectlab.state().step")
+            tab.click("#close-instructions")
+            tabs.append(tab)
+        stale, fresh = tabs
+        apply_edit(fresh, joint_label(fresh, "Neck"), "flex", [(-9, 0.5, 0.5)])
+        save_draft(fresh, "practice")
+        stale.click("#play")
+        apply_edit(stale, joint_label(stale, "UpperArm_L", "LeftArm"), "flex", [(12, 0.25, 0.09)])
+        wait_until(stale, "() => window.affectlab.state().stale")
+        stale.wait_for_timeout(600)
+        stale.screenshot(path=str(IMAGES / "editor_stale_tab.png"))
+    context.close()
 
 
 def aggregate_demo(neutral, tmp: Path):

@@ -42,13 +42,16 @@ def run(args):
 
 def run_serve(source_path, out, expert, port):
     from studies.editor.server import serve
+    from studies.editor.sessions import check_sessions_folder
     from studies.editor.source import load_source
 
+    earlier = check_sessions_folder(out)   # before reading the neutral: a refused folder fails at once
     source = load_source(source_path)
 
     def announce(url):
+        where = f"resuming the sessions in {out}" if earlier else f"new sessions folder {out}"
         print(f"affectlab editor: {source.file} ({source.neutral.n_frames} frames at {source.neutral.fps:g} fps), "
-              f"sessions in {out}", flush=True)
+              f"{where}", flush=True)
         print(f"open {url}", flush=True)
         print("stop with Ctrl+C; every saved step stays in the sessions folder", flush=True)
 
