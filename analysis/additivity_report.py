@@ -15,7 +15,7 @@ from typing import NamedTuple
 
 import pandas as pd
 
-from consent.bids import register_report
+from consent.outputs import home_of, report_registered
 from consent.registry import WithdrawnError
 from motion_core.errors import ParameterError
 
@@ -163,7 +163,7 @@ def load(source, *, csv: bool = False, withdrawn_from=None) -> Loaded:
     folder): ratings of a withdrawn participant are refused, as in a data folder."""
     if csv:
         data = A.from_csv(source)
-        folder = Path(withdrawn_from) if withdrawn_from else Path(source).parent
+        folder = home_of(source, csv=True, withdrawn_from=withdrawn_from)
         gone = withdrawn_ids(folder) & set(data.ratings["participant_id"].astype(str))
         if gone:
             raise WithdrawnError(f"{Path(source).name}: participant(s) {', '.join(sorted(gone))} withdrew "
@@ -179,13 +179,14 @@ def load(source, *, csv: bool = False, withdrawn_from=None) -> Loaded:
 def analyze(source, out, *, csv: bool = False, withdrawn_from=None) -> AdditivityAnalysis:
     """Analyse a BIDS data folder (or a tidy CSV with ``csv=True``, checked against the
     tombstones of ``withdrawn_from``) and write figures, CSV tables and ``report.html``
-    into ``out``."""
+    into ``out``, registered for a later withdrawal in the data folder (for a CSV, the
+    folder it is checked against: :func:`consent.outputs.home_of`)."""
     loaded = load(source, csv=csv, withdrawn_from=withdrawn_from)
     result = analyse(loaded.data, demographics=loaded.demographics, withdrawn=loaded.withdrawn,
                      synthetic=loaded.synthetic)
-    write_report(result, out, timing=None if csv else display_timing(source))
-    if not csv:  # a later withdrawal names this report as one to make again
-        register_report(source, out, result.sample.participants)
+    with report_registered(home_of(source, csv=csv, withdrawn_from=withdrawn_from), out, "additivity report",
+                           result.sample.participants, source=source):
+        write_report(result, out, timing=None if csv else display_timing(source))
     return result
 
 

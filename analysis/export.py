@@ -285,11 +285,14 @@ def codebook_path(path) -> Path:
     return path.with_name(f"{path.stem}.codebook.csv")
 
 
-def write_export(export: Export, path, fmt: str | None = None, *, overwrite: bool = False) -> list[Path]:
+def write_export(export: Export, path, fmt: str | None = None, *, overwrite: bool = False,
+                 data_dir=None) -> list[Path]:
     """Write ``export`` as ``fmt`` (``long``, ``wide`` or ``sav``; default: from the
     extension, :func:`export_format`) to ``path``, a wide CSV with its codebook beside it
-    (:func:`codebook_path`); refuses an existing file unless ``overwrite``. Returns the
-    files written (the table first)."""
+    (:func:`codebook_path`); refuses an existing file unless ``overwrite``. With
+    ``data_dir`` (the data folder it was made from, :func:`consent.outputs.home_of`) the
+    export is registered there for a later withdrawal. Returns the files written (the
+    table first)."""
     fmt = export_format(path, fmt)
     path = Path(path)
     paths = [path] + ([codebook_path(path)] if fmt == "wide" else [])
@@ -303,7 +306,16 @@ def write_export(export: Export, path, fmt: str | None = None, *, overwrite: boo
         write_text_atomic(path, spreadsheet_safe(table).to_csv(index=False))
         if fmt == "wide":
             write_text_atomic(paths[1], spreadsheet_safe(export.codebook()).to_csv(index=False))
+    if data_dir is not None:
+        from consent.outputs import register_output
+
+        ids = set(export.long["participant_id"].astype(str)) | set(export.wide["participant_id"].astype(str))
+        register_output(data_dir, path, kind="export", what=EXPORT_NAMES[fmt], participants=ids, files=paths)
     return paths
+
+
+#: each format in words, as a withdrawal lists the exports
+EXPORT_NAMES = {"long": "long CSV export", "wide": "wide CSV export", "sav": "SPSS export"}
 
 
 def _write_sav(export: Export, path: Path) -> None:

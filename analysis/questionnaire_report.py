@@ -19,6 +19,7 @@ from typing import NamedTuple
 
 import pandas as pd
 
+from consent.outputs import report_registered
 from motion_core.errors import ParameterError
 
 from . import questionnaire as Q
@@ -166,11 +167,14 @@ def load_answers(source) -> Loaded:
 
 
 def analyze_questionnaire(source, out, *, free_text: bool = False) -> QuestionnaireAnalysis:
-    """Analyse a BIDS data folder and write tables, figures and ``report.html`` into ``out``."""
+    """Analyse a BIDS data folder and write tables, figures and ``report.html`` into ``out``,
+    registered in the data folder for a later withdrawal (with ``free_text`` it holds
+    typed answers, ``typed_answers.csv``)."""
     loaded = load_answers(source)
     result = analyse_questionnaire(loaded.answers, demographics=loaded.demographics, withdrawn=loaded.withdrawn,
                                    synthetic=loaded.synthetic, free_text=free_text)
-    write_questionnaire_report(result, out)
+    with report_registered(source, out, "questionnaire report", result.sample.participants):
+        write_questionnaire_report(result, out)
     return result
 
 

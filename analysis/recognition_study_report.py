@@ -14,7 +14,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from consent.bids import register_report
+from consent.outputs import report_registered
 
 from . import recognition_study as R
 from .htmlreport import HtmlReport, add_timing
@@ -115,8 +115,8 @@ def analyze_translation_perception(source, out) -> TranslationPerceptionAnalysis
     ``report.html`` into ``out``."""
     result = analyse_translation_perception(load_trials(source), demographics=read_participants(source),
                                             withdrawn=len(withdrawn_ids(source)), synthetic=is_synthetic(source))
-    write_translation_perception_report(result, out, timing=display_timing(source))
-    register_report(source, out, result.sample.participants)  # a later withdrawal names this report
+    with report_registered(source, out, "translation perception report", result.sample.participants):
+        write_translation_perception_report(result, out, timing=display_timing(source))  # registered for withdrawal
     return result
 
 

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from consent.bids import register_report
+from consent.outputs import report_registered
 from motion_core.errors import ParameterError
 
 from . import style as S
@@ -131,8 +131,8 @@ def analyze_style(source, out) -> StyleAnalysis:
     trials = load_trials(source)
     result = analyse_style(trials, demographics=read_participants(source), withdrawn=len(withdrawn_ids(source)),
                            synthetic=is_synthetic(source))
-    write_style_report(result, out, timing=display_timing(source))
-    register_report(source, out, result.sample.participants)  # a later withdrawal names this report
+    with report_registered(source, out, "style report", result.sample.participants):  # for a later withdrawal
+        write_style_report(result, out, timing=display_timing(source))
     return result
 
 

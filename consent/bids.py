@@ -4,8 +4,9 @@ which reports used which participants.
 The official validator (``bids-validator`` 1.x) accepts a folder written here: the
 description with its authors, a README, ``participants.tsv`` with ``sub-<id>`` ids and
 its sidecar. ``withdrawn.tsv`` (tombstones) is not a BIDS file, so ``.bidsignore`` lists it.
-Reports made from the folder are listed in ``derivatives/affectlab_reports.tsv`` with the
-ids they included, so a withdrawal can say which reports to make again.
+Reports and exports made from the folder are listed in its registry of outputs
+(:mod:`consent.outputs`) with the ids they included, so a withdrawal can say which
+outputs hold the participant and take them out.
 """
 from __future__ import annotations
 
@@ -26,7 +27,6 @@ Participant ids are pseudonymous; names and contact details are never stored her
 `withdrawn.tsv` lists the ids of participants who withdrew (id and time only); their data
 has been deleted and their ids are never used again.
 """
-REPORTS = "derivatives/affectlab_reports.tsv"
 
 
 def ensure_dataset_files(data_dir, name: str, participants_sidecar: dict, participants_header: str) -> None:
@@ -73,12 +73,15 @@ def ensure_dataset_files(data_dir, name: str, participants_sidecar: dict, partic
 
 
 def register_report(data_dir, report_dir, participant_ids) -> None:
-    """Note that ``report_dir`` was made from ``data_dir`` with these participants.
+    """Note that ``report_dir`` was made from ``data_dir`` with these participants, the
+    folder as a whole (the analyses register the files they wrote, with
+    :func:`consent.outputs.report_registered`).
 
     Parameters
     ----------
     data_dir : str or Path
-        The data folder; the record is ``derivatives/affectlab_reports.tsv`` in it.
+        The data folder; the record goes into its registry of outputs
+        (:data:`consent.outputs.OUTPUTS`).
     report_dir : str or Path
         The report's folder (stored resolved).
     participant_ids : iterable of str
@@ -89,18 +92,15 @@ def register_report(data_dir, report_dir, participant_ids) -> None:
     StorageError
         If the record cannot be appended.
     """
-    from datetime import datetime, timezone
+    from .outputs import register_output
 
-    path = Path(data_dir) / REPORTS
-    if not path.exists():
-        append_line(path, "report\ttime\tparticipants", mode=0o644)
-    ids = ",".join(sorted(str(p) for p in participant_ids))
-    now = datetime.now(timezone.utc).isoformat(timespec="milliseconds")
-    append_line(path, f"{Path(report_dir).resolve()}\t{now}\t{ids}", mode=0o644)
+    register_output(data_dir, report_dir, kind="report", what="report", participants=participant_ids, files=None)
 
 
 def reports_including(data_dir, pid: str) -> list[str]:
-    """Report folders made from ``data_dir`` that included ``pid`` (latest entry per folder).
+    """Report folders made from ``data_dir`` that still hold ``pid``'s data (by the
+    registry of outputs, :mod:`consent.outputs`, which reads the old
+    ``derivatives/affectlab_reports.tsv`` too).
 
     Parameters
     ----------
@@ -113,15 +113,6 @@ def reports_including(data_dir, pid: str) -> list[str]:
     list of str
         Report folders, sorted; empty when no report was recorded.
     """
-    import csv
-    import io
+    from .outputs import outputs_including
 
-    from motion_core.storage import complete_lines
-
-    path = Path(data_dir) / REPORTS
-    if not path.exists():
-        return []
-    latest = {}
-    for row in csv.DictReader(io.StringIO(complete_lines(path.read_text(encoding="utf-8"))), delimiter="\t"):
-        latest[row["report"]] = set((row.get("participants") or "").split(","))
-    return sorted(report for report, ids in latest.items() if pid in ids)
+    return sorted(str(o.path) for o in outputs_including(data_dir, pid) if o.kind == "report")

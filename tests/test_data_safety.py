@@ -179,6 +179,7 @@ def test_withdraw_cli_asks_and_lists_the_reports_to_make_again(tmp_path):
     from consent.bids import register_report
 
     _with_data(tmp_path)
+    (tmp_path / "report").mkdir()        # a deleted report is not listed; this one exists
     register_report(tmp_path / "data", tmp_path / "report", ["P001"])
     cmd = [sys.executable, "-m", "studies", "participant", "withdraw", "P001", "--data", str(tmp_path / "data"),
            "--key-file", str(tmp_path / "key")]

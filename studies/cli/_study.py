@@ -168,9 +168,11 @@ def export_to(args, export, what: str = "answers") -> int:
     """Write an :class:`analysis.export.Export` as the ``export`` action's arguments ask
     and say what it wrote (``what``: the rows of the long table)."""
     from analysis.export import export_format, write_export
+    from consent.outputs import home_of
 
     fmt = export_format(args.output, args.format)
-    paths = write_export(export, args.output, fmt, overwrite=args.overwrite)
+    home = home_of(args.data, csv=getattr(args, "csv", False), withdrawn_from=getattr(args, "withdrawn_from", None))
+    paths = write_export(export, args.output, fmt, overwrite=args.overwrite, data_dir=home)
     rows = f"{len(export.long)} {what} of {plural(len(export.wide), 'participant')}"
     if fmt == "wide":
         print(f"wrote {paths[0]} (wide: {rows}; choices and other coded columns as codes, their labels in the "

@@ -20,6 +20,10 @@ def add_parser(sub):
         a.add_argument("--key-file", help="identity-store key (default: ~/.config/affectlab/identity.key)")
         if name == "withdraw":
             a.add_argument("--yes", action="store_true", help="do not ask for confirmation")
+            a.add_argument("--purge-outputs", action="store_true",
+                           help="also remove the participant from every registered output made from the data: "
+                                "their rows leave CSV tables, exports and SPSS files; reports, figures and other "
+                                "files computed from every participant are deleted (says which for each)")
         if name == "contact":
             a.add_argument("--who", default="", help="who looks the identity up (kept in the access log)")
         a.set_defaults(run=run)
@@ -40,22 +44,81 @@ def run_list(args):
 
 
 def run_withdraw(args):
-    from consent.registry import check_participant_id
+    from consent.outputs import outputs_including
+    from consent.registry import WithdrawnError, check_participant_id
 
     pid = check_participant_id(args.id)
     registry = _registry(args)
+    state = registry.withdrawals().get(pid)
+    done = state is not None and state[1] == "complete"
+    held = outputs_including(args.data, pid)
+    if done and not (args.purge_outputs and held):
+        more = f"; {len(held)} output(s) still include them: --purge-outputs removes them" if held else ""
+        raise WithdrawnError(f"participant {pid} has already withdrawn ({state[0]}){more}")
     if not args.yes:
-        print(f"Withdraw {pid}: delete every data file, the participants.tsv row, the consent records and the "
-              f"identity of {pid} in {args.data}? This cannot be undone. [y/N] ", end="", flush=True)
+        print(_question(pid, args.data, held, done, args.purge_outputs), end="", flush=True)
         if sys.stdin.readline().strip().lower() not in ("y", "yes"):
             print("nothing was changed")
             return 3
-    removed = registry.withdraw(pid)
-    print(f"withdrew {pid}: deleted {removed['files']} data files, {removed['consent_records']} consent "
-          f"records, identity entry {'deleted' if removed['identity'] else 'none'}; tombstone written")
-    for report in removed["reports_to_regenerate"]:
-        print(f"regenerate this report, which included {pid}: {report}")
-    return 0
+    if done:
+        print(f"{pid} withdrew on {state[0]}; their data files are already deleted")
+    else:
+        removed = registry.withdraw(pid)
+        print(f"withdrew {pid}: deleted {removed['files']} data files, {removed['consent_records']} consent "
+              f"records, identity entry {'deleted' if removed['identity'] else 'none'}; tombstone written")
+    if not args.purge_outputs:
+        for out in held:
+            print(_listed(out, pid))
+        if held:
+            print(f"{len(held)} output(s) still include {pid}: make them again, or run 'affectlab participant "
+                  f"withdraw {pid} --data {args.data} --purge-outputs' to remove {pid} from them")
+        return 0
+    from consent.purge import purge_outputs
+
+    with registry.lock():
+        outcomes = purge_outputs(args.data, pid, held)
+    for o in outcomes:
+        print(f"{o.action} {_shown(o.path)}: {o.detail}")
+    left = [o for o in outcomes if o.action == "left"]
+    if left:
+        print(f"{len(left)} file(s) or folder(s) still hold {pid} (see 'left' above): remove {pid} from them by hand",
+              file=sys.stderr)
+    return 1 if left else 0
+
+
+def _question(pid, data, held, done, purge) -> str:
+    outputs = (f"remove {pid} from the {len(held)} output(s) made from it (rows deleted from tables and SPSS "
+               f"files, reports deleted)") if purge and held else ""
+    if done:
+        return f"{pid} has withdrawn: {outputs}? This cannot be undone. [y/N] "
+    return (f"Withdraw {pid}: delete every data file, the participants.tsv row, the consent records and the "
+            f"identity of {pid} in {data}{', and ' + outputs if outputs else ''}? This cannot be undone. [y/N] ")
+
+
+def _shown(path) -> str:
+    """A path on one line: quoted, with escapes, when it holds a tab, a newline or another
+    control character."""
+    import json
+
+    text = str(path)
+    return json.dumps(text, ensure_ascii=False) if any(ord(c) < 32 or ord(c) == 127 for c in text) else text
+
+
+def _listed(out, pid) -> str:
+    """One output that still holds ``pid``, with its files."""
+    if out.kind == "report":
+        tables = [f for f in out.files_of(pid) if f.suffix == ".csv" and _has_rows(f)]
+        rows = "".join(f"\n  {pid}'s rows are in {_shown(f)}" for f in tables)
+        return f"regenerate this {out.what or 'report'}, which included {pid}: {_shown(out.path)}{rows}"
+    return f"this {out.what} includes {pid}: " + ", ".join(_shown(f) for f in out.files_of(pid))
+
+
+def _has_rows(path) -> bool:
+    try:
+        with open(path, encoding="utf-8") as fh:
+            return "participant_id" in fh.readline().strip().split(",")
+    except (OSError, UnicodeDecodeError):
+        return False
 
 
 def run_contact(args):

@@ -1,0 +1,285 @@
+"""The outputs made from a study's data, registered so that a withdrawal can find them.
+
+Every output that holds participants' data (a report folder of any study type, an export
+file, an analysis of a ratings CSV) is registered in the data folder it came from, in
+``derivatives/affectlab_outputs.jsonl``: one JSON object per line, appended durably
+(:func:`motion_core.storage.append_line`) under the registry's lock::
+
+    {"path": "/abs/report", "kind": "report", "what": "questionnaire report",
+     "time": "2026-...", "participants": ["P001", "P002"], "files": ["/abs/report/report.html", ...],
+     "source": "/abs/data"}
+
+``path`` and ``files`` are stored resolved. ``kind`` is ``report`` (a folder; ``files``
+are those the report wrote) or ``export`` (a file; ``files`` the table and, for a wide
+CSV, its codebook). A ratings CSV from elsewhere (``--csv``) registers its outputs in the
+data folder whose tombstones it is checked against: ``--withdrawn-from``, else the CSV's
+own folder (:func:`home_of`), so ``participant withdraw ID --data THAT_FOLDER`` finds them.
+The registry of earlier versions, ``derivatives/affectlab_reports.tsv`` (report folder,
+time, ids; no files), is read too.
+
+A file belongs to the registration that wrote it last: a report made again into the same
+folder takes over the files it rewrote, while files an earlier report left there stay
+listed with the earlier report's participants.
+"""
+from __future__ import annotations
+
+import csv
+import io
+import json
+import os
+import stat
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+from datetime import datetime, timezone
+from pathlib import Path
+
+from motion_core.storage import append_line, complete_lines, read_jsonl, replace_file
+
+OUTPUTS = "derivatives/affectlab_outputs.jsonl"
+LEGACY_REPORTS = "derivatives/affectlab_reports.tsv"
+LOCK = "derivatives/.affectlab_outputs.lock"
+
+
+@dataclass
+class Output:
+    """One registered output and, per file, the participants of the registration that
+    wrote it last.
+
+    Attributes
+    ----------
+    path : Path
+        The report folder or export file (resolved when registered).
+    kind : str
+        ``report`` or ``export``.
+    what : str
+        In words: ``questionnaire report``, ``SPSS export``, ...
+    files : dict of Path to set, or None
+        File -> participant ids; None for an entry of the old registry (the folder's
+        files are not known).
+    legacy_ids : set
+        The ids of an old-registry entry.
+    """
+
+    path: Path
+    kind: str
+    what: str
+    files: dict | None = field(default_factory=dict)
+    legacy_ids: set = field(default_factory=set)
+
+    def participants(self) -> set:
+        ids = set(self.legacy_ids)
+        for file_ids in (self.files or {}).values():
+            ids |= file_ids
+        return ids
+
+    def files_of(self, pid: str) -> list[Path]:
+        """The files that hold ``pid`` (by the registry) and still exist, in the order written."""
+        return [f for f, ids in (self.files or {}).items() if pid in ids and os.path.lexists(f)]
+
+
+def _now() -> str:
+    return datetime.now(timezone.utc).isoformat(timespec="milliseconds")
+
+
+@contextmanager
+def _locked(data_dir):
+    """The registry's lock: appends and the rewrite after a purge never interleave."""
+    from filelock import FileLock
+
+    path = Path(data_dir) / LOCK
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with FileLock(str(path), mode=0o644):
+        yield
+
+
+def home_of(source, *, csv: bool = False, withdrawn_from=None) -> Path:
+    """The data folder whose registry lists the outputs made from ``source``: the data
+    folder itself, or for a ratings CSV (``csv``) the folder whose tombstones it is
+    checked against (``withdrawn_from``, default the CSV's folder).
+
+    >>> str(home_of("data")), str(home_of("x/ratings.csv", csv=True))
+    ('data', 'x')
+    """
+    if not csv:
+        return Path(source)
+    return Path(withdrawn_from) if withdrawn_from else Path(source).parent
+
+
+def register_output(data_dir, path, *, kind: str, what: str, participants, files, source=None) -> None:
+    """Append one output to the registry of ``data_dir``.
+
+    Parameters
+    ----------
+    data_dir : str or Path
+        The study's data folder (see :func:`home_of` for a ratings CSV).
+    path : str or Path
+        The report folder or export file.
+    kind : {"report", "export"}
+    what : str
+        The output in words, for the withdrawal's listing.
+    participants : iterable of str
+        The ids the output includes.
+    files : iterable of str or Path, or None
+        The files written (for an export, the table first); None: the folder as a whole
+        (as the old registry recorded reports).
+    source : str or Path, optional
+        What it was made from (default ``data_dir``).
+
+    Raises
+    ------
+    StorageError
+        If the line cannot be appended.
+    """
+    record = {"path": str(Path(path).resolve()), "kind": kind, "what": what, "time": _now(),
+              "participants": sorted({str(p) for p in participants}),
+              "files": None if files is None else [str(Path(f).resolve()) for f in files],
+              "source": str(Path(source if source is not None else data_dir).resolve())}
+    with _locked(data_dir):
+        append_line(Path(data_dir) / OUTPUTS, json.dumps(record, ensure_ascii=False), mode=0o644)
+
+
+def _file_state(folder: Path) -> dict:
+    """Regular files under ``folder`` (symlinks neither followed nor counted) -> what
+    changes when a file is written: inode, time and size."""
+    out = {}
+    for root, _dirs, names in os.walk(folder, followlinks=False):
+        for name in names:
+            p = Path(root) / name
+            try:
+                st = p.lstat()
+            except OSError:
+                continue
+            if stat.S_ISREG(st.st_mode):
+                out[p] = (st.st_ino, st.st_mtime_ns, st.st_size)
+    return out
+
+
+@contextmanager
+def report_registered(data_dir, out, what: str, participants, *, source=None):
+    """Register the report written inside the block: the files under ``out`` the block
+    created or rewrote, with ``participants``. Registered even when the block fails
+    part-way, since the files it wrote hold the participants' data too.
+
+    Parameters
+    ----------
+    data_dir : str or Path
+        The data folder whose registry lists the report (:func:`home_of`).
+    out : str or Path
+        The report folder.
+    what : str
+        E.g. ``"additivity report"``.
+    participants : iterable of str
+    source : str or Path, optional
+        What the report was made from, when not ``data_dir`` (a ratings CSV).
+    """
+    out = Path(out)
+    before = _file_state(out)
+    try:
+        yield
+    finally:
+        written = [p for p, state in _file_state(out).items() if before.get(p) != state]
+        if written:
+            register_output(data_dir, out, kind="report", what=what, participants=participants, files=written,
+                            source=source)
+
+
+def _legacy_rows(data_dir) -> list[dict]:
+    path = Path(data_dir) / LEGACY_REPORTS
+    if not path.exists():
+        return []
+    text = complete_lines(path.read_text(encoding="utf-8"))
+    return [{"path": r.get("report") or "", "kind": "report", "what": "report", "time": r.get("time", ""),
+             "participants": [p for p in (r.get("participants") or "").split(",") if p], "files": None}
+            for r in csv.DictReader(io.StringIO(text), delimiter="\t") if r.get("report")]
+
+
+def _records(data_dir) -> list[dict]:
+    """Old-registry rows (older than any JSON record), then the JSON records, in order."""
+    return _legacy_rows(data_dir) + read_jsonl(Path(data_dir) / OUTPUTS)
+
+
+def read_outputs(data_dir) -> list[Output]:
+    """Every registered output of ``data_dir``, each file with the participants of the
+    registration that wrote it last (see the module's docstring).
+
+    Parameters
+    ----------
+    data_dir : str or Path
+
+    Returns
+    -------
+    list of Output
+        In the order they were first registered.
+
+    Raises
+    ------
+    DataFileError
+        If a line of the registry is not a JSON record.
+    """
+    outputs: dict[str, Output] = {}
+    for r in _records(data_dir):
+        out = outputs.setdefault(r["path"], Output(Path(r["path"]), r.get("kind", "report"), r.get("what", "")))
+        out.kind, out.what = r.get("kind", out.kind), r.get("what", out.what)
+        ids = set(r.get("participants") or ())
+        if r.get("files") is None:           # the old registry: the folder as a whole
+            out.files, out.legacy_ids = None, ids
+            continue
+        if out.files is None:                # a report made again where an old one was: it replaced it
+            out.files, out.legacy_ids = {}, set()
+        for f in r["files"]:
+            out.files[Path(f)] = ids
+    return list(outputs.values())
+
+
+def outputs_including(data_dir, pid: str) -> list[Output]:
+    """The registered outputs of ``data_dir`` that include ``pid`` and still exist.
+
+    Parameters
+    ----------
+    data_dir : str or Path
+    pid : str
+
+    Returns
+    -------
+    list of Output
+    """
+    found = []
+    for out in read_outputs(data_dir):
+        if out.files is None:
+            if pid in out.legacy_ids and os.path.lexists(out.path):
+                found.append(out)
+        elif out.files_of(pid):
+            found.append(out)
+    return found
+
+
+def forget(data_dir, pid: str, cleaned) -> None:
+    """After a purge: take ``pid`` out of the registry's records of the outputs in
+    ``cleaned`` (paths; every file of theirs edited or deleted) and drop the files and
+    records that are gone, so the registry holds the id only where it still is. The old
+    registry's rows go into the JSON file and it is removed. Atomic, under the lock.
+
+    Parameters
+    ----------
+    data_dir : str or Path
+    pid : str
+    cleaned : iterable of str or Path
+        Output paths cleaned of ``pid``.
+    """
+    cleaned = {str(p) for p in cleaned}
+    with _locked(data_dir):
+        kept = []
+        for r in _records(data_dir):
+            if r["path"] in cleaned:
+                r = {**r, "participants": [p for p in r.get("participants") or () if p != pid]}
+                if r.get("files") is None:
+                    if not os.path.lexists(r["path"]):
+                        continue
+                else:
+                    r["files"] = [f for f in r["files"] if os.path.lexists(f)]
+                    if not r["files"]:
+                        continue
+            kept.append(r)
+        replace_file(Path(data_dir) / OUTPUTS, "".join(json.dumps(r, ensure_ascii=False) + "\n" for r in kept),
+                     mode=0o644)
+        (Path(data_dir) / LEGACY_REPORTS).unlink(missing_ok=True)
