@@ -7,7 +7,10 @@ withdrawal.
   save, with the previous generation kept;
 * :class:`StudyRegistry` hands out pseudonymous ids under one lock per study, records
   consents and refusals, withdraws participants as a transaction and keeps the data
-  folder a valid BIDS dataset (:mod:`consent.bids`).
+  folder a valid BIDS dataset (:mod:`consent.bids`);
+* :mod:`consent.outputs` registers every output made from the data (reports, exports)
+  with the ids it includes, and :mod:`consent.purge` takes a withdrawn participant out
+  of them (``participant withdraw --purge-outputs``).
 """
 from motion_core._lazy import lazy_exports
 
