@@ -13,10 +13,9 @@ import pyreadstat
 import pytest
 import yaml
 
-from consent.outputs import LEGACY_REPORTS
-
 from .conftest import ROOT
 
+LEGACY_REPORTS = "derivatives/affectlab_reports.tsv"    # the registry earlier versions wrote
 CONSENT = json.loads((ROOT / "tests" / "consent_values.json").read_text())
 COMMENT = "my left knee hurts since the fall Zq7"      # the withdrawn participant's typed text
 

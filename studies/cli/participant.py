@@ -1,4 +1,5 @@
 """``affectlab participant list|withdraw|contact|recover``: participants of one study."""
+import shlex
 import sys
 
 
@@ -66,17 +67,23 @@ def run_withdraw(args):
         removed = registry.withdraw(pid)
         print(f"withdrew {pid}: deleted {removed['files']} data files, {removed['consent_records']} consent "
               f"records, identity entry {'deleted' if removed['identity'] else 'none'}; tombstone written")
-    if not args.purge_outputs:
-        for out in held:
-            print(_listed(out, pid))
-        if held:
-            print(f"{len(held)} output(s) still include {pid}: make them again, or run 'affectlab participant "
-                  f"withdraw {pid} --data {args.data} --purge-outputs' to remove {pid} from them")
-        return 0
+    if args.purge_outputs:
+        return _purge(registry, args.data, pid, held)
+    for out in held:
+        print(_listed(out, pid))
+    if held:
+        print(f"{len(held)} output(s) still include {pid}: make them again, or run 'affectlab participant "
+              f"withdraw {pid} --data {shlex.quote(str(args.data))} --purge-outputs' to remove {pid} from them")
+    return 0
+
+
+def _purge(registry, data, pid, held) -> int:
+    """Take ``pid`` out of the outputs ``held``, saying what was done with each; status 1
+    when some could not be cleaned."""
     from consent.purge import purge_outputs
 
     with registry.lock():
-        outcomes = purge_outputs(args.data, pid, held)
+        outcomes = purge_outputs(data, pid, held)
     for o in outcomes:
         print(f"{o.action} {_shown(o.path)}: {o.detail}")
     left = [o for o in outcomes if o.action == "left"]
