@@ -230,19 +230,23 @@ def test_withdrawal_purges_style_and_recognition_reports_and_exports(style_and_r
 
 
 # -- row 3: a report folder whose name holds a tab; the old registry -------------------------
-def test_a_report_folder_with_a_tab_in_its_name_and_an_old_registry_entry_are_listed_and_purged(tmp_path, ok,
-                                                                                                withdraw):
+def test_a_report_folder_with_a_tab_in_its_name_and_an_old_registry_entry_are_listed_and_purged(
+        additivity_build, tmp_path, ok, withdraw):
     study, key = tmp_path / "study", tmp_path / "key"
-    data = questionnaire_study(ok, study)
+    data = study / "data"
+    ok("additivity", "simulate", additivity_build, "--participants", 4, "-o", data)
     tabbed = study / "report\tone"
-    ok("questionnaire", "analyze", data, "-o", tabbed)
+    ok("additivity", "analyze", data, "-o", tabbed)
     old = study / "old_report"                     # a report of an earlier version, in its TSV registry
-    ok("questionnaire", "analyze", data, "-o", old)
-    (data / "derivatives" / "affectlab_outputs.jsonl").write_text(
-        "".join(line + "\n" for line in (data / "derivatives" / "affectlab_outputs.jsonl").read_text().splitlines()
-                if "old_report" not in line))
-    (data / LEGACY_REPORTS).write_text(f"report\ttime\tparticipants\n{old.resolve()}\t2026-01-01T00:00:00\t"
-                                       f"P001,P002,P003,P004\n")
+    ok("additivity", "analyze", data, "-o", old)
+    registry = data / "derivatives" / "affectlab_outputs.jsonl"
+    if registry.exists():
+        registry.write_text("".join(line + "\n" for line in registry.read_text().splitlines()
+                                    if "old_report" not in line))
+    legacy = data / LEGACY_REPORTS
+    legacy.parent.mkdir(exist_ok=True)
+    legacy.write_text((legacy.read_text() if legacy.exists() else "report\ttime\tparticipants\n")
+                      + f"{old.resolve()}\t2026-01-01T00:00:00.000+00:00\tP001,P002,P003,P004\n")
     listed = withdraw(data, key, "P001", "--yes")
     assert listed.returncode == 0, listed.stderr
     assert json.dumps(str(tabbed.resolve())) in listed.stdout          # quoted, the tab as \t, on one line
