@@ -67,10 +67,25 @@ class Export:
         numeric = pd.api.types.is_numeric_dtype(self.wide[column])
         return "nominal" if column in self.value_labels or not numeric else "scale"
 
+    @property
+    def file_label(self) -> str:
+        """Whether the participants are simulated, in words (from the ``simulated``
+        column; empty when not known, e.g. ratings from a CSV): the .sav's file label and
+        the codebook's first row. At most 64 bytes, SPSS's file label."""
+        if "simulated" not in self.wide.columns:
+            return ""
+        n, k = len(self.wide), int(self.wide["simulated"].sum())
+        who = f"{n} participant{'' if n == 1 else 's'}"
+        if n and k == n:
+            return f"SYNTHETIC: simulated data ({who}, all simulated)"
+        return f"MIXED: {k} of {who} simulated (column simulated)" if k else f"real data ({who}, none simulated)"
+
     def codebook(self) -> pd.DataFrame:
         """Every wide column with its label (``question``) and, for a coded column, one
-        row per code: ``variable``, ``question``, ``code``, ``label``, ``measure``."""
-        rows = []
+        row per code: ``variable``, ``question``, ``code``, ``label``, ``measure``; first
+        a row ``(file)`` with :attr:`file_label` when it is known."""
+        rows = [{"variable": "(file)", "question": self.file_label, "code": "", "label": "", "measure": ""}] \
+            if self.file_label else []
         for column in self.wide.columns:
             base = {"variable": column, "question": self.labels.get(column, "")}
             codes = self.value_labels.get(column, {})
@@ -111,21 +126,44 @@ def _wide(long: pd.DataFrame, cells: list, value: str, describe) -> tuple:
     return pivot.reset_index(), labels
 
 
-def _with_participants(wide: pd.DataFrame, labels: dict, values: dict, demographics) -> tuple:
-    """Add ``included`` (1/0, when ``values`` has it) and, when known, ``age`` and
-    ``gender`` (coded) beside the participant id; returns the table, its column labels
+#: the codes of ``simulated``
+SIMULATED_LABELS = {0: "real participant", 1: "simulated participant (SYNTHETIC)"}
+
+
+def gender_codes(given=()) -> dict:
+    """Gender -> code: the participant field's allowed values (:data:`consent.registry.GENDERS`)
+    numbered in their order, the same in every export of every study whoever took part;
+    a value the field does not allow (a hand-edited ``participants.tsv``) follows, in
+    sorted order. ``n/a`` has no code (missing).
+
+    >>> gender_codes()
+    {'female': 1, 'male': 2, 'non-binary': 3, 'other': 4, 'prefer not to say': 5}
+    """
+    from consent.registry import GENDERS
+
+    extra = sorted({str(g) for g in given} - set(GENDERS) - {"n/a", "", "nan"})
+    return {g: k + 1 for k, g in enumerate([*GENDERS, *extra])}
+
+
+def _with_participants(wide: pd.DataFrame, labels: dict, values: dict, demographics, simulated=None) -> tuple:
+    """Add ``included`` (1/0, when ``values`` has it), ``simulated`` (1/0, when
+    ``simulated`` maps ids to it) and, when known, ``age`` and ``gender`` (coded by
+    :func:`gender_codes`) beside the participant id; returns the table, its column labels
     and its value labels."""
     front = pd.DataFrame({"participant_id": wide["participant_id"]})
     value_labels = {}
     if "included" in values:
         front["included"] = wide["participant_id"].map(values["included"]).astype(int)
         value_labels["included"] = {1: "included", 0: "excluded (failed validation)"}
-    meta = {"participant_id": "participant id", "included": "included in the analysis"}
+    if simulated is not None:
+        front["simulated"] = wide["participant_id"].map(lambda pid: int(bool(simulated.get(pid, False))))
+        value_labels["simulated"] = dict(SIMULATED_LABELS)
+    meta = {"participant_id": "participant id", "included": "included in the analysis",
+            "simulated": "simulated participant (the session file says synthetic)"}
     if demographics is not None and not demographics.empty:
         d = demographics.drop_duplicates("participant_id").set_index("participant_id")
         front["age"] = wide["participant_id"].map(d["age"]).astype(float)
-        genders = sorted(d["gender"].dropna().unique())
-        codes = {g: k + 1 for k, g in enumerate(genders)}
+        codes = gender_codes(d["gender"].dropna())
         front["gender"] = wide["participant_id"].map(d["gender"]).map(codes).astype(float)
         value_labels["gender"] = {float(v): str(g) for g, v in codes.items()}
         meta.update(age="age (years)", gender="gender")
@@ -133,8 +171,16 @@ def _with_participants(wide: pd.DataFrame, labels: dict, values: dict, demograph
     return out, {**{k: v for k, v in meta.items() if k in out.columns}, **labels}, value_labels
 
 
-def additivity_export(data, *, excluded: dict, demographics=None, value: str = "normalized") -> Export:
-    """The additivity study's ratings for export.
+def _long_marked(long: pd.DataFrame, simulated) -> pd.DataFrame:
+    """``long`` with ``simulated`` (1/0) per row, when known."""
+    if simulated is not None:
+        long["simulated"] = long["participant_id"].map(lambda pid: int(bool(simulated.get(pid, False))))
+    return long
+
+
+def additivity_export(data, *, excluded: dict, demographics=None, value: str = "normalized",
+                      validation_choices=None, items=None, free_text: bool = False, simulated=None) -> Export:
+    """The additivity study's answers for export.
 
     Parameters
     ----------
@@ -146,14 +192,24 @@ def additivity_export(data, *, excluded: dict, demographics=None, value: str = "
         ``participants.tsv`` (:func:`analysis.sessions.read_participants`).
     value : {"normalized", "rating"}
         What the wide table holds per class x condition.
+    validation_choices : list, optional
+        The validation block's choices in the study's order (the session headers'
+        ``choice_blocks``), which code the validation answers; without them, the
+        classes answered, sorted.
+    items : QuestionnaireData, optional
+        The post-session questionnaire's answers (:func:`analysis.questionnaire.from_sessions`),
+        one column each; typed text only with ``free_text``.
+    simulated : dict, optional
+        Participant id -> simulated (:func:`analysis.sessions.synthetic_participants`).
 
     Returns
     -------
     Export
         ``long``: ``participant_id``, ``class``, ``condition``, ``n_limbs``, ``rating``
-        (scale units), ``normalized`` (Eq. 5.1, 0..1), ``included``, ``exclusion``;
-        ``wide``: ``participant_id``, ``included``, ``age``, ``gender``, then one
-        column per class and condition.
+        (scale units), ``normalized`` (Eq. 5.1, 0..1), ``included``, ``exclusion``
+        (and ``simulated``); ``wide``: ``participant_id``, ``included``, ``simulated``,
+        ``age``, ``gender``, one ``validation_CLASS`` per average walk shown (the class
+        named, coded), one column per class and condition, then one per post-session item.
     """
     from .additivity import normalise
 
@@ -163,12 +219,42 @@ def additivity_export(data, *, excluded: dict, demographics=None, value: str = "
     long["exclusion"] = long["participant_id"].map(lambda pid: excluded.get(pid, ""))
     what = "normalized rating (Etemad 2014, Eq. 5.1)" if value == "normalized" else "rating"
     wide, labels = _wide(long, ["class", "condition"], value, lambda cls, cond: f"{cls}, {cond}: {what}")
+    value_labels, measures = {}, {}
+    if not data.validation.empty:
+        answers, more_labels, value_labels = _validation_columns(data.validation, validation_choices, list(labels))
+        wide = wide[["participant_id"]].merge(answers, on="participant_id", how="left").merge(wide, on="participant_id")
+        labels = {**more_labels, **labels}
+    if items is not None:
+        _, answers, more_labels, more_codes, measures = _item_columns(items, free_text, list(labels))
+        wide = wide.merge(answers, on="participant_id", how="left")
+        labels, value_labels = {**labels, **more_labels}, {**value_labels, **more_codes}
     included = dict(zip(long["participant_id"], long["included"]))
-    wide, labels, value_labels = _with_participants(wide, labels, {"included": included}, demographics)
-    return Export(long.reset_index(drop=True), wide, labels, value_labels)
+    wide, labels, more = _with_participants(wide, labels, {"included": included}, demographics, simulated)
+    return Export(_long_marked(long.reset_index(drop=True), simulated), wide, labels, {**more, **value_labels},
+                  measures)
 
 
-def style_export(trials: pd.DataFrame, *, demographics=None) -> Export:
+def _validation_columns(validation: pd.DataFrame, choices, taken: list) -> tuple:
+    """One column per average walk shown (``validation_CLASS``): the class the participant
+    named, coded 1..k by the validation block's ``choices`` in the study's order (answers
+    it does not list follow, sorted), so the codes are the study's, whoever took part.
+    Returns the table (with ``participant_id``), the column labels and the value labels."""
+    val = validation.astype({"participant_id": str, "sequence": str, "perceived": str})
+    defined = [str(c) for c in choices or []]
+    order = defined + sorted((set(val["sequence"]) | set(val["perceived"])) - set(defined))
+    codes = {c: float(k + 1) for k, c in enumerate(order)}
+    table = val.assign(code=val["perceived"].map(codes)).pivot_table(
+        index="participant_id", columns="sequence", values="code", aggfunc="first")
+    shown = [c for c in order if c in table.columns]
+    names, labels = list(taken), {}
+    for cls in shown:
+        names.append(variable_name(f"validation {cls}", names))
+        labels[names[-1]] = f"validation: the class named for the {cls} average walk"
+    table = table[shown].set_axis(names[len(taken):], axis=1).reset_index()
+    return table, labels, {name: {v: c for c, v in codes.items()} for name in labels}
+
+
+def style_export(trials: pd.DataFrame, *, demographics=None, simulated=None) -> Export:
     """A style study's answers for export.
 
     Returns
@@ -176,9 +262,10 @@ def style_export(trials: pd.DataFrame, *, demographics=None) -> Export:
     Export
         ``long``: ``participant_id``, ``block``, ``question_type``, ``stimulus_id``,
         ``class``, ``condition``, ``response`` (text), ``value`` (the rating, or 1/0
-        for a choice naming the class shown); ``wide``: ``participant_id``, ``age``,
-        ``gender``, then per block, class and condition the mean rating (rating
-        blocks) or the proportion correct (choice blocks).
+        for a choice naming the class shown) (and ``simulated``); ``wide``:
+        ``participant_id``, ``simulated``, ``age``, ``gender``, then per block, class
+        and condition the mean rating (rating blocks) or the proportion correct (choice
+        blocks).
     """
     cols = ["participant_id", "block", "question_type", "stimulus_id", "class", "condition", "response"]
     long = trials[cols].astype({"participant_id": str, "response": str}).reset_index(drop=True)
@@ -189,27 +276,56 @@ def style_export(trials: pd.DataFrame, *, demographics=None) -> Export:
     wide, labels = _wide(long, ["block", "class", "condition"], "value",
                          lambda b, c, d: f"{b}, {c}, {d}: " + ("proportion correct" if kind[b] == "choice"
                                                                else "mean rating"))
-    wide, labels, value_labels = _with_participants(wide, labels, {}, demographics)
-    return Export(long, wide, labels, value_labels)
+    wide, labels, value_labels = _with_participants(wide, labels, {}, demographics, simulated)
+    return Export(_long_marked(long, simulated), wide, labels, value_labels)
 
 
-def questionnaire_export(data, *, demographics=None, free_text: bool = False) -> Export:
+def questionnaire_export(data, *, demographics=None, free_text: bool = False, simulated=None) -> Export:
     """Questionnaire answers for export (typed text only with ``free_text``).
 
     Parameters
     ----------
     data : QuestionnaireData
         :func:`analysis.questionnaire.from_sessions`.
+    simulated : dict, optional
+        Participant id -> simulated (:func:`analysis.sessions.synthetic_participants`).
 
     Returns
     -------
     Export
         ``long``: ``participant_id``, ``group``, ``block``, ``item_id``, ``item_group``,
-        ``question_type``, ``response``, ``value`` (and ``text_answer``); ``wide``:
-        ``participant_id``, ``age``, ``gender``, ``group`` (coded), then one column per
-        item: the rating or number, a choice coded 1..k (value labels name the answers),
-        typed text only with ``free_text``.
+        ``question_type``, ``response``, ``value`` (and ``text_answer``, ``simulated``);
+        ``wide``: ``participant_id``, ``simulated``, ``age``, ``gender``, ``group``
+        (coded by the study's groups, :func:`group_order`), then one column per item:
+        the rating or number, a choice coded 1..k (value labels name the answers), typed
+        text only with ``free_text``.
     """
+    long, wide, labels, value_labels, measures = _item_columns(data, free_text)
+    wide, labels, more = _with_participants(wide, labels, {}, demographics, simulated)
+    groups = data.answers.drop_duplicates("participant_id").set_index("participant_id")["group"]
+    group_codes = {g: k + 1 for k, g in enumerate(group_order(data.items, groups))}
+    wide.insert(1, "group", wide["participant_id"].map(groups).map(group_codes).astype(float))
+    labels = {"participant_id": labels.pop("participant_id"), "group": "participant group (set by a background item)",
+              **labels}
+    value_labels.update(more, group={float(v): str(g) for g, v in group_codes.items()})
+    return Export(_long_marked(long, simulated), wide, labels, value_labels, measures)
+
+
+def group_order(items: dict, groups) -> list:
+    """The participant groups in the study's order: those its items' ``sets_group`` name
+    (in the session headers), then ``all`` (no group set), then any other group given,
+    sorted, so a group's code does not depend on who took part."""
+    from .questionnaire import ALL
+
+    defined = list(dict.fromkeys(str(g) for item in items.values() for g in (item.get("sets_group") or {}).values()))
+    defined.append(ALL)
+    return defined + sorted(set(map(str, groups)) - set(defined))
+
+
+def _item_columns(data, free_text: bool, taken=()) -> tuple:
+    """The questionnaire answers of ``data`` as a long table and a wide one (``participant_id``
+    and one column per item, named apart from ``taken``), with the wide columns' labels,
+    value labels and measures. Typed text is left out unless ``free_text``."""
     cols = ["participant_id", "group", "block", "item_id", "item_group", "question_type", "response", "value"]
     answers = data.answers
     typed = answers["question_type"].isin(("item_text", "item_free_text"))
@@ -224,7 +340,7 @@ def questionnaire_export(data, *, demographics=None, free_text: bool = False) ->
     if free_text:
         long.loc[long["question_type"].isin(("item_text", "item_free_text")), "cell"] = long["text_answer"]
     wide = long.pivot_table(index="participant_id", columns="item_id", values="cell", aggfunc="first", sort=False)
-    names, labels, measures = [], {}, {}
+    names, labels, measures = list(taken), {}, {}
     kinds = long.drop_duplicates("item_id").set_index("item_id")["question_type"]
     for item in wide.columns:
         names.append(variable_name(item, names))
@@ -232,16 +348,9 @@ def questionnaire_export(data, *, demographics=None, free_text: bool = False) ->
         measures[names[-1]] = ITEM_MEASURES.get(kinds.get(item), "nominal")
         if item in codes:
             value_labels[names[-1]] = {float(v): str(a) for a, v in codes[item].items()}
-    wide.columns = names
-    wide = wide.reset_index()
-    wide, labels, more = _with_participants(wide, labels, {}, demographics)
-    groups = answers.drop_duplicates("participant_id").set_index("participant_id")["group"]
-    group_codes = {g: k + 1 for k, g in enumerate(sorted(groups.unique()))}
-    wide.insert(1, "group", wide["participant_id"].map(groups).map(group_codes).astype(float))
-    labels = {"participant_id": labels.pop("participant_id"), "group": "participant group (set by a background item)",
-              **labels}
-    value_labels.update(more, group={float(v): str(g) for g, v in group_codes.items()})
-    return Export(long.drop(columns="cell"), wide, labels, value_labels, measures)
+    wide.columns = names[len(taken):]
+    return long.drop(columns="cell"), wide.reset_index(), {"participant_id": "participant id", **labels}, \
+        value_labels, measures
 
 
 #: the SPSS measure of a questionnaire item's column, by its question type
@@ -306,23 +415,103 @@ def write_export(export: Export, path, fmt: str | None = None, *, overwrite: boo
     return paths
 
 
+#: what an SPSS file holds, in UTF-8 bytes (ReadStat's SAV writer, src/spss/readstat_sav_write.c:
+#: a string variable is at most 32767 bytes wide in SPSS; ReadStat cuts variable labels
+#: at MAX_LABEL_SIZE 256, value labels at MAX_VALUE_LABEL_SIZE 120 and the file label at
+#: the header's 64; a document line, SPSS_DOC_LINE_SIZE, is 80)
+SPSS_STRING_BYTES, SPSS_LABEL_BYTES, SPSS_VALUE_LABEL_BYTES, SPSS_DOCUMENT_LINE_BYTES = 32767, 256, 120, 80
+
+
+class SpssLimitWarning(UserWarning):
+    """A text longer than SPSS holds was split (an answer into several variables, a label
+    into the label and the file's documents) rather than cut."""
+
+
+def byte_chunks(text: str, limit: int) -> list[str]:
+    """``text`` in pieces of at most ``limit`` UTF-8 bytes, never splitting a character.
+
+    >>> byte_chunks("aébc", 2)
+    ['a', 'é', 'bc']
+    """
+    pieces, piece, size = [], "", 0
+    for ch in text:
+        n = len(ch.encode("utf-8"))
+        if size + n > limit:
+            pieces, piece, size = pieces + [piece], "", 0
+        piece, size = piece + ch, size + n
+    return pieces + [piece] if piece or not pieces else pieces
+
+
+def spss_ready(export: Export) -> tuple:
+    """The wide table, labels and value labels of ``export`` within SPSS's limits, and the
+    file's documents: a text column with an answer longer than SPSS's strings becomes
+    ``NAME``, ``NAME_2``, ... (parts of at most :data:`SPSS_STRING_BYTES` bytes, read in
+    order); a variable or value label longer than SPSS keeps its first part and the whole
+    text goes into the documents. Each split is one :class:`SpssLimitWarning` line."""
+    import warnings
+
+    wide, labels, value_labels, measures, documents = export.wide.copy(), dict(export.labels), {}, {}, []
+    for column in export.wide.columns:
+        texts = export.wide[column].map(lambda v: v if isinstance(v, str) else None)
+        longest = max((len(t.encode("utf-8")) for t in texts.dropna()), default=0)
+        if longest <= SPSS_STRING_BYTES:
+            continue
+        parts = texts.map(lambda t: byte_chunks(t, SPSS_STRING_BYTES) if t else [])
+        n = int(parts.map(len).max())
+        names = [column] + [variable_name(f"{column} {k}", list(wide.columns)) for k in range(2, n + 1)]
+        at = list(wide.columns).index(column)
+        wide = wide.drop(columns=column)
+        for k, name in enumerate(names):
+            wide.insert(at + k, name, parts.map(lambda p, k=k: p[k] if k < len(p) else ""))
+            labels[name] = f"{export.labels.get(column, column)} (part {k + 1} of {n})"
+            measures[name] = export.measure(column)
+        warnings.warn(SpssLimitWarning(
+            f"{column}: an answer of {longest} bytes is longer than an SPSS string ({SPSS_STRING_BYTES} bytes); "
+            f"split into {', '.join(names)} (join them in order to read it)"))
+    for column, label in list(labels.items()):
+        labels[column] = _fitted(label, SPSS_LABEL_BYTES, f"label of {column}", documents)
+    for column, codes in export.value_labels.items():
+        value_labels[column] = {code: _fitted(str(text), SPSS_VALUE_LABEL_BYTES, f"value label {code:g} of {column}"
+                                              if isinstance(code, float) else f"value label {code} of {column}",
+                                              documents) for code, text in codes.items()}
+    return wide, labels, value_labels, measures, documents
+
+
+def _fitted(text: str, limit: int, what: str, documents: list) -> str:
+    """``text`` if SPSS holds it whole; else its first part (ending in "...") with the
+    whole text added to ``documents`` in document lines, and a warning."""
+    import textwrap
+    import warnings
+
+    size = len(text.encode("utf-8"))
+    if size <= limit:
+        return text
+    lines = [f"{what} in full:"] + textwrap.wrap(text, SPSS_DOCUMENT_LINE_BYTES)
+    documents += [piece for line in lines for piece in byte_chunks(line, SPSS_DOCUMENT_LINE_BYTES)]
+    warnings.warn(SpssLimitWarning(f"{what}: {size} bytes, longer than SPSS holds ({limit}); the file keeps its "
+                                   f"first part and the whole text in its documents (SPSS: DISPLAY DOCUMENTS)"))
+    return byte_chunks(text, limit - 3)[0] + "..."
+
+
 def _write_sav(export: Export, path: Path) -> None:
-    """The wide table as an SPSS file, through a temporary file beside it; a failed write
-    is one :class:`StorageError` naming the file and why."""
+    """The wide table as an SPSS file (within SPSS's limits, :func:`spss_ready`; the file
+    label says whether the participants are simulated), through a temporary file beside
+    it; a failed write is one :class:`StorageError` naming the file and why."""
     import os
     import tempfile
 
     import pyreadstat
 
+    wide, labels, value_labels, measures, documents = spss_ready(export)
+    measures = {c: measures.get(c) or export.measure(c) for c in wide.columns}
     try:
         fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
         os.close(fd)
     except OSError as exc:
         raise StorageError(f"{path}: cannot write the SPSS file: {describe_os_error(exc)}") from None
     try:
-        pyreadstat.write_sav(export.wide, tmp, column_labels=export.labels,
-                             variable_value_labels=export.value_labels,
-                             variable_measure={c: export.measure(c) for c in export.wide.columns})
+        pyreadstat.write_sav(wide, tmp, file_label=export.file_label, column_labels=labels,
+                             variable_value_labels=value_labels, variable_measure=measures, note=documents or None)
         os.chmod(tmp, 0o644)         # an export is shared as any report is (mkstemp makes it 0600)
         os.replace(tmp, path)
     except (OSError, pyreadstat.PyreadstatError) as exc:

@@ -18,9 +18,7 @@ each one-way ANOVA.
 """
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -29,6 +27,7 @@ from motion_core.errors import ParameterError
 
 from .additivity_stats import oneway_anova
 from .repeated import rm_anova
+from .sessions import header_descriptions
 
 ALL = "all"
 RATED = ("item_rating", "item_agreement")
@@ -94,15 +93,7 @@ def from_sessions(trials: pd.DataFrame, items: dict | None = None) -> Questionna
 
 def item_labels(data_dir) -> dict:
     """Item descriptions from the session sidecars (``SessionInfo.items``), merged."""
-    out = {}
-    for sidecar in sorted(Path(data_dir).glob("sub-*/ses-*/beh/*_beh.json")):
-        try:
-            info = json.loads(sidecar.read_text(encoding="utf-8")).get("SessionInfo", {})
-        except (ValueError, UnicodeDecodeError, AttributeError):
-            continue
-        if isinstance(info, dict) and isinstance(info.get("items"), dict):
-            out.update(info["items"])
-    return out
+    return header_descriptions(data_dir, "items")
 
 
 # -- summaries -------------------------------------------------------------------------------

@@ -165,6 +165,15 @@ def load_answers(source) -> Loaded:
                   len(withdrawn_ids(source)), is_synthetic(source))
 
 
+def post_session_answers(source):
+    """The questionnaire answers in another study's sessions (e.g. an additivity study's
+    post-session block), or None when they hold none."""
+    trials = load_sessions(source)
+    if "item_id" not in trials.columns or trials["item_id"].isna().all():
+        return None
+    return Q.from_sessions(trials, Q.item_labels(source))
+
+
 def analyze_questionnaire(source, out, *, free_text: bool = False) -> QuestionnaireAnalysis:
     """Analyse a BIDS data folder and write tables, figures and ``report.html`` into ``out``."""
     loaded = load_answers(source)

@@ -120,7 +120,7 @@ def analyze_translation_perception(source, out) -> TranslationPerceptionAnalysis
     return result
 
 
-def translation_perception_export(trials: pd.DataFrame, *, demographics=None):
+def translation_perception_export(trials: pd.DataFrame, *, demographics=None, simulated=None):
     """The answers for export (:func:`analysis.export.style_export` of the analysed
     choice trials): the long table gains ``answer`` (theme, neutral or opposite; for a
     neutral walk neutral or style) and ``opposite``; the wide table holds per block,
@@ -128,7 +128,7 @@ def translation_perception_export(trials: pd.DataFrame, *, demographics=None):
     from .export import style_export
 
     kinds = R.answer_kinds(trials)
-    export = style_export(kinds, demographics=demographics)
+    export = style_export(kinds, demographics=demographics, simulated=simulated)
     export.long["answer"] = kinds["answer"].to_numpy()
     export.long["opposite"] = kinds["opposite"].to_numpy()
     return export

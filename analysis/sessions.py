@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import csv
 import io
+import json
 from pathlib import Path
 
 import pandas as pd
@@ -96,17 +97,38 @@ def is_synthetic(data_dir) -> bool:
     desc = data_dir / "dataset_description.json"
     if desc.exists() and "SYNTHETIC" in str(_json(desc).get("Name", "")).upper():
         return True
-    for sidecar in data_dir.glob("sub-*/ses-*/beh/*_beh.json"):
+    return any(synthetic_participants(data_dir).values())
+
+
+def synthetic_participants(data_dir) -> dict:
+    """Participant id -> True when a session sidecar of theirs says ``"synthetic": true``
+    (in its ``SessionInfo`` or at the top), else False: who is simulated, per
+    participant rather than per folder (a folder may hold both)."""
+    out = {}
+    for sidecar in sorted(Path(data_dir).glob("sub-*/ses-*/beh/*_beh.json")):
         data = _json(sidecar)
         info = data.get("SessionInfo") if isinstance(data.get("SessionInfo"), dict) else {}
-        if data.get("synthetic") is True or info.get("synthetic") is True:
-            return True
-    return False
+        pid = sidecar.parts[-4][4:]
+        out[pid] = out.get(pid, False) or data.get("synthetic") is True or info.get("synthetic") is True
+    return out
+
+
+def header_descriptions(data_dir, key: str) -> dict:
+    """The session headers' ``SessionInfo[key]`` dicts (e.g. ``items``, ``choice_blocks``:
+    what the study defines, written into every session file), merged over the sessions;
+    an unreadable sidecar is skipped (reading the data reports it)."""
+    out = {}
+    for sidecar in sorted(Path(data_dir).glob("sub-*/ses-*/beh/*_beh.json")):
+        try:
+            info = json.loads(sidecar.read_text(encoding="utf-8")).get("SessionInfo", {})
+        except (ValueError, UnicodeDecodeError, AttributeError):
+            continue
+        if isinstance(info, dict) and isinstance(info.get(key), dict):
+            out.update(info[key])
+    return out
 
 
 def _json(path) -> dict:
-    import json
-
     try:
         data = json.loads(Path(path).read_text(encoding="utf-8"))
     except (ValueError, UnicodeDecodeError) as exc:

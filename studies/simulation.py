@@ -29,7 +29,7 @@ from motion_core.storage import append_line
 
 from .config import load_study
 from .datafiles import SessionWriter, session_paths
-from .questionnaire.items import ItemState, item_descriptions, item_row, typical_answer
+from .questionnaire.items import ItemState, choice_blocks, item_descriptions, item_row, typical_answer
 
 START = datetime(2026, 1, 1, tzinfo=timezone.utc)   # simulated sessions happen at a fixed, made-up time
 
@@ -98,7 +98,7 @@ def simulate_sessions(study_path, n_participants: int, data_dir, *, answers, mod
     registry = StudyRegistry(data_dir, study=f"{study.name} (SYNTHETIC simulated participants)")
     registry.ensure_dataset()
     people = np.random.default_rng(seed)
-    ids, items = [], item_descriptions(study.blocks)
+    ids, items, choices = [], item_descriptions(study.blocks), choice_blocks(study.blocks)
     for _ in tqdm(range(n_participants), desc="simulated participants", unit="participant", disable=not progress):
         pid = registry.next_id()
         append_line(Path(data_dir) / "participants.tsv",
@@ -108,7 +108,8 @@ def simulate_sessions(study_path, n_participants: int, data_dir, *, answers, mod
         writer = SessionWriter.create(tsv, sidecar, {"study": study.name, "participant_id": pid, "session": 1,
                                                      "seed": study.seed, "synthetic": True,
                                                      "observer_model": _model_facts(model),
-                                                     **({"items": items} if items else {})})
+                                                     **({"items": items} if items else {}),
+                                                     **({"choice_blocks": choices} if choices else {})})
         t, state = START, ItemState()
         try:
             for trial in study.trials(pid, 1):

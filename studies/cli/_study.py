@@ -167,10 +167,19 @@ def export_checked(args, run) -> int:
 def export_to(args, export, what: str = "answers") -> int:
     """Write an :class:`analysis.export.Export` as the ``export`` action's arguments ask
     and say what it wrote (``what``: the rows of the long table)."""
-    from analysis.export import export_format, write_export
+    import warnings
+
+    from analysis.export import SpssLimitWarning, export_format, write_export
 
     fmt = export_format(args.output, args.format)
-    paths = write_export(export, args.output, fmt, overwrite=args.overwrite)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", SpssLimitWarning)
+        paths = write_export(export, args.output, fmt, overwrite=args.overwrite)
+    for w in caught:
+        if issubclass(w.category, SpssLimitWarning):   # a text SPSS cannot hold whole: split, and said
+            print(f"warning: {w.message}")
+        else:
+            warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
     rows = f"{len(export.long)} {what} of {plural(len(export.wide), 'participant')}"
     if fmt == "wide":
         print(f"wrote {paths[0]} (wide: {rows}; choices and other coded columns as codes, their labels in the "

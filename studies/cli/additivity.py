@@ -18,6 +18,8 @@ def add_parser(sub):
     x.add_argument("--csv", action="store_true", help="DATA is a tidy CSV of ratings")
     x.add_argument("--value", default="normalized", choices=("normalized", "rating"),
                    help="what the wide table and the SPSS file hold per class x condition (default normalized)")
+    x.add_argument("--free-text", action="store_true",
+                   help="include typed answers to the post-session questions; left out by default")
 
 
 def run_build(args):
@@ -56,8 +58,14 @@ def run_export(args):
     from analysis.additivity import validation_failures
     from analysis.additivity_report import load
     from analysis.export import additivity_export
+    from analysis.questionnaire_report import post_session_answers
+    from analysis.sessions import header_descriptions, synthetic_participants
 
     loaded = load(args.data, csv=args.csv)
+    study = {} if args.csv else {   # what the study defines, from the session headers
+        "validation_choices": list(dict.fromkeys(c for choices in header_descriptions(args.data, "choice_blocks")
+                                                 .values() for c in choices)),
+        "items": post_session_answers(args.data), "simulated": synthetic_participants(args.data)}
     export = additivity_export(loaded.data, excluded=validation_failures(loaded.data.validation),
-                               demographics=loaded.demographics, value=args.value)
+                               demographics=loaded.demographics, value=args.value, free_text=args.free_text, **study)
     return export_to(args, export, "ratings")

@@ -55,9 +55,11 @@ def run_analyze(args):
 def run_export(args):
     from analysis.export import questionnaire_export
     from analysis.questionnaire_report import load_answers
+    from analysis.sessions import synthetic_participants
 
     from ._study import export_to
 
     loaded = load_answers(args.data)
-    export = questionnaire_export(loaded.answers, demographics=loaded.demographics, free_text=args.free_text)
+    export = questionnaire_export(loaded.answers, demographics=loaded.demographics, free_text=args.free_text,
+                                  simulated=synthetic_participants(args.data))
     return export_to(args, export, "answers")

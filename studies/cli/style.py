@@ -153,8 +153,9 @@ def run_analyze(args):
 def run_export(args):
     from ._study import export_to
     from analysis.export import style_export
-    from analysis.sessions import read_participants
+    from analysis.sessions import read_participants, synthetic_participants
     from analysis.style_report import load_trials
 
-    export = style_export(load_trials(args.data), demographics=read_participants(args.data))
+    export = style_export(load_trials(args.data), demographics=read_participants(args.data),
+                          simulated=synthetic_participants(args.data))
     return export_to(args, export, "answers")

@@ -455,8 +455,16 @@ def item_descriptions(blocks) -> dict:
             out[item.id] = {"block": block.name, "type": item.type, "question": item.question,
                             "group": item.group, **({"scale": item.scale.model_dump()} if hasattr(item, "scale")
                                                     else {}),
-                            **({"choices": list(item.choices)} if isinstance(item, ChoiceItem) else {})}
+                            **({"choices": list(item.choices)} if isinstance(item, ChoiceItem) else {}),
+                            **({"sets_group": dict(item.sets_group)} if getattr(item, "sets_group", None) else {})}
     return out
+
+
+def choice_blocks(blocks) -> dict:
+    """Choice block name -> its choices in the defined order, for the session file's
+    header, so an export codes the answers (e.g. an additivity study's validation) as the
+    study defines them, whoever took part."""
+    return {block.name: list(block.choices) for block in blocks if block.type == "choice"}
 
 
 def typical_answer(item, rng):

@@ -28,7 +28,7 @@ from motion_core.errors import ParameterError
 
 from ..config import check_participant_allowed, load_study
 from ..datafiles import SessionWriter, header_torn, read_rows, session_paths, sessions_of
-from ..questionnaire.items import ItemState, item_descriptions
+from ..questionnaire.items import ItemState, choice_blocks, item_descriptions
 from . import preflight, screens, timing
 from .media import load_frames, video_facts
 from .questionnaire import ask_item, item_progress, layout_pages
@@ -286,9 +286,10 @@ class _Session:
 
 
 def _items_header(study) -> dict:
-    """``{"items": {...}}`` describing the questionnaire items (none: empty)."""
-    items = item_descriptions(study.blocks)
-    return {"items": items} if items else {}
+    """``{"items": {...}, "choice_blocks": {...}}`` describing the questionnaire items and
+    the choice blocks' choices (none: left out)."""
+    items, choices = item_descriptions(study.blocks), choice_blocks(study.blocks)
+    return {**({"items": items} if items else {}), **({"choice_blocks": choices} if choices else {})}
 
 
 def participant_fields(screen) -> dict:
