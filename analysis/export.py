@@ -17,6 +17,13 @@ that contradicts the extension (SPSS into ``.csv``, a CSV into ``.sav``) is refu
 :class:`Export` from a study's data; :func:`write_export` writes it in one of the formats. CSV cells are made
 spreadsheet-safe (:mod:`analysis.escaping`); no existing file is overwritten unless
 asked.
+
+Exports of one study can be merged: every code comes from what the study defines
+(:func:`gender_codes`, :func:`choice_order`, :func:`group_order`, the validation block's
+choices), never from who took part. Every row says whether its participant is simulated
+(``simulated``, from the session files) and the file says it too
+(:attr:`Export.file_label`: the .sav's file label, the codebook's first row). A text
+longer than SPSS holds is split, with a warning (:mod:`analysis.spss_limits`).
 """
 from __future__ import annotations
 
@@ -31,6 +38,7 @@ from motion_core.errors import ParameterError, StorageError
 from motion_core.storage import describe_os_error
 
 from .escaping import spreadsheet_safe
+from .spss_limits import SpssLimitWarning, spss_ready  # noqa: F401 (SpssLimitWarning: what write_export warns)
 from .tables import write_text_atomic
 
 FORMATS = ("long", "wide", "sav")
@@ -89,10 +97,19 @@ class Export:
         for column in self.wide.columns:
             base = {"variable": column, "question": self.labels.get(column, "")}
             codes = self.value_labels.get(column, {})
-            rows += [{**base, "code": f"{code:g}" if isinstance(code, float) else str(code), "label": label,
+            rows += [{**base, "code": code_text(code), "label": label,
                       "measure": self.measure(column)} for code, label in codes.items()] or [
                 {**base, "code": "", "label": "", "measure": self.measure(column)}]
         return pd.DataFrame(rows, columns=["variable", "question", "code", "label", "measure"])
+
+
+def code_text(code) -> str:
+    """A value code as written in a codebook or message: ``2`` for 2.0.
+
+    >>> code_text(2.0), code_text(1), code_text(0.5)
+    ('2', '1', '0.5')
+    """
+    return f"{code:g}" if isinstance(code, float) else str(code)
 
 
 def variable_name(text: str, taken=()) -> str:
@@ -413,84 +430,6 @@ def write_export(export: Export, path, fmt: str | None = None, *, overwrite: boo
         if fmt == "wide":
             write_text_atomic(paths[1], spreadsheet_safe(export.codebook()).to_csv(index=False))
     return paths
-
-
-#: what an SPSS file holds, in UTF-8 bytes (ReadStat's SAV writer, src/spss/readstat_sav_write.c:
-#: a string variable is at most 32767 bytes wide in SPSS; ReadStat cuts variable labels
-#: at MAX_LABEL_SIZE 256, value labels at MAX_VALUE_LABEL_SIZE 120 and the file label at
-#: the header's 64; a document line, SPSS_DOC_LINE_SIZE, is 80)
-SPSS_STRING_BYTES, SPSS_LABEL_BYTES, SPSS_VALUE_LABEL_BYTES, SPSS_DOCUMENT_LINE_BYTES = 32767, 256, 120, 80
-
-
-class SpssLimitWarning(UserWarning):
-    """A text longer than SPSS holds was split (an answer into several variables, a label
-    into the label and the file's documents) rather than cut."""
-
-
-def byte_chunks(text: str, limit: int) -> list[str]:
-    """``text`` in pieces of at most ``limit`` UTF-8 bytes, never splitting a character.
-
-    >>> byte_chunks("aébc", 2)
-    ['a', 'é', 'bc']
-    """
-    pieces, piece, size = [], "", 0
-    for ch in text:
-        n = len(ch.encode("utf-8"))
-        if size + n > limit:
-            pieces, piece, size = pieces + [piece], "", 0
-        piece, size = piece + ch, size + n
-    return pieces + [piece] if piece or not pieces else pieces
-
-
-def spss_ready(export: Export) -> tuple:
-    """The wide table, labels and value labels of ``export`` within SPSS's limits, and the
-    file's documents: a text column with an answer longer than SPSS's strings becomes
-    ``NAME``, ``NAME_2``, ... (parts of at most :data:`SPSS_STRING_BYTES` bytes, read in
-    order); a variable or value label longer than SPSS keeps its first part and the whole
-    text goes into the documents. Each split is one :class:`SpssLimitWarning` line."""
-    import warnings
-
-    wide, labels, value_labels, measures, documents = export.wide.copy(), dict(export.labels), {}, {}, []
-    for column in export.wide.columns:
-        texts = export.wide[column].map(lambda v: v if isinstance(v, str) else None)
-        longest = max((len(t.encode("utf-8")) for t in texts.dropna()), default=0)
-        if longest <= SPSS_STRING_BYTES:
-            continue
-        parts = texts.map(lambda t: byte_chunks(t, SPSS_STRING_BYTES) if t else [])
-        n = int(parts.map(len).max())
-        names = [column] + [variable_name(f"{column} {k}", list(wide.columns)) for k in range(2, n + 1)]
-        at = list(wide.columns).index(column)
-        wide = wide.drop(columns=column)
-        for k, name in enumerate(names):
-            wide.insert(at + k, name, parts.map(lambda p, k=k: p[k] if k < len(p) else ""))
-            labels[name] = f"{export.labels.get(column, column)} (part {k + 1} of {n})"
-            measures[name] = export.measure(column)
-        warnings.warn(SpssLimitWarning(
-            f"{column}: an answer of {longest} bytes is longer than an SPSS string ({SPSS_STRING_BYTES} bytes); "
-            f"split into {', '.join(names)} (join them in order to read it)"))
-    for column, label in list(labels.items()):
-        labels[column] = _fitted(label, SPSS_LABEL_BYTES, f"label of {column}", documents)
-    for column, codes in export.value_labels.items():
-        value_labels[column] = {code: _fitted(str(text), SPSS_VALUE_LABEL_BYTES, f"value label {code:g} of {column}"
-                                              if isinstance(code, float) else f"value label {code} of {column}",
-                                              documents) for code, text in codes.items()}
-    return wide, labels, value_labels, measures, documents
-
-
-def _fitted(text: str, limit: int, what: str, documents: list) -> str:
-    """``text`` if SPSS holds it whole; else its first part (ending in "...") with the
-    whole text added to ``documents`` in document lines, and a warning."""
-    import textwrap
-    import warnings
-
-    size = len(text.encode("utf-8"))
-    if size <= limit:
-        return text
-    lines = [f"{what} in full:"] + textwrap.wrap(text, SPSS_DOCUMENT_LINE_BYTES)
-    documents += [piece for line in lines for piece in byte_chunks(line, SPSS_DOCUMENT_LINE_BYTES)]
-    warnings.warn(SpssLimitWarning(f"{what}: {size} bytes, longer than SPSS holds ({limit}); the file keeps its "
-                                   f"first part and the whole text in its documents (SPSS: DISPLAY DOCUMENTS)"))
-    return byte_chunks(text, limit - 3)[0] + "..."
 
 
 def _write_sav(export: Export, path: Path) -> None:
