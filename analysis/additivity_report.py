@@ -22,7 +22,7 @@ from motion_core.errors import ParameterError
 from . import additivity as A
 from . import additivity_figures as F
 from . import additivity_stats as S
-from .htmlreport import HtmlReport, add_timing
+from .htmlreport import HtmlReport, add_timing, report_folder
 from .sample import MIN_PARTICIPANTS, Sample
 from .sessions import display_timing, is_synthetic, load_sessions, read_participants, withdrawn_ids
 from .tables import Table, choice_columns, write_table
@@ -176,6 +176,7 @@ def load(source, *, csv: bool = False, withdrawn_from=None) -> Loaded:
                   is_synthetic(source))
 
 
+@report_folder
 def analyze(source, out, *, csv: bool = False, withdrawn_from=None) -> AdditivityAnalysis:
     """Analyse a BIDS data folder (or a tidy CSV with ``csv=True``, checked against the
     tombstones of ``withdrawn_from``) and write figures, CSV tables and ``report.html``

@@ -153,21 +153,40 @@ def is_report_folder(folder) -> bool:
 
 
 def prepare_report_folder(out, *, overwrite: bool = False) -> Path:
-    """Make ``out`` a report folder: a new or empty folder, or an earlier report (its
-    marker); a non-empty folder of anything else only with ``overwrite``. A file is
-    refused, and so is a folder of other things without ``overwrite``: the report's files
-    (``report.html``, tables, figures) would replace the user's. Leaves the marker."""
-    from motion_core.errors import ParameterError
+    """Make ``out`` a report folder by the one output-folder rule
+    (:mod:`motion_core.outputs`): a new or empty folder, or an earlier report (its marker),
+    which is emptied and replaced, saying so on the terminal; a non-empty folder of
+    anything else only with ``overwrite`` (the report's files replace same-named ones).
+    Refused in one line, nothing changed: a file, a folder of other things without
+    ``overwrite``, and any folder with a symbolic link out of it. Leaves the marker."""
+    from motion_core.outputs import clear_folder, output_state, replacing
 
     out = Path(out)
-    if out.exists() and not out.is_dir():
-        raise ParameterError(f"-o {out}: is a file, not a folder; give a new (or empty) report folder")
-    if out.is_dir() and any(out.iterdir()) and not is_report_folder(out) and not overwrite:
-        raise ParameterError(f"-o {out}: the folder is not empty and holds no earlier report ({REPORT_MARKER}); "
-                             f"give a new or empty folder, or pass --overwrite to write the report's files over "
-                             f"what is there (nothing in {out} was changed)")
+    state = output_state(out, ours=is_report_folder, what="report", marker=REPORT_MARKER, foreign_ok=overwrite,
+                         hint=", or pass --overwrite to write the report's files over what is there")
+    if state == "earlier":
+        replacing("report", out)
+        clear_folder(out)
     mark_report_folder(out)
     return out
+
+
+def report_folder(analysis):
+    """Decorate an analysis ``analysis(source, out, ..., overwrite=False)`` (its second
+    argument the report folder) so that the folder is checked by
+    :func:`prepare_report_folder` before anything is read or written, and what the analysis
+    created in a new or empty folder is removed if it fails: the rule holds for every
+    caller, the CLI or Python."""
+    import functools
+
+    from motion_core.storage import removed_on_failure
+
+    @functools.wraps(analysis)
+    def checked(source, out, *args, overwrite: bool = False, **kwargs):
+        with removed_on_failure(out):
+            prepare_report_folder(out, overwrite=overwrite)
+            return analysis(source, out, *args, **kwargs)
+    return checked
 
 
 def add_timing(report: HtmlReport, timing, out, *, synthetic: bool) -> None:

@@ -23,7 +23,7 @@ from motion_core.errors import ParameterError
 
 from . import questionnaire as Q
 from . import questionnaire_figures as F
-from .htmlreport import HtmlReport
+from .htmlreport import HtmlReport, report_folder
 from .sample import MIN_PARTICIPANTS, Sample
 from .sessions import is_synthetic, load_sessions, read_participants, withdrawn_ids
 from .tables import Column, Table, write_table
@@ -165,6 +165,7 @@ def load_answers(source) -> Loaded:
                   len(withdrawn_ids(source)), is_synthetic(source))
 
 
+@report_folder
 def analyze_questionnaire(source, out, *, free_text: bool = False) -> QuestionnaireAnalysis:
     """Analyse a BIDS data folder and write tables, figures and ``report.html`` into ``out``."""
     loaded = load_answers(source)

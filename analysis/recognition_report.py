@@ -19,7 +19,7 @@ from motion_core.errors import ParameterError
 
 from . import recognition as R
 from . import recognition_figures as F
-from .htmlreport import SYNTHETIC_MOTION_BANNER, HtmlReport, prepare_report_folder
+from .htmlreport import SYNTHETIC_MOTION_BANNER, HtmlReport, report_folder
 from .tables import Column, Table, write_table
 
 
@@ -78,11 +78,13 @@ def _run_protocols(cycle_set, protocols, skip_unavailable, n_pcs, classifier, fi
     return records, notes
 
 
+@report_folder
 def recognition_report(cycle_set, out, *, protocols=("thesis", "grouped"), skip_unavailable: bool = False,
                        n_pcs: int = 10, classifier: dict | None = None, translator: dict | None = None,
                        figures: dict | None = None, name: str = "recognition", progress: bool = False) -> dict:
     """Evaluate ``cycle_set`` under each protocol and write the tables, figures and
-    ``report.html`` into the new folder ``out`` (refused if it holds a report).
+    ``report.html`` into ``out`` (new, empty or an earlier report, replaced; any
+    folder with ``overwrite``: see :func:`analysis.htmlreport.report_folder`).
 
     ``skip_unavailable`` leaves out, with a note, a protocol the data cannot support
     (the grouped one needs two takes per class). Returns the facts shown in the report
@@ -91,9 +93,6 @@ def recognition_report(cycle_set, out, *, protocols=("thesis", "grouped"), skip_
     from motion_core.recognition import fit_features
 
     out = Path(out)
-    if (out / "report.html").exists():
-        raise ParameterError(f"{out} already holds a report (report.html); write into a new folder")
-    prepare_report_folder(out)        # nor a folder of the user's files
     figures = {"subspace": cycle_set.themes[:2], "translation_theme": cycle_set.themes[0], "translation_dof": None,
                **(figures or {})}
     translator = {"goal": 0.0, "spread": "median", "max_neurons": 10, "selection": "newrb", **(translator or {})}

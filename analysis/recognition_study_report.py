@@ -17,7 +17,7 @@ import pandas as pd
 from consent.bids import register_report
 
 from . import recognition_study as R
-from .htmlreport import HtmlReport, add_timing
+from .htmlreport import HtmlReport, add_timing, report_folder
 from .plotting import report_style, save_figure
 from .sample import MIN_PARTICIPANTS, Sample
 from .sessions import display_timing, is_synthetic, read_participants, withdrawn_ids
@@ -110,6 +110,7 @@ def analyse_translation_perception(trials: pd.DataFrame, *, demographics: pd.Dat
     return TranslationPerceptionAnalysis(sample, rates, confusions, synthetic, tuple(notes))
 
 
+@report_folder
 def analyze_translation_perception(source, out) -> TranslationPerceptionAnalysis:
     """Read a BIDS data folder of a Table 8.2 study; write its tables, figures and
     ``report.html`` into ``out``."""

@@ -20,7 +20,7 @@ from motion_core.errors import ParameterError
 
 from . import style as S
 from . import style_figures as F
-from .htmlreport import HtmlReport, add_timing
+from .htmlreport import HtmlReport, add_timing, report_folder
 from .sample import MIN_PARTICIPANTS, Sample
 from .sessions import display_timing, is_synthetic, load_sessions, read_participants, withdrawn_ids
 from .tables import Table, choice_columns, write_table
@@ -125,6 +125,7 @@ def load_trials(source) -> pd.DataFrame:
     return trials
 
 
+@report_folder
 def analyze_style(source, out) -> StyleAnalysis:
     """Read a BIDS data folder of a style study and write tables, figures and
     ``report.html`` into ``out``."""

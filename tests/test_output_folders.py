@@ -204,7 +204,9 @@ def test_analyze_again_into_an_earlier_report(tmp_path, answers, capsys):
     rep = tmp_path / "rep"
     assert main(["questionnaire", "analyze", str(answers), "-o", str(rep)]) == 0
     assert json.loads((rep / "report.json").read_text())["written_by"] == "affectlab"
+    capsys.readouterr()
     assert main(["questionnaire", "analyze", str(answers), "-o", str(rep)]) == 0
+    assert f"replacing the earlier report in {rep}" in capsys.readouterr().err      # said, not done silently
     (tmp_path / "afile").write_text("x")
     _one_line(capsys, ["questionnaire", "analyze", str(answers), "-o", str(tmp_path / "afile")],
               "is a file, not a folder")

@@ -63,7 +63,11 @@ def test_evaluate_writes_tables_figures_and_an_escaped_report(config, tmp_path, 
     assert table.columns[:2].tolist() == ["classifier", "parameter"] and "Average" in set(table["parameter"])
     sidecar = json.loads((out / "table_8_1_thesis.json").read_text())
     assert sidecar["synthetic"] is False and sidecar["columns"]["happy"]["header"] == "happy"
-    _one_line_error(capsys, ["recognition", "evaluate", str(config), "-o", str(out)], "already holds a report")
+    mine = tmp_path / "mine"            # an earlier report is replaced (tests/test_output_rule.py); the user's
+    mine.mkdir()                        # folder is refused unless --overwrite
+    (mine / "notes.txt").write_text("mine")
+    _one_line_error(capsys, ["recognition", "evaluate", str(config), "-o", str(mine)], "holds no earlier report")
+    assert [p.name for p in mine.iterdir()] == ["notes.txt"]
 
 
 def test_evaluate_bad_config_and_impossible_protocol(tmp_path, capsys):

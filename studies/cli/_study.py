@@ -125,17 +125,13 @@ def add_analyze(actions, help_text: str, run):
 
 
 def analyze_into(args, run) -> int:
-    """The ``analyze`` action of every study type: the data must exist, the report folder
-    be new, empty or an earlier report (see :func:`analysis.htmlreport.prepare_report_folder`;
-    any folder with ``--overwrite``); an analysis that fails removes what it created."""
-    from analysis.htmlreport import prepare_report_folder
-    from motion_core.storage import removed_on_failure
-
+    """The ``analyze`` action of every study type: the data must exist; the analysis
+    (``run`` passes ``--overwrite`` on) checks its report folder itself, new, empty or an
+    earlier report, any folder with ``--overwrite`` (see
+    :func:`analysis.htmlreport.report_folder`), and removes what it created if it fails."""
     existing_data(args.data, "a BIDS data folder, or a CSV with --csv" if hasattr(args, "csv") else
                   "a BIDS data folder")
-    with removed_on_failure(args.output):
-        prepare_report_folder(args.output, overwrite=args.overwrite)
-        return run(args)
+    return run(args)
 
 
 def add_export(actions, help_text: str, run):

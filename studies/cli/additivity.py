@@ -42,7 +42,8 @@ def run_simulate(args):
 def run_analyze(args):
     from analysis.additivity_report import analyze
 
-    result = analyze(args.data, args.output, csv=args.csv, withdrawn_from=args.withdrawn_from)
+    result = analyze(args.data, args.output, csv=args.csv, withdrawn_from=args.withdrawn_from,
+                     overwrite=args.overwrite)
     s = result.sample
     print(f"analysed {s.n_included} of {len(s.participants)} participants "
           f"(excluded by validation: {', '.join(sorted(s.excluded)) or 'none'}); report: {args.output}/report.html")

@@ -46,7 +46,7 @@ def run_simulate(args):
 def run_analyze(args):
     from analysis.questionnaire_report import analyze_questionnaire
 
-    result = analyze_questionnaire(args.data, args.output, free_text=args.free_text)
+    result = analyze_questionnaire(args.data, args.output, free_text=args.free_text, overwrite=args.overwrite)
     print(result.summary())
     print(f"report: {args.output}/report.html")
     return 0

@@ -8,7 +8,10 @@ def add_parser(sub):
     actions = p.add_subparsers(dest="action", metavar="ACTION", required=True)
     e = actions.add_parser("evaluate", help="Table 8.1 (KNN, SVM, RBFNN), ANOVAs, confusion, Figs. 8.1-8.8, report")
     e.add_argument("config", help="a recognition YAML (e.g. studies/recognition/examples/synthetic.yaml)")
-    e.add_argument("-o", "--output", required=True, help="report folder to create")
+    e.add_argument("-o", "--output", required=True, help="the report folder (new, empty, or an earlier report, "
+                                                         "which is replaced)")
+    e.add_argument("--overwrite", action="store_true",
+                   help="write the report into a folder that holds other files (those of the same names are replaced)")
     e.add_argument("--protocol", default="both", choices=("thesis", "grouped", "both"),
                    help="thesis: folds of one cycle per class, one reference and PCA for all (as the thesis); "
                         "grouped: folds of whole takes, reference and PCA from the training takes; both (default)")
@@ -57,7 +60,7 @@ def run_evaluate(args):
     facts = recognition_report(cycles, args.output, protocols=protocols, skip_unavailable=args.protocol == "both",
                                n_pcs=config.n_pcs, classifier=config.network("classifier"),
                                translator=config.network("translator"), figures=config.figure_settings(),
-                               name=config.name, progress=not args.quiet)
+                               name=config.name, progress=not args.quiet, overwrite=args.overwrite)
     for note in facts["notes"]:
         print(f"note: {note}")
     for row in facts["summary"]:
@@ -147,7 +150,7 @@ def run_simulate(args):
 def run_analyze(args):
     from analysis.recognition_study_report import analyze_translation_perception
 
-    result = analyze_translation_perception(args.data, args.output)
+    result = analyze_translation_perception(args.data, args.output, overwrite=args.overwrite)
     print(result.summary())
     print(f"report: {args.output}/report.html")
     return 0

@@ -142,7 +142,7 @@ def run_simulate(args):
 def run_analyze(args):
     from analysis.style_report import analyze_style
 
-    result = analyze_style(args.data, args.output)
+    result = analyze_style(args.data, args.output, overwrite=args.overwrite)
     print(f"analysed {result.sample.n_included} participants ({', '.join(result.blocks)}); report: "
           f"{args.output}/report.html")
     for note in result.notes:

@@ -1,0 +1,179 @@
+"""One rule for every output folder a command or library function writes.
+
+An output folder is accepted when it is new, empty, or an earlier output of the same
+command (told by the file that command leaves in it: a report's ``report.json``, a
+build's or a reproduction's ``manifest.json``, the demo's :data:`MARKER`). An earlier
+output is replaced, and the replacing is said in one line on the terminal; a file, or a
+folder of anything else, is refused in one line and left as it was.
+
+No symbolic link is followed out of an output folder: before anything is written into a
+folder that already holds files, every link under it (looked at, never followed) must
+resolve inside it, or the folder is refused. A link that resolves inside is harmless: what
+is written through it stays in the folder, and removing the folder removes the link, not
+its target.
+
+* :func:`refuse_links_out` - the links check alone (for a command that updates its
+  earlier output in place, as ``reproduce`` does);
+* :func:`output_state` - the check, returning ``"new"``, ``"empty"``, ``"earlier"`` (or
+  ``"foreign"`` when the caller lets a folder of other things through);
+* :func:`replacing` - the one line that says an earlier output is replaced;
+* :func:`clear_folder` - empty an earlier output, links removed as links;
+* :func:`replaced_when_complete` - write a new version beside the old one and swap it in
+  only when complete (a rebuild whose failure must leave the old one as it was);
+* :func:`mark_output` / :func:`is_output_of` - the marker of commands that have no
+  manifest of their own (the demo).
+"""
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import stat
+import sys
+import tempfile
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Callable
+
+from .errors import ParameterError
+
+__all__ = ["MARKER", "clear_folder", "is_output_of", "links_out", "mark_output", "output_state",
+           "refuse_links_out", "replaced_when_complete", "replacing"]
+
+MARKER = "affectlab_output.json"
+"""The marker a command without a manifest of its own leaves in its output folder
+(``{"written_by": "affectlab", "command": ...}``)."""
+
+
+def links_out(folder) -> list:
+    """``(link, target)`` of every symbolic link under ``folder`` (links are not followed
+    into) that resolves outside it; dangling links resolve to where they point."""
+    folder = Path(folder)
+    root = folder.resolve()
+    found = []
+    for dirpath, dirnames, filenames in os.walk(folder):      # os.walk does not descend into linked folders
+        for name in dirnames + filenames:
+            path = Path(dirpath) / name
+            if path.is_symlink():
+                target = path.resolve()
+                if not target.is_relative_to(root):
+                    found.append((path, target))
+    return found
+
+
+def refuse_links_out(folder, *, flag: str = "-o", error=ParameterError) -> None:
+    """Refuse ``folder`` in one line if a symbolic link under it resolves outside it
+    (:func:`links_out`); nothing is changed."""
+    outside = links_out(folder)
+    if outside:
+        link, target = outside[0]
+        raise error(f"{flag} {folder}: {link.relative_to(folder)} is a symbolic link to {target}, outside the "
+                    f"folder ({len(outside)} such link(s)); a command never writes through a link out of its "
+                    f"folder: remove the link or give a new folder (nothing in {folder} was changed)")
+
+
+def output_state(out, *, ours: Callable[[Path], bool], what: str, flag: str = "-o", marker: str = "",
+                 foreign_ok: bool = False, hint: str = "", error=ParameterError) -> str:
+    """Check ``out`` against the rule of the module docstring; nothing is changed.
+
+    Parameters
+    ----------
+    out : str or Path
+        The output folder.
+    ours : callable
+        Whether a non-empty folder holds an earlier output of this command.
+    what : str
+        What the command writes (``"report"``, ``"build"``): the error lines name it.
+    flag : str
+        The option that named the folder, for the error lines.
+    marker : str
+        The file that tells an earlier output (named when a folder is refused).
+    foreign_ok : bool
+        Let a non-empty folder of other things through (``"foreign"``: an explicit
+        ``--overwrite`` writing over same-named files); links out are refused all the same.
+    hint : str
+        What else the user may do, added to the line refusing a folder of other things.
+    error : type
+        The exception raised (a subclass of :class:`~motion_core.errors.AffectlabError`).
+
+    Returns
+    -------
+    str
+        ``"new"`` (missing), ``"empty"``, ``"earlier"`` or ``"foreign"``.
+    """
+    out = Path(out)
+    if out.exists() and not out.is_dir() or out.is_symlink() and not out.exists():
+        raise error(f"{flag} {out}: is a file, not a folder; give a new (or empty) folder")
+    if not out.exists():
+        return "new"
+    if not any(out.iterdir()):
+        return "empty"
+    refuse_links_out(out, flag=flag, error=error)
+    if ours(out):
+        return "earlier"
+    if foreign_ok:
+        return "foreign"
+    raise error(f"{flag} {out}: the folder is not empty and holds no earlier {what}"
+                f"{f' ({marker})' if marker else ''}; give a new or empty folder{hint} (nothing in {out} was changed)")
+
+
+def replacing(what: str, out) -> None:
+    """Say on the terminal (stderr, one line) that the earlier ``what`` in ``out`` is replaced."""
+    print(f"replacing the earlier {what} in {out}", file=sys.stderr)
+
+
+def clear_folder(folder) -> None:
+    """Remove everything in ``folder`` (kept itself): files, folders, and links as links
+    (their targets are never touched)."""
+    for path in Path(folder).iterdir():
+        if path.is_dir() and not path.is_symlink():
+            shutil.rmtree(path)
+        else:
+            path.unlink()
+
+
+@contextmanager
+def replaced_when_complete(out, *, what: str = ""):
+    """Yield a new, empty temporary folder beside ``out`` (an existing folder); when the
+    block ends without an exception it takes ``out``'s place and the old folder is removed
+    (with ``what``, :func:`replacing` says so just before).
+    On an exception (or an interruption) the temporary folder is removed and ``out`` is as
+    it was. The swap is two renames in one folder: only a crash between them leaves the old
+    version under its temporary name (``.NAME.old-*``) beside the missing ``out``."""
+    from .storage import fsync_folder
+
+    given = out
+    out = Path(out).resolve()          # a link given as the folder stays a link, to the new version
+    parent = out.parent
+    work = Path(tempfile.mkdtemp(prefix=f".{out.name}.new-", dir=parent))
+    os.chmod(work, stat.S_IMODE(out.stat().st_mode))       # mkdtemp's 0700 is not the build's mode
+    try:
+        yield work
+    except BaseException:
+        shutil.rmtree(work, ignore_errors=True)
+        raise
+    if what:
+        replacing(what, given)
+    old = Path(tempfile.mkdtemp(prefix=f".{out.name}.old-", dir=parent))
+    os.replace(out, old)                                   # onto the empty placeholder
+    os.replace(work, out)
+    fsync_folder(parent)
+    shutil.rmtree(old)
+
+
+def mark_output(folder, command: str) -> None:
+    """Leave :data:`MARKER` in ``folder`` (created if missing): it holds ``command``'s output."""
+    from .storage import replace_file
+
+    Path(folder).mkdir(parents=True, exist_ok=True)
+    replace_file(Path(folder) / MARKER, json.dumps({"written_by": "affectlab", "command": command}) + "\n",
+                 mode=0o644)
+
+
+def is_output_of(folder, command: str) -> bool:
+    """Whether ``folder`` holds :data:`MARKER` of ``command``."""
+    try:
+        marker = json.loads((Path(folder) / MARKER).read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return False
+    return isinstance(marker, dict) and marker.get("written_by") == "affectlab" and marker.get("command") == command
