@@ -25,7 +25,7 @@ from .questionnaire.items import QuestionnaireBlock
 
 __all__ = ["BUILDERS", "BuildDisplay", "BuildError", "BuilderStudy", "ClassSource", "ClassSourceSpec", "STYLED_MARGIN",
            "StimulusRenderer", "WalkerSource", "build_quietly", "class_cycles", "class_walks", "display_setup",
-           "prepare_build_folder", "session_display", "write_session_study"]
+           "check_build_folder", "prepare_build_folder", "rebuilt_whole", "session_display", "write_session_study"]
 
 
 class BuildError(AffectlabError, RuntimeError):
@@ -198,39 +198,74 @@ def _session_files(data: Path) -> list:
     return sorted(files, key=lambda p: (not p.name.endswith("_beh.tsv"), str(p)))
 
 
-def prepare_build_folder(out, overwrite: bool, subfolders=("stimuli",), *, kind: str | None = None) -> Path:
-    """Create a build folder. Refused: a file; a non-empty folder that holds no earlier
-    build (``manifest.json``) or one of another study type than ``kind`` (one of
-    :data:`BUILDERS`); an earlier build unless ``overwrite`` (sessions recorded against
-    its stimuli must not see them change); and even with ``overwrite`` one whose
-    ``data`` folder holds session files. Nothing is created or changed when refused."""
+def check_build_folder(out, overwrite: bool, *, kind: str | None = None) -> bool:
+    """Check ``out`` as a build folder (the rule of :mod:`motion_core.outputs`); returns
+    whether it holds an earlier build, to be replaced. Refused, nothing changed: a file; a
+    non-empty folder that holds no earlier build (``manifest.json``) or one of another study
+    type than ``kind`` (one of :data:`BUILDERS`); a folder with a symbolic link out of it;
+    an earlier build unless ``overwrite`` (sessions recorded against its stimuli must not
+    see them change); and even with ``overwrite`` one whose ``data`` (or ``data.private``)
+    folder holds files."""
+    from motion_core.outputs import output_state
+
     out = Path(out)
-    if out.exists() and not out.is_dir():
-        raise BuildError(f"-o {out}: is a file, not a folder; give a new (or empty) folder to build into")
-    if out.is_dir() and any(out.iterdir()):
-        manifest = _earlier_build(out)
-        if manifest is None:
-            raise BuildError(f"-o {out}: the folder is not empty and holds no earlier build (no build manifest.json); "
-                             f"build into a new or empty folder (nothing in {out} was changed)")
-        built = _build_kind(manifest)
-        if kind is not None and built != kind:
-            an = "an" if kind[0] in "aeiou" else "a"
-            raise BuildError(f"-o {out}: holds a built {built} study, not {an} {kind} study; build into a new "
-                             f"folder (nothing in {out} was changed)")
-        if not overwrite:
-            raise BuildError(f"{out} already holds a built study (manifest.json); build into a new folder, "
-                             f"or pass --overwrite if no session has used it")
-        sessions = _session_files(out / "data")
+    state = output_state(out, ours=lambda folder: _earlier_build(folder) is not None, what="build",
+                         marker="no build manifest.json", error=BuildError)
+    if state != "earlier":
+        return False
+    built = _build_kind(_earlier_build(out))
+    if kind is not None and built != kind:
+        an = "an" if kind[0] in "aeiou" else "a"
+        raise BuildError(f"-o {out}: holds a built {built} study, not {an} {kind} study; build into a new "
+                         f"folder (nothing in {out} was changed)")
+    if not overwrite:
+        raise BuildError(f"{out} already holds a built study (manifest.json); build into a new folder, "
+                         f"or pass --overwrite if no session has used it")
+    for data in ("data", "data.private"):
+        sessions = _session_files(out / data)
         if sessions:
-            raise BuildError(f"--overwrite: {out / 'data'} holds {len(sessions)} file(s) of recorded data (e.g. "
+            raise BuildError(f"--overwrite: {out / data} holds {len(sessions)} file(s) of recorded data (e.g. "
                              f"{sessions[0].relative_to(out)}) recorded against this build's stimuli; build into a "
                              f"new folder (nothing in {out} was changed)")
-        # the session file goes first: a rebuild that fails half-way leaves a folder the
-        # runner refuses (no study.yaml), never old sessions' file over new stimuli
+    return True
+
+
+def prepare_build_folder(out, overwrite: bool, subfolders=("stimuli",), *, kind: str | None = None) -> Path:
+    """Create a build folder, checked by :func:`check_build_folder` (nothing is created or
+    changed when refused). The builders are decorated with :func:`rebuilt_whole`, so they
+    call this on a new folder; a caller writing over an earlier build in place loses its
+    ``study.yaml`` first, so that no session runs on half-replaced stimuli."""
+    out = Path(out)
+    if check_build_folder(out, overwrite, kind=kind):
         (out / "study.yaml").unlink(missing_ok=True)
     for sub in subfolders:
         (out / sub).mkdir(parents=True, exist_ok=True)
     return out
+
+
+def rebuilt_whole(kind: str):
+    """Decorate a builder ``build(study, out, *, progress=True, overwrite=False)`` of study
+    type ``kind``: ``out`` is checked (:func:`check_build_folder`) before anything is read or
+    written, whoever calls it; a build into a new or empty folder that fails leaves no
+    trace; and an earlier build (with ``overwrite``) is rebuilt in a temporary folder beside
+    it that replaces it only when the build is complete (saying so then), so a
+    failed or interrupted rebuild leaves the earlier build as it was, still runnable."""
+    import functools
+
+    from motion_core.outputs import replaced_when_complete
+    from motion_core.storage import removed_on_failure
+
+    def decorate(build):
+        @functools.wraps(build)
+        def guarded(study, out, *, overwrite: bool = False, **kwargs):
+            out = Path(out)
+            if not check_build_folder(out, overwrite, kind=kind):
+                with removed_on_failure(out):
+                    return build(study, out, overwrite=overwrite, **kwargs)
+            with replaced_when_complete(out, what="build") as work:
+                return build(study, work, overwrite=overwrite, **kwargs)
+        return guarded
+    return decorate
 
 
 def build_quietly(build, out, *, quiet: bool):
@@ -240,9 +275,8 @@ def build_quietly(build, out, *, quiet: bool):
     Returns what ``build`` returns.
 
     A build into a new or empty folder that fails leaves no trace (the folder, and the
-    folders of its path the build made, are removed). A failed ``--overwrite`` rebuild
-    leaves the folder without its ``study.yaml``: no session can run on half-replaced
-    stimuli, and the build can be run again."""
+    folders of its path the build made, are removed). A failed ``--overwrite`` rebuild by a
+    builder (see :func:`rebuilt_whole`) leaves the earlier build as it was."""
     import sys
     import warnings
     from collections import Counter

@@ -17,7 +17,7 @@ from motion_core.cycles import closure_error
 from motion_core.warping import utw
 
 from ..building import (BuildError, StimulusRenderer, class_cycles, class_walks, prepare_build_folder,
-                        write_session_study)
+                        rebuilt_whole, write_session_study)
 
 from .config import AdditivityStudy
 from motion_core.storage import replace_file
@@ -31,6 +31,7 @@ def substitute(neutral: np.ndarray, affective: np.ndarray, region_masks: dict, c
     return values
 
 
+@rebuilt_whole("additivity")
 def build_study(study: AdditivityStudy, out, *, progress: bool = True, overwrite: bool = False) -> dict:
     """Build averages, substituted stimuli, videos, the manifest, a report and the study
     YAML for the session runner, in ``out``. Returns the build report.

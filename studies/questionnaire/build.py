@@ -21,7 +21,7 @@ from pathlib import Path
 from motion_core import joint_map, write_bvh
 
 from ..building import BuildError, STYLED_MARGIN, StimulusRenderer, class_walks, prepare_build_folder, \
-    write_session_study
+    rebuilt_whole, write_session_study
 from .config import QuestionnaireStudy
 from .media import session_block
 from motion_core.storage import replace_file
@@ -112,6 +112,7 @@ def case_clips(study: QuestionnaireStudy, block) -> list:
     return out
 
 
+@rebuilt_whole("questionnaire")
 def build_questionnaire(study: QuestionnaireStudy, out, *, progress: bool = True, overwrite: bool = False) -> dict:
     """Build ``study`` into ``out`` (see the module docstring); returns the build report.
     A folder that already holds a build is refused unless ``overwrite``."""

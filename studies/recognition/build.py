@@ -27,7 +27,7 @@ from motion_core import write_bvh
 from motion_core.style import gait_measures
 
 from ..building import (STYLED_MARGIN, BuildError, StimulusRenderer, class_cycles, class_walks,
-                        prepare_build_folder, write_session_study)
+                        prepare_build_folder, rebuilt_whole, write_session_study)
 from ..style.build import measures_lines
 from .config import RecognitionStudy
 from motion_core.storage import replace_file
@@ -40,6 +40,7 @@ class ExtrapolationWarning(UserWarning):
     """A translated walk turns a joint much further than the styles' training walks do."""
 
 
+@rebuilt_whole("recognition")
 def build_recognition_study(study: RecognitionStudy, out, *, progress: bool = True, overwrite: bool = False) -> dict:
     """Train, translate and render the Table 8.2 study into ``out``: ``stimuli/``,
     ``motion/`` (the translations as BVH), ``model/`` (the trained system, loadable with

@@ -24,11 +24,12 @@ from motion_core.preparation import unwrap_angles
 from stimuli.visibility import displacement_visibility
 
 from ..building import (STYLED_MARGIN, BuildError, StimulusRenderer, class_cycles, class_walks,
-                        prepare_build_folder, write_session_study)
+                        prepare_build_folder, rebuilt_whole, write_session_study)
 from .config import StyleStudy
 from motion_core.storage import replace_file
 
 
+@rebuilt_whole("style")
 def build_style_study(study: StyleStudy, out, *, progress: bool = True, overwrite: bool = False) -> dict:
     """Build the stimuli, manifest, report and session ``study.yaml`` in ``out``."""
     out = prepare_build_folder(out, overwrite, ("stimuli", "motion", "features"), kind="style")
