@@ -23,17 +23,49 @@ from motion_core.storage import replace_file
 
 
 def run_demo(output, *, actors: int = 3, trials: int = 2, cycles: int = 6, progress: bool = True) -> dict:
-    """Run the demo into ``output``; return a summary dict (also written as summary.json)."""
-    from tqdm import tqdm
+    """Run the demo into ``output``; return a summary dict (also written as summary.json).
 
-    from motion_core import STYLES, generate_walk, remove_global_displacement, segment_cycles, trim_idle, write_walk
+    ``output`` must be new, empty or an earlier demo output (its marker,
+    :data:`motion_core.outputs.MARKER`), which is emptied and replaced, saying so; a file or
+    a folder of anything else, or one with a symbolic link out of it, is refused before
+    anything is written. A demo that fails in a new or empty folder leaves nothing."""
     from motion_core._checks import check_int
-    from motion_core.cycles import extract_cycle, write_cycles
-    from motion_core.preparation import idle_range
+    from motion_core.outputs import MARKER, clear_folder, mark_output, output_state, replacing
+    from motion_core.storage import removed_on_failure
 
     actors = check_int("actors", actors, minimum=1, maximum=50)
     trials = check_int("trials", trials, minimum=1, maximum=50)
     out = Path(output)
+    if output_state(out, ours=_earlier_demo, what="demo output", marker=MARKER) == "earlier":
+        replacing("demo output", out)
+        clear_folder(out)
+    with removed_on_failure(out):
+        mark_output(out, "demo")
+        return _demo(out, actors, trials, cycles, progress)
+
+
+def _earlier_demo(folder: Path) -> bool:
+    """Whether ``folder`` holds an earlier demo output: its marker, or (written before the
+    marker was) the demo's ``summary.json``."""
+    from motion_core.outputs import is_output_of
+
+    if is_output_of(folder, "demo"):
+        return True
+    try:
+        summary = json.loads((folder / "summary.json").read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return False
+    return isinstance(summary, dict) and summary.get("synthetic") is True and {"walks", "per_style"} <= set(summary)
+
+
+def _demo(out: Path, actors: int, trials: int, cycles: int, progress: bool) -> dict:
+    """The demo itself, into the checked folder ``out``."""
+    from tqdm import tqdm
+
+    from motion_core import STYLES, generate_walk, remove_global_displacement, segment_cycles, trim_idle, write_walk
+    from motion_core.cycles import extract_cycle, write_cycles
+    from motion_core.preparation import idle_range
+
     (out / "walks").mkdir(parents=True, exist_ok=True)
     rows = []
     cycle_clips = {style: [] for style in STYLES}
@@ -94,12 +126,8 @@ def _additivity_chain(out, progress):
 
     folder = out / "additivity"
     spec = Path(__file__).resolve().parent / "additivity" / "examples" / "synthetic.yaml"
-    build_study(load_additivity(spec), folder, progress=progress, overwrite=True)  # the demo's own folder
+    build_study(load_additivity(spec), folder, progress=progress)    # run_demo emptied an earlier output
     data = folder / "simulated_data"
-    if data.exists():  # the demo's own earlier output: start afresh
-        import shutil
-
-        shutil.rmtree(data)
     simulate_sessions(folder / "study.yaml", 22, data, seed=1, progress=progress)
     result = analyze(data, folder / "report")
     offsets = {r["class"]: round(float(r["C"]), 4) for _, r in result.fit.classes.iterrows()}
@@ -112,8 +140,6 @@ def _style_chain(out, cycle_clips, progress):
     neutral cycles and translate them onto a fourth (features, BVH, figures, measures);
     then a small synthesis study (6 themes, k in {1, 10}, w in {0.7, 1.3}, inversion)
     built, answered by 16 simulated participants and analysed."""
-    import shutil
-
     import yaml
 
     from analysis.style_report import analyze_style
@@ -148,10 +174,8 @@ def _style_chain(out, cycle_clips, progress):
             "consent_values": yaml.safe_load((Path(__file__).resolve().parent / "style" / "examples" /
                                               "synthesis.yaml").read_text())["consent_values"]}
     study_dir = folder / "synthesis"
-    build_style_study(validate_style_study(spec), study_dir, progress=progress, overwrite=True)
+    build_style_study(validate_style_study(spec), study_dir, progress=progress)
     data = study_dir / "simulated_data"
-    if data.exists():  # the demo's own earlier output
-        shutil.rmtree(data)
     simulate_style_sessions(study_dir / "study.yaml", 16, data, seed=2, progress=progress)
     report = analyze_style(data, study_dir / "report")
     lines = ["| clip | " + " | ".join(measures["neutral target"]) + " |",
@@ -169,15 +193,11 @@ def _recognition_chain(out, progress):
     """Chapter 8 on the SYNTHETIC walker: Table 8.1 (RBF ensembles, KNN, SVM) for neutral,
     happy and sad under both protocols, from the shipped small data set
     (``studies/recognition/examples/synthetic_small.yaml``), into ``recognition/``."""
-    import shutil
-
     from analysis.recognition_report import recognition_report
     from studies.recognition import load_cycle_set
     from studies.recognition.config import load_recognition_config
 
     folder = out / "recognition"
-    if folder.exists():  # the demo's own earlier output
-        shutil.rmtree(folder)
     config = load_recognition_config(Path(__file__).resolve().parent / "recognition" / "examples" /
                                      "synthetic_small.yaml")
     facts = recognition_report(load_cycle_set(config), folder, n_pcs=config.n_pcs,
