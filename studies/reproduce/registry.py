@@ -16,6 +16,7 @@ from __future__ import annotations
 import hashlib
 import json
 import shutil
+import sys
 import time
 import traceback
 from dataclasses import dataclass, field
@@ -25,6 +26,7 @@ from pathlib import Path
 from typing import Callable
 
 from motion_core.errors import AffectlabError, ParameterError
+from motion_core.outputs import refuse_links_out
 from motion_core.storage import replace_file
 
 from .data import MotionSource
@@ -183,7 +185,8 @@ def _read_manifest(out: Path) -> dict:
     """The manifest of an earlier reproduction in ``out`` (empty for a new or empty
     folder). Refused with one line: ``out`` a file, or a non-empty folder that is not an
     earlier reproduction's output (its ``manifest.json`` a JSON object with reproduce's
-    ``version`` and ``parts``): the run would write over what is there."""
+    ``version`` and ``parts``): the run would write over what is there; and an earlier
+    output with a symbolic link out of it (a part folder linked elsewhere)."""
     if out.exists() and not out.is_dir():
         raise ParameterError(f"-o {out}: is a file, not a folder; give a new (or empty) folder, or an earlier "
                              f"reproduce output")
@@ -199,6 +202,7 @@ def _read_manifest(out: Path) -> dict:
         raise ParameterError(f"-o {out}: the folder is not empty and is not an earlier reproduce output ({found}: "
                              f"a JSON object with 'version' and 'parts'); give a new or empty folder (nothing in "
                              f"{out} was changed)")
+    refuse_links_out(out)        # a part folder linked elsewhere would be written (and emptied) there
     return data
 
 
@@ -318,6 +322,10 @@ def run_chapters(ctx: RunContext, numbers, *, force: bool = False, parts=None) -
 
     chosen = select_parts(numbers, parts)
     manifest = _read_manifest(ctx.out)     # refuses a folder that is not an earlier reproduction's
+    if manifest["parts"]:
+        print(f"updating the earlier reproduction in {ctx.out}: "
+              f"{'every chosen part recomputed' if force else 'parts whose inputs are unchanged reused'}",
+              file=sys.stderr)
     ctx.out.mkdir(parents=True, exist_ok=True)
     _write_json(ctx.out / MANIFEST, manifest)   # the folder is a reproduction's from now on, even if no part ends
     code = code_hash()
