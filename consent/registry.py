@@ -151,6 +151,28 @@ def bare_id(value: str) -> str:
     return value[4:] if value.startswith("sub-") else value
 
 
+def check_private(folder) -> None:
+    """Refuse an existing private folder that is not private: not a folder, not the user's,
+    or open to others (mode other than 0700). A folder the registry did not create is
+    never chmod-ed: a shared folder (e.g. mode 1777) stays as it is. A missing one passes
+    (:meth:`StudyRegistry.ensure_private` creates it)."""
+    import stat
+
+    folder = Path(folder)
+    if not folder.exists() and not folder.is_symlink():
+        return
+    if not folder.is_dir():
+        raise ParameterError(f"--private {folder}: is not a folder; give a new folder for the consent records, or "
+                             f"one of yours with mode 0700")
+    info = folder.stat()
+    mode = stat.S_IMODE(info.st_mode)
+    if info.st_uid != os.getuid() or mode != 0o700:
+        raise ParameterError(f"--private {folder}: the folder exists and is not private (mode {mode:04o}, owner uid "
+                             f"{info.st_uid}; needed: 0700, owner uid {os.getuid()}); give a new folder, or make "
+                             f"this one private yourself (chmod 700 {folder}) if no one else uses it (nothing was "
+                             f"changed)")
+
+
 class StudyRegistry:
     """The participants of the study whose BIDS dataset is ``data_dir``.
 
@@ -180,6 +202,7 @@ class StudyRegistry:
             raise ParameterError(f"the private folder {self.private_dir} and the data folder {self.data_dir} "
                                  f"must not contain each other")
         self.study = study
+        check_private(self.private_dir)       # before anything is read or written
         self.identities = IdentityStore(self.private_dir / "identities.enc", key_file)
         self._lock = None
 
@@ -201,9 +224,13 @@ class StudyRegistry:
         return self.private_dir / "access_log.jsonl"
 
     def ensure_private(self) -> None:
-        """Create the private folder, mode 0700 whatever the umask."""
-        self.private_dir.mkdir(parents=True, exist_ok=True)
-        os.chmod(self.private_dir, 0o700)
+        """Create the private folder, mode 0700 whatever the umask; an existing one must
+        already be private (:func:`check_private`): it is never changed."""
+        check_private(self.private_dir)
+        if not self.private_dir.exists():
+            self.private_dir.parent.mkdir(parents=True, exist_ok=True)
+            self.private_dir.mkdir(mode=0o700)
+            os.chmod(self.private_dir, 0o700)        # the umask may have taken bits of the 0700 away
 
     def ensure_dataset(self) -> None:
         """Create the dataset's description files if missing (never rewrites them)."""
