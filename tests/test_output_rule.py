@@ -16,18 +16,13 @@ import yaml
 from studies.cli import main
 
 from .test_additivity import SMALL
+from .test_output_folders import _one_line as one_line
 
 
 def _one_line(capsys, argv, *expected):
+    """The command fails with one line holding ``expected`` (what was printed before is dropped)."""
     capsys.readouterr()
-    assert main(argv) == 2
-    captured = capsys.readouterr()
-    err = captured.err.strip().splitlines()
-    assert len(err) == 1, captured.err
-    for text in expected:
-        assert text in err[0], err[0]
-    assert "Traceback" not in captured.err
-    return err[0]
+    return one_line(capsys, argv, *expected)
 
 
 def _snapshot(folder: Path) -> dict:

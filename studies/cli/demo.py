@@ -3,7 +3,8 @@
 
 def add_parser(sub):
     p = sub.add_parser("demo", help="run the main job on the built-in SYNTHETIC walker (no data needed)")
-    p.add_argument("-o", "--output", default="demo_output", help="output folder; default demo_output")
+    p.add_argument("-o", "--output", default="demo_output",
+                   help="output folder: new, empty, or an earlier demo output (which is replaced); default demo_output")
     p.add_argument("--actors", type=int, default=3)
     p.add_argument("--trials", type=int, default=2)
     p.add_argument("--quiet", action="store_true", help="no progress bar")
