@@ -152,19 +152,27 @@ def is_report_folder(folder) -> bool:
     return isinstance(marker, dict) and marker.get("written_by") == "affectlab"
 
 
+def report_state(out, *, overwrite: bool = False) -> str:
+    """Check ``out`` as a report folder by the one output-folder rule
+    (:mod:`motion_core.outputs`): ``"new"``, ``"empty"``, ``"earlier"`` (an earlier
+    report: its marker) or, only with ``overwrite``, ``"foreign"`` (a folder of other
+    things, whose same-named files the report replaces). Refused in one line, nothing
+    changed: a file, a folder of other things without ``overwrite``, and any folder with a
+    symbolic link out of it."""
+    from motion_core.outputs import output_state
+
+    return output_state(out, ours=is_report_folder, what="report", marker=REPORT_MARKER, foreign_ok=overwrite,
+                        hint=", or pass --overwrite to write the report's files over what is there")
+
+
 def prepare_report_folder(out, *, overwrite: bool = False) -> Path:
-    """Make ``out`` a report folder by the one output-folder rule
-    (:mod:`motion_core.outputs`): a new or empty folder, or an earlier report (its marker),
-    which is emptied and replaced, saying so on the terminal; a non-empty folder of
-    anything else only with ``overwrite`` (the report's files replace same-named ones).
-    Refused in one line, nothing changed: a file, a folder of other things without
-    ``overwrite``, and any folder with a symbolic link out of it. Leaves the marker."""
-    from motion_core.outputs import clear_folder, output_state, replacing
+    """Make ``out`` a report folder (see :func:`report_state`); an earlier report is
+    emptied, saying so. Leaves the marker. (The analyses go through :func:`report_folder`,
+    which also puts an earlier report back when they fail.)"""
+    from motion_core.outputs import clear_folder, replacing
 
     out = Path(out)
-    state = output_state(out, ours=is_report_folder, what="report", marker=REPORT_MARKER, foreign_ok=overwrite,
-                         hint=", or pass --overwrite to write the report's files over what is there")
-    if state == "earlier":
+    if report_state(out, overwrite=overwrite) == "earlier":
         replacing("report", out)
         clear_folder(out)
     mark_report_folder(out)
@@ -173,18 +181,20 @@ def prepare_report_folder(out, *, overwrite: bool = False) -> Path:
 
 def report_folder(analysis):
     """Decorate an analysis ``analysis(source, out, ..., overwrite=False)`` (its second
-    argument the report folder) so that the folder is checked by
-    :func:`prepare_report_folder` before anything is read or written, and what the analysis
-    created in a new or empty folder is removed if it fails: the rule holds for every
-    caller, the CLI or Python."""
+    argument the report folder) so that the folder is checked (:func:`report_state`) before
+    anything is read or written, whoever calls it. An earlier report is replaced when the
+    analysis is complete (saying so), and put back as it was if the analysis fails; what a
+    failed analysis created in a new or empty folder is removed."""
     import functools
 
+    from motion_core.outputs import replaced_in_place
     from motion_core.storage import removed_on_failure
 
     @functools.wraps(analysis)
     def checked(source, out, *args, overwrite: bool = False, **kwargs):
-        with removed_on_failure(out):
-            prepare_report_folder(out, overwrite=overwrite)
+        earlier = report_state(out, overwrite=overwrite) == "earlier"
+        with replaced_in_place(out, what="report") if earlier else removed_on_failure(out):
+            mark_report_folder(out)
             return analysis(source, out, *args, **kwargs)
     return checked
 

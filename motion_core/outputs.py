@@ -20,6 +20,8 @@ its target.
 * :func:`clear_folder` - empty an earlier output, links removed as links;
 * :func:`replaced_when_complete` - write a new version beside the old one and swap it in
   only when complete (a rebuild whose failure must leave the old one as it was);
+* :func:`replaced_in_place` - the same for an output known by its path: the old contents
+  moved aside, removed when the new ones are complete, put back if they fail;
 * :func:`mark_output` / :func:`is_output_of` - the marker of commands that have no
   manifest of their own (the demo).
 """
@@ -38,7 +40,7 @@ from typing import Callable
 from .errors import ParameterError
 
 __all__ = ["MARKER", "clear_folder", "is_output_of", "links_out", "mark_output", "output_state",
-           "refuse_links_out", "replaced_when_complete", "replacing"]
+           "refuse_links_out", "replaced_in_place", "replaced_when_complete", "replacing"]
 
 MARKER = "affectlab_output.json"
 """The marker a command without a manifest of its own leaves in its output folder
@@ -159,6 +161,32 @@ def replaced_when_complete(out, *, what: str = ""):
     os.replace(work, out)
     fsync_folder(parent)
     shutil.rmtree(old)
+
+
+@contextmanager
+def replaced_in_place(out, *, what: str):
+    """Replace the earlier output ``out`` where it is, for outputs known by their path (a
+    report that a later withdrawal names, the demo's summary): its contents are moved
+    aside into a temporary folder beside it and the block writes into the emptied folder.
+    When the block ends without an exception the old contents are removed (and
+    :func:`replacing` says so); on an exception (or an interruption) what the block wrote is
+    removed and the old contents are put back, so a failed rerun leaves the earlier output
+    as it was."""
+    out = Path(out)
+    real = out.resolve()
+    aside = Path(tempfile.mkdtemp(prefix=f".{real.name}.old-", dir=real.parent))
+    for path in real.iterdir():
+        os.replace(path, aside / path.name)
+    try:
+        yield out
+    except BaseException:
+        clear_folder(real)
+        for path in aside.iterdir():
+            os.replace(path, real / path.name)
+        aside.rmdir()
+        raise
+    replacing(what, out)
+    shutil.rmtree(aside)
 
 
 def mark_output(folder, command: str) -> None:

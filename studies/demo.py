@@ -26,20 +26,19 @@ def run_demo(output, *, actors: int = 3, trials: int = 2, cycles: int = 6, progr
     """Run the demo into ``output``; return a summary dict (also written as summary.json).
 
     ``output`` must be new, empty or an earlier demo output (its marker,
-    :data:`motion_core.outputs.MARKER`), which is emptied and replaced, saying so; a file or
-    a folder of anything else, or one with a symbolic link out of it, is refused before
-    anything is written. A demo that fails in a new or empty folder leaves nothing."""
+    :data:`motion_core.outputs.MARKER`), which is replaced when the demo is complete, saying
+    so (and left as it was if the demo fails); a file or a folder of anything else, or one
+    with a symbolic link out of it, is refused before anything is written. A demo that
+    fails in a new or empty folder leaves nothing."""
     from motion_core._checks import check_int
-    from motion_core.outputs import MARKER, clear_folder, mark_output, output_state, replacing
+    from motion_core.outputs import MARKER, mark_output, output_state, replaced_in_place
     from motion_core.storage import removed_on_failure
 
     actors = check_int("actors", actors, minimum=1, maximum=50)
     trials = check_int("trials", trials, minimum=1, maximum=50)
     out = Path(output)
-    if output_state(out, ours=_earlier_demo, what="demo output", marker=MARKER) == "earlier":
-        replacing("demo output", out)
-        clear_folder(out)
-    with removed_on_failure(out):
+    earlier = output_state(out, ours=_earlier_demo, what="demo output", marker=MARKER) == "earlier"
+    with replaced_in_place(out, what="demo output") if earlier else removed_on_failure(out):
         mark_output(out, "demo")
         return _demo(out, actors, trials, cycles, progress)
 

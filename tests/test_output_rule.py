@@ -114,6 +114,18 @@ def test_demo_replaces_its_earlier_output_and_says_so(tmp_path, capsys, monkeypa
     assert demo.run_demo(earlier, progress=False) == {}
     assert f"replacing the earlier demo output in {earlier}" in capsys.readouterr().err
     assert ran == [["affectlab_output.json"]]                          # emptied before the demo wrote
+    assert sorted(p.name for p in earlier.iterdir()) == ["affectlab_output.json"]
+    (earlier / "summary.md").write_text("the first demo's\n")
+    before = _snapshot(earlier)
+
+    def failing(out, *a):
+        (out / "summary.md").write_text("half a demo")
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(demo, "_demo", failing)
+    with pytest.raises(KeyboardInterrupt):
+        demo.run_demo(earlier, progress=False)
+    assert _snapshot(earlier) == before and sorted(p.name for p in tmp_path.iterdir()) == ["earlier"]
     with pytest.raises(Exception, match="holds no earlier demo output"):
         demo.run_demo(outside.parent, progress=False)                  # the library refuses too
     assert outside.read_text() == "the user's own file\n"
@@ -191,6 +203,11 @@ def test_analyze_says_it_replaces_an_earlier_report_and_follows_no_link(additivi
     assert main(["additivity", "analyze", str(data), "-o", str(rep)]) == 0
     assert f"replacing the earlier report in {rep}" in capsys.readouterr().err
     assert not (rep / "stale_figure.png").exists() and (rep / "report.html").is_file()
+    # an analysis that fails puts the earlier report back as it was
+    (tmp_path / "nodata").mkdir()
+    before = _snapshot(rep)
+    _one_line(capsys, ["additivity", "analyze", str(tmp_path / "nodata"), "-o", str(rep)], "no session files")
+    assert _snapshot(rep) == before and sorted(p.name for p in tmp_path.iterdir()) == ["nodata", "rep"]
     # a link planted in the earlier report, pointing out: refused, even with --overwrite
     (rep / "report.html").unlink()
     (rep / "report.html").symlink_to(outside)
