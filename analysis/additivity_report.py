@@ -23,6 +23,7 @@ from . import additivity as A
 from . import additivity_figures as F
 from . import additivity_stats as S
 from .htmlreport import HtmlReport, add_timing
+from .mixed import LLF_TOLERANCE, OPTIMIZERS
 from .sample import MIN_PARTICIPANTS, Sample
 from .sessions import display_timing, is_synthetic, load_sessions, read_participants, withdrawn_ids
 from .tables import Table, choice_columns, write_table
@@ -46,6 +47,9 @@ class AdditivityAnalysis:
         :func:`analysis.additivity_stats.repeated_measures`.
     assumptions : DataFrame
         :func:`analysis.additivity_stats.assumption_checks`.
+    mixed_attempts : DataFrame
+        Every mixed-model fit tried (:data:`analysis.additivity_stats.ATTEMPT_COLUMNS`):
+        each optimizer and random-effects structure until one converged.
     fit, fit_capped : AdditivityFit
         The additivity model without and with the cap at 1.
     normalized : DataFrame
@@ -68,6 +72,7 @@ class AdditivityAnalysis:
     normalized: pd.DataFrame
     synthetic: bool = False
     notes: tuple = field(default=())
+    mixed_attempts: pd.DataFrame = field(default_factory=lambda: pd.DataFrame(columns=S.ATTEMPT_COLUMNS))
 
     @property
     def additivity_summary(self) -> pd.DataFrame:
@@ -122,10 +127,12 @@ def analyse(data: A.AdditivityData, *, demographics: pd.DataFrame | None = None,
         raise ParameterError("no included participant's ratings vary within a class: the normalization "
                              "(Etemad 2014, Eq. 5.1) is undefined, nothing can be estimated")
     fit, capped = A.additivity(norm), A.additivity(norm, cap=True)
-    thesis, rm = S.thesis_anovas(norm), S.repeated_measures(norm)
+    attempts = []
+    thesis, rm = S.thesis_anovas(norm), S.repeated_measures(norm, attempts)
     return AdditivityAnalysis(sample, A.validation_table(data.validation), A.condition_means(norm), thesis, rm,
                               S.assumption_checks(norm, [fit, capped], rm), fit, capped, norm, synthetic,
-                              _notes(sample, norm, thesis, rm, fit))
+                              _notes(sample, norm, thesis, rm, fit),
+                              pd.DataFrame(attempts, columns=S.ATTEMPT_COLUMNS))
 
 
 def _notes(sample: Sample, norm, thesis, rm, fit) -> tuple:
@@ -192,7 +199,8 @@ def analyze(source, out, *, csv: bool = False, withdrawn_from=None) -> Additivit
 # -- the report ----------------------------------------------------------------------------
 RM_SHOWN = ("class", "F", "df1", "df2", "correction", "epsilon", "p", "p_uncorrected", "effect_size",
             "effect_size_measure", "note")
-MIXED_SHOWN = ("class", "chi2", "df1", "p", "effect_size", "effect_size_measure", "icc", "converged", "note")
+MIXED_SHOWN = ("class", "random_effects", "optimizer", "chi2", "df1", "p", "effect_size", "effect_size_measure", "icc",
+               "converged", "note")
 FIT_SHOWN = ("class", "capped", "n_conditions", "rho", "rho_ci_low", "rho_ci_high", "rho_p", "r_squared", "slope",
              "slope_ci_low", "slope_ci_high", "intercept", "intercept_ci_low", "intercept_ci_high")
 OFFSET_SHOWN = ("class", "capped", "C", "C_ci_low", "C_ci_high", "C_se", "C_participants", "C_participants_ci_low",
@@ -216,7 +224,9 @@ def tables(result: AdditivityAnalysis) -> dict:
               result.fit.conditions),
         Table("additivity_conditions_capped", "Calculated (capped at 1) and perceived ratings per condition",
               result.fit_capped.conditions),
-        Table("assumption_checks", "Assumption checks", result.assumptions))}
+        Table("assumption_checks", "Assumption checks", result.assumptions),
+        Table("mixed_model_attempts", "Every mixed-model fit tried: each optimizer and random-effects structure "
+                                      "in turn", result.mixed_attempts))}
 
 
 def report_tables(result: AdditivityAnalysis, named: dict) -> list:
@@ -230,9 +240,10 @@ def report_tables(result: AdditivityAnalysis, named: dict) -> list:
         ("Significance tests", [
             named["anova_thesis_layout"],
             Table("rm", "Repeated-measures ANOVA over the limb conditions", rm[is_rm], shown=RM_SHOWN),
-            Table("mixed", "Mixed model with a random intercept per participant (likelihood-ratio test of "
-                           "condition)", rm[~is_rm], shown=MIXED_SHOWN,
-                  notes=("A model that did not converge is marked and its test is not reported.",))]),
+            Table("mixed", "Mixed model with participant random effects (likelihood-ratio test of condition)",
+                  rm[~is_rm], shown=MIXED_SHOWN, notes=(MIXED_NOTE,)),
+            Table("mixed_failed", "Mixed-model fits that did not converge (not used)",
+                  _failed_attempts(result.mixed_attempts))]),
         ("Additivity", [
             Table("fit", "Calculated against perceived ratings: correlation and regression", summary.data,
                   shown=FIT_SHOWN),
@@ -243,6 +254,18 @@ def report_tables(result: AdditivityAnalysis, named: dict) -> list:
                   _conditions_side_by_side(result))]),
         ("Assumption checks", [named["assumption_checks"]]),
     ]
+
+
+MIXED_NOTE = ("Each class's models were fitted by maximum likelihood with the optimizers "
+              f"{', '.join(OPTIMIZERS)} in turn, first with a random intercept and a random slope of the number of "
+              "regions per participant (correlated), then with the two uncorrelated, then with the intercept alone; "
+              "a fit counts when it converged and a second optimizer reached the same log-likelihood (within "
+              f"{LLF_TOLERANCE}). The row names the structure and optimizers used; a model that did not converge "
+              "is marked and its test is not reported.")
+
+
+def _failed_attempts(attempts: pd.DataFrame) -> pd.DataFrame:
+    return attempts[~attempts["converged"].astype(bool)].drop(columns=["converged", "llf"]).reset_index(drop=True)
 
 
 def _conditions_side_by_side(result: AdditivityAnalysis) -> pd.DataFrame:
@@ -312,8 +335,11 @@ def methods_paragraph(result: AdditivityAnalysis) -> str:
         "squared as effect sizes). Because every participant rated every condition, we also report a "
         "repeated-measures ANOVA (partial eta squared; Mauchly's test of sphericity, with the "
         "Greenhouse-Geisser correction where sphericity was rejected or could not be tested) and a linear mixed "
-        "model with a random intercept per participant (likelihood-ratio test of condition, marginal R²; models "
-        "that did not converge were not used). The calculated rating of a multi-region stimulus was the sum of "
+        f"model with participant random effects (likelihood-ratio test of condition, marginal R²), fitted by "
+        f"maximum likelihood with statsmodels' optimizers in turn ({', '.join(OPTIMIZERS)}) and simpler "
+        f"random-effects structures in turn (intercept and slope of the number of regions, correlated; "
+        f"uncorrelated; intercept only) until a fit converged and a second optimizer confirmed it{_mixed_used(result)}; "
+        f"models that did not converge were not used. The calculated rating of a multi-region stimulus was the sum of "
         "its regions' mean single-region ratings (SE: Pythagorean sum), also capped at 1. We report Pearson's "
         "correlation of calculated and perceived ratings (95% CI by Fisher's z), the least-squares regression "
         "of perceived on calculated ratings (slope and intercept with t-based 95% CIs), and the offset C, the "
@@ -321,3 +347,11 @@ def methods_paragraph(result: AdditivityAnalysis) -> str:
         "own offset as the estimate that respects the repeated design (95% CI, Cohen's d_z); the model is "
         "R = min(Σ R(region), 1) − C (Etemad 2014, Eq. 5.2). Residual normality was checked with "
         "Shapiro-Wilk tests. Analyses used affectlab with statsmodels, pingouin and SciPy (versions below).")
+
+
+def _mixed_used(result: AdditivityAnalysis) -> str:
+    """`` (happy: STRUCTURE, optimizers ...)`` for the methods paragraph."""
+    rm = result.repeated_measures
+    used = rm[rm["test"].eq(S.MIXED_TEST) & rm["converged"].astype(bool)]
+    return " (" + "; ".join(f"{r[2]}: {r.random_effects}, {r.optimizer}" for r in used.itertuples()) + ")" \
+        if len(used) else ""

@@ -4,9 +4,11 @@ The thesis's tests are kept in the thesis's layout (ratings treated as independe
 one-way ANOVA over the limb conditions, F(13, 294) with 22 participants), beside the
 analyses that respect the repeated design: a repeated-measures ANOVA with Mauchly's test
 and the Greenhouse-Geisser correction when sphericity is rejected or cannot be tested
-(pingouin), and a mixed model with a participant random intercept (statsmodels), used
-for inference only when it converged. Every test has an effect size beside it; every
-row that cannot be estimated from the data says why in ``note``.
+(pingouin), and a mixed model with participant random effects (statsmodels), fitted
+with each optimizer in turn and simpler random effects until one converges
+(:mod:`analysis.mixed`), used for inference only when it converged. Every test has an
+effect size beside it; every row that cannot be estimated from the data says why in
+``note``.
 """
 from __future__ import annotations
 
@@ -21,8 +23,9 @@ from .repeated import rm_anova
 
 ANOVA_COLUMNS = ["test", "class", "F", "df1", "df2", "p", "effect_size", "effect_size_measure", "note"]
 RM_COLUMNS = ["test", "class", "F", "chi2", "df1", "df2", "p", "p_uncorrected", "correction", "epsilon",
-              "effect_size", "effect_size_measure", "icc", "converged", "sphericity_W", "sphericity_p", "sphericity",
-              "note"]
+              "effect_size", "effect_size_measure", "icc", "converged", "random_effects", "optimizer", "sphericity_W",
+              "sphericity_p", "sphericity", "note"]
+ATTEMPT_COLUMNS = ["class", "model", "structure", "optimizer", "converged", "llf", "outcome"]
 CHECK_COLUMNS = ["analysis", "class", "check", "statistic", "p", "conclusion"]
 ALPHA = 0.05  # for the assumption checks' conclusions
 
@@ -87,20 +90,26 @@ def complete_cases(d: pd.DataFrame) -> pd.DataFrame:
     return d.groupby("participant_id").filter(lambda g: g["condition"].nunique() == n)
 
 
-def repeated_measures(norm: pd.DataFrame) -> pd.DataFrame:
+def repeated_measures(norm: pd.DataFrame, attempts: list | None = None) -> pd.DataFrame:
     """Per class: the repeated-measures ANOVA over the limb conditions
     (:func:`analysis.repeated.rm_anova`: partial eta squared, Mauchly's test, the
     Greenhouse-Geisser-corrected p where sphericity is rejected or cannot be tested) and
-    the mixed model with a participant random intercept (statsmodels; likelihood-ratio
-    test of condition; marginal R² as effect size; ICC). Columns: ``test``, ``class``,
-    ``F``, ``chi2``, ``df1``, ``df2``, ``p``, ``p_uncorrected``, ``correction``,
-    ``epsilon``, ``effect_size``, ``effect_size_measure``, ``icc``, ``converged``,
-    ``sphericity_W``, ``sphericity_p``, ``sphericity``, ``note``."""
+    the mixed model with participant random effects (statsmodels, fitted as
+    :func:`analysis.mixed.fit_models` says: each optimizer in turn, then simpler random
+    effects; likelihood-ratio test of condition; marginal R² as effect size; ICC for a
+    random intercept alone). Columns: ``test``, ``class``, ``F``, ``chi2``, ``df1``,
+    ``df2``, ``p``, ``p_uncorrected``, ``correction``, ``epsilon``, ``effect_size``,
+    ``effect_size_measure``, ``icc``, ``converged``, ``random_effects``, ``optimizer``,
+    ``sphericity_W``, ``sphericity_p``, ``sphericity``, ``note``. Every mixed-model fit
+    tried is appended to ``attempts`` (dicts with :data:`ATTEMPT_COLUMNS`) when given."""
     rows = []
     for cls, d in limb_conditions(norm).groupby("class"):
         complete = complete_cases(d)
         rows.append({"class": cls, **_rm_row(complete)})
-        rows.append({"class": cls, **_mixed_row(complete)})
+        mixed, tried = _mixed_row(complete)
+        rows.append({"class": cls, **mixed})
+        if attempts is not None:
+            attempts += [{"class": cls, **a} for a in tried]
     return pd.DataFrame(rows, columns=RM_COLUMNS)
 
 
@@ -113,47 +122,36 @@ def _rm_row(complete: pd.DataFrame) -> dict:
     return {**row, **{k: v for k, v in r.items() if k != "effect"}}
 
 
-def _mixed_row(complete: pd.DataFrame) -> dict:
-    row = {"test": "mixed model, participant intercept (LR test of condition)",
-           "effect_size_measure": "marginal R²", "converged": False}
+MIXED_TEST = "mixed model, participant random effects (LR test of condition)"
+#: the models of the likelihood-ratio test: both need the same random effects
+MIXED_MODELS = {"condition": "normalized ~ C(condition)", "intercept only": "normalized ~ 1"}
+
+
+def _mixed_row(complete: pd.DataFrame) -> tuple[dict, list]:
+    """The mixed model's row and its attempts (:func:`analysis.mixed.fit_models`: the
+    optimizers in turn, then simpler random effects). Only a confirmed fit gives a test."""
+    from .mixed import fit_models, random_variance
+
+    row = {"test": MIXED_TEST, "effect_size_measure": "marginal R²", "converged": False, "random_effects": "",
+           "optimizer": ""}
     n = complete["participant_id"].nunique()
     if n < 3:
-        return {**row, "note": f"not estimable: {n} participant(s) (needs 3 or more)"}
-    full, null, converged = _fit_mixed(complete)
-    if full is None:
-        return {**row, "note": "not estimable: the random-intercept covariance is singular"}
-    if not converged:
-        return {**row, "note": "did not converge: not used for inference"}
+        return {**row, "note": f"not estimable: {n} participant(s) (needs 3 or more)"}, []
+    fit = fit_models(MIXED_MODELS, complete, "participant_id", "n_limbs", "the number of regions")
+    attempts = [a.__dict__ for a in fit.attempts]
+    if fit.structure is None:
+        return {**row, "note": f"{fit.describe()}: not used for inference"}, attempts
+    full, null = fit.fits["condition"], fit.fits["intercept only"]
     lr = 2 * (full.llf - null.llf)
     df = len(full.fe_params) - 1
     var_fixed = float(np.var(full.model.exog @ full.fe_params.to_numpy()))
-    var_person, var_resid = float(full.cov_re.iloc[0, 0]), float(full.scale)
-    return {**row, "chi2": lr, "df1": df, "p": stats.chi2.sf(lr, df), "converged": True, "note": "",
+    var_person, var_resid = random_variance(full, complete, "n_limbs"), float(full.scale)
+    intercept_only = fit.structure.re_formula == "1" and not fit.structure.vc_formula
+    return {**row, "chi2": lr, "df1": df, "p": stats.chi2.sf(lr, df), "converged": True,
+            "random_effects": fit.structure.name, "optimizer": "; ".join(f"{m}: {o}" for m, o in fit.optimizers.items()),
+            "note": "on the boundary: a random-effect variance is 0" if fit.boundary else "",
             "effect_size": var_fixed / (var_fixed + var_person + var_resid),
-            "icc": var_person / (var_person + var_resid)}
-
-
-def _fit_mixed(data):
-    """Fit the condition and the intercept-only mixed models by maximum likelihood; try
-    statsmodels' default optimiser, then L-BFGS. Returns (full, null, converged) or
-    (None, None, False) when neither fits (a singular random-effect covariance).
-    Normalisation pins each participant's range, so the intercept variance is often
-    near zero (the boundary): convergence is reported rather than warned about."""
-    import statsmodels.formula.api as smf
-
-    for method in (None, ["lbfgs"]):
-        with warnings.catch_warnings(record=True) as caught:
-            warnings.simplefilter("always")
-            try:
-                kw = {} if method is None else {"method": method}
-                full = smf.mixedlm("normalized ~ C(condition)", data, groups=data["participant_id"]).fit(reml=False, **kw)
-                null = smf.mixedlm("normalized ~ 1", data, groups=data["participant_id"]).fit(reml=False, **kw)
-            except (np.linalg.LinAlgError, ValueError):
-                continue
-        converged = bool(full.converged and null.converged) and not any(
-            "failed" in str(w.message).lower() for w in caught)
-        return full, null, converged
-    return None, None, False
+            "icc": var_person / (var_person + var_resid) if intercept_only else np.nan}, attempts
 
 
 # -- assumption checks ---------------------------------------------------------------------

@@ -86,9 +86,17 @@ COLUMNS: dict[str, Column] = {
     "epsilon": _c("ε (GG)", "Greenhouse-Geisser epsilon"),
     "effect_size": _c("Effect size", "effect size of the test; the measure is named beside it"),
     "effect_size_measure": _c("Measure", "which effect size", kind="text"),
-    "icc": _c("ICC", "intraclass correlation of the participant intercept"),
+    "icc": _c("ICC", "intraclass correlation of the participant intercept (a random intercept alone)"),
     "converged": _c("Converged", "the mixed model's optimiser converged; a model that did not is not used "
                                  "for inference", kind="bool"),
+    "random_effects": _c("Random effects", "the participant random-effects structure of the fit used (the "
+                                           "richest that converged)", kind="text"),
+    "optimizer": _c("Optimizer", "the optimizer of each model's fit used (statsmodels MixedLM.fit method)",
+                    kind="text"),
+    "model": _c("Model", "the fixed effects of the fit: condition, or intercept only (the null model)", kind="text"),
+    "structure": _c("Structure", "the random-effects structure tried", kind="text"),
+    "llf": _c("Log-likelihood", "maximum log-likelihood reached (ML)"),
+    "outcome": _c("Outcome", "what came of the fit", kind="text"),
     "sphericity_W": _c("Mauchly's W", "Mauchly's test of sphericity: W"),
     "sphericity_p": _c("p (Mauchly)", "Mauchly's test of sphericity: p", kind="p"),
     "sphericity": _c("Sphericity", "Mauchly's test's conclusion and the correction it led to", kind="text"),

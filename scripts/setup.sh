@@ -19,6 +19,7 @@ DEBIAN_PACKAGES=(
     libportaudio2 libasound2 libsndfile1  # PsychoPy's sound modules import these
     fonts-dejavu-core   # text in figures and stimuli
     r-base-core         # R: reference values of the analysis tests (tests/reference/*.R)
+    r-cran-lme4         # lme4: the mixed models' reference values (tests/reference/additivity_lme4.R)
     chromium            # the browser Playwright drives in the editor tests (never 'playwright install')
 )
 
