@@ -21,6 +21,8 @@ from motion_core.storage import complete_lines
 
 #: columns holding answers and the labels they set, read as text exactly as written
 ANSWER_COLUMNS = ("response", "response_key", "text_answer", "group")
+#: question types whose answer is typed text (``text_answer``)
+TYPED_ITEMS = ("item_text", "item_free_text")
 
 
 def load_sessions(data_dir, *, task: str | None = None, practice: bool = False) -> pd.DataFrame:
@@ -31,7 +33,10 @@ def load_sessions(data_dir, *, task: str | None = None, practice: bool = False) 
     present, :class:`DataFileError` for a file without its header. The answer columns
     (:data:`ANSWER_COLUMNS`) are text as written: only BIDS's ``n/a`` marks a missing
     value, so choices such as "None", "NA", "01" or "-2" stay what they were (readers
-    convert ratings and numbers explicitly); the other columns are read as pandas does.
+    convert ratings and numbers explicitly); the ``text_answer`` of a typed item (text,
+    free text) written as ``n/a`` was left empty and is read as empty text ``""``, apart
+    from the missing ``text_answer`` of every other row. The other columns are read as
+    pandas does.
     """
     data_dir = Path(data_dir)
     gone = withdrawn_ids(data_dir)
@@ -66,6 +71,11 @@ def _session_table(tsv) -> pd.DataFrame:
                           quoting=csv.QUOTE_NONE)
         for column in answers:
             table[column] = raw[column].mask(raw[column] == "n/a").astype(object)
+        if "text_answer" in answers and "question_type" in fields:
+            # a typed item's n/a is an answer left empty (the writers put n/a for it, never an
+            # empty cell): read as empty text, as before, unlike a row with no typed answer
+            typed = table["question_type"].astype(str).isin(TYPED_ITEMS)
+            table.loc[typed & table["text_answer"].isna(), "text_answer"] = ""
     return table
 
 

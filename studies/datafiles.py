@@ -7,6 +7,10 @@ version, seed, software, screen, frame rate). Files are created exclusively: an 
 overwritten, and a new session of the same participant gets the next number. A crash can
 at worst leave a torn last line, which readers skip and a resumed session removes (it
 was never a confirmed answer).
+
+No cell is ever empty: a value that is not given, including an optional comment left
+empty, is written as BIDS's ``n/a`` (the readers treat only ``n/a`` as missing). An empty
+typed answer is still told apart from an item not asked: its row is there.
 """
 from __future__ import annotations
 
@@ -37,8 +41,9 @@ COLUMNS = {
     "item_group": "the item's group in the questionnaire, e.g. the component of a paradigm element (n/a: none)",
     "group": "the participant's group, once a background item has set it (e.g. experienced, naive; n/a: not set)",
     "response": "the confirmed answer: a choice label, a rating or a number (n/a for typed text)",
-    "text_answer": "typed text of a text or free-text item, any letters (n/a otherwise); reports leave it out "
-                   "unless asked",
+    "text_answer": "typed text of a text or free-text item, any letters; n/a for an item left empty (an optional "
+                   "comment: the row says it was shown and confirmed) and for every other row; reports leave it "
+                   "out unless asked",
     "response_source": "keyboard or mouse (the rating slider)",
     "response_key": "the key of the confirmed answer",
     "rt_s": "seconds from stimulus onset to the confirmed answer",
@@ -73,6 +78,7 @@ def sessions_of(data_dir, pid: str) -> list[int]:
 
 
 HEADER = "\t".join(COLUMNS)
+MISSING = "n/a"   # BIDS's missing value: every cell without a value holds it
 NO_HEADER = ("the session file does not start with its header (it was cut or edited), so it is not read or "
              "resumed; restore it from a backup, or start a new session")
 
@@ -168,7 +174,7 @@ class SessionWriter:
         unknown = set(row) - set(COLUMNS)
         if unknown:
             raise KeyError(f"unknown column(s) {sorted(unknown)}")
-        self._write("\t".join(_clean(_cell(row.get(c, "n/a"))) for c in COLUMNS))
+        self._write("\t".join(_cell(row.get(c, MISSING)) for c in COLUMNS))
         self.rows += 1
 
     def close(self) -> None:
@@ -178,7 +184,13 @@ class SessionWriter:
 
 
 def _cell(value) -> str:
-    return ("true" if value else "false") if isinstance(value, bool) else str(value)
+    """A cell's text: booleans as true/false, and nothing (None, empty or blank text, such
+    as an empty comment) as BIDS's ``n/a``, never an empty cell (the validator's
+    TSV_EMPTY_CELL)."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    text = _clean("" if value is None else value)
+    return text if text.strip() else MISSING
 
 
 def _write_new(path: Path, text: str) -> None:
