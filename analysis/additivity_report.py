@@ -145,7 +145,9 @@ def _notes(sample: Sample, norm, thesis, rm, fit) -> tuple:
         notes.append(f"{r.participant_id} gave one rating to every {r[2]} stimulus: normalization undefined, "
                      f"left out for {r[2]}.")
     for table in (thesis, rm):
-        for r in table[table["note"].fillna("") != ""].itertuples():
+        # a note on a fit that is used (on the boundary) is in its row, not a warning
+        used = table["converged"].eq(True) if "converged" in table else pd.Series(False, index=table.index)
+        for r in table[(table["note"].fillna("") != "") & ~used].itertuples():
             notes.append(f"{r.test}, {r[2]}: {r.note}.")
     if fit.classes.empty:
         notes.append("No multi-region condition has all its single regions rated: the additivity model cannot "

@@ -133,7 +133,7 @@ def test_simulated_analysis_matches_a_direct_computation(built, tmp_path):
     figures = sorted(report.glob("*.svg"))
     assert len(figures) == 6 and all("SIMULATED data" in f.read_text() for f in figures)
     tables = sorted(report.glob("*.csv"))
-    assert len(tables) == 8 and all(json.loads(t.with_suffix(".json").read_text())["synthetic"] is True
+    assert len(tables) == 9 and all(json.loads(t.with_suffix(".json").read_text())["synthetic"] is True
                                     for t in tables)
 
 
