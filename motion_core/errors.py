@@ -11,6 +11,7 @@ exits with status 2. The tree::
     ├── ParameterError       a function or command got a value outside what it accepts
     ├── ConfigError          a configuration file (YAML) is malformed or invalid
     ├── DataFileError        a data file (session TSV, ratings CSV, JSON lines) is unreadable
+    ├── MediaError           a video or image cannot be written or decoded (ffmpeg's reason)
     ├── ConsentError         consent forms, participant records, withdrawal
     └── StorageError         a file that matters could not be written durably
 
@@ -29,6 +30,7 @@ __all__ = [
     "ParameterError",
     "ConfigError",
     "DataFileError",
+    "MediaError",
     "ConsentError",
     "StorageError",
 ]
@@ -93,6 +95,12 @@ class ConfigError(_WhereError, ValueError):
 
 class DataFileError(_WhereError, ValueError):
     """A data file (session TSV, ratings CSV, JSON lines) cannot be read as written."""
+
+
+class MediaError(AffectlabError, ValueError):
+    """A video or image file cannot be written (the encoder failed, say on a full disk) or
+    decoded (a truncated or damaged stimulus); the message names the file or stimulus and
+    gives ffmpeg's reason."""
 
 
 class ConsentError(AffectlabError, ValueError):

@@ -11,7 +11,7 @@ import numpy as np
 
 from motion_core._checks import check_int, check_positive
 from motion_core._plotting import agg_backend
-from motion_core.errors import ParameterError
+from motion_core.errors import MediaError, ParameterError
 
 
 def sha256(path) -> str:
@@ -34,7 +34,11 @@ def sha256(path) -> str:
 
 
 def write_mp4(frames: np.ndarray, path, fps: float, *, crf: int = 18) -> Path:
-    """H.264 (yuv420p) MP4 at exactly ``fps`` (passed to ffmpeg as a fraction).
+    """H.264 (yuv420p) MP4 at exactly ``fps`` (passed to ffmpeg as a fraction), checked
+    before it counts: ffmpeg's exit status read, the first and last frame decoded and
+    compared with the ones sent (:mod:`stimuli.video`). The file is written under a
+    temporary name and renamed into place, so ``path`` either holds a video that decodes
+    or is left as it was.
 
     Width and height must be even (yuv420p). ``crf`` is x264's quality, 0-51.
 
@@ -43,7 +47,7 @@ def write_mp4(frames: np.ndarray, path, fps: float, *, crf: int = 18) -> Path:
     frames : ndarray of uint8, shape (n_frames, height, width, 3)
         RGB frames.
     path : str or Path
-        The file; its folders are created, an existing file is overwritten.
+        The file; its folders are created, an existing file is replaced.
     fps : float
         Frames per second (> 0), given to ffmpeg as the nearest fraction with a
         denominator of at most 1001.
@@ -58,8 +62,11 @@ def write_mp4(frames: np.ndarray, path, fps: float, *, crf: int = 18) -> Path:
     ------
     ParameterError
         If ``fps`` is not > 0, ``crf`` is out of range, or the width or height is odd.
+    MediaError
+        If ffmpeg fails (a full disk, say) or the file does not decode to the frames
+        sent; the message names the file and ffmpeg's reason.
     """
-    import imageio_ffmpeg
+    from .video import encode_mp4
 
     fps = check_positive("fps", fps)
     crf = check_int("crf", crf, minimum=0, maximum=51)
@@ -68,15 +75,7 @@ def write_mp4(frames: np.ndarray, path, fps: float, *, crf: int = 18) -> Path:
         raise ParameterError(f"MP4 (H.264, yuv420p) needs an even width and height; got {w}x{h}")
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    rate = Fraction(fps).limit_denominator(1001)
-    writer = imageio_ffmpeg.write_frames(str(path), (w, h), fps=float(rate), codec="libx264",
-                                         pix_fmt_in="rgb24", pix_fmt_out="yuv420p", macro_block_size=2,
-                                         quality=None, ffmpeg_log_level="error",
-                                         output_params=["-crf", str(crf), "-r", f"{rate.numerator}/{rate.denominator}"])
-    writer.send(None)
-    for frame in frames:
-        writer.send(np.ascontiguousarray(frame))
-    writer.close()
+    encode_mp4(frames, path, Fraction(fps).limit_denominator(1001), crf)
     return path
 
 
@@ -91,12 +90,16 @@ def read_video_info(path) -> dict:
     -------
     dict
         ``frames`` (int), ``size`` ((width, height) in pixels) and ``fps`` (float).
-    """
-    import imageio_ffmpeg
 
-    gen = imageio_ffmpeg.read_frames(str(path))
-    meta = next(gen)
-    count = sum(1 for _ in gen)
+    Raises
+    ------
+    MediaError
+        If the file cannot be decoded.
+    """
+    from .video import frames_after, open_frames
+
+    gen, meta = open_frames(path)
+    count = len(frames_after(gen, path))
     return {"frames": count, "size": tuple(meta["size"]), "fps": float(meta["fps"])}
 
 
@@ -120,16 +123,42 @@ def write_gif(frames: np.ndarray, path, fps: float) -> Path:
     ------
     ParameterError
         If ``fps`` is not a finite number > 0.
+    MediaError
+        If the file cannot be written or does not decode (its frame count, the first
+        and last frame); ``path`` is then left as it was.
     """
     from PIL import Image
+
+    from .video import replace_checked
 
     fps = check_positive("fps", fps)
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     images = [Image.fromarray(f) for f in frames]
-    images[0].save(path, save_all=True, append_images=images[1:], duration=int(round(1000 / fps)), loop=0,
-                   optimize=False, disposal=1)
+    replace_checked(path, lambda tmp: images[0].save(tmp, format="GIF", save_all=True, append_images=images[1:],
+                                                      duration=int(round(1000 / fps)), loop=0, optimize=False,
+                                                      disposal=1),
+                    lambda tmp: _check_gif(tmp, frames, path))
     return path
+
+
+def _check_gif(tmp, frames, path) -> None:
+    """The GIF at ``tmp`` holds the frames sent and its first and last decode
+    (Pillow); a failure is one :class:`MediaError` naming ``path``."""
+    from PIL import Image
+
+    try:
+        with Image.open(tmp) as im:
+            count = getattr(im, "n_frames", 1)
+            for k in (0, count - 1):
+                im.seek(k)
+                im.load()
+    except (OSError, ValueError, EOFError) as exc:
+        raise MediaError(f"{path}: the written GIF cannot be decoded: {exc}") from None
+    # Pillow merges a frame identical to the one before it into that one's duration
+    distinct = 1 + int(np.any(frames[1:] != frames[:-1], axis=(1, 2, 3)).sum())
+    if count != distinct:
+        raise MediaError(f"{path}: the written GIF holds {count} frames, not the {distinct} distinct ones sent")
 
 
 def write_pngs(frames: np.ndarray, folder, prefix: str = "frame") -> list[Path]:
@@ -208,7 +237,7 @@ def contact_sheet(rows, path, *, n_frames: int = 6, titles=None) -> Path:
     return Path(path)
 
 
-def read_frames(path, n_frames: int = 6) -> np.ndarray:
+def read_frames(path, n_frames: int = 6, *, label=None) -> np.ndarray:
     """``n_frames`` evenly spaced frames of a video, ``(n, h, w, 3)`` uint8 (imageio-ffmpeg).
 
     Parameters
@@ -216,18 +245,29 @@ def read_frames(path, n_frames: int = 6) -> np.ndarray:
     path : str or Path
     n_frames : int
         Frames wanted; fewer if the video is shorter.
+    label : str, optional
+        How an error names the video (default its path), e.g. ``"stimulus happy_full"``.
 
     Returns
     -------
     ndarray of uint8, shape (n, height, width, 3)
         The first and the last frame included.
-    """
-    import imageio_ffmpeg
 
-    gen = imageio_ffmpeg.read_frames(str(path))
-    meta = next(gen)
+    Raises
+    ------
+    MediaError
+        ``"<label>: cannot be decoded: <ffmpeg's reason>"``, also for a video without
+        frames.
+    """
+    from .video import frames_after, open_frames
+
+    label = label or path
+    gen, meta = open_frames(path, label)
     w, h = meta["size"]
-    frames = np.stack([np.frombuffer(f, np.uint8).reshape(h, w, 3) for f in gen])
+    raw = frames_after(gen, label)
+    if not raw:
+        raise MediaError(f"{label}: cannot be decoded: it holds no frame")
+    frames = np.stack([np.frombuffer(f, np.uint8).reshape(h, w, 3) for f in raw])
     picks = np.linspace(0, len(frames) - 1, min(n_frames, len(frames))).round().astype(int)
     return frames[picks]
 
@@ -259,8 +299,6 @@ def build_sheet(folder, path, *, per_page: int = 40) -> list[Path]:
     """
     import json
 
-    from motion_core.errors import ParameterError
-
     folder, path = Path(folder), Path(path)
     manifest = folder / "manifest.json"
     if not manifest.is_file():
@@ -271,7 +309,7 @@ def build_sheet(folder, path, *, per_page: int = 40) -> list[Path]:
     pages = []
     for start in range(0, len(stimuli), per_page):
         chunk = stimuli[start:start + per_page]
-        rows = [read_frames(folder / s["file"]) for s in chunk]
+        rows = [read_frames(folder / s["file"], label=f"stimulus {s['id']} ({s['file']})") for s in chunk]
         titles = [f"{s['id']}\n{s.get('class', '')} {s.get('condition', '')}".strip() for s in chunk]
         out = path if start == 0 else path.with_name(f"{path.stem}_{start // per_page + 1}{path.suffix}")
         pages.append(contact_sheet(rows, out, titles=titles))

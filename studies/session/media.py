@@ -2,16 +2,19 @@
 
 Shared by the trial screens (:mod:`studies.session.runner`), the questionnaire items
 (:mod:`studies.session.questionnaire`) and the preview, so none of them imports another
-for its media. Videos are decoded with imageio-ffmpeg, images with Pillow.
+for its media. Videos are decoded with imageio-ffmpeg, images with Pillow. A video that
+cannot be decoded is one :class:`~motion_core.errors.MediaError` naming the stimulus
+("stimulus happy_full (stimuli/happy_full.mp4): cannot be decoded: moov atom not
+found; ..."), never ffmpeg's bare ``OSError``.
 """
 from __future__ import annotations
 
-from motion_core.errors import ParameterError
+from motion_core.errors import MediaError
 
 from ..questionnaire.items import media_kind
 
 
-def load_frames(path, size):
+def load_frames(path, size, label=None):
     """Decode a stimulus video into PIL images.
 
     Parameters
@@ -20,6 +23,8 @@ def load_frames(path, size):
         A video file ffmpeg can read.
     size : (int, int)
         Width and height of the frames returned, pixels.
+    label : str, optional
+        How an error names the video (default ``"stimulus <path>"``).
 
     Returns
     -------
@@ -30,31 +35,72 @@ def load_frames(path, size):
 
     Raises
     ------
-    ParameterError
-        If the video has no frames.
+    MediaError
+        If the video cannot be decoded or has no frames.
     """
-    import imageio_ffmpeg
     from PIL import Image
 
-    gen = imageio_ffmpeg.read_frames(str(path))
-    meta = next(gen)
+    from stimuli.video import frames_after, open_frames
+
+    label = label or f"stimulus {path}"
+    gen, meta = open_frames(path, label)
     w, h = meta["size"]
-    frames = [Image.frombytes("RGB", (w, h), bytes(f)).resize(tuple(size)) for f in gen]
+    frames = [Image.frombytes("RGB", (w, h), bytes(f)).resize(tuple(size)) for f in frames_after(gen, label)]
     if not frames:
-        raise ParameterError(f"stimulus {path} has no frames")
+        raise MediaError(f"{label}: cannot be decoded: it holds no frame")
     return frames, float(meta["fps"])
 
 
-def video_facts(path) -> dict:
-    """Frame rate (``fps``, frames per second) and duration (``duration_s``, seconds) of a
-    video from its header; nothing is decoded."""
-    import imageio_ffmpeg
+def stimulus_label(study, path) -> str:
+    """``"stimulus <ids> (<file>)"``: the stimuli of ``study`` shown from ``path``, and
+    the file relative to the study's folder (``"media <file>"`` for a questionnaire
+    item's video)."""
+    from pathlib import Path
 
-    gen = imageio_ffmpeg.read_frames(str(path))
+    base = Path(study.source).parent
     try:
-        meta = next(gen)
-    finally:
-        gen.close()
+        rel = Path(path).relative_to(base)
+    except ValueError:
+        rel = Path(path)
+    ids = sorted({s.id for b in study.blocks if b.type != "questionnaire" for s in b.stimuli
+                  if str(s.file) == str(path)})
+    return f"stimulus {', '.join(ids)} ({rel})" if ids else f"media {rel}"
+
+
+def check_videos(study) -> dict:
+    """Before a session: every video the study may show decoded from its first frame to
+    its last (a damaged stimulus would otherwise stop the session half-way), and its
+    facts (:func:`video_facts`) per file.
+
+    Returns
+    -------
+    dict of str to dict
+        ``{file: {"fps": ..., "duration_s": ...}}`` for :meth:`StudyConfig.video_files`.
+
+    Raises
+    ------
+    MediaError
+        ``"stimulus <id> (<file>): cannot be decoded: <ffmpeg's reason>"`` for the first
+        video that does not decode.
+    """
+    from stimuli.video import check_decodes
+
+    facts = {}
+    for f in study.video_files():
+        label = stimulus_label(study, f)
+        facts[f] = video_facts(f, label)
+        check_decodes(f, label)
+    return facts
+
+
+def video_facts(path, label=None) -> dict:
+    """Frame rate (``fps``, frames per second) and duration (``duration_s``, seconds) of a
+    video from its header; nothing is decoded. A file ffmpeg cannot open is a
+    :class:`MediaError` naming ``label`` (default ``"stimulus <path>"``)."""
+    from stimuli.video import open_frames
+
+    gen, meta = open_frames(path, label or f"stimulus {path}")
+    gen.close()
     return {"fps": float(meta["fps"]), "duration_s": float(meta.get("duration") or 0.0)}
 
 
@@ -66,13 +112,11 @@ def media_size(path, box) -> tuple:
         with Image.open(path) as im:
             w, h = im.size
     else:
-        import imageio_ffmpeg
+        from stimuli.video import open_frames
 
-        gen = imageio_ffmpeg.read_frames(str(path))
-        try:
-            w, h = next(gen)["size"]
-        finally:
-            gen.close()
+        gen, meta = open_frames(path, f"media {path}")
+        gen.close()
+        w, h = meta["size"]
     scale = min(box[0] / w, box[1] / h)
     return (max(1, int(round(w * scale))), max(1, int(round(h * scale))))
 
@@ -85,4 +129,4 @@ def load_media(path, box):
 
         with Image.open(path) as im:
             return [im.convert("RGB").resize(size)], 0.0
-    return load_frames(path, size)
+    return load_frames(path, size, f"media {path}")

@@ -11,7 +11,7 @@ from motion_core.errors import ParameterError
 from ..config import load_study
 from . import preflight, screens
 from .layout import Page
-from .media import load_frames
+from .media import load_frames, stimulus_label
 from .runner import stimulus_pixels
 
 
@@ -55,7 +55,7 @@ def preview(study_path, *, stimulus: str | None = None, screen: int | None = Non
         k = 0
         while 0 <= k < len(stimuli):
             shown.append(stimuli[k].id)
-            k += _show(scr, stimuli[k], k + 1, len(stimuli), size, seconds)
+            k += _show(scr, stimuli[k], k + 1, len(stimuli), size, seconds, stimulus_label(study, stimuli[k].file))
     except screens.SessionAborted:
         pass
     finally:
@@ -63,9 +63,9 @@ def preview(study_path, *, stimulus: str | None = None, screen: int | None = Non
     return shown
 
 
-def _show(scr, stimulus, number, total, size, seconds) -> int:
-    """Loop one stimulus until Right/Space (+1) or Left (-1)."""
-    frames, fps = load_frames(stimulus.file, size)
+def _show(scr, stimulus, number, total, size, seconds, label) -> int:
+    """Loop one stimulus until Right/Space (+1) or Left (-1); ``label`` names it in an error."""
+    frames, fps = load_frames(stimulus.file, size, label)
     page = preview_page(scr.win, stimulus, number, total, size).check()
     image = page.get("stimulus")
     scr.begin("preview", stimulus=stimulus.id)

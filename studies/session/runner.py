@@ -30,7 +30,7 @@ from ..config import check_participant_allowed, load_study
 from ..datafiles import SessionWriter, header_torn, read_rows, session_paths, sessions_of
 from ..questionnaire.items import ItemState, item_descriptions
 from . import preflight, screens, timing
-from .media import load_frames, video_facts
+from .media import check_videos, load_frames, stimulus_label
 from .questionnaire import ask_item, item_progress, layout_pages
 from .screens import SessionAborted
 from .trial import run_trial
@@ -137,7 +137,7 @@ def run_session(study_path, *, participant: str, data_dir, private_dir=None, key
     where = _Where(study.display.screen if screen is None else screen, fullscreen or study.display.fullscreen)
     where.screen_px = preflight.check_screen(where.index, None if where.fullscreen else study.display.size,
                                              study.source)
-    facts = {f: video_facts(f) for f in study.video_files()}
+    facts = check_videos(study)  # a damaged stimulus stops here, before anyone is claimed
     pilot = autopilot if isinstance(autopilot, Autopilot) or autopilot is None else Autopilot(autopilot)
     if participant != "new":
         check_participant_allowed(study, participant)
@@ -269,7 +269,8 @@ class _Session:
             if study.break_every and since_break and since_break % study.break_every == 0 and not trial["practice"]:
                 screens.message(screen, "break", "A short break",
                                 "Rest your eyes for a moment. Press Space when you are ready to go on.")
-            frames, fps = load_frames(trial["stimulus"].file, self.stimulus_size)
+            frames, fps = load_frames(trial["stimulus"].file, self.stimulus_size,
+                                      stimulus_label(study, trial["stimulus"].file))
             row = run_trial(screen, trial, block, frames, fps, stimulus_size=self.stimulus_size,
                             progress=_progress(study, trial, plan.trials, main))
             self._write(row)
