@@ -321,8 +321,11 @@ class RBFNetwork(RegressorMixin, BaseEstimator):
         ------
         KeyError
             If a field is missing.
+        ParameterError
+            If the spread is not a finite number > 0.
         """
         net = cls(**params)
-        net._set_fitted(arrays["centers"], arrays["coef"], arrays["intercept"], float(arrays["spread"]),
+        spread = check_positive("spread", float(arrays["spread"]))  # a distance: 0 would divide by zero
+        net._set_fitted(arrays["centers"], arrays["coef"], arrays["intercept"], spread,
                         arrays["selected"], arrays["learning_curve"], bool(arrays["single_output"]))
         return net

@@ -9,6 +9,10 @@ Layout of ``arrays.npz``: the feature space's arrays under their own names
 under ``translator/<t>/<d>/<field>``, with the fields of
 :meth:`~motion_core.recognition.network.RBFNetwork.to_arrays`.
 
+Loading checks everything before anything is used (:mod:`.saved_format`): the JSON
+against a pydantic model, the archive's members against the JSON before they are
+inflated.
+
 Both files are written to temporary names, flushed to disk and renamed into place; a
 folder that already holds a model is refused, so nothing is overwritten.
 """
@@ -20,11 +24,10 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import MotionFormatError, ParameterError
+from ..errors import ParameterError
+from .saved_format import FORMAT, NETWORK_FIELDS, VERSION, ModelError, read_arrays, read_model_json
 
-FORMAT = "affectlab-recognition-model"
-VERSION = 1
-NETWORK_FIELDS = ("centers", "coef", "intercept", "selected", "learning_curve", "spread", "single_output")
+__all__ = ["ModelError", "load_model", "save_model"]
 
 
 def _durable_replace(tmp: Path, final: Path) -> None:
@@ -86,24 +89,6 @@ def _plain(value):
     raise TypeError(f"cannot store {type(value).__name__} in model.json")
 
 
-def _read_facts(folder: Path) -> dict:
-    path = folder / "model.json"
-    if not path.is_file():
-        raise MotionFormatError("no model.json: not a model folder (make one with 'affectlab recognition train')",
-                                folder)
-    try:
-        facts = json.loads(path.read_text(encoding="utf-8"))
-    except (OSError, ValueError) as exc:
-        raise MotionFormatError(f"cannot read the model: {exc}", path) from None
-    if not isinstance(facts, dict) or facts.get("format") != FORMAT:
-        raise MotionFormatError(f"not an affectlab recognition model (format {facts.get('format')!r})"
-                                if isinstance(facts, dict) else "not an affectlab recognition model", path)
-    if facts.get("version") != VERSION:
-        raise MotionFormatError(f"model format version {facts.get('version')!r}; this affectlab reads version "
-                                f"{VERSION}", path)
-    return facts
-
-
 def _network(arrays, prefix, params):
     from .network import RBFNetwork
 
@@ -123,33 +108,34 @@ def load_model(folder):
 
     Raises
     ------
-    MotionFormatError
-        If the folder has no ``model.json``, the JSON is unreadable, of another format or
-        version, or the arrays are missing or damaged.
+    ModelError
+        (a :class:`~motion_core.errors.MotionFormatError`) naming the file and the key, if
+        the folder has no ``model.json``, the JSON is unreadable, of another format or
+        version, or breaks its schema, or the arrays are missing, damaged, of shapes the
+        JSON does not imply, not finite, or would inflate past their shapes'
+        size (:mod:`~motion_core.recognition.saved_format`); nothing is loaded first.
     """
     from .ensembles import RBFEnsembleClassifier, RBFTranslator
     from .features import FeatureSpace
     from .model import RecognitionModel
 
     folder = Path(folder)
-    facts = _read_facts(folder)
-    try:
-        with np.load(folder / "arrays.npz", allow_pickle=False) as npz:
-            arrays = {k: npz[k] for k in npz.files}
-        space = FeatureSpace.from_saved(facts["space"], arrays)
-        net_params = {k: facts["classifier"][k] for k in ("goal", "spread", "max_neurons", "selection")}
-        clf = RBFEnsembleClassifier(**facts["classifier"])
-        clf.classes_ = np.array(facts["classes"])
-        clf.networks_ = [[_network(arrays, f"classifier/{c}/{k}", net_params)
-                          for k in range(facts["n_classifier_networks"])] for c in range(len(facts["classes"]))]
-        translators = {}
-        n_rot = int(space.rotation_mask.sum())
-        for theme in facts["themes"]:
-            params = facts["translator"][theme]
-            tr = RBFTranslator(**params)
-            tr.networks_ = [_network(arrays, f"translator/{theme}/{d}", params) for d in range(n_rot)]
-            tr.n_frames_ = int(facts["translator_frames"][theme])
-            translators[theme] = tr
-    except (OSError, KeyError, ValueError) as exc:
-        raise MotionFormatError(f"model files incomplete or damaged ({type(exc).__name__}: {exc})", folder) from None
-    return RecognitionModel(space, clf, translators, facts["neutral"], facts["facts"])
+    meta = read_model_json(folder)
+    if not (folder / "arrays.npz").is_file():
+        raise ModelError("missing: the model's arrays are not beside its model.json", folder / "arrays.npz")
+    arrays = read_arrays(folder / "arrays.npz", meta)
+    space = FeatureSpace.from_saved(meta.space.model_dump(), arrays)
+    params = meta.classifier.model_dump()
+    net_params = {k: params[k] for k in ("goal", "spread", "max_neurons", "selection")}
+    clf = RBFEnsembleClassifier(**params)
+    clf.classes_ = np.array(meta.classes)
+    clf.networks_ = [[_network(arrays, f"classifier/{c}/{k}", net_params) for k in range(meta.n_classifier_networks)]
+                     for c in range(len(meta.classes))]
+    translators = {}
+    for theme in meta.themes:
+        params = meta.translator[theme].model_dump()
+        tr = RBFTranslator(**params)
+        tr.networks_ = [_network(arrays, f"translator/{theme}/{d}", params) for d in range(space.rotation_mask.sum())]
+        tr.n_frames_ = meta.translator_frames[theme]
+        translators[theme] = tr
+    return RecognitionModel(space, clf, translators, meta.neutral, meta.facts.model_dump())
