@@ -23,9 +23,9 @@ from motion_core.walker import STYLES
 from .config import Monitor, consent_form_file
 from .questionnaire.items import QuestionnaireBlock
 
-__all__ = ["BUILDERS", "BuildDisplay", "BuildError", "BuilderStudy", "ClassSource", "ClassSourceSpec", "STYLED_MARGIN",
+__all__ = ["BUILDERS", "BuildDisplay", "BuildError", "BuildWarning", "BuilderStudy", "ClassSource", "ClassSourceSpec", "STYLED_MARGIN",
            "StimulusRenderer", "WalkerSource", "build_quietly", "class_cycles", "class_walks", "display_setup",
-           "prepare_build_folder", "session_display", "write_session_study"]
+           "prepare_build_folder", "session_display", "warn_fewer_cycles", "write_session_study"]
 
 
 class BuildError(AffectlabError, RuntimeError):
@@ -151,13 +151,34 @@ def class_walks(source: ClassSource) -> list:
             for a in range(1, w.get("actors", 3) + 1) for t in range(1, w.get("trials", 2) + 1)]
 
 
-def class_cycles(walks, limit: int, *, order: str = "start") -> list:
+class BuildWarning(UserWarning):
+    """A build used less than its definition asked for (fewer gait cycles, say): it goes
+    into the build report and, in full, onto the terminal (:func:`build_quietly`)."""
+
+
+def warn_fewer_cycles(name: str, found: int, asked: int, walks: int, key: str = "cycles_per_class") -> None:
+    """A :class:`BuildWarning` that class ``name`` gave ``found`` of the ``asked`` cycles."""
+    import warnings
+
+    if found < asked:
+        warnings.warn(f"class {name!r}: {found} of the {asked} gait cycles asked for ({key}) found in its {walks} "
+                      f"walk(s); the build uses {found}", BuildWarning, stacklevel=3)
+
+
+def class_cycles(walks, limit: int, *, order: str = "start", name: str | None = None,
+                 key: str = "cycles_per_class") -> list:
     """Accepted cycles of the walks' treadmill versions, taken round-robin over the walks
     (so every take contributes) up to ``limit``; ``order`` as in
-    :func:`motion_core.cycles.walk_cycles`."""
+    :func:`motion_core.cycles.walk_cycles`. A builder names the class (``name``) and the
+    definition's key that asked for ``limit`` (``key``): fewer cycles than that is a
+    :class:`BuildWarning`."""
     from motion_core.cycles import round_robin, walk_cycles
 
-    return [c for _, c in round_robin([walk_cycles(walk, order=order) for walk in walks], limit)]
+    walks = list(walks)
+    cycles = [c for _, c in round_robin([walk_cycles(walk, order=order) for walk in walks], limit)]
+    if name is not None:
+        warn_fewer_cycles(name, len(cycles), limit, len(walks), key)
+    return cycles
 
 
 #: what each builder's ``manifest.json`` says it is (its ``builder`` key)
@@ -260,6 +281,10 @@ def build_quietly(build, out, *, quiet: bool):
         with open(report, "a", encoding="utf-8") as fh:
             fh.write("\n".join(lines) + "\n")
         if not quiet:
+            # what the build used instead of what was asked is said in full, once each
+            for text in dict.fromkeys(' '.join(str(w.message).split()) for w in caught
+                                      if issubclass(w.category, BuildWarning)):
+                print(f"warning: {text}", file=sys.stderr)
             print(f"{sum(kinds.values())} warnings ({len(kinds)} kinds) while building; see {report}", file=sys.stderr)
     return result
 

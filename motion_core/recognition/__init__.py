@@ -9,7 +9,7 @@
   :func:`fit_features`: CoTW to one reference and PCA (8.2);
 * :func:`evaluate`: the thesis's folds and folds grouped by take;
 * :func:`train_model`, :func:`save_model`, :func:`load_model`: a trained system, saved
-  as JSON + ``.npz``.
+  as JSON + ``.npz``, every part checked on loading (:class:`ModelError`).
 """
 from .baselines import BASELINES, make_baseline
 from .dataset import CycleSet, cycle_set_from_walks
@@ -18,8 +18,8 @@ from .evaluation import CLASSIFIERS, PROTOCOLS, evaluate, grouped_folds, thesis_
 from .features import FeatureSpace, fit_features
 from .model import RecognitionModel, train_model
 from .network import RBFNetwork
-from .storage import load_model, save_model
+from .storage import ModelError, load_model, save_model
 
-__all__ = ["BASELINES", "CLASSIFIERS", "CycleSet", "FeatureSpace", "PROTOCOLS", "RBFEnsembleClassifier", "RBFNetwork",
+__all__ = ["BASELINES", "CLASSIFIERS", "CycleSet", "FeatureSpace", "ModelError", "PROTOCOLS", "RBFEnsembleClassifier", "RBFNetwork",
            "RBFTranslator", "RecognitionModel", "Vote", "cycle_set_from_walks", "evaluate", "fit_features",
            "grouped_folds", "load_model", "make_baseline", "save_model", "thesis_folds", "train_model", "vote"]

@@ -47,7 +47,7 @@ def build_study(study: AdditivityStudy, out, *, progress: bool = True, overwrite
     averages = {}
     bar = tqdm(total=len(study.sources) * 2 + 1, desc="additivity build", unit="step", disable=not progress)
     for source in study.sources:
-        cycles = class_cycles(class_walks(source), study.cycles_per_class)
+        cycles = class_cycles(class_walks(source), study.cycles_per_class, name=source.name)
         bar.update()
         if len(cycles) < 2:
             raise BuildError(f"class {source.name!r}: found {len(cycles)} accepted cycle(s); need at least 2")

@@ -27,7 +27,7 @@ from motion_core import write_bvh
 from motion_core.style import gait_measures
 
 from ..building import (STYLED_MARGIN, BuildError, StimulusRenderer, class_cycles, class_walks,
-                        prepare_build_folder, write_session_study)
+                        prepare_build_folder, warn_fewer_cycles, write_session_study)
 from ..style.build import measures_lines
 from .config import RecognitionStudy
 from motion_core.storage import replace_file
@@ -91,6 +91,8 @@ def _train(study: RecognitionStudy, walks: dict, out: Path):
     from motion_core.recognition import cycle_set_from_walks, save_model, train_model
 
     cycle_set = cycle_set_from_walks(walks, neutral="neutral", cycles_per_class=study.cycles_per_class)
+    for cls, count in cycle_set.counts().items():
+        warn_fewer_cycles(cls, count["cycles"], study.cycles_per_class, len(walks[cls]))
     model = train_model(cycle_set, n_pcs=study.n_pcs, classifier=study.network("classifier"),
                         translator=study.network("translator"), name=study.name)
     if (out / "model").exists():  # prepare_build_folder let an explicit --overwrite through
@@ -124,7 +126,8 @@ def _render_all(study, walks, targets, model, render, report, out, progress) -> 
         show(target, f"neutral_{j}", "neutral", "neutral", "neutral (held out)" if j == 0 else "", source=target.name)
     for theme in study.styles:
         stimuli[theme] = []
-        for i, cycle in enumerate(class_cycles(walks[theme], study.originals, order="middle")):
+        for i, cycle in enumerate(class_cycles(walks[theme], study.originals, order="middle", name=theme,
+                                               key="originals")):
             show(cycle, f"{theme}_original_{i}", theme, "original", f"{theme} recorded" if i == 0 else "",
                  source=cycle.name)
         for j, target in enumerate(targets):

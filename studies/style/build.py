@@ -46,7 +46,7 @@ def _build_synthesis(study: StyleStudy, out: Path, progress: bool) -> dict:
 
     from stimuli.output import contact_sheet
 
-    cycles = class_cycles(class_walks(study.neutral_source), study.cycles_per_class)
+    cycles = class_cycles(class_walks(study.neutral_source), study.cycles_per_class, name="neutral")
     if len(cycles) < 2:
         raise BuildError(f"neutral: found {len(cycles)} accepted cycle(s); need at least 2 to average")
     neutral = average_cycles(cycles, name="average_neutral")
@@ -170,7 +170,9 @@ def _build_translation(study: StyleStudy, out: Path, progress: bool) -> dict:
 
     need = study.neutral_pool + study.targets
     neutral_cycles = class_cycles(class_walks(study.neutral_source), max(need, study.cycles_per_class),
-                                  order="middle")
+                                  order="middle", name="neutral",
+                                  key="cycles_per_class" if study.cycles_per_class >= need
+                                  else "neutral_pool + targets")
     if len(neutral_cycles) < need:
         raise BuildError(f"neutral: found {len(neutral_cycles)} accepted cycle(s); need neutral_pool "
                          f"{study.neutral_pool} + targets {study.targets} = {need}")
@@ -190,7 +192,7 @@ def _build_translation(study: StyleStudy, out: Path, progress: bool) -> dict:
         report["measures"].append({"style": "neutral", "kind": "neutral", "clip": tgt.name, **gait_measures(tgt)})
         bar.update()
     for style in study.style_sources:
-        cycles = class_cycles(class_walks(style), study.per_style, order="middle")
+        cycles = class_cycles(class_walks(style), study.per_style, order="middle", name=style.name, key="per_style")
         if not cycles:
             raise BuildError(f"style {style.name!r}: no accepted gait cycle in its walks")
         facts = []
