@@ -8,7 +8,8 @@ imageio-ffmpeg's writer never looks at ffmpeg's exit status: on a full disk ffmp
   renames it into place, durably (:func:`replace_checked`, which the GIF writer uses
   too): a file that exists under its name decodes;
 * :func:`check_frames` decodes the first and the last frame of a written video (one
-  ffmpeg run; H.264 stimuli have a single keyframe, so seeking would decode no less) and
+  ffmpeg run; a stimulus of a few hundred frames has one keyframe, x264's default
+  interval being 250, so seeking to the last frame would decode no less) and
   compares their mean colours with the frames that were sent, and asks for one frame past
   the last;
 * :func:`check_decodes` decodes a found video whole (``-xerror``), for the session's
