@@ -89,8 +89,9 @@ def reason(message) -> str:
 
 def replace_checked(path: Path, write, check) -> None:
     """``write(tmp)`` a file beside ``path``, ``check(tmp)`` it, fsync it and rename it
-    to ``path``; on any failure the temporary file is removed and ``path`` is left as
-    it was. The temporary name is made exclusively (``mkstemp``)."""
+    to ``path`` (mode 0644, as the builds' other files); on any failure the temporary
+    file is removed and ``path`` is left as it was. The temporary name is made
+    exclusively (``mkstemp``)."""
     from motion_core.storage import describe_os_error, fsync_folder
 
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
@@ -101,6 +102,7 @@ def replace_checked(path: Path, write, check) -> None:
         except OSError as exc:
             raise MediaError(f"{path}: cannot be written: {describe_os_error(exc)}") from None
         check(tmp)
+        os.chmod(tmp, 0o644)  # mkstemp made it private; stimuli are read by the lab's other accounts
         with open(tmp, "rb") as fh:
             os.fsync(fh.fileno())
         os.replace(tmp, path)

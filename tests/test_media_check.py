@@ -73,6 +73,7 @@ def test_a_video_that_does_not_decode_to_what_was_sent_is_refused(tmp_path):
     sent = frames()
     path = write_mp4(sent, tmp_path / "walk.mp4", 30)
     check_frames(path, sent)                                   # what was written decodes
+    assert path.stat().st_mode & 0o777 == 0o644 and [p.name for p in tmp_path.iterdir()] == ["walk.mp4"]
     with pytest.raises(MediaError, match=r"walk.mp4: the written video holds more than the 6 frames sent"):
         check_frames(path, sent[:6])
     with pytest.raises(MediaError, match=r"walk.mp4: the written video's last frame \(frame 24\) does not decode"):
