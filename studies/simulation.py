@@ -23,6 +23,7 @@ from pathlib import Path
 import numpy as np
 
 import motion_core
+from consent.provenance import COMPLETED_KEY, SIMULATED_KEY, mark_completed, refuse_mixing
 from consent.registry import StudyRegistry
 from motion_core.errors import ParameterError
 from motion_core.storage import append_line
@@ -87,14 +88,16 @@ def check_study_type(study_path, kind: str) -> None:
 def simulate_sessions(study_path, n_participants: int, data_dir, *, answers, model, seed: int = 0,
                       progress: bool = False) -> list[str]:
     """Write ``n_participants`` simulated sessions of ``study_path`` into ``data_dir`` in the
-    runner's file format; the dataset and every session header say SYNTHETIC. Returns
-    the participants' ids."""
+    runner's file format; the dataset and every session header say SYNTHETIC. A folder
+    that holds a real session is refused before anything is written. Returns the
+    participants' ids."""
     from tqdm import tqdm
 
     from motion_core._checks import check_int
 
     n_participants = check_int("participants", n_participants, minimum=1)
     study = load_study(study_path)
+    refuse_mixing(data_dir, simulated=True)
     registry = StudyRegistry(data_dir, study=f"{study.name} (SYNTHETIC simulated participants)")
     registry.ensure_dataset()
     people = np.random.default_rng(seed)
@@ -103,15 +106,16 @@ def simulate_sessions(study_path, n_participants: int, data_dir, *, answers, mod
         pid = registry.next_id()
         append_line(Path(data_dir) / "participants.tsv",
                     f"sub-{pid}\t{int(people.integers(18, 60))}\t{people.choice(['female', 'male'])}", mode=0o644)
-        keys = answers(model, study, pid, 1, people)
+        keys, trials = answers(model, study, pid, 1, people), study.trials(pid, 1)
         tsv, sidecar = session_paths(data_dir, pid, 1, study.name)
         writer = SessionWriter.create(tsv, sidecar, {"study": study.name, "participant_id": pid, "session": 1,
-                                                     "seed": study.seed, "synthetic": True,
+                                                     "seed": study.seed, SIMULATED_KEY: True,
+                                                     "trials": len(trials), COMPLETED_KEY: None,
                                                      "observer_model": _model_facts(model),
                                                      **({"items": items} if items else {})})
         t, state = START, ItemState()
         try:
-            for trial in study.trials(pid, 1):
+            for trial in trials:
                 if "item" in trial and not state.asked(trial["item"]):
                     continue   # its ask_if is not met: not asked, no row
                 key = keys[trial["trial_index"]] if trial["trial_index"] in keys else typical_answer(trial["item"],
@@ -121,6 +125,7 @@ def simulate_sessions(study_path, n_participants: int, data_dir, *, answers, mod
                 t += timedelta(seconds=rt + 1)
         finally:
             writer.close()
+        mark_completed(sidecar, t.isoformat())
         ids.append(pid)
     return ids
 

@@ -23,6 +23,7 @@ import numpy as np
 
 from consent.forms import load_form
 from consent.identity import IDENTIFYING_FIELDS
+from consent.provenance import COMPLETED_KEY, SIMULATED_KEY, mark_completed, refuse_mixing
 from consent.registry import GENDERS, StudyRegistry, check_age, now_iso
 from motion_core.errors import ParameterError
 
@@ -128,10 +129,12 @@ def run_session(study_path, *, participant: str, data_dir, private_dir=None, key
                 experimenter: str = "", fullscreen: bool = False, screen: int | None = None, resume: bool = False,
                 autopilot=None) -> SessionOutcome:
     """Run one session (see the module docstring); returns how it ended. ``autopilot`` is
-    a plan (file or mapping) or an :class:`~studies.autopilot.Autopilot` that answers."""
+    a plan (file or mapping) or an :class:`~studies.autopilot.Autopilot` that answers.
+    A data folder that holds simulated sessions is refused before anything is written."""
     from ..autopilot import Autopilot
 
     study = load_study(study_path)
+    refuse_mixing(data_dir, simulated=False)
     registry = StudyRegistry(data_dir, private_dir, key_file, study=study.name)
     preflight.check_storage(registry)
     where = _Where(study.display.screen if screen is None else screen, fullscreen or study.display.fullscreen)
@@ -189,6 +192,7 @@ class _Session:
             elif not self._consent_and_create(screen, self._header(win, measured)):
                 return SessionOutcome("refused", None, None, 0, None, self.warnings)
             self._blocks(screen)
+            mark_completed(self.plan.sidecar, now_iso())   # a session without it was stopped part-way
             return self._outcome("completed")
         except SessionAborted:
             return self._outcome("aborted")
@@ -220,7 +224,8 @@ class _Session:
 
         study, plan, display = self.study, self.plan, self.study.display
         return {"study": study.name, "study_version": study.version, "study_file": study.source.name,
-                "seed": study.seed, "participant_id": plan.pid, "session": plan.session, "started_utc": now_iso(),
+                "seed": study.seed, "participant_id": plan.pid, "session": plan.session, SIMULATED_KEY: False,
+                "started_utc": now_iso(), COMPLETED_KEY: None,
                 "consent_form_version": self.form.version, "trials": len(plan.trials),
                 "practice_trials": sum(t["practice"] for t in plan.trials),
                 "software": {"affectlab": motion_core.__version__, "python": platform.python_version(),

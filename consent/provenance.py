@@ -1,0 +1,194 @@
+"""Where each session of a data folder came from and whether it finished: simulated or
+real, completed or stopped part-way.
+
+A session's sidecar (``sub-<id>/ses-<n>/beh/*_beh.json``) says both in its
+``SessionInfo``: ``"synthetic"`` is true for a simulated session and false for one run
+by a person (sessions written before this key existed by the runner lack it: absent
+means real, since the simulator always wrote it); ``"completed_utc"`` is null while the
+session runs and the time it ended once the debriefing was shown (absent in sessions
+written before it existed: unknown). A folder holds simulated or real sessions, never
+both: :func:`refuse_mixing` stops ``simulate`` and ``run`` before they write anything.
+"""
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+from motion_core.errors import ParameterError
+
+SIMULATED_KEY = "synthetic"
+COMPLETED_KEY = "completed_utc"
+
+
+@dataclass(frozen=True)
+class SessionRecord:
+    """One session folder's facts, read from its sidecar and its data file.
+
+    Attributes
+    ----------
+    participant_id : str
+    session : str
+        The session label (``ses-<label>``).
+    simulated : bool
+        The sidecar says ``"synthetic": true``.
+    completed : bool or None
+        True when it ended, False when it was started and never finished (killed or
+        stopped), None when its sidecar predates the ``completed_utc`` key.
+    rows : int
+        Complete rows in its data file (answers confirmed).
+    planned : int or None
+        The trials and items it was to show (``trials`` in the header), when known.
+    """
+
+    participant_id: str
+    session: str
+    simulated: bool
+    completed: bool | None
+    rows: int
+    planned: int | None
+
+
+def session_info(sidecar) -> dict:
+    """The ``SessionInfo`` header of a session sidecar; ``{}`` for a missing or unreadable
+    one (such a session counts as real and of unknown completion)."""
+    try:
+        data = json.loads(Path(sidecar).read_text(encoding="utf-8"))
+    except (OSError, ValueError, UnicodeDecodeError):
+        return {}
+    if not isinstance(data, dict):
+        return {}
+    info = data.get("SessionInfo") if isinstance(data.get("SessionInfo"), dict) else {}
+    if data.get(SIMULATED_KEY) is True:   # an older layout put the flag at the top
+        info = {**info, SIMULATED_KEY: True}
+    return info
+
+
+def session_is_simulated(sidecar) -> bool:
+    """Whether one session was simulated (its sidecar says ``"synthetic": true``).
+
+    This is the one place a session's simulated flag is read; exports and reports use it
+    (through :func:`simulated_participants` for a whole folder).
+
+    Parameters
+    ----------
+    sidecar : str or Path
+        A session's ``*_beh.json``.
+
+    Returns
+    -------
+    bool
+    """
+    return session_info(sidecar).get(SIMULATED_KEY) is True
+
+
+def session_records(data_dir, pid: str | None = None) -> list[SessionRecord]:
+    """Every session folder of ``data_dir`` (or of participant ``pid``), in order.
+
+    Parameters
+    ----------
+    data_dir : str or Path
+        A study's BIDS data folder.
+    pid : str, optional
+        Only this participant's sessions.
+
+    Returns
+    -------
+    list of SessionRecord
+    """
+    from motion_core.storage import complete_lines
+
+    out = []
+    for folder in sorted(Path(data_dir).glob(f"sub-{pid or '*'}/ses-*")):
+        sidecars = sorted(folder.glob("beh/*_beh.json"))
+        tsvs = sorted(folder.glob("beh/*_beh.tsv"))
+        info = session_info(sidecars[0]) if sidecars else {}
+        try:
+            text = complete_lines(tsvs[0].read_text(encoding="utf-8")) if tsvs else ""
+        except (OSError, UnicodeDecodeError):
+            text = ""
+        done = info.get(COMPLETED_KEY, ...)
+        planned = info.get("trials")
+        out.append(SessionRecord(folder.parent.name[4:], folder.name[4:], info.get(SIMULATED_KEY) is True,
+                                 None if done is ... else done is not None, max(text.count("\n") - 1, 0),
+                                 planned if isinstance(planned, int) else None))
+    return out
+
+
+def simulated_participants(data_dir) -> set:
+    """Ids of the participants of ``data_dir`` whose sessions are simulated.
+
+    Parameters
+    ----------
+    data_dir : str or Path
+
+    Returns
+    -------
+    set of str
+        Bare ids (``P005``).
+    """
+    return {r.participant_id for r in session_records(data_dir) if r.simulated}
+
+
+def dataset_named_simulated(data_dir) -> bool:
+    """Whether ``dataset_description.json`` names the dataset SYNTHETIC (as ``simulate`` does)."""
+    try:
+        desc = json.loads((Path(data_dir) / "dataset_description.json").read_text(encoding="utf-8"))
+    except (OSError, ValueError, UnicodeDecodeError):
+        return False
+    return isinstance(desc, dict) and "SYNTHETIC" in str(desc.get("Name", "")).upper()
+
+
+def _ids(pids) -> str:
+    pids = sorted(set(pids))
+    shown = ", ".join(pids[:5]) + (f" and {len(pids) - 5} more" if len(pids) > 5 else "")
+    return f"{len(pids)} participant{'' if len(pids) == 1 else 's'}: {shown}"
+
+
+def refuse_mixing(data_dir, *, simulated: bool) -> None:
+    """Refuse to write simulated sessions (``simulated=True``) into a folder that holds a
+    real session, or a real session into one that holds simulated sessions (or whose
+    dataset is named SYNTHETIC), before anything is written.
+
+    Parameters
+    ----------
+    data_dir : str or Path
+        The data folder about to be written.
+    simulated : bool
+        What is about to be written.
+
+    Raises
+    ------
+    ParameterError
+        One line naming the folder and what it holds.
+    """
+    records = session_records(data_dir)
+    if simulated:
+        real = [r.participant_id for r in records if not r.simulated]
+        if real:
+            raise ParameterError(f"{data_dir} holds real sessions ({_ids(real)}); simulated participants are "
+                                 f"never written beside real ones: simulate into a new folder")
+        return
+    sims = [r.participant_id for r in records if r.simulated]
+    if sims:
+        raise ParameterError(f"{data_dir} holds simulated sessions ({_ids(sims)}); a real session is never "
+                             f"recorded beside simulated ones: give a new data folder with --data")
+    if dataset_named_simulated(data_dir):
+        raise ParameterError(f"{data_dir} is a simulated dataset (its dataset_description.json says SYNTHETIC); "
+                             f"a real session is never recorded in it: give a new data folder with --data")
+
+
+def mark_completed(sidecar, when: str) -> None:
+    """Record in a session's sidecar that it ended at ``when`` (ISO time), atomically.
+
+    Parameters
+    ----------
+    sidecar : str or Path
+        The ``*_beh.json`` the session created.
+    when : str
+    """
+    from motion_core.storage import replace_file
+
+    doc = json.loads(Path(sidecar).read_text(encoding="utf-8"))
+    doc.setdefault("SessionInfo", {})[COMPLETED_KEY] = when
+    replace_file(sidecar, json.dumps(doc, indent=2) + "\n", mode=0o644)
