@@ -11,7 +11,8 @@ Layout (a valid BIDS dataset for the data; names and contacts only in the privat
     PRIVATE/                        outside DATA (default: DATA + ".private"), mode 0700
         consent_records.jsonl       participant id, form version, time, experimenter
         identities.enc(.previous)   names, e-mails, phones: encrypted (see identity)
-        active/<id>.json            sessions starting or running now (process, host)
+        active/<id>.json            sessions starting or running now (host, process, start
+                                    time); stale after STALE_CLAIM_HOURS on another host
         access_log.jsonl            who looked up which participant's identity, when
         study.lock                  the study lock
 
@@ -29,7 +30,8 @@ import os
 import shutil
 import socket
 from contextlib import contextmanager
-from datetime import datetime, timezone
+from dataclasses import dataclass
+from datetime import datetime, timedelta, timezone
 from pathlib import Path
 
 from motion_core._checks import check_label
@@ -47,6 +49,9 @@ PARTICIPANTS_SIDECAR = {
 PARTICIPANTS_HEADER = "participant_id\tage\tgender"
 TOMBSTONE_HEADER = "participant_id\ttime\tstatus"
 LOCK_TIMEOUT_S = 20.0
+#: a session claim from another host older than this is reported as stale and may be
+#: released with ``participant unlock`` (no lab session lasts half a day)
+STALE_CLAIM_HOURS = 12.0
 
 
 class WithdrawnError(ConsentError, PermissionError):
@@ -149,6 +154,79 @@ def bare_id(value: str) -> str:
     ('P001', 'P001')
     """
     return value[4:] if value.startswith("sub-") else value
+
+
+@dataclass(frozen=True)
+class Claim:
+    """A session's claim on a participant id (``PRIVATE/active/<id>.json``).
+
+    Attributes
+    ----------
+    participant_id : str
+    host, process, since : str, int or None, str
+        Where and when the claiming session started (as it recorded them).
+    state : str
+        ``running`` (its process runs on this host), ``stopped`` (on this host, its
+        process is gone), ``remote`` (another host, younger than
+        :data:`STALE_CLAIM_HOURS`: it may still run), ``stale`` (another host, older) or
+        ``damaged`` (the file cannot be read).
+    """
+
+    participant_id: str
+    host: str
+    process: int | None
+    since: str
+    state: str
+
+    @property
+    def what(self) -> str:
+        """The claim in words, e.g. ``stale claim (host lab2, process 812, since ...)``."""
+        where = f"host {self.host}, process {self.process}, since {self.since}"
+        return {"running": f"in a session now ({where})", "stopped": f"claim of a stopped session ({where})",
+                "remote": f"in a session on another machine ({where})",
+                "stale": f"stale claim ({where}; older than {STALE_CLAIM_HOURS:g} h)",
+                "damaged": "damaged claim file"}[self.state]
+
+    def describe(self) -> str:
+        """:attr:`what`, and what to do about it."""
+        unlock = f"'affectlab participant unlock {self.participant_id}' releases it"
+        hint = {"stopped": f"a new session of {self.participant_id} takes it over, or {unlock}",
+                "remote": f"stale after {STALE_CLAIM_HOURS:g} h", "running": ""}.get(self.state, unlock)
+        return self.what + (f"; {hint}" if hint else "")
+
+
+def read_claim(path) -> Claim:
+    """The claim in ``path`` and whether its session can still be running.
+
+    Parameters
+    ----------
+    path : str or Path
+        A ``PRIVATE/active/<id>.json``.
+
+    Returns
+    -------
+    Claim
+    """
+    path = Path(path)
+    try:
+        info = json.loads(path.read_text(encoding="utf-8"))
+        host, process, since = str(info["host"]), int(info["process"]), str(info["since"])
+    except (OSError, ValueError, TypeError, KeyError, UnicodeDecodeError):
+        return Claim(path.stem, "?", None, "?", "damaged")
+    if host != socket.gethostname():   # another machine's session: cannot be checked, only aged
+        try:
+            started = datetime.fromisoformat(since)
+            old = datetime.now(timezone.utc) - started > timedelta(hours=STALE_CLAIM_HOURS)
+        except (ValueError, TypeError):
+            old = True   # a time that cannot be read cannot show the session is recent
+        return Claim(path.stem, host, process, since, "stale" if old else "remote")
+    try:
+        os.kill(process, 0)
+    except ProcessLookupError:
+        return Claim(path.stem, host, process, since, "stopped")
+    except OSError:
+        pass   # it exists but belongs to someone else: alive
+    return Claim(path.stem, host, process, since, "running")
 
 
 class StudyRegistry:
@@ -320,8 +398,11 @@ class StudyRegistry:
             self.check_active(pid)
             path = self._active(pid)
             if path.exists() and self._claim_alive(path):
-                raise BusyError(f"participant {pid} is in a session that is still running "
-                                f"({path.read_text(encoding='utf-8').strip()}); finish or stop it first")
+                claim = read_claim(path)
+                if claim.state in ("stale", "damaged"):
+                    raise BusyError(f"participant {pid} has a {claim.what}; if no session of {pid} runs, release it "
+                                    f"with 'affectlab participant unlock {pid} --data {self.data_dir}'")
+                raise BusyError(f"participant {pid} is {claim.what}; finish or stop that session first")
             replace_file(path, json.dumps({"process": os.getpid(), "host": socket.gethostname(),
                                            "since": now_iso()}) + "\n")
             return pid
@@ -340,16 +421,50 @@ class StudyRegistry:
 
     @staticmethod
     def _claim_alive(path: Path) -> bool:
-        try:
-            info = json.loads(path.read_text(encoding="utf-8"))
-            if info.get("host") != socket.gethostname():
-                return True   # another machine's session: cannot tell, assume it runs
-            os.kill(int(info["process"]), 0)
-        except ProcessLookupError:
-            return False
-        except (ValueError, KeyError, OSError):
-            return True
-        return True
+        # another machine's claim, even a stale one, is released only by 'participant unlock'
+        return read_claim(path).state != "stopped"
+
+    def claims(self) -> dict:
+        """Participant id -> :class:`Claim` of every session claim in the private folder."""
+        return {p.stem: read_claim(p) for p in sorted((self.private_dir / "active").glob("*.json"))}
+
+    def unlock(self, pid: str) -> Claim:
+        """Release the claim on ``pid`` left by a session that no longer runs: a stopped
+        one on this host, a stale one of another host (older than
+        :data:`STALE_CLAIM_HOURS`) or a damaged file. Under the study lock.
+
+        Parameters
+        ----------
+        pid : str
+
+        Returns
+        -------
+        Claim
+            The claim released.
+
+        Raises
+        ------
+        ParameterError
+            If the id is not valid or has no claim.
+        BusyError
+            If the claim's session runs on this host, or is on another host and younger
+            than :data:`STALE_CLAIM_HOURS`.
+        """
+        check_participant_id(pid)
+        with self.lock():
+            path = self._active(pid)
+            if not path.exists():
+                raise ParameterError(f"participant {pid} has no session claim in {path.parent}; nothing to unlock")
+            claim = read_claim(path)
+            if claim.state == "running":
+                raise BusyError(f"participant {pid} is in a session that is running on this host (process "
+                                f"{claim.process}, since {claim.since}); it is not unlocked")
+            if claim.state == "remote":
+                raise BusyError(f"participant {pid} is in a session on {claim.host} (process {claim.process}, "
+                                f"since {claim.since}) that may still run; a claim of another host is released "
+                                f"only after {STALE_CLAIM_HOURS:g} h")
+            self.release(pid)
+            return claim
 
     # -- consent -------------------------------------------------------------------
     def record_consent(self, pid: str, form, *, experimenter: str, age: int, gender: str, identity: dict) -> None:
@@ -544,15 +659,37 @@ class StudyRegistry:
         return self.identities.get(pid)
 
     def status(self) -> list[dict]:
-        """Ids with their status and sessions; never names."""
+        """Ids with their status, sessions, whether their data are simulated or real, and a
+        note (a session stopped part-way, a session claim); never names.
+
+        Returns
+        -------
+        list of dict
+            ``participant_id``; ``status``: ``active``, ``incomplete`` (a session was
+            started and never finished), ``in session`` (a claim whose session may run),
+            ``claimed`` (a claim but no consent yet), ``withdrawn TIME`` or ``withdrawal
+            pending since TIME``; ``sessions`` (count); ``data``: ``real``,
+            ``simulated`` or ``-`` (no session); ``note``.
+        """
+        from .provenance import session_records
+
+        claims, gone = self.claims(), self.withdrawals()
+        known = [r["participant_id"] for r in self.participants()]
         out = []
-        for r in self.participants():
-            pid = r["participant_id"]
-            sessions = sorted(p.name for p in (self.data_dir / f"sub-{pid}").glob("ses-*"))
-            out.append({"participant_id": pid, "status": "active", "sessions": len(sessions)})
-        for pid, (time, status) in self.withdrawals().items():
+        for pid in known + sorted(set(claims) - set(known) - set(gone)):
+            records, claim = session_records(self.data_dir, pid), claims.get(pid)
+            running = claim is not None and claim.state in ("running", "remote")
+            stopped = [] if running else [r for r in records if r.completed is False]
+            notes = [f"session {r.session} stopped after {r.rows}" + (f" of {r.planned}" if r.planned else "")
+                     + " answers; resume it with --resume" for r in stopped] + ([claim.describe()] if claim else [])
+            status = ("in session" if running else "incomplete" if stopped else
+                      "active" if pid in known else "claimed")
+            kinds = {"simulated" if r.simulated else "real" for r in records}
+            out.append({"participant_id": pid, "status": status, "sessions": len(records),
+                        "data": " and ".join(sorted(kinds)) or "-", "note": "; ".join(notes)})
+        for pid, (time, status) in gone.items():
             label = f"withdrawn {time}" if status == "complete" else f"withdrawal pending since {time}"
-            out.append({"participant_id": pid, "status": label, "sessions": 0})
+            out.append({"participant_id": pid, "status": label, "sessions": 0, "data": "-", "note": ""})
         return out
 
 
