@@ -16,6 +16,7 @@ from typing import NamedTuple
 import pandas as pd
 
 from consent.bids import register_report
+from consent.provenance import simulated_participants
 from consent.registry import WithdrawnError
 from motion_core.errors import ParameterError
 
@@ -23,8 +24,8 @@ from . import additivity as A
 from . import additivity_figures as F
 from . import additivity_stats as S
 from .htmlreport import HtmlReport, add_timing
-from .sample import MIN_PARTICIPANTS, Sample
-from .sessions import display_timing, is_synthetic, load_sessions, read_participants, withdrawn_ids
+from .sample import MIN_PARTICIPANTS, Sample, simulated_tag
+from .sessions import display_timing, load_sessions, read_participants, withdrawn_ids
 from .tables import Table, choice_columns, write_table
 
 
@@ -50,8 +51,9 @@ class AdditivityAnalysis:
         The additivity model without and with the cap at 1.
     normalized : DataFrame
         The included participants' ratings with ``normalized`` (Eq. 5.1).
-    synthetic : bool
-        The data are simulated.
+    synthetic : bool or str
+        :attr:`analysis.sample.Sample.synthetic`: True when every participant is simulated, a text naming
+        the simulated ones of a mixed sample.
     notes : tuple of str
         Warnings for the reader: a small sample, what cannot be estimated, models that
         did not converge.
@@ -66,7 +68,7 @@ class AdditivityAnalysis:
     fit: A.AdditivityFit
     fit_capped: A.AdditivityFit
     normalized: pd.DataFrame
-    synthetic: bool = False
+    synthetic: bool | str = False
     notes: tuple = field(default=())
 
     @property
@@ -76,7 +78,7 @@ class AdditivityAnalysis:
 
     def summary(self) -> str:
         """The main results as text."""
-        lines = [f"Additivity analysis{' (SIMULATED data)' if self.synthetic else ''}: "
+        lines = [f"Additivity analysis{simulated_tag(self.synthetic)}: "
                  f"{self.sample.n_included} of {len(self.sample.participants)} participants included"]
         for r in self.thesis_anova.itertuples():
             lines.append(f"  {r.test}, {r[2]}: F({r.df1}, {r.df2}) = {r.F:.2f}, p = {r.p:.3g}, "
@@ -87,7 +89,7 @@ class AdditivityAnalysis:
 
 
 def analyse(data: A.AdditivityData, *, demographics: pd.DataFrame | None = None, withdrawn: int = 0,
-            synthetic: bool = False) -> AdditivityAnalysis:
+            synthetic: bool | set = False) -> AdditivityAnalysis:
     """Run every analysis of the additivity study.
 
     Parameters
@@ -98,8 +100,9 @@ def analyse(data: A.AdditivityData, *, demographics: pd.DataFrame | None = None,
         ``participant_id``, ``age``, ``gender`` (:func:`analysis.sessions.read_participants`).
     withdrawn : int
         Participants who withdrew (for the sample's description).
-    synthetic : bool
-        The data are simulated (labels every table, figure and the report).
+    synthetic : bool or set
+        Every participant is simulated (True), none (False), or the ids of the simulated ones;
+        labels every table, figure and the report.
 
     Returns
     -------
@@ -113,7 +116,7 @@ def analyse(data: A.AdditivityData, *, demographics: pd.DataFrame | None = None,
     """
     sample = Sample(tuple(sorted(data.ratings["participant_id"].astype(str).unique())),
                     A.validation_failures(data.validation), withdrawn,
-                    demographics if demographics is not None else Sample(()).demographics)
+                    demographics if demographics is not None else Sample(()).demographics).with_simulated(synthetic)
     if sample.n_included == 0:
         raise ParameterError(f"no participant left to analyse: {len(sample.participants)} with ratings, "
                              f"{len(sample.excluded)} excluded by validation; nothing can be estimated")
@@ -124,7 +127,7 @@ def analyse(data: A.AdditivityData, *, demographics: pd.DataFrame | None = None,
     fit, capped = A.additivity(norm), A.additivity(norm, cap=True)
     thesis, rm = S.thesis_anovas(norm), S.repeated_measures(norm)
     return AdditivityAnalysis(sample, A.validation_table(data.validation), A.condition_means(norm), thesis, rm,
-                              S.assumption_checks(norm, [fit, capped], rm), fit, capped, norm, synthetic,
+                              S.assumption_checks(norm, [fit, capped], rm), fit, capped, norm, sample.synthetic,
                               _notes(sample, norm, thesis, rm, fit))
 
 
@@ -153,7 +156,7 @@ class Loaded(NamedTuple):
     data: A.AdditivityData
     demographics: pd.DataFrame | None
     withdrawn: int
-    synthetic: bool
+    synthetic: bool | set   # ids of the simulated participants (False: not known to be simulated, as a CSV)
 
 
 def load(source, *, csv: bool = False, withdrawn_from=None) -> Loaded:
@@ -173,7 +176,7 @@ def load(source, *, csv: bool = False, withdrawn_from=None) -> Loaded:
     if trials.empty:
         raise ParameterError(f"no session files (sub-*/ses-*/beh/*_beh.tsv) in {source}")
     return Loaded(A.from_sessions(trials), read_participants(source), len(withdrawn_ids(source)),
-                  is_synthetic(source))
+                  simulated_participants(source))
 
 
 def analyze(source, out, *, csv: bool = False, withdrawn_from=None) -> AdditivityAnalysis:
@@ -303,7 +306,7 @@ def methods_paragraph(result: AdditivityAnalysis) -> str:
     """The methods in words, with this analysis's numbers, to paste into a paper."""
     s = result.sample
     return (
-        f"{'Simulated ratings' if result.synthetic else 'Ratings'} of {len(s.participants)} participants were "
+        f"{'Simulated ratings' if result.synthetic is True else 'Ratings'} of {len(s.participants)} participants were "
         f"analysed; {len(s.excluded)} participant(s) who named an average walk as another class in the validation block were "
         f"excluded (Etemad 2014, section 5.3), leaving {s.n_included} ({s.age_gender()}). Each participant's "
         "ratings were normalized within each class to (R − R_min)/(R_max − R_min) (Etemad 2014, Eq. 5.1). "

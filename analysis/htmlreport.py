@@ -57,8 +57,9 @@ class HtmlReport:
     ----------
     title : str
         The page's heading.
-    synthetic : bool
-        Show the simulated-data banner at the top.
+    synthetic : bool or str
+        Show the simulated-data banner at the top; a text (a mixed sample's
+        :attr:`~analysis.sample.Sample.synthetic`) says which participants are simulated.
     banner : str
         Its text (:data:`SYNTHETIC_MOTION_BANNER` for reports on walker motion rather
         than on simulated participants).
@@ -68,6 +69,9 @@ class HtmlReport:
         self.title = title
         self.synthetic = synthetic
         self.created = datetime.now(timezone.utc)
+        if isinstance(synthetic, str):   # some participants simulated, the others real
+            banner = (f"SIMULATED AND REAL DATA. {synthetic}. The simulated ones come from affectlab's observer "
+                      f"model. Do not cite these numbers as findings.")
         self._parts = [f"<p class='banner'>{html_text(banner)}</p>"] if synthetic else []
 
     def heading(self, text: str, level: int = 2) -> None:

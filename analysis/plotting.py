@@ -29,16 +29,17 @@ def report_style():
         yield plt
 
 
-def save_figure(fig, folder, name: str, *, synthetic: bool, footer: str = SIMULATED_FOOTER) -> str:
+def save_figure(fig, folder, name: str, *, synthetic: bool | str, footer: str = SIMULATED_FOOTER) -> str:
     """Save ``fig`` as ``<name>.png`` and ``<name>.svg`` in ``folder``, close it and
     return the PNG's file name. Simulated data get a red ``footer`` below the axes
     (:data:`SYNTHETIC_MOTION_FOOTER` for figures of walker motion rather than of
-    simulated participants)."""
+    simulated participants); a text ``synthetic`` (a mixed sample's
+    :attr:`~analysis.sample.Sample.synthetic`) is the footer itself."""
     import matplotlib.pyplot as plt
 
     if synthetic:
-        fig.text(0.5, -0.01, footer, ha="center", va="top", fontsize=8, color="#b00020",
-                 fontweight="bold")
+        fig.text(0.5, -0.01, synthetic if isinstance(synthetic, str) else footer, ha="center", va="top", fontsize=8,
+                 color="#b00020", fontweight="bold")
     for ext in ("png", "svg"):
         fig.savefig(Path(folder) / f"{name}.{ext}", dpi=120, bbox_inches="tight", pad_inches=0.1)
     plt.close(fig)

@@ -19,13 +19,14 @@ from typing import NamedTuple
 
 import pandas as pd
 
+from consent.provenance import simulated_participants
 from motion_core.errors import ParameterError
 
 from . import questionnaire as Q
 from . import questionnaire_figures as F
 from .htmlreport import HtmlReport
-from .sample import MIN_PARTICIPANTS, Sample
-from .sessions import is_synthetic, load_sessions, read_participants, withdrawn_ids
+from .sample import MIN_PARTICIPANTS, Sample, simulated_tag
+from .sessions import load_sessions, read_participants, withdrawn_ids
 from .tables import Column, Table, write_table
 
 DF_NOTE = ("df2 is the within-groups df, N − k for N ratings of k levels; df (total) is N − 1, which Etemad "
@@ -88,7 +89,8 @@ class QuestionnaireAnalysis:
         :func:`~analysis.questionnaire.typed_answers`.
     free_text : bool
         Typed answers are shown in the report.
-    synthetic : bool
+    synthetic : bool or str
+        :attr:`analysis.sample.Sample.synthetic` (True: all simulated; a text: which are).
     notes : tuple of str
     """
 
@@ -101,7 +103,7 @@ class QuestionnaireAnalysis:
     numbers: pd.DataFrame
     typed: pd.DataFrame
     free_text: bool = False
-    synthetic: bool = False
+    synthetic: bool | str = False
     notes: tuple = field(default=())
 
     @property
@@ -110,7 +112,7 @@ class QuestionnaireAnalysis:
 
     def summary(self) -> str:
         """The main results as text."""
-        lines = [f"Questionnaire analysis{' (SIMULATED data)' if self.synthetic else ''}: "
+        lines = [f"Questionnaire analysis{simulated_tag(self.synthetic)}: "
                  f"{self.sample.n_included} participants ({group_sizes(self.data)})"]
         for r in self.anovas.itertuples():
             if r.note:
@@ -125,11 +127,11 @@ class QuestionnaireAnalysis:
 
 
 def analyse_questionnaire(data: Q.QuestionnaireData, *, demographics: pd.DataFrame | None = None,
-                          withdrawn: int = 0, synthetic: bool = False, free_text: bool = False) -> QuestionnaireAnalysis:
+                          withdrawn: int = 0, synthetic: bool | set = False, free_text: bool = False) -> QuestionnaireAnalysis:
     """Run every analysis of the questionnaire answers in ``data``."""
     answers = data.answers
     sample = Sample(tuple(sorted(answers["participant_id"].unique())), {}, withdrawn,
-                    demographics if demographics is not None else Sample(()).demographics)
+                    demographics if demographics is not None else Sample(()).demographics).with_simulated(synthetic)
     anovas, components = [], {}
     for block in Q.rating_blocks(data):
         anovas.append(Q.item_anovas(data, block))
@@ -144,7 +146,8 @@ def analyse_questionnaire(data: Q.QuestionnaireData, *, demographics: pd.DataFra
     notes += [f"{r.test}, {r.block} ({r.factor}s, {r.group}): {r.note}." for r in anovas[anovas["note"] != ""]
               .itertuples()]
     return QuestionnaireAnalysis(sample, data, Q.item_means(data), anovas, components, Q.choice_counts(data),
-                                 Q.number_summary(data), Q.typed_answers(data), free_text, synthetic, tuple(notes))
+                                 Q.number_summary(data), Q.typed_answers(data), free_text, sample.synthetic,
+                                 tuple(notes))
 
 
 class Loaded(NamedTuple):
@@ -153,7 +156,7 @@ class Loaded(NamedTuple):
     answers: Q.QuestionnaireData
     demographics: pd.DataFrame
     withdrawn: int
-    synthetic: bool
+    synthetic: bool | set   # ids of the simulated participants
 
 
 def load_answers(source) -> Loaded:
@@ -162,7 +165,7 @@ def load_answers(source) -> Loaded:
     if trials.empty:
         raise ParameterError(f"{source}: no session files (sub-*/ses-*/beh/*_beh.tsv)")
     return Loaded(Q.from_sessions(trials, Q.item_labels(source)), read_participants(source),
-                  len(withdrawn_ids(source)), is_synthetic(source))
+                  len(withdrawn_ids(source)), simulated_participants(source))
 
 
 def analyze_questionnaire(source, out, *, free_text: bool = False) -> QuestionnaireAnalysis:
@@ -282,7 +285,7 @@ def write_questionnaire_report(result: QuestionnaireAnalysis, out) -> Path:
 def methods_paragraph(result: QuestionnaireAnalysis) -> str:
     """The methods in words, to paste into a paper."""
     s = result.sample
-    parts = [f"{'Simulated answers' if result.synthetic else 'Answers'} of {s.n_included} participants "
+    parts = [f"{'Simulated answers' if result.synthetic is True else 'Answers'} of {s.n_included} participants "
              f"({s.age_gender()}) were analysed; a background question set each participant's group where the "
              f"study had one."]
     if result.rating_blocks:

@@ -15,12 +15,13 @@ from pathlib import Path
 import pandas as pd
 
 from consent.bids import register_report
+from consent.provenance import simulated_participants
 
 from . import recognition_study as R
 from .htmlreport import HtmlReport, add_timing
 from .plotting import report_style, save_figure
-from .sample import MIN_PARTICIPANTS, Sample
-from .sessions import display_timing, is_synthetic, read_participants, withdrawn_ids
+from .sample import MIN_PARTICIPANTS, Sample, simulated_tag
+from .sessions import display_timing, read_participants, withdrawn_ids
 from .style_figures import confusion_figure
 from .style_report import load_trials
 from .tables import Column, Table, choice_columns, write_table
@@ -73,19 +74,20 @@ class TranslationPerceptionAnalysis:
         :func:`analysis.recognition_study.perception_rates` (Table 8.2 and the tests).
     confusions : dict
         Block -> :func:`analysis.recognition_study.block_confusion`.
-    synthetic : bool
+    synthetic : bool or str
+        :attr:`analysis.sample.Sample.synthetic` (True: all simulated; a text: which are).
     notes : tuple of str
     """
 
     sample: Sample
     rates: pd.DataFrame
     confusions: dict
-    synthetic: bool = False
+    synthetic: bool | str = False
     notes: tuple = field(default=())
 
     def summary(self) -> str:
         """The main results as text."""
-        lines = [f"Table 8.2{' (SIMULATED data)' if self.synthetic else ''}: {self.sample.n_included} participants"]
+        lines = [f"Table 8.2{simulated_tag(self.synthetic)}: {self.sample.n_included} participants"]
         for r in self.rates.itertuples():
             lines.append(f"  {r.condition} {r.theme}: {r.recognised:.1f}% named it, {r.neutral_named:.1f}% neutral, "
                          f"{r.opposite_named:.1f}% {r.opposite or 'the opposite'} (binomial p = {r.p_binomial:.3g})")
@@ -93,12 +95,12 @@ class TranslationPerceptionAnalysis:
 
 
 def analyse_translation_perception(trials: pd.DataFrame, *, demographics: pd.DataFrame | None = None,
-                                   withdrawn: int = 0, synthetic: bool = False) -> TranslationPerceptionAnalysis:
+                                   withdrawn: int = 0, synthetic: bool | set = False) -> TranslationPerceptionAnalysis:
     """Table 8.2 from session rows (:func:`analysis.sessions.load_sessions`, without
     practice trials). Raises :class:`ParameterError` when there is no choice trial."""
     kinds = R.answer_kinds(trials)
     sample = Sample(tuple(sorted(kinds["participant_id"].unique())), {}, withdrawn,
-                    demographics if demographics is not None else Sample(()).demographics)
+                    demographics if demographics is not None else Sample(()).demographics).with_simulated(synthetic)
     rates = R.perception_rates(kinds)
     confusions = {block: R.block_confusion(kinds, block) for block in dict.fromkeys(kinds["block"])}
     notes = [f"Only {sample.n_included} participant(s) (fewer than {MIN_PARTICIPANTS}): a pilot. Estimates are "
@@ -107,14 +109,15 @@ def analyse_translation_perception(trials: pd.DataFrame, *, demographics: pd.Dat
               f"between them)." for r in rates[rates["t"].isna()].itertuples()]
     notes += [f"{r.theme}: no answer named a third choice, so the opposite's name is not in the data."
               for r in rates[rates["opposite"].isna()].drop_duplicates("theme").itertuples()]
-    return TranslationPerceptionAnalysis(sample, rates, confusions, synthetic, tuple(notes))
+    return TranslationPerceptionAnalysis(sample, rates, confusions, sample.synthetic, tuple(notes))
 
 
 def analyze_translation_perception(source, out) -> TranslationPerceptionAnalysis:
     """Read a BIDS data folder of a Table 8.2 study; write its tables, figures and
     ``report.html`` into ``out``."""
     result = analyse_translation_perception(load_trials(source), demographics=read_participants(source),
-                                            withdrawn=len(withdrawn_ids(source)), synthetic=is_synthetic(source))
+                                            withdrawn=len(withdrawn_ids(source)),
+                                            synthetic=simulated_participants(source))
     write_translation_perception_report(result, out, timing=display_timing(source))
     register_report(source, out, result.sample.participants)  # a later withdrawal names this report
     return result
@@ -200,7 +203,7 @@ def write_translation_perception_report(result: TranslationPerceptionAnalysis, o
 def methods_paragraph(result: TranslationPerceptionAnalysis) -> str:
     """The methods in words, to paste into a paper."""
     s = result.sample
-    return (f"{'Simulated answers' if result.synthetic else 'Answers'} of {s.n_included} participants "
+    return (f"{'Simulated answers' if result.synthetic is True else 'Answers'} of {s.n_included} participants "
             f"({s.age_gender()}) were analysed; practice trials were left out. Neutral walks held out of training "
             "were translated towards each style by ensembles of Gaussian RBF networks, one per joint angle "
             "(Etemad 2014, Eqs. 8.9-8.10), and shown with the neutral walks and recorded walks of each style; "

@@ -1,12 +1,15 @@
 """Who was analysed: the sample section of a report.
 
 :class:`Sample` holds the participants with data, those included, those excluded and
-why, how many withdrew, and the age and gender of the included participants (from
-``participants.tsv``), and says it in words for the report and the methods paragraph.
+why, how many withdrew, the age and gender of the included participants (from
+``participants.tsv``) and which participants are simulated, and says it in words for the
+report and the methods paragraph. Simulated is per participant: a report on a folder
+that holds both (written before ``simulate`` and ``run`` refused to mix them) marks the
+simulated ones and never calls a real participant simulated.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import pandas as pd
 
@@ -29,6 +32,8 @@ class Sample:
     demographics : DataFrame
         ``participant_id``, ``age`` (years), ``gender`` from ``participants.tsv``
         (empty when the data came without one).
+    simulated : tuple of str
+        The participants whose sessions are simulated (see :func:`simulated_among`).
     """
 
     participants: tuple
@@ -36,6 +41,28 @@ class Sample:
     withdrawn: int = 0
     demographics: pd.DataFrame = field(default_factory=lambda: pd.DataFrame(columns=["participant_id", "age",
                                                                                       "gender"]))
+    simulated: tuple = ()
+
+    def with_simulated(self, synthetic) -> "Sample":
+        """This sample with its simulated participants: ``synthetic`` is True (all), False
+        (none) or the ids of the simulated ones
+        (:func:`consent.provenance.simulated_participants`)."""
+        return replace(self, simulated=simulated_among(self.participants, synthetic))
+
+    @property
+    def synthetic(self) -> bool | str:
+        """False when no participant is simulated, True when all are, else one line saying
+        which are (the label of a mixed sample's report, figures and tables).
+
+        >>> Sample(("P1", "P2", "P3"), simulated=("P3",)).synthetic
+        '1 of 3 participants SIMULATED (P3), 2 real (P1, P2)'
+        """
+        simulated = [p for p in self.participants if p in set(self.simulated)]
+        if not simulated or len(simulated) == len(self.participants):
+            return bool(simulated)
+        real = [p for p in self.participants if p not in set(simulated)]
+        return (f"{len(simulated)} of {len(self.participants)} participants SIMULATED ({', '.join(simulated)}), "
+                f"{len(real)} real ({', '.join(real)})")
 
     @property
     def included(self) -> tuple:
@@ -84,4 +111,23 @@ class Sample:
             text += f"; {len(self.excluded)} excluded ({reasons})"
         else:
             text += "; none excluded"
+        label = self.synthetic
+        if label:
+            text += "; " + (f"all {len(self.participants)} simulated (no person took part)" if label is True
+                            else label)
         return text + f"; {self.n_included} analysed: {self.age_gender()}."
+
+
+def simulated_among(participants, synthetic) -> tuple:
+    """The simulated ones of ``participants``: ``synthetic`` is True (all), False (none)
+    or the ids of the simulated participants
+    (:func:`consent.provenance.simulated_participants`)."""
+    if isinstance(synthetic, bool):
+        return tuple(participants) if synthetic else ()
+    return tuple(p for p in participants if p in set(synthetic))
+
+
+def simulated_tag(synthetic) -> str:
+    """`` (SIMULATED data)`` for a simulated analysis, `` (2 of 5 participants
+    SIMULATED ...)`` for a mixed one (:attr:`Sample.synthetic`), else nothing: for summaries."""
+    return "" if not synthetic else " (SIMULATED data)" if synthetic is True else f" ({synthetic})"

@@ -89,19 +89,12 @@ def read_participants(data_dir) -> pd.DataFrame:
 
 
 def is_synthetic(data_dir) -> bool:
-    """True when the dataset says it is simulated: its ``dataset_description.json``
-    names it SYNTHETIC, or a session sidecar has ``"synthetic": true`` (in its
-    ``SessionInfo`` or at the top)."""
-    data_dir = Path(data_dir)
-    desc = data_dir / "dataset_description.json"
-    if desc.exists() and "SYNTHETIC" in str(_json(desc).get("Name", "")).upper():
-        return True
-    for sidecar in data_dir.glob("sub-*/ses-*/beh/*_beh.json"):
-        data = _json(sidecar)
-        info = data.get("SessionInfo") if isinstance(data.get("SessionInfo"), dict) else {}
-        if data.get("synthetic") is True or info.get("synthetic") is True:
-            return True
-    return False
+    """True when the dataset holds a simulated session or is named SYNTHETIC in its
+    ``dataset_description.json``: a fact about the folder. Reports label per participant
+    (:func:`consent.provenance.simulated_participants`)."""
+    from consent.provenance import dataset_named_simulated, simulated_participants
+
+    return dataset_named_simulated(data_dir) or bool(simulated_participants(data_dir))
 
 
 def _json(path) -> dict:

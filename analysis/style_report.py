@@ -16,13 +16,14 @@ from pathlib import Path
 import pandas as pd
 
 from consent.bids import register_report
+from consent.provenance import simulated_participants
 from motion_core.errors import ParameterError
 
 from . import style as S
 from . import style_figures as F
 from .htmlreport import HtmlReport, add_timing
-from .sample import MIN_PARTICIPANTS, Sample
-from .sessions import display_timing, is_synthetic, load_sessions, read_participants, withdrawn_ids
+from .sample import MIN_PARTICIPANTS, Sample, simulated_tag
+from .sessions import display_timing, load_sessions, read_participants, withdrawn_ids
 from .tables import Table, choice_columns, write_table
 
 RECOGNITION_CONDITIONS = ("translated", "original", "neutral")
@@ -52,7 +53,8 @@ class StyleAnalysis:
         Condition (translated, original, neutral) -> confusion table (Tables 6.4-6.5).
     assumptions : DataFrame
         :func:`analysis.style.style_assumption_checks`.
-    synthetic : bool
+    synthetic : bool or str
+        :attr:`analysis.sample.Sample.synthetic` (True: all simulated; a text: which are).
     notes : tuple of str
     """
 
@@ -64,12 +66,12 @@ class StyleAnalysis:
     validation: pd.DataFrame | None
     recognition: dict
     assumptions: pd.DataFrame
-    synthetic: bool = False
+    synthetic: bool | str = False
     notes: tuple = field(default=())
 
     def summary(self) -> str:
         """The main results as text."""
-        lines = [f"Style analysis{' (SIMULATED data)' if self.synthetic else ''}: {self.sample.n_included} "
+        lines = [f"Style analysis{simulated_tag(self.synthetic)}: {self.sample.n_included} "
                  f"participants; blocks {', '.join(self.blocks)}"]
         if self.anova is not None:
             for r in self.anova[self.anova["note"] == ""].itertuples():
@@ -86,7 +88,7 @@ class StyleAnalysis:
 
 
 def analyse_style(trials: pd.DataFrame, *, demographics: pd.DataFrame | None = None, withdrawn: int = 0,
-                  synthetic: bool = False) -> StyleAnalysis:
+                  synthetic: bool | set = False) -> StyleAnalysis:
     """Run the analyses of the blocks present in ``trials`` (session rows,
     :func:`analysis.sessions.load_sessions`). Raises :class:`ParameterError` when
     there are no trials."""
@@ -94,7 +96,7 @@ def analyse_style(trials: pd.DataFrame, *, demographics: pd.DataFrame | None = N
         raise ParameterError("no trials to analyse")
     blocks = tuple(sorted(set(trials["block"])))
     sample = Sample(tuple(sorted(trials["participant_id"].astype(str).unique())), {}, withdrawn,
-                    demographics if demographics is not None else Sample(()).demographics)
+                    demographics if demographics is not None else Sample(()).demographics).with_simulated(synthetic)
     ratings = S.synthesis_ratings(trials) if "ratings" in blocks else None
     anova = S.weight_feature_anova(ratings) if ratings is not None else None
     inversion = S.inversion_summary(trials) if "inversion" in blocks else None
@@ -113,7 +115,7 @@ def analyse_style(trials: pd.DataFrame, *, demographics: pd.DataFrame | None = N
                   for r in inversion[inversion["t"].isna()].itertuples()]
     return StyleAnalysis(sample, blocks, anova, S.cell_means(ratings) if ratings is not None else None, inversion,
                          S.confusion(trials, block="validation") if "validation" in blocks else None, recognition,
-                         S.style_assumption_checks(ratings, anova, trials), synthetic, tuple(notes))
+                         S.style_assumption_checks(ratings, anova, trials), sample.synthetic, tuple(notes))
 
 
 def load_trials(source) -> pd.DataFrame:
@@ -130,7 +132,7 @@ def analyze_style(source, out) -> StyleAnalysis:
     ``report.html`` into ``out``."""
     trials = load_trials(source)
     result = analyse_style(trials, demographics=read_participants(source), withdrawn=len(withdrawn_ids(source)),
-                           synthetic=is_synthetic(source))
+                           synthetic=simulated_participants(source))
     write_style_report(result, out, timing=display_timing(source))
     register_report(source, out, result.sample.participants)  # a later withdrawal names this report
     return result
@@ -208,7 +210,7 @@ def write_style_report(result: StyleAnalysis, out, *, timing=None) -> Path:
 def methods_paragraph(result: StyleAnalysis) -> str:
     """The methods in words, for the blocks present, to paste into a paper."""
     s = result.sample
-    parts = [f"{'Simulated answers' if result.synthetic else 'Answers'} of {s.n_included} participants "
+    parts = [f"{'Simulated answers' if result.synthetic is True else 'Answers'} of {s.n_included} participants "
              f"({s.age_gender()}) were analysed."]
     if result.anova is not None:
         parts.append("Ratings of the synthesised walks were analysed per theme with a two-way ANOVA of weight w and "

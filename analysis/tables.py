@@ -169,6 +169,7 @@ def write_table(table: Table, folder, *, synthetic: bool) -> Path:
     ``folder``, each atomically. Returns the CSV's path."""
     folder = Path(folder)
     sidecar = {"table": table.name, "title": table.title, "synthetic": bool(synthetic),
+               **({"simulated_participants": synthetic} if isinstance(synthetic, str) else {}),
                "columns": {str(c): {"header": table.column(c).header, "description": table.column(c).description,
                                     "unit": table.column(c).unit} for c in table.data.columns},
                "missing": "empty cell", "notes": list(table.notes)}
