@@ -12,7 +12,6 @@ effect size beside it; every row that cannot be estimated from the data says why
 """
 from __future__ import annotations
 
-import warnings
 
 import numpy as np
 import pandas as pd

@@ -100,26 +100,23 @@ def read_participants(data_dir) -> pd.DataFrame:
 
 
 def is_synthetic(data_dir) -> bool:
-    """True when the dataset says it is simulated: its ``dataset_description.json``
-    names it SYNTHETIC, or a session sidecar has ``"synthetic": true`` (in its
-    ``SessionInfo`` or at the top)."""
-    data_dir = Path(data_dir)
-    desc = data_dir / "dataset_description.json"
-    if desc.exists() and "SYNTHETIC" in str(_json(desc).get("Name", "")).upper():
-        return True
-    return any(synthetic_participants(data_dir).values())
+    """True when the dataset holds a simulated session or is named SYNTHETIC in its
+    ``dataset_description.json``: a fact about the folder. Reports label per participant
+    (:func:`consent.provenance.simulated_participants`)."""
+    from consent.provenance import dataset_named_simulated, simulated_participants
+
+    return dataset_named_simulated(data_dir) or bool(simulated_participants(data_dir))
 
 
 def synthetic_participants(data_dir) -> dict:
-    """Participant id -> True when a session sidecar of theirs says ``"synthetic": true``
-    (in its ``SessionInfo`` or at the top), else False: who is simulated, per
-    participant rather than per folder (a folder may hold both)."""
+    """Participant id -> True when their sessions are simulated, else False (every
+    participant with a session), read by :func:`consent.provenance.session_records`:
+    who is simulated, per participant rather than per folder."""
+    from consent.provenance import session_records
+
     out = {}
-    for sidecar in sorted(Path(data_dir).glob("sub-*/ses-*/beh/*_beh.json")):
-        data = _json(sidecar)
-        info = data.get("SessionInfo") if isinstance(data.get("SessionInfo"), dict) else {}
-        pid = sidecar.parts[-4][4:]
-        out[pid] = out.get(pid, False) or data.get("synthetic") is True or info.get("synthetic") is True
+    for record in session_records(data_dir):
+        out[record.participant_id] = out.get(record.participant_id, False) or record.simulated
     return out
 
 
