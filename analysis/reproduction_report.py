@@ -17,6 +17,12 @@ from .htmlreport import software_versions
 from .tables import Column, Table, write_table, write_text_atomic
 
 STATUS_TEXT = {"agrees": "agrees", "differs": "differs", "cannot": "cannot be reproduced", "notrun": "not run"}
+# What an agreement rests on, from the reproduction's own record (Reproduced.simulated):
+# numbers computed from the motion (Bandai or the walker) or from computed signals are a
+# test of the methods; numbers from simulated participants or experts, whose parameters
+# are set to the thesis's reported values, agree by construction.
+BASIS_TEXT = {"data": "computed from the motion data or computed signals",
+              "construction": "by construction (simulated participants or experts set to the thesis's values)"}
 PART_STATUSES = ("computed", "reused", "skipped", "failed")
 _COLUMNS = {
     "chapter": Column("Chapter", "thesis chapter", kind="int"),
@@ -28,6 +34,10 @@ _COLUMNS = {
                          kind="text"),
     "data": Column("Data", "what the reproduction comes from: real motion, the SYNTHETIC walker, simulated "
                            "participants or experts, or a computation", kind="text"),
+    "basis": Column("Basis", "data: computed from the motion data (Bandai or the SYNTHETIC walker) or from computed "
+                             "signals; construction: from simulated participants or experts whose parameters are set "
+                             "to the published values, so an agreement shows the pipeline regenerates the published "
+                             "pattern, not a finding", kind="text"),
     "status": Column("Agreement", "agrees (within the tolerance), differs, cannot be reproduced, or not run (its "
                                   "part was not run in this run)",
                      kind="text"),
@@ -61,9 +71,28 @@ def comparison_table(comparisons) -> pd.DataFrame:
                      "where": f"{v.where.item if v.where.item != 'text' else 'text'}, section {v.where.section}, "
                               f"p. {v.where.page}",
                      "published": v.printed(), "reproduced": r.text(v.units) if r is not None else "–",
-                     "data": c.data, "status": c.status, "reason": c.reason, "published_value": v.value,
+                     "data": c.data, "basis": _basis(r), "status": c.status, "reason": c.reason, "published_value": v.value,
                      "reproduced_value": r.value if r is not None else None, "tolerances_off": c.difference})
     return pd.DataFrame(rows, columns=list(_COLUMNS))
+
+
+def _basis(reproduced) -> str:
+    if reproduced is None or reproduced.value is None:
+        return ""
+    return "construction" if reproduced.simulated else "data"
+
+
+def agreements(table: pd.DataFrame) -> dict:
+    """How many values agree computed from the data (``data``) and how many by construction
+    (``construction``), as :data:`BASIS_TEXT` says."""
+    agreed = table.loc[table["status"] == "agrees", "basis"]
+    return {b: int((agreed == b).sum()) for b in BASIS_TEXT}
+
+
+def agreements_text(n: dict) -> str:
+    """``"3 agree computed from the motion data or computed signals; 20 agree by
+    construction (...)"``: the line the page opens with and the command prints."""
+    return f"{n['data']} agree {BASIS_TEXT['data']}; {n['construction']} agree {BASIS_TEXT['construction']}"
 
 
 def counts(table: pd.DataFrame) -> pd.DataFrame:
@@ -72,6 +101,18 @@ def counts(table: pd.DataFrame) -> pd.DataFrame:
     wide = pd.crosstab(table["chapter"], table["status"]).reindex(columns=list(STATUS_TEXT), fill_value=0)
     wide.loc["all"] = wide.sum()
     return wide
+
+
+def _summary_rows(table: pd.DataFrame) -> list:
+    """The page's summary: per chapter (and in all) the agreements by basis, then the
+    other statuses and the number of values."""
+    n = counts(table)
+    agreed = table[table["status"] == "agrees"]
+    basis = pd.crosstab(agreed["chapter"], agreed["basis"]).reindex(index=n.index[:-1], columns=list(BASIS_TEXT),
+                                                                    fill_value=0)
+    basis.loc["all"] = basis.sum()
+    return [[str(k), *[str(int(basis.loc[k, b])) for b in BASIS_TEXT],
+             *[str(int(r[s])) for s in STATUS_TEXT if s != "agrees"], str(int(r.sum()))] for k, r in n.iterrows()]
 
 
 def largest_differences(table: pd.DataFrame, n: int = 5) -> pd.DataFrame:
@@ -107,10 +148,12 @@ def _rows_html(headers, rows, caption="", cls_of=None) -> str:
 
 
 def _values_html(table: pd.DataFrame) -> str:
-    rows = [[r.quantity, r.where, r.published, r.reproduced, r.data, STATUS_TEXT[r.status], r.reason]
+    basis = {"data": "computed from the data", "construction": "by construction", "": ""}
+    rows = [[r.quantity, r.where, r.published, r.reproduced, r.data, basis[r.basis], STATUS_TEXT[r.status], r.reason]
             for r in table.itertuples()]
-    status_col = 5
-    return _rows_html(["Quantity", "Where (Etemad 2014)", "Published", "Reproduced", "Data", "Agreement", "Reason"],
+    status_col = 6
+    return _rows_html(["Quantity", "Where (Etemad 2014)", "Published", "Reproduced", "Data", "Basis", "Agreement",
+                       "Reason"],
                       rows, cls_of=lambda k, row: next(s for s, t in STATUS_TEXT.items() if t == row[k])
                       if k == status_col else "")
 
@@ -160,16 +203,16 @@ def write_page(out, published, chapter_results, comparisons, *, data_label: str,
     table = comparison_table(comparisons)
     write_table(Table("comparison", "Published and reproduced values", table, extra=_COLUMNS), out,
                 synthetic=False)
-    n = counts(table)
     numbers = list(chapter_results)
     which = f"chapter {numbers[0]}" if len(numbers) == 1 else "chapters " + ", ".join(map(str, numbers))
     html = [f"<h1>{html_text('Reproduction of Etemad (2014), ' + which)}</h1>",
+            f"<p class='info'>{html_text(_agreements_paragraph(agreements(table)))}</p>",
             f"<p class='info'>{html_text(_run_text(data_label, quick, seconds, parts))}</p>"]
     html += [f"<p class='note'>{html_text(t)}</p>" for t in notes]
     html.append("<h2>Summary</h2>")
-    html.append(_rows_html(["Chapter", *STATUS_TEXT.values(), "values"],
-                           [[str(k), *[str(int(r[s])) for s in STATUS_TEXT], str(int(r.sum()))] for k, r in n.iterrows()],
-                           caption="Published numbers by agreement"))
+    html.append(_rows_html(["Chapter", "agrees: computed from the data", "agrees: by construction",
+                            *[t for s, t in STATUS_TEXT.items() if s != "agrees"], "values"],
+                           _summary_rows(table), caption="Published numbers by agreement"))
     top = largest_differences(table)
     if not top.empty:
         html.append(_rows_html(["Quantity", "Published", "Reproduced", "Off by (tolerances)", "Reason"],
@@ -213,10 +256,17 @@ def parts_text(parts) -> str:
     return text + (f", {n['failed']} failed" if n["failed"] else "")
 
 
+def _agreements_paragraph(n: dict) -> str:
+    total = n["data"] + n["construction"]
+    return (f"Of the {total} published numbers this run agrees with, {n['data']} are computed from the motion data "
+            f"(the Bandai walks or the SYNTHETIC walker) or from computed signals: these test the methods. The other "
+            f"{n['construction']} agree by construction: where the thesis had people, the participants (and experts) "
+            "are simulated with parameters set to the thesis's reported effects, so such numbers show the pipeline "
+            "regenerates the published pattern, not new findings; their figures carry a SIMULATED label and the "
+            "Basis column of comparison.csv says which is which.")
+
+
 def _run_text(data_label, quick, seconds, parts) -> str:
     return (f"Motion data: {data_label}. {'Quick run (fewer simulated studies, smaller grids)' if quick else 'Full run'}"
             f" in {seconds:.0f} s; {parts_text(parts)} (reused: from an earlier run with the same inputs; not run: "
-            "not chosen by --part and without a current saved result). "
-            "Where the thesis had people, the participants are simulated with parameters set to the thesis's "
-            "reported effects: such figures carry a SIMULATED label and such numbers show the pipeline can "
-            "regenerate the published pattern, not new findings.")
+            "not chosen by --part and without a current saved result).")

@@ -22,7 +22,7 @@ def add_parser(sub):
 
 
 def run(args):
-    from analysis.reproduction_report import parts_text
+    from analysis.reproduction_report import agreements_text, parts_text
     from studies.reproduce import run_reproduction
 
     summary = run_reproduction(args.output, chapters=args.chapter, data=args.data, quick=args.quick, force=args.force,
@@ -31,7 +31,8 @@ def run(args):
     skipped = [p["name"] for p in summary["parts"] if p["status"] == "skipped"]
     failed = [p["name"] for p in summary["parts"] if p["status"] == "failed"]
     print(f"reproduce: {summary['data']}; {parts_text(summary['parts'])} in {summary['seconds']:.0f} s")
-    print(f"reproduce: {c['agrees']} agree, {c['differs']} differ (with the reason), {c['cannot']} cannot be "
+    print(f"reproduce: {agreements_text(summary['agreements'])}")
+    print(f"reproduce: {c['agrees']} agree in all, {c['differs']} differ (with the reason), {c['cannot']} cannot be "
           f"reproduced, {c['notrun']} not run (their parts were not run)")
     if skipped:
         print(f"reproduce: parts not run (not chosen by --part, no current saved result): {', '.join(skipped)}")

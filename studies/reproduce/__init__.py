@@ -23,10 +23,13 @@ def run_reproduction(out, *, chapters=(4, 5, 6, 7, 8, 9), data=None, quick: bool
     when current.
 
     Returns a summary: the page's path, the counts per agreement (``notrun``: values of
-    parts not run; a failed part's values cannot be reproduced, the failure their reason), the five largest differences, the seconds taken and per part whether
-    it was computed, reused, skipped or failed (``part_counts``).
+    parts not run; a failed part's values cannot be reproduced, the failure their reason),
+    the agreements computed from the data apart from those by construction (``agreements``:
+    ``data`` and ``construction``), the five largest differences, the seconds taken and per
+    part whether it was computed, reused, skipped or failed (``part_counts``).
     """
-    from analysis.reproduction_report import comparison_table, counts, largest_differences, part_counts, write_page
+    from analysis.reproduction_report import (agreements, comparison_table, counts, largest_differences, part_counts,
+                                              write_page)
     from motion_core.storage import replace_file
 
     from .published import load_published
@@ -52,7 +55,7 @@ def run_reproduction(out, *, chapters=(4, 5, 6, 7, 8, 9), data=None, quick: bool
     table = comparison_table(comparisons)
     n = counts(table)
     summary = {"page": str(page), "data": ctx.source.label(), "quick": quick, "seconds": round(seconds, 1),
-               "counts": {s: int(n.loc["all", s]) for s in n.columns}, "parts": parts,
+               "counts": {s: int(n.loc["all", s]) for s in n.columns}, "agreements": agreements(table), "parts": parts,
                "part_counts": part_counts(parts),
                "largest_differences": largest_differences(table)[["id", "quantity", "published", "reproduced",
                                                                   "tolerances_off", "reason"]].to_dict("records")}
