@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from .clip import MotionClip
-from .errors import MotionFormatError
+from .errors import MotionFormatError, no_such
 from .skeleton import POSITION_CHANNELS, Skeleton
 
 __all__ = ["read_c3d"]
@@ -48,7 +48,7 @@ def read_c3d(path: str | os.PathLike, *, name: str | None = None) -> MotionClip:
 
     path = Path(path)
     if not path.is_file():
-        raise MotionFormatError("no such file", path)
+        raise MotionFormatError(no_such("file", path), path)
     try:
         c3d = ezc3d.c3d(str(path))
     except Exception as exc:  # ezc3d raises plain RuntimeError/IOError with its own text

@@ -15,7 +15,10 @@ exits with status 2. The tree::
     └── StorageError         a file that matters could not be written durably
 
 Value-like errors are also :class:`ValueError`, :class:`StorageError` also
-:class:`OSError`, so generic handlers still catch them.
+:class:`OSError`, so generic handlers still catch them. :func:`path_text` and
+:func:`system_error_text` are the one text for a path in a message and for what the
+operating system or a decoder raised: the path whole (with how far it exists), never cut
+where it may differ from what is on disk.
 """
 from __future__ import annotations
 
@@ -31,6 +34,9 @@ __all__ = [
     "DataFileError",
     "ConsentError",
     "StorageError",
+    "no_such",
+    "path_text",
+    "system_error_text",
 ]
 
 
@@ -103,3 +109,101 @@ class ConsentError(AffectlabError, ValueError):
 class StorageError(AffectlabError, OSError):
     """A file that matters could not be written durably (disk full, read-only, permission);
     the message names it and why. Whatever was confirmed before stays on disk."""
+
+
+# -- error text ---------------------------------------------------------------------------
+# The one place that turns a path, an OSError or a decode error into message text, so that
+# every command says the same thing the same way.
+
+def path_text(path, base=None) -> str:
+    """A path for an error message: whole, never cut (a cut falls exactly where a typo
+    is). A path that does not exist also says how far it does, and the nearest name there.
+
+    Parameters
+    ----------
+    path : str or Path
+        As the user gave it.
+    base : str or Path, optional
+        The folder a relative ``path`` is read from (default: the working folder).
+
+    Examples
+    --------
+    >>> path_text("/no-such-folder/walk.bvh")
+    "'/no-such-folder/walk.bvh' (/ exists but holds no 'no-such-folder')"
+    """
+    import difflib
+    import os
+
+    given = str(path)
+    parts = Path(given).parts
+    on_disk = (lambda p: p) if base is None else (lambda p: Path(base) / p)
+    if not parts or os.path.lexists(on_disk(Path(given))):
+        return repr(given)
+    for k in range(len(parts) - 1, 0, -1):
+        prefix = Path(*parts[:k])
+        folder = on_disk(prefix)
+        if os.path.isdir(folder):
+            try:
+                with os.scandir(folder) as entries:
+                    names = [e.name for _, e in zip(range(5000), entries)]
+            except OSError:
+                names = []
+            near = difflib.get_close_matches(parts[k], names, n=1)
+            hint = f"; did you mean {near[0]!r}?" if near else ""
+            return f"{given!r} ({os.path.normpath(folder)} exists but holds no {parts[k]!r}{hint})"
+        if os.path.lexists(folder):
+            return f"{given!r} ({os.path.normpath(folder)} is a file, not a folder)"
+    where = "the working folder" if base is None else str(base)
+    return f"{given!r} (nothing of it exists in {where})"
+
+
+def no_such(what: str, path, base=None) -> str:
+    """``"no such file '...' (... exists but holds no ...)"``, for a ``what`` (file, folder)
+    the user named; ``base``, the YAML's folder relative paths are read from, is said too."""
+    text = f"no such {what} {path_text(path, base)}"
+    if base is not None and not Path(path).is_absolute():
+        text += f" (relative paths are read from the YAML's folder {base})"
+    return text
+
+
+def system_error_text(exc: BaseException) -> str:
+    """One line for an ``OSError`` or ``UnicodeDecodeError`` that reached the command line,
+    naming its file: the error's own ``filename``, or else the file the innermost frame of
+    its traceback held open or named (libraries such as imageio-ffmpeg raise a bare
+    ``OSError`` with neither ``errno`` nor file, and a decode error never carries one)."""
+    files = [f for f in (getattr(exc, "filename", None), getattr(exc, "filename2", None)) if f is not None]
+    if not files:
+        found = _file_in_traceback(exc.__traceback__)
+        files = [found] if found else []
+    where = " and ".join(path_text(f) for f in files) or "(the file is not known)"
+    if isinstance(exc, UnicodeDecodeError):
+        return (f"{where}: is not UTF-8 text (byte {exc.start}: {exc.reason}); save it as UTF-8 text, or give "
+                f"the file the command expects")
+    from .storage import describe_os_error
+
+    return f"{where}: {describe_os_error(exc)}"
+
+
+_PATH_LOCALS = ("path", "filename", "file", "fname", "filepath_or_buffer", "source", "tsv", "sidecar")
+
+
+def _file_in_traceback(tb):
+    """The file the innermost frame of a traceback had open (a file object's name) or named
+    (a path-like, or a string under a path-like name, that is an existing file)."""
+    import io
+    import os
+    import traceback
+
+    for frame, _ in reversed(list(traceback.walk_tb(tb))):
+        values = frame.f_locals
+        for value in values.values():
+            if isinstance(value, io.IOBase) and isinstance(getattr(value, "name", None), str):
+                return value.name
+        for value in values.values():
+            if isinstance(value, os.PathLike) and os.path.isfile(value):
+                return os.fspath(value)
+        for name in _PATH_LOCALS:
+            value = values.get(name)
+            if isinstance(value, str) and os.path.isfile(value):
+                return value
+    return None

@@ -5,7 +5,7 @@ import os
 from pathlib import Path
 
 from .clip import MotionClip
-from .errors import MotionFormatError, SkeletonError
+from .errors import MotionFormatError, SkeletonError, no_such
 from .families import REGIONS, joint_map
 
 FORMATS = {".bvh": "BVH", ".amc": "AMC (with its ASF)", ".c3d": "C3D"}
@@ -51,7 +51,7 @@ def load_motion(path: str | os.PathLike, *, asf: str | os.PathLike | None = None
         raise MotionFormatError(f"unknown file type {path.suffix!r}; allowed: "
                                 f"{', '.join(f'{k} ({v})' for k, v in FORMATS.items())}", path)
     if not path.is_file():
-        raise MotionFormatError("no such file", path)
+        raise MotionFormatError(no_such("file", path), path)
     if ext == ".bvh":
         return read_bvh(path)
     if ext == ".c3d":

@@ -25,7 +25,7 @@ from pydantic import (AfterValidator, BaseModel, ConfigDict, Field, PrivateAttr,
                       WrapValidator)
 
 from ._checks import LABEL_PATTERN, check_label, short_repr
-from .errors import ConfigError, ParameterError
+from .errors import ConfigError, ParameterError, no_such
 
 __all__ = ["Bool", "ConfigModel", "FileConfig", "Float", "Int", "Label", "PositiveFloat", "RelativeFile", "Str", "load_config",
            "validate_config"]
@@ -56,8 +56,7 @@ def _resolve_file(value, handler, info: ValidationInfo):
     base = Path((info.context or {}).get("base", "."))
     path = (base / text) if not Path(text).is_absolute() else Path(text)
     if not path.is_file():
-        raise ValueError(f"no such file {short_repr(text)} (relative paths are read from the YAML's folder "
-                         f"{base})")
+        raise ValueError(no_such("file", text, base))
     return str(path)
 
 

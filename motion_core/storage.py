@@ -41,9 +41,12 @@ def describe_os_error(exc: OSError) -> str:
     -------
     str
         A phrase for the common ``errno`` values (disk full, read-only, permission, quota,
-        name too long), else the error's ``strerror`` or its class name.
+        name too long), else the error's ``strerror``, else the first line of its message
+        (a library's bare ``OSError("...")`` has neither errno nor strerror), else its
+        class name.
     """
-    return _REASONS.get(exc.errno, exc.strerror or type(exc).__name__)
+    first = str(exc).strip().split("\n", 1)[0] if exc.args else ""
+    return _REASONS.get(exc.errno, exc.strerror or first or type(exc).__name__)
 
 
 def write_all(fd: int, data: bytes, path) -> None:

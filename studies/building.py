@@ -15,7 +15,7 @@ from typing import Annotated, Literal
 import yaml
 from pydantic import Field, field_validator, model_validator
 
-from motion_core.errors import AffectlabError, ConfigError
+from motion_core.errors import AffectlabError, ConfigError, no_such
 from motion_core.schema import ConfigModel, FileConfig, Float, Int, Label, RelativeFile, Str
 from motion_core.storage import replace_file
 from motion_core.walker import STYLES
@@ -71,7 +71,7 @@ class ClassSourceSpec(ConfigModel):
     def _folder_exists(cls, folder, info):
         base = Path((info.context or {}).get("base", "."))
         if folder is not None and not (base / folder).is_dir():
-            raise ValueError(f"no such folder {folder!r} (relative paths are read from the YAML's folder {base})")
+            raise ValueError(no_such("folder", folder, base))
         return folder
 
     @model_validator(mode="after")
@@ -90,8 +90,7 @@ class ClassSourceSpec(ConfigModel):
             return ClassSource(name, tuple(Path(f) for f in self.clips))
         folder = Path(base) / self.folder
         if not folder.is_dir():
-            raise ConfigError(f"classes.{name}.folder: no such folder {self.folder!r} (relative paths are read "
-                              f"from the YAML's folder {base})")
+            raise ConfigError(f"classes.{name}.folder: {no_such('folder', self.folder, base)}")
         files = tuple(sorted(folder.glob(self.pattern)))
         if not files:
             raise ConfigError(f"classes.{name}: no file in {self.folder!r} matches {self.pattern!r}")

@@ -42,7 +42,7 @@ from typing import Annotated, Literal, Union
 
 from pydantic import Field, field_validator, model_validator
 
-from motion_core.errors import ConfigError, ParameterError
+from motion_core.errors import ConfigError, ParameterError, no_such
 from motion_core.schema import Bool, ConfigModel, FileConfig, Float, Int, Label, PositiveFloat, RelativeFile, Str
 
 from .questionnaire.items import QuestionnaireBlock, check_ask_if, media_kind
@@ -231,7 +231,7 @@ def consent_form_file(value: str, info) -> str:
     base = Path((info.context or {}).get("base", "."))
     path = base / value
     if not path.is_file():
-        raise ValueError(f"no such file {value!r} (relative paths are read from the YAML's folder {base})")
+        raise ValueError(no_such("file", value, base))
     return str(path)
 
 

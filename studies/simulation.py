@@ -78,10 +78,36 @@ def built_type(study_path) -> str | None:
 def check_study_type(study_path, kind: str) -> None:
     """Refuse (ParameterError) to simulate ``kind`` participants for a study another
     type's builder wrote, before anything is written."""
-    built = built_type(study_path)
+    _refuse_other_type(f"{Path(study_path).parent} is a {{built}} study", built_type(study_path), kind, "simulate")
+
+
+def data_type(data_dir) -> str | None:
+    """The study type whose sessions a data folder holds: what its session sidecars record
+    (``SessionInfo.study_type``), else the type of the built study it lies in (the default
+    ``STUDY/data``), else None (data of a hand-written study, or written before sessions
+    recorded it)."""
+    data_dir = Path(data_dir)
+    for sidecar in sorted(data_dir.glob("sub-*/ses-*/beh/*_beh.json")):
+        try:
+            info = json.loads(sidecar.read_text(encoding="utf-8")).get("SessionInfo", {})
+        except (OSError, UnicodeDecodeError, ValueError, AttributeError):
+            continue   # an unreadable sidecar is the analysis's to report, with its name
+        if isinstance(info, dict) and isinstance(info.get("study_type"), str):
+            return info["study_type"]
+    return built_type(data_dir.parent / "study.yaml")
+
+
+def check_data_type(data_dir, kind: str, action: str = "analyze") -> None:
+    """Refuse (ParameterError) to ``action`` (analyze, export) with ``kind``'s command a
+    data folder that holds another study type's sessions, naming the type and the command
+    that reads it."""
+    _refuse_other_type(f"{data_dir} holds {{built}} sessions", data_type(data_dir), kind, action)
+
+
+def _refuse_other_type(what: str, built: str | None, kind: str, action: str) -> None:
     if built is not None and built != kind:
-        raise ParameterError(f"{Path(study_path).parent} is a {built} study; use 'affectlab {built} simulate' "
-                             f"(not 'affectlab {kind} simulate')")
+        raise ParameterError(f"{what.format(built=built)}; use 'affectlab {built} {action}' (not 'affectlab {kind} "
+                             f"{action}')")
 
 
 def simulate_sessions(study_path, n_participants: int, data_dir, *, answers, model, seed: int = 0,
@@ -105,7 +131,8 @@ def simulate_sessions(study_path, n_participants: int, data_dir, *, answers, mod
                     f"sub-{pid}\t{int(people.integers(18, 60))}\t{people.choice(['female', 'male'])}", mode=0o644)
         keys = answers(model, study, pid, 1, people)
         tsv, sidecar = session_paths(data_dir, pid, 1, study.name)
-        writer = SessionWriter.create(tsv, sidecar, {"study": study.name, "participant_id": pid, "session": 1,
+        writer = SessionWriter.create(tsv, sidecar, {"study": study.name, "study_type": built_type(study_path),
+                                                     "participant_id": pid, "session": 1,
                                                      "seed": study.seed, "synthetic": True,
                                                      "observer_model": _model_facts(model),
                                                      **({"items": items} if items else {})})

@@ -37,13 +37,10 @@ def main(argv=None) -> int:
         return int(args.run(args) or 0)
     except AffectlabError as exc:
         return _fail(args, type(exc).__name__, str(exc))
-    except OSError as exc:
-        from motion_core.storage import describe_os_error
+    except (OSError, UnicodeDecodeError) as exc:
+        from motion_core.errors import system_error_text
 
-        where = f"{exc.filename}: " if getattr(exc, "filename", None) else ""
-        return _fail(args, "OSError", f"{where}{describe_os_error(exc)}")
-    except UnicodeDecodeError as exc:
-        return _fail(args, "UnicodeDecodeError", f"a file is not UTF-8 text (byte {exc.start}): {exc.reason}")
+        return _fail(args, "OSError" if isinstance(exc, OSError) else "UnicodeDecodeError", system_error_text(exc))
     except RecursionError:
         return _fail(args, "RecursionError", "the input is nested too deeply to read")
     except MemoryError:

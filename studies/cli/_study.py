@@ -100,6 +100,18 @@ def existing_data(data, what: str = "a BIDS data folder") -> Path:
     return Path(data)
 
 
+def this_types_data(args) -> None:
+    """The data of an ``analyze`` or ``export``: it must exist, and a data folder must not
+    hold another study type's sessions (which would read as "0 with ratings"): one line
+    names the type and the command that reads it."""
+    from studies.simulation import check_data_type
+
+    existing_data(args.data, "a BIDS data folder, or a CSV with --csv" if hasattr(args, "csv") else
+                  "a BIDS data folder")
+    if not getattr(args, "csv", False):
+        check_data_type(args.data, args.command, args.action)
+
+
 def simulate_into(args, simulate, who: str = "participant") -> int:
     """Run a study type's ``simulate(study_yaml, n, data_dir, seed=, progress=)`` for the
     ``simulate`` action's arguments and say what it wrote (``who``: one of them, e.g.
@@ -131,8 +143,7 @@ def analyze_into(args, run) -> int:
     from analysis.htmlreport import prepare_report_folder
     from motion_core.storage import removed_on_failure
 
-    existing_data(args.data, "a BIDS data folder, or a CSV with --csv" if hasattr(args, "csv") else
-                  "a BIDS data folder")
+    this_types_data(args)
     with removed_on_failure(args.output):
         prepare_report_folder(args.output, overwrite=args.overwrite)
         return run(args)
@@ -156,8 +167,7 @@ def export_checked(args, run) -> int:
     ``--overwrite``: a folder is never replaced by a file)."""
     from motion_core.errors import ParameterError
 
-    existing_data(args.data, "a BIDS data folder, or a CSV with --csv" if hasattr(args, "csv") else
-                  "a BIDS data folder")
+    this_types_data(args)
     if Path(args.output).is_dir():
         raise ParameterError(f"-o {args.output}: is a folder; export writes a file (e.g. "
                              f"{Path(args.output).name}.csv), and a folder is never replaced")

@@ -12,6 +12,7 @@ from pathlib import Path
 
 from motion_core import read_bvh
 from motion_core.cycles import body_height
+from motion_core.errors import no_such
 from motion_core.families import joint_map
 from motion_core.style import synthesise
 from motion_core.style.themes import PLANES, anatomical_channels, body_axes
@@ -53,7 +54,7 @@ def load_source(path) -> EditorSource:
         raise EditorError(f"{path}: give a neutral .bvh file or a built synthesis study folder "
                           f"(convert other formats with 'affectlab convert')")
     if not path.is_file():
-        raise EditorError(f"{path}: no such file")
+        raise EditorError(no_such("file", path))
     from studies.building import STYLED_MARGIN, BuildDisplay, display_setup
 
     neutral = read_bvh(path)

@@ -218,8 +218,11 @@ class _Session:
     def _header(self, win, measured) -> dict:
         import motion_core
 
+        from ..simulation import built_type
+
         study, plan, display = self.study, self.plan, self.study.display
-        return {"study": study.name, "study_version": study.version, "study_file": study.source.name,
+        return {"study": study.name, "study_type": built_type(study.source), "study_version": study.version,
+                "study_file": study.source.name,
                 "seed": study.seed, "participant_id": plan.pid, "session": plan.session, "started_utc": now_iso(),
                 "consent_form_version": self.form.version, "trials": len(plan.trials),
                 "practice_trials": sum(t["practice"] for t in plan.trials),

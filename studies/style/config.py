@@ -36,7 +36,7 @@ from typing import Annotated, Literal, Union
 
 from pydantic import Field, field_validator, model_validator
 
-from motion_core.errors import ConfigError
+from motion_core.errors import ConfigError, no_such
 from motion_core.schema import Label, validate_config
 from motion_core.style.themes import THEMES
 
@@ -67,8 +67,7 @@ class SynthesisStudy(BuilderStudy):
         base = Path((info.context or {}).get("base", "."))
         for theme, f in sets.items():
             if not (base / f).is_file():
-                raise ValueError(f"feature_sets.{theme}: no such file {f!r} (relative paths are read from the "
-                                 f"YAML's folder {base})")
+                raise ValueError(f"feature_sets.{theme}: {no_such('file', f, base)}")
         return {t: str(base / f) for t, f in sets.items()}
 
     @model_validator(mode="after")
