@@ -258,6 +258,10 @@ def parts_text(parts) -> str:
 
 def _agreements_paragraph(n: dict) -> str:
     total = n["data"] + n["construction"]
+    if not total:
+        return ("No published number agrees in this run. Agreements computed from the motion data (or computed "
+                "signals) and agreements by construction (simulated participants or experts set to the thesis's "
+                "values) are counted apart: the Basis column of comparison.csv says which is which.")
     return (f"Of the {total} published numbers this run agrees with, {n['data']} are computed from the motion data "
             f"(the Bandai walks or the SYNTHETIC walker) or from computed signals: these test the methods. The other "
             f"{n['construction']} agree by construction: where the thesis had people, the participants (and experts) "
