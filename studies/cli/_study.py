@@ -100,6 +100,18 @@ def existing_data(data, what: str = "a BIDS data folder") -> Path:
     return Path(data)
 
 
+def this_types_data(args) -> None:
+    """The data of an ``analyze`` or ``export``: it must exist, and a data folder must not
+    hold another study type's sessions (which would read as "0 with ratings"): one line
+    names the type and the command that reads it."""
+    from studies.simulation import check_data_type
+
+    existing_data(args.data, "a BIDS data folder, or a CSV with --csv" if hasattr(args, "csv") else
+                  "a BIDS data folder")
+    if not getattr(args, "csv", False):
+        check_data_type(args.data, args.command, args.action)
+
+
 def simulate_into(args, simulate, who: str = "participant") -> int:
     """Run a study type's ``simulate(study_yaml, n, data_dir, seed=, progress=)`` for the
     ``simulate`` action's arguments and say what it wrote (``who``: one of them, e.g.
@@ -125,12 +137,11 @@ def add_analyze(actions, help_text: str, run):
 
 
 def analyze_into(args, run) -> int:
-    """The ``analyze`` action of every study type: the data must exist; the analysis
-    (``run`` passes ``--overwrite`` on) checks its report folder itself, new, empty or an
-    earlier report, any folder with ``--overwrite`` (see
+    """The ``analyze`` action of every study type: the data must exist and be this study
+    type's; the analysis (``run`` passes ``--overwrite`` on) checks its report folder
+    itself, new, empty or an earlier report, any folder with ``--overwrite`` (see
     :func:`analysis.htmlreport.report_folder`), and removes what it created if it fails."""
-    existing_data(args.data, "a BIDS data folder, or a CSV with --csv" if hasattr(args, "csv") else
-                  "a BIDS data folder")
+    this_types_data(args)
     return run(args)
 
 
@@ -152,8 +163,7 @@ def export_checked(args, run) -> int:
     ``--overwrite``: a folder is never replaced by a file)."""
     from motion_core.errors import ParameterError
 
-    existing_data(args.data, "a BIDS data folder, or a CSV with --csv" if hasattr(args, "csv") else
-                  "a BIDS data folder")
+    this_types_data(args)
     if Path(args.output).is_dir():
         raise ParameterError(f"-o {args.output}: is a folder; export writes a file (e.g. "
                              f"{Path(args.output).name}.csv), and a folder is never replaced")
