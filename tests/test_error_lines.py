@@ -51,7 +51,8 @@ def test_a_damaged_stimulus_names_its_file_not_oserror_oserror(tmp_path):
     plan.write_text(json.dumps({"consent": "agree", "fields": {"gender": "female", "age": "30"}, "delay_s": 0.02}))
     proc = affectlab("session", "run", study, "--data", tmp_path / "data", "--participant", "new", "--autopilot",
                      plan, env={"AFFECTLAB_KEY_FILE": str(tmp_path / "identity.key")})
-    line = one_line(proc, "OSError", repr(str(damaged)), "Could not load meta information")
+    # the study's videos are decoded before anyone is claimed: the stimulus and its file are named
+    line = one_line(proc, "MediaError", "stimulus happy", "stim/happy.mp4", "cannot be decoded")
     assert "OSError: OSError" not in line
 
 
