@@ -240,7 +240,7 @@ def render_set(spec: dict, folder, *, progress: bool = True, overwrite: bool = F
     spec : dict
         From :func:`load_spec` or :func:`validate_spec`.
     folder : str or Path
-        Created if missing.
+        New, empty or an earlier set (:mod:`motion_core.outputs`); created if missing.
     progress : bool
         Show a progress bar.
     overwrite : bool
@@ -259,7 +259,8 @@ def render_set(spec: dict, folder, *, progress: bool = True, overwrite: bool = F
     Raises
     ------
     SpecError
-        If the folder already holds a set (without ``overwrite``), a walker's settings
+        If the folder is a file, holds other files or a link out of it, or already holds
+        a set (without ``overwrite``), a walker's settings
         are refused, or a clip has no accepted gait cycle for ``cycle: auto``.
     MotionFormatError
         If a clip file cannot be read.
@@ -273,10 +274,16 @@ def render_set(spec: dict, folder, *, progress: bool = True, overwrite: bool = F
 
     import motion_core
 
+    from motion_core.outputs import output_state, replacing
+
     folder = Path(folder)
-    if (folder / "manifest.json").exists() and not overwrite:
+    state = output_state(folder, ours=lambda f: (f / "manifest.json").exists(), what="stimulus set",
+                         marker="manifest.json", error=SpecError)
+    if state == "earlier" and not overwrite:
         raise SpecError(f"{folder} already holds a stimulus set (manifest.json); choose another folder "
                         f"or pass --overwrite")
+    if state == "earlier":
+        replacing("stimulus set", folder)     # its files of the same names are replaced
     folder.mkdir(parents=True, exist_ok=True)
     clips = [_load_clip(e) for e in spec["stimuli"]]
     scale = None

@@ -208,24 +208,24 @@ def _recognition_chain(out, progress):
 
 def _render_averages(out, progress):
     """Render each style's average cycle as a looping point-light + stick-figure MP4,
-    through a stimulus-set spec like any user's (stimuli/spec.yaml, manifest)."""
+    through a stimulus-set spec like any user's (stimuli_spec.yaml beside the set, whose
+    folder then holds only what ``render_set`` writes)."""
     import yaml
 
     from stimuli.stimulus_set import load_spec, render_set
 
     folder = out / "stimuli"
-    folder.mkdir(parents=True, exist_ok=True)
     averages = sorted((out / "averages").glob("*.bvh"))
     spec = {"name": "demo-averages (SYNTHETIC)", "seed": 1, "scale": "shared",
             "outputs": ["mp4", "contact_sheet", "trajectories"],
             "defaults": {"cycle": "whole", "style": {"width": 400, "height": 300, "dot_radius": 3,
                                                      "line_width": 2},
                          "manipulations": {"loops": 3}},
-            "stimuli": [{"id": p.stem.replace("synthetic_average_", ""), "clip": f"../averages/{p.name}"}
+            "stimuli": [{"id": p.stem.replace("synthetic_average_", ""), "clip": f"averages/{p.name}"}
                         for p in averages]}
-    spec_path = folder / "spec.yaml"
+    spec_path = out / "stimuli_spec.yaml"
     spec_path.write_text("# written by affectlab demo\n" + yaml.safe_dump(spec, sort_keys=False), encoding="utf-8")
-    manifest = render_set(load_spec(spec_path), folder, progress=progress, overwrite=True)
+    manifest = render_set(load_spec(spec_path), folder, progress=progress)
     return {"folder": str(folder), "count": len(manifest["stimuli"])}
 
 

@@ -36,6 +36,27 @@ def _durable_replace(tmp: Path, final: Path) -> None:
     os.replace(tmp, final)
 
 
+def check_model_folder(folder) -> Path:
+    """``folder`` if a model may be saved there: new or empty (the output-folder rule of
+    :mod:`motion_core.outputs`). A folder that holds a model is refused too: a saved
+    model is an input of later predictions and translations, so it is never replaced.
+    Call it before training, so that a refusal costs nothing.
+
+    Raises
+    ------
+    ParameterError
+        If ``folder`` is a file, holds a model, holds other files, or holds a link out of it.
+    """
+    from motion_core.outputs import output_state
+
+    folder = Path(folder)
+    if output_state(folder, ours=lambda f: (f / "model.json").exists(), what="model",
+                    marker="model.json") == "earlier":
+        raise ParameterError(f"-o {folder} already holds a model (model.json); a saved model is never replaced: "
+                             f"save into a new folder (nothing in {folder} was changed)")
+    return folder
+
+
 def save_model(model, folder) -> Path:
     """Write ``folder/model.json`` and ``folder/arrays.npz``; returns the JSON's path.
 
@@ -44,7 +65,7 @@ def save_model(model, folder) -> Path:
     model : RecognitionModel
         A trained model (:func:`~motion_core.recognition.train_model`).
     folder : str or Path
-        A new folder, or one without a ``model.json``; created if missing.
+        A new or empty folder (:func:`check_model_folder`); created if missing.
 
     Returns
     -------
@@ -54,13 +75,11 @@ def save_model(model, folder) -> Path:
     Raises
     ------
     ParameterError
-        If ``folder`` already holds a model.
+        If ``folder`` is not new or empty (:func:`check_model_folder`).
     OSError
         If a file cannot be written.
     """
-    folder = Path(folder)
-    if (folder / "model.json").exists():
-        raise ParameterError(f"{folder} already holds a model (model.json); save into a new folder")
+    folder = check_model_folder(folder)
     folder.mkdir(parents=True, exist_ok=True)
     arrays = dict(model.space.to_arrays())
     for c, nets in enumerate(model.classifier.networks_):

@@ -72,7 +72,9 @@ def run_evaluate(args):
 
 def run_train(args):
     from motion_core.recognition import save_model, train_model
+    from motion_core.recognition.storage import check_model_folder
 
+    check_model_folder(args.output)           # before the training, which takes a while
     config, cycles = _cycles(args.config)
     model = train_model(cycles, n_pcs=config.n_pcs, classifier=config.network("classifier"),
                         translator=config.network("translator"), name=config.name)
