@@ -169,20 +169,6 @@ def report_state(out, *, overwrite: bool = False) -> str:
                         hint=", or pass --overwrite to write the report's files over what is there")
 
 
-def prepare_report_folder(out, *, overwrite: bool = False) -> Path:
-    """Make ``out`` a report folder (see :func:`report_state`); an earlier report is
-    emptied, saying so. Leaves the marker. (The analyses go through :func:`report_folder`,
-    which also puts an earlier report back when they fail.)"""
-    from motion_core.outputs import clear_folder, replacing
-
-    out = Path(out)
-    if report_state(out, overwrite=overwrite) == "earlier":
-        replacing("report", out)
-        clear_folder(out)
-    mark_report_folder(out)
-    return out
-
-
 def report_folder(analysis):
     """Decorate an analysis ``analysis(source, out, ..., overwrite=False)`` (its second
     argument the report folder) so that the folder is checked (:func:`report_state`) before
@@ -191,11 +177,12 @@ def report_folder(analysis):
     failed analysis created in a new or empty folder is removed."""
     import functools
 
-    from motion_core.outputs import replaced_in_place
+    from motion_core.outputs import recover_stale, replaced_in_place
     from motion_core.storage import removed_on_failure
 
     @functools.wraps(analysis)
     def checked(source, out, *args, overwrite: bool = False, **kwargs):
+        recover_stale(out, in_place=True)          # what a killed earlier run left beside it
         earlier = report_state(out, overwrite=overwrite) == "earlier"
         with replaced_in_place(out, what="report") if earlier else removed_on_failure(out):
             mark_report_folder(out)

@@ -22,6 +22,8 @@ its target.
   only when complete (a rebuild whose failure must leave the old one as it was);
 * :func:`replaced_in_place` - the same for an output known by its path: the old contents
   moved aside, removed when the new ones are complete, put back if they fail;
+* :func:`recover_stale` - put right what a killed run of those two left beside the output
+  (called before the check, on the next run);
 * :func:`mark_output` / :func:`is_output_of` - the marker of commands that have no
   manifest of their own (the demo).
 """
@@ -40,7 +42,7 @@ from typing import Callable
 from .errors import ParameterError
 
 __all__ = ["MARKER", "clear_folder", "is_output_of", "links_out", "mark_output", "output_state",
-           "refuse_links_out", "replaced_in_place", "replaced_when_complete", "replacing"]
+           "recover_stale", "refuse_links_out", "replaced_in_place", "replaced_when_complete", "replacing"]
 
 MARKER = "affectlab_output.json"
 """The marker a command without a manifest of its own leaves in its output folder
@@ -134,14 +136,76 @@ def clear_folder(folder) -> None:
             path.unlink()
 
 
+def _siblings(out: Path, kind: str) -> list:
+    """The temporary siblings of ``out`` of ``kind`` (``"new"``, ``"old"``, ``"del"``) that
+    :func:`replaced_when_complete` and :func:`replaced_in_place` make: real folders, never
+    links, newest first."""
+    found = [p for p in out.parent.glob(f".{out.name}.{kind}-*") if p.is_dir() and not p.is_symlink()]
+    return sorted(found, key=lambda p: p.stat().st_mtime, reverse=True)
+
+
+def _move_entries(source: Path, dest: Path, names, moved: list | None = None) -> list:
+    """Move the entries ``names`` of ``source`` into ``dest`` (renames: a link moves as a
+    link, a folder with everything in it), each name appended to ``moved`` once it has
+    moved (so that an interruption knows which to move back); returns ``moved``."""
+    moved = [] if moved is None else moved
+    for name in names:
+        os.replace(source / name, dest / name)
+        moved.append(name)
+    return moved
+
+
+def _carried(old: Path, new: Path, carry) -> list:
+    """The entries of ``old`` that ``carry`` keeps and ``new`` does not hold."""
+    if carry is None:
+        return []
+    return sorted(p.name for p in old.iterdir() if carry(p.name) and not os.path.lexists(new / p.name))
+
+
+def _named(names) -> str:
+    return ", ".join(names[:6]) + (f" and {len(names) - 6} more" if len(names) > 6 else "")
+
+
+def recover_stale(out, *, in_place: bool, carry: Callable[[str], bool] | None = None) -> None:
+    """Put right what a killed earlier run of :func:`replaced_when_complete` (``in_place``
+    false) or :func:`replaced_in_place` (true) left beside ``out``, saying so in one line
+    each: an earlier version under ``.NAME.old-*`` is restored when the run that moved it
+    aside never completed (for a swap: ``out`` is missing; in place: the ``.old`` name
+    itself says so, since a completed run renames it to ``.NAME.del-*`` before removing it);
+    ``.NAME.new-*`` (an unfinished new version) and ``.NAME.del-*`` are removed, after the
+    entries ``carry`` keeps (the user's, moved into the new version before a swap) are
+    moved back into ``out``. Call it before checking ``out``."""
+    out = Path(out)
+    real = out.resolve()
+    olds = _siblings(real, "old")
+    aside = olds.pop(0) if olds and (in_place or not os.path.lexists(real)) else None
+    if aside is not None and in_place:
+        real.mkdir(exist_ok=True)
+        clear_folder(real)                     # what the killed run had written of its new version
+        _move_entries(aside, real, [p.name for p in aside.iterdir()])
+        aside.rmdir()
+    elif aside is not None:
+        os.replace(aside, real)                # the swap never completed: the earlier version is whole
+    if aside is not None:
+        print(f"restored the earlier output in {out} from {aside.name}, left by an interrupted run", file=sys.stderr)
+    for stale in _siblings(real, "new") + _siblings(real, "del") + olds:
+        if os.path.isdir(real):
+            _move_entries(stale, real, _carried(stale, real, carry))
+        shutil.rmtree(stale)
+        print(f"removed {stale.name} beside {out}, left by an interrupted run", file=sys.stderr)
+
+
 @contextmanager
-def replaced_when_complete(out, *, what: str = ""):
+def replaced_when_complete(out, *, what: str = "", carry: Callable[[str], bool] | None = None):
     """Yield a new, empty temporary folder beside ``out`` (an existing folder); when the
     block ends without an exception it takes ``out``'s place and the old folder is removed
-    (with ``what``, :func:`replacing` says so just before).
+    (with ``what``, :func:`replacing` says so just before). The entries of the old folder
+    that ``carry(name)`` keeps (what the command did not write: the user's notes, data,
+    reports) and the new version does not hold are moved into it before the swap, saying so
+    in one line; nothing else of the old folder is kept.
     On an exception (or an interruption) the temporary folder is removed and ``out`` is as
-    it was. The swap is two renames in one folder: only a crash between them leaves the old
-    version under its temporary name (``.NAME.old-*``) beside the missing ``out``."""
+    it was. The swap is two renames in one folder: a crash between them, or while the kept
+    entries move, leaves siblings that :func:`recover_stale` puts right on the next run."""
     from .storage import fsync_folder
 
     given = out
@@ -149,13 +213,18 @@ def replaced_when_complete(out, *, what: str = ""):
     parent = out.parent
     work = Path(tempfile.mkdtemp(prefix=f".{out.name}.new-", dir=parent))
     os.chmod(work, stat.S_IMODE(out.stat().st_mode))       # mkdtemp's 0700 is not the build's mode
+    moved = []
     try:
         yield work
+        _move_entries(out, work, _carried(out, work, carry), moved)
     except BaseException:
+        _move_entries(work, out, moved)
         shutil.rmtree(work, ignore_errors=True)
         raise
     if what:
         replacing(what, given)
+    if moved:
+        print(f"kept in {given} what the {what or 'command'} did not write: {_named(moved)}", file=sys.stderr)
     old = Path(tempfile.mkdtemp(prefix=f".{out.name}.old-", dir=parent))
     os.replace(out, old)                                   # onto the empty placeholder
     os.replace(work, out)
@@ -167,11 +236,13 @@ def replaced_when_complete(out, *, what: str = ""):
 def replaced_in_place(out, *, what: str):
     """Replace the earlier output ``out`` where it is, for outputs known by their path (a
     report that a later withdrawal names, the demo's summary): its contents are moved
-    aside into a temporary folder beside it and the block writes into the emptied folder.
-    When the block ends without an exception the old contents are removed (and
-    :func:`replacing` says so); on an exception (or an interruption) what the block wrote is
-    removed and the old contents are put back, so a failed rerun leaves the earlier output
-    as it was."""
+    aside into a temporary folder beside it (``.NAME.old-*``) and the block writes into the
+    emptied folder. When the block ends without an exception the old contents are removed
+    (and :func:`replacing` says so); on an exception (or an interruption) what the block
+    wrote is removed and the old contents are put back, so a failed rerun leaves the
+    earlier output as it was. A run killed outright leaves the ``.old`` folder, which
+    :func:`recover_stale` restores on the next run; a completed one renames it
+    ``.NAME.del-*`` before removing it, so that a kill then leaves nothing to restore."""
     out = Path(out)
     real = out.resolve()
     aside = Path(tempfile.mkdtemp(prefix=f".{real.name}.old-", dir=real.parent))
@@ -186,7 +257,9 @@ def replaced_in_place(out, *, what: str):
         aside.rmdir()
         raise
     replacing(what, out)
-    shutil.rmtree(aside)
+    done = aside.with_name(aside.name.replace(".old-", ".del-", 1))
+    os.replace(aside, done)
+    shutil.rmtree(done)
 
 
 def mark_output(folder, command: str) -> None:

@@ -23,9 +23,9 @@ from motion_core.walker import STYLES
 from .config import Monitor, consent_form_file
 from .questionnaire.items import QuestionnaireBlock
 
-__all__ = ["BUILDERS", "BuildDisplay", "BuildError", "BuildWarning", "BuilderStudy", "ClassSource", "ClassSourceSpec", "STYLED_MARGIN",
+__all__ = ["BUILDERS", "BuildDisplay", "BuildError", "BuildWarning", "BuilderStudy", "BUILT", "BUILT_BY_ALL", "ClassSource", "ClassSourceSpec", "STYLED_MARGIN",
            "StimulusRenderer", "WalkerSource", "build_quietly", "class_cycles", "class_walks", "display_setup",
-           "check_build_folder", "prepare_build_folder", "rebuilt_whole", "session_display", "warn_fewer_cycles",
+           "check_build_folder", "prepare_build_folder", "rebuilt_whole", "recover_build_folder", "session_display", "warn_fewer_cycles",
            "write_session_study"]
 
 
@@ -184,6 +184,16 @@ def class_cycles(walks, limit: int, *, order: str = "start", name: str | None = 
 #: what each builder's ``manifest.json`` says it is (its ``builder`` key)
 BUILDERS = ("additivity", "style", "recognition", "questionnaire")
 
+BUILT = {"additivity": ("averages",), "style": ("motion", "features"), "recognition": ("motion", "model"),
+         "questionnaire": ()}
+"""The folders each builder writes besides the ones every builder writes (:data:`BUILT_BY_ALL`)."""
+
+BUILT_BY_ALL = ("manifest.json", "study.yaml", "build_report.md", "build_report.json", "contact_sheet.png",
+                "stimuli", "media")
+"""What every builder writes at the top of its folder (``media/``: the post-session items'
+files); everything else in a build folder (its data folders, reports, exports, the user's
+notes) is not the build's, and a rebuild keeps it."""
+
 
 def _earlier_build(out: Path) -> dict | None:
     """The ``manifest.json`` of an earlier build in ``out`` (a JSON object with the
@@ -226,7 +236,8 @@ def check_build_folder(out, overwrite: bool, *, kind: str | None = None) -> bool
     type than ``kind`` (one of :data:`BUILDERS`); a folder with a symbolic link out of it;
     an earlier build unless ``overwrite`` (sessions recorded against its stimuli must not
     see them change); and even with ``overwrite`` one whose ``data`` (or ``data.private``)
-    folder holds files."""
+    folder holds files. (What else the folder holds that is not the build's, a rebuild
+    keeps: see :func:`rebuilt_whole`.)"""
     from motion_core.outputs import output_state
 
     out = Path(out)
@@ -254,14 +265,27 @@ def check_build_folder(out, overwrite: bool, *, kind: str | None = None) -> bool
 def prepare_build_folder(out, overwrite: bool, subfolders=("stimuli",), *, kind: str | None = None) -> Path:
     """Create a build folder, checked by :func:`check_build_folder` (nothing is created or
     changed when refused). The builders are decorated with :func:`rebuilt_whole`, so they
-    call this on a new folder; a caller writing over an earlier build in place loses its
-    ``study.yaml`` first, so that no session runs on half-replaced stimuli."""
+    call this on a new folder, never on an earlier build."""
     out = Path(out)
-    if check_build_folder(out, overwrite, kind=kind):
-        (out / "study.yaml").unlink(missing_ok=True)
+    check_build_folder(out, overwrite, kind=kind)
     for sub in subfolders:
         (out / sub).mkdir(parents=True, exist_ok=True)
     return out
+
+
+def _built_names(kind: str | None) -> set:
+    """What a build of ``kind`` (of any kind: None) writes at the top of its folder."""
+    return set(BUILT_BY_ALL).union(*(BUILT[k] for k in ([kind] if kind else BUILDERS)))
+
+
+def recover_build_folder(out, kind: str | None = None) -> None:
+    """Put right what a killed rebuild left beside ``out`` (the earlier build restored if it
+    was moved aside, an unfinished new one removed after what is not a build's of ``kind``
+    is moved back): :func:`motion_core.outputs.recover_stale`, before ``out`` is checked."""
+    from motion_core.outputs import recover_stale
+
+    built = _built_names(kind)
+    recover_stale(out, in_place=False, carry=lambda name: name not in built)
 
 
 def rebuilt_whole(kind: str):
@@ -270,20 +294,30 @@ def rebuilt_whole(kind: str):
     written, whoever calls it; a build into a new or empty folder that fails leaves no
     trace; and an earlier build (with ``overwrite``) is rebuilt in a temporary folder beside
     it that replaces it only when the build is complete (saying so then), so a
-    failed or interrupted rebuild leaves the earlier build as it was, still runnable."""
+    failed or interrupted rebuild leaves the earlier build as it was, still runnable. What
+    the earlier build folder holds that no build of ``kind`` writes (:data:`BUILT`: its
+    data folders, reports, exports, notes) is moved into the new build, saying so. What a
+    killed earlier rebuild left beside ``out`` is put right first
+    (:func:`motion_core.outputs.recover_stale`)."""
     import functools
 
     from motion_core.outputs import replaced_when_complete
     from motion_core.storage import removed_on_failure
 
+    built = _built_names(kind)
+
+    def not_built(name: str) -> bool:
+        return name not in built
+
     def decorate(build):
         @functools.wraps(build)
         def guarded(study, out, *, overwrite: bool = False, **kwargs):
             out = Path(out)
+            recover_build_folder(out, kind)
             if not check_build_folder(out, overwrite, kind=kind):
                 with removed_on_failure(out):
                     return build(study, out, overwrite=overwrite, **kwargs)
-            with replaced_when_complete(out, what="build") as work:
+            with replaced_when_complete(out, what="build", carry=not_built) as work:
                 return build(study, work, overwrite=overwrite, **kwargs)
         return guarded
     return decorate
@@ -304,6 +338,7 @@ def build_quietly(build, out, *, quiet: bool):
 
     from motion_core.storage import removed_on_failure
 
+    recover_build_folder(out)           # before removed_on_failure looks at whether out is new
     with removed_on_failure(out), warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         result = build()

@@ -31,12 +31,13 @@ def run_demo(output, *, actors: int = 3, trials: int = 2, cycles: int = 6, progr
     with a symbolic link out of it, is refused before anything is written. A demo that
     fails in a new or empty folder leaves nothing."""
     from motion_core._checks import check_int
-    from motion_core.outputs import MARKER, mark_output, output_state, replaced_in_place
+    from motion_core.outputs import MARKER, mark_output, output_state, recover_stale, replaced_in_place
     from motion_core.storage import removed_on_failure
 
     actors = check_int("actors", actors, minimum=1, maximum=50)
     trials = check_int("trials", trials, minimum=1, maximum=50)
     out = Path(output)
+    recover_stale(out, in_place=True)              # what a killed earlier demo left beside it
     earlier = output_state(out, ours=_earlier_demo, what="demo output", marker=MARKER) == "earlier"
     with replaced_in_place(out, what="demo output") if earlier else removed_on_failure(out):
         mark_output(out, "demo")

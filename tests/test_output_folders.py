@@ -113,16 +113,7 @@ def test_a_failed_build_removes_only_what_it_created(tmp_path):
     with pytest.raises(BuildError, match="late failure"):
         build_quietly(failing(new), new, quiet=True)
     assert not (tmp_path / "a").exists()                         # the folders of its path it made, too
-    own = _earlier_build(tmp_path / "own")
-    (own / "stimuli").mkdir()
-    (own / "stimuli" / "old.mp4").write_bytes(b"old")
-    with pytest.raises(BuildError, match="late failure"):
-        build_quietly(failing(own), own, quiet=True)
-    # a failed rebuild removes nothing (the folder held files before) but its study.yaml, so
-    # that no session runs on half-replaced stimuli; the build can be run again
-    assert (own / "stimuli" / "old.mp4").read_bytes() == b"old" and (own / "manifest.json").is_file()
-    assert not (own / "study.yaml").exists()
-    prepare_build_folder(own, True, ("stimuli",), kind="questionnaire")
+    # (a failed rebuild of an earlier build: test_output_rule, through a builder)
 
 
 def test_an_impossible_recognition_build_creates_no_folder(tmp_path, capsys):

@@ -266,3 +266,86 @@ def test_recognition_evaluate_replaces_its_earlier_report_and_takes_overwrite(ti
     assert sorted(p.name for p in mine.iterdir()) == ["notes.txt"]
     assert main([*argv, "-o", str(mine), "--overwrite"]) == 0
     assert (mine / "notes.txt").read_text() == "mine\n" and (mine / "report.html").is_file()
+
+
+# -- a rebuild keeps what the build did not write; a killed run is put right -------------
+def _users_entries(study: Path) -> None:
+    """What a lab keeps in a study folder besides the build: notes, an (empty) data folder,
+    simulated data, a report with its marker, an export, a link inside to the report."""
+    (study / "notes.txt").write_text("participant 3 came late\n")
+    (study / "data" / "sub-01").mkdir(parents=True)
+    (study / "simulated").mkdir()
+    (study / "simulated" / "sub-P005_beh.tsv").write_text("trial\trating\n1\t4\n")
+    (study / "report").mkdir()
+    (study / "report" / "report.json").write_text(json.dumps({"written_by": "affectlab", "report": "A"}))
+    (study / "report" / "ratings.sav").write_bytes(b"\x00export")
+    (study / "latest").symlink_to("report", target_is_directory=True)
+
+
+def _of(snapshot: dict, *tops) -> dict:
+    return {k: v for k, v in snapshot.items() if k.split("/")[0] in tops}
+
+
+USERS = ("notes.txt", "data", "simulated", "report", "latest")
+
+
+def test_a_rebuild_keeps_what_the_build_did_not_write_and_says_so(additivity, tmp_path, capsys):
+    spec, built, _ = additivity
+    study = tmp_path / "study"
+    shutil.copytree(built, study)
+    _users_entries(study)
+    (study / "stimuli" / "stale.mp4").write_bytes(b"not in the new build")   # the build's own folder: replaced
+    mine = _of(_snapshot(study), *USERS)
+    capsys.readouterr()
+    assert main(["additivity", "build", str(spec), "-o", str(study), "--overwrite", "--quiet"]) == 0
+    err = capsys.readouterr().err
+    assert f"replacing the earlier build in {study}" in err
+    kept = [line for line in err.splitlines() if line.startswith("kept in")]
+    assert kept == [f"kept in {study} what the build did not write: data, latest, notes.txt, report, simulated"]
+    assert _of(_snapshot(study), *USERS) == mine and (study / "latest").is_symlink()
+    assert not (study / "stimuli" / "stale.mp4").exists() and _checksums_match(study)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["study"]
+
+
+def test_a_killed_rebuild_is_put_right_on_the_next_run(additivity, tmp_path, capsys):
+    """Killed between the swap's two renames: the earlier build is under .study.old-*, the
+    complete new one (holding the user's entries, moved there) under .study.new-*."""
+    _, built, _ = additivity
+    spec = additivity[0]
+    study = tmp_path / "study"
+    shutil.copytree(built, study)
+    before = _snapshot(study)
+    new = tmp_path / ".study.new-k1ll3d00"
+    shutil.copytree(built, new)
+    _users_entries(new)
+    mine = _of(_snapshot(new), *USERS)
+    study.rename(tmp_path / ".study.old-k1ll3d00")
+    capsys.readouterr()
+    assert main(["additivity", "build", str(spec), "-o", str(study)]) == 2          # no --overwrite: refused
+    err = capsys.readouterr().err
+    assert f"restored the earlier output in {study} from .study.old-k1ll3d00" in err
+    assert f"removed .study.new-k1ll3d00 beside {study}" in err and "already holds a built study" in err, err
+    after = _snapshot(study)
+    assert _of(after, *USERS) == mine and {k: v for k, v in after.items() if k not in mine} == before
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["study"]
+
+
+def test_a_killed_report_rerun_is_put_right_on_the_next_run(additivity, tmp_path, capsys):
+    _, _, data = additivity
+    rep = tmp_path / "rep"
+    assert main(["additivity", "analyze", str(data), "-o", str(rep)]) == 0
+    before = _snapshot(rep)
+    aside = tmp_path / ".rep.old-k1ll3d00"                # a rerun killed half-way: the old report aside
+    aside.mkdir()
+    for path in rep.iterdir():
+        path.rename(aside / path.name)
+    (rep / "report.json").write_text(json.dumps({"written_by": "affectlab", "report": "half"}))
+    (rep / "half.png").write_bytes(b"half a figure")
+    (tmp_path / ".rep.del-0ld0ld00").mkdir()              # killed while removing a replaced report
+    (tmp_path / "nodata").mkdir()
+    capsys.readouterr()
+    assert main(["additivity", "analyze", str(tmp_path / "nodata"), "-o", str(rep)]) == 2
+    err = capsys.readouterr().err
+    assert f"restored the earlier output in {rep} from .rep.old-k1ll3d00" in err
+    assert f"removed .rep.del-0ld0ld00 beside {rep}" in err and "no session files" in err
+    assert _snapshot(rep) == before and sorted(p.name for p in tmp_path.iterdir()) == ["nodata", "rep"]

@@ -17,7 +17,6 @@ extrapolate: fewer neurons help, ``translator.max_neurons``).
 from __future__ import annotations
 
 import json
-import shutil
 import warnings
 from pathlib import Path
 
@@ -96,8 +95,6 @@ def _train(study: RecognitionStudy, walks: dict, out: Path):
         warn_fewer_cycles(cls, count["cycles"], study.cycles_per_class, len(walks[cls]))
     model = train_model(cycle_set, n_pcs=study.n_pcs, classifier=study.network("classifier"),
                         translator=study.network("translator"), name=study.name)
-    if (out / "model").exists():  # prepare_build_folder let an explicit --overwrite through
-        shutil.rmtree(out / "model")
     save_model(model, out / "model")
     return model
 
