@@ -349,3 +349,29 @@ def test_a_killed_report_rerun_is_put_right_on_the_next_run(additivity, tmp_path
     assert f"restored the earlier output in {rep} from .rep.old-k1ll3d00" in err
     assert f"removed .rep.del-0ld0ld00 beside {rep}" in err and "no session files" in err
     assert _snapshot(rep) == before and sorted(p.name for p in tmp_path.iterdir()) == ["nodata", "rep"]
+
+
+def test_a_killed_demo_rerun_is_put_right_on_the_next_run(tmp_path, capsys, monkeypatch):
+    """The demo itself is a stand-in (as above): what is checked is the stale sibling."""
+    import studies.demo as demo
+
+    monkeypatch.setattr(demo, "_demo", lambda out, *a: {})
+    out = tmp_path / "demo"
+    aside = tmp_path / ".demo.old-k1ll3d00"
+    aside.mkdir()
+    (aside / "affectlab_output.json").write_text(json.dumps({"written_by": "affectlab", "command": "demo"}))
+    (aside / "summary.md").write_text("the first demo's\n")
+    out.mkdir()
+    (out / "affectlab_output.json").write_text(json.dumps({"written_by": "affectlab", "command": "demo"}))
+    (out / "cycles.csv").write_text("half a table")
+    before = _snapshot(aside)
+
+    def failing(out, *a):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(demo, "_demo", failing)
+    capsys.readouterr()
+    with pytest.raises(KeyboardInterrupt):
+        demo.run_demo(out, progress=False)
+    assert f"restored the earlier output in {out} from .demo.old-k1ll3d00" in capsys.readouterr().err
+    assert _snapshot(out) == before and sorted(p.name for p in tmp_path.iterdir()) == ["demo"]
