@@ -375,3 +375,39 @@ def test_a_killed_demo_rerun_is_put_right_on_the_next_run(tmp_path, capsys, monk
         demo.run_demo(out, progress=False)
     assert f"restored the earlier output in {out} from .demo.old-k1ll3d00" in capsys.readouterr().err
     assert _snapshot(out) == before and sorted(p.name for p in tmp_path.iterdir()) == ["demo"]
+
+
+def test_a_rebuild_interrupted_while_keeping_the_users_entries_puts_them_back(tmp_path, monkeypatch):
+    """Library level: a block that fails, and an interruption while the kept entries move
+    into the new version, both leave the earlier folder as it was, the user's entries in it."""
+    import motion_core.outputs as outputs
+
+    out = tmp_path / "study"
+    (out / "stimuli").mkdir(parents=True)
+    (out / "stimuli" / "a.mp4").write_bytes(b"old video")
+    (out / "manifest.json").write_text("{}")
+    for name in ("notes.txt", "report.txt", "zexport.csv"):
+        (out / name).write_text(name)
+    (out / "latest").symlink_to("report.txt")
+    before = _snapshot(out)
+    keep = lambda name: name not in ("stimuli", "manifest.json")     # noqa: E731
+    with pytest.raises(RuntimeError):
+        with outputs.replaced_when_complete(out, what="build", carry=keep) as work:
+            (work / "manifest.json").write_text("{}")
+            raise RuntimeError("render failed")
+    assert _snapshot(out) == before
+    real, calls = os.replace, []
+
+    def interrupted(src, dst):
+        calls.append(src)
+        if len(calls) == 3:                                       # the third kept entry
+            raise KeyboardInterrupt
+        real(src, dst)
+
+    monkeypatch.setattr(outputs.os, "replace", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        with outputs.replaced_when_complete(out, what="build", carry=keep) as work:
+            (work / "manifest.json").write_text('{"new": 1}')
+    monkeypatch.setattr(outputs.os, "replace", real)
+    assert len(calls) == 5 and _snapshot(out) == before                  # 2 moved, interrupted, 2 moved back
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["study"]
