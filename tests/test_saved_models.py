@@ -187,3 +187,41 @@ def test_a_compressed_array_that_would_inflate_to_gigabytes_is_refused_before_in
     start = time.perf_counter()
     refused(saved, folder, capsys, "arrays.npz: classifier/0/0/coef: must have shape (")
     assert time.perf_counter() - start < 30      # inflating 2.3 GB twice would take far longer
+
+
+def replace_member(path, name, stream, inflated):
+    """``arrays.npz`` with member ``name`` replaced by the raw-deflate ``stream`` declared
+    to inflate to ``inflated`` bytes."""
+    with zipfile.ZipFile(path) as zf:
+        members = [(i.filename, zf.read(i)) for i in zf.infolist() if i.filename != name]
+    with zipfile.ZipFile(path, "w") as zf:
+        for other, raw in members:
+            zf.writestr(other, raw)
+        zf.writestr(zipfile.ZipInfo(name), stream)
+        bomb = zf.filelist[-1]
+        bomb.compress_type, bomb.file_size = zipfile.ZIP_DEFLATED, inflated
+
+
+def sum_of_others(folder):
+    with zipfile.ZipFile(folder / "arrays.npz") as zf:
+        return sum(i.file_size for i in zf.infolist() if i.filename != "explained_variance_ratio.npy")
+
+
+@pytest.mark.parametrize("elements, fragment", [
+    (70_000_000, "bytes in all; a model may take at most 536870912 (512 MiB)"),     # 560 MB
+    (8_000_000, "times the archive's"),                                            # 64 MB of zeros in 0.1 MB
+])
+def test_arrays_whose_sizes_add_up_past_the_cap_are_refused_before_inflating(saved, tmp_path, capsys, elements,
+                                                                             fragment):
+    """Each member's size was checked against the shape its JSON implies, but nothing
+    capped the total: the explained variance's length is free, so a ``(70_000_000,)``
+    array of the right type and shape (0.5 MB compressed) passed every check and was
+    inflated to 560 MB."""
+    folder = copy_model(saved, tmp_path)
+    stream, inflated = bomb_member((elements,))
+    replace_member(folder / "arrays.npz", "explained_variance_ratio.npy", stream, inflated)
+    start = time.perf_counter()
+    refused(saved, folder, capsys, "arrays.npz: the arrays would inflate to " + f"{inflated + sum_of_others(folder)}")
+    assert time.perf_counter() - start < 10          # refused from the directory, never inflated
+    assert main(["recognition", "predict", str(folder), str(saved / "walk.bvh")]) == 2
+    assert fragment in capsys.readouterr().err      # and it says which cap

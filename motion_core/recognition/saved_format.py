@@ -8,7 +8,11 @@ times (a 2.5 MB member can hold a 2.3 GB array). So the archive's directory is r
 first: the members must be exactly the arrays the JSON implies; each member's ``.npy``
 header is read (a few hundred bytes) and its shape and type checked against the JSON
 (frames, DOFs, PCs, classes, themes, at most ``max_neurons`` neurons); its size in the zip
-directory must be exactly what that shape takes. Only then are the arrays read, with
+directory must be exactly what that shape takes; and all members together may inflate
+to at most :data:`MAX_INFLATED_BYTES`, and to at most :data:`MAX_INFLATE_RATIO` times the
+archive's size once past :data:`RATIO_FLOOR_BYTES` (some shapes, such as the explained
+variance's, are not fixed by the JSON, and many members within their bounds add up to
+gigabytes). Only then are the arrays read, with
 ``allow_pickle=False`` (zipfile never inflates past the size the directory gives), and
 their values checked: finite, spreads > 0, a rotation mask that selects the PCA's DOFs.
 
@@ -40,6 +44,13 @@ MAX_FRAMES = 20_000
 MAX_DOFS = 5_000
 #: the .npy header numpy itself accepts at most
 MAX_HEADER = 10_000
+#: the most all of arrays.npz may inflate to (a model affectlab trains on a study's cycles
+#: takes a few megabytes; the largest shapes the JSON allows would take far more)
+MAX_INFLATED_BYTES = 512 << 20
+#: trained float64 arrays compress about 1.1 times; zeros (a zip bomb) about 1000 times
+MAX_INFLATE_RATIO = 50
+#: below this total the ratio is not checked (small arrays of zeros compress well too)
+RATIO_FLOOR_BYTES = 16 << 20
 
 
 class ModelError(MotionFormatError):
@@ -257,7 +268,21 @@ def _sizes(zf: zipfile.ZipFile, meta: ModelFile, path: Path) -> dict:
         if infos[key].file_size != size:
             raise ModelError(f"{key}: the archive says it inflates to {infos[key].file_size} bytes; its shape "
                              f"{shape} takes {size}", path)
+    _total_size(infos.values(), path)
     return infos
+
+
+def _total_size(infos, path: Path) -> None:
+    """Refuse an archive whose members together would inflate past the caps, from the
+    sizes its directory gives (zipfile never inflates a member past its given size)."""
+    total = sum(info.file_size for info in infos)
+    archive = path.stat().st_size
+    if total > MAX_INFLATED_BYTES:
+        raise ModelError(f"the arrays would inflate to {total} bytes in all; a model may take at most "
+                         f"{MAX_INFLATED_BYTES} ({MAX_INFLATED_BYTES >> 20} MiB)", path)
+    if total > RATIO_FLOOR_BYTES and total > MAX_INFLATE_RATIO * archive:
+        raise ModelError(f"the arrays would inflate to {total} bytes in all, {total // max(archive, 1)} times the "
+                         f"archive's {archive}; trained arrays compress at most {MAX_INFLATE_RATIO} times", path)
 
 
 def read_arrays(path: Path, meta: ModelFile) -> dict:
