@@ -8,14 +8,13 @@ from __future__ import annotations
 
 import csv
 import io
-import json
 from pathlib import Path
 
 import pandas as pd
 
 from consent.registry import WithdrawnError, withdrawn_ids
 from motion_core.errors import DataFileError
-from motion_core.storage import complete_lines
+from motion_core.storage import complete_lines, read_text
 
 
 
@@ -60,7 +59,7 @@ def load_sessions(data_dir, *, task: str | None = None, practice: bool = False) 
 def _session_table(tsv) -> pd.DataFrame:
     """One session file; a torn last line is skipped, a file without its header refused.
     The answer columns are text, only ``n/a`` missing."""
-    text = complete_lines(tsv.read_text(encoding="utf-8"))
+    text = complete_lines(read_text(tsv))
     fields = text.split("\n", 1)[0].split("\t")
     if fields[0] != "participant_id":
         raise DataFileError("the first line is not the session header (the file was cut or edited)", tsv, 1)
@@ -87,9 +86,10 @@ def read_participants(data_dir) -> pd.DataFrame:
     path = Path(data_dir) / "participants.tsv"
     if not path.exists():
         return pd.DataFrame({"participant_id": [], "age": [], "gender": []})
+    text = read_text(path)   # a file not UTF-8 is named by it
     try:
-        df = pd.read_csv(path, sep="\t", dtype=str, keep_default_na=False)
-    except (pd.errors.ParserError, UnicodeDecodeError) as exc:
+        df = pd.read_csv(io.StringIO(text), sep="\t", dtype=str, keep_default_na=False)
+    except pd.errors.ParserError as exc:
         raise DataFileError(f"cannot read participants table: {exc}", path) from None
     if "participant_id" not in df.columns:
         raise DataFileError("missing column participant_id", path)
@@ -100,9 +100,10 @@ def read_participants(data_dir) -> pd.DataFrame:
 
 
 def is_synthetic(data_dir) -> bool:
-    """True when the dataset holds a simulated session or is named SYNTHETIC in its
-    ``dataset_description.json``: a fact about the folder. Reports label per participant
-    (:func:`consent.provenance.simulated_participants`)."""
+    """True when the dataset holds a simulated participant (by the one rule of
+    :mod:`consent.provenance`: a sidecar says so, or the dataset is named SYNTHETIC) or is
+    an empty dataset named SYNTHETIC: a fact about the folder. Reports label per
+    participant (:func:`consent.provenance.simulated_participants`)."""
     from consent.provenance import dataset_named_simulated, simulated_participants
 
     return dataset_named_simulated(data_dir) or bool(simulated_participants(data_dir))
@@ -124,23 +125,14 @@ def header_descriptions(data_dir, key: str) -> dict:
     """The session headers' ``SessionInfo[key]`` dicts (e.g. ``items``, ``choice_blocks``:
     what the study defines, written into every session file), merged over the sessions;
     an unreadable sidecar is skipped (reading the data reports it)."""
+    from consent.provenance import session_info, sidecars
+
     out = {}
-    for sidecar in sorted(Path(data_dir).glob("sub-*/ses-*/beh/*_beh.json")):
-        try:
-            info = json.loads(sidecar.read_text(encoding="utf-8")).get("SessionInfo", {})
-        except (ValueError, UnicodeDecodeError, AttributeError):
-            continue
-        if isinstance(info, dict) and isinstance(info.get(key), dict):
+    for sidecar in sidecars(data_dir):
+        info = session_info(sidecar)
+        if isinstance(info.get(key), dict):
             out.update(info[key])
     return out
-
-
-def _json(path) -> dict:
-    try:
-        data = json.loads(Path(path).read_text(encoding="utf-8"))
-    except (ValueError, UnicodeDecodeError) as exc:
-        raise DataFileError(f"not valid JSON: {exc}", path) from None
-    return data if isinstance(data, dict) else {}
 
 
 def display_timing(data_dir) -> pd.DataFrame:
@@ -151,11 +143,13 @@ def display_timing(data_dir) -> pd.DataFrame:
     ``dropped_frames_max`` (in one trial). Simulated sessions have no timing and are
     left out."""
 
+    from consent.provenance import session_info, sidecars
+
     rows = []
     gone = withdrawn_ids(data_dir)
-    for sidecar in sorted(Path(data_dir).glob("sub-*/ses-*/beh/*_beh.json")):
+    for sidecar in sidecars(data_dir):
         pid = sidecar.parts[-4][4:]
-        info = _json(sidecar).get("SessionInfo", {})
+        info = session_info(sidecar, strict=True)
         screen = info.get("screen") if isinstance(info.get("screen"), dict) else None
         tsv = sidecar.with_suffix(".tsv")
         if pid in gone or screen is None or not tsv.exists():

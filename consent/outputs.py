@@ -33,7 +33,7 @@ from dataclasses import dataclass, field
 from datetime import datetime, timezone
 from pathlib import Path
 
-from motion_core.storage import append_line, complete_lines, read_jsonl, replace_file
+from motion_core.storage import append_line, complete_lines, read_jsonl, read_text, replace_file
 
 OUTPUTS = "derivatives/affectlab_outputs.jsonl"
 LEGACY_REPORTS = "derivatives/affectlab_reports.tsv"
@@ -187,7 +187,7 @@ def _legacy_rows(data_dir) -> list[dict]:
     path = Path(data_dir) / LEGACY_REPORTS
     if not path.exists():
         return []
-    text = complete_lines(path.read_text(encoding="utf-8"))
+    text = complete_lines(read_text(path))
     return [{"path": r.get("report") or "", "kind": "report", "what": "report", "time": r.get("time", ""),
              "participants": [p for p in (r.get("participants") or "").split(",") if p], "files": None}
             for r in csv.DictReader(io.StringIO(text), delimiter="\t") if r.get("report")]

@@ -8,14 +8,24 @@ means real, since the simulator always wrote it); ``"completed_utc"`` is null wh
 session runs and the time it ended once the debriefing was shown (absent in sessions
 written before it existed: unknown). A folder holds simulated or real sessions, never
 both: :func:`refuse_mixing` stops ``simulate`` and ``run`` before they write anything.
+
+This module is the one reader of a sidecar's ``SessionInfo`` (:func:`session_info`, for
+the analyses' headers and the study type too) and of the simulated flag
+(:func:`session_records`, :func:`simulated_participants`): reports, exports,
+``participant list`` and the refusals all ask it, so a folder is never simulated to one
+and real to another. One rule about the dataset: a folder whose
+``dataset_description.json`` names it SYNTHETIC (as ``simulate`` writes) makes every
+participant in it simulated, whatever a sidecar says.
 """
 from __future__ import annotations
 
 import json
+import re
 from dataclasses import dataclass
 from pathlib import Path
 
-from motion_core.errors import ParameterError
+from motion_core.errors import DataFileError, ParameterError
+from motion_core.storage import complete_lines, read_text
 
 SIMULATED_KEY = "synthetic"
 COMPLETED_KEY = "completed_utc"
@@ -31,7 +41,7 @@ class SessionRecord:
     session : str
         The session label (``ses-<label>``).
     simulated : bool
-        The sidecar says ``"synthetic": true``.
+        The sidecar says ``"synthetic": true``, or the dataset is named SYNTHETIC.
     completed : bool or None
         True when it ended, False when it was started and never finished (killed or
         stopped), None when its sidecar predates the ``completed_utc`` key.
@@ -49,37 +59,43 @@ class SessionRecord:
     planned: int | None
 
 
-def session_info(sidecar) -> dict:
-    """The ``SessionInfo`` header of a session sidecar; ``{}`` for a missing or unreadable
-    one (such a session counts as real and of unknown completion)."""
+def sidecars(data_dir) -> list[Path]:
+    """Every session sidecar of ``data_dir`` (``sub-*/ses-*/beh/*_beh.json``), in order."""
+    return sorted(Path(data_dir).glob("sub-*/ses-*/beh/*_beh.json"))
+
+
+def session_info(sidecar, *, strict: bool = False) -> dict:
+    """The ``SessionInfo`` header of a session sidecar.
+
+    Parameters
+    ----------
+    sidecar : str or Path
+        A session's ``*_beh.json``.
+    strict : bool
+        Raise for a sidecar that cannot be read; else ``{}`` for it (such a session counts
+        as real and of unknown completion; the analyses, reading strictly, name it).
+
+    Raises
+    ------
+    DataFileError
+        ``strict`` and the sidecar is not UTF-8 or not JSON, naming it.
+    OSError
+        ``strict`` and it cannot be read.
+    """
     try:
-        data = json.loads(Path(sidecar).read_text(encoding="utf-8"))
-    except (OSError, ValueError, UnicodeDecodeError):
-        return {}
+        data = json.loads(read_text(sidecar))
+    except (OSError, ValueError) as exc:
+        if not strict:
+            return {}
+        if isinstance(exc, (OSError, DataFileError)):
+            raise
+        raise DataFileError(f"not valid JSON: {exc}", sidecar) from None
     if not isinstance(data, dict):
         return {}
     info = data.get("SessionInfo") if isinstance(data.get("SessionInfo"), dict) else {}
     if data.get(SIMULATED_KEY) is True:   # an older layout put the flag at the top
         info = {**info, SIMULATED_KEY: True}
     return info
-
-
-def session_is_simulated(sidecar) -> bool:
-    """Whether one session was simulated (its sidecar says ``"synthetic": true``).
-
-    This is the one place a session's simulated flag is read; exports and reports use it
-    (through :func:`simulated_participants` for a whole folder).
-
-    Parameters
-    ----------
-    sidecar : str or Path
-        A session's ``*_beh.json``.
-
-    Returns
-    -------
-    bool
-    """
-    return session_info(sidecar).get(SIMULATED_KEY) is True
 
 
 def session_records(data_dir, pid: str | None = None) -> list[SessionRecord]:
@@ -96,20 +112,19 @@ def session_records(data_dir, pid: str | None = None) -> list[SessionRecord]:
     -------
     list of SessionRecord
     """
-    from motion_core.storage import complete_lines
-
     out = []
+    named = dataset_named_simulated(data_dir)   # every participant of a SYNTHETIC dataset is simulated
     for folder in sorted(Path(data_dir).glob(f"sub-{pid or '*'}/ses-*")):
         sidecars = sorted(folder.glob("beh/*_beh.json"))
         tsvs = sorted(folder.glob("beh/*_beh.tsv"))
         info = session_info(sidecars[0]) if sidecars else {}
         try:
-            text = complete_lines(tsvs[0].read_text(encoding="utf-8")) if tsvs else ""
-        except (OSError, UnicodeDecodeError):
+            text = complete_lines(read_text(tsvs[0])) if tsvs else ""
+        except (OSError, DataFileError):
             text = ""
         done = info.get(COMPLETED_KEY, ...)
         planned = info.get("trials")
-        out.append(SessionRecord(folder.parent.name[4:], folder.name[4:], info.get(SIMULATED_KEY) is True,
+        out.append(SessionRecord(folder.parent.name[4:], folder.name[4:], named or info.get(SIMULATED_KEY) is True,
                                  None if done is ... else done is not None, max(text.count("\n") - 1, 0),
                                  planned if isinstance(planned, int) else None))
     return out
@@ -131,12 +146,14 @@ def simulated_participants(data_dir) -> set:
 
 
 def dataset_named_simulated(data_dir) -> bool:
-    """Whether ``dataset_description.json`` names the dataset SYNTHETIC (as ``simulate`` does)."""
+    """Whether ``dataset_description.json`` names the dataset SYNTHETIC, the word in
+    capitals as ``simulate`` writes it (``"NAME (SYNTHETIC simulated participants)"``): a
+    real study called "Synthetic motion" is not one. Then every participant is simulated."""
     try:
-        desc = json.loads((Path(data_dir) / "dataset_description.json").read_text(encoding="utf-8"))
-    except (OSError, ValueError, UnicodeDecodeError):
+        desc = json.loads(read_text(Path(data_dir) / "dataset_description.json"))
+    except (OSError, ValueError):
         return False
-    return isinstance(desc, dict) and "SYNTHETIC" in str(desc.get("Name", "")).upper()
+    return isinstance(desc, dict) and re.search(r"\bSYNTHETIC\b", str(desc.get("Name", ""))) is not None
 
 
 def _ids(pids) -> str:
@@ -189,6 +206,6 @@ def mark_completed(sidecar, when: str) -> None:
     """
     from motion_core.storage import replace_file
 
-    doc = json.loads(Path(sidecar).read_text(encoding="utf-8"))
+    doc = json.loads(read_text(sidecar))
     doc.setdefault("SessionInfo", {})[COMPLETED_KEY] = when
     replace_file(sidecar, json.dumps(doc, indent=2) + "\n", mode=0o644)

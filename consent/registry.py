@@ -38,7 +38,7 @@ from motion_core._checks import check_label
 from motion_core.errors import ConsentError, ParameterError
 
 from .identity import IdentityStore
-from motion_core.storage import append_line, read_jsonl, replace_file
+from motion_core.storage import append_line, read_jsonl, read_text, replace_file
 
 GENDERS = ("female", "male", "non-binary", "other", "prefer not to say")
 PARTICIPANTS_SIDECAR = {
@@ -98,7 +98,7 @@ def _tsv_rows(path: Path) -> list[dict]:
 
     if not path.exists():
         return []
-    return list(csv.DictReader(io.StringIO(complete_lines(path.read_text(encoding="utf-8"))), delimiter="\t"))
+    return list(csv.DictReader(io.StringIO(complete_lines(read_text(path))), delimiter="\t"))
 
 
 def read_tombstones(path) -> dict:

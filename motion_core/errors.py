@@ -37,6 +37,7 @@ __all__ = [
     "ConsentError",
     "StorageError",
     "no_such",
+    "not_utf8",
     "path_text",
     "system_error_text",
 ]
@@ -52,6 +53,7 @@ class _WhereError(AffectlabError):
     def __init__(self, reason: str, path: str | Path | None = None, line: int | None = None):
         self.reason = reason
         self.path = None if path is None else Path(path)
+        self.filename = None if path is None else str(path)   # as OSError names its file
         self.line = line
         where = []
         if self.path is not None:
@@ -174,15 +176,24 @@ def no_such(what: str, path, base=None) -> str:
     return text
 
 
+def not_utf8(path, exc: UnicodeDecodeError) -> DataFileError:
+    """The :class:`DataFileError` for a file ``path`` that is not UTF-8 text, naming it whole
+    (a decode error never says which file): raised where the file is read, since only that
+    place knows which file it was."""
+    error = DataFileError(f"{path_text(path)}: is not UTF-8 text (byte {exc.start}: {exc.reason}); save it as "
+                          f"UTF-8 text, or give the file the command expects")
+    error.path, error.filename = Path(path), str(path)
+    return error
+
+
 def system_error_text(exc: BaseException) -> str:
     """One line for an ``OSError`` or ``UnicodeDecodeError`` that reached the command line,
-    naming its file: the error's own ``filename``, or else the file the innermost frame of
-    its traceback held open or named (libraries such as imageio-ffmpeg raise a bare
-    ``OSError`` with neither ``errno`` nor file, and a decode error never carries one)."""
+    naming its file when the error carries one (``filename``, ``filename2``) and saying
+    plainly that the file is not known otherwise. Never guessed from the traceback: a frame
+    holds open files (``sys.stderr`` among them) that are not the one that failed. The
+    readers of user files raise :class:`DataFileError` with the path instead
+    (:func:`motion_core.storage.read_text`)."""
     files = [f for f in (getattr(exc, "filename", None), getattr(exc, "filename2", None)) if f is not None]
-    if not files:
-        found = _file_in_traceback(exc.__traceback__)
-        files = [found] if found else []
     where = " and ".join(path_text(f) for f in files) or "(the file is not known)"
     if isinstance(exc, UnicodeDecodeError):
         return (f"{where}: is not UTF-8 text (byte {exc.start}: {exc.reason}); save it as UTF-8 text, or give "
@@ -190,28 +201,3 @@ def system_error_text(exc: BaseException) -> str:
     from .storage import describe_os_error
 
     return f"{where}: {describe_os_error(exc)}"
-
-
-_PATH_LOCALS = ("path", "filename", "file", "fname", "filepath_or_buffer", "source", "tsv", "sidecar")
-
-
-def _file_in_traceback(tb):
-    """The file the innermost frame of a traceback had open (a file object's name) or named
-    (a path-like, or a string under a path-like name, that is an existing file)."""
-    import io
-    import os
-    import traceback
-
-    for frame, _ in reversed(list(traceback.walk_tb(tb))):
-        values = frame.f_locals
-        for value in values.values():
-            if isinstance(value, io.IOBase) and isinstance(getattr(value, "name", None), str):
-                return value.name
-        for value in values.values():
-            if isinstance(value, os.PathLike) and os.path.isfile(value):
-                return os.fspath(value)
-        for name in _PATH_LOCALS:
-            value = values.get(name)
-            if isinstance(value, str) and os.path.isfile(value):
-                return value
-    return None

@@ -22,8 +22,8 @@ from pathlib import Path
 
 from .errors import StorageError
 
-__all__ = ["StorageError", "append_line", "complete_lines", "fsync_folder", "read_jsonl", "removed_on_failure",
-           "replace_file", "write_all"]
+__all__ = ["StorageError", "append_line", "complete_lines", "fsync_folder", "read_jsonl", "read_text",
+           "removed_on_failure", "replace_file", "write_all"]
 
 _REASONS = {errno.ENOSPC: "the disk is full", errno.EROFS: "the file system is read-only",
             errno.EACCES: "permission denied", errno.EPERM: "operation not permitted",
@@ -191,6 +191,35 @@ def replace_file(path, data: bytes | str, *, mode: int = 0o600) -> None:
                 os.unlink(tmp)
             except OSError:
                 pass  # the folder may have turned read-only; the old file is intact either way
+
+
+def read_text(path) -> str:
+    """The whole of a UTF-8 text file a user gave or a command wrote (participants.tsv,
+    a session file or sidecar, a registry); one not UTF-8 is a
+    :class:`~motion_core.errors.DataFileError` naming it (a decode error never says which
+    file, and an ``OSError`` from here names it already).
+
+    Parameters
+    ----------
+    path : str or Path
+
+    Returns
+    -------
+    str
+
+    Raises
+    ------
+    DataFileError
+        The file is not UTF-8 text: its path, the byte and the reason.
+    OSError
+        It cannot be read (its ``filename`` is the path).
+    """
+    from .errors import not_utf8
+
+    try:
+        return Path(path).read_text(encoding="utf-8")
+    except UnicodeDecodeError as exc:
+        raise not_utf8(path, exc) from None
 
 
 def complete_lines(text: str) -> str:

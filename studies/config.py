@@ -44,6 +44,7 @@ from pydantic import Field, field_validator, model_validator
 
 from motion_core.errors import ConfigError, ParameterError, no_such
 from motion_core.schema import Bool, ConfigModel, FileConfig, Float, Int, Label, PositiveFloat, RelativeFile, Str
+from motion_core.storage import read_text
 
 from .questionnaire.items import QuestionnaireBlock, check_ask_if, media_kind
 
@@ -134,7 +135,7 @@ class _BlockBase(ConfigModel):
         if self.instructions_file:
             from .session.screens import markdown_as_text
 
-            return markdown_as_text(Path(self.instructions_file).read_text(encoding="utf-8"))
+            return markdown_as_text(read_text(self.instructions_file))
         return self.instructions or default_instructions(self)
 
     @field_validator("stimuli")
@@ -352,7 +353,7 @@ class Study(FileConfig):
         if self.debriefing_file:
             from .session.screens import markdown_as_text
 
-            return markdown_as_text(Path(self.debriefing_file).read_text(encoding="utf-8"))
+            return markdown_as_text(read_text(self.debriefing_file))
         return self.debriefing or ("Thank you for taking part. The study looks at how people perceive style and "
                                    "emotion in the way others move. If you have questions, please ask the "
                                    "researcher now or write to the contact on your consent form.")

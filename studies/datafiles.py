@@ -93,9 +93,9 @@ def header_torn(tsv) -> bool:
 def read_rows(tsv) -> list[dict]:
     """Rows of a session file; a torn (unterminated) last line is skipped. A file whose
     first line is not the header is refused: a data row must never be read as one."""
-    from motion_core.storage import complete_lines
+    from motion_core.storage import complete_lines, read_text
 
-    text = complete_lines(Path(tsv).read_text(encoding="utf-8"))
+    text = complete_lines(read_text(tsv))
     fields = text.split("\n", 1)[0].split("\t")
     if fields[0] != "participant_id" or not set(fields) <= set(COLUMNS):
         raise DataFileError(NO_HEADER, tsv, 1)

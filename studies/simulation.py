@@ -87,13 +87,12 @@ def data_type(data_dir) -> str | None:
     (``SessionInfo.study_type``), else the type of the built study it lies in (the default
     ``STUDY/data``), else None (data of a hand-written study, or written before sessions
     recorded it)."""
+    from consent.provenance import session_info, sidecars
+
     data_dir = Path(data_dir)
-    for sidecar in sorted(data_dir.glob("sub-*/ses-*/beh/*_beh.json")):
-        try:
-            info = json.loads(sidecar.read_text(encoding="utf-8")).get("SessionInfo", {})
-        except (OSError, UnicodeDecodeError, ValueError, AttributeError):
-            continue   # an unreadable sidecar is the analysis's to report, with its name
-        if isinstance(info, dict) and isinstance(info.get("study_type"), str):
+    for sidecar in sidecars(data_dir):
+        info = session_info(sidecar)   # an unreadable sidecar is the analysis's to report, with its name
+        if isinstance(info.get("study_type"), str):
             return info["study_type"]
     return built_type(data_dir.parent / "study.yaml")
 

@@ -51,7 +51,8 @@ def test_a_damaged_stimulus_names_its_file_not_oserror_oserror(tmp_path):
     plan.write_text(json.dumps({"consent": "agree", "fields": {"gender": "female", "age": "30"}, "delay_s": 0.02}))
     proc = affectlab("session", "run", study, "--data", tmp_path / "data", "--participant", "new", "--autopilot",
                      plan, env={"AFFECTLAB_KEY_FILE": str(tmp_path / "identity.key")})
-    line = one_line(proc, "OSError", repr(str(damaged)), "Could not load meta information")
+    # the session decodes every stimulus before anyone is claimed, naming the damaged one
+    line = one_line(proc, "MediaError", "stimulus happy", "stim/happy.mp4", "cannot be decoded")
     assert "OSError: OSError" not in line
 
 
@@ -61,8 +62,54 @@ def test_a_file_that_is_not_utf8_is_named(tmp_path):
     data = tmp_path / "data"
     data.mkdir()
     (data / "participants.tsv").write_bytes(b"participant_id\tage\n" + b"x" * 9279 + b"\xff\xfe\n")
-    line = one_line(affectlab("participant", "list", "--data", data), "UnicodeDecodeError",
-                    repr(str(data / "participants.tsv")), "is not UTF-8 text (byte 9298")
+    # the reader names the file it read (a DataFileError), never the CLI guessing it
+    one_line(affectlab("participant", "list", "--data", data), "DataFileError",
+             repr(str(data / "participants.tsv")), "is not UTF-8 text (byte 9298")
+
+
+def test_a_decode_error_is_never_blamed_on_stderr_or_another_file(tmp_path):
+    """The command line guessed the file from the traceback's frames, and the first file
+    object there won: a decode error was printed as ``'<stderr>' (nothing of it exists ...)``.
+    A decode error that carries no file now says so; it names no file it did not read."""
+    import io
+
+    from motion_core.errors import system_error_text
+
+    other = tmp_path / "other.txt"
+    other.write_text("an unrelated file, open in the frame that failed\n")
+
+    def decode_while_others_are_open(path):
+        stream = sys.stderr
+        with open(path) as fh:
+            buffer = io.StringIO(fh.read())
+            return (b"ok\n" + b"\xff").decode("utf-8"), stream, buffer
+
+    with pytest.raises(UnicodeDecodeError) as caught:
+        decode_while_others_are_open(other)
+    text = system_error_text(caught.value)
+    assert text.startswith("(the file is not known): is not UTF-8 text (byte 3"), text
+    assert "<stderr>" not in text and str(other) not in text and "other.txt" not in text
+
+
+@pytest.mark.parametrize("where", ["sub-P001/ses-1/beh/sub-P001_ses-1_task-add_beh.tsv", "withdrawn.tsv"])
+def test_a_data_file_that_is_not_utf8_is_named_by_its_reader(tmp_path, where):
+    """Each reader of a file the user gives names it when it is not UTF-8 text: a session
+    file read by an analysis, and the withdrawal list read by ``participant list``."""
+    data = tmp_path / "data"
+    (data / where).parent.mkdir(parents=True, exist_ok=True)
+    (data / "participants.tsv").write_text("participant_id\tage\tgender\nsub-P001\t30\tfemale\n")
+    (data / where).write_bytes(b"participant_id\tx\n" + b"\xe9t\xe9\n")
+    if where == "withdrawn.tsv":
+        proc = affectlab("participant", "list", "--data", data)
+    else:
+        from analysis.sessions import load_sessions
+        from motion_core.errors import DataFileError
+
+        with pytest.raises(DataFileError) as caught:
+            load_sessions(data)
+        assert caught.value.filename == str(data / where)
+        return
+    one_line(proc, "DataFileError", repr(str(data / where)), "is not UTF-8 text (byte 17")
 
 
 # -- a mistyped path cut exactly where the typo is ---------------------------------------------

@@ -221,7 +221,7 @@ def test_arrays_whose_sizes_add_up_past_the_cap_are_refused_before_inflating(sav
     stream, inflated = bomb_member((elements,))
     replace_member(folder / "arrays.npz", "explained_variance_ratio.npy", stream, inflated)
     start = time.perf_counter()
-    refused(saved, folder, capsys, "arrays.npz: the arrays would inflate to " + f"{inflated + sum_of_others(folder)}")
+    refused(saved, folder, capsys, f"arrays.npz: the arrays would inflate to {inflated + sum_of_others(folder)}")
     assert time.perf_counter() - start < 10          # refused from the directory, never inflated
     assert main(["recognition", "predict", str(folder), str(saved / "walk.bvh")]) == 2
     assert fragment in capsys.readouterr().err      # and it says which cap

@@ -19,7 +19,7 @@ from datetime import datetime, timedelta, timezone
 import pytest
 import yaml
 
-from consent.provenance import session_is_simulated, simulated_participants
+from consent.provenance import simulated_participants
 from consent.registry import STALE_CLAIM_HOURS, StudyRegistry
 from studies.additivity.build import build_study
 from studies.additivity.config import validate_additivity
@@ -118,7 +118,7 @@ def test_simulate_refuses_a_folder_with_a_real_session(lab, tmp_path, capsys):
     assert [r[:4] for r in listing(capsys, data)] == [["P001", "active", "1", "real"]]
     sidecar = next(data.glob("sub-P001/ses-1/beh/*_beh.json"))
     info = json.loads(sidecar.read_text())["SessionInfo"]
-    assert info["synthetic"] is False and info["completed_utc"] and not session_is_simulated(sidecar)
+    assert info["synthetic"] is False and info["completed_utc"]
 
 
 def test_run_refuses_a_folder_with_simulated_sessions(lab, tmp_path, capsys):
@@ -187,3 +187,36 @@ def test_a_stale_claim_of_another_host_is_listed_and_unlocked_when_asked(tmp_pat
         assert code == 2 and says in err and len(err.strip().splitlines()) == 1
         assert (private / "active" / f"{pid}.json").exists()
     assert affectlab(capsys, "participant", "unlock", "P004", "--data", data, "--yes")[0] == 2   # none left
+
+
+def folder_named(tmp_path, name: str):
+    """A data folder as ``simulate`` of an older affectlab left it: the dataset named
+    ``name``, one completed session whose sidecar says ``"synthetic": false``."""
+    data = tmp_path / "data"
+    beh = data / "sub-P001" / "ses-1" / "beh"
+    beh.mkdir(parents=True)
+    (data / "dataset_description.json").write_text(json.dumps({"Name": name, "BIDSVersion": "1.9.0"}))
+    (data / "participants.tsv").write_text("participant_id\tage\tgender\nsub-P001\t30\tfemale\n")
+    (beh / "sub-P001_ses-1_task-add_beh.json").write_text(json.dumps(
+        {"SessionInfo": {"synthetic": False, "completed_utc": "2026-01-01T00:00:00+00:00", "trials": 1}}))
+    (beh / "sub-P001_ses-1_task-add_beh.tsv").write_text("participant_id\tsession\nP001\t1\n")
+    return data
+
+
+@pytest.mark.parametrize("name, simulated", [("add (SYNTHETIC simulated participants)", True),
+                                             ("Synthetic motion perception", False)])
+def test_every_reader_of_the_simulated_flag_applies_one_rule_about_the_dataset_name(tmp_path, capsys, name,
+                                                                                     simulated):
+    """Three readers of the flag disagreed: only ``is_synthetic`` looked at the SYNTHETIC
+    dataset name, so a folder was simulated to it and real to the reports
+    (``simulated_participants``), the exports (``synthetic_participants``) and
+    ``participant list``. Now a dataset named SYNTHETIC (the word in capitals, as
+    ``simulate`` writes it) makes every participant simulated, for all of them; a real
+    study merely called "Synthetic ..." is real for all of them."""
+    from analysis.sessions import is_synthetic, synthetic_participants
+
+    data = folder_named(tmp_path, name)
+    assert simulated_participants(data) == ({"P001"} if simulated else set())
+    assert synthetic_participants(data) == {"P001": simulated}
+    assert is_synthetic(data) is simulated
+    assert listing(capsys, data)[0][3] == ("simulated" if simulated else "real")
