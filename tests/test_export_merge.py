@@ -173,6 +173,11 @@ def test_every_row_and_the_file_say_the_participants_are_simulated(groups, tmp_p
     doc = json.loads(sidecar.read_text())
     del doc["SessionInfo"]["synthetic"]
     sidecar.write_text(json.dumps(doc))
+    # in a dataset named SYNTHETIC every participant is simulated (the one rule of consent.provenance)
+    affectlab("additivity", "export", data, "-o", tmp_path / "n.sav")
+    assert pyreadstat.read_sav(tmp_path / "n.sav")[0]["simulated"].tolist() == [1.0] * 4
+    described = data / "dataset_description.json"
+    described.write_text(json.dumps({**json.loads(described.read_text()), "Name": "add"}))
     affectlab("additivity", "export", data, "-o", tmp_path / "m.sav")
     sav, meta = pyreadstat.read_sav(tmp_path / "m.sav")
     assert dict(zip(sav["participant_id"], sav["simulated"])) == {"P001": 1, "P002": 1, "P003": 0, "P004": 1}
