@@ -80,13 +80,7 @@ class Export:
         """Whether the participants are simulated, in words (from the ``simulated``
         column; empty when not known, e.g. ratings from a CSV): the .sav's file label and
         the codebook's first row. At most 64 bytes, SPSS's file label."""
-        if "simulated" not in self.wide.columns:
-            return ""
-        n, k = len(self.wide), int(self.wide["simulated"].sum())
-        who = f"{n} participant{'' if n == 1 else 's'}"
-        if n and k == n:
-            return f"SYNTHETIC: simulated data ({who}, all simulated)"
-        return f"MIXED: {k} of {who} simulated (column simulated)" if k else f"real data ({who}, none simulated)"
+        return simulated_label(self.wide["simulated"]) if "simulated" in self.wide.columns else ""
 
     def codebook(self) -> pd.DataFrame:
         """Every wide column with its label (``question``) and, for a coded column, one
@@ -101,6 +95,17 @@ class Export:
                       "measure": self.measure(column)} for code, label in codes.items()] or [
                 {**base, "code": "", "label": "", "measure": self.measure(column)}]
         return pd.DataFrame(rows, columns=["variable", "question", "code", "label", "measure"])
+
+
+def simulated_label(simulated) -> str:
+    """The file label of a table whose ``simulated`` column (1/0 per participant) is
+    ``simulated``: :attr:`Export.file_label`, also as a purge rewrites it
+    (:mod:`consent.purge`)."""
+    n, k = len(simulated), int(pd.to_numeric(pd.Series(simulated)).sum())
+    who = f"{n} participant{'' if n == 1 else 's'}"
+    if n and k == n:
+        return f"SYNTHETIC: simulated data ({who}, all simulated)"
+    return f"MIXED: {k} of {who} simulated (column simulated)" if k else f"real data ({who}, none simulated)"
 
 
 def code_text(code) -> str:

@@ -188,16 +188,19 @@ def report_folder(analysis):
     argument the report folder) so that the folder is checked (:func:`report_state`) before
     anything is read or written, whoever calls it. An earlier report is replaced when the
     analysis is complete (saying so), and put back as it was if the analysis fails; what a
-    failed analysis created in a new or empty folder is removed."""
+    failed analysis created in a new or empty folder is removed. The report is registered
+    for a later withdrawal only then (:func:`consent.outputs.settled`): a put-back report
+    keeps its own registration."""
     import functools
 
+    from consent.outputs import settled
     from motion_core.outputs import replaced_in_place
     from motion_core.storage import removed_on_failure
 
     @functools.wraps(analysis)
     def checked(source, out, *args, overwrite: bool = False, **kwargs):
         earlier = report_state(out, overwrite=overwrite) == "earlier"
-        with replaced_in_place(out, what="report") if earlier else removed_on_failure(out):
+        with settled(), replaced_in_place(out, what="report") if earlier else removed_on_failure(out):
             mark_report_folder(out)
             return analysis(source, out, *args, **kwargs)
     return checked

@@ -6,29 +6,39 @@ file, an analysis of a ratings CSV) is registered in the data folder it came fro
 (:func:`motion_core.storage.append_line`) under the registry's lock::
 
     {"path": "/abs/report", "kind": "report", "what": "questionnaire report",
-     "time": "2026-...", "participants": ["P001", "P002"], "files": ["/abs/report/report.html", ...],
+     "time": "2026-...", "participants": ["P001", "P002"],
+     "files": [{"path": "/abs/report/report.html", "size": 5120, "sha256": "...",
+                "inode": 1234, "mtime_ns": 1766...}, ...],
      "source": "/abs/data"}
 
-``path`` and ``files`` are stored resolved. ``kind`` is ``report`` (a folder; ``files``
-are those the report wrote) or ``export`` (a file; ``files`` the table and, for a wide
-CSV, its codebook). A ratings CSV from elsewhere (``--csv``) registers its outputs in the
-data folder whose tombstones it is checked against: ``--withdrawn-from``, else the CSV's
-own folder (:func:`home_of`), so ``participant withdraw ID --data THAT_FOLDER`` finds them.
+``path`` and the files' paths are stored resolved. ``kind`` is ``report`` (a folder;
+``files`` are those the report wrote) or ``export`` (a file; ``files`` the table and, for
+a wide CSV, its codebook). Each file's size, SHA-256, inode and time say what was
+written (:func:`file_check`): a purge touches only files that still match
+(:meth:`Output.changed`), so a file written since by something else (the report of
+another data folder made into the same folder) is left. A ratings CSV from elsewhere
+(``--csv``) registers its outputs in the data folder whose tombstones it is checked
+against: ``--withdrawn-from``, else the CSV's own folder (:func:`home_of`), so
+``participant withdraw ID --data THAT_FOLDER`` finds them.
 The registry of earlier versions, ``derivatives/affectlab_reports.tsv`` (report folder,
 time, ids; no files), is read too.
 
 A file belongs to the registration that wrote it last: a report made again into the same
 folder takes over the files it rewrote, while files an earlier report left there stay
-listed with the earlier report's participants.
+listed with the earlier report's participants. A report is registered once it is in
+place (:func:`settled`): a failed re-run whose earlier report is put back registers
+nothing, and a failed run registers only the files it leaves behind.
 """
 from __future__ import annotations
 
 import csv
+import hashlib
 import io
 import json
 import os
 import stat
 from contextlib import contextmanager
+from contextvars import ContextVar
 from dataclasses import dataclass, field
 from datetime import datetime, timezone
 from pathlib import Path
@@ -56,6 +66,8 @@ class Output:
     files : dict of Path to set, or None
         File -> participant ids; None for an entry of the old registry (the folder's
         files are not known).
+    checks : dict
+        File -> its :func:`file_check` when registered (None: not recorded).
     legacy_ids : set
         The ids of an old-registry entry.
     """
@@ -64,7 +76,18 @@ class Output:
     kind: str
     what: str
     files: dict | None = field(default_factory=dict)
+    checks: dict = field(default_factory=dict)
     legacy_ids: set = field(default_factory=set)
+
+    def changed(self, f: Path) -> str:
+        """Why ``f`` is not the file registered (``""`` when it still is): written again
+        since, by something else, or no longer a regular file."""
+        now = file_check(f)
+        if now is None:
+            return "no longer a regular file"
+        if self.checks.get(f) != now:
+            return "changed since it was registered (written again since, perhaps by another data folder's output)"
+        return ""
 
     def participants(self) -> set:
         ids = set(self.legacy_ids)
@@ -75,6 +98,32 @@ class Output:
     def files_of(self, pid: str) -> list[Path]:
         """The files that hold ``pid`` (by the registry) and still exist, in the order written."""
         return [f for f, ids in (self.files or {}).items() if pid in ids and os.path.lexists(f)]
+
+
+def file_check(path) -> dict | None:
+    """``{"size", "sha256", "inode", "mtime_ns"}`` of the regular file ``path`` (a link
+    is not followed), or None when it is missing or not a regular file (a FIFO is never
+    opened). The checksum tells other contents; the inode and time tell a file written
+    again with the same contents (a table describing columns, identical in two studies'
+    reports), which is not the registered file either. Moving a file keeps both."""
+    try:
+        st = os.lstat(path)
+        if not stat.S_ISREG(st.st_mode):
+            return None
+        digest = hashlib.sha256()
+        with open(path, "rb", opener=lambda p, flags: os.open(p, flags | os.O_NOFOLLOW)) as fh:
+            for block in iter(lambda: fh.read(1 << 20), b""):
+                digest.update(block)
+    except OSError:
+        return None
+    return {"size": st.st_size, "sha256": digest.hexdigest(), "inode": st.st_ino, "mtime_ns": st.st_mtime_ns}
+
+
+def shown(path) -> str:
+    """A path or file name on one line: quoted, with escapes, when it holds a tab, a
+    newline or another control character (as JSON writes it)."""
+    text = str(path)
+    return json.dumps(text, ensure_ascii=False) if any(ord(c) < 32 or ord(c) == 127 for c in text) else text
 
 
 def _now() -> str:
@@ -130,9 +179,16 @@ def register_output(data_dir, path, *, kind: str, what: str, participants, files
     StorageError
         If the line cannot be appended.
     """
+    checks = None if files is None else {Path(f).resolve(): file_check(f) for f in files}
+    _register(data_dir, path, kind=kind, what=what, participants=participants, checks=checks, source=source)
+
+
+def _register(data_dir, path, *, kind, what, participants, checks, source) -> None:
+    """Append the record of :func:`register_output`; ``checks``: resolved file -> its
+    :func:`file_check` (files that are not regular files are not recorded)."""
+    files = None if checks is None else [{"path": str(f), **c} for f, c in checks.items() if c is not None]
     record = {"path": str(Path(path).resolve()), "kind": kind, "what": what, "time": _now(),
-              "participants": sorted({str(p) for p in participants}),
-              "files": None if files is None else [str(Path(f).resolve()) for f in files],
+              "participants": sorted({str(p) for p in participants}), "files": files,
               "source": str(Path(source if source is not None else data_dir).resolve())}
     with _locked(data_dir):
         append_line(Path(data_dir) / OUTPUTS, json.dumps(record, ensure_ascii=False), mode=0o644)
@@ -154,11 +210,35 @@ def _file_state(folder: Path) -> dict:
     return out
 
 
+_PENDING: ContextVar[list | None] = ContextVar("affectlab_pending_reports", default=None)
+
+
+@contextmanager
+def settled():
+    """Hold the registrations of the reports written inside the block until it ends, then
+    register each file only if it is still as the report left it. The report folder's
+    guard (:func:`analysis.htmlreport.report_folder`) runs inside this block: when a
+    re-run fails it puts the earlier report back, whose files are then not the failed
+    run's (their earlier registration stands), and it removes what a failed run wrote in
+    a new folder."""
+    pending = []
+    token = _PENDING.set(pending)
+    try:
+        yield
+    finally:
+        _PENDING.reset(token)
+        for checks, kwargs in pending:
+            kept = {f: c for f, c in checks.items() if c is not None and file_check(f) == c}
+            if kept:
+                _register(checks=kept, **kwargs)
+
+
 @contextmanager
 def report_registered(data_dir, out, what: str, participants, *, source=None):
     """Register the report written inside the block: the files under ``out`` the block
-    created or rewrote, with ``participants``. Registered even when the block fails
-    part-way, since the files it wrote hold the participants' data too.
+    created or rewrote, with ``participants``; also when the block fails part-way, the
+    files it leaves hold the participants' data too. Inside :func:`settled` the
+    registration waits until the report is in place (or put back).
 
     Parameters
     ----------
@@ -177,10 +257,14 @@ def report_registered(data_dir, out, what: str, participants, *, source=None):
     try:
         yield
     finally:
-        written = [p for p, state in _file_state(out).items() if before.get(p) != state]
-        if written:
-            register_output(data_dir, out, kind="report", what=what, participants=participants, files=written,
-                            source=source)
+        checks = {p.resolve(): file_check(p) for p, state in _file_state(out).items() if before.get(p) != state}
+        kwargs = dict(data_dir=data_dir, path=out, kind="report", what=what, participants=participants,
+                      source=source)
+        pending = _PENDING.get()
+        if pending is not None:
+            pending.append((checks, kwargs))
+        elif checks:
+            _register(checks=checks, **kwargs)
 
 
 def _legacy_rows(data_dir) -> list[dict]:
@@ -226,9 +310,18 @@ def read_outputs(data_dir) -> list[Output]:
             continue
         if out.files is None:                # a report made again where an old one was: it replaced it
             out.files, out.legacy_ids = {}, set()
-        for f in r["files"]:
-            out.files[Path(f)] = ids
+        for entry in r["files"]:
+            f, check = _entry(entry)
+            out.files[f], out.checks[f] = ids, check
     return list(outputs.values())
+
+
+def _entry(entry) -> tuple:
+    """A registered file and its check (None for a bare path, written before checks were
+    recorded: such a file is never taken to match)."""
+    if isinstance(entry, str):
+        return Path(entry), None
+    return Path(entry["path"]), {k: entry.get(k) for k in ("size", "sha256", "inode", "mtime_ns")}
 
 
 def outputs_including(data_dir, pid: str) -> list[Output]:
@@ -253,11 +346,13 @@ def outputs_including(data_dir, pid: str) -> list[Output]:
     return found
 
 
-def forget(data_dir, pid: str, cleaned) -> None:
+def forget(data_dir, pid: str, cleaned, rewritten=()) -> None:
     """After a purge: take ``pid`` out of the registry's records of the outputs in
-    ``cleaned`` (paths; every file of theirs edited or deleted) and drop the files and
-    records that are gone, so the registry holds the id only where it still is. The old
-    registry's rows go into the JSON file and it is removed. Atomic, under the lock.
+    ``cleaned`` (paths; every file of theirs edited or deleted), record the new checks of
+    the files the purge ``rewritten`` (so a later purge still finds them as registered),
+    and drop the files and records that are gone, so the registry holds the id only where
+    it still is. The old registry's rows go into the JSON file and it is removed. Atomic,
+    under the lock.
 
     Parameters
     ----------
@@ -265,8 +360,11 @@ def forget(data_dir, pid: str, cleaned) -> None:
     pid : str
     cleaned : iterable of str or Path
         Output paths cleaned of ``pid``.
+    rewritten : iterable of str or Path
+        Registered files the purge edited.
     """
     cleaned = {str(p) for p in cleaned}
+    rechecked = {str(f): file_check(f) for f in rewritten}
     with _locked(data_dir):
         kept = []
         for r in _records(data_dir):
@@ -276,10 +374,18 @@ def forget(data_dir, pid: str, cleaned) -> None:
                     if not os.path.lexists(r["path"]):
                         continue
                 else:
-                    r["files"] = [f for f in r["files"] if os.path.lexists(f)]
+                    r["files"] = [f for f in r["files"] if os.path.lexists(str(_entry(f)[0]))]
                     if not r["files"]:
                         continue
+            if r.get("files"):
+                r["files"] = [_rechecked(f, rechecked) for f in r["files"]]
             kept.append(r)
         replace_file(Path(data_dir) / OUTPUTS, "".join(json.dumps(r, ensure_ascii=False) + "\n" for r in kept),
                      mode=0o644)
         (Path(data_dir) / LEGACY_REPORTS).unlink(missing_ok=True)
+
+
+def _rechecked(entry, rechecked: dict):
+    f = str(_entry(entry)[0])
+    check = rechecked.get(f)
+    return {"path": f, **check} if check else entry

@@ -3,6 +3,7 @@ reports of every study type (with --free-text and a --csv analysis), typed_answe
 every export format, a report folder with a tab in its name, the old registry, and
 symbolic links planted in an output. Through the command line, on simulated sessions."""
 import copy
+import csv
 import io
 import json
 import subprocess
@@ -286,3 +287,147 @@ def test_the_purge_follows_no_symlink_and_touches_no_file_the_registry_does_not_
     assert not (report / "report.html").exists() and not (data / "sub-P001").exists()
     again = withdraw(data, key, "P001", "--yes")                       # still listed: they were not cleaned
     assert again.returncode == 2 and "1 output(s) still include them" in again.stderr
+
+
+# -- the registry against re-runs, reused folders and old entries; the purge's edits --------
+def test_the_withdraw_cli_asks_and_lists_the_reports_to_make_again(tmp_path):
+    from consent.outputs import register_output
+
+    from .test_data_safety import _with_data
+
+    _with_data(tmp_path)
+    report = tmp_path / "report"
+    report.mkdir()
+    (report / "report.html").write_text("<p>P001</p>\n")
+    register_output(tmp_path / "data", report, kind="report", what="report", participants=["P001"],
+                    files=[report / "report.html"])
+    cmd = [sys.executable, "-m", "studies", "participant", "withdraw", "P001", "--data", str(tmp_path / "data"),
+           "--key-file", str(tmp_path / "key")]
+    proc = subprocess.run(cmd, input="n\n", capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 3 and (tmp_path / "data" / "sub-P001").exists()     # answered no: nothing done
+    proc = subprocess.run(cmd + ["--yes"], capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 0, proc.stderr
+    assert str(report.resolve()) in proc.stdout and "regenerate" in proc.stdout
+
+
+def test_a_failed_rerun_leaves_the_earlier_report_registered_with_its_own_participants(tmp_path, ok, withdraw,
+                                                                                        monkeypatch):
+    from analysis import questionnaire_report
+    from consent.outputs import outputs_including, read_outputs
+
+    study = tmp_path / "study"
+    data = questionnaire_study(ok, study, n=2)
+    type_comment(data, "P001", "P001's own comment")       # the re-run writes typed_answers.csv too
+    type_comment(data, "P002")
+    report = study / "report"
+    ok("questionnaire", "analyze", data, "-o", report, "--free-text")
+    assert withdraw(data, tmp_path / "key", "P002", "--yes").returncode == 0      # outputs not purged
+    written = questionnaire_report.write_questionnaire_report
+
+    def fails_when_written(result, out):
+        written(result, out)
+        raise OSError("the disk is full")
+    monkeypatch.setattr(questionnaire_report, "write_questionnaire_report", fails_when_written)
+    with pytest.raises(OSError):
+        questionnaire_report.analyze_questionnaire(data, report, free_text=True)      # P001 only, fails
+    assert COMMENT in (report / "typed_answers.csv").read_text()                   # the earlier report is back
+    held = outputs_including(data, "P002")
+    assert [o.path for o in held] == [report.resolve()]
+    assert {(report / name).resolve() for name in ("typed_answers.csv", "report.html")} <= set(
+        held[0].files_of("P002"))
+    # a failed run into a new folder leaves nothing, so registers nothing
+    with pytest.raises(OSError):
+        questionnaire_report.analyze_questionnaire(data, study / "new_report", free_text=True)
+    assert not (study / "new_report").exists()
+    assert [o.path for o in read_outputs(data)] == [report.resolve()]
+
+
+def test_a_report_folder_made_again_from_another_data_folder_is_not_touched_by_the_first_ones_purge(tmp_path, ok):
+    from analysis.questionnaire_report import analyze_questionnaire
+    from consent.outputs import outputs_including
+    from consent.purge import purge_outputs
+
+    first, second = questionnaire_study(ok, tmp_path / "a", n=4), questionnaire_study(ok, tmp_path / "b", n=3)
+    report = tmp_path / "report"
+    analyze_questionnaire(first, report, free_text=True)
+    ok("questionnaire", "export", first, "-o", tmp_path / "a.csv", "--format", "long")
+    analyze_questionnaire(second, report, free_text=True)                         # the earlier report replaced
+    theirs = {p.name: p.read_bytes() for p in report.iterdir()}
+    outcomes = purge_outputs(first, "P001", outputs_including(first, "P001"))
+    assert {p.name: p.read_bytes() for p in report.iterdir()} == theirs          # the second's report intact
+    left = [o for o in outcomes if o.action == "left"]
+    assert left and all("changed since it was registered" in o.detail for o in left)
+    assert [o.action for o in outcomes if o.path.name == "a.csv"] == ["edited"]
+    # the purge's own edit is recorded: the next withdrawal still finds the file as registered
+    again = purge_outputs(first, "P002", outputs_including(first, "P002"))
+    assert [o.action for o in again if o.path.name == "a.csv"] == ["edited"]
+    assert "P002" not in (tmp_path / "a.csv").read_text() and "P003" in (tmp_path / "a.csv").read_text()
+
+
+def test_an_old_registry_entry_deletes_only_the_reports_own_files(tmp_path):
+    from analysis.htmlreport import mark_report_folder
+    from consent.outputs import outputs_including
+    from consent.purge import purge_outputs
+
+    data, folder = tmp_path / "data", tmp_path / "mine"
+    mark_report_folder(folder)                         # main's `analyze -o mine --overwrite` left report.json
+    ours = ["report.html", "means.csv", "means.json", "figure.png", "figure.svg"]
+    theirs = ["thesis.docx", "settings.json", "notes.txt", "raw/ratings.csv"]
+    for name in ours + theirs:
+        (folder / name).parent.mkdir(exist_ok=True)
+        (folder / name).write_text(f"{name} P001\n")
+    (folder / "linked.csv").symlink_to(folder / "notes.txt")                # not a regular file: stays
+    (data / "derivatives").mkdir(parents=True)
+    (data / LEGACY_REPORTS).write_text(f"report\ttime\tparticipants\n{folder.resolve()}\t2026-01-01\tP001,P002\n")
+    outcomes = purge_outputs(data, "P001", outputs_including(data, "P001"))
+    assert sorted(str(p.relative_to(folder)) for p in folder.rglob("*")) == sorted(
+        theirs + ["raw", "linked.csv"])
+    assert [(o.path, o.action) for o in outcomes] == [(folder.resolve(), "deleted")]
+    assert "6 file(s) of the report" in outcomes[0].detail and "the folder stays" in outcomes[0].detail
+    assert "thesis.docx" in outcomes[0].detail
+
+
+def test_the_purge_relabels_the_exports_of_the_participants_left(tmp_path, ok):
+    from consent.outputs import outputs_including
+    from consent.purge import purge_outputs
+
+    study = tmp_path / "study"
+    data = questionnaire_study(ok, study, n=4)
+    ok("questionnaire", "export", data, "-o", study / "wide.csv", "--format", "wide")
+    ok("questionnaire", "export", data, "-o", study / "answers.sav")
+    codebook = study / "wide.codebook.csv"
+    assert "SYNTHETIC: simulated data (4 participants, all simulated)" in codebook.read_text()
+    outcomes = purge_outputs(data, "P001", outputs_including(data, "P001"))
+    label = "SYNTHETIC: simulated data (3 participants, all simulated)"
+    assert pyreadstat.read_sav(str(study / "answers.sav"), metadataonly=True)[1].file_label == label
+    assert next(csv.DictReader(codebook.open()))["question"] == label
+    assert ("edited", f"its file label (first row) now reads: {label}") in [
+        (o.action, o.detail) for o in outcomes if o.path == codebook.resolve()]
+    again = purge_outputs(data, "P002", outputs_including(data, "P002"))     # the rewritten codebook as registered
+    assert not [o for o in again if o.action == "left"]
+    assert "(2 participants, all simulated)" in codebook.read_text()
+
+
+def test_tsv_tables_are_edited_a_sav_that_is_no_file_is_left_and_deleted_names_are_escaped(tmp_path):
+    import pandas as pd
+
+    from analysis.htmlreport import mark_report_folder
+    from consent.outputs import outputs_including, register_output
+    from consent.purge import purge_outputs
+
+    data, sav, tsv, report = tmp_path / "data", tmp_path / "a.sav", tmp_path / "a.tsv", tmp_path / "report"
+    data.mkdir()
+    pyreadstat.write_sav(pd.DataFrame({"participant_id": ["P001", "P002"], "x": [1.0, 2.0]}), str(sav))
+    tsv.write_text("participant_id\tanswer, with a comma\nP001\tyes, P001\nP002\tno\n")
+    mark_report_folder(report)
+    (report / "fig\tone.png").write_text("P001\n")
+    (report / "notes.txt").write_text("the user's\n")                    # the folder stays, the figure named
+    for path, kind, files in ((sav, "export", [sav]), (tsv, "export", [tsv]), (report, "report",
+                                                                               [report / "fig\tone.png"])):
+        register_output(data, path, kind=kind, what=kind, participants=["P001", "P002"], files=files)
+    sav.unlink()
+    sav.mkdir()                                                            # no longer a plain file
+    outcomes = {o.path.name: o for o in purge_outputs(data, "P001", outputs_including(data, "P001"))}
+    assert (outcomes["a.sav"].action, outcomes["a.sav"].detail) == ("left", "no longer a regular file")
+    assert outcomes["a.tsv"].action == "edited" and tsv.read_text() == "participant_id\tanswer, with a comma\nP002\tno\n"
+    assert '"fig\\tone.png"' in outcomes["report"].detail and "\t" not in outcomes["report"].detail

@@ -106,12 +106,10 @@ def _question(pid, data, held, done, purge) -> str:
 
 
 def _shown(path) -> str:
-    """A path on one line: quoted, with escapes, when it holds a tab, a newline or another
-    control character."""
-    import json
+    """A path on one line (:func:`consent.outputs.shown`)."""
+    from consent.outputs import shown
 
-    text = str(path)
-    return json.dumps(text, ensure_ascii=False) if any(ord(c) < 32 or ord(c) == 127 for c in text) else text
+    return shown(path)
 
 
 def _listed(out, pid) -> str:
