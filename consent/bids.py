@@ -1,5 +1,4 @@
-"""The files that make a data folder a valid BIDS dataset (BIDS 1.9), and the record of
-which reports used which participants.
+"""The files that make a data folder a valid BIDS dataset (BIDS 1.9).
 
 The official validator (``bids-validator`` 1.x) accepts a folder written here: the
 description with its authors, a README, ``participants.tsv`` with ``sub-<id>`` ids and
@@ -70,49 +69,3 @@ def ensure_dataset_files(data_dir, name: str, participants_sidecar: dict, partic
             replace_file(data_dir / file, text, mode=0o644)
     if not (data_dir / "participants.tsv").exists():
         append_line(data_dir / "participants.tsv", participants_header, mode=0o644)
-
-
-def register_report(data_dir, report_dir, participant_ids) -> None:
-    """Note that ``report_dir`` was made from ``data_dir`` with these participants, the
-    folder as a whole (the analyses register the files they wrote, with
-    :func:`consent.outputs.report_registered`).
-
-    Parameters
-    ----------
-    data_dir : str or Path
-        The data folder; the record goes into its registry of outputs
-        (:data:`consent.outputs.OUTPUTS`).
-    report_dir : str or Path
-        The report's folder (stored resolved).
-    participant_ids : iterable of str
-        The ids the report included.
-
-    Raises
-    ------
-    StorageError
-        If the record cannot be appended.
-    """
-    from .outputs import register_output
-
-    register_output(data_dir, report_dir, kind="report", what="report", participants=participant_ids, files=None)
-
-
-def reports_including(data_dir, pid: str) -> list[str]:
-    """Report folders made from ``data_dir`` that still hold ``pid``'s data (by the
-    registry of outputs, :mod:`consent.outputs`, which reads the old
-    ``derivatives/affectlab_reports.tsv`` too).
-
-    Parameters
-    ----------
-    data_dir : str or Path
-    pid : str
-        A participant id.
-
-    Returns
-    -------
-    list of str
-        Report folders, sorted; empty when no report was recorded.
-    """
-    from .outputs import outputs_including
-
-    return sorted(str(o.path) for o in outputs_including(data_dir, pid) if o.kind == "report")

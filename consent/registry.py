@@ -596,8 +596,8 @@ class StudyRegistry:
         -------
         dict
             ``files`` (data files deleted), ``consent_records`` (records deleted),
-            ``identity`` (whether an identity entry was deleted) and
-            ``reports_to_regenerate`` (report folders that included the participant).
+            ``identity`` (whether an identity entry was deleted). The outputs that still
+            include the participant are :func:`consent.outputs.outputs_including`'s.
 
         Raises
         ------
@@ -625,9 +625,6 @@ class StudyRegistry:
             removed = self._delete_everything_of(pid)
             self._tombstone(pid, "complete")
             self.release(pid)
-        from .bids import reports_including
-
-        removed["reports_to_regenerate"] = reports_including(self.data_dir, pid)
         return removed
 
     def _tombstone(self, pid: str, status: str) -> None:

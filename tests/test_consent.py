@@ -74,7 +74,7 @@ def test_registry_keeps_identity_out_of_the_data_and_withdraws(tmp_path):
     assert reg.next_id() == "P003"
     assert len(load_sessions(tmp_path / "data")) == 1
     removed = reg.withdraw("P001")
-    assert removed == {"files": 1, "consent_records": 1, "identity": True, "reports_to_regenerate": []}
+    assert removed == {"files": 1, "consent_records": 1, "identity": True}
     assert not (tmp_path / "data" / "sub-P001").exists()
     assert [r["participant_id"] for r in reg.participants()] == ["P002"]
     assert all(r.get("participant_id") != "P001" for r in reg.consent_records())

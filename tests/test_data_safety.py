@@ -175,21 +175,6 @@ def test_an_interrupted_withdrawal_is_finished_by_a_retry(tmp_path, monkeypatch)
         reg.withdraw("P001")
 
 
-def test_withdraw_cli_asks_and_lists_the_reports_to_make_again(tmp_path):
-    from consent.bids import register_report
-
-    _with_data(tmp_path)
-    (tmp_path / "report").mkdir()        # a deleted report is not listed; this one exists
-    register_report(tmp_path / "data", tmp_path / "report", ["P001"])
-    cmd = [sys.executable, "-m", "studies", "participant", "withdraw", "P001", "--data", str(tmp_path / "data"),
-           "--key-file", str(tmp_path / "key")]
-    proc = subprocess.run(cmd, input="n\n", capture_output=True, text=True, timeout=60)
-    assert proc.returncode == 3 and (tmp_path / "data" / "sub-P001").exists()     # answered no: nothing done
-    proc = subprocess.run(cmd + ["--yes"], capture_output=True, text=True, timeout=60)
-    assert proc.returncode == 0, proc.stderr
-    assert str((tmp_path / "report").resolve()) in proc.stdout and "regenerate" in proc.stdout
-
-
 # -- identifiers ---------------------------------------------------------------------------
 @pytest.mark.parametrize("pid", ["P009\n", "P" * 301, "../x", "sub-..", "P 9", "P9.", "", "Pé"])
 def test_bad_ids_are_refused_before_any_file_is_touched(tmp_path, pid):
