@@ -103,13 +103,24 @@ def existing_data(data, what: str = "a BIDS data folder") -> Path:
 def this_types_data(args) -> None:
     """The data of an ``analyze`` or ``export``: it must exist, and a data folder must not
     hold another study type's sessions (which would read as "0 with ratings"): one line
-    names the type and the command that reads it."""
+    names the type and the command that reads it. ``questionnaire`` reads the post-session
+    items of every type's sessions: refused only when they hold none."""
+    from motion_core.errors import ParameterError
     from studies.simulation import check_data_type
 
     existing_data(args.data, "a BIDS data folder, or a CSV with --csv" if hasattr(args, "csv") else
                   "a BIDS data folder")
-    if not getattr(args, "csv", False):
+    if getattr(args, "csv", False):
+        return
+    try:
         check_data_type(args.data, args.command, args.action)
+    except ParameterError:
+        if args.command != "questionnaire":
+            raise
+        from analysis.questionnaire_report import post_session_answers
+
+        if post_session_answers(args.data) is None:   # another study's post-session items are the questionnaire's
+            raise
 
 
 def simulate_into(args, simulate, who: str = "participant") -> int:
