@@ -72,8 +72,9 @@ def test_no_cookie_ever_and_every_api_route_needs_the_header(server):
     for method, path in API_ROUTES:
         body = {"expert": "E1"} if method == "POST" else None
         cookie = {"Cookie": f"affectlab_editor_token={server.token}"}
+        wrong = server.token[:-1] + ("y" if server.token.endswith("x") else "x")   # differs in its last letter
         for headers, query in (({}, ""), (cookie, ""), ({}, f"?token={server.token}"),
-                               ({"X-Affectlab-Token": server.token[:-1] + "x"}, "")):
+                               ({"X-Affectlab-Token": wrong}, "")):
             status, got, text = request(server, path + query, body=body, headers=headers, method=method)
             assert status == 403 and "needs its token" in text, (method, path, headers, query, status)
             seen.append(got)
