@@ -47,3 +47,13 @@ def bandai_normal(load_bandai):
     if not bandai_files():
         pytest.skip(f"shared Bandai data not found at {BANDAI}")
     return load_bandai(BANDAI / "dataset-1" / "dataset-1_walk_normal_001.bvh")
+
+
+@pytest.fixture(scope="session")
+def neutral_bvh(tmp_path_factory):
+    """One gait cycle of the SYNTHETIC walker's neutral walk as BVH (the editor's input)."""
+    from motion_core import extract_cycle, generate_walk, remove_global_displacement, segment_cycles, write_bvh
+
+    walk = remove_global_displacement(generate_walk("neutral", cycles=3))
+    cycle = extract_cycle(walk, segment_cycles(walk, accepted_only=True)[1])
+    return write_bvh(cycle, tmp_path_factory.mktemp("neutral") / "neutral_cycle.bvh")

@@ -15,6 +15,7 @@ from consent.registry import BusyError, StudyRegistry, WithdrawnError
 from motion_core.errors import ConfigError, MotionFormatError, ParameterError, StorageError
 from motion_core.storage import replace_file
 
+from .full_disk import fill, mounted
 from .study_fixture import make_study, study_spec
 
 FORM = None
@@ -63,21 +64,11 @@ def test_enospc_is_one_line_and_loses_nothing(tmp_path, monkeypatch):
 
 @pytest.mark.skipif(os.geteuid() != 0, reason="mounting a small tmpfs needs root")
 def test_a_real_full_disk_keeps_the_store(tmp_path):
-    mnt = tmp_path / "small"
-    mnt.mkdir()
-    if subprocess.run(["mount", "-t", "tmpfs", "-o", "size=64k", "tmpfs", str(mnt)]).returncode:
-        pytest.skip("cannot mount a tmpfs here")
+    mnt = mounted(tmp_path, "64k")
     try:
         store = IdentityStore(mnt / "ids.enc", tmp_path / "key")
         store.add("P001", {"name": "Ada", "email": "ada@example.org"})
-        fd = os.open(mnt / "filler", os.O_WRONLY | os.O_CREAT)   # fill the disk to the last block
-        try:
-            while os.write(fd, b"\0" * 1024):
-                pass
-        except OSError:
-            pass
-        finally:
-            os.close(fd)
+        fill(mnt)
         with pytest.raises(StorageError, match=r"the disk is full"):
             store.add("P002", {"name": "x" * 150, "email": "y" * 150})
         assert store.load() == {"P001": {"name": "Ada", "email": "ada@example.org"}}

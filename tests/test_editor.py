@@ -10,7 +10,7 @@ import pandas as pd
 import pytest
 from pydantic import ValidationError
 
-from motion_core import extract_cycle, generate_walk, read_bvh, remove_global_displacement, segment_cycles, write_bvh
+from motion_core import generate_walk, read_bvh, write_bvh
 from motion_core.errors import ParameterError
 from motion_core.style import load_feature_set
 from stimuli.projection import Camera
@@ -22,13 +22,6 @@ from studies.editor.sessions import EditorError, PathRefused, SessionStore
 from studies.editor.testing import EditorProcess
 
 THEMES = ["happy", "sad", "energetic", "tired", "feminine", "masculine"]
-
-
-@pytest.fixture(scope="module")
-def neutral_bvh(tmp_path_factory):
-    walk = remove_global_displacement(generate_walk("neutral", cycles=3))
-    cycle = extract_cycle(walk, segment_cycles(walk, accepted_only=True)[1])
-    return write_bvh(cycle, tmp_path_factory.mktemp("neutral") / "neutral_cycle.bvh")
 
 
 def rotation_dofs(path):

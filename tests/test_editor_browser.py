@@ -10,20 +10,13 @@ import urllib.request
 import numpy as np
 import pytest
 
-from motion_core import extract_cycle, generate_walk, read_bvh, remove_global_displacement, segment_cycles, write_bvh
+from motion_core import read_bvh
 from motion_core.style import load_feature_set, synthesise
 from studies.editor.testing import (CHROMIUM, VIEWPORT, EditorProcess, apply_edit, launch_chromium, open_editor,
                                    save_draft, wait_until)
 
 pytestmark = pytest.mark.skipif(not CHROMIUM.exists(), reason=f"Debian's chromium is not installed at {CHROMIUM} "
                                                                f"(scripts/setup.sh installs it)")
-
-
-@pytest.fixture(scope="module")
-def neutral_bvh(tmp_path_factory):
-    walk = remove_global_displacement(generate_walk("neutral", cycles=3))
-    cycle = extract_cycle(walk, segment_cycles(walk, accepted_only=True)[1])
-    return write_bvh(cycle, tmp_path_factory.mktemp("neutral") / "neutral_cycle.bvh")
 
 
 @pytest.fixture(scope="module")

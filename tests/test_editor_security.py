@@ -18,19 +18,11 @@ from urllib.parse import urlsplit
 
 import pytest
 
-from motion_core import extract_cycle, generate_walk, remove_global_displacement, segment_cycles, write_bvh
 from studies.cli import main
 from studies.editor.sessions import EditorError, PathRefused, SessionStore
 from studies.editor.testing import CHROMIUM, VIEWPORT, EditorProcess, apply_edit, launch_chromium, save_draft, wait_until
 
 GIB = 1 << 30
-
-
-@pytest.fixture(scope="module")
-def neutral_bvh(tmp_path_factory):
-    walk = remove_global_displacement(generate_walk("neutral", cycles=3))
-    cycle = extract_cycle(walk, segment_cycles(walk, accepted_only=True)[1])
-    return write_bvh(cycle, tmp_path_factory.mktemp("neutral") / "neutral_cycle.bvh")
 
 
 @pytest.fixture(scope="module")

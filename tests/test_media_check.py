@@ -21,6 +21,7 @@ from studies.additivity.build import build_study
 from studies.additivity.config import validate_additivity
 
 from .conftest import ROOT
+from .full_disk import fill, mounted
 
 SMALL = {"study": "add", "seed": 1, "cycles_per_class": 4, "neutral": "neutral",
          "classes": {s: {"walker": {"style": s, "actors": 1, "trials": 2, "cycles": 3}}
@@ -111,28 +112,6 @@ def test_a_full_then_freed_disk_never_leaves_an_undecodable_video(tmp_path):
 
 
 # -- a build on a disk that fills while it renders ---------------------------------------
-def mounted(tmp_path, size="4m"):
-    mnt = tmp_path / "small"
-    mnt.mkdir()
-    if subprocess.run(["mount", "-t", "tmpfs", "-o", f"size={size}", "tmpfs", str(mnt)]).returncode:
-        pytest.skip("cannot mount a tmpfs here")
-    return mnt
-
-
-def fill(mnt):
-    """Fill the file system to its last block; returns the filler file."""
-    filler = mnt / "filler"
-    fd = os.open(filler, os.O_WRONLY | os.O_CREAT)
-    try:
-        while os.write(fd, b"\0" * 4096):
-            pass
-    except OSError:
-        pass
-    finally:
-        os.close(fd)
-    return filler
-
-
 def fill_when_a_video_is_written(mnt, since_ns):
     """In the background: once the build writes a new MP4 anywhere on ``mnt`` (temporary
     names included), fill the disk. Returns the thread and an event set when filled."""
