@@ -14,11 +14,11 @@ from motion_core._lazy import lazy_exports
 
 _EXPORTS = {
     "load_sessions": ".sessions", "read_participants": ".sessions", "display_timing": ".sessions",
-    "analyze": ".additivity_report", "AdditivityAnalysis": ".additivity_report",
-    "analyze_style": ".style_report", "StyleAnalysis": ".style_report",
-    "recognition_report": ".recognition_report",
-    "analyze_translation_perception": ".recognition_study_report",
-    "TranslationPerceptionAnalysis": ".recognition_study_report",
+    "analyze": ".additivity.report", "AdditivityAnalysis": ".additivity.report",
+    "analyze_style": ".style.report", "StyleAnalysis": ".style.report",
+    "recognition_report": ".recognition.evaluation_report",
+    "analyze_translation_perception": ".recognition.perception_report",
+    "TranslationPerceptionAnalysis": ".recognition.perception_report",
     "additivity_export": ".export", "style_export": ".export", "write_export": ".export",
     "HtmlReport": ".htmlreport", "Table": ".tables",
 }

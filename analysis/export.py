@@ -27,7 +27,6 @@ longer than SPSS holds is split, with a warning (:mod:`analysis.spss_limits`).
 """
 from __future__ import annotations
 
-import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -35,11 +34,11 @@ import pandas as pd
 
 from motion_core._checks import check_option
 from motion_core.errors import ParameterError, StorageError
-from motion_core.storage import describe_os_error
+from motion_core.infrastructure.storage import describe_os_error
 
-from .escaping import spreadsheet_safe
-from .spss_limits import SpssLimitWarning, spss_ready  # noqa: F401 (SpssLimitWarning: what write_export warns)
-from .tables import write_text_atomic
+from analysis.escaping import spreadsheet_safe
+from analysis.spss_limits import SpssLimitWarning, code_text, spss_ready, variable_name  # noqa: F401 (SpssLimitWarning: what write_export warns)
+from analysis.tables import write_text_atomic
 
 FORMATS = ("long", "wide", "sav")
 
@@ -108,30 +107,6 @@ def simulated_label(simulated) -> str:
     return f"MIXED: {k} of {who} simulated (column simulated)" if k else f"real data ({who}, none simulated)"
 
 
-def code_text(code) -> str:
-    """A value code as written in a codebook or message: ``2`` for 2.0.
-
-    >>> code_text(2.0), code_text(1), code_text(0.5)
-    ('2', '1', '0.5')
-    """
-    return f"{code:g}" if isinstance(code, float) else str(code)
-
-
-def variable_name(text: str, taken=()) -> str:
-    """A valid, unique SPSS variable name for ``text``: letters, digits and ``_``,
-    starting with a letter, at most 64 characters.
-
-    >>> variable_name("happy HT"), variable_name("ratings k4 w0.7"), variable_name("1st")
-    ('happy_HT', 'ratings_k4_w0_7', 'v_1st')
-    """
-    name = re.sub(r"[^A-Za-z0-9_]", "_", str(text)).strip("_") or "v"
-    if not name[0].isalpha():
-        name = "v_" + name
-    name, base, k = name[:64], name[:60], 1
-    while name.lower() in {t.lower() for t in taken}:
-        k += 1
-        name = f"{base}_{k}"
-    return name
 
 
 def _wide(long: pd.DataFrame, cells: list, value: str, describe) -> tuple:
@@ -207,9 +182,9 @@ def additivity_export(data, *, excluded: dict, demographics=None, value: str = "
     Parameters
     ----------
     data : AdditivityData
-        :func:`analysis.additivity.from_sessions` or ``from_csv``.
+        :func:`analysis.additivity.model.from_sessions` or ``from_csv``.
     excluded : dict
-        Participant id -> reason (:func:`analysis.additivity.validation_failures`).
+        Participant id -> reason (:func:`analysis.additivity.model.validation_failures`).
     demographics : DataFrame, optional
         ``participants.tsv`` (:func:`analysis.sessions.read_participants`).
     value : {"normalized", "rating"}
@@ -219,7 +194,7 @@ def additivity_export(data, *, excluded: dict, demographics=None, value: str = "
         ``choice_blocks``), which code the validation answers; without them, the
         classes answered, sorted.
     items : QuestionnaireData, optional
-        The post-session questionnaire's answers (:func:`analysis.questionnaire.from_sessions`),
+        The post-session questionnaire's answers (:func:`analysis.questionnaire.answers.from_sessions`),
         one column each; typed text only with ``free_text``.
     simulated : dict, optional
         Participant id -> simulated (:func:`analysis.sessions.synthetic_participants`).
@@ -233,7 +208,7 @@ def additivity_export(data, *, excluded: dict, demographics=None, value: str = "
         ``age``, ``gender``, one ``validation_CLASS`` per average walk shown (the class
         named, coded), one column per class and condition, then one per post-session item.
     """
-    from .additivity import normalise
+    from analysis.additivity.model import normalise
 
     check_option("value", value, ("normalized", "rating"))
     long = normalise(data.ratings.astype({"participant_id": str}))
@@ -308,7 +283,7 @@ def questionnaire_export(data, *, demographics=None, free_text: bool = False, si
     Parameters
     ----------
     data : QuestionnaireData
-        :func:`analysis.questionnaire.from_sessions`.
+        :func:`analysis.questionnaire.answers.from_sessions`.
     simulated : dict, optional
         Participant id -> simulated (:func:`analysis.sessions.synthetic_participants`).
 
@@ -337,7 +312,7 @@ def group_order(items: dict, groups) -> list:
     """The participant groups in the study's order: those its items' ``sets_group`` name
     (in the session headers), then ``all`` (no group set), then any other group given,
     sorted, so a group's code does not depend on who took part."""
-    from .questionnaire import ALL
+    from analysis.questionnaire.answers import ALL
 
     defined = list(dict.fromkeys(str(g) for item in items.values() for g in (item.get("sets_group") or {}).values()))
     defined.append(ALL)

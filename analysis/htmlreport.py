@@ -13,8 +13,8 @@ from datetime import datetime, timezone
 from importlib import metadata
 from pathlib import Path
 
-from .escaping import html_text
-from .tables import Table, write_text_atomic, html_table
+from analysis.escaping import html_text
+from analysis.tables import Table, write_text_atomic, html_table
 
 SIMULATED_BANNER = ("SIMULATED DATA. The participants of this report are simulated by affectlab's observer "
                     "model: no person took part. Do not cite these numbers as findings.")
@@ -139,7 +139,7 @@ def mark_report_folder(folder, title: str = "") -> None:
     """Leave the report marker in ``folder`` (created if missing)."""
     import json
 
-    from motion_core.storage import replace_file
+    from motion_core.infrastructure.storage import replace_file
 
     replace_file(Path(folder) / REPORT_MARKER, json.dumps({"written_by": "affectlab", "report": title}) + "\n",
                  mode=0o644)
@@ -158,12 +158,12 @@ def is_report_folder(folder) -> bool:
 
 def report_state(out, *, overwrite: bool = False) -> str:
     """Check ``out`` as a report folder by the one output-folder rule
-    (:mod:`motion_core.outputs`): ``"new"``, ``"empty"``, ``"earlier"`` (an earlier
+    (:mod:`motion_core.infrastructure.outputs`): ``"new"``, ``"empty"``, ``"earlier"`` (an earlier
     report: its marker) or, only with ``overwrite``, ``"foreign"`` (a folder of other
     things, whose same-named files the report replaces). Refused in one line, nothing
     changed: a file, a folder of other things without ``overwrite``, and any folder with a
     symbolic link out of it."""
-    from motion_core.outputs import output_state
+    from motion_core.infrastructure.outputs import output_state
 
     return output_state(out, ours=is_report_folder, what="report", marker=REPORT_MARKER, foreign_ok=overwrite,
                         hint=", or pass --overwrite to write the report's files over what is there")
@@ -180,8 +180,8 @@ def report_folder(analysis):
     import functools
 
     from consent.outputs import settled
-    from motion_core.outputs import recover_stale, replaced_in_place
-    from motion_core.storage import removed_on_failure
+    from motion_core.infrastructure.outputs import recover_stale, replaced_in_place
+    from motion_core.infrastructure.storage import removed_on_failure
 
     @functools.wraps(analysis)
     def checked(source, out, *args, overwrite: bool = False, **kwargs):
@@ -197,7 +197,7 @@ def add_timing(report: HtmlReport, timing, out, *, synthetic: bool) -> None:
     """The "Display timing" section (frame rates and dropped frames per session, from
     :func:`analysis.sessions.display_timing`) and its CSV table; nothing for sessions
     without timing (simulated ones)."""
-    from .tables import Table, write_table
+    from analysis.tables import Table, write_table
 
     if timing is None or timing.empty:
         return

@@ -12,9 +12,9 @@ from pathlib import Path
 
 import pandas as pd
 
-from .escaping import html_text
-from .htmlreport import software_versions
-from .tables import Column, Table, write_table, write_text_atomic
+from analysis.escaping import html_text
+from analysis.htmlreport import software_versions
+from analysis.tables import Column, Table, write_table, write_text_atomic
 
 STATUS_TEXT = {"agrees": "agrees", "differs": "differs", "cannot": "cannot be reproduced", "notrun": "not run"}
 # What an agreement rests on, from the reproduction's own record (Reproduced.simulated):

@@ -14,7 +14,7 @@ import pandas as pd
 
 from consent.registry import WithdrawnError, withdrawn_ids
 from motion_core.errors import DataFileError
-from motion_core.storage import complete_lines, read_text
+from motion_core.infrastructure.storage import complete_lines, read_text
 
 
 

@@ -10,6 +10,7 @@ variable label is cut at ``MAX_LABEL_SIZE`` 256, a value label at
 """
 from __future__ import annotations
 
+import re
 import textwrap
 import warnings
 
@@ -40,14 +41,12 @@ def byte_chunks(text: str, limit: int) -> list[str]:
     return pieces or [""]
 
 
-def spss_ready(export: Export) -> tuple:
+def spss_ready(export) -> tuple:
     """The wide table, labels and value labels of ``export`` within SPSS's limits, and the
     file's documents: a text column with an answer longer than SPSS's strings becomes
     ``NAME``, ``NAME_2``, ... (parts of at most :data:`SPSS_STRING_BYTES` bytes, read in
     order); a variable or value label longer than SPSS keeps its first part and the whole
     text goes into the documents. Each split is one :class:`SpssLimitWarning` line."""
-    from .export import code_text, variable_name
-
     wide, labels, value_labels, measures, documents = export.wide.copy(), dict(export.labels), {}, {}, []
     for column in export.wide.columns:
         if pd.api.types.is_numeric_dtype(export.wide[column]):
@@ -88,3 +87,27 @@ def _fitted(text: str, limit: int, what: str, documents: list) -> str:
     warnings.warn(SpssLimitWarning(f"{what}: {size} bytes, longer than SPSS holds ({limit}); the file keeps its "
                                    f"first part and the whole text in its documents (SPSS: DISPLAY DOCUMENTS)"))
     return byte_chunks(text, limit - 3)[0] + "..."
+
+def code_text(code) -> str:
+    """A value code as written in a codebook or message: ``2`` for 2.0.
+
+    >>> code_text(2.0), code_text(1), code_text(0.5)
+    ('2', '1', '0.5')
+    """
+    return f"{code:g}" if isinstance(code, float) else str(code)
+
+def variable_name(text: str, taken=()) -> str:
+    """A valid, unique SPSS variable name for ``text``: letters, digits and ``_``,
+    starting with a letter, at most 64 characters.
+
+    >>> variable_name("happy HT"), variable_name("ratings k4 w0.7"), variable_name("1st")
+    ('happy_HT', 'ratings_k4_w0_7', 'v_1st')
+    """
+    name = re.sub(r"[^A-Za-z0-9_]", "_", str(text)).strip("_") or "v"
+    if not name[0].isalpha():
+        name = "v_" + name
+    name, base, k = name[:64], name[:60], 1
+    while name.lower() in {t.lower() for t in taken}:
+        k += 1
+        name = f"{base}_{k}"
+    return name

@@ -17,9 +17,9 @@ from pathlib import Path
 import pandas as pd
 
 from motion_core.errors import ParameterError
-from motion_core.storage import replace_file
+from motion_core.infrastructure.storage import replace_file
 
-from .escaping import html_text, spreadsheet_safe
+from analysis.escaping import html_text, spreadsheet_safe
 
 MISSING = "–"
 MISSING_NOTE = f"{MISSING}: not estimable from these data or not applicable to this row."
@@ -195,7 +195,7 @@ def write_table(table: Table, folder, *, synthetic: bool) -> Path:
 
 def write_text_atomic(path: Path, text: str) -> None:
     """Replace ``path`` with ``text`` atomically and durably (a reader never sees half a
-    table), readable by everyone as a report is: :func:`motion_core.storage.replace_file`
+    table), readable by everyone as a report is: :func:`motion_core.infrastructure.storage.replace_file`
     with mode 0644."""
     replace_file(path, text, mode=0o644)
 

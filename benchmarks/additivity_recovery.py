@@ -20,7 +20,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from analysis import additivity as A  # noqa: E402
+from analysis.additivity import model as A  # noqa: E402
 from studies.additivity.config import table_5_1  # noqa: E402
 from studies.additivity.simulate import ObserverModel, simulate_ratings  # noqa: E402
 

@@ -16,7 +16,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from analysis.additivity_report import analyze  # noqa: E402
+from analysis.additivity.report import analyze  # noqa: E402
 from studies.additivity.build import build_study  # noqa: E402
 from studies.additivity.config import load_additivity  # noqa: E402
 from studies.additivity.simulate import simulate_sessions  # noqa: E402

@@ -27,7 +27,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from studies.editor.testing import CHROMIUM, EditorProcess, launch_chromium, open_editor  # noqa: E402
+from tests.browser_helpers import CHROMIUM, EditorProcess, launch_chromium, open_editor  # noqa: E402
 
 
 def neutral_file(folder: Path) -> tuple[Path, str]:

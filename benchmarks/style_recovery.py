@@ -23,7 +23,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from analysis.style import weight_feature_anova  # noqa: E402
+from analysis.style.tables import weight_feature_anova  # noqa: E402
 from studies.style.simulate import StyleObserver, simulate_style_ratings  # noqa: E402
 
 K, W = (1, 4, 7, 10), (0.4, 0.7, 1.0, 1.3)

@@ -12,7 +12,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from motion_core.storage import append_line, replace_file
+from motion_core.infrastructure.storage import append_line, replace_file
 
 BIDS_VERSION = "1.9.0"
 README = """# {name}

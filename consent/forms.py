@@ -18,9 +18,9 @@ from typing import Annotated
 
 from pydantic import Field, RootModel
 
-from motion_core._yaml import parse_yaml
+from motion_core.infrastructure.yaml_loading import parse_yaml
 from motion_core.errors import ConfigError, ConsentError, ParameterError
-from motion_core.schema import Float, Int, Str
+from motion_core.infrastructure.schema import Float, Int, Str
 
 REQUIRED_SECTIONS = ("Researchers and contacts", "Purpose", "Task requirements", "Dissemination",
                      "Anonymity and confidentiality", "Risks", "Right to withdraw", "Compensation",
@@ -58,7 +58,7 @@ def load_values(path) -> dict:
     ConfigError
         If the file cannot be read, is not valid YAML, or a name or value is not allowed.
     """
-    from motion_core.schema import load_config
+    from motion_core.infrastructure.schema import load_config
 
     return load_config(ConsentValues, path, "placeholder values").root
 

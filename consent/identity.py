@@ -7,7 +7,7 @@ participant ids to their identifying fields. The key lives in its own file, by d
 drives and back it up apart from the store; without it the store cannot be read.
 
 Every save is checked before it counts: the new content is encrypted, written to a
-unique temporary file, fsync'ed and renamed into place (:func:`motion_core.storage.replace_file`),
+unique temporary file, fsync'ed and renamed into place (:func:`motion_core.infrastructure.storage.replace_file`),
 then read back from disk and decrypted; only a store that decrypts to exactly what was
 meant is kept. The generation before it stays beside it (``identities.enc.previous``), so
 a store damaged outside affectlab can be recovered (:meth:`IdentityStore.recover`).
@@ -21,7 +21,7 @@ from pathlib import Path
 
 from motion_core.errors import ConsentError, StorageError
 
-from motion_core.storage import replace_file
+from motion_core.infrastructure.storage import replace_file
 
 IDENTIFYING_FIELDS = ("name", "phone", "email", "programme", "year", "nationality")
 MAX_FIELD_LENGTH = 200

@@ -3,7 +3,7 @@
 Every output that holds participants' data (a report folder of any study type, an export
 file, an analysis of a ratings CSV) is registered in the data folder it came from, in
 ``derivatives/affectlab_outputs.jsonl``: one JSON object per line, appended durably
-(:func:`motion_core.storage.append_line`) under the registry's lock::
+(:func:`motion_core.infrastructure.storage.append_line`) under the registry's lock::
 
     {"path": "/abs/report", "kind": "report", "what": "questionnaire report",
      "time": "2026-...", "participants": ["P001", "P002"],
@@ -43,7 +43,7 @@ from dataclasses import dataclass, field
 from datetime import datetime, timezone
 from pathlib import Path
 
-from motion_core.storage import append_line, complete_lines, read_jsonl, read_text, replace_file
+from motion_core.infrastructure.storage import append_line, complete_lines, read_jsonl, read_text, replace_file
 
 OUTPUTS = "derivatives/affectlab_outputs.jsonl"
 LEGACY_REPORTS = "derivatives/affectlab_reports.tsv"

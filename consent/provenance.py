@@ -25,7 +25,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from motion_core.errors import DataFileError, ParameterError
-from motion_core.storage import complete_lines, read_text
+from motion_core.infrastructure.storage import complete_lines, read_text
 
 SIMULATED_KEY = "synthetic"
 COMPLETED_KEY = "completed_utc"
@@ -204,7 +204,7 @@ def mark_completed(sidecar, when: str) -> None:
         The ``*_beh.json`` the session created.
     when : str
     """
-    from motion_core.storage import replace_file
+    from motion_core.infrastructure.storage import replace_file
 
     doc = json.loads(read_text(sidecar))
     doc.setdefault("SessionInfo", {})[COMPLETED_KEY] = when

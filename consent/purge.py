@@ -27,7 +27,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from motion_core.errors import StorageError
-from motion_core.storage import describe_os_error, fsync_folder, replace_file
+from motion_core.infrastructure.storage import describe_os_error, fsync_folder, replace_file
 
 from .outputs import Output, forget, shown
 

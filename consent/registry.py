@@ -38,7 +38,7 @@ from motion_core._checks import check_label
 from motion_core.errors import ConsentError, ParameterError
 
 from .identity import IdentityStore
-from motion_core.storage import append_line, read_jsonl, read_text, replace_file
+from motion_core.infrastructure.storage import append_line, read_jsonl, read_text, replace_file
 
 GENDERS = ("female", "male", "non-binary", "other", "prefer not to say")
 PARTICIPANTS_SIDECAR = {
@@ -94,7 +94,7 @@ def check_participant_id(pid) -> str:
 
 
 def _tsv_rows(path: Path) -> list[dict]:
-    from motion_core.storage import complete_lines
+    from motion_core.infrastructure.storage import complete_lines
 
     if not path.exists():
         return []

@@ -1,5 +1,9 @@
-"""affectlab's motion core: motion clips, file formats, skeleton families, preparation
-and gait cycles. Plain numpy/scipy; no display and no PsychoPy.
+"""affectlab's motion core: motion clips, file formats, skeleton families, preparation,
+gait cycles, temporal alignment (:mod:`~motion_core.warping`), style extraction and
+synthesis (:mod:`~motion_core.style`) and affect recognition (:mod:`~motion_core.recognition`,
+scikit-learn estimators). Computation only: no display and no PsychoPy. What every package
+stands on (file schemas, YAML loading, durable storage, the output-folder rule) is kept
+apart in :mod:`motion_core.infrastructure`.
 
 >>> from motion_core import generate_walk, segment_cycles
 >>> walk = generate_walk("sad", cycles=3)

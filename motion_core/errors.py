@@ -23,6 +23,7 @@ where it may differ from what is on disk.
 """
 from __future__ import annotations
 
+import errno
 from pathlib import Path
 
 __all__ = [
@@ -192,12 +193,34 @@ def system_error_text(exc: BaseException) -> str:
     plainly that the file is not known otherwise. Never guessed from the traceback: a frame
     holds open files (``sys.stderr`` among them) that are not the one that failed. The
     readers of user files raise :class:`DataFileError` with the path instead
-    (:func:`motion_core.storage.read_text`)."""
+    (:func:`motion_core.infrastructure.storage.read_text`)."""
     files = [f for f in (getattr(exc, "filename", None), getattr(exc, "filename2", None)) if f is not None]
     where = " and ".join(path_text(f) for f in files) or "(the file is not known)"
     if isinstance(exc, UnicodeDecodeError):
         return (f"{where}: is not UTF-8 text (byte {exc.start}: {exc.reason}); save it as UTF-8 text, or give "
                 f"the file the command expects")
-    from .storage import describe_os_error
-
     return f"{where}: {describe_os_error(exc)}"
+
+
+_REASONS = {errno.ENOSPC: "the disk is full", errno.EROFS: "the file system is read-only",
+            errno.EACCES: "permission denied", errno.EPERM: "operation not permitted",
+            errno.EDQUOT: "the disk quota is exceeded", errno.ENAMETOOLONG: "the file name is too long"}
+
+
+def describe_os_error(exc: OSError) -> str:
+    """A short reason for an ``OSError`` (``"the disk is full"``, ...).
+
+    Parameters
+    ----------
+    exc : OSError
+
+    Returns
+    -------
+    str
+        A phrase for the common ``errno`` values (disk full, read-only, permission, quota,
+        name too long), else the error's ``strerror``, else the first line of its message
+        (a library's bare ``OSError("...")`` has neither errno nor strerror), else its
+        class name.
+    """
+    first = str(exc).strip().split("\n", 1)[0] if exc.args else ""
+    return _REASONS.get(exc.errno, exc.strerror or first or type(exc).__name__)

@@ -20,7 +20,7 @@ from typing import Literal
 import numpy as np
 
 from .errors import SkeletonError
-from .schema import ConfigModel, Str
+from .infrastructure.schema import ConfigModel, Str
 from .skeleton import Skeleton
 
 SIDES = ("left", "right")
@@ -384,7 +384,7 @@ def load_joint_map(path: str | os.PathLike) -> dict:
         If the file cannot be read or breaks the format (unknown family or semantic joint,
         unknown key); the message names the file, line and key.
     """
-    from .schema import load_config
+    from .infrastructure.schema import load_config
 
     spec = load_config(JointMapFile, path, "joint map")
     return {"family": spec.family, "joints": dict(spec.joints)}

@@ -21,7 +21,7 @@ sys.path.insert(0, str(ROOT / "benchmarks"))
 
 from editor_speed import neutral_file  # noqa: E402
 
-from studies.editor.testing import (VIEWPORT, EditorProcess, apply_edit, launch_chromium, open_editor,  # noqa: E402
+from tests.browser_helpers import (VIEWPORT, EditorProcess, apply_edit, launch_chromium, open_editor,  # noqa: E402
                                    save_draft, wait_until)
 
 IMAGES = ROOT / "docs" / "images"

@@ -11,7 +11,7 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 
 from motion_core._checks import check_int, check_option, check_positive
-from motion_core.schema import Bool, Float, Int, Str
+from motion_core.infrastructure.schema import Bool, Float, Int, Str
 from motion_core.families import MARKERS, STICK_EDGES, joint_map, marker_positions
 from motion_core.preparation import remove_global_displacement
 

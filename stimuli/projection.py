@@ -19,7 +19,7 @@ import numpy as np
 
 from motion_core._checks import check_option, check_positive
 from motion_core.errors import ParameterError
-from motion_core.schema import Float, Str
+from motion_core.infrastructure.schema import Float, Str
 
 from ._config import CONFIG
 

@@ -34,7 +34,7 @@ from typing import Annotated, Literal, Union
 from pydantic import Field, field_validator, model_validator
 
 from motion_core.errors import AffectlabError, ConfigError
-from motion_core.schema import Bool, ConfigModel, RelativeFile, Str, validate_config
+from motion_core.infrastructure.schema import Bool, ConfigModel, RelativeFile, Str, validate_config
 from motion_core.walker import STYLES
 
 from ._config import SpecError
@@ -125,7 +125,7 @@ def load_spec(path) -> dict:
         If the file cannot be read, is not valid YAML, or breaks the format (unknown keys,
         a missing clip file, duplicate ids, settings the renderer refuses, ...).
     """
-    from motion_core._yaml import read_yaml_with_lines
+    from motion_core.infrastructure.yaml_loading import read_yaml_with_lines
 
     path = Path(path)
     data, lines = read_yaml_with_lines(path, "stimulus spec")
@@ -240,7 +240,7 @@ def render_set(spec: dict, folder, *, progress: bool = True, overwrite: bool = F
     spec : dict
         From :func:`load_spec` or :func:`validate_spec`.
     folder : str or Path
-        New, empty or an earlier set (:mod:`motion_core.outputs`); created if missing.
+        New, empty or an earlier set (:mod:`motion_core.infrastructure.outputs`); created if missing.
     progress : bool
         Show a progress bar.
     overwrite : bool
@@ -274,7 +274,7 @@ def render_set(spec: dict, folder, *, progress: bool = True, overwrite: bool = F
 
     import motion_core
 
-    from motion_core.outputs import output_state, replacing
+    from motion_core.infrastructure.outputs import output_state, replacing
 
     folder = Path(folder)
     state = output_state(folder, ours=lambda f: (f / "manifest.json").exists(), what="stimulus set",
@@ -333,7 +333,7 @@ def render_set(spec: dict, folder, *, progress: bool = True, overwrite: bool = F
 
 
 def _write_manifests(folder, manifest):
-    from motion_core.storage import replace_file
+    from motion_core.infrastructure.storage import replace_file
 
     replace_file(folder / "manifest.json", json.dumps(manifest, indent=2, default=str) + "\n", mode=0o644)
     columns = ["id", "source", "synthetic", "seed", "frames", "fps", "duration_s", "dots", "scale_px_per_unit",

@@ -92,7 +92,7 @@ def replace_checked(path: Path, write, check) -> None:
     to ``path`` (mode 0644, as the builds' other files); on any failure the temporary
     file is removed and ``path`` is left as it was. The temporary name is made
     exclusively (``mkstemp``)."""
-    from motion_core.storage import describe_os_error, fsync_folder
+    from motion_core.infrastructure.storage import describe_os_error, fsync_folder
 
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     os.close(fd)

@@ -22,7 +22,7 @@ from typing import Annotated, Literal
 import numpy as np
 from pydantic import Field
 
-from motion_core.schema import Bool, ConfigModel, Int, Str, load_config, validate_config
+from motion_core.infrastructure.schema import Bool, ConfigModel, Int, Str, load_config, validate_config
 
 _SHIFTED = {"@": "2", "_": "minus", "+": "equal"}
 _NAMES = {".": "period", "-": "minus", " ": "space", ",": "comma"}

@@ -16,12 +16,12 @@ import yaml
 from pydantic import Field, field_validator, model_validator
 
 from motion_core.errors import AffectlabError, ConfigError, no_such
-from motion_core.schema import ConfigModel, FileConfig, Float, Int, Label, RelativeFile, Str
-from motion_core.storage import replace_file
+from motion_core.infrastructure.schema import ConfigModel, FileConfig, Float, Int, Label, RelativeFile, Str
+from motion_core.infrastructure.storage import replace_file
 from motion_core.walker import STYLES
 
 from .config import Monitor, consent_form_file
-from .questionnaire.items import QuestionnaireBlock
+from .session.items import QuestionnaireBlock
 
 __all__ = ["BUILDERS", "BuildDisplay", "BuildError", "BuildWarning", "BuilderStudy", "BUILT", "BUILT_BY_ALL", "ClassSource", "ClassSourceSpec", "STYLED_MARGIN",
            "StimulusRenderer", "WalkerSource", "build_quietly", "class_cycles", "class_walks", "display_setup",
@@ -230,7 +230,7 @@ def _session_files(data: Path) -> list:
 
 
 def check_build_folder(out, overwrite: bool, *, kind: str | None = None) -> bool:
-    """Check ``out`` as a build folder (the rule of :mod:`motion_core.outputs`); returns
+    """Check ``out`` as a build folder (the rule of :mod:`motion_core.infrastructure.outputs`); returns
     whether it holds an earlier build, to be replaced. Refused, nothing changed: a file; a
     non-empty folder that holds no earlier build (``manifest.json``) or one of another study
     type than ``kind`` (one of :data:`BUILDERS`); a folder with a symbolic link out of it;
@@ -238,7 +238,7 @@ def check_build_folder(out, overwrite: bool, *, kind: str | None = None) -> bool
     see them change); and even with ``overwrite`` one whose ``data`` (or ``data.private``)
     folder holds files. (What else the folder holds that is not the build's, a rebuild
     keeps: see :func:`rebuilt_whole`.)"""
-    from motion_core.outputs import output_state
+    from motion_core.infrastructure.outputs import output_state
 
     out = Path(out)
     state = output_state(out, ours=lambda folder: _earlier_build(folder) is not None, what="build",
@@ -281,8 +281,8 @@ def _built_names(kind: str | None) -> set:
 def recover_build_folder(out, kind: str | None = None) -> None:
     """Put right what a killed rebuild left beside ``out`` (the earlier build restored if it
     was moved aside, an unfinished new one removed after what is not a build's of ``kind``
-    is moved back): :func:`motion_core.outputs.recover_stale`, before ``out`` is checked."""
-    from motion_core.outputs import recover_stale
+    is moved back): :func:`motion_core.infrastructure.outputs.recover_stale`, before ``out`` is checked."""
+    from motion_core.infrastructure.outputs import recover_stale
 
     built = _built_names(kind)
     recover_stale(out, in_place=False, carry=lambda name: name not in built)
@@ -298,11 +298,11 @@ def rebuilt_whole(kind: str):
     the earlier build folder holds that no build of ``kind`` writes (:data:`BUILT`: its
     data folders, reports, exports, notes) is moved into the new build, saying so. What a
     killed earlier rebuild left beside ``out`` is put right first
-    (:func:`motion_core.outputs.recover_stale`)."""
+    (:func:`motion_core.infrastructure.outputs.recover_stale`)."""
     import functools
 
-    from motion_core.outputs import replaced_when_complete
-    from motion_core.storage import removed_on_failure
+    from motion_core.infrastructure.outputs import replaced_when_complete
+    from motion_core.infrastructure.storage import removed_on_failure
 
     built = _built_names(kind)
 
@@ -336,7 +336,7 @@ def build_quietly(build, out, *, quiet: bool):
     import warnings
     from collections import Counter
 
-    from motion_core.storage import removed_on_failure
+    from motion_core.infrastructure.storage import removed_on_failure
 
     recover_build_folder(out)           # before removed_on_failure looks at whether out is new
     with removed_on_failure(out), warnings.catch_warnings(record=True) as caught:

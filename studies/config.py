@@ -26,7 +26,7 @@ A study::
         order: shuffle_within_class  # classes in random order, stimuli shuffled within each
         stimuli: [...]
       - name: background
-        type: questionnaire          # typed items, one per screen (studies.questionnaire.items)
+        type: questionnaire          # typed items, one per screen (studies.session.items)
         items:
           - {id: animation, type: choice, question: "Experience in animation?", choices: ["yes", "no"],
              sets_group: {"yes": experienced, "no": naive}}
@@ -43,10 +43,10 @@ from typing import Annotated, Literal, Union
 from pydantic import Field, field_validator, model_validator
 
 from motion_core.errors import ConfigError, ParameterError, no_such
-from motion_core.schema import Bool, ConfigModel, FileConfig, Float, Int, Label, PositiveFloat, RelativeFile, Str
-from motion_core.storage import read_text
+from motion_core.infrastructure.schema import Bool, ConfigModel, FileConfig, Float, Int, Label, PositiveFloat, RelativeFile, Str
+from motion_core.infrastructure.storage import read_text
 
-from .questionnaire.items import QuestionnaireBlock, check_ask_if, media_kind
+from .session.items import QuestionnaireBlock, check_ask_if, media_kind
 
 __all__ = ["Block", "ChoiceBlock", "Display", "Monitor", "RatingBlock", "Scale", "Stimulus", "Study",
            "StudyConfigError", "check_participant_allowed", "load_study", "validate_study"]

@@ -21,7 +21,7 @@ import os
 from pathlib import Path
 
 from motion_core.errors import DataFileError, StorageError
-from motion_core.storage import describe_os_error, fsync_folder, write_all
+from motion_core.infrastructure.storage import describe_os_error, fsync_folder, write_all
 
 COLUMNS = {
     "participant_id": "pseudonymous participant id",
@@ -93,7 +93,7 @@ def header_torn(tsv) -> bool:
 def read_rows(tsv) -> list[dict]:
     """Rows of a session file; a torn (unterminated) last line is skipped. A file whose
     first line is not the header is refused: a data row must never be read as one."""
-    from motion_core.storage import complete_lines, read_text
+    from motion_core.infrastructure.storage import complete_lines, read_text
 
     text = complete_lines(read_text(tsv))
     fields = text.split("\n", 1)[0].split("\t")

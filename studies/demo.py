@@ -19,20 +19,20 @@ from pathlib import Path
 import numpy as np
 
 from motion_core._plotting import agg_backend
-from motion_core.storage import replace_file
+from motion_core.infrastructure.storage import replace_file
 
 
 def run_demo(output, *, actors: int = 3, trials: int = 2, cycles: int = 6, progress: bool = True) -> dict:
     """Run the demo into ``output``; return a summary dict (also written as summary.json).
 
     ``output`` must be new, empty or an earlier demo output (its marker,
-    :data:`motion_core.outputs.MARKER`), which is replaced when the demo is complete, saying
+    :data:`motion_core.infrastructure.outputs.MARKER`), which is replaced when the demo is complete, saying
     so (and left as it was if the demo fails); a file or a folder of anything else, or one
     with a symbolic link out of it, is refused before anything is written. A demo that
     fails in a new or empty folder leaves nothing."""
     from motion_core._checks import check_int
-    from motion_core.outputs import MARKER, mark_output, output_state, recover_stale, replaced_in_place
-    from motion_core.storage import removed_on_failure
+    from motion_core.infrastructure.outputs import MARKER, mark_output, output_state, recover_stale, replaced_in_place
+    from motion_core.infrastructure.storage import removed_on_failure
 
     actors = check_int("actors", actors, minimum=1, maximum=50)
     trials = check_int("trials", trials, minimum=1, maximum=50)
@@ -47,7 +47,7 @@ def run_demo(output, *, actors: int = 3, trials: int = 2, cycles: int = 6, progr
 def _earlier_demo(folder: Path) -> bool:
     """Whether ``folder`` holds an earlier demo output: its marker, or (written before the
     marker was) the demo's ``summary.json``."""
-    from motion_core.outputs import is_output_of
+    from motion_core.infrastructure.outputs import is_output_of
 
     if is_output_of(folder, "demo"):
         return True
@@ -119,7 +119,7 @@ def _demo(out: Path, actors: int, trials: int, cycles: int, progress: bool) -> d
 def _additivity_chain(out, progress):
     """The additivity study end to end on the SYNTHETIC walker: build the stimuli,
     simulate 22 participants (no window), analyse them into a report."""
-    from analysis.additivity_report import analyze
+    from analysis.additivity.report import analyze
     from studies.additivity.build import build_study
     from studies.additivity.config import load_additivity
     from studies.additivity.simulate import simulate_sessions
@@ -142,7 +142,7 @@ def _style_chain(out, cycle_clips, progress):
     built, answered by 16 simulated participants and analysed."""
     import yaml
 
-    from analysis.style_report import analyze_style
+    from analysis.style.report import analyze_style
     from motion_core import write_walk
     from motion_core.style import extract_style, gait_measures, translate_style
     from motion_core.style.plots import plot_omega, plot_parts
@@ -193,7 +193,7 @@ def _recognition_chain(out, progress):
     """Chapter 8 on the SYNTHETIC walker: Table 8.1 (RBF ensembles, KNN, SVM) for neutral,
     happy and sad under both protocols, from the shipped small data set
     (``studies/recognition/examples/synthetic_small.yaml``), into ``recognition/``."""
-    from analysis.recognition_report import recognition_report
+    from analysis.recognition.evaluation_report import recognition_report
     from studies.recognition import load_cycle_set
     from studies.recognition.config import load_recognition_config
 

@@ -9,7 +9,7 @@ and answers function (:mod:`studies.additivity.simulate`, :mod:`studies.style.si
 :mod:`studies.questionnaire.simulate`); practice trials are answered like the others and
 flagged ``practice`` in the data. Questionnaire items an answers function leaves out
 (e.g. a post-session block of an additivity study) get a plausible answer
-(:func:`~studies.questionnaire.items.typical_answer`); items whose ``ask_if`` is not met
+(:func:`~studies.session.items.typical_answer`); items whose ``ask_if`` is not met
 get no row, as in a real session.
 """
 from __future__ import annotations
@@ -26,11 +26,11 @@ import motion_core
 from consent.provenance import COMPLETED_KEY, SIMULATED_KEY, mark_completed, refuse_mixing
 from consent.registry import StudyRegistry
 from motion_core.errors import ParameterError
-from motion_core.storage import append_line
+from motion_core.infrastructure.storage import append_line
 
 from .config import load_study
 from .datafiles import SessionWriter, session_paths
-from .questionnaire.items import ItemState, choice_blocks, item_descriptions, item_row, typical_answer
+from .session.items import ItemState, choice_blocks, item_descriptions, item_row, typical_answer
 
 START = datetime(2026, 1, 1, tzinfo=timezone.utc)   # simulated sessions happen at a fixed, made-up time
 

@@ -11,9 +11,9 @@ import pandas as pd
 import pytest
 from scipy import stats
 
-from analysis import additivity as A
-from analysis import additivity_stats as S
-from analysis.additivity_report import analyze
+from analysis.additivity import model as A
+from analysis.additivity import stats as S
+from analysis.additivity.report import analyze
 from analysis.sessions import load_sessions
 from motion_core.alignment import match_turns
 from studies.additivity.build import build_study, substitute

@@ -14,9 +14,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from analysis import additivity as A
-from analysis import additivity_stats as S
-from analysis.additivity_report import analyse, analyze
+from analysis.additivity import model as A
+from analysis.additivity import stats as S
+from analysis.additivity.report import analyse, analyze
 from analysis.escaping import spreadsheet_cell
 from analysis.export import additivity_export, style_export, write_export
 from motion_core.errors import DataFileError, MotionFormatError, ParameterError

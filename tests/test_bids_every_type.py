@@ -15,7 +15,7 @@ import sys
 import pytest
 import yaml
 
-from analysis.questionnaire import from_sessions, typed_answers
+from analysis.questionnaire.answers import from_sessions, typed_answers
 from analysis.sessions import load_sessions
 from studies.datafiles import read_rows
 

@@ -13,7 +13,7 @@ from consent.forms import load_form
 from consent.identity import IdentityStore, IdentityStoreError
 from consent.registry import BusyError, StudyRegistry, WithdrawnError
 from motion_core.errors import ConfigError, MotionFormatError, ParameterError, StorageError
-from motion_core.storage import replace_file
+from motion_core.infrastructure.storage import replace_file
 
 from .full_disk import fill, mounted
 from .study_fixture import make_study, study_spec

@@ -19,7 +19,7 @@ from studies.cli import main
 from studies.editor import sessions as sessions_module
 from studies.editor.schemas import FeatureSetModel, SessionFile, WorkRequest
 from studies.editor.sessions import EditorError, PathRefused, SessionStore
-from studies.editor.testing import EditorProcess
+from tests.browser_helpers import EditorProcess
 
 THEMES = ["happy", "sad", "energetic", "tired", "feminine", "masculine"]
 

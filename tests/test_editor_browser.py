@@ -12,7 +12,7 @@ import pytest
 
 from motion_core import read_bvh
 from motion_core.style import load_feature_set, synthesise
-from studies.editor.testing import (CHROMIUM, VIEWPORT, EditorProcess, apply_edit, launch_chromium, open_editor,
+from tests.browser_helpers import (CHROMIUM, VIEWPORT, EditorProcess, apply_edit, launch_chromium, open_editor,
                                    save_draft, wait_until)
 
 pytestmark = pytest.mark.skipif(not CHROMIUM.exists(), reason=f"Debian's chromium is not installed at {CHROMIUM} "

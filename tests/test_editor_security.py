@@ -20,7 +20,7 @@ import pytest
 
 from studies.cli import main
 from studies.editor.sessions import EditorError, PathRefused, SessionStore
-from studies.editor.testing import CHROMIUM, VIEWPORT, EditorProcess, apply_edit, launch_chromium, save_draft, wait_until
+from tests.browser_helpers import CHROMIUM, VIEWPORT, EditorProcess, apply_edit, launch_chromium, save_draft, wait_until
 
 GIB = 1 << 30
 

@@ -16,8 +16,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from analysis import additivity as A
-from analysis import additivity_stats as S
+from analysis.additivity import model as A
+from analysis.additivity import stats as S
 from analysis import mixed
 
 from .conftest import ROOT

@@ -220,8 +220,8 @@ def test_analyze_says_it_replaces_an_earlier_report_and_follows_no_link(additivi
 
 def test_the_guards_live_in_the_library_functions(additivity, tmp_path, outside):
     """Called from Python, not through the CLI, the builders and analyses check the folder."""
-    from analysis.additivity_report import analyze
-    from analysis.style_report import analyze_style
+    from analysis.additivity.report import analyze
+    from analysis.style.report import analyze_style
     from studies.additivity.build import build_study
     from studies.additivity.config import validate_additivity
     from studies.building import BuildError
@@ -380,7 +380,7 @@ def test_a_killed_demo_rerun_is_put_right_on_the_next_run(tmp_path, capsys, monk
 def test_a_rebuild_interrupted_while_keeping_the_users_entries_puts_them_back(tmp_path, monkeypatch):
     """Library level: a block that fails, and an interruption while the kept entries move
     into the new version, both leave the earlier folder as it was, the user's entries in it."""
-    import motion_core.outputs as outputs
+    import motion_core.infrastructure.outputs as outputs
 
     out = tmp_path / "study"
     (out / "stimuli").mkdir(parents=True)

@@ -10,8 +10,8 @@ import pytest
 import yaml
 from scipy import stats
 
-from analysis import questionnaire as Q
-from analysis.questionnaire_report import analyze_questionnaire, load_answers
+from analysis.questionnaire import answers as Q
+from analysis.questionnaire.report import analyze_questionnaire, load_answers
 from analysis.sessions import load_sessions
 from motion_core.errors import ConfigError
 from studies.config import load_study, validate_study

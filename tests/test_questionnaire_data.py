@@ -8,7 +8,7 @@ import pandas as pd
 import pytest
 import yaml
 
-from analysis.questionnaire_report import analyze_questionnaire
+from analysis.questionnaire.report import analyze_questionnaire
 from analysis.sessions import load_sessions
 from motion_core.errors import ConfigError
 from studies.cli import main

@@ -4,7 +4,7 @@ import pandas as pd
 import pytest
 from scipy import stats
 
-from analysis.recognition import (accuracy, confusion, family_summary, predictions_frame, table_8_1,
+from analysis.recognition.evaluation import (accuracy, confusion, family_summary, predictions_frame, table_8_1,
                                   theme_anova)
 
 THEMES = ["Happy", "Sad", "Young", "Old", "Energetic", "Tired"]

@@ -14,8 +14,8 @@ import pytest
 import yaml
 from scipy import stats
 
-from analysis.recognition_study import answer_kinds, block_choices, block_confusion, perception_rates
-from analysis.recognition_study_report import analyze_translation_perception
+from analysis.recognition.perception import answer_kinds, block_choices, block_confusion, perception_rates
+from analysis.recognition.perception_report import analyze_translation_perception
 from analysis.sessions import load_sessions
 from motion_core.errors import ConfigError
 from motion_core.recognition import load_model

@@ -122,7 +122,7 @@ def test_values_of_parts_not_run_are_not_run_not_cannot(tmp_path, monkeypatch, c
 
 
 def test_published_values_refuse_a_value_without_tolerance_or_reason():
-    from motion_core.schema import validate_config
+    from motion_core.infrastructure.schema import validate_config
 
     value = {"id": "x1", "quantity": "q", "kind": "F", "value": 1.0, "df": [1, 2],
              "where": {"section": "4.5", "page": 86, "item": "text"}}

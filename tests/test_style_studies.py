@@ -14,8 +14,8 @@ import yaml
 from scipy import stats
 
 from analysis.sessions import load_sessions
-from analysis.style import confusion, inversion_summary, synthesis_ratings, weight_feature_anova
-from analysis.style_report import analyze_style
+from analysis.style.tables import confusion, inversion_summary, synthesis_ratings, weight_feature_anova
+from analysis.style.report import analyze_style
 from motion_core.errors import ParameterError
 from motion_core.style import RBF, Feature, FeatureSet, load_feature_set
 from studies.building import BuildError
@@ -201,7 +201,7 @@ def test_bipolar_scale_in_the_real_psychopy_window(synthesis, tmp_path):
 
 @requires_bandai
 def test_bandai_examples(tmp_path):
-    from motion_core._yaml import read_yaml
+    from motion_core.infrastructure.yaml_loading import read_yaml
 
     examples = ROOT / "studies" / "style" / "examples"
     synth = load_style_study(examples / "bandai_synthesis.yaml")

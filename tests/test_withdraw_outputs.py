@@ -312,7 +312,7 @@ def test_the_withdraw_cli_asks_and_lists_the_reports_to_make_again(tmp_path):
 
 def test_a_failed_rerun_leaves_the_earlier_report_registered_with_its_own_participants(tmp_path, ok, withdraw,
                                                                                         monkeypatch):
-    from analysis import questionnaire_report
+    from analysis.questionnaire import report as questionnaire_report
     from consent.outputs import outputs_including, read_outputs
 
     study = tmp_path / "study"
@@ -343,7 +343,7 @@ def test_a_failed_rerun_leaves_the_earlier_report_registered_with_its_own_partic
 
 
 def test_a_report_folder_made_again_from_another_data_folder_is_not_touched_by_the_first_ones_purge(tmp_path, ok):
-    from analysis.questionnaire_report import analyze_questionnaire
+    from analysis.questionnaire.report import analyze_questionnaire
     from consent.outputs import outputs_including
     from consent.purge import purge_outputs
 

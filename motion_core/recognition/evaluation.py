@@ -13,7 +13,7 @@
 Problems: ``"binary"`` (each theme against neutral, as Table 8.1) and ``"multiclass"``
 (every class at once). Every test prediction becomes one record (a dict) with the keys
 ``protocol, problem, classifier, parameter, fold, cycle, take, true, predicted``;
-:mod:`analysis.recognition` turns them into tables.
+:mod:`analysis.recognition.evaluation` turns them into tables.
 """
 from __future__ import annotations
 

@@ -29,7 +29,7 @@ import numpy as np
 from pydantic import Field, model_validator
 
 from ..errors import ConfigError, MotionFormatError
-from ..schema import ConfigModel, Int, Str, validate_config
+from ..infrastructure.schema import ConfigModel, Int, Str, validate_config
 
 FORMAT = "affectlab-recognition-model"
 VERSION = 1

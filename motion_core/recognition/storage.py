@@ -38,7 +38,7 @@ def _durable_replace(tmp: Path, final: Path) -> None:
 
 def check_model_folder(folder) -> Path:
     """``folder`` if a model may be saved there: new or empty (the output-folder rule of
-    :mod:`motion_core.outputs`). A folder that holds a model is refused too: a saved
+    :mod:`motion_core.infrastructure.outputs`). A folder that holds a model is refused too: a saved
     model is an input of later predictions and translations, so it is never replaced.
     Call it before training, so that a refusal costs nothing.
 
@@ -47,7 +47,7 @@ def check_model_folder(folder) -> Path:
     ParameterError
         If ``folder`` is a file, holds a model, holds other files, or holds a link out of it.
     """
-    from motion_core.outputs import output_state
+    from motion_core.infrastructure.outputs import output_state
 
     folder = Path(folder)
     if output_state(folder, ours=lambda f: (f / "model.json").exists(), what="model",

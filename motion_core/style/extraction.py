@@ -34,7 +34,7 @@ from ..alignment import default_cotw_parameters, heading_or_none, match_turns
 from ..heading import face, turn
 from ..preparation import unwrap_angles
 from .splines import cue_frames, cue_spline, smoothing_spline
-from ..storage import replace_file
+from ..infrastructure.storage import replace_file
 
 #: Eq. 6.14's weights by Table 4.2 row: shoulders and thighs twice hands and feet,
 #: fingers and toes zero (6.3.1).

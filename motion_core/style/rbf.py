@@ -19,8 +19,8 @@ from scipy import optimize
 
 from .._checks import check_int
 from ..errors import ParameterError
-from ..schema import ConfigModel
-from ..storage import replace_file
+from ..infrastructure.schema import ConfigModel
+from ..infrastructure.storage import replace_file
 
 
 def gaussian(t, mu: float, sigma2: float) -> np.ndarray:
@@ -300,7 +300,7 @@ def load_feature_set(path) -> FeatureSet:
         If the file cannot be read or breaks the format (unknown keys, an RBF without a
         positive ``sigma2``, values that are not finite numbers, ...).
     """
-    from ..schema import load_config
+    from ..infrastructure.schema import load_config
 
     return load_config(FeatureSetFile, Path(path), "feature set").feature_set()
 
@@ -323,7 +323,7 @@ def feature_set_from_dict(data, *, source="<feature set>") -> FeatureSet:
     ConfigError
         If ``data`` breaks the format of :class:`FeatureSetFile`.
     """
-    from ..schema import validate_config
+    from ..infrastructure.schema import validate_config
 
     return validate_config(FeatureSetFile, data, source=source).feature_set()
 

@@ -20,7 +20,7 @@ from ..building import (BuildError, StimulusRenderer, class_cycles, class_walks,
                         rebuilt_whole, write_session_study)
 
 from .config import AdditivityStudy
-from motion_core.storage import replace_file
+from motion_core.infrastructure.storage import replace_file
 
 
 def substitute(neutral: np.ndarray, affective: np.ndarray, region_masks: dict, combination: str) -> np.ndarray:

@@ -31,7 +31,7 @@ from pydantic import Field, model_validator
 
 from motion_core.errors import ConfigError
 from motion_core.families import REGIONS
-from motion_core.schema import Label, Str
+from motion_core.infrastructure.schema import Label, Str
 
 from ..building import BuilderStudy, ClassSource, ClassSourceSpec
 from ..config import Scale

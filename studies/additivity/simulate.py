@@ -116,7 +116,7 @@ def simulate_ratings(model: ObserverModel, classes, combinations, n_participants
                      scale=(1, 7)):
     """The same observer, straight to a tidy ratings table (no files): one row per
     participant, class and condition (neutral, full and every combination), as
-    :func:`analysis.additivity.from_sessions` returns. For fast planning and recovery
+    :func:`analysis.additivity.model.from_sessions` returns. For fast planning and recovery
     studies."""
     import pandas as pd
 

@@ -117,7 +117,7 @@ def this_types_data(args) -> None:
     except ParameterError:
         if args.command != "questionnaire":
             raise
-        from analysis.questionnaire_report import post_session_answers
+        from analysis.questionnaire.report import post_session_answers
 
         if post_session_answers(args.data) is None:   # another study's post-session items are the questionnaire's
             raise

@@ -10,7 +10,7 @@ def add_parser(sub):
     _study.add_run(actions, "a real PsychoPy session on a built study folder")
     _study.add_simulate(actions, run_simulate, participants=25)
     a = _study.add_analyze(actions, "tables, figures 5.5-5.9 and an HTML report", run_analyze)
-    a.add_argument("--csv", action="store_true", help="DATA is a tidy CSV of ratings (see analysis.additivity.from_csv)")
+    a.add_argument("--csv", action="store_true", help="DATA is a tidy CSV of ratings (see analysis.additivity.model.from_csv)")
     a.add_argument("--withdrawn-from", metavar="DATA_DIR",
                    help="with --csv: refuse ratings of participants withdrawn from this study's data folder "
                         "(default: the CSV's folder)")
@@ -42,7 +42,7 @@ def run_simulate(args):
 
 
 def run_analyze(args):
-    from analysis.additivity_report import analyze
+    from analysis.additivity.report import analyze
 
     result = analyze(args.data, args.output, csv=args.csv, withdrawn_from=args.withdrawn_from,
                      overwrite=args.overwrite)
@@ -56,10 +56,10 @@ def run_analyze(args):
 
 def run_export(args):
     from ._study import export_to
-    from analysis.additivity import validation_failures
-    from analysis.additivity_report import load
+    from analysis.additivity.model import validation_failures
+    from analysis.additivity.report import load
     from analysis.export import additivity_export
-    from analysis.questionnaire_report import post_session_answers
+    from analysis.questionnaire.report import post_session_answers
     from analysis.sessions import header_descriptions, synthetic_participants
 
     loaded = load(args.data, csv=args.csv)

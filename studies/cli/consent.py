@@ -23,7 +23,7 @@ def run(args):
         form = form.fill(**load_values(args.values))
     out = Path(args.output)
     if out.suffix.lower() == ".html":
-        from motion_core.storage import replace_file
+        from motion_core.infrastructure.storage import replace_file
 
         replace_file(out, form.html(strict=not args.draft), mode=0o644)
     elif out.suffix.lower() == ".pdf":

@@ -44,7 +44,7 @@ def run_simulate(args):
 
 
 def run_analyze(args):
-    from analysis.questionnaire_report import analyze_questionnaire
+    from analysis.questionnaire.report import analyze_questionnaire
 
     result = analyze_questionnaire(args.data, args.output, free_text=args.free_text, overwrite=args.overwrite)
     print(result.summary())
@@ -54,7 +54,7 @@ def run_analyze(args):
 
 def run_export(args):
     from analysis.export import questionnaire_export
-    from analysis.questionnaire_report import load_answers
+    from analysis.questionnaire.report import load_answers
     from analysis.sessions import synthetic_participants
 
     from ._study import export_to

@@ -53,7 +53,7 @@ def _cycles(config_path):
 
 
 def run_evaluate(args):
-    from analysis.recognition_report import recognition_report
+    from analysis.recognition.evaluation_report import recognition_report
 
     config, cycles = _cycles(args.config)
     protocols = ("thesis", "grouped") if args.protocol == "both" else (args.protocol,)
@@ -150,7 +150,7 @@ def run_simulate(args):
 
 
 def run_analyze(args):
-    from analysis.recognition_study_report import analyze_translation_perception
+    from analysis.recognition.perception_report import analyze_translation_perception
 
     result = analyze_translation_perception(args.data, args.output, overwrite=args.overwrite)
     print(result.summary())
@@ -160,9 +160,9 @@ def run_analyze(args):
 
 def run_export(args):
     from ._study import export_to
-    from analysis.recognition_study_report import translation_perception_export
+    from analysis.recognition.perception_report import translation_perception_export
     from analysis.sessions import read_participants, synthetic_participants
-    from analysis.style_report import load_trials
+    from analysis.style.report import load_trials
 
     export = translation_perception_export(load_trials(args.data), demographics=read_participants(args.data),
                                            simulated=synthetic_participants(args.data))

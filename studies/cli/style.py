@@ -140,7 +140,7 @@ def run_simulate(args):
 
 
 def run_analyze(args):
-    from analysis.style_report import analyze_style
+    from analysis.style.report import analyze_style
 
     result = analyze_style(args.data, args.output, overwrite=args.overwrite)
     print(f"analysed {result.sample.n_included} participants ({', '.join(result.blocks)}); report: "
@@ -154,7 +154,7 @@ def run_export(args):
     from ._study import export_to
     from analysis.export import style_export
     from analysis.sessions import read_participants, synthetic_participants
-    from analysis.style_report import load_trials
+    from analysis.style.report import load_trials
 
     export = style_export(load_trials(args.data), demographics=read_participants(args.data),
                           simulated=synthetic_participants(args.data))

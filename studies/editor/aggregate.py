@@ -27,7 +27,7 @@ from pathlib import Path
 import numpy as np
 
 from motion_core._plotting import agg_backend
-from motion_core.storage import replace_file
+from motion_core.infrastructure.storage import replace_file
 from motion_core import read_bvh
 from motion_core.families import joint_map
 from motion_core.style import FeatureSet, aggregate, shape_type

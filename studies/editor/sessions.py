@@ -1,7 +1,7 @@
 """Expert sessions on disk (Etemad 2014, 7.5.1): one folder per expert id, the practice
 task and the six themes in a random order drawn once per expert, each step's feature set
 saved as a draft while it is edited and as final when the expert finishes it, and the
-time spent per step. Everything is written atomically (``motion_core.storage.replace_file``),
+time spent per step. Everything is written atomically (``motion_core.infrastructure.storage.replace_file``),
 so a stopped browser or server loses at most the edit not yet saved.
 
 Layout of a sessions folder::
@@ -33,7 +33,7 @@ from pathlib import Path
 
 from pydantic import ValidationError
 
-from motion_core.storage import replace_file
+from motion_core.infrastructure.storage import replace_file
 from motion_core.errors import AffectlabError
 
 from .schemas import EXPERT_PATTERN, STEPS, FeatureSetModel, SessionFile, StepState, one_line

@@ -7,5 +7,5 @@
 * :mod:`.simulate`: simulated respondents.
 
 The screens are in :mod:`studies.session.questionnaire`, the analysis in
-:mod:`analysis.questionnaire`.
+:mod:`analysis.questionnaire.answers`.
 """

@@ -24,7 +24,7 @@ from ..building import BuildError, STYLED_MARGIN, StimulusRenderer, class_walks,
     rebuilt_whole, write_session_study
 from .config import QuestionnaireStudy
 from .media import session_block
-from motion_core.storage import replace_file
+from motion_core.infrastructure.storage import replace_file
 
 STRETCH_WARNING = (0.67, 1.5)   # a UTW ratio outside this visibly changes the action's speed
 

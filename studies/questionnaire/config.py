@@ -1,7 +1,7 @@
 """The questionnaire study YAML (``affectlab questionnaire build``), one schema
 (``affectlab schema questionnaire``) with errors that name the file, line and key.
 
-Blocks are session ``questionnaire`` blocks (:mod:`studies.questionnaire.items`; their
+Blocks are session ``questionnaire`` blocks (:mod:`studies.session.items`; their
 media files are copied into the build) or ``motion_cases`` blocks, whose cases are
 point-light stimuli rendered from motion and then rated like any item (the
 contextual-dependency case study, Etemad 2014, 9.4.2)::
@@ -34,10 +34,10 @@ from typing import Annotated, Literal, Union
 from pydantic import Field, field_validator, model_validator
 
 from motion_core.families import REGIONS
-from motion_core.schema import ConfigModel, Label, RelativeFile, Str
+from motion_core.infrastructure.schema import ConfigModel, Label, RelativeFile, Str
 
 from ..building import BuilderStudy, ClassSourceSpec
-from .items import ItemId, ItemScale, QuestionnaireBlock, check_ask_if
+from ..session.items import ItemId, ItemScale, QuestionnaireBlock, check_ask_if
 
 __all__ = ["MotionCase", "MotionCasesBlock", "QuestionnaireStudy", "Substitution", "load_questionnaire",
            "validate_questionnaire"]

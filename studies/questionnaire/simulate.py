@@ -5,7 +5,7 @@ they have animation experience, which sets their group), and rates an item at it
 (``item_means``; the scale's midpoint when not listed) plus the shift of their group
 (``group_shifts``), their own offset (``person_sd``, the same on every item) and noise
 (``noise``), rounded and clipped to the scale. Other items get a plausible answer
-(:func:`studies.questionnaire.items.typical_answer`); free-text comments are left empty
+(:func:`studies.session.items.typical_answer`); free-text comments are left empty
 or, with ``p_comment``, a short generic comment that says it is simulated. The
 defaults follow the shapes of Etemad (2014), Figs. 9.2 and 9.6 (not their values, which
 the thesis does not tabulate).
@@ -21,10 +21,10 @@ from typing import Annotated
 import numpy as np
 from pydantic import Field
 
-from motion_core.schema import Bool, ConfigModel, Float, Label, Str, load_config
+from motion_core.infrastructure.schema import Bool, ConfigModel, Float, Label, Str, load_config
 
 from .. import simulation as shared
-from .items import ChoiceItem, FreeTextItem, ItemState, RatingItem, typical_answer
+from ..session.items import ChoiceItem, FreeTextItem, ItemState, RatingItem, typical_answer
 
 #: mean importance (1-10) of the 18 elements of Table 9.1, e01..e18, and the case ratings
 PV_MEANS = {"e01": 6.4, "e02": 7.0, "e03": 7.6, "e04": 8.2, "e05": 7.0, "e06": 6.8, "e07": 7.4, "e08": 7.6,

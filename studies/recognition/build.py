@@ -29,7 +29,7 @@ from ..building import (STYLED_MARGIN, BuildError, StimulusRenderer, class_cycle
                         prepare_build_folder, rebuilt_whole, warn_fewer_cycles, write_session_study)
 from ..style.build import measures_lines
 from .config import RecognitionStudy
-from motion_core.storage import replace_file
+from motion_core.infrastructure.storage import replace_file
 
 #: a translation that turns a joint further than this from its neutral input is flagged
 LARGE_CHANGE_DEG = 90.0

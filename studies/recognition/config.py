@@ -42,7 +42,7 @@ from typing import Annotated, Literal
 from pydantic import Field, model_validator
 
 from motion_core.errors import ConfigError
-from motion_core.schema import ConfigModel, FileConfig, Label, Str
+from motion_core.infrastructure.schema import ConfigModel, FileConfig, Label, Str
 
 from ..building import BuilderStudy, ClassSource, ClassSourceSpec
 

@@ -30,7 +30,7 @@ def run_reproduction(out, *, chapters=(4, 5, 6, 7, 8, 9), data=None, quick: bool
     """
     from analysis.reproduction_report import (agreements, comparison_table, counts, largest_differences, part_counts,
                                               write_page)
-    from motion_core.storage import replace_file
+    from motion_core.infrastructure.storage import replace_file
 
     from .published import load_published
     from .registry import RunContext, run_chapters

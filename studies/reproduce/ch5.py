@@ -4,7 +4,7 @@
   averaged, the affective ones speed-matched to neutral by UTW (5.2.2-5.2.3), the 14
   region substitutions of Table 5.1; Fig. 5.3 (marker loops) and Fig. 5.4 (key frames).
 * ``perception`` - simulated studies of 25 participants (the thesis's number) through the
-  additivity analysis (:mod:`analysis.additivity`, :mod:`analysis.additivity_stats`):
+  additivity analysis (:mod:`analysis.additivity.model`, :mod:`analysis.additivity.stats`):
   validation answers follow Table 5.2; ratings follow the additivity observer
   (:class:`studies.additivity.simulate.ObserverModel`) with the thesis's offsets C and
   region levels whose sums follow from its numbers (see :data:`REGION_LEVELS`). Figs.
@@ -146,8 +146,8 @@ def validation_confusion(published) -> dict:
 
 def simulate_study(model, confusion: dict, n: int, rng):
     """One simulated study: validation answers and ratings of ``n`` participants, as
-    :class:`analysis.additivity.AdditivityData`."""
-    from analysis.additivity import AdditivityData
+    :class:`analysis.additivity.model.AdditivityData`."""
+    from analysis.additivity.model import AdditivityData
     from studies.additivity.config import table_5_1
     from studies.additivity.simulate import simulate_ratings
     from studies.simulation import confusion_choices
@@ -164,8 +164,8 @@ def study_numbers(data) -> dict:
     """Every chapter-5 number of one study: value id -> (value, df or None)."""
     from scipy import stats
 
-    from analysis import additivity as A
-    from analysis.additivity_stats import thesis_anovas
+    from analysis.additivity import model as A
+    from analysis.additivity.stats import thesis_anovas
 
     out = {"ch5_participants": (data.ratings["participant_id"].nunique(), None)}
     failed = A.validation_failures(data.validation)
@@ -225,8 +225,8 @@ def run_perception(ctx, folder) -> PartResult:
 
 
 def _perception_figures(data, folder, ctx) -> list:
-    from analysis import additivity as A
-    from analysis import additivity_figures as F
+    from analysis.additivity import model as A
+    from analysis.additivity import figures as F
 
     failed = A.validation_failures(data.validation)
     norm = A.normalise(data.ratings[~data.ratings["participant_id"].isin(failed)])

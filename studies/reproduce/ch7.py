@@ -265,8 +265,8 @@ def calibrated_observer(published, *, noise: float = 0.6, person_sd: float = 0.0
 
 
 def run_synthesis(ctx, folder) -> PartResult:
-    from analysis.style import cell_means, inversion_summary, weight_feature_anova
-    from analysis.style_figures import figure_7_12, figure_7_14
+    from analysis.style.tables import cell_means, inversion_summary, weight_feature_anova
+    from analysis.style.figures import figure_7_12, figure_7_14
     from studies.style.simulate import simulate_inversion_ratings, simulate_style_ratings
 
     from .published import load_published

@@ -1,7 +1,7 @@
 """Chapter 8: a unified system for recognition and translation (Etemad 2014).
 
 * ``recognition`` - Table 8.1 and Figs. 8.1, 8.2, 8.7, 8.8 by the recognition
-  evaluation (:func:`analysis.recognition_report.recognition_report`, thesis protocol:
+  evaluation (:func:`analysis.recognition.evaluation_report.recognition_report`, thesis protocol:
   one reference and PCA for all cycles, one cycle per class per fold). The thesis's
   young, old, energetic and tired walks (its own recordings) are Bandai dataset-2's
   youthful, elderly, active and exhausted walks; its HDM05 happy and sad walks are
@@ -11,7 +11,7 @@
   ensembles trained, held-out neutral walks translated towards each style and rendered),
   answered by simulated raters (:class:`studies.recognition.simulate.TranslationObserver`
   with the rates of translated walks set from Table 8.2) in the session file format, and
-  analysed by :mod:`analysis.recognition_study_report`; every number is the median (and
+  analysed by :mod:`analysis.recognition.perception_report`; every number is the median (and
   central 95%) over the simulated studies (:mod:`.ch8_perception`).
 """
 from __future__ import annotations
@@ -52,8 +52,8 @@ def cycle_sets(ctx) -> dict:
 
 
 def run_recognition(ctx, folder) -> PartResult:
-    from analysis.recognition import theme_anova
-    from analysis.recognition_report import recognition_report
+    from analysis.recognition.evaluation import theme_anova
+    from analysis.recognition.evaluation_report import recognition_report
     from motion_core.recognition import fit_features
 
     result, accuracies = PartResult(), []

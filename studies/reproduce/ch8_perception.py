@@ -7,7 +7,7 @@ translation ensembles trained with :data:`TARGETS` neutral walks held out, each 
 walk translated towards every style and rendered beside recorded walks of the style), then
 answered by simulated raters in the session file format
 (:func:`studies.recognition.simulate.simulate_translation_sessions`) and analysed by the
-study's own analysis (:mod:`analysis.recognition_study_report`). The raters' rates for
+study's own analysis (:mod:`analysis.recognition.perception_report`). The raters' rates for
 translated walks are Table 8.2's (:func:`observer`), so the reproduced table shows that the
 pipeline returns the published pattern, not a new finding; every number is the median (and
 central 95%) over the simulated studies (the raters too, counted in the session files), the
@@ -96,8 +96,8 @@ def _value_ids(theme: str) -> dict:
 
 
 def run_perception(ctx, folder) -> PartResult:
-    from analysis.recognition_study_report import analyse_translation_perception, analyze_translation_perception
-    from analysis.style_report import load_trials
+    from analysis.recognition.perception_report import analyse_translation_perception, analyze_translation_perception
+    from analysis.style.report import load_trials
     from studies.building import BuildError
     from studies.recognition.build import build_recognition_study
     from studies.recognition.config import RecognitionStudy

@@ -3,7 +3,7 @@
 * ``significance`` - Figs. 9.2 and 9.3, their ANOVAs and the approval of the paradigm
   (9.4.1, 9.5.1): the questionnaire example ``perceptual_validity.yaml`` is built, 11
   experienced and 11 naive simulated respondents answer it in the runner's session
-  format, and the questionnaire analysis (:mod:`analysis.questionnaire`) gives the item
+  format, and the questionnaire analysis (:mod:`analysis.questionnaire.answers`) gives the item
   and component means and the one-way ANOVAs (within-groups df, with the thesis's total
   df beside them, erratum ``ch9_total_df``); the repeated-measures ANOVAs are shown too.
 * ``case_study`` - Fig. 9.6 (9.4.2): the example ``case_study.yaml``'s body cases are
@@ -63,7 +63,7 @@ def simulate_studies(ctx, folder, study_dir, n: int, model, key: int) -> list:
     every study's ANOVAs are written to ``folder/studies_anovas.csv``."""
     import pandas as pd
 
-    from analysis.questionnaire_report import analyse_questionnaire, load_answers
+    from analysis.questionnaire.report import analyse_questionnaire, load_answers
     from studies.questionnaire.simulate import simulate_sessions
 
     shutil.rmtree(folder / "sessions", ignore_errors=True)
@@ -109,7 +109,7 @@ def anova_values(analyses, block: str, factor: str, data: str, *, printed_total:
 
 # -- Figs. 9.2 and 9.3 -----------------------------------------------------------------------
 def run_significance(ctx, folder) -> PartResult:
-    from analysis.questionnaire_figures import groups_figure, items_figure
+    from analysis.questionnaire.figures import groups_figure, items_figure
     from studies.questionnaire.build import build_questionnaire
     from studies.questionnaire.config import load_questionnaire
 
@@ -196,7 +196,7 @@ def build_case_study(ctx, folder) -> tuple[Path, dict, str]:
     """The example case study with its cases on the run's motion, built into
     ``folder/study``; returns the folder, the build report, why case 2 is missing and the
     motion in words."""
-    from motion_core._yaml import read_yaml
+    from motion_core.infrastructure.yaml_loading import read_yaml
     from studies.questionnaire.build import build_questionnaire
     from studies.questionnaire.config import validate_questionnaire
 
@@ -213,8 +213,8 @@ def build_case_study(ctx, folder) -> tuple[Path, dict, str]:
 
 
 def run_case_study(ctx, folder) -> PartResult:
-    from analysis.questionnaire import ALL
-    from analysis.questionnaire_figures import cases_figure
+    from analysis.questionnaire.answers import ALL
+    from analysis.questionnaire.figures import cases_figure
 
     from .published import load_published
 

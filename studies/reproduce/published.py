@@ -25,8 +25,8 @@ from typing import Annotated, Literal
 from pydantic import AfterValidator, Field, model_validator
 
 from motion_core.errors import ParameterError
-from motion_core.schema import Float, Int, Str, load_config
-from motion_core.schema import ConfigModel
+from motion_core.infrastructure.schema import Float, Int, Str, load_config
+from motion_core.infrastructure.schema import ConfigModel
 
 PUBLISHED_FILE = Path(__file__).with_name("published.yaml")
 CHAPTERS = (4, 5, 6, 7, 8, 9)

@@ -3079,7 +3079,7 @@ errata:
   where: {section: '5.3', page: 113, item: text}
   printed: R(Σ limbs) = max(Σ R(limb), 1) − C
   corrected: 'R(Σ limbs) = min(Σ R(limb), 1) − C: the text caps calculated ratings at an upper bound of 1'
-  changes: With max every prediction would be at least 1 − C; the observer model and analysis.additivity.model_prediction
+  changes: With max every prediction would be at least 1 − C; the observer model and analysis.additivity.model.model_prediction
     use min, and the capped offsets C are compared with min.
 - id: regression_direction
   where: {section: '5.3', page: 112, item: Fig. 5.8}

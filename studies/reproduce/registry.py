@@ -26,8 +26,8 @@ from pathlib import Path
 from typing import Callable
 
 from motion_core.errors import AffectlabError, ParameterError
-from motion_core.outputs import refuse_links_out
-from motion_core.storage import replace_file
+from motion_core.infrastructure.outputs import refuse_links_out
+from motion_core.infrastructure.storage import replace_file
 
 from .data import MotionSource
 from .results import PartResult

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from motion_core.errors import MediaError
 
-from ..questionnaire.items import media_kind
+from .items import media_kind
 
 
 def load_frames(path, size, label=None):

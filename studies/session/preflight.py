@@ -16,7 +16,7 @@ import tempfile
 from pathlib import Path
 
 from motion_core.errors import ParameterError, StorageError
-from motion_core.storage import describe_os_error
+from motion_core.infrastructure.storage import describe_os_error
 
 MIN_FREE_MB = 50
 

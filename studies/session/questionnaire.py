@@ -1,4 +1,4 @@
-"""Questionnaire items on screen (items are defined in :mod:`studies.questionnaire.items`).
+"""Questionnaire items on screen (items are defined in :mod:`studies.session.items`).
 
 Each item is one :class:`~studies.session.layout.Page`: progress, the item's media (an
 image, or a video that loops), the question, then what answers it: the options side by
@@ -15,7 +15,7 @@ import time
 from consent.registry import now_iso
 from motion_core.errors import ParameterError
 
-from ..questionnaire.items import ItemState, item_row
+from .items import ItemState, item_row
 from .layout import Page
 from .media import load_media, media_size
 from .trial import Answer, answer_timing

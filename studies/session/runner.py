@@ -29,7 +29,7 @@ from motion_core.errors import ParameterError
 
 from ..config import check_participant_allowed, load_study
 from ..datafiles import SessionWriter, header_torn, read_rows, session_paths, sessions_of
-from ..questionnaire.items import ItemState, choice_blocks, item_descriptions
+from .items import ItemState, choice_blocks, item_descriptions
 from . import preflight, screens, timing
 from .media import check_videos, load_frames, stimulus_label
 from .questionnaire import ask_item, item_progress, layout_pages

@@ -26,7 +26,7 @@ from stimuli.visibility import displacement_visibility
 from ..building import (STYLED_MARGIN, BuildError, StimulusRenderer, class_cycles, class_walks,
                         prepare_build_folder, rebuilt_whole, write_session_study)
 from .config import StyleStudy
-from motion_core.storage import replace_file
+from motion_core.infrastructure.storage import replace_file
 
 
 @rebuilt_whole("style")

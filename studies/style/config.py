@@ -37,7 +37,7 @@ from typing import Annotated, Literal, Union
 from pydantic import Field, field_validator, model_validator
 
 from motion_core.errors import ConfigError, no_such
-from motion_core.schema import Label, validate_config
+from motion_core.infrastructure.schema import Label, validate_config
 from motion_core.style.themes import THEMES
 
 from ..building import BuilderStudy, ClassSource, ClassSourceSpec
@@ -129,7 +129,7 @@ StyleStudy = Annotated[Union[SynthesisStudy, TranslationStudy], Field(discrimina
 
 def load_style_study(path):
     """Read and validate a style study YAML (either design)."""
-    from motion_core._yaml import read_yaml_with_lines
+    from motion_core.infrastructure.yaml_loading import read_yaml_with_lines
 
     data, lines = read_yaml_with_lines(path, "style study")
     return _validate(data, base=Path(path).parent, source=Path(path), lines=lines)

@@ -106,7 +106,7 @@ def autopilot_plan(model: StyleObserver, study_path, pid: str, session: int = 1,
 def simulate_style_ratings(model: StyleObserver, themes, ks, ws, n_participants: int, rng, *, scale=(1, 7),
                            interaction: float = 0.0):
     """The same observer straight to a tidy ratings table (``participant_id, theme, k, w,
-    rating``, as :func:`analysis.style.synthesis_ratings` returns), one rating per cell.
+    rating``, as :func:`analysis.style.tables.synthesis_ratings` returns), one rating per cell.
     ``interaction`` adds ``interaction * (w - mean w) * (k - mean k) / k_max`` to the level,
     to check that the ANOVA finds an interaction when there is one."""
     import pandas as pd

@@ -17,14 +17,14 @@ import pandas as pd
 from consent.outputs import report_registered
 from consent.provenance import simulated_participants
 
-from . import recognition_study as R
-from .htmlreport import HtmlReport, add_timing, report_folder
-from .plotting import report_style, save_figure
-from .sample import MIN_PARTICIPANTS, Sample, simulated_tag
-from .sessions import display_timing, read_participants, withdrawn_ids
-from .style_figures import confusion_figure
-from .style_report import load_trials
-from .tables import Column, Table, choice_columns, write_table
+from analysis.recognition import perception as R
+from analysis.htmlreport import HtmlReport, add_timing, report_folder
+from analysis.plotting import report_style, save_figure
+from analysis.sample import MIN_PARTICIPANTS, Sample, simulated_tag
+from analysis.sessions import display_timing, read_participants, withdrawn_ids
+from analysis.style.figures import confusion_figure
+from analysis.style.report import load_trials
+from analysis.tables import Column, Table, choice_columns, write_table
 
 COLUMNS = {
     "theme": Column("Style", "the style the walk was translated towards (or recorded in)", kind="text"),
@@ -71,9 +71,9 @@ class TranslationPerceptionAnalysis:
     ----------
     sample : Sample
     rates : DataFrame
-        :func:`analysis.recognition_study.perception_rates` (Table 8.2 and the tests).
+        :func:`analysis.recognition.perception.perception_rates` (Table 8.2 and the tests).
     confusions : dict
-        Block -> :func:`analysis.recognition_study.block_confusion`.
+        Block -> :func:`analysis.recognition.perception.block_confusion`.
     synthetic : bool or str
         :attr:`analysis.sample.Sample.synthetic` (True: all simulated; a text: which are).
     notes : tuple of str
@@ -129,7 +129,7 @@ def translation_perception_export(trials: pd.DataFrame, *, demographics=None, si
     choice trials): the long table gains ``answer`` (theme, neutral or opposite; for a
     neutral walk neutral or style) and ``opposite``; the wide table holds per block,
     class and condition the proportion of answers naming the walk's class."""
-    from .export import style_export
+    from analysis.export import style_export
 
     kinds = R.answer_kinds(trials)
     export = style_export(kinds, demographics=demographics, simulated=simulated)

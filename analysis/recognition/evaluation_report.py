@@ -5,7 +5,7 @@ confusion, Figs. 8.1, 8.2, 8.7 and 8.8, in the shared report layout.
 :func:`recognition_report` runs :func:`motion_core.recognition.evaluate` for each
 protocol and writes into one new folder: every table as a spreadsheet-safe CSV with a
 JSON sidecar (:func:`analysis.tables.write_table`), the figures
-(:mod:`analysis.recognition_figures`) and ``report.html`` (:class:`HtmlReport`, with the
+(:mod:`analysis.recognition.figures`) and ``report.html`` (:class:`HtmlReport`, with the
 SYNTHETIC banner when the walks come from the walker).
 """
 from __future__ import annotations
@@ -17,10 +17,10 @@ import pandas as pd
 
 from motion_core.errors import ParameterError
 
-from . import recognition as R
-from . import recognition_figures as F
-from .htmlreport import SYNTHETIC_MOTION_BANNER, HtmlReport, report_folder
-from .tables import Column, Table, write_table
+from analysis.recognition import evaluation as R
+from analysis.recognition import figures as F
+from analysis.htmlreport import SYNTHETIC_MOTION_BANNER, HtmlReport, report_folder
+from analysis.tables import Column, Table, write_table
 
 
 def _text(header, description):

@@ -23,12 +23,12 @@ from consent.outputs import report_registered
 from consent.provenance import simulated_participants
 from motion_core.errors import ParameterError
 
-from . import questionnaire as Q
-from . import questionnaire_figures as F
-from .htmlreport import HtmlReport, report_folder
-from .sample import MIN_PARTICIPANTS, Sample, simulated_tag
-from .sessions import load_sessions, read_participants, withdrawn_ids
-from .tables import Column, Table, write_table
+from analysis.questionnaire import answers as Q
+from analysis.questionnaire import figures as F
+from analysis.htmlreport import HtmlReport, report_folder
+from analysis.sample import MIN_PARTICIPANTS, Sample, simulated_tag
+from analysis.sessions import load_sessions, read_participants, withdrawn_ids
+from analysis.tables import Column, Table, write_table
 
 DF_NOTE = ("df2 is the within-groups df, N − k for N ratings of k levels; df (total) is N − 1, which Etemad "
            "(2014, 9.4.1) printed as the second df (F(17,197) for 11 raters × 18 elements, whose within-groups df "
@@ -79,15 +79,15 @@ class QuestionnaireAnalysis:
     sample : Sample
     data : QuestionnaireData
     item_means : DataFrame
-        :func:`analysis.questionnaire.item_means` of every rated item.
+        :func:`analysis.questionnaire.answers.item_means` of every rated item.
     anovas : DataFrame
         Item ANOVAs of every rating block, then component ANOVAs
-        (:func:`analysis.questionnaire.compare`).
+        (:func:`analysis.questionnaire.answers.compare`).
     components : dict
-        Block -> :func:`analysis.questionnaire.component_means` (blocks with groups).
+        Block -> :func:`analysis.questionnaire.answers.component_means` (blocks with groups).
     choices, numbers, typed : DataFrame
-        :func:`~analysis.questionnaire.choice_counts`, :func:`~analysis.questionnaire.number_summary`,
-        :func:`~analysis.questionnaire.typed_answers`.
+        :func:`~analysis.questionnaire.answers.choice_counts`, :func:`~analysis.questionnaire.answers.number_summary`,
+        :func:`~analysis.questionnaire.answers.typed_answers`.
     free_text : bool
         Typed answers are shown in the report.
     synthetic : bool or str

@@ -1,6 +1,6 @@
 """The additivity study's analysis as one result object, and its report.
 
-:func:`analyse` runs every analysis on :class:`~analysis.additivity.AdditivityData` and
+:func:`analyse` runs every analysis on :class:`~analysis.additivity.model.AdditivityData` and
 returns an :class:`AdditivityAnalysis` (tables as tidy DataFrames, ``summary()``);
 :func:`write_report` writes its CSV tables (with JSON sidecars), Figs. 5.5-5.9, Table
 5.2 and ``report.html``; :func:`analyze` does both for a BIDS data folder or a tidy CSV.
@@ -20,14 +20,14 @@ from consent.provenance import simulated_participants
 from consent.registry import WithdrawnError
 from motion_core.errors import ParameterError
 
-from . import additivity as A
-from . import additivity_figures as F
-from . import additivity_stats as S
-from .htmlreport import HtmlReport, add_timing, report_folder
-from .mixed import LLF_TOLERANCE, OPTIMIZERS
-from .sample import MIN_PARTICIPANTS, Sample, simulated_tag
-from .sessions import display_timing, load_sessions, read_participants, withdrawn_ids
-from .tables import Table, choice_columns, write_table
+from analysis.additivity import model as A
+from analysis.additivity import figures as F
+from analysis.additivity import stats as S
+from analysis.htmlreport import HtmlReport, add_timing, report_folder
+from analysis.mixed import LLF_TOLERANCE, OPTIMIZERS
+from analysis.sample import MIN_PARTICIPANTS, Sample, simulated_tag
+from analysis.sessions import display_timing, load_sessions, read_participants, withdrawn_ids
+from analysis.tables import Table, choice_columns, write_table
 
 
 @dataclass(frozen=True)
@@ -39,17 +39,17 @@ class AdditivityAnalysis:
     sample : Sample
         Participants with data, excluded (and why), withdrawn, age and gender.
     validation : DataFrame
-        Table 5.2 (:func:`analysis.additivity.validation_table`).
+        Table 5.2 (:func:`analysis.additivity.model.validation_table`).
     condition_means : DataFrame
-        Fig. 5.5 (:func:`analysis.additivity.condition_means`).
+        Fig. 5.5 (:func:`analysis.additivity.model.condition_means`).
     thesis_anova : DataFrame
-        :func:`analysis.additivity_stats.thesis_anovas`.
+        :func:`analysis.additivity.stats.thesis_anovas`.
     repeated_measures : DataFrame
-        :func:`analysis.additivity_stats.repeated_measures`.
+        :func:`analysis.additivity.stats.repeated_measures`.
     assumptions : DataFrame
-        :func:`analysis.additivity_stats.assumption_checks`.
+        :func:`analysis.additivity.stats.assumption_checks`.
     mixed_attempts : DataFrame
-        Every mixed-model fit tried (:data:`analysis.additivity_stats.ATTEMPT_COLUMNS`):
+        Every mixed-model fit tried (:data:`analysis.additivity.stats.ATTEMPT_COLUMNS`):
         each optimizer and random-effects structure until one converged.
     fit, fit_capped : AdditivityFit
         The additivity model without and with the cap at 1.
@@ -100,7 +100,7 @@ def analyse(data: A.AdditivityData, *, demographics: pd.DataFrame | None = None,
     Parameters
     ----------
     data : AdditivityData
-        Validation answers and ratings (:func:`analysis.additivity.from_sessions`).
+        Validation answers and ratings (:func:`analysis.additivity.model.from_sessions`).
     demographics : DataFrame, optional
         ``participant_id``, ``age``, ``gender`` (:func:`analysis.sessions.read_participants`).
     withdrawn : int

@@ -23,7 +23,7 @@ from scipy import stats
 
 from motion_core.errors import ParameterError
 
-from .repeated import rm_anova
+from analysis.repeated import rm_anova
 
 _CONDITION = re.compile(r"^k(\d+)_w(-?[0-9.]+)$")
 ANOVA_COLUMNS = ["theme", "design", "effect", "F", "df1", "df2", "p", "p_uncorrected", "correction", "epsilon",
@@ -145,8 +145,8 @@ def style_assumption_checks(ratings: pd.DataFrame | None, anova: pd.DataFrame | 
                             df: pd.DataFrame, *, block: str = "inversion") -> pd.DataFrame:
     """Shapiro-Wilk on the between-design ANOVA's residuals per theme and on the
     participants' mean inversion ratings; Mauchly's test from the within-design rows of
-    ``anova``. Columns as :func:`analysis.additivity_stats.assumption_checks`."""
-    from .additivity_stats import CHECK_COLUMNS, shapiro_check
+    ``anova``. Columns as :func:`analysis.additivity.stats.assumption_checks`."""
+    from analysis.additivity.stats import CHECK_COLUMNS, shapiro_check
 
     rows = []
     if ratings is not None:

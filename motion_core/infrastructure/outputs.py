@@ -39,7 +39,7 @@ from contextlib import contextmanager
 from pathlib import Path
 from typing import Callable
 
-from .errors import ParameterError
+from ..errors import ParameterError
 
 __all__ = ["MARKER", "clear_folder", "is_output_of", "links_out", "mark_output", "output_state",
            "recover_stale", "refuse_links_out", "replaced_in_place", "replaced_when_complete", "replacing"]

@@ -13,7 +13,7 @@ Long-format DataFrames in, tidy DataFrames and result objects out:
   ``C = mean(calculated - perceived)``; the model is ``min(sum, 1) - C`` (Eq. 5.2; the
   thesis prints max, its text means min).
 
-The significance tests are in :mod:`analysis.additivity_stats`.
+The significance tests are in :mod:`analysis.additivity.stats`.
 """
 from __future__ import annotations
 
@@ -193,7 +193,7 @@ class AdditivityFit:
 
     def summary(self) -> str:
         """The per-class results as text, one line per class."""
-        from .tables import format_value as f
+        from analysis.tables import format_value as f
 
         lines = [f"Additivity ({'capped at 1' if self.capped else 'uncapped'}):"]
         for r in self.classes.itertuples():

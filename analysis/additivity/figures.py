@@ -9,8 +9,8 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from .additivity import SPECIAL, AdditivityFit, condition_order, limb_conditions
-from .plotting import report_style, save_figure
+from analysis.additivity.model import SPECIAL, AdditivityFit, condition_order, limb_conditions
+from analysis.plotting import report_style, save_figure
 
 REGIONS_LABEL = "regions with affective motion (H head, T torso, A arms, L legs)"
 COMBINATION_LABEL = "multi-region condition (H head, T torso, A arms, L legs)"

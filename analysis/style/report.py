@@ -19,12 +19,12 @@ from consent.outputs import report_registered
 from consent.provenance import simulated_participants
 from motion_core.errors import ParameterError
 
-from . import style as S
-from . import style_figures as F
-from .htmlreport import HtmlReport, add_timing, report_folder
-from .sample import MIN_PARTICIPANTS, Sample, simulated_tag
-from .sessions import display_timing, load_sessions, read_participants, withdrawn_ids
-from .tables import Table, choice_columns, write_table
+from analysis.style import tables as S
+from analysis.style import figures as F
+from analysis.htmlreport import HtmlReport, add_timing, report_folder
+from analysis.sample import MIN_PARTICIPANTS, Sample, simulated_tag
+from analysis.sessions import display_timing, load_sessions, read_participants, withdrawn_ids
+from analysis.tables import Table, choice_columns, write_table
 
 RECOGNITION_CONDITIONS = ("translated", "original", "neutral")
 ANOVA_SHOWN = ("theme", "effect", "F", "df1", "df2", "p", "effect_size", "effect_size_measure", "note")
@@ -42,17 +42,17 @@ class StyleAnalysis:
     blocks : tuple of str
         The blocks in the data.
     anova : DataFrame or None
-        :func:`analysis.style.weight_feature_anova` (Table 7.5 and the within design).
+        :func:`analysis.style.tables.weight_feature_anova` (Table 7.5 and the within design).
     cell_means : DataFrame or None
-        :func:`analysis.style.cell_means` (Fig. 7.12).
+        :func:`analysis.style.tables.cell_means` (Fig. 7.12).
     inversion : DataFrame or None
-        :func:`analysis.style.inversion_summary` (Fig. 7.14).
+        :func:`analysis.style.tables.inversion_summary` (Fig. 7.14).
     validation : DataFrame or None
-        :func:`analysis.style.confusion` of the validation block (Table 7.2).
+        :func:`analysis.style.tables.confusion` of the validation block (Table 7.2).
     recognition : dict
         Condition (translated, original, neutral) -> confusion table (Tables 6.4-6.5).
     assumptions : DataFrame
-        :func:`analysis.style.style_assumption_checks`.
+        :func:`analysis.style.tables.style_assumption_checks`.
     synthetic : bool or str
         :attr:`analysis.sample.Sample.synthetic` (True: all simulated; a text: which are).
     notes : tuple of str

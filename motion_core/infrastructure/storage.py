@@ -13,40 +13,18 @@
 """
 from __future__ import annotations
 
-import errno
 import json
 import os
 import tempfile
 from contextlib import contextmanager
 from pathlib import Path
 
-from .errors import StorageError
+from ..errors import StorageError, describe_os_error  # noqa: F401 (re-exported: readers of storage errors)
 
 __all__ = ["StorageError", "append_line", "complete_lines", "fsync_folder", "read_jsonl", "read_text",
            "removed_on_failure", "replace_file", "write_all"]
 
-_REASONS = {errno.ENOSPC: "the disk is full", errno.EROFS: "the file system is read-only",
-            errno.EACCES: "permission denied", errno.EPERM: "operation not permitted",
-            errno.EDQUOT: "the disk quota is exceeded", errno.ENAMETOOLONG: "the file name is too long"}
 
-
-def describe_os_error(exc: OSError) -> str:
-    """A short reason for an ``OSError`` (``"the disk is full"``, ...).
-
-    Parameters
-    ----------
-    exc : OSError
-
-    Returns
-    -------
-    str
-        A phrase for the common ``errno`` values (disk full, read-only, permission, quota,
-        name too long), else the error's ``strerror``, else the first line of its message
-        (a library's bare ``OSError("...")`` has neither errno nor strerror), else its
-        class name.
-    """
-    first = str(exc).strip().split("\n", 1)[0] if exc.args else ""
-    return _REASONS.get(exc.errno, exc.strerror or first or type(exc).__name__)
 
 
 def write_all(fd: int, data: bytes, path) -> None:
@@ -214,7 +192,7 @@ def read_text(path) -> str:
     OSError
         It cannot be read (its ``filename`` is the path).
     """
-    from .errors import not_utf8
+    from ..errors import not_utf8
 
     try:
         return Path(path).read_text(encoding="utf-8")
@@ -262,7 +240,7 @@ def read_jsonl(path) -> list[dict]:
     DataFileError
         If a line other than an unterminated last one is not JSON.
     """
-    from .errors import DataFileError
+    from ..errors import DataFileError
 
     path = Path(path)
     if not path.exists():

@@ -11,8 +11,8 @@ import numpy as np
 
 from motion_core.errors import ParameterError
 
-from . import recognition as R
-from .plotting import SYNTHETIC_MOTION_FOOTER, report_style, save_figure
+from analysis.recognition import evaluation as R
+from analysis.plotting import SYNTHETIC_MOTION_FOOTER, report_style, save_figure
 
 #: Fig. 8.8's settings (Etemad 2014, 8.6): goal epsilon, neurons M, spread eta.
 FIG_8_8_PANELS = (("goal", "training goal", "ε = {:g} deg² (MSE)", (0.0, 10.0)),

@@ -3,7 +3,7 @@
 Every YAML (or JSON) affectlab reads, from a study definition to an autopilot plan, is
 described by a model built on :class:`ConfigModel` and read with :func:`load_config`:
 
-* the YAML is parsed safely with caps (:mod:`motion_core._yaml`): a file that is binary,
+* the YAML is parsed safely with caps (:mod:`motion_core.infrastructure.yaml_loading`): a file that is binary,
   not UTF-8, larger than a few megabytes, nested too deeply or full of aliases fails at
   once with one line;
 * the model refuses unknown keys at every depth, wrong types (``choices: 5``, ``size:
@@ -24,8 +24,8 @@ from typing import Annotated
 from pydantic import (AfterValidator, BaseModel, ConfigDict, Field, PrivateAttr, Strict, ValidationError, ValidationInfo,
                       WrapValidator)
 
-from ._checks import LABEL_PATTERN, check_label, short_repr
-from .errors import ConfigError, ParameterError, no_such
+from .._checks import LABEL_PATTERN, check_label, short_repr
+from ..errors import ConfigError, ParameterError, no_such
 
 __all__ = ["Bool", "ConfigModel", "FileConfig", "Float", "Int", "Label", "PositiveFloat", "RelativeFile", "Str", "load_config",
            "validate_config"]
@@ -210,7 +210,7 @@ def validate_config(model, data, *, source=None, base=None, lines: dict | None =
         Folder that relative :data:`RelativeFile` paths are resolved against; the folder of
         ``source`` (or the working folder) by default.
     lines : dict, optional
-        Key path -> line, as :func:`motion_core._yaml.read_yaml_with_lines` gives it; the
+        Key path -> line, as :func:`motion_core.infrastructure.yaml_loading.read_yaml_with_lines` gives it; the
         message then names the line of the offending key.
 
     Returns
@@ -295,7 +295,7 @@ def load_config(model, path, what: str):
         If the file cannot be read, is not valid (capped) YAML, or breaks the model; the
         message names the file, the line and the key path.
     """
-    from ._yaml import read_yaml_with_lines
+    from .yaml_loading import read_yaml_with_lines
 
     path = Path(path)
     data, lines = read_yaml_with_lines(path, what)

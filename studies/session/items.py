@@ -43,7 +43,7 @@ from typing import Annotated, ClassVar, Literal, Union
 from pydantic import AfterValidator, Field, model_validator
 
 from motion_core.errors import ParameterError
-from motion_core.schema import Bool, ConfigModel, Float, Int, Label, RelativeFile, Str
+from motion_core.infrastructure.schema import Bool, ConfigModel, Float, Int, Label, RelativeFile, Str
 
 __all__ = ["AgreementItem", "ChoiceItem", "FreeTextItem", "Item", "ItemScale", "ItemState", "NumberItem",
            "QuestionnaireBlock", "RatingItem", "TextItem", "YesNoItem", "item_descriptions", "item_row", "media_kind",

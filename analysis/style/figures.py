@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import pandas as pd
 
-from .plotting import report_style, save_figure
+from analysis.plotting import report_style, save_figure
 
 
 def figure_7_12(means: pd.DataFrame, folder, *, synthetic: bool) -> str:
@@ -48,7 +48,7 @@ def figure_7_14(inv: pd.DataFrame, folder, *, synthetic: bool, lo: int = -7, hi:
 
 
 def confusion_figure(table: pd.DataFrame, folder, name: str, title: str, *, synthetic: bool) -> str:
-    """A confusion table (:func:`analysis.style.confusion`) as a heat map."""
+    """A confusion table (:func:`analysis.style.tables.confusion`) as a heat map."""
     import seaborn as sns
 
     data = table.set_index("class").drop(columns=["n"])

@@ -2,7 +2,7 @@
 ANOVAs of the perceptual-validity studies (Etemad 2014, 9.4).
 
 Rows of the session files with an ``item_id`` are questionnaire answers
-(:mod:`studies.questionnaire.items`). A participant's group is the one a background
+(:mod:`studies.session.items`). A participant's group is the one a background
 item set (the ``group`` column); with no group set, everyone is in ``all``. Every
 summary is given per group and pooled (``all``).
 
@@ -25,9 +25,9 @@ import pandas as pd
 
 from motion_core.errors import ParameterError
 
-from .additivity_stats import oneway_anova
-from .repeated import rm_anova
-from .sessions import header_descriptions
+from analysis.additivity.stats import oneway_anova
+from analysis.repeated import rm_anova
+from analysis.sessions import header_descriptions
 
 ALL = "all"
 RATED = ("item_rating", "item_agreement")

@@ -11,8 +11,8 @@ import textwrap
 import numpy as np
 import pandas as pd
 
-from .plotting import report_style, save_figure
-from .questionnaire import ALL
+from analysis.plotting import report_style, save_figure
+from analysis.questionnaire.answers import ALL
 
 PALETTE = ("tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:brown")
 

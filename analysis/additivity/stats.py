@@ -17,8 +17,8 @@ import numpy as np
 import pandas as pd
 from scipy import stats
 
-from .additivity import AdditivityFit, limb_conditions
-from .repeated import rm_anova
+from analysis.additivity.model import AdditivityFit, limb_conditions
+from analysis.repeated import rm_anova
 
 ANOVA_COLUMNS = ["test", "class", "F", "df1", "df2", "p", "effect_size", "effect_size_measure", "note"]
 RM_COLUMNS = ["test", "class", "F", "chi2", "df1", "df2", "p", "p_uncorrected", "correction", "epsilon",
@@ -129,7 +129,7 @@ MIXED_MODELS = {"condition": "normalized ~ C(condition)", "intercept only": "nor
 def _mixed_row(complete: pd.DataFrame) -> tuple[dict, list]:
     """The mixed model's row and its attempts (:func:`analysis.mixed.fit_models`: the
     optimizers in turn, then simpler random effects). Only a confirmed fit gives a test."""
-    from .mixed import fit_models, random_variance
+    from analysis.mixed import fit_models, random_variance
 
     row = {"test": MIXED_TEST, "effect_size_measure": "marginal R²", "converged": False, "random_effects": "",
            "optimizer": ""}
