@@ -186,7 +186,8 @@ BUILDERS = ("additivity", "style", "recognition", "questionnaire")
 
 BUILT = {"additivity": ("averages",), "style": ("motion", "features"), "recognition": ("motion", "model"),
          "questionnaire": ()}
-"""The folders each builder writes besides the ones every builder writes (:data:`BUILT_BY_ALL`)."""
+"""The folders each builder writes besides the ones every builder writes (:data:`BUILT_BY_ALL`);
+a study type not listed (a registered one, :mod:`studies.study_types`) writes only those."""
 
 BUILT_BY_ALL = ("manifest.json", "study.yaml", "build_report.md", "build_report.json", "contact_sheet.png",
                 "stimuli", "media")
@@ -212,7 +213,7 @@ def _earlier_build(out: Path) -> dict | None:
 def _build_kind(manifest: dict) -> str:
     """Which builder wrote ``manifest`` (its ``builder`` key; told from its keys for
     builds made before the key was written)."""
-    if manifest.get("builder") in BUILDERS:
+    if isinstance(manifest.get("builder"), str):    # one of BUILDERS, or a registered study type's
         return manifest["builder"]
     design = manifest.get("design")
     if design == "recognition":
@@ -275,7 +276,7 @@ def prepare_build_folder(out, overwrite: bool, subfolders=("stimuli",), *, kind:
 
 def _built_names(kind: str | None) -> set:
     """What a build of ``kind`` (of any kind: None) writes at the top of its folder."""
-    return set(BUILT_BY_ALL).union(*(BUILT[k] for k in ([kind] if kind else BUILDERS)))
+    return set(BUILT_BY_ALL).union(*(BUILT.get(k, ()) for k in ([kind] if kind else BUILDERS)))
 
 
 def recover_build_folder(out, kind: str | None = None) -> None:

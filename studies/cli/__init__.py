@@ -3,17 +3,21 @@ functions: ``add_parser(subparsers)`` declares its options and ``run(args)`` cal
 code. Errors of the :class:`~motion_core.errors.AffectlabError` family, and what the
 operating system or hostile input can throw at any command (``OSError`` such as a full
 disk, ``UnicodeDecodeError``, ``RecursionError``, ``MemoryError``), print one line and
-exit with status 2; a programming error still shows its traceback."""
+exit with status 2; a programming error still shows its traceback. The commands of the
+study types (``affectlab additivity build`` ...) are made from the registry of study types
+by :mod:`studies.cli.study_commands`."""
 from __future__ import annotations
 
 import argparse
 import sys
 
-from . import (additivity, consent, convert, cycles, demo, editor, info, participant, preview, questionnaire,
-               recognition, reproduce, schema, session, stimuli, style, walker, warp)
+from . import (consent, convert, cycles, demo, editor, info, participant, preview, reproduce, schema, session, stimuli,
+               study_commands, walker, warp)
 
-SUBCOMMANDS = (info, convert, walker, cycles, warp, stimuli, consent, session, preview, participant, additivity, style,
-               recognition, questionnaire, editor, demo, reproduce, schema)
+SUBCOMMANDS = (info, convert, walker, cycles, warp, stimuli, consent, session, preview, participant, study_commands,
+               editor, demo, reproduce, schema)
+"""The subcommands in the order ``affectlab --help`` lists them; :mod:`.study_commands` adds
+one per registered study type (:mod:`studies.study_types`)."""
 
 
 def build_parser() -> argparse.ArgumentParser:

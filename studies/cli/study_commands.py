@@ -1,11 +1,20 @@
-"""The actions every study type has, declared once: ``build`` (stimuli and a runnable
-study folder from a YAML), ``run`` (a PsychoPy session on the built folder),
-``simulate`` (simulated participants in the runner's file format), ``analyze`` (tables,
-figures, report) and ``export`` (long, wide or SPSS tables). Each study type's CLI module
-adds these with its own ``run_*`` functions and help texts, and its own extra actions."""
+"""The commands of every study type, made from the registry (:mod:`studies.study_types`).
+
+``affectlab NAME ACTION`` for each registered type: ``build`` (stimuli and a runnable study
+folder from a YAML), ``run`` (a PsychoPy session on the built folder), ``simulate``
+(simulated participants in the runner's file format), ``analyze`` (tables, figures,
+report) and ``export`` (long, wide or SPSS tables), with the type's extra options and,
+before them, its own actions. What the actions share is done here once: a build's
+warnings collected into ``build_report.md`` (:func:`studies.building.build_quietly`, which
+also leaves no trace of a failed build), the checks that a folder is a built study and
+that data are this type's, and the writing of an export; the type's members do the rest.
+"""
 from __future__ import annotations
 
+from functools import partial
 from pathlib import Path
+
+from studies.study_types import get, names
 
 
 def plural(n: int, noun: str) -> str:
@@ -13,34 +22,55 @@ def plural(n: int, noun: str) -> str:
     return f"{n} {noun}{'' if n == 1 else 's'}"
 
 
-def add_study_type(sub, name: str, help_text: str):
-    """The ``affectlab NAME ACTION`` parser of a study type; returns its actions."""
-    p = sub.add_parser(name, help=help_text)
-    return p.add_subparsers(dest="action", metavar="ACTION", required=True)
+def add_parser(sub) -> None:
+    """``affectlab NAME ...`` of every registered study type."""
+    for name in names():
+        add_study_type(sub, get(name))
 
 
-def build_with(args, load, build, summary) -> int:
-    """The ``build`` action: read ``args.study`` with ``load``, ``build(study, out,
-    progress=, overwrite=)`` with its warnings into ``build_report.md``, and print
-    ``summary(report)`` unless ``--quiet``."""
-    from studies.building import build_quietly
-
-    study = load(args.study)
-    report = build_quietly(lambda: build(study, args.output, progress=not args.quiet, overwrite=args.overwrite),
-                           args.output, quiet=args.quiet)
-    if not args.quiet:
-        print(summary(report))
-    return 0
+def add_study_type(sub, kind) -> None:
+    """``affectlab NAME ACTION`` of the study type ``kind``: its own actions, then the shared ones."""
+    p = sub.add_parser(kind.name, help=kind.help)
+    actions = p.add_subparsers(dest="action", metavar="ACTION", required=True)
+    kind.add_actions(actions)
+    add_build(actions, kind)
+    add_run(actions, kind.run_help)
+    add_simulate(actions, kind)
+    add_analyze(actions, kind)
+    add_export(actions, kind)
 
 
-def add_build(actions, help_text: str, example: str, run):
-    b = actions.add_parser("build", help=help_text)
-    b.add_argument("study", help=f"the study YAML (e.g. {example})")
+def _add_options(parser, kind, action: str) -> tuple:
+    """Add ``kind``'s extra options of ``action``; returns their ``dest`` names."""
+    return tuple(parser.add_argument(*o.flags, **o.settings).dest for o in kind.options.get(action, ()))
+
+
+def _given(args, dests) -> dict:
+    return {d: getattr(args, d) for d in dests}
+
+
+def add_build(actions, kind):
+    b = actions.add_parser("build", help=kind.build_help)
+    b.add_argument("study", help=f"the study YAML (e.g. {kind.example})")
     b.add_argument("-o", "--output", required=True, help="the study folder to create")
     b.add_argument("--overwrite", action="store_true", help="replace a build already in that folder")
     b.add_argument("--quiet", action="store_true", help="print only errors (warnings go to build_report.md)")
-    b.set_defaults(run=run)
+    b.set_defaults(run=partial(build_into, kind))
     return b
+
+
+def build_into(kind, args) -> int:
+    """The ``build`` action: read ``args.study`` with the type's ``load``, build it (its
+    builder keeps the output-folder rule) with the warnings into ``build_report.md``, and
+    print the type's summary line unless ``--quiet``."""
+    from studies.building import build_quietly
+
+    study = kind.load(args.study)
+    report = build_quietly(lambda: kind.build(study, args.output, progress=not args.quiet, overwrite=args.overwrite),
+                           args.output, quiet=args.quiet)
+    if not args.quiet:
+        print(kind.build_summary(report, args.output))
+    return 0
 
 
 def add_run(actions, help_text: str):
@@ -62,20 +92,27 @@ def run_built_session(args):
     return run_session(args)
 
 
-def add_simulate(actions, run, *, participants: int):
+def add_simulate(actions, kind):
     s = actions.add_parser("simulate", help="simulated participants (no window), the runner's file format")
     s.add_argument("study_dir", help="a built study folder")
-    s.add_argument("--participants", type=int, default=participants, help=f"how many (default {participants})")
+    s.add_argument("--participants", type=int, default=kind.participants, help=f"how many (default {kind.participants})")
     s.add_argument("-o", "--output", required=True, help="the BIDS data folder to write")
     s.add_argument("--seed", type=int, default=0)
-    s.set_defaults(run=lambda args: simulate_checked(args, run))
+    s.set_defaults(run=partial(simulate_into, kind, _add_options(s, kind, "simulate")))
     return s
 
 
-def simulate_checked(args, run) -> int:
-    """The ``simulate`` action: ``study_dir`` must be a built study folder."""
-    built_study(args.study_dir)
-    return run(args)
+def simulate_into(kind, dests, args) -> int:
+    """The ``simulate`` action: ``study_dir`` must be a built study folder, and one this
+    type's builder wrote (refused before anything is written); the type's ``simulate``
+    writes the sessions, and one line says how many."""
+    from studies.simulation import check_study_type
+
+    study = built_study(args.study_dir)
+    check_study_type(study, kind.name)
+    ids = kind.simulate(study, args.participants, args.output, seed=args.seed, progress=True, **_given(args, dests))
+    print(f"simulated {plural(len(ids), kind.respondent)} into {args.output} (SYNTHETIC)")
+    return 0
 
 
 def built_study(study_dir) -> Path:
@@ -100,11 +137,12 @@ def existing_data(data, what: str = "a BIDS data folder") -> Path:
     return Path(data)
 
 
-def this_types_data(args) -> None:
+def this_types_data(kind, args) -> None:
     """The data of an ``analyze`` or ``export``: it must exist, and a data folder must not
     hold another study type's sessions (which would read as "0 with ratings"): one line
-    names the type and the command that reads it. ``questionnaire`` reads the post-session
-    items of every type's sessions: refused only when they hold none."""
+    names the type and the command that reads it, unless the type still reads them
+    (``reads_other_types``: the questionnaire reads any type's post-session items). A
+    type whose data may be a CSV (a ``--csv`` option) skips the second check for one."""
     from motion_core.errors import ParameterError
     from studies.simulation import check_data_type
 
@@ -113,51 +151,35 @@ def this_types_data(args) -> None:
     if getattr(args, "csv", False):
         return
     try:
-        check_data_type(args.data, args.command, args.action)
+        check_data_type(args.data, kind.name, args.action)
     except ParameterError:
-        if args.command != "questionnaire":
-            raise
-        from analysis.questionnaire.report import post_session_answers
-
-        if post_session_answers(args.data) is None:   # another study's post-session items are the questionnaire's
+        if not kind.reads_other_types(args.data):
             raise
 
 
-def simulate_into(args, simulate, who: str = "participant") -> int:
-    """Run a study type's ``simulate(study_yaml, n, data_dir, seed=, progress=)`` for the
-    ``simulate`` action's arguments and say what it wrote (``who``: one of them, e.g.
-    ``respondent``). A study built by another type's builder is refused before anything
-    is written."""
-    from studies.simulation import check_study_type
-
-    study = Path(args.study_dir) / "study.yaml"
-    check_study_type(study, args.command)
-    ids = simulate(study, args.participants, args.output, seed=args.seed, progress=True)
-    print(f"simulated {plural(len(ids), who)} into {args.output} (SYNTHETIC)")
-    return 0
-
-
-def add_analyze(actions, help_text: str, run):
-    a = actions.add_parser("analyze", help=help_text)
+def add_analyze(actions, kind):
+    a = actions.add_parser("analyze", help=kind.analyze_help)
     a.add_argument("data", help="a BIDS data folder")
     a.add_argument("-o", "--output", required=True, help="the report folder (new, empty, or an earlier report)")
     a.add_argument("--overwrite", action="store_true",
                    help="write the report into a folder that holds other files (those of the same names are replaced)")
-    a.set_defaults(run=lambda args: analyze_into(args, run))
+    a.set_defaults(run=partial(analyze_into, kind, _add_options(a, kind, "analyze")))
     return a
 
 
-def analyze_into(args, run) -> int:
-    """The ``analyze`` action of every study type: the data must exist and be this study
-    type's; the analysis (``run`` passes ``--overwrite`` on) checks its report folder
-    itself, new, empty or an earlier report, any folder with ``--overwrite`` (see
-    :func:`analysis.htmlreport.report_folder`), and removes what it created if it fails."""
-    this_types_data(args)
-    return run(args)
+def analyze_into(kind, dests, args) -> int:
+    """The ``analyze`` action: the data must exist and be this study type's; the type's
+    analysis checks its report folder itself, new, empty or an earlier report, any folder
+    with ``--overwrite`` (see :func:`analysis.htmlreport.report_folder`), and removes what
+    it created if it fails; its summary lines are printed."""
+    this_types_data(kind, args)
+    result = kind.analyze(args.data, args.output, overwrite=args.overwrite, **_given(args, dests))
+    print(kind.analysis_summary(result, args.output))
+    return 0
 
 
-def add_export(actions, help_text: str, run):
-    x = actions.add_parser("export", help=help_text)
+def add_export(actions, kind):
+    x = actions.add_parser("export", help=kind.export_help)
     x.add_argument("data", help="a BIDS data folder")
     x.add_argument("-o", "--output", required=True, help="the file to write (.csv, or .sav for SPSS)")
     x.add_argument("--format", default=None, choices=("long", "wide", "sav"),
@@ -165,23 +187,24 @@ def add_export(actions, help_text: str, run):
                         "it); sav: SPSS (the wide table, labelled); default: from the extension (.sav: sav, "
                         "else long)")
     x.add_argument("--overwrite", action="store_true", help="replace an existing file")
-    x.set_defaults(run=lambda args: export_checked(args, run))
+    x.set_defaults(run=partial(export_into, kind, _add_options(x, kind, "export")))
     return x
 
 
-def export_checked(args, run) -> int:
-    """The ``export`` action: the data must exist and ``-o`` not be a folder (even with
-    ``--overwrite``: a folder is never replaced by a file)."""
+def export_into(kind, dests, args) -> int:
+    """The ``export`` action: the data must exist and be this type's, and ``-o`` not be a
+    folder (even with ``--overwrite``: a folder is never replaced by a file); then the
+    type's :class:`analysis.export.Export` is written (:func:`write_export_as_asked`)."""
     from motion_core.errors import ParameterError
 
-    this_types_data(args)
+    this_types_data(kind, args)
     if Path(args.output).is_dir():
         raise ParameterError(f"-o {args.output}: is a folder; export writes a file (e.g. "
                              f"{Path(args.output).name}.csv), and a folder is never replaced")
-    return run(args)
+    return write_export_as_asked(args, kind.export(args.data, **_given(args, dests)), kind.rows)
 
 
-def export_to(args, export, what: str = "answers") -> int:
+def write_export_as_asked(args, export, what: str = "answers") -> int:
     """Write an :class:`analysis.export.Export` as the ``export`` action's arguments ask
     and say what it wrote (``what``: the rows of the long table)."""
     import warnings

@@ -1,10 +1,73 @@
-"""``affectlab style extract|translate|synthesise|build|run|simulate|analyze``: style features and
-their studies (Etemad 2014, chapters 6-7)."""
+"""Style features and their studies (Etemad 2014, chapters 6-7) as a study type:
+``affectlab style extract|translate|synthesise`` (features of one clip, onto another, a
+theme's RBF features added) and ``affectlab style build|run|simulate|analyze|export`` (a
+synthesis or translation study)."""
+from __future__ import annotations
+
+from studies.study_types import StudyType
 
 
-def add_parser(sub):
-    p = sub.add_parser("style", help="extract, translate and synthesise style features")
-    actions = p.add_subparsers(dest="action", metavar="ACTION", required=True)
+class StyleStudyType(StudyType):
+    """A synthesis or translation study of style features; its own actions work on clips."""
+
+    name = "style"
+    help = "extract, translate and synthesise style features"
+    example = "studies/style/examples/synthesis.yaml"
+    build_help = "build a style study (synthesis or translation) from its YAML"
+    run_help = "a real PsychoPy session on a built style study"
+    analyze_help = "ANOVA (Table 7.5), Figs. 7.12/7.14, recognition matrices, report"
+    export_help = "the answers as a long or wide table, or an SPSS file with labels"
+    participants = 16
+
+    @property
+    def config(self):
+        from .config import StyleStudy
+
+        return StyleStudy
+
+    def load(self, path):
+        from .config import load_style_study
+
+        return load_style_study(path)
+
+    def build(self, study, out, *, progress=True, overwrite=False):
+        from .build import build_style_study
+
+        return build_style_study(study, out, progress=progress, overwrite=overwrite)
+
+    def build_summary(self, report, out):
+        return (f"built {report['stimuli']} stimuli ({report['design']}) in {out} (study.yaml, manifest.json, "
+                f"build_report.md, contact_sheet.png)")
+
+    def simulate(self, study_yaml, n, data_dir, *, seed=0, progress=False):
+        from .simulate import simulate_style_sessions
+
+        return simulate_style_sessions(study_yaml, n, data_dir, seed=seed, progress=progress)
+
+    def analyze(self, data, out, *, overwrite=False):
+        from analysis.style.report import analyze_style
+
+        return analyze_style(data, out, overwrite=overwrite)
+
+    def analysis_summary(self, result, out):
+        return "\n".join([f"analysed {result.sample.n_included} participants ({', '.join(result.blocks)}); report: "
+                          f"{out}/report.html"] + [f"warning: {note}" for note in result.notes])
+
+    def export(self, data):
+        from analysis.export import style_export
+        from analysis.sessions import read_participants, synthetic_participants
+        from analysis.style.report import load_trials
+
+        return style_export(load_trials(data), demographics=read_participants(data),
+                            simulated=synthetic_participants(data))
+
+    def add_actions(self, actions):
+        """``extract``, ``translate`` and ``synthesise``."""
+        add_feature_actions(actions)
+
+
+def add_feature_actions(actions):
+    """The actions on clips: ``extract``, ``translate``, ``synthesise``."""
     e = actions.add_parser("extract", help="movement, posture and time parts of a stylistic clip")
     e.add_argument("stylistic", help="the stylistic clip (.bvh/.amc)")
     e.add_argument("neutral", nargs="+", help="candidate neutral clips of the same skeleton")
@@ -33,14 +96,6 @@ def add_parser(sub):
     s.add_argument("-k", type=int, default=None, help="number of top features; default all")
     s.add_argument("-w", type=float, default=1.0, help="weight; negative inverts the theme")
     s.set_defaults(run=run_synthesise)
-    from . import _study
-
-    _study.add_build(actions, "build a style study (synthesis or translation) from its YAML",
-                     "studies/style/examples/synthesis.yaml", run_build)
-    _study.add_run(actions, "a real PsychoPy session on a built style study")
-    _study.add_simulate(actions, run_simulate, participants=16)
-    _study.add_analyze(actions, "ANOVA (Table 7.5), Figs. 7.12/7.14, recognition matrices, report", run_analyze)
-    _study.add_export(actions, "the answers as a long or wide table, or an SPSS file with labels", run_export)
 
 
 def _clip(path, cycle):
@@ -120,42 +175,4 @@ def run_synthesise(args):
     return 0
 
 
-def run_build(args):
-    from studies.style.build import build_style_study
-    from studies.style.config import load_style_study
-
-    from ._study import build_with
-
-    return build_with(args, load_style_study, build_style_study, lambda r: (
-        f"built {r['stimuli']} stimuli ({r['design']}) in {args.output} (study.yaml, manifest.json, build_report.md, "
-        f"contact_sheet.png)"))
-
-
-def run_simulate(args):
-    from studies.style.simulate import simulate_style_sessions
-
-    from ._study import simulate_into
-
-    return simulate_into(args, simulate_style_sessions)
-
-
-def run_analyze(args):
-    from analysis.style.report import analyze_style
-
-    result = analyze_style(args.data, args.output, overwrite=args.overwrite)
-    print(f"analysed {result.sample.n_included} participants ({', '.join(result.blocks)}); report: "
-          f"{args.output}/report.html")
-    for note in result.notes:
-        print(f"warning: {note}")
-    return 0
-
-
-def run_export(args):
-    from ._study import export_to
-    from analysis.export import style_export
-    from analysis.sessions import read_participants, synthetic_participants
-    from analysis.style.report import load_trials
-
-    export = style_export(load_trials(args.data), demographics=read_participants(args.data),
-                          simulated=synthetic_participants(args.data))
-    return export_to(args, export, "answers")
+STUDY_TYPE = StyleStudyType()

@@ -1,11 +1,74 @@
-"""``affectlab recognition evaluate|train|predict|translate|build|run|simulate|analyze|export``:
-recognition and translation of styles with RBF network ensembles (Etemad 2014, chapter 8),
-and the perception study of translated walks (Table 8.2)."""
+"""Recognition and translation of styles with RBF network ensembles (Etemad 2014, chapter
+8) as a study type: ``affectlab recognition evaluate|train|predict|translate`` (Table 8.1,
+a trained model and its use) and ``affectlab recognition build|run|simulate|analyze|
+export``, the perception study of translated walks (Table 8.2)."""
+from __future__ import annotations
+
+from studies.study_types import StudyType
 
 
-def add_parser(sub):
-    p = sub.add_parser("recognition", help="recognise and translate styles with RBF network ensembles")
-    actions = p.add_subparsers(dest="action", metavar="ACTION", required=True)
+class RecognitionStudyType(StudyType):
+    """The Table 8.2 study: which style do people see in walks a trained model translated?"""
+
+    name = "recognition"
+    help = "recognise and translate styles with RBF network ensembles"
+    example = "studies/recognition/examples/translation_study.yaml"
+    build_help = "the Table 8.2 study: train, translate held-out neutral walks, render, study.yaml"
+    run_help = "a real PsychoPy session on a built Table 8.2 study"
+    analyze_help = "Table 8.2: percent naming the style, neutral, the opposite; tests; report"
+    export_help = "the answers as a long or wide table, or an SPSS file with labels"
+    participants = 20
+
+    @property
+    def config(self):
+        from .config import RecognitionStudy
+
+        return RecognitionStudy
+
+    def load(self, path):
+        from .config import load_recognition_study
+
+        return load_recognition_study(path)
+
+    def build(self, study, out, *, progress=True, overwrite=False):
+        from .build import build_recognition_study
+
+        return build_recognition_study(study, out, progress=progress, overwrite=overwrite)
+
+    def build_summary(self, report, out):
+        translated = [c for c in report["checks"] if c["condition"] == "translated"]
+        agree = sum(c["classified_as"] == c["class"] for c in translated)
+        return (f"built {report['stimuli']} stimuli in {out} (study.yaml, manifest.json, model/, build_report.md, "
+                f"contact_sheet.png); the classifier names {agree} of {len(translated)} translations as their style")
+
+    def simulate(self, study_yaml, n, data_dir, *, seed=0, progress=False):
+        from .simulate import simulate_translation_sessions
+
+        return simulate_translation_sessions(study_yaml, n, data_dir, seed=seed, progress=progress)
+
+    def analyze(self, data, out, *, overwrite=False):
+        from analysis.recognition.perception_report import analyze_translation_perception
+
+        return analyze_translation_perception(data, out, overwrite=overwrite)
+
+    def analysis_summary(self, result, out):
+        return f"{result.summary()}\nreport: {out}/report.html"
+
+    def export(self, data):
+        from analysis.recognition.perception_report import translation_perception_export
+        from analysis.sessions import read_participants, synthetic_participants
+        from analysis.style.report import load_trials
+
+        return translation_perception_export(load_trials(data), demographics=read_participants(data),
+                                             simulated=synthetic_participants(data))
+
+    def add_actions(self, actions):
+        """``evaluate``, ``train``, ``predict`` and ``translate``."""
+        add_model_actions(actions)
+
+
+def add_model_actions(actions):
+    """The actions on walks and models: ``evaluate``, ``train``, ``predict``, ``translate``."""
     e = actions.add_parser("evaluate", help="Table 8.1 (KNN, SVM, RBFNN), ANOVAs, confusion, Figs. 8.1-8.8, report")
     e.add_argument("config", help="a recognition YAML (e.g. studies/recognition/examples/synthetic.yaml)")
     e.add_argument("-o", "--output", required=True, help="the report folder (new, empty, or an earlier report, "
@@ -33,15 +96,6 @@ def add_parser(sub):
     s.add_argument("--theme", required=True, help="one of the model's styles")
     s.add_argument("-o", "--output", required=True, help="the .bvh to write (must not exist)")
     s.set_defaults(run=run_translate)
-    from . import _study
-
-    _study.add_build(actions, "the Table 8.2 study: train, translate held-out neutral walks, render, study.yaml",
-                     "studies/recognition/examples/translation_study.yaml", run_build)
-    _study.add_run(actions, "a real PsychoPy session on a built Table 8.2 study")
-    _study.add_simulate(actions, run_simulate, participants=20)
-    _study.add_analyze(actions, "Table 8.2: percent naming the style, neutral, the opposite; tests; report",
-                       run_analyze)
-    _study.add_export(actions, "the answers as a long or wide table, or an SPSS file with labels", run_export)
 
 
 def _cycles(config_path):
@@ -124,46 +178,4 @@ def run_translate(args):
     return 0
 
 
-def run_build(args):
-    from studies.building import build_quietly
-    from studies.recognition.build import build_recognition_study
-    from studies.recognition.config import load_recognition_study
-
-    study = load_recognition_study(args.study)
-    report = build_quietly(lambda: build_recognition_study(study, args.output, progress=not args.quiet,
-                                                           overwrite=args.overwrite), args.output, quiet=args.quiet)
-    if not args.quiet:
-        translated = [c for c in report["checks"] if c["condition"] == "translated"]
-        agree = sum(c["classified_as"] == c["class"] for c in translated)
-        print(f"built {report['stimuli']} stimuli in {args.output} (study.yaml, manifest.json, model/, "
-              f"build_report.md, contact_sheet.png); the classifier names {agree} of {len(translated)} "
-              f"translations as their style")
-    return 0
-
-
-def run_simulate(args):
-    from studies.recognition.simulate import simulate_translation_sessions
-
-    from ._study import simulate_into
-
-    return simulate_into(args, simulate_translation_sessions)
-
-
-def run_analyze(args):
-    from analysis.recognition.perception_report import analyze_translation_perception
-
-    result = analyze_translation_perception(args.data, args.output, overwrite=args.overwrite)
-    print(result.summary())
-    print(f"report: {args.output}/report.html")
-    return 0
-
-
-def run_export(args):
-    from ._study import export_to
-    from analysis.recognition.perception_report import translation_perception_export
-    from analysis.sessions import read_participants, synthetic_participants
-    from analysis.style.report import load_trials
-
-    export = translation_perception_export(load_trials(args.data), demographics=read_participants(args.data),
-                                           simulated=synthetic_participants(args.data))
-    return export_to(args, export, "answers")
+STUDY_TYPE = RecognitionStudyType()

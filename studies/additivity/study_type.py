@@ -1,0 +1,88 @@
+"""The additivity study (Etemad 2014, chapter 5) as a study type: ``affectlab additivity
+build|run|simulate|analyze|export``, its analysis and export also from a tidy CSV of
+ratings (``--csv``)."""
+from __future__ import annotations
+
+from studies.study_types import StudyType, option
+
+
+class AdditivityStudyType(StudyType):
+    """Average walks, substitute limbs, render; ratings of affect per limb combination."""
+
+    name = "additivity"
+    help = "the additivity study of Etemad (2014), chapter 5"
+    example = "studies/additivity/examples/synthetic.yaml"
+    build_help = "average walks, substitute limbs, render the stimuli"
+    run_help = "a real PsychoPy session on a built study folder"
+    analyze_help = "tables, figures 5.5-5.9 and an HTML report"
+    export_help = "the ratings as a long or wide table, or an SPSS file with labels"
+    participants = 25
+    rows = "ratings"
+    options = {
+        "analyze": (
+            option("--csv", action="store_true",
+                   help="DATA is a tidy CSV of ratings (see analysis.additivity.model.from_csv)"),
+            option("--withdrawn-from", metavar="DATA_DIR",
+                   help="with --csv: refuse ratings of participants withdrawn from this study's data folder "
+                        "(default: the CSV's folder)")),
+        "export": (
+            option("--csv", action="store_true", help="DATA is a tidy CSV of ratings"),
+            option("--value", default="normalized", choices=("normalized", "rating"),
+                   help="what the wide table and the SPSS file hold per class x condition (default normalized)"),
+            option("--free-text", action="store_true",
+                   help="include typed answers to the post-session questions; left out by default")),
+    }
+
+    @property
+    def config(self):
+        from .config import AdditivityStudy
+
+        return AdditivityStudy
+
+    def load(self, path):
+        from .config import load_additivity
+
+        return load_additivity(path)
+
+    def build(self, study, out, *, progress=True, overwrite=False):
+        from .build import build_study
+
+        return build_study(study, out, progress=progress, overwrite=overwrite)
+
+    def build_summary(self, report, out):
+        return (f"built {report['stimuli']} stimuli in {out} (study.yaml, manifest.json, build_report.md, "
+                f"contact_sheet.png)")
+
+    def simulate(self, study_yaml, n, data_dir, *, seed=0, progress=False):
+        from .simulate import simulate_sessions
+
+        return simulate_sessions(study_yaml, n, data_dir, seed=seed, progress=progress)
+
+    def analyze(self, data, out, *, overwrite=False, csv=False, withdrawn_from=None):
+        from analysis.additivity.report import analyze
+
+        return analyze(data, out, csv=csv, withdrawn_from=withdrawn_from, overwrite=overwrite)
+
+    def analysis_summary(self, result, out):
+        s = result.sample
+        return "\n".join([f"analysed {s.n_included} of {len(s.participants)} participants (excluded by validation: "
+                          f"{', '.join(sorted(s.excluded)) or 'none'}); report: {out}/report.html"]
+                         + [f"warning: {note}" for note in result.notes])
+
+    def export(self, data, *, csv=False, value="normalized", free_text=False):
+        from analysis.additivity.model import validation_failures
+        from analysis.additivity.report import load
+        from analysis.export import additivity_export
+        from analysis.questionnaire.report import post_session_answers
+        from analysis.sessions import header_descriptions, synthetic_participants
+
+        loaded = load(data, csv=csv)
+        study = {} if csv else {   # what the study defines, from the session headers
+            "validation_choices": list(dict.fromkeys(c for choices in header_descriptions(data, "choice_blocks")
+                                                     .values() for c in choices)),
+            "items": post_session_answers(data), "simulated": synthetic_participants(data)}
+        return additivity_export(loaded.data, excluded=validation_failures(loaded.data.validation),
+                                 demographics=loaded.demographics, value=value, free_text=free_text, **study)
+
+
+STUDY_TYPE = AdditivityStudyType()

@@ -1,0 +1,83 @@
+"""Questionnaires and the perceptual-validity studies (Etemad 2014, chapter 9 and appendix
+B) as a study type: ``affectlab questionnaire build|run|simulate|analyze|export``. Its
+analysis and export also read the post-session items of any other type's sessions."""
+from __future__ import annotations
+
+from studies.study_types import StudyType, option
+
+
+class QuestionnaireStudyType(StudyType):
+    """Items (with media and rendered motion cases) answered by respondents."""
+
+    name = "questionnaire"
+    help = "questionnaires and the perceptual-validity studies (chapter 9)"
+    example = "studies/questionnaire/examples/perceptual_validity.yaml"
+    build_help = "copy the items' media, render the motion cases, write the runnable study"
+    run_help = "a real PsychoPy session on a built questionnaire study"
+    analyze_help = "means and SE per item, group and component, ANOVAs, Figs. 9.2, 9.3, 9.6, report"
+    export_help = "the answers as a long or wide table, or an SPSS file with labels"
+    participants = 22
+    respondent = "respondent"
+    options = {
+        "simulate": (option("--model", help="a respondent model YAML (see 'affectlab schema "
+                                            "questionnaire-respondents')"),),
+        "analyze": (option("--free-text", action="store_true",
+                           help="show typed answers (comments, short texts) in the report; left out by default"),),
+        "export": (option("--free-text", action="store_true", help="include typed answers; left out by default"),),
+    }
+
+    @property
+    def config(self):
+        from .config import QuestionnaireStudy
+
+        return QuestionnaireStudy
+
+    def load(self, path):
+        from .config import load_questionnaire
+
+        return load_questionnaire(path)
+
+    def build(self, study, out, *, progress=True, overwrite=False):
+        from .build import build_questionnaire
+
+        return build_questionnaire(study, out, progress=progress, overwrite=overwrite)
+
+    def build_summary(self, report, out):
+        from studies.cli.study_commands import plural
+
+        return (f"built {plural(len(report['blocks']), 'block')}, {plural(len(report['stimuli']), 'rendered case')} "
+                f"and {plural(len(report['media']), 'media file')} in {out} (study.yaml, manifest.json, "
+                f"build_report.md)")
+
+    def simulate(self, study_yaml, n, data_dir, *, seed=0, progress=False, model=None):
+        """``model``: a respondent model YAML (default: :class:`~studies.questionnaire.simulate.RespondentModel`)."""
+        from .simulate import RespondentModel, load_respondents, simulate_sessions
+
+        respondents = load_respondents(model) if model else RespondentModel()
+        return simulate_sessions(study_yaml, n, data_dir, model=respondents, seed=seed, progress=progress)
+
+    def analyze(self, data, out, *, overwrite=False, free_text=False):
+        from analysis.questionnaire.report import analyze_questionnaire
+
+        return analyze_questionnaire(data, out, free_text=free_text, overwrite=overwrite)
+
+    def analysis_summary(self, result, out):
+        return f"{result.summary()}\nreport: {out}/report.html"
+
+    def export(self, data, *, free_text=False):
+        from analysis.export import questionnaire_export
+        from analysis.questionnaire.report import load_answers
+        from analysis.sessions import synthetic_participants
+
+        loaded = load_answers(data)
+        return questionnaire_export(loaded.answers, demographics=loaded.demographics, free_text=free_text,
+                                    simulated=synthetic_participants(data))
+
+    def reads_other_types(self, data):
+        """Another study's sessions are the questionnaire's when they hold post-session items."""
+        from analysis.questionnaire.report import post_session_answers
+
+        return post_session_answers(data) is not None
+
+
+STUDY_TYPE = QuestionnaireStudyType()

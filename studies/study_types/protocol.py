@@ -1,0 +1,168 @@
+"""What a study type provides: the :class:`StudyType` protocol.
+
+A study type is a class that subclasses :class:`StudyType` and sets its members; one
+instance of it is registered (:func:`studies.study_types.register`), and the command
+line's driver (:mod:`studies.cli.study_commands`) makes ``affectlab NAME build|run|
+simulate|analyze|export`` of it, with the type's own extra options and actions.
+
+The members that read a file or compute import what they need when called, so that
+registering the types (which every ``affectlab`` command does) stays cheap.
+"""
+from __future__ import annotations
+
+import inspect
+from dataclasses import dataclass, field
+from typing import Any, ClassVar, Mapping, Protocol, runtime_checkable
+
+__all__ = ["ACTIONS", "DEFAULTED", "Option", "StudyType", "check_study_type", "members", "option"]
+
+ACTIONS = ("build", "run", "simulate", "analyze", "export")
+"""The actions every study type has, in the order ``affectlab NAME --help`` lists them."""
+
+
+@dataclass(frozen=True)
+class Option:
+    """One extra command-line option of a shared action: what
+    :meth:`argparse.ArgumentParser.add_argument` takes (``flags``, ``settings``). Its value
+    is passed to the type's member of that action as a keyword (argparse's ``dest``)."""
+
+    flags: tuple
+    settings: Mapping = field(default_factory=dict)
+
+
+def option(*flags: str, **settings) -> Option:
+    """An :class:`Option`: ``option("--csv", action="store_true", help="...")``."""
+    return Option(tuple(flags), dict(settings))
+
+
+@runtime_checkable
+class StudyType(Protocol):
+    """A study type: its configuration, build, simulated answers, analysis and export.
+
+    Subclass it, set the data members and write the methods; the defaults (``options``,
+    ``respondent``, ``rows``, :meth:`add_actions`, :meth:`reads_other_types`) fit
+    a type with no extras.
+
+    Attributes
+    ----------
+    name : str
+        The subcommand (``affectlab NAME``), a lower-case word; also what the type's
+        builder writes into ``manifest.json`` (``builder``) and the first line of the built
+        ``study.yaml`` (``# written by 'affectlab NAME build'``), by which sessions and
+        data folders are told apart.
+    help : str
+        The help of ``affectlab NAME``.
+    example : str
+        An example study YAML, named in the help of ``build``.
+    build_help, run_help, analyze_help, export_help : str
+        The help of each action.
+    participants : int
+        How many participants ``simulate`` writes by default.
+    options : mapping
+        Extra options of the shared actions: action name -> tuple of :class:`Option`.
+    respondent : str
+        What ``simulate`` calls one simulated participant (``respondent``).
+    rows : str
+        What the rows of the long export are (``ratings``, ``answers``).
+    """
+
+    name: ClassVar[str]
+    help: ClassVar[str]
+    example: ClassVar[str]
+    build_help: ClassVar[str]
+    run_help: ClassVar[str]
+    analyze_help: ClassVar[str]
+    export_help: ClassVar[str]
+    participants: ClassVar[int]
+    options: ClassVar[Mapping] = {}
+    respondent: ClassVar[str] = "participant"
+    rows: ClassVar[str] = "answers"
+
+    @property
+    def config(self) -> type:
+        """The configuration model (a pydantic model) of the study YAML."""
+
+    def load(self, path) -> Any:
+        """The study YAML at ``path`` read and validated into :attr:`config` (bad input:
+        :class:`~motion_core.errors.ConfigError`, naming the file and key)."""
+
+    def build(self, study, out, *, progress: bool = True, overwrite: bool = False) -> dict:
+        """Build ``study`` (from :meth:`load`) into the folder ``out``: stimuli,
+        ``manifest.json``, ``build_report.md`` and the runnable ``study.yaml``; returns the
+        build report. It keeps the output-folder rule (decorate the builder with
+        :func:`studies.building.rebuilt_whole`): a folder of other things is refused
+        before anything is read or written."""
+
+    def build_summary(self, report: dict, out) -> str:
+        """The line ``build`` prints for ``report`` (unless ``--quiet``)."""
+
+    def simulate(self, study_yaml, n: int, data_dir, *, seed: int = 0, progress: bool = False,
+                 **options) -> list:
+        """Write ``n`` simulated participants' sessions of the built ``study_yaml`` into
+        ``data_dir`` in the runner's file format; returns their ids."""
+
+    def analyze(self, data, out, *, overwrite: bool = False, **options) -> Any:
+        """Analyse the data folder ``data`` and write the report into ``out``; returns the
+        result that :meth:`analysis_summary` describes."""
+
+    def analysis_summary(self, result, out) -> str:
+        """The lines ``analyze`` prints for ``result`` (the report in ``out``)."""
+
+    def export(self, data, **options):
+        """The :class:`analysis.export.Export` (long and wide tables, labels) of ``data``."""
+
+    def add_actions(self, actions) -> None:
+        """Add the type's own actions (before the shared ones) to the argparse
+        sub-parsers ``actions`` of ``affectlab NAME``; each sets its ``run``. The default
+        adds none."""
+
+    def reads_other_types(self, data) -> bool:
+        """Whether this type still reads ``data``, a data folder of another type's sessions
+        (which ``analyze`` and ``export`` otherwise refuse)."""
+        return False
+
+
+DEFAULTED = ("options", "respondent", "rows", "add_actions", "reads_other_types")
+"""The members :class:`StudyType` gives a default; a type must provide every other one."""
+
+
+def members() -> tuple:
+    """The names of the members of :class:`StudyType`, data members first."""
+    data = tuple(StudyType.__annotations__)
+    methods = tuple(name for name, value in vars(StudyType).items()
+                    if not name.startswith("_") and (callable(value) or isinstance(value, property)))
+    return data + tuple(m for m in methods if m not in data)
+
+
+_KEYWORDS = {"build": ("progress", "overwrite"), "simulate": ("seed", "progress"), "analyze": ("overwrite",)}
+
+
+def check_study_type(kind) -> None:
+    """Refuse (``TypeError``, one line naming the type and the member) a study type that
+    does not provide every member of :class:`StudyType`, or whose members do not take
+    what the driver passes them."""
+    import re
+
+    label = getattr(kind, "name", type(kind).__name__)
+    missing = [m for m in members() if not hasattr(kind, m) or m not in DEFAULTED and
+               getattr(type(kind), m, None) is vars(StudyType).get(m)]   # the protocol's own, not the type's
+    if missing:
+        raise TypeError(f"study type {label!r}: missing {', '.join(missing)} (see studies.study_types.StudyType)")
+    if not isinstance(kind.name, str) or not re.fullmatch(r"[a-z]+", kind.name):
+        raise TypeError(f"study type {label!r}: name must be one lower-case word (a-z); got {kind.name!r}")
+    texts = ("help", "example", "build_help", "run_help", "analyze_help", "export_help", "respondent", "rows")
+    for text in texts:
+        if not isinstance(getattr(kind, text), str) or not getattr(kind, text):
+            raise TypeError(f"study type {label!r}: {text} must be a non-empty text; got {getattr(kind, text)!r}")
+    if not isinstance(kind.participants, int) or kind.participants < 1:
+        raise TypeError(f"study type {label!r}: participants must be a whole number >= 1; got "
+                        f"{kind.participants!r}")
+    unknown = set(kind.options) - {"simulate", "analyze", "export"}
+    if unknown or not all(isinstance(o, Option) for opts in kind.options.values() for o in opts):
+        raise TypeError(f"study type {label!r}: options maps simulate, analyze or export to Option()s; got "
+                        f"{dict(kind.options)!r}")
+    for method, keywords in _KEYWORDS.items():
+        taken = inspect.signature(getattr(kind, method)).parameters
+        absent = [k for k in keywords if k not in taken]
+        if absent:
+            raise TypeError(f"study type {label!r}: {method}() must take the keyword(s) {', '.join(absent)}")
