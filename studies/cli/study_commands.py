@@ -95,7 +95,8 @@ def run_built_session(args):
 def add_simulate(actions, kind):
     s = actions.add_parser("simulate", help="simulated participants (no window), the runner's file format")
     s.add_argument("study_dir", help="a built study folder")
-    s.add_argument("--participants", type=int, default=kind.participants, help=f"how many (default {kind.participants})")
+    s.add_argument("--participants", type=int, default=kind.participants,
+                   help=f"how many (default {kind.participants})")
     s.add_argument("-o", "--output", required=True, help="the BIDS data folder to write")
     s.add_argument("--seed", type=int, default=0)
     s.set_defaults(run=partial(simulate_into, kind, _add_options(s, kind, "simulate")))
