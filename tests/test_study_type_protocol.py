@@ -134,3 +134,17 @@ def test_the_howto_type_gets_the_shared_checks(happier, capsys, monkeypatch):
     assert main(["happier", "simulate", "other", "-o", "sim"]) == 2
     assert "use 'affectlab style simulate' (not 'affectlab happier simulate')" in capsys.readouterr().err
     assert not (happier / "sim").exists()
+
+
+def test_registering_the_types_imports_none_of_their_models_or_builders():
+    # every affectlab command registers every type: that must stay cheap (no pydantic
+    # models, builders or analyses imported until an action runs)
+    import subprocess
+
+    code = ("import sys; from studies.study_types import get, names; [get(n) for n in names()]; "
+            "print(sorted(m for m in sys.modules if m.startswith(('studies.', 'analysis')) and "
+            "m.rsplit('.', 1)[-1] in ('config', 'build', 'simulate', 'building', 'report')))")
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120,
+                          cwd=Path(__file__).resolve().parents[1])
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.strip() == "[]"

@@ -144,8 +144,11 @@ def check_study_type(kind) -> None:
     import re
 
     label = getattr(kind, "name", type(kind).__name__)
-    missing = [m for m in members() if not hasattr(kind, m) or m not in DEFAULTED and
-               getattr(type(kind), m, None) is vars(StudyType).get(m)]   # the protocol's own, not the type's
+    # looked up on the class (an instance's own attributes too), so that no property is
+    # evaluated: ``config`` imports the model, which registering must not do
+    own = getattr(kind, "__dict__", {})
+    missing = [m for m in members() if m not in own and (not hasattr(type(kind), m) or m not in DEFAULTED and
+                                                         getattr(type(kind), m) is vars(StudyType).get(m))]
     if missing:
         raise TypeError(f"study type {label!r}: missing {', '.join(missing)} (see studies.study_types.StudyType)")
     if not isinstance(kind.name, str) or not re.fullmatch(r"[a-z]+", kind.name):
