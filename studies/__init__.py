@@ -6,7 +6,10 @@ stimuli and a runnable study folder (:func:`build_study`, :func:`build_style_stu
 :func:`build_recognition_study`);
 :func:`run_session` runs a lab session (consent, fields, blocks) in PsychoPy;
 simulated participants write the same files (:mod:`studies.simulation`); the
-``affectlab`` command is :mod:`studies.cli`.
+``affectlab`` command is :mod:`studies.cli`. Each study type (additivity, style,
+recognition, questionnaire) is one package registered as a
+:class:`~studies.study_types.StudyType` (:mod:`studies.study_types`), from which the
+command line makes its ``build|run|simulate|analyze|export`` commands.
 
 PsychoPy is imported here only, and only lazily inside the functions that open a window,
 so that ``import studies`` and the command line stay fast and work without a display.
