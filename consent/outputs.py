@@ -44,6 +44,7 @@ from datetime import datetime, timezone
 from pathlib import Path
 
 from motion_core.infrastructure.storage import append_line, complete_lines, read_jsonl, read_text, replace_file
+from motion_core.infrastructure.docs import fill_doc
 
 OUTPUTS = "derivatives/affectlab_outputs.jsonl"
 LEGACY_REPORTS = "derivatives/affectlab_reports.tsv"
@@ -51,6 +52,7 @@ LOCK = "derivatives/.affectlab_outputs.lock"
 
 
 @dataclass
+@fill_doc
 class Output:
     """One registered output and, per file, the participants of the registration that
     wrote it last.
@@ -81,7 +83,18 @@ class Output:
 
     def changed(self, f: Path) -> str:
         """Why ``f`` is not the file registered (``""`` when it still is): written again
-        since, by something else, or no longer a regular file."""
+        since, by something else, or no longer a regular file.
+
+        Parameters
+        ----------
+        f : Path
+            One of the registered files (a key of :attr:`files`), as registered.
+
+        Returns
+        -------
+        str
+            The reason, or ``""``.
+        """
         now = file_check(f)
         if now is None:
             return "no longer a regular file"
@@ -96,7 +109,12 @@ class Output:
         return ids
 
     def files_of(self, pid: str) -> list[Path]:
-        """The files that hold ``pid`` (by the registry) and still exist, in the order written."""
+        """The files that hold ``pid`` (by the registry) and still exist, in the order written.
+
+        Parameters
+        ----------
+        %(pid)s
+        """
         return [f for f, ids in (self.files or {}).items() if pid in ids and os.path.lexists(f)]
 
 
@@ -105,7 +123,18 @@ def file_check(path) -> dict | None:
     is not followed), or None when it is missing or not a regular file (a FIFO is never
     opened). The checksum tells other contents; the inode and time tell a file written
     again with the same contents (a table describing columns, identical in two studies'
-    reports), which is not the registered file either. Moving a file keeps both."""
+    reports), which is not the registered file either. Moving a file keeps both.
+
+    Parameters
+    ----------
+    path : str or Path
+        The file; a link is described as missing, not followed.
+
+    Returns
+    -------
+    dict or None
+        Size (bytes), SHA-256 (hex), inode and modification time (ns).
+    """
     try:
         st = os.lstat(path)
         if not stat.S_ISREG(st.st_mode):
@@ -121,7 +150,17 @@ def file_check(path) -> dict | None:
 
 def shown(path) -> str:
     """A path or file name on one line: quoted, with escapes, when it holds a tab, a
-    newline or another control character (as JSON writes it)."""
+    newline or another control character (as JSON writes it).
+
+    Parameters
+    ----------
+    path : str or Path
+        The path shown.
+
+    Returns
+    -------
+    str
+    """
     text = str(path)
     return json.dumps(text, ensure_ascii=False) if any(ord(c) < 32 or ord(c) == 127 for c in text) else text
 
@@ -146,6 +185,22 @@ def home_of(source, *, csv: bool = False, withdrawn_from=None) -> Path:
     folder itself, or for a ratings CSV (``csv``) the folder whose tombstones it is
     checked against (``withdrawn_from``, default the CSV's folder).
 
+    Parameters
+    ----------
+    source : str or Path
+        What an analysis read: a data folder, or a ratings CSV when ``csv``.
+    csv : bool, default False
+        ``source`` is a ratings CSV, not a data folder.
+    withdrawn_from : str or Path, optional
+        The data folder whose withdrawals a CSV is checked against (``--withdrawn-from``);
+        the CSV's folder by default. Ignored for a data folder.
+
+    Returns
+    -------
+    Path
+
+    Examples
+    --------
     >>> str(home_of("data")), str(home_of("x/ratings.csv", csv=True))
     ('data', 'x')
     """
@@ -282,13 +337,14 @@ def _records(data_dir) -> list[dict]:
     return _legacy_rows(data_dir) + read_jsonl(Path(data_dir) / OUTPUTS)
 
 
+@fill_doc
 def read_outputs(data_dir) -> list[Output]:
     """Every registered output of ``data_dir``, each file with the participants of the
     registration that wrote it last (see the module's docstring).
 
     Parameters
     ----------
-    data_dir : str or Path
+    %(data_dir)s
 
     Returns
     -------
@@ -324,13 +380,14 @@ def _entry(entry) -> tuple:
     return Path(entry["path"]), {k: entry.get(k) for k in ("size", "sha256", "inode", "mtime_ns")}
 
 
+@fill_doc
 def outputs_including(data_dir, pid: str) -> list[Output]:
     """The registered outputs of ``data_dir`` that include ``pid`` and still exist.
 
     Parameters
     ----------
-    data_dir : str or Path
-    pid : str
+    %(data_dir)s
+    %(pid)s
 
     Returns
     -------
@@ -346,6 +403,7 @@ def outputs_including(data_dir, pid: str) -> list[Output]:
     return found
 
 
+@fill_doc
 def forget(data_dir, pid: str, cleaned, rewritten=()) -> None:
     """After a purge: take ``pid`` out of the registry's records of the outputs in
     ``cleaned`` (paths; every file of theirs edited or deleted), record the new checks of
@@ -356,8 +414,8 @@ def forget(data_dir, pid: str, cleaned, rewritten=()) -> None:
 
     Parameters
     ----------
-    data_dir : str or Path
-    pid : str
+    %(data_dir)s
+    %(pid)s
     cleaned : iterable of str or Path
         Output paths cleaned of ``pid``.
     rewritten : iterable of str or Path

@@ -26,6 +26,7 @@ from pathlib import Path
 
 from motion_core.errors import DataFileError, ParameterError
 from motion_core.infrastructure.storage import complete_lines, read_text
+from motion_core.infrastructure.docs import fill_doc
 
 SIMULATED_KEY = "synthetic"
 COMPLETED_KEY = "completed_utc"
@@ -59,8 +60,19 @@ class SessionRecord:
     planned: int | None
 
 
+@fill_doc
 def sidecars(data_dir) -> list[Path]:
-    """Every session sidecar of ``data_dir`` (``sub-*/ses-*/beh/*_beh.json``), in order."""
+    """Every session sidecar of ``data_dir`` (``sub-*/ses-*/beh/*_beh.json``), in order.
+
+    Parameters
+    ----------
+    %(data_dir)s
+
+    Returns
+    -------
+    list of Path
+        Sorted by path (participant, then session).
+    """
     return sorted(Path(data_dir).glob("sub-*/ses-*/beh/*_beh.json"))
 
 
@@ -130,12 +142,13 @@ def session_records(data_dir, pid: str | None = None) -> list[SessionRecord]:
     return out
 
 
+@fill_doc
 def simulated_participants(data_dir) -> set:
     """Ids of the participants of ``data_dir`` whose sessions are simulated.
 
     Parameters
     ----------
-    data_dir : str or Path
+    %(data_dir)s
 
     Returns
     -------
@@ -145,10 +158,21 @@ def simulated_participants(data_dir) -> set:
     return {r.participant_id for r in session_records(data_dir) if r.simulated}
 
 
+@fill_doc
 def dataset_named_simulated(data_dir) -> bool:
     """Whether ``dataset_description.json`` names the dataset SYNTHETIC, the word in
     capitals as ``simulate`` writes it (``"NAME (SYNTHETIC simulated participants)"``): a
-    real study called "Synthetic motion" is not one. Then every participant is simulated."""
+    real study called "Synthetic motion" is not one. Then every participant is simulated.
+
+    Parameters
+    ----------
+    %(data_dir)s
+
+    Returns
+    -------
+    bool
+        False also when the description is missing or unreadable.
+    """
     try:
         desc = json.loads(read_text(Path(data_dir) / "dataset_description.json"))
     except (OSError, ValueError):

@@ -75,7 +75,20 @@ def _write_rows(path: Path, rows: list) -> None:
 def drop_csv_rows(path: Path, pid: str) -> int | None:
     """Remove ``pid``'s rows from a CSV (or TSV) table with a ``participant_id`` column,
     keeping every other cell exactly as written; returns the rows removed, or None for a
-    table without that column."""
+    table without that column.
+
+    Parameters
+    ----------
+    path : Path
+        The table; its delimiter is a tab for ``.tsv``, a comma otherwise. Rewritten
+        atomically, with its mode, only when a row is removed.
+    pid : str
+        The withdrawn participant's bare id; a row holding it bare or with ``sub-`` matches.
+
+    Returns
+    -------
+    int or None
+    """
     rows = _read_rows(path)
     if not rows or ID_COLUMN not in rows[0]:
         return None
@@ -100,7 +113,20 @@ def _table_label(path: Path) -> str:
 
 def relabel_codebook(path: Path, label: str) -> bool:
     """Rewrite the file label in a codebook's first row ``(file)``; False (nothing
-    written) when it has no such row or it already reads ``label``."""
+    written) when it has no such row or it already reads ``label``.
+
+    Parameters
+    ----------
+    path : Path
+        The codebook CSV of an export.
+    label : str
+        The new file label (:func:`analysis.export.simulated_label`).
+
+    Returns
+    -------
+    bool
+        Whether the codebook was rewritten.
+    """
     rows = _read_rows(path)
     if len(rows) < 2 or rows[1][:1] != ["(file)"] or len(rows[1]) < 2 or rows[1][1] == label:
         return False
@@ -113,7 +139,24 @@ def drop_sav_rows(path: Path, pid: str) -> int | None:
     """Remove ``pid``'s rows from an SPSS file, rewritten through a temporary file beside
     it with the same labels, value labels, measures, formats, widths, missing values and
     notes, the file label recomputed from the ``simulated`` column left (when it has
-    one); returns the rows removed, or None for a file without a ``participant_id``."""
+    one); returns the rows removed, or None for a file without a ``participant_id``.
+
+    Parameters
+    ----------
+    path : Path
+        The ``.sav`` file.
+    pid : str
+        The withdrawn participant's bare id; a row holding it bare or with ``sub-`` matches.
+
+    Returns
+    -------
+    int or None
+
+    Raises
+    ------
+    StorageError
+        If the file cannot be read as SPSS.
+    """
     import pyreadstat
 
     from analysis.export import simulated_label

@@ -39,6 +39,7 @@ from motion_core.errors import ConsentError, ParameterError
 
 from .identity import IdentityStore
 from motion_core.infrastructure.storage import append_line, read_jsonl, read_text, replace_file
+from motion_core.infrastructure.docs import fill_doc
 
 GENDERS = ("female", "male", "non-binary", "other", "prefer not to say")
 PARTICIPANTS_SIDECAR = {
@@ -160,7 +161,18 @@ def check_private(folder) -> None:
     """Refuse an existing private folder that is not private: not a folder, not the user's,
     or open to others (mode other than 0700). A folder the registry did not create is
     never chmod-ed: a shared folder (e.g. mode 1777) stays as it is. A missing one passes
-    (:meth:`StudyRegistry.ensure_private` creates it)."""
+    (:meth:`StudyRegistry.ensure_private` creates it).
+
+    Parameters
+    ----------
+    folder : str or Path
+        The private folder (``--private``, default the data folder + ``.private``).
+
+    Raises
+    ------
+    ParameterError
+        Naming the folder and why it is not private.
+    """
     import stat
 
     folder = Path(folder)
@@ -251,6 +263,7 @@ def read_claim(path) -> Claim:
     return Claim(path.stem, host, process, since, "running")
 
 
+@fill_doc
 class StudyRegistry:
     """The participants of the study whose BIDS dataset is ``data_dir``.
 
@@ -362,7 +375,7 @@ class StudyRegistry:
 
         Parameters
         ----------
-        pid : str
+        %(pid)s
 
         Raises
         ------
@@ -439,7 +452,7 @@ class StudyRegistry:
 
         Parameters
         ----------
-        pid : str
+        %(pid)s
         """
         try:
             self._active(pid).unlink()
@@ -462,7 +475,7 @@ class StudyRegistry:
 
         Parameters
         ----------
-        pid : str
+        %(pid)s
 
         Returns
         -------
@@ -561,7 +574,7 @@ class StudyRegistry:
 
         Parameters
         ----------
-        pid : str
+        %(pid)s
 
         Returns
         -------
@@ -590,7 +603,7 @@ class StudyRegistry:
 
         Parameters
         ----------
-        pid : str
+        %(pid)s
 
         Returns
         -------
@@ -655,7 +668,7 @@ class StudyRegistry:
 
         Parameters
         ----------
-        pid : str
+        %(pid)s
         who : str
             The person looking, for the access log.
 

@@ -170,7 +170,23 @@ def path_text(path, base=None) -> str:
 
 def no_such(what: str, path, base=None) -> str:
     """``"no such file '...' (... exists but holds no ...)"``, for a ``what`` (file, folder)
-    the user named; ``base``, the YAML's folder relative paths are read from, is said too."""
+    the user named; ``base``, the YAML's folder relative paths are read from, is said too.
+
+    Parameters
+    ----------
+    what : str
+        The kind of thing missing: ``"file"`` or ``"folder"``.
+    path : str or Path
+        The path as the user gave it; the text says how much of it exists.
+    base : str or Path, optional
+        The folder a relative ``path`` was read from (the YAML's); the working folder
+        when omitted.
+
+    Returns
+    -------
+    str
+        One line, without a trailing period.
+    """
     text = f"no such {what} {path_text(path, base)}"
     if base is not None and not Path(path).is_absolute():
         text += f" (relative paths are read from the YAML's folder {base})"
@@ -180,7 +196,20 @@ def no_such(what: str, path, base=None) -> str:
 def not_utf8(path, exc: UnicodeDecodeError) -> DataFileError:
     """The :class:`DataFileError` for a file ``path`` that is not UTF-8 text, naming it whole
     (a decode error never says which file): raised where the file is read, since only that
-    place knows which file it was."""
+    place knows which file it was.
+
+    Parameters
+    ----------
+    path : str or Path
+        The file that failed to decode.
+    exc : UnicodeDecodeError
+        The decode error; its byte offset and reason are in the message.
+
+    Returns
+    -------
+    DataFileError
+        The error to raise, its ``path`` and ``filename`` set to ``path``.
+    """
     error = DataFileError(f"{path_text(path)}: is not UTF-8 text (byte {exc.start}: {exc.reason}); save it as "
                           f"UTF-8 text, or give the file the command expects")
     error.path, error.filename = Path(path), str(path)
@@ -193,7 +222,18 @@ def system_error_text(exc: BaseException) -> str:
     plainly that the file is not known otherwise. Never guessed from the traceback: a frame
     holds open files (``sys.stderr`` among them) that are not the one that failed. The
     readers of user files raise :class:`DataFileError` with the path instead
-    (:func:`motion_core.infrastructure.storage.read_text`)."""
+    (:func:`motion_core.infrastructure.storage.read_text`).
+
+    Parameters
+    ----------
+    exc : BaseException
+        An ``OSError`` or ``UnicodeDecodeError``.
+
+    Returns
+    -------
+    str
+        One line for the terminal.
+    """
     files = [f for f in (getattr(exc, "filename", None), getattr(exc, "filename2", None)) if f is not None]
     where = " and ".join(path_text(f) for f in files) or "(the file is not known)"
     if isinstance(exc, UnicodeDecodeError):

@@ -5,12 +5,19 @@
 Prints: lines of Python per package, the longest functions, import circles between the
 project's modules (every import counts, also those inside functions: an import that a
 function hides is still a circle), and how many public functions and methods have a
-numpydoc ``Parameters`` section (of those that take parameters). ``ROOT`` defaults to
+numpydoc ``Parameters`` section (of those that take parameters), in all and per package:
+the first count (every function not named ``_x``, nested ones and methods of private
+classes too) is the one earlier notes compare with; the per-package counts take the
+public API only (module-level functions and methods of public classes) and count a
+function as documented when its ``Parameters`` section names every parameter, the shared
+texts of ``motion_core.infrastructure.docs`` (``%(key)s``) filled in. ``ROOT`` defaults to
 this checkout; give another (e.g. a ``git worktree`` of an older commit) to compare.
 """
 from __future__ import annotations
 
 import ast
+import re
+import runpy
 import sys
 from pathlib import Path
 
@@ -103,6 +110,62 @@ def code_lines(node) -> int:
     return lines
 
 
+def public_api(mods: dict):
+    """``(module, function node, parameter names)`` of every public function and method that
+    takes parameters: module-level functions and methods of public classes (nested at any
+    depth in public classes), not named ``_x``; ``self``, ``cls`` and internal ``_x``
+    parameters left out, ``*args``
+    and ``**kwargs`` named without their stars."""
+    def visit(module, body):
+        for node in body:
+            if isinstance(node, ast.ClassDef) and not node.name.startswith("_"):
+                yield from visit(module, node.body)
+            elif isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)) and not node.name.startswith("_"):
+                a = node.args
+                names = [x.arg for x in a.posonlyargs + a.args + a.kwonlyargs] + \
+                        [x.arg for x in (a.vararg, a.kwarg) if x is not None]
+                names = [n for n in names if n not in ("self", "cls") and not n.startswith("_")]
+                if names:
+                    yield module, node, names
+
+    for name, path in mods.items():
+        yield from visit(name, ast.parse(path.read_text(encoding="utf-8")).body)
+
+
+def shared_texts(root: Path) -> dict:
+    """The ``docdict`` of ``root``'s ``motion_core/infrastructure/docs.py`` (empty where there is none)."""
+    path = root / "motion_core" / "infrastructure" / "docs.py"
+    return runpy.run_path(str(path))["docdict"] if path.is_file() else {}
+
+
+_SECTION = re.compile(r"^Parameters\n-+\n(.*?)(?=^\S[^\n]*\n-{3,}\n|\Z)", re.S | re.M)
+
+
+def documented_parameters(docstring: str, docdict: dict) -> set:
+    """The names the numpydoc ``Parameters`` section of a (dedented) docstring describes, its
+    ``%(key)s`` filled from ``docdict``: each item line at the section's left edge, ``name``
+    or ``a, b : type`` (``*args`` counts as ``args``)."""
+    filled = re.sub(r"%\((\w+)\)s", lambda m: docdict.get(m.group(1), m.group(0)).strip("\n"), docstring)
+    section = _SECTION.search(filled)
+    if section is None:
+        return set()
+    names = set()
+    for line in section.group(1).splitlines():
+        if line and not line[0].isspace():
+            names |= {n.strip().lstrip("*") for n in line.split(" : ")[0].split(",")}
+    return names
+
+
+def undocumented(root: Path, mods: dict):
+    """``(module, function, missing names)`` of the public API whose Parameters section
+    leaves a parameter out (all of them when it has none)."""
+    docdict = shared_texts(root)
+    for module, node, names in public_api(mods):
+        missing = [n for n in names if n not in documented_parameters(ast.get_docstring(node) or "", docdict)]
+        if missing:
+            yield module, node.name, missing
+
+
 def main(argv=None) -> int:
     root = Path(argv[0] if argv else Path(__file__).resolve().parents[1])
     mods = modules(root)
@@ -122,6 +185,14 @@ def main(argv=None) -> int:
     documented = [1 for m, n in public if "Parameters\n" in (ast.get_docstring(n) or "")]
     print(f"public functions with parameters: {len(public)}; with a numpydoc Parameters section: "
           f"{len(documented)} ({100 * len(documented) / max(len(public), 1):.0f}%)")
+    api = [m for m, _, _ in public_api(mods)]
+    left = [m for m, _, _ in undocumented(root, mods)]
+    print("public API with parameters, Parameters section naming every one (per package):")
+    for pkg in PACKAGES:
+        mine = [m for m in api if m == pkg or m.startswith(pkg + ".")]
+        done = len(mine) - sum(1 for m in left if m == pkg or m.startswith(pkg + "."))
+        print(f"  {pkg:12s} {done:4d} of {len(mine):4d} ({100 * done / max(len(mine), 1):.0f}%)")
+    print(f"  {'all':12s} {len(api) - len(left):4d} of {len(api):4d}")
     return 0
 
 

@@ -91,7 +91,18 @@ def replace_checked(path: Path, write, check) -> None:
     """``write(tmp)`` a file beside ``path``, ``check(tmp)`` it, fsync it and rename it
     to ``path`` (mode 0644, as the builds' other files); on any failure the temporary
     file is removed and ``path`` is left as it was. The temporary name is made
-    exclusively (``mkstemp``)."""
+    exclusively (``mkstemp``).
+
+    Parameters
+    ----------
+    path : Path
+        The file put in place; its folder must exist.
+    write : callable
+        ``write(tmp)`` writes the new file at the temporary path ``tmp`` (a str); an
+        ``OSError`` it raises becomes a :class:`MediaError` naming ``path``.
+    check : callable
+        ``check(tmp)`` raises if the written file is wrong; ``path`` is then untouched.
+    """
     from motion_core.infrastructure.storage import describe_os_error, fsync_folder
 
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
@@ -117,6 +128,17 @@ def encode_mp4(frames: np.ndarray, path: Path, rate: Fraction, crf: int) -> None
     """Encode RGB ``frames`` as H.264 (yuv420p) at ``rate`` into ``path``, checked:
     ffmpeg's exit status and messages read, the file decoded (:func:`check_frames`),
     then put in place by :func:`replace_checked`.
+
+    Parameters
+    ----------
+    frames : ndarray of uint8, shape (n_frames, height, width, 3)
+        RGB frames; width and height even (yuv420p halves the chroma).
+    path : Path
+        The MP4 file written.
+    rate : fractions.Fraction
+        Frame rate, frames per second (a fraction, so that 30000/1001 stays exact).
+    crf : int
+        x264's constant rate factor, 0 (lossless) to 51; lower is better quality.
 
     Raises
     ------
@@ -218,6 +240,18 @@ def open_frames(path, label=None):
     """imageio-ffmpeg's frame generator for ``path`` and the header it reads first
     (``size``, ``fps``, ``duration``).
 
+    Parameters
+    ----------
+    path : str or Path
+        The video file.
+    label : str, optional
+        How the error names the file (the path by default).
+
+    Returns
+    -------
+    generator, dict
+        The generator of the remaining frames (bytes each) and the header.
+
     Raises
     ------
     MediaError
@@ -235,6 +269,13 @@ def open_frames(path, label=None):
 
 def frames_after(gen, label) -> list:
     """The frames left in :func:`open_frames`'s generator, as a list of bytes.
+
+    Parameters
+    ----------
+    gen : generator
+        The generator :func:`open_frames` returned, its header already read.
+    label : str or Path
+        How the error names the file.
 
     Raises
     ------

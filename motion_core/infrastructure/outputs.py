@@ -40,6 +40,7 @@ from pathlib import Path
 from typing import Callable
 
 from ..errors import ParameterError
+from .docs import fill_doc
 
 __all__ = ["MARKER", "clear_folder", "is_output_of", "links_out", "mark_output", "output_state",
            "recover_stale", "refuse_links_out", "replaced_in_place", "replaced_when_complete", "replacing"]
@@ -51,7 +52,18 @@ MARKER = "affectlab_output.json"
 
 def links_out(folder) -> list:
     """``(link, target)`` of every symbolic link under ``folder`` (links are not followed
-    into) that resolves outside it; dangling links resolve to where they point."""
+    into) that resolves outside it; dangling links resolve to where they point.
+
+    Parameters
+    ----------
+    folder : str or Path
+        The folder searched (an existing one).
+
+    Returns
+    -------
+    list of (Path, Path)
+        Each link under ``folder`` and the resolved path it leads to.
+    """
     folder = Path(folder)
     root = folder.resolve()
     found = []
@@ -65,9 +77,18 @@ def links_out(folder) -> list:
     return found
 
 
+@fill_doc
 def refuse_links_out(folder, *, flag: str = "-o", error=ParameterError) -> None:
     """Refuse ``folder`` in one line if a symbolic link under it resolves outside it
-    (:func:`links_out`); nothing is changed."""
+    (:func:`links_out`); nothing is changed.
+
+    Parameters
+    ----------
+    folder : str or Path
+        The output folder about to be written.
+    %(flag)s
+    %(error_type)s
+    """
     outside = links_out(folder)
     if outside:
         link, target = outside[0]
@@ -76,6 +97,7 @@ def refuse_links_out(folder, *, flag: str = "-o", error=ParameterError) -> None:
                     f"folder: remove the link or give a new folder (nothing in {folder} was changed)")
 
 
+@fill_doc
 def output_state(out, *, ours: Callable[[Path], bool], what: str, flag: str = "-o", marker: str = "",
                  foreign_ok: bool = False, hint: str = "", error=ParameterError) -> str:
     """Check ``out`` against the rule of the module docstring; nothing is changed.
@@ -86,10 +108,8 @@ def output_state(out, *, ours: Callable[[Path], bool], what: str, flag: str = "-
         The output folder.
     ours : callable
         Whether a non-empty folder holds an earlier output of this command.
-    what : str
-        What the command writes (``"report"``, ``"build"``): the error lines name it.
-    flag : str
-        The option that named the folder, for the error lines.
+    %(what_output)s
+    %(flag)s
     marker : str
         The file that tells an earlier output (named when a folder is refused).
     foreign_ok : bool
@@ -97,8 +117,7 @@ def output_state(out, *, ours: Callable[[Path], bool], what: str, flag: str = "-
         ``--overwrite`` writing over same-named files); links out are refused all the same.
     hint : str
         What else the user may do, added to the line refusing a folder of other things.
-    error : type
-        The exception raised (a subclass of :class:`~motion_core.errors.AffectlabError`).
+    %(error_type)s
 
     Returns
     -------
@@ -121,14 +140,28 @@ def output_state(out, *, ours: Callable[[Path], bool], what: str, flag: str = "-
                 f"{f' ({marker})' if marker else ''}; give a new or empty folder{hint} (nothing in {out} was changed)")
 
 
+@fill_doc
 def replacing(what: str, out) -> None:
-    """Say on the terminal (stderr, one line) that the earlier ``what`` in ``out`` is replaced."""
+    """Say on the terminal (stderr, one line) that the earlier ``what`` in ``out`` is replaced.
+
+    Parameters
+    ----------
+    %(what_output)s
+    out : str or Path
+        The output folder, as the user named it.
+    """
     print(f"replacing the earlier {what} in {out}", file=sys.stderr)
 
 
 def clear_folder(folder) -> None:
     """Remove everything in ``folder`` (kept itself): files, folders, and links as links
-    (their targets are never touched)."""
+    (their targets are never touched).
+
+    Parameters
+    ----------
+    folder : str or Path
+        An existing folder; it is left empty.
+    """
     for path in Path(folder).iterdir():
         if path.is_dir() and not path.is_symlink():
             shutil.rmtree(path)
@@ -166,6 +199,7 @@ def _named(names) -> str:
     return ", ".join(names[:6]) + (f" and {len(names) - 6} more" if len(names) > 6 else "")
 
 
+@fill_doc
 def recover_stale(out, *, in_place: bool, carry: Callable[[str], bool] | None = None) -> None:
     """Put right what a killed earlier run of :func:`replaced_when_complete` (``in_place``
     false) or :func:`replaced_in_place` (true) left beside ``out``, saying so in one line
@@ -174,7 +208,17 @@ def recover_stale(out, *, in_place: bool, carry: Callable[[str], bool] | None = 
     itself says so, since a completed run renames it to ``.NAME.del-*`` before removing it);
     ``.NAME.new-*`` (an unfinished new version) and ``.NAME.del-*`` are removed, after the
     entries ``carry`` keeps (the user's, moved into the new version before a swap) are
-    moved back into ``out``. Call it before checking ``out``."""
+    moved back into ``out``. Call it before checking ``out``.
+
+    Parameters
+    ----------
+    out : str or Path
+        The output folder (it may be missing: an interrupted swap leaves it so).
+    in_place : bool
+        Whether the earlier run was :func:`replaced_in_place` (true) or
+        :func:`replaced_when_complete` (false).
+    %(carry)s
+    """
     out = Path(out)
     real = out.resolve()
     olds = _siblings(real, "old")
@@ -196,6 +240,7 @@ def recover_stale(out, *, in_place: bool, carry: Callable[[str], bool] | None = 
 
 
 @contextmanager
+@fill_doc
 def replaced_when_complete(out, *, what: str = "", carry: Callable[[str], bool] | None = None):
     """Yield a new, empty temporary folder beside ``out`` (an existing folder); when the
     block ends without an exception it takes ``out``'s place and the old folder is removed
@@ -205,7 +250,23 @@ def replaced_when_complete(out, *, what: str = "", carry: Callable[[str], bool] 
     in one line; nothing else of the old folder is kept.
     On an exception (or an interruption) the temporary folder is removed and ``out`` is as
     it was. The swap is two renames in one folder: a crash between them, or while the kept
-    entries move, leaves siblings that :func:`recover_stale` puts right on the next run."""
+    entries move, leaves siblings that :func:`recover_stale` puts right on the next run.
+
+    Parameters
+    ----------
+    out : str or Path
+        The existing output folder replaced; a link to a folder stays a link (to the new
+        version).
+    what : str, default ""
+        What the command writes (``"build"``); when given, :func:`replacing` says that the
+        earlier one is replaced.
+    %(carry)s
+
+    Yields
+    ------
+    Path
+        The new, empty folder the block writes into.
+    """
     from .storage import fsync_folder
 
     given = out
@@ -233,6 +294,7 @@ def replaced_when_complete(out, *, what: str = "", carry: Callable[[str], bool] 
 
 
 @contextmanager
+@fill_doc
 def replaced_in_place(out, *, what: str):
     """Replace the earlier output ``out`` where it is, for outputs known by their path (a
     report that a later withdrawal names, the demo's summary): its contents are moved
@@ -242,7 +304,19 @@ def replaced_in_place(out, *, what: str):
     wrote is removed and the old contents are put back, so a failed rerun leaves the
     earlier output as it was. A run killed outright leaves the ``.old`` folder, which
     :func:`recover_stale` restores on the next run; a completed one renames it
-    ``.NAME.del-*`` before removing it, so that a kill then leaves nothing to restore."""
+    ``.NAME.del-*`` before removing it, so that a kill then leaves nothing to restore.
+
+    Parameters
+    ----------
+    out : str or Path
+        The existing output folder, replaced where it is.
+    %(what_output)s
+
+    Yields
+    ------
+    str or Path
+        ``out`` itself, emptied, for the block to write into.
+    """
     out = Path(out)
     real = out.resolve()
     aside = Path(tempfile.mkdtemp(prefix=f".{real.name}.old-", dir=real.parent))
@@ -262,8 +336,16 @@ def replaced_in_place(out, *, what: str):
     shutil.rmtree(done)
 
 
+@fill_doc
 def mark_output(folder, command: str) -> None:
-    """Leave :data:`MARKER` in ``folder`` (created if missing): it holds ``command``'s output."""
+    """Leave :data:`MARKER` in ``folder`` (created if missing): it holds ``command``'s output.
+
+    Parameters
+    ----------
+    folder : str or Path
+        The output folder; created (with its parents) if missing.
+    %(marker_command)s
+    """
     from .storage import replace_file
 
     Path(folder).mkdir(parents=True, exist_ok=True)
@@ -271,8 +353,20 @@ def mark_output(folder, command: str) -> None:
                  mode=0o644)
 
 
+@fill_doc
 def is_output_of(folder, command: str) -> bool:
-    """Whether ``folder`` holds :data:`MARKER` of ``command``."""
+    """Whether ``folder`` holds :data:`MARKER` of ``command``.
+
+    Parameters
+    ----------
+    folder : str or Path
+        The folder looked into; a missing folder or an unreadable marker is not an output.
+    %(marker_command)s
+
+    Returns
+    -------
+    bool
+    """
     try:
         marker = json.loads((Path(folder) / MARKER).read_text(encoding="utf-8"))
     except (OSError, ValueError):

@@ -318,7 +318,21 @@ class FileConfig(ConfigModel):
     @classmethod
     def load(cls, path, what: str):
         """Read and validate ``path`` (see :func:`load_config`); relative paths inside it
-        are read from its folder."""
+        are read from its folder.
+
+        Parameters
+        ----------
+        path : str or Path
+            The YAML (or JSON) file; it becomes :attr:`source`, its folder the base of
+            relative paths.
+        what : str
+            The file's role in error messages, e.g. ``"study definition"``.
+
+        Returns
+        -------
+        FileConfig
+            An instance of the class it is called on.
+        """
         config = load_config(cls, path, what)
         config._source, config._base = Path(path), Path(path).parent
         return config
@@ -326,7 +340,22 @@ class FileConfig(ConfigModel):
     @classmethod
     def from_mapping(cls, data, *, base=".", source="<config>"):
         """Validate an already parsed mapping (see :func:`validate_config`); relative
-        paths are read from ``base``."""
+        paths are read from ``base``.
+
+        Parameters
+        ----------
+        data : dict or None
+            The parsed document; ``None`` is validated as ``{}``.
+        base : str or Path, default "."
+            The folder relative paths are read from.
+        source : str or Path, default "<config>"
+            A label for the mapping in error messages, and its :attr:`source`.
+
+        Returns
+        -------
+        FileConfig
+            An instance of the class it is called on.
+        """
         config = validate_config(cls, data, source=source, base=base)
         config._source, config._base = Path(source), Path(base)
         return config

@@ -268,6 +268,13 @@ def removed_on_failure(folder):
     it: other programs may be writing there, and nothing not created by this block may be
     removed. Only the top of the folder is looked at before the block.
 
+    Parameters
+    ----------
+    folder : str or Path
+        The output folder the block writes into; it need not exist yet.
+
+    Examples
+    --------
     >>> import tempfile, pathlib
     >>> base = pathlib.Path(tempfile.mkdtemp())
     >>> (base / "mine.txt").write_text("kept")

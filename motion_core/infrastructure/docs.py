@@ -1,0 +1,226 @@
+"""Parameter texts written once, filled into docstrings (after MNE-Python's ``fill_doc``).
+
+A parameter that many functions take (a study's data folder, a participant id, a seeded
+random generator, a build's ``overwrite``) is described once in :data:`docdict`; a
+docstring names the entry as ``%(key)s`` on its own line of the ``Parameters`` section,
+and :func:`fill_doc` puts the text in, indented as the docstring is::
+
+    from motion_core.infrastructure.docs import fill_doc
+
+    @fill_doc
+    def withdrawn_ids(data_dir) -> set:
+        '''Ids withdrawn from the dataset.
+
+        Parameters
+        ----------
+        %(data_dir)s
+        '''
+
+An entry is the whole numpydoc item, ``name : type`` line and text, so that the rendered
+docs and ``help()`` read the same as a docstring typed out. A key that :data:`docdict`
+does not hold fails when the module is imported, naming the function and the key; a
+literal percent sign in a filled docstring is written ``%%``.
+
+Keys are the parameter's name, with a suffix where one name means different things in
+different places (``out_report``, ``out_build``).
+"""
+from __future__ import annotations
+
+import re
+
+__all__ = ["docdict", "fill_doc", "KEY"]
+
+#: a ``%(key)s`` reference in a docstring
+KEY = re.compile(r"%\((\w+)\)s")
+
+docdict: dict[str, str] = {}
+
+# -- data folders, participants, outputs -------------------------------------------------
+
+docdict["data_dir"] = """
+data_dir : str or Path
+    The study's data folder: a BIDS dataset holding ``participants.tsv``,
+    ``withdrawn.tsv`` and one ``sub-<id>/ses-<n>/beh/`` folder of ratings per session
+    (names and consent records are in its private folder beside it)."""
+
+docdict["pid"] = """
+pid : str
+    A participant id, bare (``"P001"``) as the consent registry gives it: 1 to 32 ASCII
+    letters and digits, without BIDS's ``sub-`` prefix."""
+
+docdict["synthetic"] = """
+synthetic : bool or str
+    :attr:`analysis.sample.Sample.synthetic`: True when every participant is simulated,
+    False when none is, a text naming the simulated ones of a mixed sample; every table,
+    figure and page of the report says so."""
+
+docdict["out_report"] = """
+out : str or Path
+    The report folder: new, empty, or an earlier report of the same command (which is
+    replaced); anything else is refused."""
+
+docdict["out_build"] = """
+out : str or Path
+    The build's output folder: new, empty, or an earlier build of the same study (which is
+    replaced only with ``overwrite``)."""
+
+docdict["overwrite"] = """
+overwrite : bool, default False
+    Replace an earlier output in the folder; without it an existing output is refused,
+    naming the folder."""
+
+docdict["progress"] = """
+progress : bool, default True
+    Show a progress bar on standard error (``tqdm``); nothing of the output depends on it."""
+
+docdict["study_path"] = """
+study_path : str or Path
+    The study's YAML file; relative paths in it are read from its folder."""
+
+# -- output folders (motion_core.infrastructure.outputs) ----------------------------------
+
+docdict["what_output"] = """
+what : str
+    What the command writes (``"report"``, ``"build"``, ``"demo"``): the lines on the
+    terminal and the error lines name it."""
+
+docdict["flag"] = """
+flag : str, default "-o"
+    The command-line option that named the folder, for the error lines."""
+
+docdict["error_type"] = """
+error : type, default ParameterError
+    The exception raised (a subclass of :class:`~motion_core.errors.AffectlabError`)."""
+
+docdict["carry"] = """
+carry : callable, optional
+    ``carry(name) -> bool``: whether an entry (by its name) of the earlier output is kept
+    across the replacement: what the command did not write (the user's notes, data,
+    reports). None keeps nothing."""
+
+docdict["marker_command"] = """
+command : str
+    The command whose output the marker records (``"demo"``)."""
+
+# -- motion, randomness -------------------------------------------------------------------
+
+docdict["jmap"] = """
+jmap : JointMap, optional
+    The skeleton's semantic joints (:class:`~motion_core.families.JointMap`); detected
+    from the joint names when omitted."""
+
+docdict["rng"] = """
+rng : numpy.random.Generator
+    The source of every random choice made here (``numpy.random.default_rng(seed)``);
+    the same seeded generator gives the same result."""
+
+docdict["seed"] = """
+seed : int
+    Seed of every random choice (``numpy.random.default_rng``): the same seed gives the
+    same result."""
+
+docdict["fps"] = """
+fps : float
+    Frame rate, frames per second (Hz)."""
+
+docdict["theme"] = """
+theme : str
+    An affect or style theme of the thesis's studies: ``"happy"``, ``"sad"``,
+    ``"energetic"``, ``"tired"``, ``"feminine"`` or ``"masculine"``."""
+
+# -- CoTW (chapter 4) --------------------------------------------------------------------
+
+docdict["segment_length"] = """
+segment_length : int
+    ``lambda`` of CoTW (thesis section 4.3): frames per segment of the length-matched
+    input, ``4 <= lambda <= m // 2``."""
+
+docdict["slack"] = """
+slack : int
+    ``delta`` of CoTW (thesis section 4.3): how far each segment may stretch or shrink,
+    frames, ``0 <= delta <= lambda - 4``."""
+
+docdict["weights_dofs"] = """
+weights : array_like, shape (n_dofs,), optional
+    DOF weights ``u_i >= 0`` (thesis Eq. 4.5); all ones by default."""
+
+# -- statistics and reports --------------------------------------------------------------
+
+docdict["alpha"] = """
+alpha : float, default 0.05
+    The significance level of the tests (two-sided)."""
+
+docdict["title"] = """
+title : str
+    The heading shown (escaped for HTML where it goes into a page)."""
+
+
+def _indent_count(lines) -> int:
+    """The smallest indentation of the non-blank lines (0 when there are none)."""
+    counts = [len(line) - len(line.lstrip()) for line in lines if line.strip()]
+    return min(counts, default=0)
+
+
+_indented: dict[int, dict] = {}
+
+
+def _entries(indent: int) -> dict:
+    """:data:`docdict` with every line after an entry's first indented by ``indent``
+    spaces (the first takes the indentation of the ``%(key)s`` it replaces)."""
+    if indent not in _indented:
+        pad = " " * indent
+        _indented[indent] = {key: "\n".join(line if k == 0 else pad + line
+                                            for k, line in enumerate(text.strip("\n").splitlines()))
+                             for key, text in docdict.items()}
+    return _indented[indent]
+
+
+def fill_doc(obj):
+    """Fill the ``%(key)s`` of a docstring with the texts of :data:`docdict` (a decorator).
+
+    A class is filled too, and so is every function, static or class method and property
+    defined in its body whose docstring holds a key.
+
+    Parameters
+    ----------
+    obj : callable or type
+        The function, method or class whose ``__doc__`` is filled in place.
+
+    Returns
+    -------
+    callable or type
+        ``obj`` itself.
+
+    Raises
+    ------
+    KeyError
+        If a docstring names a key that :data:`docdict` does not define (at import, naming
+        the function and the key), or holds a lone ``%`` (write ``%%``).
+    """
+    _fill(obj)
+    if isinstance(obj, type):
+        for name, member in vars(obj).items():
+            target = member.__func__ if isinstance(member, (staticmethod, classmethod)) else \
+                member.fget if isinstance(member, property) else member
+            if callable(target) and KEY.search(getattr(target, "__doc__", None) or ""):
+                _fill(target)
+    return obj
+
+
+def _fill(obj) -> None:
+    docstring = obj.__doc__
+    if not docstring:
+        return
+    lines = docstring.splitlines()
+    entries = _entries(_indent_count(lines[1:]) if len(lines) > 1 else 0)
+    where = f"{getattr(obj, '__module__', '?')}.{getattr(obj, '__qualname__', repr(obj))}"
+    missing = sorted(set(KEY.findall(docstring)) - set(entries))
+    if missing:
+        raise KeyError(f"fill_doc: the docstring of {where} names {', '.join('%(' + k + ')s' for k in missing)}, "
+                       f"which motion_core.infrastructure.docs.docdict does not define; add the text there "
+                       f"or fix the key (defined: {', '.join(sorted(docdict))})")
+    try:
+        obj.__doc__ = docstring % entries
+    except (TypeError, ValueError) as exc:
+        raise KeyError(f"fill_doc: the docstring of {where} cannot be filled ({exc}); a literal percent sign "
+                       f"in a filled docstring is written %%") from None
