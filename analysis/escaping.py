@@ -25,6 +25,11 @@ def html_text(value) -> str:
 
     >>> html_text('<script>alert("x")</script>')
     '&lt;script&gt;alert(&quot;x&quot;)&lt;/script&gt;'
+
+    Parameters
+    ----------
+    value : object
+        Anything; its ``str()`` is escaped (``&``, ``<``, ``>``, both quotes).
     """
     return html.escape(str(value), quote=True)
 
@@ -38,6 +43,11 @@ def spreadsheet_cell(value):
     '\\'=HYPERLINK("http://x","y")'
     >>> spreadsheet_cell(-0.5), spreadsheet_cell("-0.5"), spreadsheet_cell("happy")
     (-0.5, '-0.5', 'happy')
+
+    Parameters
+    ----------
+    value : object
+        A cell of a table about to be written as CSV.
     """
     if not isinstance(value, str) or not value.startswith(FORMULA_STARTS):
         return value

@@ -15,6 +15,7 @@ from pathlib import Path
 
 from analysis.escaping import html_text
 from analysis.tables import Table, write_text_atomic, html_table
+from motion_core.infrastructure.docs import fill_doc
 
 SIMULATED_BANNER = ("SIMULATED DATA. The participants of this report are simulated by affectlab's observer "
                     "model: no person took part. Do not cite these numbers as findings.")
@@ -75,18 +76,53 @@ class HtmlReport:
         self._parts = [f"<p class='banner'>{html_text(banner)}</p>"] if synthetic else []
 
     def heading(self, text: str, level: int = 2) -> None:
+        """Add a heading (escaped).
+
+        Parameters
+        ----------
+        text : str
+            The heading's text.
+        level : int, default 2
+            The HTML heading level, 1 to 6 (the page's title is the one ``h1``).
+        """
         self._parts.append(f"<h{level}>{html_text(text)}</h{level}>")
 
     def paragraph(self, text: str, *, css: str = "") -> None:
+        """Add a paragraph (escaped).
+
+        Parameters
+        ----------
+        text : str
+            The paragraph's text.
+        css : str, optional
+            A class of the page's style sheet (``"warning"``, ``"methods"``); none by default.
+        """
         cls = f" class='{css}'" if css else ""
         self._parts.append(f"<p{cls}>{html_text(text)}</p>")
 
     def warning(self, text: str) -> None:
+        """Add a warning paragraph (set in red).
+
+        Parameters
+        ----------
+        text : str
+            The warning's text.
+        """
         self.paragraph(text, css="warning")
 
     def sample(self, sample, notes=(), *more: str) -> None:
         """The warnings (``notes``), then the sample section: who took part, who was
-        analysed, and ``more`` paragraphs."""
+        analysed, and ``more`` paragraphs.
+
+        Parameters
+        ----------
+        sample : analysis.sample.Sample
+            Who took part and who was analysed (:meth:`~analysis.sample.Sample.describe`).
+        notes : iterable of str, optional
+            Warnings shown first (a result's ``notes``).
+        *more : str
+            Paragraphs added below the sample's.
+        """
         for note in notes:
             self.warning(note)
         self.heading("Sample")
@@ -94,12 +130,28 @@ class HtmlReport:
             self.paragraph(text)
 
     def methods(self, text: str) -> None:
-        """The methods paragraph, set apart so it can be copied as it is."""
+        """The methods paragraph, set apart so it can be copied as it is.
+
+        Parameters
+        ----------
+        text : str
+            The methods paragraph (a result's ``methods_text``).
+        """
         self.heading("Methods (paragraph to paste)")
         self.paragraph(text, css="methods")
 
     def front(self, notes, sample: str, methods: str) -> None:
-        """What every report starts with: its warnings, the sample and the methods."""
+        """What every report starts with: its warnings, the sample and the methods.
+
+        Parameters
+        ----------
+        notes : iterable of str
+            Warnings shown first (a result's ``notes``).
+        sample : str
+            The sample in words (:meth:`analysis.sample.Sample.describe`).
+        methods : str
+            The methods paragraph.
+        """
         for note in notes:
             self.warning(note)
         self.heading("Sample")
@@ -107,9 +159,26 @@ class HtmlReport:
         self.methods(methods)
 
     def table(self, table: Table) -> None:
+        """Add a table (:func:`analysis.tables.html_table`).
+
+        Parameters
+        ----------
+        table : analysis.tables.Table
+            The table, its title the caption and its notes below it.
+        """
         self._parts.append(html_table(table))
 
     def figure(self, filename: str, caption: str) -> None:
+        """Add a figure: an image beside the page, and its caption.
+
+        Parameters
+        ----------
+        filename : str
+            The image's file name, relative to the page (:func:`analysis.plotting.save_figure`
+            returns it).
+        caption : str
+            The caption, also the image's alternative text.
+        """
         self._parts.append(f"<figure><img src='{html_text(filename)}' alt='{html_text(caption)}' "
                            f"style='max-width:100%'><figcaption>{html_text(caption)}</figcaption></figure>")
 
@@ -120,7 +189,18 @@ class HtmlReport:
         self.paragraph(f"Analysed {self.created.strftime('%Y-%m-%d %H:%M UTC')} with {versions}.")
 
     def write(self, path) -> Path:
-        """Write the page to ``path`` and the report marker (:data:`REPORT_MARKER`) beside it."""
+        """Write the page to ``path`` and the report marker (:data:`REPORT_MARKER`) beside it.
+
+        Parameters
+        ----------
+        path : str or Path
+            The page's file (``report.html``); its folder must exist.
+
+        Returns
+        -------
+        Path
+            ``path``.
+        """
         doc = ("<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'>"
                f"<title>{html_text(self.title)}</title><style>{_CSS}</style></head><body>"
                f"<h1>{html_text(self.title)}</h1>{''.join(self._parts)}</body></html>\n")
@@ -136,7 +216,15 @@ what tells an earlier report, which a new analysis may replace, from a user's fo
 
 
 def mark_report_folder(folder, title: str = "") -> None:
-    """Leave the report marker in ``folder`` (created if missing)."""
+    """Leave the report marker in ``folder`` (created if missing).
+
+    Parameters
+    ----------
+    folder : str or Path
+        The report folder.
+    title : str, optional
+        The report's title, recorded in the marker.
+    """
     import json
 
     from motion_core.infrastructure.storage import replace_file
@@ -146,7 +234,13 @@ def mark_report_folder(folder, title: str = "") -> None:
 
 
 def is_report_folder(folder) -> bool:
-    """Whether ``folder`` holds an earlier report (the marker, a JSON object written by affectlab)."""
+    """Whether ``folder`` holds an earlier report (the marker, a JSON object written by affectlab).
+
+    Parameters
+    ----------
+    folder : str or Path
+        The folder looked into; a missing folder or an unreadable marker is no report.
+    """
     import json
 
     try:
@@ -156,13 +250,22 @@ def is_report_folder(folder) -> bool:
     return isinstance(marker, dict) and marker.get("written_by") == "affectlab"
 
 
+@fill_doc
 def report_state(out, *, overwrite: bool = False) -> str:
     """Check ``out`` as a report folder by the one output-folder rule
     (:mod:`motion_core.infrastructure.outputs`): ``"new"``, ``"empty"``, ``"earlier"`` (an earlier
     report: its marker) or, only with ``overwrite``, ``"foreign"`` (a folder of other
     things, whose same-named files the report replaces). Refused in one line, nothing
     changed: a file, a folder of other things without ``overwrite``, and any folder with a
-    symbolic link out of it."""
+    symbolic link out of it.
+
+    Parameters
+    ----------
+    %(out_report)s
+    overwrite : bool, default False
+        Let a folder of other things through (``--overwrite``): the report's files are
+        written over the same-named ones there.
+    """
     from motion_core.infrastructure.outputs import output_state
 
     return output_state(out, ours=is_report_folder, what="report", marker=REPORT_MARKER, foreign_ok=overwrite,
@@ -176,7 +279,18 @@ def report_folder(analysis):
     analysis is complete (saying so), and put back as it was if the analysis fails; what a
     failed analysis created in a new or empty folder is removed. The report is registered
     for a later withdrawal only then (:func:`consent.outputs.settled`): a put-back report
-    keeps its own registration."""
+    keeps its own registration.
+
+    Parameters
+    ----------
+    analysis : callable
+        ``analysis(source, out, *args, **kwargs)`` writing a report into ``out``.
+
+    Returns
+    -------
+    callable
+        The checked analysis, with an ``overwrite=False`` keyword of its own.
+    """
     import functools
 
     from consent.outputs import settled
@@ -193,10 +307,23 @@ def report_folder(analysis):
     return checked
 
 
+@fill_doc
 def add_timing(report: HtmlReport, timing, out, *, synthetic: bool) -> None:
     """The "Display timing" section (frame rates and dropped frames per session, from
     :func:`analysis.sessions.display_timing`) and its CSV table; nothing for sessions
-    without timing (simulated ones)."""
+    without timing (simulated ones).
+
+    Parameters
+    ----------
+    report : HtmlReport
+        The page the section is added to.
+    timing : pandas.DataFrame or None
+        One row per session (:func:`analysis.sessions.display_timing`); None or empty adds
+        nothing.
+    out : str or Path
+        The report folder; ``display_timing.csv`` and its JSON sidecar go there.
+    %(synthetic)s
+    """
     from analysis.tables import Table, write_table
 
     if timing is None or timing.empty:

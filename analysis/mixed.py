@@ -46,7 +46,15 @@ class Structure:
 def structures(slope: str, label: str) -> tuple:
     """The structures tried, richest first: intercept and slope of the column ``slope``
     (called ``label`` in reports) per participant, correlated; the same uncorrelated
-    (the slope as a variance component, as lme4's ``||``); the intercept alone."""
+    (the slope as a variance component, as lme4's ``||``); the intercept alone.
+
+    Parameters
+    ----------
+    slope : str
+        The column of the fixed effect whose slope may vary per participant.
+    label : str
+        That column in words, for the reports.
+    """
     return (Structure(f"intercept and slope of {label}, correlated", f"~{slope}"),
             Structure(f"intercept and slope of {label}, uncorrelated", "1", {slope: f"0 + {slope}"}),
             Structure("intercept only", "1"))
@@ -99,7 +107,21 @@ def _variances(result) -> np.ndarray:
 
 
 def fit_one(formula: str, data, groups: str, structure: Structure, method: str):
-    """One maximum-likelihood fit; returns (results or None, outcome in words)."""
+    """One maximum-likelihood fit; returns (results or None, outcome in words).
+
+    Parameters
+    ----------
+    formula : str
+        The fixed effects, a patsy formula (``"rating ~ weight"``).
+    data : pandas.DataFrame
+        One row per observation, with the formula's columns and ``groups``.
+    groups : str
+        The column of the grouping factor (the participant).
+    structure : Structure
+        The random effects.
+    method : str
+        One optimizer of :data:`OPTIMIZERS`.
+    """
     import statsmodels.formula.api as smf
 
     with warnings.catch_warnings(record=True) as caught:
@@ -175,7 +197,17 @@ def fit_models(formulas: dict, data, groups: str, slope: str, label: str) -> Mix
 
 def random_variance(result, data, slope: str) -> float:
     """The variance the random effects add to one observation, averaged over the data
-    (Johnson 2014's extension of Nakagawa and Schielzeth's R² to random slopes)."""
+    (Johnson 2014's extension of Nakagawa and Schielzeth's R² to random slopes).
+
+    Parameters
+    ----------
+    result : statsmodels MixedLMResults
+        A converged fit of a structure of :func:`structures`.
+    data : pandas.DataFrame
+        The data it was fitted to.
+    slope : str
+        The column whose slope varies per participant.
+    """
     x = data[slope].to_numpy(float)
     cov = np.asarray(result.cov_re, float)
     var = cov[0, 0] + (2 * cov[0, 1] * x.mean() + cov[1, 1] * np.mean(x ** 2) if cov.shape[0] > 1 else 0.0)

@@ -12,6 +12,7 @@ from contextlib import contextmanager
 from pathlib import Path
 
 from motion_core._plotting import agg_backend
+from motion_core.infrastructure.docs import fill_doc
 
 SIMULATED_FOOTER = "SIMULATED data (affectlab observer model): no person took part"
 SYNTHETIC_MOTION_FOOTER = "SYNTHETIC motion (affectlab's procedural walker): not motion capture"
@@ -29,12 +30,31 @@ def report_style():
         yield plt
 
 
+@fill_doc
 def save_figure(fig, folder, name: str, *, synthetic: bool | str, footer: str = SIMULATED_FOOTER) -> str:
     """Save ``fig`` as ``<name>.png`` and ``<name>.svg`` in ``folder``, close it and
     return the PNG's file name. Simulated data get a red ``footer`` below the axes
     (:data:`SYNTHETIC_MOTION_FOOTER` for figures of walker motion rather than of
     simulated participants); a text ``synthetic`` (a mixed sample's
-    :attr:`~analysis.sample.Sample.synthetic`) is the footer itself."""
+    :attr:`~analysis.sample.Sample.synthetic`) is the footer itself.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        The figure; it is closed.
+    folder : str or Path
+        The report folder (existing).
+    name : str
+        The files' stem.
+    %(synthetic)s
+    footer : str, default SIMULATED_FOOTER
+        The footer of a wholly simulated figure.
+
+    Returns
+    -------
+    str
+        ``"<name>.png"``.
+    """
     import matplotlib.pyplot as plt
 
     if synthetic:

@@ -12,12 +12,14 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 
 import pandas as pd
+from motion_core.infrastructure.docs import fill_doc
 
 #: below this many included participants a report warns that it is a pilot
 MIN_PARTICIPANTS = 10
 
 
 @dataclass(frozen=True)
+@fill_doc
 class Sample:
     """The participants of one analysis.
 
@@ -46,7 +48,12 @@ class Sample:
     def with_simulated(self, synthetic) -> "Sample":
         """This sample with its simulated participants: ``synthetic`` is True (all), False
         (none) or the ids of the simulated ones
-        (:func:`consent.provenance.simulated_participants`)."""
+        (:func:`consent.provenance.simulated_participants`).
+
+        Parameters
+        ----------
+        %(synthetic_ids)s
+        """
         return replace(self, simulated=simulated_among(self.participants, synthetic))
 
     @property
@@ -118,16 +125,35 @@ class Sample:
         return text + f"; {self.n_included} analysed: {self.age_gender()}."
 
 
+@fill_doc
 def simulated_among(participants, synthetic) -> tuple:
     """The simulated ones of ``participants``: ``synthetic`` is True (all), False (none)
     or the ids of the simulated participants
-    (:func:`consent.provenance.simulated_participants`)."""
+    (:func:`consent.provenance.simulated_participants`).
+
+    Parameters
+    ----------
+    participants : iterable of str
+        Participant ids.
+    %(synthetic_ids)s
+
+    Returns
+    -------
+    tuple of str
+        In the order of ``participants``.
+    """
     if isinstance(synthetic, bool):
         return tuple(participants) if synthetic else ()
     return tuple(p for p in participants if p in set(synthetic))
 
 
+@fill_doc
 def simulated_tag(synthetic) -> str:
     """`` (SIMULATED data)`` for a simulated analysis, `` (2 of 5 participants
-    SIMULATED ...)`` for a mixed one (:attr:`Sample.synthetic`), else nothing: for summaries."""
+    SIMULATED ...)`` for a mixed one (:attr:`Sample.synthetic`), else nothing: for summaries.
+
+    Parameters
+    ----------
+    %(synthetic)s
+    """
     return "" if not synthetic else " (SIMULATED data)" if synthetic is True else f" ({synthetic})"

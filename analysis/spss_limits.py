@@ -30,6 +30,13 @@ def byte_chunks(text: str, limit: int) -> list[str]:
 
     >>> byte_chunks("aébc", 2)
     ['a', 'é', 'bc']
+
+    Parameters
+    ----------
+    text : str
+        Any text.
+    limit : int
+        Bytes per piece, at least 4 (the longest UTF-8 character).
     """
     data, pieces = text.encode("utf-8"), []
     while data:
@@ -46,7 +53,13 @@ def spss_ready(export) -> tuple:
     file's documents: a text column with an answer longer than SPSS's strings becomes
     ``NAME``, ``NAME_2``, ... (parts of at most :data:`SPSS_STRING_BYTES` bytes, read in
     order); a variable or value label longer than SPSS keeps its first part and the whole
-    text goes into the documents. Each split is one :class:`SpssLimitWarning` line."""
+    text goes into the documents. Each split is one :class:`SpssLimitWarning` line.
+
+    Parameters
+    ----------
+    export : analysis.export.Export
+        A study's export: its wide table, variable labels and value labels.
+    """
     wide, labels, value_labels, measures, documents = export.wide.copy(), dict(export.labels), {}, {}, []
     for column in export.wide.columns:
         if pd.api.types.is_numeric_dtype(export.wide[column]):
@@ -93,6 +106,11 @@ def code_text(code) -> str:
 
     >>> code_text(2.0), code_text(1), code_text(0.5)
     ('2', '1', '0.5')
+
+    Parameters
+    ----------
+    code : int, float or str
+        The code of a value label.
     """
     return f"{code:g}" if isinstance(code, float) else str(code)
 
@@ -102,6 +120,13 @@ def variable_name(text: str, taken=()) -> str:
 
     >>> variable_name("happy HT"), variable_name("ratings k4 w0.7"), variable_name("1st")
     ('happy_HT', 'ratings_k4_w0_7', 'v_1st')
+
+    Parameters
+    ----------
+    text : str
+        What the variable holds (a column name, a label).
+    taken : iterable of str, optional
+        Names already used; the name differs from each ignoring case (``_2``, ``_3``, ...).
     """
     name = re.sub(r"[^A-Za-z0-9_]", "_", str(text)).strip("_") or "v"
     if not name[0].isalpha():

@@ -20,6 +20,7 @@ from motion_core.errors import ParameterError
 from motion_core.infrastructure.storage import replace_file
 
 from analysis.escaping import html_text, spreadsheet_safe
+from motion_core.infrastructure.docs import fill_doc
 
 MISSING = "–"
 MISSING_NOTE = f"{MISSING}: not estimable from these data or not applicable to this row."
@@ -157,6 +158,18 @@ class Table:
     shown: tuple = ()
 
     def column(self, name) -> Column:
+        """The documentation of column ``name``: the table's own (``extra``) or the shared one.
+
+        Parameters
+        ----------
+        name : str
+            A column of the table.
+
+        Raises
+        ------
+        ParameterError
+            If neither documents ``name`` (every column written must be documented).
+        """
         if name in self.extra:
             return self.extra[name]
         if name not in COLUMNS:
@@ -166,15 +179,35 @@ class Table:
 
 def choice_columns(classes, what: str, *, percent: bool = False) -> dict:
     """Documentation of one column per chosen class (confusion and validation tables):
-    proportions, or percentages with ``percent``."""
+    proportions, or percentages with ``percent``.
+
+    Parameters
+    ----------
+    classes : iterable
+        The classes that can be chosen; each becomes a column named ``str(class)``.
+    what : str
+        What each column holds, before the class (``"proportion choosing"``).
+    percent : bool, default False
+        Percentages (unit ``%``) instead of proportions.
+    """
     return {str(c): Column(str(c), f"{what} {c}", "%" if percent else "", "percent" if percent else "number")
             for c in classes}
 
 
+@fill_doc
 def write_table(table: Table, folder, *, synthetic: bool) -> Path:
     """Write ``<name>.csv`` (spreadsheet-safe, no index) and ``<name>.json`` (title,
     ``synthetic``, and per column its description, unit and report header) into
-    ``folder``, each atomically. Returns the CSV's path."""
+    ``folder``, each atomically. Returns the CSV's path.
+
+    Parameters
+    ----------
+    table : Table
+        The table and its column documentation.
+    folder : str or Path
+        The report (or export) folder, existing.
+    %(synthetic)s
+    """
     folder = Path(folder)
     sidecar = {"table": table.name, "title": table.title, "synthetic": bool(synthetic),
                **({"simulated_participants": synthetic} if isinstance(synthetic, str) else {}),
@@ -196,7 +229,15 @@ def write_table(table: Table, folder, *, synthetic: bool) -> Path:
 def write_text_atomic(path: Path, text: str) -> None:
     """Replace ``path`` with ``text`` atomically and durably (a reader never sees half a
     table), readable by everyone as a report is: :func:`motion_core.infrastructure.storage.replace_file`
-    with mode 0644."""
+    with mode 0644.
+
+    Parameters
+    ----------
+    path : Path
+        The file replaced (or created).
+    text : str
+        Its new contents, written as UTF-8.
+    """
     replace_file(path, text, mode=0o644)
 
 
@@ -207,6 +248,13 @@ def format_value(value, kind: str) -> str:
     ('< 0.001', '0.043', '–')
     >>> format_value(104.123, "number"), format_value(True, "bool"), format_value(13.0, "int")
     ('104.12', 'yes', '13')
+
+    Parameters
+    ----------
+    value : object
+        The cell; None, NaN and ``pd.NA`` are missing (``–``).
+    kind : {"number", "int", "percent", "p", "bool", "text"}
+        How to print it (:class:`Column`).
     """
     if value is None or (isinstance(value, float) and math.isnan(value)) or value is pd.NA:
         return MISSING
@@ -253,7 +301,13 @@ def _cells(table: Table):
 
 def html_table(table: Table) -> str:
     """The table as an HTML ``<table>`` with its title as caption; notes (and the
-    meaning of ``–`` where a value is missing) below it. Every text is escaped."""
+    meaning of ``–`` where a value is missing) below it. Every text is escaped.
+
+    Parameters
+    ----------
+    table : Table
+        The table; its ``shown`` columns (all by default) are printed.
+    """
     headers, rows, missing = _cells(table)
     head = "".join(f"<th>{html_text(h)}</th>" for h in headers)
     body = "".join("<tr>" + "".join(f"<td>{html_text(c)}</td>" for c in row) + "</tr>" for row in rows)

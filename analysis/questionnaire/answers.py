@@ -28,6 +28,7 @@ from motion_core.errors import ParameterError
 from analysis.additivity.stats import oneway_anova
 from analysis.repeated import rm_anova
 from analysis.sessions import header_descriptions
+from motion_core.infrastructure.docs import fill_doc
 
 ALL = "all"
 RATED = ("item_rating", "item_agreement")
@@ -55,14 +56,33 @@ class QuestionnaireData:
     items: dict
 
     def question(self, item_id: str) -> str:
+        """The item's question as the session header describes it (its id when not described).
+
+        Parameters
+        ----------
+        item_id : str
+            The item's id.
+        """
         return str(self.items.get(item_id, {}).get("question", item_id))
 
     def order(self, item_id: str) -> int:
-        """The item's place in the study definition (items without a description last)."""
+        """The item's place in the study definition (items without a description last).
+
+        Parameters
+        ----------
+        item_id : str
+            The item's id.
+        """
         return list(self.items).index(item_id) if item_id in self.items else len(self.items)
 
     def order_of_blocks(self, block: str) -> int:
-        """The block's place: in the study definition, else first seen in the answers."""
+        """The block's place: in the study definition, else first seen in the answers.
+
+        Parameters
+        ----------
+        block : str
+            A block named in the items' descriptions or the answers.
+        """
         blocks = list(dict.fromkeys([i.get("block") for i in self.items.values()] + list(self.answers["block"])))
         return blocks.index(block)
 
@@ -73,7 +93,17 @@ class QuestionnaireData:
 
 
 def from_sessions(trials: pd.DataFrame, items: dict | None = None) -> QuestionnaireData:
-    """The questionnaire answers among session rows (:func:`analysis.sessions.load_sessions`)."""
+    """The questionnaire answers among session rows (:func:`analysis.sessions.load_sessions`).
+
+    Parameters
+    ----------
+    trials : pandas.DataFrame
+        The session rows of a data folder (every trial); the rows with an ``item_id`` that
+        are not practice are the answers. Rows of stimulus trials are left out.
+    items : dict, optional
+        Item id -> its description (:func:`item_labels`); none by default, then questions
+        are shown by their ids.
+    """
     if "item_id" not in trials.columns:
         raise ParameterError("the session files hold no questionnaire answers (no item_id column)")
     rows = trials[trials["item_id"].notna() & ~trials["practice"].astype(str).str.lower().eq("true")].copy()
@@ -91,8 +121,14 @@ def from_sessions(trials: pd.DataFrame, items: dict | None = None) -> Questionna
     return QuestionnaireData(rows[cols].reset_index(drop=True), dict(items or {}))
 
 
+@fill_doc
 def item_labels(data_dir) -> dict:
-    """Item descriptions from the session sidecars (``SessionInfo.items``), merged."""
+    """Item descriptions from the session sidecars (``SessionInfo.items``), merged.
+
+    Parameters
+    ----------
+    %(data_dir)s
+    """
     return header_descriptions(data_dir, "items")
 
 
@@ -111,10 +147,18 @@ def _describe(df: pd.DataFrame, keys: list, value: str) -> pd.DataFrame:
     return out
 
 
+@fill_doc
 def item_means(data: QuestionnaireData, blocks=None) -> pd.DataFrame:
     """Mean rating (± SE) of every rating and agreement item per group and pooled
     (Etemad 2014, Figs. 9.2 and 9.6). Columns ``block``, ``item_id``, ``question``,
-    ``item_group``, ``stimulus_id``, ``group``, ``n``, ``mean``, ``sd``, ``se``."""
+    ``item_group``, ``stimulus_id``, ``group``, ``n``, ``mean``, ``sd``, ``se``.
+
+    Parameters
+    ----------
+    %(data_questionnaire)s
+    blocks : iterable of str, optional
+        Only the items of these blocks; every block by default.
+    """
     rated = data.answers[data.answers["question_type"].isin(RATED)]
     if blocks is not None:
         rated = rated[rated["block"].isin(blocks)]
@@ -126,32 +170,59 @@ def item_means(data: QuestionnaireData, blocks=None) -> pd.DataFrame:
     return out.replace({"item_group": {"": np.nan}, "stimulus_id": {"": np.nan, "n/a": np.nan}})
 
 
+@fill_doc
 def component_scores(data: QuestionnaireData, block: str) -> pd.DataFrame:
     """Each participant's mean rating of the items of each ``item_group`` in ``block``
     (the thesis averaged the elements of each component, 9.4.1): ``participant_id``,
-    ``group``, ``item_group``, ``score``."""
+    ``group``, ``item_group``, ``score``.
+
+    Parameters
+    ----------
+    %(data_questionnaire)s
+    %(block_questionnaire)s
+    """
     d = data.answers[(data.answers["block"] == block) & data.answers["question_type"].isin(RATED)]
     d = d.dropna(subset=["item_group"])
     return d.groupby(["participant_id", "group", "item_group"], sort=False, as_index=False)["value"].mean().rename(
         columns={"value": "score"})
 
 
+@fill_doc
 def component_means(scores: pd.DataFrame, block: str) -> pd.DataFrame:
-    """Mean component score (± SE over participants) per group and pooled (Fig. 9.3)."""
+    """Mean component score (± SE over participants) per group and pooled (Fig. 9.3).
+
+    Parameters
+    ----------
+    %(scores_component)s
+    %(block_questionnaire)s
+        Written into the table's ``block`` column.
+    """
     out = _describe(_with_pooled(scores), ["item_group", "group"], "score")
     out.insert(0, "block", block)
     return out
 
 
+@fill_doc
 def rating_blocks(data: QuestionnaireData) -> list:
-    """Blocks with two or more rating items: their items are compared by ANOVA."""
+    """Blocks with two or more rating items: their items are compared by ANOVA.
+
+    Parameters
+    ----------
+    %(data_questionnaire)s
+    """
     rated = data.answers[data.answers["question_type"] == "item_rating"]
     counts = rated.groupby("block", sort=False)["item_id"].nunique()
     return [b for b, n in counts.items() if n >= 2]
 
 
+@fill_doc
 def media_blocks(data: QuestionnaireData) -> list:
-    """Rating blocks whose items show media: case studies (Fig. 9.6)."""
+    """Rating blocks whose items show media: case studies (Fig. 9.6).
+
+    Parameters
+    ----------
+    %(data_questionnaire)s
+    """
     rated = data.answers[data.answers["question_type"] == "item_rating"]
     shown = rated[rated["stimulus_id"].notna() & (rated["stimulus_id"] != "n/a")]
     return [b for b in rating_blocks(data) if b in set(shown["block"])]
@@ -161,7 +232,22 @@ def media_blocks(data: QuestionnaireData) -> list:
 def compare(df: pd.DataFrame, factor: str, value: str, *, block: str, label: str) -> pd.DataFrame:
     """The one-way ANOVA over ``factor`` with ratings treated as independent (the thesis's
     layout; ``df2`` = N − k, ``df_total`` = N − 1 as the thesis printed it) and the
-    repeated-measures ANOVA (raters repeated over the levels), per group and pooled."""
+    repeated-measures ANOVA (raters repeated over the levels), per group and pooled.
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        One row per rating: ``participant_id``, ``group``, the ``factor`` column and the
+        ``value`` column.
+    factor : str
+        The column whose levels are compared (``"item_id"`` or ``"item_group"``).
+    value : str
+        The column of the ratings (``"value"`` or ``"score"``).
+    block : str
+        The block's name, for the table's ``block`` column.
+    label : str
+        The factor in words, for the ``factor`` column (``"item"``, ``"component"``).
+    """
     rows = []
     for group, d in _with_pooled(df).groupby("group", sort=False):
         base = {"block": block, "group": group, "factor": label, "n": int(d[value].notna().sum())}
@@ -184,22 +270,42 @@ def _repeated(d: pd.DataFrame, factor: str, value: str) -> dict:
     return {**row, **{k: v for k, v in r.items() if k in ANOVA_COLUMNS}}
 
 
+@fill_doc
 def item_anovas(data: QuestionnaireData, block: str) -> pd.DataFrame:
-    """ANOVAs over the rating items of ``block`` (elements, 9.4.1; cases, 9.4.2)."""
+    """ANOVAs over the rating items of ``block`` (elements, 9.4.1; cases, 9.4.2).
+
+    Parameters
+    ----------
+    %(data_questionnaire)s
+    %(block_questionnaire)s
+    """
     d = data.answers[(data.answers["block"] == block) & (data.answers["question_type"] == "item_rating")]
     return compare(d, "item_id", "value", block=block, label="item")
 
 
+@fill_doc
 def component_anovas(scores: pd.DataFrame, block: str) -> pd.DataFrame:
     """ANOVAs over the components (item groups) of ``block`` on the participants'
-    component scores (9.4.1, Fig. 9.3)."""
+    component scores (9.4.1, Fig. 9.3).
+
+    Parameters
+    ----------
+    %(scores_component)s
+    %(block_questionnaire)s
+    """
     return compare(scores, "item_group", "score", block=block, label="component")
 
 
 # -- other answers ------------------------------------------------------------------------------
+@fill_doc
 def choice_counts(data: QuestionnaireData) -> pd.DataFrame:
     """How often each answer of each choice and yes/no item was given, per group and
-    pooled: ``block``, ``item_id``, ``question``, ``group``, ``answer``, ``n``, ``percent``."""
+    pooled: ``block``, ``item_id``, ``question``, ``group``, ``answer``, ``n``, ``percent``.
+
+    Parameters
+    ----------
+    %(data_questionnaire)s
+    """
     d = data.answers[data.answers["question_type"].isin(("item_choice", "item_yes_no"))]
     if d.empty:
         return pd.DataFrame(columns=["block", "item_id", "question", "group", "answer", "n", "percent"])
@@ -215,8 +321,14 @@ def _in_order(data: QuestionnaireData, table: pd.DataFrame) -> pd.DataFrame:
     return table.iloc[np.lexsort(keys)].reset_index(drop=True)
 
 
+@fill_doc
 def number_summary(data: QuestionnaireData) -> pd.DataFrame:
-    """Typed numbers per item and group: ``n``, ``mean``, ``sd``, ``se``, ``min``, ``max``."""
+    """Typed numbers per item and group: ``n``, ``mean``, ``sd``, ``se``, ``min``, ``max``.
+
+    Parameters
+    ----------
+    %(data_questionnaire)s
+    """
     d = data.answers[data.answers["question_type"] == "item_number"]
     if d.empty:
         return pd.DataFrame(columns=["block", "item_id", "question", "group", "n", "mean", "sd", "se", "min", "max"])
@@ -227,9 +339,15 @@ def number_summary(data: QuestionnaireData) -> pd.DataFrame:
     return out
 
 
+@fill_doc
 def typed_answers(data: QuestionnaireData) -> pd.DataFrame:
     """Every non-empty typed answer (text and free-text items): ``block``, ``item_id``,
-    ``participant_id``, ``group``, ``text_answer``. Reports show it only when asked."""
+    ``participant_id``, ``group``, ``text_answer``. Reports show it only when asked.
+
+    Parameters
+    ----------
+    %(data_questionnaire)s
+    """
     d = data.answers[data.answers["question_type"].isin(TYPED)]
     d = d[d["text_answer"].notna() & (d["text_answer"].astype(str).str.strip() != "")]
     return d[["block", "item_id", "participant_id", "group", "text_answer"]].reset_index(drop=True)

@@ -54,6 +54,11 @@ synthetic : bool or str
     False when none is, a text naming the simulated ones of a mixed sample; every table,
     figure and page of the report says so."""
 
+docdict["synthetic_ids"] = """
+synthetic : bool or set of str
+    Which participants are simulated: True (all), False (none) or the ids of the
+    simulated ones (:func:`consent.provenance.simulated_participants`)."""
+
 docdict["out_report"] = """
 out : str or Path
     The report folder: new, empty, or an earlier report of the same command (which is
@@ -145,6 +150,21 @@ weights : array_like, shape (n_dofs,), optional
     DOF weights ``u_i >= 0`` (thesis Eq. 4.5); all ones by default."""
 
 # -- statistics and reports --------------------------------------------------------------
+
+docdict["data_questionnaire"] = """
+data : analysis.questionnaire.answers.QuestionnaireData
+    The questionnaire answers, one row per answer, and the items' descriptions
+    (:func:`analysis.questionnaire.answers.from_sessions`)."""
+
+docdict["block_questionnaire"] = """
+block : str
+    A block of the questionnaire (its name in the study definition and the ``block``
+    column of the answers)."""
+
+docdict["scores_component"] = """
+scores : pandas.DataFrame
+    Each participant's component scores: ``participant_id``, ``group``, ``item_group``,
+    ``score`` (:func:`analysis.questionnaire.answers.component_scores`)."""
 
 docdict["alpha"] = """
 alpha : float, default 0.05
