@@ -113,23 +113,27 @@ def code_lines(node) -> int:
 def public_api(mods: dict):
     """``(module, function node, parameter names)`` of every public function and method that
     takes parameters: module-level functions and methods of public classes (nested at any
-    depth in public classes), not named ``_x``; ``self``, ``cls`` and internal ``_x``
-    parameters left out, ``*args``
+    depth in public classes), not named ``_x``; a method's ``self`` or ``cls`` and internal
+    ``_x`` parameters left out, ``*args``
     and ``**kwargs`` named without their stars."""
-    def visit(module, body):
+    def visit(module, body, in_class):
         for node in body:
             if isinstance(node, ast.ClassDef) and not node.name.startswith("_"):
-                yield from visit(module, node.body)
+                yield from visit(module, node.body, True)
             elif isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)) and not node.name.startswith("_"):
                 a = node.args
-                names = [x.arg for x in a.posonlyargs + a.args + a.kwonlyargs] + \
-                        [x.arg for x in (a.vararg, a.kwarg) if x is not None]
-                names = [n for n in names if n not in ("self", "cls") and not n.startswith("_")]
+                positional = [x.arg for x in a.posonlyargs + a.args]
+                static = any(isinstance(d, ast.Name) and d.id == "staticmethod" for d in node.decorator_list)
+                if in_class and not static and positional and positional[0] in ("self", "cls"):
+                    positional = positional[1:]
+                names = positional + [x.arg for x in a.kwonlyargs] + \
+                    [x.arg for x in (a.vararg, a.kwarg) if x is not None]
+                names = [n for n in names if not n.startswith("_")]
                 if names:
                     yield module, node, names
 
     for name, path in mods.items():
-        yield from visit(name, ast.parse(path.read_text(encoding="utf-8")).body)
+        yield from visit(name, ast.parse(path.read_text(encoding="utf-8")).body, False)
 
 
 def shared_texts(root: Path) -> dict:

@@ -11,13 +11,23 @@ import pandas as pd
 
 from analysis.additivity.model import SPECIAL, AdditivityFit, condition_order, limb_conditions
 from analysis.plotting import report_style, save_figure
+from motion_core.infrastructure.docs import fill_doc
 
 REGIONS_LABEL = "regions with affective motion (H head, T torso, A arms, L legs)"
 COMBINATION_LABEL = "multi-region condition (H head, T torso, A arms, L legs)"
 
 
+@fill_doc
 def figure_5_5(means: pd.DataFrame, folder, *, synthetic: bool) -> str:
-    """Mean normalized rating (± SE) of every region combination, one bar per class."""
+    """Mean normalized rating (± SE) of every region combination, one bar per class.
+
+    Parameters
+    ----------
+    means : pandas.DataFrame
+        The condition means (:func:`~analysis.additivity.model.condition_means`).
+    %(folder_figure)s
+    %(synthetic)s
+    """
     limb = means[~means["condition"].isin(SPECIAL)]
     order = condition_order(limb["condition"].unique())
     classes = sorted(limb["class"].unique())
@@ -35,8 +45,16 @@ def figure_5_5(means: pd.DataFrame, folder, *, synthetic: bool) -> str:
         return save_figure(fig, folder, "fig5_5_conditions", synthetic=synthetic)
 
 
+@fill_doc
 def figure_5_6(norm: pd.DataFrame, folder, *, synthetic: bool) -> str:
-    """Mean normalized rating (± SE over participants) by number of affective regions."""
+    """Mean normalized rating (± SE over participants) by number of affective regions.
+
+    Parameters
+    ----------
+    %(norm_additivity)s
+    %(folder_figure)s
+    %(synthetic)s
+    """
     by_n = limb_conditions(norm).groupby(["class", "participant_id", "n_limbs"], as_index=False)["normalized"].mean()
     with report_style() as plt:
         fig, ax = plt.subplots(figsize=(5.2, 3.8), constrained_layout=True)
@@ -51,9 +69,17 @@ def figure_5_6(norm: pd.DataFrame, folder, *, synthetic: bool) -> str:
         return save_figure(fig, folder, "fig5_6_number_of_limbs", synthetic=synthetic)
 
 
+@fill_doc
 def figure_5_7(fit: AdditivityFit, capped: AdditivityFit, folder, *, synthetic: bool) -> str:
     """Per class: perceived and calculated (sum, and capped at 1) rating of every
-    multi-region condition."""
+    multi-region condition.
+
+    Parameters
+    ----------
+    %(fit_capped_additivity)s
+    %(folder_figure)s
+    %(synthetic)s
+    """
     classes = sorted(fit.conditions["class"].unique())
     with report_style() as plt:
         fig, axes = plt.subplots(1, len(classes), figsize=(5.2 * len(classes), 3.9), constrained_layout=True,
@@ -81,10 +107,18 @@ def _fit_label(row, what: str) -> str:
     return f"{row['class']}{what}: {row['slope']:.2f}x {sign} {abs(row['intercept']):.2f}, ρ = {row['rho']:.2f}"
 
 
+@fill_doc
 def figure_5_8(fit: AdditivityFit, capped: AdditivityFit, folder, *, synthetic: bool) -> str:
     """Perceived against calculated ratings with the linear fits; where capping at 1
     changes a class's calculated ratings (sad, in the thesis), the capped points and
-    fit are drawn too (hollow markers, dashed line)."""
+    fit are drawn too (hollow markers, dashed line).
+
+    Parameters
+    ----------
+    %(fit_capped_additivity)s
+    %(folder_figure)s
+    %(synthetic)s
+    """
     with report_style() as plt:
         fig, ax = plt.subplots(figsize=(6.4, 5.2), constrained_layout=True)
         for k, (cls, t) in enumerate(fit.conditions.groupby("class")):
@@ -118,9 +152,17 @@ def _points_and_line(ax, t, row, colour, marker, style, what, *, hollow=None):
         ax.plot(xs, row["slope"] * xs + row["intercept"], color=colour, ls=style, label=_fit_label(row, what))
 
 
+@fill_doc
 def figure_5_9(fit: AdditivityFit, capped: AdditivityFit, folder, *, synthetic: bool) -> str:
     """Calculated minus perceived rating per condition and the average offset C
-    (dashed), per class; capped values too where capping changes them."""
+    (dashed), per class; capped values too where capping changes them.
+
+    Parameters
+    ----------
+    %(fit_capped_additivity)s
+    %(folder_figure)s
+    %(synthetic)s
+    """
     with report_style() as plt:
         fig, ax = plt.subplots(figsize=(8.5, 3.9), constrained_layout=True)
         for k, (cls, t) in enumerate(fit.conditions.groupby("class")):
@@ -142,8 +184,18 @@ def figure_5_9(fit: AdditivityFit, capped: AdditivityFit, folder, *, synthetic: 
         return save_figure(fig, folder, "fig5_9_offsets", synthetic=synthetic)
 
 
+@fill_doc
 def validation_figure(table: pd.DataFrame, folder, *, synthetic: bool) -> str:
-    """Table 5.2 as a heat map: percent of answers naming each class per walk shown."""
+    """Table 5.2 as a heat map: percent of answers naming each class per walk shown.
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        Table 5.2 (:func:`~analysis.additivity.model.validation_table`): ``sequence`` and one
+        column of percentages per class named.
+    %(folder_figure)s
+    %(synthetic)s
+    """
     import seaborn as sns
 
     data = table.set_index("sequence")

@@ -25,6 +25,7 @@ import pandas as pd
 from scipy import stats
 
 from motion_core.errors import DataFileError
+from motion_core.infrastructure.docs import fill_doc
 
 SPECIAL = ("neutral", "full")
 
@@ -49,7 +50,14 @@ class AdditivityData(NamedTuple):
 # -- input ---------------------------------------------------------------------------
 def from_sessions(trials: pd.DataFrame) -> AdditivityData:
     """Split session rows (:func:`analysis.sessions.load_sessions`) into validation
-    answers and ratings."""
+    answers and ratings.
+
+    Parameters
+    ----------
+    trials : pandas.DataFrame
+        The session rows of an additivity study: rows with ``question_type`` ``"choice"``
+        are validation answers, ``"rating"`` the ratings (numbers).
+    """
     val = trials[trials["question_type"] == "choice"][["participant_id", "class", "response"]].rename(
         columns={"class": "sequence", "response": "perceived"})
     rat = trials[trials["question_type"] == "rating"][["participant_id", "class", "condition", "response"]].rename(
@@ -63,7 +71,13 @@ def from_csv(path) -> AdditivityData:
     ``condition`` (or ``regions`` such as "H+T"; "neutral" and "full" for the anchors) and
     ``rating``; validation answers as rows with ``validation_sequence`` and
     ``validation_perceived`` (other columns empty). Raises :class:`DataFileError`
-    naming the file and line."""
+    naming the file and line.
+
+    Parameters
+    ----------
+    path : str or Path
+        The ratings CSV.
+    """
     try:
         df = pd.read_csv(path, dtype={"participant_id": str})
     except (OSError, UnicodeDecodeError, pd.errors.ParserError, pd.errors.EmptyDataError) as exc:
@@ -91,9 +105,15 @@ def from_csv(path) -> AdditivityData:
 
 
 # -- validation and normalisation --------------------------------------------------------
+@fill_doc
 def validation_table(val: pd.DataFrame) -> pd.DataFrame:
     """Table 5.2: ``sequence`` and, per class named, the percent of the answers to that
-    sequence that named it (rows sum to 100)."""
+    sequence that named it (rows sum to 100).
+
+    Parameters
+    ----------
+    %(val_additivity)s
+    """
     if val.empty:
         return pd.DataFrame(columns=["sequence"])
     table = pd.crosstab(val["sequence"], val["perceived"], normalize="index") * 100
@@ -101,9 +121,15 @@ def validation_table(val: pd.DataFrame) -> pd.DataFrame:
     return table.round(1).reset_index()
 
 
+@fill_doc
 def validation_failures(val: pd.DataFrame) -> dict:
     """Participants who named any average walk as another class (excluded, as in
-    Etemad 2014, 5.3): id -> the reason in words."""
+    Etemad 2014, 5.3): id -> the reason in words.
+
+    Parameters
+    ----------
+    %(val_additivity)s
+    """
     wrong = val[val["sequence"] != val["perceived"]]
     return {pid: "failed validation: " + ", ".join(f"named the {r.sequence} walk {r.perceived}"
                                                    for r in g.itertuples())
@@ -111,7 +137,13 @@ def validation_failures(val: pd.DataFrame) -> dict:
 
 
 def n_limbs(condition: str) -> int:
-    """Regions in a condition: 0 for neutral, 99 for full (sorts last), else its letters."""
+    """Regions in a condition: 0 for neutral, 99 for full (sorts last), else its letters.
+
+    Parameters
+    ----------
+    condition : str
+        A condition: region letters (``"HT"``), ``"neutral"`` or ``"full"``.
+    """
     return 0 if condition == "neutral" else (99 if condition == "full" else len(condition))
 
 
@@ -120,6 +152,11 @@ def condition_order(conditions) -> list:
 
     >>> condition_order(["HT", "full", "A", "H", "neutral"])
     ['neutral', 'H', 'A', 'HT', 'full']
+
+    Parameters
+    ----------
+    conditions : iterable of str
+        Conditions (region letters, ``"neutral"``, ``"full"``).
     """
     def key(c):
         if c in SPECIAL:
@@ -132,7 +169,14 @@ def normalise(rat: pd.DataFrame) -> pd.DataFrame:
     """Eq. 5.1 per participant and class: ``(R - R_min) / (R_max - R_min)``.
 
     Returns the ratings with ``normalized`` (NaN for a participant who gave one rating
-    to everything in a class) and ``n_limbs``."""
+    to everything in a class) and ``n_limbs``.
+
+    Parameters
+    ----------
+    rat : pandas.DataFrame
+        The ratings (:attr:`AdditivityData.ratings`): ``participant_id``, ``class``,
+        ``condition``, ``rating``.
+    """
     g = rat.groupby(["participant_id", "class"])["rating"]
     lo, hi = g.transform("min"), g.transform("max")
     out = rat.copy()
@@ -141,14 +185,26 @@ def normalise(rat: pd.DataFrame) -> pd.DataFrame:
     return out
 
 
+@fill_doc
 def limb_conditions(norm: pd.DataFrame) -> pd.DataFrame:
-    """The normalized ratings of the region conditions (not neutral, not full)."""
+    """The normalized ratings of the region conditions (not neutral, not full).
+
+    Parameters
+    ----------
+    %(norm_additivity)s
+    """
     return norm[~norm["condition"].isin(SPECIAL)].dropna(subset=["normalized"])
 
 
+@fill_doc
 def condition_means(norm: pd.DataFrame) -> pd.DataFrame:
     """Fig. 5.5: ``class``, ``condition``, ``mean``, ``sd``, ``n``, ``se`` (SD / sqrt(n))
-    and ``n_limbs`` of the normalized ratings."""
+    and ``n_limbs`` of the normalized ratings.
+
+    Parameters
+    ----------
+    %(norm_additivity)s
+    """
     g = norm.dropna(subset=["normalized"]).groupby(["class", "condition"])["normalized"]
     out = g.agg(mean="mean", sd="std", n="count").reset_index()
     out["se"] = out["sd"] / np.sqrt(out["n"])
@@ -325,5 +381,14 @@ def model_prediction(single_means: dict, combination: str, C: float) -> float:
 
     >>> model_prediction({"H": 0.3, "A": 0.5}, "HA", 0.1)
     0.7
+
+    Parameters
+    ----------
+    single_means : dict of str to float
+        Region letter -> its mean normalised single-region rating.
+    combination : str
+        The regions of the condition (``"HA"``).
+    C : float
+        The offset (mean of calculated minus perceived).
     """
     return round(min(sum(single_means[r] for r in combination), 1.0) - C, 12)

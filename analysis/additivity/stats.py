@@ -19,6 +19,7 @@ from scipy import stats
 
 from analysis.additivity.model import AdditivityFit, limb_conditions
 from analysis.repeated import rm_anova
+from motion_core.infrastructure.docs import fill_doc
 
 ANOVA_COLUMNS = ["test", "class", "F", "df1", "df2", "p", "effect_size", "effect_size_measure", "note"]
 RM_COLUMNS = ["test", "class", "F", "chi2", "df1", "df2", "p", "p_uncorrected", "correction", "epsilon",
@@ -32,7 +33,22 @@ ALPHA = 0.05  # for the assumption checks' conclusions
 # -- the thesis's layout -------------------------------------------------------------------
 def oneway_anova(df: pd.DataFrame, dv: str, factor: str) -> dict:
     """One-way ANOVA (statsmodels OLS, type I) with eta squared; NaN and a note when the
-    error term has no degrees of freedom."""
+    error term has no degrees of freedom.
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        One row per observation.
+    dv : str
+        The column of the dependent variable.
+    factor : str
+        The column of the factor (its levels are the groups).
+
+    Returns
+    -------
+    dict
+        ``F``, ``df1``, ``df2``, ``p``, ``effect_size``, ``effect_size_measure``, ``note``.
+    """
     import statsmodels.api as sm
     import statsmodels.formula.api as smf
 
@@ -64,11 +80,17 @@ def _two_way(limbs: pd.DataFrame) -> list:
     return rows
 
 
+@fill_doc
 def thesis_anovas(norm: pd.DataFrame) -> pd.DataFrame:
     """The thesis's layout: per class a one-way ANOVA over the limb conditions and over
     the number of limbs (participant means per number), and the two-way class x
     condition ANOVA. Columns: ``test``, ``class``, ``F``, ``df1``, ``df2``, ``p``,
-    ``effect_size``, ``effect_size_measure``, ``note``."""
+    ``effect_size``, ``effect_size_measure``, ``note``.
+
+    Parameters
+    ----------
+    %(norm_additivity)s
+    """
     limbs = limb_conditions(norm)
     rows = []
     for cls, d in limbs.groupby("class"):
@@ -84,11 +106,18 @@ def thesis_anovas(norm: pd.DataFrame) -> pd.DataFrame:
 
 # -- the repeated design -------------------------------------------------------------------
 def complete_cases(d: pd.DataFrame) -> pd.DataFrame:
-    """The rows of participants who have a normalized rating in every condition of ``d``."""
+    """The rows of participants who have a normalized rating in every condition of ``d``.
+
+    Parameters
+    ----------
+    d : pandas.DataFrame
+        Normalised ratings with ``participant_id`` and ``condition``.
+    """
     n = d["condition"].nunique()
     return d.groupby("participant_id").filter(lambda g: g["condition"].nunique() == n)
 
 
+@fill_doc
 def repeated_measures(norm: pd.DataFrame, attempts: list | None = None) -> pd.DataFrame:
     """Per class: the repeated-measures ANOVA over the limb conditions
     (:func:`analysis.repeated.rm_anova`: partial eta squared, Mauchly's test, the
@@ -100,7 +129,14 @@ def repeated_measures(norm: pd.DataFrame, attempts: list | None = None) -> pd.Da
     ``df2``, ``p``, ``p_uncorrected``, ``correction``, ``epsilon``, ``effect_size``,
     ``effect_size_measure``, ``icc``, ``converged``, ``random_effects``, ``optimizer``,
     ``sphericity_W``, ``sphericity_p``, ``sphericity``, ``note``. Every mixed-model fit
-    tried is appended to ``attempts`` (dicts with :data:`ATTEMPT_COLUMNS`) when given."""
+    tried is appended to ``attempts`` (dicts with :data:`ATTEMPT_COLUMNS`) when given.
+
+    Parameters
+    ----------
+    %(norm_additivity)s
+    attempts : list, optional
+        Collects every mixed-model fit tried; not kept when omitted.
+    """
     rows = []
     for cls, d in limb_conditions(norm).groupby("class"):
         complete = complete_cases(d)
@@ -155,7 +191,17 @@ def _mixed_row(complete: pd.DataFrame) -> tuple[dict, list]:
 
 # -- assumption checks ---------------------------------------------------------------------
 def shapiro_check(analysis: str, cls, residuals) -> dict:
-    """One row of an assumption-check table: Shapiro-Wilk on ``residuals``."""
+    """One row of an assumption-check table: Shapiro-Wilk on ``residuals``.
+
+    Parameters
+    ----------
+    analysis : str
+        The analysis whose residuals are tested, in words (the row's ``analysis``).
+    cls : str
+        The class rated (the row's ``class``).
+    residuals : array_like
+        The residuals; fewer than 3, or all equal, are not testable.
+    """
     residuals = np.asarray(residuals, float)
     row = {"analysis": analysis, "class": cls, "check": "normality of residuals (Shapiro-Wilk W)",
            "statistic": np.nan, "p": np.nan}
@@ -167,11 +213,21 @@ def shapiro_check(analysis: str, cls, residuals) -> dict:
     return {**row, "statistic": float(res.statistic), "p": float(res.pvalue), "conclusion": verdict}
 
 
+@fill_doc
 def assumption_checks(norm: pd.DataFrame, fits: list[AdditivityFit], repeated: pd.DataFrame) -> pd.DataFrame:
     """Normality of the one-way ANOVAs' and the additivity regressions' residuals
     (Shapiro-Wilk) and sphericity of the repeated-measures ANOVA (Mauchly, from the
     :func:`repeated_measures` table ``repeated``). Columns: ``analysis``, ``class``,
-    ``check``, ``statistic``, ``p``, ``conclusion``."""
+    ``check``, ``statistic``, ``p``, ``conclusion``.
+
+    Parameters
+    ----------
+    %(norm_additivity)s
+    fits : list of AdditivityFit
+        The additivity models (sums and capped) whose regressions' residuals are tested.
+    repeated : pandas.DataFrame
+        The :func:`repeated_measures` table, whose Mauchly tests are reported.
+    """
     rows = []
     for cls, d in limb_conditions(norm).groupby("class"):
         resid = d["normalized"] - d.groupby("condition")["normalized"].transform("mean")

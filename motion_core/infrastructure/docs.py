@@ -151,6 +151,29 @@ weights : array_like, shape (n_dofs,), optional
 
 # -- statistics and reports --------------------------------------------------------------
 
+docdict["norm_additivity"] = """
+norm : pandas.DataFrame
+    The additivity study's normalised ratings (:func:`analysis.additivity.model.normalise`):
+    ``participant_id``, ``class``, ``condition``, ``rating``, ``normalized`` (Eq. 5.1,
+    0 to 1; NaN for a participant who rated everything of a class alike), ``n_limbs``."""
+
+docdict["val_additivity"] = """
+val : pandas.DataFrame
+    The additivity study's validation answers (:attr:`analysis.additivity.model.AdditivityData.validation`):
+    ``participant_id``, ``sequence`` (the class of the average walk shown), ``perceived``
+    (the class named)."""
+
+docdict["fit_capped_additivity"] = """
+fit : analysis.additivity.model.AdditivityFit
+    The additivity model with calculated ratings as sums (not capped).
+capped : analysis.additivity.model.AdditivityFit
+    The same with calculated ratings capped at 1."""
+
+docdict["folder_figure"] = """
+folder : str or Path
+    The report folder; the figure is written there as PNG and SVG
+    (:func:`analysis.plotting.save_figure`), and its PNG's file name returned."""
+
 docdict["data_questionnaire"] = """
 data : analysis.questionnaire.answers.QuestionnaireData
     The questionnaire answers, one row per answer, and the items' descriptions
