@@ -95,12 +95,15 @@ def test_every_key_a_docstring_names_is_defined():
     assert not unknown, f"keys not in docdict: {unknown}"
 
 
-def test_every_shared_text_is_one_numpydoc_item_named_as_its_key():
+def test_every_shared_text_is_numpydoc_items_named_as_its_key():
     for key, text in docdict.items():
-        first, *rest = text.strip("\n").splitlines()
-        name = first.split(" : ")[0]
-        assert " : " in first and (key == name or key.startswith(name + "_") or key.endswith("_" + name)), key
-        assert rest and all(line.startswith("    ") and line.strip() for line in rest), key
+        lines = text.strip("\n").splitlines()
+        items = [line for line in lines if not line.startswith(" ")]
+        names = [n for item in items for n in item.split(" : ")[0].split("_")]
+        assert all(" : " in item for item in items) and lines[0] in items, key
+        # the key is the parameter's name, with what tells it apart (out_report), or the items' names
+        assert items[0].split(" : ")[0] in key or set(key.split("_")) & set(names), key
+        assert all(line.strip() for line in lines) and not lines[-1] in items, key      # each item described
         assert "%" not in text, key
 
 

@@ -21,6 +21,7 @@ import numpy as np
 import pandas as pd
 
 from motion_core.errors import ParameterError
+from motion_core.infrastructure.docs import fill_doc
 
 #: Table 8.1's averages in the thesis (percent, mean ± SD).
 THESIS_AVERAGES = {"KNN": (85.8, 10.0), "SVM": (76.1, 14.2), "RBFNN": (93.5, 4.0)}
@@ -28,7 +29,19 @@ FAMILIES = ("KNN", "SVM", "RBFNN")
 
 
 def predictions_frame(records) -> pd.DataFrame:
-    """One row per test prediction, with ``correct`` (bool)."""
+    """One row per test prediction, with ``correct`` (bool).
+
+    Parameters
+    ----------
+    records : iterable of dict
+        The test predictions of every fold (``protocol``, ``problem``, ``classifier``,
+        ``parameter``, ``true``, ``predicted``, ...).
+
+    Raises
+    ------
+    ParameterError
+        If there is none (no fold ran).
+    """
     df = pd.DataFrame.from_records(list(records))
     if df.empty:
         raise ParameterError("no predictions to analyse (no folds ran)")
@@ -36,8 +49,14 @@ def predictions_frame(records) -> pd.DataFrame:
     return df
 
 
+@fill_doc
 def accuracy(pred: pd.DataFrame) -> pd.DataFrame:
-    """protocol, problem, classifier, parameter, accuracy (percent), n (test cycles)."""
+    """protocol, problem, classifier, parameter, accuracy (percent), n (test cycles).
+
+    Parameters
+    ----------
+    %(pred_recognition)s
+    """
     g = pred.groupby(["protocol", "problem", "classifier", "parameter"], sort=False)["correct"]
     return pd.DataFrame({"accuracy": 100 * g.mean(), "n": g.count()}).reset_index()
 
@@ -49,9 +68,18 @@ def _cell(values) -> str:
     return f"{values.mean():.1f} ± {values.std(ddof=1):.1f}"
 
 
+@fill_doc
 def table_8_1(acc: pd.DataFrame, protocol: str, themes) -> pd.DataFrame:
     """Table 8.1 for one protocol (binary problems): index (classifier, parameter),
-    columns the themes and "Average", string cells."""
+    columns the themes and "Average", string cells.
+
+    Parameters
+    ----------
+    %(acc_recognition)s
+    protocol : str
+        The protocol whose table this is (a value of ``acc["protocol"]``).
+    %(themes_recognition)s
+    """
     d = acc[(acc["protocol"] == protocol) & (acc["problem"].isin(themes))]
     if d.empty:
         raise ParameterError(f"no binary results for protocol {protocol!r}")
@@ -69,9 +97,16 @@ def table_8_1(acc: pd.DataFrame, protocol: str, themes) -> pd.DataFrame:
     return pd.DataFrame([v for _, v in rows], index=index)
 
 
+@fill_doc
 def family_summary(acc: pd.DataFrame, themes) -> pd.DataFrame:
     """Per protocol and classifier family: mean and SD (ddof = 1) of the binary
-    accuracies over parameters and themes, beside the thesis's."""
+    accuracies over parameters and themes, beside the thesis's.
+
+    Parameters
+    ----------
+    %(acc_recognition)s
+    %(themes_recognition)s
+    """
     d = acc[acc["problem"].isin(themes)]
     out = d.groupby(["protocol", "classifier"], sort=False)["accuracy"].agg(["mean", "std", "count"]).reset_index()
     out["thesis_mean"] = out["classifier"].map(lambda f: THESIS_AVERAGES.get(f, (np.nan, np.nan))[0])
@@ -79,10 +114,17 @@ def family_summary(acc: pd.DataFrame, themes) -> pd.DataFrame:
     return out.rename(columns={"std": "sd", "count": "cells"})
 
 
+@fill_doc
 def theme_anova(acc: pd.DataFrame, themes) -> pd.DataFrame:
     """One-way ANOVAs per protocol and family: factor ``theme`` (cells grouped by theme)
     and ``parameter`` (grouped by parameter). Columns: protocol, classifier, factor, F,
-    df1, df2, p. F is NaN where every cell is equal (e.g. all 100%)."""
+    df1, df2, p. F is NaN where every cell is equal (e.g. all 100%).
+
+    Parameters
+    ----------
+    %(acc_recognition)s
+    %(themes_recognition)s
+    """
     import pingouin as pg
     from scipy import stats
 
@@ -109,9 +151,18 @@ def theme_anova(acc: pd.DataFrame, themes) -> pd.DataFrame:
     return pd.DataFrame(rows, columns=["protocol", "classifier", "factor", "F", "df1", "df2", "p"])
 
 
+@fill_doc
 def confusion(pred: pd.DataFrame, classes=None) -> pd.DataFrame:
     """Proportion of each predicted class per true class (rows sum to 1), with ``n``;
-    rows and columns in ``classes`` order when given."""
+    rows and columns in ``classes`` order when given.
+
+    Parameters
+    ----------
+    %(pred_recognition)s
+    classes : sequence of str, optional
+        The order of rows and columns; classes never predicted get zero columns. The
+        order of the data by default.
+    """
     counts = pd.crosstab(pred["true"], pred["predicted"])
     if classes is not None:
         counts = counts.reindex(index=[c for c in classes if c in counts.index], columns=list(classes),
@@ -121,9 +172,15 @@ def confusion(pred: pd.DataFrame, classes=None) -> pd.DataFrame:
     return table
 
 
+@fill_doc
 def confusion_long(pred: pd.DataFrame) -> pd.DataFrame:
     """Every confusion matrix as one tidy table: protocol, problem, classifier,
-    parameter, true, predicted, count, proportion."""
+    parameter, true, predicted, count, proportion.
+
+    Parameters
+    ----------
+    %(pred_recognition)s
+    """
     keys = ["protocol", "problem", "classifier", "parameter"]
     counts = pred.groupby(keys + ["true", "predicted"], sort=False).size().rename("count").reset_index()
     counts["proportion"] = counts["count"] / counts.groupby(keys + ["true"])["count"].transform("sum")

@@ -13,6 +13,7 @@ from motion_core.errors import ParameterError
 
 from analysis.recognition import evaluation as R
 from analysis.plotting import SYNTHETIC_MOTION_FOOTER, report_style, save_figure
+from motion_core.infrastructure.docs import fill_doc
 
 #: Fig. 8.8's settings (Etemad 2014, 8.6): goal epsilon, neurons M, spread eta.
 FIG_8_8_PANELS = (("goal", "training goal", "ε = {:g} deg² (MSE)", (0.0, 10.0)),
@@ -24,8 +25,19 @@ def _save(fig, folder, name: str, synthetic: bool) -> str:
     return save_figure(fig, folder, name, synthetic=synthetic, footer=SYNTHETIC_MOTION_FOOTER)
 
 
+@fill_doc
 def figure_8_1(ratio, n_pcs, folder, *, synthetic: bool) -> str:
-    """Cumulative variance captured against the number of PCs."""
+    """Cumulative variance captured against the number of PCs.
+
+    Parameters
+    ----------
+    ratio : array_like, shape (n_components,)
+        The explained variance ratio of each PC, in order (the first 20 are drawn).
+    n_pcs : int
+        The PCs used, marked on the curve.
+    %(folder_figure)s
+    %(synthetic)s
+    """
     k = min(len(ratio), 20)
     cum = 100 * np.cumsum(ratio)[:k]
     with report_style() as plt:
@@ -40,8 +52,21 @@ def figure_8_1(ratio, n_pcs, folder, *, synthetic: bool) -> str:
         return _save(fig, folder, "fig_8_1_variance", synthetic)
 
 
+@fill_doc
 def figure_8_2(pcs, labels, pair, folder, *, synthetic: bool) -> str:
-    """Frames of two classes' cycles in the PC1-PC2 and PC1-PC8 planes."""
+    """Frames of two classes' cycles in the PC1-PC2 and PC1-PC8 planes.
+
+    Parameters
+    ----------
+    pcs : ndarray, shape (n_cycles, n_frames, n_pcs)
+        Each cycle's PC coefficients per frame.
+    labels : ndarray of str, shape (n_cycles,)
+        The class of each cycle.
+    pair : sequence of two str
+        The two classes drawn (red, blue).
+    %(folder_figure)s
+    %(synthetic)s
+    """
     high = min(8, pcs.shape[2])
     with report_style() as plt:
         fig, axes = plt.subplots(1, 2, figsize=(9, 3.8), constrained_layout=True)
@@ -56,9 +81,19 @@ def figure_8_2(pcs, labels, pair, folder, *, synthetic: bool) -> str:
         return _save(fig, folder, "fig_8_2_subspace", synthetic)
 
 
+@fill_doc
 def figure_8_7(curves, folder, *, synthetic: bool) -> str:
     """Training MSE against the number of neurons for the given networks,
-    ``(title, unit, curve)`` each."""
+    ``(title, unit, curve)`` each.
+
+    Parameters
+    ----------
+    curves : list of (str, str, array_like)
+        ``(title, unit, curve)`` per network (:func:`learning_curves`): a panel each, the
+        training MSE after each neuron added.
+    %(folder_figure)s
+    %(synthetic)s
+    """
     with report_style() as plt:
         fig, axes = plt.subplots(1, len(curves), figsize=(4.6 * len(curves), 3.4), constrained_layout=True,
                                  squeeze=False)
@@ -69,9 +104,28 @@ def figure_8_7(curves, folder, *, synthetic: bool) -> str:
         return _save(fig, folder, "fig_8_7_learning_curve", synthetic)
 
 
+@fill_doc
 def translation_dof(fitted, labels, neutral, theme, wanted):
     """The named DOF, or the rotation DOF whose mean trajectory differs most (RMS)
-    between the theme and neutral: ``(index among rotation DOFs, name)``."""
+    between the theme and neutral: ``(index among rotation DOFs, name)``.
+
+    Parameters
+    ----------
+    fitted : motion_core.recognition.features.FittedFeatures
+        The feature space fitted to the training cycles (its angles and DOF names).
+    labels : ndarray of str, shape (n_cycles,)
+        The class of each fitted cycle.
+    neutral : str
+        The neutral class.
+    %(theme)s
+    wanted : str or None
+        A rotation DOF's name, or None to pick the one that differs most.
+
+    Raises
+    ------
+    ParameterError
+        If ``wanted`` is not a rotation DOF of the data.
+    """
     names = [n for n, r in zip(fitted.space.dof_names, fitted.space.rotation_mask) if r]
     if wanted is not None:
         if wanted not in names:
@@ -93,9 +147,25 @@ def _held_out_neutral(cycle_set):
     return [int(rows[-1])], f"the last cycle of the only neutral take, {takes[0]}"
 
 
+@fill_doc
 def figure_8_8(cycle_set, theme, translator, dof, n_pcs, folder, *, synthetic: bool):
     """A held-out neutral cycle translated towards ``theme`` on one DOF under the
-    thesis's contrasting goal, neuron and spread settings. Returns (file, facts)."""
+    thesis's contrasting goal, neuron and spread settings. Returns (file, facts).
+
+    Parameters
+    ----------
+    %(cycle_set)s
+    %(theme)s
+    translator : dict
+        Parameters of :class:`~motion_core.recognition.RBFTranslator` (``goal``,
+        ``spread``, ``max_neurons``, ``selection``); each panel varies one of them.
+    dof : str or None
+        The DOF translated (:func:`translation_dof`; None picks it).
+    n_pcs : int
+        PCs of the feature space fitted to the training cycles.
+    %(folder_figure)s
+    %(synthetic)s
+    """
     from motion_core.recognition import RBFTranslator, fit_features
 
     held_rows, held = _held_out_neutral(cycle_set)
@@ -125,8 +195,17 @@ def figure_8_8(cycle_set, theme, translator, dof, n_pcs, folder, *, synthetic: b
         return _save(fig, folder, "fig_8_8_translation", synthetic), {"dof": name, "held_out": held, "pairs": k}
 
 
+@fill_doc
 def table_figure(acc, themes, folder, *, synthetic: bool) -> str:
-    """Table 8.1 as heatmaps, one panel per protocol."""
+    """Table 8.1 as heatmaps, one panel per protocol.
+
+    Parameters
+    ----------
+    %(acc_recognition)s
+    %(themes_recognition)s
+    %(folder_figure)s
+    %(synthetic)s
+    """
     import seaborn as sns
 
     protocols = list(dict.fromkeys(acc["protocol"]))
@@ -148,8 +227,18 @@ def table_figure(acc, themes, folder, *, synthetic: bool) -> str:
         return _save(fig, folder, "table_8_1", synthetic)
 
 
+@fill_doc
 def confusion_figure(pred, classes, folder, *, synthetic: bool) -> str:
-    """Multi-class confusion of each family's best parameter, one row per protocol."""
+    """Multi-class confusion of each family's best parameter, one row per protocol.
+
+    Parameters
+    ----------
+    %(pred_recognition)s
+    classes : sequence of str
+        The classes, in the order of rows and columns.
+    %(folder_figure)s
+    %(synthetic)s
+    """
     import seaborn as sns
 
     multi = pred[pred["problem"] == "multiclass"]
@@ -174,9 +263,20 @@ def confusion_figure(pred, classes, folder, *, synthetic: bool) -> str:
         return _save(fig, folder, "confusion_multiclass", synthetic)
 
 
+@fill_doc
 def learning_curves(fitted, cycle_set, theme, dof):
     """Fig. 8.7's networks, grown to every training cycle: PC 1 -> PC 2 of ``theme``'s
-    ensemble, and the translator of one DOF; ``(title, unit, curve)`` each."""
+    ensemble, and the translator of one DOF; ``(title, unit, curve)`` each.
+
+    Parameters
+    ----------
+    fitted : motion_core.recognition.features.FittedFeatures
+        The feature space fitted to ``cycle_set``'s clips.
+    %(cycle_set)s
+    %(theme)s
+    dof : str
+        The rotation DOF whose translator is grown.
+    """
     from motion_core.recognition import RBFNetwork
 
     labels = cycle_set.label_array

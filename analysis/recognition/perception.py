@@ -23,6 +23,7 @@ import pandas as pd
 from scipy import stats
 
 from motion_core.errors import ParameterError
+from motion_core.infrastructure.docs import fill_doc
 
 CONDITIONS = ("translated", "original")
 RATE_COLUMNS = ["theme", "opposite", "condition", "n_participants", "n", "recognised", "recognised_ci_low",
@@ -34,7 +35,13 @@ RATE_COLUMNS = ["theme", "opposite", "condition", "n_participants", "n", "recogn
 def block_choices(block_rows: pd.DataFrame) -> list:
     """The choices of one block as far as its answers show them, in key order (an
     answer's ``response_key`` is its choice's number), then any class shown that was
-    never named; neutral last."""
+    never named; neutral last.
+
+    Parameters
+    ----------
+    block_rows : pandas.DataFrame
+        The choice trials of one block: ``response``, ``response_key``, ``class``.
+    """
     keyed = pd.to_numeric(block_rows["response_key"], errors="coerce")
     position = block_rows.assign(key=keyed).groupby("response")["key"].min().sort_values()
     named = [str(c) for c in position.index]
@@ -55,7 +62,19 @@ def _block_opposites(block_rows: pd.DataFrame) -> dict:
 def answer_kinds(trials: pd.DataFrame) -> pd.DataFrame:
     """The choice trials with ``answer`` (for a style's walk ``theme``, ``neutral`` or
     ``opposite``; for a neutral walk ``neutral`` or ``style``) and ``opposite`` (the
-    name of the style's opposite, None where the data do not show it)."""
+    name of the style's opposite, None where the data do not show it).
+
+    Parameters
+    ----------
+    trials : pandas.DataFrame
+        The session rows (:func:`analysis.sessions.load_sessions`); only the ``choice``
+        trials are used.
+
+    Raises
+    ------
+    ParameterError
+        If there are no choice trials.
+    """
     d = trials[trials["question_type"] == "choice"].sort_values("trial_index", kind="stable").copy()
     if d.empty:
         raise ParameterError("no choice trials to analyse")
@@ -85,10 +104,18 @@ def _participant_test(per_person: pd.Series, chance: float) -> dict:
     return row
 
 
+@fill_doc
 def perception_rates(kinds: pd.DataFrame, *, n_choices: int = 3) -> pd.DataFrame:
     """Table 8.2 as a tidy table, one row per style and condition (see the module
     docstring). ``kinds`` is :func:`answer_kinds`. Percentages; ``chance`` is
-    ``100 / n_choices``. Columns: :data:`RATE_COLUMNS`."""
+    ``100 / n_choices``. Columns: :data:`RATE_COLUMNS`.
+
+    Parameters
+    ----------
+    %(kinds_perception)s
+    n_choices : int, default 3
+        Answers offered per trial (style, neutral, opposite): chance is one of them.
+    """
     chance = 100.0 / n_choices
     rows = []
     styled = kinds[(kinds["class"] != "neutral") & kinds["condition"].isin(CONDITIONS)]
@@ -124,10 +151,25 @@ def _holm(p: pd.Series) -> np.ndarray:
     return out
 
 
+@fill_doc
 def block_confusion(kinds: pd.DataFrame, block: str, choices=None) -> pd.DataFrame:
     """Per class and condition shown in ``block``, the proportion of answers naming each
     choice (rows sum to 1) and ``n``; columns ``class``, ``condition``, the choices (in
-    ``choices`` order, default :func:`block_choices`), ``n``."""
+    ``choices`` order, default :func:`block_choices`), ``n``.
+
+    Parameters
+    ----------
+    %(kinds_perception)s
+    block : str
+        The block (its name in the ``block`` column).
+    choices : sequence of str, optional
+        The choices' order; :func:`block_choices` by default.
+
+    Raises
+    ------
+    ParameterError
+        If the block has no choice trials.
+    """
     d = kinds[kinds["block"] == block]
     if d.empty:
         raise ParameterError(f"no choice trials in block {block!r}")

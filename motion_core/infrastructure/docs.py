@@ -174,6 +174,32 @@ folder : str or Path
     The report folder; the figure is written there as PNG and SVG
     (:func:`analysis.plotting.save_figure`), and its PNG's file name returned."""
 
+docdict["pred_recognition"] = """
+pred : pandas.DataFrame
+    One row per test prediction of the recognition evaluation
+    (:func:`analysis.recognition.evaluation.predictions_frame`): ``protocol``,
+    ``problem`` (a theme, or ``"multiclass"``), ``classifier``, ``parameter``, ``true``,
+    ``predicted``, ``correct``."""
+
+docdict["acc_recognition"] = """
+acc : pandas.DataFrame
+    Recognition accuracies (:func:`analysis.recognition.evaluation.accuracy`):
+    ``protocol``, ``problem``, ``classifier``, ``parameter``, ``accuracy`` (percent),
+    ``n`` (test cycles)."""
+
+docdict["themes_recognition"] = """
+themes : sequence of str
+    The themes of the binary (theme against neutral) problems, in the table's order."""
+
+docdict["kinds_perception"] = """
+kinds : pandas.DataFrame
+    The choice trials with their kinds of answer
+    (:func:`analysis.recognition.perception.answer_kinds`)."""
+
+docdict["cycle_set"] = """
+cycle_set : motion_core.recognition.CycleSet
+    The labelled gait cycles (clips, their classes, the neutral class)."""
+
 docdict["data_questionnaire"] = """
 data : analysis.questionnaire.answers.QuestionnaireData
     The questionnaire answers, one row per answer, and the items' descriptions
