@@ -63,7 +63,13 @@ _CSS = ("body{font-family:sans-serif;max-width:84em;margin:2em auto;padding:0 1e
 
 
 def comparison_table(comparisons) -> pd.DataFrame:
-    """One row per published value (columns documented in this module's ``_COLUMNS``)."""
+    """One row per published value (columns documented in this module's ``_COLUMNS``).
+
+    Parameters
+    ----------
+    comparisons : iterable of (int, studies.reproduce.results.Comparison)
+        Chapter number and comparison of each published value.
+    """
     rows = []
     for chapter, c in comparisons:
         v, r = c.value, c.reproduced
@@ -84,20 +90,38 @@ def _basis(reproduced) -> str:
 
 def agreements(table: pd.DataFrame) -> dict:
     """How many values agree computed from the data (``data``) and how many by construction
-    (``construction``), as :data:`BASIS_TEXT` says."""
+    (``construction``), as :data:`BASIS_TEXT` says.
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        The :func:`comparison_table`.
+    """
     agreed = table.loc[table["status"] == "agrees", "basis"]
     return {b: int((agreed == b).sum()) for b in BASIS_TEXT}
 
 
 def agreements_text(n: dict) -> str:
     """``"3 agree computed from the motion data or computed signals; 20 agree by
-    construction (...)"``: the line the page opens with and the command prints."""
+    construction (...)"``: the line the page opens with and the command prints.
+
+    Parameters
+    ----------
+    n : dict
+        The :func:`agreements` counts (``data``, ``construction``).
+    """
     return f"{n['data']} agree {BASIS_TEXT['data']}; {n['construction']} agree {BASIS_TEXT['construction']}"
 
 
 def counts(table: pd.DataFrame) -> pd.DataFrame:
     """Per chapter (and in all) how many values agree, differ, cannot be reproduced, were
-    or were not run."""
+    or were not run.
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        The :func:`comparison_table`.
+    """
     wide = pd.crosstab(table["chapter"], table["status"]).reindex(columns=list(STATUS_TEXT), fill_value=0)
     wide.loc["all"] = wide.sum()
     return wide
@@ -116,7 +140,15 @@ def _summary_rows(table: pd.DataFrame) -> list:
 
 
 def largest_differences(table: pd.DataFrame, n: int = 5) -> pd.DataFrame:
-    """The ``n`` values that differ most, in units of their tolerance."""
+    """The ``n`` values that differ most, in units of their tolerance.
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        The :func:`comparison_table`.
+    n : int, default 5
+        How many rows.
+    """
     d = table[table["status"] == "differs"].copy()
     return d.sort_values("tolerances_off", ascending=False).head(n)
 
@@ -190,14 +222,27 @@ def write_page(out, published, chapter_results, comparisons, *, data_label: str,
 
     Parameters
     ----------
+    out : str or Path
+        The reproduction's output folder (existing).
     published : studies.reproduce.published.Published
     chapter_results : dict
         Chapter number -> merged PartResult of its parts.
     comparisons : list of (chapter, Comparison)
     data_label : str
         Where the motion came from, in words.
+    quick : bool
+        The run was ``--quick`` (fewer simulated studies, smaller grids); the page says so.
+    seconds : float
+        The run's wall-clock time, seconds.
     parts : list of dict
         Per part: name, status (computed, reused, skipped, failed), seconds.
+    notes : iterable of str, optional
+        Notes shown below the run's line.
+
+    Returns
+    -------
+    Path
+        ``out / "index.html"``.
     """
     out = Path(out)
     table = comparison_table(comparisons)
@@ -244,12 +289,24 @@ def write_page(out, published, chapter_results, comparisons, *, data_label: str,
 
 
 def part_counts(parts) -> dict:
-    """How many parts were computed, reused, skipped (not run) and failed."""
+    """How many parts were computed, reused, skipped (not run) and failed.
+
+    Parameters
+    ----------
+    parts : list of dict
+        Per part of the run: ``name``, ``status`` (one of :data:`PART_STATUSES`), ``seconds``.
+    """
     return {s: sum(p["status"] == s for p in parts) for s in PART_STATUSES}
 
 
 def parts_text(parts) -> str:
-    """``"3 parts: 1 computed, 1 reused, 1 not run"`` (failed ones too, when there are)."""
+    """``"3 parts: 1 computed, 1 reused, 1 not run"`` (failed ones too, when there are).
+
+    Parameters
+    ----------
+    parts : list of dict
+        Per part of the run: ``name``, ``status``, ``seconds``.
+    """
     n = part_counts(parts)
     text = f"{len(parts)} part{'s' if len(parts) != 1 else ''}: {n['computed']} computed, {n['reused']} reused"
     text += f", {n['skipped']} not run" if n["skipped"] else ""

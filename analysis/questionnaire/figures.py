@@ -13,6 +13,7 @@ import pandas as pd
 
 from analysis.plotting import report_style, save_figure
 from analysis.questionnaire.answers import ALL
+from motion_core.infrastructure.docs import fill_doc
 
 PALETTE = ("tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:brown")
 
@@ -39,9 +40,18 @@ def _shown_groups(means: pd.DataFrame) -> list:
     return named or [ALL]
 
 
+@fill_doc
 def items_figure(means: pd.DataFrame, folder, name: str, *, title: str, scale=None, synthetic: bool) -> str:
     """Mean rating (± SE) of each item, one bar per group, items top to bottom in their
-    order, items of one ``item_group`` together under its name (Fig. 9.2)."""
+    order, items of one ``item_group`` together under its name (Fig. 9.2).
+
+    Parameters
+    ----------
+    means : pandas.DataFrame
+        The item means of one block (:func:`~analysis.questionnaire.answers.item_means`).
+    %(folder_questionnaire_figure)s
+    %(synthetic)s
+    """
     groups = _shown_groups(means)
     items = list(dict.fromkeys(means["item_id"]))
     info = means.drop_duplicates("item_id").set_index("item_id")
@@ -77,8 +87,17 @@ def items_figure(means: pd.DataFrame, folder, name: str, *, title: str, scale=No
         return save_figure(fig, folder, name, synthetic=synthetic)
 
 
+@fill_doc
 def groups_figure(means: pd.DataFrame, folder, name: str, *, title: str, scale=None, synthetic: bool) -> str:
-    """Mean component score (± SE over participants), one bar per group (Fig. 9.3)."""
+    """Mean component score (± SE over participants), one bar per group (Fig. 9.3).
+
+    Parameters
+    ----------
+    means : pandas.DataFrame
+        The component means of one block (:func:`~analysis.questionnaire.answers.component_means`).
+    %(folder_questionnaire_figure)s
+    %(synthetic)s
+    """
     groups = _shown_groups(means)
     components = list(dict.fromkeys(means["item_group"]))
     width = 0.8 / len(groups)
@@ -99,9 +118,18 @@ def groups_figure(means: pd.DataFrame, folder, name: str, *, title: str, scale=N
         return save_figure(fig, folder, name, synthetic=synthetic)
 
 
+@fill_doc
 def cases_figure(means: pd.DataFrame, folder, name: str, *, title: str, scale=None, synthetic: bool) -> str:
     """Mean rating (± SE) of each case, one bar per block (e.g. body and face), cases in
-    their order within each block (Fig. 9.6); with one block the ticks name its items."""
+    their order within each block (Fig. 9.6); with one block the ticks name its items.
+
+    Parameters
+    ----------
+    means : pandas.DataFrame
+        The item means of the case blocks (:func:`~analysis.questionnaire.answers.item_means`), each block a series.
+    %(folder_questionnaire_figure)s
+    %(synthetic)s
+    """
     blocks = list(dict.fromkeys(means["block"]))
     n_cases = means.groupby("block")["item_id"].nunique().max()
     width = 0.8 / len(blocks)

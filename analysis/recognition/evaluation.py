@@ -118,7 +118,7 @@ def family_summary(acc: pd.DataFrame, themes) -> pd.DataFrame:
 def theme_anova(acc: pd.DataFrame, themes) -> pd.DataFrame:
     """One-way ANOVAs per protocol and family: factor ``theme`` (cells grouped by theme)
     and ``parameter`` (grouped by parameter). Columns: protocol, classifier, factor, F,
-    df1, df2, p. F is NaN where every cell is equal (e.g. all 100%).
+    df1, df2, p. F is NaN where every cell is equal (e.g. all 100%%).
 
     Parameters
     ----------

@@ -8,11 +8,22 @@ from __future__ import annotations
 import pandas as pd
 
 from analysis.plotting import report_style, save_figure
+from motion_core.infrastructure.docs import fill_doc
 
 
+@fill_doc
 def figure_7_12(means: pd.DataFrame, folder, *, synthetic: bool) -> str:
     """Per theme: mean rating against w (one line per k, top row) and against k (one
-    line per w, bottom row)."""
+    line per w, bottom row).
+
+    Parameters
+    ----------
+    means : pandas.DataFrame
+        The cell means (:func:`~analysis.style.tables.cell_means`): ``theme``, ``k``, ``w``,
+        ``mean``, ``se``.
+    %(folder_figure)s
+    %(synthetic)s
+    """
     themes = list(dict.fromkeys(means["theme"]))
     with report_style() as plt:
         fig, axes = plt.subplots(2, len(themes), figsize=(2.8 * len(themes) + 0.6, 5.6), sharey=True,
@@ -35,8 +46,19 @@ def figure_7_12(means: pd.DataFrame, folder, *, synthetic: bool) -> str:
         return save_figure(fig, folder, "figure_7_12", synthetic=synthetic)
 
 
+@fill_doc
 def figure_7_14(inv: pd.DataFrame, folder, *, synthetic: bool, lo: int = -7, hi: int = 7) -> str:
-    """Mean inversion rating (± SE) per theme on the bipolar scale."""
+    """Mean inversion rating (± SE) per theme on the bipolar scale.
+
+    Parameters
+    ----------
+    inv : pandas.DataFrame
+        The inversion summary (:func:`~analysis.style.tables.inversion_summary`).
+    %(folder_figure)s
+    %(synthetic)s
+    lo, hi : int, default -7 and 7
+        The ends of the bipolar rating scale (the axis's range).
+    """
     with report_style() as plt:
         fig, ax = plt.subplots(figsize=(6.4, 3.8), constrained_layout=True)
         ax.bar(inv["theme"], inv["mean"], yerr=inv["se"].fillna(0), capsize=3, color="tab:purple")
@@ -47,8 +69,21 @@ def figure_7_14(inv: pd.DataFrame, folder, *, synthetic: bool, lo: int = -7, hi:
         return save_figure(fig, folder, "figure_7_14", synthetic=synthetic)
 
 
+@fill_doc
 def confusion_figure(table: pd.DataFrame, folder, name: str, title: str, *, synthetic: bool) -> str:
-    """A confusion table (:func:`analysis.style.tables.confusion`) as a heat map."""
+    """A confusion table (:func:`analysis.style.tables.confusion`) as a heat map.
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        A confusion table (:func:`~analysis.style.tables.confusion`).
+    %(folder_figure)s
+    name : str
+        The figure files' stem.
+    title : str
+        The figure's title.
+    %(synthetic)s
+    """
     import seaborn as sns
 
     data = table.set_index("class").drop(columns=["n"])

@@ -24,6 +24,7 @@ from scipy import stats
 from motion_core.errors import ParameterError
 
 from analysis.repeated import rm_anova
+from motion_core.infrastructure.docs import fill_doc
 
 _CONDITION = re.compile(r"^k(\d+)_w(-?[0-9.]+)$")
 ANOVA_COLUMNS = ["theme", "design", "effect", "F", "df1", "df2", "p", "p_uncorrected", "correction", "epsilon",
@@ -33,10 +34,29 @@ EFFECTS = {"C(w)": "weight", "C(k)": "features", "C(w):C(k)": "interaction", "w"
 MIN_WITHIN = 3  # participants with every cell needed for the repeated-measures ANOVA
 
 
+@fill_doc
 def confusion(df: pd.DataFrame, *, block: str | None = None, condition: str | None = None,
               truth: str = "class", chosen: str = "response") -> pd.DataFrame:
     """Recognition rates: ``class`` (shown), one column per chosen class (proportion of
-    the answers; rows sum to 1) and ``n`` (answers)."""
+    the answers; rows sum to 1) and ``n`` (answers).
+
+    Parameters
+    ----------
+    %(df_sessions)s
+    block : str, optional
+        Only the answers of this block; all by default.
+    condition : str, optional
+        Only the answers to this condition (``"translated"``); all by default.
+    truth : str, default "class"
+        The column of the class shown.
+    chosen : str, default "response"
+        The column of the class named.
+
+    Raises
+    ------
+    ParameterError
+        If no answer is left.
+    """
     d = df if block is None else df[df["block"] == block]
     if condition is not None:
         d = d[d["condition"] == condition]
@@ -49,8 +69,22 @@ def confusion(df: pd.DataFrame, *, block: str | None = None, condition: str | No
     return table.rename_axis("class").reset_index()
 
 
+@fill_doc
 def synthesis_ratings(df: pd.DataFrame, *, block: str = "ratings") -> pd.DataFrame:
-    """``participant_id``, ``theme``, ``k``, ``w``, ``rating`` for the synthesised stimuli."""
+    """``participant_id``, ``theme``, ``k``, ``w``, ``rating`` for the synthesised stimuli.
+
+    Parameters
+    ----------
+    %(df_sessions)s
+    block : str, default "ratings"
+        The block of the synthesised stimuli's ratings; its conditions read
+        ``k<N>_w<weight>`` (features, weight).
+
+    Raises
+    ------
+    ParameterError
+        Naming a condition not of that form.
+    """
     d = df[df["block"] == block].copy()
     parsed = d["condition"].str.extract(_CONDITION)
     if parsed.isna().any().any():
@@ -94,6 +128,7 @@ def _within(theme, d: pd.DataFrame) -> list:
     return [{"theme": theme, "design": "within", "note": "", **r} for r in rows.to_dict("records")]
 
 
+@fill_doc
 def weight_feature_anova(ratings: pd.DataFrame, *, designs=("between", "within")) -> pd.DataFrame:
     """Per theme the effects of weight, number of features and their interaction.
 
@@ -103,7 +138,14 @@ def weight_feature_anova(ratings: pd.DataFrame, *, designs=("between", "within")
     Columns: ``theme``, ``design``, ``effect``, ``F``, ``df1``, ``df2``, ``p``,
     ``p_uncorrected``, ``correction``, ``epsilon``, ``effect_size``,
     ``effect_size_measure``, ``sphericity_W``, ``sphericity_p``, ``sphericity``,
-    ``note``."""
+    ``note``.
+
+    Parameters
+    ----------
+    %(ratings_style)s
+    designs : sequence of {"between", "within"}, default both
+        The designs computed.
+    """
     rows = []
     for theme, d in ratings.groupby("theme", sort=False):
         if "between" in designs:
@@ -113,10 +155,18 @@ def weight_feature_anova(ratings: pd.DataFrame, *, designs=("between", "within")
     return pd.DataFrame(rows, columns=ANOVA_COLUMNS)
 
 
+@fill_doc
 def inversion_summary(df: pd.DataFrame, *, block: str = "inversion") -> pd.DataFrame:
     """Per theme the participants' mean inversion rating: ``theme``, ``mean``, ``se``,
-    ``mean_ci_low``, ``mean_ci_high`` (t, 95%), ``n``, and the one-sample t-test against 0: ``t``,
-    ``df``, ``p``, ``effect_size`` (Cohen's d = mean / SD), ``effect_size_measure``."""
+    ``mean_ci_low``, ``mean_ci_high`` (t, 95%%), ``n``, and the one-sample t-test against 0: ``t``,
+    ``df``, ``p``, ``effect_size`` (Cohen's d = mean / SD), ``effect_size_measure``.
+
+    Parameters
+    ----------
+    %(df_sessions)s
+    block : str, default "inversion"
+        The block of the inversion ratings (bipolar: + the theme, − its opposite).
+    """
     rows = []
     for theme, g in df[df["block"] == block].groupby("class", sort=False):
         per_person = pd.to_numeric(g["response"]).groupby(g["participant_id"]).mean()
@@ -133,19 +183,37 @@ def inversion_summary(df: pd.DataFrame, *, block: str = "inversion") -> pd.DataF
                                        "effect_size_measure"])
 
 
+@fill_doc
 def cell_means(ratings: pd.DataFrame) -> pd.DataFrame:
     """Mean and SE (over participants' cell means) per ``theme``, ``k`` and ``w``
-    (Fig. 7.12): ``theme``, ``k``, ``w``, ``mean``, ``se``, ``n``."""
+    (Fig. 7.12): ``theme``, ``k``, ``w``, ``mean``, ``se``, ``n``.
+
+    Parameters
+    ----------
+    %(ratings_style)s
+    """
     cells = ratings.groupby(["theme", "k", "w", "participant_id"], as_index=False)["rating"].mean()
     g = cells.groupby(["theme", "k", "w"])["rating"]
     return pd.DataFrame({"mean": g.mean(), "se": g.std(ddof=1) / np.sqrt(g.count()), "n": g.count()}).reset_index()
 
 
+@fill_doc
 def style_assumption_checks(ratings: pd.DataFrame | None, anova: pd.DataFrame | None,
                             df: pd.DataFrame, *, block: str = "inversion") -> pd.DataFrame:
     """Shapiro-Wilk on the between-design ANOVA's residuals per theme and on the
     participants' mean inversion ratings; Mauchly's test from the within-design rows of
-    ``anova``. Columns as :func:`analysis.additivity.stats.assumption_checks`."""
+    ``anova``. Columns as :func:`analysis.additivity.stats.assumption_checks`.
+
+    Parameters
+    ----------
+    ratings : pandas.DataFrame or None
+        The synthesis ratings (:func:`synthesis_ratings`); None when the study has none.
+    anova : pandas.DataFrame or None
+        The :func:`weight_feature_anova` table (None with ``ratings``).
+    %(df_sessions)s
+    block : str, default "inversion"
+        The block of the inversion ratings.
+    """
     from analysis.additivity.stats import CHECK_COLUMNS, shapiro_check
 
     rows = []

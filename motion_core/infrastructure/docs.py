@@ -200,6 +200,28 @@ docdict["cycle_set"] = """
 cycle_set : motion_core.recognition.CycleSet
     The labelled gait cycles (clips, their classes, the neutral class)."""
 
+docdict["folder_questionnaire_figure"] = """
+folder : str or Path
+    The report folder; the figure is written there as PNG and SVG, and its PNG's file
+    name returned.
+name : str
+    The figure files' stem (``"items_<block>"``).
+title : str
+    The figure's title.
+scale : dict, optional
+    The items' rating scale (``min``, ``max`` and the labelled ends ``low``, ``high``):
+    sets the axis and its label; the data's range by default."""
+
+docdict["df_sessions"] = """
+df : pandas.DataFrame
+    The session rows (:func:`analysis.sessions.load_sessions`): ``participant_id``,
+    ``block``, ``class``, ``condition``, ``question_type``, ``response``, ..."""
+
+docdict["ratings_style"] = """
+ratings : pandas.DataFrame
+    The synthesis ratings (:func:`analysis.style.tables.synthesis_ratings`):
+    ``participant_id``, ``theme``, ``k``, ``w``, ``rating``."""
+
 docdict["data_questionnaire"] = """
 data : analysis.questionnaire.answers.QuestionnaireData
     The questionnaire answers, one row per answer, and the items' descriptions
