@@ -21,6 +21,7 @@ from analysis.recognition import evaluation as R
 from analysis.recognition import figures as F
 from analysis.htmlreport import SYNTHETIC_MOTION_BANNER, HtmlReport, report_folder
 from analysis.tables import Column, Table, write_table
+from motion_core.infrastructure.docs import fill_doc
 
 
 def _text(header, description):
@@ -79,6 +80,7 @@ def _run_protocols(cycle_set, protocols, skip_unavailable, n_pcs, classifier, fi
 
 
 @report_folder
+@fill_doc
 def recognition_report(cycle_set, out, *, protocols=("thesis", "grouped"), skip_unavailable: bool = False,
                        n_pcs: int = 10, classifier: dict | None = None, translator: dict | None = None,
                        figures: dict | None = None, name: str = "recognition", progress: bool = False) -> dict:
@@ -89,6 +91,32 @@ def recognition_report(cycle_set, out, *, protocols=("thesis", "grouped"), skip_
     ``skip_unavailable`` leaves out, with a note, a protocol the data cannot support
     (the grouped one needs two takes per class). Returns the facts shown in the report
     (``summary``: the families' averages per protocol, as records; ``notes``; ...).
+
+    Parameters
+    ----------
+    %(cycle_set)s
+    %(out_report)s
+    protocols : iterable of {"thesis", "grouped"}, default both
+        The evaluation protocols run (:data:`PROTOCOL_TEXT`).
+    skip_unavailable : bool, default False
+        Leave out, with a note, a protocol the data cannot support instead of failing.
+    n_pcs : int, default 10
+        PCs of the feature space (PC 1 the ensembles' input).
+    classifier : dict, optional
+        Parameters of :class:`~motion_core.recognition.RBFEnsembleClassifier` (``goal``,
+        ``spread``, ``max_neurons``, ``selection``).
+    translator : dict, optional
+        Parameters of the translator of Fig. 8.8
+        (:class:`~motion_core.recognition.RBFTranslator`); goal 0, median spread, 10
+        neurons, newrb selection by default.
+    figures : dict, optional
+        ``subspace`` (the two classes of Fig. 8.2), ``translation_theme`` and
+        ``translation_dof`` (Fig. 8.8); the first themes and the most differing DOF by
+        default.
+    name : str, default "recognition"
+        The data set's name, in the report's title.
+    progress : bool, default False
+        Show a progress bar over the folds.
     """
     from motion_core.recognition import fit_features
 
@@ -115,8 +143,19 @@ def recognition_report(cycle_set, out, *, protocols=("thesis", "grouped"), skip_
     return facts
 
 
+@fill_doc
 def tables(pred, acc, themes, facts) -> dict:
-    """The tables written as CSV files, by file name."""
+    """The tables written as CSV files, by file name.
+
+    Parameters
+    ----------
+    %(pred_recognition)s
+    %(acc_recognition)s
+    %(themes_recognition)s
+    facts : dict
+        What the report states (``counts``, ``sources``, ``protocols``, ...), as
+        :func:`recognition_report` gathers it.
+    """
     counts = pd.DataFrame([{"class": c, **n} for c, n in facts["counts"].items()])
     multi = acc[acc["problem"] == "multiclass"].pivot_table(index=["classifier", "parameter"], columns="protocol",
                                                             values="accuracy", sort=False).reset_index()
@@ -193,7 +232,14 @@ def _write_html(path, facts, named, figures) -> None:
 
 
 def methods_paragraph(facts) -> str:
-    """The methods in words, with this evaluation's settings, to paste into a paper."""
+    """The methods in words, with this evaluation's settings, to paste into a paper.
+
+    Parameters
+    ----------
+    facts : dict
+        What the report states, as :func:`recognition_report` gathers it (``synthetic``,
+        ``n_pcs``, ``variance_captured``, ``classifier``, ``protocols``).
+    """
     clf = {"goal": 0.0, "spread": "median", "max_neurons": 10, **facts["classifier"]}
     protocols = " and ".join(facts["protocols"])
     return (f"{'Synthetic walks of the procedural walker' if facts['synthetic'] else 'Recorded walks'} were cut "

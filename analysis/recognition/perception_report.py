@@ -25,6 +25,7 @@ from analysis.sessions import display_timing, read_participants, withdrawn_ids
 from analysis.style.figures import confusion_figure
 from analysis.style.report import load_trials
 from analysis.tables import Column, Table, choice_columns, write_table
+from motion_core.infrastructure.docs import fill_doc
 
 COLUMNS = {
     "theme": Column("Style", "the style the walk was translated towards (or recorded in)", kind="text"),
@@ -94,10 +95,21 @@ class TranslationPerceptionAnalysis:
         return "\n".join(lines + [f"  note: {n}" for n in self.notes])
 
 
+@fill_doc
 def analyse_translation_perception(trials: pd.DataFrame, *, demographics: pd.DataFrame | None = None,
                                    withdrawn: int = 0, synthetic: bool | set = False) -> TranslationPerceptionAnalysis:
     """Table 8.2 from session rows (:func:`analysis.sessions.load_sessions`, without
-    practice trials). Raises :class:`ParameterError` when there is no choice trial."""
+    practice trials). Raises :class:`ParameterError` when there is no choice trial.
+
+    Parameters
+    ----------
+    trials : pandas.DataFrame
+        The session rows, without practice trials.
+    %(demographics)s
+    withdrawn : int, default 0
+        How many participants withdrew (said in the sample's description).
+    %(synthetic_ids)s
+    """
     kinds = R.answer_kinds(trials)
     sample = Sample(tuple(sorted(kinds["participant_id"].unique())), {}, withdrawn,
                     demographics if demographics is not None else Sample(()).demographics).with_simulated(synthetic)
@@ -113,9 +125,16 @@ def analyse_translation_perception(trials: pd.DataFrame, *, demographics: pd.Dat
 
 
 @report_folder
+@fill_doc
 def analyze_translation_perception(source, out) -> TranslationPerceptionAnalysis:
     """Read a BIDS data folder of a Table 8.2 study; write its tables, figures and
-    ``report.html`` into ``out``."""
+    ``report.html`` into ``out``.
+
+    Parameters
+    ----------
+    %(source_data_dir)s
+    %(out_report)s
+    """
     result = analyse_translation_perception(load_trials(source), demographics=read_participants(source),
                                             withdrawn=len(withdrawn_ids(source)),
                                             synthetic=simulated_participants(source))
@@ -124,11 +143,20 @@ def analyze_translation_perception(source, out) -> TranslationPerceptionAnalysis
     return result
 
 
+@fill_doc
 def translation_perception_export(trials: pd.DataFrame, *, demographics=None, simulated=None):
     """The answers for export (:func:`analysis.export.style_export` of the analysed
     choice trials): the long table gains ``answer`` (theme, neutral or opposite; for a
     neutral walk neutral or style) and ``opposite``; the wide table holds per block,
-    class and condition the proportion of answers naming the walk's class."""
+    class and condition the proportion of answers naming the walk's class.
+
+    Parameters
+    ----------
+    trials : pandas.DataFrame
+        The session rows, without practice trials.
+    %(demographics)s
+    %(simulated_map)s
+    """
     from analysis.export import style_export
 
     kinds = R.answer_kinds(trials)
@@ -148,14 +176,29 @@ def _confusion_table(block: str, table: pd.DataFrame) -> Table:
 
 
 def tables(result: TranslationPerceptionAnalysis) -> list:
-    """The tables written as CSV files."""
+    """The tables written as CSV files.
+
+    Parameters
+    ----------
+    result : TranslationPerceptionAnalysis
+        The analysis.
+    """
     rates = Table("table_8_2_rates", "Percent of answers naming the style, neutral and the opposite (Table 8.2), "
                                      "with tests against chance", result.rates, COLUMNS)
     return [rates] + [_confusion_table(b, t) for b, t in result.confusions.items()]
 
 
+@fill_doc
 def table_8_2_figure(rates: pd.DataFrame, folder, *, synthetic: bool) -> str:
-    """Per style, stacked bars of the answers to its translated and recorded walks."""
+    """Per style, stacked bars of the answers to its translated and recorded walks.
+
+    Parameters
+    ----------
+    rates : pandas.DataFrame
+        Table 8.2 (:func:`~analysis.recognition.perception.perception_rates`).
+    %(folder_figure)s
+    %(synthetic)s
+    """
     rows = [(f"{r.theme} ({r.condition})", r) for r in rates.itertuples()]
     parts = (("recognised", "named the style", "tab:green"), ("neutral_named", "named neutral", "0.7"),
              ("opposite_named", "named the opposite", "tab:red"))
@@ -174,9 +217,19 @@ def table_8_2_figure(rates: pd.DataFrame, folder, *, synthetic: bool) -> str:
         return save_figure(fig, folder, "figure_table_8_2", synthetic=synthetic)
 
 
+@fill_doc
 def write_translation_perception_report(result: TranslationPerceptionAnalysis, out, *, timing=None) -> Path:
     """Write the tables (CSV + JSON sidecar), figures and ``report.html`` (with the
-    sessions' display timing when given); returns the report's path."""
+    sessions' display timing when given); returns the report's path.
+
+    Parameters
+    ----------
+    result : TranslationPerceptionAnalysis
+        The analysis.
+    out : str or Path
+        The report folder (created if missing).
+    %(timing)s
+    """
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     written = tables(result)
@@ -202,7 +255,13 @@ def write_translation_perception_report(result: TranslationPerceptionAnalysis, o
 
 
 def methods_paragraph(result: TranslationPerceptionAnalysis) -> str:
-    """The methods in words, to paste into a paper."""
+    """The methods in words, to paste into a paper.
+
+    Parameters
+    ----------
+    result : TranslationPerceptionAnalysis
+        The analysis.
+    """
     s = result.sample
     return (f"{'Simulated answers' if result.synthetic is True else 'Answers'} of {s.n_included} participants "
             f"({s.age_gender()}) were analysed; practice trials were left out. Neutral walks held out of training "

@@ -59,6 +59,26 @@ synthetic : bool or set of str
     Which participants are simulated: True (all), False (none) or the ids of the
     simulated ones (:func:`consent.provenance.simulated_participants`)."""
 
+docdict["demographics"] = """
+demographics : pandas.DataFrame, optional
+    ``participant_id``, ``age``, ``gender`` of the data folder's ``participants.tsv``
+    (:func:`analysis.sessions.read_participants`); age and gender are not reported
+    without it."""
+
+docdict["simulated_map"] = """
+simulated : dict, optional
+    Participant id -> whether simulated (:func:`analysis.sessions.synthetic_participants`):
+    adds the ``simulated`` column (1/0); left out when None."""
+
+docdict["source_data_dir"] = """
+source : str or Path
+    The study's data folder (a BIDS dataset of session files), read once."""
+
+docdict["timing"] = """
+timing : pandas.DataFrame, optional
+    The sessions' display timing (:func:`analysis.sessions.display_timing`), shown in
+    a section of its own; none by default (simulated sessions have none)."""
+
 docdict["out_report"] = """
 out : str or Path
     The report folder: new, empty, or an earlier report of the same command (which is
