@@ -47,6 +47,7 @@ from motion_core.infrastructure.schema import Bool, ConfigModel, FileConfig, Flo
 from motion_core.infrastructure.storage import read_text
 
 from .session.items import QuestionnaireBlock, check_ask_if, media_kind
+from motion_core.infrastructure.docs import fill_doc
 
 __all__ = ["Block", "ChoiceBlock", "Display", "Monitor", "RatingBlock", "Scale", "Stimulus", "Study",
            "StudyConfigError", "check_participant_allowed", "load_study", "validate_study"]
@@ -204,7 +205,13 @@ Block = Annotated[Union[ChoiceBlock, RatingBlock, QuestionnaireBlock], Field(dis
 
 
 def default_instructions(block) -> str:
-    """What to do in a block and which keys to use, for a block without instructions."""
+    """What to do in a block and which keys to use, for a block without instructions.
+
+    Parameters
+    ----------
+    block : Block
+        A stimulus block of the study (its ``type``, ``question``, ``choices``, ``scale``).
+    """
     question = block.question.replace("{class}", "...") if block.question else "a question"
     if block.type == "choice":
         how = (f"choose your answer with the number keys 1 to {len(block.choices)} "
@@ -226,7 +233,20 @@ def default_instructions(block) -> str:
 
 def consent_form_file(value: str, info) -> str:
     """A study's ``consent_form``: ``example`` (the shipped form) or a Markdown file,
-    relative paths read from the YAML's folder (the validation context's ``base``)."""
+    relative paths read from the YAML's folder (the validation context's ``base``).
+
+    Parameters
+    ----------
+    value : str
+        The ``consent_form`` key's value.
+    info : pydantic.ValidationInfo
+        The validation's context; its ``base`` is the YAML's folder.
+
+    Raises
+    ------
+    ValueError
+        If the file does not exist (pydantic names the key).
+    """
     if value == "example":
         return value
     base = Path((info.context or {}).get("base", "."))
@@ -301,11 +321,32 @@ class Study(FileConfig):
         return self.study
 
     def block(self, name: str):
+        """The block named ``name``.
+
+        Parameters
+        ----------
+        name : str
+            A block's ``name``.
+        """
         return next(b for b in self.blocks if b.name == name)
 
     def trials(self, participant: str, session: int) -> list[dict]:
         """The session's trials in their randomised order, the same every time for the
-        same participant and session (so a resumed session continues the same order)."""
+        same participant and session (so a resumed session continues the same order).
+
+        Parameters
+        ----------
+        participant : str
+            The participant id (the order depends on it).
+        session : int
+            The session number, from 1.
+
+        Returns
+        -------
+        list of dict
+            One per trial: ``trial_index``, ``block``, ``block_index``, the stimulus or item,
+            ``practice``.
+        """
         import numpy as np
 
         key = int.from_bytes(hashlib.sha256(f"{participant}/{session}".encode()).digest()[:8], "little")
@@ -359,17 +400,43 @@ class Study(FileConfig):
                                    "researcher now or write to the contact on your consent form.")
 
 
+@fill_doc
 def load_study(path) -> Study:
-    """Read and validate a study YAML; every error names the file, line and key."""
+    """Read and validate a study YAML; every error names the file, line and key.
+
+    Parameters
+    ----------
+    %(path_yaml)s
+    """
     return Study.load(path, "study definition")
 
 
+@fill_doc
 def validate_study(data, *, base=".", source=Path("<study>")) -> Study:
-    """Validate a parsed study mapping (relative paths from ``base``)."""
+    """Validate a parsed study mapping (relative paths from ``base``).
+
+    Parameters
+    ----------
+    %(data_base_source)s
+    """
     return Study.from_mapping(data, base=base, source=source)
 
 
+@fill_doc
 def check_participant_allowed(study: Study, pid: str) -> None:
+    """Refuse a participant id that the study's ``participants`` list leaves out (any id when it has none).
+
+    Parameters
+    ----------
+    study : Study
+        The study definition.
+    %(pid)s
+
+    Raises
+    ------
+    ParameterError
+        Naming the id and the study's list.
+    """
     if study.participants and pid not in study.participants:
         raise ParameterError(f"participant {pid} is not in the study's participants list "
                              f"({', '.join(study.participants)})")

@@ -22,6 +22,7 @@ from pathlib import Path
 
 from motion_core.errors import DataFileError, StorageError
 from motion_core.infrastructure.storage import describe_os_error, fsync_folder, write_all
+from motion_core.infrastructure.docs import fill_doc
 
 COLUMNS = {
     "participant_id": "pseudonymous participant id",
@@ -60,13 +61,38 @@ COLUMNS = {
 }
 
 
+@fill_doc
 def session_paths(data_dir, pid: str, session: int, task: str):
+    """The session's TSV file and JSON sidecar (BIDS ``beh`` names).
+
+    Parameters
+    ----------
+    %(data_dir)s
+    %(pid)s
+    session : int
+        The session number.
+    task : str
+        The BIDS task label (the study's name).
+
+    Returns
+    -------
+    (Path, Path)
+        ``sub-<pid>_ses-<n>_task-<task>_beh.tsv`` and ``.json``.
+    """
     folder = Path(data_dir) / f"sub-{pid}" / f"ses-{session}" / "beh"
     stem = f"sub-{pid}_ses-{session}_task-{task}_beh"
     return folder / f"{stem}.tsv", folder / f"{stem}.json"
 
 
+@fill_doc
 def sessions_of(data_dir, pid: str) -> list[int]:
+    """The numbers of the sessions a participant has folders of, in order.
+
+    Parameters
+    ----------
+    %(data_dir)s
+    %(pid)s
+    """
     base = Path(data_dir) / f"sub-{pid}"
     out = []
     for p in base.glob("ses-*"):
@@ -85,14 +111,31 @@ NO_HEADER = ("the session file does not start with its header (it was cut or edi
 
 def header_torn(tsv) -> bool:
     """True when a session file holds nothing but (part of) its header line: a crash while
-    it was created. Such a file is written again on resume."""
+    it was created. Such a file is written again on resume.
+
+    Parameters
+    ----------
+    tsv : str or Path
+        A session's TSV file.
+    """
     raw = Path(tsv).read_bytes()
     return b"\n" not in raw and HEADER.encode("utf-8").startswith(raw)
 
 
 def read_rows(tsv) -> list[dict]:
     """Rows of a session file; a torn (unterminated) last line is skipped. A file whose
-    first line is not the header is refused: a data row must never be read as one."""
+    first line is not the header is refused: a data row must never be read as one.
+
+    Parameters
+    ----------
+    tsv : str or Path
+        A session's TSV file.
+
+    Raises
+    ------
+    DataFileError
+        If the first line is not the session files' header.
+    """
     from motion_core.infrastructure.storage import complete_lines, read_text
 
     text = complete_lines(read_text(tsv))
@@ -121,6 +164,22 @@ class SessionWriter:
 
     @classmethod
     def create(cls, tsv: Path, sidecar: Path, header: dict) -> "SessionWriter":
+        """New session files: the sidecar (column descriptions and ``header``) written, the TSV created exclusively (never over an existing one).
+
+        Parameters
+        ----------
+        tsv : Path
+            The session's TSV file (its folder is created).
+        sidecar : Path
+            The session's JSON sidecar.
+        header : dict
+            The session's ``SessionInfo`` (study, participant, display, ...).
+
+        Raises
+        ------
+        StorageError
+            If either file exists or cannot be written.
+        """
         def describe(name, text):
             units = {"_s": "s", "_ms": "ms"}.get(name[name.rfind("_"):]) if "_" in name else None
             return {"Description": text, **({"Units": units} if units else {})}
@@ -141,6 +200,18 @@ class SessionWriter:
 
     @classmethod
     def reopen(cls, tsv: Path) -> "SessionWriter":
+        """Continue a session's TSV after a crash: a torn last row is cut off, an empty or torn header written again.
+
+        Parameters
+        ----------
+        tsv : Path
+            The session's TSV file.
+
+        Raises
+        ------
+        DataFileError
+            If the file does not start with the header.
+        """
         raw = tsv.read_bytes()
         header = HEADER.encode("utf-8")
         if raw.startswith(header + b"\n"):
@@ -170,7 +241,18 @@ class SessionWriter:
                                f"before this one is saved, and the session can be resumed with --resume") from None
 
     def write_row(self, row: dict) -> None:
-        """Append one trial and make it durable before returning."""
+        """Append one trial and make it durable before returning.
+
+        Parameters
+        ----------
+        row : dict
+            Column -> value, columns of :data:`COLUMNS` (a missing one is written ``n/a``).
+
+        Raises
+        ------
+        KeyError
+            Naming a column the session files do not have.
+        """
         unknown = set(row) - set(COLUMNS)
         if unknown:
             raise KeyError(f"unknown column(s) {sorted(unknown)}")

@@ -31,7 +31,18 @@ SCHEMAS = {
 
 
 def model(name: str):
-    """The model class of a schema name."""
+    """The model class of a schema name.
+
+    Parameters
+    ----------
+    name : str
+        A key of :data:`SCHEMAS` (``"study"``, ``"additivity"``, ...).
+
+    Raises
+    ------
+    ParameterError
+        If ``name`` is not one, listing them.
+    """
     from motion_core._checks import check_option
 
     check_option("schema", name, SCHEMAS)
@@ -40,7 +51,13 @@ def model(name: str):
 
 
 def json_schema(name: str) -> str:
-    """The JSON Schema of one format, as indented JSON."""
+    """The JSON Schema of one format, as indented JSON.
+
+    Parameters
+    ----------
+    name : str
+        A key of :data:`SCHEMAS`.
+    """
     return json.dumps(model(name).model_json_schema(), indent=2)
 
 

@@ -98,6 +98,19 @@ docdict["progress"] = """
 progress : bool, default True
     Show a progress bar on standard error (``tqdm``); nothing of the output depends on it."""
 
+docdict["path_yaml"] = """
+path : str or Path
+    The YAML file; relative paths in it are read from its folder. Every error names the
+    file, the line and the key."""
+
+docdict["data_base_source"] = """
+data : dict or None
+    The parsed YAML mapping (``None``, an empty file, is validated as ``{}``).
+base : str or Path, default "."
+    The folder relative paths in it are read from.
+source : str or Path, optional
+    What error messages call the mapping (the file it came from)."""
+
 docdict["study_path"] = """
 study_path : str or Path
     The study's YAML file; relative paths in it are read from its folder."""

@@ -35,12 +35,24 @@ from motion_core.infrastructure.schema import Label, Str
 
 from ..building import BuilderStudy, ClassSource, ClassSourceSpec
 from ..config import Scale
+from motion_core.infrastructure.docs import fill_doc
 
 AdditivityConfigError = ConfigError  # the name earlier versions raised
 
 
 def table_5_1(regions=("H", "T", "A", "L")) -> list[str]:
-    """Etemad (2014) Table 5.1: the 4 single regions, 6 pairs and 4 triples."""
+    """Etemad (2014) Table 5.1: the 4 single regions, 6 pairs and 4 triples.
+
+    Parameters
+    ----------
+    regions : sequence of str, default ("H", "T", "A", "L")
+        The body regions' letters (head, torso, arms, legs).
+
+    Returns
+    -------
+    list of str
+        The singles, pairs and triples, in that order (letters in ``regions``' order).
+    """
     out = []
     for k in (1, 2, 3):
         out += ["".join(c) for c in itertools.combinations(regions, k)]
@@ -100,11 +112,23 @@ class AdditivityStudy(BuilderStudy):
         return [c for c in self.classes if c != self.neutral]
 
 
+@fill_doc
 def load_additivity(path) -> AdditivityStudy:
-    """Read and validate an additivity YAML."""
+    """Read and validate an additivity YAML.
+
+    Parameters
+    ----------
+    %(path_yaml)s
+    """
     return AdditivityStudy.load(path, "additivity study")
 
 
+@fill_doc
 def validate_additivity(data, *, base=".", source="<additivity>") -> AdditivityStudy:
-    """Validate a parsed additivity mapping (relative paths from ``base``)."""
+    """Validate a parsed additivity mapping (relative paths from ``base``).
+
+    Parameters
+    ----------
+    %(data_base_source)s
+    """
     return AdditivityStudy.from_mapping(data, base=base, source=source)

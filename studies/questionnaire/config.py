@@ -38,6 +38,7 @@ from motion_core.infrastructure.schema import ConfigModel, Label, RelativeFile, 
 
 from ..building import BuilderStudy, ClassSourceSpec
 from ..session.items import ItemId, ItemScale, QuestionnaireBlock, check_ask_if
+from motion_core.infrastructure.docs import fill_doc
 
 __all__ = ["MotionCase", "MotionCasesBlock", "QuestionnaireStudy", "Substitution", "load_questionnaire",
            "validate_questionnaire"]
@@ -128,11 +129,23 @@ class QuestionnaireStudy(BuilderStudy):
         return any(c.walk.walker is not None for b in self.blocks if b.type == "motion_cases" for c in b.cases)
 
 
+@fill_doc
 def load_questionnaire(path) -> QuestionnaireStudy:
-    """Read and validate a questionnaire study YAML."""
+    """Read and validate a questionnaire study YAML.
+
+    Parameters
+    ----------
+    %(path_yaml)s
+    """
     return QuestionnaireStudy.load(path, "questionnaire study")
 
 
+@fill_doc
 def validate_questionnaire(data, *, base=".", source="<questionnaire>") -> QuestionnaireStudy:
-    """Validate a parsed questionnaire mapping (relative paths from ``base``)."""
+    """Validate a parsed questionnaire mapping (relative paths from ``base``).
+
+    Parameters
+    ----------
+    %(data_base_source)s
+    """
     return QuestionnaireStudy.from_mapping(data, base=base, source=source)

@@ -10,7 +10,17 @@ from pathlib import Path
 def copy_media(path, out, copied: dict) -> str:
     """Copy ``path`` into ``out/media`` (once; a different file of the same name gets a
     numbered name) and return its path relative to ``out``. ``copied`` maps source
-    paths to what they became and collects the manifest's entries."""
+    paths to what they became and collects the manifest's entries.
+
+    Parameters
+    ----------
+    path : str or Path
+        A media file of the study definition.
+    out : str or Path
+        The build's folder.
+    copied : dict
+        Source path -> its manifest entry (``file``, ...); updated.
+    """
     from stimuli.output import sha256
 
     source = Path(path).resolve()
@@ -29,7 +39,17 @@ def copy_media(path, out, copied: dict) -> str:
 
 def session_block(block, out, copied: dict) -> dict:
     """A questionnaire block as the build's ``study.yaml`` holds it: media copied,
-    instructions from a file inlined."""
+    instructions from a file inlined.
+
+    Parameters
+    ----------
+    block : studies.session.items.QuestionnaireBlock
+        A block of the questionnaire study.
+    out : str or Path
+        The build's folder; the media go into ``out/media``.
+    copied : dict
+        As :func:`copy_media`'s.
+    """
     spec = block.model_dump(mode="json", exclude_none=True, exclude={"instructions_file"})
     spec["instructions"] = block.instruction_text() if block.instructions_file else block.instructions
     for item, item_spec in zip(block.items, spec["items"]):

@@ -5,7 +5,13 @@ from __future__ import annotations
 
 def load_cycle_set(config):
     """The gait cycles of every class of a :class:`~studies.recognition.config.RecognitionConfig`
-    (the neutral class named ``neutral``), each with its take and source file."""
+    (the neutral class named ``neutral``), each with its take and source file.
+
+    Parameters
+    ----------
+    config : studies.recognition.config.RecognitionConfig
+        The recognition data set: its sources (one per class) and ``cycles_per_class``.
+    """
     from motion_core.recognition import cycle_set_from_walks
 
     from ..building import class_walks

@@ -45,6 +45,7 @@ from motion_core.errors import ConfigError
 from motion_core.infrastructure.schema import ConfigModel, FileConfig, Label, Str
 
 from ..building import BuilderStudy, ClassSource, ClassSourceSpec
+from motion_core.infrastructure.docs import fill_doc
 
 RecognitionConfigError = ConfigError  # the name earlier versions raised
 
@@ -105,7 +106,13 @@ class RecognitionData(FileConfig):
         return self.sources[1:]
 
     def network(self, which: str) -> dict:
-        """The training settings of the classifier or the translator networks, as keywords."""
+        """The training settings of the classifier or the translator networks, as keywords.
+
+        Parameters
+        ----------
+        which : {"classifier", "translator"}
+            The networks.
+        """
         return getattr(self, which).model_dump()
 
 
@@ -203,16 +210,34 @@ class RecognitionStudy(RecognitionData, BuilderStudy):
         return out
 
 
+@fill_doc
 def load_recognition_config(path) -> RecognitionConfig:
-    """Read and validate a recognition YAML; errors name the file, line and key."""
+    """Read and validate a recognition YAML; errors name the file, line and key.
+
+    Parameters
+    ----------
+    %(path_yaml)s
+    """
     return RecognitionConfig.load(path, "recognition data set")
 
 
+@fill_doc
 def validate_recognition_config(data, *, base=".", source=Path("<recognition config>")) -> RecognitionConfig:
-    """Check a parsed YAML mapping; ``base`` is the folder paths are relative to."""
+    """Check a parsed YAML mapping; ``base`` is the folder paths are relative to.
+
+    Parameters
+    ----------
+    %(data_base_source)s
+    """
     return RecognitionConfig.from_mapping(data, base=base, source=source)
 
 
+@fill_doc
 def load_recognition_study(path) -> RecognitionStudy:
-    """Read and validate the YAML of a Table 8.2 study; errors name the file, line and key."""
+    """Read and validate the YAML of a Table 8.2 study; errors name the file, line and key.
+
+    Parameters
+    ----------
+    %(path_yaml)s
+    """
     return RecognitionStudy.load(path, "recognition study")

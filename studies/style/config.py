@@ -42,6 +42,7 @@ from motion_core.style.themes import THEMES
 
 from ..building import BuilderStudy, ClassSource, ClassSourceSpec
 from ..config import Scale
+from motion_core.infrastructure.docs import fill_doc
 
 StyleConfigError = ConfigError  # the name earlier versions raised
 Count = Annotated[int, Field(strict=True, ge=1, le=1000)]
@@ -127,16 +128,28 @@ class TranslationStudy(BuilderStudy):
 StyleStudy = Annotated[Union[SynthesisStudy, TranslationStudy], Field(discriminator="design")]
 
 
+@fill_doc
 def load_style_study(path):
-    """Read and validate a style study YAML (either design)."""
+    """Read and validate a style study YAML (either design).
+
+    Parameters
+    ----------
+    %(path_yaml)s
+    """
     from motion_core.infrastructure.yaml_loading import read_yaml_with_lines
 
     data, lines = read_yaml_with_lines(path, "style study")
     return _validate(data, base=Path(path).parent, source=Path(path), lines=lines)
 
 
+@fill_doc
 def validate_style_study(data, *, base=".", source="<style study>"):
-    """Validate a parsed style mapping (relative paths from ``base``)."""
+    """Validate a parsed style mapping (relative paths from ``base``).
+
+    Parameters
+    ----------
+    %(data_base_source)s
+    """
     return _validate(data, base=Path(base), source=Path(source), lines={})
 
 
