@@ -40,7 +40,18 @@ class AutopilotPlan(ConfigModel):
 
 
 def load_plan(plan) -> dict:
-    """A validated plan (a file, or a mapping) as a plain dict."""
+    """A validated plan (a file, or a mapping) as a plain dict.
+
+    Parameters
+    ----------
+    plan : str, Path or dict
+        A plan file (JSON or YAML) or an already parsed mapping (the module's keys).
+
+    Raises
+    ------
+    ConfigError
+        Naming the file (or ``<autopilot plan>``), the line and the key of a bad plan.
+    """
     if isinstance(plan, dict):
         return validate_config(AutopilotPlan, plan, source="<autopilot plan>").model_dump()
     return load_config(AutopilotPlan, Path(plan), "autopilot plan").model_dump()
@@ -57,7 +68,17 @@ class Autopilot:
 
     # -- what to press on each screen ---------------------------------------------------
     def begin(self, screen: str, **info) -> None:
-        """Queue the presses that answer ``screen`` (its name and what it shows)."""
+        """Queue the presses that answer ``screen`` (its name and what it shows).
+
+        Parameters
+        ----------
+        screen : str
+            The screen that came up: ``"consent"``, ``"field:<name>"``, ``"item"``,
+            ``"trial"``, or an instructions, break or end screen (answered with Space).
+        **info
+            What the screen shows (its choices, scale, slider, item); the slider is not kept
+            in :attr:`seen`.
+        """
         self.seen.append((screen, {k: v for k, v in info.items() if k != "slider"}))
         if screen == "consent":
             keys = self._consent_keys(info)
@@ -181,7 +202,13 @@ class Autopilot:
 
     def tick(self, win) -> None:
         """Dispatch the keys that are due to the window, as the keyboard would (one call
-        per drawn frame)."""
+        per drawn frame).
+
+        Parameters
+        ----------
+        win : psychopy.visual.Window
+            The session's window; the keys go to its pyglet window.
+        """
         from pyglet.window import key as K
 
         if self._hold(win):

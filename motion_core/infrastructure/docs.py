@@ -117,6 +117,16 @@ study_path : str or Path
 
 # -- output folders (motion_core.infrastructure.outputs) ----------------------------------
 
+docdict["expert"] = """
+expert : str
+    An expert's pseudonymous id in the feature editor: 1 to 32 ASCII letters and digits
+    (no names)."""
+
+docdict["step_editor"] = """
+step : str
+    A step of the editor's session: ``"practice"`` or a theme (``"happy"``, ``"sad"``,
+    ``"energetic"``, ``"tired"``, ``"feminine"``, ``"masculine"``)."""
+
 docdict["what_output"] = """
 what : str
     What the command writes (``"report"``, ``"build"``, ``"demo"``): the lines on the

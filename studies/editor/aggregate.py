@@ -146,7 +146,20 @@ def _entries(theme: str, expert_sets: list, namer: _Namer):
 
 
 def aggregate_sessions(sessions_dir, out) -> AggregationResult:
-    """Aggregate every finished theme in ``sessions_dir`` into ``out`` (see the module)."""
+    """Aggregate every finished theme in ``sessions_dir`` into ``out`` (see the module).
+
+    Parameters
+    ----------
+    sessions_dir : str or Path
+        The editor's sessions folder (holding ``editor.json``).
+    out : str or Path
+        The folder the aggregated sets, Table 7.4 and Fig. 7.8 are written to.
+
+    Raises
+    ------
+    EditorError
+        If ``sessions_dir`` is not a sessions folder, or no expert finished a theme.
+    """
     import pandas as pd
 
     sessions_dir, out = Path(sessions_dir), Path(out)
@@ -195,7 +208,15 @@ def _body_part_counts(found: dict, namer: _Namer):
 
 
 def table_markdown(table, n_experts: dict) -> str:
-    """Table 7.4's layout: ranks down, themes across, each cell an entry and its count."""
+    """Table 7.4's layout: ranks down, themes across, each cell an entry and its count.
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        The most used features: ``theme``, ``rank``, ``entry``, ``experts``.
+    n_experts : dict of str to int
+        Theme -> experts who finished it; themes without any are left out.
+    """
     themes = [t for t in THEMES if n_experts.get(t)]
     lines = ["# Table 7.4: most used features per theme (aggregated expert sets, Eq. 7.5)", "",
              "Each cell: body part, kind of change (plane), and how many of the theme's experts edited it.", "",
@@ -212,7 +233,16 @@ def table_markdown(table, n_experts: dict) -> str:
 
 
 def plot_body_parts(parts, path) -> Path:
-    """Fig. 7.8: one panel per theme, bars of the experts who modified each body part."""
+    """Fig. 7.8: one panel per theme, bars of the experts who modified each body part.
+
+    Parameters
+    ----------
+    parts : pandas.DataFrame
+        Per theme and body part, the experts who modified it (``theme``, ``experts``,
+        ``of``: the theme's experts).
+    path : str or Path
+        The PNG written.
+    """
     with agg_backend() as plt:
         return _plot_body_parts(plt, parts, path)
 

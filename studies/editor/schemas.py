@@ -62,6 +62,13 @@ class FeatureSetModel(BaseModel):
         return features
 
     def to_feature_set(self, *, source="<editor page>") -> FeatureSet:
+        """The set as a :class:`~motion_core.style.rbf.FeatureSet` (validated as a feature-set file is).
+
+        Parameters
+        ----------
+        source : str, default "<editor page>"
+            Where the set comes from, for messages.
+        """
         return feature_set_from_dict(self.model_dump(), source=source)
 
 
@@ -122,7 +129,13 @@ class SessionFile(_Strict):
 
 
 def one_line(exc: ValidationError) -> str:
-    """The first problem of a validation error as one line naming the field."""
+    """The first problem of a validation error as one line naming the field.
+
+    Parameters
+    ----------
+    exc : pydantic.ValidationError
+        The failed validation of a request's body.
+    """
     err = exc.errors()[0]
     where = ".".join(str(p) for p in err["loc"]) or "body"
     given = err.get("input")

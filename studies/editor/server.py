@@ -34,6 +34,7 @@ from motion_core.errors import AffectlabError
 from .schemas import SetRequest, StartRequest, StepRequest, WorkRequest, one_line
 from .sessions import EditorError, PathRefused, SessionStore, StaleRevision, check_expert
 from .source import EditorSource, clip_payload
+from motion_core.infrastructure.docs import fill_doc
 
 STATIC = Path(__file__).resolve().parent / "static"
 TOKEN_HEADER = "x-affectlab-token"
@@ -199,7 +200,19 @@ class _Handlers:
 
 
 def create_app(source: EditorSource, store: SessionStore, token: str, *, expert: str | None = None) -> Starlette:
-    """The editor's ASGI app for ``source`` with sessions in ``store``."""
+    """The editor's ASGI app for ``source`` with sessions in ``store``.
+
+    Parameters
+    ----------
+    source : EditorSource
+        The neutral clip edited and its display.
+    store : SessionStore
+        The experts' sessions.
+    token : str
+        The secret every request must carry (the address announced holds it).
+    expert : str, optional
+        Open the page for this expert only; any expert by default.
+    """
     payload = json.loads(json.dumps(clip_payload(source)))
     config = {"expert": expert, "source": source.file.name, "study": source.study}
     h = _Handlers(source, store)
@@ -223,7 +236,18 @@ def create_app(source: EditorSource, store: SessionStore, token: str, *, expert:
 
 
 def bind(port: int) -> socket.socket:
-    """A listening socket on 127.0.0.1 (``port`` 0: a free one)."""
+    """A listening socket on 127.0.0.1 (``port`` 0: a free one).
+
+    Parameters
+    ----------
+    port : int
+        The TCP port on 127.0.0.1; 0 picks a free one.
+
+    Raises
+    ------
+    EditorError
+        If the port cannot be listened on.
+    """
     sock = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
     sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
     try:
@@ -236,9 +260,24 @@ def bind(port: int) -> socket.socket:
     return sock
 
 
+@fill_doc
 def serve(source: EditorSource, sessions_dir, *, expert: str | None = None, port: int = 0,
           announce=print) -> None:
-    """Run the editor until interrupted; ``announce`` gets the address to open."""
+    """Run the editor until interrupted; ``announce`` gets the address to open.
+
+    Parameters
+    ----------
+    source : EditorSource
+        The neutral clip edited and its display (:func:`~studies.editor.source.load_source`).
+    sessions_dir : str or Path
+        The sessions folder (:func:`~studies.editor.sessions.check_sessions_folder`).
+    %(expert)s
+        Only this expert's page; any expert by default.
+    port : int, default 0
+        The TCP port on 127.0.0.1 (0: a free one).
+    announce : callable, default print
+        Called with the address to open (one line).
+    """
     import uvicorn
     from filelock import FileLock, Timeout
 

@@ -37,6 +37,7 @@ from motion_core.infrastructure.storage import replace_file
 from motion_core.errors import AffectlabError
 
 from .schemas import EXPERT_PATTERN, STEPS, FeatureSetModel, SessionFile, StepState, one_line
+from motion_core.infrastructure.docs import fill_doc
 
 HEARTBEAT_GAP_S = 45.0
 """Longest gap between two heartbeats still counted as time on a step (the page beats every
@@ -78,7 +79,21 @@ def check_sessions_folder(root) -> dict | None:
     """The output-folder rule for a sessions folder: ``root`` is new, empty or an earlier
     sessions folder (returns its marker); anything else is refused and left as it was.
     ``root`` itself may be a link the user made; the files the editor writes must not be
-    links (the lock file is opened with truncation, a link would empty its target)."""
+    links (the lock file is opened with truncation, a link would empty its target).
+
+    Parameters
+    ----------
+    root : str or Path
+        The sessions folder.
+
+    Raises
+    ------
+    EditorError
+        If ``root`` is a file, or a non-empty folder that is no sessions folder.
+    PathRefused
+        If a file the editor writes there (``neutral.bvh``, ``experts``, the lock) is a
+        symbolic link.
+    """
     root = Path(root)
     if root.exists() and not root.is_dir():
         raise EditorError(f"{root}: is a file, not a folder; give a new or empty folder for the sessions")
@@ -102,21 +117,53 @@ def _now() -> str:
 
 
 def file_sha256(path) -> str:
+    """The SHA-256 (hex) of a file's bytes.
+
+    Parameters
+    ----------
+    path : str or Path
+        The file.
+    """
     return hashlib.sha256(Path(path).read_bytes()).hexdigest()
 
 
+@fill_doc
 def check_expert(expert: str) -> str:
+    """``expert`` itself, if it is a valid expert id.
+
+    Parameters
+    ----------
+    %(expert)s
+
+    Raises
+    ------
+    EditorError
+        If it is not.
+    """
     if not isinstance(expert, str) or not re.fullmatch(EXPERT_PATTERN, expert):
         raise EditorError(f"expert id must be 1-32 letters or digits (no names); got {expert!r}")
     return expert
 
 
+@fill_doc
 def check_step(step: str) -> str:
+    """``step`` itself, if it is a step of the editor's session.
+
+    Parameters
+    ----------
+    %(step_editor)s
+
+    Raises
+    ------
+    EditorError
+        If it is not.
+    """
     if step not in STEPS:
         raise EditorError(f"step must be one of {', '.join(STEPS)}; got {step!r}")
     return step
 
 
+@fill_doc
 class SessionStore:
     """The sessions folder ``root`` for one neutral clip.
 
@@ -153,7 +200,19 @@ class SessionStore:
     # -- paths ---------------------------------------------------------------------------
     def path(self, expert: str, name: str) -> Path:
         """``experts/<expert>/<name>``, resolved, refused if it leaves the folder (a
-        symbolic link pointing out, say)."""
+        symbolic link pointing out, say).
+
+        Parameters
+        ----------
+        %(expert)s
+        name : str
+            A file of the expert's (``session.json``, ``<step>.json``).
+
+        Raises
+        ------
+        PathRefused
+            If the path resolves outside the sessions folder.
+        """
         path = (self.root / "experts" / check_expert(expert) / name).resolve()
         if not path.is_relative_to(self.root):
             raise PathRefused(f"refused: {name!r} of expert {expert!r} resolves outside the sessions folder")
@@ -165,6 +224,17 @@ class SessionStore:
 
     # -- sessions ------------------------------------------------------------------------
     def read(self, expert: str) -> SessionFile | None:
+        """The expert's session file, or None before the expert started.
+
+        Parameters
+        ----------
+        %(expert)s
+
+        Raises
+        ------
+        EditorError
+            If the file is not a valid session.
+        """
         path = self.path(expert, "session.json")
         if not path.exists():
             return None
@@ -178,7 +248,12 @@ class SessionStore:
         return session
 
     def open(self, expert: str) -> SessionFile:
-        """The expert's session, created with a fresh random theme order if new."""
+        """The expert's session, created with a fresh random theme order if new.
+
+        Parameters
+        ----------
+        %(expert)s
+        """
         with self._lock:
             session = self.read(expert)
             if session is not None:
@@ -207,7 +282,14 @@ class SessionStore:
 
     def heartbeat(self, expert: str, step: str) -> SessionFile:
         """Count the time since the last beat on the current step (gaps over
-        :data:`HEARTBEAT_GAP_S` are not counted)."""
+        :data:`HEARTBEAT_GAP_S` are not counted).
+
+        Parameters
+        ----------
+        %(expert)s
+        %(step_editor)s
+            It must be the expert's current step.
+        """
         with self._lock:
             session = self._current(expert, step)
             self._count_time(session.steps[step])
@@ -217,7 +299,25 @@ class SessionStore:
              revision: int | None = None) -> SessionFile:
         """Save the current step's set (a draft, or final with ``finish``, which moves the
         expert to the next step). ``revision``: the session's revision the caller last saw
-        (the page always sends it); behind the file's, the save is refused untouched."""
+        (the page always sends it); behind the file's, the save is refused untouched.
+
+        Parameters
+        ----------
+        %(expert)s
+        %(step_editor)s
+            It must be the expert's current step.
+        fset : FeatureSetModel
+            The set, its features on the neutral's rotation channels (:meth:`check_dofs`).
+        finish : bool, default False
+            Save it as final and move the expert to the next step.
+        revision : int, optional
+            The session's revision the page last saw.
+
+        Raises
+        ------
+        StaleRevision
+            If ``revision`` is behind the file's (saved from another tab).
+        """
         with self._lock:
             session = self.read(expert)
             if revision is not None and session is not None and session.revision != revision:
@@ -248,13 +348,35 @@ class SessionStore:
             return self._write(session)
 
     def check_dofs(self, fset: FeatureSetModel) -> None:
-        """Refuse a feature on a DOF that is not a rotation channel of the neutral."""
+        """Refuse a feature on a DOF that is not a rotation channel of the neutral.
+
+        Parameters
+        ----------
+        fset : FeatureSetModel
+            A set sent by the page.
+
+        Raises
+        ------
+        EditorError
+            Naming the first feature on another DOF.
+        """
         for k, f in enumerate(fset.features):
             if f.dof not in self.dofs:
                 raise EditorError(f"features[{k}].dof: {f.dof!r} is not a rotation channel of the neutral")
 
     def load_set(self, expert: str, step: str) -> dict:
-        """A saved set of this expert (``step`` is practice or a theme)."""
+        """A saved set of this expert (``step`` is practice or a theme).
+
+        Parameters
+        ----------
+        %(expert)s
+        %(step_editor)s
+
+        Raises
+        ------
+        EditorError
+            If the expert has no such set or it is not valid.
+        """
         path = self.path(expert, f"{check_step(step)}.json")
         if not path.exists():
             raise EditorError(f"expert {expert!r} has no saved set {step!r}")
@@ -264,7 +386,12 @@ class SessionStore:
             raise EditorError(f"{path.name}: {one_line(exc)}") from None
 
     def saved_sets(self, expert: str) -> list[dict]:
-        """Which steps have a saved set, with their status."""
+        """Which steps have a saved set, with their status.
+
+        Parameters
+        ----------
+        %(expert)s
+        """
         out = []
         for step in STEPS:
             path = self.path(expert, f"{step}.json")

@@ -39,14 +39,31 @@ class EditorSource:
         return Camera(azimuth=self.display["azimuth"], elevation=self.display["elevation"])
 
     def visibility(self, fset) -> dict:
-        """Displacement of the markers when ``fset`` is added at w = 1 (cm, % height, px)."""
+        """Displacement of the markers when ``fset`` is added at w = 1 (cm, % height, px).
+
+        Parameters
+        ----------
+        fset : motion_core.style.rbf.FeatureSet
+            The features added to the neutral (weight 1).
+        """
         styled = synthesise(self.neutral, fset)
         return displacement_visibility(self.neutral, styled, camera=self.camera,
                                        scale=self.display["scale_px_per_unit"]).to_dict()
 
 
 def load_source(path) -> EditorSource:
-    """A neutral ``.bvh`` or a built synthesis study folder; errors name the file."""
+    """A neutral ``.bvh`` or a built synthesis study folder; errors name the file.
+
+    Parameters
+    ----------
+    path : str or Path
+        A neutral ``.bvh`` file, or a built synthesis study's folder.
+
+    Raises
+    ------
+    EditorError
+        If it is neither, or does not exist.
+    """
     path = Path(path)
     if path.is_dir():
         return _study_source(path)
@@ -78,7 +95,13 @@ def _study_source(folder: Path) -> EditorSource:
 def clip_payload(source: EditorSource) -> dict:
     """Everything the page needs to draw and edit the neutral: skeleton, channel values
     (full precision: the page's forward kinematics must match the library's), and per
-    joint the anatomical axes (the mapping the default theme sets use)."""
+    joint the anatomical axes (the mapping the default theme sets use).
+
+    Parameters
+    ----------
+    source : EditorSource
+        The neutral clip edited.
+    """
     clip = source.neutral
     sk = clip.skeleton
     jm = joint_map(sk, family=clip.metadata.get("family"))
