@@ -176,6 +176,27 @@ theme : str
     An affect or style theme of the thesis's studies: ``"happy"``, ``"sad"``,
     ``"energetic"``, ``"tired"``, ``"feminine"`` or ``"masculine"``."""
 
+# -- the reproduction of the thesis (studies.reproduce) ---------------------------------
+
+docdict["cls_motion"] = """
+cls : str
+    A class of walks: ``"neutral"``, ``"happy"``, ``"sad"``, ``"tired"``, ``"energetic"``,
+    ``"feminine"``, ``"masculine"`` (and, in the Bandai data, ``"old"``, ``"young"``)."""
+
+docdict["dataset_bandai"] = """
+dataset : {"dataset-1", "dataset-2"}, default "dataset-1"
+    The Bandai data set (ignored for the walker)."""
+
+docdict["ctx_reproduce"] = """
+ctx : studies.reproduce.registry.RunContext
+    The run's settings (output folder, quick, data, seed)."""
+
+docdict["ch_part"] = """
+ch : studies.reproduce.registry.Chapter
+    The chapter.
+part : studies.reproduce.registry.Part
+    One of its parts."""
+
 # -- CoTW (chapter 4) --------------------------------------------------------------------
 
 docdict["segment_length"] = """

@@ -14,8 +14,10 @@ from __future__ import annotations
 import json
 import time
 from pathlib import Path
+from motion_core.infrastructure.docs import fill_doc
 
 
+@fill_doc
 def run_reproduction(out, *, chapters=(4, 5, 6, 7, 8, 9), data=None, quick: bool = False, force: bool = False,
                      progress: bool = True, parts=None) -> dict:
     """Run (or reuse) the chapters' parts into ``out`` and write ``index.html``; with
@@ -27,6 +29,24 @@ def run_reproduction(out, *, chapters=(4, 5, 6, 7, 8, 9), data=None, quick: bool
     the agreements computed from the data apart from those by construction (``agreements``:
     ``data`` and ``construction``), the five largest differences, the seconds taken and per
     part whether it was computed, reused, skipped or failed (``part_counts``).
+
+    Parameters
+    ----------
+    out : str or Path
+        The reproduction's folder: new, empty or an earlier reproduction (updated).
+    chapters : iterable of int, default (4, 5, 6, 7, 8, 9)
+        The chapters run.
+    data : str or Path, optional
+        The Bandai folder (``dataset-1``, ``dataset-2``); the procedural walker's synthetic
+        walks when omitted.
+    quick : bool, default False
+        Fewer simulated studies, smaller grids and fewer walker walks.
+    force : bool, default False
+        Compute every part again, even where a saved result is current.
+    %(progress)s
+    parts : iterable of str, optional
+        Run only these parts (:func:`~studies.reproduce.registry.select_parts`); all by
+        default.
     """
     from analysis.reproduction_report import (agreements, comparison_table, counts, largest_differences, part_counts,
                                               write_page)

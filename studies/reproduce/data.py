@@ -20,6 +20,7 @@ from functools import lru_cache
 from pathlib import Path
 
 from motion_core.errors import ParameterError
+from motion_core.infrastructure.docs import fill_doc
 
 #: thesis class -> Bandai style in dataset-1 and dataset-2 (None: not recorded there)
 BANDAI_STYLES = {
@@ -31,6 +32,7 @@ DATASETS = ("dataset-1", "dataset-2")
 WALKER_CLASSES = ("neutral", "happy", "sad", "tired", "energetic", "feminine", "masculine")
 
 
+@fill_doc
 class MotionSource:
     """Walks and gait cycles of the thesis's classes.
 
@@ -56,24 +58,55 @@ class MotionSource:
         return self.bandai is not None
 
     def label(self, dataset: str | None = None) -> str:
-        """The data in words, for the page's 'data' column."""
+        """The data in words, for the page's 'data' column.
+
+        Parameters
+        ----------
+        dataset : str, optional
+            The Bandai data set named; both by default.
+        """
         if not self.real:
             return "SYNTHETIC walker"
         which = dataset or "dataset-1/-2"
         return f"Bandai {which} (motion capture)"
 
     def style_name(self, cls: str, dataset: str = "dataset-1") -> str | None:
+        """The Bandai style name of a class in a data set (None where that set did not record it).
+
+        Parameters
+        ----------
+        %(cls_motion)s
+        %(dataset_bandai)s
+
+        Raises
+        ------
+        ParameterError
+            If ``cls`` is not a class of :data:`BANDAI_STYLES`.
+        """
         if cls not in BANDAI_STYLES:
             raise ParameterError(f"class must be one of {', '.join(BANDAI_STYLES)}; got {cls!r}")
         return BANDAI_STYLES[cls][DATASETS.index(dataset)]
 
     def has(self, cls: str, dataset: str = "dataset-1") -> bool:
+        """Whether there are walks of the class (the walker has :data:`WALKER_CLASSES`).
+
+        Parameters
+        ----------
+        %(cls_motion)s
+        %(dataset_bandai)s
+        """
         if not self.real:
             return cls in WALKER_CLASSES
         return bool(self.files(cls, dataset))
 
     def files(self, cls: str, dataset: str = "dataset-1") -> list[Path]:
-        """The Bandai takes of a class (empty for the walker or a style not recorded)."""
+        """The Bandai takes of a class (empty for the walker or a style not recorded).
+
+        Parameters
+        ----------
+        %(cls_motion)s
+        %(dataset_bandai)s
+        """
         if not self.real:
             return []
         style = self.style_name(cls, dataset)
@@ -82,7 +115,20 @@ class MotionSource:
         return sorted((self.bandai / dataset).glob(f"{dataset}_walk_{style}_*.bvh"))
 
     def walks(self, cls: str, dataset: str = "dataset-1", *, limit: int | None = None) -> list:
-        """The class's walks: its Bandai takes read, or walker walks generated."""
+        """The class's walks: its Bandai takes read, or walker walks generated.
+
+        Parameters
+        ----------
+        %(cls_motion)s
+        %(dataset_bandai)s
+        limit : int, optional
+            At most this many Bandai takes (all by default; the walker's count is fixed).
+
+        Raises
+        ------
+        ParameterError
+            If the source has no walks of the class.
+        """
         if not self.has(cls, dataset):
             raise ParameterError(f"{self.label(dataset)} has no {cls!r} walks")
         if self.real:
@@ -94,13 +140,31 @@ class MotionSource:
 
     def cycles(self, cls: str, limit: int, dataset: str = "dataset-1", *, order: str = "start") -> list:
         """Up to ``limit`` accepted treadmill cycles of the class, taken round-robin over
-        its walks (:func:`studies.building.class_cycles`)."""
+        its walks (:func:`studies.building.class_cycles`).
+
+        Parameters
+        ----------
+        %(cls_motion)s
+        limit : int
+            At most this many cycles.
+        %(dataset_bandai)s
+        order : {"start", "middle"}, default "start"
+            Each walk's cycles in time order, or from the middle outwards.
+        """
         from studies.building import class_cycles
 
         return class_cycles(self.walks(cls, dataset), limit, order=order)
 
     def data_files(self, classes, datasets=DATASETS) -> list[Path]:
-        """Every file the given classes read (for the manifest's hashes)."""
+        """Every file the given classes read (for the manifest's hashes).
+
+        Parameters
+        ----------
+        classes : iterable of str
+            Classes of walks.
+        datasets : iterable of str, default DATASETS
+            The Bandai data sets.
+        """
         return [f for d in datasets for c in classes for f in self.files(c, d)] if self.real else []
 
 

@@ -67,9 +67,25 @@ class Tolerance(ConfigModel):
     rel: Annotated[float, Field(strict=True, ge=0)] = 0.0
 
     def allows(self, published: float, reproduced: float) -> bool:
+        """Whether ``reproduced`` is within this tolerance of ``published``.
+
+        Parameters
+        ----------
+        published : float
+            The thesis's value.
+        reproduced : float
+            This run's value.
+        """
         return abs(reproduced - published) <= max(self.abs, self.rel * abs(published)) + 1e-12
 
     def describe(self, units: str = "") -> str:
+        """The tolerance in words (``"± 0.05 s or ± 10%"``, ``"exact"``).
+
+        Parameters
+        ----------
+        units : str, optional
+            The value's units, after an absolute tolerance.
+        """
         parts = []
         if self.abs:
             parts.append(f"± {self.abs:g}{(' ' + units) if units else ''}")
@@ -183,6 +199,18 @@ class Published(ConfigModel):
         return self
 
     def chapter(self, number: int) -> Chapter:
+        """The chapter of ``number``.
+
+        Parameters
+        ----------
+        number : int
+            A chapter number (4 to 9).
+
+        Raises
+        ------
+        ParameterError
+            If the published values have no such chapter.
+        """
         for ch in self.chapters:
             if ch.number == number:
                 return ch
@@ -190,6 +218,18 @@ class Published(ConfigModel):
                              f"got {number!r}")
 
     def value(self, value_id: str) -> Value:
+        """The published value of ``value_id``.
+
+        Parameters
+        ----------
+        value_id : str
+            A value's id in ``published.yaml``.
+
+        Raises
+        ------
+        ParameterError
+            If there is none.
+        """
         for ch in self.chapters:
             for v in ch.values:
                 if v.id == value_id:
@@ -197,10 +237,23 @@ class Published(ConfigModel):
         raise ParameterError(f"no published value {value_id!r}")
 
     def erratum(self, erratum_id: str) -> Erratum:
+        """The erratum of ``erratum_id``.
+
+        Parameters
+        ----------
+        erratum_id : str
+            An erratum's id in ``published.yaml``.
+        """
         return next(e for e in self.errata if e.id == erratum_id)
 
 
 @lru_cache(maxsize=4)
 def load_published(path=PUBLISHED_FILE) -> Published:
-    """Read and validate the published values (cached per path)."""
+    """Read and validate the published values (cached per path).
+
+    Parameters
+    ----------
+    path : str or Path, default PUBLISHED_FILE
+        The YAML of the published values (the package's ``published.yaml``).
+    """
     return load_config(Published, path, "published values")

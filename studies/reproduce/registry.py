@@ -31,6 +31,7 @@ from motion_core.infrastructure.storage import replace_file
 
 from .data import MotionSource
 from .results import PartResult
+from motion_core.infrastructure.docs import fill_doc
 
 CHAPTER_MODULES = {n: f"studies.reproduce.ch{n}" for n in (4, 5, 6, 7, 8, 9)}
 MANIFEST = "manifest.json"
@@ -62,12 +63,24 @@ class RunContext:
         self.source = MotionSource(self.data, quick=self.quick)
 
     def pick(self, quick, full):
-        """``quick`` in a quick run, else ``full``."""
+        """``quick`` in a quick run, else ``full``.
+
+        Parameters
+        ----------
+        quick, full : object
+            The setting of a quick and of a full run.
+        """
         return quick if self.quick else full
 
     def rel(self, path) -> str:
         """``path`` (a file the run wrote) relative to the output folder, as the page and
-        the saved results name it."""
+        the saved results name it.
+
+        Parameters
+        ----------
+        path : str or Path
+            A file under :attr:`out`.
+        """
         return str(Path(path).relative_to(self.out))
 
     def settings(self) -> dict:
@@ -91,11 +104,31 @@ class Chapter:
     parts: tuple
 
     def folder(self, out: Path, part: Part) -> Path:
+        """The folder of a part's outputs, ``out/ch<N>/<part>``.
+
+        Parameters
+        ----------
+        out : Path
+            The reproduction's folder.
+        part : Part
+            One of the chapter's parts.
+        """
         return Path(out) / f"ch{self.number}" / part.name
 
 
 def chapter(number: int) -> Chapter:
-    """The :class:`Chapter` of ``number`` (4-9)."""
+    """The :class:`Chapter` of ``number`` (4-9).
+
+    Parameters
+    ----------
+    number : int
+        A chapter number, 4 to 9.
+
+    Raises
+    ------
+    ParameterError
+        For another number.
+    """
     if number not in CHAPTER_MODULES:
         raise ParameterError(f"chapter must be one of {', '.join(map(str, CHAPTER_MODULES))}; got {number!r}")
     return import_module(CHAPTER_MODULES[number]).CHAPTER
@@ -108,7 +141,15 @@ KEEP_SESSIONS = 10
 def prune_sessions(folder: Path, k: int) -> None:
     """Remove ``folder``, the session files of a part's ``k``-th simulated study (from 1),
     once analysed, when ``k`` is past :data:`KEEP_SESSIONS` (a full run simulates 100
-    studies per set; the first ones stay for the reader to recount)."""
+    studies per set; the first ones stay for the reader to recount).
+
+    Parameters
+    ----------
+    folder : Path
+        The session files of one simulated study.
+    k : int
+        The study's number among the part's, from 1.
+    """
     if k > KEEP_SESSIONS:
         shutil.rmtree(folder, ignore_errors=True)
 
@@ -145,8 +186,17 @@ def library_versions() -> dict:
     return {k: v for k, v in software_versions().items() if k not in ("affectlab", "platform")}
 
 
+@fill_doc
 def inputs_hash(ctx: RunContext, ch: Chapter, part: Part, code: str) -> tuple[str, dict]:
-    """The part's inputs (for the manifest) and their SHA-256."""
+    """The part's inputs (for the manifest) and their SHA-256.
+
+    Parameters
+    ----------
+    %(ctx_reproduce)s
+    %(ch_part)s
+    code : str
+        The hash of the code (:func:`code_hash`): a result saved by other code is not current.
+    """
     files = sorted({Path(f) for f in part.inputs(ctx)})
     inputs = {"part": f"ch{ch.number}.{part.name}", "settings": ctx.settings(), "code": code,
               "libraries": library_versions(), "files": {str(f): _sha256_file(f) for f in files}}
@@ -170,7 +220,13 @@ class ChapterRun:
         """For a value no part of this run gave: ``(not_run, missing)`` reasons for
         :func:`~studies.reproduce.results.compare`, from the skipped or failed part it
         belongs to (its last saved result names it; else every such part that never saved
-        one); ``("", "")`` when no part was skipped or failed."""
+        one); ``("", "")`` when no part was skipped or failed.
+
+        Parameters
+        ----------
+        value_id : str
+            A published value's id.
+        """
         records = {p["name"]: p for p in self.parts if p["status"] in ("skipped", "failed")}
         owners = [k for k in records if value_id in (self.value_ids.get(k) or ())] or \
             [k for k in records if self.value_ids.get(k) is None]
@@ -242,10 +298,25 @@ def _run_collecting_warnings(part: Part, ctx: RunContext, folder: Path):
     return result, f"{sum(kinds.values())} warning(s) of {len(kinds)} kind(s) while computing, e.g. {top}"
 
 
+@fill_doc
 def run_part(ctx: RunContext, ch: Chapter, part: Part, manifest: dict, code: str, *, force: bool,
              reuse_only: bool = False) -> tuple:
     """Run or reuse one part; returns ``(PartResult, record)``. With ``reuse_only`` a part
-    whose saved result is not current is skipped (an empty result) rather than computed."""
+    whose saved result is not current is skipped (an empty result) rather than computed.
+
+    Parameters
+    ----------
+    %(ctx_reproduce)s
+    %(ch_part)s
+    manifest : dict
+        The reproduction's manifest (``parts``: the saved results' input hashes); updated.
+    code : str
+        The hash of the code (:func:`code_hash`): a result saved by other code is not current.
+    force : bool
+        Compute it even when its saved result is current.
+    reuse_only : bool, default False
+        Skip (not compute) a part whose saved result is not current.
+    """
     key = f"ch{ch.number}.{part.name}"
     folder = ch.folder(ctx.out, part)
     saved = folder / "result.json"
@@ -298,6 +369,18 @@ def select_parts(numbers, parts) -> set | None:
 
     >>> sorted(select_parts([5, 8], ["ch8.perception"]))
     ['ch8.perception']
+
+    Parameters
+    ----------
+    numbers : iterable of int
+        The chapters of the run.
+    parts : iterable of str or None
+        Part names, bare (``"perception"``) or as ``ch<N>.<part>``.
+
+    Raises
+    ------
+    ParameterError
+        For a name no chosen chapter has, or a bare name two of them have.
     """
     if not parts:
         return None
@@ -314,10 +397,22 @@ def select_parts(numbers, parts) -> set | None:
     return {k for k, name in keys.items() if k in parts or name in parts}
 
 
+@fill_doc
 def run_chapters(ctx: RunContext, numbers, *, force: bool = False, parts=None) -> list[ChapterRun]:
     """Run (or reuse) every part of the given chapters, one progress bar per chapter.
     With ``parts`` (see :func:`select_parts`) only those are run; the others are reused
-    when their saved results are current and skipped otherwise."""
+    when their saved results are current and skipped otherwise.
+
+    Parameters
+    ----------
+    %(ctx_reproduce)s
+    numbers : iterable of int
+        The chapters.
+    force : bool, default False
+        Compute every chosen part, even where a saved result is current.
+    parts : iterable of str, optional
+        The parts chosen (:func:`select_parts`); all by default.
+    """
     from tqdm import tqdm
 
     chosen = select_parts(numbers, parts)

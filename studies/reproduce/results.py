@@ -67,7 +67,13 @@ class Reproduced:
     printed_df: tuple | None = None
 
     def text(self, units: str = "") -> str:
-        """The reproduction as the page prints it."""
+        """The reproduction as the page prints it.
+
+        Parameters
+        ----------
+        units : str, optional
+            The value's units, printed after it.
+        """
         if self.value is None or not math.isfinite(self.value):
             return "–"
         text = _number(self.value)
@@ -120,6 +126,18 @@ class PartResult:
     tables: dict = field(default_factory=dict)      # name -> list of row dicts (shown on the page)
 
     def add(self, value_id: str, value, **kw) -> None:
+        """Record the reproduction of a published value.
+
+        Parameters
+        ----------
+        value_id : str
+            The published value's id.
+        value : Reproduced, float or None
+            The reproduction, or its number (None: not reproduced).
+        **kw
+            The other fields of :class:`Reproduced` when ``value`` is a number (``data``,
+            ``sd``, ``df``, ``p``, ``note``, ...).
+        """
         self.values[value_id] = value if isinstance(value, Reproduced) else Reproduced(
             None if value is None else float(value), **kw)
 
@@ -130,6 +148,13 @@ class PartResult:
 
     @classmethod
     def from_dict(cls, data: dict) -> "PartResult":
+        """A part's result as :meth:`to_dict` saved it (``result.json``).
+
+        Parameters
+        ----------
+        data : dict
+            The parsed JSON: ``values``, ``figures``, ``notes``, ``missing``, ``tables``.
+        """
         values = {}
         for k, v in data.get("values", {}).items():
             v = {**v, **{k: tuple(v[k]) for k in ("df", "printed_df") if v.get(k) is not None}}
@@ -138,6 +163,13 @@ class PartResult:
                    dict(data.get("missing", {})), dict(data.get("tables", {})))
 
     def merge(self, other: "PartResult") -> None:
+        """Add another part's values, figures, notes, reasons and tables to this one.
+
+        Parameters
+        ----------
+        other : PartResult
+            The other part's result (its values win over same-named ones).
+        """
         self.values.update(other.values)
         self.figures += other.figures
         self.notes += other.notes
@@ -163,7 +195,19 @@ class Comparison:
 def compare(value, reproduced: Reproduced | None, *, missing: str = "", not_run: str = "") -> Comparison:
     """Hold ``reproduced`` against the published ``value`` (see the module); ``not_run``
     (why, e.g. the parts skipped) makes a value without reproduction or reason *notrun*
-    rather than *cannot*."""
+    rather than *cannot*.
+
+    Parameters
+    ----------
+    value : studies.reproduce.published.Value
+        The published value.
+    reproduced : Reproduced or None
+        This run's reproduction.
+    missing : str, optional
+        Why it could not be reproduced.
+    not_run : str, optional
+        Why its part did not run.
+    """
     if value.cannot is not None:
         return Comparison(value, reproduced, "cannot", value.cannot, None)
     if reproduced is None or reproduced.value is None or not math.isfinite(reproduced.value):
@@ -191,7 +235,17 @@ def _scaled(value, reproduced) -> float:
 
 
 def summarise(values: list, data: str, **kw) -> Reproduced:
-    """The median of a simulated quantity over studies with its central 95%."""
+    """The median of a simulated quantity over studies with its central 95%.
+
+    Parameters
+    ----------
+    values : list of float or None
+        The quantity in each simulated study (None and non-finite values left out).
+    data : str
+        The data in words (the page's 'data' column).
+    **kw
+        Other fields of :class:`Reproduced` (``note``, ...).
+    """
     import numpy as np
 
     arr = np.asarray([v for v in values if v is not None and math.isfinite(v)], float)
