@@ -23,13 +23,15 @@ FORMULA_STARTS = ("=", "+", "-", "@", "\t", "\r")
 def html_text(value) -> str:
     """``value`` as text safe to place in HTML content or a quoted attribute.
 
-    >>> html_text('<script>alert("x")</script>')
-    '&lt;script&gt;alert(&quot;x&quot;)&lt;/script&gt;'
-
     Parameters
     ----------
     value : object
         Anything; its ``str()`` is escaped (``&``, ``<``, ``>``, both quotes).
+
+    Examples
+    --------
+    >>> html_text('<script>alert("x")</script>')
+    '&lt;script&gt;alert(&quot;x&quot;)&lt;/script&gt;'
     """
     return html.escape(str(value), quote=True)
 
@@ -39,15 +41,17 @@ def spreadsheet_cell(value):
     ``= + - @``, a tab or a carriage return gets a leading ``'``. Anything that is not
     text, and text that is a plain number (``"-0.5"``), is returned unchanged.
 
-    >>> spreadsheet_cell('=HYPERLINK("http://x","y")')
-    '\\'=HYPERLINK("http://x","y")'
-    >>> spreadsheet_cell(-0.5), spreadsheet_cell("-0.5"), spreadsheet_cell("happy")
-    (-0.5, '-0.5', 'happy')
-
     Parameters
     ----------
     value : object
         A cell of a table about to be written as CSV.
+
+    Examples
+    --------
+    >>> spreadsheet_cell('=HYPERLINK("http://x","y")')
+    '\\'=HYPERLINK("http://x","y")'
+    >>> spreadsheet_cell(-0.5), spreadsheet_cell("-0.5"), spreadsheet_cell("happy")
+    (-0.5, '-0.5', 'happy')
     """
     if not isinstance(value, str) or not value.startswith(FORMULA_STARTS):
         return value

@@ -28,15 +28,17 @@ class SpssLimitWarning(UserWarning):
 def byte_chunks(text: str, limit: int) -> list[str]:
     """``text`` in pieces of at most ``limit`` UTF-8 bytes, never splitting a character.
 
-    >>> byte_chunks("aébc", 2)
-    ['a', 'é', 'bc']
-
     Parameters
     ----------
     text : str
         Any text.
     limit : int
         Bytes per piece, at least 4 (the longest UTF-8 character).
+
+    Examples
+    --------
+    >>> byte_chunks("aébc", 2)
+    ['a', 'é', 'bc']
     """
     data, pieces = text.encode("utf-8"), []
     while data:
@@ -104,13 +106,15 @@ def _fitted(text: str, limit: int, what: str, documents: list) -> str:
 def code_text(code) -> str:
     """A value code as written in a codebook or message: ``2`` for 2.0.
 
-    >>> code_text(2.0), code_text(1), code_text(0.5)
-    ('2', '1', '0.5')
-
     Parameters
     ----------
     code : int, float or str
         The code of a value label.
+
+    Examples
+    --------
+    >>> code_text(2.0), code_text(1), code_text(0.5)
+    ('2', '1', '0.5')
     """
     return f"{code:g}" if isinstance(code, float) else str(code)
 
@@ -118,15 +122,17 @@ def variable_name(text: str, taken=()) -> str:
     """A valid, unique SPSS variable name for ``text``: letters, digits and ``_``,
     starting with a letter, at most 64 characters.
 
-    >>> variable_name("happy HT"), variable_name("ratings k4 w0.7"), variable_name("1st")
-    ('happy_HT', 'ratings_k4_w0_7', 'v_1st')
-
     Parameters
     ----------
     text : str
         What the variable holds (a column name, a label).
     taken : iterable of str, optional
         Names already used; the name differs from each ignoring case (``_2``, ``_3``, ...).
+
+    Examples
+    --------
+    >>> variable_name("happy HT"), variable_name("ratings k4 w0.7"), variable_name("1st")
+    ('happy_HT', 'ratings_k4_w0_7', 'v_1st')
     """
     name = re.sub(r"[^A-Za-z0-9_]", "_", str(text)).strip("_") or "v"
     if not name[0].isalpha():

@@ -244,17 +244,19 @@ def write_text_atomic(path: Path, text: str) -> None:
 def format_value(value, kind: str) -> str:
     """A cell's text in a report (not yet escaped).
 
-    >>> format_value(0.00001, "p"), format_value(0.0432, "p"), format_value(float("nan"), "number")
-    ('< 0.001', '0.043', '–')
-    >>> format_value(104.123, "number"), format_value(True, "bool"), format_value(13.0, "int")
-    ('104.12', 'yes', '13')
-
     Parameters
     ----------
     value : object
         The cell; None, NaN and ``pd.NA`` are missing (``–``).
     kind : {"number", "int", "percent", "p", "bool", "text"}
         How to print it (:class:`Column`).
+
+    Examples
+    --------
+    >>> format_value(0.00001, "p"), format_value(0.0432, "p"), format_value(float("nan"), "number")
+    ('< 0.001', '0.043', '–')
+    >>> format_value(104.123, "number"), format_value(True, "bool"), format_value(13.0, "int")
+    ('104.12', 'yes', '13')
     """
     if value is None or (isinstance(value, float) and math.isnan(value)) or value is pd.NA:
         return MISSING

@@ -150,13 +150,15 @@ def n_limbs(condition: str) -> int:
 def condition_order(conditions) -> list:
     """Neutral, then by number of regions, each group in Table 5.1's H, T, A, L order.
 
-    >>> condition_order(["HT", "full", "A", "H", "neutral"])
-    ['neutral', 'H', 'A', 'HT', 'full']
-
     Parameters
     ----------
     conditions : iterable of str
         Conditions (region letters, ``"neutral"``, ``"full"``).
+
+    Examples
+    --------
+    >>> condition_order(["HT", "full", "A", "H", "neutral"])
+    ['neutral', 'H', 'A', 'HT', 'full']
     """
     def key(c):
         if c in SPECIAL:
@@ -379,9 +381,6 @@ def _participant_offsets(norm: pd.DataFrame, cap: bool) -> pd.DataFrame:
 def model_prediction(single_means: dict, combination: str, C: float) -> float:
     """Eq. 5.2 (with min): ``min(sum of single-limb ratings, 1) - C``.
 
-    >>> model_prediction({"H": 0.3, "A": 0.5}, "HA", 0.1)
-    0.7
-
     Parameters
     ----------
     single_means : dict of str to float
@@ -390,5 +389,10 @@ def model_prediction(single_means: dict, combination: str, C: float) -> float:
         The regions of the condition (``"HA"``).
     C : float
         The offset (mean of calculated minus perceived).
+
+    Examples
+    --------
+    >>> model_prediction({"H": 0.3, "A": 0.5}, "HA", 0.1)
+    0.7
     """
     return round(min(sum(single_means[r] for r in combination), 1.0) - C, 12)

@@ -197,6 +197,22 @@ ch : studies.reproduce.registry.Chapter
 part : studies.reproduce.registry.Part
     One of its parts."""
 
+docdict["ctx_folder_part"] = """
+ctx : studies.reproduce.registry.RunContext
+    The run's settings (output folder, quick, data, seed) and its motion source.
+folder : Path
+    The part's output folder (``OUT/ch<N>/<part>``): its figures and tables go there."""
+
+docdict["published"] = """
+published : studies.reproduce.published.Published
+    The thesis's published values (:func:`studies.reproduce.published.load_published`)."""
+
+docdict["noise_person_sd"] = """
+noise : float
+    The SD of one rating's noise, scale points.
+person_sd : float
+    The SD of a respondent's own offset (the same on every item), scale points."""
+
 # -- CoTW (chapter 4) --------------------------------------------------------------------
 
 docdict["segment_length"] = """

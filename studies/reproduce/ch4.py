@@ -16,6 +16,7 @@ import numpy as np
 
 from .registry import Chapter, Part
 from .results import FigureOut, PartResult, Reproduced
+from motion_core.infrastructure.docs import fill_doc
 
 LENGTHS = (310, 166, 155, 328, 228, 102)          # Table 4.3's six sequences
 TIMED = ("UTW", "DTW", "CTW", "CoTW")
@@ -45,7 +46,14 @@ def _timing_walks(ctx) -> list:
             for s in ("neutral", "sad", "happy", "tired") for a in (1, 2)]
 
 
+@fill_doc
 def run_timings(ctx, folder) -> PartResult:
+    """Table 4.3: the run times of UTW, DTW, CTW and CoTW on pairs of joint-angle sequences of growing length.
+
+    Parameters
+    ----------
+    %(ctx_folder_part)s
+    """
     from motion_core.warping import cotw, ctw_warp, dtw_warp, utw
     from motion_core.warping.comparison import cut_pairs, moving_joint_angles, time_warps
 
@@ -98,7 +106,18 @@ def _timing_figure(mean, times, folder) -> str:
 # -- Figs. 4.6 (c), 4.8, 4.9 ----------------------------------------------------------------
 def signals(m: int = 80):
     """Fig. 4.8's pair: a sinusoid reference and, as input, a sum of sinusoids whose
-    main one runs on a bent clock; shapes (m, 1)."""
+    main one runs on a bent clock; shapes (m, 1).
+
+    Parameters
+    ----------
+    m : int, default 80
+        Frames of each signal.
+
+    Returns
+    -------
+    x, ref : ndarray, shape (m, 1)
+        The input and the reference.
+    """
     t = np.arange(m) / (m - 1)
     ref = np.sin(2 * np.pi * 3 * t)
     clock = t + 0.045 * np.sin(2 * np.pi * t) + 0.02 * np.sin(4 * np.pi * t)
@@ -118,7 +137,14 @@ def _warp_curve(x, ref, settings):
     return out
 
 
+@fill_doc
 def run_signals(ctx, folder) -> PartResult:
+    """Figs. 4.6 (c), 4.8 and 4.9: CoTW of the sinusoid pair (:func:`signals`) over slacks and segment lengths.
+
+    Parameters
+    ----------
+    %(ctx_folder_part)s
+    """
     x, ref = signals()
     result = PartResult()
     slacks = _warp_curve(x, ref, [(23, d) for d in range(0, 20)])   # every slack: the plateau is a number
@@ -177,7 +203,14 @@ def _hip_flexion(clip) -> int:
     return clip.dof_names.index(anatomical_channel(clip, jm["right_hip"], "flex"))
 
 
+@fill_doc
 def run_search(ctx, folder) -> PartResult:
+    """Figs. 4.7 and 4.10-4.12: the parameter search of CoTW on a tired and an energetic walk.
+
+    Parameters
+    ----------
+    %(ctx_folder_part)s
+    """
     from dataclasses import replace
 
     from motion_core.preparation import unwrap_angles
@@ -326,7 +359,14 @@ def _foot_trajectories(ctx):
     return out
 
 
+@fill_doc
 def run_reference(ctx, folder) -> PartResult:
+    """Fig. 4.13: the reference a set of foot trajectories is aligned to, by each method of choosing it.
+
+    Parameters
+    ----------
+    %(ctx_folder_part)s
+    """
     from analysis.plotting import report_style, save_figure
     from motion_core.alignment import default_cotw_parameters
     from motion_core.warping import align_all, select_reference, utw
@@ -377,6 +417,19 @@ def quality_grid(m: int, n: int):
     frames to the largest segment's bound (``delta <= lambda - 4``), ``n`` of each,
     spaced geometrically: short segments with small slack and long ones with large.
 
+    Parameters
+    ----------
+    m : int
+        Frames of the reference.
+    n : int
+        Values of each (fewer when rounding makes two equal).
+
+    Returns
+    -------
+    lambdas, slacks : ndarray of int
+
+    Examples
+    --------
     >>> [a.tolist() for a in quality_grid(300, 3)]
     [[10, 32, 100], [2, 9, 45]]
     """
@@ -385,7 +438,14 @@ def quality_grid(m: int, n: int):
     return lambdas, slacks
 
 
+@fill_doc
 def run_quality(ctx, folder) -> PartResult:
+    """Fig. 4.14: the quality of each warping method (distance and correlation after warping) over a grid of CoTW's parameters.
+
+    Parameters
+    ----------
+    %(ctx_folder_part)s
+    """
     from scipy import stats
 
     from motion_core.warping.comparison import METHODS, joint_angle_pair, warp_quality

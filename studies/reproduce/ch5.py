@@ -18,6 +18,7 @@ import pandas as pd
 
 from .registry import Chapter, Part
 from .results import FigureOut, PartResult, summarise
+from motion_core.infrastructure.docs import fill_doc
 
 CLASSES = ("neutral", "happy", "sad")
 #: Single-region levels of the simulated observers (on 0..1, neutral 0 and the full walk
@@ -41,7 +42,14 @@ COMBINATION_SD = 0.07
 
 
 # -- averages --------------------------------------------------------------------------------
+@fill_doc
 def run_averages(ctx, folder) -> PartResult:
+    """The additivity study's average walks and stimuli (section 5.2): per class the average of its cycles, and the region substitutions of Table 5.1.
+
+    Parameters
+    ----------
+    %(ctx_folder_part)s
+    """
     from motion_core import joint_map
     from motion_core.alignment import average_cycles
     from motion_core.cycles import closure_error
@@ -127,9 +135,15 @@ def _frames(clips, folder, ctx) -> str:
 
 
 # -- perception ------------------------------------------------------------------------------
+@fill_doc
 def observer(published):
     """The simulated participants: the additivity observer with the thesis's offsets C
-    (happy; sad capped at 1, which Eq. 5.2 subtracts after the cap) and :data:`REGION_LEVELS`."""
+    (happy; sad capped at 1, which Eq. 5.2 subtracts after the cap) and :data:`REGION_LEVELS`.
+
+    Parameters
+    ----------
+    %(published)s
+    """
     from studies.additivity.simulate import ObserverModel
 
     offsets = {"happy": published.value("f5_9_c_happy").value, "sad": published.value("f5_9_c_sad_capped").value}
@@ -138,15 +152,33 @@ def observer(published):
                          p_fail_validation=0.0)
 
 
+@fill_doc
 def validation_confusion(published) -> dict:
-    """Table 5.2 as shares: shown class -> {named class: share}."""
+    """Table 5.2 as shares: shown class -> {named class: share}.
+
+    Parameters
+    ----------
+    %(published)s
+    """
     return {shown: {named: published.value(f"t5_2_{shown}_{named}").value / 100.0 for named in CLASSES}
             for shown in ("happy", "neutral", "sad")}
 
 
+@fill_doc
 def simulate_study(model, confusion: dict, n: int, rng):
     """One simulated study: validation answers and ratings of ``n`` participants, as
-    :class:`analysis.additivity.model.AdditivityData`."""
+    :class:`analysis.additivity.model.AdditivityData`.
+
+    Parameters
+    ----------
+    model : studies.additivity.simulate.ObserverModel
+        How the simulated participants rate (:func:`observer`).
+    confusion : dict
+        Table 5.2 as shares (:func:`validation_confusion`): how they answer the validation.
+    n : int
+        Participants.
+    %(rng)s
+    """
     from analysis.additivity.model import AdditivityData
     from studies.additivity.config import table_5_1
     from studies.additivity.simulate import simulate_ratings
@@ -161,7 +193,13 @@ def simulate_study(model, confusion: dict, n: int, rng):
 
 
 def study_numbers(data) -> dict:
-    """Every chapter-5 number of one study: value id -> (value, df or None)."""
+    """Every chapter-5 number of one study: value id -> (value, df or None).
+
+    Parameters
+    ----------
+    data : analysis.additivity.model.AdditivityData
+        One (simulated) study's answers.
+    """
     from scipy import stats
 
     from analysis.additivity import model as A
@@ -196,7 +234,14 @@ def study_numbers(data) -> dict:
     return out
 
 
+@fill_doc
 def run_perception(ctx, folder) -> PartResult:
+    """Simulated additivity studies at the thesis's size: the medians of their chapter-5 numbers over the studies, with their central 95%%.
+
+    Parameters
+    ----------
+    %(ctx_folder_part)s
+    """
     from .published import load_published
 
     published = load_published()

@@ -18,6 +18,7 @@ import numpy as np
 
 from .registry import Chapter, Part
 from .results import FigureOut, PartResult, Reproduced
+from motion_core.infrastructure.docs import fill_doc
 
 #: the thesis's CMU inputs (Table 6.1) and our stand-ins in dataset-1
 CMU_INPUTS = ("sad", "masculine", "tired", "energetic")
@@ -35,10 +36,25 @@ def _dataset(ctx, dataset):
     return dataset if ctx.source.real else "dataset-1"
 
 
+@fill_doc
 def neutral_pool(ctx, dataset):
     """Three neutral cycles to choose from (Eq. 6.14) and another neutral cycle to
     translate onto, as the style benchmark takes them: early cycles of the first neutral
-    take, a middle cycle of the last (dataset-1's one take: its fourth cycle)."""
+    take, a middle cycle of the last (dataset-1's one take: its fourth cycle).
+
+    Parameters
+    ----------
+    %(ctx_reproduce)s
+    dataset : {"dataset-1", "dataset-2"}
+        The Bandai data set (the walker's walks for a synthetic run).
+
+    Returns
+    -------
+    pool : list of MotionClip
+        The three neutral cycles.
+    target : MotionClip
+        The cycle translated onto.
+    """
     from motion_core.cycles import walk_cycles
 
     walks = ctx.source.walks("neutral", _dataset(ctx, dataset))
@@ -58,7 +74,14 @@ def _inputs(ctx, cls, dataset, *, all_takes: bool):
     return [c[1] if len(c) > 1 else c[0] for c in out]
 
 
+@fill_doc
 def run_extraction(ctx, folder) -> PartResult:
+    """Chapter 6's extraction: each stylistic input's movement, posture and time features against the neutral pool (Eq. 6.14).
+
+    Parameters
+    ----------
+    %(ctx_folder_part)s
+    """
     from motion_core.style import extract_style
 
     result = PartResult()
@@ -175,7 +198,14 @@ def _omega_figure(extracted, folder) -> str:
 
 
 # -- Fig. 6.5 --------------------------------------------------------------------------------
+@fill_doc
 def run_speeds(ctx, folder) -> PartResult:
+    """Fig. 6.5: the time features extracted from the neutral cycle played at other speeds.
+
+    Parameters
+    ----------
+    %(ctx_folder_part)s
+    """
     from analysis.plotting import report_style, save_figure
     from motion_core.style import extract_style
     from motion_core.warping import utw
@@ -210,7 +240,14 @@ TRANSLATED = (("t6_4", "sad", "dataset-1", "sad"), ("t6_4", "masculine", "datase
               ("t6_5", "tired", "dataset-2", "wtired"), ("t6_5", "energetic", "dataset-2", "wenergetic"))
 
 
+@fill_doc
 def run_translation(ctx, folder) -> PartResult:
+    """Chapter 6's translations: the extracted styles added to another neutral cycle, and their gait measures beside the thesis's.
+
+    Parameters
+    ----------
+    %(ctx_folder_part)s
+    """
     from motion_core.style import extract_style, gait_measures, translate_style
 
     from .published import load_published

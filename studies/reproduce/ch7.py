@@ -21,6 +21,7 @@ import numpy as np
 
 from .registry import Chapter, Part
 from .results import FigureOut, PartResult, Reproduced, summarise
+from motion_core.infrastructure.docs import fill_doc
 
 THEMES = ("happy", "sad", "energetic", "tired", "feminine", "masculine")
 KS, WS = (1, 4, 7, 10), (0.4, 0.7, 1.0, 1.3)        # 7.6.4
@@ -33,7 +34,14 @@ MAX_NFEV = 200
 
 
 # -- Table 7.1, Figs. 7.4-7.5 ----------------------------------------------------------------
+@fill_doc
 def run_rbf(ctx, folder) -> PartResult:
+    """Table 7.1 and Figs. 7.4-7.5: the RBF fit of each theme's feature differences (error against the number of neurons).
+
+    Parameters
+    ----------
+    %(ctx_folder_part)s
+    """
     from motion_core.cycles import walk_cycles
     from motion_core.style import rmse_curve
     from motion_core.style.rbf import aligned_difference
@@ -125,7 +133,14 @@ def _rmse_figure(curves, folder) -> str:
 
 
 # -- Tables 7.3-7.4, Figs. 7.8 and 7.10 ------------------------------------------------------
+@fill_doc
 def run_experts(ctx, folder) -> PartResult:
+    """Tables 7.3-7.4 and Figs. 7.8, 7.10: simulated experts' sessions in the feature editor, aggregated by Eq. 7.5.
+
+    Parameters
+    ----------
+    %(ctx_folder_part)s
+    """
     from motion_core import write_bvh
     from motion_core.alignment import average_cycles
     from studies.editor.aggregate import aggregate_sessions
@@ -242,12 +257,24 @@ def _figure_7_10(table, folder) -> str:
 
 
 # -- Table 7.5, Figs. 7.12 and 7.14, Table 7.2 -----------------------------------------------
+@fill_doc
 def calibrated_observer(published, *, noise: float = 0.6, person_sd: float = 0.05, base: float = 0.05):
     """A :class:`~studies.style.simulate.StyleObserver` whose per-theme slopes of w and k
     give Table 7.5's F values in expectation: for ``L`` levels of ``n_l`` ratings each,
     ``F - 1 ~ n_l * sum_l (mu_l - mu)^2 / ((L - 1) * s^2)`` with the level means ``mu_l =
     (hi - lo) * slope * x_l`` and ``s^2`` the variance of one rating (noise, the person's
-    offset and rounding)."""
+    offset and rounding).
+
+    Parameters
+    ----------
+    %(published)s
+    noise : float, default 0.6
+        The SD of one rating's noise, rating-scale units.
+    person_sd : float, default 0.05
+        The SD of a rater's own offset, on the 0..1 level (before it is mapped to the scale).
+    base : float, default 0.05
+        The level at w = 0 and k = 0, on 0..1 (mapped to the scale).
+    """
     from studies.style.simulate import StyleObserver
 
     n = int(published.value("ch7_raters").value)
@@ -264,7 +291,14 @@ def calibrated_observer(published, *, noise: float = 0.6, person_sd: float = 0.0
     return StyleObserver(base=base, noise=noise, person_sd=person_sd, themes=slopes)
 
 
+@fill_doc
 def run_synthesis(ctx, folder) -> PartResult:
+    """Table 7.5, Figs. 7.12 and 7.14 and Table 7.2: simulated synthesis and inversion studies of the calibrated observer (:func:`calibrated_observer`).
+
+    Parameters
+    ----------
+    %(ctx_folder_part)s
+    """
     from analysis.style.tables import cell_means, inversion_summary, weight_feature_anova
     from analysis.style.figures import figure_7_12, figure_7_14
     from studies.style.simulate import simulate_inversion_ratings, simulate_style_ratings

@@ -24,6 +24,7 @@ import pandas as pd
 from .ch8_perception import perception_files, run_perception
 from .registry import Chapter, Part
 from .results import FigureOut, PartResult, Reproduced
+from motion_core.infrastructure.docs import fill_doc
 
 FAMILIES = {"KNN": ("Euclidean", "City block", "Cosine", "Correlation"), "SVM": ("Linear", "Quadratic", "Cubic", "GRBF"),
             "RBFNN": ("Gaussian",)}
@@ -35,8 +36,14 @@ NETWORK = {"goal": 0.0, "spread": "median", "max_neurons": 10, "selection": "new
 
 
 
+@fill_doc
 def cycle_sets(ctx) -> dict:
-    """Name -> (CycleSet, dataset label) of the data the recognition runs on."""
+    """Name -> (CycleSet, dataset label) of the data the recognition runs on.
+
+    Parameters
+    ----------
+    %(ctx_reproduce)s
+    """
     from motion_core.recognition import cycle_set_from_walks
 
     src = ctx.source
@@ -51,7 +58,14 @@ def cycle_sets(ctx) -> dict:
     return out
 
 
+@fill_doc
 def run_recognition(ctx, folder) -> PartResult:
+    """Table 8.1 and Figs. 8.1, 8.2, 8.7, 8.8: the recognition evaluation (:func:`analysis.recognition.evaluation_report.recognition_report`) of each data set of :func:`cycle_sets`.
+
+    Parameters
+    ----------
+    %(ctx_folder_part)s
+    """
     from analysis.recognition.evaluation import theme_anova
     from analysis.recognition.evaluation_report import recognition_report
     from motion_core.recognition import fit_features

@@ -25,6 +25,7 @@ import numpy as np
 
 from .registry import KEEP_SESSIONS, prune_sessions
 from .results import FigureOut, PartResult, summarise
+from motion_core.infrastructure.docs import fill_doc
 
 THEMES = ("happy", "sad", "young", "old", "energetic", "tired")
 #: Bandai set -> (dataset, the thesis's themes it holds), as in the recognition part
@@ -35,8 +36,14 @@ WALKER_THEMES = ("happy", "sad", "energetic", "tired")
 TARGETS = 2
 
 
+@fill_doc
 def study_sets(ctx) -> dict:
-    """Set name -> (dataset or None for the walker, the themes it can show)."""
+    """Set name -> (dataset or None for the walker, the themes it can show).
+
+    Parameters
+    ----------
+    %(ctx_reproduce)s
+    """
     if not ctx.source.real:
         return {"walker": (None, WALKER_THEMES)}
     return {name: (dataset, tuple(t for t in themes if ctx.source.has(t, dataset)))
@@ -48,8 +55,14 @@ def _clips(ctx, cls: str, dataset: str) -> list:
     return ctx.source.files(cls, dataset)[:ctx.pick(4, None)]
 
 
+@fill_doc
 def perception_files(ctx) -> list:
-    """Every data file the part reads (hashed into the manifest)."""
+    """Every data file the part reads (hashed into the manifest).
+
+    Parameters
+    ----------
+    %(ctx_reproduce)s
+    """
     if not ctx.source.real:
         return []
     return [f for dataset, themes in study_sets(ctx).values() for c in ("neutral", *themes)
@@ -64,19 +77,37 @@ def _source(ctx, cls: str, dataset) -> dict:
     return {"clips": [str(f) for f in _clips(ctx, cls, dataset)]}
 
 
+@fill_doc
 def study_definition(ctx, name: str, dataset, themes) -> dict:
-    """The Table 8.2 study's YAML mapping for one set (the styles named as the thesis's themes)."""
+    """The Table 8.2 study's YAML mapping for one set (the styles named as the thesis's themes).
+
+    Parameters
+    ----------
+    %(ctx_reproduce)s
+    name : str
+        The set's name (:func:`study_sets`).
+    dataset : str or None
+        The Bandai data set, or None for the walker.
+    themes : iterable of str
+        The styles shown.
+    """
     width, height = ctx.pick((200, 150), (400, 300))
     return {"study": f"reproduce{name}", "seed": ctx.seed, "neutral": _source(ctx, "neutral", dataset),
             "styles": {t: _source(ctx, t, dataset) for t in themes}, "cycles_per_class": ctx.pick(6, 15),
             "targets": TARGETS, "originals": 1, "display": {"width": width, "height": height, "mode": "both"}}
 
 
+@fill_doc
 def observer(published):
     """Simulated raters: a translated walk of a theme is named as the theme and as neutral
     at Table 8.2's rates (the opposite takes the rest, which is Table 8.2's third column);
     recorded and neutral walks, which the thesis does not report, at the observer's
-    defaults."""
+    defaults.
+
+    Parameters
+    ----------
+    %(published)s
+    """
     from studies.recognition.simulate import TranslationObserver
 
     return TranslationObserver(rates={t: (published.value(f"t8_2_{t}_{t}").value,
@@ -95,7 +126,14 @@ def _value_ids(theme: str) -> dict:
             "opposite_named": f"t8_2_{theme}_{OPPOSITES[theme]}"}
 
 
+@fill_doc
 def run_perception(ctx, folder) -> PartResult:
+    """Table 8.2 with simulated raters: a translation-perception study built, answered by :func:`observer` and analysed, per set of :func:`study_sets`.
+
+    Parameters
+    ----------
+    %(ctx_folder_part)s
+    """
     from analysis.recognition.perception_report import analyse_translation_perception, analyze_translation_perception
     from analysis.style.report import load_trials
     from studies.building import BuildError

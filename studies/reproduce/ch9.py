@@ -26,6 +26,7 @@ import numpy as np
 
 from .registry import KEEP_SESSIONS, Chapter, Part, prune_sessions
 from .results import FigureOut, PartResult, Reproduced, summarise
+from motion_core.infrastructure.docs import fill_doc
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "questionnaire" / "examples"
 PV_EXAMPLE = EXAMPLES / "perceptual_validity.yaml"
@@ -40,7 +41,13 @@ ONEWAY = "one-way"
 
 
 def components(study) -> dict:
-    """Component -> element ids of the significance block (the items' groups)."""
+    """Component -> element ids of the significance block (the items' groups).
+
+    Parameters
+    ----------
+    study : studies.questionnaire.config.QuestionnaireStudy
+        The perceptual-validity questionnaire (its ``significance`` block).
+    """
     block = next(b for b in study.blocks if b.name == "significance")
     out = {}
     for item in block.items:
@@ -48,7 +55,14 @@ def components(study) -> dict:
     return out
 
 
+@fill_doc
 def respondents(published):
+    """The simulated respondents of chapter 9, calibrated to the published F values (:func:`~studies.reproduce.ch9_model.calibrated_respondents`).
+
+    Parameters
+    ----------
+    %(published)s
+    """
     from studies.questionnaire.config import load_questionnaire
 
     from .ch9_model import calibrated_respondents
@@ -56,11 +70,25 @@ def respondents(published):
     return calibrated_respondents(published, components(load_questionnaire(PV_EXAMPLE)))
 
 
+@fill_doc
 def simulate_studies(ctx, folder, study_dir, n: int, model, key: int) -> list:
     """``ctx.pick(8, 100)`` simulated studies of ``n`` respondents, each written to
     ``folder/sessions/study-NNN`` and analysed; returns the analyses. The session files
     of the first :data:`KEEP_SESSIONS` studies stay (those of a study take about 0.6 MB);
-    every study's ANOVAs are written to ``folder/studies_anovas.csv``."""
+    every study's ANOVAs are written to ``folder/studies_anovas.csv``.
+
+    Parameters
+    ----------
+    %(ctx_folder_part)s
+    study_dir : Path
+        The built questionnaire (its ``study.yaml``).
+    n : int
+        Respondents per study.
+    model : studies.questionnaire.simulate.RespondentModel
+        How they answer.
+    key : int
+        Seeds the studies (with the run's seed): each caller its own.
+    """
     import pandas as pd
 
     from analysis.questionnaire.report import analyse_questionnaire, load_answers
@@ -81,7 +109,21 @@ def simulate_studies(ctx, folder, study_dir, n: int, model, key: int) -> list:
 
 def anova_values(analyses, block: str, factor: str, data: str, *, printed_total: bool) -> tuple[dict, list]:
     """Per group, the median one-way F over the studies (``printed_total``: the thesis
-    printed the total df) and a row for the page beside the repeated-measures F."""
+    printed the total df) and a row for the page beside the repeated-measures F.
+
+    Parameters
+    ----------
+    analyses : list of analysis.questionnaire.report.QuestionnaireAnalysis
+        The simulated studies' analyses.
+    block : str
+        The questionnaire block.
+    factor : str
+        The ANOVA's factor (``"item"`` or ``"component"``).
+    data : str
+        The data in words (the page's 'data' column).
+    printed_total : bool
+        Give the total df as the thesis printed it beside the within-groups df.
+    """
     found, rows = {}, []
     for a in analyses:
         d = a.anovas[(a.anovas["block"] == block) & (a.anovas["factor"] == factor) & (a.anovas["note"] == "")]
@@ -108,7 +150,14 @@ def anova_values(analyses, block: str, factor: str, data: str, *, printed_total:
 
 
 # -- Figs. 9.2 and 9.3 -----------------------------------------------------------------------
+@fill_doc
 def run_significance(ctx, folder) -> PartResult:
+    """Figs. 9.2 and 9.3 and the approval: simulated perceptual-validity studies (:func:`simulate_studies`) and the medians of their ANOVAs.
+
+    Parameters
+    ----------
+    %(ctx_folder_part)s
+    """
     from analysis.questionnaire.figures import groups_figure, items_figure
     from studies.questionnaire.build import build_questionnaire
     from studies.questionnaire.config import load_questionnaire
@@ -163,10 +212,16 @@ def run_significance(ctx, folder) -> PartResult:
 
 
 # -- Fig. 9.6 --------------------------------------------------------------------------------
+@fill_doc
 def case_sources(ctx) -> tuple[dict, str, str]:
     """The case study's clips on the run's motion: case id -> (walk spec, substitution
     source spec or None), why case 2 is left out ("" when it is not) and the motion in
-    words. No cases (and why) when no data set has both feminine and tired walks."""
+    words. No cases (and why) when no data set has both feminine and tired walks.
+
+    Parameters
+    ----------
+    %(ctx_reproduce)s
+    """
     if not ctx.source.real:
         return ({"case1": ({"walker": {"style": "feminine", "cycles": 10}}, None),
                  "case3": ({"walker": {"style": "tired", "cycles": 10}}, None)}, NO_PUNCH_ON_WALKER, ctx.source.label())
@@ -184,7 +239,14 @@ def case_sources(ctx) -> tuple[dict, str, str]:
     return dict(sorted(cases.items())), "", f"{ctx.source.label(dataset)} and actions/{PUNCH}"
 
 
+@fill_doc
 def case_inputs(ctx) -> list:
+    """The files the case study reads (hashed into the manifest).
+
+    Parameters
+    ----------
+    %(ctx_reproduce)s
+    """
     cases = case_sources(ctx)[0]
     files = [CASE_EXAMPLE]
     for walk, sub in cases.values():
@@ -192,10 +254,16 @@ def case_inputs(ctx) -> list:
     return [Path(f) for f in files]
 
 
+@fill_doc
 def build_case_study(ctx, folder) -> tuple[Path, dict, str]:
     """The example case study with its cases on the run's motion, built into
     ``folder/study``; returns the folder, the build report, why case 2 is missing and the
-    motion in words."""
+    motion in words.
+
+    Parameters
+    ----------
+    %(ctx_folder_part)s
+    """
     from motion_core.infrastructure.yaml_loading import read_yaml
     from studies.questionnaire.build import build_questionnaire
     from studies.questionnaire.config import validate_questionnaire
@@ -212,7 +280,14 @@ def build_case_study(ctx, folder) -> tuple[Path, dict, str]:
     return study_dir, report, missing, motion
 
 
+@fill_doc
 def run_case_study(ctx, folder) -> PartResult:
+    """Fig. 9.6: the case study built on the run's motion (:func:`build_case_study`), answered by simulated respondents and analysed.
+
+    Parameters
+    ----------
+    %(ctx_folder_part)s
+    """
     from analysis.questionnaire.answers import ALL
     from analysis.questionnaire.figures import cases_figure
 

@@ -30,6 +30,7 @@ from __future__ import annotations
 
 import numpy as np
 from scipy import optimize, stats
+from motion_core.infrastructure.docs import fill_doc
 
 SCALE = (1, 10)
 #: 9.4.1 names e10 the experienced raters' most important element; the simulate module's
@@ -38,7 +39,17 @@ SHAPE_FIXES = {"e10": 8.6}
 
 
 def rating_moments(mu, sd: float, scale=SCALE):
-    """Mean and variance of ``clip(round(N(mu, sd**2)), *scale)`` (arrays as ``mu``)."""
+    """Mean and variance of ``clip(round(N(mu, sd**2)), *scale)`` (arrays as ``mu``).
+
+    Parameters
+    ----------
+    mu : float or array_like
+        Latent means.
+    sd : float
+        The latent SD.
+    scale : (int, int), default SCALE
+        The rating scale's ends.
+    """
     mu = np.atleast_1d(np.asarray(mu, float))[:, None]
     k = np.arange(scale[0], scale[1] + 1, dtype=float)
     upper = np.where(k == scale[1], np.inf, k + 0.5)
@@ -48,12 +59,26 @@ def rating_moments(mu, sd: float, scale=SCALE):
     return mean, p @ k ** 2 - mean ** 2
 
 
+@fill_doc
 def expected_f(mu, levels, n: int, noise: float, person_sd: float, scale=SCALE) -> float:
     """The expected one-way F (ratings treated as independent) over ``levels`` (lists of
     item indices whose ratings a participant's score averages) when ``n`` respondents
     rate items of latent means ``mu``: E[MS between] / E[MS within], with E[MS between] =
     n var(level means) + (tr L - sum L / K) / (K - 1) and E[MS within] = tr L / K for the
-    covariance L of one person's level scores."""
+    covariance L of one person's level scores.
+
+    Parameters
+    ----------
+    mu : array_like
+        Latent means of the items.
+    levels : list of list of int
+        The factor's levels, each the item indices a score averages.
+    n : int
+        Respondents.
+    %(noise_person_sd)s
+    scale : (int, int), default SCALE
+        The rating scale's ends.
+    """
     mu = np.asarray(mu, float)
     total = float(np.hypot(noise, person_sd))
     mean, var = rating_moments(mu, total, scale)
@@ -71,16 +96,42 @@ def expected_f(mu, levels, n: int, noise: float, person_sd: float, scale=SCALE) 
 
 
 def latent_for_mean(target: float, sd: float, scale=SCALE) -> float:
-    """The latent mean whose rounded, clipped rating has expectation ``target``."""
+    """The latent mean whose rounded, clipped rating has expectation ``target``.
+
+    Parameters
+    ----------
+    target : float
+        The expected rating wanted.
+    sd : float
+        The latent SD.
+    scale : (int, int), default SCALE
+        The rating scale's ends.
+    """
     return float(optimize.brentq(lambda m: rating_moments(m, sd, scale)[0][0] - target, scale[0] - 10,
                                  scale[1] + 10))
 
 
+@fill_doc
 def calibrate_elements(shape: dict, components: dict, n: int, target_elements: float, target_components: float,
                        noise: float, person_sd: float) -> dict:
     """Latent element means of one group: ``shape``'s component means scaled about their
     mean and its departures within components scaled so the expected F over elements and
-    over components are the targets. ``components``: component -> element ids."""
+    over components are the targets. ``components``: component -> element ids.
+
+    Parameters
+    ----------
+    shape : dict of str to float
+        Element id -> its mean rating in the figure's shape.
+    components : dict
+        Component -> element ids.
+    n : int
+        Respondents of the group.
+    target_elements : float
+        The F over elements wanted.
+    target_components : float
+        The F over components wanted.
+    %(noise_person_sd)s
+    """
     ids = list(shape)
     mu = np.array([shape[i] for i in ids])
     groups = [[ids.index(i) for i in members] for members in components.values()]
@@ -104,9 +155,23 @@ def calibrate_elements(shape: dict, components: dict, n: int, target_elements: f
     return dict(zip(ids, latent(fit.x).round(4).tolist()))
 
 
+@fill_doc
 def calibrate_cases(case1: float, rise: float, n: int, target: float, noise: float, person_sd: float) -> dict:
     """Latent means of case1..case3: case 1 at ``case1``, case 3's expected rating
-    ``rise`` (a fraction) above case 2's, case 2 placed so the expected F is ``target``."""
+    ``rise`` (a fraction) above case 2's, case 2 placed so the expected F is ``target``.
+
+    Parameters
+    ----------
+    case1 : float
+        Case 1's latent mean.
+    rise : float
+        How much case 3's expected rating is above case 2's, a fraction.
+    n : int
+        Respondents.
+    target : float
+        The F over the cases wanted.
+    %(noise_person_sd)s
+    """
     sd = float(np.hypot(noise, person_sd))
 
     def means(t):
@@ -119,9 +184,17 @@ def calibrate_cases(case1: float, rise: float, n: int, target: float, noise: flo
     return dict(zip(("case1", "case2", "case3"), means(t).round(4).tolist()))
 
 
+@fill_doc
 def calibrated_respondents(published, components: dict):
     """The :class:`~studies.questionnaire.simulate.RespondentModel` of chapter 9 (see the
-    module); ``components``: component -> element ids of the significance block."""
+    module); ``components``: component -> element ids of the significance block.
+
+    Parameters
+    ----------
+    %(published)s
+    components : dict
+        Component -> element ids of the significance block (:func:`studies.reproduce.ch9.components`).
+    """
     from studies.questionnaire.simulate import PV_MEANS, PV_SHIFTS, RespondentModel
 
     base = RespondentModel()

@@ -367,9 +367,6 @@ def select_parts(numbers, parts) -> set | None:
     choose among the chapters' parts; None (all) when ``parts`` is empty. A bare name that
     more than one of the chapters has (``perception``: chapters 5 and 8) is refused.
 
-    >>> sorted(select_parts([5, 8], ["ch8.perception"]))
-    ['ch8.perception']
-
     Parameters
     ----------
     numbers : iterable of int
@@ -381,6 +378,11 @@ def select_parts(numbers, parts) -> set | None:
     ------
     ParameterError
         For a name no chosen chapter has, or a bare name two of them have.
+
+    Examples
+    --------
+    >>> sorted(select_parts([5, 8], ["ch8.perception"]))
+    ['ch8.perception']
     """
     if not parts:
         return None
