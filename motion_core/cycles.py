@@ -28,6 +28,7 @@ from .clip import MotionClip
 from .errors import SegmentationError
 from .families import JointMap, joint_map
 from .preparation import horizontal_axes
+from .infrastructure.docs import fill_doc
 
 _AXES = {"x": 0, "y": 1, "z": 2}
 
@@ -100,6 +101,7 @@ def body_height(positions: np.ndarray, up_axis: str = "y") -> float:
     return float(np.median(np.ptp(positions[:, :, up], axis=1)))
 
 
+@fill_doc
 def closure_error(clip: MotionClip, start: int, stop: int, *, jmap: JointMap | None = None,
                   _rel: np.ndarray | None = None) -> tuple[float, float]:
     """Absolute and height-relative closure error between frames ``start`` and ``stop``.
@@ -112,8 +114,7 @@ def closure_error(clip: MotionClip, start: int, stop: int, *, jmap: JointMap | N
     clip : MotionClip
     start, stop : int
         The two frames compared.
-    jmap : JointMap, optional
-        The skeleton's semantic joints; detected when omitted.
+    %(jmap)s
 
     Returns
     -------
@@ -133,6 +134,7 @@ def closure_error(clip: MotionClip, start: int, stop: int, *, jmap: JointMap | N
     return err, err / max(body_height(rel, clip.up_axis), 1e-12)
 
 
+@fill_doc
 def gait_signal(clip: MotionClip, method: str = "hip", side: str = "left", *,
                 jmap: JointMap | None = None) -> np.ndarray:
     """The 1-D signal segmentation uses, shape (n_frames,).
@@ -145,8 +147,7 @@ def gait_signal(clip: MotionClip, method: str = "hip", side: str = "left", *,
     clip : MotionClip
     method : {"hip", "foot"}
     side : {"left", "right"}
-    jmap : JointMap, optional
-        The skeleton's semantic joints; detected when omitted.
+    %(jmap)s
 
     Returns
     -------
@@ -239,6 +240,7 @@ def estimate_period(sig: np.ndarray, fps: float, *, min_period: float = 0.6,
     return best / fps
 
 
+@fill_doc
 def segment_cycles(clip: MotionClip, *, method: str = "auto", side: str = "left",
                    min_period: float = 0.6, max_period: float = 2.0, refine: float = 0.1,
                    duration_tolerance: float = 0.2, closure_tolerance: float = 0.05, phase: float = 0.0,
@@ -266,10 +268,9 @@ def segment_cycles(clip: MotionClip, *, method: str = "auto", side: str = "left"
     phase : float
         Where cycles start, as a fraction of the period after the event (0 to 1). The
         same for every cycle and clip, so cycles correspond and can be averaged; on the
-        Bandai walks every phase closes about equally well (median 1.3-1.7% of body
+        Bandai walks every phase closes about equally well (median 1.3-1.7%% of body
         height), and 0 (the hip-flexion peak, near heel strike) is as good as any.
-    jmap : JointMap, optional
-        The skeleton's semantic joints; detected when omitted.
+    %(jmap)s
     accepted_only : bool
         Return only accepted cycles.
 
@@ -351,6 +352,7 @@ def _refined_cycles(rel, starts, reach):
     return out
 
 
+@fill_doc
 def cycles_from_ranges(clip: MotionClip, ranges, *, jmap: JointMap | None = None) -> list[GaitCycle]:
     """Cycles from manual ``(start, stop)`` frame pairs (``stop`` is the closing frame).
 
@@ -359,8 +361,7 @@ def cycles_from_ranges(clip: MotionClip, ranges, *, jmap: JointMap | None = None
     clip : MotionClip
     ranges : iterable of (int, int)
         Frame pairs with ``0 <= start < stop <= n_frames - 1``.
-    jmap : JointMap, optional
-        The skeleton's semantic joints; detected when omitted.
+    %(jmap)s
 
     Returns
     -------

@@ -19,6 +19,7 @@ from . import manipulations as mp
 from ._config import CONFIG, Colour, SpecError, colour
 from .projection import Camera, body_frame, fit_to_canvas, project
 from .raster import rasterise
+from motion_core.infrastructure.docs import fill_doc
 
 EDGE_INDEX = np.array([(MARKERS.index(a), MARKERS.index(b)) for a, b in STICK_EDGES])
 MODES = ("points", "stick", "both")
@@ -176,6 +177,7 @@ class Stimulus:
     record: dict = field(default_factory=dict)
 
 
+@fill_doc
 def figure_points(clip, camera: Camera, *, treadmill: bool = True, jmap=None):
     """The 17 markers of a clip on screen (skeleton units), before any manipulation.
 
@@ -185,8 +187,7 @@ def figure_points(clip, camera: Camera, *, treadmill: bool = True, jmap=None):
     camera : Camera
     treadmill : bool
         Remove the global displacement first (the figure walks in place).
-    jmap : JointMap, optional
-        The skeleton's semantic joints; detected when omitted.
+    %(jmap)s
 
     Returns
     -------
@@ -209,6 +210,7 @@ def figure_points(clip, camera: Camera, *, treadmill: bool = True, jmap=None):
     return project(markers, camera, frame)
 
 
+@fill_doc
 def build_stimulus(clip, *, camera: Camera = Camera(), style: DisplayStyle = DisplayStyle(),
                    manipulations: Manipulations = Manipulations(), seed: int = 0, treadmill: bool = True,
                    scale: float | None = None, render: bool = True) -> Stimulus:
@@ -225,8 +227,7 @@ def build_stimulus(clip, *, camera: Camera = Camera(), style: DisplayStyle = Dis
     camera : Camera
     style : DisplayStyle
     manipulations : Manipulations
-    seed : int
-        Seed of every random choice (``numpy.random.default_rng``).
+    %(seed)s
     treadmill : bool
         Remove the global displacement first.
     scale : float, optional

@@ -23,6 +23,7 @@ import numpy as np
 
 from motion_core._checks import check_int, check_positive
 from motion_core.errors import ParameterError
+from motion_core.infrastructure.docs import fill_doc
 
 
 def _bbox(xy):
@@ -71,6 +72,7 @@ def mirror(xy: np.ndarray) -> np.ndarray:
     return out
 
 
+@fill_doc
 def spatial_scramble(xy: np.ndarray, rng: np.random.Generator, *, area: float = 1.0):
     """Move each dot's mean position to a uniform random place in the bounding box
     (scaled by ``area`` about its centre); each trajectory keeps its shape.
@@ -81,7 +83,7 @@ def spatial_scramble(xy: np.ndarray, rng: np.random.Generator, *, area: float = 
     ----------
     xy : ndarray, shape (n_frames, n_points, 2)
         Screen coordinates.
-    rng : numpy.random.Generator
+    %(rng)s
     area : float
         Scale (> 0) of the bounding box about its centre.
 
@@ -104,6 +106,7 @@ def spatial_scramble(xy: np.ndarray, rng: np.random.Generator, *, area: float = 
     return xy + offsets[None], offsets
 
 
+@fill_doc
 def phase_scramble(xy: np.ndarray, rng: np.random.Generator):
     """Shift each dot's trajectory cyclically by a random number of frames.
 
@@ -113,7 +116,7 @@ def phase_scramble(xy: np.ndarray, rng: np.random.Generator):
     ----------
     xy : ndarray, shape (n_frames, n_points, 2)
         One cycle's screen coordinates.
-    rng : numpy.random.Generator
+    %(rng)s
 
     Returns
     -------
@@ -131,6 +134,7 @@ def phase_scramble(xy: np.ndarray, rng: np.random.Generator):
     return out, shifts
 
 
+@fill_doc
 def limited_lifetime(xy: np.ndarray, edges, rng: np.random.Generator, *, n_dots: int = 8, lifetime: int = 6):
     """Dots at random places on the stick segments, each living ``lifetime`` frames.
 
@@ -142,7 +146,7 @@ def limited_lifetime(xy: np.ndarray, edges, rng: np.random.Generator, *, n_dots:
         Screen coordinates of the figure's points.
     edges : array_like of int, shape (n_edges, 2)
         The stick segments, as pairs of point indices.
-    rng : numpy.random.Generator
+    %(rng)s
     n_dots : int
         Dots shown, >= 1.
     lifetime : int
@@ -184,6 +188,7 @@ def limited_lifetime(xy: np.ndarray, edges, rng: np.random.Generator, *, n_dots:
     return dots, np.stack([seg, pos], axis=-1)
 
 
+@fill_doc
 def noise_dots(xy: np.ndarray, rng: np.random.Generator, *, n_dots: int = 20, area: float = 1.5):
     """Mask dots: each copies the trajectory of a random figure dot, placed at a random
     position in the figure's bounding box scaled by ``area``.
@@ -194,7 +199,7 @@ def noise_dots(xy: np.ndarray, rng: np.random.Generator, *, n_dots: int = 20, ar
     ----------
     xy : ndarray, shape (n_frames, n_points, 2)
         Screen coordinates of the figure.
-    rng : numpy.random.Generator
+    %(rng)s
     n_dots : int
         Mask dots, >= 0.
     area : float

@@ -19,11 +19,19 @@ from motion_core.infrastructure.docs import KEY, docdict, fill_doc
 ROOT = Path(__file__).resolve().parents[1]
 PACKAGES = ("motion_core", "stimuli", "studies", "consent", "analysis")
 
-#: the packages (or modules) whose public functions must all document every parameter;
-#: widened as the other packages are completed
-COVERED = ("motion_core", "stimuli", "consent")
-#: modules of the covered packages that other work documents (the estimators' docstrings)
-NOT_YET = ("motion_core.style.rbf", "motion_core.recognition", "motion_core.warping")
+#: the packages whose public functions must all document every parameter ...
+COVERED = ("motion_core", "stimuli", "consent", "analysis", "studies")
+#: ... but for these modules (or packages), rewritten by other work when the check was
+#: written: the estimators' docstrings, the study-type driver, the data folder, the
+#: result objects, the CLI, the session runner, the builds and the simulations. Remove
+#: a name once its functions document their parameters.
+NOT_YET = ("motion_core.style.rbf", "motion_core.recognition", "motion_core.warping",
+           "analysis.additivity.report", "analysis.questionnaire.report", "analysis.style.report",
+           "analysis.sessions", "analysis.export", "analysis.results", "analysis.datafolder",
+           "studies.cli", "studies.session", "studies.building", "studies.simulation", "studies.demo",
+           "studies.additivity.build", "studies.questionnaire.build", "studies.recognition.build",
+           "studies.style.build", "studies.additivity.simulate", "studies.editor.simulate",
+           "studies.questionnaire.simulate", "studies.recognition.simulate", "studies.style.simulate")
 
 
 def _metrics():
@@ -40,9 +48,9 @@ def _within(module: str, names) -> bool:
 def test_every_public_function_of_the_covered_modules_names_each_parameter():
     metrics = _metrics()
     mods = {m: p for m, p in metrics.modules(ROOT).items() if _within(m, COVERED) and not _within(m, NOT_YET)}
-    assert len(mods) > 40          # the packages were found, not an empty walk
+    assert len(mods) > 100          # the packages were found, not an empty walk
     checked = list(metrics.public_api(mods))
-    assert len(checked) > 200
+    assert len(checked) > 450
     missing = [f"{m}.{f}: {', '.join(names)}" for m, f, names in metrics.undocumented(ROOT, mods)]
     assert not missing, "public functions whose Parameters section leaves parameters out:\n" + "\n".join(missing)
 
