@@ -16,13 +16,16 @@ and :func:`fill_doc` puts the text in, indented as the docstring is::
         %(data_dir)s
         '''
 
-An entry is the whole numpydoc item, ``name : type`` line and text, so that the rendered
+An entry is one or more whole numpydoc items, ``name : type`` line and text (parameters
+that go together, as ``data``, ``base`` and ``source``, are one entry), so that the rendered
 docs and ``help()`` read the same as a docstring typed out. A key that :data:`docdict`
 does not hold fails when the module is imported, naming the function and the key; a
 literal percent sign in a filled docstring is written ``%%``.
 
 Keys are the parameter's name, with a suffix where one name means different things in
-different places (``out_report``, ``out_build``).
+different places (``out_report``, ``out_build``). Some entries wait for the modules
+other work is rewriting (the builds' ``out_build``, ``overwrite_build``, ``progress``;
+CoTW's ``segment_length``, ``slack``, ``weights_dofs``).
 """
 from __future__ import annotations
 
@@ -86,13 +89,14 @@ out : str or Path
 
 docdict["out_build"] = """
 out : str or Path
-    The build's output folder: new, empty, or an earlier build of the same study (which is
-    replaced only with ``overwrite``)."""
+    The build's folder: new, empty, or an earlier build of the same study type (replaced
+    only with ``overwrite``, and never while its ``data`` folder holds recorded
+    sessions); anything else is refused, nothing changed."""
 
-docdict["overwrite"] = """
+docdict["overwrite_build"] = """
 overwrite : bool, default False
-    Replace an earlier output in the folder; without it an existing output is refused,
-    naming the folder."""
+    Rebuild over an earlier build in ``out``; without it the folder is refused, since
+    sessions recorded against its stimuli must not see them change."""
 
 docdict["progress"] = """
 progress : bool, default True
@@ -110,10 +114,6 @@ base : str or Path, default "."
     The folder relative paths in it are read from.
 source : str or Path, optional
     What error messages call the mapping (the file it came from)."""
-
-docdict["study_path"] = """
-study_path : str or Path
-    The study's YAML file; relative paths in it are read from its folder."""
 
 # -- output folders (motion_core.infrastructure.outputs) ----------------------------------
 
@@ -166,10 +166,6 @@ docdict["seed"] = """
 seed : int
     Seed of every random choice (``numpy.random.default_rng``): the same seed gives the
     same result."""
-
-docdict["fps"] = """
-fps : float
-    Frame rate, frames per second (Hz)."""
 
 docdict["theme"] = """
 theme : str
@@ -229,7 +225,7 @@ docdict["weights_dofs"] = """
 weights : array_like, shape (n_dofs,), optional
     DOF weights ``u_i >= 0`` (thesis Eq. 4.5); all ones by default."""
 
-# -- statistics and reports --------------------------------------------------------------
+# -- the analyses' tables and figures ----------------------------------------------------
 
 docdict["norm_additivity"] = """
 norm : pandas.DataFrame
@@ -316,14 +312,6 @@ docdict["scores_component"] = """
 scores : pandas.DataFrame
     Each participant's component scores: ``participant_id``, ``group``, ``item_group``,
     ``score`` (:func:`analysis.questionnaire.answers.component_scores`)."""
-
-docdict["alpha"] = """
-alpha : float, default 0.05
-    The significance level of the tests (two-sided)."""
-
-docdict["title"] = """
-title : str
-    The heading shown (escaped for HTML where it goes into a page)."""
 
 
 def _indent_count(lines) -> int:
