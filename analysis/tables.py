@@ -186,7 +186,7 @@ def choice_columns(classes, what: str, *, percent: bool = False) -> dict:
     classes : iterable
         The classes that can be chosen; each becomes a column named ``str(class)``.
     what : str
-        What each column holds, before the class (``"proportion choosing"``).
+        What each column holds, before the class (``"proportion of answers naming"``).
     percent : bool, default False
         Percentages (unit ``%``) instead of proportions.
     """
