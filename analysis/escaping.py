@@ -23,6 +23,13 @@ FORMULA_STARTS = ("=", "+", "-", "@", "\t", "\r")
 def html_text(value) -> str:
     """``value`` as text safe to place in HTML content or a quoted attribute.
 
+    Parameters
+    ----------
+    value : object
+        Anything; its ``str()`` is escaped (``&``, ``<``, ``>``, both quotes).
+
+    Examples
+    --------
     >>> html_text('<script>alert("x")</script>')
     '&lt;script&gt;alert(&quot;x&quot;)&lt;/script&gt;'
     """
@@ -34,6 +41,13 @@ def spreadsheet_cell(value):
     ``= + - @``, a tab or a carriage return gets a leading ``'``. Anything that is not
     text, and text that is a plain number (``"-0.5"``), is returned unchanged.
 
+    Parameters
+    ----------
+    value : object
+        A cell of a table about to be written as CSV.
+
+    Examples
+    --------
     >>> spreadsheet_cell('=HYPERLINK("http://x","y")')
     '\\'=HYPERLINK("http://x","y")'
     >>> spreadsheet_cell(-0.5), spreadsheet_cell("-0.5"), spreadsheet_cell("happy")
