@@ -11,7 +11,6 @@ from __future__ import annotations
 import hashlib
 import re
 from dataclasses import dataclass, field
-from importlib import resources
 from pathlib import Path
 
 from typing import Annotated
@@ -21,6 +20,7 @@ from pydantic import Field, RootModel
 from motion_core.infrastructure.yaml_loading import parse_yaml
 from motion_core.errors import ConfigError, ConsentError, ParameterError
 from motion_core.infrastructure.schema import Float, Int, Str
+from motion_core.infrastructure.shipped import shipped_path
 
 REQUIRED_SECTIONS = ("Researchers and contacts", "Purpose", "Task requirements", "Dissemination",
                      "Anonymity and confidentiality", "Risks", "Right to withdraw", "Compensation",
@@ -221,7 +221,7 @@ class ConsentForm:
 
 def example_form_path() -> Path:
     """The example form shipped with affectlab."""
-    return Path(str(resources.files("consent") / "forms" / "example.md"))
+    return shipped_path("consent", "forms/example.md")
 
 
 def load_form(path) -> ConsentForm:

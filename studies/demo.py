@@ -19,6 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from motion_core._plotting import agg_backend
+from motion_core.infrastructure.shipped import shipped, shipped_path
 from motion_core.infrastructure.storage import replace_file
 
 
@@ -125,7 +126,7 @@ def _additivity_chain(out, progress):
     from studies.additivity.simulate import simulate_sessions
 
     folder = out / "additivity"
-    spec = Path(__file__).resolve().parent / "additivity" / "examples" / "synthetic.yaml"
+    spec = shipped_path("studies.additivity", "examples/synthetic.yaml")
     build_study(load_additivity(spec), folder, progress=progress)    # run_demo emptied an earlier output
     data = folder / "simulated_data"
     simulate_sessions(folder / "study.yaml", 22, data, seed=1, progress=progress)
@@ -171,8 +172,8 @@ def _style_chain(out, cycle_clips, progress):
     spec = {"study": "stylesynthesis", "design": "synthesis", "seed": 5, "cycles_per_class": 8,
             "neutral": {"walker": {"style": "neutral", "actors": 2, "trials": 2, "cycles": 4}},
             "k": [1, 10], "w": [0.7, 1.3], "inversion_w": -0.7, "display": {"width": 320, "height": 240},
-            "consent_values": yaml.safe_load((Path(__file__).resolve().parent / "style" / "examples" /
-                                              "synthesis.yaml").read_text())["consent_values"]}
+            "consent_values": yaml.safe_load(shipped("studies.style", "examples/synthesis.yaml")
+                                             .read_text(encoding="utf-8"))["consent_values"]}
     study_dir = folder / "synthesis"
     build_style_study(validate_style_study(spec), study_dir, progress=progress)
     data = study_dir / "simulated_data"
@@ -198,8 +199,7 @@ def _recognition_chain(out, progress):
     from studies.recognition.config import load_recognition_config
 
     folder = out / "recognition"
-    config = load_recognition_config(Path(__file__).resolve().parent / "recognition" / "examples" /
-                                     "synthetic_small.yaml")
+    config = load_recognition_config(shipped_path("studies.recognition", "examples/synthetic_small.yaml"))
     facts = recognition_report(load_cycle_set(config), folder, n_pcs=config.n_pcs,
                                classifier=config.network("classifier"), translator=config.network("translator"),
                                figures=config.figure_settings(), name=config.name, progress=progress)

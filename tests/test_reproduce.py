@@ -195,7 +195,7 @@ def test_part_warnings_keep_ours_and_leave_out_third_party_deprecations(tmp_path
         exec(compile("import warnings\nwarnings.warn('fit did not converge', RuntimeWarning)\n",
                      "/site-packages/statsmodels/y.py", "exec"))
         exec(compile("import warnings\nwarnings.warn('our own deprecation', DeprecationWarning)\n",
-                     str(registry._ROOT / "studies" / "reproduce" / "z.py"), "exec"))
+                     str(registry.package_folder("studies") / "reproduce" / "z.py"), "exec"))
         return PartResult()
 
     ctx = registry.RunContext(tmp_path, quick=True, progress=False)

@@ -6,7 +6,9 @@
 - :mod:`~motion_core.infrastructure.storage`: durable, atomic writes and appends, and
   readers that name the file they fail on;
 - :mod:`~motion_core.infrastructure.outputs`: the one rule of output folders (what a
-  command may replace, and that no link leads out of them).
+  command may replace, and that no link leads out of them);
+- :mod:`~motion_core.infrastructure.shipped`: the files shipped inside the packages
+  (examples, the consent form, the editor's page), found through ``importlib.resources``.
 
 It lives inside :mod:`motion_core` because the motion core is the bottom of the one-way
 flow (files → motion_core → stimuli → studies → analysis): everything may import it, and

@@ -18,7 +18,6 @@ import hmac
 import json
 import secrets
 import socket
-from pathlib import Path
 
 from pydantic import ValidationError
 from starlette.applications import Starlette
@@ -30,12 +29,12 @@ from starlette.routing import Mount, Route
 from starlette.staticfiles import StaticFiles
 
 from motion_core.errors import AffectlabError
+from motion_core.infrastructure.shipped import shipped_path
 
 from .schemas import SetRequest, StartRequest, StepRequest, WorkRequest, one_line
 from .sessions import EditorError, PathRefused, SessionStore, StaleRevision, check_expert
 from .source import EditorSource, clip_payload
 
-STATIC = Path(__file__).resolve().parent / "static"
 TOKEN_HEADER = "x-affectlab-token"
 PUBLIC = ("/", "/static/")
 """What is served without the token: the page (``index.html``) and ``static/`` (its
@@ -203,8 +202,9 @@ def create_app(source: EditorSource, store: SessionStore, token: str, *, expert:
     payload = json.loads(json.dumps(clip_payload(source)))
     config = {"expert": expert, "source": source.file.name, "study": source.study}
     h = _Handlers(source, store)
+    static = shipped_path("studies.editor", "static")
     routes = [
-        Route("/", lambda request: FileResponse(STATIC / "index.html")),
+        Route("/", lambda request: FileResponse(static / "index.html")),
         Route("/api/clip", lambda request: JSONResponse(payload)),
         Route("/api/config", lambda request: JSONResponse(config)),
         Route("/api/session", _api(h.start, StartRequest), methods=["POST"]),
@@ -215,7 +215,7 @@ def create_app(source: EditorSource, store: SessionStore, token: str, *, expert:
         Route("/api/session/{expert}/sets/{step}", _api(h.load_set)),
         Route("/api/validate", _api(h.validate, SetRequest), methods=["POST"]),
         Route("/api/visibility", _api(h.visibility, SetRequest), methods=["POST"]),
-        Mount("/static", StaticFiles(directory=STATIC), name="static"),
+        Mount("/static", StaticFiles(directory=static), name="static"),
     ]
     middleware = [Middleware(TrustedHostMiddleware, allowed_hosts=["127.0.0.1", "localhost"]),
                   Middleware(TokenGate, token=token), Middleware(BodyLimit)]

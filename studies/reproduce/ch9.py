@@ -24,10 +24,12 @@ from pathlib import Path
 
 import numpy as np
 
+from motion_core.infrastructure.shipped import shipped_path
+
 from .registry import KEEP_SESSIONS, Chapter, Part, prune_sessions
 from .results import FigureOut, PartResult, Reproduced, summarise
 
-EXAMPLES = Path(__file__).resolve().parents[1] / "questionnaire" / "examples"
+EXAMPLES = shipped_path("studies.questionnaire", "examples")
 PV_EXAMPLE = EXAMPLES / "perceptual_validity.yaml"
 CASE_EXAMPLE = EXAMPLES / "case_study.yaml"
 PUNCH = "dataset-1_punch_normal_001.bvh"

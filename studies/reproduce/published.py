@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import re
 from functools import lru_cache
-from pathlib import Path
 from typing import Annotated, Literal
 
 from pydantic import AfterValidator, Field, model_validator
@@ -27,8 +26,9 @@ from pydantic import AfterValidator, Field, model_validator
 from motion_core.errors import ParameterError
 from motion_core.infrastructure.schema import Float, Int, Str, load_config
 from motion_core.infrastructure.schema import ConfigModel
+from motion_core.infrastructure.shipped import shipped_path
 
-PUBLISHED_FILE = Path(__file__).with_name("published.yaml")
+PUBLISHED_FILE = shipped_path("studies.reproduce", "published.yaml")
 CHAPTERS = (4, 5, 6, 7, 8, 9)
 _ID = re.compile(r"^[a-z0-9][a-z0-9_.]{0,63}$")
 

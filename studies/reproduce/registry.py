@@ -21,7 +21,7 @@ import time
 import traceback
 from dataclasses import dataclass, field
 from datetime import datetime, timezone
-from importlib import import_module
+from importlib import import_module, resources
 from pathlib import Path
 from typing import Callable
 
@@ -114,7 +114,22 @@ def prune_sessions(folder: Path, k: int) -> None:
 
 
 # -- inputs' hashes -----------------------------------------------------------------------
-_ROOT = Path(__file__).resolve().parents[2]
+def package_folder(package: str) -> Path:
+    """Where a package of :data:`CODE_PACKAGES` lies, as :mod:`importlib.resources` finds
+    it (a checkout, site-packages, or a path inside a zipped install)."""
+    return Path(str(resources.files(package)))
+
+
+def _source_files(folder, name: str):
+    """``(name, file)`` of every ``.py`` and ``.yaml`` file under ``folder`` (a package's
+    :class:`~importlib.resources.abc.Traversable`), in the order of their names' parts."""
+    for entry in sorted(folder.iterdir(), key=lambda e: e.name):
+        entry_name = f"{name}/{entry.name}"
+        if entry.is_dir():
+            if entry.name != "__pycache__":
+                yield from _source_files(entry, entry_name)
+        elif entry.name.endswith((".py", ".yaml")):
+            yield entry_name, entry
 
 
 def _sha256_file(path: Path) -> str:
@@ -129,10 +144,9 @@ def code_hash() -> str:
     """SHA-256 over the source of :data:`CODE_PACKAGES` (file names and contents)."""
     h = hashlib.sha256()
     for package in CODE_PACKAGES:
-        for path in sorted((_ROOT / package).rglob("*")):
-            if path.suffix in (".py", ".yaml") and "__pycache__" not in path.parts:
-                h.update(str(path.relative_to(_ROOT)).encode())
-                h.update(path.read_bytes())
+        for name, source in _source_files(resources.files(package), package):
+            h.update(name.encode())
+            h.update(source.read_bytes())
     return h.hexdigest()
 
 
@@ -222,7 +236,7 @@ def _ours(warning) -> bool:
         where = Path(warning.filename).resolve()
     except (OSError, TypeError, ValueError):
         return False
-    return any(where.is_relative_to(_ROOT / package) for package in CODE_PACKAGES)
+    return any(where.is_relative_to(package_folder(package)) for package in CODE_PACKAGES)
 
 
 def _run_collecting_warnings(part: Part, ctx: RunContext, folder: Path):
