@@ -1,6 +1,6 @@
 """Speed of the expert editor in a real browser (Debian's Chromium via Playwright).
 
-    .venv/bin/python benchmarks/editor_speed.py [--rounds 3] [--seconds 3]
+    .venv/bin/python benchmarks/editor_speed.py [--rounds 3] [--seconds 3] [--quick]
 
 Per round, on the shared Bandai neutral average (or the SYNTHETIC walker's cycle when the
 data are absent), with one joint selected and RBF 1 switched on:
@@ -13,7 +13,11 @@ data are absent), with one joint selected and RBF 1 switched on:
   in the requestAnimationFrame callback), for the oldest such event not yet drawn.
 
 Prints medians over rounds and the ratio of drag to baseline fps. Targets (issue 16):
->= 50 frames/s while dragging, <= 50 ms from input to drawn frame.
+>= 50 frames/s while dragging, <= 50 ms from input to drawn frame. ``--quick``: one
+round of 1 s, on the SYNTHETIC walker's cycle.
+
+JSON line: benchmark, quick, ratio, baseline, source, rounds, seconds, idle_fps, drag_fps, latency_ms,
+latency_p95_ms (ratio: the frames per second while dragging over those of the idle animation).
 """
 from __future__ import annotations
 
@@ -24,17 +28,18 @@ import tempfile
 import time
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
+from _timing import BANDAI, ROOT, add_quick, print_json
+
 sys.path.insert(0, str(ROOT))
 
 from tests.browser_helpers import CHROMIUM, EditorProcess, launch_chromium, open_editor  # noqa: E402
 
 
-def neutral_file(folder: Path) -> tuple[Path, str]:
+def neutral_file(folder: Path, quick: bool) -> tuple[Path, str]:
     from motion_core import extract_cycle, generate_walk, remove_global_displacement, segment_cycles, write_bvh
 
-    bandai = ROOT.parent / "shared" / "data" / "bandai" / "dataset-2"
-    if sorted(bandai.glob("dataset-2_walk_normal_*.bvh")):
+    bandai = BANDAI / "dataset-2"
+    if not quick and sorted(bandai.glob("dataset-2_walk_normal_*.bvh")):
         from motion_core.alignment import average_cycles
         from studies.building import class_cycles, class_walks
         from studies.style.config import load_style_study
@@ -79,13 +84,16 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--rounds", type=int, default=3)
     ap.add_argument("--seconds", type=float, default=3.0, help="length of each idle and drag phase")
+    add_quick(ap)
     args = ap.parse_args(argv)
+    if args.quick:
+        args.rounds, args.seconds = 1, 1.0
     if not CHROMIUM.exists():
         raise SystemExit(f"needs Debian's chromium at {CHROMIUM} (scripts/setup.sh installs it)")
     from playwright.sync_api import sync_playwright
 
     with tempfile.TemporaryDirectory() as tmp, sync_playwright() as p:
-        neutral, what = neutral_file(Path(tmp))
+        neutral, what = neutral_file(Path(tmp), args.quick)
         browser = launch_chromium(p)
         with EditorProcess(neutral, Path(tmp) / "sessions", expert="BENCH") as server:
             page = open_editor(browser, server.url)
@@ -101,6 +109,9 @@ def main(argv=None):
           f"{med['drag_fps'] / med['idle_fps']:.2f}; target >= 50)")
     print(f"  input event -> drawn frame    {med['latency_ms']:6.1f} ms median, {med['latency_p95_ms']:.1f} ms 95th "
           f"percentile, {med['inputs']:.0f} inputs drawn per round (target <= 50 ms)")
+    print_json(__file__, quick=args.quick, ratio=med["drag_fps"] / med["idle_fps"], baseline="the idle animation",
+               source=what, rounds=args.rounds, seconds=args.seconds,
+               **{k: med[k] for k in ("idle_fps", "drag_fps", "latency_ms", "latency_p95_ms")})
 
 
 if __name__ == "__main__":

@@ -1,6 +1,6 @@
 """Recognition speed (Etemad 2014, chapter 8) on the shared Bandai dataset-2.
 
-    .venv/bin/python benchmarks/recognition_speed.py [--repeats 3]
+    .venv/bin/python benchmarks/recognition_speed.py [--repeats 3] [--quick]
 
 * Table 8.1: all nine classifiers on the six binary problems (theme against neutral),
   under the thesis's folds and under folds grouped by take (target: <= 60 s each on two
@@ -12,22 +12,26 @@
   fits on the same features, in the same run.
 
 Prints medians and ratios, then one JSON line. Without the shared data the SYNTHETIC
-walker's configuration stands in (said in the output).
+walker's configuration stands in (said in the output). ``--quick``: the small SYNTHETIC
+set (studies/recognition/examples/synthetic_small.yaml), the thesis's protocol only, one
+repeat.
+
+JSON line: benchmark, quick, ratio, baseline, source, repeats, load_s, table_8_1, predict_ms_per_cycle,
+file_ms_per_cycle, fit_ms, rbf_over_knn_fit, rbf_over_svm_linear_fit (ratio: the RBF
+ensembles' fit over scikit-learn's 1-NN fit on the same features).
 """
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 import time
 from pathlib import Path
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
+from _timing import BANDAI as SHARED_BANDAI, ROOT, add_quick, median_seconds, print_json
 
-from _timing import median_seconds  # noqa: E402
+sys.path.insert(0, str(ROOT))
 
 from motion_core.recognition import (RBFEnsembleClassifier, evaluate, fit_features, make_baseline,  # noqa: E402
                                      train_model)
@@ -36,7 +40,7 @@ from studies.recognition import load_cycle_set  # noqa: E402
 from studies.recognition.config import load_recognition_config  # noqa: E402
 
 EXAMPLES = ROOT / "studies" / "recognition" / "examples"
-BANDAI = ROOT.parent / "shared" / "data" / "bandai" / "dataset-2"
+BANDAI = SHARED_BANDAI / "dataset-2"
 
 
 def table_8_1(cycles, protocol, repeats, classifier):
@@ -77,17 +81,22 @@ def training(cycles, theme, repeats, classifier):
 def main(argv=None):
     ap = argparse.ArgumentParser()
     ap.add_argument("--repeats", type=int, default=3)
+    add_quick(ap)
     args = ap.parse_args(argv)
-    real = BANDAI.is_dir()
-    config = load_recognition_config(EXAMPLES / ("bandai.yaml" if real else "synthetic.yaml"))
-    source = "Bandai dataset-2" if real else "SYNTHETIC walker (shared data not found)"
+    if args.quick:
+        args.repeats = 1
+    real = BANDAI.is_dir() and not args.quick
+    example = "bandai.yaml" if real else "synthetic_small.yaml" if args.quick else "synthetic.yaml"
+    config = load_recognition_config(EXAMPLES / example)
+    source = ("Bandai dataset-2" if real else "SYNTHETIC walker, small set (--quick)" if args.quick
+              else "SYNTHETIC walker (shared data not found)")
     t0 = time.perf_counter()
     cycles = load_cycle_set(config)
     load_s = time.perf_counter() - t0
     print(f"source: {source}; {len(cycles.clips)} cycles of {len(cycles.classes)} classes, loaded and segmented "
           f"in {load_s:.1f} s")
     facts = {"source": source, "repeats": args.repeats, "load_s": load_s, "table_8_1": {}}
-    for protocol in ("thesis", "grouped"):
+    for protocol in ("thesis",) if args.quick else ("thesis", "grouped"):
         seconds, rates = table_8_1(cycles, protocol, args.repeats, config.network("classifier"))
         facts["table_8_1"][protocol] = {"seconds": seconds, "accuracy": rates}
         shown = ", ".join(f"{k} {v:.1f}%" for k, v in rates.items())
@@ -105,7 +114,8 @@ def main(argv=None):
           ", ".join(f"{k} {v:.2f} ms (x{v / base:.1f} of 1-NN)" for k, v in fits.items()))
     facts.update({"predict_ms_per_cycle": per_cycle, "file_ms_per_cycle": per_file_cycle, "fit_ms": fits,
                   "rbf_over_knn_fit": fits["RBFNN"] / base, "rbf_over_svm_linear_fit": fits["RBFNN"] / fits["SVM Linear"]})
-    print(json.dumps(facts))
+    print_json(__file__, quick=args.quick, ratio=facts["rbf_over_knn_fit"],
+               baseline="scikit-learn's 1-NN fit on the same features", **facts)
     return 0
 
 

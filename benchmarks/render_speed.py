@@ -2,10 +2,15 @@
 for pyrender's 3-D stick figure, and for a plain matplotlib Agg renderer of the same
 frames, measured in the same run (medians of repeated runs), with the ratios.
 
-    .venv/bin/python benchmarks/render_speed.py [--frames 300] [--repeats 5]
+    .venv/bin/python benchmarks/render_speed.py [--frames 300] [--repeats 5] [--quick]
 
 Target: 2-D >= 500 frames/s on this machine. pyrender runs in a subprocess because it
-needs PYOPENGL_PLATFORM=egl set before OpenGL is imported.
+needs PYOPENGL_PLATFORM=egl set before OpenGL is imported. ``--quick``: 30 frames, 3
+repeats (matplotlib and pyrender on 10 frames).
+
+JSON line: benchmark, quick, ratio, baseline, raster_fps, matplotlib_fps, pyrender_fps, target_raster_fps
+(ratio: the 2-D renderer's frames per second over matplotlib's; pyrender_fps is null
+where pyrender cannot run, with the reason printed).
 """
 from __future__ import annotations
 
@@ -14,12 +19,10 @@ import json
 import os
 import subprocess
 import sys
-from pathlib import Path
 
 import numpy as np
-from _timing import median_seconds
+from _timing import ROOT, add_quick, median_seconds, print_json
 
-ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from motion_core import generate_walk  # noqa: E402
@@ -74,7 +77,11 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--frames", type=int, default=300)
     ap.add_argument("--repeats", type=int, default=5)
+    add_quick(ap)
     args = ap.parse_args()
+    if args.quick:
+        args.frames, args.repeats = 30, 3
+    few = 10 if args.quick else 60           # frames of the slow renderers
     walk = generate_walk(cycles=8, fps=60)
     style = DisplayStyle(width=W, height=H)
     stim = build_stimulus(walk, style=style, render=False)
@@ -83,10 +90,10 @@ def main():
     draw = lambda: rasterise(pts, vis, EDGE_INDEX, style)
     draw()  # compile (or load the numba cache)
     fps_2d = args.frames / median_seconds(draw, args.repeats)
-    n_mpl = min(60, args.frames)
+    n_mpl = min(few, args.frames)
     fps_mpl = n_mpl / median_seconds(lambda: matplotlib_frames(pts[:n_mpl], style), max(1, args.repeats // 2))
     env = {**os.environ, "PYOPENGL_PLATFORM": "egl", "PYTHONPATH": str(ROOT)}
-    proc = subprocess.run([sys.executable, "-c", PYRENDER, str(min(60, args.frames))], capture_output=True,
+    proc = subprocess.run([sys.executable, "-c", PYRENDER, str(min(few, args.frames))], capture_output=True,
                           text=True, env=env, timeout=600)
     fps_3d = json.loads(proc.stdout.strip().splitlines()[-1])["fps"] if proc.returncode == 0 else None
     print(f"2-D raster (numba)  {fps_2d:9.0f} frames/s   point-light + stick figure, {W}x{H}")
@@ -97,8 +104,9 @@ def main():
         print(f"pyrender (EGL)      {fps_3d:9.1f} frames/s   lit spheres and cylinders")
     print(f"ratio 2-D / matplotlib: x{fps_2d / fps_mpl:.0f}" +
           (f"; 2-D / pyrender: x{fps_2d / fps_3d:.0f}" if fps_3d else ""))
-    print(json.dumps({"raster_fps": round(fps_2d, 1), "matplotlib_fps": round(fps_mpl, 1),
-                      "pyrender_fps": None if fps_3d is None else round(fps_3d, 1), "target_raster_fps": 500}))
+    print_json(__file__, quick=args.quick, ratio=fps_2d / fps_mpl, baseline="matplotlib's Agg drawing the same frames",
+               raster_fps=round(fps_2d, 1), matplotlib_fps=round(fps_mpl, 1),
+               pyrender_fps=None if fps_3d is None else round(fps_3d, 1), target_raster_fps=500)
 
 
 if __name__ == "__main__":

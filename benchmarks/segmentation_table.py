@@ -1,37 +1,45 @@
 """Gait cycles found in every shared Bandai walk: a table per file and a summary.
 
-    .venv/bin/python benchmarks/segmentation_table.py [--markdown]
+    .venv/bin/python benchmarks/segmentation_table.py [--markdown] [--quick]
 
 Columns: frames, cycles found, accepted, median duration (s), median closure error
-(cm and % of body height) of the accepted cycles.
+(cm and % of body height) of the accepted cycles. Needs the shared data
+(AFFECTLAB_SHARED_DATA). ``--quick``: the first three files.
+
+JSON line: benchmark, quick, ratio, baseline, files, cycles, accepted, median_duration_s,
+median_closure_percent, segment_ms, read_ms (ratio: the median time of segmenting a
+file over the median time of reading it).
 """
 from __future__ import annotations
 
 import argparse
+import statistics
 import sys
-from pathlib import Path
+import time
 
 import numpy as np
+from _timing import BANDAI as DATA, ROOT, add_quick, needs_bandai, print_json
 
-ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from motion_core import read_bvh, segment_cycles  # noqa: E402
-
-DATA = ROOT.parent / "shared" / "data" / "bandai"
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--markdown", action="store_true")
+    add_quick(ap)
     args = ap.parse_args()
-    files = sorted(DATA.glob("dataset-*/*.bvh"))
-    if not files:
-        sys.exit(f"no Bandai data at {DATA}")
-    rows = []
+    needs_bandai(DATA)
+    files = sorted(DATA.glob("dataset-*/*.bvh"))[: 3 if args.quick else None]
+    rows, read_s, segment_s = [], [], []
     for path in files:
+        t0 = time.perf_counter()
         clip = read_bvh(path)
+        t1 = time.perf_counter()
         cycles = segment_cycles(clip)
+        read_s.append(t1 - t0)
+        segment_s.append(time.perf_counter() - t1)
         acc = [c for c in cycles if c.accepted]
         rows.append((path.stem, clip.n_frames, len(cycles), len(acc),
                      np.median([c.duration for c in acc]), np.median([c.closure_error for c in acc]),
@@ -49,6 +57,11 @@ def main():
           f"median duration {np.median(arr[:, 3]):.2f} s (range {arr[:, 3].min():.2f}-{arr[:, 3].max():.2f}); "
           f"median closure {np.median(arr[:, 4]):.2f} cm = {np.median(arr[:, 5]):.2f} % of body height "
           f"(worst file {arr[:, 5].max():.2f} %)")
+    read_ms, segment_ms = 1e3 * statistics.median(read_s), 1e3 * statistics.median(segment_s)
+    print_json(__file__, quick=args.quick, ratio=segment_ms / read_ms, baseline="reading the file",
+               files=len(rows), cycles=int(arr[:, 1].sum()), accepted=int(arr[:, 2].sum()),
+               median_duration_s=float(np.median(arr[:, 3])), median_closure_percent=float(np.median(arr[:, 5])),
+               segment_ms=segment_ms, read_ms=read_ms)
 
 
 if __name__ == "__main__":

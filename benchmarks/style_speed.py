@@ -1,6 +1,6 @@
 """Extraction time per clip and synthesis time per stimulus (Etemad 2014, chapters 6-7).
 
-    .venv/bin/python benchmarks/style_speed.py [--repeats 5]
+    .venv/bin/python benchmarks/style_speed.py [--repeats 5] [--quick]
 
 * extraction: one Bandai gait cycle against a pool of three neutral cycles (Eq. 6.14
   choice + per-DOF omega search + posture smoothing), beside its baseline in the same
@@ -10,29 +10,32 @@
   baseline of rendering the neutral walk itself.
 
 Prints medians and the ratios, then one JSON line. Without the shared data the walker's
-cycles stand in (said in the output).
+cycles stand in (said in the output). ``--quick``: the walker's cycles, one repeat,
+stimuli at 160x120.
+
+JSON line: benchmark, quick, ratio, baseline, source, median_ms, extract_over_baseline,
+stimulus_over_neutral, repeats (ratio: extract_over_baseline, the extraction's time over
+its CoTW-and-subtraction baseline).
 """
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 import tempfile
 from pathlib import Path
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
+from _timing import BANDAI, ROOT, add_quick, median_seconds, print_json
 
-from _timing import median_seconds  # noqa: E402
+sys.path.insert(0, str(ROOT))
 
 from motion_core import (extract_cycle, generate_walk, read_bvh, remove_global_displacement,  # noqa: E402
                          segment_cycles, trim_idle)
 from motion_core.style import default_feature_set, extract_style, synthesise  # noqa: E402
 from motion_core.style.extraction import _warp_to, extraction_weights, weighted_similarity  # noqa: E402
 
-DATA = ROOT.parent / "shared" / "data" / "bandai" / "dataset-1"
+DATA = BANDAI / "dataset-1"
 
 
 def cycles(clip):
@@ -43,13 +46,16 @@ def cycles(clip):
 def main(argv=None):
     ap = argparse.ArgumentParser()
     ap.add_argument("--repeats", type=int, default=5)
+    add_quick(ap)
     args = ap.parse_args(argv)
-    if (DATA / "dataset-1_walk_sad_001.bvh").exists():
+    if args.quick:
+        args.repeats = 1
+    if not args.quick and (DATA / "dataset-1_walk_sad_001.bvh").exists():
         source = "Bandai dataset-1 (sad vs normal)"
         neutral = cycles(read_bvh(DATA / "dataset-1_walk_normal_001.bvh"))
         styled = cycles(read_bvh(DATA / "dataset-1_walk_sad_001.bvh"))[1]
     else:
-        source = "SYNTHETIC walker (shared data not found)"
+        source = "SYNTHETIC walker (--quick)" if args.quick else "SYNTHETIC walker (shared data not found)"
         neutral = cycles(generate_walk("neutral", cycles=5))
         styled = cycles(generate_walk("sad", cycles=4))[1]
     pool = neutral[:3]
@@ -68,7 +74,7 @@ def main(argv=None):
 
     target = neutral[3]
     fset = default_feature_set("happy", target)
-    style = DisplayStyle(width=640, height=480)
+    style = DisplayStyle(width=160, height=120) if args.quick else DisplayStyle(width=640, height=480)
     tmp = Path(tempfile.mkdtemp())
 
     def render(clip, name):
@@ -84,11 +90,12 @@ def main(argv=None):
     print(f"synthesis (features only): {1000 * synth_s:8.2f} ms per stimulus")
     print(f"synthesised stimulus (features + render + MP4): {1000 * stim_s:.1f} ms  (baseline neutral "
           f"render {1000 * neutral_s:.1f} ms; ratio {stim_s / neutral_s:.2f})")
-    print(json.dumps({"source": source, "median_ms": {"extract": 1000 * extract_s, "extract_baseline": 1000 * base_s,
-                                                      "synthesise": 1000 * synth_s, "stimulus": 1000 * stim_s,
-                                                      "neutral_stimulus": 1000 * neutral_s},
-                      "extract_over_baseline": extract_s / base_s, "stimulus_over_neutral": stim_s / neutral_s,
-                      "repeats": args.repeats}))
+    print_json(__file__, quick=args.quick, ratio=extract_s / base_s, baseline="CoTW alignments and a plain subtraction",
+               source=source, median_ms={"extract": 1000 * extract_s, "extract_baseline": 1000 * base_s,
+                                         "synthesise": 1000 * synth_s, "stimulus": 1000 * stim_s,
+                                         "neutral_stimulus": 1000 * neutral_s},
+               extract_over_baseline=extract_s / base_s, stimulus_over_neutral=stim_s / neutral_s,
+               repeats=args.repeats)
     return 0
 
 

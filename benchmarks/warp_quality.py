@@ -3,11 +3,16 @@
 with the reference and the repeated ("still") output frames, with one-way ANOVAs over
 methods (SciPy's f_oneway, checked against a statsmodels OLS ANOVA in the same run).
 
-    .venv/bin/python benchmarks/warp_quality.py [--out benchmarks/output/warp_quality.png]
+    .venv/bin/python benchmarks/warp_quality.py [--out benchmarks/output/warp_quality.png] [--quick]
 
 Pairs: the two takes of each dataset-1 style, and takes 001 and 003 (same walking
 direction) of each dataset-2 style. CoTW uses the (lambda, delta) search of Eq. 4.8.
 CTW starts from the uniform alignment as published; CTW-d starts from the DTW path.
+Needs the shared data (AFFECTLAB_SHARED_DATA). ``--quick``: the first two pairs, their
+first 120 frames, CoTW searched over lambda 30 and 40, delta 10 and 20.
+
+JSON line: benchmark, quick, ratio, baseline, pairs, distance, correlation, still_frames, figure
+(ratio: the median over pairs of CoTW's distance per frame per DOF over UTW's).
 """
 from __future__ import annotations
 
@@ -16,6 +21,7 @@ import sys
 from pathlib import Path
 
 import numpy as np
+from _timing import add_quick, needs_bandai, print_json
 from _walk_pairs import BANDAI, ROOT
 
 sys.path.insert(0, str(ROOT))
@@ -24,6 +30,7 @@ from motion_core import read_bvh  # noqa: E402
 from motion_core.warping.comparison import joint_angle_pair, warp_quality  # noqa: E402
 
 METHODS = ("UTW", "DTW", "CTW", "CTW-d", "CoTW")
+QUICK_FRAMES, QUICK_GRID = 120, {"segment_lengths": (30, 40), "slacks": (10, 20)}
 
 
 def pairs():
@@ -59,19 +66,23 @@ def anova(table, methods):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default=str(ROOT / "benchmarks" / "output" / "warp_quality.png"))
+    add_quick(ap)
     args = ap.parse_args()
-    todo = pairs()
-    if not todo:
-        sys.exit(f"no Bandai data at {BANDAI}")
+    needs_bandai(BANDAI)
+    todo = pairs()[: 2 if args.quick else None]
     dist = {m: [] for m in METHODS}
+    cotw_over_utw = []
     corr = {m: [] for m in METHODS}
     still = {m: [] for m in METHODS}
     from tqdm import tqdm
 
-    for a, b in tqdm(todo, desc="walk pairs", unit="pair"):
+    for a, b in tqdm(todo, desc="walk pairs", unit="pair", disable=args.quick):
         x, ref = joint_angle_pair(read_bvh(a), read_bvh(b))
-        quality = warp_quality(x, ref, methods=METHODS)
+        if args.quick:
+            x, ref = x[:QUICK_FRAMES], ref[:QUICK_FRAMES]
+        quality = warp_quality(x, ref, methods=METHODS, **(QUICK_GRID if args.quick else {}))
         top = max(q["distance"] for q in quality.values())
+        cotw_over_utw.append(quality["CoTW"]["distance"] / quality["UTW"]["distance"])
         for m in METHODS:
             dist[m].append(quality[m]["distance"] / top)
             corr[m].append(quality[m]["correlation"])
@@ -90,6 +101,10 @@ def main():
     print("correlation, DTW/CTW/CoTW:" + anova(corr, ("DTW", "CTW", "CoTW")))
     _figure(args.out, dist, corr, len(todo))
     print(f"figure: {args.out}")
+    print_json(__file__, quick=args.quick, ratio=float(np.median(cotw_over_utw)), baseline="UTW's distance",
+               pairs=len(todo), distance={m: float(np.mean(v)) for m, v in dist.items()},
+               correlation={m: float(np.mean(v)) for m, v in corr.items()},
+               still_frames={m: float(np.mean(v)) for m, v in still.items()}, figure=str(args.out))
 
 
 def _figure(path, dist, corr, n):

@@ -2,18 +2,25 @@
 the six lengths of Etemad (2014) Table 4.3, and the seconds of a full (lambda, delta)
 search on a 300-frame pair. The last line printed is one JSON object.
 
-    .venv/bin/python benchmarks/warp_speed.py [--repeats 7]
+    .venv/bin/python benchmarks/warp_speed.py [--repeats 7] [--quick]
 
 Thesis anchor (MATLAB, Table 4.3): UTW 0.02 s, DTW 0.08 s, CTW 1.25 s, CoTW 10.01 s.
+Pairs from the shared data (AFFECTLAB_SHARED_DATA), or the synthetic walker. ``--quick``:
+the walker's pairs of the two shortest lengths, one repeat, and the search on a 120-frame
+pair over lambda 30 and 40, delta 10 and 20.
+
+JSON line: benchmark, quick, ratio, baseline, source, dofs, median_ms, cotw_over_dtw,
+cotw_speedup_vs_thesis, search_frames, search_s, search_grid_pairs, targets (ratio:
+cotw_over_dtw, CoTW's median time over DTW's).
 """
 from __future__ import annotations
 
 import argparse
-import json
 import statistics
 import time
 
 import numpy as np
+from _timing import add_quick, print_json
 from _walk_pairs import length_pairs
 
 from motion_core.warping import choose_parameters, cotw, ctw_warp, dtw_warp, utw
@@ -26,8 +33,13 @@ THESIS_S = {"utw": 0.02, "dtw": 0.08, "ctw": 1.25, "cotw": 10.01}
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeats", type=int, default=7)
+    add_quick(ap)
     args = ap.parse_args()
-    pairs, source = length_pairs(LENGTHS)
+    if args.quick:
+        args.repeats = 1
+    lengths = sorted(LENGTHS)[:2] if args.quick else LENGTHS
+    search_frames, grid = (120, {"segment_lengths": (30, 40), "slacks": (10, 20)}) if args.quick else (300, {})
+    pairs, source = length_pairs(lengths, synthetic=args.quick)
     t0 = time.perf_counter()
     cotw(pairs[-1][0], pairs[-1][1], 40, 20)  # compiles the numba kernel (cached on disk)
     warmup = time.perf_counter() - t0
@@ -43,22 +55,22 @@ def main():
     for k, (_, r) in enumerate(pairs):
         print(f"{r.shape[0]:>7} " + " ".join(f"{per_pair[name][k]:8.2f}ms" for name in methods))
     med = {name: statistics.median(v) for name, v in per_pair.items()}
-    [(x3, r3)], _ = length_pairs((300,), seed=1)
+    [(x3, r3)], _ = length_pairs((search_frames,), seed=1, synthetic=args.quick)
     t0 = time.perf_counter()
-    search = choose_parameters(x3, r3)
+    search = choose_parameters(x3, r3, **grid)
     search_s = time.perf_counter() - t0
     n_pairs = int((~np.isnan(search.rho)).sum())
     print("median over pairs: " + ", ".join(f"{k} {v:.2f} ms" for k, v in med.items()))
     print(f"CoTW / DTW (same run): {med['cotw'] / med['dtw']:.2f}; CoTW vs thesis MATLAB: "
           f"{THESIS_S['cotw'] * 1e3 / med['cotw']:.0f}x faster")
-    print(f"full (lambda, delta) search on a 300-frame pair: {search_s:.2f} s over {n_pairs} pairs "
+    print(f"full (lambda, delta) search on a {search_frames}-frame pair: {search_s:.2f} s over {n_pairs} pairs "
           f"(chose lambda {search.segment_length}, delta {search.slack})")
-    print(json.dumps({"source": source, "dofs": int(pairs[0][1].shape[1]),
-                      "median_ms": {k: round(v, 3) for k, v in med.items()},
-                      "cotw_over_dtw": round(med["cotw"] / med["dtw"], 3),
-                      "cotw_speedup_vs_thesis": round(THESIS_S["cotw"] * 1e3 / med["cotw"], 1),
-                      "search_300_frames_s": round(search_s, 3), "search_grid_pairs": n_pairs,
-                      "targets": {"cotw_ms": 20, "cotw_over_dtw": 10, "search_s": 10}}))
+    print_json(__file__, quick=args.quick, ratio=med["cotw"] / med["dtw"], baseline="DTW (dtw-python) on the same pairs",
+               source=source, dofs=int(pairs[0][1].shape[1]), median_ms={k: round(v, 3) for k, v in med.items()},
+               cotw_over_dtw=round(med["cotw"] / med["dtw"], 3),
+               cotw_speedup_vs_thesis=round(THESIS_S["cotw"] * 1e3 / med["cotw"], 1), search_frames=search_frames,
+               search_s=round(search_s, 3), search_grid_pairs=n_pairs,
+               targets={"cotw_ms": 20, "cotw_over_dtw": 10, "search_s": 10})
 
 
 if __name__ == "__main__":
