@@ -75,7 +75,8 @@ if [ ! -x "$VENV/bin/python" ]; then
 fi
 
 echo "setup: installing affectlab and its dependencies into $VENV"
-"$VENV/bin/python" -m pip install -q --upgrade pip >/dev/null
+# setuptools and wheel meeting [build-system]: the wheel builds offline (--no-build-isolation)
+"$VENV/bin/python" -m pip install -q --upgrade pip "setuptools>=77" wheel >/dev/null
 "$VENV/bin/python" -m pip install -q -e ".[test,docs]"
 touch "$VENV/.affectlab-installed"
 echo "setup: done"

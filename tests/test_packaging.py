@@ -32,3 +32,30 @@ def test_every_data_file_of_the_packages_goes_into_the_wheel():
     missing = [f"{package}/{rel}" for package, rel in files
                if not any(fnmatch.fnmatchcase(rel, g) for g in globs.get(package, []))]
     assert not missing, f"not in [tool.setuptools.package-data] of pyproject.toml: {missing}"
+
+
+def test_no_module_finds_its_files_by_its_own_path():
+    """Shipped files are read through importlib.resources (motion_core.infrastructure
+    .shipped), which finds them wherever the package is installed; ``__file__`` is not
+    used in the packages' code (docstrings and comments may name it)."""
+    import io
+    import tokenize
+
+    users = []
+    for package in PACKAGES:
+        for path in sorted((ROOT / package).rglob("*.py")):
+            tokens = tokenize.generate_tokens(io.StringIO(path.read_text(encoding="utf-8")).readline)
+            users += [f"{path.relative_to(ROOT)}:{t.start[0]}" for t in tokens
+                      if t.type == tokenize.NAME and t.string == "__file__"]
+    assert (ROOT / "motion_core" / "infrastructure" / "shipped.py").is_file()
+    assert not users, f"files found by __file__, not importlib.resources: {users}"
+
+
+def test_the_shipped_files_are_found_through_importlib_resources():
+    from motion_core.infrastructure.shipped import shipped, shipped_path
+
+    assert shipped_path("studies.reproduce", "published.yaml") == ROOT / "studies" / "reproduce" / "published.yaml"
+    assert (shipped_path("studies.editor", "static") / "index.html").is_file()
+    assert "---" in shipped("consent", "forms/example.md").read_text(encoding="utf-8")
+    with pytest.raises(FileNotFoundError, match="package-data"):
+        shipped_path("studies.reproduce", "no_such.yaml")
