@@ -7,7 +7,7 @@ decomposition time per feature.
 A style's secondary feature is here the first accepted cycle of its take 001 minus the
 first cycle of the normal walk, after CoTW alignment (as in 7.3: linear subtraction of a
 neutral walk after alignment), on the moving rotation DOFs (degrees). Needs the shared
-data (AFFECTLAB_SHARED_DATA). ``--quick``: one style, M = 1..3.
+data (AFFECTLAB_SHARED_DATA). ``--quick``: one style, M = 1..3, at most 100 evaluations per fit.
 
 JSON line: benchmark, quick, ratio, baseline, styles, rmse, ms_per_feature, figure
 (ratio: the median over styles of the RMSE with the most RBFs over the RMSE with one).
@@ -52,7 +52,7 @@ def main(argv=None):
     for label, style in styles.items():
         sf, _ = aligned_difference(first_cycle(DATA / f"dataset-1_walk_{style}_001.bvh"), neutral)  # DOFs it moves
         t0 = time.perf_counter()
-        curve = rmse_curve(sf, Ms=ms)
+        curve = rmse_curve(sf, Ms=ms, max_nfev=100 if args.quick else None)
         curves[label] = curve
         times.append((time.perf_counter() - t0) / (len(ms) * sf.shape[1]))
         print(f"{label:10} " + " ".join(f"{curve[k]:7.3f}" for k in ms) + f"   ({sf.shape[1]} DOFs)")

@@ -6,7 +6,7 @@ frames, measured in the same run (medians of repeated runs), with the ratios.
 
 Target: 2-D >= 500 frames/s on this machine. pyrender runs in a subprocess because it
 needs PYOPENGL_PLATFORM=egl set before OpenGL is imported. ``--quick``: 30 frames, 3
-repeats (matplotlib and pyrender on 10 frames).
+repeats (matplotlib on 10 frames, pyrender on 3 frames once).
 
 JSON line: benchmark, quick, ratio, baseline, raster_fps, matplotlib_fps, pyrender_fps, target_raster_fps
 (ratio: the 2-D renderer's frames per second over matplotlib's; pyrender_fps is null
@@ -35,15 +35,15 @@ import json, sys, time
 import numpy as np
 from motion_core import generate_walk, joint_map, marker_positions, remove_global_displacement
 from stimuli.render3d import StickFigureRenderer
-n = int(sys.argv[1])
+n, repeats = int(sys.argv[1]), int(sys.argv[2])
 walk = remove_global_displacement(generate_walk(cycles=8, fps=60))
 m = marker_positions(walk.positions(), joint_map(walk.skeleton))[:n]
 r = StickFigureRenderer(800, 600)
 r.render_clip(m[:2])
 times = []
-for _ in range(3):
+for _ in range(repeats):
     t = time.perf_counter(); r.render_clip(m); times.append(time.perf_counter() - t)
-print(json.dumps({"fps": n / sorted(times)[1]}))
+print(json.dumps({"fps": n / sorted(times)[len(times) // 2]}))
 """
 
 
@@ -81,7 +81,8 @@ def main():
     args = ap.parse_args()
     if args.quick:
         args.frames, args.repeats = 30, 3
-    few = 10 if args.quick else 60           # frames of the slow renderers
+    few = 10 if args.quick else 60           # frames of matplotlib
+    few_3d, repeats_3d = (3, 1) if args.quick else (60, 3)
     walk = generate_walk(cycles=8, fps=60)
     style = DisplayStyle(width=W, height=H)
     stim = build_stimulus(walk, style=style, render=False)
@@ -93,8 +94,8 @@ def main():
     n_mpl = min(few, args.frames)
     fps_mpl = n_mpl / median_seconds(lambda: matplotlib_frames(pts[:n_mpl], style), max(1, args.repeats // 2))
     env = {**os.environ, "PYOPENGL_PLATFORM": "egl", "PYTHONPATH": str(ROOT)}
-    proc = subprocess.run([sys.executable, "-c", PYRENDER, str(min(few, args.frames))], capture_output=True,
-                          text=True, env=env, timeout=600)
+    proc = subprocess.run([sys.executable, "-c", PYRENDER, str(min(few_3d, args.frames)), str(repeats_3d)],
+                          capture_output=True, text=True, env=env, timeout=600)
     fps_3d = json.loads(proc.stdout.strip().splitlines()[-1])["fps"] if proc.returncode == 0 else None
     print(f"2-D raster (numba)  {fps_2d:9.0f} frames/s   point-light + stick figure, {W}x{H}")
     print(f"matplotlib Agg      {fps_mpl:9.1f} frames/s   same frames")

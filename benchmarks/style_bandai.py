@@ -75,8 +75,9 @@ def main(argv=None):
             f = extract_style(cyc[1], pool)
             t2 = time.perf_counter()
             out = translate_style(f, target, align=args.align)
-            for key, (start, end) in {"cycles": (t0, t1), "extract": (t1, t2), "translate": (t2, time.perf_counter())}.items():
-                seconds[key].append(end - start)
+            seconds["cycles"].append(t1 - t0)
+            seconds["extract"].append(t2 - t1)
+            seconds["translate"].append(time.perf_counter() - t2)
             omega = f.omega[np.isfinite(f.omega)]
             rows.append({"dataset": ds, "class": cls, "take": path.stem, "omega": omega, "time": f.time_ratio})
             m_s, m_o = gait_measures(cyc[1]), gait_measures(out)
@@ -124,7 +125,8 @@ def main(argv=None):
     print("\nSame direction over all takes: " + ", ".join(
         f"{k} {sum(v)}/{len(v)}" for k, v in agree_all.items()))
     ms = {key: 1e3 * statistics.median(v) for key, v in seconds.items()}
-    print_json(__file__, quick=args.quick, ratio=ms["extract"] / ms["cycles"], baseline="reading and segmenting the take",
+    print_json(__file__, quick=args.quick, ratio=ms["extract"] / ms["cycles"],
+               baseline="reading and segmenting the take",
                takes=len(rows), omega_median_hz=float(np.median(np.concatenate([r["omega"] for r in rows]))),
                time_ratio_range=[min(all_t), max(all_t)],
                same_direction={k: sum(bool(a) for a in v) / len(v) for k, v in agree_all.items()},

@@ -70,7 +70,8 @@ def main(argv=None):
     for key in additive:
         print(f"| {key} | {additive[key]:.3f} | {interacting[key]:.3f} |")
     ms = {key: 1e3 * statistics.median(v) for key, v in seconds.items()}
-    print_json(__file__, quick=args.quick, ratio=ms["anova"] / ms["simulate"], baseline="simulating the study's ratings",
+    print_json(__file__, quick=args.quick, ratio=ms["anova"] / ms["simulate"],
+               baseline="simulating the study's ratings",
                studies=args.studies, additive=additive, **{"interaction_0.5": interacting}, anova_ms=ms["anova"],
                simulate_ms=ms["simulate"])
 

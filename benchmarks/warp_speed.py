@@ -65,7 +65,8 @@ def main():
           f"{THESIS_S['cotw'] * 1e3 / med['cotw']:.0f}x faster")
     print(f"full (lambda, delta) search on a {search_frames}-frame pair: {search_s:.2f} s over {n_pairs} pairs "
           f"(chose lambda {search.segment_length}, delta {search.slack})")
-    print_json(__file__, quick=args.quick, ratio=med["cotw"] / med["dtw"], baseline="DTW (dtw-python) on the same pairs",
+    print_json(__file__, quick=args.quick, ratio=med["cotw"] / med["dtw"],
+               baseline="DTW (dtw-python) on the same pairs",
                source=source, dofs=int(pairs[0][1].shape[1]), median_ms={k: round(v, 3) for k, v in med.items()},
                cotw_over_dtw=round(med["cotw"] / med["dtw"], 3),
                cotw_speedup_vs_thesis=round(THESIS_S["cotw"] * 1e3 / med["cotw"], 1), search_frames=search_frames,
