@@ -7,7 +7,7 @@ report. Targets: build < 60 s, analysis < 10 s.
 
 ``--quick``: neutral and happy only, two combinations (4 videos) at 160x120, 6
 participants. The baseline is rendering one walk of the study into an MP4 directly
-(point-light frames and the encoder, median of 3), in the same run.
+(point-light frames and the encoder, median of 3; once with ``--quick``), in the same run.
 
 JSON line: benchmark, quick, ratio, baseline, build_s, stimuli, analysis_s, render_s
 (ratio: the build's seconds per video over the baseline's seconds).
@@ -46,7 +46,7 @@ def study_spec(quick: bool) -> dict:
     return spec
 
 
-def render_once(study, folder: Path) -> float:
+def render_once(study, folder: Path, repeats: int) -> float:
     """Median seconds of rendering one synthetic walk to an MP4 at the study's size."""
     from stimuli.display import DisplayStyle, build_stimulus
     from stimuli.output import write_mp4
@@ -57,7 +57,7 @@ def render_once(study, folder: Path) -> float:
     def render():
         write_mp4(build_stimulus(walk, style=style).frames, folder / "baseline.mp4", walk.fps)
 
-    return median_seconds(render, 3)
+    return median_seconds(render, repeats)
 
 
 def main(argv=None):
@@ -75,7 +75,7 @@ def main(argv=None):
         t0 = time.perf_counter()
         analyze(tmp / "data", tmp / "report")
         analysis_s = time.perf_counter() - t0
-        render_s = render_once(study, tmp)
+        render_s = render_once(study, tmp, 1 if args.quick else 3)
     print(f"build: {report['stimuli']} stimuli from the synthetic walker in {build_s:.1f} s (target < 60 s)")
     print(f"analysis with figures and report, {participants} participants: {analysis_s:.1f} s (target < 10 s)")
     print(f"baseline: one walk rendered to MP4 directly in {render_s:.2f} s")

@@ -6,7 +6,7 @@ frames, measured in the same run (medians of repeated runs), with the ratios.
 
 Target: 2-D >= 500 frames/s on this machine. pyrender runs in a subprocess because it
 needs PYOPENGL_PLATFORM=egl set before OpenGL is imported. ``--quick``: 30 frames, 3
-repeats (matplotlib on 10 frames, pyrender on 3 frames once).
+repeats (matplotlib on 4 frames, pyrender on 3 frames once).
 
 JSON line: benchmark, quick, ratio, baseline, raster_fps, matplotlib_fps, pyrender_fps, target_raster_fps
 (ratio: the 2-D renderer's frames per second over matplotlib's; pyrender_fps is null
@@ -81,7 +81,7 @@ def main():
     args = ap.parse_args()
     if args.quick:
         args.frames, args.repeats = 30, 3
-    few = 10 if args.quick else 60           # frames of matplotlib
+    few = 4 if args.quick else 60            # frames of matplotlib
     few_3d, repeats_3d = (3, 1) if args.quick else (60, 3)
     walk = generate_walk(cycles=8, fps=60)
     style = DisplayStyle(width=W, height=H)
