@@ -7,6 +7,8 @@
   readers that name the file they fail on;
 - :mod:`~motion_core.infrastructure.outputs`: the one rule of output folders (what a
   command may replace, and that no link leads out of them);
+- :mod:`~motion_core.infrastructure.shipped`: the files shipped inside the packages
+  (examples, the consent form, the editor's page), found through ``importlib.resources``;
 - :mod:`~motion_core.infrastructure.docs`: the parameter texts that many docstrings share,
   written once (``fill_doc``).
 
