@@ -1,8 +1,9 @@
 """The recognition data set: gait cycles per class, each with the recording it came from.
 
 The thesis's classes are a neutral class and any number of styles (Etemad 2014, 8.6).
-Each cycle keeps its ``take`` (the recording, e.g. the BVH file) so that evaluation can
-keep the cycles of one recording on one side of a split (:mod:`.evaluation`).
+Each cycle keeps its ``take`` (the recording, e.g. the BVH file) so that evaluation
+(:mod:`~motion_core.recognition.evaluation`) can keep the cycles of one recording on one
+side of a split.
 """
 from __future__ import annotations
 

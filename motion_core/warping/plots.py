@@ -77,7 +77,7 @@ def plot_warp(clip, reference, warped, result, path, *, weights="full", count: i
         ax.plot(t, warped.values[:, d], color="tab:red", lw=1.2, label="CoTW output")
         for b in result.boundaries:
             ax.axvline(b, color="0.6", lw=0.6)
-        ax.set_ylabel(clip.dof_names[d], fontsize=8)
+        ax.set_ylabel(_dof_label(clip, d), fontsize=8)
     axes[0].legend(fontsize=8, loc="upper right")
     axes[0].set_title(f"CoTW {clip.name} -> {reference.name}, lambda {result.segment_length}, "
                       f"delta {result.slack} (grey: segment boundaries)", fontsize=9)
@@ -85,6 +85,13 @@ def plot_warp(clip, reference, warped, result, path, *, weights="full", count: i
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path
+
+
+def _dof_label(clip, d: int) -> str:
+    """A channel's name with its unit: BVH rotations are degrees, positions the clip's units."""
+    name = clip.dof_names[d]
+    unit = "degrees" if name.endswith("rotation") else clip.metadata.get("units", "skeleton units")
+    return f"{name}\n({unit})"
 
 
 @agg_backend()
@@ -112,7 +119,7 @@ def plot_search(search, path):
         im = ax.imshow(np.ma.masked_invalid(data), origin="lower", aspect="auto", cmap=cmap)
         ax.set_xticks(range(len(search.slacks)), search.slacks, fontsize=7)
         ax.set_yticks(range(len(search.segment_lengths)), search.segment_lengths, fontsize=7)
-        ax.set(xlabel="slack delta", ylabel="segment length lambda", title=title)
+        ax.set(xlabel="slack delta (frames)", ylabel="segment length lambda (frames)", title=title)
         i = list(search.segment_lengths).index(search.segment_length)
         j = list(search.slacks).index(search.slack)
         ax.plot(j, i, marker="o", mfc="none", mec="red", ms=10, mew=2)
