@@ -8,6 +8,7 @@ every study definition.
 """
 from __future__ import annotations
 
+import json
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Annotated, Literal
@@ -23,9 +24,11 @@ from motion_core.walker import STYLES
 from .config import Monitor, consent_form_file
 from .session.items import QuestionnaireBlock
 
-__all__ = ["BUILDERS", "BuildDisplay", "BuildError", "BuildWarning", "BuilderStudy", "BUILT", "BUILT_BY_ALL", "ClassSource", "ClassSourceSpec", "STYLED_MARGIN",
-           "StimulusRenderer", "WalkerSource", "build_quietly", "class_cycles", "class_walks", "display_setup",
-           "check_build_folder", "prepare_build_folder", "rebuilt_whole", "recover_build_folder", "session_display", "warn_fewer_cycles",
+__all__ = ["BUILDERS", "BuildDisplay", "BuildError", "BuildWarning", "BuilderStudy", "BUILT",
+           "BUILT_BY_ALL", "ClassSource", "ClassSourceSpec", "STYLED_MARGIN", "StimulusRenderer",
+           "WalkerSource", "build_quietly", "report_title", "write_build_report", "write_manifest",
+           "class_cycles", "class_walks", "display_setup", "check_build_folder", "prepare_build_folder",
+           "rebuilt_whole", "recover_build_folder", "session_display", "warn_fewer_cycles",
            "write_session_study"]
 
 
@@ -198,7 +201,6 @@ notes) is not the build's, and a rebuild keeps it."""
 def _earlier_build(out: Path) -> dict | None:
     """The ``manifest.json`` of an earlier build in ``out`` (a JSON object with the
     builders' ``study`` and ``stimuli`` keys), or None if ``out`` holds none."""
-    import json
 
     try:
         manifest = json.loads((out / "manifest.json").read_text(encoding="utf-8"))
@@ -389,6 +391,24 @@ def write_session_study(path, study, classes, blocks, *, written_by: str, media:
         raise BuildError(f"the study the build would write is not valid: {exc}") from None
     text = f"# written by {written_by}\n" + yaml.safe_dump(spec, sort_keys=False, allow_unicode=True)
     replace_file(Path(path), text, mode=0o644)
+
+
+def write_manifest(out, manifest: dict) -> None:
+    """Replace ``out/manifest.json`` (what the build is, :data:`BUILDERS`) durably."""
+    replace_file(Path(out) / "manifest.json", json.dumps(manifest, indent=2) + "\n", mode=0o644)
+
+
+def report_title(title: str, synthetic: bool) -> str:
+    """The first line of a ``build_report.md``: its title, and whether the walks are synthetic."""
+    return f"# Build report: {title}" + ("  (SYNTHETIC walker)" if synthetic else "")
+
+
+def write_build_report(out, report: dict, markdown: list) -> None:
+    """Replace ``out/build_report.json`` (``report``; numpy numbers as floats) and
+    ``out/build_report.md`` (the ``markdown`` lines) durably, as every builder does."""
+    out = Path(out)
+    replace_file(out / "build_report.json", json.dumps(report, indent=2, default=float) + "\n", mode=0o644)
+    replace_file(out / "build_report.md", "\n".join(markdown) + "\n", mode=0o644)
 
 
 STYLED_MARGIN = 0.85

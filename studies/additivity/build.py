@@ -7,7 +7,6 @@ from the neutral one. All stimuli are rendered at one shared scale.
 """
 from __future__ import annotations
 
-import json
 
 import numpy as np
 
@@ -17,10 +16,10 @@ from motion_core.cycles import closure_error
 from motion_core.warping import utw
 
 from ..building import (BuildError, StimulusRenderer, class_cycles, class_walks, prepare_build_folder,
-                        rebuilt_whole, write_session_study)
+                        rebuilt_whole, report_title, write_build_report, write_manifest,
+                        write_session_study)
 
 from .config import AdditivityStudy
-from motion_core.infrastructure.storage import replace_file
 
 
 def substitute(neutral: np.ndarray, affective: np.ndarray, region_masks: dict, combination: str) -> np.ndarray:
@@ -90,19 +89,17 @@ def build_study(study: AdditivityStudy, out, *, progress: bool = True, overwrite
     bar.update()
     bar.close()
     contact_sheet(sheet_rows, out / "contact_sheet.png", titles=sheet_titles)
-    replace_file(out / "manifest.json", json.dumps({"study": study.name, "builder": "additivity",
-                                                   "synthetic": report["synthetic"],
-                                                   "stimuli": stimuli}, indent=2) + "\n", mode=0o644)
+    write_manifest(out, {"study": study.name, "builder": "additivity", "synthetic": report["synthetic"],
+                         "stimuli": stimuli})
     report["stimuli"] = len(stimuli)
     report["region_joints"] = jmap.regions()
-    replace_file(out / "build_report.json", json.dumps(report, indent=2) + "\n", mode=0o644)
-    _write_report_md(out / "build_report.md", report)
+    write_build_report(out, report, _report_lines(report))
     _write_session_study(out / "study.yaml", study, stimuli)
     return report
 
 
-def _write_report_md(path, report):
-    lines = [f"# Build report: {report['study']}" + ("  (SYNTHETIC walker)" if report["synthetic"] else ""), "",
+def _report_lines(report) -> list:
+    lines = [report_title(report["study"], report["synthetic"]), "",
              "| class | cycles | reference | frames | duration (s) | seam: last to first frame (% height) "
              "| ordinary frame step (% height) | speed ratio |",
              "|---|---|---|---|---|---|---|---|"]
@@ -110,8 +107,7 @@ def _write_report_md(path, report):
         lines.append(f"| {cls} | {r['cycles']} | {r['reference']} | {r['frames']} | {r['duration_s']:.2f} | "
                      f"{r['closure_percent_height']:.2f} | {r['median_frame_step_percent']:.2f} | "
                      f"{r.get('speed_ratio', 1.0):.2f} |")
-    lines += ["", f"{report['stimuli']} stimuli; contact sheet of the averages: `contact_sheet.png`."]
-    path.write_text("\n".join(lines) + "\n")
+    return lines + ["", f"{report['stimuli']} stimuli; contact sheet of the averages: `contact_sheet.png`."]
 
 
 def _write_session_study(path, study, stimuli):

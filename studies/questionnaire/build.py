@@ -14,17 +14,15 @@ punches' own order and shape, stretched evenly by the ratio the build report giv
 """
 from __future__ import annotations
 
-import json
 import warnings
 from pathlib import Path
 
 from motion_core import joint_map, write_bvh
 
 from ..building import BuildError, STYLED_MARGIN, StimulusRenderer, class_walks, prepare_build_folder, \
-    rebuilt_whole, write_session_study
+    rebuilt_whole, report_title, write_build_report, write_manifest, write_session_study
 from .config import QuestionnaireStudy
 from .media import session_block
-from motion_core.infrastructure.storage import replace_file
 
 STRETCH_WARNING = (0.67, 1.5)   # a UTW ratio outside this visibly changes the action's speed
 
@@ -150,12 +148,9 @@ def build_questionnaire(study: QuestionnaireStudy, out, *, progress: bool = True
     write_session_study(out / "study.yaml", study, [], blocks, written_by="'affectlab questionnaire build'",
                         media=media, **extra)
     report["media"] = list(media.values())
-    replace_file(out / "manifest.json", json.dumps({"study": study.name, "builder": "questionnaire",
-                                                   "synthetic": study.synthetic,
-                                                   "stimuli": report["stimuli"], "media": report["media"]},
-                                                  indent=2) + "\n", mode=0o644)
-    replace_file(out / "build_report.json", json.dumps(report, indent=2) + "\n", mode=0o644)
-    _write_report_md(out / "build_report.md", report)
+    write_manifest(out, {"study": study.name, "builder": "questionnaire", "synthetic": study.synthetic,
+                         "stimuli": report["stimuli"], "media": report["media"]})
+    write_build_report(out, report, _report_lines(report))
     return report
 
 
@@ -172,8 +167,8 @@ def _cases_block(block, stimuli) -> dict:
                        "media_id": s["id"], "scale": block.scale.model_dump()} for s in stimuli]}
 
 
-def _write_report_md(path, report):
-    lines = [f"# Build report: {report['study']}" + ("  (SYNTHETIC walker)" if report["synthetic"] else ""), "",
+def _report_lines(report) -> list:
+    lines = [report_title(report["study"], report["synthetic"]), "",
              "| block | type | contents |", "|---|---|---|"]
     for name, b in report["blocks"].items():
         what = f"{b['items']} items" if b["type"] == "questionnaire" else ", ".join(b["cases"])
@@ -185,5 +180,4 @@ def _write_report_md(path, report):
             lines.append(f"| {s['id']} | {s['walk']} ({s['cycles']}) | {s['frames']} | {s.get('action', '-')} | "
                          f"{s.get('regions', '-')} | {s.get('time_alignment', '-')} | {s.get('stretch_ratio', '-')} |")
         lines += ["", "Key frames of every case: `contact_sheet.png`; the cases' motion: `stimuli/motion/*.bvh`."]
-    lines += ["", f"{len(report['media'])} media file(s) copied into `media/`."]
-    path.write_text("\n".join(lines) + "\n")
+    return lines + ["", f"{len(report['media'])} media file(s) copied into `media/`."]

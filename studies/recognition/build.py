@@ -16,7 +16,6 @@ extrapolate: fewer neurons help, ``translator.max_neurons``).
 """
 from __future__ import annotations
 
-import json
 import warnings
 from pathlib import Path
 
@@ -26,10 +25,10 @@ from motion_core import write_bvh
 from motion_core.style import gait_measures
 
 from ..building import (STYLED_MARGIN, BuildError, StimulusRenderer, class_cycles, class_walks,
-                        prepare_build_folder, rebuilt_whole, warn_fewer_cycles, write_session_study)
+                        prepare_build_folder, rebuilt_whole, report_title, warn_fewer_cycles, write_build_report,
+                        write_manifest, write_session_study)
 from ..style.build import measures_lines
 from .config import RecognitionStudy
-from motion_core.infrastructure.storage import replace_file
 
 #: a translation that turns a joint further than this from its neutral input is flagged
 LARGE_CHANGE_DEG = 90.0
@@ -56,15 +55,12 @@ def build_recognition_study(study: RecognitionStudy, out, *, progress: bool = Tr
               "targets": [c.name for c in targets], "translator": study.network("translator"), "measures": [],
               "checks": []}
     stimuli = _render_all(study, walks, targets, model, render, report, out, progress)
-    replace_file(out / "manifest.json", json.dumps({"study": study.name, "builder": "recognition",
-                                                   "design": "recognition",
-                                                   "synthetic": synthetic, "stimuli": render.stimuli},
-                                                  indent=2) + "\n", mode=0o644)
+    write_manifest(out, {"study": study.name, "builder": "recognition", "design": "recognition",
+                         "synthetic": synthetic, "stimuli": render.stimuli})
     report["stimuli"] = len(render.stimuli)
     write_session_study(out / "study.yaml", study, ["neutral", *study.styles], _blocks(study, stimuli),
                         written_by="'affectlab recognition build' (Table 8.2)")
-    replace_file(out / "build_report.json", json.dumps(report, indent=2, default=float) + "\n", mode=0o644)
-    _write_report(out / "build_report.md", report)
+    write_build_report(out, report, _report_lines(report))
     return report
 
 
@@ -173,10 +169,9 @@ def _blocks(study: RecognitionStudy, stimuli: dict) -> list:
     return blocks
 
 
-def _write_report(path: Path, report: dict) -> None:
+def _report_lines(report: dict) -> list:
     counts = ", ".join(f"{c} {n['cycles']} cycles of {n['takes']} takes" for c, n in report["trained_on"].items())
-    lines = [f"# Build report: {report['study']} (translated walks, Table 8.2)"
-             + ("  (SYNTHETIC walker)" if report["synthetic"] else ""), "",
+    lines = [report_title(f"{report['study']} (translated walks, Table 8.2)", report["synthetic"]), "",
              f"Networks trained on {counts}; translator {report['translator']}. Held out and translated: "
              f"{', '.join(report['targets'])}.", "",
              "## Machine check (the trained classifier ensembles, Etemad 2014, Eqs. 8.5-8.6)", "",
@@ -189,5 +184,4 @@ def _write_report(path: Path, report: dict) -> None:
     agree = [c for c in report["checks"] if c["condition"] == "translated"]
     lines += ["", f"{sum(c['classified_as'] == c['class'] for c in agree)} of {len(agree)} translations are "
                   f"classified as the style they were translated towards."]
-    lines += measures_lines(report["measures"])
-    path.write_text("\n".join(lines) + "\n")
+    return lines + measures_lines(report["measures"])

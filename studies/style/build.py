@@ -11,7 +11,6 @@ Every stimulus is rendered at one shared scale; the manifest lists each file's S
 """
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import numpy as np
@@ -24,9 +23,9 @@ from motion_core.preparation import unwrap_angles
 from stimuli.visibility import displacement_visibility
 
 from ..building import (STYLED_MARGIN, BuildError, StimulusRenderer, class_cycles, class_walks,
-                        prepare_build_folder, rebuilt_whole, write_session_study)
+                        prepare_build_folder, rebuilt_whole, report_title, write_build_report, write_manifest,
+                        write_session_study)
 from .config import StyleStudy
-from motion_core.infrastructure.storage import replace_file
 
 
 @rebuilt_whole("style")
@@ -37,7 +36,6 @@ def build_style_study(study: StyleStudy, out, *, progress: bool = True, overwrit
         report = _build_synthesis(study, out, progress)
     else:
         report = _build_translation(study, out, progress)
-    replace_file(out / "build_report.json", json.dumps(report, indent=2, default=float) + "\n", mode=0o644)
     return report
 
 
@@ -94,9 +92,8 @@ def _build_synthesis(study: StyleStudy, out: Path, progress: bool) -> dict:
             bar.update()
     bar.close()
     contact_sheet(sheet, out / "contact_sheet.png", titles=titles)
-    manifest = {"study": study.name, "builder": "style", "design": "synthesis", "synthetic": synthetic,
-                "stimuli": render.stimuli}
-    replace_file(out / "manifest.json", json.dumps(manifest, indent=2) + "\n", mode=0o644)
+    write_manifest(out, {"study": study.name, "builder": "style", "design": "synthesis", "synthetic": synthetic,
+                         "stimuli": render.stimuli})
     report["stimuli"] = len(render.stimuli)
     st = render.stimuli
     classes = list(study.themes) + ["neutral"]
@@ -113,21 +110,20 @@ def _build_synthesis(study: StyleStudy, out: Path, progress: bool) -> dict:
                        "stimuli": [_entry(s) for s in st if s["w"] < 0]})
     write_session_study(out / "study.yaml", study, classes, blocks,
                         written_by=f"'affectlab style build' ({study.design})")
-    _write_synthesis_report(out / "build_report.md", study, report, len(cycles))
+    write_build_report(out, report, _synthesis_report_lines(study, report, len(cycles)))
     return report
 
 
-def _write_synthesis_report(path, study, report: dict, n_cycles: int) -> None:
+def _synthesis_report_lines(study, report: dict, n_cycles: int) -> list:
     """``build_report.md`` of a synthesis build: the sets per theme and the visibility."""
-    lines = [f"# Build report: {study.name} (synthesis)" + ("  (SYNTHETIC walker)" if report["synthetic"] else ""),
+    lines = [report_title(f"{study.name} (synthesis)", report["synthetic"]),
              "", f"Neutral average of {n_cycles} cycles; {report['stimuli']} stimuli; k = {list(study.k)}, "
              f"w = {list(study.w)}, inversion w = {study.inversion_w}.", "",
              "| theme | set | entries (ranked) |", "|---|---|---|"]
     for theme, r in report["themes"].items():
         lines.append(f"| {theme} | {'default (Table 7.4, starting point)' if r['default_set'] else 'file'} | "
                      f"{'; '.join(r['entries'])} |")
-    lines += visibility_lines(report["visibility"], report["display"])
-    replace_file(path, "\n".join(lines) + "\n", mode=0o644)
+    return lines + visibility_lines(report["visibility"], report["display"])
 
 
 def visibility_lines(rows: list, display: dict) -> list:
@@ -224,16 +220,15 @@ def _build_translation(study: StyleStudy, out: Path, progress: bool) -> dict:
         report["styles"][style.name] = facts
     bar.close()
     contact_sheet(sheet, out / "contact_sheet.png", titles=titles)
-    replace_file(out / "manifest.json", json.dumps({"study": study.name, "builder": "style", "design": "translation",
-                                                   "synthetic": synthetic, "stimuli": render.stimuli},
-                                                  indent=2) + "\n", mode=0o644)
+    write_manifest(out, {"study": study.name, "builder": "style", "design": "translation", "synthetic": synthetic,
+                         "stimuli": render.stimuli})
     report["stimuli"] = len(render.stimuli)
     classes = [s.name for s in study.style_sources] + ["neutral"]
     blocks = [{"name": "recognition", "type": "choice", "question": "Which style does this walk show?",
                "choices": study.choice_list, "order": "shuffle", "stimuli": [_entry(s) for s in render.stimuli]}]
     write_session_study(out / "study.yaml", study, classes, blocks,
                         written_by=f"'affectlab style build' ({study.design})")
-    _write_translation_report(out / "build_report.md", report)
+    write_build_report(out, report, _translation_report_lines(report))
     return report
 
 
@@ -245,17 +240,15 @@ def measures_table(measures: list) -> "object":
     return df.drop(columns=["clip"]).groupby(["style", "kind"]).mean().reset_index()
 
 
-def _write_translation_report(path, report):
-    lines = [f"# Build report: {report['study']} (translation, align {report['align']})"
-             + ("  (SYNTHETIC walker)" if report["synthetic"] else ""), "",
+def _translation_report_lines(report) -> list:
+    lines = [report_title(f"{report['study']} (translation, align {report['align']})", report["synthetic"]), "",
              "| style | source cycle | neutral chosen (Eq. 6.14) | time ratio (Eq. 6.29) | omega mean ± SE (Hz) |",
              "|---|---|---|---|---|"]
     for style, facts in report["styles"].items():
         for f in facts:
             lines.append(f"| {style} | {f['source']} | {f['neutral']} | {f['time_ratio']:.2f} | "
                          f"{f['omega_mean_hz']:.2f} ± {f['omega_se_hz']:.2f} |")
-    lines += measures_lines(report["measures"])
-    path.write_text("\n".join(lines) + "\n")
+    return lines + measures_lines(report["measures"])
 
 
 def measures_lines(measures: list) -> list:
