@@ -47,6 +47,7 @@ from motion_core.infrastructure.schema import Bool, ConfigModel, FileConfig, Flo
 from motion_core.infrastructure.storage import read_text
 
 from .session.items import QuestionnaireBlock, check_ask_if, media_kind
+from .session.trials import ItemTrial, StimulusTrial, Trial
 
 __all__ = ["Block", "ChoiceBlock", "Display", "Monitor", "RatingBlock", "Scale", "Stimulus", "Study",
            "StudyConfigError", "check_participant_allowed", "load_study", "validate_study"]
@@ -303,7 +304,7 @@ class Study(FileConfig):
     def block(self, name: str):
         return next(b for b in self.blocks if b.name == name)
 
-    def trials(self, participant: str, session: int) -> list[dict]:
+    def trials(self, participant: str, session: int) -> list[Trial]:
         """The session's trials in their randomised order, the same every time for the
         same participant and session (so a resumed session continues the same order)."""
         import numpy as np
@@ -313,14 +314,12 @@ class Study(FileConfig):
         out = []
         for b, block in enumerate(self.blocks):
             if block.type == "questionnaire":
-                out += [{"trial_index": len(out) + k, "block": block.name, "block_index": b, "item": item,
-                         "stimulus": None, "practice": False} for k, item in enumerate(block.ordered(rng))]
+                out += [ItemTrial(len(out) + k, block.name, b, item) for k, item in enumerate(block.ordered(rng))]
                 continue
             if block.practice:
                 picks = rng.choice(len(block.stimuli), block.practice, replace=block.practice > len(block.stimuli))
                 for i in picks:
-                    out.append({"trial_index": len(out), "block": block.name, "block_index": b,
-                                "stimulus": block.stimuli[int(i)], "practice": True})
+                    out.append(StimulusTrial(len(out), block.name, b, block.stimuli[int(i)], practice=True))
             stims = list(block.stimuli)
             if block.order == "shuffle":
                 stims = [stims[i] for i in rng.permutation(len(stims))]
@@ -333,8 +332,7 @@ class Study(FileConfig):
                     ordered += [group[i] for i in rng.permutation(len(group))]
                 stims = ordered
             for s in stims:
-                out.append({"trial_index": len(out), "block": block.name, "block_index": b, "stimulus": s,
-                            "practice": False})
+                out.append(StimulusTrial(len(out), block.name, b, s))
         return out
 
     def video_files(self) -> list[str]:

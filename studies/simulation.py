@@ -5,9 +5,11 @@ format (without a window) or into an autopilot plan that answers the real window
 An answers function is ``answers(model, study, pid, session, rng) -> {trial_index: key}``
 (a choice's number key, a rating's value; for a questionnaire item the answer itself: a
 choice's label, a rating, a number or text). Each study type defines its observer model
-and answers function (:mod:`studies.additivity.simulate`, :mod:`studies.style.simulate`,
-:mod:`studies.questionnaire.simulate`); practice trials are answered like the others and
-flagged ``practice`` in the data. Questionnaire items an answers function leaves out
+and how one participant answers one trial (:mod:`studies.additivity.simulate`,
+:mod:`studies.style.simulate`, :mod:`studies.recognition.simulate`,
+:mod:`studies.questionnaire.simulate`); :func:`trial_answers` makes the answers function,
+going through the session's trials once, the same for every type. Practice trials are
+answered like the others and flagged ``practice`` in the data. Questionnaire items an answers function leaves out
 (e.g. a post-session block of an additivity study) get a plausible answer
 (:func:`~studies.session.items.typical_answer`); items whose ``ask_if`` is not met
 get no row, as in a real session.
@@ -31,6 +33,7 @@ from motion_core.infrastructure.storage import append_line
 from .config import load_study
 from .datafiles import SessionWriter, session_paths
 from .session.items import ItemState, choice_blocks, item_descriptions, item_row, typical_answer
+from .session.trials import ItemTrial
 
 START = datetime(2026, 1, 1, tzinfo=timezone.utc)   # simulated sessions happen at a fixed, made-up time
 
@@ -47,12 +50,12 @@ def _model_facts(model) -> dict:
 
 def _row(study, trial, key, pid, t, rng, state) -> tuple[dict, float]:
     rt = float(rng.lognormal(np.log(2.5), 0.4))
-    if "item" in trial:   # a questionnaire answer: ``key`` is the answer itself
-        fields = item_row(trial, trial["item"], key, state)
-        fields["response_key"] = "n/a" if trial["item"].typed or trial["item"].type == "number" else str(key)
+    if isinstance(trial, ItemTrial):   # a questionnaire answer: ``key`` is the answer itself
+        fields = item_row(trial, key, state)
+        fields["response_key"] = "n/a" if trial.item.typed or trial.item.type == "number" else str(key)
     else:
-        block, stim = study.block(trial["block"]), trial["stimulus"]
-        fields = {"block": block.name, "trial_index": trial["trial_index"], "practice": trial["practice"],
+        block, stim = study.block(trial.block), trial.stimulus
+        fields = {"block": block.name, "trial_index": trial.trial_index, "practice": trial.practice,
                   "stimulus_id": stim.id, "class": stim.cls, "condition": stim.condition or "n/a",
                   "regions": stim.regions or "n/a", "question_type": block.type, "response_key": key,
                   "response": block.choices[int(key) - 1] if block.type == "choice" else int(key)}
@@ -143,10 +146,9 @@ def simulate_sessions(study_path, n_participants: int, data_dir, *, answers, mod
         t, state = START, ItemState()
         try:
             for trial in trials:
-                if "item" in trial and not state.asked(trial["item"]):
+                if isinstance(trial, ItemTrial) and not state.asked(trial.item):
                     continue   # its ask_if is not met: not asked, no row
-                key = keys[trial["trial_index"]] if trial["trial_index"] in keys else typical_answer(trial["item"],
-                                                                                                     people)
+                key = keys[trial.trial_index] if trial.trial_index in keys else typical_answer(trial.item, people)
                 row, rt = _row(study, trial, key, pid, t, people, state)
                 writer.write_row(row)
                 t += timedelta(seconds=rt + 1)
@@ -155,6 +157,48 @@ def simulate_sessions(study_path, n_participants: int, data_dir, *, answers, mod
         mark_completed(sidecar, t.isoformat())
         ids.append(pid)
     return ids
+
+
+def trial_answers(participant):
+    """The answers function of a study type that says how one participant answers one trial.
+
+    Parameters
+    ----------
+    participant : callable
+        ``participant(model, study, pid, session, rng, trials)``, called once per
+        participant (it draws what the participant shares over trials: their own offset,
+        whether they fail a validation trial, ...), returns that participant's
+        ``answer(trial)``: the trial's key, or None for a trial it leaves out (the
+        questionnaire items of a stimulus study, which get a typical answer; an item
+        whose ``ask_if`` is not met).
+
+    Returns
+    -------
+    callable
+        ``answers(model, study, pid, session, rng) -> {trial_index: key}``, the trials
+        answered in the session's order (so the random stream is drawn in that order).
+    """
+    def answers(model, study, pid: str, session: int, rng) -> dict:
+        trials = study.trials(pid, session)
+        answer, keys = participant(model, study, pid, session, rng, trials), {}
+        for trial in trials:
+            key = answer(trial)
+            if key is not None:
+                keys[trial.trial_index] = key
+        return keys
+
+    return answers
+
+
+def choice_key(block, choice: str) -> str:
+    """The number key of ``choice`` in a choice ``block`` (1 for its first choice)."""
+    return str(block.choices.index(choice) + 1)
+
+
+def rating_key(block, value: float) -> str:
+    """The key of the rating nearest ``value`` on a rating ``block``'s scale (rounded,
+    clipped to the scale)."""
+    return str(int(np.clip(np.round(value), block.scale.min, block.scale.max)))
 
 
 def autopilot_plan(answers, model, study_path, pid: str, session: int = 1, *, seed: int = 0, age: int = 30,

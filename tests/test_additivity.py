@@ -90,8 +90,8 @@ def test_build_writes_stimuli_manifest_report_and_a_runnable_study(built):
     study = load_study(out / "study.yaml")
     trials = study.trials("P001", 1)
     assert len(trials) == 3 + 2 * 16
-    ratings = [t for t in trials if t["block"] == "ratings"]
-    classes = [t["stimulus"].cls for t in ratings]
+    ratings = [t for t in trials if t.block == "ratings"]
+    classes = [t.stimulus.cls for t in ratings]
     assert classes == sorted(classes, key=classes.index)  # each class's stimuli come together
     assert (out / "contact_sheet.png").stat().st_size > 10_000 and (out / "build_report.md").exists()
 

@@ -103,10 +103,10 @@ def test_item_order_is_fixed_per_participant_and_a_follow_up_stays_after_its_que
     for k in range(1, 30):
         trials = study.trials(f"P{k:03d}", 1)
         assert trials == study.trials(f"P{k:03d}", 1)                   # the same again on resume
-        ids = [t["item"].id for t in trials]
+        ids = [t.item.id for t in trials]
         assert ids[:3] == ["animation", "level", "years"]               # a fixed block stays as written
         assert ids.index("useful.follow_up") == ids.index("useful") + 1
-        assert [t["trial_index"] for t in trials] == list(range(len(trials)))
+        assert [t.trial_index for t in trials] == list(range(len(trials)))
         orders.add(tuple(ids))
     assert len(orders) > 1                                              # the shuffled block is shuffled
 
@@ -187,7 +187,7 @@ def test_simulated_respondents_recover_their_means_and_group_shifts(significance
     for k in range(1, 1201):
         pid = f"P{k:04d}"
         for t, value in respondent_answers(model, study, pid, 1, rng).items():
-            rows.append({"pid": pid, "item": study.trials(pid, 1)[t]["item"].id, "value": value})
+            rows.append({"pid": pid, "item": study.trials(pid, 1)[t].item.id, "value": value})
     answers = pd.DataFrame(rows)
     groups = answers[answers["item"] == "animation"].set_index("pid")["value"].map({"yes": "experienced",
                                                                                     "no": "naive"})

@@ -146,16 +146,20 @@ def test_practice_breaks_progress_and_debriefing(stimuli, tmp_path, monkeypatch)
     assert store == {"P001": {"name": "Zoë Ångström", "email": "zoe@example.org"}}   # typed, any letters
 
 
-def test_progress_text_counts_main_trials_only():
+def test_progress_text_counts_main_trials_only(tmp_path):
     from studies.session.runner import _progress
 
-    trials = [{"trial_index": 0, "block": "b", "practice": True}, {"trial_index": 1, "block": "b", "practice": True},
-              {"trial_index": 2, "block": "b", "practice": False}, {"trial_index": 3, "block": "b", "practice": False}]
+    from studies.config import Stimulus
+    from studies.session.trials import StimulusTrial
+
+    (tmp_path / "w.mp4").write_bytes(b"")
+    walk = Stimulus.model_validate({"id": "w", "file": str(tmp_path / "w.mp4"), "class": "happy"})
+    trials = [StimulusTrial(k, "b", 0, walk, practice=k < 2) for k in range(4)]
 
     class S:
         progress = True
 
-    main = [t for t in trials if not t["practice"]]
+    main = [t for t in trials if not t.practice]
     assert _progress(S, trials[1], trials, main) == "Practice trial 2 of 2"
     assert _progress(S, trials[3], trials, main) == "Trial 2 of 2"
 

@@ -18,10 +18,10 @@ def base(tmp_path_factory):
 def test_valid_study_and_its_deterministic_order(base):
     study = validate_study(study_spec(), base=base)
     a, b = study.trials("P001", 1), study.trials("P001", 1)
-    assert [t["stimulus"].id for t in a] == [t["stimulus"].id for t in b]
-    ratings = [t["stimulus"].cls for t in a if t["block"] == "ratings"]
+    assert [t.stimulus.id for t in a] == [t.stimulus.id for t in b]
+    ratings = [t.stimulus.cls for t in a if t.block == "ratings"]
     assert len(ratings) == 3
-    orders = {tuple(t["stimulus"].id for t in study.trials(f"P{k:03d}", 1)) for k in range(1, 12)}
+    orders = {tuple(t.stimulus.id for t in study.trials(f"P{k:03d}", 1)) for k in range(1, 12)}
     assert len(orders) > 1  # participants get different orders
 
 

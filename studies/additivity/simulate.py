@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .. import simulation as shared
+from ..session.trials import StimulusTrial
 
 DEFAULT_CLASSES = {
     "happy": {"weights": {"H": 0.10, "T": 0.20, "A": 0.40, "L": 0.35}, "offset": 0.02},
@@ -69,32 +70,35 @@ def _participant_weights(model, classes, rng):
                 for r, v in model.class_model(c)[0].items()} for c in classes}
 
 
-def observer_answers(model: ObserverModel, study, pid: str, session: int, rng) -> dict:
-    """Trial index -> answer key, for every trial of the session (the combinations'
-    departures come from the study's seed, so every participant shares them)."""
+def _observer(model: ObserverModel, study, pid: str, session: int, rng, trials):
+    """One participant's answer to each stimulus trial (the combinations' departures come
+    from the study's seed, so every participant shares them); questionnaire items (a
+    post-session block) are left to :mod:`studies.simulation`."""
     weights = _participant_weights(model, study.classes, rng)
-    stimuli = [t["stimulus"] for t in study.trials(pid, session) if "item" not in t]   # items have no stimulus
-    conditions = sorted({s.condition for s in stimuli if s.condition})
+    conditions = sorted({t.stimulus.condition for t in trials if isinstance(t, StimulusTrial) and t.stimulus.condition})
     departures = model.departures(study.classes, conditions, np.random.default_rng([study.seed, 55]))
     fail = rng.random() < model.p_fail_validation
-    answers, failed = {}, False
-    for trial in study.trials(pid, session):
-        if "item" in trial:
-            continue   # questionnaire items (a post-session block): studies.simulation answers them
-        block = study.block(trial["block"])
-        stim = trial["stimulus"]
+    failed = False
+
+    def answer(trial):
+        nonlocal failed
+        if not isinstance(trial, StimulusTrial):
+            return None
+        block, stim = study.block(trial.block), trial.stimulus
         if block.type == "choice":
-            truth = choice = stim.cls
+            choice = stim.cls
             if fail and not failed:
-                choice = next(c for c in block.choices if c != truth)
-                failed = True
-            answers[trial["trial_index"]] = str(block.choices.index(choice) + 1)
-        else:
-            lo, hi = block.scale.min, block.scale.max
-            level = model.intensity(stim.cls, stim.condition, weights[stim.cls], departures)
-            rating = int(np.clip(np.round(lo + (hi - lo) * level + model.noise * rng.standard_normal()), lo, hi))
-            answers[trial["trial_index"]] = str(rating)
-    return answers
+                choice, failed = next(c for c in block.choices if c != stim.cls), True
+            return shared.choice_key(block, choice)
+        lo, hi = block.scale.min, block.scale.max
+        level = model.intensity(stim.cls, stim.condition, weights[stim.cls], departures)
+        return shared.rating_key(block, lo + (hi - lo) * level + model.noise * rng.standard_normal())
+
+    return answer
+
+
+#: trial index -> answer key, for every stimulus trial of a session
+observer_answers = shared.trial_answers(_observer)
 
 
 def autopilot_plan(model: ObserverModel, study_path, pid: str, session: int = 1, *, seed: int = 0,

@@ -25,6 +25,7 @@ from motion_core.infrastructure.schema import Bool, ConfigModel, Float, Label, S
 
 from .. import simulation as shared
 from ..session.items import ChoiceItem, FreeTextItem, ItemState, RatingItem, typical_answer
+from ..session.trials import ItemTrial
 
 #: mean importance (1-10) of the 18 elements of Table 9.1, e01..e18, and the case ratings
 PV_MEANS = {"e01": 6.4, "e02": 7.0, "e03": 7.6, "e04": 8.2, "e05": 7.0, "e06": 6.8, "e07": 7.4, "e08": 7.6,
@@ -88,19 +89,24 @@ def _answer(model: RespondentModel, item, state: ItemState, person: float, rng, 
     return typical_answer(item, rng)
 
 
-def respondent_answers(model: RespondentModel, study, pid: str, session: int, rng) -> dict:
-    """Trial index -> answer for every questionnaire item the respondent is asked
-    (those whose ``ask_if`` the earlier answers meet); stimulus trials are left out."""
-    state, person, answers = ItemState(), model.person_sd * rng.standard_normal(), {}
+def _respondent(model: RespondentModel, study, pid: str, session: int, rng, trials):
+    """One respondent's answer to every questionnaire item they are asked (those whose
+    ``ask_if`` their earlier answers meet); stimulus trials are left out."""
+    state, person = ItemState(), model.person_sd * rng.standard_normal()
     turn = int("".join(ch for ch in pid if ch.isdigit()) or 1) - 1
-    for trial in study.trials(pid, session):
-        item = trial.get("item")
-        if item is None or not state.asked(item):
-            continue
-        value = _answer(model, item, state, person, rng, turn)
-        state.record(item, item.response(value))
-        answers[trial["trial_index"]] = value
-    return answers
+
+    def answer(trial):
+        if not isinstance(trial, ItemTrial) or not state.asked(trial.item):
+            return None
+        value = _answer(model, trial.item, state, person, rng, turn)
+        state.record(trial.item, trial.item.response(value))
+        return value
+
+    return answer
+
+
+#: trial index -> answer, for every questionnaire item the respondent is asked
+respondent_answers = shared.trial_answers(_respondent)
 
 
 def simulate_sessions(study_path, n_participants: int, data_dir, *, model: RespondentModel = RespondentModel(),

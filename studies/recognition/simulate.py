@@ -22,6 +22,7 @@ from dataclasses import dataclass, field
 from motion_core.errors import ParameterError
 
 from .. import simulation as shared
+from ..session.trials import StimulusTrial
 
 #: Etemad 2014, Table 8.2: theme -> (proportion naming the theme, proportion naming neutral)
 TABLE_8_2_RATES = {"happy": (0.7, 0.2), "sad": (0.8, 0.2), "young": (0.9, 0.1), "old": (1.0, 0.0),
@@ -64,17 +65,22 @@ class TranslationObserver:
         return {c: named if c == shown else neutral if c == "neutral" else rest for c in choices}
 
 
-def translation_answers(model: TranslationObserver, study, pid: str, session: int, rng) -> dict:
-    """Trial index -> the key of the observer's choice."""
-    answers = {}
-    for trial in study.trials(pid, session):
-        block = study.block(trial["block"])
-        stim = trial["stimulus"]
+def _translation_observer(model: TranslationObserver, study, pid: str, session: int, rng, trials):
+    """One participant's choice in each stimulus trial, drawn from
+    :meth:`TranslationObserver.probabilities`."""
+    def answer(trial):
+        if not isinstance(trial, StimulusTrial):
+            return None
+        block, stim = study.block(trial.block), trial.stimulus
         p = model.probabilities(stim.cls, stim.condition, block.choices)
         weights = [p[c] for c in block.choices]
-        pick = int(rng.choice(len(block.choices), p=[w / sum(weights) for w in weights]))
-        answers[trial["trial_index"]] = str(pick + 1)
-    return answers
+        return str(int(rng.choice(len(block.choices), p=[w / sum(weights) for w in weights])) + 1)
+
+    return answer
+
+
+#: trial index -> the key of the observer's choice, for every stimulus trial of a session
+translation_answers = shared.trial_answers(_translation_observer)
 
 
 def simulate_translation_sessions(study_path, n_participants: int, data_dir, *,

@@ -483,13 +483,15 @@ def typical_answer(item, rng):
     return "simulated"
 
 
-def item_row(trial: dict, item, value, state: ItemState) -> dict:
-    """The session-file fields of an answer (the runner and the simulation add the
+def item_row(trial, value, state: ItemState) -> dict:
+    """The session-file fields of the answer to an item trial
+    (:class:`~studies.session.trials.ItemTrial`; the runner and the simulation add the
     timing), after recording it in ``state``. ``value`` is the answer as given: a
     choice's label, a rating, a number or the typed text."""
+    item = trial.item
     response = item.response(value)
     state.record(item, response)
-    return {"block": trial["block"], "trial_index": trial["trial_index"], "practice": False,
+    return {"block": trial.block, "trial_index": trial.trial_index, "practice": False,
             "stimulus_id": item.stimulus_id, "class": "n/a", "condition": "n/a", "regions": "n/a",
             "question_type": item.question_type, "response": "n/a" if item.typed else response,
             "item_id": item.id, "item_group": item.group or "n/a", "group": state.group or "n/a",

@@ -16,6 +16,7 @@ from consent.registry import now_iso
 from motion_core.errors import ParameterError
 
 from .items import ItemState, item_row
+from .trials import ItemTrial
 from .layout import Page
 from .media import load_media, media_size
 from .trial import Answer, answer_timing
@@ -166,7 +167,7 @@ class _Choosing:
 
 
 def _autopilot_info(item, page, trial) -> dict:
-    info = {"trial_index": trial["trial_index"], "item_type": item.type}
+    info = {"trial_index": trial.trial_index, "item_type": item.type}
     if item.type in ("choice", "yes_no"):
         info["choices"] = list(item.choices)
         info["keys"] = [str(k) for k in range(1, len(item.choices) + 1)]
@@ -178,9 +179,10 @@ def _autopilot_info(item, page, trial) -> dict:
     return info
 
 
-def ask_item(screen, trial: dict, item, state: ItemState, *, stimulus_size, progress: str = "") -> dict | None:
-    """Show one item until its answer is confirmed; returns the session file's row
+def ask_item(screen, trial: ItemTrial, state: ItemState, *, stimulus_size, progress: str = "") -> dict | None:
+    """Show the trial's item until its answer is confirmed; returns the session file's row
     (without the participant and session fields), or None when ``ask_if`` skips it."""
+    item = trial.item
     if not state.asked(item):
         return None
     if item.description or item.example:
@@ -194,7 +196,7 @@ def ask_item(screen, trial: dict, item, state: ItemState, *, stimulus_size, prog
     else:
         value = _chosen(screen, trial, item, media, progress, answer)
     win.recordFrameIntervals = False
-    row = item_row(trial, item, value, state)
+    row = item_row(trial, value, state)
     timing = answer_timing(answer, onset_utc, media.fps, media.n_frames, screen.refresh_hz,
                            [1000 * i for i in win.frameIntervals])
     if item.typed or item.type == "number":
@@ -264,10 +266,11 @@ def _typed(screen, trial, item, media, progress, answer):
         screen.flip()
 
 
-def item_progress(trial: dict, trials: list) -> str:
-    """``Question 3 of 18`` within the trial's block (a follow-up shares its item's number)."""
-    block = [t for t in trials if t["block"] == trial["block"] and not t["item"].id.endswith(".follow_up")]
-    position = sum(1 for t in block if t["trial_index"] <= trial["trial_index"])
+def item_progress(trial: ItemTrial, trials: list) -> str:
+    """``Question 3 of 18`` within the trial's block among the item ``trials`` (a
+    follow-up shares its item's number)."""
+    block = [t for t in trials if t.block == trial.block and not t.item.id.endswith(".follow_up")]
+    position = sum(1 for t in block if t.trial_index <= trial.trial_index)
     return f"Question {position} of {len(block)}"
 
 

@@ -35,6 +35,7 @@ from .media import check_videos, load_frames, stimulus_label
 from .questionnaire import ask_item, item_progress, layout_pages
 from .screens import SessionAborted
 from .trial import run_trial
+from .trials import ItemTrial, StimulusTrial, item_trials
 
 
 @dataclass
@@ -74,10 +75,10 @@ def estimated_minutes(study, trials, facts: dict) -> int:
     three minutes for consent and fields, a minute per break; rounded up to 5 minutes."""
     seconds = 180 + 30 * len(study.blocks)
     for t in trials:
-        if t["stimulus"] is None:    # a questionnaire item
-            seconds += 60.0 if t["item"].type == "free_text" else 10.0
+        if isinstance(t, ItemTrial):
+            seconds += 60.0 if t.item.type == "free_text" else 10.0
             continue
-        seconds += max(4.0, 3 * facts[str(t["stimulus"].file)]["duration_s"]) + 3.0
+        seconds += max(4.0, 3 * facts[str(t.stimulus.file)]["duration_s"]) + 3.0
     if study.break_every:
         seconds += 60 * (len(trials) // study.break_every)
     return int(5 * np.ceil(seconds / 300))
@@ -230,7 +231,7 @@ class _Session:
                 "seed": study.seed, "participant_id": plan.pid, "session": plan.session, SIMULATED_KEY: False,
                 "started_utc": now_iso(), COMPLETED_KEY: None,
                 "consent_form_version": self.form.version, "trials": len(plan.trials),
-                "practice_trials": sum(t["practice"] for t in plan.trials),
+                "practice_trials": sum(t.practice for t in plan.trials),
                 "software": {"affectlab": motion_core.__version__, "python": platform.python_version(),
                              "psychopy": __import__("psychopy").__version__, "numpy": np.__version__},
                 "screen": {"index": self.where.index, "size": list(display.size), "fullscreen": bool(win._isFullScr),
@@ -251,8 +252,8 @@ class _Session:
         """One questionnaire item (skipped, with no row, when its ``ask_if`` is not met)."""
         if self.items is None:   # what a resumed session had answered decides its ask_if and group
             self.items = ItemState.from_rows(read_rows(self.plan.tsv))
-        row = ask_item(screen, trial, trial["item"], self.items, stimulus_size=self.stimulus_size,
-                       progress=item_progress(trial, [t for t in self.plan.trials if "item" in t])
+        row = ask_item(screen, trial, self.items, stimulus_size=self.stimulus_size,
+                       progress=item_progress(trial, item_trials(self.plan.trials))
                        if self.study.progress else "")
         if row is not None:
             self._write(row)
@@ -261,29 +262,29 @@ class _Session:
         """Instructions, practice, trials (with progress and breaks), questionnaire items
         and the debriefing."""
         study, plan = self.study, self.plan
-        main = [t for t in plan.trials if not t["practice"] and "item" not in t]
+        main = [t for t in plan.trials if isinstance(t, StimulusTrial) and not t.practice]
         current, since_break = None, 0
         for trial in plan.trials:
-            if trial["trial_index"] in plan.done:
+            if trial.trial_index in plan.done:
                 continue
-            block = study.block(trial["block"])
+            block = study.block(trial.block)
             if block.name != current:
-                screens.message(screen, "instructions", f"Part {trial['block_index'] + 1} of {len(study.blocks)}",
+                screens.message(screen, "instructions", f"Part {trial.block_index + 1} of {len(study.blocks)}",
                                 block.instruction_text())
                 current = block.name
-            if "item" in trial:
+            if isinstance(trial, ItemTrial):
                 self._item(screen, trial)
                 continue
-            if study.break_every and since_break and since_break % study.break_every == 0 and not trial["practice"]:
+            if study.break_every and since_break and since_break % study.break_every == 0 and not trial.practice:
                 screens.message(screen, "break", "A short break",
                                 "Rest your eyes for a moment. Press Space when you are ready to go on.")
-            frames, fps = load_frames(trial["stimulus"].file, self.stimulus_size,
-                                      stimulus_label(study, trial["stimulus"].file))
+            frames, fps = load_frames(trial.stimulus.file, self.stimulus_size,
+                                      stimulus_label(study, trial.stimulus.file))
             row = run_trial(screen, trial, block, frames, fps, stimulus_size=self.stimulus_size,
                             progress=_progress(study, trial, plan.trials, main))
             self._write(row)
-            since_break += 0 if trial["practice"] else 1
-            if trial["practice"] and _last_practice(trial, plan.trials):
+            since_break += 0 if trial.practice else 1
+            if trial.practice and _last_practice(trial, plan.trials):
                 screens.message(screen, "practice_end", "Practice done",
                                 "The practice is over; the study proper starts now. Press Space to begin.")
         drops = timing.dropped_frames_summary(read_rows(plan.tsv))
@@ -315,15 +316,15 @@ def participant_fields(screen) -> dict:
 def _progress(study, trial, trials, main) -> str:
     if not study.progress:
         return ""
-    if trial["practice"]:
-        block_practice = [t for t in trials if t["practice"] and t["block"] == trial["block"]]
+    if trial.practice:
+        block_practice = [t for t in trials if t.practice and t.block == trial.block]
         return f"Practice trial {block_practice.index(trial) + 1} of {len(block_practice)}"
     return f"Trial {main.index(trial) + 1} of {len(main)}"
 
 
 def _last_practice(trial, trials) -> bool:
-    following = trials[trial["trial_index"] + 1:]
-    return not following or not following[0]["practice"]
+    following = trials[trial.trial_index + 1:]
+    return not following or not following[0].practice
 
 
 def check_layouts(win, study, stimulus_size, consent) -> None:

@@ -12,6 +12,7 @@ import time
 from consent.registry import now_iso
 
 from .layout import Page
+from .trials import StimulusTrial
 
 DROPPED_FRAME = 1.5   # an interval over 1.5 frame periods counts as a dropped frame
 
@@ -77,14 +78,14 @@ def _step(block, answer: Answer, key: str) -> str:
     return str(min(max(value, block.scale.min), block.scale.max))
 
 
-def run_trial(screen, trial: dict, block, frames, fps: float, *, stimulus_size, progress: str = "") -> dict:
+def run_trial(screen, trial: StimulusTrial, block, frames, fps: float, *, stimulus_size, progress: str = "") -> dict:
     """Show one trial until its answer is confirmed; returns the session file's row."""
-    stim = trial["stimulus"]
+    stim = trial.stimulus
     page = trial_page(screen.win, block, block.question.replace("{class}", stim.cls), stimulus_size, progress)
     image, answer_text = page.get("stimulus"), page.get("answer")
     slider = page.get("slider") if block.type == "rating" else None
     allowed = block.keys()
-    screen.begin("trial", trial_index=trial["trial_index"], keys=allowed, slider=slider, values=block.values(),
+    screen.begin("trial", trial_index=trial.trial_index, keys=allowed, slider=slider, values=block.values(),
                  arrows=not block.number_keys, midpoint=getattr(block, "midpoint", 0))
     win = screen.win
     win.frameIntervals = []
@@ -113,8 +114,8 @@ def run_trial(screen, trial: dict, block, frames, fps: float, *, stimulus_size, 
 
 
 def _row(trial, block, answer: Answer, onset_utc, fps, n_frames, refresh_hz, intervals) -> dict:
-    stim = trial["stimulus"]
-    return {"block": block.name, "trial_index": trial["trial_index"], "practice": trial.get("practice", False),
+    stim = trial.stimulus
+    return {"block": block.name, "trial_index": trial.trial_index, "practice": trial.practice,
             "stimulus_id": stim.id, "class": stim.cls, "condition": stim.condition or "n/a",
             "regions": stim.regions or "n/a", "question_type": block.type, "response": _value(block, answer.key),
             **answer_timing(answer, onset_utc, fps, n_frames, refresh_hz, intervals)}

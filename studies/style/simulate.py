@@ -22,6 +22,7 @@ import numpy as np
 from motion_core.errors import ParameterError
 
 from .. import simulation as shared
+from ..session.trials import StimulusTrial
 
 _CONDITION = re.compile(r"^k(\d+)_w(-?[0-9.]+)$")
 
@@ -63,32 +64,34 @@ class StyleObserver:
         return int(np.clip(np.round(value), lo, hi))
 
 
-def style_answers(model: StyleObserver, study, pid: str, session: int, rng) -> dict:
+def _style_observer(model: StyleObserver, study, pid: str, session: int, rng, trials):
+    """One participant's answer to each stimulus trial (see the module docstring)."""
     person = model.person_sd * rng.standard_normal()
     ks = [parse_condition(s.condition)[0] for b in study.blocks for s in b.stimuli if _CONDITION.match(s.condition)]
     k_max = max(ks) if ks else 1
-    answers = {}
-    for trial in study.trials(pid, session):
-        if "item" in trial:
-            continue   # questionnaire items (a post-session block): studies.simulation answers them
-        block = study.block(trial["block"])
-        stim = trial["stimulus"]
+
+    def answer(trial):
+        if not isinstance(trial, StimulusTrial):
+            return None
+        block, stim = study.block(trial.block), trial.stimulus
         if block.type == "choice":
             p = model.p_correct_neutral if stim.cls == "neutral" else model.p_correct
             choice = stim.cls
             if rng.random() >= p:
                 choice = str(rng.choice([c for c in block.choices if c != stim.cls]))
-            answers[trial["trial_index"]] = str(block.choices.index(choice) + 1)
-            continue
+            return shared.choice_key(block, choice)
         lo, hi = block.scale.min, block.scale.max
         k, w = parse_condition(stim.condition)
         if w < 0:   # the bipolar inversion scale: 0 is neutral
-            answers[trial["trial_index"]] = str(model.inversion_rating(stim.cls, lo, hi, rng))
-            continue
+            return str(model.inversion_rating(stim.cls, lo, hi, rng))
         level = np.clip(model.level(k, w, k_max, person, stim.cls), 0.0, 1.0)
-        value = lo + (hi - lo) * level + model.noise * rng.standard_normal()
-        answers[trial["trial_index"]] = str(int(np.clip(np.round(value), lo, hi)))
-    return answers
+        return shared.rating_key(block, lo + (hi - lo) * level + model.noise * rng.standard_normal())
+
+    return answer
+
+
+#: trial index -> answer key, for every stimulus trial of a session
+style_answers = shared.trial_answers(_style_observer)
 
 
 def simulate_style_sessions(study_path, n_participants: int, data_dir, *, model: StyleObserver = StyleObserver(),
