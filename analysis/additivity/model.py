@@ -24,6 +24,7 @@ import numpy as np
 import pandas as pd
 from scipy import stats
 
+from analysis.confusion import confusion_table
 from motion_core.errors import DataFileError
 
 SPECIAL = ("neutral", "full")
@@ -96,7 +97,7 @@ def validation_table(val: pd.DataFrame) -> pd.DataFrame:
     sequence that named it (rows sum to 100)."""
     if val.empty:
         return pd.DataFrame(columns=["sequence"])
-    table = pd.crosstab(val["sequence"], val["perceived"], normalize="index") * 100
+    table = confusion_table(val["sequence"], val["perceived"]).drop(columns="n") * 100
     table.columns = [str(c) for c in table.columns]
     return table.round(1).reset_index()
 

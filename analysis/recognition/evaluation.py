@@ -20,6 +20,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from analysis.confusion import confusion_table
 from motion_core.errors import ParameterError
 
 #: Table 8.1's averages in the thesis (percent, mean ± SD).
@@ -112,13 +113,7 @@ def theme_anova(acc: pd.DataFrame, themes) -> pd.DataFrame:
 def confusion(pred: pd.DataFrame, classes=None) -> pd.DataFrame:
     """Proportion of each predicted class per true class (rows sum to 1), with ``n``;
     rows and columns in ``classes`` order when given."""
-    counts = pd.crosstab(pred["true"], pred["predicted"])
-    if classes is not None:
-        counts = counts.reindex(index=[c for c in classes if c in counts.index], columns=list(classes),
-                                fill_value=0)
-    table = counts.div(counts.sum(axis=1), axis=0)
-    table["n"] = counts.sum(axis=1)
-    return table
+    return confusion_table(pred["true"], pred["predicted"], rows=classes, columns=classes)
 
 
 def confusion_long(pred: pd.DataFrame) -> pd.DataFrame:

@@ -22,6 +22,7 @@ import numpy as np
 import pandas as pd
 from scipy import stats
 
+from analysis.confusion import confusion_table
 from motion_core.errors import ParameterError
 
 CONDITIONS = ("translated", "original")
@@ -133,10 +134,7 @@ def block_confusion(kinds: pd.DataFrame, block: str, choices=None) -> pd.DataFra
         raise ParameterError(f"no choice trials in block {block!r}")
     choices = list(choices or block_choices(d))
     shown = [c for c in choices if c in set(d["class"])]
-    counts = pd.crosstab([d["class"], d["condition"]], d["response"]).reindex(columns=list(choices), fill_value=0)
-    table = counts.div(counts.sum(axis=1), axis=0)
-    table["n"] = counts.sum(axis=1)
-    table = table.reset_index()
+    table = confusion_table([d["class"], d["condition"]], d["response"], columns=choices).reset_index()
     conditions = [*CONDITIONS, "neutral"]
     key = [(shown.index(c), conditions.index(k) if k in conditions else 9) for c, k in
            zip(table["class"], table["condition"])]

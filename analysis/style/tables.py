@@ -21,6 +21,7 @@ import numpy as np
 import pandas as pd
 from scipy import stats
 
+from analysis.confusion import confusion_table
 from motion_core.errors import ParameterError
 
 from analysis.repeated import rm_anova
@@ -42,10 +43,8 @@ def confusion(df: pd.DataFrame, *, block: str | None = None, condition: str | No
         d = d[d["condition"] == condition]
     if d.empty:
         raise ParameterError(f"no choice trials for block {block!r} and condition {condition!r}")
-    counts = pd.crosstab(d[truth], d[chosen])
-    table = counts.div(counts.sum(axis=1), axis=0)
+    table = confusion_table(d[truth], d[chosen])
     table.columns = [str(c) for c in table.columns]
-    table["n"] = counts.sum(axis=1).to_numpy()
     return table.rename_axis("class").reset_index()
 
 
