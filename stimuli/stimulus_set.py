@@ -34,7 +34,7 @@ from typing import Annotated, Literal, Union
 from pydantic import Field, field_validator, model_validator
 
 from motion_core.errors import AffectlabError, ConfigError
-from motion_core.infrastructure.schema import Bool, ConfigModel, RelativeFile, Str, validate_config
+from motion_core.infrastructure.schema import Bool, ConfigModel, RelativeFile, Str, unique_ids, validate_config
 from motion_core.walker import STYLES
 
 from ._config import SpecError
@@ -98,12 +98,7 @@ class StimulusSetSpec(ConfigModel):
     @field_validator("stimuli")
     @classmethod
     def _unique(cls, stimuli):
-        seen = set()
-        for k, s in enumerate(stimuli):
-            if s.id in seen:
-                raise ValueError(f"[{k}].id: duplicate id {s.id!r}")
-            seen.add(s.id)
-        return stimuli
+        return unique_ids(stimuli)
 
 
 def load_spec(path) -> dict:

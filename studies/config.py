@@ -43,7 +43,8 @@ from typing import Annotated, Literal, Union
 from pydantic import Field, field_validator, model_validator
 
 from motion_core.errors import ConfigError, ParameterError, no_such
-from motion_core.infrastructure.schema import Bool, ConfigModel, FileConfig, Float, Int, Label, PositiveFloat, RelativeFile, Str
+from motion_core.infrastructure.schema import (Bool, ConfigModel, FileConfig, Float, Int, Label, PositiveFloat,
+                                               RelativeFile, Str, unique_ids)
 from motion_core.infrastructure.storage import read_text
 
 from .session.items import QuestionnaireBlock, check_ask_if, media_kind
@@ -142,12 +143,7 @@ class _BlockBase(ConfigModel):
     @field_validator("stimuli")
     @classmethod
     def _unique_ids(cls, stimuli):
-        seen = set()
-        for k, s in enumerate(stimuli):
-            if s.id in seen:
-                raise ValueError(f"[{k}].id: duplicate stimulus id {s.id!r}")
-            seen.add(s.id)
-        return stimuli
+        return unique_ids(stimuli, "stimulus id")
 
 
 class ChoiceBlock(_BlockBase):

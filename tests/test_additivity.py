@@ -2,7 +2,6 @@
 checked against direct computations."""
 import copy
 import json
-import os
 import subprocess
 import sys
 
@@ -23,6 +22,7 @@ from studies.additivity.simulate import ObserverModel, autopilot_plan, simulate_
 from motion_core.errors import DataFileError, ParameterError
 from studies.config import load_study
 
+from .autopilot_helpers import need_display, run_with_autopilot
 from .conftest import ROOT, requires_bandai
 
 SMALL = {"study": "add", "seed": 1, "cycles_per_class": 4, "neutral": "neutral",
@@ -168,18 +168,12 @@ def test_tidy_csv_gives_the_same_answer(built, tmp_path):
 
 
 def test_observer_answers_the_real_psychopy_session(built, tmp_path):
-    if not os.environ.get("DISPLAY"):
-        pytest.skip("no X display: install Xvfb (pytest-xvfb starts it) to run PsychoPy sessions")
+    need_display()
     out, _ = built
     data = tmp_path / "data"
-    envv = {**os.environ, "AFFECTLAB_KEY_FILE": str(tmp_path / "key")}
     for k in range(1, 4):  # three simulated participants through the real window
         plan = autopilot_plan(ObserverModel(p_fail_validation=0.0), out / "study.yaml", f"P00{k}", seed=k)
-        (tmp_path / f"plan{k}.json").write_text(json.dumps(plan))
-        proc = subprocess.run([sys.executable, "-m", "studies", "additivity", "run", str(out), "--participant",
-                               f"P00{k}", "--data", str(data), "--autopilot", str(tmp_path / f"plan{k}.json")],
-                              capture_output=True, text=True, timeout=300, env=envv)
-        assert proc.returncode == 0, proc.stderr
+        run_with_autopilot("additivity", out, data, plan, f"P00{k}", tmp_path)
         rows = load_sessions(data)
         mine = rows[rows["participant_id"] == f"P00{k}"]
         assert len(mine) == 35
@@ -219,22 +213,16 @@ def direct_check(data_dir, result):
 
 @requires_bandai
 def test_bandai_end_to_end_through_the_real_window(tmp_path):
-    if not os.environ.get("DISPLAY"):
-        pytest.skip("no X display: install Xvfb (pytest-xvfb starts it) to run PsychoPy sessions")
+    need_display()
     study = load_additivity(ROOT / "studies" / "additivity" / "examples" / "bandai.yaml")
     study = study.model_copy(update={"display": BuildDisplay(width=320, height=240, dot_radius=2, line_width=1)})
     out = tmp_path / "study"
     report = build_study(study, out, progress=False)
     assert report["stimuli"] == 31 and all(c["cycles"] >= 2 for c in report["classes"].values())
     data = tmp_path / "data"
-    envv = {**os.environ, "AFFECTLAB_KEY_FILE": str(tmp_path / "key")}
     for k in range(1, 4):
         plan = autopilot_plan(ObserverModel(p_fail_validation=0.0), out / "study.yaml", f"P00{k}", seed=k)
-        (tmp_path / "plan.json").write_text(json.dumps(plan))
-        proc = subprocess.run([sys.executable, "-m", "studies", "additivity", "run", str(out), "--participant",
-                               f"P00{k}", "--data", str(data), "--autopilot", str(tmp_path / "plan.json")],
-                              capture_output=True, text=True, timeout=300, env=envv)
-        assert proc.returncode == 0, proc.stderr
+        run_with_autopilot("additivity", out, data, plan, f"P00{k}", tmp_path)
     result = analyze(data, tmp_path / "report")
     assert result.sample.n_included == 3 and (tmp_path / "report" / "report.html").stat().st_size > 5000
     direct_check(data, result)

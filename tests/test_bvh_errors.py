@@ -62,9 +62,31 @@ def test_nan_or_inf(tmp_path, bad):
     assert msg.endswith("; values must be finite")
 
 
-def test_truncated_frames(tmp_path):
-    text = GOOD.replace("0 91 0 0 0 0 2 3 4\n", "")
-    assert error_of(tmp_path, text) == "walk.bvh line 19: truncated: the header says 2 frames, the file has 1"
+#: a one-place change to the good file -> the one line the reader says about it
+ONE_CHANGE = [
+    pytest.param("0 91 0 0 0 0 2 3 4\n", "",
+                 "walk.bvh line 19: truncated: the header says 2 frames, the file has 1", id="truncated_frames"),
+    pytest.param("CHANNELS 3 Zrotation Xrotation Yrotation", "CHANNELS 3 Zrotation Xrot Yrotation",
+                 "walk.bvh line 9: unknown channel 'Xrot' for joint 'Spine'; allowed: "
+                 "Xposition, Yposition, Zposition, Xrotation, Yrotation, Zrotation", id="unknown_channel"),
+    pytest.param("CHANNELS 3 Zrotation Xrotation Yrotation", "CHANNELS 4 Zrotation Xrotation Yrotation",
+                 "walk.bvh line 9: CHANNELS says 4 channels for joint 'Spine', lists 3",
+                 id="channel_count_disagrees_with_list"),
+    pytest.param("JOINT Spine", "JOINT Hips",
+                 "walk.bvh line 6: duplicate joint name 'Hips' (first defined at line 2)", id="duplicate_joint_name"),
+    pytest.param("Frames: 2", "Frames: 0", "walk.bvh line 17: Frames: 0: a clip needs at least one frame",
+                 id="zero_frames"),
+    pytest.param("Frame Time: 0.0333333\n", "", "walk.bvh line 18: expected 'Frame Time:', got '0 90 0 0 0 0 1 2 3'",
+                 id="missing_frame_time"),
+    pytest.param("Frame Time: 0.0333333", "Frame Time:", "walk.bvh line 18: Frame Time: is missing its value",
+                 id="frame_time_without_value"),
+]
+
+
+@pytest.mark.parametrize("old, new, message", ONE_CHANGE)
+def test_one_change_gives_one_line_naming_it(tmp_path, old, new, message):
+    assert old in GOOD
+    assert error_of(tmp_path, GOOD.replace(old, new)) == message
 
 
 def test_truncated_inside_hierarchy(tmp_path):
@@ -77,38 +99,6 @@ def test_truncated_inside_hierarchy(tmp_path):
 def test_more_frame_lines_than_the_header(tmp_path):
     text = GOOD + "0 92 0 0 0 0 2 3 4\n"
     assert error_of(tmp_path, text) == "walk.bvh line 21: the header says 2 frames, but more frame lines follow"
-
-
-def test_unknown_channel(tmp_path):
-    text = GOOD.replace("CHANNELS 3 Zrotation Xrotation Yrotation", "CHANNELS 3 Zrotation Xrot Yrotation")
-    assert error_of(tmp_path, text) == (
-        "walk.bvh line 9: unknown channel 'Xrot' for joint 'Spine'; allowed: "
-        "Xposition, Yposition, Zposition, Xrotation, Yrotation, Zrotation")
-
-
-def test_channel_count_disagrees_with_list(tmp_path):
-    text = GOOD.replace("CHANNELS 3 Zrotation Xrotation Yrotation", "CHANNELS 4 Zrotation Xrotation Yrotation")
-    assert error_of(tmp_path, text) == "walk.bvh line 9: CHANNELS says 4 channels for joint 'Spine', lists 3"
-
-
-def test_duplicate_joint_name(tmp_path):
-    text = GOOD.replace("JOINT Spine", "JOINT Hips")
-    assert error_of(tmp_path, text) == "walk.bvh line 6: duplicate joint name 'Hips' (first defined at line 2)"
-
-
-def test_zero_frames(tmp_path):
-    text = GOOD.replace("Frames: 2", "Frames: 0")
-    assert error_of(tmp_path, text) == "walk.bvh line 17: Frames: 0: a clip needs at least one frame"
-
-
-def test_missing_frame_time(tmp_path):
-    text = GOOD.replace("Frame Time: 0.0333333\n", "")
-    assert error_of(tmp_path, text) == "walk.bvh line 18: expected 'Frame Time:', got '0 90 0 0 0 0 1 2 3'"
-
-
-def test_frame_time_without_value(tmp_path):
-    text = GOOD.replace("Frame Time: 0.0333333", "Frame Time:")
-    assert error_of(tmp_path, text) == "walk.bvh line 18: Frame Time: is missing its value"
 
 
 @pytest.mark.parametrize("value", ["0", "-0.01"])

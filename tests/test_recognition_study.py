@@ -4,9 +4,6 @@ PsychoPy session of its recognition blocks, and its CLI actions with one bad inp
 from __future__ import annotations
 
 import json
-import os
-import subprocess
-import sys
 
 import numpy as np
 import pandas as pd
@@ -26,6 +23,7 @@ from studies.recognition.build import build_recognition_study
 from studies.recognition.config import RecognitionStudy
 from studies.recognition.simulate import TranslationObserver, autopilot_plan, simulate_translation_sessions
 
+from .autopilot_helpers import need_display, run_with_autopilot
 from .conftest import ROOT
 
 CONSENT = json.loads((ROOT / "tests" / "consent_values.json").read_text())
@@ -191,16 +189,10 @@ def test_cli_actions_refuse_bad_input(built, simulated, tmp_path, capsys):
 
 
 def test_recognition_blocks_in_the_real_psychopy_window(built, tmp_path):
-    if not os.environ.get("DISPLAY"):
-        pytest.skip("no X display: install Xvfb (pytest-xvfb starts it) to run PsychoPy sessions")
+    need_display()
     out, _ = built
     plan = autopilot_plan(TranslationObserver(), out / "study.yaml", "P001", seed=1)
-    (tmp_path / "plan.json").write_text(json.dumps(plan))
-    proc = subprocess.run([sys.executable, "-m", "studies", "recognition", "run", str(out), "--participant", "P001",
-                           "--data", str(tmp_path / "data"), "--autopilot", str(tmp_path / "plan.json")],
-                          capture_output=True, text=True, timeout=300,
-                          env={**os.environ, "AFFECTLAB_KEY_FILE": str(tmp_path / "key")})
-    assert proc.returncode == 0, proc.stderr
+    run_with_autopilot("recognition", out, tmp_path / "data", plan, "P001", tmp_path)
     rows = load_sessions(tmp_path / "data")
     assert len(rows) == 5 + 3 and set(rows["block"]) == {"happysad", "tiredenergetic"}
     study = load_study(out / "study.yaml")

@@ -3,9 +3,6 @@ known effects, and a real PsychoPy session with the bipolar -7..+7 scale."""
 from __future__ import annotations
 
 import json
-import os
-import subprocess
-import sys
 
 import numpy as np
 import pandas as pd
@@ -24,6 +21,7 @@ from studies.style.build import build_style_study
 from studies.style.config import StyleConfigError, load_style_study, validate_style_study
 from studies.style.simulate import StyleObserver, autopilot_plan, parse_condition, simulate_style_sessions
 
+from .autopilot_helpers import need_display, run_with_autopilot
 from .conftest import ROOT, requires_bandai
 
 CONSENT = json.loads((ROOT / "tests" / "consent_values.json").read_text())
@@ -178,19 +176,13 @@ def test_parse_condition_rejects_other_text():
 
 def test_bipolar_scale_in_the_real_psychopy_window(synthesis, tmp_path):
     """Keys for the 1..7 block, Left/Right arrows for -7..+7; then the mouse slider."""
-    if not os.environ.get("DISPLAY"):
-        pytest.skip("no X display: install Xvfb (pytest-xvfb starts it) to run PsychoPy sessions")
+    need_display()
     out, _ = synthesis
     data = tmp_path / "data"
-    envv = {**os.environ, "AFFECTLAB_KEY_FILE": str(tmp_path / "key")}
     for k, mode in ((1, "keys"), (2, "mouse")):
         plan = autopilot_plan(StyleObserver(), out / "study.yaml", f"P00{k}", seed=k)
         plan["input"] = mode
-        (tmp_path / f"plan{k}.json").write_text(json.dumps(plan))
-        proc = subprocess.run([sys.executable, "-m", "studies", "style", "run", str(out), "--participant",
-                               f"P00{k}", "--data", str(data), "--autopilot", str(tmp_path / f"plan{k}.json")],
-                              capture_output=True, text=True, timeout=300, env=envv)
-        assert proc.returncode == 0, proc.stderr
+        run_with_autopilot("style", out, data, plan, f"P00{k}", tmp_path)
         rows = load_sessions(data)
         mine = rows[rows["participant_id"] == f"P00{k}"]
         assert len(mine) == 1 + 8 + 2

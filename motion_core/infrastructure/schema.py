@@ -28,7 +28,7 @@ from .._checks import LABEL_PATTERN, check_label, short_repr
 from ..errors import ConfigError, ParameterError, no_such
 
 __all__ = ["Bool", "ConfigModel", "FileConfig", "Float", "Int", "Label", "PositiveFloat", "RelativeFile", "Str", "load_config",
-           "validate_config"]
+           "unique_ids", "validate_config"]
 
 Int = Annotated[int, Strict()]
 """A whole number; ``true`` or ``"5"`` are refused."""
@@ -38,6 +38,17 @@ PositiveFloat = Annotated[float, Strict(), Field(gt=0)]
 Bool = Annotated[bool, Strict()]
 """``true`` or ``false`` only."""
 Str = Annotated[str, Strict()]
+
+
+def unique_ids(entries, what: str = "id"):
+    """``entries`` as they are when no two share an ``id``; else a ValueError naming the
+    later entry (``[3].id: duplicate stimulus id 'a'``), for a list field's validator."""
+    seen = set()
+    for k, entry in enumerate(entries):
+        if entry.id in seen:
+            raise ValueError(f"[{k}].id: duplicate {what} {entry.id!r}")
+        seen.add(entry.id)
+    return entries
 
 
 def _label(value):
