@@ -14,13 +14,10 @@
 # patsy's C(condition)).
 suppressPackageStartupMessages(library(lme4))
 args <- commandArgs(trailingOnly = TRUE)
-ratings <- read.csv(args[1], stringsAsFactors = FALSE)
-
-# Eq. 5.1 of Etemad (2014): per participant and class, (R - min) / (max - min)
-key <- paste(ratings$participant_id, ratings$class)
-lo <- ave(ratings$rating, key, FUN = min)
-hi <- ave(ratings$rating, key, FUN = max)
-ratings$normalized <- (ratings$rating - lo) / (hi - lo)
+# the ratings with Eq. 5.1's normalized column (normalized_ratings.R, beside this script)
+script <- sub("^--file=", "", grep("^--file=", commandArgs(trailingOnly = FALSE), value = TRUE))
+source(file.path(dirname(normalizePath(script)), "normalized_ratings.R"))
+ratings <- read_normalized(args[1])
 ratings$n_limbs <- nchar(ratings$condition)
 
 structures <- list(
