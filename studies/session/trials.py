@@ -11,11 +11,9 @@ to a file as such: the session file holds one row per answer
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Union
+from typing import Union
 
-if TYPE_CHECKING:   # the study configuration imports this module
-    from ..config import Stimulus
-    from .items import Item
+from .items import Item
 
 __all__ = ["ItemTrial", "StimulusTrial", "Trial", "item_trials"]
 
@@ -41,7 +39,7 @@ class StimulusTrial:
     trial_index: int
     block: str
     block_index: int
-    stimulus: Stimulus
+    stimulus: object   # a studies.config.Stimulus (the configuration imports this module, not the reverse)
     practice: bool = False
 
 
