@@ -43,11 +43,13 @@ from typing import Annotated, Literal, Union
 from pydantic import Field, field_validator, model_validator
 
 from motion_core.errors import ConfigError, ParameterError, no_such
-from motion_core.infrastructure.schema import Bool, ConfigModel, FileConfig, Float, Int, Label, PositiveFloat, RelativeFile, Str
+from motion_core.infrastructure.schema import (Bool, ConfigModel, FileConfig, Float, Int, Label, PositiveFloat,
+                                               RelativeFile, Str, unique_ids)
+from motion_core.infrastructure.docs import fill_doc
 from motion_core.infrastructure.storage import read_text
 
 from .session.items import QuestionnaireBlock, check_ask_if, media_kind
-from motion_core.infrastructure.docs import fill_doc
+from .session.trials import ItemTrial, StimulusTrial, Trial
 
 __all__ = ["Block", "ChoiceBlock", "Display", "Monitor", "RatingBlock", "Scale", "Stimulus", "Study",
            "StudyConfigError", "check_participant_allowed", "load_study", "validate_study"]
@@ -142,12 +144,7 @@ class _BlockBase(ConfigModel):
     @field_validator("stimuli")
     @classmethod
     def _unique_ids(cls, stimuli):
-        seen = set()
-        for k, s in enumerate(stimuli):
-            if s.id in seen:
-                raise ValueError(f"[{k}].id: duplicate stimulus id {s.id!r}")
-            seen.add(s.id)
-        return stimuli
+        return unique_ids(stimuli, "stimulus id")
 
 
 class ChoiceBlock(_BlockBase):
@@ -330,7 +327,7 @@ class Study(FileConfig):
         """
         return next(b for b in self.blocks if b.name == name)
 
-    def trials(self, participant: str, session: int) -> list[dict]:
+    def trials(self, participant: str, session: int) -> list[Trial]:
         """The session's trials in their randomised order, the same every time for the
         same participant and session (so a resumed session continues the same order).
 
@@ -343,9 +340,9 @@ class Study(FileConfig):
 
         Returns
         -------
-        list of dict
-            One per trial: ``trial_index``, ``block``, ``block_index``, the stimulus or item,
-            ``practice``.
+        list of StimulusTrial or ItemTrial
+            One per trial (:mod:`studies.session.trials`), with its index, block, block
+            index, stimulus or item, and whether it is practice.
         """
         import numpy as np
 
@@ -354,14 +351,12 @@ class Study(FileConfig):
         out = []
         for b, block in enumerate(self.blocks):
             if block.type == "questionnaire":
-                out += [{"trial_index": len(out) + k, "block": block.name, "block_index": b, "item": item,
-                         "stimulus": None, "practice": False} for k, item in enumerate(block.ordered(rng))]
+                out += [ItemTrial(len(out) + k, block.name, b, item) for k, item in enumerate(block.ordered(rng))]
                 continue
             if block.practice:
                 picks = rng.choice(len(block.stimuli), block.practice, replace=block.practice > len(block.stimuli))
                 for i in picks:
-                    out.append({"trial_index": len(out), "block": block.name, "block_index": b,
-                                "stimulus": block.stimuli[int(i)], "practice": True})
+                    out.append(StimulusTrial(len(out), block.name, b, block.stimuli[int(i)], practice=True))
             stims = list(block.stimuli)
             if block.order == "shuffle":
                 stims = [stims[i] for i in rng.permutation(len(stims))]
@@ -374,8 +369,7 @@ class Study(FileConfig):
                     ordered += [group[i] for i in rng.permutation(len(group))]
                 stims = ordered
             for s in stims:
-                out.append({"trial_index": len(out), "block": block.name, "block_index": b, "stimulus": s,
-                            "practice": False})
+                out.append(StimulusTrial(len(out), block.name, b, s))
         return out
 
     def video_files(self) -> list[str]:

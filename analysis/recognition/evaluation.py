@@ -20,6 +20,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from analysis.confusion import confusion_table
 from motion_core.errors import ParameterError
 from motion_core.infrastructure.docs import fill_doc
 
@@ -163,13 +164,7 @@ def confusion(pred: pd.DataFrame, classes=None) -> pd.DataFrame:
         The order of rows and columns; classes never predicted get zero columns. The
         order of the data by default.
     """
-    counts = pd.crosstab(pred["true"], pred["predicted"])
-    if classes is not None:
-        counts = counts.reindex(index=[c for c in classes if c in counts.index], columns=list(classes),
-                                fill_value=0)
-    table = counts.div(counts.sum(axis=1), axis=0)
-    table["n"] = counts.sum(axis=1)
-    return table
+    return confusion_table(pred["true"], pred["predicted"], rows=classes, columns=classes)
 
 
 @fill_doc
