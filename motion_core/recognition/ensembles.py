@@ -19,7 +19,9 @@ from dataclasses import dataclass
 
 import numpy as np
 from sklearn.base import BaseEstimator, ClassifierMixin
-from sklearn.utils.validation import check_is_fitted
+from sklearn.utils import check_array as sklearn_check_array
+from sklearn.utils.multiclass import check_classification_targets
+from sklearn.utils.validation import check_is_fitted, column_or_1d
 
 from .._checks import check_array, check_int
 from ..errors import ParameterError
@@ -67,6 +69,16 @@ def vote(errors) -> Vote:
     ParameterError
         If ``errors`` is not a finite 3-D array.
 
+    See Also
+    --------
+    RBFEnsembleClassifier : Computes the errors and votes (its ``vote`` method).
+
+    References
+    ----------
+    .. [1] Etemad 2014, section 8.3, eqs. (8.5)-(8.6): S. A. Etemad, *Perceptually
+       guided processing of style and affect in human motion for multimedia
+       applications*, PhD thesis, Carleton University, Ottawa, 2014.
+
     Examples
     --------
     >>> v = vote([[[1.0, 5.0, 1.0], [2.0, 1.0, 2.0]]])    # class 0 wins PCs 1 and 3
@@ -89,10 +101,34 @@ def _network(params) -> RBFNetwork:
 
 
 def _trajectories(name, X, n_columns_min=1) -> np.ndarray:
-    X = check_array(name, X, ndim=3)
-    if X.shape[2] < n_columns_min:
-        raise ParameterError(f"{name} needs at least {n_columns_min} columns on its last axis; got {X.shape}")
+    """``X`` as a float64 array of shape (n_samples, n_frames, n_columns), validated as
+    scikit-learn validates inputs (dense, real, finite, at least one sample and frame),
+    with scikit-learn's message in a :class:`ParameterError`."""
+    try:
+        X = sklearn_check_array(X, allow_nd=True, dtype=np.float64, ensure_2d=False, input_name=name)
+    except ValueError as exc:   # TypeError for sparse input passes unchanged, as scikit-learn's
+        raise ParameterError(f"{name}: {exc}") from None
+    if X.ndim != 3:
+        raise ParameterError(f"{name} must have 3 dimensions (n_samples, n_frames, n_columns); got shape {X.shape}")
+    if X.shape[1] < 1 or X.shape[2] < n_columns_min:
+        raise ParameterError(f"{name} needs at least 1 frame and {n_columns_min} columns on its last axis; "
+                             f"got shape {X.shape}")
     return X
+
+
+def _class_labels(y, n_samples) -> np.ndarray:
+    """``y`` as one class label per sample; refuses a missing ``y`` and continuous targets
+    with scikit-learn's messages; a column vector is raveled with a warning, as there."""
+    if y is None:
+        raise ParameterError("RBFEnsembleClassifier requires y to be passed, but the target y is None")
+    try:
+        y = column_or_1d(y, warn=True)
+        check_classification_targets(y)
+    except ValueError as exc:
+        raise ParameterError(f"y: {exc}") from None
+    if y.shape != (n_samples,):
+        raise ParameterError(f"y must have one label per sample ({n_samples}); got shape {y.shape}")
+    return y
 
 
 class RBFEnsembleClassifier(ClassifierMixin, BaseEstimator):
@@ -114,10 +150,23 @@ class RBFEnsembleClassifier(ClassifierMixin, BaseEstimator):
     networks_ : list of list of RBFNetwork
         ``networks_[c][i - 2]`` maps PC 1 to PC ``i`` for class ``classes_[c]``.
 
+    See Also
+    --------
+    RBFTranslator : The translation ensemble of the same system.
+    vote : The decision of eqs. (8.5)-(8.6).
+    motion_core.recognition.network.RBFNetwork : One network of the ensemble.
+    motion_core.recognition.baselines.make_baseline : The KNN and SVM baselines of Table 8.1.
+
     Notes
     -----
     ``fit`` and ``predict`` take ``X`` of shape (n_samples, n_frames, n_components):
     each cycle's PC coefficient trajectories, PC 1 first.
+
+    References
+    ----------
+    .. [1] Etemad 2014, sections 8.3-8.4, eqs. (8.5)-(8.8) and (8.11): S. A. Etemad,
+       *Perceptually guided processing of style and affect in human motion for
+       multimedia applications*, PhD thesis, Carleton University, Ottawa, 2014.
     """
 
     def __init__(self, n_pcs=10, goal=0.0, spread="median", max_neurons=10, selection="newrb"):
@@ -145,15 +194,15 @@ class RBFEnsembleClassifier(ClassifierMixin, BaseEstimator):
         Raises
         ------
         ParameterError
-            If ``n_pcs`` is not an integer >= 2, ``X`` is not a finite 3-D array with enough
-            components, ``y`` has not one label per sample, or a network's parameters are
-            invalid.
+            If ``n_pcs`` is not an integer >= 2, ``X`` is not a finite real 3-D array with
+            enough components, ``y`` is missing, continuous or has not one label per
+            sample, or a network's parameters are invalid.
+        TypeError
+            If ``X`` is sparse.
         """
         n_pcs = check_int("n_pcs", self.n_pcs, minimum=2)
         X = _trajectories("X", X, n_pcs)
-        y = np.asarray(y)
-        if y.shape != (X.shape[0],):
-            raise ParameterError(f"y must have one label per sample ({X.shape[0]}); got shape {y.shape}")
+        y = _class_labels(y, X.shape[0])
         self.classes_ = np.unique(y)
         self.networks_ = [[_network(self).fit(X[y == c, :, 0], X[y == c, :, i]) for i in range(1, n_pcs)]
                           for c in self.classes_]
@@ -175,12 +224,16 @@ class RBFEnsembleClassifier(ClassifierMixin, BaseEstimator):
         Raises
         ------
         ParameterError
-            If ``X`` is not a finite 3-D array with enough components.
+            If ``X`` is not a finite 3-D array with enough components and the training's
+            number of frames.
         sklearn.exceptions.NotFittedError
             If the classifier is not fitted.
         """
         check_is_fitted(self)
         X = _trajectories("X", X, len(self.networks_[0]) + 1)
+        n_frames = self.networks_[0][0].n_features_in_   # a network's input is a whole PC-1 trajectory
+        if X.shape[1] != n_frames:
+            raise ParameterError(f"X must have the training's {n_frames} frames; got shape {X.shape}")
         out = np.empty((X.shape[0], len(self.classes_), len(self.networks_[0])))
         for c, nets in enumerate(self.networks_):
             for i, net in enumerate(nets):
@@ -212,6 +265,7 @@ class RBFEnsembleClassifier(ClassifierMixin, BaseEstimator):
         ndarray, shape (n_samples,)
             Labels from ``classes_``.
         """
+        check_is_fitted(self)   # before reading classes_, so an unfitted model says so
         return self.classes_[self.vote(X).winner]
 
 
@@ -232,10 +286,22 @@ class RBFTranslator(BaseEstimator):
     n_frames_ : int
         Frames of the trajectories it was fitted on.
 
+    See Also
+    --------
+    RBFEnsembleClassifier : The recognition ensemble of the same system.
+    motion_core.recognition.network.RBFNetwork : One network of the ensemble.
+    motion_core.style.extraction.translate_style : Style translation by extracted features (chapter 6).
+
     Notes
     -----
     ``fit(neutral, stylistic)`` takes paired arrays (n_pairs, n_frames, n_dofs);
     ``predict(neutral)`` returns the stylistic version, same shape as its input.
+
+    References
+    ----------
+    .. [1] Etemad 2014, sections 8.3-8.4, eqs. (8.9)-(8.11): S. A. Etemad, *Perceptually
+       guided processing of style and affect in human motion for multimedia
+       applications*, PhD thesis, Carleton University, Ottawa, 2014.
     """
 
     def __init__(self, goal=0.0, spread="median", max_neurons=10, selection="newrb"):
@@ -260,8 +326,10 @@ class RBFTranslator(BaseEstimator):
         Raises
         ------
         ParameterError
-            If the arrays are not finite, not 3-D, or of different shapes, or a network's
-            parameters are invalid.
+            If the arrays are not finite and real, not 3-D, or of different shapes, or a
+            network's parameters are invalid.
+        TypeError
+            If an array is sparse.
         """
         neutral = _trajectories("neutral", neutral)
         stylistic = _trajectories("stylistic", stylistic)
