@@ -48,6 +48,16 @@ def make_baseline(family: str, parameter: str):
     ParameterError
         If ``family`` or ``parameter`` is not one of the table's.
 
+    See Also
+    --------
+    motion_core.recognition.ensembles.RBFEnsembleClassifier : The RBF ensemble these are compared with.
+
+    References
+    ----------
+    .. [1] Etemad 2014, sections 8.5.1-8.5.2, eqs. (8.12)-(8.17), Table 8.1: S. A.
+       Etemad, *Perceptually guided processing of style and affect in human motion for
+       multimedia applications*, PhD thesis, Carleton University, Ottawa, 2014.
+
     Examples
     --------
     >>> make_baseline("KNN", "Cosine")

@@ -188,6 +188,20 @@ class RBFNetwork(RegressorMixin, BaseEstimator):
     learning_curve_ : ndarray, shape (n_neurons + 1,)
         Training MSE with 0, 1, ..., n_neurons neurons (Fig. 8.7).
     n_features_in_ : int
+
+    See Also
+    --------
+    motion_core.recognition.ensembles.RBFEnsembleClassifier : Per-class ensembles of these networks (recognition).
+    motion_core.recognition.ensembles.RBFTranslator : Per-DOF networks, neutral to stylistic (translation).
+
+    References
+    ----------
+    .. [1] Etemad 2014, section 8.4, eq. (8.11): S. A. Etemad, *Perceptually guided
+       processing of style and affect in human motion for multimedia applications*, PhD
+       thesis, Carleton University, Ottawa, 2014.
+    .. [2] S. Chen, C. F. N. Cowan, P. M. Grant, "Orthogonal least squares learning
+       algorithm for radial basis function networks", *IEEE Trans. Neural Netw.* 2
+       (1991) 302-309.
     """
 
     def __init__(self, goal=0.0, spread=1.0, max_neurons=None, selection="newrb"):

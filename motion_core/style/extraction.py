@@ -96,6 +96,16 @@ def weighted_similarity(x, y, u) -> float:
     float
         In ``[-1, 1]``; 0 when no weighted DOF varies in both.
 
+    See Also
+    --------
+    select_neutral : Picks the neutral clip by this score.
+
+    References
+    ----------
+    .. [1] Etemad 2014, section 6.3.1, eq. (6.14): S. A. Etemad, *Perceptually guided
+       processing of style and affect in human motion for multimedia applications*, PhD
+       thesis, Carleton University, Ottawa, 2014.
+
     Examples
     --------
     >>> import numpy as np
@@ -173,6 +183,17 @@ def select_neutral(stylistic, neutrals, *, weights=None, segment_length=None, sl
     ParameterError
         If no neutral is given, a neutral has other DOFs, or the CoTW parameters do not fit
         the input.
+
+    See Also
+    --------
+    extract_style : Extraction against the neutral chosen here.
+    weighted_similarity : The score of eq. (6.14).
+
+    References
+    ----------
+    .. [1] Etemad 2014, section 6.3.1, eq. (6.14): S. A. Etemad, *Perceptually guided
+       processing of style and affect in human motion for multimedia applications*, PhD
+       thesis, Carleton University, Ottawa, 2014.
     """
     if not neutrals:
         raise ParameterError("select_neutral needs at least one neutral clip")
@@ -407,6 +428,16 @@ def extract_features(stylistic_values, warped_neutral, *, fs: float, m_neutral: 
         If the arrays differ in shape or have fewer than 8 frames, ``fs`` is not positive,
         ``tolerance`` is negative, a cue count is outside ``1 .. m - 1``, or ``p`` is not in
         ``(0, 1]``.
+
+    See Also
+    --------
+    extract_style : The same on clips, with the neutral chosen and warped.
+
+    References
+    ----------
+    .. [1] Etemad 2014, sections 6.3.2-6.3.4, eqs. (6.23)-(6.29): S. A. Etemad,
+       *Perceptually guided processing of style and affect in human motion for
+       multimedia applications*, PhD thesis, Carleton University, Ottawa, 2014.
     """
     x, y = _checked_pair(stylistic_values, warped_neutral)
     m, n = x.shape
@@ -518,6 +549,19 @@ def extract_style(stylistic, neutrals, *, segment_length=None, slack=None, weigh
     ParameterError
         As :func:`select_neutral` and :func:`extract_features`.
 
+    See Also
+    --------
+    select_neutral : The neutral clip it extracts against.
+    translate_style : Adds the extracted features to another neutral clip.
+    motion_core.style.rbf.decompose : Gaussian RBFs of a feature (chapter 7).
+
+    References
+    ----------
+    .. [1] Etemad 2014, chapter 6: section 6.2, eq. (6.6); section 6.3, eqs. (6.14) and
+       (6.23)-(6.29): S. A. Etemad, *Perceptually guided processing of style and affect
+       in human motion for multimedia applications*, PhD thesis, Carleton University,
+       Ottawa, 2014.
+
     Examples
     --------
     >>> from motion_core import generate_walk
@@ -599,6 +643,18 @@ def translate_style(features: StyleFeatures, neutral, *, time: bool = True, move
     ParameterError
         If ``align`` is not allowed, the DOFs differ, or ``align="cotw"`` is asked of
         features without a reference.
+
+    See Also
+    --------
+    extract_style : Extracts the features it adds.
+    motion_core.style.rbf.synthesise : Adds expert RBF features instead (chapter 7).
+    motion_core.recognition.ensembles.RBFTranslator : Translation by RBF networks (chapter 8).
+
+    References
+    ----------
+    .. [1] Etemad 2014, section 6.4.2 (style translation), eq. (6.6): S. A. Etemad,
+       *Perceptually guided processing of style and affect in human motion for
+       multimedia applications*, PhD thesis, Carleton University, Ottawa, 2014.
     """
     from .._checks import check_option
 

@@ -40,6 +40,16 @@ def gaussian(t, mu: float, sigma2: float) -> np.ndarray:
     ndarray
         ``exp(-(t - mu)^2 / (2 sigma2))``, the shape of ``t``; the peak is 1.
 
+    See Also
+    --------
+    decompose : Fits a sum of these to a feature.
+
+    References
+    ----------
+    .. [1] Etemad 2014, section 7.3, eqs. (7.1)-(7.2): S. A. Etemad, *Perceptually
+       guided processing of style and affect in human motion for multimedia
+       applications*, PhD thesis, Carleton University, Ottawa, 2014.
+
     Examples
     --------
     >>> float(gaussian(0.5, 0.5, 0.01))
@@ -382,6 +392,18 @@ def decompose(signal, M: int, *, min_sigma: float = 0.02, max_sigma: float = 0.6
     ParameterError
         If ``M`` is not an integer from 1 to 20.
 
+    See Also
+    --------
+    rmse_curve : The fit's error for each number of RBFs.
+    gaussian : One RBF (eq. (7.1)).
+    synthesise : Adds a feature set's RBFs to a clip.
+
+    References
+    ----------
+    .. [1] Etemad 2014, section 7.3, eqs. (7.1)-(7.3): S. A. Etemad, *Perceptually
+       guided processing of style and affect in human motion for multimedia
+       applications*, PhD thesis, Carleton University, Ottawa, 2014.
+
     Examples
     --------
     >>> y = 4 * gaussian(cycle_time(60), 0.3, 0.05 ** 2)
@@ -441,6 +463,16 @@ def rmse_curve(signals, Ms=range(1, 9), *, max_nfev: int | None = None) -> dict:
     ------
     ParameterError
         If an ``M`` is outside 1 to 20.
+
+    See Also
+    --------
+    decompose : The fit measured.
+
+    References
+    ----------
+    .. [1] Etemad 2014, section 7.3, Fig. 7.5: S. A. Etemad, *Perceptually guided
+       processing of style and affect in human motion for multimedia applications*, PhD
+       thesis, Carleton University, Ottawa, 2014.
     """
     y = np.asarray(signals, dtype=float)
     out = {}
@@ -498,6 +530,17 @@ def aggregate(expert_sets, theme: str | None = None) -> FeatureSet:
         Its features carry no labels; ``metadata`` holds ``experts`` (how many sets) and
         ``used_by`` (DOF -> number of experts).
 
+    See Also
+    --------
+    rank_features : The ranking alone.
+    synthesise : Applies the aggregated set.
+
+    References
+    ----------
+    .. [1] Etemad 2014, section 7.5.2, eqs. (7.4)-(7.5): S. A. Etemad, *Perceptually
+       guided processing of style and affect in human motion for multimedia
+       applications*, PhD thesis, Carleton University, Ottawa, 2014.
+
     Examples
     --------
     >>> a = FeatureSet("sad", (Feature("Head.Xrotation", (RBF(5.0, 0.5, 0.2),)),
@@ -537,6 +580,16 @@ def rank_features(expert_sets) -> list[tuple[str, int]]:
     -------
     list of (str, int)
         ``(dof, experts)``; ties in DOF-name order.
+
+    See Also
+    --------
+    aggregate : The aggregated set in this order.
+
+    References
+    ----------
+    .. [1] Etemad 2014, sections 7.5.2 and 7.6.2, Table 7.4: S. A. Etemad, *Perceptually
+       guided processing of style and affect in human motion for multimedia
+       applications*, PhD thesis, Carleton University, Ottawa, 2014.
     """
     counts = {}
     for s in expert_sets:
@@ -567,6 +620,16 @@ def shape_type(rbfs, *, broad: float = 0.2) -> int:
     ------
     ParameterError
         If no RBF has a non-zero ``alpha``.
+
+    See Also
+    --------
+    posture_movement_share : The shares of these types in a set.
+
+    References
+    ----------
+    .. [1] Etemad 2014, section 7.6.3, Fig. 7.9: S. A. Etemad, *Perceptually guided
+       processing of style and affect in human motion for multimedia applications*, PhD
+       thesis, Carleton University, Ottawa, 2014.
 
     Examples
     --------
@@ -602,6 +665,16 @@ def posture_movement_share(feature_set: FeatureSet, **shape_options) -> dict:
     ------
     ParameterError
         If no feature has a non-zero RBF.
+
+    See Also
+    --------
+    shape_type : The type of one feature.
+
+    References
+    ----------
+    .. [1] Etemad 2014, section 7.6.3, Table 7.3: S. A. Etemad, *Perceptually guided
+       processing of style and affect in human motion for multimedia applications*, PhD
+       thesis, Carleton University, Ottawa, 2014.
 
     Examples
     --------
@@ -642,6 +715,19 @@ def synthesise(clip, feature_set: FeatureSet, *, k: int | None = None, w: float 
     ------
     ParameterError
         If ``w`` is not finite, ``k`` is negative, or a feature's DOF is not in the clip.
+
+    See Also
+    --------
+    aggregate : The expert feature set it adds.
+    motion_core.style.themes.default_feature_set : A theme's default set.
+    motion_core.style.extraction.translate_style : Adds features extracted from a clip instead (chapter 6).
+
+    References
+    ----------
+    .. [1] Etemad 2014, sections 7.2-7.3, eqs. (7.1)-(7.3); sections 7.6.4-7.6.5 (the
+       weight ``w``, inversion): S. A. Etemad, *Perceptually guided processing of style
+       and affect in human motion for multimedia applications*, PhD thesis, Carleton
+       University, Ottawa, 2014.
     """
     if not np.isfinite(w):
         raise ParameterError(f"w must be finite; got {w}")

@@ -379,6 +379,17 @@ def default_feature_set(theme: str, neutral, *, family: str | None = None) -> Fe
     SkeletonError
         If the family cannot be found or lacks the hips.
 
+    See Also
+    --------
+    motion_core.style.rbf.synthesise : Adds the set to a clip.
+    motion_core.style.rbf.aggregate : A set from expert sets instead.
+
+    References
+    ----------
+    .. [1] Etemad 2014, sections 7.6.2-7.6.3, Tables 7.3-7.4: S. A. Etemad,
+       *Perceptually guided processing of style and affect in human motion for
+       multimedia applications*, PhD thesis, Carleton University, Ottawa, 2014.
+
     Examples
     --------
     >>> from motion_core import generate_walk

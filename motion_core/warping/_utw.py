@@ -60,6 +60,18 @@ def utw_matrix(m: int, n_frames: int) -> np.ndarray:
     ParameterError
         If ``m`` or ``n_frames`` is not an integer >= 1.
 
+    See Also
+    --------
+    motion_core.warping.utw : Uniform time warping (resampling) of one sequence.
+    motion_core.warping.cotw.cotw : Correlation-optimized time warping (CoTW) onto the reference.
+
+    References
+    ----------
+    .. [1] Etemad 2014, section 4.2.1 (the matrix ``W``; applied per segment in eqs.
+       (4.1)-(4.2)): S. A. Etemad, *Perceptually guided processing of style and affect
+       in human motion for multimedia applications*, PhD thesis, Carleton University,
+       Ottawa, 2014.
+
     Examples
     --------
     >>> utw_matrix(3, 5).round(2)
@@ -99,6 +111,19 @@ def utw(x, n_frames: int, *, kind: str = "linear") -> np.ndarray:
     ParameterError
         If ``x`` is not a finite 1-D or 2-D array, ``n_frames`` is not an integer >= 1, or
         ``kind`` is not allowed.
+
+    See Also
+    --------
+    motion_core.warping.utw_matrix : The linear warping matrix ``W`` of UTW.
+    motion_core.warping.baselines.utw_warp : UTW as a baseline warp, length-matching only.
+    motion_core.warping.cotw.cotw : Correlation-optimized time warping (CoTW) (UTW per segment).
+
+    References
+    ----------
+    .. [1] Etemad 2014, section 4.2.1 (uniform time warping, ``theta_UTW = theta^T W``;
+       applied per segment in eq. (4.1)): S. A. Etemad, *Perceptually guided processing
+       of style and affect in human motion for multimedia applications*, PhD thesis,
+       Carleton University, Ottawa, 2014.
 
     Examples
     --------

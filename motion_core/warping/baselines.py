@@ -63,6 +63,19 @@ def utw_warp(x, reference) -> WarpResult:
     ------
     ParameterError
         If the arrays are not finite, have fewer than two frames or different DOFs.
+
+    See Also
+    --------
+    motion_core.warping.utw : Uniform time warping (resampling) of one sequence.
+    motion_core.warping.baselines.dtw_warp : Dynamic time warping (and derivative DTW) onto the reference.
+    motion_core.warping.baselines.ctw_warp : Canonical time warping onto the reference.
+    motion_core.warping.cotw.cotw : Correlation-optimized time warping (CoTW) onto the reference.
+
+    References
+    ----------
+    .. [1] Etemad 2014, sections 4.2.1 (UTW) and 4.5.1 (the baselines compared): S. A.
+       Etemad, *Perceptually guided processing of style and affect in human motion for
+       multimedia applications*, PhD thesis, Carleton University, Ottawa, 2014.
     """
     xa, ref = matching_pair(x, reference)
     m = ref.shape[0]
@@ -119,6 +132,23 @@ def dtw_warp(x, reference, weights=None, *, derivative: bool = False, step_patte
     ------
     ParameterError
         If the arrays or weights are invalid (see :func:`~motion_core.warping.cotw`).
+
+    See Also
+    --------
+    motion_core.warping.baselines.utw_warp : UTW as a baseline warp, length-matching only.
+    motion_core.warping.baselines.ctw_warp : Canonical time warping onto the reference.
+    motion_core.warping.cotw.cotw : Correlation-optimized time warping (CoTW) onto the reference.
+
+    References
+    ----------
+    .. [1] H. Sakoe, S. Chiba, "Dynamic programming algorithm optimization for spoken
+       word recognition", *IEEE Trans. Acoust., Speech, Signal Process.* 26 (1978)
+       43-49.
+    .. [2] E. J. Keogh, M. J. Pazzani, "Derivative dynamic time warping", *Proc. SIAM
+       Int. Conf. on Data Mining* (2001) 1-11.
+    .. [3] Etemad 2014, sections 2.3.1 and 4.1 (DTW), 4.5.1 (comparison with CoTW): S.
+       A. Etemad, *Perceptually guided processing of style and affect in human motion
+       for multimedia applications*, PhD thesis, Carleton University, Ottawa, 2014.
     """
     xa, ref = matching_pair(x, reference)
     u = np.sqrt(as_weights(weights, ref.shape[1]))
@@ -238,6 +268,21 @@ def ctw_warp(x, reference, weights=None, *, n_components: int | None = None, ene
     ParameterError
         If the arrays or weights are invalid, ``max_iter`` or ``n_components`` is not an
         integer >= 1, ``tol`` is not positive, or ``init`` is not allowed.
+
+    See Also
+    --------
+    motion_core.warping.baselines.utw_warp : UTW as a baseline warp, length-matching only.
+    motion_core.warping.baselines.dtw_warp : Dynamic time warping (and derivative DTW) onto the reference.
+    motion_core.warping.cotw.cotw : Correlation-optimized time warping (CoTW) onto the reference.
+
+    References
+    ----------
+    .. [1] F. Zhou, F. De la Torre, "Canonical time warping for alignment of human
+       behavior", *Advances in Neural Information Processing Systems* 22 (NIPS 2009),
+       2286-2294.
+    .. [2] Etemad 2014, sections 4.1 (CTW) and 4.5.1 (comparison with CoTW): S. A.
+       Etemad, *Perceptually guided processing of style and affect in human motion for
+       multimedia applications*, PhD thesis, Carleton University, Ottawa, 2014.
     """
     from .._checks import check_option
 

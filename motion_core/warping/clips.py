@@ -40,6 +40,22 @@ def cotw_clip(clip, reference, segment_length: int | None = None, slack: int | N
         the parameters or weights are invalid (see :func:`~motion_core.warping.cotw`).
     SkeletonError
         If a weight preset needs semantic joints the skeleton's family lacks.
+
+    See Also
+    --------
+    motion_core.warping.cotw.cotw : Correlation-optimized time warping (CoTW) onto the reference.
+    search_clip : The (lambda, delta) search of eq. (4.8) on clips.
+    motion_core.warping.baselines.dtw_warp : Dynamic time warping (and derivative DTW) onto the reference.
+    motion_core.warping.baselines.ctw_warp : Canonical time warping onto the reference.
+
+    References
+    ----------
+    .. [1] Etemad 2014, sections 4.2-4.3, eqs. (4.1)-(4.8): S. A. Etemad, *Perceptually
+       guided processing of style and affect in human motion for multimedia
+       applications*, PhD thesis, Carleton University, Ottawa, 2014.
+    .. [2] N.-P. V. Nielsen, J. M. Carstensen, J. Smedsgaard, "Aligning of single and
+       multiple wavelength chromatographic profiles for chemometric data analysis using
+       correlation optimised warping", *J. Chromatogr. A* 805 (1998) 17-35.
     """
     from .cotw import cotw
 
@@ -100,6 +116,17 @@ def search_clip(clip, reference, *, weights="full", v: float = 0.0, progress: bo
     ------
     ParameterError
         If the skeletons differ or the reference is too short for a search.
+
+    See Also
+    --------
+    motion_core.warping.clips.cotw_clip : CoTW on motion clips.
+    motion_core.warping.search.choose_parameters : The same search on arrays.
+
+    References
+    ----------
+    .. [1] Etemad 2014, section 4.3, eq. (4.8): S. A. Etemad, *Perceptually guided
+       processing of style and affect in human motion for multimedia applications*, PhD
+       thesis, Carleton University, Ottawa, 2014.
     """
     from .search import choose_parameters
 

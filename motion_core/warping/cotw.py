@@ -143,6 +143,25 @@ def cotw(x, reference, segment_length: int, slack: int, weights=None, *, zero_to
     -------
     CoTWResult
 
+    See Also
+    --------
+    motion_core.warping.clips.cotw_clip : CoTW on motion clips.
+    motion_core.warping.baselines.utw_warp : UTW as a baseline warp, length-matching only.
+    motion_core.warping.baselines.dtw_warp : Dynamic time warping (and derivative DTW) onto the reference.
+    motion_core.warping.baselines.ctw_warp : Canonical time warping onto the reference.
+    motion_core.warping.search.choose_parameters : Segment length and slack by eq. (4.8).
+    distortion : The distortion ``h`` of eq. (4.7).
+
+    References
+    ----------
+    .. [1] Etemad 2014, section 4.2, eqs. (4.1)-(4.5), and the optimisation of section
+       4.2.3: S. A. Etemad, *Perceptually guided processing of style and affect in human
+       motion for multimedia applications*, PhD thesis, Carleton University, Ottawa,
+       2014.
+    .. [2] N.-P. V. Nielsen, J. M. Carstensen, J. Smedsgaard, "Aligning of single and
+       multiple wavelength chromatographic profiles for chemometric data analysis using
+       correlation optimised warping", *J. Chromatogr. A* 805 (1998) 17-35.
+
     Examples
     --------
     Identical input and reference give the identity warp:
@@ -223,6 +242,17 @@ def weighted_correlation(a, b, weights=None, *, zero_tol: float = 1e-6) -> float
     ParameterError
         If the arrays or weights are invalid or the frame counts differ.
 
+    See Also
+    --------
+    motion_core.warping.cotw.cotw : The warp that maximises it segment by segment (eq. (4.5)).
+    distortion : The distortion ``h`` of eq. (4.7).
+
+    References
+    ----------
+    .. [1] Etemad 2014, section 4.2.2, eqs. (4.3) and (4.5); section 4.3, eq. (4.8): S.
+       A. Etemad, *Perceptually guided processing of style and affect in human motion
+       for multimedia applications*, PhD thesis, Carleton University, Ottawa, 2014.
+
     Examples
     --------
     >>> import numpy as np
@@ -269,6 +299,17 @@ def distortion(warped, x_length_matched, weights=None) -> float:
     ------
     ParameterError
         If the arrays or weights are invalid or the frame counts differ.
+
+    See Also
+    --------
+    motion_core.warping.cotw.cotw : The warp it measures.
+    motion_core.warping.search.choose_parameters : Trades it against correlation (eq. (4.8)).
+
+    References
+    ----------
+    .. [1] Etemad 2014, section 4.3, eqs. (4.6)-(4.7): S. A. Etemad, *Perceptually
+       guided processing of style and affect in human motion for multimedia
+       applications*, PhD thesis, Carleton University, Ottawa, 2014.
 
     Examples
     --------

@@ -77,6 +77,17 @@ def similarity_index(sequences, weights=None, *, n_frames: int | None = None) ->
     ParameterError
         If fewer than two sequences are given, they differ in DOFs, or an array or the
         weights are invalid.
+
+    See Also
+    --------
+    select_reference : Picks the reference by this index.
+    align_all : CoTW of a set onto the reference so chosen.
+
+    References
+    ----------
+    .. [1] Etemad 2014, section 4.4, eq. (4.9) (the similarity index): S. A. Etemad,
+       *Perceptually guided processing of style and affect in human motion for
+       multimedia applications*, PhD thesis, Carleton University, Ottawa, 2014.
     """
     arrays = _arrays(sequences)
     u = as_weights(weights, arrays[0].shape[1])
@@ -121,6 +132,19 @@ def select_reference(sequences, weights=None, method: str = "similarity", *,
     ParameterError
         If ``method`` is unknown, fewer than two sequences are given, or the sequences or
         weights are invalid.
+
+    See Also
+    --------
+    similarity_index : Eq. (4.9) for every sequence.
+    align_all : CoTW of a set onto the chosen reference.
+
+    References
+    ----------
+    .. [1] Etemad 2014, section 4.4 (automatic reference selection), eq. (4.9): S. A.
+       Etemad, *Perceptually guided processing of style and affect in human motion for
+       multimedia applications*, PhD thesis, Carleton University, Ottawa, 2014.
+    .. [2] T. Skov, F. van den Berg, G. Tomasi, R. Bro, "Automated alignment of
+       chromatographic data", *J. Chemometrics* 20 (2006) 484-497.
 
     Examples
     --------
@@ -192,6 +216,20 @@ def align_all(sequences, segment_length: int, slack: int, weights=None, *, refer
     ParameterError
         If an index is out of range, the sequences or weights are invalid, or the CoTW
         parameters do not fit the reference.
+
+    See Also
+    --------
+    motion_core.warping.cotw.cotw : Correlation-optimized time warping (CoTW) onto the reference.
+    select_reference : The reference choice it makes.
+
+    References
+    ----------
+    .. [1] Etemad 2014, sections 4.2 and 4.4, eqs. (4.1)-(4.5) and (4.9): S. A. Etemad,
+       *Perceptually guided processing of style and affect in human motion for
+       multimedia applications*, PhD thesis, Carleton University, Ottawa, 2014.
+    .. [2] N.-P. V. Nielsen, J. M. Carstensen, J. Smedsgaard, "Aligning of single and
+       multiple wavelength chromatographic profiles for chemometric data analysis using
+       correlation optimised warping", *J. Chromatogr. A* 805 (1998) 17-35.
     """
     arrays = _arrays(sequences)
     if isinstance(reference, str):

@@ -109,6 +109,18 @@ def choose_parameters(x, reference, weights=None, v: float = 0.0, *, segment_len
         If the arrays or weights are invalid, ``v`` is negative, the reference is too
         short for the default grid, a segment length does not fit the reference, a slack
         is negative, or no pair of the grid is allowed.
+
+    See Also
+    --------
+    motion_core.warping.cotw.cotw : Correlation-optimized time warping (CoTW) onto the reference.
+    motion_core.warping.cotw.distortion : The ``h`` of eq. (4.7).
+    motion_core.warping.cotw.weighted_correlation : The ``rho`` of eq. (4.8).
+
+    References
+    ----------
+    .. [1] Etemad 2014, section 4.3, eqs. (4.7)-(4.8), Figs. 4.10 and 4.12: S. A.
+       Etemad, *Perceptually guided processing of style and affect in human motion for
+       multimedia applications*, PhD thesis, Carleton University, Ottawa, 2014.
     """
     xa, ref = matching_pair(x, reference)
     u = as_weights(weights, ref.shape[1])
