@@ -156,8 +156,8 @@ def check_array(name: str, value, *, ndim: int | None = None, shape: tuple | Non
     Raises
     ------
     ParameterError
-        If ``value`` is not numeric, has other dimensions or another shape, or (with
-        ``finite``) holds a NaN or an infinity.
+        If ``value`` is not numeric, is complex, has other dimensions or another shape,
+        or (with ``finite``) holds a NaN or an infinity.
 
     Examples
     --------
@@ -169,8 +169,12 @@ def check_array(name: str, value, *, ndim: int | None = None, shape: tuple | Non
     motion_core.errors.ParameterError: x must be finite; found nan at index (1,)
     """
     try:
+        if np.iscomplexobj(value):   # float64 conversion would drop the imaginary part, only warning
+            raise ParameterError(f"{name} must be real; got complex values")
         arr = np.asarray(value, dtype=np.float64)
     except (TypeError, ValueError) as exc:
+        if isinstance(exc, ParameterError):
+            raise
         raise ParameterError(f"{name} must be numeric; {exc}") from None
     if ndim is not None and arr.ndim != ndim:
         raise ParameterError(f"{name} must have {ndim} dimensions; got shape {arr.shape}")

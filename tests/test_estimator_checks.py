@@ -24,7 +24,7 @@ from sklearn.exceptions import NotFittedError
 from sklearn.utils.estimator_checks import parametrize_with_checks
 
 from motion_core.errors import ParameterError
-from motion_core.recognition import RBFEnsembleClassifier, RBFNetwork, RBFTranslator
+from motion_core.recognition import RBFEnsembleClassifier, RBFNetwork, RBFTranslator, vote
 
 
 class OneFrameEnsemble(RBFEnsembleClassifier):
@@ -162,3 +162,10 @@ def test_classifier_refuses_continuous_or_missing_targets_and_other_frame_counts
     fitted = RBFEnsembleClassifier(n_pcs=3, max_neurons=5).fit(X, [0] * 8 + [1] * 8)
     with pytest.raises(ParameterError, match="training's 6 frames"):
         fitted.predict(X[:, :5])
+
+
+def test_vote_refuses_complex_errors_instead_of_dropping_the_imaginary_part():
+    # numpy's float64 conversion keeps only the real part (with a ComplexWarning): the
+    # shared check_array refuses complex input, as scikit-learn's does.
+    with pytest.raises(ParameterError, match="must be real"):
+        vote(np.array([[[1.0, 2.0], [1.0 + 1j, 1.0]]]))
