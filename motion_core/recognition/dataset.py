@@ -2,7 +2,8 @@
 
 The thesis's classes are a neutral class and any number of styles (Etemad 2014, 8.6).
 Each cycle keeps its ``take`` (the recording, e.g. the BVH file) so that evaluation can
-keep the cycles of one recording on one side of a split (:mod:`.evaluation`).
+keep the cycles of one recording on one side of a split
+(:mod:`~motion_core.recognition.evaluation`).
 """
 from __future__ import annotations
 
