@@ -1,7 +1,12 @@
 """Analysis: from session data files to tables, figures and reports.
 
-Readers of the BIDS behavioural files sessions write (:func:`load_sessions`: withdrawn
-participants refused, practice trials left out), the additivity analysis of Etemad
+Readers of the BIDS behavioural files sessions write (:class:`DataFolder`, each file read
+once, and :func:`load_sessions`: withdrawn participants refused, practice trials left
+out); every study type's result derives from :class:`AnalysisResult` (``summary()``,
+``tables()``, HTML in a notebook), is computed from a :class:`DataFolder`
+(:func:`compute_additivity`, :func:`compute_style`, :func:`compute_translation_perception`,
+:func:`compute_questionnaire`) and written as a registered report by one driver
+(:func:`report_analysis`); the additivity analysis of Etemad
 (2014, chapter 5: :func:`analyze`, :class:`AdditivityAnalysis`), the style studies'
 (chapters 6-7: :func:`analyze_style`, :class:`StyleAnalysis`), the recognition
 evaluation (chapter 8: :func:`recognition_report`) and the perception study of translated
@@ -13,6 +18,11 @@ imports the study runner or PsychoPy.
 from motion_core._lazy import lazy_exports
 
 _EXPORTS = {
+    "DataFolder": ".datafolder", "AnalysisResult": ".results", "report_analysis": ".reporting",
+    "compute_additivity": ".additivity.report", "compute_style": ".style.report",
+    "compute_translation_perception": ".recognition.perception_report",
+    "compute_questionnaire": ".questionnaire.report", "QuestionnaireAnalysis": ".questionnaire.report",
+    "RecognitionEvaluation": ".recognition.evaluation_report",
     "load_sessions": ".sessions", "read_participants": ".sessions", "display_timing": ".sessions",
     "analyze": ".additivity.report", "AdditivityAnalysis": ".additivity.report",
     "analyze_style": ".style.report", "StyleAnalysis": ".style.report",

@@ -14,7 +14,7 @@ follows the file's extension (``.sav``: SPSS, else the long CSV) unless given; a
 that contradicts the extension (SPSS into ``.csv``, a CSV into ``.sav``) is refused.
 
 :func:`additivity_export`, :func:`style_export` and :func:`questionnaire_export` build an
-:class:`Export` from a study's data; :func:`write_export` writes it in one of the formats. CSV cells are made
+:class:`Export` from a study's data (its tables, or its :class:`~analysis.datafolder.DataFolder`); :func:`write_export` writes it in one of the formats. CSV cells are made
 spreadsheet-safe (:mod:`analysis.escaping`); no existing file is overwritten unless
 asked.
 
@@ -36,6 +36,7 @@ from motion_core._checks import check_option
 from motion_core.errors import ParameterError, StorageError
 from motion_core.infrastructure.storage import describe_os_error
 
+from analysis.datafolder import DataFolder
 from analysis.escaping import spreadsheet_safe
 from analysis.spss_limits import SpssLimitWarning, code_text, spss_ready, variable_name  # noqa: F401 (SpssLimitWarning: what write_export warns)
 from analysis.tables import write_text_atomic
@@ -175,16 +176,21 @@ def _long_marked(long: pd.DataFrame, simulated) -> pd.DataFrame:
     return long
 
 
-def additivity_export(data, *, excluded: dict, demographics=None, value: str = "normalized",
-                      validation_choices=None, items=None, free_text: bool = False, simulated=None) -> Export:
+def additivity_export(data, *, excluded: dict | None = None, demographics=None, value: str = "normalized",
+                      validation_choices=None, items=None, free_text: bool = False, simulated=None,
+                      ratings_csv=None) -> Export:
     """The additivity study's answers for export.
 
     Parameters
     ----------
-    data : AdditivityData
-        :func:`analysis.additivity.model.from_sessions` or ``from_csv``.
+    data : AdditivityData or DataFolder
+        :func:`analysis.additivity.model.from_sessions` or ``from_csv``; or a study's data
+        folder, whose answers, exclusions, demographics, validation choices, post-session
+        items and simulated flags are then read from it (each file once), or with
+        ``ratings_csv`` the answers of that tidy ratings CSV, checked against its tombstones.
     excluded : dict
-        Participant id -> reason (:func:`analysis.additivity.model.validation_failures`).
+        Participant id -> reason (:func:`analysis.additivity.model.validation_failures`);
+        required unless ``data`` is a data folder.
     demographics : DataFrame, optional
         ``participants.tsv`` (:func:`analysis.sessions.read_participants`).
     value : {"normalized", "rating"}
@@ -211,6 +217,9 @@ def additivity_export(data, *, excluded: dict, demographics=None, value: str = "
     from analysis.additivity.model import normalise
 
     check_option("value", value, ("normalized", "rating"))
+    if isinstance(data, DataFolder):
+        data, found = _additivity_folder(data, ratings_csv)
+        return additivity_export(data, value=value, free_text=free_text, **found)
     long = normalise(data.ratings.astype({"participant_id": str}))
     long["included"] = ~long["participant_id"].isin(excluded)
     long["exclusion"] = long["participant_id"].map(lambda pid: excluded.get(pid, ""))
@@ -229,6 +238,23 @@ def additivity_export(data, *, excluded: dict, demographics=None, value: str = "
     wide, labels, more = _with_participants(wide, labels, {"included": included}, demographics, simulated)
     return Export(_long_marked(long.reset_index(drop=True), simulated), wide, labels, {**more, **value_labels},
                   measures)
+
+
+def _additivity_folder(folder: DataFolder, ratings_csv=None) -> tuple:
+    """The answers of an additivity data folder (or of a ratings CSV checked against it)
+    and what the study defines, from the session headers: ``(data, keywords)`` for
+    :func:`additivity_export`."""
+    from analysis.additivity.model import validation_failures
+    from analysis.additivity.report import read_additivity
+    from analysis.questionnaire.report import post_session_answers
+
+    loaded = read_additivity(folder, ratings_csv=ratings_csv)
+    found = {"excluded": validation_failures(loaded.data.validation), "demographics": loaded.demographics}
+    if ratings_csv is None:
+        choice_blocks = folder.header_descriptions("choice_blocks")
+        found.update(validation_choices=list(dict.fromkeys(c for choices in choice_blocks.values() for c in choices)),
+                     items=post_session_answers(folder), simulated=folder.synthetic_participants)
+    return loaded.data, found
 
 
 def _validation_columns(validation: pd.DataFrame, choices, taken: list) -> tuple:
@@ -251,8 +277,12 @@ def _validation_columns(validation: pd.DataFrame, choices, taken: list) -> tuple
     return table, labels, {name: {v: c for c, v in codes.items()} for name in labels}
 
 
-def style_export(trials: pd.DataFrame, *, demographics=None, simulated=None) -> Export:
+def style_export(trials, *, demographics=None, simulated=None) -> Export:
     """A style study's answers for export.
+
+    ``trials`` is session rows (:func:`analysis.sessions.load_sessions`), or a study's
+    :class:`~analysis.datafolder.DataFolder`, whose rows, demographics and simulated flags
+    are then taken.
 
     Returns
     -------
@@ -264,6 +294,10 @@ def style_export(trials: pd.DataFrame, *, demographics=None, simulated=None) -> 
         and condition the mean rating (rating blocks) or the proportion correct (choice
         blocks).
     """
+    if isinstance(trials, DataFolder):
+        from analysis.style.report import load_trials
+
+        trials, demographics, simulated = load_trials(trials), trials.participants, trials.synthetic_participants
     cols = ["participant_id", "block", "question_type", "stimulus_id", "class", "condition", "response"]
     long = trials[cols].astype({"participant_id": str, "response": str}).reset_index(drop=True)
     choice = long["question_type"] == "choice"
@@ -282,8 +316,9 @@ def questionnaire_export(data, *, demographics=None, free_text: bool = False, si
 
     Parameters
     ----------
-    data : QuestionnaireData
-        :func:`analysis.questionnaire.answers.from_sessions`.
+    data : QuestionnaireData or DataFolder
+        :func:`analysis.questionnaire.answers.from_sessions`; or a study's data folder,
+        whose answers, demographics and simulated flags are then taken.
     simulated : dict, optional
         Participant id -> simulated (:func:`analysis.sessions.synthetic_participants`).
 
@@ -297,6 +332,11 @@ def questionnaire_export(data, *, demographics=None, free_text: bool = False, si
         the rating or number, a choice coded 1..k (value labels name the answers), typed
         text only with ``free_text``.
     """
+    if isinstance(data, DataFolder):
+        from analysis.questionnaire.report import load_answers
+
+        folder, data = data, load_answers(data).answers
+        demographics, simulated = folder.participants, folder.synthetic_participants
     long, wide, labels, value_labels, measures = _item_columns(data, free_text)
     wide, labels, more = _with_participants(wide, labels, {}, demographics, simulated)
     groups = data.answers.drop_duplicates("participant_id").set_index("participant_id")["group"]

@@ -90,6 +90,12 @@ def session_info(sidecar, *, strict: bool = False) -> dict:
         if isinstance(exc, (OSError, DataFileError)):
             raise
         raise DataFileError(f"not valid JSON: {exc}", sidecar) from None
+    return session_info_of(data)
+
+
+def session_info_of(data) -> dict:
+    """The ``SessionInfo`` of a sidecar's parsed JSON (``{}`` when it has none), with the
+    simulated flag of an older layout (at the top) moved into it."""
     if not isinstance(data, dict):
         return {}
     info = data.get("SessionInfo") if isinstance(data.get("SessionInfo"), dict) else {}
@@ -114,7 +120,7 @@ def session_records(data_dir, pid: str | None = None) -> list[SessionRecord]:
     """
     out = []
     named = dataset_named_simulated(data_dir)   # every participant of a SYNTHETIC dataset is simulated
-    for folder in sorted(Path(data_dir).glob(f"sub-{pid or '*'}/ses-*")):
+    for folder in session_folders(data_dir, pid):
         sidecars = sorted(folder.glob("beh/*_beh.json"))
         tsvs = sorted(folder.glob("beh/*_beh.tsv"))
         info = session_info(sidecars[0]) if sidecars else {}
@@ -122,12 +128,26 @@ def session_records(data_dir, pid: str | None = None) -> list[SessionRecord]:
             text = complete_lines(read_text(tsvs[0])) if tsvs else ""
         except (OSError, DataFileError):
             text = ""
-        done = info.get(COMPLETED_KEY, ...)
-        planned = info.get("trials")
-        out.append(SessionRecord(folder.parent.name[4:], folder.name[4:], named or info.get(SIMULATED_KEY) is True,
-                                 None if done is ... else done is not None, max(text.count("\n") - 1, 0),
-                                 planned if isinstance(planned, int) else None))
+        out.append(session_record(folder, info, text, named=named))
     return out
+
+
+def session_folders(data_dir, pid: str | None = None) -> list[Path]:
+    """The session folders (``sub-*/ses-*``) of ``data_dir`` (or of participant ``pid``), in order."""
+    return sorted(Path(data_dir).glob(f"sub-{pid or '*'}/ses-*"))
+
+
+def session_record(folder, info: dict, text: str, *, named: bool) -> SessionRecord:
+    """The :class:`SessionRecord` of one session folder from its sidecar's ``SessionInfo``
+    (``{}`` when it has none or it is unreadable), its data file's complete lines
+    (``""`` when it has none) and whether the dataset is named SYNTHETIC: the one rule
+    for :func:`session_records` and :class:`analysis.datafolder.DataFolder`."""
+    folder = Path(folder)
+    done = info.get(COMPLETED_KEY, ...)
+    planned = info.get("trials")
+    return SessionRecord(folder.parent.name[4:], folder.name[4:], named or info.get(SIMULATED_KEY) is True,
+                         None if done is ... else done is not None, max(text.count("\n") - 1, 0),
+                         planned if isinstance(planned, int) else None)
 
 
 def simulated_participants(data_dir) -> set:

@@ -119,7 +119,8 @@ def _demo(out: Path, actors: int, trials: int, cycles: int, progress: bool) -> d
 def _additivity_chain(out, progress):
     """The additivity study end to end on the SYNTHETIC walker: build the stimuli,
     simulate 22 participants (no window), analyse them into a report."""
-    from analysis.additivity.report import analyze
+    from analysis.additivity.report import compute_additivity
+    from analysis.reporting import report_analysis
     from studies.additivity.build import build_study
     from studies.additivity.config import load_additivity
     from studies.additivity.simulate import simulate_sessions
@@ -129,7 +130,7 @@ def _additivity_chain(out, progress):
     build_study(load_additivity(spec), folder, progress=progress)    # run_demo emptied an earlier output
     data = folder / "simulated_data"
     simulate_sessions(folder / "study.yaml", 22, data, seed=1, progress=progress)
-    result = analyze(data, folder / "report")
+    result = report_analysis(data, folder / "report", compute_additivity)
     offsets = {r["class"]: round(float(r["C"]), 4) for _, r in result.fit.classes.iterrows()}
     return {"folder": str(folder), "report": str(folder / "report" / "report.html"),
             "included_participants": result.sample.n_included, "offsets_C": offsets}
@@ -142,7 +143,8 @@ def _style_chain(out, cycle_clips, progress):
     built, answered by 16 simulated participants and analysed."""
     import yaml
 
-    from analysis.style.report import analyze_style
+    from analysis.reporting import report_analysis
+    from analysis.style.report import compute_style
     from motion_core import write_walk
     from motion_core.style import extract_style, gait_measures, translate_style
     from motion_core.style.plots import plot_omega, plot_parts
@@ -177,7 +179,7 @@ def _style_chain(out, cycle_clips, progress):
     build_style_study(validate_style_study(spec), study_dir, progress=progress)
     data = study_dir / "simulated_data"
     simulate_style_sessions(study_dir / "study.yaml", 16, data, seed=2, progress=progress)
-    report = analyze_style(data, study_dir / "report")
+    report = report_analysis(data, study_dir / "report", compute_style)
     lines = ["| clip | " + " | ".join(measures["neutral target"]) + " |",
              "|---|" + "---|" * len(measures["neutral target"])]
     lines += [f"| {name} | " + " | ".join(f"{v:.2f}" for v in m.values()) + " |" for name, m in measures.items()]

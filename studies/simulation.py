@@ -86,9 +86,12 @@ def data_type(data_dir) -> str | None:
     """The study type whose sessions a data folder holds: what its session sidecars record
     (``SessionInfo.study_type``), else the type of the built study it lies in (the default
     ``STUDY/data``), else None (data of a hand-written study, or written before sessions
-    recorded it)."""
+    recorded it). ``data_dir`` may be an :class:`analysis.datafolder.DataFolder` (its
+    headers are then read once, for the analysis too)."""
     from consent.provenance import session_info, sidecars
 
+    if hasattr(data_dir, "recorded_study_type"):   # a DataFolder: the headers it has read
+        return data_dir.recorded_study_type or built_type(data_dir.path.parent / "study.yaml")
     data_dir = Path(data_dir)
     for sidecar in sidecars(data_dir):
         info = session_info(sidecar)   # an unreadable sidecar is the analysis's to report, with its name

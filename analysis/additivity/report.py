@@ -3,7 +3,10 @@
 :func:`analyse` runs every analysis on :class:`~analysis.additivity.model.AdditivityData` and
 returns an :class:`AdditivityAnalysis` (tables as tidy DataFrames, ``summary()``);
 :func:`write_report` writes its CSV tables (with JSON sidecars), Figs. 5.5-5.9, Table
-5.2 and ``report.html``; :func:`analyze` does both for a BIDS data folder or a tidy CSV.
+5.2 and ``report.html``; :func:`compute_additivity` computes it from a
+:class:`~analysis.datafolder.DataFolder` (its sessions or a tidy CSV) and
+:func:`analysis.reporting.report_analysis` writes the report folder of that
+(:func:`analyze` does both).
 A pilot with few participants gives a report that says what cannot be estimated; with
 no participant left there is nothing to analyse and :class:`ParameterError` says why.
 """
@@ -11,27 +14,27 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import NamedTuple
+from typing import ClassVar, NamedTuple
 
 import pandas as pd
 
-from consent.outputs import home_of, report_registered
-from consent.provenance import simulated_participants
+from consent.outputs import home_of
 from consent.registry import WithdrawnError
 from motion_core.errors import ParameterError
 
 from analysis.additivity import model as A
 from analysis.additivity import figures as F
 from analysis.additivity import stats as S
-from analysis.htmlreport import HtmlReport, add_timing, report_folder
+from analysis.datafolder import DataFolder
+from analysis.htmlreport import HtmlReport, add_timing
 from analysis.mixed import LLF_TOLERANCE, OPTIMIZERS
 from analysis.sample import MIN_PARTICIPANTS, Sample, simulated_tag
-from analysis.sessions import display_timing, load_sessions, read_participants, withdrawn_ids
+from analysis.results import AnalysisResult
 from analysis.tables import Table, choice_columns, write_table
 
 
 @dataclass(frozen=True)
-class AdditivityAnalysis:
+class AdditivityAnalysis(AnalysisResult):
     """Everything the additivity analysis found.
 
     Attributes
@@ -75,6 +78,17 @@ class AdditivityAnalysis:
     synthetic: bool | str = False
     notes: tuple = field(default=())
     mixed_attempts: pd.DataFrame = field(default_factory=lambda: pd.DataFrame(columns=S.ATTEMPT_COLUMNS))
+
+    title: ClassVar[str] = "Additivity of perceived affect from limb motion"
+    report_name: ClassVar[str] = "additivity report"
+
+    def tables(self) -> dict:
+        """The tables the report writes as CSV files, by file name (:func:`tables`)."""
+        return tables(self)
+
+    def write_report(self, out, *, timing=None) -> Path:
+        """The report: :func:`write_report`."""
+        return write_report(self, out, timing=timing)
 
     @property
     def additivity_summary(self) -> pd.DataFrame:
@@ -159,48 +173,63 @@ def _notes(sample: Sample, norm, thesis, rm, fit) -> tuple:
 
 
 class Loaded(NamedTuple):
-    """What :func:`load` read: the answers, ``participants.tsv`` (None for a CSV), the
-    number withdrawn and whether the dataset says it is simulated."""
+    """What :func:`read_additivity` read: the answers, ``participants.tsv`` (None for a
+    CSV), the number withdrawn and whether the dataset says it is simulated."""
 
     data: A.AdditivityData
     demographics: pd.DataFrame | None
     withdrawn: int
-    synthetic: bool | set   # ids of the simulated participants (False: not known to be simulated, as a CSV)
+    synthetic: bool | frozenset   # ids of the simulated participants (False: not known to be simulated, as a CSV)
+
+
+def read_additivity(data: DataFolder, *, ratings_csv=None) -> Loaded:
+    """The additivity answers of a data folder's sessions, or of a tidy ratings CSV
+    (``ratings_csv``; no demographics; not known to be simulated) checked against the
+    tombstones of ``data``: ratings of a withdrawn participant are refused, as in a data
+    folder."""
+    if ratings_csv is not None:
+        ratings = A.from_csv(ratings_csv)
+        gone = data.withdrawn & set(ratings.ratings["participant_id"].astype(str))
+        if gone:
+            raise WithdrawnError(f"{Path(ratings_csv).name}: participant(s) {', '.join(sorted(gone))} withdrew "
+                                 f"(tombstones in {data.path / 'withdrawn.tsv'}); their ratings must not be analysed")
+        return Loaded(ratings, None, len(data.withdrawn), False)
+    trials = data.trials  # refuses withdrawn participants' data
+    if trials.empty:
+        raise ParameterError(f"no session files (sub-*/ses-*/beh/*_beh.tsv) in {data.path}")
+    return Loaded(A.from_sessions(trials), data.participants, len(data.withdrawn), data.simulated)
 
 
 def load(source, *, csv: bool = False, withdrawn_from=None) -> Loaded:
-    """Read a BIDS data folder, or a tidy ratings CSV with ``csv=True`` (no
-    demographics; not known to be simulated). A CSV's participants are checked against
-    the tombstones of ``withdrawn_from`` (a study's data folder; default: the CSV's own
-    folder): ratings of a withdrawn participant are refused, as in a data folder."""
+    """:func:`read_additivity` of a BIDS data folder, or of a tidy ratings CSV with
+    ``csv=True`` checked against the tombstones of ``withdrawn_from`` (a study's data
+    folder; default: the CSV's own folder)."""
     if csv:
-        data = A.from_csv(source)
-        folder = home_of(source, csv=True, withdrawn_from=withdrawn_from)
-        gone = withdrawn_ids(folder) & set(data.ratings["participant_id"].astype(str))
-        if gone:
-            raise WithdrawnError(f"{Path(source).name}: participant(s) {', '.join(sorted(gone))} withdrew "
-                                 f"(tombstones in {folder / 'withdrawn.tsv'}); their ratings must not be analysed")
-        return Loaded(data, None, len(withdrawn_ids(folder)), False)
-    trials = load_sessions(source)  # refuses withdrawn participants' data
-    if trials.empty:
-        raise ParameterError(f"no session files (sub-*/ses-*/beh/*_beh.tsv) in {source}")
-    return Loaded(A.from_sessions(trials), read_participants(source), len(withdrawn_ids(source)),
-                  simulated_participants(source))
+        return read_additivity(DataFolder(home_of(source, csv=True, withdrawn_from=withdrawn_from)), ratings_csv=source)
+    return read_additivity(DataFolder.of(source))
 
 
-@report_folder
-def analyze(source, out, *, csv: bool = False, withdrawn_from=None) -> AdditivityAnalysis:
+def compute_additivity(data: DataFolder, *, ratings_csv=None) -> AdditivityAnalysis:
+    """The additivity analysis (:func:`analyse`) of a data folder's sessions, or of a tidy
+    ratings CSV checked against its tombstones (:func:`read_additivity`)."""
+    loaded = read_additivity(data, ratings_csv=ratings_csv)
+    return analyse(loaded.data, demographics=loaded.demographics, withdrawn=loaded.withdrawn,
+                   synthetic=loaded.synthetic)
+
+
+def analyze(source, out, *, csv: bool = False, withdrawn_from=None, overwrite: bool = False) -> AdditivityAnalysis:
     """Analyse a BIDS data folder (or a tidy CSV with ``csv=True``, checked against the
     tombstones of ``withdrawn_from``) and write figures, CSV tables and ``report.html``
     into ``out``, registered for a later withdrawal in the data folder (for a CSV, the
-    folder it is checked against: :func:`consent.outputs.home_of`)."""
-    loaded = load(source, csv=csv, withdrawn_from=withdrawn_from)
-    result = analyse(loaded.data, demographics=loaded.demographics, withdrawn=loaded.withdrawn,
-                     synthetic=loaded.synthetic)
-    with report_registered(home_of(source, csv=csv, withdrawn_from=withdrawn_from), out, "additivity report",
-                           result.sample.participants, source=source):
-        write_report(result, out, timing=None if csv else display_timing(source))
-    return result
+    folder it is checked against: :func:`consent.outputs.home_of`):
+    :func:`analysis.reporting.report_analysis` of :func:`compute_additivity`."""
+    from analysis.reporting import report_analysis
+
+    if csv:
+        home = DataFolder(home_of(source, csv=True, withdrawn_from=withdrawn_from))
+        return report_analysis(home, out, compute_additivity, made_from=source, ratings_csv=source,
+                               overwrite=overwrite)
+    return report_analysis(source, out, compute_additivity, overwrite=overwrite)
 
 
 # -- the report ----------------------------------------------------------------------------
@@ -310,7 +339,7 @@ def write_report(result: AdditivityAnalysis, out, *, timing=None) -> Path:
     named = tables(result)
     for table in named.values():
         write_table(table, out, synthetic=result.synthetic)
-    report = HtmlReport("Additivity of perceived affect from limb motion", synthetic=result.synthetic)
+    report = HtmlReport(result.title, synthetic=result.synthetic)
     for note in result.notes:
         report.warning(note)
     report.heading("Sample")

@@ -9,25 +9,27 @@ drawn together, one bar group per block (body and face, Fig. 9.6). Choices are c
 numbers summarised; typed answers are counted, and shown only with ``free_text``.
 :func:`analyse_questionnaire` returns a :class:`QuestionnaireAnalysis`;
 :func:`write_questionnaire_report` writes its tables, figures and ``report.html``;
-:func:`analyze_questionnaire` does both for a BIDS data folder.
+:func:`compute_questionnaire` computes it from a :class:`~analysis.datafolder.DataFolder`,
+and :func:`analysis.reporting.report_analysis` writes its report folder, registered for a
+later withdrawal and with the sessions' display timing (:func:`analyze_questionnaire` does
+both).
 """
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import NamedTuple
+from typing import ClassVar, NamedTuple
 
 import pandas as pd
 
-from consent.outputs import report_registered
-from consent.provenance import simulated_participants
 from motion_core.errors import ParameterError
 
 from analysis.questionnaire import answers as Q
 from analysis.questionnaire import figures as F
-from analysis.htmlreport import HtmlReport, report_folder
+from analysis.datafolder import DataFolder
+from analysis.htmlreport import HtmlReport, add_timing
 from analysis.sample import MIN_PARTICIPANTS, Sample, simulated_tag
-from analysis.sessions import load_sessions, read_participants, withdrawn_ids
+from analysis.results import AnalysisResult
 from analysis.tables import Column, Table, write_table
 
 DF_NOTE = ("df2 is the within-groups df, N − k for N ratings of k levels; df (total) is N − 1, which Etemad "
@@ -71,7 +73,7 @@ def _table(name, title, data, **kw) -> Table:
 
 
 @dataclass(frozen=True)
-class QuestionnaireAnalysis:
+class QuestionnaireAnalysis(AnalysisResult):
     """Everything the questionnaire analysis found.
 
     Attributes
@@ -106,6 +108,18 @@ class QuestionnaireAnalysis:
     free_text: bool = False
     synthetic: bool | str = False
     notes: tuple = field(default=())
+
+    title: ClassVar[str] = "Questionnaire analysis"
+    report_name: ClassVar[str] = "questionnaire report"
+
+    def tables(self) -> dict:
+        """The tables the report writes as CSV files, by file name (figures are drawn only
+        by :meth:`write_report`)."""
+        return {t.name: t for t in tables(self)}
+
+    def write_report(self, out, *, timing=None) -> Path:
+        """The report: :func:`write_questionnaire_report`."""
+        return write_questionnaire_report(self, out, timing=timing)
 
     @property
     def rating_blocks(self) -> list:
@@ -157,38 +171,46 @@ class Loaded(NamedTuple):
     answers: Q.QuestionnaireData
     demographics: pd.DataFrame
     withdrawn: int
-    synthetic: bool | set   # ids of the simulated participants
+    synthetic: bool | frozenset   # ids of the simulated participants
 
 
 def load_answers(source) -> Loaded:
-    """The questionnaire answers of a BIDS data folder (typed text kept as typed)."""
-    trials = load_sessions(source)
-    if trials.empty:
-        raise ParameterError(f"{source}: no session files (sub-*/ses-*/beh/*_beh.tsv)")
-    return Loaded(Q.from_sessions(trials, Q.item_labels(source)), read_participants(source),
-                  len(withdrawn_ids(source)), simulated_participants(source))
+    """The questionnaire answers of a data folder (a :class:`~analysis.datafolder.DataFolder`
+    or its path; typed text kept as typed)."""
+    data = DataFolder.of(source)
+    if data.trials.empty:
+        raise ParameterError(f"{data}: no session files (sub-*/ses-*/beh/*_beh.tsv)")
+    return Loaded(Q.from_sessions(data.trials, data.header_descriptions("items")), data.participants,
+                  len(data.withdrawn), data.simulated)
 
 
 def post_session_answers(source):
     """The questionnaire answers in another study's sessions (e.g. an additivity study's
-    post-session block), or None when they hold none."""
-    trials = load_sessions(source)
+    post-session block), or None when they hold none; ``source`` is a
+    :class:`~analysis.datafolder.DataFolder` or its path."""
+    data = DataFolder.of(source)
+    trials = data.trials
     if "item_id" not in trials.columns or trials["item_id"].isna().all():
         return None
-    return Q.from_sessions(trials, Q.item_labels(source))
+    return Q.from_sessions(trials, data.header_descriptions("items"))
 
 
-@report_folder
-def analyze_questionnaire(source, out, *, free_text: bool = False) -> QuestionnaireAnalysis:
+def compute_questionnaire(data: DataFolder, *, free_text: bool = False) -> QuestionnaireAnalysis:
+    """The questionnaire analysis (:func:`analyse_questionnaire`) of a data folder's
+    sessions (typed answers shown with ``free_text``)."""
+    loaded = load_answers(data)
+    return analyse_questionnaire(loaded.answers, demographics=loaded.demographics, withdrawn=loaded.withdrawn,
+                                 synthetic=loaded.synthetic, free_text=free_text)
+
+
+def analyze_questionnaire(source, out, *, free_text: bool = False, overwrite: bool = False) -> QuestionnaireAnalysis:
     """Analyse a BIDS data folder and write tables, figures and ``report.html`` into ``out``,
     registered in the data folder for a later withdrawal (with ``free_text`` it holds
-    typed answers, ``typed_answers.csv``)."""
-    loaded = load_answers(source)
-    result = analyse_questionnaire(loaded.answers, demographics=loaded.demographics, withdrawn=loaded.withdrawn,
-                                   synthetic=loaded.synthetic, free_text=free_text)
-    with report_registered(source, out, "questionnaire report", result.sample.participants):
-        write_questionnaire_report(result, out)
-    return result
+    typed answers, ``typed_answers.csv``): :func:`analysis.reporting.report_analysis` of
+    :func:`compute_questionnaire`."""
+    from analysis.reporting import report_analysis
+
+    return report_analysis(source, out, compute_questionnaire, free_text=free_text, overwrite=overwrite)
 
 
 # -- the report ----------------------------------------------------------------------------------
@@ -214,7 +236,8 @@ def _wide_means(means: pd.DataFrame, title: str, keys=("item_id", "question", "i
 
 
 def _block_section(result: QuestionnaireAnalysis, block: str, out) -> list:
-    """``(heading, tables written, tables shown, figures)`` of one rating block."""
+    """``(heading, tables written, tables shown, figures)`` of one rating block; its figures
+    drawn into ``out`` (none when ``out`` is None)."""
     syn, scale = result.synthetic, _scale(result, block)
     means = result.item_means[result.item_means["block"] == block]
     a = result.anovas[result.anovas["block"] == block]
@@ -226,7 +249,7 @@ def _block_section(result: QuestionnaireAnalysis, block: str, out) -> list:
              _table("oneway", f"One-way ANOVA over the items of {block}, ratings independent (the thesis's layout)",
                     items[oneway], shown=ONEWAY_SHOWN, notes=(DF_NOTE,)),
              _table("rm", f"Repeated-measures ANOVA over the items of {block}", items[~oneway], shown=RM_SHOWN)]
-    figures = [] if block in Q.media_blocks(result.data) else [  # cases are drawn side by side (Fig. 9.6)
+    figures = [] if out is None or block in Q.media_blocks(result.data) else [  # cases: side by side (Fig. 9.6)
         (F.items_figure(means, out, f"items_{block}", scale=scale, synthetic=syn,
                         title=f"Mean rating (± SE) of each item of '{block}' by group (cf. Etemad 2014, Fig. 9.2)"),
          f"Mean rating (± SE over participants) of each item of {block}, per group.")]
@@ -239,17 +262,19 @@ def _block_section(result: QuestionnaireAnalysis, block: str, out) -> list:
                          comps[c_one], shown=ONEWAY_SHOWN, notes=(DF_NOTE,)),
                   _table("c_rm", f"Repeated-measures ANOVA over the components of {block}", comps[~c_one],
                          shown=RM_SHOWN)]
-        figures.append((F.groups_figure(cm, out, f"components_{block}", scale=scale, synthetic=syn,
-                                        title=f"Mean component score (± SE) of '{block}' by group "
-                                              f"(cf. Etemad 2014, Fig. 9.3)"),
-                        "Each participant's mean rating of a component's items, averaged (± SE) per group."))
+        if out is not None:
+            figures.append((F.groups_figure(cm, out, f"components_{block}", scale=scale, synthetic=syn,
+                                            title=f"Mean component score (± SE) of '{block}' by group "
+                                                  f"(cf. Etemad 2014, Fig. 9.3)"),
+                            "Each participant's mean rating of a component's items, averaged (± SE) per group."))
     return [(f"Ratings: {block}", written, shown, figures)]
 
 
 def _other_sections(result: QuestionnaireAnalysis, out) -> list:
+    """The sections after the rating blocks' (the cases' figure only when drawn into ``out``)."""
     sections = []
     media = Q.media_blocks(result.data)
-    if media:
+    if media and out is not None:
         cases = result.item_means[result.item_means["block"].isin(media) & (result.item_means["group"] == Q.ALL)]
         name = F.cases_figure(cases, out, "figure_9_6", scale=_scale(result, media[0]), synthetic=result.synthetic,
                               title="Mean validity rating (± SE) of each case (cf. Etemad 2014, Fig. 9.6)")
@@ -275,12 +300,18 @@ def _other_sections(result: QuestionnaireAnalysis, out) -> list:
     return sections
 
 
-def write_questionnaire_report(result: QuestionnaireAnalysis, out) -> Path:
-    """Write the tables (CSV + JSON sidecar), figures and ``report.html``; returns the
-    report's path."""
+def tables(result: QuestionnaireAnalysis) -> list:
+    """The tables written as CSV files, in report order."""
+    sections = [s for b in result.rating_blocks for s in _block_section(result, b, None)]
+    return [t for _, written, _, _ in sections + _other_sections(result, None) for t in written]
+
+
+def write_questionnaire_report(result: QuestionnaireAnalysis, out, *, timing=None) -> Path:
+    """Write the tables (CSV + JSON sidecar), figures and ``report.html`` (with the
+    sessions' display timing when given); returns the report's path."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    report = HtmlReport("Questionnaire analysis", synthetic=result.synthetic)
+    report = HtmlReport(result.title, synthetic=result.synthetic)
     report.sample(result.sample, result.notes, f"Groups: {group_sizes(result.data)}.")
     report.methods(methods_paragraph(result))
     sections = [s for b in result.rating_blocks for s in _block_section(result, b, out)]
@@ -292,6 +323,7 @@ def write_questionnaire_report(result: QuestionnaireAnalysis, out) -> Path:
             report.table(table)
         for filename, caption in figures:
             report.figure(filename, caption)
+    add_timing(report, timing, out, synthetic=result.synthetic)
     report.software()
     return report.write(out / "report.html")
 

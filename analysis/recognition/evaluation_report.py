@@ -10,7 +10,9 @@ SYNTHETIC banner when the walks come from the walker).
 """
 from __future__ import annotations
 
+from dataclasses import dataclass, field
 from pathlib import Path
+from typing import ClassVar
 
 import numpy as np
 import pandas as pd
@@ -20,7 +22,63 @@ from motion_core.errors import ParameterError
 from analysis.recognition import evaluation as R
 from analysis.recognition import figures as F
 from analysis.htmlreport import SYNTHETIC_MOTION_BANNER, HtmlReport, report_folder
+from analysis.results import AnalysisResult
 from analysis.tables import Column, Table, write_table
+
+
+@dataclass(frozen=True)
+class RecognitionEvaluation(AnalysisResult):
+    """What :func:`recognition_report` found: Table 8.1 per protocol, the families'
+    averages beside the thesis's, the ANOVAs, multi-class rates and every prediction.
+
+    Its facts are read as a mapping too (``evaluation["summary"]``: the families' averages
+    per protocol as records; ``["notes"]``, ``["counts"]``, ``["protocols"]``, ...).
+
+    Attributes
+    ----------
+    facts : dict
+        The facts the report shows (name, counts, protocols, notes, synthetic, summary, ...).
+    named : dict
+        File name -> :class:`~analysis.tables.Table`, the tables written as CSV files.
+    """
+
+    facts: dict
+    named: dict = field(default_factory=dict)
+
+    title: ClassVar[str] = "Recognition of walking styles"
+    sample: ClassVar[None] = None   # cycles of recordings, not participants
+
+    @property
+    def synthetic(self) -> bool:
+        """The walks come from the procedural walker (SYNTHETIC motion)."""
+        return bool(self.facts.get("synthetic"))
+
+    @property
+    def notes(self) -> tuple:
+        return tuple(self.facts.get("notes", ()))
+
+    @property
+    def simulated_label(self) -> str:
+        return "SYNTHETIC motion of the procedural walker, simulated data (no recording)" if self.synthetic else ""
+
+    def __getitem__(self, key):
+        return self.facts[key]
+
+    def get(self, key, default=None):
+        return self.facts.get(key, default)
+
+    def summary(self) -> str:
+        """The families' averages per protocol beside the thesis's, as text."""
+        tag = " (SIMULATED data: SYNTHETIC walker motion)" if self.synthetic else ""
+        lines = [f"Recognition evaluation{tag}: {self.facts.get('name', '')}, protocols "
+                 f"{', '.join(self.facts.get('protocols', []))}"]
+        lines += [f"  {r['protocol']:>8} {r['classifier']:<6} {r['mean']:5.1f} ± {r['sd']:4.1f} % "
+                  f"(thesis {r['thesis_mean']:.1f} ± {r['thesis_sd']:.1f})" for r in self.facts.get("summary", [])]
+        return "\n".join(lines + [f"  note: {n}" for n in self.notes])
+
+    def tables(self) -> dict:
+        """The tables written as CSV files, by file name."""
+        return dict(self.named)
 
 
 def _text(header, description):
@@ -81,14 +139,16 @@ def _run_protocols(cycle_set, protocols, skip_unavailable, n_pcs, classifier, fi
 @report_folder
 def recognition_report(cycle_set, out, *, protocols=("thesis", "grouped"), skip_unavailable: bool = False,
                        n_pcs: int = 10, classifier: dict | None = None, translator: dict | None = None,
-                       figures: dict | None = None, name: str = "recognition", progress: bool = False) -> dict:
+                       figures: dict | None = None, name: str = "recognition",
+                       progress: bool = False) -> RecognitionEvaluation:
     """Evaluate ``cycle_set`` under each protocol and write the tables, figures and
     ``report.html`` into ``out`` (new, empty or an earlier report, replaced; any
     folder with ``overwrite``: see :func:`analysis.htmlreport.report_folder`).
 
     ``skip_unavailable`` leaves out, with a note, a protocol the data cannot support
-    (the grouped one needs two takes per class). Returns the facts shown in the report
-    (``summary``: the families' averages per protocol, as records; ``notes``; ...).
+    (the grouped one needs two takes per class). Returns a :class:`RecognitionEvaluation`,
+    its facts as a mapping too (``summary``: the families' averages per protocol, as
+    records; ``notes``; ...).
     """
     from motion_core.recognition import fit_features
 
@@ -112,7 +172,7 @@ def recognition_report(cycle_set, out, *, protocols=("thesis", "grouped"), skip_
     facts["summary"] = named["family_summary"].data.to_dict("records")
     shown = _figures(cycle_set, fitted, pred, acc, themes, figures, translator, out, facts)
     _write_html(out / "report.html", facts, named, shown)
-    return facts
+    return RecognitionEvaluation(facts, named)
 
 
 def tables(pred, acc, themes, facts) -> dict:
@@ -169,7 +229,7 @@ def _figures(cycle_set, fitted, pred, acc, themes, figures, translator, out, fac
 
 
 def _write_html(path, facts, named, figures) -> None:
-    report = HtmlReport(f"Recognition of walking styles: {facts['name']}", synthetic=facts["synthetic"],
+    report = HtmlReport(f"{RecognitionEvaluation.title}: {facts['name']}", synthetic=facts["synthetic"],
                         banner=SYNTHETIC_MOTION_BANNER)
     counts = ", ".join(f"{c} {n['cycles']} cycles of {n['takes']} takes" for c, n in facts["counts"].items())
     report.front(facts["notes"], f"Gait cycles per class: {counts}; {len(facts['sources'])} recordings (listed at "

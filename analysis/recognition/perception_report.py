@@ -5,23 +5,24 @@ as one result object, and its report.
 (Table 8.2 as a tidy table of rates with tests against chance, one confusion table per
 block); :func:`write_translation_perception_report` writes its CSV tables (JSON
 sidecars), figures and ``report.html`` in the shared layout;
-:func:`analyze_translation_perception` does both for a BIDS data folder.
+:func:`compute_translation_perception` computes it from a
+:class:`~analysis.datafolder.DataFolder`, and :func:`analysis.reporting.report_analysis`
+writes its report folder (:func:`analyze_translation_perception` does both).
 """
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import ClassVar
 
 import pandas as pd
 
-from consent.outputs import report_registered
-from consent.provenance import simulated_participants
-
 from analysis.recognition import perception as R
-from analysis.htmlreport import HtmlReport, add_timing, report_folder
+from analysis.datafolder import DataFolder
+from analysis.htmlreport import HtmlReport, add_timing
 from analysis.plotting import report_style, save_figure
 from analysis.sample import MIN_PARTICIPANTS, Sample, simulated_tag
-from analysis.sessions import display_timing, read_participants, withdrawn_ids
+from analysis.results import AnalysisResult
 from analysis.style.figures import confusion_figure
 from analysis.style.report import load_trials
 from analysis.tables import Column, Table, choice_columns, write_table
@@ -64,7 +65,7 @@ TESTS_SHOWN = ("theme", "condition", "n_participants", "participants_mean", "par
 
 
 @dataclass(frozen=True)
-class TranslationPerceptionAnalysis:
+class TranslationPerceptionAnalysis(AnalysisResult):
     """Everything the Table 8.2 analysis found.
 
     Attributes
@@ -84,6 +85,17 @@ class TranslationPerceptionAnalysis:
     confusions: dict
     synthetic: bool | str = False
     notes: tuple = field(default=())
+
+    title: ClassVar[str] = "Recognition of translated walking styles (Table 8.2)"
+    report_name: ClassVar[str] = "translation perception report"
+
+    def tables(self) -> dict:
+        """The tables the report writes as CSV files, by file name (:func:`tables`)."""
+        return {t.name: t for t in tables(self)}
+
+    def write_report(self, out, *, timing=None) -> Path:
+        """The report: :func:`write_translation_perception_report`."""
+        return write_translation_perception_report(self, out, timing=timing)
 
     def summary(self) -> str:
         """The main results as text."""
@@ -112,25 +124,32 @@ def analyse_translation_perception(trials: pd.DataFrame, *, demographics: pd.Dat
     return TranslationPerceptionAnalysis(sample, rates, confusions, sample.synthetic, tuple(notes))
 
 
-@report_folder
-def analyze_translation_perception(source, out) -> TranslationPerceptionAnalysis:
+def compute_translation_perception(data: DataFolder) -> TranslationPerceptionAnalysis:
+    """Table 8.2 (:func:`analyse_translation_perception`) of a data folder's sessions."""
+    return analyse_translation_perception(load_trials(data), demographics=data.participants,
+                                          withdrawn=len(data.withdrawn), synthetic=data.simulated)
+
+
+def analyze_translation_perception(source, out, *, overwrite: bool = False) -> TranslationPerceptionAnalysis:
     """Read a BIDS data folder of a Table 8.2 study; write its tables, figures and
-    ``report.html`` into ``out``."""
-    result = analyse_translation_perception(load_trials(source), demographics=read_participants(source),
-                                            withdrawn=len(withdrawn_ids(source)),
-                                            synthetic=simulated_participants(source))
-    with report_registered(source, out, "translation perception report", result.sample.participants):
-        write_translation_perception_report(result, out, timing=display_timing(source))  # registered for withdrawal
-    return result
+    ``report.html`` into ``out``: :func:`analysis.reporting.report_analysis` of
+    :func:`compute_translation_perception`."""
+    from analysis.reporting import report_analysis
+
+    return report_analysis(source, out, compute_translation_perception, overwrite=overwrite)
 
 
-def translation_perception_export(trials: pd.DataFrame, *, demographics=None, simulated=None):
+def translation_perception_export(trials, *, demographics=None, simulated=None):
     """The answers for export (:func:`analysis.export.style_export` of the analysed
     choice trials): the long table gains ``answer`` (theme, neutral or opposite; for a
     neutral walk neutral or style) and ``opposite``; the wide table holds per block,
-    class and condition the proportion of answers naming the walk's class."""
+    class and condition the proportion of answers naming the walk's class. ``trials`` is
+    session rows, or a :class:`~analysis.datafolder.DataFolder` whose rows, demographics
+    and simulated flags are taken."""
     from analysis.export import style_export
 
+    if isinstance(trials, DataFolder):
+        trials, demographics, simulated = load_trials(trials), trials.participants, trials.synthetic_participants
     kinds = R.answer_kinds(trials)
     export = style_export(kinds, demographics=demographics, simulated=simulated)
     export.long["answer"] = kinds["answer"].to_numpy()
@@ -182,7 +201,7 @@ def write_translation_perception_report(result: TranslationPerceptionAnalysis, o
     written = tables(result)
     for table in written:
         write_table(table, out, synthetic=result.synthetic)
-    report = HtmlReport("Recognition of translated walking styles (Table 8.2)", synthetic=result.synthetic)
+    report = HtmlReport(result.title, synthetic=result.synthetic)
     report.front(result.notes, result.sample.describe(), methods_paragraph(result))
     report.heading("Table 8.2: what the walks were named")
     report.table(Table("rates", written[0].title, result.rates, COLUMNS, shown=RATES_SHOWN))

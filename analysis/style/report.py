@@ -6,24 +6,26 @@ neutral walk). Translation data: Tables 6.4-6.5 (recognition of translations), w
 originals' and neutral targets' confusion beside them. Which analyses run follows the
 blocks present. :func:`analyse_style` returns a :class:`StyleAnalysis`;
 :func:`write_style_report` writes its tables, figures and ``report.html``;
-:func:`analyze_style` does both for a BIDS data folder.
+:func:`compute_style` computes it from a :class:`~analysis.datafolder.DataFolder`, and
+:func:`analysis.reporting.report_analysis` writes its report folder
+(:func:`analyze_style` does both).
 """
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import ClassVar
 
 import pandas as pd
 
-from consent.outputs import report_registered
-from consent.provenance import simulated_participants
 from motion_core.errors import ParameterError
 
 from analysis.style import tables as S
 from analysis.style import figures as F
-from analysis.htmlreport import HtmlReport, add_timing, report_folder
+from analysis.datafolder import DataFolder
+from analysis.htmlreport import HtmlReport, add_timing
 from analysis.sample import MIN_PARTICIPANTS, Sample, simulated_tag
-from analysis.sessions import display_timing, load_sessions, read_participants, withdrawn_ids
+from analysis.results import AnalysisResult
 from analysis.tables import Table, choice_columns, write_table
 
 RECOGNITION_CONDITIONS = ("translated", "original", "neutral")
@@ -33,7 +35,7 @@ WITHIN_SHOWN = ("theme", "effect", "F", "df1", "df2", "correction", "epsilon", "
 
 
 @dataclass(frozen=True)
-class StyleAnalysis:
+class StyleAnalysis(AnalysisResult):
     """Everything the style analysis found; a table is None when its block is absent.
 
     Attributes
@@ -68,6 +70,19 @@ class StyleAnalysis:
     assumptions: pd.DataFrame
     synthetic: bool | str = False
     notes: tuple = field(default=())
+
+    title: ClassVar[str] = "Style study analysis"
+    report_name: ClassVar[str] = "style report"
+
+    def tables(self) -> dict:
+        """The tables the report writes as CSV files, by file name."""
+        checks = [Table("assumption_checks", "Assumption checks", self.assumptions)] if not self.assumptions.empty \
+            else []
+        return {t.name: t for t in [t for s in sections(self) for t in s.written] + checks}
+
+    def write_report(self, out, *, timing=None) -> Path:
+        """The report: :func:`write_style_report`."""
+        return write_style_report(self, out, timing=timing)
 
     def summary(self) -> str:
         """The main results as text."""
@@ -119,24 +134,28 @@ def analyse_style(trials: pd.DataFrame, *, demographics: pd.DataFrame | None = N
 
 
 def load_trials(source) -> pd.DataFrame:
-    """The session rows of a style study's BIDS data folder; :class:`ParameterError`
-    when it has none."""
-    trials = load_sessions(source)
-    if trials.empty:
-        raise ParameterError(f"{source}: no session files (sub-*/ses-*/beh/*_beh.tsv)")
-    return trials
+    """The session rows of a style study's data folder (a
+    :class:`~analysis.datafolder.DataFolder` or its path); :class:`ParameterError` when it
+    has none."""
+    data = DataFolder.of(source)
+    if data.trials.empty:
+        raise ParameterError(f"{data}: no session files (sub-*/ses-*/beh/*_beh.tsv)")
+    return data.trials
 
 
-@report_folder
-def analyze_style(source, out) -> StyleAnalysis:
+def compute_style(data: DataFolder) -> StyleAnalysis:
+    """The style analysis (:func:`analyse_style`) of a data folder's sessions."""
+    return analyse_style(load_trials(data), demographics=data.participants, withdrawn=len(data.withdrawn),
+                         synthetic=data.simulated)
+
+
+def analyze_style(source, out, *, overwrite: bool = False) -> StyleAnalysis:
     """Read a BIDS data folder of a style study and write tables, figures and
-    ``report.html`` into ``out``."""
-    trials = load_trials(source)
-    result = analyse_style(trials, demographics=read_participants(source), withdrawn=len(withdrawn_ids(source)),
-                           synthetic=simulated_participants(source))
-    with report_registered(source, out, "style report", result.sample.participants):  # for a later withdrawal
-        write_style_report(result, out, timing=display_timing(source))
-    return result
+    ``report.html`` into ``out``: :func:`analysis.reporting.report_analysis` of
+    :func:`compute_style`."""
+    from analysis.reporting import report_analysis
+
+    return report_analysis(source, out, compute_style, overwrite=overwrite)
 
 
 def _confusion_table(name: str, title: str, table: pd.DataFrame) -> Table:
@@ -190,7 +209,7 @@ def write_style_report(result: StyleAnalysis, out, *, timing=None) -> Path:
     sessions' display timing when given); returns the report's path."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    report = HtmlReport("Style study analysis", synthetic=result.synthetic)
+    report = HtmlReport(result.title, synthetic=result.synthetic)
     report.sample(result.sample, result.notes)
     report.methods(methods_paragraph(result))
     assumptions = Table("assumption_checks", "Assumption checks", result.assumptions)

@@ -112,15 +112,26 @@ def this_types_data(args) -> None:
                   "a BIDS data folder")
     if getattr(args, "csv", False):
         return
+    from analysis.datafolder import DataFolder
+
+    args.data_folder = DataFolder(args.data)   # read once, by this check and the analysis or export after it
     try:
-        check_data_type(args.data, args.command, args.action)
+        check_data_type(args.data_folder, args.command, args.action)
     except ParameterError:
         if args.command != "questionnaire":
             raise
         from analysis.questionnaire.report import post_session_answers
 
-        if post_session_answers(args.data) is None:   # another study's post-session items are the questionnaire's
+        if post_session_answers(args.data_folder) is None:   # another study's post-session items are the questionnaire's
             raise
+
+
+def data_folder(args):
+    """The :class:`~analysis.datafolder.DataFolder` of ``args.data`` that
+    :func:`this_types_data` checked (a new one when called without it)."""
+    from analysis.datafolder import DataFolder
+
+    return getattr(args, "data_folder", None) or DataFolder(args.data)
 
 
 def simulate_into(args, simulate, who: str = "participant") -> int:

@@ -44,8 +44,10 @@ def run_simulate(args):
 def run_analyze(args):
     from analysis.additivity.report import analyze
 
-    result = analyze(args.data, args.output, csv=args.csv, withdrawn_from=args.withdrawn_from,
-                     overwrite=args.overwrite)
+    from ._study import data_folder
+
+    result = analyze(args.data if args.csv else data_folder(args), args.output, csv=args.csv,
+                     withdrawn_from=args.withdrawn_from, overwrite=args.overwrite)
     s = result.sample
     print(f"analysed {s.n_included} of {len(s.participants)} participants "
           f"(excluded by validation: {', '.join(sorted(s.excluded)) or 'none'}); report: {args.output}/report.html")
@@ -55,18 +57,15 @@ def run_analyze(args):
 
 
 def run_export(args):
-    from ._study import export_to
-    from analysis.additivity.model import validation_failures
-    from analysis.additivity.report import load
-    from analysis.export import additivity_export
-    from analysis.questionnaire.report import post_session_answers
-    from analysis.sessions import header_descriptions, synthetic_participants
+    from pathlib import Path
 
-    loaded = load(args.data, csv=args.csv)
-    study = {} if args.csv else {   # what the study defines, from the session headers
-        "validation_choices": list(dict.fromkeys(c for choices in header_descriptions(args.data, "choice_blocks")
-                                                 .values() for c in choices)),
-        "items": post_session_answers(args.data), "simulated": synthetic_participants(args.data)}
-    export = additivity_export(loaded.data, excluded=validation_failures(loaded.data.validation),
-                               demographics=loaded.demographics, value=args.value, free_text=args.free_text, **study)
+    from analysis.datafolder import DataFolder
+    from analysis.export import additivity_export
+
+    from ._study import data_folder, export_to
+
+    # a ratings CSV is checked against the tombstones of its own folder
+    folder = DataFolder(Path(args.data).parent) if args.csv else data_folder(args)
+    export = additivity_export(folder, ratings_csv=args.data if args.csv else None, value=args.value,
+                               free_text=args.free_text)
     return export_to(args, export, "ratings")

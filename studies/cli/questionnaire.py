@@ -44,9 +44,13 @@ def run_simulate(args):
 
 
 def run_analyze(args):
-    from analysis.questionnaire.report import analyze_questionnaire
+    from analysis.questionnaire.report import compute_questionnaire
+    from analysis.reporting import report_analysis
 
-    result = analyze_questionnaire(args.data, args.output, free_text=args.free_text, overwrite=args.overwrite)
+    from ._study import data_folder
+
+    result = report_analysis(data_folder(args), args.output, compute_questionnaire, free_text=args.free_text,
+                             overwrite=args.overwrite)
     print(result.summary())
     print(f"report: {args.output}/report.html")
     return 0
@@ -54,12 +58,8 @@ def run_analyze(args):
 
 def run_export(args):
     from analysis.export import questionnaire_export
-    from analysis.questionnaire.report import load_answers
-    from analysis.sessions import synthetic_participants
 
-    from ._study import export_to
+    from ._study import data_folder, export_to
 
-    loaded = load_answers(args.data)
-    export = questionnaire_export(loaded.answers, demographics=loaded.demographics, free_text=args.free_text,
-                                  simulated=synthetic_participants(args.data))
+    export = questionnaire_export(data_folder(args), free_text=args.free_text)
     return export_to(args, export, "answers")

@@ -150,20 +150,20 @@ def run_simulate(args):
 
 
 def run_analyze(args):
-    from analysis.recognition.perception_report import analyze_translation_perception
+    from analysis.recognition.perception_report import compute_translation_perception
+    from analysis.reporting import report_analysis
 
-    result = analyze_translation_perception(args.data, args.output, overwrite=args.overwrite)
+    from ._study import data_folder
+
+    result = report_analysis(data_folder(args), args.output, compute_translation_perception, overwrite=args.overwrite)
     print(result.summary())
     print(f"report: {args.output}/report.html")
     return 0
 
 
 def run_export(args):
-    from ._study import export_to
+    from ._study import data_folder, export_to
     from analysis.recognition.perception_report import translation_perception_export
-    from analysis.sessions import read_participants, synthetic_participants
-    from analysis.style.report import load_trials
 
-    export = translation_perception_export(load_trials(args.data), demographics=read_participants(args.data),
-                                           simulated=synthetic_participants(args.data))
+    export = translation_perception_export(data_folder(args))
     return export_to(args, export, "answers")

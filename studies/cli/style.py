@@ -140,9 +140,12 @@ def run_simulate(args):
 
 
 def run_analyze(args):
-    from analysis.style.report import analyze_style
+    from analysis.reporting import report_analysis
+    from analysis.style.report import compute_style
 
-    result = analyze_style(args.data, args.output, overwrite=args.overwrite)
+    from ._study import data_folder
+
+    result = report_analysis(data_folder(args), args.output, compute_style, overwrite=args.overwrite)
     print(f"analysed {result.sample.n_included} participants ({', '.join(result.blocks)}); report: "
           f"{args.output}/report.html")
     for note in result.notes:
@@ -151,11 +154,8 @@ def run_analyze(args):
 
 
 def run_export(args):
-    from ._study import export_to
+    from ._study import data_folder, export_to
     from analysis.export import style_export
-    from analysis.sessions import read_participants, synthetic_participants
-    from analysis.style.report import load_trials
 
-    export = style_export(load_trials(args.data), demographics=read_participants(args.data),
-                          simulated=synthetic_participants(args.data))
+    export = style_export(data_folder(args))
     return export_to(args, export, "answers")

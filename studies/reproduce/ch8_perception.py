@@ -96,8 +96,9 @@ def _value_ids(theme: str) -> dict:
 
 
 def run_perception(ctx, folder) -> PartResult:
-    from analysis.recognition.perception_report import analyse_translation_perception, analyze_translation_perception
-    from analysis.style.report import load_trials
+    from analysis.datafolder import DataFolder
+    from analysis.recognition.perception_report import compute_translation_perception
+    from analysis.reporting import report_analysis
     from studies.building import BuildError
     from studies.recognition.build import build_recognition_study
     from studies.recognition.config import RecognitionStudy
@@ -130,8 +131,8 @@ def run_perception(ctx, folder) -> PartResult:
             sessions = out / "sessions" / f"study_{k + 1:03d}"
             simulate_translation_sessions(out / "build" / "study.yaml", n, sessions, model=model,
                                           seed=_seed(ctx, name, k))
-            analysis = (analyze_translation_perception(sessions, out / "report") if k == 0 else
-                        analyse_translation_perception(load_trials(sessions), synthetic=True))
+            analysis = (report_analysis(sessions, out / "report", compute_translation_perception) if k == 0 else
+                        compute_translation_perception(DataFolder(sessions)))
             raters.append(analysis.sample.n_included)     # counted from the session files
             for r in analysis.rates[analysis.rates["condition"] == "translated"].itertuples():
                 for column, vid in _value_ids(r.theme).items():

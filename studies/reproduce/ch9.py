@@ -63,7 +63,8 @@ def simulate_studies(ctx, folder, study_dir, n: int, model, key: int) -> list:
     every study's ANOVAs are written to ``folder/studies_anovas.csv``."""
     import pandas as pd
 
-    from analysis.questionnaire.report import analyse_questionnaire, load_answers
+    from analysis.datafolder import DataFolder
+    from analysis.questionnaire.report import compute_questionnaire
     from studies.questionnaire.simulate import simulate_sessions
 
     shutil.rmtree(folder / "sessions", ignore_errors=True)
@@ -72,7 +73,7 @@ def simulate_studies(ctx, folder, study_dir, n: int, model, key: int) -> list:
     for k, seed in enumerate(seeds, 1):
         data = folder / "sessions" / f"study-{k:03d}"
         simulate_sessions(study_dir / "study.yaml", n, data, model=model, seed=int(seed))
-        out.append(analyse_questionnaire(load_answers(data).answers, synthetic=True))
+        out.append(compute_questionnaire(DataFolder(data)))
         prune_sessions(data, k)
     pd.concat([a.anovas.assign(study=k) for k, a in enumerate(out, 1)], ignore_index=True).to_csv(
         folder / "studies_anovas.csv", index=False)
