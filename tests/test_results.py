@@ -8,6 +8,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from analysis.escaping import html_text
 from analysis.results import AnalysisResult
 from analysis.tables import Table
 
@@ -99,10 +100,10 @@ def test_every_result_has_summary_tables_and_html(kind):
     tables = result.tables()
     assert tables and all(isinstance(t, Table) and t.name == name for name, t in tables.items())
     html = result._repr_html_()
-    assert html.startswith("<div>") and f"<h3>{result.title.split(':')[0]}" in html.replace("&", "&")
-    assert "SIMULATED" not in html and "<table" in html
+    assert html.startswith("<div>") and f"<h3>{html_text(result.title)}</h3>" in html
+    assert "SIMULATED" not in html and f"<pre>{html_text(text)}</pre>" in html
     first = next(iter(tables.values()))
-    assert f"<caption>{first.title}" in html or first.title.replace("(", "") in html.replace("(", "")
+    assert f"<caption>{html_text(first.title)}</caption>" in html     # each table, as the report shows it
 
 
 @pytest.mark.parametrize("kind", KINDS)
@@ -126,8 +127,8 @@ def test_the_html_escapes_what_came_from_the_files():
     html = result._repr_html_()
     assert "<r1>" not in html and "&lt;r1&gt;" in html            # an item's question from a session header
     evaluation = evaluation_result(False)
-    assert "walker <small>" not in evaluation._repr_html_() and "walker &lt;small&gt;" in evaluation.summary() \
-        .replace("<", "&lt;").replace(">", "&gt;")
+    assert "walker <small>" in evaluation.summary()                   # text as it is
+    assert "walker <small>" not in evaluation._repr_html_() and "walker &lt;small&gt;" in evaluation._repr_html_()
 
 
 def test_the_evaluation_reads_as_its_facts():
