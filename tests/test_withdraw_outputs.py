@@ -324,8 +324,8 @@ def test_a_failed_rerun_leaves_the_earlier_report_registered_with_its_own_partic
     assert withdraw(data, tmp_path / "key", "P002", "--yes").returncode == 0      # outputs not purged
     written = questionnaire_report.write_questionnaire_report
 
-    def fails_when_written(result, out):
-        written(result, out)
+    def fails_when_written(result, out, **kwargs):
+        written(result, out, **kwargs)
         raise OSError("the disk is full")
     monkeypatch.setattr(questionnaire_report, "write_questionnaire_report", fails_when_written)
     with pytest.raises(OSError):
