@@ -61,6 +61,7 @@ class AdditivityStudyType(StudyType):
     def analyze(self, data, out, *, overwrite=False, csv=False, withdrawn_from=None):
         from analysis.additivity.report import analyze
 
+        # a ratings CSV (--csv) is read as a path; a data folder comes read once
         return analyze(data, out, csv=csv, withdrawn_from=withdrawn_from, overwrite=overwrite)
 
     def analysis_summary(self, result, out):
@@ -70,19 +71,14 @@ class AdditivityStudyType(StudyType):
                          + [f"warning: {note}" for note in result.notes])
 
     def export(self, data, *, csv=False, value="normalized", free_text=False):
-        from analysis.additivity.model import validation_failures
-        from analysis.additivity.report import load
-        from analysis.export import additivity_export
-        from analysis.questionnaire.report import post_session_answers
-        from analysis.sessions import header_descriptions, synthetic_participants
+        from pathlib import Path
 
-        loaded = load(data, csv=csv)
-        study = {} if csv else {   # what the study defines, from the session headers
-            "validation_choices": list(dict.fromkeys(c for choices in header_descriptions(data, "choice_blocks")
-                                                     .values() for c in choices)),
-            "items": post_session_answers(data), "simulated": synthetic_participants(data)}
-        return additivity_export(loaded.data, excluded=validation_failures(loaded.data.validation),
-                                 demographics=loaded.demographics, value=value, free_text=free_text, **study)
+        from analysis.datafolder import DataFolder
+        from analysis.export import additivity_export
+
+        # a ratings CSV is checked against the tombstones of its own folder
+        folder = DataFolder(Path(data).parent) if csv else data
+        return additivity_export(folder, ratings_csv=data if csv else None, value=value, free_text=free_text)
 
 
 STUDY_TYPE = AdditivityStudyType()

@@ -151,11 +151,26 @@ def this_types_data(kind, args) -> None:
                   "a BIDS data folder")
     if getattr(args, "csv", False):
         return
+    from analysis.datafolder import DataFolder
+
+    args.data_folder = DataFolder(args.data)   # read once, by this check and the analysis or export after it
     try:
-        check_data_type(args.data, kind.name, args.action)
+        check_data_type(args.data_folder, kind.name, args.action)
     except ParameterError:
-        if not kind.reads_other_types(args.data):
+        if not kind.reads_other_types(args.data_folder):
             raise
+
+
+def read_data(args):
+    """What a type's ``analyze`` and ``export`` take: the
+    :class:`~analysis.datafolder.DataFolder` of ``args.data`` that :func:`this_types_data`
+    checked (read once, for the check and the analysis), or the path of a CSV given with
+    ``--csv``."""
+    from analysis.datafolder import DataFolder
+
+    if getattr(args, "csv", False):
+        return args.data
+    return getattr(args, "data_folder", None) or DataFolder(args.data)
 
 
 def add_analyze(actions, kind):
@@ -174,7 +189,7 @@ def analyze_into(kind, dests, args) -> int:
     with ``--overwrite`` (see :func:`analysis.htmlreport.report_folder`), and removes what
     it created if it fails; its summary lines are printed."""
     this_types_data(kind, args)
-    result = kind.analyze(args.data, args.output, overwrite=args.overwrite, **_given(args, dests))
+    result = kind.analyze(read_data(args), args.output, overwrite=args.overwrite, **_given(args, dests))
     print(kind.analysis_summary(result, args.output))
     return 0
 
@@ -202,7 +217,7 @@ def export_into(kind, dests, args) -> int:
     if Path(args.output).is_dir():
         raise ParameterError(f"-o {args.output}: is a folder; export writes a file (e.g. "
                              f"{Path(args.output).name}.csv), and a folder is never replaced")
-    return write_export_as_asked(args, kind.export(args.data, **_given(args, dests)), kind.rows)
+    return write_export_as_asked(args, kind.export(read_data(args), **_given(args, dests)), kind.rows)
 
 
 def write_export_as_asked(args, export, what: str = "answers") -> int:

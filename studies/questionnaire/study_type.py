@@ -57,21 +57,18 @@ class QuestionnaireStudyType(StudyType):
         return simulate_sessions(study_yaml, n, data_dir, model=respondents, seed=seed, progress=progress)
 
     def analyze(self, data, out, *, overwrite=False, free_text=False):
-        from analysis.questionnaire.report import analyze_questionnaire
+        from analysis.questionnaire.report import compute_questionnaire
+        from analysis.reporting import report_analysis
 
-        return analyze_questionnaire(data, out, free_text=free_text, overwrite=overwrite)
+        return report_analysis(data, out, compute_questionnaire, free_text=free_text, overwrite=overwrite)
 
     def analysis_summary(self, result, out):
         return f"{result.summary()}\nreport: {out}/report.html"
 
     def export(self, data, *, free_text=False):
         from analysis.export import questionnaire_export
-        from analysis.questionnaire.report import load_answers
-        from analysis.sessions import synthetic_participants
 
-        loaded = load_answers(data)
-        return questionnaire_export(loaded.answers, demographics=loaded.demographics, free_text=free_text,
-                                    simulated=synthetic_participants(data))
+        return questionnaire_export(data, free_text=free_text)
 
     def reads_other_types(self, data):
         """Another study's sessions are the questionnaire's when they hold post-session items."""

@@ -47,20 +47,18 @@ class RecognitionStudyType(StudyType):
         return simulate_translation_sessions(study_yaml, n, data_dir, seed=seed, progress=progress)
 
     def analyze(self, data, out, *, overwrite=False):
-        from analysis.recognition.perception_report import analyze_translation_perception
+        from analysis.recognition.perception_report import compute_translation_perception
+        from analysis.reporting import report_analysis
 
-        return analyze_translation_perception(data, out, overwrite=overwrite)
+        return report_analysis(data, out, compute_translation_perception, overwrite=overwrite)
 
     def analysis_summary(self, result, out):
         return f"{result.summary()}\nreport: {out}/report.html"
 
     def export(self, data):
         from analysis.recognition.perception_report import translation_perception_export
-        from analysis.sessions import read_participants, synthetic_participants
-        from analysis.style.report import load_trials
 
-        return translation_perception_export(load_trials(data), demographics=read_participants(data),
-                                             simulated=synthetic_participants(data))
+        return translation_perception_export(data)
 
     def add_actions(self, actions):
         """``evaluate``, ``train``, ``predict`` and ``translate``."""

@@ -102,14 +102,20 @@ class StudyType(Protocol):
         ``data_dir`` in the runner's file format; returns their ids."""
 
     def analyze(self, data, out, *, overwrite: bool = False, **options) -> Any:
-        """Analyse the data folder ``data`` and write the report into ``out``; returns the
-        result that :meth:`analysis_summary` describes."""
+        """Analyse ``data`` and write the report into ``out``; returns the result (an
+        :class:`analysis.results.AnalysisResult`) that :meth:`analysis_summary` describes.
+        ``data`` is the :class:`analysis.datafolder.DataFolder` of the study's data folder,
+        read once for the driver's checks and the analysis (or the path of a CSV, for a
+        type with a ``--csv`` option); :func:`analysis.reporting.report_analysis` of the
+        type's compute function does the report folder, its registration for withdrawal
+        and the display timing."""
 
     def analysis_summary(self, result, out) -> str:
         """The lines ``analyze`` prints for ``result`` (the report in ``out``)."""
 
     def export(self, data, **options):
-        """The :class:`analysis.export.Export` (long and wide tables, labels) of ``data``."""
+        """The :class:`analysis.export.Export` (long and wide tables, labels) of ``data``
+        (a :class:`analysis.datafolder.DataFolder`, or a CSV's path as for :meth:`analyze`)."""
 
     def add_actions(self, actions) -> None:
         """Add the type's own actions (before the shared ones) to the argparse

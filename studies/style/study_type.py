@@ -45,9 +45,10 @@ class StyleStudyType(StudyType):
         return simulate_style_sessions(study_yaml, n, data_dir, seed=seed, progress=progress)
 
     def analyze(self, data, out, *, overwrite=False):
-        from analysis.style.report import analyze_style
+        from analysis.reporting import report_analysis
+        from analysis.style.report import compute_style
 
-        return analyze_style(data, out, overwrite=overwrite)
+        return report_analysis(data, out, compute_style, overwrite=overwrite)
 
     def analysis_summary(self, result, out):
         return "\n".join([f"analysed {result.sample.n_included} participants ({', '.join(result.blocks)}); report: "
@@ -55,11 +56,8 @@ class StyleStudyType(StudyType):
 
     def export(self, data):
         from analysis.export import style_export
-        from analysis.sessions import read_participants, synthetic_participants
-        from analysis.style.report import load_trials
 
-        return style_export(load_trials(data), demographics=read_participants(data),
-                            simulated=synthetic_participants(data))
+        return style_export(data)
 
     def add_actions(self, actions):
         """``extract``, ``translate`` and ``synthesise``."""
