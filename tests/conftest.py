@@ -57,3 +57,31 @@ def neutral_bvh(tmp_path_factory):
     walk = remove_global_displacement(generate_walk("neutral", cycles=3))
     cycle = extract_cycle(walk, segment_cycles(walk, accepted_only=True)[1])
     return write_bvh(cycle, tmp_path_factory.mktemp("neutral") / "neutral_cycle.bvh")
+
+
+@pytest.fixture
+def cli(capsys, monkeypatch):
+    """``cli(*args, env={...}, stdin="")``: ``affectlab ARGS`` called in this process
+    (``studies.cli.main``), returning a ``subprocess.CompletedProcess`` with the exit status
+    (argparse's ``SystemExit`` included), standard output and standard error. ``env``
+    entries are set for the rest of the test. A cold ``python -m studies`` costs one to two
+    seconds of imports; tests that need a real process (the console script, signals, a
+    killed session, a server, a missing variable) keep theirs."""
+    import io
+    import subprocess
+    import sys
+
+    from studies.cli import main
+
+    def run(*args, env=None, stdin=""):
+        for name, value in (env or {}).items():
+            monkeypatch.setenv(name, str(value))
+        monkeypatch.setattr(sys, "stdin", io.StringIO(stdin))
+        capsys.readouterr()
+        try:
+            code = main([str(a) for a in args])
+        except SystemExit as exc:   # argparse: --help, --version, a usage error
+            code = exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 1)
+        out, err = capsys.readouterr()
+        return subprocess.CompletedProcess(args, code, out, err)
+    return run

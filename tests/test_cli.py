@@ -1,4 +1,5 @@
-"""The affectlab command, run as a real subprocess."""
+"""The affectlab command: the installed console script as a real subprocess once, the
+subcommands in this process (``studies.cli.main``, the ``cli`` fixture of conftest)."""
 import csv
 import json
 import os
@@ -17,20 +18,32 @@ from .test_asf_amc import make_amc
 BIN = Path(sys.executable).parent / "affectlab"
 
 
-def run(*args, ok=True):
+def console(*args):
+    """The installed ``affectlab`` script in its own process."""
     cmd = [str(BIN)] if BIN.exists() else [sys.executable, "-m", "studies"]
-    proc = subprocess.run(cmd + [str(a) for a in args], capture_output=True, text=True, timeout=300,
+    return subprocess.run(cmd + [str(a) for a in args], capture_output=True, text=True, timeout=300,
                           env={**os.environ, "PYTHONWARNINGS": "ignore"})
-    if ok:
-        assert proc.returncode == 0, proc.stderr
-    return proc
 
 
-def test_console_script_is_installed():
+@pytest.fixture
+def run(cli):
+    def call(*args, ok=True):
+        proc = cli(*args)
+        if ok:
+            assert proc.returncode == 0, proc.stderr
+        return proc
+    return call
+
+
+def test_console_script_is_installed(tmp_path):
     assert BIN.exists() or shutil.which("affectlab"), "the affectlab console script is not installed"
+    out = tmp_path / "w.bvh"
+    proc = console("walker", "--cycles", "2", "-o", out)
+    assert proc.returncode == 0, proc.stderr
+    assert json.loads(console("info", out, "--json").stdout)["frames"] == read_bvh(out).n_frames
 
 
-def test_walker_then_info_json(tmp_path):
+def test_walker_then_info_json(tmp_path, run):
     out = tmp_path / "w.bvh"
     run("walker", "--style", "sad", "--actor", "2", "--cycles", "3", "-o", out)
     facts = json.loads(run("info", out, "--json").stdout)
@@ -43,12 +56,12 @@ def test_walker_then_info_json(tmp_path):
 
 
 @requires_bandai
-def test_info_on_bandai():
+def test_info_on_bandai(run):
     facts = json.loads(run("info", BANDAI / "dataset-1" / "dataset-1_walk_sad_001.bvh", "--json").stdout)
     assert facts["family"] == "bandai" and facts["n_dofs"] == 132 and facts["fps"] == pytest.approx(30.0, rel=1e-4)
 
 
-def test_cycles_writes_loopable_bvh_and_a_table(tmp_path):
+def test_cycles_writes_loopable_bvh_and_a_table(tmp_path, run):
     walk = tmp_path / "walk.bvh"
     run("walker", "--cycles", "4", "-o", walk)
     run("cycles", walk, "-o", tmp_path / "cycles")
@@ -61,7 +74,7 @@ def test_cycles_writes_loopable_bvh_and_a_table(tmp_path):
         assert float(r["closure_percent_height"]) < 2.0
 
 
-def test_cycles_manual_ranges_and_bad_ranges(tmp_path):
+def test_cycles_manual_ranges_and_bad_ranges(tmp_path, run):
     walk = tmp_path / "walk.bvh"
     run("walker", "--cycles", "2", "-o", walk)
     run("cycles", walk, "-o", tmp_path / "c", "--ranges", "10:70,70:130")
@@ -71,7 +84,7 @@ def test_cycles_manual_ranges_and_bad_ranges(tmp_path):
     assert "--ranges: expected START:STOP pairs separated by commas; got '10-70'" in proc.stderr
 
 
-def test_convert_amc_to_bvh(tmp_path):
+def test_convert_amc_to_bvh(tmp_path, run):
     amc, _ = make_amc(tmp_path)
     shutil.copy(TEST_DATA / "tiny_cmu.asf", tmp_path / "07.asf")  # found by the CMU subject prefix
     out = tmp_path / "out.bvh"
@@ -79,7 +92,7 @@ def test_convert_amc_to_bvh(tmp_path):
     assert read_bvh(out).n_frames == 4
 
 
-def test_errors_are_one_line_with_exit_status_2(tmp_path):
+def test_errors_are_one_line_with_exit_status_2(tmp_path, run):
     bad = tmp_path / "walk.bvh"
     bad.write_text("HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 1 Xrotation\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n1 2\n")
     proc = run("info", bad, ok=False)
@@ -90,7 +103,8 @@ def test_errors_are_one_line_with_exit_status_2(tmp_path):
     assert "unknown file type '.xyz'; allowed: .bvh (BVH), .amc (AMC (with its ASF)), .c3d (C3D)" in proc.stderr
 
 
-def test_demo_runs_and_says_where_its_output_went(tmp_path):
+@pytest.mark.slow
+def test_demo_runs_and_says_where_its_output_went(tmp_path, run):
     out = tmp_path / "demo"
     proc = run("demo", "-o", out, "--actors", "1", "--trials", "1", "--quiet")
     assert str(out.resolve()) in proc.stdout
