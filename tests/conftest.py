@@ -6,7 +6,12 @@ absent; CI always has it. Real files are read once per session and each test get
 """
 from __future__ import annotations
 
+import contextlib
+import io
 import os
+import subprocess
+import sys
+import warnings
 from pathlib import Path
 
 import pytest
@@ -59,29 +64,56 @@ def neutral_bvh(tmp_path_factory):
     return write_bvh(cycle, tmp_path_factory.mktemp("neutral") / "neutral_cycle.bvh")
 
 
+
+# Python's own warning filters when PYTHONWARNINGS is unset (what a real process applies).
+_PROCESS_WARNING_FILTERS = (DeprecationWarning, PendingDeprecationWarning, ImportWarning, ResourceWarning)
+
+
+def _print_warning(message, category, filename, lineno, file=None, line=None):
+    sys.stderr.write(warnings.formatwarning(message, category, filename, lineno, line))
+
+
+def run_cli(*args, env=None, stdin="") -> subprocess.CompletedProcess:
+    """``affectlab ARGS`` called in this process (``studies.cli.main``), reported as
+    ``subprocess.run`` would: the exit status (argparse's ``SystemExit`` included), standard
+    output and standard error, with warnings printed to it as a fresh interpreter prints
+    them. ``env`` is set for the call only; ``stdin`` is what is typed.
+
+    A cold ``python -m studies`` costs one to two seconds of imports; the tests that need a
+    real process (the console script, signals, a killed session, a server, a variable
+    missing from the environment) keep theirs."""
+    argv = [str(a) for a in args]
+    saved_env = {name: os.environ.get(name) for name in (env or {})}
+    out, err = io.StringIO(), io.StringIO()
+    os.environ.update({name: str(value) for name, value in (env or {}).items()})
+    saved_stdin, sys.stdin = sys.stdin, io.StringIO(stdin)
+    try:
+        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err), warnings.catch_warnings():
+            warnings.resetwarnings()
+            for category in _PROCESS_WARNING_FILTERS:
+                warnings.filterwarnings("ignore", category=category)
+            if os.environ.get("PYTHONWARNINGS") == "ignore":
+                warnings.simplefilter("ignore")
+            warnings.showwarning = _print_warning
+            from studies.cli import main
+
+            try:
+                code = main(argv)
+            except SystemExit as exc:   # argparse: --help, --version, a usage error
+                if isinstance(exc.code, str):
+                    print(exc.code, file=sys.stderr)
+                code = exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 1)
+    finally:
+        sys.stdin = saved_stdin
+        for name, value in saved_env.items():
+            if value is None:
+                os.environ.pop(name, None)
+            else:
+                os.environ[name] = value
+    return subprocess.CompletedProcess(argv, code, out.getvalue(), err.getvalue())
+
+
 @pytest.fixture
-def cli(capsys, monkeypatch):
-    """``cli(*args, env={...}, stdin="")``: ``affectlab ARGS`` called in this process
-    (``studies.cli.main``), returning a ``subprocess.CompletedProcess`` with the exit status
-    (argparse's ``SystemExit`` included), standard output and standard error. ``env``
-    entries are set for the rest of the test. A cold ``python -m studies`` costs one to two
-    seconds of imports; tests that need a real process (the console script, signals, a
-    killed session, a server, a missing variable) keep theirs."""
-    import io
-    import subprocess
-    import sys
-
-    from studies.cli import main
-
-    def run(*args, env=None, stdin=""):
-        for name, value in (env or {}).items():
-            monkeypatch.setenv(name, str(value))
-        monkeypatch.setattr(sys, "stdin", io.StringIO(stdin))
-        capsys.readouterr()
-        try:
-            code = main([str(a) for a in args])
-        except SystemExit as exc:   # argparse: --help, --version, a usage error
-            code = exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 1)
-        out, err = capsys.readouterr()
-        return subprocess.CompletedProcess(args, code, out, err)
-    return run
+def cli():
+    """:func:`run_cli` as a fixture."""
+    return run_cli

@@ -7,13 +7,13 @@ from __future__ import annotations
 
 import json
 import os
-import subprocess
 import sys
 from pathlib import Path
 
 import pytest
 import yaml
 
+from .conftest import run_cli
 from .study_fixture import make_study
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -21,10 +21,8 @@ CONSENT = json.loads((ROOT / "tests" / "consent_values.json").read_text())
 
 
 def affectlab(*args, env=None):
-    env = {**os.environ, **(env or {}),
-           "PYTHONPATH": os.pathsep.join(filter(None, [str(ROOT), os.environ.get("PYTHONPATH")]))}
-    return subprocess.run([sys.executable, "-m", "studies", *map(str, args)], capture_output=True, text=True,
-                          env=env, timeout=600)
+    """The command as a user runs it, in this process (``run_cli``: exit status, output)."""
+    return run_cli(*args, env=env)
 
 
 def one_line(proc, *expected) -> str:
@@ -181,7 +179,7 @@ def test_analyze_of_another_types_data_names_the_type_and_its_command(data_of, c
              f"{folder} holds {data} sessions", f"use 'affectlab {data} analyze'",
              f"(not 'affectlab {command} analyze')")
     assert not (tmp_path / "report").exists()
-    if command == "additivity":   # export too (once: each command start costs seconds)
+    if command == "additivity":   # export too
         one_line(affectlab(command, "export", folder, "-o", tmp_path / "x.csv"), f"use 'affectlab {data} export'")
     # the sessions say whose they are, so their own command is not refused
     from studies.simulation import data_type
