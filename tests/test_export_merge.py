@@ -6,8 +6,6 @@ row, and the file, says whether its participants are simulated. Through the comm
 on a small built additivity study with a post-session block and on a questionnaire."""
 import json
 import shutil
-import subprocess
-import sys
 from pathlib import Path
 
 import pandas as pd
@@ -18,7 +16,7 @@ import yaml
 from consent.registry import GENDERS
 from studies.cli import main
 
-from .conftest import ROOT
+from .conftest import ROOT, run_cli
 
 CONSENT = json.loads((ROOT / "tests" / "consent_values.json").read_text())
 STUDY = {"study": "add", "seed": 1, "cycles_per_class": 4, "neutral": "neutral",
@@ -35,9 +33,8 @@ ITEMS = ["looked_at", "easy"]
 
 
 def affectlab(*args, code=0) -> str:
-    """Run the command as a user would; returns its standard output."""
-    done = subprocess.run([sys.executable, "-m", "studies", *map(str, args)], capture_output=True, text=True,
-                          timeout=300)
+    """Run the command as a user would (in this process: ``run_cli``); returns its standard output."""
+    done = run_cli(*args)
     assert done.returncode == code, done.stderr
     return done.stdout
 

@@ -20,7 +20,7 @@ from stimuli.video import check_decodes, check_frames, reason
 from studies.additivity.build import build_study
 from studies.additivity.config import validate_additivity
 
-from .conftest import ROOT
+from .conftest import ROOT, run_cli
 from .full_disk import fill, mounted
 
 SMALL = {"study": "add", "seed": 1, "cycles_per_class": 4, "neutral": "neutral",
@@ -49,7 +49,9 @@ def damaged_copy(built, tmp_path, stimulus, damage):
     return out
 
 
-def cli(*args, timeout=240):
+def process(*args, timeout=240):
+    """``affectlab ARGS`` in its own process: for a build raced by a thread that fills the
+    disk, and for a preview, which opens a PsychoPy window."""
     env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])}
     return subprocess.run([sys.executable, "-m", "studies", *map(str, args)], capture_output=True, text=True,
                           timeout=timeout, env=env)
@@ -145,7 +147,7 @@ def test_a_rebuild_on_a_disk_that_fills_while_rendering_fails_in_one_line(built,
         shutil.copytree(built / "build", out)                      # the earlier build, on the small disk
         start = time.time_ns()
         thread, filled, stop = fill_when_a_video_is_written(mnt, start)
-        proc = cli("additivity", "build", built / "small.yaml", "-o", out, "--overwrite", "--quiet")
+        proc = process("additivity", "build", built / "small.yaml", "-o", out, "--overwrite", "--quiet")
         stop.set()
         thread.join()
         assert filled.is_set(), "the build wrote no video before it ended"
@@ -192,7 +194,7 @@ def test_session_run_names_a_damaged_stimulus_before_anyone_takes_part(built, tm
     out = damaged_copy(built, tmp_path, "happy_H", truncated)
     plan = tmp_path / "plan.json"
     plan.write_text(json.dumps({"consent": "agree", "fields": {"gender": "female", "age": "30"}}))
-    line = one_line(cli("session", "run", out / "study.yaml", "--data", out / "data", "--participant", "new",
+    line = one_line(run_cli("session", "run", out / "study.yaml", "--data", out / "data", "--participant", "new",
                         "--autopilot", plan, "--experimenter", "RA"))
     assert "MediaError: stimulus happy_H (stimuli/happy_H.mp4): cannot be decoded: moov atom not found" in line, line
     assert not [p for p in (out / "data").rglob("*_beh.tsv")]      # no session was started
@@ -202,13 +204,13 @@ def test_preview_names_a_damaged_stimulus(built, tmp_path, display):
     out = damaged_copy(built, tmp_path, "sad_full", truncated)
     plan = tmp_path / "plan.json"
     plan.write_text(json.dumps({"delay_s": 0.02}))
-    line = one_line(cli("preview", out, "--stimulus", "sad_full", "--autopilot", plan))
+    line = one_line(process("preview", out, "--stimulus", "sad_full", "--autopilot", plan))
     assert ("MediaError: stimulus sad_full, validate_sad (stimuli/sad_full.mp4): cannot be decoded: moov atom not "
             "found") in line, line
 
 
 def test_the_stimulus_sheet_names_a_damaged_stimulus(built, tmp_path):
     out = damaged_copy(built, tmp_path, "neutral", lambda data: b"")
-    line = one_line(cli("stimuli", "sheet", out, "-o", tmp_path / "sheet.png"))
+    line = one_line(run_cli("stimuli", "sheet", out, "-o", tmp_path / "sheet.png"))
     assert "MediaError: stimulus neutral (stimuli/neutral.mp4): cannot be decoded: " in line, line
     assert not (tmp_path / "sheet.png").exists()

@@ -1,9 +1,9 @@
 """The output-folder rule for the commands that write a stimulus set or a saved model:
 a folder of the user's files, or one holding a link out of it, is refused in one line
 and left as it was."""
-import subprocess
-import sys
 from pathlib import Path
+
+from .conftest import run_cli
 
 ROOT = Path(__file__).resolve().parents[1]
 WALKER_SET = ROOT / "stimuli" / "examples" / "walker_set.yaml"
@@ -11,8 +11,8 @@ SYNTHETIC_SMALL = ROOT / "studies" / "recognition" / "examples" / "synthetic_sma
 
 
 def affectlab(*args):
-    return subprocess.run([sys.executable, "-m", "studies", *map(str, args)], capture_output=True, text=True,
-                          timeout=300, cwd=ROOT)
+    """The command in this process (``run_cli``): its exit status and output."""
+    return run_cli(*args)
 
 
 def refused(proc, *expected):

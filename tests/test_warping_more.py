@@ -1,6 +1,4 @@
 """Weights, reference selection, the parameter search, baselines, clips and the CLI."""
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -14,7 +12,7 @@ from motion_core.warping import (align_all, choose_parameters, cotw, ctw_warp, d
                                  select_reference, similarity_index, utw, utw_warp, weight_preset,
                                  weighted_correlation)
 
-from .conftest import BANDAI, requires_bandai
+from .conftest import BANDAI, requires_bandai, run_cli
 
 
 def steady_walk(style="neutral", trial=1):
@@ -164,10 +162,6 @@ def test_clip_method_and_skeleton_mismatch():
         cotw_clip(other, b, 15, 10)
     with pytest.raises(ParameterError, match=r"give both segment_length and slack, or neither"):
         cotw_clip(a, b, 15)
-
-
-def run_cli(*args):
-    return subprocess.run([sys.executable, "-m", "studies", *map(str, args)], capture_output=True, text=True, timeout=300)
 
 
 def test_cli_warp_writes_clip_and_plot(tmp_path):
