@@ -117,3 +117,34 @@ def run_cli(*args, env=None, stdin="") -> subprocess.CompletedProcess:
 def cli():
     """:func:`run_cli` as a fixture."""
     return run_cli
+
+
+# -- scheduling on the xdist workers (pyproject: -n 2 --dist loadgroup --no-loadscope-reorder)
+def _module_fixture_users(item) -> bool:
+    """Whether ``item`` uses a module-scoped fixture (a build or a render shared by its module)."""
+    info = getattr(item, "_fixtureinfo", None)
+    if info is None:
+        return False
+    return any(defs and defs[-1].scope == "module" for defs in info.name2fixturedefs.values())
+
+
+def pytest_collection_modifyitems(config, items):
+    """Keep each module whose tests share a module fixture on one worker (an ``xdist_group``
+    per module: its fixture is built once, not once per worker), and send the units holding
+    a ``slow`` test first, so that no long test starts last while the other worker idles.
+    Tests keep their order within each module."""
+    unit_of, slow_count, grouped = {}, {}, set()
+    for item in items:
+        module = item.nodeid.split("::")[0]
+        if _module_fixture_users(item):
+            item.add_marker(pytest.mark.xdist_group(module))
+            grouped.add(module)
+    for item in items:
+        module = item.nodeid.split("::")[0]
+        unit_of[item] = module if module in grouped else item.nodeid
+        if item.get_closest_marker("slow"):
+            slow_count[unit_of[item]] = slow_count.get(unit_of[item], 0) + 1
+    # slow units first (those with the most slow tests before), then the grouped modules, then the rest
+    rank = {item: (-slow_count[unit_of[item]] if unit_of[item] in slow_count else 1 if unit_of[item] in grouped
+                   else 2) for item in items}
+    items.sort(key=rank.__getitem__)   # stable: the order within each module is kept

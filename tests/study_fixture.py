@@ -1,6 +1,7 @@
 """A small real study (three synthetic point-light videos, a choice and a rating block)
 for the session tests."""
 import json
+import tempfile
 from pathlib import Path
 
 import yaml
@@ -25,13 +26,25 @@ def study_spec():
                  "stimuli": [{"id": f"{s}_r", "file": f"stim/{s}.mp4", "class": s} for s in STYLES]}]}
 
 
-def make_study(folder: Path) -> Path:
-    (folder / "stim").mkdir(parents=True, exist_ok=True)
-    for style in STYLES:
+_RENDERED: dict[str, bytes] = {}   # style -> its MP4, rendered once per test process
+
+
+def stimulus_video(style: str) -> bytes:
+    """The MP4 of one synthetic cycle of ``style`` (rendered on first use, then reused: the
+    same walker, the same bytes)."""
+    if style not in _RENDERED:
         walk = generate_walk(style, cycles=2, fps=30)
         cycle = extract_cycle(walk, segment_cycles(walk, accepted_only=True)[0])
         stim = build_stimulus(cycle, style=DisplayStyle(width=160, height=120, dot_radius=2, line_width=1))
-        write_mp4(stim.frames, folder / "stim" / f"{style}.mp4", 30)
+        with tempfile.TemporaryDirectory() as tmp:
+            _RENDERED[style] = write_mp4(stim.frames, Path(tmp) / f"{style}.mp4", 30).read_bytes()
+    return _RENDERED[style]
+
+
+def make_study(folder: Path) -> Path:
+    (folder / "stim").mkdir(parents=True, exist_ok=True)
+    for style in STYLES:
+        (folder / "stim" / f"{style}.mp4").write_bytes(stimulus_video(style))
     path = folder / "study.yaml"
     path.write_text(yaml.safe_dump(study_spec()))
     return path

@@ -23,7 +23,7 @@ from studies.additivity.simulate import ObserverModel, autopilot_plan, simulate_
 from motion_core.errors import DataFileError, ParameterError
 from studies.config import load_study
 
-from .conftest import ROOT, requires_bandai
+from .conftest import ROOT, requires_bandai, run_cli
 
 SMALL = {"study": "add", "seed": 1, "cycles_per_class": 4, "neutral": "neutral",
          "classes": {"neutral": {"walker": {"style": "neutral", "actors": 1, "trials": 2, "cycles": 3}},
@@ -167,6 +167,7 @@ def test_tidy_csv_gives_the_same_answer(built, tmp_path):
     np.testing.assert_allclose(a["rho"], b["rho"])
 
 
+@pytest.mark.slow
 def test_observer_answers_the_real_psychopy_session(built, tmp_path):
     if not os.environ.get("DISPLAY"):
         pytest.skip("no X display: install Xvfb (pytest-xvfb starts it) to run PsychoPy sessions")
@@ -217,6 +218,7 @@ def direct_check(data_dir, result):
         assert summary[(summary["class"] == cls) & (~summary["capped"])].iloc[0]["C"] == pytest.approx(c_direct)
 
 
+@pytest.mark.slow
 @requires_bandai
 def test_bandai_end_to_end_through_the_real_window(tmp_path):
     if not os.environ.get("DISPLAY"):
@@ -256,12 +258,10 @@ def test_adding_a_class_is_one_entry(tmp_path):
 
 def test_analysis_input_errors_are_one_line(tmp_path):
     (tmp_path / "empty").mkdir()
-    proc = subprocess.run([sys.executable, "-m", "studies", "additivity", "analyze", str(tmp_path / "empty"), "-o",
-                           str(tmp_path / "r")], capture_output=True, text=True, timeout=120)
+    proc = run_cli("additivity", "analyze", tmp_path / "empty", "-o", tmp_path / "r")
     assert proc.returncode == 2 and "no session files (sub-*/ses-*/beh/*_beh.tsv) in" in proc.stderr
     (tmp_path / "r.csv").write_text("participant_id,class,condition,rating\nP1,happy,H,3\nP1,happy,T,lots\n")
-    proc = subprocess.run([sys.executable, "-m", "studies", "additivity", "analyze", str(tmp_path / "r.csv"), "--csv",
-                           "-o", str(tmp_path / "r")], capture_output=True, text=True, timeout=120)
+    proc = run_cli("additivity", "analyze", tmp_path / "r.csv", "--csv", "-o", tmp_path / "r")
     assert proc.returncode == 2 and "r.csv line 3: rating must be a number; got 'lots'" in proc.stderr
     (tmp_path / "c.csv").write_text("participant_id,rating\nP1,3\n")
     with pytest.raises(DataFileError, match=r"c.csv: missing column\(s\) class"):

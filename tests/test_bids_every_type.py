@@ -10,7 +10,6 @@ from __future__ import annotations
 import json
 import shutil
 import subprocess
-import sys
 
 import pytest
 import yaml
@@ -19,7 +18,7 @@ from analysis.questionnaire.answers import from_sessions, typed_answers
 from analysis.sessions import load_sessions
 from studies.datafiles import read_rows
 
-from .conftest import ROOT
+from .conftest import ROOT, run_cli
 from .test_questionnaire_session import KEYS, _session, folder  # noqa: F401 (fixtures: a real item study)
 from .test_session_flow import stimuli  # noqa: F401 (a fixture: the videos, or a skip without a display)
 
@@ -46,9 +45,8 @@ def simulate(kind: str, spec: dict, build, tmp_path_factory, participants: int =
     base = tmp_path_factory.mktemp(kind)
     (base / "spec.yaml").write_text(yaml.safe_dump(spec, allow_unicode=True), encoding="utf-8")
     build(base / "spec.yaml", base / "study")
-    proc = subprocess.run([sys.executable, "-m", "studies", kind, "simulate", str(base / "study"), "--participants",
-                           str(participants), "-o", str(base / "data"), "--seed", "3"], capture_output=True, text=True,
-                          timeout=600)
+    proc = run_cli(kind, "simulate", base / "study", "--participants", participants, "-o", base / "data",
+                   "--seed", "3")
     assert proc.returncode == 0, proc.stderr
     return base / "data"
 

@@ -4,7 +4,6 @@ import errno
 import json
 import os
 import subprocess
-import sys
 import time
 
 import pytest
@@ -15,6 +14,7 @@ from consent.registry import BusyError, StudyRegistry, WithdrawnError
 from motion_core.errors import ConfigError, MotionFormatError, ParameterError, StorageError
 from motion_core.infrastructure.storage import replace_file
 
+from .conftest import run_cli
 from .full_disk import fill, mounted
 from .study_fixture import make_study, study_spec
 
@@ -179,9 +179,8 @@ def test_bad_ids_are_refused_before_any_file_is_touched(tmp_path, pid):
 
 def test_a_newline_id_on_the_command_line_is_one_line_and_writes_nothing(tmp_path):
     study = make_study(tmp_path / "study")
-    proc = subprocess.run([sys.executable, "-m", "studies", "session", "run", str(study), "--participant", "P009\n",
-                           "--data", str(tmp_path / "data"), "--key-file", str(tmp_path / "key")],
-                          capture_output=True, text=True, timeout=120)
+    proc = run_cli("session", "run", study, "--participant", "P009\n", "--data", tmp_path / "data", "--key-file",
+                   tmp_path / "key")
     assert proc.returncode == 2 and len(proc.stderr.strip().splitlines()) == 1, proc.stderr
     assert "participant id must be 1 to 32 letters and digits" in proc.stderr
     assert not list((tmp_path / "data").glob("sub-*")) and not (tmp_path / "data" / "participants.tsv").exists()
@@ -201,12 +200,11 @@ BOMB = "\n".join(["a: &a [lol, lol, lol, lol, lol, lol, lol, lol, lol]"] +
 def test_hostile_yaml_fails_fast_with_one_line(tmp_path, content, message):
     (tmp_path / "study.yaml").write_bytes(content)
     t0 = time.perf_counter()
-    proc = subprocess.run([sys.executable, "-m", "studies", "session", "run", str(tmp_path / "study.yaml"),
-                           "--participant", "new", "--data", str(tmp_path / "data"), "--key-file",
-                           str(tmp_path / "key")], capture_output=True, text=True, timeout=60)
+    proc = run_cli("session", "run", tmp_path / "study.yaml", "--participant", "new", "--data", tmp_path / "data",
+                   "--key-file", tmp_path / "key")
     assert proc.returncode == 2 and len(proc.stderr.strip().splitlines()) == 1, proc.stderr
     assert "ConfigError" in proc.stderr and __import__("re").search(message, proc.stderr), proc.stderr
-    assert time.perf_counter() - t0 < 15          # the interpreter's start included; the refusal itself is instant
+    assert time.perf_counter() - t0 < 15          # the refusal itself is instant
     assert not (tmp_path / "data").exists()       # refused before consent: nothing recorded
 
 
@@ -234,18 +232,16 @@ def test_mistyped_study_files_name_file_line_and_key(tmp_path, edit, message):
     spec = study_spec()
     edit(spec)
     (tmp_path / "bad.yaml").write_text(yaml.safe_dump(spec, sort_keys=False))
-    proc = subprocess.run([sys.executable, "-m", "studies", "session", "run", str(tmp_path / "bad.yaml"),
-                           "--participant", "new", "--data", str(tmp_path / "data"), "--key-file",
-                           str(tmp_path / "key")], capture_output=True, text=True, timeout=60)
+    proc = run_cli("session", "run", tmp_path / "bad.yaml", "--participant", "new", "--data", tmp_path / "data",
+                   "--key-file", tmp_path / "key")
     assert proc.returncode == 2 and len(proc.stderr.strip().splitlines()) == 1, proc.stderr
     assert __import__("re").search(r"bad.yaml line \d+: " + message, proc.stderr), proc.stderr
 
 
 def test_a_key_file_inside_the_data_folder_is_refused_before_a_window_opens(tmp_path):
     study = make_study(tmp_path / "study")
-    proc = subprocess.run([sys.executable, "-m", "studies", "session", "run", str(study), "--participant", "new",
-                           "--data", str(tmp_path / "data"), "--key-file", str(tmp_path / "data" / "key")],
-                          capture_output=True, text=True, timeout=120, env={**os.environ, "DISPLAY": ":nowhere"})
+    proc = run_cli("session", "run", study, "--participant", "new", "--data", tmp_path / "data", "--key-file",
+                   tmp_path / "data" / "key", env={"DISPLAY": ":nowhere"})
     assert proc.returncode == 2 and "identity key file" in proc.stderr and "is inside" in proc.stderr, proc.stderr
 
 
@@ -278,9 +274,8 @@ def test_quoted_tokens_in_bvh_errors_are_shortened():
 # -- participant contact ---------------------------------------------------------------------
 def test_contact_prints_the_identity_and_logs_the_access_without_it(tmp_path):
     _with_data(tmp_path)
-    proc = subprocess.run([sys.executable, "-m", "studies", "participant", "contact", "P001", "--data",
-                           str(tmp_path / "data"), "--key-file", str(tmp_path / "key"), "--who", "Dr R"],
-                          capture_output=True, text=True, timeout=60)
+    proc = run_cli("participant", "contact", "P001", "--data", tmp_path / "data", "--key-file", tmp_path / "key",
+                   "--who", "Dr R")
     assert proc.returncode == 0, proc.stderr
     assert "Ada Lovelace" in proc.stdout
     log = (tmp_path / "data.private" / "access_log.jsonl").read_text()

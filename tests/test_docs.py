@@ -20,8 +20,9 @@ CODE_PACKAGES = ("motion_core", "stimuli", "studies", "consent", "analysis")
 # Looked up, not imported: pyglet, imported later by the in-process PsychoPy tests, takes
 # ``sphinx`` in sys.modules for a documentation build of pyglet itself and gives a display
 # without screens (pyglet/__init__.py sets sys.is_pyglet_doc_run), then PsychoPy crashes.
-pytestmark = pytest.mark.skipif(importlib.util.find_spec("sphinx") is None,
-                                reason="the docs extra is not installed (pip install -e .[docs])")
+pytestmark = [pytest.mark.skipif(importlib.util.find_spec("sphinx") is None,
+                                 reason="the docs extra is not installed (pip install -e .[docs])"),
+              pytest.mark.slow]
 
 
 @pytest.fixture(scope="module")

@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import shutil
 import subprocess
-import sys
 
 import numpy as np
 import pandas as pd
@@ -20,7 +19,7 @@ from analysis.additivity import model as A
 from analysis.additivity import stats as S
 from analysis import mixed
 
-from .conftest import ROOT
+from .conftest import ROOT, run_cli
 
 RATINGS = ROOT / "tests" / "data" / "additivity_mixed_ratings.csv"
 LME4_SCRIPT = ROOT / "tests" / "reference" / "additivity_lme4.R"
@@ -34,8 +33,7 @@ TOLERANCE = 1e-3   # log-likelihoods and fixed effects, statsmodels against lme4
 @pytest.fixture(scope="module")
 def report(tmp_path_factory):
     out = tmp_path_factory.mktemp("mixed") / "report"
-    proc = subprocess.run([sys.executable, "-m", "studies", "additivity", "analyze", "--csv", str(RATINGS),
-                           "-o", str(out)], capture_output=True, text=True, timeout=600)
+    proc = run_cli("additivity", "analyze", "--csv", RATINGS, "-o", out)
     assert proc.returncode == 0, proc.stderr
     return out
 

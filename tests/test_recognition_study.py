@@ -190,6 +190,7 @@ def test_cli_actions_refuse_bad_input(built, simulated, tmp_path, capsys):
                     "exists; choose another file or pass --overwrite")
 
 
+@pytest.mark.slow
 def test_recognition_blocks_in_the_real_psychopy_window(built, tmp_path):
     if not os.environ.get("DISPLAY"):
         pytest.skip("no X display: install Xvfb (pytest-xvfb starts it) to run PsychoPy sessions")

@@ -6,13 +6,12 @@ from __future__ import annotations
 
 import csv
 import json
-import os
 import re
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
+
+from .conftest import run_cli
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -21,10 +20,8 @@ ROOT = Path(__file__).resolve().parents[1]
 def run(tmp_path_factory):
     """One quick run of a computed part (ch4.signals) and a simulated one (ch9.significance)."""
     out = tmp_path_factory.mktemp("repro") / "r"
-    env = {**os.environ, "PYTHONPATH": os.pathsep.join(filter(None, [str(ROOT), os.environ.get("PYTHONPATH")]))}
-    proc = subprocess.run([sys.executable, "-m", "studies", "reproduce", "--quick", "--chapter", "4", "9", "--part",
-                           "ch4.signals", "ch9.significance", "--quiet", "-o", str(out)],
-                          capture_output=True, text=True, env=env, timeout=600)
+    proc = run_cli("reproduce", "--quick", "--chapter", "4", "9", "--part", "ch4.signals", "ch9.significance",
+                   "--quiet", "-o", out)
     assert proc.returncode == 0, proc.stderr
     with open(out / "comparison.csv", newline="", encoding="utf-8") as fh:
         rows = list(csv.DictReader(fh))

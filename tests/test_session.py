@@ -21,11 +21,15 @@ from .study_fixture import make_study
 
 IDENTITY = {"name": "Ada Lovelace", "email": "ada@example.org", "phone": "5551234", "programme": "Maths",
             "nationality": "British"}
+pytestmark = pytest.mark.slow   # real sessions in real time, each some seconds
+
 ANSWERS = {"0": 1, "1": 2, "2": 3, "3": 4, "4": 5, "5": 6}  # by trial index: choices 1-3, ratings
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture
 def study(tmp_path_factory):
+    """The small study, for each test its own (its videos rendered once per process): the
+    tests are real sessions, spread over the workers."""
     if not os.environ.get("DISPLAY"):
         pytest.skip("no X display: install Xvfb (pytest-xvfb starts it) to run PsychoPy sessions")
     return make_study(tmp_path_factory.mktemp("study"))

@@ -1,7 +1,5 @@
 """Stimuli: projection, pixels, manipulations, video files, sets and their manifests."""
 import json
-import subprocess
-import sys
 
 import numpy as np
 import pytest
@@ -15,6 +13,8 @@ from stimuli.output import read_video_info, write_gif, write_mp4
 from stimuli.projection import Camera, body_frame
 from stimuli.raster import rasterise
 from stimuli.stimulus_set import load_spec, render_set, validate_spec
+
+from .conftest import run_cli
 
 WHITE, BLACK = (255, 255, 255), (0, 0, 0)
 
@@ -201,8 +201,7 @@ def test_spec_file_and_cli(tmp_path):
         "name: cli\noutputs: [mp4]\ndefaults: {style: {width: 160, height: 120}}\n"
         "stimuli:\n  - id: happy\n    clip: happy.bvh\n")
     assert load_spec(tmp_path / "set.yaml")["stimuli"][0]["clip"].endswith("happy.bvh")
-    proc = subprocess.run([sys.executable, "-m", "studies", "stimuli", "render", str(tmp_path / "set.yaml"),
-                           "-o", str(tmp_path / "out"), "--quiet"], capture_output=True, text=True, timeout=300)
+    proc = run_cli("stimuli", "render", tmp_path / "set.yaml", "-o", tmp_path / "out", "--quiet")
     assert proc.returncode == 0, proc.stderr
     assert read_video_info(tmp_path / "out" / "happy.mp4")["size"] == (160, 120)
     (tmp_path / "bad.yaml").write_text("stimuli: [unclosed\n")

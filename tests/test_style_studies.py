@@ -176,6 +176,7 @@ def test_parse_condition_rejects_other_text():
         parse_condition("neutral")
 
 
+@pytest.mark.slow
 def test_bipolar_scale_in_the_real_psychopy_window(synthesis, tmp_path):
     """Keys for the 1..7 block, Left/Right arrows for -7..+7; then the mouse slider."""
     if not os.environ.get("DISPLAY"):

@@ -14,7 +14,7 @@ import pyreadstat
 import pytest
 import yaml
 
-from .conftest import ROOT
+from .conftest import ROOT, run_cli
 
 LEGACY_REPORTS = "derivatives/affectlab_reports.tsv"    # the registry earlier versions wrote
 CONSENT = json.loads((ROOT / "tests" / "consent_values.json").read_text())
@@ -111,8 +111,7 @@ def test_withdrawal_lists_and_purges_the_questionnaire_report_typed_answers_and_
     assert {"report/report.html", "report/typed_answers.csv", "exports/long.csv", "exports/wide.csv",
             "exports/answers.sav"} <= set(holding(study, COMMENT))        # the outputs hold the comment
 
-    listed = subprocess.run([sys.executable, "-m", "studies", "participant", "withdraw", "P001", "--data", str(data),
-                             "--key-file", str(key), "--yes"], capture_output=True, text=True, timeout=120)
+    listed = run_cli("participant", "withdraw", "P001", "--data", data, "--key-file", key, "--yes")
     assert listed.returncode == 0, listed.stderr
     for path in outputs:                                  # without --purge-outputs: every output named
         assert str(path.resolve()) in listed.stdout, (path, listed.stdout)
