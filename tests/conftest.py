@@ -129,19 +129,19 @@ def _module_fixture_users(item) -> bool:
 
 
 def pytest_collection_modifyitems(config, items):
-    """Keep each module whose tests share a module fixture on one worker (an ``xdist_group``
-    per module: its fixture is built once, not once per worker), and send the units holding
-    a ``slow`` test first, so that no long test starts last while the other worker idles.
-    Tests keep their order within each module."""
+    """Keep the tests of a module that share a module fixture on one worker (an
+    ``xdist_group`` per module: the fixture is built once, not once per worker; the module's
+    other tests go to either), and send the units holding a ``slow`` test first, so that no
+    long test starts last while the other worker idles. Tests keep their order within each
+    module."""
     unit_of, slow_count, grouped = {}, {}, set()
     for item in items:
-        module = item.nodeid.split("::")[0]
+        unit_of[item] = item.nodeid
         if _module_fixture_users(item):
-            item.add_marker(pytest.mark.xdist_group(module))
-            grouped.add(module)
+            unit_of[item] = item.nodeid.split("::")[0]
+            item.add_marker(pytest.mark.xdist_group(unit_of[item]))
+            grouped.add(unit_of[item])
     for item in items:
-        module = item.nodeid.split("::")[0]
-        unit_of[item] = module if module in grouped else item.nodeid
         if item.get_closest_marker("slow"):
             slow_count[unit_of[item]] = slow_count.get(unit_of[item], 0) + 1
     # slow units first (those with the most slow tests before), then the grouped modules, then the rest

@@ -15,8 +15,9 @@ from motion_core.style import load_feature_set, synthesise
 from tests.browser_helpers import (CHROMIUM, VIEWPORT, EditorProcess, apply_edit, launch_chromium, open_editor,
                                    save_draft, wait_until)
 
-pytestmark = pytest.mark.skipif(not CHROMIUM.exists(), reason=f"Debian's chromium is not installed at {CHROMIUM} "
-                                                               f"(scripts/setup.sh installs it)")
+pytestmark = [pytest.mark.skipif(not CHROMIUM.exists(), reason=f"Debian's chromium is not installed at {CHROMIUM} "
+                                                                f"(scripts/setup.sh installs it)"),
+              pytest.mark.slow]
 
 
 @pytest.fixture(scope="module")

@@ -259,6 +259,7 @@ def test_an_earlier_sessions_folder_is_resumed_but_never_through_a_link(neutral_
 
 
 # -- two tabs in a real browser ----------------------------------------------------------
+@pytest.mark.slow
 @pytest.mark.skipif(not CHROMIUM.exists(), reason=f"Debian's chromium is not installed at {CHROMIUM}")
 def test_a_stale_tab_in_the_browser_says_reload_and_reloads_the_fresher_draft(server, tmp_path):
     from playwright.sync_api import sync_playwright

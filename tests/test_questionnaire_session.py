@@ -72,6 +72,7 @@ def _session(folder, tmp_path, monkeypatch, **plan):
     return {r["item_id"]: r for r in read_rows(outcome.data_file)}, pilot
 
 
+@pytest.mark.slow
 def test_every_item_type_answered_with_keys_and_typed_text(folder, tmp_path, monkeypatch):
     rows, pilot = _session(folder, tmp_path, monkeypatch, responses=KEYS, change_first=True)
     assert list(rows) == ["animation", "level", "happy", "happysad", "importance", "years", "programme", "agree",
@@ -90,6 +91,7 @@ def test_every_item_type_answered_with_keys_and_typed_text(folder, tmp_path, mon
     assert [n for n, _ in pilot.seen].count("item_description") == 1
 
 
+@pytest.mark.slow
 def test_every_choice_and_rating_answered_with_the_mouse(folder, tmp_path, monkeypatch):
     clicks = {**KEYS, "0": "no", "1": None}
     plan = {k: v for k, v in clicks.items() if v is not None}
@@ -103,6 +105,7 @@ def test_every_choice_and_rating_answered_with_the_mouse(folder, tmp_path, monke
     assert rows["comments"]["text_answer"] == TYPED
 
 
+@pytest.mark.slow
 def test_a_session_killed_in_the_middle_of_a_questionnaire_resumes_where_it_stopped(folder, tmp_path):
     env = {**os.environ, "AFFECTLAB_KEY_FILE": str(tmp_path / "key")}
     plan = tmp_path / "plan.json"

@@ -90,6 +90,7 @@ def lab(tmp_path_factory):
     return tmp, study, facts
 
 
+@pytest.mark.slow
 def test_a_killed_session_is_listed_as_incomplete(lab, capsys):
     tmp, study, facts = lab
     assert 2 <= facts["answered"] < facts["planned"]
@@ -101,6 +102,7 @@ def test_a_killed_session_is_listed_as_incomplete(lab, capsys):
     assert listing(capsys, study / "data") == [["P001", "active", "1", "real", ""]]     # resumed to its end
 
 
+@pytest.mark.slow
 def test_simulate_refuses_a_folder_with_a_real_session(lab, tmp_path, capsys):
     tmp, study, _ = lab
     data = study / "data"
@@ -121,6 +123,7 @@ def test_simulate_refuses_a_folder_with_a_real_session(lab, tmp_path, capsys):
     assert info["synthetic"] is False and info["completed_utc"]
 
 
+@pytest.mark.slow
 def test_run_refuses_a_folder_with_simulated_sessions(lab, tmp_path, capsys):
     tmp, study, _ = lab
     data = tmp_path / "sim"
@@ -136,6 +139,7 @@ def test_run_refuses_a_folder_with_simulated_sessions(lab, tmp_path, capsys):
                                                        ["P002", "active", "1", "simulated"]]
 
 
+@pytest.mark.slow
 def test_a_report_on_mixed_data_never_calls_a_real_participant_simulated(lab, tmp_path, capsys, monkeypatch):
     import studies.simulation
 
