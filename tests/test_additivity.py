@@ -2,8 +2,6 @@
 checked against direct computations."""
 import copy
 import json
-import subprocess
-import sys
 
 import numpy as np
 import pandas as pd
