@@ -209,6 +209,44 @@ class HtmlReport:
         write_text_atomic(path, doc)
         return path
 
+    def section(self, heading: str, tables=(), figures=()) -> None:
+        """Add a section: its heading, its tables, then its figures.
+
+        Parameters
+        ----------
+        heading : str
+            The section's heading.
+        tables : iterable of analysis.tables.Table
+            Shown in order (:meth:`table`).
+        figures : iterable of (str, str)
+            Each figure's file name and caption (:meth:`figure`), in order.
+        """
+        self.heading(heading)
+        for table in tables:
+            self.table(table)
+        for filename, caption in figures:
+            self.figure(filename, caption)
+
+    @fill_doc
+    def finish(self, out, timing=None) -> Path:
+        """What every analysis report ends with: the display timing (:func:`add_timing`)
+        and the software versions; then the page is written to ``report.html`` in ``out``.
+
+        Parameters
+        ----------
+        out : str or Path
+            The report folder (it must exist).
+        %(timing)s
+
+        Returns
+        -------
+        Path
+            The page written.
+        """
+        add_timing(self, timing, out, synthetic=self.synthetic)
+        self.software()
+        return self.write(Path(out) / "report.html")
+
 
 REPORT_MARKER = "report.json"
 """The small file every report folder holds (``{"written_by": "affectlab", "report": ...}``):

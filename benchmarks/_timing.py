@@ -7,6 +7,7 @@ in the same run) and ``baseline`` (what the ratio is over, in words); its docstr
 names every key after ``JSON line:`` (tests/test_benchmarks.py runs each with
 ``--quick`` and checks them).
 """
+import argparse
 import json
 import os
 import statistics
@@ -32,6 +33,18 @@ def median_seconds(fn, repeats: int) -> float:
 def add_quick(parser) -> None:
     """Add ``--quick`` (:data:`QUICK_HELP`) to an argument parser."""
     parser.add_argument("--quick", action="store_true", help=QUICK_HELP)
+
+
+def timing_args(argv=None, *, repeats: int, description: str | None = None) -> argparse.Namespace:
+    """The options of a benchmark that times with :func:`median_seconds`: ``--repeats``
+    (default ``repeats``) and ``--quick``, which times once."""
+    parser = argparse.ArgumentParser(description=description)
+    parser.add_argument("--repeats", type=int, default=repeats)
+    add_quick(parser)
+    args = parser.parse_args(argv)
+    if args.quick:
+        args.repeats = 1
+    return args
 
 
 def print_json(benchmark: str, *, quick: bool, ratio: float, baseline: str, **facts) -> None:

@@ -22,14 +22,13 @@ ensembles' fit over scikit-learn's 1-NN fit on the same features).
 """
 from __future__ import annotations
 
-import argparse
 import sys
 import time
 from pathlib import Path
 
 import numpy as np
 
-from _timing import BANDAI as SHARED_BANDAI, ROOT, add_quick, median_seconds, print_json
+from _timing import BANDAI as SHARED_BANDAI, ROOT, median_seconds, print_json, timing_args
 
 sys.path.insert(0, str(ROOT))
 
@@ -79,12 +78,7 @@ def training(cycles, theme, repeats, classifier):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--repeats", type=int, default=3)
-    add_quick(ap)
-    args = ap.parse_args(argv)
-    if args.quick:
-        args.repeats = 1
+    args = timing_args(argv, repeats=3)
     real = BANDAI.is_dir() and not args.quick
     example = "bandai.yaml" if real else "synthetic_small.yaml" if args.quick else "synthetic.yaml"
     config = load_recognition_config(EXAMPLES / example)

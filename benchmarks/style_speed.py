@@ -19,14 +19,13 @@ its CoTW-and-subtraction baseline).
 """
 from __future__ import annotations
 
-import argparse
 import sys
 import tempfile
 from pathlib import Path
 
 import numpy as np
 
-from _timing import BANDAI, ROOT, add_quick, median_seconds, print_json
+from _timing import BANDAI, ROOT, median_seconds, print_json, timing_args
 
 sys.path.insert(0, str(ROOT))
 
@@ -44,12 +43,7 @@ def cycles(clip):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--repeats", type=int, default=5)
-    add_quick(ap)
-    args = ap.parse_args(argv)
-    if args.quick:
-        args.repeats = 1
+    args = timing_args(argv, repeats=5)
     if not args.quick and (DATA / "dataset-1_walk_sad_001.bvh").exists():
         source = "Bandai dataset-1 (sad vs normal)"
         neutral = cycles(read_bvh(DATA / "dataset-1_walk_normal_001.bvh"))

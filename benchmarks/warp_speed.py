@@ -15,12 +15,11 @@ cotw_over_dtw, CoTW's median time over DTW's).
 """
 from __future__ import annotations
 
-import argparse
 import statistics
 import time
 
 import numpy as np
-from _timing import add_quick, print_json
+from _timing import print_json, timing_args
 from _walk_pairs import length_pairs
 
 from motion_core.warping import choose_parameters, cotw, ctw_warp, dtw_warp, utw
@@ -31,12 +30,7 @@ THESIS_S = {"utw": 0.02, "dtw": 0.08, "ctw": 1.25, "cotw": 10.01}
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--repeats", type=int, default=7)
-    add_quick(ap)
-    args = ap.parse_args()
-    if args.quick:
-        args.repeats = 1
+    args = timing_args(repeats=7, description=__doc__.splitlines()[0])
     lengths = sorted(LENGTHS)[:2] if args.quick else LENGTHS
     search_frames, grid = (120, {"segment_lengths": (30, 40), "slacks": (10, 20)}) if args.quick else (300, {})
     pairs, source = length_pairs(lengths, synthetic=args.quick)

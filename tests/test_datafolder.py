@@ -3,9 +3,7 @@ export`` through the command line on a simulated folder, the tombstones and ever
 file are read once; the questionnaire report has the sessions' display timing and is
 named by a later withdrawal; the one report driver registers every type's report."""
 import collections
-import io
 import json
-import subprocess
 import sys
 from pathlib import Path
 
@@ -19,20 +17,6 @@ from .conftest import ROOT
 
 CONSENT = json.loads((ROOT / "tests" / "consent_values.json").read_text())
 SCREEN = {"measured_frame_rate_hz": 59.7, "nominal_frame_rate_hz": 60.0}
-
-
-@pytest.fixture
-def cli(capsys, monkeypatch):
-    """``affectlab ARGS`` in this process: exit status, standard output and error."""
-    from studies.cli import main
-
-    def run(*args, stdin=""):
-        monkeypatch.setattr(sys, "stdin", io.StringIO(stdin))
-        capsys.readouterr()
-        code = main([str(a) for a in args])
-        out, err = capsys.readouterr()
-        return subprocess.CompletedProcess(args, code, out, err)
-    return run
 
 
 @pytest.fixture(scope="module")

@@ -4,7 +4,6 @@ every export format, a report folder with a tab in its name, the old registry, a
 symbolic links planted in an output. Through the command line, on simulated sessions."""
 import copy
 import csv
-import io
 import json
 import subprocess
 import sys
@@ -19,21 +18,6 @@ from .conftest import ROOT, run_cli
 LEGACY_REPORTS = "derivatives/affectlab_reports.tsv"    # the registry earlier versions wrote
 CONSENT = json.loads((ROOT / "tests" / "consent_values.json").read_text())
 COMMENT = "my left knee hurts since the fall Zq7"      # the withdrawn participant's typed text
-
-
-@pytest.fixture
-def cli(capsys, monkeypatch):
-    """``affectlab ARGS`` in this process (the outputs are many; one interpreter keeps the
-    test fast): its exit status, standard output and error, ``stdin`` as the typed answer."""
-    from studies.cli import main
-
-    def run(*args, stdin=""):
-        monkeypatch.setattr(sys, "stdin", io.StringIO(stdin))
-        capsys.readouterr()
-        code = main([str(a) for a in args])
-        out, err = capsys.readouterr()
-        return subprocess.CompletedProcess(args, code, out, err)
-    return run
 
 
 @pytest.fixture

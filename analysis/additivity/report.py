@@ -26,7 +26,7 @@ from analysis.additivity import model as A
 from analysis.additivity import figures as F
 from analysis.additivity import stats as S
 from analysis.datafolder import DataFolder
-from analysis.htmlreport import HtmlReport, add_timing
+from analysis.htmlreport import HtmlReport
 from analysis.mixed import LLF_TOLERANCE, OPTIMIZERS
 from analysis.sample import MIN_PARTICIPANTS, Sample, simulated_tag
 from analysis.results import AnalysisResult
@@ -347,15 +347,9 @@ def write_report(result: AdditivityAnalysis, out, *, timing=None) -> Path:
     report.paragraph("Participants analysed: " + ", ".join(result.sample.included) + ".")
     report.methods(methods_paragraph(result))
     for heading, shown in report_tables(result, named):
-        report.heading(heading)
-        for table in shown:
-            report.table(table)
-    report.heading("Figures")
-    for filename, caption in figures(result, out):
-        report.figure(filename, caption)
-    add_timing(report, timing, out, synthetic=result.synthetic)
-    report.software()
-    return report.write(out / "report.html")
+        report.section(heading, shown)
+    report.section("Figures", figures=figures(result, out))
+    return report.finish(out, timing)
 
 
 def methods_paragraph(result: AdditivityAnalysis) -> str:

@@ -27,7 +27,7 @@ from motion_core.errors import ParameterError
 from analysis.questionnaire import answers as Q
 from analysis.questionnaire import figures as F
 from analysis.datafolder import DataFolder
-from analysis.htmlreport import HtmlReport, add_timing
+from analysis.htmlreport import HtmlReport
 from analysis.sample import MIN_PARTICIPANTS, Sample, simulated_tag
 from analysis.results import AnalysisResult
 from analysis.tables import Column, Table, write_table
@@ -316,16 +316,10 @@ def write_questionnaire_report(result: QuestionnaireAnalysis, out, *, timing=Non
     report.methods(methods_paragraph(result))
     sections = [s for b in result.rating_blocks for s in _block_section(result, b, out)]
     for heading, written, shown, figures in sections + _other_sections(result, out):
-        report.heading(heading)
         for table in written:
             write_table(table, out, synthetic=result.synthetic)
-        for table in shown:
-            report.table(table)
-        for filename, caption in figures:
-            report.figure(filename, caption)
-    add_timing(report, timing, out, synthetic=result.synthetic)
-    report.software()
-    return report.write(out / "report.html")
+        report.section(heading, shown, figures)
+    return report.finish(out, timing)
 
 
 def methods_paragraph(result: QuestionnaireAnalysis) -> str:

@@ -19,7 +19,7 @@ import pandas as pd
 
 from analysis.recognition import perception as R
 from analysis.datafolder import DataFolder
-from analysis.htmlreport import HtmlReport, add_timing
+from analysis.htmlreport import HtmlReport
 from analysis.plotting import report_style, save_figure
 from analysis.sample import MIN_PARTICIPANTS, Sample, simulated_tag
 from analysis.results import AnalysisResult
@@ -278,9 +278,7 @@ def write_translation_perception_report(result: TranslationPerceptionAnalysis, o
         title = f"Block {table.name.removeprefix('table_8_2_')}: proportion naming each choice"
         report.figure(confusion_figure(table.data, out, table.name, title, synthetic=result.synthetic),
                       "The same proportions as a heat map: rows the walk shown, columns the choice named.")
-    add_timing(report, timing, out, synthetic=result.synthetic)
-    report.software()
-    return report.write(out / "report.html")
+    return report.finish(out, timing)
 
 
 def methods_paragraph(result: TranslationPerceptionAnalysis) -> str:

@@ -23,7 +23,7 @@ from motion_core.errors import ParameterError
 from analysis.style import tables as S
 from analysis.style import figures as F
 from analysis.datafolder import DataFolder
-from analysis.htmlreport import HtmlReport, add_timing
+from analysis.htmlreport import HtmlReport
 from analysis.sample import MIN_PARTICIPANTS, Sample, simulated_tag
 from analysis.results import AnalysisResult
 from analysis.tables import Table, choice_columns, write_table
@@ -215,16 +215,11 @@ def write_style_report(result: StyleAnalysis, out, *, timing=None) -> Path:
     assumptions = Table("assumption_checks", "Assumption checks", result.assumptions)
     checks = [Section("Assumption checks", [assumptions], [assumptions])] if not result.assumptions.empty else []
     for section in sections(result) + checks:
-        report.heading(section.heading)
         for table in section.written:
             write_table(table, out, synthetic=result.synthetic)
-        for table in section.shown:
-            report.table(table)
-        for draw, data, caption in section.figures:
-            report.figure(draw(data, out, synthetic=result.synthetic), caption)
-    add_timing(report, timing, out, synthetic=result.synthetic)
-    report.software()
-    return report.write(out / "report.html")
+        figures = [(draw(data, out, synthetic=result.synthetic), caption) for draw, data, caption in section.figures]
+        report.section(section.heading, section.shown, figures)
+    return report.finish(out, timing)
 
 
 def methods_paragraph(result: StyleAnalysis) -> str:
