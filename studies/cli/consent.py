@@ -1,9 +1,9 @@
 """``affectlab consent print FORM -o OUT.html|OUT.pdf [--values VALUES.yaml]``."""
+from .actions import add_actions
 
 
 def add_parser(sub):
-    p = sub.add_parser("consent", help="consent forms")
-    actions = p.add_subparsers(dest="action", metavar="ACTION", required=True)
+    actions = add_actions(sub, "consent", "consent forms")
     r = actions.add_parser("print", help="write a consent form as HTML or PDF for paper sessions")
     r.add_argument("form", help="a form (.md) or 'example'")
     r.add_argument("-o", "--output", required=True, help="OUT.html or OUT.pdf")

@@ -2,10 +2,11 @@
 import shlex
 import sys
 
+from .actions import add_actions
+
 
 def add_parser(sub):
-    p = sub.add_parser("participant", help="list participants, withdraw one, look up one's contact")
-    actions = p.add_subparsers(dest="action", metavar="ACTION", required=True)
+    actions = add_actions(sub, "participant", "list participants, withdraw one, look up one's contact")
     specs = (("list", "ids and status (never names)", run_list),
              ("withdraw", "delete all data, consent records and identity of one participant", run_withdraw),
              ("contact", "print one participant's identity (compensation, follow-up); the access is logged",

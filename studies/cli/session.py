@@ -1,6 +1,8 @@
 """``affectlab session run STUDY.yaml --participant ID|new --data DIR``: a PsychoPy session."""
 import sys
 
+from .actions import add_actions
+
 
 def add_run_options(p, *, data_required: bool = True):
     """The options every ``run`` command takes (this one and each study type's)."""
@@ -16,8 +18,7 @@ def add_run_options(p, *, data_required: bool = True):
 
 
 def add_parser(sub):
-    p = sub.add_parser("session", help="run a study session in PsychoPy")
-    actions = p.add_subparsers(dest="action", metavar="ACTION", required=True)
+    actions = add_actions(sub, "session", "run a study session in PsychoPy")
     r = actions.add_parser("run", help="consent, participant fields, then the study's blocks")
     r.add_argument("study", help="the study YAML")
     add_run_options(r)

@@ -1,9 +1,9 @@
 """``affectlab stimuli render SPEC.yaml -o DIR``: render a stimulus set and its manifests."""
+from .actions import add_actions
 
 
 def add_parser(sub):
-    p = sub.add_parser("stimuli", help="point-light and stick-figure stimulus sets")
-    actions = p.add_subparsers(dest="action", metavar="ACTION", required=True)
+    actions = add_actions(sub, "stimuli", "point-light and stick-figure stimulus sets")
     r = actions.add_parser("render", help="render every stimulus of a YAML spec")
     r.add_argument("spec", help="the stimulus-set YAML (see stimuli.stimulus_set)")
     r.add_argument("-o", "--output", required=True, help="folder for the files and manifest.json/.csv")

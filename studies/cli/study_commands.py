@@ -16,6 +16,8 @@ from pathlib import Path
 
 from studies.study_types import get, names
 
+from .actions import add_actions
+
 
 def plural(n: int, noun: str) -> str:
     """``1 block``, ``2 blocks``, ``0 media files``."""
@@ -30,8 +32,7 @@ def add_parser(sub) -> None:
 
 def add_study_type(sub, kind) -> None:
     """``affectlab NAME ACTION`` of the study type ``kind``: its own actions, then the shared ones."""
-    p = sub.add_parser(kind.name, help=kind.help)
-    actions = p.add_subparsers(dest="action", metavar="ACTION", required=True)
+    actions = add_actions(sub, kind.name, kind.help)
     kind.add_actions(actions)
     add_build(actions, kind)
     add_run(actions, kind.run_help)
