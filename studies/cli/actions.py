@@ -21,3 +21,27 @@ def add_actions(sub, name: str, help_text: str):
     """
     command = sub.add_parser(name, help=help_text)
     return command.add_subparsers(dest="action", metavar="ACTION", required=True)
+
+
+def add_action(actions, name: str, help_text: str, run):
+    """Add the action ``affectlab COMMAND NAME``, which calls ``run(args)``.
+
+    Parameters
+    ----------
+    actions : argparse._SubParsersAction
+        The command's actions (:func:`add_actions`).
+    name : str
+        The action's name.
+    help_text : str
+        Its line in ``affectlab COMMAND --help``.
+    run : callable
+        What the action does: called with the parsed arguments, it returns the exit status.
+
+    Returns
+    -------
+    argparse.ArgumentParser
+        The action's parser, to which its arguments are added.
+    """
+    action = actions.add_parser(name, help=help_text)
+    action.set_defaults(run=run)
+    return action

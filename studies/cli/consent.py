@@ -1,15 +1,14 @@
 """``affectlab consent print FORM -o OUT.html|OUT.pdf [--values VALUES.yaml]``."""
-from .actions import add_actions
+from .actions import add_action, add_actions
 
 
 def add_parser(sub):
     actions = add_actions(sub, "consent", "consent forms")
-    r = actions.add_parser("print", help="write a consent form as HTML or PDF for paper sessions")
+    r = add_action(actions, "print", "write a consent form as HTML or PDF for paper sessions", run)
     r.add_argument("form", help="a form (.md) or 'example'")
     r.add_argument("-o", "--output", required=True, help="OUT.html or OUT.pdf")
     r.add_argument("--values", help="YAML of placeholder values (e.g. a study's consent_values)")
     r.add_argument("--draft", action="store_true", help="allow unfilled placeholders")
-    r.set_defaults(run=run)
 
 
 def run(args):

@@ -2,7 +2,7 @@
 import shlex
 import sys
 
-from .actions import add_actions
+from .actions import add_action, add_actions
 
 
 def add_parser(sub):
@@ -15,7 +15,7 @@ def add_parser(sub):
               run_recover),
              ("unlock", "release the session claim of a session that no longer runs (asked first)", run_unlock))
     for name, helptext, run in specs:
-        a = actions.add_parser(name, help=helptext)
+        a = add_action(actions, name, helptext, run)
         if name in ("withdraw", "contact", "unlock"):
             a.add_argument("id", help="the participant id")
         a.add_argument("--data", required=True, help="the study's BIDS data folder")
@@ -31,7 +31,6 @@ def add_parser(sub):
             a.add_argument("--yes", action="store_true", help="do not ask for confirmation")
         if name == "contact":
             a.add_argument("--who", default="", help="who looks the identity up (kept in the access log)")
-        a.set_defaults(run=run)
 
 
 def _registry(args):

@@ -1,7 +1,7 @@
 """``affectlab session run STUDY.yaml --participant ID|new --data DIR``: a PsychoPy session."""
 import sys
 
-from .actions import add_actions
+from .actions import add_action, add_actions
 
 
 def add_run_options(p, *, data_required: bool = True):
@@ -19,10 +19,9 @@ def add_run_options(p, *, data_required: bool = True):
 
 def add_parser(sub):
     actions = add_actions(sub, "session", "run a study session in PsychoPy")
-    r = actions.add_parser("run", help="consent, participant fields, then the study's blocks")
+    r = add_action(actions, "run", "consent, participant fields, then the study's blocks", run)
     r.add_argument("study", help="the study YAML")
     add_run_options(r)
-    r.set_defaults(run=run)
 
 
 def run(args):

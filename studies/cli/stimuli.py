@@ -1,19 +1,18 @@
 """``affectlab stimuli render SPEC.yaml -o DIR``: render a stimulus set and its manifests."""
-from .actions import add_actions
+from .actions import add_action, add_actions
 
 
 def add_parser(sub):
     actions = add_actions(sub, "stimuli", "point-light and stick-figure stimulus sets")
-    r = actions.add_parser("render", help="render every stimulus of a YAML spec")
+    r = add_action(actions, "render", "render every stimulus of a YAML spec", run_render)
     r.add_argument("spec", help="the stimulus-set YAML (see stimuli.stimulus_set)")
     r.add_argument("-o", "--output", required=True, help="folder for the files and manifest.json/.csv")
     r.add_argument("--overwrite", action="store_true", help="replace a set already in that folder")
     r.add_argument("--quiet", action="store_true", help="no progress bar")
-    r.set_defaults(run=run_render)
-    s = actions.add_parser("sheet", help="key frames of every stimulus of a built study (all region combinations)")
+    s = add_action(actions, "sheet", "key frames of every stimulus of a built study (all region combinations)",
+                   run_sheet)
     s.add_argument("study_dir", help="a built study folder (with manifest.json)")
     s.add_argument("-o", "--output", required=True, help="FILE.png (long builds add FILE_2.png, ...)")
-    s.set_defaults(run=run_sheet)
 
 
 def run_render(args):

@@ -16,7 +16,7 @@ from pathlib import Path
 
 from studies.study_types import get, names
 
-from .actions import add_actions
+from .actions import add_action, add_actions
 
 
 def plural(n: int, noun: str) -> str:
@@ -51,12 +51,11 @@ def _given(args, dests) -> dict:
 
 
 def add_build(actions, kind):
-    b = actions.add_parser("build", help=kind.build_help)
+    b = add_action(actions, "build", kind.build_help, partial(build_into, kind))
     b.add_argument("study", help=f"the study YAML (e.g. {kind.example})")
     b.add_argument("-o", "--output", required=True, help="the study folder to create")
     b.add_argument("--overwrite", action="store_true", help="replace a build already in that folder")
     b.add_argument("--quiet", action="store_true", help="print only errors (warnings go to build_report.md)")
-    b.set_defaults(run=partial(build_into, kind))
     return b
 
 
@@ -78,10 +77,9 @@ def add_run(actions, help_text: str):
     """The ``run`` action of a built study folder (its ``study.yaml``; data in ``data/``)."""
     from .session import add_run_options
 
-    r = actions.add_parser("run", help=help_text)
+    r = add_action(actions, "run", help_text, run_built_session)
     r.add_argument("study_dir", help="a built study folder (its study.yaml; data in STUDY_DIR/data by default)")
     add_run_options(r, data_required=False)
-    r.set_defaults(run=run_built_session)
     return r
 
 

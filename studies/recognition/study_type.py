@@ -67,7 +67,10 @@ class RecognitionStudyType(StudyType):
 
 def add_model_actions(actions):
     """The actions on walks and models: ``evaluate``, ``train``, ``predict``, ``translate``."""
-    e = actions.add_parser("evaluate", help="Table 8.1 (KNN, SVM, RBFNN), ANOVAs, confusion, Figs. 8.1-8.8, report")
+    from studies.cli.actions import add_action
+
+    e = add_action(actions, "evaluate", "Table 8.1 (KNN, SVM, RBFNN), ANOVAs, confusion, Figs. 8.1-8.8, report",
+                   run_evaluate)
     e.add_argument("config", help="a recognition YAML (e.g. studies/recognition/examples/synthetic.yaml)")
     e.add_argument("-o", "--output", required=True, help="the report folder (new, empty, or an earlier report, "
                                                          "which is replaced)")
@@ -77,23 +80,19 @@ def add_model_actions(actions):
                    help="thesis: folds of one cycle per class, one reference and PCA for all (as the thesis); "
                         "grouped: folds of whole takes, reference and PCA from the training takes; both (default)")
     e.add_argument("--quiet", action="store_true", help="no progress bars")
-    e.set_defaults(run=run_evaluate)
-    t = actions.add_parser("train", help="train the classifier and translation ensembles on every cycle")
+    t = add_action(actions, "train", "train the classifier and translation ensembles on every cycle", run_train)
     t.add_argument("config", help="a recognition YAML")
     t.add_argument("-o", "--output", required=True, help="model folder to create (model.json, arrays.npz)")
-    t.set_defaults(run=run_train)
-    r = actions.add_parser("predict", help="the theme of every gait cycle of walks, and each walk's majority")
+    r = add_action(actions, "predict", "the theme of every gait cycle of walks, and each walk's majority", run_predict)
     r.add_argument("model", help="a model folder from 'recognition train'")
     r.add_argument("files", nargs="+", help="walks of the training skeleton (.bvh, .amc, .c3d)")
     r.add_argument("--json", action="store_true",
                    help="print one JSON document: a list of {file, theme, cycles}")
-    r.set_defaults(run=run_predict)
-    s = actions.add_parser("translate", help="restyle a neutral walk with a theme's translation ensemble")
+    s = add_action(actions, "translate", "restyle a neutral walk with a theme's translation ensemble", run_translate)
     s.add_argument("model", help="a model folder from 'recognition train'")
     s.add_argument("neutral", help="the neutral walk")
     s.add_argument("--theme", required=True, help="one of the model's styles")
     s.add_argument("-o", "--output", required=True, help="the .bvh to write (must not exist)")
-    s.set_defaults(run=run_translate)
 
 
 def _cycles(config_path):

@@ -66,7 +66,9 @@ class StyleStudyType(StudyType):
 
 def add_feature_actions(actions):
     """The actions on clips: ``extract``, ``translate``, ``synthesise``."""
-    e = actions.add_parser("extract", help="movement, posture and time parts of a stylistic clip")
+    from studies.cli.actions import add_action
+
+    e = add_action(actions, "extract", "movement, posture and time parts of a stylistic clip", run_extract)
     e.add_argument("stylistic", help="the stylistic clip (.bvh/.amc)")
     e.add_argument("neutral", nargs="+", help="candidate neutral clips of the same skeleton")
     e.add_argument("-o", "--output", required=True, help="FEATURES.json to write")
@@ -74,8 +76,7 @@ def add_feature_actions(actions):
                    help="auto: treadmill each walk and use its middle accepted gait cycle (default); "
                         "whole: the clips as given (same number of actions each)")
     e.add_argument("--plot", metavar="PREFIX", help="write PREFIX_omega.png (Fig. 6.2) and PREFIX_parts.png")
-    e.set_defaults(run=run_extract)
-    t = actions.add_parser("translate", help="add extracted features to another neutral clip")
+    t = add_action(actions, "translate", "add extracted features to another neutral clip", run_translate)
     t.add_argument("features", help="FEATURES.json from 'style extract'")
     t.add_argument("neutral", help="the neutral clip to restyle")
     t.add_argument("-o", "--output", required=True, help="the .bvh to write")
@@ -85,15 +86,13 @@ def add_feature_actions(actions):
     t.add_argument("--parts", default="time,movement,posture",
                    help="comma-separated parts to add; default all three")
     t.add_argument("--skate-cleanup", action="store_true", help="pin the stance foot afterwards")
-    t.set_defaults(run=run_translate)
-    s = actions.add_parser("synthesise", help="add a theme's top-k RBF features, scaled by w")
+    s = add_action(actions, "synthesise", "add a theme's top-k RBF features, scaled by w", run_synthesise)
     s.add_argument("neutral", help="the neutral clip (best an average cycle)")
     s.add_argument("-o", "--output", required=True, help="the .bvh to write")
     s.add_argument("--theme", help="a default theme (happy, sad, energetic, tired, feminine, masculine)")
     s.add_argument("--features", help="or a feature-set file (JSON/YAML)")
     s.add_argument("-k", type=int, default=None, help="number of top features; default all")
     s.add_argument("-w", type=float, default=1.0, help="weight; negative inverts the theme")
-    s.set_defaults(run=run_synthesise)
 
 
 def _clip(path, cycle):
