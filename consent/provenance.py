@@ -107,7 +107,13 @@ def session_info(sidecar, *, strict: bool = False) -> dict:
 
 def session_info_of(data) -> dict:
     """The ``SessionInfo`` of a sidecar's parsed JSON (``{}`` when it has none), with the
-    simulated flag of an older layout (at the top) moved into it."""
+    simulated flag of an older layout (at the top) moved into it.
+
+    Parameters
+    ----------
+    data : object
+        A session sidecar's parsed JSON; anything but a dict gives ``{}``.
+    """
     if not isinstance(data, dict):
         return {}
     info = data.get("SessionInfo") if isinstance(data.get("SessionInfo"), dict) else {}

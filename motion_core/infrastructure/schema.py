@@ -42,7 +42,15 @@ Str = Annotated[str, Strict()]
 
 def unique_ids(entries, what: str = "id"):
     """``entries`` as they are when no two share an ``id``; else a ValueError naming the
-    later entry (``[3].id: duplicate stimulus id 'a'``), for a list field's validator."""
+    later entry (``[3].id: duplicate stimulus id 'a'``), for a list field's validator.
+
+    Parameters
+    ----------
+    entries : sequence
+        The list field's entries, each with an ``id`` attribute.
+    what : str, default "id"
+        What the ids name, for the error (``"stimulus id"``).
+    """
     seen = set()
     for k, entry in enumerate(entries):
         if entry.id in seen:

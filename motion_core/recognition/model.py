@@ -239,7 +239,15 @@ class RecognitionModel:
         """One gait cycle (a treadmill cycle of the training skeleton, such as
         :func:`motion_core.cycles.walk_cycles` gives) restyled as ``theme`` on its own
         frames and heading, as :meth:`translate_walk` does for each cycle of a walk; its
-        position channels stay the cycle's, so a looping cycle keeps looping."""
+        position channels stay the cycle's, so a looping cycle keeps looping.
+
+        Parameters
+        ----------
+        cycle : MotionClip
+            One gait cycle on the training skeleton, without global displacement.
+        theme : str
+            The style to translate to, one of :attr:`themes`.
+        """
         check_option("theme", theme, self.themes)
         own = _styled_frames(self, [cycle], theme)[0]
         values = np.where(self.space.rotation_mask, own, cycle.values)

@@ -138,6 +138,11 @@ class ModelFile(ConfigModel):
 def read_model_json(folder: Path) -> ModelFile:
     """``folder/model.json`` read and validated.
 
+    Parameters
+    ----------
+    folder : Path
+        A model folder, as :func:`motion_core.recognition.storage.save_model` wrote it.
+
     Raises
     ------
     ModelError
@@ -288,6 +293,14 @@ def _total_size(infos, path: Path) -> None:
 def read_arrays(path: Path, meta: ModelFile) -> dict:
     """Every array of ``arrays.npz``, checked (see the module docstring) before and after
     it is read.
+
+    Parameters
+    ----------
+    path : Path
+        The model folder's ``arrays.npz``.
+    meta : ModelFile
+        The folder's ``model.json``, read (:func:`read_model_json`): the arrays' expected
+        keys, shapes and sizes.
 
     Raises
     ------

@@ -42,6 +42,11 @@ def check_model_folder(folder) -> Path:
     model is an input of later predictions and translations, so it is never replaced.
     Call it before training, so that a refusal costs nothing.
 
+    Parameters
+    ----------
+    folder : str or Path
+        The folder the model is to be saved in (the command's ``-o``).
+
     Raises
     ------
     ParameterError

@@ -496,7 +496,18 @@ def aligned_difference(stylistic, neutral, *, min_range: float = 0.5):
     stylistic clip CoTW-aligned onto the neutral one (segment a quarter of the neutral,
     slack segment - 4) minus the neutral, on the rotation DOFs that move by more than
     ``min_range`` degrees. Returns ``(features, dof_names)``, features of shape
-    (n_frames_neutral, n_kept)."""
+    (n_frames_neutral, n_kept).
+
+    Parameters
+    ----------
+    stylistic : MotionClip
+        The styled performance.
+    neutral : MotionClip
+        The neutral performance of the same skeleton; its frames are the features' frames.
+    min_range : float, default 0.5
+        Degrees: a DOF whose difference moves by no more than this (peak to peak) is
+        left out.
+    """
     from ..preparation import unwrap_angles
     from ..warping import cotw, utw
 

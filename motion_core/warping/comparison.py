@@ -24,7 +24,14 @@ METHODS = ("UTW", "DTW", "CTW", "CoTW")
 
 def moving_joint_angles(clip) -> np.ndarray:
     """Unwrapped rotation channels that move, shape (n_frames, n_moving): the thesis's
-    joint-angle trajectories (about 60 DOFs for Bandai)."""
+    joint-angle trajectories (about 60 DOFs for Bandai).
+
+    Parameters
+    ----------
+    clip : MotionClip
+        The clip; a channel moves when its standard deviation is above 1e-6 of its
+        largest absolute value.
+    """
     from ..preparation import unwrap_angles
 
     values = unwrap_angles(clip).values[:, clip.skeleton.rotation_mask]
@@ -35,7 +42,19 @@ def moving_joint_angles(clip) -> np.ndarray:
 def cut_pairs(arrays, lengths, rng, *, stretch: float = 1.1) -> list:
     """For each length ``L``: ``(input, reference)``, the first ``round(stretch * L)``
     frames of one array and the first ``L`` of another, both long enough, on the DOFs all
-    arrays share (the first ``n`` columns, ``n`` the smallest width)."""
+    arrays share (the first ``n`` columns, ``n`` the smallest width).
+
+    Parameters
+    ----------
+    arrays : sequence of array_like, each shape (n_frames, n_dofs)
+        At least two sequences to cut from.
+    lengths : iterable of int
+        The reference lengths ``L`` in frames, each at least 2; one pair per length.
+    rng : numpy.random.Generator
+        Picks the two sequences of each pair, among those long enough.
+    stretch : float, default 1.1
+        The input's length as a multiple of the reference's.
+    """
     arrays = [np.asarray(a, float) for a in arrays]
     if len(arrays) < 2:
         raise ParameterError(f"need at least two sequences to cut pairs from; got {len(arrays)}")
@@ -55,7 +74,17 @@ def cut_pairs(arrays, lengths, rng, *, stretch: float = 1.1) -> list:
 def time_warps(pairs, methods: dict, repeats: int = 3) -> dict:
     """Median wall-clock seconds of each method on each pair: ``{name: [seconds per
     pair]}``. ``methods`` maps a name to ``fn(x, reference)``; every method runs on a pair
-    before the next pair, so all see the same machine load."""
+    before the next pair, so all see the same machine load.
+
+    Parameters
+    ----------
+    pairs : sequence of (ndarray, ndarray)
+        ``(input, reference)`` pairs, as :func:`cut_pairs` gives.
+    methods : dict
+        Method name -> ``fn(x, reference)``, the warp to time.
+    repeats : int, default 3
+        Runs of each method on each pair; the median is kept (at least 1).
+    """
     repeats = check_int("repeats", repeats, minimum=1)
     out = {name: [] for name in methods}
     for x, ref in pairs:
@@ -77,6 +106,21 @@ def warp_quality(x, reference, *, segment_lengths=None, slacks=None, methods=MET
     output frames}}``; CoTW's ``(lambda, delta)`` is searched over the given grid
     (:func:`choose_parameters`) and reported as ``"segment_length"``, ``"slack"``.
     ``"CTW-d"`` (CTW started from the DTW path) may be asked for too.
+
+    Parameters
+    ----------
+    x : ndarray, shape (n_frames_x, n_dofs)
+        The sequence to align.
+    reference : ndarray, shape (n_frames, n_dofs)
+        The sequence to align onto.
+    segment_lengths, slacks : sequence of int, optional
+        CoTW's grid of ``lambda`` and ``delta`` in frames;
+        :func:`motion_core.warping.search.default_grid` when omitted.
+    methods : sequence of str, default ("UTW", "DTW", "CTW", "CoTW")
+        The methods to run, each one of those or ``"CTW-d"``.
+    v : float, default 0.0
+        Weight of the distortion in CoTW's parameter search (Eq. 4.8); 0 chooses by
+        correlation alone.
     """
     from .baselines import ctw_warp, dtw_warp, utw_warp
     from .cotw import weighted_correlation
@@ -101,7 +145,13 @@ def warp_quality(x, reference, *, segment_lengths=None, slacks=None, methods=MET
 
 def joint_angle_pair(a, b) -> tuple[np.ndarray, np.ndarray]:
     """The unwrapped rotation channels of two clips of one skeleton, on the DOFs that move
-    in either (so column ``k`` is the same DOF in both): ``(values_a, values_b)``."""
+    in either (so column ``k`` is the same DOF in both): ``(values_a, values_b)``.
+
+    Parameters
+    ----------
+    a, b : MotionClip
+        Two clips of the same skeleton (same DOF names).
+    """
     from ..preparation import unwrap_angles
 
     if tuple(a.dof_names) != tuple(b.dof_names):
