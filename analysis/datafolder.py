@@ -27,6 +27,7 @@ from consent.provenance import dataset_named_simulated, session_folders, session
 from consent.registry import WithdrawnError, withdrawn_ids
 from motion_core.errors import DataFileError
 from motion_core.infrastructure.storage import complete_lines, read_text
+from motion_core.infrastructure.docs import fill_doc
 
 #: columns holding answers and the labels they set, read as text exactly as written
 ANSWER_COLUMNS = ("response", "response_key", "text_answer", "group")
@@ -76,12 +77,24 @@ class DataFolder:
 
     @classmethod
     def of(cls, data) -> "DataFolder":
-        """``data`` itself when it is a :class:`DataFolder`, else the folder at that path."""
+        """``data`` itself when it is a :class:`DataFolder`, else the folder at that path.
+
+        Parameters
+        ----------
+        data : DataFolder or str or Path
+            A data folder already read, or the path of one.
+        """
         return data if isinstance(data, DataFolder) else cls(data)
 
     # -- the files, each read once ---------------------------------------------------------
     def session_text(self, tsv) -> str:
-        """The complete lines of one session file (a torn last line left out), read once."""
+        """The complete lines of one session file (a torn last line left out), read once.
+
+        Parameters
+        ----------
+        tsv : str or Path
+            A session file (``sub-*/ses-*/beh/*_beh.tsv``) of the folder.
+        """
         tsv = Path(tsv)
         if tsv not in self._texts:
             self._texts[tsv] = complete_lines(read_text(tsv))
@@ -90,7 +103,15 @@ class DataFolder:
     def session_header(self, sidecar, *, strict: bool = False) -> dict:
         """The ``SessionInfo`` of one sidecar, read once (as
         :func:`consent.provenance.session_info`: ``{}`` for an unreadable sidecar unless
-        ``strict``, which raises naming it)."""
+        ``strict``, which raises naming it).
+
+        Parameters
+        ----------
+        sidecar : str or Path
+            A session's JSON sidecar.
+        strict : bool, default False
+            Raise for an unreadable sidecar (naming it) instead of giving ``{}``.
+        """
         sidecar = Path(sidecar)
         if sidecar not in self._headers:
             try:
@@ -133,10 +154,16 @@ class DataFolder:
         return dataset_named_simulated(self.path)
 
     # -- the long rows -----------------------------------------------------------------------
+    @fill_doc
     def session_rows(self, *, task: str | None = None, practice: bool = False) -> pd.DataFrame:
         """All trials of all sessions, one row per trial, as
         :func:`analysis.sessions.load_sessions` describes them (of ``task`` only when
-        given; practice trials only with ``practice``)."""
+        given; practice trials only with ``practice``).
+
+        Parameters
+        ----------
+        %(task_practice)s
+        """
         frames = []
         for tsv in self.session_files:
             if task and not tsv.name.endswith(f"_task-{task}_beh.tsv"):
@@ -199,7 +226,13 @@ class DataFolder:
     # -- what the session headers say -------------------------------------------------------
     def header_descriptions(self, key: str) -> dict:
         """The session headers' ``SessionInfo[key]`` dicts (e.g. ``items``,
-        ``choice_blocks``), merged over the sessions; an unreadable sidecar is skipped."""
+        ``choice_blocks``), merged over the sessions; an unreadable sidecar is skipped.
+
+        Parameters
+        ----------
+        key : str
+            The ``SessionInfo`` entry, e.g. ``"items"`` or ``"choice_blocks"``.
+        """
         out = {}
         for sidecar in self.sidecars:
             info = self.session_header(sidecar)
@@ -243,7 +276,15 @@ class DataFolder:
 def session_table(tsv, text: str) -> pd.DataFrame:
     """One session file ``tsv`` from its complete lines ``text`` (a torn last line already
     left out); a file without its header is refused naming it. The answer columns are text,
-    only ``n/a`` missing."""
+    only ``n/a`` missing.
+
+    Parameters
+    ----------
+    tsv : str or Path
+        The session file, named in errors.
+    text : str
+        Its complete lines (:meth:`DataFolder.session_text`).
+    """
     fields = text.split("\n", 1)[0].split("\t")
     if fields[0] != "participant_id":
         raise DataFileError("the first line is not the session header (the file was cut or edited)", tsv, 1)
@@ -263,10 +304,16 @@ def session_table(tsv, text: str) -> pd.DataFrame:
     return table
 
 
+@fill_doc
 def read_participants(data_dir) -> pd.DataFrame:
     """``participants.tsv`` of a data folder as ``participant_id`` (without a ``sub-``
     prefix), ``age`` (years, float; NaN where not given) and ``gender`` (text); an empty
-    table when the file is missing."""
+    table when the file is missing.
+
+    Parameters
+    ----------
+    %(data_dir)s
+    """
     path = Path(data_dir) / "participants.tsv"
     if not path.exists():
         return pd.DataFrame({"participant_id": [], "age": [], "gender": []})

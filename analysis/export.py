@@ -70,6 +70,14 @@ class Export:
     measures: dict = field(default_factory=dict)
 
     def measure(self, column: str) -> str:
+        """The SPSS measure of a wide column: as :attr:`measures` gives it, else
+        ``nominal`` for a coded or text column and ``scale`` for a number.
+
+        Parameters
+        ----------
+        column : str
+            A column of :attr:`wide`.
+        """
         if column in self.measures:
             return self.measures[column]
         numeric = pd.api.types.is_numeric_dtype(self.wide[column])
@@ -100,7 +108,13 @@ class Export:
 def simulated_label(simulated) -> str:
     """The file label of a table whose ``simulated`` column (1/0 per participant) is
     ``simulated``: :attr:`Export.file_label`, also as a purge rewrites it
-    (:mod:`consent.purge`)."""
+    (:mod:`consent.purge`).
+
+    Parameters
+    ----------
+    simulated : sequence of int
+        The ``simulated`` column, 1 (simulated) or 0 per participant.
+    """
     n, k = len(simulated), int(pd.to_numeric(pd.Series(simulated)).sum())
     who = f"{n} participant{'' if n == 1 else 's'}"
     if n and k == n:
@@ -136,6 +150,12 @@ def gender_codes(given=()) -> dict:
 
     >>> gender_codes()
     {'female': 1, 'male': 2, 'non-binary': 3, 'other': 4, 'prefer not to say': 5}
+
+    Parameters
+    ----------
+    given : iterable of str, default ()
+        The genders the participants gave; those the field does not allow are coded after
+        the allowed ones.
     """
     from consent.registry import GENDERS
 
@@ -202,8 +222,14 @@ def additivity_export(data, *, excluded: dict | None = None, demographics=None, 
     items : QuestionnaireData, optional
         The post-session questionnaire's answers (:func:`analysis.questionnaire.answers.from_sessions`),
         one column each; typed text only with ``free_text``.
+    free_text : bool, default False
+        Export the typed text of the post-session items too (left out by default: it may
+        name people).
     simulated : dict, optional
         Participant id -> simulated (:func:`analysis.sessions.synthetic_participants`).
+    ratings_csv : str or Path, optional
+        With a data folder as ``data``: export the answers of this tidy ratings CSV,
+        checked against the folder's tombstones, instead of its sessions.
 
     Returns
     -------
@@ -284,6 +310,17 @@ def style_export(trials, *, demographics=None, simulated=None) -> Export:
     :class:`~analysis.datafolder.DataFolder`, whose rows, demographics and simulated flags
     are then taken.
 
+    Parameters
+    ----------
+    trials : pandas.DataFrame or DataFolder
+        Session rows, or the study's data folder.
+    demographics : pandas.DataFrame, optional
+        ``participants.tsv`` (:func:`analysis.sessions.read_participants`); taken from the
+        folder when ``trials`` is one.
+    simulated : dict, optional
+        Participant id -> simulated (:func:`analysis.sessions.synthetic_participants`);
+        taken from the folder when ``trials`` is one.
+
     Returns
     -------
     Export
@@ -319,6 +356,10 @@ def questionnaire_export(data, *, demographics=None, free_text: bool = False, si
     data : QuestionnaireData or DataFolder
         :func:`analysis.questionnaire.answers.from_sessions`; or a study's data folder,
         whose answers, demographics and simulated flags are then taken.
+    demographics : DataFrame, optional
+        ``participants.tsv`` (:func:`analysis.sessions.read_participants`).
+    free_text : bool, default False
+        Export typed text answers too (left out by default: they may name people).
     simulated : dict, optional
         Participant id -> simulated (:func:`analysis.sessions.synthetic_participants`).
 
@@ -351,7 +392,15 @@ def questionnaire_export(data, *, demographics=None, free_text: bool = False, si
 def group_order(items: dict, groups) -> list:
     """The participant groups in the study's order: those its items' ``sets_group`` name
     (in the session headers), then ``all`` (no group set), then any other group given,
-    sorted, so a group's code does not depend on who took part."""
+    sorted, so a group's code does not depend on who took part.
+
+    Parameters
+    ----------
+    items : dict
+        Item id -> its description in the session headers (``sets_group``: choice -> group).
+    groups : iterable of str
+        The groups the participants are in.
+    """
     from analysis.questionnaire.answers import ALL
 
     defined = list(dict.fromkeys(str(g) for item in items.values() for g in (item.get("sets_group") or {}).values()))
@@ -400,7 +449,15 @@ def choice_order(item: dict, answers) -> list:
     """A choice item's answers in the order the study defines them (its description in
     the session header), so every choice gets the same code in every export, given or
     not; answers the description does not list (or every answer, for files written
-    before the header listed choices) follow in sorted order."""
+    before the header listed choices) follow in sorted order.
+
+    Parameters
+    ----------
+    item : dict
+        The item's description in the session header (its ``choices``).
+    answers : pandas.Series
+        The answers given to it; missing ones are ignored.
+    """
     defined = [str(c) for c in item.get("choices") or []]
     return defined + sorted(set(answers.dropna().astype(str)) - set(defined))
 
@@ -412,6 +469,13 @@ def export_format(path, fmt: str | None = None) -> str:
 
     >>> export_format("x.sav"), export_format("x.csv"), export_format("x.csv", "wide")
     ('sav', 'long', 'wide')
+
+    Parameters
+    ----------
+    path : str or Path
+        The file to write.
+    fmt : {"long", "wide", "sav"}, optional
+        The format asked for; from the extension when omitted.
     """
     suffix = Path(path).suffix.lower()
     if fmt is None:
@@ -426,7 +490,13 @@ def export_format(path, fmt: str | None = None) -> str:
 
 
 def codebook_path(path) -> Path:
-    """``NAME.codebook.csv`` beside the wide CSV ``NAME.csv``."""
+    """``NAME.codebook.csv`` beside the wide CSV ``NAME.csv``.
+
+    Parameters
+    ----------
+    path : str or Path
+        The wide CSV.
+    """
     path = Path(path)
     return path.with_name(f"{path.stem}.codebook.csv")
 
@@ -438,7 +508,23 @@ def write_export(export: Export, path, fmt: str | None = None, *, overwrite: boo
     (:func:`codebook_path`); refuses an existing file unless ``overwrite``. With
     ``data_dir`` (the data folder it was made from, :func:`consent.outputs.home_of`) the
     export is registered there for a later withdrawal. Returns the files written (the
-    table first)."""
+    table first).
+
+    Parameters
+    ----------
+    export : Export
+        The tables to write (:func:`additivity_export`, :func:`style_export`,
+        :func:`questionnaire_export`).
+    path : str or Path
+        The file to write.
+    fmt : {"long", "wide", "sav"}, optional
+        The format; from the extension when omitted (:func:`export_format`).
+    overwrite : bool, default False
+        Replace existing files (the table and, for ``wide``, its codebook).
+    data_dir : str or Path, optional
+        The data folder the export was made from, whose registry then lists it for a later
+        withdrawal; not registered when omitted.
+    """
     fmt = export_format(path, fmt)
     path = Path(path)
     paths = [path] + ([codebook_path(path)] if fmt == "wide" else [])

@@ -20,6 +20,7 @@ import pandas as pd
 
 from analysis.escaping import html_text
 from analysis.tables import COLUMNS, Column, Table, html_table
+from motion_core.infrastructure.docs import fill_doc
 
 #: rows of a table shown in a notebook before it is cut (the CSV files hold them all)
 HTML_ROWS = 20
@@ -52,9 +53,16 @@ class AnalysisResult:
         """The result's tables, file name -> :class:`~analysis.tables.Table` (or DataFrame)."""
         raise NotImplementedError
 
+    @fill_doc
     def write_report(self, out, *, timing=None):
         """Write the tables, figures and ``report.html`` into ``out`` (with the sessions'
-        display timing when given); returns the report's path."""
+        display timing when given); returns the report's path.
+
+        Parameters
+        ----------
+        %(out_report)s
+        %(timing)s
+        """
         raise NotImplementedError(f"{type(self).__name__} writes no report of its own")
 
     @property

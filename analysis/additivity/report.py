@@ -31,6 +31,7 @@ from analysis.mixed import LLF_TOLERANCE, OPTIMIZERS
 from analysis.sample import MIN_PARTICIPANTS, Sample, simulated_tag
 from analysis.results import AnalysisResult
 from analysis.tables import Table, choice_columns, write_table
+from motion_core.infrastructure.docs import fill_doc
 
 
 @dataclass(frozen=True)
@@ -86,8 +87,15 @@ class AdditivityAnalysis(AnalysisResult):
         """The tables the report writes as CSV files, by file name (:func:`tables`)."""
         return tables(self)
 
+    @fill_doc
     def write_report(self, out, *, timing=None) -> Path:
-        """The report: :func:`write_report`."""
+        """The report: :func:`write_report`.
+
+        Parameters
+        ----------
+        %(out_report)s
+        %(timing)s
+        """
         return write_report(self, out, timing=timing)
 
     @property
@@ -182,11 +190,20 @@ class Loaded(NamedTuple):
     synthetic: bool | frozenset   # ids of the simulated participants (False: not known to be simulated, as a CSV)
 
 
+@fill_doc
 def read_additivity(data: DataFolder, *, ratings_csv=None) -> Loaded:
     """The additivity answers of a data folder's sessions, or of a tidy ratings CSV
     (``ratings_csv``; no demographics; not known to be simulated) checked against the
     tombstones of ``data``: ratings of a withdrawn participant are refused, as in a data
-    folder."""
+    folder.
+
+    Parameters
+    ----------
+    %(data_datafolder)s
+    ratings_csv : str or Path, optional
+        A tidy ratings CSV (:func:`analysis.additivity.model.from_csv`) to read instead of
+        the folder's sessions; its participants are checked against the folder's tombstones.
+    """
     if ratings_csv is not None:
         ratings = A.from_csv(ratings_csv)
         gone = data.withdrawn & set(ratings.ratings["participant_id"].astype(str))
@@ -203,26 +220,59 @@ def read_additivity(data: DataFolder, *, ratings_csv=None) -> Loaded:
 def load(source, *, csv: bool = False, withdrawn_from=None) -> Loaded:
     """:func:`read_additivity` of a BIDS data folder, or of a tidy ratings CSV with
     ``csv=True`` checked against the tombstones of ``withdrawn_from`` (a study's data
-    folder; default: the CSV's own folder)."""
+    folder; default: the CSV's own folder).
+
+    Parameters
+    ----------
+    source : str or Path
+        A BIDS data folder, or a tidy ratings CSV with ``csv=True``.
+    csv : bool, default False
+        ``source`` is a tidy ratings CSV.
+    withdrawn_from : str or Path, optional
+        The study's data folder whose ``withdrawn.tsv`` a CSV is checked against; default
+        the CSV's own folder.
+    """
     if csv:
         return read_additivity(DataFolder(home_of(source, csv=True, withdrawn_from=withdrawn_from)), ratings_csv=source)
     return read_additivity(DataFolder.of(source))
 
 
+@fill_doc
 def compute_additivity(data: DataFolder, *, ratings_csv=None) -> AdditivityAnalysis:
     """The additivity analysis (:func:`analyse`) of a data folder's sessions, or of a tidy
-    ratings CSV checked against its tombstones (:func:`read_additivity`)."""
+    ratings CSV checked against its tombstones (:func:`read_additivity`).
+
+    Parameters
+    ----------
+    %(data_datafolder)s
+    ratings_csv : str or Path, optional
+        A tidy ratings CSV to analyse instead of the folder's sessions.
+    """
     loaded = read_additivity(data, ratings_csv=ratings_csv)
     return analyse(loaded.data, demographics=loaded.demographics, withdrawn=loaded.withdrawn,
                    synthetic=loaded.synthetic)
 
 
+@fill_doc
 def analyze(source, out, *, csv: bool = False, withdrawn_from=None, overwrite: bool = False) -> AdditivityAnalysis:
     """Analyse a BIDS data folder (or a tidy CSV with ``csv=True``, checked against the
     tombstones of ``withdrawn_from``) and write figures, CSV tables and ``report.html``
     into ``out``, registered for a later withdrawal in the data folder (for a CSV, the
     folder it is checked against: :func:`consent.outputs.home_of`):
-    :func:`analysis.reporting.report_analysis` of :func:`compute_additivity`."""
+    :func:`analysis.reporting.report_analysis` of :func:`compute_additivity`.
+
+    Parameters
+    ----------
+    source : str or Path
+        A BIDS data folder, or a tidy ratings CSV with ``csv=True``.
+    %(out_report)s
+    csv : bool, default False
+        ``source`` is a tidy ratings CSV.
+    withdrawn_from : str or Path, optional
+        The study's data folder whose ``withdrawn.tsv`` a CSV is checked against (and whose
+        registry lists the report); default the CSV's own folder.
+    %(overwrite_report)s
+    """
     from analysis.reporting import report_analysis
 
     if csv:
@@ -244,7 +294,13 @@ OFFSET_SHOWN = ("class", "capped", "C", "C_ci_low", "C_ci_high", "C_se", "C_part
 
 
 def tables(result: AdditivityAnalysis) -> dict:
-    """The tables written as CSV files, by file name."""
+    """The tables written as CSV files, by file name.
+
+    Parameters
+    ----------
+    result : AdditivityAnalysis
+        The additivity analysis (:func:`analyse`).
+    """
     val = result.validation
     return {t.name: t for t in (
         Table("validation_table", "Validation (cf. Table 5.2): percent of answers naming each class", val,
@@ -267,7 +323,15 @@ def tables(result: AdditivityAnalysis) -> dict:
 
 def report_tables(result: AdditivityAnalysis, named: dict) -> list:
     """``(section heading, tables)`` as the report shows them: the wide tables split
-    into readable parts."""
+    into readable parts.
+
+    Parameters
+    ----------
+    result : AdditivityAnalysis
+        The additivity analysis (:func:`analyse`).
+    named : dict
+        The result's tables by file name (:func:`tables`).
+    """
     rm = result.repeated_measures
     is_rm = rm["test"].str.startswith("repeated")
     summary = named["additivity_summary"]
@@ -310,8 +374,16 @@ def _conditions_side_by_side(result: AdditivityAnalysis) -> pd.DataFrame:
     return result.fit.conditions.drop(columns="capped").merge(capped, on=["class", "condition"], how="left")
 
 
+@fill_doc
 def figures(result: AdditivityAnalysis, folder) -> list:
-    """Write every figure; ``(file name, caption)`` in report order."""
+    """Write every figure; ``(file name, caption)`` in report order.
+
+    Parameters
+    ----------
+    result : AdditivityAnalysis
+        The additivity analysis (:func:`analyse`).
+    %(folder_figure)s
+    """
     syn = {"synthetic": result.synthetic}
     out = [(F.figure_5_5(result.condition_means, folder, **syn),
             "Mean normalized rating (± SE) for each combination of regions with affective motion."),
@@ -331,9 +403,18 @@ def figures(result: AdditivityAnalysis, folder) -> list:
     return out
 
 
+@fill_doc
 def write_report(result: AdditivityAnalysis, out, *, timing=None) -> Path:
     """Write the tables (CSV + JSON sidecar), figures and ``report.html`` into ``out``
-    (with the sessions' display timing when given); returns the report's path."""
+    (with the sessions' display timing when given); returns the report's path.
+
+    Parameters
+    ----------
+    result : AdditivityAnalysis
+        The additivity analysis (:func:`analyse`).
+    %(out_report)s
+    %(timing)s
+    """
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     named = tables(result)
@@ -359,7 +440,13 @@ def write_report(result: AdditivityAnalysis, out, *, timing=None) -> Path:
 
 
 def methods_paragraph(result: AdditivityAnalysis) -> str:
-    """The methods in words, with this analysis's numbers, to paste into a paper."""
+    """The methods in words, with this analysis's numbers, to paste into a paper.
+
+    Parameters
+    ----------
+    result : AdditivityAnalysis
+        The additivity analysis (:func:`analyse`).
+    """
     s = result.sample
     return (
         f"{'Simulated ratings' if result.synthetic is True else 'Ratings'} of {len(s.participants)} participants were "

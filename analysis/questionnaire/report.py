@@ -31,6 +31,7 @@ from analysis.htmlreport import HtmlReport, add_timing
 from analysis.sample import MIN_PARTICIPANTS, Sample, simulated_tag
 from analysis.results import AnalysisResult
 from analysis.tables import Column, Table, write_table
+from motion_core.infrastructure.docs import fill_doc
 
 DF_NOTE = ("df2 is the within-groups df, N − k for N ratings of k levels; df (total) is N − 1, which Etemad "
            "(2014, 9.4.1) printed as the second df (F(17,197) for 11 raters × 18 elements, whose within-groups df "
@@ -60,8 +61,14 @@ EXTRA = {
 }
 
 
+@fill_doc
 def group_sizes(data: Q.QuestionnaireData) -> str:
-    """``11 experienced, 11 naive`` (set by a background item), or that there are none."""
+    """``11 experienced, 11 naive`` (set by a background item), or that there are none.
+
+    Parameters
+    ----------
+    %(data_questionnaire)s
+    """
     groups = data.answers.drop_duplicates("participant_id")["group"].value_counts().sort_index()
     if set(groups.index) == {Q.ALL}:
         return "none set (no background item sets a group)"
@@ -117,8 +124,15 @@ class QuestionnaireAnalysis(AnalysisResult):
         by :meth:`write_report`)."""
         return {t.name: t for t in tables(self)}
 
+    @fill_doc
     def write_report(self, out, *, timing=None) -> Path:
-        """The report: :func:`write_questionnaire_report`."""
+        """The report: :func:`write_questionnaire_report`.
+
+        Parameters
+        ----------
+        %(out_report)s
+        %(timing)s
+        """
         return write_questionnaire_report(self, out, timing=timing)
 
     @property
@@ -141,9 +155,19 @@ class QuestionnaireAnalysis(AnalysisResult):
         return "\n".join(lines + [f"  note: {n}" for n in self.notes])
 
 
+@fill_doc
 def analyse_questionnaire(data: Q.QuestionnaireData, *, demographics: pd.DataFrame | None = None,
                           withdrawn: int = 0, synthetic: bool | set = False, free_text: bool = False) -> QuestionnaireAnalysis:
-    """Run every analysis of the questionnaire answers in ``data``."""
+    """Run every analysis of the questionnaire answers in ``data``.
+
+    Parameters
+    ----------
+    %(data_questionnaire)s
+    %(demographics)s
+    %(withdrawn_count)s
+    %(synthetic_ids)s
+    %(free_text_report)s
+    """
     answers = data.answers
     sample = Sample(tuple(sorted(answers["participant_id"].unique())), {}, withdrawn,
                     demographics if demographics is not None else Sample(()).demographics).with_simulated(synthetic)
@@ -176,7 +200,13 @@ class Loaded(NamedTuple):
 
 def load_answers(source) -> Loaded:
     """The questionnaire answers of a data folder (a :class:`~analysis.datafolder.DataFolder`
-    or its path; typed text kept as typed)."""
+    or its path; typed text kept as typed).
+
+    Parameters
+    ----------
+    source : DataFolder or str or Path
+        The study's data folder, or its path.
+    """
     data = DataFolder.of(source)
     if data.trials.empty:
         raise ParameterError(f"{data}: no session files (sub-*/ses-*/beh/*_beh.tsv)")
@@ -187,7 +217,13 @@ def load_answers(source) -> Loaded:
 def post_session_answers(source):
     """The questionnaire answers in another study's sessions (e.g. an additivity study's
     post-session block), or None when they hold none; ``source`` is a
-    :class:`~analysis.datafolder.DataFolder` or its path."""
+    :class:`~analysis.datafolder.DataFolder` or its path.
+
+    Parameters
+    ----------
+    source : DataFolder or str or Path
+        The study's data folder, or its path.
+    """
     data = DataFolder.of(source)
     trials = data.trials
     if "item_id" not in trials.columns or trials["item_id"].isna().all():
@@ -195,19 +231,35 @@ def post_session_answers(source):
     return Q.from_sessions(trials, data.header_descriptions("items"))
 
 
+@fill_doc
 def compute_questionnaire(data: DataFolder, *, free_text: bool = False) -> QuestionnaireAnalysis:
     """The questionnaire analysis (:func:`analyse_questionnaire`) of a data folder's
-    sessions (typed answers shown with ``free_text``)."""
+    sessions (typed answers shown with ``free_text``).
+
+    Parameters
+    ----------
+    %(data_datafolder)s
+    %(free_text_report)s
+    """
     loaded = load_answers(data)
     return analyse_questionnaire(loaded.answers, demographics=loaded.demographics, withdrawn=loaded.withdrawn,
                                  synthetic=loaded.synthetic, free_text=free_text)
 
 
+@fill_doc
 def analyze_questionnaire(source, out, *, free_text: bool = False, overwrite: bool = False) -> QuestionnaireAnalysis:
     """Analyse a BIDS data folder and write tables, figures and ``report.html`` into ``out``,
     registered in the data folder for a later withdrawal (with ``free_text`` it holds
     typed answers, ``typed_answers.csv``): :func:`analysis.reporting.report_analysis` of
-    :func:`compute_questionnaire`."""
+    :func:`compute_questionnaire`.
+
+    Parameters
+    ----------
+    %(source_data_dir)s
+    %(out_report)s
+    %(free_text_report)s
+    %(overwrite_report)s
+    """
     from analysis.reporting import report_analysis
 
     return report_analysis(source, out, compute_questionnaire, free_text=free_text, overwrite=overwrite)
@@ -301,14 +353,29 @@ def _other_sections(result: QuestionnaireAnalysis, out) -> list:
 
 
 def tables(result: QuestionnaireAnalysis) -> list:
-    """The tables written as CSV files, in report order."""
+    """The tables written as CSV files, in report order.
+
+    Parameters
+    ----------
+    result : QuestionnaireAnalysis
+        The questionnaire analysis (:func:`analyse_questionnaire`).
+    """
     sections = [s for b in result.rating_blocks for s in _block_section(result, b, None)]
     return [t for _, written, _, _ in sections + _other_sections(result, None) for t in written]
 
 
+@fill_doc
 def write_questionnaire_report(result: QuestionnaireAnalysis, out, *, timing=None) -> Path:
     """Write the tables (CSV + JSON sidecar), figures and ``report.html`` (with the
-    sessions' display timing when given); returns the report's path."""
+    sessions' display timing when given); returns the report's path.
+
+    Parameters
+    ----------
+    result : QuestionnaireAnalysis
+        The questionnaire analysis (:func:`analyse_questionnaire`).
+    %(out_report)s
+    %(timing)s
+    """
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     report = HtmlReport(result.title, synthetic=result.synthetic)
@@ -329,7 +396,13 @@ def write_questionnaire_report(result: QuestionnaireAnalysis, out, *, timing=Non
 
 
 def methods_paragraph(result: QuestionnaireAnalysis) -> str:
-    """The methods in words, to paste into a paper."""
+    """The methods in words, to paste into a paper.
+
+    Parameters
+    ----------
+    result : QuestionnaireAnalysis
+        The questionnaire analysis (:func:`analyse_questionnaire`).
+    """
     s = result.sample
     parts = [f"{'Simulated answers' if result.synthetic is True else 'Answers'} of {s.n_included} participants "
              f"({s.age_gender()}) were analysed; a background question set each participant's group where the "

@@ -66,6 +66,15 @@ class RecognitionEvaluation(AnalysisResult):
         return self.facts[key]
 
     def get(self, key, default=None):
+        """A fact of the evaluation, as ``dict.get``.
+
+        Parameters
+        ----------
+        key : str
+            A key of :attr:`facts` (``"name"``, ``"protocols"``, ...).
+        default : object, optional
+            What is returned when the evaluation has no such fact.
+        """
         return self.facts.get(key, default)
 
     def summary(self) -> str:

@@ -94,8 +94,15 @@ class TranslationPerceptionAnalysis(AnalysisResult):
         """The tables the report writes as CSV files, by file name (:func:`tables`)."""
         return {t.name: t for t in tables(self)}
 
+    @fill_doc
     def write_report(self, out, *, timing=None) -> Path:
-        """The report: :func:`write_translation_perception_report`."""
+        """The report: :func:`write_translation_perception_report`.
+
+        Parameters
+        ----------
+        %(out_report)s
+        %(timing)s
+        """
         return write_translation_perception_report(self, out, timing=timing)
 
     def summary(self) -> str:

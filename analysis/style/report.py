@@ -27,6 +27,7 @@ from analysis.htmlreport import HtmlReport, add_timing
 from analysis.sample import MIN_PARTICIPANTS, Sample, simulated_tag
 from analysis.results import AnalysisResult
 from analysis.tables import Table, choice_columns, write_table
+from motion_core.infrastructure.docs import fill_doc
 
 RECOGNITION_CONDITIONS = ("translated", "original", "neutral")
 ANOVA_SHOWN = ("theme", "effect", "F", "df1", "df2", "p", "effect_size", "effect_size_measure", "note")
@@ -80,8 +81,15 @@ class StyleAnalysis(AnalysisResult):
             else []
         return {t.name: t for t in [t for s in sections(self) for t in s.written] + checks}
 
+    @fill_doc
     def write_report(self, out, *, timing=None) -> Path:
-        """The report: :func:`write_style_report`."""
+        """The report: :func:`write_style_report`.
+
+        Parameters
+        ----------
+        %(out_report)s
+        %(timing)s
+        """
         return write_style_report(self, out, timing=timing)
 
     def summary(self) -> str:
@@ -102,11 +110,21 @@ class StyleAnalysis(AnalysisResult):
         return "\n".join(lines + [f"  note: {n}" for n in self.notes])
 
 
+@fill_doc
 def analyse_style(trials: pd.DataFrame, *, demographics: pd.DataFrame | None = None, withdrawn: int = 0,
                   synthetic: bool | set = False) -> StyleAnalysis:
     """Run the analyses of the blocks present in ``trials`` (session rows,
     :func:`analysis.sessions.load_sessions`). Raises :class:`ParameterError` when
-    there are no trials."""
+    there are no trials.
+
+    Parameters
+    ----------
+    trials : pandas.DataFrame
+        Session rows (:func:`analysis.sessions.load_sessions`), at least one.
+    %(demographics)s
+    %(withdrawn_count)s
+    %(synthetic_ids)s
+    """
     if trials.empty:
         raise ParameterError("no trials to analyse")
     blocks = tuple(sorted(set(trials["block"])))
@@ -136,23 +154,43 @@ def analyse_style(trials: pd.DataFrame, *, demographics: pd.DataFrame | None = N
 def load_trials(source) -> pd.DataFrame:
     """The session rows of a style study's data folder (a
     :class:`~analysis.datafolder.DataFolder` or its path); :class:`ParameterError` when it
-    has none."""
+    has none.
+
+    Parameters
+    ----------
+    source : DataFolder or str or Path
+        The study's data folder, or its path.
+    """
     data = DataFolder.of(source)
     if data.trials.empty:
         raise ParameterError(f"{data}: no session files (sub-*/ses-*/beh/*_beh.tsv)")
     return data.trials
 
 
+@fill_doc
 def compute_style(data: DataFolder) -> StyleAnalysis:
-    """The style analysis (:func:`analyse_style`) of a data folder's sessions."""
+    """The style analysis (:func:`analyse_style`) of a data folder's sessions.
+
+    Parameters
+    ----------
+    %(data_datafolder)s
+    """
     return analyse_style(load_trials(data), demographics=data.participants, withdrawn=len(data.withdrawn),
                          synthetic=data.simulated)
 
 
+@fill_doc
 def analyze_style(source, out, *, overwrite: bool = False) -> StyleAnalysis:
     """Read a BIDS data folder of a style study and write tables, figures and
     ``report.html`` into ``out``: :func:`analysis.reporting.report_analysis` of
-    :func:`compute_style`."""
+    :func:`compute_style`.
+
+    Parameters
+    ----------
+    %(source_data_dir)s
+    %(out_report)s
+    %(overwrite_report)s
+    """
     from analysis.reporting import report_analysis
 
     return report_analysis(source, out, compute_style, overwrite=overwrite)
@@ -175,7 +213,13 @@ class Section:
 
 
 def sections(result: StyleAnalysis) -> list:
-    """The report's sections for the blocks present."""
+    """The report's sections for the blocks present.
+
+    Parameters
+    ----------
+    result : StyleAnalysis
+        The style analysis (:func:`analyse_style`).
+    """
     out = []
     if result.anova is not None:
         between, within = (result.anova[result.anova["design"] == d] for d in ("between", "within"))
@@ -204,9 +248,18 @@ def sections(result: StyleAnalysis) -> list:
     return out
 
 
+@fill_doc
 def write_style_report(result: StyleAnalysis, out, *, timing=None) -> Path:
     """Write the tables (CSV + JSON sidecar), figures and ``report.html`` (with the
-    sessions' display timing when given); returns the report's path."""
+    sessions' display timing when given); returns the report's path.
+
+    Parameters
+    ----------
+    result : StyleAnalysis
+        The style analysis (:func:`analyse_style`).
+    %(out_report)s
+    %(timing)s
+    """
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     report = HtmlReport(result.title, synthetic=result.synthetic)
@@ -228,7 +281,13 @@ def write_style_report(result: StyleAnalysis, out, *, timing=None) -> Path:
 
 
 def methods_paragraph(result: StyleAnalysis) -> str:
-    """The methods in words, for the blocks present, to paste into a paper."""
+    """The methods in words, for the blocks present, to paste into a paper.
+
+    Parameters
+    ----------
+    result : StyleAnalysis
+        The style analysis (:func:`analyse_style`).
+    """
     s = result.sample
     parts = [f"{'Simulated answers' if result.synthetic is True else 'Answers'} of {s.n_included} participants "
              f"({s.age_gender()}) were analysed."]

@@ -77,6 +77,36 @@ docdict["source_data_dir"] = """
 source : str or Path
     The study's data folder (a BIDS dataset of session files), read once."""
 
+docdict["data_datafolder"] = """
+data : analysis.datafolder.DataFolder
+    The study's data folder, each of its files read once and withdrawn participants'
+    sessions refused (:meth:`analysis.datafolder.DataFolder.of`)."""
+
+docdict["overwrite_report"] = """
+overwrite : bool, default False
+    Write the report into a folder that holds other things
+    (:func:`analysis.htmlreport.report_folder`); without it such a folder is refused."""
+
+docdict["task_practice"] = """
+task : str, optional
+    Only the session files of this BIDS task (``*_task-<task>_beh.tsv``); all by default.
+practice : bool, default False
+    Keep the practice trials (left out by default)."""
+
+docdict["data_dir_or_folder"] = """
+data_dir : str or Path or analysis.datafolder.DataFolder
+    The study's data folder (a BIDS dataset of session files), or the
+    :class:`~analysis.datafolder.DataFolder` that has read it."""
+
+docdict["withdrawn_count"] = """
+withdrawn : int, default 0
+    How many participants withdrew, for the sample's description."""
+
+docdict["free_text_report"] = """
+free_text : bool, default False
+    Show the typed answers in the report (``typed_answers.csv``); left out by default,
+    since typed text may name people."""
+
 docdict["timing"] = """
 timing : pandas.DataFrame, optional
     The sessions' display timing (:func:`analysis.sessions.display_timing`), shown in
