@@ -39,7 +39,15 @@ START = datetime(2026, 1, 1, tzinfo=timezone.utc)   # simulated sessions happen 
 
 
 def participant_rng(seed: int, pid: str):
-    """The random stream of one simulated participant (the same in files and autopilot)."""
+    """The random stream of one simulated participant (the same in files and autopilot).
+
+    Parameters
+    ----------
+    seed : int
+        The simulation's seed.
+    pid : str
+        The participant's id; with the seed it picks the stream.
+    """
     return np.random.default_rng([seed, int.from_bytes(pid.encode(), "little") % (2 ** 32)])
 
 
@@ -69,7 +77,13 @@ def _row(study, trial, key, pid, t, rng, state) -> tuple[dict, float]:
 
 def built_type(study_path) -> str | None:
     """The study type whose builder wrote the built ``study.yaml`` (its first line,
-    ``# written by 'affectlab TYPE build'``), or None for a study written by hand."""
+    ``# written by 'affectlab TYPE build'``), or None for a study written by hand.
+
+    Parameters
+    ----------
+    study_path : str or Path
+        A ``study.yaml``; an unreadable file gives None.
+    """
     try:
         with open(study_path, encoding="utf-8") as fh:
             first = fh.readline()
@@ -81,7 +95,15 @@ def built_type(study_path) -> str | None:
 
 def check_study_type(study_path, kind: str) -> None:
     """Refuse (ParameterError) to simulate ``kind`` participants for a study another
-    type's builder wrote, before anything is written."""
+    type's builder wrote, before anything is written.
+
+    Parameters
+    ----------
+    study_path : str or Path
+        The built ``study.yaml``.
+    kind : str
+        The study type asked to simulate.
+    """
     _refuse_other_type(f"{Path(study_path).parent} is a {{built}} study", built_type(study_path), kind, "simulate")
 
 
@@ -90,7 +112,13 @@ def data_type(data_dir) -> str | None:
     (``SessionInfo.study_type``), else the type of the built study it lies in (the default
     ``STUDY/data``), else None (data of a hand-written study, or written before sessions
     recorded it). ``data_dir`` may be an :class:`analysis.datafolder.DataFolder` (its
-    headers are then read once, for the analysis too)."""
+    headers are then read once, for the analysis too).
+
+    Parameters
+    ----------
+    data_dir : str or Path or analysis.datafolder.DataFolder
+        The data folder.
+    """
     from consent.provenance import session_info, sidecars
 
     if hasattr(data_dir, "recorded_study_type"):   # a DataFolder: the headers it has read
@@ -106,7 +134,17 @@ def data_type(data_dir) -> str | None:
 def check_data_type(data_dir, kind: str, action: str = "analyze") -> None:
     """Refuse (ParameterError) to ``action`` (analyze, export) with ``kind``'s command a
     data folder that holds another study type's sessions, naming the type and the command
-    that reads it."""
+    that reads it.
+
+    Parameters
+    ----------
+    data_dir : str or Path or analysis.datafolder.DataFolder
+        The data folder.
+    kind : str
+        The study type whose command was run.
+    action : str, default "analyze"
+        The action, for the message (``analyze``, ``export``).
+    """
     _refuse_other_type(f"{data_dir} holds {{built}} sessions", data_type(data_dir), kind, action)
 
 
@@ -121,7 +159,27 @@ def simulate_sessions(study_path, n_participants: int, data_dir, *, answers, mod
     """Write ``n_participants`` simulated sessions of ``study_path`` into ``data_dir`` in the
     runner's file format; the dataset and every session header say SYNTHETIC. A folder
     that holds a real session is refused before anything is written. Returns the
-    participants' ids."""
+    participants' ids.
+
+    Parameters
+    ----------
+    study_path : str or Path
+        The built ``study.yaml``.
+    n_participants : int
+        How many participants to write, at least 1.
+    data_dir : str or Path
+        The BIDS data folder, created if new; the next free ids are taken.
+    answers : callable
+        ``answers(model, study, pid, session, rng) -> {trial_index: key}``, the type's
+        simulated participant (:func:`trial_answers`).
+    model : object
+        The observer model ``answers`` reads (a dataclass), recorded in each session header.
+    seed : int, default 0
+        Seed of the participants' ages, genders and answers: the same seed writes the same
+        sessions.
+    progress : bool, default False
+        Show a progress bar on standard error.
+    """
     from tqdm import tqdm
 
     from motion_core._checks import check_int
@@ -194,19 +252,56 @@ def trial_answers(participant):
 
 
 def choice_key(block, choice: str) -> str:
-    """The number key of ``choice`` in a choice ``block`` (1 for its first choice)."""
+    """The number key of ``choice`` in a choice ``block`` (1 for its first choice).
+
+    Parameters
+    ----------
+    block : studies.config.ChoiceBlock
+        A choice block (its ``choices``).
+    choice : str
+        One of its choices.
+    """
     return str(block.choices.index(choice) + 1)
 
 
 def rating_key(block, value: float) -> str:
     """The key of the rating nearest ``value`` on a rating ``block``'s scale (rounded,
-    clipped to the scale)."""
+    clipped to the scale).
+
+    Parameters
+    ----------
+    block : studies.config.RatingBlock
+        A rating block (its ``scale``).
+    value : float
+        The rating wanted, in scale units.
+    """
     return str(int(np.clip(np.round(value), block.scale.min, block.scale.max)))
 
 
 def autopilot_plan(answers, model, study_path, pid: str, session: int = 1, *, seed: int = 0, age: int = 30,
                    gender: str = "female") -> dict:
-    """An autopilot plan that answers the real session as ``answers`` would."""
+    """An autopilot plan that answers the real session as ``answers`` would.
+
+    Parameters
+    ----------
+    answers : callable
+        ``answers(model, study, pid, session, rng) -> {trial_index: key}``, the type's
+        simulated participant (:func:`trial_answers`).
+    model : object
+        The observer model ``answers`` reads (a dataclass), recorded in each session header.
+    study_path : str or Path
+        The study YAML the session runs.
+    pid : str
+        The participant's id.
+    session : int, default 1
+        The session number.
+    seed : int, default 0
+        With ``pid``, the participant's random stream (:func:`participant_rng`).
+    age : int, default 30
+        Years, typed into the participant fields.
+    gender : str, default "female"
+        Chosen in the participant fields.
+    """
     study = load_study(study_path)
     keys = answers(model, study, pid, session, participant_rng(seed, pid))
     return {"consent": "agree", "fields": {"gender": gender, "age": str(age)},
@@ -222,8 +317,10 @@ def confusion_choices(confusion: dict, n_participants: int, rng, *, exact: bool 
         Shown class -> {named class: share of raters naming it} (each row sums to 1),
         e.g. a published validation table.
     n_participants : int
+        How many raters.
     rng : numpy.random.Generator
-    exact : bool
+        The source of every draw (and of which raters get the minority answers).
+    exact : bool, default True
         Each share becomes ``round(share * n)`` raters (largest remainders keep the row's
         total at ``n``), so a table of a study with ``n`` raters comes back exactly; the
         minority answers go to different raters where they can (as a few raters who each

@@ -107,6 +107,53 @@ free_text : bool, default False
     Show the typed answers in the report (``typed_answers.csv``); left out by default,
     since typed text may name people."""
 
+# -- a study type's members (studies.study_types.StudyType) -----------------------------
+
+docdict["study_config"] = """
+study : pydantic.BaseModel
+    The study configuration, read and validated by the type's ``load``."""
+
+docdict["report_build"] = """
+report : dict
+    The build report the type's ``build`` returned (counts of what it wrote)."""
+
+docdict["out_built"] = """
+out : str or Path
+    The folder the study was built into."""
+
+docdict["study_yaml_simulate"] = """
+study_yaml : str or Path
+    The ``study.yaml`` of a built study folder (one this type's builder wrote).
+n : int
+    How many simulated participants to write, at least 1.
+data_dir : str or Path
+    The BIDS data folder the sessions are written into, created if new, the next free
+    ids taken in one that has participants; a folder holding a real session is refused.
+seed : int, default 0
+    Seed of every random choice: the same seed writes the same answers.
+progress : bool, default False
+    Show a progress bar on standard error."""
+
+docdict["data_action"] = """
+data : analysis.datafolder.DataFolder or str or Path
+    The study's data folder as the driver checked and read it once, or the path of a
+    CSV for a type with a ``--csv`` option."""
+
+docdict["result_summary"] = """
+result : analysis.results.AnalysisResult
+    What the type's ``analyze`` returned.
+out : str or Path
+    The report folder it wrote."""
+
+docdict["actions_type"] = """
+actions : argparse._SubParsersAction
+    The actions of ``affectlab NAME``; each parser added sets its ``run``."""
+
+docdict["options_action"] = """
+**options : dict
+    The values of the type's extra options of this action (:attr:`StudyType.options`),
+    by argparse ``dest``."""
+
 docdict["timing"] = """
 timing : pandas.DataFrame, optional
     The sessions' display timing (:func:`analysis.sessions.display_timing`), shown in

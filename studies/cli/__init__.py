@@ -34,6 +34,14 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv=None) -> int:
+    """Run ``affectlab`` on ``argv``; returns the exit status (2 for bad input, its one line
+    on stderr).
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        The command line after ``affectlab``; ``sys.argv[1:]`` when omitted.
+    """
     from motion_core.errors import AffectlabError
 
     args = build_parser().parse_args(argv)

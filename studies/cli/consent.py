@@ -2,6 +2,14 @@
 
 
 def add_parser(sub):
+    """Add the ``affectlab consent`` parser to ``sub``.
+
+    Parameters
+    ----------
+    sub : argparse._SubParsersAction
+        The subcommands of ``affectlab``: the command's parser is added to it, with its
+        ``run`` function as the ``run`` default.
+    """
     p = sub.add_parser("consent", help="consent forms")
     actions = p.add_subparsers(dest="action", metavar="ACTION", required=True)
     r = actions.add_parser("print", help="write a consent form as HTML or PDF for paper sessions")
@@ -13,6 +21,15 @@ def add_parser(sub):
 
 
 def run(args):
+    """Run ``affectlab consent print``; returns the exit status (0).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``form`` (a form's .md or ``example``), ``output``
+        (``.html`` or ``.pdf``), ``values`` (a YAML of placeholder values, optional) and
+        ``draft`` (allow unfilled placeholders).
+    """
     from pathlib import Path
 
     from consent.forms import load_form, load_values

@@ -2,6 +2,14 @@
 
 
 def add_parser(sub):
+    """Add the ``affectlab convert`` parser to ``sub``.
+
+    Parameters
+    ----------
+    sub : argparse._SubParsersAction
+        The subcommands of ``affectlab``: the command's parser is added to it, with its
+        ``run`` function as the ``run`` default.
+    """
     p = sub.add_parser("convert", help="convert AMC/ASF or BVH to BVH")
     p.add_argument("input", help="a .bvh or .amc file")
     p.add_argument("output", help="the .bvh file to write")
@@ -11,6 +19,15 @@ def add_parser(sub):
 
 
 def run(args):
+    """Run ``affectlab convert``; returns the exit status (0).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``input`` (a .bvh or .amc file), ``output`` (the .bvh to
+        write), ``asf`` (an .amc's skeleton, optional) and ``fps`` (an .amc's frame rate,
+        optional).
+    """
     from motion_core.bvh import write_bvh
     from motion_core.errors import ParameterError
     from motion_core.io import load_motion

@@ -2,6 +2,14 @@
 
 
 def add_parser(sub):
+    """Add the ``affectlab cycles`` parser to ``sub``.
+
+    Parameters
+    ----------
+    sub : argparse._SubParsersAction
+        The subcommands of ``affectlab``: the command's parser is added to it, with its
+        ``run`` function as the ``run`` default.
+    """
     p = sub.add_parser("cycles", help="segment a walk into loopable gait cycles")
     p.add_argument("file", help="a .bvh or .amc walk")
     p.add_argument("-o", "--output", required=True, help="folder for the cycle files and cycles.csv")
@@ -13,6 +21,14 @@ def add_parser(sub):
 
 
 def parse_ranges(text):
+    """``--ranges`` as ``(start, stop)`` pairs of frames; a part that is not ``START:STOP``
+    is refused (ParameterError).
+
+    Parameters
+    ----------
+    text : str
+        ``START:STOP[,START:STOP...]``, integers, STOP the cycle's closing frame.
+    """
     from motion_core.errors import ParameterError
 
     out = []
@@ -26,6 +42,15 @@ def parse_ranges(text):
 
 
 def run(args):
+    """Run ``affectlab cycles``; returns the exit status (0).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``file`` (a .bvh or .amc walk), ``output`` (the folder for
+        the cycles), ``asf``, ``method`` (``auto``, ``hip`` or ``foot``), ``ranges`` (manual
+        cycles, optional) and ``all`` (also write rejected cycles).
+    """
     from motion_core.cycles import cycles_from_ranges, segment_cycles, write_cycles
     from motion_core.io import load_motion
 

@@ -2,6 +2,14 @@
 
 
 def add_parser(sub):
+    """Add the ``affectlab demo`` parser to ``sub``.
+
+    Parameters
+    ----------
+    sub : argparse._SubParsersAction
+        The subcommands of ``affectlab``: the command's parser is added to it, with its
+        ``run`` function as the ``run`` default.
+    """
     p = sub.add_parser("demo", help="run the main job on the built-in SYNTHETIC walker (no data needed)")
     p.add_argument("-o", "--output", default="demo_output",
                    help="output folder: new, empty, or an earlier demo output (which is replaced); default demo_output")
@@ -12,6 +20,14 @@ def add_parser(sub):
 
 
 def run(args):
+    """Run ``affectlab demo``; returns the exit status (0).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``output`` (the demo's folder), ``actors`` and ``trials``
+        (of the synthetic walker) and ``quiet`` (no progress bar).
+    """
     from studies.demo import run_demo
 
     summary = run_demo(args.output, actors=args.actors, trials=args.trials, progress=not args.quiet)

@@ -12,6 +12,14 @@ USAGE = ("affectlab editor NEUTRAL.bvh|STUDY_DIR --out SESSIONS_DIR [--expert ID
 
 
 def add_parser(sub):
+    """Add the ``affectlab editor`` parser to ``sub``.
+
+    Parameters
+    ----------
+    sub : argparse._SubParsersAction
+        The subcommands of ``affectlab``: the command's parser is added to it, with its
+        ``run`` function as the ``run`` default.
+    """
     p = sub.add_parser("editor", usage=USAGE, help="the expert feature editor (a local web page) and aggregation",
                        description="Serve the expert feature editor on 127.0.0.1 (prints the address to open, "
                                    "with its token), or aggregate the experts' saved sets (Eq. 7.5).")
@@ -26,6 +34,16 @@ def add_parser(sub):
 
 
 def run(args):
+    """Run ``affectlab editor``: serve the editor, or aggregate with ``aggregate
+    SESSIONS_DIR``; returns the exit status (0).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``target`` (a neutral BVH or a built synthesis study
+        folder; or ``aggregate`` and a sessions folder), ``out``, ``expert`` (an expert id,
+        optional) and ``port`` (0: a free one).
+    """
     from motion_core._checks import check_int
     from motion_core.errors import ParameterError
 
@@ -41,6 +59,19 @@ def run(args):
 
 
 def run_serve(source_path, out, expert, port):
+    """Serve the feature editor on 127.0.0.1 until Ctrl+C; returns 0.
+
+    Parameters
+    ----------
+    source_path : str or Path
+        A neutral BVH (best an average cycle) or a built synthesis study folder.
+    out : str or Path
+        The sessions folder: new, or one of earlier sessions to resume (checked first).
+    expert : str or None
+        Open this expert's session directly (1 to 32 letters and digits).
+    port : int
+        The port on 127.0.0.1, 0 to 65535; 0 takes a free one.
+    """
     from studies.editor.server import serve
     from studies.editor.sessions import check_sessions_folder
     from studies.editor.source import load_source
@@ -63,6 +94,15 @@ def run_serve(source_path, out, expert, port):
 
 
 def run_aggregate(sessions, out):
+    """Aggregate the experts' saved feature sets (Eq. 7.5) and print the summary; returns 0.
+
+    Parameters
+    ----------
+    sessions : str or Path
+        The editor's sessions folder.
+    out : str or Path
+        The features folder to write.
+    """
     from studies.editor.aggregate import aggregate_sessions
 
     result = aggregate_sessions(sessions, out)

@@ -3,6 +3,14 @@ import json
 
 
 def add_parser(sub):
+    """Add the ``affectlab info`` parser to ``sub``.
+
+    Parameters
+    ----------
+    sub : argparse._SubParsersAction
+        The subcommands of ``affectlab``: the command's parser is added to it, with its
+        ``run`` function as the ``run`` default.
+    """
     p = sub.add_parser("info", help="frames, fps, joints, DOFs, skeleton family and regions of a motion file")
     p.add_argument("file", help="a .bvh, .amc or .c3d file")
     p.add_argument("--asf", help="skeleton for an .amc file (default: the .asf beside it)")
@@ -11,6 +19,14 @@ def add_parser(sub):
 
 
 def run(args):
+    """Run ``affectlab info``; returns the exit status (0).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``file`` (a .bvh, .amc or .c3d file), ``asf`` (an .amc's
+        skeleton, optional) and ``json`` (print one JSON object).
+    """
     from motion_core.io import describe, load_motion
 
     facts = describe(load_motion(args.file, asf=args.asf))

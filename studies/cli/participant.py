@@ -4,6 +4,14 @@ import sys
 
 
 def add_parser(sub):
+    """Add the ``affectlab participant`` parser and its actions to ``sub``.
+
+    Parameters
+    ----------
+    sub : argparse._SubParsersAction
+        The subcommands of ``affectlab``: the command's parser is added to it, with its
+        ``run`` function as the ``run`` default.
+    """
     p = sub.add_parser("participant", help="list participants, withdraw one, look up one's contact")
     actions = p.add_subparsers(dest="action", metavar="ACTION", required=True)
     specs = (("list", "ids and status (never names)", run_list),
@@ -40,6 +48,15 @@ def _registry(args):
 
 
 def run_list(args):
+    """Print every participant's id, status, sessions, data and note as TSV (never names);
+    returns 0.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``data`` (the study's data folder), ``private`` and
+        ``key_file`` (optional).
+    """
     rows = _registry(args).status()
     print("participant_id\tstatus\tsessions\tdata\tnote")
     for r in rows:
@@ -48,6 +65,15 @@ def run_list(args):
 
 
 def run_withdraw(args):
+    """Withdraw one participant (asked first unless ``yes``), and with ``purge_outputs``
+    remove them from the outputs that hold them; returns the exit status.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``id``, ``data`` (the study's data folder), ``private`` and
+        ``key_file`` (optional), ``yes`` and ``purge_outputs``.
+    """
     from consent.outputs import outputs_including
     from consent.registry import WithdrawnError, check_participant_id
 
@@ -130,6 +156,14 @@ def _has_rows(path) -> bool:
 
 
 def run_contact(args):
+    """Print one participant's identifying details (the access is logged); returns 0.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``id``, ``data`` (the study's data folder), ``private`` and
+        ``key_file`` (optional) and ``who`` (who looks it up; default the login name).
+    """
     import getpass
 
     identity = _registry(args).contact(args.id, who=args.who or getpass.getuser())
@@ -141,12 +175,29 @@ def run_contact(args):
 
 
 def run_recover(args):
+    """Restore the identity store's previous generation; returns 0.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``data`` (the study's data folder), ``private`` and
+        ``key_file`` (optional).
+    """
     count = _registry(args).identities.recover()
     print(f"restored the previous generation of the identity store: {count} participants")
     return 0
 
 
 def run_unlock(args):
+    """Release the session claim of a session that no longer runs (asked first unless
+    ``yes``); returns the exit status.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``id``, ``data`` (the study's data folder), ``private`` and
+        ``key_file`` (optional) and ``yes``.
+    """
     from consent.registry import STALE_CLAIM_HOURS, check_participant_id, read_claim
 
     pid = check_participant_id(args.id)

@@ -3,6 +3,14 @@ import argparse
 
 
 def add_parser(sub):
+    """Add the ``affectlab preview`` parser to ``sub``.
+
+    Parameters
+    ----------
+    sub : argparse._SubParsersAction
+        The subcommands of ``affectlab``: the command's parser is added to it, with its
+        ``run`` function as the ``run`` default.
+    """
     p = sub.add_parser("preview", help="play a study's stimuli in the session window; nothing is recorded")
     p.add_argument("study", help="a built study folder (its study.yaml) or a study YAML")
     p.add_argument("--stimulus", metavar="ID", help="only this stimulus")
@@ -13,6 +21,15 @@ def add_parser(sub):
 
 
 def run(args):
+    """Run ``affectlab preview``; returns the exit status (0).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``study`` (a built study folder or a study YAML),
+        ``stimulus`` (one stimulus id, optional), ``screen``, ``fullscreen`` and
+        ``autopilot`` (a plan of keys, for tests).
+    """
     from pathlib import Path
 
     from studies.session.preview import preview

@@ -3,6 +3,14 @@ chapters 4-9) beside the published values, into ``DIR/index.html``."""
 
 
 def add_parser(sub):
+    """Add the ``affectlab reproduce`` parser to ``sub``.
+
+    Parameters
+    ----------
+    sub : argparse._SubParsersAction
+        The subcommands of ``affectlab``: the command's parser is added to it, with its
+        ``run`` function as the ``run`` default.
+    """
     p = sub.add_parser("reproduce", help="regenerate the thesis's figures and tables beside the published values")
     p.add_argument("-o", "--output", required=True, help="output folder (index.html, figures, manifest.json)")
     p.add_argument("--chapter", type=int, nargs="+", choices=(4, 5, 6, 7, 8, 9), default=[4, 5, 6, 7, 8, 9],
@@ -22,6 +30,15 @@ def add_parser(sub):
 
 
 def run(args):
+    """Run ``affectlab reproduce``; returns the exit status (0).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``output`` (the folder), ``chapter`` (chapters 4 to 9),
+        ``data`` (the Bandai folder, optional), ``quick``, ``part`` (part names, optional),
+        ``force`` (recompute unchanged parts) and ``quiet``.
+    """
     from analysis.reproduction_report import agreements_text, parts_text
     from studies.reproduce import run_reproduction
 

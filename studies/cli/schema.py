@@ -2,6 +2,14 @@
 
 
 def add_parser(sub):
+    """Add the ``affectlab schema`` parser to ``sub``.
+
+    Parameters
+    ----------
+    sub : argparse._SubParsersAction
+        The subcommands of ``affectlab``: the command's parser is added to it, with its
+        ``run`` function as the ``run`` default.
+    """
     from studies.schemas import SCHEMAS
 
     p = sub.add_parser("schema", help="print the JSON Schema of a configuration format")
@@ -11,6 +19,14 @@ def add_parser(sub):
 
 
 def run(args):
+    """Run ``affectlab schema``; returns the exit status (0).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``name`` (a configuration format, optional) and
+        ``markdown`` (print the reference of every format).
+    """
     from motion_core.errors import ParameterError
     from studies.schemas import SCHEMAS, json_schema, reference_markdown
 

@@ -3,7 +3,16 @@ import sys
 
 
 def add_run_options(p, *, data_required: bool = True):
-    """The options every ``run`` command takes (this one and each study type's)."""
+    """The options every ``run`` command takes (this one and each study type's).
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+        The ``run`` command's parser.
+    data_required : bool, default True
+        Whether ``--data`` must be given (a built study's ``run`` defaults it to the study's
+        ``data`` folder).
+    """
     p.add_argument("--participant", required=True, help="pseudonymous id such as P007, or 'new' for the next free one")
     p.add_argument("--data", required=data_required, help="the study's BIDS data folder")
     p.add_argument("--private", help="consent records and identity store (default: DATA.private)")
@@ -16,6 +25,14 @@ def add_run_options(p, *, data_required: bool = True):
 
 
 def add_parser(sub):
+    """Add the ``affectlab session run`` parser to ``sub``.
+
+    Parameters
+    ----------
+    sub : argparse._SubParsersAction
+        The subcommands of ``affectlab``: the command's parser is added to it, with its
+        ``run`` function as the ``run`` default.
+    """
     p = sub.add_parser("session", help="run a study session in PsychoPy")
     actions = p.add_subparsers(dest="action", metavar="ACTION", required=True)
     r = actions.add_parser("run", help="consent, participant fields, then the study's blocks")
@@ -25,6 +42,16 @@ def add_parser(sub):
 
 
 def run(args):
+    """Run one PsychoPy session of a study YAML (:func:`studies.session.run_session`);
+    returns the exit status (0 completed, 3 refused, 4 aborted).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``study`` (the study YAML), ``participant`` (an id or
+        ``new``), ``data``, ``private``, ``key_file``, ``experimenter``, ``screen``,
+        ``fullscreen``, ``resume`` and ``autopilot`` (a plan of answers, optional).
+    """
     from studies.session import run_session
 
     outcome = run_session(args.study, participant=args.participant, data_dir=args.data, private_dir=args.private,

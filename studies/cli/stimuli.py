@@ -2,6 +2,14 @@
 
 
 def add_parser(sub):
+    """Add the ``affectlab stimuli render|sheet`` parsers to ``sub``.
+
+    Parameters
+    ----------
+    sub : argparse._SubParsersAction
+        The subcommands of ``affectlab``: the command's parser is added to it, with its
+        ``run`` function as the ``run`` default.
+    """
     p = sub.add_parser("stimuli", help="point-light and stick-figure stimulus sets")
     actions = p.add_subparsers(dest="action", metavar="ACTION", required=True)
     r = actions.add_parser("render", help="render every stimulus of a YAML spec")
@@ -17,6 +25,14 @@ def add_parser(sub):
 
 
 def run_render(args):
+    """Render every stimulus of a stimulus-set YAML; returns 0.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``spec`` (the stimulus-set YAML), ``output`` (the folder),
+        ``overwrite`` (replace a set there) and ``quiet`` (no progress bar).
+    """
     from stimuli.stimulus_set import load_spec, render_set
 
     manifest = render_set(load_spec(args.spec), args.output, progress=not args.quiet, overwrite=args.overwrite)
@@ -25,6 +41,14 @@ def run_render(args):
 
 
 def run_sheet(args):
+    """Draw key frames of every stimulus of a built study; returns 0.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``study_dir`` (a built study folder) and ``output``
+        (``FILE.png``).
+    """
     from stimuli.output import build_sheet
 
     pages = build_sheet(args.study_dir, args.output)

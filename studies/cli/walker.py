@@ -2,6 +2,14 @@
 
 
 def add_parser(sub):
+    """Add the ``affectlab walker`` parser to ``sub``.
+
+    Parameters
+    ----------
+    sub : argparse._SubParsersAction
+        The subcommands of ``affectlab``: the command's parser is added to it, with its
+        ``run`` function as the ``run`` default.
+    """
     from motion_core.walker import STYLES
 
     p = sub.add_parser("walker", help="write a SYNTHETIC walk from the procedural walker")
@@ -15,6 +23,14 @@ def add_parser(sub):
 
 
 def run(args):
+    """Run ``affectlab walker``; returns the exit status (0).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``style``, ``actor`` and ``trial`` (1-based), ``cycles``,
+        ``fps`` and ``output`` (the .bvh to write).
+    """
     from motion_core.walker import generate_walk, write_walk
 
     clip = generate_walk(args.style, actor_index=args.actor, trial=args.trial, cycles=args.cycles, fps=args.fps)

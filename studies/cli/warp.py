@@ -2,6 +2,14 @@
 
 
 def add_parser(sub):
+    """Add the ``affectlab warp`` parser to ``sub``.
+
+    Parameters
+    ----------
+    sub : argparse._SubParsersAction
+        The subcommands of ``affectlab``: the command's parser is added to it, with its
+        ``run`` function as the ``run`` default.
+    """
     p = sub.add_parser("warp", help="align a clip to a reference by correlation-optimized time warping")
     p.add_argument("input", help="the clip to warp (.bvh or .amc)")
     p.add_argument("reference", help="the clip to align to (same skeleton)")
@@ -20,6 +28,16 @@ def add_parser(sub):
 
 
 def run(args):
+    """Run ``affectlab warp``; returns the exit status (0).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``input`` and ``reference`` (clips of one skeleton),
+        ``output`` (the warped .bvh), ``segment`` and ``slack`` (frames) or ``auto`` (search
+        them, with ``distortion_weight``), ``weights`` (``full``, ``legs`` or ``arms``),
+        ``plot`` and ``search_plot`` (PNG files, optional).
+    """
     from motion_core.bvh import write_bvh
     from motion_core.errors import ParameterError
     from motion_core.io import load_motion

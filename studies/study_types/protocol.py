@@ -13,6 +13,7 @@ from __future__ import annotations
 import inspect
 from dataclasses import dataclass, field
 from typing import Any, ClassVar, Mapping, Protocol, runtime_checkable
+from motion_core.infrastructure.docs import fill_doc
 
 __all__ = ["ACTIONS", "DEFAULTED", "Option", "StudyType", "check_study_type", "members", "option"]
 
@@ -31,7 +32,16 @@ class Option:
 
 
 def option(*flags: str, **settings) -> Option:
-    """An :class:`Option`: ``option("--csv", action="store_true", help="...")``."""
+    """An :class:`Option`: ``option("--csv", action="store_true", help="...")``.
+
+    Parameters
+    ----------
+    *flags : str
+        The option's flags (``"--csv"``; ``"-o", "--output"``).
+    **settings : dict
+        The rest of :meth:`argparse.ArgumentParser.add_argument`'s keywords (``action``,
+        ``default``, ``choices``, ``help``, ...).
+    """
     return Option(tuple(flags), dict(settings))
 
 
@@ -82,25 +92,55 @@ class StudyType(Protocol):
     def config(self) -> type:
         """The configuration model (a pydantic model) of the study YAML."""
 
+    @fill_doc
     def load(self, path) -> Any:
         """The study YAML at ``path`` read and validated into :attr:`config` (bad input:
-        :class:`~motion_core.errors.ConfigError`, naming the file and key)."""
+        :class:`~motion_core.errors.ConfigError`, naming the file and key).
 
+        Parameters
+        ----------
+        %(path_yaml)s
+        """
+
+    @fill_doc
     def build(self, study, out, *, progress: bool = True, overwrite: bool = False) -> dict:
         """Build ``study`` (from :meth:`load`) into the folder ``out``: stimuli,
         ``manifest.json``, ``build_report.md`` and the runnable ``study.yaml``; returns the
         build report. It keeps the output-folder rule (decorate the builder with
         :func:`studies.building.rebuilt_whole`): a folder of other things is refused
-        before anything is read or written."""
+        before anything is read or written.
 
+        Parameters
+        ----------
+        %(study_config)s
+        %(out_build)s
+        %(progress)s
+        %(overwrite_build)s
+        """
+
+    @fill_doc
     def build_summary(self, report: dict, out) -> str:
-        """The line ``build`` prints for ``report`` (unless ``--quiet``)."""
+        """The line ``build`` prints for ``report`` (unless ``--quiet``).
 
+        Parameters
+        ----------
+        %(report_build)s
+        %(out_built)s
+        """
+
+    @fill_doc
     def simulate(self, study_yaml, n: int, data_dir, *, seed: int = 0, progress: bool = False,
                  **options) -> list:
         """Write ``n`` simulated participants' sessions of the built ``study_yaml`` into
-        ``data_dir`` in the runner's file format; returns their ids."""
+        ``data_dir`` in the runner's file format; returns their ids.
 
+        Parameters
+        ----------
+        %(study_yaml_simulate)s
+        %(options_action)s
+        """
+
+    @fill_doc
     def analyze(self, data, out, *, overwrite: bool = False, **options) -> Any:
         """Analyse ``data`` and write the report into ``out``; returns the result (an
         :class:`analysis.results.AnalysisResult`) that :meth:`analysis_summary` describes.
@@ -108,23 +148,56 @@ class StudyType(Protocol):
         read once for the driver's checks and the analysis (or the path of a CSV, for a
         type with a ``--csv`` option); :func:`analysis.reporting.report_analysis` of the
         type's compute function does the report folder, its registration for withdrawal
-        and the display timing."""
+        and the display timing.
 
+        Parameters
+        ----------
+        %(data_action)s
+        %(out_report)s
+        %(overwrite_report)s
+        %(options_action)s
+        """
+
+    @fill_doc
     def analysis_summary(self, result, out) -> str:
-        """The lines ``analyze`` prints for ``result`` (the report in ``out``)."""
+        """The lines ``analyze`` prints for ``result`` (the report in ``out``).
 
+        Parameters
+        ----------
+        %(result_summary)s
+        """
+
+    @fill_doc
     def export(self, data, **options):
         """The :class:`analysis.export.Export` (long and wide tables, labels) of ``data``
-        (a :class:`analysis.datafolder.DataFolder`, or a CSV's path as for :meth:`analyze`)."""
+        (a :class:`analysis.datafolder.DataFolder`, or a CSV's path as for :meth:`analyze`).
 
+        Parameters
+        ----------
+        %(data_action)s
+        %(options_action)s
+        """
+
+    @fill_doc
     def add_actions(self, actions) -> None:
         """Add the type's own actions (before the shared ones) to the argparse
         sub-parsers ``actions`` of ``affectlab NAME``; each sets its ``run``. The default
-        adds none."""
+        adds none.
+
+        Parameters
+        ----------
+        %(actions_type)s
+        """
 
     def reads_other_types(self, data) -> bool:
         """Whether this type still reads ``data``, a data folder of another type's sessions
-        (which ``analyze`` and ``export`` otherwise refuse)."""
+        (which ``analyze`` and ``export`` otherwise refuse).
+
+        Parameters
+        ----------
+        data : analysis.datafolder.DataFolder
+            A data folder whose sessions another study type wrote.
+        """
         return False
 
 
@@ -146,7 +219,13 @@ _KEYWORDS = {"build": ("progress", "overwrite"), "simulate": ("seed", "progress"
 def check_study_type(kind) -> None:
     """Refuse (``TypeError``, one line naming the type and the member) a study type that
     does not provide every member of :class:`StudyType`, or whose members do not take
-    what the driver passes them."""
+    what the driver passes them.
+
+    Parameters
+    ----------
+    kind : StudyType
+        The study type to check, an instance.
+    """
     import re
 
     label = getattr(kind, "name", type(kind).__name__)

@@ -35,7 +35,13 @@ def register(study_type):
     """Register ``study_type`` (an instance of a :class:`~studies.study_types.StudyType`)
     under its ``name``; returns it. Registering the same object again does nothing; another
     type of a registered name is refused (``ValueError``), and a type that lacks a member of
-    the protocol too (``TypeError``, :func:`~studies.study_types.protocol.check_study_type`)."""
+    the protocol too (``TypeError``, :func:`~studies.study_types.protocol.check_study_type`).
+
+    Parameters
+    ----------
+    study_type : StudyType
+        An instance, providing every member of the protocol.
+    """
     _load_built_in()
     check_study_type(study_type)
     known = _TYPES.get(study_type.name)
@@ -49,7 +55,13 @@ def register(study_type):
 
 
 def unregister(name: str) -> None:
-    """Remove the type ``name`` from the registry (a test's or a notebook's own type)."""
+    """Remove the type ``name`` from the registry (a test's or a notebook's own type).
+
+    Parameters
+    ----------
+    name : str
+        A registered type's name.
+    """
     _load_built_in()
     if name not in _TYPES:
         raise KeyError(f"no study type {name!r}; registered: {', '.join(_TYPES)}")
@@ -57,7 +69,13 @@ def unregister(name: str) -> None:
 
 
 def get(name: str):
-    """The registered study type ``name`` (``KeyError`` naming the registered ones)."""
+    """The registered study type ``name`` (``KeyError`` naming the registered ones).
+
+    Parameters
+    ----------
+    name : str
+        A registered type's name (``affectlab NAME``).
+    """
     _load_built_in()
     try:
         return _TYPES[name]
