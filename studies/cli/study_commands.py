@@ -18,18 +18,40 @@ from studies.study_types import get, names
 
 
 def plural(n: int, noun: str) -> str:
-    """``1 block``, ``2 blocks``, ``0 media files``."""
+    """``1 block``, ``2 blocks``, ``0 media files``.
+
+    Parameters
+    ----------
+    n : int
+        The count.
+    noun : str
+        The noun in the singular; an ``s`` is added unless ``n`` is 1.
+    """
     return f"{n} {noun}{'' if n == 1 else 's'}"
 
 
 def add_parser(sub) -> None:
-    """``affectlab NAME ...`` of every registered study type."""
+    """``affectlab NAME ...`` of every registered study type.
+
+    Parameters
+    ----------
+    sub : argparse._SubParsersAction
+        The subcommands of ``affectlab``.
+    """
     for name in names():
         add_study_type(sub, get(name))
 
 
 def add_study_type(sub, kind) -> None:
-    """``affectlab NAME ACTION`` of the study type ``kind``: its own actions, then the shared ones."""
+    """``affectlab NAME ACTION`` of the study type ``kind``: its own actions, then the shared ones.
+
+    Parameters
+    ----------
+    sub : argparse._SubParsersAction
+        The subcommands of ``affectlab``.
+    kind : studies.study_types.StudyType
+        The study type.
+    """
     p = sub.add_parser(kind.name, help=kind.help)
     actions = p.add_subparsers(dest="action", metavar="ACTION", required=True)
     kind.add_actions(actions)
@@ -50,6 +72,15 @@ def _given(args, dests) -> dict:
 
 
 def add_build(actions, kind):
+    """The ``build`` action's parser; its ``run`` is :func:`build_into`.
+
+    Parameters
+    ----------
+    actions : argparse._SubParsersAction
+        The actions of ``affectlab NAME``.
+    kind : studies.study_types.StudyType
+        The study type.
+    """
     b = actions.add_parser("build", help=kind.build_help)
     b.add_argument("study", help=f"the study YAML (e.g. {kind.example})")
     b.add_argument("-o", "--output", required=True, help="the study folder to create")
@@ -62,7 +93,16 @@ def add_build(actions, kind):
 def build_into(kind, args) -> int:
     """The ``build`` action: read ``args.study`` with the type's ``load``, build it (its
     builder keeps the output-folder rule) with the warnings into ``build_report.md``, and
-    print the type's summary line unless ``--quiet``."""
+    print the type's summary line unless ``--quiet``.
+
+    Parameters
+    ----------
+    kind : studies.study_types.StudyType
+        The study type.
+    args : argparse.Namespace
+        The parsed command line: ``study`` (the study YAML), ``output``, ``overwrite`` and
+        ``quiet``.
+    """
     from studies.building import build_quietly
 
     study = kind.load(args.study)
@@ -74,7 +114,15 @@ def build_into(kind, args) -> int:
 
 
 def add_run(actions, help_text: str):
-    """The ``run`` action of a built study folder (its ``study.yaml``; data in ``data/``)."""
+    """The ``run`` action of a built study folder (its ``study.yaml``; data in ``data/``).
+
+    Parameters
+    ----------
+    actions : argparse._SubParsersAction
+        The actions of ``affectlab NAME``.
+    help_text : str
+        The action's help (the type's ``run_help``).
+    """
     from .session import add_run_options
 
     r = actions.add_parser("run", help=help_text)
@@ -85,6 +133,15 @@ def add_run(actions, help_text: str):
 
 
 def run_built_session(args):
+    """The ``run`` action: a session of the built folder's ``study.yaml``, its data in
+    ``STUDY_DIR/data`` unless ``--data`` says otherwise; returns the exit status.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``study_dir`` and the session options
+        (:func:`studies.cli.session.add_run_options`).
+    """
     from .session import run as run_session
 
     args.study = str(built_study(args.study_dir))
@@ -93,6 +150,16 @@ def run_built_session(args):
 
 
 def add_simulate(actions, kind):
+    """The ``simulate`` action's parser, with the type's extra options; its ``run`` is
+    :func:`simulate_into`.
+
+    Parameters
+    ----------
+    actions : argparse._SubParsersAction
+        The actions of ``affectlab NAME``.
+    kind : studies.study_types.StudyType
+        The study type.
+    """
     s = actions.add_parser("simulate", help="simulated participants (no window), the runner's file format")
     s.add_argument("study_dir", help="a built study folder")
     s.add_argument("--participants", type=int, default=kind.participants,
@@ -106,7 +173,18 @@ def add_simulate(actions, kind):
 def simulate_into(kind, dests, args) -> int:
     """The ``simulate`` action: ``study_dir`` must be a built study folder, and one this
     type's builder wrote (refused before anything is written); the type's ``simulate``
-    writes the sessions, and one line says how many."""
+    writes the sessions, and one line says how many.
+
+    Parameters
+    ----------
+    kind : studies.study_types.StudyType
+        The study type.
+    dests : tuple of str
+        The ``dest`` names of the type's extra options of the action, passed on as keywords.
+    args : argparse.Namespace
+        The parsed command line: ``study_dir``, ``participants``, ``output`` (the data
+        folder), ``seed`` and the extra options.
+    """
     from studies.simulation import check_study_type
 
     study = built_study(args.study_dir)
@@ -118,7 +196,13 @@ def simulate_into(kind, dests, args) -> int:
 
 def built_study(study_dir) -> Path:
     """The ``study.yaml`` of a built study folder; a missing folder or one without it
-    is refused with one line naming the folder."""
+    is refused with one line naming the folder.
+
+    Parameters
+    ----------
+    study_dir : str or Path
+        The folder given (the ``-o`` of a build).
+    """
     from motion_core.errors import ParameterError
 
     folder = Path(study_dir)
@@ -130,7 +214,15 @@ def built_study(study_dir) -> Path:
 
 
 def existing_data(data, what: str = "a BIDS data folder") -> Path:
-    """``data`` if it exists; else one line saying it does not."""
+    """``data`` if it exists; else one line saying it does not.
+
+    Parameters
+    ----------
+    data : str or Path
+        The data folder or file given.
+    what : str, default "a BIDS data folder"
+        What should have been given, for the message.
+    """
     from motion_core.errors import ParameterError
 
     if not Path(data).exists():
@@ -143,7 +235,16 @@ def this_types_data(kind, args) -> None:
     hold another study type's sessions (which would read as "0 with ratings"): one line
     names the type and the command that reads it, unless the type still reads them
     (``reads_other_types``: the questionnaire reads any type's post-session items). A
-    type whose data may be a CSV (a ``--csv`` option) skips the second check for one."""
+    type whose data may be a CSV (a ``--csv`` option) skips the second check for one.
+
+    Parameters
+    ----------
+    kind : studies.study_types.StudyType
+        The study type.
+    args : argparse.Namespace
+        The parsed command line: ``data``, ``action`` and, for a type with it, ``csv``; the
+        checked :class:`~analysis.datafolder.DataFolder` is set as ``data_folder``.
+    """
     from motion_core.errors import ParameterError
     from studies.simulation import check_data_type
 
@@ -165,7 +266,13 @@ def read_data(args):
     """What a type's ``analyze`` and ``export`` take: the
     :class:`~analysis.datafolder.DataFolder` of ``args.data`` that :func:`this_types_data`
     checked (read once, for the check and the analysis), or the path of a CSV given with
-    ``--csv``."""
+    ``--csv``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``data`` (and ``csv``, ``data_folder`` when set).
+    """
     from analysis.datafolder import DataFolder
 
     if getattr(args, "csv", False):
@@ -174,6 +281,16 @@ def read_data(args):
 
 
 def add_analyze(actions, kind):
+    """The ``analyze`` action's parser, with the type's extra options; its ``run`` is
+    :func:`analyze_into`.
+
+    Parameters
+    ----------
+    actions : argparse._SubParsersAction
+        The actions of ``affectlab NAME``.
+    kind : studies.study_types.StudyType
+        The study type.
+    """
     a = actions.add_parser("analyze", help=kind.analyze_help)
     a.add_argument("data", help="a BIDS data folder")
     a.add_argument("-o", "--output", required=True, help="the report folder (new, empty, or an earlier report)")
@@ -187,7 +304,18 @@ def analyze_into(kind, dests, args) -> int:
     """The ``analyze`` action: the data must exist and be this study type's; the type's
     analysis checks its report folder itself, new, empty or an earlier report, any folder
     with ``--overwrite`` (see :func:`analysis.htmlreport.report_folder`), and removes what
-    it created if it fails; its summary lines are printed."""
+    it created if it fails; its summary lines are printed.
+
+    Parameters
+    ----------
+    kind : studies.study_types.StudyType
+        The study type.
+    dests : tuple of str
+        The ``dest`` names of the type's extra options of the action, passed on as keywords.
+    args : argparse.Namespace
+        The parsed command line: ``data``, ``output`` (the report folder), ``overwrite`` and
+        the extra options.
+    """
     this_types_data(kind, args)
     result = kind.analyze(read_data(args), args.output, overwrite=args.overwrite, **_given(args, dests))
     print(kind.analysis_summary(result, args.output))
@@ -195,6 +323,16 @@ def analyze_into(kind, dests, args) -> int:
 
 
 def add_export(actions, kind):
+    """The ``export`` action's parser, with the type's extra options; its ``run`` is
+    :func:`export_into`.
+
+    Parameters
+    ----------
+    actions : argparse._SubParsersAction
+        The actions of ``affectlab NAME``.
+    kind : studies.study_types.StudyType
+        The study type.
+    """
     x = actions.add_parser("export", help=kind.export_help)
     x.add_argument("data", help="a BIDS data folder")
     x.add_argument("-o", "--output", required=True, help="the file to write (.csv, or .sav for SPSS)")
@@ -210,7 +348,18 @@ def add_export(actions, kind):
 def export_into(kind, dests, args) -> int:
     """The ``export`` action: the data must exist and be this type's, and ``-o`` not be a
     folder (even with ``--overwrite``: a folder is never replaced by a file); then the
-    type's :class:`analysis.export.Export` is written (:func:`write_export_as_asked`)."""
+    type's :class:`analysis.export.Export` is written (:func:`write_export_as_asked`).
+
+    Parameters
+    ----------
+    kind : studies.study_types.StudyType
+        The study type.
+    dests : tuple of str
+        The ``dest`` names of the type's extra options of the action, passed on as keywords.
+    args : argparse.Namespace
+        The parsed command line: ``data``, ``output`` (the file), ``format``, ``overwrite``
+        and the extra options.
+    """
     from motion_core.errors import ParameterError
 
     this_types_data(kind, args)
@@ -222,7 +371,18 @@ def export_into(kind, dests, args) -> int:
 
 def write_export_as_asked(args, export, what: str = "answers") -> int:
     """Write an :class:`analysis.export.Export` as the ``export`` action's arguments ask
-    and say what it wrote (``what``: the rows of the long table)."""
+    and say what it wrote (``what``: the rows of the long table).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``output``, ``format``, ``overwrite``, ``data`` and, for a
+        type with them, ``csv`` and ``withdrawn_from``.
+    export : analysis.export.Export
+        The tables to write.
+    what : str, default "answers"
+        What the long table's rows are (the type's ``rows``), for the line printed.
+    """
     import warnings
 
     from analysis.export import SpssLimitWarning, export_format, write_export
