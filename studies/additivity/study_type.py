@@ -4,6 +4,7 @@ ratings (``--csv``)."""
 from __future__ import annotations
 
 from studies.study_types import StudyType, option
+from motion_core.infrastructure.docs import fill_doc
 
 
 class AdditivityStudyType(StudyType):
@@ -39,38 +40,110 @@ class AdditivityStudyType(StudyType):
 
         return AdditivityStudy
 
+    @fill_doc
     def load(self, path):
+        """The study YAML read and validated (as
+        :meth:`studies.study_types.StudyType.load`).
+
+        Parameters
+        ----------
+        %(path_yaml)s
+        """
         from .config import load_additivity
 
         return load_additivity(path)
 
+    @fill_doc
     def build(self, study, out, *, progress=True, overwrite=False):
+        """Build the study into ``out`` (as :meth:`studies.study_types.StudyType.build`);
+        returns the build report.
+
+        Parameters
+        ----------
+        %(study_config)s
+        %(out_build)s
+        %(progress)s
+        %(overwrite_build)s
+        """
         from .build import build_study
 
         return build_study(study, out, progress=progress, overwrite=overwrite)
 
+    @fill_doc
     def build_summary(self, report, out):
+        """The line ``build`` prints.
+
+        Parameters
+        ----------
+        %(report_build)s
+        %(out_built)s
+        """
         return (f"built {report['stimuli']} stimuli in {out} (study.yaml, manifest.json, build_report.md, "
                 f"contact_sheet.png)")
 
+    @fill_doc
     def simulate(self, study_yaml, n, data_dir, *, seed=0, progress=False):
+        """Write simulated participants' sessions (as
+        :meth:`studies.study_types.StudyType.simulate`); returns their ids.
+
+        Parameters
+        ----------
+        %(study_yaml_simulate)s
+        """
         from .simulate import simulate_sessions
 
         return simulate_sessions(study_yaml, n, data_dir, seed=seed, progress=progress)
 
+    @fill_doc
     def analyze(self, data, out, *, overwrite=False, csv=False, withdrawn_from=None):
+        """The additivity analysis (:func:`analysis.additivity.report.analyze`) of ``data``,
+        its report written into ``out``; returns the result.
+
+        Parameters
+        ----------
+        %(data_action)s
+        %(out_report)s
+        %(overwrite_report)s
+        csv : bool, default False
+            ``data`` is the path of a tidy ratings CSV.
+        withdrawn_from : str or Path, optional
+            With ``csv``: the data folder whose tombstones the CSV is checked against; default
+            the CSV's own folder.
+        """
         from analysis.additivity.report import analyze
 
         # a ratings CSV (--csv) is read as a path; a data folder comes read once
         return analyze(data, out, csv=csv, withdrawn_from=withdrawn_from, overwrite=overwrite)
 
+    @fill_doc
     def analysis_summary(self, result, out):
+        """The lines ``analyze`` prints.
+
+        Parameters
+        ----------
+        %(result_summary)s
+        """
         s = result.sample
         return "\n".join([f"analysed {s.n_included} of {len(s.participants)} participants (excluded by validation: "
                           f"{', '.join(sorted(s.excluded)) or 'none'}); report: {out}/report.html"]
                          + [f"warning: {note}" for note in result.notes])
 
+    @fill_doc
     def export(self, data, *, csv=False, value="normalized", free_text=False):
+        """The additivity export (:func:`analysis.export.additivity_export`) of ``data`` (an
+        :class:`analysis.export.Export`).
+
+        Parameters
+        ----------
+        %(data_action)s
+        csv : bool, default False
+            ``data`` is the path of a tidy ratings CSV, checked against its own folder's
+            tombstones.
+        value : {"normalized", "rating"}, default "normalized"
+            What the wide table holds per class and condition.
+        free_text : bool, default False
+            Include the typed answers to the post-session questions.
+        """
         from pathlib import Path
 
         from analysis.datafolder import DataFolder

@@ -4,6 +4,7 @@ analysis and export also read the post-session items of any other type's session
 from __future__ import annotations
 
 from studies.study_types import StudyType, option
+from motion_core.infrastructure.docs import fill_doc
 
 
 class QuestionnaireStudyType(StudyType):
@@ -32,46 +33,118 @@ class QuestionnaireStudyType(StudyType):
 
         return QuestionnaireStudy
 
+    @fill_doc
     def load(self, path):
+        """The study YAML read and validated (as
+        :meth:`studies.study_types.StudyType.load`).
+
+        Parameters
+        ----------
+        %(path_yaml)s
+        """
         from .config import load_questionnaire
 
         return load_questionnaire(path)
 
+    @fill_doc
     def build(self, study, out, *, progress=True, overwrite=False):
+        """Build the study into ``out`` (as :meth:`studies.study_types.StudyType.build`);
+        returns the build report.
+
+        Parameters
+        ----------
+        %(study_config)s
+        %(out_build)s
+        %(progress)s
+        %(overwrite_build)s
+        """
         from .build import build_questionnaire
 
         return build_questionnaire(study, out, progress=progress, overwrite=overwrite)
 
+    @fill_doc
     def build_summary(self, report, out):
+        """The line ``build`` prints.
+
+        Parameters
+        ----------
+        %(report_build)s
+        %(out_built)s
+        """
         from studies.cli.study_commands import plural
 
         return (f"built {plural(len(report['blocks']), 'block')}, {plural(len(report['stimuli']), 'rendered case')} "
                 f"and {plural(len(report['media']), 'media file')} in {out} (study.yaml, manifest.json, "
                 f"build_report.md)")
 
+    @fill_doc
     def simulate(self, study_yaml, n, data_dir, *, seed=0, progress=False, model=None):
-        """``model``: a respondent model YAML (default: :class:`~studies.questionnaire.simulate.RespondentModel`)."""
+        """Write simulated respondents' sessions (as
+        :meth:`studies.study_types.StudyType.simulate`); returns their ids.
+
+        Parameters
+        ----------
+        %(study_yaml_simulate)s
+        model : str or Path, optional
+            A respondent model YAML (:func:`studies.questionnaire.simulate.load_respondents`);
+            the default :class:`~studies.questionnaire.simulate.RespondentModel` when omitted.
+        """
         from .simulate import RespondentModel, load_respondents, simulate_sessions
 
         respondents = load_respondents(model) if model else RespondentModel()
         return simulate_sessions(study_yaml, n, data_dir, model=respondents, seed=seed, progress=progress)
 
+    @fill_doc
     def analyze(self, data, out, *, overwrite=False, free_text=False):
+        """The questionnaire analysis
+        (:func:`analysis.questionnaire.report.compute_questionnaire`) of ``data``, its
+        report written into ``out``; returns the result.
+
+        Parameters
+        ----------
+        %(data_action)s
+        %(out_report)s
+        %(overwrite_report)s
+        %(free_text_report)s
+        """
         from analysis.questionnaire.report import compute_questionnaire
         from analysis.reporting import report_analysis
 
         return report_analysis(data, out, compute_questionnaire, free_text=free_text, overwrite=overwrite)
 
+    @fill_doc
     def analysis_summary(self, result, out):
+        """The lines ``analyze`` prints.
+
+        Parameters
+        ----------
+        %(result_summary)s
+        """
         return f"{result.summary()}\nreport: {out}/report.html"
 
+    @fill_doc
     def export(self, data, *, free_text=False):
+        """The questionnaire export (:func:`analysis.export.questionnaire_export`) of
+        ``data`` (an :class:`analysis.export.Export`).
+
+        Parameters
+        ----------
+        %(data_action)s
+        free_text : bool, default False
+            Include the typed answers.
+        """
         from analysis.export import questionnaire_export
 
         return questionnaire_export(data, free_text=free_text)
 
     def reads_other_types(self, data):
-        """Another study's sessions are the questionnaire's when they hold post-session items."""
+        """Another study's sessions are the questionnaire's when they hold post-session items.
+
+        Parameters
+        ----------
+        data : analysis.datafolder.DataFolder
+            A data folder of another study type's sessions.
+        """
         from analysis.questionnaire.report import post_session_answers
 
         return post_session_answers(data) is not None

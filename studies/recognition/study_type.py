@@ -5,6 +5,7 @@ export``, the perception study of translated walks (Table 8.2)."""
 from __future__ import annotations
 
 from studies.study_types import StudyType
+from motion_core.infrastructure.docs import fill_doc
 
 
 class RecognitionStudyType(StudyType):
@@ -25,48 +26,119 @@ class RecognitionStudyType(StudyType):
 
         return RecognitionStudy
 
+    @fill_doc
     def load(self, path):
+        """The study YAML read and validated (as
+        :meth:`studies.study_types.StudyType.load`).
+
+        Parameters
+        ----------
+        %(path_yaml)s
+        """
         from .config import load_recognition_study
 
         return load_recognition_study(path)
 
+    @fill_doc
     def build(self, study, out, *, progress=True, overwrite=False):
+        """Build the study into ``out`` (as :meth:`studies.study_types.StudyType.build`);
+        returns the build report.
+
+        Parameters
+        ----------
+        %(study_config)s
+        %(out_build)s
+        %(progress)s
+        %(overwrite_build)s
+        """
         from .build import build_recognition_study
 
         return build_recognition_study(study, out, progress=progress, overwrite=overwrite)
 
+    @fill_doc
     def build_summary(self, report, out):
+        """The line ``build`` prints.
+
+        Parameters
+        ----------
+        %(report_build)s
+        %(out_built)s
+        """
         translated = [c for c in report["checks"] if c["condition"] == "translated"]
         agree = sum(c["classified_as"] == c["class"] for c in translated)
         return (f"built {report['stimuli']} stimuli in {out} (study.yaml, manifest.json, model/, build_report.md, "
                 f"contact_sheet.png); the classifier names {agree} of {len(translated)} translations as their style")
 
+    @fill_doc
     def simulate(self, study_yaml, n, data_dir, *, seed=0, progress=False):
+        """Write simulated participants' sessions (as
+        :meth:`studies.study_types.StudyType.simulate`); returns their ids.
+
+        Parameters
+        ----------
+        %(study_yaml_simulate)s
+        """
         from .simulate import simulate_translation_sessions
 
         return simulate_translation_sessions(study_yaml, n, data_dir, seed=seed, progress=progress)
 
+    @fill_doc
     def analyze(self, data, out, *, overwrite=False):
+        """The translation perception analysis of ``data``, its report written into ``out``;
+        returns the result.
+
+        Parameters
+        ----------
+        %(data_action)s
+        %(out_report)s
+        %(overwrite_report)s
+        """
         from analysis.recognition.perception_report import compute_translation_perception
         from analysis.reporting import report_analysis
 
         return report_analysis(data, out, compute_translation_perception, overwrite=overwrite)
 
+    @fill_doc
     def analysis_summary(self, result, out):
+        """The lines ``analyze`` prints.
+
+        Parameters
+        ----------
+        %(result_summary)s
+        """
         return f"{result.summary()}\nreport: {out}/report.html"
 
+    @fill_doc
     def export(self, data):
+        """The perception study's export of ``data`` (an :class:`analysis.export.Export`).
+
+        Parameters
+        ----------
+        %(data_action)s
+        """
         from analysis.recognition.perception_report import translation_perception_export
 
         return translation_perception_export(data)
 
+    @fill_doc
     def add_actions(self, actions):
-        """``evaluate``, ``train``, ``predict`` and ``translate``."""
+        """``evaluate``, ``train``, ``predict`` and ``translate``.
+
+        Parameters
+        ----------
+        %(actions_type)s
+        """
         add_model_actions(actions)
 
 
+@fill_doc
 def add_model_actions(actions):
-    """The actions on walks and models: ``evaluate``, ``train``, ``predict``, ``translate``."""
+    """The actions on walks and models: ``evaluate``, ``train``, ``predict``, ``translate``.
+
+    Parameters
+    ----------
+    %(actions_type)s
+    """
     e = actions.add_parser("evaluate", help="Table 8.1 (KNN, SVM, RBFNN), ANOVAs, confusion, Figs. 8.1-8.8, report")
     e.add_argument("config", help="a recognition YAML (e.g. studies/recognition/examples/synthetic.yaml)")
     e.add_argument("-o", "--output", required=True, help="the report folder (new, empty, or an earlier report, "
@@ -105,6 +177,15 @@ def _cycles(config_path):
 
 
 def run_evaluate(args):
+    """``affectlab recognition evaluate``: Table 8.1, the ANOVAs and the report; returns 0.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``config`` (a recognition YAML), ``output`` (the report
+        folder), ``overwrite``, ``protocol`` (``thesis``, ``grouped`` or ``both``) and
+        ``quiet``.
+    """
     from analysis.recognition.evaluation_report import recognition_report
 
     config, cycles = _cycles(args.config)
@@ -123,6 +204,15 @@ def run_evaluate(args):
 
 
 def run_train(args):
+    """``affectlab recognition train``: the classifier and translation ensembles saved into
+    a new model folder; returns 0.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``config`` (a recognition YAML) and ``output`` (the model
+        folder).
+    """
     from motion_core.recognition import save_model, train_model
     from motion_core.recognition.storage import check_model_folder
 
@@ -137,6 +227,15 @@ def run_train(args):
 
 
 def run_predict(args):
+    """``affectlab recognition predict``: the theme of every gait cycle of each walk, and
+    the walk's majority; returns 0.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``model`` (a model folder), ``files`` (walks of the
+        training skeleton) and ``json`` (print one JSON document).
+    """
     import json
 
     from motion_core import load_motion
@@ -158,6 +257,14 @@ def run_predict(args):
 
 
 def run_translate(args):
+    """``affectlab recognition translate``: a neutral walk restyled as ``theme``; returns 0.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``model`` (a model folder), ``neutral`` (the walk),
+        ``theme`` (one of the model's) and ``output`` (a new .bvh).
+    """
     from pathlib import Path
 
     from motion_core import load_motion, write_bvh

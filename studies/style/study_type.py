@@ -5,6 +5,7 @@ synthesis or translation study)."""
 from __future__ import annotations
 
 from studies.study_types import StudyType
+from motion_core.infrastructure.docs import fill_doc
 
 
 class StyleStudyType(StudyType):
@@ -25,47 +26,119 @@ class StyleStudyType(StudyType):
 
         return StyleStudy
 
+    @fill_doc
     def load(self, path):
+        """The study YAML read and validated (as
+        :meth:`studies.study_types.StudyType.load`).
+
+        Parameters
+        ----------
+        %(path_yaml)s
+        """
         from .config import load_style_study
 
         return load_style_study(path)
 
+    @fill_doc
     def build(self, study, out, *, progress=True, overwrite=False):
+        """Build the study into ``out`` (as :meth:`studies.study_types.StudyType.build`);
+        returns the build report.
+
+        Parameters
+        ----------
+        %(study_config)s
+        %(out_build)s
+        %(progress)s
+        %(overwrite_build)s
+        """
         from .build import build_style_study
 
         return build_style_study(study, out, progress=progress, overwrite=overwrite)
 
+    @fill_doc
     def build_summary(self, report, out):
+        """The line ``build`` prints.
+
+        Parameters
+        ----------
+        %(report_build)s
+        %(out_built)s
+        """
         return (f"built {report['stimuli']} stimuli ({report['design']}) in {out} (study.yaml, manifest.json, "
                 f"build_report.md, contact_sheet.png)")
 
+    @fill_doc
     def simulate(self, study_yaml, n, data_dir, *, seed=0, progress=False):
+        """Write simulated participants' sessions (as
+        :meth:`studies.study_types.StudyType.simulate`); returns their ids.
+
+        Parameters
+        ----------
+        %(study_yaml_simulate)s
+        """
         from .simulate import simulate_style_sessions
 
         return simulate_style_sessions(study_yaml, n, data_dir, seed=seed, progress=progress)
 
+    @fill_doc
     def analyze(self, data, out, *, overwrite=False):
+        """The style analysis of ``data``, its report written into ``out``; returns the
+        result.
+
+        Parameters
+        ----------
+        %(data_action)s
+        %(out_report)s
+        %(overwrite_report)s
+        """
         from analysis.reporting import report_analysis
         from analysis.style.report import compute_style
 
         return report_analysis(data, out, compute_style, overwrite=overwrite)
 
+    @fill_doc
     def analysis_summary(self, result, out):
+        """The lines ``analyze`` prints.
+
+        Parameters
+        ----------
+        %(result_summary)s
+        """
         return "\n".join([f"analysed {result.sample.n_included} participants ({', '.join(result.blocks)}); report: "
                           f"{out}/report.html"] + [f"warning: {note}" for note in result.notes])
 
+    @fill_doc
     def export(self, data):
+        """The style export (:func:`analysis.export.style_export`) of ``data`` (an
+        :class:`analysis.export.Export`).
+
+        Parameters
+        ----------
+        %(data_action)s
+        """
         from analysis.export import style_export
 
         return style_export(data)
 
+    @fill_doc
     def add_actions(self, actions):
-        """``extract``, ``translate`` and ``synthesise``."""
+        """``extract``, ``translate`` and ``synthesise``.
+
+        Parameters
+        ----------
+        %(actions_type)s
+        """
         add_feature_actions(actions)
 
 
+@fill_doc
 def add_feature_actions(actions):
-    """The actions on clips: ``extract``, ``translate``, ``synthesise``."""
+    """The actions on clips: ``extract``, ``translate``, ``synthesise``.
+
+    Parameters
+    ----------
+    %(actions_type)s
+    """
     e = actions.add_parser("extract", help="movement, posture and time parts of a stylistic clip")
     e.add_argument("stylistic", help="the stylistic clip (.bvh/.amc)")
     e.add_argument("neutral", nargs="+", help="candidate neutral clips of the same skeleton")
@@ -111,6 +184,16 @@ def _clip(path, cycle):
 
 
 def run_extract(args):
+    """``affectlab style extract``: the movement, posture and time parts of a stylistic
+    clip, written as JSON; returns 0.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``stylistic`` (the clip), ``neutral`` (candidate neutral
+        clips), ``output`` (FEATURES.json), ``cycle`` (``auto`` or ``whole``) and ``plot``
+        (a file prefix, optional).
+    """
     import time
 
     from motion_core.style.extraction import extract_style
@@ -137,6 +220,16 @@ def run_extract(args):
 
 
 def run_translate(args):
+    """``affectlab style translate``: extracted features added to another neutral clip;
+    returns 0.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``features`` (FEATURES.json), ``neutral``, ``output`` (the
+        .bvh), ``cycle``, ``align`` (``utw`` or ``cotw``), ``parts`` (comma-separated) and
+        ``skate_cleanup``.
+    """
     from motion_core.bvh import write_bvh
     from motion_core.errors import ParameterError
     from motion_core.style.extraction import load_style_features, translate_style
@@ -157,6 +250,16 @@ def run_translate(args):
 
 
 def run_synthesise(args):
+    """``affectlab style synthesise``: a theme's top-``k`` RBF features added to a neutral
+    clip, scaled by ``w``; returns 0.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``neutral``, ``output`` (the .bvh), ``theme`` or
+        ``features`` (a feature-set file), ``k`` (top features; all by default) and ``w``
+        (the weight; negative inverts).
+    """
     from motion_core.bvh import write_bvh
     from motion_core.errors import ParameterError
     from motion_core.style import load_feature_set, synthesise
