@@ -23,6 +23,7 @@ from motion_core.walker import STYLES
 
 from .config import Monitor, consent_form_file
 from .session.items import QuestionnaireBlock
+from motion_core.infrastructure.docs import fill_doc
 
 __all__ = ["BUILDERS", "BuildDisplay", "BuildError", "BuildWarning", "BuilderStudy", "BUILT",
            "BUILT_BY_ALL", "ClassSource", "ClassSourceSpec", "STYLED_MARGIN", "StimulusRenderer",
@@ -87,7 +88,15 @@ class ClassSourceSpec(ConfigModel):
         return self
 
     def resolve(self, name: str, base) -> ClassSource:
-        """The class's files (a folder globbed) as a :class:`ClassSource`."""
+        """The class's files (a folder globbed) as a :class:`ClassSource`.
+
+        Parameters
+        ----------
+        name : str
+            The class's name, for the source and the messages (``classes.NAME.folder``).
+        base : str or Path
+            The folder a relative ``folder`` is read from (the YAML's).
+        """
         if self.walker is not None:
             return ClassSource(name, (), {k: v for k, v in self.walker.model_dump().items() if v is not None})
         if self.clips is not None:
@@ -143,7 +152,13 @@ class BuilderStudy(FileConfig):
 
 
 def class_walks(source: ClassSource) -> list:
-    """The walks of one class: its files read, or SYNTHETIC walker walks generated."""
+    """The walks of one class: its files read, or SYNTHETIC walker walks generated.
+
+    Parameters
+    ----------
+    source : ClassSource
+        One class's files, or the walker's options.
+    """
     from motion_core import generate_walk, load_motion
 
     if source.walker is None:
@@ -160,7 +175,21 @@ class BuildWarning(UserWarning):
 
 
 def warn_fewer_cycles(name: str, found: int, asked: int, walks: int, key: str = "cycles_per_class") -> None:
-    """A :class:`BuildWarning` that class ``name`` gave ``found`` of the ``asked`` cycles."""
+    """A :class:`BuildWarning` that class ``name`` gave ``found`` of the ``asked`` cycles.
+
+    Parameters
+    ----------
+    name : str
+        The class.
+    found : int
+        Accepted cycles found.
+    asked : int
+        Cycles the definition asked for.
+    walks : int
+        Walks they came from.
+    key : str, default "cycles_per_class"
+        The definition's key that asked, named in the warning.
+    """
     import warnings
 
     if found < asked:
@@ -174,7 +203,21 @@ def class_cycles(walks, limit: int, *, order: str = "start", name: str | None = 
     (so every take contributes) up to ``limit``; ``order`` as in
     :func:`motion_core.cycles.walk_cycles`. A builder names the class (``name``) and the
     definition's key that asked for ``limit`` (``key``): fewer cycles than that is a
-    :class:`BuildWarning`."""
+    :class:`BuildWarning`.
+
+    Parameters
+    ----------
+    walks : sequence of MotionClip
+        The class's walks.
+    limit : int
+        At most this many cycles.
+    order : str, default "start"
+        Which cycles of a walk come first, as in :func:`motion_core.cycles.walk_cycles`.
+    name : str, optional
+        The class; with it, fewer cycles than ``limit`` is a :class:`BuildWarning`.
+    key : str, default "cycles_per_class"
+        The definition's key that asked for ``limit``, named in the warning.
+    """
     from motion_core.cycles import round_robin, walk_cycles
 
     walks = list(walks)
@@ -232,6 +275,7 @@ def _session_files(data: Path) -> list:
     return sorted(files, key=lambda p: (not p.name.endswith("_beh.tsv"), str(p)))
 
 
+@fill_doc
 def check_build_folder(out, overwrite: bool, *, kind: str | None = None) -> bool:
     """Check ``out`` as a build folder (the rule of :mod:`motion_core.infrastructure.outputs`); returns
     whether it holds an earlier build, to be replaced. Refused, nothing changed: a file; a
@@ -240,7 +284,16 @@ def check_build_folder(out, overwrite: bool, *, kind: str | None = None) -> bool
     an earlier build unless ``overwrite`` (sessions recorded against its stimuli must not
     see them change); and even with ``overwrite`` one whose ``data`` (or ``data.private``)
     folder holds files. (What else the folder holds that is not the build's, a rebuild
-    keeps: see :func:`rebuilt_whole`.)"""
+    keeps: see :func:`rebuilt_whole`.)
+
+    Parameters
+    ----------
+    out : str or Path
+        The build folder (the command's ``-o``).
+    overwrite : bool
+        Replace an earlier build.
+    %(kind_build)s
+    """
     from motion_core.infrastructure.outputs import output_state
 
     out = Path(out)
@@ -265,10 +318,22 @@ def check_build_folder(out, overwrite: bool, *, kind: str | None = None) -> bool
     return True
 
 
+@fill_doc
 def prepare_build_folder(out, overwrite: bool, subfolders=("stimuli",), *, kind: str | None = None) -> Path:
     """Create a build folder, checked by :func:`check_build_folder` (nothing is created or
     changed when refused). The builders are decorated with :func:`rebuilt_whole`, so they
-    call this on a new folder, never on an earlier build."""
+    call this on a new folder, never on an earlier build.
+
+    Parameters
+    ----------
+    out : str or Path
+        The build folder (the command's ``-o``).
+    overwrite : bool
+        Replace an earlier build.
+    subfolders : sequence of str, default ("stimuli",)
+        Folders created inside it.
+    %(kind_build)s
+    """
     out = Path(out)
     check_build_folder(out, overwrite, kind=kind)
     for sub in subfolders:
@@ -281,10 +346,18 @@ def _built_names(kind: str | None) -> set:
     return set(BUILT_BY_ALL).union(*(BUILT.get(k, ()) for k in ([kind] if kind else BUILDERS)))
 
 
+@fill_doc
 def recover_build_folder(out, kind: str | None = None) -> None:
     """Put right what a killed rebuild left beside ``out`` (the earlier build restored if it
     was moved aside, an unfinished new one removed after what is not a build's of ``kind``
-    is moved back): :func:`motion_core.infrastructure.outputs.recover_stale`, before ``out`` is checked."""
+    is moved back): :func:`motion_core.infrastructure.outputs.recover_stale`, before ``out`` is checked.
+
+    Parameters
+    ----------
+    out : str or Path
+        The build folder.
+    %(kind_build)s
+    """
     from motion_core.infrastructure.outputs import recover_stale
 
     built = _built_names(kind)
@@ -301,7 +374,13 @@ def rebuilt_whole(kind: str):
     the earlier build folder holds that no build of ``kind`` writes (:data:`BUILT`: its
     data folders, reports, exports, notes) is moved into the new build, saying so. What a
     killed earlier rebuild left beside ``out`` is put right first
-    (:func:`motion_core.infrastructure.outputs.recover_stale`)."""
+    (:func:`motion_core.infrastructure.outputs.recover_stale`).
+
+    Parameters
+    ----------
+    kind : str
+        The study type of the builder decorated (its ``name``).
+    """
     import functools
 
     from motion_core.infrastructure.outputs import replaced_when_complete
@@ -334,7 +413,17 @@ def build_quietly(build, out, *, quiet: bool):
 
     A build into a new or empty folder that fails leaves no trace (the folder, and the
     folders of its path the build made, are removed). A failed ``--overwrite`` rebuild by a
-    builder (see :func:`rebuilt_whole`) leaves the earlier build as it was."""
+    builder (see :func:`rebuilt_whole`) leaves the earlier build as it was.
+
+    Parameters
+    ----------
+    build : callable
+        ``build()``, the build with its arguments bound.
+    out : str or Path
+        The build folder, whose ``build_report.md`` gets the warnings.
+    quiet : bool
+        Print nothing (the warnings are still in the report).
+    """
     import sys
     import warnings
     from collections import Counter
@@ -361,9 +450,15 @@ def build_quietly(build, out, *, quiet: bool):
     return result
 
 
+@fill_doc
 def session_display(display: BuildDisplay) -> dict:
     """The session window's ``display`` block from a builder's ``display`` settings
-    (window size, stimulus size in pixels or degrees, monitor profile)."""
+    (window size, stimulus size in pixels or degrees, monitor profile).
+
+    Parameters
+    ----------
+    %(display_build)s
+    """
     out = {"size": [display.window_width, display.window_height], "stimulus_size": [display.width, display.height],
            "monitor": display.monitor.model_dump(exclude_none=True)}
     if display.stimulus_height_deg is not None:
@@ -377,7 +472,26 @@ def write_session_study(path, study, classes, blocks, *, written_by: str, media:
     consent form and display, the given classes and blocks, then the study's
     ``post_session`` blocks (their media copied beside, recorded in ``media``); ``extra``
     keys (e.g. ``debriefing``) are added as they are. The file is validated as the
-    runner will read it; a problem raises :class:`BuildError`."""
+    runner will read it; a problem raises :class:`BuildError`.
+
+    Parameters
+    ----------
+    path : str or Path
+        The ``study.yaml`` to write (in the build folder).
+    study : BuilderStudy
+        The builder's study configuration: label, seed, consent form, display, ``post_session``.
+    classes : sequence of str
+        The classes of the session.
+    blocks : sequence of dict
+        The session's blocks, as the runner reads them.
+    written_by : str
+        The first line's ``# written by ...`` (``'affectlab TYPE build'``), by which the built
+        study's type is known.
+    media : dict, optional
+        Filled in: the post-session items' media files copied beside the study.
+    **extra : dict
+        Other top-level keys, written as they are (``debriefing``).
+    """
     from .config import validate_study
     from .questionnaire.media import session_block
 
@@ -395,18 +509,44 @@ def write_session_study(path, study, classes, blocks, *, written_by: str, media:
 
 
 def write_manifest(out, manifest: dict) -> None:
-    """Replace ``out/manifest.json`` (what the build is, :data:`BUILDERS`) durably."""
+    """Replace ``out/manifest.json`` (what the build is, :data:`BUILDERS`) durably.
+
+    Parameters
+    ----------
+    out : str or Path
+        The build folder.
+    manifest : dict
+        What the build is: its builder, stimuli with their checksums, facts.
+    """
     replace_file(Path(out) / "manifest.json", json.dumps(manifest, indent=2) + "\n", mode=0o644)
 
 
 def report_title(title: str, synthetic: bool) -> str:
-    """The first line of a ``build_report.md``: its title, and whether the walks are synthetic."""
+    """The first line of a ``build_report.md``: its title, and whether the walks are synthetic.
+
+    Parameters
+    ----------
+    title : str
+        The report's title.
+    synthetic : bool
+        The walks come from the procedural walker.
+    """
     return f"# Build report: {title}" + ("  (SYNTHETIC walker)" if synthetic else "")
 
 
 def write_build_report(out, report: dict, markdown: list) -> None:
     """Replace ``out/build_report.json`` (``report``; numpy numbers as floats) and
-    ``out/build_report.md`` (the ``markdown`` lines) durably, as every builder does."""
+    ``out/build_report.md`` (the ``markdown`` lines) durably, as every builder does.
+
+    Parameters
+    ----------
+    out : str or Path
+        The build folder.
+    report : dict
+        The build report (counts and facts), as JSON.
+    markdown : list of str
+        The lines of ``build_report.md``.
+    """
     out = Path(out)
     replace_file(out / "build_report.json", json.dumps(report, indent=2, default=float) + "\n", mode=0o644)
     replace_file(out / "build_report.md", "\n".join(markdown) + "\n", mode=0o644)
@@ -416,9 +556,19 @@ STYLED_MARGIN = 0.85
 """Scale margin for styled clips: they reach further than the neutral the scale is fitted to."""
 
 
+@fill_doc
 def display_setup(display: BuildDisplay, scale_clip, *, margin: float = 1.0):
     """The drawing style, camera and scale (pixels per skeleton unit) of a study's
-    ``display`` settings, the scale fitted to ``scale_clip`` and shrunk by ``margin``."""
+    ``display`` settings, the scale fitted to ``scale_clip`` and shrunk by ``margin``.
+
+    Parameters
+    ----------
+    %(display_build)s
+    scale_clip : MotionClip
+        The clip the scale is fitted to (the largest the study shows).
+    margin : float, default 1.0
+        Factor on the fitted scale; below 1 leaves room for clips that reach further.
+    """
     from stimuli.display import DisplayStyle, figure_points
     from stimuli.projection import Camera, fit_to_canvas
 

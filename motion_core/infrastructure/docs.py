@@ -154,6 +154,17 @@ docdict["options_action"] = """
     The values of the type's extra options of this action (:attr:`StudyType.options`),
     by argparse ``dest``."""
 
+docdict["kind_build"] = """
+kind : str, optional
+    The study type building (one of :data:`studies.building.BUILDERS`, or a registered
+    type): an earlier build of another type is refused, and what its builds do not write
+    is kept by a rebuild. None accepts any earlier build."""
+
+docdict["display_build"] = """
+display : studies.building.BuildDisplay
+    The study's ``display`` settings: window size, point-light or stick-figure mode, dot
+    radius, line width, camera angles, stimulus size and monitor profile."""
+
 docdict["timing"] = """
 timing : pandas.DataFrame, optional
     The sessions' display timing (:func:`analysis.sessions.display_timing`), shown in
