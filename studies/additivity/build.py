@@ -20,23 +20,47 @@ from ..building import (BuildError, StimulusRenderer, class_cycles, class_walks,
                         write_session_study)
 
 from .config import AdditivityStudy
+from motion_core.infrastructure.docs import fill_doc
 
 
 def substitute(neutral: np.ndarray, affective: np.ndarray, region_masks: dict, combination: str) -> np.ndarray:
-    """The neutral average with the DOFs of ``combination``'s regions from the affective one."""
+    """The neutral average with the DOFs of ``combination``'s regions from the affective one.
+
+    Parameters
+    ----------
+    neutral : ndarray, shape (n_frames, n_dofs)
+        The neutral average's values.
+    affective : ndarray, shape (n_frames, n_dofs)
+        The affective average's values, on the same frames.
+    region_masks : dict
+        Region letter (H, T, A, L) -> boolean mask over the DOFs.
+    combination : str
+        The region letters taken from ``affective`` (:data:`motion_core.families.REGIONS`;
+        ``"AL"``: arms and legs).
+    """
     values = neutral.copy()
     for r in combination:
         values[:, region_masks[r]] = affective[:, region_masks[r]]
     return values
 
 
+@fill_doc
 @rebuilt_whole("additivity")
 def build_study(study: AdditivityStudy, out, *, progress: bool = True, overwrite: bool = False) -> dict:
     """Build averages, substituted stimuli, videos, the manifest, a report and the study
     YAML for the session runner, in ``out``. Returns the build report.
 
     A folder that already holds a build is refused unless ``overwrite``: sessions recorded
-    against its stimuli must not see them change underneath."""
+    against its stimuli must not see them change underneath.
+
+    Parameters
+    ----------
+    study : AdditivityStudy
+        The additivity study, as :func:`studies.additivity.config.load_additivity` reads it.
+    %(out_build)s
+    %(progress)s
+    %(overwrite_build)s
+    """
     from tqdm import tqdm
 
     from stimuli.output import contact_sheet

@@ -23,13 +23,22 @@ from ..building import BuildError, STYLED_MARGIN, StimulusRenderer, class_walks,
     rebuilt_whole, report_title, write_build_report, write_manifest, write_session_study
 from .config import QuestionnaireStudy
 from .media import session_block
+from motion_core.infrastructure.docs import fill_doc
 
 STRETCH_WARNING = (0.67, 1.5)   # a UTW ratio outside this visibly changes the action's speed
 
 
 def walk_stretch(walk, n_cycles: int):
     """``n_cycles`` consecutive accepted gait cycles from the middle of ``walk``'s
-    treadmill version, as one clip (fewer, with a warning, when the take has fewer)."""
+    treadmill version, as one clip (fewer, with a warning, when the take has fewer).
+
+    Parameters
+    ----------
+    walk : MotionClip
+        A walk on the ground (its idle ends are cut).
+    n_cycles : int
+        How many cycles.
+    """
     from motion_core.cycles import segment_cycles
     from motion_core.preparation import idle_range, remove_global_displacement
 
@@ -53,7 +62,15 @@ def walk_stretch(walk, n_cycles: int):
 def aligned_action(action, n_frames: int):
     """The action clip's values with its still ends cut and angles unwrapped, stretched
     by UTW to ``n_frames``; returns the values and the stretch ratio (output / input
-    frames)."""
+    frames).
+
+    Parameters
+    ----------
+    action : MotionClip
+        The action clip (a gesture, a lift).
+    n_frames : int
+        The frames of the walk it is joined to.
+    """
     from motion_core.preparation import idle_range, unwrap_angles
     from motion_core.warping import utw
 
@@ -65,7 +82,17 @@ def aligned_action(action, n_frames: int):
 def joined_case(walk, action, regions: str):
     """``walk`` with the DOFs of ``regions`` from ``action``, time-aligned by UTW
     (Etemad 2014, 5.2.3 and 9.4.2). Returns the clip, the stretch ratio and the frames
-    of the action used (``[start, stop)`` of the file as read)."""
+    of the action used (``[start, stop)`` of the file as read).
+
+    Parameters
+    ----------
+    walk : MotionClip
+        The walk (a stretch of cycles, :func:`walk_stretch`).
+    action : MotionClip
+        The action whose regions replace the walk's; the same skeleton.
+    regions : str
+        The region letters taken from ``action`` (``"A"``: the arms).
+    """
     from ..additivity.build import substitute
 
     if action.skeleton.names != walk.skeleton.names or action.n_dofs != walk.n_dofs:
@@ -88,7 +115,15 @@ def _first_clip(spec, name: str, base):
 
 
 def case_clips(study: QuestionnaireStudy, block) -> list:
-    """``(case, clip, facts)`` of every case of a ``motion_cases`` block."""
+    """``(case, clip, facts)`` of every case of a ``motion_cases`` block.
+
+    Parameters
+    ----------
+    study : QuestionnaireStudy
+        The questionnaire study (its files are read from its folder).
+    block : MotionCasesBlock
+        A ``motion_cases`` block.
+    """
     from motion_core.alignment import heading_or_none
     from motion_core.heading import face
 
@@ -110,10 +145,21 @@ def case_clips(study: QuestionnaireStudy, block) -> list:
     return out
 
 
+@fill_doc
 @rebuilt_whole("questionnaire")
 def build_questionnaire(study: QuestionnaireStudy, out, *, progress: bool = True, overwrite: bool = False) -> dict:
     """Build ``study`` into ``out`` (see the module docstring); returns the build report.
-    A folder that already holds a build is refused unless ``overwrite``."""
+    A folder that already holds a build is refused unless ``overwrite``.
+
+    Parameters
+    ----------
+    study : QuestionnaireStudy
+        The questionnaire study, as :func:`studies.questionnaire.config.load_questionnaire`
+        reads it.
+    %(out_build)s
+    %(progress)s
+    %(overwrite_build)s
+    """
     from tqdm import tqdm
 
     from stimuli.output import contact_sheet

@@ -29,6 +29,7 @@ from ..building import (STYLED_MARGIN, BuildError, StimulusRenderer, class_cycle
                         write_manifest, write_session_study)
 from ..style.build import measures_lines
 from .config import RecognitionStudy
+from motion_core.infrastructure.docs import fill_doc
 
 #: a translation that turns a joint further than this from its neutral input is flagged
 LARGE_CHANGE_DEG = 90.0
@@ -38,13 +39,24 @@ class ExtrapolationWarning(UserWarning):
     """A translated walk turns a joint much further than the styles' training walks do."""
 
 
+@fill_doc
 @rebuilt_whole("recognition")
 def build_recognition_study(study: RecognitionStudy, out, *, progress: bool = True, overwrite: bool = False) -> dict:
     """Train, translate and render the Table 8.2 study into ``out``: ``stimuli/``,
     ``motion/`` (the translations as BVH), ``model/`` (the trained system, loadable with
     :func:`motion_core.recognition.load_model`), ``manifest.json``, ``contact_sheet.png``,
     ``build_report.md`` and ``.json``, and the session ``study.yaml``. Returns the build
-    report."""
+    report.
+
+    Parameters
+    ----------
+    study : RecognitionStudy
+        The Table 8.2 study, as :func:`studies.recognition.config.load_recognition_study`
+        reads it.
+    %(out_build)s
+    %(progress)s
+    %(overwrite_build)s
+    """
     walks = {source.name: class_walks(source) for source in study.sources}
     targets, walks["neutral"] = _held_out(walks["neutral"], study.targets)   # checked before any folder is made
     out = prepare_build_folder(out, overwrite, ("stimuli", "motion"), kind="recognition")

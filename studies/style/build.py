@@ -26,11 +26,23 @@ from ..building import (STYLED_MARGIN, BuildError, StimulusRenderer, class_cycle
                         prepare_build_folder, rebuilt_whole, report_title, write_build_report, write_manifest,
                         write_session_study)
 from .config import StyleStudy
+from motion_core.infrastructure.docs import fill_doc
 
 
+@fill_doc
 @rebuilt_whole("style")
 def build_style_study(study: StyleStudy, out, *, progress: bool = True, overwrite: bool = False) -> dict:
-    """Build the stimuli, manifest, report and session ``study.yaml`` in ``out``."""
+    """Build the stimuli, manifest, report and session ``study.yaml`` in ``out``.
+
+    Parameters
+    ----------
+    study : SynthesisStudy or TranslationStudy
+        The style study (``design`` synthesis or translation), as
+        :func:`studies.style.config.load_style_study` reads it.
+    %(out_build)s
+    %(progress)s
+    %(overwrite_build)s
+    """
     out = prepare_build_folder(out, overwrite, ("stimuli", "motion", "features"), kind="style")
     if study.design == "synthesis":
         report = _build_synthesis(study, out, progress)
@@ -128,7 +140,16 @@ def _synthesis_report_lines(study, report: dict, n_cycles: int) -> list:
 
 def visibility_lines(rows: list, display: dict) -> list:
     """The build report's section on how far each stimulus moves the markers from the
-    neutral, with the smallest weight's range up front (the stimuli a lab should pilot)."""
+    neutral, with the smallest weight's range up front (the stimuli a lab should pilot).
+
+    Parameters
+    ----------
+    rows : list of dict
+        Per stimulus: ``stim_id``, ``w``, ``mean_cm``, ``mean_px``, ``mean_pct_height``,
+        ``max_cm``, ``max_px``, ``max_pct_height`` (cm and px None when not known).
+    display : dict
+        The build's display, its ``width`` and ``height`` in pixels.
+    """
     if not rows:
         return []
     w_min = min(r["w"] for r in rows if r["w"] > 0)
@@ -233,7 +254,14 @@ def _build_translation(study: StyleStudy, out: Path, progress: bool) -> dict:
 
 
 def measures_table(measures: list) -> "object":
-    """Mean gait measure per style and kind (neutral, original, translated)."""
+    """Mean gait measure per style and kind (neutral, original, translated).
+
+    Parameters
+    ----------
+    measures : list of dict
+        Per clip: ``clip``, ``style``, ``kind`` and the gait measures
+        (:data:`motion_core.style.measures.MEASURES`).
+    """
     import pandas as pd
 
     df = pd.DataFrame(measures)
@@ -252,7 +280,14 @@ def _translation_report_lines(report) -> list:
 
 
 def measures_lines(measures: list) -> list:
-    """The build report's table of mean gait measures per style and kind."""
+    """The build report's table of mean gait measures per style and kind.
+
+    Parameters
+    ----------
+    measures : list of dict
+        Per clip: ``clip``, ``style``, ``kind`` and the gait measures, as for
+        :func:`measures_table`.
+    """
     from motion_core.style.measures import MEASURES
 
     table = measures_table(measures)
