@@ -165,6 +165,34 @@ display : studies.building.BuildDisplay
     The study's ``display`` settings: window size, point-light or stick-figure mode, dot
     radius, line width, camera angles, stimulus size and monitor profile."""
 
+# -- simulated participants (studies/*/simulate.py) -------------------------------------
+
+docdict["study_path_simulate"] = """
+study_path : str or Path
+    The built study's ``study.yaml``.
+n_participants : int
+    How many simulated participants, at least 1.
+data_dir : str or Path
+    The BIDS data folder written into (created if new, the next free ids taken); one
+    that holds a real session is refused before anything is written."""
+
+docdict["seed_progress_simulate"] = """
+seed : int, default 0
+    Seed of the participants' ages, genders and answers: the same seed writes the same
+    sessions.
+progress : bool, default False
+    Show a progress bar on standard error."""
+
+docdict["autopilot_plan"] = """
+study_path : str or Path
+    The study YAML the real session runs.
+pid : str
+    The participant's id (with ``seed``, their random stream).
+session : int, default 1
+    The session number.
+seed : int, default 0
+    The simulation's seed, as for the simulated sessions."""
+
 docdict["timing"] = """
 timing : pandas.DataFrame, optional
     The sessions' display timing (:func:`analysis.sessions.display_timing`), shown in

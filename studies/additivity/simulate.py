@@ -21,6 +21,7 @@ import numpy as np
 
 from .. import simulation as shared
 from ..session.trials import StimulusTrial
+from motion_core.infrastructure.docs import fill_doc
 
 DEFAULT_CLASSES = {
     "happy": {"weights": {"H": 0.10, "T": 0.20, "A": 0.40, "L": 0.35}, "offset": 0.02},
@@ -41,10 +42,36 @@ class ObserverModel:
     combination_sd: float = 0.0         # spread of the combinations' departures from the model (per study)
 
     def class_model(self, cls: str):
+        """``(weights, offset)`` of class ``cls``: region letter -> weight, and the offset a
+        multi-region combination falls below the sum.
+
+        Parameters
+        ----------
+        cls : str
+            The class (an affect, e.g. ``"happy"``); a class the model does not list gets
+            weights 0.3 and offset 0.1.
+        """
         spec = self.classes.get(cls, {"weights": {r: 0.3 for r in "HTAL"}, "offset": 0.1})
         return spec["weights"], float(spec["offset"])
 
     def intensity(self, cls: str, condition: str, weights=None, departures=None) -> float:
+        """The perceived intensity, 0 (neutral) to 1 (full), of class ``cls`` shown with the
+        regions of ``condition`` substituted: the regions' weights summed, capped at
+        :attr:`ceiling`, less the offset for a combination.
+
+        Parameters
+        ----------
+        cls : str
+            The class (an affect, e.g. ``"happy"``); a class the model does not list gets
+            weights 0.3 and offset 0.1.
+        condition : str
+            ``"neutral"``, ``"full"`` or region letters (``"AL"``).
+        weights : dict, optional
+            One participant's weights (region letter -> weight) instead of the class's.
+        departures : dict, optional
+            ``(class, combination) -> departure`` of one study (:meth:`departures`), added to a
+            combination's intensity.
+        """
         w, offset = self.class_model(cls)
         w = weights or w
         if condition == "neutral":
@@ -56,9 +83,19 @@ class ObserverModel:
             return total
         return total - offset + (departures or {}).get((cls, condition), 0.0)
 
+    @fill_doc
     def departures(self, classes, combinations, rng) -> dict:
         """One study's departures of each multi-region combination from the model:
-        ``(class, combination) -> N(0, combination_sd)`` (empty when the SD is 0)."""
+        ``(class, combination) -> N(0, combination_sd)`` (empty when the SD is 0).
+
+        Parameters
+        ----------
+        classes : iterable of str
+            The study's classes.
+        combinations : iterable of str
+            Its region combinations; only multi-region ones depart.
+        %(rng)s
+        """
         if self.combination_sd <= 0:
             return {}
         return {(c, k): float(self.combination_sd * rng.standard_normal())
@@ -101,27 +138,64 @@ def _observer(model: ObserverModel, study, pid: str, session: int, rng, trials):
 observer_answers = shared.trial_answers(_observer)
 
 
+@fill_doc
 def autopilot_plan(model: ObserverModel, study_path, pid: str, session: int = 1, *, seed: int = 0,
                    age: int = 30, gender: str = "female") -> dict:
-    """An autopilot plan that answers the real session as the observer would."""
+    """An autopilot plan that answers the real session as the observer would.
+
+    Parameters
+    ----------
+    model : ObserverModel
+        The simulated observer.
+    %(autopilot_plan)s
+    age : int, default 30
+        Years, typed into the participant fields.
+    gender : str, default "female"
+        Chosen in the participant fields.
+    """
     return shared.autopilot_plan(observer_answers, model, study_path, pid, session, seed=seed, age=age,
                                  gender=gender)
 
 
+@fill_doc
 def simulate_sessions(study_path, n_participants: int, data_dir, *, model=ObserverModel(), seed: int = 0,
                       progress: bool = False) -> list[str]:
     """Write ``n_participants`` simulated sessions (files in the runner's format) to
-    ``data_dir``; returns their ids. The dataset says it is SYNTHETIC."""
+    ``data_dir``; returns their ids. The dataset says it is SYNTHETIC.
+
+    Parameters
+    ----------
+    %(study_path_simulate)s
+    model : ObserverModel, default ObserverModel()
+        The simulated observer.
+    %(seed_progress_simulate)s
+    """
     return shared.simulate_sessions(study_path, n_participants, data_dir, answers=observer_answers, model=model,
                                     seed=seed, progress=progress)
 
 
+@fill_doc
 def simulate_ratings(model: ObserverModel, classes, combinations, n_participants: int, rng, *,
                      scale=(1, 7)):
     """The same observer, straight to a tidy ratings table (no files): one row per
     participant, class and condition (neutral, full and every combination), as
     :func:`analysis.additivity.model.from_sessions` returns. For fast planning and recovery
-    studies."""
+    studies.
+
+    Parameters
+    ----------
+    model : ObserverModel
+        The simulated observer.
+    classes : sequence of str
+        The classes rated.
+    combinations : sequence of str
+        The region combinations (besides neutral and full).
+    n_participants : int
+        How many participants (ids ``S0000``, ``S0001``, ...).
+    %(rng)s
+    scale : (int, int), default (1, 7)
+        The rating scale's lowest and highest values.
+    """
     import pandas as pd
 
     lo, hi = scale

@@ -25,6 +25,7 @@ from motion_core.style.rbf import RBF, Feature, FeatureSet
 from motion_core.style.themes import THEMES, default_feature_set
 
 from .schemas import FeatureSetModel
+from motion_core.infrastructure.docs import fill_doc
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -40,7 +41,16 @@ class ExpertModel:
     extra_posture: dict = field(default_factory=lambda: {t: 0.3 for t in THEMES})
 
     def use_probability(self, rank: int, n: int) -> float:
-        """Probability that an expert uses the theme's entry of ``rank`` (0 first)."""
+        """Probability that an expert uses the theme's entry of ``rank`` (0 first).
+
+        Parameters
+        ----------
+        rank : int
+            The entry's rank in the theme's default set, 0 first.
+        n : int
+            Entries in the set; the probability falls linearly from :attr:`p_first` to
+            :attr:`p_last`.
+        """
         return self.p_first + (self.p_last - self.p_first) * rank / max(n - 1, 1)
 
 
@@ -74,8 +84,22 @@ def _one_per_dof(features) -> tuple:
                  for dof, rbfs in by_dof.items())
 
 
+@fill_doc
 def expert_set(theme: str, neutral, model: ExpertModel, rng, *, default: FeatureSet | None = None) -> FeatureSet:
-    """One simulated expert's set for ``theme`` on ``neutral``."""
+    """One simulated expert's set for ``theme`` on ``neutral``.
+
+    Parameters
+    ----------
+    theme : str
+        The theme edited.
+    neutral : MotionClip
+        The neutral clip the features are added to.
+    model : ExpertModel
+        The simulated expert.
+    %(rng)s
+    default : FeatureSet, optional
+        The set the expert starts from; the theme's default set on ``neutral`` when omitted.
+    """
     default = default or default_feature_set(theme, neutral)
     entries = default.entries()
     used = {e for k, e in enumerate(entries) if rng.random() < model.use_probability(k, len(entries))}
@@ -91,7 +115,21 @@ def simulate_expert_sessions(neutral_file, sessions_dir, n_experts: int, *, mode
                              seed: int = 0) -> list[str]:
     """``n_experts`` simulated experts, each finishing the practice and every theme in the
     editor's session store at ``sessions_dir`` (editing the neutral BVH ``neutral_file``);
-    returns their ids."""
+    returns their ids.
+
+    Parameters
+    ----------
+    neutral_file : str or Path
+        The neutral BVH the experts edit.
+    sessions_dir : str or Path
+        The editor's sessions folder.
+    n_experts : int
+        How many experts, 1 to 500.
+    model : ExpertModel, default ExpertModel()
+        The simulated expert.
+    seed : int, default 0
+        Seed of every random choice: the same seed writes the same sessions.
+    """
     from motion_core import read_bvh
     from motion_core._checks import check_int
 

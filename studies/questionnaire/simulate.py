@@ -26,6 +26,7 @@ from motion_core.infrastructure.schema import Bool, ConfigModel, Float, Label, S
 from .. import simulation as shared
 from ..session.items import ChoiceItem, FreeTextItem, ItemState, RatingItem, typical_answer
 from ..session.trials import ItemTrial
+from motion_core.infrastructure.docs import fill_doc
 
 #: mean importance (1-10) of the 18 elements of Table 9.1, e01..e18, and the case ratings
 PV_MEANS = {"e01": 6.4, "e02": 7.0, "e03": 7.6, "e04": 8.2, "e05": 7.0, "e06": 6.8, "e07": 7.4, "e08": 7.6,
@@ -63,13 +64,29 @@ class RespondentModel(ConfigModel):
     """Probability of a free-text comment (else it stays empty)."""
 
     def mean(self, item, group) -> float:
-        """The mean rating of ``item`` for a member of ``group``, in scale units."""
+        """The mean rating of ``item`` for a member of ``group``, in scale units.
+
+        Parameters
+        ----------
+        item : studies.session.items.RatingItem
+            A rating item (its ``id`` and ``scale``); one not in :attr:`item_means` has the
+            scale's middle.
+        group : str or None
+            The respondent's group (set by a background item), shifting the mean by
+            :attr:`group_shifts`.
+        """
         base = self.item_means.get(item.id, (item.scale.min + item.scale.max) / 2)
         return base + self.group_shifts.get(group or "", {}).get(item.id, 0.0)
 
 
 def load_respondents(path) -> RespondentModel:
-    """Read a respondent model YAML (keys of :class:`RespondentModel`)."""
+    """Read a respondent model YAML (keys of :class:`RespondentModel`).
+
+    Parameters
+    ----------
+    path : str or Path
+        The respondent model YAML (see ``affectlab schema questionnaire-respondents``).
+    """
     return load_config(RespondentModel, path, "respondent model")
 
 
@@ -109,14 +126,31 @@ def _respondent(model: RespondentModel, study, pid: str, session: int, rng, tria
 respondent_answers = shared.trial_answers(_respondent)
 
 
+@fill_doc
 def simulate_sessions(study_path, n_participants: int, data_dir, *, model: RespondentModel = RespondentModel(),
                       seed: int = 0, progress: bool = False) -> list[str]:
     """Write ``n_participants`` simulated sessions (the runner's file format) into
-    ``data_dir``; returns their ids. The dataset says it is SYNTHETIC."""
+    ``data_dir``; returns their ids. The dataset says it is SYNTHETIC.
+
+    Parameters
+    ----------
+    %(study_path_simulate)s
+    model : RespondentModel, default RespondentModel()
+        The simulated respondent.
+    %(seed_progress_simulate)s
+    """
     return shared.simulate_sessions(study_path, n_participants, data_dir, answers=respondent_answers, model=model,
                                     seed=seed, progress=progress)
 
 
+@fill_doc
 def autopilot_plan(model: RespondentModel, study_path, pid: str, session: int = 1, *, seed: int = 0) -> dict:
-    """An autopilot plan that answers the real session as the respondent would."""
+    """An autopilot plan that answers the real session as the respondent would.
+
+    Parameters
+    ----------
+    model : RespondentModel
+        The simulated respondent.
+    %(autopilot_plan)s
+    """
     return shared.autopilot_plan(respondent_answers, model, study_path, pid, session, seed=seed)

@@ -23,6 +23,7 @@ from motion_core.errors import ParameterError
 
 from .. import simulation as shared
 from ..session.trials import StimulusTrial
+from motion_core.infrastructure.docs import fill_doc
 
 #: Etemad 2014, Table 8.2: theme -> (proportion naming the theme, proportion naming neutral)
 TABLE_8_2_RATES = {"happy": (0.7, 0.2), "sad": (0.8, 0.2), "young": (0.9, 0.1), "old": (1.0, 0.0),
@@ -51,7 +52,17 @@ class TranslationObserver:
     def probabilities(self, shown: str, condition: str, choices) -> dict:
         """Choice -> probability for a walk of class ``shown`` in ``condition``
         (translated, original or neutral) among ``choices`` (a style, its opposite and
-        neutral)."""
+        neutral).
+
+        Parameters
+        ----------
+        shown : str
+            The class of the walk shown (a style, or ``"neutral"``).
+        condition : str
+            ``"translated"``, ``"original"`` or ``"neutral"``.
+        choices : sequence of str
+            The choices offered.
+        """
         others = [c for c in choices if c not in (shown, "neutral")]
         if shown == "neutral":
             miss = (1 - self.p_neutral) / max(len(choices) - 1, 1)
@@ -83,14 +94,31 @@ def _translation_observer(model: TranslationObserver, study, pid: str, session: 
 translation_answers = shared.trial_answers(_translation_observer)
 
 
+@fill_doc
 def simulate_translation_sessions(study_path, n_participants: int, data_dir, *,
                                   model: TranslationObserver = TranslationObserver(), seed: int = 0,
                                   progress: bool = False) -> list[str]:
-    """Simulated sessions of a built Table 8.2 study, in the runner's file format (SYNTHETIC)."""
+    """Simulated sessions of a built Table 8.2 study, in the runner's file format (SYNTHETIC).
+
+    Parameters
+    ----------
+    %(study_path_simulate)s
+    model : TranslationObserver, default TranslationObserver()
+        The simulated observer (Table 8.2's rates by default).
+    %(seed_progress_simulate)s
+    """
     return shared.simulate_sessions(study_path, n_participants, data_dir, answers=translation_answers, model=model,
                                     seed=seed, progress=progress)
 
 
+@fill_doc
 def autopilot_plan(model: TranslationObserver, study_path, pid: str, session: int = 1, *, seed: int = 0) -> dict:
-    """An autopilot plan that answers the real session as the observer would."""
+    """An autopilot plan that answers the real session as the observer would.
+
+    Parameters
+    ----------
+    model : TranslationObserver
+        The simulated observer.
+    %(autopilot_plan)s
+    """
     return shared.autopilot_plan(translation_answers, model, study_path, pid, session, seed=seed)

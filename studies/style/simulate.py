@@ -23,6 +23,7 @@ from motion_core.errors import ParameterError
 
 from .. import simulation as shared
 from ..session.trials import StimulusTrial
+from motion_core.infrastructure.docs import fill_doc
 
 _CONDITION = re.compile(r"^k(\d+)_w(-?[0-9.]+)$")
 
@@ -32,6 +33,11 @@ def parse_condition(condition: str) -> tuple[int, float]:
 
     >>> parse_condition("k10_w-0.7")
     (10, -0.7)
+
+    Parameters
+    ----------
+    condition : str
+        A synthesis condition, ``k<N>_w<weight>``.
     """
     m = _CONDITION.match(condition)
     if not m:
@@ -53,13 +59,40 @@ class StyleObserver:
     themes: dict = field(default_factory=dict)   # theme -> {"slope_w": ..., "slope_k": ...} overrides
 
     def level(self, k: int, w: float, k_max: int, person: float = 0.0, theme: str | None = None) -> float:
+        """The perceived level of a stimulus with the top ``k`` features at weight ``w``:
+        ``base + slope_w * w + slope_k * k / k_max + person`` (slopes per theme where
+        :attr:`themes` says), 0..1 before noise.
+
+        Parameters
+        ----------
+        k : int
+            Features used.
+        w : float
+            Their weight.
+        k_max : int
+            The largest ``k`` of the study.
+        person : float, default 0.0
+            The participant's own offset.
+        theme : str, optional
+            The theme, for its own slopes.
+        """
         own = self.themes.get(theme, {})
         return (self.base + own.get("slope_w", self.slope_w) * w + own.get("slope_k", self.slope_k) * k / k_max
                 + person)
 
+    @fill_doc
     def inversion_rating(self, theme: str, lo: int, hi: int, rng) -> int:
         """A rating on the bipolar inversion scale (0 neutral): the theme's opposite, seen
-        with the strength ``inversion[theme]`` of the half range, plus noise."""
+        with the strength ``inversion[theme]`` of the half range, plus noise.
+
+        Parameters
+        ----------
+        theme : str
+            The theme inverted (``w < 0``).
+        lo, hi : int
+            The bipolar scale's ends (e.g. -7 and 7).
+        %(rng)s
+        """
         value = -self.inversion.get(theme, 0.4) * max(abs(lo), hi) + self.noise * rng.standard_normal()
         return int(np.clip(np.round(value), lo, hi))
 
@@ -94,24 +127,61 @@ def _style_observer(model: StyleObserver, study, pid: str, session: int, rng, tr
 style_answers = shared.trial_answers(_style_observer)
 
 
+@fill_doc
 def simulate_style_sessions(study_path, n_participants: int, data_dir, *, model: StyleObserver = StyleObserver(),
                             seed: int = 0, progress: bool = False) -> list[str]:
-    """Simulated sessions of a built style study, in the runner's file format (SYNTHETIC)."""
+    """Simulated sessions of a built style study, in the runner's file format (SYNTHETIC).
+
+    Parameters
+    ----------
+    %(study_path_simulate)s
+    model : StyleObserver, default StyleObserver()
+        The simulated observer.
+    %(seed_progress_simulate)s
+    """
     return shared.simulate_sessions(study_path, n_participants, data_dir, answers=style_answers, model=model,
                                     seed=seed, progress=progress)
 
 
+@fill_doc
 def autopilot_plan(model: StyleObserver, study_path, pid: str, session: int = 1, *, seed: int = 0) -> dict:
-    """An autopilot plan that answers the real session as the observer would."""
+    """An autopilot plan that answers the real session as the observer would.
+
+    Parameters
+    ----------
+    model : StyleObserver
+        The simulated observer.
+    %(autopilot_plan)s
+    """
     return shared.autopilot_plan(style_answers, model, study_path, pid, session, seed=seed)
 
 
+@fill_doc
 def simulate_style_ratings(model: StyleObserver, themes, ks, ws, n_participants: int, rng, *, scale=(1, 7),
                            interaction: float = 0.0):
     """The same observer straight to a tidy ratings table (``participant_id, theme, k, w,
     rating``, as :func:`analysis.style.tables.synthesis_ratings` returns), one rating per cell.
     ``interaction`` adds ``interaction * (w - mean w) * (k - mean k) / k_max`` to the level,
-    to check that the ANOVA finds an interaction when there is one."""
+    to check that the ANOVA finds an interaction when there is one.
+
+    Parameters
+    ----------
+    model : StyleObserver
+        The simulated observer.
+    themes : sequence of str
+        The themes.
+    ks : sequence of int
+        The numbers of features.
+    ws : sequence of float
+        The weights.
+    n_participants : int
+        How many participants (ids ``S000``, ...).
+    %(rng)s
+    scale : (int, int), default (1, 7)
+        The rating scale's lowest and highest values.
+    interaction : float, default 0.0
+        Strength of a w x k interaction added to the level.
+    """
     import pandas as pd
 
     lo, hi = scale
@@ -130,10 +200,24 @@ def simulate_style_ratings(model: StyleObserver, themes, ks, ws, n_participants:
     return pd.DataFrame(rows)
 
 
+@fill_doc
 def simulate_inversion_ratings(model: StyleObserver, themes, n_participants: int, rng, *, scale=(-7, 7)):
     """Inversion ratings (Etemad 2014, 7.6.5) straight to a table in the session format
     the analysis reads: ``participant_id, block ("inversion"), class, response``, one
-    rating per participant and theme."""
+    rating per participant and theme.
+
+    Parameters
+    ----------
+    model : StyleObserver
+        The simulated observer.
+    themes : sequence of str
+        The themes inverted.
+    n_participants : int
+        How many participants (ids ``S000``, ...).
+    %(rng)s
+    scale : (int, int), default (-7, 7)
+        The bipolar scale's ends.
+    """
     import pandas as pd
 
     lo, hi = scale
