@@ -21,8 +21,10 @@ import numpy as np
 from motion_core._plotting import agg_backend
 from motion_core.infrastructure.shipped import shipped, shipped_path
 from motion_core.infrastructure.storage import replace_file
+from motion_core.infrastructure.docs import fill_doc
 
 
+@fill_doc
 def run_demo(output, *, actors: int = 3, trials: int = 2, cycles: int = 6, progress: bool = True) -> dict:
     """Run the demo into ``output``; return a summary dict (also written as summary.json).
 
@@ -30,7 +32,20 @@ def run_demo(output, *, actors: int = 3, trials: int = 2, cycles: int = 6, progr
     :data:`motion_core.infrastructure.outputs.MARKER`), which is replaced when the demo is complete, saying
     so (and left as it was if the demo fails); a file or a folder of anything else, or one
     with a symbolic link out of it, is refused before anything is written. A demo that
-    fails in a new or empty folder leaves nothing."""
+    fails in a new or empty folder leaves nothing.
+
+    Parameters
+    ----------
+    output : str or Path
+        The demo's folder.
+    actors : int, default 3
+        Walker actors (bodies and habits) per style, 1 to 50.
+    trials : int, default 2
+        Walks per actor and style, 1 to 50.
+    cycles : int, default 6
+        Gait cycles per walk.
+    %(progress)s
+    """
     from motion_core._checks import check_int
     from motion_core.infrastructure.outputs import MARKER, mark_output, output_state, recover_stale, replaced_in_place
     from motion_core.infrastructure.storage import removed_on_failure

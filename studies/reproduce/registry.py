@@ -157,7 +157,13 @@ def prune_sessions(folder: Path, k: int) -> None:
 # -- inputs' hashes -----------------------------------------------------------------------
 def package_folder(package: str) -> Path:
     """Where a package of :data:`CODE_PACKAGES` lies, as :mod:`importlib.resources` finds
-    it (a checkout, site-packages, or a path inside a zipped install)."""
+    it (a checkout, site-packages, or a path inside a zipped install).
+
+    Parameters
+    ----------
+    package : str
+        A package name of :data:`CODE_PACKAGES` (``"motion_core"``).
+    """
     return Path(str(resources.files(package)))
 
 
