@@ -44,6 +44,7 @@ from pydantic import AfterValidator, Field, model_validator
 
 from motion_core.errors import ParameterError
 from motion_core.infrastructure.schema import Bool, ConfigModel, Float, Int, Label, RelativeFile, Str
+from motion_core.infrastructure.docs import fill_doc
 
 __all__ = ["AgreementItem", "ChoiceItem", "FreeTextItem", "Item", "ItemScale", "ItemState", "NumberItem",
            "QuestionnaireBlock", "RatingItem", "TextItem", "YesNoItem", "item_descriptions", "item_row", "media_kind",
@@ -75,7 +76,13 @@ VIDEO_SUFFIXES = (".mp4", ".gif", ".mov", ".m4v", ".webm")
 
 
 def media_kind(path) -> str:
-    """``"image"`` or ``"video"`` (GIFs play as videos) from a file's suffix."""
+    """``"image"`` or ``"video"`` (GIFs play as videos) from a file's suffix.
+
+    Parameters
+    ----------
+    path : str or Path
+        A media file of an item or example; its suffix decides.
+    """
     suffix = Path(path).suffix.lower()
     if suffix in IMAGE_SUFFIXES:
         return "image"
@@ -204,7 +211,13 @@ class _Item(ConfigModel):
         return f"item_{self.type}"
 
     def response(self, value):
-        """The recorded response for an answer ``value``; ParameterError if impossible."""
+        """The recorded response for an answer ``value``; ParameterError if impossible.
+
+        Parameters
+        ----------
+        value : object
+            The answer as given (a choice's label, a key, typed text).
+        """
         raise NotImplementedError
 
 
@@ -226,6 +239,13 @@ class ChoiceItem(_Item):
         return self
 
     def response(self, value):
+        """The chosen label; ParameterError naming the choices for any other.
+
+        Parameters
+        ----------
+        value : object
+            The answer as given, compared as text with :attr:`choices`.
+        """
         if str(value) not in self.choices:
             raise ParameterError(f"item {self.id}: answer must be one of {', '.join(self.choices)}; got {value!r}")
         return str(value)
@@ -253,6 +273,14 @@ class RatingItem(_Item):
     scale: ItemScale = ItemScale(min=1, max=7, low="not at all", high="very")
 
     def response(self, value):
+        """The rating as an int; ParameterError unless ``value`` is a whole number on the
+        item's scale.
+
+        Parameters
+        ----------
+        value : object
+            The answer as given (a key's digit, a slider's value).
+        """
         try:
             number = int(value)
         except (TypeError, ValueError):
@@ -279,6 +307,14 @@ class NumberItem(_Item):
     integer: Bool = True
 
     def response(self, value):
+        """The typed number (an int when :attr:`integer`); ParameterError, in the words the
+        participant sees, unless it lies within ``min`` and ``max``.
+
+        Parameters
+        ----------
+        value : object
+            The typed text; a decimal comma is read as a point.
+        """
         text = str(value).strip().replace(",", ".")
         try:
             number = float(text)
@@ -300,6 +336,14 @@ class TextItem(_Item):
     typed: ClassVar[bool] = True
 
     def response(self, value):
+        """The typed text with its whitespace collapsed; ParameterError when empty and
+        required, or longer than :attr:`max_length`.
+
+        Parameters
+        ----------
+        value : object
+            The typed text.
+        """
         text = " ".join(str(value).split())
         if self.required and not text:
             raise ParameterError("please type an answer")
@@ -321,7 +365,13 @@ Item = Annotated[Union[ChoiceItem, YesNoItem, RatingItem, AgreementItem, NumberI
 
 
 def follow_up_item(item: YesNoItem) -> RatingItem:
-    """The rating a yes/no item asks after its first choice ("yes")."""
+    """The rating a yes/no item asks after its first choice ("yes").
+
+    Parameters
+    ----------
+    item : YesNoItem
+        A yes/no item with a ``follow_up``.
+    """
     return RatingItem(id=f"{item.id}.follow_up", type="rating", question=item.follow_up.question,
                       scale=item.follow_up.scale, group=item.group,
                       ask_if=AskIf(item=item.id, answer=[item.choices[0]]))
@@ -369,8 +419,14 @@ class QuestionnaireBlock(ConfigModel):
                 out.append(follow_up_item(item))
         return out
 
+    @fill_doc
     def ordered(self, rng) -> list:
-        """The items in this participant's order (``rng`` shuffles when ``order: shuffle``)."""
+        """The items in this participant's order (``rng`` shuffles when ``order: shuffle``).
+
+        Parameters
+        ----------
+        %(rng)s
+        """
         units = []
         for item in self.expanded():
             if item.id.endswith(".follow_up") and units:
@@ -394,7 +450,13 @@ class QuestionnaireBlock(ConfigModel):
 
 def check_ask_if(blocks) -> None:
     """Every ``ask_if`` names an earlier item and answers it can have (ValueError naming
-    the key, e.g. ``blocks[1].items[2].ask_if``)."""
+    the key, e.g. ``blocks[1].items[2].ask_if``).
+
+    Parameters
+    ----------
+    blocks : sequence of block models
+        The study's blocks; only :class:`QuestionnaireBlock` ones have items.
+    """
     earlier = {}
     for b, block in enumerate(blocks):
         if getattr(block, "type", None) != "questionnaire":
@@ -423,7 +485,14 @@ class ItemState:
 
     @classmethod
     def from_rows(cls, rows) -> "ItemState":
-        """The state after the rows already in a session file (a resumed session)."""
+        """The state after the rows already in a session file (a resumed session).
+
+        Parameters
+        ----------
+        rows : iterable of dict
+            The session file's rows, each with ``item_id``, ``response`` and ``group``
+            (``n/a`` where none).
+        """
         state = cls()
         for row in rows:
             if row.get("item_id", "n/a") != "n/a":
@@ -433,11 +502,28 @@ class ItemState:
         return state
 
     def asked(self, item) -> bool:
-        """False when the item's ``ask_if`` is not met (it is skipped, no row)."""
+        """False when the item's ``ask_if`` is not met (it is skipped, no row).
+
+        Parameters
+        ----------
+        item : _Item
+            An item; it is asked when it has no ``ask_if`` or the earlier answer is one it
+            names.
+        """
         cond = item.ask_if
         return cond is None or self.answers.get(cond.item) in {str(a) for a in cond.answer}
 
     def record(self, item, response) -> None:
+        """Keep the answer ``response`` to ``item`` (an ``ask_if`` of a later item reads it)
+        and the group a ``sets_group`` choice sets.
+
+        Parameters
+        ----------
+        item : _Item
+            The item answered.
+        response : object
+            Its recorded response (:meth:`_Item.response`).
+        """
         self.answers[item.id] = str(response)
         if isinstance(item, ChoiceItem) and item.sets_group and str(response) in item.sets_group:
             self.group = item.sets_group[str(response)]
@@ -446,7 +532,13 @@ class ItemState:
 def item_descriptions(blocks) -> dict:
     """Item id -> its block, type, question, group, (ratings) scale and (choices) choices
     in the defined order, for the session file's header, so an analysis can label items
-    in words and code choices as the study defines them."""
+    in words and code choices as the study defines them.
+
+    Parameters
+    ----------
+    blocks : sequence of block models
+        The study's blocks; only :class:`QuestionnaireBlock` ones have items.
+    """
     out = {}
     for block in blocks:
         if block.type != "questionnaire":
@@ -463,14 +555,28 @@ def item_descriptions(blocks) -> dict:
 def choice_blocks(blocks) -> dict:
     """Choice block name -> its choices in the defined order, for the session file's
     header, so an export codes the answers (e.g. an additivity study's validation) as the
-    study defines them, whoever took part."""
+    study defines them, whoever took part.
+
+    Parameters
+    ----------
+    blocks : sequence of block models
+        The study's blocks; only choice blocks are listed.
+    """
     return {block.name: list(block.choices) for block in blocks if block.type == "choice"}
 
 
+@fill_doc
 def typical_answer(item, rng):
     """A plausible answer to ``item`` drawn with ``rng``, for simulated respondents whose
     model says nothing about it: a random choice or scale point, a number within the
-    limits, a short text, an empty comment."""
+    limits, a short text, an empty comment.
+
+    Parameters
+    ----------
+    item : _Item
+        The item.
+    %(rng)s
+    """
     if isinstance(item, ChoiceItem):
         return str(rng.choice(item.choices))
     if isinstance(item, RatingItem):
@@ -487,7 +593,17 @@ def item_row(trial, value, state: ItemState) -> dict:
     """The session-file fields of the answer to an item trial
     (:class:`~studies.session.trials.ItemTrial`; the runner and the simulation add the
     timing), after recording it in ``state``. ``value`` is the answer as given: a
-    choice's label, a rating, a number or the typed text."""
+    choice's label, a rating, a number or the typed text.
+
+    Parameters
+    ----------
+    trial : ItemTrial
+        The item trial answered.
+    value : object
+        The answer as given.
+    state : ItemState
+        The session's answers so far; the answer is recorded in it.
+    """
     item = trial.item
     response = item.response(value)
     state.record(item, response)
