@@ -35,16 +35,39 @@ class Box:
     top: float
 
     def overlaps(self, other: "Box") -> bool:
+        """Whether this box and ``other`` share any area (touching edges do not).
+
+        Parameters
+        ----------
+        other : Box
+            Another element's box.
+        """
         return (self.left < other.right and other.left < self.right
                 and self.bottom < other.top and other.bottom < self.top)
 
     def inside(self, width: float, height: float) -> bool:
+        """Whether the box lies within a window of ``width`` x ``height`` pixels centred on
+        0 (half a pixel of rounding allowed).
+
+        Parameters
+        ----------
+        width, height : float
+            The window's size in pixels.
+        """
         return (self.left >= -width / 2 - 0.5 and self.right <= width / 2 + 0.5
                 and self.bottom >= -height / 2 - 0.5 and self.top <= height / 2 + 0.5)
 
 
 def text_height(window_height: int, scale: float = 1.0) -> int:
-    """Letter height in pixels for a window: readable on 800x600, not huge on 1920x1080."""
+    """Letter height in pixels for a window: readable on 800x600, not huge on 1920x1080.
+
+    Parameters
+    ----------
+    window_height : int
+        The window's height in pixels.
+    scale : float, default 1.0
+        Factor on the height (0.8 for a footer).
+    """
     return int(round(max(16, min(30, window_height / 36)) * scale))
 
 
@@ -69,7 +92,23 @@ class Page:
         return stim
 
     def text(self, name: str, text: str, *, scale: float = 1.0, colour="white", bold=False, align="center"):
-        """A wrapped text block below the previous element."""
+        """A wrapped text block below the previous element.
+
+        Parameters
+        ----------
+        name : str
+            The element's name on the page (for :meth:`get`, and in a layout error).
+        text : str
+            The text, wrapped at the page's text width.
+        scale : float, default 1.0
+            Factor on the letter height (:func:`text_height`).
+        colour : str, default "white"
+            A PsychoPy colour name.
+        bold : bool, default False
+            Bold letters.
+        align : {"center", "left"}, default "center"
+            ``left``: on the text column's left edge.
+        """
         from psychopy import visual
 
         left = align == "left"   # left-aligned blocks share one left edge: the text column's
@@ -83,7 +122,17 @@ class Page:
         return self._place(name, stim, w, h, x + w / 2 if left else 0)
 
     def image(self, name: str, size, image=None):
-        """An image (a stimulus frame) of ``size`` pixels below the previous element."""
+        """An image (a stimulus frame) of ``size`` pixels below the previous element.
+
+        Parameters
+        ----------
+        name : str
+            The element's name on the page (for :meth:`get`, and in a layout error).
+        size : (float, float)
+            Width and height in pixels.
+        image : str or Path or array, optional
+            What PsychoPy's ``ImageStim`` shows; set later when omitted (a video's frames).
+        """
         from psychopy import visual
 
         w, h = size
@@ -93,7 +142,19 @@ class Page:
 
     def slider(self, name: str, ticks, *, width=None, labels=None):
         """A rating slider (mouse or keys) with its tick labels below the previous element
-        (``labels``: one per tick, blank ones left out; default: every tick's value)."""
+        (``labels``: one per tick, blank ones left out; default: every tick's value).
+
+        Parameters
+        ----------
+        name : str
+            The element's name on the page (for :meth:`get`, and in a layout error).
+        ticks : sequence of int
+            The scale's values.
+        width : float, optional
+            Pixels; the text width, at most 640, by default.
+        labels : sequence of str, optional
+            One label per tick, blank ones left out; every tick's value by default.
+        """
         from psychopy import visual
 
         width = width or min(self.text_width, 640)
@@ -113,7 +174,21 @@ class Page:
     def row(self, names, texts, *, scale: float = 1.0, colour="white", gap: int = 3 * GAP) -> list:
         """Texts side by side (e.g. the options of a choice, each its own box so a click
         can be told apart), in as many centred rows as the text width needs; returns the
-        text stimuli in order."""
+        text stimuli in order.
+
+        Parameters
+        ----------
+        names : sequence of str
+            One element name per text.
+        texts : sequence of str
+            The texts.
+        scale : float, default 1.0
+            Factor on the letter height.
+        colour : str, default "white"
+            A PsychoPy colour name.
+        gap : int, default 3 * GAP
+            Pixels between neighbouring texts.
+        """
         from psychopy import visual
 
         stims = [visual.TextStim(self.win, text=t, height=text_height(self.height, scale), color=colour,
@@ -138,7 +213,17 @@ class Page:
         return stims
 
     def footer(self, name: str, text: str, *, colour="lightgrey"):
-        """The keys to press, anchored at the bottom of the window."""
+        """The keys to press, anchored at the bottom of the window.
+
+        Parameters
+        ----------
+        name : str
+            The element's name on the page (for :meth:`get`, and in a layout error).
+        text : str
+            The keys to press, in words.
+        colour : str, default "lightgrey"
+            A PsychoPy colour name.
+        """
         from psychopy import visual
 
         stim = visual.TextStim(self.win, text=text, height=text_height(self.height, 0.8), wrapWidth=self.text_width,
@@ -169,9 +254,23 @@ class Page:
         return self
 
     def draw(self, *skip) -> None:
+        """Draw every element but those named in ``skip``.
+
+        Parameters
+        ----------
+        *skip : str
+            Names of elements not drawn (one drawn on its own, such as a video).
+        """
         for name, stim, _ in self.items:
             if name not in skip:
                 stim.draw()
 
     def get(self, name: str):
+        """The stimulus of the element ``name``.
+
+        Parameters
+        ----------
+        name : str
+            An element's name.
+        """
         return next(stim for n, stim, _ in self.items if n == name)
