@@ -54,7 +54,15 @@ def load_frames(path, size, label=None):
 def stimulus_label(study, path) -> str:
     """``"stimulus <ids> (<file>)"``: the stimuli of ``study`` shown from ``path``, and
     the file relative to the study's folder (``"media <file>"`` for a questionnaire
-    item's video)."""
+    item's video).
+
+    Parameters
+    ----------
+    study : studies.config.Study
+        The study the session runs (its ``source`` is the study YAML).
+    path : str or Path
+        A video file of the study.
+    """
     from pathlib import Path
 
     base = Path(study.source).parent
@@ -71,6 +79,11 @@ def check_videos(study) -> dict:
     """Before a session: every video the study may show decoded from its first frame to
     its last (a damaged stimulus would otherwise stop the session half-way), and its
     facts (:func:`video_facts`) per file.
+
+    Parameters
+    ----------
+    study : studies.config.Study
+        The study the session runs (its ``source`` is the study YAML).
 
     Returns
     -------
@@ -96,7 +109,15 @@ def check_videos(study) -> dict:
 def video_facts(path, label=None) -> dict:
     """Frame rate (``fps``, frames per second) and duration (``duration_s``, seconds) of a
     video from its header; nothing is decoded. A file ffmpeg cannot open is a
-    :class:`MediaError` naming ``label`` (default ``"stimulus <path>"``)."""
+    :class:`MediaError` naming ``label`` (default ``"stimulus <path>"``).
+
+    Parameters
+    ----------
+    path : str or Path
+        The video.
+    label : str, optional
+        What an error calls the file; ``"stimulus <path>"`` by default.
+    """
     from stimuli.video import open_frames
 
     gen, meta = open_frames(path, label or f"stimulus {path}")
@@ -105,7 +126,15 @@ def video_facts(path, label=None) -> dict:
 
 
 def media_size(path, box) -> tuple:
-    """The size, in pixels, that fits ``path`` (image or video) into ``box`` keeping its aspect."""
+    """The size, in pixels, that fits ``path`` (image or video) into ``box`` keeping its aspect.
+
+    Parameters
+    ----------
+    path : str or Path
+        An image or video (:func:`studies.session.items.media_kind`).
+    box : (int, int)
+        The largest width and height, pixels.
+    """
     if media_kind(path) == "image":
         from PIL import Image
 
@@ -122,7 +151,15 @@ def media_size(path, box) -> tuple:
 
 
 def load_media(path, box):
-    """``(frames, fps)`` of an image (one frame, fps 0) or a video, fitted into ``box`` (pixels)."""
+    """``(frames, fps)`` of an image (one frame, fps 0) or a video, fitted into ``box`` (pixels).
+
+    Parameters
+    ----------
+    path : str or Path
+        An image or video.
+    box : (int, int)
+        The largest width and height, pixels.
+    """
     size = media_size(path, box)
     if media_kind(path) == "image":
         from PIL import Image

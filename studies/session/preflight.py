@@ -22,7 +22,17 @@ MIN_FREE_MB = 50
 
 
 def check_folder(folder, what: str, *, min_free_mb: int = MIN_FREE_MB) -> None:
-    """Make sure ``folder`` exists, is writable and has ``min_free_mb`` free."""
+    """Make sure ``folder`` exists, is writable and has ``min_free_mb`` free.
+
+    Parameters
+    ----------
+    folder : str or Path
+        The folder (created if missing).
+    what : str
+        What it is, for the messages (``"data folder"``).
+    min_free_mb : int, default MIN_FREE_MB
+        Free space needed, megabytes.
+    """
     folder = Path(folder)
     try:
         folder.mkdir(parents=True, exist_ok=True)
@@ -43,7 +53,15 @@ def check_folder(folder, what: str, *, min_free_mb: int = MIN_FREE_MB) -> None:
 
 
 def check_key_outside(key_file, *folders) -> None:
-    """Refuse a key file inside the data or the private folder."""
+    """Refuse a key file inside the data or the private folder.
+
+    Parameters
+    ----------
+    key_file : str or Path
+        The identity store's key file.
+    *folders : str or Path
+        The data and private folders.
+    """
     key = Path(key_file).resolve()
     for folder in folders:
         if key.is_relative_to(Path(folder).resolve()):
@@ -53,7 +71,13 @@ def check_key_outside(key_file, *folders) -> None:
 
 
 def check_storage(registry) -> None:
-    """Every storage check of the module docstring for one study's registry."""
+    """Every storage check of the module docstring for one study's registry.
+
+    Parameters
+    ----------
+    registry : consent.registry.StudyRegistry
+        The study's registry: its data and private folders and identity store.
+    """
     check_folder(registry.data_dir, "data folder")
     registry.ensure_private()
     check_folder(registry.private_dir, "private folder")
@@ -64,7 +88,17 @@ def check_storage(registry) -> None:
 def check_screen(index: int, size, source) -> tuple[int, int]:
     """The size of screen ``index``; refuse a missing screen, or a window (``size``, None
     for full screen) larger than it, before PsychoPy opens anything. (Under Xvfb, give the
-    server 24-bit colour: pyglet waits forever for a window to map on a 16-bit screen.)"""
+    server 24-bit colour: pyglet waits forever for a window to map on a 16-bit screen.)
+
+    Parameters
+    ----------
+    index : int
+        The screen asked for, 0 first.
+    size : (int, int) or None
+        The window's width and height in pixels; None for full screen.
+    source : str or Path or object
+        The study file, named in a refusal (its ``name`` when it has one).
+    """
     try:  # pyglet 1.5 (PsychoPy's pin) keeps displays in pyglet.canvas, 2.x in pyglet.display
         from pyglet.canvas import get_display
     except ImportError:  # pragma: no cover - pyglet 2

@@ -16,6 +16,20 @@ from .runner import stimulus_pixels
 
 
 def preview_page(win, stimulus, number: int, total: int, size) -> Page:
+    """The preview screen of one stimulus: its number, id, class and condition, the video's
+    place and a note that nothing is recorded.
+
+    Parameters
+    ----------
+    win : psychopy.visual.Window
+        The session window.
+    stimulus : studies.config.Stimulus
+        The stimulus previewed.
+    number, total : int
+        Its place among the stimuli previewed, from 1, and how many there are.
+    size : (int, int)
+        The stimulus's width and height, pixels.
+    """
     page = Page(win, "preview")
     page.footer("keys", "Right or Space: next     Left: previous     Escape: stop")
     page.text("title", f"Preview {number} of {total}: {stimulus.id} (class {stimulus.cls}"
@@ -28,7 +42,24 @@ def preview_page(win, stimulus, number: int, total: int, size) -> Page:
 def preview(study_path, *, stimulus: str | None = None, screen: int | None = None, fullscreen: bool = False,
             autopilot=None, seconds: float | None = None) -> list[str]:
     """Play the study's stimuli (or the one with id ``stimulus``) one after another;
-    returns the ids shown. ``seconds`` moves on by itself after that long (for tests)."""
+    returns the ids shown. ``seconds`` moves on by itself after that long (for tests).
+
+    Parameters
+    ----------
+    study_path : str or Path
+        A built study folder's ``study.yaml`` or a study YAML.
+    stimulus : str, optional
+        Only the stimulus with this id.
+    screen : int, optional
+        Which screen, 0 first; the study's by default.
+    fullscreen : bool, default False
+        Open the window full screen.
+    autopilot : dict or str or Path, optional
+        An autopilot plan (a JSON file or a mapping, :func:`studies.autopilot.load_plan`)
+        that presses the keys (for tests).
+    seconds : float, optional
+        Move on by itself after this long per stimulus (for tests).
+    """
     from psychopy import logging, visual
 
     from ..autopilot import Autopilot
