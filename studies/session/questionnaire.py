@@ -33,6 +33,14 @@ class Media:
         self.onset = time.perf_counter()
 
     def show(self, page: Page) -> None:
+        """Put the frame due now (a looping video's, by the time since onset) into
+        ``page``'s ``media`` element; nothing without media.
+
+        Parameters
+        ----------
+        page : Page
+            The item's page, with a ``media`` image element.
+        """
         if not self.frames:
             return
         k = int((time.perf_counter() - self.onset) * self.fps) % len(self.frames) if self.fps else 0
@@ -47,7 +55,17 @@ class Media:
 
 # -- pages -----------------------------------------------------------------------------------
 def description_page(win, item, example_size) -> Page:
-    """The screen before an item with a description or an example."""
+    """The screen before an item with a description or an example.
+
+    Parameters
+    ----------
+    win : psychopy.visual.Window
+        The session window.
+    item : _Item
+        The item: its question, ``description`` and ``example``.
+    example_size : (int, int) or None
+        The example's image or video size in pixels; None without one.
+    """
     page = Page(win, "item description")
     page.footer("keys", "Space: continue to the question")
     page.text("heading", "Before the next question:", scale=0.7, colour="grey")
@@ -82,7 +100,23 @@ def _slider_labels(scale) -> list:
 
 
 def item_page(win, item, *, media_size=None, progress: str = "", value: str = "", error: str = "") -> Page:
-    """An item's screen (see the module docstring); ``value`` is the typed text so far."""
+    """An item's screen (see the module docstring); ``value`` is the typed text so far.
+
+    Parameters
+    ----------
+    win : psychopy.visual.Window
+        The session window.
+    item : _Item
+        The item shown.
+    media_size : (int, int), optional
+        The item's image or video size in pixels; no media element when omitted.
+    progress : str, default ""
+        The progress line (:func:`item_progress`).
+    value : str, default ""
+        The text typed so far (typed items).
+    error : str, default ""
+        Why the last answer was refused, shown in red.
+    """
     page = Page(win, f"{item.type} item")
     page.footer("keys", _keys_text(item))
     page.text("progress", progress or " ", scale=0.7, colour="grey")
@@ -181,7 +215,21 @@ def _autopilot_info(item, page, trial) -> dict:
 
 def ask_item(screen, trial: ItemTrial, state: ItemState, *, stimulus_size, progress: str = "") -> dict | None:
     """Show the trial's item until its answer is confirmed; returns the session file's row
-    (without the participant and session fields), or None when ``ask_if`` skips it."""
+    (without the participant and session fields), or None when ``ask_if`` skips it.
+
+    Parameters
+    ----------
+    screen : studies.session.screens.Screen
+        The session's window, keyboard and autopilot.
+    trial : ItemTrial
+        The item trial.
+    state : ItemState
+        The session's answers so far (``ask_if``, groups); the answer is recorded in it.
+    stimulus_size : (int, int)
+        The stimulus's width and height in pixels (media are fitted into it).
+    progress : str, default ""
+        The progress line (:func:`item_progress`).
+    """
     item = trial.item
     if not state.asked(item):
         return None
@@ -268,7 +316,15 @@ def _typed(screen, trial, item, media, progress, answer):
 
 def item_progress(trial: ItemTrial, trials: list) -> str:
     """``Question 3 of 18`` within the trial's block among the item ``trials`` (a
-    follow-up shares its item's number)."""
+    follow-up shares its item's number).
+
+    Parameters
+    ----------
+    trial : ItemTrial
+        The trial shown.
+    trials : list of ItemTrial
+        The session's item trials.
+    """
     block = [t for t in trials if t.block == trial.block and not t.item.id.endswith(".follow_up")]
     position = sum(1 for t in block if t.trial_index <= trial.trial_index)
     return f"Question {position} of {len(block)}"
@@ -276,7 +332,17 @@ def item_progress(trial: ItemTrial, trials: list) -> str:
 
 def layout_pages(win, study, stimulus_size) -> list:
     """Every item screen of ``study`` at its fullest (the longest typed text, an answer
-    and an error shown), and every description screen, for the layout check."""
+    and an error shown), and every description screen, for the layout check.
+
+    Parameters
+    ----------
+    win : psychopy.visual.Window
+        The session window.
+    study : studies.config.Study
+        The study.
+    stimulus_size : (int, int)
+        The stimulus's width and height in pixels (media are fitted into it).
+    """
     pages = []
     for block in study.blocks:
         if block.type != "questionnaire":

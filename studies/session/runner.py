@@ -50,7 +50,15 @@ class SessionOutcome:
 
 def pixels_per_degree(display, screen_size) -> float | None:
     """Pixels per degree of visual angle at the screen centre, from the monitor profile
-    and ``screen_size``, the whole screen in pixels."""
+    and ``screen_size``, the whole screen in pixels.
+
+    Parameters
+    ----------
+    display : studies.config.Display
+        The study's display, its ``monitor`` profile (width and distance in cm).
+    screen_size : (int, int)
+        The whole screen's width and height in pixels.
+    """
     monitor = display.monitor
     if not monitor.width_cm or not monitor.distance_cm:
         return None
@@ -60,7 +68,15 @@ def pixels_per_degree(display, screen_size) -> float | None:
 
 def stimulus_pixels(display, screen_size) -> tuple:
     """Stimulus size in pixels: ``stimulus_height_deg`` through the monitor profile when
-    both are given (keeping the stimulus's aspect), else ``stimulus_size``."""
+    both are given (keeping the stimulus's aspect), else ``stimulus_size``.
+
+    Parameters
+    ----------
+    display : studies.config.Display
+        The study's display: ``stimulus_size``, ``stimulus_height_deg``, ``monitor``.
+    screen_size : (int, int)
+        The whole screen's width and height in pixels.
+    """
     w, h = display.stimulus_size
     ppd = pixels_per_degree(display, screen_size)
     if display.stimulus_height_deg and ppd:
@@ -72,7 +88,18 @@ def stimulus_pixels(display, screen_size) -> tuple:
 def estimated_minutes(study, trials, facts: dict) -> int:
     """A session's length for the consent form: each trial about three loops of its
     stimulus (at least 4 s) plus 3 s to answer, half a minute per block's instructions,
-    three minutes for consent and fields, a minute per break; rounded up to 5 minutes."""
+    three minutes for consent and fields, a minute per break; rounded up to 5 minutes.
+
+    Parameters
+    ----------
+    study : studies.config.Study
+        The study: its blocks and ``break_every``.
+    trials : list
+        The session's trials.
+    facts : dict
+        Video file -> its facts (``duration_s``), as
+        :func:`studies.session.media.check_videos` gives them.
+    """
     seconds = 180 + 30 * len(study.blocks)
     for t in trials:
         if isinstance(t, ItemTrial):
@@ -86,7 +113,17 @@ def estimated_minutes(study, trials, facts: dict) -> int:
 
 def consent_text(study, trials, facts: dict) -> str:
     """The consent form filled with the study's values and with the counts the study
-    itself gives: ``n_stimuli`` (the trials of a session) and ``duration_minutes``."""
+    itself gives: ``n_stimuli`` (the trials of a session) and ``duration_minutes``.
+
+    Parameters
+    ----------
+    study : studies.config.Study
+        The study: its ``consent_form`` and ``consent_values``.
+    trials : list
+        The session's trials.
+    facts : dict
+        Video file -> its facts, as for :func:`estimated_minutes`.
+    """
     form = load_form(study.consent_form).fill(**{k: str(v) for k, v in study.consent_values.items()})
     form = form.fill(n_stimuli=str(len(trials)), duration_minutes=str(estimated_minutes(study, trials, facts)))
     return form, form.text()
@@ -131,7 +168,33 @@ def run_session(study_path, *, participant: str, data_dir, private_dir=None, key
                 autopilot=None) -> SessionOutcome:
     """Run one session (see the module docstring); returns how it ended. ``autopilot`` is
     a plan (file or mapping) or an :class:`~studies.autopilot.Autopilot` that answers.
-    A data folder that holds simulated sessions is refused before anything is written."""
+    A data folder that holds simulated sessions is refused before anything is written.
+
+    Parameters
+    ----------
+    study_path : str or Path
+        The study YAML (a built folder's ``study.yaml``).
+    participant : str
+        A participant id, or ``"new"`` for the next free one.
+    data_dir : str or Path
+        The study's BIDS data folder.
+    private_dir : str or Path, optional
+        Consent records and the identity store; ``DATA.private`` by default.
+    key_file : str or Path, optional
+        The identity store's key (kept outside both folders);
+        ``~/.config/affectlab/identity.key``
+        by default.
+    experimenter : str, default ""
+        Who runs the session, kept in the consent record.
+    fullscreen : bool, default False
+        Open the window full screen.
+    screen : int, optional
+        Which screen, 0 first; the study's by default.
+    resume : bool, default False
+        Continue the participant's last session.
+    autopilot : dict or str or Path or Autopilot, optional
+        A plan (file or mapping) or an :class:`~studies.autopilot.Autopilot` that answers.
+    """
     from ..autopilot import Autopilot
 
     study = load_study(study_path)
@@ -304,7 +367,13 @@ def _items_header(study) -> dict:
 
 def participant_fields(screen) -> dict:
     """Gender and age (mandatory, validated), then the optional fields of Appendix B.1,
-    each typed into its own screen and confirmed with Return."""
+    each typed into its own screen and confirmed with Return.
+
+    Parameters
+    ----------
+    screen : studies.session.screens.Screen
+        The session's window, keyboard and autopilot.
+    """
     gender = screens.choose_field(screen, "gender", "Your gender:", GENDERS)
     age = screens.type_field(screen, "age", "Your age in years (required):", validate=check_age, max_length=3)
     identity = {name: screens.type_field(screen, name, f"Your {name} (optional):",
@@ -329,7 +398,19 @@ def _last_practice(trial, trials) -> bool:
 
 def check_layouts(win, study, stimulus_size, consent) -> None:
     """Lay out every screen type of this study once, before a participant sees any;
-    raises :class:`~studies.session.layout.LayoutError` for one that does not fit."""
+    raises :class:`~studies.session.layout.LayoutError` for one that does not fit.
+
+    Parameters
+    ----------
+    win : psychopy.visual.Window
+        The session window.
+    study : studies.config.Study
+        The study.
+    stimulus_size : (int, int)
+        The stimulus's width and height in pixels (media are fitted into it).
+    consent : str
+        The filled consent form's text.
+    """
     from .trial import trial_page
 
     pages = [screens.consent_page(win, p, k + 1, 2) for k, p in enumerate(screens.consent_pages(win, consent))]
