@@ -47,7 +47,15 @@ class Screen:
     def begin(self, name: str, **info) -> None:
         """A new screen is up: what was typed for the one before is dropped (a Return that
         confirmed it must not land here), unless a text field gave typing back for this
-        one; and the autopilot is told (no-op without one)."""
+        one; and the autopilot is told (no-op without one).
+
+        Parameters
+        ----------
+        name : str
+            The screen's name (told to the autopilot).
+        **info : dict
+            What the autopilot is told about the screen (its ``choices``).
+        """
         if not (self._carry and name.startswith("field:")):
             self._typed.clear()
         self._carry = False
@@ -73,7 +81,13 @@ class Screen:
         return events
 
     def unread(self, events) -> None:
-        """Give typing back: what came after a field's Return belongs to the next field."""
+        """Give typing back: what came after a field's Return belongs to the next field.
+
+        Parameters
+        ----------
+        events : list of tuple
+            Typing events, as :meth:`typing` gives them, put back before any new ones.
+        """
         self._typed[:0] = events
         self._carry = True
 
@@ -89,7 +103,15 @@ class Screen:
 def consent_pages(win, form_text: str) -> list[str]:
     """The consent form split into pages that each fit the window above its footer; a
     heading always starts a page's block with its text, never ends a page alone. A page
-    is its blocks joined by blank lines; a heading block starts with "# "."""
+    is its blocks joined by blank lines; a heading block starts with "# ".
+
+    Parameters
+    ----------
+    win : psychopy.visual.Window
+        The session window.
+    form_text : str
+        The filled consent form's text (Markdown).
+    """
     pieces = [piece for block in _blocks(form_text) for piece in _fitting(win, block)]
     pages, current = [], []
     for piece in pieces:
@@ -128,7 +150,13 @@ def _fitting(win, paragraph: str) -> list[str]:
 
 
 def markdown_as_text(markdown_text: str) -> str:
-    """Markdown headings and emphasis as plain text (PsychoPy draws plain text)."""
+    """Markdown headings and emphasis as plain text (PsychoPy draws plain text).
+
+    Parameters
+    ----------
+    markdown_text : str
+        Markdown.
+    """
     lines = []
     for line in markdown_text.splitlines():
         stripped = line.lstrip("#").strip() if line.startswith("#") else line
@@ -141,7 +169,17 @@ def _overflows(win, blocks: list[str]) -> bool:
 
 
 def consent_page(win, text: str, number: int, total: int) -> Page:
-    """One page of the form: headings in bold, paragraphs left-aligned, the keys below."""
+    """One page of the form: headings in bold, paragraphs left-aligned, the keys below.
+
+    Parameters
+    ----------
+    win : psychopy.visual.Window
+        The session window.
+    text : str
+        The page's text (:func:`consent_pages`).
+    number, total : int
+        The page's number, from 1, and the number of pages; the last one takes 'I agree'.
+    """
     last = number == total
     keys = ("A: I agree     D: I do not agree" if last else
             "Space or Right: next page     D: I do not agree")
@@ -158,7 +196,15 @@ def consent_page(win, text: str, number: int, total: int) -> Page:
 
 def consent_screen(screen: Screen, form_text: str) -> bool:
     """The consent form, page by page; 'I agree' (A) is taken only on the last page, after
-    every page has been shown. 'I do not agree' (D) is taken on any page."""
+    every page has been shown. 'I do not agree' (D) is taken on any page.
+
+    Parameters
+    ----------
+    screen : Screen
+        The session's window, keyboard and autopilot.
+    form_text : str
+        The filled consent form's text.
+    """
     pages = consent_pages(screen.win, form_text)
     last, k, shown, built = len(pages) - 1, 0, set(), {}
     while True:
@@ -186,6 +232,21 @@ def consent_screen(screen: Screen, form_text: str) -> bool:
 
 # -- participant fields ------------------------------------------------------------------
 def choice_field_page(win, prompt: str, options, selected: int | None, error: str = "") -> Page:
+    """A participant field's screen of numbered options, the one chosen and an error shown.
+
+    Parameters
+    ----------
+    win : psychopy.visual.Window
+        The session window.
+    prompt : str
+        The question.
+    options : sequence of str
+        The options, numbered from 1.
+    selected : int or None
+        Index of the option chosen so far; None before one is.
+    error : str, default ""
+        Why the last Return was refused.
+    """
     page = Page(win, "fields")
     page.footer("keys", "Number key: choose     Return: confirm")
     page.text("prompt", prompt)
@@ -198,7 +259,19 @@ def choice_field_page(win, prompt: str, options, selected: int | None, error: st
 
 def choose_field(screen: Screen, name: str, prompt: str, options) -> str:
     """One of ``options`` by its number key, confirmed with Return (so a Return typed
-    after the number cannot land on the next screen)."""
+    after the number cannot land on the next screen).
+
+    Parameters
+    ----------
+    screen : Screen
+        The session's window, keyboard and autopilot.
+    name : str
+        The field's name (the screen is ``field:<name>``).
+    prompt : str
+        The question.
+    options : sequence of str
+        The options, chosen by number key 1 to n.
+    """
     screen.begin(f"field:{name}", choices=list(options))
     selected, error = None, ""
     page = choice_field_page(screen.win, prompt, options, selected)
@@ -217,6 +290,21 @@ def choose_field(screen: Screen, name: str, prompt: str, options) -> str:
 
 
 def text_field_page(win, prompt: str, value: str, error: str = "", *, hint="Return: confirm") -> Page:
+    """A typed participant field's screen: the prompt, what was typed so far and an error.
+
+    Parameters
+    ----------
+    win : psychopy.visual.Window
+        The session window.
+    prompt : str
+        The question.
+    value : str
+        What was typed so far.
+    error : str, default ""
+        Why the last answer was refused.
+    hint : str, default "Return: confirm"
+        The keys' last part in the footer.
+    """
     page = Page(win, "fields")
     page.footer("keys", f"Type your answer     Backspace: delete     {hint}")
     page.text("prompt", prompt)
@@ -230,7 +318,23 @@ def type_field(screen: Screen, name: str, prompt: str, *, validate=None, max_len
                hint: str = "Return: confirm") -> str:
     """Typed text (any letters) ended by Return; ``validate`` may raise ParameterError to
     ask again with its message. Characters and keys are taken in the order they were
-    typed, so a fast typist's Return ends the field exactly where it was pressed."""
+    typed, so a fast typist's Return ends the field exactly where it was pressed.
+
+    Parameters
+    ----------
+    screen : Screen
+        The session's window, keyboard and autopilot.
+    name : str
+        The field's name (the screen is ``field:<name>``).
+    prompt : str
+        The question.
+    validate : callable, optional
+        ``validate(text)`` returning the value kept, or raising ParameterError to ask again.
+    max_length : int, default MAX_TYPED
+        Characters kept at most.
+    hint : str, default "Return: confirm"
+        The keys' last part in the footer.
+    """
     screen.begin(f"field:{name}")
     value, error = "", ""
     page = text_field_page(screen.win, prompt, value, hint=hint)
@@ -260,6 +364,21 @@ def type_field(screen: Screen, name: str, prompt: str, *, validate=None, max_len
 
 # -- messages ------------------------------------------------------------------------------
 def message_page(win, name: str, title: str, text: str, keys: str = "Space: continue") -> Page:
+    """A screen of text with a title and the keys to leave it.
+
+    Parameters
+    ----------
+    win : psychopy.visual.Window
+        The session window.
+    name : str
+        The page's name.
+    title : str
+        A bold heading; none when empty.
+    text : str
+        The message.
+    keys : str, default "Space: continue"
+        The footer.
+    """
     page = Page(win, name)
     page.footer("keys", keys)
     if title:
@@ -269,7 +388,19 @@ def message_page(win, name: str, title: str, text: str, keys: str = "Space: cont
 
 
 def message(screen: Screen, name: str, title: str, text: str) -> None:
-    """A screen of text (instructions, a break, the debriefing, the end) left with Space."""
+    """A screen of text (instructions, a break, the debriefing, the end) left with Space.
+
+    Parameters
+    ----------
+    screen : Screen
+        The session's window, keyboard and autopilot.
+    name : str
+        The screen's name (told to the autopilot).
+    title : str
+        A bold heading; none when empty.
+    text : str
+        The message.
+    """
     page = message_page(screen.win, name, title, text)
     screen.begin(name)
     while True:

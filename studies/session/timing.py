@@ -13,7 +13,15 @@ TOLERANCE = 0.05
 
 def measure_refresh(win, nominal_hz: float) -> dict:
     """Measure the frame rate of ``win`` (PsychoPy's ``getActualFrameRate``) and compare it
-    with ``nominal_hz``; returns the facts and a warning when they differ by over 5%."""
+    with ``nominal_hz``; returns the facts and a warning when they differ by over 5%.
+
+    Parameters
+    ----------
+    win : psychopy.visual.Window
+        The session window.
+    nominal_hz : float
+        The monitor's refresh rate the study expects, Hz.
+    """
     measured = win.getActualFrameRate(nIdentical=10, nMaxFrames=120, nWarmUpFrames=10, threshold=1)
     facts = {"nominal_frame_rate_hz": float(nominal_hz),
              "measured_frame_rate_hz": None if measured is None else round(float(measured), 2), "warnings": []}
@@ -34,6 +42,13 @@ def whole_frame_warnings(stimulus_fps, refresh_hz: float) -> list[str]:
 
     >>> whole_frame_warnings([30.0, 25.0], 60.0)
     ['stimuli at 25 fps cannot be shown in whole frames at 60 Hz (2.4 refreshes per frame): their frames will last unevenly']
+
+    Parameters
+    ----------
+    stimulus_fps : iterable of float
+        The stimuli's frame rates.
+    refresh_hz : float
+        The screen's refresh rate, Hz.
     """
     out = []
     for fps in sorted(set(round(float(f), 3) for f in stimulus_fps)):
@@ -45,7 +60,14 @@ def whole_frame_warnings(stimulus_fps, refresh_hz: float) -> list[str]:
 
 
 def dropped_frames_summary(rows) -> dict:
-    """Dropped frames over a session's trials (rows of its session file)."""
+    """Dropped frames over a session's trials (rows of its session file).
+
+    Parameters
+    ----------
+    rows : iterable of dict
+        The session file's rows; those without a whole number of ``dropped_frames`` (item
+        trials) are left out.
+    """
     counts = [int(r["dropped_frames"]) for r in rows if str(r.get("dropped_frames", "")).isdigit()]
     return {"trials": len(counts), "dropped_total": sum(counts), "dropped_max": max(counts, default=0),
             "trials_with_drops": sum(c > 0 for c in counts)}

@@ -28,6 +28,16 @@ class Answer:
         self.changes = 0
 
     def set(self, key: str, source: str) -> None:
+        """Take ``key`` as the current answer, counting a change of an earlier one and the
+        time to the first.
+
+        Parameters
+        ----------
+        key : str
+            The answer's key (a choice's number, a rating).
+        source : str
+            How it was given: ``"keyboard"`` or ``"mouse"``.
+        """
         if self.key is not None and key != self.key:
             self.changes += 1
         self.key, self.source = key, source
@@ -36,12 +46,27 @@ class Answer:
 
 
 def answer_labels(block) -> str:
+    """The answer line under the question: a choice block's numbered choices, or a rating
+    block's scale ends.
+
+    Parameters
+    ----------
+    block : studies.config.ChoiceBlock or studies.config.RatingBlock
+        The trial's block.
+    """
     if block.type == "choice":
         return "     ".join(f"{k}: {c}" for k, c in zip(block.keys(), block.choices))
     return f"{block.scale.min} = {block.scale.low}   ...   {block.scale.max} = {block.scale.high}"
 
 
 def answer_keys(block) -> str:
+    """The footer: which keys choose or rate and confirm.
+
+    Parameters
+    ----------
+    block : studies.config.ChoiceBlock or studies.config.RatingBlock
+        The trial's block.
+    """
     if block.type == "choice":
         how = f"Keys 1-{len(block.choices)}: choose"
     elif block.number_keys:
@@ -53,7 +78,21 @@ def answer_keys(block) -> str:
 
 def trial_page(win, block, question: str, stimulus_size, progress: str) -> Page:
     """The trial screen: progress, stimulus, question, answer labels, slider (ratings),
-    the current answer and the keys."""
+    the current answer and the keys.
+
+    Parameters
+    ----------
+    win : psychopy.visual.Window
+        The session window.
+    block : studies.config.ChoiceBlock or studies.config.RatingBlock
+        The trial's block.
+    question : str
+        The question, ``{class}`` filled in.
+    stimulus_size : (int, int)
+        The stimulus's width and height in pixels.
+    progress : str
+        The progress line.
+    """
     page = Page(win, f"{block.type} trial")
     page.footer("keys", answer_keys(block))
     page.text("progress", progress or " ", scale=0.7, colour="grey")
@@ -79,7 +118,25 @@ def _step(block, answer: Answer, key: str) -> str:
 
 
 def run_trial(screen, trial: StimulusTrial, block, frames, fps: float, *, stimulus_size, progress: str = "") -> dict:
-    """Show one trial until its answer is confirmed; returns the session file's row."""
+    """Show one trial until its answer is confirmed; returns the session file's row.
+
+    Parameters
+    ----------
+    screen : studies.session.screens.Screen
+        The session's window, keyboard and autopilot.
+    trial : StimulusTrial
+        The trial.
+    block : studies.config.ChoiceBlock or studies.config.RatingBlock
+        Its block.
+    frames : list of PIL.Image.Image
+        The stimulus's decoded frames, looped.
+    fps : float
+        Their frame rate.
+    stimulus_size : (int, int)
+        The stimulus's width and height in pixels.
+    progress : str, default ""
+        The progress line.
+    """
     stim = trial.stimulus
     page = trial_page(screen.win, block, block.question.replace("{class}", stim.cls), stimulus_size, progress)
     image, answer_text = page.get("stimulus"), page.get("answer")
@@ -123,7 +180,23 @@ def _row(trial, block, answer: Answer, onset_utc, fps, n_frames, refresh_hz, int
 
 def answer_timing(answer: Answer, onset_utc, fps, n_frames, refresh_hz, intervals) -> dict:
     """How an answer was given and the timing of its screen, as the session file records
-    them (``n_frames`` 0: nothing looped, ``loops_seen`` is n/a)."""
+    them (``n_frames`` 0: nothing looped, ``loops_seen`` is n/a).
+
+    Parameters
+    ----------
+    answer : Answer
+        The confirmed answer.
+    onset_utc : str
+        When the screen came up (ISO 8601, UTC).
+    fps : float
+        The stimulus's frame rate.
+    n_frames : int
+        Frames of the loop; 0 when nothing looped.
+    refresh_hz : float
+        The screen's refresh rate; an interval over 1.5 refreshes counts as a dropped frame.
+    intervals : list of float
+        The screen's frame intervals, ms.
+    """
     rt = time.perf_counter() - answer.onset
     intervals = intervals or [0.0]
     return {"response_source": answer.source, "response_key": answer.key, "rt_s": f"{rt:.4f}",

@@ -71,5 +71,11 @@ Trial = Union[StimulusTrial, ItemTrial]
 
 
 def item_trials(trials) -> list:
-    """The item trials of ``trials``, in their order."""
+    """The item trials of ``trials``, in their order.
+
+    Parameters
+    ----------
+    trials : iterable
+        A session's trials (:class:`StimulusTrial` and :class:`ItemTrial`).
+    """
     return [t for t in trials if isinstance(t, ItemTrial)]
