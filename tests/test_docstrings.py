@@ -21,17 +21,9 @@ PACKAGES = ("motion_core", "stimuli", "studies", "consent", "analysis")
 
 #: the packages whose public functions must all document every parameter ...
 COVERED = ("motion_core", "stimuli", "consent", "analysis", "studies")
-#: ... but for these modules (or packages), rewritten by other work when the check was
-#: written: the estimators' docstrings, the study-type driver, the data folder, the
-#: result objects, the CLI, the session runner, the builds and the simulations. Remove
-#: a name once its functions document their parameters.
-NOT_YET = ("motion_core.style.rbf", "motion_core.recognition", "motion_core.warping",
-           "analysis.additivity.report", "analysis.questionnaire.report", "analysis.style.report",
-           "analysis.sessions", "analysis.export", "analysis.results", "analysis.datafolder",
-           "studies.cli", "studies.session", "studies.building", "studies.simulation", "studies.demo",
-           "studies.additivity.build", "studies.questionnaire.build", "studies.recognition.build",
-           "studies.style.build", "studies.additivity.simulate", "studies.editor.simulate",
-           "studies.questionnaire.simulate", "studies.recognition.simulate", "studies.style.simulate")
+#: ... but for these modules (or packages), being rewritten by other work: remove a name
+#: once its functions document their parameters. Empty: every module is covered.
+NOT_YET = ()
 
 
 def _metrics():
