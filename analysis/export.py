@@ -148,14 +148,16 @@ def gender_codes(given=()) -> dict:
     a value the field does not allow (a hand-edited ``participants.tsv``) follows, in
     sorted order. ``n/a`` has no code (missing).
 
-    >>> gender_codes()
-    {'female': 1, 'male': 2, 'non-binary': 3, 'other': 4, 'prefer not to say': 5}
-
     Parameters
     ----------
     given : iterable of str, default ()
         The genders the participants gave; those the field does not allow are coded after
         the allowed ones.
+
+    Examples
+    --------
+    >>> gender_codes()
+    {'female': 1, 'male': 2, 'non-binary': 3, 'other': 4, 'prefer not to say': 5}
     """
     from consent.registry import GENDERS
 
@@ -467,15 +469,17 @@ def export_format(path, fmt: str | None = None) -> str:
     ``sav``), else from the extension (``.sav``: ``sav``, otherwise ``long``). A format
     that contradicts the extension is refused (ParameterError).
 
-    >>> export_format("x.sav"), export_format("x.csv"), export_format("x.csv", "wide")
-    ('sav', 'long', 'wide')
-
     Parameters
     ----------
     path : str or Path
         The file to write.
     fmt : {"long", "wide", "sav"}, optional
         The format asked for; from the extension when omitted.
+
+    Examples
+    --------
+    >>> export_format("x.sav"), export_format("x.csv"), export_format("x.csv", "wide")
+    ('sav', 'long', 'wide')
     """
     suffix = Path(path).suffix.lower()
     if fmt is None:

@@ -40,15 +40,17 @@ def measure_refresh(win, nominal_hz: float) -> dict:
 def whole_frame_warnings(stimulus_fps, refresh_hz: float) -> list[str]:
     """Warnings for stimulus frame rates that ``refresh_hz`` cannot show in whole frames.
 
-    >>> whole_frame_warnings([30.0, 25.0], 60.0)
-    ['stimuli at 25 fps cannot be shown in whole frames at 60 Hz (2.4 refreshes per frame): their frames will last unevenly']
-
     Parameters
     ----------
     stimulus_fps : iterable of float
         The stimuli's frame rates.
     refresh_hz : float
         The screen's refresh rate, Hz.
+
+    Examples
+    --------
+    >>> whole_frame_warnings([30.0, 25.0], 60.0)
+    ['stimuli at 25 fps cannot be shown in whole frames at 60 Hz (2.4 refreshes per frame): their frames will last unevenly']
     """
     out = []
     for fps in sorted(set(round(float(f), 3) for f in stimulus_fps)):

@@ -31,13 +31,15 @@ _CONDITION = re.compile(r"^k(\d+)_w(-?[0-9.]+)$")
 def parse_condition(condition: str) -> tuple[int, float]:
     """``"k4_w0.7"`` -> (4, 0.7).
 
-    >>> parse_condition("k10_w-0.7")
-    (10, -0.7)
-
     Parameters
     ----------
     condition : str
         A synthesis condition, ``k<N>_w<weight>``.
+
+    Examples
+    --------
+    >>> parse_condition("k10_w-0.7")
+    (10, -0.7)
     """
     m = _CONDITION.match(condition)
     if not m:
