@@ -184,6 +184,7 @@ class IdentityStore:
         Parameters
         ----------
         participant_id : str
+            The pseudonymous id.
 
         Returns
         -------
@@ -203,6 +204,7 @@ class IdentityStore:
         Parameters
         ----------
         participant_id : str
+            The pseudonymous id.
 
         Returns
         -------

@@ -219,6 +219,8 @@ def register_output(data_dir, path, *, kind: str, what: str, participants, files
     path : str or Path
         The report folder or export file.
     kind : {"report", "export"}
+        What the output is; a purge (:mod:`consent.purge`) edits the rows of each kind its
+        own way.
     what : str
         The output in words, for the withdrawal's listing.
     participants : iterable of str
@@ -304,6 +306,7 @@ def report_registered(data_dir, out, what: str, participants, *, source=None):
     what : str
         E.g. ``"additivity report"``.
     participants : iterable of str
+        The ids the report includes (those a withdrawal must find in it).
     source : str or Path, optional
         What the report was made from, when not ``data_dir`` (a ratings CSV).
     """
