@@ -219,8 +219,8 @@ def register_output(data_dir, path, *, kind: str, what: str, participants, files
     path : str or Path
         The report folder or export file.
     kind : {"report", "export"}
-        What the output is; a purge (:mod:`consent.purge`) edits the rows of each kind its
-        own way.
+        What the output is: a purge (:mod:`consent.purge`) removes a participant's rows
+        from an export's files, and from a report's tables while deleting the rest it wrote.
     what : str
         The output in words, for the withdrawal's listing.
     participants : iterable of str
