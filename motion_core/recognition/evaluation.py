@@ -37,6 +37,7 @@ def thesis_folds(cycle_set) -> list:
     Parameters
     ----------
     cycle_set : CycleSet
+        The labelled gait cycles (clips, their classes and takes, the neutral class).
 
     Returns
     -------
@@ -65,6 +66,7 @@ def grouped_folds(cycle_set) -> list:
     Parameters
     ----------
     cycle_set : CycleSet
+        The labelled gait cycles (clips, their classes and takes, the neutral class).
 
     Returns
     -------
@@ -118,7 +120,10 @@ def problem_classes(cycle_set, problems) -> list:
     Parameters
     ----------
     cycle_set : CycleSet
+        The labelled gait cycles (clips, their classes and takes, the neutral class).
     problems : iterable of {"binary", "multiclass"}
+        ``binary``: the neutral class against each theme; ``multiclass``: every class at
+        once (:func:`problem_classes`).
 
     Returns
     -------
@@ -140,8 +145,13 @@ def evaluate(cycle_set, *, protocol: str = "thesis", problems=PROBLEMS, n_pcs: i
     Parameters
     ----------
     cycle_set : CycleSet
-    protocol : {"thesis", "grouped"}
+        The labelled gait cycles (clips, their classes and takes, the neutral class).
+    protocol : {"thesis", "grouped"}, default "thesis"
+        The folds: ``thesis``, the ``f``-th cycle of each class (:func:`thesis_folds`);
+        ``grouped``, whole takes, so no take is in training and test (:func:`grouped_folds`).
     problems : iterable of {"binary", "multiclass"}
+        ``binary``: the neutral class against each theme; ``multiclass``: every class at
+        once (:func:`problem_classes`).
     n_pcs : int
         PCs per cycle (PC 1 is the ensembles' input, 2..n_pcs their targets; the
         baselines see all of them).

@@ -317,6 +317,7 @@ def train_model(cycle_set, *, n_pcs: int = 10, classifier: dict | None = None, t
     Parameters
     ----------
     cycle_set : CycleSet
+        The labelled gait cycles (clips, their classes and takes, the neutral class).
     n_pcs : int
         PCs of the feature space (PC 1 the ensembles' input).
     classifier : dict, optional
