@@ -114,7 +114,9 @@ def design_network(X, Y, *, spread: float, goal: float, max_neurons: int, select
     Parameters
     ----------
     X : ndarray, shape (n_samples, n_features)
+        The training inputs, the candidate centres.
     Y : ndarray, shape (n_samples, n_outputs)
+        Their targets.
     spread : float
         Distance at which a neuron's output falls to 0.5, input units.
     goal : float
@@ -122,6 +124,7 @@ def design_network(X, Y, *, spread: float, goal: float, max_neurons: int, select
     max_neurons : int
         The most neurons (never more than ``n_samples``).
     selection : {"newrb", "residual"}
+        Which training input becomes the next centre (see :class:`RBFNetwork`).
 
     Returns
     -------
