@@ -23,9 +23,8 @@ does not hold fails when the module is imported, naming the function and the key
 literal percent sign in a filled docstring is written ``%%``.
 
 Keys are the parameter's name, with a suffix where one name means different things in
-different places (``out_report``, ``out_build``). Some entries wait for the modules
-other work is rewriting (the builds' ``out_build``, ``overwrite_build``, ``progress``;
-CoTW's ``segment_length``, ``slack``, ``weights_dofs``).
+different places (``out_report``, ``out_build``). CoTW's ``segment_length``, ``slack`` and
+``weights_dofs`` are not used yet: :mod:`motion_core.warping` types its texts out.
 """
 from __future__ import annotations
 
