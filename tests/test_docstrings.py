@@ -99,10 +99,10 @@ def test_every_shared_text_is_numpydoc_items_named_as_its_key():
     for key, text in docdict.items():
         lines = text.strip("\n").splitlines()
         items = [line for line in lines if not line.startswith(" ")]
-        names = [n for item in items for n in item.split(" : ")[0].split("_")]
+        names = [n for item in items for n in item.split(" : ")[0].lstrip("*").split("_")]
         assert all(" : " in item for item in items) and lines[0] in items, key
         # the key is the parameter's name, with what tells it apart (out_report), or the items' names
-        assert items[0].split(" : ")[0] in key or set(key.split("_")) & set(names), key
+        assert items[0].split(" : ")[0].lstrip("*") in key or set(key.split("_")) & set(names), key
         assert all(line.strip() for line in lines) and not lines[-1] in items, key      # each item described
         assert "%" not in text, key
 

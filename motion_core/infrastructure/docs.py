@@ -182,7 +182,7 @@ seed : int, default 0
 progress : bool, default False
     Show a progress bar on standard error."""
 
-docdict["autopilot_plan"] = """
+docdict["study_path_autopilot"] = """
 study_path : str or Path
     The study YAML the real session runs.
 pid : str

@@ -147,7 +147,7 @@ def autopilot_plan(model: ObserverModel, study_path, pid: str, session: int = 1,
     ----------
     model : ObserverModel
         The simulated observer.
-    %(autopilot_plan)s
+    %(study_path_autopilot)s
     age : int, default 30
         Years, typed into the participant fields.
     gender : str, default "female"

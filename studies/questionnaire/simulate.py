@@ -151,6 +151,6 @@ def autopilot_plan(model: RespondentModel, study_path, pid: str, session: int = 
     ----------
     model : RespondentModel
         The simulated respondent.
-    %(autopilot_plan)s
+    %(study_path_autopilot)s
     """
     return shared.autopilot_plan(respondent_answers, model, study_path, pid, session, seed=seed)

@@ -119,6 +119,6 @@ def autopilot_plan(model: TranslationObserver, study_path, pid: str, session: in
     ----------
     model : TranslationObserver
         The simulated observer.
-    %(autopilot_plan)s
+    %(study_path_autopilot)s
     """
     return shared.autopilot_plan(translation_answers, model, study_path, pid, session, seed=seed)

@@ -153,7 +153,7 @@ def autopilot_plan(model: StyleObserver, study_path, pid: str, session: int = 1,
     ----------
     model : StyleObserver
         The simulated observer.
-    %(autopilot_plan)s
+    %(study_path_autopilot)s
     """
     return shared.autopilot_plan(style_answers, model, study_path, pid, session, seed=seed)
 
