@@ -66,7 +66,9 @@ def test_complete_session_and_no_identity_in_data(study, tmp_path):
     for r in rows:
         expected = ANSWERS[r["trial_index"]]
         assert r["response_key"] == str(expected) and r["changes"] == "1"  # changed once, then confirmed
-        assert float(r["rt_s"]) > float(r["first_rt_s"]) > 0
+        # the confirmation comes after the first key; on a loaded machine both keys can be read
+        # in the same frame, and times are taken when the frame reads them (to 0.1 ms)
+        assert float(r["rt_s"]) >= float(r["first_rt_s"]) > 0
     sidecar = json.loads(tsv.with_suffix(".json").read_text())
     assert sidecar["SessionInfo"]["participant_id"] == "P001" and "rt_s" in sidecar
     for path in data.rglob("*"):  # every data file the session wrote
