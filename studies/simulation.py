@@ -79,7 +79,7 @@ def built_type(study_path) -> str | None:
     return match.group(1) if match else None
 
 
-def check_study_type(study_path, kind: str) -> None:
+def check_built_type(study_path, kind: str) -> None:
     """Refuse (ParameterError) to simulate ``kind`` participants for a study another
     type's builder wrote, before anything is written."""
     _refuse_other_type(f"{Path(study_path).parent} is a {{built}} study", built_type(study_path), kind, "simulate")

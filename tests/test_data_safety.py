@@ -4,6 +4,7 @@ import errno
 import json
 import os
 import subprocess
+import sys
 import time
 
 import pytest
@@ -240,8 +241,10 @@ def test_mistyped_study_files_name_file_line_and_key(tmp_path, edit, message):
 
 def test_a_key_file_inside_the_data_folder_is_refused_before_a_window_opens(tmp_path):
     study = make_study(tmp_path / "study")
-    proc = run_cli("session", "run", study, "--participant", "new", "--data", tmp_path / "data", "--key-file",
-                   tmp_path / "data" / "key", env={"DISPLAY": ":nowhere"})
+    # a real process with no display: a window opened before the check would fail another way
+    proc = subprocess.run([sys.executable, "-m", "studies", "session", "run", str(study), "--participant", "new",
+                           "--data", str(tmp_path / "data"), "--key-file", str(tmp_path / "data" / "key")],
+                          capture_output=True, text=True, timeout=120, env={**os.environ, "DISPLAY": ":nowhere"})
     assert proc.returncode == 2 and "identity key file" in proc.stderr and "is inside" in proc.stderr, proc.stderr
 
 

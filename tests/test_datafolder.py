@@ -3,9 +3,7 @@ export`` through the command line on a simulated folder, the tombstones and ever
 file are read once; the questionnaire report has the sessions' display timing and is
 named by a later withdrawal; the one report driver registers every type's report."""
 import collections
-import io
 import json
-import subprocess
 import sys
 from pathlib import Path
 
@@ -15,24 +13,16 @@ import yaml
 import motion_core.infrastructure.storage as storage
 from analysis.datafolder import DataFolder
 
-from .conftest import ROOT
+from .conftest import ROOT, run_cli
 
 CONSENT = json.loads((ROOT / "tests" / "consent_values.json").read_text())
 SCREEN = {"measured_frame_rate_hz": 59.7, "nominal_frame_rate_hz": 60.0}
 
 
 @pytest.fixture
-def cli(capsys, monkeypatch):
-    """``affectlab ARGS`` in this process: exit status, standard output and error."""
-    from studies.cli import main
-
-    def run(*args, stdin=""):
-        monkeypatch.setattr(sys, "stdin", io.StringIO(stdin))
-        capsys.readouterr()
-        code = main([str(a) for a in args])
-        out, err = capsys.readouterr()
-        return subprocess.CompletedProcess(args, code, out, err)
-    return run
+def cli():
+    """``affectlab ARGS`` in this process (:func:`tests.conftest.run_cli`)."""
+    return run_cli
 
 
 @pytest.fixture(scope="module")
@@ -186,12 +176,14 @@ def test_questionnaire_report_has_display_timing_and_a_withdrawal_names_it(cli, 
     assert str(report.resolve()) in listed.stdout and "--purge-outputs" in listed.stdout
 
 
-def test_the_driver_checks_the_report_folder_before_reading(tmp_path, reads):
+def test_the_driver_checks_the_report_folder_before_reading(cli, tmp_path, reads):
     """A folder of other things is refused before the data folder is read at all."""
     from analysis.questionnaire.report import compute_questionnaire
     from analysis.reporting import report_analysis
     from motion_core.errors import ParameterError
 
+    questionnaire_data(cli, tmp_path)   # a real data folder, which the refusal must not read
+    reads.clear()
     (tmp_path / "mine").mkdir()
     (tmp_path / "mine" / "notes.txt").write_text("mine")
     with pytest.raises(ParameterError, match="overwrite"):

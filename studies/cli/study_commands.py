@@ -107,10 +107,10 @@ def simulate_into(kind, dests, args) -> int:
     """The ``simulate`` action: ``study_dir`` must be a built study folder, and one this
     type's builder wrote (refused before anything is written); the type's ``simulate``
     writes the sessions, and one line says how many."""
-    from studies.simulation import check_study_type
+    from studies.simulation import check_built_type
 
     study = built_study(args.study_dir)
-    check_study_type(study, kind.name)
+    check_built_type(study, kind.name)
     ids = kind.simulate(study, args.participants, args.output, seed=args.seed, progress=True, **_given(args, dests))
     print(f"simulated {plural(len(ids), kind.respondent)} into {args.output} (SYNTHETIC)")
     return 0
