@@ -13,10 +13,11 @@ from __future__ import annotations
 import pandas as pd
 
 from analysis.datafolder import ANSWER_COLUMNS, TYPED_ITEMS, DataFolder, read_participants, session_table
-from consent.registry import WithdrawnError, withdrawn_ids
+from consent.registry import WithdrawnError, withdrawn_ids  # noqa: F401 (what load_sessions raises; the tombstones)
 
-__all__ = ["ANSWER_COLUMNS", "TYPED_ITEMS", "WithdrawnError", "display_timing", "header_descriptions", "is_synthetic",
-           "load_sessions", "read_participants", "session_table", "synthetic_participants", "withdrawn_ids"]
+# the readers of this module; WithdrawnError and withdrawn_ids are documented in consent.registry
+__all__ = ["ANSWER_COLUMNS", "TYPED_ITEMS", "display_timing", "header_descriptions", "is_synthetic",
+           "load_sessions", "read_participants", "session_table", "synthetic_participants"]
 
 
 def load_sessions(data_dir, *, task: str | None = None, practice: bool = False) -> pd.DataFrame:
