@@ -71,13 +71,12 @@ class AdditivityStudyType(StudyType):
                          + [f"warning: {note}" for note in result.notes])
 
     def export(self, data, *, csv=False, value="normalized", free_text=False):
-        from pathlib import Path
-
         from analysis.datafolder import DataFolder
         from analysis.export import additivity_export
+        from consent.outputs import home_of
 
-        # a ratings CSV is checked against the tombstones of its own folder
-        folder = DataFolder(Path(data).parent) if csv else data
+        # a ratings CSV is checked against the tombstones of its own folder, as analyze does
+        folder = DataFolder(home_of(data, csv=True)) if csv else data
         return additivity_export(folder, ratings_csv=data if csv else None, value=value, free_text=free_text)
 
 
