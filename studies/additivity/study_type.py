@@ -137,20 +137,19 @@ class AdditivityStudyType(StudyType):
         ----------
         %(data_action)s
         csv : bool, default False
-            ``data`` is the path of a tidy ratings CSV, checked against its own folder's
-            tombstones.
+            ``data`` is the path of a tidy ratings CSV, checked against the tombstones of
+            its home folder (:func:`consent.outputs.home_of`).
         value : {"normalized", "rating"}, default "normalized"
             What the wide table holds per class and condition.
         free_text : bool, default False
             Include the typed answers to the post-session questions.
         """
-        from pathlib import Path
-
         from analysis.datafolder import DataFolder
         from analysis.export import additivity_export
+        from consent.outputs import home_of
 
-        # a ratings CSV is checked against the tombstones of its own folder
-        folder = DataFolder(Path(data).parent) if csv else data
+        # a ratings CSV is checked against the tombstones of its own folder, as analyze does
+        folder = DataFolder(home_of(data, csv=True)) if csv else data
         return additivity_export(folder, ratings_csv=data if csv else None, value=value, free_text=free_text)
 
 

@@ -185,10 +185,10 @@ def simulate_into(kind, dests, args) -> int:
         The parsed command line: ``study_dir``, ``participants``, ``output`` (the data
         folder), ``seed`` and the extra options.
     """
-    from studies.simulation import check_study_type
+    from studies.simulation import check_built_type
 
     study = built_study(args.study_dir)
-    check_study_type(study, kind.name)
+    check_built_type(study, kind.name)
     ids = kind.simulate(study, args.participants, args.output, seed=args.seed, progress=True, **_given(args, dests))
     print(f"simulated {plural(len(ids), kind.respondent)} into {args.output} (SYNTHETIC)")
     return 0
