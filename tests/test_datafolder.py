@@ -170,12 +170,14 @@ def test_questionnaire_report_has_display_timing_and_a_withdrawal_names_it(cli, 
     assert str(report.resolve()) in listed.stdout and "--purge-outputs" in listed.stdout
 
 
-def test_the_driver_checks_the_report_folder_before_reading(tmp_path, reads):
+def test_the_driver_checks_the_report_folder_before_reading(cli, tmp_path, reads):
     """A folder of other things is refused before the data folder is read at all."""
     from analysis.questionnaire.report import compute_questionnaire
     from analysis.reporting import report_analysis
     from motion_core.errors import ParameterError
 
+    questionnaire_data(cli, tmp_path)   # a real data folder, which the refusal must not read
+    reads.clear()
     (tmp_path / "mine").mkdir()
     (tmp_path / "mine" / "notes.txt").write_text("mine")
     with pytest.raises(ParameterError, match="overwrite"):

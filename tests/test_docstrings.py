@@ -21,17 +21,9 @@ PACKAGES = ("motion_core", "stimuli", "studies", "consent", "analysis")
 
 #: the packages whose public functions must all document every parameter ...
 COVERED = ("motion_core", "stimuli", "consent", "analysis", "studies")
-#: ... but for these modules (or packages), rewritten by other work when the check was
-#: written: the estimators' docstrings, the study-type driver, the data folder, the
-#: result objects, the CLI, the session runner, the builds and the simulations. Remove
-#: a name once its functions document their parameters.
-NOT_YET = ("motion_core.style.rbf", "motion_core.recognition", "motion_core.warping",
-           "analysis.additivity.report", "analysis.questionnaire.report", "analysis.style.report",
-           "analysis.sessions", "analysis.export", "analysis.results", "analysis.datafolder",
-           "studies.cli", "studies.session", "studies.building", "studies.simulation", "studies.demo",
-           "studies.additivity.build", "studies.questionnaire.build", "studies.recognition.build",
-           "studies.style.build", "studies.additivity.simulate", "studies.editor.simulate",
-           "studies.questionnaire.simulate", "studies.recognition.simulate", "studies.style.simulate")
+#: ... but for these modules (or packages), being rewritten by other work: remove a name
+#: once its functions document their parameters. Empty: every module is covered.
+NOT_YET = ()
 
 
 def _metrics():
@@ -107,10 +99,10 @@ def test_every_shared_text_is_numpydoc_items_named_as_its_key():
     for key, text in docdict.items():
         lines = text.strip("\n").splitlines()
         items = [line for line in lines if not line.startswith(" ")]
-        names = [n for item in items for n in item.split(" : ")[0].split("_")]
+        names = [n for item in items for n in item.split(" : ")[0].lstrip("*").split("_")]
         assert all(" : " in item for item in items) and lines[0] in items, key
         # the key is the parameter's name, with what tells it apart (out_report), or the items' names
-        assert items[0].split(" : ")[0] in key or set(key.split("_")) & set(names), key
+        assert items[0].split(" : ")[0].lstrip("*") in key or set(key.split("_")) & set(names), key
         assert all(line.strip() for line in lines) and not lines[-1] in items, key      # each item described
         assert "%" not in text, key
 

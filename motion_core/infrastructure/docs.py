@@ -23,9 +23,8 @@ does not hold fails when the module is imported, naming the function and the key
 literal percent sign in a filled docstring is written ``%%``.
 
 Keys are the parameter's name, with a suffix where one name means different things in
-different places (``out_report``, ``out_build``). Some entries wait for the modules
-other work is rewriting (the builds' ``out_build``, ``overwrite_build``, ``progress``;
-CoTW's ``segment_length``, ``slack``, ``weights_dofs``).
+different places (``out_report``, ``out_build``). CoTW's ``segment_length``, ``slack`` and
+``weights_dofs`` are not used yet: :mod:`motion_core.warping` types its texts out.
 """
 from __future__ import annotations
 
@@ -76,6 +75,122 @@ simulated : dict, optional
 docdict["source_data_dir"] = """
 source : str or Path
     The study's data folder (a BIDS dataset of session files), read once."""
+
+docdict["data_datafolder"] = """
+data : analysis.datafolder.DataFolder
+    The study's data folder, each of its files read once and withdrawn participants'
+    sessions refused (:meth:`analysis.datafolder.DataFolder.of`)."""
+
+docdict["overwrite_report"] = """
+overwrite : bool, default False
+    Write the report into a folder that holds other things
+    (:func:`analysis.htmlreport.report_folder`); without it such a folder is refused."""
+
+docdict["task_practice"] = """
+task : str, optional
+    Only the session files of this BIDS task (``*_task-<task>_beh.tsv``); all by default.
+practice : bool, default False
+    Keep the practice trials (left out by default)."""
+
+docdict["data_dir_or_folder"] = """
+data_dir : str or Path or analysis.datafolder.DataFolder
+    The study's data folder (a BIDS dataset of session files), or the
+    :class:`~analysis.datafolder.DataFolder` that has read it."""
+
+docdict["withdrawn_count"] = """
+withdrawn : int, default 0
+    How many participants withdrew, for the sample's description."""
+
+docdict["free_text_report"] = """
+free_text : bool, default False
+    Show the typed answers in the report (``typed_answers.csv``); left out by default,
+    since typed text may name people."""
+
+# -- a study type's members (studies.study_types.StudyType) -----------------------------
+
+docdict["study_config"] = """
+study : pydantic.BaseModel
+    The study configuration, read and validated by the type's ``load``."""
+
+docdict["report_build"] = """
+report : dict
+    The build report the type's ``build`` returned (counts of what it wrote)."""
+
+docdict["out_built"] = """
+out : str or Path
+    The folder the study was built into."""
+
+docdict["study_yaml_simulate"] = """
+study_yaml : str or Path
+    The ``study.yaml`` of a built study folder (one this type's builder wrote).
+n : int
+    How many simulated participants to write, at least 1.
+data_dir : str or Path
+    The BIDS data folder the sessions are written into, created if new, the next free
+    ids taken in one that has participants; a folder holding a real session is refused.
+seed : int, default 0
+    Seed of every random choice: the same seed writes the same answers.
+progress : bool, default False
+    Show a progress bar on standard error."""
+
+docdict["data_action"] = """
+data : analysis.datafolder.DataFolder or str or Path
+    The study's data folder as the driver checked and read it once, or the path of a
+    CSV for a type with a ``--csv`` option."""
+
+docdict["result_summary"] = """
+result : analysis.results.AnalysisResult
+    What the type's ``analyze`` returned.
+out : str or Path
+    The report folder it wrote."""
+
+docdict["actions_type"] = """
+actions : argparse._SubParsersAction
+    The actions of ``affectlab NAME``; each parser added sets its ``run``."""
+
+docdict["options_action"] = """
+**options : dict
+    The values of the type's extra options of this action (:attr:`StudyType.options`),
+    by argparse ``dest``."""
+
+docdict["kind_build"] = """
+kind : str, optional
+    The study type building (one of :data:`studies.building.BUILDERS`, or a registered
+    type): an earlier build of another type is refused, and what its builds do not write
+    is kept by a rebuild. None accepts any earlier build."""
+
+docdict["display_build"] = """
+display : studies.building.BuildDisplay
+    The study's ``display`` settings: window size, point-light or stick-figure mode, dot
+    radius, line width, camera angles, stimulus size and monitor profile."""
+
+# -- simulated participants (studies/*/simulate.py) -------------------------------------
+
+docdict["study_path_simulate"] = """
+study_path : str or Path
+    The built study's ``study.yaml``.
+n_participants : int
+    How many simulated participants, at least 1.
+data_dir : str or Path
+    The BIDS data folder written into (created if new, the next free ids taken); one
+    that holds a real session is refused before anything is written."""
+
+docdict["seed_progress_simulate"] = """
+seed : int, default 0
+    Seed of the participants' ages, genders and answers: the same seed writes the same
+    sessions.
+progress : bool, default False
+    Show a progress bar on standard error."""
+
+docdict["study_path_autopilot"] = """
+study_path : str or Path
+    The study YAML the real session runs.
+pid : str
+    The participant's id (with ``seed``, their random stream).
+session : int, default 1
+    The session number.
+seed : int, default 0
+    The simulation's seed, as for the simulated sessions."""
 
 docdict["timing"] = """
 timing : pandas.DataFrame, optional

@@ -3,6 +3,14 @@ from .actions import add_action, add_actions
 
 
 def add_parser(sub):
+    """Add the ``affectlab consent`` parser to ``sub``.
+
+    Parameters
+    ----------
+    sub : argparse._SubParsersAction
+        The subcommands of ``affectlab``: the command's parser is added to it, with its
+        ``run`` function as the ``run`` default.
+    """
     actions = add_actions(sub, "consent", "consent forms")
     r = add_action(actions, "print", "write a consent form as HTML or PDF for paper sessions", run)
     r.add_argument("form", help="a form (.md) or 'example'")
@@ -12,6 +20,15 @@ def add_parser(sub):
 
 
 def run(args):
+    """Run ``affectlab consent print``; returns the exit status (0).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``form`` (a form's .md or ``example``), ``output``
+        (``.html`` or ``.pdf``), ``values`` (a YAML of placeholder values, optional) and
+        ``draft`` (allow unfilled placeholders).
+    """
     from pathlib import Path
 
     from consent.forms import load_form, load_values
