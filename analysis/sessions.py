@@ -13,10 +13,9 @@ from __future__ import annotations
 import pandas as pd
 
 from analysis.datafolder import ANSWER_COLUMNS, TYPED_ITEMS, DataFolder, read_participants, session_table
-from consent.registry import WithdrawnError, withdrawn_ids  # noqa: F401 (what load_sessions raises; the tombstones)
 from motion_core.infrastructure.docs import fill_doc
 
-# the readers of this module; WithdrawnError and withdrawn_ids are documented in consent.registry
+# the readers of this module (consent.registry has the tombstones and WithdrawnError)
 __all__ = ["ANSWER_COLUMNS", "TYPED_ITEMS", "display_timing", "header_descriptions", "is_synthetic",
            "load_sessions", "read_participants", "session_table", "synthetic_participants"]
 
@@ -26,7 +25,7 @@ def load_sessions(data_dir, *, task: str | None = None, practice: bool = False) 
     """All trials of all sessions, one row per trial (long format).
 
     A torn last line (a crash mid-write) is skipped; practice trials are left out unless
-    ``practice``. Raises :class:`WithdrawnError` if data of a withdrawn participant is
+    ``practice``. Raises :class:`~consent.registry.WithdrawnError` if data of a withdrawn participant is
     present, :class:`DataFileError` for a file without its header. The answer columns
     (:data:`ANSWER_COLUMNS`) are text as written: only BIDS's ``n/a`` marks a missing
     value, so choices such as "None", "NA", "01" or "-2" stay what they were (readers
