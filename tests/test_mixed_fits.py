@@ -32,8 +32,11 @@ TOLERANCE = 1e-3   # log-likelihoods and fixed effects, statsmodels against lme4
 
 @pytest.fixture(scope="module")
 def report(tmp_path_factory):
-    out = tmp_path_factory.mktemp("mixed") / "report"
-    proc = run_cli("additivity", "analyze", "--csv", RATINGS, "-o", out)
+    folder = tmp_path_factory.mktemp("mixed")
+    ratings = folder / RATINGS.name   # a copy: the report is registered beside the CSV, not in tests/data
+    ratings.write_bytes(RATINGS.read_bytes())
+    out = folder / "report"
+    proc = run_cli("additivity", "analyze", "--csv", ratings, "-o", out)
     assert proc.returncode == 0, proc.stderr
     return out
 
