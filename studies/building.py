@@ -11,7 +11,7 @@ from __future__ import annotations
 import json
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Annotated, Literal
+from typing import Annotated, ClassVar, Literal
 
 import yaml
 from pydantic import Field, field_validator, model_validator
@@ -23,6 +23,7 @@ from motion_core.walker import STYLES
 
 from .config import Monitor, consent_form_file
 from .session.items import QuestionnaireBlock
+from .texts import BuildTexts
 from motion_core.infrastructure.docs import fill_doc
 
 __all__ = ["BUILDERS", "BuildDisplay", "BuildError", "BuildWarning", "BuilderStudy", "BUILT",
@@ -141,9 +142,23 @@ class BuilderStudy(FileConfig):
     post_session: list[QuestionnaireBlock] = []
     """Questionnaire blocks that end the session (background questions, comments; see
     ``affectlab schema study``); their media files are copied into the build."""
+    texts: BuildTexts = BuildTexts()
+    """The session's texts and the built blocks' questions (:class:`studies.texts.BuildTexts`)."""
+
+    question_blocks: ClassVar[tuple[str, ...]] = ()   # the blocks whose question texts.questions may set
+
     @property
     def name(self) -> str:
         return self.study
+
+    @model_validator(mode="after")
+    def _question_blocks(self):
+        unknown = sorted(set(self.texts.questions) - set(self.question_blocks))
+        if unknown:
+            allowed = ", ".join(self.question_blocks) or "none (this study type's questions are set elsewhere)"
+            raise ValueError(f"texts.questions.{unknown[0]}: no such block; the blocks whose question can be set: "
+                             f"{allowed}")
+        return self
 
     @field_validator("consent_form")
     @classmethod
@@ -500,6 +515,8 @@ def write_session_study(path, study, classes, blocks, *, written_by: str, media:
     spec = {"study": study.name, "version": "1", "seed": study.seed, "consent_form": study.consent_form,
             "consent_values": dict(study.consent_values), "classes": list(classes),
             "display": session_display(study.display), "blocks": blocks, **extra}
+    if study.texts.session_texts():
+        spec["texts"] = study.texts.session_texts()
     try:
         validate_study(spec, base=Path(path).parent, source=Path(path))
     except ConfigError as exc:

@@ -9,6 +9,7 @@ A study::
     consent_values: {researcher_name: "Dr A. Researcher", ...}   # the form's placeholders
     classes: [neutral, happy, sad]
     participants: [P001, P002]       # optional: the ids this study may use
+    texts: {title: "How people walk", fields: {year: "Your year of study (optional):"}}  # studies.texts
     display: {size: [1024, 768], background: [0, 0, 0], stimulus_size: [640, 480],
               monitor: {width_cm: 52.0, distance_cm: 60.0, refresh_hz: 60}}
     blocks:
@@ -50,6 +51,7 @@ from motion_core.infrastructure.storage import read_text
 
 from .session.items import QuestionnaireBlock, check_ask_if, media_kind
 from .session.trials import ItemTrial, StimulusTrial, Trial
+from .texts import DEBRIEFING, Texts
 
 __all__ = ["Block", "ChoiceBlock", "Display", "Monitor", "RatingBlock", "Scale", "Stimulus", "Study",
            "StudyConfigError", "check_participant_allowed", "load_study", "validate_study"]
@@ -274,6 +276,9 @@ class Study(FileConfig):
     """Text shown after the last trial (what the study was about, whom to contact)."""
     debriefing_file: RelativeFile | None = None
     """A Markdown file with the debriefing (instead of ``debriefing``)."""
+    texts: Texts = Texts()
+    """The session's other texts: title, headings, breaks, field labels (:class:`studies.texts.Texts`)."""
+
     @field_validator("classes", "participants")
     @classmethod
     def _no_duplicates(cls, values, info):
@@ -389,9 +394,7 @@ class Study(FileConfig):
             from .session.screens import markdown_as_text
 
             return markdown_as_text(read_text(self.debriefing_file))
-        return self.debriefing or ("Thank you for taking part. The study looks at how people perceive style and "
-                                   "emotion in the way others move. If you have questions, please ask the "
-                                   "researcher now or write to the contact on your consent form.")
+        return self.debriefing or DEBRIEFING
 
 
 @fill_doc

@@ -19,6 +19,7 @@ from ..building import (BuildError, StimulusRenderer, class_cycles, class_walks,
                         rebuilt_whole, report_title, write_build_report, write_manifest,
                         write_session_study)
 
+from ..texts import choice_question
 from .config import AdditivityStudy
 from motion_core.infrastructure.docs import fill_doc
 
@@ -136,7 +137,9 @@ def _report_lines(report) -> list:
 
 def _write_session_study(path, study, stimuli):
     """The study YAML the session runner reads: validation on the averages, then ratings
-    with the class order randomised and the stimuli randomised within each class."""
+    with the class order randomised and the stimuli randomised within each class. The
+    validation asks which emotion a walk shows only when every choice is a known emotion
+    (:func:`studies.texts.choice_question`); ``texts.questions`` sets either question."""
     validation = [{"id": f"validate_{s['class'] if s['condition'] == 'full' else 'neutral'}", "file": s["file"],
                    "class": s["class"], "condition": s["condition"], "regions": s["regions"]}
                   for s in stimuli if s["condition"] in ("neutral", "full")]
@@ -146,9 +149,11 @@ def _write_session_study(path, study, stimuli):
                         "regions": "none"})
         ratings += [{"id": s["id"], "file": s["file"], "class": cls, "condition": s["condition"],
                      "regions": s["regions"]} for s in stimuli if s["class"] == cls]
-    blocks = [{"name": "validation", "type": "choice", "question": "Which emotion does this walk show?",
+    texts = study.texts
+    blocks = [{"name": "validation", "type": "choice",
+               "question": texts.question("validation", choice_question(study.choices)),
                "choices": study.choices, "order": "shuffle", "stimuli": validation},
-              {"name": "ratings", "type": "rating", "question": "How {class} is this walk?",
+              {"name": "ratings", "type": "rating", "question": texts.question("ratings", "How {class} is this walk?"),
                "scale": study.scale.model_dump(), "order": "shuffle_within_class", "stimuli": ratings}]
     write_session_study(path, study, [c.name for c in study.sources], blocks,
                         written_by="'affectlab additivity build'")

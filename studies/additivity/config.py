@@ -18,6 +18,10 @@ additivity``) with errors that name the file, line and key.
     display: {width: 640, height: 480, mode: both}
     consent_form: example
     consent_values: {...}
+    texts:                            # the session's texts (studies.texts), all optional
+      title: "How people walk"        # default: consent_values.study
+      questions: {validation: "Which of these best describes this walk?",   # the default unless
+                  ratings: "How {class} is this walk?"}                    # every class is an emotion
 
 Adding a class is one more entry under ``classes``.
 """
@@ -25,7 +29,7 @@ from __future__ import annotations
 
 import itertools
 from functools import cached_property
-from typing import Annotated, Literal
+from typing import Annotated, ClassVar, Literal
 
 from pydantic import Field, model_validator
 
@@ -70,6 +74,8 @@ class AdditivityStudy(BuilderStudy):
     combinations: Literal["table_5_1"] | list[Annotated[str, Field(strict=True, min_length=1)]] = "table_5_1"
     scale: Scale = Scale(min=1, max=7, low="not at all", high="very")
     validation_choices: list[Str] | None = None
+
+    question_blocks: ClassVar[tuple[str, ...]] = ("validation", "ratings")
 
     @model_validator(mode="after")
     def _consistent(self):

@@ -28,6 +28,7 @@ from consent.registry import GENDERS, StudyRegistry, check_age, now_iso
 from motion_core.errors import ParameterError
 
 from ..config import check_participant_allowed, load_study
+from ..texts import Texts, consent_counts, part_heading, study_title, task_summary
 from ..datafiles import SessionWriter, header_torn, read_rows, session_paths, sessions_of
 from .items import ItemState, choice_blocks, item_descriptions
 from . import preflight, screens, timing
@@ -111,9 +112,12 @@ def estimated_minutes(study, trials, facts: dict) -> int:
     return int(5 * np.ceil(seconds / 300))
 
 
-def consent_text(study, trials, facts: dict) -> str:
-    """The consent form filled with the study's values and with the counts the study
-    itself gives: ``n_stimuli`` (the trials of a session) and ``duration_minutes``.
+def consent_text(study, trials, facts: dict) -> tuple:
+    """The consent form filled with the study's values and with what the session itself
+    gives: the counts by kind (``n_animations``, ``n_questions``, ``n_typed``;
+    ``n_stimuli``, every trial, for earlier forms), ``duration_minutes``, the
+    ``task_summary`` sentence that names them (:func:`studies.texts.task_summary`) and,
+    when ``consent_values`` has no ``study``, the study's title.
 
     Parameters
     ----------
@@ -123,9 +127,17 @@ def consent_text(study, trials, facts: dict) -> str:
         The session's trials.
     facts : dict
         Video file -> its facts, as for :func:`estimated_minutes`.
+
+    Returns
+    -------
+    (ConsentForm, str)
+        The filled form and its text.
     """
-    form = load_form(study.consent_form).fill(**{k: str(v) for k, v in study.consent_values.items()})
-    form = form.fill(n_stimuli=str(len(trials)), duration_minutes=str(estimated_minutes(study, trials, facts)))
+    title = {"study": study_title(study)} if study_title(study) else {}   # consent_values' own study first
+    form = load_form(study.consent_form).fill(**{**title, **{k: str(v) for k, v in study.consent_values.items()}})
+    counts, minutes = consent_counts(trials), estimated_minutes(study, trials, facts)
+    form = form.fill(**{k: str(v) for k, v in counts.items() if k != "conditional"}, duration_minutes=str(minutes),
+                     task_summary=task_summary(study.texts, counts, minutes))
     return form, form.text()
 
 
@@ -276,7 +288,7 @@ class _Session:
         if not screens.consent_screen(screen, self.consent):
             self.registry.record_refusal()
             return False
-        fields = participant_fields(screen)
+        fields = participant_fields(screen, self.study.texts)
         with self.registry.lock():
             self.registry.record_consent(self.plan.pid, self.form, experimenter=self.experimenter,
                                          age=fields["age"], gender=fields["gender"], identity=fields["identity"])
@@ -332,15 +344,14 @@ class _Session:
                 continue
             block = study.block(trial.block)
             if block.name != current:
-                screens.message(screen, "instructions", f"Part {trial.block_index + 1} of {len(study.blocks)}",
+                screens.message(screen, "instructions", part_heading(study, trial.block_index, first=current is None),
                                 block.instruction_text())
                 current = block.name
             if isinstance(trial, ItemTrial):
                 self._item(screen, trial)
                 continue
             if study.break_every and since_break and since_break % study.break_every == 0 and not trial.practice:
-                screens.message(screen, "break", "A short break",
-                                "Rest your eyes for a moment. Press Space when you are ready to go on.")
+                screens.message(screen, "break", study.texts.break_title, study.texts.break_text)
             frames, fps = load_frames(trial.stimulus.file, self.stimulus_size,
                                       stimulus_label(study, trial.stimulus.file))
             row = run_trial(screen, trial, block, frames, fps, stimulus_size=self.stimulus_size,
@@ -348,14 +359,13 @@ class _Session:
             self._write(row)
             since_break += 0 if trial.practice else 1
             if trial.practice and _last_practice(trial, plan.trials):
-                screens.message(screen, "practice_end", "Practice done",
-                                "The practice is over; the study proper starts now. Press Space to begin.")
+                screens.message(screen, "practice_end", study.texts.practice_end_title, study.texts.practice_end_text)
         drops = timing.dropped_frames_summary(read_rows(plan.tsv))
         if drops["dropped_total"]:
             print(f"affectlab session: {drops['dropped_total']} dropped frames in {drops['trials_with_drops']} of "
                   f"{drops['trials']} trials (at most {drops['dropped_max']} in one)", file=sys.stderr)
-        screens.message(screen, "debriefing", "Thank you", study.debriefing_text())
-        screens.message(screen, "end", "The session is complete", "Please tell the researcher that you have finished.")
+        screens.message(screen, "debriefing", study.texts.debriefing_title, study.debriefing_text())
+        screens.message(screen, "end", study.texts.end_title, study.texts.end_text)
 
 
 def _items_header(study) -> dict:
@@ -365,19 +375,23 @@ def _items_header(study) -> dict:
     return {**({"items": items} if items else {}), **({"choice_blocks": choices} if choices else {})}
 
 
-def participant_fields(screen) -> dict:
+def participant_fields(screen, texts: Texts | None = None) -> dict:
     """Gender and age (mandatory, validated), then the optional fields of Appendix B.1,
-    each typed into its own screen and confirmed with Return.
+    each typed into its own screen and confirmed with Return, each under its label.
 
     Parameters
     ----------
     screen : studies.session.screens.Screen
         The session's window, keyboard and autopilot.
+    texts : studies.texts.Texts, optional
+        The study's texts: ``fields`` (a label per field) and ``field_hint``; the defaults
+        when omitted.
     """
-    gender = screens.choose_field(screen, "gender", "Your gender:", GENDERS)
-    age = screens.type_field(screen, "age", "Your age in years (required):", validate=check_age, max_length=3)
-    identity = {name: screens.type_field(screen, name, f"Your {name} (optional):",
-                                         hint="Return: confirm (leave it empty to skip)")
+    texts = texts or Texts()
+    labels = texts.fields
+    gender = screens.choose_field(screen, "gender", labels.gender, GENDERS)
+    age = screens.type_field(screen, "age", labels.age, validate=check_age, max_length=3)
+    identity = {name: screens.type_field(screen, name, getattr(labels, name), hint=texts.field_hint)
                 for name in IDENTIFYING_FIELDS}
     return {"gender": gender, "age": age, "identity": identity}
 
@@ -396,9 +410,10 @@ def _last_practice(trial, trials) -> bool:
     return not following or not following[0].practice
 
 
-def check_layouts(win, study, stimulus_size, consent) -> None:
-    """Lay out every screen type of this study once, before a participant sees any;
-    raises :class:`~studies.session.layout.LayoutError` for one that does not fit.
+def check_layouts(win, study, stimulus_size, consent) -> list:
+    """Lay out every screen type of this study once, with the study's texts, before a
+    participant sees any; raises :class:`~studies.session.layout.LayoutError` for one that
+    does not fit.
 
     Parameters
     ----------
@@ -410,16 +425,29 @@ def check_layouts(win, study, stimulus_size, consent) -> None:
         The stimulus's width and height in pixels (media are fitted into it).
     consent : str
         The filled consent form's text.
+
+    Returns
+    -------
+    list of studies.session.layout.Page
+        The pages laid out (each checked).
     """
     from .trial import trial_page
 
+    texts, labels = study.texts, study.texts.fields
     pages = [screens.consent_page(win, p, k + 1, 2) for k, p in enumerate(screens.consent_pages(win, consent))]
-    pages += [screens.choice_field_page(win, "Your gender:", GENDERS, 0, "Press the number of your answer first."),
-              screens.text_field_page(win, "Your age in years (required):", "34", "age must be a whole number")]
-    pages += [screens.message_page(win, "instructions", "Part 1 of 2", b.instruction_text()) for b in study.blocks]
-    pages += [screens.message_page(win, "debriefing", "Thank you", study.debriefing_text())]
+    pages += [screens.choice_field_page(win, labels.gender, GENDERS, 0, "Press the number of your answer first."),
+              screens.text_field_page(win, labels.age, "34", "age must be a whole number")]
+    pages += [screens.text_field_page(win, getattr(labels, name), "x" * 40, hint=texts.field_hint)
+              for name in IDENTIFYING_FIELDS]
+    pages += [screens.message_page(win, "instructions", part_heading(study, k, first=k == 0), b.instruction_text())
+              for k, b in enumerate(study.blocks)]
+    pages += [screens.message_page(win, "break", texts.break_title, texts.break_text),
+              screens.message_page(win, "practice_end", texts.practice_end_title, texts.practice_end_text),
+              screens.message_page(win, "debriefing", texts.debriefing_title, study.debriefing_text()),
+              screens.message_page(win, "end", texts.end_title, texts.end_text)]
     pages += [trial_page(win, b, b.question.replace("{class}", b.stimuli[0].cls), stimulus_size, "Trial 20 of 52")
               for b in study.blocks if b.type != "questionnaire"]
     pages += layout_pages(win, study, stimulus_size)
     for page in pages:
         page.check()
+    return pages

@@ -109,15 +109,17 @@ def _build_synthesis(study: StyleStudy, out: Path, progress: bool) -> dict:
     report["stimuli"] = len(render.stimuli)
     st = render.stimuli
     classes = list(study.themes) + ["neutral"]
-    blocks = [{"name": "validation", "type": "choice", "question": "Which style does this walk show?",
+    texts = study.texts
+    blocks = [{"name": "validation", "type": "choice",
+               "question": texts.question("validation", "Which style does this walk show?"),
                "choices": list(classes), "order": "fixed",
                "stimuli": [{"id": "neutral", "file": st[0]["file"], "class": "neutral", "condition": "neutral"}]},
-              {"name": "ratings", "type": "rating", "question": "How {class} is this walk?",
+              {"name": "ratings", "type": "rating", "question": texts.question("ratings", "How {class} is this walk?"),
                "scale": study.scale.model_dump(), "order": "shuffle_within_class",
                "stimuli": [_entry(s) for s in st if s["class"] != "neutral" and s["w"] > 0]}]
     if study.inversion_w is not None:
         blocks.append({"name": "inversion", "type": "rating",
-                       "question": "{class} (+) or its opposite (-)? 0 is neutral.",
+                       "question": texts.question("inversion", "{class} (+) or its opposite (-)? 0 is neutral."),
                        "scale": study.inversion_scale.model_dump(), "order": "shuffle",
                        "stimuli": [_entry(s) for s in st if s["w"] < 0]})
     write_session_study(out / "study.yaml", study, classes, blocks,
@@ -245,7 +247,8 @@ def _build_translation(study: StyleStudy, out: Path, progress: bool) -> dict:
                          "stimuli": render.stimuli})
     report["stimuli"] = len(render.stimuli)
     classes = [s.name for s in study.style_sources] + ["neutral"]
-    blocks = [{"name": "recognition", "type": "choice", "question": "Which style does this walk show?",
+    blocks = [{"name": "recognition", "type": "choice",
+               "question": study.texts.question("recognition", "Which style does this walk show?"),
                "choices": study.choice_list, "order": "shuffle", "stimuli": [_entry(s) for s in render.stimuli]}]
     write_session_study(out / "study.yaml", study, classes, blocks,
                         written_by=f"'affectlab style build' ({study.design})")

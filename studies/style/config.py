@@ -25,14 +25,17 @@ Translation and recognition (6.4.2, Tables 6.4-6.5)::
     neutral_pool: 3       # neutral cycles Eq. 6.14 chooses from
     align: utw            # or cotw
 
-Both take ``display``, ``consent_form``, ``consent_values`` and ``cycles_per_class`` as the
-additivity study does.
+Both take ``display``, ``consent_form``, ``consent_values``, ``cycles_per_class`` and
+``texts`` (the session's texts, :mod:`studies.texts`) as the additivity study does;
+``texts.questions`` sets the questions of the blocks written (synthesis: ``validation``
+"Which style does this walk show?", ``ratings`` "How {class} is this walk?", ``inversion``;
+translation: ``recognition``).
 """
 from __future__ import annotations
 
 from functools import cached_property
 from pathlib import Path
-from typing import Annotated, Literal, Union
+from typing import Annotated, ClassVar, Literal, Union
 
 from pydantic import Field, field_validator, model_validator
 
@@ -61,6 +64,8 @@ class SynthesisStudy(BuilderStudy):
     inversion_w: Annotated[float, Field(strict=True, lt=0, ge=-10)] | None = -0.7
     scale: Scale = Scale(min=1, max=7, low="not at all", high="very")
     inversion_scale: Scale = Scale(min=-7, max=7, low="the opposite", high="the theme")
+
+    question_blocks: ClassVar[tuple[str, ...]] = ("validation", "ratings", "inversion")
 
     @field_validator("feature_sets")
     @classmethod
@@ -100,6 +105,8 @@ class TranslationStudy(BuilderStudy):
     neutral_pool: Count = 3
     align: Literal["utw", "cotw"] = "utw"
     choices: Annotated[list[Label], Field(min_length=2, max_length=9)] | None = None
+
+    question_blocks: ClassVar[tuple[str, ...]] = ("recognition",)
 
     @model_validator(mode="after")
     def _names(self):
