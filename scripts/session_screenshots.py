@@ -23,20 +23,21 @@ def pages(win, study, stimulus_size, consent):
     from consent.registry import GENDERS
     from studies.session import screens
     from studies.session.trial import trial_page
+    from studies.texts import part_heading
 
+    texts = study.texts
     yield "consent", screens.consent_page(win, screens.consent_pages(win, consent)[0], 1, 3)
     yield "consent_last", screens.consent_page(win, screens.consent_pages(win, consent)[-1], 3, 3)
-    yield "field_choice", screens.choice_field_page(win, "Your gender:", GENDERS, 0)
-    yield "field_text", screens.text_field_page(win, "Your age in years (required):", "34")
-    yield "instructions", screens.message_page(win, "instructions", "Part 2 of 3", study.blocks[1].instruction_text())
+    yield "field_choice", screens.choice_field_page(win, texts.fields.gender, GENDERS, 0)
+    yield "field_text", screens.text_field_page(win, texts.fields.age, "34")
+    yield "instructions", screens.message_page(win, "instructions", part_heading(study, 1),
+                                               study.blocks[1].instruction_text())
     for block, name in zip(study.blocks, ("choice", "rating", "bipolar")):
         page = trial_page(win, block, block.question.replace("{class}", "happy"), stimulus_size, "Trial 20 of 52")
         yield name, page
-    yield "break", screens.message_page(win, "break", "A short break",
-                                        "Rest your eyes for a moment. Press Space when you are ready to go on.")
-    yield "debriefing", screens.message_page(win, "debriefing", "Thank you", study.debriefing_text())
-    yield "end", screens.message_page(win, "end", "The session is complete",
-                                      "Please tell the researcher that you have finished.")
+    yield "break", screens.message_page(win, "break", texts.break_title, texts.break_text)
+    yield "debriefing", screens.message_page(win, "debriefing", texts.debriefing_title, study.debriefing_text())
+    yield "end", screens.message_page(win, "end", texts.end_title, texts.end_text)
 
 
 def main(argv=None) -> int:

@@ -142,7 +142,7 @@ class BuilderStudy(FileConfig):
     post_session: list[QuestionnaireBlock] = []
     """Questionnaire blocks that end the session (background questions, comments; see
     ``affectlab schema study``); their media files are copied into the build."""
-    texts: BuildTexts = BuildTexts()
+    texts: BuildTexts = Field(BuildTexts(), json_schema_extra={"default": {}})   # {}: every default
     """The session's texts and the built blocks' questions (:class:`studies.texts.BuildTexts`)."""
 
     question_blocks: ClassVar[tuple[str, ...]] = ()   # the blocks whose question texts.questions may set

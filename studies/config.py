@@ -276,7 +276,7 @@ class Study(FileConfig):
     """Text shown after the last trial (what the study was about, whom to contact)."""
     debriefing_file: RelativeFile | None = None
     """A Markdown file with the debriefing (instead of ``debriefing``)."""
-    texts: Texts = Texts()
+    texts: Texts = Field(Texts(), json_schema_extra={"default": {}})   # {}: every default (listed under Texts)
     """The session's other texts: title, headings, breaks, field labels (:class:`studies.texts.Texts`)."""
 
     @field_validator("classes", "participants")

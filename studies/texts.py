@@ -121,7 +121,8 @@ class BuildTexts(Texts):
     ``study.yaml``) and ``questions``, the question of a block the builder writes, by the
     block's name (additivity: ``validation``, ``ratings``; style synthesis:
     ``validation``, ``ratings``, ``inversion``; style translation: ``recognition``;
-    ``{class}`` is replaced by the stimulus's class)."""
+    ``{class}`` is replaced by the stimulus's class). The recognition study asks its
+    ``question``, a questionnaire study each case's or item's own."""
 
     questions: dict[Label, Str] = {}
 

@@ -9,6 +9,7 @@ import pytest
 import yaml
 
 from consent.forms import REQUIRED_SECTIONS
+from consent.identity import IDENTIFYING_FIELDS
 from motion_core.errors import ConfigError
 
 from .study_fixture import CONSENT_VALUES, make_study, study_spec
@@ -64,6 +65,10 @@ def test_defaults_for_tired_and_energetic_walks_never_say_emotion(tmp_path):
     # an emotion study keeps the question it was published with
     emotions = _built_study_yaml(tmp_path / "b", ["neutral", "happy", "sad"])
     assert emotions["blocks"][0]["question"] == "Which emotion does this walk show?"
+    # a label per field: "year" is the year of study, not "Your year (optional):"
+    labels = Texts().fields
+    assert set(labels.model_dump()) == {"gender", "age", *IDENTIFYING_FIELDS}
+    assert labels.year == "Your year of study (optional):" and labels.email == "Your e-mail address (optional):"
 
 
 def test_a_builders_texts_reach_the_built_study_and_unknown_blocks_are_refused(tmp_path):
@@ -123,14 +128,15 @@ def test_consent_counts_each_kind_in_the_singular_or_plural_and_shows_the_title(
     assert "You will see 6 walks in about 5 minutes." in text
 
 
+# every section a form needs, in one paragraph after the title: two blocks to lay out
 SHORT_FORM = ("---\ntitle: short\nresearchers: [{name: R}]\nethics: {board: B}\n---\n# {{study}}\n\n"
-              + "".join(f"## {s}\n\nOne line.\n\n" for s in REQUIRED_SECTIONS) + "{{task_summary}}\n")
+              "{{task_summary}}\n" + "".join(f"## {s}\n" for s in REQUIRED_SECTIONS))
 
 
 @pytest.fixture(scope="module")
 def folder(tmp_path_factory):
     """The fixture's videos, and a one-page consent form (the example's pages take
-    seconds to lay out, and other tests lay them out)."""
+    seconds to lay out, and other tests lay them out: here only its title matters)."""
     if not os.environ.get("DISPLAY"):
         pytest.skip("no X display: install Xvfb (pytest-xvfb starts it) to run PsychoPy sessions")
     path = tmp_path_factory.mktemp("texts")
@@ -174,9 +180,6 @@ def test_configured_texts_are_laid_out_and_a_long_one_stops_before_the_session(f
         fields = [t for page in shown["fields"] for t in page]
         assert {"Gender:", "Year of your degree (optional):"} <= set(fields)
         assert any(t.endswith("Return: next (empty: skipped)") for t in fields)
-        default = _load(folder, _spec())
-        fields = [t for page in _texts_by_page(check_layouts(win, default, (160, 120), text))["fields"] for t in page]
-        assert "Your year of study (optional):" in fields and not [t for t in fields if t.startswith("Your year (")]
         with pytest.raises(LayoutError, match=r"the break screen does not fit"):
             check_layouts(win, _load(folder, _spec(texts={"break_text": "Rest. " * 1000})), (160, 120), text)
     finally:
