@@ -126,6 +126,12 @@ def test_consent_counts_each_kind_in_the_singular_or_plural_and_shows_the_title(
     study = _load(tmp_path, custom)
     _, text = consent_text(study, study.trials("P001", 1), facts)
     assert "You will see 6 walks in about 5 minutes." in text
+    # the title heads the first instructions screen only, unless show_title is false
+    from studies.texts import part_heading
+
+    assert [part_heading(study, k, first=k == 0) for k in (0, 1)] == ["How people walk\nPart 1 of 2", "Part 2 of 2"]
+    hidden = _load(tmp_path, _spec(texts={"show_title": False}))
+    assert part_heading(hidden, 0, first=True) == "Part 1 of 2"
 
 
 # every section a form needs, in one paragraph after the title: two blocks to lay out
@@ -180,12 +186,15 @@ def test_configured_texts_are_laid_out_and_a_long_one_stops_before_the_session(f
         fields = [t for page in shown["fields"] for t in page]
         assert {"Gender:", "Year of your degree (optional):"} <= set(fields)
         assert any(t.endswith("Return: next (empty: skipped)") for t in fields)
+        long = _spec(texts={"break_text": "Rest. " * 1000})
+        long["blocks"] = long["blocks"][:1]      # one trial page to lay out besides
         with pytest.raises(LayoutError, match=r"the break screen does not fit"):
-            check_layouts(win, _load(folder, _spec(texts={"break_text": "Rest. " * 1000})), (160, 120), text)
+            check_layouts(win, _load(folder, long), (160, 120), text)
     finally:
         win.close()
 
 
+@pytest.mark.slow   # a real session, in real time
 def test_a_session_shows_the_configured_texts(folder, tmp_path, monkeypatch):
     from studies.autopilot import Autopilot
     from studies.session import run_session, screens

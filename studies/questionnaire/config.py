@@ -26,6 +26,7 @@ contextual-dependency case study, Etemad 2014, 9.4.2)::
         type: questionnaire
         items:
           - {id: face1, type: rating, question: "How valid ...?", media: face/case1.mp4, scale: {...}}
+    texts: {title: "Animations in context"}   # the session's texts (studies.texts), all optional
 """
 from __future__ import annotations
 

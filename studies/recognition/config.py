@@ -32,6 +32,8 @@ what every built study has (:class:`studies.building.BuilderStudy`) and its desi
     targets: 2                          # neutral walks held out of training and translated
     originals: 1                        # recorded cycles of each style shown beside them
     opposites: {happy: sad}             # the third choice; defaults in OPPOSITES
+    question: "Which style does this walk show?"   # every pair's block asks it
+    texts: {title: "Translated walks"}  # the session's texts (studies.texts), all optional
 """
 from __future__ import annotations
 
