@@ -23,6 +23,7 @@ from pathlib import Path
 
 import pandas as pd
 
+from analysis.display_timing import TIMING_COLUMNS, session_timing
 from consent.provenance import dataset_named_simulated, session_folders, session_info_of, session_record
 from consent.registry import WithdrawnError, withdrawn_ids
 from motion_core.errors import DataFileError
@@ -35,8 +36,6 @@ ANSWER_COLUMNS = ("response", "response_key", "text_answer", "group")
 TYPED_ITEMS = ("item_text", "item_free_text")
 SESSION_FILES = "sub-*/ses-*/beh/*_beh.tsv"
 SIDECARS = "sub-*/ses-*/beh/*_beh.json"
-TIMING_COLUMNS = ["participant_id", "session", "measured_hz", "nominal_hz", "timing_warnings", "trials",
-                  "dropped_frames", "dropped_frames_max"]
 
 
 class DataFolder:
@@ -209,6 +208,12 @@ class DataFolder:
         return frozenset(r.participant_id for r in self.records if r.simulated)
 
     @cached_property
+    def piloted(self) -> frozenset:
+        """Ids of the participants with a session the autopilot answered (a pilot's session:
+        real windows, no person's answers; :class:`consent.provenance.SessionRecord`)."""
+        return frozenset(r.participant_id for r in self.records if r.piloted)
+
+    @cached_property
     def synthetic_participants(self) -> dict:
         """Participant id -> True when their sessions are simulated, else False
         (:func:`analysis.sessions.synthetic_participants`)."""
@@ -253,7 +258,8 @@ class DataFolder:
     @cached_property
     def display_timing(self) -> pd.DataFrame:
         """Display timing per session (:func:`analysis.sessions.display_timing` says
-        what each column holds); simulated sessions have none and are left out."""
+        what each column holds, :func:`analysis.display_timing.session_timing` reads it);
+        simulated sessions have none and are left out."""
         rows = []
         for sidecar in self.sidecars:
             pid = sidecar.parts[-4][4:]
@@ -262,14 +268,7 @@ class DataFolder:
             tsv = sidecar.with_suffix(".tsv")
             if pid in self.withdrawn or screen is None or not tsv.exists():
                 continue
-            table = session_table(tsv, self.session_text(tsv))
-            dropped = pd.to_numeric(table.get("dropped_frames", pd.Series(dtype=float)), errors="coerce")
-            rows.append({"participant_id": pid, "session": info.get("session"),
-                         "measured_hz": screen.get("measured_frame_rate_hz"),
-                         "nominal_hz": screen.get("nominal_frame_rate_hz"),
-                         "timing_warnings": len(info.get("timing_warnings", [])), "trials": int(dropped.notna().sum()),
-                         "dropped_frames": float(dropped.sum()),
-                         "dropped_frames_max": float(dropped.max()) if dropped.notna().any() else float("nan")})
+            rows.append(session_timing(pid, info, session_table(tsv, self.session_text(tsv))))
         return pd.DataFrame(rows, columns=TIMING_COLUMNS)
 
 

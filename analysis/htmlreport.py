@@ -347,7 +347,8 @@ def report_folder(analysis):
 
 @fill_doc
 def add_timing(report: HtmlReport, timing, out, *, synthetic: bool) -> None:
-    """The "Display timing" section (frame rates and dropped frames per session, from
+    """The "Display timing" section (:func:`analysis.display_timing.add_timing`: refresh,
+    dropped and repeated frames, keyboard backend and warnings per session, from
     :func:`analysis.sessions.display_timing`) and its CSV table; nothing for sessions
     without timing (simulated ones).
 
@@ -362,19 +363,6 @@ def add_timing(report: HtmlReport, timing, out, *, synthetic: bool) -> None:
         The report folder; ``display_timing.csv`` and its JSON sidecar go there.
     %(synthetic)s
     """
-    from analysis.tables import Table, write_table
+    from analysis.display_timing import add_timing as add
 
-    if timing is None or timing.empty:
-        return
-    table = Table("display_timing", "Display timing per session", timing)
-    write_table(table, out, synthetic=synthetic)
-    report.heading("Display timing")
-    warned = int((timing["timing_warnings"] > 0).sum())
-    report.paragraph(f"{len(timing)} session(s); {int(timing['dropped_frames'].sum())} dropped frames in all "
-                     f"(at most {int(timing['dropped_frames_max'].max())} in one trial); {warned} session(s) "
-                     f"started with a timing warning (frame rate off the monitor's nominal refresh by over 5%, or "
-                     f"stimuli it cannot show in whole frames): see the session headers.")
-    if warned:
-        report.warning("Stimulus timing in the warned sessions was not what the study specifies; check the "
-                       "display (vertical sync, refresh rate) before running more sessions.")
-    report.table(table)
+    add(report, timing, out, synthetic=synthetic)

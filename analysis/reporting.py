@@ -53,7 +53,30 @@ def report_analysis(data, out, compute, *, made_from=None, **options) -> Analysi
     analysis.results.AnalysisResult : the base of every result.
     """
     data = DataFolder.of(data)
-    result = compute(data, **options)
+    result = with_pilot_note(compute(data, **options), data)
     with report_registered(data.path, out, result.report_name, result.participants, source=made_from):
         result.write_report(out, timing=None if made_from is not None else data.display_timing)
     return result
+
+
+def with_pilot_note(result: AnalysisResult, data: DataFolder) -> AnalysisResult:
+    """``result`` with a note (first on the page, printed by ``analyze``) naming its
+    participants whose sessions the autopilot answered: real sessions of a pilot, which no
+    person answered (:attr:`analysis.datafolder.DataFolder.piloted`).
+
+    Parameters
+    ----------
+    result : AnalysisResult
+        A study type's result (a dataclass with ``notes``).
+    data : DataFolder
+        The data folder it was computed from.
+    """
+    import dataclasses
+
+    piloted = sorted(set(result.participants) & data.piloted)
+    if not piloted or not hasattr(result, "notes"):
+        return result
+    shown = ", ".join(piloted[:5]) + (f" and {len(piloted) - 5} more" if len(piloted) > 5 else "")
+    note = (f"{len(piloted)} of {len(result.participants)} participants were answered by the autopilot ({shown}): "
+            f"a pilot of the study, not a person's data; do not report them as findings.")
+    return dataclasses.replace(result, notes=(note, *result.notes))

@@ -134,6 +134,16 @@ COLUMNS: dict[str, Column] = {
     "dropped_frames": _c("Dropped frames", "flip intervals over 1.5 refresh periods, over the session",
                          "frames", "int"),
     "dropped_frames_max": _c("Most in one trial", "the most dropped frames in one trial", "frames", "int"),
+    "keyboard_backend": _c("Keyboard", "the keyboard backend that timed the answers (session header "
+                           "clock.keyboard_backend; 'not recorded' in older sessions)", kind="text"),
+    "autopilot": _c("Autopilot", "how the autopilot answered the session ('no': a person answered)", kind="text"),
+    "refreshes": _c("Refreshes", "refreshes drawn during trials, estimated as answer time over mean frame interval",
+                    "frames", "int"),
+    "dropped_percent": _c("Dropped (%)", "dropped frames as a share of the refreshes drawn", "%", "percent"),
+    "trials_with_drops": _c("Trials with drops", "trials that dropped at least one frame", kind="int"),
+    "repeated_frames": _c("Repeated frames", "stimulus frames shown more refreshes than planned, over the session "
+                          "(empty: not recorded)", "frames", "int"),
+    "repeated_frames_max": _c("Most repeated in one trial", "the most repeated frames in one trial", "frames", "int"),
     # assumption checks
     "analysis": _c("Analysis", "the analysis whose assumption is checked", kind="text"),
     "check": _c("Check", "the assumption and its test", kind="text"),

@@ -4,7 +4,10 @@ real, completed or stopped part-way.
 A session's sidecar (``sub-<id>/ses-<n>/beh/*_beh.json``) says both in its
 ``SessionInfo``: ``"synthetic"`` is true for a simulated session and false for one run
 by a person (sessions written before this key existed by the runner lack it: absent
-means real, since the simulator always wrote it); ``"completed_utc"`` is null while the
+means real, since the simulator always wrote it); ``"autopilot"`` is null for a
+session a person answered and says how the autopilot answered a pilot's session (a real
+window, not simulated, but no person's data; absent in sessions written before it
+existed: a person); ``"completed_utc"`` is null while the
 session runs and the time it ended once the debriefing was shown (absent in sessions
 written before it existed: unknown). A folder holds simulated or real sessions, never
 both: :func:`refuse_mixing` stops ``simulate`` and ``run`` before they write anything.
@@ -29,6 +32,7 @@ from motion_core.infrastructure.storage import complete_lines, read_text
 from motion_core.infrastructure.docs import fill_doc
 
 SIMULATED_KEY = "synthetic"
+AUTOPILOT_KEY = "autopilot"
 COMPLETED_KEY = "completed_utc"
 
 
@@ -50,6 +54,9 @@ class SessionRecord:
         Complete rows in its data file (answers confirmed).
     planned : int or None
         The trials and items it was to show (``trials`` in the header), when known.
+    piloted : bool
+        The autopilot answered it (``"autopilot"`` in the header): a pilot's session, real
+        but no person's data.
     """
 
     participant_id: str
@@ -58,6 +65,7 @@ class SessionRecord:
     completed: bool | None
     rows: int
     planned: int | None
+    piloted: bool = False
 
 
 @fill_doc
@@ -185,7 +193,7 @@ def session_record(folder, info: dict, text: str, *, named: bool) -> SessionReco
     planned = info.get("trials")
     return SessionRecord(folder.parent.name[4:], folder.name[4:], named or info.get(SIMULATED_KEY) is True,
                          None if done is ... else done is not None, max(text.count("\n") - 1, 0),
-                         planned if isinstance(planned, int) else None)
+                         planned if isinstance(planned, int) else None, bool(info.get(AUTOPILOT_KEY)))
 
 
 @fill_doc

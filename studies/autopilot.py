@@ -8,10 +8,22 @@ A plan (JSON or dict)::
      "responses": {"default": "random", "seed": 3},   # or {"0": 5, "1": 2, ...} by trial
                                                 # (questionnaire items: the answer itself, e.g.
                                                 #  "yes", 7, "30" or typed text in any letters)
+                                                # or "observer": see below
      "change_first": true,                      # press another answer first, then correct it
      "input": "keys",                           # or "mouse": ratings by clicking the slider,
                                                 #  item choices by clicking the option
      "delay_s": 0.05}                           # pause before each key
+
+``"responses": {"default": "observer", "seed": 3}`` answers as the study type's simulated
+observer (:meth:`studies.study_types.StudyType.observer`, the model ``simulate`` uses):
+participant ``P00k`` gives exactly the answers, age and gender that ``affectlab TYPE
+simulate STUDY N DATA --seed 3`` writes for ``P00k`` into a new folder
+(:func:`studies.simulation.simulated_participant`), so a lab pilots the whole path
+(session, validation, analysis) through real windows. Trials named in ``responses``
+keep their planned answers; ``fields`` the plan gives win over the observer's age and
+gender. The session stays a real one (a pilot is not simulated: :mod:`consent.provenance`),
+and its header records the autopilot (``"autopilot"``: how it answered), which every
+analysis reports (:func:`analysis.reporting.report_analysis`).
 """
 from __future__ import annotations
 
@@ -65,6 +77,63 @@ class Autopilot:
         self.queue = []  # (due time, key name, shift)
         self.seen = []   # (screen name, info) in the order the screens came up
         self._held = 0   # frames left while a mouse click is held
+        self.observer = None   # trial index -> the observer's answer, once :meth:`start` knows the participant
+        self.observer_facts = {}
+
+    @property
+    def answers_as_observer(self) -> bool:
+        """The plan answers some trial as the simulated observer."""
+        return "observer" in self.plan["responses"].values()
+
+    def start(self, study_path, pid: str, session: int = 1) -> None:
+        """Told by the runner which session it answers, once the participant's id is known:
+        an observer plan draws that participant's answers (nothing else needs it).
+
+        Parameters
+        ----------
+        study_path : str or Path
+            The built ``study.yaml`` (its first line names the study type).
+        pid : str
+            The participant's id (``P###``, as ``simulate`` numbers them).
+        session : int, default 1
+            The session number.
+
+        Raises
+        ------
+        ParameterError
+            An observer plan for a study no built-in or registered type wrote, a type without
+            an observer, or an id ``simulate`` never gives.
+        """
+        if not self.answers_as_observer:
+            return
+        from motion_core.errors import ParameterError
+
+        from .simulation import _model_facts, built_type, simulated_participant
+        from .study_types import registry
+
+        kind = built_type(study_path)
+        try:
+            answers, model = registry.get(kind).observer() if kind else (None, None)
+        except (KeyError, NotImplementedError) as exc:
+            raise ParameterError(f"autopilot plan: responses 'observer': {exc.args[0]}") from None
+        if answers is None:
+            raise ParameterError(f"autopilot plan: responses 'observer' needs a built study (its study.yaml names "
+                                 f"the study type in its first line); {study_path} does not")
+        seed = int(self.plan["responses"].get("seed", 0))
+        person = simulated_participant(study_path, pid, answers=answers, model=model, seed=seed, session=session)
+        self.observer = person.answers
+        self.plan["fields"] = {"gender": person.gender, "age": str(person.age), **self.plan["fields"]}
+        self.observer_facts = {"study_type": kind, "seed": seed, "observer_model": _model_facts(model)}
+
+    def provenance(self) -> dict:
+        """What the session header records about the autopilot (``"autopilot"``): how it
+        answered by default (``observer``, ``random`` or ``plan``), how many trials the
+        plan names, and, for the observer, its study type, seed and model."""
+        responses = self.plan["responses"]
+        default = responses.get("default", "random")
+        planned = sum(k not in ("default", "seed") for k in responses)
+        how = default if default in ("observer", "random") else "plan"
+        return {"responses": how, "planned_trials": planned, "input": self.plan["input"], **self.observer_facts}
 
     # -- what to press on each screen ---------------------------------------------------
     def begin(self, screen: str, **info) -> None:
@@ -117,6 +186,7 @@ class Autopilot:
         allowed = info.get("values") or info["keys"]
         responses = self.plan.get("responses", {})
         value = responses.get(str(info["trial_index"]), responses.get("default", "random"))
+        value = self._observed(info["trial_index"], value)
         key = str(self.rng.choice(allowed)) if value == "random" else str(value)
         if info.get("arrows"):  # a wide scale: first arrow sets the midpoint, then one step each
             target, mid = int(key), int(info["midpoint"])
@@ -131,13 +201,25 @@ class Autopilot:
             keys = [other, key]
         return keys + ["return"]
 
+    def _observed(self, trial_index, value):
+        """``value``, or the observer's answer to the trial when ``value`` is ``"observer"``."""
+        if value != "observer":
+            return value
+        if self.observer is None:
+            from motion_core.errors import ParameterError
+
+            raise ParameterError("autopilot plan: responses 'observer' answers a session run (affectlab TYPE run, "
+                                 "studies.session.runner.run_session), which names the participant; not a preview")
+        return self.observer[int(trial_index)]
+
     def _item_keys(self, info):
         """A questionnaire item: its answer value (a choice label, a rating, a number or
         text; by trial index) as the number key, arrows, a click or typed text, then Return.
         With ``change_first`` another answer is given first, then corrected."""
         kind, mouse = info["item_type"], self.plan.get("input") == "mouse"
         responses = self.plan.get("responses", {})
-        value = responses.get(str(info["trial_index"]), responses.get("default", "random"))
+        value = self._observed(info["trial_index"],
+                               responses.get(str(info["trial_index"]), responses.get("default", "random")))
         if kind in ("choice", "yes_no", "rating", "agreement"):
             options = info["choices"] if kind in ("choice", "yes_no") else info["values"]
             value = str(self.rng.choice(options)) if value == "random" else str(value)

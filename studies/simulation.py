@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import json
 import re
-from dataclasses import asdict, is_dataclass
+from dataclasses import asdict, dataclass, is_dataclass
 from datetime import datetime, timedelta, timezone
 from pathlib import Path
 
@@ -193,31 +193,109 @@ def simulate_sessions(study_path, n_participants: int, data_dir, *, answers, mod
     ids, items, choices = [], item_descriptions(study.blocks), choice_blocks(study.blocks)
     for _ in tqdm(range(n_participants), desc="simulated participants", unit="participant", disable=not progress):
         pid = registry.next_id()
-        append_line(Path(data_dir) / "participants.tsv",
-                    f"sub-{pid}\t{int(people.integers(18, 60))}\t{people.choice(['female', 'male'])}", mode=0o644)
-        keys, trials = answers(model, study, pid, 1, people), study.trials(pid, 1)
+        person = _participant(study, pid, 1, answers, model, people)
+        append_line(Path(data_dir) / "participants.tsv", f"sub-{pid}\t{person.age}\t{person.gender}", mode=0o644)
         tsv, sidecar = session_paths(data_dir, pid, 1, study.name)
         writer = SessionWriter.create(tsv, sidecar, {"study": study.name, "study_type": built_type(study_path),
                                                      "participant_id": pid, "session": 1,
                                                      "seed": study.seed, SIMULATED_KEY: True,
-                                                     "trials": len(trials), COMPLETED_KEY: None,
+                                                     "trials": len(person.trials), COMPLETED_KEY: None,
                                                      "observer_model": _model_facts(model),
                                                      **({"items": items} if items else {}),
                                                      **({"choice_blocks": choices} if choices else {})})
-        t, state = START, ItemState()
         try:
-            for trial in trials:
-                if isinstance(trial, ItemTrial) and not state.asked(trial.item):
-                    continue   # its ask_if is not met: not asked, no row
-                key = keys[trial.trial_index] if trial.trial_index in keys else typical_answer(trial.item, people)
-                row, rt = _row(study, trial, key, pid, t, people, state)
+            for row in person.rows:
                 writer.write_row(row)
-                t += timedelta(seconds=rt + 1)
         finally:
             writer.close()
-        mark_completed(sidecar, t.isoformat())
+        mark_completed(sidecar, person.ended.isoformat())
         ids.append(pid)
     return ids
+
+
+@dataclass
+class SimulatedParticipant:
+    """One simulated participant's session, as :func:`simulate_sessions` writes it.
+
+    Attributes
+    ----------
+    pid : str
+    age : int
+    gender : str
+    trials : list
+        The session's trials, in order.
+    answers : dict
+        Trial index -> the answer key (a questionnaire item: the answer itself) of every
+        trial and item asked, those the answers function left out given a typical answer.
+    rows : list of dict
+        The session file's rows.
+    ended : datetime
+        When the (made-up) session ended.
+    """
+
+    pid: str
+    age: int
+    gender: str
+    trials: list
+    answers: dict
+    rows: list
+    ended: datetime
+
+
+def _participant(study, pid: str, session: int, answers, model, people) -> SimulatedParticipant:
+    """One participant drawn from ``people``, the simulation's one stream, in the order
+    :func:`simulate_sessions` always drew it: age, gender, answers, then each row."""
+    age, gender = int(people.integers(18, 60)), str(people.choice(["female", "male"]))
+    keys, trials = answers(model, study, pid, session, people), study.trials(pid, session)
+    t, state, given, rows = START, ItemState(), {}, []
+    for trial in trials:
+        if isinstance(trial, ItemTrial) and not state.asked(trial.item):
+            continue   # its ask_if is not met: not asked, no row
+        key = keys[trial.trial_index] if trial.trial_index in keys else typical_answer(trial.item, people)
+        row, rt = _row(study, trial, key, pid, t, people, state)
+        given[trial.trial_index] = key
+        rows.append(row)
+        t += timedelta(seconds=rt + 1)
+    return SimulatedParticipant(pid, age, gender, trials, given, rows, t)
+
+
+def simulated_participant(study_path, pid: str, *, answers, model, seed: int = 0,
+                          session: int = 1) -> SimulatedParticipant:
+    """Participant ``pid`` (``P###``) as ``simulate_sessions(study_path, n, NEW_FOLDER,
+    seed=seed)`` writes them: :func:`simulate_sessions` draws every participant from one
+    stream, in id order (``P001``, ``P002``, ... in a new folder), so participant ``P00k``
+    is found by drawing the ``k - 1`` before it again (nothing is written). The observer
+    autopilot answers a real session with it (:class:`studies.autopilot.Autopilot`).
+
+    Parameters
+    ----------
+    study_path : str or Path
+        The built ``study.yaml``.
+    pid : str
+        The participant's id, ``P`` and a number (the ids ``simulate`` gives).
+    answers : callable
+        The type's answers function (:func:`trial_answers`).
+    model : object
+        The observer model ``answers`` reads.
+    seed : int, default 0
+        The simulation's seed (``simulate --seed``).
+    session : int, default 1
+        The session whose trials ``pid`` answers (``simulate`` writes session 1; the
+        participants before ``pid`` are drawn with session 1, as it draws them).
+
+    Raises
+    ------
+    ParameterError
+        ``pid`` is not an id ``simulate`` gives.
+    """
+    match = re.fullmatch(r"P(\d+)", pid)
+    if not match or int(match.group(1)) < 1 or pid != f"P{int(match.group(1)):03d}":
+        raise ParameterError(f"the observer answers as 'simulate' would for one of its participants (P001, P002, "
+                             f"...); got participant {pid!r}")
+    study, people = load_study(study_path), np.random.default_rng(seed)
+    for k in range(1, int(match.group(1))):
+        _participant(study, f"P{k:03d}", 1, answers, model, people)
+    return _participant(study, pid, session, answers, model, people)
 
 
 def trial_answers(participant):

@@ -94,6 +94,13 @@ class AdditivityStudyType(StudyType):
 
         return simulate_sessions(study_yaml, n, data_dir, seed=seed, progress=progress)
 
+    def observer(self):
+        """The answers function and the default model ``simulate`` uses (as
+        :meth:`studies.study_types.StudyType.observer`)."""
+        from .simulate import observer_answers, ObserverModel
+
+        return observer_answers, ObserverModel()
+
     @fill_doc
     def analyze(self, data, out, *, overwrite=False, csv=False, withdrawn_from=None):
         """The additivity analysis (:func:`analysis.additivity.report.analyze`) of ``data``,

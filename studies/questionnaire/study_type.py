@@ -94,6 +94,13 @@ class QuestionnaireStudyType(StudyType):
         respondents = load_respondents(model) if model else RespondentModel()
         return simulate_sessions(study_yaml, n, data_dir, model=respondents, seed=seed, progress=progress)
 
+    def observer(self):
+        """The answers function and the default model ``simulate`` uses (as
+        :meth:`studies.study_types.StudyType.observer`)."""
+        from .simulate import respondent_answers, RespondentModel
+
+        return respondent_answers, RespondentModel()
+
     @fill_doc
     def analyze(self, data, out, *, overwrite=False, free_text=False):
         """The questionnaire analysis

@@ -82,6 +82,13 @@ class RecognitionStudyType(StudyType):
 
         return simulate_translation_sessions(study_yaml, n, data_dir, seed=seed, progress=progress)
 
+    def observer(self):
+        """The answers function and the default model ``simulate`` uses (as
+        :meth:`studies.study_types.StudyType.observer`)."""
+        from .simulate import translation_answers, TranslationObserver
+
+        return translation_answers, TranslationObserver()
+
     @fill_doc
     def analyze(self, data, out, *, overwrite=False):
         """The translation perception analysis of ``data``, its report written into ``out``;

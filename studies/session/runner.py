@@ -23,7 +23,7 @@ import numpy as np
 
 from consent.forms import load_form
 from consent.identity import IDENTIFYING_FIELDS
-from consent.provenance import COMPLETED_KEY, SIMULATED_KEY, mark_completed, refuse_mixing
+from consent.provenance import AUTOPILOT_KEY, COMPLETED_KEY, SIMULATED_KEY, mark_completed, refuse_mixing
 from consent.registry import GENDERS, StudyRegistry, check_age, now_iso
 from motion_core.errors import ParameterError
 
@@ -212,6 +212,8 @@ def run_session(study_path, *, participant: str, data_dir, private_dir=None, key
     try:
         check_participant_allowed(study, pid)
         plan = _plan(study, registry, pid, resume)
+        if pilot is not None:   # an observer plan answers as this participant (its id is known now)
+            pilot.start(study.source, pid, plan.session)
         return _Session(study, registry, plan, facts, where, pilot, experimenter).run()
     finally:
         registry.release(pid)
@@ -292,6 +294,8 @@ class _Session:
         return {"study": study.name, "study_type": built_type(study.source), "study_version": study.version,
                 "study_file": study.source.name,
                 "seed": study.seed, "participant_id": plan.pid, "session": plan.session, SIMULATED_KEY: False,
+                # a pilot's session is real (windows, timing) but no person answered it: said so
+                AUTOPILOT_KEY: self.pilot.provenance() if self.pilot is not None else None,
                 "started_utc": now_iso(), COMPLETED_KEY: None,
                 "consent_form_version": self.form.version, "trials": len(plan.trials),
                 "practice_trials": sum(t.practice for t in plan.trials),

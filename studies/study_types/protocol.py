@@ -189,6 +189,14 @@ class StudyType(Protocol):
         %(actions_type)s
         """
 
+    def observer(self) -> tuple:
+        """The simulated participant ``simulate`` uses by default, as ``(answers, model)``:
+        the answers function (:func:`studies.simulation.trial_answers`) and its model; the
+        observer autopilot (``"responses": {"default": "observer"}``,
+        :class:`studies.autopilot.Autopilot`) answers a real session with it. The default:
+        the type has none (``NotImplementedError``)."""
+        raise NotImplementedError(f"study type {self.name!r} has no simulated observer for the autopilot")
+
     def reads_other_types(self, data) -> bool:
         """Whether this type still reads ``data``, a data folder of another type's sessions
         (which ``analyze`` and ``export`` otherwise refuse).
@@ -201,7 +209,7 @@ class StudyType(Protocol):
         return False
 
 
-DEFAULTED = ("options", "respondent", "rows", "add_actions", "reads_other_types")
+DEFAULTED = ("options", "respondent", "rows", "add_actions", "observer", "reads_other_types")
 """The members :class:`StudyType` gives a default; a type must provide every other one."""
 
 

@@ -80,6 +80,13 @@ class StyleStudyType(StudyType):
 
         return simulate_style_sessions(study_yaml, n, data_dir, seed=seed, progress=progress)
 
+    def observer(self):
+        """The answers function and the default model ``simulate`` uses (as
+        :meth:`studies.study_types.StudyType.observer`)."""
+        from .simulate import style_answers, StyleObserver
+
+        return style_answers, StyleObserver()
+
     @fill_doc
     def analyze(self, data, out, *, overwrite=False):
         """The style analysis of ``data``, its report written into ``out``; returns the
