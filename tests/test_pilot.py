@@ -7,6 +7,8 @@ import json
 import pandas as pd
 import pytest
 
+from analysis.datafolder import DataFolder
+from analysis.htmlreport import HtmlReport
 from analysis.sessions import load_sessions
 from studies.additivity.build import build_study
 from studies.additivity.config import validate_additivity
@@ -20,8 +22,7 @@ TINY = {"study": "pilot", "seed": 1, "cycles_per_class": 2, "neutral": "neutral"
         "classes": {"neutral": {"walker": {"style": "neutral", "actors": 1, "trials": 1, "cycles": 3}},
                     "happy": {"walker": {"style": "happy", "actors": 1, "trials": 1, "cycles": 3}}},
         "regions": ["H", "A", "L"], "combinations": ["A", "L", "AL"],
-        "display": {"width": 32, "height": 24, "dot_radius": 1, "line_width": 1, "fps": 10.0,
-                    "window_width": 640, "window_height": 480},
+        "display": {"width": 32, "height": 24, "dot_radius": 1, "line_width": 1, "fps": 10.0},
         "consent_values": json.loads((ROOT / "tests" / "consent_values.json").read_text())}
 
 
@@ -64,10 +65,8 @@ def test_observer_autopilot_pilots_the_whole_path(tiny, tmp_path, monkeypatch, c
         assert info["autopilot"]["seed"] == 3 and info["autopilot"]["study_type"] == "additivity"
     proc = cli("additivity", "analyze", data, "-o", tmp_path / "report")
     assert proc.returncode == 0, proc.stderr
-    expected = cli("additivity", "analyze", simulated, "-o", tmp_path / "simulated_report").stdout.splitlines()[0]
-    assert proc.stdout.splitlines()[0].replace(str(tmp_path / "report"), "R") == \
-        expected.replace(str(tmp_path / "simulated_report"), "R")
-    assert "analysed 4 of 4 participants" in proc.stdout
+    # the same answers as simulate's, so the same validation: none of seed 3's four fails it
+    assert "analysed 4 of 4 participants (excluded by validation: none)" in proc.stdout
     assert "4 of 4 participants were answered by the autopilot (P001, P002, P003, P004)" in proc.stdout
     page = (tmp_path / "report" / "report.html").read_text()
     assert "answered by the autopilot" in page and "4 session(s) were answered by the autopilot" in page
@@ -87,3 +86,52 @@ def test_observer_plan_refuses_what_simulate_never_gives(tiny, tmp_path):
     (tmp_path / "hand.yaml").write_text("study: x\n")
     with pytest.raises(ParameterError, match="needs a built study"):
         pilot.start(tmp_path / "hand.yaml", "P001")
+
+
+SCREEN = {"measured_frame_rate_hz": 59.94, "nominal_frame_rate_hz": 60}
+
+
+def give_timing(data, pid: str, dropped, *, repeated=None, backend=None) -> None:
+    """Give ``pid``'s simulated session what a real one records: the screen in its header,
+    dropped frames and frame intervals in its rows, and, when given, the newer fields
+    (``repeated_frames`` per trial, the header's ``clock.keyboard_backend``)."""
+    sidecar = next((data / f"sub-{pid}").rglob("*_beh.json"))
+    doc = json.loads(sidecar.read_text())
+    doc["SessionInfo"].update(screen=SCREEN, synthetic=False, **({"clock": {"name": "ptb", "keyboard_backend": backend}}
+                                                               if backend else {}))
+    sidecar.write_text(json.dumps(doc))
+    tsv = sidecar.with_suffix(".tsv")
+    table = pd.read_csv(tsv, sep="\t", dtype=str, keep_default_na=False)
+    table["dropped_frames"] = [str(dropped[k % len(dropped)]) for k in range(len(table))]
+    table["frame_interval_mean_ms"] = "16.683"
+    if repeated is not None:
+        table["repeated_frames"] = [str(repeated[k % len(repeated)]) for k in range(len(table))]
+    table.to_csv(tsv, sep="\t", index=False)
+
+
+def test_display_timing_reads_new_fields_and_says_what_was_not_recorded(tiny, tmp_path, cli):
+    data = tmp_path / "data"
+    assert cli("additivity", "simulate", tiny, "--participants", 3, "-o", data, "--seed", 3).returncode == 0
+    (data / "dataset_description.json").write_text(json.dumps({"Name": "pilot", "BIDSVersion": "1.9.0"}))
+    give_timing(data, "P001", [0, 5], repeated=[0, 1], backend="ptb <script>")   # one trial drops 5 frames
+    give_timing(data, "P002", [0], backend="iohub")        # an older runner: no repeated_frames column
+    give_timing(data, "P003", [0])                         # nor a keyboard backend in its header
+    # the section every report ends with (HtmlReport.finish), without a type's whole analysis
+    report, out = HtmlReport("Pilot report", synthetic=False), tmp_path / "report"
+    out.mkdir()
+    report.finish(out, DataFolder(data).display_timing)
+    timing = pd.read_csv(out / "display_timing.csv")
+    assert list(timing["keyboard_backend"]) == ["ptb <script>", "iohub", "not recorded"]
+    rows = load_sessions(data)
+    assert timing["dropped_frames"].tolist() == [float(sum(5 * (k % 2) for k in range(len(rows) // 3))), 0.0, 0.0]
+    assert timing.loc[0, "repeated_frames"] == sum(k % 2 for k in range(len(rows) // 3))
+    assert timing["repeated_frames"].isna().tolist() == [False, True, True]   # empty: not recorded
+    assert timing["refreshes"].notna().all() and (timing["trials"] == len(rows) // 3).all()
+    page = (out / "report.html").read_text()
+    section = page[page.index("<h2>Display timing</h2>"):]
+    assert "ptb &lt;script&gt;" in section and "<script>" not in page
+    assert "keyboard: iohub (1 session), not recorded (1 session), ptb &lt;script&gt; (1 session)" in section
+    assert "not recorded in 2 session(s)" in section and "refresh measured at 59.9–59.9 Hz (nominal 60 Hz)" in section
+    assert "A trial dropped more than 3 frames in P001 (session 1)." in section
+    assert "More than 1% of the refreshes were dropped in P001 (session 1)." in section
+    assert "P002 (session 1)" not in section and "answered by the autopilot" not in section

@@ -112,6 +112,19 @@ def consent_pages(win, form_text: str) -> list[str]:
     form_text : str
         The filled consent form's text (Markdown).
     """
+    # laying the form out takes hundreds of text layouts (seconds on a loaded machine); the
+    # runner asks twice per session (the layout check, then the form) and a pilot's sessions
+    # in one process the same form again: the pages depend only on the text and the window
+    key = (form_text, tuple(int(v) for v in win.size), win.units)
+    if key not in _PAGES:
+        _PAGES[key] = _paginate(win, form_text)
+    return list(_PAGES[key])
+
+
+_PAGES: dict = {}
+
+
+def _paginate(win, form_text: str) -> list[str]:
     pieces = [piece for block in _blocks(form_text) for piece in _fitting(win, block)]
     pages, current = [], []
     for piece in pieces:
