@@ -29,6 +29,9 @@ TIMING_COLUMNS = ["participant_id", "session", "measured_hz", "nominal_hz", "tim
                   "autopilot", "trials", "refreshes", "dropped_frames", "dropped_percent", "dropped_frames_max",
                   "trials_with_drops", "repeated_frames", "repeated_frames_max"]
 """The columns of the display timing table, one row per session."""
+SHOWN = tuple(c for c in TIMING_COLUMNS if c not in ("refreshes", "timing_warnings"))
+"""The columns the page shows (the summary gives the refreshes, the warnings the sessions
+that started with one; the CSV has all): narrow enough for a laptop's screen."""
 
 
 def session_timing(pid: str, info: dict, table: pd.DataFrame) -> dict:
@@ -153,7 +156,7 @@ def add_timing(report, timing, out, *, synthetic: bool) -> None:
     timing = timing.reindex(columns=TIMING_COLUMNS)   # a table of an older reader: its missing columns empty
     for column in ("keyboard_backend", "autopilot"):
         timing[column] = timing[column].fillna(NOT_RECORDED)
-    table = Table("display_timing", "Display timing per session", timing)
+    table = Table("display_timing", "Display timing per session", timing, shown=SHOWN)
     write_table(table, out, synthetic=synthetic)
     report.heading("Display timing")
     report.paragraph(_summary(timing))
@@ -161,7 +164,7 @@ def add_timing(report, timing, out, *, synthetic: bool) -> None:
         report.warning(text)
     pilots = timing[~timing["autopilot"].isin(["no", NOT_RECORDED])]
     if len(pilots):
-        report.warning(f"{len(pilots)} session(s) were answered by the autopilot (a pilot of the study, not a "
+        report.warning(f"The autopilot answered {len(pilots)} of these sessions (a pilot of the study, not a "
                        f"person's data).")
     report.table(table)
 

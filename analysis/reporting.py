@@ -77,6 +77,6 @@ def with_pilot_note(result: AnalysisResult, data: DataFolder) -> AnalysisResult:
     if not piloted or not hasattr(result, "notes"):
         return result
     shown = ", ".join(piloted[:5]) + (f" and {len(piloted) - 5} more" if len(piloted) > 5 else "")
-    note = (f"{len(piloted)} of {len(result.participants)} participants were answered by the autopilot ({shown}): "
-            f"a pilot of the study, not a person's data; do not report them as findings.")
+    note = (f"The autopilot answered the sessions of {len(piloted)} of {len(result.participants)} participants "
+            f"({shown}): a pilot of the study, not a person's data; do not report them as findings.")
     return dataclasses.replace(result, notes=(note, *result.notes))

@@ -143,7 +143,7 @@ COLUMNS: dict[str, Column] = {
     "trials_with_drops": _c("Trials with drops", "trials that dropped at least one frame", kind="int"),
     "repeated_frames": _c("Repeated frames", "stimulus frames shown more refreshes than planned, over the session "
                           "(empty: not recorded)", "frames", "int"),
-    "repeated_frames_max": _c("Most repeated in one trial", "the most repeated frames in one trial", "frames", "int"),
+    "repeated_frames_max": _c("Most repeated in a trial", "the most repeated frames in one trial", "frames", "int"),
     # assumption checks
     "analysis": _c("Analysis", "the analysis whose assumption is checked", kind="text"),
     "check": _c("Check", "the assumption and its test", kind="text"),

@@ -67,9 +67,9 @@ def test_observer_autopilot_pilots_the_whole_path(tiny, tmp_path, monkeypatch, c
     assert proc.returncode == 0, proc.stderr
     # the same answers as simulate's, so the same validation: none of seed 3's four fails it
     assert "analysed 4 of 4 participants (excluded by validation: none)" in proc.stdout
-    assert "4 of 4 participants were answered by the autopilot (P001, P002, P003, P004)" in proc.stdout
+    assert "autopilot answered the sessions of 4 of 4 participants (P001, P002, P003, P004)" in proc.stdout
     page = (tmp_path / "report" / "report.html").read_text()
-    assert "answered by the autopilot" in page and "4 session(s) were answered by the autopilot" in page
+    assert "autopilot answered the sessions of 4 of 4" in page and "The autopilot answered 4 of these sessions" in page
     timing = pd.read_csv(tmp_path / "report" / "display_timing.csv")
     assert list(timing["autopilot"]) == ["observer"] * 4 and (timing["trials"] == 7).all()
 
@@ -134,4 +134,4 @@ def test_display_timing_reads_new_fields_and_says_what_was_not_recorded(tiny, tm
     assert "not recorded in 2 session(s)" in section and "refresh measured at 59.9–59.9 Hz (nominal 60 Hz)" in section
     assert "A trial dropped more than 3 frames in P001 (session 1)." in section
     assert "More than 1% of the refreshes were dropped in P001 (session 1)." in section
-    assert "P002 (session 1)" not in section and "answered by the autopilot" not in section
+    assert "P002 (session 1)" not in section and "autopilot answered" not in section
