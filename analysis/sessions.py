@@ -89,9 +89,13 @@ def display_timing(data_dir) -> pd.DataFrame:
     """Display timing per session, from the session headers and files: ``participant_id``,
     ``session``, ``measured_hz`` and ``nominal_hz`` (the frame rate measured at the start
     and the monitor's refresh), ``timing_warnings`` (how many the runner gave before the
-    first trial), ``trials``, ``dropped_frames`` (over the session) and
-    ``dropped_frames_max`` (in one trial). Simulated sessions have no timing and are
-    left out.
+    first trial), ``keyboard_backend`` (the header's ``clock.keyboard_backend``, "not
+    recorded" when absent), ``autopilot`` (how the autopilot answered, "no" for a person),
+    ``trials``, ``refreshes`` (drawn during trials, estimated), ``dropped_frames`` (over the
+    session), ``dropped_percent``, ``dropped_frames_max`` (in one trial),
+    ``trials_with_drops``, ``repeated_frames`` and ``repeated_frames_max`` (empty when the
+    session did not record them): :data:`analysis.display_timing.TIMING_COLUMNS`.
+    Simulated sessions have no timing and are left out.
 
     Parameters
     ----------

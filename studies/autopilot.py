@@ -41,7 +41,9 @@ _NAMES = {".": "period", "-": "minus", " ": "space", ",": "comma"}
 
 
 class AutopilotPlan(ConfigModel):
-    """What the autopilot answers (see the module docstring)."""
+    """What the autopilot answers (see the module docstring); ``responses`` ``{"default":
+    "observer", "seed": 3}`` answers as the study type's simulated observer, as ``simulate
+    --seed 3`` would for that participant."""
 
     consent: Literal["agree", "refuse"] = "agree"
     fields: dict[Str, Str | Int] = {}
