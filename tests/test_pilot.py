@@ -135,3 +135,11 @@ def test_display_timing_reads_new_fields_and_says_what_was_not_recorded(tiny, tm
     assert "A trial dropped more than 3 frames in P001 (session 1)." in section
     assert "More than 1% of the refreshes were dropped in P001 (session 1)." in section
     assert "P002 (session 1)" not in section and "autopilot answered" not in section
+
+
+def test_every_built_in_type_has_the_observer_simulate_uses():
+    from studies.study_types import registry
+
+    for name in ("additivity", "style", "recognition", "questionnaire"):
+        answers, model = registry.get(name).observer()
+        assert callable(answers) and type(model).__module__ == f"studies.{name}.simulate"
