@@ -13,6 +13,7 @@ from datetime import datetime, timezone
 from importlib import metadata
 from pathlib import Path
 
+from analysis.balance import add_balance
 from analysis.escaping import html_text
 from analysis.tables import Table, write_text_atomic, html_table
 from motion_core.infrastructure.docs import fill_doc
@@ -244,6 +245,7 @@ class HtmlReport:
             The page written.
         """
         add_timing(self, timing, out, synthetic=self.synthetic)
+        add_balance(self, out, synthetic=self.synthetic)   # counterbalanced studies: participants per order and list
         self.software()
         return self.write(Path(out) / "report.html")
 

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 from consent.outputs import report_registered
 
+from analysis.balance import reported
 from analysis.datafolder import DataFolder
 from analysis.htmlreport import report_folder
 from analysis.results import AnalysisResult
@@ -54,6 +55,7 @@ def report_analysis(data, out, compute, *, made_from=None, **options) -> Analysi
     """
     data = DataFolder.of(data)
     result = compute(data, **options)
-    with report_registered(data.path, out, result.report_name, result.participants, source=made_from):
+    with report_registered(data.path, out, result.report_name, result.participants, source=made_from), \
+            reported(data if made_from is None else None):   # the page's counterbalancing section
         result.write_report(out, timing=None if made_from is not None else data.display_timing)
     return result

@@ -48,6 +48,7 @@ from motion_core.infrastructure.schema import (Bool, ConfigModel, FileConfig, Fl
 from motion_core.infrastructure.docs import fill_doc
 from motion_core.infrastructure.storage import read_text
 
+from .counterbalance import Counterbalance, assign, check_counterbalance
 from .session.items import QuestionnaireBlock, check_ask_if, media_kind
 from .session.trials import ItemTrial, StimulusTrial, Trial
 
@@ -93,6 +94,9 @@ class Stimulus(ConfigModel):
     cls: Label = Field(alias="class")
     condition: Str = ""
     regions: Str = ""
+    item: Str = ""
+    """The walk this stimulus shows, shared by its stimuli in other conditions (a ``counterbalance.lists`` block
+    shows each participant each item in one condition)."""
 
     model_config = {**ConfigModel.model_config, "populate_by_name": True}
 
@@ -274,6 +278,9 @@ class Study(FileConfig):
     """Text shown after the last trial (what the study was about, whom to contact)."""
     debriefing_file: RelativeFile | None = None
     """A Markdown file with the debriefing (instead of ``debriefing``)."""
+    counterbalance: Counterbalance | None = None
+    """Block order and stimulus lists across participants, from the id's number (:mod:`studies.counterbalance`)."""
+
     @field_validator("classes", "participants")
     @classmethod
     def _no_duplicates(cls, values, info):
@@ -312,6 +319,11 @@ class Study(FileConfig):
         check_ask_if(self.blocks)
         return self
 
+    @model_validator(mode="after")
+    def _counterbalanced(self):
+        check_counterbalance(self)
+        return self
+
     # -- what the runner needs -----------------------------------------------------------
     @property
     def name(self) -> str:
@@ -329,7 +341,9 @@ class Study(FileConfig):
 
     def trials(self, participant: str, session: int) -> list[Trial]:
         """The session's trials in their randomised order, the same every time for the
-        same participant and session (so a resumed session continues the same order).
+        same participant and session (so a resumed session continues the same order). A
+        counterbalanced study's blocks come in the participant's order and its ``lists``
+        blocks show the participant's list (:func:`studies.counterbalance.assign`).
 
         Parameters
         ----------
@@ -348,16 +362,16 @@ class Study(FileConfig):
 
         key = int.from_bytes(hashlib.sha256(f"{participant}/{session}".encode()).digest()[:8], "little")
         rng = np.random.default_rng([self.seed, key])
-        out = []
-        for b, block in enumerate(self.blocks):
+        out, balance = [], assign(self, participant)   # None: every block as written, every stimulus
+        for b, block in enumerate(balance.blocks(self) if balance else self.blocks):
             if block.type == "questionnaire":
                 out += [ItemTrial(len(out) + k, block.name, b, item) for k, item in enumerate(block.ordered(rng))]
                 continue
+            stims = balance.stimuli(block) if balance else list(block.stimuli)
             if block.practice:
-                picks = rng.choice(len(block.stimuli), block.practice, replace=block.practice > len(block.stimuli))
+                picks = rng.choice(len(stims), block.practice, replace=block.practice > len(stims))
                 for i in picks:
-                    out.append(StimulusTrial(len(out), block.name, b, block.stimuli[int(i)], practice=True))
-            stims = list(block.stimuli)
+                    out.append(StimulusTrial(len(out), block.name, b, stims[int(i)], practice=True))
             if block.order == "shuffle":
                 stims = [stims[i] for i in rng.permutation(len(stims))]
             elif block.order == "shuffle_within_class":

@@ -41,6 +41,9 @@ COLUMNS = {
     "item_id": "the questionnaire item answered (n/a for a stimulus trial)",
     "item_group": "the item's group in the questionnaire, e.g. the component of a paradigm element (n/a: none)",
     "group": "the participant's group, once a background item has set it (e.g. experienced, naive; n/a: not set)",
+    "counterbalance_list": "the counterbalancing list the participant had, from 1 (which condition each item was "
+                           "shown in; the block order is in the sidecar's SessionInfo.counterbalance); 1 when only "
+                           "the block order is counterbalanced; n/a when the study does not counterbalance",
     "response": "the confirmed answer: a choice label, a rating or a number (n/a for typed text)",
     "text_answer": "typed text of a text or free-text item, any letters; n/a for an item left empty (an optional "
                    "comment: the row says it was shown and confirmed) and for every other row; reports leave it "

@@ -31,6 +31,7 @@ from motion_core.errors import ParameterError
 from motion_core.infrastructure.storage import append_line
 
 from .config import load_study
+from .counterbalance import assign, header_entry, list_cell
 from .datafiles import SessionWriter, session_paths
 from .session.items import ItemState, choice_blocks, item_descriptions, item_row, typical_answer
 from .session.trials import ItemTrial
@@ -196,6 +197,7 @@ def simulate_sessions(study_path, n_participants: int, data_dir, *, answers, mod
         append_line(Path(data_dir) / "participants.tsv",
                     f"sub-{pid}\t{int(people.integers(18, 60))}\t{people.choice(['female', 'male'])}", mode=0o644)
         keys, trials = answers(model, study, pid, 1, people), study.trials(pid, 1)
+        balance = assign(study, pid)   # the block order and list study.trials gave, as a session records them
         tsv, sidecar = session_paths(data_dir, pid, 1, study.name)
         writer = SessionWriter.create(tsv, sidecar, {"study": study.name, "study_type": built_type(study_path),
                                                      "participant_id": pid, "session": 1,
@@ -203,7 +205,8 @@ def simulate_sessions(study_path, n_participants: int, data_dir, *, answers, mod
                                                      "trials": len(trials), COMPLETED_KEY: None,
                                                      "observer_model": _model_facts(model),
                                                      **({"items": items} if items else {}),
-                                                     **({"choice_blocks": choices} if choices else {})})
+                                                     **({"choice_blocks": choices} if choices else {}),
+                                                     **header_entry(balance)})
         t, state = START, ItemState()
         try:
             for trial in trials:
@@ -211,7 +214,7 @@ def simulate_sessions(study_path, n_participants: int, data_dir, *, answers, mod
                     continue   # its ask_if is not met: not asked, no row
                 key = keys[trial.trial_index] if trial.trial_index in keys else typical_answer(trial.item, people)
                 row, rt = _row(study, trial, key, pid, t, people, state)
-                writer.write_row(row)
+                writer.write_row({**row, "counterbalance_list": list_cell(balance)})
                 t += timedelta(seconds=rt + 1)
         finally:
             writer.close()

@@ -28,6 +28,7 @@ from consent.registry import GENDERS, StudyRegistry, check_age, now_iso
 from motion_core.errors import ParameterError
 
 from ..config import check_participant_allowed, load_study
+from ..counterbalance import assign, header_entry, list_cell
 from ..datafiles import SessionWriter, header_torn, read_rows, session_paths, sessions_of
 from .items import ItemState, choice_blocks, item_descriptions
 from . import preflight, screens, timing
@@ -235,6 +236,7 @@ class _Session:
         self.form, self.consent = consent_text(study, plan.trials, facts)
         self.stimulus_size = stimulus_pixels(study.display, where.screen_px)
         self.writer, self.warnings, self.items = None, [], None
+        self.balance = assign(study, plan.pid)   # the block order and list Study.trials used
 
     def run(self) -> SessionOutcome:
         from psychopy import logging, visual
@@ -301,7 +303,7 @@ class _Session:
                            "monitor": display.monitor.model_dump(), "screen_px": list(self.where.screen_px),
                            "pixels_per_degree": pixels_per_degree(display, self.where.screen_px),
                            "stimulus_size_px": list(self.stimulus_size), **measured},
-                "timing_warnings": list(self.warnings), **_items_header(study)}
+                "timing_warnings": list(self.warnings), **_items_header(study), **header_entry(self.balance)}
 
     def _write(self, row: dict) -> None:
         """Append one answer with the session's fields; durable before it returns."""
@@ -309,6 +311,7 @@ class _Session:
 
         self.writer.write_row({**row, "participant_id": self.plan.pid, "session": self.plan.session,
                                "attempt": self.plan.attempt, "seed": self.study.seed,
+                               "counterbalance_list": list_cell(self.balance),
                                "software_version": motion_core.__version__})
 
     def _item(self, screen, trial) -> None:
