@@ -30,6 +30,9 @@ A study::
         items:
           - {id: animation, type: choice, question: "Experience in animation?", choices: ["yes", "no"],
              sets_group: {"yes": experienced, "no": naive}}
+    counterbalance:                  # optional: across participants, from the id's number (P001 is 1)
+      scheme: williams               # williams | latin | permutation
+      blocks: [validation, ratings]  # their order; lists: [ratings] shows each stimulus ``item`` in one condition
 
 Stimulus files are videos (MP4, GIF) relative to the YAML; they loop until answered.
 Every key is described by the JSON Schema ``affectlab schema study`` prints.
@@ -87,7 +90,8 @@ class Display(ConfigModel):
 
 
 class Stimulus(ConfigModel):
-    """One stimulus video: its id (unique in the block), file and class."""
+    """One stimulus video: its id (unique in the block), file and class; its condition, and the item (walk) it
+    shows when a ``counterbalance.lists`` block shows each item in one condition."""
 
     id: Annotated[str, Field(strict=True, min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.+-]+$")]
     file: RelativeFile

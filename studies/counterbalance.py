@@ -112,8 +112,26 @@ def square(scheme: str, n: int) -> list[tuple]:
 
 
 class Counterbalance(ConfigModel):
-    """Counterbalancing across participants (see :mod:`studies.counterbalance`): block
-    orders and lists taken from the participant's number (P001 is 1)."""
+    """Counterbalancing across participants, from the number that ends the participant's
+    id (P001 is 1, P002 is 2, ...). ``blocks``: these blocks swap among the places they
+    hold (the others stay), in the orders of the ``scheme``: ``williams`` (a balanced
+    Latin square: every block in every place and after every other block equally often,
+    n orders for an even number of blocks, 2n for an odd one), ``latin`` (cyclic, n
+    orders) or ``permutation`` (all n!, at most 6 blocks). ``lists``: in these stimulus
+    blocks the stimuli that show the same walk in different conditions share an ``item``
+    (a stimulus key), and each participant sees each item in one condition only, the
+    conditions being the values of ``rotate`` (``condition`` or ``class``) among the
+    item stimuli; items are dealt into as many groups as there are conditions, and list k
+    shows group g in the condition of row k, place g of the Latin square (n lists; all n!
+    with ``permutation``), so every participant sees every condition equally often and,
+    over the lists, every item in every condition. Every item needs one stimulus per
+    condition and the number of items must be a multiple of the conditions; stimuli
+    without an item are shown to everyone. Participant N has block order ((N - 1) mod
+    orders) + 1 and list ((N - 1) // orders mod lists) + 1: a sample of a multiple of
+    orders x lists participants, numbered without gaps, is balanced. Each session header
+    records it (SessionInfo.counterbalance: scheme, list, lists, block_order, order,
+    orders, the items' conditions) and every row its ``counterbalance_list``; reports
+    count the participants per block order and list."""
 
     scheme: Literal["williams", "latin", "permutation"] = "williams"
     """williams: balanced Latin square (first-order carry-over); latin: cyclic Latin square; permutation:
