@@ -69,7 +69,7 @@ def balance_table(data) -> Table | None:
     counts = counts.reset_index()
     counts["total"] = counts[[f"list_{k}" for k in range(1, n_lists + 1)]].sum(axis=1)
     total = {"order": float("nan"), "block_order": "all orders", **counts.drop(columns=["order", "block_order"]).sum()}
-    table = pd.concat([counts, pd.DataFrame([total])], ignore_index=True)
+    table = pd.concat([counts, pd.DataFrame([total])], ignore_index=True).astype({"order": "Int64"})
     extra = {"order": Column("Order", "the block order's number (SessionInfo.counterbalance.order)", kind="int"),
              "block_order": Column("Block order", "the blocks in the order shown", kind="text"),
              **{f"list_{k}": Column(f"List {k}", f"participants with list {k} (the column counterbalance_list)",

@@ -165,21 +165,28 @@ def test_an_unbalanced_sample_is_said_to_be(base, tmp_path):
 
 
 def test_the_report_shows_participants_per_order_and_list(base, tmp_path):
-    from analysis.balance import reported
-    from analysis.datafolder import DataFolder
+    """Through the shared driver every study type's report goes through
+    (analysis.reporting.report_analysis), with a result whose page is the shared one."""
     from analysis.htmlreport import HtmlReport
+    from analysis.reporting import report_analysis
+    from analysis.results import AnalysisResult
     from studies.simulation import simulate_sessions
 
-    path = base / "study8.yaml"
-    path.write_text(json.dumps(balanced_spec()))
-    simulate_sessions(path, 8, tmp_path / "data", answers=first_keys, model=None)
-    (tmp_path / "out").mkdir()
-    with reported(DataFolder(tmp_path / "data")):
-        page = HtmlReport("t", synthetic=True).finish(tmp_path / "out").read_text()
+    class Result(AnalysisResult):
+        report_name = "test report"
+
+        def write_report(self, out, *, timing=None):
+            return HtmlReport("t", synthetic=True).finish(out, timing)
+
+    for name, spec in (("balanced", balanced_spec()), ("plain", {**balanced_spec(), "counterbalance": None})):
+        path = base / f"{name}.yaml"
+        path.write_text(json.dumps(spec))
+        simulate_sessions(path, 8, tmp_path / name, answers=first_keys, model=None)
+        report_analysis(tmp_path / name, tmp_path / f"{name}_out", lambda data: Result())
+    page = (tmp_path / "balanced_out" / "report.html").read_text()
     assert "<h2>Counterbalancing</h2>" in page and "validation → ratings" in page and "List 2" in page
-    assert (tmp_path / "out" / "counterbalance.csv").exists()
-    (tmp_path / "plain").mkdir()
-    assert "Counterbalancing" not in HtmlReport("t", synthetic=True).finish(tmp_path / "plain").read_text()
+    assert "equally often (2 each)" in page and (tmp_path / "balanced_out" / "counterbalance.csv").exists()
+    assert "Counterbalancing" not in (tmp_path / "plain_out" / "report.html").read_text()
 
 
 def _spec_with(change):
