@@ -83,6 +83,41 @@ def test_permutation_orders_three_blocks_six_ways(base):
     assert {a.lists for a in (assign(study, "P001"),)} == {1}
 
 
+@pytest.mark.parametrize("scheme, lists", [("williams", 3), ("latin", 3), ("permutation", 6)])
+def test_lists_of_three_conditions_rotate_over_the_items(base, scheme, lists):
+    """Three conditions over six items: n lists (the Latin square's rows also under
+    williams, whose carry-over is about order) or n!; each participant sees every
+    condition twice, and over the lists every item is seen in every condition equally often."""
+    spec = balanced_spec(scheme=scheme, lists=["ratings"])
+    spec["blocks"][1]["stimuli"] = [{"id": f"w{w}_{c}", "file": f"stim/{c}.mp4", "class": c, "condition": c,
+                                     "item": f"w{w}"} for w in range(6) for c in ("neutral", "happy", "sad")]
+    study = validate_study(spec, base=base)
+    plans = [assign(study, f"P{k:03d}") for k in range(1, lists + 1)]
+    assert {(a.orders, a.lists) for a in plans} == {(1, lists)} and len({a.list for a in plans}) == lists
+    cells = Counter()
+    for a in plans:
+        shown = _items_conditions(study, f"P{a.number:03d}")
+        assert len(shown) == 6 and set(Counter(shown.values()).values()) == {2}
+        cells.update(shown.items())
+    assert len(cells) == 18 and set(cells.values()) == {lists // 3}
+
+
+def test_lists_can_rotate_classes_and_show_untagged_stimuli_to_everyone(base):
+    """A neutral target translated towards two styles (the recognition study's design):
+    each participant sees each target in one style, and the neutral walk always."""
+    spec = balanced_spec(lists=["ratings"], rotate="class")
+    spec["blocks"][1]["stimuli"] = [{"id": f"{c}_on{j}", "file": f"stim/{c}.mp4", "class": c,
+                                     "condition": "translated", "item": f"target{j}"}
+                                    for j in range(2) for c in ("happy", "sad")]
+    spec["blocks"][1]["stimuli"].append({"id": "neutral_0", "file": "stim/neutral.mp4", "class": "neutral"})
+    study = validate_study(spec, base=base)
+    for pid in ("P001", "P002"):
+        shown = [t.stimulus for t in study.trials(pid, 1) if t.block == "ratings"]
+        assert sorted(s.cls for s in shown) == ["happy", "neutral", "sad"]
+        assert {s.item: s.cls for s in shown if s.item} == assign(study, pid).conditions["ratings"]
+    assert assign(study, "P001").conditions != assign(study, "P002").conditions
+
+
 def test_blocks_outside_the_counterbalanced_ones_keep_their_place(base):
     spec = balanced_spec(scheme="latin", blocks=["ratings", "more"])
     spec["blocks"].append({**copy.deepcopy(spec["blocks"][0]), "name": "more"})
