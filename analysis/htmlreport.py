@@ -230,8 +230,10 @@ class HtmlReport:
 
     @fill_doc
     def finish(self, out, timing=None) -> Path:
-        """What every analysis report ends with: the display timing (:func:`add_timing`)
-        and the software versions; then the page is written to ``report.html`` in ``out``.
+        """What every analysis report ends with: the display timing (:func:`add_timing`),
+        a counterbalanced study's participants per block order and list
+        (:func:`analysis.balance.add_balance`) and the software versions; then the page is
+        written to ``report.html`` in ``out``.
 
         Parameters
         ----------
