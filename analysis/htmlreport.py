@@ -13,6 +13,7 @@ from datetime import datetime, timezone
 from importlib import metadata
 from pathlib import Path
 
+from analysis.balance import add_balance
 from analysis.escaping import html_text
 from analysis.tables import Table, write_text_atomic, html_table
 from motion_core.infrastructure.docs import fill_doc
@@ -229,8 +230,10 @@ class HtmlReport:
 
     @fill_doc
     def finish(self, out, timing=None) -> Path:
-        """What every analysis report ends with: the display timing (:func:`add_timing`)
-        and the software versions; then the page is written to ``report.html`` in ``out``.
+        """What every analysis report ends with: the display timing (:func:`add_timing`),
+        a counterbalanced study's participants per block order and list
+        (:func:`analysis.balance.add_balance`) and the software versions; then the page is
+        written to ``report.html`` in ``out``.
 
         Parameters
         ----------
@@ -244,6 +247,7 @@ class HtmlReport:
             The page written.
         """
         add_timing(self, timing, out, synthetic=self.synthetic)
+        add_balance(self, out, synthetic=self.synthetic)   # counterbalanced studies: participants per order and list
         self.software()
         return self.write(Path(out) / "report.html")
 

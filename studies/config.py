@@ -31,6 +31,9 @@ A study::
         items:
           - {id: animation, type: choice, question: "Experience in animation?", choices: ["yes", "no"],
              sets_group: {"yes": experienced, "no": naive}}
+    counterbalance:                  # optional: across participants, from the id's number (P001 is 1)
+      scheme: williams               # williams | latin | permutation
+      blocks: [validation, ratings]  # their order; lists: [ratings] shows each stimulus ``item`` in one condition
 
 Stimulus files are videos (MP4, GIF) relative to the YAML; they loop until answered.
 Every key is described by the JSON Schema ``affectlab schema study`` prints.
@@ -49,6 +52,7 @@ from motion_core.infrastructure.schema import (Bool, ConfigModel, FileConfig, Fl
 from motion_core.infrastructure.docs import fill_doc
 from motion_core.infrastructure.storage import read_text
 
+from .counterbalance import Counterbalance, assign, check_counterbalance
 from .session.items import QuestionnaireBlock, check_ask_if, media_kind
 from .session.trials import ItemTrial, StimulusTrial, Trial
 from .texts import DEBRIEFING, Texts
@@ -88,13 +92,17 @@ class Display(ConfigModel):
 
 
 class Stimulus(ConfigModel):
-    """One stimulus video: its id (unique in the block), file and class."""
+    """One stimulus video: its id (unique in the block), file and class; its condition, and the item (walk) it
+    shows when a ``counterbalance.lists`` block shows each item in one condition."""
 
     id: Annotated[str, Field(strict=True, min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.+-]+$")]
     file: RelativeFile
     cls: Label = Field(alias="class")
     condition: Str = ""
     regions: Str = ""
+    item: Str = ""
+    """The walk this stimulus shows, shared by its stimuli in other conditions (a ``counterbalance.lists`` block
+    shows each participant each item in one condition)."""
 
     model_config = {**ConfigModel.model_config, "populate_by_name": True}
 
@@ -278,6 +286,8 @@ class Study(FileConfig):
     """A Markdown file with the debriefing (instead of ``debriefing``)."""
     texts: Texts = Field(Texts(), json_schema_extra={"default": {}})   # {}: every default (listed under Texts)
     """The session's other texts: title, headings, breaks, field labels (:class:`studies.texts.Texts`)."""
+    counterbalance: Counterbalance | None = None
+    """Block order and stimulus lists across participants, from the id's number (:mod:`studies.counterbalance`)."""
 
     @field_validator("classes", "participants")
     @classmethod
@@ -317,6 +327,11 @@ class Study(FileConfig):
         check_ask_if(self.blocks)
         return self
 
+    @model_validator(mode="after")
+    def _counterbalanced(self):
+        check_counterbalance(self)
+        return self
+
     # -- what the runner needs -----------------------------------------------------------
     @property
     def name(self) -> str:
@@ -334,7 +349,9 @@ class Study(FileConfig):
 
     def trials(self, participant: str, session: int) -> list[Trial]:
         """The session's trials in their randomised order, the same every time for the
-        same participant and session (so a resumed session continues the same order).
+        same participant and session (so a resumed session continues the same order). A
+        counterbalanced study's blocks come in the participant's order and its ``lists``
+        blocks show the participant's list (:func:`studies.counterbalance.assign`).
 
         Parameters
         ----------
@@ -353,16 +370,16 @@ class Study(FileConfig):
 
         key = int.from_bytes(hashlib.sha256(f"{participant}/{session}".encode()).digest()[:8], "little")
         rng = np.random.default_rng([self.seed, key])
-        out = []
-        for b, block in enumerate(self.blocks):
+        out, balance = [], assign(self, participant)   # None: every block as written, every stimulus
+        for b, block in enumerate(balance.blocks(self) if balance else self.blocks):
             if block.type == "questionnaire":
                 out += [ItemTrial(len(out) + k, block.name, b, item) for k, item in enumerate(block.ordered(rng))]
                 continue
+            stims = balance.stimuli(block) if balance else list(block.stimuli)
             if block.practice:
-                picks = rng.choice(len(block.stimuli), block.practice, replace=block.practice > len(block.stimuli))
+                picks = rng.choice(len(stims), block.practice, replace=block.practice > len(stims))
                 for i in picks:
-                    out.append(StimulusTrial(len(out), block.name, b, block.stimuli[int(i)], practice=True))
-            stims = list(block.stimuli)
+                    out.append(StimulusTrial(len(out), block.name, b, stims[int(i)], practice=True))
             if block.order == "shuffle":
                 stims = [stims[i] for i in rng.permutation(len(stims))]
             elif block.order == "shuffle_within_class":

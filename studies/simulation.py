@@ -31,6 +31,7 @@ from motion_core.errors import ParameterError
 from motion_core.infrastructure.storage import append_line
 
 from .config import load_study
+from .counterbalance import assign, header_entry, list_cell
 from .datafiles import SessionWriter, session_paths
 from .session.items import ItemState, choice_blocks, item_descriptions, item_row, typical_answer
 from .session.trials import ItemTrial
@@ -195,6 +196,7 @@ def simulate_sessions(study_path, n_participants: int, data_dir, *, answers, mod
         pid = registry.next_id()
         person = _participant(study, pid, 1, answers, model, people)
         append_line(Path(data_dir) / "participants.tsv", f"sub-{pid}\t{person.age}\t{person.gender}", mode=0o644)
+        balance = assign(study, pid)   # the block order and list study.trials gave, as a session records them
         tsv, sidecar = session_paths(data_dir, pid, 1, study.name)
         writer = SessionWriter.create(tsv, sidecar, {"study": study.name, "study_type": built_type(study_path),
                                                      "participant_id": pid, "session": 1,
@@ -202,10 +204,11 @@ def simulate_sessions(study_path, n_participants: int, data_dir, *, answers, mod
                                                      "trials": len(person.trials), COMPLETED_KEY: None,
                                                      "observer_model": _model_facts(model),
                                                      **({"items": items} if items else {}),
-                                                     **({"choice_blocks": choices} if choices else {})})
+                                                     **({"choice_blocks": choices} if choices else {}),
+                                                     **header_entry(balance)})
         try:
             for row in person.rows:
-                writer.write_row(row)
+                writer.write_row({**row, "counterbalance_list": list_cell(balance)})
         finally:
             writer.close()
         mark_completed(sidecar, person.ended.isoformat())
