@@ -5,19 +5,11 @@ from __future__ import annotations
 import json
 from importlib import import_module
 
-#: name -> (module, model, what the file is)
-SCHEMAS = {
-    "study": ("studies.config", "Study", "a session's study definition (the runner reads it)"),
-    "additivity": ("studies.additivity.config", "AdditivityStudy", "the additivity study (chapter 5)"),
-    "style-synthesis": ("studies.style.config", "SynthesisStudy", "the style synthesis study (chapter 7)"),
-    "style-translation": ("studies.style.config", "TranslationStudy", "the style translation study (chapter 6)"),
-    "recognition": ("studies.recognition.config", "RecognitionConfig", "a recognition data set (chapter 8)"),
-    "recognition-study": ("studies.recognition.config", "RecognitionStudy",
-                          "the perception study of translated walks (chapter 8, Table 8.2)"),
-    "questionnaire": ("studies.questionnaire.config", "QuestionnaireStudy",
-                      "a questionnaire study (appendix B; the perceptual-validity studies, chapter 9)"),
-    "questionnaire-respondents": ("studies.questionnaire.simulate", "RespondentModel",
-                                  "simulated questionnaire respondents ('questionnaire simulate --model')"),
+#: the formats that are no study type's: name -> (module, model, what the file is); the
+#: session's study definition comes first, the study types' formats after it
+#: (:func:`schemas`), then the others
+STUDY = {"study": ("studies.config", "Study", "a session's study definition (the runner reads it)")}
+FORMATS = {
     "stimulus-set": ("stimuli.stimulus_set", "StimulusSetSpec", "a stimulus set for 'affectlab stimuli render'"),
     "display": ("studies.config", "Display", "the session window (a study's 'display' key)"),
     "monitor": ("studies.config", "Monitor", "the monitor profile (a display's 'monitor' key)"),
@@ -30,13 +22,38 @@ SCHEMAS = {
 }
 
 
+def formats_of(kind) -> dict:
+    """The configuration formats of a study type: schema name -> what the file is (its
+    ``schemas``, or its study YAML under its name when it lists none).
+
+    Parameters
+    ----------
+    kind : studies.study_types.StudyType
+        A study type, registered or about to be.
+    """
+    return dict(kind.schemas) or {kind.name: kind.help}
+
+
+def schemas() -> dict:
+    """Every configuration format by name -> what the file is: the session's study
+    definition, each registered study type's (in the registry's order), then the others.
+    No model is imported."""
+    from studies.study_types import get, names
+
+    out = {name: what for name, (_, _, what) in STUDY.items()}
+    for kind in map(get, names()):
+        out.update(formats_of(kind))
+    return out | {name: what for name, (_, _, what) in FORMATS.items()}
+
+
 def model(name: str):
-    """The model class of a schema name.
+    """The model class of a schema name: a study type's (from its
+    :meth:`~studies.study_types.StudyType.schema_model`) or one of :data:`FORMATS`.
 
     Parameters
     ----------
     name : str
-        A key of :data:`SCHEMAS` (``"study"``, ``"additivity"``, ...).
+        A key of :func:`schemas` (``"study"``, ``"additivity"``, ...).
 
     Raises
     ------
@@ -44,10 +61,15 @@ def model(name: str):
         If ``name`` is not one, listing them.
     """
     from motion_core._checks import check_option
+    from studies.study_types import get, names
 
-    check_option("schema", name, SCHEMAS)
-    module, cls, _ = SCHEMAS[name]
-    return getattr(import_module(module), cls)
+    check_option("schema", name, schemas())
+    fixed = STUDY | FORMATS
+    if name in fixed:
+        module, cls, _ = fixed[name]
+        return getattr(import_module(module), cls)
+    kind = next(get(n) for n in names() if name in formats_of(get(n)))
+    return kind.schema_model(name)
 
 
 def json_schema(name: str) -> str:
@@ -56,7 +78,7 @@ def json_schema(name: str) -> str:
     Parameters
     ----------
     name : str
-        A key of :data:`SCHEMAS`.
+        A key of :func:`schemas`.
     """
     return json.dumps(model(name).model_json_schema(), indent=2)
 
@@ -104,7 +126,7 @@ def reference_markdown() -> str:
            "file is validated against its schema before anything runs: unknown keys, wrong types and",
            "out-of-range values are refused with the file, line and key path. Relative paths are read",
            "from the YAML file's folder. `affectlab schema NAME` prints the JSON Schema of a format.", ""]
-    for name, (_, _, what) in SCHEMAS.items():
+    for name, what in schemas().items():
         schema = model(name).model_json_schema()
         defs = schema.get("$defs", {})
         out += [f"## `{name}`: {what}", ""]

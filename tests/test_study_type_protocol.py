@@ -120,6 +120,30 @@ def test_the_howto_type_runs_build_simulate_analyze_export(happier, capsys, monk
     assert len(wide) == 6 and (happier / "happier.codebook.csv").is_file()
 
 
+def test_the_howto_type_gets_its_schema_command(happier, capsys):
+    from studies.schemas import reference_markdown
+
+    assert main(["schema", "happier"]) == 0
+    schema = json.loads(capsys.readouterr().out)
+    assert schema["title"] == "HappierStudy" and schema["properties"]["walks_per_class"]["maximum"] == 12
+    reference = reference_markdown()
+    section = f"## `happier`: {get('happier').help}"
+    assert section in reference
+    # after the built-in types' formats, before the ones of no type
+    assert reference.index("## `questionnaire-respondents`") < reference.index(section) < reference.index(
+        "## `stimulus-set`")
+
+
+def test_a_type_whose_schema_name_is_taken_is_refused(happier):
+    class Clashing(type(get("happier"))):
+        name = "clashing"
+        schemas = {"clashing": "mine", "display": "the window"}
+
+    with pytest.raises(ValueError, match=r"'clashing': schema name\(s\) display already taken"):
+        register(Clashing())
+    assert "clashing" not in names()
+
+
 def test_the_howto_type_gets_the_shared_checks(happier, capsys, monkeypatch):
     monkeypatch.chdir(happier)
     (happier / "notes").mkdir()

@@ -19,6 +19,7 @@ class AdditivityStudyType(StudyType):
     export_help = "the ratings as a long or wide table, or an SPSS file with labels"
     participants = 25
     rows = "ratings"
+    schemas = {"additivity": "the additivity study (chapter 5)"}
     options = {
         "analyze": (
             option("--csv", action="store_true",

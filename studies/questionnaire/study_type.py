@@ -19,6 +19,8 @@ class QuestionnaireStudyType(StudyType):
     export_help = "the answers as a long or wide table, or an SPSS file with labels"
     participants = 22
     respondent = "respondent"
+    schemas = {"questionnaire": "a questionnaire study (appendix B; the perceptual-validity studies, chapter 9)",
+               "questionnaire-respondents": "simulated questionnaire respondents ('questionnaire simulate --model')"}
     options = {
         "simulate": (option("--model", help="a respondent model YAML (see 'affectlab schema "
                                             "questionnaire-respondents')"),),
@@ -32,6 +34,18 @@ class QuestionnaireStudyType(StudyType):
         from .config import QuestionnaireStudy
 
         return QuestionnaireStudy
+
+    def schema_model(self, name):
+        """The study's model (:attr:`config`) or the simulated respondents' (``--model``).
+
+        Parameters
+        ----------
+        name : str
+            ``questionnaire`` or ``questionnaire-respondents``.
+        """
+        from .simulate import RespondentModel
+
+        return RespondentModel if name == "questionnaire-respondents" else self.config
 
     @fill_doc
     def load(self, path):

@@ -19,12 +19,26 @@ class RecognitionStudyType(StudyType):
     analyze_help = "Table 8.2: percent naming the style, neutral, the opposite; tests; report"
     export_help = "the answers as a long or wide table, or an SPSS file with labels"
     participants = 20
+    schemas = {"recognition": "a recognition data set (chapter 8)",
+               "recognition-study": "the perception study of translated walks (chapter 8, Table 8.2)"}
 
     @property
     def config(self):
         from .config import RecognitionStudy
 
         return RecognitionStudy
+
+    def schema_model(self, name):
+        """The data set's model (``evaluate``, ``train``) or the study's (:attr:`config`).
+
+        Parameters
+        ----------
+        name : str
+            ``recognition`` or ``recognition-study``.
+        """
+        from .config import RecognitionConfig
+
+        return RecognitionConfig if name == "recognition" else self.config
 
     @fill_doc
     def load(self, path):

@@ -50,8 +50,9 @@ class StudyType(Protocol):
     """A study type: its configuration, build, simulated answers, analysis and export.
 
     Subclass it, set the data members and write the methods; the defaults (``options``,
-    ``respondent``, ``rows``, :meth:`add_actions`, :meth:`reads_other_types`) fit
-    a type with no extras.
+    ``respondent``, ``rows``, ``schemas``, :meth:`add_actions`, :meth:`schema_model`,
+    :meth:`reads_other_types`) fit a type with no extras and one configuration format,
+    its study YAML.
 
     Attributes
     ----------
@@ -74,6 +75,11 @@ class StudyType(Protocol):
         What ``simulate`` calls one simulated participant (``respondent``).
     rows : str
         What the rows of the long export are (``ratings``, ``answers``).
+    schemas : mapping
+        The configuration formats the type reads, served by ``affectlab schema NAME``
+        and the configuration reference: schema name -> what the file is. Empty (the
+        default): one, the study YAML (:attr:`config`), under the type's name and
+        described by ``help``; :meth:`schema_model` gives each one's model.
     """
 
     name: ClassVar[str]
@@ -87,6 +93,7 @@ class StudyType(Protocol):
     options: ClassVar[Mapping] = {}
     respondent: ClassVar[str] = "participant"
     rows: ClassVar[str] = "answers"
+    schemas: ClassVar[Mapping] = {}
 
     @property
     def config(self) -> type:
@@ -189,6 +196,18 @@ class StudyType(Protocol):
         %(actions_type)s
         """
 
+    def schema_model(self, name: str) -> type:
+        """The pydantic model of the configuration format ``name`` (a key of
+        :attr:`schemas`, or the type's name when that is empty); the default is
+        :attr:`config`.
+
+        Parameters
+        ----------
+        name : str
+            One of the type's schema names (``affectlab schema NAME``).
+        """
+        return self.config
+
     def reads_other_types(self, data) -> bool:
         """Whether this type still reads ``data``, a data folder of another type's sessions
         (which ``analyze`` and ``export`` otherwise refuse).
@@ -201,7 +220,7 @@ class StudyType(Protocol):
         return False
 
 
-DEFAULTED = ("options", "respondent", "rows", "add_actions", "reads_other_types")
+DEFAULTED = ("options", "respondent", "rows", "schemas", "add_actions", "schema_model", "reads_other_types")
 """The members :class:`StudyType` gives a default; a type must provide every other one."""
 
 
@@ -249,6 +268,10 @@ def check_study_type(kind) -> None:
     if unknown or not all(isinstance(o, Option) for opts in kind.options.values() for o in opts):
         raise TypeError(f"study type {label!r}: options maps simulate, analyze or export to Option()s; got "
                         f"{dict(kind.options)!r}")
+    if not all(isinstance(k, str) and re.fullmatch(r"[a-z][a-z-]*", k) and isinstance(v, str) and v
+               for k, v in kind.schemas.items()):
+        raise TypeError(f"study type {label!r}: schemas maps lower-case names (a-z, -) to what each file is; got "
+                        f"{dict(kind.schemas)!r}")
     for method, keywords in _KEYWORDS.items():
         taken = inspect.signature(getattr(kind, method)).parameters
         absent = [k for k in keywords if k not in taken]

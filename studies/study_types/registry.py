@@ -34,8 +34,9 @@ def _load_built_in() -> None:
 def register(study_type):
     """Register ``study_type`` (an instance of a :class:`~studies.study_types.StudyType`)
     under its ``name``; returns it. Registering the same object again does nothing; another
-    type of a registered name is refused (``ValueError``), and a type that lacks a member of
-    the protocol too (``TypeError``, :func:`~studies.study_types.protocol.check_study_type`).
+    type of a registered name, or whose configuration formats (``schemas``) take a name
+    already served, is refused (``ValueError``), and a type that lacks a member of the
+    protocol too (``TypeError``, :func:`~studies.study_types.protocol.check_study_type`).
 
     Parameters
     ----------
@@ -50,6 +51,13 @@ def register(study_type):
     if known is not None:
         raise ValueError(f"study type {study_type.name!r} is already registered ({type(known).__qualname__}); "
                          f"unregister it first or choose another name")
+    from studies.schemas import FORMATS, STUDY, formats_of
+
+    taken = {n: "affectlab" for n in STUDY | FORMATS} | {n: k.name for k in _TYPES.values() for n in formats_of(k)}
+    clash = sorted(set(formats_of(study_type)) & set(taken))
+    if clash:
+        raise ValueError(f"study type {study_type.name!r}: schema name(s) {', '.join(clash)} already taken (by "
+                         f"{', '.join(sorted({taken[n] for n in clash}))}); choose others in its schemas")
     _TYPES[study_type.name] = study_type
     return study_type
 

@@ -19,12 +19,26 @@ class StyleStudyType(StudyType):
     analyze_help = "ANOVA (Table 7.5), Figs. 7.12/7.14, recognition matrices, report"
     export_help = "the answers as a long or wide table, or an SPSS file with labels"
     participants = 16
+    schemas = {"style-synthesis": "the style synthesis study (chapter 7)",
+               "style-translation": "the style translation study (chapter 6)"}
 
     @property
     def config(self):
         from .config import StyleStudy
 
         return StyleStudy
+
+    def schema_model(self, name):
+        """The synthesis or the translation study's model (:attr:`config` is their union).
+
+        Parameters
+        ----------
+        name : str
+            ``style-synthesis`` or ``style-translation``.
+        """
+        from .config import SynthesisStudy, TranslationStudy
+
+        return {"style-synthesis": SynthesisStudy, "style-translation": TranslationStudy}[name]
 
     @fill_doc
     def load(self, path):
