@@ -3,11 +3,11 @@ build|run|simulate|analyze|export``, its analysis and export also from a tidy CS
 ratings (``--csv``)."""
 from __future__ import annotations
 
-from studies.study_types import StudyType, option
+from studies.study_types import NamedStudyType, option
 from motion_core.infrastructure.docs import fill_doc
 
 
-class AdditivityStudyType(StudyType):
+class AdditivityStudyType(NamedStudyType):
     """Average walks, substitute limbs, render; ratings of affect per limb combination."""
 
     name = "additivity"
@@ -16,7 +16,6 @@ class AdditivityStudyType(StudyType):
     build_help = "average walks, substitute limbs, render the stimuli"
     run_help = "a real PsychoPy session on a built study folder"
     analyze_help = "tables, figures 5.5-5.9 and an HTML report"
-    export_help = "the ratings as a long or wide table, or an SPSS file with labels"
     participants = 25
     rows = "ratings"
     schemas = {"additivity": "the additivity study (chapter 5)"}
@@ -35,65 +34,13 @@ class AdditivityStudyType(StudyType):
                    help="include typed answers to the post-session questions; left out by default")),
     }
 
-    @property
-    def config(self):
-        from .config import AdditivityStudy
-
-        return AdditivityStudy
-
-    @fill_doc
-    def load(self, path):
-        """The study YAML read and validated (as
-        :meth:`studies.study_types.StudyType.load`).
-
-        Parameters
-        ----------
-        %(path_yaml)s
-        """
-        from .config import load_additivity
-
-        return load_additivity(path)
-
-    @fill_doc
-    def build(self, study, out, *, progress=True, overwrite=False):
-        """Build the study into ``out`` (as :meth:`studies.study_types.StudyType.build`);
-        returns the build report.
-
-        Parameters
-        ----------
-        %(study_config)s
-        %(out_build)s
-        %(progress)s
-        %(overwrite_build)s
-        """
-        from .build import build_study
-
-        return build_study(study, out, progress=progress, overwrite=overwrite)
-
-    @fill_doc
-    def build_summary(self, report, out):
-        """The line ``build`` prints.
-
-        Parameters
-        ----------
-        %(report_build)s
-        %(out_built)s
-        """
-        return (f"built {report['stimuli']} stimuli in {out} (study.yaml, manifest.json, build_report.md, "
-                f"contact_sheet.png)")
-
-    @fill_doc
-    def simulate(self, study_yaml, n, data_dir, *, seed=0, progress=False):
-        """Write simulated participants' sessions (as
-        :meth:`studies.study_types.StudyType.simulate`); returns their ids.
-
-        Parameters
-        ----------
-        %(study_yaml_simulate)s
-        """
-        from .simulate import simulate_sessions
-
-        return simulate_sessions(study_yaml, n, data_dir, seed=seed, progress=progress)
+    config_model = ".config:AdditivityStudy"
+    loader = ".config:load_additivity"
+    builder = ".build:build_study"
+    simulator = ".simulate:simulate_sessions"
+    compute = "analysis.additivity.report:compute_additivity"
+    exporter = "analysis.export:additivity_export"
+    built = "built {stimuli} stimuli in {out} (study.yaml, manifest.json, build_report.md, contact_sheet.png)"
 
     @fill_doc
     def analyze(self, data, out, *, overwrite=False, csv=False, withdrawn_from=None):

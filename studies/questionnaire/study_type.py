@@ -3,11 +3,11 @@ B) as a study type: ``affectlab questionnaire build|run|simulate|analyze|export`
 analysis and export also read the post-session items of any other type's sessions."""
 from __future__ import annotations
 
-from studies.study_types import StudyType, option
+from studies.study_types import NamedStudyType, option
 from motion_core.infrastructure.docs import fill_doc
 
 
-class QuestionnaireStudyType(StudyType):
+class QuestionnaireStudyType(NamedStudyType):
     """Items (with media and rendered motion cases) answered by respondents."""
 
     name = "questionnaire"
@@ -16,7 +16,6 @@ class QuestionnaireStudyType(StudyType):
     build_help = "copy the items' media, render the motion cases, write the runnable study"
     run_help = "a real PsychoPy session on a built questionnaire study"
     analyze_help = "means and SE per item, group and component, ANOVAs, Figs. 9.2, 9.3, 9.6, report"
-    export_help = "the answers as a long or wide table, or an SPSS file with labels"
     participants = 22
     respondent = "respondent"
     schemas = {"questionnaire": "a questionnaire study (appendix B; the perceptual-validity studies, chapter 9)",
@@ -29,52 +28,13 @@ class QuestionnaireStudyType(StudyType):
         "export": (option("--free-text", action="store_true", help="include typed answers; left out by default"),),
     }
 
-    @property
-    def config(self):
-        from .config import QuestionnaireStudy
-
-        return QuestionnaireStudy
-
-    def schema_model(self, name):
-        """The study's model (:attr:`config`) or the simulated respondents' (``--model``).
-
-        Parameters
-        ----------
-        name : str
-            ``questionnaire`` or ``questionnaire-respondents``.
-        """
-        from .simulate import RespondentModel
-
-        return RespondentModel if name == "questionnaire-respondents" else self.config
-
-    @fill_doc
-    def load(self, path):
-        """The study YAML read and validated (as
-        :meth:`studies.study_types.StudyType.load`).
-
-        Parameters
-        ----------
-        %(path_yaml)s
-        """
-        from .config import load_questionnaire
-
-        return load_questionnaire(path)
-
-    @fill_doc
-    def build(self, study, out, *, progress=True, overwrite=False):
-        """Build the study into ``out`` (as :meth:`studies.study_types.StudyType.build`);
-        returns the build report.
-
-        Parameters
-        ----------
-        %(study_config)s
-        %(out_build)s
-        %(progress)s
-        %(overwrite_build)s
-        """
-        from .build import build_questionnaire
-
-        return build_questionnaire(study, out, progress=progress, overwrite=overwrite)
+    config_model = ".config:QuestionnaireStudy"
+    schema_models = {"questionnaire-respondents": ".simulate:RespondentModel"}
+    loader = ".config:load_questionnaire"
+    builder = ".build:build_questionnaire"
+    simulator = ".simulate:simulate_sessions"
+    compute = "analysis.questionnaire.report:compute_questionnaire"
+    exporter = "analysis.export:questionnaire_export"
 
     @fill_doc
     def build_summary(self, report, out):
@@ -103,53 +63,10 @@ class QuestionnaireStudyType(StudyType):
             A respondent model YAML (:func:`studies.questionnaire.simulate.load_respondents`);
             the default :class:`~studies.questionnaire.simulate.RespondentModel` when omitted.
         """
-        from .simulate import RespondentModel, load_respondents, simulate_sessions
+        from .simulate import RespondentModel, load_respondents
 
         respondents = load_respondents(model) if model else RespondentModel()
-        return simulate_sessions(study_yaml, n, data_dir, model=respondents, seed=seed, progress=progress)
-
-    @fill_doc
-    def analyze(self, data, out, *, overwrite=False, free_text=False):
-        """The questionnaire analysis
-        (:func:`analysis.questionnaire.report.compute_questionnaire`) of ``data``, its
-        report written into ``out``; returns the result.
-
-        Parameters
-        ----------
-        %(data_action)s
-        %(out_report)s
-        %(overwrite_report)s
-        %(free_text_report)s
-        """
-        from analysis.questionnaire.report import compute_questionnaire
-        from analysis.reporting import report_analysis
-
-        return report_analysis(data, out, compute_questionnaire, free_text=free_text, overwrite=overwrite)
-
-    @fill_doc
-    def analysis_summary(self, result, out):
-        """The lines ``analyze`` prints.
-
-        Parameters
-        ----------
-        %(result_summary)s
-        """
-        return f"{result.summary()}\nreport: {out}/report.html"
-
-    @fill_doc
-    def export(self, data, *, free_text=False):
-        """The questionnaire export (:func:`analysis.export.questionnaire_export`) of
-        ``data`` (an :class:`analysis.export.Export`).
-
-        Parameters
-        ----------
-        %(data_action)s
-        free_text : bool, default False
-            Include the typed answers.
-        """
-        from analysis.export import questionnaire_export
-
-        return questionnaire_export(data, free_text=free_text)
+        return super().simulate(study_yaml, n, data_dir, model=respondents, seed=seed, progress=progress)
 
     def reads_other_types(self, data):
         """Another study's sessions are the questionnaire's when they hold post-session items.

@@ -4,11 +4,11 @@ a trained model and its use) and ``affectlab recognition build|run|simulate|anal
 export``, the perception study of translated walks (Table 8.2)."""
 from __future__ import annotations
 
-from studies.study_types import StudyType
+from studies.study_types import NamedStudyType
 from motion_core.infrastructure.docs import fill_doc
 
 
-class RecognitionStudyType(StudyType):
+class RecognitionStudyType(NamedStudyType):
     """The Table 8.2 study: which style do people see in walks a trained model translated?"""
 
     name = "recognition"
@@ -17,57 +17,18 @@ class RecognitionStudyType(StudyType):
     build_help = "the Table 8.2 study: train, translate held-out neutral walks, render, study.yaml"
     run_help = "a real PsychoPy session on a built Table 8.2 study"
     analyze_help = "Table 8.2: percent naming the style, neutral, the opposite; tests; report"
-    export_help = "the answers as a long or wide table, or an SPSS file with labels"
     participants = 20
     schemas = {"recognition": "a recognition data set (chapter 8)",
                "recognition-study": "the perception study of translated walks (chapter 8, Table 8.2)"}
 
-    @property
-    def config(self):
-        from .config import RecognitionStudy
-
-        return RecognitionStudy
-
-    def schema_model(self, name):
-        """The data set's model (``evaluate``, ``train``) or the study's (:attr:`config`).
-
-        Parameters
-        ----------
-        name : str
-            ``recognition`` or ``recognition-study``.
-        """
-        from .config import RecognitionConfig
-
-        return RecognitionConfig if name == "recognition" else self.config
-
-    @fill_doc
-    def load(self, path):
-        """The study YAML read and validated (as
-        :meth:`studies.study_types.StudyType.load`).
-
-        Parameters
-        ----------
-        %(path_yaml)s
-        """
-        from .config import load_recognition_study
-
-        return load_recognition_study(path)
-
-    @fill_doc
-    def build(self, study, out, *, progress=True, overwrite=False):
-        """Build the study into ``out`` (as :meth:`studies.study_types.StudyType.build`);
-        returns the build report.
-
-        Parameters
-        ----------
-        %(study_config)s
-        %(out_build)s
-        %(progress)s
-        %(overwrite_build)s
-        """
-        from .build import build_recognition_study
-
-        return build_recognition_study(study, out, progress=progress, overwrite=overwrite)
+    config_model = ".config:RecognitionStudy"
+    schema_models = {"recognition": ".config:RecognitionConfig"}
+    loader = ".config:load_recognition_study"
+    builder = ".build:build_recognition_study"
+    simulator = ".simulate:simulate_translation_sessions"
+    compute = "analysis.recognition.perception_report:compute_translation_perception"
+    exporter = "analysis.recognition.perception_report:translation_perception_export"
+    extra_actions = ".study_type:add_model_actions"      # evaluate, train, predict, translate
 
     @fill_doc
     def build_summary(self, report, out):
@@ -82,67 +43,6 @@ class RecognitionStudyType(StudyType):
         agree = sum(c["classified_as"] == c["class"] for c in translated)
         return (f"built {report['stimuli']} stimuli in {out} (study.yaml, manifest.json, model/, build_report.md, "
                 f"contact_sheet.png); the classifier names {agree} of {len(translated)} translations as their style")
-
-    @fill_doc
-    def simulate(self, study_yaml, n, data_dir, *, seed=0, progress=False):
-        """Write simulated participants' sessions (as
-        :meth:`studies.study_types.StudyType.simulate`); returns their ids.
-
-        Parameters
-        ----------
-        %(study_yaml_simulate)s
-        """
-        from .simulate import simulate_translation_sessions
-
-        return simulate_translation_sessions(study_yaml, n, data_dir, seed=seed, progress=progress)
-
-    @fill_doc
-    def analyze(self, data, out, *, overwrite=False):
-        """The translation perception analysis of ``data``, its report written into ``out``;
-        returns the result.
-
-        Parameters
-        ----------
-        %(data_action)s
-        %(out_report)s
-        %(overwrite_report)s
-        """
-        from analysis.recognition.perception_report import compute_translation_perception
-        from analysis.reporting import report_analysis
-
-        return report_analysis(data, out, compute_translation_perception, overwrite=overwrite)
-
-    @fill_doc
-    def analysis_summary(self, result, out):
-        """The lines ``analyze`` prints.
-
-        Parameters
-        ----------
-        %(result_summary)s
-        """
-        return f"{result.summary()}\nreport: {out}/report.html"
-
-    @fill_doc
-    def export(self, data):
-        """The perception study's export of ``data`` (an :class:`analysis.export.Export`).
-
-        Parameters
-        ----------
-        %(data_action)s
-        """
-        from analysis.recognition.perception_report import translation_perception_export
-
-        return translation_perception_export(data)
-
-    @fill_doc
-    def add_actions(self, actions):
-        """``evaluate``, ``train``, ``predict`` and ``translate``.
-
-        Parameters
-        ----------
-        %(actions_type)s
-        """
-        add_model_actions(actions)
 
 
 @fill_doc

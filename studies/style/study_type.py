@@ -4,11 +4,11 @@ theme's RBF features added) and ``affectlab style build|run|simulate|analyze|exp
 synthesis or translation study)."""
 from __future__ import annotations
 
-from studies.study_types import StudyType
+from studies.study_types import NamedStudyType
 from motion_core.infrastructure.docs import fill_doc
 
 
-class StyleStudyType(StudyType):
+class StyleStudyType(NamedStudyType):
     """A synthesis or translation study of style features; its own actions work on clips."""
 
     name = "style"
@@ -17,98 +17,20 @@ class StyleStudyType(StudyType):
     build_help = "build a style study (synthesis or translation) from its YAML"
     run_help = "a real PsychoPy session on a built style study"
     analyze_help = "ANOVA (Table 7.5), Figs. 7.12/7.14, recognition matrices, report"
-    export_help = "the answers as a long or wide table, or an SPSS file with labels"
     participants = 16
     schemas = {"style-synthesis": "the style synthesis study (chapter 7)",
                "style-translation": "the style translation study (chapter 6)"}
 
-    @property
-    def config(self):
-        from .config import StyleStudy
-
-        return StyleStudy
-
-    def schema_model(self, name):
-        """The synthesis or the translation study's model (:attr:`config` is their union).
-
-        Parameters
-        ----------
-        name : str
-            ``style-synthesis`` or ``style-translation``.
-        """
-        from .config import SynthesisStudy, TranslationStudy
-
-        return {"style-synthesis": SynthesisStudy, "style-translation": TranslationStudy}[name]
-
-    @fill_doc
-    def load(self, path):
-        """The study YAML read and validated (as
-        :meth:`studies.study_types.StudyType.load`).
-
-        Parameters
-        ----------
-        %(path_yaml)s
-        """
-        from .config import load_style_study
-
-        return load_style_study(path)
-
-    @fill_doc
-    def build(self, study, out, *, progress=True, overwrite=False):
-        """Build the study into ``out`` (as :meth:`studies.study_types.StudyType.build`);
-        returns the build report.
-
-        Parameters
-        ----------
-        %(study_config)s
-        %(out_build)s
-        %(progress)s
-        %(overwrite_build)s
-        """
-        from .build import build_style_study
-
-        return build_style_study(study, out, progress=progress, overwrite=overwrite)
-
-    @fill_doc
-    def build_summary(self, report, out):
-        """The line ``build`` prints.
-
-        Parameters
-        ----------
-        %(report_build)s
-        %(out_built)s
-        """
-        return (f"built {report['stimuli']} stimuli ({report['design']}) in {out} (study.yaml, manifest.json, "
-                f"build_report.md, contact_sheet.png)")
-
-    @fill_doc
-    def simulate(self, study_yaml, n, data_dir, *, seed=0, progress=False):
-        """Write simulated participants' sessions (as
-        :meth:`studies.study_types.StudyType.simulate`); returns their ids.
-
-        Parameters
-        ----------
-        %(study_yaml_simulate)s
-        """
-        from .simulate import simulate_style_sessions
-
-        return simulate_style_sessions(study_yaml, n, data_dir, seed=seed, progress=progress)
-
-    @fill_doc
-    def analyze(self, data, out, *, overwrite=False):
-        """The style analysis of ``data``, its report written into ``out``; returns the
-        result.
-
-        Parameters
-        ----------
-        %(data_action)s
-        %(out_report)s
-        %(overwrite_report)s
-        """
-        from analysis.reporting import report_analysis
-        from analysis.style.report import compute_style
-
-        return report_analysis(data, out, compute_style, overwrite=overwrite)
+    config_model = ".config:StyleStudy"
+    schema_models = {"style-synthesis": ".config:SynthesisStudy", "style-translation": ".config:TranslationStudy"}
+    loader = ".config:load_style_study"
+    builder = ".build:build_style_study"
+    simulator = ".simulate:simulate_style_sessions"
+    compute = "analysis.style.report:compute_style"
+    exporter = "analysis.export:style_export"
+    extra_actions = ".study_type:add_feature_actions"    # extract, translate, synthesise
+    built = ("built {stimuli} stimuli ({design}) in {out} (study.yaml, manifest.json, build_report.md, "
+             "contact_sheet.png)")
 
     @fill_doc
     def analysis_summary(self, result, out):
@@ -120,29 +42,6 @@ class StyleStudyType(StudyType):
         """
         return "\n".join([f"analysed {result.sample.n_included} participants ({', '.join(result.blocks)}); report: "
                           f"{out}/report.html"] + [f"warning: {note}" for note in result.notes])
-
-    @fill_doc
-    def export(self, data):
-        """The style export (:func:`analysis.export.style_export`) of ``data`` (an
-        :class:`analysis.export.Export`).
-
-        Parameters
-        ----------
-        %(data_action)s
-        """
-        from analysis.export import style_export
-
-        return style_export(data)
-
-    @fill_doc
-    def add_actions(self, actions):
-        """``extract``, ``translate`` and ``synthesise``.
-
-        Parameters
-        ----------
-        %(actions_type)s
-        """
-        add_feature_actions(actions)
 
 
 @fill_doc
