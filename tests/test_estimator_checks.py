@@ -8,7 +8,8 @@ the data checks are expected to fail, each with its reason below. For the classi
 thin adapter (:class:`OneFrameEnsemble`) reads a 2-D ``X`` as one-frame trajectories,
 one component per column, so the data checks exercise the ensemble's own ``fit`` and
 ``predict``. The translator's fit takes two paired 3-D arrays (neutral and stylistic),
-which no 2-D adapter can represent; its contracts are checked on 3-D data at the end.
+and, as scikit-learn's estimators, a 2-D ``X`` with its ``y`` (one DOF, one network):
+it passes the data checks on those, and its contracts on 3-D data are checked at the end.
 
 Checks listed as expected failures run with ``xfail_strict``: one that starts passing
 fails the suite, so the lists stay true. Small networks (at most 5 to 10 neurons) keep
@@ -58,8 +59,6 @@ _DATA_CHECKS = ["check_classifier_data_not_an_array", "check_classifiers_classes
                 "check_fit_score_takes_y", "check_methods_sample_order_invariance", "check_methods_subset_invariance",
                 "check_n_features_in", "check_n_features_in_after_fitting", "check_pipeline_consistency",
                 "check_positive_only_tag_during_fit", "check_readonly_memmap_input", "check_supervised_y_2d"]
-_CLASSIFIER_ONLY = {"check_classifier_data_not_an_array", "check_classifiers_classes", "check_classifiers_one_label",
-                    "check_classifiers_regression_target", "check_classifiers_train"}
 _NO_FEATURE_COUNT = ("the ensemble reads PCs 1..n_pcs and accepts trajectories with more components (documented: "
                      "at least n_pcs), so the adapter's extra columns are ignored, not refused; it has no "
                      "n_features_in_ (its networks check the frames)")
@@ -82,10 +81,8 @@ def _expected_failures(estimator):
     if isinstance(estimator, RBFEnsembleClassifier):
         return {**{c: _THREE_D for c in _DATA_CHECKS}, "check_requires_y_none": _THREE_D}
     if isinstance(estimator, RBFTranslator):
-        paired = ("fit(neutral, stylistic) takes two paired 3-D arrays, not X and y (checked on 3-D data in "
-                  "the tests below; each of its networks is an RBFNetwork, checked in full here)")
-        return {c: paired for c in _DATA_CHECKS + ["check_requires_y_none"]
-                if c not in _CLASSIFIER_ONLY}
+        return {"check_fit_score_takes_y": "fit names its arguments neutral and stylistic (the paired trajectories "
+                                           "of Eqs. 8.9-8.10), not X and y; they are taken in that order"}
     return {}
 
 
@@ -134,6 +131,19 @@ def test_ensembles_fit_idempotent_pickle_order_and_inputs_untouched(make):
     order = np.random.default_rng(1).permutation(len(neutral))
     np.testing.assert_array_equal(fitted.predict(neutral[order]), fitted.predict(neutral)[order])
     assert clone(fitted).get_params() == fitted.get_params() and not hasattr(clone(fitted), "networks_")
+
+
+def test_translator_takes_a_2d_x_as_one_network_and_counts_its_features():
+    neutral, stylistic = _paired_trajectories()
+    three = RBFTranslator(max_neurons=5).fit(neutral, stylistic)
+    assert three.n_features_in_ == neutral.shape[1] and len(three.networks_) == neutral.shape[2]
+    one = RBFTranslator(max_neurons=5).fit(neutral[:, :, 0], stylistic[:, :, 0])     # one DOF: X and y
+    assert one.n_features_in_ == neutral.shape[1] and one.n_frames_ is None
+    np.testing.assert_allclose(one.predict(neutral[:, :, 0]), three.predict(neutral)[:, :, 0])
+    with pytest.raises(ParameterError, match="3 dimensions"):
+        three.predict(neutral[:, :, 0])
+    with pytest.raises(ValueError, match=f"X has 5 features, but RBFTranslator is expecting {neutral.shape[1]}"):
+        one.predict(neutral[:, :5, 0])
 
 
 @pytest.mark.parametrize("bad, message", [(np.nan, "NaN"), (np.inf, "infinity"), (1j, "Complex data not supported")])

@@ -21,7 +21,7 @@ import numpy as np
 from sklearn.base import BaseEstimator, ClassifierMixin
 from sklearn.utils import check_array as sklearn_check_array
 from sklearn.utils.multiclass import check_classification_targets
-from sklearn.utils.validation import check_is_fitted, column_or_1d
+from sklearn.utils.validation import check_is_fitted, column_or_1d, validate_data
 
 from .._checks import check_array, check_int
 from ..errors import ParameterError
@@ -282,9 +282,12 @@ class RBFTranslator(BaseEstimator):
     Attributes
     ----------
     networks_ : list of RBFNetwork
-        One per DOF, in column order.
-    n_frames_ : int
-        Frames of the trajectories it was fitted on.
+        One per DOF, in column order (one network for a 2-D ``X``).
+    n_frames_ : int or None
+        Frames of the trajectories it was fitted on; None when fitted on a 2-D ``X``.
+    n_features_in_ : int
+        What each network takes per sample: the frames of a trajectory, or the columns of
+        a 2-D ``X``.
 
     See Also
     --------
@@ -295,7 +298,10 @@ class RBFTranslator(BaseEstimator):
     Notes
     -----
     ``fit(neutral, stylistic)`` takes paired arrays (n_pairs, n_frames, n_dofs);
-    ``predict(neutral)`` returns the stylistic version, same shape as its input.
+    ``predict(neutral)`` returns the stylistic version, same shape as its input. As a
+    scikit-learn estimator it also takes a 2-D ``X`` (n_samples, n_features) with its
+    targets ``y`` (n_samples,) or (n_samples, n_outputs): one DOF's trajectories, one
+    network (in a pipeline, or through scikit-learn's checks).
 
     References
     ----------
@@ -316,7 +322,9 @@ class RBFTranslator(BaseEstimator):
         Parameters
         ----------
         neutral, stylistic : array_like, shape (n_pairs, n_frames, n_dofs)
-            Paired trajectories on one time axis (degrees for rotations).
+            Paired trajectories on one time axis (degrees for rotations). Or, as
+            scikit-learn's ``X`` and ``y``: ``neutral`` 2-D (n_samples, n_features) and
+            ``stylistic`` (n_samples,) or (n_samples, n_outputs), for one network.
 
         Returns
         -------
@@ -327,17 +335,23 @@ class RBFTranslator(BaseEstimator):
         ------
         ParameterError
             If the arrays are not finite and real, not 3-D, or of different shapes, or a
-            network's parameters are invalid.
+            network's parameters are invalid (a ``ValueError`` with scikit-learn's message
+            for a 2-D ``X``).
         TypeError
             If an array is sparse.
         """
+        if np.ndim(neutral) == 2:     # scikit-learn's X and y: one network, validated as its estimators do
+            X, y = validate_data(self, neutral, stylistic, multi_output=True, y_numeric=True, dtype=np.float64)
+            self.networks_ = [_network(self).fit(X, y)]
+            self.n_frames_ = None
+            return self
         neutral = _trajectories("neutral", neutral)
         stylistic = _trajectories("stylistic", stylistic)
         if neutral.shape != stylistic.shape:
             raise ParameterError(f"neutral and stylistic must pair up with one shape; got {neutral.shape} "
                                  f"and {stylistic.shape}")
         self.networks_ = [_network(self).fit(neutral[:, :, d], stylistic[:, :, d]) for d in range(neutral.shape[2])]
-        self.n_frames_ = neutral.shape[1]
+        self.n_frames_ = self.n_features_in_ = neutral.shape[1]
         return self
 
     def predict(self, neutral) -> np.ndarray:
@@ -346,11 +360,13 @@ class RBFTranslator(BaseEstimator):
         Parameters
         ----------
         neutral : array_like, shape (n, n_frames, n_dofs)
-            With the training's ``n_frames`` and ``n_dofs``.
+            With the training's ``n_frames`` and ``n_dofs``; 2-D (n, n_features) for a
+            translator fitted on a 2-D ``X``.
 
         Returns
         -------
         ndarray, shape (n, n_frames, n_dofs)
+            Or the network's prediction, (n,) or (n, n_outputs), for a 2-D ``X``.
 
         Raises
         ------
@@ -360,6 +376,8 @@ class RBFTranslator(BaseEstimator):
             If the translator is not fitted.
         """
         check_is_fitted(self)
+        if self.n_frames_ is None:    # fitted on a 2-D X
+            return self.networks_[0].predict(validate_data(self, neutral, reset=False, dtype=np.float64))
         neutral = _trajectories("neutral", neutral)
         if neutral.shape[1:] != (self.n_frames_, len(self.networks_)):
             raise ParameterError(f"neutral must have shape (n, {self.n_frames_}, {len(self.networks_)}); "

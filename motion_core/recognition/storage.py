@@ -160,6 +160,6 @@ def load_model(folder):
         params = meta.translator[theme].model_dump()
         tr = RBFTranslator(**params)
         tr.networks_ = [_network(arrays, f"translator/{theme}/{d}", params) for d in range(space.rotation_mask.sum())]
-        tr.n_frames_ = meta.translator_frames[theme]
+        tr.n_frames_ = tr.n_features_in_ = meta.translator_frames[theme]
         translators[theme] = tr
     return RecognitionModel(space, clf, translators, meta.neutral, meta.facts.model_dump())
