@@ -45,6 +45,36 @@ class Sample:
                                                                                       "gender"]))
     simulated: tuple = ()
 
+    @classmethod
+    @fill_doc
+    def of(cls, participants, excluded=None, *, withdrawn: int = 0, demographics=None,
+           synthetic=False) -> "Sample":
+        """The sample of an analysis: its participants, with the demographics when given
+        and its simulated participants marked (:meth:`with_simulated`).
+
+        Parameters
+        ----------
+        participants : iterable of str
+            Every participant with data, sorted.
+        excluded : dict, optional
+            Participant id -> the reason for the exclusion; none by default.
+        %(withdrawn_count)s
+        %(demographics)s
+        %(synthetic_ids)s
+        """
+        sample = cls(tuple(participants), dict(excluded or {}), withdrawn)
+        if demographics is not None:
+            sample = replace(sample, demographics=demographics)
+        return sample.with_simulated(synthetic)
+
+    def pilot_notes(self) -> list:
+        """The warning of a pilot (fewer than :data:`MIN_PARTICIPANTS` included), as a
+        list of one note, or an empty list."""
+        if not self.is_pilot:
+            return []
+        return [f"Only {self.n_included} participant(s) (fewer than {MIN_PARTICIPANTS}): a pilot. Estimates are "
+                f"imprecise and the tests have little power; do not report them as findings."]
+
     def with_simulated(self, synthetic) -> "Sample":
         """This sample with its simulated participants: ``synthetic`` is True (all), False
         (none) or the ids of the simulated ones

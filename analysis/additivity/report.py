@@ -141,9 +141,9 @@ def analyse(data: A.AdditivityData, *, demographics: pd.DataFrame | None = None,
         When no participant is left to analyse, or no included participant's ratings
         vary within a class (Eq. 5.1 is then undefined).
     """
-    sample = Sample(tuple(sorted(data.ratings["participant_id"].astype(str).unique())),
-                    A.validation_failures(data.validation), withdrawn,
-                    demographics if demographics is not None else Sample(()).demographics).with_simulated(synthetic)
+    sample = Sample.of(sorted(data.ratings["participant_id"].astype(str).unique()),
+                       A.validation_failures(data.validation), withdrawn=withdrawn, demographics=demographics,
+                       synthetic=synthetic)
     if sample.n_included == 0:
         raise ParameterError(f"no participant left to analyse: {len(sample.participants)} with ratings, "
                              f"{len(sample.excluded)} excluded by validation; nothing can be estimated")

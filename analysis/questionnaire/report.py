@@ -17,6 +17,7 @@ both).
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import partial
 from pathlib import Path
 from typing import ClassVar, NamedTuple
 
@@ -27,10 +28,10 @@ from motion_core.errors import ParameterError
 from analysis.questionnaire import answers as Q
 from analysis.questionnaire import figures as F
 from analysis.datafolder import DataFolder
-from analysis.htmlreport import HtmlReport
-from analysis.sample import MIN_PARTICIPANTS, Sample, simulated_tag
+from analysis.sample import Sample, simulated_tag
 from analysis.results import AnalysisResult
-from analysis.tables import Column, Table, write_table
+from analysis.report_sections import Section, write_sections
+from analysis.tables import Column, Table
 from motion_core.infrastructure.docs import fill_doc
 
 DF_NOTE = ("df2 is the within-groups df, N − k for N ratings of k levels; df (total) is N − 1, which Etemad "
@@ -169,8 +170,8 @@ def analyse_questionnaire(data: Q.QuestionnaireData, *, demographics: pd.DataFra
     %(free_text_report)s
     """
     answers = data.answers
-    sample = Sample(tuple(sorted(answers["participant_id"].unique())), {}, withdrawn,
-                    demographics if demographics is not None else Sample(()).demographics).with_simulated(synthetic)
+    sample = Sample.of(sorted(answers["participant_id"].unique()), withdrawn=withdrawn, demographics=demographics,
+                       synthetic=synthetic)
     anovas, components = [], {}
     for block in Q.rating_blocks(data):
         anovas.append(Q.item_anovas(data, block))
@@ -180,8 +181,7 @@ def analyse_questionnaire(data: Q.QuestionnaireData, *, demographics: pd.DataFra
             anovas.append(Q.component_anovas(scores, block))
     anovas = pd.concat(anovas, ignore_index=True) if anovas else pd.DataFrame(columns=Q.ANOVA_COLUMNS)
     anovas["note"] = anovas["note"].fillna("")
-    notes = [f"Only {sample.n_included} participant(s) (fewer than {MIN_PARTICIPANTS}): a pilot. Estimates are "
-             f"imprecise and the tests have little power; do not report them as findings."] if sample.is_pilot else []
+    notes = sample.pilot_notes()
     notes += [f"{r.test}, {r.block} ({r.factor}s, {r.group}): {r.note}." for r in anovas[anovas["note"] != ""]
               .itertuples()]
     return QuestionnaireAnalysis(sample, data, Q.item_means(data), anovas, components, Q.choice_counts(data),
@@ -287,10 +287,9 @@ def _wide_means(means: pd.DataFrame, title: str, keys=("item_id", "question", "i
     return Table("means", title, wide, extra={**EXTRA, **extra})
 
 
-def _block_section(result: QuestionnaireAnalysis, block: str, out) -> list:
-    """``(heading, tables written, tables shown, figures)`` of one rating block; its figures
-    drawn into ``out`` (none when ``out`` is None)."""
-    syn, scale = result.synthetic, _scale(result, block)
+def _block_section(result: QuestionnaireAnalysis, block: str) -> Section:
+    """The section of one rating block."""
+    scale = _scale(result, block)
     means = result.item_means[result.item_means["block"] == block]
     a = result.anovas[result.anovas["block"] == block]
     items, comps = a[a["factor"] == "item"], a[a["factor"] == "component"]
@@ -301,10 +300,10 @@ def _block_section(result: QuestionnaireAnalysis, block: str, out) -> list:
              _table("oneway", f"One-way ANOVA over the items of {block}, ratings independent (the thesis's layout)",
                     items[oneway], shown=ONEWAY_SHOWN, notes=(DF_NOTE,)),
              _table("rm", f"Repeated-measures ANOVA over the items of {block}", items[~oneway], shown=RM_SHOWN)]
-    figures = [] if out is None or block in Q.media_blocks(result.data) else [  # cases: side by side (Fig. 9.6)
-        (F.items_figure(means, out, f"items_{block}", scale=scale, synthetic=syn,
-                        title=f"Mean rating (± SE) of each item of '{block}' by group (cf. Etemad 2014, Fig. 9.2)"),
-         f"Mean rating (± SE over participants) of each item of {block}, per group.")]
+    figures = [] if block in Q.media_blocks(result.data) else [  # cases: side by side (Fig. 9.6)
+        (partial(F.items_figure, name=f"items_{block}", scale=scale,
+                 title=f"Mean rating (± SE) of each item of '{block}' by group (cf. Etemad 2014, Fig. 9.2)"),
+         means, f"Mean rating (± SE over participants) of each item of {block}, per group.")]
     if block in result.components:
         cm = result.components[block]
         c_one = comps["test"].str.startswith("one-way")
@@ -314,42 +313,54 @@ def _block_section(result: QuestionnaireAnalysis, block: str, out) -> list:
                          comps[c_one], shown=ONEWAY_SHOWN, notes=(DF_NOTE,)),
                   _table("c_rm", f"Repeated-measures ANOVA over the components of {block}", comps[~c_one],
                          shown=RM_SHOWN)]
-        if out is not None:
-            figures.append((F.groups_figure(cm, out, f"components_{block}", scale=scale, synthetic=syn,
-                                            title=f"Mean component score (± SE) of '{block}' by group "
-                                                  f"(cf. Etemad 2014, Fig. 9.3)"),
-                            "Each participant's mean rating of a component's items, averaged (± SE) per group."))
-    return [(f"Ratings: {block}", written, shown, figures)]
+        figures.append((partial(F.groups_figure, name=f"components_{block}", scale=scale,
+                                title=f"Mean component score (± SE) of '{block}' by group (cf. Etemad 2014, "
+                                      f"Fig. 9.3)"),
+                        cm, "Each participant's mean rating of a component's items, averaged (± SE) per group."))
+    return Section(f"Ratings: {block}", written, shown, figures)
 
 
-def _other_sections(result: QuestionnaireAnalysis, out) -> list:
-    """The sections after the rating blocks' (the cases' figure only when drawn into ``out``)."""
+def _other_sections(result: QuestionnaireAnalysis) -> list:
+    """The sections after the rating blocks'."""
     sections = []
     media = Q.media_blocks(result.data)
-    if media and out is not None:
+    if media:
         cases = result.item_means[result.item_means["block"].isin(media) & (result.item_means["group"] == Q.ALL)]
-        name = F.cases_figure(cases, out, "figure_9_6", scale=_scale(result, media[0]), synthetic=result.synthetic,
-                              title="Mean validity rating (± SE) of each case (cf. Etemad 2014, Fig. 9.6)")
-        sections.append(("Case study: the cases side by side", [], [],
-                         [(name, "Mean rating (± SE over participants) of each case, one bar group per block.")]))
+        draw = partial(F.cases_figure, name="figure_9_6", scale=_scale(result, media[0]),
+                       title="Mean validity rating (± SE) of each case (cf. Etemad 2014, Fig. 9.6)")
+        sections.append(Section("Case study: the cases side by side", [], [],
+                                [(draw, cases, "Mean rating (± SE over participants) of each case, one bar group "
+                                               "per block.")]))
     rest = result.item_means[~result.item_means["block"].isin(result.rating_blocks)]
     if not rest.empty:
         t = _table("other_ratings", "Other rated items (single ratings and agreement)", rest.drop(columns="sd"))
-        sections.append(("Other ratings", [t], [t], []))
+        sections.append(Section("Other ratings", [t], [t]))
     for name, title, table in (("choices", "Answers to choice and yes/no items", result.choices),
                                ("numbers", "Typed numbers", result.numbers)):
         if not table.empty:
             t = _table(name, title, table)
-            sections.append((title, [t], [t], []))
+            sections.append(Section(title, [t], [t]))
     counts = result.typed.groupby(["block", "item_id"]).size().reset_index(name="n")
     if result.free_text and not result.typed.empty:
         t = _table("typed_answers", "Typed answers (shown because the analysis was asked to)", result.typed)
-        sections.append(("Typed answers", [t], [t], []))
+        sections.append(Section("Typed answers", [t], [t]))
     elif not counts.empty:
         t = _table("typed_counts", "Typed answers given (their text is left out; analyse with --free-text to "
                                    "show it)", counts)
-        sections.append(("Typed answers", [t], [t], []))
+        sections.append(Section("Typed answers", [t], [t]))
     return sections
+
+
+def sections(result: QuestionnaireAnalysis) -> list:
+    """The report's sections (:class:`analysis.report_sections.Section`): each rating
+    block's, then the cases side by side, other ratings, choices, numbers, typed answers.
+
+    Parameters
+    ----------
+    result : QuestionnaireAnalysis
+        The questionnaire analysis (:func:`analyse_questionnaire`).
+    """
+    return [_block_section(result, b) for b in result.rating_blocks] + _other_sections(result)
 
 
 def tables(result: QuestionnaireAnalysis) -> list:
@@ -360,8 +371,7 @@ def tables(result: QuestionnaireAnalysis) -> list:
     result : QuestionnaireAnalysis
         The questionnaire analysis (:func:`analyse_questionnaire`).
     """
-    sections = [s for b in result.rating_blocks for s in _block_section(result, b, None)]
-    return [t for _, written, _, _ in sections + _other_sections(result, None) for t in written]
+    return [t for s in sections(result) for t in s.written]
 
 
 @fill_doc
@@ -376,17 +386,8 @@ def write_questionnaire_report(result: QuestionnaireAnalysis, out, *, timing=Non
     %(out_report)s
     %(timing)s
     """
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
-    report = HtmlReport(result.title, synthetic=result.synthetic)
-    report.sample(result.sample, result.notes, f"Groups: {group_sizes(result.data)}.")
-    report.methods(methods_paragraph(result))
-    sections = [s for b in result.rating_blocks for s in _block_section(result, b, out)]
-    for heading, written, shown, figures in sections + _other_sections(result, out):
-        for table in written:
-            write_table(table, out, synthetic=result.synthetic)
-        report.section(heading, shown, figures)
-    return report.finish(out, timing)
+    return write_sections(result, out, sections(result), methods_paragraph(result),
+                          f"Groups: {group_sizes(result.data)}.", timing=timing)
 
 
 def methods_paragraph(result: QuestionnaireAnalysis) -> str:

@@ -21,7 +21,7 @@ from analysis.recognition import perception as R
 from analysis.datafolder import DataFolder
 from analysis.htmlreport import HtmlReport
 from analysis.plotting import report_style, save_figure
-from analysis.sample import MIN_PARTICIPANTS, Sample, simulated_tag
+from analysis.sample import Sample, simulated_tag
 from analysis.results import AnalysisResult
 from analysis.style.figures import confusion_figure
 from analysis.style.report import load_trials
@@ -130,12 +130,11 @@ def analyse_translation_perception(trials: pd.DataFrame, *, demographics: pd.Dat
     %(synthetic_ids)s
     """
     kinds = R.answer_kinds(trials)
-    sample = Sample(tuple(sorted(kinds["participant_id"].unique())), {}, withdrawn,
-                    demographics if demographics is not None else Sample(()).demographics).with_simulated(synthetic)
+    sample = Sample.of(sorted(kinds["participant_id"].unique()), withdrawn=withdrawn, demographics=demographics,
+                       synthetic=synthetic)
     rates = R.perception_rates(kinds)
     confusions = {block: R.block_confusion(kinds, block) for block in dict.fromkeys(kinds["block"])}
-    notes = [f"Only {sample.n_included} participant(s) (fewer than {MIN_PARTICIPANTS}): a pilot. Estimates are "
-             f"imprecise and the tests have little power; do not report them as findings."] if sample.is_pilot else []
+    notes = sample.pilot_notes()
     notes += [f"t-test of {r.condition} {r.theme}: not estimable ({r.n_participants} participant(s) or no spread "
               f"between them)." for r in rates[rates["t"].isna()].itertuples()]
     notes += [f"{r.theme}: no answer named a third choice, so the opposite's name is not in the data."

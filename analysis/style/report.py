@@ -13,6 +13,7 @@ blocks present. :func:`analyse_style` returns a :class:`StyleAnalysis`;
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import partial
 from pathlib import Path
 from typing import ClassVar
 
@@ -23,10 +24,10 @@ from motion_core.errors import ParameterError
 from analysis.style import tables as S
 from analysis.style import figures as F
 from analysis.datafolder import DataFolder
-from analysis.htmlreport import HtmlReport
-from analysis.sample import MIN_PARTICIPANTS, Sample, simulated_tag
+from analysis.sample import Sample, simulated_tag
 from analysis.results import AnalysisResult
-from analysis.tables import Table, choice_columns, write_table
+from analysis.report_sections import Section, write_sections
+from analysis.tables import Table, choice_columns
 from motion_core.infrastructure.docs import fill_doc
 
 RECOGNITION_CONDITIONS = ("translated", "original", "neutral")
@@ -128,8 +129,8 @@ def analyse_style(trials: pd.DataFrame, *, demographics: pd.DataFrame | None = N
     if trials.empty:
         raise ParameterError("no trials to analyse")
     blocks = tuple(sorted(set(trials["block"])))
-    sample = Sample(tuple(sorted(trials["participant_id"].astype(str).unique())), {}, withdrawn,
-                    demographics if demographics is not None else Sample(()).demographics).with_simulated(synthetic)
+    sample = Sample.of(sorted(trials["participant_id"].astype(str).unique()), withdrawn=withdrawn,
+                       demographics=demographics, synthetic=synthetic)
     ratings = S.synthesis_ratings(trials) if "ratings" in blocks else None
     anova = S.weight_feature_anova(ratings) if ratings is not None else None
     inversion = S.inversion_summary(trials) if "inversion" in blocks else None
@@ -138,8 +139,7 @@ def analyse_style(trials: pd.DataFrame, *, demographics: pd.DataFrame | None = N
         d = trials[(trials["block"] == "recognition") & (trials["condition"] == condition)]
         if not d.empty:
             recognition[condition] = S.confusion(d)
-    notes = [f"Only {sample.n_included} participant(s) (fewer than {MIN_PARTICIPANTS}): a pilot. Estimates are "
-             f"imprecise and the tests have little power; do not report them as findings."] if sample.is_pilot else []
+    notes = sample.pilot_notes()
     if anova is not None:
         notes += [f"{'repeated-measures' if r.design == 'within' else 'between-subjects'} ANOVA, {r.theme}: {r.note}."
                   for r in anova[anova["note"] != ""].itertuples()]
@@ -201,17 +201,6 @@ def _confusion_table(name: str, title: str, table: pd.DataFrame) -> Table:
                                                     "proportion of answers naming"))
 
 
-@dataclass(frozen=True)
-class Section:
-    """One part of the report: the tables written as CSV, the tables shown (the wide
-    ones split into readable parts) and the figures, ``(draw, data, caption)``."""
-
-    heading: str
-    written: list
-    shown: list
-    figures: list = field(default_factory=list)
-
-
 def sections(result: StyleAnalysis) -> list:
     """The report's sections for the blocks present.
 
@@ -242,8 +231,7 @@ def sections(result: StyleAnalysis) -> list:
     for condition, table in result.recognition.items():
         title = f"Recognition of {condition} walks (rows: shown, columns: named; cf. Tables 6.4-6.5)"
         rec = _confusion_table(f"recognition_{condition}", title, table)
-        draw = (lambda t, folder, synthetic, name=rec.name, title=title:
-                F.confusion_figure(t, folder, name, title, synthetic=synthetic))
+        draw = partial(F.confusion_figure, name=rec.name, title=title)
         out.append(Section(f"Recognition: {condition} walks", [rec], [rec], [(draw, table, title)]))
     return out
 
@@ -260,19 +248,9 @@ def write_style_report(result: StyleAnalysis, out, *, timing=None) -> Path:
     %(out_report)s
     %(timing)s
     """
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
-    report = HtmlReport(result.title, synthetic=result.synthetic)
-    report.sample(result.sample, result.notes)
-    report.methods(methods_paragraph(result))
     assumptions = Table("assumption_checks", "Assumption checks", result.assumptions)
     checks = [Section("Assumption checks", [assumptions], [assumptions])] if not result.assumptions.empty else []
-    for section in sections(result) + checks:
-        for table in section.written:
-            write_table(table, out, synthetic=result.synthetic)
-        figures = [(draw(data, out, synthetic=result.synthetic), caption) for draw, data, caption in section.figures]
-        report.section(section.heading, section.shown, figures)
-    return report.finish(out, timing)
+    return write_sections(result, out, sections(result) + checks, methods_paragraph(result), timing=timing)
 
 
 def methods_paragraph(result: StyleAnalysis) -> str:

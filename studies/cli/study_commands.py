@@ -63,9 +63,12 @@ def add_study_type(sub, kind) -> None:
     add_export(actions, kind)
 
 
-def _add_options(parser, kind, action: str) -> tuple:
-    """Add ``kind``'s extra options of ``action``; returns their ``dest`` names."""
-    return tuple(parser.add_argument(*o.flags, **o.settings).dest for o in kind.options.get(action, ()))
+def _run_with_options(parser, kind, action: str, run):
+    """Add ``kind``'s extra options of ``action`` to its parser, last, and set its ``run`` to
+    ``run(kind, dests, args)``, ``dests`` being those options' names; returns the parser."""
+    dests = tuple(parser.add_argument(*o.flags, **o.settings).dest for o in kind.options.get(action, ()))
+    parser.set_defaults(run=partial(run, kind, dests))
+    return parser
 
 
 def _given(args, dests) -> dict:
@@ -165,8 +168,7 @@ def add_simulate(actions, kind):
                    help=f"how many (default {kind.participants})")
     s.add_argument("-o", "--output", required=True, help="the BIDS data folder to write")
     s.add_argument("--seed", type=int, default=0)
-    s.set_defaults(run=partial(simulate_into, kind, _add_options(s, kind, "simulate")))
-    return s
+    return _run_with_options(s, kind, "simulate", simulate_into)
 
 
 def simulate_into(kind, dests, args) -> int:
@@ -295,8 +297,7 @@ def add_analyze(actions, kind):
     a.add_argument("-o", "--output", required=True, help="the report folder (new, empty, or an earlier report)")
     a.add_argument("--overwrite", action="store_true",
                    help="write the report into a folder that holds other files (those of the same names are replaced)")
-    a.set_defaults(run=partial(analyze_into, kind, _add_options(a, kind, "analyze")))
-    return a
+    return _run_with_options(a, kind, "analyze", analyze_into)
 
 
 def analyze_into(kind, dests, args) -> int:
@@ -340,8 +341,7 @@ def add_export(actions, kind):
                         "it); sav: SPSS (the wide table, labelled); default: from the extension (.sav: sav, "
                         "else long)")
     x.add_argument("--overwrite", action="store_true", help="replace an existing file")
-    x.set_defaults(run=partial(export_into, kind, _add_options(x, kind, "export")))
-    return x
+    return _run_with_options(x, kind, "export", export_into)
 
 
 def export_into(kind, dests, args) -> int:
