@@ -23,7 +23,7 @@ _EXPORTS = {
     "compute_translation_perception": ".recognition.perception_report",
     "compute_questionnaire": ".questionnaire.report", "QuestionnaireAnalysis": ".questionnaire.report",
     "RecognitionEvaluation": ".recognition.evaluation_report",
-    "load_sessions": ".sessions", "read_participants": ".sessions", "display_timing": ".sessions",
+    "load_sessions": ".sessions", "read_participants": ".sessions",
     "analyze": ".additivity.report", "AdditivityAnalysis": ".additivity.report",
     "analyze_style": ".style.report", "StyleAnalysis": ".style.report",
     "recognition_report": ".recognition.evaluation_report",

@@ -210,8 +210,9 @@ class DataFolder:
 
     @cached_property
     def synthetic_participants(self) -> dict:
-        """Participant id -> True when their sessions are simulated, else False
-        (:func:`analysis.sessions.synthetic_participants`)."""
+        """Participant id -> True when their sessions are simulated, else False (every
+        participant with a session), read by :func:`consent.provenance.session_record`:
+        who is simulated, per participant rather than per folder."""
         out = {}
         for record in self.records:
             out[record.participant_id] = out.get(record.participant_id, False) or record.simulated
@@ -219,8 +220,10 @@ class DataFolder:
 
     @property
     def is_synthetic(self) -> bool:
-        """The dataset is named SYNTHETIC or holds a simulated participant
-        (:func:`analysis.sessions.is_synthetic`)."""
+        """The dataset is named SYNTHETIC or holds a simulated participant (by the one rule
+        of :mod:`consent.provenance`: a sidecar says so, or the dataset is named
+        SYNTHETIC): a fact about the folder. Reports label per participant
+        (:attr:`simulated`)."""
         return self.named_simulated or bool(self.simulated)
 
     # -- what the session headers say -------------------------------------------------------
@@ -252,8 +255,12 @@ class DataFolder:
 
     @cached_property
     def display_timing(self) -> pd.DataFrame:
-        """Display timing per session (:func:`analysis.sessions.display_timing` says
-        what each column holds); simulated sessions have none and are left out."""
+        """Display timing per session, from the session headers and files:
+        ``participant_id``, ``session``, ``measured_hz`` and ``nominal_hz`` (the frame rate
+        measured at the start and the monitor's refresh), ``timing_warnings`` (how many the
+        runner gave before the first trial), ``trials``, ``dropped_frames`` (over the
+        session) and ``dropped_frames_max`` (in one trial). Simulated sessions have no
+        timing and are left out."""
         rows = []
         for sidecar in self.sidecars:
             pid = sidecar.parts[-4][4:]

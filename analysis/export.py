@@ -228,7 +228,7 @@ def additivity_export(data, *, excluded: dict | None = None, demographics=None, 
         Export the typed text of the post-session items too (left out by default: it may
         name people).
     simulated : dict, optional
-        Participant id -> simulated (:func:`analysis.sessions.synthetic_participants`).
+        Participant id -> simulated (:attr:`analysis.datafolder.DataFolder.synthetic_participants`).
     ratings_csv : str or Path, optional
         With a data folder as ``data``: export the answers of this tidy ratings CSV,
         checked against the folder's tombstones, instead of its sessions.
@@ -320,7 +320,7 @@ def style_export(trials, *, demographics=None, simulated=None) -> Export:
         ``participants.tsv`` (:func:`analysis.sessions.read_participants`); taken from the
         folder when ``trials`` is one.
     simulated : dict, optional
-        Participant id -> simulated (:func:`analysis.sessions.synthetic_participants`);
+        Participant id -> simulated (:attr:`analysis.datafolder.DataFolder.synthetic_participants`);
         taken from the folder when ``trials`` is one.
 
     Returns
@@ -363,7 +363,7 @@ def questionnaire_export(data, *, demographics=None, free_text: bool = False, si
     free_text : bool, default False
         Export typed text answers too (left out by default: they may name people).
     simulated : dict, optional
-        Participant id -> simulated (:func:`analysis.sessions.synthetic_participants`).
+        Participant id -> simulated (:attr:`analysis.datafolder.DataFolder.synthetic_participants`).
 
     Returns
     -------

@@ -348,7 +348,7 @@ def report_folder(analysis):
 @fill_doc
 def add_timing(report: HtmlReport, timing, out, *, synthetic: bool) -> None:
     """The "Display timing" section (frame rates and dropped frames per session, from
-    :func:`analysis.sessions.display_timing`) and its CSV table; nothing for sessions
+    :attr:`analysis.datafolder.DataFolder.display_timing`) and its CSV table; nothing for sessions
     without timing (simulated ones).
 
     Parameters
@@ -356,7 +356,7 @@ def add_timing(report: HtmlReport, timing, out, *, synthetic: bool) -> None:
     report : HtmlReport
         The page the section is added to.
     timing : pandas.DataFrame or None
-        One row per session (:func:`analysis.sessions.display_timing`); None or empty adds
+        One row per session (:attr:`analysis.datafolder.DataFolder.display_timing`); None or empty adds
         nothing.
     out : str or Path
         The report folder; ``display_timing.csv`` and its JSON sidecar go there.

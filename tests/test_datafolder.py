@@ -114,18 +114,17 @@ def test_additivity_export_reads_every_session_file_once(additivity_data, cli, r
 
 def test_a_data_folder_gives_what_the_readers_give(additivity_data):
     """One object, the same facts as the module-level readers (each of which reads afresh)."""
-    from analysis.sessions import display_timing, header_descriptions, load_sessions, synthetic_participants
+    from analysis.sessions import load_sessions
     from consent.provenance import session_records, simulated_participants
 
     data = DataFolder(additivity_data)
     assert data.trials.equals(load_sessions(additivity_data))
     assert data.records == session_records(additivity_data)
     assert data.simulated == simulated_participants(additivity_data) == {"P001", "P002", "P003"}
-    assert data.synthetic_participants == synthetic_participants(additivity_data)
+    assert data.synthetic_participants == dict.fromkeys(sorted(data.simulated), True)
     assert data.withdrawn == {"P004"} and data.is_synthetic
-    assert data.display_timing.equals(display_timing(additivity_data))
     assert list(data.display_timing["participant_id"]) == ["P001"]
-    assert data.header_descriptions("choice_blocks") == header_descriptions(additivity_data, "choice_blocks") != {}
+    assert data.header_descriptions("choice_blocks") != {}
     assert data.recorded_study_type == "additivity" and str(data) == str(additivity_data)
 
 

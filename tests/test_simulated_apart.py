@@ -217,10 +217,10 @@ def test_every_reader_of_the_simulated_flag_applies_one_rule_about_the_dataset_n
     ``participant list``. Now a dataset named SYNTHETIC (the word in capitals, as
     ``simulate`` writes it) makes every participant simulated, for all of them; a real
     study merely called "Synthetic ..." is real for all of them."""
-    from analysis.sessions import is_synthetic, synthetic_participants
+    from analysis.datafolder import DataFolder
 
     data = folder_named(tmp_path, name)
     assert simulated_participants(data) == ({"P001"} if simulated else set())
-    assert synthetic_participants(data) == {"P001": simulated}
-    assert is_synthetic(data) is simulated
+    assert DataFolder(data).synthetic_participants == {"P001": simulated}
+    assert DataFolder(data).is_synthetic is simulated
     assert listing(capsys, data)[0][3] == ("simulated" if simulated else "real")

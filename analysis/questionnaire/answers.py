@@ -27,7 +27,6 @@ from motion_core.errors import ParameterError
 
 from analysis.additivity.stats import oneway_anova
 from analysis.repeated import rm_anova
-from analysis.sessions import header_descriptions
 from motion_core.infrastructure.docs import fill_doc
 
 ALL = "all"
@@ -101,8 +100,9 @@ def from_sessions(trials: pd.DataFrame, items: dict | None = None) -> Questionna
         The session rows of a data folder (every trial); the rows with an ``item_id`` that
         are not practice are the answers. Rows of stimulus trials are left out.
     items : dict, optional
-        Item id -> its description (:func:`item_labels`); none by default, then questions
-        are shown by their ids.
+        Item id -> its description (the sessions' ``SessionInfo.items``,
+        :meth:`analysis.datafolder.DataFolder.header_descriptions`); none by default,
+        then questions are shown by their ids.
     """
     if "item_id" not in trials.columns:
         raise ParameterError("the session files hold no questionnaire answers (no item_id column)")
@@ -119,17 +119,6 @@ def from_sessions(trials: pd.DataFrame, items: dict | None = None) -> Questionna
     cols = ["participant_id", "group", "block", "item_id", "item_group", "question_type", "stimulus_id", "response",
             "value", "text_answer"]
     return QuestionnaireData(rows[cols].reset_index(drop=True), dict(items or {}))
-
-
-@fill_doc
-def item_labels(data_dir) -> dict:
-    """Item descriptions from the session sidecars (``SessionInfo.items``), merged.
-
-    Parameters
-    ----------
-    %(data_dir)s
-    """
-    return header_descriptions(data_dir, "items")
 
 
 # -- summaries -------------------------------------------------------------------------------

@@ -69,7 +69,7 @@ demographics : pandas.DataFrame, optional
 
 docdict["simulated_map"] = """
 simulated : dict, optional
-    Participant id -> whether simulated (:func:`analysis.sessions.synthetic_participants`):
+    Participant id -> whether simulated (:attr:`analysis.datafolder.DataFolder.synthetic_participants`):
     adds the ``simulated`` column (1/0); left out when None."""
 
 docdict["source_data_dir"] = """
@@ -194,7 +194,7 @@ seed : int, default 0
 
 docdict["timing"] = """
 timing : pandas.DataFrame, optional
-    The sessions' display timing (:func:`analysis.sessions.display_timing`), shown in
+    The sessions' display timing (:attr:`analysis.datafolder.DataFolder.display_timing`), shown in
     a section of its own; none by default (simulated sessions have none)."""
 
 docdict["out_report"] = """
