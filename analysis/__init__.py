@@ -7,10 +7,11 @@ out); every study type's result derives from :class:`AnalysisResult` (``summary(
 (:func:`compute_additivity`, :func:`compute_style`, :func:`compute_translation_perception`,
 :func:`compute_questionnaire`) and written as a registered report by one driver
 (:func:`report_analysis`); the additivity analysis of Etemad
-(2014, chapter 5: :func:`analyze`, :class:`AdditivityAnalysis`), the style studies'
-(chapters 6-7: :func:`analyze_style`, :class:`StyleAnalysis`), the recognition
-evaluation (chapter 8: :func:`recognition_report`) and the perception study of translated
-walks (Table 8.2: :func:`analyze_translation_perception`), exports for SPSS, jamovi and R
+(2014, chapter 5: :func:`analyze`, which also reads a ratings CSV, and
+:class:`AdditivityAnalysis`), the style studies' (chapters 6-7: :class:`StyleAnalysis`),
+the recognition evaluation (chapter 8: :func:`recognition_report`) and the perception
+study of translated walks (Table 8.2: :class:`TranslationPerceptionAnalysis`), exports
+for SPSS, jamovi and R
 (:func:`additivity_export`, :func:`style_export`, :func:`write_export`), and the shared
 report pieces (:class:`HtmlReport`, :class:`Table`). It reads files only and never
 imports the study runner or PsychoPy.
@@ -25,9 +26,8 @@ _EXPORTS = {
     "RecognitionEvaluation": ".recognition.evaluation_report",
     "load_sessions": ".sessions", "read_participants": ".sessions",
     "analyze": ".additivity.report", "AdditivityAnalysis": ".additivity.report",
-    "analyze_style": ".style.report", "StyleAnalysis": ".style.report",
+    "StyleAnalysis": ".style.report",
     "recognition_report": ".recognition.evaluation_report",
-    "analyze_translation_perception": ".recognition.perception_report",
     "TranslationPerceptionAnalysis": ".recognition.perception_report",
     "additivity_export": ".export", "style_export": ".export", "write_export": ".export",
     "HtmlReport": ".htmlreport", "Table": ".tables",

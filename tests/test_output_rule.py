@@ -221,7 +221,8 @@ def test_analyze_says_it_replaces_an_earlier_report_and_follows_no_link(additivi
 def test_the_guards_live_in_the_library_functions(additivity, tmp_path, outside):
     """Called from Python, not through the CLI, the builders and analyses check the folder."""
     from analysis.additivity.report import analyze
-    from analysis.style.report import analyze_style
+    from analysis.reporting import report_analysis
+    from analysis.style.report import compute_style
     from studies.additivity.build import build_study
     from studies.additivity.config import validate_additivity
     from studies.building import BuildError
@@ -233,7 +234,7 @@ def test_the_guards_live_in_the_library_functions(additivity, tmp_path, outside)
         build_study(validate_additivity(SMALL), mine, progress=False, overwrite=True)
     with pytest.raises(BuildError, match="already holds a built study"):
         build_study(validate_additivity(SMALL), built, progress=False)
-    for analysis in (analyze, analyze_style):
+    for analysis in (analyze, lambda data, out: report_analysis(data, out, compute_style)):
         with pytest.raises(Exception, match="holds no earlier report"):
             analysis(data, mine)
     assert _snapshot(mine) == before

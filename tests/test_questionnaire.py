@@ -11,7 +11,8 @@ import yaml
 from scipy import stats
 
 from analysis.questionnaire import answers as Q
-from analysis.questionnaire.report import analyze_questionnaire, load_answers
+from analysis.questionnaire.report import compute_questionnaire, load_answers
+from analysis.reporting import report_analysis
 from analysis.sessions import load_sessions
 from motion_core.errors import ConfigError
 from studies.config import load_study, validate_study
@@ -206,7 +207,7 @@ def test_simulated_respondents_recover_their_means_and_group_shifts(significance
 
 def test_report_tables_figures_and_typed_answers_only_when_asked(significance, tmp_path):
     data_dir = significance / "data"
-    plain = analyze_questionnaire(data_dir, tmp_path / "plain")
+    plain = report_analysis(data_dir, tmp_path / "plain", compute_questionnaire)
     html = (tmp_path / "plain" / "report.html").read_text()
     assert "SIMULATED DATA" in html and "F(17,197)" in html and "Fig. 9.3" in html
     comments = plain.typed["text_answer"].tolist()
@@ -218,7 +219,7 @@ def test_report_tables_figures_and_typed_answers_only_when_asked(significance, t
     assert sidecar["synthetic"] is True and "df_total" in sidecar["columns"]
     table = pd.read_csv(tmp_path / "plain" / "anova_significance.csv")
     assert set(table.loc[table["test"].str.startswith("one-way") & (table["factor"] == "item"), "df2"]) == {180, 378}
-    shown = analyze_questionnaire(data_dir, tmp_path / "shown", free_text=True)
+    shown = report_analysis(data_dir, tmp_path / "shown", compute_questionnaire, free_text=True)
     html = (tmp_path / "shown" / "report.html").read_text()
     assert all(c.replace("'", "&#x27;") in html or c in html for c in shown.typed["text_answer"])
 
@@ -288,7 +289,7 @@ def test_the_face_domain_runs_on_the_labs_own_videos_and_a_post_session_block(tm
     assert {i.media for i in study.blocks[0].items} == {str(tmp_path / "build" / "media" / f"case{k}.mp4")
                                                          for k in (1, 2, 3)}
     simulate_sessions(tmp_path / "build" / "study.yaml", 12, tmp_path / "data")
-    result = analyze_questionnaire(tmp_path / "data", tmp_path / "report")
+    result = report_analysis(tmp_path / "data", tmp_path / "report", compute_questionnaire)
     one_way = result.anovas[result.anovas["test"].str.startswith("one-way")].iloc[0]
     assert (one_way["df1"], one_way["df2"]) == (2, 33)                    # 12 raters x 3 cases: F(2, 33)
     assert (tmp_path / "report" / "figure_9_6.png").is_file()

@@ -8,7 +8,8 @@ import pandas as pd
 import pytest
 import yaml
 
-from analysis.questionnaire.report import analyze_questionnaire
+from analysis.questionnaire.report import compute_questionnaire
+from analysis.reporting import report_analysis
 from analysis.sessions import load_sessions
 from motion_core.errors import ConfigError
 from studies.cli import main
@@ -47,7 +48,7 @@ def test_every_choice_label_survives_reading_and_analysis(answered, tmp_path):
     assert len(odd) == 30 and odd.notna().all() and set(odd) <= set(LABELS)
     assert {"01", "1"} <= set(odd) and {"NA", "None"} <= set(odd)          # neither merged nor missing
     assert pd.api.types.is_numeric_dtype(trials["rt_s"])                   # other columns stay numbers
-    result = analyze_questionnaire(answered / "data", tmp_path / "r")
+    result = report_analysis(answered / "data", tmp_path / "r", compute_questionnaire)
     counts = result.choices[result.choices["item_id"] == "odd"]
     assert counts["n"].sum() == 30 and set(counts["answer"]) <= set(LABELS)
     assert abs(counts["percent"].sum() - 100) < 1e-9

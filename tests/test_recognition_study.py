@@ -12,7 +12,8 @@ import yaml
 from scipy import stats
 
 from analysis.recognition.perception import answer_kinds, block_choices, block_confusion, perception_rates
-from analysis.recognition.perception_report import analyze_translation_perception
+from analysis.recognition.perception_report import compute_translation_perception
+from analysis.reporting import report_analysis
 from analysis.sessions import load_sessions
 from motion_core.errors import ConfigError
 from motion_core.recognition import load_model
@@ -150,7 +151,7 @@ def test_block_choices_come_from_the_answer_keys():
 
 def test_report_and_export(simulated, tmp_path, capsys):
     data, _ = simulated
-    result = analyze_translation_perception(data, tmp_path / "report")
+    result = report_analysis(data, tmp_path / "report", compute_translation_perception)
     assert result.sample.n_included == 40 and not result.notes
     page = (tmp_path / "report" / "report.html").read_text()
     assert "SIMULATED DATA" in page and "Named the opposite" in page and "Methods (paragraph to paste)" in page
@@ -202,6 +203,6 @@ def test_recognition_blocks_in_the_real_psychopy_window(built, tmp_path):
         assert r.response == study.block(r.block).choices[int(key) - 1]
     kinds = answer_kinds(rows)
     assert set(kinds["opposite"].dropna()) <= {"happy", "sad", "energetic"}
-    analyze_translation_perception(tmp_path / "data", tmp_path / "report")   # a real session's report
+    report_analysis(tmp_path / "data", tmp_path / "report", compute_translation_perception)   # a real session
     page = (tmp_path / "report" / "report.html").read_text()
     assert "Display timing" in page and "SIMULATED DATA" not in page

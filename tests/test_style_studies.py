@@ -12,7 +12,8 @@ from scipy import stats
 
 from analysis.sessions import load_sessions
 from analysis.style.tables import confusion, inversion_summary, synthesis_ratings, weight_feature_anova
-from analysis.style.report import analyze_style
+from analysis.reporting import report_analysis
+from analysis.style.report import compute_style
 from motion_core.errors import ParameterError
 from motion_core.style import RBF, Feature, FeatureSet, load_feature_set
 from studies.building import BuildError
@@ -150,7 +151,7 @@ def test_simulated_effects_are_recovered(synthesis, tmp_path):
     assert between.loc[("happy", "weight"), "F"] == pytest.approx(f_hand)
     inv = inversion_summary(df).set_index("theme")
     assert (inv["mean"] < 0).all() and (inv["p"] < 1e-3).all()
-    result = analyze_style(tmp_path / "data", tmp_path / "report")
+    result = report_analysis(tmp_path / "data", tmp_path / "report", compute_style)
     assert (tmp_path / "report" / "figure_7_12.png").exists() and (tmp_path / "report" / "figure_7_14.png").exists()
     assert "SIMULATED DATA" in (tmp_path / "report" / "report.html").read_text()
     assert result.sample.n_included == 16
@@ -165,7 +166,7 @@ def test_recognition_confusion_recovers_the_observer(translation, tmp_path):
     assert np.allclose(table.drop(columns=["n"]).sum(axis=1), 1.0)
     for cls in table.index:   # 80% correct, binomial spread with n = 40
         assert stats.binomtest(int(round(table.loc[cls, cls] * 40)), 40, 0.8).pvalue > 0.001
-    result = analyze_style(tmp_path / "data", tmp_path / "report")
+    result = report_analysis(tmp_path / "data", tmp_path / "report", compute_style)
     assert "translated" in result.recognition and (tmp_path / "report" / "recognition_translated.png").exists()
 
 
@@ -216,7 +217,7 @@ def test_analyze_an_empty_folder_is_a_clear_error(tmp_path):
     (tmp_path / "empty").mkdir()
     assert main(["style", "analyze", str(tmp_path / "empty"), "-o", str(tmp_path / "r")]) == 2
     with pytest.raises(ParameterError, match="empty: no session files"):
-        analyze_style(tmp_path / "empty", tmp_path / "r")
+        report_analysis(tmp_path / "empty", tmp_path / "r", compute_style)
 
 
 def test_between_anova_agrees_with_pingouin():

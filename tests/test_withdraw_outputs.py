@@ -296,6 +296,7 @@ def test_the_withdraw_cli_asks_and_lists_the_reports_to_make_again(tmp_path):
 def test_a_failed_rerun_leaves_the_earlier_report_registered_with_its_own_participants(tmp_path, ok, withdraw,
                                                                                         monkeypatch):
     from analysis.questionnaire import report as questionnaire_report
+    from analysis.reporting import report_analysis
     from consent.outputs import outputs_including, read_outputs
 
     study = tmp_path / "study"
@@ -312,7 +313,7 @@ def test_a_failed_rerun_leaves_the_earlier_report_registered_with_its_own_partic
         raise OSError("the disk is full")
     monkeypatch.setattr(questionnaire_report, "write_questionnaire_report", fails_when_written)
     with pytest.raises(OSError):
-        questionnaire_report.analyze_questionnaire(data, report, free_text=True)      # P001 only, fails
+        report_analysis(data, report, questionnaire_report.compute_questionnaire, free_text=True)   # P001, fails
     assert COMMENT in (report / "typed_answers.csv").read_text()                   # the earlier report is back
     held = outputs_including(data, "P002")
     assert [o.path for o in held] == [report.resolve()]
@@ -320,21 +321,22 @@ def test_a_failed_rerun_leaves_the_earlier_report_registered_with_its_own_partic
         held[0].files_of("P002"))
     # a failed run into a new folder leaves nothing, so registers nothing
     with pytest.raises(OSError):
-        questionnaire_report.analyze_questionnaire(data, study / "new_report", free_text=True)
+        report_analysis(data, study / "new_report", questionnaire_report.compute_questionnaire, free_text=True)
     assert not (study / "new_report").exists()
     assert [o.path for o in read_outputs(data)] == [report.resolve()]
 
 
 def test_a_report_folder_made_again_from_another_data_folder_is_not_touched_by_the_first_ones_purge(tmp_path, ok):
-    from analysis.questionnaire.report import analyze_questionnaire
+    from analysis.questionnaire.report import compute_questionnaire
+    from analysis.reporting import report_analysis
     from consent.outputs import outputs_including
     from consent.purge import purge_outputs
 
     first, second = questionnaire_study(ok, tmp_path / "a", n=4), questionnaire_study(ok, tmp_path / "b", n=3)
     report = tmp_path / "report"
-    analyze_questionnaire(first, report, free_text=True)
+    report_analysis(first, report, compute_questionnaire, free_text=True)
     ok("questionnaire", "export", first, "-o", tmp_path / "a.csv", "--format", "long")
-    analyze_questionnaire(second, report, free_text=True)                         # the earlier report replaced
+    report_analysis(second, report, compute_questionnaire, free_text=True)        # the earlier report replaced
     theirs = {p.name: p.read_bytes() for p in report.iterdir()}
     outcomes = purge_outputs(first, "P001", outputs_including(first, "P001"))
     assert {p.name: p.read_bytes() for p in report.iterdir()} == theirs          # the second's report intact

@@ -10,9 +10,8 @@ numbers summarised; typed answers are counted, and shown only with ``free_text``
 :func:`analyse_questionnaire` returns a :class:`QuestionnaireAnalysis`;
 :func:`write_questionnaire_report` writes its tables, figures and ``report.html``;
 :func:`compute_questionnaire` computes it from a :class:`~analysis.datafolder.DataFolder`,
-and :func:`analysis.reporting.report_analysis` writes its report folder, registered for a
-later withdrawal and with the sessions' display timing (:func:`analyze_questionnaire` does
-both).
+and :func:`analysis.reporting.report_analysis` of it writes its report folder, registered
+for a later withdrawal and with the sessions' display timing.
 """
 from __future__ import annotations
 
@@ -244,25 +243,6 @@ def compute_questionnaire(data: DataFolder, *, free_text: bool = False) -> Quest
     loaded = load_answers(data)
     return analyse_questionnaire(loaded.answers, demographics=loaded.demographics, withdrawn=loaded.withdrawn,
                                  synthetic=loaded.synthetic, free_text=free_text)
-
-
-@fill_doc
-def analyze_questionnaire(source, out, *, free_text: bool = False, overwrite: bool = False) -> QuestionnaireAnalysis:
-    """Analyse a BIDS data folder and write tables, figures and ``report.html`` into ``out``,
-    registered in the data folder for a later withdrawal (with ``free_text`` it holds
-    typed answers, ``typed_answers.csv``): :func:`analysis.reporting.report_analysis` of
-    :func:`compute_questionnaire`.
-
-    Parameters
-    ----------
-    %(source_data_dir)s
-    %(out_report)s
-    %(free_text_report)s
-    %(overwrite_report)s
-    """
-    from analysis.reporting import report_analysis
-
-    return report_analysis(source, out, compute_questionnaire, free_text=free_text, overwrite=overwrite)
 
 
 # -- the report ----------------------------------------------------------------------------------

@@ -7,7 +7,7 @@ block); :func:`write_translation_perception_report` writes its CSV tables (JSON
 sidecars), figures and ``report.html`` in the shared layout;
 :func:`compute_translation_perception` computes it from a
 :class:`~analysis.datafolder.DataFolder`, and :func:`analysis.reporting.report_analysis`
-writes its report folder (:func:`analyze_translation_perception` does both).
+of it writes its report folder.
 """
 from __future__ import annotations
 
@@ -153,25 +153,6 @@ def compute_translation_perception(data: DataFolder) -> TranslationPerceptionAna
     """
     return analyse_translation_perception(load_trials(data), demographics=data.participants,
                                           withdrawn=len(data.withdrawn), synthetic=data.simulated)
-
-
-@fill_doc
-def analyze_translation_perception(source, out, *, overwrite: bool = False) -> TranslationPerceptionAnalysis:
-    """Read a BIDS data folder of a Table 8.2 study; write its tables, figures and
-    ``report.html`` into ``out``: :func:`analysis.reporting.report_analysis` of
-    :func:`compute_translation_perception`.
-
-    Parameters
-    ----------
-    %(source_data_dir)s
-    %(out_report)s
-    overwrite : bool, default False
-        Write into a folder that holds other files (those of the report's names are
-        replaced).
-    """
-    from analysis.reporting import report_analysis
-
-    return report_analysis(source, out, compute_translation_perception, overwrite=overwrite)
 
 
 @fill_doc

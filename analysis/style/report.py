@@ -7,8 +7,7 @@ originals' and neutral targets' confusion beside them. Which analyses run follow
 blocks present. :func:`analyse_style` returns a :class:`StyleAnalysis`;
 :func:`write_style_report` writes its tables, figures and ``report.html``;
 :func:`compute_style` computes it from a :class:`~analysis.datafolder.DataFolder`, and
-:func:`analysis.reporting.report_analysis` writes its report folder
-(:func:`analyze_style` does both).
+:func:`analysis.reporting.report_analysis` of it writes its report folder.
 """
 from __future__ import annotations
 
@@ -177,23 +176,6 @@ def compute_style(data: DataFolder) -> StyleAnalysis:
     """
     return analyse_style(load_trials(data), demographics=data.participants, withdrawn=len(data.withdrawn),
                          synthetic=data.simulated)
-
-
-@fill_doc
-def analyze_style(source, out, *, overwrite: bool = False) -> StyleAnalysis:
-    """Read a BIDS data folder of a style study and write tables, figures and
-    ``report.html`` into ``out``: :func:`analysis.reporting.report_analysis` of
-    :func:`compute_style`.
-
-    Parameters
-    ----------
-    %(source_data_dir)s
-    %(out_report)s
-    %(overwrite_report)s
-    """
-    from analysis.reporting import report_analysis
-
-    return report_analysis(source, out, compute_style, overwrite=overwrite)
 
 
 def _confusion_table(name: str, title: str, table: pd.DataFrame) -> Table:
