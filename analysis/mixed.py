@@ -171,6 +171,8 @@ def fit_models(formulas: dict, data, groups: str, slope: str, label: str) -> Mix
     formulas : dict
         Model name -> patsy formula of the fixed effects.
     data : DataFrame
+        The observations, one row each, with the formulas' columns, ``groups`` and
+        ``slope``.
     groups : str
         The column of the grouping factor (the participant).
     slope : str

@@ -225,9 +225,12 @@ def write_page(out, published, chapter_results, comparisons, *, data_label: str,
     out : str or Path
         The reproduction's output folder (existing).
     published : studies.reproduce.published.Published
+        The thesis's published numbers, figures and errata that the reproduction is compared
+        with.
     chapter_results : dict
         Chapter number -> merged PartResult of its parts.
     comparisons : list of (chapter, Comparison)
+        Each reproduced number beside its published value, with the chapter it belongs to.
     data_label : str
         Where the motion came from, in words.
     quick : bool

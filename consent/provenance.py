@@ -273,6 +273,7 @@ def mark_completed(sidecar, when: str) -> None:
     sidecar : str or Path
         The ``*_beh.json`` the session created.
     when : str
+        The time the session ended, ISO 8601 (e.g. ``2026-12-20T04:15:00+00:00``).
     """
     from motion_core.infrastructure.storage import replace_file
 

@@ -327,6 +327,8 @@ def purge_outputs(data_dir, pid: str, outputs) -> list[Outcome]:
     pid : str
         A withdrawn participant.
     outputs : list of Output
+        The registered outputs that hold ``pid``
+        (:func:`consent.outputs.outputs_including`), each cleaned in turn.
 
     Returns
     -------

@@ -144,6 +144,7 @@ def bare_id(value: str) -> str:
     Parameters
     ----------
     value : str
+        A participant id as a file gives it, with or without BIDS's ``sub-`` prefix.
 
     Returns
     -------
@@ -769,6 +770,7 @@ def check_gender(gender) -> str:
     Parameters
     ----------
     gender : str
+        The gender a participant or an operator gave.
 
     Returns
     -------

@@ -198,6 +198,7 @@ def short_repr(value, limit: int = 60) -> str:
     Parameters
     ----------
     value : object
+        Any value, typically one a user gave; its ``repr`` goes into an error message.
     limit : int
         The longest text returned, in characters.
 

@@ -96,6 +96,8 @@ def heading_or_none(clip):
     Parameters
     ----------
     clip : MotionClip
+        The clip whose walking direction is wanted; its skeleton names the hips through a
+        joint family, if any.
 
     Returns
     -------

@@ -240,6 +240,7 @@ def read_amc(amc_path: str | os.PathLike, asf: str | os.PathLike | dict, *, fps:
     Parameters
     ----------
     amc_path : path-like
+        The AMC file: one block of channel values per frame, for the skeleton of ``asf``.
     asf : path-like or dict
         The ASF file, or what :func:`read_asf` returned for it (to read many AMCs fast).
     fps : float
@@ -326,6 +327,7 @@ def bake_axes(clip: MotionClip) -> MotionClip:
     Parameters
     ----------
     clip : MotionClip
+        A clip read from ASF/AMC, whose joints carry their own ``axis`` rotations.
 
     Returns
     -------

@@ -35,6 +35,8 @@ def read_bvh(path: str | os.PathLike, *, name: str | None = None) -> MotionClip:
     Parameters
     ----------
     path : path-like
+        The BVH file: its HIERARCHY (the skeleton) and MOTION (one line of channel values
+        per frame) sections.
     name : str, optional
         Clip name; the file stem by default.
 
@@ -374,6 +376,8 @@ def depth_first(clip: MotionClip) -> MotionClip:
     Parameters
     ----------
     clip : MotionClip
+        A clip whose joints may be in any parent-before-child order (one read from ASF/AMC
+        or built in code).
 
     Returns
     -------
@@ -437,6 +441,8 @@ def write_bvh(clip: MotionClip, path: str | os.PathLike, *, precision: int = 10)
     Parameters
     ----------
     clip : MotionClip
+        The clip to write: its skeleton becomes the HIERARCHY, its values (degrees, skeleton
+        units) the MOTION lines.
     path : str or path-like
         The file; its folders are created. An existing file is overwritten in place.
     precision : int

@@ -112,6 +112,7 @@ def closure_error(clip: MotionClip, start: int, stop: int, *, jmap: JointMap | N
     Parameters
     ----------
     clip : MotionClip
+        The walk the frames belong to.
     start, stop : int
         The two frames compared.
     %(jmap)s
@@ -145,8 +146,11 @@ def gait_signal(clip: MotionClip, method: str = "hip", side: str = "left", *,
     Parameters
     ----------
     clip : MotionClip
+        A walk; its skeleton's semantic joints (hip, knee, ankle) give the signal.
     method : {"hip", "foot"}
+        What the signal is (above): the hip's flexion, or the ankle's height.
     side : {"left", "right"}
+        Whose hip or ankle: the leg whose steps the cycles follow.
     %(jmap)s
 
     Returns
@@ -359,6 +363,7 @@ def cycles_from_ranges(clip: MotionClip, ranges, *, jmap: JointMap | None = None
     Parameters
     ----------
     clip : MotionClip
+        The walk the frame ranges index into.
     ranges : iterable of (int, int)
         Frame pairs with ``0 <= start < stop <= n_frames - 1``.
     %(jmap)s
@@ -401,6 +406,8 @@ def extract_cycle(clip: MotionClip, cycle: GaitCycle, *, include_closing_frame: 
     clip : MotionClip
         The clip the cycle was found in.
     cycle : GaitCycle
+        One cycle of ``clip`` (from :func:`segment_cycles` or :func:`cycles_from_ranges`):
+        its start and closing frames.
     include_closing_frame : bool
         Keep the closing frame too (``n_frames + 1`` frames).
 
@@ -428,6 +435,7 @@ def write_cycles(clip: MotionClip, cycles, folder, *, include_rejected: bool = F
     clip : MotionClip
         The clip the cycles were found in.
     cycles : sequence of GaitCycle
+        The cycles of ``clip`` to write, accepted or (with ``include_rejected``) not.
     folder : str or Path
         Created if missing.
     include_rejected : bool
@@ -475,6 +483,7 @@ def walk_cycles(walk: MotionClip, *, order: str = "start") -> list[MotionClip]:
     Parameters
     ----------
     walk : MotionClip
+        A recorded or synthetic walk, as loaded (still frames and forward travel included).
     order : {"start", "middle"}
         Time order, or from the middle outwards (ties: the earlier first).
 

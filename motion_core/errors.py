@@ -253,6 +253,7 @@ def describe_os_error(exc: OSError) -> str:
     Parameters
     ----------
     exc : OSError
+        The error an operating-system call raised (its ``errno`` picks the words).
 
     Returns
     -------

@@ -256,6 +256,8 @@ def detect_family(skeleton: Skeleton) -> JointMap:
     Parameters
     ----------
     skeleton : Skeleton
+        The skeleton whose joint names are compared with each family's (:data:`FAMILIES`:
+        Bandai, CMU's ASF, ...).
 
     Returns
     -------
@@ -300,6 +302,7 @@ def joint_map(skeleton: Skeleton, *, family: str | None = None,
     Parameters
     ----------
     skeleton : Skeleton
+        The skeleton to map; its joint names are what the semantic joints resolve to.
     family : str, optional
         One of ``FAMILIES``, or ``"custom"`` (only the overrides); detected from the names
         when omitted.
@@ -372,6 +375,8 @@ def load_joint_map(path: str | os.PathLike) -> dict:
     Parameters
     ----------
     path : str or path-like
+        A YAML mapping of semantic joints (hips, knees, ...) to the skeleton's joint names;
+        see ``affectlab schema joint-map``.
 
     Returns
     -------
@@ -398,6 +403,8 @@ def marker_positions(positions: np.ndarray, jmap: JointMap, *, end_site_position
     positions : ndarray, shape (n_frames, n_joints, 3)
         Joint positions, skeleton units.
     jmap : JointMap
+        Which joint of the skeleton each semantic joint is (:func:`joint_map`), so that each
+        marker is placed on its joint.
     end_site_positions : dict, optional
         Joint index -> (n_frames, 3) tip positions; a head tip, when given and away from
         the head joint, is used for the head marker (the top of the head reads better).

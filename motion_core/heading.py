@@ -92,6 +92,7 @@ def turn(clip, degrees: float):
     Parameters
     ----------
     clip : MotionClip
+        The clip to turn; its turning joint needs position and all three rotation channels.
     degrees : float
         Angle of the turn about the up axis (right-handed), degrees.
 
@@ -156,6 +157,7 @@ def face(clip, target_degrees: float, *, tolerance: float = 1.0):
     Parameters
     ----------
     clip : MotionClip
+        The clip to turn; its heading is measured by :func:`heading`.
     target_degrees : float
         The heading wanted, degrees, as :func:`heading` measures it.
     tolerance : float

@@ -83,6 +83,7 @@ def describe(clip: MotionClip) -> dict:
     Parameters
     ----------
     clip : MotionClip
+        The clip to describe (frames, frame rate, joints, channels, units).
 
     Returns
     -------

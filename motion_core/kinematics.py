@@ -20,6 +20,7 @@ def local_transforms(skeleton: Skeleton, values: np.ndarray):
     Parameters
     ----------
     skeleton : Skeleton
+        The joints' hierarchy, offsets and channel order that ``values`` is laid out by.
     values : ndarray, shape (n_frames, n_dofs)
         Channel values: degrees for rotations, skeleton units for positions.
 
@@ -65,6 +66,7 @@ def global_transforms(skeleton: Skeleton, values: np.ndarray):
     Parameters
     ----------
     skeleton : Skeleton
+        The joints' hierarchy, offsets and channel order that ``values`` is laid out by.
     values : ndarray, shape (n_frames, n_dofs)
         Channel values: degrees for rotations, skeleton units for positions.
 
@@ -97,6 +99,7 @@ def forward_kinematics(skeleton: Skeleton, values: np.ndarray, *, end_sites: boo
     Parameters
     ----------
     skeleton : Skeleton
+        The joints' hierarchy, offsets and channel order that ``values`` is laid out by.
     values : ndarray, shape (n_frames, n_dofs)
         Channel values: degrees for rotations, skeleton units for positions.
     end_sites : bool
@@ -136,6 +139,7 @@ def end_site_names(skeleton: Skeleton) -> list[str]:
     Parameters
     ----------
     skeleton : Skeleton
+        The skeleton whose end sites (the tips of its leaf joints) are named.
 
     Returns
     -------
@@ -151,6 +155,7 @@ def euler_from_matrices(matrices: np.ndarray, order: str = "ZXY") -> np.ndarray:
     Parameters
     ----------
     matrices : ndarray, shape (n_frames, 3, 3)
+        One rotation matrix per frame (orthonormal, determinant 1).
     order : str
         Intrinsic order, upper case, as in BVH channel lists.
 

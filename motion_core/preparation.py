@@ -23,6 +23,7 @@ def horizontal_axes(up_axis: str) -> tuple[int, int]:
     Parameters
     ----------
     up_axis : {"x", "y", "z"}
+        The clip's vertical axis (``y`` for BVH and the walker).
 
     Returns
     -------
@@ -49,6 +50,7 @@ def unwrap_angles(clip: MotionClip) -> MotionClip:
     Parameters
     ----------
     clip : MotionClip
+        The clip whose rotation channels (degrees) may jump by 360 degrees between frames.
 
     Returns
     -------
@@ -75,6 +77,7 @@ def translating_joint(clip: MotionClip) -> int:
     Parameters
     ----------
     clip : MotionClip
+        The clip whose skeleton is searched from the root down.
 
     Returns
     -------
@@ -102,6 +105,7 @@ def remove_global_displacement(clip: MotionClip, *, method: str = "trend", up_ax
     Parameters
     ----------
     clip : MotionClip
+        A walk that travels across the floor.
     method : {"trend", "linear", "all"}
         ``"trend"`` subtracts the progression found by a zero-phase low-pass filter at
         ``trend_hz`` (it follows starts, stops and speed changes and keeps the sway of
@@ -193,6 +197,7 @@ def resample(clip: MotionClip, fps: float, *, kind: str = "linear") -> MotionCli
     Parameters
     ----------
     clip : MotionClip
+        The clip to resample; rotations are interpolated after unwrapping.
     fps : float
         The new frame rate, Hz.
     kind : {"linear", "cubic"}
@@ -239,6 +244,7 @@ def lowpass(clip: MotionClip, cutoff_hz: float, *, order: int = 4, channels: str
     Parameters
     ----------
     clip : MotionClip
+        The clip to filter, at its own frame rate.
     cutoff_hz : float
         -3 dB frequency of each pass; must be below the Nyquist frequency ``fps / 2``.
     order : int
@@ -282,6 +288,7 @@ def joint_speed(clip: MotionClip) -> np.ndarray:
     Parameters
     ----------
     clip : MotionClip
+        The clip whose joint positions (forward kinematics) give the speed.
 
     Returns
     -------
@@ -308,6 +315,7 @@ def idle_range(clip: MotionClip, *, threshold: float = 0.2, min_idle: float = 0.
     Parameters
     ----------
     clip : MotionClip
+        A recording that may start and end with the actor standing still.
     threshold : float
         Fraction (> 0) of the median moving speed below which a frame is still.
     min_idle : float
@@ -350,6 +358,7 @@ def trim_idle(clip: MotionClip, *, threshold: float = 0.2, min_idle: float = 0.2
     Parameters
     ----------
     clip : MotionClip
+        A recording that may start and end with the actor standing still.
     threshold : float
         Fraction of the median moving speed below which a frame is still.
     min_idle : float
@@ -379,6 +388,8 @@ def drop_joints(clip: MotionClip, semantic=("left_fingers", "right_fingers", "le
     Parameters
     ----------
     clip : MotionClip
+        The clip whose minor joints are zeroed; its skeleton's semantic joints say which are
+        minor.
     semantic : sequence of str
         Semantic joints (see :data:`motion_core.families.SEMANTIC_JOINTS`) whose rotation
         channels, and those of every joint below them, are set to 0 degrees; joints the

@@ -170,6 +170,21 @@ def undocumented(root: Path, mods: dict):
             yield module, node.name, missing
 
 
+def undescribed(root: Path, mods: dict):
+    """``(module, function, item line)`` of every Parameters item of the public API that
+    has a name and type but no text under it (``%(key)s`` filled first)."""
+    docdict = shared_texts(root)
+    for module, node, _ in public_api(mods):
+        doc = ast.get_docstring(node) or ""
+        filled = re.sub(r"%\((\w+)\)s", lambda m: docdict.get(m.group(1), m.group(0)).strip("\n"), doc)
+        section = _SECTION.search(filled)
+        lines = section.group(1).splitlines() if section else []
+        for i, line in enumerate(lines):
+            following = lines[i + 1] if i + 1 < len(lines) else ""
+            if line and not line[0].isspace() and not (following[:1].isspace() and following.strip()):
+                yield module, node.name, line
+
+
 def main(argv=None) -> int:
     root = Path(argv[0] if argv else Path(__file__).resolve().parents[1])
     mods = modules(root)
@@ -197,6 +212,7 @@ def main(argv=None) -> int:
         done = len(mine) - sum(1 for m in left if m == pkg or m.startswith(pkg + "."))
         print(f"  {pkg:12s} {done:4d} of {len(mine):4d} ({100 * done / max(len(mine), 1):.0f}%)")
     print(f"  {'all':12s} {len(api) - len(left):4d} of {len(api):4d}")
+    print(f"public API parameters typed but not described: {len(list(undescribed(root, mods)))}")
     return 0
 
 

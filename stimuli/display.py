@@ -184,7 +184,10 @@ def figure_points(clip, camera: Camera, *, treadmill: bool = True, jmap=None):
     Parameters
     ----------
     clip : MotionClip
+        The motion to show; its skeleton's semantic joints place the markers.
     camera : Camera
+        Where the viewer stands relative to the figure (azimuth, elevation, distance,
+        projection).
     treadmill : bool
         Remove the global displacement first (the figure walks in place).
     %(jmap)s
@@ -224,9 +227,15 @@ def build_stimulus(clip, *, camera: Camera = Camera(), style: DisplayStyle = Dis
     Parameters
     ----------
     clip : MotionClip
+        The motion to show; its skeleton's semantic joints place the markers.
     camera : Camera
+        Where the viewer stands relative to the figure (azimuth, elevation, distance,
+        projection).
     style : DisplayStyle
+        How the figure is drawn: frame size, dot size and colours, sticks, figure height.
     manipulations : Manipulations
+        What is done to the display (scrambling, limited lifetime, noise dots, speed,
+        inversion); none by default.
     %(seed)s
     treadmill : bool
         Remove the global displacement first.

@@ -232,6 +232,7 @@ def change_speed(xy: np.ndarray, factor: float) -> np.ndarray:
     Parameters
     ----------
     xy : ndarray, shape (n_frames, n_points, 2)
+        The dots' screen positions per frame.
     factor : float
         Speed factor, > 0.
 

@@ -20,6 +20,7 @@ def sha256(path) -> str:
     Parameters
     ----------
     path : str or Path
+        The file to hash.
 
     Returns
     -------
@@ -85,6 +86,7 @@ def read_video_info(path) -> dict:
     Parameters
     ----------
     path : str or Path
+        A video file ffmpeg can decode (MP4, GIF, ...).
 
     Returns
     -------
@@ -110,6 +112,7 @@ def write_gif(frames: np.ndarray, path, fps: float) -> Path:
     Parameters
     ----------
     frames : ndarray of uint8, shape (n_frames, height, width, 3)
+        The rendered RGB frames, in order.
     path : str or Path
         The file; its folders are created, an existing file is overwritten.
     fps : float
@@ -167,6 +170,7 @@ def write_pngs(frames: np.ndarray, folder, prefix: str = "frame") -> list[Path]:
     Parameters
     ----------
     frames : ndarray of uint8, shape (n_frames, height, width, 3)
+        The rendered RGB frames, in order.
     folder : str or Path
         Created if missing; files of the same names are overwritten.
     prefix : str
@@ -243,6 +247,7 @@ def read_frames(path, n_frames: int = 6, *, label=None) -> np.ndarray:
     Parameters
     ----------
     path : str or Path
+        A video file ffmpeg can decode (MP4, GIF, ...).
     n_frames : int
         Frames wanted; fewer if the video is shorter.
     label : str, optional

@@ -68,6 +68,7 @@ def body_frame(positions: np.ndarray, left_hip: int, right_hip: int, up_axis: st
     Parameters
     ----------
     positions : ndarray, shape (n_frames, n_points, 3)
+        World positions of the markers (skeleton units); the hips' rows set the frame.
     left_hip, right_hip : int
         Indices of the hip points in ``positions``.
     up_axis : {"x", "y", "z"}
@@ -102,7 +103,10 @@ def view_coordinates(positions: np.ndarray, camera: Camera, frame, centre=None) 
     Parameters
     ----------
     positions : ndarray, shape (..., 3)
+        World positions of points (skeleton units).
     camera : Camera
+        Where the viewer stands relative to the figure (azimuth, elevation, distance,
+        projection).
     frame : tuple of 3 ndarray
         (left, up, facing) from :func:`body_frame`.
     centre : ndarray, shape (3,), optional
@@ -133,7 +137,10 @@ def project(positions: np.ndarray, camera: Camera, frame, centre=None) -> np.nda
     Parameters
     ----------
     positions : ndarray, shape (n_frames, n_points, 3)
+        World positions of the markers (skeleton units).
     camera : Camera
+        Where the viewer stands relative to the figure (azimuth, elevation, distance,
+        projection).
     frame : tuple of 3 ndarray
         (left, up, facing) from :func:`body_frame`.
     centre : ndarray, shape (3,), optional

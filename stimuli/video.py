@@ -179,6 +179,7 @@ def check_frames(path, frames: np.ndarray, *, name=None) -> None:
     Parameters
     ----------
     path : str or Path
+        The video just written.
     frames : ndarray of uint8, shape (n_frames, height, width, 3)
         What was written.
     name : str or Path, optional
@@ -222,6 +223,7 @@ def check_decodes(path, label: str) -> None:
     Parameters
     ----------
     path : str or Path
+        A stimulus video a study names.
     label : str
         How the error names it, e.g. ``"stimulus stimuli/happy_full.mp4"``.
 

@@ -33,6 +33,7 @@ def cm_per_unit(clip) -> float | None:
     Parameters
     ----------
     clip : MotionClip
+        The clip whose size is wanted in the world: its ``metadata`` and its body's height.
 
     Returns
     -------

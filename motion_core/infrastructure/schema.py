@@ -298,6 +298,8 @@ def load_config(model, path, what: str):
     Parameters
     ----------
     model : type[ConfigModel]
+        The pydantic model class the file's contents must satisfy (strict, extra keys
+        refused).
     path : path-like
         The file; relative file paths inside it are read from its folder.
     what : str

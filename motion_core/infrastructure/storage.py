@@ -36,6 +36,7 @@ def write_all(fd: int, data: bytes, path) -> None:
     fd : int
         An open file descriptor.
     data : bytes
+        The bytes to write, all of them.
     path : str or Path
         The file behind ``fd``, for the message.
 
@@ -180,6 +181,7 @@ def read_text(path) -> str:
     Parameters
     ----------
     path : str or Path
+        The file to read; it must exist and be UTF-8.
 
     Returns
     -------
@@ -207,6 +209,7 @@ def complete_lines(text: str) -> str:
     Parameters
     ----------
     text : str
+        The contents of a line-oriented file (TSV, CSV, a registry), as read.
 
     Returns
     -------

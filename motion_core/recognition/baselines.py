@@ -33,6 +33,8 @@ def make_baseline(family: str, parameter: str):
     Parameters
     ----------
     family : {"KNN", "SVM"}
+        KNN: k nearest neighbours; SVM: a support vector machine (the two baselines of Table
+        8.1).
     parameter : str
         For KNN the distance (``"Euclidean"``, ``"City block"``, ``"Cosine"``,
         ``"Correlation"``), for SVM the kernel (``"Linear"``, ``"Quadratic"``,
@@ -79,6 +81,7 @@ def flat_features(pcs):
     Parameters
     ----------
     pcs : ndarray, shape (n_samples, n_frames, n_pcs)
+        Each cycle's trajectories of its principal components.
 
     Returns
     -------

@@ -80,6 +80,7 @@ class CycleSet:
         Parameters
         ----------
         classes : iterable of str
+            Class names of the set (e.g. ``happy``, ``neutral``); unknown names are refused.
 
         Returns
         -------

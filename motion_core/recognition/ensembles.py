@@ -246,6 +246,8 @@ class RBFEnsembleClassifier(ClassifierMixin, BaseEstimator):
         Parameters
         ----------
         X : array_like, shape (n_samples, n_frames, n_components)
+            PC trajectories of the cycles to classify, with at least ``n_pcs`` components
+            and the training's frame count.
 
         Returns
         -------
@@ -259,6 +261,8 @@ class RBFEnsembleClassifier(ClassifierMixin, BaseEstimator):
         Parameters
         ----------
         X : array_like, shape (n_samples, n_frames, n_components)
+            PC trajectories of the cycles to classify, with at least ``n_pcs`` components
+            and the training's frame count.
 
         Returns
         -------

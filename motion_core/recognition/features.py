@@ -110,6 +110,7 @@ class FeatureSpace:
         Parameters
         ----------
         clips : iterable of MotionClip
+            Gait cycles of the training skeleton, each resampled to the space's frame count.
 
         Returns
         -------
@@ -145,6 +146,7 @@ class FeatureSpace:
         Parameters
         ----------
         clips : iterable of MotionClip
+            Gait cycles of the training skeleton, each resampled to the space's frame count.
 
         Returns
         -------

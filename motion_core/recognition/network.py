@@ -67,6 +67,7 @@ def median_spread(X) -> float:
     Parameters
     ----------
     X : array_like, shape (n_samples, n_features)
+        The training inputs, one row per sample.
 
     Returns
     -------
@@ -231,6 +232,7 @@ class RBFNetwork(RegressorMixin, BaseEstimator):
         Parameters
         ----------
         X : array_like, shape (n_samples, n_features)
+            The training inputs, one row per sample; finite and real.
         y : array_like, shape (n_samples,) or (n_samples, n_outputs)
             Numeric targets.
 
@@ -276,6 +278,7 @@ class RBFNetwork(RegressorMixin, BaseEstimator):
         Parameters
         ----------
         X : array_like, shape (n_samples, n_features)
+            Inputs with the training's number of features.
 
         Returns
         -------
@@ -297,6 +300,7 @@ class RBFNetwork(RegressorMixin, BaseEstimator):
         Parameters
         ----------
         X : array_like, shape (n_samples, n_features)
+            Inputs with the training's number of features.
 
         Returns
         -------

@@ -125,6 +125,7 @@ def load_model(folder):
     Parameters
     ----------
     folder : str or Path
+        A folder :func:`save_model` wrote (``model.json`` and ``arrays.npz``).
 
     Returns
     -------

@@ -51,6 +51,7 @@ def extraction_weights(skeleton, jmap=None) -> np.ndarray:
     Parameters
     ----------
     skeleton : Skeleton
+        The skeleton whose DOFs get a weight each, by the joint they belong to.
     jmap : JointMap, optional
         Its semantic joints; detected from the names when omitted.
 
@@ -333,6 +334,7 @@ def load_style_features(path) -> StyleFeatures:
     Parameters
     ----------
     path : str or Path
+        A FEATURES.json file (``affectlab style extract -o``).
 
     Returns
     -------
@@ -623,11 +625,15 @@ def translate_style(features: StyleFeatures, neutral, *, time: bool = True, move
     Parameters
     ----------
     features : StyleFeatures
+        The features extracted from a stylistic clip and its neutral
+        (:func:`extract_style`).
     neutral : MotionClip
         A neutral clip of the features' skeleton (same DOF names in the same order).
     time, movement, posture : bool
         Which parts to add.
     align : {"utw", "cotw"}
+        utw: stretch the neutral clip by the features' time ratio (the thesis); cotw: warp
+        it onto the features' reference by CoTW.
     skate_cleanup : bool
         Pin the stance foot afterwards.
 

@@ -13,6 +13,7 @@ def main_feature_dofs(features, count: int = 4) -> list[int]:
     Parameters
     ----------
     features : StyleFeatures
+        Extracted features (:func:`motion_core.style.extraction.extract_style`).
     count : int
         The most DOFs returned.
 
@@ -75,6 +76,8 @@ def plot_parts(features, stylistic_values, path, *, count: int = 4):
     Parameters
     ----------
     features : StyleFeatures
+        Extracted features (:func:`motion_core.style.extraction.extract_style`); their
+        warped neutral and parts are drawn.
     stylistic_values : ndarray, shape (n_frames, n_dofs)
         The input's (unwrapped) values the features were taken from.
     path : str or Path

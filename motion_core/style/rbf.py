@@ -64,6 +64,7 @@ def cycle_time(n_frames: int) -> np.ndarray:
     Parameters
     ----------
     n_frames : int
+        Frames of one cycle, at least 1.
 
     Returns
     -------
@@ -135,6 +136,7 @@ class Feature:
         Parameters
         ----------
         n_frames : int
+            Frames of the clip (one cycle), at least 1.
 
         Returns
         -------
@@ -213,6 +215,7 @@ class FeatureSet:
         dof_names : sequence of str
             The clip's DOFs, in column order.
         n_frames : int
+            Frames of the clip (one cycle), at least 1.
 
         Returns
         -------
@@ -321,6 +324,8 @@ def feature_set_from_dict(data, *, source="<feature set>") -> FeatureSet:
     Parameters
     ----------
     data : dict
+        The parsed JSON or YAML mapping of a feature-set file (``theme`` and its RBFs per
+        DOF).
     source : str
         Where the data come from, for messages.
 
@@ -586,6 +591,7 @@ def rank_features(expert_sets) -> list[tuple[str, int]]:
     Parameters
     ----------
     expert_sets : sequence of FeatureSet
+        The feature sets of one theme that experts made in the editor, one each.
 
     Returns
     -------
@@ -663,6 +669,7 @@ def posture_movement_share(feature_set: FeatureSet, **shape_options) -> dict:
     Parameters
     ----------
     feature_set : FeatureSet
+        The set whose features are counted by shape type.
     **shape_options
         Passed to :func:`shape_type` (``broad``).
 
@@ -711,6 +718,7 @@ def synthesise(clip, feature_set: FeatureSet, *, k: int | None = None, w: float 
     clip : MotionClip
         A neutral cycle; the features stretch over its frames.
     feature_set : FeatureSet
+        The theme's features, ranked (most important first).
     k : int, optional
         Entries used (:meth:`FeatureSet.top`); all by default.
     w : float

@@ -56,6 +56,7 @@ def cue_spline(signal, r: int) -> np.ndarray:
     Parameters
     ----------
     signal : ndarray, shape (n_frames,) or (n_frames, n_dofs)
+        One or more DOF curves over a cycle; the cues are sampled from them.
     r : int
         Number of intervals between cues (``r + 1`` cues).
 

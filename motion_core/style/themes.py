@@ -152,6 +152,8 @@ class BodyAxes:
         Parameters
         ----------
         plane : {"flex", "abd", "twist"}
+            flex: flexion and extension (sagittal plane); abd: abduction and adduction
+            (frontal plane); twist: rotation about the limb (transverse plane).
 
         Returns
         -------
@@ -172,6 +174,7 @@ def body_axes(clip, jm=None) -> BodyAxes:
     Parameters
     ----------
     clip : MotionClip
+        A walk on a skeleton with semantic hips.
     jm : JointMap, optional
         The skeleton's semantic joints; detected when omitted.
 
@@ -205,9 +208,12 @@ def anatomical_channel(clip, j: int, plane: str, axes: BodyAxes | None = None) -
     Parameters
     ----------
     clip : MotionClip
+        A clip on the skeleton, whose mean pose sets the joints' world axes.
     j : int
         Joint index.
     plane : {"flex", "abd", "twist"}
+        flex: flexion and extension; abd: abduction and adduction; twist: rotation about the
+        limb.
     axes : BodyAxes, optional
         The walker's frame; :func:`body_axes` of the clip when omitted.
 
@@ -360,6 +366,7 @@ def default_feature_set(theme: str, neutral, *, family: str | None = None) -> Fe
     Parameters
     ----------
     theme : {"happy", "sad", "energetic", "tired", "feminine", "masculine"}
+        The style whose default features (Table 7.4) are wanted.
     neutral : MotionClip
         Sets the channels (:func:`anatomical_channel`), the tilt signs and the times and
         amplitudes of the swings.

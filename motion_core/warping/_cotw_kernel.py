@@ -80,6 +80,7 @@ def prefix_sums(ref, p_max):
     Parameters
     ----------
     ref : ndarray, shape (m, n_dofs)
+        The reference sequence, float64.
     p_max : int
         The longest window, frames.
 
@@ -219,6 +220,7 @@ def excluded_dofs(x, ref, X, L, k, a, eta, zero_tol):
     eta : int
         Its stretch, frames.
     zero_tol : ndarray, shape (n_dofs,)
+        Per DOF, the standard deviation below which a window counts as constant.
 
     Returns
     -------
@@ -246,6 +248,7 @@ def solve(x, ref, lam, delta, u, zero_tol):
     x : ndarray, shape (m, n_dofs)
         Length-matched input (same frames as ``ref``).
     ref : ndarray, shape (m, n_dofs)
+        The reference sequence, float64.
     lam, delta : int
         Segment length and slack, frames (checked by the caller).
     u : ndarray, shape (n_dofs,)

@@ -16,6 +16,7 @@ def interp_rows(x: np.ndarray, positions: np.ndarray) -> np.ndarray:
     Parameters
     ----------
     x : ndarray, shape (n_frames, n_dofs)
+        The sequence whose rows (frames) are interpolated.
     positions : array_like, shape (k,)
         Fractional frame indices into ``x``.
 
@@ -96,6 +97,7 @@ def utw(x, n_frames: int, *, kind: str = "linear") -> np.ndarray:
     Parameters
     ----------
     x : array_like, shape (m, n_dofs) or (m,)
+        The sequence to resample; 1-D is one DOF.
     n_frames : int
         Frames of the output (``m'`` in the thesis).
     kind : {"linear", "cubic"}

@@ -16,6 +16,7 @@ def as_frames(name: str, x, *, min_frames: int = 1):
     name : str
         The parameter's name, for messages.
     x : array_like, shape (n_frames, n_dofs) or (n_frames,)
+        A sequence a caller gave; it must be finite and real.
     min_frames : int
         Fewest frames accepted.
 
@@ -58,6 +59,7 @@ def as_weights(weights, n_dofs: int) -> np.ndarray:
     weights : array_like or None
         One weight per DOF; None gives all ones.
     n_dofs : int
+        How many DOFs the sequences have; ``weights`` must have that length.
 
     Returns
     -------

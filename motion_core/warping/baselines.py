@@ -115,6 +115,7 @@ def dtw_warp(x, reference, weights=None, *, derivative: bool = False, step_patte
     x : array_like, shape (m_x, n_dofs)
         Input trajectories.
     reference : array_like, shape (m, n_dofs)
+        The sequence ``x`` is aligned to; the output has its frame count.
     weights : array_like, shape (n_dofs,), optional
         DOF weights ``>= 0``; all ones by default.
     derivative : bool
@@ -236,6 +237,7 @@ def ctw_warp(x, reference, weights=None, *, n_components: int | None = None, ene
     x : array_like, shape (m_x, n_dofs)
         Input trajectories.
     reference : array_like, shape (m, n_dofs)
+        The sequence ``x`` is aligned to; the output has its frame count.
     weights : array_like, shape (n_dofs,), optional
         DOF weights ``>= 0``, applied as ``sqrt(weights)`` before everything else;
         constant DOFs are dropped.
@@ -250,6 +252,9 @@ def ctw_warp(x, reference, weights=None, *, n_components: int | None = None, ene
     max_pca : int
         Most PCA dimensions per sequence.
     init : {"both", "uniform", "dtw"}
+        The first alignment: uniform (a straight path, as published), dtw (the DTW path of
+        the standardised sequences), or both, keeping the run with the larger sum of
+        canonical correlations.
     max_iter, tol : int, float
         Stop after ``max_iter`` rounds or when the objective changes by less than ``tol``
         (relative) or the path repeats.

@@ -78,6 +78,7 @@ def warped_clip(clip, reference, result):
     clip : MotionClip
         The input that was warped.
     reference : MotionClip
+        The clip ``clip`` was warped onto; its frame count and rate are the result's.
     result : CoTWResult
         The warp of ``clip``'s values onto ``reference``'s.
 

@@ -15,6 +15,7 @@ def main_dofs(reference, weights, count: int = 4) -> list[int]:
     reference : MotionClip
         Its angles are unwrapped first.
     weights : ndarray, shape (n_dofs,)
+        DOF weights ``u`` (Eq. 4.5) that scale each DOF's variance.
     count : int
         The most DOFs returned.
 
@@ -42,6 +43,7 @@ def plot_warp(clip, reference, warped, result, path, *, weights="full", count: i
     clip : MotionClip
         The input.
     reference : MotionClip
+        The clip ``clip`` was warped onto, drawn beside the input and the result.
     warped : MotionClip
         The input warped onto the reference (:func:`~motion_core.warping.cotw_clip`).
     result : CoTWResult
@@ -102,6 +104,8 @@ def plot_search(search, path):
     Parameters
     ----------
     search : ParameterSearch
+        The result of :func:`motion_core.warping.choose_parameters`: rho and h over the grid
+        of lambda and delta.
     path : str or Path
         The image file.
 

@@ -120,6 +120,9 @@ def select_reference(sequences, weights=None, method: str = "similarity", *,
     weights : array_like, shape (n_dofs,), optional
         DOF weights of the similarity index (the computed references do not use them).
     method : {"similarity", "mean", "median", "max", "min"}
+        similarity: the sequence with the largest similarity index (Eq. 4.9); mean,
+        median, max, min: that statistic over the sequences, frame by frame, after
+        resampling them to ``n_frames``.
     n_frames : int, optional
         The common length, frames; the median length by default.
 

@@ -47,6 +47,7 @@ def joint_rows(skeleton: Skeleton, jmap: JointMap | None = None) -> list[str]:
     Parameters
     ----------
     skeleton : Skeleton
+        The skeleton whose joints are assigned a row of Table 4.2 by their semantic names.
     jmap : JointMap, optional
         Its semantic joints; detected from the names when omitted.
 
@@ -89,6 +90,7 @@ def weight_preset(skeleton: Skeleton, preset: str = "full", *, jmap: JointMap | 
     Parameters
     ----------
     skeleton : Skeleton
+        The skeleton whose DOFs get a weight each, by their joint's row of Table 4.2.
     preset : {"full", "legs", "arms"}
         A column of Etemad 2014, Table 4.2.
     jmap : JointMap, optional
