@@ -353,7 +353,7 @@ def report_folder(analysis):
 def add_timing(report: HtmlReport, timing, out, *, synthetic: bool) -> None:
     """The "Display timing" section (:func:`analysis.display_timing.add_timing`: refresh,
     dropped and repeated frames, keyboard backend and warnings per session, from
-    :func:`analysis.sessions.display_timing`) and its CSV table; nothing for sessions
+    :attr:`analysis.datafolder.DataFolder.display_timing`) and its CSV table; nothing for sessions
     without timing (simulated ones).
 
     Parameters
@@ -361,7 +361,7 @@ def add_timing(report: HtmlReport, timing, out, *, synthetic: bool) -> None:
     report : HtmlReport
         The page the section is added to.
     timing : pandas.DataFrame or None
-        One row per session (:func:`analysis.sessions.display_timing`); None or empty adds
+        One row per session (:attr:`analysis.datafolder.DataFolder.display_timing`); None or empty adds
         nothing.
     out : str or Path
         The report folder; ``display_timing.csv`` and its JSON sidecar go there.

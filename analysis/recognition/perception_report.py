@@ -7,7 +7,7 @@ block); :func:`write_translation_perception_report` writes its CSV tables (JSON
 sidecars), figures and ``report.html`` in the shared layout;
 :func:`compute_translation_perception` computes it from a
 :class:`~analysis.datafolder.DataFolder`, and :func:`analysis.reporting.report_analysis`
-writes its report folder (:func:`analyze_translation_perception` does both).
+of it writes its report folder.
 """
 from __future__ import annotations
 
@@ -21,7 +21,7 @@ from analysis.recognition import perception as R
 from analysis.datafolder import DataFolder
 from analysis.htmlreport import HtmlReport
 from analysis.plotting import report_style, save_figure
-from analysis.sample import MIN_PARTICIPANTS, Sample, simulated_tag
+from analysis.sample import Sample, simulated_tag
 from analysis.results import AnalysisResult
 from analysis.style.figures import confusion_figure
 from analysis.style.report import load_trials
@@ -130,12 +130,11 @@ def analyse_translation_perception(trials: pd.DataFrame, *, demographics: pd.Dat
     %(synthetic_ids)s
     """
     kinds = R.answer_kinds(trials)
-    sample = Sample(tuple(sorted(kinds["participant_id"].unique())), {}, withdrawn,
-                    demographics if demographics is not None else Sample(()).demographics).with_simulated(synthetic)
+    sample = Sample.of(sorted(kinds["participant_id"].unique()), withdrawn=withdrawn, demographics=demographics,
+                       synthetic=synthetic)
     rates = R.perception_rates(kinds)
     confusions = {block: R.block_confusion(kinds, block) for block in dict.fromkeys(kinds["block"])}
-    notes = [f"Only {sample.n_included} participant(s) (fewer than {MIN_PARTICIPANTS}): a pilot. Estimates are "
-             f"imprecise and the tests have little power; do not report them as findings."] if sample.is_pilot else []
+    notes = sample.pilot_notes()
     notes += [f"t-test of {r.condition} {r.theme}: not estimable ({r.n_participants} participant(s) or no spread "
               f"between them)." for r in rates[rates["t"].isna()].itertuples()]
     notes += [f"{r.theme}: no answer named a third choice, so the opposite's name is not in the data."
@@ -154,25 +153,6 @@ def compute_translation_perception(data: DataFolder) -> TranslationPerceptionAna
     """
     return analyse_translation_perception(load_trials(data), demographics=data.participants,
                                           withdrawn=len(data.withdrawn), synthetic=data.simulated)
-
-
-@fill_doc
-def analyze_translation_perception(source, out, *, overwrite: bool = False) -> TranslationPerceptionAnalysis:
-    """Read a BIDS data folder of a Table 8.2 study; write its tables, figures and
-    ``report.html`` into ``out``: :func:`analysis.reporting.report_analysis` of
-    :func:`compute_translation_perception`.
-
-    Parameters
-    ----------
-    %(source_data_dir)s
-    %(out_report)s
-    overwrite : bool, default False
-        Write into a folder that holds other files (those of the report's names are
-        replaced).
-    """
-    from analysis.reporting import report_analysis
-
-    return report_analysis(source, out, compute_translation_perception, overwrite=overwrite)
 
 
 @fill_doc

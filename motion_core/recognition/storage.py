@@ -125,6 +125,7 @@ def load_model(folder):
     Parameters
     ----------
     folder : str or Path
+        A folder :func:`save_model` wrote (``model.json`` and ``arrays.npz``).
 
     Returns
     -------
@@ -160,6 +161,6 @@ def load_model(folder):
         params = meta.translator[theme].model_dump()
         tr = RBFTranslator(**params)
         tr.networks_ = [_network(arrays, f"translator/{theme}/{d}", params) for d in range(space.rotation_mask.sum())]
-        tr.n_frames_ = meta.translator_frames[theme]
+        tr.n_frames_ = tr.n_features_in_ = meta.translator_frames[theme]
         translators[theme] = tr
     return RecognitionModel(space, clf, translators, meta.neutral, meta.facts.model_dump())
