@@ -36,7 +36,7 @@ TYPED_ITEMS = ("item_text", "item_free_text")
 SESSION_FILES = "sub-*/ses-*/beh/*_beh.tsv"
 SIDECARS = "sub-*/ses-*/beh/*_beh.json"
 TIMING_COLUMNS = ["participant_id", "session", "measured_hz", "nominal_hz", "timing_warnings", "trials",
-                  "dropped_frames", "dropped_frames_max"]
+                  "dropped_frames", "dropped_frames_max", "timed_out", "repeats"]
 
 
 class DataFolder:
@@ -155,10 +155,12 @@ class DataFolder:
 
     # -- the long rows -----------------------------------------------------------------------
     @fill_doc
-    def session_rows(self, *, task: str | None = None, practice: bool = False) -> pd.DataFrame:
+    def session_rows(self, *, task: str | None = None, practice: bool = False,
+                     timed_out: bool = False) -> pd.DataFrame:
         """All trials of all sessions, one row per trial, as
         :func:`analysis.sessions.load_sessions` describes them (of ``task`` only when
-        given; practice trials only with ``practice``).
+        given; practice trials only with ``practice``, timed-out ones only with
+        ``timed_out``).
 
         Parameters
         ----------
@@ -178,6 +180,8 @@ class DataFolder:
         trials = pd.concat(frames, ignore_index=True)
         if not practice and "practice" in trials.columns:   # practice trials are never analysed
             trials = trials[trials["practice"].astype(str).str.lower() != "true"].reset_index(drop=True)
+        if not timed_out and "timed_out" in trials.columns:   # no answer by the deadline: nothing to analyse
+            trials = trials[trials["timed_out"].astype(str).str.lower() != "true"].reset_index(drop=True)
         return trials
 
     @cached_property
@@ -264,12 +268,15 @@ class DataFolder:
                 continue
             table = session_table(tsv, self.session_text(tsv))
             dropped = pd.to_numeric(table.get("dropped_frames", pd.Series(dtype=float)), errors="coerce")
+            late = table.get("timed_out", pd.Series(dtype=object)).astype(str).str.lower() == "true"
+            repeats = pd.to_numeric(table.get("repeat_of", pd.Series(dtype=float)), errors="coerce").notna()
             rows.append({"participant_id": pid, "session": info.get("session"),
                          "measured_hz": screen.get("measured_frame_rate_hz"),
                          "nominal_hz": screen.get("nominal_frame_rate_hz"),
                          "timing_warnings": len(info.get("timing_warnings", [])), "trials": int(dropped.notna().sum()),
                          "dropped_frames": float(dropped.sum()),
-                         "dropped_frames_max": float(dropped.max()) if dropped.notna().any() else float("nan")})
+                         "dropped_frames_max": float(dropped.max()) if dropped.notna().any() else float("nan"),
+                         "timed_out": int(late.sum()), "repeats": int(repeats.sum())})
         return pd.DataFrame(rows, columns=TIMING_COLUMNS)
 
 

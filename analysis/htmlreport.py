@@ -370,10 +370,13 @@ def add_timing(report: HtmlReport, timing, out, *, synthetic: bool) -> None:
     write_table(table, out, synthetic=synthetic)
     report.heading("Display timing")
     warned = int((timing["timing_warnings"] > 0).sum())
+    late = int(timing["timed_out"].sum()) if "timed_out" in timing else 0
+    late_text = (f"{late} trial(s) timed out (no answer by the deadline; left out of the analyses, "
+                 f"{int(timing['repeats'].sum())} shown again); " if late else "")
     report.paragraph(f"{len(timing)} session(s); {int(timing['dropped_frames'].sum())} dropped frames in all "
-                     f"(at most {int(timing['dropped_frames_max'].max())} in one trial); {warned} session(s) "
-                     f"started with a timing warning (frame rate off the monitor's nominal refresh by over 5%, or "
-                     f"stimuli it cannot show in whole frames): see the session headers.")
+                     f"(at most {int(timing['dropped_frames_max'].max())} in one trial); {late_text}{warned} "
+                     f"session(s) started with a timing warning (frame rate off the monitor's nominal refresh by "
+                     f"over 5%, or stimuli it cannot show in whole frames): see the session headers.")
     if warned:
         report.warning("Stimulus timing in the warned sessions was not what the study specifies; check the "
                        "display (vertical sync, refresh rate) before running more sessions.")

@@ -21,11 +21,13 @@ __all__ = ["ANSWER_COLUMNS", "TYPED_ITEMS", "display_timing", "header_descriptio
 
 
 @fill_doc
-def load_sessions(data_dir, *, task: str | None = None, practice: bool = False) -> pd.DataFrame:
+def load_sessions(data_dir, *, task: str | None = None, practice: bool = False,
+                  timed_out: bool = False) -> pd.DataFrame:
     """All trials of all sessions, one row per trial (long format).
 
     A torn last line (a crash mid-write) is skipped; practice trials are left out unless
-    ``practice``. Raises :class:`~consent.registry.WithdrawnError` if data of a withdrawn participant is
+    ``practice``, and timed-out trials (no answer by the deadline, response n/a) unless
+    ``timed_out`` (their repeats, answered, are kept). Raises :class:`~consent.registry.WithdrawnError` if data of a withdrawn participant is
     present, :class:`DataFileError` for a file without its header. The answer columns
     (:data:`ANSWER_COLUMNS`) are text as written: only BIDS's ``n/a`` marks a missing
     value, so choices such as "None", "NA", "01" or "-2" stay what they were (readers
@@ -39,7 +41,7 @@ def load_sessions(data_dir, *, task: str | None = None, practice: bool = False) 
     %(data_dir_or_folder)s
     %(task_practice)s
     """
-    return DataFolder.of(data_dir).session_rows(task=task, practice=practice)
+    return DataFolder.of(data_dir).session_rows(task=task, practice=practice, timed_out=timed_out)
 
 
 @fill_doc
@@ -89,9 +91,10 @@ def display_timing(data_dir) -> pd.DataFrame:
     """Display timing per session, from the session headers and files: ``participant_id``,
     ``session``, ``measured_hz`` and ``nominal_hz`` (the frame rate measured at the start
     and the monitor's refresh), ``timing_warnings`` (how many the runner gave before the
-    first trial), ``trials``, ``dropped_frames`` (over the session) and
-    ``dropped_frames_max`` (in one trial). Simulated sessions have no timing and are
-    left out.
+    first trial), ``trials``, ``dropped_frames`` (over the session),
+    ``dropped_frames_max`` (in one trial), ``timed_out`` (trials with no answer by their
+    deadline, left out of the analyses) and ``repeats`` (trials shown again after timing
+    out). Simulated sessions have no timing and are left out.
 
     Parameters
     ----------

@@ -134,6 +134,8 @@ COLUMNS: dict[str, Column] = {
     "dropped_frames": _c("Dropped frames", "flip intervals over 1.5 refresh periods, over the session",
                          "frames", "int"),
     "dropped_frames_max": _c("Most in one trial", "the most dropped frames in one trial", "frames", "int"),
+    "timed_out": _c("Timed out", "trials with no answer by their deadline (not analysed)", kind="int"),
+    "repeats": _c("Repeats", "timed-out trials shown again at the end of their block", kind="int"),
     # assumption checks
     "analysis": _c("Analysis", "the analysis whose assumption is checked", kind="text"),
     "check": _c("Check", "the assumption and its test", kind="text"),

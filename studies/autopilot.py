@@ -7,8 +7,13 @@ A plan (JSON or dict)::
      "fields": {"gender": "female", "age": "34", "name": "Ada", "email": "a@b.c"},  # typed, then Return
      "responses": {"default": "random", "seed": 3},   # or {"0": 5, "1": 2, ...} by trial
                                                 # (questionnaire items: the answer itself, e.g.
-                                                #  "yes", 7, "30" or typed text in any letters)
+                                                #  "yes", 7, "30" or typed text in any letters;
+                                                #  a stimulus trial's "none": not answered, it
+                                                #  times out at its deadline)
      "change_first": true,                      # press another answer first, then correct it
+     "press_early": true,                       # on a trial with a minimum viewing time, press an
+                                                #  answer at once (it must be ignored), then answer
+                                                #  once answers are taken
      "input": "keys",                           # or "mouse": ratings by clicking the slider,
                                                 #  item choices by clicking the option
      "delay_s": 0.05}                           # pause before each key
@@ -35,6 +40,7 @@ class AutopilotPlan(ConfigModel):
     fields: dict[Str, Str | Int] = {}
     responses: dict[Str, Str | Int] = {}
     change_first: Bool = False
+    press_early: Bool = False
     input: Literal["keys", "mouse"] = "keys"
     delay_s: Annotated[float, Field(strict=True, ge=0, le=5)] = 0.05
 
@@ -98,8 +104,15 @@ class Autopilot:
         # the slider reads the mouse once per frame: clicks need a few frames each
         step = max(self.delay, 0.15) if any(isinstance(k, tuple) and k[0] in ("click", "click_at") for k in keys) \
             else self.delay
+        start = t
+        if screen == "trial" and info.get("answers_from_s"):
+            # answers are taken only after the minimum viewing time: answer after it (a margin for the
+            # onset flip), and with press_early press one key before it, which must be ignored
+            start = t + float(info["answers_from_s"]) + 0.1
+            if self.plan.get("press_early") and keys:
+                self.queue.append((t + step, str(info["keys"][0])))
         for k, key in enumerate(keys, start=1):
-            self.queue.append((t + k * step, key))
+            self.queue.append((start + k * step, key))
 
     def _consent_keys(self, info):
         if self.plan.get("consent", "agree") != "agree":
@@ -117,6 +130,8 @@ class Autopilot:
         allowed = info.get("values") or info["keys"]
         responses = self.plan.get("responses", {})
         value = responses.get(str(info["trial_index"]), responses.get("default", "random"))
+        if value == "none":   # not answered: the trial times out at its deadline
+            return []
         key = str(self.rng.choice(allowed)) if value == "random" else str(value)
         if info.get("arrows"):  # a wide scale: first arrow sets the midpoint, then one step each
             target, mid = int(key), int(info["midpoint"])

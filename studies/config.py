@@ -48,6 +48,7 @@ from motion_core.infrastructure.schema import (Bool, ConfigModel, FileConfig, Fl
 from motion_core.infrastructure.docs import fill_doc
 from motion_core.infrastructure.storage import read_text
 
+from .session.design import TrialDesign, merged
 from .session.items import QuestionnaireBlock, check_ask_if, media_kind
 from .session.trials import ItemTrial, StimulusTrial, Trial
 
@@ -132,6 +133,9 @@ class _BlockBase(ConfigModel):
     practice: Annotated[int, Field(strict=True, ge=0, le=20)] = 0
     """Practice trials before the block (stimuli drawn from the block's), flagged ``practice`` in the data
     and never analysed."""
+    design: TrialDesign | None = None
+    """This block's trial design (fixation, interval, minimum viewing time, deadline, ...): the study's
+    ``design`` with the keys given here changed (:mod:`studies.session.design`)."""
 
     def instruction_text(self) -> str:
         """The instructions shown before the block: the file's, the text, or the default."""
@@ -274,6 +278,10 @@ class Study(FileConfig):
     """Text shown after the last trial (what the study was about, whom to contact)."""
     debriefing_file: RelativeFile | None = None
     """A Markdown file with the debriefing (instead of ``debriefing``)."""
+    design: TrialDesign = TrialDesign()
+    """The trial design of every stimulus block (fixation, interval, minimum viewing time, deadline,
+    maximum presentation, repeats; :mod:`studies.session.design`); a block's ``design`` changes it."""
+
     @field_validator("classes", "participants")
     @classmethod
     def _no_duplicates(cls, values, info):
@@ -292,6 +300,10 @@ class Study(FileConfig):
 
     @model_validator(mode="after")
     def _consistent(self):
+        try:
+            merged(self.design, None)
+        except ValueError as exc:
+            raise ValueError(f"design.{exc}") from None
         names, items = set(), set()
         for k, block in enumerate(self.blocks):
             if block.name in names:
@@ -303,6 +315,10 @@ class Study(FileConfig):
                         raise ValueError(f"blocks[{k}]: item id {item.id!r} is used twice; item ids must differ")
                     items.add(item.id)
                 continue
+            try:
+                merged(self.design, block.design)
+            except ValueError as exc:   # each is valid alone; together they are not
+                raise ValueError(f"blocks[{k}].design.{exc} (the study's design and the block's together)") from None
             if not self.classes:
                 raise ValueError(f"classes: is required when a block shows stimuli (blocks[{k}])")
             for s, stim in enumerate(block.stimuli):
@@ -326,6 +342,17 @@ class Study(FileConfig):
             A block's ``name``.
         """
         return next(b for b in self.blocks if b.name == name)
+
+    def design_of(self, block) -> TrialDesign:
+        """The trial design of a stimulus ``block``: the study's ``design`` with the keys the
+        block's ``design`` gives changed.
+
+        Parameters
+        ----------
+        block : ChoiceBlock or RatingBlock
+            A stimulus block of the study.
+        """
+        return merged(self.design, block.design)
 
     def trials(self, participant: str, session: int) -> list[Trial]:
         """The session's trials in their randomised order, the same every time for the

@@ -32,6 +32,7 @@ from motion_core.infrastructure.storage import append_line
 
 from .config import load_study
 from .datafiles import SessionWriter, session_paths
+from .session.design import with_repeats
 from .session.items import ItemState, choice_blocks, item_descriptions, item_row, typical_answer
 from .session.trials import ItemTrial
 
@@ -56,8 +57,9 @@ def _model_facts(model) -> dict:
     return json.loads(json.dumps(facts, default=str))
 
 
-def _row(study, trial, key, pid, t, rng, state) -> tuple[dict, float]:
+def _row(study, trial, key, pid, t, rng, state, loop_s=None) -> tuple[dict, float]:
     rt = float(rng.lognormal(np.log(2.5), 0.4))
+    designed = {}
     if isinstance(trial, ItemTrial):   # a questionnaire answer: ``key`` is the answer itself
         fields = item_row(trial, key, state)
         fields["response_key"] = "n/a" if trial.item.typed or trial.item.type == "number" else str(key)
@@ -67,12 +69,41 @@ def _row(study, trial, key, pid, t, rng, state) -> tuple[dict, float]:
                   "stimulus_id": stim.id, "class": stim.cls, "condition": stim.condition or "n/a",
                   "regions": stim.regions or "n/a", "question_type": block.type, "response_key": key,
                   "response": block.choices[int(key) - 1] if block.type == "choice" else int(key)}
+        designed, rt = _designed(study, trial, pid, rt, loop_s)
     row = {"participant_id": pid, "session": 1, "attempt": 1, **fields, "rt_s": f"{rt:.4f}",
            "first_rt_s": f"{rt * 0.8:.4f}", "changes": 0, "loops_seen": int(rt), "onset_utc": t.isoformat(),
            "confirmed_utc": (t + timedelta(seconds=rt)).isoformat(), "frame_interval_mean_ms": "n/a",
            "frame_interval_sd_ms": "n/a", "dropped_frames": "n/a", "seed": study.seed,
-           "software_version": motion_core.__version__}
-    return row, rt
+           "software_version": motion_core.__version__, **designed}
+    lead = float(designed.get("fixation_s") or 0) + float(designed.get("iti_s") or 0)
+    return row, rt + lead
+
+
+def _designed(study, trial, pid, rt, loop_s) -> tuple[dict, float]:
+    """A simulated stimulus trial's design columns (:func:`studies.session.design.planned_columns`)
+    and its time on screen: an answer no sooner than the minimum viewing time, none after
+    the deadline (the trial times out, its answer columns n/a)."""
+    from .session.design import plan_trial, planned_columns
+
+    plan = plan_trial(study, trial, pid, 1)
+    min_view = float(plan.design.min_view_s or plan.design.min_view_loops * (loop_s or 0.0))
+    rt = max(rt, min_view)
+    deadline = plan.design.deadline_s
+    timed_out = deadline is not None and rt > deadline
+    return planned_columns(plan, trial.repeat_of, timed_out=timed_out, min_view_s=min_view), \
+        (float(deadline) if timed_out else rt)
+
+
+def _loop_s(study, trial, loops: dict):
+    """One loop of a stimulus trial's video, seconds, when its design counts loops (else None)."""
+    if isinstance(trial, ItemTrial) or not study.design_of(study.block(trial.block)).min_view_loops:
+        return None
+    from .session.media import video_facts
+
+    file = str(trial.stimulus.file)
+    if file not in loops:
+        loops[file] = float(video_facts(file)["duration_s"])
+    return loops[file]
 
 
 def built_type(study_path) -> str | None:
@@ -191,6 +222,7 @@ def simulate_sessions(study_path, n_participants: int, data_dir, *, answers, mod
     registry.ensure_dataset()
     people = np.random.default_rng(seed)
     ids, items, choices = [], item_descriptions(study.blocks), choice_blocks(study.blocks)
+    loops = {}   # video file -> one loop's seconds, read once (a design's min_view_loops)
     for _ in tqdm(range(n_participants), desc="simulated participants", unit="participant", disable=not progress):
         pid = registry.next_id()
         append_line(Path(data_dir) / "participants.tsv",
@@ -204,14 +236,17 @@ def simulate_sessions(study_path, n_participants: int, data_dir, *, answers, mod
                                                      "observer_model": _model_facts(model),
                                                      **({"items": items} if items else {}),
                                                      **({"choice_blocks": choices} if choices else {})})
-        t, state = START, ItemState()
+        t, state, written = START, ItemState(), []
         try:
-            for trial in trials:
+            # timed-out trials are repeated at the end of their block as in a real session, with the same answer
+            for trial in with_repeats(trials, study, lambda: written):
                 if isinstance(trial, ItemTrial) and not state.asked(trial.item):
                     continue   # its ask_if is not met: not asked, no row
-                key = keys[trial.trial_index] if trial.trial_index in keys else typical_answer(trial.item, people)
-                row, rt = _row(study, trial, key, pid, t, people, state)
+                source = trial.trial_index if getattr(trial, "repeat_of", None) is None else trial.repeat_of
+                key = keys[source] if source in keys else typical_answer(trial.item, people)
+                row, rt = _row(study, trial, key, pid, t, people, state, _loop_s(study, trial, loops))
                 writer.write_row(row)
+                written.append(row)
                 t += timedelta(seconds=rt + 1)
         finally:
             writer.close()

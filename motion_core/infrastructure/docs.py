@@ -90,7 +90,10 @@ docdict["task_practice"] = """
 task : str, optional
     Only the session files of this BIDS task (``*_task-<task>_beh.tsv``); all by default.
 practice : bool, default False
-    Keep the practice trials (left out by default)."""
+    Keep the practice trials (left out by default).
+timed_out : bool, default False
+    Keep the timed-out trials (``timed_out`` true: no answer by the deadline, response
+    n/a; left out by default, the display timing counts them)."""
 
 docdict["data_dir_or_folder"] = """
 data_dir : str or Path or analysis.datafolder.DataFolder

@@ -5,6 +5,8 @@
   study configurations, the runner and the simulated answers alike);
 * :mod:`.screens`: consent, participant fields and message screens;
 * :mod:`.trial`: one trial and the answer it records;
+* :mod:`.design`: the trial design around and within a trial (fixation, interval,
+  minimum viewing time, deadline, maximum presentation, repeats);
 * :mod:`.layout`: the layout rule every screen follows (nothing overlaps);
 * :mod:`.timing`: frame-rate checks and dropped frames;
 * :mod:`.preflight`: checks made before a window opens.

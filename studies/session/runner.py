@@ -30,7 +30,7 @@ from motion_core.errors import ParameterError
 from ..config import check_participant_allowed, load_study
 from ..datafiles import SessionWriter, header_torn, read_rows, session_paths, sessions_of
 from .items import ItemState, choice_blocks, item_descriptions
-from . import preflight, screens, timing
+from . import design, preflight, screens, timing
 from .media import check_videos, load_frames, stimulus_label
 from .questionnaire import ask_item, item_progress, layout_pages
 from .screens import SessionAborted
@@ -87,7 +87,7 @@ def stimulus_pixels(display, screen_size) -> tuple:
 
 def estimated_minutes(study, trials, facts: dict) -> int:
     """A session's length for the consent form: each trial about three loops of its
-    stimulus (at least 4 s) plus 3 s to answer, half a minute per block's instructions,
+    stimulus (at least 4 s) plus 3 s to answer and its fixation and interval, half a minute per block's instructions,
     three minutes for consent and fields, a minute per break; rounded up to 5 minutes.
 
     Parameters
@@ -105,7 +105,9 @@ def estimated_minutes(study, trials, facts: dict) -> int:
         if isinstance(t, ItemTrial):
             seconds += 60.0 if t.item.type == "free_text" else 10.0
             continue
-        seconds += max(4.0, 3 * facts[str(t.stimulus.file)]["duration_s"]) + 3.0
+        plan = study.design_of(study.block(t.block))
+        iti = plan.iti_s if not isinstance(plan.iti_s, tuple) else sum(plan.iti_s) / 2
+        seconds += max(4.0, 3 * facts[str(t.stimulus.file)]["duration_s"]) + 3.0 + plan.fixation.duration_s + iti
     if study.break_every:
         seconds += 60 * (len(trials) // study.break_every)
     return int(5 * np.ceil(seconds / 300))
@@ -205,6 +207,7 @@ def run_session(study_path, *, participant: str, data_dir, private_dir=None, key
     where.screen_px = preflight.check_screen(where.index, None if where.fullscreen else study.display.size,
                                              study.source)
     facts = check_videos(study)  # a damaged stimulus stops here, before anyone is claimed
+    design.check_against_videos(study, facts)
     pilot = autopilot if isinstance(autopilot, Autopilot) or autopilot is None else Autopilot(autopilot)
     if participant != "new":
         check_participant_allowed(study, participant)
@@ -301,7 +304,7 @@ class _Session:
                            "monitor": display.monitor.model_dump(), "screen_px": list(self.where.screen_px),
                            "pixels_per_degree": pixels_per_degree(display, self.where.screen_px),
                            "stimulus_size_px": list(self.stimulus_size), **measured},
-                "timing_warnings": list(self.warnings), **_items_header(study)}
+                "timing_warnings": list(self.warnings), "design": design_header(study), **_items_header(study)}
 
     def _write(self, row: dict) -> None:
         """Append one answer with the session's fields; durable before it returns."""
@@ -327,7 +330,9 @@ class _Session:
         study, plan = self.study, self.plan
         main = [t for t in plan.trials if isinstance(t, StimulusTrial) and not t.practice]
         current, since_break = None, 0
-        for trial in plan.trials:
+        # each block's timed-out trials are repeated after its last (when its design says so), read
+        # from the session file: a resumed session repeats what its first run recorded
+        for trial in design.with_repeats(plan.trials, study, lambda: read_rows(plan.tsv)):
             if trial.trial_index in plan.done:
                 continue
             block = study.block(trial.block)
@@ -341,10 +346,11 @@ class _Session:
             if study.break_every and since_break and since_break % study.break_every == 0 and not trial.practice:
                 screens.message(screen, "break", "A short break",
                                 "Rest your eyes for a moment. Press Space when you are ready to go on.")
+            view = design.TrialView(design.plan_trial(study, trial, plan.pid, plan.session), trial.repeat_of)
             frames, fps = load_frames(trial.stimulus.file, self.stimulus_size,
                                       stimulus_label(study, trial.stimulus.file))
             row = run_trial(screen, trial, block, frames, fps, stimulus_size=self.stimulus_size,
-                            progress=_progress(study, trial, plan.trials, main))
+                            progress=_progress(study, trial, plan.trials, main), view=view)
             self._write(row)
             since_break += 0 if trial.practice else 1
             if trial.practice and _last_practice(trial, plan.trials):
@@ -356,6 +362,18 @@ class _Session:
                   f"{drops['trials']} trials (at most {drops['dropped_max']} in one)", file=sys.stderr)
         screens.message(screen, "debriefing", "Thank you", study.debriefing_text())
         screens.message(screen, "end", "The session is complete", "Please tell the researcher that you have finished.")
+
+
+def design_header(study) -> dict:
+    """Each stimulus block's trial design (:mod:`studies.session.design`), by block name, as
+    the session header records it.
+
+    Parameters
+    ----------
+    study : studies.config.Study
+        The study.
+    """
+    return {b.name: study.design_of(b).model_dump(mode="json") for b in study.blocks if b.type != "questionnaire"}
 
 
 def _items_header(study) -> dict:
@@ -388,6 +406,8 @@ def _progress(study, trial, trials, main) -> str:
     if trial.practice:
         block_practice = [t for t in trials if t.practice and t.block == trial.block]
         return f"Practice trial {block_practice.index(trial) + 1} of {len(block_practice)}"
+    if getattr(trial, "repeat_of", None) is not None:   # a timed-out trial shown again
+        return f"Trial {main.index(trials[trial.repeat_of]) + 1} of {len(main)}, again"
     return f"Trial {main.index(trial) + 1} of {len(main)}"
 
 

@@ -117,7 +117,8 @@ def _step(block, answer: Answer, key: str) -> str:
     return str(min(max(value, block.scale.min), block.scale.max))
 
 
-def run_trial(screen, trial: StimulusTrial, block, frames, fps: float, *, stimulus_size, progress: str = "") -> dict:
+def run_trial(screen, trial: StimulusTrial, block, frames, fps: float, *, stimulus_size, progress: str = "",
+              view=None) -> dict:
     """Show one trial until its answer is confirmed; returns the session file's row.
 
     Parameters
@@ -136,45 +137,64 @@ def run_trial(screen, trial: StimulusTrial, block, frames, fps: float, *, stimul
         The stimulus's width and height in pixels.
     progress : str, default ""
         The progress line.
+    view : studies.session.design.TrialView, optional
+        The trial's design (fixation, minimum viewing time, deadline, maximum
+        presentation); none by default: the stimulus loops until an answer is confirmed.
     """
+    from .design import TrialView
+
+    view = view or TrialView(repeat_of=getattr(trial, "repeat_of", None))
     stim = trial.stimulus
     page = trial_page(screen.win, block, block.question.replace("{class}", stim.cls), stimulus_size, progress)
     image, answer_text = page.get("stimulus"), page.get("answer")
     slider = page.get("slider") if block.type == "rating" else None
     allowed = block.keys()
+    image.image = frames[0]
+    view.lead_in(screen, len(frames) / fps, page.draw)   # design: the rest of the blank interval, the fixation
     screen.begin("trial", trial_index=trial.trial_index, keys=allowed, slider=slider, values=block.values(),
-                 arrows=not block.number_keys, midpoint=getattr(block, "midpoint", 0))
+                 arrows=not block.number_keys, midpoint=getattr(block, "midpoint", 0), **view.screen_info())
     win = screen.win
     win.frameIntervals = []
     win.recordFrameIntervals = True
     onset, onset_utc = time.perf_counter(), now_iso()
     answer = Answer(onset)
     while True:
-        image.image = frames[int((time.perf_counter() - onset) * fps) % len(frames)]
-        if slider is not None:
+        elapsed = time.perf_counter() - onset
+        frame = int(elapsed * fps)
+        if view.timed_out(elapsed):   # design: no confirmed answer by the deadline
+            win.recordFrameIntervals = False
+            return {**_row(trial, block, answer, onset_utc, fps, len(frames), screen.refresh_hz,
+                           [1000 * i for i in win.frameIntervals]), **view.columns(timed_out=True)}
+        taking = view.answers_taken(elapsed)   # design: minimum viewing time
+        image.image = frames[frame % len(frames)]
+        if slider is not None and taking:
             rated = slider.getRating()
             if rated is not None and str(int(rated)) != answer.key:
                 answer.set(str(int(rated)), "mouse")
         for key, _ in screen.keys():
-            if key in allowed:
+            if not taking:
+                view.ignored(key)
+            elif key in allowed:
                 answer.set(_step(block, answer, key) if not block.number_keys else key, "keyboard")
                 if slider is not None:
                     slider.rating = int(answer.key)  # the marker follows the keys
             elif key == "return" and answer.key is not None:
                 win.recordFrameIntervals = False
-                return _row(trial, block, answer, onset_utc, fps, len(frames), screen.refresh_hz,
-                            [1000 * i for i in win.frameIntervals])
+                return {**_row(trial, block, answer, onset_utc, fps, len(frames), screen.refresh_hz,
+                               [1000 * i for i in win.frameIntervals]), **view.columns()}
         answer_text.text = (f"Your answer: {_value(block, answer.key)} (Return to confirm)"
                             if answer.key is not None else " ")
-        page.draw()
+        page.draw(*view.hidden(elapsed))   # design: answer line, stimulus shown or not
         screen.flip()
+        view.flipped()
 
 
 def _row(trial, block, answer: Answer, onset_utc, fps, n_frames, refresh_hz, intervals) -> dict:
     stim = trial.stimulus
     return {"block": block.name, "trial_index": trial.trial_index, "practice": trial.practice,
             "stimulus_id": stim.id, "class": stim.cls, "condition": stim.condition or "n/a",
-            "regions": stim.regions or "n/a", "question_type": block.type, "response": _value(block, answer.key),
+            "regions": stim.regions or "n/a", "question_type": block.type,
+            "response": _value(block, answer.key) if answer.key is not None else "n/a",
             **answer_timing(answer, onset_utc, fps, n_frames, refresh_hz, intervals)}
 
 

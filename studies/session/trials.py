@@ -34,6 +34,9 @@ class StimulusTrial:
         The stimulus shown.
     practice : bool
         A practice trial (before the block's own), flagged ``practice`` in the data.
+    repeat_of : int or None
+        The ``trial_index`` of the timed-out trial this one repeats at the end of its block
+        (:func:`studies.session.design.with_repeats`); None for a planned trial.
     """
 
     trial_index: int
@@ -41,6 +44,7 @@ class StimulusTrial:
     block_index: int
     stimulus: object   # a studies.config.Stimulus (the configuration imports this module, not the reverse)
     practice: bool = False
+    repeat_of: int | None = None
 
 
 @dataclass(frozen=True)
