@@ -11,6 +11,7 @@ A study::
     participants: [P001, P002]       # optional: the ids this study may use
     display: {size: [1024, 768], background: [0, 0, 0], stimulus_size: [640, 480],
               monitor: {width_cm: 52.0, distance_cm: 60.0, refresh_hz: 60}}
+    design: {fixation: {duration_s: 0.5}, iti_s: [0.5, 1.0], deadline_s: 8.0}   # optional; see below
     blocks:
       - name: validation
         type: choice                 # forced choice, keys 1..n
@@ -31,7 +32,11 @@ A study::
           - {id: animation, type: choice, question: "Experience in animation?", choices: ["yes", "no"],
              sets_group: {"yes": experienced, "no": naive}}
 
-Stimulus files are videos (MP4, GIF) relative to the YAML; they loop until answered.
+Stimulus files are videos (MP4, GIF) relative to the YAML; they loop until answered (or
+until the design's deadline). ``design`` (study level, and per stimulus block, changing
+the study's key by key) adds a fixation, a blank inter-trial interval, a minimum viewing
+time, a response deadline with repeats and a maximum presentation
+(:mod:`studies.session.design`); without it a trial is as it always was.
 Every key is described by the JSON Schema ``affectlab schema study`` prints.
 """
 from __future__ import annotations
