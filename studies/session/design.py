@@ -292,7 +292,7 @@ class TrialView:
         self._onset, self._lag, self._refresh_hz = time.perf_counter(), 0.0, 60.0
 
     # -- before the stimulus -------------------------------------------------------------
-    def lead_in(self, screen, loop_s: float, prepare=None) -> None:
+    def lead_in(self, screen, loop_s: float, prepare=None, at=(0, 0)) -> None:
         """The blank interval, then the fixation; returns when the stimulus is due on the
         next flip. Keys pressed meanwhile are dropped (Escape still aborts).
 
@@ -306,13 +306,16 @@ class TrialView:
             Draws the trial screen once into the back buffer, cleared unseen: the first draw
             of its texts and image is slow (their textures are made), and would otherwise
             lengthen the fixation (or delay the onset) by a few hundred milliseconds.
+        at : (float, float), default (0, 0)
+            Where the fixation is centred, window pixels from the centre: the stimulus's
+            centre, where the eyes are to be when it appears.
         """
         if self.plan.design.min_view_loops:
             self.min_view_s = self.plan.design.min_view_loops * float(loop_s)
         self._refresh_hz = screen.refresh_hz
         period = 1.0 / screen.refresh_hz
         fixation = self.plan.fixation
-        mark = _fixation_mark(screen.win, fixation) if fixation.duration_s > 0 else None
+        mark = _fixation_mark(screen.win, fixation, at) if fixation.duration_s > 0 else None
         if prepare is not None and (mark is not None or self.plan.iti_s > 0):
             prepare()
             for stim in mark or ():
@@ -357,7 +360,7 @@ class TrialView:
             Seconds since the stimulus onset.
         """
         shown = self._on_screen(elapsed)
-        taken = self.onset_flip is not None and shown >= self.min_view_s
+        taken = self.min_view_s <= 0 or (self.onset_flip is not None and shown >= self.min_view_s)
         if taken and self.answers_from is None:
             self.answers_from = shown
         return taken
@@ -451,17 +454,18 @@ class TrialView:
         return out
 
 
-def _fixation_mark(win, fixation: Fixation) -> list:
-    """The fixation's PsychoPy stimuli: two bars, or a filled circle."""
+def _fixation_mark(win, fixation: Fixation, at) -> list:
+    """The fixation's PsychoPy stimuli, centred at ``at``: two bars, or a filled circle."""
     from psychopy import visual
 
-    colour = [c / 127.5 - 1 for c in fixation.colour]
+    colour, pos = [c / 127.5 - 1 for c in fixation.colour], tuple(float(v) for v in at)
     size = fixation.size_px
     if fixation.look == "dot":
-        return [visual.Circle(win, radius=size / 2, edges=48, units="pix", fillColor=colour, lineColor=colour)]
+        return [visual.Circle(win, radius=size / 2, edges=48, units="pix", pos=pos, fillColor=colour,
+                              lineColor=colour)]
     bar = max(2, round(size / 8))
-    return [visual.Rect(win, width=size, height=bar, units="pix", fillColor=colour, lineColor=colour),
-            visual.Rect(win, width=bar, height=size, units="pix", fillColor=colour, lineColor=colour)]
+    return [visual.Rect(win, width=size, height=bar, units="pix", pos=pos, fillColor=colour, lineColor=colour),
+            visual.Rect(win, width=bar, height=size, units="pix", pos=pos, fillColor=colour, lineColor=colour)]
 
 
 def planned_columns(plan: TrialPlan, repeat_of: int | None = None, *, timed_out: bool = False,

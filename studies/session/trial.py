@@ -150,7 +150,7 @@ def run_trial(screen, trial: StimulusTrial, block, frames, fps: float, *, stimul
     slider = page.get("slider") if block.type == "rating" else None
     allowed = block.keys()
     image.image = frames[0]
-    view.lead_in(screen, len(frames) / fps, page.draw)   # design: the rest of the blank interval, the fixation
+    view.lead_in(screen, len(frames) / fps, page.draw, image.pos)   # design: the blank interval, the fixation
     screen.begin("trial", trial_index=trial.trial_index, keys=allowed, slider=slider, values=block.values(),
                  arrows=not block.number_keys, midpoint=getattr(block, "midpoint", 0), **view.screen_info())
     win = screen.win
