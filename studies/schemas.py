@@ -21,6 +21,9 @@ SCHEMAS = {
     "stimulus-set": ("stimuli.stimulus_set", "StimulusSetSpec", "a stimulus set for 'affectlab stimuli render'"),
     "display": ("studies.config", "Display", "the session window (a study's 'display' key)"),
     "monitor": ("studies.config", "Monitor", "the monitor profile (a display's 'monitor' key)"),
+    "trial-design": ("studies.session.design", "TrialDesign",
+                     "the trial design: fixation, interval, minimum viewing time, deadline (a study's or a "
+                     "block's 'design' key)"),
     "consent-values": ("consent.forms", "ConsentValues", "a consent form's placeholder values"),
     "autopilot-plan": ("studies.autopilot", "AutopilotPlan", "what the autopilot answers in a session"),
     "feature-set": ("motion_core.style.rbf", "FeatureSetFile", "a style feature set (RBFs per DOF, chapter 7)"),
