@@ -154,10 +154,12 @@ class DataFolder:
 
     # -- the long rows -----------------------------------------------------------------------
     @fill_doc
-    def session_rows(self, *, task: str | None = None, practice: bool = False) -> pd.DataFrame:
+    def session_rows(self, *, task: str | None = None, practice: bool = False,
+                     timed_out: bool = False) -> pd.DataFrame:
         """All trials of all sessions, one row per trial, as
         :func:`analysis.sessions.load_sessions` describes them (of ``task`` only when
-        given; practice trials only with ``practice``).
+        given; practice trials only with ``practice``, timed-out ones only with
+        ``timed_out``).
 
         Parameters
         ----------
@@ -177,6 +179,8 @@ class DataFolder:
         trials = pd.concat(frames, ignore_index=True)
         if not practice and "practice" in trials.columns:   # practice trials are never analysed
             trials = trials[trials["practice"].astype(str).str.lower() != "true"].reset_index(drop=True)
+        if not timed_out and "timed_out" in trials.columns:   # no answer by the deadline: nothing to analyse
+            trials = trials[trials["timed_out"].astype(str).str.lower() != "true"].reset_index(drop=True)
         return trials
 
     @cached_property

@@ -27,7 +27,7 @@ NOT_RECORDED = "not recorded"
 
 TIMING_COLUMNS = ["participant_id", "session", "measured_hz", "nominal_hz", "timing_warnings", "keyboard_backend",
                   "autopilot", "trials", "refreshes", "dropped_frames", "dropped_percent", "dropped_frames_max",
-                  "trials_with_drops", "repeated_frames", "repeated_frames_max"]
+                  "trials_with_drops", "repeated_frames", "repeated_frames_max", "timed_out", "repeats"]
 """The columns of the display timing table, one row per session."""
 SHOWN = tuple(c for c in TIMING_COLUMNS if c not in ("refreshes", "timing_warnings"))
 """The columns the page shows (the summary gives the refreshes, the warnings the sessions
@@ -55,6 +55,7 @@ def session_timing(pid: str, info: dict, table: pd.DataFrame) -> dict:
         return pd.to_numeric(table[column], errors="coerce") if column in table else pd.Series(dtype=float)
 
     dropped, repeated = numbers("dropped_frames"), numbers("repeated_frames")
+    late = table["timed_out"].astype(str).str.lower() == "true" if "timed_out" in table else pd.Series(dtype=bool)
     # refreshes drawn in a trial: its answer time over its mean frame interval (the runner
     # records no count); trials that lack either are left out of the share
     interval = numbers("frame_interval_mean_ms")
@@ -73,7 +74,8 @@ def session_timing(pid: str, info: dict, table: pd.DataFrame) -> dict:
             "dropped_frames_max": float(dropped.max()) if dropped.notna().any() else float("nan"),
             "trials_with_drops": int((dropped > 0).sum()),
             "repeated_frames": float(repeated.sum()) if repeated.notna().any() else float("nan"),
-            "repeated_frames_max": float(repeated.max()) if repeated.notna().any() else float("nan")}
+            "repeated_frames_max": float(repeated.max()) if repeated.notna().any() else float("nan"),
+            "timed_out": int(late.sum()), "repeats": int(numbers("repeat_of").notna().sum())}
 
 
 def timing_warnings(timing: pd.DataFrame) -> list[str]:
@@ -127,6 +129,10 @@ def _summary(timing: pd.DataFrame) -> str:
                              else "") + ")")
     else:
         text += f"; repeated frames {NOT_RECORDED}"
+    late = int(timing["timed_out"].fillna(0).sum())
+    if late:
+        text += (f"; {late} trial(s) timed out (no answer by the deadline; left out of the analyses, "
+                 f"{int(timing['repeats'].fillna(0).sum())} shown again)")
     backends = timing["keyboard_backend"].value_counts()
     text += "; keyboard: " + ", ".join(f"{b} ({n} session{'s' if n > 1 else ''})" for b, n in sorted(backends.items()))
     return text + "."

@@ -21,11 +21,13 @@ __all__ = ["ANSWER_COLUMNS", "TYPED_ITEMS", "load_sessions", "read_participants"
 
 
 @fill_doc
-def load_sessions(data_dir, *, task: str | None = None, practice: bool = False) -> pd.DataFrame:
+def load_sessions(data_dir, *, task: str | None = None, practice: bool = False,
+                  timed_out: bool = False) -> pd.DataFrame:
     """All trials of all sessions, one row per trial (long format).
 
     A torn last line (a crash mid-write) is skipped; practice trials are left out unless
-    ``practice``. Raises :class:`~consent.registry.WithdrawnError` if data of a withdrawn participant is
+    ``practice``, and timed-out trials (no answer by the deadline, response n/a) unless
+    ``timed_out`` (their repeats, answered, are kept). Raises :class:`~consent.registry.WithdrawnError` if data of a withdrawn participant is
     present, :class:`DataFileError` for a file without its header. The answer columns
     (:data:`ANSWER_COLUMNS`) are text as written: only BIDS's ``n/a`` marks a missing
     value, so choices such as "None", "NA", "01" or "-2" stay what they were (readers
@@ -39,4 +41,4 @@ def load_sessions(data_dir, *, task: str | None = None, practice: bool = False) 
     %(data_dir_or_folder)s
     %(task_practice)s
     """
-    return DataFolder.of(data_dir).session_rows(task=task, practice=practice)
+    return DataFolder.of(data_dir).session_rows(task=task, practice=practice, timed_out=timed_out)

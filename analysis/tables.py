@@ -144,6 +144,8 @@ COLUMNS: dict[str, Column] = {
     "repeated_frames": _c("Repeated frames", "stimulus frames shown more refreshes than planned, over the session "
                           "(empty: not recorded)", "frames", "int"),
     "repeated_frames_max": _c("Most repeated in a trial", "the most repeated frames in one trial", "frames", "int"),
+    "timed_out": _c("Timed out", "trials with no answer by their deadline (not analysed)", kind="int"),
+    "repeats": _c("Repeats", "timed-out trials shown again at the end of their block", kind="int"),
     # assumption checks
     "analysis": _c("Analysis", "the analysis whose assumption is checked", kind="text"),
     "check": _c("Check", "the assumption and its test", kind="text"),

@@ -12,6 +12,7 @@ A study::
     texts: {title: "How people walk", fields: {year: "Your year of study (optional):"}}  # studies.texts
     display: {size: [1024, 768], background: [0, 0, 0], stimulus_size: [640, 480],
               monitor: {width_cm: 52.0, distance_cm: 60.0, refresh_hz: 60}}
+    design: {fixation: {duration_s: 0.5}, iti_s: [0.5, 1.0], deadline_s: 8.0}   # optional; see below
     blocks:
       - name: validation
         type: choice                 # forced choice, keys 1..n
@@ -35,7 +36,11 @@ A study::
       scheme: williams               # williams | latin | permutation
       blocks: [validation, ratings]  # their order; lists: [ratings] shows each stimulus ``item`` in one condition
 
-Stimulus files are videos (MP4, GIF) relative to the YAML; they loop until answered.
+Stimulus files are videos (MP4, GIF) relative to the YAML; they loop until answered (or
+until the design's deadline). ``design`` (study level, and per stimulus block, changing
+the study's key by key) adds a fixation, a blank inter-trial interval, a minimum viewing
+time, a response deadline with repeats and a maximum presentation
+(:mod:`studies.session.design`); without it a trial is as it always was.
 Every key is described by the JSON Schema ``affectlab schema study`` prints.
 """
 from __future__ import annotations
@@ -53,6 +58,7 @@ from motion_core.infrastructure.docs import fill_doc
 from motion_core.infrastructure.storage import read_text
 
 from .counterbalance import Counterbalance, assign, check_counterbalance
+from .session.design import TrialDesign, merged
 from .session.items import QuestionnaireBlock, check_ask_if, media_kind
 from .session.trials import ItemTrial, StimulusTrial, Trial
 from .texts import DEBRIEFING, Texts
@@ -142,6 +148,9 @@ class _BlockBase(ConfigModel):
     practice: Annotated[int, Field(strict=True, ge=0, le=20)] = 0
     """Practice trials before the block (stimuli drawn from the block's), flagged ``practice`` in the data
     and never analysed."""
+    design: TrialDesign | None = None
+    """This block's trial design (fixation, interval, minimum viewing time, deadline, ...): the study's
+    ``design`` with the keys given here changed (:mod:`studies.session.design`)."""
 
     def instruction_text(self) -> str:
         """The instructions shown before the block: the file's, the text, or the default."""
@@ -288,6 +297,9 @@ class Study(FileConfig):
     """The session's other texts: title, headings, breaks, field labels (:class:`studies.texts.Texts`)."""
     counterbalance: Counterbalance | None = None
     """Block order and stimulus lists across participants, from the id's number (:mod:`studies.counterbalance`)."""
+    design: TrialDesign = TrialDesign()
+    """The trial design of every stimulus block (fixation, interval, minimum viewing time, deadline,
+    maximum presentation, repeats; :mod:`studies.session.design`); a block's ``design`` changes it."""
 
     @field_validator("classes", "participants")
     @classmethod
@@ -307,6 +319,10 @@ class Study(FileConfig):
 
     @model_validator(mode="after")
     def _consistent(self):
+        try:
+            merged(self.design, None)
+        except ValueError as exc:
+            raise ValueError(f"design.{exc}") from None
         names, items = set(), set()
         for k, block in enumerate(self.blocks):
             if block.name in names:
@@ -318,6 +334,10 @@ class Study(FileConfig):
                         raise ValueError(f"blocks[{k}]: item id {item.id!r} is used twice; item ids must differ")
                     items.add(item.id)
                 continue
+            try:
+                merged(self.design, block.design)
+            except ValueError as exc:   # each is valid alone; together they are not
+                raise ValueError(f"blocks[{k}].design.{exc} (the study's design and the block's together)") from None
             if not self.classes:
                 raise ValueError(f"classes: is required when a block shows stimuli (blocks[{k}])")
             for s, stim in enumerate(block.stimuli):
@@ -346,6 +366,17 @@ class Study(FileConfig):
             A block's ``name``.
         """
         return next(b for b in self.blocks if b.name == name)
+
+    def design_of(self, block) -> TrialDesign:
+        """The trial design of a stimulus ``block``: the study's ``design`` with the keys the
+        block's ``design`` gives changed.
+
+        Parameters
+        ----------
+        block : ChoiceBlock or RatingBlock
+            A stimulus block of the study.
+        """
+        return merged(self.design, block.design)
 
     def trials(self, participant: str, session: int) -> list[Trial]:
         """The session's trials in their randomised order, the same every time for the
