@@ -123,7 +123,8 @@ def test_a_trial_not_answered_times_out_is_repeated_and_resumes(stimuli, tmp_pat
 
 
 def test_simulated_sessions_follow_the_design(tmp_path):
-    from analysis.sessions import display_timing, load_sessions
+    from analysis.datafolder import DataFolder
+    from analysis.sessions import load_sessions
     from studies.datafiles import read_rows
     from studies.simulation import simulate_sessions, trial_answers
 
@@ -153,7 +154,7 @@ def test_simulated_sessions_follow_the_design(tmp_path):
     assert {r["fixation_s"] for r in rows} == {"0.5"} and {r["iti_s"] for r in rows} == {"1.0"}
     analysed = load_sessions(tmp_path / "data")
     assert len(analysed) == len(rows) - len(late) and analysed["response"].notna().all()
-    assert display_timing(tmp_path / "data").empty   # simulated sessions have no display timing
+    assert DataFolder(tmp_path / "data").display_timing.empty   # simulated sessions have no display timing
 
 
 @pytest.mark.parametrize("design, message", [
