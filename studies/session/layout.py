@@ -11,6 +11,7 @@ with one line instead of showing a broken screen.
 """
 from __future__ import annotations
 
+import weakref
 from dataclasses import dataclass
 
 from motion_core.errors import ParameterError
@@ -71,11 +72,33 @@ def text_height(window_height: int, scale: float = 1.0) -> int:
     return int(round(max(16, min(30, window_height / 36)) * scale))
 
 
-class Page:
-    """Elements of one screen, stacked from the top; see the module docstring."""
+# window -> {text and its style: (width, height)}: the sizes pages only measured reuse
+_MEASURED: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()
 
-    def __init__(self, win, name: str):
-        self.win, self.name = win, name
+
+def _text_stim(win, text, **style):
+    from psychopy import visual
+
+    return visual.TextStim(win, text=text, units="pix", font=FONT, **style)
+
+
+def _measured_size(win, text, **style) -> tuple:
+    """The box a text of ``style`` takes on ``win``, measured once per window: a PsychoPy
+    text is laid out when it is made (most of a consent form's pagination time)."""
+    sizes = _MEASURED.setdefault(win, {})
+    key = (text, *sorted(style.items()))
+    if key not in sizes:
+        sizes[key] = tuple(float(v) for v in _text_stim(win, text, **style).boundingBox)
+    return sizes[key]
+
+
+class Page:
+    """Elements of one screen, stacked from the top; see the module docstring. A page made
+    with ``measure=True`` places its texts without making them, for :meth:`room` and
+    :meth:`check` (it is never drawn: its elements hold only their places)."""
+
+    def __init__(self, win, name: str, measure: bool = False):
+        self.win, self.name, self.measure = win, name, measure
         self.width, self.height = (int(v) for v in win.size)
         self.cursor = self.height / 2 - MARGIN          # the top of the next element
         self.items: list[tuple[str, object, Box]] = []
@@ -109,15 +132,17 @@ class Page:
         align : {"center", "left"}, default "center"
             ``left``: on the text column's left edge.
         """
-        from psychopy import visual
-
         left = align == "left"   # left-aligned blocks share one left edge: the text column's
-        stim = visual.TextStim(self.win, text=text, height=text_height(self.height, scale), wrapWidth=self.text_width,
-                               color=colour, bold=bold, units="pix", font=FONT, alignText=align,
-                               anchorHoriz="left" if left else "center")
-        w, h = (float(v) for v in stim.boundingBox)
+        style = dict(height=text_height(self.height, scale), wrapWidth=self.text_width, bold=bold, alignText=align,
+                     anchorHoriz="left" if left else "center")
         x = -self.text_width / 2 if left else 0
-        stim.pos = (x, self.cursor - h / 2)
+        if self.measure:
+            w, h = _measured_size(self.win, text, **style)
+            stim = _Placed((x, self.cursor - h / 2))
+        else:
+            stim = _text_stim(self.win, text, color=colour, **style)
+            w, h = (float(v) for v in stim.boundingBox)
+            stim.pos = (x, self.cursor - h / 2)
         self.cursor -= h + (GAP / 2 if left else GAP)
         return self._place(name, stim, w, h, x + w / 2 if left else 0)
 
@@ -224,12 +249,14 @@ class Page:
         colour : str, default "lightgrey"
             A PsychoPy colour name.
         """
-        from psychopy import visual
-
-        stim = visual.TextStim(self.win, text=text, height=text_height(self.height, 0.8), wrapWidth=self.text_width,
-                               color=colour, units="pix", font=FONT)
-        w, h = (float(v) for v in stim.boundingBox)
-        stim.pos = (0, -self.height / 2 + MARGIN + h / 2)
+        style = dict(height=text_height(self.height, 0.8), wrapWidth=self.text_width)
+        if self.measure:
+            w, h = _measured_size(self.win, text, **style)
+            stim = _Placed((0, -self.height / 2 + MARGIN + h / 2))
+        else:
+            stim = _text_stim(self.win, text, color=colour, **style)
+            w, h = (float(v) for v in stim.boundingBox)
+            stim.pos = (0, -self.height / 2 + MARGIN + h / 2)
         self.footer_top = -self.height / 2 + MARGIN + h
         return self._place(name, stim, w, h)
 
@@ -274,3 +301,10 @@ class Page:
             An element's name.
         """
         return next(stim for n, stim, _ in self.items if n == name)
+
+
+@dataclass
+class _Placed:
+    """Where a measured page's text would be (it is not made: nothing to draw)."""
+
+    pos: tuple

@@ -165,10 +165,11 @@ def markdown_as_text(markdown_text: str) -> str:
 
 
 def _overflows(win, blocks: list[str]) -> bool:
-    return consent_page(win, "\n\n".join(blocks), 1, 2).room() < 0
+    # measured, not made: each piece's text is laid out once per window, not once per page tried
+    return consent_page(win, "\n\n".join(blocks), 1, 2, measure=True).room() < 0
 
 
-def consent_page(win, text: str, number: int, total: int) -> Page:
+def consent_page(win, text: str, number: int, total: int, measure: bool = False) -> Page:
     """One page of the form: headings in bold, paragraphs left-aligned, the keys below.
 
     Parameters
@@ -179,12 +180,14 @@ def consent_page(win, text: str, number: int, total: int) -> Page:
         The page's text (:func:`consent_pages`).
     number, total : int
         The page's number, from 1, and the number of pages; the last one takes 'I agree'.
+    measure : bool, default False
+        Only measure the page (:class:`~studies.session.layout.Page`): for the pagination.
     """
     last = number == total
     keys = ("A: I agree     D: I do not agree" if last else
             "Space or Right: next page     D: I do not agree")
     back = "     Left: previous page" if number > 1 else ""
-    page = Page(win, "consent")
+    page = Page(win, "consent", measure=measure)
     page.footer("keys", f"Page {number} of {total}.   {keys}{back}")
     for k, block in enumerate(text.split("\n\n")):
         if block.startswith("# "):
