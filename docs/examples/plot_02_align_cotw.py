@@ -14,6 +14,7 @@ cycles each.
 # Both walk in place ("treadmill": the global displacement removed), so the
 # alignment follows the limbs rather than the distance covered; the reference is
 # another actor.
+import shutil
 import tempfile
 from pathlib import Path
 
@@ -69,5 +70,10 @@ print(f"figures written to {out}")
 
 # %%
 # *Four channels of the synthetic walks before and after the warp.*
+
+# %%
+# The figures went to a temporary folder, removed once shown (keep ``out`` for
+# your own walks).
+shutil.rmtree(out)
 
 # sphinx_gallery_thumbnail_number = 2

@@ -15,6 +15,7 @@ command ``affectlab stimuli sheet`` writes.
 # --------------
 # A stimulus loops one cycle, so it is cut at the start of a cycle and ends just before
 # the pose it started in.
+import shutil
 import tempfile
 from pathlib import Path
 
@@ -67,3 +68,7 @@ print(f"wrote {sheet}")
 # *Key frames of one synthetic gait cycle (the procedural walker, not motion capture):
 # upright, upside down, masked by 40 noise dots, and with every dot's mean position
 # scrambled.*
+
+# %%
+# The sheet went to a temporary folder, removed once shown.
+shutil.rmtree(out)

@@ -16,10 +16,13 @@ fits the additivity model. Nothing here is a finding about people.
 # (``studies/additivity/examples/synthetic.yaml`` is the full one), made smaller for
 # this page: one affective class (happy) with the fourteen region combinations of
 # Table 5.1, one actor and small videos.
+import shutil
 import tempfile
 from pathlib import Path
 
-from analysis.additivity import figures, model, report
+from analysis.additivity import figures
+from analysis.additivity.report import compute_additivity
+from analysis.datafolder import DataFolder
 from studies.additivity.build import build_study
 from studies.additivity.config import validate_additivity
 from studies.additivity.simulate import ObserverModel, simulate_sessions
@@ -57,20 +60,19 @@ print(f"{len(ids)} simulated participants, {ids[0]} to {ids[-1]}")
 # %%
 # The analysis
 # ------------
-# :func:`analysis.additivity.report.load` reads the data folder (and notes that every
-# participant is simulated); the validation answers decide who is included, Eq. 5.1
-# normalises each participant's ratings between their neutral and full ratings, and
-# :func:`analysis.additivity.model.additivity` compares the calculated ratings (sum of
-# the single-region means) with the perceived ones.
-loaded = report.load(work / "data")
-print(f"simulated: {loaded.synthetic == set(ids)}")
-excluded = model.validation_failures(loaded.data.validation)
-for pid, reason in excluded.items():
+# :class:`~analysis.datafolder.DataFolder` reads the data folder, each file once (and
+# knows that every participant is simulated);
+# :func:`~analysis.additivity.report.compute_additivity` runs the study's analysis on
+# it: the validation answers decide who is included, Eq. 5.1 normalises each
+# participant's ratings between their neutral and full ratings, and the additivity
+# model compares the calculated ratings (sum of the single-region means) with the
+# perceived ones, without and with the cap at 1.
+folder = DataFolder(work / "data")
+print(f"simulated: {folder.simulated == set(ids)}")
+result = compute_additivity(folder)
+for pid, reason in result.sample.excluded.items():
     print(f"excluded {pid}: {reason}")
-ratings = loaded.data.ratings
-normalized = model.normalise(ratings[~ratings["participant_id"].isin(excluded)])
-fit = model.additivity(normalized)
-capped = model.additivity(normalized, cap=True)
+fit, capped = result.fit, result.fit_capped
 
 # %%
 # The fit per class: the correlation ``rho`` of calculated and perceived ratings, the
@@ -88,7 +90,12 @@ regression = work / figures.figure_5_8(fit, capped, work, synthetic=True)
 
 # %%
 # ``affectlab additivity analyze DATA -o REPORT`` (or
-# :func:`analysis.additivity.report.analyze`) runs the whole analysis on the same
-# folder: the significance tests, the mixed models, every figure and an HTML report.
+# :func:`analysis.additivity.report.analyze`) writes the same analysis as a report:
+# the significance tests and mixed models of ``result``, every figure and an HTML page.
+
+# %%
+# The study, the simulated data and the figure went to a temporary folder,
+# removed once shown.
+shutil.rmtree(work)
 
 # sphinx_gallery_thumbnail_number = 2

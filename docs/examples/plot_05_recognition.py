@@ -15,6 +15,7 @@ has not seen.
 # --------------
 # Three classes, three actors, one walk of four cycles each; up to twelve gait cycles
 # per class, taken in turn from the walks.
+import shutil
 import tempfile
 from pathlib import Path
 
@@ -112,3 +113,7 @@ ax.set_title("Neutral to happy translation of a SYNTHETIC gait cycle "
              "(actor 4, unseen in training)", fontsize=10)
 ax.legend(fontsize=8, loc="upper left")
 plt.show()
+
+# %%
+# The model went to a temporary folder, removed once read back.
+shutil.rmtree(folder.parent)
