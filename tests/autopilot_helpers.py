@@ -1,13 +1,15 @@
 """Running a built study's real PsychoPy session under the autopilot, as the study-type
-tests do: ``affectlab TYPE run`` in a fresh interpreter, answering as a plan says."""
+tests do: ``affectlab TYPE run`` called in the test's process (``tests.conftest.run_cli``:
+a fresh interpreter would spend seconds importing PsychoPy for each session), answering as
+a plan says."""
 from __future__ import annotations
 
 import json
 import os
-import subprocess
-import sys
 
 import pytest
+
+from .conftest import run_cli
 
 
 def need_display() -> None:
@@ -21,7 +23,6 @@ def run_with_autopilot(kind: str, study, data, plan: dict, pid: str, tmp_path) -
     KIND run``, the autopilot answering as ``plan``, into ``data``; the run must succeed."""
     plan_file = tmp_path / f"plan_{pid}.json"
     plan_file.write_text(json.dumps(plan))
-    proc = subprocess.run([sys.executable, "-m", "studies", kind, "run", str(study), "--participant", pid,
-                           "--data", str(data), "--autopilot", str(plan_file)], capture_output=True, text=True,
-                          timeout=300, env={**os.environ, "AFFECTLAB_KEY_FILE": str(tmp_path / "key")})
+    proc = run_cli(kind, "run", study, "--participant", pid, "--data", data, "--autopilot", plan_file,
+                   env={"AFFECTLAB_KEY_FILE": tmp_path / "key"})
     assert proc.returncode == 0, proc.stderr
