@@ -17,6 +17,7 @@ from consent.identity import IdentityStore
 from consent.registry import StudyRegistry
 from studies.datafiles import read_rows
 
+from .conftest import run_cli
 from .study_fixture import make_study
 
 IDENTITY = {"name": "Ada Lovelace", "email": "ada@example.org", "phone": "5551234", "programme": "Maths",
@@ -53,7 +54,11 @@ def env(tmp_path):
 
 
 def run(cmd, tmp_path):
-    return subprocess.run(cmd, capture_output=True, text=True, timeout=240, env=env(tmp_path))
+    """``cmd`` (``python -m studies ARGS``) called in this process (:func:`run_cli`: no
+    interpreter importing PsychoPy for each session); the tests that kill a session, start
+    two at once or take the display away keep their real processes."""
+    assert cmd[:3] == [sys.executable, "-m", "studies"], cmd
+    return run_cli(*cmd[3:], env={"AFFECTLAB_KEY_FILE": tmp_path / "identity.key"})
 
 
 def test_complete_session_and_no_identity_in_data(study, tmp_path):
@@ -228,7 +233,10 @@ def test_a_disk_that_fails_mid_session_keeps_every_answer_and_resumes(study, tmp
 @pytest.mark.parametrize("damage, repaired", [("", True), ("participant_id\tsess", True), ("P001\t1\t1\n", False)])
 def test_a_session_file_with_a_missing_or_torn_header_is_repaired_or_refused(study, tmp_path, damage, repaired):
     data = tmp_path / "data"
-    killed = subprocess.Popen(session_cmd(study, data, write_plan(tmp_path, delay_s=0.3), "--participant", "P004"),
+    # slow answers, so that the kill comes before the session ends; the optional fields are
+    # left empty (a few seconds to the header, not twenty of typing at this pace)
+    slow = write_plan(tmp_path, "slow.json", delay_s=0.3, fields={"gender": "female", "age": "34"})
+    killed = subprocess.Popen(session_cmd(study, data, slow, "--participant", "P004"),
                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env(tmp_path))
     tsv = data / "sub-P004" / "ses-1" / "beh" / "sub-P004_ses-1_task-rating_beh.tsv"
     _wait_rows(tsv, 0, killed)
