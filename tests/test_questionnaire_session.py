@@ -15,6 +15,7 @@ import yaml
 
 from studies.datafiles import read_rows
 
+from .conftest import run_cli
 from .study_fixture import CONSENT_VALUES
 from .test_session_flow import SIZES, stimuli  # noqa: F401 (a fixture: the videos, or a skip without a display)
 
@@ -123,7 +124,8 @@ def test_a_session_killed_in_the_middle_of_a_questionnaire_resumes_where_it_stop
     proc.wait(timeout=30)
     first = read_rows(tsv)
     assert len(first) >= kill_after
-    done = subprocess.run(cmd + ["--resume"], capture_output=True, text=True, timeout=240, env=env)
+    # resumed in this process (run_cli): the kill needed a real one, the resume does not
+    done = run_cli(*cmd[3:], "--resume", env={"AFFECTLAB_KEY_FILE": tmp_path / "key"})
     assert done.returncode == 0, done.stderr
     rows = read_rows(tsv)
     assert [int(r["trial_index"]) for r in rows] == list(range(11))    # every item exactly once

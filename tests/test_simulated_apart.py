@@ -26,6 +26,7 @@ from studies.additivity.config import validate_additivity
 from studies.additivity.simulate import ObserverModel, autopilot_plan, simulate_sessions
 from studies.datafiles import read_rows
 
+from .conftest import run_cli
 from .test_additivity import SMALL
 from .test_questionnaire import small_spec
 
@@ -85,7 +86,8 @@ def lab(tmp_path_factory):
         assert main(["participant", "list", "--data", str(data)]) == 0
     facts["killed_listing"] = [line.split("\t") for line in buffer.getvalue().splitlines()[1:]]
     (tmp / "plan.json").write_text(json.dumps({**plan, "delay_s": 0.0}))
-    resumed = subprocess.run(cmd + ["P001", "--resume"], capture_output=True, text=True, timeout=300, env=env(tmp))
+    # resumed in this process (run_cli): the kill needed a real one, the resume does not
+    resumed = run_cli(*cmd[3:], "P001", "--resume", env={"AFFECTLAB_KEY_FILE": tmp / "identity.key"})
     assert resumed.returncode == 0, resumed.stderr
     return tmp, study, facts
 
