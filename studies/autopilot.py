@@ -201,7 +201,9 @@ class Autopilot:
         allowed = info.get("values") or info["keys"]
         responses = self.plan.get("responses", {})
         value = responses.get(str(info["trial_index"]), responses.get("default", "random"))
-        value = self._observed(info["trial_index"], value)
+        # a repeat of a timed-out trial is answered as the trial it repeats (as simulate does): the
+        # repeats' own indices differ between a real session and simulate's
+        value = self._observed(info["trial_index"] if info.get("repeat_of") is None else info["repeat_of"], value)
         if value == "none":   # not answered: the trial times out at its deadline
             return []
         key = str(self.rng.choice(allowed)) if value == "random" else str(value)

@@ -422,8 +422,10 @@ class TrialView:
             self.hidden_flip = now
 
     def screen_info(self) -> dict:
-        """What the autopilot is told of the trial's timing: when answers are taken and the deadline."""
-        return {"answers_from_s": self.min_view_s, "deadline_s": self.plan.design.deadline_s}
+        """What the autopilot is told of the trial: when answers are taken, the deadline and
+        the trial a repeat repeats (an observer answers it as that trial)."""
+        return {"answers_from_s": self.min_view_s, "deadline_s": self.plan.design.deadline_s,
+                "repeat_of": self.repeat_of}
 
     # -- what the session file records -----------------------------------------------------
     def columns(self, *, timed_out: bool = False) -> dict:
