@@ -148,7 +148,10 @@ def check_against_videos(study, facts: dict) -> None:
         for stim in block.stimuli:
             seconds = design.min_view_loops * float(facts[str(stim.file)]["duration_s"])
             if seconds >= design.deadline_s:
-                raise ConfigError(f"blocks[{k}].design.deadline_s: must be after min_view_loops "
+                # the key where the deadline was given: the block's own design, else the study's
+                own = block.design is not None and "deadline_s" in block.design.model_fields_set
+                key = f"blocks[{k}].design" if own else "design"
+                raise ConfigError(f"{key}.deadline_s: must be after min_view_loops "
                                   f"({design.min_view_loops} loop(s) of {stim.id} last {seconds:.2f} s); got "
                                   f"{design.deadline_s}", study.source)
 
