@@ -33,7 +33,7 @@ from motion_core.infrastructure.storage import append_line
 from .config import load_study
 from .counterbalance import assign, header_entry, list_cell
 from .datafiles import SessionWriter, session_paths
-from .session.design import with_repeats
+from .session.design import header as design_header, with_repeats
 from .session.items import ItemState, choice_blocks, item_descriptions, item_row, typical_answer
 from .session.trials import ItemTrial
 
@@ -235,6 +235,7 @@ def simulate_sessions(study_path, n_participants: int, data_dir, *, answers, mod
                                                      "seed": study.seed, SIMULATED_KEY: True,
                                                      "trials": len(person.trials), COMPLETED_KEY: None,
                                                      "observer_model": _model_facts(model),
+                                                     "design": design_header(study),
                                                      **({"items": items} if items else {}),
                                                      **({"choice_blocks": choices} if choices else {}),
                                                      **header_entry(balance)})

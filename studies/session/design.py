@@ -43,7 +43,8 @@ from pydantic import Field, field_validator
 
 from motion_core.infrastructure.schema import Bool, ConfigModel
 
-__all__ = ["Fixation", "TrialDesign", "TrialPlan", "TrialView", "check_against_videos", "check_design", "merged", "plan_trial",
+__all__ = ["Fixation", "TrialDesign", "TrialPlan", "TrialView", "check_against_videos", "check_design", "header",
+           "merged", "plan_trial",
            "planned_columns", "with_repeats"]
 
 Seconds = Annotated[float, Field(strict=True, ge=0, le=600)]
@@ -154,6 +155,18 @@ def check_against_videos(study, facts: dict) -> None:
                 raise ConfigError(f"{key}.deadline_s: must be after min_view_loops "
                                   f"({design.min_view_loops} loop(s) of {stim.id} last {seconds:.2f} s); got "
                                   f"{design.deadline_s}", study.source)
+
+
+def header(study) -> dict:
+    """Each stimulus block's trial design, by block name, as the session header records it
+    (``SessionInfo.design``; the runner's and simulate's alike).
+
+    Parameters
+    ----------
+    study : studies.config.Study
+        The study.
+    """
+    return {b.name: study.design_of(b).model_dump(mode="json") for b in study.blocks if b.type != "questionnaire"}
 
 
 def merged(study_design: TrialDesign, block_design: TrialDesign | None) -> TrialDesign:

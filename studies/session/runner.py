@@ -383,15 +383,15 @@ class _Session:
 
 
 def design_header(study) -> dict:
-    """Each stimulus block's trial design (:mod:`studies.session.design`), by block name, as
-    the session header records it.
+    """Each stimulus block's trial design by block name, as the session header records it
+    (:func:`studies.session.design.header`).
 
     Parameters
     ----------
     study : studies.config.Study
         The study.
     """
-    return {b.name: study.design_of(b).model_dump(mode="json") for b in study.blocks if b.type != "questionnaire"}
+    return design.header(study)
 
 
 def _items_header(study) -> dict:
