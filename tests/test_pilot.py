@@ -143,3 +143,15 @@ def test_every_built_in_type_has_the_observer_simulate_uses():
     for name in ("additivity", "style", "recognition", "questionnaire"):
         answers, model = registry.get(name).observer()
         assert callable(answers) and type(model).__module__ == f"studies.{name}.simulate"
+
+
+def test_observer_answers_a_repeat_as_the_trial_it_repeats():
+    # a repeat's own index is the next free one, which in simulate's session may be another
+    # trial's repeat: the observer must answer the trial repeated, as simulate does
+    from studies.autopilot import Autopilot
+
+    pilot = Autopilot({"responses": {"default": "observer"}, "delay_s": 0.0})
+    pilot.observer = {0: "1", 1: "2", 7: "1"}   # 7: simulate's repeat of trial 0
+    pilot.begin("trial", trial_index=7, repeat_of=1, keys=["1", "2"], values=None, arrows=False, midpoint=0)
+    pilot.begin("trial", trial_index=0, repeat_of=None, keys=["1", "2"], values=None, arrows=False, midpoint=0)
+    assert [key for _, key in pilot.queue] == ["2", "return", "1", "return"]
