@@ -2,6 +2,7 @@
 interval, minimum viewing time, deadline with repeats and maximum presentation, in real
 PsychoPy sessions under Xvfb and in simulated ones; bad designs refused naming the key."""
 import dataclasses
+import json
 import os
 
 import pytest
@@ -155,6 +156,8 @@ def test_simulated_sessions_follow_the_design(tmp_path):
     analysed = load_sessions(tmp_path / "data")
     assert len(analysed) == len(rows) - len(late) and analysed["response"].notna().all()
     assert DataFolder(tmp_path / "data").display_timing.empty   # simulated sessions have no display timing
+    header = json.loads(next((tmp_path / "data" / f"sub-{ids[0]}").rglob("*_beh.json")).read_text())
+    assert header["SessionInfo"]["design"]["validation"]["deadline_s"] == 2.0   # as the runner's header records it
 
 
 @pytest.mark.parametrize("design, message", [
