@@ -57,9 +57,12 @@ def session_timing(pid: str, info: dict, table: pd.DataFrame) -> dict:
     dropped, repeated = numbers("dropped_frames"), numbers("repeated_frames")
     late = table["timed_out"].astype(str).str.lower() == "true" if "timed_out" in table else pd.Series(dtype=bool)
     # refreshes drawn in a trial: its answer time over its mean frame interval (the runner
-    # records no count); trials that lack either are left out of the share
+    # records no count); a timed-out trial has no answer time, but was drawn until its deadline
+    # (stimulus_shown_s) and its drops are counted: left out, it would inflate the share.
+    # Trials that lack both are left out of the share
     interval = numbers("frame_interval_mean_ms")
-    refreshes = (numbers("rt_s") * 1000 / interval.where(interval > 0)).where(dropped.notna())
+    seconds = numbers("rt_s").fillna(numbers("stimulus_shown_s").where(late)) if len(late) else numbers("rt_s")
+    refreshes = (seconds * 1000 / interval.where(interval > 0)).where(dropped.notna())
     drawn = float(refreshes.sum()) if refreshes.notna().any() else float("nan")
     backend = clock.get("keyboard_backend")
     pilot = info.get("autopilot")

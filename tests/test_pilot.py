@@ -155,3 +155,15 @@ def test_observer_answers_a_repeat_as_the_trial_it_repeats():
     pilot.begin("trial", trial_index=7, repeat_of=1, keys=["1", "2"], values=None, arrows=False, midpoint=0)
     pilot.begin("trial", trial_index=0, repeat_of=None, keys=["1", "2"], values=None, arrows=False, midpoint=0)
     assert [key for _, key in pilot.queue] == ["2", "return", "1", "return"]
+
+
+def test_a_timed_out_trial_counts_its_refreshes_in_the_dropped_share():
+    from analysis.display_timing import session_timing
+
+    # an answered trial of 1 s and a timed-out one shown 2 s, at 10 ms a refresh; the timed-out
+    # trial has no answer time, but its drops count, so its refreshes must too
+    table = pd.DataFrame({"dropped_frames": ["0", "3"], "rt_s": ["1.0", "n/a"], "frame_interval_mean_ms": ["10", "10"],
+                          "timed_out": ["false", "true"], "stimulus_shown_s": ["1.0", "2.0"],
+                          "repeat_of": ["n/a", "n/a"]})
+    row = session_timing("P001", {"session": 1}, table)
+    assert row["refreshes"] == 300 and row["dropped_percent"] == pytest.approx(1.0) and row["timed_out"] == 1
