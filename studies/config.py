@@ -152,13 +152,21 @@ class _BlockBase(ConfigModel):
     """This block's trial design (fixation, interval, minimum viewing time, deadline, ...): the study's
     ``design`` with the keys given here changed (:mod:`studies.session.design`)."""
 
-    def instruction_text(self) -> str:
-        """The instructions shown before the block: the file's, the text, or the default."""
+    def instruction_text(self, design: TrialDesign | None = None) -> str:
+        """The instructions shown before the block: the file's, the text, or the default.
+
+        Parameters
+        ----------
+        design : TrialDesign, optional
+            The block's trial design (:meth:`Study.design_of`): the default instructions
+            then say what it changes for the participant (a fixation, a time limit, a
+            stimulus that disappears, answers taken after a moment).
+        """
         if self.instructions_file:
             from .session.screens import markdown_as_text
 
             return markdown_as_text(read_text(self.instructions_file))
-        return self.instructions or default_instructions(self)
+        return self.instructions or default_instructions(self, design)
 
     @field_validator("stimuli")
     @classmethod
@@ -220,13 +228,17 @@ class RatingBlock(_BlockBase):
 Block = Annotated[Union[ChoiceBlock, RatingBlock, QuestionnaireBlock], Field(discriminator="type")]
 
 
-def default_instructions(block) -> str:
-    """What to do in a block and which keys to use, for a block without instructions.
+def default_instructions(block, design: TrialDesign | None = None) -> str:
+    """What to do in a block and which keys to use, for a block without instructions; with
+    the block's trial design, what it changes for the participant (without one, a design
+    with a deadline would be announced as "each repeats until you answer").
 
     Parameters
     ----------
     block : Block
         A stimulus block of the study (its ``type``, ``question``, ``choices``, ``scale``).
+    design : TrialDesign, optional
+        The block's trial design (:meth:`Study.design_of`); none: a trial as it always was.
     """
     question = block.question.replace("{class}", "...") if block.question else "a question"
     if block.type == "choice":
@@ -241,10 +253,22 @@ def default_instructions(block) -> str:
                f"the first arrow press starts in the middle, at {block.midpoint}")
     practice = (f" The first {block.practice} trial{'s are' if block.practice > 1 else ' is'} practice."
                 if block.practice else "")
-    return (f"You will see short animations of a moving figure, one at a time; each repeats until you answer. "
-            f"Under each one you are asked: {question} For each animation, {how}. Then press Return to confirm. "
-            f"You can change your answer until you confirm it. There are no right or wrong answers: give your "
-            f"first impression.{practice}")
+    design = design or TrialDesign()
+    shown = (f"each is shown for {design.max_presentation_s:g} seconds at most" if design.max_presentation_s else
+             "each repeats until you answer" if design.deadline_s is None else "each repeats while you answer")
+    before = (" Before each one a small mark shows where it will appear: look at it." if design.fixation.duration_s
+              else "")
+    wait = (" The answer line appears after a moment: watch the animation until then." if design.min_view_s
+            or design.min_view_loops else "")
+    limit = ""
+    if design.deadline_s is not None:
+        limit = (f" Confirm your answer within {design.deadline_s:g} seconds of the animation's start; after that "
+                 f"the next one comes" + (" and the one missed is shown again at the end of this part."
+                                          if design.repeat_timed_out else "."))
+    return (f"You will see short animations of a moving figure, one at a time; {shown}.{before} "
+            f"Under each one you are asked: {question} For each animation, {how}. Then press Return to confirm."
+            f"{wait}{limit} You can change your answer until you confirm it. There are no right or wrong answers: "
+            f"give your first impression.{practice}")
 
 
 def consent_form_file(value: str, info) -> str:

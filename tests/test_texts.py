@@ -233,3 +233,18 @@ def test_a_session_shows_the_configured_texts(folder, tmp_path, monkeypatch):
     assert prompts[0] == ("Gender:", None)
     assert ("Year of your degree (optional):", "Return: next (empty: skipped)") in prompts
     assert ("Your e-mail address (optional):", "Return: next (empty: skipped)") in prompts
+
+
+def test_default_instructions_say_what_the_trial_design_changes():
+    from studies.config import ChoiceBlock, default_instructions
+    from studies.session.design import TrialDesign
+
+    # the instructions read only the block's question, choices and practice
+    block = ChoiceBlock.model_construct(name="v", type="choice", question="Which?", choices=["a", "b"], practice=0)
+    plain = default_instructions(block)
+    assert "each repeats until you answer" in plain and "seconds" not in plain and "mark" not in plain
+    timed = default_instructions(block, TrialDesign.model_validate(
+        {"fixation": {"duration_s": 0.5}, "min_view_s": 1.0, "deadline_s": 6.5, "repeat_timed_out": True}))
+    assert "until you answer" not in timed and "within 6.5 seconds" in timed and "shown again" in timed
+    assert "small mark" in timed and "answer line appears after a moment" in timed
+    assert "for 3 seconds at most" in default_instructions(block, TrialDesign(max_presentation_s=3.0))

@@ -358,7 +358,7 @@ class _Session:
             block = study.block(trial.block)
             if block.name != current:
                 screens.message(screen, "instructions", part_heading(study, trial.block_index, first=current is None),
-                                block.instruction_text())
+                                _instructions(study, block))
                 current = block.name
             if isinstance(trial, ItemTrial):
                 self._item(screen, trial)
@@ -392,6 +392,12 @@ def design_header(study) -> dict:
         The study.
     """
     return design.header(study)
+
+
+def _instructions(study, block) -> str:
+    """A block's instructions; a stimulus block's default ones say what its trial design
+    changes for the participant (:func:`studies.config.default_instructions`)."""
+    return block.instruction_text() if block.type == "questionnaire" else block.instruction_text(study.design_of(block))
 
 
 def _items_header(study) -> dict:
@@ -467,7 +473,8 @@ def check_layouts(win, study, stimulus_size, consent) -> list:
               screens.text_field_page(win, labels.age, "34", "age must be a whole number")]
     pages += [screens.text_field_page(win, getattr(labels, name), "x" * 40, hint=texts.field_hint)
               for name in IDENTIFYING_FIELDS]
-    pages += [screens.message_page(win, "instructions", part_heading(study, k, first=k == 0), b.instruction_text())
+    pages += [screens.message_page(win, "instructions", part_heading(study, k, first=k == 0),
+                                  _instructions(study, b))
               for k, b in enumerate(study.blocks)]
     pages += [screens.message_page(win, "break", texts.break_title, texts.break_text),
               screens.message_page(win, "practice_end", texts.practice_end_title, texts.practice_end_text),
