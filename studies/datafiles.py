@@ -55,7 +55,7 @@ COLUMNS = {
     "changes": "how many times the answer was changed before it was confirmed",
     "loops_seen": "complete loops of the stimulus shown before confirmation",
     "onset_utc": "stimulus onset, ISO 8601 UTC",
-    "confirmed_utc": "time the answer was confirmed, ISO 8601 UTC",
+    "confirmed_utc": "time the answer was confirmed, ISO 8601 UTC (n/a: none, a timed-out trial)",
     "frame_interval_mean_ms": "mean interval between screen flips during the trial, milliseconds",
     "frame_interval_sd_ms": "standard deviation of those intervals, milliseconds",
     "dropped_frames": "flip intervals longer than 1.5 frame periods during the trial",

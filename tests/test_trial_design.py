@@ -102,7 +102,7 @@ def test_a_trial_not_answered_times_out_is_repeated_and_resumes(stimuli, tmp_pat
     assert [r["trial_index"] for r in rows] == ["0", "1"]
     late = rows[0]
     assert late["timed_out"] == "true" and late["response"] == "n/a" and late["rt_s"] == "n/a"
-    assert late["response_key"] == "n/a" and late["deadline_s"] == "2.0"
+    assert late["response_key"] == "n/a" and late["deadline_s"] == "2.0" and late["confirmed_utc"] == "n/a"
     assert float(late["stimulus_shown_s"]) >= 2.0 - REFRESH and late["answers_from_s"] != "n/a"
     loop_s = float(late["min_view_s"])
     assert 0.5 < loop_s < 2.0   # one loop of the stimulus, in seconds
@@ -146,6 +146,8 @@ def test_simulated_sessions_follow_the_design(tmp_path):
     late = [r for r in rows if r["timed_out"] == "true"]
     repeats = [r for r in rows if r["repeat_of"] != "n/a"]
     assert late and all(r["response"] == "n/a" and r["rt_s"] == "n/a" for r in late)
+    # as a real session records it: nothing confirmed; and a simulated participant pressed no key
+    assert all(r["confirmed_utc"] == "n/a" and r["first_rt_s"] == "n/a" for r in late)
     # every timed-out planned trial is repeated once, with the same answer, after the block's trials
     assert len(repeats) == sum(r["repeat_of"] == "n/a" for r in late)
     assert all(int(r["trial_index"]) >= 3 for r in repeats)

@@ -467,8 +467,8 @@ class TrialView:
                "answers_from_s": f"{self.answers_from:.4f}" if self.answers_from is not None else "n/a",
                "stimulus_shown_s": span(onset, self.hidden_flip or end), "early_keys": self.early_keys,
                "timed_out": timed_out, "repeat_of": self.repeat_of}
-        if timed_out:
-            out.update(response="n/a", response_key="n/a", response_source="n/a", rt_s="n/a")
+        if timed_out:   # nothing was confirmed (a first key pressed, if any, keeps its first_rt_s)
+            out.update(response="n/a", response_key="n/a", response_source="n/a", rt_s="n/a", confirmed_utc="n/a")
         return out
 
 
@@ -509,4 +509,6 @@ def planned_columns(plan: TrialPlan, repeat_of: int | None = None, *, timed_out:
     out = view.columns(timed_out=timed_out)
     for key in ("fixation_shown_s", "iti_shown_s", "answers_from_s", "stimulus_shown_s", "early_keys"):
         out[key] = "n/a"
+    if timed_out:   # a simulated participant who times out pressed no key at all
+        out.update(first_rt_s="n/a", changes=0)
     return out
