@@ -44,8 +44,13 @@ def rm_anova(data: pd.DataFrame, dv: str, within, subject: str) -> pd.DataFrame:
 
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)
-        aov = pg.rm_anova(data=data, dv=dv, within=within, subject=subject, correction=True, effsize="np2",
-                          detailed=isinstance(within, str))
+        try:
+            aov = pg.rm_anova(data=data, dv=dv, within=within, subject=subject, correction=True, effsize="np2",
+                              detailed=isinstance(within, str))
+        except ZeroDivisionError:   # Mauchly's test of residuals that do not vary (pingouin divides by 0)
+            aov = None
+        if aov is None or _no_residual(aov):
+            return _not_estimable(data, within, subject)
     aov = aov[aov["Source"] != "Error"]
     n = data[subject].nunique()
     rows = []
@@ -57,6 +62,35 @@ def rm_anova(data: pd.DataFrame, dv: str, within, subject: str) -> pd.DataFrame:
                      "epsilon": float(r.get("eps", 1.0)), "effect_size": r["np2"],
                      "effect_size_measure": "partial eta squared", "sphericity_W": w, "sphericity_p": p_spher,
                      **_correction(df1, n, w, p_spher, r)})
+    return pd.DataFrame(rows, columns=COLUMNS)
+
+
+NO_RESIDUAL = ("not estimable: the values do not vary beyond the condition and participant means (no residual "
+               "variance, e.g. participants who all gave the same answers)")
+
+
+def _no_residual(aov: pd.DataFrame) -> bool:
+    """Whether a one-way table's error sum of squares is nil next to the effect's (then F is
+    infinite or a rounding error's; pingouin's two-way table has no sums of squares)."""
+    if "SS" not in aov or not (aov["Source"] == "Error").any():
+        return False
+    error, total = float(aov.loc[aov["Source"] == "Error", "SS"].sum()), float(aov["SS"].sum())
+    return error <= 1e-12 * max(total, 1e-300)
+
+
+def _not_estimable(data: pd.DataFrame, within, subject: str) -> pd.DataFrame:
+    """The effects' rows (named as pingouin names them) with their degrees of freedom but
+    no test (:data:`NO_RESIDUAL`); computed here, as pingouin fails on such data."""
+    factors = [within] if isinstance(within, str) else list(within)
+    levels = {f: data[f].nunique() - 1 for f in factors}
+    effects = [(f, levels[f]) for f in factors]
+    if len(factors) == 2:
+        effects.append((" * ".join(factors), levels[factors[0]] * levels[factors[1]]))
+    n = data[subject].nunique()
+    rows = [{"effect": name, "F": np.nan, "df1": df1, "df2": (n - 1) * df1, "p": np.nan, "p_uncorrected": np.nan,
+             "correction": "none", "epsilon": np.nan, "effect_size": np.nan,
+             "effect_size_measure": "partial eta squared", "sphericity_W": np.nan, "sphericity_p": np.nan,
+             "sphericity": NO_RESIDUAL} for name, df1 in effects]
     return pd.DataFrame(rows, columns=COLUMNS)
 
 
