@@ -43,7 +43,8 @@ from pydantic import Field, field_validator
 
 from motion_core.infrastructure.schema import Bool, ConfigModel
 
-__all__ = ["Fixation", "TrialDesign", "TrialPlan", "TrialView", "check_against_videos", "check_design", "merged", "plan_trial",
+__all__ = ["Fixation", "TrialDesign", "TrialPlan", "TrialView", "check_against_videos", "check_design", "header",
+           "merged", "plan_trial",
            "planned_columns", "with_repeats"]
 
 Seconds = Annotated[float, Field(strict=True, ge=0, le=600)]
@@ -148,9 +149,24 @@ def check_against_videos(study, facts: dict) -> None:
         for stim in block.stimuli:
             seconds = design.min_view_loops * float(facts[str(stim.file)]["duration_s"])
             if seconds >= design.deadline_s:
-                raise ConfigError(f"blocks[{k}].design.deadline_s: must be after min_view_loops "
+                # the key where the deadline was given: the block's own design, else the study's
+                own = block.design is not None and "deadline_s" in block.design.model_fields_set
+                key = f"blocks[{k}].design" if own else "design"
+                raise ConfigError(f"{key}.deadline_s: must be after min_view_loops "
                                   f"({design.min_view_loops} loop(s) of {stim.id} last {seconds:.2f} s); got "
                                   f"{design.deadline_s}", study.source)
+
+
+def header(study) -> dict:
+    """Each stimulus block's trial design, by block name, as the session header records it
+    (``SessionInfo.design``; the runner's and simulate's alike).
+
+    Parameters
+    ----------
+    study : studies.config.Study
+        The study.
+    """
+    return {b.name: study.design_of(b).model_dump(mode="json") for b in study.blocks if b.type != "questionnaire"}
 
 
 def merged(study_design: TrialDesign, block_design: TrialDesign | None) -> TrialDesign:
@@ -422,8 +438,10 @@ class TrialView:
             self.hidden_flip = now
 
     def screen_info(self) -> dict:
-        """What the autopilot is told of the trial's timing: when answers are taken and the deadline."""
-        return {"answers_from_s": self.min_view_s, "deadline_s": self.plan.design.deadline_s}
+        """What the autopilot is told of the trial: when answers are taken, the deadline and
+        the trial a repeat repeats (an observer answers it as that trial)."""
+        return {"answers_from_s": self.min_view_s, "deadline_s": self.plan.design.deadline_s,
+                "repeat_of": self.repeat_of}
 
     # -- what the session file records -----------------------------------------------------
     def columns(self, *, timed_out: bool = False) -> dict:
@@ -449,8 +467,8 @@ class TrialView:
                "answers_from_s": f"{self.answers_from:.4f}" if self.answers_from is not None else "n/a",
                "stimulus_shown_s": span(onset, self.hidden_flip or end), "early_keys": self.early_keys,
                "timed_out": timed_out, "repeat_of": self.repeat_of}
-        if timed_out:
-            out.update(response="n/a", response_key="n/a", response_source="n/a", rt_s="n/a")
+        if timed_out:   # nothing was confirmed (a first key pressed, if any, keeps its first_rt_s)
+            out.update(response="n/a", response_key="n/a", response_source="n/a", rt_s="n/a", confirmed_utc="n/a")
         return out
 
 
@@ -491,4 +509,6 @@ def planned_columns(plan: TrialPlan, repeat_of: int | None = None, *, timed_out:
     out = view.columns(timed_out=timed_out)
     for key in ("fixation_shown_s", "iti_shown_s", "answers_from_s", "stimulus_shown_s", "early_keys"):
         out[key] = "n/a"
+    if timed_out:   # a simulated participant who times out pressed no key at all
+        out.update(first_rt_s="n/a", changes=0)
     return out
