@@ -53,13 +53,17 @@ def participant_rng(seed: int, pid: str):
     return np.random.default_rng([seed, int.from_bytes(pid.encode(), "little") % (2 ** 32)])
 
 
+RT_MEDIAN_S = 2.5
+"""A simulated answer's median time without a deadline, s (lognormal, sd 0.4 in log s)."""
+
+
 def _model_facts(model) -> dict:
     facts = asdict(model) if is_dataclass(model) else dict(getattr(model, "__dict__", {}))
     return json.loads(json.dumps(facts, default=str))
 
 
 def _row(study, trial, key, pid, t, rng, state, loop_s=None) -> tuple[dict, float]:
-    rt = float(rng.lognormal(np.log(2.5), 0.4))
+    rt = float(rng.lognormal(np.log(RT_MEDIAN_S), 0.4))
     designed = {}
     if isinstance(trial, ItemTrial):   # a questionnaire answer: ``key`` is the answer itself
         fields = item_row(trial, key, state)
@@ -88,8 +92,12 @@ def _designed(study, trial, pid, rt, loop_s) -> tuple[dict, float]:
 
     plan = plan_trial(study, trial, pid, 1)
     min_view = float(plan.design.min_view_s or plan.design.min_view_loops * (loop_s or 0.0))
-    rt = max(rt, min_view)
     deadline = plan.design.deadline_s
+    if deadline is not None and float(deadline) > min_view:
+        # a person with a time limit paces to it: the median answer at 40% of the time
+        # allowed after the minimum view, so about 1% come too late (lognormal sd 0.4)
+        rt = min_view + rt / RT_MEDIAN_S * 0.4 * (float(deadline) - min_view)
+    rt = max(rt, min_view)
     timed_out = deadline is not None and rt > deadline
     return planned_columns(plan, trial.repeat_of, timed_out=timed_out, min_view_s=min_view), \
         (float(deadline) if timed_out else rt)

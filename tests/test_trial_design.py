@@ -141,11 +141,13 @@ def test_simulated_sessions_follow_the_design(tmp_path):
         key: str = "2"
 
     answers = trial_answers(lambda model, study, pid, session, rng, trials: (lambda trial: model.key))
-    ids = simulate_sessions(path, 4, tmp_path / "data", answers=answers, model=Model(), seed=1)
+    # simulated people pace to the deadline (about 1% too late): 100 of them give a few timeouts
+    ids = simulate_sessions(path, 100, tmp_path / "data", answers=answers, model=Model(), seed=1)
     rows = [r for pid in ids for r in read_rows(next((tmp_path / "data" / f"sub-{pid}").rglob("*_beh.tsv")))]
     late = [r for r in rows if r["timed_out"] == "true"]
     repeats = [r for r in rows if r["repeat_of"] != "n/a"]
     assert late and all(r["response"] == "n/a" and r["rt_s"] == "n/a" for r in late)
+    assert len(late) < 0.05 * len(rows)   # a time limit paces the answers; it does not drop most of them
     # as a real session records it: nothing confirmed; and a simulated participant pressed no key
     assert all(r["confirmed_utc"] == "n/a" and r["first_rt_s"] == "n/a" for r in late)
     # every timed-out planned trial is repeated once, with the same answer, after the block's trials
