@@ -131,7 +131,7 @@ COLUMNS: dict[str, Column] = {
     "nominal_hz": _c("Nominal rate", "the monitor's nominal refresh (display.monitor.refresh_hz)", "Hz"),
     "timing_warnings": _c("Timing warnings", "warnings the runner gave before the first trial", kind="int"),
     "trials": _c("Trials", "trials with timing recorded", kind="int"),
-    "dropped_frames": _c("Dropped frames", "flip intervals over 1.5 refresh periods, over the session",
+    "dropped_frames": _c("Dropped frames", "stimulus frames a late flip skipped, over the session",
                          "frames", "int"),
     "dropped_frames_max": _c("Most in one trial", "the most dropped frames in one trial", "frames", "int"),
     # assumption checks

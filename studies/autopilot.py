@@ -12,6 +12,12 @@ A plan (JSON or dict)::
      "input": "keys",                           # or "mouse": ratings by clicking the slider,
                                                 #  item choices by clicking the option
      "delay_s": 0.05}                           # pause before each key
+
+Every key press is recorded with the time it was injected, on PsychoPy's clock
+(:attr:`Autopilot.injected`). A trial's keys go through the X server (XTEST) when the
+session gives the autopilot an injector (:attr:`Autopilot.xtest`: the ``ptb`` keyboard
+reads the X server, not the window's events), so they reach the keyboard device and the
+window as a real keyboard's do; everything else is dispatched to the window.
 """
 from __future__ import annotations
 
@@ -65,6 +71,9 @@ class Autopilot:
         self.queue = []  # (due time, key name, shift)
         self.seen = []   # (screen name, info) in the order the screens came up
         self._held = 0   # frames left while a mouse click is held
+        self.screen = None   # the screen answered now
+        self.injected = []   # (screen, key name, time injected on PsychoPy's clock, "xtest" | "pyglet")
+        self.xtest = None    # a studies.session.keys.XTestKeys for trials' keys, when the session gives one
 
     # -- what to press on each screen ---------------------------------------------------
     def begin(self, screen: str, **info) -> None:
@@ -80,6 +89,7 @@ class Autopilot:
             in :attr:`seen`.
         """
         self.seen.append((screen, {k: v for k, v in info.items() if k != "slider"}))
+        self.screen = screen
         if screen == "consent":
             keys = self._consent_keys(info)
         elif screen.startswith("field:"):
@@ -232,5 +242,18 @@ class Autopilot:
                                  "right": "RIGHT"}.get(base, base.upper() if base.isalpha()
                                                                           else f"_{base}"))
             mods = K.MOD_SHIFT if (shift or (len(name) == 1 and name.isupper())) else 0
-            win.winHandle.dispatch_event("on_key_press", symbol, mods)
-            win.winHandle.dispatch_event("on_key_release", symbol, mods)
+            self._press(win, name, symbol, mods)
+
+    def _press(self, win, name, symbol, mods) -> None:
+        """One key press and release, its time recorded: a trial's through XTEST when
+        there is an injector that has the key, else dispatched to the window."""
+        from psychopy import logging
+
+        xtest = self.xtest if self.screen == "trial" and not mods and self.xtest is not None else None
+        if xtest is not None and xtest.can_press(name):
+            self.injected.append((self.screen, name, logging.defaultClock.getTime(), "xtest"))
+            xtest.press(name)
+            return
+        self.injected.append((self.screen, name, logging.defaultClock.getTime(), "pyglet"))
+        win.winHandle.dispatch_event("on_key_press", symbol, mods)
+        win.winHandle.dispatch_event("on_key_release", symbol, mods)

@@ -47,15 +47,20 @@ COLUMNS = {
                    "out unless asked",
     "response_source": "keyboard or mouse (the rating slider)",
     "response_key": "the key of the confirmed answer",
-    "rt_s": "seconds from stimulus onset to the confirmed answer",
-    "first_rt_s": "seconds from stimulus onset to the first answer key",
+    "rt_s": "seconds from the stimulus's onset flip to the key that confirmed the answer (the keyboard's own time "
+            "of the key: SessionInfo.clock.keyboard_backend)",
+    "first_rt_s": "seconds from the stimulus's onset flip to the first answer (the key's or the mouse press's time)",
     "changes": "how many times the answer was changed before it was confirmed",
     "loops_seen": "complete loops of the stimulus shown before confirmation",
     "onset_utc": "stimulus onset, ISO 8601 UTC",
+    "onset_s": "stimulus onset on the session clock (SessionInfo.clock): the time of the first flip that shows the "
+               "stimulus, seconds",
     "confirmed_utc": "time the answer was confirmed, ISO 8601 UTC",
     "frame_interval_mean_ms": "mean interval between screen flips during the trial, milliseconds",
     "frame_interval_sd_ms": "standard deviation of those intervals, milliseconds",
-    "dropped_frames": "flip intervals longer than 1.5 frame periods during the trial",
+    "repeated_frames": "stimulus frames shown on more refreshes than planned, because a flip was late",
+    "dropped_frames": "stimulus frames never shown, because a flip was late (a questionnaire item's screen: flip "
+                      "intervals longer than 1.5 refresh periods)",
     "seed": "the study seed",
     "software_version": "affectlab version",
 }

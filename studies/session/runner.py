@@ -30,6 +30,7 @@ from motion_core.errors import ParameterError
 from ..config import check_participant_allowed, load_study
 from ..datafiles import SessionWriter, header_torn, read_rows, session_paths, sessions_of
 from .items import ItemState, choice_blocks, item_descriptions
+from .keys import XTestKeys, keyboard_device
 from . import preflight, screens, timing
 from .media import check_videos, load_frames, stimulus_label
 from .questionnaire import ask_item, item_progress, layout_pages
@@ -234,7 +235,7 @@ class _Session:
         self.where, self.pilot, self.experimenter = where, pilot, experimenter
         self.form, self.consent = consent_text(study, plan.trials, facts)
         self.stimulus_size = stimulus_pixels(study.display, where.screen_px)
-        self.writer, self.warnings, self.items = None, [], None
+        self.writer, self.warnings, self.items, self.clock = None, [], None, {}
 
     def run(self) -> SessionOutcome:
         from psychopy import logging, visual
@@ -244,13 +245,21 @@ class _Session:
         win = visual.Window(tuple(display.size), fullscr=self.where.fullscreen, screen=self.where.index, units="pix",
                             color=[c / 127.5 - 1 for c in display.background], allowGUI=False, winType="pyglet")
         try:
+            clock = timing.SessionClock()
             check_layouts(win, self.study, self.stimulus_size, self.consent)
             measured = timing.measure_refresh(win, display.monitor.refresh_hz)
             self.warnings = measured["warnings"] + timing.whole_frame_warnings(
                 [f["fps"] for f in self.facts.values()], display.monitor.refresh_hz)
             for w in self.warnings:
                 print(f"affectlab session: warning: {w}", file=sys.stderr)
-            screen = screens.Screen(win, self.pilot, display.monitor.refresh_hz)
+            device = keyboard_device()
+            pace = not measured["flips_wait_for_refresh"]
+            screen = screens.Screen(win, self.pilot, display.monitor.refresh_hz, pace=pace, device=device, clock=clock)
+            if self.pilot is not None and device.backend == "ptb":
+                self.pilot.xtest = XTestKeys.open()   # the ptb keyboard reads the X server, not the window
+            self.clock = {**clock.describe(), **device.describe(),
+                          "flips": ("paced to t0 + n / refresh_hz (they do not wait for the refresh)" if pace
+                                    else "wait for the display's vertical blank")}
             if self.plan.tsv.exists():
                 self.writer = SessionWriter.reopen(self.plan.tsv)
             elif not self._consent_and_create(screen, self._header(win, measured)):
@@ -263,6 +272,9 @@ class _Session:
         finally:
             if self.writer:
                 self.writer.close()
+            if getattr(self.pilot, "xtest", None) is not None:
+                self.pilot.xtest.close()
+                self.pilot.xtest = None
             win.close()
 
     def _outcome(self, status: str) -> SessionOutcome:
@@ -301,7 +313,7 @@ class _Session:
                            "monitor": display.monitor.model_dump(), "screen_px": list(self.where.screen_px),
                            "pixels_per_degree": pixels_per_degree(display, self.where.screen_px),
                            "stimulus_size_px": list(self.stimulus_size), **measured},
-                "timing_warnings": list(self.warnings), **_items_header(study)}
+                "clock": self.clock, "timing_warnings": list(self.warnings), **_items_header(study)}
 
     def _write(self, row: dict) -> None:
         """Append one answer with the session's fields; durable before it returns."""

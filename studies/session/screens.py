@@ -4,11 +4,13 @@ built by a ``*_page`` function (which the layout tests call at every window size
 shown by a loop that reads keys until the screen's answer is given.
 
 Keys are read through :class:`Screen`, which also lets the autopilot inject presses and
-typed text (tests, planning) along the path real keys take, and throttles flips to the
-display rate (Xvfb has no vertical sync).
+typed text (tests, planning) along the path real keys take, gives a trial's keys their
+device times (:mod:`studies.session.keys`), and paces flips to the display rate when
+flips do not wait for the vertical blank (Xvfb).
 """
 from __future__ import annotations
 
+import math
 import time
 
 from motion_core.errors import AffectlabError, ParameterError
@@ -23,12 +25,35 @@ class SessionAborted(AffectlabError):
 
 
 class Screen:
-    """The window, key and text input (through the autopilot when there is one) and a
-    flip throttled to ``refresh_hz``."""
+    """The window, key and text input (through the autopilot when there is one) and its
+    flip.
 
-    def __init__(self, win, pilot, refresh_hz: float = 60.0):
+    Parameters
+    ----------
+    win : psychopy.visual.Window
+        The session window.
+    pilot : studies.autopilot.Autopilot or None
+        The autopilot that answers, if any.
+    refresh_hz : float, default 60.0
+        The display's refresh rate.
+    pace : bool, default True
+        Pace flips to ``refresh_hz`` (:meth:`flip`): for a display whose flips do not wait
+        for the vertical blank (``flips_wait_for_refresh`` of
+        :func:`studies.session.timing.measure_refresh`).
+    device : studies.session.keys.KeyDevice, optional
+        Where a trial's keys get their times (:meth:`timed_keys`); the window's own
+        event times without one.
+    clock : studies.session.timing.SessionClock, optional
+        The session clock (onsets are recorded on it); a new one by default.
+    """
+
+    def __init__(self, win, pilot, refresh_hz: float = 60.0, *, pace: bool = True, device=None, clock=None):
+        from .timing import SessionClock
+
         self.win, self.pilot, self.refresh_hz = win, pilot, refresh_hz
-        self._last = time.perf_counter()
+        self.pace, self.device, self.clock = pace, device, clock or SessionClock()
+        self._t0, self._n = None, 0   # the pacing schedule: flip n at t0 + n / refresh_hz
+        self._stamps = []   # (name, window time) of the keys the last keys() call returned
         self._typed = []   # ("text", characters) and ("key", "return" | "backspace"), in the order typed
         self._carry = False   # typing given back by a text field, for the next text field
         win.winHandle.push_handlers(on_text=self._on_text, on_key_press=self._on_key)
@@ -68,10 +93,20 @@ class Screen:
 
         if self.pilot:
             self.pilot.tick(self.win)
-        keys = event.getKeys(modifiers=True)
-        if any(k == "escape" for k, _ in keys):
+        stamped = event.getKeys(modifiers=True, timeStamped=True)
+        if any(k == "escape" for k, _, _ in stamped):
             raise SessionAborted("session aborted with Escape")
-        return keys
+        self._stamps = [(k, t) for k, _, t in stamped]
+        return [(k, mods) for k, mods, _ in stamped]
+
+    def timed_keys(self):
+        """Key presses since the last call, as ``(name, time)``: the keyboard device's
+        time of each (PsychoPy's clock), or the window's when the device has none of it
+        (see :mod:`studies.session.keys`); Escape aborts."""
+        self.keys()
+        if self.device is None:
+            return list(self._stamps)
+        return [(k, self.device.stamp(k, t)) for k, t in self._stamps]
 
     def typing(self) -> list:
         """What was typed since the last call, in order: ``("text", characters)`` (any
@@ -92,11 +127,31 @@ class Screen:
         self._carry = True
 
     def flip(self):
-        wait = 1.0 / self.refresh_hz - (time.perf_counter() - self._last)
-        if wait > 0:
-            time.sleep(wait)
-        self.win.flip()
-        self._last = time.perf_counter()
+        """Flip the window; returns the flip's time (PsychoPy's clock). Paced, flip n
+        waits for ``t0 + n / refresh_hz``: an absolute schedule, so pacing error never
+        accumulates; a flip called under half a period late goes at once as flip n
+        (nothing to wait for on a display without vertical blank), one called later
+        takes the next tick still ahead, as a missed vertical blank does."""
+        if self.pace:
+            from psychopy import logging
+
+            period, now = 1.0 / self.refresh_hz, logging.defaultClock.getTime()
+            if self._t0 is None:
+                self._t0, self._n = now, 0
+            else:
+                n = self._n + 1
+                if now - (self._t0 + n * period) > 0.5 * period:
+                    n = math.ceil((now - self._t0) / period)
+                self._n = n
+                wait = self._t0 + n * period - now
+                if wait > 0:
+                    time.sleep(wait)
+        t = self.win.flip()
+        if t is None:   # a window with waitBlanking off returns no time
+            from psychopy import logging
+
+            t = logging.defaultClock.getTime()
+        return t
 
 
 # -- consent -----------------------------------------------------------------------------

@@ -3,6 +3,12 @@
 The answer can be set and changed with number keys, the arrow keys (wide scales: the
 first press sets the midpoint) or the mouse slider; :class:`Answer` keeps what was chosen,
 how and when, and :func:`run_trial` returns the row the session file records.
+
+Timing is flip-locked: the onset is the time of the first flip that shows the stimulus;
+each flip shows the stimulus frame planned for the refresh it is due on
+(:func:`studies.session.timing.planned_frame`), and a late flip's repeated and skipped
+frames are counted; reaction times are the keyboard device's time of the key (or the
+mouse's press) minus the onset flip's.
 """
 from __future__ import annotations
 
@@ -11,23 +17,35 @@ import time
 
 from consent.registry import now_iso
 
+from .keys import last_click_time
 from .layout import Page
+from .timing import FrameLog, planned_frame
 from .trials import StimulusTrial
 
 DROPPED_FRAME = 1.5   # an interval over 1.5 frame periods counts as a dropped frame
 
 
 class Answer:
-    """The participant's current answer in one trial."""
+    """The participant's current answer in one trial.
 
-    def __init__(self, onset: float):
-        self.onset = onset
+    Parameters
+    ----------
+    onset : float
+        The screen's onset, on ``clock``.
+    clock : callable, default time.perf_counter
+        The clock answers are timed on when no time is given.
+    """
+
+    def __init__(self, onset: float, clock=time.perf_counter):
+        self.onset, self.clock = onset, clock
         self.key: str | None = None
         self.source = ""
         self.first_rt: float | None = None
         self.changes = 0
+        self.confirmed: float | None = None   # when it was confirmed, on the same clock
+        self.given = onset   # when the current answer was given
 
-    def set(self, key: str, source: str) -> None:
+    def set(self, key: str, source: str, t: float | None = None) -> None:
         """Take ``key`` as the current answer, counting a change of an earlier one and the
         time to the first.
 
@@ -37,12 +55,25 @@ class Answer:
             The answer's key (a choice's number, a rating).
         source : str
             How it was given: ``"keyboard"`` or ``"mouse"``.
+        t : float, optional
+            When it was given (the key's or the click's own time); now by default.
         """
         if self.key is not None and key != self.key:
             self.changes += 1
         self.key, self.source = key, source
+        self.given = self.clock() if t is None else t
         if self.first_rt is None:
-            self.first_rt = time.perf_counter() - self.onset
+            self.first_rt = self.given - self.onset
+
+    def confirm(self, t: float | None = None) -> None:
+        """The answer is confirmed at ``t`` (the Return key's time); now by default.
+
+        Parameters
+        ----------
+        t : float, optional
+            When it was confirmed.
+        """
+        self.confirmed = self.clock() if t is None else t
 
 
 def answer_labels(block) -> str:
@@ -147,38 +178,115 @@ def run_trial(screen, trial: StimulusTrial, block, frames, fps: float, *, stimul
     win = screen.win
     win.frameIntervals = []
     win.recordFrameIntervals = True
-    onset, onset_utc = time.perf_counter(), now_iso()
-    answer = Answer(onset)
+    if screen.device is not None:
+        screen.device.clear()   # keys of earlier screens
+        screen.device.reset_on_flip(win)   # PsychoPy's own key rt counts from the onset flip
+    shown = frame_stims(win, image, frames)
+    texts = AnswerTexts(win, answer_text, [f"Your answer: {_value(block, k)} (Return to confirm)"
+                                           for k in (block.values() or allowed)])
+    log, answer, onset_utc = FrameLog(fps, screen.refresh_hz), None, None
     while True:
-        image.image = frames[int((time.perf_counter() - onset) * fps) % len(frames)]
+        frame = planned_frame(log.next_refresh(), fps, screen.refresh_hz)   # the frame due on the next refresh
+        page.draw("stimulus", "answer")
+        shown[frame % len(frames)].draw()
+        texts.draw(f"Your answer: {_value(block, answer.key)} (Return to confirm)"
+                   if answer is not None and answer.key is not None else " ")
+        flipped = screen.flip()
+        log.flipped(flipped, frame)
+        if answer is None:   # the onset flip: the first that shows the stimulus
+            onset_utc, answer = now_iso(), Answer(flipped, screen.clock.psychopy_now)
         if slider is not None:
             rated = slider.getRating()
             if rated is not None and str(int(rated)) != answer.key:
-                answer.set(str(int(rated)), "mouse")
-        for key, _ in screen.keys():
+                click = last_click_time()   # the press that set it, if it came after the last answer
+                answer.set(str(int(rated)), "mouse", click if click > answer.given else flipped)
+        for key, t in screen.timed_keys():
+            if t < answer.onset:
+                continue   # pressed before the stimulus was on the screen: not an answer to it
             if key in allowed:
-                answer.set(_step(block, answer, key) if not block.number_keys else key, "keyboard")
+                answer.set(_step(block, answer, key) if not block.number_keys else key, "keyboard", t)
                 if slider is not None:
                     slider.rating = int(answer.key)  # the marker follows the keys
             elif key == "return" and answer.key is not None:
+                answer.confirm(t)
                 win.recordFrameIntervals = False
                 return _row(trial, block, answer, onset_utc, fps, len(frames), screen.refresh_hz,
-                            [1000 * i for i in win.frameIntervals])
-        answer_text.text = (f"Your answer: {_value(block, answer.key)} (Return to confirm)"
-                            if answer.key is not None else " ")
-        page.draw()
-        screen.flip()
+                            [1000 * i for i in win.frameIntervals], log, screen.clock.of(answer.onset))
 
 
-def _row(trial, block, answer: Answer, onset_utc, fps, n_frames, refresh_hz, intervals) -> dict:
+def frame_stims(win, image, frames) -> list:
+    """One ``ImageStim`` per stimulus frame, where the page's ``image`` is: each frame's
+    texture is made before the onset, because making one (PsychoPy converts and uploads
+    the picture) takes milliseconds, too long to do between two refreshes.
+
+    Parameters
+    ----------
+    win : psychopy.visual.Window
+        The session window.
+    image : psychopy.visual.ImageStim
+        The page's stimulus element (its size and position are used).
+    frames : list of PIL.Image.Image
+        The frames.
+    """
+    from psychopy import visual
+
+    return [visual.ImageStim(win, image=f, size=image.size, units="pix", pos=image.pos) for f in frames]
+
+
+class AnswerTexts:
+    """The answer line's texts, laid out before the onset (laying out a new text takes
+    PsychoPy milliseconds, too long between two refreshes); a wide scale's are laid out
+    when first shown.
+
+    Parameters
+    ----------
+    win : psychopy.visual.Window
+        The session window.
+    like : psychopy.visual.TextStim
+        The page's answer line (its place, size, colour and font are used).
+    texts : list of str
+        The texts laid out now (at most :attr:`AHEAD`).
+    """
+
+    AHEAD = 12
+
+    def __init__(self, win, like, texts):
+        self.win, self.like, self.stims = win, like, {}
+        for text in [" "] + list(texts)[:self.AHEAD]:
+            self._stim(text)
+
+    def _stim(self, text):
+        from psychopy import visual
+
+        if text not in self.stims:
+            like = self.like
+            self.stims[text] = visual.TextStim(self.win, text=text, height=like.height, wrapWidth=like.wrapWidth,
+                                               color=like.color, bold=like.bold, units="pix", font=like.font,
+                                               alignText=like.alignText, anchorHoriz=like.anchorHoriz, pos=like.pos)
+        return self.stims[text]
+
+    def draw(self, text: str) -> None:
+        """Draw ``text`` where the answer line is.
+
+        Parameters
+        ----------
+        text : str
+            One of the texts (another is laid out now).
+        """
+        self._stim(text).draw()
+
+
+def _row(trial, block, answer: Answer, onset_utc, fps, n_frames, refresh_hz, intervals, log, onset_s) -> dict:
     stim = trial.stimulus
     return {"block": block.name, "trial_index": trial.trial_index, "practice": trial.practice,
             "stimulus_id": stim.id, "class": stim.cls, "condition": stim.condition or "n/a",
             "regions": stim.regions or "n/a", "question_type": block.type, "response": _value(block, answer.key),
-            **answer_timing(answer, onset_utc, fps, n_frames, refresh_hz, intervals)}
+            **answer_timing(answer, onset_utc, fps, n_frames, refresh_hz, intervals, frames=log.counts(),
+                            onset_s=onset_s)}
 
 
-def answer_timing(answer: Answer, onset_utc, fps, n_frames, refresh_hz, intervals) -> dict:
+def answer_timing(answer: Answer, onset_utc, fps, n_frames, refresh_hz, intervals, *, frames=None,
+                  onset_s=None) -> dict:
     """How an answer was given and the timing of its screen, as the session file records
     them (``n_frames`` 0: nothing looped, ``loops_seen`` is n/a).
 
@@ -196,13 +304,21 @@ def answer_timing(answer: Answer, onset_utc, fps, n_frames, refresh_hz, interval
         The screen's refresh rate; an interval over 1.5 refreshes counts as a dropped frame.
     intervals : list of float
         The screen's frame intervals, ms.
+    frames : (int, int), optional
+        Stimulus frames repeated and dropped (:meth:`~studies.session.timing.FrameLog.counts`);
+        without them, dropped frames are the intervals over 1.5 refreshes, repeated n/a.
+    onset_s : float, optional
+        The onset flip's time on the session clock; n/a without it.
     """
-    rt = time.perf_counter() - answer.onset
+    rt = (answer.clock() if answer.confirmed is None else answer.confirmed) - answer.onset
     intervals = intervals or [0.0]
+    late = sum(i > DROPPED_FRAME * 1000 / refresh_hz for i in intervals)
     return {"response_source": answer.source, "response_key": answer.key, "rt_s": f"{rt:.4f}",
             "first_rt_s": f"{answer.first_rt:.4f}" if answer.first_rt is not None else "n/a",
             "changes": answer.changes, "loops_seen": int(rt * fps // n_frames) if n_frames else "n/a",
             "onset_utc": onset_utc, "confirmed_utc": now_iso(),
             "frame_interval_mean_ms": f"{statistics.fmean(intervals):.3f}",
             "frame_interval_sd_ms": f"{statistics.pstdev(intervals):.3f}",
-            "dropped_frames": sum(i > DROPPED_FRAME * 1000 / refresh_hz for i in intervals)}
+            "onset_s": "n/a" if onset_s is None else f"{onset_s:.6f}",
+            "repeated_frames": "n/a" if frames is None else frames[0],
+            "dropped_frames": late if frames is None else frames[1]}
