@@ -70,30 +70,31 @@ def test_pacing_keeps_an_absolute_schedule():
     hz, work = 50.0, {10: 0.022, 12: 0.022, 14: 0.022, 20: 0.032, 30: 0.07}
     win = _FakeWin(work)
     screen = Screen(win, None, hz, pace=True)
-    called = []
+    called, ticks = [], []
     for k in range(45):
         time.sleep(work.get(k, 0.0005))
         called.append(logging.defaultClock.getTime())
         screen.flip()
+        ticks.append(screen.tick)
     t0, period = win.times[0], 1 / hz
-    slot, went_at_once, waited = 0, 0, 0
+    slot, went_at_once, waited, overshoot = 0, 0, 0, []
     for k in range(1, 45):
         due = t0 + (slot + 1) * period     # the next tick of the absolute schedule
         late = (called[k] - due) / period
         if late <= 0.5:    # on time, or a little late: this flip is that tick's
             slot += 1
-        else:              # over half a period late: the next tick still ahead, never the schedule moved
+        else:              # over half a period late: the next tick still ahead; the schedule never moves
             slot = math.ceil((called[k] - t0) / period)
+        assert ticks[k] == slot, (k, late)
         target = t0 + slot * period
-        if late > 0:       # nothing to wait for: it went at once
-            went_at_once += late <= 0.5
-            assert win.times[k] - called[k] < 0.2 * period + (target - called[k] if late > 0.5 else 0)
-        else:              # it waited for its tick (a loaded machine wakes a sleeper some ms late)
-            waited += 1
-            assert 0 <= win.times[k] - target < 0.4 * period, k
+        went_at_once += 0 < late <= 0.5
+        waited += late <= 0
+        # never before its tick: at its tick, or at once when that has passed
+        assert win.times[k] >= min(target, called[k]) - 1e-4
+        overshoot.append(win.times[k] - max(target, called[k]))
     assert waited >= 30 and went_at_once >= 1   # most flips waited for their ticks; a little late went at once
-    # the schedule never slipped: the last flips are on ticks of t0 + n / hz
-    assert abs((win.times[-1] - t0) / period - round((win.times[-1] - t0) / period)) < 0.4
+    # sleep's overshoot (a loaded machine wakes a sleeper late, up to 15 ms seen) is not carried on
+    assert sorted(overshoot)[len(overshoot) // 2] < 0.25 * period
 
 
 @pytest.fixture(scope="module")

@@ -52,7 +52,7 @@ class Screen:
 
         self.win, self.pilot, self.refresh_hz = win, pilot, refresh_hz
         self.pace, self.device, self.clock = pace, device, clock or SessionClock()
-        self._t0, self._n = None, 0   # the pacing schedule: flip n at t0 + n / refresh_hz
+        self._t0, self.tick = None, 0   # the pacing schedule: flip n at t0 + n / refresh_hz; the last flip's n
         self._stamps = []   # (name, window time) of the keys the last keys() call returned
         self._typed = []   # ("text", characters) and ("key", "return" | "backspace"), in the order typed
         self._carry = False   # typing given back by a text field, for the next text field
@@ -137,12 +137,12 @@ class Screen:
 
             period, now = 1.0 / self.refresh_hz, logging.defaultClock.getTime()
             if self._t0 is None:
-                self._t0, self._n = now, 0
+                self._t0, self.tick = now, 0
             else:
-                n = self._n + 1
+                n = self.tick + 1
                 if now - (self._t0 + n * period) > 0.5 * period:
                     n = math.ceil((now - self._t0) / period)
-                self._n = n
+                self.tick = n
                 wait = self._t0 + n * period - now
                 if wait > 0:
                     time.sleep(wait)
