@@ -19,6 +19,7 @@ import statistics
 
 TOLERANCE = 0.05
 BLOCKING = 0.5   # flips that take at least half a nominal period wait for the refresh
+LATE = 1.5   # a flip interval over 1.5 refresh periods: a late flip
 GRID_SLACK = 0.2   # refreshes: how far a timestamp may seem early of its refresh (the grid not yet found)
 
 
