@@ -14,10 +14,10 @@ A plan (JSON or dict)::
      "delay_s": 0.05}                           # pause before each key
 
 Every key press is recorded with the time it was injected, on PsychoPy's clock
-(:attr:`Autopilot.injected`). A trial's keys go through the X server (XTEST) when the
-session gives the autopilot an injector (:attr:`Autopilot.xtest`: the ``ptb`` keyboard
-reads the X server, not the window's events), so they reach the keyboard device and the
-window as a real keyboard's do; everything else is dispatched to the window.
+(:attr:`Autopilot.injected`). Keys are dispatched to the window (their recorded time is
+the dispatch's); given an injector (:attr:`Autopilot.xtest`, as the flip-timing test
+does), a trial's keys go through the X server (XTEST) instead, so that they reach the
+``ptb`` keyboard device, which reads the X server, as a real keyboard's do.
 """
 from __future__ import annotations
 

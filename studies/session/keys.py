@@ -16,8 +16,11 @@ never counts, and a trial's Return is consumed by the trial, never seen by the n
 screen); :meth:`KeyDevice.stamp` gives each one the device's time of the same key.
 
 Keys the autopilot dispatches through pyglet reach the window but not PsychHID, which
-reads the X server; :class:`XTestKeys` presses keys through the X server's XTEST
-extension instead (Xvfb has it), so that they reach both, as a real keyboard's do.
+reads the X server: their time is the window's, which is the moment they were
+dispatched. :class:`XTestKeys` presses keys through the X server's XTEST extension
+instead (Xvfb has it), so that they reach both, as a real keyboard's do; sessions do not
+use it (an XTEST key goes to whichever window has the focus, and two sessions may share
+a display), the flip-timing test and ``benchmarks/display_timing.py`` do.
 """
 from __future__ import annotations
 
@@ -83,7 +86,7 @@ class KeyDevice:
                 press._affectlab_seen = True   # a key reported down, then again when released
                 self._pending.append((press.name, float(press.tDown)))
 
-    def stamp(self, name: str, window_time: float) -> float:
+    def stamp(self, name: str, window_time: float, *, wait: bool = True) -> float:
         """The device's time of the key ``name`` the window got at ``window_time`` (both
         on PsychoPy's clock); the window's own time when the device has no such key.
 
@@ -93,10 +96,13 @@ class KeyDevice:
             The key's name, as PsychoPy's event module gives it.
         window_time : float
             When the window dispatched it.
+        wait : bool, default True
+            Wait up to :data:`MATCH_WAIT_S` for the device's copy (False: keys only the
+            window gets, such as the autopilot's dispatched ones).
         """
         import time
 
-        give_up = time.perf_counter() + (MATCH_WAIT_S if self.kb is not None else 0.0)
+        give_up = time.perf_counter() + (MATCH_WAIT_S if self.kb is not None and wait else 0.0)
         while True:
             self._poll()
             for k, (key, t) in enumerate(self._pending):

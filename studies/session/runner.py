@@ -30,7 +30,7 @@ from motion_core.errors import ParameterError
 from ..config import check_participant_allowed, load_study
 from ..datafiles import SessionWriter, header_torn, read_rows, session_paths, sessions_of
 from .items import ItemState, choice_blocks, item_descriptions
-from .keys import XTestKeys, keyboard_device
+from .keys import keyboard_device
 from . import preflight, screens, timing
 from .media import check_videos, load_frames, stimulus_label
 from .questionnaire import ask_item, item_progress, layout_pages
@@ -255,9 +255,9 @@ class _Session:
             device = keyboard_device()
             pace = not measured["flips_wait_for_refresh"]
             screen = screens.Screen(win, self.pilot, display.monitor.refresh_hz, pace=pace, device=device, clock=clock)
-            if self.pilot is not None and device.backend == "ptb":
-                self.pilot.xtest = XTestKeys.open()   # the ptb keyboard reads the X server, not the window
             self.clock = {**clock.describe(), **device.describe(),
+                          **({"autopilot_keys": "dispatched to the window (the keyboard device does not see "
+                                                "them): timed when dispatched"} if self.pilot else {}),
                           "flips": ("paced to t0 + n / refresh_hz (they do not wait for the refresh)" if pace
                                     else "wait for the display's vertical blank")}
             if self.plan.tsv.exists():
@@ -272,9 +272,6 @@ class _Session:
         finally:
             if self.writer:
                 self.writer.close()
-            if getattr(self.pilot, "xtest", None) is not None:
-                self.pilot.xtest.close()
-                self.pilot.xtest = None
             win.close()
 
     def _outcome(self, status: str) -> SessionOutcome:

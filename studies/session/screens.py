@@ -106,7 +106,9 @@ class Screen:
         self.keys()
         if self.device is None:
             return list(self._stamps)
-        return [(k, self.device.stamp(k, t)) for k, t in self._stamps]
+        # the autopilot's keys dispatched to the window never reach the device: no waiting for them
+        wait = self.pilot is None or getattr(self.pilot, "xtest", None) is not None
+        return [(k, self.device.stamp(k, t, wait=wait)) for k, t in self._stamps]
 
     def typing(self) -> list:
         """What was typed since the last call, in order: ``("text", characters)`` (any
