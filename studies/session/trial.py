@@ -173,17 +173,17 @@ def run_trial(screen, trial: StimulusTrial, block, frames, fps: float, *, stimul
     image, answer_text = page.get("stimulus"), page.get("answer")
     slider = page.get("slider") if block.type == "rating" else None
     allowed = block.keys()
+    win = screen.win
+    shown = frame_stims(win, image, frames)   # before the screen begins: the autopilot times its keys from then
+    texts = AnswerTexts(win, answer_text, [f"Your answer: {_value(block, k)} (Return to confirm)"
+                                           for k in (block.values() or allowed)])
     screen.begin("trial", trial_index=trial.trial_index, keys=allowed, slider=slider, values=block.values(),
                  arrows=not block.number_keys, midpoint=getattr(block, "midpoint", 0))
-    win = screen.win
     win.frameIntervals = []
     win.recordFrameIntervals = True
     if screen.device is not None:
         screen.device.clear()   # keys of earlier screens
         screen.device.reset_on_flip(win)   # PsychoPy's own key rt counts from the onset flip
-    shown = frame_stims(win, image, frames)
-    texts = AnswerTexts(win, answer_text, [f"Your answer: {_value(block, k)} (Return to confirm)"
-                                           for k in (block.values() or allowed)])
     log, answer, onset_utc = FrameLog(fps, screen.refresh_hz), None, None
     while True:
         frame = planned_frame(log.next_refresh(), fps, screen.refresh_hz)   # the frame due on the next refresh
