@@ -16,6 +16,11 @@ from pathlib import Path
 
 import pytest
 
+# psychtoolbox's PsychHID (the sessions' 'ptb' keyboard) keeps a thread on the X display that exits the
+# process with status 1 when pytest-xvfb stops Xvfb, whatever the tests' outcome: sessions under test read
+# keys from the window's events; tests/test_flip_timing.py runs the ptb keyboard in a child process
+os.environ.setdefault("AFFECTLAB_KEYBOARD", "event")
+
 ROOT = Path(__file__).resolve().parents[1]
 SHARED_DATA = Path(os.environ.get("AFFECTLAB_SHARED_DATA", ROOT.parent / "shared" / "data"))
 BANDAI = SHARED_DATA / "bandai"

@@ -5,7 +5,9 @@ each flip, so the test sees what was shown), and keys injected by the autopilot 
 times. The onset is the trial's first flip; each on-time flip shows the frame planned
 for its refresh; the runner's own code makes no flip late (its CPU time between two flips
 never reaches a refresh, and half a refresh in the median); repeated and dropped frames
-are what the display showed; RTs are the injected keys' times minus the onset flip."""
+are what the display showed; RTs are the injected keys' times minus the onset flip (to
+1 ms through the window's events; through PsychHID, whose thread a loaded machine
+delays, to a refresh)."""
 import math
 import os
 import time
@@ -98,14 +100,10 @@ def test_pacing_keeps_an_absolute_schedule():
 
 
 @pytest.fixture(scope="module")
-def study_and_trial(tmp_path_factory):
+def study_path(tmp_path_factory):
     if not os.environ.get("DISPLAY"):
         pytest.skip("no X display: install Xvfb (pytest-xvfb starts it) to run PsychoPy windows")
-    from studies.config import load_study
-
-    study = load_study(make_study(tmp_path_factory.mktemp("flip")))
-    trial = next(t for t in study.trials("P001", 1) if study.block(t.block).type == "choice")
-    return study, trial
+    return make_study(tmp_path_factory.mktemp("flip"))
 
 
 class TickDisplay:
@@ -182,6 +180,18 @@ class FlipPilot:
         return pilot
 
 
+def _child(study_path, hz, at, backend, queue):
+    """Run one trial in a child process (the ptb keyboard's PsychHID thread must end with
+    its process, before pytest-xvfb stops Xvfb) and send back what the test checks."""
+    os.environ.pop("AFFECTLAB_KEYBOARD", None)
+    from studies.config import load_study
+
+    study = load_study(study_path)
+    trial = next(t for t in study.trials("P001", 1) if study.block(t.block).type == "choice")
+    row, flips, measured, pilot, screen, device = _run(study, trial, hz, at, backend)
+    queue.put((row, flips, measured, pilot.injected, screen.clock.zero, screen.pace, device.backend))
+
+
 def _run(study, trial, hz, at, backend):
     from psychopy import visual
 
@@ -215,14 +225,20 @@ def _run(study, trial, hz, at, backend):
 
 @pytest.mark.parametrize("hz,at,backend", [(144, (200, 400, 600), "device"), (60, (30, 60, 90), "device"),
                                            (60, (30, 60, 90), "event")])
-def test_onsets_frames_and_rts_are_flip_locked(study_and_trial, hz, at, backend):
-    study, trial = study_and_trial
-    row, flips, measured, pilot, screen, device = _run(study, trial, hz, at, backend)
-    assert measured["flips_wait_for_refresh"] and not screen.pace   # the swap blocks: the runner does not pace
+def test_onsets_frames_and_rts_are_flip_locked(study_path, hz, at, backend):
+    import multiprocessing
+
+    context = multiprocessing.get_context("spawn")
+    queue = context.Queue()
+    child = context.Process(target=_child, args=(study_path, hz, at, backend, queue))
+    child.start()
+    row, flips, measured, injected, zero, paced, device_backend = queue.get(timeout=240)
+    child.join(60)
+    assert measured["flips_wait_for_refresh"] and not paced   # the swap blocks: the runner does not pace
     assert measured["flip_interval_median_ms"] > 0.9 * 1000 / hz
     first = flips[0]
     # the onset is the time of the trial's first flip, which shows the stimulus's first frame
-    assert abs(float(row["onset_s"]) - screen.clock.of(first["t"])) < 1e-5
+    assert abs(float(row["onset_s"]) - (first["t"] - zero)) < 1e-5
     assert first["grey"] == pytest.approx(grey(0), abs=2)
     shown = [round((f["grey"] - 20) / 7) for f in flips]
     ticks = [f["tick"] - first["tick"] for f in flips]
@@ -244,12 +260,18 @@ def test_onsets_frames_and_rts_are_flip_locked(study_and_trial, hz, at, backend)
     assert (int(row["repeated_frames"]), int(row["dropped_frames"])) == truth.counts()
     assert (int(row["repeated_frames"]) == 0) == (not late)
     # RTs: the injected keys' own times minus the onset flip
-    keys = [(name, t, how) for screen_name, name, t, how in pilot.injected if screen_name == "trial"]
+    keys = [(name, t, how) for screen_name, name, t, how in injected if screen_name == "trial"]
     assert [k[0] for k in keys] == ["1", "2", "return"]      # another answer first, then 2, then confirm
-    assert {k[2] for k in keys} == ({"xtest"} if device.backend == "ptb" else {"pyglet"})
-    assert abs(float(row["first_rt_s"]) - (keys[0][1] - first["t"])) < 0.001
-    assert abs(float(row["rt_s"]) - (keys[2][1] - first["t"])) < 0.001
+    assert {k[2] for k in keys} == ({"xtest"} if device_backend == "ptb" else {"pyglet"})
+    # the window stamps a dispatched key at once; PsychHID's thread stamps an X key 0.2-0.6 ms after it on an
+    # idle machine, later on a loaded one (this one ran at a load of 11 on 2 cores: up to 6.5 ms seen, on a
+    # trial's first key); past 5 ms the window's time (the next flip's) is taken: at most a refresh
+    tolerance = 0.001 if device_backend == "event" else 1 / hz
+    errors = [float(row["first_rt_s"]) - (keys[0][1] - first["t"]), float(row["rt_s"]) - (keys[2][1] - first["t"])]
+    assert all(-0.0002 < e < tolerance for e in errors), errors   # never before the press (0.1 ms rounding)
     assert row["response_key"] == "2" and row["changes"] == 1
-    print(f"{hz} Hz, {device.backend}: {len(flips)} flips, {len(late)} late (none by the runner; its code "
+    assert device_backend == ("event" if backend == "event" else "ptb")
+    print(f"{hz} Hz, {device_backend}: {len(flips)} flips, {len(late)} late (none by the runner; its code "
           f"{1000 * runner[len(runner) // 2]:.2f} ms a frame, at most {1000 * runner[-1]:.2f}), "
-          f"rt {row['rt_s']} s vs injected {keys[2][1] - first['t']:.4f} s")
+          f"rt {row['rt_s']} s vs injected {keys[2][1] - first['t']:.4f} s; key errors "
+          f"{', '.join(f'{1000 * e:.2f}' for e in errors)} ms")

@@ -121,9 +121,13 @@ _DEVICE: list = []   # the process's KeyDevice: PsychoPy's keyboard is one per p
 
 def keyboard_device() -> KeyDevice:
     """The process's :class:`KeyDevice`, opened on first use (PsychoPy fixes a process's
-    keyboard backend the first time a Keyboard is made)."""
+    keyboard backend the first time a Keyboard is made); ``AFFECTLAB_KEYBOARD=event``
+    chooses the window's events (the test suite sets it: PsychHID keeps a thread on the X
+    display that ends the process with status 1 when pytest-xvfb stops Xvfb)."""
+    import os
+
     if not _DEVICE:
-        _DEVICE.append(KeyDevice())
+        _DEVICE.append(KeyDevice("event" if os.environ.get("AFFECTLAB_KEYBOARD") == "event" else None))
     return _DEVICE[0]
 
 
