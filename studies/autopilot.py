@@ -29,6 +29,12 @@ keep their planned answers; ``fields`` the plan gives win over the observer's ag
 gender. The session stays a real one (a pilot is not simulated: :mod:`consent.provenance`),
 and its header records the autopilot (``"autopilot"``: how it answered), which every
 analysis reports (:func:`analysis.reporting.report_analysis`).
+
+Every key press is recorded with the time it was injected, on PsychoPy's clock
+(:attr:`Autopilot.injected`). Keys are dispatched to the window (their recorded time is
+the dispatch's); given an injector (:attr:`Autopilot.xtest`, as the flip-timing test
+does), a trial's keys go through the X server (XTEST) instead, so that they reach the
+``ptb`` keyboard device, which reads the X server, as a real keyboard's do.
 """
 from __future__ import annotations
 
@@ -142,6 +148,9 @@ class Autopilot:
         planned = sum(k not in ("default", "seed") for k in responses)
         how = default if default in ("observer", "random") else "plan"
         return {"responses": how, "planned_trials": planned, "input": self.plan["input"], **self.observer_facts}
+        self.screen = None   # the screen answered now
+        self.injected = []   # (screen, key name, time injected on PsychoPy's clock, "xtest" | "pyglet")
+        self.xtest = None    # a studies.session.keys.XTestKeys for trials' keys, when the session gives one
 
     # -- what to press on each screen ---------------------------------------------------
     def begin(self, screen: str, **info) -> None:
@@ -157,6 +166,7 @@ class Autopilot:
             in :attr:`seen`.
         """
         self.seen.append((screen, {k: v for k, v in info.items() if k != "slider"}))
+        self.screen = screen
         if screen == "consent":
             keys = self._consent_keys(info)
         elif screen.startswith("field:"):
@@ -333,5 +343,18 @@ class Autopilot:
                                  "right": "RIGHT"}.get(base, base.upper() if base.isalpha()
                                                                           else f"_{base}"))
             mods = K.MOD_SHIFT if (shift or (len(name) == 1 and name.isupper())) else 0
-            win.winHandle.dispatch_event("on_key_press", symbol, mods)
-            win.winHandle.dispatch_event("on_key_release", symbol, mods)
+            self._press(win, name, symbol, mods)
+
+    def _press(self, win, name, symbol, mods) -> None:
+        """One key press and release, its time recorded: a trial's through XTEST when
+        there is an injector that has the key, else dispatched to the window."""
+        from psychopy import logging
+
+        xtest = self.xtest if self.screen == "trial" and not mods and self.xtest is not None else None
+        if xtest is not None and xtest.can_press(name):
+            self.injected.append((self.screen, name, logging.defaultClock.getTime(), "xtest"))
+            xtest.press(name)
+            return
+        self.injected.append((self.screen, name, logging.defaultClock.getTime(), "pyglet"))
+        win.winHandle.dispatch_event("on_key_press", symbol, mods)
+        win.winHandle.dispatch_event("on_key_release", symbol, mods)

@@ -305,7 +305,7 @@ class TrialView:
         self.answers_from = None
         self.early_keys = 0
         self._showing = True
-        self._onset, self._lag, self._refresh_hz = time.perf_counter(), 0.0, 60.0
+        self._refresh_hz = 60.0
 
     # -- before the stimulus -------------------------------------------------------------
     def lead_in(self, screen, loop_s: float, prepare=None, at=(0, 0)) -> None:
@@ -360,11 +360,10 @@ class TrialView:
                 return
 
     # -- during the stimulus ---------------------------------------------------------------
-    # ``elapsed`` is the caller's time since its onset; the design counts from the onset's flip,
-    # when the stimulus appeared: the lag between the two is measured at that flip
+    # ``elapsed`` is the caller's time since the onset flip, when the stimulus appeared
+    # (:func:`~studies.session.trial.run_trial` takes the onset on the flip); 0 before it
     def _on_screen(self, elapsed: float) -> float:
-        self._onset = time.perf_counter() - elapsed
-        return 0.0 if self.onset_flip is None else elapsed - self._lag
+        return 0.0 if self.onset_flip is None else elapsed
 
     def answers_taken(self, elapsed: float) -> bool:
         """True once an answer may be given: the stimulus shown for the minimum viewing
@@ -433,7 +432,6 @@ class TrialView:
         now = time.perf_counter()
         if self.onset_flip is None:
             self.onset_flip = now
-            self._lag = now - self._onset
         if not self._showing and self.hidden_flip is None:
             self.hidden_flip = now
 

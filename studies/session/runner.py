@@ -32,6 +32,7 @@ from ..counterbalance import assign, header_entry, list_cell
 from ..texts import Texts, consent_counts, part_heading, study_title, task_summary
 from ..datafiles import SessionWriter, header_torn, read_rows, session_paths, sessions_of
 from .items import ItemState, choice_blocks, item_descriptions
+from .keys import keyboard_device
 from . import design, preflight, screens, timing
 from .media import check_videos, load_frames, stimulus_label
 from .questionnaire import ask_item, item_progress, layout_pages
@@ -252,7 +253,7 @@ class _Session:
         self.where, self.pilot, self.experimenter = where, pilot, experimenter
         self.form, self.consent = consent_text(study, plan.trials, facts)
         self.stimulus_size = stimulus_pixels(study.display, where.screen_px)
-        self.writer, self.warnings, self.items = None, [], None
+        self.writer, self.warnings, self.items, self.clock = None, [], None, {}
         self.balance = assign(study, plan.pid)   # the block order and list Study.trials used
 
     def run(self) -> SessionOutcome:
@@ -263,13 +264,21 @@ class _Session:
         win = visual.Window(tuple(display.size), fullscr=self.where.fullscreen, screen=self.where.index, units="pix",
                             color=[c / 127.5 - 1 for c in display.background], allowGUI=False, winType="pyglet")
         try:
+            clock = timing.SessionClock()
             check_layouts(win, self.study, self.stimulus_size, self.consent)
             measured = timing.measure_refresh(win, display.monitor.refresh_hz)
             self.warnings = measured["warnings"] + timing.whole_frame_warnings(
                 [f["fps"] for f in self.facts.values()], display.monitor.refresh_hz)
             for w in self.warnings:
                 print(f"affectlab session: warning: {w}", file=sys.stderr)
-            screen = screens.Screen(win, self.pilot, display.monitor.refresh_hz)
+            device = keyboard_device()
+            pace = not measured["flips_wait_for_refresh"]
+            screen = screens.Screen(win, self.pilot, display.monitor.refresh_hz, pace=pace, device=device, clock=clock)
+            self.clock = {**clock.describe(), **device.describe(),
+                          **({"autopilot_keys": "dispatched to the window (the keyboard device does not see "
+                                                "them): timed when dispatched"} if self.pilot else {}),
+                          "flips": ("paced to t0 + n / refresh_hz (they do not wait for the refresh)" if pace
+                                    else "wait for the display's vertical blank")}
             if self.plan.tsv.exists():
                 self.writer = SessionWriter.reopen(self.plan.tsv)
             elif not self._consent_and_create(screen, self._header(win, measured)):
@@ -322,8 +331,8 @@ class _Session:
                            "monitor": display.monitor.model_dump(), "screen_px": list(self.where.screen_px),
                            "pixels_per_degree": pixels_per_degree(display, self.where.screen_px),
                            "stimulus_size_px": list(self.stimulus_size), **measured},
-                "timing_warnings": list(self.warnings), "design": design_header(study), **_items_header(study),
-                **header_entry(self.balance)}
+                "clock": self.clock, "timing_warnings": list(self.warnings), "design": design_header(study),
+                **_items_header(study), **header_entry(self.balance)}
 
     def _write(self, row: dict) -> None:
         """Append one answer with the session's fields; durable before it returns."""
