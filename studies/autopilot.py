@@ -93,6 +93,9 @@ class Autopilot:
         self._held = 0   # frames left while a mouse click is held
         self.observer = None   # trial index -> the observer's answer, once :meth:`start` knows the participant
         self.observer_facts = {}
+        self.screen = None   # the screen answered now
+        self.injected = []   # (screen, key name, time injected on PsychoPy's clock, "xtest" | "pyglet")
+        self.xtest = None    # a studies.session.keys.XTestKeys for trials' keys, when the session gives one
 
     @property
     def answers_as_observer(self) -> bool:
@@ -148,9 +151,6 @@ class Autopilot:
         planned = sum(k not in ("default", "seed") for k in responses)
         how = default if default in ("observer", "random") else "plan"
         return {"responses": how, "planned_trials": planned, "input": self.plan["input"], **self.observer_facts}
-        self.screen = None   # the screen answered now
-        self.injected = []   # (screen, key name, time injected on PsychoPy's clock, "xtest" | "pyglet")
-        self.xtest = None    # a studies.session.keys.XTestKeys for trials' keys, when the session gives one
 
     # -- what to press on each screen ---------------------------------------------------
     def begin(self, screen: str, **info) -> None:
