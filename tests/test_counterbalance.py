@@ -1,7 +1,7 @@
 """Counterbalancing across participants (studies.counterbalance): the squares, the
 config's errors, 24 participants balanced through the runner's own planning and
-simulate's files, a few real autopilot sessions recording their order and list, and the
-reports' counts."""
+simulate's files, and through 24 real autopilot sessions recording their order and list,
+and the reports' counts."""
 import copy
 import json
 import math
@@ -289,34 +289,49 @@ def test_a_participant_without_a_number_is_refused_before_a_window_opens(base):
         study.trials("ADA", 1)
 
 
-def test_a_real_session_records_its_block_order_and_list(base, tmp_path, monkeypatch):
-    """A real autopilot session of P004 (the second block order and the second list: both
-    differ from P001's): the header's counterbalance, every row's counterbalance_list, the
-    blocks in the header's order and each item in its list's condition, as planned. (One
-    session: each costs 12-40 s here, mostly the consent pages' layout, so the 24 are
-    checked through the same planning above.)"""
+@pytest.mark.slow
+def test_24_real_autopilot_sessions_use_every_order_and_list_equally_often(base, tmp_path, monkeypatch):
+    """24 real PsychoPy sessions (in this process, under Xvfb; the autopilot answers): each
+    header's counterbalance and every row's counterbalance_list are what the runner's
+    planning gives, the blocks come in the header's order with each item in its list's
+    condition, and over the 24 every block order and list is used equally often (6 each),
+    as the report's balance table, read from the real files, says."""
+    from analysis.balance import balance_table
+    from analysis.datafolder import DataFolder
     from studies.autopilot import Autopilot
     from studies.datafiles import read_rows
     from studies.session.runner import run_session
 
     from .autopilot_helpers import need_display
+    from .test_trial_design import SHORT_FORM
 
     need_display()
     monkeypatch.setenv("AFFECTLAB_KEY_FILE", str(tmp_path / "key"))
+    (base / "short_form.md").write_text(SHORT_FORM)   # one page: the shipped form is paged at every start
+    spec = balanced_spec()
+    spec["consent_form"] = "short_form.md"
     path = base / "real.yaml"
-    path.write_text(json.dumps(balanced_spec()))
+    path.write_text(json.dumps(spec))
     study = load_study(path)
-    pilot = Autopilot({"consent": "agree", "fields": {"gender": "female", "age": "30"},
-                       "responses": {"default": "random", "seed": 1}, "delay_s": 0.005})
-    outcome = run_session(path, participant="P004", data_dir=tmp_path / "data", autopilot=pilot)
-    assert outcome.status == "completed"
-    rows = read_rows(outcome.data_file)
-    header = json.loads(open(outcome.data_file.replace(".tsv", ".json")).read())["SessionInfo"]["counterbalance"]
-    assert (header["scheme"], header["order"], header["list"], header["lists"]) == ("williams", 2, 2, 2)
-    blocks = [r["block"] for r in rows]
-    assert sorted(set(blocks), key=blocks.index) == header["block_order"] == ["ratings", "validation"]
-    assert {r["counterbalance_list"] for r in rows} == {"2"} and len(rows) == 3
-    shown = {r["stimulus_id"].split("_")[0]: r["condition"] for r in rows if r["block"] == "ratings"}
-    assert shown == header["conditions"]["ratings"] == _items_conditions(study, "P004")
-    first = assign(study, "P001")
-    assert list(first.block_order) != header["block_order"] and first.conditions != header["conditions"]
+    cells = Counter()
+    for k in range(1, 25):
+        pid = f"P{k:03d}"
+        pilot = Autopilot({"consent": "agree", "fields": {"gender": "female", "age": "30"},
+                           "responses": {"default": "random", "seed": k}, "delay_s": 0.0})
+        outcome = run_session(path, participant=pid, data_dir=tmp_path / "data", autopilot=pilot)
+        assert outcome.status == "completed" and outcome.participant_id == pid
+        rows = read_rows(outcome.data_file)
+        header = json.loads(open(outcome.data_file.replace(".tsv", ".json")).read())["SessionInfo"]["counterbalance"]
+        planned = assign(study, pid)
+        assert (header["scheme"], header["order"], header["list"], header["lists"]) == \
+            ("williams", planned.order, planned.list, 2)
+        blocks = [r["block"] for r in rows]
+        assert sorted(set(blocks), key=blocks.index) == header["block_order"] == list(planned.block_order)
+        assert {r["counterbalance_list"] for r in rows} == {str(planned.list)} and len(rows) == 3
+        shown = {r["stimulus_id"].split("_")[0]: r["condition"] for r in rows if r["block"] == "ratings"}
+        assert shown == header["conditions"]["ratings"] == _items_conditions(study, pid)
+        cells[header["order"], header["list"]] += 1
+    assert cells == {(o, li): 6 for o in (1, 2) for li in (1, 2)}
+    table = balance_table(DataFolder(tmp_path / "data"))
+    assert list(table.data["list_1"]) == [6, 6, 12] and list(table.data["list_2"]) == [6, 6, 12]
+    assert "equally often (6 each)" in table.notes[0]
