@@ -24,6 +24,7 @@ from __future__ import annotations
 import argparse
 import base64
 import html
+import io
 import json
 import platform
 import random
@@ -130,8 +131,12 @@ def figure(intervals_ms, nominal_hz, latencies, path: Path) -> None:
         ax.set_title(f"Key-to-record latency, {len(latencies)} injected presses")
         ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    from motion_core.infrastructure.storage import replace_file
+
+    buffer = io.BytesIO()   # written whole or not at all
+    fig.savefig(buffer, format="png", dpi=110)
     plt.close(fig)
+    replace_file(path, buffer.getvalue(), mode=0o644)
 
 
 def page(facts: dict, png: Path, path: Path) -> None:
@@ -156,8 +161,24 @@ keyboard did on the day.</p>
 """, mode=0o644)
 
 
+def _checked_output(out: Path) -> str:
+    """The output folder's state by the project's output rule (new, empty or an earlier
+    check's; anything else, or a link out of it, refused in one line with exit status 2)
+    before a window opens."""
+    from motion_core.errors import ParameterError
+    from motion_core.infrastructure.outputs import MARKER, is_output_of, output_state
+
+    try:
+        return output_state(out, ours=lambda f: is_output_of(f, "display_timing"), what="display timing check",
+                            flag="--out", marker=MARKER)
+    except ParameterError as exc:
+        print(f"display_timing: {exc}", file=sys.stderr)
+        raise SystemExit(2) from None
+
+
 def main():
     args = _args()
+    state = _checked_output(Path(args.out))
     from psychopy import logging, visual
 
     from studies.session import timing
@@ -169,7 +190,9 @@ def main():
         win = visual.Window(tuple(args.size), fullscr=args.fullscreen, screen=args.screen, units="pix",
                             color=[-1, -1, -1], allowGUI=False, winType="pyglet")
     except Exception as exc:  # noqa: BLE001 - no display: one line, exit 2
-        sys.exit(f"display_timing: cannot open a window ({type(exc).__name__}: {exc}); is there a display?")
+        print(f"display_timing: cannot open a window ({type(exc).__name__}: {exc}); is there a display?",
+              file=sys.stderr)
+        raise SystemExit(2) from None
     try:
         measured = timing.measure_refresh(win, args.refresh_hz)
         device = keyboard_device()
@@ -183,8 +206,13 @@ def main():
         win.close()
     intervals = [1000 * (b - a) for a, b in zip(times, times[1:])]
     period = 1000 / args.refresh_hz
+    from motion_core.infrastructure.outputs import clear_folder, mark_output, replacing
+
     out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
+    if state == "earlier":   # only an earlier check's own files are replaced
+        replacing("display timing check", out)
+        clear_folder(out)
+    mark_output(out, "display_timing")
     png, html_path = out / "display_timing.png", out / "display_timing.html"
     figure(intervals, args.refresh_hz, latencies, png)
     med = statistics.median(intervals)

@@ -61,3 +61,18 @@ def test_a_quick_run_prints_its_json_line(script, tmp_path):
     ratio = facts["ratio"]
     assert isinstance(ratio, (int, float)) and math.isfinite(ratio) and ratio > 0, (script.name, ratio)
     assert isinstance(facts["baseline"], str) and facts["baseline"], script.name
+
+
+def test_the_display_check_writes_only_into_its_own_folder(tmp_path):
+    """A folder of other things is refused in one line, exit 2, before a window opens, and
+    left as it was (the output rule of motion_core.infrastructure.outputs)."""
+    foreign = tmp_path / "study_data"
+    foreign.mkdir()
+    (foreign / "display_timing.png").write_text("a participant's file")
+    proc = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "display_timing.py"), "--quick", "--out",
+                           str(foreign)], env={**os.environ, "PYTHONPATH": str(ROOT)}, capture_output=True,
+                          text=True, timeout=QUICK_SECONDS)
+    assert proc.returncode == 2 and "Traceback" not in proc.stderr
+    assert len(proc.stderr.strip().splitlines()) == 1 and "holds no earlier display timing check" in proc.stderr
+    assert [p.name for p in foreign.iterdir()] == ["display_timing.png"]
+    assert (foreign / "display_timing.png").read_text() == "a participant's file"
