@@ -3,25 +3,16 @@ interval, minimum viewing time, deadline with repeats and maximum presentation, 
 PsychoPy sessions under Xvfb and in simulated ones; bad designs refused naming the key."""
 import dataclasses
 import json
-import os
 
 import pytest
 import yaml
 
 from consent.forms import REQUIRED_SECTIONS
 
-from .study_fixture import make_study, study_spec
+from .study_fixture import study_spec
+from .test_session_flow import stimuli  # noqa: F401 - the module's built stimuli (a fixture)
 
 REFRESH = 1 / 60   # the study's nominal refresh: the screen flips at most this often
-
-
-@pytest.fixture(scope="module")
-def stimuli(tmp_path_factory):
-    if not os.environ.get("DISPLAY"):
-        pytest.skip("no X display: install Xvfb (pytest-xvfb starts it) to run PsychoPy sessions")
-    folder = tmp_path_factory.mktemp("design")
-    make_study(folder)
-    return folder
 
 
 SHORT_FORM = "---\ntitle: A short form\nresearchers: Dr R\nethics: REB 42\n---\n" + "".join(
