@@ -118,3 +118,27 @@ def test_schema_study_prints_the_json_schema_from_the_wheel(installed):
     _, _, env, work = installed
     schema = json.loads(_run([sys.executable, "-m", "studies", "schema", "study"], cwd=work, env=env).stdout)
     assert schema["type"] == "object" and "blocks" in schema["properties"]
+
+
+def test_the_wheel_runs_as_a_zipped_install(installed):
+    """The wheel file itself on PYTHONPATH (a zipped install: zipimport, no files on disk):
+    the shipped files are still found, as temporary copies (importlib.resources.as_file),
+    file by file, which Python 3.11 allows where a folder would not be."""
+    wheel, _, env, work = installed
+    zipped = dict(env, PYTHONPATH=str(wheel))
+    code = ("import json, studies\n"
+            "from studies.reproduce import ch9\n"
+            "from studies.reproduce.published import load_published\n"
+            "from studies.questionnaire.config import load_questionnaire\n"
+            "from consent.forms import example_form_path\n"
+            "print(json.dumps({'module': studies.__file__, 'examples': [str(ch9.PV_EXAMPLE), str(ch9.CASE_EXAMPLE)],\n"
+            "  'blocks': len(load_questionnaire(ch9.PV_EXAMPLE).blocks), 'form': example_form_path().read_text()[:40],\n"
+            "  'chapters': len(load_published().chapters)}))\n")
+    facts = json.loads(_run([sys.executable, "-c", code], cwd=work, env=zipped).stdout)
+    assert facts["module"].startswith(str(wheel)), facts["module"]      # imported from inside the zip
+    # copies named after their file (importlib.resources.as_file adds a random prefix)
+    assert [p.endswith(n) for p, n in zip(facts["examples"], ("perceptual_validity.yaml", "case_study.yaml"))] == \
+        [True, True] and not any(p.startswith(str(wheel)) for p in facts["examples"])
+    assert facts["blocks"] == 3 and facts["chapters"] == 6 and facts["form"].strip()
+    out = _run([sys.executable, "-m", "studies", "reproduce", "--help"], cwd=work, env=zipped).stdout
+    assert out.startswith("usage: affectlab reproduce")

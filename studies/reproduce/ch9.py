@@ -30,9 +30,10 @@ from .registry import KEEP_SESSIONS, Chapter, Part, prune_sessions
 from .results import FigureOut, PartResult, Reproduced, summarise
 from motion_core.infrastructure.docs import fill_doc
 
-EXAMPLES = shipped_path("studies.questionnaire", "examples")
-PV_EXAMPLE = EXAMPLES / "perceptual_validity.yaml"
-CASE_EXAMPLE = EXAMPLES / "case_study.yaml"
+# Each example as a file of its own: a folder of a zipped install cannot be had as a path
+# before Python 3.12 (importlib.resources.as_file), a file can.
+PV_EXAMPLE = shipped_path("studies.questionnaire", "examples/perceptual_validity.yaml")
+CASE_EXAMPLE = shipped_path("studies.questionnaire", "examples/case_study.yaml")
 PUNCH = "dataset-1_punch_normal_001.bvh"
 FACE_MISSING = ("the face cases were iFACE animations (Fig. 9.4), which affectlab cannot make; the case study's face "
                 "block takes the lab's own videos")
@@ -278,7 +279,7 @@ def build_case_study(ctx, folder) -> tuple[Path, dict, str]:
                      for cid, (walk, sub) in cases.items()]
     study_dir = folder / "study"
     shutil.rmtree(study_dir, ignore_errors=True)
-    report = build_questionnaire(validate_questionnaire(spec, base=EXAMPLES, source=str(CASE_EXAMPLE)), study_dir,
+    report = build_questionnaire(validate_questionnaire(spec, base=CASE_EXAMPLE.parent, source=str(CASE_EXAMPLE)), study_dir,
                                  progress=False)
     return study_dir, report, missing, motion
 
