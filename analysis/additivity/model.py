@@ -25,6 +25,7 @@ import pandas as pd
 from scipy import stats
 
 from analysis.confusion import confusion_table
+from analysis.csv_columns import read_csv
 from motion_core.errors import DataFileError
 from motion_core.infrastructure.docs import fill_doc
 
@@ -67,26 +68,35 @@ def from_sessions(trials: pd.DataFrame) -> AdditivityData:
     return AdditivityData(val.reset_index(drop=True), rat.reset_index(drop=True))
 
 
+CSV_COLUMNS = ("participant_id", "class", "condition", "regions", "rating", "validation_sequence",
+               "validation_perceived")
+"""The columns :func:`from_csv` reads (what ``--columns`` may map another tool's onto)."""
+
+
 def from_csv(path) -> AdditivityData:
     """Ratings collected elsewhere: one row per rating with ``participant_id``, ``class``,
     ``condition`` (or ``regions`` such as "H+T"; "neutral" and "full" for the anchors) and
     ``rating``; validation answers as rows with ``validation_sequence`` and
-    ``validation_perceived`` (other columns empty). Raises :class:`DataFileError`
-    naming the file and line.
+    ``validation_perceived`` (other columns empty). Rows without a rating (another tool's
+    instruction screens, say) are skipped. Raises :class:`DataFileError` naming the file
+    and line.
 
     Parameters
     ----------
-    path : str or Path
-        The ratings CSV.
+    path : str, Path or analysis.csv_columns.MappedCSV
+        The ratings CSV; a :class:`~analysis.csv_columns.MappedCSV` names which of its
+        columns are the ones above (a PsychoPy or jsPsych export as it is).
+
+    See Also
+    --------
+    analysis.csv_columns.parse_columns : the mapping as ``--columns`` gives it.
     """
-    try:
-        df = pd.read_csv(path, dtype={"participant_id": str})
-    except (OSError, UnicodeDecodeError, pd.errors.ParserError, pd.errors.EmptyDataError) as exc:
-        raise DataFileError(f"cannot read ratings CSV: {exc}", path) from None
+    df = read_csv(path, dtype={"participant_id": str})
     missing = {"participant_id", "class", "rating"} - set(df.columns)
     if missing:
         raise DataFileError(f"missing column(s) {', '.join(sorted(missing))}; need participant_id, class, "
-                            f"condition (or regions), rating", path)
+                            f"condition (or regions), rating (another tool's names: --columns SOURCE=TARGET,...)",
+                            path)
     if "condition" not in df.columns:
         if "regions" not in df.columns:
             raise DataFileError("need a 'condition' or a 'regions' column", path)
