@@ -266,7 +266,8 @@ class DataFolder:
     def display_timing(self) -> pd.DataFrame:
         """Display timing per session, from the session headers and files
         (:func:`analysis.display_timing.session_timing` reads it): ``participant_id``,
-        ``session``, ``measured_hz`` and ``nominal_hz`` (the frame rate measured at the start
+        ``session``, ``setting`` ("lab", or "online (PLATFORM)"), ``browser`` and ``window``
+        (an online session's, empty in the lab), ``measured_hz`` and ``nominal_hz`` (the frame rate measured at the start
         and the monitor's refresh), ``timing_warnings`` (how many the runner gave before the
         first trial), ``keyboard_backend`` (the header's ``clock.keyboard_backend``, "not
         recorded" when absent), ``autopilot`` (how the autopilot answered, "no" for a person),

@@ -1,6 +1,7 @@
-"""The display timing every report shows, in one place: per session the measured and
-nominal refresh, the trials' dropped and repeated frames, the keyboard backend and the
-autopilot, with a warning when timing was not what the study specifies.
+"""The display timing every report shows, in one place: per session where it ran (the
+lab, or online with its browser and window), the measured and nominal refresh, the
+trials' dropped and repeated frames, the keyboard backend and the autopilot, with a
+warning when timing was not what the study specifies.
 
 :attr:`analysis.datafolder.DataFolder.display_timing` reads the table from the session
 headers and files; :func:`add_timing` (through :meth:`analysis.htmlreport.HtmlReport.finish`,
@@ -25,13 +26,63 @@ TRIAL_FRAMES = 3
 """Warn when one trial dropped, or repeated, more than this many frames."""
 NOT_RECORDED = "not recorded"
 
-TIMING_COLUMNS = ["participant_id", "session", "measured_hz", "nominal_hz", "timing_warnings", "keyboard_backend",
+TIMING_COLUMNS = ["participant_id", "session", "setting", "browser", "window", "measured_hz", "nominal_hz", "timing_warnings", "keyboard_backend",
                   "autopilot", "trials", "refreshes", "dropped_frames", "dropped_percent", "dropped_frames_max",
                   "trials_with_drops", "repeated_frames", "repeated_frames_max", "timed_out", "repeats"]
 """The columns of the display timing table, one row per session."""
 SHOWN = tuple(c for c in TIMING_COLUMNS if c not in ("refreshes", "timing_warnings"))
 """The columns the page shows (the summary gives the refreshes, the warnings the sessions
-that started with one; the CSV has all): narrow enough for a laptop's screen."""
+that started with one; the CSV has all): narrow enough for a laptop's screen. Where every
+session ran in the lab, the setting, browser and window columns are left off the page."""
+ONLINE_ONLY = ("setting", "browser", "window")
+
+
+LAB = "lab"
+
+
+def browser_name(user_agent: str) -> str:
+    """A browser's name, major version, system and kind of device from its user-agent
+    string, e.g. ``"Firefox 128, Windows 10, desktop"``, by ua-parser's rules (the
+    maintained ones of the uap-core project, not a pattern of ours); ``"unknown"`` for a
+    string they do not know.
+
+    Parameters
+    ----------
+    user_agent : str
+        The ``navigator.userAgent`` the page sent.
+
+    Examples
+    --------
+    >>> browser_name("Mozilla/5.0 (iPhone; CPU iPhone OS 17_4 like Mac OS X) AppleWebKit/605.1.15 "
+    ...              "(KHTML, like Gecko) Version/17.4 Mobile/15E148 Safari/604.1")
+    'Mobile Safari 17, iOS 17, iPhone'
+    """
+    from ua_parser import parse
+
+    found = parse(str(user_agent)[:512])
+    agent, system, device = found.user_agent, found.os, found.device
+    if agent is None:
+        return "unknown"
+    parts = [f"{agent.family} {agent.major}".strip() if agent.major else agent.family]
+    if system is not None:
+        parts.append(f"{system.family} {system.major}" if system.major else system.family)
+    parts.append(device.family if device is not None and device.family != "Other" else "desktop")
+    return ", ".join(parts)
+
+
+def _where(info: dict) -> tuple:
+    """``(setting, browser, window)`` of a session header: the lab, or online with the
+    platform, the browser and its window (CSS pixels and device pixel ratio)."""
+    online = info.get("online")
+    if not isinstance(online, dict):
+        return LAB, "", ""
+    browser = online.get("browser") if isinstance(online.get("browser"), dict) else {}
+    kind = browser_name(browser.get("user_agent", "")) if browser.get("user_agent") else "unknown"
+    if browser.get("mobile") or browser.get("touch"):
+        kind += " (touch)" if "touch" not in kind else ""
+    width, height, ratio = browser.get("width"), browser.get("height"), browser.get("device_pixel_ratio")
+    window = f"{width}×{height} px" + (f" ×{float(ratio):g}" if ratio else "") if width and height else ""
+    return f"online ({online.get('platform', 'unknown')})", kind, window
 
 
 def session_timing(pid: str, info: dict, table: pd.DataFrame) -> dict:
@@ -64,9 +115,11 @@ def session_timing(pid: str, info: dict, table: pd.DataFrame) -> dict:
     seconds = numbers("rt_s").fillna(numbers("stimulus_shown_s").where(late)) if len(late) else numbers("rt_s")
     refreshes = (seconds * 1000 / interval.where(interval > 0)).where(dropped.notna())
     drawn = float(refreshes.sum()) if refreshes.notna().any() else float("nan")
-    backend = clock.get("keyboard_backend")
+    setting, browser, window = _where(info)
+    backend = clock.get("keyboard_backend") or ("browser events" if setting != LAB else None)
     pilot = info.get("autopilot")
-    return {"participant_id": pid, "session": info.get("session"),
+    return {"participant_id": pid, "session": info.get("session"), "setting": setting, "browser": browser,
+            "window": window,
             "measured_hz": screen.get("measured_frame_rate_hz"), "nominal_hz": screen.get("nominal_frame_rate_hz"),
             "timing_warnings": len(info.get("timing_warnings", [])),
             "keyboard_backend": backend if isinstance(backend, str) and backend else NOT_RECORDED,
@@ -136,6 +189,14 @@ def _summary(timing: pd.DataFrame) -> str:
     if late:
         text += (f"; {late} trial(s) timed out (no answer by the deadline; left out of the analyses, "
                  f"{int(timing['repeats'].fillna(0).sum())} shown again)")
+    online = timing[timing["setting"].fillna(LAB) != LAB]
+    if len(online):
+        def counted(column):
+            return ", ".join(f"{v} ({n})" for v, n in online[column].fillna("unknown").value_counts().items())
+        rates = pd.to_numeric(online["measured_hz"], errors="coerce").dropna()
+        text += (f"; {len(online)} of {len(timing)} sessions online: {counted('setting')}; browsers: "
+                 f"{counted('browser')}" + (f"; their refresh {rates.min():.1f}–{rates.max():.1f} Hz" if len(rates)
+                                             else ""))
     backends = timing["keyboard_backend"].value_counts()
     text += "; keyboard: " + ", ".join(f"{b} ({n} session{'s' if n > 1 else ''})" for b, n in sorted(backends.items()))
     return text + "."
@@ -165,7 +226,12 @@ def add_timing(report, timing, out, *, synthetic: bool) -> None:
     timing = timing.reindex(columns=TIMING_COLUMNS)   # a table of an older reader: its missing columns empty
     for column in ("keyboard_backend", "autopilot"):
         timing[column] = timing[column].fillna(NOT_RECORDED)
-    table = Table("display_timing", "Display timing per session", timing, shown=SHOWN)
+    timing["setting"] = timing["setting"].fillna(LAB)
+    for column in ("browser", "window"):
+        timing[column] = timing[column].fillna("")
+    any_online = bool((timing["setting"] != LAB).any())
+    shown = SHOWN if any_online else tuple(c for c in SHOWN if c not in ONLINE_ONLY)
+    table = Table("display_timing", "Display timing per session", timing, shown=shown)
     write_table(table, out, synthetic=synthetic)
     report.heading("Display timing")
     report.paragraph(_summary(timing))

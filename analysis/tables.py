@@ -127,6 +127,12 @@ COLUMNS: dict[str, Column] = {
     "d_z": _c("d_z", "Cohen's d_z of the participants' offsets against 0 (mean / SD)"),
     # display timing
     "session": _c("Session", "session number", kind="int"),
+    "setting": _c("Setting", "where the session ran: 'lab' (the PsychoPy runner) or 'online (PLATFORM)' "
+                  "(affectlab online serve; the platform the participant came from)", kind="text"),
+    "browser": _c("Browser", "an online session's browser, its system and device (from its user agent, by "
+                  "ua-parser; '(touch)': a touch screen); empty in the lab", kind="text"),
+    "window": _c("Window", "an online session's browser window in CSS pixels, and its device pixel ratio; empty in "
+                 "the lab", kind="text"),
     "measured_hz": _c("Measured rate", "frame rate measured at the start of the session", "Hz"),
     "nominal_hz": _c("Nominal rate", "the monitor's nominal refresh (display.monitor.refresh_hz)", "Hz"),
     "timing_warnings": _c("Timing warnings", "warnings the runner gave before the first trial", kind="int"),
