@@ -20,7 +20,8 @@ A set is described in YAML::
         manipulations: {invert: true}
 
 :func:`render_set` writes the files and ``manifest.json`` / ``manifest.csv`` (stimulus
-id, source, every parameter, frames, fps, duration, file names and SHA-256). Rendering is
+id, source, every parameter, frames, fps, duration, file names and SHA-256); beside every
+MP4 its points file (``<id>.points.json``, :mod:`stimuli.points_file`), listed with it. Rendering is
 deterministic: the same spec gives byte-identical PNG frames.
 """
 from __future__ import annotations
@@ -40,6 +41,7 @@ from motion_core.walker import STYLES
 from ._config import SpecError
 from .display import DisplayStyle, Manipulations, build_stimulus, figure_points
 from .output import contact_sheet, sha256, trajectory_plot, write_gif, write_mp4, write_pngs
+from .points_file import points_path, write_points
 from .projection import Camera, fit_to_canvas
 
 OUTPUTS = ("mp4", "gif", "png", "contact_sheet", "trajectories")
@@ -297,8 +299,11 @@ def render_set(spec: dict, folder, *, progress: bool = True, overwrite: bool = F
                               treadmill=entry["treadmill"], scale=scale)
         files = []
         sid = entry["id"]
+        synthetic = _is_synthetic(entry, clip)
         if "mp4" in spec["outputs"]:
-            files.append(write_mp4(stim.frames, folder / f"{sid}.mp4", stim.fps))
+            mp4 = write_mp4(stim.frames, folder / f"{sid}.mp4", stim.fps)
+            # the same points beside it, for a page that draws the stimulus on a canvas
+            files += [mp4, write_points(stim, points_path(mp4), sid=sid, sha256_mp4=sha256(mp4), synthetic=synthetic)]
         if "gif" in spec["outputs"]:
             files.append(write_gif(stim.frames, folder / f"{sid}.gif", stim.fps))
         if "png" in spec["outputs"]:
@@ -312,7 +317,7 @@ def render_set(spec: dict, folder, *, progress: bool = True, overwrite: bool = F
         # key frames of one cycle, not of all the loops
         sheet_rows.append(stim.frames[: stim.frames.shape[0] // entry["manipulations"].loops])
         record = {"id": sid, "sources": [entry.get("clip") or {"walker": entry["walker"]}],
-                  "synthetic": _is_synthetic(entry, clip), "cycle": entry["cycle"], **stim.record,
+                  "synthetic": synthetic, "cycle": entry["cycle"], **stim.record,
                   "files": [{"name": str(p.relative_to(folder)), "sha256": sha256(p)} for p in files]}
         records.append(record)
     if "contact_sheet" in spec["outputs"]:

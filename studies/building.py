@@ -599,8 +599,10 @@ def display_setup(display: BuildDisplay, scale_clip, *, margin: float = 1.0):
 
 class StimulusRenderer:
     """Render clips into ``out/stimuli`` as point-light + stick-figure MP4s with the study's
-    ``display`` settings, at one shared scale, recording each file (SHA-256, frames, fps,
-    scale and the caller's facts) for the manifest.
+    ``display`` settings, at one shared scale, each with its points file beside it
+    (``<sid>.points.json``, :mod:`stimuli.points_file`: what a page draws on a canvas),
+    recording each file (SHA-256, frames, fps, scale and the caller's facts; ``points``:
+    the points file and its SHA-256) for the manifest.
 
     The scale (pixels per skeleton unit) is fitted once to ``scale_clip`` and shrunk by
     ``margin`` (below 1 when styled clips may reach further than the one fitted).
@@ -615,14 +617,20 @@ class StimulusRenderer:
         self.stimuli = []
 
     def __call__(self, clip, sid, cls, condition, **facts):
-        """Write ``stimuli/<sid>.mp4``; returns the rendered stimulus (frames etc.)."""
+        """Write ``stimuli/<sid>.mp4`` and ``stimuli/<sid>.points.json``; returns the rendered
+        stimulus (frames etc.)."""
         from stimuli.display import Manipulations, build_stimulus
         from stimuli.output import sha256, write_mp4
+        from stimuli.points_file import points_path, write_points
 
         stim = build_stimulus(clip, camera=self.camera, style=self.style, manipulations=Manipulations(),
                               scale=self.scale, treadmill=False)
         path = write_mp4(stim.frames, self.out / "stimuli" / f"{sid}.mp4", clip.fps)
+        digest = sha256(path)
+        # the same points, for a page that draws the stimulus on a canvas (affectlab online)
+        points = write_points(stim, points_path(path), sid=sid, sha256_mp4=digest, synthetic=self.synthetic)
         self.stimuli.append({"id": sid, "class": cls, "condition": condition, "file": f"stimuli/{path.name}",
-                             "sha256": sha256(path), "frames": int(stim.frames.shape[0]), "fps": float(clip.fps),
+                             "sha256": digest, "points": {"file": f"stimuli/{points.name}", "sha256": sha256(points)},
+                             "frames": int(stim.frames.shape[0]), "fps": float(clip.fps),
                              "scale_px_per_unit": self.scale, "synthetic": self.synthetic, **facts})
         return stim
