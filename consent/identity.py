@@ -24,6 +24,9 @@ from motion_core.errors import ConsentError, StorageError
 from motion_core.infrastructure.storage import replace_file
 
 IDENTIFYING_FIELDS = ("name", "phone", "email", "programme", "year", "nationality")
+PLATFORM_FIELDS = ("platform", "platform_id", "platform_study_id", "platform_session_id", "platform_hash")
+"""An online participant's contact (:mod:`studies.online.participants`): the recruiting
+platform, its ids, and the keyed hash that finds the entry again; never asked in the lab."""
 MAX_FIELD_LENGTH = 200
 
 
@@ -150,7 +153,7 @@ class IdentityStore:
         participant_id : str
             The pseudonymous id.
         fields : dict
-            Some of :data:`IDENTIFYING_FIELDS`; empty and None values are left out, the others
+            Some of :data:`IDENTIFYING_FIELDS` (and :data:`PLATFORM_FIELDS`); empty and None values are left out, the others
             stored as text of at most :data:`MAX_FIELD_LENGTH` characters.
         keep_empty : bool
             Store an entry even when no field is left.
@@ -164,10 +167,10 @@ class IdentityStore:
             store is then put back).
         """
         kept = {k: str(v) for k, v in fields.items() if v not in (None, "")}
-        unknown = set(kept) - set(IDENTIFYING_FIELDS)
+        unknown = set(kept) - set(IDENTIFYING_FIELDS) - set(PLATFORM_FIELDS)
         if unknown:
             raise IdentityStoreError(f"unknown identity field {sorted(unknown)[0]!r}; allowed: "
-                                     f"{', '.join(IDENTIFYING_FIELDS)}")
+                                     f"{', '.join(IDENTIFYING_FIELDS + PLATFORM_FIELDS)}")
         long = [k for k, v in kept.items() if len(v) > MAX_FIELD_LENGTH]
         if long:
             raise IdentityStoreError(f"identity field {long[0]!r} is longer than {MAX_FIELD_LENGTH} characters")

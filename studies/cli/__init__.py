@@ -11,11 +11,11 @@ from __future__ import annotations
 import argparse
 import sys
 
-from . import (consent, convert, cycles, demo, editor, info, participant, preview, reproduce, schema, session, stimuli,
-               study_commands, walker, warp)
+from . import (consent, convert, cycles, demo, editor, info, online, participant, preview, reproduce, schema, session,
+               stimuli, study_commands, walker, warp)
 
 SUBCOMMANDS = (info, convert, walker, cycles, warp, stimuli, consent, session, preview, participant, study_commands,
-               editor, demo, reproduce, schema)
+               editor, online, demo, reproduce, schema)
 """The subcommands in the order ``affectlab --help`` lists them; :mod:`.study_commands` adds
 one per registered study type (:mod:`studies.study_types`)."""
 

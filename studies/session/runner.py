@@ -336,12 +336,32 @@ class _Session:
 
     def _write(self, row: dict) -> None:
         """Append one answer with the session's fields; durable before it returns."""
-        import motion_core
+        self.writer.write_row({**row, **session_fields(self.study, self.plan.pid, self.plan.session,
+                                                       self.plan.attempt, self.balance)})
 
-        self.writer.write_row({**row, "participant_id": self.plan.pid, "session": self.plan.session,
-                               "attempt": self.plan.attempt, "seed": self.study.seed,
-                               "counterbalance_list": list_cell(self.balance),
-                               "software_version": motion_core.__version__})
+
+def session_fields(study, pid: str, session: int, attempt: int, balance) -> dict:
+    """The columns every row of a session carries: participant, session, attempt, the
+    study's seed, the counterbalancing list and the software version (the lab's rows and
+    the online server's, :mod:`studies.online.rows`).
+
+    Parameters
+    ----------
+    study : studies.config.Study
+        The study.
+    pid : str
+        The participant id.
+    session : int
+        The session number.
+    attempt : int
+        The run of the session (1, then 2 after a resume, ...).
+    balance : studies.counterbalance.Assignment or None
+        :func:`studies.counterbalance.assign` of the participant.
+    """
+    import motion_core
+
+    return {"participant_id": pid, "session": session, "attempt": attempt, "seed": study.seed,
+            "counterbalance_list": list_cell(balance), "software_version": motion_core.__version__}
 
     def _item(self, screen, trial) -> None:
         """One questionnaire item (skipped, with no row, when its ``ask_if`` is not met)."""

@@ -302,12 +302,30 @@ class AnswerTexts:
         self._stim(text).draw()
 
 
-def _row(trial, block, answer: Answer, onset_utc, fps, n_frames, refresh_hz, intervals, log, onset_s) -> dict:
+def trial_fields(trial: StimulusTrial, block, key: str | None) -> dict:
+    """A stimulus trial's columns besides its timing and design: the block, the trial, the
+    stimulus (id, class, condition, regions), the question type and the response of the
+    answer ``key`` (a choice's number key, a rating's value; None: no answer, n/a). The
+    lab's row and an online row (:mod:`studies.online.rows`) are made by it.
+
+    Parameters
+    ----------
+    trial : StimulusTrial
+        The trial.
+    block : studies.config.ChoiceBlock or studies.config.RatingBlock
+        Its block.
+    key : str or None
+        The confirmed answer's key.
+    """
     stim = trial.stimulus
     return {"block": block.name, "trial_index": trial.trial_index, "practice": trial.practice,
             "stimulus_id": stim.id, "class": stim.cls, "condition": stim.condition or "n/a",
             "regions": stim.regions or "n/a", "question_type": block.type,
-            "response": _value(block, answer.key) if answer.key is not None else "n/a",
+            "response": _value(block, key) if key is not None else "n/a"}
+
+
+def _row(trial, block, answer: Answer, onset_utc, fps, n_frames, refresh_hz, intervals, log, onset_s) -> dict:
+    return {**trial_fields(trial, block, answer.key),
             **answer_timing(answer, onset_utc, fps, n_frames, refresh_hz, intervals, frames=log.counts(),
                             onset_s=onset_s)}
 

@@ -1,0 +1,100 @@
+"""``affectlab online serve|build``: the same study online (issue 23)::
+
+    affectlab online build STUDY_DIR -o SITE [--platform self]
+    affectlab online serve SITE --data DIR [--private DIR] [--key-file F] [--host H] [--port N]
+                                [--allow-host NAME] [--completion-code CODE] [--allow-pilot]
+"""
+from .actions import add_action, add_actions
+
+PLATFORMS = ("self",)
+
+
+def add_parser(sub):
+    """Add the ``affectlab online`` parser and its actions to ``sub``.
+
+    Parameters
+    ----------
+    sub : argparse._SubParsersAction
+        The subcommands of ``affectlab``: the command's parser is added to it, with its
+        actions' ``run`` functions.
+    """
+    actions = add_actions(sub, "online", "the same study online: build its site, serve it and record the sessions")
+    b = add_action(actions, "build", "write a study's web site (the page, its scripts, the study's stimuli)", run_build)
+    b.add_argument("study", metavar="STUDY_DIR", help="a built study folder (study.yaml, manifest.json, stimuli)")
+    b.add_argument("-o", "--out", required=True, metavar="SITE", help="the site folder to write (new)")
+    b.add_argument("--platform", default="self", help=f"how the site is served: {', '.join(PLATFORMS)} "
+                                                      f"(default self: 'affectlab online serve')")
+    s = add_action(actions, "serve", "serve a site and write its sessions into the study's BIDS data folder",
+                   run_serve)
+    s.add_argument("site", metavar="SITE", help="the folder 'affectlab online build' wrote")
+    s.add_argument("--data", required=True, help="the study's BIDS data folder (created; real sessions only)")
+    s.add_argument("--private", help="consent records and identity store (default: DATA.private)")
+    s.add_argument("--key-file", help="identity-store key (default: ~/.config/affectlab/identity.key)")
+    s.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1; behind a TLS "
+                                                       "reverse proxy keep it and add --allow-host)")
+    s.add_argument("--port", type=int, default=0, help="port (default: a free one)")
+    s.add_argument("--allow-host", action="append", default=[], metavar="NAME",
+                   help="a Host name served besides 127.0.0.1 and localhost (the proxy's public name); repeatable")
+    s.add_argument("--completion-code", help="Prolific's completion code: the page redirects to Prolific once "
+                                             "every trial is stored")
+    s.add_argument("--allow-pilot", action="store_true",
+                   help="accept pilot sessions driven by 'online pilot' (their header says autopilot)")
+
+
+def run_build(args):
+    """Write the site of a built study (``studies.online.site.build_site``); returns 0.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``study`` (a built study folder), ``out`` (the site) and
+        ``platform``.
+    """
+    from motion_core.errors import ParameterError
+
+    if args.platform not in PLATFORMS:
+        raise ParameterError(f"--platform: must be one of {', '.join(PLATFORMS)}; got {args.platform!r}")
+    try:
+        from studies.online.site import build_site
+    except ModuleNotFoundError as exc:
+        if exc.name != "studies.online.site":
+            raise
+        raise ParameterError("online build is not available in this installation (studies.online.site is "
+                             "missing)") from None
+    result = build_site(args.study, args.out, platform=args.platform)
+    print(f"wrote the site {args.out}" + (f": {result}" if isinstance(result, str) else ""))
+    return 0
+
+
+def run_serve(args):
+    """Serve a site until Ctrl+C, writing its sessions into ``--data``; returns 0.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``site``, ``data``, ``private``, ``key_file``, ``host``,
+        ``port``, ``allow_host`` (a list), ``completion_code`` and ``allow_pilot``.
+    """
+    import re
+
+    from motion_core._checks import check_int
+    from motion_core.errors import ParameterError
+    from studies.online.server import serve
+
+    check_int("--port", args.port, minimum=0, maximum=65535)
+    for name in args.allow_host:
+        if not re.fullmatch(r"[A-Za-z0-9.-]{1,253}", name):
+            raise ParameterError(f"--allow-host: must be a host name (letters, digits, '.', '-'); got {name[:60]!r}")
+
+    def announce(url):
+        print(f"affectlab online: serving {args.site}, sessions into {args.data}", flush=True)
+        print(f"open {url}", flush=True)
+        print("stop with Ctrl+C; every stored trial stays in the data folder", flush=True)
+
+    try:
+        serve(args.site, args.data, args.private, args.key_file, args.host, args.port,
+              allow_hosts=[h.lower() for h in args.allow_host], completion_code=args.completion_code,
+              allow_pilot=args.allow_pilot, announce=announce)
+    except KeyboardInterrupt:  # pragma: no cover - interactive stop
+        pass
+    return 0

@@ -1,0 +1,698 @@
+"""``affectlab online serve``: the data server of an online study (Starlette routes served
+by uvicorn, as the editor's), writing the lab's BIDS session files from posted trials.
+
+The site folder (``affectlab online build``) holds the page (``index.html``), its
+scripts and vendored libraries (``static/``) and the built study it runs (``study/``:
+``study.yaml``, ``manifest.json`` and the stimuli; the study's own files may also lie
+at the site's top, ``SITE/study.yaml``). Served without a token: the page, ``static/``
+and the study's stimulus files (each MP4 and points file, and each item's media, the
+study names; no other file of the folder). The JSON API (``/api/...``, see the
+contract in ``ONLINE.md``): ``GET /api/study`` (consent pages, fields, browser rules),
+``POST /api/consent`` (issues the participant's token), then with the token in
+``X-Affectlab-Participant-Token``: ``/api/resume``, ``/api/trial``, ``/api/finish``.
+
+Each participant's session is one :class:`~studies.datafiles.SessionWriter`, created at
+consent with the header the lab writes and an ``online`` entry (platform, browser
+facts); each posted trial is validated against its planned trial
+(:mod:`studies.online.rows`), written and fsync'ed before the answer; a post of a stored
+trial is answered ``duplicate`` (the same answer) or 409 (another), so a retry is never
+written twice. The same platform id again (a reload, a reopened tab) resumes the same
+participant and session, one attempt more; a second tab while the first still posts is
+refused (409). Platform ids go only to the identity store
+(:mod:`studies.online.participants`).
+
+Safe by default: only the Host names 127.0.0.1 and localhost (plus ``allow_hosts``
+behind a reverse proxy) are served; bodies are limited while they stream (64 KiB: a
+trial is under 4 KiB); responses carry the editor's security headers (CSP
+``default-src 'self'``, nosniff, no-referrer, no-store); no cookie is set; the token is
+only in a header. Requests are rate-limited per client address with a token bucket
+written here (a dozen lines; neither ``slowapi`` nor ``limits`` is a dependency, and
+one bucket per address is all that is needed). Every error answers one line,
+``{"error": "..."}``.
+"""
+from __future__ import annotations
+
+import hmac
+import json
+import platform as platform_lib
+import re
+import secrets
+import threading
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Annotated, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, StrictBool, StrictFloat, StrictInt, StrictStr, ValidationError
+from starlette.applications import Starlette
+from starlette.concurrency import run_in_threadpool
+from starlette.exceptions import HTTPException
+from starlette.middleware import Middleware
+from starlette.responses import FileResponse, JSONResponse
+from starlette.routing import Mount, Route
+from starlette.staticfiles import StaticFiles
+
+from consent.provenance import AUTOPILOT_KEY, COMPLETED_KEY, SIMULATED_KEY, mark_completed
+from consent.registry import BusyError, StudyRegistry, WithdrawnError, now_iso
+from motion_core.errors import AffectlabError, ParameterError
+
+from . import plan as plans
+from .participants import enrol
+from .rows import PostedRow, RowError, lab_row, one_line, same_answer
+
+TOKEN_HEADER = "x-affectlab-participant-token"
+TAB_HEADER = "x-affectlab-tab"
+MAX_BODY = 64 << 10
+LIVE_S = 20.0
+"""A tab that posted within this many seconds is live: another tab of the participant is refused."""
+SECURITY_HEADERS = [
+    (b"content-security-policy", b"default-src 'self'; img-src 'self' data: blob:; media-src 'self' blob:; "
+                                 b"object-src 'none'; base-uri 'none'; frame-ancestors 'none'; form-action 'none'"),
+    (b"x-content-type-options", b"nosniff"), (b"referrer-policy", b"no-referrer"),
+    (b"cache-control", b"no-store"), (b"cross-origin-opener-policy", b"same-origin")]
+TabId = Annotated[StrictStr, Field(pattern=r"^[A-Za-z0-9_-]{8,64}$")]
+
+
+class OnlineError(AffectlabError):
+    """A request the server refuses; ``status`` is its HTTP status."""
+
+    def __init__(self, message: str, status: int = 400):
+        super().__init__(message)
+        self.status = status
+
+
+def _error(status: int, text: str, **headers) -> JSONResponse:
+    return JSONResponse({"error": " ".join(str(text).split())[:500]}, status_code=status, headers=headers or None)
+
+
+# -- request bodies ------------------------------------------------------------------------
+class _Body(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class Browser(_Body):
+    """What the page's browser check measured."""
+
+    refresh_hz: Annotated[StrictFloat | StrictInt, Field(ge=10, le=1000, allow_inf_nan=False)]
+    width: Annotated[StrictInt, Field(ge=1, le=100000)]
+    height: Annotated[StrictInt, Field(ge=1, le=100000)]
+    device_pixel_ratio: Annotated[StrictFloat | StrictInt, Field(gt=0, le=16, allow_inf_nan=False)]
+    user_agent: Annotated[StrictStr, Field(max_length=512)]
+    touch: StrictBool
+    mobile: StrictBool
+
+
+class Fields(_Body):
+    """The participant fields (:func:`studies.online.plan.participant_fields`)."""
+
+    gender: Annotated[StrictStr, Field(max_length=40)]
+    age: Annotated[StrictInt | StrictStr, Field(union_mode="left_to_right")]
+    programme: Annotated[StrictStr, Field(max_length=200)] | None = None
+    year: Annotated[StrictStr, Field(max_length=200)] | None = None
+    nationality: Annotated[StrictStr, Field(max_length=200)] | None = None
+
+
+class ConsentRequest(_Body):
+    platform: Literal["prolific", "id"]
+    platform_id: Annotated[StrictStr, Field(max_length=64)]
+    study_id: Annotated[StrictStr, Field(max_length=64)] | None = None
+    session_id: Annotated[StrictStr, Field(max_length=64)] | None = None
+    agreed: Literal[True]
+    fields: Fields
+    browser: Browser
+    tab: TabId | None = None
+    autopilot: dict | None = None
+
+
+class ResumeRequest(_Body):
+    tab: TabId | None = None
+
+
+class TrialRequest(_Body):
+    trial_index: Annotated[StrictInt, Field(ge=0, le=100000)]
+    tab: TabId | None = None
+    row: PostedRow
+
+
+# -- middleware ------------------------------------------------------------------------------
+class Guard:
+    """ASGI middleware: the Host check, the body limit while it streams, the rate limit per
+    client address, and the security headers on every response; each refusal one JSON line.
+
+    Parameters
+    ----------
+    app : ASGI app
+        The routes.
+    hosts : iterable of str
+        The Host names served (without port).
+    limit : int
+        The largest body, bytes.
+    rate : float
+        Requests per second each client address may make on average.
+    burst : int
+        How many it may make at once.
+    """
+
+    def __init__(self, app, hosts, limit: int = MAX_BODY, rate: float = 20.0, burst: int = 200):
+        self.app, self.hosts, self.limit = app, set(hosts), limit
+        self.rate, self.burst, self.buckets, self.lock = rate, burst, {}, threading.Lock()
+
+    def _allowed(self, client: str) -> bool:
+        """A token bucket per client: ``burst`` tokens, ``rate`` added per second."""
+        now = time.monotonic()
+        with self.lock:
+            tokens, then = self.buckets.get(client, (float(self.burst), now))
+            tokens = min(float(self.burst), tokens + (now - then) * self.rate)
+            if len(self.buckets) > 10000:   # forget idle clients rather than grow without end
+                self.buckets = {k: v for k, v in self.buckets.items() if now - v[1] < 60}
+            self.buckets[client] = (tokens - 1, now) if tokens >= 1 else (tokens, now)
+            return tokens >= 1
+
+    async def __call__(self, scope, receive, send):
+        if scope["type"] != "http":
+            return await self.app(scope, receive, send)
+
+        started = False
+
+        async def secured(message):
+            nonlocal started
+            if message["type"] == "http.response.start":
+                started = True
+                message["headers"] = list(message.get("headers", [])) + SECURITY_HEADERS
+            await send(message)
+
+        headers = dict(scope["headers"])
+        host = headers.get(b"host", b"").decode("latin-1").rsplit(":", 1)[0].strip("[]").lower()
+        if host not in self.hosts:
+            return await _error(400, f"host {host[:60]!r} is not served")(scope, receive, secured)
+        client = (scope.get("client") or ("?", 0))[0]
+        if not self._allowed(client):
+            return await _error(429, "too many requests; wait a moment", **{"retry-after": "2"})(
+                scope, receive, secured)
+        too_large = _error(413, f"request body over {self.limit} bytes", connection="close")
+        declared = headers.get(b"content-length")
+        if declared is not None:
+            if not declared.isdigit():
+                return await _error(400, "Content-Length is not a number")(scope, receive, secured)
+            if int(declared) > self.limit:
+                return await too_large(scope, receive, secured)
+        received = 0
+
+        async def counted():
+            nonlocal received
+            message = await receive()
+            if message["type"] == "http.request":
+                received += len(message.get("body", b""))
+                if received > self.limit:
+                    raise _TooLarge
+            return message
+
+        try:
+            await self.app(scope, counted, secured)
+        except _TooLarge:
+            if started:  # pragma: no cover - every endpoint reads its body before answering
+                raise
+            await too_large(scope, receive, secured)
+
+
+class _TooLarge(Exception):
+    pass
+
+
+# -- sessions --------------------------------------------------------------------------------
+@dataclass
+class Live:
+    """One participant's session as the server holds it."""
+
+    pid: str
+    session: int
+    tsv: Path
+    sidecar: Path
+    attempt: int
+    platform: str
+    token: str = ""
+    tab: str | None = None
+    seen: float = 0.0
+    rows: list = field(default_factory=list)
+    writer: object = None
+    completed: bool = False
+
+
+class OnlineStudy:
+    """A study served online: its site, data folder and registry, and the live sessions.
+
+    Parameters
+    ----------
+    site : str or Path
+        The site folder (see the module docstring).
+    data : str or Path
+        The study's BIDS data folder (real sessions only).
+    private : str or Path, optional
+        Consent records and the identity store; ``DATA.private`` by default.
+    key_file : str or Path, optional
+        The identity store's key.
+    completion_code : str, optional
+        Prolific's completion code: ``/api/finish`` then gives the redirect address.
+    allow_pilot : bool, default False
+        Accept an ``autopilot`` entry at consent (a pilot driving the page): the session
+        header records it, as a lab pilot's. Refused otherwise.
+    """
+
+    def __init__(self, site, data, private=None, key_file=None, *, completion_code: str | None = None,
+                 allow_pilot: bool = False):
+        from consent.provenance import refuse_mixing
+
+        from ..config import load_study
+
+        self.site = Path(site)
+        self.study_path = find_study(self.site)
+        self.study = load_study(self.study_path)
+        self.study_dir = self.study_path.parent
+        refuse_mixing(data, simulated=False)
+        self.registry = StudyRegistry(data, private, key_file, study=self.study.name)
+        self.facts = plans.video_durations(self.study)
+        self.info = plans.study_info(self.study, facts=self.facts)
+        self.form = _consent_form(self.study, self.facts)
+        self.files = study_files(self.study)
+        if completion_code is not None and not re.fullmatch(r"[A-Za-z0-9]{1,32}", completion_code):
+            raise ParameterError(f"--completion-code: must be 1 to 32 letters and digits; got {completion_code[:40]!r}")
+        self.completion_code, self.allow_pilot = completion_code, allow_pilot
+        self.live: dict[str, Live] = {}
+        self.tokens: dict[str, str] = {}
+        self.lock = threading.RLock()
+
+    # -- consent and resume -------------------------------------------------------------------
+    def consent(self, body: ConsentRequest, tab: str | None) -> dict:
+        from ..config import check_participant_allowed
+
+        tab = body.tab or tab
+        if body.autopilot is not None and not self.allow_pilot:
+            raise OnlineError("autopilot: this server takes real participants only (start it with --allow-pilot "
+                              "for a pilot)")
+        self._check_browser(body.browser)
+        with self.lock:
+            fields = body.fields.model_dump(exclude={"gender", "age"}, exclude_none=True)
+            pid, new = enrol(self.registry, self.form, platform=body.platform, platform_id=body.platform_id,
+                             study_id=body.study_id, session_id=body.session_id, age=body.fields.age,
+                             gender=body.fields.gender, fields=fields,
+                             check=lambda p: check_participant_allowed(self.study, p))
+            try:
+                live = self._open(pid, body, tab, new)
+            finally:
+                if new:
+                    self.registry.release(pid)   # the server itself keeps one live tab per participant
+            return {"participant_id": pid, "session": live.session, "token": live.token, "plan": self._plan(live)}
+
+    def _open(self, pid: str, body: ConsentRequest, tab, new: bool) -> Live:
+        from ..datafiles import SessionWriter, read_rows, session_paths, sessions_of
+
+        live = self.live.get(pid)
+        if live is not None:
+            if live.completed:
+                raise OnlineError(f"participant {pid} has completed the session already; thank you", 409)
+            self._take_tab(live, tab, resume=True)
+            return live
+        sessions = sessions_of(self.registry.data_dir, pid)
+        session = sessions[-1] if sessions else 1
+        tsv, sidecar = session_paths(self.registry.data_dir, pid, session, self.study.name)
+        if tsv.exists():
+            from consent.provenance import session_info
+
+            if session_info(sidecar).get(COMPLETED_KEY):
+                raise OnlineError(f"participant {pid} has completed the session already; thank you", 409)
+            rows = read_rows(tsv)
+            live = Live(pid, session, tsv, sidecar, 1 + max([int(r["attempt"]) for r in rows] or [0]), body.platform,
+                        rows=rows, writer=SessionWriter.reopen(tsv))
+        else:
+            live = Live(pid, session, tsv, sidecar, 1, body.platform)
+            live.writer = SessionWriter.create(tsv, sidecar, self._header(pid, session, body))
+        self.live[pid] = live
+        self._take_tab(live, tab, resume=False)
+        return live
+
+    def _take_tab(self, live: Live, tab, *, resume: bool) -> None:
+        """The tab becomes the session's (a new token, one attempt more on a resume),
+        unless another tab of it is live."""
+        if live.tab is not None and tab != live.tab and time.monotonic() - live.seen < LIVE_S:
+            raise OnlineError("this session is open in another tab or window; close it, wait a moment and reload",
+                              409)
+        if resume:
+            live.attempt += 1
+        self.tokens.pop(live.token, None)
+        live.token, live.tab, live.seen = secrets.token_urlsafe(24), tab, time.monotonic()
+        self.tokens[live.token] = live.pid
+
+    def resume(self, live: Live, body: ResumeRequest, tab) -> dict:
+        with self.lock:
+            if live.completed:
+                raise OnlineError("the session is complete; nothing more is recorded", 409)
+            self._take_tab(live, body.tab or tab, resume=True)
+            return {"plan": self._plan(live), "token": live.token}
+
+    def _plan(self, live: Live) -> dict:
+        return plans.session_plan(self.study, live.pid, live.session, live.attempt,
+                                  {int(r["trial_index"]) for r in live.rows}, live.rows)
+
+    def _check_browser(self, browser: Browser) -> None:
+        rules = self.info["browser_rules"]
+        if browser.mobile and not rules["allow_touch"]:
+            raise OnlineError("this study needs a computer with a keyboard; phones and tablets cannot take part", 403)
+        if browser.width < rules["min_width"] or browser.height < rules["min_height"]:
+            raise OnlineError(f"browser.width, height: the window must be at least {rules['min_width']} x "
+                              f"{rules['min_height']} pixels; got {browser.width} x {browser.height}", 403)
+        if not rules["min_refresh_hz"] <= browser.refresh_hz <= rules["max_refresh_hz"]:
+            raise OnlineError(f"browser.refresh_hz: the screen must refresh {rules['min_refresh_hz']:g} to "
+                              f"{rules['max_refresh_hz']:g} times a second; got {browser.refresh_hz:g}", 403)
+
+    def _header(self, pid: str, session: int, body: ConsentRequest) -> dict:
+        import numpy as np
+
+        import motion_core
+
+        from ..counterbalance import assign, header_entry
+        from ..session.runner import _items_header, design_header
+        from ..simulation import built_type
+
+        study, b = self.study, body.browser
+        trials = study.trials(pid, session)
+        return {"study": study.name, "study_type": built_type(self.study_path), "study_version": study.version,
+                "study_file": self.study_path.name, "seed": study.seed, "participant_id": pid, "session": session,
+                SIMULATED_KEY: False, AUTOPILOT_KEY: body.autopilot, "started_utc": now_iso(), COMPLETED_KEY: None,
+                "consent_form_version": self.form.version, "trials": len(trials),
+                "practice_trials": sum(t.practice for t in trials),
+                "software": {"affectlab": motion_core.__version__, "python": platform_lib.python_version(),
+                             "numpy": np.__version__, "browser": b.user_agent},
+                "screen": {"size": [b.width, b.height], "fullscreen": None,
+                           "monitor": study.display.monitor.model_dump(), "screen_px": [b.width, b.height],
+                           "pixels_per_degree": None, "stimulus_size_px": list(study.display.stimulus_size),
+                           "nominal_frame_rate_hz": float(study.display.monitor.refresh_hz),
+                           "measured_frame_rate_hz": round(float(b.refresh_hz), 2),
+                           "device_pixel_ratio": float(b.device_pixel_ratio)},
+                "clock": {"page": "the participant's browser: performance.now(), seconds; onset_s is the "
+                                  "requestAnimationFrame time of the first stimulus frame",
+                          "confirmed_utc": "the server's time when the trial arrived"},
+                "timing_warnings": [], "design": design_header(study), **_items_header(study),
+                **header_entry(assign(study, pid)),
+                "online": {"platform": body.platform, "server": "affectlab online serve",
+                           "browser": {"refresh_hz": float(b.refresh_hz), "width": b.width, "height": b.height,
+                                       "device_pixel_ratio": float(b.device_pixel_ratio),
+                                       "user_agent": b.user_agent, "touch": b.touch, "mobile": b.mobile},
+                           "browser_rules": self.info["browser_rules"]}}
+
+    # -- trials and the end ---------------------------------------------------------------------
+    def live_of(self, token: str, tab) -> Live:
+        """The session of ``token`` (compared in constant time), from its own tab."""
+        with self.lock:
+            pid = next((p for t, p in self.tokens.items() if hmac.compare_digest(t, token)), None) if token else None
+            if pid is None:
+                raise OnlineError("no session has this participant token; reload the page", 403)
+            live = self.live[pid]
+            try:
+                self.registry.check_active(pid)
+            except WithdrawnError:
+                raise OnlineError(f"participant {pid} has withdrawn: nothing more is recorded", 410) from None
+            return live
+
+    def _own_tab(self, live: Live, tab) -> None:
+        if tab is not None and live.tab is not None and tab != live.tab:
+            raise OnlineError("this session is open in another tab or window; this one is not recorded", 409)
+        live.seen = time.monotonic()
+
+    def trial(self, live: Live, body: TrialRequest, tab) -> dict:
+        from ..counterbalance import assign
+        from ..datafiles import _cell
+        from ..session.items import ItemState
+        from ..session.trials import ItemTrial
+
+        with self.lock:
+            self._own_tab(live, body.tab or tab)
+            if live.completed:
+                raise OnlineError("the session is complete; nothing more is recorded", 409)
+            trials = plans.planned_trials(self.study, live.pid, live.session, live.rows)
+            by_index = {t.trial_index: t for t in trials}
+            trial = by_index.get(body.trial_index)
+            if trial is None:
+                raise OnlineError(f"trial_index: {body.trial_index} is not in this session's plan (0 to "
+                                  f"{max(by_index)})", 400)
+            stored = {int(r["trial_index"]): r for r in live.rows}
+            earlier = [r for r in live.rows if int(r["trial_index"]) != body.trial_index]
+            loop = None if isinstance(trial, ItemTrial) else self.facts[str(trial.stimulus.file)]["duration_s"]
+            row = lab_row(self.study, trial, body.row, pid=live.pid, session=live.session, attempt=live.attempt,
+                          balance=assign(self.study, live.pid), state=ItemState.from_rows(earlier),
+                          received_utc=now_iso(), loop_s=loop)
+            if body.trial_index in stored:
+                if same_answer(stored[body.trial_index], row):
+                    return {"ok": True, "trial_index": body.trial_index, "duplicate": True}
+                raise OnlineError(f"trial {body.trial_index} is stored with another answer; it is not changed", 409)
+            live.writer.write_row(row)
+            live.rows.append({k: _cell(row.get(k, "n/a")) for k in row})
+            return {"ok": True, "trial_index": body.trial_index, "duplicate": False}
+
+    def missing(self, live: Live) -> list:
+        """The trial indices still to be stored: planned trials and repeats, but no item
+        whose ``ask_if`` the stored answers do not meet."""
+        from ..session.items import ItemState
+        from ..session.trials import ItemTrial
+
+        state, done = ItemState.from_rows(live.rows), {int(r["trial_index"]) for r in live.rows}
+        return [t.trial_index for t in plans.planned_trials(self.study, live.pid, live.session, live.rows)
+                if t.trial_index not in done and not (isinstance(t, ItemTrial) and not state.asked(t.item))]
+
+    def finish(self, live: Live, tab) -> dict:
+        with self.lock:
+            self._own_tab(live, tab)
+            missing = self.missing(live)
+            if missing:
+                shown = ", ".join(map(str, missing[:10])) + (" ..." if len(missing) > 10 else "")
+                raise OnlineError(f"{len(missing)} trial(s) not stored yet: {shown}; send them first", 409)
+            if not live.completed:
+                mark_completed(live.sidecar, now_iso())
+                live.writer.close()
+                live.completed = True
+            url = (f"https://app.prolific.com/submissions/complete?cc={self.completion_code}"
+                   if self.completion_code and live.platform == "prolific" else None)
+            return {"ok": True, "completion_url": url}
+
+    def close(self) -> None:
+        """Close every open session file (the server stops)."""
+        with self.lock:
+            for live in self.live.values():
+                if live.writer is not None:
+                    live.writer.close()
+
+
+def find_study(site) -> Path:
+    """The built study's ``study.yaml`` in a site folder: ``SITE/study/study.yaml``, else
+    ``SITE/study.yaml``.
+
+    Parameters
+    ----------
+    site : str or Path
+        The site folder.
+
+    Raises
+    ------
+    ParameterError
+        If it has neither.
+    """
+    site = Path(site)
+    if not site.is_dir():
+        raise ParameterError(f"SITE {site}: is not a folder; give the folder 'affectlab online build' wrote")
+    for candidate in (site / "study" / "study.yaml", site / "study.yaml"):
+        if candidate.is_file():
+            return candidate
+    raise ParameterError(f"SITE {site}: holds no study (study/study.yaml); give the folder 'affectlab online build' "
+                         f"wrote")
+
+
+def study_files(study) -> dict:
+    """Site path -> file of everything the page may fetch of the study: each video, its
+    points file beside it, each item's media (and nothing else of the folder).
+
+    Parameters
+    ----------
+    study : studies.config.Study
+        The study.
+    """
+    out = {}
+    files = [str(s.file) for b in study.blocks for s in b.stimuli]
+    for block in study.blocks:
+        if block.type == "questionnaire":
+            files += [str(f) for i in block.expanded() for f in (i.media, i.example and i.example.media) if f]
+    for f in files:
+        rel = plans.relative_file(study, f)
+        out[rel] = Path(f)
+        if rel.endswith(".mp4"):
+            points = Path(f).with_suffix("").with_name(Path(f).stem + ".points.json")
+            out[rel[:-4] + ".points.json"] = points
+    return out
+
+
+def _consent_form(study, facts):
+    from ..session.runner import consent_text
+
+    pid = study.participants[0] if study.participants else "P001"
+    return consent_text(study, study.trials(pid, 1), facts)[0]
+
+
+# -- the app ---------------------------------------------------------------------------------
+def _api(online: OnlineStudy, handler, model=None, *, token: bool = True):
+    """An endpoint: the body parsed with ``model``, the token's session found, ``handler``
+    run in a worker thread; every error one JSON line."""
+    async def endpoint(request):
+        try:
+            body = None
+            if model is not None:
+                raw = await request.body()
+                try:
+                    body = model.model_validate_json(raw)
+                except ValidationError as exc:
+                    return _error(422, one_line(exc))
+            tab = request.headers.get(TAB_HEADER)
+            if tab is not None and not re.fullmatch(r"[A-Za-z0-9_-]{8,64}", tab):
+                return _error(400, "X-Affectlab-Tab: must be 8 to 64 letters, digits, '_' or '-'")
+            args = [body, tab] if model is not None else [tab]
+            if token:
+                live = await run_in_threadpool(online.live_of, request.headers.get(TOKEN_HEADER, ""), tab)
+                args = [live] + args
+            return JSONResponse(await run_in_threadpool(handler, *args))
+        except OnlineError as exc:
+            return _error(exc.status, str(exc))
+        except RowError as exc:
+            return _error(422, str(exc))
+        except WithdrawnError as exc:
+            return _error(410, str(exc))
+        except BusyError as exc:
+            return _error(503, str(exc))
+        except AffectlabError as exc:
+            return _error(400, str(exc))
+    return endpoint
+
+
+def create_app(online: OnlineStudy, *, allow_hosts=(), rate: float = 20.0, burst: int = 200) -> Starlette:
+    """The online server's ASGI app.
+
+    Parameters
+    ----------
+    online : OnlineStudy
+        The study served.
+    allow_hosts : iterable of str, default ()
+        Host names served besides 127.0.0.1 and localhost (a reverse proxy's).
+    rate : float, default 20.0
+        Requests per second per client address, on average.
+    burst : int, default 200
+        Requests a client may make at once.
+    """
+    site = online.site
+    info = json.loads(json.dumps(online.info))
+
+    async def study_file(request):
+        path = online.files.get(request.path_params["path"])
+        if path is None or not path.is_file():
+            return _error(404, "not found")
+        return FileResponse(path)
+
+    async def page(request):
+        index = site / "index.html"
+        return FileResponse(index) if index.is_file() else _error(404, "the site has no index.html")
+
+    async def not_found(request, exc):
+        return _error(exc.status_code, exc.detail if isinstance(exc.detail, str) else "error")
+
+    routes = [Route("/", page),
+              Route("/api/study", lambda request: JSONResponse(info)),
+              Route("/api/consent", _api(online, online.consent, ConsentRequest, token=False), methods=["POST"]),
+              Route("/api/resume", _api(online, online.resume, ResumeRequest), methods=["POST"]),
+              Route("/api/trial", _api(online, online.trial, TrialRequest), methods=["POST"]),
+              Route("/api/finish", _api(online, online.finish), methods=["POST"])]
+    if (site / "static").is_dir():
+        routes.append(Mount("/static", StaticFiles(directory=site / "static"), name="static"))
+    routes.append(Route("/{path:path}", study_file))
+    hosts = ["127.0.0.1", "localhost", *allow_hosts]
+    return Starlette(routes=routes, middleware=[Middleware(Guard, hosts=hosts, rate=rate, burst=burst)],
+                     exception_handlers={HTTPException: not_found})
+
+
+def bind(host: str, port: int):
+    """A listening socket on ``host``:``port`` (0: a free port).
+
+    Parameters
+    ----------
+    host : str
+        The address to listen on (127.0.0.1 by default; behind a reverse proxy, still it).
+    port : int
+        The TCP port.
+
+    Raises
+    ------
+    ParameterError
+        If it cannot be listened on.
+    """
+    import socket
+
+    sock = socket.socket(socket.AF_INET6 if ":" in host else socket.AF_INET, socket.SOCK_STREAM)
+    sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+    try:
+        sock.bind((host, port))
+    except OSError as exc:
+        sock.close()
+        raise ParameterError(f"--host {host} --port {port}: cannot listen there ({exc.strerror}); pick another "
+                             f"port or 0 for a free one") from None
+    sock.listen(128)
+    return sock
+
+
+def serve(site, data, private=None, key_file=None, host: str = "127.0.0.1", port: int = 0, *, allow_hosts=(),
+          completion_code: str | None = None, allow_pilot: bool = False, announce=print, ready=None) -> None:
+    """Serve the online study until interrupted; ``announce`` gets the address.
+
+    Parameters
+    ----------
+    site : str or Path
+        The site folder (``affectlab online build``).
+    data : str or Path
+        The study's BIDS data folder.
+    private : str or Path, optional
+        Consent records and the identity store; ``DATA.private`` by default.
+    key_file : str or Path, optional
+        The identity store's key.
+    host : str, default "127.0.0.1"
+        The address to listen on.
+    port : int, default 0
+        The TCP port (0: a free one).
+    allow_hosts : iterable of str, default ()
+        Host names served besides 127.0.0.1 and localhost (behind a reverse proxy).
+    completion_code : str, optional
+        Prolific's completion code.
+    allow_pilot : bool, default False
+        Accept pilot sessions (their header says autopilot).
+    announce : callable, default print
+        Called with the address (one line).
+    ready : callable, optional
+        Called with the uvicorn server once it is set up (a test stops it with
+        ``server.should_exit = True``).
+    """
+    import uvicorn
+    from filelock import FileLock, Timeout
+
+    online = OnlineStudy(site, data, private, key_file, completion_code=completion_code, allow_pilot=allow_pilot)
+    online.registry.ensure_private()
+    lock = FileLock(str(online.registry.private_dir / "online.lock"), mode=0o600)
+    try:
+        lock.acquire(timeout=0)
+    except Timeout:
+        raise ParameterError(f"{data} is served by another online server already; stop it first") from None
+    try:
+        sock = bind(host, port)
+        app = create_app(online, allow_hosts=allow_hosts)
+        shown = f"[{host}]" if ":" in host else host
+        announce(f"http://{shown}:{sock.getsockname()[1]}/")
+        config = uvicorn.Config(app, log_level="warning", access_log=False, lifespan="off",
+                                timeout_graceful_shutdown=2)
+        server = uvicorn.Server(config)
+        if ready is not None:
+            ready(server)
+        server.run(sockets=[sock])
+    finally:
+        online.close()
+        lock.release()
