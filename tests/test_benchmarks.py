@@ -18,7 +18,7 @@ from tests.conftest import SHARED_DATA, bandai_files
 ROOT = Path(__file__).resolve().parents[1]
 BENCHMARKS = sorted(p for p in (ROOT / "benchmarks").glob("*.py") if not p.name.startswith("_"))
 NEEDS_BANDAI = {"rbf_rmse", "segmentation_table", "style_bandai", "warp_quality"}
-NEEDS_CHROMIUM = {"editor_speed"}
+NEEDS_CHROMIUM = {"editor_speed", "online_frames"}
 FIGURE_ARGUMENTS = {"rbf_rmse": lambda tmp: ["--out", str(tmp)],          # figures into tmp, not the checkout
                     "warp_quality": lambda tmp: ["--out", str(tmp / "warp_quality.png")]}
 QUICK_SECONDS = 240          # a --quick run is seconds; this only stops a hung one
