@@ -87,7 +87,7 @@ def _client(site, folders, **app_args):
     import warnings
 
     with warnings.catch_warnings():   # starlette 1.x would have httpx2, not installed here: httpx works as well
-        warnings.simplefilter("ignore", DeprecationWarning)
+        warnings.simplefilter("ignore")
         from starlette.testclient import TestClient
     from studies.online.server import OnlineStudy, create_app
 
@@ -148,7 +148,8 @@ def _whole_session(client, site, kind, folders):
         done = _post(client, answer["token"], index, _row(entries[index], given))
         assert done.status_code == 200 and done.json() == {"ok": True, "trial_index": index, "duplicate": False}, \
             done.text
-    finished = client.post("/api/finish", headers={"X-Affectlab-Participant-Token": answer["token"]})
+    finished = client.post("/api/finish", headers={"X-Affectlab-Participant-Token": answer["token"],
+                                                   "X-Affectlab-Tab": "tab-one-1"})
     assert finished.status_code == 200, finished.text
     assert finished.json()["completion_url"] == "https://app.prolific.com/submissions/complete?cc=C0DE42"
     tsv = next(folders.data.glob("sub-P001/ses-1/beh/*_beh.tsv"))
@@ -245,8 +246,11 @@ def test_hostile_posts_are_refused_in_one_line_and_nothing_is_written(built, tmp
     cases = [
         (403, {"X-Affectlab-Participant-Token": "made-up-token"}, {"trial_index": rating["trial_index"],
                                                                    "row": _row(rating, 3)}),
-        (409, {"X-Affectlab-Participant-Token": token}, {"trial_index": rating["trial_index"], "tab": other["plan"]
-                                                         and "tab-two-2", "row": _row(rating, 3)}),
+        # another participant's token from this tab, this participant's from the other's tab
+        (409, {"X-Affectlab-Participant-Token": other["token"]}, {"trial_index": rating["trial_index"],
+                                                                  "row": _row(rating, 3)}),
+        (409, {}, {"trial_index": rating["trial_index"], "tab": "tab-two-2", "row": _row(rating, 3)}),
+        (400, {}, {"trial_index": rating["trial_index"], "tab": None, "row": _row(rating, 3)}),
         (400, {}, {"trial_index": len(entries) + 5, "row": _row(rating, 3)}),
         (422, {}, {"trial_index": rating["trial_index"], "row": {**_row(choice, 1), "response": "furious"}}),
         (422, {}, {"trial_index": rating["trial_index"], "row": _row(rating, 99)}),
@@ -271,6 +275,7 @@ def test_hostile_posts_are_refused_in_one_line_and_nothing_is_written(built, tmp
     assert evil.status_code == 400 and list(evil.json()) == ["error"]
     assert client.get("/study/study.yaml").status_code == 404   # only the stimuli the study names are served
     assert tsv.read_bytes() == before
+    assert len(read_rows(next(folders.data.glob(f"sub-{other['participant_id']}/ses-1/beh/*_beh.tsv")))) == 0
     script = "<script>alert(1)</script>\ttab"
     assert _post(client, token, comment["trial_index"], _row(comment, script)).status_code == 200
     stored = read_rows(tsv)[-1]["text_answer"]
@@ -311,7 +316,8 @@ def test_a_reload_resumes_and_a_second_tab_is_refused(built, tmp_path, monkeypat
     again = client.post("/api/resume", json={"tab": "tab-one-1"},
                         headers={"X-Affectlab-Participant-Token": resumed["token"]})
     assert again.status_code == 200 and again.json()["plan"]["attempt"] == 3
-    early = client.post("/api/finish", headers={"X-Affectlab-Participant-Token": again.json()["token"]})
+    early = client.post("/api/finish", headers={"X-Affectlab-Participant-Token": resumed["token"],
+                                                "X-Affectlab-Tab": "tab-one-1"})
     assert early.status_code == 409 and "not stored yet" in early.json()["error"]
     monkeypatch.setattr(server, "LIVE_S", 0.0)   # the first tab went quiet: a new tab takes the session over
     taken = _consent(client, tab="tab-other-9")
@@ -334,7 +340,6 @@ def test_a_timed_out_trial_is_repeated_at_the_end_of_its_block(built, tmp_path):
     resume = client.post("/api/resume", json={"tab": "tab-one-1"}, headers={"X-Affectlab-Participant-Token": token})
     planned = {t["trial_index"]: t for t in resume.json()["plan"]["trials"]}
     assert planned[repeat_index]["repeat_of"] == first["trial_index"]
-    token = resume.json()["token"]
     assert _post(client, token, repeat_index, _row(planned[repeat_index], 1)).status_code == 200
     rows = {r["trial_index"]: r for r in read_rows(next(folders.data.glob("sub-P001/ses-1/beh/*_beh.tsv")))}
     out, again = rows[str(first["trial_index"])], rows[str(repeat_index)]
@@ -374,9 +379,14 @@ def test_rate_limit_and_pilot_and_browser_rules(built, tmp_path):
     assert pilot.status_code == 400 and "allow-pilot" in pilot.json()["error"]
     phone = _consent(client, browser={**BROWSER, "mobile": True, "touch": True})
     assert phone.status_code == 403 and list(phone.json()) == ["error"]
+    generic = _consent(client, platform="id", platform_id="pool-42", study_id=None, session_id=None)
+    assert generic.status_code == 200 and generic.json()["participant_id"] == "P001"
+    finish = client.post("/api/finish", headers={"X-Affectlab-Participant-Token": generic.json()["token"],
+                                                 "X-Affectlab-Tab": "tab-one-1"})
+    assert finish.status_code == 409   # nothing answered yet
     bad_id = _consent(client, platform_id="not-hex")
     assert bad_id.status_code == 400 and "24 lowercase hexadecimal" in bad_id.json()["error"]
-    assert not list(folders.data.glob("sub-*"))
+    assert [p.name for p in folders.data.glob("sub-*")] == ["sub-P001"]
 
 
 def test_cli_bad_input_is_one_line_and_status_2(built, tmp_path):

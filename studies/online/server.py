@@ -121,6 +121,7 @@ class ConsentRequest(_Body):
     fields: Fields
     browser: Browser
     tab: TabId | None = None
+    """The page's tab (or the ``X-Affectlab-Tab`` header): one is needed."""
     autopilot: dict | None = None
 
 
@@ -285,7 +286,7 @@ class OnlineStudy:
     def consent(self, body: ConsentRequest, tab: str | None) -> dict:
         from ..config import check_participant_allowed
 
-        tab = body.tab or tab
+        tab = _need_tab(body.tab or tab)
         if body.autopilot is not None and not self.allow_pilot:
             raise OnlineError("autopilot: this server takes real participants only (start it with --allow-pilot "
                               "for a pilot)")
@@ -304,13 +305,13 @@ class OnlineStudy:
             return {"participant_id": pid, "session": live.session, "token": live.token, "plan": self._plan(live)}
 
     def _open(self, pid: str, body: ConsentRequest, tab, new: bool) -> Live:
-        from ..datafiles import SessionWriter, read_rows, session_paths, sessions_of
+        from ..datafiles import SessionWriter, header_torn, read_rows, session_paths, sessions_of
 
         live = self.live.get(pid)
         if live is not None:
             if live.completed:
                 raise OnlineError(f"participant {pid} has completed the session already; thank you", 409)
-            self._take_tab(live, tab, resume=True)
+            self._take_tab(live, tab, resume=True, token=True)
             return live
         sessions = sessions_of(self.registry.data_dir, pid)
         session = sessions[-1] if sessions else 1
@@ -320,34 +321,36 @@ class OnlineStudy:
 
             if session_info(sidecar).get(COMPLETED_KEY):
                 raise OnlineError(f"participant {pid} has completed the session already; thank you", 409)
-            rows = read_rows(tsv)
+            rows = [] if header_torn(tsv) else read_rows(tsv)   # a header cut by a crash is written again
             live = Live(pid, session, tsv, sidecar, 1 + max([int(r["attempt"]) for r in rows] or [0]), body.platform,
                         rows=rows, writer=SessionWriter.reopen(tsv))
         else:
             live = Live(pid, session, tsv, sidecar, 1, body.platform)
             live.writer = SessionWriter.create(tsv, sidecar, self._header(pid, session, body))
         self.live[pid] = live
-        self._take_tab(live, tab, resume=False)
+        self._take_tab(live, tab, resume=False, token=True)
         return live
 
-    def _take_tab(self, live: Live, tab, *, resume: bool) -> None:
-        """The tab becomes the session's (a new token, one attempt more on a resume),
-        unless another tab of it is live."""
+    def _take_tab(self, live: Live, tab: str, *, resume: bool, token: bool) -> None:
+        """The tab becomes the session's (one attempt more on a resume; with ``token`` a
+        new token, the old one no longer served), unless another tab of it is live."""
         if live.tab is not None and tab != live.tab and time.monotonic() - live.seen < LIVE_S:
             raise OnlineError("this session is open in another tab or window; close it, wait a moment and reload",
                               409)
         if resume:
             live.attempt += 1
-        self.tokens.pop(live.token, None)
-        live.token, live.tab, live.seen = secrets.token_urlsafe(24), tab, time.monotonic()
-        self.tokens[live.token] = live.pid
+        if token:
+            self.tokens.pop(live.token, None)
+            live.token = secrets.token_urlsafe(24)
+            self.tokens[live.token] = live.pid
+        live.tab, live.seen = tab, time.monotonic()
 
     def resume(self, live: Live, body: ResumeRequest, tab) -> dict:
         with self.lock:
             if live.completed:
                 raise OnlineError("the session is complete; nothing more is recorded", 409)
-            self._take_tab(live, body.tab or tab, resume=True)
-            return {"plan": self._plan(live), "token": live.token}
+            self._take_tab(live, _need_tab(body.tab or tab), resume=True, token=False)
+            return {"plan": self._plan(live)}
 
     def _plan(self, live: Live) -> dict:
         return plans.session_plan(self.study, live.pid, live.session, live.attempt,
@@ -414,7 +417,7 @@ class OnlineStudy:
             return live
 
     def _own_tab(self, live: Live, tab) -> None:
-        if tab is not None and live.tab is not None and tab != live.tab:
+        if _need_tab(tab) != live.tab:
             raise OnlineError("this session is open in another tab or window; this one is not recorded", 409)
         live.seen = time.monotonic()
 
@@ -479,6 +482,13 @@ class OnlineStudy:
             for live in self.live.values():
                 if live.writer is not None:
                     live.writer.close()
+
+
+def _need_tab(tab):
+    if tab is None:
+        raise OnlineError("tab: every request of a session names its tab (in the body or the X-Affectlab-Tab "
+                          "header); got none")
+    return tab
 
 
 def find_study(site) -> Path:
