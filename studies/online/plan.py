@@ -21,6 +21,7 @@ rules.
 """
 from __future__ import annotations
 
+import functools
 import html
 import re
 from pathlib import Path
@@ -45,16 +46,34 @@ BROWSER_DEFAULTS = {"min_width": 800, "min_height": 600, "min_refresh_hz": 50.0,
 
 def video_durations(study) -> dict:
     """Video file -> ``{"fps", "duration_s"}`` from each file's header (nothing decoded),
-    what :func:`studies.session.runner.consent_text` needs to estimate the length.
+    what :func:`studies.session.runner.consent_text` needs to estimate the length. Each
+    header is read by its own ffmpeg process (a third of a second each, mostly waiting):
+    four at a time, and once per file and version in a process.
 
     Parameters
     ----------
     study : studies.config.Study
         The study.
     """
-    from ..session.media import stimulus_label, video_facts
+    from concurrent.futures import ThreadPoolExecutor
 
-    return {f: video_facts(f, stimulus_label(study, f)) for f in study.video_files()}
+    from ..session.media import stimulus_label
+
+    files = study.video_files()
+
+    def facts(f):
+        info = Path(f).stat()
+        return dict(_video_facts(str(f), info.st_size, info.st_mtime_ns, stimulus_label(study, f)))
+
+    with ThreadPoolExecutor(4) as pool:
+        return dict(zip(files, pool.map(facts, files)))
+
+
+@functools.lru_cache(maxsize=4096)
+def _video_facts(path: str, size: int, mtime_ns: int, label: str) -> tuple:
+    from ..session.media import video_facts
+
+    return tuple(video_facts(path, label).items())
 
 
 def relative_file(study, path) -> str:
@@ -124,7 +143,13 @@ def browser_rules(study) -> dict:
 
 
 def session_texts(study) -> dict:
-    """The screens' texts besides instructions and questions, as the lab shows them."""
+    """The screens' texts besides instructions and questions, as the lab shows them.
+
+    Parameters
+    ----------
+    study : studies.config.Study
+        The study (its ``texts`` and debriefing).
+    """
     t = study.texts
     return {"title": study_title(study), "break_title": t.break_title, "break_text": t.break_text,
             "practice_end_title": t.practice_end_title, "practice_end_text": t.practice_end_text,

@@ -72,7 +72,13 @@ class PostedRow(BaseModel):
 
 
 def one_line(exc: ValidationError) -> str:
-    """A pydantic error as one line: each problem's key, message and (short) input."""
+    """A pydantic error as one line: each problem's key, message and (short) input.
+
+    Parameters
+    ----------
+    exc : pydantic.ValidationError
+        The error.
+    """
     parts = []
     for e in exc.errors():
         where = ".".join(str(p) for p in e["loc"]) or "body"

@@ -284,6 +284,16 @@ class OnlineStudy:
 
     # -- consent and resume -------------------------------------------------------------------
     def consent(self, body: ConsentRequest, tab: str | None) -> dict:
+        """``POST /api/consent``: the participant of the platform id (a new one enrolled, a
+        known one resumed with one attempt more), its session file, a new token and the plan.
+
+        Parameters
+        ----------
+        body : ConsentRequest
+            The posted consent.
+        tab : str or None
+            The tab id of the ``X-Affectlab-Tab`` header (the body's comes first).
+        """
         from ..config import check_participant_allowed
 
         tab = _need_tab(body.tab or tab)
@@ -346,6 +356,18 @@ class OnlineStudy:
         live.tab, live.seen = tab, time.monotonic()
 
     def resume(self, live: Live, body: ResumeRequest, tab) -> dict:
+        """``POST /api/resume``: the plan again, one attempt more, for the tab that asks
+        (unless another tab of the session is live).
+
+        Parameters
+        ----------
+        live : Live
+            The session of the request's token (:meth:`live_of`).
+        body : ResumeRequest
+            The posted body.
+        tab : str or None
+            The tab id of the ``X-Affectlab-Tab`` header (the body's comes first).
+        """
         with self.lock:
             if live.completed:
                 raise OnlineError("the session is complete; nothing more is recorded", 409)
@@ -404,7 +426,16 @@ class OnlineStudy:
 
     # -- trials and the end ---------------------------------------------------------------------
     def live_of(self, token: str, tab) -> Live:
-        """The session of ``token`` (compared in constant time), from its own tab."""
+        """The session of ``token`` (compared in constant time); 403 for an unknown token,
+        410 once the participant has withdrawn.
+
+        Parameters
+        ----------
+        token : str
+            The ``X-Affectlab-Participant-Token`` header.
+        tab : str or None
+            The tab id of the ``X-Affectlab-Tab`` header (the body's comes first).
+        """
         with self.lock:
             pid = next((p for t, p in self.tokens.items() if hmac.compare_digest(t, token)), None) if token else None
             if pid is None:
@@ -422,6 +453,18 @@ class OnlineStudy:
         live.seen = time.monotonic()
 
     def trial(self, live: Live, body: TrialRequest, tab) -> dict:
+        """``POST /api/trial``: the posted row checked against its planned trial, written
+        and fsync'ed; a stored trial's same answer is a duplicate, another answer 409.
+
+        Parameters
+        ----------
+        live : Live
+            The session of the request's token (:meth:`live_of`).
+        body : TrialRequest
+            The posted trial.
+        tab : str or None
+            The tab id of the ``X-Affectlab-Tab`` header (the body's comes first).
+        """
         from ..counterbalance import assign
         from ..datafiles import _cell
         from ..session.items import ItemState
@@ -453,7 +496,13 @@ class OnlineStudy:
 
     def missing(self, live: Live) -> list:
         """The trial indices still to be stored: planned trials and repeats, but no item
-        whose ``ask_if`` the stored answers do not meet."""
+        whose ``ask_if`` the stored answers do not meet.
+
+        Parameters
+        ----------
+        live : Live
+            The session of the request's token (:meth:`live_of`).
+        """
         from ..session.items import ItemState
         from ..session.trials import ItemTrial
 
@@ -462,6 +511,16 @@ class OnlineStudy:
                 if t.trial_index not in done and not (isinstance(t, ItemTrial) and not state.asked(t.item))]
 
     def finish(self, live: Live, tab) -> dict:
+        """``POST /api/finish``: once every planned trial is stored, the session is marked
+        completed and Prolific's completion address given (null for another platform).
+
+        Parameters
+        ----------
+        live : Live
+            The session of the request's token (:meth:`live_of`).
+        tab : str or None
+            The tab id of the ``X-Affectlab-Tab`` header (the body's comes first).
+        """
         with self.lock:
             self._own_tab(live, tab)
             missing = self.missing(live)
