@@ -394,3 +394,17 @@ def test_cli_bad_input_is_one_line_and_status_2(built, tmp_path):
     assert served.returncode == 2 and len(served.stderr.strip().splitlines()) == 1 and "SITE" in served.stderr
     build = run_cli("online", "build", built["additivity"] / "study", "-o", tmp_path / "site", "--platform", "mars")
     assert build.returncode == 2 and "--platform" in build.stderr and len(build.stderr.strip().splitlines()) == 1
+
+
+def test_only_the_files_site_json_makes_public_are_served(built, tmp_path):
+    site = tmp_path / "site"
+    shutil.copytree(built["additivity"], site)
+    (site / "site.json").write_text(json.dumps({"format": "affectlab-site/1", "study_file": "study/study.yaml",
+                                                "public": ["stimuli/neutral.mp4", "study.yaml"]}))
+    client, _ = _client(site, Folders(tmp_path))
+    assert client.get("/stimuli/neutral.mp4").status_code == 200
+    assert client.get("/stimuli/happy_full.mp4").status_code == 404   # a stimulus, but not public
+    assert client.get("/study.yaml").status_code == 404                # public, but no stimulus
+    (site / "site.json").write_text(json.dumps({"format": "affectlab-site/1", "study_file": "../x/study.yaml"}))
+    refused = run_cli("online", "serve", site, "--data", tmp_path / "data2")
+    assert refused.returncode == 2 and "study_file" in refused.stderr and len(refused.stderr.splitlines()) == 1
