@@ -339,30 +339,6 @@ class _Session:
         self.writer.write_row({**row, **session_fields(self.study, self.plan.pid, self.plan.session,
                                                        self.plan.attempt, self.balance)})
 
-
-def session_fields(study, pid: str, session: int, attempt: int, balance) -> dict:
-    """The columns every row of a session carries: participant, session, attempt, the
-    study's seed, the counterbalancing list and the software version (the lab's rows and
-    the online server's, :mod:`studies.online.rows`).
-
-    Parameters
-    ----------
-    study : studies.config.Study
-        The study.
-    pid : str
-        The participant id.
-    session : int
-        The session number.
-    attempt : int
-        The run of the session (1, then 2 after a resume, ...).
-    balance : studies.counterbalance.Assignment or None
-        :func:`studies.counterbalance.assign` of the participant.
-    """
-    import motion_core
-
-    return {"participant_id": pid, "session": session, "attempt": attempt, "seed": study.seed,
-            "counterbalance_list": list_cell(balance), "software_version": motion_core.__version__}
-
     def _item(self, screen, trial) -> None:
         """One questionnaire item (skipped, with no row, when its ``ask_if`` is not met)."""
         if self.items is None:   # what a resumed session had answered decides its ask_if and group
@@ -409,6 +385,30 @@ def session_fields(study, pid: str, session: int, attempt: int, balance) -> dict
                   f"{drops['trials']} trials (at most {drops['dropped_max']} in one)", file=sys.stderr)
         screens.message(screen, "debriefing", study.texts.debriefing_title, study.debriefing_text())
         screens.message(screen, "end", study.texts.end_title, study.texts.end_text)
+
+
+def session_fields(study, pid: str, session: int, attempt: int, balance) -> dict:
+    """The columns every row of a session carries: participant, session, attempt, the
+    study's seed, the counterbalancing list and the software version (the lab's rows and
+    the online server's, :mod:`studies.online.rows`).
+
+    Parameters
+    ----------
+    study : studies.config.Study
+        The study.
+    pid : str
+        The participant id.
+    session : int
+        The session number.
+    attempt : int
+        The run of the session (1, then 2 after a resume, ...).
+    balance : studies.counterbalance.Assignment or None
+        :func:`studies.counterbalance.assign` of the participant.
+    """
+    import motion_core
+
+    return {"participant_id": pid, "session": session, "attempt": attempt, "seed": study.seed,
+            "counterbalance_list": list_cell(balance), "software_version": motion_core.__version__}
 
 
 def design_header(study) -> dict:
