@@ -15,9 +15,7 @@ PLUGINS=(
     call-function@2.1.0
     fullscreen@2.1.0
     html-button-response@2.1.0
-    html-keyboard-response@2.2.0
     html-slider-response@2.1.0
-    preload@2.1.0
     survey-html-form@2.1.0
     survey-likert@2.2.0
     survey-multi-choice@2.2.1
@@ -36,7 +34,10 @@ licence_of() {  # the package's declared licence, which must be MIT (the licence
 rm -rf "$OUT"
 mkdir -p "$OUT"
 licence_of "$M/jspsych" >/dev/null
-cp "$M/jspsych/dist/index.browser.min.js" "$OUT/jspsych.min.js"
+# each browser build ends with a sourceMappingURL to a CDN: dropped (no map is vendored, and the
+# page names no other origin)
+strip_map() { sed '/^\/\/# sourceMappingURL=/d' "$1" > "$2"; }
+strip_map "$M/jspsych/dist/index.browser.min.js" "$OUT/jspsych.min.js"
 # its Open Sans faces are embedded as data: URLs, which the page's CSP (default-src 'self')
 # refuses: left out (app.css sets the font), and nothing else of the file may load a URL
 node -e '
@@ -48,12 +49,12 @@ if (/url\(|@import/.test(css)) { console.error("jspsych.css still loads a URL");
 fs.writeFileSync(process.argv[2], css);' "$M/jspsych/css/jspsych.css" "$OUT/jspsych.css"
 cp scripts/online_assets/jsPsych.license.txt "$OUT/jspsych.LICENSE.txt"
 {
-    printf 'jspsych %s (dist/index.browser.min.js; css/jspsych.css without its embedded Open Sans @font-face rules), MIT: jspsych.LICENSE.txt\n' "$JSPSYCH"
+    printf 'jspsych %s (dist/index.browser.min.js without its sourceMappingURL; css/jspsych.css without its embedded Open Sans @font-face rules), MIT: jspsych.LICENSE.txt\n' "$JSPSYCH"
     for spec in "${PLUGINS[@]}"; do
         name="${spec%@*}" version="${spec#*@}"
         licence_of "$M/@jspsych/plugin-$name" >/dev/null
-        cp "$M/@jspsych/plugin-$name/dist/index.browser.min.js" "$OUT/plugin-$name.min.js"
-        printf '@jspsych/plugin-%s %s (dist/index.browser.min.js as plugin-%s.min.js), MIT: jspsych.LICENSE.txt\n' \
+        strip_map "$M/@jspsych/plugin-$name/dist/index.browser.min.js" "$OUT/plugin-$name.min.js"
+        printf '@jspsych/plugin-%s %s (dist/index.browser.min.js as plugin-%s.min.js, without its sourceMappingURL), MIT: jspsych.LICENSE.txt\n' \
             "$name" "$version" "$name"
     done
     for dep in auto-bind random-words seedrandom detect-browser; do

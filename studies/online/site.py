@@ -34,14 +34,12 @@ from pathlib import Path
 
 from motion_core.errors import ParameterError
 
-__all__ = ["FORMAT", "PLATFORMS", "WEB", "build_site", "page_files"]
+__all__ = ["FORMAT", "PLATFORMS", "build_site", "page_files"]
 
 FORMAT = "affectlab-site/1"
 PLATFORMS = ("self",)
 """Platforms built so far: ``self`` (a site ``affectlab online serve`` serves). JATOS and a
 static site are later slices of issue 23."""
-WEB = Path(__file__).with_name("web")
-PLAYER = Path(__file__).resolve().parents[2] / "stimuli" / "web" / "motion-player.js"
 PAGE_FILES = ("app.js", "app.css", "plugin-affectlab-motion.js")
 RESERVED = ("index.html", "static", "api", "site.json")
 """First path parts a study's public file may not have (the page's own addresses)."""
@@ -55,12 +53,15 @@ def page_files() -> dict:
     dict of str to Path
         ``"index.html"``, ``"static/app.js"``, ..., ``"static/vendor/..."``.
     """
-    files = {"index.html": WEB / "index.html", "static/motion-player.js": PLAYER}
-    files.update({f"static/{name}": WEB / name for name in PAGE_FILES})
-    files.update({f"static/vendor/{p.name}": p for p in sorted((WEB / "vendor").iterdir()) if p.is_file()})
+    from motion_core.infrastructure.shipped import shipped_path
+
+    web = shipped_path("studies.online", "web")
+    files = {"index.html": web / "index.html", "static/motion-player.js": shipped_path("stimuli", "web/motion-player.js")}
+    files.update({f"static/{name}": web / name for name in PAGE_FILES})
+    files.update({f"static/vendor/{p.name}": p for p in sorted((web / "vendor").iterdir()) if p.is_file()})
     missing = [site for site, src in files.items() if not src.is_file()]
     if missing:
-        raise ParameterError(f"the page's files are incomplete ({', '.join(missing)} missing from {WEB}); "
+        raise ParameterError(f"the page's files are incomplete ({', '.join(missing)} missing from {web}); "
                              f"reinstall affectlab (the vendored files: scripts/build_online_assets.sh)")
     return files
 

@@ -265,7 +265,7 @@
         PAGE.screen = "fullscreen";
         onKeys((ev) => isReturn(ev) && clickOn("#jspsych-fullscreen-btn"));
       },
-      on_finish: (data) => { offKeys(); result.fullscreen = !!document.fullscreenElement || !!data.success; },
+      on_finish: (data) => { offKeys(); PAGE.fullscreen = !!document.fullscreenElement || !!data.success; },
     };
     return [check, fullscreen];
   }
@@ -413,6 +413,7 @@
       refresh_hz: check.refresh_hz,
       scale: () => stimulusScale(POINTS.get(entry.stimulus.points)),
       progress: plan.progress ? entry.progress || "" : "",
+      texts: T.your_answer ? { your_answer: T.your_answer } : {},
       on_start: () => { PAGE.screen = "trial"; PAGE.trial_index = entry.trial_index; },
       on_finish: (data) => { queue.push(entry.trial_index, motionRow(data)); },
     };
