@@ -17,9 +17,16 @@
 
   const root = () => document.getElementById("study");
   const status = (text) => { document.getElementById("status").textContent = text || ""; };
-  const PAGE = { ready: false, screen: "loading", trial_index: null, pending: 0, posted: 0, finished: false,
+  const PAGE = { ready: false, screen: "loading", shown: 0, trial_index: null, pending: 0, posted: 0, finished: false,
                  completion_url: null, error: null, attempt: null };
-  window.affectlab = { state: () => ({ ...PAGE }) };
+  const HISTORY = [], ERRORS = [];   // the screens shown and the server's refusals, for the tests and pilots
+  window.affectlab = { state: () => ({ ...PAGE }), history: () => HISTORY.slice(), errors: () => ERRORS.slice() };
+  /** The screen now on (its name for the tests; the history keeps each change). */
+  function show(name) {
+    PAGE.screen = name;
+    if (HISTORY[HISTORY.length - 1] !== name) { HISTORY.push(name); PAGE.shown += 1; }
+    if (HISTORY.length > 2000) HISTORY.shift();
+  }
 
   // ---- text -------------------------------------------------------------------------
   const ESC = { "&": "&amp;", "<": "&lt;", ">": "&gt;", '"': "&quot;", "'": "&#39;" };
@@ -38,7 +45,7 @@
   const t = (key, fallback) => (T[key] !== undefined && T[key] !== "" ? T[key] : fallback);
 
   function fail(message) {     // a screen that ends the page: one line, as text
-    PAGE.screen = "stopped";
+    show("stopped");
     PAGE.error = message;
     root().innerHTML = screen("stopped", `<h1>${esc(t("stopped_title", "The study cannot go on"))}</h1>`);
     const p = document.createElement("p");
@@ -94,6 +101,7 @@
     let data = null;
     try { data = await response.json(); } catch (e) { data = null; }
     if (!response.ok) {
+      ERRORS.push(`${response.status} ${method} ${path}: ${(data && data.error) || ""}`);
       throw new ApiError(response.status, (data && data.error) || `HTTP ${response.status} from ${path}`);
     }
     return data;
@@ -209,7 +217,7 @@
       choices: [button || t("continue", "Continue")],
       button_html: (choice) => `<button class="jspsych-btn affectlab-primary">${esc(choice)}</button>`,
       on_load: () => {
-        PAGE.screen = name;
+        show(name);
         onKeys((ev) => (isSpace(ev) || isReturn(ev)) && clickOn("button"));
       },
       on_finish: offKeys,
@@ -231,8 +239,8 @@
         id="browser-check-actual-width"></span> × <span id="browser-check-actual-height"></span> px</p></div>`,
       resize_fail_button_text: t("window_cannot", "I cannot make the window any larger"),
       on_load: () => {
-        PAGE.screen = "browser-check";
-        const el = document.querySelector("#jspsych-content") || root();
+        show("browser-check");
+        const el = content();
         if (!el.textContent.trim()) {
           el.innerHTML = screen("browser-check", `<h1>${esc(t("checking_title", "Checking your browser"))}</h1>
             <p>${esc(t("checking_text", "Measuring the screen's refresh rate: please wait a moment."))}</p>`);
@@ -240,7 +248,7 @@
       },
       inclusion_function: (data) => refusals(rules, data).length === 0,
       exclusion_message: (data) => {
-        PAGE.screen = "refused";
+        show("refused");
         return screen("refused", `<h1>${esc(t("refused_title", "This browser cannot run the study"))}</h1><ul>${
           refusals(rules, data).map((r) => `<li>${esc(r)}</li>`).join("")}</ul><p>${
           esc(t("refused_text", "Nothing was recorded. You may close this tab."))}</p>`);
@@ -256,13 +264,14 @@
     const fullscreen = {
       type: jsPsychFullscreen,
       fullscreen_mode: true,
+      delay_after: 0,
       message: () => screen("fullscreen", `<h1>${esc(t("ready_title", "Your browser is ready"))}</h1><p>${
         esc(t("ready_text", "The study runs in full screen. Please keep this window in full screen until the end."))
       }</p><p class="affectlab-figures">${esc(t("refresh", "refresh rate"))}: ${esc(Math.round(result.refresh_hz))} Hz;
         ${esc(t("window", "window"))}: ${esc(result.width)} × ${esc(result.height)} px</p>`),
       button_label: t("fullscreen_button", "Continue in full screen"),
       on_load: () => {
-        PAGE.screen = "fullscreen";
+        show("fullscreen");
         onKeys((ev) => isReturn(ev) && clickOn("#jspsych-fullscreen-btn"));
       },
       on_finish: (data) => { offKeys(); PAGE.fullscreen = !!document.fullscreenElement || !!data.success; },
@@ -306,7 +315,7 @@
         .concat(page > 0 ? [t("back", "Back")] : []),
       button_html: (choice, k) => `<button class="jspsych-btn ${k === 0 ? "affectlab-primary" : ""}">${esc(choice)}</button>`,
       on_load: () => {
-        PAGE.screen = last() ? "consent-last" : "consent";
+        show(last() ? "consent-last" : "consent");
         PAGE.consent_page = page + 1;
         onKeys(() => false);
       },
@@ -346,7 +355,7 @@
       button_label: t("continue", "Continue"),
       autofocus: "",
       on_load: () => {
-        PAGE.screen = "fields";
+        show("fields");
         onKeys((ev) => {        // number keys choose the gender while no text field has the focus
           const a = document.activeElement;
           if (a && (a.type === "number" || a.type === "text")) return false;
@@ -374,9 +383,9 @@
     return {
       type: jsPsychCallFunction,
       async: true,
-      on_start: () => { PAGE.screen = "loading"; },
+      on_start: () => { show("loading"); },
       func: (done) => {
-        const el = document.querySelector("#jspsych-content") || root();
+        const el = content();
         let loaded = 0;
         const show = () => {
           el.innerHTML = screen("loading", `<h1>${esc(t("loading_title", "Loading the animations"))}</h1>
@@ -392,7 +401,7 @@
             loaded += 1;
             show();
           }
-        })().then(() => done(), (e) => { fail(`${path_of(e)}${e.message}`); });
+        })().then(() => { el.innerHTML = ""; done(); }, (e) => { fail(`${path_of(e)}${e.message}`); });
       },
     };
   }
@@ -414,7 +423,7 @@
       scale: () => stimulusScale(POINTS.get(entry.stimulus.points)),
       progress: plan.progress ? entry.progress || "" : "",
       texts: T.your_answer ? { your_answer: T.your_answer } : {},
-      on_start: () => { PAGE.screen = "trial"; PAGE.trial_index = entry.trial_index; },
+      on_start: () => { show("trial"); PAGE.trial_index = entry.trial_index; },
       on_finish: (data) => { queue.push(entry.trial_index, motionRow(data)); },
     };
   }
@@ -460,7 +469,7 @@
     const item = entry.item;
     const started = { at: 0, source: "mouse" };
     const common = {
-      on_load: () => { PAGE.screen = "item"; PAGE.trial_index = entry.trial_index; started.at = performance.now(); },
+      on_load: () => { show("item"); PAGE.trial_index = entry.trial_index; started.at = performance.now(); },
     };
     const post = (response, text) => {
       const row = { rt_s: Math.max(0, (performance.now() - started.at) / 1000), response_source: started.source };
@@ -471,7 +480,10 @@
     const question = `<p class="affectlab-question">${esc(item.question)}</p>`;
     let node;
     if (item.type === "choice" || item.type === "yes_no") {
-      const options = item.choices.map((c, k) => `<span class="affectlab-key">${k + 1}</span> ${esc(c)}`);
+      // the options as escaped text (jsPsych puts each into a value attribute too); the answer is
+      // read from which radio is checked, never from that attribute
+      const options = item.choices.map((c) => esc(c));
+      let chosen = -1;
       node = {
         type: jsPsychSurveyMultiChoice,
         preamble: itemHead(entry),
@@ -479,17 +491,19 @@
         button_label: t("confirm", "Confirm"),
         on_load: () => {
           common.on_load();
+          const radios = [...root().querySelectorAll("input[type=radio]")];
+          radios.forEach((r, k) => r.addEventListener("change", () => { chosen = k; }));
           onKeys((ev) => {
-            const radios = root().querySelectorAll("input[type=radio]"), k = Number(ev.key);
+            const k = Number(ev.key);
             if (Number.isInteger(k) && k >= 1 && k <= radios.length) {
-              radios[k - 1].checked = true; started.source = "keyboard"; return true;
+              radios[k - 1].checked = true; chosen = k - 1; started.source = "keyboard"; return true;
             }
-            if (isReturn(ev)) { started.source = started.source || "keyboard"; return clickOn("input[type=submit], #jspsych-survey-multi-choice-next"); }
+            if (isReturn(ev)) return clickOn("#jspsych-survey-multi-choice-next");
             return false;
           });
           root().addEventListener("pointerdown", () => { started.source = "mouse"; }, { once: true });
         },
-        on_finish: (data) => { offKeys(); post(item.choices[options.indexOf(data.response.answer)]); },
+        on_finish: () => { post(item.choices[chosen]); },
       };
     } else if (item.scale && item.scale.max - item.scale.min <= 10) {
       const s = item.scale, values = [];
@@ -499,6 +513,7 @@
         v === s.min && s.low ? `<span class="affectlab-anchor">${esc(s.low)}</span>` : ""}${
         v === mid && s.middle ? `<span class="affectlab-anchor">${esc(s.middle)}</span>` : ""}${
         v === s.max && s.high ? `<span class="affectlab-anchor">${esc(s.high)}</span>` : ""}`);
+      let likertChosen = -1;
       const keyOf = (v) => (s.min >= 0 && s.max <= 9 ? String(v) : s.min >= 1 && s.max === 10 ? String(v % 10) : null);
       node = {
         type: jsPsychSurveyLikert,
@@ -509,20 +524,21 @@
         on_load: () => {
           common.on_load();
           const radios = () => root().querySelectorAll("input[type=radio]");
+          radios().forEach((r, k) => r.addEventListener("change", () => { likertChosen = k; }));
           onKeys((ev) => {
             const k = values.findIndex((v) => keyOf(v) === ev.key);
             const r = radios(), cur = [...r].findIndex((x) => x.checked);
-            if (k >= 0) { r[k].checked = true; started.source = "keyboard"; return true; }
+            if (k >= 0) { r[k].checked = true; likertChosen = k; started.source = "keyboard"; return true; }
             if (ev.key === "ArrowRight" || ev.key === "ArrowLeft") {
               const next = cur < 0 ? values.indexOf(mid) : Math.max(0, Math.min(r.length - 1, cur + (ev.key === "ArrowRight" ? 1 : -1)));
-              r[next].checked = true; started.source = "keyboard"; return true;
+              r[next].checked = true; likertChosen = next; started.source = "keyboard"; return true;
             }
             if (isReturn(ev)) return clickOn("#jspsych-survey-likert-next");
             return false;
           });
           root().addEventListener("pointerdown", () => { started.source = "mouse"; }, { once: true });
         },
-        on_finish: (data) => { offKeys(); post(values[data.response.answer]); },
+        on_finish: () => { post(values[likertChosen]); },
       };
     } else if (item.scale) {         // a wide scale: a slider (mouse, or the arrow keys)
       const s = item.scale;
@@ -614,15 +630,16 @@
     timeline.push({
       type: jsPsychCallFunction,
       async: true,
-      on_start: () => { PAGE.screen = "saving"; },
+      on_start: () => { show("saving"); },
       func: (finished) => {
-        const el = document.querySelector("#jspsych-content") || root();
+        const el = content();
         el.innerHTML = screen("saving", `<h1>${esc(t("saving_title", "Saving your answers"))}</h1><p>${
           esc(t("saving_text", "Please keep this page open until your answers are saved."))}</p>`);
         queueEmpty().then(() => apiRetried("POST", "/api/finish", { tab: tabId() })).then((out) => {
           PAGE.finished = true;
           PAGE.completion_url = out.completion_url || null;
           store.remove("queue");
+          el.innerHTML = "";
           finished();
         }, (e) => fail(e.message));
       },
@@ -636,8 +653,14 @@
     ? t("end_text_prolific", "Your answers are saved. The button below takes you back to Prolific to complete your submission.")
     : t("end_text_online", "Your answers are saved. You may close this tab now."));
 
+  let JSP = null;
+  /** Where the running trial draws (jsPsych's content element inside the display). */
+  const content = () => (JSP ? JSP.getDisplayElement() : root());
   async function runTimeline(timeline) {
-    const jsPsych = initJsPsych({ display_element: root(), show_progress_bar: false });
+    root().replaceChildren();       // the loading line, or the last run's screen and wrapper
+    const jsPsych = initJsPsych({ display_element: root(), show_progress_bar: false,
+                                  on_trial_finish: () => { show("wait"); offKeys(); } });
+    JSP = jsPsych;
     await jsPsych.run(timeline);
     return jsPsych;
   }
@@ -659,7 +682,12 @@
     if (stored && stored.token) {
       TOKEN = stored.token;
       try {
-        plan = (await apiRetried("POST", "/api/resume", { tab: tabId() })).plan;
+        const out = await apiRetried("POST", "/api/resume", { tab: tabId() });
+        plan = out.plan;
+        if (out.token && out.token !== TOKEN) {      // a server may issue a new token with each attempt
+          TOKEN = out.token;
+          store.set("session", { ...stored, token: out.token });
+        }
       } catch (e) {
         if (e.status === 409) { fail(e.message); return; }
         TOKEN = null;                 // the server does not know this token: start again from consent
@@ -679,7 +707,7 @@
                          { timeline: [fieldsForm(info.fields || [], fields)], conditional_function: () => decision.agreed }]);
       if (PAGE.screen === "refused") return;
       if (!decision.agreed) {
-        PAGE.screen = "declined";
+        show("declined");
         root().innerHTML = screen("declined", `<h1>${esc(t("declined_title", "You did not agree to take part"))}</h1><p>${
           esc(t("declined_text", "Nothing was recorded. You may close this tab."))}</p>`);
         return;
@@ -698,10 +726,10 @@
     await runTimeline(sessionTimeline(plan, check));
     if (PAGE.screen === "stopped") return;
     if (PAGE.completion_url) {
-      PAGE.screen = "redirect";
+      show("redirect");
       location.assign(PAGE.completion_url);
     } else {
-      PAGE.screen = "closed";
+      show("closed");
       root().innerHTML = screen("closed", `<h1>${esc(t("end_title", "The session is complete"))}</h1><p>${
         esc(t("close_tab", "You may close this tab now."))}</p>`);
     }
