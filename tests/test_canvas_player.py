@@ -207,6 +207,12 @@ def test_plugin_choice_trial_by_keys(page, stimuli):
     hz = _plugin_page(page, stimuli, CHOICE, design)
     _visible(page, ".affectlab-question")           # the onset: question and stimulus up
     page.keyboard.press("1")                        # before the minimum viewing time (1.5 s): counted, ignored
+    # the stimulus is on the canvas: its lines' and dots' colours (the 'both' style), on its background
+    colours = page.evaluate("() => { const c = document.querySelector('canvas.affectlab-stimulus'); "
+                            "const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data; const n = {}; "
+                            "for (let i = 0; i < d.length; i += 4) { const k = d[i] + ',' + d[i + 1] + ',' + d[i + 2]; "
+                            "n[k] = (n[k] || 0) + 1; } return n; }")
+    assert colours.get("170,170,170", 0) > 50 and colours.get("255,255,255", 0) > 50 and colours.get("0,0,0") > 1000
     _visible(page, ".affectlab-keys")
     page.keyboard.press("2")
     assert page.inner_text(".affectlab-answer").startswith("Your answer: sad")
