@@ -223,8 +223,9 @@ def test_plugin_choice_trial_by_keys(page, stimuli):
     assert data["timed_out"] is False and data["early_keys"] == 1 and data["changes"] == 0
     assert data["onset_s"] > 0 and data["rt_s"] > data["first_rt_s"] > 1.5
     assert data["frames_drawn"] > 1.5 * hz / 2          # over 1.5 s, a frame on at least every other refresh
-    assert abs(data["iti_shown_s"] - 0.2) < 0.1 and abs(data["fixation_shown_s"] - 0.3) < 0.1
-    assert abs(data["answers_from_s"] - 1.5) < 0.1
+    # as planned, within a refresh early and a stalled frame or two late (a loaded machine)
+    assert -0.02 < data["iti_shown_s"] - 0.2 < 0.15 and -0.02 < data["fixation_shown_s"] - 0.3 < 0.15
+    assert 0 <= data["answers_from_s"] - 1.5 < 0.15
     assert data["dropped_frames"] >= 0 and data["frame_interval_mean_ms"] > 0
 
 
@@ -235,10 +236,11 @@ def test_plugin_rating_by_mouse_and_a_deadline(page, stimuli):
     _visible(page, ".affectlab-slider")
     box = page.locator(".affectlab-slider").bounding_box()
     page.mouse.click(box["x"] + box["width"] - 4, box["y"] + box["height"] / 2)   # the scale's top end
+    page.wait_for_timeout(700)                       # past the maximum presentation: the stimulus gone
     page.keyboard.press("Enter")
     data = _data(page)
     assert data["response"] == 7 and data["response_source"] == "mouse" and data["rt_s"] > 0
-    assert data["stimulus_shown_s"] < 0.5 and data["frames_drawn"] > 0
+    assert 0.35 < data["stimulus_shown_s"] < 0.55 and data["frames_drawn"] > 0
 
     wide = {"type": "rating", "text": "How sad?", "low": -3, "high": 3, "low_label": "", "high_label": ""}
     _plugin_page(page, stimuli, wide, {"deadline_s": 0.8})

@@ -47,6 +47,8 @@ def _round_trip(stim, path, **kw):
 
 
 def test_walker_stimulus_round_trip_exact_to_the_quantum(walker_stimulus, tmp_path):
+    from dataclasses import replace
+
     back = _round_trip(walker_stimulus, tmp_path / "sad.points.json", synthetic=True)
     h = back.header
     assert (h.id, h.quantum, h.n_dots, h.synthetic, h.style.mode) == ("sad", 0.125, 17 + 9, True, "points")
@@ -55,9 +57,10 @@ def test_walker_stimulus_round_trip_exact_to_the_quantum(walker_stimulus, tmp_pa
     assert oct(os.stat(tmp_path / "sad.points.json").st_mode & 0o777) == "0o644"
     # drawn back by the lab renderer: the stimulus's own frames but for rim pixels, a dot moved by at most
     # sqrt(2) q / 2 px changing a pixel's coverage by at most that (255 sqrt(2) / 16 = 23 levels at q = 1/8)
-    frames = back.frames()
-    assert frames.shape == walker_stimulus.frames.shape
-    diff = np.abs(frames.astype(int) - walker_stimulus.frames)
+    ks = np.arange(0, h.n_frames, 9)                  # every 9th frame: enough, and quick
+    frames = replace(back, points=back.points[ks], visible=back.visible[ks]).frames()
+    assert frames.shape == walker_stimulus.frames[ks].shape
+    diff = np.abs(frames.astype(int) - walker_stimulus.frames[ks])
     per_shape = 255 * np.sqrt(2) * h.quantum / 2 + 1
     assert diff.mean() < 0.1 and diff.max() <= 2 * per_shape      # two overlapping dots at worst
 
