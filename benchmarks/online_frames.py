@@ -29,13 +29,11 @@ from pathlib import Path
 from _timing import BANDAI, ROOT, add_quick, print_json
 
 sys.path.insert(0, str(ROOT))
+from tests.browser_helpers import CHROMIUM, launch_chromium  # noqa: E402
 
 WEB = ROOT / "studies" / "online" / "web"
 PLAYER = ROOT / "stimuli" / "web" / "motion-player.js"
 SCRIPTS = (WEB / "vendor" / "jspsych.min.js", PLAYER, WEB / "plugin-affectlab-motion.js")
-CHROMIUM = Path("/usr/bin/chromium")
-FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
-         "--disable-component-update", "--disable-sync", "--no-first-run"]
 
 
 def _args(argv=None):
@@ -93,7 +91,7 @@ def run_page(text: str, seconds: float, width: int, height: int) -> dict:
 
     scripts = "".join(f"<script>{p.read_text(encoding='utf-8')}</script>" for p in SCRIPTS)
     with sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=str(CHROMIUM), args=FLAGS)
+        browser = launch_chromium(p)
         try:
             page = browser.new_page(viewport={"width": width + 100, "height": height + 200})
             page.set_content(f"<html><body>{scripts}</body></html>")
