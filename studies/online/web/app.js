@@ -193,7 +193,10 @@
   let keyHandler = null;
   function onKeys(handler) {
     offKeys();
-    keyHandler = (ev) => { if (!ev.repeat && handler(ev)) ev.preventDefault(); };
+    // a key pressed before the screen was on (the Return that confirmed the trial before it, still
+    // bubbling up to the document) is not for this screen: event times share performance.now()'s clock
+    const since = performance.now();
+    keyHandler = (ev) => { if (!ev.repeat && ev.timeStamp >= since && handler(ev)) ev.preventDefault(); };
     document.addEventListener("keydown", keyHandler);
   }
   function offKeys() {
@@ -215,6 +218,7 @@
       stimulus: () => screen(name, `<h1>${esc(title)}</h1>${paras(typeof text === "function" ? text() : text)}${
         extra ? extra() : ""}`),
       choices: [button || t("continue", "Continue")],
+      button_layout: "flex",
       button_html: (choice) => `<button class="jspsych-btn affectlab-primary">${esc(choice)}</button>`,
       on_load: () => {
         show(name);
@@ -248,6 +252,7 @@
       },
       inclusion_function: (data) => refusals(rules, data).length === 0,
       exclusion_message: (data) => {
+        PAGE.refused = true;
         show("refused");
         return screen("refused", `<h1>${esc(t("refused_title", "This browser cannot run the study"))}</h1><ul>${
           refusals(rules, data).map((r) => `<li>${esc(r)}</li>`).join("")}</ul><p>${
@@ -313,6 +318,7 @@
         pages[page]}</div><p class="affectlab-progress">${esc(t("page", "Page"))} ${page + 1} / ${pages.length}</p></div>`,
       choices: () => (last() ? [t("agree", "I agree"), t("disagree", "I do not agree")] : [t("next", "Next")])
         .concat(page > 0 ? [t("back", "Back")] : []),
+      button_layout: "flex",
       button_html: (choice, k) => `<button class="jspsych-btn ${k === 0 ? "affectlab-primary" : ""}">${esc(choice)}</button>`,
       on_load: () => {
         show(last() ? "consent-last" : "consent");
@@ -349,6 +355,7 @@
     }).join("");
     return {
       type: jsPsychSurveyHtmlForm,
+      css_classes: ["affectlab-left"],
       preamble: `<h1>${esc(t("fields_title", "About you"))}</h1><p>${
         esc(t("fields_text", "Your platform id is your contact: we do not ask for your name."))}</p>`,
       html: `<div class="affectlab-screen affectlab-fields">${html}</div>`,
@@ -465,6 +472,13 @@
     return item.keys_hint ? `<p class="affectlab-hint">${esc(item.keys_hint)}</p>` : "";
   }
 
+  /** The labelled points in words, as the lab's ItemScale.anchors(): "1 = low   7 = high". */
+  function anchorsLine(s, mid) {
+    const parts = [[s.min, s.low], [mid, s.middle], [s.max, s.high]].filter(([, text]) => text)
+      .map(([v, text]) => `${v} = ${text}`);
+    return parts.length ? `<p class="affectlab-anchors">${esc(parts.join("     "))}</p>` : "";
+  }
+
   function itemTrial(entry) {
     const item = entry.item;
     const started = { at: 0, source: "mouse" };
@@ -477,7 +491,7 @@
       if (!item.typed) remember(item, response);
       queue.push(entry.trial_index, row);
     };
-    const question = `<p class="affectlab-question">${esc(item.question)}</p>`;
+    const question = `<p class="affectlab-item-question">${esc(item.question)}</p>`;
     let node;
     if (item.type === "choice" || item.type === "yes_no") {
       // the options as escaped text (jsPsych puts each into a value attribute too); the answer is
@@ -495,8 +509,10 @@
           radios.forEach((r, k) => r.addEventListener("change", () => { chosen = k; }));
           onKeys((ev) => {
             const k = Number(ev.key);
-            if (Number.isInteger(k) && k >= 1 && k <= radios.length) {
-              radios[k - 1].checked = true; chosen = k - 1; started.source = "keyboard"; return true;
+            const yn = item.type === "yes_no" ? { y: 0, n: 1 }[ev.key.toLowerCase()] : undefined;
+            if (yn !== undefined || (Number.isInteger(k) && k >= 1 && k <= radios.length)) {
+              chosen = yn !== undefined ? yn : k - 1;
+              radios[chosen].checked = true; started.source = "keyboard"; return true;
             }
             if (isReturn(ev)) return clickOn("#jspsych-survey-multi-choice-next");
             return false;
@@ -518,7 +534,7 @@
       node = {
         type: jsPsychSurveyLikert,
         preamble: itemHead(entry),
-        questions: [{ prompt: question + keysHint(item), labels, required: true, name: "answer" }],
+        questions: [{ prompt: question + anchorsLine(s, mid) + keysHint(item), labels, required: true, name: "answer" }],
         button_label: t("confirm", "Confirm"),
         scale_width: Math.min(720, window.innerWidth - 40),
         on_load: () => {
@@ -556,6 +572,7 @@
           const slider = root().querySelector("input[type=range]"), out = root().querySelector("#affectlab-slider-value");
           const show = () => { out.textContent = t("your_answer", "Your answer: {answer}").replace("{answer}", slider.value); };
           slider.addEventListener("input", show);
+          slider.focus();                     // the arrow keys move it at once
           slider.addEventListener("keydown", () => { started.source = "keyboard"; });
           slider.addEventListener("pointerdown", () => { started.source = "mouse"; });
           onKeys((ev) => isReturn(ev) && clickOn("#jspsych-html-slider-response-next"));
@@ -596,6 +613,7 @@
       nodes.push(message("item-description", item.question, item.description,
                          t("continue", "Continue"), () => `${paras(ex.text)}${media(ex.media)}`));
     }
+    node.css_classes = ["affectlab-left"];
     nodes.push(node);
     return { timeline: nodes, conditional_function: () => asked(item) };
   }
@@ -699,13 +717,13 @@
       await runTimeline([...browserCheck(info.browser_rules || {}, check),
                          message("resume", t("resume_title", "Welcome back"), t("resume_text",
                            "You continue where you stopped; your earlier answers are kept."), t("continue", "Continue"))]);
-      if (PAGE.screen === "refused") return;
+      if (PAGE.refused) { show("refused"); return; }
     } else {
       const decision = {}, fields = {};
       await runTimeline([...browserCheck(info.browser_rules || {}, check),
                          consentPages(info.consent_pages || [], decision),
                          { timeline: [fieldsForm(info.fields || [], fields)], conditional_function: () => decision.agreed }]);
-      if (PAGE.screen === "refused") return;
+      if (PAGE.refused) { show("refused"); return; }
       if (!decision.agreed) {
         show("declined");
         root().innerHTML = screen("declined", `<h1>${esc(t("declined_title", "You did not agree to take part"))}</h1><p>${
