@@ -228,4 +228,4 @@ def advance(page, until, *, mouse: bool = False, timeout: float = 30.0, seen: li
             _answer_item(page, mouse=mouse)
         elif screen in ("stopped", "refused", "declined"):
             raise AssertionError(f"the page stopped: {s}")
-        time.sleep(0.08)
+        time.sleep(0.03)

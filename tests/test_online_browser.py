@@ -1,10 +1,9 @@
 """The online study in a real browser: Debian's Chromium driven by Playwright, by keys and
 the mouse, against the real server (``affectlab online serve`` as a subprocess on
 127.0.0.1) for a small built study (tests/online_helpers.py): a whole session from the
-browser check to the debriefing, a reload in mid-session, and a network cut."""
+browser check to the debriefing, and a network cut then a reload in mid-session."""
 from __future__ import annotations
 
-import time
 from collections import Counter
 from urllib.parse import urlencode
 
@@ -103,40 +102,26 @@ def test_a_whole_session_by_keys_and_mouse_ends_with_the_redirect_after_every_tr
     context.close()
 
 
-def test_a_reload_in_mid_session_resumes_at_the_first_trial_not_stored(server, browser):
+def test_trials_answered_offline_arrive_once_and_a_reload_resumes_at_the_first_trial_not_stored(server, browser):
     errors = []
-    context, page = open_page(browser, server, {"id": "reload-1"}, errors)
-    s = advance(page, lambda s: s.get("screen") == "trial" and s.get("posted") >= 3)
-    pid, at = s["participant_id"], s["trial_index"]
-    wait_until(page, "() => window.affectlab.state().pending === 0")
-    assert sorted(int(r["trial_index"]) for r in rows_of(server, pid)) == list(range(at))
-    page.reload()
+    context, page = open_page(browser, server, {"id": "offline-1"}, errors)
+    s = advance(page, lambda s: s.get("screen") == "trial" and s.get("posted") >= 1)
+    pid = s["participant_id"]
+    context.set_offline(True)                                 # the network cut for three trials
+    s = advance(page, lambda s: s.get("screen") == "trial" and s.get("pending") >= 3)
+    assert len(rows_of(server, pid)) == s["posted"] == 1     # nothing arrived; the queue (localStorage) holds them
+    assert page.evaluate("() => Object.keys(localStorage).filter(k => k.endsWith(':queue')).length") == 1
+    context.set_offline(False)
+    s = advance(page, lambda s: s.get("screen") == "item" and s.get("pending") == 0 and s.get("posted") >= 7)
+    at = s["trial_index"]
+    assert sorted(int(r["trial_index"]) for r in rows_of(server, pid)) == list(range(at))   # each once, in order
+    page.reload()                                             # in mid-session: the same tab goes on
     wait_until(page, "() => !!(window.affectlab && window.affectlab.state().ready)")
-    s = advance(page, lambda s: s.get("screen") == "trial")
+    s = advance(page, lambda s: s.get("screen") in ("trial", "item"))
     assert s["trial_index"] == at and s["attempt"] == 2 and s["participant_id"] == pid
     advance(page, lambda s: s.get("screen") == "debriefing")
     rows = rows_of(server, pid)
     assert sorted(int(r["trial_index"]) for r in rows) == planned(server, pid)
     assert Counter(r["attempt"] for r in rows) == Counter({"1": at, "2": len(rows) - at})
-    assert not serious(errors), errors
-    context.close()
-
-
-def test_trials_answered_offline_arrive_once_when_the_network_is_back(server, browser):
-    errors = []
-    context, page = open_page(browser, server, {"id": "offline-1"}, errors)
-    s = advance(page, lambda s: s.get("screen") == "trial" and s.get("posted") >= 1)
-    pid = s["participant_id"]
-    context.set_offline(True)
-    s = advance(page, lambda s: s.get("screen") == "trial" and s.get("pending") >= 3)
-    held = len(rows_of(server, pid))
-    assert held == s["posted"] and s["pending"] >= 3        # nothing arrived while offline; the queue holds them
-    queued = page.evaluate("() => Object.keys(localStorage).filter(k => k.endsWith(':queue'))")
-    assert len(queued) == 1
-    context.set_offline(False)
-    time.sleep(0.2)
-    advance(page, lambda s: s.get("screen") == "debriefing")
-    rows = rows_of(server, pid)
-    assert sorted(int(r["trial_index"]) for r in rows) == planned(server, pid)    # each once, in the end
     assert not serious(errors), errors
     context.close()

@@ -229,10 +229,38 @@
   }
 
   // ---- before consent -----------------------------------------------------------------
+  /** The refresh rate from the median of 60 intervals between animation frames: jsPsych's
+   * vsync_rate is their mean, which one late frame on a busy machine pulls below the display's
+   * rate (a 60 Hz screen measured 45 Hz and refused); the median is the display's period. */
+  function measureRefresh(frames) {
+    return new Promise((resolve) => {
+      const times = [];
+      const tick = (t) => {
+        times.push(t);
+        if (times.length <= frames) requestAnimationFrame(tick);
+        else {
+          const d = times.slice(1).map((x, k) => x - times[k]).sort((a, b) => a - b);
+          resolve(Math.round(100000 / d[Math.floor(d.length / 2)]) / 100);
+        }
+      };
+      requestAnimationFrame(tick);
+    });
+  }
+
   function browserCheck(rules, result) {
+    const measure = {
+      type: jsPsychCallFunction,
+      async: true,
+      func: (done) => {
+        show("browser-check");
+        content().innerHTML = screen("browser-check", `<h1>${esc(t("checking_title", "Checking your browser"))}</h1>
+          <p>${esc(t("checking_text", "Measuring the screen's refresh rate: please wait a moment."))}</p>`);
+        measureRefresh(60).then((hz) => { result.refresh_hz = hz; done(); });
+      },
+    };
     const check = {
       type: jsPsychBrowserCheck,
-      features: ["width", "height", "browser", "browser_version", "mobile", "os", "fullscreen", "vsync_rate"],
+      features: ["width", "height", "browser", "browser_version", "mobile", "os", "fullscreen"],
       minimum_width: rules.min_width || 0,
       minimum_height: rules.min_height || 0,
       window_resize_message: `<div class="affectlab-screen affectlab-browser-check"><h1>${
@@ -242,25 +270,21 @@
         × <span id="browser-check-min-height"></span> px; ${esc(t("window_now", "now"))}: <span
         id="browser-check-actual-width"></span> × <span id="browser-check-actual-height"></span> px</p></div>`,
       resize_fail_button_text: t("window_cannot", "I cannot make the window any larger"),
-      on_load: () => {
-        show("browser-check");
-        const el = content();
-        if (!el.textContent.trim()) {
-          el.innerHTML = screen("browser-check", `<h1>${esc(t("checking_title", "Checking your browser"))}</h1>
-            <p>${esc(t("checking_text", "Measuring the screen's refresh rate: please wait a moment."))}</p>`);
-        }
+      inclusion_function: (data) => {
+        data.vsync_rate = result.refresh_hz;
+        PAGE.refusals = refusals(rules, data);
+        return PAGE.refusals.length === 0;
       },
-      inclusion_function: (data) => refusals(rules, data).length === 0,
       exclusion_message: (data) => {
         PAGE.refused = true;
         show("refused");
         return screen("refused", `<h1>${esc(t("refused_title", "This browser cannot run the study"))}</h1><ul>${
-          refusals(rules, data).map((r) => `<li>${esc(r)}</li>`).join("")}</ul><p>${
+          (PAGE.refusals || []).map((r) => `<li>${esc(r)}</li>`).join("")}</ul><p>${
           esc(t("refused_text", "Nothing was recorded. You may close this tab."))}</p>`);
       },
       on_finish: (data) => {
         Object.assign(result, {
-          refresh_hz: data.vsync_rate, width: window.innerWidth, height: window.innerHeight,
+          width: window.innerWidth, height: window.innerHeight,
           device_pixel_ratio: window.devicePixelRatio || 1, user_agent: navigator.userAgent.slice(0, 400),
           touch: touchOnly(), mobile: !!data.mobile,
         });
@@ -281,7 +305,7 @@
       },
       on_finish: (data) => { offKeys(); PAGE.fullscreen = !!document.fullscreenElement || !!data.success; },
     };
-    return [check, fullscreen];
+    return [measure, check, fullscreen];
   }
   /** A phone or tablet: a coarse pointer and no fine one, or a mobile browser. */
   function touchOnly() {
