@@ -292,6 +292,7 @@
     };
     const fullscreen = {
       type: jsPsychFullscreen,
+      css_classes: ["affectlab-left"],
       fullscreen_mode: true,
       delay_after: 0,
       message: () => screen("fullscreen", `<h1>${esc(t("ready_title", "Your browser is ready"))}</h1><p>${
