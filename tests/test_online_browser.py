@@ -77,6 +77,9 @@ def test_a_whole_session_by_keys_and_mouse_ends_with_the_redirect_after_every_tr
         route.fulfill(status=200, body="completed", content_type="text/plain")
     context.route("https://app.prolific.com/**", prolific)
     s = advance(page, lambda s: s.get("screen") == "item", seen=seen)          # keys up to the first item
+    question = page.locator(".affectlab-item-question")          # the server's text shown as text, never markup
+    assert question.text_content() == "What did you look at <i>most</i>?" and not page.locator("#study i").count()
+    assert page.locator("#study script").count() == 0
     s = advance(page, lambda s: s.get("screen") == "debriefing", mouse=True, seen=seen)   # the items by mouse
     assert s["finished"] and s["pending"] == 0
     pid = s["participant_id"]
