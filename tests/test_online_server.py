@@ -273,6 +273,10 @@ def test_hostile_posts_are_refused_in_one_line_and_nothing_is_written(built, tmp
     assert huge.status_code == 413 and list(huge.json()) == ["error"]
     evil = client.get("/api/study", headers={"host": "evil.example"})
     assert evil.status_code == 400 and list(evil.json()) == ["error"]
+    forged = client.post("/api/consent", content=json.dumps({"platform": "id"}), headers={"content-type": "text/plain"})
+    assert forged.status_code == 415 and list(forged.json()) == ["error"]
+    across = client.get("/api/study", headers={"origin": "https://evil.example"})
+    assert across.status_code == 403 and list(across.json()) == ["error"]
     assert client.get("/study/study.yaml").status_code == 404   # only the stimuli the study names are served
     assert tsv.read_bytes() == before
     assert len(read_rows(next(folders.data.glob(f"sub-{other['participant_id']}/ses-1/beh/*_beh.tsv")))) == 0

@@ -22,7 +22,9 @@ refused (409). Platform ids go only to the identity store
 (:mod:`studies.online.participants`).
 
 Safe by default: only the Host names 127.0.0.1 and localhost (plus ``allow_hosts``
-behind a reverse proxy) are served; bodies are limited while they stream (64 KiB: a
+behind a reverse proxy) are served, and requests that a page of another origin makes
+(its ``Origin``) are refused, as are API bodies that are not ``application/json`` (the
+kind another site's page cannot post without asking); bodies are limited while they stream (64 KiB: a
 trial is under 4 KiB); responses carry the editor's security headers (CSP
 ``default-src 'self'``, nosniff, no-referrer, no-store); no cookie is set; the token is
 only in a header. Requests are rate-limited per client address with a token bucket
@@ -186,6 +188,11 @@ class Guard:
         host = headers.get(b"host", b"").decode("latin-1").rsplit(":", 1)[0].strip("[]").lower()
         if host not in self.hosts:
             return await _error(400, f"host {host[:60]!r} is not served")(scope, receive, secured)
+        origin = headers.get(b"origin")
+        if origin is not None:   # a request a page of another origin makes (the browser says so)
+            named = origin.decode("latin-1").split("://", 1)[-1].rsplit(":", 1)[0].strip("[]").lower()
+            if named not in self.hosts:
+                return await _error(403, f"origin {named[:60]!r} is not served")(scope, receive, secured)
         client = (scope.get("client") or ("?", 0))[0]
         if not self._allowed(client):
             return await _error(429, "too many requests; wait a moment", **{"retry-after": "2"})(
@@ -670,6 +677,10 @@ def _api(online: OnlineStudy, handler, model=None, *, token: bool = True):
         try:
             body = None
             if model is not None:
+                # a page of another site can post text/plain without asking: JSON only, which it cannot
+                kind = request.headers.get("content-type", "").split(";")[0].strip().lower()
+                if kind != "application/json":
+                    return _error(415, f"Content-Type: must be application/json; got {kind[:40]!r}")
                 raw = await request.body()
                 try:
                     body = model.model_validate_json(raw)
