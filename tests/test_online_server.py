@@ -83,7 +83,7 @@ class Folders:
         return run_cli(*args, "--data", self.data, "--private", self.private, "--key-file", self.key, stdin=stdin)
 
 
-def _client(site, folders, **app_args):
+def _client(site, folders, allow_pilot=False, **app_args):
     import warnings
 
     with warnings.catch_warnings():   # starlette 1.x would have httpx2, not installed here: httpx works as well
@@ -91,7 +91,8 @@ def _client(site, folders, **app_args):
         from starlette.testclient import TestClient
     from studies.online.server import OnlineStudy, create_app
 
-    online = OnlineStudy(site, folders.data, folders.private, folders.key, completion_code="C0DE42")
+    online = OnlineStudy(site, folders.data, folders.private, folders.key, completion_code="C0DE42",
+                         allow_pilot=allow_pilot)
     return TestClient(create_app(online, **app_args), base_url="http://127.0.0.1"), online
 
 
@@ -391,6 +392,11 @@ def test_rate_limit_and_pilot_and_browser_rules(built, tmp_path):
     bad_id = _consent(client, platform_id="not-hex")
     assert bad_id.status_code == 400 and "24 lowercase hexadecimal" in bad_id.json()["error"]
     assert [p.name for p in folders.data.glob("sub-*")] == ["sub-P001"]
+    piloted, _ = _client(built["questionnaire"], Folders(tmp_path / "pilot"), allow_pilot=True)
+    facts = {"responses": "observer", "planned_trials": 24, "input": "page"}
+    assert _consent(piloted, autopilot=facts).status_code == 200
+    header = json.loads(next((tmp_path / "pilot" / "data").glob("sub-P001/ses-1/beh/*_beh.json")).read_text())
+    assert header["SessionInfo"]["autopilot"] == facts and header["SessionInfo"]["synthetic"] is False
 
 
 def test_cli_bad_input_is_one_line_and_status_2(built, tmp_path):
