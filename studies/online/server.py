@@ -22,7 +22,9 @@ refused (409). Platform ids go only to the identity store
 (:mod:`studies.online.participants`).
 
 Safe by default: only the Host names 127.0.0.1 and localhost (plus ``allow_hosts``
-behind a reverse proxy) are served; bodies are limited while they stream (64 KiB: a
+behind a reverse proxy) are served, and requests that a page of another origin makes
+(its ``Origin``) are refused, as are API bodies that are not ``application/json`` (the
+kind another site's page cannot post without asking); bodies are limited while they stream (64 KiB: a
 trial is under 4 KiB); responses carry the editor's security headers (CSP
 ``default-src 'self'``, nosniff, no-referrer, no-store); no cookie is set; the token is
 only in a header. Requests are rate-limited per client address with a token bucket
@@ -121,6 +123,7 @@ class ConsentRequest(_Body):
     fields: Fields
     browser: Browser
     tab: TabId | None = None
+    """The page's tab (or the ``X-Affectlab-Tab`` header): one is needed."""
     autopilot: dict | None = None
 
 
@@ -185,6 +188,11 @@ class Guard:
         host = headers.get(b"host", b"").decode("latin-1").rsplit(":", 1)[0].strip("[]").lower()
         if host not in self.hosts:
             return await _error(400, f"host {host[:60]!r} is not served")(scope, receive, secured)
+        origin = headers.get(b"origin")
+        if origin is not None:   # a request a page of another origin makes (the browser says so)
+            named = origin.decode("latin-1").split("://", 1)[-1].rsplit(":", 1)[0].strip("[]").lower()
+            if named not in self.hosts:
+                return await _error(403, f"origin {named[:60]!r} is not served")(scope, receive, secured)
         client = (scope.get("client") or ("?", 0))[0]
         if not self._allowed(client):
             return await _error(429, "too many requests; wait a moment", **{"retry-after": "2"})(
@@ -273,7 +281,7 @@ class OnlineStudy:
         self.facts = plans.video_durations(self.study)
         self.info = plans.study_info(self.study, facts=self.facts)
         self.form = _consent_form(self.study, self.facts)
-        self.files = study_files(self.study)
+        self.files = study_files(self.study, public_files(self.site))
         if completion_code is not None and not re.fullmatch(r"[A-Za-z0-9]{1,32}", completion_code):
             raise ParameterError(f"--completion-code: must be 1 to 32 letters and digits; got {completion_code[:40]!r}")
         self.completion_code, self.allow_pilot = completion_code, allow_pilot
@@ -283,9 +291,19 @@ class OnlineStudy:
 
     # -- consent and resume -------------------------------------------------------------------
     def consent(self, body: ConsentRequest, tab: str | None) -> dict:
+        """``POST /api/consent``: the participant of the platform id (a new one enrolled, a
+        known one resumed with one attempt more), its session file, a new token and the plan.
+
+        Parameters
+        ----------
+        body : ConsentRequest
+            The posted consent.
+        tab : str or None
+            The tab id of the ``X-Affectlab-Tab`` header (the body's comes first).
+        """
         from ..config import check_participant_allowed
 
-        tab = body.tab or tab
+        tab = _need_tab(body.tab or tab)
         if body.autopilot is not None and not self.allow_pilot:
             raise OnlineError("autopilot: this server takes real participants only (start it with --allow-pilot "
                               "for a pilot)")
@@ -304,13 +322,13 @@ class OnlineStudy:
             return {"participant_id": pid, "session": live.session, "token": live.token, "plan": self._plan(live)}
 
     def _open(self, pid: str, body: ConsentRequest, tab, new: bool) -> Live:
-        from ..datafiles import SessionWriter, read_rows, session_paths, sessions_of
+        from ..datafiles import SessionWriter, header_torn, read_rows, session_paths, sessions_of
 
         live = self.live.get(pid)
         if live is not None:
             if live.completed:
                 raise OnlineError(f"participant {pid} has completed the session already; thank you", 409)
-            self._take_tab(live, tab, resume=True)
+            self._take_tab(live, tab, resume=True, token=True)
             return live
         sessions = sessions_of(self.registry.data_dir, pid)
         session = sessions[-1] if sessions else 1
@@ -320,34 +338,48 @@ class OnlineStudy:
 
             if session_info(sidecar).get(COMPLETED_KEY):
                 raise OnlineError(f"participant {pid} has completed the session already; thank you", 409)
-            rows = read_rows(tsv)
+            rows = [] if header_torn(tsv) else read_rows(tsv)   # a header cut by a crash is written again
             live = Live(pid, session, tsv, sidecar, 1 + max([int(r["attempt"]) for r in rows] or [0]), body.platform,
                         rows=rows, writer=SessionWriter.reopen(tsv))
         else:
             live = Live(pid, session, tsv, sidecar, 1, body.platform)
             live.writer = SessionWriter.create(tsv, sidecar, self._header(pid, session, body))
         self.live[pid] = live
-        self._take_tab(live, tab, resume=False)
+        self._take_tab(live, tab, resume=False, token=True)
         return live
 
-    def _take_tab(self, live: Live, tab, *, resume: bool) -> None:
-        """The tab becomes the session's (a new token, one attempt more on a resume),
-        unless another tab of it is live."""
+    def _take_tab(self, live: Live, tab: str, *, resume: bool, token: bool) -> None:
+        """The tab becomes the session's (one attempt more on a resume; with ``token`` a
+        new token, the old one no longer served), unless another tab of it is live."""
         if live.tab is not None and tab != live.tab and time.monotonic() - live.seen < LIVE_S:
             raise OnlineError("this session is open in another tab or window; close it, wait a moment and reload",
                               409)
         if resume:
             live.attempt += 1
-        self.tokens.pop(live.token, None)
-        live.token, live.tab, live.seen = secrets.token_urlsafe(24), tab, time.monotonic()
-        self.tokens[live.token] = live.pid
+        if token:
+            self.tokens.pop(live.token, None)
+            live.token = secrets.token_urlsafe(24)
+            self.tokens[live.token] = live.pid
+        live.tab, live.seen = tab, time.monotonic()
 
     def resume(self, live: Live, body: ResumeRequest, tab) -> dict:
+        """``POST /api/resume``: the plan again, one attempt more, for the tab that asks
+        (unless another tab of the session is live).
+
+        Parameters
+        ----------
+        live : Live
+            The session of the request's token (:meth:`live_of`).
+        body : ResumeRequest
+            The posted body.
+        tab : str or None
+            The tab id of the ``X-Affectlab-Tab`` header (the body's comes first).
+        """
         with self.lock:
             if live.completed:
                 raise OnlineError("the session is complete; nothing more is recorded", 409)
-            self._take_tab(live, body.tab or tab, resume=True)
-            return {"plan": self._plan(live), "token": live.token}
+            self._take_tab(live, _need_tab(body.tab or tab), resume=True, token=False)
+            return {"plan": self._plan(live)}
 
     def _plan(self, live: Live) -> dict:
         return plans.session_plan(self.study, live.pid, live.session, live.attempt,
@@ -401,7 +433,16 @@ class OnlineStudy:
 
     # -- trials and the end ---------------------------------------------------------------------
     def live_of(self, token: str, tab) -> Live:
-        """The session of ``token`` (compared in constant time), from its own tab."""
+        """The session of ``token`` (compared in constant time); 403 for an unknown token,
+        410 once the participant has withdrawn.
+
+        Parameters
+        ----------
+        token : str
+            The ``X-Affectlab-Participant-Token`` header.
+        tab : str or None
+            The tab id of the ``X-Affectlab-Tab`` header (the body's comes first).
+        """
         with self.lock:
             pid = next((p for t, p in self.tokens.items() if hmac.compare_digest(t, token)), None) if token else None
             if pid is None:
@@ -414,11 +455,23 @@ class OnlineStudy:
             return live
 
     def _own_tab(self, live: Live, tab) -> None:
-        if tab is not None and live.tab is not None and tab != live.tab:
+        if _need_tab(tab) != live.tab:
             raise OnlineError("this session is open in another tab or window; this one is not recorded", 409)
         live.seen = time.monotonic()
 
     def trial(self, live: Live, body: TrialRequest, tab) -> dict:
+        """``POST /api/trial``: the posted row checked against its planned trial, written
+        and fsync'ed; a stored trial's same answer is a duplicate, another answer 409.
+
+        Parameters
+        ----------
+        live : Live
+            The session of the request's token (:meth:`live_of`).
+        body : TrialRequest
+            The posted trial.
+        tab : str or None
+            The tab id of the ``X-Affectlab-Tab`` header (the body's comes first).
+        """
         from ..counterbalance import assign
         from ..datafiles import _cell
         from ..session.items import ItemState
@@ -450,7 +503,13 @@ class OnlineStudy:
 
     def missing(self, live: Live) -> list:
         """The trial indices still to be stored: planned trials and repeats, but no item
-        whose ``ask_if`` the stored answers do not meet."""
+        whose ``ask_if`` the stored answers do not meet.
+
+        Parameters
+        ----------
+        live : Live
+            The session of the request's token (:meth:`live_of`).
+        """
         from ..session.items import ItemState
         from ..session.trials import ItemTrial
 
@@ -459,6 +518,16 @@ class OnlineStudy:
                 if t.trial_index not in done and not (isinstance(t, ItemTrial) and not state.asked(t.item))]
 
     def finish(self, live: Live, tab) -> dict:
+        """``POST /api/finish``: once every planned trial is stored, the session is marked
+        completed and Prolific's completion address given (null for another platform).
+
+        Parameters
+        ----------
+        live : Live
+            The session of the request's token (:meth:`live_of`).
+        tab : str or None
+            The tab id of the ``X-Affectlab-Tab`` header (the body's comes first).
+        """
         with self.lock:
             self._own_tab(live, tab)
             missing = self.missing(live)
@@ -481,6 +550,13 @@ class OnlineStudy:
                     live.writer.close()
 
 
+def _need_tab(tab):
+    if tab is None:
+        raise OnlineError("tab: every request of a session names its tab (in the body or the X-Affectlab-Tab "
+                          "header); got none")
+    return tab
+
+
 def find_study(site) -> Path:
     """The built study's ``study.yaml`` in a site folder: ``SITE/study/study.yaml``, else
     ``SITE/study.yaml``.
@@ -498,6 +574,13 @@ def find_study(site) -> Path:
     site = Path(site)
     if not site.is_dir():
         raise ParameterError(f"SITE {site}: is not a folder; give the folder 'affectlab online build' wrote")
+    info = site_info(site)
+    if info is not None:
+        path = site / info.study_file
+        if ".." in Path(info.study_file).parts or Path(info.study_file).is_absolute() or not path.is_file():
+            raise ParameterError(f"{site / 'site.json'}: study_file: must name the study.yaml inside the site; got "
+                                 f"{info.study_file[:80]!r}")
+        return path
     for candidate in (site / "study" / "study.yaml", site / "study.yaml"):
         if candidate.is_file():
             return candidate
@@ -505,27 +588,78 @@ def find_study(site) -> Path:
                          f"wrote")
 
 
-def study_files(study) -> dict:
+class SiteInfo(BaseModel):
+    """What the server reads of ``SITE/site.json`` (:mod:`studies.online.site`): the study
+    file and the study's files the page may fetch."""
+
+    model_config = ConfigDict(extra="ignore")
+    format: Literal["affectlab-site/1"]
+    study_file: Annotated[StrictStr, Field(max_length=300)] = "study/study.yaml"
+    public: Annotated[list[Annotated[StrictStr, Field(max_length=300)]], Field(max_length=100000)] = []
+
+
+def site_info(site) -> SiteInfo | None:
+    """``SITE/site.json`` checked, or None for a site without one.
+
+    Parameters
+    ----------
+    site : str or Path
+        The site folder.
+
+    Raises
+    ------
+    ParameterError
+        A ``site.json`` that is not JSON or not of the format, naming it and the key.
+    """
+    path = Path(site) / "site.json"
+    if not path.is_file():
+        return None
+    try:
+        return SiteInfo.model_validate_json(path.read_bytes())
+    except ValidationError as exc:
+        raise ParameterError(f"{path}: {one_line(exc)}") from None
+
+
+def public_files(site):
+    """The study files ``SITE/site.json`` lets the page fetch (paths relative to the
+    study), or None without a ``site.json`` (then every stimulus and item file is).
+
+    Parameters
+    ----------
+    site : str or Path
+        The site folder.
+    """
+    info = site_info(site)
+    return None if info is None else set(info.public)
+
+
+def study_files(study, public=None) -> dict:
     """Site path -> file of everything the page may fetch of the study: each video, its
-    points file beside it, each item's media (and nothing else of the folder).
+    points file beside it, each item's media (and nothing else of the folder); with
+    ``public``, only those of them it lists.
 
     Parameters
     ----------
     study : studies.config.Study
         The study.
+    public : set of str, optional
+        The paths the site's ``site.json`` makes public.
     """
     out = {}
     files = [str(s.file) for b in study.blocks for s in b.stimuli]
     for block in study.blocks:
         if block.type == "questionnaire":
             files += [str(f) for i in block.expanded() for f in (i.media, i.example and i.example.media) if f]
+    base = Path(study.source).resolve().parent
     for f in files:
+        if not Path(f).resolve().is_relative_to(base):
+            continue   # a file outside the study folder (or a link out of it) is never served
         rel = plans.relative_file(study, f)
         out[rel] = Path(f)
         if rel.endswith(".mp4"):
             points = Path(f).with_suffix("").with_name(Path(f).stem + ".points.json")
             out[rel[:-4] + ".points.json"] = points
-    return out
+    return out if public is None else {k: v for k, v in out.items() if k in public}
 
 
 def _consent_form(study, facts):
@@ -543,6 +677,10 @@ def _api(online: OnlineStudy, handler, model=None, *, token: bool = True):
         try:
             body = None
             if model is not None:
+                # a page of another site can post text/plain without asking: JSON only, which it cannot
+                kind = request.headers.get("content-type", "").split(";")[0].strip().lower()
+                if kind != "application/json":
+                    return _error(415, f"Content-Type: must be application/json; got {kind[:40]!r}")
                 raw = await request.body()
                 try:
                     body = model.model_validate_json(raw)
