@@ -276,6 +276,8 @@
         return PAGE.refusals.length === 0;
       },
       exclusion_message: (data) => {
+        // "I cannot make the window any larger" ends the check before inclusion_function runs
+        if (!PAGE.refusals || !PAGE.refusals.length) PAGE.refusals = refusals(rules, { ...data, vsync_rate: result.refresh_hz });
         PAGE.refused = true;
         show("refused");
         return screen("refused", `<h1>${esc(t("refused_title", "This browser cannot run the study"))}</h1><ul>${
