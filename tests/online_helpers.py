@@ -16,7 +16,8 @@ STYLES = ("neutral", "happy", "sad")
 ITEMS = [
     {"id": "looked_at", "type": "choice", "question": "What did you look at <i>most</i>?",
      "choices": ["head", "arms & hands", "legs"]},
-    {"id": "easy", "type": "agreement", "question": "Rating the walks was easy."},
+    {"id": "easy", "type": "agreement", "question": "Rating the walks was easy.", "media": "media/scale.png",
+     "description": "A statement about the task.", "example": {"text": "For example: 7 if it was very easy."}},
     {"id": "fun", "type": "yes_no", "question": "Was it fun?",
      "follow_up": {"question": "How much fun?", "scale": {"min": 1, "max": 5, "low": "a little", "high": "a lot"}}},
     {"id": "mood", "type": "rating", "question": "Happy or sad?",
@@ -70,6 +71,10 @@ def make_online_study(folder: Path, spec: dict | None = None) -> Path:
     stimuli.mkdir(parents=True, exist_ok=True)
     for style in STYLES:
         _render(style, stimuli)
+    from PIL import Image
+
+    (folder / "media").mkdir(exist_ok=True)
+    Image.new("RGB", (120, 40), (40, 90, 160)).save(folder / "media" / "scale.png")
     spec = spec or study_spec()
     (folder / "study.yaml").write_text(yaml.safe_dump(spec, allow_unicode=True), encoding="utf-8")
     manifest = {"builder": "test", "study": spec["study"],

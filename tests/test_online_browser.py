@@ -80,6 +80,8 @@ def test_a_whole_session_by_keys_and_mouse_ends_with_the_redirect_after_every_tr
     question = page.locator(".affectlab-item-question")          # the server's text shown as text, never markup
     assert question.text_content() == "What did you look at <i>most</i>?" and not page.locator("#study i").count()
     assert page.locator("#study script").count() == 0
+    s = advance(page, lambda s: s.get("screen") == "item" and s.get("trial_index") == 7, mouse=True, seen=seen)
+    wait_until(page, "() => { const i = document.querySelector('img.affectlab-media'); return i && i.naturalWidth === 120 }")
     s = advance(page, lambda s: s.get("screen") == "debriefing", mouse=True, seen=seen)   # the items by mouse
     assert s["finished"] and s["pending"] == 0
     pid = s["participant_id"]
@@ -94,7 +96,7 @@ def test_a_whole_session_by_keys_and_mouse_ends_with_the_redirect_after_every_tr
     assert redirected == [(f"https://app.prolific.com/submissions/complete?cc={CODE}", len(rows))]
     seen = page_history
     for screen in ("browser-check", "fullscreen", "consent", "consent-last", "fields", "instructions", "trial",
-                   "practice-end", "break", "item", "debriefing", "end"):
+                   "practice-end", "break", "item-description", "item", "debriefing", "end"):
         assert screen in seen, f"never shown: {screen} (shown: {seen})"
     by_item = {r["item_id"]: r for r in rows if r["item_id"] != "n/a"}
     assert by_item["fun"]["response"] == "yes" and by_item["fun.follow_up"]["response"] == "4"   # mouse: 4th point

@@ -46,7 +46,8 @@ def test_the_site_holds_the_page_the_study_and_a_manifest_of_every_file(site, st
         assert (site / "study" / "stimuli" / f"{sid}.points.json").read_bytes() == \
             (study / "stimuli" / f"{sid}.points.json").read_bytes()
         assert (site / "study" / "stimuli" / f"{sid}.mp4").is_file()
-    assert info["public"] == [f"stimuli/{s}.points.json" for s in ("happy", "neutral", "sad")]
+    assert info["public"] == ["media/scale.png"] + [f"stimuli/{s}.points.json" for s in ("happy", "neutral", "sad")]
+    assert (site / "study" / "media" / "scale.png").read_bytes() == (study / "media" / "scale.png").read_bytes()
     assert not any("data" in f.split("/")[1:2] for f in files)
 
 
