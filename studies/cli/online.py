@@ -1,4 +1,5 @@
-"""``affectlab online serve|build``: the same study online (issue 23)::
+"""``affectlab online serve|build``: the same study online (issue 23), its site built from
+a built study and served by the data server that writes the lab's session files::
 
     affectlab online build STUDY_DIR -o SITE [--platform self]
     affectlab online serve SITE --data DIR [--private DIR] [--key-file F] [--host H] [--port N]

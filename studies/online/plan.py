@@ -95,8 +95,8 @@ def relative_file(study, path) -> str:
 
 
 def consent_pages(text: str) -> list:
-    """The filled consent form as HTML pages, one per ``## `` section (the title and the
-    lines before the first section on the first page). Every character of the form is
+    """The filled consent form as HTML pages, one per section (a level-2 heading, ``##``;
+    the title and the lines before the first section on the first page). Every character of the form is
     escaped before the Markdown is converted: its values and any HTML it holds are text.
 
     Parameters
