@@ -27,10 +27,9 @@ behind a reverse proxy) are served, and requests that a page of another origin m
 kind another site's page cannot post without asking); bodies are limited while they stream (64 KiB: a
 trial is under 4 KiB); responses carry the editor's security headers (CSP
 ``default-src 'self'``, nosniff, no-referrer, no-store); no cookie is set; the token is
-only in a header. Requests are rate-limited per client address with a token bucket
-written here (a dozen lines; neither ``slowapi`` nor ``limits`` is a dependency, and
-one bucket per address is all that is needed). Every error answers one line,
-``{"error": "..."}``.
+only in a header. Requests are rate-limited per client address (:mod:`studies.online.guard`).
+Every error answers one line, ``{"error": "..."}``. What the site folder holds for the
+server is :mod:`studies.online.sitefiles`.
 """
 from __future__ import annotations
 
@@ -59,19 +58,18 @@ from consent.registry import BusyError, StudyRegistry, WithdrawnError, now_iso
 from motion_core.errors import AffectlabError, ParameterError
 
 from . import plan as plans
+from .guard import MAX_BODY, SECURITY_HEADERS, Guard, bind, json_error as _error
 from .participants import enrol
 from .rows import PostedRow, RowError, lab_row, one_line, same_answer
+from .sitefiles import find_study, public_files, site_info, study_files
+
+__all__ = ["MAX_BODY", "SECURITY_HEADERS", "Guard", "OnlineError", "OnlineStudy", "bind", "create_app", "find_study",
+           "public_files", "serve", "site_info", "study_files"]
 
 TOKEN_HEADER = "x-affectlab-participant-token"
 TAB_HEADER = "x-affectlab-tab"
-MAX_BODY = 64 << 10
 LIVE_S = 20.0
 """A tab that posted within this many seconds is live: another tab of the participant is refused."""
-SECURITY_HEADERS = [
-    (b"content-security-policy", b"default-src 'self'; img-src 'self' data: blob:; media-src 'self' blob:; "
-                                 b"object-src 'none'; base-uri 'none'; frame-ancestors 'none'; form-action 'none'"),
-    (b"x-content-type-options", b"nosniff"), (b"referrer-policy", b"no-referrer"),
-    (b"cache-control", b"no-store"), (b"cross-origin-opener-policy", b"same-origin")]
 TabId = Annotated[StrictStr, Field(pattern=r"^[A-Za-z0-9_-]{8,64}$")]
 
 
@@ -81,10 +79,6 @@ class OnlineError(AffectlabError):
     def __init__(self, message: str, status: int = 400):
         super().__init__(message)
         self.status = status
-
-
-def _error(status: int, text: str, **headers) -> JSONResponse:
-    return JSONResponse({"error": " ".join(str(text).split())[:500]}, status_code=status, headers=headers or None)
 
 
 # -- request bodies ------------------------------------------------------------------------
@@ -138,95 +132,6 @@ class TrialRequest(_Body):
 
 
 # -- middleware ------------------------------------------------------------------------------
-class Guard:
-    """ASGI middleware: the Host check, the body limit while it streams, the rate limit per
-    client address, and the security headers on every response; each refusal one JSON line.
-
-    Parameters
-    ----------
-    app : ASGI app
-        The routes.
-    hosts : iterable of str
-        The Host names served (without port).
-    limit : int
-        The largest body, bytes.
-    rate : float
-        Requests per second each client address may make on average.
-    burst : int
-        How many it may make at once.
-    """
-
-    def __init__(self, app, hosts, limit: int = MAX_BODY, rate: float = 20.0, burst: int = 200):
-        self.app, self.hosts, self.limit = app, set(hosts), limit
-        self.rate, self.burst, self.buckets, self.lock = rate, burst, {}, threading.Lock()
-
-    def _allowed(self, client: str) -> bool:
-        """A token bucket per client: ``burst`` tokens, ``rate`` added per second."""
-        now = time.monotonic()
-        with self.lock:
-            tokens, then = self.buckets.get(client, (float(self.burst), now))
-            tokens = min(float(self.burst), tokens + (now - then) * self.rate)
-            if len(self.buckets) > 10000:   # forget idle clients rather than grow without end
-                self.buckets = {k: v for k, v in self.buckets.items() if now - v[1] < 60}
-            self.buckets[client] = (tokens - 1, now) if tokens >= 1 else (tokens, now)
-            return tokens >= 1
-
-    async def __call__(self, scope, receive, send):
-        if scope["type"] != "http":
-            return await self.app(scope, receive, send)
-
-        started = False
-
-        async def secured(message):
-            nonlocal started
-            if message["type"] == "http.response.start":
-                started = True
-                message["headers"] = list(message.get("headers", [])) + SECURITY_HEADERS
-            await send(message)
-
-        headers = dict(scope["headers"])
-        host = headers.get(b"host", b"").decode("latin-1").rsplit(":", 1)[0].strip("[]").lower()
-        if host not in self.hosts:
-            return await _error(400, f"host {host[:60]!r} is not served")(scope, receive, secured)
-        origin = headers.get(b"origin")
-        if origin is not None:   # a request a page of another origin makes (the browser says so)
-            named = origin.decode("latin-1").split("://", 1)[-1].rsplit(":", 1)[0].strip("[]").lower()
-            if named not in self.hosts:
-                return await _error(403, f"origin {named[:60]!r} is not served")(scope, receive, secured)
-        client = (scope.get("client") or ("?", 0))[0]
-        if not self._allowed(client):
-            return await _error(429, "too many requests; wait a moment", **{"retry-after": "2"})(
-                scope, receive, secured)
-        too_large = _error(413, f"request body over {self.limit} bytes", connection="close")
-        declared = headers.get(b"content-length")
-        if declared is not None:
-            if not declared.isdigit():
-                return await _error(400, "Content-Length is not a number")(scope, receive, secured)
-            if int(declared) > self.limit:
-                return await too_large(scope, receive, secured)
-        received = 0
-
-        async def counted():
-            nonlocal received
-            message = await receive()
-            if message["type"] == "http.request":
-                received += len(message.get("body", b""))
-                if received > self.limit:
-                    raise _TooLarge
-            return message
-
-        try:
-            await self.app(scope, counted, secured)
-        except _TooLarge:
-            if started:  # pragma: no cover - every endpoint reads its body before answering
-                raise
-            await too_large(scope, receive, secured)
-
-
-class _TooLarge(Exception):
-    pass
-
-
 # -- sessions --------------------------------------------------------------------------------
 @dataclass
 class Live:
@@ -557,111 +462,6 @@ def _need_tab(tab):
     return tab
 
 
-def find_study(site) -> Path:
-    """The built study's ``study.yaml`` in a site folder: ``SITE/study/study.yaml``, else
-    ``SITE/study.yaml``.
-
-    Parameters
-    ----------
-    site : str or Path
-        The site folder.
-
-    Raises
-    ------
-    ParameterError
-        If it has neither.
-    """
-    site = Path(site)
-    if not site.is_dir():
-        raise ParameterError(f"SITE {site}: is not a folder; give the folder 'affectlab online build' wrote")
-    info = site_info(site)
-    if info is not None:
-        path = site / info.study_file
-        if ".." in Path(info.study_file).parts or Path(info.study_file).is_absolute() or not path.is_file():
-            raise ParameterError(f"{site / 'site.json'}: study_file: must name the study.yaml inside the site; got "
-                                 f"{info.study_file[:80]!r}")
-        return path
-    for candidate in (site / "study" / "study.yaml", site / "study.yaml"):
-        if candidate.is_file():
-            return candidate
-    raise ParameterError(f"SITE {site}: holds no study (study/study.yaml); give the folder 'affectlab online build' "
-                         f"wrote")
-
-
-class SiteInfo(BaseModel):
-    """What the server reads of ``SITE/site.json`` (:mod:`studies.online.site`): the study
-    file and the study's files the page may fetch."""
-
-    model_config = ConfigDict(extra="ignore")
-    format: Literal["affectlab-site/1"]
-    study_file: Annotated[StrictStr, Field(max_length=300)] = "study/study.yaml"
-    public: Annotated[list[Annotated[StrictStr, Field(max_length=300)]], Field(max_length=100000)] = []
-
-
-def site_info(site) -> SiteInfo | None:
-    """``SITE/site.json`` checked, or None for a site without one.
-
-    Parameters
-    ----------
-    site : str or Path
-        The site folder.
-
-    Raises
-    ------
-    ParameterError
-        A ``site.json`` that is not JSON or not of the format, naming it and the key.
-    """
-    path = Path(site) / "site.json"
-    if not path.is_file():
-        return None
-    try:
-        return SiteInfo.model_validate_json(path.read_bytes())
-    except ValidationError as exc:
-        raise ParameterError(f"{path}: {one_line(exc)}") from None
-
-
-def public_files(site):
-    """The study files ``SITE/site.json`` lets the page fetch (paths relative to the
-    study), or None without a ``site.json`` (then every stimulus and item file is).
-
-    Parameters
-    ----------
-    site : str or Path
-        The site folder.
-    """
-    info = site_info(site)
-    return None if info is None else set(info.public)
-
-
-def study_files(study, public=None) -> dict:
-    """Site path -> file of everything the page may fetch of the study: each video, its
-    points file beside it, each item's media (and nothing else of the folder); with
-    ``public``, only those of them it lists.
-
-    Parameters
-    ----------
-    study : studies.config.Study
-        The study.
-    public : set of str, optional
-        The paths the site's ``site.json`` makes public.
-    """
-    out = {}
-    files = [str(s.file) for b in study.blocks for s in b.stimuli]
-    for block in study.blocks:
-        if block.type == "questionnaire":
-            files += [str(f) for i in block.expanded() for f in (i.media, i.example and i.example.media) if f]
-    base = Path(study.source).resolve().parent
-    for f in files:
-        if not Path(f).resolve().is_relative_to(base):
-            continue   # a file outside the study folder (or a link out of it) is never served
-        rel = plans.relative_file(study, f)
-        out[rel] = Path(f)
-        if rel.endswith(".mp4"):
-            points = Path(f).with_suffix("").with_name(Path(f).stem + ".points.json")
-            out[rel[:-4] + ".points.json"] = points
-    return out if public is None else {k: v for k, v in out.items() if k in public}
-
-
 def _consent_form(study, facts):
     from ..session.runner import consent_text
 
@@ -749,35 +549,6 @@ def create_app(online: OnlineStudy, *, allow_hosts=(), rate: float = 20.0, burst
     hosts = ["127.0.0.1", "localhost", *allow_hosts]
     return Starlette(routes=routes, middleware=[Middleware(Guard, hosts=hosts, rate=rate, burst=burst)],
                      exception_handlers={HTTPException: not_found})
-
-
-def bind(host: str, port: int):
-    """A listening socket on ``host``:``port`` (0: a free port).
-
-    Parameters
-    ----------
-    host : str
-        The address to listen on (127.0.0.1 by default; behind a reverse proxy, still it).
-    port : int
-        The TCP port.
-
-    Raises
-    ------
-    ParameterError
-        If it cannot be listened on.
-    """
-    import socket
-
-    sock = socket.socket(socket.AF_INET6 if ":" in host else socket.AF_INET, socket.SOCK_STREAM)
-    sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
-    try:
-        sock.bind((host, port))
-    except OSError as exc:
-        sock.close()
-        raise ParameterError(f"--host {host} --port {port}: cannot listen there ({exc.strerror}); pick another "
-                             f"port or 0 for a free one") from None
-    sock.listen(128)
-    return sock
 
 
 def serve(site, data, private=None, key_file=None, host: str = "127.0.0.1", port: int = 0, *, allow_hosts=(),
