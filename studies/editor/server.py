@@ -31,6 +31,7 @@ from starlette.staticfiles import StaticFiles
 from motion_core.errors import AffectlabError
 from motion_core.infrastructure.shipped import shipped_path
 
+from ..body_limit import BodyLimit as _BodyLimit
 from .schemas import SetRequest, StartRequest, StepRequest, WorkRequest, one_line
 from .sessions import EditorError, PathRefused, SessionStore, StaleRevision, check_expert
 from .source import EditorSource, clip_payload
@@ -80,51 +81,12 @@ class TokenGate:
         await self.app(scope, receive, send_secured)
 
 
-class BodyTooLarge(Exception):
-    """Raised from the counted ``receive`` once a body passes :data:`MAX_BODY`."""
-
-
-class BodyLimit:
-    """ASGI middleware: a body over ``limit`` bytes answers 413 as soon as it is known,
-    from its Content-Length, or for a chunked body as the bytes that have arrived pass
-    the limit; the rest is never read (uvicorn then closes the connection)."""
+class BodyLimit(_BodyLimit):
+    """:class:`studies.body_limit.BodyLimit` at the editor's :data:`MAX_BODY`, refusing in
+    plain text."""
 
     def __init__(self, app, limit: int = MAX_BODY):
-        self.app, self.limit = app, limit
-
-    async def __call__(self, scope, receive, send):
-        if scope["type"] != "http":
-            return await self.app(scope, receive, send)
-        # "connection: close" makes uvicorn drop the connection rather than read on to the end
-        too_large = _plain(413, f"request body over {self.limit} bytes", connection="close")
-        declared = dict(scope["headers"]).get(b"content-length")
-        if declared is not None:
-            if not declared.isdigit():
-                return await _plain(400, "Content-Length is not a number")(scope, receive, send)
-            if int(declared) > self.limit:
-                return await too_large(scope, receive, send)
-        received, started = 0, False
-
-        async def counted():
-            nonlocal received
-            message = await receive()
-            if message["type"] == "http.request":
-                received += len(message.get("body", b""))
-                if received > self.limit:
-                    raise BodyTooLarge
-            return message
-
-        async def watched(message):
-            nonlocal started
-            started = started or message["type"] == "http.response.start"
-            await send(message)
-
-        try:
-            await self.app(scope, counted, watched)
-        except BodyTooLarge:
-            if started:  # pragma: no cover - every endpoint reads its body before answering
-                raise
-            await too_large(scope, receive, send)
+        super().__init__(app, limit, _plain)
 
 
 def _api(handler, model=None):

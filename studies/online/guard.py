@@ -17,6 +17,8 @@ from starlette.responses import JSONResponse
 
 from motion_core.errors import ParameterError
 
+from ..body_limit import BodyLimit
+
 MAX_BODY = 64 << 10
 SECURITY_HEADERS = [
     (b"content-security-policy", b"default-src 'self'; img-src 'self' data: blob:; media-src 'self' blob:; "
@@ -77,12 +79,8 @@ class Guard:
         if scope["type"] != "http":
             return await self.app(scope, receive, send)
 
-        started = False
-
         async def secured(message):
-            nonlocal started
             if message["type"] == "http.response.start":
-                started = True
                 message["headers"] = list(message.get("headers", [])) + SECURITY_HEADERS
             await send(message)
 
@@ -99,34 +97,7 @@ class Guard:
         if not self._allowed(client):
             return await json_error(429, "too many requests; wait a moment", **{"retry-after": "2"})(
                 scope, receive, secured)
-        too_large = json_error(413, f"request body over {self.limit} bytes", connection="close")
-        declared = headers.get(b"content-length")
-        if declared is not None:
-            if not declared.isdigit():
-                return await json_error(400, "Content-Length is not a number")(scope, receive, secured)
-            if int(declared) > self.limit:
-                return await too_large(scope, receive, secured)
-        received = 0
-
-        async def counted():
-            nonlocal received
-            message = await receive()
-            if message["type"] == "http.request":
-                received += len(message.get("body", b""))
-                if received > self.limit:
-                    raise _TooLarge
-            return message
-
-        try:
-            await self.app(scope, counted, secured)
-        except _TooLarge:
-            if started:  # pragma: no cover - every endpoint reads its body before answering
-                raise
-            await too_large(scope, receive, secured)
-
-
-class _TooLarge(Exception):
-    pass
+        await BodyLimit(self.app, self.limit, json_error)(scope, receive, secured)
 
 
 def bind(host: str, port: int):
