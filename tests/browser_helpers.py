@@ -53,15 +53,7 @@ class EditorProcess:
         return {"X-Affectlab-Token": self.token}
 
     def stop(self) -> None:
-        if self.proc.poll() is None:
-            self.proc.send_signal(signal.SIGINT)
-            try:
-                self.proc.wait(timeout=10)
-            except subprocess.TimeoutExpired:
-                self.proc.kill()
-                self.proc.wait()
-        for stream in (self.proc.stdout, self.proc.stderr):
-            stream.close()
+        stop_server(self.proc)
 
     def __enter__(self):
         return self
@@ -108,3 +100,17 @@ def save_draft(page, step: str) -> None:
     """Press Save and wait for the page to report it."""
     page.click("#save")
     wait_until(page, f"() => document.getElementById('status').textContent.startsWith('saved {step}')")
+
+
+def stop_server(proc) -> None:
+    """Stop a server process as Ctrl-C would (SIGINT: it shuts down cleanly), killing it
+    after 10 s, and close its pipes."""
+    if proc.poll() is None:
+        proc.send_signal(signal.SIGINT)
+        try:
+            proc.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait()
+    for stream in (proc.stdout, proc.stderr):
+        stream.close()

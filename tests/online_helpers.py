@@ -111,18 +111,9 @@ class OnlineServer:
         self.data = Path(data)
 
     def stop(self) -> None:
-        import signal
-        import subprocess
+        from tests.browser_helpers import stop_server
 
-        if self.proc.poll() is None:
-            self.proc.send_signal(signal.SIGINT)
-            try:
-                self.proc.wait(timeout=10)
-            except subprocess.TimeoutExpired:
-                self.proc.kill()
-                self.proc.wait()
-        for stream in (self.proc.stdout, self.proc.stderr):
-            stream.close()
+        stop_server(self.proc)
 
     def rows(self) -> list:
         """Every row of every session file in the data folder."""
