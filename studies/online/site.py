@@ -24,7 +24,6 @@ and takes its place only when complete.
 """
 from __future__ import annotations
 
-import hashlib
 import json
 import os
 import shutil
@@ -33,6 +32,7 @@ from datetime import datetime, timezone
 from pathlib import Path
 
 from motion_core.errors import ParameterError
+from stimuli.output import sha256
 
 __all__ = ["FORMAT", "PLATFORMS", "build_site", "page_files"]
 
@@ -64,14 +64,6 @@ def page_files() -> dict:
         raise ParameterError(f"the page's files are incomplete ({', '.join(missing)} missing from {web}); "
                              f"reinstall affectlab (the vendored files: scripts/build_online_assets.sh)")
     return files
-
-
-def _sha256(path: Path) -> str:
-    digest = hashlib.sha256()
-    with open(path, "rb") as f:
-        for chunk in iter(lambda: f.read(1 << 20), b""):
-            digest.update(chunk)
-    return digest.hexdigest()
 
 
 def _named_files(model, base: Path) -> set:
@@ -157,7 +149,7 @@ def _write_site(work: Path, study, study_dir: Path, platform: str) -> dict:
         shutil.copyfile(src, dest, follow_symlinks=False)
         with open(dest, "rb") as f:
             os.fsync(f.fileno())
-        hashes[site] = _sha256(dest)
+        hashes[site] = sha256(dest)
     for folder in sorted({(work / s).parent for s in copies}, key=lambda p: len(p.parts), reverse=True):
         fsync_folder(folder)
     info = {"format": FORMAT, "written_by": "affectlab online build",

@@ -32,6 +32,7 @@ from motion_core.infrastructure.storage import replace_file
 from .data import MotionSource
 from .results import PartResult
 from motion_core.infrastructure.docs import fill_doc
+from stimuli.output import sha256
 
 CHAPTER_MODULES = {n: f"studies.reproduce.ch{n}" for n in (4, 5, 6, 7, 8, 9)}
 MANIFEST = "manifest.json"
@@ -179,14 +180,6 @@ def _source_files(folder, name: str):
             yield entry_name, entry
 
 
-def _sha256_file(path: Path) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as fh:
-        for block in iter(lambda: fh.read(1 << 20), b""):
-            h.update(block)
-    return h.hexdigest()
-
-
 def code_hash() -> str:
     """SHA-256 over the source of :data:`CODE_PACKAGES` (file names and contents)."""
     h = hashlib.sha256()
@@ -219,7 +212,7 @@ def inputs_hash(ctx: RunContext, ch: Chapter, part: Part, code: str) -> tuple[st
     """
     files = sorted({Path(f) for f in part.inputs(ctx)})
     inputs = {"part": f"ch{ch.number}.{part.name}", "settings": ctx.settings(), "code": code,
-              "libraries": library_versions(), "files": {str(f): _sha256_file(f) for f in files}}
+              "libraries": library_versions(), "files": {str(f): sha256(f) for f in files}}
     return hashlib.sha256(json.dumps(inputs, sort_keys=True).encode()).hexdigest(), inputs
 
 
