@@ -95,15 +95,43 @@ def check_videos(study) -> dict:
     MediaError
         ``"stimulus <id> (<file>): cannot be decoded: <ffmpeg's reason>"`` for the first
         video that does not decode.
+
+    Notes
+    -----
+    A video that decoded whole earlier in the process and whose file has not changed since
+    (same inode, size, modification and change times) is not decoded again.
     """
     from stimuli.video import check_decodes
 
     facts = {}
     for f in study.video_files():
         label = stimulus_label(study, f)
+        seen = _file_state(f)
+        if seen is not None and _CHECKED.get(str(f), (None,))[0] == seen:
+            facts[f] = dict(_CHECKED[str(f)][1])   # decoded whole before, and not changed since
+            continue
         facts[f] = video_facts(f, label)
         check_decodes(f, label)
+        if seen is not None:
+            _CHECKED[str(f)] = (seen, dict(facts[f]))
     return facts
+
+
+# video file -> (its state when it decoded whole, its facts): a process that runs several
+# sessions of a study (a pilot's, the tests') decodes each unchanged video once, not per session
+_CHECKED: dict = {}
+
+
+def _file_state(path):
+    """What changes when a file is written or replaced (inode, size, modification and
+    change times in ns); None when it cannot be read."""
+    import os
+
+    try:
+        st = os.stat(path)
+    except OSError:
+        return None
+    return (st.st_dev, st.st_ino, st.st_size, st.st_mtime_ns, st.st_ctime_ns)
 
 
 def video_facts(path, label=None) -> dict:

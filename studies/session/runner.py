@@ -37,7 +37,8 @@ from . import design, preflight, screens, timing
 from .media import check_videos, load_frames, stimulus_label
 from .questionnaire import ask_item, item_progress, layout_pages
 from .screens import SessionAborted
-from .trial import run_trial
+from .layout import measuring, release
+from .trial import TextureCache, run_trial
 from .trials import ItemTrial, StimulusTrial, item_trials
 
 
@@ -255,18 +256,23 @@ class _Session:
         self.stimulus_size = stimulus_pixels(study.display, where.screen_px)
         self.writer, self.warnings, self.items, self.clock = None, [], None, {}
         self.balance = assign(study, plan.pid)   # the block order and list Study.trials used
+        self.textures = TextureCache(load_frames)   # a stimulus shown again keeps its frames' textures
 
     def run(self) -> SessionOutcome:
         from psychopy import logging, visual
 
         logging.console.setLevel(logging.ERROR)
         display = self.study.display
+        # checkTiming off: the window would measure its frame rate as it opens, and the session
+        # measures it again just after (measure_refresh): the one measurement is given to the window
         win = visual.Window(tuple(display.size), fullscr=self.where.fullscreen, screen=self.where.index, units="pix",
-                            color=[c / 127.5 - 1 for c in display.background], allowGUI=False, winType="pyglet")
+                            color=[c / 127.5 - 1 for c in display.background], allowGUI=False, winType="pyglet",
+                            checkTiming=False)
         try:
             clock = timing.SessionClock()
             check_layouts(win, self.study, self.stimulus_size, self.consent)
             measured = timing.measure_refresh(win, display.monitor.refresh_hz)
+            timing.adopt_frame_rate(win, measured["measured_frame_rate_hz"])
             self.warnings = measured["warnings"] + timing.whole_frame_warnings(
                 [f["fps"] for f in self.facts.values()], display.monitor.refresh_hz)
             for w in self.warnings:
@@ -291,6 +297,7 @@ class _Session:
         finally:
             if self.writer:
                 self.writer.close()
+            release(win)   # the texts and sliders its screens shared
             win.close()
 
     def _outcome(self, status: str) -> SessionOutcome:
@@ -375,8 +382,8 @@ class _Session:
             if study.break_every and since_break and since_break % study.break_every == 0 and not trial.practice:
                 screens.message(screen, "break", study.texts.break_title, study.texts.break_text)
             view = design.TrialView(design.plan_trial(study, trial, plan.pid, plan.session), trial.repeat_of)
-            frames, fps = load_frames(trial.stimulus.file, self.stimulus_size,
-                                      stimulus_label(study, trial.stimulus.file))
+            frames, fps = self.textures.get(trial.stimulus.file, self.stimulus_size,
+                                            stimulus_label(study, trial.stimulus.file))
             row = run_trial(screen, trial, block, frames, fps, stimulus_size=self.stimulus_size,
                             progress=_progress(study, trial, plan.trials, main), view=view)
             self._write(row)
@@ -456,7 +463,8 @@ def _last_practice(trial, trials) -> bool:
 def check_layouts(win, study, stimulus_size, consent) -> list:
     """Lay out every screen type of this study once, with the study's texts, before a
     participant sees any; raises :class:`~studies.session.layout.LayoutError` for one that
-    does not fit.
+    does not fit. The pages are measured, not made (:class:`~studies.session.layout.measuring`):
+    the same boxes, from text sizes measured once per process.
 
     Parameters
     ----------
@@ -474,6 +482,11 @@ def check_layouts(win, study, stimulus_size, consent) -> list:
     list of studies.session.layout.Page
         The pages laid out (each checked).
     """
+    with measuring():
+        return [page.check() for page in _layout_pages(win, study, stimulus_size, consent)]
+
+
+def _layout_pages(win, study, stimulus_size, consent) -> list:
     from .trial import trial_page
 
     texts, labels = study.texts, study.texts.fields
@@ -491,7 +504,4 @@ def check_layouts(win, study, stimulus_size, consent) -> list:
               screens.message_page(win, "end", texts.end_title, texts.end_text)]
     pages += [trial_page(win, b, b.question.replace("{class}", b.stimuli[0].cls), stimulus_size, "Trial 20 of 52")
               for b in study.blocks if b.type != "questionnaire"]
-    pages += layout_pages(win, study, stimulus_size)
-    for page in pages:
-        page.check()
-    return pages
+    return pages + layout_pages(win, study, stimulus_size)

@@ -52,6 +52,25 @@ def measure_refresh(win, nominal_hz: float) -> dict:
     return facts
 
 
+def adopt_frame_rate(win, measured_hz) -> None:
+    """Give ``win`` the frame rate :func:`measure_refresh` measured, as PsychoPy's window
+    would have kept its own measurement when opened with ``checkTiming`` (its frame period,
+    and the threshold over which it counts a flip interval as dropped): the window is
+    opened without it, so the frame rate is measured once per session, not twice.
+
+    Parameters
+    ----------
+    win : psychopy.visual.Window
+        The window, opened with ``checkTiming=False``.
+    measured_hz : float or None
+        The measured frame rate; None when it could not be measured (PsychoPy then
+        assumes 60 Hz).
+    """
+    win._monitorFrameRate = measured_hz
+    win.monitorFramePeriod = 1.0 / measured_hz if measured_hz else 1.0 / 60
+    win.refreshThreshold = win.monitorFramePeriod * 1.2
+
+
 def flip_interval(win, flips: int = 20) -> float:
     """The median time between ``flips`` consecutive flips of ``win``, seconds: about a
     refresh period when flips wait for the vertical blank, far less when they do not.

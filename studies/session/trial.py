@@ -161,8 +161,9 @@ def run_trial(screen, trial: StimulusTrial, block, frames, fps: float, *, stimul
         The trial.
     block : studies.config.ChoiceBlock or studies.config.RatingBlock
         Its block.
-    frames : list of PIL.Image.Image
-        The stimulus's decoded frames, looped.
+    frames : list of PIL.Image.Image or FrameTextures
+        The stimulus's decoded frames, looped; or their textures, made once per session
+        (:class:`FrameTextures`).
     fps : float
         Their frame rate.
     stimulus_size : (int, int)
@@ -178,12 +179,13 @@ def run_trial(screen, trial: StimulusTrial, block, frames, fps: float, *, stimul
     view = view or TrialView(repeat_of=getattr(trial, "repeat_of", None))
     stim = trial.stimulus
     page = trial_page(screen.win, block, block.question.replace("{class}", stim.cls), stimulus_size, progress)
-    image, answer_text = page.get("stimulus"), page.get("answer")
+    image, answer_text = page.get("stimulus"), page.get("answer", change=False)
     slider = page.get("slider") if block.type == "rating" else None
     allowed = block.keys()
     win = screen.win
-    image.image = frames[0]
-    shown = frame_stims(win, image, frames)   # before the screen begins: the autopilot times its keys from then
+    # every frame's texture made before the screen begins (the autopilot times its keys from then)
+    shown = frames.stims(win, image) if isinstance(frames, FrameTextures) else frame_stims(win, image, frames)
+    page.put("stimulus", shown[0])   # the page's own draws (the lead-in's unseen one) show the first frame
     texts = AnswerTexts(win, answer_text, [f"Your answer: {_value(block, k)} (Return to confirm)"
                                            for k in (block.values() or allowed)])
     view.lead_in(screen, len(frames) / fps, page.draw, image.pos)   # design: the blank interval, the fixation
@@ -240,6 +242,88 @@ def run_trial(screen, trial: StimulusTrial, block, frames, fps: float, *, stimul
                         **view.columns()}
 
 
+class FrameTextures:
+    """A stimulus's frames as ``ImageStim`` textures (:func:`frame_stims`), made once and
+    shown by every trial of the session that shows the stimulus at that size: making them
+    again (PsychoPy converts and uploads each picture) costs every trial milliseconds a
+    frame. :class:`TextureCache` keeps them.
+
+    Parameters
+    ----------
+    frames : list of PIL.Image.Image
+        The decoded frames.
+    """
+
+    def __init__(self, frames):
+        self.frames, self._stims = list(frames), None
+
+    def __len__(self) -> int:
+        return len(self.frames)
+
+    def stims(self, win, image) -> list:
+        """The frames' stimuli where ``image`` is (its size and position), made on first use.
+
+        Parameters
+        ----------
+        win : psychopy.visual.Window
+            The session window.
+        image : psychopy.visual.ImageStim
+            The page's stimulus element.
+        """
+        if self._stims is None:
+            self._stims = frame_stims(win, image, self.frames)
+        for stim in self._stims:
+            if tuple(stim.pos) != tuple(image.pos):   # another page's layout: moved, the texture kept
+                stim.pos = image.pos
+        return self._stims
+
+    @property
+    def texels(self) -> int:
+        """Pixels held, over every frame."""
+        return sum(f.size[0] * f.size[1] for f in self.frames)
+
+
+class TextureCache:
+    """A session's :class:`FrameTextures` by video and size, the most recently shown kept
+    up to :attr:`BUDGET` pixels in all (videos of hundreds of frames would otherwise fill
+    the graphics memory over a long session).
+
+    Parameters
+    ----------
+    load : callable
+        ``load(path, size, label)`` returning ``(frames, fps)``
+        (:func:`studies.session.media.load_frames`).
+    """
+
+    BUDGET = 16_000_000   # pixels: some 250 frames of 320x200, 64 MB as 8-bit RGBA
+
+    def __init__(self, load):
+        self.load, self.kept, self.made = load, {}, 0
+
+    def get(self, path, size, label) -> tuple:
+        """``(FrameTextures, fps)`` of the video ``path`` at ``size``; decoded on first use
+        (``label`` names it in an error) or when it was let go.
+
+        Parameters
+        ----------
+        path : str or Path
+            The video.
+        size : (int, int)
+            Width and height, pixels.
+        label : str
+            How an error names the video.
+        """
+        key = (str(path), tuple(size))
+        if key in self.kept:
+            self.kept[key] = self.kept.pop(key)   # most recent last
+            return self.kept[key]
+        frames, fps = self.load(path, size, label)
+        self.kept[key], self.made = (FrameTextures(frames), fps), self.made + 1
+        while sum(t.texels for t, _ in self.kept.values()) > self.BUDGET and len(self.kept) > 1:
+            del self.kept[next(iter(self.kept))]   # the least recently shown
+        return self.kept[key]
+
+
 def frame_stims(win, image, frames) -> list:
     """One ``ImageStim`` per stimulus frame, where the page's ``image`` is: each frame's
     texture is made before the onset, because making one (PsychoPy converts and uploads
@@ -277,18 +361,22 @@ class AnswerTexts:
     AHEAD = 12
 
     def __init__(self, win, like, texts):
+        from .layout import text_colour
+
         self.win, self.like, self.stims = win, like, {}
+        # the line's style: its texts are the window's shared ones (the next trial of the block
+        # shows the same), each at the line's place
+        self.style = dict(height=like.height, wrapWidth=like.wrapWidth, bold=like.bold, alignText=like.alignText,
+                          anchorHoriz=like.anchorHoriz, pos=tuple(float(v) for v in like.pos))
+        self.colour = text_colour(like)
         for text in [" "] + list(texts)[:self.AHEAD]:
             self._stim(text)
 
     def _stim(self, text):
-        from psychopy import visual
+        from .layout import pooled_text
 
         if text not in self.stims:
-            like = self.like
-            self.stims[text] = visual.TextStim(self.win, text=text, height=like.height, wrapWidth=like.wrapWidth,
-                                               color=like.color, bold=like.bold, units="pix", font=like.font,
-                                               alignText=like.alignText, anchorHoriz=like.anchorHoriz, pos=like.pos)
+            self.stims[text] = pooled_text(self.win, text, self.colour, **self.style)
         return self.stims[text]
 
     def draw(self, text: str) -> None:
