@@ -51,6 +51,37 @@ def load_frames(path, size, label=None):
     return frames, float(meta["fps"])
 
 
+# (video, size) -> (its file's state, frames, fps), the most recently used last: a process that runs
+# several sessions (a pilot's, the tests') decodes an unchanged stimulus once at a size, not per trial
+_DECODED: dict = {}
+DECODED_BUDGET = 16_000_000   # pixels kept over every video (48 MB of RGB)
+
+
+def decoded_frames(path, size, label=None):
+    """:func:`load_frames`, kept for the process: the same frames again while the file is
+    unchanged (same inode, size, modification and change times), the most recently used
+    up to :data:`DECODED_BUDGET` pixels in all. The frames are shared: never changed.
+
+    Parameters
+    ----------
+    path : str or Path
+        A video file ffmpeg can read.
+    size : (int, int)
+        Width and height of the frames returned, pixels.
+    label : str, optional
+        How an error names the video (default ``"stimulus <path>"``).
+    """
+    key, state = (str(path), tuple(int(v) for v in size)), _file_state(path)
+    kept = _DECODED.pop(key, None)
+    if kept is None or state is None or kept[0] != state:
+        kept = (state, *load_frames(path, size, label))
+    if state is not None:
+        _DECODED[key] = kept
+    while len(_DECODED) > 1 and sum(len(f) * k[1][0] * k[1][1] for k, (_, f, _) in _DECODED.items()) > DECODED_BUDGET:
+        del _DECODED[next(iter(_DECODED))]   # the least recently used
+    return kept[1], kept[2]
+
+
 def stimulus_label(study, path) -> str:
     """``"stimulus <ids> (<file>)"``: the stimuli of ``study`` shown from ``path``, and
     the file relative to the study's folder (``"media <file>"`` for a questionnaire

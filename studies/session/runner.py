@@ -34,7 +34,7 @@ from ..datafiles import SessionWriter, header_torn, read_rows, session_paths, se
 from .items import ItemState, choice_blocks, item_descriptions
 from .keys import keyboard_device
 from . import design, preflight, screens, timing
-from .media import check_videos, load_frames, stimulus_label
+from .media import check_videos, decoded_frames, stimulus_label
 from .questionnaire import ask_item, item_progress, layout_pages
 from .screens import SessionAborted
 from .layout import measuring, release
@@ -256,7 +256,7 @@ class _Session:
         self.stimulus_size = stimulus_pixels(study.display, where.screen_px)
         self.writer, self.warnings, self.items, self.clock = None, [], None, {}
         self.balance = assign(study, plan.pid)   # the block order and list Study.trials used
-        self.textures = TextureCache(load_frames)   # a stimulus shown again keeps its frames' textures
+        self.textures = TextureCache(decoded_frames)   # a stimulus shown again keeps its frames' textures
 
     def run(self) -> SessionOutcome:
         from psychopy import logging, visual

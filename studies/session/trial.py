@@ -292,7 +292,7 @@ class TextureCache:
     ----------
     load : callable
         ``load(path, size, label)`` returning ``(frames, fps)``
-        (:func:`studies.session.media.load_frames`).
+        (:func:`studies.session.media.decoded_frames`).
     """
 
     BUDGET = 16_000_000   # pixels: some 250 frames of 320x200, 64 MB as 8-bit RGBA
