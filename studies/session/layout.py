@@ -8,6 +8,11 @@ keys to press) is anchored at the bottom margin. :meth:`Page.check` refuses a pa
 elements overlap each other or leave the window; the runner builds every screen type
 before the first participant sees one, so a layout that does not fit stops the session
 with one line instead of showing a broken screen.
+
+What is slow to make is made once: a text's size is measured once per process (the
+layout check only measures, :class:`measuring`); a window's pages share the ``TextStim``
+of a text they show alike (:func:`pooled_text`) and its rating screens one ``Slider``,
+reset for each; the runner lets them go with the window (:func:`release`).
 """
 from __future__ import annotations
 

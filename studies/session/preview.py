@@ -10,7 +10,7 @@ from motion_core.errors import ParameterError
 
 from ..config import load_study
 from . import preflight, screens
-from .layout import Page
+from .layout import Page, release
 from .media import load_frames, stimulus_label
 from .runner import stimulus_pixels
 
@@ -90,6 +90,7 @@ def preview(study_path, *, stimulus: str | None = None, screen: int | None = Non
     except screens.SessionAborted:
         pass
     finally:
+        release(win)   # the texts its screens shared
         win.close()
     return shown
 
