@@ -295,10 +295,10 @@ class TextureCache:
         (:func:`studies.session.media.decoded_frames`).
     """
 
-    BUDGET = 16_000_000   # pixels: some 250 frames of 320x200, 64 MB as 8-bit RGBA
+    BUDGET = 16_000_000   # pixels: some 250 frames of 320x200; 64 MB as PsychoPy's 8-bit RGBA textures
 
     def __init__(self, load):
-        self.load, self.kept, self.made = load, {}, 0
+        self.load, self.kept = load, {}
 
     def get(self, path, size, label) -> tuple:
         """``(FrameTextures, fps)`` of the video ``path`` at ``size``; decoded on first use
@@ -318,7 +318,7 @@ class TextureCache:
             self.kept[key] = self.kept.pop(key)   # most recent last
             return self.kept[key]
         frames, fps = self.load(path, size, label)
-        self.kept[key], self.made = (FrameTextures(frames), fps), self.made + 1
+        self.kept[key] = (FrameTextures(frames), fps)
         while sum(t.texels for t, _ in self.kept.values()) > self.BUDGET and len(self.kept) > 1:
             del self.kept[next(iter(self.kept))]   # the least recently shown
         return self.kept[key]
