@@ -51,6 +51,37 @@ def load_frames(path, size, label=None):
     return frames, float(meta["fps"])
 
 
+# (video, size) -> (its file's state, frames, fps), the most recently used last: a process that runs
+# several sessions (a pilot's, the tests') decodes an unchanged stimulus once at a size, not per trial
+_DECODED: dict = {}
+DECODED_BUDGET = 16_000_000   # pixels kept over every video (48 MB of RGB)
+
+
+def decoded_frames(path, size, label=None):
+    """:func:`load_frames`, kept for the process: the same frames again while the file is
+    unchanged (same inode, size, modification and change times), the most recently used
+    up to :data:`DECODED_BUDGET` pixels in all. The frames are shared: never changed.
+
+    Parameters
+    ----------
+    path : str or Path
+        A video file ffmpeg can read.
+    size : (int, int)
+        Width and height of the frames returned, pixels.
+    label : str, optional
+        How an error names the video (default ``"stimulus <path>"``).
+    """
+    key, state = (str(path), tuple(int(v) for v in size)), _file_state(path)
+    kept = _DECODED.pop(key, None)
+    if kept is None or state is None or kept[0] != state:
+        kept = (state, *load_frames(path, size, label))
+    if state is not None:
+        _DECODED[key] = kept
+    while len(_DECODED) > 1 and sum(len(f) * k[1][0] * k[1][1] for k, (_, f, _) in _DECODED.items()) > DECODED_BUDGET:
+        del _DECODED[next(iter(_DECODED))]   # the least recently used
+    return kept[1], kept[2]
+
+
 def stimulus_label(study, path) -> str:
     """``"stimulus <ids> (<file>)"``: the stimuli of ``study`` shown from ``path``, and
     the file relative to the study's folder (``"media <file>"`` for a questionnaire
@@ -95,15 +126,43 @@ def check_videos(study) -> dict:
     MediaError
         ``"stimulus <id> (<file>): cannot be decoded: <ffmpeg's reason>"`` for the first
         video that does not decode.
+
+    Notes
+    -----
+    A video that decoded whole earlier in the process and whose file has not changed since
+    (same inode, size, modification and change times) is not decoded again.
     """
     from stimuli.video import check_decodes
 
     facts = {}
     for f in study.video_files():
         label = stimulus_label(study, f)
+        seen = _file_state(f)
+        if seen is not None and _CHECKED.get(str(f), (None,))[0] == seen:
+            facts[f] = dict(_CHECKED[str(f)][1])   # decoded whole before, and not changed since
+            continue
         facts[f] = video_facts(f, label)
         check_decodes(f, label)
+        if seen is not None:
+            _CHECKED[str(f)] = (seen, dict(facts[f]))
     return facts
+
+
+# video file -> (its state when it decoded whole, its facts): a process that runs several
+# sessions of a study (a pilot's, the tests') decodes each unchanged video once, not per session
+_CHECKED: dict = {}
+
+
+def _file_state(path):
+    """What changes when a file is written or replaced (inode, size, modification and
+    change times in ns); None when it cannot be read."""
+    import os
+
+    try:
+        st = os.stat(path)
+    except OSError:
+        return None
+    return (st.st_dev, st.st_ino, st.st_size, st.st_mtime_ns, st.st_ctime_ns)
 
 
 def video_facts(path, label=None) -> dict:
