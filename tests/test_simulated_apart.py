@@ -27,7 +27,7 @@ from studies.additivity.simulate import ObserverModel, autopilot_plan, simulate_
 from studies.datafiles import read_rows
 
 from .conftest import run_cli
-from .test_additivity import SMALL
+from .test_pilot import TINY
 from .test_questionnaire import small_spec
 
 
@@ -61,20 +61,21 @@ def listing(capsys, data) -> list:
 def lab(tmp_path_factory):
     """A built additivity study whose ``data`` folder holds one real session (P001, a
     real PsychoPy window answered by the autopilot), killed with SIGKILL after its first
-    rows and listed, then resumed to its end."""
+    rows and listed, then resumed to its end. The study is test_pilot's smallest (7
+    trials): what is checked here needs a real session stopped part-way, not its length."""
     if not os.environ.get("DISPLAY"):
         pytest.skip("no X display: install Xvfb (pytest-xvfb starts it) to run PsychoPy sessions")
     from studies.cli import main
 
     tmp = tmp_path_factory.mktemp("lab")
     study, data = tmp / "study", tmp / "study" / "data"
-    build_study(validate_additivity(SMALL), study, progress=False)
+    build_study(validate_additivity(TINY), study, progress=False)
     plan = autopilot_plan(ObserverModel(p_fail_validation=0.0), study / "study.yaml", "P001", seed=1)
     (tmp / "plan.json").write_text(json.dumps({**plan, "delay_s": 0.05}))
     cmd = [sys.executable, "-m", "studies", "additivity", "run", str(study), "--autopilot", str(tmp / "plan.json"),
            "--participant"]
     proc = subprocess.Popen(cmd + ["new"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env(tmp))
-    tsv = data / "sub-P001" / "ses-1" / "beh" / "sub-P001_ses-1_task-add_beh.tsv"
+    tsv = data / "sub-P001" / "ses-1" / "beh" / "sub-P001_ses-1_task-pilot_beh.tsv"
     deadline = time.monotonic() + 240
     while time.monotonic() < deadline and proc.poll() is None and not (tsv.exists() and len(read_rows(tsv)) >= 2):
         time.sleep(0.01)
@@ -205,7 +206,7 @@ def folder_named(tmp_path, name: str):
     (data / "participants.tsv").write_text("participant_id\tage\tgender\nsub-P001\t30\tfemale\n")
     (beh / "sub-P001_ses-1_task-add_beh.json").write_text(json.dumps(
         {"SessionInfo": {"synthetic": False, "completed_utc": "2026-01-01T00:00:00+00:00", "trials": 1}}))
-    (beh / "sub-P001_ses-1_task-add_beh.tsv").write_text("participant_id\tsession\nP001\t1\n")
+    (beh / "sub-P001_ses-1_task-pilot_beh.tsv").write_text("participant_id\tsession\nP001\t1\n")
     return data
 
 
