@@ -21,7 +21,7 @@ from motion_core.errors import DataFileError, ParameterError
 from studies.config import load_study
 
 from .autopilot_helpers import need_display, run_with_autopilot
-from .conftest import ROOT, requires_bandai, run_cli
+from .conftest import ROOT, bandai_files, requires_bandai, run_cli
 
 SMALL = {"study": "add", "seed": 1, "cycles_per_class": 4, "neutral": "neutral",
          "classes": {"neutral": {"walker": {"style": "neutral", "actors": 1, "trials": 2, "cycles": 3}},
@@ -165,22 +165,41 @@ def test_tidy_csv_gives_the_same_answer(built, tmp_path):
     np.testing.assert_allclose(a["rho"], b["rho"])
 
 
-@pytest.mark.slow
-def test_observer_answers_the_real_psychopy_session(built, tmp_path):
+@pytest.fixture(scope="module")
+def real_sessions(tmp_path_factory):
+    """Three simulated observers (P001-P003) answering the real PsychoPy session (Xvfb, in
+    this process) of the Bandai study built from the shared data, or of the synthetic
+    SMALL study where those are absent, and the report on them. Both tests of the real
+    window read these sessions: each is 3 x 35 trials, the slowest part of this module."""
     need_display()
-    out, _ = built
-    data = tmp_path / "data"
-    for k in range(1, 4):  # three simulated participants through the real window
-        plan = autopilot_plan(ObserverModel(p_fail_validation=0.0), out / "study.yaml", f"P00{k}", seed=k)
-        run_with_autopilot("additivity", out, data, plan, f"P00{k}", tmp_path)
-        rows = load_sessions(data)
-        mine = rows[rows["participant_id"] == f"P00{k}"]
+    tmp = tmp_path_factory.mktemp("real_sessions")
+    out, data = tmp / "study", tmp / "data"
+    if bandai_files():
+        study = load_additivity(ROOT / "studies" / "additivity" / "examples" / "bandai.yaml")
+        study = study.model_copy(update={"display": BuildDisplay(width=160, height=120, dot_radius=2, line_width=1)})
+    else:
+        study = validate_additivity(SMALL)
+    report = build_study(study, out, progress=False)
+    plans = {}
+    for k in range(1, 4):
+        pid = f"P00{k}"
+        plans[pid] = autopilot_plan(ObserverModel(p_fail_validation=0.0), out / "study.yaml", pid, seed=k)
+        run_with_autopilot("additivity", out, data, plans[pid], pid, tmp)
+    result = analyze(data, tmp / "report")
+    return {"report": report, "data": data, "plans": plans, "result": result, "out": tmp / "report"}
+
+
+@pytest.mark.slow
+def test_observer_answers_the_real_psychopy_session(real_sessions):
+    rows = load_sessions(real_sessions["data"])
+    for pid, plan in real_sessions["plans"].items():   # three simulated participants through the real window
+        mine = rows[rows["participant_id"] == pid]
         assert len(mine) == 35
         assert all(str(r.response_key) == plan["responses"][str(r.trial_index)] for r in mine.itertuples())
-    result = analyze(data, tmp_path / "report")
-    assert result.sample.n_included == 3 and (tmp_path / "report" / "fig5_8_regression.png").exists()
-    page = (tmp_path / "report" / "report.html").read_text()
-    timing = pd.read_csv(tmp_path / "report" / "display_timing.csv")
+    result, report = real_sessions["result"], real_sessions["out"]
+    assert result.sample.n_included == 3 and (report / "fig5_8_regression.png").exists()
+    page = (report / "report.html").read_text()
+    timing = pd.read_csv(report / "display_timing.csv")
     assert "Display timing" in page and len(timing) == 3 and (timing["trials"] > 0).all()
 
 
@@ -212,20 +231,11 @@ def direct_check(data_dir, result):
 
 @pytest.mark.slow
 @requires_bandai
-def test_bandai_end_to_end_through_the_real_window(tmp_path):
-    need_display()
-    study = load_additivity(ROOT / "studies" / "additivity" / "examples" / "bandai.yaml")
-    study = study.model_copy(update={"display": BuildDisplay(width=320, height=240, dot_radius=2, line_width=1)})
-    out = tmp_path / "study"
-    report = build_study(study, out, progress=False)
+def test_bandai_end_to_end_through_the_real_window(real_sessions):
+    report, result = real_sessions["report"], real_sessions["result"]
     assert report["stimuli"] == 31 and all(c["cycles"] >= 2 for c in report["classes"].values())
-    data = tmp_path / "data"
-    for k in range(1, 4):
-        plan = autopilot_plan(ObserverModel(p_fail_validation=0.0), out / "study.yaml", f"P00{k}", seed=k)
-        run_with_autopilot("additivity", out, data, plan, f"P00{k}", tmp_path)
-    result = analyze(data, tmp_path / "report")
-    assert result.sample.n_included == 3 and (tmp_path / "report" / "report.html").stat().st_size > 5000
-    direct_check(data, result)
+    assert result.sample.n_included == 3 and (real_sessions["out"] / "report.html").stat().st_size > 5000
+    direct_check(real_sessions["data"], result)
 
 
 @requires_bandai
