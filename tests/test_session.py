@@ -230,18 +230,35 @@ def test_a_disk_that_fails_mid_session_keeps_every_answer_and_resumes(study, tmp
     assert sorted(int(r["trial_index"]) for r in read_rows(tsv)) == list(range(6))
 
 
-@pytest.mark.parametrize("damage, repaired", [("", True), ("participant_id\tsess", True), ("P001\t1\t1\n", False)])
-def test_a_session_file_with_a_missing_or_torn_header_is_repaired_or_refused(study, tmp_path, damage, repaired):
-    data = tmp_path / "data"
+@pytest.fixture(scope="module")
+def killed_at_header(tmp_path_factory):
+    """A real session process of P004 killed once its session file holds the header and no
+    answer yet: its study, data folder, consent records and key, for each test to copy."""
+    if not os.environ.get("DISPLAY"):
+        pytest.skip("no X display: install Xvfb (pytest-xvfb starts it) to run PsychoPy sessions")
+    tmp = tmp_path_factory.mktemp("killed_at_header")
+    study, data = make_study(tmp / "study"), tmp / "data"
     # slow answers, so that the kill comes before the session ends; the optional fields are
     # left empty (a few seconds to the header, not twenty of typing at this pace)
-    slow = write_plan(tmp_path, "slow.json", delay_s=0.3, fields={"gender": "female", "age": "34"})
+    slow = write_plan(tmp, "slow.json", delay_s=0.3, fields={"gender": "female", "age": "34"})
     killed = subprocess.Popen(session_cmd(study, data, slow, "--participant", "P004"),
-                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env(tmp_path))
-    tsv = data / "sub-P004" / "ses-1" / "beh" / "sub-P004_ses-1_task-rating_beh.tsv"
-    _wait_rows(tsv, 0, killed)
+                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env(tmp))
+    _wait_rows(data / "sub-P004" / "ses-1" / "beh" / "sub-P004_ses-1_task-rating_beh.tsv", 0, killed)
     killed.kill()
     killed.wait(timeout=30)
+    return tmp, study
+
+
+@pytest.mark.parametrize("damage, repaired", [("", True), ("participant_id\tsess", True), ("P001\t1\t1\n", False)])
+def test_a_session_file_with_a_missing_or_torn_header_is_repaired_or_refused(killed_at_header, tmp_path, damage,
+                                                                             repaired):
+    # the killed session is shared (one process killed, not three); each damage is done to a copy of it
+    killed, study = killed_at_header
+    for name in ("data", "data.private"):
+        shutil.copytree(killed / name, tmp_path / name, symlinks=True)
+    shutil.copy2(killed / "identity.key", tmp_path / "identity.key")
+    data = tmp_path / "data"
+    tsv = data / "sub-P004" / "ses-1" / "beh" / "sub-P004_ses-1_task-rating_beh.tsv"
     tsv.write_text(damage)
     resumed = run(session_cmd(study, data, write_plan(tmp_path), "--participant", "P004", "--resume"), tmp_path)
     if repaired:
