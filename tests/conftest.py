@@ -153,3 +153,17 @@ def pytest_collection_modifyitems(config, items):
     rank = {item: (-slow_count[unit_of[item]] if unit_of[item] in slow_count else 1 if unit_of[item] in grouped
                    else 2) for item in items}
     items.sort(key=rank.__getitem__)   # stable: the order within each module is kept
+
+
+@pytest.fixture(scope="module")
+def browser():
+    """Debian's Chromium, headless, driven by Playwright (tests.browser_helpers.launch_chromium),
+    one per test module that asks for it."""
+    from playwright.sync_api import sync_playwright
+
+    from tests.browser_helpers import launch_chromium
+
+    with sync_playwright() as p:
+        b = launch_chromium(p)
+        yield b
+        b.close()

@@ -12,7 +12,7 @@ import pytest
 
 from motion_core import read_bvh
 from motion_core.style import load_feature_set, synthesise
-from tests.browser_helpers import (CHROMIUM, VIEWPORT, EditorProcess, apply_edit, launch_chromium, open_editor,
+from tests.browser_helpers import (CHROMIUM, VIEWPORT, EditorProcess, apply_edit, open_editor,
                                    save_draft, wait_until)
 
 pytestmark = [pytest.mark.skipif(not CHROMIUM.exists(), reason=f"Debian's chromium is not installed at {CHROMIUM} "
@@ -26,16 +26,6 @@ def server(neutral_bvh, tmp_path_factory):
     with EditorProcess(neutral_bvh, sessions) as proc:
         proc.sessions = sessions
         yield proc
-
-
-@pytest.fixture(scope="module")
-def browser():
-    from playwright.sync_api import sync_playwright
-
-    with sync_playwright() as p:
-        b = launch_chromium(p)
-        yield b
-        b.close()
 
 
 def http(url, *, body=None, headers=None):

@@ -9,7 +9,7 @@ from urllib.parse import urlencode
 
 import pytest
 
-from tests.browser_helpers import CHROMIUM, launch_chromium, wait_until
+from tests.browser_helpers import CHROMIUM, wait_until
 from tests.online_helpers import PROLIFIC, OnlineServer, advance, make_online_study
 
 pytestmark = [pytest.mark.skipif(not CHROMIUM.exists(), reason=f"Debian's chromium is not installed at {CHROMIUM} "
@@ -28,16 +28,6 @@ def server(tmp_path_factory):
     proc = OnlineServer(base / "site", base / "data", base / "identity.key", "--completion-code", CODE)
     yield proc
     proc.stop()
-
-
-@pytest.fixture(scope="module")
-def browser():
-    from playwright.sync_api import sync_playwright
-
-    with sync_playwright() as p:
-        b = launch_chromium(p)
-        yield b
-        b.close()
 
 
 def planned(server, pid):
