@@ -80,6 +80,10 @@ sphinx_gallery_conf = {
 }
 
 html_theme = "furo"
+# Furo's sidebar holds the whole table of contents and is made anew for every page (half
+# of the build's time with 200 API pages); docs/furo_navigation.py makes it once per
+# folder and marks each page's branch, checked against Furo's own on one page per folder.
+import furo_navigation  # noqa: E402
 html_title = f"affectlab {release}"
 html_static_path: list[str] = []
 
@@ -92,5 +96,35 @@ def _skip_member(app, what, name, obj, skip, options):
     return None
 
 
+_numpydoc_templates: dict = {}
+
+
+def _numpydoc_get_doc_object(obj, what=None, doc=None, config=None, builder=None):
+    """numpydoc's ``get_doc_object`` with its docstring template compiled once per builder.
+
+    numpydoc 1.11 makes a new Jinja environment, and so compiles its template anew, for
+    each of the 5,000 docstrings (a tenth of the build). numpydoc's ``setup`` takes a
+    replacement ``get_doc_object`` for this; the first call of each builder is numpydoc's
+    own, which gives the template, the later ones do what it does with that template.
+    """
+    from numpydoc import docscrape, docscrape_sphinx
+
+    config = {} if config is None else config
+    if builder not in _numpydoc_templates:
+        found = docscrape_sphinx.get_doc_object(obj, what, doc, config=config, builder=builder)
+        _numpydoc_templates[builder] = config["template"]
+        return found
+    config["template"] = _numpydoc_templates[builder]
+    return docscrape.get_doc_object(obj, what=what, doc=doc, config=config,
+                                    class_doc=docscrape_sphinx.SphinxClassDoc,
+                                    func_doc=docscrape_sphinx.SphinxFunctionDoc,
+                                    obj_doc=docscrape_sphinx.SphinxObjDoc)
+
+
 def setup(app):
+    import numpydoc.numpydoc
+
     app.connect("autodoc-skip-member", _skip_member)
+    # what numpydoc.numpydoc.setup(app, get_doc_object_=...) sets
+    numpydoc.numpydoc.get_doc_object = _numpydoc_get_doc_object
+    furo_navigation.setup(app)
