@@ -92,6 +92,29 @@ def test_api_reference_documents_functions_from_their_docstrings(built_site):
     assert 'id="motion_core.warping.cotw"' in page and "segment_length" in page
 
 
+def _sidebar(page: str) -> str:
+    return page[page.index('<div class="sidebar-tree">'):].split("</div>", 1)[0]
+
+
+def test_the_sidebar_marks_the_branch_of_each_page(built_site):
+    """docs/furo_navigation.py makes Furo's sidebar once per folder and marks each page's
+    branch: its own entry (a link to itself, ``current-page``) and the open boxes of the
+    entries above it; a page in another folder marks another branch."""
+    warping = _sidebar((built_site / "api" / "generated" / "motion_core.warping.html").read_text(encoding="utf-8"))
+    own = re.findall(r'<li class="([^"]*current-page[^"]*)"><a class="([^"]*)" href="([^"]*)">([^<]*)</a>', warping)
+    assert own == [("toctree-l3 current has-children current-page", "current reference internal", "#",
+                    "motion_core.warping")], own
+    opened = re.findall(r'<input aria-label="Toggle navigation of ([^"]*)" checked=""', warping)
+    assert opened == ["API reference", "motion_core", "motion_core.warping"], opened
+    assert 'href="motion_core.warping.cotw.html"' in warping and 'href="../../methods/index.html"' in warping
+    methods = _sidebar((built_site / "methods" / "ch4_cotw.html").read_text(encoding="utf-8"))
+    assert re.findall(r'current-page"><a class="current reference internal" href="#">([^<]*)<', methods) == [
+        "Chapter 4: correlation-optimized time warping (CoTW)"]
+    assert re.findall(r'navigation of ([^"]*)" checked=""', methods) == ["Methods"]
+    assert 'href="../api/generated/motion_core.warping.html"' in methods
+    assert "current-page" not in _sidebar((built_site / "search.html").read_text(encoding="utf-8"))
+
+
 def test_errata_page_gives_the_corrected_degrees_of_freedom(built_site):
     text = (built_site / "errata.html").read_text(encoding="utf-8")
     assert "F(17, 180)" in text and "F(17, 197)" in text
