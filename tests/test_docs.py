@@ -3,8 +3,9 @@
 The Sphinx build (``sphinx-build -W --keep-going``) runs in a subprocess, as a person
 would run it, on a copy of ``docs/`` so that the pages it generates (the API reference,
 the examples gallery) are not written into the source tree. It runs the gallery's
-scripts (which read a real walk where the shared data are): 45 to 75 s of the build on
-a loaded two-core machine, the whole build 2 to 8 minutes by the load.
+scripts (which read a real walk where the shared data are). The whole build is about
+85 s of CPU (it was 190 s before docs/furo_navigation.py and the numpydoc template cache
+in docs/conf.py); on a loaded two-core machine it takes minutes of wall time by the load.
 """
 from __future__ import annotations
 
