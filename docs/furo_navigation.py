@@ -178,7 +178,7 @@ class FuroNavigation:
                 logger.warning("docs/furo_navigation.py: the sidebar of %s differs from Furo's "
                                "at character %d (Furo %r, ours %r): the cached navigation no "
                                "longer matches this Furo/Sphinx; fix it or remove it from "
-                               "conf.py", pagename, at, furo[at - 40:at + 40], ours[at - 40:at + 40])
+                               "conf.py", pagename, at, furo[max(0, at - 40):at + 40], ours[max(0, at - 40):at + 40])
             return
         context["toctree"] = context.pop("_affectlab_toctree")
         context["furo_navigation_tree"] = ours
