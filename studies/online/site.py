@@ -11,6 +11,8 @@ serves (format ``affectlab-site/1``)::
                                file beside its MP4 (same relative path as in the study)
     SITE/site.json             what was built: study, versions, platform, the files the page
                                may fetch (``public``) and every file's sha256
+    SITE/public/, SITE/*.jzip  with ``--platform jatos|static`` only: the site without a server
+                               (:mod:`studies.online.serverless`, :mod:`studies.online.jatos`)
 
 The page draws every stimulus from its points file (``stimuli/<sid>.points.json``); the
 stimulus MP4s are public only when the study shows videos (a questionnaire item's media);
@@ -37,10 +39,13 @@ from motion_core.errors import ParameterError
 __all__ = ["FORMAT", "PLATFORMS", "build_site", "page_files"]
 
 FORMAT = "affectlab-site/1"
-PLATFORMS = ("self",)
-"""Platforms built so far: ``self`` (a site ``affectlab online serve`` serves). JATOS and a
-static site are later slices of issue 23."""
-PAGE_FILES = ("app.js", "app.css", "plugin-affectlab-motion.js")
+PLATFORMS = ("self", "jatos", "static")
+"""``self``: a site ``affectlab online serve`` serves; ``jatos``: also ``SITE/public/`` and
+``SITE/<dir>.jzip``, a JATOS study archive (:mod:`studies.online.jatos`); ``static``: also
+``SITE/public/``, a folder any web host serves, the results downloaded by the participant
+(or posted to ``post_url``) and read by ``affectlab online import``
+(:mod:`studies.online.serverless`)."""
+PAGE_FILES = ("transport.js", "app.js", "app.css", "plugin-affectlab-motion.js")
 RESERVED = ("index.html", "static", "api", "site.json")
 """First path parts a study's public file may not have (the page's own addresses)."""
 
@@ -140,7 +145,24 @@ def _study_files(study, study_dir: Path) -> tuple:
     return sorted(named | points), sorted(public)
 
 
-def _write_site(work: Path, study, study_dir: Path, platform: str) -> dict:
+def _serverless_copies(work: Path, study, study_dir: Path, platform: str, public: list, slots, post_url) -> tuple:
+    """Write ``work/public``'s computed files (page, study info, plans); returns (the files
+    to copy into it, the extra site.json entries)."""
+    from motion_core.infrastructure.storage import replace_file
+
+    from . import serverless
+
+    computed, site_id = serverless.serverless_files(study, platform, slots, post_url)
+    computed["index.html"] = serverless.page_html(page_files()["index.html"].read_text(encoding="utf-8"),
+                                                  platform, post_url).encode()
+    for rel, data in computed.items():
+        (work / "public" / rel).parent.mkdir(parents=True, exist_ok=True)
+        replace_file(work / "public" / rel, data, mode=0o644)
+    copies = {f"public/{k}": v for k, v in serverless.public_copies(page_files(), study_dir, public).items()}
+    return copies, {"site_id": site_id, "slots": len(computed) - 3, "post_url": post_url}
+
+
+def _write_site(work: Path, study, study_dir: Path, platform: str, slots=None, post_url=None) -> dict:
     """Write the site into the empty folder ``work``; returns site.json's content."""
     import motion_core
     from motion_core.infrastructure.storage import fsync_folder, replace_file
@@ -150,6 +172,11 @@ def _write_site(work: Path, study, study_dir: Path, platform: str) -> dict:
     files, public = _study_files(study, study_dir)
     copies = {site: src for site, src in page_files().items()}
     copies.update({f"study/{rel}": _checked_source(study_dir, rel) for rel in files})
+    extra = {}
+    if platform != "self":
+        more, extra = _serverless_copies(work, study, study_dir, platform, public, slots, post_url)
+        copies.update({site: _checked_source(study_dir, src.relative_to(study_dir).as_posix())
+                       if Path(src).is_relative_to(study_dir) else src for site, src in more.items()})
     hashes = {}
     for site, src in sorted(copies.items()):
         dest = work / site
@@ -158,13 +185,25 @@ def _write_site(work: Path, study, study_dir: Path, platform: str) -> dict:
         with open(dest, "rb") as f:
             os.fsync(f.fileno())
         hashes[site] = _sha256(dest)
-    for folder in sorted({(work / s).parent for s in copies}, key=lambda p: len(p.parts), reverse=True):
+    if platform == "jatos":
+        from .jatos import dir_name, write_jzip
+
+        jzip = write_jzip(work / "public", work / f"{dir_name(study)}.jzip", study, study_title(study))
+        with open(jzip, "rb") as f:
+            os.fsync(f.fileno())
+        copies[jzip.name] = jzip
+        hashes[jzip.name] = _sha256(jzip)
+    for path in sorted((work / "public").rglob("*")) if platform != "self" else ():
+        rel = path.relative_to(work).as_posix()
+        if path.is_file() and rel not in hashes:     # the computed files (page, study info, plans)
+            hashes[rel] = _sha256(path)
+    for folder in sorted({(work / s).parent for s in hashes}, key=lambda p: len(p.parts), reverse=True):
         fsync_folder(folder)
     info = {"format": FORMAT, "written_by": "affectlab online build",
             "study": {"name": study.name, "version": study.version, "title": study_title(study)},
             "study_file": "study/study.yaml", "affectlab": motion_core.__version__, "platform": platform,
             "built_utc": datetime.now(timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"),
-            "public": public, "files": hashes}
+            "public": public, **extra, "files": dict(sorted(hashes.items()))}
     replace_file(work / "site.json", json.dumps(info, indent=1) + "\n", mode=0o644)
     return info
 
@@ -176,7 +215,7 @@ def _is_site(folder: Path) -> bool:
         return False
 
 
-def build_site(study_dir, out, *, platform: str = "self") -> dict:
+def build_site(study_dir, out, *, platform: str = "self", slots: int | None = None, post_url: str | None = None) -> dict:
     """Build the site of a built study (see the module docstring) into ``out``.
 
     Parameters
@@ -186,8 +225,14 @@ def build_site(study_dir, out, *, platform: str = "self") -> dict:
         points files).
     out : str or Path
         The site folder: new, empty or an earlier site (replaced, saying so).
-    platform : {"self"}
-        Where it runs: ``self``, a site ``affectlab online serve`` serves.
+    platform : {"self", "jatos", "static"}
+        Where it runs: ``self``, a site ``affectlab online serve`` serves; ``jatos``, a
+        JATOS study archive; ``static``, any web host (see :data:`PLATFORMS`).
+    slots : int, optional
+        ``jatos`` and ``static``: how many participant plans the site holds
+        (:data:`studies.online.serverless.DEFAULT_SLOTS` by default).
+    post_url : str, optional
+        ``static``: an https address each saved record is also posted to.
 
     Returns
     -------
@@ -198,9 +243,17 @@ def build_site(study_dir, out, *, platform: str = "self") -> dict:
 
     from ..config import load_study
 
+    from .serverless import check_post_url, check_slots
+
     if platform not in PLATFORMS:
-        raise ParameterError(f"--platform: must be one of {', '.join(PLATFORMS)} (jatos and static are not built "
-                             f"yet); got {platform!r}")
+        raise ParameterError(f"--platform: must be one of {', '.join(PLATFORMS)}; got {platform!r}")
+    if platform == "self" and (slots is not None or post_url is not None):
+        raise ParameterError("--slots, --post-url: only for --platform jatos or static (a served site assigns "
+                             "participants itself)")
+    if platform == "jatos" and post_url is not None:
+        raise ParameterError("--post-url: only for --platform static (JATOS stores the results itself)")
+    slots = check_slots(slots) if platform != "self" else None
+    post_url = check_post_url(post_url)
     study_dir, out = Path(study_dir), Path(out)
     if not (study_dir / "study.yaml").is_file() or not (study_dir / "manifest.json").is_file():
         raise ParameterError(f"{study_dir}: not a built study (no study.yaml and manifest.json); build the study "
@@ -214,12 +267,12 @@ def build_site(study_dir, out, *, platform: str = "self") -> dict:
     study = load_study(study_dir / "study.yaml")
     if state == "earlier":
         with replaced_when_complete(out, what="site") as work:
-            return _write_site(Path(work), study, study_dir, platform)
+            return _write_site(Path(work), study, study_dir, platform, slots, post_url)
     out.parent.mkdir(parents=True, exist_ok=True)
     work = Path(tempfile.mkdtemp(prefix=f".{out.name}.new-", dir=out.parent))
     os.chmod(work, 0o755)                      # served to a web server's user: mkdtemp's 0700 is not
     try:
-        info = _write_site(work, study, study_dir, platform)
+        info = _write_site(work, study, study_dir, platform, slots, post_url)
         if state == "empty":
             out.rmdir()
         os.replace(work, out)

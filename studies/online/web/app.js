@@ -55,7 +55,7 @@
 
   // ---- identity and storage -----------------------------------------------------------
   function platformIds() {
-    const q = new URLSearchParams(location.search);
+    const q = new URLSearchParams(NET.query());
     if (q.get("PROLIFIC_PID")) {
       return { platform: "prolific", platform_id: q.get("PROLIFIC_PID"), study_id: q.get("STUDY_ID") || undefined,
                session_id: q.get("SESSION_ID") || undefined };
@@ -122,6 +122,9 @@
     }
   }
 
+  // the transport (transport.js): this server's API, JATOS or a static site
+  const NET = AffectlabTransport.create({ api, apiRetried, tabId, randomId, ApiError, store, status });
+
   // ---- the queue of rows --------------------------------------------------------------
   const queue = {
     items() { return store.get("queue", []); },
@@ -156,7 +159,7 @@
         }
         const { trial_index, row } = items[0];
         try {
-          await api("POST", "/api/trial", { trial_index, tab: tabId(), row });
+          await NET.trial(trial_index, row);
           queue.drop(trial_index);
           PAGE.posted += 1;
           backoff = 500;
@@ -429,7 +432,7 @@
         (async () => {
           for (const path of paths) {
             if (!POINTS.has(path)) {
-              const json = await apiRetried("GET", "/" + path.replace(/^\/+/, ""));
+              const json = await NET.json(path);
               POINTS.set(path, AffectlabPlayer.decode(json));
             }
             loaded += 1;
@@ -487,7 +490,7 @@
   }
   function media(path) {
     if (!path) return "";
-    const url = "/" + esc(String(path).replace(/^\/+/, ""));
+    const url = esc(NET.file(path));
     return /\.(png|jpe?g|bmp)$/i.test(path) ? `<img class="affectlab-media" src="${url}" alt="">`
       : `<video class="affectlab-media" src="${url}" autoplay loop muted playsinline></video>`;
   }
@@ -680,7 +683,7 @@
         const el = content();
         el.innerHTML = screen("saving", `<h1>${esc(t("saving_title", "Saving your answers"))}</h1><p>${
           esc(t("saving_text", "Please keep this page open until your answers are saved."))}</p>`);
-        queueEmpty().then(() => apiRetried("POST", "/api/finish", { tab: tabId() })).then((out) => {
+        queueEmpty().then(() => NET.finish()).then((out) => {
           PAGE.finished = true;
           PAGE.completion_url = out.completion_url || null;
           store.remove("queue");
@@ -694,7 +697,9 @@
                           t("done", "Done")));
     return timeline;
   }
-  const PAGE_END_TEXT = () => (PAGE.completion_url
+  const PAGE_END_TEXT = () => (NET.platform === "static"
+    ? t("end_text_static", "Your answers are kept in this browser: press Done, then download them on the next screen.")
+    : PAGE.completion_url
     ? t("end_text_prolific", "Your answers are saved. The button below takes you back to Prolific to complete your submission.")
     : t("end_text_online", "Your answers are saved. You may close this tab now."));
 
@@ -712,9 +717,9 @@
 
   // ---- main ---------------------------------------------------------------------------
   async function main() {
-    const ids = platformIds();
     let info;
-    try { info = await apiRetried("GET", "/api/study"); } catch (e) { fail(e.message); return; }
+    try { info = await NET.study(); } catch (e) { fail(e.message); return; }
+    const ids = platformIds();
     Object.assign(T, info.texts || {});
     if (info.title) document.title = info.title;
     if (!ids) { fail(t("no_id", "This link has no participant id (PROLIFIC_PID or id): please use the link you were given.")); return; }
@@ -727,7 +732,7 @@
     if (stored && stored.token) {
       TOKEN = stored.token;
       try {
-        const out = await apiRetried("POST", "/api/resume", { tab: tabId() });
+        const out = await NET.resume();
         plan = out.plan;
         if (out.token && out.token !== TOKEN) {      // a server may issue a new token with each attempt
           TOKEN = out.token;
@@ -759,7 +764,7 @@
       }
       let out;
       try {
-        out = await apiRetried("POST", "/api/consent", { ...ids, agreed: true, fields, browser: check, tab: tabId() });
+        out = await NET.consent({ ...ids, agreed: true, fields, browser: check, tab: tabId() });
       } catch (e) { fail(e.message); return; }
       TOKEN = out.token;
       store.set("session", { token: out.token, participant_id: out.participant_id, session: out.session });
@@ -777,6 +782,7 @@
       show("closed");
       root().innerHTML = screen("closed", `<h1>${esc(t("end_title", "The session is complete"))}</h1><p>${
         esc(t("close_tab", "You may close this tab now."))}</p>`);
+      NET.end(root());                // JATOS: endStudy; a static site: its results file to download
     }
   }
 
