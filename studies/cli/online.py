@@ -1,13 +1,14 @@
 """``affectlab online serve|build``: the same study online (issue 23), its site built from
 a built study and served by the data server that writes the lab's session files::
 
-    affectlab online build STUDY_DIR -o SITE [--platform self]
+    affectlab online build STUDY_DIR -o SITE [--platform self|jatos|static] [--slots N] [--post-url URL]
+    affectlab online import RESULTS -o DATA --study SITE [--private DIR] [--key-file F]
     affectlab online serve SITE --data DIR [--private DIR] [--key-file F] [--host H] [--port N]
                                 [--allow-host NAME] [--completion-code CODE] [--allow-pilot]
 """
 from .actions import add_action, add_actions
 
-PLATFORMS = ("self",)
+PLATFORMS = ("self", "jatos", "static")
 
 
 def add_parser(sub):
@@ -24,7 +25,20 @@ def add_parser(sub):
     b.add_argument("study", metavar="STUDY_DIR", help="a built study folder (study.yaml, manifest.json, stimuli)")
     b.add_argument("-o", "--out", required=True, metavar="SITE", help="the site folder to write (new)")
     b.add_argument("--platform", default="self", help=f"how the site is served: {', '.join(PLATFORMS)} "
-                                                      f"(default self: 'affectlab online serve')")
+                                                      f"(default self: 'affectlab online serve'; jatos: a .jzip "
+                                                      f"JATOS imports; static: any web host)")
+    b.add_argument("--slots", type=int, help="jatos, static: participant plans the site holds (default 200; "
+                                             "participant n runs slot n: ?n=N in the link)")
+    b.add_argument("--post-url", help="static: an https address each saved record is also posted to")
+    i = add_action(actions, "import", "write the results of a JATOS or static site into the study's BIDS data "
+                                      "folder (validated as the server validates; idempotent)", run_import)
+    i.add_argument("results", metavar="RESULTS", help="JATOS's exported results (text or .jrzip) or the static "
+                                                      "site's downloaded file")
+    i.add_argument("-o", "--out", required=True, metavar="DATA", help="the study's BIDS data folder (created)")
+    i.add_argument("--study", required=True, metavar="SITE", help="the site folder 'online build --platform "
+                                                                  "jatos|static' wrote (the one deployed)")
+    i.add_argument("--private", help="consent records and identity store (default: DATA.private)")
+    i.add_argument("--key-file", help="identity-store key (default: ~/.config/affectlab/identity.key)")
     s = add_action(actions, "serve", "serve a site and write its sessions into the study's BIDS data folder",
                    run_serve)
     s.add_argument("site", metavar="SITE", help="the folder 'affectlab online build' wrote")
@@ -62,8 +76,23 @@ def run_build(args):
             raise
         raise ParameterError("online build is not available in this installation (studies.online.site is "
                              "missing)") from None
-    result = build_site(args.study, args.out, platform=args.platform)
+    result = build_site(args.study, args.out, platform=args.platform, slots=args.slots, post_url=args.post_url)
     print(f"wrote the site {args.out}" + (f": {result}" if isinstance(result, str) else ""))
+    return 0
+
+
+def run_import(args):
+    """Import a JATOS or static site's results (``studies.online.importing``); returns 0.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``results``, ``out`` (the data folder), ``study`` (the
+        site), ``private`` and ``key_file``.
+    """
+    from studies.online.importing import import_results
+
+    print(import_results(args.results, args.out, args.study, args.private, args.key_file))
     return 0
 
 
