@@ -85,9 +85,9 @@ def test_refusals_say_what_to_do_in_one_line_and_change_nothing(study, tmp_path)
     with pytest.raises(ParameterError, match="symbolic link"):
         build_site(linked, tmp_path / "site2")
     assert not (tmp_path / "site2").exists() and not list(tmp_path.glob(".site2.*"))
-    # the platforms not built yet, and a folder that is not a built study
-    with pytest.raises(ParameterError, match=r"--platform: must be one of self .*got 'jatos'"):
-        build_site(study, tmp_path / "site3", platform="jatos")
+    # a platform there is none of, and a folder that is not a built study
+    with pytest.raises(ParameterError, match=r"--platform: must be one of self, jatos, static; got 'pavlovia'"):
+        build_site(study, tmp_path / "site3", platform="pavlovia")
     with pytest.raises(ParameterError, match="not a built study"):
         build_site(tmp_path / "other", tmp_path / "site4")
 
