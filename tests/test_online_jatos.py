@@ -239,3 +239,54 @@ def test_static_and_jatos_sessions_import_into_one_data_folder_that_analyze_read
     proc = run_cli("online", "import", other, "-o", data, "--study", sites / "jatos", "--key-file", key)
     assert proc.returncode == 2 and f"{other}:1: site: these results come from another build" in proc.stderr
     assert data_files(data) == before
+
+
+def test_import_refuses_a_damaged_or_hostile_file_in_one_line_and_writes_nothing(sites, tmp_path):
+    from consent.registry import GENDERS
+
+    site = sites / "jatos"
+    conf = json.loads((site / "public" / "platform.json").read_text())
+    plan = json.loads((site / "public" / "plans" / "1.json").read_text())
+    info = json.loads((site / "public" / "study.json").read_text())
+    first = plan["trials"][0]
+    base = {"format": "affectlab-online-record/1", "site": conf["site"], "slot": 1, "run": "ab" * 16, "attempt": 1,
+            "saved_utc": "2026-12-20T07:00:00.250Z"}
+    consent = {**base, "kind": "consent", "platform": "id", "platform_id": "pool-7", "agreed": True,
+               "fields": {"gender": GENDERS[0], "age": 30}, "consent_form_version": info["consent_form_version"],
+               "browser": {"refresh_hz": 60, "width": 1280, "height": 800, "device_pixel_ratio": 1,
+                           "user_agent": "test", "touch": False, "mobile": False}}
+    choice = first["question"]["choices"][0]
+    trial = {**base, "kind": "trial", "trial_index": first["trial_index"],
+             "row": {"response": choice["label"], "response_key": choice["key"], "response_source": "keyboard",
+                     "rt_s": 1.25}}
+    data, key = tmp_path / "data", tmp_path / "key"
+
+    def write(name, *records, raw=""):
+        path = tmp_path / name
+        path.write_text("".join(json.dumps(r) + "\n" for r in records) + raw)
+        return path
+
+    def refused(path, expected):
+        before = data_files(data) if data.exists() else {}
+        proc = run_cli("online", "import", path, "-o", data, "--study", site, "--key-file", key)
+        assert proc.returncode == 2 and len(proc.stderr.strip().splitlines()) == 1, proc.stderr
+        assert expected in proc.stderr and "Traceback" not in proc.stderr, proc.stderr
+        assert (data_files(data) if data.exists() else {}) == before
+
+    good = write("good.txt", consent, trial)
+    refused(write("cut.txt", consent, trial, raw='{"format": "affectlab-online-record/1", "kind": "tri'),
+            f"{tmp_path / 'cut.txt'}:3: not a JSON record")
+    refused(write("nan.txt", consent, raw=json.dumps(trial).replace("1.25", "NaN")),
+            f"{tmp_path / 'nan.txt'}:2: not a JSON record (NaN is not a number JSON allows)")
+    refused(write("extra.txt", consent, {**trial, "row": {**trial["row"], "class": "happy"}}),
+            f"{tmp_path / 'extra.txt'}:2: row.class: Extra inputs are not permitted")
+    refused(write("orphan.txt", trial), "orphan.txt:1: run: a trial record of a run whose consent is not")
+    refused(write("script.txt", {**consent, "platform_id": "<script>"}), "script.txt:1: platform_id: must be")
+    assert not data.exists()
+    proc = run_cli("online", "import", good, "-o", data, "--study", site, "--key-file", key)
+    assert proc.returncode == 0 and proc.stdout.startswith("imported 1 trial(s) of P001"), proc.stderr
+    refused(write("two.txt", {**consent, "run": "cd" * 16, "platform_id": "pool-8"}),
+            "two.txt:1: slot 1: participant P001 is another participant's already")
+    refused(write("changed.txt", consent, {**trial, "row": {**trial["row"], "rt_s": 2.0, "response": first[
+        "question"]["choices"][1]["label"], "response_key": first["question"]["choices"][1]["key"]}}),
+        f"changed.txt:2: trial {first['trial_index']} of P001 is stored with another answer")

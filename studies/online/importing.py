@@ -38,9 +38,9 @@ import zipfile
 from dataclasses import dataclass, field
 from datetime import datetime, timezone
 from pathlib import Path
-from typing import Annotated, Literal, Union
+from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, StrictInt, StrictStr, TypeAdapter, ValidationError
+from pydantic import BaseModel, ConfigDict, Field, StrictInt, StrictStr, ValidationError
 
 from motion_core.errors import AffectlabError, ParameterError
 
@@ -92,7 +92,7 @@ class FinishRecord(_Record):
     trials: Annotated[StrictInt, Field(ge=0, le=100000)]
 
 
-Record = TypeAdapter(Annotated[Union[ConsentRecord, TrialRecord, FinishRecord], Field(discriminator="kind")])
+KINDS = {"consent": ConsentRecord, "trial": TrialRecord, "finish": FinishRecord}
 
 
 class PlatformInfo(BaseModel):
@@ -178,8 +178,13 @@ def read_records(path) -> list:
     out = []
     for where, text in _texts(Path(path)):
         for line, value in _values(text, where):
+            kind = value.get("kind") if isinstance(value, dict) else None
+            model = KINDS.get(kind) if isinstance(kind, str) else None
+            if model is None:
+                raise ParameterError(f"{where}:{line}: kind: must be one of {', '.join(KINDS)}; got "
+                                     f"{str(kind)[:30]!r} (not an affectlab record)")
             try:
-                out.append((f"{where}:{line}", Record.validate_python(value)))
+                out.append((f"{where}:{line}", model.model_validate(value)))
             except ValidationError as exc:
                 raise ParameterError(f"{where}:{line}: {one_line(exc)}") from None
     if not out:
