@@ -166,6 +166,25 @@ def test_the_jzip_holds_the_study_properties_and_the_public_site_only(sites):
     assert "Content-Security-Policy" in (sites / "static" / "public" / "index.html").read_text()
 
 
+@pytest.mark.parametrize("args, expected", [
+    (["--platform", "static", "--slots", "0"], "--slots: must be a whole number from 1 to 5000; got 0"),
+    (["--platform", "static", "--post-url", "http://example.org/in"], "--post-url: must be an https:// address"),
+    (["--platform", "jatos", "--post-url", "https://example.org/in"], "--post-url: only for --platform static"),
+    (["--slots", "3"], "--slots, --post-url: only for --platform jatos or static")])
+def test_build_refuses_options_of_another_platform_in_one_line(sites, tmp_path, args, expected):
+    proc = run_cli("online", "build", sites / "study", "-o", tmp_path / "site", *args)
+    assert proc.returncode == 2 and expected in proc.stderr and len(proc.stderr.strip().splitlines()) == 1
+    assert not (tmp_path / "site").exists()
+
+
+def test_a_static_page_may_post_only_to_its_results_address():
+    from studies.online.serverless import page_html
+    from studies.online.site import page_files
+
+    page = page_html(page_files()["index.html"].read_text(), "static", "https://lab.example.org/results")
+    assert "connect-src 'self' https://lab.example.org;" in page and "jatos.js" not in page
+
+
 @pytest.mark.skipif(not CHROMIUM.exists(), reason=f"Debian's chromium is not installed at {CHROMIUM}")
 @pytest.mark.slow
 def test_static_and_jatos_sessions_import_into_one_data_folder_that_analyze_reads(sites, browser, tmp_path):
