@@ -34,6 +34,7 @@ trial is stored.
 from __future__ import annotations
 
 import json
+import re
 import zipfile
 from dataclasses import dataclass, field
 from datetime import datetime, timezone
@@ -143,10 +144,11 @@ def _texts(path: Path):
         raise ParameterError(f"RESULTS {path}: {size} bytes; at most {MAX_FILE} are read")
     if zipfile.is_zipfile(path):
         with zipfile.ZipFile(path) as z:
-            members = sorted(i for i in z.infolist() if i.filename.endswith("data.txt") and not i.is_dir())
+            members = [i for i in z.infolist() if i.filename.endswith("data.txt") and not i.is_dir()]
             if not members:
                 raise ParameterError(f"RESULTS {path}: an archive without any data.txt (not JATOS results)")
-            for info in sorted(members, key=lambda i: i.filename):
+            natural = [(tuple(int(n) for n in re.findall(r"\d+", i.filename)), i.filename, i) for i in members]
+            for _, _, info in sorted(natural, key=lambda x: x[:2]):     # comp-result_9 before comp-result_10
                 if info.file_size > MAX_FILE:
                     raise ParameterError(f"{path}:{info.filename}: {info.file_size} bytes; at most {MAX_FILE}")
                 yield f"{path}:{info.filename}", _decode(z.read(info), f"{path}:{info.filename}")
@@ -237,10 +239,13 @@ def _group(records, conf: PlatformInfo, study, results) -> dict:
                                      f"first at {s.consent[0]}); each needs a slot of their own: give each a "
                                      f"different n=, or build the site with more --slots")
             runs[rec.run] = rec.slot
+    # a reloaded JATOS component starts a new component result: its records may come before the consent's
+    for where, rec in records:
+        if isinstance(rec, ConsentRecord):
             continue
         if runs.get(rec.run) != rec.slot:
-            raise ParameterError(f"{where}: run: a {rec.kind} record of a run whose consent is not in {results} "
-                                 f"(before it); the file is incomplete or was edited")
+            raise ParameterError(f"{where}: run: a {rec.kind} record of a run whose consent is not in {results}; "
+                                 f"the file is incomplete or was edited")
         if isinstance(rec, TrialRecord):
             slots[rec.slot].trials.append((where, rec))
         else:
