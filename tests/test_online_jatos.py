@@ -46,7 +46,8 @@ def sites(tmp_path_factory):
     base = tmp_path_factory.mktemp("serverless")
     build_study(validate_additivity(TINY), base / "additivity", progress=False)    # what additivity analyze reads
     build_site(base / "additivity", base / "static", platform="static", slots=SLOTS)
-    build_site(make_online_study(base / "study"), base / "jatos", platform="jatos", slots=SLOTS)   # every item type
+    build_site(make_online_study(base / "study"), base / "jatos", platform="jatos", slots=SLOTS,    # every item type
+               completion_code="C0DE1234")
     return base
 
 
@@ -151,6 +152,7 @@ def test_the_jzip_holds_the_study_properties_and_the_public_site_only(sites):
     assert jas["version"] == "3" and jas["data"]["dirName"] == "affectlab_onlinetest"
     assert [c["htmlFilePath"] for c in jas["data"]["componentList"]] == ["index.html"]
     assert jas["data"]["componentList"][0]["reloadable"] is True and jas["data"]["groupStudy"] is False
+    assert jas["data"]["endRedirectUrl"] == "https://app.prolific.com/submissions/complete?cc=C0DE1234"
     assert all(n == "affectlab_onlinetest.jas" or n.startswith("affectlab_onlinetest/") for n in names)
     public = sorted(p.relative_to(site / "public").as_posix() for p in (site / "public").rglob("*") if p.is_file())
     assert sorted(n.split("/", 1)[1] for n in names if "/" in n) == public
@@ -170,7 +172,8 @@ def test_the_jzip_holds_the_study_properties_and_the_public_site_only(sites):
     (["--platform", "static", "--slots", "0"], "--slots: must be a whole number from 1 to 5000; got 0"),
     (["--platform", "static", "--post-url", "http://example.org/in"], "--post-url: must be an https:// address"),
     (["--platform", "jatos", "--post-url", "https://example.org/in"], "--post-url: only for --platform static"),
-    (["--slots", "3"], "--slots, --post-url: only for --platform jatos or static")])
+    (["--slots", "3"], "--slots, --post-url: only for --platform jatos or static"),
+    (["--platform", "static", "--completion-code", "C0DE"], "--completion-code: only for --platform jatos")])
 def test_build_refuses_options_of_another_platform_in_one_line(sites, tmp_path, args, expected):
     proc = run_cli("online", "build", sites / "study", "-o", tmp_path / "site", *args)
     assert proc.returncode == 2 and expected in proc.stderr and len(proc.stderr.strip().splitlines()) == 1

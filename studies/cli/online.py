@@ -2,6 +2,7 @@
 a built study and served by the data server that writes the lab's session files::
 
     affectlab online build STUDY_DIR -o SITE [--platform self|jatos|static] [--slots N] [--post-url URL]
+                                             [--completion-code CODE]
     affectlab online import RESULTS -o DATA --study SITE [--private DIR] [--key-file F]
     affectlab online serve SITE --data DIR [--private DIR] [--key-file F] [--host H] [--port N]
                                 [--allow-host NAME] [--completion-code CODE] [--allow-pilot]
@@ -30,6 +31,7 @@ def add_parser(sub):
     b.add_argument("--slots", type=int, help="jatos, static: participant plans the site holds (default 200; "
                                              "participant n runs slot n: ?n=N in the link)")
     b.add_argument("--post-url", help="static: an https address each saved record is also posted to")
+    b.add_argument("--completion-code", help="jatos: Prolific's completion code, JATOS's end redirect")
     i = add_action(actions, "import", "write the results of a JATOS or static site into the study's BIDS data "
                                       "folder (validated as the server validates; idempotent)", run_import)
     i.add_argument("results", metavar="RESULTS", help="JATOS's exported results (text or .jrzip) or the static "
@@ -76,7 +78,8 @@ def run_build(args):
             raise
         raise ParameterError("online build is not available in this installation (studies.online.site is "
                              "missing)") from None
-    result = build_site(args.study, args.out, platform=args.platform, slots=args.slots, post_url=args.post_url)
+    result = build_site(args.study, args.out, platform=args.platform, slots=args.slots, post_url=args.post_url,
+                        completion_code=args.completion_code)
     print(f"wrote the site {args.out}" + (f": {result}" if isinstance(result, str) else ""))
     return 0
 

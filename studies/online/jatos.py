@@ -27,6 +27,7 @@ JAS_VERSION = "3"
 NAMESPACE = uuid.UUID("5a0c8d3e-affe-4c1b-9d7e-0a1b2c3d4e5f")
 """The namespace of the study's and component's UUIDs (uuid5 of the study name)."""
 ZIP_TIME = (2020, 1, 1, 0, 0, 0)
+PROLIFIC_END = "https://app.prolific.com/submissions/complete?cc={code}"
 """Every member's time: the same study gives the same archive."""
 
 
@@ -42,7 +43,7 @@ def dir_name(study) -> str:
     return "affectlab_" + re.sub(r"[^A-Za-z0-9_]", "_", study.name)[:60]
 
 
-def jas(study, title: str) -> dict:
+def jas(study, title: str, completion_code: str | None = None) -> dict:
     """The ``.jas`` study properties of ``study``.
 
     Parameters
@@ -51,6 +52,9 @@ def jas(study, title: str) -> dict:
         The study.
     title : str
         The study's title (shown in JATOS).
+    completion_code : str, optional
+        Prolific's completion code: JATOS redirects there when the page ends the study
+        (``endRedirectUrl``, after the last record was appended).
     """
     key = f"affectlab:{study.name}"
     return {"version": JAS_VERSION, "data": {
@@ -58,13 +62,13 @@ def jas(study, title: str) -> dict:
         "description": f"affectlab study {study.name} version {study.version}: built by 'affectlab online build "
                        f"--platform jatos'; import the results with 'affectlab online import'",
         "groupStudy": False, "linearStudy": False, "allowPreview": False, "dirName": dir_name(study),
-        "comments": "", "jsonData": None, "endRedirectUrl": "", "studyEntryMsg": None,
+        "comments": "", "jsonData": None, "endRedirectUrl": PROLIFIC_END.format(code=completion_code) if completion_code else "", "studyEntryMsg": None,
         "componentList": [{"uuid": str(uuid.uuid5(NAMESPACE, key + ":session")), "title": "Session",
                            "htmlFilePath": "index.html", "reloadable": True, "active": True, "comments": "",
                            "jsonData": None}]}}
 
 
-def write_jzip(public: Path, out: Path, study, title: str) -> Path:
+def write_jzip(public: Path, out: Path, study, title: str, completion_code: str | None = None) -> Path:
     """Write ``out`` (a ``.jzip``): the ``.jas`` file and ``public``'s files under the
     study's assets folder.
 
@@ -78,8 +82,10 @@ def write_jzip(public: Path, out: Path, study, title: str) -> Path:
         The study.
     title : str
         The study's title.
+    completion_code : str, optional
+        Prolific's completion code (:func:`jas`).
     """
-    props = jas(study, title)
+    props = jas(study, title, completion_code)
     folder = props["data"]["dirName"]
     files = sorted(p for p in Path(public).rglob("*") if p.is_file())
     with zipfile.ZipFile(out, "w", compression=zipfile.ZIP_DEFLATED) as z:

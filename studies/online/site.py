@@ -29,6 +29,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+import re
 import shutil
 import tempfile
 from datetime import datetime, timezone
@@ -162,7 +163,7 @@ def _serverless_copies(work: Path, study, study_dir: Path, platform: str, public
     return copies, {"site_id": site_id, "slots": len(computed) - 3, "post_url": post_url}
 
 
-def _write_site(work: Path, study, study_dir: Path, platform: str, slots=None, post_url=None) -> dict:
+def _write_site(work: Path, study, study_dir: Path, platform: str, slots=None, post_url=None, code=None) -> dict:
     """Write the site into the empty folder ``work``; returns site.json's content."""
     import motion_core
     from motion_core.infrastructure.storage import fsync_folder, replace_file
@@ -188,7 +189,7 @@ def _write_site(work: Path, study, study_dir: Path, platform: str, slots=None, p
     if platform == "jatos":
         from .jatos import dir_name, write_jzip
 
-        jzip = write_jzip(work / "public", work / f"{dir_name(study)}.jzip", study, study_title(study))
+        jzip = write_jzip(work / "public", work / f"{dir_name(study)}.jzip", study, study_title(study), code)
         with open(jzip, "rb") as f:
             os.fsync(f.fileno())
         copies[jzip.name] = jzip
@@ -215,7 +216,8 @@ def _is_site(folder: Path) -> bool:
         return False
 
 
-def build_site(study_dir, out, *, platform: str = "self", slots: int | None = None, post_url: str | None = None) -> dict:
+def build_site(study_dir, out, *, platform: str = "self", slots: int | None = None, post_url: str | None = None,
+               completion_code: str | None = None) -> dict:
     """Build the site of a built study (see the module docstring) into ``out``.
 
     Parameters
@@ -233,6 +235,8 @@ def build_site(study_dir, out, *, platform: str = "self", slots: int | None = No
         (:data:`studies.online.serverless.DEFAULT_SLOTS` by default).
     post_url : str, optional
         ``static``: an https address each saved record is also posted to.
+    completion_code : str, optional
+        ``jatos``: Prolific's completion code, JATOS's end redirect (``serve`` takes its own).
 
     Returns
     -------
@@ -252,6 +256,10 @@ def build_site(study_dir, out, *, platform: str = "self", slots: int | None = No
                              "participants itself)")
     if platform == "jatos" and post_url is not None:
         raise ParameterError("--post-url: only for --platform static (JATOS stores the results itself)")
+    if completion_code is not None and (platform != "jatos" or not re.fullmatch(r"[A-Za-z0-9]{1,32}",
+                                                                                 completion_code)):
+        raise ParameterError(f"--completion-code: only for --platform jatos, 1 to 32 letters and digits; got "
+                             f"{completion_code[:40]!r} with --platform {platform}")
     slots = check_slots(slots) if platform != "self" else None
     post_url = check_post_url(post_url)
     study_dir, out = Path(study_dir), Path(out)
@@ -267,12 +275,12 @@ def build_site(study_dir, out, *, platform: str = "self", slots: int | None = No
     study = load_study(study_dir / "study.yaml")
     if state == "earlier":
         with replaced_when_complete(out, what="site") as work:
-            return _write_site(Path(work), study, study_dir, platform, slots, post_url)
+            return _write_site(Path(work), study, study_dir, platform, slots, post_url, completion_code)
     out.parent.mkdir(parents=True, exist_ok=True)
     work = Path(tempfile.mkdtemp(prefix=f".{out.name}.new-", dir=out.parent))
     os.chmod(work, 0o755)                      # served to a web server's user: mkdtemp's 0700 is not
     try:
-        info = _write_site(work, study, study_dir, platform, slots, post_url)
+        info = _write_site(work, study, study_dir, platform, slots, post_url, completion_code)
         if state == "empty":
             out.rmdir()
         os.replace(work, out)
