@@ -307,6 +307,10 @@ def test_import_refuses_a_damaged_or_hostile_file_in_one_line_and_writes_nothing
     assert not data.exists()
     proc = run_cli("online", "import", good, "-o", data, "--study", site, "--key-file", key)
     assert proc.returncode == 0 and proc.stdout.startswith("imported 1 trial(s) of P001"), proc.stderr
+    from filelock import FileLock
+
+    with FileLock(str(tmp_path / "data.private" / "online.lock")):     # what a running 'online serve' holds
+        refused(good, f"-o {data}: is served by 'affectlab online serve' now")
     refused(write("two.txt", {**consent, "run": "cd" * 16, "platform_id": "pool-8"}),
             "two.txt:1: slot 1: participant P001 is another participant's already")
     refused(write("changed.txt", consent, {**trial, "row": {**trial["row"], "rt_s": 2.0, "response": first[

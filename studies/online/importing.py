@@ -376,6 +376,31 @@ def _write(online, s: Slot, platform: str) -> None:
         mark_completed(s.sidecar, now_iso())
 
 
+class _ServerLock:
+    """The lock ``affectlab online serve`` holds on its data folder (``PRIVATE/online.lock``)."""
+
+    def __init__(self, registry, data):
+        self.registry, self.data, self.lock = registry, data, None
+
+    def acquire(self) -> None:
+        from filelock import FileLock, Timeout
+
+        if self.lock is not None:
+            return
+        lock = FileLock(str(self.registry.private_dir / "online.lock"), mode=0o600)
+        try:
+            lock.acquire(timeout=0)
+        except Timeout:
+            raise ParameterError(f"-o {self.data}: is served by 'affectlab online serve' now; stop it, then "
+                                 f"import") from None
+        self.lock = lock
+
+    def release(self) -> None:
+        if self.lock is not None:
+            self.lock.release()
+            self.lock = None
+
+
 def import_results(results, data, site, private=None, key_file=None) -> str:
     """Import a results file into ``data`` (see the module docstring); returns the summary line.
 
@@ -418,17 +443,24 @@ def import_results(results, data, site, private=None, key_file=None) -> str:
     if not slots:
         raise ParameterError(f"RESULTS {results}: holds no consent record (no session began)")
     identities = online.registry.identities
-    key = hash_key(identities) if identities.path.exists() else None   # no store yet: every participant is new
-    for s in slots.values():
-        _check_slot(online, s, key)
-    todo = [s for s in slots.values() if not s.skipped and (s.new_rows or s.new_participant or s.complete)]
-    if todo:
-        online.registry.ensure_private()
-        key = key or hash_key(identities)
-        for s in todo:
-            if s.new_participant:
-                _enrol(online, s, key)
-            _write(online, s, conf.platform)
+    lock = _ServerLock(online.registry, data)
+    if online.registry.private_dir.is_dir():
+        lock.acquire()              # no server writes while the records are checked against the files
+    try:
+        key = hash_key(identities) if identities.path.exists() else None   # no store yet: everyone is new
+        for s in slots.values():
+            _check_slot(online, s, key)
+        todo = [s for s in slots.values() if not s.skipped and (s.new_rows or s.new_participant or s.complete)]
+        if todo:
+            online.registry.ensure_private()
+            lock.acquire()
+            key = key or hash_key(identities)
+            for s in todo:
+                if s.new_participant:
+                    _enrol(online, s, key)
+                _write(online, s, conf.platform)
+    finally:
+        lock.release()
     added = sum(len(s.new_rows) for s in slots.values())
     dups = sum(s.duplicates for s in slots.values())
     skipped = [f"{s.pid} skipped: {s.skipped}" for s in slots.values() if s.skipped]
