@@ -1,6 +1,7 @@
 """The site without a server (``online build --platform jatos|static``) and ``online import``:
 the JATOS archive's layout and study properties; a whole static-site session in Debian's
-Chromium (the site served by a plain file server on 127.0.0.1), its downloaded results
+Chromium (the site served by a plain file server on 127.0.0.1; a reload in mid-session
+resumes from the browser's storage), its downloaded results
 imported into a data folder that ``additivity analyze`` reads; a JATOS session of the same
 page, with ``jatos.js`` replaced by a stand-in the test serves (JATOS's own script comes
 from a JATOS server, which is not available here: the stand-in keeps what the page appends
@@ -78,8 +79,9 @@ def browser():
         b.close()
 
 
-def run_session(browser, site, query, *, jatos=False):
-    """A whole session on the site's public folder, by keys; returns (page state, context, page)."""
+def run_session(browser, site, query, *, jatos=False, reload_after=None):
+    """A whole session on the site's public folder, by keys (the page reloaded once
+    ``reload_after`` trials are saved); returns (page state, context, page, server)."""
     from urllib.parse import urlencode
 
     server = FileServer(site / "public")
@@ -97,6 +99,11 @@ def run_session(browser, site, query, *, jatos=False):
         s = advance(page, lambda s: s.get("screen") in ("trial", "end"), timeout=60)
         if s["screen"] == "end":
             break
+        if reload_after is not None and s["posted"] >= reload_after:
+            page.reload()                      # the same tab goes on: the run and its records are in localStorage
+            wait_until(page, "() => !!(window.affectlab && window.affectlab.state().ready)")
+            reload_after = None
+            continue
         plan = plan or json.loads((site / "public" / "plans" / f"{query.get('n', 3)}.json").read_text())
         entry = next(t for t in plan["trials"] if t["trial_index"] == s["trial_index"])
         q = entry["question"]       # ratings that vary (the analysis normalises within a class), choices right
@@ -195,8 +202,8 @@ def test_static_and_jatos_sessions_import_into_one_data_folder_that_analyze_read
 
     data, key = tmp_path / "additivity-data", tmp_path / "identity.key"
     # the static site: the participant downloads the results file at the end
-    s, context, page, server = run_session(browser, sites / "static", {"id": "static-1", "n": 2})
-    assert s["participant_id"] == "P002" and s["finished"]
+    s, context, page, server = run_session(browser, sites / "static", {"id": "static-1", "n": 2}, reload_after=3)
+    assert s["participant_id"] == "P002" and s["finished"] and s["attempt"] == 2
     with page.expect_download() as download:
         page.click("a.affectlab-download")
     results = tmp_path / download.value.suggested_filename
@@ -242,7 +249,8 @@ def test_static_and_jatos_sessions_import_into_one_data_folder_that_analyze_read
     for pid, folder, site in (("P002", static_data, "static"), ("P003", data, "jatos")):
         tsv = next(folder.glob(f"sub-{pid}/ses-1/beh/*_beh.tsv"))
         rows = read_rows(tsv)
-        assert sorted(int(r["trial_index"]) for r in rows) == planned(sites / site, pid)
+        assert sorted(int(r["trial_index"]) for r in rows) == planned(sites / site, pid)    # each once
+        assert {r["attempt"] for r in rows} == ({"1", "2"} if site == "static" else {"1"})
         header = json.loads(tsv.with_suffix(".json").read_text())["SessionInfo"]
         assert header["online"]["server"].startswith("affectlab online import") and header["completed_utc"]
 
