@@ -4,6 +4,8 @@ a built study and served by the data server that writes the lab's session files:
     affectlab online build STUDY_DIR -o SITE [--platform self]
     affectlab online serve SITE --data DIR [--private DIR] [--key-file F] [--host H] [--port N]
                                 [--allow-host NAME] [--completion-code CODE] [--allow-pilot]
+    affectlab online pilot SITE --server URL --pilot-token TOKEN --participants N
+                                [--model OBSERVERS.yaml] [--seed S] [--input keys|mouse|both]
 """
 from .actions import add_action, add_actions
 
@@ -39,7 +41,22 @@ def add_parser(sub):
     s.add_argument("--completion-code", help="Prolific's completion code: the page redirects to Prolific once "
                                              "every trial is stored")
     s.add_argument("--allow-pilot", action="store_true",
-                   help="accept pilot sessions driven by 'online pilot' (their header says autopilot)")
+                   help="a pilot server: only 'online pilot' (with the token printed at start) takes part, and its "
+                        "sessions are written simulated (DATA must hold no real session)")
+    p = add_action(actions, "pilot", "pilot the whole online path: the real page in headless Chromium, answered as "
+                                     "the study type's simulated observers (sessions written simulated)", run_pilot)
+    p.add_argument("site", metavar="SITE", help="the folder 'affectlab online build' wrote (the study it runs)")
+    p.add_argument("--server", required=True, metavar="URL",
+                   help="the address of 'affectlab online serve SITE --data DIR --allow-pilot'")
+    p.add_argument("--pilot-token", metavar="TOKEN",
+                   help="the pilot token that server printed (default: $AFFECTLAB_PILOT_TOKEN)")
+    p.add_argument("--participants", type=int, required=True, metavar="N", help="how many pilot participants")
+    p.add_argument("--model", metavar="OBSERVERS.yaml",
+                   help="the observer model (its keys: 'affectlab schema' of the type's model; default: the type's)")
+    p.add_argument("--seed", type=int, default=0, help="the observers' seed, as 'simulate --seed' (default 0)")
+    p.add_argument("--input", default="both", choices=("keys", "mouse", "both"),
+                   help="how screens that take the mouse are answered (default both: keys for odd participants, "
+                        "the mouse for even ones; trials and sliders always by keys)")
 
 
 def run_build(args):
@@ -92,10 +109,43 @@ def run_serve(args):
         print(f"open {url}", flush=True)
         print("stop with Ctrl+C; every stored trial stays in the data folder", flush=True)
 
+    def announce_pilot(token):
+        print("pilot server: only 'affectlab online pilot' takes part; its sessions are written SIMULATED", flush=True)
+        print(f"pilot token: {token}", flush=True)
+
     try:
         serve(args.site, args.data, args.private, args.key_file, args.host, args.port,
               allow_hosts=[h.lower() for h in args.allow_host], completion_code=args.completion_code,
-              allow_pilot=args.allow_pilot, announce=announce)
+              allow_pilot=args.allow_pilot, announce=announce, announce_pilot=announce_pilot)
     except KeyboardInterrupt:  # pragma: no cover - interactive stop
         pass
     return 0
+
+
+def run_pilot(args):
+    """Pilot the online path (``studies.online.pilot.pilot``): one progress line per
+    participant; returns 0, or 2 after one line per participant that failed.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``site``, ``server``, ``pilot_token``, ``participants``,
+        ``model``, ``seed`` and ``input``.
+    """
+    import os
+    import sys
+
+    from motion_core.errors import ParameterError
+    from studies.online.pilot import pilot
+
+    token = args.pilot_token or os.environ.get("AFFECTLAB_PILOT_TOKEN")
+    if not token:
+        raise ParameterError("--pilot-token: give the token 'affectlab online serve ... --allow-pilot' printed "
+                             "(or set AFFECTLAB_PILOT_TOKEN); got none")
+    results = pilot(args.site, args.server, args.participants, token=token, model=args.model, seed=args.seed,
+                    input=args.input, progress=lambda line: print(line, flush=True))
+    failed = [r for r in results if r.error]
+    for r in failed:
+        print(f"error: pilot participant {r.number}: {r.error}", file=sys.stderr, flush=True)
+    print(f"piloted {len(results) - len(failed)} of {len(results)} participants into {args.server} (SIMULATED)")
+    return 2 if failed else 0

@@ -68,6 +68,8 @@ __all__ = ["MAX_BODY", "SECURITY_HEADERS", "Guard", "OnlineError", "OnlineStudy"
 
 TOKEN_HEADER = "x-affectlab-participant-token"
 TAB_HEADER = "x-affectlab-tab"
+PILOT_HEADER = "x-affectlab-pilot-token"
+"""The pilot token a server started with ``allow_pilot`` prints (``affectlab online pilot`` sends it at consent)."""
 LIVE_S = 20.0
 """A tab that posted within this many seconds is live: another tab of the participant is refused."""
 TabId = Annotated[StrictStr, Field(pattern=r"^[A-Za-z0-9_-]{8,64}$")]
@@ -167,8 +169,14 @@ class OnlineStudy:
     completion_code : str, optional
         Prolific's completion code: ``/api/finish`` then gives the redirect address.
     allow_pilot : bool, default False
-        Accept an ``autopilot`` entry at consent (a pilot driving the page): the session
-        header records it, as a lab pilot's. Refused otherwise.
+        A pilot server (``affectlab online pilot``): the data folder holds simulated
+        sessions only (a folder with a real session is refused, and a real session is
+        never written into this one afterwards: :func:`consent.provenance.refuse_mixing`);
+        a consent is taken only with :attr:`pilot_token` in ``X-Affectlab-Pilot-Token``
+        (a random token made at start, which :func:`serve` prints: the page alone can never
+        make a session a pilot's), and its session is written simulated (``synthetic``
+        true, the ``autopilot`` entry the pilot posts in the header). Without it, an
+        ``autopilot`` entry or a pilot token is refused.
     """
 
     def __init__(self, site, data, private=None, key_file=None, *, completion_code: str | None = None,
@@ -181,8 +189,10 @@ class OnlineStudy:
         self.study_path = find_study(self.site)
         self.study = load_study(self.study_path)
         self.study_dir = self.study_path.parent
-        refuse_mixing(data, simulated=False)
-        self.registry = StudyRegistry(data, private, key_file, study=self.study.name)
+        refuse_mixing(data, simulated=allow_pilot)
+        # a pilot's dataset is named SYNTHETIC as simulate's, so no real session is ever recorded beside it
+        name = f"{self.study.name} (SYNTHETIC simulated participants)" if allow_pilot else self.study.name
+        self.registry = StudyRegistry(data, private, key_file, study=name)
         self.facts = plans.video_durations(self.study)
         self.info = plans.study_info(self.study, facts=self.facts)
         self.form = _consent_form(self.study, self.facts)
@@ -190,12 +200,13 @@ class OnlineStudy:
         if completion_code is not None and not re.fullmatch(r"[A-Za-z0-9]{1,32}", completion_code):
             raise ParameterError(f"--completion-code: must be 1 to 32 letters and digits; got {completion_code[:40]!r}")
         self.completion_code, self.allow_pilot = completion_code, allow_pilot
+        self.pilot_token = secrets.token_urlsafe(24) if allow_pilot else None
         self.live: dict[str, Live] = {}
         self.tokens: dict[str, str] = {}
         self.lock = threading.RLock()
 
     # -- consent and resume -------------------------------------------------------------------
-    def consent(self, body: ConsentRequest, tab: str | None) -> dict:
+    def consent(self, body: ConsentRequest, tab: str | None, pilot: str | None = None) -> dict:
         """``POST /api/consent``: the participant of the platform id (a new one enrolled, a
         known one resumed with one attempt more), its session file, a new token and the plan.
 
@@ -205,13 +216,14 @@ class OnlineStudy:
             The posted consent.
         tab : str or None
             The tab id of the ``X-Affectlab-Tab`` header (the body's comes first).
+        pilot : str or None
+            The ``X-Affectlab-Pilot-Token`` header: needed, and only taken, by a pilot
+            server (``allow_pilot``).
         """
         from ..config import check_participant_allowed
 
         tab = _need_tab(body.tab or tab)
-        if body.autopilot is not None and not self.allow_pilot:
-            raise OnlineError("autopilot: this server takes real participants only (start it with --allow-pilot "
-                              "for a pilot)")
+        self._check_pilot(body, pilot)
         self._check_browser(body.browser)
         with self.lock:
             fields = body.fields.model_dump(exclude={"gender", "age"}, exclude_none=True)
@@ -225,6 +237,19 @@ class OnlineStudy:
                 if new:
                     self.registry.release(pid)   # the server itself keeps one live tab per participant
             return {"participant_id": pid, "session": live.session, "token": live.token, "plan": self._plan(live)}
+
+    def _check_pilot(self, body: ConsentRequest, pilot: str | None) -> None:
+        """A real server refuses a pilot (its token or autopilot entry); a pilot server
+        refuses a consent without its token (compared in constant time)."""
+        if not self.allow_pilot:
+            if body.autopilot is not None or pilot is not None:
+                raise OnlineError("autopilot: this server takes real participants only (start it with --allow-pilot "
+                                  "for a pilot)")
+            return
+        if pilot is None or not hmac.compare_digest(pilot.encode(), self.pilot_token.encode()):
+            raise OnlineError("this server runs pilots only (--allow-pilot): a consent needs the pilot token it "
+                              "printed (X-Affectlab-Pilot-Token); real participants go to a server without "
+                              "--allow-pilot", 403)
 
     def _open(self, pid: str, body: ConsentRequest, tab, new: bool) -> Live:
         from ..datafiles import SessionWriter, header_torn, read_rows, session_paths, sessions_of
@@ -314,7 +339,10 @@ class OnlineStudy:
         trials = study.trials(pid, session)
         return {"study": study.name, "study_type": built_type(self.study_path), "study_version": study.version,
                 "study_file": self.study_path.name, "seed": study.seed, "participant_id": pid, "session": session,
-                SIMULATED_KEY: False, AUTOPILOT_KEY: body.autopilot, "started_utc": now_iso(), COMPLETED_KEY: None,
+                # a pilot server's sessions are all a pilot's (its token checked at consent)
+                SIMULATED_KEY: self.allow_pilot,
+                AUTOPILOT_KEY: (body.autopilot or {"responses": "online pilot"}) if self.allow_pilot else None,
+                "started_utc": now_iso(), COMPLETED_KEY: None,
                 "consent_form_version": self.form.version, "trials": len(trials),
                 "practice_trials": sum(t.practice for t in trials),
                 "software": {"affectlab": motion_core.__version__, "python": platform_lib.python_version(),
@@ -470,9 +498,10 @@ def _consent_form(study, facts):
 
 
 # -- the app ---------------------------------------------------------------------------------
-def _api(online: OnlineStudy, handler, model=None, *, token: bool = True):
+def _api(online: OnlineStudy, handler, model=None, *, token: bool = True, pilot: bool = False):
     """An endpoint: the body parsed with ``model``, the token's session found, ``handler``
-    run in a worker thread; every error one JSON line."""
+    run in a worker thread (with ``pilot``, given the pilot token header too); every error
+    one JSON line."""
     async def endpoint(request):
         try:
             body = None
@@ -490,6 +519,8 @@ def _api(online: OnlineStudy, handler, model=None, *, token: bool = True):
             if tab is not None and not re.fullmatch(r"[A-Za-z0-9_-]{8,64}", tab):
                 return _error(400, "X-Affectlab-Tab: must be 8 to 64 letters, digits, '_' or '-'")
             args = [body, tab] if model is not None else [tab]
+            if pilot:
+                args.append(request.headers.get(PILOT_HEADER))
             if token:
                 live = await run_in_threadpool(online.live_of, request.headers.get(TOKEN_HEADER, ""), tab)
                 args = [live] + args
@@ -539,7 +570,7 @@ def create_app(online: OnlineStudy, *, allow_hosts=(), rate: float = 20.0, burst
 
     routes = [Route("/", page),
               Route("/api/study", lambda request: JSONResponse(info)),
-              Route("/api/consent", _api(online, online.consent, ConsentRequest, token=False), methods=["POST"]),
+              Route("/api/consent", _api(online, online.consent, ConsentRequest, token=False, pilot=True), methods=["POST"]),
               Route("/api/resume", _api(online, online.resume, ResumeRequest), methods=["POST"]),
               Route("/api/trial", _api(online, online.trial, TrialRequest), methods=["POST"]),
               Route("/api/finish", _api(online, online.finish), methods=["POST"])]
@@ -552,7 +583,8 @@ def create_app(online: OnlineStudy, *, allow_hosts=(), rate: float = 20.0, burst
 
 
 def serve(site, data, private=None, key_file=None, host: str = "127.0.0.1", port: int = 0, *, allow_hosts=(),
-          completion_code: str | None = None, allow_pilot: bool = False, announce=print, ready=None) -> None:
+          completion_code: str | None = None, allow_pilot: bool = False, announce=print, ready=None,
+          announce_pilot=None) -> None:
     """Serve the online study until interrupted; ``announce`` gets the address.
 
     Parameters
@@ -574,9 +606,13 @@ def serve(site, data, private=None, key_file=None, host: str = "127.0.0.1", port
     completion_code : str, optional
         Prolific's completion code.
     allow_pilot : bool, default False
-        Accept pilot sessions (their header says autopilot).
+        A pilot server: its sessions are ``affectlab online pilot``'s, written simulated
+        (:class:`OnlineStudy`).
     announce : callable, default print
         Called with the address (one line).
+    announce_pilot : callable, optional
+        With ``allow_pilot``: called with the pilot token (``announce`` gets
+        ``"pilot token: TOKEN"`` when omitted).
     ready : callable, optional
         Called with the uvicorn server once it is set up (a test stops it with
         ``server.should_exit = True``).
@@ -596,6 +632,8 @@ def serve(site, data, private=None, key_file=None, host: str = "127.0.0.1", port
         app = create_app(online, allow_hosts=allow_hosts)
         shown = f"[{host}]" if ":" in host else host
         announce(f"http://{shown}:{sock.getsockname()[1]}/")
+        if online.pilot_token is not None:
+            (announce_pilot or (lambda t: announce(f"pilot token: {t}")))(online.pilot_token)
         config = uvicorn.Config(app, log_level="warning", access_log=False, lifespan="off",
                                 timeout_graceful_shutdown=2)
         server = uvicorn.Server(config)
