@@ -96,11 +96,11 @@ def _client(site, folders, allow_pilot=False, **app_args):
     return TestClient(create_app(online, **app_args), base_url="http://127.0.0.1"), online
 
 
-def _consent(client, platform_id=PROLIFIC, tab="tab-one-1", **changes):
+def _consent(client, platform_id=PROLIFIC, tab="tab-one-1", headers=None, **changes):
     body = {"platform": "prolific", "platform_id": platform_id, "study_id": "a" * 24, "session_id": "b" * 24,
             "agreed": True, "fields": {"gender": "female", "age": 31, "programme": "psychology"},
             "browser": BROWSER, "tab": tab, **changes}
-    return client.post("/api/consent", json=body)
+    return client.post("/api/consent", json=body, headers=headers)
 
 
 def _row(entry, answer) -> dict:
@@ -392,11 +392,14 @@ def test_rate_limit_and_pilot_and_browser_rules(built, tmp_path):
     bad_id = _consent(client, platform_id="not-hex")
     assert bad_id.status_code == 400 and "24 lowercase hexadecimal" in bad_id.json()["error"]
     assert [p.name for p in folders.data.glob("sub-*")] == ["sub-P001"]
-    piloted, _ = _client(built["questionnaire"], Folders(tmp_path / "pilot"), allow_pilot=True)
+    piloted, online = _client(built["questionnaire"], Folders(tmp_path / "pilot"), allow_pilot=True)
     facts = {"responses": "observer", "planned_trials": 24, "input": "page"}
-    assert _consent(piloted, autopilot=facts).status_code == 200
+    assert _consent(piloted, autopilot=facts).status_code == 403       # a pilot server takes its token only
+    pilot_token = {"X-Affectlab-Pilot-Token": online.pilot_token}
+    assert _consent(piloted, autopilot=facts, headers=pilot_token).status_code == 200
     header = json.loads(next((tmp_path / "pilot" / "data").glob("sub-P001/ses-1/beh/*_beh.json")).read_text())
-    assert header["SessionInfo"]["autopilot"] == facts and header["SessionInfo"]["synthetic"] is False
+    assert header["SessionInfo"]["autopilot"] == facts and header["SessionInfo"]["synthetic"] is True
+    assert _consent(client, headers=pilot_token).status_code == 400    # a real server takes no pilot
 
 
 def test_cli_bad_input_is_one_line_and_status_2(built, tmp_path):
