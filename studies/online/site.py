@@ -211,7 +211,8 @@ def build_site(study_dir, out, *, platform: str = "self") -> dict:
         raise ParameterError(f"-o {out}: the site must be a folder outside the study {study_dir} (and not hold it)")
     recover_stale(out, in_place=False)          # what a killed earlier build left beside it
     state = output_state(out, ours=_is_site, what="site", marker="site.json")
-    study = load_study(study_dir / "study.yaml")
+    # resolved: the files the study names are found by their absolute paths (a relative STUDY_DIR lost the MP4s)
+    study = load_study(study_dir.resolve() / "study.yaml")
     if state == "earlier":
         with replaced_when_complete(out, what="site") as work:
             return _write_site(Path(work), study, study_dir, platform)
