@@ -277,7 +277,9 @@ class _Session:
         return self.page.evaluate("() => window.affectlab ? window.affectlab.state() : {}")
 
     def drive(self) -> None:
-        acted, acted_at = None, 0.0
+        """Each screen answered once (a screen the page leaves by itself, such as loading
+        or saving, waited for); one that stays :data:`SCREEN_TIMEOUT_S` is an error."""
+        acted, seen, since = None, None, time.monotonic()
         while True:
             s = self.state()
             screen = s.get("screen")
@@ -285,16 +287,15 @@ class _Session:
                 break
             if screen in ("stopped", "refused", "declined"):
                 raise RuntimeError(f"the page stopped at {screen!r}: {s.get('error') or 'no message'}")
-            now = time.monotonic()
-            key = (s.get("shown"), s.get("trial_index"), s.get("posted"))
-            if key == acted:
-                if now - acted_at > SCREEN_TIMEOUT_S:
-                    raise TimeoutError(f"the page stayed at the screen {screen!r} (trial {s.get('trial_index')}) "
-                                       f"for {SCREEN_TIMEOUT_S:.0f} s")
-                time.sleep(0.03)
-                continue
-            if self.act(screen, s):
-                acted, acted_at = key, now
+            # the page shows "wait" between any two screens, so "shown" counts each one (consent pages too)
+            now, key = time.monotonic(), (screen, s.get("shown"), s.get("trial_index"))
+            if key != seen:
+                seen, since = key, now
+            elif now - since > SCREEN_TIMEOUT_S:
+                raise TimeoutError(f"the page stayed at the screen {screen!r} (trial {s.get('trial_index')}) "
+                                   f"for {SCREEN_TIMEOUT_S:.0f} s")
+            if key != acted and self.act(screen, s):
+                acted = key
             time.sleep(0.03)
         s = self.state()
         if not s.get("finished") or s.get("pending"):
@@ -370,7 +371,9 @@ class _Session:
         first = "ArrowRight" if wide else key
         deadline = time.monotonic() + SCREEN_TIMEOUT_S
         while not (page.text_content(".affectlab-answer") or "").strip():
-            if self.state().get("trial_index") != index or time.monotonic() > deadline:
+            if self.state().get("trial_index") != index:
+                return                       # the trial ended by itself (its deadline)
+            if time.monotonic() > deadline:
                 raise RuntimeError(f"trial {index} took no answer key")
             page.keyboard.press(first)
             time.sleep(0.05)
