@@ -319,3 +319,16 @@ def test_pilot_with_two_participants_says_what_cannot_be_estimated(built, tmp_pa
     assert rm["correction"] == "Greenhouse-Geisser" and rm["sphericity"].startswith(
         "Mauchly's test not computable with 2 participants for 14 levels")
     assert rm["p"] > rm["p_uncorrected"]
+
+
+def test_one_limb_condition_leaves_the_two_way_anova_not_estimable():
+    """Two classes with one multi-region condition (a pilot of neutral, full and AL): the
+    class x condition ANOVA has no condition term; it is said, not a patsy traceback."""
+    rows = [{"participant_id": f"P{p}", "class": cls, "condition": cond, "rating": r}
+            for p in (1, 2) for cls in ("happy", "sad")
+            for cond, r in (("neutral", 1), ("full", 7), ("AL", 3 + p))]
+    norm = A.normalise(pd.DataFrame(rows))
+    table = S.thesis_anovas(norm)
+    two_way = table[table["test"].str.startswith("two-way")]
+    assert len(two_way) == 3 and two_way["F"].isna().all()
+    assert set(two_way["note"]) == {"not estimable: needs two or more limb conditions"}

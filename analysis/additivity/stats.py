@@ -100,7 +100,13 @@ def thesis_anovas(norm: pd.DataFrame) -> pd.DataFrame:
         rows.append({"test": "one-way over number of limbs", "class": cls,
                      **oneway_anova(by_n, "normalized", "n_limbs")})
     if limbs["class"].nunique() > 1 and len(limbs) > limbs.groupby(["class", "condition"]).ngroups:
-        rows += _two_way(limbs)
+        if limbs["condition"].nunique() > 1:
+            rows += _two_way(limbs)
+        else:   # one limb condition: the model has no condition term to test
+            rows += [{"test": f"two-way: {label}", "class": "all", "F": np.nan, "df1": np.nan, "df2": np.nan,
+                      "p": np.nan, "effect_size": np.nan, "effect_size_measure": "partial eta squared",
+                      "note": "not estimable: needs two or more limb conditions"}
+                     for label in ("class", "condition", "class x condition")]
     return pd.DataFrame(rows, columns=ANOVA_COLUMNS)
 
 
