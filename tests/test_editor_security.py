@@ -259,6 +259,20 @@ def test_an_earlier_sessions_folder_is_resumed_but_never_through_a_link(neutral_
 
 
 # -- two tabs in a real browser ----------------------------------------------------------
+def settled(path, quiet_s: float = 1.0, timeout_s: float = 20.0) -> bytes:
+    """``path``'s bytes once they have not changed for ``quiet_s``."""
+    import time
+
+    last, since, deadline = path.read_bytes(), time.monotonic(), time.monotonic() + timeout_s
+    while time.monotonic() - since < quiet_s:
+        assert time.monotonic() < deadline, f"{path} kept changing for {timeout_s} s"
+        time.sleep(0.1)
+        now = path.read_bytes()
+        if now != last:
+            last, since = now, time.monotonic()
+    return last
+
+
 @pytest.mark.slow
 @pytest.mark.skipif(not CHROMIUM.exists(), reason=f"Debian's chromium is not installed at {CHROMIUM}")
 def test_a_stale_tab_in_the_browser_says_reload_and_reloads_the_fresher_draft(server, tmp_path):
@@ -279,7 +293,7 @@ def test_a_stale_tab_in_the_browser_says_reload_and_reloads_the_fresher_draft(se
         apply_edit(fresh, "Neck (neck)", "flex", [(-9, 0.5, 0.5)])
         save_draft(fresh, "practice")
         draft = server.sessions / "experts" / "B7" / "practice.json"
-        kept = draft.read_bytes()
+        kept = settled(draft)   # an autosave due before the Save press may land after it
         apply_edit(stale, "Head (head)", "flex", [(-15, 0.5, 0.5)])   # its autosave is refused
         wait_until(stale, "() => window.affectlab.state().stale")
         assert stale.is_visible("#stale") and "Reload this page" in stale.text_content("#stale")
