@@ -47,7 +47,7 @@ from motion_core.errors import AffectlabError, ParameterError
 
 from .rows import PostedRow, one_line
 from .serverless import MAX_SLOTS, slot_ids
-from .server import Browser, Fields
+from .server import Consent
 
 RECORD = "affectlab-online-record/1"
 MAX_FILE = 256 * 1024 * 1024
@@ -64,17 +64,10 @@ class _Record(BaseModel):
     saved_utc: Annotated[StrictStr, Field(pattern=r"^\d{4}-\d\d-\d\dT\d\d:\d\d:\d\d(\.\d{1,6})?Z$")]
 
 
-class ConsentRecord(_Record):
+class ConsentRecord(_Record, Consent):
     """The consent the page recorded (``POST /api/consent``'s body, without the tab)."""
 
     kind: Literal["consent"]
-    platform: Literal["prolific", "id"]
-    platform_id: Annotated[StrictStr, Field(max_length=64)]
-    study_id: Annotated[StrictStr, Field(max_length=64)] | None = None
-    session_id: Annotated[StrictStr, Field(max_length=64)] | None = None
-    agreed: Literal[True]
-    fields: Fields
-    browser: Browser
     consent_form_version: Annotated[StrictStr, Field(max_length=100)]
 
 

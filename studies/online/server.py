@@ -110,7 +110,10 @@ class Fields(_Body):
     nationality: Annotated[StrictStr, Field(max_length=200)] | None = None
 
 
-class ConsentRequest(_Body):
+class Consent(_Body):
+    """What a consent carries, posted to the server or saved by a page without one
+    (:class:`studies.online.importing.ConsentRecord`)."""
+
     platform: Literal["prolific", "id"]
     platform_id: Annotated[StrictStr, Field(max_length=64)]
     study_id: Annotated[StrictStr, Field(max_length=64)] | None = None
@@ -118,6 +121,9 @@ class ConsentRequest(_Body):
     agreed: Literal[True]
     fields: Fields
     browser: Browser
+
+
+class ConsentRequest(Consent):
     tab: TabId | None = None
     """The page's tab (or the ``X-Affectlab-Tab`` header): one is needed."""
     autopilot: dict | None = None
