@@ -78,7 +78,8 @@ def test_docs_build_without_warnings_and_hold_every_page(built_site):
     for page in ("index", "errata", "configuration", "editor", "methods/index", "methods/ch4_cotw",
                  "methods/ch5_additivity", "methods/ch6_extraction", "methods/ch7_rbf_synthesis",
                  "methods/ch8_recognition", "methods/ch9_validity", "howto/lab_session",
-                 "howto/affect_class", "howto/reproduce_figure", "howto/new_study_type", "architecture", "api/index",
+                 "howto/affect_class", "howto/reproduce_figure", "howto/new_study_type", "howto/ratings_csv",
+                 "howto/online_prolific", "architecture", "api/index",
                  "auto_examples/index"):
         assert (built_site / f"{page}.html").is_file(), page
     for package in CODE_PACKAGES:
